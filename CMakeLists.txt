@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(WalkLab VERSION 0.1.0 DESCRIPTION "Linear reactive control of bipedal walkers" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(WALKLAB_BUILD_GUI "Build the Qt desktop application" ON)
+option(WALKLAB_BUILD_TESTS "Build the tests and benchmarks" ON)
+set(WALKLAB_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(WALKLAB_SANITIZE)
+  add_compile_options(-fsanitize=${WALKLAB_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${WALKLAB_SANITIZE})
+endif()
+# Debug builds start every Eigen value as NaN, so a value read before it is written shows up.
+add_compile_definitions($<$<CONFIG:Debug>:EIGEN_INITIALIZE_MATRICES_BY_NAN>)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc videoio imgcodecs)
+find_package(CLI11 REQUIRED)
+if(WALKLAB_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Test)
+endif()
+
+# Where the bundled assets live when running from the build tree.
+set(WALKLAB_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+add_subdirectory(engine)
+if(WALKLAB_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+
+if(WALKLAB_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,76 @@
+#include "biped2d/kinematics.hpp"
+
+#include <cmath>
+
+namespace walklab::biped2d {
+namespace {
+
+// A segment hanging down at absolute angle θ: direction (sin θ, -cos θ).
+Vec2 downward(double sin_angle, double cos_angle) { return {sin_angle, -cos_angle}; }
+
+// A foot-frame vector turned by the foot angle.
+Vec2 rotate(const Vec2& local, double sin_angle, double cos_angle) {
+  return {local.x() * cos_angle - local.y() * sin_angle,
+          local.x() * sin_angle + local.y() * cos_angle};
+}
+
+}  // namespace
+
+Kinematics compute_kinematics(const Params& params, const Vec9& q) {
+  Kinematics k;
+  k.hip = {q[kHipX], q[kHipY]};
+  const double sb = std::sin(q[kBodyAngle]), cb = std::cos(q[kBodyAngle]);
+  k.body_com = params.body.com_distance * Vec2(-sb, cb);
+  const Vec2 foot_heel = params.foot.heel(), foot_toe = params.foot.toe(), foot_com = params.foot.com();
+  for (int leg = 0; leg < 2; ++leg) {
+    LegKinematics& l = k.legs[leg];
+    const double st = std::sin(q[thigh_coordinate(leg)]), ct = std::cos(q[thigh_coordinate(leg)]);
+    const double ss = std::sin(q[shank_coordinate(leg)]), cs = std::cos(q[shank_coordinate(leg)]);
+    const double sf = std::sin(q[foot_coordinate(leg)]), cf = std::cos(q[foot_coordinate(leg)]);
+    const Vec2 thigh_dir = downward(st, ct), shank_dir = downward(ss, cs);
+    l.thigh = params.thigh.length * thigh_dir;
+    l.thigh_com = params.thigh.com_distance * thigh_dir;
+    l.shank = params.shank.length * shank_dir;
+    l.shank_com = params.shank.com_distance * shank_dir;
+    l.foot_com = rotate(foot_com, sf, cf);
+    l.heel = rotate(foot_heel, sf, cf);
+    l.toe = rotate(foot_toe, sf, cf);
+  }
+  return k;
+}
+
+Vec2 Kinematics::contact_point_velocity(int point, const Vec9& qd) const {
+  const int leg = contact_leg(point);
+  const LegKinematics& l = legs[leg];
+  return Vec2(qd[kHipX], qd[kHipY]) + perp(l.thigh) * qd[thigh_coordinate(leg)] +
+         perp(l.shank) * qd[shank_coordinate(leg)] +
+         perp(l.contact_point(point % 2)) * qd[foot_coordinate(leg)];
+}
+
+void Kinematics::add_contact_point_force(int point, const Vec2& force, Vec9& generalised) const {
+  const int leg = contact_leg(point);
+  const LegKinematics& l = legs[leg];
+  generalised[kHipX] += force.x();
+  generalised[kHipY] += force.y();
+  generalised[thigh_coordinate(leg)] += cross(l.thigh, force);
+  generalised[shank_coordinate(leg)] += cross(l.shank, force);
+  generalised[foot_coordinate(leg)] += cross(l.contact_point(point % 2), force);
+}
+
+Vec21 segment_com_coordinates(const Params& params, const Vec9& q) {
+  const Kinematics k = compute_kinematics(params, q);
+  Vec21 x;
+  auto put = [&x](int segment, const Vec2& p, double angle) {
+    x.segment<3>(3 * segment) << p.x(), p.y(), angle;
+  };
+  put(0, k.hip + k.body_com, q[kBodyAngle]);
+  for (int leg = 0; leg < 2; ++leg) {
+    const LegKinematics& l = k.legs[leg];
+    put(1 + 3 * leg, k.hip + l.thigh_com, q[thigh_coordinate(leg)]);
+    put(2 + 3 * leg, k.knee(leg) + l.shank_com, q[shank_coordinate(leg)]);
+    put(3 + 3 * leg, k.ankle(leg) + l.foot_com, q[foot_coordinate(leg)]);
+  }
+  return x;
+}
+
+}  // namespace walklab::biped2d

@@ -1,0 +1,16 @@
+include(GoogleTest)
+
+# Engine unit tests: one executable, files mirror engine/.
+add_executable(engine_tests
+  engine/terrain/terrain2d_test.cpp
+  engine/biped2d/kinematics_test.cpp
+  engine/biped2d/dynamics_test.cpp
+  engine/biped2d/walker_test.cpp
+  engine/biped2d/allocation_test.cpp
+  engine/io/biped2d_json_test.cpp
+  support/allocation_counter.cpp
+)
+target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(engine_tests PRIVATE walklab_biped2d walklab_io GTest::gtest_main)
+target_compile_definitions(engine_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,115 @@
+// The TMT building blocks against finite differences of x(q) (SPEC §1.3).
+#include "biped2d/kinematics.hpp"
+
+#include <gtest/gtest.h>
+
+#include "biped2d/dynamics.hpp"
+#include "support/biped2d_fixtures.hpp"
+
+namespace walklab::biped2d {
+namespace {
+
+using Mat21x9 = Eigen::Matrix<double, 21, 9>;
+
+// T = ∂x/∂q by central differences.
+Mat21x9 numeric_t(const Params& p, const Vec9& q, double eps = 1e-6) {
+  Mat21x9 t;
+  for (int i = 0; i < kCoordinates; ++i) {
+    Vec9 plus = q, minus = q;
+    plus[i] += eps;
+    minus[i] -= eps;
+    t.col(i) = (segment_com_coordinates(p, plus) - segment_com_coordinates(p, minus)) / (2 * eps);
+  }
+  return t;
+}
+
+Eigen::Matrix<double, 21, 21> segment_masses(const Params& p) {
+  Eigen::Matrix<double, 21, 1> d;
+  d.segment<3>(0) << p.body.mass, p.body.mass, p.body.inertia;
+  for (int leg = 0; leg < 2; ++leg) {
+    d.segment<3>(3 + 9 * leg) << p.thigh.mass, p.thigh.mass, p.thigh.inertia;
+    d.segment<3>(6 + 9 * leg) << p.shank.mass, p.shank.mass, p.shank.inertia;
+    d.segment<3>(9 + 9 * leg) << p.foot.mass, p.foot.mass, p.foot.inertia;
+  }
+  return d.asDiagonal();
+}
+
+double relative_error(const auto& a, const auto& b) { return (a - b).norm() / b.norm(); }
+
+TEST(Kinematics, MassMatrixIsTtransposeMTFromFiniteDifferences) {
+  const Params p;
+  Rng rng(1);
+  for (int trial = 0; trial < 20; ++trial) {
+    const State s = testing::random_state(rng);
+    const Mat21x9 t = numeric_t(p, s.q);
+    const Mat9 expected = t.transpose() * segment_masses(p) * t;
+    const Mat9 analytic = compute_mass_matrix(p, compute_kinematics(p, s.q)).dense();
+    EXPECT_LT(relative_error(analytic, expected), 1e-6) << "state " << trial;
+  }
+}
+
+TEST(Kinematics, ConvectiveTermMatchesFiniteDifferences) {
+  Params p;
+  p.gravity = 0.0;
+  Rng rng(2);
+  for (int trial = 0; trial < 20; ++trial) {
+    const State s = testing::random_state(rng);
+    // g = (∂(T q̇)/∂q) q̇ is the second derivative of x(q + ε q̇) in ε at ε = 0.
+    const double eps = 1e-4;
+    const Eigen::Matrix<double, 21, 1> g = (segment_com_coordinates(p, s.q + eps * s.qd) -
+                                            2.0 * segment_com_coordinates(p, s.q) +
+                                            segment_com_coordinates(p, s.q - eps * s.qd)) / (eps * eps);
+    const Vec9 expected = -numeric_t(p, s.q).transpose() * segment_masses(p) * g;
+    const Vec9 analytic = gravity_and_convective_forces(p, compute_kinematics(p, s.q), s.qd);
+    EXPECT_LT(relative_error(analytic, expected), 1e-6) << "state " << trial;
+  }
+}
+
+TEST(Kinematics, GravityForceIsMinusGradientOfPotentialEnergy) {
+  const Params p;
+  Rng rng(3);
+  const State s = testing::random_state(rng);
+  Vec9 gradient;
+  for (int i = 0; i < kCoordinates; ++i) {
+    Vec9 plus = s.q, minus = s.q;
+    plus[i] += 1e-6;
+    minus[i] -= 1e-6;
+    gradient[i] = (potential_energy(p, plus) - potential_energy(p, minus)) / 2e-6;
+  }
+  const Vec9 analytic = gravity_and_convective_forces(p, compute_kinematics(p, s.q), Vec9::Zero());
+  EXPECT_LT(relative_error(analytic, -gradient), 1e-6);
+}
+
+TEST(Kinematics, ContactPointVelocityAndJacobianMatchFiniteDifferences) {
+  const Params p;
+  Rng rng(4);
+  for (int trial = 0; trial < 10; ++trial) {
+    const State s = testing::random_state(rng);
+    const Kinematics kin = compute_kinematics(p, s.q);
+    for (int point = 0; point < kContactPoints; ++point) {
+      const double eps = 1e-6;
+      const Vec2 expected = (compute_kinematics(p, s.q + eps * s.qd).contact_point(point) -
+                             compute_kinematics(p, s.q - eps * s.qd).contact_point(point)) / (2 * eps);
+      EXPECT_LT(relative_error(kin.contact_point_velocity(point, s.qd), expected), 1e-6);
+      // Virtual work: J_cᵀ F · q̇ = F · v.
+      const Vec2 force(rng.uniform(-100, 100), rng.uniform(0, 500));
+      Vec9 generalised = Vec9::Zero();
+      kin.add_contact_point_force(point, force, generalised);
+      EXPECT_NEAR(generalised.dot(s.qd), force.dot(expected), 1e-5 * force.norm());
+    }
+  }
+}
+
+TEST(Kinematics, StraightStandingLegReachesLegLength) {
+  const Params p;
+  const Vec9 q = Vec9::Zero();
+  const Kinematics kin = compute_kinematics(p, q);
+  EXPECT_NEAR(-kin.contact_point(kRightHeel).y(), p.leg_length(), 1e-12);
+  EXPECT_NEAR(p.leg_length(), 0.928, 1e-12);
+  EXPECT_NEAR(kin.contact_point(kLeftToe).x() - kin.contact_point(kLeftHeel).x(), 0.21, 1e-12);
+  EXPECT_NEAR(p.foot.com().norm(), 0.057, 0.001);  // Table 1
+  EXPECT_NEAR(p.total_mass(), 70.06, 1e-9);
+}
+
+}  // namespace
+}  // namespace walklab::biped2d

@@ -1,0 +1,42 @@
+#pragma once
+// Shared set-ups for 2D walker tests.
+#include "biped2d/joints.hpp"
+#include "biped2d/walker.hpp"
+#include "core/random.hpp"
+
+namespace walklab::testing {
+
+/// A state with every coordinate and rate drawn at random (angles within ±0.6 rad, rates ±2).
+inline biped2d::State random_state(Rng& rng) {
+  biped2d::State s;
+  for (int i = 0; i < biped2d::kCoordinates; ++i) {
+    s.q[i] = rng.uniform(-0.6, 0.6);
+    s.qd[i] = rng.uniform(-2.0, 2.0);
+  }
+  s.q[biped2d::kHipY] = 1.0;
+  return s;
+}
+
+/// Stiff PD on every joint towards the joint angles of `target`: holds a posture. The damping
+/// goes in the command's damping, which the step treats implicitly at knees and ankles.
+inline biped2d::MotorCommand hold_posture(const biped2d::State& target, const biped2d::State& now,
+                                          double hip_knee_kp = 2000.0, double hip_knee_kd = 40.0,
+                                          double ankle_kp = 3000.0, double ankle_kd = 300.0) {
+  biped2d::MotorCommand command;
+  for (int leg = 0; leg < 2; ++leg)
+    for (int joint = 0; joint < 3; ++joint) {
+      const double kp = joint == biped2d::kAnkle ? ankle_kp : hip_knee_kp;
+      command.torque.at(joint, leg) =
+          kp * (biped2d::joint_angle(target.q, joint, leg) - biped2d::joint_angle(now.q, joint, leg));
+      command.damping.at(joint, leg) = joint == biped2d::kAnkle ? ankle_kd : hip_knee_kd;
+    }
+  return command;
+}
+
+/// Model parameters with joint limits switched off.
+inline biped2d::Params without_limits(biped2d::Params p) {
+  for (biped2d::JointLimit* l : {&p.hip_limit, &p.knee_limit, &p.ankle_limit}) *l = {-10.0, 10.0, 0.0, 0.0};
+  return p;
+}
+
+}  // namespace walklab::testing
