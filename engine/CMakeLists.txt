@@ -17,5 +17,20 @@ target_link_libraries(walklab_biped2d PUBLIC walklab_core walklab_terrain)
 add_library(walklab_io STATIC
   io/json_fields.cpp
   io/biped2d_json.cpp
+  io/controller_json.cpp
 )
-target_link_libraries(walklab_io PUBLIC walklab_core walklab_biped2d nlohmann_json::nlohmann_json)
+target_link_libraries(walklab_io PUBLIC walklab_core walklab_biped2d walklab_control nlohmann_json::nlohmann_json)
+
+add_library(walklab_control STATIC
+  control/controller.cpp
+  control/biped2d_inputs.cpp
+  control/renormalise.cpp
+)
+target_link_libraries(walklab_control PUBLIC walklab_biped2d)
+
+add_library(walklab_trial STATIC
+  trial/trial2d.cpp
+  trial/evaluate.cpp
+  trial/calibrate.cpp
+)
+target_link_libraries(walklab_trial PUBLIC walklab_control Threads::Threads)

@@ -18,7 +18,7 @@ JointValues limit_torques(const Params& params, const State& state) {
 }
 
 StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const MotorCommand& motor,
-                State& state, const Vec9* external, JointValues* applied) {
+                State& state, const Vec9* external, StepInfo* info) {
   const Kinematics kin = compute_kinematics(params, state.q);
   Vec9 forces = gravity_and_convective_forces(params, kin, state.qd);
   if (external) forces += *external;
@@ -74,11 +74,13 @@ StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const M
   state.qd = qd;
   state.q = q;
   state.time += params.time_step;
-  if (applied) {
+  if (info) {
+    info->kinematics = kin;
+    info->limits = limits;
     for (int leg = 0; leg < 2; ++leg)
       for (int joint = 0; joint < 3; ++joint) {
         const double rate = joint_rate(joint == kHip ? previous_qd : qd, joint, leg);
-        applied->at(joint, leg) = motor.torque.at(joint, leg) - motor.damping.at(joint, leg) * rate;
+        info->applied.at(joint, leg) = motor.torque.at(joint, leg) - motor.damping.at(joint, leg) * rate;
       }
   }
   return StepStatus::kOk;
@@ -126,7 +128,21 @@ State standing_state(const Params& params, const terrain::Terrain2D& terrain, do
   }
   const double settle = params.total_mass() * params.gravity / (kContactPoints * params.contact.stiffness);
   s.q[kHipY] = lift - settle;
+  settle_contacts(params, terrain, s);
   return s;
+}
+
+void settle_contacts(const Params& params, const terrain::Terrain2D& terrain, State& state) {
+  const Kinematics kin = compute_kinematics(params, state.q);
+  for (int point = 0; point < kContactPoints; ++point) {
+    const Vec2 p = kin.contact_point(point);
+    ContactMemory& memory = state.contacts[point];
+    memory = ContactMemory{};
+    if (p.y() < terrain.height(p.x())) {
+      memory.touching = true;
+      memory.anchor_x = p.x();
+    }
+  }
 }
 
 }  // namespace walklab::biped2d

@@ -3,6 +3,7 @@
 #include <array>
 
 #include "biped2d/dynamics.hpp"
+#include "biped2d/kinematics.hpp"
 #include "biped2d/params.hpp"
 #include "biped2d/state.hpp"
 #include "terrain/terrain2d.hpp"
@@ -42,9 +43,19 @@ inline constexpr double kDivergenceSpeed = 100.0;
 /// with the new velocity; SPEC §1.5). `external` adds generalised forces (perturbations) when not
 /// null. Returns kDiverged, and leaves the state as it was, if the new state is not finite or a
 /// speed exceeds kDivergenceSpeed. Allocates nothing.
-/// `applied`, when not null, receives the motor torques as applied (damping at the new rates).
+/// What a step computed on the way, for bookkeeping without recomputing it.
+struct StepInfo {
+  Kinematics kinematics;  ///< at the state the step started from
+  JointValues applied;    ///< motor torques as applied (knee and ankle damping at the new rates)
+  JointValues limits;     ///< soft joint-limit torques
+};
+
 StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const MotorCommand& motor,
-                State& state, const Vec9* external = nullptr, JointValues* applied = nullptr);
+                State& state, const Vec9* external = nullptr, StepInfo* info = nullptr);
+
+/// Marks the heel and toe points that are below the terrain as touching, anchored where they
+/// are: a state put on the ground by hand then starts with its contacts as the step would see them.
+void settle_contacts(const Params& params, const terrain::Terrain2D& terrain, State& state);
 
 /// The joint-limit torque each joint feels in `state` (Table 2).
 JointValues limit_torques(const Params& params, const State& state);

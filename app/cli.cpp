@@ -1,0 +1,120 @@
+// The command line (DESIGN.md § Command line). The only file that includes CLI11.
+#include "app/cli.hpp"
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+
+namespace walklab::app {
+namespace {
+
+std::string join(int argc, char** argv) {
+  std::string s = "walklab";
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a.find_first_of(" \t\"'") != std::string::npos) a = "'" + a + "'";
+    s += " " + a;
+  }
+  return s;
+}
+
+void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controller = true) {
+  auto* c = cmd.add_option("--controller,-c", o.controller, "controller JSON file")->check(CLI::ExistingFile);
+  if (needs_controller) c->required();
+  cmd.add_option("--model-params", o.model_params, "model parameter JSON (default: assets/models/biped2d.json)")
+      ->check(CLI::ExistingFile);
+  cmd.add_option("--seed", o.seed, "terrain seed")->capture_default_str();
+  cmd.add_option("--roughness", o.roughness, "terrain roughness: 1 = the paper's, 0 = flat")
+      ->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  cmd.add_option("--budget", o.budget, "torque budget Ct [N m s] (default: 3000 LPD, 1000 others)")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--duration", o.duration, "time cap [s] (default 120)")->check(CLI::PositiveNumber);
+  cmd.add_flag("--json", o.json, "print one JSON object on stdout");
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{"WalkLab: linear reactive control of bipedal walkers (Solomon, Locascio & Hartmann 2013).\n"
+               "With no command, opens the desktop application."};
+  app.set_version_flag("--version,-V", "walklab " WALKLAB_VERSION);
+  app.require_subcommand(1);
+  const std::string command_line = join(argc, argv);
+
+  SimulateOptions simulate;
+  auto* sim = app.add_subcommand("simulate", "run one trial and report what happened");
+  add_trial_options(*sim, simulate);
+  sim->add_option("--trajectory", simulate.trajectory, "write the trajectory as CSV");
+  sim->add_option("--trajectory-rate", simulate.trajectory_rate, "CSV rows per simulated second")
+      ->check(CLI::Range(1.0, 5000.0))->capture_default_str();
+  sim->add_option("--initial-state", simulate.initial_state, "initial state JSON (coordinates and rates by name)")
+      ->check(CLI::ExistingFile);
+
+  EvaluateOptions evaluate;
+  auto* eval = app.add_subcommand("evaluate", "many trials on new terrains: falls, Cmt, speed, step length");
+  add_trial_options(*eval, evaluate);
+  eval->add_option("--trials,-n", evaluate.trials, "number of trials")->check(CLI::Range(1, 10000000))->capture_default_str();
+  eval->add_option("--threads,-j", evaluate.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+  bool quiet = false;
+  eval->add_flag("--quiet,-q", quiet, "no progress bar");
+
+  BenchOptions bench;
+  auto* bch = app.add_subcommand("bench", "speed of the hot paths");
+  bch->add_flag("--json", bench.json, "print one JSON object");
+  bch->add_option("--seconds", bench.seconds, "minimum time per measurement")->check(CLI::PositiveNumber);
+
+  auto* ctl = app.add_subcommand("controller", "convert and inspect controllers");
+  ctl->require_subcommand(1);
+  FromPdOptions from_pd;
+  auto* fpd = ctl->add_subcommand("from-pd", "LPD controller from physical PD gains and set points");
+  fpd->add_option("--kp", from_pd.kp, "6 stiffnesses [N m/rad], network order")->required()->expected(6);
+  fpd->add_option("--kd", from_pd.kd, "6 dampings [N m s/rad]")->required()->expected(6);
+  fpd->add_option("--set-points", from_pd.set_points, "6 set points [rad]")->required()->expected(6);
+  fpd->add_option("--init-set-points", from_pd.init_set_points, "6 gait-initiation set points [rad]")->expected(6);
+  fpd->add_option("--t-init", from_pd.t_init, "gait initiation time [s], 0 to 2");
+  fpd->add_option("--name", from_pd.name, "controller name");
+  fpd->add_option("--out,-o", from_pd.out, "output controller JSON")->required();
+  ShowOptions show;
+  auto* shw = ctl->add_subcommand("show", "a controller's networks in physical units");
+  shw->add_option("controller", show.controller, "controller JSON")->required()->check(CLI::ExistingFile);
+  shw->add_flag("--json", show.json, "print one JSON object");
+
+  CalibrateOptions calibrate;
+  auto* cal = app.add_subcommand("calibrate", "set the normalisation from a trial that does not fall, same behaviour");
+  add_trial_options(*cal, calibrate);
+  cal->add_option("--out,-o", calibrate.out, "output controller JSON")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "walklab: " << e.what() << "\n";
+    return 2;
+  }
+
+  try {
+    if (*sim) return run_simulate(simulate);
+    if (*eval) {
+      evaluate.progress = !quiet;
+      return run_evaluate(evaluate);
+    }
+    if (*bch) return run_bench(bench);
+    if (*fpd) return run_controller_from_pd(from_pd, command_line);
+    if (*shw) return run_controller_show(show);
+    if (*cal) return run_calibrate(calibrate, command_line);
+  } catch (const InputError& e) {
+    std::cerr << "walklab: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace walklab::app

@@ -1,0 +1,105 @@
+// `walklab bench`: speed of the hot paths (a benchmark, never a test assertion).
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+#include "app/commands/common.hpp"
+#include "biped2d/joints.hpp"
+#include "biped2d/walker.hpp"
+#include "io/controller_json.hpp"
+#include "terrain/terrain2d.hpp"
+
+namespace walklab::app {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Stiff PD towards target joint angles; damping goes to the implicit part of the command.
+biped2d::MotorCommand track(const biped2d::State& s, const biped2d::JointValues& target) {
+  biped2d::MotorCommand c;
+  for (int leg = 0; leg < 2; ++leg)
+    for (int joint = 0; joint < 3; ++joint) {
+      const double kp = joint == biped2d::kAnkle ? 3000.0 : 2000.0;
+      c.torque.at(joint, leg) = kp * (target.at(joint, leg) - biped2d::joint_angle(s.q, joint, leg));
+      c.damping.at(joint, leg) = joint == biped2d::kAnkle ? 300.0 : 150.0;
+    }
+  return c;
+}
+
+// Bare walker steps per second: standing on rough terrain with both feet down (4 contacts), or
+// stepping (legs swinging, contacts made and broken).
+double step_rate(const biped2d::Params& p, const terrain::Terrain2D& terrain, bool stepping, double min_seconds) {
+  const biped2d::State start = biped2d::standing_state(p, terrain);
+  biped2d::JointValues stand;
+  for (int leg = 0; leg < 2; ++leg)
+    for (int joint = 0; joint < 3; ++joint) stand.at(joint, leg) = biped2d::joint_angle(start.q, joint, leg);
+  biped2d::State s = start;
+  long long steps = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  double elapsed = 0.0;
+  while ((elapsed = seconds_since(t0)) < min_seconds) {
+    for (int i = 0; i < 10000; ++i) {
+      biped2d::JointValues target = stand;
+      if (stepping) {
+        // Alternate knee lifts at 1 Hz: each foot leaves the ground and lands again.
+        const double phase = 2.0 * M_PI * s.time;
+        for (int leg = 0; leg < 2; ++leg) {
+          const double lift = std::max(0.0, std::sin(phase + M_PI * leg));
+          target.hip[leg] += 0.5 * lift;
+          target.knee[leg] -= 1.0 * lift;
+        }
+      }
+      if (biped2d::step(p, terrain, track(s, target), s) != biped2d::StepStatus::kOk || s.time > 20.0) s = start;
+      ++steps;
+    }
+  }
+  return steps / elapsed;
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& o) {
+  const biped2d::Params p = load_model_params("");
+  const terrain::Terrain2D terrain = terrain::make_rough_terrain(1);
+  const double standing = step_rate(p, terrain, false, o.seconds);
+  const double stepping = step_rate(p, terrain, true, o.seconds);
+
+  // Full trials of the default controller: sensors, networks, bookkeeping and fall checks.
+  const control::Controller controller = io::load_controller(asset_path("controllers/default.json"));
+  trial::TrialConfig config;
+  config.torque_budget = trial::paper_torque_budget(controller.topology);
+  long long trial_steps = 0;
+  int trials = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  double elapsed = 0.0;
+  while ((elapsed = seconds_since(t0)) < std::max(o.seconds, 2.0)) {
+    const auto r = trial::run_trial(p, controller, config, 1000 + trials, 1.0);
+    trial_steps += r.integration_steps;
+    ++trials;
+  }
+  const double trial_step_rate = trial_steps / elapsed;
+  const double overhead = standing / trial_step_rate - 1.0;
+
+  if (o.json) {
+    print_json({{"steps_per_second_2d", standing},
+                {"steps_per_second_2d_stepping", stepping},
+                {"trial_steps_per_second_2d", trial_step_rate},
+                {"controller_overhead_percent", 100.0 * overhead},
+                {"trials_per_second", trials / elapsed},
+                {"trial_controller", controller.name},
+                {"mean_trial_simulated_seconds", trial_steps * p.time_step / trials}});
+  } else {
+    std::cout << std::fixed << std::setprecision(0) << "2D walker, one core, h = " << p.time_step << " s:\n"
+              << "  standing, 4 contacts    " << standing << " steps/s\n"
+              << "  stepping                " << stepping << " steps/s\n"
+              << "  full trial (" << controller.name << ")  " << trial_step_rate << " steps/s ("
+              << std::setprecision(1) << 100.0 * overhead << " % over the bare step)\n"
+              << "  trials                  " << std::setprecision(2) << trials / elapsed << " per second\n";
+  }
+  return 0;
+}
+
+}  // namespace walklab::app

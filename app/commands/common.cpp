@@ -1,0 +1,83 @@
+#include "app/commands/common.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "io/biped2d_json.hpp"
+
+namespace walklab::app {
+
+std::string asset_path(const std::string& relative) {
+  if (const char* env = std::getenv("WALKLAB_ASSETS"); env && *env)
+    return (std::filesystem::path(env) / relative).string();
+  return (std::filesystem::path(WALKLAB_ASSET_DIR) / relative).string();
+}
+
+biped2d::Params load_model_params(const std::string& path) {
+  return io::load_biped2d_params(path.empty() ? asset_path("models/biped2d.json") : path);
+}
+
+trial::TrialConfig trial_config(const CommonTrialOptions& o, const control::Controller& c) {
+  trial::TrialConfig config;
+  config.torque_budget = o.budget.value_or(trial::paper_torque_budget(c.topology));
+  if (o.duration) config.max_time = *o.duration;
+  return config;
+}
+
+nlohmann::json to_json(const trial::TrialResult& r) {
+  return {{"distance_m", r.distance},
+          {"fitness", r.fitness},
+          {"fell", r.fell()},
+          {"fall_reason", trial::to_string(r.fall_reason)},
+          {"end", trial::to_string(r.end)},
+          {"time_s", r.time},
+          {"integration_steps", r.integration_steps},
+          {"torque_cost", r.torque_cost},
+          {"positive_work_j", r.positive_work},
+          {"cmt", r.cmt},
+          {"steps", r.heel_strikes},
+          {"step_length_m", r.step_length},
+          {"speed_mps", r.speed},
+          {"double_stance_percent", r.double_stance_percent},
+          {"max_knee_hyperextension_rad", r.max_knee_hyperextension}};
+}
+
+void print_json(const nlohmann::json& j) { std::cout << j.dump() << std::endl; }
+
+namespace {
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+ProgressBar::ProgressBar(std::string label, int total, bool enabled)
+    : label_(std::move(label)), total_(total), enabled_(enabled), tty_(isatty(STDERR_FILENO)), start_(now_seconds()) {}
+
+void ProgressBar::update(int done) {
+  if (!enabled_ || total_ <= 0) return;
+  const double fraction = static_cast<double>(done) / total_;
+  const double elapsed = now_seconds() - start_;
+  const double eta = done > 0 ? elapsed * (total_ - done) / done : 0.0;
+  if (tty_) {
+    const int width = 30, filled = static_cast<int>(fraction * width);
+    std::fprintf(stderr, "\r%s [%.*s%*s] %d/%d  %.0f s left ", label_.c_str(), filled,
+                 "##############################", width - filled, "", done, total_, eta);
+  } else {
+    const int decile = static_cast<int>(fraction * 10);
+    if (decile == last_decile_) return;
+    last_decile_ = decile;
+    std::fprintf(stderr, "%s %d/%d (%.0f s left)\n", label_.c_str(), done, total_, eta);
+  }
+  std::fflush(stderr);
+}
+
+void ProgressBar::finish() {
+  if (enabled_ && tty_) std::fprintf(stderr, "\n");
+}
+
+}  // namespace walklab::app

@@ -1,0 +1,79 @@
+// `walklab simulate`: one trial, optionally writing its trajectory as CSV.
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "app/commands/common.hpp"
+#include "core/error.hpp"
+#include "io/biped2d_json.hpp"
+#include "io/controller_json.hpp"
+
+namespace walklab::app {
+namespace {
+
+// Trajectory columns: time, the nine coordinates and their rates by name, the four contact
+// flags, and the stance leg (0 right, 1 left).
+void write_header(std::ostream& out) {
+  out << "time";
+  for (auto name : biped2d::kCoordinateNames) out << ',' << name;
+  for (auto name : biped2d::kCoordinateNames) out << ',' << name << "_rate";
+  for (auto name : biped2d::kContactPointNames) out << ',' << name << "_contact";
+  out << ",stance_leg\n";
+}
+
+void write_row(std::ostream& out, const trial::Trial2D& t) {
+  const biped2d::State& s = t.state();
+  out << s.time;
+  for (int i = 0; i < biped2d::kCoordinates; ++i) out << ',' << s.q[i];
+  for (int i = 0; i < biped2d::kCoordinates; ++i) out << ',' << s.qd[i];
+  for (const auto& c : s.contacts) out << ',' << (c.touching ? 1 : 0);
+  out << ',' << t.stance() << '\n';
+}
+
+}  // namespace
+
+int run_simulate(const SimulateOptions& o) {
+  const biped2d::Params params = load_model_params(o.model_params);
+  const control::Controller controller = io::load_controller(o.controller);
+  terrain::RoughTerrainSpec spec;
+  spec.roughness = o.roughness;
+  const terrain::Terrain2D terrain = terrain::make_rough_terrain(o.seed, spec);
+  const trial::TrialConfig config = trial_config(o, controller);
+  std::optional<trial::Trial2D> trial;
+  if (o.initial_state.empty()) trial.emplace(params, terrain, controller, config);
+  else trial.emplace(params, terrain, controller, config, io::load_biped2d_state(o.initial_state));
+
+  std::ofstream csv;
+  if (!o.trajectory.empty()) {
+    csv.open(o.trajectory);
+    if (!csv) throw InputError(o.trajectory + ": cannot write the trajectory");
+    csv << std::setprecision(10);
+    write_header(csv);
+  }
+  const long long every = std::max(1LL, static_cast<long long>(1.0 / (o.trajectory_rate * params.time_step) + 0.5));
+  long long n = 0;
+  while (!trial->finished()) {
+    if (csv.is_open() && n % every == 0) write_row(csv, *trial);
+    trial->step();
+    ++n;
+  }
+  if (csv.is_open()) write_row(csv, *trial);
+
+  const trial::TrialResult r = trial->result();
+  if (o.json) {
+    nlohmann::json j = to_json(r);
+    j["controller"] = o.controller;
+    j["seed"] = o.seed;
+    j["roughness"] = o.roughness;
+    j["torque_budget"] = config.torque_budget;
+    print_json(j);
+  } else {
+    std::cout << std::fixed << std::setprecision(3) << "walked " << r.distance << " m in " << r.time << " s, "
+              << (r.fell() ? "fell (" + trial::to_string(r.fall_reason) + ")" : trial::to_string(r.end)) << "\n"
+              << "torque cost " << r.torque_cost << " of " << config.torque_budget << " N m s, Cmt " << r.cmt
+              << ", " << r.heel_strikes << " steps of " << r.step_length << " m, speed " << r.speed << " m/s\n";
+  }
+  return 0;
+}
+
+}  // namespace walklab::app

@@ -1,0 +1,45 @@
+#pragma once
+// Many trials of one controller on new terrains, and the paper's summary metrics (§3.3, §3.4).
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "trial/trial2d.hpp"
+
+namespace walklab::trial {
+
+struct EvaluationSpec {
+  int trials = 100;
+  std::uint64_t seed = 1;   ///< trial i walks terrain derive_seed(seed, i)
+  double roughness = 1.0;
+  int threads = 0;          ///< 0 = all cores
+  TrialConfig config;
+};
+
+/// Summary over trials (SPEC §7). Gait metrics (speed, step length, double stance, Cmt) are
+/// averaged over the trials that did not fall, as the paper's Table 5 uses successful trials.
+struct EvaluationSummary {
+  int trials = 0;
+  int falls = 0;
+  double fall_percent = 0.0;
+  double distance_mean = 0.0;
+  double distance_std = 0.0;
+  double cmt_mean = 0.0;
+  double cmt_std = 0.0;
+  double speed_mean = 0.0;
+  double step_length_mean = 0.0;
+  double double_stance_percent = 0.0;
+  double torque_cost_mean = 0.0;
+  double max_knee_hyperextension = 0.0;  ///< [rad] the largest over all trials
+};
+
+EvaluationSummary summarise(const std::vector<TrialResult>& results);
+
+/// Runs spec.trials trials in parallel; `progress(done, total)` is called from worker threads.
+std::vector<TrialResult> evaluate(const biped2d::Params& params, const control::Controller& controller,
+                                  const EvaluationSpec& spec,
+                                  const std::function<void(int, int)>& progress = {},
+                                  const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace walklab::trial

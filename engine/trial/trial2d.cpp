@@ -1,0 +1,145 @@
+#include "trial/trial2d.hpp"
+
+#include <cmath>
+
+#include "biped2d/joints.hpp"
+
+namespace walklab::trial {
+
+using namespace walklab::biped2d;
+namespace inputs = walklab::control::biped2d_inputs;
+
+std::string to_string(FallReason r) {
+  switch (r) {
+    case FallReason::kNone: return "none";
+    case FallReason::kDiverged: return "diverged";
+    case FallReason::kFlight: return "flight";
+    case FallReason::kHipTooLow: return "hip_too_low";
+    case FallReason::kBodyTouchesGround: return "body_touches_ground";
+    case FallReason::kBodyLean: return "body_lean";
+  }
+  return "?";
+}
+
+std::string to_string(TrialEnd e) {
+  switch (e) {
+    case TrialEnd::kRunning: return "running";
+    case TrialEnd::kFell: return "fell";
+    case TrialEnd::kBudgetSpent: return "budget_spent";
+    case TrialEnd::kTimeLimit: return "time_limit";
+  }
+  return "?";
+}
+
+Trial2D::Trial2D(const Params& params, const terrain::Terrain2D& terrain,
+                 const control::Controller& controller, const TrialConfig& config)
+    : Trial2D(params, terrain, controller, config, standing_state(params, terrain, config.stance_lean)) {}
+
+Trial2D::Trial2D(const Params& params, const terrain::Terrain2D& terrain,
+                 const control::Controller& controller, const TrialConfig& config, State initial)
+    : params_(params), terrain_(terrain), controller_(controller), config_(config), state_(initial) {
+  settle_contacts(params_, terrain_, state_);
+  stance_.update(params_, state_);
+  start_x_ = state_.q[kHipX];
+  info_.kinematics = compute_kinematics(params_, state_.q);
+}
+
+void Trial2D::step(const Vec9* external) {
+  if (finished()) return;
+  // Sensors → stance/swing → networks → motors (paper §2.4).
+  const int stance = stance_.update(params_, state_);
+  std::array<control::NetworkOutput, control::kMaxNetworks> out;
+  controller_.evaluate(inputs::read_inputs(state_, stance), state_.time, out);
+  const MotorCommand command = inputs::actuate(out, stance);
+
+  const State before = state_;
+  if (biped2d::step(params_, terrain_, command, state_, external, &info_) == StepStatus::kDiverged) {
+    result_.end = TrialEnd::kFell;
+    result_.fall_reason = FallReason::kDiverged;
+    return;
+  }
+  ++result_.integration_steps;
+  account(before);
+
+  if (const FallReason fall = check_fall(); fall != FallReason::kNone) {
+    result_.end = TrialEnd::kFell;
+    result_.fall_reason = fall;
+  } else if (result_.torque_cost >= config_.torque_budget) {
+    result_.end = TrialEnd::kBudgetSpent;
+  } else if (state_.time >= config_.max_time) {
+    result_.end = TrialEnd::kTimeLimit;
+  }
+}
+
+void Trial2D::run() {
+  while (!finished()) step();
+}
+
+void Trial2D::account(const State& before) {
+  const double h = params_.time_step;
+  for (int leg = 0; leg < 2; ++leg)
+    for (int joint = 0; joint < 3; ++joint) {
+      const double torque = info_.applied.at(joint, leg);
+      result_.torque_cost += std::abs(torque) * h;
+      result_.positive_work += std::max(0.0, torque * joint_rate(state_.qd, joint, leg)) * h;
+    }
+
+  // Touchdown of a foot that was in the air: a step. Its length is the ankle-to-ankle distance.
+  const bool both_down = state_.foot_touching(kRight) && state_.foot_touching(kLeft);
+  for (int leg = 0; leg < 2; ++leg) {
+    if (!before.foot_touching(leg) && state_.foot_touching(leg)) {
+      const Kinematics& kin = info_.kinematics;
+      ++result_.heel_strikes;
+      step_length_sum_ += std::abs(kin.ankle(leg).x() - kin.ankle(1 - leg).x());
+      if (first_strike_time_ < 0.0) first_strike_time_ = state_.time;
+      last_strike_time_ = state_.time;
+      double_stance_at_last_strike_ = double_stance_time_;
+    }
+  }
+  if (first_strike_time_ >= 0.0 && both_down) double_stance_time_ += h;
+
+  const double stance_knee = joint_angle(state_.q, kKnee, stance_.stance());
+  for (int leg = 0; leg < 2; ++leg)
+    result_.max_knee_hyperextension = std::max(result_.max_knee_hyperextension, joint_angle(state_.q, kKnee, leg));
+  stance_knee_hyperextension_integral_ += std::max(0.0, stance_knee) * h;
+}
+
+FallReason Trial2D::check_fall() const {
+  // A flight phase is a fall (paper §2.4).
+  if (!state_.foot_touching(kRight) && !state_.foot_touching(kLeft)) return FallReason::kFlight;
+  const Kinematics& kin = info_.kinematics;
+  if (kin.hip.y() - terrain_.height(kin.hip.x()) < config_.min_hip_height * params_.leg_length())
+    return FallReason::kHipTooLow;
+  for (int leg = 0; leg < 2; ++leg)
+    for (const Vec2& p : {kin.knee(leg), kin.ankle(leg)})
+      if (p.y() < terrain_.height(p.x())) return FallReason::kBodyTouchesGround;
+  if (std::abs(body_lean(state_.q)) > config_.max_body_lean) return FallReason::kBodyLean;
+  return FallReason::kNone;
+}
+
+TrialResult Trial2D::result() const {
+  TrialResult r = result_;
+  r.time = state_.time;
+  r.distance = state_.q[kHipX] - start_x_;
+  r.fitness = r.fall_reason == FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
+  r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
+  const double weight = params_.total_mass() * params_.gravity;
+  r.cmt = r.distance > 0.0 ? r.positive_work / (weight * r.distance) : 0.0;
+  r.step_length = r.heel_strikes > 0 ? step_length_sum_ / r.heel_strikes : 0.0;
+  const double strides = last_strike_time_ - first_strike_time_;
+  r.double_stance_percent = strides > 0.0 ? 100.0 * double_stance_at_last_strike_ / strides : 0.0;
+  r.mean_stance_knee_hyperextension = r.time > 0.0 ? stance_knee_hyperextension_integral_ / r.time : 0.0;
+  return r;
+}
+
+TrialResult run_trial(const Params& params, const control::Controller& controller,
+                      const TrialConfig& config, std::uint64_t terrain_seed, double roughness) {
+  terrain::RoughTerrainSpec spec;
+  spec.roughness = roughness;
+  const terrain::Terrain2D terrain = terrain::make_rough_terrain(terrain_seed, spec);
+  Trial2D trial(params, terrain, controller, config);
+  trial.run();
+  return trial.result();
+}
+
+}  // namespace walklab::trial

@@ -1,0 +1,109 @@
+#pragma once
+// One fitness trial of the 2D walker (paper §2.7.2, SPEC §5): walker + terrain + controller +
+// torque budget, stepped until the walker falls, spends its budget, or reaches the time cap.
+// Fitness is the distance walked at the hip along x.
+#include <cstdint>
+#include <string>
+
+#include "biped2d/walker.hpp"
+#include "control/biped2d_inputs.hpp"
+#include "control/controller.hpp"
+#include "terrain/terrain2d.hpp"
+
+namespace walklab::trial {
+
+/// Why a trial fell (SPEC §5). Divergence is tested first, every step.
+enum class FallReason { kNone, kDiverged, kFlight, kHipTooLow, kBodyTouchesGround, kBodyLean };
+std::string to_string(FallReason r);
+
+enum class TrialEnd { kRunning, kFell, kBudgetSpent, kTimeLimit };
+std::string to_string(TrialEnd e);
+
+struct TrialConfig {
+  double torque_budget = 3000.0;   ///< [N m s] Ct; 3000 for LPD, 1000 for FIL/SIL/RSIL (§2.7.3)
+  double max_time = 120.0;         ///< [s] time cap, not a fall [A]
+  double min_hip_height = 0.5;     ///< fall below this fraction of leg length above the terrain [A]
+  double max_body_lean = 1.5707963267948966;  ///< [rad] fall beyond |φb| [A]
+  double stance_lean = 0.06;       ///< [rad] the static starting stance's forward lean (SPEC §4)
+};
+
+/// The budget the paper gives a topology (§2.7.3).
+inline double paper_torque_budget(control::Topology t) {
+  return t == control::Topology::kLPD ? 3000.0 : 1000.0;
+}
+
+struct TrialResult {
+  double distance = 0.0;        ///< [m] hip x travelled (to the last good step if diverged)
+  double fitness = 0.0;         ///< the distance; a diverged trial scores at most 0
+  TrialEnd end = TrialEnd::kRunning;
+  FallReason fall_reason = FallReason::kNone;
+  double time = 0.0;            ///< [s] simulated
+  long long integration_steps = 0;
+  double torque_cost = 0.0;     ///< [N m s] Σ ∫|τ| dt over the six motors (eq. 4)
+  double positive_work = 0.0;   ///< [J] Σ ∫ max(0, τ φ̇) dt over the six motors
+  double cmt = 0.0;             ///< mechanical cost of transport W⁺ / (m g d) (§3.3)
+  int heel_strikes = 0;         ///< foot touchdowns after the start (steps)
+  double step_length = 0.0;     ///< [m] mean ankle-to-ankle distance at touchdown
+  double speed = 0.0;           ///< [m/s] distance / time
+  double double_stance_percent = 0.0;  ///< time with both feet down, first to last touchdown
+  double max_knee_hyperextension = 0.0;   ///< [rad] largest knee angle above 0 (SPEC §1.4)
+  double mean_stance_knee_hyperextension = 0.0;  ///< [rad] time average over stance
+
+  bool fell() const { return end == TrialEnd::kFell; }
+};
+
+class Trial2D {
+ public:
+  /// `params` and `terrain` must outlive the trial; the controller is copied. Starts from the
+  /// static stance of `config`.
+  Trial2D(const biped2d::Params& params, const terrain::Terrain2D& terrain,
+          const control::Controller& controller, const TrialConfig& config);
+  /// Starts from a given state instead (its contacts are settled onto the terrain).
+  Trial2D(const biped2d::Params& params, const terrain::Terrain2D& terrain,
+          const control::Controller& controller, const TrialConfig& config, biped2d::State initial);
+
+  /// One integration step; does nothing once finished. `external` adds generalised forces.
+  void step(const biped2d::Vec9* external = nullptr);
+  /// Steps until the trial ends.
+  void run();
+  bool finished() const { return result_.end != TrialEnd::kRunning; }
+
+  /// The result so far (final once finished()).
+  TrialResult result() const;
+  const biped2d::State& state() const { return state_; }
+  int stance() const { return stance_.stance(); }
+  const biped2d::StepInfo& last_step() const { return info_; }
+  const control::Controller& controller() const { return controller_; }
+  /// Replaces the controller mid-trial (GUI edits); the trial goes on.
+  void set_controller(const control::Controller& controller) { controller_ = controller; }
+  const biped2d::Params& params() const { return params_; }
+  const terrain::Terrain2D& terrain() const { return terrain_; }
+  const TrialConfig& config() const { return config_; }
+
+ private:
+  FallReason check_fall() const;
+  void account(const biped2d::State& before);
+
+  const biped2d::Params& params_;
+  const terrain::Terrain2D& terrain_;
+  control::Controller controller_;
+  TrialConfig config_;
+  biped2d::State state_;
+  control::biped2d_inputs::StanceTracker stance_;
+  biped2d::StepInfo info_{};
+  double start_x_ = 0.0;
+  TrialResult result_;
+  // Gait bookkeeping.
+  double step_length_sum_ = 0.0;
+  double first_strike_time_ = -1.0;
+  double double_stance_time_ = 0.0;        ///< since the first touchdown
+  double double_stance_at_last_strike_ = 0.0;
+  double last_strike_time_ = -1.0;
+  double stance_knee_hyperextension_integral_ = 0.0;
+};
+
+/// Convenience: one trial on a fresh terrain of the paper's generator.
+TrialResult run_trial(const biped2d::Params& params, const control::Controller& controller,
+                      const TrialConfig& config, std::uint64_t terrain_seed, double roughness);
+
+}  // namespace walklab::trial
