@@ -6,9 +6,10 @@ add_library(walklab_commands STATIC
   commands/evaluate.cpp
   commands/controller.cpp
   commands/bench.cpp
+  commands/evolve.cpp
 )
 target_include_directories(walklab_commands PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(walklab_commands PUBLIC walklab_trial walklab_io CLI11::CLI11)
+target_link_libraries(walklab_commands PUBLIC walklab_trial walklab_evolution walklab_io CLI11::CLI11)
 target_compile_definitions(walklab_commands PRIVATE WALKLAB_VERSION="${PROJECT_VERSION}"
                                                     WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
 

@@ -87,6 +87,44 @@ int run_cli(int argc, char** argv) {
   add_trial_options(*cal, calibrate);
   cal->add_option("--out,-o", calibrate.out, "output controller JSON")->required();
 
+  EvolveOptions evolve;
+  auto* evo = app.add_subcommand("evolve", "an evolution run (paper §2.7); --resume DIR continues one");
+  evo->add_option("--model", evolve.model, "2d")->capture_default_str();
+  evo->add_option("--topology", evolve.topology, "LPD, FIL, SIL or RSIL")->capture_default_str();
+  evo->add_option("--population,-p", evolve.population, "individuals")->check(CLI::Range(2, 100000))->capture_default_str();
+  evo->add_option("--generations,-g", evolve.generations, "generations (total)")->check(CLI::Range(1, 10000000))->capture_default_str();
+  evo->add_option("--seed", evolve.seed, "run seed")->capture_default_str();
+  evo->add_option("--out,-o", evolve.out, "run folder to create");
+  evo->add_option("--from", evolve.from, "controller to bootstrap from (FIL, RSIL: an LPD winner)")->check(CLI::ExistingFile);
+  evo->add_option("--resume", evolve.resume, "run folder to continue");
+  evo->add_option("--threads,-j", evolve.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  evo->add_option("--roughness", evolve.roughness, "terrain roughness")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  evo->add_option("--budget", evolve.budget, "torque budget [N m s] (default 3000 LPD, 1000 others)")->check(CLI::PositiveNumber);
+  evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 LPD, 0.005 others)")->check(CLI::PositiveNumber);
+  evo->add_option("--bootstrap-sigma", evolve.bootstrap_sigma, "noise on the bootstrap population (default σ0)")->check(CLI::NonNegativeNumber);
+  evo->add_flag("--no-elitism", evolve.no_elitism, "do not copy the best unchanged");
+  evo->add_option("--model-params", evolve.model_params, "model parameter JSON")->check(CLI::ExistingFile);
+  evo->add_flag("--quiet,-q", evolve.quiet, "no progress lines");
+
+  PruneOptions prune;
+  auto* prn = app.add_subcommand("prune", "continue a FIL run, pruning links until fitness drops (§2.7.5)");
+  prn->add_option("--from", prune.from, "FIL run folder")->required();
+  prn->add_option("--out,-o", prune.out, "run folder to create")->required();
+  prn->add_option("--after", prune.after_generations, "generations after pruning stops")->capture_default_str();
+  prn->add_option("--max-generations", prune.max_generations, "cap on the pruning phase")->capture_default_str();
+  prn->add_option("--threads,-j", prune.threads, "threads (0 = all cores)");
+  prn->add_flag("--quiet,-q", prune.quiet, "no progress lines");
+
+  TournamentOptions tournament;
+  auto* trn = app.add_subcommand("tournament", "the paper's tournament of a run's last 50 elites (§2.7.3)");
+  trn->add_option("--run", tournament.run, "run folder")->required();
+  trn->add_option("--candidate-trials", tournament.candidate_trials, "terrains per elite")->check(CLI::Range(1, 100000))->capture_default_str();
+  trn->add_option("--trials,-n", tournament.trials, "terrains for the winner")->check(CLI::Range(1, 10000000))->capture_default_str();
+  trn->add_option("--threads,-j", tournament.threads, "threads (0 = all cores)");
+  trn->add_option("--out,-o", tournament.out, "winner controller (default RUN/winner.json)");
+  trn->add_flag("--json", tournament.json, "print one JSON object");
+  trn->add_flag("--quiet,-q", tournament.quiet, "no progress bar");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -110,6 +148,9 @@ int run_cli(int argc, char** argv) {
     if (*fpd) return run_controller_from_pd(from_pd, command_line);
     if (*shw) return run_controller_show(show);
     if (*cal) return run_calibrate(calibrate, command_line);
+    if (*evo) return run_evolve(evolve, command_line);
+    if (*prn) return run_prune(prune, command_line);
+    if (*trn) return run_tournament(tournament, command_line);
   } catch (const InputError& e) {
     std::cerr << "walklab: " << e.what() << "\n";
     return 2;

@@ -63,3 +63,48 @@ struct CalibrateOptions : CommonTrialOptions {
 int run_calibrate(const CalibrateOptions& options, const std::string& command_line);
 
 }  // namespace walklab::app
+
+namespace walklab::app {
+
+struct EvolveOptions {
+  std::string model = "2d";
+  std::string topology = "LPD";
+  int population = 150;
+  int generations = 500;
+  std::uint64_t seed = 1;
+  std::string out;
+  std::string from;             ///< controller to bootstrap from (FIL/SIL/RSIL)
+  std::string resume;           ///< run folder to continue
+  int threads = 0;
+  double roughness = 1.0;
+  std::optional<double> budget;
+  std::optional<double> sigma;
+  std::optional<double> bootstrap_sigma;
+  bool no_elitism = false;
+  std::string model_params;
+  bool quiet = false;
+};
+int run_evolve(const EvolveOptions& options, const std::string& command_line);
+
+struct PruneOptions {
+  std::string from;             ///< a finished FIL run folder
+  std::string out;
+  int after_generations = 200;
+  int max_generations = 5000;   ///< cap on the pruning phase
+  int threads = 0;
+  bool quiet = false;
+};
+int run_prune(const PruneOptions& options, const std::string& command_line);
+
+struct TournamentOptions {
+  std::string run;
+  int candidate_trials = 20;
+  int trials = 1000;
+  int threads = 0;
+  bool json = false;
+  bool quiet = false;
+  std::string out;              ///< winner controller (default RUN/winner.json)
+};
+int run_tournament(const TournamentOptions& options, const std::string& command_line);
+
+}  // namespace walklab::app

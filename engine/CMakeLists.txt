@@ -34,3 +34,11 @@ add_library(walklab_trial STATIC
   trial/calibrate.cpp
 )
 target_link_libraries(walklab_trial PUBLIC walklab_control Threads::Threads)
+
+add_library(walklab_evolution STATIC
+  evolution/operators.cpp
+  evolution/strategy.cpp
+  evolution/run_folder.cpp
+  io/run_json.cpp
+)
+target_link_libraries(walklab_evolution PUBLIC walklab_trial walklab_io)

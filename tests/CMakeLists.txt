@@ -8,9 +8,13 @@ add_executable(engine_tests
   engine/biped2d/walker_test.cpp
   engine/biped2d/allocation_test.cpp
   engine/io/biped2d_json_test.cpp
+  engine/io/controller_json_test.cpp
+  engine/control/controller_test.cpp
+  engine/trial/trial2d_test.cpp
+  engine/evolution/evolution_test.cpp
   support/allocation_counter.cpp
 )
 target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(engine_tests PRIVATE walklab_biped2d walklab_io GTest::gtest_main)
+target_link_libraries(engine_tests PRIVATE walklab_evolution walklab_trial walklab_io GTest::gtest_main)
 target_compile_definitions(engine_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)

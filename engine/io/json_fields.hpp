@@ -12,7 +12,7 @@
 
 namespace walklab::io {
 
-using Json = nlohmann::json;
+using Json = nlohmann::ordered_json;  // keeps fields in the order written, for people reading files
 
 /// Reads and parses a JSON file; InputError if it is missing, unreadable, not a regular file,
 /// larger than `max_bytes`, or not valid JSON.

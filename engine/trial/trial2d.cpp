@@ -66,7 +66,7 @@ void Trial2D::step(const Vec9* external) {
     result_.fall_reason = fall;
   } else if (result_.torque_cost >= config_.torque_budget) {
     result_.end = TrialEnd::kBudgetSpent;
-  } else if (state_.time >= config_.max_time) {
+  } else if (state_.time >= config_.max_time - 0.5 * params_.time_step) {  // summed steps round down
     result_.end = TrialEnd::kTimeLimit;
   }
 }
@@ -78,11 +78,9 @@ void Trial2D::run() {
 void Trial2D::account(const State& before) {
   const double h = params_.time_step;
   for (int leg = 0; leg < 2; ++leg)
-    for (int joint = 0; joint < 3; ++joint) {
-      const double torque = info_.applied.at(joint, leg);
-      result_.torque_cost += std::abs(torque) * h;
-      result_.positive_work += std::max(0.0, torque * joint_rate(state_.qd, joint, leg)) * h;
-    }
+    for (int joint = 0; joint < 3; ++joint)
+      add_motor_work(info_.applied.at(joint, leg), joint_rate(state_.qd, joint, leg), h, result_.torque_cost,
+                     result_.positive_work);
 
   // Touchdown of a foot that was in the air: a step. Its length is the ankle-to-ankle distance.
   const bool both_down = state_.foot_touching(kRight) && state_.foot_touching(kLeft);
@@ -123,8 +121,7 @@ TrialResult Trial2D::result() const {
   r.distance = state_.q[kHipX] - start_x_;
   r.fitness = r.fall_reason == FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
   r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
-  const double weight = params_.total_mass() * params_.gravity;
-  r.cmt = r.distance > 0.0 ? r.positive_work / (weight * r.distance) : 0.0;
+  r.cmt = cost_of_transport(r.positive_work, params_.total_mass(), params_.gravity, r.distance);
   r.step_length = r.heel_strikes > 0 ? step_length_sum_ / r.heel_strikes : 0.0;
   const double strides = last_strike_time_ - first_strike_time_;
   r.double_stance_percent = strides > 0.0 ? 100.0 * double_stance_at_last_strike_ / strides : 0.0;

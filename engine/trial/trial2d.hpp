@@ -32,6 +32,19 @@ inline double paper_torque_budget(control::Topology t) {
   return t == control::Topology::kLPD ? 3000.0 : 1000.0;
 }
 
+/// Adds one step of a motor to its torque cost (eq. 4: ∫|τ| dt) and positive work (∫ max(0, τ φ̇) dt:
+/// negative work counts as zero, per joint and instant, SPEC §7).
+inline void add_motor_work(double torque, double rate, double h, double& torque_cost, double& positive_work) {
+  torque_cost += (torque < 0.0 ? -torque : torque) * h;
+  const double power = torque * rate;
+  if (power > 0.0) positive_work += power * h;
+}
+
+/// Mechanical cost of transport C_mt = W⁺ / (m g d) (paper §3.3); 0 when nothing was walked.
+inline double cost_of_transport(double positive_work, double mass, double gravity, double distance) {
+  return distance > 0.0 ? positive_work / (mass * gravity * distance) : 0.0;
+}
+
 struct TrialResult {
   double distance = 0.0;        ///< [m] hip x travelled (to the last good step if diverged)
   double fitness = 0.0;         ///< the distance; a diverged trial scores at most 0

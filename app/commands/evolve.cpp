@@ -1,0 +1,205 @@
+// `walklab evolve`, `walklab prune`, `walklab tournament` (paper §2.7, SPEC §6).
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "app/commands/common.hpp"
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "evolution/run_folder.hpp"
+#include "io/controller_json.hpp"
+#include "trial/evaluate.hpp"
+
+namespace walklab::app {
+namespace {
+
+std::atomic<bool> g_cancel{false};
+extern "C" void on_signal(int) { g_cancel.store(true); }
+
+// One line per generation on stderr: what a person watching a long run wants to see.
+class ProgressObserver : public evolution::RunObserver {
+ public:
+  ProgressObserver(int total_generations, bool quiet) : total_(total_generations), quiet_(quiet) {}
+  void on_generation(const evolution::GenerationStats& g, const evolution::RunState& s) override {
+    if (quiet_) return;
+    const double rate = g.wall_seconds > 0 ? g.evaluations / g.wall_seconds : 0.0;
+    const int remaining = std::max(0, s.config.generations - s.generation);
+    const double per_generation = s.generation > 0 ? g.wall_seconds / s.generation : 0.0;
+    std::fprintf(stderr, "gen %5d/%d  best %7.2f  mean %7.2f  median %7.2f  falls %5.1f%%  links %3d%s  %6.0f eval/s  ETA %.0f min\n",
+                 g.generation, s.config.generations, g.best, g.mean, g.median, g.fall_percent, g.connections,
+                 g.pruning ? " pruned" : "", rate, remaining * per_generation / 60.0);
+    std::fflush(stderr);
+  }
+
+ private:
+  int total_;
+  bool quiet_;
+};
+
+// Runs generations until the target, checkpointing each; Ctrl-C stops between evaluations.
+int drive(evolution::RunState& state, const evolution::RunFolder& folder, const biped2d::Params& params,
+          int threads, bool quiet) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  ProgressObserver observer(state.config.generations, quiet);
+  while (state.generation < state.config.generations) {
+    bool completed = false;
+    const evolution::GenerationStats stats =
+        evolution::run_generation(state, params, threads, &observer, &g_cancel, &completed);
+    if (!completed) {
+      std::fprintf(stderr, "stopped; the checkpoint holds generation %d: resume with --resume %s\n",
+                   state.generation, folder.dir().c_str());
+      return 130;
+    }
+    folder.record(stats, state);
+  }
+  if (!quiet) std::fprintf(stderr, "done: %d generations in %s\n", state.generation, folder.dir().c_str());
+  return 0;
+}
+
+}  // namespace
+
+int run_evolve(const EvolveOptions& o, const std::string& command_line) {
+  const biped2d::Params params = load_model_params(o.model_params);
+  if (!o.resume.empty()) {
+    const auto folder = evolution::RunFolder::open(o.resume);
+    evolution::RunState state = folder.load();
+    // A resumed run may be given a new target; everything else comes from the checkpoint.
+    if (o.generations > state.config.generations && !state.config.pruning.enabled) state.config.generations = o.generations;
+    if (!o.quiet) std::fprintf(stderr, "resuming %s at generation %d of %d\n", o.resume.c_str(), state.generation, state.config.generations);
+    return drive(state, folder, params, o.threads, o.quiet);
+  }
+  if (o.out.empty()) throw InputError("--out: required (the run folder), or --resume DIR");
+  if (o.model != "2d") throw InputError("--model: only 2d is available so far");
+
+  evolution::RunConfig config;
+  config.model = o.model;
+  try {
+    config.topology = control::topology_from_string(o.topology);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--topology: ") + e.what());
+  }
+  config.population = o.population;
+  config.generations = o.generations;
+  config.seed = o.seed;
+  config.elitism = !o.no_elitism;
+  config.roughness = o.roughness;
+  config.mutation.sigma = o.sigma.value_or(evolution::paper_sigma(config.topology));
+  config.trial.torque_budget = o.budget.value_or(trial::paper_torque_budget(config.topology));
+  config.command = command_line;
+
+  std::optional<control::Controller> bootstrap;
+  if (config.topology != control::Topology::kLPD) {
+    if (o.from.empty()) throw InputError("--from: " + o.topology + " runs start from an LPD winner (paper §2.7.4)");
+    bootstrap = io::load_controller(o.from);
+    if (config.topology == control::Topology::kSIL && bootstrap->topology == control::Topology::kLPD)
+      throw InputError("--topology SIL: SIL networks come from pruning a FIL run (walklab prune)");
+  } else if (!o.from.empty()) {
+    bootstrap = io::load_controller(o.from);
+  }
+  const auto folder = evolution::RunFolder::create(o.out);
+  evolution::RunState state = evolution::start_run(config, bootstrap ? &*bootstrap : nullptr,
+                                                   o.bootstrap_sigma.value_or(config.mutation.sigma));
+  folder.checkpoint(state);
+  return drive(state, folder, params, o.threads, o.quiet);
+}
+
+int run_prune(const PruneOptions& o, const std::string& command_line) {
+  const biped2d::Params params = load_model_params("");
+  evolution::RunState state = evolution::RunFolder::open(o.from).load();
+  if (state.elite_history.size() < 50)
+    throw InputError(o.from + ": pruning needs at least 50 generations of the run it continues");
+  if (state.config.topology != control::Topology::kFIL && state.config.topology != control::Topology::kSIL)
+    throw InputError(o.from + ": pruning continues a FIL run; this one is " + control::to_string(state.config.topology));
+  // The reference: median elite fitness over the run's last 50 generations (§2.7.5).
+  std::vector<double> last(state.elite_history.end() - 50, state.elite_history.end());
+  std::nth_element(last.begin(), last.begin() + 25, last.end());
+  const double upper = last[25];
+  const double lower = *std::max_element(last.begin(), last.begin() + 25);
+  state.config.pruning.enabled = true;
+  state.config.pruning.reference_median = 0.5 * (upper + lower);
+  state.config.pruning.after_generations = o.after_generations;
+  state.config.topology = control::Topology::kSIL;
+  state.config.generations = state.generation + o.max_generations;
+  state.config.command = command_line;
+  state.pruning_active = true;
+  state.pruning_stopped_at = -1;
+  const auto folder = evolution::RunFolder::create(o.out);
+  folder.checkpoint(state);
+  if (!o.quiet)
+    std::fprintf(stderr, "pruning from generation %d; reference median elite fitness %.2f m\n", state.generation,
+                 state.config.pruning.reference_median);
+  return drive(state, folder, params, o.threads, o.quiet);
+}
+
+int run_tournament(const TournamentOptions& o, const std::string& command_line) {
+  const biped2d::Params params = load_model_params("");
+  const auto folder = evolution::RunFolder::open(o.run);
+  const evolution::RunState state = folder.load();
+  if (state.elites.empty()) throw InputError(o.run + ": the run has no elites yet");
+
+  // Each elite of the last 50 generations walks `candidate_trials` new terrains (§2.7.3).
+  const std::uint64_t tournament_seed = derive_seed(state.config.seed, 0x70757274ULL);
+  trial::EvaluationSpec spec;
+  spec.trials = o.candidate_trials;
+  spec.roughness = state.config.roughness;
+  spec.threads = o.threads;
+  spec.config = state.config.trial;
+  int winner = 0;
+  double winner_mean = -1e300;
+  std::vector<double> means;
+  ProgressBar bar("tournament", static_cast<int>(state.elites.size()), !o.quiet);
+  for (std::size_t e = 0; e < state.elites.size(); ++e) {
+    spec.seed = derive_seed(tournament_seed, e + 1);
+    const auto results = trial::evaluate(params, state.elites[e].controller, spec);
+    double mean = 0.0;
+    for (const auto& r : results) mean += r.fitness;
+    mean /= results.size();
+    means.push_back(mean);
+    if (mean > winner_mean) {
+      winner_mean = mean;
+      winner = static_cast<int>(e);
+    }
+    bar.update(static_cast<int>(e + 1));
+  }
+  bar.finish();
+
+  // The winner walks `trials` newly generated terrains for the reported figures.
+  control::Controller champion = state.elites[static_cast<std::size_t>(winner)].controller;
+  spec.trials = o.trials;
+  spec.seed = derive_seed(tournament_seed, 0);
+  ProgressBar final_bar("winner", o.trials, !o.quiet);
+  std::mutex bar_mutex;
+  const auto results = trial::evaluate(params, champion, spec, [&](int done, int) {
+    std::lock_guard lock(bar_mutex);
+    final_bar.update(done);
+  });
+  final_bar.finish();
+  const trial::EvaluationSummary s = trial::summarise(results);
+  champion.provenance.note = "tournament winner of " + o.run + " (" + command_line + "): elite of generation " +
+                             std::to_string(champion.provenance.generation) + ", mean fitness " +
+                             std::to_string(winner_mean) + " m over " + std::to_string(o.candidate_trials) + " terrains";
+  const std::string out = o.out.empty() ? (folder.dir() / "winner.json").string() : o.out;
+  io::save_controller(out, champion);
+  const nlohmann::json j = {{"run", o.run},
+                            {"winner", champion.provenance.generation},
+                            {"winner_mean_fitness", winner_mean},
+                            {"candidates", state.elites.size()},
+                            {"trials", s.trials},
+                            {"fall_percent", s.fall_percent},
+                            {"cmt_mean", s.cmt_mean},
+                            {"cmt_std", s.cmt_std},
+                            {"distance_mean", s.distance_mean},
+                            {"speed_mean", s.speed_mean},
+                            {"step_length_mean", s.step_length_mean},
+                            {"double_stance_percent", s.double_stance_percent},
+                            {"connections", champion.connection_count()},
+                            {"controller", out}};
+  if (o.json) print_json(j);
+  else std::cout << j.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace walklab::app

@@ -1,0 +1,83 @@
+#include "evolution/run_folder.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "io/controller_json.hpp"
+#include "io/run_json.hpp"
+
+namespace walklab::evolution {
+
+const char* RunFolder::log_header() {
+  return "generation,best,mean,median,sd,elite_fitness,fall_percent,evaluations,wall_seconds,connections,pruning";
+}
+
+RunFolder RunFolder::create(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir / "checkpoint.json"))
+    throw InputError(dir.string() + ": already holds a run (resume it with --resume, or choose another --out)");
+  if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir))
+    throw InputError(dir.string() + ": exists and is not a folder");
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create the run folder: " + ec.message());
+  std::ofstream log(dir / "log.csv", std::ios::trunc);
+  if (!log) throw InputError((dir / "log.csv").string() + ": cannot write");
+  log << log_header() << '\n';
+  return RunFolder(dir);
+}
+
+RunFolder RunFolder::open(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir)) throw InputError(dir.string() + ": no such run folder");
+  if (!std::filesystem::exists(dir / "checkpoint.json"))
+    throw InputError(dir.string() + ": has no checkpoint.json (not a run folder?)");
+  return RunFolder(dir);
+}
+
+RunState RunFolder::load() const {
+  const io::Json json = io::read_json_file(checkpoint_path(), 1u << 30);
+  RunState state = io::run_state_from_json(io::Field(json, checkpoint_path().string()));
+
+  // Keep the header and the rows of generations the checkpoint has seen.
+  std::ifstream in(log_path());
+  std::ostringstream kept;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header) {
+      kept << log_header() << '\n';
+      header = false;
+      continue;
+    }
+    if (line.empty()) continue;
+    const int generation = std::stoi(line.substr(0, line.find(',')));
+    if (generation < state.generation) kept << line << '\n';
+  }
+  if (header) kept << log_header() << '\n';
+  const auto temporary = log_path().string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    out << kept.str();
+  }
+  std::filesystem::rename(temporary, log_path());
+  return state;
+}
+
+void RunFolder::record(const GenerationStats& g, const RunState& state) const {
+  {
+    std::ofstream log(log_path(), std::ios::app);
+    if (!log) throw InputError(log_path().string() + ": cannot append");
+    log.precision(17);
+    log << g.generation << ',' << g.best << ',' << g.mean << ',' << g.median << ',' << g.sd << ','
+        << g.elite_fitness << ',' << g.fall_percent << ',' << g.evaluations << ',' << g.wall_seconds << ','
+        << g.connections << ',' << (g.pruning ? 1 : 0) << '\n';
+  }
+  if (!state.elites.empty()) io::save_controller(best_path(), state.elites.back().controller);
+  checkpoint(state);
+}
+
+void RunFolder::checkpoint(const RunState& state) const {
+  io::write_json_file_atomically(checkpoint_path(), io::to_json(state));
+}
+
+}  // namespace walklab::evolution

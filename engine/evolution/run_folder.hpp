@@ -1,0 +1,38 @@
+#pragma once
+// A run folder: log.csv (a row per generation), best.json (the latest elite, with provenance),
+// checkpoint.json (everything needed to resume), elites/ is not kept: the checkpoint carries the
+// last 50 elites for the tournament. Every file that matters is written atomically.
+#include <filesystem>
+
+#include "evolution/strategy.hpp"
+
+namespace walklab::evolution {
+
+class RunFolder {
+ public:
+  /// Creates `dir` for a new run; InputError if it already holds a run (use resume).
+  static RunFolder create(const std::filesystem::path& dir);
+  /// Opens an existing run folder; InputError if it has no valid checkpoint.
+  static RunFolder open(const std::filesystem::path& dir);
+
+  /// Loads the checkpoint and trims log.csv to the generations it covers, so that a run killed
+  /// between the two files resumes exactly.
+  RunState load() const;
+  /// Writes a generation: its log row, best.json, then the checkpoint.
+  void record(const GenerationStats& stats, const RunState& state) const;
+  /// Writes the checkpoint alone (a new run's generation 0).
+  void checkpoint(const RunState& state) const;
+
+  const std::filesystem::path& dir() const { return dir_; }
+  std::filesystem::path log_path() const { return dir_ / "log.csv"; }
+  std::filesystem::path best_path() const { return dir_ / "best.json"; }
+  std::filesystem::path checkpoint_path() const { return dir_ / "checkpoint.json"; }
+
+  static const char* log_header();
+
+ private:
+  explicit RunFolder(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  std::filesystem::path dir_;
+};
+
+}  // namespace walklab::evolution

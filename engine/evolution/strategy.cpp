@@ -1,0 +1,158 @@
+#include "evolution/strategy.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "core/parallel.hpp"
+#include "core/random.hpp"
+
+namespace walklab::evolution {
+
+using control::Controller;
+
+RunState start_run(const RunConfig& config, const Controller* bootstrap, double bootstrap_sigma) {
+  RunState s;
+  s.config = config;
+  s.population.reserve(static_cast<std::size_t>(config.population));
+  for (int i = 0; i < config.population; ++i) {
+    Rng rng(derive_seed(config.seed, 0, static_cast<std::uint64_t>(i), kInitStream));
+    if (!bootstrap) {
+      s.population.push_back(random_lpd_individual(rng));
+    } else if (i == 0) {
+      // The seed itself joins unchanged, with its topology's links switched on at weight 0.
+      s.population.push_back(bootstrap_individual(*bootstrap, config.topology, 0.0, rng));
+    } else {
+      s.population.push_back(bootstrap_individual(*bootstrap, config.topology, bootstrap_sigma, rng));
+    }
+    s.population.back().name = control::to_string(config.topology);
+  }
+  s.pruning_active = config.pruning.enabled;
+  return s;
+}
+
+namespace {
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const std::size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
+  double m = v[mid];
+  if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
+  return m;
+}
+
+}  // namespace
+
+GenerationStats run_generation(RunState& s, const biped2d::Params& params, int threads, RunObserver* observer,
+                               const std::atomic<bool>* cancel, bool* completed) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const RunConfig& cfg = s.config;
+  const int size = static_cast<int>(s.population.size());
+  const auto generation = static_cast<std::uint64_t>(s.generation);
+  if (completed) *completed = false;
+
+  // 3. Fitness evaluation: a new terrain for every individual of every generation.
+  std::vector<trial::TrialResult> results(static_cast<std::size_t>(size));
+  std::atomic<int> done{0};
+  parallel_for(size, threads, [&](int i) {
+    const std::uint64_t terrain_seed = derive_seed(cfg.seed, generation, static_cast<std::uint64_t>(i), kTerrainStream);
+    results[static_cast<std::size_t>(i)] =
+        trial::run_trial(params, s.population[static_cast<std::size_t>(i)], cfg.trial, terrain_seed, cfg.roughness);
+    const int n = done.fetch_add(1) + 1;
+    if (observer) observer->on_evaluated(n, size);
+  }, cancel);
+  if (cancel && cancel->load()) return {};
+
+  // 1. Selection: rank by fitness (ties by index, for determinism); the top 20 % are parents.
+  std::vector<int> rank(static_cast<std::size_t>(size));
+  std::iota(rank.begin(), rank.end(), 0);
+  std::stable_sort(rank.begin(), rank.end(), [&](int a, int b) {
+    return results[static_cast<std::size_t>(a)].fitness > results[static_cast<std::size_t>(b)].fitness;
+  });
+  const int parents = std::max(1, static_cast<int>(std::lround(cfg.parent_fraction * size)));
+
+  GenerationStats stats;
+  stats.generation = s.generation;
+  std::vector<double> fitness(static_cast<std::size_t>(size));
+  int falls = 0;
+  for (int i = 0; i < size; ++i) {
+    fitness[static_cast<std::size_t>(i)] = results[static_cast<std::size_t>(i)].fitness;
+    falls += results[static_cast<std::size_t>(i)].fell();
+  }
+  const double sum = std::accumulate(fitness.begin(), fitness.end(), 0.0);
+  stats.mean = sum / size;
+  double var = 0.0;
+  for (double f : fitness) var += (f - stats.mean) * (f - stats.mean);
+  stats.sd = size > 1 ? std::sqrt(var / (size - 1)) : 0.0;
+  stats.median = median_of(fitness);
+  const Controller& best = s.population[static_cast<std::size_t>(rank[0])];
+  stats.best = stats.elite_fitness = fitness[static_cast<std::size_t>(rank[0])];
+  stats.fall_percent = 100.0 * falls / size;
+  stats.connections = best.connection_count();
+
+  // Remember the elite, with where it came from.
+  Elite elite{s.generation, stats.best, best};
+  elite.controller.provenance.command = cfg.command;
+  elite.controller.provenance.seed = cfg.seed;
+  elite.controller.provenance.generation = s.generation;
+  elite.controller.provenance.fitness = stats.best;
+  s.elites.push_back(elite);
+  while (static_cast<int>(s.elites.size()) > cfg.elites_kept) s.elites.pop_front();
+  s.elite_history.push_back(stats.best);
+
+  // Pruning stop rule (§2.7.5): the median of the 10 most recent elites below 90 % of the
+  // reference median stops pruning; 200 generations without pruning follow.
+  if (s.pruning_active && static_cast<int>(s.elite_history.size()) >= cfg.pruning.recent_elites) {
+    std::vector<double> recent(s.elite_history.end() - cfg.pruning.recent_elites, s.elite_history.end());
+    if (median_of(recent) < cfg.pruning.stop_fraction * cfg.pruning.reference_median) {
+      s.pruning_active = false;
+      s.pruning_stopped_at = s.generation;
+      s.config.generations = s.generation + 1 + cfg.pruning.after_generations;
+    }
+  }
+
+  // 2. Crossover and mutation. The elite is copied unchanged (2D); every other child is crossover
+  // (25 %), mutation (25 %), or crossover then mutation (50 %) of random parents.
+  std::vector<Controller> next;
+  next.reserve(static_cast<std::size_t>(size));
+  if (cfg.elitism) next.push_back(best);
+  const bool prune_now = s.pruning_active && s.generation % cfg.pruning.interval == 0;
+  for (int k = static_cast<int>(next.size()); k < size; ++k) {
+    Rng rng(derive_seed(cfg.seed, generation, static_cast<std::uint64_t>(k), kBreedStream));
+    auto parent = [&]() -> const Controller& {
+      return s.population[static_cast<std::size_t>(rank[static_cast<std::size_t>(rng.below(static_cast<std::uint64_t>(parents)))])];
+    };
+    const double r = rng.uniform();
+    Controller child;
+    if (r < cfg.p_crossover) {
+      const Controller& a = parent();
+      child = crossover(a, parent(), rng);
+    } else if (r < cfg.p_crossover + cfg.p_mutation) {
+      child = parent();
+      mutate(child, cfg.mutation, rng);
+    } else {
+      const Controller& a = parent();
+      child = crossover(a, parent(), rng);
+      mutate(child, cfg.mutation, rng);
+    }
+    if (prune_now) {
+      Rng prune_rng(derive_seed(cfg.seed, generation, static_cast<std::uint64_t>(k), kPruneStream));
+      prune_random_link(child, prune_rng);
+    }
+    next.push_back(std::move(child));
+  }
+  stats.pruning = prune_now;
+  s.population = std::move(next);
+  s.evaluations += size;
+  s.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  stats.evaluations = s.evaluations;
+  stats.wall_seconds = s.wall_seconds;
+  ++s.generation;
+  if (completed) *completed = true;
+  if (observer) observer->on_generation(stats, s);
+  return stats;
+}
+
+}  // namespace walklab::evolution

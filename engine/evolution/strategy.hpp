@@ -1,0 +1,108 @@
+#pragma once
+// The paper's evolution strategy (§2.7.3, SPEC §6): (μ, λ) selection of the top 20 %, elitism,
+// discrete crossover and scaled Gaussian mutation, a new terrain for every evaluation.
+//
+// Every random draw derives from (run seed, generation, individual, purpose), so a run gives the
+// same log and the same controllers on any number of threads, and a run resumed from its
+// checkpoint continues exactly as if it had never stopped.
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "biped2d/params.hpp"
+#include "control/controller.hpp"
+#include "evolution/operators.hpp"
+#include "trial/trial2d.hpp"
+
+namespace walklab::evolution {
+
+/// Pruning (§2.7.5): every `interval` generations one random non-local link goes from every
+/// individual but the elite, until the median of the last 10 elites falls below `stop_fraction`
+/// of the reference median; then `after_generations` more without pruning.
+struct PruningSpec {
+  bool enabled = false;
+  int interval = 10;
+  double stop_fraction = 0.9;
+  int recent_elites = 10;
+  int after_generations = 200;
+  double reference_median = 0.0;  ///< median elite fitness of the last 50 generations before pruning
+};
+
+struct RunConfig {
+  std::string model = "2d";
+  control::Topology topology = control::Topology::kLPD;
+  int population = 150;
+  int generations = 500;         ///< stop after this generation count (total, across resumes)
+  std::uint64_t seed = 1;
+  double parent_fraction = 0.2;  ///< top 20 % are parents (§2.7.3)
+  bool elitism = true;           ///< copy the best unchanged (2D: on; 3D: off)
+  double p_crossover = 0.25;     ///< crossover only
+  double p_mutation = 0.25;      ///< mutation only; the rest (50 %) crossover then mutation
+  MutationSpec mutation;
+  double roughness = 1.0;
+  trial::TrialConfig trial;
+  PruningSpec pruning;
+  int elites_kept = 50;          ///< elites remembered for the tournament (§2.7.3)
+  std::string command;           ///< the command line, for provenance
+};
+
+/// Default mutation size of a topology: σ0 = 0.05 for LPD, 0.005 for the others (§2.7.3).
+inline double paper_sigma(control::Topology t) { return t == control::Topology::kLPD ? 0.05 : 0.005; }
+
+struct GenerationStats {
+  int generation = 0;
+  double best = 0.0, mean = 0.0, median = 0.0, sd = 0.0;
+  double elite_fitness = 0.0;    ///< the best individual's fitness (it becomes the next elite)
+  double fall_percent = 0.0;
+  long long evaluations = 0;     ///< cumulative
+  double wall_seconds = 0.0;     ///< cumulative, across resumes
+  int connections = 0;           ///< the best individual's connection count
+  bool pruning = false;          ///< links were pruned this generation
+};
+
+struct Elite {
+  int generation = 0;
+  double fitness = 0.0;
+  control::Controller controller;
+};
+
+/// The state of a run between generations: what a checkpoint holds.
+struct RunState {
+  RunConfig config;
+  int generation = 0;                       ///< the next generation to evaluate
+  std::vector<control::Controller> population;
+  std::deque<Elite> elites;                 ///< the last `elites_kept` elites
+  std::vector<double> elite_history;        ///< every generation's elite fitness (pruning rule)
+  long long evaluations = 0;
+  double wall_seconds = 0.0;
+  // Pruning phase bookkeeping.
+  bool pruning_active = false;
+  int pruning_stopped_at = -1;              ///< generation at which pruning stopped, or -1
+};
+
+/// Observer of a run (SCONE-style): called on the thread that runs the generations.
+struct RunObserver {
+  virtual ~RunObserver() = default;
+  virtual void on_evaluated(int done, int total) {}
+  virtual void on_generation(const GenerationStats& stats, const RunState& state) {}
+};
+
+/// The paper's generation-0 population: random LPD individuals (§2.7.3), or, with `bootstrap`,
+/// individuals bootstrapped from it (§2.7.4) with the first kept unchanged.
+RunState start_run(const RunConfig& config, const control::Controller* bootstrap = nullptr,
+                   double bootstrap_sigma = 0.005);
+
+/// Evaluates the current population, records statistics and elites, and breeds the next one.
+/// Returns the generation's statistics. `threads` 0 = all cores. Throws nothing on cancel: it
+/// returns false in `completed` and leaves the state unchanged.
+GenerationStats run_generation(RunState& state, const biped2d::Params& params, int threads,
+                               RunObserver* observer = nullptr, const std::atomic<bool>* cancel = nullptr,
+                               bool* completed = nullptr);
+
+/// Purposes of the random streams.
+enum RandomPurpose : std::uint64_t { kTerrainStream = 1, kBreedStream = 2, kPruneStream = 3, kInitStream = 4 };
+
+}  // namespace walklab::evolution

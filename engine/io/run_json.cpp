@@ -1,0 +1,114 @@
+#include "io/run_json.hpp"
+
+#include "io/controller_json.hpp"
+
+namespace walklab::io {
+
+using evolution::RunConfig;
+using evolution::RunState;
+
+Json to_json(const RunConfig& c) {
+  return {{"model", c.model},
+          {"topology", control::to_string(c.topology)},
+          {"population", c.population},
+          {"generations", c.generations},
+          {"seed", c.seed},
+          {"parent_fraction", c.parent_fraction},
+          {"elitism", c.elitism},
+          {"p_crossover", c.p_crossover},
+          {"p_mutation", c.p_mutation},
+          {"mutation", {{"sigma", c.mutation.sigma}, {"learning_rate_tau", c.mutation.learning_rate_tau},
+                        {"t_init_sigma", c.mutation.t_init_sigma}}},
+          {"roughness", c.roughness},
+          {"trial", {{"torque_budget", c.trial.torque_budget}, {"max_time", c.trial.max_time},
+                     {"min_hip_height", c.trial.min_hip_height}, {"max_body_lean", c.trial.max_body_lean},
+                     {"stance_lean", c.trial.stance_lean}}},
+          {"pruning", {{"enabled", c.pruning.enabled}, {"interval", c.pruning.interval},
+                       {"stop_fraction", c.pruning.stop_fraction}, {"recent_elites", c.pruning.recent_elites},
+                       {"after_generations", c.pruning.after_generations},
+                       {"reference_median", c.pruning.reference_median}}},
+          {"elites_kept", c.elites_kept},
+          {"command", c.command}};
+}
+
+RunConfig run_config_from_json(const Field& f) {
+  RunConfig c;
+  c.model = f["model"].string();
+  try {
+    c.topology = control::topology_from_string(f["topology"].string());
+  } catch (const std::invalid_argument& e) {
+    f["topology"].fail(e.what());
+  }
+  c.population = static_cast<int>(f["population"].integer(2, 1000000));
+  c.generations = static_cast<int>(f["generations"].integer(0, 100000000));
+  c.seed = f["seed"].json().get<std::uint64_t>();
+  c.parent_fraction = f["parent_fraction"].number(0.0, 1.0);
+  c.elitism = f["elitism"].boolean();
+  c.p_crossover = f["p_crossover"].number(0.0, 1.0);
+  c.p_mutation = f["p_mutation"].number(0.0, 1.0);
+  const Field m = f["mutation"];
+  c.mutation = {m["sigma"].number(0.0, 100.0), m["learning_rate_tau"].number(0.0, 10.0), m["t_init_sigma"].number(0.0, 10.0)};
+  c.roughness = f["roughness"].number(0.0, 10.0);
+  const Field t = f["trial"];
+  c.trial.torque_budget = t["torque_budget"].positive();
+  c.trial.max_time = t["max_time"].positive();
+  c.trial.min_hip_height = t["min_hip_height"].number(0.0, 1.0);
+  c.trial.max_body_lean = t["max_body_lean"].positive();
+  c.trial.stance_lean = t["stance_lean"].number(-1.0, 1.0);
+  const Field p = f["pruning"];
+  c.pruning.enabled = p["enabled"].boolean();
+  c.pruning.interval = static_cast<int>(p["interval"].integer(1, 1000000));
+  c.pruning.stop_fraction = p["stop_fraction"].number(0.0, 1.0);
+  c.pruning.recent_elites = static_cast<int>(p["recent_elites"].integer(1, 100000));
+  c.pruning.after_generations = static_cast<int>(p["after_generations"].integer(0, 100000000));
+  c.pruning.reference_median = p["reference_median"].number();
+  c.elites_kept = static_cast<int>(f["elites_kept"].integer(1, 100000));
+  c.command = f["command"].string();
+  return c;
+}
+
+Json to_json(const RunState& s) {
+  Json population = Json::array();
+  for (const auto& c : s.population) population.push_back(to_json(c));
+  Json elites = Json::array();
+  for (const auto& e : s.elites)
+    elites.push_back({{"generation", e.generation}, {"fitness", e.fitness}, {"controller", to_json(e.controller)}});
+  return {{"format", "walklab-checkpoint"},
+          {"version", 1},
+          {"config", to_json(s.config)},
+          {"generation", s.generation},
+          {"evaluations", s.evaluations},
+          {"wall_seconds", s.wall_seconds},
+          {"pruning_active", s.pruning_active},
+          {"pruning_stopped_at", s.pruning_stopped_at},
+          {"elite_history", s.elite_history},
+          {"elites", elites},
+          {"population", population}};
+}
+
+RunState run_state_from_json(const Field& f) {
+  if (f["format"].string() != "walklab-checkpoint") f["format"].fail("expected \"walklab-checkpoint\"");
+  f["version"].integer(1, 1);
+  RunState s;
+  s.config = run_config_from_json(f["config"]);
+  s.generation = static_cast<int>(f["generation"].integer(0));
+  s.evaluations = f["evaluations"].integer(0);
+  s.wall_seconds = f["wall_seconds"].number(0.0);
+  s.pruning_active = f["pruning_active"].boolean();
+  s.pruning_stopped_at = static_cast<int>(f["pruning_stopped_at"].integer(-1));
+  const Field history = f["elite_history"];
+  for (std::size_t i = 0; i < history.array_size(); ++i) s.elite_history.push_back(history[i].number());
+  const Field elites = f["elites"];
+  for (std::size_t i = 0; i < elites.array_size(); ++i)
+    s.elites.push_back({static_cast<int>(elites[i]["generation"].integer(0)), elites[i]["fitness"].number(),
+                        controller_from_json(elites[i]["controller"])});
+  const Field population = f["population"];
+  const std::size_t n = population.array_size();
+  if (n != static_cast<std::size_t>(s.config.population))
+    population.fail("has " + std::to_string(n) + " individuals, config.population says " +
+                    std::to_string(s.config.population));
+  for (std::size_t i = 0; i < n; ++i) s.population.push_back(controller_from_json(population[i]));
+  return s;
+}
+
+}  // namespace walklab::io

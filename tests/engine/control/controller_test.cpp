@@ -1,0 +1,200 @@
+// The linear reactive controller (paper §2.4, Appendix B; SPEC §4).
+#include "control/controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include "biped2d/dynamics.hpp"
+#include "biped2d/joints.hpp"
+#include "control/biped2d_inputs.hpp"
+#include "control/renormalise.hpp"
+#include "core/random.hpp"
+
+namespace walklab::control {
+namespace {
+
+namespace in = biped2d_inputs;
+
+TEST(Controller, NormalisationMapsEveryRangeToPlusMinusOne) {
+  const Normalisation n = in::default_normalisation();
+  for (int i = 0; i < in::kInputCount; ++i) {
+    if (!n.scaled[i]) continue;
+    EXPECT_NEAR(n.scale[i] * n.min[i] + n.shift[i], -1.0, 1e-12) << in::kInputNames[i];
+    EXPECT_NEAR(n.scale[i] * n.max[i] + n.shift[i], 1.0, 1e-12) << in::kInputNames[i];
+  }
+  // The knee range [-π/2, 0] (Table 2): its middle maps to 0.
+  EXPECT_NEAR(n.scale[in::kStanceKneeAngle] * (-M_PI / 4) + n.shift[in::kStanceKneeAngle], 0.0, 1e-12);
+  EXPECT_FALSE(n.scaled[in::kBias]);
+}
+
+TEST(Controller, NetworkOutputIsTheHandSumOfConnectedWeightedInputs) {
+  Controller c = in::make_controller(Topology::kFIL);
+  Rng rng(3);
+  std::array<double, kMaxInputs> raw{};
+  for (int i = 0; i < in::kInputCount; ++i) raw[i] = rng.uniform(-1, 1);
+  raw[in::kBias] = 1.0;
+  for (int n = 0; n < c.network_count; ++n)
+    for (int i = 0; i < c.input_count; ++i) c.networks[n].walk[i] = rng.uniform(-50, 50);
+  c.networks[2].mask[in::kSwingAnkleRate] = false;  // a pruned link does not count
+  std::array<NetworkOutput, kMaxNetworks> out;
+  c.evaluate(raw, 10.0, out);
+  for (int n = 0; n < c.network_count; ++n) {
+    double hand = 0.0;
+    for (int i = 0; i < c.input_count; ++i)
+      if (c.networks[n].mask[i]) hand += c.networks[n].walk[i] * (c.normalisation.scale[i] * raw[i] + c.normalisation.shift[i]);
+    const double total = out[n].torque - out[n].damping * out[n].rate;  // eq. (5)
+    EXPECT_NEAR(total, hand, 1e-9) << "network " << n;
+  }
+}
+
+TEST(Controller, GaitInitiationBlendsLinearlyFromInitToWalk) {
+  Controller c = in::make_controller(Topology::kLPD);
+  c.t_init = 1.0;
+  c.networks[0].init[in::kBias] = 10.0;
+  c.networks[0].walk[in::kBias] = 30.0;
+  EXPECT_DOUBLE_EQ(c.weight(0, in::kBias, 0.0), 10.0);
+  EXPECT_DOUBLE_EQ(c.weight(0, in::kBias, 0.25), 15.0);
+  EXPECT_DOUBLE_EQ(c.weight(0, in::kBias, 1.0), 30.0);
+  EXPECT_DOUBLE_EQ(c.weight(0, in::kBias, 7.0), 30.0);
+}
+
+TEST(Controller, PdGainsRoundTripThroughLpdWeights) {
+  Controller c = in::make_controller(Topology::kLPD);
+  for (int n = 0; n < in::kNetworkCount; ++n) {
+    const in::PdGains g{in::kPaperKp[n], in::kPaperKd[n], 0.1 * n - 0.2};
+    in::set_pd_weights(c, n, g);
+    const in::PdGains back = in::pd_gains(c, n);
+    EXPECT_NEAR(back.kp, g.kp, 1e-9);
+    EXPECT_NEAR(back.kd, g.kd, 1e-9);
+    EXPECT_NEAR(back.set_point, g.set_point, 1e-12);
+  }
+  // The network then is that PD controller: τ = kp (set - φ) - kd φ̇ at any angle and rate.
+  std::array<double, kMaxInputs> raw{};
+  raw[in::kStanceKneeAngle] = -0.3;
+  raw[in::kStanceKneeRate] = 1.5;
+  raw[in::kBias] = 1.0;
+  std::array<NetworkOutput, kMaxNetworks> out;
+  c.evaluate(raw, 5.0, out);
+  const auto& knee = out[in::kStanceKneeNetwork];
+  EXPECT_NEAR(knee.torque - knee.damping * knee.rate, 300.0 * (0.0 - (-0.3)) - 15.0 * 1.5, 1e-9);
+  EXPECT_NEAR(knee.damping, 15.0, 1e-12);
+}
+
+TEST(Controller, AngleModeTracksTheNetworkSumAsDesiredAngle) {
+  Controller c = in::make_controller(Topology::kLPD, OutputMode::kAngle);
+  Network& net = c.networks[in::kSwingKneeNetwork];
+  net.kp = 50.0;
+  net.kd = 2.0;
+  net.walk[in::kBias] = -0.4;  // desired swing knee angle
+  std::array<double, kMaxInputs> raw{};
+  raw[in::kSwingKneeAngle] = -0.1;
+  raw[in::kSwingKneeRate] = 0.5;
+  raw[in::kBias] = 1.0;
+  std::array<NetworkOutput, kMaxNetworks> out;
+  c.evaluate(raw, 1.0, out);
+  const auto& o = out[in::kSwingKneeNetwork];
+  EXPECT_NEAR(o.torque - o.damping * o.rate, 50.0 * (-0.4 - (-0.1)) - 2.0 * 0.5, 1e-12);
+}
+
+TEST(Controller, HipTorquesOfEquation6ActOnTheUpperBodyAsNetwork1Alone) {
+  std::array<NetworkOutput, kMaxNetworks> out{};
+  out[in::kUpperBodyNetwork].torque = 37.0;
+  out[in::kInterLegNetwork].torque = -112.0;
+  for (int stance : {biped2d::kRight, biped2d::kLeft}) {
+    const biped2d::MotorCommand m = in::actuate(out, stance);
+    biped2d::Vec9 generalised = biped2d::Vec9::Zero();
+    for (int leg = 0; leg < 2; ++leg)
+      biped2d::add_joint_torque(biped2d::kBodyAngle, biped2d::thigh_coordinate(leg), m.torque.hip[leg], generalised);
+    // The body angle is counter-clockwise and the lean forward-positive: the body feels -τ1.
+    EXPECT_NEAR(generalised[biped2d::kBodyAngle], -37.0, 1e-12);
+    EXPECT_NEAR(m.torque.hip[1 - stance], -112.0, 1e-12);  // swing hip: τ2
+  }
+}
+
+TEST(Controller, RsilHasExactlyTheFifteenNonLocalLinksOfTable3) {
+  const Controller c = in::make_controller(Topology::kRSIL);
+  int non_local = 0;
+  std::array<int, in::kNetworkCount> per_network{};
+  for (int n = 0; n < c.network_count; ++n)
+    for (int i = 0; i < c.input_count; ++i)
+      if (c.networks[n].mask[i] && c.prunable(n, i)) {
+        ++non_local;
+        ++per_network[n];
+      }
+  EXPECT_EQ(non_local, 15);
+  EXPECT_EQ(per_network, (std::array<int, 6>{4, 4, 0, 0, 7, 0}));  // paper §3.2
+  EXPECT_TRUE(c.networks[in::kStanceAnkleNetwork].mask[in::kInterLegRate]);
+  EXPECT_FALSE(c.networks[in::kStanceKneeNetwork].mask[in::kSwingAnkleRate]);
+}
+
+TEST(Controller, ParameterCountsAreThePapers) {
+  EXPECT_EQ(in::make_controller(Topology::kLPD).parameter_count(), 43);   // §2.7.1
+  EXPECT_EQ(in::make_controller(Topology::kFIL).parameter_count(), 199);  // §2.7.1
+}
+
+TEST(Controller, RenormalisingKeepsEveryOutput) {
+  Controller c = in::make_controller(Topology::kFIL);
+  Rng rng(9);
+  for (int n = 0; n < c.network_count; ++n)
+    for (int i = 0; i < c.input_count; ++i) {
+      c.networks[n].walk[i] = rng.uniform(-100, 100);
+      c.networks[n].init[i] = rng.uniform(-100, 100);
+    }
+  c.t_init = 0.5;
+  Normalisation other = c.normalisation;
+  for (int i = 0; i < in::kBodyRate + 7; ++i) other.set_range(i, rng.uniform(-3, -0.5), rng.uniform(0.2, 4));
+  const Controller d = renormalise(c, other);
+  for (double t : {0.1, 2.0}) {
+    std::array<double, kMaxInputs> raw{};
+    for (int i = 0; i < in::kInputCount; ++i) raw[i] = rng.uniform(-2, 2);
+    raw[in::kBias] = 1.0;
+    std::array<NetworkOutput, kMaxNetworks> a, b;
+    c.evaluate(raw, t, a);
+    d.evaluate(raw, t, b);
+    for (int n = 0; n < c.network_count; ++n)
+      EXPECT_NEAR(a[n].torque - a[n].damping * a[n].rate, b[n].torque - b[n].damping * b[n].rate, 1e-9);
+  }
+}
+
+TEST(StanceTracker, FollowsSingleSupportAndPicksTheTrailingLegInDoubleSupport) {
+  const biped2d::Params p;
+  biped2d::State s;
+  in::StanceTracker tracker;
+  EXPECT_EQ(tracker.stance(), biped2d::kRight);  // the start: right leg stance [A]
+  s.contacts[biped2d::kLeftHeel].touching = true;
+  EXPECT_EQ(tracker.update(p, s), biped2d::kLeft);
+  // Double support with the right leg stepped ahead: the left (trailing) leg stays stance.
+  s.q[biped2d::kRightThighAngle] = s.q[biped2d::kRightShankAngle] = 0.3;
+  s.q[biped2d::kLeftThighAngle] = s.q[biped2d::kLeftShankAngle] = -0.3;
+  s.contacts[biped2d::kRightHeel].touching = true;
+  EXPECT_EQ(tracker.update(p, s), biped2d::kLeft);
+  // The left leg's push-off: as it lifts, the right becomes stance.
+  s.contacts[biped2d::kLeftHeel].touching = false;
+  EXPECT_EQ(tracker.update(p, s), biped2d::kRight);
+  // Flight keeps the last stance.
+  s.contacts[biped2d::kRightHeel].touching = false;
+  EXPECT_EQ(tracker.update(p, s), biped2d::kRight);
+  // Double support with the right leg behind: right is stance.
+  s.q[biped2d::kRightThighAngle] = s.q[biped2d::kRightShankAngle] = -0.3;
+  s.q[biped2d::kLeftThighAngle] = s.q[biped2d::kLeftShankAngle] = 0.3;
+  s.contacts[biped2d::kRightToe].touching = s.contacts[biped2d::kLeftHeel].touching = true;
+  EXPECT_EQ(tracker.update(p, s), biped2d::kRight);
+}
+
+TEST(Inputs, ReadInputsSwapsStanceAndSwing) {
+  biped2d::State s;
+  s.q[biped2d::kBodyAngle] = -0.1;  // leaning forward
+  s.q[biped2d::kRightThighAngle] = 0.3;
+  s.q[biped2d::kRightShankAngle] = 0.1;
+  s.q[biped2d::kLeftThighAngle] = -0.2;
+  const auto right = in::read_inputs(s, biped2d::kRight), left = in::read_inputs(s, biped2d::kLeft);
+  EXPECT_NEAR(right[in::kBodyAngle], 0.1, 1e-12);
+  EXPECT_NEAR(right[in::kStanceThighAngle], 0.3, 1e-12);
+  EXPECT_NEAR(right[in::kInterLegAngle], -0.5, 1e-12);
+  EXPECT_NEAR(left[in::kInterLegAngle], 0.5, 1e-12);
+  EXPECT_NEAR(right[in::kStanceKneeAngle], -0.2, 1e-12);
+  EXPECT_NEAR(left[in::kSwingKneeAngle], -0.2, 1e-12);
+  EXPECT_EQ(right[in::kBias], 1.0);
+}
+
+}  // namespace
+}  // namespace walklab::control

@@ -1,0 +1,227 @@
+// The evolution strategy (paper §2.7, SPEC §6): operators, determinism, resume, pruning.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "control/biped2d_inputs.hpp"
+#include "evolution/operators.hpp"
+#include "evolution/run_folder.hpp"
+#include "evolution/strategy.hpp"
+#include "io/controller_json.hpp"
+
+namespace walklab::evolution {
+namespace {
+
+namespace in = control::biped2d_inputs;
+using control::Controller;
+
+Controller random_fil(std::uint64_t seed) {
+  Rng rng(seed);
+  Controller c = in::make_controller(control::Topology::kFIL);
+  for (int n = 0; n < c.network_count; ++n)
+    for (int i = 0; i < c.input_count; ++i) {
+      c.networks[n].walk[i] = rng.uniform(-100, 100);
+      c.networks[n].init[i] = rng.uniform(-100, 100);
+    }
+  return c;
+}
+
+TEST(Operators, CrossoverTakesEachLinkWithItsMaskBitFromOneParent) {
+  Controller a = random_fil(1), b = random_fil(2);
+  for (int i = 0; i < a.input_count; i += 2) b.networks[3].mask[i] = a.prunable(3, i) ? false : true;
+  Rng rng(5);
+  int from_b = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Controller child = crossover(a, b, rng);
+    for (int n = 0; n < a.network_count; ++n)
+      for (int i = 0; i < a.input_count; ++i) {
+        const bool is_a = child.networks[n].walk[i] == a.networks[n].walk[i];
+        const bool is_b = child.networks[n].walk[i] == b.networks[n].walk[i];
+        ASSERT_TRUE(is_a || is_b);
+        EXPECT_EQ(child.networks[n].mask[i], is_a ? a.networks[n].mask[i] : b.networks[n].mask[i]);
+        from_b += is_b;
+      }
+  }
+  const int links = 20 * a.network_count * a.input_count;
+  EXPECT_NEAR(static_cast<double>(from_b) / links, 0.5, 0.05);
+}
+
+TEST(Operators, MutationIsScaledByLearningRateAndNetworkGain) {
+  const Controller base = in::make_controller(control::Topology::kLPD);
+  MutationSpec spec;
+  spec.learning_rate_tau = 0.0;  // fixed α for the measurement
+  Rng rng(7);
+  double sum_sq_knee = 0.0, sum_sq_swing = 0.0;
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {
+    Controller c = base;
+    mutate(c, spec, rng);
+    sum_sq_knee += std::pow(c.networks[in::kStanceKneeNetwork].walk[in::kBias], 2);
+    sum_sq_swing += std::pow(c.networks[in::kSwingKneeNetwork].walk[in::kBias], 2);
+  }
+  // σ0 α g: 0.05 · 1 · 300 for the stance knee, 0.05 · 1 · 10 for the swing knee.
+  EXPECT_NEAR(std::sqrt(sum_sq_knee / n), 15.0, 0.6);
+  EXPECT_NEAR(std::sqrt(sum_sq_swing / n), 0.5, 0.02);
+  // Unconnected links stay untouched.
+  Controller c = base;
+  mutate(c, spec, rng);
+  EXPECT_EQ(c.networks[0].walk[in::kSwingAnkleRate], 0.0);
+}
+
+TEST(Operators, PruningRemovesOneNonLocalLinkAndNeverALocalOne) {
+  Controller c = in::make_controller(control::Topology::kFIL);
+  Rng rng(11);
+  const int before = c.connection_count();
+  int removed = 0;
+  while (prune_random_link(c, rng)) ++removed;
+  EXPECT_EQ(removed, 78);  // 13 non-local links in each of 6 networks
+  EXPECT_EQ(c.connection_count(), before - 78);
+  for (int n = 0; n < c.network_count; ++n) EXPECT_EQ(c.networks[n].mask, control::topology_mask_2d(control::Topology::kLPD, n));
+  EXPECT_EQ(c.topology, control::Topology::kSIL);
+}
+
+TEST(Operators, InitialLpdPopulationIsThePapersPdControllers) {
+  Rng rng(13);
+  for (int k = 0; k < 50; ++k) {
+    const Controller c = random_lpd_individual(rng);
+    for (int n = 0; n < in::kNetworkCount; ++n) {
+      const auto g = in::pd_gains(c, n);
+      EXPECT_NEAR(g.kp, in::kPaperKp[n], 1e-9);
+      EXPECT_NEAR(g.kd, in::kPaperKd[n], 1e-9);
+      EXPECT_GE(g.set_point, -1.0);
+      EXPECT_LE(g.set_point, 1.0);
+    }
+    EXPECT_GE(c.t_init, 0.0);
+    EXPECT_LE(c.t_init, 2.0);
+  }
+}
+
+TEST(Operators, BootstrapSwitchesOnTheTopologysLinksAtZeroPlusNoise) {
+  Rng rng(17);
+  const Controller lpd = random_lpd_individual(rng);
+  const Controller exact = bootstrap_individual(lpd, control::Topology::kFIL, 0.0, rng);
+  EXPECT_EQ(exact.connection_count(), 96);
+  EXPECT_EQ(exact.networks[2].walk[in::kBodyAngle], 0.0);
+  EXPECT_EQ(exact.networks[2].walk[in::kStanceKneeAngle], lpd.networks[2].walk[in::kStanceKneeAngle]);
+  const Controller noisy = bootstrap_individual(lpd, control::Topology::kRSIL, 0.005, rng);
+  EXPECT_EQ(noisy.connection_count(), 18 + 15);
+  EXPECT_NE(noisy.networks[0].walk[in::kStanceAnkleAngle], 0.0);
+}
+
+RunConfig tiny_config(std::uint64_t seed) {
+  RunConfig config;
+  config.population = 8;
+  config.generations = 3;
+  config.seed = seed;
+  config.trial.max_time = 1.5;  // short trials: the test checks bookkeeping, not walking
+  return config;
+}
+
+biped2d::Params params() { return {}; }
+
+std::vector<GenerationStats> run_all(RunState& s, int threads) {
+  std::vector<GenerationStats> all;
+  while (s.generation < s.config.generations) all.push_back(run_generation(s, params(), threads));
+  return all;
+}
+
+TEST(Strategy, SameSeedSameRunOnOneAndTwoThreads) {
+  RunState one = start_run(tiny_config(3)), two = start_run(tiny_config(3));
+  const auto a = run_all(one, 1), b = run_all(two, 2);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t g = 0; g < a.size(); ++g) {
+    EXPECT_EQ(a[g].best, b[g].best);
+    EXPECT_EQ(a[g].mean, b[g].mean);
+    EXPECT_EQ(a[g].sd, b[g].sd);
+  }
+  EXPECT_EQ(io::to_json(one.population.back()), io::to_json(two.population.back()));
+  RunState other = start_run(tiny_config(4));
+  EXPECT_NE(run_all(other, 2).back().mean, a.back().mean);
+}
+
+TEST(Strategy, ElitismCopiesTheBestUnchanged) {
+  RunState s = start_run(tiny_config(5));
+  const std::vector<Controller> before = s.population;
+  run_generation(s, params(), 2);
+  const Controller& elite = s.elites.back().controller;
+  EXPECT_EQ(io::to_json(s.population[0])["networks"], io::to_json(elite)["networks"]);
+  bool found = false;
+  for (const auto& c : before) found = found || io::to_json(c)["networks"] == io::to_json(elite)["networks"];
+  EXPECT_TRUE(found);
+  EXPECT_EQ(s.elites.back().controller.provenance.generation, 0);
+}
+
+std::string log_without_wall_time(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream out;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      if (i != 8) out << cells[i] << ',';  // column 8: wall_seconds
+    out << '\n';
+  }
+  return out.str();
+}
+
+TEST(RunFolder, ResumedRunEqualsUninterruptedRun) {
+  const auto root = std::filesystem::temp_directory_path() / ("walklab_resume_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  RunConfig config = tiny_config(9);
+  config.generations = 4;
+
+  // Uninterrupted.
+  auto whole = RunFolder::create(root / "whole");
+  RunState a = start_run(config);
+  whole.checkpoint(a);
+  while (a.generation < a.config.generations) {
+    const auto g = run_generation(a, params(), 2);
+    whole.record(g, a);
+  }
+
+  // Stopped after two generations, with a log row the checkpoint never saw, then resumed.
+  auto part = RunFolder::create(root / "part");
+  RunState b = start_run(config);
+  part.checkpoint(b);
+  for (int g = 0; g < 2; ++g) part.record(run_generation(b, params(), 1), b);
+  { std::ofstream(part.log_path(), std::ios::app) << "2,999,999,999,999,999,0,0,0,0,0\n"; }
+  RunState resumed = RunFolder::open(root / "part").load();
+  EXPECT_EQ(resumed.generation, 2);
+  while (resumed.generation < resumed.config.generations) part.record(run_generation(resumed, params(), 2), resumed);
+
+  EXPECT_EQ(log_without_wall_time(whole.log_path()), log_without_wall_time(part.log_path()));
+  EXPECT_EQ(io::to_json(io::load_controller(whole.best_path())), io::to_json(io::load_controller(part.best_path())));
+  EXPECT_THROW(RunFolder::create(root / "whole"), InputError);
+  std::filesystem::remove_all(root);
+}
+
+TEST(Strategy, PruningStopsWhenRecentElitesFallBelowNinetyPercent) {
+  RunConfig config = tiny_config(21);
+  config.topology = control::Topology::kSIL;
+  config.mutation.sigma = 0.005;
+  config.generations = 6;
+  config.pruning.enabled = true;
+  config.pruning.interval = 1;
+  config.pruning.recent_elites = 2;
+  config.pruning.after_generations = 1;
+  config.pruning.reference_median = 1e6;  // unreachable: the first check stops pruning
+  Rng rng(1);
+  const Controller seed = bootstrap_individual(random_lpd_individual(rng), control::Topology::kFIL, 0.0, rng);
+  RunState s = start_run(config, &seed, 0.005);
+  const auto first = run_generation(s, params(), 2);
+  EXPECT_TRUE(first.pruning);
+  EXPECT_LT(s.population[1].connection_count(), 96);
+  EXPECT_EQ(s.population[0].connection_count(), 96);  // the elite is never pruned
+  run_generation(s, params(), 2);
+  EXPECT_FALSE(s.pruning_active);
+  EXPECT_EQ(s.pruning_stopped_at, 1);
+  EXPECT_EQ(s.config.generations, 3);  // stop + 1 + after
+}
+
+}  // namespace
+}  // namespace walklab::evolution

@@ -1,0 +1,177 @@
+// The fitness trial (paper §2.7.2, SPEC §5, §7).
+#include "trial/trial2d.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "control/biped2d_inputs.hpp"
+#include "control/renormalise.hpp"
+#include "trial/calibrate.hpp"
+#include "trial/evaluate.hpp"
+
+namespace walklab::trial {
+namespace {
+
+namespace in = control::biped2d_inputs;
+using biped2d::State;
+
+// An LPD controller that holds the static stance: stiff PD towards its joint angles.
+control::Controller standing_controller() {
+  control::Controller c = in::make_controller(control::Topology::kLPD);
+  const double lean = 0.06;
+  // Networks: upper body lean 0, inter-leg 0, knees 0, ankles +lean (SPEC §4's stance).
+  const double set[] = {0.0, 0.0, 0.0, 0.0, lean, lean};
+  const double kp[] = {2000, 2000, 3000, 3000, 3000, 3000};
+  const double kd[] = {150, 150, 150, 150, 300, 300};
+  for (int n = 0; n < in::kNetworkCount; ++n) {
+    in::set_pd_weights(c, n, {kp[n], kd[n], set[n]}, true);
+    in::set_pd_weights(c, n, {kp[n], kd[n], set[n]}, false);
+  }
+  return c;
+}
+
+const biped2d::Params kParams;
+const terrain::Terrain2D kFlat = terrain::Terrain2D::flat();
+
+TrialResult run_from(const State& initial, const control::Controller& c, TrialConfig config = {},
+                     const terrain::Terrain2D& terrain = kFlat) {
+  Trial2D trial(kParams, terrain, c, config, initial);
+  trial.run();
+  return trial.result();
+}
+
+TEST(Trial2D, StandingControllerStandsUntilTheTimeCap) {
+  TrialConfig config;
+  config.max_time = 2.0;
+  Trial2D trial(kParams, kFlat, standing_controller(), config);
+  trial.run();
+  const TrialResult r = trial.result();
+  EXPECT_EQ(r.end, TrialEnd::kTimeLimit);
+  EXPECT_FALSE(r.fell());
+  EXPECT_NEAR(r.distance, 0.0, 0.02);
+  EXPECT_GT(r.torque_cost, 0.0);
+  EXPECT_EQ(r.integration_steps, 10000);
+}
+
+TEST(Trial2D, TorqueBudgetEndsTheTrialWithoutAFall) {
+  TrialConfig config;
+  config.torque_budget = 5.0;
+  const TrialResult r = run_from(biped2d::standing_state(kParams, kFlat), standing_controller(), config);
+  EXPECT_EQ(r.end, TrialEnd::kBudgetSpent);
+  EXPECT_GE(r.torque_cost, 5.0);
+  EXPECT_LT(r.torque_cost, 5.5);
+}
+
+TEST(Trial2D, FlightIsAFall) {
+  State s = biped2d::standing_state(kParams, kFlat);
+  s.q[biped2d::kHipY] += 0.3;
+  const TrialResult r = run_from(s, standing_controller());
+  EXPECT_EQ(r.fall_reason, FallReason::kFlight);
+  EXPECT_EQ(r.integration_steps, 1);
+}
+
+TEST(Trial2D, HipTooLowIsAFall) {
+  // Deep squat: the feet on the ground, the hip 0.38 m above it (< 0.5 L = 0.464 m).
+  State s;
+  for (int leg = 0; leg < 2; ++leg) {
+    s.q[biped2d::thigh_coordinate(leg)] = 1.2;
+    s.q[biped2d::shank_coordinate(leg)] = -1.2;
+  }
+  s.q[biped2d::kHipY] = 2 * 0.43 * std::cos(1.2) + 0.068 - 0.002;
+  const TrialResult r = run_from(s, in::make_controller(control::Topology::kLPD));
+  EXPECT_EQ(r.fall_reason, FallReason::kHipTooLow);
+}
+
+TEST(Trial2D, KneeBelowTheTerrainIsAFall) {
+  // Standing, with a ledge in front whose top is above the knees: the knee is in the ground.
+  std::vector<double> heights(60, 0.0);
+  for (std::size_t i = 51; i < heights.size(); ++i) heights[i] = 0.6;  // from x = 0.1 m on
+  const terrain::Terrain2D ledge(-5.0, 0.1, heights);
+  State s = biped2d::standing_state(kParams, kFlat);
+  s.q[biped2d::kRightThighAngle] = 0.6;  // right knee forward, into the ledge
+  const TrialResult r = run_from(s, standing_controller(), {}, ledge);
+  EXPECT_EQ(r.fall_reason, FallReason::kBodyTouchesGround);
+}
+
+TEST(Trial2D, UpperBodyBeyondNinetyDegreesIsAFall) {
+  State s = biped2d::standing_state(kParams, kFlat);
+  s.q[biped2d::kBodyAngle] = -1.6;  // lean 1.6 rad forward
+  const TrialResult r = run_from(s, standing_controller());
+  EXPECT_EQ(r.fall_reason, FallReason::kBodyLean);
+}
+
+TEST(Trial2D, DivergenceIsAFallScoringNoMoreThanZero) {
+  control::Controller c = standing_controller();
+  c.networks[in::kStanceKneeNetwork].walk[in::kBias] = 1e12;
+  c.networks[in::kStanceKneeNetwork].init[in::kBias] = 1e12;
+  const TrialResult r = run_from(biped2d::standing_state(kParams, kFlat), c);
+  EXPECT_EQ(r.fall_reason, FallReason::kDiverged);
+  EXPECT_TRUE(std::isfinite(r.distance));
+  EXPECT_LE(r.fitness, 0.0);
+}
+
+TEST(Trial2D, MotorWorkOfAKnownPowerTrace) {
+  // τ = sin t, φ̇ = cos t over one period: ∫|τ| = 4, W⁺ = ∫ max(0, sin 2t / 2) = 1.
+  double cost = 0.0, work = 0.0;
+  const int n = 200000;
+  const double h = 2 * M_PI / n;
+  for (int i = 0; i < n; ++i) add_motor_work(std::sin((i + 0.5) * h), std::cos((i + 0.5) * h), h, cost, work);
+  EXPECT_NEAR(cost, 4.0, 1e-6);
+  EXPECT_NEAR(work, 1.0, 1e-6);
+  EXPECT_NEAR(cost_of_transport(work, 70.0, 10.0, 2.0), 1.0 / 1400.0, 1e-12);
+  EXPECT_EQ(cost_of_transport(5.0, 70.0, 10.0, -1.0), 0.0);
+}
+
+TEST(Trial2D, CalibrationLeavesTheTrajectoryUnchanged) {
+  control::Controller c = standing_controller();
+  TrialConfig config;
+  config.max_time = 2.0;
+  const terrain::Terrain2D terrain = terrain::make_rough_terrain(4);
+  const auto ranges = measure_input_ranges(kParams, terrain, c, config);
+  ASSERT_TRUE(ranges.has_value());
+  const control::Controller calibrated = control::renormalise(c, *ranges);
+  EXPECT_NE(calibrated.normalisation.scale, c.normalisation.scale);
+  Trial2D a(kParams, terrain, c, config), b(kParams, terrain, calibrated, config);
+  a.run();
+  b.run();
+  EXPECT_LT((a.state().q - b.state().q).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NEAR(a.result().torque_cost, b.result().torque_cost, 1e-6);
+}
+
+TEST(Evaluate, SameResultsOnOneAndTwoThreads) {
+  EvaluationSpec spec;
+  spec.trials = 6;
+  spec.seed = 5;
+  spec.config.max_time = 1.0;
+  spec.threads = 1;
+  const auto one = evaluate(kParams, standing_controller(), spec);
+  spec.threads = 2;
+  const auto two = evaluate(kParams, standing_controller(), spec);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].distance, two[i].distance);
+    EXPECT_EQ(one[i].torque_cost, two[i].torque_cost);
+  }
+}
+
+TEST(Evaluate, SummaryCountsFallsAndAveragesWalkedTrials) {
+  std::vector<TrialResult> results(4);
+  results[0].end = TrialEnd::kFell;
+  results[0].distance = 1.0;
+  results[0].cmt = 9.0;
+  for (int i = 1; i < 4; ++i) {
+    results[i].end = TrialEnd::kBudgetSpent;
+    results[i].distance = 10.0 * i;
+    results[i].cmt = 0.1 * i;
+  }
+  const EvaluationSummary s = summarise(results);
+  EXPECT_EQ(s.falls, 1);
+  EXPECT_DOUBLE_EQ(s.fall_percent, 25.0);
+  EXPECT_DOUBLE_EQ(s.distance_mean, 61.0 / 4);
+  EXPECT_NEAR(s.cmt_mean, 0.2, 1e-12);  // the fallen trial's 9.0 is left out
+  EXPECT_NEAR(s.cmt_std, 0.1, 1e-12);
+}
+
+}  // namespace
+}  // namespace walklab::trial
