@@ -125,6 +125,21 @@ int run_cli(int argc, char** argv) {
   trn->add_flag("--json", tournament.json, "print one JSON object");
   trn->add_flag("--quiet,-q", tournament.quiet, "no progress bar");
 
+  // An unknown first word is a mistyped command: name it and the commands there are.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == word;
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "walklab: unknown command \"" << word << "\" (commands: " << names << ")\n";
+      return 2;
+    }
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,142 @@
+// End-to-end tests of the walklab command line: exit codes, JSON contracts, determinism.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+const std::string kWalklab = WALKLAB_BINARY;
+const std::string kAssets = WALKLAB_ASSET_DIR;
+const std::filesystem::path kTmp = std::filesystem::temp_directory_path() / ("walklab_cli_" + std::to_string(::getpid()));
+
+CliRun run(const std::string& args) {
+  std::filesystem::create_directories(kTmp);
+  const auto err_path = kTmp / "stderr.txt";
+  const std::string command = kWalklab + " " + args + " 2>" + err_path.string();
+  CliRun r{};
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_path);
+  r.err.assign(std::istreambuf_iterator<char>(in), {});
+  return r;
+}
+
+int line_count(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, VersionPrintsTheVersion) {
+  const CliRun r = run("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out.rfind("walklab ", 0), 0u) << r.out;
+}
+
+TEST(Cli, SimulatePrintsOneJsonObjectWithTheDocumentedKeys) {
+  const CliRun r = run("simulate --controller " + kAssets + "/controllers/lpd-bootstrap.json --seed 2 --duration 3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(line_count(r.out), 1);
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"distance_m", "fell", "fall_reason", "time_s", "torque_cost", "cmt", "steps"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_GT(j["time_s"].get<double>(), 0.0);
+}
+
+TEST(Cli, SimulateWritesTheTrajectoryCsv) {
+  const auto csv = kTmp / "trajectory.csv";
+  const CliRun r = run("simulate -c " + kAssets + "/controllers/lpd-bootstrap.json --duration 0.5 --trajectory " +
+                    csv.string() + " --trajectory-rate 100");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("time,hip_x,hip_y,body_angle,right_thigh_angle", 0), 0u) << header;
+  EXPECT_NE(header.find("left_foot_angle_rate"), std::string::npos);
+  EXPECT_NE(header.find("right_heel_contact"), std::string::npos);
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_GE(rows, 40);  // 100 rows per simulated second until it ends
+}
+
+TEST(Cli, BadInputExitsTwoWithOneLineNamingTheProblem) {
+  std::filesystem::create_directories(kTmp);
+  const auto bad = kTmp / "bad.json";
+  std::ofstream(bad) << R"({"format": "walklab-controller", "model": "2d", "topology": "LPD", "t_init": 9})";
+  struct Case {
+    std::string args, expect;
+  };
+  const Case cases[] = {
+      {"simulate --controller /nonexistent.json", "nonexistent.json"},
+      {"simulate --controller " + bad.string(), "t_init: 9 is outside [0, 2]"},
+      {"simulate --controller " + kAssets + "/controllers/lpd-bootstrap.json --roughness -1", "roughness"},
+      {"simulate --controller " + kAssets + "/controllers/lpd-bootstrap.json --seed abc", "seed"},
+      {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --trials 0", "trials"},
+      {"frobnicate", "frobnicate"},
+      {"evolve --topology FIL --out " + (kTmp / "fil").string(), "--from"},
+      {"evolve --resume " + (kTmp / "no-such-run").string(), "no such run folder"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args;
+    EXPECT_EQ(line_count(r.err), 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
+
+TEST(Cli, EvaluatePrintsTheSameJsonOnOneAndTwoThreads) {
+  const std::string args = "evaluate -c " + kAssets + "/controllers/lpd-bootstrap.json --trials 6 --seed 4 -q --json";
+  const CliRun one = run(args + " --threads 1"), two = run(args + " --threads 2");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+  const auto j = nlohmann::json::parse(one.out);
+  for (const char* key : {"trials", "fall_percent", "cmt_mean", "cmt_std", "distance_mean", "speed_mean",
+                          "step_length_mean", "double_stance_percent"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["trials"], 6);
+}
+
+TEST(Cli, FromPdAndShowRoundTripPhysicalGains) {
+  const auto out = kTmp / "pd.json";
+  ASSERT_EQ(run("controller from-pd --kp 300 100 300 10 300 20 --kd 15 0 15 0 0 1 --set-points 0.1 0.2 0.3 -0.4 -0.5 0.6 "
+                "--out " + out.string()).exit_code, 0);
+  const CliRun r = run("controller show --json " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["networks"][3]["set_point"].get<double>(), -0.4, 1e-12);
+  EXPECT_NEAR(j["networks"][0]["kd"].get<double>(), 15.0, 1e-12);
+  EXPECT_NE(j["provenance"]["command"].get<std::string>().find("controller from-pd"), std::string::npos);
+}
+
+TEST(Cli, EvolveThenTournamentOnATinyRun) {
+  const auto dir = kTmp / "tiny-run";
+  std::filesystem::remove_all(dir);
+  CliRun r = run("evolve --topology LPD --population 6 --generations 2 --seed 3 --budget 200 --out " + dir.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "log.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "best.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "checkpoint.json"));
+  r = run("tournament --run " + dir.string() + " --candidate-trials 2 --trials 3 --json -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["trials"], 3);
+  EXPECT_TRUE(std::filesystem::exists(dir / "winner.json"));
+}
+
+}  // namespace
