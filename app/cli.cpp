@@ -26,7 +26,7 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
   if (needs_controller) c->required();
   cmd.add_option("--model-params", o.model_params, "model parameter JSON (default: assets/models/biped2d.json)")
       ->check(CLI::ExistingFile);
-  cmd.add_option("--seed", o.seed, "terrain seed")->capture_default_str();
+  cmd.add_option("--seed", o.seed, "terrain seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd.add_option("--roughness", o.roughness, "terrain roughness: 1 = the paper's, 0 = flat")
       ->check(CLI::Range(0.0, 10.0))->capture_default_str();
   cmd.add_option("--budget", o.budget, "torque budget Ct [N m s] (default: 3000 LPD, 1000 others)")
@@ -92,8 +92,9 @@ int run_cli(int argc, char** argv) {
   evo->add_option("--model", evolve.model, "2d")->capture_default_str();
   evo->add_option("--topology", evolve.topology, "LPD, FIL, SIL or RSIL")->capture_default_str();
   evo->add_option("--population,-p", evolve.population, "individuals")->check(CLI::Range(2, 100000))->capture_default_str();
-  evo->add_option("--generations,-g", evolve.generations, "generations (total)")->check(CLI::Range(1, 10000000))->capture_default_str();
-  evo->add_option("--seed", evolve.seed, "run seed")->capture_default_str();
+  evo->add_option("--generations,-g", evolve.generations, "generations in total (default 500; with --resume: a new target)")
+      ->check(CLI::Range(1, 10000000));
+  evo->add_option("--seed", evolve.seed, "run seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   evo->add_option("--out,-o", evolve.out, "run folder to create");
   evo->add_option("--from", evolve.from, "controller to bootstrap from (FIL, RSIL: an LPD winner)")->check(CLI::ExistingFile);
   evo->add_option("--resume", evolve.resume, "run folder to continue");
@@ -169,6 +170,10 @@ int run_cli(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "walklab: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    // Not a known kind of bad input: a bug, reported as one line rather than an abort.
+    std::cerr << "walklab: internal error: " << e.what() << "\n";
+    return 1;
   }
   return 0;
 }

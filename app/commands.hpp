@@ -70,7 +70,7 @@ struct EvolveOptions {
   std::string model = "2d";
   std::string topology = "LPD";
   int population = 150;
-  int generations = 500;
+  std::optional<int> generations;  ///< default 500; on --resume, a new target only when given
   std::uint64_t seed = 1;
   std::string out;
   std::string from;             ///< controller to bootstrap from (FIL/SIL/RSIL)

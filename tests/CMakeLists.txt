@@ -29,3 +29,15 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 # Benchmarks (not tests): build/release/tests/walklab_benchmarks
 add_executable(walklab_benchmarks bench/step_bench.cpp)
 target_link_libraries(walklab_benchmarks PRIVATE walklab_trial benchmark::benchmark)
+
+add_executable(bad_input_tests app/bad_input_test.cpp)
+target_link_libraries(bad_input_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(bad_input_tests PRIVATE WALKLAB_BINARY="$<TARGET_FILE:walklab>" WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
+add_dependencies(bad_input_tests walklab)
+gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(crash_tests app/crash_test.cpp)
+target_link_libraries(crash_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(crash_tests PRIVATE WALKLAB_BINARY="$<TARGET_FILE:walklab>")
+add_dependencies(crash_tests walklab)
+gtest_discover_tests(crash_tests DISCOVERY_TIMEOUT 60)

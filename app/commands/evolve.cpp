@@ -67,7 +67,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     const auto folder = evolution::RunFolder::open(o.resume);
     evolution::RunState state = folder.load();
     // A resumed run may be given a new target; everything else comes from the checkpoint.
-    if (o.generations > state.config.generations && !state.config.pruning.enabled) state.config.generations = o.generations;
+    if (o.generations && !state.config.pruning.enabled) state.config.generations = *o.generations;
     if (!o.quiet) std::fprintf(stderr, "resuming %s at generation %d of %d\n", o.resume.c_str(), state.generation, state.config.generations);
     return drive(state, folder, params, o.threads, o.quiet);
   }
@@ -82,7 +82,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     throw InputError(std::string("--topology: ") + e.what());
   }
   config.population = o.population;
-  config.generations = o.generations;
+  config.generations = o.generations.value_or(500);
   config.seed = o.seed;
   config.elitism = !o.no_elitism;
   config.roughness = o.roughness;

@@ -159,7 +159,7 @@ Controller controller_from_json(const Field& root) {
     p.only_keys({"command", "seed", "generation", "fitness", "note"});
     if (p.has("command")) c.provenance.command = p["command"].string();
     if (p.has("seed")) {
-      if (!p["seed"].json().is_number_unsigned() && !p["seed"].json().is_number_integer()) p["seed"].fail("expected an integer");
+      if (!p["seed"].json().is_number_unsigned()) p["seed"].fail("expected a non-negative integer");
       c.provenance.seed = p["seed"].json().get<std::uint64_t>();
     }
     if (p.has("generation")) c.provenance.generation = p["generation"].integer(-1);

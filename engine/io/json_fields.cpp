@@ -26,7 +26,7 @@ Json read_json_file(const std::filesystem::path& path, std::size_t max_bytes) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(name + ": file is empty");
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
     // nlohmann's message is "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
     std::string what = e.what();
     const auto at = what.find("parse error");

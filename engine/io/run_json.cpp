@@ -41,6 +41,7 @@ RunConfig run_config_from_json(const Field& f) {
   }
   c.population = static_cast<int>(f["population"].integer(2, 1000000));
   c.generations = static_cast<int>(f["generations"].integer(0, 100000000));
+  if (!f["seed"].json().is_number_unsigned()) f["seed"].fail("expected a non-negative integer");
   c.seed = f["seed"].json().get<std::uint64_t>();
   c.parent_fraction = f["parent_fraction"].number(0.0, 1.0);
   c.elitism = f["elitism"].boolean();

@@ -1,0 +1,204 @@
+// Issue 8: every file and flag WalkLab reads is validated. Each bad input exits with code 2 and
+// one line naming the file, the field and the problem, and changes nothing.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+const std::string kWalklab = WALKLAB_BINARY;
+const fs::path kAssets = WALKLAB_ASSET_DIR;
+const fs::path kTmp = fs::temp_directory_path() / ("walklab_bad_" + std::to_string(::getpid()));
+
+struct Outcome {
+  int exit_code;
+  std::string err;
+};
+
+Outcome run(const std::string& args) {
+  const auto err_path = kTmp / "stderr.txt";
+  const std::string command = kWalklab + " " + args + " >/dev/null 2>" + err_path.string();
+  const int status = std::system(command.c_str());
+  std::ifstream in(err_path);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, std::string(std::istreambuf_iterator<char>(in), {})};
+}
+
+Json bootstrap() {
+  std::ifstream in(kAssets / "controllers/lpd-bootstrap.json");
+  return Json::parse(in);
+}
+Json model() {
+  std::ifstream in(kAssets / "models/biped2d.json");
+  return Json::parse(in);
+}
+
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path p = kTmp / name;
+  std::ofstream(p) << text;
+  return p;
+}
+fs::path write(const std::string& name, const Json& j) { return write(name, j.dump(2)); }
+
+// A bad controller file given to simulate.
+struct ControllerCase {
+  const char* name;
+  std::function<void(Json&)> spoil;
+  const char* expect;  // part of the one-line message
+};
+
+class BadInput : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { fs::create_directories(kTmp); }
+  static void TearDownTestSuite() { fs::remove_all(kTmp); }
+
+  static void expect_rejected(const std::string& args, const std::string& expect) {
+    const Outcome o = run(args);
+    EXPECT_EQ(o.exit_code, 2) << args << "\n" << o.err;
+    int lines = 0;
+    for (char c : o.err) lines += c == '\n';
+    EXPECT_EQ(lines, 1) << args << "\n" << o.err;
+    EXPECT_NE(o.err.find(expect), std::string::npos) << args << "\nexpected: " << expect << "\ngot: " << o.err;
+  }
+};
+
+TEST_F(BadInput, ControllerFiles) {
+  const ControllerCase cases[] = {
+      {"wrong-format", [](Json& j) { j["format"] = "something-else"; }, "format: expected \"walklab-controller\""},
+      {"wrong-version", [](Json& j) { j["version"] = 7; }, "version: 7 is outside [1, 1]"},
+      {"unknown-model", [](Json& j) { j["model"] = "4d"; }, "model: unknown model"},
+      {"missing-topology", [](Json& j) { j.erase("topology"); }, "topology: missing"},
+      {"bad-topology", [](Json& j) { j["topology"] = "XYZ"; }, "topology: unknown topology"},
+      {"bad-output", [](Json& j) { j["output"] = "voltage"; }, "output: unknown output mode"},
+      {"t-init-string", [](Json& j) { j["t_init"] = "soon"; }, "t_init: expected a number, found string"},
+      {"t-init-range", [](Json& j) { j["t_init"] = -0.5; }, "t_init: -0.5 is outside [0, 2]"},
+      {"nan-weight", [](Json& j) { j["networks"][0]["walk"]["bias"] = "NaN"; }, "networks[0].walk.bias: must be a finite number"},
+      {"weight-null", [](Json& j) { j["networks"][1]["walk"]["bias"] = nullptr; }, "networks[1].walk.bias: expected a number, found null"},
+      {"networks-not-array", [](Json& j) { j["networks"] = 3; }, "networks: expected an array"},
+      {"five-networks", [](Json& j) { j["networks"].erase(5); }, "networks: expected 6 elements, found 5"},
+      {"network-order", [](Json& j) { std::swap(j["networks"][0], j["networks"][1]); }, "networks[0].name: expected \"upper_body\""},
+      {"unknown-input", [](Json& j) { j["networks"][2]["walk"]["knee_angel"] = 1.0; }, "networks[2].walk.knee_angel: unknown input"},
+      {"local-link-missing", [](Json& j) { j["networks"][4]["walk"].erase("stance_ankle_rate"); }, "cannot be pruned"},
+      {"init-not-connected", [](Json& j) { j["networks"][3]["init"]["body_angle"] = 1.0; }, "networks[3].init.body_angle: not connected"},
+      {"topology-mismatch", [](Json& j) { j["networks"][3]["walk"]["body_angle"] = 1.0; }, "do not match topology LPD"},
+      {"negative-learning-rate", [](Json& j) { j["networks"][0]["learning_rate"] = -2.0; }, "networks[0].learning_rate"},
+      {"unknown-field", [](Json& j) { j["colour"] = "red"; }, "colour: unknown field"},
+      {"range-reversed", [](Json& j) { j["normalisation"]["body_angle"] = {1.0, -1.0}; }, "normalisation.body_angle: max must exceed min"},
+      {"range-size", [](Json& j) { j["normalisation"]["body_angle"] = {1.0}; }, "normalisation.body_angle: expected 2 elements"},
+      {"range-bias", [](Json& j) { j["normalisation"]["bias"] = {0.0, 1.0}; }, "normalisation.bias: this input is not normalised"},
+      {"provenance-seed", [](Json& j) { j["provenance"]["seed"] = -4; }, "provenance.seed: expected a non-negative integer"},
+      {"top-level-array", [](Json& j) { j = Json::array({1, 2}); }, "(top level): expected an object"},
+  };
+  for (const ControllerCase& c : cases) {
+    Json j = bootstrap();
+    c.spoil(j);
+    const fs::path file = write(std::string(c.name) + ".json", j);
+    expect_rejected("simulate --controller " + file.string(), file.string() + ": ");
+    expect_rejected("simulate --controller " + file.string(), c.expect);
+  }
+}
+
+TEST_F(BadInput, BrokenFiles) {
+  const fs::path empty = write("empty.json", std::string("  \n"));
+  expect_rejected("simulate -c " + empty.string(), "file is empty");
+  const fs::path truncated = write("truncated.json", bootstrap().dump(2).substr(0, 300));
+  expect_rejected("simulate -c " + truncated.string(), "not valid JSON");
+  const fs::path binary = write("binary.json", std::string("\x7f" "ELF\x01\x02", 6));
+  expect_rejected("simulate -c " + binary.string(), "not valid JSON");
+  const fs::path overflow = write("overflow.json", std::string(R"({"t_init": 1e999})"));
+  expect_rejected("simulate -c " + overflow.string(), "not valid JSON");
+  fs::create_directories(kTmp / "a-folder.json");
+  expect_rejected("calibrate -c " + bootstrap().dump().substr(0, 0) + (kAssets / "controllers/lpd-bootstrap.json").string() +
+                      " --model-params " + (kTmp / "a-folder.json").string() + " --out x.json", "a-folder.json");
+  // A very large file is refused before it is read.
+  {
+    std::ofstream big(kTmp / "big.json");
+    big << "[";
+    const std::string chunk(1 << 20, ' ');
+    for (int i = 0; i < 70; ++i) big << chunk;
+    big << "]";
+  }
+  expect_rejected("simulate -c " + (kTmp / "big.json").string(), "allowed");
+}
+
+TEST_F(BadInput, ModelParameterFiles) {
+  struct Case {
+    const char* name;
+    std::function<void(Json&)> spoil;
+    const char* expect;
+  };
+  const Case cases[] = {
+      {"negative-mass", [](Json& j) { j["thigh"]["mass"] = -7.0; }, "thigh.mass: must be positive"},
+      {"missing-damping", [](Json& j) { j["contact"].erase("damping"); }, "contact.damping: missing"},
+      {"typo", [](Json& j) { j["joint_limits"]["knee"]["stifness"] = 1; }, "joint_limits.knee.stifness: unknown field"},
+      {"limits-reversed", [](Json& j) { j["joint_limits"]["hip"]["min"] = 2.0; }, "joint_limits.hip.min: must not exceed max"},
+      {"huge-step", [](Json& j) { j["time_step"] = 0.5; }, "time_step: 0.5 is outside"},
+      {"friction", [](Json& j) { j["contact"]["kinetic_friction"] = 2.0; }, "contact.kinetic_friction: must not exceed static_friction"},
+  };
+  const std::string controller = (kAssets / "controllers/lpd-bootstrap.json").string();
+  for (const Case& c : cases) {
+    Json j = model();
+    c.spoil(j);
+    const fs::path file = write(std::string(c.name) + "-model.json", j);
+    expect_rejected("simulate -c " + controller + " --model-params " + file.string(), c.expect);
+  }
+}
+
+TEST_F(BadInput, InitialStateFiles) {
+  const std::string controller = (kAssets / "controllers/lpd-bootstrap.json").string();
+  Json state = {{"coordinates", {{"hip_x", 0.0}, {"hip_y", 0.92}}}};
+  expect_rejected("simulate -c " + controller + " --initial-state " + write("s1.json", state).string(),
+                  "coordinates.body_angle: missing");
+  Json full = Json::object();
+  for (const char* n : {"hip_x", "hip_y", "body_angle", "right_thigh_angle", "right_shank_angle", "right_foot_angle",
+                        "left_thigh_angle", "left_shank_angle", "left_foot_angle"})
+    full[n] = 0.0;
+  full["hip_z"] = 1.0;
+  expect_rejected("simulate -c " + controller + " --initial-state " + write("s2.json", Json{{"coordinates", full}}).string(),
+                  "coordinates.hip_z: unknown coordinate name");
+}
+
+TEST_F(BadInput, RunFoldersAndCheckpoints) {
+  fs::create_directories(kTmp / "not-a-run");
+  expect_rejected("evolve --resume " + (kTmp / "not-a-run").string(), "has no checkpoint.json");
+  fs::create_directories(kTmp / "corrupt-run");
+  write("corrupt-run/checkpoint.json", std::string(R"({"format": "walklab-checkpoint", "version": 1, "config": {}})"));
+  expect_rejected("evolve --resume " + (kTmp / "corrupt-run").string(), "config.model: missing");
+  expect_rejected("tournament --run " + (kTmp / "missing-run").string(), "no such run folder");
+  // A run folder that exists is never overwritten by a new run.
+  const fs::path run_dir = kTmp / "run";
+  ASSERT_EQ(run("evolve -p 4 -g 1 --budget 50 --out " + run_dir.string() + " -q").exit_code, 0);
+  const auto before = fs::last_write_time(run_dir / "checkpoint.json");
+  expect_rejected("evolve -p 4 -g 1 --out " + run_dir.string(), "already holds a run");
+  EXPECT_EQ(fs::last_write_time(run_dir / "checkpoint.json"), before);
+  expect_rejected("prune --from " + run_dir.string() + " --out " + (kTmp / "pruned").string(), "at least 50 generations");
+}
+
+TEST_F(BadInput, Flags) {
+  const std::string c = "-c " + (kAssets / "controllers/lpd-bootstrap.json").string();
+  expect_rejected("simulate", "--controller is required");
+  expect_rejected("simulate " + c + " --roughness 11", "roughness");
+  expect_rejected("simulate " + c + " --budget -3", "budget");
+  expect_rejected("simulate " + c + " --duration 0", "duration");
+  expect_rejected("simulate " + c + " --seed -1", "seed");
+  expect_rejected("evaluate " + c + " --threads 5000", "threads");
+  expect_rejected("evaluate " + c + " --trials many", "trials");
+  expect_rejected("evolve --topology QQQ --out " + (kTmp / "q").string(), "--topology: unknown topology");
+  expect_rejected("evolve --model 5d --out " + (kTmp / "q5").string(), "--model");
+  expect_rejected("controller from-pd --kp 1 2 3 --kd 1 2 3 4 5 6 --set-points 1 2 3 4 5 6 --out x.json", "kp");
+  expect_rejected("controller from-pd --kp 1 2 3 4 5 6 --kd 1 2 3 4 5 6 --set-points 1 2 3 4 5 6 --t-init 5 --out " +
+                      (kTmp / "x.json").string(), "--t-init");
+  EXPECT_FALSE(fs::exists(kTmp / "x.json"));
+}
+
+}  // namespace

@@ -1,0 +1,99 @@
+// Issue 8: an evolution run killed with SIGKILL in the middle of a generation resumes from its
+// checkpoint and ends with the same log and best controller as a run that was never stopped.
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kWalklab = WALKLAB_BINARY;
+const fs::path kTmp = fs::temp_directory_path() / ("walklab_crash_" + std::to_string(::getpid()));
+
+std::vector<std::string> evolve_args(const fs::path& out) {
+  return {kWalklab, "evolve", "--population", "12", "--generations", "8", "--seed", "21", "--budget", "600",
+          "--threads", "2", "--quiet", "--out", out.string()};
+}
+
+int log_rows(const fs::path& log) {
+  std::ifstream in(log);
+  int rows = -1;  // the header
+  for (std::string line; std::getline(in, line);) rows += !line.empty();
+  return rows;
+}
+
+// log.csv without the wall-clock column (8), which differs between any two runs.
+std::string log_without_wall_time(const fs::path& log) {
+  std::ifstream in(log);
+  std::ostringstream out;
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream row(line);
+    int column = 0;
+    for (std::string cell; std::getline(row, cell, ','); ++column)
+      if (column != 8) out << cell << ',';
+    out << '\n';
+  }
+  return out.str();
+}
+
+// A controller file without its provenance command line (it names the run folder).
+std::string read_without_command(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream out;
+  for (std::string line; std::getline(in, line);)
+    if (line.find("\"command\":") == std::string::npos) out << line << '\n';
+  return out.str();
+}
+
+int run_to_end(std::vector<std::string> args) {
+  std::string command;
+  for (const auto& a : args) command += a + " ";
+  const int status = std::system((command + ">/dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(CrashSafety, KilledRunResumesToTheSameResult) {
+  fs::remove_all(kTmp);
+  fs::create_directories(kTmp);
+  ASSERT_EQ(run_to_end(evolve_args(kTmp / "whole")), 0);
+
+  // Start the same run and kill it once a few generations are in, while it evaluates.
+  const fs::path part = kTmp / "part";
+  std::vector<std::string> args = evolve_args(part);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, kWalklab.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (log_rows(part / "log.csv") < 3 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed; make it longer";
+  const int rows_at_kill = log_rows(part / "log.csv");
+  EXPECT_LT(rows_at_kill, 8);
+
+  // Resume and compare.
+  ASSERT_EQ(run_to_end({kWalklab, "evolve", "--resume", part.string(), "--quiet"}), 0);
+  EXPECT_EQ(log_rows(part / "log.csv"), 8);
+  EXPECT_EQ(log_without_wall_time(kTmp / "whole" / "log.csv"), log_without_wall_time(part / "log.csv"));
+  EXPECT_EQ(read_without_command(kTmp / "whole" / "best.json"), read_without_command(part / "best.json"));
+  fs::remove_all(kTmp);
+}
+
+}  // namespace
