@@ -19,7 +19,7 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(WALKLAB_SANITIZE)
-  add_compile_options(-fsanitize=${WALKLAB_SANITIZE} -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=${WALKLAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=${WALKLAB_SANITIZE})
 endif()
 # Debug builds start every Eigen value as NaN, so a value read before it is written shows up.

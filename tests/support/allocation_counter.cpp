@@ -9,10 +9,19 @@ thread_local std::size_t g_allocations = 0;
 
 namespace walklab::testing {
 std::size_t allocation_count() { return g_allocations; }
+bool counting_enabled() {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  return false;
+#else
+  return true;
+#endif
+}
 void reset_allocation_count() { g_allocations = 0; }
 }  // namespace walklab::testing
 
 // Replacing the global allocation functions is how the standard lets a program observe them.
+// Sanitizers replace them too, so under a sanitizer the counter is off (counting_enabled()).
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 void* operator new(std::size_t size) {
   ++g_allocations;
   if (void* p = std::malloc(size ? size : 1)) return p;
@@ -34,3 +43,4 @@ void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#endif

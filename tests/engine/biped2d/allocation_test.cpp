@@ -10,6 +10,7 @@ namespace walklab::biped2d {
 namespace {
 
 TEST(Allocation, CounterSeesAnAllocation) {
+  if (!testing::counting_enabled()) GTEST_SKIP() << "sanitizer build: its allocator replaces the counter";
   testing::reset_allocation_count();
   auto* p = new int(3);
   EXPECT_EQ(testing::allocation_count(), 1u);
@@ -17,6 +18,7 @@ TEST(Allocation, CounterSeesAnAllocation) {
 }
 
 TEST(Allocation, WalkerStepAllocatesNothing) {
+  if (!testing::counting_enabled()) GTEST_SKIP() << "sanitizer build: its allocator replaces the counter";
   const Params p;
   const auto terrain = terrain::make_rough_terrain(5);
   const State posture = standing_state(p, terrain);
