@@ -7,11 +7,25 @@ add_library(walklab_commands STATIC
   commands/controller.cpp
   commands/bench.cpp
   commands/evolve.cpp
+  batch_codec.cpp
+  commands/record.cpp
+  commands/plot.cpp
+  commands/model3d.cpp
 )
 target_include_directories(walklab_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(walklab_commands PUBLIC walklab_trial walklab_evolution walklab_io CLI11::CLI11)
+target_link_libraries(walklab_commands PUBLIC walklab_render)
+target_link_libraries(walklab_commands PUBLIC walklab_trial3d)
 target_compile_definitions(walklab_commands PRIVATE WALKLAB_VERSION="${PROJECT_VERSION}"
                                                     WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
+
+# MPI (issue 9): optional, on when found.
+if(WALKLAB_WITH_MPI)
+  target_sources(walklab_commands PRIVATE mpi_runner.cpp)
+  target_link_libraries(walklab_commands PUBLIC MPI::MPI_CXX)
+else()
+  target_sources(walklab_commands PRIVATE mpi_stub.cpp)
+endif()
 
 add_executable(walklab main.cpp)
 target_link_libraries(walklab PRIVATE walklab_commands)

@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "app/commands/common.hpp"
+#include "app/mpi_runner.hpp"
 #include "core/error.hpp"
 
 namespace walklab::app {
@@ -27,7 +29,8 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
   cmd.add_option("--model-params", o.model_params, "model parameter JSON (default: assets/models/biped2d.json)")
       ->check(CLI::ExistingFile);
   cmd.add_option("--seed", o.seed, "terrain seed")->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd.add_option("--roughness", o.roughness, "terrain roughness: 1 = the paper's, 0 = flat")
+  cmd.add_option("--roughness", o.roughness, "terrain roughness: 1 = the paper's, 0 = flat (3D: Appendix A's scale r, default 0.002)")
+      ->each([&o](const std::string&) { o.roughness_given = true; })
       ->check(CLI::Range(0.0, 10.0))->capture_default_str();
   cmd.add_option("--budget", o.budget, "torque budget Ct [N m s] (default: 3000 LPD, 1000 others)")
       ->check(CLI::PositiveNumber);
@@ -37,13 +40,52 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
 
 }  // namespace
 
+namespace {
+int run_command(int argc, char** argv);
+}
+
 int run_cli(int argc, char** argv) {
+  // With --mpi every rank starts here: rank 0 runs the command, the others serve its batches.
+  bool mpi = false;
+  int threads = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    mpi = mpi || a == "--mpi";
+    if ((a == "--threads" || a == "-j") && i + 1 < argc) threads = std::atoi(argv[i + 1]);
+  }
+  if (!mpi) return run_command(argc, argv);
+  try {
+    int size = 1;
+    const int rank = mpi::initialise(argc, argv, size);
+    if (rank != 0) {
+      const int code = mpi::worker_loop();
+      mpi::finalise();
+      return code;
+    }
+    std::cerr << "walklab: MPI with " << size << " ranks; if a rank fails, the run's last checkpoint is intact: "
+                 "resume it with --resume, with or without --mpi\n";
+    const auto runner = mpi::make_runner(threads);
+    set_cluster_runner(runner.get());
+    const int code = run_command(argc, argv);
+    set_cluster_runner(nullptr);
+    mpi::finalise();
+    return code;
+  } catch (const InputError& e) {
+    std::cerr << "walklab: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+namespace {
+
+int run_command(int argc, char** argv) {
   CLI::App app{"WalkLab: linear reactive control of bipedal walkers (Solomon, Locascio & Hartmann 2013).\n"
                "With no command, opens the desktop application."};
   app.set_version_flag("--version,-V", "walklab " WALKLAB_VERSION);
   app.require_subcommand(1);
   const std::string command_line = join(argc, argv);
 
+  bool mpi_flag = false;  // handled in run_cli, before parsing
   SimulateOptions simulate;
   auto* sim = app.add_subcommand("simulate", "run one trial and report what happened");
   add_trial_options(*sim, simulate);
@@ -60,6 +102,7 @@ int run_cli(int argc, char** argv) {
   eval->add_option("--threads,-j", evaluate.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   bool quiet = false;
   eval->add_flag("--quiet,-q", quiet, "no progress bar");
+  eval->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun)");
 
   BenchOptions bench;
   auto* bch = app.add_subcommand("bench", "speed of the hot paths");
@@ -70,9 +113,11 @@ int run_cli(int argc, char** argv) {
   ctl->require_subcommand(1);
   FromPdOptions from_pd;
   auto* fpd = ctl->add_subcommand("from-pd", "LPD controller from physical PD gains and set points");
-  fpd->add_option("--kp", from_pd.kp, "6 stiffnesses [N m/rad], network order")->required()->expected(6);
-  fpd->add_option("--kd", from_pd.kd, "6 dampings [N m s/rad]")->required()->expected(6);
-  fpd->add_option("--set-points", from_pd.set_points, "6 set points [rad]")->required()->expected(6);
+  fpd->add_option("--kp", from_pd.kp, "6 stiffnesses [N m/rad], network order (3D: 7)")->required()->expected(6, 7);
+  fpd->add_option("--kd", from_pd.kd, "6 dampings [N m s/rad] (3D: 7)")->required()->expected(6, 7);
+  fpd->add_option("--set-points", from_pd.set_points, "6 set points [rad] (3D: 7)")->required()->expected(6, 7);
+  fpd->add_option("--model", from_pd.model, "2d or 3d (3D: SIL mask, desired-angle output)")->capture_default_str();
+  fpd->add_option("--link", from_pd.links, "3D: an extra SIL weight NETWORK.INPUT=WEIGHT (repeatable)");
   fpd->add_option("--init-set-points", from_pd.init_set_points, "6 gait-initiation set points [rad]")->expected(6);
   fpd->add_option("--t-init", from_pd.t_init, "gait initiation time [s], 0 to 2");
   fpd->add_option("--name", from_pd.name, "controller name");
@@ -89,7 +134,7 @@ int run_cli(int argc, char** argv) {
 
   EvolveOptions evolve;
   auto* evo = app.add_subcommand("evolve", "an evolution run (paper §2.7); --resume DIR continues one");
-  evo->add_option("--model", evolve.model, "2d")->capture_default_str();
+  evo->add_option("--model", evolve.model, "2d or 3d")->capture_default_str();
   evo->add_option("--topology", evolve.topology, "LPD, FIL, SIL or RSIL")->capture_default_str();
   evo->add_option("--population,-p", evolve.population, "individuals")->check(CLI::Range(2, 100000))->capture_default_str();
   evo->add_option("--generations,-g", evolve.generations, "generations in total (default 500; with --resume: a new target)")
@@ -99,13 +144,19 @@ int run_cli(int argc, char** argv) {
   evo->add_option("--from", evolve.from, "controller to bootstrap from (FIL, RSIL: an LPD winner)")->check(CLI::ExistingFile);
   evo->add_option("--resume", evolve.resume, "run folder to continue");
   evo->add_option("--threads,-j", evolve.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
-  evo->add_option("--roughness", evolve.roughness, "terrain roughness")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  evo->add_option("--roughness", evolve.roughness, "terrain roughness (3D: Appendix A's scale r, default 0.002)")
+      ->check(CLI::Range(0.0, 10.0))->capture_default_str()->each([&evolve](const std::string&) { evolve.roughness_given = true; });
+  evo->add_option("--roughness-end", evolve.roughness_end, "raise the roughness linearly to this (paper §3.5.2)")
+      ->check(CLI::Range(0.0, 10.0));
+  evo->add_option("--roughness-generations", evolve.roughness_generations, "... over this many generations")
+      ->check(CLI::Range(1, 100000000));
   evo->add_option("--budget", evolve.budget, "torque budget [N m s] (default 3000 LPD, 1000 others)")->check(CLI::PositiveNumber);
   evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 LPD, 0.005 others)")->check(CLI::PositiveNumber);
   evo->add_option("--bootstrap-sigma", evolve.bootstrap_sigma, "noise on the bootstrap population (default σ0)")->check(CLI::NonNegativeNumber);
   evo->add_flag("--no-elitism", evolve.no_elitism, "do not copy the best unchanged");
   evo->add_option("--model-params", evolve.model_params, "model parameter JSON")->check(CLI::ExistingFile);
   evo->add_flag("--quiet,-q", evolve.quiet, "no progress lines");
+  evo->add_flag("--mpi", mpi_flag, "evaluate on every MPI rank; rank 0 runs the strategy (start with mpirun)");
 
   PruneOptions prune;
   auto* prn = app.add_subcommand("prune", "continue a FIL run, pruning links until fitness drops (§2.7.5)");
@@ -121,10 +172,63 @@ int run_cli(int argc, char** argv) {
   trn->add_option("--run", tournament.run, "run folder")->required();
   trn->add_option("--candidate-trials", tournament.candidate_trials, "terrains per elite")->check(CLI::Range(1, 100000))->capture_default_str();
   trn->add_option("--trials,-n", tournament.trials, "terrains for the winner")->check(CLI::Range(1, 10000000))->capture_default_str();
+  trn->add_option("--roughness", tournament.roughness, "terrain roughness (default: the run's last generation's)")
+      ->check(CLI::Range(0.0, 10.0));
   trn->add_option("--threads,-j", tournament.threads, "threads (0 = all cores)");
   trn->add_option("--out,-o", tournament.out, "winner controller (default RUN/winner.json)");
   trn->add_flag("--json", tournament.json, "print one JSON object");
   trn->add_flag("--quiet,-q", tournament.quiet, "no progress bar");
+  trn->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun)");
+
+  RecordOptions record;
+  auto* rec = app.add_subcommand("record", "a gait video (H.264 MP4) and/or a Figure 5 stick-figure strip");
+  add_trial_options(*rec, record);
+  rec->get_option("--duration")->description("simulated seconds to record (default 20)");
+  rec->add_option("--out,-o", record.out, "video file (.mp4; .avi for MJPG)");
+  rec->add_option("--model", record.model, "2d")->capture_default_str();
+  rec->add_option("--fps", record.fps, "video frames per second")->capture_default_str();
+  rec->add_option("--size", record.size, "frame size WxH (even numbers)")->capture_default_str();
+  rec->add_option("--slowmo", record.slowmo, "slow motion: K times more frames per simulated second")->capture_default_str();
+  rec->add_option("--strip", record.strip, "write a stick-figure strip PNG (paper Fig. 5)");
+  rec->add_option("--strip-interval", record.strip_interval, "simulated seconds between strip figures")->capture_default_str();
+  rec->add_option("--metres-across", record.metres_across, "metres of world across the frame")
+      ->check(CLI::Range(0.5, 200.0))->capture_default_str();
+  bool record_quiet = false;
+  rec->add_flag("--quiet,-q", record_quiet, "no progress bar");
+
+  PlotOptions plot;
+  bool plot_quiet = false;
+  auto* plt = app.add_subcommand("plot", "the paper's figures as PNG: fitness curves, density maps, survival table");
+  plt->require_subcommand(1);
+  auto plot_common = [&](CLI::App& cmd) {
+    cmd.add_option("--out,-o", plot.out, "PNG file")->required();
+    cmd.add_option("--size", plot.size, "image size WxH (default: the figure's own)");
+    cmd.add_option("--title", plot.title, "figure title (default: says what is shown)");
+    cmd.add_flag("--json", plot.json, "print one JSON object");
+  };
+  auto* plt_fit = plt->add_subcommand("fitness", "best and mean fitness per generation, +/- sd across runs (Figs. 4, 7)");
+  plot_common(*plt_fit);
+  plt_fit->add_option("--run,-r", plot.runs, "run folder or log.csv (repeat for several runs)")->required();
+  plt_fit->add_option("--scale", plot.scale, "multiply fitness (Fig. 4a shows LPD runs by 1/3)")->capture_default_str();
+  auto* plt_den = plt->add_subcommand("density", "joint angle against stride phase over many strides (Figs. 6, 8)");
+  plot_common(*plt_den);
+  plt_den->add_option("--controller,-c", plot.controller, "controller JSON file")->required()->check(CLI::ExistingFile);
+  plt_den->add_option("--model-params", plot.model_params, "model parameter JSON")->check(CLI::ExistingFile);
+  plt_den->add_option("--strides", plot.strides, "at least this many strides")->check(CLI::Range(1, 10000000))->capture_default_str();
+  plt_den->add_option("--max-trials", plot.max_trials, "never more trials than this")->check(CLI::Range(1, 10000000))->capture_default_str();
+  plt_den->add_option("--seed", plot.seed, "first terrain seed")->capture_default_str();
+  plt_den->add_option("--roughness", plot.roughness, "terrain roughness")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  plt_den->add_option("--budget", plot.budget, "torque budget [N m s] (default 3000 LPD, 1000 others)")->check(CLI::PositiveNumber);
+  plt_den->add_option("--duration", plot.duration, "time cap per trial [s] (default 120)")->check(CLI::PositiveNumber);
+  plt_den->add_flag("--include-falls", plot.include_falls, "use trials that fell too (the paper does not)");
+  plt_den->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  plt_den->add_flag("--quiet,-q", plot_quiet, "no progress bar");
+  auto* plt_sur = plt->add_subcommand("survival", "connection survival after pruning as a heat map (Table 3)");
+  plot_common(*plt_sur);
+  plt_sur->add_option("--table", plot.table, "survival CSV: input,<networks>; one row per input")->check(CLI::ExistingFile);
+  plt_sur->add_option("--controllers", plot.controllers, "pruned controllers (one per run)")->check(CLI::ExistingFile);
+  plt_sur->add_option("--run,-r", plot.runs, "pruning run folders (winner.json, else best.json)");
+  plt_sur->add_option("--csv", plot.csv, "also write the table as CSV");
 
   // An unknown first word is a mistyped command: name it and the commands there are.
   if (argc > 1 && argv[1][0] != '-') {
@@ -167,6 +271,15 @@ int run_cli(int argc, char** argv) {
     if (*evo) return run_evolve(evolve, command_line);
     if (*prn) return run_prune(prune, command_line);
     if (*trn) return run_tournament(tournament, command_line);
+    if (*rec) {
+      record.progress = !record_quiet;
+      return run_record(record);
+    }
+    if (*plt) {
+      plot.kind = *plt_fit ? "fitness" : *plt_den ? "density" : "survival";
+      plot.progress = !plot_quiet;
+      return run_plot(plot);
+    }
   } catch (const InputError& e) {
     std::cerr << "walklab: " << e.what() << "\n";
     return 2;
@@ -177,5 +290,7 @@ int run_cli(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace
 
 }  // namespace walklab::app

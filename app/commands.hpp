@@ -16,6 +16,7 @@ struct CommonTrialOptions {
   std::string model_params;     ///< model parameter file (default: the bundled model)
   std::uint64_t seed = 1;
   double roughness = 1.0;
+  bool roughness_given = false; ///< --roughness was given (3D controllers default to r = 0.002)
   std::optional<double> budget; ///< Ct [N m s]; default the topology's (3000 LPD, 1000 others)
   std::optional<double> duration;  ///< time cap [s]
   bool json = false;
@@ -47,6 +48,8 @@ struct FromPdOptions {
   double t_init = 0.0;
   std::string name;
   std::string out;
+  std::string model = "2d";            ///< "3d": seven networks, angle output, SIL mask
+  std::vector<std::string> links;      ///< 3D: NETWORK.INPUT=WEIGHT, extra SIL weights
 };
 int run_controller_from_pd(const FromPdOptions& options, const std::string& command_line);
 
@@ -77,6 +80,9 @@ struct EvolveOptions {
   std::string resume;           ///< run folder to continue
   int threads = 0;
   double roughness = 1.0;
+  bool roughness_given = false;          ///< --roughness was given (3D defaults to r = 0.002)
+  std::optional<double> roughness_end;   ///< schedule: roughness rises linearly to this (§3.5.2)
+  int roughness_generations = 0;         ///< ... over this many generations
   std::optional<double> budget;
   std::optional<double> sigma;
   std::optional<double> bootstrap_sigma;
@@ -104,7 +110,53 @@ struct TournamentOptions {
   bool json = false;
   bool quiet = false;
   std::string out;              ///< winner controller (default RUN/winner.json)
+  std::optional<double> roughness;  ///< terrain (default: the run's last generation's)
 };
 int run_tournament(const TournamentOptions& options, const std::string& command_line);
+
+/// `walklab record`: a gait video and/or a Figure 5 stick-figure strip (issue 7).
+struct RecordOptions : CommonTrialOptions {
+  std::string out;              ///< video file (.mp4 H.264, falling back to .avi MJPG)
+  std::string model = "2d";
+  double fps = 30.0;            ///< video frames per second
+  std::string size = "1280x720";  ///< WxH, both even
+  double slowmo = 1.0;          ///< K: K times more frames per simulated second
+  std::string strip;            ///< PNG stick-figure strip, or empty
+  double strip_interval = 0.5;  ///< [s] between strip figures (paper Fig. 5: 0.5 s)
+  double metres_across = 4.0;   ///< [m] of world across the video's width
+  bool progress = true;
+};
+/// Default length of a recording [s] when --duration is not given.
+inline constexpr double kDefaultRecordSeconds = 20.0;
+int run_record(const RecordOptions& options);
+
+/// `walklab plot fitness|density|survival`: the paper's figures as PNG (issue 7).
+struct PlotOptions {
+  std::string kind;                      ///< "fitness", "density" or "survival"
+  std::string out;                       ///< PNG file
+  std::string size;                      ///< WxH; empty: the figure's default
+  std::string title;
+  bool json = false;
+  bool progress = true;
+  // fitness: run folders (or log.csv files); survival: run folders (winner.json, else best.json)
+  std::vector<std::string> runs;
+  double scale = 1.0;                    ///< fitness: multiply every value (Fig. 4a: LPD by 1/3)
+  // survival
+  std::vector<std::string> controllers;  ///< pruned controllers
+  std::string table;                     ///< a survival CSV instead
+  std::string csv;                       ///< also write the computed table here
+  // density
+  std::string controller;
+  std::string model_params;
+  int strides = 1000;                    ///< at least this many (Figures 6, 8: over 1000)
+  int max_trials = 5000;
+  std::uint64_t seed = 1;                ///< first terrain seed
+  double roughness = 1.0;
+  std::optional<double> budget;
+  std::optional<double> duration;        ///< time cap per trial [s]
+  bool include_falls = false;
+  int threads = 0;
+};
+int run_plot(const PlotOptions& options);
 
 }  // namespace walklab::app

@@ -14,16 +14,32 @@ add_library(walklab_biped2d STATIC
 )
 target_link_libraries(walklab_biped2d PUBLIC walklab_core walklab_terrain)
 
+# The 3D terrain (paper Appendix A) and the nine-link walker in ODE (SPEC §2.2, §3).
+add_library(walklab_terrain3d STATIC terrain/terrain3d.cpp)
+target_link_libraries(walklab_terrain3d PUBLIC walklab_core)
+
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET GLOBAL ode>=0.16)
+add_library(walklab_biped3d STATIC
+  biped3d/ode_runtime.cpp
+  biped3d/kinematics.cpp
+  biped3d/heightfield.cpp
+  biped3d/world.cpp
+  biped3d/scene3d.cpp
+)
+target_link_libraries(walklab_biped3d PUBLIC walklab_core walklab_terrain3d PRIVATE PkgConfig::ODE)
+
 add_library(walklab_io STATIC
   io/json_fields.cpp
   io/biped2d_json.cpp
   io/controller_json.cpp
+  io/biped3d_json.cpp
 )
 target_link_libraries(walklab_io PUBLIC walklab_core walklab_biped2d walklab_control nlohmann_json::nlohmann_json)
 
 add_library(walklab_control STATIC
   control/controller.cpp
   control/biped2d_inputs.cpp
+  control/biped3d_inputs.cpp
   control/renormalise.cpp
 )
 target_link_libraries(walklab_control PUBLIC walklab_biped2d)
@@ -32,8 +48,13 @@ add_library(walklab_trial STATIC
   trial/trial2d.cpp
   trial/evaluate.cpp
   trial/calibrate.cpp
+  trial/batch.cpp
 )
 target_link_libraries(walklab_trial PUBLIC walklab_control Threads::Threads)
+
+# The 3D fitness trial (ODE through walklab_biped3d).
+add_library(walklab_trial3d STATIC trial/trial3d.cpp)
+target_link_libraries(walklab_trial3d PUBLIC walklab_trial walklab_biped3d)
 
 add_library(walklab_evolution STATIC
   evolution/operators.cpp
@@ -42,3 +63,24 @@ add_library(walklab_evolution STATIC
   io/run_json.cpp
 )
 target_link_libraries(walklab_evolution PUBLIC walklab_trial walklab_io)
+
+# Gait analysis for figures: strides, kinematic density maps, run logs, survival tables. No OpenCV.
+add_library(walklab_analysis STATIC
+  analysis/run_log.cpp
+  analysis/strides.cpp
+  analysis/density_map.cpp
+  analysis/survival.cpp
+)
+target_link_libraries(walklab_analysis PUBLIC walklab_trial)
+
+# Drawing (OpenCV) and video: the only engine target that sees OpenCV.
+add_library(walklab_render STATIC
+  render/scene2d.cpp
+  render/draw2d.cpp
+  render/video_writer.cpp
+  render/strip2d.cpp
+  render/plot.cpp
+  render/figures.cpp
+)
+target_link_libraries(walklab_render PUBLIC walklab_trial walklab_analysis opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+target_include_directories(walklab_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -1,5 +1,6 @@
 include(GoogleTest)
 
+
 # Engine unit tests: one executable, files mirror engine/.
 add_executable(engine_tests
   engine/terrain/terrain2d_test.cpp
@@ -41,3 +42,53 @@ target_link_libraries(crash_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(crash_tests PRIVATE WALKLAB_BINARY="$<TARGET_FILE:walklab>")
 add_dependencies(crash_tests walklab)
 gtest_discover_tests(crash_tests DISCOVERY_TIMEOUT 60)
+
+# Renderer, video, analysis and figures, and the record and plot commands (OpenCV): their own
+# executable, so engine_tests stays OpenCV-free.
+add_executable(render_tests
+  engine/render/draw2d_test.cpp
+  engine/render/video_writer_test.cpp
+  engine/render/figures_test.cpp
+  engine/analysis/strides_test.cpp
+  engine/analysis/run_log_test.cpp
+  engine/analysis/survival_test.cpp
+  app/commands/record_test.cpp
+  app/commands/plot_test.cpp
+)
+target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(render_tests PRIVATE walklab_render walklab_analysis walklab_io walklab_commands GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}"
+                                                WALKLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/engine/analysis/data")
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+
+# The 3D walker (ODE) and its terrain: their own executable, so engine_tests stays ODE-free.
+add_executable(engine3d_tests
+  engine/terrain/terrain3d_test.cpp
+  engine/biped3d/world_test.cpp
+  engine/biped3d/controller3d_test.cpp
+  engine/biped3d/trial3d_test.cpp
+  support/allocation_counter.cpp
+)
+target_include_directories(engine3d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(engine3d_tests PRIVATE walklab_trial3d walklab_io PkgConfig::ODE GTest::gtest_main)
+target_compile_definitions(engine3d_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
+gtest_discover_tests(engine3d_tests DISCOVERY_TIMEOUT 60)
+
+if(WALKLAB_WITH_MPI)
+  add_test(NAME Mpi.TwoRanksEqualThreadsAndDeadRankResumes
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/mpi_test.sh $<TARGET_FILE:walklab> ${WALKLAB_ASSET_DIR})
+  set_tests_properties(Mpi.TwoRanksEqualThreadsAndDeadRankResumes PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
+
+# The command layer's own units (no OpenCV, no MPI needed).
+add_executable(app_tests app/batch_codec_test.cpp)
+target_link_libraries(app_tests PRIVATE walklab_commands GTest::gtest_main)
+gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
+
+# libFuzzer (clang only): tests/fuzz/run.sh builds the fuzz preset and runs it for a bounded time.
+if(WALKLAB_FUZZ)
+  add_executable(controller_fuzzer fuzz/controller_fuzzer.cpp)
+  target_link_libraries(controller_fuzzer PRIVATE walklab_io)
+  target_compile_options(controller_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(controller_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()

@@ -5,9 +5,11 @@
 #include <iostream>
 
 #include "app/commands/common.hpp"
+#include "app/commands/model3d.hpp"
 #include "biped2d/joints.hpp"
 #include "biped2d/walker.hpp"
 #include "io/controller_json.hpp"
+#include "render/draw2d.hpp"
 #include "terrain/terrain2d.hpp"
 
 namespace walklab::app {
@@ -59,6 +61,25 @@ double step_rate(const biped2d::Params& p, const terrain::Terrain2D& terrain, bo
   return steps / elapsed;
 }
 
+// Milliseconds to draw one 1280x720 frame of the 2D scene (issue 6: under 4 ms on one core).
+double draw_ms_2d(const biped2d::Params& p, const terrain::Terrain2D& terrain,
+                  const control::Controller& controller, double min_seconds) {
+  trial::Trial2D t(p, terrain, controller, trial::TrialConfig{});
+  for (int i = 0; i < 2000 && !t.finished(); ++i) t.step();
+  const render::Scene2D scene = render::snapshot(t);
+  cv::Mat image(720, 1280, CV_8UC3);
+  const render::Camera2D camera = render::follow_camera(scene, image.size());
+  const render::DrawOptions options;
+  long long frames = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  double elapsed = 0.0;
+  while ((elapsed = seconds_since(t0)) < min_seconds) {
+    render::draw(scene, camera, options, image);
+    ++frames;
+  }
+  return 1000.0 * elapsed / frames;
+}
+
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
@@ -82,22 +103,33 @@ int run_bench(const BenchOptions& o) {
   }
   const double trial_step_rate = trial_steps / elapsed;
   const double overhead = standing / trial_step_rate - 1.0;
+  const double draw_ms = draw_ms_2d(p, terrain, controller, std::min(o.seconds, 1.0));
+  // The 3D walker (model3d.cpp): full trials of the bundled 3D controller, one core.
+  const nlohmann::json bench3d = bench_3d(o.seconds);
 
   if (o.json) {
-    print_json({{"steps_per_second_2d", standing},
+    nlohmann::json j = {{"steps_per_second_2d", standing},
                 {"steps_per_second_2d_stepping", stepping},
                 {"trial_steps_per_second_2d", trial_step_rate},
                 {"controller_overhead_percent", 100.0 * overhead},
                 {"trials_per_second", trials / elapsed},
                 {"trial_controller", controller.name},
-                {"mean_trial_simulated_seconds", trial_steps * p.time_step / trials}});
+                {"mean_trial_simulated_seconds", trial_steps * p.time_step / trials},
+                {"draw_ms_2d_1280x720", draw_ms}};
+    j.update(bench3d);
+    print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(0) << "2D walker, one core, h = " << p.time_step << " s:\n"
               << "  standing, 4 contacts    " << standing << " steps/s\n"
               << "  stepping                " << stepping << " steps/s\n"
               << "  full trial (" << controller.name << ")  " << trial_step_rate << " steps/s ("
               << std::setprecision(1) << 100.0 * overhead << " % over the bare step)\n"
-              << "  trials                  " << std::setprecision(2) << trials / elapsed << " per second\n";
+              << "  trials                  " << std::setprecision(2) << trials / elapsed << " per second\n"
+              << "  draw a 1280x720 frame   " << std::setprecision(2) << draw_ms << " ms\n"
+              << "3D walker, one core, h = 0.001 s:\n"
+              << "  full trial (" << bench3d["trial_controller_3d"].get<std::string>() << ")  " << std::setprecision(0)
+              << bench3d["steps_per_second_3d"].get<double>() << " steps/s, " << std::setprecision(1)
+              << bench3d["mean_contacts_3d"].get<double>() << " contacts a step\n";
   }
   return 0;
 }

@@ -47,6 +47,12 @@ nlohmann::json to_json(const trial::TrialResult& r) {
           {"max_knee_hyperextension_rad", r.max_knee_hyperextension}};
 }
 
+namespace {
+trial::BatchRunner* g_cluster_runner = nullptr;
+}
+trial::BatchRunner* cluster_runner() { return g_cluster_runner; }
+void set_cluster_runner(trial::BatchRunner* runner) { g_cluster_runner = runner; }
+
 void print_json(const nlohmann::json& j) { std::cout << j.dump() << std::endl; }
 
 namespace {

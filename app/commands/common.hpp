@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "biped2d/params.hpp"
 #include "control/controller.hpp"
+#include "trial/batch.hpp"
 #include "trial/trial2d.hpp"
 
 namespace walklab::app {
@@ -16,6 +17,11 @@ biped2d::Params load_model_params(const std::string& path_or_empty);
 trial::TrialConfig trial_config(const CommonTrialOptions& options, const control::Controller& controller);
 /// The result of one trial as the JSON keys of DESIGN.md.
 nlohmann::json to_json(const trial::TrialResult& r);
+/// The runner that spreads trials over MPI ranks when walklab runs with --mpi, else null
+/// (commands then use their own threads).
+trial::BatchRunner* cluster_runner();
+void set_cluster_runner(trial::BatchRunner* runner);
+
 /// Prints a JSON object as one line on stdout.
 void print_json(const nlohmann::json& j);
 

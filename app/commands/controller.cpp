@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands/common.hpp"
+#include "app/commands/model3d.hpp"
 #include "control/biped2d_inputs.hpp"
 #include "control/renormalise.hpp"
 #include "core/error.hpp"
@@ -15,6 +16,9 @@ namespace walklab::app {
 namespace inputs = control::biped2d_inputs;
 
 int run_controller_from_pd(const FromPdOptions& o, const std::string& command_line) {
+  if (o.model == "3d") return run_controller_from_pd_3d(o, command_line);  // model3d.cpp
+  if (o.model != "2d") throw InputError("--model: expected 2d or 3d, got \"" + o.model + "\"");
+  if (!o.links.empty()) throw InputError("--link: only for --model 3d");
   auto check = [](const std::vector<double>& v, const char* flag) {
     if (v.size() != inputs::kNetworkCount)
       throw InputError(std::string(flag) + ": expected 6 values (networks upper_body, inter_leg, stance_knee, "
@@ -87,8 +91,9 @@ int run_controller_show(const ShowOptions& o) {
 }
 
 int run_calibrate(const CalibrateOptions& o, const std::string& command_line) {
-  const biped2d::Params params = load_model_params(o.model_params);
   const control::Controller c = io::load_controller(o.controller);
+  if (c.model == "3d") throw InputError(o.controller + ": calibrate is for 2D controllers so far");
+  const biped2d::Params params = load_model_params(o.model_params);
   const trial::TrialConfig config = trial_config(o, c);
   terrain::RoughTerrainSpec spec;
   spec.roughness = o.roughness;

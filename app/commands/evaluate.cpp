@@ -3,33 +3,38 @@
 #include <iostream>
 
 #include "app/commands/common.hpp"
+#include "app/commands/model3d.hpp"
 #include "io/controller_json.hpp"
 #include "trial/evaluate.hpp"
 
 namespace walklab::app {
 
 int run_evaluate(const EvaluateOptions& o) {
-  const biped2d::Params params = load_model_params(o.model_params);
   const control::Controller controller = io::load_controller(o.controller);
+  // A 3D controller walks the 3D walker through its own batch runner (model3d.hpp); the rest is
+  // the same.
+  const bool model3d = controller.model == "3d";
+  const biped2d::Params params = load_model_params(model3d ? "" : o.model_params);
+  const std::unique_ptr<trial::BatchRunner> runner3d = model3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
   trial::EvaluationSpec spec;
   spec.trials = o.trials;
   spec.seed = o.seed;
-  spec.roughness = o.roughness;
+  spec.roughness = model3d && !o.roughness_given ? kDefaultRoughness3d : o.roughness;
   spec.threads = o.threads;
-  spec.config = trial_config(o, controller);
+  spec.config = model3d ? trial_config_3d(o) : trial_config(o, controller);
   ProgressBar bar("evaluate", o.trials, o.progress);
   std::mutex bar_mutex;
   const auto results = trial::evaluate(params, controller, spec, [&](int done, int) {
     std::lock_guard lock(bar_mutex);
     bar.update(done);
-  });
+  }, nullptr, runner3d ? runner3d.get() : cluster_runner());
   bar.finish();
   const trial::EvaluationSummary s = trial::summarise(results);
   if (o.json) {
     print_json({{"controller", o.controller},
                 {"trials", s.trials},
                 {"seed", o.seed},
-                {"roughness", o.roughness},
+                {"roughness", spec.roughness},
                 {"torque_budget", spec.config.torque_budget},
                 {"falls", s.falls},
                 {"fall_percent", s.fall_percent},

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/commands/common.hpp"
+#include "app/commands/model3d.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "evolution/run_folder.hpp"
@@ -39,15 +40,18 @@ class ProgressObserver : public evolution::RunObserver {
 };
 
 // Runs generations until the target, checkpointing each; Ctrl-C stops between evaluations.
+// `runner` (the 3D walker's, model3d.hpp) replaces the 2D trials when given.
 int drive(evolution::RunState& state, const evolution::RunFolder& folder, const biped2d::Params& params,
-          int threads, bool quiet) {
+          int threads, bool quiet, trial::BatchRunner* runner = nullptr) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   ProgressObserver observer(state.config.generations, quiet);
   while (state.generation < state.config.generations) {
     bool completed = false;
     const evolution::GenerationStats stats =
-        evolution::run_generation(state, params, threads, &observer, &g_cancel, &completed);
+        runner ? evolution::run_generation(state, params, *runner, &observer, &g_cancel, &completed)
+        : cluster_runner() ? evolution::run_generation(state, params, *cluster_runner(), &observer, &g_cancel, &completed)
+                         : evolution::run_generation(state, params, threads, &observer, &g_cancel, &completed);
     if (!completed) {
       std::fprintf(stderr, "stopped; the checkpoint holds generation %d: resume with --resume %s\n",
                    state.generation, folder.dir().c_str());
@@ -62,17 +66,27 @@ int drive(evolution::RunState& state, const evolution::RunFolder& folder, const 
 }  // namespace
 
 int run_evolve(const EvolveOptions& o, const std::string& command_line) {
-  const biped2d::Params params = load_model_params(o.model_params);
   if (!o.resume.empty()) {
     const auto folder = evolution::RunFolder::open(o.resume);
     evolution::RunState state = folder.load();
+    // The run's model says what --model-params is; a 3D run has its own trial runner.
+    const bool resume3d = state.config.model == "3d";
+    const biped2d::Params params = load_model_params(resume3d ? "" : o.model_params);
+    const auto runner3d = resume3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
     // A resumed run may be given a new target; everything else comes from the checkpoint.
     if (o.generations && !state.config.pruning.enabled) state.config.generations = *o.generations;
     if (!o.quiet) std::fprintf(stderr, "resuming %s at generation %d of %d\n", o.resume.c_str(), state.generation, state.config.generations);
-    return drive(state, folder, params, o.threads, o.quiet);
+    return drive(state, folder, params, o.threads, o.quiet, runner3d.get());
   }
+  const bool model3d = o.model == "3d";
+  const biped2d::Params params = load_model_params(model3d ? "" : o.model_params);
   if (o.out.empty()) throw InputError("--out: required (the run folder), or --resume DIR");
-  if (o.model != "2d") throw InputError("--model: only 2d is available so far");
+  if (o.model != "2d" && !model3d) throw InputError("--model: expected 2d or 3d, got \"" + o.model + "\"");
+  // 3D (paper §2.7.3, §3.5.1): SIL networks only, bootstrapped from a hand-made 3D controller.
+  if (model3d && o.topology != "SIL") throw InputError("--topology: the 3D walker evolves SIL networks (paper §2.7.3)");
+  if (model3d && o.from.empty())
+    throw InputError("--from: a 3D run starts from a 3D controller (paper §3.5.1: an LPD set chosen by hand)");
+  const auto runner3d = model3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
 
   evolution::RunConfig config;
   config.model = o.model;
@@ -84,8 +98,13 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   config.population = o.population;
   config.generations = o.generations.value_or(500);
   config.seed = o.seed;
-  config.elitism = !o.no_elitism;
-  config.roughness = o.roughness;
+  config.elitism = !o.no_elitism && !model3d;  // paper §2.7.3: no elitism in 3D
+  config.roughness = model3d && !o.roughness_given ? kDefaultRoughness3d : o.roughness;
+  if (o.roughness_end) {
+    if (o.roughness_generations <= 0) throw InputError("--roughness-generations: required with --roughness-end");
+    config.roughness_end = *o.roughness_end;
+    config.roughness_generations = o.roughness_generations;
+  }
   config.mutation.sigma = o.sigma.value_or(evolution::paper_sigma(config.topology));
   config.trial.torque_budget = o.budget.value_or(trial::paper_torque_budget(config.topology));
   config.command = command_line;
@@ -99,16 +118,20 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   } else if (!o.from.empty()) {
     bootstrap = io::load_controller(o.from);
   }
+  if (bootstrap && bootstrap->model != config.model)
+    throw InputError(o.from + ": a " + bootstrap->model + " controller cannot start a " + config.model + " run");
   const auto folder = evolution::RunFolder::create(o.out);
   evolution::RunState state = evolution::start_run(config, bootstrap ? &*bootstrap : nullptr,
                                                    o.bootstrap_sigma.value_or(config.mutation.sigma));
   folder.checkpoint(state);
-  return drive(state, folder, params, o.threads, o.quiet);
+  return drive(state, folder, params, o.threads, o.quiet, runner3d.get());
 }
 
 int run_prune(const PruneOptions& o, const std::string& command_line) {
   const biped2d::Params params = load_model_params("");
   evolution::RunState state = evolution::RunFolder::open(o.from).load();
+  if (state.config.model == "3d")
+    throw InputError(o.from + ": pruning continues a 2D FIL run; the 3D walker's SIL mask is fixed (paper §2.7.3)");
   if (state.elite_history.size() < 50)
     throw InputError(o.from + ": pruning needs at least 50 generations of the run it continues");
   if (state.config.topology != control::Topology::kFIL && state.config.topology != control::Topology::kSIL)
@@ -139,12 +162,16 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
   const auto folder = evolution::RunFolder::open(o.run);
   const evolution::RunState state = folder.load();
   if (state.elites.empty()) throw InputError(o.run + ": the run has no elites yet");
+  // A 3D run's elites walk the 3D walker; its tournament terrain is --roughness, else the last
+  // generation's (paper §3.5.2 used r = 0.01 after a schedule to 0.02).
+  const auto runner3d = state.config.model == "3d" ? make_batch_runner_3d("", o.threads) : nullptr;
+  trial::BatchRunner* const runner = runner3d ? runner3d.get() : cluster_runner();
 
   // Each elite of the last 50 generations walks `candidate_trials` new terrains (§2.7.3).
   const std::uint64_t tournament_seed = derive_seed(state.config.seed, 0x70757274ULL);
   trial::EvaluationSpec spec;
   spec.trials = o.candidate_trials;
-  spec.roughness = state.config.roughness;
+  spec.roughness = o.roughness.value_or(evolution::roughness_at(state.config, std::max(0, state.generation - 1)));
   spec.threads = o.threads;
   spec.config = state.config.trial;
   int winner = 0;
@@ -153,7 +180,7 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
   ProgressBar bar("tournament", static_cast<int>(state.elites.size()), !o.quiet);
   for (std::size_t e = 0; e < state.elites.size(); ++e) {
     spec.seed = derive_seed(tournament_seed, e + 1);
-    const auto results = trial::evaluate(params, state.elites[e].controller, spec);
+    const auto results = trial::evaluate(params, state.elites[e].controller, spec, {}, nullptr, runner);
     double mean = 0.0;
     for (const auto& r : results) mean += r.fitness;
     mean /= results.size();
@@ -175,7 +202,7 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
   const auto results = trial::evaluate(params, champion, spec, [&](int done, int) {
     std::lock_guard lock(bar_mutex);
     final_bar.update(done);
-  });
+  }, nullptr, runner);
   final_bar.finish();
   const trial::EvaluationSummary s = trial::summarise(results);
   champion.provenance.note = "tournament winner of " + o.run + " (" + command_line + "): elite of generation " +

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/commands/common.hpp"
+#include "app/commands/model3d.hpp"
 #include "core/error.hpp"
 #include "io/biped2d_json.hpp"
 #include "io/controller_json.hpp"
@@ -33,8 +34,9 @@ void write_row(std::ostream& out, const trial::Trial2D& t) {
 }  // namespace
 
 int run_simulate(const SimulateOptions& o) {
-  const biped2d::Params params = load_model_params(o.model_params);
   const control::Controller controller = io::load_controller(o.controller);
+  if (controller.model == "3d") return run_simulate_3d(o, controller);  // model3d.cpp
+  const biped2d::Params params = load_model_params(o.model_params);
   terrain::RoughTerrainSpec spec;
   spec.roughness = o.roughness;
   const terrain::Terrain2D terrain = terrain::make_rough_terrain(o.seed, spec);

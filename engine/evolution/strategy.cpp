@@ -45,8 +45,25 @@ double median_of(std::vector<double> v) {
 
 }  // namespace
 
+trial::TrialBatch generation_batch(const RunState& s) {
+  trial::TrialBatch batch;
+  batch.controllers = s.population;
+  batch.config = s.config.trial;
+  batch.roughness = roughness_at(s.config, s.generation);
+  const auto generation = static_cast<std::uint64_t>(s.generation);
+  for (std::size_t i = 0; i < s.population.size(); ++i)
+    batch.tasks.push_back({static_cast<int>(i), derive_seed(s.config.seed, generation, i, kTerrainStream)});
+  return batch;
+}
+
 GenerationStats run_generation(RunState& s, const biped2d::Params& params, int threads, RunObserver* observer,
                                const std::atomic<bool>* cancel, bool* completed) {
+  trial::ThreadBatchRunner runner(threads);
+  return run_generation(s, params, runner, observer, cancel, completed);
+}
+
+GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial::BatchRunner& runner,
+                               RunObserver* observer, const std::atomic<bool>* cancel, bool* completed) {
   const auto wall_start = std::chrono::steady_clock::now();
   const RunConfig& cfg = s.config;
   const int size = static_cast<int>(s.population.size());
@@ -54,14 +71,8 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, int t
   if (completed) *completed = false;
 
   // 3. Fitness evaluation: a new terrain for every individual of every generation.
-  std::vector<trial::TrialResult> results(static_cast<std::size_t>(size));
-  std::atomic<int> done{0};
-  parallel_for(size, threads, [&](int i) {
-    const std::uint64_t terrain_seed = derive_seed(cfg.seed, generation, static_cast<std::uint64_t>(i), kTerrainStream);
-    results[static_cast<std::size_t>(i)] =
-        trial::run_trial(params, s.population[static_cast<std::size_t>(i)], cfg.trial, terrain_seed, cfg.roughness);
-    const int n = done.fetch_add(1) + 1;
-    if (observer) observer->on_evaluated(n, size);
+  const std::vector<trial::TrialResult> results = runner.run(params, generation_batch(s), [observer](int done, int total) {
+    if (observer) observer->on_evaluated(done, total);
   }, cancel);
   if (cancel && cancel->load()) return {};
 

@@ -5,6 +5,7 @@
 // Every random draw derives from (run seed, generation, individual, purpose), so a run gives the
 // same log and the same controllers on any number of threads, and a run resumed from its
 // checkpoint continues exactly as if it had never stopped.
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <deque>
@@ -15,6 +16,7 @@
 #include "biped2d/params.hpp"
 #include "control/controller.hpp"
 #include "evolution/operators.hpp"
+#include "trial/batch.hpp"
 #include "trial/trial2d.hpp"
 
 namespace walklab::evolution {
@@ -43,11 +45,23 @@ struct RunConfig {
   double p_mutation = 0.25;      ///< mutation only; the rest (50 %) crossover then mutation
   MutationSpec mutation;
   double roughness = 1.0;
+  /// A roughness schedule (paper §3.5.2, 3D: r from 0.002 to 0.02 over 800 generations): when
+  /// roughness_generations > 0 the roughness rises linearly from `roughness` at generation 0 to
+  /// `roughness_end` at generation roughness_generations, and stays there.
+  double roughness_end = 1.0;
+  int roughness_generations = 0;
   trial::TrialConfig trial;
   PruningSpec pruning;
   int elites_kept = 50;          ///< elites remembered for the tournament (§2.7.3)
   std::string command;           ///< the command line, for provenance
 };
+
+/// The terrain roughness of a generation: config.roughness, or the schedule's value.
+inline double roughness_at(const RunConfig& config, int generation) {
+  if (config.roughness_generations <= 0) return config.roughness;
+  const double f = std::min(1.0, static_cast<double>(generation) / config.roughness_generations);
+  return config.roughness + f * (config.roughness_end - config.roughness);
+}
 
 /// Default mutation size of a topology: σ0 = 0.05 for LPD, 0.005 for the others (§2.7.3).
 inline double paper_sigma(control::Topology t) { return t == control::Topology::kLPD ? 0.05 : 0.005; }
@@ -95,9 +109,17 @@ struct RunObserver {
 RunState start_run(const RunConfig& config, const control::Controller* bootstrap = nullptr,
                    double bootstrap_sigma = 0.005);
 
-/// Evaluates the current population, records statistics and elites, and breeds the next one.
-/// Returns the generation's statistics. `threads` 0 = all cores. Throws nothing on cancel: it
-/// returns false in `completed` and leaves the state unchanged.
+/// The fitness trials of the current population: individual i walks terrain
+/// derive_seed(run seed, generation, i, kTerrainStream) (paper §2.7.3: a new terrain every time).
+trial::TrialBatch generation_batch(const RunState& state);
+
+/// Evaluates the current population on `runner`, records statistics and elites, and breeds the
+/// next one. Returns the generation's statistics. On cancel it returns false in `completed` and
+/// leaves the state unchanged.
+GenerationStats run_generation(RunState& state, const biped2d::Params& params, trial::BatchRunner& runner,
+                               RunObserver* observer = nullptr, const std::atomic<bool>* cancel = nullptr,
+                               bool* completed = nullptr);
+/// The same on this process's threads (0 = all cores).
 GenerationStats run_generation(RunState& state, const biped2d::Params& params, int threads,
                                RunObserver* observer = nullptr, const std::atomic<bool>* cancel = nullptr,
                                bool* completed = nullptr);

@@ -1,6 +1,7 @@
 #include "io/controller_json.hpp"
 
 #include "control/biped2d_inputs.hpp"
+#include "control/biped3d_inputs.hpp"
 
 namespace walklab::io {
 
@@ -73,7 +74,7 @@ Controller controller_from_json(const Field& root) {
     root["format"].fail("expected \"walklab-controller\"");
   if (root.has("version")) root["version"].integer(1, 1);
   const std::string model = root["model"].string();
-  if (model != "2d") root["model"].fail("unknown model \"" + model + "\" (expected 2d)");
+  if (model != "2d" && model != "3d") root["model"].fail("unknown model \"" + model + "\" (expected 2d or 3d)");
 
   control::Topology topology;
   control::OutputMode output;
@@ -87,7 +88,9 @@ Controller controller_from_json(const Field& root) {
   } catch (const std::invalid_argument& e) {
     root["output"].fail(e.what());
   }
-  Controller c = control::biped2d_inputs::make_controller(topology, output);
+  // The model's inputs and networks give the names the file's keys must use.
+  Controller c = model == "3d" ? control::biped3d_inputs::make_controller(topology, output)
+                               : control::biped2d_inputs::make_controller(topology, output);
   if (root.has("name")) c.name = root["name"].string();
   c.t_init = root["t_init"].number(0.0, 2.0);
 
@@ -149,7 +152,8 @@ Controller controller_from_json(const Field& root) {
   if (topology == control::Topology::kLPD || topology == control::Topology::kRSIL ||
       topology == control::Topology::kFIL) {
     for (int n = 0; n < c.network_count; ++n)
-      if (c.networks[n].mask != control::topology_mask_2d(topology, n))
+      if (c.networks[n].mask != (model == "3d" ? control::biped3d_inputs::topology_mask(topology, n)
+                                               : control::topology_mask_2d(topology, n)))
         networks[static_cast<std::size_t>(n)]["walk"].fail("connections do not match topology " +
                                                            control::to_string(topology) + " (use SIL for any mask)");
   }

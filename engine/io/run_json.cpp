@@ -7,8 +7,23 @@ namespace walklab::io {
 using evolution::RunConfig;
 using evolution::RunState;
 
+Json to_json(const trial::TrialConfig& t) {
+  return {{"torque_budget", t.torque_budget}, {"max_time", t.max_time}, {"min_hip_height", t.min_hip_height},
+          {"max_body_lean", t.max_body_lean}, {"stance_lean", t.stance_lean}};
+}
+
+trial::TrialConfig trial_config_from_json(const Field& t) {
+  trial::TrialConfig c;
+  c.torque_budget = t["torque_budget"].positive();
+  c.max_time = t["max_time"].positive();
+  c.min_hip_height = t["min_hip_height"].number(0.0, 1.0);
+  c.max_body_lean = t["max_body_lean"].positive();
+  c.stance_lean = t["stance_lean"].number(-1.0, 1.0);
+  return c;
+}
+
 Json to_json(const RunConfig& c) {
-  return {{"model", c.model},
+  Json j = {{"model", c.model},
           {"topology", control::to_string(c.topology)},
           {"population", c.population},
           {"generations", c.generations},
@@ -20,15 +35,19 @@ Json to_json(const RunConfig& c) {
           {"mutation", {{"sigma", c.mutation.sigma}, {"learning_rate_tau", c.mutation.learning_rate_tau},
                         {"t_init_sigma", c.mutation.t_init_sigma}}},
           {"roughness", c.roughness},
-          {"trial", {{"torque_budget", c.trial.torque_budget}, {"max_time", c.trial.max_time},
-                     {"min_hip_height", c.trial.min_hip_height}, {"max_body_lean", c.trial.max_body_lean},
-                     {"stance_lean", c.trial.stance_lean}}},
+          {"trial", to_json(c.trial)},
           {"pruning", {{"enabled", c.pruning.enabled}, {"interval", c.pruning.interval},
                        {"stop_fraction", c.pruning.stop_fraction}, {"recent_elites", c.pruning.recent_elites},
                        {"after_generations", c.pruning.after_generations},
                        {"reference_median", c.pruning.reference_median}}},
           {"elites_kept", c.elites_kept},
           {"command", c.command}};
+  // The roughness schedule (§3.5.2) only when there is one, so 2D checkpoints stay as they were.
+  if (c.roughness_generations > 0) {
+    j["roughness_end"] = c.roughness_end;
+    j["roughness_generations"] = c.roughness_generations;
+  }
+  return j;
 }
 
 RunConfig run_config_from_json(const Field& f) {
@@ -50,12 +69,12 @@ RunConfig run_config_from_json(const Field& f) {
   const Field m = f["mutation"];
   c.mutation = {m["sigma"].number(0.0, 100.0), m["learning_rate_tau"].number(0.0, 10.0), m["t_init_sigma"].number(0.0, 10.0)};
   c.roughness = f["roughness"].number(0.0, 10.0);
-  const Field t = f["trial"];
-  c.trial.torque_budget = t["torque_budget"].positive();
-  c.trial.max_time = t["max_time"].positive();
-  c.trial.min_hip_height = t["min_hip_height"].number(0.0, 1.0);
-  c.trial.max_body_lean = t["max_body_lean"].positive();
-  c.trial.stance_lean = t["stance_lean"].number(-1.0, 1.0);
+  // The schedule (§3.5.2) is optional: checkpoints from before it have none.
+  if (f.has("roughness_generations")) {
+    c.roughness_generations = static_cast<int>(f["roughness_generations"].integer(0, 100000000));
+    c.roughness_end = f["roughness_end"].number(0.0, 10.0);
+  }
+  c.trial = trial_config_from_json(f["trial"]);
   const Field p = f["pruning"];
   c.pruning.enabled = p["enabled"].boolean();
   c.pruning.interval = static_cast<int>(p["interval"].integer(1, 1000000));

@@ -5,6 +5,9 @@
 
 namespace walklab::io {
 
+Json to_json(const trial::TrialConfig& config);
+trial::TrialConfig trial_config_from_json(const Field& f);
+
 Json to_json(const evolution::RunConfig& config);
 evolution::RunConfig run_config_from_json(const Field& root);
 

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "core/parallel.hpp"
 #include "core/random.hpp"
 
 namespace walklab::trial {
@@ -50,18 +49,21 @@ EvaluationSummary summarise(const std::vector<TrialResult>& results) {
   return s;
 }
 
+TrialBatch evaluation_batch(const control::Controller& controller, const EvaluationSpec& spec) {
+  TrialBatch batch;
+  batch.controllers = {controller};
+  batch.config = spec.config;
+  batch.roughness = spec.roughness;
+  batch.tasks.reserve(static_cast<std::size_t>(spec.trials));
+  for (int i = 0; i < spec.trials; ++i) batch.tasks.push_back({0, derive_seed(spec.seed, static_cast<std::uint64_t>(i))});
+  return batch;
+}
+
 std::vector<TrialResult> evaluate(const biped2d::Params& params, const control::Controller& controller,
                                   const EvaluationSpec& spec, const std::function<void(int, int)>& progress,
-                                  const std::atomic<bool>* cancel) {
-  std::vector<TrialResult> results(static_cast<std::size_t>(spec.trials));
-  std::atomic<int> done{0};
-  parallel_for(spec.trials, spec.threads, [&](int i) {
-    results[static_cast<std::size_t>(i)] =
-        run_trial(params, controller, spec.config, derive_seed(spec.seed, static_cast<std::uint64_t>(i)), spec.roughness);
-    const int finished = done.fetch_add(1) + 1;
-    if (progress) progress(finished, spec.trials);
-  }, cancel);
-  return results;
+                                  const std::atomic<bool>* cancel, BatchRunner* runner) {
+  ThreadBatchRunner threads(spec.threads);
+  return (runner ? *runner : threads).run(params, evaluation_batch(controller, spec), progress, cancel);
 }
 
 }  // namespace walklab::trial

@@ -5,6 +5,7 @@
 #include <functional>
 #include <vector>
 
+#include "trial/batch.hpp"
 #include "trial/trial2d.hpp"
 
 namespace walklab::trial {
@@ -36,10 +37,14 @@ struct EvaluationSummary {
 
 EvaluationSummary summarise(const std::vector<TrialResult>& results);
 
+/// The batch of spec.trials trials of one controller: trial i walks terrain derive_seed(seed, i).
+TrialBatch evaluation_batch(const control::Controller& controller, const EvaluationSpec& spec);
+
 /// Runs spec.trials trials in parallel; `progress(done, total)` is called from worker threads.
+/// With a runner, the trials run wherever it puts them (spec.threads is then the runner's).
 std::vector<TrialResult> evaluate(const biped2d::Params& params, const control::Controller& controller,
                                   const EvaluationSpec& spec,
                                   const std::function<void(int, int)>& progress = {},
-                                  const std::atomic<bool>* cancel = nullptr);
+                                  const std::atomic<bool>* cancel = nullptr, BatchRunner* runner = nullptr);
 
 }  // namespace walklab::trial

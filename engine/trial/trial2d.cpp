@@ -17,6 +17,8 @@ std::string to_string(FallReason r) {
     case FallReason::kHipTooLow: return "hip_too_low";
     case FallReason::kBodyTouchesGround: return "body_touches_ground";
     case FallReason::kBodyLean: return "body_lean";
+    case FallReason::kBodyTilt: return "body_tilt";
+    case FallReason::kOffTerrain: return "off_terrain";
   }
   return "?";
 }

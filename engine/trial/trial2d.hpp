@@ -13,7 +13,9 @@
 namespace walklab::trial {
 
 /// Why a trial fell (SPEC §5). Divergence is tested first, every step.
-enum class FallReason { kNone, kDiverged, kFlight, kHipTooLow, kBodyTouchesGround, kBodyLean };
+/// kBodyTilt and kOffTerrain are the 3D walker's (trial3d.hpp): torso roll or pitch beyond 1 rad,
+/// and the hip leaving the terrain grid.
+enum class FallReason { kNone, kDiverged, kFlight, kHipTooLow, kBodyTouchesGround, kBodyLean, kBodyTilt, kOffTerrain };
 std::string to_string(FallReason r);
 
 enum class TrialEnd { kRunning, kFell, kBudgetSpent, kTimeLimit };

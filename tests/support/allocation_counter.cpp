@@ -10,7 +10,7 @@ thread_local std::size_t g_allocations = 0;
 namespace walklab::testing {
 std::size_t allocation_count() { return g_allocations; }
 bool counting_enabled() {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#ifdef WALKLAB_SANITIZED
   return false;
 #else
   return true;
@@ -21,7 +21,7 @@ void reset_allocation_count() { g_allocations = 0; }
 
 // Replacing the global allocation functions is how the standard lets a program observe them.
 // Sanitizers replace them too, so under a sanitizer the counter is off (counting_enabled()).
-#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#ifndef WALKLAB_SANITIZED
 void* operator new(std::size_t size) {
   ++g_allocations;
   if (void* p = std::malloc(size ? size : 1)) return p;

@@ -1,0 +1,216 @@
+// The 3D walker in the headless commands: simulate, controller from-pd, bench, and the batch runner
+// that evaluate, evolve and tournament use for 3D controllers and runs.
+#include "app/commands/model3d.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+
+#include "app/commands/common.hpp"
+#include "control/biped3d_inputs.hpp"
+#include "core/error.hpp"
+#include "io/biped3d_json.hpp"
+#include "io/controller_json.hpp"
+#include "trial/trial3d.hpp"
+
+namespace walklab::app {
+
+namespace inputs = control::biped3d_inputs;
+
+biped3d::Params load_model3d_params(const std::string& path) {
+  return io::load_biped3d_params(path.empty() ? asset_path("models/biped3d.json") : path);
+}
+
+namespace {
+
+// The runner and the model it runs, in one object the commands can hold.
+class OwningBatchRunner3D : public trial::BatchRunner {
+ public:
+  OwningBatchRunner3D(biped3d::Params params, int threads)
+      : params_(std::move(params)), runner_(params_, threads) {}
+  std::vector<trial::TrialResult> run(const biped2d::Params& unused, const trial::TrialBatch& batch,
+                                      const trial::BatchProgress& progress,
+                                      const std::atomic<bool>* cancel) override {
+    return runner_.run(unused, batch, progress, cancel);
+  }
+
+ private:
+  biped3d::Params params_;
+  trial::Trial3DBatchRunner runner_;
+};
+
+// Trajectory columns: time, the 15 coordinates and their rates by name, the heel and toe switches
+// of each foot, and the stance leg (0 right, 1 left).
+void write_header(std::ostream& out) {
+  out << "time";
+  for (auto name : biped3d::kCoordinateNames) out << ',' << name;
+  for (auto name : biped3d::kCoordinateNames) out << ',' << name << "_rate";
+  out << ",right_heel_contact,right_toe_contact,left_heel_contact,left_toe_contact,stance_leg\n";
+}
+
+void write_row(std::ostream& out, const trial::Trial3D& t) {
+  const biped3d::Sensors& s = t.sensors();
+  out << s.time;
+  for (double v : s.q) out << ',' << v;
+  for (double v : s.qd) out << ',' << v;
+  for (int leg = 0; leg < 2; ++leg) out << ',' << s.heel_contact[leg] << ',' << s.toe_contact[leg];
+  out << ',' << t.stance() << '\n';
+}
+
+}  // namespace
+
+std::unique_ptr<trial::BatchRunner> make_batch_runner_3d(const std::string& model_params,
+                                                         int threads) {
+  if (cluster_runner())
+    throw InputError("--mpi: the 3D walker runs on this process's threads only (no MPI yet)");
+  return std::make_unique<OwningBatchRunner3D>(load_model3d_params(model_params), threads);
+}
+
+trial::TrialConfig trial_config_3d(const CommonTrialOptions& o) {
+  trial::TrialConfig config = trial::default_trial_config_3d();
+  if (o.budget) config.torque_budget = *o.budget;
+  if (o.duration) config.max_time = *o.duration;
+  return config;
+}
+
+int run_simulate_3d(const SimulateOptions& o, const control::Controller& controller) {
+  const biped3d::Params params = load_model3d_params(o.model_params);
+  const double roughness = o.roughness_given ? o.roughness : kDefaultRoughness3d;
+  const terrain::Terrain3D terrain = trial::make_trial_terrain_3d(o.seed, roughness);
+  const trial::TrialConfig config = trial_config_3d(o);
+  std::optional<trial::Trial3D> trial;
+  if (o.initial_state.empty()) {
+    trial.emplace(params, terrain, controller, config);
+  } else {
+    const io::Json json = io::read_json_file(o.initial_state);
+    trial.emplace(params, terrain, controller, config,
+                  io::biped3d_state_from_json(io::Field(json, o.initial_state)));
+  }
+
+  std::ofstream csv;
+  if (!o.trajectory.empty()) {
+    csv.open(o.trajectory);
+    if (!csv) throw InputError(o.trajectory + ": cannot write the trajectory");
+    csv << std::setprecision(10);
+    write_header(csv);
+  }
+  const long long every =
+      std::max(1LL, static_cast<long long>(1.0 / (o.trajectory_rate * params.time_step) + 0.5));
+  long long n = 0;
+  while (!trial->finished()) {
+    if (csv.is_open() && n % every == 0) write_row(csv, *trial);
+    trial->step();
+    ++n;
+  }
+  if (csv.is_open()) write_row(csv, *trial);
+
+  const trial::TrialResult r = trial->result();
+  if (o.json) {
+    nlohmann::json j = to_json(r);
+    j["model"] = "3d";
+    j["controller"] = o.controller;
+    j["seed"] = o.seed;
+    j["roughness"] = roughness;
+    j["torque_budget"] = config.torque_budget;
+    print_json(j);
+  } else {
+    std::cout << std::fixed << std::setprecision(3) << "3D walker walked " << r.distance << " m in "
+              << r.time << " s, "
+              << (r.fell() ? "fell (" + trial::to_string(r.fall_reason) + ")"
+                           : trial::to_string(r.end))
+              << "\n"
+              << "torque cost " << r.torque_cost << " of " << config.torque_budget << " N m s, Cmt "
+              << r.cmt << ", " << r.heel_strikes << " steps of " << r.step_length << " m, speed "
+              << r.speed << " m/s\n";
+  }
+  return 0;
+}
+
+int run_controller_from_pd_3d(const FromPdOptions& o, const std::string& command_line) {
+  auto check = [](const std::vector<double>& v, const char* flag) {
+    if (v.size() != inputs::kNetworkCount)
+      throw InputError(
+          std::string(flag) +
+          ": expected 7 values for the 3D walker (networks upper_body, inter_leg, "
+          "stance_knee, swing_knee, stance_ankle, swing_ankle, hip_adduction), found " +
+          std::to_string(v.size()));
+  };
+  check(o.kp, "--kp");
+  check(o.kd, "--kd");
+  check(o.set_points, "--set-points");
+  if (!o.init_set_points.empty() || o.t_init != 0.0)
+    throw InputError(
+        "--init-set-points, --t-init: the 3D walker starts mid-swing, without gait initiation "
+        "(paper §2.6)");
+  for (std::size_t n = 0; n < o.kp.size(); ++n)
+    if (o.kp[n] < 0.0 || o.kd[n] < 0.0) throw InputError("--kp, --kd: gains must not be negative");
+  // The paper's 3D controllers are SIL networks with desired-angle output (§2.4, §2.7.3).
+  control::Controller c =
+      inputs::make_controller(control::Topology::kSIL, control::OutputMode::kAngle);
+  c.name = o.name.empty() ? "3d-from-pd" : o.name;
+  for (int n = 0; n < inputs::kNetworkCount; ++n)
+    inputs::set_pd(c, n, o.kp[n], o.kd[n], o.set_points[n]);
+  // --link NETWORK.INPUT=WEIGHT: a weight on a normalised input, in radians of desired angle.
+  for (const std::string& link : o.links) {
+    const auto dot = link.find('.'), eq = link.find('=');
+    if (dot == std::string::npos || eq == std::string::npos || eq < dot)
+      throw InputError(
+          "--link: expected NETWORK.INPUT=WEIGHT, e.g. hip_adduction.body_roll_angle=0.5, got \"" +
+          link + "\"");
+    const std::string network = link.substr(0, dot), input = link.substr(dot + 1, eq - dot - 1);
+    int n = -1, i = -1;
+    for (int k = 0; k < c.network_count; ++k)
+      if (c.network_names[k] == network) n = k;
+    for (int k = 0; k < c.input_count; ++k)
+      if (c.input_names[k] == input) i = k;
+    if (n < 0) throw InputError("--link: unknown network \"" + network + "\"");
+    if (i < 0) throw InputError("--link: unknown input \"" + input + "\"");
+    if (!c.networks[n].mask[i])
+      throw InputError("--link: " + network + " has no link from " + input +
+                       " in the 3D SIL network (SPEC §4)");
+    try {
+      c.networks[n].walk[i] = c.networks[n].init[i] = std::stod(link.substr(eq + 1));
+    } catch (const std::exception&) {
+      throw InputError("--link: \"" + link.substr(eq + 1) + "\" is not a number");
+    }
+  }
+  c.provenance.command = command_line;
+  c.provenance.note =
+      "PD gains, set points and links as given on the command line (walklab controller from-pd --model 3d)";
+  io::save_controller(o.out, c);
+  std::cerr << "wrote " << o.out << "\n";
+  return 0;
+}
+
+nlohmann::json bench_3d(double seconds) {
+  const biped3d::Params params = load_model3d_params("");
+  const std::string path = asset_path("controllers/3d-bootstrap.json");
+  control::Controller controller = std::filesystem::exists(path)
+                                       ? io::load_controller(path)
+                                       : inputs::make_controller(control::Topology::kSIL);
+  const terrain::Terrain3D terrain = trial::make_trial_terrain_3d(1, kDefaultRoughness3d);
+  // Only the stepping is timed: a new trial's set-up (ODE world, heightfield) is not in a step.
+  long long steps = 0, contacts = 0;
+  int trials = 0;
+  double stepping = 0.0;
+  while (stepping < std::max(seconds, 2.0)) {
+    trial::Trial3D trial(params, terrain, controller, trial::default_trial_config_3d());
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!trial.finished()) {
+      trial.step();
+      ++steps;
+      contacts += trial.last_step().contacts;
+    }
+    stepping += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++trials;
+  }
+  return {{"steps_per_second_3d", steps / stepping},
+          {"trial_controller_3d", controller.name},
+          {"mean_contacts_3d", static_cast<double>(contacts) / static_cast<double>(steps)},
+          {"mean_trial_simulated_seconds_3d", steps * params.time_step / trials}};
+}
+
+}  // namespace walklab::app

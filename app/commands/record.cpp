@@ -1,0 +1,155 @@
+// `walklab record`: steps a trial and renders it to a video (issue 7), with the same renderer as
+// the GUI's scene view, and optionally a stick-figure strip like the paper's Figure 5.
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <optional>
+
+#include "app/commands/common.hpp"
+#include "core/error.hpp"
+#include "io/controller_json.hpp"
+#include "render/draw2d.hpp"
+#include "render/strip2d.hpp"
+#include "render/video_writer.hpp"
+
+namespace walklab::app {
+namespace {
+
+// "1280x720" → size; both even (H.264's 4:2:0 frames) and within 16..7680.
+cv::Size parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X'))
+    throw InputError("--size: " + text + ": expected WIDTHxHEIGHT, e.g. 1280x720");
+  if (w < 16 || h < 16 || w > 7680 || h > 7680)
+    throw InputError("--size: " + text + ": width and height must be within 16 to 7680");
+  if (w % 2 || h % 2)
+    throw InputError("--size: " + text + ": width and height must be even (H.264)");
+  return {w, h};
+}
+
+// Seconds of video that show the last frame after a trial ends before the duration (a fall).
+constexpr double kHoldSeconds = 1.0;
+
+}  // namespace
+
+int run_record(const RecordOptions& o) {
+  if (o.model != "2d") {
+    if (o.model == "3d")
+      throw InputError("--model 3d: the 3D walker cannot be recorded yet (2D only)");
+    throw InputError("--model: " + o.model + ": expected 2d or 3d");
+  }
+  if (o.out.empty() && o.strip.empty())
+    throw InputError("nothing to write: give --out FILE.mp4, --strip FILE.png or both");
+  if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw InputError("--fps: must be within (0, 1000]");
+  if (!(o.slowmo >= 0.01 && o.slowmo <= 1000.0))
+    throw InputError("--slowmo: must be within 0.01 to 1000");
+  if (!(o.strip_interval > 0.0)) throw InputError("--strip-interval: must be positive");
+  const cv::Size size = parse_size(o.size);
+  for (const std::string& file : {o.out, o.strip})
+    if (const auto folder = std::filesystem::path(file).parent_path();
+        !folder.empty() && !std::filesystem::is_directory(folder))
+      throw InputError(file + ": no such folder");
+
+  const biped2d::Params params = load_model_params(o.model_params);
+  const control::Controller controller = io::load_controller(o.controller);
+  terrain::RoughTerrainSpec spec;
+  spec.roughness = o.roughness;
+  const terrain::Terrain2D terrain = terrain::make_rough_terrain(o.seed, spec);
+  CommonTrialOptions trial_options = o;
+  const double duration = o.duration.value_or(kDefaultRecordSeconds);
+  trial_options.duration = duration;
+  trial::Trial2D trial(params, terrain, controller, trial_config(trial_options, controller));
+
+  // Frame k shows simulated time k / (fps · K): the video plays K times slower than the walker.
+  const double frame_dt = 1.0 / (o.fps * o.slowmo);
+  const long long planned = o.out.empty() ? 0 : std::max(1LL, std::llround(duration / frame_dt));
+  std::optional<render::VideoWriter> video;
+  if (!o.out.empty()) video.emplace(o.out, o.fps, size);
+
+  const auto start = std::chrono::steady_clock::now();
+  cv::Mat frame(size, CV_8UC3);
+  const render::DrawOptions draw_options;
+  std::vector<render::Scene2D> strip_frames;
+  double next_strip = 0.0;
+  const double h = params.time_step;
+  // Steps the trial up to simulated time t, taking strip snapshots on the way.
+  auto advance_to = [&](double t) {
+    for (;;) {
+      if (!o.strip.empty() && trial.state().time >= next_strip - 0.5 * h) {
+        strip_frames.push_back(render::snapshot(trial, 1.5));
+        next_strip += o.strip_interval;
+      }
+      if (trial.finished() || trial.state().time >= t - 0.5 * h) return;
+      trial.step();
+    }
+  };
+
+  ProgressBar progress("recording", static_cast<int>(planned), o.progress && video.has_value());
+  long long hold = -1;  // frames of the final picture still to write once the trial has ended
+  for (long long k = 0; k < planned; ++k) {
+    const double t = static_cast<double>(k) * frame_dt;
+    advance_to(t);
+    if (trial.finished() && hold < 0 && t > trial.state().time + 0.5 * frame_dt)
+      hold = std::llround(kHoldSeconds * o.fps);  // the trial ended early: hold, then stop
+    if (hold == 0) break;
+    if (hold > 0) --hold;
+    const render::Scene2D scene = render::snapshot(trial);
+    render::draw(scene, render::follow_camera(scene, size, o.metres_across), draw_options, frame);
+    video->write(frame);
+    progress.update(static_cast<int>(k + 1));
+  }
+  progress.finish();
+  // A strip alone (or a video cut short by a fall) still covers the whole duration.
+  if (!o.strip.empty()) advance_to(duration);
+  if (video) video->close();
+
+  if (!o.strip.empty()) {
+    const cv::Mat strip = render::draw_strip(strip_frames);
+    bool written = false;
+    try {
+      written = cv::imwrite(o.strip, strip);
+    } catch (const cv::Exception&) {
+      written = false;
+    }
+    if (!written)
+      throw InputError(o.strip + ": cannot write the strip image (a .png in a writable folder?)");
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const trial::TrialResult r = trial.result();
+  if (o.json) {
+    nlohmann::json j = {{"frames", video ? video->frames() : 0},
+                        {"path", video ? video->path().string() : ""},
+                        {"codec", video ? video->codec() : ""},
+                        {"seconds_simulated", trial.state().time},
+                        {"fps", o.fps},
+                        {"slowmo", o.slowmo},
+                        {"width", size.width},
+                        {"height", size.height},
+                        {"wall_seconds", wall},
+                        {"strip", o.strip},
+                        {"strip_figures", strip_frames.size()},
+                        {"distance_m", r.distance},
+                        {"end", trial::to_string(r.end)},
+                        {"fall_reason", trial::to_string(r.fall_reason)}};
+    print_json(j);
+  } else {
+    if (video)
+      std::cout << "wrote " << video->frames() << " frames (" << video->codec() << ", "
+                << size.width << "x" << size.height << " at " << o.fps << " fps) to "
+                << video->path().string() << "\n";
+    if (!o.strip.empty())
+      std::cout << "wrote a strip of " << strip_frames.size() << " figures to " << o.strip << "\n";
+    std::cout << std::fixed << std::setprecision(2) << trial.state().time << " s simulated in "
+              << wall << " s; walked " << r.distance << " m, " << trial::to_string(r.end)
+              << (r.fell() ? " (" + trial::to_string(r.fall_reason) + ")" : "") << "\n";
+  }
+  return 0;
+}
+
+}  // namespace walklab::app

@@ -1,0 +1,128 @@
+#include "analysis/run_log.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace walklab::analysis {
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) {
+    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
+    while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
+    cells.push_back(cell);
+  }
+  return cells;
+}
+
+double number(const std::string& text, const std::string& where) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+    throw InputError(where + ": \"" + text + "\" is not a number");
+  return value;
+}
+
+}  // namespace
+
+RunLog read_run_log(const std::filesystem::path& folder_or_csv) {
+  const std::filesystem::path path =
+      std::filesystem::is_directory(folder_or_csv) ? folder_or_csv / "log.csv" : folder_or_csv;
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot read the run log");
+  RunLog log;
+  log.source = path.string();
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path.string() + ": empty run log (no header)");
+  const std::vector<std::string> header = split(line);
+  auto column = [&](const char* name, bool required) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return static_cast<int>(i);
+    if (required) throw InputError(path.string() + ": header: no \"" + name + "\" column");
+    return -1;
+  };
+  const int generation = column("generation", true), best = column("best", true),
+            mean = column("mean", true);
+  const int median = column("median", false), sd = column("sd", false),
+            elite = column("elite_fitness", false);
+  const int falls = column("fall_percent", false), evaluations = column("evaluations", false);
+  const int wall = column("wall_seconds", false), connections = column("connections", false);
+  const int pruning = column("pruning", false);
+  int line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty() || line == "\r") continue;
+    const std::vector<std::string> cells = split(line);
+    const std::string where = path.string() + ": line " + std::to_string(line_number);
+    if (cells.size() < header.size())
+      throw InputError(where + ": " + std::to_string(cells.size()) + " values, the header has " +
+                       std::to_string(header.size()));
+    auto get = [&](int c) { return c < 0 ? 0.0 : number(cells[c], where + ": " + header[c]); };
+    RunLogRow row;
+    row.generation = static_cast<long long>(get(generation));
+    row.best = get(best);
+    row.mean = get(mean);
+    row.median = get(median);
+    row.sd = get(sd);
+    row.elite_fitness = get(elite);
+    row.fall_percent = get(falls);
+    row.evaluations = static_cast<long long>(get(evaluations));
+    row.wall_seconds = get(wall);
+    row.connections = static_cast<int>(get(connections));
+    row.pruning = get(pruning) != 0.0;
+    log.rows.push_back(row);
+  }
+  if (log.rows.empty()) throw InputError(path.string() + ": no generations in the run log");
+  return log;
+}
+
+FitnessCurves summarise_runs(const std::vector<RunLog>& runs) {
+  // Per generation: n, Σ and Σ² of best and of mean.
+  struct Sums {
+    int n = 0;
+    double best = 0.0, best2 = 0.0, mean = 0.0, mean2 = 0.0;
+  };
+  std::map<long long, Sums> by_generation;
+  for (const RunLog& run : runs) {
+    std::map<long long, const RunLogRow*> last;  // a resumed log repeats nothing, but be safe
+    for (const RunLogRow& row : run.rows) last[row.generation] = &row;
+    for (const auto& [g, row] : last) {
+      Sums& s = by_generation[g];
+      ++s.n;
+      s.best += row->best;
+      s.best2 += row->best * row->best;
+      s.mean += row->mean;
+      s.mean2 += row->mean * row->mean;
+    }
+  }
+  FitnessCurves c;
+  c.run_count = static_cast<int>(runs.size());
+  auto sd = [](double sum, double sum2, int n) {
+    if (n < 2) return 0.0;
+    return std::sqrt(std::max(0.0, (sum2 - sum * sum / n) / (n - 1)));
+  };
+  for (const auto& [g, s] : by_generation) {
+    c.generation.push_back(static_cast<double>(g));
+    c.best_mean.push_back(s.best / s.n);
+    c.best_sd.push_back(sd(s.best, s.best2, s.n));
+    c.mean_mean.push_back(s.mean / s.n);
+    c.mean_sd.push_back(sd(s.mean, s.mean2, s.n));
+    c.runs.push_back(s.n);
+  }
+  return c;
+}
+
+}  // namespace walklab::analysis

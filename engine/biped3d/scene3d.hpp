@@ -1,0 +1,67 @@
+#pragma once
+// A scene description of the 3D walker (DESIGN.md: the engine emits a scene, the renderer draws
+// it), the 3D counterpart of render/scene2d.hpp. World coordinates [m], x forward, y left, z up;
+// shapes with poses, the contact spheres with their forces, and a terrain patch. Nothing here knows
+// ODE or OpenCV. Built at display or video rate, never in the simulation step, so it may allocate.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "biped3d/state.hpp"
+
+namespace walklab::biped3d {
+
+class World;
+
+enum class ShapeKind { kBox, kCapsule };
+
+/// One rigid shape. A box spans ±size/2 along its own axes; a capsule is a cylinder of radius
+/// size.x() along its own z axis, size.z() long between its end-cap centres.
+struct SceneShape {
+  std::string name;  ///< e.g. "torso", "right_thigh"
+  ShapeKind kind = ShapeKind::kBox;
+  Vec3 size = Vec3::Zero();
+  Vec3 centre = Vec3::Zero();        ///< [m] world
+  Mat3 rotation = Mat3::Identity();  ///< shape axes in world
+  int leg = -1;                      ///< 0 right, 1 left, -1 the torso
+};
+
+struct SceneContact {
+  Vec3 sphere_centre = Vec3::Zero();  ///< [m] a sole-corner sphere
+  double radius = 0.0;                ///< [m]
+  Vec3 point = Vec3::Zero();          ///< [m] on the terrain when touching
+  Vec3 force = Vec3::Zero();          ///< [N] on the foot in the last step
+  bool touching = false;
+  int leg = 0;
+};
+
+/// Terrain nodes around the walker: heights[iy · nx + ix] at (start_x + ix·spacing,
+/// start_y + iy·spacing), the same nodes the heightfield and the fall checks use.
+struct SceneTerrain {
+  double start_x = 0.0, start_y = 0.0, spacing = 0.1;
+  int nx = 0, ny = 0;
+  std::vector<double> heights;
+};
+
+struct Scene3D {
+  std::vector<SceneShape> shapes;  ///< torso, then per leg hip link, thigh, shank, foot
+  std::array<SceneContact, kContactSpheres> contacts;
+  SceneTerrain terrain;
+  Vec3 hip = Vec3::Zero();        ///< [m] hip centre
+  Vec3 torso_rpy = Vec3::Zero();  ///< [rad] roll, pitch, yaw
+  double time = 0.0;              ///< [s]
+  int stance = 0;                 ///< stance leg, as the controller sees it
+  // Overlays, filled by whoever knows them (trial3d.hpp's snapshot).
+  double distance = 0.0;       ///< [m] hip x travelled
+  double torque_cost = 0.0;    ///< [N m s] spent
+  double torque_budget = 0.0;  ///< [N m s]
+  bool fell = false;
+  std::string status;  ///< e.g. "walking", "fell: body_tilt"
+  std::string controller_name;
+};
+
+/// The walker of `world` as shapes, its contacts, and the terrain within `terrain_half_width` [m]
+/// of the hip in x and y.
+Scene3D snapshot(const World& world, int stance = 0, double terrain_half_width = 3.0);
+
+}  // namespace walklab::biped3d

@@ -1,0 +1,263 @@
+#include "render/draw2d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+namespace walklab::render {
+
+namespace {
+
+// Sub-pixel drawing: OpenCV takes fixed-point coordinates with this many fractional bits, so a
+// walker moving a fraction of a pixel per frame moves smoothly in a video.
+constexpr int kShift = 4;
+constexpr double kOne = 1 << kShift;
+
+cv::Point fixed(const cv::Point2d& p) {
+  return {static_cast<int>(std::lround(p.x * kOne)), static_cast<int>(std::lround(p.y * kOne))};
+}
+
+int px(double length) {
+  return std::max(1, static_cast<int>(std::lround(length)));
+}
+
+// Text size and weight relative to a 720-line image, so every size reads the same.
+struct TextStyle {
+  double scale;
+  int thickness;
+  int line_height;
+};
+
+TextStyle text_style(const cv::Mat& image) {
+  const double k = std::max(0.5, image.rows / 720.0);
+  return {0.6 * k, std::max(1, static_cast<int>(std::lround(1.4 * k))),
+          static_cast<int>(std::lround(26 * k))};
+}
+
+void put_text(cv::Mat& image, const std::string& text, cv::Point origin, const TextStyle& style,
+              const cv::Scalar& colour, double scale_factor = 1.0) {
+  cv::putText(image, text, origin, cv::FONT_HERSHEY_SIMPLEX, style.scale * scale_factor, colour,
+              style.thickness, cv::LINE_AA);
+}
+
+// A thick segment with round caps, as OpenCV's thick anti-aliased lines are.
+void segment(cv::Mat& image, const cv::Point2d& a, const cv::Point2d& b, const cv::Scalar& colour,
+             int thickness) {
+  cv::line(image, fixed(a), fixed(b), colour, thickness, cv::LINE_AA, kShift);
+}
+
+void disc(cv::Mat& image, const cv::Point2d& centre, double radius, const cv::Scalar& colour) {
+  cv::circle(image, fixed(centre), static_cast<int>(std::lround(radius * kOne)), colour, cv::FILLED,
+             cv::LINE_AA, kShift);
+}
+
+void ring(cv::Mat& image, const cv::Point2d& centre, double radius, const cv::Scalar& colour,
+          int thickness) {
+  cv::circle(image, fixed(centre), static_cast<int>(std::lround(radius * kOne)), colour, thickness,
+             cv::LINE_AA, kShift);
+}
+
+// Ground: filled below the profile down to the image bottom, with a darker surface line. Beyond
+// the scene's window the profile goes on level (terrain_height_at).
+void draw_terrain(const Scene2D& scene, const Camera2D& camera, const Style2D& style,
+                  cv::Mat& image, std::vector<cv::Point>& polygon) {
+  const cv::Size size = image.size();
+  polygon.clear();
+  const double left = pixel_to_world(camera, size, {0.0, 0.0}).x() - 0.1;
+  const double right =
+      pixel_to_world(camera, size, {static_cast<double>(size.width), 0.0}).x() + 0.1;
+  // The profile cut at the image edges: interpolated end points, the profile's points between.
+  polygon.push_back(fixed(world_to_pixel(camera, size, {left, terrain_height_at(scene, left)})));
+  for (const Vec2& p : scene.terrain)
+    if (p.x() > left && p.x() < right) polygon.push_back(fixed(world_to_pixel(camera, size, p)));
+  polygon.push_back(fixed(world_to_pixel(camera, size, {right, terrain_height_at(scene, right)})));
+  const int surface_points = static_cast<int>(polygon.size());
+  const int bottom = (size.height + 2) << kShift;
+  polygon.emplace_back(polygon.back().x, bottom);
+  polygon.emplace_back(polygon.front().x, bottom);
+  const cv::Point* points = polygon.data();
+  const int count = static_cast<int>(polygon.size());
+  cv::fillPoly(image, &points, &count, 1, style.ground, cv::LINE_AA, kShift);
+  const int surface_thickness = px(0.012 * camera.pixels_per_metre);
+  cv::polylines(image, &points, &surface_points, 1, false, style.ground_line, surface_thickness,
+                cv::LINE_AA, kShift);
+}
+
+// Marks every metre (or every 2, 5, 10 m when zoomed out) along the ground, labelled with world x,
+// so that motion reads even when the camera follows the walker.
+void draw_metre_marks(const Scene2D& scene, const Camera2D& camera, const Style2D& style,
+                      cv::Mat& image) {
+  const cv::Size size = image.size();
+  const TextStyle text = text_style(image);
+  double step = 1.0;
+  for (double candidate : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
+    step = candidate;
+    if (candidate * camera.pixels_per_metre >= 90.0 * text.scale / 0.6) break;
+  }
+  const double left = pixel_to_world(camera, size, {0.0, 0.0}).x();
+  const double right = pixel_to_world(camera, size, {static_cast<double>(size.width), 0.0}).x();
+  const double depth = 0.06 * camera.pixels_per_metre;
+  char label[32];
+  for (long long k = static_cast<long long>(std::ceil(left / step)); k * step <= right; ++k) {
+    const double x = static_cast<double>(k) * step;
+    const cv::Point2d top = world_to_pixel(camera, size, {x, terrain_height_at(scene, x)});
+    segment(image, top, top + cv::Point2d(0.0, depth), style.ground_line,
+            px(0.008 * camera.pixels_per_metre));
+    std::snprintf(label, sizeof label, "%lld m", k * static_cast<long long>(step));
+    int baseline = 0;
+    const cv::Size extent = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, text.scale * 0.8,
+                                            text.thickness, &baseline);
+    put_text(image, label,
+             {static_cast<int>(top.x) - extent.width / 2,
+              static_cast<int>(top.y + depth) + extent.height + 6},
+             text, style.ground_line, 0.8);
+  }
+}
+
+// Arrows at touching heels and toes, scaled by newtons_per_metre; red where the point slides.
+void draw_contact_forces(const Scene2D& scene, const Camera2D& camera, const DrawOptions& options,
+                         const Style2D& style, cv::Mat& image) {
+  const cv::Size size = image.size();
+  const int thickness = px(0.01 * camera.pixels_per_metre);
+  for (const ContactScene& c : scene.contacts) {
+    if (!c.touching || c.force.squaredNorm() < 1e-6) continue;
+    const Vec2 tip = c.point + c.force / options.newtons_per_metre;
+    const cv::Point2d a = world_to_pixel(camera, size, c.point);
+    const cv::Point2d b = world_to_pixel(camera, size, tip);
+    const double length = cv::norm(b - a);
+    if (length < 1.0) continue;
+    const double head = std::min(0.35, 0.04 * camera.pixels_per_metre / length);
+    cv::arrowedLine(image, fixed(a), fixed(b), c.sliding ? style.sliding_force : style.force,
+                    thickness, cv::LINE_AA, kShift, head);
+  }
+}
+
+// Time, distance, speed and budget at the top left; controller and status at the top right.
+void draw_overlays(const Scene2D& scene, const Style2D& style, cv::Mat& image) {
+  const TextStyle text = text_style(image);
+  const int margin = text.line_height / 2;
+  int y = margin + text.line_height * 3 / 4;
+  char line[160];
+  auto next_line = [&](const std::string& s, const cv::Scalar& colour) {
+    put_text(image, s, {margin, y}, text, colour);
+    y += text.line_height;
+  };
+  std::snprintf(line, sizeof line, "t = %.2f s", scene.time);
+  next_line(line, style.text);
+  std::snprintf(line, sizeof line, "distance %.2f m", scene.distance);
+  next_line(line, style.text);
+  std::snprintf(line, sizeof line, "speed %.2f m/s (mean %.2f)", scene.speed, scene.mean_speed);
+  next_line(line, style.text);
+  const double left = std::max(0.0, scene.torque_budget - scene.torque_cost);
+  std::snprintf(line, sizeof line, "torque budget left %.0f of %.0f N m s", left,
+                scene.torque_budget);
+  next_line(line, style.text);
+  // The budget as a bar under its line.
+  const int bar_width = static_cast<int>(text.line_height * 9);
+  const int bar_height = std::max(4, text.line_height / 3);
+  const cv::Rect bar(margin, y - text.line_height * 3 / 4, bar_width, bar_height);
+  const double fraction = scene.torque_budget > 0.0 ? left / scene.torque_budget : 0.0;
+  cv::rectangle(image, cv::Rect(bar.x, bar.y, static_cast<int>(bar.width * fraction), bar.height),
+                style.budget_bar, cv::FILLED);
+  cv::rectangle(image, bar, style.text, 1);
+  y += bar_height;
+  std::snprintf(line, sizeof line, "stance leg: %s", scene.stance == 0 ? "right" : "left");
+  next_line(line, style.walker.stance_leg);
+
+  // Right column, right-aligned.
+  auto right_aligned = [&](const std::string& s, int row, const cv::Scalar& colour) {
+    int baseline = 0;
+    const cv::Size extent =
+        cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, text.scale, text.thickness, &baseline);
+    put_text(image, s,
+             {image.cols - margin - extent.width,
+              margin + text.line_height * 3 / 4 + row * text.line_height},
+             text, colour);
+  };
+  right_aligned(scene.controller_name.empty() ? "(unnamed controller)" : scene.controller_name, 0,
+                style.text);
+  if (!scene.status.empty()) right_aligned(scene.status, 1, scene.fell ? style.fell : style.text);
+}
+
+}  // namespace
+
+cv::Point2d world_to_pixel(const Camera2D& camera, cv::Size image_size, const Vec2& p) {
+  return {0.5 * image_size.width + camera.pixels_per_metre * (p.x() - camera.center.x()),
+          0.5 * image_size.height - camera.pixels_per_metre * (p.y() - camera.center.y())};
+}
+
+Vec2 pixel_to_world(const Camera2D& camera, cv::Size image_size, const cv::Point2d& p) {
+  return {camera.center.x() + (p.x - 0.5 * image_size.width) / camera.pixels_per_metre,
+          camera.center.y() - (p.y - 0.5 * image_size.height) / camera.pixels_per_metre};
+}
+
+Camera2D follow_camera(const Scene2D& scene, cv::Size image_size, double metres_across) {
+  Camera2D camera;
+  camera.pixels_per_metre = image_size.width / metres_across;
+  // The ground under the hip sits at kGroundLine of the image height: the lower third leaves the
+  // walker (1.6 m with its head) the upper part.
+  constexpr double kGroundLine = 0.8;
+  const double ground = terrain_height_at(scene, scene.hip.x());
+  camera.center = {scene.hip.x(),
+                   ground + (kGroundLine - 0.5) * image_size.height / camera.pixels_per_metre};
+  return camera;
+}
+
+void draw_walker(const Scene2D& scene, const Camera2D& camera, const Style2D& style, cv::Mat& image,
+                 const WalkerColours* colours) {
+  const cv::Size size = image.size();
+  const double s = camera.pixels_per_metre;
+  const int leg_thickness = px(style.leg_width * s);
+  const int body_thickness = px(style.body_width * s);
+  const WalkerColours& c = colours ? *colours : style.walker;
+  auto pixel = [&](const Vec2& p) { return world_to_pixel(camera, size, p); };
+
+  auto draw_leg = [&](const LegScene& leg) {
+    const cv::Scalar& colour = leg.stance ? c.stance_leg : c.swing_leg;
+    const cv::Point2d hip = pixel(leg.hip), knee = pixel(leg.knee), ankle = pixel(leg.ankle);
+    // Foot: the heel-toe-ankle triangle, filled.
+    const cv::Point foot[3] = {fixed(pixel(leg.heel)), fixed(pixel(leg.toe)), fixed(ankle)};
+    cv::fillConvexPoly(image, foot, 3, colour, cv::LINE_AA, kShift);
+    segment(image, hip, knee, colour, leg_thickness);
+    segment(image, knee, ankle, colour, leg_thickness);
+    if (style.joints) {
+      disc(image, knee, 0.3 * leg_thickness, c.joint);
+      disc(image, ankle, 0.3 * leg_thickness, c.joint);
+    }
+  };
+  // The swing leg behind the body, the stance leg in front.
+  const int stance = scene.legs[1].stance ? 1 : 0;
+  draw_leg(scene.legs[1 - stance]);
+  // Upper body: the trunk line and a head beyond its end.
+  const cv::Point2d hip = pixel(scene.hip), top = pixel(scene.body_top);
+  segment(image, hip, top, c.body, body_thickness);
+  if (style.head) {
+    const Vec2 trunk = scene.body_top - scene.hip;
+    const double length = trunk.norm();
+    if (length > 0.0) {
+      const Vec2 head =
+          scene.body_top + (style.head_radius + 0.5 * style.body_width) * trunk / length;
+      disc(image, pixel(head), style.head_radius * s, c.body);
+    }
+  }
+  draw_leg(scene.legs[stance]);
+  if (style.joints) {
+    disc(image, hip, 0.32 * body_thickness, c.joint);
+    ring(image, pixel(scene.body_com), 0.25 * body_thickness, c.joint, px(0.004 * s));
+  }
+}
+
+void draw(const Scene2D& scene, const Camera2D& camera, const DrawOptions& options,
+          cv::Mat& image) {
+  const Style2D& style = options.style;
+  image.setTo(style.sky);
+  thread_local std::vector<cv::Point> polygon;  // reused: no allocation per frame once warm
+  draw_terrain(scene, camera, style, image, polygon);
+  if (options.metre_marks) draw_metre_marks(scene, camera, style, image);
+  if (options.walker) draw_walker(scene, camera, style, image);
+  if (options.contact_forces) draw_contact_forces(scene, camera, options, style, image);
+  if (options.overlays) draw_overlays(scene, style, image);
+}
+
+}  // namespace walklab::render

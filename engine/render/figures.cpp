@@ -1,0 +1,263 @@
+#include "render/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+namespace walklab::render {
+
+namespace {
+
+const cv::Scalar kInk{40, 40, 40};
+const cv::Scalar kWhite{255, 255, 255};
+constexpr double kDegrees = 57.29577951308232;
+
+// "stance_knee_angle" → "stance knee angle".
+std::string readable(std::string name) {
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return name;
+}
+
+}  // namespace
+
+cv::Mat fitness_figure(const analysis::FitnessCurves& c, const FitnessFigureOptions& o,
+                       PlotArea* area) {
+  const bool several = c.run_count > 1;
+  auto scaled = [&](const std::vector<double>& v) {
+    std::vector<double> out(v);
+    for (double& x : out) x *= o.scale;
+    return out;
+  };
+  auto band = [&](const std::vector<double>& mean, const std::vector<double>& sd, double sign) {
+    std::vector<double> out(mean.size());
+    for (std::size_t i = 0; i < mean.size(); ++i) out[i] = o.scale * (mean[i] + sign * sd[i]);
+    return out;
+  };
+  LinePlot plot;
+  plot.x_label = "generation";
+  plot.y_label = o.y_label;
+  char title[128];
+  if (o.title.empty()) {
+    std::snprintf(title, sizeof title, "Fitness per generation%s", several ? "" : " (one run)");
+    if (several)
+      std::snprintf(title, sizeof title, "Fitness per generation, mean of %d runs", c.run_count);
+    plot.title = title;
+  } else {
+    plot.title = o.title;
+  }
+  auto line = [&](const std::vector<double>& y, const cv::Scalar& colour, const char* label) {
+    PlotSeries s;
+    s.x = c.generation;
+    s.y = scaled(y);
+    s.colour = colour;
+    s.thickness = 3;
+    s.label = label;
+    return s;
+  };
+  PlotSeries best = line(c.best_mean, kBestColour, several ? "best (mean over runs)" : "best");
+  PlotSeries mean = line(c.mean_mean, kMeanColour,
+                         several ? "population mean (mean over runs)" : "population mean");
+  if (several) {
+    best.band_low = band(c.best_mean, c.best_sd, -1.0);
+    best.band_high = band(c.best_mean, c.best_sd, 1.0);
+    best.band_label = "best +/- sd across runs";
+    mean.band_low = band(c.mean_mean, c.mean_sd, -1.0);
+    mean.band_high = band(c.mean_mean, c.mean_sd, 1.0);
+    mean.band_label = "mean +/- sd across runs";
+  }
+  plot.series = {best, mean};
+  plot.legend = Corner::kBottomRight;  // rising curves leave the lower right empty
+  // Fitness is a distance: start the axis at 0 unless something went below.
+  double lowest = 0.0;
+  for (const PlotSeries& s : plot.series)
+    for (const auto* v : {&s.y, &s.band_low})
+      for (double x : *v) lowest = std::min(lowest, x);
+  if (lowest >= 0.0) plot.y_min = 0.0;
+  if (!c.generation.empty() && c.generation.front() == c.generation.back())
+    plot.x_max = c.generation.front() + 1.0;
+  if (o.scale != 1.0) {
+    char note[64];
+    std::snprintf(note, sizeof note, "fitness scaled by %g", o.scale);
+    plot.note = note;
+  }
+  cv::Mat image(o.size, CV_8UC3);
+  const PlotArea a = draw_line_plot(plot, image);
+  if (area) *area = a;
+  return image;
+}
+
+cv::Mat density_figure(const std::vector<analysis::DensityMap>& maps, const DensityFigureOptions& o,
+                       std::vector<PlotArea>* areas) {
+  cv::Mat image(o.size, CV_8UC3, kWhite);
+  if (areas) areas->clear();
+  const int n = static_cast<int>(maps.size());
+  if (n == 0) return image;
+  const double k = std::min(o.size.width / 1600.0, o.size.height / 800.0);
+  const double tick_scale = 0.5 * k, label_scale = 0.6 * k;
+  const int columns = n <= 4 ? n : (n + 1) / 2;
+  const int rows = (n + columns - 1) / columns;
+  const int top = static_cast<int>(60 * k);
+  const int cell_w = o.size.width / columns, cell_h = (o.size.height - top) / rows;
+  const int left = static_cast<int>(75 * k), right = static_cast<int>(15 * k);
+  const int head = static_cast<int>(34 * k), foot = static_cast<int>(60 * k);
+
+  std::string title = o.title;
+  if (title.empty()) {
+    char t[160];
+    std::snprintf(
+        t, sizeof t,
+        "Joint angles over %d strides (each time slice normalised to its most frequent angle)",
+        maps.front().strides);
+    title = t;
+  }
+  draw_text(image, title, {o.size.width / 2, static_cast<int>(38 * k)}, 0.75 * k, kInk,
+            Align::kCentre, std::max(1, static_cast<int>(std::lround(k))));
+
+  for (int m = 0; m < n; ++m) {
+    const analysis::DensityMap& map = maps[m];
+    const int cx = (m % columns) * cell_w, cy = top + (m / columns) * cell_h;
+    PlotArea area;
+    area.rect = cv::Rect(cx + left, cy + head, cell_w - left - right, cell_h - head - foot);
+    area.x_min = 0.0;
+    area.x_max = 100.0;
+    area.y_min = map.value_min * kDegrees;
+    area.y_max = map.value_max * kDegrees;
+
+    // Cells to an 8-bit image, highest value row at the top, brightness density^gamma.
+    cv::Mat cells(map.value_bins, map.phase_bins, CV_8UC1);
+    for (int b = 0; b < map.value_bins; ++b)
+      for (int j = 0; j < map.phase_bins; ++j)
+        cells.at<unsigned char>(map.value_bins - 1 - b, j) = static_cast<unsigned char>(
+            std::lround(255.0 * std::pow(std::clamp(map.at(b, j), 0.0, 1.0), o.gamma)));
+    cv::Mat scaled, colour;
+    cv::resize(cells, scaled, area.rect.size(), 0, 0, cv::INTER_NEAREST);
+    cv::cvtColor(scaled, colour, cv::COLOR_GRAY2BGR);
+    colour.copyTo(image(area.rect));
+
+    draw_axes(image, area, nice_ticks(0.0, 100.0, 4), nice_ticks(area.y_min, area.y_max, 5),
+              tick_scale, false);
+    draw_text(image, map.name, {area.rect.x + area.rect.width / 2, cy + static_cast<int>(24 * k)},
+              label_scale, kInk, Align::kCentre, std::max(1, static_cast<int>(std::lround(k))));
+    draw_text(image, "stride [%]",
+              {area.rect.x + area.rect.width / 2, cy + cell_h - static_cast<int>(10 * k)},
+              tick_scale, kInk, Align::kCentre);
+    draw_vertical_text(image, "angle [deg]",
+                       {cx + static_cast<int>(16 * k), area.rect.y + area.rect.height / 2},
+                       tick_scale, kInk);
+    if (areas) areas->push_back(area);
+  }
+
+  // A spare panel slot holds the brightness scale and what a stride is.
+  if (n < rows * columns) {
+    const int cx = (n % columns) * cell_w, cy = top + (n / columns) * cell_h;
+    const cv::Rect bar(cx + left, cy + head + static_cast<int>(20 * k), cell_w - left - right,
+                       static_cast<int>(24 * k));
+    for (int x = 0; x < bar.width; ++x) {
+      const int g = static_cast<int>(
+          std::lround(255.0 * std::pow(x / std::max(1.0, bar.width - 1.0), o.gamma)));
+      cv::line(image, {bar.x + x, bar.y}, {bar.x + x, bar.y + bar.height - 1}, cv::Scalar(g, g, g),
+               1);
+    }
+    cv::rectangle(image, bar, kInk, 1);
+    const int below = bar.y + bar.height + static_cast<int>(22 * k),
+              line = static_cast<int>(24 * k);
+    draw_text(image, "frequency within each time slice", {bar.x, bar.y - static_cast<int>(12 * k)},
+              tick_scale, kInk);
+    draw_text(image, "never", {bar.x, below}, tick_scale, kInk);
+    draw_text(image, "most often", {bar.x + bar.width, below}, tick_scale, kInk, Align::kRight);
+    const char* notes[] = {"A stride runs from a heel strike", "to the other foot's heel strike;",
+                           "stance is the leg that struck first."};
+    int y = below + 2 * line;
+    for (const char* note : notes) {
+      draw_text(image, note, {bar.x, y}, tick_scale, kInk);
+      y += line;
+    }
+  }
+  return image;
+}
+
+cv::Scalar survival_colour(double v) {
+  v = std::clamp(v, 0.0, 1.0);
+  const cv::Scalar lo(252, 250, 247), hi(115, 50, 8);  // near white to dark blue
+  return lo + (hi - lo) * v;
+}
+
+cv::Mat survival_figure(const analysis::SurvivalTable& t, const std::string& title,
+                        double rsil_threshold) {
+  const int rows = t.rows(), columns = t.columns();
+  const int label_w = 250, cell_w = 120, cell_h = 36, top = 120, bottom = 130, margin = 30;
+  const cv::Size size(margin + label_w + columns * cell_w + margin, top + rows * cell_h + bottom);
+  cv::Mat image(size, CV_8UC3, kWhite);
+  const cv::Scalar fixed_frame(40, 40, 40), rsil_frame(0, 140, 255);
+
+  std::string heading = title;
+  if (heading.empty()) {
+    heading = "Connections remaining after pruning";
+    if (t.controllers > 0) heading += " (" + std::to_string(t.controllers) + " runs)";
+  }
+  draw_text(image, heading, {size.width / 2, 40}, 0.8, kInk, Align::kCentre, 2);
+
+  const int x0 = margin + label_w, y0 = top;
+  // Column headers: network number and name, as Table 3's "Net 1 (upper-body)".
+  for (int n = 0; n < columns; ++n) {
+    const int cx = x0 + n * cell_w + cell_w / 2;
+    draw_text(image, "net " + std::to_string(n + 1), {cx, y0 - 42}, 0.55, kInk, Align::kCentre, 1);
+    draw_text(image, readable(t.networks[n]), {cx, y0 - 16}, 0.5, kInk, Align::kCentre);
+  }
+  char text[32];
+  for (int i = 0; i < rows; ++i) {
+    const int y = y0 + i * cell_h;
+    draw_text(image, readable(t.inputs[i]), {x0 - 12, y + cell_h / 2}, 0.55, kInk, Align::kRight, 1,
+              true);
+    for (int n = 0; n < columns; ++n) {
+      const double v = t.at(i, n);
+      const cv::Rect cell(x0 + n * cell_w, y, cell_w, cell_h);
+      cv::rectangle(image, cell, survival_colour(v), cv::FILLED);
+      std::snprintf(text, sizeof text, "%.2f", v);
+      const bool fixed = t.is_fixed(i, n);
+      const cv::Scalar ink = v > 0.55 ? kWhite : kInk;
+      draw_text(image, text, {cell.x + cell_w / 2, cell.y + cell_h / 2}, 0.55, ink, Align::kCentre,
+                fixed ? 2 : 1, true);
+    }
+  }
+  // Frames over the cells: thin grid, then the fixed and RSIL marks.
+  for (int i = 0; i <= rows; ++i)
+    cv::line(image, {x0, y0 + i * cell_h}, {x0 + columns * cell_w, y0 + i * cell_h},
+             cv::Scalar(215, 215, 215), 1);
+  for (int n = 0; n <= columns; ++n)
+    cv::line(image, {x0 + n * cell_w, y0}, {x0 + n * cell_w, y0 + rows * cell_h},
+             cv::Scalar(215, 215, 215), 1);
+  for (int i = 0; i < rows; ++i)
+    for (int n = 0; n < columns; ++n) {
+      const cv::Rect cell(x0 + n * cell_w + 2, y0 + i * cell_h + 2, cell_w - 4, cell_h - 4);
+      if (t.is_fixed(i, n))
+        cv::rectangle(image, cell, fixed_frame, 2);
+      else if (t.at(i, n) >= rsil_threshold - 1e-9)
+        cv::rectangle(image, cell, rsil_frame, 3);
+    }
+  cv::rectangle(image, cv::Rect(x0, y0, columns * cell_w, rows * cell_h), kInk, 1);
+
+  // Legend: the colour scale and what the frames mean.
+  const int ly = y0 + rows * cell_h + 40;
+  const int bar_w = 300, bar_h = 16;
+  for (int x = 0; x < bar_w; ++x)
+    cv::line(image, {x0 + x, ly}, {x0 + x, ly + bar_h}, survival_colour(x / (bar_w - 1.0)), 1);
+  cv::rectangle(image, cv::Rect(x0, ly, bar_w, bar_h), kInk, 1);
+  draw_text(image, "0", {x0, ly + bar_h + 20}, 0.5, kInk, Align::kCentre);
+  draw_text(image, "0.5", {x0 + bar_w / 2, ly + bar_h + 20}, 0.5, kInk, Align::kCentre);
+  draw_text(image, "1", {x0 + bar_w, ly + bar_h + 20}, 0.5, kInk, Align::kCentre);
+  draw_text(image, "fraction of runs keeping the link", {x0 - 12, ly + bar_h / 2}, 0.5, kInk,
+            Align::kRight, 1, true);
+  const int kx = x0 + bar_w + 40;
+  cv::rectangle(image, cv::Rect(kx, ly - 4, 36, 22), fixed_frame, 2);
+  draw_text(image, "local or bias: never pruned", {kx + 46, ly + 7}, 0.5, kInk, Align::kLeft, 1,
+            true);
+  cv::rectangle(image, cv::Rect(kx, ly + 30, 36, 22), rsil_frame, 3);
+  std::snprintf(text, sizeof text, "%.0f", 100.0 * rsil_threshold);
+  draw_text(image, std::string("kept in >= ") + text + " % of runs (RSIL)", {kx + 46, ly + 41}, 0.5,
+            kInk, Align::kLeft, 1, true);
+  return image;
+}
+
+}  // namespace walklab::render

@@ -1,0 +1,53 @@
+#pragma once
+// The paper's figures from WalkLab's own data (issue 7): fitness per generation (Figures 4 and 7),
+// kinematic density maps (Figures 6 and 8) and the connection survival table (Table 3).
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/density_map.hpp"
+#include "analysis/run_log.hpp"
+#include "analysis/survival.hpp"
+#include "render/plot.hpp"
+
+namespace walklab::render {
+
+/// Curve colours (BGR) of the fitness figure.
+inline const cv::Scalar kBestColour{170, 80, 20};   ///< best fitness: blue
+inline const cv::Scalar kMeanColour{30, 100, 230};  ///< population mean: orange
+
+struct FitnessFigureOptions {
+  cv::Size size{1200, 700};
+  std::string title;  ///< default: "Fitness per generation" with the run count
+  std::string y_label = "fitness: distance walked [m]";
+  double scale = 1.0;  ///< multiplies every fitness (Fig. 4a shows LPD fitness scaled by 1/3)
+};
+
+/// Best and mean fitness per generation; with several runs, each ± its sd across runs as a
+/// shaded band with edge lines (Figures 4 and 7). `area`, when given, receives the data area.
+cv::Mat fitness_figure(const analysis::FitnessCurves& curves,
+                       const FitnessFigureOptions& options = {}, PlotArea* area = nullptr);
+
+struct DensityFigureOptions {
+  cv::Size size{1600, 800};
+  std::string title;   ///< default names the strides counted
+  double gamma = 0.6;  ///< brightness = density^gamma: faint paths stay visible
+};
+
+/// One panel per map (angle in degrees against stride phase in %), white where the walker passed
+/// most often within each time slice, on black (Figure 6). `areas` receives each panel's data
+/// area (x: 0..100 %, y: degrees).
+cv::Mat density_figure(const std::vector<analysis::DensityMap>& maps,
+                       const DensityFigureOptions& options = {},
+                       std::vector<PlotArea>* areas = nullptr);
+
+/// Table 3 as a heat map: inputs down, networks across, each cell's colour and number its
+/// survival fraction; fixed links (local, bias) framed dark, links kept in at least
+/// `rsil_threshold` of runs (the RSIL set, §2.7.5) framed orange.
+cv::Mat survival_figure(const analysis::SurvivalTable& table, const std::string& title = "",
+                        double rsil_threshold = 0.8);
+
+/// The cell colour of a survival fraction in [0, 1] (white to dark blue).
+cv::Scalar survival_colour(double value);
+
+}  // namespace walklab::render

@@ -1,0 +1,244 @@
+#include "render/plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+namespace walklab::render {
+
+namespace {
+
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+const cv::Scalar kInk{40, 40, 40};
+const cv::Scalar kGrid{228, 228, 228};
+const cv::Scalar kWhite{255, 255, 255};
+
+double nice_step(double lo, double hi, int target) {
+  const double span = hi - lo;
+  if (!(span > 0.0)) return 1.0;
+  const double raw = span / std::max(1, target);
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * magnitude >= raw * 0.999) return m * magnitude;
+  return 10.0 * magnitude;
+}
+
+cv::Point to_point(const cv::Point2d& p) {
+  return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))};
+}
+
+}  // namespace
+
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  std::vector<double> ticks;
+  if (!(hi > lo)) return {lo};
+  const double step = nice_step(lo, hi, target);
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1.0)
+    ticks.push_back(k * step);
+  for (double& t : ticks)
+    if (std::abs(t) < 1e-12 * step) t = 0.0;  // no "-0"
+  return ticks;
+}
+
+std::pair<double, double> nice_range(double lo, double hi, int target) {
+  if (!(hi > lo)) {
+    const double pad = std::max(1.0, std::abs(lo) * 0.1);
+    lo -= pad;
+    hi += pad;
+  }
+  const double step = nice_step(lo, hi, target);
+  return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step};
+}
+
+std::string tick_label(double value, double step) {
+  const int decimals =
+      step >= 1.0 ? 0 : std::min(6, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+void draw_text(cv::Mat& image, const std::string& text, cv::Point anchor, double scale,
+               const cv::Scalar& colour, Align align, int thickness, bool vertical_centre) {
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(text, kFont, scale, thickness, &baseline);
+  int x = anchor.x;
+  if (align == Align::kCentre) x -= size.width / 2;
+  if (align == Align::kRight) x -= size.width;
+  const int y = vertical_centre ? anchor.y + size.height / 2 : anchor.y;
+  cv::putText(image, text, {x, y}, kFont, scale, colour, thickness, cv::LINE_AA);
+}
+
+void draw_vertical_text(cv::Mat& image, const std::string& text, cv::Point centre, double scale,
+                        const cv::Scalar& colour, int thickness) {
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(text, kFont, scale, thickness, &baseline);
+  // Draw horizontally on a patch of the background, turn it, and put it back.
+  const cv::Rect horizontal(0, 0, size.width + 4, size.height + baseline + 4);
+  const cv::Rect target(centre.x - horizontal.height / 2, centre.y - horizontal.width / 2,
+                        horizontal.height, horizontal.width);
+  const cv::Rect clipped = target & cv::Rect(0, 0, image.cols, image.rows);
+  if (clipped != target) return;  // no room: leave it out rather than cut it
+  cv::Mat patch;
+  cv::rotate(image(target), patch, cv::ROTATE_90_CLOCKWISE);
+  cv::putText(patch, text, {2, size.height + 2}, kFont, scale, colour, thickness, cv::LINE_AA);
+  cv::rotate(patch, image(target), cv::ROTATE_90_COUNTERCLOCKWISE);
+}
+
+void draw_axes(cv::Mat& image, const PlotArea& area, const std::vector<double>& x_ticks,
+               const std::vector<double>& y_ticks, double s, bool grid) {
+  const cv::Rect& r = area.rect;
+  const double x_step = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
+  const double y_step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1.0;
+  const int tick = std::max(4, static_cast<int>(6 * s / 0.55));
+  for (double t : x_ticks) {
+    const int x = static_cast<int>(std::lround(area.to_pixel(t, area.y_min).x));
+    if (grid) cv::line(image, {x, r.y}, {x, r.y + r.height}, kGrid, 1);
+    cv::line(image, {x, r.y + r.height}, {x, r.y + r.height + tick}, kInk, 1);
+    draw_text(image, tick_label(t, x_step),
+              {x, r.y + r.height + tick + static_cast<int>(22 * s / 0.55)}, s, kInk,
+              Align::kCentre);
+  }
+  for (double t : y_ticks) {
+    const int y = static_cast<int>(std::lround(area.to_pixel(area.x_min, t).y));
+    if (grid) cv::line(image, {r.x, y}, {r.x + r.width, y}, kGrid, 1);
+    cv::line(image, {r.x - tick, y}, {r.x, y}, kInk, 1);
+    draw_text(image, tick_label(t, y_step), {r.x - tick - 4, y}, s, kInk, Align::kRight, 1, true);
+  }
+  cv::rectangle(image, r, kInk, 1);
+}
+
+PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
+  image.setTo(kWhite);
+  const double k = std::min(image.cols / 1200.0, image.rows / 700.0);
+  const double tick_scale = 0.55 * k, label_scale = 0.65 * k, title_scale = 0.8 * k;
+  const int line_k = std::max(1, static_cast<int>(std::lround(k)));
+
+  // Data ranges from the lines and bands, widened to whole ticks unless given.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const PlotSeries& s : plot.series) {
+    for (double v : s.x) x0 = std::min(x0, v), x1 = std::max(x1, v);
+    for (const auto* values : {&s.y, &s.band_low, &s.band_high})
+      for (double v : *values)
+        if (std::isfinite(v)) y0 = std::min(y0, v), y1 = std::max(y1, v);
+  }
+  if (x0 > x1) x0 = 0.0, x1 = 1.0;
+  if (y0 > y1) y0 = 0.0, y1 = 1.0;
+  if (plot.x_min) x0 = *plot.x_min;
+  if (plot.x_max) x1 = *plot.x_max;
+  if (plot.y_min) y0 = *plot.y_min;
+  if (plot.y_max) y1 = *plot.y_max;
+  if (!(x1 > x0)) x1 = x0 + 1.0;
+  const auto [ny0, ny1] = nice_range(y0, y1);
+  PlotArea area;
+  area.x_min = x0;
+  area.x_max = x1;
+  area.y_min = plot.y_min ? *plot.y_min : ny0;
+  area.y_max = plot.y_max ? *plot.y_max : ny1;
+  const int left = static_cast<int>(100 * k), right = static_cast<int>(30 * k);
+  const int top = static_cast<int>((plot.title.empty() ? 25 : 60) * k),
+            bottom = static_cast<int>(80 * k);
+  area.rect = cv::Rect(left, top, image.cols - left - right, image.rows - top - bottom);
+
+  const std::vector<double> x_ticks = nice_ticks(area.x_min, area.x_max, 8);
+  const std::vector<double> y_ticks = nice_ticks(area.y_min, area.y_max, 6);
+  draw_axes(image, area, x_ticks, y_ticks, tick_scale, true);
+
+  // Inside the data area, clipped to it: bands first (blended), then their edges, then lines.
+  cv::Mat data = image(area.rect);
+  const cv::Point origin = area.rect.tl();
+  auto pixels = [&](const std::vector<double>& xs, const std::vector<double>& ys) {
+    std::vector<cv::Point> points;
+    points.reserve(xs.size());
+    for (std::size_t i = 0; i < xs.size() && i < ys.size(); ++i)
+      if (std::isfinite(ys[i])) points.push_back(to_point(area.to_pixel(xs[i], ys[i])) - origin);
+    return points;
+  };
+  // Drawn last to first, so the first series ends on top.
+  const std::vector<PlotSeries> series(plot.series.rbegin(), plot.series.rend());
+  for (const PlotSeries& s : series) {
+    if (s.band_low.empty() || s.band_high.empty()) continue;
+    std::vector<cv::Point> polygon = pixels(s.x, s.band_high);
+    std::vector<cv::Point> lower = pixels(s.x, s.band_low);
+    polygon.insert(polygon.end(), lower.rbegin(), lower.rend());
+    cv::Mat tinted = data.clone();
+    cv::fillPoly(tinted, std::vector<std::vector<cv::Point>>{polygon}, s.colour, cv::LINE_AA);
+    cv::addWeighted(tinted, 0.18, data, 0.82, 0.0, data);
+  }
+  for (const PlotSeries& s : series) {
+    if (s.band_low.empty() || s.band_high.empty()) continue;
+    for (const auto* edge : {&s.band_low, &s.band_high})
+      cv::polylines(data, std::vector<std::vector<cv::Point>>{pixels(s.x, *edge)}, false, s.colour,
+                    line_k, cv::LINE_AA);
+  }
+  for (const PlotSeries& s : series)
+    cv::polylines(data, std::vector<std::vector<cv::Point>>{pixels(s.x, s.y)}, false, s.colour,
+                  std::max(1, static_cast<int>(std::lround(s.thickness * k))), cv::LINE_AA);
+  cv::rectangle(image, area.rect, kInk, 1);
+
+  // Labels and title.
+  if (!plot.title.empty())
+    draw_text(image, plot.title, {area.rect.x + area.rect.width / 2, static_cast<int>(38 * k)},
+              title_scale, kInk, Align::kCentre, std::max(1, line_k));
+  draw_text(image, plot.x_label,
+            {area.rect.x + area.rect.width / 2, image.rows - static_cast<int>(18 * k)}, label_scale,
+            kInk, Align::kCentre);
+  draw_vertical_text(image, plot.y_label,
+                     {static_cast<int>(22 * k), area.rect.y + area.rect.height / 2}, label_scale,
+                     kInk);
+
+  // Legend at the top left of the data area, on white.
+  struct Entry {
+    std::string text;
+    cv::Scalar colour;
+    bool band;
+    int thickness;
+  };
+  std::vector<Entry> entries;
+  for (const PlotSeries& s : plot.series) {
+    if (!s.label.empty()) entries.push_back({s.label, s.colour, false, s.thickness});
+    if (!s.band_label.empty()) entries.push_back({s.band_label, s.colour, true, 1});
+  }
+  if (!entries.empty()) {
+    const int row = static_cast<int>(28 * k), swatch = static_cast<int>(40 * k),
+              pad = static_cast<int>(10 * k);
+    int width = 0;
+    for (const Entry& e : entries) {
+      int baseline = 0;
+      width = std::max(width, cv::getTextSize(e.text, kFont, tick_scale, 1, &baseline).width);
+    }
+    const cv::Size box_size(width + swatch + 3 * pad, static_cast<int>(entries.size()) * row + pad);
+    const bool right_side = plot.legend == Corner::kTopRight || plot.legend == Corner::kBottomRight;
+    const bool bottom_side =
+        plot.legend == Corner::kBottomLeft || plot.legend == Corner::kBottomRight;
+    const cv::Rect box(
+        right_side ? area.rect.x + area.rect.width - pad - box_size.width : area.rect.x + pad,
+        bottom_side ? area.rect.y + area.rect.height - pad - box_size.height : area.rect.y + pad,
+        box_size.width, box_size.height);
+    cv::rectangle(image, box, kWhite, cv::FILLED);
+    cv::rectangle(image, box, cv::Scalar(180, 180, 180), 1);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const Entry& e = entries[i];
+      const int y = box.y + pad / 2 + static_cast<int>(i) * row + row / 2;
+      const cv::Point a(box.x + pad, y), b(box.x + pad + swatch, y);
+      if (e.band) {
+        cv::Mat patch = image(cv::Rect(a.x, y - row / 4, swatch, row / 2));
+        cv::Mat tint(patch.size(), patch.type(), e.colour);
+        cv::addWeighted(tint, 0.18, patch, 0.82, 0.0, patch);
+        cv::rectangle(image, cv::Rect(a.x, y - row / 4, swatch, row / 2), e.colour, 1);
+      } else {
+        cv::line(image, a, b, e.colour, std::max(1, static_cast<int>(std::lround(e.thickness * k))),
+                 cv::LINE_AA);
+      }
+      draw_text(image, e.text, {b.x + pad, y}, tick_scale, kInk, Align::kLeft, 1, true);
+    }
+  }
+  if (!plot.note.empty())
+    draw_text(image, plot.note,
+              {area.rect.x + area.rect.width, image.rows - static_cast<int>(18 * k)},
+              tick_scale * 0.9, cv::Scalar(120, 120, 120), Align::kRight);
+  return area;
+}
+
+}  // namespace walklab::render

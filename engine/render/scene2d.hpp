@@ -1,0 +1,59 @@
+#pragma once
+// A scene description of the 2D walker (DESIGN.md: the engine emits a scene, the renderer draws
+// it). Everything here is in world coordinates [m]; nothing knows the model's equations.
+// Built at display or video rate, never in the simulation step, so it may allocate.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace walklab::trial {
+class Trial2D;
+}
+
+namespace walklab::render {
+
+using Vec2 = Eigen::Vector2d;
+
+struct LegScene {
+  Vec2 hip, knee, ankle, heel, toe;
+  bool stance = false;
+};
+
+struct ContactScene {
+  Vec2 point;            ///< heel or toe position
+  Vec2 force;            ///< [N] world force on the walker (zero when not touching)
+  bool touching = false;
+  bool sliding = false;
+};
+
+struct Scene2D {
+  Vec2 hip;
+  Vec2 body_top;                     ///< end of the upper-body line (drawn 0.6 m along the trunk)
+  Vec2 body_com;                     ///< upper body's centre of mass
+  std::array<LegScene, 2> legs;      ///< index 0 right, 1 left
+  std::array<ContactScene, 4> contacts;  ///< right heel, right toe, left heel, left toe
+  std::vector<Vec2> terrain;         ///< terrain profile points around the walker, left to right
+  // Overlays.
+  double time = 0.0;                 ///< [s]
+  double distance = 0.0;             ///< [m] hip x travelled
+  double speed = 0.0;                ///< [m/s] recent forward speed of the hip (its x rate now)
+  double mean_speed = 0.0;           ///< [m/s] distance / time since the start
+  double torque_cost = 0.0;          ///< [N m s] spent
+  double torque_budget = 0.0;        ///< [N m s] Ct
+  int stance = 0;                    ///< stance leg
+  bool fell = false;
+  std::string status;                ///< e.g. "walking", "fell: flight"
+  std::string controller_name;
+};
+
+/// The scene of a running trial; the terrain window spans `terrain_half_width` either side of
+/// the hip.
+Scene2D snapshot(const trial::Trial2D& trial, double terrain_half_width = 6.0);
+
+/// Height of the scene's terrain profile at x [m], linear between its points; the end heights
+/// beyond them, 0 for an empty profile.
+double terrain_height_at(const Scene2D& scene, double x);
+
+}  // namespace walklab::render

@@ -1,0 +1,64 @@
+#include "render/video_writer.hpp"
+
+#include <cassert>
+#include <iostream>
+
+#include "core/error.hpp"
+
+namespace walklab::render {
+
+VideoWriter::VideoWriter(const std::filesystem::path& path, double fps, cv::Size size,
+                         bool allow_h264)
+    : size_(size), fps_(fps) {
+  if (!(fps > 0.0)) throw InputError(path.string() + ": frame rate must be positive");
+  if (size.width < 2 || size.height < 2)
+    throw InputError(path.string() + ": frame size is too small");
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".avi") {
+    if (try_open(path, "MJPG")) return;
+  } else if (ext == ".webm") {
+    if (try_open(path, "VP80")) return;
+  } else {
+    std::filesystem::path mp4 = path;
+    if (ext.empty()) mp4 += ".mp4";
+    if (allow_h264 && try_open(mp4, "avc1")) return;
+    // No H.264 encoder (or it refused the size): MJPG in an AVI container always works.
+    std::filesystem::path avi = mp4;
+    avi.replace_extension(".avi");
+    if (try_open(avi, "MJPG")) {
+      fell_back_ = true;
+      if (allow_h264)
+        std::cerr << "walklab: H.264 (avc1) is not available for " << mp4.string()
+                  << "; writing MJPG to " << avi.string() << " instead\n";
+      return;
+    }
+  }
+  throw InputError(path.string() + ": cannot open a video writer (is the folder writable?)");
+}
+
+bool VideoWriter::try_open(const std::filesystem::path& path, const char* fourcc) {
+  const int code = cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]);
+  if (!writer_.open(path.string(), cv::CAP_FFMPEG, code, fps_, size_, true) ||
+      !writer_.isOpened()) {
+    writer_.release();
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);  // a failed open may leave an empty file behind
+    return false;
+  }
+  path_ = path;
+  codec_ = fourcc;
+  return true;
+}
+
+void VideoWriter::write(const cv::Mat& frame) {
+  assert(frame.type() == CV_8UC3 && frame.size() == size_);
+  writer_.write(frame);
+  ++frames_;
+}
+
+void VideoWriter::close() {
+  writer_.release();
+}
+
+}  // namespace walklab::render

@@ -1,0 +1,46 @@
+#pragma once
+// Writes frames to a video file through OpenCV's FFMPEG backend (DESIGN.md: `avc1` in .mp4 is
+// H.264; MJPG in .avi is the fallback that always works). `walklab record` and the GUI's
+// recorder both use it.
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+#include <string>
+
+namespace walklab::render {
+
+class VideoWriter {
+ public:
+  /// Opens `path` for frames of `size` at `fps` [1/s]. By extension: .avi writes MJPG, .webm VP8;
+  /// any other (.mp4; none adds .mp4) tries H.264 (`avc1`) and, if no H.264 encoder opens, writes
+  /// MJPG to the same name with .avi, saying so on stderr. Throws InputError when nothing opens
+  /// (an unwritable folder, a size the codec rejects). `allow_h264` false skips H.264 as if no
+  /// encoder were present (tests of the fallback; a user's choice of a simpler file).
+  VideoWriter(const std::filesystem::path& path, double fps, cv::Size size, bool allow_h264 = true);
+
+  /// Appends a frame (CV_8UC3, BGR, of the size given at opening; a bug otherwise).
+  void write(const cv::Mat& frame);
+  /// Finishes the file; the destructor does it too.
+  void close();
+
+  const std::filesystem::path& path() const {
+    return path_;
+  }                                                    ///< the file written (after fallback)
+  const std::string& codec() const { return codec_; }  ///< "avc1", "MJPG" or "VP80"
+  bool fell_back() const { return fell_back_; }
+  long long frames() const { return frames_; }
+  cv::Size size() const { return size_; }
+
+ private:
+  bool try_open(const std::filesystem::path& path, const char* fourcc);
+
+  cv::VideoWriter writer_;
+  std::filesystem::path path_;
+  std::string codec_;
+  cv::Size size_;
+  double fps_;
+  bool fell_back_ = false;
+  long long frames_ = 0;
+};
+
+}  // namespace walklab::render

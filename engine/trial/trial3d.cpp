@@ -1,0 +1,183 @@
+#include "trial/trial3d.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/parallel.hpp"
+
+namespace walklab::trial {
+
+using namespace walklab::biped3d;
+namespace inputs = walklab::control::biped3d_inputs;
+
+Trial3D::Trial3D(const Params& params, const terrain::Terrain3D& terrain,
+                 const control::Controller& controller, const TrialConfig& config)
+    : Trial3D(params, terrain, controller, config,
+              place_on_ground(params, terrain, params.initial_state)) {}
+
+Trial3D::Trial3D(const Params& params, const terrain::Terrain3D& terrain,
+                 const control::Controller& controller, const TrialConfig& config,
+                 const State& initial)
+    : params_(params),
+      terrain_(terrain),
+      controller_(controller),
+      config_(config),
+      world_(std::make_unique<World>(params, terrain, initial)) {
+  stance_.update(world_->sensors());
+  start_x_ = world_->sensors().q[kHipX];
+}
+
+void Trial3D::step() {
+  if (finished()) return;
+  // Sensors → stance/swing → networks → motors (paper §2.4). No gait initiation in 3D (paper
+  // §2.6): the walking weights act from the start, whatever t_init the genome carries.
+  const Sensors& sensors = world_->sensors();
+  const int stance = stance_.update(sensors);
+  std::array<control::NetworkOutput, control::kMaxNetworks> out;
+  controller_.evaluate(inputs::read_inputs(sensors, stance),
+                       std::numeric_limits<double>::infinity(), out);
+  const MotorCommand command = inputs::actuate(out, stance);
+
+  const Sensors before = sensors;
+  if (world_->step(command, &info_) == StepStatus::kDiverged) {
+    result_.end = TrialEnd::kFell;
+    result_.fall_reason = FallReason::kDiverged;
+    return;
+  }
+  ++result_.integration_steps;
+  account(before);
+
+  if (const FallReason fall = check_fall(); fall != FallReason::kNone) {
+    result_.end = TrialEnd::kFell;
+    result_.fall_reason = fall;
+  } else if (result_.torque_cost >= config_.torque_budget) {
+    result_.end = TrialEnd::kBudgetSpent;
+  } else if (world_->time() >= config_.max_time - 0.5 * params_.time_step) {
+    result_.end = TrialEnd::kTimeLimit;
+  }
+}
+
+void Trial3D::run() {
+  while (!finished()) step();
+}
+
+void Trial3D::account(const Sensors& before) {
+  const double h = params_.time_step;
+  const Sensors& s = world_->sensors();
+  const MotorCommand& m = info_.motor;
+  for (int leg = 0; leg < 2; ++leg) {
+    add_motor_work(m.hip[leg], s.hip_rate(leg), h, result_.torque_cost, result_.positive_work);
+    add_motor_work(m.knee[leg], s.knee_rate(leg), h, result_.torque_cost, result_.positive_work);
+    add_motor_work(m.ankle[leg], s.ankle_rate(leg), h, result_.torque_cost, result_.positive_work);
+  }
+  add_motor_work(m.hip_adduction, s.qd[kHipAdduction], h, result_.torque_cost,
+                 result_.positive_work);
+
+  // Touchdown of a foot that was in the air: a step. Its length: the ankles' distance along the
+  // heading.
+  const bool both_down = s.foot_touching(kRight) && s.foot_touching(kLeft);
+  const double yaw = s.q[kTorsoYaw];
+  for (int leg = 0; leg < 2; ++leg) {
+    if (!before.foot_touching(leg) && s.foot_touching(leg)) {
+      ++result_.heel_strikes;
+      const Vec3 d = s.ankle[leg] - s.ankle[1 - leg];
+      step_length_sum_ += std::abs(std::cos(yaw) * d.x() + std::sin(yaw) * d.y());
+      if (first_strike_time_ < 0.0) first_strike_time_ = s.time;
+      last_strike_time_ = s.time;
+      double_stance_at_last_strike_ = double_stance_time_;
+    }
+  }
+  if (first_strike_time_ >= 0.0 && both_down) double_stance_time_ += h;
+
+  for (int leg = 0; leg < 2; ++leg)
+    result_.max_knee_hyperextension = std::max(result_.max_knee_hyperextension, s.knee_angle(leg));
+  stance_knee_hyperextension_integral_ += std::max(0.0, s.knee_angle(stance_.stance())) * h;
+}
+
+FallReason Trial3D::check_fall() const {
+  const Sensors& s = world_->sensors();
+  // A flight phase is a fall (paper §2.4).
+  if (!s.foot_touching(kRight) && !s.foot_touching(kLeft)) return FallReason::kFlight;
+  const Vec3 hip(s.q[kHipX], s.q[kHipY], s.q[kHipZ]);
+  // Beyond the grid there is no ground [A].
+  if (!terrain_.contains(hip.x(), hip.y())) return FallReason::kOffTerrain;
+  if (hip.z() - terrain_.height(hip.x(), hip.y()) < config_.min_hip_height * params_.leg_length())
+    return FallReason::kHipTooLow;
+  // Any point but the heel and toe spheres below the terrain (SPEC §5): knees, ankles, hips and
+  // the top of the torso.
+  auto below = [this](const Vec3& p) { return p.z() < terrain_.height(p.x(), p.y()); };
+  for (int leg = 0; leg < 2; ++leg)
+    if (below(s.knee[leg]) || below(s.ankle[leg]) || below(s.hip[leg]))
+      return FallReason::kBodyTouchesGround;
+  if (below(s.torso_top)) return FallReason::kBodyTouchesGround;
+  if (std::abs(s.q[kTorsoPitch]) > config_.max_body_lean) return FallReason::kBodyLean;
+  if (std::abs(s.q[kTorsoRoll]) > kMaxTorsoTilt3d || std::abs(s.q[kTorsoPitch]) > kMaxTorsoTilt3d)
+    return FallReason::kBodyTilt;
+  return FallReason::kNone;
+}
+
+TrialResult Trial3D::result() const {
+  const Sensors& s = world_->sensors();
+  TrialResult r = result_;
+  r.time = s.time;
+  r.distance = s.q[kHipX] - start_x_;
+  r.fitness = r.fall_reason == FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
+  r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
+  r.cmt = cost_of_transport(r.positive_work, params_.total_mass(), params_.gravity, r.distance);
+  r.step_length = r.heel_strikes > 0 ? step_length_sum_ / r.heel_strikes : 0.0;
+  const double strides = last_strike_time_ - first_strike_time_;
+  r.double_stance_percent = strides > 0.0 ? 100.0 * double_stance_at_last_strike_ / strides : 0.0;
+  r.mean_stance_knee_hyperextension =
+      r.time > 0.0 ? stance_knee_hyperextension_integral_ / r.time : 0.0;
+  return r;
+}
+
+biped3d::Scene3D snapshot(const Trial3D& trial, double terrain_half_width) {
+  biped3d::Scene3D scene = biped3d::snapshot(trial.world(), trial.stance(), terrain_half_width);
+  const TrialResult r = trial.result();
+  scene.distance = r.distance;
+  scene.torque_cost = r.torque_cost;
+  scene.torque_budget = trial.config().torque_budget;
+  scene.fell = r.fell();
+  scene.status = r.fell()                      ? "fell: " + to_string(r.fall_reason)
+                 : r.end == TrialEnd::kRunning ? "walking"
+                                               : to_string(r.end);
+  scene.controller_name = trial.controller().name;
+  return scene;
+}
+
+terrain::Terrain3D make_trial_terrain_3d(std::uint64_t terrain_seed, double roughness) {
+  terrain::RoughTerrain3DSpec spec;
+  spec.scale = roughness;
+  return terrain::make_rough_terrain_3d(terrain_seed, spec);
+}
+
+TrialResult run_trial_3d(const Params& params, const control::Controller& controller,
+                         const TrialConfig& config, std::uint64_t terrain_seed, double roughness) {
+  const terrain::Terrain3D terrain = make_trial_terrain_3d(terrain_seed, roughness);
+  Trial3D trial(params, terrain, controller, config);
+  trial.run();
+  return trial.result();
+}
+
+std::vector<TrialResult> Trial3DBatchRunner::run(const biped2d::Params&, const TrialBatch& batch,
+                                                 const BatchProgress& progress,
+                                                 const std::atomic<bool>* cancel) {
+  const int count = static_cast<int>(batch.tasks.size());
+  std::vector<TrialResult> results(batch.tasks.size());
+  std::atomic<int> done{0};
+  parallel_for(
+      count, threads_,
+      [&](int k) {
+        const TrialTask& task = batch.tasks[static_cast<std::size_t>(k)];
+        results[static_cast<std::size_t>(k)] =
+            run_trial_3d(params_, batch.controllers[static_cast<std::size_t>(task.controller)],
+                         batch.config, task.terrain_seed, batch.roughness);
+        const int n = done.fetch_add(1) + 1;
+        if (progress) progress(n, count);
+      },
+      cancel);
+  return results;
+}
+
+}  // namespace walklab::trial

@@ -1,0 +1,209 @@
+// The 2D renderer: scene snapshots of a running trial and what draw() puts into the image.
+#include "render/draw2d.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "control/biped2d_inputs.hpp"
+#include "io/controller_json.hpp"
+#include "render/scene2d.hpp"
+#include "trial/trial2d.hpp"
+
+namespace walklab::render {
+namespace {
+
+const biped2d::Params kParams;
+const terrain::Terrain2D kTerrain = terrain::make_rough_terrain(3);
+const cv::Size kSize(640, 360);
+
+control::Controller bootstrap() {
+  return io::load_controller(WALKLAB_ASSET_DIR "/controllers/lpd-bootstrap.json");
+}
+
+// Pixels that differ from the sky colour.
+int non_sky_pixels(const cv::Mat& image, const cv::Scalar& sky) {
+  cv::Mat mask;
+  cv::inRange(image, sky, sky, mask);
+  return image.rows * image.cols - cv::countNonZero(mask);
+}
+
+double colour_distance(const cv::Vec3b& a, const cv::Scalar& b) {
+  return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+}
+
+cv::Vec3b at(const cv::Mat& image, const cv::Point2d& p) {
+  return image.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)),
+                             static_cast<int>(std::lround(p.x)));
+}
+
+// A walker in mid-stride, built by hand: right leg (stance) under the hip, left leg behind.
+Scene2D mid_stride_scene() {
+  Scene2D s;
+  s.hip = {0.0, 0.9};
+  s.body_top = {0.05, 1.5};
+  s.body_com = {0.025, 1.2};
+  s.legs[0] = {s.hip, {0.15, 0.48}, {0.2, 0.07}, {0.15, 0.0}, {0.36, 0.0}, true};
+  s.legs[1] = {s.hip, {-0.2, 0.5}, {-0.45, 0.15}, {-0.5, 0.09}, {-0.3, 0.05}, false};
+  s.terrain = {{-6.0, 0.0}, {6.0, 0.0}};
+  s.torque_budget = 3000.0;
+  return s;
+}
+
+TEST(Snapshot, DescribesTheStandingWalker) {
+  const trial::Trial2D trial(kParams, kTerrain, bootstrap(), trial::TrialConfig{});
+  const Scene2D s = snapshot(trial, 2.0);
+  const biped2d::Kinematics kin = biped2d::compute_kinematics(kParams, trial.state().q);
+  EXPECT_TRUE(s.hip.isApprox(kin.hip));
+  for (int leg = 0; leg < 2; ++leg) {
+    EXPECT_TRUE(s.legs[leg].ankle.isApprox(kin.ankle(leg)));
+    EXPECT_NEAR((s.legs[leg].toe - s.legs[leg].heel).norm(), kParams.foot.heel_to_toe, 1e-9);
+    EXPECT_EQ(s.legs[leg].stance, leg == trial.stance());
+  }
+  EXPECT_NEAR((s.body_top - s.hip).norm(), 0.6, 1e-9);
+  // Terrain window: sorted, hip ± 2 m, on the terrain.
+  ASSERT_GE(s.terrain.size(), 40u);
+  EXPECT_NEAR(s.terrain.front().x(), s.hip.x() - 2.0, 1e-9);
+  EXPECT_NEAR(s.terrain.back().x(), s.hip.x() + 2.0, 1e-9);
+  for (std::size_t i = 1; i < s.terrain.size(); ++i) {
+    EXPECT_LT(s.terrain[i - 1].x(), s.terrain[i].x());
+    EXPECT_NEAR(s.terrain[i].y(), kTerrain.height(s.terrain[i].x()), 1e-12);
+  }
+  EXPECT_EQ(s.status, "walking");
+  EXPECT_DOUBLE_EQ(s.torque_budget, 3000.0);
+}
+
+TEST(Snapshot, ContactForcesCarryTheWeightAfterSettling) {
+  // Stand for a moment: the contact springs then carry about the walker's weight.
+  trial::TrialConfig config;
+  trial::Trial2D trial(kParams, terrain::Terrain2D::flat(), bootstrap(), config);
+  for (int i = 0; i < 500; ++i) trial.step();
+  const Scene2D s = snapshot(trial);
+  Vec2 total = Vec2::Zero();
+  int touching = 0;
+  for (const ContactScene& c : s.contacts) {
+    total += c.force;
+    touching += c.touching;
+    if (!c.touching) {
+      EXPECT_EQ(c.force.norm(), 0.0);
+    }
+  }
+  EXPECT_GE(touching, 2);
+  EXPECT_NEAR(total.y(), kParams.total_mass() * kParams.gravity,
+              0.25 * kParams.total_mass() * kParams.gravity);
+}
+
+TEST(Draw, ImageIsNotBlank) {
+  const trial::Trial2D trial(kParams, kTerrain, bootstrap(), trial::TrialConfig{});
+  const Scene2D s = snapshot(trial);
+  cv::Mat image(kSize, CV_8UC3, cv::Scalar(0, 0, 0));
+  const DrawOptions options;
+  draw(s, follow_camera(s, kSize), options, image);
+  const int drawn = non_sky_pixels(image, options.style.sky);
+  // The ground fills about a fifth, the walker and text some more; never all of it.
+  EXPECT_GT(drawn, kSize.area() / 8);
+  EXPECT_LT(drawn, kSize.area() / 2);
+  // Top-left overlays write text on the sky.
+  EXPECT_GT(non_sky_pixels(image(cv::Rect(0, 0, 200, 40)), options.style.sky), 100);
+}
+
+TEST(Draw, ImageChangesWhenTheWalkerMoves) {
+  trial::Trial2D trial(kParams, kTerrain, bootstrap(), trial::TrialConfig{});
+  DrawOptions options;
+  options.overlays = false;  // the time alone would change the image
+  const Scene2D before = snapshot(trial);
+  const Camera2D camera = follow_camera(before, kSize);  // fixed: the same camera for both
+  cv::Mat a(kSize, CV_8UC3), b(kSize, CV_8UC3);
+  draw(before, camera, options, a);
+  for (int i = 0; i < 2500 && !trial.finished(); ++i) trial.step();  // 0.5 s
+  draw(snapshot(trial), camera, options, b);
+  cv::Mat diff;
+  cv::absdiff(a, b, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(diff > 30), 200);
+  // The same scene draws the same image.
+  cv::Mat c(kSize, CV_8UC3);
+  draw(snapshot(trial), camera, options, c);
+  cv::absdiff(b, c, diff);
+  EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0);
+}
+
+TEST(Draw, WalkerPixelsAreWhereTheCameraMapsThem) {
+  const Scene2D s = mid_stride_scene();
+  Camera2D camera;
+  camera.center = {0.3, 0.6};
+  camera.pixels_per_metre = 300.0;
+  DrawOptions options;
+  options.overlays = false;
+  options.contact_forces = false;
+  options.metre_marks = false;
+  options.style.joints = false;
+  const cv::Size size(900, 600);
+  cv::Mat image(size, CV_8UC3);
+  draw(s, camera, options, image);
+  const Style2D& st = options.style;
+  auto pixel = [&](const Vec2& p) { return world_to_pixel(camera, size, p); };
+  // Mid-thigh and mid-shank of each leg carry that leg's colour; the trunk the body's.
+  EXPECT_LT(colour_distance(at(image, pixel(0.5 * (s.legs[0].hip + s.legs[0].knee))),
+                            st.walker.stance_leg),
+            30);
+  EXPECT_LT(colour_distance(at(image, pixel(0.5 * (s.legs[0].knee + s.legs[0].ankle))),
+                            st.walker.stance_leg),
+            30);
+  EXPECT_LT(colour_distance(at(image, pixel(0.5 * (s.legs[1].knee + s.legs[1].ankle))),
+                            st.walker.swing_leg),
+            30);
+  EXPECT_LT(colour_distance(at(image, pixel(0.5 * (s.hip + s.body_top))), st.walker.body), 30);
+  EXPECT_LT(colour_distance(at(image, pixel(s.hip)), st.walker.stance_leg),
+            30);  // stance leg in front
+  // Beside the walker: sky above the ground, ground below it.
+  EXPECT_LT(colour_distance(at(image, pixel({0.9, 0.9})), st.sky), 1);
+  EXPECT_LT(colour_distance(at(image, pixel({0.9, -0.2})), st.ground), 1);
+  // The camera's centre is the image centre, and back.
+  const cv::Point2d c = pixel(camera.center);
+  EXPECT_NEAR(c.x, 450.0, 1e-9);
+  EXPECT_NEAR(c.y, 300.0, 1e-9);
+  EXPECT_TRUE(pixel_to_world(camera, size, pixel({1.2, -0.4})).isApprox(Vec2(1.2, -0.4)));
+}
+
+TEST(FollowCamera, KeepsTheHipCentred) {
+  const cv::Size size(1280, 720);
+  // The same walker carried along a slope: wherever it is, the hip stays at the centre column
+  // and the ground under it in the lower third.
+  for (const double x : {-3.0, 0.0, 7.3, 42.0}) {
+    Scene2D s = mid_stride_scene();
+    const Vec2 offset(x, 0.2 * x);
+    for (Vec2* p : {&s.hip, &s.body_top, &s.body_com}) *p += offset;
+    for (LegScene& leg : s.legs)
+      for (Vec2* p : {&leg.hip, &leg.knee, &leg.ankle, &leg.heel, &leg.toe}) *p += offset;
+    s.terrain = {{x - 6.0, 0.2 * (x - 6.0)}, {x + 6.0, 0.2 * (x + 6.0)}};
+    const Camera2D camera = follow_camera(s, size, 4.0);
+    EXPECT_DOUBLE_EQ(camera.pixels_per_metre, 320.0);
+    const cv::Point2d hip = world_to_pixel(camera, size, s.hip);
+    EXPECT_NEAR(hip.x, 640.0, 1e-6);
+    const cv::Point2d ground = world_to_pixel(camera, size, {s.hip.x(), 0.2 * s.hip.x()});
+    EXPECT_GT(ground.y, 720.0 * 2 / 3);
+    EXPECT_LT(ground.y, 720.0);
+    EXPECT_NEAR(hip.y, ground.y - 0.9 * 320.0, 1e-6);
+    // And the walker is drawn there.
+    DrawOptions options;
+    options.overlays = false;
+    cv::Mat image(size, CV_8UC3);
+    draw(s, camera, options, image);
+    const cv::Point2d mid_thigh =
+        world_to_pixel(camera, size, 0.5 * (s.legs[0].hip + s.legs[0].knee));
+    EXPECT_LT(colour_distance(at(image, mid_thigh), options.style.walker.stance_leg), 30);
+  }
+  // A running trial: the hip stays centred as it moves.
+  trial::Trial2D trial(kParams, kTerrain, bootstrap(), trial::TrialConfig{});
+  const double start = trial.state().q[biped2d::kHipX];
+  for (int i = 0; i < 2500; ++i) trial.step();
+  const Scene2D s = snapshot(trial);
+  EXPECT_GT(std::abs(s.hip.x() - start), 0.05);
+  EXPECT_NEAR(world_to_pixel(follow_camera(s, size), size, s.hip).x, 640.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace walklab::render

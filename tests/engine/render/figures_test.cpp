@@ -1,0 +1,133 @@
+// The paper's figures: curves and maps are drawn where the data says.
+#include "render/figures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace walklab::render {
+namespace {
+
+double colour_distance(const cv::Vec3b& a, const cv::Scalar& b) {
+  return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+}
+
+cv::Vec3b at(const cv::Mat& image, const cv::Point2d& p) {
+  return image.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)),
+                             static_cast<int>(std::lround(p.x)));
+}
+
+bool is_background(const cv::Vec3b& c) {
+  return c[0] >= 220 && c[1] >= 220 && c[2] >= 220;
+}
+
+TEST(NiceTicks, AreRoundAndCoverTheRange) {
+  EXPECT_EQ(nice_ticks(0.0, 10.0, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
+  EXPECT_EQ(nice_ticks(0.0, 3000.0, 6),
+            (std::vector<double>{0, 500, 1000, 1500, 2000, 2500, 3000}));
+  const auto r = nice_range(0.3, 27.4, 6);
+  EXPECT_EQ(r.first, 0.0);
+  EXPECT_EQ(r.second, 30.0);
+  EXPECT_EQ(tick_label(0.25, 0.05), "0.25");
+  EXPECT_EQ(tick_label(1500.0, 500.0), "1500");
+  for (double t : nice_ticks(-0.6, 0.6, 5)) EXPECT_NE(tick_label(t, 0.2), "-0.0");
+}
+
+// A known log: best = 10 + g, population mean = g / 2, over 40 generations.
+analysis::RunLog known_log(double offset = 0.0) {
+  analysis::RunLog log;
+  for (int g = 0; g < 40; ++g) log.rows.push_back({g, 10.0 + g + offset, 0.5 * g + offset});
+  return log;
+}
+
+TEST(FitnessFigure, CurvesAreWhereTheDataSays) {
+  const analysis::FitnessCurves curves = analysis::summarise_runs({known_log()});
+  PlotArea area;
+  const cv::Mat image = fitness_figure(curves, {}, &area);
+  ASSERT_EQ(image.size(), cv::Size(1200, 700));
+  EXPECT_EQ(area.x_min, 0.0);
+  EXPECT_EQ(area.x_max, 39.0);
+  EXPECT_EQ(area.y_min, 0.0);
+  EXPECT_GE(area.y_max, 49.0);
+  // Sample generations away from the legend (bottom right) and the frame.
+  for (int g = 2; g <= 24; g += 2) {
+    EXPECT_LT(colour_distance(at(image, area.to_pixel(g, 10.0 + g)), kBestColour), 60)
+        << "best at " << g;
+    EXPECT_LT(colour_distance(at(image, area.to_pixel(g, 0.5 * g)), kMeanColour), 60)
+        << "mean at " << g;
+    // Between and above the curves: nothing drawn (white or a light grid line).
+    EXPECT_TRUE(is_background(at(image, area.to_pixel(g, 0.5 * (10.0 + 1.5 * g))))) << g;
+    EXPECT_TRUE(is_background(at(image, area.to_pixel(g + 0.5, 15.0 + g + 0.5)))) << g;
+  }
+}
+
+TEST(FitnessFigure, SeveralRunsShadeTheSdBand) {
+  // Two runs 2 m apart: mean 1 m above the lower, sd √2.
+  const analysis::FitnessCurves curves = analysis::summarise_runs({known_log(0.0), known_log(2.0)});
+  ASSERT_NEAR(curves.best_sd[5], std::sqrt(2.0), 1e-12);
+  PlotArea area;
+  const cv::Mat image = fitness_figure(curves, {}, &area);
+  for (int g = 4; g <= 20; g += 4) {
+    const double best = 11.0 + g;
+    EXPECT_LT(colour_distance(at(image, area.to_pixel(g, best)), kBestColour), 60);
+    // Inside the band: tinted, neither white nor the line colour.
+    const cv::Vec3b inside = at(image, area.to_pixel(g, best + 0.7));
+    EXPECT_FALSE(is_background(inside) && inside[0] == 255 && inside[1] == 255 && inside[2] == 255);
+    EXPECT_GT(colour_distance(inside, kBestColour), 150);
+    EXPECT_GT(inside[0], inside[2]);  // blue tint of the best curve
+    // The band's edge lines at ± sd.
+    EXPECT_LT(colour_distance(at(image, area.to_pixel(g, best + std::sqrt(2.0))), kBestColour),
+              120);
+  }
+}
+
+TEST(DensityFigure, BrightWhereTheWalkerWasDarkElsewhere) {
+  // Every stride holds variable 0 at 0.2 rad for the first half and -0.2 rad after.
+  std::vector<analysis::Stride> strides(10);
+  for (analysis::Stride& s : strides) {
+    s.duration = 0.5;
+    s.phase = {0.0, 0.499, 0.501, 1.0};
+    analysis::KinematicValues up{}, down{};
+    up[0] = 0.2;
+    down[0] = -0.2;
+    s.values = {up, up, down, down};
+  }
+  analysis::DensityOptions o;
+  o.range = std::make_pair(-0.4, 0.4);
+  const std::vector<analysis::DensityMap> maps = analysis::density_maps(strides, o);
+  std::vector<PlotArea> areas;
+  const cv::Mat image = density_figure(maps, {}, &areas);
+  ASSERT_EQ(areas.size(), 7u);
+  const PlotArea& a = areas[0];
+  EXPECT_NEAR(a.y_max, 0.4 * 180.0 / M_PI, 1e-9);
+  const double deg = 0.2 * 180.0 / M_PI;
+  for (double p : {10.0, 30.0, 45.0}) {
+    EXPECT_GT(at(image, a.to_pixel(p, deg))[0], 240) << p;
+    EXPECT_LT(at(image, a.to_pixel(p, -deg))[0], 15) << p;
+  }
+  for (double p : {60.0, 80.0, 95.0}) {
+    EXPECT_GT(at(image, a.to_pixel(p, -deg))[0], 240) << p;
+    EXPECT_LT(at(image, a.to_pixel(p, deg))[0], 15) << p;
+  }
+}
+
+TEST(SurvivalFigure, CellColoursFollowTheValues) {
+  analysis::SurvivalTable t;
+  t.inputs = {"a", "b"};
+  t.networks = {"n1", "n2", "n3"};
+  t.values = {0.0, 0.5, 1.0, 0.25, 0.75, 0.1};
+  t.fixed.assign(6, false);
+  const cv::Mat image = survival_figure(t);
+  ASSERT_FALSE(image.empty());
+  // Each value's colour appears in the image (the cell backgrounds).
+  for (double v : t.values) {
+    const cv::Scalar c = survival_colour(v);
+    cv::Mat mask;
+    cv::inRange(image, c - cv::Scalar(1, 1, 1), c + cv::Scalar(1, 1, 1), mask);
+    EXPECT_GT(cv::countNonZero(mask), 1500) << v;
+  }
+  EXPECT_GT(colour_distance(cv::Vec3b(255, 255, 255), survival_colour(1.0)), 300);
+}
+
+}  // namespace
+}  // namespace walklab::render

@@ -1,0 +1,93 @@
+// The video writer: files read back with OpenCV have the frames written, at their size.
+#include "render/video_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/error.hpp"
+
+namespace walklab::render {
+namespace {
+
+std::filesystem::path temp_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  auto dir = std::filesystem::temp_directory_path() /
+             ("walklab-video-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// A disc crossing the frame: frame i differs from frame j.
+cv::Mat moving_disc(cv::Size size, int i) {
+  cv::Mat m(size, CV_8UC3, cv::Scalar(230, 230, 230));
+  cv::circle(m, {20 + 15 * i, size.height / 2}, 25, cv::Scalar(40, 40, 200), cv::FILLED,
+             cv::LINE_AA);
+  return m;
+}
+
+std::vector<cv::Mat> read_all(const std::filesystem::path& path) {
+  cv::VideoCapture capture(path.string(), cv::CAP_FFMPEG);
+  std::vector<cv::Mat> frames;
+  cv::Mat f;
+  while (capture.read(f)) frames.push_back(f.clone());
+  return frames;
+}
+
+double mean_abs_difference(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  const cv::Scalar m = cv::mean(d);
+  return (m[0] + m[1] + m[2]) / 3.0;
+}
+
+void expect_round_trip(const std::filesystem::path& path, const char* codec, bool allow_h264) {
+  const cv::Size size(320, 240);
+  VideoWriter writer(path, 25.0, size, allow_h264);
+  EXPECT_EQ(writer.codec(), codec);
+  for (int i = 0; i < 12; ++i) writer.write(moving_disc(size, i));
+  EXPECT_EQ(writer.frames(), 12);
+  writer.close();
+  const std::vector<cv::Mat> frames = read_all(writer.path());
+  ASSERT_EQ(frames.size(), 12u);
+  EXPECT_EQ(frames[0].size(), size);
+  // Lossy, but each frame is nearer what was written at its place than at any other.
+  for (int i = 0; i < 12; i += 3) {
+    const double own = mean_abs_difference(frames[i], moving_disc(size, i));
+    EXPECT_LT(own, 4.0);
+    for (int j = 0; j < 12; ++j) {
+      if (std::abs(i - j) >= 3) {
+        EXPECT_LT(own, mean_abs_difference(frames[i], moving_disc(size, j))) << i << " " << j;
+      }
+    }
+  }
+}
+
+TEST(VideoWriter, WritesH264Mp4) {
+  const auto dir = temp_dir();
+  expect_round_trip(dir / "a.mp4", "avc1", true);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(VideoWriter, FallsBackToMjpgAvi) {
+  const auto dir = temp_dir();
+  {
+    VideoWriter writer(dir / "b.mp4", 25.0, {64, 48}, false);
+    EXPECT_TRUE(writer.fell_back());
+    EXPECT_EQ(writer.path(), dir / "b.avi");
+    EXPECT_FALSE(std::filesystem::exists(dir / "b.mp4"));
+  }
+  expect_round_trip(dir / "c.mp4", "MJPG", false);
+  expect_round_trip(dir / "d.avi", "MJPG", true);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(VideoWriter, UnwritableFolderIsAnInputError) {
+  EXPECT_THROW(VideoWriter("/nonexistent-folder/x/y.mp4", 30.0, {64, 48}), InputError);
+  EXPECT_THROW(VideoWriter("/tmp/z.mp4", 0.0, {64, 48}), InputError);
+}
+
+}  // namespace
+}  // namespace walklab::render
