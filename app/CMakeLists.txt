@@ -29,3 +29,9 @@ endif()
 
 add_executable(walklab main.cpp)
 target_link_libraries(walklab PRIVATE walklab_commands)
+# With the GUI built in, `walklab` with no command opens the main window (app/gui).
+if(WALKLAB_BUILD_GUI)
+  add_subdirectory(gui)
+  target_link_libraries(walklab PRIVATE walklab_gui)
+  target_compile_definitions(walklab PRIVATE WALKLAB_HAVE_GUI)
+endif()

@@ -1,18 +1,31 @@
 // walklab: with a command it runs headless; with none it opens the desktop application on the
-// bundled default controller. Until the GUI is built in, no command runs one headless trial of
-// the default controller and says what happened.
+// bundled default controller. Where no window can open (no display, or a build without Qt) it
+// says so in one line and names the headless commands.
 #include <cstdio>
-#include <string>
 
 #include "app/cli.hpp"
-#include "app/commands.hpp"
+#ifdef WALKLAB_HAVE_GUI
+#include "app/gui/run_gui.hpp"
+#endif
+
+namespace {
+constexpr const char* kHeadless =
+    "headless commands: simulate, evaluate, evolve, prune, tournament, record, plot, calibrate, "
+    "controller, bench (walklab --help)";
+}
 
 int main(int argc, char** argv) {
   if (argc > 1) return walklab::app::run_cli(argc, argv);
-  std::fprintf(stderr, "walklab: no desktop application in this build; one headless trial of the default "
-                       "controller (see walklab --help for every command):\n");
-  char program[] = "walklab", simulate[] = "simulate", flag[] = "--controller";
-  std::string controller = walklab::app::asset_path("controllers/default.json");
-  char* args[] = {program, simulate, flag, controller.data()};
-  return walklab::app::run_cli(4, args);
+#ifdef WALKLAB_HAVE_GUI
+  if (!walklab::gui::display_available()) {
+    std::fprintf(stderr, "walklab: no display (DISPLAY is not set), so no window; %s\n", kHeadless);
+    return 1;
+  }
+  return walklab::gui::run_gui(argc, argv);
+#else
+  std::fprintf(stderr,
+               "walklab: this build has no desktop application (WALKLAB_BUILD_GUI=OFF); %s\n",
+               kHeadless);
+  return 1;
+#endif
 }

@@ -1,5 +1,9 @@
 include(GoogleTest)
 
+# GUI tests (QTest, offscreen; a smoke test under xvfb-run): only with the desktop application.
+if(WALKLAB_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
 
 # Engine unit tests: one executable, files mirror engine/.
 add_executable(engine_tests

@@ -1,1 +1,20 @@
-# Qt widgets, each a view of engine data (DESIGN.md). Filled as the GUI grows.
+# Qt widgets, each a view of engine data (DESIGN.md). They know engine types and the renderer,
+# never the simulation thread: app/gui wires them to it.
+add_library(walklab_widgets STATIC
+  controller_model.cpp
+  evolution_panel.cpp
+  fitness_chart.cpp
+  connection_matrix.cpp
+  history_bar.cpp
+  link_labels.cpp
+  message_bar.cpp
+  network_diagram.cpp
+  pd_tuner.cpp
+  playback_bar.cpp
+  push_panel.cpp
+  scene_view.cpp
+  telemetry_plot.cpp
+)
+set_target_properties(walklab_widgets PROPERTIES AUTOMOC ON)
+target_include_directories(walklab_widgets PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(walklab_widgets PUBLIC walklab_render walklab_control Qt6::Widgets Qt6::Charts)

@@ -1,0 +1,588 @@
+#include "app/gui/main_window.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QKeySequence>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QToolBar>
+#include <QToolButton>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include "app/gui/evolution_runner.hpp"
+#include "app/gui/run_browser.hpp"
+#include "core/error.hpp"
+#include "io/controller_json.hpp"
+#include "widgets/connection_matrix.hpp"
+#include "widgets/controller_model.hpp"
+#include "widgets/evolution_panel.hpp"
+#include "widgets/history_bar.hpp"
+#include "widgets/message_bar.hpp"
+#include "widgets/network_diagram.hpp"
+#include "widgets/pd_tuner.hpp"
+#include "widgets/playback_bar.hpp"
+#include "widgets/push_panel.hpp"
+#include "widgets/scene_view.hpp"
+#include "widgets/telemetry_plot.hpp"
+
+namespace walklab::gui {
+namespace {
+constexpr int kRefreshMs = 16;   // the 60 Hz display timer
+constexpr int kFrameSteps = 50;  // Step: 10 ms of simulated time at h = 0.2 ms
+constexpr int kMaxRecent = 8;
+
+QWidget* titled(const QString& title, QWidget* content, QWidget* parent) {
+  auto* box = new QGroupBox(title, parent);
+  auto* layout = new QVBoxLayout(box);
+  layout->setContentsMargins(6, 6, 6, 6);
+  layout->addWidget(content);
+  return box;
+}
+}  // namespace
+
+MainWindow::MainWindow(const biped2d::Params& params, const control::Controller& controller,
+                       Options options, QWidget* parent)
+    : QMainWindow(parent), options_(std::move(options)) {
+  SimulationThread::Setup setup;
+  setup.params = params;
+  setup.controller = controller;
+  setup.terrain_seed = options_.terrain_seed;
+  setup.roughness = options_.roughness;
+  setup.config = options_.trial_config;
+  setup.start_paused = options_.start_paused;
+  setup.auto_restart = options_.auto_restart;
+  simulation_ = std::make_unique<SimulationThread>(std::move(setup));
+  controller_path_ = QString::fromStdString(options_.controller_path);
+
+  model_ = new widgets::ControllerModel(this);
+  model_->reset(controller);
+
+  // Left: messages over the scene, and the plots and evolution under it.
+  message_bar_ = new widgets::MessageBar(this);
+  scene_ = new widgets::SceneView(this);
+  auto* scene_column = new QWidget(this);
+  auto* scene_layout = new QVBoxLayout(scene_column);
+  scene_layout->setContentsMargins(0, 0, 0, 0);
+  scene_layout->setSpacing(4);
+  scene_layout->addWidget(message_bar_);
+  scene_layout->addWidget(scene_, 1);
+  history_bar_ = new widgets::HistoryBar(this);
+  scene_layout->addWidget(history_bar_);
+  bottom_tabs_ = new QTabWidget(this);
+  bottom_tabs_->setDocumentMode(true);
+  telemetry_ = new widgets::TelemetryPlot(this);
+  bottom_tabs_->addTab(telemetry_, tr("Telemetry"));
+  evolution_ = new EvolutionRunner(params, this);
+  evolution_panel_ = new widgets::EvolutionPanel(this);
+  bottom_tabs_->addTab(evolution_panel_, tr("Evolution"));
+  auto* left = new QSplitter(Qt::Vertical, this);
+  left->addWidget(scene_column);
+  left->addWidget(bottom_tabs_);
+  left->setStretchFactor(0, 3);
+  left->setStretchFactor(1, 1);
+  left->setChildrenCollapsible(false);
+
+  // Right: the controller (matrix and PD tuner) and the push tool.
+  matrix_ = new widgets::ConnectionMatrix(model_, this);
+  pd_tuner_ = new widgets::PdTuner(model_, this);
+  auto* controller_page = new QWidget(this);
+  auto* controller_layout = new QVBoxLayout(controller_page);
+  controller_layout->setContentsMargins(4, 4, 4, 4);
+  controller_layout->addWidget(titled(tr("Connections: walking weights W(n, i)"), matrix_, this));
+  controller_layout->addWidget(
+      titled(tr("PD gains of the local links (physical units)"), pd_tuner_, this));
+  diagram_ = new widgets::NetworkDiagram(model_, this);
+  controller_layout->addWidget(
+      titled(tr("Network: link width = contribution over the last stride"), diagram_, this), 1);
+  push_panel_ = new widgets::PushPanel(this);
+  side_tabs_ = new QTabWidget(this);
+  side_tabs_->addTab(controller_page, tr("Controller"));
+  side_tabs_->addTab(push_panel_, tr("Perturb"));
+
+  auto* split = new QSplitter(Qt::Horizontal, this);
+  split->addWidget(left);
+  split->addWidget(side_tabs_);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+  split->setChildrenCollapsible(false);
+  setCentralWidget(split);
+
+  playback_ = new widgets::PlaybackBar(this);
+  auto* toolbar = addToolBar(tr("Playback"));
+  toolbar->setObjectName(QStringLiteral("playback"));
+  toolbar->setMovable(false);
+  toolbar->addWidget(playback_);
+
+  build_menus();
+  build_status_bar();
+  wire();
+  update_title();
+  resize(1600, 1000);
+  if (options_.use_settings) {
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  }
+  timer_.setInterval(kRefreshMs);
+  connect(&timer_, &QTimer::timeout, this, &MainWindow::refresh);
+  timer_.start();
+  refresh();
+}
+
+MainWindow::~MainWindow() {
+  timer_.stop();
+  evolution_->cancel();
+  simulation_.reset();  // joins the simulation thread before the views go
+}
+
+void MainWindow::build_menus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open controller…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open controller"),
+                                                      QFileInfo(controller_path_).path(),
+                                                      tr("Controllers (*.json);;All files (*)"));
+    if (!path.isEmpty()) open_controller(path);
+  });
+  open->setShortcut(QKeySequence::Open);
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  rebuild_recent_menu();
+  QAction* save = file->addAction(tr("&Save controller as…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save controller"), controller_path_,
+                                                      tr("Controllers (*.json)"));
+    if (!path.isEmpty()) save_controller(path);
+  });
+  save->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
+  file->addAction(tr("Open run &folder…"), this, [this] {
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Open a run folder (walklab evolve --out)"));
+    if (!dir.isEmpty()) open_run_folder(dir);
+  });
+  file->addSeparator();
+  record_action_ = file->addAction(tr("Record &video…"), this, &MainWindow::ask_recording);
+  stop_record_action_ = file->addAction(tr("S&top recording"), this, &MainWindow::stop_recording);
+  stop_record_action_->setEnabled(false);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = model_->undo_stack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = model_->undo_stack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QMenu* sim = menuBar()->addMenu(tr("&Simulation"));
+  run_action_ = sim->addAction(tr("&Run / pause"), this, [this] {
+    simulation_->post(cmd::Pause{!(shown_ && shown_->paused)});
+  });
+  run_action_->setShortcut(Qt::Key_Space);
+  sim->addAction(tr("&Step 10 ms"), QKeySequence(Qt::Key_Period), this,
+                 [this] { simulation_->post(cmd::Step{kFrameSteps}); });
+  sim->addAction(tr("R&eset"), QKeySequence(Qt::CTRL | Qt::Key_R), this,
+                 [this] { simulation_->post(cmd::Reset{}); });
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QAction* follow = view->addAction(tr("&Follow the walker"));
+  follow->setCheckable(true);
+  follow->setChecked(true);
+  connect(follow, &QAction::toggled, scene_, &widgets::SceneView::set_follow);
+  connect(scene_, &widgets::SceneView::view_changed, this, [this, follow] {
+    const QSignalBlocker block(follow);
+    follow->setChecked(scene_->follow());
+  });
+  view->addAction(tr("&Reset view"), QKeySequence(Qt::Key_Home), scene_,
+                  &widgets::SceneView::reset_view);
+  QAction* forces = view->addAction(tr("&Contact forces"));
+  forces->setCheckable(true);
+  forces->setChecked(true);
+  connect(forces, &QAction::toggled, this, [this](bool on) {
+    scene_->draw_options().contact_forces = on;
+    scene_->update();
+  });
+  QAction* overlays = view->addAction(tr("&Overlays"));
+  overlays->setCheckable(true);
+  overlays->setChecked(true);
+  connect(overlays, &QAction::toggled, this, [this](bool on) {
+    scene_->draw_options().overlays = on;
+    scene_->update();
+  });
+}
+
+void MainWindow::build_status_bar() {
+  status_time_ = new QLabel(this);
+  status_speed_ = new QLabel(this);
+  status_controller_ = new QLabel(this);
+  status_recording_ = new QLabel(this);
+  status_recording_->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold;"));
+  status_recording_->hide();
+  statusBar()->addPermanentWidget(status_recording_);
+  statusBar()->addPermanentWidget(status_controller_);
+  statusBar()->addPermanentWidget(status_time_);
+  statusBar()->addPermanentWidget(status_speed_);
+}
+
+void MainWindow::wire() {
+  SimulationThread* sim = simulation_.get();
+  // Every controller edit (matrix, tuner, undo, a file, an adopted result) goes to the live trial.
+  connect(model_, &widgets::ControllerModel::edited, this,
+          [sim](const control::Controller& c) { sim->post(cmd::SetController{c}); });
+  connect(model_, &widgets::ControllerModel::changed, this, &MainWindow::update_title);
+  connect(model_->undo_stack(), &QUndoStack::cleanChanged, this, &MainWindow::update_title);
+
+  connect(playback_, &widgets::PlaybackBar::pause_requested, this,
+          [sim](bool paused) { sim->post(cmd::Pause{paused}); });
+  connect(playback_, &widgets::PlaybackBar::step_requested, this,
+          [sim] { sim->post(cmd::Step{kFrameSteps}); });
+  connect(playback_, &widgets::PlaybackBar::speed_requested, this,
+          [sim](double f) { sim->post(cmd::SetSpeed{f}); });
+  connect(playback_, &widgets::PlaybackBar::reset_requested, this,
+          [sim] { sim->post(cmd::Reset{}); });
+  connect(playback_, &widgets::PlaybackBar::new_terrain_requested, this,
+          [sim](std::uint64_t seed, double roughness) {
+            sim->post(cmd::NewTerrain{seed, roughness});
+          });
+  connect(playback_, &widgets::PlaybackBar::auto_restart_requested, this,
+          [sim](bool on) { sim->post(cmd::SetAutoRestart{on}); });
+  sim->post(cmd::SetAutoRestart{options_.auto_restart});
+
+  // The mouse spring: the scene says what is grabbed and where the cursor pulls it.
+  connect(scene_, &widgets::SceneView::drag_started, this,
+          [this, sim](int segment, double fraction, QPointF target) {
+            drag_point_ = BodyPoint{segment, fraction};
+            cmd::SetDrag drag;
+            drag.point = *drag_point_;
+            drag.target = {target.x(), target.y()};
+            sim->post(drag);
+          });
+  connect(scene_, &widgets::SceneView::drag_moved, this, [this, sim](QPointF target) {
+    if (!drag_point_) return;
+    cmd::SetDrag drag;
+    drag.point = *drag_point_;
+    drag.target = {target.x(), target.y()};
+    sim->post(drag);
+  });
+  connect(scene_, &widgets::SceneView::drag_finished, this, [this, sim] {
+    drag_point_.reset();
+    sim->post(cmd::ClearDrag{});
+  });
+  connect(push_panel_, &widgets::PushPanel::push_requested, this, &MainWindow::send_push);
+  connect(history_bar_, &widgets::HistoryBar::seek_requested, this,
+          [sim](std::size_t index) { sim->post(cmd::Seek{index}); });
+  connect(history_bar_, &widgets::HistoryBar::live_requested, this,
+          [sim] { sim->post(cmd::Live{}); });
+  connect(history_bar_, &widgets::HistoryBar::branch_requested, this,
+          [sim](std::size_t index) { sim->post(cmd::Branch{index}); });
+
+  // Evolution: the panel asks, the runner works on its own thread and reports back queued.
+  connect(evolution_panel_, &widgets::EvolutionPanel::start_requested, this,
+          &MainWindow::start_evolution);
+  connect(evolution_panel_, &widgets::EvolutionPanel::cancel_requested, evolution_,
+          &EvolutionRunner::cancel);
+  connect(evolution_panel_, &widgets::EvolutionPanel::adopt_requested, this,
+          &MainWindow::adopt_best);
+  connect(evolution_, &EvolutionRunner::evaluated, evolution_panel_,
+          &widgets::EvolutionPanel::on_evaluated);
+  connect(evolution_, &EvolutionRunner::generation_finished, evolution_panel_,
+          [this](const evolution::GenerationStats& g, int) {
+            evolution_panel_->on_generation(g.generation, g.best, g.mean, g.fall_percent,
+                                            g.elite_fitness);
+          });
+  connect(evolution_, &EvolutionRunner::run_finished, evolution_panel_,
+          &widgets::EvolutionPanel::on_finished);
+}
+
+void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
+  evolution::RunConfig config;
+  config.topology = s.topology;
+  config.population = s.population;
+  config.generations = s.generations;
+  config.seed = s.seed;
+  config.roughness = s.roughness;
+  config.mutation.sigma = evolution::paper_sigma(s.topology);
+  config.trial.torque_budget = trial::paper_torque_budget(s.topology);
+  config.trial.max_time = s.trial_seconds;
+  config.command = QStringLiteral("walklab (desktop) evolve --topology %1 -p %2 -g %3 --seed %4")
+                       .arg(QString::fromStdString(control::to_string(s.topology)))
+                       .arg(s.population)
+                       .arg(s.generations)
+                       .arg(s.seed)
+                       .toStdString();
+  std::optional<control::Controller> bootstrap;
+  if (s.from_current) bootstrap = model_->controller();
+  QString error;
+  if (evolution_->start(config, bootstrap, s.threads, s.out_dir, &error))
+    evolution_panel_->on_started(s);
+  else
+    evolution_panel_->on_error(error);
+}
+
+void MainWindow::adopt_best() {
+  const std::optional<evolution::Elite> best = evolution_->best();
+  if (!best) return;
+  model_->replace(best->controller, tr("adopt the best of generation %1").arg(best->generation));
+  statusBar()->showMessage(tr("adopted the best of generation %1 (%2 m in its trial)")
+                               .arg(best->generation)
+                               .arg(best->fitness, 0, 'f', 2),
+                           5000);
+}
+
+void MainWindow::send_push(const widgets::PushSpec& spec) {
+  cmd::Push push;
+  push.point = BodyPoint{spec.segment, spec.fraction};
+  push.force = {spec.force_x, spec.force_y};
+  push.duration = spec.duration;
+  push.delay = spec.delay;
+  push.trigger_leg = spec.trigger_leg;
+  simulation_->post(push);
+  statusBar()->showMessage(tr("push: %1").arg(spec.describe()), 4000);
+}
+
+void MainWindow::refresh() {
+  std::shared_ptr<const Snapshot> s = simulation_->snapshot();
+  if (s == shown_) return;
+  shown_ = s;
+  read_history();
+  scene_->set_drag_line(s->dragging, s->drag_point, s->drag_target);
+  scene_->set_scene(s->scene);
+  playback_->show_state(s->paused, s->terrain_seed, s->roughness);
+
+  // A warning about the trial (a divergence) goes once the trial starts again.
+  if (s->trial_revision != shown_trial_ &&
+      message_bar_->kind() == widgets::MessageBar::Kind::kWarning)
+    message_bar_->hide();
+  shown_trial_ = s->trial_revision;
+  history_bar_->show_state(s->history_size, s->viewing, History::kSampleInterval, s->result.time);
+  if (s->message_seq != seen_message_) {
+    seen_message_ = s->message_seq;
+    const QString text = QString::fromStdString(s->message);
+    if (s->message_is_error)
+      message_bar_->show_message(text, widgets::MessageBar::Kind::kError);
+    else if (s->diverged)
+      message_bar_->show_message(text, widgets::MessageBar::Kind::kWarning);
+    else
+      statusBar()->showMessage(text, 5000);
+  }
+  status_recording_->setVisible(s->recording);
+  if (s->recording) status_recording_->setText(tr("● REC %1 frames").arg(s->recorded_frames));
+  record_action_->setEnabled(!s->recording);
+  stop_record_action_->setEnabled(s->recording);
+  status_time_->setText(tr("t %1 s · %2 m · cost %3 / %4 N m s")
+                            .arg(s->result.time, 0, 'f', 2)
+                            .arg(s->result.distance, 0, 'f', 2)
+                            .arg(s->result.torque_cost, 0, 'f', 0)
+                            .arg(s->scene.torque_budget, 0, 'f', 0));
+  const QString requested = s->speed <= 0 ? tr("max") : QStringLiteral("%1×").arg(s->speed);
+  status_speed_->setText(
+      s->paused ? tr("paused")
+                : tr("%1 (running %2×)").arg(requested).arg(s->achieved_speed, 0, 'f', 2));
+}
+
+void MainWindow::read_history() {
+  // The recorded samples the views have not seen yet; a reset or branch restarts the reading.
+  const History& history = simulation_->history();
+  std::uint64_t epoch = 0;
+  std::vector<widgets::SimSample> fresh = history.read(history_read_, history_epoch_, &epoch);
+  if (epoch != history_epoch_) {
+    history_epoch_ = epoch;
+    history_read_ = 0;
+    telemetry_->clear();
+    diagram_->clear();
+    fresh = history.read(0, epoch, &epoch);
+  }
+  history_read_ += fresh.size();
+  telemetry_->append(fresh);
+  diagram_->append(fresh);
+}
+
+bool MainWindow::open_controller(const QString& path) {
+  control::Controller loaded;
+  try {
+    loaded = io::load_controller(path.toStdString());
+  } catch (const InputError& e) {
+    show_error(tr("Could not open the controller: %1").arg(QString::fromUtf8(e.what())));
+    return false;
+  } catch (const std::exception& e) {
+    show_error(tr("Could not open %1: %2").arg(path, QString::fromUtf8(e.what())));
+    return false;
+  }
+  if (loaded.model != "2d") {
+    show_error(
+        tr("%1: model: \"%2\" controllers need the 3D walker, which this window does not show yet")
+            .arg(path, QString::fromStdString(loaded.model)));
+    return false;
+  }
+  controller_path_ = path;
+  model_->replace(loaded, tr("open %1").arg(QFileInfo(path).fileName()));
+  model_->undo_stack()->setClean();  // the title says "edited" once it differs from the file
+  add_recent(path);
+  message_bar_->hide();
+  statusBar()->showMessage(tr("opened %1").arg(path), 4000);
+  update_title();
+  return true;
+}
+
+bool MainWindow::open_run_folder(const QString& dir) {
+  if (!run_browser_) {
+    run_browser_ = new RunBrowser(this);
+    connect(run_browser_, &RunBrowser::controller_chosen, this,
+            [this](const control::Controller& c, const QString& label) {
+              model_->replace(c, tr("load %1").arg(label));
+              statusBar()->showMessage(tr("loaded %1 from the run folder").arg(label), 5000);
+            });
+  }
+  QString error;
+  if (!run_browser_->open(dir, &error)) {
+    show_error(tr("Could not open the run folder: %1").arg(error));
+    return false;
+  }
+  run_browser_->show();
+  run_browser_->raise();
+  return true;
+}
+
+void MainWindow::start_recording(cmd::StartRecording spec) {
+  spec.metres_across = 4.0 / scene_->zoom();
+  spec.overlays = scene_->draw_options().overlays;
+  spec.contact_forces = scene_->draw_options().contact_forces;
+  simulation_->post(std::move(spec));
+}
+
+void MainWindow::stop_recording() {
+  simulation_->post(cmd::StopRecording{});
+}
+
+void MainWindow::ask_recording() {
+  // Where, how big, how fast: then the simulation thread writes a frame per simulated interval.
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Record video"));
+  auto* form = new QFormLayout(&dialog);
+  auto* path = new QLineEdit(QDir::home().filePath(QStringLiteral("walklab.mp4")), &dialog);
+  auto* browse = new QToolButton(&dialog);
+  browse->setText(QStringLiteral("…"));
+  auto* path_row = new QHBoxLayout;
+  path_row->addWidget(path, 1);
+  path_row->addWidget(browse);
+  connect(browse, &QToolButton::clicked, &dialog, [&] {
+    const QString p = QFileDialog::getSaveFileName(&dialog, tr("Video file"), path->text(),
+                                                   tr("Video (*.mp4 *.avi *.webm)"));
+    if (!p.isEmpty()) path->setText(p);
+  });
+  auto* size = new QComboBox(&dialog);
+  for (const QSize s : {QSize(1280, 720), QSize(1920, 1080), QSize(854, 480), QSize(720, 720)})
+    size->addItem(QStringLiteral("%1 × %2").arg(s.width()).arg(s.height()), s);
+  auto* fps = new QComboBox(&dialog);
+  for (const int f : {30, 60, 25}) fps->addItem(QStringLiteral("%1 fps").arg(f), f);
+  auto* slow = new QComboBox(&dialog);
+  slow->addItem(tr("real time"), 1.0);
+  slow->addItem(tr("half speed"), 0.5);
+  slow->addItem(tr("quarter speed"), 0.25);
+  slow->addItem(tr("a tenth"), 0.1);
+  form->addRow(tr("File"), path_row);
+  form->addRow(tr("Size"), size);
+  form->addRow(tr("Frame rate"), fps);
+  form->addRow(tr("Playback"), slow);
+  auto* note =
+      new QLabel(tr("Frames follow simulated time, with the overlays as shown. .mp4 is H.264; "
+                    "where no H.264 encoder opens, an MJPG .avi is written instead."),
+                 &dialog);
+  note->setWordWrap(true);
+  form->addRow(note);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  buttons->button(QDialogButtonBox::Ok)->setText(tr("Record"));
+  form->addRow(buttons);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  if (dialog.exec() != QDialog::Accepted) return;
+  cmd::StartRecording spec;
+  spec.path = path->text().toStdString();
+  spec.width = size->currentData().toSize().width();
+  spec.height = size->currentData().toSize().height();
+  spec.fps = fps->currentData().toInt();
+  spec.slow_motion = slow->currentData().toDouble();
+  start_recording(spec);
+}
+
+bool MainWindow::save_controller(const QString& path) {
+  try {
+    io::save_controller(path.toStdString(), model_->controller());
+  } catch (const std::exception& e) {
+    show_error(
+        tr("Could not save the controller to %1: %2").arg(path, QString::fromUtf8(e.what())));
+    return false;
+  }
+  controller_path_ = path;
+  model_->undo_stack()->setClean();
+  add_recent(path);
+  statusBar()->showMessage(tr("saved %1").arg(path), 4000);
+  update_title();
+  return true;
+}
+
+void MainWindow::show_error(const QString& text) {
+  message_bar_->show_message(text, widgets::MessageBar::Kind::kError);
+}
+
+void MainWindow::add_recent(const QString& path) {
+  if (!options_.use_settings) return;
+  QSettings settings;
+  QStringList recent = settings.value(QStringLiteral("recent")).toStringList();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  settings.setValue(QStringLiteral("recent"), recent);
+  rebuild_recent_menu();
+}
+
+void MainWindow::rebuild_recent_menu() {
+  recent_menu_->clear();
+  const QStringList recent = options_.use_settings
+                                 ? QSettings().value(QStringLiteral("recent")).toStringList()
+                                 : QStringList();
+  for (const QString& path : recent)
+    recent_menu_->addAction(QFileInfo(path).fileName() + QStringLiteral("  (") +
+                                QFileInfo(path).path() + QStringLiteral(")"),
+                            this, [this, path] { open_controller(path); });
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::update_title() {
+  const control::Controller& c = model_->controller();
+  const QString name = c.name.empty() ? QFileInfo(controller_path_).completeBaseName()
+                                      : QString::fromStdString(c.name);
+  const bool edited = !model_->undo_stack()->isClean();
+  setWindowTitle(tr("WalkLab — %1%2").arg(name, edited ? tr(" (edited)") : QString()));
+  if (status_controller_)
+    status_controller_->setText(
+        tr("%1 · %2 · %3 links")
+            .arg(name, QString::fromStdString(control::to_string(c.topology)))
+            .arg(c.connection_count()));
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (options_.use_settings)
+    QSettings().setValue(QStringLiteral("window/geometry"), saveGeometry());
+  e->accept();
+}
+
+}  // namespace walklab::gui

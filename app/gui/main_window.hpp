@@ -1,0 +1,142 @@
+#pragma once
+// The main window: creates the components and wires them together (DESIGN.md: the logic lives
+// in the components, not here). The simulation thread owns the live trial; the widgets are
+// views; a 60 Hz timer moves the newest snapshot into them. GUI thread only.
+#include <QMainWindow>
+#include <QTimer>
+#include <memory>
+#include <optional>
+
+#include "app/gui/simulation_thread.hpp"
+
+class QAction;
+class QLabel;
+class QMenu;
+class QTabWidget;
+
+namespace walklab::widgets {
+class ConnectionMatrix;
+class ControllerModel;
+class EvolutionPanel;
+class HistoryBar;
+class NetworkDiagram;
+struct EvolutionSettings;
+class MessageBar;
+class PdTuner;
+class PlaybackBar;
+class PushPanel;
+class SceneView;
+class TelemetryPlot;
+struct PushSpec;
+}  // namespace walklab::widgets
+
+namespace walklab::gui {
+
+class EvolutionRunner;
+class RunBrowser;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  struct Options {
+    std::string controller_path;  ///< shown in the title and used by Save
+    /// Terrain 2 by default: one the shipped default controller walks across (25 m), so the
+    /// window opens on a walking gait rather than a fall (seeds 1, 3, 5 trip it within 4 m).
+    std::uint64_t terrain_seed = 2;
+    double roughness = 1.0;
+    bool start_paused = false;
+    bool auto_restart = true;
+    std::optional<trial::TrialConfig> trial_config;  ///< default: the controller's paper budget
+    bool use_settings = true;  ///< recent files and window geometry in QSettings (off in tests)
+  };
+
+  MainWindow(const biped2d::Params& params, const control::Controller& controller, Options options,
+             QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Loads a controller file into the live simulation. On any problem it shows a message that
+  /// names it, changes nothing and returns false.
+  bool open_controller(const QString& path);
+  /// Saves the current controller; a message on failure.
+  bool save_controller(const QString& path);
+  /// Opens a run folder in the run browser; a message on failure.
+  bool open_run_folder(const QString& dir);
+  /// Starts recording the view to a video (the simulation thread writes it); stop_recording ends
+  /// it.
+  void start_recording(cmd::StartRecording spec);
+  void stop_recording();
+  /// One tick of the display timer: takes the newest snapshot into the views (tests call it).
+  void refresh();
+
+  SimulationThread& simulation() { return *simulation_; }
+  widgets::ControllerModel& controller_model() { return *model_; }
+  widgets::SceneView* scene_view() const { return scene_; }
+  widgets::ConnectionMatrix* matrix() const { return matrix_; }
+  widgets::PdTuner* pd_tuner() const { return pd_tuner_; }
+  widgets::PlaybackBar* playback() const { return playback_; }
+  widgets::PushPanel* push_panel() const { return push_panel_; }
+  widgets::MessageBar* message_bar() const { return message_bar_; }
+  widgets::EvolutionPanel* evolution_panel() const { return evolution_panel_; }
+  widgets::TelemetryPlot* telemetry() const { return telemetry_; }
+  widgets::NetworkDiagram* network_diagram() const { return diagram_; }
+  widgets::HistoryBar* history_bar() const { return history_bar_; }
+  RunBrowser* run_browser() const { return run_browser_; }
+  EvolutionRunner& evolution() { return *evolution_; }
+  QTabWidget* side_tabs() const { return side_tabs_; }
+  QTabWidget* bottom_tabs() const { return bottom_tabs_; }
+
+ protected:
+  void closeEvent(QCloseEvent*) override;
+
+ private:
+  void build_menus();
+  void build_status_bar();
+  void wire();
+  void send_push(const widgets::PushSpec& spec);
+  void start_evolution(const widgets::EvolutionSettings& settings);
+  void adopt_best();
+  void add_recent(const QString& path);
+  void rebuild_recent_menu();
+  void show_error(const QString& text);
+  void update_title();
+  void read_history();
+  void ask_recording();
+
+  Options options_;
+  std::unique_ptr<SimulationThread> simulation_;
+  widgets::ControllerModel* model_;
+  widgets::SceneView* scene_;
+  widgets::ConnectionMatrix* matrix_;
+  widgets::PdTuner* pd_tuner_;
+  widgets::PlaybackBar* playback_;
+  widgets::PushPanel* push_panel_;
+  widgets::MessageBar* message_bar_;
+  widgets::EvolutionPanel* evolution_panel_;
+  widgets::TelemetryPlot* telemetry_;
+  widgets::NetworkDiagram* diagram_;
+  widgets::HistoryBar* history_bar_;
+  RunBrowser* run_browser_ = nullptr;
+  QLabel* status_recording_ = nullptr;
+  QAction* record_action_ = nullptr;
+  QAction* stop_record_action_ = nullptr;
+  EvolutionRunner* evolution_;
+  QTabWidget* side_tabs_;
+  QTabWidget* bottom_tabs_;
+  QLabel* status_time_ = nullptr;
+  QLabel* status_speed_ = nullptr;
+  QLabel* status_controller_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QAction* run_action_ = nullptr;
+  QTimer timer_;
+  std::optional<BodyPoint> drag_point_;
+  std::shared_ptr<const Snapshot> shown_;
+  std::uint64_t seen_message_ = 0;
+  std::uint64_t shown_trial_ = 0;
+  // How far the views have read the history, and of which epoch (a reset starts a new one).
+  std::size_t history_read_ = 0;
+  std::uint64_t history_epoch_ = ~0ull;
+  QString controller_path_;
+};
+
+}  // namespace walklab::gui

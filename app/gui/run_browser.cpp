@@ -1,0 +1,103 @@
+#include "app/gui/run_browser.hpp"
+
+#include <QDialogButtonBox>
+#include <QFile>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTextStream>
+#include <QVBoxLayout>
+#include <filesystem>
+
+#include "evolution/run_folder.hpp"
+#include "io/controller_json.hpp"
+#include "widgets/fitness_chart.hpp"
+
+namespace walklab::gui {
+
+RunBrowser::RunBrowser(QWidget* parent) : QDialog(parent) {
+  setWindowTitle(tr("Run folder"));
+  resize(900, 520);
+  auto* column = new QVBoxLayout(this);
+  summary_ = new QLabel(this);
+  summary_->setWordWrap(true);
+  column->addWidget(summary_);
+  auto* row = new QHBoxLayout;
+  table_ = new QTableWidget(0, 3, this);
+  table_->setHorizontalHeaderLabels({tr("controller"), tr("fitness [m]"), tr("links")});
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->verticalHeader()->hide();
+  row->addWidget(table_, 1);
+  chart_ = new widgets::FitnessChart(this);
+  row->addWidget(chart_, 1);
+  column->addLayout(row, 1);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+  QPushButton* load =
+      buttons->addButton(tr("Load into the simulation"), QDialogButtonBox::ActionRole);
+  column->addWidget(buttons);
+  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::close);
+  connect(load, &QPushButton::clicked, this, [this] { choose(table_->currentRow()); });
+  connect(table_, &QTableWidget::cellDoubleClicked, this, [this](int r, int) { choose(r); });
+}
+
+bool RunBrowser::open(const QString& dir, QString* error) {
+  std::vector<Entry> entries;
+  evolution::RunState state;
+  try {
+    state = evolution::RunFolder::open(dir.toStdString()).load();
+    for (const char* name : {"winner.json", "best.json"}) {
+      const std::filesystem::path p = std::filesystem::path(dir.toStdString()) / name;
+      if (std::filesystem::exists(p))
+        entries.push_back({QString::fromLatin1(name), io::load_controller(p)});
+    }
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  // The newest elites first: the last 50 generations' best (what the tournament compares).
+  for (auto it = state.elites.rbegin(); it != state.elites.rend(); ++it)
+    entries.push_back({tr("elite of generation %1").arg(it->generation), it->controller});
+
+  entries_ = std::move(entries);
+  table_->setRowCount(static_cast<int>(entries_.size()));
+  for (int r = 0; r < static_cast<int>(entries_.size()); ++r) {
+    const control::Controller& c = entries_[r].controller;
+    table_->setItem(r, 0, new QTableWidgetItem(entries_[r].label));
+    table_->setItem(r, 1, new QTableWidgetItem(QString::number(c.provenance.fitness, 'f', 2)));
+    table_->setItem(r, 2, new QTableWidgetItem(QString::number(c.connection_count())));
+  }
+  if (!entries_.empty()) table_->selectRow(0);
+
+  // log.csv: generation, best, mean, ... (RunFolder::log_header).
+  chart_->clear();
+  QFile log(dir + QStringLiteral("/log.csv"));
+  if (log.open(QIODevice::ReadOnly | QIODevice::Text)) {
+    QTextStream in(&log);
+    in.readLine();
+    while (!in.atEnd()) {
+      const QStringList f = in.readLine().split(QLatin1Char(','));
+      if (f.size() >= 3) chart_->add_generation(f[0].toInt(), f[1].toDouble(), f[2].toDouble());
+    }
+  }
+  summary_->setText(tr("<b>%1</b><br>%2 · population %3 · %4 generations · seed %5<br>%6")
+                        .arg(dir.toHtmlEscaped(),
+                             QString::fromStdString(control::to_string(state.config.topology)))
+                        .arg(state.config.population)
+                        .arg(state.generation)
+                        .arg(state.config.seed)
+                        .arg(QString::fromStdString(state.config.command).toHtmlEscaped()));
+  setWindowTitle(tr("Run folder %1").arg(dir));
+  return true;
+}
+
+void RunBrowser::choose(int row) {
+  if (row < 0 || row >= static_cast<int>(entries_.size())) return;
+  emit controller_chosen(entries_[row].controller, entries_[row].label);
+}
+
+}  // namespace walklab::gui

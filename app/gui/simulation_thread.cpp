@@ -1,0 +1,577 @@
+#include "app/gui/simulation_thread.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "biped2d/kinematics.hpp"
+#include "core/error.hpp"
+#include "render/scene2d.hpp"
+
+namespace walklab::gui {
+
+using Clock = std::chrono::steady_clock;
+using biped2d::Vec2;
+using biped2d::Vec9;
+
+namespace {
+// The drawn length of the upper body in render::Scene2D (hip to body_top).
+constexpr double kBodyDrawnLength = 0.6;
+// How often the loop publishes while running, and how long it sleeps between rounds.
+constexpr auto kPublishInterval = std::chrono::milliseconds(8);
+constexpr auto kTick = std::chrono::milliseconds(4);
+constexpr auto kIdleTick = std::chrono::milliseconds(25);
+// As fast as possible: wall time spent stepping before the loop looks at its queue again.
+constexpr auto kMaxSpeedSlice = std::chrono::milliseconds(8);
+
+std::string format_number(double v, const char* unit) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.2f %s", v, unit);
+  return buffer;
+}
+std::string format_seconds(double t) {
+  return format_number(t, "s");
+}
+}  // namespace
+
+Vec2 body_point_position(const biped2d::Params& params, const Vec9& q, const BodyPoint& p) {
+  const biped2d::Kinematics kin = biped2d::compute_kinematics(params, q);
+  Vec2 a, b;
+  if (p.segment == biped2d::kBodyAngle) {
+    a = kin.hip;
+    const double n = kin.body_com.norm();
+    b = kin.hip + (n > 0 ? kin.body_com / n : Vec2(0, 1)) * kBodyDrawnLength;
+  } else {
+    const int leg = p.segment >= biped2d::kLeftThighAngle ? biped2d::kLeft : biped2d::kRight;
+    const int depth = p.segment - biped2d::thigh_coordinate(leg);
+    if (depth == 0) {
+      a = kin.hip, b = kin.knee(leg);
+    } else if (depth == 1) {
+      a = kin.knee(leg), b = kin.ankle(leg);
+    } else {
+      a = kin.contact_point(2 * leg), b = kin.contact_point(2 * leg + 1);
+    }
+  }
+  return a + std::clamp(p.fraction, 0.0, 1.0) * (b - a);
+}
+
+// ---- History ----------------------------------------------------------------------------------
+
+std::vector<widgets::SimSample> History::read(std::size_t from, std::uint64_t epoch,
+                                              std::uint64_t* epoch_out) const {
+  std::lock_guard lock(mutex_);
+  if (epoch_out) *epoch_out = epoch_;
+  if (epoch != epoch_ || from >= samples_.size()) return {};
+  return {samples_.begin() + static_cast<std::ptrdiff_t>(from), samples_.end()};
+}
+
+std::optional<widgets::SimSample> History::at(std::size_t index) const {
+  std::lock_guard lock(mutex_);
+  if (index >= samples_.size()) return std::nullopt;
+  return samples_[index];
+}
+
+std::size_t History::size() const {
+  std::lock_guard lock(mutex_);
+  return samples_.size();
+}
+
+std::uint64_t History::epoch() const {
+  std::lock_guard lock(mutex_);
+  return epoch_;
+}
+
+void History::append(const widgets::SimSample& sample) {
+  std::lock_guard lock(mutex_);
+  if (samples_.size() < kMaxSamples) samples_.push_back(sample);
+}
+
+void History::clear() {
+  std::lock_guard lock(mutex_);
+  samples_.clear();
+  ++epoch_;
+}
+
+void History::truncate(std::size_t size) {
+  std::lock_guard lock(mutex_);
+  if (size < samples_.size()) samples_.resize(size);
+  ++epoch_;
+}
+
+// ---- SimulationThread -------------------------------------------------------------------------
+
+SimulationThread::SimulationThread(Setup setup)
+    : params_(setup.params),
+      controller_(std::move(setup.controller)),
+      requested_config_(setup.config),
+      terrain_seed_(setup.terrain_seed),
+      roughness_(setup.roughness),
+      paused_(setup.start_paused),
+      speed_(setup.speed),
+      auto_restart_(setup.auto_restart) {
+  terrain::RoughTerrainSpec spec;
+  spec.roughness = roughness_;
+  terrain_ = std::make_shared<terrain::Terrain2D>(terrain::make_rough_terrain(terrain_seed_, spec));
+  reset_trial();
+  publish();
+  thread_ = std::thread([this] { run(); });
+}
+
+SimulationThread::~SimulationThread() {
+  {
+    std::lock_guard lock(queue_mutex_);
+    stop_ = true;
+  }
+  queue_cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+std::uint64_t SimulationThread::post(Command command) {
+  std::uint64_t seq;
+  {
+    std::lock_guard lock(queue_mutex_);
+    seq = next_seq_++;
+    queue_.emplace_back(seq, std::move(command));
+  }
+  queue_cv_.notify_all();
+  return seq;
+}
+
+bool SimulationThread::wait_applied(std::uint64_t seq, std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(snapshot_mutex_);
+  return snapshot_cv_.wait_for(lock, timeout, [&] { return snapshot_->applied_seq >= seq; });
+}
+
+bool SimulationThread::wait_steps(std::uint64_t since, std::uint64_t steps,
+                                  std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(snapshot_mutex_);
+  return snapshot_cv_.wait_for(lock, timeout,
+                               [&] { return snapshot_->total_steps >= since + steps; });
+}
+
+std::shared_ptr<const Snapshot> SimulationThread::snapshot() const {
+  std::lock_guard lock(snapshot_mutex_);
+  return snapshot_;
+}
+
+void SimulationThread::run() {
+  auto last = Clock::now();
+  auto last_publish = last;
+  double sim_debt = 0.0;  // [s] simulated time the wall clock has asked for and not yet stepped
+  bool dirty = false;     // stepped since the last publish
+  double achieved_window_sim = 0.0, achieved_window_wall = 0.0;
+  std::deque<std::pair<std::uint64_t, Command>> batch;
+  for (;;) {
+    {
+      std::lock_guard lock(queue_mutex_);
+      if (stop_) return;
+      batch.swap(queue_);
+    }
+    const bool had_commands = !batch.empty();
+    for (auto& [seq, command] : batch) {
+      apply(command);
+      applied_seq_ = seq;
+    }
+    batch.clear();
+
+    const auto now = Clock::now();
+    const double wall = std::chrono::duration<double>(now - last).count();
+    last = now;
+    if (restart_countdown_ >= 0.0) {
+      restart_countdown_ -= wall;
+      if (restart_countdown_ < 0.0) {
+        reset_trial();
+        say("restarted after the fall");
+        dirty = true;
+      }
+    }
+
+    // How many steps this round: a requested single step, or what the clock asks for.
+    const double h = params_.time_step;
+    const bool live = viewing_ < 0;
+    const bool running = !paused_ && live && !trial_->finished();
+    const double sim_before = trial_->state().time;
+    bool stepped = false;
+    if (pending_steps_ > 0 && live) {
+      for (; pending_steps_ > 0 && !trial_->finished(); --pending_steps_) step_once();
+      pending_steps_ = 0;
+      stepped = true;
+    } else if (running && speed_ <= 0.0) {
+      const auto slice_end = Clock::now() + kMaxSpeedSlice;
+      while (!trial_->finished() && Clock::now() < slice_end)
+        for (int i = 0; i < 250 && !trial_->finished(); ++i) step_once();
+      stepped = true;
+    } else if (running) {
+      // Never owe more than 0.1 s of wall time: a slow machine runs slow rather than stalls.
+      sim_debt = std::min(sim_debt + wall * speed_, 0.1 * speed_ + h);
+      const auto steps = static_cast<long long>(sim_debt / h);
+      sim_debt -= static_cast<double>(steps) * h;
+      for (long long i = 0; i < steps && !trial_->finished(); ++i) step_once();
+      stepped = steps > 0;
+    } else {
+      sim_debt = 0.0;
+    }
+    if (running) {
+      achieved_window_sim += trial_->state().time - sim_before;
+      achieved_window_wall += wall;
+      if (achieved_window_wall > 0.5) {
+        achieved_speed_ = achieved_window_sim / achieved_window_wall;
+        achieved_window_sim = achieved_window_wall = 0.0;
+      }
+    } else {
+      achieved_speed_ = 0.0;
+      achieved_window_sim = achieved_window_wall = 0.0;
+    }
+
+    // The end of a trial: a divergence pauses and says so; a fall or a spent budget may restart.
+    if (stepped && trial_->finished() && restart_countdown_ < 0.0 && !diverged_reported_) {
+      const trial::TrialResult r = trial_->result();
+      if (r.fall_reason == trial::FallReason::kDiverged) {
+        paused_ = true;
+        diverged_reported_ = true;
+        say("the simulation diverged at " + format_seconds(r.time) +
+            " (a state blew up): paused. Reset, or undo the last edit.");
+      } else {
+        diverged_reported_ = true;  // report each end once
+        const std::string why =
+            r.fell() ? "fell (" + trial::to_string(r.fall_reason) + ")" : trial::to_string(r.end);
+        say("trial ended at " + format_seconds(r.time) + ": " + why + ", " +
+            format_number(total_result().distance, "m"));
+        if (auto_restart_) restart_countdown_ = 1.0;
+      }
+    }
+
+    // Publish what changed: at most every kPublishInterval while running, at once when the
+    // trial stops (a fall, a pause) so the last state is never left unpublished.
+    dirty = dirty || stepped;
+    const bool still_running = !paused_ && viewing_ < 0 && !trial_->finished();
+    if (had_commands ||
+        (dirty && (!still_running || Clock::now() - last_publish >= kPublishInterval))) {
+      publish();
+      last_publish = Clock::now();
+      dirty = false;
+    }
+
+    std::unique_lock lock(queue_mutex_);
+    const bool idle = !running && restart_countdown_ < 0.0;
+    queue_cv_.wait_for(lock,
+                       speed_ <= 0.0 && running ? std::chrono::milliseconds(0)
+                       : idle                   ? kIdleTick
+                                                : kTick,
+                       [&] { return stop_ || !queue_.empty(); });
+  }
+}
+
+void SimulationThread::apply(Command& command) {
+  namespace inputs = control::biped2d_inputs;
+  std::visit(
+      [&](auto& c) {
+        using T = std::decay_t<decltype(c)>;
+        const auto controller_changed = [&] {
+          trial_->set_controller(controller_);
+          ++controller_revision_;
+        };
+        if constexpr (std::is_same_v<T, cmd::Pause>) {
+          paused_ = c.paused;
+          if (!paused_) viewing_ = -1;
+        } else if constexpr (std::is_same_v<T, cmd::Step>) {
+          paused_ = true;
+          viewing_ = -1;
+          pending_steps_ += std::max(0, c.steps);
+        } else if constexpr (std::is_same_v<T, cmd::SetSpeed>) {
+          speed_ = c.factor;
+        } else if constexpr (std::is_same_v<T, cmd::Reset>) {
+          reset_trial();
+        } else if constexpr (std::is_same_v<T, cmd::NewTerrain>) {
+          terrain_seed_ = c.seed;
+          roughness_ = std::clamp(c.roughness, 0.0, 10.0);
+          terrain::RoughTerrainSpec spec;
+          spec.roughness = roughness_;
+          terrain_ = std::make_shared<terrain::Terrain2D>(
+              terrain::make_rough_terrain(terrain_seed_, spec));
+          reset_trial();
+        } else if constexpr (std::is_same_v<T, cmd::SetController>) {
+          const bool budget_changes = c.controller.topology != controller_.topology;
+          controller_ = std::move(c.controller);
+          controller_changed();
+          // A new topology has its own paper budget (§2.7.3): start that trial afresh.
+          if (budget_changes && !requested_config_) reset_trial();
+        } else if constexpr (std::is_same_v<T, cmd::SetWeight>) {
+          controller_.networks[c.network].walk[c.input] = c.value;
+          controller_changed();
+        } else if constexpr (std::is_same_v<T, cmd::SetLink>) {
+          controller_.networks[c.network].mask[c.input] = c.connected;
+          controller_changed();
+        } else if constexpr (std::is_same_v<T, cmd::SetPd>) {
+          inputs::set_pd_weights(controller_, c.network, c.gains);
+          controller_changed();
+        } else if constexpr (std::is_same_v<T, cmd::SetDrag>) {
+          if (!drag_ || drag_->point.segment != c.point.segment ||
+              drag_->point.fraction != c.point.fraction)
+            drag_has_last_ = false;
+          drag_ = c;
+        } else if constexpr (std::is_same_v<T, cmd::ClearDrag>) {
+          drag_.reset();
+          drag_has_last_ = false;
+        } else if constexpr (std::is_same_v<T, cmd::Push>) {
+          ActivePush p{c, 0.0, true};
+          if (c.trigger_leg < 0) {
+            p.waiting = false;
+            p.start_time = trial_->state().time + c.delay;
+          }
+          pushes_.push_back(p);
+        } else if constexpr (std::is_same_v<T, cmd::SetAutoRestart>) {
+          auto_restart_ = c.enabled;
+          if (!auto_restart_) restart_countdown_ = -1.0;
+        } else if constexpr (std::is_same_v<T, cmd::Seek>) {
+          const std::size_t n = history_.size();
+          if (n > 0) {
+            paused_ = true;
+            viewing_ = static_cast<long long>(std::min(c.index, n - 1));
+          }
+        } else if constexpr (std::is_same_v<T, cmd::Live>) {
+          viewing_ = -1;
+        } else if constexpr (std::is_same_v<T, cmd::Branch>) {
+          if (const auto sample = history_.at(c.index)) {
+            history_.truncate(c.index + 1);
+            reset_trial(sample->state, sample->torque_cost);
+            distance_offset_ = sample->distance;
+            cost_offset_ = sample->torque_cost;
+            work_offset_ = sample->positive_work;
+            next_sample_time_ = sample->state.time + History::kSampleInterval;
+            say("branched at " + format_seconds(sample->state.time) + " with the current weights");
+          }
+        } else if constexpr (std::is_same_v<T, cmd::StartRecording>) {
+          recording_.reset();
+          try {
+            Recording r;
+            r.spec = c;
+            r.writer =
+                std::make_unique<render::VideoWriter>(c.path, c.fps, cv::Size(c.width, c.height));
+            r.next_frame_time = trial_->state().time;
+            r.frame.create(cv::Size(c.width, c.height), CV_8UC3);
+            recording_ = std::move(r);
+            say("recording to " + recording_->writer->path().string());
+          } catch (const std::exception& e) {
+            say(std::string("could not record: ") + e.what(), true);
+          }
+        } else if constexpr (std::is_same_v<T, cmd::StopRecording>) {
+          if (recording_) {
+            const std::string path = recording_->writer->path().string();
+            const long long frames = recording_->writer->frames();
+            recording_->writer->close();
+            recording_.reset();
+            say("recorded " + std::to_string(frames) + " frames to " + path);
+          }
+        }
+      },
+      command);
+}
+
+void SimulationThread::reset_trial(std::optional<biped2d::State> from, double spent) {
+  config_ = requested_config_.value_or(trial::TrialConfig{});
+  if (!requested_config_) config_.torque_budget = trial::paper_torque_budget(controller_.topology);
+  trial::TrialConfig config = config_;
+  if (from) {
+    // A branch continues the trial it came from: the budget it has not yet spent.
+    config.torque_budget = std::max(1e-9, config_.torque_budget - spent);
+    trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, controller_, config, *from);
+  } else {
+    trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, controller_, config);
+    history_.clear();
+    distance_offset_ = cost_offset_ = work_offset_ = 0.0;
+    strikes_offset_ = 0;
+    next_sample_time_ = 0.0;
+    record_sample();
+  }
+  ++trial_revision_;
+  viewing_ = -1;
+  restart_countdown_ = -1.0;
+  diverged_reported_ = false;
+  pushes_.clear();
+  pushing_now_ = false;
+  drag_has_last_ = false;
+  for (int leg = 0; leg < 2; ++leg) foot_down_[leg] = trial_->state().foot_touching(leg);
+  if (recording_) recording_->next_frame_time = trial_->state().time;
+}
+
+Vec9 SimulationThread::external_force() {
+  Vec9 f = Vec9::Zero();
+  const biped2d::State& s = trial_->state();
+  const double h = params_.time_step;
+  if (drag_) {
+    const Vec2 p = body_point_position(params_, s.q, drag_->point);
+    const Vec2 v = drag_has_last_ ? Vec2((p - drag_last_point_) / h) : Vec2::Zero();
+    drag_last_point_ = p;
+    drag_has_last_ = true;
+    Vec2 force = drag_->stiffness * (drag_->target - p) - drag_->damping * v;
+    if (const double n = force.norm(); n > drag_->max_force) force *= drag_->max_force / n;
+    f += biped2d::point_force_generalised(params_, s.q, drag_->point.segment, p, force);
+  }
+  pushing_now_ = false;
+  for (ActivePush& p : pushes_) {
+    if (p.waiting || s.time < p.start_time) continue;
+    const Vec2 at = body_point_position(params_, s.q, p.push.point);
+    f += biped2d::point_force_generalised(params_, s.q, p.push.point.segment, at, p.push.force);
+    pushing_now_ = true;
+  }
+  return f;
+}
+
+void SimulationThread::step_once() {
+  const bool perturbed = drag_.has_value() || !pushes_.empty();
+  if (perturbed) {
+    const Vec9 f = external_force();
+    trial_->step(&f);
+  } else {
+    trial_->step();
+  }
+  ++total_steps_;
+  const biped2d::State& s = trial_->state();
+  // Pushes waiting for a touchdown start at it (plus their delay); finished ones go.
+  for (int leg = 0; leg < 2; ++leg) {
+    const bool down = s.foot_touching(leg);
+    if (down && !foot_down_[leg])
+      for (ActivePush& p : pushes_)
+        if (p.waiting && p.push.trigger_leg == leg) {
+          p.waiting = false;
+          p.start_time = s.time + p.push.delay;
+        }
+    foot_down_[leg] = down;
+  }
+  if (!pushes_.empty())
+    std::erase_if(pushes_, [&](const ActivePush& p) {
+      return !p.waiting && s.time >= p.start_time + p.push.duration;
+    });
+  if (s.time >= next_sample_time_ - 0.5 * params_.time_step) {
+    record_sample();
+    next_sample_time_ += History::kSampleInterval;
+  }
+  if (recording_ && s.time >= recording_->next_frame_time - 0.5 * params_.time_step) {
+    record_frame();
+    recording_->next_frame_time += recording_->spec.slow_motion / recording_->spec.fps;
+  }
+}
+
+void SimulationThread::record_frame() {
+  // A video frame of the live trial, drawn as the scene view draws it.
+  render::Scene2D scene = render::snapshot(*trial_);
+  const trial::TrialResult r = total_result();
+  scene.distance = r.distance;
+  scene.torque_cost = r.torque_cost;
+  scene.torque_budget = config_.torque_budget;
+  const cmd::StartRecording& spec = recording_->spec;
+  render::Camera2D camera =
+      render::follow_camera(scene, recording_->frame.size(), spec.metres_across);
+  camera.center += spec.pan;
+  render::DrawOptions options;
+  options.overlays = spec.overlays;
+  options.contact_forces = spec.contact_forces;
+  render::draw(scene, camera, options, recording_->frame);
+  recording_->writer->write(recording_->frame);
+}
+
+widgets::SimSample SimulationThread::current_sample() const {
+  widgets::SimSample sample;
+  sample.state = trial_->state();
+  sample.applied = trial_->last_step().applied;
+  sample.limits = trial_->last_step().limits;
+  const trial::TrialResult r = total_result();
+  sample.torque_cost = r.torque_cost;
+  sample.positive_work = r.positive_work;
+  sample.distance = r.distance;
+  sample.stance = trial_->stance();
+  return sample;
+}
+
+void SimulationThread::record_sample() {
+  history_.append(current_sample());
+}
+
+trial::TrialResult SimulationThread::total_result() const {
+  trial::TrialResult r = trial_->result();
+  r.distance += distance_offset_;
+  r.fitness =
+      r.fall_reason == trial::FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
+  r.torque_cost += cost_offset_;
+  r.positive_work += work_offset_;
+  r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
+  r.cmt =
+      trial::cost_of_transport(r.positive_work, params_.total_mass(), params_.gravity, r.distance);
+  return r;
+}
+
+void SimulationThread::say(std::string message, bool error) {
+  message_ = std::move(message);
+  message_is_error_ = error;
+  ++message_seq_;
+}
+
+void SimulationThread::publish() {
+  auto s = std::make_shared<Snapshot>();
+  if (viewing_ >= 0) {
+    // A recorded moment: draw it through a throw-away trial started from its state.
+    const auto sample = history_.at(static_cast<std::size_t>(viewing_));
+    if (sample) {
+      const trial::Trial2D replay(params_, *terrain_, controller_, config_, sample->state);
+      s->scene = render::snapshot(replay);
+      s->state = sample->state;
+      s->last_step = replay.last_step();
+      s->last_step.applied = sample->applied;
+      s->last_step.limits = sample->limits;
+      s->result.time = sample->state.time;
+      s->result.distance = sample->distance;
+      s->result.torque_cost = sample->torque_cost;
+      s->result.positive_work = sample->positive_work;
+      s->scene.stance = sample->stance;
+      for (int leg = 0; leg < 2; ++leg) s->scene.legs[leg].stance = leg == sample->stance;
+      s->scene.status = "replay " + format_seconds(sample->state.time);
+    }
+  } else {
+    s->scene = render::snapshot(*trial_);
+    s->state = trial_->state();
+    s->last_step = trial_->last_step();
+    s->result = total_result();
+    if (paused_ && !trial_->finished()) s->scene.status = "paused";
+  }
+  s->scene.distance = s->result.distance;
+  s->scene.torque_cost = s->result.torque_cost;
+  s->scene.torque_budget = config_.torque_budget;
+  s->controller = controller_;
+  s->controller_revision = controller_revision_;
+  s->paused = paused_;
+  s->finished = trial_->finished();
+  s->diverged = trial_->finished() && trial_->result().fall_reason == trial::FallReason::kDiverged;
+  s->speed = speed_;
+  s->achieved_speed = achieved_speed_;
+  s->terrain_seed = terrain_seed_;
+  s->roughness = roughness_;
+  s->applied_seq = applied_seq_;
+  s->total_steps = total_steps_;
+  s->trial_revision = trial_revision_;
+  s->history_size = history_.size();
+  s->history_epoch = history_.epoch();
+  s->viewing = viewing_;
+  if (drag_) {
+    s->dragging = true;
+    s->drag_point = body_point_position(params_, s->state.q, drag_->point);
+    s->drag_target = drag_->target;
+  }
+  s->pending_pushes = static_cast<int>(pushes_.size());
+  s->pushing = pushing_now_;
+  s->message = message_;
+  s->message_seq = message_seq_;
+  s->message_is_error = message_is_error_;
+  if (recording_) {
+    s->recording = true;
+    s->recording_path = recording_->writer->path().string();
+    s->recorded_frames = recording_->writer->frames();
+  }
+  {
+    std::lock_guard lock(snapshot_mutex_);
+    snapshot_ = std::move(s);
+  }
+  snapshot_cv_.notify_all();
+}
+
+}  // namespace walklab::gui

@@ -1,0 +1,203 @@
+// History (telemetry, scrubbing, branching), the network diagram, video recording and files.
+#include "history_files_test.hpp"
+
+#include <QPushButton>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <filesystem>
+
+#include "app/gui/evolution_runner.hpp"
+#include "app/gui/run_browser.hpp"
+#include "gui_fixture.hpp"
+#include "widgets/controller_model.hpp"
+#include "widgets/fitness_chart.hpp"
+#include "widgets/history_bar.hpp"
+#include "widgets/message_bar.hpp"
+#include "widgets/network_diagram.hpp"
+#include "widgets/push_panel.hpp"
+#include "widgets/telemetry_plot.hpp"
+
+namespace walklab::test {
+
+namespace inputs = control::biped2d_inputs;
+
+void HistoryFilesTest::telemetry_plots_recorded_history() {
+  auto w = make_window();
+  reset_and_step(*w, 1000);  // 0.2 s: 21 samples at 10 ms
+  w->refresh();
+  widgets::TelemetryPlot* plot = w->telemetry();
+  const int right_knee = 1;  // TelemetryPlot::channels() order
+  plot->set_channel_shown(right_knee, true);
+  plot->redraw();
+  QVERIFY2(plot->point_count(right_knee) >= 20,
+           qPrintable(QString::number(plot->point_count(right_knee))));
+  // Torque channels read the recorded motor torques.
+  const auto sample = w->simulation().history().at(w->simulation().history().size() - 1);
+  QVERIFY(sample.has_value());
+  QCOMPARE(widgets::TelemetryPlot::channel_value(8, *sample),
+           sample->applied.knee[biped2d::kRight]);
+  // A reset starts the plot again.
+  apply(*w, gui::cmd::Reset{});
+  w->refresh();
+  plot->redraw();
+  QVERIFY(plot->point_count(right_knee) <= 1);
+}
+
+void HistoryFilesTest::scrub_then_branch_with_edited_weight() {
+  auto w = make_window();
+  w->show();
+  reset_and_step(*w, 2000);  // 0.4 s: samples 0..40
+  w->refresh();
+  const gui::History& history = w->simulation().history();
+  QVERIFY(history.size() >= 40);
+  const auto original_20 = history.at(20);
+
+  // Scrub with the slider: the simulation shows the recorded moment.
+  QSlider* slider = w->history_bar()->slider();
+  slider->setValue(10);
+  QTRY_COMPARE(w->simulation().snapshot()->viewing, 10LL);
+  const auto sample_10 = history.at(10);
+  QVERIFY(std::abs(w->simulation().snapshot()->state.time - sample_10->state.time) < 1e-12);
+  QVERIFY((w->simulation().snapshot()->scene.hip -
+           render::Vec2(sample_10->state.q[0], sample_10->state.q[1]))
+              .norm() < 1e-12);
+  w->refresh();
+  QVERIFY(w->history_bar()->branch_button()->isEnabled());
+
+  // Edit a weight, branch there: the trial continues from 0.1 s with the new weight.
+  const int n = inputs::kUpperBodyNetwork;
+  w->controller_model().set_weight(
+      n, inputs::kBias, w->controller_model().controller().networks[n].walk[inputs::kBias] + 60);
+  QTest::mouseClick(w->history_bar()->branch_button(), Qt::LeftButton);
+  QTRY_COMPARE(w->simulation().snapshot()->viewing, -1LL);
+  auto s = w->simulation().snapshot();
+  QCOMPARE(s->history_size, std::size_t{11});
+  QVERIFY(std::abs(s->state.time - sample_10->state.time) < 1e-12);
+  QVERIFY(std::abs(s->result.torque_cost - sample_10->torque_cost) < 1e-9);
+  apply(*w, gui::cmd::Step{500});
+  s = w->simulation().snapshot();
+  QVERIFY(std::abs(s->state.time - original_20->state.time) < 1e-9);
+  QVERIFY2((s->state.q - original_20->state.q).norm() > 1e-4, "the edited weight changed nothing");
+  QVERIFY(s->result.torque_cost > sample_10->torque_cost);
+  QCOMPARE(w->simulation().history().size(), std::size_t{21});
+}
+
+void HistoryFilesTest::network_diagram_widths_follow_contributions() {
+  auto w = make_window();
+  reset_and_step(*w, 5000);  // 1 s of walking
+  w->refresh();
+  widgets::NetworkDiagram* d = w->network_diagram();
+  const control::Controller& c = w->controller_model().controller();
+  const int n = inputs::kStanceKneeNetwork, local = c.networks[n].local_angle;
+  QVERIFY(d->input_spread(local) > 0.01);
+  QVERIFY(std::abs(d->contribution(n, local) -
+                   std::abs(c.networks[n].walk[local]) * d->input_spread(local)) < 1e-9);
+  QCOMPARE(d->contribution(n, c.bias_input()), std::abs(c.networks[n].walk[c.bias_input()]));
+  QCOMPARE(d->contribution(n, inputs::kDoubleStance), 0.0);  // pruned in LPD
+  QVERIFY(!d->grab().toImage().isNull());
+}
+
+void HistoryFilesTest::record_writes_video() {
+  auto w = make_window();
+  QTemporaryDir dir;
+  gui::cmd::StartRecording spec;
+  spec.path = dir.filePath(QStringLiteral("gait.mp4")).toStdString();
+  spec.width = 320;
+  spec.height = 240;
+  spec.fps = 30;
+  w->start_recording(spec);
+  QTRY_VERIFY(w->simulation().snapshot()->recording);
+  const std::string written = w->simulation().snapshot()->recording_path;
+  apply(*w, gui::cmd::Step{3000});  // 0.6 s: 18 frames at 30 fps of simulated time
+  QVERIFY(w->simulation().snapshot()->recorded_frames >= 17);
+  w->stop_recording();
+  QTRY_VERIFY(!w->simulation().snapshot()->recording);
+  QVERIFY(std::filesystem::file_size(written) > 1000);
+  QVERIFY(w->simulation().snapshot()->message.find("frames") != std::string::npos);
+
+  // A video that cannot be written says so and records nothing.
+  spec.path = "/nonexistent-folder/x.mp4";
+  w->start_recording(spec);
+  QTRY_VERIFY(w->simulation().snapshot()->message.find("could not record") != std::string::npos);
+  QVERIFY(!w->simulation().snapshot()->recording);
+  w->refresh();
+  QVERIFY(w->message_bar()->text().contains(QStringLiteral("could not record")));
+}
+
+void HistoryFilesTest::run_folder_browser_loads_controller() {
+  auto w = make_window();
+  QTemporaryDir dir;
+  const QString run = dir.filePath(QStringLiteral("run"));
+  evolution::RunConfig config;
+  config.population = 4;
+  config.generations = 2;
+  config.trial.max_time = 0.3;
+  QString error;
+  QVERIFY2(w->evolution().start(config, default_controller(), 1, run, &error), qPrintable(error));
+  QTRY_VERIFY_WITH_TIMEOUT(!w->evolution().running(), 30000);
+
+  QVERIFY(!w->open_run_folder(dir.filePath(QStringLiteral("nothing-here"))));
+  QVERIFY(w->message_bar()->text().contains(QStringLiteral("run folder")));
+  QVERIFY(w->open_run_folder(run));
+  gui::RunBrowser* browser = w->run_browser();
+  QVERIFY(browser->controller_count() >= 3);  // best.json and two elites
+  QCOMPARE(browser->chart()->point_count(), 2);
+  const control::Controller best =
+      io::load_controller((run + QStringLiteral("/best.json")).toStdString());
+  browser->choose(0);
+  QTRY_VERIFY(w->simulation().snapshot()->controller.networks[0].walk == best.networks[0].walk);
+}
+
+void HistoryFilesTest::save_then_open_round_trip() {
+  auto w = make_window();
+  QTemporaryDir dir;
+  const int n = inputs::kSwingAnkleNetwork;
+  w->controller_model().set_weight(n, inputs::kBias, 42.5);
+  const QString path = dir.filePath(QStringLiteral("mine.json"));
+  QVERIFY(w->save_controller(path));
+  w->controller_model().undo_stack()->undo();
+  QVERIFY(w->controller_model().controller().networks[n].walk[inputs::kBias] != 42.5);
+  QVERIFY(w->open_controller(path));
+  QCOMPARE(w->controller_model().controller().networks[n].walk[inputs::kBias], 42.5);
+  QTRY_COMPARE(w->simulation().snapshot()->controller.networks[n].walk[inputs::kBias], 42.5);
+  QVERIFY(!w->save_controller(QStringLiteral("/nonexistent-folder/x.json")));
+  QVERIFY(w->message_bar()->text().contains(QStringLiteral("x.json")));
+}
+
+void HistoryFilesTest::pushes_save_load_and_replay() {
+  auto w = make_window();
+  widgets::PushPanel* panel = w->push_panel();
+  widgets::PushSpec a;
+  a.force_x = -200;
+  a.duration = 0.2;
+  widgets::PushSpec b;
+  b.force_y = 150;
+  b.trigger_leg = 1;
+  b.delay = 0.05;
+  panel->keep(a);
+  panel->keep(b);
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("pushes.json"));
+  QString error;
+  QVERIFY2(panel->save_pushes(path, &error), qPrintable(error));
+  panel->keep(a);
+  QVERIFY2(panel->load_pushes(path, &error), qPrintable(error));
+  QCOMPARE(panel->saved().size(), std::size_t{2});
+  QCOMPARE(panel->saved()[1].trigger_leg, 1);
+  QCOMPARE(panel->saved()[1].force_y, 150.0);
+  QCOMPARE(panel->saved()[0].duration, 0.2);
+  // A bad file names itself and the field, and keeps the list.
+  const QString bad = dir.filePath(QStringLiteral("bad.json"));
+  QFile f(bad);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write(R"({"format": "walklab-pushes", "pushes": [{"force": [1]}]})");
+  f.close();
+  QVERIFY(!panel->load_pushes(bad, &error));
+  QVERIFY2(error.contains(QStringLiteral("bad.json")) &&
+               error.contains(QStringLiteral("pushes[0].force")),
+           qPrintable(error));
+  QCOMPARE(panel->saved().size(), std::size_t{2});
+}
+
+}  // namespace walklab::test

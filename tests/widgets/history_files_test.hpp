@@ -1,0 +1,18 @@
+#pragma once
+#include <QObject>
+
+namespace walklab::test {
+
+class HistoryFilesTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void telemetry_plots_recorded_history();
+  void scrub_then_branch_with_edited_weight();
+  void network_diagram_widths_follow_contributions();
+  void record_writes_video();
+  void run_folder_browser_loads_controller();
+  void save_then_open_round_trip();
+  void pushes_save_load_and_replay();
+};
+
+}  // namespace walklab::test

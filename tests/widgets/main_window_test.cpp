@@ -1,0 +1,300 @@
+// The main window end to end: what the user does reaches the simulation thread's trial, and
+// what the trial does reaches the screen (issue 6 § Tests).
+#include "main_window_test.hpp"
+
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <cmath>
+#include <fstream>
+
+#include "gui_fixture.hpp"
+#include "widgets/connection_matrix.hpp"
+#include "widgets/controller_model.hpp"
+#include "widgets/message_bar.hpp"
+#include "widgets/pd_tuner.hpp"
+#include "widgets/push_panel.hpp"
+#include "widgets/scene_view.hpp"
+
+namespace walklab::test {
+
+namespace inputs = control::biped2d_inputs;
+using biped2d::kHipX;
+
+namespace {
+// Pixels that differ between two images of one size.
+int differing_pixels(const QImage& a, const QImage& b) {
+  int n = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      if (a.pixel(x, y) != b.pixel(x, y)) ++n;
+  return n;
+}
+int distinct_colours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
+  return static_cast<int>(colours.size());
+}
+}  // namespace
+
+void MainWindowTest::scene_is_drawn_and_moves() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  reset_and_step(*w, 1500);  // 0.3 s: the walker has started its first step
+  w->refresh();
+  const QImage first = w->scene_view()->grab().toImage();
+  const render::Vec2 knee_before = w->simulation().snapshot()->scene.legs[1].knee;
+  QVERIFY(first.width() > 100 && first.height() > 100);
+  QVERIFY2(distinct_colours(first) > 20, "the scene is blank");
+
+  apply(*w, gui::cmd::Step{2500});  // 0.5 s more
+  w->refresh();
+  const QImage second = w->scene_view()->grab().toImage();
+  QCOMPARE(second.size(), first.size());
+  const double moved = (w->simulation().snapshot()->scene.legs[1].knee - knee_before).norm();
+  QVERIFY2(moved > 0.05, "the walker did not move");
+  QVERIFY2(differing_pixels(first, second) > 500, "the image did not change as the walker moved");
+}
+
+void MainWindowTest::matrix_click_toggles_link_in_simulation() {
+  auto w = make_window();
+  w->show();
+  auto* matrix = w->matrix();
+  const int n = inputs::kUpperBodyNetwork, i = inputs::kStanceThighAngle;  // pruned in LPD
+  QVERIFY(!w->simulation().snapshot()->controller.networks[n].mask[i]);
+  QTest::mouseClick(matrix, Qt::LeftButton, {}, matrix->cell_rect(n, i).center());
+  QTRY_VERIFY(w->simulation().snapshot()->controller.networks[n].mask[i]);
+  QVERIFY(w->controller_model().controller().networks[n].mask[i]);
+
+  // Pruning it again, then undo and redo: each step reaches the simulation.
+  QTest::mouseClick(matrix, Qt::LeftButton, {}, matrix->cell_rect(n, i).center());
+  QTRY_VERIFY(!w->simulation().snapshot()->controller.networks[n].mask[i]);
+  w->controller_model().undo_stack()->undo();
+  QTRY_VERIFY(w->simulation().snapshot()->controller.networks[n].mask[i]);
+  w->controller_model().undo_stack()->redo();
+  QTRY_VERIFY(!w->simulation().snapshot()->controller.networks[n].mask[i]);
+
+  // A local link is not prunable: a click leaves it connected.
+  const int local = inputs::kBodyAngle;
+  const auto revision = w->simulation().snapshot()->controller_revision;
+  QTest::mouseClick(matrix, Qt::LeftButton, {}, matrix->cell_rect(n, local).center());
+  QTest::qWait(QApplication::doubleClickInterval() + 100);
+  QVERIFY(w->simulation().snapshot()->controller.networks[n].mask[local]);
+  QCOMPARE(w->simulation().snapshot()->controller_revision, revision);
+  QVERIFY(matrix->tooltip_text(n, local).contains(QStringLiteral("not prunable")));
+  QVERIFY(matrix->tooltip_text(n, i).contains(QStringLiteral("upper body")));
+  QVERIFY(matrix->tooltip_text(n, i).contains(QStringLiteral("stance_thigh_angle")));
+}
+
+void MainWindowTest::weight_edit_changes_next_torque() {
+  auto w = make_window();
+  w->show();
+  const int n = inputs::kUpperBodyNetwork, bias = inputs::kBias;
+  const int stance = biped2d::kRight;  // the starting stance (SPEC §4)
+  const auto before = reset_and_step(*w, 1);
+  const double old_bias = w->controller_model().controller().networks[n].walk[bias];
+
+  // Type a new bias weight into the matrix: +100 N m on network 1.
+  auto* matrix = w->matrix();
+  QTest::mouseDClick(matrix, Qt::LeftButton, {}, matrix->cell_rect(n, bias).center());
+  QLineEdit* editor = matrix->editor();
+  QVERIFY(editor != nullptr);
+  editor->selectAll();
+  QTest::keyClicks(editor, QString::number(old_bias + 100.0, 'g', 17));
+  QTest::keyClick(editor, Qt::Key_Return);
+  QTRY_COMPARE(w->simulation().snapshot()->controller.networks[n].walk[bias], old_bias + 100.0);
+
+  const auto after = reset_and_step(*w, 1);
+  // Eq. 6: the stance hip applies τ1 - τ2, so network 1's bias moves it by exactly the change.
+  QVERIFY(std::abs(after->last_step.applied.hip[stance] - before->last_step.applied.hip[stance] -
+                   100.0) < 1e-6);
+
+  // The PD tuner shows the same controller: its set point moved by 100 / kp.
+  const inputs::PdGains g = inputs::pd_gains(w->controller_model().controller(), n);
+  QVERIFY(std::abs(w->pd_tuner()->spin_box(n, widgets::PdTuner::kSetPoint)->value() - g.set_point) <
+          1e-3);
+}
+
+void MainWindowTest::wheel_and_drag_change_weight_in_one_undo_step() {
+  auto w = make_window();
+  w->show();
+  auto* matrix = w->matrix();
+  widgets::ControllerModel& model = w->controller_model();
+  const int n = inputs::kStanceKneeNetwork, i = inputs::kBias;
+  const double start = model.controller().networks[n].walk[i];
+  const int steps_before = model.undo_stack()->count();
+  const QPointF at = matrix->cell_rect(n, i).center();
+  for (int k = 0; k < 3; ++k) {
+    QWheelEvent wheel(at, matrix->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(matrix, &wheel);
+  }
+  const double turned = model.controller().networks[n].walk[i];
+  QVERIFY(turned > start);
+  QCOMPARE(model.undo_stack()->count(), steps_before + 1);
+  QTRY_COMPARE(w->simulation().snapshot()->controller.networks[n].walk[i], turned);
+
+  // A drag upwards raises the weight further, again as one undo step, and toggles nothing.
+  const QPoint p = at.toPoint();
+  QTest::mousePress(matrix, Qt::LeftButton, {}, p);
+  for (int dy = 5; dy <= 40; dy += 5) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(p.x(), p.y() - dy),
+                     matrix->mapToGlobal(QPointF(p.x(), p.y() - dy)), Qt::NoButton, Qt::LeftButton,
+                     {});
+    QApplication::sendEvent(matrix, &move);
+  }
+  QTest::mouseRelease(matrix, Qt::LeftButton, {}, QPoint(p.x(), p.y() - 40));
+  QVERIFY(model.controller().networks[n].walk[i] > turned);
+  QCOMPARE(model.undo_stack()->count(), steps_before + 2);
+  QTest::qWait(QApplication::doubleClickInterval() + 50);
+  QVERIFY(model.controller().networks[n].mask[i]);
+  model.undo_stack()->undo();
+  model.undo_stack()->undo();
+  QCOMPARE(model.controller().networks[n].walk[i], start);
+  QTRY_COMPARE(w->simulation().snapshot()->controller.networks[n].walk[i], start);
+}
+
+void MainWindowTest::pd_tuner_changes_matrix_and_simulation() {
+  auto w = make_window();
+  w->show();
+  const int n = inputs::kStanceKneeNetwork;
+  QDoubleSpinBox* kp = w->pd_tuner()->spin_box(n, widgets::PdTuner::kKp);
+  const double old_kp = inputs::pd_gains(w->controller_model().controller(), n).kp;
+  kp->setValue(old_kp + 150.0);
+  const double new_kp = kp->value();  // as the spin box rounds it
+  const control::Controller& c = w->controller_model().controller();
+  const double expected = -new_kp / c.normalisation.scale[c.networks[n].local_angle];
+  QVERIFY(std::abs(c.networks[n].walk[c.networks[n].local_angle] - expected) < 1e-9);
+  QTRY_VERIFY(
+      std::abs(w->simulation().snapshot()->controller.networks[n].walk[c.networks[n].local_angle] -
+               expected) < 1e-9);
+  // Undo brings the tuner back.
+  w->controller_model().undo_stack()->undo();
+  QVERIFY(std::abs(kp->value() - old_kp) < 0.05);
+}
+
+void MainWindowTest::push_changes_velocity() {
+  auto w = make_window();
+  w->show();
+  const auto plain = reset_and_step(*w, 500);
+  apply(*w, gui::cmd::Reset{});
+  auto* panel = w->push_panel();
+  widgets::PushSpec spec;
+  spec.force_x = 300.0;  // forward, 0.1 s: 30 N s on 70 kg, about 0.4 m/s
+  spec.duration = 0.1;
+  spec.fraction = 0.316 / 0.6;
+  panel->set_spec(spec);
+  QTest::mouseClick(panel->push_button(), Qt::LeftButton);
+  apply(*w, gui::cmd::Step{500});
+  const auto pushed = w->simulation().snapshot();
+  const double dv = pushed->state.qd[kHipX] - plain->state.qd[kHipX];
+  QVERIFY2(dv > 0.15, qPrintable(QStringLiteral("hip speed changed by %1 m/s").arg(dv)));
+}
+
+void MainWindowTest::mouse_drag_pulls_walker() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  const auto plain = reset_and_step(*w, 500);
+  apply(*w, gui::cmd::Reset{});
+  w->refresh();
+  widgets::SceneView* view = w->scene_view();
+  // Grab the upper body at its centre of mass and pull it 0.5 m backwards.
+  const render::Scene2D& scene = view->scene();
+  const QPointF grab = view->world_to_widget(scene.body_com);
+  int segment;
+  double fraction;
+  QVERIFY(view->pick(grab, &segment, &fraction));
+  QCOMPARE(segment, static_cast<int>(biped2d::kBodyAngle));
+  const QPointF target = view->world_to_widget(scene.body_com - render::Vec2(0.5, 0.0));
+  QMouseEvent press(QEvent::MouseButtonPress, grab, view->mapToGlobal(grab), Qt::LeftButton,
+                    Qt::LeftButton, {});
+  QApplication::sendEvent(view, &press);
+  QMouseEvent move(QEvent::MouseMove, target, view->mapToGlobal(target), Qt::NoButton,
+                   Qt::LeftButton, {});
+  QApplication::sendEvent(view, &move);
+  QTRY_VERIFY(w->simulation().snapshot()->dragging);
+  apply(*w, gui::cmd::Step{500});
+  const auto dragged = w->simulation().snapshot();
+  w->refresh();
+  QMouseEvent release(QEvent::MouseButtonRelease, target, view->mapToGlobal(target), Qt::LeftButton,
+                      Qt::NoButton, {});
+  QApplication::sendEvent(view, &release);
+  QTRY_VERIFY(!w->simulation().snapshot()->dragging);
+  const double dv = dragged->state.qd[kHipX] - plain->state.qd[kHipX];
+  QVERIFY2(dv < -0.1, qPrintable(QStringLiteral("hip speed changed by %1 m/s").arg(dv)));
+}
+
+void MainWindowTest::bad_file_changes_nothing() {
+  auto w = make_window();
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const control::Controller before = w->controller_model().controller();
+  const auto revision = w->simulation().snapshot()->controller_revision;
+  const int undo_count = w->controller_model().undo_stack()->count();
+
+  // Not JSON at all, and JSON with a bad field: each names the problem and changes nothing.
+  const QString garbage = dir.filePath(QStringLiteral("garbage.json"));
+  std::ofstream(garbage.toStdString()) << "{ this is not json";
+  QVERIFY(!w->open_controller(garbage));
+  QVERIFY(w->message_bar()->text().contains(QStringLiteral("garbage.json")));
+
+  const QString bad_field = dir.filePath(QStringLiteral("bad-topology.json"));
+  std::ifstream in(asset("controllers/default.json"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("\"LPD\"");
+  QVERIFY(at != std::string::npos);
+  text.replace(at, 5, "\"XYZ\"");
+  std::ofstream(bad_field.toStdString()) << text;
+  QVERIFY(!w->open_controller(bad_field));
+  const QString message = w->message_bar()->text();
+  QVERIFY2(message.contains(QStringLiteral("bad-topology.json")) &&
+               message.contains(QStringLiteral("topology")),
+           qPrintable(message));
+
+  QVERIFY(!w->open_controller(dir.filePath(QStringLiteral("missing.json"))));
+
+  QTest::qWait(50);
+  QCOMPARE(w->controller_model().undo_stack()->count(), undo_count);
+  QCOMPARE(w->simulation().snapshot()->controller_revision, revision);
+  for (int n = 0; n < before.network_count; ++n)
+    for (int i = 0; i < before.input_count; ++i) {
+      QCOMPARE(w->controller_model().controller().networks[n].walk[i], before.networks[n].walk[i]);
+      QCOMPARE(w->simulation().snapshot()->controller.networks[n].mask[i],
+               before.networks[n].mask[i]);
+    }
+
+  // A good file does load.
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/lpd-bootstrap.json"))));
+  QTRY_VERIFY(w->simulation().snapshot()->controller_revision > revision);
+}
+
+void MainWindowTest::divergence_pauses_and_says_so() {
+  auto w = make_window(/*paused=*/false);
+  // A stance knee torque far beyond anything physical blows the state up within a step.
+  control::Controller wild = w->controller_model().controller();
+  wild.networks[inputs::kStanceKneeNetwork].walk[inputs::kBias] = 1e12;
+  w->controller_model().replace(wild, QStringLiteral("wild"));
+  QTRY_VERIFY2_WITH_TIMEOUT(
+      w->simulation().snapshot()->diverged,
+      qPrintable(QStringLiteral("%1 / %2 / steps %3 / t %4 / paused %5 / seq %6 / bias %7")
+                     .arg(QString::fromStdString(w->simulation().snapshot()->message))
+                     .arg(QString::fromStdString(
+                         trial::to_string(w->simulation().snapshot()->result.fall_reason)))
+                     .arg(w->simulation().snapshot()->total_steps)
+                     .arg(w->simulation().snapshot()->state.time)
+                     .arg(w->simulation().snapshot()->paused)
+                     .arg(w->simulation().snapshot()->applied_seq)
+                     .arg(w->simulation().snapshot()->controller.networks[2].walk[15])),
+      10000);
+  QTRY_VERIFY(w->simulation().snapshot()->paused);
+  w->refresh();
+  QVERIFY2(w->message_bar()->text().contains(QStringLiteral("diverged")),
+           qPrintable(w->message_bar()->text()));
+}
+
+}  // namespace walklab::test

@@ -1,0 +1,20 @@
+#pragma once
+#include <QObject>
+
+namespace walklab::test {
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void scene_is_drawn_and_moves();
+  void matrix_click_toggles_link_in_simulation();
+  void weight_edit_changes_next_torque();
+  void wheel_and_drag_change_weight_in_one_undo_step();
+  void pd_tuner_changes_matrix_and_simulation();
+  void push_changes_velocity();
+  void mouse_drag_pulls_walker();
+  void bad_file_changes_nothing();
+  void divergence_pauses_and_says_so();
+};
+
+}  // namespace walklab::test

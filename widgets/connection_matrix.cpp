@@ -1,0 +1,355 @@
+#include "widgets/connection_matrix.hpp"
+
+#include <QApplication>
+#include <QDoubleValidator>
+#include <QHelpEvent>
+#include <QKeyEvent>
+#include <QLineEdit>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QToolTip>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+#include "widgets/controller_model.hpp"
+#include "widgets/link_labels.hpp"
+
+namespace walklab::widgets {
+namespace {
+
+constexpr int kRowHeader = 96;     // [px] network names
+constexpr int kColumnHeader = 52;  // [px] input symbols, written upwards
+constexpr int kLegend = 22;        // [px] the key under the matrix
+constexpr int kMinCellW = 28, kMinCellH = 22;
+constexpr int kDragThreshold = 4;  // [px] a press that moves less is a click
+
+QString compact(double v) {
+  const double a = std::abs(v);
+  if (a >= 999.5) return QString::number(v, 'g', 3);
+  if (a >= 99.5) return QString::number(v, 'f', 0);
+  if (a >= 9.95) return QString::number(v, 'f', 1);
+  if (a >= 0.0005) return QString::number(v, 'f', 2);
+  return QStringLiteral("0");
+}
+
+double network_scale(const control::Controller& c, int network) {
+  double scale = 0.0;
+  for (int i = 0; i < c.input_count; ++i)
+    if (c.networks[network].mask[i]) scale = std::max(scale, std::abs(c.networks[network].walk[i]));
+  return scale > 0.0 ? scale : 1.0;
+}
+
+}  // namespace
+
+QColor diverging_colour(double value, double scale) {
+  // ColorBrewer RdBu end points around an off-white centre; sqrt so small weights still show.
+  const double t = std::clamp(value / scale, -1.0, 1.0);
+  const double m = std::sqrt(std::abs(t));
+  const QColor centre(247, 247, 247), end = t < 0 ? QColor(33, 102, 172) : QColor(178, 24, 43);
+  const auto mix = [&](int a, int b) { return static_cast<int>(std::lround(a + m * (b - a))); };
+  return {mix(centre.red(), end.red()), mix(centre.green(), end.green()),
+          mix(centre.blue(), end.blue())};
+}
+
+ConnectionMatrix::ConnectionMatrix(ControllerModel* model, QWidget* parent)
+    : QWidget(parent), model_(model) {
+  setMouseTracking(true);
+  setFocusPolicy(Qt::ClickFocus);
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  connect(model_, &ControllerModel::changed, this, qOverload<>(&QWidget::update));
+  // The first click of a double click must not toggle: wait for the double-click interval.
+  click_timer_.setSingleShot(true);
+  click_timer_.setInterval(QApplication::doubleClickInterval());
+  connect(&click_timer_, &QTimer::timeout, this, [this] {
+    if (pending_network_ >= 0) model_->toggle_link(pending_network_, pending_input_);
+    pending_network_ = pending_input_ = -1;
+  });
+}
+
+ConnectionMatrix::Layout ConnectionMatrix::layout() const {
+  const control::Controller& c = model_->controller();
+  Layout l;
+  l.left = kRowHeader;
+  l.top = kColumnHeader;
+  const int inputs = std::max(1, c.input_count), networks = std::max(1, c.network_count);
+  l.cell_w = std::max(kMinCellW, (width() - kRowHeader - 4) / inputs);
+  l.cell_h = std::clamp((height() - kColumnHeader - kLegend - 4) / networks, kMinCellH, 40);
+  return l;
+}
+
+QSize ConnectionMatrix::sizeHint() const {
+  const control::Controller& c = model_->controller();
+  return {kRowHeader + 40 * std::max(16, c.input_count) + 4,
+          kColumnHeader + 32 * std::max(6, c.network_count) + kLegend + 4};
+}
+
+QSize ConnectionMatrix::minimumSizeHint() const {
+  const control::Controller& c = model_->controller();
+  return {kRowHeader + kMinCellW * std::max(16, c.input_count) + 4,
+          kColumnHeader + kMinCellH * std::max(6, c.network_count) + kLegend + 4};
+}
+
+QRect ConnectionMatrix::cell_rect(int network, int input) const {
+  const Layout l = layout();
+  return {l.left + input * l.cell_w, l.top + network * l.cell_h, l.cell_w, l.cell_h};
+}
+
+bool ConnectionMatrix::cell_at(const QPoint& p, int* network, int* input) const {
+  const control::Controller& c = model_->controller();
+  const Layout l = layout();
+  if (p.x() < l.left || p.y() < l.top) return false;
+  const int i = (p.x() - l.left) / l.cell_w, n = (p.y() - l.top) / l.cell_h;
+  if (i >= c.input_count || n >= c.network_count) return false;
+  *network = n;
+  *input = i;
+  return true;
+}
+
+QString ConnectionMatrix::tooltip_text(int n, int i) const {
+  const control::Controller& c = model_->controller();
+  const bool on = c.networks[n].mask[i];
+  QString kind;
+  if (i == c.networks[n].local_angle)
+    kind = tr("local angle link: not prunable");
+  else if (i == c.networks[n].local_rate)
+    kind = tr("local rate link: not prunable");
+  else if (i == c.bias_input())
+    kind = tr("bias: not prunable");
+  else
+    kind = on ? tr("click to prune") : tr("pruned: click to restore");
+  return tr("<b>%1</b> → network <b>%2</b><br>input %3<br>weight %4%5<br><i>%6</i>")
+      .arg(input_symbol(c.input_names[i]).toHtmlEscaped(), readable_name(c.network_names[n]),
+           QString::fromStdString(c.input_names[i]), QString::number(c.networks[n].walk[i], 'g', 6),
+           on ? QString() : tr(" (not applied)"), kind);
+}
+
+double ConnectionMatrix::weight_step(int network) const {
+  return std::max(0.05, 0.02 * network_scale(model_->controller(), network));
+}
+
+void ConnectionMatrix::paintEvent(QPaintEvent*) {
+  const control::Controller& c = model_->controller();
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing, false);
+  p.fillRect(rect(), palette().base());
+  const Layout l = layout();
+  QFont small = font();
+  small.setPointSizeF(std::max(6.5, font().pointSizeF() * 0.85));
+  const QColor text = palette().color(QPalette::Text);
+  const QColor faint = palette().color(QPalette::Mid);
+
+  // Column headers: the paper's symbols; row headers: the networks.
+  p.setFont(font());
+  for (int i = 0; i < c.input_count; ++i) {
+    // Written upwards so that 16 (or 26) symbols fit over narrow cells.
+    QFont f = font();
+    f.setBold(i == hover_input_);
+    p.setFont(f);
+    p.setPen(text);
+    p.save();
+    p.translate(l.left + (i + 0.5) * l.cell_w, l.top - 4);
+    p.rotate(-90);
+    const int h = p.fontMetrics().height();
+    p.drawText(QRect(0, -h / 2, l.top - 6, h), Qt::AlignLeft | Qt::AlignVCenter,
+               input_symbol(c.input_names[i]));
+    p.restore();
+  }
+  for (int n = 0; n < c.network_count; ++n) {
+    const QRect r(4, l.top + n * l.cell_h, l.left - 10, l.cell_h);
+    QFont f = font();
+    f.setBold(n == hover_network_);
+    p.setFont(f);
+    p.setPen(text);
+    p.drawText(r, Qt::AlignRight | Qt::AlignVCenter,
+               QStringLiteral("%1 %2").arg(n + 1).arg(readable_name(c.network_names[n])));
+  }
+
+  // Cells.
+  p.setFont(small);
+  for (int n = 0; n < c.network_count; ++n) {
+    const double scale = network_scale(c, n);
+    for (int i = 0; i < c.input_count; ++i) {
+      const QRect r = cell_rect(n, i).adjusted(1, 1, -1, -1);
+      const bool on = c.networks[n].mask[i];
+      const double w = c.networks[n].walk[i];
+      if (on) {
+        const QColor fill = diverging_colour(w, scale);
+        p.fillRect(r, fill);
+        if (r.width() >= 26) {
+          p.setPen(fill.lightness() < 120 ? Qt::white : QColor(30, 30, 30));
+          p.drawText(r, Qt::AlignCenter, compact(w));
+        }
+      } else {
+        // Pruned: an empty cell, outlined in dashes.
+        p.fillRect(r, palette().base());
+        p.setPen(QPen(faint, 1, Qt::DotLine));
+        p.drawRect(r.adjusted(1, 1, -1, -1));
+      }
+      if (!c.prunable(n, i)) {
+        // Not prunable: a dark corner.
+        const QPoint a = r.topLeft();
+        const QPolygon corner({a, a + QPoint(8, 0), a + QPoint(0, 8)});
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(40, 40, 40));
+        p.drawPolygon(corner);
+        p.setBrush(Qt::NoBrush);
+      }
+    }
+  }
+  // Grid and hover outline.
+  p.setPen(QPen(faint, 1));
+  p.drawRect(QRect(l.left, l.top, l.cell_w * c.input_count, l.cell_h * c.network_count));
+  if (hover_network_ >= 0) {
+    p.setPen(QPen(palette().color(QPalette::Highlight), 2));
+    p.drawRect(cell_rect(hover_network_, hover_input_).adjusted(1, 1, -1, -1));
+  }
+
+  // Legend.
+  const int y = l.top + l.cell_h * c.network_count + 4;
+  p.setPen(faint);
+  p.setFont(small);
+  p.drawText(
+      QRect(4, y, width() - 8, kLegend), Qt::AlignLeft | Qt::AlignVCenter,
+      tr("◤ local/bias link (kept)   ⬚ pruned   click: prune/restore · wheel or drag: weight · "
+         "double click: type"));
+}
+
+void ConnectionMatrix::resizeEvent(QResizeEvent*) {
+  if (editor_) editor_->setGeometry(cell_rect(edit_network_, edit_input_));
+}
+
+void ConnectionMatrix::mousePressEvent(QMouseEvent* e) {
+  if (e->button() != Qt::LeftButton) return;
+  int n, i;
+  if (!cell_at(e->position().toPoint(), &n, &i)) return;
+  press_network_ = n;
+  press_input_ = i;
+  press_pos_ = e->position().toPoint();
+  press_weight_ = model_->controller().networks[n].walk[i];
+  dragging_ = false;
+}
+
+void ConnectionMatrix::mouseMoveEvent(QMouseEvent* e) {
+  const QPoint pos = e->position().toPoint();
+  if (press_network_ >= 0 && (e->buttons() & Qt::LeftButton)) {
+    // A vertical drag turns the weight: up increases, ten pixels a step, Shift a tenth of that.
+    const int dy = press_pos_.y() - pos.y();
+    if (!dragging_ && std::abs(dy) < kDragThreshold) return;
+    const bool first = !dragging_;
+    dragging_ = true;
+    const double fine = (e->modifiers() & Qt::ShiftModifier) ? 0.1 : 1.0;
+    const double value = press_weight_ + fine * weight_step(press_network_) * dy / 10.0;
+    model_->set_weight(press_network_, press_input_, value, !first);
+    return;
+  }
+  int n = -1, i = -1;
+  if (!cell_at(pos, &n, &i)) n = i = -1;
+  if (n != hover_network_ || i != hover_input_) {
+    hover_network_ = n;
+    hover_input_ = i;
+    update();
+  }
+}
+
+void ConnectionMatrix::mouseReleaseEvent(QMouseEvent* e) {
+  if (e->button() != Qt::LeftButton || press_network_ < 0) return;
+  if (!dragging_) {
+    pending_network_ = press_network_;
+    pending_input_ = press_input_;
+    click_timer_.start();
+  }
+  press_network_ = press_input_ = -1;
+  dragging_ = false;
+}
+
+void ConnectionMatrix::mouseDoubleClickEvent(QMouseEvent* e) {
+  click_timer_.stop();
+  pending_network_ = pending_input_ = -1;
+  int n, i;
+  if (cell_at(e->position().toPoint(), &n, &i)) edit_cell(n, i);
+}
+
+void ConnectionMatrix::wheelEvent(QWheelEvent* e) {
+  int n, i;
+  if (!cell_at(e->position().toPoint(), &n, &i)) return;
+  const double notches = e->angleDelta().y() / 120.0;
+  if (notches == 0.0) return;
+  const double fine = (e->modifiers() & Qt::ShiftModifier) ? 0.1 : 1.0;
+  const bool merge = wheel_network_ == n && wheel_input_ == i && wheel_clock_.isValid() &&
+                     wheel_clock_.elapsed() < 1500;
+  wheel_network_ = n;
+  wheel_input_ = i;
+  wheel_clock_.start();
+  model_->set_weight(
+      n, i, model_->controller().networks[n].walk[i] + notches * fine * weight_step(n), merge);
+  e->accept();
+}
+
+void ConnectionMatrix::leaveEvent(QEvent*) {
+  hover_network_ = hover_input_ = -1;
+  update();
+}
+
+bool ConnectionMatrix::event(QEvent* e) {
+  if (e->type() == QEvent::ToolTip) {
+    auto* help = static_cast<QHelpEvent*>(e);
+    int n, i;
+    if (cell_at(help->pos(), &n, &i)) {
+      QToolTip::showText(help->globalPos(), tooltip_text(n, i), this, cell_rect(n, i));
+    } else {
+      QToolTip::hideText();
+      e->ignore();
+    }
+    return true;
+  }
+  return QWidget::event(e);
+}
+
+void ConnectionMatrix::edit_cell(int network, int input) {
+  close_editor();
+  edit_network_ = network;
+  edit_input_ = input;
+  editor_ = new QLineEdit(this);
+  editor_->setValidator(new QDoubleValidator(editor_));
+  editor_->setAlignment(Qt::AlignCenter);
+  editor_->setText(QString::number(model_->controller().networks[network].walk[input], 'g', 8));
+  editor_->setGeometry(cell_rect(network, input).adjusted(-12, -2, 12, 2));
+  editor_->selectAll();
+  editor_->installEventFilter(this);
+  editor_->show();
+  editor_->setFocus();
+  connect(editor_, &QLineEdit::returnPressed, this, &ConnectionMatrix::commit_editor);
+  connect(editor_, &QLineEdit::editingFinished, this, &ConnectionMatrix::close_editor,
+          Qt::QueuedConnection);
+}
+
+bool ConnectionMatrix::eventFilter(QObject* watched, QEvent* e) {
+  // Escape leaves the weight as it was.
+  if (watched == editor_ && e->type() == QEvent::KeyPress &&
+      static_cast<QKeyEvent*>(e)->key() == Qt::Key_Escape) {
+    close_editor();
+    return true;
+  }
+  return QWidget::eventFilter(watched, e);
+}
+
+void ConnectionMatrix::commit_editor() {
+  if (!editor_) return;
+  bool ok = false;
+  const double value = QLocale().toDouble(editor_->text(), &ok);
+  const double c_value = ok ? value : editor_->text().toDouble(&ok);
+  if (ok && std::isfinite(c_value)) model_->set_weight(edit_network_, edit_input_, c_value);
+  close_editor();
+}
+
+void ConnectionMatrix::close_editor() {
+  if (!editor_) return;
+  QLineEdit* e = editor_;
+  editor_ = nullptr;
+  e->hide();
+  e->deleteLater();
+  setFocus();
+}
+
+}  // namespace walklab::widgets

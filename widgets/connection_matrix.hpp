@@ -1,0 +1,81 @@
+#pragma once
+// The connection matrix (issue 6): networks × inputs, each cell a link W(n, i). Cell colour is
+// the weight on a diverging colour map (blue negative, red positive, scaled per network); a
+// pruned link is an empty cell; local and bias links carry a mark: they are not prunable.
+// A click toggles a link, the wheel or a vertical drag changes its weight, a double click types
+// a value, hovering tells the input, the network and the value. A view of a ControllerModel:
+// every change goes through it (so it is undoable and reaches the simulation). GUI thread only.
+#include <QElapsedTimer>
+#include <QPoint>
+#include <QTimer>
+#include <QWidget>
+
+class QLineEdit;
+
+namespace walklab::widgets {
+
+class ControllerModel;
+
+class ConnectionMatrix : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ConnectionMatrix(ControllerModel* model, QWidget* parent = nullptr);
+
+  /// The cell of link (network, input) in widget coordinates (tests, tooltips).
+  QRect cell_rect(int network, int input) const;
+  /// The link under a widget point, or false.
+  bool cell_at(const QPoint& p, int* network, int* input) const;
+  /// What hovering over a cell shows.
+  QString tooltip_text(int network, int input) const;
+  /// Opens the inline editor on a cell (what a double click does).
+  void edit_cell(int network, int input);
+  /// The inline editor while it is open (tests), else null.
+  QLineEdit* editor() const { return editor_; }
+
+  QSize sizeHint() const override;
+  QSize minimumSizeHint() const override;
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void mousePressEvent(QMouseEvent*) override;
+  void mouseMoveEvent(QMouseEvent*) override;
+  void mouseReleaseEvent(QMouseEvent*) override;
+  void mouseDoubleClickEvent(QMouseEvent*) override;
+  void wheelEvent(QWheelEvent*) override;
+  void leaveEvent(QEvent*) override;
+  bool event(QEvent*) override;
+  void resizeEvent(QResizeEvent*) override;
+  bool eventFilter(QObject* watched, QEvent* e) override;
+
+ private:
+  struct Layout {
+    int left = 0, top = 0, cell_w = 30, cell_h = 26;
+  };
+  Layout layout() const;
+  /// A weight change of one wheel notch or ten pixels of drag: 2 % of the network's largest
+  /// weight (at least 0.05), so every network turns at a rate that shows.
+  double weight_step(int network) const;
+  void commit_editor();
+  void close_editor();
+
+  ControllerModel* model_;
+  int hover_network_ = -1, hover_input_ = -1;
+  // A press becomes a click (toggle), a drag (weight) or the first half of a double click.
+  int press_network_ = -1, press_input_ = -1;
+  QPoint press_pos_;
+  double press_weight_ = 0.0;
+  bool dragging_ = false;
+  QTimer click_timer_;
+  int pending_network_ = -1, pending_input_ = -1;
+  // Consecutive wheel notches on one cell are one undo step.
+  QElapsedTimer wheel_clock_;
+  int wheel_network_ = -1, wheel_input_ = -1;
+  QLineEdit* editor_ = nullptr;
+  int edit_network_ = -1, edit_input_ = -1;
+};
+
+/// The diverging colour of a weight relative to `scale` (> 0): white at 0, blue below, red above.
+QColor diverging_colour(double value, double scale);
+
+}  // namespace walklab::widgets

@@ -1,0 +1,99 @@
+#include "widgets/controller_model.hpp"
+
+#include <QUndoCommand>
+
+namespace walklab::widgets {
+namespace {
+
+// One undo step: the controller before and after. Consecutive weight edits of one cell merge.
+class ControllerEdit : public QUndoCommand {
+ public:
+  /// `merge_key` names the cell a weight edit changes (-1: not a weight edit); `joins` lets this
+  /// edit merge into the previous edit of the same cell.
+  ControllerEdit(ControllerModel* model, control::Controller before, control::Controller after,
+                 const QString& label, int merge_key, bool joins)
+      : QUndoCommand(label),
+        model_(model),
+        before_(std::move(before)),
+        after_(std::move(after)),
+        merge_key_(merge_key),
+        joins_(joins) {}
+
+  void redo() override { model_->apply(after_); }
+  void undo() override { model_->apply(before_); }
+  int id() const override { return merge_key_ >= 0 ? 1 : -1; }
+  bool mergeWith(const QUndoCommand* other) override {
+    const auto* o = static_cast<const ControllerEdit*>(other);
+    if (!o->joins_ || o->merge_key_ != merge_key_) return false;
+    after_ = o->after_;
+    return true;
+  }
+
+ private:
+  ControllerModel* model_;
+  control::Controller before_, after_;
+  int merge_key_;
+  bool joins_;
+};
+
+QString link_name(const control::Controller& c, int network, int input) {
+  return QString::fromStdString(c.network_names[network]) + QStringLiteral(" ← ") +
+         QString::fromStdString(c.input_names[input]);
+}
+
+}  // namespace
+
+ControllerModel::ControllerModel(QObject* parent) : QObject(parent) {}
+
+void ControllerModel::push(control::Controller after, const QString& label, int merge_key,
+                           bool joins) {
+  undo_.push(new ControllerEdit(this, controller_, std::move(after), label, merge_key, joins));
+}
+
+void ControllerModel::set_weight(int network, int input, double value, bool merge) {
+  control::Controller after = controller_;
+  after.networks[network].walk[input] = value;
+  push(std::move(after), tr("weight %1").arg(link_name(controller_, network, input)),
+       network * control::kMaxInputs + input, merge);
+}
+
+bool ControllerModel::set_link(int network, int input, bool connected) {
+  if (!controller_.prunable(network, input)) return false;
+  if (controller_.networks[network].mask[input] == connected) return true;
+  control::Controller after = controller_;
+  after.networks[network].mask[input] = connected;
+  push(std::move(after),
+       (connected ? tr("restore %1") : tr("prune %1")).arg(link_name(controller_, network, input)),
+       -1, false);
+  return true;
+}
+
+bool ControllerModel::toggle_link(int network, int input) {
+  return set_link(network, input, !controller_.networks[network].mask[input]);
+}
+
+void ControllerModel::set_pd(int network, const control::biped2d_inputs::PdGains& gains) {
+  control::Controller after = controller_;
+  control::biped2d_inputs::set_pd_weights(after, network, gains);
+  push(std::move(after),
+       tr("PD gains of %1").arg(QString::fromStdString(controller_.network_names[network])), -1,
+       false);
+}
+
+void ControllerModel::replace(const control::Controller& controller, const QString& label) {
+  push(controller, label, -1, false);
+}
+
+void ControllerModel::reset(const control::Controller& controller) {
+  controller_ = controller;
+  undo_.clear();
+  emit changed();
+}
+
+void ControllerModel::apply(const control::Controller& controller) {
+  controller_ = controller;
+  emit changed();
+  emit edited(controller_);
+}
+
+}  // namespace walklab::widgets

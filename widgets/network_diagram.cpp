@@ -1,0 +1,146 @@
+#include "widgets/network_diagram.hpp"
+
+#include <QPainter>
+#include <QPainterPath>
+#include <algorithm>
+#include <cmath>
+
+#include "control/biped2d_inputs.hpp"
+#include "widgets/connection_matrix.hpp"
+#include "widgets/controller_model.hpp"
+#include "widgets/link_labels.hpp"
+
+namespace walklab::widgets {
+
+namespace inputs = control::biped2d_inputs;
+
+NetworkDiagram::NetworkDiagram(ControllerModel* model, QWidget* parent)
+    : QWidget(parent), model_(model) {
+  setMinimumSize(300, 260);
+  connect(model_, &ControllerModel::changed, this, qOverload<>(&QWidget::update));
+  setToolTip(
+      tr("Link width: |weight| × the input's range over the last stride (its contribution); "
+         "red positive, blue negative; pruned links are not drawn"));
+}
+
+void NetworkDiagram::append(const std::vector<SimSample>& samples) {
+  if (samples.empty()) return;
+  samples_.insert(samples_.end(), samples.begin(), samples.end());
+  const double newest = samples_.back().state.time;
+  while (!samples_.empty() && samples_.front().state.time < newest - stride_seconds_)
+    samples_.pop_front();
+  recompute_spread();
+  update();
+}
+
+void NetworkDiagram::clear() {
+  samples_.clear();
+  spread_.fill(0.0);
+  update();
+}
+
+void NetworkDiagram::recompute_spread() {
+  const control::Controller& c = model_->controller();
+  std::array<double, control::kMaxInputs> lo, hi;
+  lo.fill(1e300);
+  hi.fill(-1e300);
+  for (const SimSample& s : samples_) {
+    const auto raw = inputs::read_inputs(s.state, s.stance);
+    for (int i = 0; i < c.input_count; ++i) {
+      const double x = c.normalisation.scale[i] * raw[i] + c.normalisation.shift[i];
+      lo[i] = std::min(lo[i], x);
+      hi[i] = std::max(hi[i], x);
+    }
+  }
+  for (int i = 0; i < c.input_count; ++i) spread_[i] = samples_.size() >= 2 ? hi[i] - lo[i] : 0.0;
+}
+
+double NetworkDiagram::contribution(int n, int i) const {
+  const control::Controller& c = model_->controller();
+  if (!c.networks[n].mask[i]) return 0.0;
+  // A constant input (the bias) contributes its value, not a spread.
+  const double reach = i == c.bias_input() ? 1.0 : spread_[i];
+  return std::abs(c.networks[n].walk[i]) * reach;
+}
+
+void NetworkDiagram::paintEvent(QPaintEvent*) {
+  const control::Controller& c = model_->controller();
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.fillRect(rect(), palette().base());
+  if (c.input_count == 0 || c.network_count == 0) return;
+
+  const QFontMetrics fm(font());
+  const double margin = 8, label_w = fm.horizontalAdvance(QStringLiteral("φk,st′ ")) + 8;
+  const double top = fm.height() + 14, bottom = height() - 10.0;
+  const double x_in = margin + label_w, x_sum = width() * 0.62,
+               x_out = width() - margin - fm.horizontalAdvance(QStringLiteral("stance ankle")) - 16;
+  const double in_step = (bottom - top) / c.input_count,
+               net_step = (bottom - top) / c.network_count;
+  const auto in_y = [&](int i) { return top + (i + 0.5) * in_step; };
+  const auto net_y = [&](int n) { return top + (n + 0.5) * net_step; };
+
+  // Headings, as in Figure 3.
+  p.setPen(palette().color(QPalette::Text));
+  QFont bold = font();
+  bold.setBold(true);
+  p.setFont(bold);
+  p.drawText(QRectF(0, 2, x_in + 10, fm.height() + 4), Qt::AlignCenter, tr("inputs"));
+  p.drawText(QRectF(x_sum - 60, 2, 120, fm.height() + 4), Qt::AlignCenter, tr("networks Σ"));
+  p.drawText(QRectF(x_out - 20, 2, width() - x_out + 20, fm.height() + 4), Qt::AlignCenter,
+             tr("actuators"));
+  p.setFont(font());
+
+  // Links: width by contribution, normalised per network so each network's strongest link is thick.
+  constexpr double kMaxWidth = 9.0;
+  for (int n = 0; n < c.network_count; ++n) {
+    double strongest = 0.0;
+    for (int i = 0; i < c.input_count; ++i) strongest = std::max(strongest, contribution(n, i));
+    for (int i = 0; i < c.input_count; ++i) {
+      if (!c.networks[n].mask[i]) continue;
+      const double share = strongest > 0 ? contribution(n, i) / strongest : 0.0;
+      const double w = c.networks[n].walk[i];
+      QColor colour = diverging_colour(w, std::abs(w) > 0 ? std::abs(w) : 1.0);
+      colour.setAlphaF(0.35 + 0.65 * std::sqrt(share));
+      p.setPen(QPen(colour, 0.6 + kMaxWidth * share, Qt::SolidLine, Qt::RoundCap));
+      QPainterPath path(QPointF(x_in, in_y(i)));
+      const double mid = 0.5 * (x_in + x_sum);
+      path.cubicTo(QPointF(mid, in_y(i)), QPointF(mid, net_y(n)), QPointF(x_sum - 12, net_y(n)));
+      p.drawPath(path);
+    }
+  }
+
+  // Input labels and dots.
+  for (int i = 0; i < c.input_count; ++i) {
+    p.setPen(palette().color(QPalette::Text));
+    p.drawText(QRectF(margin, in_y(i) - in_step / 2, label_w - 6, in_step),
+               Qt::AlignRight | Qt::AlignVCenter, input_symbol(c.input_names[i]));
+    p.setBrush(palette().color(QPalette::Text));
+    p.setPen(Qt::NoPen);
+    p.drawEllipse(QPointF(x_in, in_y(i)), 2.5, 2.5);
+  }
+  // Summing nodes and actuators.
+  for (int n = 0; n < c.network_count; ++n) {
+    const QPointF centre(x_sum, net_y(n));
+    p.setBrush(QColor(250, 250, 250));
+    p.setPen(QPen(QColor(60, 60, 60), 1.5));
+    p.drawEllipse(centre, 12, 12);
+    p.drawText(QRectF(centre.x() - 12, centre.y() - 12, 24, 24), Qt::AlignCenter,
+               QStringLiteral("Σ"));
+    p.drawLine(QPointF(x_sum + 12, net_y(n)), QPointF(x_out - 6, net_y(n)));
+    QPolygonF arrow({QPointF(x_out - 6, net_y(n)), QPointF(x_out - 13, net_y(n) - 4),
+                     QPointF(x_out - 13, net_y(n) + 4)});
+    p.setBrush(QColor(60, 60, 60));
+    p.drawPolygon(arrow);
+    p.setPen(palette().color(QPalette::Text));
+    p.drawText(QRectF(x_out, net_y(n) - net_step / 2, width() - x_out, net_step),
+               Qt::AlignLeft | Qt::AlignVCenter, readable_name(c.network_names[n]));
+  }
+  if (samples_.size() < 2) {
+    p.setPen(palette().color(QPalette::Mid));
+    p.drawText(QRectF(0, height() - fm.height() - 4, width(), fm.height()), Qt::AlignCenter,
+               tr("widths appear once the walker moves"));
+  }
+}
+
+}  // namespace walklab::widgets

@@ -1,0 +1,47 @@
+#pragma once
+// The controller drawn like the paper's Figure 3: inputs on the left, one summing node per
+// network, its actuator on the right. Each connected link is a line as thick as its contribution
+// over the last stride, |W(n, i)| times the spread (max - min) of normalised input i over the
+// recent history (for a constant input, the bias, its value), red for positive weights, blue for
+// negative. A pruned link is not drawn, so a sparse network reads at a glance. GUI thread only.
+#include <QWidget>
+#include <array>
+#include <deque>
+#include <vector>
+
+#include "control/controller.hpp"
+#include "widgets/sim_sample.hpp"
+
+namespace walklab::widgets {
+
+class ControllerModel;
+
+class NetworkDiagram : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit NetworkDiagram(ControllerModel* model, QWidget* parent = nullptr);
+
+  /// Recent samples of the live trial (the last `stride_seconds` are kept).
+  void append(const std::vector<SimSample>& samples);
+  void clear();
+  /// Contribution of link (network, input) as drawn: |W| × the input's spread [N m].
+  double contribution(int network, int input) const;
+  /// Spread of normalised input i over the kept samples (0 with fewer than two).
+  double input_spread(int input) const { return spread_[input]; }
+
+  QSize sizeHint() const override { return {520, 520}; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+
+ private:
+  void recompute_spread();
+
+  ControllerModel* model_;
+  std::deque<SimSample> samples_;
+  std::array<double, control::kMaxInputs> spread_{};
+  double stride_seconds_ = 1.2;  ///< [s] about one stride of the paper's gaits (two steps)
+};
+
+}  // namespace walklab::widgets

@@ -1,0 +1,94 @@
+#include "widgets/pd_tuner.hpp"
+
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <cmath>
+
+#include "control/biped2d_inputs.hpp"
+#include "widgets/controller_model.hpp"
+#include "widgets/link_labels.hpp"
+
+namespace walklab::widgets {
+
+namespace inputs = control::biped2d_inputs;
+
+PdTuner::PdTuner(ControllerModel* model, QWidget* parent) : QWidget(parent), model_(model) {
+  auto* grid = new QGridLayout(this);
+  grid->setContentsMargins(4, 4, 4, 4);
+  grid->setHorizontalSpacing(8);
+  grid->setVerticalSpacing(3);
+  const QStringList headers = {tr("network"), tr("kp [N m/rad]"), tr("kd [N m s/rad]"),
+                               tr("set point [rad]")};
+  for (int c = 0; c < headers.size(); ++c) {
+    auto* h = new QLabel(QStringLiteral("<b>%1</b>").arg(headers[c]), this);
+    grid->addWidget(h, 0, c, c == 0 ? Qt::AlignLeft : Qt::AlignHCenter);
+  }
+  for (int n = 0; n < control::kMaxNetworks; ++n) {
+    names_[n] = new QLabel(this);
+    grid->addWidget(names_[n], n + 1, 0);
+    for (int f = 0; f < 3; ++f) {
+      auto* box = new QDoubleSpinBox(this);
+      box->setKeyboardTracking(false);  // a typed value applies on Enter, not at every digit
+      box->setAccelerated(true);
+      if (f == kSetPoint) {
+        box->setRange(-3.2, 3.2);
+        box->setDecimals(3);
+        box->setSingleStep(0.01);
+      } else {
+        box->setRange(-100000.0, 100000.0);
+        box->setDecimals(f == kKp ? 1 : 2);
+        box->setSingleStep(f == kKp ? 10.0 : 1.0);
+      }
+      grid->addWidget(box, n + 1, f + 1);
+      boxes_[n][f] = box;
+      connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+              [this, n, f] { on_edited(n, static_cast<Field>(f)); });
+    }
+  }
+  note_ = new QLabel(this);
+  note_->setWordWrap(true);
+  note_->setStyleSheet(QStringLiteral("color: palette(mid);"));
+  grid->addWidget(note_, control::kMaxNetworks + 1, 0, 1, 4);
+  grid->setRowStretch(control::kMaxNetworks + 2, 1);
+  connect(model_, &ControllerModel::changed, this, &PdTuner::refresh);
+  refresh();
+}
+
+void PdTuner::refresh() {
+  const control::Controller& c = model_->controller();
+  const bool torque_mode = c.output == control::OutputMode::kTorque;
+  for (int n = 0; n < control::kMaxNetworks; ++n) {
+    const bool shown = n < c.network_count;
+    names_[n]->setVisible(shown);
+    for (QDoubleSpinBox* box : boxes_[n]) box->setVisible(shown);
+    if (!shown) continue;
+    names_[n]->setText(QStringLiteral("%1 %2").arg(n + 1).arg(readable_name(c.network_names[n])));
+    const inputs::PdGains g = inputs::pd_gains(c, n);
+    const double values[3] = {g.kp, g.kd, g.set_point};
+    for (int f = 0; f < 3; ++f) {
+      const QSignalBlocker block(boxes_[n][f]);
+      boxes_[n][f]->setValue(values[f]);
+      boxes_[n][f]->setEnabled(torque_mode);
+    }
+    boxes_[n][kSetPoint]->setToolTip(
+        tr("%1° ").arg(g.set_point * 180.0 / M_PI, 0, 'f', 1) +
+        tr("(knee flexion negative, ankle toes-up positive, lean forward positive)"));
+  }
+  note_->setText(torque_mode
+                     ? tr("Each network's local angle, rate and bias weights as a PD controller "
+                          "τ = kp (set point − φ) − kd φ̇. Other links are left as they are.")
+                     : tr("This controller outputs desired angles; its PD gains are evolved "
+                          "per network and not editable here."));
+}
+
+void PdTuner::on_edited(int n, Field field) {
+  // Only the edited field changes: the others keep their exact values, not the rounded display.
+  inputs::PdGains g = inputs::pd_gains(model_->controller(), n);
+  const double v = boxes_[n][field]->value();
+  (field == kKp ? g.kp : field == kKd ? g.kd : g.set_point) = v;
+  model_->set_pd(n, g);
+}
+
+}  // namespace walklab::widgets

@@ -1,0 +1,39 @@
+#pragma once
+// Hand tuning in physical units (issue 6): kp [N m/rad], kd [N m s/rad] and set point [rad] of
+// each network's local PD controller, as the paper's LPD networks are (§2.7.3). The values are
+// those of the controller's local angle, local rate and bias weights (biped2d_inputs::pd_gains),
+// so the tuner and the connection matrix always agree: both are views of one ControllerModel.
+// GUI thread only.
+#include <QWidget>
+#include <array>
+
+#include "control/controller.hpp"
+
+class QDoubleSpinBox;
+class QLabel;
+
+namespace walklab::widgets {
+
+class ControllerModel;
+
+class PdTuner : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit PdTuner(ControllerModel* model, QWidget* parent = nullptr);
+
+  enum Field { kKp = 0, kKd = 1, kSetPoint = 2 };
+  /// The spin box of a network's field (tests).
+  QDoubleSpinBox* spin_box(int network, Field field) const { return boxes_[network][field]; }
+
+ private:
+  void refresh();
+  void on_edited(int network, Field field);
+
+  ControllerModel* model_;
+  std::array<std::array<QDoubleSpinBox*, 3>, control::kMaxNetworks> boxes_{};
+  std::array<QLabel*, control::kMaxNetworks> names_{};
+  QLabel* note_ = nullptr;
+};
+
+}  // namespace walklab::widgets

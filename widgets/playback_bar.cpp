@@ -1,0 +1,149 @@
+#include "widgets/playback_bar.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QRandomGenerator>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStyle>
+#include <QToolButton>
+#include <cmath>
+
+namespace walklab::widgets {
+namespace {
+constexpr double kRoughnessPerTick = 0.05;  // the slider runs 0 to 2 (2× the paper's terrain)
+
+QToolButton* make_button(QWidget* parent, QStyle::StandardPixmap icon, const QString& text,
+                         const QString& tip) {
+  auto* b = new QToolButton(parent);
+  b->setIcon(parent->style()->standardIcon(icon));
+  b->setText(text);
+  b->setToolTip(tip);
+  b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  b->setAutoRaise(true);
+  return b;
+}
+
+QFrame* separator(QWidget* parent) {
+  auto* line = new QFrame(parent);
+  line->setFrameShape(QFrame::VLine);
+  line->setFrameShadow(QFrame::Sunken);
+  return line;
+}
+}  // namespace
+
+PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
+  auto* row = new QHBoxLayout(this);
+  row->setContentsMargins(4, 2, 4, 2);
+  row->setSpacing(6);
+
+  run_ = make_button(this, QStyle::SP_MediaPause, tr("Pause"),
+                     tr("Run or pause the simulation (Space)"));
+  step_ = make_button(this, QStyle::SP_MediaSkipForward, tr("Step"),
+                      tr("Advance 10 ms of simulated time (paused)"));
+  reset_ = make_button(this, QStyle::SP_BrowserReload, tr("Reset"),
+                       tr("Stand the walker up again on the same terrain"));
+  row->addWidget(run_);
+  row->addWidget(step_);
+  row->addWidget(reset_);
+  row->addWidget(separator(this));
+
+  row->addWidget(new QLabel(tr("Speed"), this));
+  speed_ = new QComboBox(this);
+  for (const double f : {0.1, 0.25, 0.5, 1.0, 2.0, 4.0, 10.0})
+    speed_->addItem(QStringLiteral("%1×").arg(f), f);
+  speed_->addItem(tr("max"), 0.0);
+  speed_->setCurrentIndex(3);
+  speed_->setToolTip(
+      tr("Simulated seconds per wall-clock second; max runs as fast as the machine can"));
+  row->addWidget(speed_);
+  row->addWidget(separator(this));
+
+  row->addWidget(new QLabel(tr("Terrain seed"), this));
+  seed_ = new QSpinBox(this);
+  seed_->setRange(0, 2147483647);
+  seed_->setValue(1);
+  seed_->setToolTip(tr("The same seed gives the same terrain"));
+  row->addWidget(seed_);
+  dice_ = make_button(this, QStyle::SP_BrowserReload, QString(),
+                      tr("A random seed, and a new terrain from it"));
+  dice_->setText(tr("Random"));
+  dice_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  row->addWidget(dice_);
+  row->addWidget(new QLabel(tr("Roughness"), this));
+  roughness_ = new QSlider(Qt::Horizontal, this);
+  roughness_->setRange(0, 40);
+  roughness_->setValue(20);
+  roughness_->setFixedWidth(110);
+  roughness_->setToolTip(
+      tr("0 = flat, 1 = the paper's terrain (slopes within ±10°), 2 = twice as rough"));
+  row->addWidget(roughness_);
+  roughness_label_ = new QLabel(this);
+  roughness_label_->setMinimumWidth(30);
+  row->addWidget(roughness_label_);
+  new_terrain_ =
+      make_button(this, QStyle::SP_FileDialogNewFolder, tr("New terrain"),
+                  tr("Generate the terrain of this seed and roughness and start again on it"));
+  row->addWidget(new_terrain_);
+  row->addWidget(separator(this));
+  auto_restart_ = new QCheckBox(tr("Restart after a fall"), this);
+  auto_restart_->setChecked(true);
+  row->addWidget(auto_restart_);
+  row->addStretch(1);
+
+  const auto show_roughness = [this] {
+    roughness_label_->setText(QString::number(roughness(), 'f', 2));
+  };
+  show_roughness();
+  connect(roughness_, &QSlider::valueChanged, this, show_roughness);
+  connect(run_, &QToolButton::clicked, this, [this] { emit pause_requested(!paused_); });
+  connect(step_, &QToolButton::clicked, this, &PlaybackBar::step_requested);
+  connect(reset_, &QToolButton::clicked, this, &PlaybackBar::reset_requested);
+  connect(speed_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+          [this] { emit speed_requested(speed()); });
+  connect(new_terrain_, &QToolButton::clicked, this,
+          [this] { emit new_terrain_requested(seed(), roughness()); });
+  connect(roughness_, &QSlider::sliderReleased, this,
+          [this] { emit new_terrain_requested(seed(), roughness()); });
+  connect(dice_, &QToolButton::clicked, this, [this] {
+    seed_->setValue(static_cast<int>(QRandomGenerator::global()->bounded(1, 1000000)));
+    emit new_terrain_requested(seed(), roughness());
+  });
+  connect(seed_, &QSpinBox::editingFinished, this, [this] {
+    if (seed() != shown_seed_) emit new_terrain_requested(seed(), roughness());
+  });
+  connect(auto_restart_, &QCheckBox::toggled, this, &PlaybackBar::auto_restart_requested);
+}
+
+void PlaybackBar::show_state(bool paused, std::uint64_t seed, double roughness) {
+  if (paused != paused_) {
+    paused_ = paused;
+    run_->setIcon(style()->standardIcon(paused ? QStyle::SP_MediaPlay : QStyle::SP_MediaPause));
+    run_->setText(paused ? tr("Run") : tr("Pause"));
+  }
+  shown_seed_ = seed;
+  if (!seed_->hasFocus() && static_cast<std::uint64_t>(seed_->value()) != seed) {
+    const QSignalBlocker block(seed_);
+    seed_->setValue(static_cast<int>(seed));
+  }
+  if (!roughness_->isSliderDown()) {
+    const QSignalBlocker block(roughness_);
+    roughness_->setValue(static_cast<int>(std::lround(roughness / kRoughnessPerTick)));
+    roughness_label_->setText(QString::number(this->roughness(), 'f', 2));
+  }
+}
+
+std::uint64_t PlaybackBar::seed() const {
+  return static_cast<std::uint64_t>(seed_->value());
+}
+double PlaybackBar::roughness() const {
+  return roughness_->value() * kRoughnessPerTick;
+}
+double PlaybackBar::speed() const {
+  return speed_->currentData().toDouble();
+}
+
+}  // namespace walklab::widgets

@@ -1,0 +1,62 @@
+#pragma once
+// Playback controls (issue 6): run/pause, single step, speed from 0.1× to as fast as the machine
+// can, reset, and a new terrain from a seed and a roughness. A view: it emits what the user asks
+// for and shows what the simulation reports (show_state). GUI thread only.
+#include <QWidget>
+#include <cstdint>
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QSlider;
+class QSpinBox;
+class QToolButton;
+
+namespace walklab::widgets {
+
+class PlaybackBar : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit PlaybackBar(QWidget* parent = nullptr);
+
+  /// Reflects the simulation: paused or running, the terrain it walks on.
+  void show_state(bool paused, std::uint64_t seed, double roughness);
+  std::uint64_t seed() const;
+  double roughness() const;
+  /// The speed factor chosen; <= 0 = as fast as possible.
+  double speed() const;
+
+  QToolButton* run_button() const { return run_; }
+  QToolButton* step_button() const { return step_; }
+  QToolButton* reset_button() const { return reset_; }
+  QToolButton* new_terrain_button() const { return new_terrain_; }
+  QComboBox* speed_box() const { return speed_; }
+  QSpinBox* seed_box() const { return seed_; }
+  QSlider* roughness_slider() const { return roughness_; }
+
+ signals:
+  void pause_requested(bool paused);
+  /// One frame: 10 ms of simulated time.
+  void step_requested();
+  void speed_requested(double factor);
+  void reset_requested();
+  void new_terrain_requested(std::uint64_t seed, double roughness);
+  void auto_restart_requested(bool enabled);
+
+ private:
+  QToolButton* run_;
+  QToolButton* step_;
+  QToolButton* reset_;
+  QComboBox* speed_;
+  QSpinBox* seed_;
+  QToolButton* dice_;
+  QSlider* roughness_;
+  QLabel* roughness_label_;
+  QToolButton* new_terrain_;
+  QCheckBox* auto_restart_;
+  bool paused_ = false;
+  std::uint64_t shown_seed_ = 1;
+};
+
+}  // namespace walklab::widgets

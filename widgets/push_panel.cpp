@@ -1,0 +1,228 @@
+#include "widgets/push_panel.hpp"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QVBoxLayout>
+#include <cmath>
+
+namespace walklab::widgets {
+
+QString PushSpec::describe() const {
+  const double magnitude = std::hypot(force_x, force_y);
+  const double direction = std::atan2(force_y, force_x) * 180.0 / M_PI;
+  const QString at =
+      segment == 2 && fraction > 0.01 ? QObject::tr("upper body") : QObject::tr("hip");
+  const QString when = trigger_leg < 0    ? QObject::tr("now")
+                       : trigger_leg == 0 ? QObject::tr("right touchdown")
+                                          : QObject::tr("left touchdown");
+  return QObject::tr("%1 N at %2° on the %3 for %4 s, %5 + %6 s")
+      .arg(magnitude, 0, 'f', 0)
+      .arg(direction, 0, 'f', 0)
+      .arg(at)
+      .arg(duration, 0, 'f', 2)
+      .arg(when)
+      .arg(delay, 0, 'f', 2);
+}
+
+PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
+  auto* column = new QVBoxLayout(this);
+  auto* form = new QFormLayout;
+  magnitude_ = new QDoubleSpinBox(this);
+  magnitude_->setRange(0, 5000);
+  magnitude_->setSingleStep(50);
+  magnitude_->setValue(300);
+  magnitude_->setSuffix(QStringLiteral(" N"));
+  direction_ = new QDoubleSpinBox(this);
+  direction_->setRange(-180, 180);
+  direction_->setSingleStep(15);
+  direction_->setValue(0);
+  direction_->setSuffix(QStringLiteral("°"));
+  direction_->setToolTip(tr("0° pushes forward, 180° backward, 90° up, -90° down"));
+  duration_ = new QDoubleSpinBox(this);
+  duration_->setRange(0.005, 5);
+  duration_->setDecimals(3);
+  duration_->setSingleStep(0.05);
+  duration_->setValue(0.1);
+  duration_->setSuffix(QStringLiteral(" s"));
+  where_ = new QComboBox(this);
+  where_->addItem(tr("upper body (centre of mass)"));
+  where_->addItem(tr("hip"));
+  when_ = new QComboBox(this);
+  when_->addItem(tr("now"));
+  when_->addItem(tr("at the right foot's next touchdown"));
+  when_->addItem(tr("at the left foot's next touchdown"));
+  delay_ = new QDoubleSpinBox(this);
+  delay_->setRange(0, 5);
+  delay_->setDecimals(3);
+  delay_->setSingleStep(0.05);
+  delay_->setSuffix(QStringLiteral(" s"));
+  delay_->setToolTip(tr("After now or after the touchdown: a gait phase"));
+  form->addRow(tr("Magnitude"), magnitude_);
+  form->addRow(tr("Direction"), direction_);
+  form->addRow(tr("Duration"), duration_);
+  form->addRow(tr("At"), where_);
+  form->addRow(tr("When"), when_);
+  form->addRow(tr("Delay"), delay_);
+  column->addLayout(form);
+
+  auto* buttons = new QHBoxLayout;
+  push_ = new QPushButton(tr("Push"), this);
+  push_->setDefault(true);
+  auto* keep = new QPushButton(tr("Keep"), this);
+  keep->setToolTip(tr("Add this push to the list below"));
+  auto* replay = new QPushButton(tr("Replay"), this);
+  replay->setToolTip(tr("Apply the selected kept push again"));
+  buttons->addWidget(push_);
+  buttons->addWidget(keep);
+  buttons->addWidget(replay);
+  column->addLayout(buttons);
+  list_ = new QListWidget(this);
+  list_->setToolTip(tr("Kept pushes: double click one to apply it"));
+  list_->setMaximumHeight(220);
+  column->addWidget(new QLabel(tr("Kept pushes"), this));
+  column->addWidget(list_);
+  auto* file_row = new QHBoxLayout;
+  auto* save = new QPushButton(tr("Save list…"), this);
+  auto* load = new QPushButton(tr("Load list…"), this);
+  file_row->addWidget(save);
+  file_row->addWidget(load);
+  file_row->addStretch(1);
+  column->addLayout(file_row);
+  connect(save, &QPushButton::clicked, this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save pushes"), QString(), tr("Pushes (*.json)"));
+    QString error;
+    if (!path.isEmpty() && !save_pushes(path, &error))
+      QMessageBox::warning(this, tr("Save pushes"), error);
+  });
+  connect(load, &QPushButton::clicked, this, [this] {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Load pushes"), QString(), tr("Pushes (*.json)"));
+    QString error;
+    if (!path.isEmpty() && !load_pushes(path, &error))
+      QMessageBox::warning(this, tr("Load pushes"), error);
+  });
+  auto* hint =
+      new QLabel(tr("Or drag any body segment in the scene to pull it with a spring."), this);
+  hint->setWordWrap(true);
+  column->addWidget(hint);
+  column->addStretch(1);
+
+  connect(push_, &QPushButton::clicked, this, [this] { emit push_requested(spec()); });
+  connect(keep, &QPushButton::clicked, this, [this] { this->keep(spec()); });
+  const auto replay_selected = [this] {
+    const int row = list_->currentRow();
+    if (row < 0 || row >= static_cast<int>(saved_.size())) return;
+    set_spec(saved_[row]);
+    emit push_requested(saved_[row]);
+  };
+  connect(replay, &QPushButton::clicked, this, replay_selected);
+  connect(list_, &QListWidget::itemDoubleClicked, this, replay_selected);
+}
+
+PushSpec PushPanel::spec() const {
+  PushSpec s;
+  const double angle = direction_->value() * M_PI / 180.0;
+  s.force_x = magnitude_->value() * std::cos(angle);
+  s.force_y = magnitude_->value() * std::sin(angle);
+  s.duration = duration_->value();
+  s.delay = delay_->value();
+  s.trigger_leg = when_->currentIndex() - 1;
+  s.segment = 2;
+  s.fraction = where_->currentIndex() == 0 ? 0.316 / 0.6 : 0.0;
+  return s;
+}
+
+void PushPanel::set_spec(const PushSpec& s) {
+  magnitude_->setValue(std::hypot(s.force_x, s.force_y));
+  direction_->setValue(std::atan2(s.force_y, s.force_x) * 180.0 / M_PI);
+  duration_->setValue(s.duration);
+  delay_->setValue(s.delay);
+  when_->setCurrentIndex(s.trigger_leg + 1);
+  where_->setCurrentIndex(s.fraction > 0.01 ? 0 : 1);
+}
+
+}  // namespace walklab::widgets
+
+namespace walklab::widgets {
+
+void PushPanel::keep(const PushSpec& spec) {
+  saved_.push_back(spec);
+  list_->addItem(spec.describe());
+  list_->setCurrentRow(list_->count() - 1);
+}
+
+// {"format": "walklab-pushes", "pushes": [{"segment": 2, "fraction": 0.53, "force": [300, 0],
+//  "duration": 0.1, "delay": 0, "trigger_leg": -1}, ...]}
+bool PushPanel::save_pushes(const QString& path, QString* error) const {
+  QJsonArray pushes;
+  for (const PushSpec& p : saved_)
+    pushes.append(QJsonObject{{"segment", p.segment},
+                              {"fraction", p.fraction},
+                              {"force", QJsonArray{p.force_x, p.force_y}},
+                              {"duration", p.duration},
+                              {"delay", p.delay},
+                              {"trigger_leg", p.trigger_leg}});
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+    if (error) *error = tr("%1: cannot write: %2").arg(path, file.errorString());
+    return false;
+  }
+  file.write(QJsonDocument(QJsonObject{{"format", "walklab-pushes"}, {"pushes", pushes}}).toJson());
+  return true;
+}
+
+bool PushPanel::load_pushes(const QString& path, QString* error) {
+  const auto fail = [&](const QString& field, const QString& problem) {
+    if (error)
+      *error = field.isEmpty() ? tr("%1: %2").arg(path, problem)
+                               : tr("%1: %2: %3").arg(path, field, problem);
+    return false;
+  };
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly)) return fail(QString(), file.errorString());
+  QJsonParseError parse;
+  const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parse);
+  if (parse.error != QJsonParseError::NoError) return fail(QString(), parse.errorString());
+  if (doc.object().value("format").toString() != QStringLiteral("walklab-pushes"))
+    return fail(QStringLiteral("format"), tr("not \"walklab-pushes\""));
+  std::vector<PushSpec> loaded;
+  const QJsonArray pushes = doc.object().value("pushes").toArray();
+  for (int i = 0; i < pushes.size(); ++i) {
+    const QJsonObject o = pushes[i].toObject();
+    const QString where = QStringLiteral("pushes[%1]").arg(i);
+    const QJsonArray force = o.value("force").toArray();
+    if (force.size() != 2) return fail(where + QStringLiteral(".force"), tr("needs [x, y] in N"));
+    PushSpec p;
+    p.segment = o.value("segment").toInt(2);
+    p.fraction = o.value("fraction").toDouble(0.527);
+    p.force_x = force[0].toDouble();
+    p.force_y = force[1].toDouble();
+    p.duration = o.value("duration").toDouble(0.1);
+    p.delay = o.value("delay").toDouble(0.0);
+    p.trigger_leg = o.value("trigger_leg").toInt(-1);
+    if (p.segment < 2 || p.segment > 8)
+      return fail(where + QStringLiteral(".segment"), tr("a segment 2 to 8"));
+    if (!(p.duration > 0)) return fail(where + QStringLiteral(".duration"), tr("must be positive"));
+    if (p.trigger_leg < -1 || p.trigger_leg > 1)
+      return fail(where + QStringLiteral(".trigger_leg"), tr("-1, 0 or 1"));
+    loaded.push_back(p);
+  }
+  saved_.clear();
+  list_->clear();
+  for (const PushSpec& p : loaded) keep(p);
+  return true;
+}
+
+}  // namespace walklab::widgets

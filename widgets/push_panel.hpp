@@ -1,0 +1,60 @@
+#pragma once
+// The push tool (issue 6): a force of a chosen magnitude and direction for a chosen time, at the
+// upper body's centre of mass or the hip, now or at a gait phase (a leg's next touchdown plus a
+// delay). Pushes can be kept in a list and replayed. A view: it emits push_requested and the
+// owner sends it to the simulation. GUI thread only.
+#include <QWidget>
+#include <vector>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QListWidget;
+class QPushButton;
+
+namespace walklab::widgets {
+
+struct PushSpec {
+  int segment = 2;          ///< biped2d::Coordinate of the segment pushed (2: upper body)
+  double fraction = 0.527;  ///< along the drawn segment (upper body: 0.316 / 0.6 m, its CoM)
+  double force_x = 0.0;     ///< [N] world, forward positive
+  double force_y = 0.0;     ///< [N] world, up positive
+  double duration = 0.1;    ///< [s]
+  double delay = 0.0;       ///< [s] after now, or after the trigger
+  int trigger_leg = -1;     ///< -1 now; 0 right, 1 left: that leg's next touchdown
+  QString describe() const;
+};
+
+class PushPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit PushPanel(QWidget* parent = nullptr);
+
+  /// The push the fields describe.
+  PushSpec spec() const;
+  void set_spec(const PushSpec& spec);
+  QPushButton* push_button() const { return push_; }
+  const std::vector<PushSpec>& saved() const { return saved_; }
+  /// Keeps a push in the list (what Keep does).
+  void keep(const PushSpec& spec);
+  /// Writes the kept pushes to a JSON file, or replaces them with a file's; false with a
+  /// one-line `error` naming the file and the problem (the list is then unchanged).
+  bool save_pushes(const QString& path, QString* error) const;
+  bool load_pushes(const QString& path, QString* error);
+
+ signals:
+  void push_requested(const walklab::widgets::PushSpec& spec);
+
+ private:
+  QDoubleSpinBox* magnitude_;
+  QDoubleSpinBox* direction_;
+  QDoubleSpinBox* duration_;
+  QDoubleSpinBox* delay_;
+  QComboBox* where_;
+  QComboBox* when_;
+  QPushButton* push_;
+  QListWidget* list_;
+  std::vector<PushSpec> saved_;
+};
+
+}  // namespace walklab::widgets

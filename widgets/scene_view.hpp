@@ -1,0 +1,89 @@
+#pragma once
+// The scene: walker and terrain drawn by engine/render into an image the widget shows, with a
+// camera that follows the walker, zoom (wheel, about the cursor) and pan (drag on empty space;
+// double click returns to following). A press on a body segment starts a mouse spring
+// (MuJoCo-viewer style): the view reports which point was grabbed and where the cursor pulls it;
+// the owner turns that into a force in the simulation. GUI thread only.
+#include <QImage>
+#include <QPointF>
+#include <QWidget>
+#include <opencv2/core.hpp>
+
+#include "render/draw2d.hpp"
+#include "render/scene2d.hpp"
+
+namespace walklab::widgets {
+
+class SceneView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit SceneView(QWidget* parent = nullptr);
+
+  /// Shows a new scene (redraws at the next paint).
+  void set_scene(const render::Scene2D& scene);
+  const render::Scene2D& scene() const { return scene_; }
+  /// The spring of a drag in progress, drawn from the grabbed point to the cursor [m, world].
+  void set_drag_line(bool active, const render::Vec2& from = {}, const render::Vec2& to = {});
+
+  /// World width across the view [m] at zoom 1.
+  void set_metres_across(double metres) {
+    metres_across_ = metres;
+    update();
+  }
+  void set_follow(bool follow);
+  bool follow() const { return follow_; }
+  /// Back to following the walker at zoom 1, no pan.
+  void reset_view();
+  double zoom() const { return zoom_; }
+  render::DrawOptions& draw_options() { return options_; }
+
+  /// The camera for an image of `size` device pixels, as the view uses it now.
+  render::Camera2D camera_for(cv::Size size) const;
+  /// Widget coordinates of a world point, and back (with the current camera).
+  QPointF world_to_widget(const render::Vec2& p) const;
+  render::Vec2 widget_to_world(const QPointF& p) const;
+  /// The segment under a widget point (biped2d::Coordinate of its angle) and the fraction along
+  /// it, within a few pixels; false when none.
+  bool pick(const QPointF& p, int* segment, double* fraction) const;
+  /// Draws the current scene into a new image of `size` (video frames, tests).
+  cv::Mat render_frame(cv::Size size) const;
+  /// The last frame shown, in device pixels (tests).
+  QImage frame() const;
+
+  QSize sizeHint() const override { return {960, 560}; }
+
+ signals:
+  void drag_started(int segment, double fraction, QPointF world_target);
+  void drag_moved(QPointF world_target);
+  void drag_finished();
+  /// Zoom, pan or follow changed.
+  void view_changed();
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void mousePressEvent(QMouseEvent*) override;
+  void mouseMoveEvent(QMouseEvent*) override;
+  void mouseReleaseEvent(QMouseEvent*) override;
+  void mouseDoubleClickEvent(QMouseEvent*) override;
+  void wheelEvent(QWheelEvent*) override;
+
+ private:
+  cv::Size device_size() const;
+
+  render::Scene2D scene_;
+  bool has_scene_ = false;
+  render::DrawOptions options_;
+  cv::Mat frame_;  // must outlive the QImage that wraps it during a paint
+  double metres_across_ = 4.0;
+  double zoom_ = 1.0;
+  bool follow_ = true;
+  render::Vec2 pan_ = render::Vec2::Zero();           ///< [m] offset from the follow camera
+  render::Vec2 fixed_centre_ = render::Vec2::Zero();  ///< [m] camera centre when not following
+  bool drag_line_ = false;
+  render::Vec2 drag_from_ = render::Vec2::Zero(), drag_to_ = render::Vec2::Zero();
+  enum class Gesture { kNone, kPan, kSpring } gesture_ = Gesture::kNone;
+  QPointF last_mouse_;
+};
+
+}  // namespace walklab::widgets

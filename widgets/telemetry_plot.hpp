@@ -1,0 +1,60 @@
+#pragma once
+// Live plots of the recorded simulation (issue 6): joint angles, motor torques, contact states,
+// torque cost and more, chosen from a list, over the last seconds of simulated time (Qt Charts).
+// It is fed SimSample values the simulation thread recorded; it never steps anything. Redraws
+// at most ten times a second. GUI thread only.
+#include <QTimer>
+#include <QWidget>
+#include <deque>
+#include <vector>
+
+#include "widgets/sim_sample.hpp"
+
+class QListWidget;
+class QChart;
+class QChartView;
+class QLineSeries;
+class QValueAxis;
+
+namespace walklab::widgets {
+
+class TelemetryPlot : public QWidget {
+  Q_OBJECT
+
+ public:
+  /// What can be plotted; the value of each channel in a sample is channel_value().
+  struct Channel {
+    QString name;
+    QString unit;
+  };
+  static const std::vector<Channel>& channels();
+  static double channel_value(int channel, const SimSample& sample);
+
+  explicit TelemetryPlot(QWidget* parent = nullptr);
+
+  void append(const std::vector<SimSample>& samples);
+  void clear();
+  /// Shows or hides a channel (as ticking it in the list does).
+  void set_channel_shown(int channel, bool shown);
+  std::vector<int> shown_channels() const;
+  /// Points of a shown channel's series after the last redraw (tests).
+  int point_count(int channel) const;
+  /// Redraws now instead of at the next tick (tests).
+  void redraw();
+  /// Simulated seconds shown [s].
+  void set_window(double seconds) { window_ = seconds; }
+
+ private:
+  QListWidget* list_;
+  QChartView* view_;
+  QChart* chart_;
+  QValueAxis* x_;
+  QValueAxis* y_;
+  std::vector<QLineSeries*> series_;  // one per channel, attached while shown
+  std::deque<SimSample> samples_;
+  QTimer timer_;
+  bool dirty_ = false;
+  double window_ = 8.0;
+};
+
+}  // namespace walklab::widgets
