@@ -5,23 +5,12 @@
 #include <map>
 #include <sstream>
 
+#include "analysis/csv.hpp"
 #include "core/error.hpp"
 
 namespace walklab::analysis {
 
 namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
-    while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
-    cells.push_back(cell);
-  }
-  return cells;
-}
 
 double number(const std::string& text, const std::string& where) {
   std::size_t used = 0;
@@ -47,7 +36,7 @@ RunLog read_run_log(const std::filesystem::path& folder_or_csv) {
   log.source = path.string();
   std::string line;
   if (!std::getline(in, line)) throw InputError(path.string() + ": empty run log (no header)");
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = split_csv_line(line);
   auto column = [&](const char* name, bool required) {
     for (std::size_t i = 0; i < header.size(); ++i)
       if (header[i] == name) return static_cast<int>(i);
@@ -65,7 +54,7 @@ RunLog read_run_log(const std::filesystem::path& folder_or_csv) {
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty() || line == "\r") continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = split_csv_line(line);
     const std::string where = path.string() + ": line " + std::to_string(line_number);
     if (cells.size() < header.size())
       throw InputError(where + ": " + std::to_string(cells.size()) + " values, the header has " +

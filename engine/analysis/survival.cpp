@@ -5,23 +5,12 @@
 #include <sstream>
 
 #include "control/biped2d_inputs.hpp"
+#include "analysis/csv.hpp"
 #include "core/error.hpp"
 
 namespace walklab::analysis {
 
 namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
-    while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
-    cells.push_back(cell);
-  }
-  return cells;
-}
 
 // Marks the 2D walker's local and bias links when the table uses its names.
 void mark_fixed_2d(SurvivalTable& t) {
@@ -77,7 +66,7 @@ SurvivalTable read_survival_csv(const std::filesystem::path& path) {
   std::string line;
   if (!std::getline(in, line))
     throw InputError(path.string() + ": empty file (expected a header input,<networks>)");
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = split_csv_line(line);
   if (header.size() < 2) throw InputError(path.string() + ": header: expected input,<network>,...");
   SurvivalTable t;
   t.networks.assign(header.begin() + 1, header.end());
@@ -85,7 +74,7 @@ SurvivalTable read_survival_csv(const std::filesystem::path& path) {
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty() || line == "\r") continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = split_csv_line(line);
     const std::string where = path.string() + ": line " + std::to_string(line_number);
     if (cells.size() != header.size())
       throw InputError(where + ": " + std::to_string(cells.size()) + " values, the header has " +

@@ -112,6 +112,14 @@ TEST(Cli, EvaluatePrintsTheSameJsonOnOneAndTwoThreads) {
   EXPECT_EQ(j["trials"], 6);
 }
 
+TEST(Cli, SimulateIsTheSameAcrossRunsAndDiffersAcrossSeeds) {
+  const std::string args = "simulate -c " + kAssets + "/controllers/default.json --duration 4 --json --seed ";
+  const CliRun a = run(args + "7"), b = run(args + "7"), c = run(args + "8");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(nlohmann::json::parse(a.out)["distance_m"], nlohmann::json::parse(c.out)["distance_m"]);
+}
+
 TEST(Cli, FromPdAndShowRoundTripPhysicalGains) {
   const auto out = kTmp / "pd.json";
   ASSERT_EQ(run("controller from-pd --kp 300 100 300 10 300 20 --kd 15 0 15 0 0 1 --set-points 0.1 0.2 0.3 -0.4 -0.5 0.6 "
