@@ -125,12 +125,21 @@ PdGains pd_gains(const Controller& c, int network, bool walk) {
   const Network& n = c.networks[network];
   const Weights& w = walk ? n.walk : n.init;
   const Normalisation& norm = c.normalisation;
-  PdGains g;
-  g.kp = -w[n.local_angle] * norm.scale[n.local_angle];
-  g.kd = -w[n.local_rate] * norm.scale[n.local_rate];
+  const double angle_weight = w[n.local_angle] * norm.scale[n.local_angle];
+  const double rate_weight = w[n.local_rate] * norm.scale[n.local_rate];
   const double offset = w[c.bias_input()] + w[n.local_angle] * norm.shift[n.local_angle] +
                         w[n.local_rate] * norm.shift[n.local_rate];
-  g.set_point = g.kp != 0.0 ? offset / g.kp : 0.0;
+  PdGains g;
+  if (c.output == OutputMode::kTorque) {
+    g.kp = -angle_weight;
+    g.kd = -rate_weight;
+    g.set_point = g.kp != 0.0 ? offset / g.kp : 0.0;
+  } else {
+    // Fig. 3b: τ = P (θd - φ) - D φ̇ with θd = angle_weight φ + rate_weight φ̇ + offset.
+    g.kp = n.kp * (1.0 - angle_weight);
+    g.kd = n.kd - n.kp * rate_weight;
+    g.set_point = g.kp != 0.0 ? n.kp * offset / g.kp : 0.0;
+  }
   return g;
 }
 

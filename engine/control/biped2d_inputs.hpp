@@ -100,7 +100,8 @@ inline constexpr std::array<double, kNetworkCount> kPaperKd = {15, 0, 15, 0, 0, 
 /// Writes a torque-mode network's local angle, local rate and bias weights (walk and init) so
 /// that it is the PD controller `gains`; other weights stay.
 void set_pd_weights(Controller& controller, int network, const PdGains& gains, bool walk = true);
-/// The PD controller a torque-mode network's local weights amount to (others ignored).
+/// The PD controller a network's local weights amount to (non-local links ignored); in angle
+/// mode, together with the network's own P and D gains.
 PdGains pd_gains(const Controller& controller, int network, bool walk = true);
 
 }  // namespace walklab::control::biped2d_inputs

@@ -95,6 +95,28 @@ TEST(Controller, AngleModeTracksTheNetworkSumAsDesiredAngle) {
   EXPECT_NEAR(o.torque - o.damping * o.rate, 50.0 * (-0.4 - (-0.1)) - 2.0 * 0.5, 1e-12);
 }
 
+TEST(Controller, AngleModePdEquivalentMatchesTheNetworkTorque) {
+  Controller c = in::make_controller(Topology::kLPD, OutputMode::kAngle);
+  Network& net = c.networks[in::kStanceAnkleNetwork];
+  net.kp = 80.0;
+  net.kd = 3.0;
+  net.walk[in::kStanceAnkleAngle] = 0.2;
+  net.walk[in::kStanceAnkleRate] = -0.5;
+  net.walk[in::kBias] = 0.1;
+  const in::PdGains g = in::pd_gains(c, in::kStanceAnkleNetwork);
+  std::array<double, kMaxInputs> raw{};
+  raw[in::kBias] = 1.0;
+  for (double angle : {-0.3, 0.25})
+    for (double rate : {-2.0, 1.0}) {
+      raw[in::kStanceAnkleAngle] = angle;
+      raw[in::kStanceAnkleRate] = rate;
+      std::array<NetworkOutput, kMaxNetworks> out;
+      c.evaluate(raw, 1.0, out);
+      const auto& o = out[in::kStanceAnkleNetwork];
+      EXPECT_NEAR(o.torque - o.damping * o.rate, g.kp * (g.set_point - angle) - g.kd * rate, 1e-9);
+    }
+}
+
 TEST(Controller, HipTorquesOfEquation6ActOnTheUpperBodyAsNetwork1Alone) {
   std::array<NetworkOutput, kMaxNetworks> out{};
   out[in::kUpperBodyNetwork].torque = 37.0;
