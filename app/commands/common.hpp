@@ -1,5 +1,8 @@
 #pragma once
 // Pieces the headless commands share.
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -7,6 +10,7 @@
 #include "app/commands.hpp"
 #include "biped2d/params.hpp"
 #include "control/controller.hpp"
+#include "core/error.hpp"
 #include "trial/batch.hpp"
 #include "trial/trial2d.hpp"
 
@@ -24,6 +28,26 @@ void set_cluster_runner(trial::BatchRunner* runner);
 
 /// Prints a JSON object as one line on stdout.
 void print_json(const nlohmann::json& j);
+
+/// Steps `trial` to its end; when `path` is not empty, writes a CSV trajectory there: `header`,
+/// then `row` every 1/rate simulated seconds and once at the end. simulate's loop, for any model.
+template <class Trial, class Header, class Row>
+void run_writing_trajectory(Trial& trial, const std::string& path, double rate, double time_step, Header header,
+                            Row row) {
+  std::ofstream csv;
+  if (!path.empty()) {
+    csv.open(path);
+    if (!csv) throw InputError(path + ": cannot write the trajectory");
+    csv << std::setprecision(10);
+    header(csv);
+  }
+  const long long every = std::max(1LL, static_cast<long long>(1.0 / (rate * time_step) + 0.5));
+  for (long long n = 0; !trial.finished(); ++n) {
+    if (csv.is_open() && n % every == 0) row(csv, trial);
+    trial.step();
+  }
+  if (csv.is_open()) row(csv, trial);
+}
 
 /// A progress bar on stderr, redrawn in place; silent when stderr is not a terminal except for
 /// a line every 10 %.

@@ -90,22 +90,8 @@ int run_simulate_3d(const SimulateOptions& o, const control::Controller& control
                   io::biped3d_state_from_json(io::Field(json, o.initial_state)));
   }
 
-  std::ofstream csv;
-  if (!o.trajectory.empty()) {
-    csv.open(o.trajectory);
-    if (!csv) throw InputError(o.trajectory + ": cannot write the trajectory");
-    csv << std::setprecision(10);
-    write_header(csv);
-  }
-  const long long every =
-      std::max(1LL, static_cast<long long>(1.0 / (o.trajectory_rate * params.time_step) + 0.5));
-  long long n = 0;
-  while (!trial->finished()) {
-    if (csv.is_open() && n % every == 0) write_row(csv, *trial);
-    trial->step();
-    ++n;
-  }
-  if (csv.is_open()) write_row(csv, *trial);
+  run_writing_trajectory(*trial, o.trajectory, o.trajectory_rate, params.time_step, write_header,
+                         [](std::ostream& out, const trial::Trial3D& t) { write_row(out, t); });
 
   const trial::TrialResult r = trial->result();
   if (o.json) {

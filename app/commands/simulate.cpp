@@ -45,21 +45,8 @@ int run_simulate(const SimulateOptions& o) {
   if (o.initial_state.empty()) trial.emplace(params, terrain, controller, config);
   else trial.emplace(params, terrain, controller, config, io::load_biped2d_state(o.initial_state));
 
-  std::ofstream csv;
-  if (!o.trajectory.empty()) {
-    csv.open(o.trajectory);
-    if (!csv) throw InputError(o.trajectory + ": cannot write the trajectory");
-    csv << std::setprecision(10);
-    write_header(csv);
-  }
-  const long long every = std::max(1LL, static_cast<long long>(1.0 / (o.trajectory_rate * params.time_step) + 0.5));
-  long long n = 0;
-  while (!trial->finished()) {
-    if (csv.is_open() && n % every == 0) write_row(csv, *trial);
-    trial->step();
-    ++n;
-  }
-  if (csv.is_open()) write_row(csv, *trial);
+  run_writing_trajectory(*trial, o.trajectory, o.trajectory_rate, params.time_step, write_header,
+                         [](std::ostream& out, const trial::Trial2D& t) { write_row(out, t); });
 
   const trial::TrialResult r = trial->result();
   if (o.json) {

@@ -67,6 +67,21 @@ struct TrialResult {
   bool fell() const { return end == TrialEnd::kFell; }
 };
 
+/// The end rules after a step that did not diverge (SPEC §5), shared by the 2D and 3D trials:
+/// a fall first, then the spent budget, then the time cap (summed steps round down, so the cap
+/// counts from half a step before it).
+inline void end_after_step(FallReason fall, double time, double time_step, const TrialConfig& config,
+                           TrialResult& result) {
+  if (fall != FallReason::kNone) {
+    result.end = TrialEnd::kFell;
+    result.fall_reason = fall;
+  } else if (result.torque_cost >= config.torque_budget) {
+    result.end = TrialEnd::kBudgetSpent;
+  } else if (time >= config.max_time - 0.5 * time_step) {
+    result.end = TrialEnd::kTimeLimit;
+  }
+}
+
 class Trial2D {
  public:
   /// `params` and `terrain` must outlive the trial; the controller is copied. Starts from the

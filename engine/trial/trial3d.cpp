@@ -47,14 +47,7 @@ void Trial3D::step() {
   ++result_.integration_steps;
   account(before);
 
-  if (const FallReason fall = check_fall(); fall != FallReason::kNone) {
-    result_.end = TrialEnd::kFell;
-    result_.fall_reason = fall;
-  } else if (result_.torque_cost >= config_.torque_budget) {
-    result_.end = TrialEnd::kBudgetSpent;
-  } else if (world_->time() >= config_.max_time - 0.5 * params_.time_step) {
-    result_.end = TrialEnd::kTimeLimit;
-  }
+  end_after_step(check_fall(), world_->time(), params_.time_step, config_, result_);
 }
 
 void Trial3D::run() {
