@@ -82,19 +82,12 @@ void Trial2D::account(const State& before) {
   for (int leg = 0; leg < 2; ++leg) {
     if (!before.foot_touching(leg) && state_.foot_touching(leg)) {
       const Kinematics& kin = info_.kinematics;
-      ++result_.heel_strikes;
-      step_length_sum_ += std::abs(kin.ankle(leg).x() - kin.ankle(1 - leg).x());
-      if (first_strike_time_ < 0.0) first_strike_time_ = state_.time;
-      last_strike_time_ = state_.time;
-      double_stance_at_last_strike_ = double_stance_time_;
+      gait_.touchdown(state_.time, std::abs(kin.ankle(leg).x() - kin.ankle(1 - leg).x()), result_);
     }
   }
-  if (first_strike_time_ >= 0.0 && both_down) double_stance_time_ += h;
-
-  const double stance_knee = joint_angle(state_.q, kKnee, stance_.stance());
+  gait_.advance(h, both_down, joint_angle(state_.q, kKnee, stance_.stance()));
   for (int leg = 0; leg < 2; ++leg)
     result_.max_knee_hyperextension = std::max(result_.max_knee_hyperextension, joint_angle(state_.q, kKnee, leg));
-  stance_knee_hyperextension_integral_ += std::max(0.0, stance_knee) * h;
 }
 
 FallReason Trial2D::check_fall() const {
@@ -112,15 +105,7 @@ FallReason Trial2D::check_fall() const {
 
 TrialResult Trial2D::result() const {
   TrialResult r = result_;
-  r.time = state_.time;
-  r.distance = state_.q[kHipX] - start_x_;
-  r.fitness = r.fall_reason == FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
-  r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
-  r.cmt = cost_of_transport(r.positive_work, params_.total_mass(), params_.gravity, r.distance);
-  r.step_length = r.heel_strikes > 0 ? step_length_sum_ / r.heel_strikes : 0.0;
-  const double strides = last_strike_time_ - first_strike_time_;
-  r.double_stance_percent = strides > 0.0 ? 100.0 * double_stance_at_last_strike_ / strides : 0.0;
-  r.mean_stance_knee_hyperextension = r.time > 0.0 ? stance_knee_hyperextension_integral_ / r.time : 0.0;
+  gait_.finish(r, state_.time, state_.q[kHipX] - start_x_, params_.total_mass(), params_.gravity);
   return r;
 }
 

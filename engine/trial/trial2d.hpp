@@ -2,6 +2,7 @@
 // One fitness trial of the 2D walker (paper §2.7.2, SPEC §5): walker + terrain + controller +
 // torque budget, stepped until the walker falls, spends its budget, or reaches the time cap.
 // Fitness is the distance walked at the hip along x.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
@@ -67,6 +68,45 @@ struct TrialResult {
   bool fell() const { return end == TrialEnd::kFell; }
 };
 
+/// The gait bookkeeping both trials keep (SPEC §7): touchdowns and their step lengths, double
+/// stance from the first touchdown to the last, and stance-knee hyperextension over time.
+class GaitTally {
+ public:
+  /// A foot that was in the air touched down at `time`, `step_length` [m] from the other foot.
+  void touchdown(double time, double step_length, TrialResult& result) {
+    ++result.heel_strikes;
+    step_length_sum_ += step_length;
+    if (first_strike_time_ < 0.0) first_strike_time_ = time;
+    last_strike_time_ = time;
+    double_stance_at_last_strike_ = double_stance_time_;
+  }
+  /// One step of `h` [s], after its touchdowns.
+  void advance(double h, bool both_feet_down, double stance_knee_angle) {
+    if (first_strike_time_ >= 0.0 && both_feet_down) double_stance_time_ += h;
+    stance_knee_hyperextension_integral_ += std::max(0.0, stance_knee_angle) * h;
+  }
+  /// Fills the result's derived fields from the trial's time [s], distance [m] and mass [kg].
+  void finish(TrialResult& r, double time, double distance, double mass, double gravity) const {
+    r.time = time;
+    r.distance = distance;
+    r.fitness = r.fall_reason == FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
+    r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
+    r.cmt = cost_of_transport(r.positive_work, mass, gravity, r.distance);
+    r.step_length = r.heel_strikes > 0 ? step_length_sum_ / r.heel_strikes : 0.0;
+    const double strides = last_strike_time_ - first_strike_time_;
+    r.double_stance_percent = strides > 0.0 ? 100.0 * double_stance_at_last_strike_ / strides : 0.0;
+    r.mean_stance_knee_hyperextension = r.time > 0.0 ? stance_knee_hyperextension_integral_ / r.time : 0.0;
+  }
+
+ private:
+  double step_length_sum_ = 0.0;
+  double first_strike_time_ = -1.0;
+  double double_stance_time_ = 0.0;  ///< since the first touchdown
+  double double_stance_at_last_strike_ = 0.0;
+  double last_strike_time_ = -1.0;
+  double stance_knee_hyperextension_integral_ = 0.0;
+};
+
 /// The end rules after a step that did not diverge (SPEC §5), shared by the 2D and 3D trials:
 /// a fall first, then the spent budget, then the time cap (summed steps round down, so the cap
 /// counts from half a step before it).
@@ -123,13 +163,7 @@ class Trial2D {
   biped2d::StepInfo info_{};
   double start_x_ = 0.0;
   TrialResult result_;
-  // Gait bookkeeping.
-  double step_length_sum_ = 0.0;
-  double first_strike_time_ = -1.0;
-  double double_stance_time_ = 0.0;        ///< since the first touchdown
-  double double_stance_at_last_strike_ = 0.0;
-  double last_strike_time_ = -1.0;
-  double stance_knee_hyperextension_integral_ = 0.0;
+  GaitTally gait_;
 };
 
 /// Convenience: one trial on a fresh terrain of the paper's generator.

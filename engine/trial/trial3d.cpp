@@ -72,19 +72,13 @@ void Trial3D::account(const Sensors& before) {
   const double yaw = s.q[kTorsoYaw];
   for (int leg = 0; leg < 2; ++leg) {
     if (!before.foot_touching(leg) && s.foot_touching(leg)) {
-      ++result_.heel_strikes;
       const Vec3 d = s.ankle[leg] - s.ankle[1 - leg];
-      step_length_sum_ += std::abs(std::cos(yaw) * d.x() + std::sin(yaw) * d.y());
-      if (first_strike_time_ < 0.0) first_strike_time_ = s.time;
-      last_strike_time_ = s.time;
-      double_stance_at_last_strike_ = double_stance_time_;
+      gait_.touchdown(s.time, std::abs(std::cos(yaw) * d.x() + std::sin(yaw) * d.y()), result_);
     }
   }
-  if (first_strike_time_ >= 0.0 && both_down) double_stance_time_ += h;
-
+  gait_.advance(h, both_down, s.knee_angle(stance_.stance()));
   for (int leg = 0; leg < 2; ++leg)
     result_.max_knee_hyperextension = std::max(result_.max_knee_hyperextension, s.knee_angle(leg));
-  stance_knee_hyperextension_integral_ += std::max(0.0, s.knee_angle(stance_.stance())) * h;
 }
 
 FallReason Trial3D::check_fall() const {
@@ -112,16 +106,7 @@ FallReason Trial3D::check_fall() const {
 TrialResult Trial3D::result() const {
   const Sensors& s = world_->sensors();
   TrialResult r = result_;
-  r.time = s.time;
-  r.distance = s.q[kHipX] - start_x_;
-  r.fitness = r.fall_reason == FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
-  r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
-  r.cmt = cost_of_transport(r.positive_work, params_.total_mass(), params_.gravity, r.distance);
-  r.step_length = r.heel_strikes > 0 ? step_length_sum_ / r.heel_strikes : 0.0;
-  const double strides = last_strike_time_ - first_strike_time_;
-  r.double_stance_percent = strides > 0.0 ? 100.0 * double_stance_at_last_strike_ / strides : 0.0;
-  r.mean_stance_knee_hyperextension =
-      r.time > 0.0 ? stance_knee_hyperextension_integral_ / r.time : 0.0;
+  gait_.finish(r, s.time, s.q[kHipX] - start_x_, params_.total_mass(), params_.gravity);
   return r;
 }
 

@@ -76,12 +76,7 @@ class Trial3D {
   double start_x_ = 0.0;
   TrialResult result_;
   // Gait bookkeeping, as in 2D.
-  double step_length_sum_ = 0.0;
-  double first_strike_time_ = -1.0;
-  double double_stance_time_ = 0.0;
-  double double_stance_at_last_strike_ = 0.0;
-  double last_strike_time_ = -1.0;
-  double stance_knee_hyperextension_integral_ = 0.0;
+  GaitTally gait_;
 };
 
 /// The scene of a running trial (shapes, contacts, terrain patch) with its overlays filled in.
