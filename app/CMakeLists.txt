@@ -29,6 +29,14 @@ endif()
 
 add_executable(walklab main.cpp)
 target_link_libraries(walklab PRIVATE walklab_commands)
+# The desktop application's live simulation (app/gui/simulation_thread): plain C++, no Qt, so it
+# is built (and tested under TSan, tests/app/simulation_thread_test.cpp) without the GUI too.
+# The 3D walker's live simulation (gui/simulation_thread3d) is in it too, on walklab_trial3d.
+add_library(walklab_live STATIC gui/simulation_thread.cpp gui/simulation_thread3d.cpp)
+target_include_directories(walklab_live PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(walklab_live PUBLIC walklab_trial walklab_trial3d walklab_render Threads::Threads)
+# `walklab bench` measures the application's loop (the live simulation at 1x with 60 Hz redraws).
+target_link_libraries(walklab_commands PUBLIC walklab_live)
 # With the GUI built in, `walklab` with no command opens the main window (app/gui).
 if(WALKLAB_BUILD_GUI)
   add_subdirectory(gui)

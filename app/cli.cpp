@@ -142,6 +142,9 @@ int run_command(int argc, char** argv) {
   evo->add_option("--seed", evolve.seed, "run seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   evo->add_option("--out,-o", evolve.out, "run folder to create");
   evo->add_option("--from", evolve.from, "controller to bootstrap from (FIL, RSIL: an LPD winner)")->check(CLI::ExistingFile);
+  evo->add_option("--mask", evolve.mask,
+                  "RSIL: the links to evolve, from a survival analysis (plot survival --rsil-mask); default Table 3's")
+      ->check(CLI::ExistingFile);
   evo->add_option("--resume", evolve.resume, "run folder to continue");
   evo->add_option("--threads,-j", evolve.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
   evo->add_option("--roughness", evolve.roughness, "terrain roughness (3D: Appendix A's scale r, default 0.002)")
@@ -151,7 +154,7 @@ int run_command(int argc, char** argv) {
   evo->add_option("--roughness-generations", evolve.roughness_generations, "... over this many generations")
       ->check(CLI::Range(1, 100000000));
   evo->add_option("--budget", evolve.budget, "torque budget [N m s] (default 3000 LPD, 1000 others)")->check(CLI::PositiveNumber);
-  evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 LPD, 0.005 others)")->check(CLI::PositiveNumber);
+  evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 in 2D, the paper's 0.005 for 3D; the paper: 0.005 for FIL/SIL/RSIL)")->check(CLI::PositiveNumber);
   evo->add_option("--bootstrap-sigma", evolve.bootstrap_sigma, "noise on the bootstrap population (default σ0)")->check(CLI::NonNegativeNumber);
   evo->add_flag("--no-elitism", evolve.no_elitism, "do not copy the best unchanged");
   evo->add_option("--model-params", evolve.model_params, "model parameter JSON")->check(CLI::ExistingFile);
@@ -182,7 +185,7 @@ int run_command(int argc, char** argv) {
 
   RecordOptions record;
   auto* rec = app.add_subcommand("record", "a gait video (H.264 MP4) and/or a Figure 5 stick-figure strip");
-  add_trial_options(*rec, record);
+  add_trial_options(*rec, record, false);  // --model 3d defaults to 3d-bootstrap.json
   rec->get_option("--duration")->description("simulated seconds to record (default 20)");
   rec->add_option("--out,-o", record.out, "video file (.mp4; .avi for MJPG)");
   rec->add_option("--model", record.model, "2d")->capture_default_str();
@@ -210,6 +213,13 @@ int run_command(int argc, char** argv) {
   plot_common(*plt_fit);
   plt_fit->add_option("--run,-r", plot.runs, "run folder or log.csv (repeat for several runs)")->required();
   plt_fit->add_option("--scale", plot.scale, "multiply fitness (Fig. 4a shows LPD runs by 1/3)")->capture_default_str();
+  auto* plt_pha = plt->add_subcommand("phases", "Fig. 4a: LPD, FIL, pruning and post-pruning runs one after another");
+  plot_common(*plt_pha);
+  plt_pha->add_option("--phase", plot.phases,
+                      "NAME=DIR[,DIR...] in order (e.g. LPD=runs/lpd-s1 FIL=runs/fil-s1 pruning=runs/prune-s1); "
+                      "a phase named pruning is split into pruning and post-pruning")->required();
+  plt_pha->add_option("--lpd-scale", plot.lpd_scale, "multiply the LPD phase's fitness (the paper: 1/3)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   auto* plt_den = plt->add_subcommand("density", "joint angle against stride phase over many strides (Figs. 6, 8)");
   plot_common(*plt_den);
   plt_den->add_option("--controller,-c", plot.controller, "controller JSON file")->required()->check(CLI::ExistingFile);
@@ -229,6 +239,10 @@ int run_command(int argc, char** argv) {
   plt_sur->add_option("--controllers", plot.controllers, "pruned controllers (one per run)")->check(CLI::ExistingFile);
   plt_sur->add_option("--run,-r", plot.runs, "pruning run folders (winner.json, else best.json)");
   plt_sur->add_option("--csv", plot.csv, "also write the table as CSV");
+  plt_sur->add_option("--rsil-mask", plot.rsil_mask,
+                      "also write the RSIL mask the table implies (JSON, for evolve --topology RSIL --mask)");
+  plt_sur->add_option("--threshold", plot.threshold, "RSIL: keep links that survived in this share of runs")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
 
   // An unknown first word is a mistyped command: name it and the commands there are.
   if (argc > 1 && argv[1][0] != '-') {
@@ -276,7 +290,7 @@ int run_command(int argc, char** argv) {
       return run_record(record);
     }
     if (*plt) {
-      plot.kind = *plt_fit ? "fitness" : *plt_den ? "density" : "survival";
+      plot.kind = *plt_fit ? "fitness" : *plt_pha ? "phases" : *plt_den ? "density" : "survival";
       plot.progress = !plot_quiet;
       return run_plot(plot);
     }

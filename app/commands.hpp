@@ -77,6 +77,7 @@ struct EvolveOptions {
   std::uint64_t seed = 1;
   std::string out;
   std::string from;             ///< controller to bootstrap from (FIL/SIL/RSIL)
+  std::string mask;             ///< RSIL: a mask file (plot survival --rsil-mask) instead of Table 3's
   std::string resume;           ///< run folder to continue
   int threads = 0;
   double roughness = 1.0;
@@ -132,7 +133,7 @@ int run_record(const RecordOptions& options);
 
 /// `walklab plot fitness|density|survival`: the paper's figures as PNG (issue 7).
 struct PlotOptions {
-  std::string kind;                      ///< "fitness", "density" or "survival"
+  std::string kind;                      ///< "fitness", "phases", "density" or "survival"
   std::string out;                       ///< PNG file
   std::string size;                      ///< WxH; empty: the figure's default
   std::string title;
@@ -141,10 +142,15 @@ struct PlotOptions {
   // fitness: run folders (or log.csv files); survival: run folders (winner.json, else best.json)
   std::vector<std::string> runs;
   double scale = 1.0;                    ///< fitness: multiply every value (Fig. 4a: LPD by 1/3)
+  // phases (Fig. 4a): "NAME=DIR[,DIR...]" in order; a phase named pruning splits in two
+  std::vector<std::string> phases;
+  double lpd_scale = 1.0 / 3.0;          ///< the LPD phase's fitness factor (the paper's 1/3)
   // survival
   std::vector<std::string> controllers;  ///< pruned controllers
   std::string table;                     ///< a survival CSV instead
   std::string csv;                       ///< also write the computed table here
+  std::string rsil_mask;                 ///< also write the mask the table implies (JSON)
+  double threshold = 0.8;                ///< RSIL: links kept in at least this share of runs
   // density
   std::string controller;
   std::string model_params;

@@ -59,6 +59,7 @@ target_link_libraries(walklab_trial3d PUBLIC walklab_trial walklab_biped3d)
 add_library(walklab_evolution STATIC
   evolution/operators.cpp
   evolution/strategy.cpp
+  evolution/tournament.cpp
   evolution/run_folder.cpp
   io/run_json.cpp
 )
@@ -71,12 +72,14 @@ add_library(walklab_analysis STATIC
   analysis/density_map.cpp
   analysis/survival.cpp
 )
-target_link_libraries(walklab_analysis PUBLIC walklab_trial)
+target_link_libraries(walklab_analysis PUBLIC walklab_trial nlohmann_json::nlohmann_json)
 
 # Drawing (OpenCV) and video: the only engine target that sees OpenCV.
 add_library(walklab_render STATIC
   render/scene2d.cpp
   render/draw2d.cpp
+  render/draw3d.cpp
+  render/overlay.cpp
   render/video_writer.cpp
   render/strip2d.cpp
   render/plot.cpp

@@ -17,6 +17,7 @@ add_executable(engine_tests
   engine/control/controller_test.cpp
   engine/trial/trial2d_test.cpp
   engine/evolution/evolution_test.cpp
+  engine/evolution/tournament_test.cpp
   support/allocation_counter.cpp
 )
 target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -26,8 +27,11 @@ gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the walklab executable.
 add_executable(cli_tests app/cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_tests PRIVATE WALKLAB_BINARY="$<TARGET_FILE:walklab>" WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
+                                        opencv_core opencv_videoio)  # reads back recorded videos
+target_include_directories(cli_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(cli_tests PRIVATE WALKLAB_BINARY="$<TARGET_FILE:walklab>" WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}"
+                                             WALKLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/engine/analysis/data")
 add_dependencies(cli_tests walklab)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
@@ -51,6 +55,7 @@ gtest_discover_tests(crash_tests DISCOVERY_TIMEOUT 60)
 # executable, so engine_tests stays OpenCV-free.
 add_executable(render_tests
   engine/render/draw2d_test.cpp
+  engine/render/draw3d_test.cpp
   engine/render/video_writer_test.cpp
   engine/render/figures_test.cpp
   engine/analysis/strides_test.cpp
@@ -88,6 +93,13 @@ endif()
 add_executable(app_tests app/batch_codec_test.cpp)
 target_link_libraries(app_tests PRIVATE walklab_commands GTest::gtest_main)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
+
+# The GUI's simulation thread (walklab_live, no Qt): built with or without the GUI, so the tsan
+# (and asan) presets run it; its ctest names all start with "LiveSim" ("LiveSim3D": the 3D walker).
+add_executable(live_tests app/simulation_thread_test.cpp app/simulation_thread3d_test.cpp)
+target_link_libraries(live_tests PRIVATE walklab_live walklab_io GTest::gtest_main)
+target_compile_definitions(live_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
+gtest_discover_tests(live_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # libFuzzer (clang only): tests/fuzz/run.sh builds the fuzz preset and runs it for a bounded time.
 if(WALKLAB_FUZZ)

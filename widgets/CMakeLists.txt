@@ -13,6 +13,7 @@ add_library(walklab_widgets STATIC
   playback_bar.cpp
   push_panel.cpp
   scene_view.cpp
+  scene_view3d.cpp
   telemetry_plot.cpp
 )
 set_target_properties(walklab_widgets PROPERTIES AUTOMOC ON)

@@ -11,6 +11,8 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "widgets/controller_model.hpp"
 #include "widgets/link_labels.hpp"
@@ -18,10 +20,38 @@
 namespace walklab::widgets {
 namespace {
 
-constexpr int kRowHeader = 96;     // [px] network names
+constexpr int kRowHeader = 96;     // [px] network names, at least
 constexpr int kColumnHeader = 52;  // [px] input symbols, written upwards
 constexpr int kLegend = 22;        // [px] the key under the matrix
 constexpr int kMinCellW = 28, kMinCellH = 22;
+// The 3D walker's 26 inputs (SPEC §4) get narrower cells (colour only, the value on hover).
+constexpr int kManyInputs = 16, kMinCellWMany = 20;
+
+int min_cell_width(const control::Controller& c) {
+  return c.input_count > kManyInputs ? kMinCellWMany : kMinCellW;
+}
+
+// The column header of an input: the paper's symbols, and for the 3D walker's lateral states
+// roll θ, yaw ψ and hip adduction φad (rates primed, as in link_labels).
+QString column_symbol(const std::string& name) {
+  static const std::map<std::string, QString> lateral = {
+      {"body_roll_angle", QStringLiteral("θb")},
+      {"body_yaw_angle", QStringLiteral("ψb")},
+      {"hip_adduction_angle", QStringLiteral("φad")},
+      {"stance_ankle_roll_angle", QStringLiteral("θa,st")},
+      {"swing_ankle_roll_angle", QStringLiteral("θa,sw")},
+      {"body_roll_rate", QStringLiteral("θb′")},
+      {"body_yaw_rate", QStringLiteral("ψb′")},
+      {"hip_adduction_rate", QStringLiteral("φad′")},
+      {"stance_ankle_roll_rate", QStringLiteral("θa,st′")},
+      {"swing_ankle_roll_rate", QStringLiteral("θa,sw′")}};
+  if (const auto it = lateral.find(name); it != lateral.end()) return it->second;
+  return input_symbol(name);
+}
+
+QString row_name(const control::Controller& c, int n) {
+  return QStringLiteral("%1 %2").arg(n + 1).arg(readable_name(c.network_names[n]));
+}
 constexpr int kDragThreshold = 4;  // [px] a press that moves less is a click
 
 QString compact(double v) {
@@ -57,7 +87,16 @@ ConnectionMatrix::ConnectionMatrix(ControllerModel* model, QWidget* parent)
   setMouseTracking(true);
   setFocusPolicy(Qt::ClickFocus);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
-  connect(model_, &ControllerModel::changed, this, qOverload<>(&QWidget::update));
+  connect(model_, &ControllerModel::changed, this, [this] {
+    // Another walker's controller (2D ↔ 3D) has another shape: the layout asks again.
+    const control::Controller& c = model_->controller();
+    if (c.input_count != shown_inputs_ || c.network_count != shown_networks_) {
+      shown_inputs_ = c.input_count;
+      shown_networks_ = c.network_count;
+      updateGeometry();
+    }
+    update();
+  });
   // The first click of a double click must not toggle: wait for the double-click interval.
   click_timer_.setSingleShot(true);
   click_timer_.setInterval(QApplication::doubleClickInterval());
@@ -70,24 +109,36 @@ ConnectionMatrix::ConnectionMatrix(ControllerModel* model, QWidget* parent)
 ConnectionMatrix::Layout ConnectionMatrix::layout() const {
   const control::Controller& c = model_->controller();
   Layout l;
-  l.left = kRowHeader;
+  l.left = row_header_width();
   l.top = kColumnHeader;
   const int inputs = std::max(1, c.input_count), networks = std::max(1, c.network_count);
-  l.cell_w = std::max(kMinCellW, (width() - kRowHeader - 4) / inputs);
+  l.cell_w = std::max(min_cell_width(c), (width() - l.left - 4) / inputs);
   l.cell_h = std::clamp((height() - kColumnHeader - kLegend - 4) / networks, kMinCellH, 40);
   return l;
 }
 
 QSize ConnectionMatrix::sizeHint() const {
   const control::Controller& c = model_->controller();
-  return {kRowHeader + 40 * std::max(16, c.input_count) + 4,
+  const int cell_w = c.input_count > kManyInputs ? 24 : 40;
+  return {row_header_width() + cell_w * std::max(16, c.input_count) + 4,
           kColumnHeader + 32 * std::max(6, c.network_count) + kLegend + 4};
 }
 
 QSize ConnectionMatrix::minimumSizeHint() const {
   const control::Controller& c = model_->controller();
-  return {kRowHeader + kMinCellW * std::max(16, c.input_count) + 4,
+  return {row_header_width() + min_cell_width(c) * std::max(16, c.input_count) + 4,
           kColumnHeader + kMinCellH * std::max(6, c.network_count) + kLegend + 4};
+}
+
+int ConnectionMatrix::row_header_width() const {
+  // Wide enough for the longest network name (drawn from x = 4 to left - 6), e.g. "7 hip
+  // adduction" of the 3D walker.
+  const control::Controller& c = model_->controller();
+  const QFontMetrics fm(font());
+  int widest = 0;
+  for (int n = 0; n < c.network_count; ++n)
+    widest = std::max(widest, fm.horizontalAdvance(row_name(c, n)));
+  return std::max(kRowHeader, widest + 14);
 }
 
 QRect ConnectionMatrix::cell_rect(int network, int input) const {
@@ -119,7 +170,7 @@ QString ConnectionMatrix::tooltip_text(int n, int i) const {
   else
     kind = on ? tr("click to prune") : tr("pruned: click to restore");
   return tr("<b>%1</b> → network <b>%2</b><br>input %3<br>weight %4%5<br><i>%6</i>")
-      .arg(input_symbol(c.input_names[i]).toHtmlEscaped(), readable_name(c.network_names[n]),
+      .arg(column_symbol(c.input_names[i]).toHtmlEscaped(), readable_name(c.network_names[n]),
            QString::fromStdString(c.input_names[i]), QString::number(c.networks[n].walk[i], 'g', 6),
            on ? QString() : tr(" (not applied)"), kind);
 }
@@ -152,7 +203,7 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
     p.rotate(-90);
     const int h = p.fontMetrics().height();
     p.drawText(QRect(0, -h / 2, l.top - 6, h), Qt::AlignLeft | Qt::AlignVCenter,
-               input_symbol(c.input_names[i]));
+               column_symbol(c.input_names[i]));
     p.restore();
   }
   for (int n = 0; n < c.network_count; ++n) {
@@ -161,8 +212,7 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
     f.setBold(n == hover_network_);
     p.setFont(f);
     p.setPen(text);
-    p.drawText(r, Qt::AlignRight | Qt::AlignVCenter,
-               QStringLiteral("%1 %2").arg(n + 1).arg(readable_name(c.network_names[n])));
+    p.drawText(r, Qt::AlignRight | Qt::AlignVCenter, row_name(c, n));
   }
 
   // Cells.

@@ -53,6 +53,8 @@ class ConnectionMatrix : public QWidget {
     int left = 0, top = 0, cell_w = 30, cell_h = 26;
   };
   Layout layout() const;
+  /// [px] the network names' column: kRowHeader or the longest name.
+  int row_header_width() const;
   /// A weight change of one wheel notch or ten pixels of drag: 2 % of the network's largest
   /// weight (at least 0.05), so every network turns at a rate that shows.
   double weight_step(int network) const;
@@ -73,6 +75,7 @@ class ConnectionMatrix : public QWidget {
   int wheel_network_ = -1, wheel_input_ = -1;
   QLineEdit* editor_ = nullptr;
   int edit_network_ = -1, edit_input_ = -1;
+  int shown_inputs_ = -1, shown_networks_ = -1;  ///< the controller shape laid out for
 };
 
 /// The diverging colour of a weight relative to `scale` (> 0): white at 0, blue below, red above.

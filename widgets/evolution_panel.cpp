@@ -4,7 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
-#include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -30,8 +30,10 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   auto* row = new QHBoxLayout(this);
   row->setContentsMargins(4, 4, 4, 4);
   auto* left = new QVBoxLayout;
-  auto* form = new QFormLayout;
-  form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
+  // The run's settings, two to a row so that the panel fits a short bottom dock.
+  auto* form = new QGridLayout;
+  form->setHorizontalSpacing(6);
+  form->setVerticalSpacing(4);
   topology_ = new QComboBox(this);
   topology_->addItem(QStringLiteral("LPD"), static_cast<int>(control::Topology::kLPD));
   topology_->addItem(QStringLiteral("FIL"), static_cast<int>(control::Topology::kFIL));
@@ -57,7 +59,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   roughness_ = new QDoubleSpinBox(this);
   roughness_->setRange(0.0, 5.0);
   roughness_->setSingleStep(0.1);
-  from_current_ = new QCheckBox(tr("start from the current controller"), this);
+  from_current_ = new QCheckBox(tr("from the current controller"), this);
   from_current_->setToolTip(
       tr("Bootstrap the population from the live controller (needed for FIL and RSIL); "
          "otherwise LPD starts from the paper's random population"));
@@ -70,27 +72,68 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   auto* out_row = new QHBoxLayout;
   out_row->addWidget(out_dir_, 1);
   out_row->addWidget(browse);
-  form->addRow(tr("Topology"), topology_);
-  form->addRow(tr("Population"), population_);
-  form->addRow(tr("Generations"), generations_);
-  form->addRow(tr("Seed"), seed_);
-  form->addRow(tr("Threads"), threads_);
-  form->addRow(tr("Trial length"), trial_seconds_);
-  form->addRow(tr("Roughness"), roughness_);
-  form->addRow(QString(), from_current_);
-  form->addRow(tr("Run folder"), out_row);
+  const auto add = [&](int r, int c, const QString& label, QWidget* field) {
+    auto* l = new QLabel(label, this);
+    l->setBuddy(field);
+    form->addWidget(l, r, 2 * c);
+    form->addWidget(field, r, 2 * c + 1);
+  };
+  add(0, 0, tr("Topology"), topology_);
+  add(0, 1, tr("Population"), population_);
+  add(1, 0, tr("Generations"), generations_);
+  add(1, 1, tr("Seed"), seed_);
+  add(2, 0, tr("Threads"), threads_);
+  add(2, 1, tr("Trial length"), trial_seconds_);
+  add(3, 0, tr("Roughness"), roughness_);
+  form->addWidget(from_current_, 3, 2, 1, 2);
+  form->addWidget(new QLabel(tr("Run folder"), this), 4, 0);
+  form->addLayout(out_row, 4, 1, 1, 3);
+  form->setColumnStretch(4, 1);  // fields keep their size; the spare width goes to the right
   left->addLayout(form);
 
-  auto* buttons = new QHBoxLayout;
+  // Buttons, with what follows a run under them: prune it (§2.7.5) or hold its tournament
+  // (§2.7.3), on the run in memory; each row's settings then its button.
+  auto* buttons = new QGridLayout;
+  buttons->setHorizontalSpacing(6);
+  buttons->setVerticalSpacing(4);
   start_ = new QPushButton(tr("Start"), this);
   cancel_ = new QPushButton(tr("Cancel"), this);
   cancel_->setEnabled(false);
   adopt_ = new QPushButton(tr("Adopt best"), this);
   adopt_->setEnabled(false);
   adopt_->setToolTip(tr("Put the newest elite into the live simulation (undoable)"));
-  buttons->addWidget(start_);
-  buttons->addWidget(cancel_);
-  buttons->addWidget(adopt_);
+  prune_after_ = new QSpinBox(this);
+  prune_after_->setRange(0, 100000);
+  prune_after_->setPrefix(tr("then "));
+  prune_after_->setSuffix(tr(" gen."));
+  prune_after_->setToolTip(
+      tr("Generations without pruning once the stop rule fires (§2.7.5: 200)"));
+  prune_cap_ = new QSpinBox(this);
+  prune_cap_->setRange(1, 1000000);
+  prune_cap_->setPrefix(tr("max "));
+  prune_cap_->setSuffix(tr(" gen."));
+  prune_cap_->setToolTip(tr("Cap on the pruning phase if the stop rule never fires"));
+  prune_ = new QPushButton(tr("Prune"), this);
+  candidate_trials_ = new QSpinBox(this);
+  candidate_trials_->setRange(1, 100000);
+  candidate_trials_->setSuffix(tr(" per elite"));
+  candidate_trials_->setToolTip(
+      tr("New terrains each of the run's last 50 elites walks (§2.7.3: 20)"));
+  final_trials_ = new QSpinBox(this);
+  final_trials_->setRange(1, 1000000);
+  final_trials_->setSuffix(tr(" for winner"));
+  final_trials_->setToolTip(
+      tr("New terrains the winner walks for its fall %, Cmt and speed (§2.7.3: 1000)"));
+  tournament_ = new QPushButton(tr("Tournament"), this);
+  buttons->addWidget(start_, 0, 0);
+  buttons->addWidget(cancel_, 0, 1);
+  buttons->addWidget(adopt_, 0, 2);
+  buttons->addWidget(prune_after_, 1, 0);
+  buttons->addWidget(prune_cap_, 1, 1);
+  buttons->addWidget(prune_, 1, 2);
+  buttons->addWidget(candidate_trials_, 2, 0);
+  buttons->addWidget(final_trials_, 2, 1);
+  buttons->addWidget(tournament_, 2, 2);
   left->addLayout(buttons);
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1);
@@ -109,6 +152,11 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   connect(start_, &QPushButton::clicked, this, [this] { emit start_requested(settings()); });
   connect(cancel_, &QPushButton::clicked, this, &EvolutionPanel::cancel_requested);
   connect(adopt_, &QPushButton::clicked, this, &EvolutionPanel::adopt_requested);
+  connect(prune_, &QPushButton::clicked, this, [this] { emit prune_requested(settings()); });
+  connect(tournament_, &QPushButton::clicked, this,
+          [this] { emit tournament_requested(settings()); });
+  set_follow_ups(tr("pruning continues a FIL run: run one first"),
+                 tr("the tournament needs a run with elites: run one first"));
   connect(browse, &QToolButton::clicked, this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Parent folder of the new run"));
     if (!dir.isEmpty()) out_dir_->setText(dir + QStringLiteral("/run-seed%1").arg(seed_->value()));
@@ -126,6 +174,10 @@ EvolutionSettings EvolutionPanel::settings() const {
   s.roughness = roughness_->value();
   s.from_current = from_current_->isChecked();
   s.out_dir = out_dir_->text().trimmed();
+  s.prune_after = prune_after_->value();
+  s.prune_cap = prune_cap_->value();
+  s.candidate_trials = candidate_trials_->value();
+  s.final_trials = final_trials_->value();
   return s;
 }
 
@@ -139,25 +191,81 @@ void EvolutionPanel::set_settings(const EvolutionSettings& s) {
   roughness_->setValue(s.roughness);
   from_current_->setChecked(s.from_current);
   out_dir_->setText(s.out_dir);
+  prune_after_->setValue(s.prune_after);
+  prune_cap_->setValue(s.prune_cap);
+  candidate_trials_->setValue(s.candidate_trials);
+  final_trials_->setValue(s.final_trials);
 }
 
 QString EvolutionPanel::status() const {
   return status_->text();
 }
 
+void EvolutionPanel::set_follow_ups(const QString& prune_refusal,
+                                    const QString& tournament_refusal) {
+  prune_refusal_ = prune_refusal;
+  tournament_refusal_ = tournament_refusal;
+  prune_->setToolTip(prune_refusal.isEmpty()
+                         ? tr("Go on with this FIL run, pruning a random link from every "
+                              "individual but the elite every 10th generation (§2.7.5)")
+                         : prune_refusal);
+  tournament_->setToolTip(tournament_refusal.isEmpty()
+                              ? tr("Every remembered elite walks new terrains; the best mean "
+                                   "wins and walks more for its figures (§2.7.3)")
+                              : tournament_refusal);
+  update_buttons();
+}
+
+void EvolutionPanel::begin_job() {
+  generations_done_ = evaluated_ = 0;
+  after_pruning_ = false;
+  result_text_.clear();
+  clock_.start();
+  update_buttons();
+  progress_->setValue(0);
+}
+
 void EvolutionPanel::on_started(const EvolutionSettings& s) {
+  job_ = Job::kRun;
+  first_generation_ = 0;
   total_generations_ = s.generations;
   population_size_ = s.population;
-  generations_done_ = evaluated_ = 0;
-  have_best_ = false;
+  have_best_ = have_champion_ = false;
+  best_text_.clear();
+  show_adopt_best();
   chart_->clear();
-  clock_.start();
-  start_->setEnabled(false);
-  cancel_->setEnabled(true);
-  adopt_->setEnabled(false);
+  begin_job();
   progress_->setRange(0, std::max(1, total_generations_ * population_size_));
-  progress_->setValue(0);
   status_->setText(tr("running: generation 1 of %1…").arg(total_generations_));
+}
+
+void EvolutionPanel::on_pruning_started(int first_generation, int max_generations, int population) {
+  job_ = Job::kPruning;
+  first_generation_ = first_generation;
+  total_generations_ = max_generations;
+  population_size_ = population;
+  have_champion_ = false;
+  show_adopt_best();
+  chart_->begin_phase(tr("pruning"), first_generation);
+  begin_job();
+  generations_done_ = first_generation;
+  progress_->setRange(0, std::max(1, (total_generations_ - first_generation_) * population_size_));
+  status_->setText(tr("pruning from generation %1 (at most %2)…")
+                       .arg(first_generation + 1)
+                       .arg(max_generations));
+}
+
+void EvolutionPanel::on_tournament_started(int candidates, int candidate_trials, int final_trials) {
+  job_ = Job::kTournament;
+  tournament_final_trials_ = final_trials;
+  have_champion_ = false;
+  show_adopt_best();
+  begin_job();
+  progress_->setRange(0, std::max(1, candidates * candidate_trials + final_trials));
+  status_->setText(tr("tournament: %1 elites × %2 terrains, then the winner on %3…")
+                       .arg(candidates)
+                       .arg(candidate_trials)
+                       .arg(final_trials));
 }
 
 void EvolutionPanel::on_evaluated(int done, int total) {
@@ -167,31 +275,80 @@ void EvolutionPanel::on_evaluated(int done, int total) {
 }
 
 void EvolutionPanel::on_generation(int generation, double best, double mean, double fall_percent,
-                                   double elite) {
+                                   double elite, int connections, int total_generations) {
+  // A pruning run whose target shrinks has met its stop rule (§2.7.5) at this generation.
+  if (job_ == Job::kPruning && total_generations > 0 && total_generations != total_generations_ &&
+      !after_pruning_) {
+    after_pruning_ = true;
+    chart_->add_marker(generation, tr("pruning stopped"));
+  }
+  if (total_generations > 0 && total_generations != total_generations_) {
+    total_generations_ = total_generations;
+    progress_->setRange(0,
+                        std::max(1, (total_generations_ - first_generation_) * population_size_));
+  }
   generations_done_ = generation + 1;
   evaluated_ = 0;
   have_best_ = true;
-  adopt_->setEnabled(true);
   chart_->add_generation(generation, best, mean);
   update_progress();
   const double elapsed = clock_.elapsed() / 1000.0;
-  const double eta = elapsed / generations_done_ * (total_generations_ - generations_done_);
-  status_->setText(tr("generation %1 of %2: best %3 m, mean %4 m, %5 % fell · ETA %6")
-                       .arg(generations_done_)
-                       .arg(total_generations_)
+  const int done = generations_done_ - first_generation_;
+  const double eta = done > 0 ? elapsed / done * (total_generations_ - generations_done_) : 0.0;
+  QString what = tr("generation %1 of %2").arg(generations_done_).arg(total_generations_);
+  if (job_ == Job::kPruning)
+    what = (after_pruning_ ? tr("after pruning, %1") : tr("pruning, %1")).arg(what);
+  QString links;
+  if (connections >= 0 && job_ == Job::kPruning) links = tr(", best has %1 links").arg(connections);
+  status_->setText(tr("%1: best %2 m, mean %3 m, %4 % fell%5 · ETA %6")
+                       .arg(what)
                        .arg(best, 0, 'f', 2)
                        .arg(mean, 0, 'f', 2)
                        .arg(fall_percent, 0, 'f', 0)
+                       .arg(links)
                        .arg(duration_text(eta)));
-  adopt_->setText(tr("Adopt best (%1 m)").arg(elite, 0, 'f', 1));
+  best_text_ = tr("Adopt best (%1 m)").arg(elite, 0, 'f', 1);
+  show_adopt_best();
+  update_buttons();
+}
+
+void EvolutionPanel::on_tournament_progress(int done, int total) {
+  progress_->setRange(0, std::max(1, total));
+  progress_->setValue(std::min(done, total));
+  const double elapsed = clock_.elapsed() / 1000.0;
+  const double eta = done > 0 ? elapsed / done * (total - done) : 0.0;
+  status_->setText(
+      tr("tournament: %1 of %2 trials · ETA %3").arg(done).arg(total).arg(duration_text(eta)));
+}
+
+void EvolutionPanel::on_tournament_won(int generation, double mean, double fall_percent, double cmt,
+                                       double speed, int connections) {
+  have_champion_ = true;
+  adopt_->setText(tr("Adopt winner"));
+  adopt_->setToolTip(
+      tr("Put the tournament winner, the elite of generation %1, into the live simulation "
+         "(undoable)")
+          .arg(generation));
+  result_text_ = tr("generation %1 won (%2 m mean); on %3 more terrains %4 % fell, Cmt %5, "
+                    "%6 m/s; %7 links")
+                     .arg(generation)
+                     .arg(mean, 0, 'f', 2)
+                     .arg(tournament_final_trials_)
+                     .arg(fall_percent, 0, 'f', 1)
+                     .arg(cmt, 0, 'f', 3)
+                     .arg(speed, 0, 'f', 2)
+                     .arg(connections);
+  update_buttons();
 }
 
 void EvolutionPanel::on_finished(bool completed, const QString& message) {
-  start_->setEnabled(true);
-  cancel_->setEnabled(false);
-  adopt_->setEnabled(have_best_);
+  job_ = Job::kNone;
   if (completed) progress_->setValue(progress_->maximum());
-  status_->setText((completed ? tr("done: %1") : tr("stopped: %1")).arg(message));
+  if (completed && !result_text_.isEmpty())
+    status_->setText(tr("done: %1").arg(result_text_));
+  else
+    status_->setText((completed ? tr("done: %1") : tr("stopped: %1")).arg(message));
+  update_buttons();
 }
 
 void EvolutionPanel::on_error(const QString& message) {
@@ -200,7 +357,22 @@ void EvolutionPanel::on_error(const QString& message) {
 
 void EvolutionPanel::update_progress() {
   progress_->setValue(
-      std::min(progress_->maximum(), generations_done_ * population_size_ + evaluated_));
+      std::min(progress_->maximum(),
+               (generations_done_ - first_generation_) * population_size_ + evaluated_));
+}
+
+void EvolutionPanel::show_adopt_best() {
+  adopt_->setText(best_text_.isEmpty() ? tr("Adopt best") : best_text_);
+  adopt_->setToolTip(tr("Put the newest elite into the live simulation (undoable)"));
+}
+
+void EvolutionPanel::update_buttons() {
+  const bool busy = job_ != Job::kNone;
+  start_->setEnabled(!busy);
+  cancel_->setEnabled(busy);
+  adopt_->setEnabled(have_best_ || have_champion_);
+  prune_->setEnabled(!busy && prune_refusal_.isEmpty());
+  tournament_->setEnabled(!busy && tournament_refusal_.isEmpty());
 }
 
 }  // namespace walklab::widgets

@@ -2,6 +2,8 @@
 // The evolution panel (issue 6): set up a short run (topology, population, generations, seed,
 // threads, trial length, start from the current controller, an optional run folder), start
 // and cancel it, watch the fitness chart, progress and ETA, and adopt the best controller.
+// After a run, the run in memory can go on as a pruning run (§2.7.5; its generations join the
+// chart in their own colours) or hold its tournament (§2.7.3); "adopt" then takes the winner.
 // A view: it emits what the user asks for; app/gui's EvolutionRunner does the work and reports
 // back through the on_* slots. GUI thread only.
 #include <QElapsedTimer>
@@ -31,8 +33,12 @@ struct EvolutionSettings {
   int threads = 1;
   double trial_seconds = 20.0;  ///< [s] each evaluation's time cap (TrialConfig::max_time)
   double roughness = 1.0;
-  bool from_current = true;  ///< bootstrap the population from the live controller
-  QString out_dir;           ///< write a run folder there when not empty
+  bool from_current = true;   ///< bootstrap the population from the live controller
+  QString out_dir;            ///< write a run folder there when not empty
+  int prune_after = 200;      ///< pruning: generations without pruning after the stop rule
+  int prune_cap = 1000;       ///< pruning: at most this many generations of pruning
+  int candidate_trials = 20;  ///< tournament: new terrains per elite (§2.7.3: 20)
+  int final_trials = 100;     ///< tournament: new terrains for the winner (§2.7.3: 1000)
 };
 
 class EvolutionPanel : public QWidget {
@@ -47,12 +53,29 @@ class EvolutionPanel : public QWidget {
   QPushButton* start_button() const { return start_; }
   QPushButton* cancel_button() const { return cancel_; }
   QPushButton* adopt_button() const { return adopt_; }
+  QPushButton* prune_button() const { return prune_; }
+  QPushButton* tournament_button() const { return tournament_; }
   QString status() const;
+  /// Whether pruning and the tournament can work now: an empty text enables the button, any
+  /// other text is why not (shown as its tooltip). Both start disabled.
+  void set_follow_ups(const QString& prune_refusal, const QString& tournament_refusal);
 
  public slots:
   void on_started(const walklab::widgets::EvolutionSettings& s);
   void on_evaluated(int done, int total);
-  void on_generation(int generation, double best, double mean, double fall_percent, double elite);
+  /// A generation of the run; `connections` (≥ 0) is its best's link count (shown while
+  /// pruning), `total_generations` (> 0) the run's target (a pruning run's shrinks when its stop
+  /// rule fires, which the chart marks).
+  void on_generation(int generation, double best, double mean, double fall_percent, double elite,
+                     int connections = -1, int total_generations = 0);
+  /// The run in memory goes on as a pruning run from `first_generation`, at most to
+  /// `max_generations` (its target until the stop rule fires).
+  void on_pruning_started(int first_generation, int max_generations, int population);
+  void on_tournament_started(int candidates, int candidate_trials, int final_trials);
+  void on_tournament_progress(int done, int total);
+  void on_tournament_won(int generation, double mean, double fall_percent, double cmt, double speed,
+                         int connections);
+  /// The end of any run, pruning run or tournament.
   void on_finished(bool completed, const QString& message);
   void on_error(const QString& message);
 
@@ -60,9 +83,14 @@ class EvolutionPanel : public QWidget {
   void start_requested(const walklab::widgets::EvolutionSettings& settings);
   void cancel_requested();
   void adopt_requested();
+  void prune_requested(const walklab::widgets::EvolutionSettings& settings);
+  void tournament_requested(const walklab::widgets::EvolutionSettings& settings);
 
  private:
   void update_progress();
+  void update_buttons();
+  void show_adopt_best();
+  void begin_job();
 
   QComboBox* topology_;
   QSpinBox* population_;
@@ -73,15 +101,31 @@ class EvolutionPanel : public QWidget {
   QDoubleSpinBox* roughness_;
   QCheckBox* from_current_;
   QLineEdit* out_dir_;
+  QSpinBox* prune_after_;
+  QSpinBox* prune_cap_;
+  QSpinBox* candidate_trials_;
+  QSpinBox* final_trials_;
   QPushButton* start_;
   QPushButton* cancel_;
   QPushButton* adopt_;
+  QPushButton* prune_;
+  QPushButton* tournament_;
   QProgressBar* progress_;
   QLabel* status_;
   FitnessChart* chart_;
   QElapsedTimer clock_;
-  int total_generations_ = 0, population_size_ = 0, generations_done_ = 0, evaluated_ = 0;
-  bool have_best_ = false;
+  // Progress of the job going: generations [first_generation_, total_generations_) of
+  // population_size_ individuals, or a tournament's trials.
+  int tournament_final_trials_ = 0;
+  int first_generation_ = 0, total_generations_ = 0, population_size_ = 0, generations_done_ = 0,
+      evaluated_ = 0;
+  enum class Job { kNone, kRun, kPruning, kTournament } job_ = Job::kNone;
+  bool after_pruning_ = false;  // the pruning run's stop rule has fired
+  bool have_best_ = false, have_champion_ = false;
+  QString best_text_;    // the adopt button's text for the newest elite
+  QString result_text_;  // the tournament's result, shown when it ends
+  QString prune_refusal_ = QStringLiteral("run a FIL run first");
+  QString tournament_refusal_ = QStringLiteral("run first");
 };
 
 }  // namespace walklab::widgets

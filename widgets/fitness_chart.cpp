@@ -1,26 +1,28 @@
 #include "widgets/fitness_chart.hpp"
 
 #include <QtCharts/QChart>
+#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
 #include <cmath>
 
 namespace walklab::widgets {
+namespace {
+// The colours of the phases after the first (pruning): orange best, teal mean.
+const QColor kPhaseBest(217, 95, 2);
+const QColor kPhaseMean(27, 158, 119);
+}  // namespace
 
 FitnessChart::FitnessChart(QWidget* parent) : QChartView(parent) {
   auto* chart = new QChart;
   chart->setTitle(tr("Fitness per generation"));
   chart->setMargins(QMargins(4, 4, 4, 4));
   chart->legend()->setAlignment(Qt::AlignBottom);
-  best_ = new QLineSeries(chart);
-  best_->setName(tr("best [m]"));
-  best_->setPen(QPen(QColor(178, 24, 43), 2));
-  mean_ = new QLineSeries(chart);
-  mean_->setName(tr("mean [m]"));
-  mean_->setPen(QPen(QColor(33, 102, 172), 2));
-  chart->addSeries(best_);
-  chart->addSeries(mean_);
+  // A little smaller than the labels, so that two phases' four names fit under a narrow plot.
+  QFont legend_font = chart->legend()->font();
+  legend_font.setPointSizeF(legend_font.pointSizeF() * 0.85);
+  chart->legend()->setFont(legend_font);
   x_ = new QValueAxis(chart);
   x_->setTitleText(tr("generation"));
   x_->setLabelFormat(QStringLiteral("%d"));
@@ -28,42 +30,116 @@ FitnessChart::FitnessChart(QWidget* parent) : QChartView(parent) {
   y_->setTitleText(tr("distance [m]"));
   chart->addAxis(x_, Qt::AlignBottom);
   chart->addAxis(y_, Qt::AlignLeft);
-  for (QLineSeries* s : {best_, mean_}) {
-    s->attachAxis(x_);
-    s->attachAxis(y_);
-  }
   setChart(chart);
   setRenderHint(QPainter::Antialiasing);
   setMinimumSize(280, 180);
   clear();
 }
 
+FitnessChart::Phase FitnessChart::add_phase(const QString& best_name, const QString& mean_name,
+                                            QColor best_colour, QColor mean_colour) {
+  Phase p{new QLineSeries(chart()), new QLineSeries(chart()), 0};
+  p.best->setName(best_name);
+  p.best->setPen(QPen(best_colour, 2));
+  p.mean->setName(mean_name);
+  p.mean->setPen(QPen(mean_colour, 2));
+  for (QLineSeries* s : {p.best, p.mean}) {
+    chart()->addSeries(s);
+    s->attachAxis(x_);
+    s->attachAxis(y_);
+  }
+  return p;
+}
+
 void FitnessChart::clear() {
-  best_->clear();
-  mean_->clear();
+  for (const Phase& p : phases_)
+    for (QLineSeries* s : {p.best, p.mean}) {
+      chart()->removeSeries(s);
+      delete s;
+    }
+  for (const Marker& m : markers_) {
+    chart()->removeSeries(m.line);
+    delete m.line;
+  }
+  phases_.clear();
+  markers_.clear();
+  phases_.push_back(
+      add_phase(tr("best [m]"), tr("mean [m]"), QColor(178, 24, 43), QColor(33, 102, 172)));
   y_min_ = 0.0;
   y_max_ = 1.0;
-  x_->setRange(0, 10);
-  y_->setRange(y_min_, y_max_);
+  x_max_ = 10;
+  rescale();
 }
 
 void FitnessChart::add_generation(int generation, double best, double mean) {
-  best_->append(generation, best);
-  mean_->append(generation, mean);
+  phases_.back().best->append(generation, best);
+  phases_.back().mean->append(generation, mean);
   y_max_ = std::max({y_max_, best, mean});
   y_min_ = std::min({y_min_, best, mean});
-  x_->setRange(0, std::max(10, generation + 1));
+  x_max_ = std::max(x_max_, generation + 1);
+  rescale();
+}
+
+void FitnessChart::begin_phase(const QString& name, int first_generation) {
+  const Phase& last = phases_.back();
+  Phase p = add_phase(tr("best, %1").arg(name), tr("mean, %1").arg(name), kPhaseBest, kPhaseMean);
+  // Draw on from the previous phase's last point, so the curves join.
+  if (last.best->count() > 0) {
+    p.best->append(last.best->at(last.best->count() - 1));
+    p.mean->append(last.mean->at(last.mean->count() - 1));
+    p.joined = 1;
+  }
+  phases_.push_back(p);
+  add_marker(first_generation, name);
+}
+
+void FitnessChart::add_marker(double generation, const QString& label) {
+  auto* line = new QLineSeries(chart());
+  line->setPen(QPen(QColor(90, 90, 90), 1, Qt::DashLine));
+  line->append(generation, 0.0);
+  line->append(generation, 1.0);
+  // The label sits at the top end only.
+  line->setPointLabelsFormat(label);
+  line->setPointLabelsVisible(true);
+  line->setPointLabelsColor(QColor(70, 70, 70));
+  line->setPointConfiguration(0, QXYSeries::PointConfiguration::LabelVisibility, false);
+  chart()->addSeries(line);
+  line->attachAxis(x_);
+  line->attachAxis(y_);
+  for (QLegendMarker* m : chart()->legend()->markers(line)) m->setVisible(false);
+  markers_.push_back({line, generation});
+  x_max_ = std::max(x_max_, static_cast<int>(std::ceil(generation)) + 1);
+  rescale();
+}
+
+void FitnessChart::rescale() {
+  x_->setRange(0, x_max_);
   y_->setRange(y_min_, y_max_ * 1.05);
   x_->applyNiceNumbers();  // round ticks: 0, 2, 4, ... rather than 0, 2.5, 5
   y_->applyNiceNumbers();
+  // Markers span the plot, their labels under its top, each lower than the one before so that
+  // close markers' labels do not overlap.
+  for (std::size_t i = 0; i < markers_.size(); ++i) {
+    const double top =
+        y_->min() + (0.92 - 0.09 * static_cast<double>(i % 3)) * (y_->max() - y_->min());
+    markers_[i].line->replace(0, QPointF(markers_[i].x, y_->min()));
+    markers_[i].line->replace(1, QPointF(markers_[i].x, top));
+  }
 }
 
 int FitnessChart::point_count() const {
-  return static_cast<int>(best_->count());
+  int n = 0;
+  for (const Phase& p : phases_) n += static_cast<int>(p.best->count()) - p.joined;
+  return n;
 }
 
 QPointF FitnessChart::best_point(int index) const {
-  return best_->at(index);
+  for (const Phase& p : phases_) {
+    const int n = static_cast<int>(p.best->count()) - p.joined;
+    if (index < n) return p.best->at(index + p.joined);
+    index -= n;
+  }
+  return {};
 }
 
 }  // namespace walklab::widgets

@@ -1,6 +1,11 @@
 #pragma once
-// Best and mean fitness per generation of an evolution run (Qt Charts). GUI thread only.
+// Best and mean fitness per generation of an evolution run (Qt Charts). A run can go on in a
+// new phase (pruning, §2.7.5): its curves continue in their own colours and names, and dashed
+// vertical lines mark where a phase began or something happened (e.g. pruning stopped).
+// GUI thread only.
+#include <QColor>
 #include <QtCharts/QChartView>
+#include <vector>
 
 class QLineSeries;
 class QValueAxis;
@@ -13,19 +18,42 @@ class FitnessChart : public QChartView {
  public:
   explicit FitnessChart(QWidget* parent = nullptr);
 
+  /// Back to an empty chart with one phase.
   void clear();
-  /// Appends generation `generation`'s statistics [m].
+  /// Appends generation `generation`'s statistics [m] to the current phase.
   void add_generation(int generation, double best, double mean);
+  /// Later generations form a new phase called `name` (legend: "best, <name>"), drawn on from
+  /// the last point in other colours, with a marker line at `first_generation`.
+  void begin_phase(const QString& name, int first_generation);
+  /// A labelled dashed vertical line at `generation`.
+  void add_marker(double generation, const QString& label);
+  /// Generations shown, over every phase.
   int point_count() const;
-  /// The best and mean of point `index` (tests).
+  int phase_count() const { return static_cast<int>(phases_.size()); }
+  int marker_count() const { return static_cast<int>(markers_.size()); }
+  /// The (generation, best) of point `index`, counted over every phase (tests).
   QPointF best_point(int index) const;
 
  private:
-  QLineSeries* best_;
-  QLineSeries* mean_;
+  struct Phase {
+    QLineSeries* best;
+    QLineSeries* mean;
+    int joined;  // leading points copied from the previous phase (not generations of this one)
+  };
+  struct Marker {
+    QLineSeries* line;
+    double x;
+  };
+  Phase add_phase(const QString& best_name, const QString& mean_name, QColor best_colour,
+                  QColor mean_colour);
+  void rescale();
+
+  std::vector<Phase> phases_;
+  std::vector<Marker> markers_;
   QValueAxis* x_;
   QValueAxis* y_;
   double y_max_ = 1.0, y_min_ = 0.0;
+  int x_max_ = 10;
 };
 
 }  // namespace walklab::widgets

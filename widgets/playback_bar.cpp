@@ -82,7 +82,7 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
       tr("0 = flat, 1 = the paper's terrain (slopes within ±10°), 2 = twice as rough"));
   row->addWidget(roughness_);
   roughness_label_ = new QLabel(this);
-  roughness_label_->setMinimumWidth(30);
+  roughness_label_->setMinimumWidth(64);
   row->addWidget(roughness_label_);
   new_terrain_ =
       make_button(this, QStyle::SP_FileDialogNewFolder, tr("New terrain"),
@@ -94,11 +94,8 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   row->addWidget(auto_restart_);
   row->addStretch(1);
 
-  const auto show_roughness = [this] {
-    roughness_label_->setText(QString::number(roughness(), 'f', 2));
-  };
   show_roughness();
-  connect(roughness_, &QSlider::valueChanged, this, show_roughness);
+  connect(roughness_, &QSlider::valueChanged, this, &PlaybackBar::show_roughness);
   connect(run_, &QToolButton::clicked, this, [this] { emit pause_requested(!paused_); });
   connect(step_, &QToolButton::clicked, this, &PlaybackBar::step_requested);
   connect(reset_, &QToolButton::clicked, this, &PlaybackBar::reset_requested);
@@ -144,6 +141,17 @@ double PlaybackBar::roughness() const {
 }
 double PlaybackBar::speed() const {
   return speed_->currentData().toDouble();
+}
+
+void PlaybackBar::set_roughness_label_factor(double factor) {
+  roughness_label_factor_ = factor;
+  show_roughness();
+}
+
+void PlaybackBar::show_roughness() {
+  const double value = roughness() * roughness_label_factor_;
+  roughness_label_->setText(roughness_label_factor_ == 1.0 ? QString::number(value, 'f', 2)
+                                                           : tr("r = %1").arg(value, 0, 'f', 3));
 }
 
 }  // namespace walklab::widgets

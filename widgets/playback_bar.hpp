@@ -24,6 +24,9 @@ class PlaybackBar : public QWidget {
   void show_state(bool paused, std::uint64_t seed, double roughness);
   std::uint64_t seed() const;
   double roughness() const;
+  /// The label beside the slider shows roughness() times `factor`, as "r = ..." when the factor
+  /// is not 1 (the 3D walker's terrain scale r is 0.01 times the slider).
+  void set_roughness_label_factor(double factor);
   /// The speed factor chosen; <= 0 = as fast as possible.
   double speed() const;
 
@@ -53,6 +56,8 @@ class PlaybackBar : public QWidget {
   QToolButton* dice_;
   QSlider* roughness_;
   QLabel* roughness_label_;
+  double roughness_label_factor_ = 1.0;
+  void show_roughness();
   QToolButton* new_terrain_;
   QCheckBox* auto_restart_;
   bool paused_ = false;

@@ -3,14 +3,18 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <thread>
 
 #include "app/commands/common.hpp"
 #include "app/commands/model3d.hpp"
+#include "app/gui/simulation_thread.hpp"
 #include "biped2d/joints.hpp"
 #include "biped2d/walker.hpp"
 #include "io/controller_json.hpp"
 #include "render/draw2d.hpp"
+#include "render/draw3d.hpp"
 #include "terrain/terrain2d.hpp"
+#include "trial/trial3d.hpp"
 
 namespace walklab::app {
 namespace {
@@ -80,6 +84,64 @@ double draw_ms_2d(const biped2d::Params& p, const terrain::Terrain2D& terrain,
   return 1000.0 * elapsed / frames;
 }
 
+// Milliseconds to draw one 1280x720 frame of the 3D scene (draw3d.hpp), as `record --model 3d`
+// draws it: the bundled 3D controller 0.5 s into a trial, terrain 4 m around the hip.
+double draw_ms_3d(double min_seconds) {
+  const biped3d::Params params = load_model3d_params("");
+  const control::Controller controller = io::load_controller(default_controller_3d());
+  const terrain::Terrain3D terrain = trial::make_trial_terrain_3d(1, kDefaultRoughness3d);
+  trial::Trial3D t(params, terrain, controller, trial::default_trial_config_3d());
+  for (int i = 0; i < 500 && !t.finished(); ++i) t.step();
+  const biped3d::Scene3D scene = trial::snapshot(t, 4.0);
+  cv::Mat image(720, 1280, CV_8UC3);
+  const render::OrbitCamera camera = render::follow_camera(scene, image.size());
+  const render::DrawOptions3D options;
+  long long frames = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  double elapsed = 0.0;
+  while ((elapsed = seconds_since(t0)) < min_seconds) {
+    render::draw(scene, camera, options, image);
+    ++frames;
+  }
+  return 1000.0 * elapsed / frames;
+}
+
+// The desktop application's loop without Qt (issue 6): the live simulation thread at 1x while
+// this thread, at 60 Hz, takes the newest snapshot and draws it at 1280x720, as the scene view's
+// timer does. Reports the simulated seconds per wall second and the redraw rate achieved.
+nlohmann::json live_realtime(const biped2d::Params& p, const control::Controller& controller, double seconds) {
+  gui::SimulationThread::Setup setup;
+  setup.params = p;
+  setup.controller = controller;
+  setup.terrain_seed = 2;
+  setup.speed = 1.0;
+  setup.auto_restart = true;  // a fall or a spent budget starts again: the clock keeps running
+  gui::SimulationThread sim(setup);
+  cv::Mat image(720, 1280, CV_8UC3);
+  const render::DrawOptions options;
+  using clock = std::chrono::steady_clock;
+  const auto frame = std::chrono::microseconds(16667);
+  const std::uint64_t steps0 = sim.snapshot()->total_steps;
+  const auto t0 = clock::now();
+  auto next = t0;
+  long long frames = 0;
+  double worst_frame_ms = 0.0;
+  while (seconds_since(t0) < seconds) {
+    next += frame;
+    std::this_thread::sleep_until(next);
+    const auto f0 = clock::now();
+    const std::shared_ptr<const gui::Snapshot> snap = sim.snapshot();
+    render::draw(snap->scene, render::follow_camera(snap->scene, image.size()), options, image);
+    worst_frame_ms = std::max(worst_frame_ms, 1000.0 * seconds_since(f0));
+    ++frames;
+  }
+  const double wall = seconds_since(t0);
+  const double simulated = static_cast<double>(sim.snapshot()->total_steps - steps0) * p.time_step;
+  return {{"live_realtime_factor_1x", simulated / wall},
+          {"live_redraw_hz", frames / wall},
+          {"live_worst_frame_ms", worst_frame_ms}};
+}
+
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
@@ -104,8 +166,10 @@ int run_bench(const BenchOptions& o) {
   const double trial_step_rate = trial_steps / elapsed;
   const double overhead = standing / trial_step_rate - 1.0;
   const double draw_ms = draw_ms_2d(p, terrain, controller, std::min(o.seconds, 1.0));
+  const double draw_ms_3d_frame = draw_ms_3d(std::min(o.seconds, 1.0));
   // The 3D walker (model3d.cpp): full trials of the bundled 3D controller, one core.
   const nlohmann::json bench3d = bench_3d(o.seconds);
+  const nlohmann::json live = live_realtime(p, controller, std::max(o.seconds, 3.0));
 
   if (o.json) {
     nlohmann::json j = {{"steps_per_second_2d", standing},
@@ -115,8 +179,10 @@ int run_bench(const BenchOptions& o) {
                 {"trials_per_second", trials / elapsed},
                 {"trial_controller", controller.name},
                 {"mean_trial_simulated_seconds", trial_steps * p.time_step / trials},
-                {"draw_ms_2d_1280x720", draw_ms}};
+                {"draw_ms_2d_1280x720", draw_ms},
+                {"draw_ms_3d_1280x720", draw_ms_3d_frame}};
     j.update(bench3d);
+    j.update(live);
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(0) << "2D walker, one core, h = " << p.time_step << " s:\n"
@@ -129,7 +195,12 @@ int run_bench(const BenchOptions& o) {
               << "3D walker, one core, h = 0.001 s:\n"
               << "  full trial (" << bench3d["trial_controller_3d"].get<std::string>() << ")  " << std::setprecision(0)
               << bench3d["steps_per_second_3d"].get<double>() << " steps/s, " << std::setprecision(1)
-              << bench3d["mean_contacts_3d"].get<double>() << " contacts a step\n";
+              << bench3d["mean_contacts_3d"].get<double>() << " contacts a step\n"
+              << "  draw a 1280x720 frame   " << std::setprecision(2) << draw_ms_3d_frame << " ms\n"
+              << "The desktop application's loop (simulation thread at 1x, redraws at 60 Hz):\n"
+              << "  simulated/wall time     " << std::setprecision(3) << live["live_realtime_factor_1x"].get<double>()
+              << "x, " << std::setprecision(1) << live["live_redraw_hz"].get<double>() << " redraws/s, worst frame "
+              << std::setprecision(2) << live["live_worst_frame_ms"].get<double>() << " ms\n";
   }
   return 0;
 }

@@ -4,12 +4,14 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "app/commands/common.hpp"
 #include "app/commands/model3d.hpp"
+#include "analysis/survival.hpp"
 #include "core/error.hpp"
-#include "core/random.hpp"
 #include "evolution/run_folder.hpp"
+#include "evolution/tournament.hpp"
 #include "io/controller_json.hpp"
 #include "trial/evaluate.hpp"
 
@@ -105,7 +107,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     config.roughness_end = *o.roughness_end;
     config.roughness_generations = o.roughness_generations;
   }
-  config.mutation.sigma = o.sigma.value_or(evolution::paper_sigma(config.topology));
+  config.mutation.sigma = o.sigma.value_or(evolution::default_sigma(config.topology, config.model));
   config.trial.torque_budget = o.budget.value_or(trial::paper_torque_budget(config.topology));
   config.command = command_line;
 
@@ -120,6 +122,15 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   }
   if (bootstrap && bootstrap->model != config.model)
     throw InputError(o.from + ": a " + bootstrap->model + " controller cannot start a " + config.model + " run");
+  if (!o.mask.empty()) {
+    // §2.7.5: RSIL evolves the links that survived most pruning runs, from the LPD winner. The
+    // seed gets the mask's links (new ones at weight 0) and the RSIL topology, which
+    // bootstrap_individual then keeps.
+    if (config.topology != control::Topology::kRSIL || config.model != "2d")
+      throw InputError("--mask: only for --topology RSIL runs of the 2D walker");
+    analysis::apply_mask(analysis::read_mask_json(o.mask), o.mask, *bootstrap);
+    bootstrap->topology = control::Topology::kRSIL;
+  }
   const auto folder = evolution::RunFolder::create(o.out);
   evolution::RunState state = evolution::start_run(config, bootstrap ? &*bootstrap : nullptr,
                                                    o.bootstrap_sigma.value_or(config.mutation.sigma));
@@ -130,25 +141,14 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
 int run_prune(const PruneOptions& o, const std::string& command_line) {
   const biped2d::Params params = load_model_params("");
   evolution::RunState state = evolution::RunFolder::open(o.from).load();
-  if (state.config.model == "3d")
-    throw InputError(o.from + ": pruning continues a 2D FIL run; the 3D walker's SIL mask is fixed (paper §2.7.3)");
-  if (state.elite_history.size() < 50)
-    throw InputError(o.from + ": pruning needs at least 50 generations of the run it continues");
-  if (state.config.topology != control::Topology::kFIL && state.config.topology != control::Topology::kSIL)
-    throw InputError(o.from + ": pruning continues a FIL run; this one is " + control::to_string(state.config.topology));
-  // The reference: median elite fitness over the run's last 50 generations (§2.7.5).
-  std::vector<double> last(state.elite_history.end() - 50, state.elite_history.end());
-  std::nth_element(last.begin(), last.begin() + 25, last.end());
-  const double upper = last[25];
-  const double lower = *std::max_element(last.begin(), last.begin() + 25);
-  state.config.pruning.enabled = true;
-  state.config.pruning.reference_median = 0.5 * (upper + lower);
-  state.config.pruning.after_generations = o.after_generations;
-  state.config.topology = control::Topology::kSIL;
-  state.config.generations = state.generation + o.max_generations;
-  state.config.command = command_line;
-  state.pruning_active = true;
-  state.pruning_stopped_at = -1;
+  // The reference median, SIL topology and the new target: evolution::begin_pruning (§2.7.5).
+  evolution::PruningStart start;
+  start.after_generations = o.after_generations;
+  start.max_generations = o.max_generations;
+  start.command = command_line;
+  if (const std::string why = evolution::pruning_refusal(state, start.reference_generations); !why.empty())
+    throw InputError(o.from + ": " + why);
+  evolution::begin_pruning(state, start);
   const auto folder = evolution::RunFolder::create(o.out);
   folder.checkpoint(state);
   if (!o.quiet)
@@ -167,44 +167,31 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
   const auto runner3d = state.config.model == "3d" ? make_batch_runner_3d("", o.threads) : nullptr;
   trial::BatchRunner* const runner = runner3d ? runner3d.get() : cluster_runner();
 
-  // Each elite of the last 50 generations walks `candidate_trials` new terrains (§2.7.3).
-  const std::uint64_t tournament_seed = derive_seed(state.config.seed, 0x70757274ULL);
-  trial::EvaluationSpec spec;
-  spec.trials = o.candidate_trials;
-  spec.roughness = o.roughness.value_or(evolution::roughness_at(state.config, std::max(0, state.generation - 1)));
+  // Each elite of the last 50 generations walks `candidate_trials` new terrains, the winner
+  // `trials` more (§2.7.3): evolution::run_tournament.
+  evolution::TournamentSpec spec;
+  spec.candidate_trials = o.candidate_trials;
+  spec.final_trials = o.trials;
+  spec.roughness = o.roughness;
   spec.threads = o.threads;
-  spec.config = state.config.trial;
-  int winner = 0;
-  double winner_mean = -1e300;
-  std::vector<double> means;
-  ProgressBar bar("tournament", static_cast<int>(state.elites.size()), !o.quiet);
-  for (std::size_t e = 0; e < state.elites.size(); ++e) {
-    spec.seed = derive_seed(tournament_seed, e + 1);
-    const auto results = trial::evaluate(params, state.elites[e].controller, spec, {}, nullptr, runner);
-    double mean = 0.0;
-    for (const auto& r : results) mean += r.fitness;
-    mean /= results.size();
-    means.push_back(mean);
-    if (mean > winner_mean) {
-      winner_mean = mean;
-      winner = static_cast<int>(e);
+  ProgressBar bar("tournament", static_cast<int>(state.elites.size()) * o.candidate_trials, !o.quiet);
+  std::optional<ProgressBar> final_bar;  // started with the winner's trials, for its ETA
+  const auto result = evolution::run_tournament(state, params, spec, runner,
+                                                [&](evolution::TournamentPhase phase, int done, int) {
+    if (phase == evolution::TournamentPhase::kCandidates) {
+      bar.update(done);
+      return;
     }
-    bar.update(static_cast<int>(e + 1));
-  }
-  bar.finish();
-
-  // The winner walks `trials` newly generated terrains for the reported figures.
-  control::Controller champion = state.elites[static_cast<std::size_t>(winner)].controller;
-  spec.trials = o.trials;
-  spec.seed = derive_seed(tournament_seed, 0);
-  ProgressBar final_bar("winner", o.trials, !o.quiet);
-  std::mutex bar_mutex;
-  const auto results = trial::evaluate(params, champion, spec, [&](int done, int) {
-    std::lock_guard lock(bar_mutex);
-    final_bar.update(done);
-  }, nullptr, runner);
-  final_bar.finish();
-  const trial::EvaluationSummary s = trial::summarise(results);
+    if (!final_bar) {
+      bar.finish();
+      final_bar.emplace("winner", o.trials, !o.quiet);
+    }
+    final_bar->update(done);
+  });
+  if (final_bar) final_bar->finish();
+  const trial::EvaluationSummary& s = result->summary;
+  const double winner_mean = result->winner_mean;
+  control::Controller champion = result->champion;
   champion.provenance.note = "tournament winner of " + o.run + " (" + command_line + "): elite of generation " +
                              std::to_string(champion.provenance.generation) + ", mean fitness " +
                              std::to_string(winner_mean) + " m over " + std::to_string(o.candidate_trials) + " terrains";

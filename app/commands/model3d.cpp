@@ -24,6 +24,10 @@ biped3d::Params load_model3d_params(const std::string& path) {
   return io::load_biped3d_params(path.empty() ? asset_path("models/biped3d.json") : path);
 }
 
+std::string default_controller_3d() {
+  return asset_path("controllers/3d-bootstrap.json");
+}
+
 namespace {
 
 // The runner and the model it runs, in one object the commands can hold.
@@ -78,7 +82,7 @@ trial::TrialConfig trial_config_3d(const CommonTrialOptions& o) {
 
 int run_simulate_3d(const SimulateOptions& o, const control::Controller& controller) {
   const biped3d::Params params = load_model3d_params(o.model_params);
-  const double roughness = o.roughness_given ? o.roughness : kDefaultRoughness3d;
+  const double roughness = roughness_3d(o);
   const terrain::Terrain3D terrain = trial::make_trial_terrain_3d(o.seed, roughness);
   const trial::TrialConfig config = trial_config_3d(o);
   std::optional<trial::Trial3D> trial;
@@ -173,7 +177,7 @@ int run_controller_from_pd_3d(const FromPdOptions& o, const std::string& command
 
 nlohmann::json bench_3d(double seconds) {
   const biped3d::Params params = load_model3d_params("");
-  const std::string path = asset_path("controllers/3d-bootstrap.json");
+  const std::string path = default_controller_3d();
   control::Controller controller = std::filesystem::exists(path)
                                        ? io::load_controller(path)
                                        : inputs::make_controller(control::Topology::kSIL);

@@ -21,6 +21,14 @@ inline constexpr double kDefaultRoughness3d = 0.002;
 /// The bundled assets/models/biped3d.json, or the given file (InputError naming it on problems).
 biped3d::Params load_model3d_params(const std::string& path_or_empty);
 
+/// The terrain scale r of a 3D command: --roughness when given, else kDefaultRoughness3d.
+inline double roughness_3d(const CommonTrialOptions& options) {
+  return options.roughness_given ? options.roughness : kDefaultRoughness3d;
+}
+
+/// The bundled 3D controller the commands fall back to: assets/controllers/3d-bootstrap.json.
+std::string default_controller_3d();
+
 /// Runs 3D trials on `threads` threads (0 = all cores), owning the model it loads. Throws
 /// InputError when walklab runs with --mpi, which only serves 2D trials so far.
 std::unique_ptr<trial::BatchRunner> make_batch_runner_3d(const std::string& model_params,

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -62,6 +63,52 @@ int plot_fitness(const PlotOptions& o) {
   } else {
     std::cout << "wrote " << o.out << ": " << curves.run_count << " run(s), generations "
               << curves.generation.front() << " to " << curves.generation.back() << "\n";
+  }
+  return 0;
+}
+
+// "LPD=runs/a,runs/b" → the phase's name and its run logs.
+analysis::Phase parse_phase(const std::string& text, double lpd_scale) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw InputError("--phase: " + text + ": expected NAME=DIR[,DIR...]");
+  analysis::Phase phase;
+  phase.name = text.substr(0, eq);
+  std::stringstream dirs(text.substr(eq + 1));
+  for (std::string dir; std::getline(dirs, dir, ',');)
+    if (!dir.empty()) phase.runs.push_back(analysis::read_run_log(dir));
+  if (phase.runs.empty()) throw InputError("--phase: " + text + ": no run folders");
+  if (phase.name == "LPD" || phase.name == "lpd") phase.scale = lpd_scale;
+  return phase;
+}
+
+int plot_phases(const PlotOptions& o) {
+  std::vector<analysis::Phase> phases;
+  for (const std::string& text : o.phases) {
+    analysis::Phase phase = parse_phase(text, o.lpd_scale);
+    if (phase.name == "pruning") {
+      auto [pruning, after] = analysis::split_pruning_runs(phase.runs);
+      phases.push_back({"pruning", std::move(pruning), 1.0});
+      if (!after.empty()) phases.push_back({"post-pruning", std::move(after), 1.0});
+    } else {
+      phases.push_back(std::move(phase));
+    }
+  }
+  const analysis::StitchedCurves stitched = analysis::stitch_phases(phases);
+  render::FitnessFigureOptions figure;
+  figure.size = parse_size(o.size, figure.size);
+  figure.title = o.title.empty() ? "Fitness through the phases of the method (Fig. 4a)" : o.title;
+  figure.phases = stitched.phases;
+  write_png(o.out, render::fitness_figure(stitched.curves, figure));
+  nlohmann::json spans = nlohmann::json::array();
+  for (const analysis::PhaseSpan& p : stitched.phases)
+    spans.push_back({{"name", p.name}, {"start", p.start}, {"end", p.end}, {"scale", p.scale}});
+  if (o.json) {
+    print_json({{"path", o.out}, {"kind", "phases"}, {"phases", spans}});
+  } else {
+    std::cout << "wrote " << o.out << ":";
+    for (const analysis::PhaseSpan& p : stitched.phases) std::cout << " " << p.name << " " << p.end - p.start;
+    std::cout << " generations\n";
   }
   return 0;
 }
@@ -136,7 +183,12 @@ int plot_survival(const PlotOptions& o) {
     table = analysis::survival_from_controllers(controllers);
   }
   if (!o.csv.empty()) analysis::write_survival_csv(o.csv, table);
-  cv::Mat image = render::survival_figure(table, o.title);
+  const analysis::ConnectionMask mask = analysis::rsil_mask(table, o.threshold);
+  if (!o.rsil_mask.empty()) analysis::write_mask_json(o.rsil_mask, mask);
+  int rsil_links = 0;  // non-fixed links the mask keeps
+  for (int n = 0; n < table.columns(); ++n)
+    for (int i = 0; i < table.rows(); ++i) rsil_links += !table.is_fixed(i, n) && table.at(i, n) >= o.threshold;
+  cv::Mat image = render::survival_figure(table, o.title, o.threshold);
   if (!o.size.empty()) {
     const cv::Size size = parse_size(o.size, image.size());
     cv::Mat resized;
@@ -148,6 +200,8 @@ int plot_survival(const PlotOptions& o) {
     print_json({{"path", o.out},
                 {"kind", "survival"},
                 {"controllers", table.controllers},
+                {"rsil_links", rsil_links},
+                {"threshold", o.threshold},
                 {"rows", table.rows()},
                 {"columns", table.columns()}});
   } else {
@@ -166,6 +220,7 @@ int run_plot(const PlotOptions& o) {
       !folder.empty() && !std::filesystem::is_directory(folder))
     throw InputError(o.out + ": no such folder");
   if (o.kind == "fitness") return plot_fitness(o);
+  if (o.kind == "phases") return plot_phases(o);
   if (o.kind == "density") return plot_density(o);
   if (o.kind == "survival") return plot_survival(o);
   throw InputError("plot: " + o.kind + ": expected fitness, density or survival");

@@ -1,5 +1,6 @@
 // `walklab record`: steps a trial and renders it to a video (issue 7), with the same renderer as
-// the GUI's scene view, and optionally a stick-figure strip like the paper's Figure 5.
+// the GUI's scene view, and optionally a stick-figure strip like the paper's Figure 5 (2D only).
+// The 3D walker is drawn by render/draw3d through an orbit camera following its hip.
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -9,11 +10,14 @@
 #include <optional>
 
 #include "app/commands/common.hpp"
+#include "app/commands/model3d.hpp"
 #include "core/error.hpp"
 #include "io/controller_json.hpp"
 #include "render/draw2d.hpp"
+#include "render/draw3d.hpp"
 #include "render/strip2d.hpp"
 #include "render/video_writer.hpp"
+#include "trial/trial3d.hpp"
 
 namespace walklab::app {
 namespace {
@@ -34,44 +38,53 @@ cv::Size parse_size(const std::string& text) {
 // Seconds of video that show the last frame after a trial ends before the duration (a fall).
 constexpr double kHoldSeconds = 1.0;
 
-}  // namespace
+double simulated_time(const trial::Trial2D& t) { return t.state().time; }
+double simulated_time(const trial::Trial3D& t) { return t.sensors().time; }
 
-int run_record(const RecordOptions& o) {
-  if (o.model != "2d") {
-    if (o.model == "3d")
-      throw InputError("--model 3d: the 3D walker cannot be recorded yet (2D only)");
-    throw InputError("--model: " + o.model + ": expected 2d or 3d");
+// The frame loop of both models. Frame k shows simulated time k / (fps · K): the video plays K
+// (--slowmo) times slower than the walker. `advance_to(t)` steps the trial up to simulated time
+// t, `draw_frame(frame)` renders its present state. A trial that ends before the duration (a
+// fall, a spent budget) is held for kHoldSeconds, then the video stops.
+template <class Trial, class AdvanceTo, class DrawFrame>
+void write_frames(const Trial& trial, const RecordOptions& o, double duration, cv::Size size,
+                  render::VideoWriter& video, AdvanceTo advance_to, DrawFrame draw_frame) {
+  const double frame_dt = 1.0 / (o.fps * o.slowmo);
+  const long long planned = std::max(1LL, std::llround(duration / frame_dt));
+  ProgressBar progress("recording", static_cast<int>(planned), o.progress);
+  cv::Mat frame(size, CV_8UC3);
+  long long hold = -1;  // frames of the final picture still to write once the trial has ended
+  for (long long k = 0; k < planned; ++k) {
+    const double t = static_cast<double>(k) * frame_dt;
+    advance_to(t);
+    if (trial.finished() && hold < 0 && t > simulated_time(trial) + 0.5 * frame_dt)
+      hold = std::llround(kHoldSeconds * o.fps);  // the trial ended early: hold, then stop
+    if (hold == 0) break;
+    if (hold > 0) --hold;
+    draw_frame(frame);
+    video.write(frame);
+    progress.update(static_cast<int>(k + 1));
   }
-  if (o.out.empty() && o.strip.empty())
-    throw InputError("nothing to write: give --out FILE.mp4, --strip FILE.png or both");
-  if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw InputError("--fps: must be within (0, 1000]");
-  if (!(o.slowmo >= 0.01 && o.slowmo <= 1000.0))
-    throw InputError("--slowmo: must be within 0.01 to 1000");
-  if (!(o.strip_interval > 0.0)) throw InputError("--strip-interval: must be positive");
-  const cv::Size size = parse_size(o.size);
-  for (const std::string& file : {o.out, o.strip})
-    if (const auto folder = std::filesystem::path(file).parent_path();
-        !folder.empty() && !std::filesystem::is_directory(folder))
-      throw InputError(file + ": no such folder");
+  progress.finish();
+}
 
+// What a recording did, for the report.
+struct Recording {
+  trial::TrialResult result;
+  double simulated = 0.0;          // [s]
+  std::size_t strip_figures = 0;
+};
+
+// The 2D walker: video and/or the stick-figure strip.
+Recording record_2d(const RecordOptions& o, const control::Controller& controller, cv::Size size,
+                    double duration, render::VideoWriter* video) {
   const biped2d::Params params = load_model_params(o.model_params);
-  const control::Controller controller = io::load_controller(o.controller);
   terrain::RoughTerrainSpec spec;
   spec.roughness = o.roughness;
   const terrain::Terrain2D terrain = terrain::make_rough_terrain(o.seed, spec);
   CommonTrialOptions trial_options = o;
-  const double duration = o.duration.value_or(kDefaultRecordSeconds);
   trial_options.duration = duration;
   trial::Trial2D trial(params, terrain, controller, trial_config(trial_options, controller));
 
-  // Frame k shows simulated time k / (fps · K): the video plays K times slower than the walker.
-  const double frame_dt = 1.0 / (o.fps * o.slowmo);
-  const long long planned = o.out.empty() ? 0 : std::max(1LL, std::llround(duration / frame_dt));
-  std::optional<render::VideoWriter> video;
-  if (!o.out.empty()) video.emplace(o.out, o.fps, size);
-
-  const auto start = std::chrono::steady_clock::now();
-  cv::Mat frame(size, CV_8UC3);
   const render::DrawOptions draw_options;
   std::vector<render::Scene2D> strip_frames;
   double next_strip = 0.0;
@@ -87,27 +100,15 @@ int run_record(const RecordOptions& o) {
       trial.step();
     }
   };
-
-  ProgressBar progress("recording", static_cast<int>(planned), o.progress && video.has_value());
-  long long hold = -1;  // frames of the final picture still to write once the trial has ended
-  for (long long k = 0; k < planned; ++k) {
-    const double t = static_cast<double>(k) * frame_dt;
-    advance_to(t);
-    if (trial.finished() && hold < 0 && t > trial.state().time + 0.5 * frame_dt)
-      hold = std::llround(kHoldSeconds * o.fps);  // the trial ended early: hold, then stop
-    if (hold == 0) break;
-    if (hold > 0) --hold;
-    const render::Scene2D scene = render::snapshot(trial);
-    render::draw(scene, render::follow_camera(scene, size, o.metres_across), draw_options, frame);
-    video->write(frame);
-    progress.update(static_cast<int>(k + 1));
-  }
-  progress.finish();
+  if (video)
+    write_frames(trial, o, duration, size, *video, advance_to, [&](cv::Mat& frame) {
+      const render::Scene2D scene = render::snapshot(trial);
+      render::draw(scene, render::follow_camera(scene, size, o.metres_across), draw_options,
+                   frame);
+    });
   // A strip alone (or a video cut short by a fall) still covers the whole duration.
-  if (!o.strip.empty()) advance_to(duration);
-  if (video) video->close();
-
   if (!o.strip.empty()) {
+    advance_to(duration);
     const cv::Mat strip = render::draw_strip(strip_frames);
     bool written = false;
     try {
@@ -118,22 +119,88 @@ int run_record(const RecordOptions& o) {
     if (!written)
       throw InputError(o.strip + ": cannot write the strip image (a .png in a writable folder?)");
   }
+  return {trial.result(), trial.state().time, strip_frames.size()};
+}
+
+// The 3D walker (model3d.hpp's model, terrain and trial configuration): a video through the
+// orbit camera, following the hip from the front-left.
+Recording record_3d(const RecordOptions& o, const control::Controller& controller, cv::Size size,
+                    double duration, render::VideoWriter& video) {
+  const biped3d::Params params = load_model3d_params(o.model_params);
+  const terrain::Terrain3D terrain = trial::make_trial_terrain_3d(o.seed, roughness_3d(o));
+  CommonTrialOptions trial_options = o;
+  trial_options.duration = duration;
+  trial::Trial3D trial(params, terrain, controller, trial_config_3d(trial_options));
+
+  const render::DrawOptions3D draw_options;
+  // Terrain drawn around the hip [m]: enough to reach the frame's edges at the walker.
+  const double terrain_half_width = std::max(3.0, o.metres_across);
+  const double h = params.time_step;
+  auto advance_to = [&](double t) {
+    while (!trial.finished() && trial.sensors().time < t - 0.5 * h) trial.step();
+  };
+  write_frames(trial, o, duration, size, video, advance_to, [&](cv::Mat& frame) {
+    const biped3d::Scene3D scene = trial::snapshot(trial, terrain_half_width);
+    render::draw(scene, render::follow_camera(scene, size, o.metres_across), draw_options, frame);
+  });
+  return {trial.result(), trial.sensors().time, 0};
+}
+
+}  // namespace
+
+int run_record(const RecordOptions& o) {
+  if (o.model != "2d" && o.model != "3d")
+    throw InputError("--model: " + o.model + ": expected 2d or 3d");
+  if (o.out.empty() && o.strip.empty())
+    throw InputError("nothing to write: give --out FILE.mp4, --strip FILE.png or both");
+  if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw InputError("--fps: must be within (0, 1000]");
+  if (!(o.slowmo >= 0.01 && o.slowmo <= 1000.0))
+    throw InputError("--slowmo: must be within 0.01 to 1000");
+  if (!(o.strip_interval > 0.0)) throw InputError("--strip-interval: must be positive");
+  const cv::Size size = parse_size(o.size);
+  for (const std::string& file : {o.out, o.strip})
+    if (const auto folder = std::filesystem::path(file).parent_path();
+        !folder.empty() && !std::filesystem::is_directory(folder))
+      throw InputError(file + ": no such folder");
+
+  // The model follows the controller (as simulate and evaluate do); --model 3d asks for a 3D one
+  // and, without --controller, takes the bundled 3D controller.
+  if (o.controller.empty() && o.model != "3d")
+    throw InputError("--controller: required for the 2D walker");
+  const std::string controller_path = o.controller.empty() ? default_controller_3d() : o.controller;
+  const control::Controller controller = io::load_controller(controller_path);
+  const bool model3d = controller.model == "3d";
+  if (o.model == "3d" && !model3d)
+    throw InputError("--model 3d: " + controller_path +
+                     " is a 2D controller (a 3D one: assets/controllers/3d-bootstrap.json)");
+  if (model3d && !o.strip.empty())
+    throw InputError("--strip: the stick-figure strip is 2D only; record the 3D walker with --out");
+
+  const double duration = o.duration.value_or(kDefaultRecordSeconds);
+  std::optional<render::VideoWriter> video;
+  if (!o.out.empty()) video.emplace(o.out, o.fps, size);
+  const auto start = std::chrono::steady_clock::now();
+  const Recording rec = model3d ? record_3d(o, controller, size, duration, *video)
+                                : record_2d(o, controller, size, duration,
+                                            video ? &*video : nullptr);
+  if (video) video->close();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const trial::TrialResult r = trial.result();
+  const trial::TrialResult& r = rec.result;
   if (o.json) {
     nlohmann::json j = {{"frames", video ? video->frames() : 0},
                         {"path", video ? video->path().string() : ""},
                         {"codec", video ? video->codec() : ""},
-                        {"seconds_simulated", trial.state().time},
+                        {"model", model3d ? "3d" : "2d"},
+                        {"seconds_simulated", rec.simulated},
                         {"fps", o.fps},
                         {"slowmo", o.slowmo},
                         {"width", size.width},
                         {"height", size.height},
                         {"wall_seconds", wall},
                         {"strip", o.strip},
-                        {"strip_figures", strip_frames.size()},
+                        {"strip_figures", rec.strip_figures},
                         {"distance_m", r.distance},
                         {"end", trial::to_string(r.end)},
                         {"fall_reason", trial::to_string(r.fall_reason)}};
@@ -144,9 +211,10 @@ int run_record(const RecordOptions& o) {
                 << size.width << "x" << size.height << " at " << o.fps << " fps) to "
                 << video->path().string() << "\n";
     if (!o.strip.empty())
-      std::cout << "wrote a strip of " << strip_frames.size() << " figures to " << o.strip << "\n";
-    std::cout << std::fixed << std::setprecision(2) << trial.state().time << " s simulated in "
-              << wall << " s; walked " << r.distance << " m, " << trial::to_string(r.end)
+      std::cout << "wrote a strip of " << rec.strip_figures << " figures to " << o.strip << "\n";
+    std::cout << std::fixed << std::setprecision(2) << (model3d ? "3D walker: " : "")
+              << rec.simulated << " s simulated in " << wall << " s; walked " << r.distance
+              << " m, " << trial::to_string(r.end)
               << (r.fell() ? " (" + trial::to_string(r.fall_reason) + ")" : "") << "\n";
   }
   return 0;

@@ -34,6 +34,12 @@ EvolutionRunner::~EvolutionRunner() {
   if (worker_.joinable()) worker_.join();
 }
 
+void EvolutionRunner::begin_job() {
+  if (worker_.joinable()) worker_.join();  // the previous job has finished
+  cancel_.store(false);
+  running_.store(true);
+}
+
 bool EvolutionRunner::start(const evolution::RunConfig& config,
                             std::optional<control::Controller> bootstrap, int threads,
                             const QString& out_dir, QString* error) {
@@ -51,15 +57,76 @@ bool EvolutionRunner::start(const evolution::RunConfig& config,
   if (!out_dir.isEmpty() && std::filesystem::exists(out_dir.toStdString()) &&
       !std::filesystem::is_empty(out_dir.toStdString()))
     return fail(tr("%1: the folder exists and is not empty; choose a new one").arg(out_dir));
-  if (worker_.joinable()) worker_.join();  // the previous run has finished
-  cancel_.store(false);
-  running_.store(true);
-  {
-    std::lock_guard lock(best_mutex_);
-    best_.reset();
+  evolution::RunState state;
+  try {
+    state = evolution::start_run(config, bootstrap ? &*bootstrap : nullptr, config.mutation.sigma);
+  } catch (const std::exception& e) {
+    return fail(QString::fromUtf8(e.what()));
   }
-  worker_ = std::thread(&EvolutionRunner::work, this, config, std::move(bootstrap), threads,
-                        out_dir.toStdString());
+  begin_job();
+  {
+    std::lock_guard lock(mutex_);
+    best_.reset();
+    tournament_.reset();
+  }
+  worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), threads,
+                        out_dir.toStdString(), tr("finished %1 generations"));
+  return true;
+}
+
+bool EvolutionRunner::start_pruning(int after_generations, int max_generations, int threads,
+                                    QString* error) {
+  const auto fail = [&](const QString& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (const QString why = pruning_refusal(); !why.isEmpty()) return fail(why);
+  if (after_generations < 0) return fail(tr("generations after pruning: 0 or more"));
+  if (max_generations < 1) return fail(tr("pruning cap: at least 1 generation"));
+  evolution::RunState state = *this->state();
+  evolution::PruningStart start;
+  start.after_generations = after_generations;
+  start.max_generations = max_generations;
+  start.reference_generations = kPruningReference;
+  start.command = QStringLiteral("walklab (desktop) prune --after %1 --max-generations %2")
+                      .arg(after_generations)
+                      .arg(max_generations)
+                      .toStdString();
+  try {
+    evolution::begin_pruning(state, start);
+  } catch (const std::exception& e) {
+    return fail(QString::fromUtf8(e.what()));
+  }
+  begin_job();
+  {
+    std::lock_guard lock(mutex_);
+    tournament_.reset();
+  }
+  worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), threads, std::string(),
+                        tr("pruning finished at generation %1"));
+  return true;
+}
+
+bool EvolutionRunner::start_tournament(int candidate_trials, int final_trials, int threads,
+                                       QString* error) {
+  const auto fail = [&](const QString& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (const QString why = tournament_refusal(); !why.isEmpty()) return fail(why);
+  if (candidate_trials < 1 || final_trials < 1)
+    return fail(tr("tournament: at least 1 terrain per elite and 1 for the winner"));
+  evolution::TournamentSpec spec;
+  spec.candidate_trials = candidate_trials;
+  spec.final_trials = final_trials;
+  spec.threads = threads;
+  evolution::RunState state = *this->state();
+  begin_job();
+  {
+    std::lock_guard lock(mutex_);
+    tournament_.reset();
+  }
+  worker_ = std::thread(&EvolutionRunner::work_tournament, this, std::move(state), spec);
   return true;
 }
 
@@ -68,25 +135,48 @@ void EvolutionRunner::cancel() {
 }
 
 std::optional<evolution::Elite> EvolutionRunner::best() const {
-  std::lock_guard lock(best_mutex_);
+  std::lock_guard lock(mutex_);
   return best_;
 }
 
-void EvolutionRunner::work(evolution::RunConfig config,
-                           std::optional<control::Controller> bootstrap, int threads,
-                           std::string out_dir) {
+std::optional<evolution::RunState> EvolutionRunner::state() const {
+  std::lock_guard lock(mutex_);
+  return state_;
+}
+
+std::optional<evolution::TournamentResult> EvolutionRunner::tournament() const {
+  std::lock_guard lock(mutex_);
+  return tournament_;
+}
+
+QString EvolutionRunner::pruning_refusal() const {
+  if (running_.load()) return tr("a run is going: wait for it or cancel it");
+  std::lock_guard lock(mutex_);
+  if (!state_) return tr("pruning continues a FIL run: run one first");
+  const std::string why = evolution::pruning_refusal(*state_, kPruningReference);
+  return QString::fromStdString(why);
+}
+
+QString EvolutionRunner::tournament_refusal() const {
+  if (running_.load()) return tr("a run is going: wait for it or cancel it");
+  std::lock_guard lock(mutex_);
+  if (!state_ || state_->elites.empty())
+    return tr("the tournament needs a run with elites: run one first");
+  return {};
+}
+
+void EvolutionRunner::work(evolution::RunState state, int threads, std::string out_dir,
+                           QString what) {
   bool completed = true;
   QString message;
   try {
-    evolution::RunState state =
-        evolution::start_run(config, bootstrap ? &*bootstrap : nullptr, config.mutation.sigma);
     std::optional<evolution::RunFolder> folder;
     if (!out_dir.empty()) {
       folder = evolution::RunFolder::create(out_dir);
       folder->checkpoint(state);
     }
     SignalObserver observer(this);
-    while (state.generation < config.generations) {
+    while (state.generation < state.config.generations) {
       bool done = false;
       const evolution::GenerationStats stats =
           evolution::run_generation(state, params_, threads, &observer, &cancel_, &done);
@@ -97,21 +187,72 @@ void EvolutionRunner::work(evolution::RunConfig config,
       }
       if (folder) folder->record(stats, state);
       if (!state.elites.empty()) {
-        std::lock_guard lock(best_mutex_);
+        std::lock_guard lock(mutex_);
         best_ = state.elites.back();
       }
-      emit generation_finished(stats, config.generations);
+      emit generation_finished(stats, state.config.generations);
     }
     if (completed)
-      message =
-          tr("finished %1 generations%2")
-              .arg(state.generation)
-              .arg(out_dir.empty() ? QString() : tr(" in %1").arg(QString::fromStdString(out_dir)));
+      message = what.arg(state.generation) +
+                (out_dir.empty() ? QString() : tr(" in %1").arg(QString::fromStdString(out_dir)));
+    if (completed && state.config.pruning.enabled && !state.elites.empty())
+      message +=
+          tr(": the best has %1 links").arg(state.elites.back().controller.connection_count()) +
+          (state.pruning_stopped_at >= 0
+               ? tr(", pruning stopped at generation %1").arg(state.pruning_stopped_at)
+               : tr(", the stop rule did not fire"));
+    // Keep the run (between generations, so also when cancelled) for pruning and the tournament.
+    std::lock_guard lock(mutex_);
+    state_ = std::move(state);
   } catch (const std::exception& e) {
     completed = false;
     message = tr("the run stopped: %1").arg(QString::fromUtf8(e.what()));
   }
   running_.store(false);
+  emit run_finished(completed, message);
+}
+
+void EvolutionRunner::work_tournament(evolution::RunState state, evolution::TournamentSpec spec) {
+  bool completed = false;
+  QString message;
+  int generation = 0, connections = 0;
+  double mean = 0.0;
+  trial::EvaluationSummary summary;
+  try {
+    const int candidate_total = static_cast<int>(state.elites.size()) * spec.candidate_trials;
+    const int total = candidate_total + spec.final_trials;
+    std::optional<evolution::TournamentResult> result = evolution::run_tournament(
+        state, params_, spec, nullptr,
+        [&](evolution::TournamentPhase phase, int done, int) {
+          const bool candidates = phase == evolution::TournamentPhase::kCandidates;
+          emit tournament_progress(candidates ? done : candidate_total + done, total);
+        },
+        &cancel_);
+    if (result) {
+      completed = true;
+      generation = state.elites[static_cast<std::size_t>(result->winner)].generation;
+      mean = result->winner_mean;
+      summary = result->summary;
+      connections = result->champion.connection_count();
+      result->champion.provenance.note = "tournament winner (desktop): elite of generation " +
+                                         std::to_string(generation) + ", mean fitness " +
+                                         std::to_string(mean) + " m over " +
+                                         std::to_string(spec.candidate_trials) + " terrains";
+      message = tr("the elite of generation %1 won the tournament of %2 elites")
+                    .arg(generation)
+                    .arg(state.elites.size());
+      std::lock_guard lock(mutex_);
+      tournament_ = std::move(result);
+    } else {
+      message = tr("tournament cancelled");
+    }
+  } catch (const std::exception& e) {
+    message = tr("the tournament stopped: %1").arg(QString::fromUtf8(e.what()));
+  }
+  running_.store(false);
+  if (completed)
+    emit tournament_won(generation, mean, summary.fall_percent, summary.cmt_mean,
+                        summary.speed_mean, connections);
   emit run_finished(completed, message);
 }
 

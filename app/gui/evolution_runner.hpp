@@ -3,6 +3,9 @@
 // worker thread (run_generation's own pool below it), per-generation statistics reach the GUI as
 // queued signals, a cancel flag stops the run between evaluations, and the newest elite is kept
 // for "adopt best". Optionally the run is written to a run folder like `walklab evolve --out`.
+// The finished (or cancelled) run's state stays in memory, so that it can go on as a pruning run
+// (`walklab prune`, §2.7.5) or hold its tournament (`walklab tournament`, §2.7.3) on the same
+// worker; the tournament's champion is kept for "adopt winner".
 // Construct, start, cancel and read best() on the GUI thread; the signals arrive there.
 #include <QObject>
 #include <QString>
@@ -13,6 +16,7 @@
 
 #include "biped2d/params.hpp"
 #include "evolution/strategy.hpp"
+#include "evolution/tournament.hpp"
 
 namespace walklab::gui {
 
@@ -29,27 +33,60 @@ class EvolutionRunner : public QObject {
   /// a one-line `error` (and starts nothing) if a run is going or the settings cannot work.
   bool start(const evolution::RunConfig& config, std::optional<control::Controller> bootstrap,
              int threads, const QString& out_dir, QString* error);
-  /// Asks the run to stop between evaluations; run_finished(false, ...) follows.
+  /// Continues the run in memory as a pruning run (evolution::begin_pruning, §2.7.5):
+  /// `after_generations` without pruning once the stop rule fires, at most `max_generations`
+  /// of pruning. In memory only (no run folder). False with a one-line `error` (and nothing
+  /// starts) without a finished FIL run of at least 50 generations, or while a run is going.
+  bool start_pruning(int after_generations, int max_generations, int threads, QString* error);
+  /// Holds the tournament of the run in memory (evolution::run_tournament, §2.7.3): every kept
+  /// elite walks `candidate_trials` new terrains, the winner `final_trials`. tournament_progress
+  /// reports, tournament_won then run_finished end it. False with a one-line `error` (and
+  /// nothing starts) without a run that has elites, or while a run is going.
+  bool start_tournament(int candidate_trials, int final_trials, int threads, QString* error);
+  /// Asks the run or tournament to stop between evaluations; run_finished(false, ...) follows.
   void cancel();
   bool running() const { return running_.load(); }
   /// The newest elite (the generation's best, as best.json holds it), once a generation is done.
   std::optional<evolution::Elite> best() const;
+  /// The state of the last run or pruning run at its end (or cancel), kept for pruning and the
+  /// tournament; nullopt before the first one ends.
+  std::optional<evolution::RunState> state() const;
+  /// The last tournament of the run in memory; reset when a run or pruning run starts.
+  std::optional<evolution::TournamentResult> tournament() const;
+  /// Why start_pruning / start_tournament would refuse now, as one line ("" if they would not).
+  QString pruning_refusal() const;
+  QString tournament_refusal() const;
+
+  /// Generations a run must have before it can be pruned (§2.7.5's reference window).
+  static constexpr int kPruningReference = 50;
 
  signals:
   void evaluated(int done, int total);
+  /// `total_generations` is the run's target; a pruning run's changes when its stop rule fires.
   void generation_finished(const walklab::evolution::GenerationStats& stats, int total_generations);
+  /// Trials done of the whole tournament (the elites' and then the winner's).
+  void tournament_progress(int done, int total);
+  /// The winner: its generation, mean over the candidate terrains [m], then over the final
+  /// terrains its fall %, mean Cmt, mean speed [m/s], and its connection count.
+  void tournament_won(int generation, double mean, double fall_percent, double cmt, double speed,
+                      int connections);
   void run_finished(bool completed, const QString& message);
 
  private:
-  void work(evolution::RunConfig config, std::optional<control::Controller> bootstrap, int threads,
-            std::string out_dir);
+  // Runs `state`'s generations up to its target on the worker thread, then keeps it in state_.
+  void work(evolution::RunState state, int threads, std::string out_dir, QString what);
+  void work_tournament(evolution::RunState state, evolution::TournamentSpec spec);
+  // Joins the previous worker and marks a new job as running.
+  void begin_job();
 
   const biped2d::Params params_;
   std::thread worker_;
   std::atomic<bool> cancel_{false};
   std::atomic<bool> running_{false};
-  mutable std::mutex best_mutex_;
+  mutable std::mutex mutex_;  // guards best_, state_, tournament_
   std::optional<evolution::Elite> best_;
+  std::optional<evolution::RunState> state_;
+  std::optional<evolution::TournamentResult> tournament_;
 };
 
 }  // namespace walklab::gui

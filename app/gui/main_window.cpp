@@ -21,6 +21,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QToolBar>
@@ -28,6 +29,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "app/commands/model3d.hpp"
 #include "app/gui/evolution_runner.hpp"
 #include "app/gui/run_browser.hpp"
 #include "core/error.hpp"
@@ -42,6 +44,7 @@
 #include "widgets/playback_bar.hpp"
 #include "widgets/push_panel.hpp"
 #include "widgets/scene_view.hpp"
+#include "widgets/scene_view3d.hpp"
 #include "widgets/telemetry_plot.hpp"
 
 namespace walklab::gui {
@@ -49,6 +52,10 @@ namespace {
 constexpr int kRefreshMs = 16;   // the 60 Hz display timer
 constexpr int kFrameSteps = 50;  // Step: 10 ms of simulated time at h = 0.2 ms
 constexpr int kMaxRecent = 8;
+constexpr double kFrameSeconds = 0.01;  // Step, in the 3D walker's 1 ms steps
+// 3D: the playback bar's roughness times this is the terrain scale r (Appendix A): 0.2 is the
+// paper's slightly rough 0.002, 1 the tournament's 0.01, 2 the roughest 0.02.
+constexpr double kR3dPerSlider = 0.01;
 
 QWidget* titled(const QString& title, QWidget* content, QWidget* parent) {
   auto* box = new QGroupBox(title, parent);
@@ -84,7 +91,12 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   scene_layout->setContentsMargins(0, 0, 0, 0);
   scene_layout->setSpacing(4);
   scene_layout->addWidget(message_bar_);
-  scene_layout->addWidget(scene_, 1);
+  scene3d_ = new widgets::SceneView3D(this);
+  scene_stack_ = new QStackedWidget(this);
+  scene_stack_->addWidget(scene_);
+  scene_stack_->addWidget(scene3d_);
+  scene_layout->addWidget(scene_stack_, 1);
+  auto_restart_ = options_.auto_restart;
   history_bar_ = new widgets::HistoryBar(this);
   scene_layout->addWidget(history_bar_);
   bottom_tabs_ = new QTabWidget(this);
@@ -150,6 +162,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
 MainWindow::~MainWindow() {
   timer_.stop();
   evolution_->cancel();
+  simulation3d_.reset();
   simulation_.reset();  // joins the simulation thread before the views go
 }
 
@@ -193,13 +206,13 @@ void MainWindow::build_menus() {
 
   QMenu* sim = menuBar()->addMenu(tr("&Simulation"));
   run_action_ = sim->addAction(tr("&Run / pause"), this, [this] {
-    simulation_->post(cmd::Pause{!(shown_ && shown_->paused)});
+    post_live(cmd::Pause{!live_paused()});
   });
   run_action_->setShortcut(Qt::Key_Space);
   sim->addAction(tr("&Step 10 ms"), QKeySequence(Qt::Key_Period), this,
-                 [this] { simulation_->post(cmd::Step{kFrameSteps}); });
+                 [this] { post_step(); });
   sim->addAction(tr("R&eset"), QKeySequence(Qt::CTRL | Qt::Key_R), this,
-                 [this] { simulation_->post(cmd::Reset{}); });
+                 [this] { post_live(cmd::Reset{}); });
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* follow = view->addAction(tr("&Follow the walker"));
@@ -210,14 +223,18 @@ void MainWindow::build_menus() {
     const QSignalBlocker block(follow);
     follow->setChecked(scene_->follow());
   });
-  view->addAction(tr("&Reset view"), QKeySequence(Qt::Key_Home), scene_,
-                  &widgets::SceneView::reset_view);
+  view->addAction(tr("&Reset view"), QKeySequence(Qt::Key_Home), this, [this] {
+    scene_->reset_view();
+    scene3d_->reset_view();
+  });
   QAction* forces = view->addAction(tr("&Contact forces"));
   forces->setCheckable(true);
   forces->setChecked(true);
   connect(forces, &QAction::toggled, this, [this](bool on) {
     scene_->draw_options().contact_forces = on;
     scene_->update();
+    scene3d_->draw_options().contact_forces = on;
+    scene3d_->update();
   });
   QAction* overlays = view->addAction(tr("&Overlays"));
   overlays->setCheckable(true);
@@ -225,6 +242,8 @@ void MainWindow::build_menus() {
   connect(overlays, &QAction::toggled, this, [this](bool on) {
     scene_->draw_options().overlays = on;
     scene_->update();
+    scene3d_->draw_options().overlays = on;
+    scene3d_->update();
   });
 }
 
@@ -245,24 +264,27 @@ void MainWindow::wire() {
   SimulationThread* sim = simulation_.get();
   // Every controller edit (matrix, tuner, undo, a file, an adopted result) goes to the live trial.
   connect(model_, &widgets::ControllerModel::edited, this,
-          [sim](const control::Controller& c) { sim->post(cmd::SetController{c}); });
+          [this](const control::Controller& c) { take_controller(c); });
   connect(model_, &widgets::ControllerModel::changed, this, &MainWindow::update_title);
   connect(model_->undo_stack(), &QUndoStack::cleanChanged, this, &MainWindow::update_title);
 
   connect(playback_, &widgets::PlaybackBar::pause_requested, this,
-          [sim](bool paused) { sim->post(cmd::Pause{paused}); });
+          [this](bool paused) { post_live(cmd::Pause{paused}); });
   connect(playback_, &widgets::PlaybackBar::step_requested, this,
-          [sim] { sim->post(cmd::Step{kFrameSteps}); });
+          [this] { post_step(); });
   connect(playback_, &widgets::PlaybackBar::speed_requested, this,
-          [sim](double f) { sim->post(cmd::SetSpeed{f}); });
+          [this](double f) { post_live(cmd::SetSpeed{f}); });
   connect(playback_, &widgets::PlaybackBar::reset_requested, this,
-          [sim] { sim->post(cmd::Reset{}); });
+          [this] { post_live(cmd::Reset{}); });
   connect(playback_, &widgets::PlaybackBar::new_terrain_requested, this,
-          [sim](std::uint64_t seed, double roughness) {
-            sim->post(cmd::NewTerrain{seed, roughness});
+          [this](std::uint64_t seed, double roughness) {
+            post_live(cmd::NewTerrain{seed, is_3d() ? roughness * kR3dPerSlider : roughness});
           });
   connect(playback_, &widgets::PlaybackBar::auto_restart_requested, this,
-          [sim](bool on) { sim->post(cmd::SetAutoRestart{on}); });
+          [this](bool on) {
+            auto_restart_ = on;
+            post_live(cmd::SetAutoRestart{on});
+          });
   sim->post(cmd::SetAutoRestart{options_.auto_restart});
 
   // The mouse spring: the scene says what is grabbed and where the cursor pulls it.
@@ -303,12 +325,25 @@ void MainWindow::wire() {
   connect(evolution_, &EvolutionRunner::evaluated, evolution_panel_,
           &widgets::EvolutionPanel::on_evaluated);
   connect(evolution_, &EvolutionRunner::generation_finished, evolution_panel_,
-          [this](const evolution::GenerationStats& g, int) {
+          [this](const evolution::GenerationStats& g, int total) {
             evolution_panel_->on_generation(g.generation, g.best, g.mean, g.fall_percent,
-                                            g.elite_fitness);
+                                            g.elite_fitness, g.connections, total);
           });
+  // Pruning and the tournament continue the run in memory (§2.7.5, §2.7.3).
+  connect(evolution_panel_, &widgets::EvolutionPanel::prune_requested, this,
+          &MainWindow::start_pruning);
+  connect(evolution_panel_, &widgets::EvolutionPanel::tournament_requested, this,
+          &MainWindow::start_tournament);
+  connect(evolution_, &EvolutionRunner::tournament_progress, evolution_panel_,
+          &widgets::EvolutionPanel::on_tournament_progress);
+  connect(evolution_, &EvolutionRunner::tournament_won, evolution_panel_,
+          &widgets::EvolutionPanel::on_tournament_won);
   connect(evolution_, &EvolutionRunner::run_finished, evolution_panel_,
-          &widgets::EvolutionPanel::on_finished);
+          [this](bool completed, const QString& message) {
+            evolution_panel_->on_finished(completed, message);
+            evolution_panel_->set_follow_ups(evolution_->pruning_refusal(),
+                                             evolution_->tournament_refusal());
+          });
 }
 
 void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
@@ -318,7 +353,7 @@ void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
   config.generations = s.generations;
   config.seed = s.seed;
   config.roughness = s.roughness;
-  config.mutation.sigma = evolution::paper_sigma(s.topology);
+  config.mutation.sigma = evolution::default_sigma(s.topology, "2d");
   config.trial.torque_budget = trial::paper_torque_budget(s.topology);
   config.trial.max_time = s.trial_seconds;
   config.command = QStringLiteral("walklab (desktop) evolve --topology %1 -p %2 -g %3 --seed %4")
@@ -336,7 +371,40 @@ void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
     evolution_panel_->on_error(error);
 }
 
+void MainWindow::start_pruning(const widgets::EvolutionSettings& s) {
+  QString error;
+  if (!evolution_->start_pruning(s.prune_after, s.prune_cap, s.threads, &error)) {
+    evolution_panel_->on_error(error);
+    return;
+  }
+  const std::optional<evolution::RunState> run = evolution_->state();
+  evolution_panel_->on_pruning_started(run->generation, run->generation + s.prune_cap,
+                                       static_cast<int>(run->population.size()));
+}
+
+void MainWindow::start_tournament(const widgets::EvolutionSettings& s) {
+  QString error;
+  if (!evolution_->start_tournament(s.candidate_trials, s.final_trials, s.threads, &error)) {
+    evolution_panel_->on_error(error);
+    return;
+  }
+  evolution_panel_->on_tournament_started(static_cast<int>(evolution_->state()->elites.size()),
+                                          s.candidate_trials, s.final_trials);
+}
+
 void MainWindow::adopt_best() {
+  // After a tournament, the winner; otherwise the newest elite.
+  if (const std::optional<evolution::TournamentResult> t = evolution_->tournament()) {
+    const int generation = t->champion.provenance.generation;
+    model_->replace(t->champion, tr("adopt the tournament winner (generation %1)").arg(generation));
+    statusBar()->showMessage(tr("adopted the tournament winner, the elite of generation %1 "
+                                "(%2 m mean over %3 terrains)")
+                                 .arg(generation)
+                                 .arg(t->winner_mean, 0, 'f', 2)
+                                 .arg(t->candidate_trials),
+                             5000);
+    return;
+  }
   const std::optional<evolution::Elite> best = evolution_->best();
   if (!best) return;
   model_->replace(best->controller, tr("adopt the best of generation %1").arg(best->generation));
@@ -358,6 +426,10 @@ void MainWindow::send_push(const widgets::PushSpec& spec) {
 }
 
 void MainWindow::refresh() {
+  if (simulation3d_) {
+    refresh3d();
+    return;
+  }
   std::shared_ptr<const Snapshot> s = simulation_->snapshot();
   if (s == shown_) return;
   shown_ = s;
@@ -425,10 +497,14 @@ bool MainWindow::open_controller(const QString& path) {
     show_error(tr("Could not open %1: %2").arg(path, QString::fromUtf8(e.what())));
     return false;
   }
-  if (loaded.model != "2d") {
-    show_error(
-        tr("%1: model: \"%2\" controllers need the 3D walker, which this window does not show yet")
-            .arg(path, QString::fromStdString(loaded.model)));
+  // A 3D controller switches the window to the 3D walker (take_controller): its model first.
+  if (QString error; loaded.model == "3d" && !load_params3d(&error)) {
+    show_error(error);
+    return false;
+  }
+  if (loaded.model != "2d" && loaded.model != "3d") {
+    show_error(tr("%1: model: \"%2\": expected \"2d\" or \"3d\"")
+                   .arg(path, QString::fromStdString(loaded.model)));
     return false;
   }
   controller_path_ = path;
@@ -583,6 +659,161 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   if (options_.use_settings)
     QSettings().setValue(QStringLiteral("window/geometry"), saveGeometry());
   e->accept();
+}
+
+// ---- The 3D walker -----------------------------------------------------------------------------
+
+bool MainWindow::load_params3d(QString* error) {
+  if (params3d_) return true;
+  try {
+    params3d_ = app::load_model3d_params("");
+    return true;
+  } catch (const std::exception& e) {
+    if (error)
+      *error = tr("Could not load the 3D walker's model: %1").arg(QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::take_controller(const control::Controller& c) {
+  // The live simulation follows the controller's model: a 3D one runs the 3D walker.
+  const bool want3d = c.model == "3d";
+  if (want3d && !simulation3d_) {
+    QString error;
+    if (!load_params3d(&error)) {
+      show_error(error);
+      return;
+    }
+    enter_3d(c);
+    return;
+  }
+  if (!want3d && simulation3d_) leave_3d();
+  post_live(cmd::SetController{c});
+}
+
+void MainWindow::enter_3d(const control::Controller& c) {
+  // The 2D trial waits, paused where it is; the 3D walker takes over playback as it was.
+  const bool paused = live_paused();
+  simulation_->post(cmd::StopRecording{});
+  simulation_->post(cmd::ClearDrag{});
+  simulation_->post(cmd::Pause{true});
+  SimulationThread3D::Setup setup;
+  setup.params = *params3d_;
+  setup.controller = c;
+  setup.terrain_seed = seed3d_;
+  setup.roughness = roughness3d_;
+  setup.start_paused = paused;
+  setup.speed = playback_->speed();
+  setup.auto_restart = auto_restart_;
+  simulation3d_ = std::make_unique<SimulationThread3D>(std::move(setup));
+  shown3d_.reset();
+  seen_message3d_ = shown_trial3d_ = 0;
+  scene3d_->reset_view();
+  scene_stack_->setCurrentWidget(scene3d_);
+  set_2d_tools_enabled(false);
+  refresh();
+}
+
+void MainWindow::leave_3d() {
+  const std::shared_ptr<const Snapshot3D> s = simulation3d_->snapshot();
+  seed3d_ = s->terrain_seed;
+  roughness3d_ = s->roughness;
+  simulation3d_.reset();  // joins the 3D thread
+  shown3d_.reset();
+  scene_stack_->setCurrentWidget(scene_);
+  set_2d_tools_enabled(true);
+  // The 2D trial goes on from where it waited, with the playback settings made meanwhile.
+  simulation_->post(cmd::SetSpeed{playback_->speed()});
+  simulation_->post(cmd::SetAutoRestart{auto_restart_});
+  simulation_->post(cmd::Pause{s->paused});
+  shown_.reset();  // the next refresh shows the 2D trial again
+}
+
+void MainWindow::set_2d_tools_enabled(bool enabled) {
+  // What works on the 2D walker only waits, greyed, and says so.
+  const QString why = tr("2D only for now");
+  for (QWidget* w : std::initializer_list<QWidget*>{push_panel_, pd_tuner_, diagram_, telemetry_,
+                                                    history_bar_, evolution_panel_}) {
+    if (!enabled && !tooltips_2d_.contains(w)) {
+      tooltips_2d_.insert(w, w->toolTip());
+      w->setToolTip(why);
+    } else if (enabled && tooltips_2d_.contains(w)) {
+      w->setToolTip(tooltips_2d_.take(w));
+    }
+    w->setEnabled(enabled);
+  }
+  side_tabs_->setTabToolTip(side_tabs_->indexOf(push_panel_), enabled ? QString() : why);
+  bottom_tabs_->setTabToolTip(bottom_tabs_->indexOf(telemetry_), enabled ? QString() : why);
+  bottom_tabs_->setTabToolTip(bottom_tabs_->indexOf(evolution_panel_), enabled ? QString() : why);
+  record_action_->setEnabled(enabled);
+  record_action_->setToolTip(enabled ? QString() : why);
+  record_action_->setStatusTip(enabled ? QString() : tr("Record video: 2D only for now"));
+  // The roughness slider means the 3D terrain's scale r while the 3D walker runs.
+  playback_->set_roughness_label_factor(enabled ? 1.0 : kR3dPerSlider);
+  QWidget* roughness = playback_->roughness_slider();
+  if (!enabled && !tooltips_2d_.contains(roughness)) {
+    tooltips_2d_.insert(roughness, roughness->toolTip());
+    roughness->setToolTip(tr("3D: the terrain scale r is 0.01 × this (0.2: r = 0.002, slightly "
+                             "rough; 1: 0.01, the tournament terrain; 2: 0.02, the roughest)"));
+  } else if (enabled && tooltips_2d_.contains(roughness)) {
+    roughness->setToolTip(tooltips_2d_.take(roughness));
+  }
+}
+
+void MainWindow::refresh3d() {
+  std::shared_ptr<const Snapshot3D> s = simulation3d_->snapshot();
+  if (s == shown3d_) return;
+  shown3d_ = s;
+  scene3d_->set_scene(s->scene);
+  playback_->show_state(s->paused, s->terrain_seed, s->roughness / kR3dPerSlider);
+  // A warning about the trial (a divergence) goes once the trial starts again.
+  if (s->trial_revision != shown_trial3d_ &&
+      message_bar_->kind() == widgets::MessageBar::Kind::kWarning)
+    message_bar_->hide();
+  shown_trial3d_ = s->trial_revision;
+  if (s->message_seq != seen_message3d_) {
+    seen_message3d_ = s->message_seq;
+    const QString text = QString::fromStdString(s->message);
+    if (s->message_is_error)
+      message_bar_->show_message(text, widgets::MessageBar::Kind::kError);
+    else if (s->diverged)
+      message_bar_->show_message(text, widgets::MessageBar::Kind::kWarning);
+    else
+      statusBar()->showMessage(text, 5000);
+  }
+  status_recording_->hide();
+  record_action_->setEnabled(false);
+  stop_record_action_->setEnabled(false);
+  status_time_->setText(tr("3D · t %1 s · %2 m · cost %3 / %4 N m s · r %5")
+                            .arg(s->result.time, 0, 'f', 2)
+                            .arg(s->result.distance, 0, 'f', 2)
+                            .arg(s->result.torque_cost, 0, 'f', 0)
+                            .arg(s->scene.torque_budget, 0, 'f', 0)
+                            .arg(s->roughness, 0, 'f', 3));
+  const QString requested = s->speed <= 0 ? tr("max") : QStringLiteral("%1×").arg(s->speed);
+  status_speed_->setText(
+      s->paused ? tr("paused")
+                : tr("%1 (running %2×)").arg(requested).arg(s->achieved_speed, 0, 'f', 2));
+}
+
+void MainWindow::post_live(Command3D command) {
+  if (simulation3d_)
+    simulation3d_->post(std::move(command));
+  else
+    std::visit([this](auto& c) { simulation_->post(std::move(c)); }, command);
+}
+
+void MainWindow::post_step() {
+  if (simulation3d_)
+    simulation3d_->post(cmd::Step{std::max(
+        1, static_cast<int>(std::lround(kFrameSeconds / simulation3d_->params().time_step)))});
+  else
+    simulation_->post(cmd::Step{kFrameSteps});
+}
+
+bool MainWindow::live_paused() const {
+  if (simulation3d_) return shown3d_ ? shown3d_->paused : simulation3d_->snapshot()->paused;
+  return shown_ && shown_->paused;
 }
 
 }  // namespace walklab::gui

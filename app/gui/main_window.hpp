@@ -2,16 +2,19 @@
 // The main window: creates the components and wires them together (DESIGN.md: the logic lives
 // in the components, not here). The simulation thread owns the live trial; the widgets are
 // views; a 60 Hz timer moves the newest snapshot into them. GUI thread only.
+#include <QHash>
 #include <QMainWindow>
 #include <QTimer>
 #include <memory>
 #include <optional>
 
 #include "app/gui/simulation_thread.hpp"
+#include "app/gui/simulation_thread3d.hpp"
 
 class QAction;
 class QLabel;
 class QMenu;
+class QStackedWidget;
 class QTabWidget;
 
 namespace walklab::widgets {
@@ -26,6 +29,7 @@ class PdTuner;
 class PlaybackBar;
 class PushPanel;
 class SceneView;
+class SceneView3D;
 class TelemetryPlot;
 struct PushSpec;
 }  // namespace walklab::widgets
@@ -85,6 +89,14 @@ class MainWindow : public QMainWindow {
   EvolutionRunner& evolution() { return *evolution_; }
   QTabWidget* side_tabs() const { return side_tabs_; }
   QTabWidget* bottom_tabs() const { return bottom_tabs_; }
+  // The 3D walker: a controller with model "3d" (File → Open, recent, undo) runs on its own
+  // thread in the 3D view; a 2D one brings the 2D walker back. The 2D-only tools wait meanwhile.
+  bool is_3d() const { return simulation3d_ != nullptr; }
+  /// The live 3D simulation while a 3D controller is open, else null.
+  SimulationThread3D* simulation3d() const { return simulation3d_.get(); }
+  widgets::SceneView3D* scene_view3d() const { return scene3d_; }
+  /// Holds scene_view() and scene_view3d(); shows the live one.
+  QStackedWidget* scene_stack() const { return scene_stack_; }
 
  protected:
   void closeEvent(QCloseEvent*) override;
@@ -95,6 +107,8 @@ class MainWindow : public QMainWindow {
   void wire();
   void send_push(const widgets::PushSpec& spec);
   void start_evolution(const widgets::EvolutionSettings& settings);
+  void start_pruning(const widgets::EvolutionSettings& settings);
+  void start_tournament(const widgets::EvolutionSettings& settings);
   void adopt_best();
   void add_recent(const QString& path);
   void rebuild_recent_menu();
@@ -102,6 +116,17 @@ class MainWindow : public QMainWindow {
   void update_title();
   void read_history();
   void ask_recording();
+  // The 3D walker (the live simulation follows the controller's model).
+  void take_controller(const control::Controller& controller);
+  bool load_params3d(QString* error);
+  void enter_3d(const control::Controller& controller);
+  void leave_3d();
+  void set_2d_tools_enabled(bool enabled);
+  void refresh3d();
+  /// A playback command to whichever simulation is live.
+  void post_live(Command3D command);
+  void post_step();
+  bool live_paused() const;
 
   Options options_;
   std::unique_ptr<SimulationThread> simulation_;
@@ -137,6 +162,18 @@ class MainWindow : public QMainWindow {
   std::size_t history_read_ = 0;
   std::uint64_t history_epoch_ = ~0ull;
   QString controller_path_;
+  // The 3D walker, live while a 3D controller is open.
+  std::optional<biped3d::Params> params3d_;
+  std::unique_ptr<SimulationThread3D> simulation3d_;
+  widgets::SceneView3D* scene3d_ = nullptr;
+  QStackedWidget* scene_stack_ = nullptr;
+  std::shared_ptr<const Snapshot3D> shown3d_;
+  std::uint64_t seen_message3d_ = 0;
+  std::uint64_t shown_trial3d_ = 0;
+  std::uint64_t seed3d_ = 1;             ///< the 3D terrain, kept from one 3D session to the next
+  double roughness3d_ = kLiveRoughness3d;  ///< r
+  bool auto_restart_ = true;
+  QHash<QWidget*, QString> tooltips_2d_;  ///< of the 2D-only tools while they wait
 };
 
 }  // namespace walklab::gui

@@ -17,12 +17,6 @@ using biped2d::Vec9;
 namespace {
 // The drawn length of the upper body in render::Scene2D (hip to body_top).
 constexpr double kBodyDrawnLength = 0.6;
-// How often the loop publishes while running, and how long it sleeps between rounds.
-constexpr auto kPublishInterval = std::chrono::milliseconds(8);
-constexpr auto kTick = std::chrono::milliseconds(4);
-constexpr auto kIdleTick = std::chrono::milliseconds(25);
-// As fast as possible: wall time spent stepping before the loop looks at its queue again.
-constexpr auto kMaxSpeedSlice = std::chrono::milliseconds(8);
 
 std::string format_number(double v, const char* unit) {
   char buffer[48];
@@ -118,55 +112,36 @@ SimulationThread::SimulationThread(Setup setup)
 }
 
 SimulationThread::~SimulationThread() {
-  {
-    std::lock_guard lock(queue_mutex_);
-    stop_ = true;
-  }
-  queue_cv_.notify_all();
+  queue_.stop();
   if (thread_.joinable()) thread_.join();
 }
 
 std::uint64_t SimulationThread::post(Command command) {
-  std::uint64_t seq;
-  {
-    std::lock_guard lock(queue_mutex_);
-    seq = next_seq_++;
-    queue_.emplace_back(seq, std::move(command));
-  }
-  queue_cv_.notify_all();
-  return seq;
+  return queue_.post(std::move(command));
 }
 
 bool SimulationThread::wait_applied(std::uint64_t seq, std::chrono::milliseconds timeout) const {
-  std::unique_lock lock(snapshot_mutex_);
-  return snapshot_cv_.wait_for(lock, timeout, [&] { return snapshot_->applied_seq >= seq; });
+  return snapshot_.wait([&](const Snapshot& s) { return s.applied_seq >= seq; }, timeout);
 }
 
 bool SimulationThread::wait_steps(std::uint64_t since, std::uint64_t steps,
                                   std::chrono::milliseconds timeout) const {
-  std::unique_lock lock(snapshot_mutex_);
-  return snapshot_cv_.wait_for(lock, timeout,
-                               [&] { return snapshot_->total_steps >= since + steps; });
+  return snapshot_.wait([&](const Snapshot& s) { return s.total_steps >= since + steps; },
+                        timeout);
 }
 
 std::shared_ptr<const Snapshot> SimulationThread::snapshot() const {
-  std::lock_guard lock(snapshot_mutex_);
-  return snapshot_;
+  return snapshot_.get();
 }
 
 void SimulationThread::run() {
   auto last = Clock::now();
   auto last_publish = last;
-  double sim_debt = 0.0;  // [s] simulated time the wall clock has asked for and not yet stepped
-  bool dirty = false;     // stepped since the last publish
-  double achieved_window_sim = 0.0, achieved_window_wall = 0.0;
-  std::deque<std::pair<std::uint64_t, Command>> batch;
+  StepPacer pacer;
+  bool dirty = false;  // stepped since the last publish
+  CommandQueue<Command>::Batch batch;
   for (;;) {
-    {
-      std::lock_guard lock(queue_mutex_);
-      if (stop_) return;
-      batch.swap(queue_);
-    }
+    if (!queue_.take(batch)) return;
     const bool had_commands = !batch.empty();
     for (auto& [seq, command] : batch) {
       apply(command);
@@ -191,37 +166,11 @@ void SimulationThread::run() {
     const bool live = viewing_ < 0;
     const bool running = !paused_ && live && !trial_->finished();
     const double sim_before = trial_->state().time;
-    bool stepped = false;
-    if (pending_steps_ > 0 && live) {
-      for (; pending_steps_ > 0 && !trial_->finished(); --pending_steps_) step_once();
-      pending_steps_ = 0;
-      stepped = true;
-    } else if (running && speed_ <= 0.0) {
-      const auto slice_end = Clock::now() + kMaxSpeedSlice;
-      while (!trial_->finished() && Clock::now() < slice_end)
-        for (int i = 0; i < 250 && !trial_->finished(); ++i) step_once();
-      stepped = true;
-    } else if (running) {
-      // Never owe more than 0.1 s of wall time: a slow machine runs slow rather than stalls.
-      sim_debt = std::min(sim_debt + wall * speed_, 0.1 * speed_ + h);
-      const auto steps = static_cast<long long>(sim_debt / h);
-      sim_debt -= static_cast<double>(steps) * h;
-      for (long long i = 0; i < steps && !trial_->finished(); ++i) step_once();
-      stepped = steps > 0;
-    } else {
-      sim_debt = 0.0;
-    }
-    if (running) {
-      achieved_window_sim += trial_->state().time - sim_before;
-      achieved_window_wall += wall;
-      if (achieved_window_wall > 0.5) {
-        achieved_speed_ = achieved_window_sim / achieved_window_wall;
-        achieved_window_sim = achieved_window_wall = 0.0;
-      }
-    } else {
-      achieved_speed_ = 0.0;
-      achieved_window_sim = achieved_window_wall = 0.0;
-    }
+    const bool stepped =
+        pacer.advance(pending_steps_, live, running, speed_, wall, h, [&] { step_once(); },
+                      [&] { return trial_->finished(); });
+    pacer.measure(running, trial_->state().time - sim_before, wall);
+    achieved_speed_ = pacer.achieved_speed();
 
     // The end of a trial: a divergence pauses and says so; a fall or a spent budget may restart.
     if (stepped && trial_->finished() && restart_countdown_ < 0.0 && !diverged_reported_) {
@@ -246,19 +195,14 @@ void SimulationThread::run() {
     dirty = dirty || stepped;
     const bool still_running = !paused_ && viewing_ < 0 && !trial_->finished();
     if (had_commands ||
-        (dirty && (!still_running || Clock::now() - last_publish >= kPublishInterval))) {
+        (dirty && (!still_running || Clock::now() - last_publish >= StepPacer::kPublishInterval))) {
       publish();
       last_publish = Clock::now();
       dirty = false;
     }
 
-    std::unique_lock lock(queue_mutex_);
     const bool idle = !running && restart_countdown_ < 0.0;
-    queue_cv_.wait_for(lock,
-                       speed_ <= 0.0 && running ? std::chrono::milliseconds(0)
-                       : idle                   ? kIdleTick
-                                                : kTick,
-                       [&] { return stop_ || !queue_.empty(); });
+    queue_.wait(StepPacer::sleep_time(running, speed_, idle));
   }
 }
 
@@ -381,8 +325,8 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
     history_.clear();
     distance_offset_ = cost_offset_ = work_offset_ = 0.0;
     strikes_offset_ = 0;
-    next_sample_time_ = 0.0;
-    record_sample();
+    record_sample();  // t = 0; the next sample one interval later, so sample k is at k · interval
+    next_sample_time_ = History::kSampleInterval;
   }
   ++trial_revision_;
   viewing_ = -1;
@@ -567,11 +511,7 @@ void SimulationThread::publish() {
     s->recording_path = recording_->writer->path().string();
     s->recorded_frames = recording_->writer->frames();
   }
-  {
-    std::lock_guard lock(snapshot_mutex_);
-    snapshot_ = std::move(s);
-  }
-  snapshot_cv_.notify_all();
+  snapshot_.publish(std::move(s));
 }
 
 }  // namespace walklab::gui

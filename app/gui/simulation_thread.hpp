@@ -7,6 +7,7 @@
 //
 // No Qt here: the thread is plain C++, so it is testable without an event loop and the GUI reads
 // it by polling from its 60 Hz timer.
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -30,6 +31,152 @@
 #include "widgets/sim_sample.hpp"
 
 namespace walklab::gui {
+
+// ---- The mechanics every live simulation shares (this 2D one, SimulationThread3D) -------------
+
+/// The command queue of a live simulation: any thread posts, the simulation thread takes every
+/// pending command at once, in posting order, and sleeps on it between rounds.
+template <class Command>
+class CommandQueue {
+ public:
+  using Batch = std::deque<std::pair<std::uint64_t, Command>>;
+
+  /// Any thread. Returns the command's sequence number: 1, 2, 3, ... in posting order.
+  std::uint64_t post(Command command) {
+    std::uint64_t seq;
+    {
+      std::lock_guard lock(mutex_);
+      seq = next_seq_++;
+      queue_.emplace_back(seq, std::move(command));
+    }
+    cv_.notify_all();
+    return seq;
+  }
+  /// The simulation thread: swaps the pending commands into `batch` (empty before); false, taking
+  /// nothing, once stop() was called.
+  bool take(Batch& batch) {
+    std::lock_guard lock(mutex_);
+    if (stop_) return false;
+    batch.swap(queue_);
+    return true;
+  }
+  /// Sleeps until a command is pending, stop() is called, or `timeout` passes.
+  void wait(std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex_);
+    cv_.wait_for(lock, timeout, [&] { return stop_ || !queue_.empty(); });
+  }
+  void stop() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  Batch queue_;
+  std::uint64_t next_seq_ = 1;
+  bool stop_ = false;
+};
+
+/// The newest snapshot of a live simulation (latest wins, a mutex-swapped shared pointer): the
+/// simulation thread publishes, any thread reads or waits for one that satisfies a predicate.
+template <class Snapshot>
+class LatestSnapshot {
+ public:
+  std::shared_ptr<const Snapshot> get() const {
+    std::lock_guard lock(mutex_);
+    return snapshot_;
+  }
+  void publish(std::shared_ptr<const Snapshot> snapshot) {
+    {
+      std::lock_guard lock(mutex_);
+      snapshot_ = std::move(snapshot);
+    }
+    cv_.notify_all();
+  }
+  /// Blocks until `pred(snapshot)` holds for a published snapshot, or `timeout` passes (false).
+  /// Precondition: one was published.
+  template <class Pred>
+  bool wait(Pred pred, std::chrono::milliseconds timeout) const {
+    std::unique_lock lock(mutex_);
+    return cv_.wait_for(lock, timeout, [&] { return pred(*snapshot_); });
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::condition_variable cv_;
+  std::shared_ptr<const Snapshot> snapshot_;
+};
+
+/// The clock of a live simulation's loop: how many steps a round takes (a requested Step, a slice
+/// as fast as possible, or what wall-clock time times the speed factor asks) and the speed
+/// achieved. The simulation thread only.
+class StepPacer {
+ public:
+  /// How often the loop publishes while running, and how long it sleeps between rounds.
+  static constexpr auto kPublishInterval = std::chrono::milliseconds(8);
+  static constexpr auto kTick = std::chrono::milliseconds(4);
+  static constexpr auto kIdleTick = std::chrono::milliseconds(25);
+  /// As fast as possible: wall time spent stepping before the loop looks at its queue again.
+  static constexpr auto kMaxSpeedSlice = std::chrono::milliseconds(8);
+
+  /// One round, `wall` [s] after the previous one: the `pending` requested steps (when `live`;
+  /// `pending` is then zeroed), else while `running` a slice flat out (speed <= 0) or the steps
+  /// of size `h` the clock owes. `step()` steps once; none once `finished()`. True if it stepped.
+  template <class Step, class Finished>
+  bool advance(int& pending, bool live, bool running, double speed, double wall, double h,
+               Step&& step, Finished&& finished) {
+    using Clock = std::chrono::steady_clock;
+    if (pending > 0 && live) {
+      for (; pending > 0 && !finished(); --pending) step();
+      pending = 0;
+      return true;
+    }
+    if (running && speed <= 0.0) {
+      const auto slice_end = Clock::now() + kMaxSpeedSlice;
+      while (!finished() && Clock::now() < slice_end)
+        for (int i = 0; i < 250 && !finished(); ++i) step();
+      return true;
+    }
+    if (running) {
+      // Never owe more than 0.1 s of wall time: a slow machine runs slow rather than stalls.
+      debt_ = std::min(debt_ + wall * speed, 0.1 * speed + h);
+      const auto steps = static_cast<long long>(debt_ / h);
+      debt_ -= static_cast<double>(steps) * h;
+      for (long long i = 0; i < steps && !finished(); ++i) step();
+      return steps > 0;
+    }
+    debt_ = 0.0;
+    return false;
+  }
+  /// Counts `simulated` [s] stepped in `wall` [s] while running (a pause clears the measure).
+  void measure(bool running, double simulated, double wall) {
+    if (running) {
+      window_sim_ += simulated;
+      window_wall_ += wall;
+      if (window_wall_ > 0.5) {
+        achieved_ = window_sim_ / window_wall_;
+        window_sim_ = window_wall_ = 0.0;
+      }
+    } else {
+      achieved_ = 0.0;
+      window_sim_ = window_wall_ = 0.0;
+    }
+  }
+  /// Simulated seconds per wall second over the last half second or so.
+  double achieved_speed() const { return achieved_; }
+  /// How long the loop sleeps after a round.
+  static std::chrono::milliseconds sleep_time(bool running, double speed, bool idle) {
+    return speed <= 0.0 && running ? std::chrono::milliseconds(0) : idle ? kIdleTick : kTick;
+  }
+
+ private:
+  double debt_ = 0.0;  // [s] simulated time the wall clock has asked for and not yet stepped
+  double window_sim_ = 0.0, window_wall_ = 0.0, achieved_ = 0.0;
+};
 
 /// A point fixed on a segment of the walker: the segment's angle coordinate (biped2d::Coordinate:
 /// kBodyAngle, a thigh, shank or foot) and a fraction along the drawn segment (body: hip to
@@ -255,14 +402,8 @@ class SimulationThread {
   History history_;
 
   // Queue and published snapshot: the only state shared with other threads.
-  mutable std::mutex queue_mutex_;
-  mutable std::condition_variable queue_cv_;
-  std::deque<std::pair<std::uint64_t, Command>> queue_;
-  std::uint64_t next_seq_ = 1;
-  bool stop_ = false;
-  mutable std::mutex snapshot_mutex_;
-  mutable std::condition_variable snapshot_cv_;
-  std::shared_ptr<const Snapshot> snapshot_;
+  CommandQueue<Command> queue_;
+  LatestSnapshot<Snapshot> snapshot_;
 
   // Owned by the simulation thread once it runs.
   control::Controller controller_;

@@ -1,5 +1,6 @@
 #include "analysis/run_log.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -112,6 +113,83 @@ FitnessCurves summarise_runs(const std::vector<RunLog>& runs) {
     c.runs.push_back(s.n);
   }
   return c;
+}
+
+namespace {
+
+// Mean ± sample sd of values (two passes: equal values give exactly 0).
+void mean_sd(const std::vector<double>& v, double& mean, double& sd) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  const double n = static_cast<double>(v.size());
+  mean = sum / n;
+  double squares = 0.0;
+  for (double x : v) squares += (x - mean) * (x - mean);
+  sd = v.size() < 2 ? 0.0 : std::sqrt(squares / (n - 1.0));
+}
+
+// Value of `rows`' field at fractional row position p (linear between rows).
+double at_position(const std::vector<RunLogRow>& rows, double p, double RunLogRow::*field) {
+  const std::size_t below = std::min(rows.size() - 1, static_cast<std::size_t>(std::floor(p)));
+  const std::size_t above = std::min(rows.size() - 1, below + 1);
+  const double f = p - static_cast<double>(below);
+  return (1.0 - f) * rows[below].*field + f * rows[above].*field;
+}
+
+}  // namespace
+
+StitchedCurves stitch_phases(const std::vector<Phase>& phases) {
+  StitchedCurves out;
+  FitnessCurves& c = out.curves;
+  double offset = 0.0;
+  for (const Phase& phase : phases) {
+    if (phase.runs.empty()) throw InputError("phase " + phase.name + ": no runs");
+    double total = 0.0;
+    for (const RunLog& run : phase.runs) {
+      if (run.rows.empty()) throw InputError(run.source + ": no generations in the log");
+      total += static_cast<double>(run.rows.size());
+    }
+    const int length = std::max(1, static_cast<int>(std::lround(total / phase.runs.size())));
+    for (int k = 0; k < length; ++k) {
+      std::vector<double> best, mean;
+      for (const RunLog& run : phase.runs) {
+        const double p = length == 1 ? 0.0
+                                     : static_cast<double>(k) * static_cast<double>(run.rows.size() - 1) /
+                                           static_cast<double>(length - 1);
+        best.push_back(phase.scale * at_position(run.rows, p, &RunLogRow::best));
+        mean.push_back(phase.scale * at_position(run.rows, p, &RunLogRow::mean));
+      }
+      double bm = 0.0, bs = 0.0, mm = 0.0, ms = 0.0;
+      mean_sd(best, bm, bs);
+      mean_sd(mean, mm, ms);
+      c.generation.push_back(offset + k);
+      c.best_mean.push_back(bm);
+      c.best_sd.push_back(bs);
+      c.mean_mean.push_back(mm);
+      c.mean_sd.push_back(ms);
+      c.runs.push_back(static_cast<int>(phase.runs.size()));
+    }
+    out.phases.push_back({phase.name, offset, offset + length, phase.scale});
+    offset += length;
+    c.run_count = std::max(c.run_count, static_cast<int>(phase.runs.size()));
+  }
+  return out;
+}
+
+std::pair<std::vector<RunLog>, std::vector<RunLog>> split_pruning_runs(const std::vector<RunLog>& runs) {
+  std::pair<std::vector<RunLog>, std::vector<RunLog>> parts;
+  for (const RunLog& run : runs) {
+    std::size_t last = run.rows.size();
+    for (std::size_t i = 0; i < run.rows.size(); ++i)
+      if (run.rows[i].pruning) last = i;
+    if (last == run.rows.size())
+      throw InputError(run.source + ": no pruning generations (a `walklab prune` run folder?)");
+    RunLog pruning{run.source, {run.rows.begin(), run.rows.begin() + static_cast<std::ptrdiff_t>(last + 1)}};
+    RunLog after{run.source, {run.rows.begin() + static_cast<std::ptrdiff_t>(last + 1), run.rows.end()}};
+    parts.first.push_back(std::move(pruning));
+    if (!after.rows.empty()) parts.second.push_back(std::move(after));
+  }
+  return parts;
 }
 
 }  // namespace walklab::analysis

@@ -5,6 +5,7 @@
 // fitness values", the same for the mean).
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace walklab::analysis {
@@ -45,5 +46,38 @@ struct FitnessCurves {
 /// Aligns runs by generation number; a generation's statistics use the runs that have it (the sd
 /// is 0 where only one does). Generations in increasing order.
 FitnessCurves summarise_runs(const std::vector<RunLog>& runs);
+
+/// One phase of Figure 4a: runs of one kind (the LPD runs, the FIL runs, ...) whose fitness is
+/// multiplied by `scale` (the paper shows LPD fitness by 1/3: it had three times the budget).
+struct Phase {
+  std::string name;
+  std::vector<RunLog> runs;
+  double scale = 1.0;
+};
+
+/// Where a phase lies on the stitched generation axis: [start, end).
+struct PhaseSpan {
+  std::string name;
+  double start = 0.0, end = 0.0;
+  double scale = 1.0;
+};
+
+struct StitchedCurves {
+  FitnessCurves curves;  ///< over the stitched axis; `generation` counts from 0
+  std::vector<PhaseSpan> phases;
+};
+
+/// Figure 4a: phases drawn one after another. Within a phase every run counts its own
+/// generations from its first row, and each run is resampled linearly to the phase's mean length,
+/// as the paper did with pruning phases of 353 to 854 generations shown at their mean of 564
+/// (§3.1); runs of equal length are left as they are. InputError for an empty phase or run.
+StitchedCurves stitch_phases(const std::vector<Phase>& phases);
+
+/// Splits pruning runs (`walklab prune` logs) at their last pruning generation into the pruning
+/// phase and the post-pruning phase that follows it (§2.7.5: 200 generations without pruning).
+/// The pruning part ends with the last generation that removed links, so the post-pruning part
+/// includes the up to 9 generations before the stop rule fired. InputError for a log without
+/// pruning generations.
+std::pair<std::vector<RunLog>, std::vector<RunLog>> split_pruning_runs(const std::vector<RunLog>& runs);
 
 }  // namespace walklab::analysis

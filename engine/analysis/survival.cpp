@@ -1,6 +1,8 @@
 #include "analysis/survival.hpp"
 
+#include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <iomanip>
 #include <sstream>
 
@@ -110,6 +112,108 @@ void write_survival_csv(const std::filesystem::path& path, const SurvivalTable& 
     out << t.inputs[i];
     for (int n = 0; n < t.columns(); ++n) out << ',' << t.at(i, n);
     out << '\n';
+  }
+}
+
+ConnectionMask rsil_mask(const SurvivalTable& table, double threshold) {
+  ConnectionMask mask;
+  mask.threshold = threshold;
+  mask.controllers = table.controllers;
+  for (int n = 0; n < table.columns(); ++n) {
+    std::vector<std::string> kept;
+    for (int i = 0; i < table.rows(); ++i)
+      if (table.is_fixed(i, n) || table.at(i, n) >= threshold) kept.push_back(table.inputs[i]);
+    mask.networks.emplace_back(table.networks[n], std::move(kept));
+  }
+  return mask;
+}
+
+void write_mask_json(const std::filesystem::path& path, const ConnectionMask& mask) {
+  nlohmann::ordered_json networks = nlohmann::ordered_json::object();
+  for (const auto& [network, inputs] : mask.networks) networks[network] = inputs;
+  const nlohmann::ordered_json j = {{"format", "walklab-mask"},
+                                    {"version", 1},
+                                    {"threshold", mask.threshold},
+                                    {"controllers", mask.controllers},
+                                    {"networks", networks}};
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary);
+    out << j.dump(2) << "\n";
+    if (!out) throw InputError(path.string() + ": cannot write the mask");
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+ConnectionMask read_mask_json(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  if (std::filesystem::is_directory(path)) throw InputError(file + ": a folder, not a mask file");
+  std::ifstream in(path);
+  if (!in) throw InputError(file + ": cannot read the mask file");
+  nlohmann::ordered_json j;  // keeps the file's network order
+  try {
+    j = nlohmann::ordered_json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file + ": not JSON (" + std::string(e.what()) + ")");
+  }
+  auto fail = [&](const std::string& field, const std::string& problem) -> void {
+    throw InputError(file + ": " + field + ": " + problem);
+  };
+  if (!j.is_object()) fail("(top level)", "expected an object");
+  if (!j.contains("format") || j["format"] != "walklab-mask") fail("format", "expected \"walklab-mask\"");
+  if (!j.contains("networks") || !j["networks"].is_object()) fail("networks", "expected an object of input lists");
+  ConnectionMask mask;
+  if (j.contains("threshold")) {
+    if (!j["threshold"].is_number()) fail("threshold", "expected a number");
+    mask.threshold = j["threshold"].get<double>();
+  }
+  if (j.contains("controllers")) {
+    if (!j["controllers"].is_number_integer()) fail("controllers", "expected an integer");
+    mask.controllers = j["controllers"].get<int>();
+  }
+  for (const auto& [network, inputs] : j["networks"].items()) {
+    if (!inputs.is_array()) fail("networks." + network, "expected a list of input names");
+    std::vector<std::string> names;
+    for (const auto& input : inputs) {
+      if (!input.is_string()) fail("networks." + network, "expected input names (strings)");
+      names.push_back(input.get<std::string>());
+    }
+    mask.networks.emplace_back(network, std::move(names));
+  }
+  return mask;
+}
+
+void apply_mask(const ConnectionMask& mask, const std::string& source, control::Controller& c) {
+  auto network_index = [&](const std::string& name) {
+    for (int n = 0; n < c.network_count; ++n)
+      if (c.network_names[n] == name) return n;
+    throw InputError(source + ": networks." + name + ": the controller has no such network");
+  };
+  std::array<bool, control::kMaxNetworks> listed{};
+  std::array<control::Mask, control::kMaxNetworks> masks{};
+  for (const auto& [network, inputs] : mask.networks) {
+    const int n = network_index(network);
+    listed[n] = true;
+    for (const std::string& input : inputs) {
+      int found = -1;
+      for (int i = 0; i < c.input_count; ++i)
+        if (c.input_names[i] == input) found = i;
+      if (found < 0) throw InputError(source + ": networks." + network + ": no input named \"" + input + "\"");
+      masks[n][found] = true;
+    }
+    for (int i = 0; i < c.input_count; ++i)
+      if (!c.prunable(n, i) && !masks[n][i])
+        throw InputError(source + ": networks." + network + ": leaves out " + c.input_names[i] +
+                         ", a local or bias link that is never pruned");
+  }
+  for (int n = 0; n < c.network_count; ++n)
+    if (!listed[n]) throw InputError(source + ": networks: " + c.network_names[n] + " is missing");
+  for (int n = 0; n < c.network_count; ++n) {
+    control::Network& net = c.networks[n];
+    for (int i = 0; i < c.input_count; ++i) {
+      if (masks[n][i] && !net.mask[i]) net.walk[i] = net.init[i] = 0.0;
+      net.mask[i] = masks[n][i];
+    }
   }
 }
 

@@ -4,6 +4,7 @@
 // paper.
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "control/controller.hpp"
@@ -37,5 +38,28 @@ SurvivalTable survival_from_controllers(const std::vector<control::Controller>& 
 SurvivalTable read_survival_csv(const std::filesystem::path& path);
 /// Writes the same format.
 void write_survival_csv(const std::filesystem::path& path, const SurvivalTable& table);
+
+/// A connection mask: for each network, the inputs it keeps. The RSIL mask is the set of links
+/// that survived in at least `threshold` of the pruning runs, plus the fixed ones (§2.7.5).
+struct ConnectionMask {
+  double threshold = 0.8;
+  int controllers = 0;  ///< pruning runs behind it (0: unknown)
+  std::vector<std::pair<std::string, std::vector<std::string>>> networks;  ///< network → inputs
+};
+
+/// The mask a survival table implies at `threshold` (fixed links always kept).
+ConnectionMask rsil_mask(const SurvivalTable& table, double threshold = 0.8);
+
+/// Mask files (JSON): {"format": "walklab-mask", "version": 1, "threshold", "controllers",
+/// "networks": {"upper_body": ["body_angle", ...], ...}}.
+void write_mask_json(const std::filesystem::path& path, const ConnectionMask& mask);
+/// InputError naming the file and field on a bad file.
+ConnectionMask read_mask_json(const std::filesystem::path& path);
+
+/// Gives `controller` exactly the mask's links: links it gains start at weight 0, links it loses
+/// are switched off. Every network of the controller must be listed; InputError (naming `source`)
+/// for a network or input the controller does not have, or a mask without a network's local
+/// angle, local rate or bias link (those are never pruned).
+void apply_mask(const ConnectionMask& mask, const std::string& source, control::Controller& controller);
 
 }  // namespace walklab::analysis

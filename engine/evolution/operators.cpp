@@ -85,7 +85,8 @@ Controller bootstrap_individual(const Controller& seed, control::Topology topolo
   c.topology = topology;
   for (int n = 0; n < c.network_count; ++n) {
     control::Network& net = c.networks[n];
-    if (topology != control::Topology::kSIL) {
+    const bool keep_links = topology == control::Topology::kSIL || seed.topology == topology;
+    if (!keep_links) {
       const control::Mask mask = control::topology_mask_2d(topology, n);
       for (int i = 0; i < c.input_count; ++i) {
         if (mask[i] && !net.mask[i]) net.walk[i] = net.init[i] = 0.0;

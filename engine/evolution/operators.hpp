@@ -31,7 +31,9 @@ bool prune_random_link(control::Controller& c, Rng& rng);
 control::Controller random_lpd_individual(Rng& rng);
 
 /// A bootstrapped individual (§2.7.4): `seed` with its topology's links switched on (non-local
-/// ones start at 0) and N(0, sigma · g_n) on every connected weight.
+/// ones start at 0) and N(0, sigma · g_n) on every connected weight. A seed that already has the
+/// topology keeps its own links: SIL (whatever pruning left) and an RSIL seed whose mask came
+/// from a survival analysis (`evolve --mask`, analysis::apply_mask).
 control::Controller bootstrap_individual(const control::Controller& seed, control::Topology topology,
                                          double sigma, Rng& rng);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "core/random.hpp"
 
@@ -44,6 +45,29 @@ double median_of(std::vector<double> v) {
 }
 
 }  // namespace
+
+std::string pruning_refusal(const RunState& s, int reference_generations) {
+  if (s.config.model == "3d") return "pruning continues a 2D FIL run; the 3D walker's SIL mask is fixed (paper §2.7.3)";
+  if (static_cast<int>(s.elite_history.size()) < reference_generations)
+    return "pruning needs at least " + std::to_string(reference_generations) + " generations of the run it continues";
+  if (s.config.topology != control::Topology::kFIL && s.config.topology != control::Topology::kSIL)
+    return "pruning continues a FIL run; this one is " + control::to_string(s.config.topology);
+  return {};
+}
+
+void begin_pruning(RunState& s, const PruningStart& start) {
+  if (const std::string why = pruning_refusal(s, start.reference_generations); !why.empty()) throw InputError(why);
+  // The reference: median elite fitness over the run's last 50 generations (§2.7.5).
+  const std::vector<double> last(s.elite_history.end() - start.reference_generations, s.elite_history.end());
+  s.config.pruning.enabled = true;
+  s.config.pruning.reference_median = median_of(last);
+  s.config.pruning.after_generations = start.after_generations;
+  s.config.topology = control::Topology::kSIL;
+  s.config.generations = s.generation + start.max_generations;
+  if (!start.command.empty()) s.config.command = start.command;
+  s.pruning_active = true;
+  s.pruning_stopped_at = -1;
+}
 
 trial::TrialBatch generation_batch(const RunState& s) {
   trial::TrialBatch batch;

@@ -63,8 +63,20 @@ inline double roughness_at(const RunConfig& config, int generation) {
   return config.roughness + f * (config.roughness_end - config.roughness);
 }
 
-/// Default mutation size of a topology: σ0 = 0.05 for LPD, 0.005 for the others (§2.7.3).
+/// The paper's mutation size (§2.7.3): σ0 = 0.05 for LPD, 0.005 for the others.
 inline double paper_sigma(control::Topology t) { return t == control::Topology::kLPD ? 0.05 : 0.005; }
+
+/// WalkLab's default mutation size [A, measured]: 0.05 for every 2D topology, the paper's 0.005
+/// in 3D. With mutations scaled by g_n (SPEC §6), the paper's 0.005 moves a FIL network's
+/// weights by about 1 N m per generation against torques of about 100 N m: a FIL run from the
+/// seed-1 LPD winner went from 7.4 m to 8.4 m best in 1000 generations with 0.005, and to 9.7 m
+/// in 100 generations with 0.05 (0.02: 8.2 m after 58). In 3D (g_n = 1 rad of desired angle)
+/// 0.05 breaks the bootstrap: a population from 3d-bootstrap.json fell in 93 % of its trials in
+/// generation 1 and still 66 to 76 % in generations 40 to 42; with 0.005, 43 % in generation 1
+/// and 22 % in generation 7.
+inline double default_sigma(control::Topology t, const std::string& model) {
+  return model == "3d" ? paper_sigma(t) : 0.05;
+}
 
 struct GenerationStats {
   int generation = 0;
@@ -123,6 +135,24 @@ GenerationStats run_generation(RunState& state, const biped2d::Params& params, t
 GenerationStats run_generation(RunState& state, const biped2d::Params& params, int threads,
                                RunObserver* observer = nullptr, const std::atomic<bool>* cancel = nullptr,
                                bool* completed = nullptr);
+
+/// Turning a FIL run into a pruning run (§2.7.5): `walklab prune` and the desktop application.
+struct PruningStart {
+  int after_generations = 200;     ///< generations without pruning after the stop rule fires
+  int max_generations = 5000;      ///< cap on the pruning phase, counted from where it starts
+  int reference_generations = 50;  ///< the reference median's window (§2.7.5: the last 50)
+  std::string command;             ///< the command line, for provenance ("" keeps the run's)
+};
+
+/// Why `state` cannot continue as a pruning run, as one line ("" if it can): a 3D run, fewer
+/// than `reference_generations` generations, or a topology other than FIL (or SIL, a pruned run).
+std::string pruning_refusal(const RunState& state, int reference_generations = 50);
+
+/// Continues `state` as a pruning run (§2.7.5): the reference is the median elite fitness of the
+/// last `reference_generations` generations; the topology becomes SIL; pruning starts at the
+/// next generation and the target becomes generation + max_generations (the stop rule then sets
+/// stop + 1 + after_generations). Throws InputError(pruning_refusal(...)) if it cannot.
+void begin_pruning(RunState& state, const PruningStart& start);
 
 /// Purposes of the random streams.
 enum RandomPurpose : std::uint64_t { kTerrainStream = 1, kBreedStream = 2, kPruneStream = 3, kInitStream = 4 };

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "render/overlay.hpp"
+
 namespace walklab::render {
 
 namespace {
@@ -20,25 +22,6 @@ cv::Point fixed(const cv::Point2d& p) {
 
 int px(double length) {
   return std::max(1, static_cast<int>(std::lround(length)));
-}
-
-// Text size and weight relative to a 720-line image, so every size reads the same.
-struct TextStyle {
-  double scale;
-  int thickness;
-  int line_height;
-};
-
-TextStyle text_style(const cv::Mat& image) {
-  const double k = std::max(0.5, image.rows / 720.0);
-  return {0.6 * k, std::max(1, static_cast<int>(std::lround(1.4 * k))),
-          static_cast<int>(std::lround(26 * k))};
-}
-
-void put_text(cv::Mat& image, const std::string& text, cv::Point origin, const TextStyle& style,
-              const cv::Scalar& colour, double scale_factor = 1.0) {
-  cv::putText(image, text, origin, cv::FONT_HERSHEY_SIMPLEX, style.scale * scale_factor, colour,
-              style.thickness, cv::LINE_AA);
 }
 
 // A thick segment with round caps, as OpenCV's thick anti-aliased lines are.
@@ -133,51 +116,13 @@ void draw_contact_forces(const Scene2D& scene, const Camera2D& camera, const Dra
   }
 }
 
-// Time, distance, speed and budget at the top left; controller and status at the top right.
+// The shared overlays (overlay.hpp) with the 2D view's current and mean speed.
 void draw_overlays(const Scene2D& scene, const Style2D& style, cv::Mat& image) {
-  const TextStyle text = text_style(image);
-  const int margin = text.line_height / 2;
-  int y = margin + text.line_height * 3 / 4;
-  char line[160];
-  auto next_line = [&](const std::string& s, const cv::Scalar& colour) {
-    put_text(image, s, {margin, y}, text, colour);
-    y += text.line_height;
-  };
-  std::snprintf(line, sizeof line, "t = %.2f s", scene.time);
-  next_line(line, style.text);
-  std::snprintf(line, sizeof line, "distance %.2f m", scene.distance);
-  next_line(line, style.text);
-  std::snprintf(line, sizeof line, "speed %.2f m/s (mean %.2f)", scene.speed, scene.mean_speed);
-  next_line(line, style.text);
-  const double left = std::max(0.0, scene.torque_budget - scene.torque_cost);
-  std::snprintf(line, sizeof line, "torque budget left %.0f of %.0f N m s", left,
-                scene.torque_budget);
-  next_line(line, style.text);
-  // The budget as a bar under its line.
-  const int bar_width = static_cast<int>(text.line_height * 9);
-  const int bar_height = std::max(4, text.line_height / 3);
-  const cv::Rect bar(margin, y - text.line_height * 3 / 4, bar_width, bar_height);
-  const double fraction = scene.torque_budget > 0.0 ? left / scene.torque_budget : 0.0;
-  cv::rectangle(image, cv::Rect(bar.x, bar.y, static_cast<int>(bar.width * fraction), bar.height),
-                style.budget_bar, cv::FILLED);
-  cv::rectangle(image, bar, style.text, 1);
-  y += bar_height;
-  std::snprintf(line, sizeof line, "stance leg: %s", scene.stance == 0 ? "right" : "left");
-  next_line(line, style.walker.stance_leg);
-
-  // Right column, right-aligned.
-  auto right_aligned = [&](const std::string& s, int row, const cv::Scalar& colour) {
-    int baseline = 0;
-    const cv::Size extent =
-        cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, text.scale, text.thickness, &baseline);
-    put_text(image, s,
-             {image.cols - margin - extent.width,
-              margin + text.line_height * 3 / 4 + row * text.line_height},
-             text, colour);
-  };
-  right_aligned(scene.controller_name.empty() ? "(unnamed controller)" : scene.controller_name, 0,
-                style.text);
-  if (!scene.status.empty()) right_aligned(scene.status, 1, scene.fell ? style.fell : style.text);
+  char speed[96];
+  std::snprintf(speed, sizeof speed, "speed %.2f m/s (mean %.2f)", scene.speed, scene.mean_speed);
+  render::draw_overlays({scene.time, scene.distance, speed, scene.torque_cost, scene.torque_budget, scene.stance,
+                         scene.controller_name, scene.status, scene.fell},
+                        {style.text, style.fell, style.budget_bar, style.walker.stance_leg}, image);
 }
 
 }  // namespace

@@ -19,6 +19,33 @@ std::string readable(std::string name) {
   return name;
 }
 
+// Figure 4a's phase marks: a dashed line at each phase's start (but the first) and its name,
+// centred over its span just inside the top of the data area.
+void draw_phases(cv::Mat& image, const PlotArea& a, const std::vector<analysis::PhaseSpan>& phases) {
+  const double k = image.cols / 1200.0;
+  const cv::Scalar line{150, 150, 150};
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    const analysis::PhaseSpan& p = phases[i];
+    if (i > 0) {
+      const double x = a.to_pixel(p.start, a.y_min).x;
+      const double dash = 8.0 * k;
+      for (double y = a.rect.y; y < a.rect.y + a.rect.height; y += 2.0 * dash)
+        cv::line(image, {static_cast<int>(x), static_cast<int>(y)},
+                 {static_cast<int>(x), static_cast<int>(std::min<double>(y + dash, a.rect.y + a.rect.height))}, line,
+                 std::max(1, static_cast<int>(std::lround(1.5 * k))), cv::LINE_AA);
+    }
+    std::string label = p.name;
+    if (p.scale != 1.0) {
+      char s[48];
+      std::snprintf(s, sizeof s, " (x%.3g)", p.scale);
+      label += s;
+    }
+    const double centre = a.to_pixel(0.5 * (p.start + p.end), a.y_min).x;
+    draw_text(image, label, {static_cast<int>(centre), a.rect.y + static_cast<int>(24 * k)}, 0.55 * k, kInk,
+              Align::kCentre);
+  }
+}
+
 }  // namespace
 
 cv::Mat fitness_figure(const analysis::FitnessCurves& c, const FitnessFigureOptions& o,
@@ -81,8 +108,10 @@ cv::Mat fitness_figure(const analysis::FitnessCurves& c, const FitnessFigureOpti
     std::snprintf(note, sizeof note, "fitness scaled by %g", o.scale);
     plot.note = note;
   }
+  if (!o.phases.empty()) plot.x_label = "generation (phases one after another)";
   cv::Mat image(o.size, CV_8UC3);
   const PlotArea a = draw_line_plot(plot, image);
+  draw_phases(image, a, o.phases);
   if (area) *area = a;
   return image;
 }

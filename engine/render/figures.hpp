@@ -21,6 +21,9 @@ struct FitnessFigureOptions {
   std::string title;  ///< default: "Fitness per generation" with the run count
   std::string y_label = "fitness: distance walked [m]";
   double scale = 1.0;  ///< multiplies every fitness (Fig. 4a shows LPD fitness scaled by 1/3)
+  /// Figure 4a's phases (analysis::stitch_phases): a dashed line where each begins and its name
+  /// (with its scale when not 1) along the top of the chart.
+  std::vector<analysis::PhaseSpan> phases;
 };
 
 /// Best and mean fitness per generation; with several runs, each ± its sd across runs as a

@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
 
 namespace {
 
@@ -132,6 +134,41 @@ TEST(Cli, FromPdAndShowRoundTripPhysicalGains) {
   EXPECT_NE(j["provenance"]["command"].get<std::string>().find("controller from-pd"), std::string::npos);
 }
 
+TEST(Cli, RecordsThe3DWalker) {
+  std::filesystem::create_directories(kTmp);
+  const auto video = kTmp / "walk3d.mp4";
+  std::filesystem::remove(video);
+  const std::string controller = kAssets + "/controllers/3d-bootstrap.json";
+  CliRun r = run("record --model 3d -c " + controller + " --out " + video.string() +
+                 " --duration 0.5 --fps 20 --size 320x240 --json -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["model"], "3d");
+  EXPECT_EQ(j["frames"], 10);  // 0.5 s at 20 fps
+  // Read back: the frames and size asked for, and the walker moves.
+  cv::VideoCapture capture(j["path"].get<std::string>(), cv::CAP_FFMPEG);
+  ASSERT_TRUE(capture.isOpened());
+  std::vector<cv::Mat> frames;
+  for (cv::Mat f; capture.read(f);) frames.push_back(f.clone());
+  ASSERT_EQ(frames.size(), 10u);
+  EXPECT_EQ(frames[0].cols, 320);
+  EXPECT_EQ(frames[0].rows, 240);
+  cv::Mat diff;
+  cv::absdiff(frames.front(), frames.back(), diff);
+  EXPECT_GT(cv::sum(diff)[0] + cv::sum(diff)[1] + cv::sum(diff)[2], 0.5 * 3 * 320 * 240);
+  // The strip is a 2D figure; a 2D controller is not a 3D walker: one line naming the flag.
+  const CliRun strip = run("record --model 3d -c " + controller + " --out " + video.string() +
+                           " --strip " + (kTmp / "s.png").string() + " --duration 0.5");
+  EXPECT_EQ(strip.exit_code, 2);
+  EXPECT_EQ(line_count(strip.err), 1) << strip.err;
+  EXPECT_NE(strip.err.find("--strip"), std::string::npos) << strip.err;
+  const CliRun mismatch = run("record --model 3d -c " + kAssets + "/controllers/lpd-bootstrap.json --out " +
+                              video.string() + " --duration 0.5");
+  EXPECT_EQ(mismatch.exit_code, 2);
+  EXPECT_EQ(line_count(mismatch.err), 1) << mismatch.err;
+  EXPECT_NE(mismatch.err.find("--model 3d"), std::string::npos) << mismatch.err;
+}
+
 TEST(Cli, EvolveThenTournamentOnATinyRun) {
   const auto dir = kTmp / "tiny-run";
   std::filesystem::remove_all(dir);
@@ -145,6 +182,35 @@ TEST(Cli, EvolveThenTournamentOnATinyRun) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["trials"], 3);
   EXPECT_TRUE(std::filesystem::exists(dir / "winner.json"));
+}
+
+// §2.7.5's RSIL from a survival analysis: plot survival writes the mask Table 3 implies, and an
+// RSIL run started with it evolves exactly those links (here a 0.95 threshold, fewer than the
+// built-in 15).
+TEST(Cli, RsilRunEvolvesTheLinksOfAMaskFile) {
+  const auto dir = kTmp / "rsil-mask";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string mask = (dir / "mask.json").string();
+  CliRun r = run("plot survival --table " + std::string(WALKLAB_TEST_DATA) + "/paper_table3.csv --threshold 0.95 --rsil-mask " +
+                 mask + " --out " + (dir / "t3.png").string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const int kept = nlohmann::json::parse(r.out)["rsil_links"];
+  EXPECT_LT(kept, 15);
+  r = run("evolve --topology RSIL --from " + kAssets + "/controllers/lpd.json --mask " + mask +
+          " --population 4 --generations 1 --budget 100 --out " + (dir / "run").string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "run" / "best.json");
+  const auto best = nlohmann::json::parse(in);
+  int links = 0;
+  for (const auto& network : best["networks"]) links += static_cast<int>(network["walk"].size());
+  EXPECT_EQ(links, 18 + kept);  // 6 networks x (local angle, local rate, bias) + the mask's
+  EXPECT_EQ(best["topology"], "RSIL");
+  // A mask for any other topology is refused.
+  r = run("evolve --topology FIL --from " + kAssets + "/controllers/lpd.json --mask " + mask +
+          " --population 4 --generations 1 --out " + (dir / "fil").string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--mask"), std::string::npos) << r.err;
 }
 
 }  // namespace

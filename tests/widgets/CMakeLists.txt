@@ -3,6 +3,7 @@
 add_executable(widgets_tests
   widgets_test_main.cpp
   main_window_test.cpp
+  main_window3d_test.cpp
   evolution_test.cpp
   history_files_test.cpp
 )
@@ -11,7 +12,7 @@ target_include_directories(widgets_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${P
 target_link_libraries(widgets_tests PRIVATE walklab_gui Qt6::Test)
 target_compile_definitions(widgets_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
 
-foreach(test_class MainWindowTest EvolutionTest HistoryFilesTest)
+foreach(test_class MainWindowTest MainWindow3DTest EvolutionTest HistoryFilesTest)
   add_test(NAME widgets.${test_class} COMMAND widgets_tests ${test_class})
   set_tests_properties(widgets.${test_class} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;WALKLAB_ASSETS=${WALKLAB_ASSET_DIR};XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg"

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "app/gui/evolution_runner.hpp"
+#include "evolution/tournament.hpp"
 #include "gui_fixture.hpp"
 #include "widgets/controller_model.hpp"
 #include "widgets/evolution_panel.hpp"
@@ -26,6 +27,44 @@ widgets::EvolutionSettings tiny_run(int generations) {
   s.trial_seconds = 0.5;
   s.from_current = true;
   return s;
+}
+
+// Clicks `button` and waits until the job it starts has finished; "" or what went wrong.
+QString run_to_end(gui::MainWindow& w, QPushButton* button, int timeout_ms = 60000) {
+  widgets::EvolutionPanel* panel = w.evolution_panel();
+  if (!button->isEnabled()) return QStringLiteral("disabled: ") + button->toolTip();
+  QTest::mouseClick(button, Qt::LeftButton);
+  if (!w.evolution().running()) return QStringLiteral("did not start: ") + panel->status();
+  if (!QTest::qWaitFor(
+          [&] { return !w.evolution().running() && panel->start_button()->isEnabled(); },
+          timeout_ms))
+    return QStringLiteral("still running: ") + panel->status();
+  if (!panel->status().startsWith(QStringLiteral("done"))) return panel->status();
+  return {};
+}
+#define RUN_TO_END(...)                                 \
+  do {                                                  \
+    const QString problem_ = run_to_end(__VA_ARGS__);   \
+    QVERIFY2(problem_.isEmpty(), qPrintable(problem_)); \
+  } while (0)
+
+// The live simulation runs `c` (every network's weights and masks, and t_init).
+bool simulation_runs(gui::MainWindow& w, const control::Controller& c) {
+  const control::Controller& live = w.simulation().snapshot()->controller;
+  if (live.network_count != c.network_count || live.t_init != c.t_init) return false;
+  for (int n = 0; n < c.network_count; ++n)
+    if (live.networks[n].walk != c.networks[n].walk ||
+        live.networks[n].mask != c.networks[n].mask || live.networks[n].init != c.networks[n].init)
+      return false;
+  return true;
+}
+
+// With WALKLAB_TEST_SHOTS=DIR, saves a picture of `widget` there (to look at the layout). Its
+// window must be shown and it the current tab: grabbing a hidden widget lays it out at zero size
+// (and then clicks miss its buttons).
+void maybe_save_shot(QWidget* widget, const QString& name) {
+  const QString dir = qEnvironmentVariable("WALKLAB_TEST_SHOTS");
+  if (!dir.isEmpty()) widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
 }
 }  // namespace
 
@@ -86,6 +125,150 @@ void EvolutionTest::fil_without_bootstrap_is_refused() {
   QTest::mouseClick(panel->start_button(), Qt::LeftButton);
   QVERIFY(!w->evolution().running());
   QVERIFY2(panel->status().contains(QStringLiteral("LPD")), qPrintable(panel->status()));
+}
+
+void EvolutionTest::pruning_and_tournament_need_a_suitable_run() {
+  auto w = make_window();
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  // No run yet: both are off, and the runner says why in one line.
+  QVERIFY(!panel->prune_button()->isEnabled());
+  QVERIFY(!panel->tournament_button()->isEnabled());
+  QString error;
+  QVERIFY(!w->evolution().start_pruning(200, 1000, 1, &error));
+  QVERIFY2(error.contains(QStringLiteral("run one first")), qPrintable(error));
+  QVERIFY(!w->evolution().start_tournament(20, 100, 1, &error));
+  QVERIFY2(error.contains(QStringLiteral("run one first")), qPrintable(error));
+
+  // A two-generation LPD run: the tournament can work, pruning cannot (topology, length).
+  panel->set_settings(tiny_run(2));
+  RUN_TO_END(*w, panel->start_button());
+  QVERIFY(panel->tournament_button()->isEnabled());
+  QVERIFY(!panel->prune_button()->isEnabled());
+  QVERIFY2(panel->prune_button()->toolTip().contains(QStringLiteral("at least 50 generations")),
+           qPrintable(panel->prune_button()->toolTip()));
+  QVERIFY(!w->evolution().start_pruning(200, 1000, 1, &error));
+  QVERIFY(!error.contains(QLatin1Char('\n')));
+  QVERIFY(!w->evolution().running());
+
+  // While a run is going neither starts.
+  widgets::EvolutionSettings slow = tiny_run(100000);
+  slow.trial_seconds = 5.0;
+  panel->set_settings(slow);
+  QTest::mouseClick(panel->start_button(), Qt::LeftButton);
+  QVERIFY(w->evolution().running());
+  QVERIFY(!panel->tournament_button()->isEnabled());
+  QVERIFY(!w->evolution().start_tournament(2, 2, 1, &error));
+  QVERIFY2(error.contains(QStringLiteral("run is going")), qPrintable(error));
+  QTest::mouseClick(panel->cancel_button(), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(!w->evolution().running() && panel->start_button()->isEnabled(), 20000);
+}
+
+void EvolutionTest::prune_a_fil_run_from_gui_removes_links() {
+  auto w = make_window();
+  w->show();
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  w->bottom_tabs()->setCurrentWidget(panel);
+  // A FIL run of 50 generations (the pruning rule's reference window), bootstrapped from the
+  // live LPD controller.
+  widgets::EvolutionSettings s = tiny_run(gui::EvolutionRunner::kPruningReference);
+  s.topology = control::Topology::kFIL;
+  s.trial_seconds = 2.0;  // long enough to walk: 0.5 s trials all score the same
+  s.prune_after = 10;
+  s.prune_cap = 60;
+  panel->set_settings(s);
+  RUN_TO_END(*w, panel->start_button());
+  const std::optional<evolution::RunState> fil = w->evolution().state();
+  QVERIFY(fil.has_value());
+  QCOMPARE(fil->generation, s.generations);
+  const int fil_links = fil->elites.back().controller.connection_count();
+  QVERIFY(panel->prune_button()->isEnabled());
+
+  RUN_TO_END(*w, panel->prune_button());
+  const std::optional<evolution::RunState> pruned = w->evolution().state();
+  QVERIFY(pruned.has_value());
+  QVERIFY(pruned->config.pruning.enabled);
+  QCOMPARE(pruned->config.topology, control::Topology::kSIL);
+  QVERIFY(pruned->generation > fil->generation);
+  // The chart shows both phases, the pruning one marked.
+  QCOMPARE(panel->chart()->phase_count(), 2);
+  QCOMPARE(panel->chart()->point_count(), pruned->generation);
+  QVERIFY(panel->chart()->marker_count() >= 1);
+  // Links went: the best of some pruning generation, and the newest elite, have fewer than FIL's.
+  int fewest = fil_links;
+  for (const evolution::Elite& e : pruned->elites)
+    if (e.generation >= fil->generation) fewest = std::min(fewest, e.controller.connection_count());
+  QVERIFY2(fewest < fil_links,
+           qPrintable(QStringLiteral("%1 links of %2").arg(fewest).arg(fil_links)));
+  QVERIFY(pruned->elites.back().controller.connection_count() < fil_links);
+  QVERIFY2(panel->status().contains(QStringLiteral("links")), qPrintable(panel->status()));
+  maybe_save_shot(panel, QStringLiteral("evolution-panel-pruned"));
+
+  // The tournament now takes the pruning run's elites; adopting takes its winner.
+  s.candidate_trials = 2;
+  s.final_trials = 2;
+  panel->set_settings(s);
+  RUN_TO_END(*w, panel->tournament_button());
+  QVERIFY(w->evolution().tournament().has_value());
+}
+
+void EvolutionTest::tournament_from_gui_then_adopt_winner() {
+  auto w = make_window();
+  w->show();
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  w->bottom_tabs()->setCurrentWidget(panel);
+  widgets::EvolutionSettings s = tiny_run(4);
+  s.candidate_trials = 3;
+  s.final_trials = 4;
+  panel->set_settings(s);
+  RUN_TO_END(*w, panel->start_button());
+  const std::optional<evolution::RunState> run = w->evolution().state();
+  QVERIFY(run.has_value());
+  QCOMPARE(static_cast<int>(run->elites.size()), 4);
+
+  RUN_TO_END(*w, panel->tournament_button());
+  const std::optional<evolution::TournamentResult> t = w->evolution().tournament();
+  QVERIFY(t.has_value());
+  QCOMPARE(static_cast<int>(t->candidate_means.size()), 4);
+  QCOMPARE(static_cast<int>(t->final_results.size()), 4);
+  QVERIFY(t->winner >= 0 && t->winner < 4);
+  // The winner is the best mean and is one of the run's elites.
+  for (double m : t->candidate_means) QVERIFY(m <= t->winner_mean);
+  const evolution::Elite& elite = run->elites[static_cast<std::size_t>(t->winner)];
+  QCOMPARE(t->champion.provenance.generation, elite.generation);
+  QVERIFY(io::to_json(t->champion)["networks"] == io::to_json(elite.controller)["networks"]);
+  QVERIFY2(panel->status().contains(QStringLiteral("generation %1").arg(elite.generation)),
+           qPrintable(panel->status()));
+  QVERIFY2(panel->status().contains(QStringLiteral("Cmt")), qPrintable(panel->status()));
+  QVERIFY(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt winner")));
+  maybe_save_shot(panel, QStringLiteral("evolution-panel-tournament"));
+
+  // Adopt puts the champion into the running simulation.
+  apply(*w, gui::cmd::Pause{false});
+  QVERIFY(panel->adopt_button()->isEnabled());
+  QTest::mouseClick(panel->adopt_button(), Qt::LeftButton);
+  QTRY_VERIFY(simulation_runs(*w, t->champion));
+  QVERIFY(!w->simulation().snapshot()->paused);
+}
+
+void EvolutionTest::fitness_chart_marks_phases() {
+  widgets::FitnessChart chart;
+  for (int g = 0; g < 3; ++g) chart.add_generation(g, 1.0 + g, 0.5);
+  chart.begin_phase(QStringLiteral("pruning"), 3);
+  for (int g = 3; g < 5; ++g) chart.add_generation(g, 2.0, 1.0);
+  chart.add_marker(4, QStringLiteral("pruning stopped"));
+  QCOMPARE(chart.phase_count(), 2);
+  QCOMPARE(chart.marker_count(), 2);
+  // The pruning curves join the first phase's last point, which is not counted twice.
+  QCOMPARE(chart.point_count(), 5);
+  QCOMPARE(chart.best_point(2), QPointF(2, 3.0));
+  QCOMPARE(chart.best_point(3), QPointF(3, 2.0));
+  chart.resize(500, 300);
+  QVERIFY(!chart.grab().toImage().isNull());
+  maybe_save_shot(&chart, QStringLiteral("fitness-chart-phases"));
+  chart.clear();
+  QCOMPARE(chart.phase_count(), 1);
+  QCOMPARE(chart.marker_count(), 0);
+  QCOMPARE(chart.point_count(), 0);
 }
 
 }  // namespace walklab::test

@@ -9,12 +9,14 @@
 
 #include "evolution_test.hpp"
 #include "history_files_test.hpp"
+#include "main_window3d_test.hpp"
 #include "main_window_test.hpp"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
   const std::map<std::string, std::function<std::unique_ptr<QObject>()>> classes = {
       {"MainWindowTest", [] { return std::make_unique<walklab::test::MainWindowTest>(); }},
+      {"MainWindow3DTest", [] { return std::make_unique<walklab::test::MainWindow3DTest>(); }},
       {"EvolutionTest", [] { return std::make_unique<walklab::test::EvolutionTest>(); }},
       {"HistoryFilesTest", [] { return std::make_unique<walklab::test::HistoryFilesTest>(); }},
   };

@@ -6,7 +6,10 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "analysis/survival.hpp"
 #include "app/commands.hpp"
+#include "control/controller.hpp"
+#include "io/controller_json.hpp"
 #include "core/error.hpp"
 
 namespace walklab::app {
@@ -54,6 +57,40 @@ TEST(Plot, FitnessFromRunFolders) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Plot, PhasesStitchLpdFilAndPruning) {
+  const auto dir = temp_dir();
+  // An LPD run of 20 generations, a FIL run of 30, a pruning run of 25 that pruned up to its 15th.
+  auto write = [&](const std::string& name, int generations, int first, int last_pruned) {
+    std::filesystem::create_directories(dir / name);
+    std::ofstream log(dir / name / "log.csv");
+    log << "generation,best,mean,median,sd,elite_fitness,fall_percent,evaluations,wall_seconds,"
+           "connections,pruning\n";
+    for (int g = 0; g < generations; ++g)
+      log << first + g << ",30,10,0,0,0,0,0,0,18," << (g <= last_pruned && g % 5 == 0) << "\n";
+  };
+  write("lpd", 20, 0, -1);
+  write("fil", 30, 0, -1);
+  write("prune", 25, 30, 15);
+  PlotOptions o;
+  o.kind = "phases";
+  o.phases = {"LPD=" + (dir / "lpd").string(), "FIL=" + (dir / "fil").string(),
+              "pruning=" + (dir / "prune").string()};
+  o.out = (dir / "phases.png").string();
+  const nlohmann::json j = run_json(o);
+  ASSERT_EQ(j["phases"].size(), 4u);
+  EXPECT_EQ(j["phases"][0]["name"], "LPD");
+  EXPECT_DOUBLE_EQ(j["phases"][0]["scale"].get<double>(), 1.0 / 3.0);
+  EXPECT_EQ(j["phases"][1]["start"], 20.0);
+  EXPECT_EQ(j["phases"][2]["name"], "pruning");
+  EXPECT_EQ(j["phases"][2]["end"], 66.0);  // 50 + 16 pruning generations (0 to 15)
+  EXPECT_EQ(j["phases"][3]["name"], "post-pruning");
+  EXPECT_EQ(j["phases"][3]["end"], 75.0);
+  EXPECT_FALSE(cv::imread(o.out).empty());
+  o.phases = {"FIL"};
+  EXPECT_THROW(run_plot(o), InputError);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Plot, DensityFromTrials) {
   const auto dir = temp_dir();
   PlotOptions o;
@@ -84,6 +121,53 @@ TEST(Plot, SurvivalFromTableWritesCsvToo) {
   EXPECT_EQ(j["columns"], 6);
   EXPECT_FALSE(cv::imread(o.out).empty());
   EXPECT_TRUE(std::filesystem::exists(o.csv));
+  std::filesystem::remove_all(dir);
+}
+
+// Table 3 at 0.80 implies the RSIL topology of SPEC §4: the mask file, applied to an LPD
+// controller, gives exactly the built-in RSIL mask (15 non-local links).
+TEST(Plot, SurvivalWritesTheRsilMaskItImplies) {
+  const auto dir = temp_dir();
+  PlotOptions o;
+  o.kind = "survival";
+  o.table = WALKLAB_TEST_DATA "/paper_table3.csv";
+  o.out = (dir / "table3.png").string();
+  o.rsil_mask = (dir / "rsil-mask.json").string();
+  const nlohmann::json j = run_json(o);
+  EXPECT_EQ(j["rsil_links"], 15);
+  const analysis::ConnectionMask mask = analysis::read_mask_json(o.rsil_mask);
+  control::Controller c = io::load_controller(WALKLAB_TEST_DATA "/lpd-walker.json");
+  const control::Controller lpd = c;
+  analysis::apply_mask(mask, o.rsil_mask, c);
+  for (int n = 0; n < c.network_count; ++n) {
+    const control::Mask expected = control::topology_mask_2d(control::Topology::kRSIL, n);
+    for (int i = 0; i < c.input_count; ++i) {
+      EXPECT_EQ(c.networks[n].mask[i], expected[i]) << n << " " << i;
+      // The LPD links keep their weights; the new ones start at 0.
+      EXPECT_EQ(c.networks[n].walk[i], lpd.networks[n].mask[i] ? lpd.networks[n].walk[i] : 0.0);
+    }
+  }
+  // A higher threshold keeps fewer links.
+  o.threshold = 0.95;
+  EXPECT_LT(run_json(o)["rsil_links"].get<int>(), 15);
+  // A mask that drops a local link, or names an unknown input, is refused with the file named.
+  analysis::ConnectionMask bad = mask;
+  ASSERT_EQ(bad.networks[0].first, "upper_body");
+  ASSERT_EQ(bad.networks[0].second.front(), "body_angle");  // its local angle
+  bad.networks[0].second.erase(bad.networks[0].second.begin());
+  EXPECT_THROW(analysis::apply_mask(bad, "bad.json", c), InputError);
+  bad = mask;
+  bad.networks[1].second.push_back("tail_angle");
+  try {
+    analysis::apply_mask(bad, "bad.json", c);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json: networks.inter_leg: no input named \"tail_angle\""),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(dir / "broken.json") << "{\"format\": \"walklab-mask\", \"networks\": [1]}";
+  EXPECT_THROW(analysis::read_mask_json(dir / "broken.json"), InputError);
   std::filesystem::remove_all(dir);
 }
 

@@ -80,5 +80,49 @@ TEST(SummariseRuns, MeanAndSdAcrossRunsPerGeneration) {
   EXPECT_EQ(c.best_sd[2], 0.0);
 }
 
+RunLog ramp(int generations, double first_best, double last_best, int first_generation = 0) {
+  RunLog log;
+  log.source = "ramp";
+  for (int i = 0; i < generations; ++i) {
+    const double f = generations == 1 ? 0.0 : static_cast<double>(i) / (generations - 1);
+    log.rows.push_back({first_generation + i, first_best + f * (last_best - first_best), 1.0});
+  }
+  return log;
+}
+
+TEST(StitchPhases, PhasesFollowOneAnotherAtTheirMeanLength) {
+  // LPD: 10 generations scaled by 1/3; pruning: runs of 20 and 40 generations (mean 30), each
+  // a ramp from 30 to 0, starting at their own generation numbers (a prune run continues the count).
+  const StitchedCurves s = stitch_phases({{"LPD", {ramp(10, 0.0, 30.0)}, 1.0 / 3.0},
+                                          {"pruning", {ramp(20, 30.0, 0.0, 3000), ramp(40, 30.0, 0.0, 5000)}, 1.0}});
+  ASSERT_EQ(s.phases.size(), 2u);
+  EXPECT_EQ(s.phases[0].start, 0.0);
+  EXPECT_EQ(s.phases[0].end, 10.0);
+  EXPECT_EQ(s.phases[1].start, 10.0);
+  EXPECT_EQ(s.phases[1].end, 40.0);
+  ASSERT_EQ(s.curves.generation.size(), 40u);
+  EXPECT_EQ(s.curves.generation[10], 10.0);
+  EXPECT_DOUBLE_EQ(s.curves.best_mean[9], 10.0);  // 30 scaled by 1/3
+  // Both pruning runs resampled to 30 points: identical ramps, so no spread, the ends kept.
+  EXPECT_NEAR(s.curves.best_mean[10], 30.0, 1e-12);
+  EXPECT_NEAR(s.curves.best_mean[39], 0.0, 1e-12);
+  EXPECT_NEAR(s.curves.best_mean[25], 30.0 * (1.0 - 15.0 / 29.0), 1e-9);
+  EXPECT_NEAR(s.curves.best_sd[25], 0.0, 1e-9);
+  EXPECT_EQ(s.curves.runs[25], 2);
+  EXPECT_THROW(stitch_phases({{"FIL", {}, 1.0}}), InputError);
+}
+
+TEST(SplitPruningRuns, AtTheLastGenerationThatPruned) {
+  RunLog run = ramp(30, 10.0, 5.0, 3000);
+  for (int i = 0; i <= 20; i += 10) run.rows[static_cast<std::size_t>(i)].pruning = true;
+  const auto [pruning, after] = split_pruning_runs({run});
+  ASSERT_EQ(pruning.size(), 1u);
+  EXPECT_EQ(pruning[0].rows.size(), 21u);
+  EXPECT_EQ(pruning[0].rows.back().generation, 3020);
+  ASSERT_EQ(after.size(), 1u);
+  EXPECT_EQ(after[0].rows.front().generation, 3021);
+  EXPECT_THROW(split_pruning_runs({ramp(5, 1.0, 2.0)}), InputError);  // never pruned
+}
+
 }  // namespace
 }  // namespace walklab::analysis

@@ -81,6 +81,34 @@ TEST(FitnessFigure, SeveralRunsShadeTheSdBand) {
   }
 }
 
+TEST(FitnessFigure, PhasesAreMarkedWhereTheyBegin) {
+  const analysis::StitchedCurves s =
+      analysis::stitch_phases({{"LPD", {known_log()}, 1.0 / 3.0}, {"FIL", {known_log(5.0)}, 1.0}});
+  FitnessFigureOptions options;
+  options.phases = s.phases;
+  PlotArea area;
+  const cv::Mat image = fitness_figure(s.curves, options, &area);
+  EXPECT_EQ(area.x_max, 79.0);
+  // A dashed grey line at generation 40 (FIL's start): some of its pixels are grey, not white.
+  int grey = 0;
+  const int x = static_cast<int>(std::lround(area.to_pixel(40.0, 0.0).x));
+  for (int y = area.rect.y + area.rect.height / 2; y < area.rect.y + area.rect.height - 5; ++y) {
+    const cv::Vec3b c = image.at<cv::Vec3b>(y, x);
+    if (c[0] < 200 && std::abs(c[0] - c[2]) < 20) ++grey;
+  }
+  EXPECT_GT(grey, 10);
+  // No such line inside a phase: the same column test at generation 60 finds none.
+  int grey_inside = 0;
+  const int x_inside = static_cast<int>(std::lround(area.to_pixel(60.0, 0.0).x));
+  for (int y = area.rect.y + area.rect.height / 2; y < area.rect.y + area.rect.height - 5; ++y) {
+    const cv::Vec3b c = image.at<cv::Vec3b>(y, x_inside);
+    if (c[0] < 200 && std::abs(c[0] - c[2]) < 20) ++grey_inside;
+  }
+  EXPECT_LT(grey_inside, 3);
+  // The LPD phase is drawn at a third: its best at generation 20 is (10 + 20) / 3.
+  EXPECT_LT(colour_distance(at(image, area.to_pixel(20.0, 10.0)), kBestColour), 60);
+}
+
 TEST(DensityFigure, BrightWhereTheWalkerWasDarkElsewhere) {
   // Every stride holds variable 0 at 0.2 rad for the first half and -0.2 rad after.
   std::vector<analysis::Stride> strides(10);

@@ -1,0 +1,76 @@
+#include "evolution/tournament.hpp"
+
+#include <algorithm>
+#include <mutex>
+#include <stdexcept>
+
+#include "core/random.hpp"
+
+namespace walklab::evolution {
+
+std::optional<TournamentResult> run_tournament(const RunState& state, const biped2d::Params& params,
+                                               const TournamentSpec& spec, trial::BatchRunner* runner,
+                                               const TournamentProgress& progress,
+                                               const std::atomic<bool>* cancel) {
+  if (state.elites.empty()) throw std::invalid_argument("run_tournament: the run has no elites");
+  if (spec.candidate_trials < 1 || spec.final_trials < 1)
+    throw std::invalid_argument("run_tournament: trial counts must be at least 1");
+  const auto cancelled = [cancel] { return cancel && cancel->load(); };
+  // The batch runners call progress from their threads, possibly out of order; hand it on one
+  // call at a time, and only counts that went up.
+  std::mutex progress_mutex;
+  int reported[2] = {0, 0};
+  const auto report = [&](TournamentPhase phase, int done, int total) {
+    if (!progress) return;
+    std::lock_guard lock(progress_mutex);
+    int& last = reported[phase == TournamentPhase::kCandidates ? 0 : 1];
+    if (done <= last) return;
+    last = done;
+    progress(phase, done, total);
+  };
+
+  const std::uint64_t tournament_seed = derive_seed(state.config.seed, kTournamentStream);
+  trial::EvaluationSpec eval;
+  eval.trials = spec.candidate_trials;
+  eval.roughness = spec.roughness.value_or(roughness_at(state.config, std::max(0, state.generation - 1)));
+  eval.threads = spec.threads;
+  eval.config = state.config.trial;
+
+  // Each elite walks `candidate_trials` new terrains (§2.7.3); the best mean wins.
+  TournamentResult result;
+  result.candidate_trials = spec.candidate_trials;
+  result.roughness = eval.roughness;
+  const int candidates = static_cast<int>(state.elites.size());
+  const int candidate_total = candidates * spec.candidate_trials;
+  double winner_mean = -1e300;
+  for (std::size_t e = 0; e < state.elites.size(); ++e) {
+    eval.seed = derive_seed(tournament_seed, e + 1);
+    const int before = static_cast<int>(e) * spec.candidate_trials;
+    const auto results = trial::evaluate(params, state.elites[e].controller, eval, [&](int done, int) {
+      report(TournamentPhase::kCandidates, before + done, candidate_total);
+    }, cancel, runner);
+    if (cancelled()) return std::nullopt;
+    double mean = 0.0;
+    for (const auto& r : results) mean += r.fitness;
+    mean /= results.size();
+    result.candidate_means.push_back(mean);
+    if (mean > winner_mean) {
+      winner_mean = mean;
+      result.winner = static_cast<int>(e);
+    }
+  }
+  result.winner_mean = winner_mean;
+
+  // The winner walks `final_trials` newly generated terrains for the reported figures.
+  result.champion = state.elites[static_cast<std::size_t>(result.winner)].controller;
+  eval.trials = spec.final_trials;
+  eval.seed = derive_seed(tournament_seed, 0);
+  result.final_results = trial::evaluate(params, result.champion, eval, [&](int done, int total) {
+    report(TournamentPhase::kWinner, done, total);
+  }, cancel, runner);
+  if (cancelled()) return std::nullopt;
+  result.summary = trial::summarise(result.final_results);
+  return result;
+}
+
+}  // namespace walklab::evolution

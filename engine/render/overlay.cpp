@@ -1,0 +1,62 @@
+#include "render/overlay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+namespace walklab::render {
+
+TextStyle text_style(const cv::Mat& image) {
+  const double k = std::max(0.5, image.rows / 720.0);
+  return {0.6 * k, std::max(1, static_cast<int>(std::lround(1.4 * k))),
+          static_cast<int>(std::lround(26 * k))};
+}
+
+void put_text(cv::Mat& image, const std::string& text, cv::Point origin, const TextStyle& style,
+              const cv::Scalar& colour, double scale_factor) {
+  cv::putText(image, text, origin, cv::FONT_HERSHEY_SIMPLEX, style.scale * scale_factor, colour,
+              style.thickness, cv::LINE_AA);
+}
+
+void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat& image) {
+  const TextStyle text = text_style(image);
+  const int margin = text.line_height / 2;
+  int y = margin + text.line_height * 3 / 4;
+  char line[160];
+  auto next_line = [&](const std::string& s, const cv::Scalar& colour) {
+    put_text(image, s, {margin, y}, text, colour);
+    y += text.line_height;
+  };
+  std::snprintf(line, sizeof line, "t = %.2f s", o.time);
+  next_line(line, colours.text);
+  std::snprintf(line, sizeof line, "distance %.2f m", o.distance);
+  next_line(line, colours.text);
+  next_line(o.speed, colours.text);
+  const double left = std::max(0.0, o.torque_budget - o.torque_cost);
+  std::snprintf(line, sizeof line, "torque budget left %.0f of %.0f N m s", left, o.torque_budget);
+  next_line(line, colours.text);
+  // The budget as a bar under its line.
+  const int bar_width = text.line_height * 9;
+  const int bar_height = std::max(4, text.line_height / 3);
+  const cv::Rect bar(margin, y - text.line_height * 3 / 4, bar_width, bar_height);
+  const double fraction = o.torque_budget > 0.0 ? left / o.torque_budget : 0.0;
+  cv::rectangle(image, cv::Rect(bar.x, bar.y, static_cast<int>(bar.width * fraction), bar.height),
+                colours.budget_bar, cv::FILLED);
+  cv::rectangle(image, bar, colours.text, 1);
+  y += bar_height;
+  std::snprintf(line, sizeof line, "stance leg: %s", o.stance == 0 ? "right" : "left");
+  next_line(line, colours.stance_leg);
+
+  // Right column, right-aligned.
+  auto right_aligned = [&](const std::string& s, int row, const cv::Scalar& colour) {
+    int baseline = 0;
+    const cv::Size extent = cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, text.scale, text.thickness, &baseline);
+    put_text(image, s, {image.cols - margin - extent.width, margin + text.line_height * 3 / 4 + row * text.line_height},
+             text, colour);
+  };
+  right_aligned(o.controller_name.empty() ? "(unnamed controller)" : o.controller_name, 0, colours.text);
+  if (!o.status.empty()) right_aligned(o.status, 1, o.fell ? colours.fell : colours.text);
+}
+
+}  // namespace walklab::render

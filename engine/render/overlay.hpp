@@ -1,0 +1,41 @@
+#pragma once
+// The text overlays the 2D and 3D views share (issue 6, issue 7): time, distance, speed and the
+// torque budget left at the top left, with a bar; the controller's name and the trial's status at
+// the top right. Sizes are relative to a 720-line image so every video size reads the same.
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace walklab::render {
+
+/// What the overlays say, taken from a Scene2D or Scene3D.
+struct OverlayText {
+  double time = 0.0;           ///< [s]
+  double distance = 0.0;       ///< [m]
+  std::string speed;           ///< the speed line, e.g. "speed 1.52 m/s (mean 1.48)"
+  double torque_cost = 0.0;    ///< [N m s]
+  double torque_budget = 0.0;  ///< [N m s]
+  int stance = 0;              ///< 0 right, 1 left
+  std::string controller_name;
+  std::string status;
+  bool fell = false;
+};
+
+struct OverlayColours {
+  cv::Scalar text, fell, budget_bar, stance_leg;
+};
+
+/// Text size and weight for an image: scale 0.6, 26-pixel lines at 720 rows.
+struct TextStyle {
+  double scale;
+  int thickness;
+  int line_height;
+};
+TextStyle text_style(const cv::Mat& image);
+
+/// Anti-aliased Hershey text at `origin` (its baseline's left end).
+void put_text(cv::Mat& image, const std::string& text, cv::Point origin, const TextStyle& style,
+              const cv::Scalar& colour, double scale_factor = 1.0);
+
+void draw_overlays(const OverlayText& text, const OverlayColours& colours, cv::Mat& image);
+
+}  // namespace walklab::render

@@ -1,0 +1,209 @@
+// The 3D walker's live simulation (app/gui/simulation_thread3d, DESIGN.md § Threads), without
+// Qt: exact 1 ms steps while paused, a weight posted from another thread reaching the next step,
+// a reset, stopping while it runs flat out, and latest-wins snapshots read while it runs. Built
+// into live_tests (and so the tsan preset): every test here should also be free of data races.
+#include "app/gui/simulation_thread3d.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "control/biped3d_inputs.hpp"
+#include "io/biped3d_json.hpp"
+#include "io/controller_json.hpp"
+
+namespace walklab::gui {
+namespace {
+
+namespace in3 = control::biped3d_inputs;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+// Sanitized builds step several times slower; the waits are generous, the runs short.
+constexpr auto kWait = std::chrono::seconds(30);
+
+SimulationThread3D::Setup make_setup(bool paused, double speed) {
+  SimulationThread3D::Setup s;
+  s.params = io::load_biped3d_params(std::string(WALKLAB_ASSET_DIR) + "/models/biped3d.json");
+  s.controller =
+      io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/3d-bootstrap.json");
+  s.terrain_seed = 1;
+  s.start_paused = paused;
+  s.speed = speed;
+  return s;
+}
+
+std::shared_ptr<const Snapshot3D> apply(SimulationThread3D& sim, Command3D c) {
+  const std::uint64_t seq = sim.post(std::move(c));
+  EXPECT_TRUE(sim.wait_applied(seq, kWait));
+  return sim.snapshot();
+}
+
+double motor_difference(const biped3d::MotorCommand& a, const biped3d::MotorCommand& b) {
+  double d = std::abs(a.hip_adduction - b.hip_adduction);
+  for (int leg = 0; leg < 2; ++leg)
+    d += std::abs(a.hip[leg] - b.hip[leg]) + std::abs(a.knee[leg] - b.knee[leg]) +
+         std::abs(a.ankle[leg] - b.ankle[leg]);
+  return d;
+}
+
+TEST(LiveSim3D, StartsWithTheThreeDimensionalWalkerStanding) {
+  SimulationThread3D sim(make_setup(/*paused=*/true, 1.0));
+  const auto s = sim.snapshot();
+  EXPECT_EQ(s->controller.model, "3d");
+  EXPECT_TRUE(s->paused);
+  EXPECT_FALSE(s->finished);
+  EXPECT_EQ(s->total_steps, 0u);
+  EXPECT_DOUBLE_EQ(s->roughness, kLiveRoughness3d);
+  EXPECT_FALSE(s->scene.shapes.empty());
+  EXPECT_GT(s->scene.terrain.nx, 50);  // about 4 m either side of the hip at 0.1 m
+  EXPECT_DOUBLE_EQ(s->scene.torque_budget, trial::kTorqueBudget3d);
+}
+
+TEST(LiveSim3D, PausedStepAdvancesExactlyNSteps) {
+  SimulationThread3D sim(make_setup(/*paused=*/true, 1.0));
+  const double h = sim.params().time_step;
+  ASSERT_DOUBLE_EQ(h, 0.001);
+  std::this_thread::sleep_for(50ms);  // paused: the clock asks for nothing
+  EXPECT_EQ(sim.snapshot()->total_steps, 0u);
+
+  auto s = apply(sim, cmd::Step{37});
+  EXPECT_EQ(s->total_steps, 37u);
+  EXPECT_EQ(s->result.integration_steps, 37);
+  EXPECT_NEAR(s->scene.time, 37 * h, 1e-9);
+  EXPECT_TRUE(s->paused);
+
+  s = apply(sim, cmd::Step{1});
+  EXPECT_EQ(s->total_steps, 38u);
+  std::this_thread::sleep_for(50ms);  // and it stays paused
+  EXPECT_EQ(sim.snapshot()->total_steps, 38u);
+  EXPECT_NEAR(sim.snapshot()->scene.time, 38 * h, 1e-9);
+}
+
+TEST(LiveSim3D, SetWeightFromAnotherThreadChangesTheNextStep) {
+  SimulationThread3D sim(make_setup(/*paused=*/true, 1.0));
+  const int n = in3::kUpperBodyNetwork, bias = in3::kBias;
+  apply(sim, cmd::Step{100});
+  const auto before = apply(sim, cmd::Step{1});
+  const double old_bias = before->controller.networks[n].walk[bias];
+
+  // The same 100 steps again (ODE steps are deterministic), then the edit from another thread.
+  apply(sim, cmd::Reset{});
+  const auto at100 = apply(sim, cmd::Step{100});
+  const std::uint64_t revision = at100->controller_revision;
+  std::thread poster([&] {
+    const std::uint64_t seq = sim.post(cmd::SetWeight{n, bias, old_bias + 0.5});
+    EXPECT_TRUE(sim.wait_applied(seq, kWait));
+  });
+  poster.join();
+  EXPECT_EQ(sim.snapshot()->controller.networks[n].walk[bias], old_bias + 0.5);
+  EXPECT_EQ(sim.snapshot()->controller_revision, revision + 1);
+  EXPECT_EQ(sim.snapshot()->total_steps, at100->total_steps);  // the edit did not step
+  EXPECT_NEAR(sim.snapshot()->scene.time, 0.1, 1e-9);
+  const auto after = apply(sim, cmd::Step{1});
+  EXPECT_GT(motor_difference(after->last_step.motor, before->last_step.motor), 1e-6);
+
+  // Put back, the same step gives the same torques: it was the weight and nothing else.
+  apply(sim, cmd::SetWeight{n, bias, old_bias});
+  apply(sim, cmd::Reset{});
+  apply(sim, cmd::Step{100});
+  const auto again = apply(sim, cmd::Step{1});
+  EXPECT_EQ(motor_difference(again->last_step.motor, before->last_step.motor), 0.0);
+
+  // A link outside the controller, or a 2D controller, changes nothing.
+  const auto kept = apply(sim, cmd::SetLink{n, control::kMaxInputs + 3, false});
+  EXPECT_EQ(kept->controller_revision, again->controller_revision);
+  control::Controller flat = again->controller;
+  flat.model = "2d";
+  const auto refused = apply(sim, cmd::SetController{flat});
+  EXPECT_EQ(refused->controller.model, "3d");
+  EXPECT_TRUE(refused->message_is_error);
+}
+
+TEST(LiveSim3D, SetLinkPrunesTheLinkInTheTrial) {
+  SimulationThread3D sim(make_setup(/*paused=*/true, 1.0));
+  const int n = in3::kUpperBodyNetwork, i = in3::kBodyRollAngle;
+  const bool was = sim.snapshot()->controller.networks[n].mask[i];
+  const auto s = apply(sim, cmd::SetLink{n, i, !was});
+  EXPECT_EQ(s->controller.networks[n].mask[i], !was);
+}
+
+TEST(LiveSim3D, ResetClearsTheTrial) {
+  SimulationThread3D sim(make_setup(/*paused=*/true, 1.0));
+  const auto stepped = apply(sim, cmd::Step{250});
+  ASSERT_NEAR(stepped->scene.time, 0.25, 1e-9);
+  const auto reset = apply(sim, cmd::Reset{});
+  EXPECT_EQ(reset->trial_revision, stepped->trial_revision + 1);
+  EXPECT_DOUBLE_EQ(reset->scene.time, 0.0);
+  EXPECT_DOUBLE_EQ(reset->result.time, 0.0);
+  EXPECT_EQ(reset->result.integration_steps, 0);
+  EXPECT_DOUBLE_EQ(reset->result.torque_cost, 0.0);
+  EXPECT_FALSE(reset->finished);
+  EXPECT_EQ(reset->total_steps, 250u);  // steps since the thread started: not cleared
+
+  // A new terrain: seed and r as asked, the walker standing again on it.
+  const auto terrain = apply(sim, cmd::NewTerrain{7, 0.01});
+  EXPECT_EQ(terrain->terrain_seed, 7u);
+  EXPECT_DOUBLE_EQ(terrain->roughness, 0.01);
+  EXPECT_EQ(terrain->trial_revision, reset->trial_revision + 1);
+  EXPECT_DOUBLE_EQ(terrain->scene.time, 0.0);
+}
+
+TEST(LiveSim3D, DestroyingWhileRunningJoinsPromptly) {
+  auto sim = std::make_unique<SimulationThread3D>(make_setup(/*paused=*/false, /*speed=*/0.0));
+  ASSERT_TRUE(sim->wait_steps(0, 50, kWait));
+  const auto t0 = Clock::now();
+  sim.reset();
+  EXPECT_LT(Clock::now() - t0, 1s);
+}
+
+TEST(LiveSim3D, SnapshotsReadFromAnotherThreadAtMaxSpeedHaveMonotonicTime) {
+  auto setup = make_setup(/*paused=*/false, /*speed=*/0.0);
+  setup.auto_restart = false;  // one trial: its time only grows
+  SimulationThread3D sim(std::move(setup));
+  std::atomic<int> regressions{0}, reads{0};
+  std::atomic<bool> stop{false};
+  std::uint64_t last_steps_seen = 0;
+  std::thread reader([&] {
+    double last_time = -1.0;
+    std::uint64_t last_steps = 0;
+    while (!stop.load()) {
+      const auto s = sim.snapshot();
+      if (s->scene.time < last_time || s->total_steps < last_steps) ++regressions;
+      if (std::abs(s->scene.time - s->result.time) > 1e-12) ++regressions;  // one moment
+      last_time = s->scene.time;
+      last_steps = s->total_steps;
+      ++reads;
+      std::this_thread::yield();
+    }
+    last_steps_seen = last_steps;
+  });
+  std::this_thread::sleep_for(400ms);
+  stop.store(true);
+  reader.join();
+  EXPECT_EQ(regressions.load(), 0);
+  EXPECT_GT(reads.load(), 10);
+  EXPECT_GT(last_steps_seen, 0u);
+  EXPECT_FALSE(sim.snapshot()->paused);
+}
+
+TEST(LiveSim3D, RunsAtRequestedSpeed) {
+  SimulationThread3D sim(make_setup(/*paused=*/false, /*speed=*/0.5));
+  const auto s0 = sim.snapshot();
+  std::this_thread::sleep_for(400ms);
+  const auto s1 = sim.snapshot();
+  // About 0.2 s simulated; generous bounds for a loaded or sanitized machine.
+  const double simulated = s1->scene.time - s0->scene.time;
+  if (!s1->finished) {
+    EXPECT_GT(simulated, 0.02);
+    EXPECT_LT(simulated, 0.3);
+  }
+}
+
+}  // namespace
+}  // namespace walklab::gui

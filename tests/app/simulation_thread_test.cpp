@@ -1,0 +1,461 @@
+// The desktop application's live simulation (app/gui/simulation_thread, DESIGN.md § Threads),
+// without Qt: commands posted from several threads while the simulation thread steps, exact
+// stepping while paused, latest-wins snapshots read while it runs flat out, history cleared by a
+// reset, and stopping while it runs. Built into the tsan preset: every test here should also be
+// free of data races.
+#include "app/gui/simulation_thread.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "control/biped2d_inputs.hpp"
+#include "io/biped2d_json.hpp"
+#include "io/controller_json.hpp"
+
+namespace walklab::gui {
+namespace {
+
+namespace in = control::biped2d_inputs;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+// Sanitized builds step several times slower; the waits are generous, the runs short.
+constexpr auto kWait = std::chrono::seconds(30);
+
+SimulationThread::Setup make_setup(bool paused, double speed) {
+  SimulationThread::Setup s;
+  s.params = io::load_biped2d_params(std::string(WALKLAB_ASSET_DIR) + "/models/biped2d.json");
+  s.controller = io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/default.json");
+  s.terrain_seed = 2;
+  s.roughness = 1.0;
+  s.start_paused = paused;
+  s.speed = speed;
+  return s;
+}
+
+double step_size(const SimulationThread& sim) {
+  return sim.params().time_step;
+}
+
+// Waits (polling the snapshot) until `pred(snapshot)` holds or `timeout` passes.
+template <class Pred>
+std::shared_ptr<const Snapshot> wait_for(const SimulationThread& sim, Pred pred,
+                                         std::chrono::milliseconds timeout = kWait) {
+  const auto end = Clock::now() + timeout;
+  auto s = sim.snapshot();
+  while (!pred(*s) && Clock::now() < end) {
+    std::this_thread::sleep_for(2ms);
+    s = sim.snapshot();
+  }
+  return s;
+}
+
+// A weight the default (LPD) controller has pruned: changing it leaves the walk alone, so
+// commands can be posted flat out while the walker keeps walking.
+constexpr int kUnusedInput = in::kDoubleStance;
+
+TEST(LiveSim, CommandsFromSeveralThreadsWhileSteppingAreAllAppliedInOrder) {
+  SimulationThread sim(make_setup(/*paused=*/false, /*speed=*/0.0));  // as fast as it can
+  ASSERT_FALSE(sim.snapshot()->controller.networks[0].mask[kUnusedInput]);
+  const std::uint64_t revision0 = sim.snapshot()->controller_revision;
+  ASSERT_EQ(sim.snapshot()->applied_seq, 0u);
+
+  constexpr int kThreads = 4, kPerThread = 150;
+  constexpr int kSharedNetwork = 5;
+  // Per thread: the (sequence number, value) of each command it posted to the shared cell.
+  std::vector<std::vector<std::pair<std::uint64_t, double>>> shared_posts(kThreads);
+  std::vector<std::vector<std::uint64_t>> seqs(kThreads);
+  std::atomic<bool> go{false}, posting_done{false};
+  std::atomic<int> inconsistent{0}, regressions{0}, observed{0};
+
+  // Every command is a SetWeight (one controller revision each), applied in sequence order: any
+  // snapshot's revision is then exactly the first revision plus its applied_seq.
+  std::thread monitor([&] {
+    std::uint64_t last_seq = 0;
+    const auto give_up = Clock::now() + kWait;
+    while (Clock::now() < give_up) {
+      const auto s = sim.snapshot();
+      if (s->controller_revision != revision0 + s->applied_seq) ++inconsistent;
+      if (s->applied_seq < last_seq) ++regressions;
+      if (s->applied_seq != last_seq) ++observed;
+      last_seq = s->applied_seq;
+      if (posting_done.load() && last_seq >= kThreads * 2 * kPerThread) break;
+      std::this_thread::yield();
+    }
+  });
+  std::vector<std::thread> posters;
+  for (int t = 0; t < kThreads; ++t)
+    posters.emplace_back([&, t] {
+      while (!go.load()) std::this_thread::yield();
+      for (int k = 0; k < kPerThread; ++k) {
+        // Its own cell (network t), then the cell every thread writes.
+        seqs[t].push_back(sim.post(cmd::SetWeight{t, kUnusedInput, 1000.0 * t + k}));
+        const double v = 1e6 + 1000.0 * t + k;
+        const std::uint64_t seq = sim.post(cmd::SetWeight{kSharedNetwork, kUnusedInput, v});
+        seqs[t].push_back(seq);
+        shared_posts[t].emplace_back(seq, v);
+        if (k % 16 == 0) std::this_thread::sleep_for(100us);  // spread over several batches
+      }
+    });
+  go.store(true);
+  for (auto& p : posters) p.join();
+  posting_done.store(true);
+  monitor.join();  // once every command shows as applied (or after kWait)
+
+  // Sequence numbers: increasing per thread, and together exactly 1..N.
+  std::vector<std::uint64_t> all;
+  for (const auto& s : seqs) {
+    EXPECT_TRUE(std::is_sorted(s.begin(), s.end()));
+    all.insert(all.end(), s.begin(), s.end());
+  }
+  std::sort(all.begin(), all.end());
+  const std::uint64_t n = kThreads * 2 * kPerThread;
+  ASSERT_EQ(all.size(), n);
+  for (std::uint64_t i = 0; i < n; ++i) ASSERT_EQ(all[i], i + 1);
+
+  ASSERT_TRUE(sim.wait_applied(n, kWait));
+  const auto s = sim.snapshot();
+  EXPECT_EQ(s->applied_seq, n);
+  EXPECT_EQ(s->controller_revision, revision0 + n);
+  EXPECT_EQ(inconsistent.load(), 0);
+  EXPECT_EQ(regressions.load(), 0);
+  EXPECT_GT(observed.load(), 0);
+  // Each thread's own cell holds its last value; the shared cell the value of the newest command.
+  for (int t = 0; t < kThreads; ++t)
+    EXPECT_EQ(s->controller.networks[t].walk[kUnusedInput], 1000.0 * t + kPerThread - 1);
+  std::pair<std::uint64_t, double> newest{0, 0.0};
+  for (const auto& posts : shared_posts)
+    for (const auto& p : posts) newest = std::max(newest, p);
+  EXPECT_EQ(s->controller.networks[kSharedNetwork].walk[kUnusedInput], newest.second);
+  // The walker kept stepping while the commands arrived.
+  EXPECT_GT(s->total_steps, 0u);
+}
+
+TEST(LiveSim, SetWeightPostedFromAnotherThreadReachesTheNextStepsTorque) {
+  SimulationThread sim(make_setup(/*paused=*/true, 1.0));
+  const control::Controller c = sim.snapshot()->controller;
+  const int net = in::kStanceKneeNetwork;
+  const double bias = c.networks[net].walk[in::kBias];
+  ASSERT_TRUE(c.networks[net].mask[in::kBias]);
+  ASSERT_EQ(c.t_init, 0.0);  // the walk weights act from the first step
+
+  // One step with the controller as loaded: the stance knee's torque.
+  const auto step_with = [&](double weight) {
+    std::uint64_t last = 0;
+    std::thread poster([&] {
+      sim.post(cmd::Reset{});
+      sim.post(cmd::SetWeight{net, in::kBias, weight});
+      last = sim.post(cmd::Step{1});
+    });
+    poster.join();
+    EXPECT_TRUE(sim.wait_applied(last, kWait));
+    const auto s = sim.snapshot();
+    EXPECT_EQ(s->state.time, step_size(sim));
+    EXPECT_EQ(s->controller.networks[net].walk[in::kBias], weight);
+    return s->last_step.applied.knee[s->scene.stance];
+  };
+  const double base = step_with(bias);
+  const double delta = 25.0;  // [N m]: the bias input is 1
+  const double pushed = step_with(bias + delta);
+  EXPECT_NEAR(pushed - base, delta, 0.1 * delta);
+  // Back to the loaded weight: the same torque to the last bit (the trial is deterministic).
+  EXPECT_EQ(step_with(bias), base);
+}
+
+TEST(LiveSim, PausedStepAdvancesExactlyThatManyIntegrationSteps) {
+  {
+    SimulationThread sim(make_setup(/*paused=*/true, 1.0));
+    const double h = step_size(sim);
+    EXPECT_EQ(sim.snapshot()->total_steps, 0u);
+    const std::uint64_t seq = sim.post(cmd::Step{25});
+    ASSERT_TRUE(sim.wait_applied(seq, kWait));
+    const auto s = sim.snapshot();
+    EXPECT_EQ(s->total_steps, 25u);
+    EXPECT_EQ(s->result.integration_steps, 25);
+    EXPECT_NEAR(s->state.time, 25 * h, 1e-12);
+    EXPECT_TRUE(s->paused);
+    std::this_thread::sleep_for(60ms);  // paused: nothing more
+    EXPECT_EQ(sim.snapshot()->total_steps, 25u);
+  }
+  {
+    // Running in real time, paused from another thread, then stepped from three at once.
+    SimulationThread sim(make_setup(/*paused=*/false, 1.0));
+    const double h = step_size(sim);
+    ASSERT_TRUE(sim.wait_steps(0, 50, kWait));
+    std::uint64_t pause_seq = 0;
+    std::thread([&] { pause_seq = sim.post(cmd::Pause{true}); }).join();
+    ASSERT_TRUE(sim.wait_applied(pause_seq, kWait));
+    const auto s0 = sim.snapshot();
+    ASSERT_TRUE(s0->paused);
+    ASSERT_FALSE(s0->finished);
+    std::this_thread::sleep_for(60ms);
+    ASSERT_EQ(sim.snapshot()->total_steps, s0->total_steps);
+
+    constexpr int kThreads = 3, kPosts = 3, kSteps = 7;
+    std::atomic<std::uint64_t> last{0};
+    std::vector<std::thread> posters;
+    for (int t = 0; t < kThreads; ++t)
+      posters.emplace_back([&] {
+        for (int k = 0; k < kPosts; ++k) {
+          const std::uint64_t seq = sim.post(cmd::Step{kSteps});
+          std::uint64_t prev = last.load();
+          while (seq > prev && !last.compare_exchange_weak(prev, seq)) {
+          }
+        }
+      });
+    for (auto& p : posters) p.join();
+    ASSERT_TRUE(sim.wait_applied(last.load(), kWait));
+    const auto s1 = sim.snapshot();
+    const int n = kThreads * kPosts * kSteps;
+    EXPECT_EQ(s1->total_steps, s0->total_steps + n);
+    EXPECT_EQ(s1->result.integration_steps, s0->result.integration_steps + n);
+    EXPECT_NEAR(s1->state.time - s0->state.time, n * h, 1e-9);
+    EXPECT_TRUE(s1->paused);
+    std::this_thread::sleep_for(60ms);
+    EXPECT_EQ(sim.snapshot()->total_steps, s1->total_steps);
+  }
+}
+
+TEST(LiveSim, SnapshotAndHistoryReadersSeeMonotonicTimeAtMaxSpeed) {
+  SimulationThread sim(make_setup(/*paused=*/false, /*speed=*/0.0));
+  const double h = step_size(sim);
+  std::atomic<bool> stop{false};
+  std::atomic<int> failures{0};
+  std::atomic<long long> reads{0}, distinct{0}, samples_read{0};
+
+  const auto fail = [&] { ++failures; };
+  std::vector<std::thread> threads;
+  for (int r = 0; r < 2; ++r)
+    threads.emplace_back([&] {
+      std::shared_ptr<const Snapshot> last = sim.snapshot();
+      while (!stop.load()) {
+        const auto s = sim.snapshot();
+        ++reads;
+        if (s == last) continue;
+        ++distinct;
+        // Later snapshots never go back, and each one is one moment, not a mix of two.
+        if (s->state.time < last->state.time || s->total_steps < last->total_steps ||
+            s->applied_seq < last->applied_seq || s->history_size < last->history_size)
+          fail();
+        if (std::abs(s->state.time - static_cast<double>(s->total_steps) * h) > 1e-6) fail();
+        if (s->result.time != s->state.time || s->scene.time != s->state.time) fail();
+        if (s->result.integration_steps != static_cast<long long>(s->total_steps)) fail();
+        last = s;
+      }
+    });
+  // The history, read incrementally as the GUI's plots do.
+  threads.emplace_back([&] {
+    std::uint64_t epoch = sim.history().epoch();
+    std::size_t have = 0;
+    double last_time = -1.0;
+    while (!stop.load()) {
+      std::uint64_t now_epoch = 0;
+      const auto samples = sim.history().read(have, epoch, &now_epoch);
+      if (now_epoch != epoch) fail();  // nothing here clears it
+      for (const widgets::SimSample& sample : samples) {
+        if (sample.state.time <= last_time) fail();
+        if (last_time >= 0.0 && sample.state.time - last_time > History::kSampleInterval + 1.5 * h)
+          fail();
+        last_time = sample.state.time;
+      }
+      have += samples.size();
+      samples_read += static_cast<long long>(samples.size());
+      std::this_thread::sleep_for(1ms);
+    }
+  });
+  // Commands arrive meanwhile (speed and a pruned weight: the walk itself is not changed).
+  threads.emplace_back([&] {
+    for (int k = 0; !stop.load(); ++k) {
+      if (k % 2) sim.post(cmd::SetSpeed{0.0});
+      else sim.post(cmd::SetWeight{0, kUnusedInput, double(k)});
+      std::this_thread::sleep_for(1ms);
+    }
+  });
+
+  // Run until the trial has gone 0.5 s of simulated time (or ended), at least 0.3 s of wall time.
+  const auto start = Clock::now();
+  const auto s = wait_for(sim, [&](const Snapshot& s) {
+    return (s.state.time >= 0.5 || s.finished) && Clock::now() - start >= 300ms;
+  });
+  stop.store(true);
+  for (auto& t : threads) t.join();
+  EXPECT_TRUE(s->state.time >= 0.5 || s->finished) << "time " << s->state.time;
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_GT(distinct.load(), 5);
+  EXPECT_GT(samples_read.load(), 10);
+  EXPECT_FALSE(s->diverged);
+}
+
+TEST(LiveSim, ResetAndNewTerrainClearTheHistory) {
+  SimulationThread sim(make_setup(/*paused=*/false, /*speed=*/0.0));
+  const double h = step_size(sim);
+  auto s0 = wait_for(sim, [](const Snapshot& s) { return s.history_size > 20 || s.finished; });
+  ASSERT_GT(s0->history_size, 20u);
+  const std::uint64_t epoch0 = s0->history_epoch;
+
+  // A reset while it runs: a new epoch, and the history is the new trial's alone.
+  std::uint64_t seq = sim.post(cmd::Reset{});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  auto s1 = sim.snapshot();
+  EXPECT_EQ(s1->trial_revision, s0->trial_revision + 1);
+  EXPECT_GT(s1->history_epoch, epoch0);
+  EXPECT_LE(static_cast<double>(s1->history_size), s1->state.time / History::kSampleInterval + 1.5);
+  std::uint64_t epoch_out = 0;
+  EXPECT_TRUE(sim.history().read(0, epoch0, &epoch_out).empty());
+  EXPECT_GE(epoch_out, s1->history_epoch);
+  ASSERT_TRUE(sim.history().at(0).has_value());
+  EXPECT_EQ(sim.history().at(0)->state.time, 0.0);
+  // Sample k is at k sample intervals (not one after the first step).
+  ASSERT_TRUE(sim.history().at(1).has_value());
+  EXPECT_NEAR(sim.history().at(1)->state.time, History::kSampleInterval, 0.6 * h);
+
+  // Paused, some way in: a reset leaves the first sample alone, at time 0.
+  seq = sim.post(cmd::Pause{true});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  seq = sim.post(cmd::Step{600});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  const auto paused = sim.snapshot();
+  ASSERT_GT(paused->history_size, 5u);
+  const std::uint64_t steps = paused->total_steps;
+  seq = sim.post(cmd::Reset{});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  auto s2 = sim.snapshot();
+  EXPECT_EQ(s2->history_size, 1u);
+  EXPECT_EQ(sim.history().size(), 1u);
+  EXPECT_EQ(s2->state.time, 0.0);
+  EXPECT_EQ(s2->total_steps, steps);  // counts since the thread started
+  EXPECT_GT(s2->history_epoch, paused->history_epoch);
+  EXPECT_TRUE(s2->paused);
+
+  // A new terrain: the same, on other ground.
+  seq = sim.post(cmd::Step{600});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  const auto before = sim.snapshot();
+  ASSERT_GT(before->history_size, 5u);
+  seq = sim.post(cmd::NewTerrain{7, 0.5});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  auto s3 = sim.snapshot();
+  EXPECT_EQ(s3->terrain_seed, 7u);
+  EXPECT_EQ(s3->roughness, 0.5);
+  EXPECT_EQ(s3->history_size, 1u);
+  EXPECT_EQ(s3->state.time, 0.0);
+  EXPECT_EQ(s3->trial_revision, before->trial_revision + 1);
+  EXPECT_GT(s3->history_epoch, before->history_epoch);
+  EXPECT_NE(s3->scene.terrain, s2->scene.terrain);
+  // And it walks on from there.
+  seq = sim.post(cmd::Step{10});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  EXPECT_NEAR(sim.snapshot()->state.time, 10 * h, 1e-12);
+}
+
+TEST(LiveSim, SeekAndBranchFromAnotherThreadCutTheHistory) {
+  SimulationThread sim(make_setup(/*paused=*/true, 1.0));
+  const double h = step_size(sim);
+  std::uint64_t seq = sim.post(cmd::Step{2500});  // 0.5 s
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  const auto s0 = sim.snapshot();
+  ASSERT_FALSE(s0->finished);
+  ASSERT_GT(s0->history_size, 40u);
+  const auto sample = sim.history().at(30);
+  ASSERT_TRUE(sample.has_value());
+
+  std::thread([&] { seq = sim.post(cmd::Seek{30}); }).join();
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  auto s = sim.snapshot();
+  EXPECT_EQ(s->viewing, 30);
+  EXPECT_EQ(s->state.time, sample->state.time);
+  EXPECT_EQ(s->total_steps, s0->total_steps);  // the live trial stays where it was
+
+  std::thread([&] { seq = sim.post(cmd::Branch{30}); }).join();
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  s = sim.snapshot();
+  EXPECT_EQ(s->viewing, -1);
+  EXPECT_EQ(s->history_size, 31u);
+  EXPECT_GT(s->history_epoch, s0->history_epoch);
+  EXPECT_EQ(s->state.time, sample->state.time);
+  EXPECT_EQ(s->trial_revision, s0->trial_revision + 1);
+
+  seq = sim.post(cmd::Step{10});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  EXPECT_NEAR(sim.snapshot()->state.time, sample->state.time + 10 * h, 1e-9);
+}
+
+TEST(LiveSim, RecordsTheLiveTrialToAVideoUntilStopped) {
+  SimulationThread sim(make_setup(/*paused=*/true, 1.0));
+  const std::filesystem::path path = std::filesystem::path(testing::TempDir()) /
+                                     ("walklab_live_test_" + std::to_string(::getpid()) + ".avi");
+  std::filesystem::remove(path);
+  cmd::StartRecording start;
+  start.path = path.string();
+  start.width = 160;
+  start.height = 120;
+  start.fps = 50.0;
+  std::uint64_t seq = 0;
+  std::thread([&] {
+    sim.post(std::move(start));
+    seq = sim.post(cmd::Step{1000});  // 0.2 s: a frame every 0.02 s from 0
+  }).join();
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  auto s = sim.snapshot();
+  ASSERT_TRUE(s->recording) << s->message;
+  EXPECT_FALSE(s->message_is_error);
+  EXPECT_GE(s->recorded_frames, 10);
+  EXPECT_LE(s->recorded_frames, 11);
+  seq = sim.post(cmd::StopRecording{});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  s = sim.snapshot();
+  EXPECT_FALSE(s->recording);
+  EXPECT_NE(s->message.find("recorded"), std::string::npos) << s->message;
+  EXPECT_TRUE(std::filesystem::exists(path));
+  EXPECT_GT(std::filesystem::file_size(path), 0u);
+  std::filesystem::remove(path);
+}
+
+TEST(LiveSim, DestroyingWhileRunningOrWithCommandsQueuedJoinsPromptly) {
+  struct Case {
+    bool paused;
+    double speed;
+  };
+  for (const Case c : {Case{false, 0.0}, Case{false, 1.0}, Case{true, 1.0}}) {
+    auto sim = std::make_unique<SimulationThread>(make_setup(c.paused, c.speed));
+    if (!c.paused) {
+      ASSERT_TRUE(sim->wait_steps(0, 20, kWait));
+    }
+    // Commands from two threads, the last ones still queued when it stops.
+    std::vector<std::thread> posters;
+    for (int t = 0; t < 2; ++t)
+      posters.emplace_back([&, t] {
+        for (int k = 0; k < 300; ++k) {
+          sim->post(cmd::SetWeight{t, kUnusedInput, double(k)});
+          if (k % 50 == 0) sim->post(cmd::Step{5});
+          if (k % 100 == 0) sim->post(cmd::Pause{c.paused});
+        }
+      });
+    for (auto& p : posters) p.join();
+    const auto start = Clock::now();
+    sim.reset();
+    EXPECT_LT(Clock::now() - start, 2s) << "paused " << c.paused << " speed " << c.speed;
+  }
+  // Started and stopped at once, over and over.
+  const auto setup = make_setup(false, 0.0);
+  const auto start = Clock::now();
+  for (int i = 0; i < 20; ++i) {
+    SimulationThread sim(setup);
+    sim.post(cmd::Step{3});
+    if (i % 2) sim.post(cmd::Reset{});
+  }
+  EXPECT_LT(Clock::now() - start, 10s);
+}
+
+}  // namespace
+}  // namespace walklab::gui

@@ -1,0 +1,168 @@
+// The tournament (paper §2.7.3) and the start of a pruning run (§2.7.5) as engine functions:
+// the same winner and figures as `walklab tournament` computed before they moved here.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "evolution/operators.hpp"
+#include "evolution/strategy.hpp"
+#include "evolution/tournament.hpp"
+#include "io/controller_json.hpp"
+#include "trial/evaluate.hpp"
+
+namespace walklab::evolution {
+namespace {
+
+using control::Controller;
+
+biped2d::Params params() { return {}; }
+
+// A tiny LPD run with a handful of elites; short trials (bookkeeping, not walking).
+RunState tiny_run(std::uint64_t seed, int generations) {
+  RunConfig config;
+  config.population = 6;
+  config.generations = generations;
+  config.seed = seed;
+  config.trial.max_time = 1.0;
+  RunState s = start_run(config);
+  while (s.generation < s.config.generations) run_generation(s, params(), 2);
+  return s;
+}
+
+// The tournament as `walklab tournament` computed it before run_tournament existed.
+struct Direct {
+  int winner = 0;
+  double winner_mean = -1e300;
+  std::vector<double> means;
+  trial::EvaluationSummary summary;
+};
+Direct direct_tournament(const RunState& state, int candidate_trials, int trials) {
+  const std::uint64_t tournament_seed = derive_seed(state.config.seed, 0x70757274ULL);
+  trial::EvaluationSpec spec;
+  spec.trials = candidate_trials;
+  spec.roughness = roughness_at(state.config, std::max(0, state.generation - 1));
+  spec.threads = 1;
+  spec.config = state.config.trial;
+  Direct d;
+  for (std::size_t e = 0; e < state.elites.size(); ++e) {
+    spec.seed = derive_seed(tournament_seed, e + 1);
+    const auto results = trial::evaluate(params(), state.elites[e].controller, spec);
+    double mean = 0.0;
+    for (const auto& r : results) mean += r.fitness;
+    mean /= results.size();
+    d.means.push_back(mean);
+    if (mean > d.winner_mean) {
+      d.winner_mean = mean;
+      d.winner = static_cast<int>(e);
+    }
+  }
+  spec.trials = trials;
+  spec.seed = derive_seed(tournament_seed, 0);
+  d.summary = trial::summarise(trial::evaluate(params(), state.elites[static_cast<std::size_t>(d.winner)].controller, spec));
+  return d;
+}
+
+TEST(Tournament, SameWinnerAndFiguresAsTheCommandComputedBefore) {
+  const RunState state = tiny_run(11, 5);
+  ASSERT_EQ(state.elites.size(), 5u);
+  TournamentSpec spec;
+  spec.candidate_trials = 3;
+  spec.final_trials = 4;
+  spec.threads = 2;
+  int last_candidates = 0, last_winner = 0;
+  const auto result = run_tournament(state, params(), spec, nullptr, [&](TournamentPhase phase, int done, int total) {
+    if (phase == TournamentPhase::kCandidates) {
+      EXPECT_EQ(total, 15);
+      last_candidates = std::max(last_candidates, done);
+    } else {
+      EXPECT_EQ(total, 4);
+      last_winner = std::max(last_winner, done);
+    }
+  });
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(last_candidates, 15);
+  EXPECT_EQ(last_winner, 4);
+
+  const Direct d = direct_tournament(state, 3, 4);
+  EXPECT_EQ(result->winner, d.winner);
+  EXPECT_EQ(result->winner_mean, d.winner_mean);
+  EXPECT_EQ(result->candidate_means, d.means);
+  EXPECT_EQ(result->summary.fall_percent, d.summary.fall_percent);
+  EXPECT_EQ(result->summary.distance_mean, d.summary.distance_mean);
+  EXPECT_EQ(result->summary.cmt_mean, d.summary.cmt_mean);
+  EXPECT_EQ(result->summary.speed_mean, d.summary.speed_mean);
+  ASSERT_EQ(result->final_results.size(), 4u);
+  EXPECT_EQ(trial::summarise(result->final_results).distance_mean, result->summary.distance_mean);
+
+  // The winner is the best mean (the first of equals) and the champion is that elite.
+  const auto best = std::max_element(result->candidate_means.begin(), result->candidate_means.end());
+  EXPECT_EQ(result->winner, static_cast<int>(best - result->candidate_means.begin()));
+  EXPECT_EQ(result->winner_mean, *best);
+  EXPECT_EQ(io::to_json(result->champion), io::to_json(state.elites[static_cast<std::size_t>(result->winner)].controller));
+}
+
+TEST(Tournament, CancelReturnsNothingAndEmptyRunsAreRefused) {
+  const RunState state = tiny_run(12, 2);
+  std::atomic<bool> cancel{true};
+  TournamentSpec spec;
+  spec.candidate_trials = 2;
+  spec.final_trials = 2;
+  EXPECT_FALSE(run_tournament(state, params(), spec, nullptr, {}, &cancel).has_value());
+  RunState empty = start_run(state.config);
+  EXPECT_THROW(run_tournament(empty, params(), spec), std::invalid_argument);
+}
+
+TEST(Pruning, BeginPruningTakesTheMedianOfTheLastFiftyElitesAndSwitchesToSil) {
+  RunState s = start_run(RunConfig{});
+  s.config.topology = control::Topology::kFIL;
+  s.generation = 60;
+  for (int g = 0; g < 60; ++g) s.elite_history.push_back(std::sin(g * 1.7) * 10.0 + g * 0.1);
+  // The reference exactly as `walklab prune` computed it before begin_pruning existed.
+  std::vector<double> last(s.elite_history.end() - 50, s.elite_history.end());
+  std::nth_element(last.begin(), last.begin() + 25, last.end());
+  const double expected = 0.5 * (last[25] + *std::max_element(last.begin(), last.begin() + 25));
+
+  PruningStart start;
+  start.after_generations = 30;
+  start.max_generations = 400;
+  start.command = "prune test";
+  EXPECT_EQ(pruning_refusal(s), "");
+  begin_pruning(s, start);
+  EXPECT_EQ(s.config.pruning.reference_median, expected);
+  EXPECT_TRUE(s.config.pruning.enabled);
+  EXPECT_TRUE(s.pruning_active);
+  EXPECT_EQ(s.pruning_stopped_at, -1);
+  EXPECT_EQ(s.config.topology, control::Topology::kSIL);
+  EXPECT_EQ(s.config.generations, 460);
+  EXPECT_EQ(s.config.pruning.after_generations, 30);
+  EXPECT_EQ(s.config.command, "prune test");
+  // A pruned (SIL) run may be pruned again.
+  EXPECT_EQ(pruning_refusal(s), "");
+}
+
+TEST(Pruning, RefusesShortRunsOtherTopologiesAndTheThreeDWalker) {
+  RunState s = start_run(RunConfig{});
+  s.config.topology = control::Topology::kFIL;
+  s.elite_history.assign(49, 1.0);
+  EXPECT_NE(pruning_refusal(s).find("at least 50 generations"), std::string::npos);
+  EXPECT_THROW(begin_pruning(s, {}), InputError);
+  // A shorter window, for small runs.
+  EXPECT_EQ(pruning_refusal(s, 20), "");
+  PruningStart start;
+  start.reference_generations = 20;
+  begin_pruning(s, start);
+  EXPECT_EQ(s.config.pruning.reference_median, 1.0);
+
+  RunState lpd = start_run(RunConfig{});
+  lpd.elite_history.assign(60, 1.0);
+  EXPECT_NE(pruning_refusal(lpd).find("FIL run; this one is LPD"), std::string::npos);
+  lpd.config.model = "3d";
+  EXPECT_NE(pruning_refusal(lpd).find("3D"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace walklab::evolution

@@ -1,0 +1,249 @@
+// The 3D renderer: the orbit camera's projection and what draw() puts into the image.
+#include "render/draw3d.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <unordered_set>
+
+#include "app/commands.hpp"
+#include "app/commands/model3d.hpp"
+#include "io/controller_json.hpp"
+#include "trial/trial3d.hpp"
+
+namespace walklab::render {
+namespace {
+
+const cv::Size kSize(640, 360);
+
+// A walking 3D trial of the bundled controller on the paper's slightly rough terrain.
+struct Walking3D {
+  biped3d::Params params = app::load_model3d_params("");
+  terrain::Terrain3D terrain = trial::make_trial_terrain_3d(4, app::kDefaultRoughness3d);
+  control::Controller controller = io::load_controller(app::default_controller_3d());
+  trial::Trial3D trial{params, terrain, controller, trial::default_trial_config_3d()};
+
+  void advance(double seconds) {
+    const double end = trial.sensors().time + seconds;
+    while (!trial.finished() && trial.sensors().time < end) trial.step();
+  }
+};
+
+int distinct_colours(const cv::Mat& image) {
+  std::unordered_set<int> colours;
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) {
+      const cv::Vec3b c = image.at<cv::Vec3b>(y, x);
+      colours.insert(c[0] | (c[1] << 8) | (c[2] << 16));
+    }
+  return static_cast<int>(colours.size());
+}
+
+double mean_abs_difference(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  const cv::Scalar m = cv::mean(d);
+  return (m[0] + m[1] + m[2]) / 3.0;
+}
+
+const biped3d::SceneShape& shape(const biped3d::Scene3D& scene, const std::string& name) {
+  for (const biped3d::SceneShape& s : scene.shapes)
+    if (s.name == name) return s;
+  ADD_FAILURE() << "no shape " << name;
+  return scene.shapes.front();
+}
+
+TEST(OrbitCamera, TheTargetLandsAtTheImageCentre) {
+  for (const double azimuth : {0.0, 0.8, 2.5, -1.9})
+    for (const double elevation : {-0.4, 0.0, 0.25, 1.2})
+      for (const double distance : {0.5, 3.1, 40.0}) {
+        OrbitCamera camera;
+        camera.target = Vec3(2.0, -1.0, 0.6);
+        camera.azimuth = azimuth;
+        camera.elevation = elevation;
+        camera.distance = distance;
+        double depth = 0.0;
+        const cv::Point2d p = world_to_pixel(camera, kSize, camera.target, &depth);
+        EXPECT_NEAR(p.x, 320.0, 1e-9);
+        EXPECT_NEAR(p.y, 180.0, 1e-9);
+        EXPECT_NEAR(depth, distance, 1e-9);
+        EXPECT_NEAR((camera_position(camera) - camera.target).norm(), distance, 1e-9);
+      }
+}
+
+TEST(OrbitCamera, UpIsUpAndTheWalkersLeftIsOnTheRightFromTheFront) {
+  OrbitCamera camera;  // azimuth 0: in front of a walker heading +x, looking back at it
+  camera.azimuth = 0.0;
+  camera.elevation = 0.2;
+  const cv::Point2d above = world_to_pixel(camera, kSize, Vec3(0.0, 0.0, 0.3));
+  EXPECT_NEAR(above.x, 320.0, 1e-9);
+  EXPECT_LT(above.y, 170.0);
+  EXPECT_GT(world_to_pixel(camera, kSize, Vec3(0.0, 0.3, 0.0)).x, 330.0);
+  // A point nearer the camera looks bigger: the same offset spans more pixels.
+  const double near_span = world_to_pixel(camera, kSize, Vec3(1.0, 0.3, 0.0)).x -
+                           world_to_pixel(camera, kSize, Vec3(1.0, 0.0, 0.0)).x;
+  const double far_span = world_to_pixel(camera, kSize, Vec3(-1.0, 0.3, 0.0)).x -
+                          world_to_pixel(camera, kSize, Vec3(-1.0, 0.0, 0.0)).x;
+  EXPECT_GT(near_span, 1.2 * far_span);
+}
+
+TEST(OrbitCamera, OrbitingHalfARoundMirrorsAPointAboutTheCentre) {
+  OrbitCamera camera;
+  camera.target = Vec3(1.0, 2.0, 0.5);
+  camera.azimuth = 0.3;
+  camera.elevation = 0.4;
+  // A point off the target along the camera's horizontal right axis and above it: half an orbit
+  // round puts it as far on the other side, at the same height.
+  const Vec3 right(-std::sin(camera.azimuth), std::cos(camera.azimuth), 0.0);
+  const Vec3 p = camera.target + 0.4 * right + Vec3(0.0, 0.0, 0.3);
+  const cv::Point2d a = world_to_pixel(camera, kSize, p);
+  OrbitCamera behind = camera;
+  orbit(behind, M_PI, 0.0);
+  const cv::Point2d b = world_to_pixel(behind, kSize, p);
+  EXPECT_GT(std::abs(a.x - 320.0), 20.0);
+  EXPECT_NEAR(a.x - 320.0, -(b.x - 320.0), 1e-6);
+  EXPECT_NEAR(a.y, b.y, 1e-6);
+}
+
+TEST(OrbitCamera, OrbitWrapsAndClampsZoomClamps) {
+  OrbitCamera camera;
+  camera.azimuth = 3.0;
+  orbit(camera, 0.5, 10.0);
+  EXPECT_NEAR(camera.azimuth, 3.5 - 2.0 * M_PI, 1e-12);
+  EXPECT_DOUBLE_EQ(camera.elevation, kMaxElevation);
+  orbit(camera, 0.0, -20.0);
+  EXPECT_DOUBLE_EQ(camera.elevation, -kMaxElevation);
+  camera.distance = 3.0;
+  zoom(camera, 2.0);
+  EXPECT_DOUBLE_EQ(camera.distance, 1.5);
+  zoom(camera, 0.25);
+  EXPECT_DOUBLE_EQ(camera.distance, 6.0);
+  zoom(camera, 1e6);
+  EXPECT_DOUBLE_EQ(camera.distance, kMinDistance);
+}
+
+TEST(FollowCamera, TargetsTheHipFromTheFrontLeftWithTheWidthAskedFor) {
+  Walking3D w;
+  w.advance(0.5);
+  const biped3d::Scene3D scene = trial::snapshot(w.trial);
+  const cv::Size size(1280, 720);
+  const OrbitCamera camera = follow_camera(scene, size, 4.0);
+  EXPECT_TRUE(camera.target.isApprox(scene.hip));
+  // Front-left and above: the camera is ahead of the hip, on its left, higher.
+  const Vec3 eye = camera_position(camera) - scene.hip;
+  EXPECT_GT(eye.x(), 0.5);
+  EXPECT_GT(eye.y(), 0.5);
+  EXPECT_GT(eye.z(), 0.2);
+  // 4 m across at the hip's distance: points 2 m either side along the camera's right axis land
+  // on the image's left and right edges.
+  const Vec3 right(-std::sin(camera.azimuth), std::cos(camera.azimuth), 0.0);
+  EXPECT_NEAR(world_to_pixel(camera, size, scene.hip + 2.0 * right).x, 1280.0, 1e-6);
+  EXPECT_NEAR(world_to_pixel(camera, size, scene.hip - 2.0 * right).x, 0.0, 1e-6);
+  // follow() keeps a user's view and only moves its target.
+  OrbitCamera user = camera;
+  orbit(user, 1.0, 0.2);
+  zoom(user, 1.5);
+  const OrbitCamera before = user;
+  w.advance(0.3);
+  const biped3d::Scene3D later = trial::snapshot(w.trial);
+  follow(user, later);
+  EXPECT_TRUE(user.target.isApprox(later.hip));
+  EXPECT_EQ(user.azimuth, before.azimuth);
+  EXPECT_EQ(user.elevation, before.elevation);
+  EXPECT_EQ(user.distance, before.distance);
+}
+
+TEST(Draw3D, AFrameIsNotBlankAndShowsTheWalkerWhereItProjects) {
+  Walking3D w;
+  w.advance(0.6);
+  const biped3d::Scene3D scene = trial::snapshot(w.trial);
+  const OrbitCamera camera = follow_camera(scene, kSize);
+  DrawOptions3D options;
+  cv::Mat full(kSize, CV_8UC3, cv::Scalar(0, 0, 0)), bare(kSize, CV_8UC3);
+  draw(scene, camera, options, full);
+  // Sky, shaded terrain, grid, walker and text: many colours.
+  EXPECT_GT(distinct_colours(full), 500);
+  // The same scene without the walker: the difference is the walker (and its shadow).
+  options.walker = false;
+  options.contact_forces = false;
+  draw(scene, camera, options, bare);
+  cv::Mat diff;
+  cv::absdiff(full, bare, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  const int walker_pixels = cv::countNonZero(diff > 20);
+  EXPECT_GT(walker_pixels, kSize.area() / 100);
+  EXPECT_LT(walker_pixels, kSize.area() / 3);
+  // The torso's centre projects onto torso-coloured pixels: a shade of the body's grey.
+  const cv::Point2d torso = world_to_pixel(camera, kSize, shape(scene, "torso").centre);
+  const cv::Vec3b c = full.at<cv::Vec3b>(static_cast<int>(torso.y), static_cast<int>(torso.x));
+  EXPECT_GT(diff.at<std::uint8_t>(static_cast<int>(torso.y), static_cast<int>(torso.x)), 20);
+  const cv::Scalar& body = options.style.walker.body;
+  const double k = (c[0] + c[1] + c[2]) / (body[0] + body[1] + body[2]);
+  EXPECT_GT(k, 0.3);
+  for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(c[ch], k * body[ch], 12.0) << ch;
+  // Both legs' colours appear: blue-dominant stance pixels and orange-dominant swing pixels.
+  int stance = 0, swing = 0;
+  for (int y = 0; y < kSize.height; ++y)
+    for (int x = 0; x < kSize.width; ++x) {
+      if (diff.at<std::uint8_t>(y, x) <= 20) continue;
+      const cv::Vec3b p = full.at<cv::Vec3b>(y, x);
+      stance += p[0] > 2 * p[2] && p[0] > 60;
+      swing += p[2] > 2 * p[0] && p[2] > 80;
+    }
+  EXPECT_GT(stance, 100);
+  EXPECT_GT(swing, 100);
+}
+
+TEST(Draw3D, TheFrameChangesAsTheTrialAdvancesAndIsRepeatable) {
+  Walking3D w;
+  w.advance(0.3);
+  DrawOptions3D options;
+  options.overlays = false;  // the time alone would change the image
+  const biped3d::Scene3D before = trial::snapshot(w.trial);
+  const OrbitCamera camera = follow_camera(before, kSize);  // fixed: the same camera for both
+  cv::Mat a(kSize, CV_8UC3), b(kSize, CV_8UC3), again(kSize, CV_8UC3);
+  draw(before, camera, options, a);
+  w.advance(0.4);
+  ASSERT_FALSE(w.trial.finished());
+  const biped3d::Scene3D after = trial::snapshot(w.trial);
+  draw(after, camera, options, b);
+  cv::Mat diff;
+  cv::absdiff(a, b, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(diff > 30), 500);
+  // A following camera keeps the walker centred while the ground moves under it.
+  draw(after, follow_camera(after, kSize), options, b);
+  EXPECT_GT(mean_abs_difference(a, b), 0.5);
+  // The same scene draws the same image.
+  draw(before, camera, options, again);
+  EXPECT_EQ(mean_abs_difference(a, again), 0.0);
+}
+
+TEST(Draw3D, ViewsFromAnywhereDraw) {
+  // Below the ground, inside the walker, far away, straight down: nothing throws or crashes and
+  // the image is drawn over.
+  Walking3D w;
+  w.advance(0.2);
+  const biped3d::Scene3D scene = trial::snapshot(w.trial);
+  const DrawOptions3D options;
+  for (const double elevation : {-1.5, -0.3, 0.0, 1.5})
+    for (const double distance : {kMinDistance, 3.0, kMaxDistance}) {
+      OrbitCamera camera = follow_camera(scene, kSize);
+      camera.elevation = elevation;
+      camera.distance = distance;
+      cv::Mat image(kSize, CV_8UC3, cv::Scalar(0, 0, 0));
+      draw(scene, camera, options, image);
+      cv::Mat grey;
+      cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+      EXPECT_EQ(cv::countNonZero(grey == 0), 0) << elevation << " " << distance;
+    }
+  // An empty scene (no shapes, no terrain) draws sky and overlays.
+  cv::Mat image(kSize, CV_8UC3);
+  draw(biped3d::Scene3D{}, OrbitCamera{}, options, image);
+  EXPECT_GT(distinct_colours(image), 20);
+}
+
+}  // namespace
+}  // namespace walklab::render

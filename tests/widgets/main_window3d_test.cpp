@@ -1,0 +1,199 @@
+// The main window with a 3D controller, end to end: opening one switches to the 3D thread and
+// the orbit view, playback and the connection matrix reach the 3D trial, a drag orbits the
+// camera, and a 2D controller brings the 2D walker back.
+#include "main_window3d_test.hpp"
+
+#include <QStackedWidget>
+#include <QUndoStack>
+#include <QToolButton>
+#include <cmath>
+
+#include "gui_fixture.hpp"
+#include "widgets/connection_matrix.hpp"
+#include "widgets/controller_model.hpp"
+#include "widgets/evolution_panel.hpp"
+#include "widgets/playback_bar.hpp"
+#include "widgets/push_panel.hpp"
+#include "widgets/scene_view.hpp"
+#include "widgets/scene_view3d.hpp"
+
+namespace walklab::test {
+
+namespace {
+QString controller_3d() {
+  return QString::fromStdString(asset("controllers/3d-bootstrap.json"));
+}
+QString controller_2d() {
+  return QString::fromStdString(asset("controllers/default.json"));
+}
+
+/// Posts a command to the 3D thread and waits until it is applied (and published).
+void apply3d(gui::MainWindow& w, gui::Command3D c) {
+  QVERIFY(w.simulation3d() != nullptr);
+  const auto seq = w.simulation3d()->post(std::move(c));
+  QVERIFY(w.simulation3d()->wait_applied(seq));
+}
+
+int differing_pixels(const QImage& a, const QImage& b) {
+  int n = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      if (a.pixel(x, y) != b.pixel(x, y)) ++n;
+  return n;
+}
+int distinct_colours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
+  return static_cast<int>(colours.size());
+}
+}  // namespace
+
+void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QVERIFY(!w->is_3d());
+  QVERIFY(w->open_controller(controller_3d()));
+  QVERIFY(w->is_3d());
+  QCOMPARE(w->scene_stack()->currentWidget(), static_cast<QWidget*>(w->scene_view3d()));
+  QCOMPARE(w->controller_model().controller().model, std::string("3d"));
+  QCOMPARE(w->simulation3d()->snapshot()->controller.model, std::string("3d"));
+  QVERIFY(w->simulation3d()->snapshot()->paused);  // as the 2D trial was
+  // The 2D-only tools wait, and say why.
+  QVERIFY(!w->push_panel()->isEnabled());
+  QCOMPARE(w->push_panel()->toolTip(), QStringLiteral("2D only for now"));
+  QVERIFY(!w->evolution_panel()->isEnabled());
+  QTest::qWait(50);  // the layout settles around the 3D matrix (seven networks, 26 inputs)
+
+  apply3d(*w, gui::cmd::Step{200});  // 0.2 s
+  w->refresh();
+  const QImage first = w->scene_view3d()->grab().toImage();
+  const auto s0 = w->simulation3d()->snapshot();
+  QVERIFY(first.width() > 100 && first.height() > 100);
+  QVERIFY2(distinct_colours(first) > 20, "the 3D scene is blank");
+  QVERIFY(!w->scene_view3d()->frame().isNull());
+
+  // The playback bar's Step: 10 ms, ten 1-ms steps of the 3D walker.
+  QTest::mouseClick(w->playback()->step_button(), Qt::LeftButton);
+  QTRY_COMPARE(w->simulation3d()->snapshot()->total_steps, s0->total_steps + 10);
+
+  apply3d(*w, gui::cmd::Step{400});
+  w->refresh();
+  const QImage second = w->scene_view3d()->grab().toImage();
+  QCOMPARE(second.size(), first.size());
+  const auto s1 = w->simulation3d()->snapshot();
+  const double moved = (s1->scene.hip - s0->scene.hip).norm();
+  QVERIFY2(moved > 0.02, "the walker did not move");
+  QVERIFY2(differing_pixels(first, second) > 500, "the image did not change as the walker moved");
+
+  // WALKLAB_SCREENSHOT=file.png: the whole window with the 3D walker, for a look.
+  if (const QString shot = qEnvironmentVariable("WALKLAB_SCREENSHOT"); !shot.isEmpty()) {
+    apply3d(*w, gui::cmd::Step{1400});
+    w->refresh();
+    QTest::qWait(50);  // the status bar lays out its new text
+    QVERIFY(w->grab().save(shot));
+  }
+}
+
+void MainWindow3DTest::drag_orbits_wheel_zooms_double_click_resets() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QVERIFY(w->open_controller(controller_3d()));
+  apply3d(*w, gui::cmd::Step{100});
+  w->refresh();
+  widgets::SceneView3D* view = w->scene_view3d();
+  const render::OrbitCamera start = view->camera();
+  const QImage before = view->grab().toImage();
+
+  const QPoint centre = view->rect().center();
+  QTest::mousePress(view, Qt::LeftButton, {}, centre);
+  QTest::mouseMove(view, centre + QPoint(40, 0));
+  QTest::mouseMove(view, centre + QPoint(80, 10));
+  QTest::mouseRelease(view, Qt::LeftButton, {}, centre + QPoint(80, 10));
+  const render::OrbitCamera turned = view->camera();
+  QVERIFY2(std::abs(turned.azimuth - start.azimuth) > 0.3, "the drag did not orbit");
+  QVERIFY(turned.elevation > start.elevation);  // dragged down: the camera rose
+  QVERIFY((turned.target - start.target).norm() < 1e-12);  // still on the hip
+  const QImage after = view->grab().toImage();
+  QVERIFY2(differing_pixels(before, after) > 1000, "the orbit did not change the frame");
+
+  // The wheel zooms in; following the walker keeps the user's view.
+  QWheelEvent wheel(QPointF(centre), view->mapToGlobal(QPointF(centre)), QPoint(), QPoint(0, 240),
+                    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(view, &wheel);
+  QVERIFY(view->camera().distance < turned.distance);
+  apply3d(*w, gui::cmd::Step{200});
+  w->refresh();
+  QCOMPARE(view->camera().azimuth, turned.azimuth);
+  QVERIFY((view->camera().target - start.target).norm() > 1e-4);  // it followed the hip
+
+  // A double click: the default view again.
+  QTest::mouseDClick(view, Qt::LeftButton, {}, centre);
+  QVERIFY(!view->user_view());
+  QCOMPARE(view->camera().azimuth, start.azimuth);
+  QCOMPARE(view->camera().distance, start.distance);
+}
+
+void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QVERIFY(w->open_controller(controller_3d()));
+  QVERIFY(w->is_3d());
+  // New terrain in 3D: the roughness means r (0.01 × the slider).
+  apply3d(*w, gui::cmd::NewTerrain{5, 0.01});
+  w->refresh();
+
+  QVERIFY(w->open_controller(controller_2d()));
+  QVERIFY(!w->is_3d());
+  QVERIFY(w->simulation3d() == nullptr);
+  QCOMPARE(w->scene_stack()->currentWidget(), static_cast<QWidget*>(w->scene_view()));
+  QVERIFY(w->push_panel()->isEnabled());
+  QVERIFY(w->evolution_panel()->isEnabled());
+  QVERIFY(w->push_panel()->toolTip() != QStringLiteral("2D only for now"));
+  QTRY_COMPARE(w->simulation().snapshot()->controller.model, std::string("2d"));
+
+  // The 2D walker steps and draws again.
+  const auto s = reset_and_step(*w, 1500);
+  QVERIFY(s->result.time > 0.29);
+  w->refresh();
+  const QImage image = w->scene_view()->grab().toImage();
+  QVERIFY2(distinct_colours(image) > 20, "the 2D scene is blank");
+
+  // Undo goes back to the 3D controller, and so to the 3D walker.
+  w->controller_model().undo_stack()->undo();
+  QVERIFY(w->is_3d());
+  QCOMPARE(w->simulation3d()->snapshot()->controller.model, std::string("3d"));
+}
+
+void MainWindow3DTest::matrix_click_toggles_link_in_3d_simulation() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QVERIFY(w->open_controller(controller_3d()));
+  const control::Controller& c = w->controller_model().controller();
+  QCOMPARE(c.input_count, 26);
+  // A prunable link of the hip adduction network (the seventh, 3D only), and one of network 1.
+  auto* matrix = w->matrix();
+  for (const int n : {6, 0}) {
+    int i = 0;
+    while (i < c.input_count && !c.prunable(n, i)) ++i;
+    QVERIFY(i < c.input_count);
+    const bool was = w->simulation3d()->snapshot()->controller.networks[n].mask[i];
+    const QRect cell = matrix->cell_rect(n, i);
+    QVERIFY2(matrix->rect().contains(cell.center()), "the 3D matrix does not fit its widget");
+    QTest::mouseClick(matrix, Qt::LeftButton, {}, cell.center());
+    QTRY_COMPARE(w->simulation3d()->snapshot()->controller.networks[n].mask[i], !was);
+    QCOMPARE(w->controller_model().controller().networks[n].mask[i], !was);
+    QVERIFY(w->is_3d());
+  }
+  // A weight typed into the matrix reaches the 3D trial too.
+  const int bias = c.bias_input();
+  const double old_bias = c.networks[0].walk[bias];
+  w->controller_model().set_weight(0, bias, old_bias + 0.25);
+  QTRY_COMPARE(w->simulation3d()->snapshot()->controller.networks[0].walk[bias], old_bias + 0.25);
+}
+
+}  // namespace walklab::test

@@ -1,0 +1,16 @@
+#pragma once
+#include <QObject>
+
+namespace walklab::test {
+
+// The main window with a 3D controller (issue 6: "for 3D an orbit camera").
+class MainWindow3DTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void opening_3d_controller_shows_moving_3d_frame();
+  void drag_orbits_wheel_zooms_double_click_resets();
+  void opening_2d_controller_returns_to_2d_view();
+  void matrix_click_toggles_link_in_3d_simulation();
+};
+
+}  // namespace walklab::test
