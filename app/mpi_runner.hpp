@@ -2,9 +2,10 @@
 // Evolution, evaluation and tournaments across machines with MPI (issue 9). Rank 0 runs the
 // command as usual; every rank, rank 0 included, runs a share of each batch of trials on its own
 // threads. A trial's terrain seed travels with its task, so the results are those of the
-// threaded run, bit for bit. Built only with WALKLAB_WITH_MPI.
+// threaded run, bit for bit. 2D and 3D walkers. Built only with WALKLAB_WITH_MPI.
 #include <memory>
 
+#include "biped3d/params.hpp"
 #include "trial/batch.hpp"
 
 namespace walklab::app::mpi {
@@ -23,5 +24,8 @@ int worker_loop();
 
 /// Rank 0's runner: spreads a batch over all ranks, `threads` threads each (0 = all cores).
 std::unique_ptr<trial::BatchRunner> make_runner(int threads);
+/// The same for the 3D walker: every rank runs its share as 3D trials of `params`, which travel
+/// with each batch (as JSON), so the workers need no model file of their own.
+std::unique_ptr<trial::BatchRunner> make_runner_3d(int threads, const biped3d::Params& params);
 
 }  // namespace walklab::app::mpi

@@ -12,5 +12,6 @@ int initialise(int&, char**&, int& size) {
 void finalise() {}
 int worker_loop() { return 0; }
 std::unique_ptr<trial::BatchRunner> make_runner(int) { return nullptr; }
+std::unique_ptr<trial::BatchRunner> make_runner_3d(int, const biped3d::Params&) { return nullptr; }
 
 }  // namespace walklab::app::mpi

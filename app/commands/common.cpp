@@ -29,6 +29,18 @@ trial::TrialConfig trial_config(const CommonTrialOptions& o, const control::Cont
   return config;
 }
 
+namespace {
+// Per motor role: its share of Ct and W+, and what its joint limit carried (2D; zeros in 3D).
+nlohmann::json motors_json(const trial::MotorCosts& m) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int role = 0; role < trial::kMotorRoles; ++role)
+    j[trial::kMotorRoleNames[role]] = {{"torque_cost", m.torque_cost[role]},
+                                       {"positive_work_j", m.positive_work[role]},
+                                       {"limit_torque_cost", m.limit_torque_cost[role]}};
+  return j;
+}
+}  // namespace
+
 nlohmann::json to_json(const trial::TrialResult& r) {
   return {{"distance_m", r.distance},
           {"fitness", r.fitness},
@@ -44,7 +56,8 @@ nlohmann::json to_json(const trial::TrialResult& r) {
           {"step_length_m", r.step_length},
           {"speed_mps", r.speed},
           {"double_stance_percent", r.double_stance_percent},
-          {"max_knee_hyperextension_rad", r.max_knee_hyperextension}};
+          {"max_knee_hyperextension_rad", r.max_knee_hyperextension},
+          {"motors", motors_json(r.motors)}};
 }
 
 namespace {

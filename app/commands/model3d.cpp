@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "app/commands/common.hpp"
+#include "app/mpi_runner.hpp"
 #include "control/biped3d_inputs.hpp"
 #include "core/error.hpp"
 #include "io/biped3d_json.hpp"
@@ -68,8 +69,8 @@ void write_row(std::ostream& out, const trial::Trial3D& t) {
 
 std::unique_ptr<trial::BatchRunner> make_batch_runner_3d(const std::string& model_params,
                                                          int threads) {
-  if (cluster_runner())
-    throw InputError("--mpi: the 3D walker runs on this process's threads only (no MPI yet)");
+  // With --mpi the 3D trials spread over the ranks like the 2D ones, the model travelling along.
+  if (cluster_runner()) return mpi::make_runner_3d(threads, load_model3d_params(model_params));
   return std::make_unique<OwningBatchRunner3D>(load_model3d_params(model_params), threads);
 }
 
@@ -100,6 +101,7 @@ int run_simulate_3d(const SimulateOptions& o, const control::Controller& control
   const trial::TrialResult r = trial->result();
   if (o.json) {
     nlohmann::json j = to_json(r);
+    j.erase("motors");  // the per-motor breakdown is the 2D trial's only
     j["model"] = "3d";
     j["controller"] = o.controller;
     j["seed"] = o.seed;

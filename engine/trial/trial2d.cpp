@@ -72,10 +72,16 @@ void Trial2D::run() {
 
 void Trial2D::account(const State& before) {
   const double h = params_.time_step;
+  const int stance = stance_.stance();
   for (int leg = 0; leg < 2; ++leg)
-    for (int joint = 0; joint < 3; ++joint)
-      add_motor_work(info_.applied.at(joint, leg), joint_rate(state_.qd, joint, leg), h, result_.torque_cost,
-                     result_.positive_work);
+    for (int joint = 0; joint < 3; ++joint) {
+      const double torque = info_.applied.at(joint, leg), rate = joint_rate(state_.qd, joint, leg);
+      add_motor_work(torque, rate, h, result_.torque_cost, result_.positive_work);
+      // Joints are hip, knee, ankle (0, 1, 2); roles alternate stance, swing.
+      const int role = 2 * joint + (leg == stance ? 0 : 1);
+      add_motor_work(torque, rate, h, result_.motors.torque_cost[role], result_.motors.positive_work[role]);
+      result_.motors.limit_torque_cost[role] += std::abs(info_.limits.at(joint, leg)) * h;
+    }
 
   // Touchdown of a foot that was in the air: a step. Its length is the ankle-to-ankle distance.
   const bool both_down = state_.foot_touching(kRight) && state_.foot_touching(kLeft);

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 // One fitness trial of the 2D walker (paper §2.7.2, SPEC §5): walker + terrain + controller +
 // torque budget, stepped until the walker falls, spends its budget, or reaches the time cap.
 // Fitness is the distance walked at the hip along x.
@@ -48,6 +49,21 @@ inline double cost_of_transport(double positive_work, double mass, double gravit
   return distance > 0.0 ? positive_work / (mass * gravity * distance) : 0.0;
 }
 
+/// The six motors by the role of their leg, in the networks' order of joints (2D). Stance and
+/// swing as the controller sees them at each step.
+enum MotorRole { kStanceHip, kSwingHip, kStanceKnee, kSwingKnee, kStanceAnkle, kSwingAnkle, kMotorRoles };
+inline constexpr std::array<const char*, kMotorRoles> kMotorRoleNames = {
+    "stance_hip", "swing_hip", "stance_knee", "swing_knee", "stance_ankle", "swing_ankle"};
+
+/// Where a trial's cost goes (2D; zero in 3D): per motor role, its share of Ct and W⁺, and the
+/// torque its joint limit exerted (∫|τ_limit| dt: not in Ct or Cmt, SPEC §1.4), so that a user can
+/// see which joint spends the budget and how much a limit carries for free.
+struct MotorCosts {
+  std::array<double, kMotorRoles> torque_cost{};        ///< [N m s]
+  std::array<double, kMotorRoles> positive_work{};      ///< [J]
+  std::array<double, kMotorRoles> limit_torque_cost{};  ///< [N m s]
+};
+
 struct TrialResult {
   double distance = 0.0;        ///< [m] hip x travelled (to the last good step if diverged)
   double fitness = 0.0;         ///< the distance; a diverged trial scores at most 0
@@ -64,6 +80,7 @@ struct TrialResult {
   double double_stance_percent = 0.0;  ///< time with both feet down, first to last touchdown
   double max_knee_hyperextension = 0.0;   ///< [rad] largest knee angle above 0 (SPEC §1.4)
   double mean_stance_knee_hyperextension = 0.0;  ///< [rad] time average over stance
+  MotorCosts motors;  ///< the cost by motor (2D)
 
   bool fell() const { return end == TrialEnd::kFell; }
 };

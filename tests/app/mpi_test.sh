@@ -23,6 +23,15 @@ a=$($mpi "$walklab" evaluate -c "$controller" -n 9 --seed 3 --json -q --mpi)
 b=$("$walklab" evaluate -c "$controller" -n 9 --seed 3 --json -q)
 [ "$a" = "$b" ] || fail "evaluate: MPI JSON differs: $a vs $b"
 
+# the 3D walker: evaluate and a tiny evolution, the model sent along with each batch
+controller3d="$assets/controllers/3d-bootstrap.json"
+a=$($mpi "$walklab" evaluate -c "$controller3d" -n 4 --seed 3 --budget 100 --json -q --mpi -j 1)
+b=$("$walklab" evaluate -c "$controller3d" -n 4 --seed 3 --budget 100 --json -q -j 2)
+[ "$a" = "$b" ] || fail "evaluate 3D: MPI JSON differs: $a vs $b"
+$mpi "$walklab" evolve --model 3d --topology SIL --from "$controller3d" -p 4 -g 2 --seed 5 --budget 100 --out "$tmp/mpi3d" --mpi -j 1 -q
+"$walklab" evolve --model 3d --topology SIL --from "$controller3d" -p 4 -g 2 --seed 5 --budget 100 --out "$tmp/threads3d" -j 2 -q
+diff <(no_wall "$tmp/mpi3d/log.csv") <(no_wall "$tmp/threads3d/log.csv") || fail "evolve 3D: MPI log differs from the threaded log"
+
 # tournament
 a=$($mpi "$walklab" tournament --run "$tmp/mpi" --candidate-trials 2 --trials 5 --json -q --mpi -o "$tmp/w1.json")
 b=$("$walklab" tournament --run "$tmp/threads" --candidate-trials 2 --trials 5 --json -q -o "$tmp/w2.json")
@@ -47,4 +56,4 @@ if wait "$runner"; then fail "the run went on after its worker rank died"; fi
 "$walklab" evolve --resume "$tmp/killed" -q
 "$walklab" evolve -p 12 -g 40 --seed 8 --budget 500 --out "$tmp/whole" -j 2 -q
 diff <(no_wall "$tmp/killed/log.csv") <(no_wall "$tmp/whole/log.csv") || fail "resumed run differs from an uninterrupted one"
-echo "mpi: evolve, evaluate and tournament equal the threaded runs; a dead rank's run resumed exactly"
+echo "mpi: evolve, evaluate (2D and 3D) and tournament equal the threaded runs; a dead rank's run resumed exactly"

@@ -63,6 +63,34 @@ TEST(Trial2D, TorqueBudgetEndsTheTrialWithoutAFall) {
   EXPECT_LT(r.torque_cost, 5.5);
 }
 
+// Where the cost goes: the six motor roles add up to Ct and W+, and a joint held against its
+// limit shows the limit's torque there and nowhere else.
+TEST(Trial2D, MotorCostsAddUpAndShowWhichLimitCarries) {
+  control::Controller c = standing_controller();
+  // Both knees driven 0.1 rad into hyperextension, beyond the knee stop at 0 (Table 2).
+  for (int n : {in::kStanceKneeNetwork, in::kSwingKneeNetwork}) {
+    in::set_pd_weights(c, n, {3000, 150, 0.1}, true);
+    in::set_pd_weights(c, n, {3000, 150, 0.1}, false);
+  }
+  TrialConfig config;
+  config.max_time = 1.0;
+  const TrialResult r = run_from(biped2d::standing_state(kParams, kFlat), c, config);
+  ASSERT_FALSE(r.fell());
+  double cost = 0.0, work = 0.0;
+  for (int role = 0; role < kMotorRoles; ++role) {
+    cost += r.motors.torque_cost[role];
+    work += r.motors.positive_work[role];
+  }
+  EXPECT_NEAR(cost, r.torque_cost, 1e-9 * r.torque_cost);
+  EXPECT_NEAR(work, r.positive_work, 1e-9 * r.positive_work + 1e-12);
+  // Motor 3000 (0.1 - φ) against the stop's 300 φ: the knee settles at φ = 0.1 · 3000 / 3300, where
+  // the stop holds 27.3 N m (the legs' weight shifts it a little), so about 27 N m s in 1 s. The
+  // hips' and ankles' limits stay idle.
+  EXPECT_NEAR(r.motors.limit_torque_cost[kStanceKnee], 27.3, 4.0);
+  EXPECT_NEAR(r.motors.limit_torque_cost[kSwingKnee], 27.3, 4.0);
+  for (int role : {kStanceHip, kSwingHip, kStanceAnkle, kSwingAnkle}) EXPECT_EQ(r.motors.limit_torque_cost[role], 0.0);
+}
+
 TEST(Trial2D, FlightIsAFall) {
   State s = biped2d::standing_state(kParams, kFlat);
   s.q[biped2d::kHipY] += 0.3;
