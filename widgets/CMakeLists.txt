@@ -6,6 +6,7 @@ add_library(walklab_widgets STATIC
   fitness_chart.cpp
   connection_matrix.cpp
   history_bar.cpp
+  image_view.cpp
   link_labels.cpp
   message_bar.cpp
   network_diagram.cpp

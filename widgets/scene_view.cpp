@@ -24,11 +24,7 @@ double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b, double* t) 
 }
 }  // namespace
 
-SceneView::SceneView(QWidget* parent) : QWidget(parent) {
-  setMouseTracking(true);
-  setAttribute(Qt::WA_OpaquePaintEvent);
-  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
-  setMinimumSize(320, 200);
+SceneView::SceneView(QWidget* parent) : ImageView(parent) {
   setToolTip(
       tr("Drag a body segment to pull it with a spring · drag elsewhere to pan · wheel to zoom · "
          "double click to follow the walker again"));
@@ -36,8 +32,7 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent) {
 
 void SceneView::set_scene(const render::Scene2D& scene) {
   scene_ = scene;
-  has_scene_ = true;
-  update();
+  scene_changed();
 }
 
 void SceneView::set_drag_line(bool active, const Vec2& from, const Vec2& to) {
@@ -65,12 +60,6 @@ void SceneView::reset_view() {
   emit view_changed();
 }
 
-cv::Size SceneView::device_size() const {
-  const double dpr = devicePixelRatioF();
-  return {std::max(1, static_cast<int>(std::lround(width() * dpr))),
-          std::max(1, static_cast<int>(std::lround(height() * dpr)))};
-}
-
 render::Camera2D SceneView::camera_for(cv::Size size) const {
   render::Camera2D camera = render::follow_camera(scene_, size, metres_across_ / zoom_);
   if (follow_)
@@ -93,7 +82,7 @@ Vec2 SceneView::widget_to_world(const QPointF& p) const {
 }
 
 bool SceneView::pick(const QPointF& p, int* segment, double* fraction) const {
-  if (!has_scene_) return false;
+  if (!has_scene()) return false;
   const auto w = [&](const Vec2& v) {
     const QPointF q = world_to_widget(v);
     return Vec2(q.x(), q.y());
@@ -121,44 +110,21 @@ bool SceneView::pick(const QPointF& p, int* segment, double* fraction) const {
   return found;
 }
 
-cv::Mat SceneView::render_frame(cv::Size size) const {
-  cv::Mat image(size, CV_8UC3);
-  render::draw(scene_, camera_for(size), options_, image);
-  return image;
+void SceneView::draw(cv::Mat& image) const {
+  render::draw(scene_, camera_for(image.size()), options_, image);
 }
 
-QImage SceneView::frame() const {
-  if (frame_.empty()) return {};
-  return QImage(frame_.data, frame_.cols, frame_.rows, static_cast<qsizetype>(frame_.step),
-                QImage::Format_BGR888)
-      .copy();
-}
-
-void SceneView::paintEvent(QPaintEvent*) {
-  QPainter painter(this);
-  if (!has_scene_) {
-    painter.fillRect(rect(), palette().window());
-    return;
-  }
-  const cv::Size size = device_size();
-  if (frame_.cols != size.width || frame_.rows != size.height) frame_.create(size, CV_8UC3);
-  render::draw(scene_, camera_for(size), options_, frame_);
-  QImage image(frame_.data, frame_.cols, frame_.rows, static_cast<qsizetype>(frame_.step),
-               QImage::Format_BGR888);
-  image.setDevicePixelRatio(devicePixelRatioF());
-  painter.drawImage(QPointF(0, 0), image);
-
-  if (drag_line_) {
-    // The mouse spring: a line from the grabbed point to the cursor, thick while it pulls hard.
-    painter.setRenderHint(QPainter::Antialiasing);
-    const QPointF a = world_to_widget(drag_from_), b = world_to_widget(drag_to_);
-    painter.setPen(QPen(QColor(200, 40, 160), 2.0, Qt::DashLine));
-    painter.drawLine(a, b);
-    painter.setBrush(QColor(200, 40, 160));
-    painter.setPen(Qt::NoPen);
-    painter.drawEllipse(a, 4.0, 4.0);
-    painter.drawEllipse(b, 3.0, 3.0);
-  }
+void SceneView::paint_over(QPainter& painter) {
+  if (!drag_line_) return;
+  // The mouse spring: a line from the grabbed point to the cursor, thick while it pulls hard.
+  painter.setRenderHint(QPainter::Antialiasing);
+  const QPointF a = world_to_widget(drag_from_), b = world_to_widget(drag_to_);
+  painter.setPen(QPen(QColor(200, 40, 160), 2.0, Qt::DashLine));
+  painter.drawLine(a, b);
+  painter.setBrush(QColor(200, 40, 160));
+  painter.setPen(Qt::NoPen);
+  painter.drawEllipse(a, 4.0, 4.0);
+  painter.drawEllipse(b, 3.0, 3.0);
 }
 
 void SceneView::mousePressEvent(QMouseEvent* e) {

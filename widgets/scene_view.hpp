@@ -4,17 +4,16 @@
 // double click returns to following). A press on a body segment starts a mouse spring
 // (MuJoCo-viewer style): the view reports which point was grabbed and where the cursor pulls it;
 // the owner turns that into a force in the simulation. GUI thread only.
-#include <QImage>
 #include <QPointF>
-#include <QWidget>
 #include <opencv2/core.hpp>
 
 #include "render/draw2d.hpp"
 #include "render/scene2d.hpp"
+#include "widgets/image_view.hpp"
 
 namespace walklab::widgets {
 
-class SceneView : public QWidget {
+class SceneView : public ImageView {
   Q_OBJECT
 
  public:
@@ -46,12 +45,6 @@ class SceneView : public QWidget {
   /// The segment under a widget point (biped2d::Coordinate of its angle) and the fraction along
   /// it, within a few pixels; false when none.
   bool pick(const QPointF& p, int* segment, double* fraction) const;
-  /// Draws the current scene into a new image of `size` (video frames, tests).
-  cv::Mat render_frame(cv::Size size) const;
-  /// The last frame shown, in device pixels (tests).
-  QImage frame() const;
-
-  QSize sizeHint() const override { return {960, 560}; }
 
  signals:
   void drag_started(int segment, double fraction, QPointF world_target);
@@ -61,7 +54,8 @@ class SceneView : public QWidget {
   void view_changed();
 
  protected:
-  void paintEvent(QPaintEvent*) override;
+  void draw(cv::Mat& image) const override;
+  void paint_over(QPainter& painter) override;
   void mousePressEvent(QMouseEvent*) override;
   void mouseMoveEvent(QMouseEvent*) override;
   void mouseReleaseEvent(QMouseEvent*) override;
@@ -69,12 +63,8 @@ class SceneView : public QWidget {
   void wheelEvent(QWheelEvent*) override;
 
  private:
-  cv::Size device_size() const;
-
   render::Scene2D scene_;
-  bool has_scene_ = false;
   render::DrawOptions options_;
-  cv::Mat frame_;  // must outlive the QImage that wraps it during a paint
   double metres_across_ = 4.0;
   double zoom_ = 1.0;
   bool follow_ = true;

@@ -1,26 +1,19 @@
 #include "widgets/scene_view3d.hpp"
 
 #include <QMouseEvent>
-#include <QPainter>
 #include <QWheelEvent>
-#include <algorithm>
 #include <cmath>
 
 namespace walklab::widgets {
 
-SceneView3D::SceneView3D(QWidget* parent) : QWidget(parent) {
-  setMouseTracking(true);
-  setAttribute(Qt::WA_OpaquePaintEvent);
-  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
-  setMinimumSize(320, 200);
+SceneView3D::SceneView3D(QWidget* parent) : ImageView(parent) {
   setToolTip(tr("Drag to orbit about the walker · wheel to zoom · double click for the default "
                 "view"));
 }
 
 void SceneView3D::set_scene(const biped3d::Scene3D& scene) {
   scene_ = scene;
-  has_scene_ = true;
-  update();
+  scene_changed();
 }
 
 void SceneView3D::set_metres_across(double metres) {
@@ -57,12 +50,6 @@ void SceneView3D::zoom_by(double factor) {
   emit view_changed();
 }
 
-cv::Size SceneView3D::device_size() const {
-  const double dpr = devicePixelRatioF();
-  return {std::max(1, static_cast<int>(std::lround(width() * dpr))),
-          std::max(1, static_cast<int>(std::lround(height() * dpr)))};
-}
-
 render::OrbitCamera SceneView3D::camera_for(cv::Size size) const {
   if (!user_view_) return render::follow_camera(scene_, size, metres_across_);
   render::OrbitCamera camera = user_camera_;
@@ -70,32 +57,8 @@ render::OrbitCamera SceneView3D::camera_for(cv::Size size) const {
   return camera;
 }
 
-cv::Mat SceneView3D::render_frame(cv::Size size) const {
-  cv::Mat image(size, CV_8UC3);
-  render::draw(scene_, camera_for(size), options_, image);
-  return image;
-}
-
-QImage SceneView3D::frame() const {
-  if (frame_.empty()) return {};
-  return QImage(frame_.data, frame_.cols, frame_.rows, static_cast<qsizetype>(frame_.step),
-                QImage::Format_BGR888)
-      .copy();
-}
-
-void SceneView3D::paintEvent(QPaintEvent*) {
-  QPainter painter(this);
-  if (!has_scene_) {
-    painter.fillRect(rect(), palette().window());
-    return;
-  }
-  const cv::Size size = device_size();
-  if (frame_.cols != size.width || frame_.rows != size.height) frame_.create(size, CV_8UC3);
-  render::draw(scene_, camera_for(size), options_, frame_);
-  QImage image(frame_.data, frame_.cols, frame_.rows, static_cast<qsizetype>(frame_.step),
-               QImage::Format_BGR888);
-  image.setDevicePixelRatio(devicePixelRatioF());
-  painter.drawImage(QPointF(0, 0), image);
+void SceneView3D::draw(cv::Mat& image) const {
+  render::draw(scene_, camera_for(image.size()), options_, image);
 }
 
 void SceneView3D::mousePressEvent(QMouseEvent* e) {

@@ -3,17 +3,16 @@
 // orbit camera that follows the hip. Left-drag orbits (horizontal: azimuth, vertical: elevation),
 // the wheel zooms, a double click returns to the default 3/4 view. The counterpart of SceneView
 // for a controller with model "3d". GUI thread only.
-#include <QImage>
 #include <QPointF>
-#include <QWidget>
 #include <opencv2/core.hpp>
 
 #include "biped3d/scene3d.hpp"
 #include "render/draw3d.hpp"
+#include "widgets/image_view.hpp"
 
 namespace walklab::widgets {
 
-class SceneView3D : public QWidget {
+class SceneView3D : public ImageView {
   Q_OBJECT
 
  public:
@@ -25,7 +24,6 @@ class SceneView3D : public QWidget {
   /// Shows a new scene (redraws at the next paint).
   void set_scene(const biped3d::Scene3D& scene);
   const biped3d::Scene3D& scene() const { return scene_; }
-  bool has_scene() const { return has_scene_; }
 
   /// World width across the view [m] at the hip in the default view.
   void set_metres_across(double metres);
@@ -42,19 +40,13 @@ class SceneView3D : public QWidget {
   render::OrbitCamera camera_for(cv::Size size) const;
   /// The camera of the widget's own size.
   render::OrbitCamera camera() const { return camera_for(device_size()); }
-  /// Draws the current scene into a new image of `size` (tests, stills).
-  cv::Mat render_frame(cv::Size size) const;
-  /// The last frame shown, in device pixels (tests).
-  QImage frame() const;
-
-  QSize sizeHint() const override { return {960, 560}; }
 
  signals:
   /// Orbit, zoom or reset.
   void view_changed();
 
  protected:
-  void paintEvent(QPaintEvent*) override;
+  void draw(cv::Mat& image) const override;
   void mousePressEvent(QMouseEvent*) override;
   void mouseMoveEvent(QMouseEvent*) override;
   void mouseReleaseEvent(QMouseEvent*) override;
@@ -62,14 +54,11 @@ class SceneView3D : public QWidget {
   void wheelEvent(QWheelEvent*) override;
 
  private:
-  cv::Size device_size() const;
   /// Takes the view the user sees now as the one to orbit from.
   void take_user_view();
 
   biped3d::Scene3D scene_;
-  bool has_scene_ = false;
   render::DrawOptions3D options_;
-  cv::Mat frame_;  // must outlive the QImage that wraps it during a paint
   double metres_across_ = 4.0;
   // The user's angles, distance and field of view once orbited or zoomed; the target follows.
   bool user_view_ = false;

@@ -65,6 +65,19 @@ double step_rate(const biped2d::Params& p, const terrain::Terrain2D& terrain, bo
   return steps / elapsed;
 }
 
+// Milliseconds a call of `fn` takes, on average over as many calls as fit in `min_seconds`.
+template <class Fn>
+double milliseconds_per_call(Fn&& fn, double min_seconds) {
+  long long calls = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  double elapsed = 0.0;
+  while ((elapsed = seconds_since(t0)) < min_seconds) {
+    fn();
+    ++calls;
+  }
+  return 1000.0 * elapsed / calls;
+}
+
 // Milliseconds to draw one 1280x720 frame of the 2D scene (issue 6: under 4 ms on one core).
 double draw_ms_2d(const biped2d::Params& p, const terrain::Terrain2D& terrain,
                   const control::Controller& controller, double min_seconds) {
@@ -74,14 +87,7 @@ double draw_ms_2d(const biped2d::Params& p, const terrain::Terrain2D& terrain,
   cv::Mat image(720, 1280, CV_8UC3);
   const render::Camera2D camera = render::follow_camera(scene, image.size());
   const render::DrawOptions options;
-  long long frames = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  double elapsed = 0.0;
-  while ((elapsed = seconds_since(t0)) < min_seconds) {
-    render::draw(scene, camera, options, image);
-    ++frames;
-  }
-  return 1000.0 * elapsed / frames;
+  return milliseconds_per_call([&] { render::draw(scene, camera, options, image); }, min_seconds);
 }
 
 // Milliseconds to draw one 1280x720 frame of the 3D scene (draw3d.hpp), as `record --model 3d`
@@ -96,14 +102,7 @@ double draw_ms_3d(double min_seconds) {
   cv::Mat image(720, 1280, CV_8UC3);
   const render::OrbitCamera camera = render::follow_camera(scene, image.size());
   const render::DrawOptions3D options;
-  long long frames = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  double elapsed = 0.0;
-  while ((elapsed = seconds_since(t0)) < min_seconds) {
-    render::draw(scene, camera, options, image);
-    ++frames;
-  }
-  return 1000.0 * elapsed / frames;
+  return milliseconds_per_call([&] { render::draw(scene, camera, options, image); }, min_seconds);
 }
 
 // The desktop application's loop without Qt (issue 6): the live simulation thread at 1x while

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "biped2d/kinematics.hpp"
 #include "core/error.hpp"
@@ -10,22 +9,12 @@
 
 namespace walklab::gui {
 
-using Clock = std::chrono::steady_clock;
 using biped2d::Vec2;
 using biped2d::Vec9;
 
 namespace {
 // The drawn length of the upper body in render::Scene2D (hip to body_top).
 constexpr double kBodyDrawnLength = 0.6;
-
-std::string format_number(double v, const char* unit) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.2f %s", v, unit);
-  return buffer;
-}
-std::string format_seconds(double t) {
-  return format_number(t, "s");
-}
 }  // namespace
 
 Vec2 body_point_position(const biped2d::Params& params, const Vec9& q, const BodyPoint& p) {
@@ -95,115 +84,20 @@ void History::truncate(std::size_t size) {
 // ---- SimulationThread -------------------------------------------------------------------------
 
 SimulationThread::SimulationThread(Setup setup)
-    : params_(setup.params),
-      controller_(std::move(setup.controller)),
+    : Loop(setup),
+      params_(setup.params),
       requested_config_(setup.config),
       terrain_seed_(setup.terrain_seed),
-      roughness_(setup.roughness),
-      paused_(setup.start_paused),
-      speed_(setup.speed),
-      auto_restart_(setup.auto_restart) {
+      roughness_(setup.roughness) {
   terrain::RoughTerrainSpec spec;
   spec.roughness = roughness_;
   terrain_ = std::make_shared<terrain::Terrain2D>(terrain::make_rough_terrain(terrain_seed_, spec));
   reset_trial();
-  publish();
-  thread_ = std::thread([this] { run(); });
+  start();
 }
 
 SimulationThread::~SimulationThread() {
-  queue_.stop();
-  if (thread_.joinable()) thread_.join();
-}
-
-std::uint64_t SimulationThread::post(Command command) {
-  return queue_.post(std::move(command));
-}
-
-bool SimulationThread::wait_applied(std::uint64_t seq, std::chrono::milliseconds timeout) const {
-  return snapshot_.wait([&](const Snapshot& s) { return s.applied_seq >= seq; }, timeout);
-}
-
-bool SimulationThread::wait_steps(std::uint64_t since, std::uint64_t steps,
-                                  std::chrono::milliseconds timeout) const {
-  return snapshot_.wait([&](const Snapshot& s) { return s.total_steps >= since + steps; },
-                        timeout);
-}
-
-std::shared_ptr<const Snapshot> SimulationThread::snapshot() const {
-  return snapshot_.get();
-}
-
-void SimulationThread::run() {
-  auto last = Clock::now();
-  auto last_publish = last;
-  StepPacer pacer;
-  bool dirty = false;  // stepped since the last publish
-  CommandQueue<Command>::Batch batch;
-  for (;;) {
-    if (!queue_.take(batch)) return;
-    const bool had_commands = !batch.empty();
-    for (auto& [seq, command] : batch) {
-      apply(command);
-      applied_seq_ = seq;
-    }
-    batch.clear();
-
-    const auto now = Clock::now();
-    const double wall = std::chrono::duration<double>(now - last).count();
-    last = now;
-    if (restart_countdown_ >= 0.0) {
-      restart_countdown_ -= wall;
-      if (restart_countdown_ < 0.0) {
-        reset_trial();
-        say("restarted after the fall");
-        dirty = true;
-      }
-    }
-
-    // How many steps this round: a requested single step, or what the clock asks for.
-    const double h = params_.time_step;
-    const bool live = viewing_ < 0;
-    const bool running = !paused_ && live && !trial_->finished();
-    const double sim_before = trial_->state().time;
-    const bool stepped =
-        pacer.advance(pending_steps_, live, running, speed_, wall, h, [&] { step_once(); },
-                      [&] { return trial_->finished(); });
-    pacer.measure(running, trial_->state().time - sim_before, wall);
-    achieved_speed_ = pacer.achieved_speed();
-
-    // The end of a trial: a divergence pauses and says so; a fall or a spent budget may restart.
-    if (stepped && trial_->finished() && restart_countdown_ < 0.0 && !diverged_reported_) {
-      const trial::TrialResult r = trial_->result();
-      if (r.fall_reason == trial::FallReason::kDiverged) {
-        paused_ = true;
-        diverged_reported_ = true;
-        say("the simulation diverged at " + format_seconds(r.time) +
-            " (a state blew up): paused. Reset, or undo the last edit.");
-      } else {
-        diverged_reported_ = true;  // report each end once
-        const std::string why =
-            r.fell() ? "fell (" + trial::to_string(r.fall_reason) + ")" : trial::to_string(r.end);
-        say("trial ended at " + format_seconds(r.time) + ": " + why + ", " +
-            format_number(total_result().distance, "m"));
-        if (auto_restart_) restart_countdown_ = 1.0;
-      }
-    }
-
-    // Publish what changed: at most every kPublishInterval while running, at once when the
-    // trial stops (a fall, a pause) so the last state is never left unpublished.
-    dirty = dirty || stepped;
-    const bool still_running = !paused_ && viewing_ < 0 && !trial_->finished();
-    if (had_commands ||
-        (dirty && (!still_running || Clock::now() - last_publish >= StepPacer::kPublishInterval))) {
-      publish();
-      last_publish = Clock::now();
-      dirty = false;
-    }
-
-    const bool idle = !running && restart_countdown_ < 0.0;
-    queue_.wait(StepPacer::sleep_time(running, speed_, idle));
-  }
+  stop();
 }
 
 void SimulationThread::apply(Command& command) {
@@ -211,21 +105,12 @@ void SimulationThread::apply(Command& command) {
   std::visit(
       [&](auto& c) {
         using T = std::decay_t<decltype(c)>;
-        const auto controller_changed = [&] {
-          trial_->set_controller(controller_);
-          ++controller_revision_;
-        };
         if constexpr (std::is_same_v<T, cmd::Pause>) {
-          paused_ = c.paused;
+          apply_shared(c);
           if (!paused_) viewing_ = -1;
         } else if constexpr (std::is_same_v<T, cmd::Step>) {
-          paused_ = true;
+          apply_shared(c);
           viewing_ = -1;
-          pending_steps_ += std::max(0, c.steps);
-        } else if constexpr (std::is_same_v<T, cmd::SetSpeed>) {
-          speed_ = c.factor;
-        } else if constexpr (std::is_same_v<T, cmd::Reset>) {
-          reset_trial();
         } else if constexpr (std::is_same_v<T, cmd::NewTerrain>) {
           terrain_seed_ = c.seed;
           roughness_ = std::clamp(c.roughness, 0.0, 10.0);
@@ -240,12 +125,6 @@ void SimulationThread::apply(Command& command) {
           controller_changed();
           // A new topology has its own paper budget (§2.7.3): start that trial afresh.
           if (budget_changes && !requested_config_) reset_trial();
-        } else if constexpr (std::is_same_v<T, cmd::SetWeight>) {
-          controller_.networks[c.network].walk[c.input] = c.value;
-          controller_changed();
-        } else if constexpr (std::is_same_v<T, cmd::SetLink>) {
-          controller_.networks[c.network].mask[c.input] = c.connected;
-          controller_changed();
         } else if constexpr (std::is_same_v<T, cmd::SetPd>) {
           inputs::set_pd_weights(controller_, c.network, c.gains);
           controller_changed();
@@ -264,9 +143,6 @@ void SimulationThread::apply(Command& command) {
             p.start_time = trial_->state().time + c.delay;
           }
           pushes_.push_back(p);
-        } else if constexpr (std::is_same_v<T, cmd::SetAutoRestart>) {
-          auto_restart_ = c.enabled;
-          if (!auto_restart_) restart_countdown_ = -1.0;
         } else if constexpr (std::is_same_v<T, cmd::Seek>) {
           const std::size_t n = history_.size();
           if (n > 0) {
@@ -307,6 +183,8 @@ void SimulationThread::apply(Command& command) {
             recording_.reset();
             say("recorded " + std::to_string(frames) + " frames to " + path);
           }
+        } else {
+          apply_shared(c);  // speed, reset, weight, link, auto-restart: as every walker
         }
       },
       command);
@@ -328,10 +206,8 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
     record_sample();  // t = 0; the next sample one interval later, so sample k is at k · interval
     next_sample_time_ = History::kSampleInterval;
   }
-  ++trial_revision_;
+  trial_started();
   viewing_ = -1;
-  restart_countdown_ = -1.0;
-  diverged_reported_ = false;
   pushes_.clear();
   pushing_now_ = false;
   drag_has_last_ = false;
@@ -370,7 +246,6 @@ void SimulationThread::step_once() {
   } else {
     trial_->step();
   }
-  ++total_steps_;
   const biped2d::State& s = trial_->state();
   // Pushes waiting for a touchdown start at it (plus their delay); finished ones go.
   for (int leg = 0; leg < 2; ++leg) {
@@ -445,73 +320,52 @@ trial::TrialResult SimulationThread::total_result() const {
   return r;
 }
 
-void SimulationThread::say(std::string message, bool error) {
-  message_ = std::move(message);
-  message_is_error_ = error;
-  ++message_seq_;
-}
-
-void SimulationThread::publish() {
-  auto s = std::make_shared<Snapshot>();
+void SimulationThread::describe(Snapshot& s) const {
   if (viewing_ >= 0) {
     // A recorded moment: draw it through a throw-away trial started from its state.
     const auto sample = history_.at(static_cast<std::size_t>(viewing_));
     if (sample) {
       const trial::Trial2D replay(params_, *terrain_, controller_, config_, sample->state);
-      s->scene = render::snapshot(replay);
-      s->state = sample->state;
-      s->last_step = replay.last_step();
-      s->last_step.applied = sample->applied;
-      s->last_step.limits = sample->limits;
-      s->result.time = sample->state.time;
-      s->result.distance = sample->distance;
-      s->result.torque_cost = sample->torque_cost;
-      s->result.positive_work = sample->positive_work;
-      s->scene.stance = sample->stance;
-      for (int leg = 0; leg < 2; ++leg) s->scene.legs[leg].stance = leg == sample->stance;
-      s->scene.status = "replay " + format_seconds(sample->state.time);
+      s.scene = render::snapshot(replay);
+      s.state = sample->state;
+      s.last_step = replay.last_step();
+      s.last_step.applied = sample->applied;
+      s.last_step.limits = sample->limits;
+      s.result.time = sample->state.time;
+      s.result.distance = sample->distance;
+      s.result.torque_cost = sample->torque_cost;
+      s.result.positive_work = sample->positive_work;
+      s.scene.stance = sample->stance;
+      for (int leg = 0; leg < 2; ++leg) s.scene.legs[leg].stance = leg == sample->stance;
+      s.scene.status = "replay " + format_seconds(sample->state.time);
     }
   } else {
-    s->scene = render::snapshot(*trial_);
-    s->state = trial_->state();
-    s->last_step = trial_->last_step();
-    s->result = total_result();
-    if (paused_ && !trial_->finished()) s->scene.status = "paused";
+    s.scene = render::snapshot(*trial_);
+    s.state = trial_->state();
+    s.last_step = trial_->last_step();
+    s.result = total_result();
+    if (paused_ && !trial_->finished()) s.scene.status = "paused";
   }
-  s->scene.distance = s->result.distance;
-  s->scene.torque_cost = s->result.torque_cost;
-  s->scene.torque_budget = config_.torque_budget;
-  s->controller = controller_;
-  s->controller_revision = controller_revision_;
-  s->paused = paused_;
-  s->finished = trial_->finished();
-  s->diverged = trial_->finished() && trial_->result().fall_reason == trial::FallReason::kDiverged;
-  s->speed = speed_;
-  s->achieved_speed = achieved_speed_;
-  s->terrain_seed = terrain_seed_;
-  s->roughness = roughness_;
-  s->applied_seq = applied_seq_;
-  s->total_steps = total_steps_;
-  s->trial_revision = trial_revision_;
-  s->history_size = history_.size();
-  s->history_epoch = history_.epoch();
-  s->viewing = viewing_;
+  s.scene.distance = s.result.distance;
+  s.scene.torque_cost = s.result.torque_cost;
+  s.scene.torque_budget = config_.torque_budget;
+  s.terrain_seed = terrain_seed_;
+  s.roughness = roughness_;
+  s.history_size = history_.size();
+  s.history_epoch = history_.epoch();
+  s.viewing = viewing_;
   if (drag_) {
-    s->dragging = true;
-    s->drag_point = body_point_position(params_, s->state.q, drag_->point);
-    s->drag_target = drag_->target;
+    s.dragging = true;
+    s.drag_point = body_point_position(params_, s.state.q, drag_->point);
+    s.drag_target = drag_->target;
   }
-  s->pending_pushes = static_cast<int>(pushes_.size());
-  s->pushing = pushing_now_;
-  s->message = message_;
-  s->message_seq = message_seq_;
-  s->message_is_error = message_is_error_;
+  s.pending_pushes = static_cast<int>(pushes_.size());
+  s.pushing = pushing_now_;
   if (recording_) {
-    s->recording = true;
-    s->recording_path = recording_->writer->path().string();
-    s->recorded_frames = recording_->writer->frames();
+    s.recording = true;
+    s.recording_path = recording_->writer->path().string();
+    s.recorded_frames = recording_->writer->frames();
   }
-  snapshot_.publish(std::move(s));
 }
 
 }  // namespace walklab::gui

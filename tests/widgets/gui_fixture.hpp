@@ -38,6 +38,37 @@ inline void apply(gui::MainWindow& w, gui::Command c) {
   QVERIFY(w.simulation().wait_applied(seq));
 }
 
+/// Runs the event loop until `widget` keeps its size for 100 ms (at most 3 s): a window that
+/// has just swapped panels (the 3D matrix) lays out over several rounds, later on a loaded machine.
+inline void settle_layout(QWidget* widget) {
+  QElapsedTimer since_change;
+  since_change.start();
+  QSize last = widget->size();
+  for (int i = 0; i < 300 && since_change.elapsed() < 100; ++i) {
+    QTest::qWait(10);
+    if (widget->size() != last) {
+      last = widget->size();
+      since_change.restart();
+    }
+  }
+}
+
+/// Pixels that differ between two images of one size.
+inline int differing_pixels(const QImage& a, const QImage& b) {
+  int n = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      if (a.pixel(x, y) != b.pixel(x, y)) ++n;
+  return n;
+}
+/// Colours in an image, sampled every other pixel: a blank view has very few.
+inline int distinct_colours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
+  return static_cast<int>(colours.size());
+}
+
 /// Reset, then `steps` integration steps; returns the snapshot after them.
 inline std::shared_ptr<const gui::Snapshot> reset_and_step(gui::MainWindow& w, int steps) {
   apply(w, gui::cmd::Reset{});

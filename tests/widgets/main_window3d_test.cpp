@@ -33,20 +33,6 @@ void apply3d(gui::MainWindow& w, gui::Command3D c) {
   const auto seq = w.simulation3d()->post(std::move(c));
   QVERIFY(w.simulation3d()->wait_applied(seq));
 }
-
-int differing_pixels(const QImage& a, const QImage& b) {
-  int n = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x)
-      if (a.pixel(x, y) != b.pixel(x, y)) ++n;
-  return n;
-}
-int distinct_colours(const QImage& image) {
-  QSet<QRgb> colours;
-  for (int y = 0; y < image.height(); y += 2)
-    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
-  return static_cast<int>(colours.size());
-}
 }  // namespace
 
 void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
@@ -64,7 +50,7 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   QVERIFY(!w->push_panel()->isEnabled());
   QCOMPARE(w->push_panel()->toolTip(), QStringLiteral("2D only for now"));
   QVERIFY(!w->evolution_panel()->isEnabled());
-  QTest::qWait(50);  // the layout settles around the 3D matrix (seven networks, 26 inputs)
+  settle_layout(w->scene_view3d());  // around the 3D matrix (seven networks, 26 inputs)
 
   apply3d(*w, gui::cmd::Step{200});  // 0.2 s
   w->refresh();
@@ -101,6 +87,7 @@ void MainWindow3DTest::drag_orbits_wheel_zooms_double_click_resets() {
   w->show();
   QVERIFY(QTest::qWaitForWindowExposed(w.get()));
   QVERIFY(w->open_controller(controller_3d()));
+  settle_layout(w->scene_view3d());
   apply3d(*w, gui::cmd::Step{100});
   w->refresh();
   widgets::SceneView3D* view = w->scene_view3d();
@@ -141,6 +128,7 @@ void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {
   w->show();
   QVERIFY(QTest::qWaitForWindowExposed(w.get()));
   QVERIFY(w->open_controller(controller_3d()));
+  settle_layout(w->scene_view3d());
   QVERIFY(w->is_3d());
   // New terrain in 3D: the roughness means r (0.01 × the slider).
   apply3d(*w, gui::cmd::NewTerrain{5, 0.01});
@@ -173,6 +161,7 @@ void MainWindow3DTest::matrix_click_toggles_link_in_3d_simulation() {
   w->show();
   QVERIFY(QTest::qWaitForWindowExposed(w.get()));
   QVERIFY(w->open_controller(controller_3d()));
+  settle_layout(w->scene_view3d());
   const control::Controller& c = w->controller_model().controller();
   QCOMPARE(c.input_count, 26);
   // A prunable link of the hip adduction network (the seventh, 3D only), and one of network 1.

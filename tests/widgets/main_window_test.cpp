@@ -23,23 +23,6 @@ namespace walklab::test {
 namespace inputs = control::biped2d_inputs;
 using biped2d::kHipX;
 
-namespace {
-// Pixels that differ between two images of one size.
-int differing_pixels(const QImage& a, const QImage& b) {
-  int n = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x)
-      if (a.pixel(x, y) != b.pixel(x, y)) ++n;
-  return n;
-}
-int distinct_colours(const QImage& image) {
-  QSet<QRgb> colours;
-  for (int y = 0; y < image.height(); y += 2)
-    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y));
-  return static_cast<int>(colours.size());
-}
-}  // namespace
-
 void MainWindowTest::scene_is_drawn_and_moves() {
   auto w = make_window();
   w->show();

@@ -1,0 +1,481 @@
+#pragma once
+// What every live simulation of the desktop application shares (DESIGN.md § Threads), whatever
+// its walker: the command queue, the newest snapshot, the clock of the loop, the commands every
+// walker takes, and LiveLoop, the loop itself. SimulationThread (2D) and SimulationThread3D stand
+// on it and keep only what is their walker's.
+//
+// No Qt here: plain C++, testable without an event loop (tests/app/simulation_thread*_test.cpp).
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <cstdio>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <utility>
+#include <variant>
+
+#include "control/controller.hpp"
+#include "trial/trial2d.hpp"
+
+namespace walklab::gui {
+
+/// The command queue of a live simulation: any thread posts, the simulation thread takes every
+/// pending command at once, in posting order, and sleeps on it between rounds.
+template <class Command>
+class CommandQueue {
+ public:
+  using Batch = std::deque<std::pair<std::uint64_t, Command>>;
+
+  /// Any thread. Returns the command's sequence number: 1, 2, 3, ... in posting order.
+  std::uint64_t post(Command command) {
+    std::uint64_t seq;
+    {
+      std::lock_guard lock(mutex_);
+      seq = next_seq_++;
+      queue_.emplace_back(seq, std::move(command));
+    }
+    cv_.notify_all();
+    return seq;
+  }
+  /// The simulation thread: swaps the pending commands into `batch` (empty before); false, taking
+  /// nothing, once stop() was called.
+  bool take(Batch& batch) {
+    std::lock_guard lock(mutex_);
+    if (stop_) return false;
+    batch.swap(queue_);
+    return true;
+  }
+  /// Sleeps until a command is pending, stop() is called, or `timeout` passes.
+  void wait(std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex_);
+    cv_.wait_for(lock, timeout, [&] { return stop_ || !queue_.empty(); });
+  }
+  void stop() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  Batch queue_;
+  std::uint64_t next_seq_ = 1;
+  bool stop_ = false;
+};
+
+/// The newest snapshot of a live simulation (latest wins, a mutex-swapped shared pointer): the
+/// simulation thread publishes, any thread reads or waits for one that satisfies a predicate.
+template <class Snapshot>
+class LatestSnapshot {
+ public:
+  std::shared_ptr<const Snapshot> get() const {
+    std::lock_guard lock(mutex_);
+    return snapshot_;
+  }
+  void publish(std::shared_ptr<const Snapshot> snapshot) {
+    {
+      std::lock_guard lock(mutex_);
+      snapshot_ = std::move(snapshot);
+    }
+    cv_.notify_all();
+  }
+  /// Blocks until `pred(snapshot)` holds for a published snapshot, or `timeout` passes (false).
+  /// Precondition: one was published.
+  template <class Pred>
+  bool wait(Pred pred, std::chrono::milliseconds timeout) const {
+    std::unique_lock lock(mutex_);
+    return cv_.wait_for(lock, timeout, [&] { return pred(*snapshot_); });
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::condition_variable cv_;
+  std::shared_ptr<const Snapshot> snapshot_;
+};
+
+/// The clock of a live simulation's loop: how many steps a round takes (a requested Step, a slice
+/// as fast as possible, or what wall-clock time times the speed factor asks) and the speed
+/// achieved. The simulation thread only.
+class StepPacer {
+ public:
+  /// How often the loop publishes while running, and how long it sleeps between rounds.
+  static constexpr auto kPublishInterval = std::chrono::milliseconds(8);
+  static constexpr auto kTick = std::chrono::milliseconds(4);
+  static constexpr auto kIdleTick = std::chrono::milliseconds(25);
+  /// As fast as possible: wall time spent stepping before the loop looks at its queue again.
+  static constexpr auto kMaxSpeedSlice = std::chrono::milliseconds(8);
+
+  /// One round, `wall` [s] after the previous one: the `pending` requested steps (when `live`;
+  /// `pending` is then zeroed), else while `running` a slice flat out (speed <= 0) or the steps
+  /// of size `h` the clock owes. `step()` steps once; none once `finished()`. True if it stepped.
+  template <class Step, class Finished>
+  bool advance(int& pending, bool live, bool running, double speed, double wall, double h,
+               Step&& step, Finished&& finished) {
+    using Clock = std::chrono::steady_clock;
+    if (pending > 0 && live) {
+      for (; pending > 0 && !finished(); --pending) step();
+      pending = 0;
+      return true;
+    }
+    if (running && speed <= 0.0) {
+      const auto slice_end = Clock::now() + kMaxSpeedSlice;
+      while (!finished() && Clock::now() < slice_end)
+        for (int i = 0; i < 250 && !finished(); ++i) step();
+      return true;
+    }
+    if (running) {
+      // Never owe more than 0.1 s of wall time: a slow machine runs slow rather than stalls.
+      debt_ = std::min(debt_ + wall * speed, 0.1 * speed + h);
+      const auto steps = static_cast<long long>(debt_ / h);
+      debt_ -= static_cast<double>(steps) * h;
+      for (long long i = 0; i < steps && !finished(); ++i) step();
+      return steps > 0;
+    }
+    debt_ = 0.0;
+    return false;
+  }
+  /// Counts `simulated` [s] stepped in `wall` [s] while running (a pause clears the measure).
+  void measure(bool running, double simulated, double wall) {
+    if (running) {
+      window_sim_ += simulated;
+      window_wall_ += wall;
+      if (window_wall_ > 0.5) {
+        achieved_ = window_sim_ / window_wall_;
+        window_sim_ = window_wall_ = 0.0;
+      }
+    } else {
+      achieved_ = 0.0;
+      window_sim_ = window_wall_ = 0.0;
+    }
+  }
+  /// Simulated seconds per wall second over the last half second or so.
+  double achieved_speed() const { return achieved_; }
+  /// How long the loop sleeps after a round.
+  static std::chrono::milliseconds sleep_time(bool running, double speed, bool idle) {
+    return speed <= 0.0 && running ? std::chrono::milliseconds(0) : idle ? kIdleTick : kTick;
+  }
+
+ private:
+  double debt_ = 0.0;  // [s] simulated time the wall clock has asked for and not yet stepped
+  double window_sim_ = 0.0, window_wall_ = 0.0, achieved_ = 0.0;
+};
+
+// The commands every walker takes: values a widget posts; the simulation thread applies them
+// before its next step. The 2D walker has more (simulation_thread.hpp).
+namespace cmd {
+struct Pause {
+  bool paused = true;
+};
+/// Advances `steps` integration steps of the walker (2D: 0.2 ms each, 3D: 1 ms), then stays
+/// paused.
+struct Step {
+  int steps = 1;
+};
+/// Simulated seconds per wall-clock second; <= 0 means as fast as the machine can.
+struct SetSpeed {
+  double factor = 1.0;
+};
+/// The same terrain, the walker standing again (2D: its history cleared).
+struct Reset {};
+struct NewTerrain {
+  std::uint64_t seed = 1;
+  double roughness = 1.0;
+};
+/// Replaces the controller (load, adopt best, an edit, undo); the trial goes on.
+struct SetController {
+  control::Controller controller;
+};
+struct SetWeight {
+  int network = 0;
+  int input = 0;
+  double value = 0.0;
+};
+struct SetLink {
+  int network = 0;
+  int input = 0;
+  bool connected = true;
+};
+/// Restart on the same terrain one wall-clock second after a fall.
+struct SetAutoRestart {
+  bool enabled = true;
+};
+}  // namespace cmd
+
+/// How every live simulation starts, whatever its walker (each thread's Setup adds its own).
+struct LiveSetup {
+  control::Controller controller;
+  bool start_paused = false;
+  double speed = 1.0;
+  bool auto_restart = false;
+};
+
+/// What every snapshot of a live simulation says, whatever its walker (each thread's Snapshot
+/// adds the scene and the rest of its own).
+struct LiveStatus {
+  control::Controller controller;
+  std::uint64_t controller_revision = 0;  ///< increases whenever the controller changes
+  bool paused = false;
+  bool finished = false;
+  bool diverged = false;
+  double speed = 1.0;                ///< requested factor; <= 0 = as fast as possible
+  double achieved_speed = 0.0;       ///< simulated seconds per wall second, recently
+  std::uint64_t applied_seq = 0;     ///< the last command applied (see LiveLoop::post)
+  std::uint64_t total_steps = 0;     ///< integration steps since the thread started
+  std::uint64_t trial_revision = 0;  ///< increases whenever a trial starts (reset, terrain, branch)
+  std::string message;               ///< the newest event ("diverged at 3.2 s: paused")
+  std::uint64_t message_seq = 0;     ///< increases with every new message
+  /// A failed or refused action (a video that cannot be written, a 2D controller in 3D).
+  bool message_is_error = false;
+};
+
+/// The thread of a live simulation and its loop, the same for every walker: take the pending
+/// commands and apply them, restart a second after a fall when asked, step as the StepPacer says,
+/// report the end of a trial once, publish at most every kPublishInterval while running, sleep.
+///
+/// `Derived` (CRTP) is the walker's thread. It makes LiveLoop a friend and provides
+///   live_trial()       the trial, const and not (finished, result, set_controller)
+///   simulated_time()   [s] the trial's clock
+///   params()           the walker's, with time_step [s]
+///   apply(Command&)    one command; apply_shared() takes the ones every walker has
+///   step_once()        one integration step and the walker's bookkeeping
+///   reset_trial()      a fresh trial on the same terrain; calls trial_started()
+///   describe(Snapshot&) const   the walker's part of a snapshot (publish() fills LiveStatus)
+/// and may hide these defaults (the 2D thread does, for its replays and branches):
+///   live()             false while a recorded moment is shown: no steps then
+///   total_result()     what the end-of-trial message reports
+///   on_thread_start()  first thing on the simulation thread
+/// Derived's constructor calls start() last and its destructor stop() first, so that the thread
+/// runs only while every member of Derived exists. `Snapshot` derives from LiveStatus.
+template <class Derived, class Command, class Snapshot>
+class LiveLoop {
+ public:
+  LiveLoop(const LiveLoop&) = delete;
+  LiveLoop& operator=(const LiveLoop&) = delete;
+
+  /// Queues a command (any thread). Returns its sequence number: once snapshot()->applied_seq
+  /// reaches it, the command has been applied and a snapshot published.
+  std::uint64_t post(Command command) { return queue_.post(std::move(command)); }
+  /// Blocks until command `seq` is applied (and its snapshot published) or `timeout` passes.
+  bool wait_applied(std::uint64_t seq,
+                    std::chrono::milliseconds timeout = std::chrono::seconds(5)) const {
+    return snapshot_.wait([&](const Snapshot& s) { return s.applied_seq >= seq; }, timeout);
+  }
+  /// Blocks until `steps` more integration steps than in `since` have run (tests), or timeout.
+  bool wait_steps(std::uint64_t since, std::uint64_t steps,
+                  std::chrono::milliseconds timeout = std::chrono::seconds(5)) const {
+    return snapshot_.wait([&](const Snapshot& s) { return s.total_steps >= since + steps; },
+                          timeout);
+  }
+  /// The newest snapshot (any thread; never null once started).
+  std::shared_ptr<const Snapshot> snapshot() const { return snapshot_.get(); }
+
+ protected:
+  explicit LiveLoop(LiveSetup& setup)
+      : controller_(std::move(setup.controller)),
+        paused_(setup.start_paused),
+        speed_(setup.speed),
+        auto_restart_(setup.auto_restart) {}
+  ~LiveLoop() = default;
+
+  /// Publishes the first snapshot and starts the thread: the last thing Derived's constructor does.
+  void start() {
+    publish();
+    thread_ = std::thread([this] { run(); });
+  }
+  /// Stops and joins the thread: the first thing Derived's destructor does.
+  void stop() {
+    queue_.stop();
+    if (thread_.joinable()) thread_.join();
+  }
+
+  // The commands every walker takes alike; Derived::apply hands them here.
+  void apply_shared(cmd::Pause& c) { paused_ = c.paused; }
+  void apply_shared(cmd::Step& c) {
+    paused_ = true;
+    pending_steps_ += std::max(0, c.steps);
+  }
+  void apply_shared(cmd::SetSpeed& c) { speed_ = c.factor; }
+  void apply_shared(cmd::Reset&) { self().reset_trial(); }
+  void apply_shared(cmd::SetWeight& c) {
+    controller_.networks[c.network].walk[c.input] = c.value;
+    controller_changed();
+  }
+  void apply_shared(cmd::SetLink& c) {
+    controller_.networks[c.network].mask[c.input] = c.connected;
+    controller_changed();
+  }
+  void apply_shared(cmd::SetAutoRestart& c) {
+    auto_restart_ = c.enabled;
+    if (!auto_restart_) restart_countdown_ = -1.0;
+  }
+
+  /// controller_ was edited: the trial takes it from its next step.
+  void controller_changed() {
+    self().live_trial().set_controller(controller_);
+    ++controller_revision_;
+  }
+  /// Derived's reset_trial started a trial: a new revision, no restart pending, its end unreported.
+  void trial_started() {
+    ++trial_revision_;
+    restart_countdown_ = -1.0;
+    end_reported_ = false;
+  }
+  /// The newest event for the message bar.
+  void say(std::string message, bool error = false) {
+    message_ = std::move(message);
+    message_is_error_ = error;
+    ++message_seq_;
+  }
+  /// "1.23 m": two decimals and the unit.
+  static std::string format_number(double v, const char* unit) {
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.2f %s", v, unit);
+    return buffer;
+  }
+  static std::string format_seconds(double t) { return format_number(t, "s"); }
+
+  // The defaults Derived may hide.
+  bool live() const { return true; }
+  trial::TrialResult total_result() const { return self().live_trial().result(); }
+  void on_thread_start() {}
+
+  // Owned by the simulation thread once it runs.
+  control::Controller controller_;
+  bool paused_;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  Derived& self() { return static_cast<Derived&>(*this); }
+  const Derived& self() const { return static_cast<const Derived&>(*this); }
+
+  void run() {
+    self().on_thread_start();
+    auto last = Clock::now();
+    auto last_publish = last;
+    StepPacer pacer;
+    bool dirty = false;  // stepped since the last publish
+    typename CommandQueue<Command>::Batch batch;
+    for (;;) {
+      if (!queue_.take(batch)) return;
+      const bool had_commands = !batch.empty();
+      for (auto& [seq, command] : batch) {
+        self().apply(command);
+        applied_seq_ = seq;
+      }
+      batch.clear();
+
+      const auto now = Clock::now();
+      const double wall = std::chrono::duration<double>(now - last).count();
+      last = now;
+      if (restart_countdown_ >= 0.0) {
+        restart_countdown_ -= wall;
+        if (restart_countdown_ < 0.0) {
+          self().reset_trial();
+          say("restarted after the fall");
+          dirty = true;
+        }
+      }
+
+      // How many steps this round: a requested single step, or what the clock asks for.
+      const auto finished = [&] { return self().live_trial().finished(); };
+      const bool live = self().live();
+      const bool running = !paused_ && live && !finished();
+      const double sim_before = self().simulated_time();
+      const bool stepped = pacer.advance(
+          pending_steps_, live, running, speed_, wall, self().params().time_step,
+          [&] {
+            self().step_once();
+            ++total_steps_;
+          },
+          finished);
+      pacer.measure(running, self().simulated_time() - sim_before, wall);
+      achieved_speed_ = pacer.achieved_speed();
+
+      if (stepped && finished() && restart_countdown_ < 0.0 && !end_reported_) report_end();
+
+      // Publish what changed: at most every kPublishInterval while running, at once when the
+      // trial stops (a fall, a pause) so the last state is never left unpublished.
+      dirty = dirty || stepped;
+      const bool still_running = !paused_ && self().live() && !finished();
+      const bool publish_due = Clock::now() - last_publish >= StepPacer::kPublishInterval;
+      if (had_commands || (dirty && (!still_running || publish_due))) {
+        publish();
+        last_publish = Clock::now();
+        dirty = false;
+      }
+
+      const bool idle = !running && restart_countdown_ < 0.0;
+      queue_.wait(StepPacer::sleep_time(running, speed_, idle));
+    }
+  }
+
+  /// The end of a trial, said once: a divergence pauses; a fall or a spent budget may restart.
+  void report_end() {
+    const trial::TrialResult r = self().total_result();
+    end_reported_ = true;
+    if (r.fall_reason == trial::FallReason::kDiverged) {
+      paused_ = true;
+      say("the simulation diverged at " + format_seconds(r.time) +
+          " (a state blew up): paused. Reset, or undo the last edit.");
+    } else {
+      const std::string why =
+          r.fell() ? "fell (" + trial::to_string(r.fall_reason) + ")" : trial::to_string(r.end);
+      say("trial ended at " + format_seconds(r.time) + ": " + why + ", " +
+          format_number(r.distance, "m"));
+      if (auto_restart_) restart_countdown_ = 1.0;
+    }
+  }
+
+  /// The walker's part of a snapshot, then what every live simulation says.
+  void publish() {
+    auto s = std::make_shared<Snapshot>();
+    self().describe(*s);
+    LiveStatus& status = *s;
+    status.controller = controller_;
+    status.controller_revision = controller_revision_;
+    status.paused = paused_;
+    status.finished = self().live_trial().finished();
+    status.diverged =
+        status.finished && self().live_trial().result().fall_reason == trial::FallReason::kDiverged;
+    status.speed = speed_;
+    status.achieved_speed = achieved_speed_;
+    status.applied_seq = applied_seq_;
+    status.total_steps = total_steps_;
+    status.trial_revision = trial_revision_;
+    status.message = message_;
+    status.message_seq = message_seq_;
+    status.message_is_error = message_is_error_;
+    snapshot_.publish(std::move(s));
+  }
+
+  // Queue and published snapshot: the only state shared with other threads.
+  CommandQueue<Command> queue_;
+  LatestSnapshot<Snapshot> snapshot_;
+
+  // Owned by the simulation thread once it runs.
+  std::uint64_t controller_revision_ = 1;
+  int pending_steps_ = 0;
+  double speed_;
+  bool auto_restart_;
+  double restart_countdown_ = -1.0;  ///< [s] wall clock until the automatic restart
+  std::uint64_t applied_seq_ = 0;
+  std::uint64_t total_steps_ = 0;
+  std::uint64_t trial_revision_ = 1;
+  double achieved_speed_ = 0.0;
+  std::string message_;
+  std::uint64_t message_seq_ = 0;
+  bool message_is_error_ = false;
+  bool end_reported_ = false;
+
+  std::thread thread_;  // started by start(), once Derived is ready
+};
+
+}  // namespace walklab::gui
