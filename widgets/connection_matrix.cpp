@@ -31,24 +31,6 @@ int min_cell_width(const control::Controller& c) {
   return c.input_count > kManyInputs ? kMinCellWMany : kMinCellW;
 }
 
-// The column header of an input: the paper's symbols, and for the 3D walker's lateral states
-// roll θ, yaw ψ and hip adduction φad (rates primed, as in link_labels).
-QString column_symbol(const std::string& name) {
-  static const std::map<std::string, QString> lateral = {
-      {"body_roll_angle", QStringLiteral("θb")},
-      {"body_yaw_angle", QStringLiteral("ψb")},
-      {"hip_adduction_angle", QStringLiteral("φad")},
-      {"stance_ankle_roll_angle", QStringLiteral("θa,st")},
-      {"swing_ankle_roll_angle", QStringLiteral("θa,sw")},
-      {"body_roll_rate", QStringLiteral("θb′")},
-      {"body_yaw_rate", QStringLiteral("ψb′")},
-      {"hip_adduction_rate", QStringLiteral("φad′")},
-      {"stance_ankle_roll_rate", QStringLiteral("θa,st′")},
-      {"swing_ankle_roll_rate", QStringLiteral("θa,sw′")}};
-  if (const auto it = lateral.find(name); it != lateral.end()) return it->second;
-  return input_symbol(name);
-}
-
 QString row_name(const control::Controller& c, int n) {
   return QStringLiteral("%1 %2").arg(n + 1).arg(readable_name(c.network_names[n]));
 }
@@ -170,7 +152,7 @@ QString ConnectionMatrix::tooltip_text(int n, int i) const {
   else
     kind = on ? tr("click to prune") : tr("pruned: click to restore");
   return tr("<b>%1</b> → network <b>%2</b><br>input %3<br>weight %4%5<br><i>%6</i>")
-      .arg(column_symbol(c.input_names[i]).toHtmlEscaped(), readable_name(c.network_names[n]),
+      .arg(input_symbol(c.input_names[i]).toHtmlEscaped(), readable_name(c.network_names[n]),
            QString::fromStdString(c.input_names[i]), QString::number(c.networks[n].walk[i], 'g', 6),
            on ? QString() : tr(" (not applied)"), kind);
 }
@@ -203,7 +185,7 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
     p.rotate(-90);
     const int h = p.fontMetrics().height();
     p.drawText(QRect(0, -h / 2, l.top - 6, h), Qt::AlignLeft | Qt::AlignVCenter,
-               column_symbol(c.input_names[i]));
+               input_symbol(c.input_names[i]));
     p.restore();
   }
   for (int n = 0; n < c.network_count; ++n) {

@@ -23,6 +23,17 @@ QString input_symbol(const std::string& name) {
       {"stance_ankle_rate", QStringLiteral("φa,st′")},
       {"swing_ankle_rate", QStringLiteral("φa,sw′")},
       {"double_stance", QStringLiteral("DS")},
+      // The 3D walker's lateral states: roll θ, yaw ψ and hip adduction φad.
+      {"body_roll_angle", QStringLiteral("θb")},
+      {"body_yaw_angle", QStringLiteral("ψb")},
+      {"hip_adduction_angle", QStringLiteral("φad")},
+      {"stance_ankle_roll_angle", QStringLiteral("θa,st")},
+      {"swing_ankle_roll_angle", QStringLiteral("θa,sw")},
+      {"body_roll_rate", QStringLiteral("θb′")},
+      {"body_yaw_rate", QStringLiteral("ψb′")},
+      {"hip_adduction_rate", QStringLiteral("φad′")},
+      {"stance_ankle_roll_rate", QStringLiteral("θa,st′")},
+      {"swing_ankle_roll_rate", QStringLiteral("θa,sw′")},
       {"bias", QStringLiteral("bias")}};
   if (const auto it = symbols.find(name); it != symbols.end()) return it->second;
   return readable_name(name);

@@ -1,7 +1,7 @@
 #pragma once
 // Short labels for inputs and networks as the paper writes them (φb, φk,st′ for the rate φ̇k,st, DS,
-// ...), for the matrix headers and the network diagram; unknown names (3D inputs) come back
-// readable.
+// ...) and the 3D walker's lateral states (θb roll, ψb yaw, φad hip adduction), for the matrix
+// headers and the network diagram; unknown names come back readable.
 #include <QString>
 
 namespace walklab::widgets {

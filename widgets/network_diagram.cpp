@@ -25,16 +25,27 @@ NetworkDiagram::NetworkDiagram(ControllerModel* model, QWidget* parent)
 
 void NetworkDiagram::append(const std::vector<SimSample>& samples) {
   if (samples.empty()) return;
-  samples_.insert(samples_.end(), samples.begin(), samples.end());
-  const double newest = samples_.back().state.time;
-  while (!samples_.empty() && samples_.front().state.time < newest - stride_seconds_)
-    samples_.pop_front();
+  for (const SimSample& s : samples) push(s.state.time, inputs::read_inputs(s.state, s.stance));
   recompute_spread();
   update();
 }
 
+void NetworkDiagram::append_inputs(double time,
+                                   const std::array<double, control::kMaxInputs>& raw_inputs) {
+  push(time, raw_inputs);
+  recompute_spread();
+  update();
+}
+
+void NetworkDiagram::push(double time, const std::array<double, control::kMaxInputs>& raw) {
+  // A reading from before the newest one means a new trial: the old stride no longer counts.
+  if (!readings_.empty() && time < readings_.back().time) readings_.clear();
+  readings_.push_back({time, raw});
+  while (readings_.front().time < time - stride_seconds_) readings_.pop_front();
+}
+
 void NetworkDiagram::clear() {
-  samples_.clear();
+  readings_.clear();
   spread_.fill(0.0);
   update();
 }
@@ -44,15 +55,14 @@ void NetworkDiagram::recompute_spread() {
   std::array<double, control::kMaxInputs> lo, hi;
   lo.fill(1e300);
   hi.fill(-1e300);
-  for (const SimSample& s : samples_) {
-    const auto raw = inputs::read_inputs(s.state, s.stance);
+  for (const Reading& r : readings_) {
     for (int i = 0; i < c.input_count; ++i) {
-      const double x = c.normalisation.scale[i] * raw[i] + c.normalisation.shift[i];
+      const double x = c.normalisation.scale[i] * r.raw[i] + c.normalisation.shift[i];
       lo[i] = std::min(lo[i], x);
       hi[i] = std::max(hi[i], x);
     }
   }
-  for (int i = 0; i < c.input_count; ++i) spread_[i] = samples_.size() >= 2 ? hi[i] - lo[i] : 0.0;
+  for (int i = 0; i < c.input_count; ++i) spread_[i] = readings_.size() >= 2 ? hi[i] - lo[i] : 0.0;
 }
 
 double NetworkDiagram::contribution(int n, int i) const {
@@ -136,7 +146,7 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
     p.drawText(QRectF(x_out, net_y(n) - net_step / 2, width() - x_out, net_step),
                Qt::AlignLeft | Qt::AlignVCenter, readable_name(c.network_names[n]));
   }
-  if (samples_.size() < 2) {
+  if (readings_.size() < 2) {
     p.setPen(palette().color(QPalette::Mid));
     p.drawText(QRectF(0, height() - fm.height() - 4, width(), fm.height()), Qt::AlignCenter,
                tr("widths appear once the walker moves"));

@@ -3,7 +3,10 @@
 // network, its actuator on the right. Each connected link is a line as thick as its contribution
 // over the last stride, |W(n, i)| times the spread (max - min) of normalised input i over the
 // recent history (for a constant input, the bias, its value), red for positive weights, blue for
-// negative. A pruned link is not drawn, so a sparse network reads at a glance. GUI thread only.
+// negative. A pruned link is not drawn, so a sparse network reads at a glance. The 2D walker
+// feeds it every recorded step; the 3D walker, which records no history, one reading of its
+// inputs per refreshed frame (about 60 a second at 1×), which gives the same spread to within
+// the inputs' change in a frame. GUI thread only.
 #include <QWidget>
 #include <array>
 #include <deque>
@@ -22,8 +25,10 @@ class NetworkDiagram : public QWidget {
  public:
   explicit NetworkDiagram(ControllerModel* model, QWidget* parent = nullptr);
 
-  /// Recent samples of the live trial (the last `stride_seconds` are kept).
+  /// Recent samples of the live 2D trial (the last `stride_seconds` are kept).
   void append(const std::vector<SimSample>& samples);
+  /// One reading of the raw (not normalised) inputs at simulated `time` [s], of any walker.
+  void append_inputs(double time, const std::array<double, control::kMaxInputs>& raw_inputs);
   void clear();
   /// Contribution of link (network, input) as drawn: |W| × the input's spread [N m].
   double contribution(int network, int input) const;
@@ -39,7 +44,13 @@ class NetworkDiagram : public QWidget {
   void recompute_spread();
 
   ControllerModel* model_;
-  std::deque<SimSample> samples_;
+  struct Reading {
+    double time;  ///< [s]
+    std::array<double, control::kMaxInputs> raw;
+  };
+  void push(double time, const std::array<double, control::kMaxInputs>& raw);
+
+  std::deque<Reading> readings_;
   std::array<double, control::kMaxInputs> spread_{};
   double stride_seconds_ = 1.2;  ///< [s] about one stride of the paper's gaits (two steps)
 };

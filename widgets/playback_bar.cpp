@@ -129,7 +129,7 @@ void PlaybackBar::show_state(bool paused, std::uint64_t seed, double roughness) 
   if (!roughness_->isSliderDown()) {
     const QSignalBlocker block(roughness_);
     roughness_->setValue(static_cast<int>(std::lround(roughness / kRoughnessPerTick)));
-    roughness_label_->setText(QString::number(this->roughness(), 'f', 2));
+    show_roughness();
   }
 }
 

@@ -37,6 +37,7 @@ class PlaybackBar : public QWidget {
   QComboBox* speed_box() const { return speed_; }
   QSpinBox* seed_box() const { return seed_; }
   QSlider* roughness_slider() const { return roughness_; }
+  QLabel* roughness_label() const { return roughness_label_; }
 
  signals:
   void pause_requested(bool paused);

@@ -13,12 +13,14 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <utility>
 #include <variant>
 
 #include "control/controller.hpp"
+#include "render/video_writer.hpp"
 #include "trial/trial2d.hpp"
 
 namespace walklab::gui {
@@ -206,6 +208,19 @@ struct SetLink {
 struct SetAutoRestart {
   bool enabled = true;
 };
+/// What every walker's video takes (each walker's StartRecording adds its camera): the file
+/// (.mp4 H.264, MJPG .avi fallback), frame size and rate, slow motion (0.25 plays four times
+/// slower) and what is drawn.
+struct VideoSpec {
+  std::string path;
+  int width = 1280, height = 720;
+  double fps = 30.0;
+  double slow_motion = 1.0;
+  bool overlays = true;
+  bool contact_forces = true;
+};
+/// Closes the video being recorded.
+struct StopRecording {};
 }  // namespace cmd
 
 /// How every live simulation starts, whatever its walker (each thread's Setup adds its own).
@@ -233,6 +248,41 @@ struct LiveStatus {
   std::uint64_t message_seq = 0;     ///< increases with every new message
   /// A failed or refused action (a video that cannot be written, a 2D controller in 3D).
   bool message_is_error = false;
+  bool recording = false;
+  std::string recording_path;  ///< the file being written (after any codec fallback)
+  long long recorded_frames = 0;
+};
+
+/// A video of a live trial being written (render::VideoWriter: .mp4 H.264, MJPG .avi fallback):
+/// a frame every spec.slow_motion / spec.fps seconds of simulated time from the start, so 0.25
+/// plays four times slower. `Spec` is the walker's StartRecording (path, width, height, fps,
+/// slow_motion and how to draw). The simulation thread only.
+template <class Spec>
+struct LiveRecording {
+  Spec spec;
+  std::unique_ptr<render::VideoWriter> writer;
+  double next_frame_time = 0.0;  ///< [s] simulated
+  cv::Mat frame;                 ///< drawn into by the walker's thread, then write()
+
+  /// Opens the file for frames from simulated time `now`; throws what VideoWriter throws.
+  LiveRecording(Spec s, double now)
+      : spec(std::move(s)),
+        writer(std::make_unique<render::VideoWriter>(spec.path, spec.fps,
+                                                     cv::Size(spec.width, spec.height))),
+        next_frame_time(now),
+        frame(cv::Size(spec.width, spec.height), CV_8UC3) {}
+  /// True when the trial at `time` has reached the next frame (steps of `h` [s]).
+  bool due(double time, double h) const { return time >= next_frame_time - 0.5 * h; }
+  /// Appends `frame` and schedules the next one.
+  void write() {
+    writer->write(frame);
+    next_frame_time += spec.slow_motion / spec.fps;
+  }
+  void describe(LiveStatus& s) const {
+    s.recording = true;
+    s.recording_path = writer->path().string();
+    s.recorded_frames = writer->frames();
+  }
 };
 
 /// The thread of a live simulation and its loop, the same for every walker: take the pending
@@ -333,6 +383,29 @@ class LiveLoop {
     message_is_error_ = error;
     ++message_seq_;
   }
+  /// Starts a video at simulated time `now` (a running one ends first); a file that cannot be
+  /// written is said as an error and records nothing.
+  template <class Spec>
+  void start_recording(std::optional<LiveRecording<Spec>>& recording, Spec spec, double now) {
+    recording.reset();
+    try {
+      recording.emplace(std::move(spec), now);
+      say("recording to " + recording->writer->path().string());
+    } catch (const std::exception& e) {
+      recording.reset();
+      say(std::string("could not record: ") + e.what(), true);
+    }
+  }
+  template <class Spec>
+  void stop_recording(std::optional<LiveRecording<Spec>>& recording) {
+    if (!recording) return;
+    const std::string path = recording->writer->path().string();
+    const long long frames = recording->writer->frames();
+    recording->writer->close();
+    recording.reset();
+    say("recorded " + std::to_string(frames) + " frames to " + path);
+  }
+
   /// "1.23 m": two decimals and the unit.
   static std::string format_number(double v, const char* unit) {
     char buffer[48];

@@ -205,12 +205,10 @@ void MainWindow::build_menus() {
   edit->addAction(redo);
 
   QMenu* sim = menuBar()->addMenu(tr("&Simulation"));
-  run_action_ = sim->addAction(tr("&Run / pause"), this, [this] {
-    post_live(cmd::Pause{!live_paused()});
-  });
+  run_action_ =
+      sim->addAction(tr("&Run / pause"), this, [this] { post_live(cmd::Pause{!live_paused()}); });
   run_action_->setShortcut(Qt::Key_Space);
-  sim->addAction(tr("&Step 10 ms"), QKeySequence(Qt::Key_Period), this,
-                 [this] { post_step(); });
+  sim->addAction(tr("&Step 10 ms"), QKeySequence(Qt::Key_Period), this, [this] { post_step(); });
   sim->addAction(tr("R&eset"), QKeySequence(Qt::CTRL | Qt::Key_R), this,
                  [this] { post_live(cmd::Reset{}); });
 
@@ -270,8 +268,7 @@ void MainWindow::wire() {
 
   connect(playback_, &widgets::PlaybackBar::pause_requested, this,
           [this](bool paused) { post_live(cmd::Pause{paused}); });
-  connect(playback_, &widgets::PlaybackBar::step_requested, this,
-          [this] { post_step(); });
+  connect(playback_, &widgets::PlaybackBar::step_requested, this, [this] { post_step(); });
   connect(playback_, &widgets::PlaybackBar::speed_requested, this,
           [this](double f) { post_live(cmd::SetSpeed{f}); });
   connect(playback_, &widgets::PlaybackBar::reset_requested, this,
@@ -280,11 +277,10 @@ void MainWindow::wire() {
           [this](std::uint64_t seed, double roughness) {
             post_live(cmd::NewTerrain{seed, is_3d() ? roughness * kR3dPerSlider : roughness});
           });
-  connect(playback_, &widgets::PlaybackBar::auto_restart_requested, this,
-          [this](bool on) {
-            auto_restart_ = on;
-            post_live(cmd::SetAutoRestart{on});
-          });
+  connect(playback_, &widgets::PlaybackBar::auto_restart_requested, this, [this](bool on) {
+    auto_restart_ = on;
+    post_live(cmd::SetAutoRestart{on});
+  });
   sim->post(cmd::SetAutoRestart{options_.auto_restart});
 
   // The mouse spring: the scene says what is grabbed and where the cursor pulls it.
@@ -454,10 +450,7 @@ void MainWindow::refresh() {
     else
       statusBar()->showMessage(text, 5000);
   }
-  status_recording_->setVisible(s->recording);
-  if (s->recording) status_recording_->setText(tr("● REC %1 frames").arg(s->recorded_frames));
-  record_action_->setEnabled(!s->recording);
-  stop_record_action_->setEnabled(s->recording);
+  show_recording(*s);
   status_time_->setText(tr("t %1 s · %2 m · cost %3 / %4 N m s")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)
@@ -537,14 +530,34 @@ bool MainWindow::open_run_folder(const QString& dir) {
 }
 
 void MainWindow::start_recording(cmd::StartRecording spec) {
+  if (is_3d()) {
+    // The 3D video keeps the view as the user turned it, following the hip.
+    cmd::StartRecording3D spec3d;
+    static_cast<cmd::VideoSpec&>(spec3d) = spec;  // file, size, rate, slow motion
+    if (scene3d_->user_view()) spec3d.camera = scene3d_->camera();
+    spec3d.overlays = scene3d_->draw_options().overlays;
+    spec3d.contact_forces = scene3d_->draw_options().contact_forces;
+    simulation3d_->post(std::move(spec3d));
+    return;
+  }
   spec.metres_across = 4.0 / scene_->zoom();
   spec.overlays = scene_->draw_options().overlays;
   spec.contact_forces = scene_->draw_options().contact_forces;
   simulation_->post(std::move(spec));
 }
 
+void MainWindow::show_recording(const LiveStatus& s) {
+  status_recording_->setVisible(s.recording);
+  if (s.recording) status_recording_->setText(tr("● REC %1 frames").arg(s.recorded_frames));
+  record_action_->setEnabled(!s.recording);
+  stop_record_action_->setEnabled(s.recording);
+}
+
 void MainWindow::stop_recording() {
-  simulation_->post(cmd::StopRecording{});
+  if (is_3d())
+    simulation3d_->post(cmd::StopRecording{});
+  else
+    simulation_->post(cmd::StopRecording{});
 }
 
 void MainWindow::ask_recording() {
@@ -720,6 +733,7 @@ void MainWindow::leave_3d() {
   roughness3d_ = s->roughness;
   simulation3d_.reset();  // joins the 3D thread
   shown3d_.reset();
+  diagram_->clear();  // the 2D trial's samples fill it again
   scene_stack_->setCurrentWidget(scene_);
   set_2d_tools_enabled(true);
   // The 2D trial goes on from where it waited, with the playback settings made meanwhile.
@@ -732,7 +746,7 @@ void MainWindow::leave_3d() {
 void MainWindow::set_2d_tools_enabled(bool enabled) {
   // What works on the 2D walker only waits, greyed, and says so.
   const QString why = tr("2D only for now");
-  for (QWidget* w : std::initializer_list<QWidget*>{push_panel_, pd_tuner_, diagram_, telemetry_,
+  for (QWidget* w : std::initializer_list<QWidget*>{push_panel_, pd_tuner_, telemetry_,
                                                     history_bar_, evolution_panel_}) {
     if (!enabled && !tooltips_2d_.contains(w)) {
       tooltips_2d_.insert(w, w->toolTip());
@@ -745,16 +759,14 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   side_tabs_->setTabToolTip(side_tabs_->indexOf(push_panel_), enabled ? QString() : why);
   bottom_tabs_->setTabToolTip(bottom_tabs_->indexOf(telemetry_), enabled ? QString() : why);
   bottom_tabs_->setTabToolTip(bottom_tabs_->indexOf(evolution_panel_), enabled ? QString() : why);
-  record_action_->setEnabled(enabled);
-  record_action_->setToolTip(enabled ? QString() : why);
-  record_action_->setStatusTip(enabled ? QString() : tr("Record video: 2D only for now"));
   // The roughness slider means the 3D terrain's scale r while the 3D walker runs.
   playback_->set_roughness_label_factor(enabled ? 1.0 : kR3dPerSlider);
   QWidget* roughness = playback_->roughness_slider();
   if (!enabled && !tooltips_2d_.contains(roughness)) {
     tooltips_2d_.insert(roughness, roughness->toolTip());
-    roughness->setToolTip(tr("3D: the terrain scale r is 0.01 × this (0.2: r = 0.002, slightly "
-                             "rough; 1: 0.01, the tournament terrain; 2: 0.02, the roughest)"));
+    roughness->setToolTip(
+        tr("3D: the terrain scale r is 0.01 × this (0.2: r = 0.002, slightly "
+           "rough; 1: 0.01, the tournament terrain; 2: 0.02, the roughest)"));
   } else if (enabled && tooltips_2d_.contains(roughness)) {
     roughness->setToolTip(tooltips_2d_.take(roughness));
   }
@@ -765,6 +777,8 @@ void MainWindow::refresh3d() {
   if (s == shown3d_) return;
   shown3d_ = s;
   scene3d_->set_scene(s->scene);
+  if (s->trial_revision != shown_trial3d_) diagram_->clear();
+  diagram_->append_inputs(s->time, s->inputs);
   playback_->show_state(s->paused, s->terrain_seed, s->roughness / kR3dPerSlider);
   // A warning about the trial (a divergence) goes once the trial starts again.
   if (s->trial_revision != shown_trial3d_ &&
@@ -781,9 +795,7 @@ void MainWindow::refresh3d() {
     else
       statusBar()->showMessage(text, 5000);
   }
-  status_recording_->hide();
-  record_action_->setEnabled(false);
-  stop_record_action_->setEnabled(false);
+  show_recording(*s);
   status_time_->setText(tr("3D · t %1 s · %2 m · cost %3 / %4 N m s · r %5")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)
@@ -800,7 +812,13 @@ void MainWindow::post_live(Command3D command) {
   if (simulation3d_)
     simulation3d_->post(std::move(command));
   else
-    std::visit([this](auto& c) { simulation_->post(std::move(c)); }, command);
+    std::visit(
+        [this](auto& c) {
+          // The commands both walkers take go to the 2D trial; a 3D-only one has nowhere to go.
+          if constexpr (std::is_constructible_v<Command, std::decay_t<decltype(c)>>)
+            simulation_->post(std::move(c));
+        },
+        command);
 }
 
 void MainWindow::post_step() {

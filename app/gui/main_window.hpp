@@ -66,8 +66,9 @@ class MainWindow : public QMainWindow {
   bool save_controller(const QString& path);
   /// Opens a run folder in the run browser; a message on failure.
   bool open_run_folder(const QString& dir);
-  /// Starts recording the view to a video (the simulation thread writes it); stop_recording ends
-  /// it.
+  /// Records the live trial, 2D or 3D, to a video with the view's camera and overlays (the
+  /// simulation thread writes it); `spec` gives the file, size, frame rate and slow motion.
+  /// stop_recording ends it.
   void start_recording(cmd::StartRecording spec);
   void stop_recording();
   /// One tick of the display timer: takes the newest snapshot into the views (tests call it).
@@ -84,6 +85,8 @@ class MainWindow : public QMainWindow {
   widgets::EvolutionPanel* evolution_panel() const { return evolution_panel_; }
   widgets::TelemetryPlot* telemetry() const { return telemetry_; }
   widgets::NetworkDiagram* network_diagram() const { return diagram_; }
+  QAction* record_action() const { return record_action_; }
+  QAction* stop_record_action() const { return stop_record_action_; }
   widgets::HistoryBar* history_bar() const { return history_bar_; }
   RunBrowser* run_browser() const { return run_browser_; }
   EvolutionRunner& evolution() { return *evolution_; }
@@ -123,6 +126,8 @@ class MainWindow : public QMainWindow {
   void leave_3d();
   void set_2d_tools_enabled(bool enabled);
   void refresh3d();
+  /// The status bar's REC label and the record actions, for either walker's snapshot.
+  void show_recording(const LiveStatus& s);
   /// A playback command to whichever simulation is live.
   void post_live(Command3D command);
   void post_step();
@@ -170,7 +175,7 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const Snapshot3D> shown3d_;
   std::uint64_t seen_message3d_ = 0;
   std::uint64_t shown_trial3d_ = 0;
-  std::uint64_t seed3d_ = 1;             ///< the 3D terrain, kept from one 3D session to the next
+  std::uint64_t seed3d_ = 1;               ///< the 3D terrain, kept from one 3D session to the next
   double roughness3d_ = kLiveRoughness3d;  ///< r
   bool auto_restart_ = true;
   QHash<QWidget*, QString> tooltips_2d_;  ///< of the 2D-only tools while they wait

@@ -162,27 +162,9 @@ void SimulationThread::apply(Command& command) {
             say("branched at " + format_seconds(sample->state.time) + " with the current weights");
           }
         } else if constexpr (std::is_same_v<T, cmd::StartRecording>) {
-          recording_.reset();
-          try {
-            Recording r;
-            r.spec = c;
-            r.writer =
-                std::make_unique<render::VideoWriter>(c.path, c.fps, cv::Size(c.width, c.height));
-            r.next_frame_time = trial_->state().time;
-            r.frame.create(cv::Size(c.width, c.height), CV_8UC3);
-            recording_ = std::move(r);
-            say("recording to " + recording_->writer->path().string());
-          } catch (const std::exception& e) {
-            say(std::string("could not record: ") + e.what(), true);
-          }
+          start_recording(recording_, std::move(c), trial_->state().time);
         } else if constexpr (std::is_same_v<T, cmd::StopRecording>) {
-          if (recording_) {
-            const std::string path = recording_->writer->path().string();
-            const long long frames = recording_->writer->frames();
-            recording_->writer->close();
-            recording_.reset();
-            say("recorded " + std::to_string(frames) + " frames to " + path);
-          }
+          stop_recording(recording_);
         } else {
           apply_shared(c);  // speed, reset, weight, link, auto-restart: as every walker
         }
@@ -266,10 +248,7 @@ void SimulationThread::step_once() {
     record_sample();
     next_sample_time_ += History::kSampleInterval;
   }
-  if (recording_ && s.time >= recording_->next_frame_time - 0.5 * params_.time_step) {
-    record_frame();
-    recording_->next_frame_time += recording_->spec.slow_motion / recording_->spec.fps;
-  }
+  if (recording_ && recording_->due(s.time, params_.time_step)) record_frame();
 }
 
 void SimulationThread::record_frame() {
@@ -287,7 +266,7 @@ void SimulationThread::record_frame() {
   options.overlays = spec.overlays;
   options.contact_forces = spec.contact_forces;
   render::draw(scene, camera, options, recording_->frame);
-  recording_->writer->write(recording_->frame);
+  recording_->write();
 }
 
 widgets::SimSample SimulationThread::current_sample() const {
@@ -361,11 +340,7 @@ void SimulationThread::describe(Snapshot& s) const {
   }
   s.pending_pushes = static_cast<int>(pushes_.size());
   s.pushing = pushing_now_;
-  if (recording_) {
-    s.recording = true;
-    s.recording_path = recording_->writer->path().string();
-    s.recorded_frames = recording_->writer->frames();
-  }
+  if (recording_) recording_->describe(s);
 }
 
 }  // namespace walklab::gui

@@ -81,17 +81,10 @@ struct Branch {
 /// Records the live trial to a video (render::VideoWriter: .mp4 H.264, MJPG .avi fallback): a
 /// frame every slow_motion / fps seconds of simulated time, so 0.25 plays four times slower.
 /// The camera follows the walker with `metres_across` of world across and `pan` [m] offset.
-struct StartRecording {
-  std::string path;
-  int width = 1280, height = 720;
-  double fps = 30.0;
-  double slow_motion = 1.0;
+struct StartRecording : VideoSpec {
   double metres_across = 4.0;
   biped2d::Vec2 pan = biped2d::Vec2::Zero();
-  bool overlays = true;
-  bool contact_forces = true;
 };
-struct StopRecording {};
 }  // namespace cmd
 
 using Command =
@@ -117,9 +110,6 @@ struct Snapshot : LiveStatus {
   biped2d::Vec2 drag_target = biped2d::Vec2::Zero();  ///< [m] where the spring pulls it
   int pending_pushes = 0;
   bool pushing = false;
-  bool recording = false;
-  std::string recording_path;  ///< the file being written (after any codec fallback)
-  long long recorded_frames = 0;
 };
 
 /// The recorded trajectory of the live trial: a sample every `kSampleInterval` of simulated time.
@@ -218,13 +208,7 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   bool pushing_now_ = false;
   std::array<bool, 2> foot_down_{};
   double next_sample_time_ = 0.0;
-  struct Recording {
-    cmd::StartRecording spec;
-    std::unique_ptr<render::VideoWriter> writer;
-    double next_frame_time = 0.0;  ///< [s] simulated
-    cv::Mat frame;
-  };
-  std::optional<Recording> recording_;
+  std::optional<LiveRecording<cmd::StartRecording>> recording_;
 };
 
 }  // namespace walklab::gui

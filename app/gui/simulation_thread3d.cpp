@@ -51,6 +51,10 @@ void SimulationThread3D::apply(Command3D& command) {
           }
           controller_ = std::move(c.controller);
           controller_changed();
+        } else if constexpr (std::is_same_v<T, cmd::StartRecording3D>) {
+          start_recording(recording_, std::move(c), trial_->sensors().time);
+        } else if constexpr (std::is_same_v<T, cmd::StopRecording>) {
+          stop_recording(recording_);
         } else if constexpr (std::is_same_v<T, cmd::SetWeight> || std::is_same_v<T, cmd::SetLink>) {
           // An edit of a link this controller does not have (a stale view) changes nothing.
           if (c.network >= 0 && c.network < controller_.network_count && c.input >= 0 &&
@@ -66,15 +70,42 @@ void SimulationThread3D::apply(Command3D& command) {
 void SimulationThread3D::reset_trial() {
   trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, config_);
   trial_started();
+  if (recording_) recording_->next_frame_time = trial_->sensors().time;  // the video goes on
+}
+
+void SimulationThread3D::step_once() {
+  trial_->step();
+  if (recording_ && recording_->due(trial_->sensors().time, params_.time_step)) record_frame();
+}
+
+void SimulationThread3D::record_frame() {
+  // A video frame of the live trial, drawn as the scene view draws it.
+  const biped3d::Scene3D scene = trial::snapshot(*trial_, terrain_half_width_);
+  const cmd::StartRecording3D& spec = recording_->spec;
+  render::OrbitCamera camera;
+  if (spec.camera) {
+    camera = *spec.camera;
+    render::follow(camera, scene);
+  } else {
+    camera = render::follow_camera(scene, recording_->frame.size(), spec.metres_across);
+  }
+  render::DrawOptions3D options;
+  options.overlays = spec.overlays;
+  options.contact_forces = spec.contact_forces;
+  render::draw(scene, camera, options, recording_->frame);
+  recording_->write();
 }
 
 void SimulationThread3D::describe(Snapshot3D& s) const {
   s.scene = trial::snapshot(*trial_, terrain_half_width_);
   s.last_step = trial_->last_step();
   s.result = trial_->result();
+  s.time = trial_->sensors().time;
+  s.inputs = control::biped3d_inputs::read_inputs(trial_->sensors(), trial_->stance());
   if (paused_ && !trial_->finished()) s.scene.status = "paused";
   s.terrain_seed = terrain_seed_;
   s.roughness = roughness_;
+  if (recording_) recording_->describe(s);
 }
 
 }  // namespace walklab::gui

@@ -4,8 +4,8 @@
 // (ODE, 1 ms steps); widgets post Command3D values and read the newest Snapshot3D (latest wins).
 // The loop, the queue, the snapshot and the pacing are every walker's (LiveLoop, live_loop.hpp),
 // and so are the commands a 3D user has: pause, step, speed, reset, new terrain, controller,
-// weight, link, auto-restart. The 2D-only tools (mouse spring, pushes, PD gains, history, video)
-// have no 3D command yet.
+// weight, link, auto-restart, and video recording through the scene view's orbit camera. The
+// 2D-only tools (mouse spring, pushes, PD gains, history) have no 3D command yet.
 //
 // No Qt here: plain C++, tested without an event loop (tests/app/simulation_thread3d_test.cpp).
 #include <cstdint>
@@ -17,6 +17,7 @@
 #include "biped3d/params.hpp"
 #include "biped3d/scene3d.hpp"
 #include "control/controller.hpp"
+#include "render/draw3d.hpp"
 #include "terrain/terrain3d.hpp"
 #include "trial/trial3d.hpp"
 
@@ -26,9 +27,20 @@ namespace walklab::gui {
 /// counts 3D steps (the model's time_step, 1 ms); cmd::NewTerrain's roughness is the scale r of
 /// the 3D generator (Appendix A: 0.002 slightly rough, 0.01 the tournament terrain, 0.02 the
 /// roughest).
+namespace cmd {
+/// Records the live 3D trial (LiveRecording: a frame every slow_motion / fps seconds of
+/// simulated time) as `walklab record --model 3d` draws it. The camera follows the hip: with
+/// `camera` the user's orbit (its angles, distance and field of view kept), else the default 3/4
+/// view with `metres_across` of world across the frame.
+struct StartRecording3D : VideoSpec {
+  std::optional<render::OrbitCamera> camera;
+  double metres_across = 4.0;
+};
+}  // namespace cmd
+
 using Command3D = std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset, cmd::NewTerrain,
                                cmd::SetController, cmd::SetWeight, cmd::SetLink,
-                               cmd::SetAutoRestart>;
+                               cmd::SetAutoRestart, cmd::StartRecording3D, cmd::StopRecording>;
 
 /// [m] r of the live 3D trial's terrain unless the setup says otherwise: the paper's "slightly
 /// rough" terrain (app::kDefaultRoughness3d, the 3D commands' default).
@@ -40,6 +52,9 @@ struct Snapshot3D : LiveStatus {
   biped3d::Scene3D scene;  ///< terrain patch of terrain_half_width around the hip, overlays set
   biped3d::StepInfo last_step;  ///< the motor torques of the newest step
   trial::TrialResult result;    ///< of the trial so far
+  double time = 0.0;            ///< [s] simulated time of the trial
+  /// The controller's raw inputs now (SPEC §4, not normalised), for the network diagram.
+  std::array<double, control::kMaxInputs> inputs{};
   std::uint64_t terrain_seed = 1;
   double roughness = kLiveRoughness3d;  ///< r
 };
@@ -75,7 +90,8 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   void on_thread_start();
   void apply(Command3D& command);
   void reset_trial();
-  void step_once() { trial_->step(); }
+  void step_once();
+  void record_frame();
   void describe(Snapshot3D& s) const;
 
   const biped3d::Params params_;
@@ -87,6 +103,7 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   double roughness_;
   std::unique_ptr<const terrain::Terrain3D> terrain_;
   std::unique_ptr<trial::Trial3D> trial_;
+  std::optional<LiveRecording<cmd::StartRecording3D>> recording_;
 };
 
 }  // namespace walklab::gui

@@ -4,14 +4,18 @@
 // into live_tests (and so the tsan preset): every test here should also be free of data races.
 #include "app/gui/simulation_thread3d.hpp"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
 #include <string>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "control/biped3d_inputs.hpp"
 #include "io/biped3d_json.hpp"
@@ -63,6 +67,49 @@ TEST(LiveSim3D, StartsWithTheThreeDimensionalWalkerStanding) {
   EXPECT_FALSE(s->scene.shapes.empty());
   EXPECT_GT(s->scene.terrain.nx, 50);  // about 4 m either side of the hip at 0.1 m
   EXPECT_DOUBLE_EQ(s->scene.torque_budget, trial::kTorqueBudget3d);
+}
+
+TEST(LiveSim3D, RecordsTheLiveTrialToAVideoOfMovingFramesUntilStopped) {
+  SimulationThread3D sim(make_setup(/*paused=*/true, 1.0));
+  const std::filesystem::path path = std::filesystem::path(testing::TempDir()) /
+                                     ("walklab_live3d_test_" + std::to_string(::getpid()) + ".avi");
+  std::filesystem::remove(path);
+  cmd::StartRecording3D start;
+  start.path = path.string();
+  start.width = 160;
+  start.height = 120;
+  start.fps = 20.0;
+  start.camera = render::OrbitCamera{};  // a user's view: azimuth 0.8, 3.1 m, following the hip
+  auto s = apply(sim, std::move(start));
+  ASSERT_TRUE(s->recording) << s->message;
+  EXPECT_EQ(s->recording_path, path.string());
+  s = apply(sim, cmd::Step{500});  // 0.5 s: a frame every 0.05 s from t = 0
+  EXPECT_GE(s->recorded_frames, 10);
+  EXPECT_LE(s->recorded_frames, 11);
+  s = apply(sim, cmd::StopRecording{});
+  EXPECT_FALSE(s->recording);
+  EXPECT_NE(s->message.find("recorded"), std::string::npos) << s->message;
+
+  // Read back: the frames written, of the size asked, and they change as the walker moves.
+  cv::VideoCapture video(path.string());
+  ASSERT_TRUE(video.isOpened());
+  std::vector<cv::Mat> frames;
+  for (cv::Mat frame; video.read(frame);) frames.push_back(frame.clone());
+  ASSERT_GE(frames.size(), 10u);
+  EXPECT_EQ(frames.front().cols, 160);
+  EXPECT_EQ(frames.front().rows, 120);
+  cv::Mat diff;
+  cv::absdiff(frames.front(), frames.back(), diff);
+  EXPECT_GT(cv::norm(diff, cv::NORM_L1), 1000.0) << "the video does not show the walker moving";
+  std::filesystem::remove(path);
+
+  // A file that cannot be written is said as an error; nothing records.
+  cmd::StartRecording3D bad;
+  bad.path = "/nonexistent-folder/walk.mp4";
+  s = apply(sim, std::move(bad));
+  EXPECT_FALSE(s->recording);
+  EXPECT_TRUE(s->message_is_error);
+  EXPECT_NE(s->message.find("could not record"), std::string::npos) << s->message;
 }
 
 TEST(LiveSim3D, PausedStepAdvancesExactlyNSteps) {

@@ -3,15 +3,19 @@
 // camera, and a 2D controller brings the 2D walker back.
 #include "main_window3d_test.hpp"
 
+#include <QLabel>
 #include <QStackedWidget>
-#include <QUndoStack>
+#include <QTemporaryDir>
 #include <QToolButton>
+#include <QUndoStack>
 #include <cmath>
+#include <filesystem>
 
 #include "gui_fixture.hpp"
 #include "widgets/connection_matrix.hpp"
 #include "widgets/controller_model.hpp"
 #include "widgets/evolution_panel.hpp"
+#include "widgets/network_diagram.hpp"
 #include "widgets/playback_bar.hpp"
 #include "widgets/push_panel.hpp"
 #include "widgets/scene_view.hpp"
@@ -73,6 +77,30 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   QVERIFY2(moved > 0.02, "the walker did not move");
   QVERIFY2(differing_pixels(first, second) > 500, "the image did not change as the walker moved");
 
+  // The roughness beside the slider is Appendix A's r of the live terrain.
+  QCOMPARE(w->playback()->roughness_label()->text(),
+           QStringLiteral("r = %1").arg(s1->roughness, 0, 'f', 3));
+  // The network diagram reads the 3D inputs: the torso pitch swung between the two frames, and
+  // the hip adduction network's roll link gets a width; a pruned link has none.
+  widgets::NetworkDiagram* diagram = w->network_diagram();
+  QVERIFY(diagram->isEnabled());
+  const control::Controller& c3 = s1->controller;
+  const auto input = [&](const char* name) {
+    return static_cast<int>(std::find(c3.input_names.begin(),
+                                      c3.input_names.begin() + c3.input_count, std::string(name)) -
+                            c3.input_names.begin());
+  };
+  QVERIFY2(diagram->input_spread(input("body_angle")) > 0.0,
+           "no torso pitch spread over two frames");
+  const int adduction = c3.network_count - 1, roll = input("body_roll_angle");
+  QVERIFY(c3.networks[adduction].mask[roll] && c3.networks[adduction].walk[roll] != 0.0);
+  QVERIFY(diagram->input_spread(roll) > 0.0);
+  QVERIFY(std::abs(diagram->contribution(adduction, roll) -
+                   std::abs(c3.networks[adduction].walk[roll]) * diagram->input_spread(roll)) <
+          1e-12);
+  for (int i = 0; i < s1->controller.input_count; ++i)
+    if (!s1->controller.networks[0].mask[i]) QCOMPARE(diagram->contribution(0, i), 0.0);
+
   // WALKLAB_SCREENSHOT=file.png: the whole window with the 3D walker, for a look.
   if (const QString shot = qEnvironmentVariable("WALKLAB_SCREENSHOT"); !shot.isEmpty()) {
     apply3d(*w, gui::cmd::Step{1400});
@@ -101,7 +129,7 @@ void MainWindow3DTest::drag_orbits_wheel_zooms_double_click_resets() {
   QTest::mouseRelease(view, Qt::LeftButton, {}, centre + QPoint(80, 10));
   const render::OrbitCamera turned = view->camera();
   QVERIFY2(std::abs(turned.azimuth - start.azimuth) > 0.3, "the drag did not orbit");
-  QVERIFY(turned.elevation > start.elevation);  // dragged down: the camera rose
+  QVERIFY(turned.elevation > start.elevation);             // dragged down: the camera rose
   QVERIFY((turned.target - start.target).norm() < 1e-12);  // still on the hip
   const QImage after = view->grab().toImage();
   QVERIFY2(differing_pixels(before, after) > 1000, "the orbit did not change the frame");
@@ -154,6 +182,30 @@ void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {
   w->controller_model().undo_stack()->undo();
   QVERIFY(w->is_3d());
   QCOMPARE(w->simulation3d()->snapshot()->controller.model, std::string("3d"));
+}
+
+void MainWindow3DTest::record_writes_3d_video() {
+  auto w = make_window();
+  QVERIFY(w->open_controller(controller_3d()));
+  QTemporaryDir dir;
+  gui::cmd::StartRecording spec;
+  spec.path = dir.filePath(QStringLiteral("walk3d.mp4")).toStdString();
+  spec.width = 320;
+  spec.height = 240;
+  spec.fps = 30;
+  w->start_recording(spec);
+  QTRY_VERIFY(w->simulation3d()->snapshot()->recording);
+  const std::string written = w->simulation3d()->snapshot()->recording_path;
+  apply3d(*w, gui::cmd::Step{600});  // 0.6 s: 18 frames at 30 fps of simulated time
+  QVERIFY(w->simulation3d()->snapshot()->recorded_frames >= 17);
+  w->refresh();
+  QVERIFY(w->stop_record_action()->isEnabled());
+  w->stop_recording();
+  QTRY_VERIFY(!w->simulation3d()->snapshot()->recording);
+  QVERIFY(std::filesystem::file_size(written) > 1000);
+  w->refresh();
+  QVERIFY(w->record_action()->isEnabled());
+  QVERIFY(w->is_3d());
 }
 
 void MainWindow3DTest::matrix_click_toggles_link_in_3d_simulation() {

@@ -11,6 +11,7 @@ class MainWindow3DTest : public QObject {
   void drag_orbits_wheel_zooms_double_click_resets();
   void opening_2d_controller_returns_to_2d_view();
   void matrix_click_toggles_link_in_3d_simulation();
+  void record_writes_3d_video();
 };
 
 }  // namespace walklab::test
