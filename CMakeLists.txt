@@ -12,6 +12,15 @@ option(WALKLAB_BUILD_GUI "Build the Qt desktop application" ON)
 option(WALKLAB_BUILD_TESTS "Build the tests and benchmarks" ON)
 option(WALKLAB_FUZZ "Build the libFuzzer targets (clang)" OFF)
 set(WALKLAB_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
+option(WALKLAB_PCH "Precompile the heavy headers that the files of the big targets share" ON)
+
+# Parsing gtest, Eigen, OpenCV, nlohmann-json and Qt again in every file was most of a fresh
+# build (measured: 2.4 s of a 7.3 s test file), and the test command builds three times.
+function(walklab_precompile target)
+  if(WALKLAB_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -13,6 +13,7 @@ add_library(walklab_commands STATIC
   commands/model3d.cpp
 )
 target_include_directories(walklab_commands PUBLIC ${PROJECT_SOURCE_DIR})
+walklab_precompile(walklab_commands <nlohmann/json.hpp> <Eigen/Core> <opencv2/core.hpp> <string> <vector>)
 target_link_libraries(walklab_commands PUBLIC walklab_trial walklab_evolution walklab_io CLI11::CLI11)
 target_link_libraries(walklab_commands PUBLIC walklab_render)
 target_link_libraries(walklab_commands PUBLIC walklab_trial3d)

@@ -35,6 +35,7 @@ add_library(walklab_io STATIC
   io/biped3d_json.cpp
 )
 target_link_libraries(walklab_io PUBLIC walklab_core walklab_biped2d walklab_control nlohmann_json::nlohmann_json)
+walklab_precompile(walklab_io <nlohmann/json.hpp> <Eigen/Core> <string> <vector>)
 
 add_library(walklab_control STATIC
   control/controller.cpp

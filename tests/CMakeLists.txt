@@ -23,6 +23,7 @@ add_executable(engine_tests
 target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE walklab_evolution walklab_trial walklab_io GTest::gtest_main)
 target_compile_definitions(engine_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
+walklab_precompile(engine_tests <gtest/gtest.h> <Eigen/Core> <nlohmann/json.hpp> <array> <cmath> <string> <vector>)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the walklab executable.
@@ -68,6 +69,7 @@ target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(render_tests PRIVATE walklab_render walklab_analysis walklab_io walklab_commands GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}"
                                                 WALKLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/engine/analysis/data")
+walklab_precompile(render_tests <gtest/gtest.h> <Eigen/Core> <opencv2/core.hpp> <string> <vector>)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
 # The 3D walker (ODE) and its terrain: their own executable, so engine_tests stays ODE-free.
@@ -81,6 +83,7 @@ add_executable(engine3d_tests
 target_include_directories(engine3d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(engine3d_tests PRIVATE walklab_trial3d walklab_io PkgConfig::ODE GTest::gtest_main)
 target_compile_definitions(engine3d_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
+walklab_precompile(engine3d_tests <gtest/gtest.h> <Eigen/Core> <array> <cmath> <string> <vector>)
 gtest_discover_tests(engine3d_tests DISCOVERY_TIMEOUT 60)
 
 if(WALKLAB_WITH_MPI)
@@ -99,6 +102,7 @@ gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
 add_executable(live_tests app/simulation_thread_test.cpp app/simulation_thread3d_test.cpp)
 target_link_libraries(live_tests PRIVATE walklab_live walklab_io GTest::gtest_main)
 target_compile_definitions(live_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
+walklab_precompile(live_tests <gtest/gtest.h> <Eigen/Core> <opencv2/core.hpp> <string> <vector>)
 gtest_discover_tests(live_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # libFuzzer (clang only): tests/fuzz/run.sh builds the fuzz preset and runs it for a bounded time.
