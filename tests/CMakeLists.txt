@@ -112,3 +112,8 @@ if(WALKLAB_FUZZ)
   target_compile_options(controller_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(controller_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 endif()
+
+foreach(test_target engine_tests cli_tests bad_input_tests crash_tests render_tests engine3d_tests
+                    app_tests live_tests)
+  walklab_test_target(${test_target})
+endforeach()

@@ -20,4 +20,3 @@ add_library(walklab_widgets STATIC
 set_target_properties(walklab_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(walklab_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(walklab_widgets PUBLIC walklab_render walklab_control Qt6::Widgets Qt6::Charts)
-walklab_precompile(walklab_widgets <QtWidgets/QtWidgets> <Eigen/Core> <opencv2/core.hpp>)

@@ -10,4 +10,3 @@ set_target_properties(walklab_gui PROPERTIES AUTOMOC ON)
 target_include_directories(walklab_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(walklab_gui PUBLIC walklab_live walklab_widgets walklab_commands walklab_evolution walklab_render
                                          walklab_io Qt6::Widgets Qt6::Charts)
-walklab_precompile(walklab_gui <QtWidgets/QtWidgets> <Eigen/Core> <opencv2/core.hpp>)

@@ -8,9 +8,9 @@ add_executable(widgets_tests
   history_files_test.cpp
 )
 set_target_properties(widgets_tests PROPERTIES AUTOMOC ON)
+walklab_test_target(widgets_tests)
 target_include_directories(widgets_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(widgets_tests PRIVATE walklab_gui Qt6::Test)
-walklab_precompile(widgets_tests <QtTest/QtTest> <QtWidgets/QtWidgets> <Eigen/Core>)
 target_compile_definitions(widgets_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
 
 foreach(test_class MainWindowTest MainWindow3DTest EvolutionTest HistoryFilesTest)
