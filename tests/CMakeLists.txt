@@ -26,6 +26,20 @@ target_compile_definitions(engine_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASS
 walklab_precompile(engine_tests <gtest/gtest.h> <Eigen/Core> <nlohmann/json.hpp> <array> <cmath> <string> <vector>)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
+# The files of engine_tests that run trials on threads (parallel evaluation, the strategy, run
+# folders), alone: the tsan preset builds this and live_tests rather than all of engine_tests,
+# and only a ThreadSanitizer build registers its tests (elsewhere engine_tests has them).
+add_executable(threaded_tests EXCLUDE_FROM_ALL
+  engine/evolution/evolution_test.cpp
+  engine/trial/trial2d_test.cpp
+)
+target_include_directories(threaded_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(threaded_tests PRIVATE walklab_evolution walklab_trial walklab_io GTest::gtest_main)
+target_compile_definitions(threaded_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
+if(WALKLAB_SANITIZE STREQUAL "thread")
+  gtest_discover_tests(threaded_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 # End-to-end tests of the walklab executable.
 add_executable(cli_tests app/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
@@ -113,7 +127,7 @@ if(WALKLAB_FUZZ)
   target_link_options(controller_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 endif()
 
-foreach(test_target engine_tests cli_tests bad_input_tests crash_tests render_tests engine3d_tests
+foreach(test_target engine_tests threaded_tests cli_tests bad_input_tests crash_tests render_tests engine3d_tests
                     app_tests live_tests)
   walklab_test_target(${test_target})
 endforeach()
