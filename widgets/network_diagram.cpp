@@ -120,7 +120,13 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
     }
   }
 
-  // Input labels and dots.
+  // Input labels and dots; the 3D walker's 26 labels shrink to their rows.
+  QFont label_font = font();
+  if (label_font.pixelSize() > 0 || label_font.pointSizeF() > 0) {
+    const double fits = in_step / std::max(1, fm.height());
+    if (fits < 1.0) label_font.setPointSizeF(std::max(5.0, label_font.pointSizeF() * fits));
+  }
+  p.setFont(label_font);
   for (int i = 0; i < c.input_count; ++i) {
     p.setPen(palette().color(QPalette::Text));
     p.drawText(QRectF(margin, in_y(i) - in_step / 2, label_w - 6, in_step),
@@ -129,6 +135,7 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
     p.setPen(Qt::NoPen);
     p.drawEllipse(QPointF(x_in, in_y(i)), 2.5, 2.5);
   }
+  p.setFont(font());
   // Summing nodes and actuators.
   for (int n = 0; n < c.network_count; ++n) {
     const QPointF centre(x_sum, net_y(n));

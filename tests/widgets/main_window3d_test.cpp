@@ -103,8 +103,10 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
 
   // WALKLAB_SCREENSHOT=file.png: the whole window with the 3D walker, for a look.
   if (const QString shot = qEnvironmentVariable("WALKLAB_SCREENSHOT"); !shot.isEmpty()) {
-    apply3d(*w, gui::cmd::Step{1400});
-    w->refresh();
+    for (int frame = 0; frame < 28; ++frame) {  // 1.4 s, refreshed as the window's timer would
+      apply3d(*w, gui::cmd::Step{50});
+      w->refresh();
+    }
     QTest::qWait(50);  // the status bar lays out its new text
     QVERIFY(w->grab().save(shot));
   }
