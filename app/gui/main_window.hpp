@@ -45,9 +45,10 @@ class MainWindow : public QMainWindow {
  public:
   struct Options {
     std::string controller_path;  ///< shown in the title and used by Save
-    /// Terrain 2 by default: one the shipped default controller walks across (25 m), so the
-    /// window opens on a walking gait rather than a fall (seeds 1, 3, 5 trip it within 4 m).
-    std::uint64_t terrain_seed = 2;
+    /// Terrain 1 by default: one the shipped default controller (fil.json) walks across until
+    /// its torque budget is spent (12.8 m), so the window opens on a walking gait rather than a
+    /// fall (seeds 2 and 3 trip it within 7 m; 4, 8 and 10 also walk).
+    std::uint64_t terrain_seed = 1;
     double roughness = 1.0;
     bool start_paused = false;
     bool auto_restart = true;

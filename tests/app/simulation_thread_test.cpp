@@ -35,7 +35,7 @@ constexpr auto kWait = std::chrono::seconds(30);
 SimulationThread::Setup make_setup(bool paused, double speed) {
   SimulationThread::Setup s;
   s.params = io::load_biped2d_params(std::string(WALKLAB_ASSET_DIR) + "/models/biped2d.json");
-  s.controller = io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/default.json");
+  s.controller = io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/lpd.json");
   s.terrain_seed = 2;
   s.roughness = 1.0;
   s.start_paused = paused;

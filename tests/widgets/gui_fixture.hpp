@@ -1,5 +1,5 @@
 #pragma once
-// Shared set-up of the GUI tests: a main window on the bundled default controller, paused, so a
+// Shared set-up of the GUI tests: a main window on the shipped LPD walker (lpd.json), paused, so a
 // test advances the simulation by exact step counts and compares runs bit for bit.
 #include <QtTest/QtTest>
 #include <memory>
@@ -18,12 +18,12 @@ inline biped2d::Params model_params() {
   return io::load_biped2d_params(asset("models/biped2d.json"));
 }
 inline control::Controller default_controller() {
-  return io::load_controller(asset("controllers/default.json"));
+  return io::load_controller(asset("controllers/lpd.json"));
 }
 
 inline std::unique_ptr<gui::MainWindow> make_window(bool paused = true) {
   gui::MainWindow::Options options;
-  options.controller_path = asset("controllers/default.json");
+  options.controller_path = asset("controllers/lpd.json");
   options.start_paused = paused;
   options.auto_restart = false;
   options.use_settings = false;

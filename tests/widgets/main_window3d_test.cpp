@@ -28,7 +28,7 @@ QString controller_3d() {
   return QString::fromStdString(asset("controllers/3d-bootstrap.json"));
 }
 QString controller_2d() {
-  return QString::fromStdString(asset("controllers/default.json"));
+  return QString::fromStdString(asset("controllers/lpd.json"));
 }
 
 /// Posts a command to the 3D thread and waits until it is applied (and published).

@@ -227,7 +227,7 @@ void MainWindowTest::bad_file_changes_nothing() {
   QVERIFY(w->message_bar()->text().contains(QStringLiteral("garbage.json")));
 
   const QString bad_field = dir.filePath(QStringLiteral("bad-topology.json"));
-  std::ifstream in(asset("controllers/default.json"));
+  std::ifstream in(asset("controllers/lpd.json"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto at = text.find("\"LPD\"");
   QVERIFY(at != std::string::npos);
