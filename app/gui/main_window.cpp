@@ -440,17 +440,7 @@ void MainWindow::refresh() {
     message_bar_->hide();
   shown_trial_ = s->trial_revision;
   history_bar_->show_state(s->history_size, s->viewing, History::kSampleInterval, s->result.time);
-  if (s->message_seq != seen_message_) {
-    seen_message_ = s->message_seq;
-    const QString text = QString::fromStdString(s->message);
-    if (s->message_is_error)
-      message_bar_->show_message(text, widgets::MessageBar::Kind::kError);
-    else if (s->diverged)
-      message_bar_->show_message(text, widgets::MessageBar::Kind::kWarning);
-    else
-      statusBar()->showMessage(text, 5000);
-  }
-  show_recording(*s);
+  show_live_status(*s, seen_message_);
   status_time_->setText(tr("t %1 s · %2 m · cost %3 / %4 N m s")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)
@@ -544,6 +534,22 @@ void MainWindow::start_recording(cmd::StartRecording spec) {
   spec.overlays = scene_->draw_options().overlays;
   spec.contact_forces = scene_->draw_options().contact_forces;
   simulation_->post(std::move(spec));
+}
+
+void MainWindow::show_live_status(const LiveStatus& s, std::uint64_t& seen_message) {
+  // A new message of either walker's thread: an error or a divergence in the message bar, the
+  // rest for five seconds in the status bar.
+  if (s.message_seq != seen_message) {
+    seen_message = s.message_seq;
+    const QString text = QString::fromStdString(s.message);
+    if (s.message_is_error)
+      message_bar_->show_message(text, widgets::MessageBar::Kind::kError);
+    else if (s.diverged)
+      message_bar_->show_message(text, widgets::MessageBar::Kind::kWarning);
+    else
+      statusBar()->showMessage(text, 5000);
+  }
+  show_recording(s);
 }
 
 void MainWindow::show_recording(const LiveStatus& s) {
@@ -785,17 +791,7 @@ void MainWindow::refresh3d() {
       message_bar_->kind() == widgets::MessageBar::Kind::kWarning)
     message_bar_->hide();
   shown_trial3d_ = s->trial_revision;
-  if (s->message_seq != seen_message3d_) {
-    seen_message3d_ = s->message_seq;
-    const QString text = QString::fromStdString(s->message);
-    if (s->message_is_error)
-      message_bar_->show_message(text, widgets::MessageBar::Kind::kError);
-    else if (s->diverged)
-      message_bar_->show_message(text, widgets::MessageBar::Kind::kWarning);
-    else
-      statusBar()->showMessage(text, 5000);
-  }
-  show_recording(*s);
+  show_live_status(*s, seen_message3d_);
   status_time_->setText(tr("3D · t %1 s · %2 m · cost %3 / %4 N m s · r %5")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)

@@ -127,6 +127,9 @@ class MainWindow : public QMainWindow {
   void leave_3d();
   void set_2d_tools_enabled(bool enabled);
   void refresh3d();
+  /// The newest message of either walker's snapshot (once: `seen_message` remembers it), then
+  /// show_recording().
+  void show_live_status(const LiveStatus& s, std::uint64_t& seen_message);
   /// The status bar's REC label and the record actions, for either walker's snapshot.
   void show_recording(const LiveStatus& s);
   /// A playback command to whichever simulation is live.
