@@ -157,6 +157,9 @@ int run_command(int argc, char** argv) {
   evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 in 2D, the paper's 0.005 for 3D; the paper: 0.005 for FIL/SIL/RSIL)")->check(CLI::PositiveNumber);
   evo->add_option("--bootstrap-sigma", evolve.bootstrap_sigma, "noise on the bootstrap population (default σ0)")->check(CLI::NonNegativeNumber);
   evo->add_flag("--no-elitism", evolve.no_elitism, "do not copy the best unchanged");
+  evo->add_option("--optimizer", evolve.optimizer,
+                  "es: the paper's evolution strategy; cmaes: CMA-ES from --from (or a random LPD individual), step size --sigma")
+      ->check(CLI::IsMember({"es", "cmaes"}))->capture_default_str();
   evo->add_option("--model-params", evolve.model_params, "model parameter JSON")->check(CLI::ExistingFile);
   evo->add_flag("--quiet,-q", evolve.quiet, "no progress lines");
   evo->add_flag("--mpi", mpi_flag, "evaluate on every MPI rank; rank 0 runs the strategy (start with mpirun)");

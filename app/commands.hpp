@@ -88,6 +88,7 @@ struct EvolveOptions {
   std::optional<double> sigma;
   std::optional<double> bootstrap_sigma;
   bool no_elitism = false;
+  std::string optimizer = "es";          ///< es (the paper's) or cmaes
   std::string model_params;
   bool quiet = false;
 };

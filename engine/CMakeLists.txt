@@ -58,6 +58,7 @@ add_library(walklab_trial3d STATIC trial/trial3d.cpp)
 target_link_libraries(walklab_trial3d PUBLIC walklab_trial walklab_biped3d)
 
 add_library(walklab_evolution STATIC
+  evolution/cmaes.cpp
   evolution/operators.cpp
   evolution/strategy.cpp
   evolution/tournament.cpp

@@ -17,6 +17,7 @@ add_executable(engine_tests
   engine/control/controller_test.cpp
   engine/trial/trial2d_test.cpp
   engine/evolution/evolution_test.cpp
+  engine/evolution/cmaes_test.cpp
   engine/evolution/tournament_test.cpp
   support/allocation_counter.cpp
 )

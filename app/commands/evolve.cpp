@@ -97,6 +97,9 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("--topology: ") + e.what());
   }
+  config.optimizer = evolution::optimizer_from_string(o.optimizer);
+  if (config.optimizer == evolution::Optimizer::kCmaes && o.bootstrap_sigma)
+    throw InputError("--bootstrap-sigma: CMA-ES samples its first generation around --from with step size --sigma");
   config.population = o.population;
   config.generations = o.generations.value_or(500);
   config.seed = o.seed;

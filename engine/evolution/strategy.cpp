@@ -13,7 +13,46 @@ namespace walklab::evolution {
 
 using control::Controller;
 
+std::string to_string(Optimizer o) { return o == Optimizer::kCmaes ? "cmaes" : "es"; }
+
+Optimizer optimizer_from_string(const std::string& s) {
+  if (s == "es") return Optimizer::kPaperEs;
+  if (s == "cmaes") return Optimizer::kCmaes;
+  throw std::invalid_argument("expected es or cmaes, got \"" + s + "\"");
+}
+
+namespace {
+
+// A CMA-ES generation: λ samples around the mean, sample k from its own random stream.
+std::vector<Controller> cmaes_population(const CmaesRun& run, const RunConfig& config, int generation) {
+  const GenomeCoding coding(run.reference);
+  const Eigen::MatrixXd square_root = cmaes_square_root(run.state);
+  std::vector<Controller> population;
+  population.reserve(static_cast<std::size_t>(config.population));
+  for (int k = 0; k < config.population; ++k) {
+    const auto seed = derive_seed(config.seed, static_cast<std::uint64_t>(generation), static_cast<std::uint64_t>(k), kCmaesStream);
+    population.push_back(coding.decode(cmaes_sample(run.state, square_root, seed)));
+  }
+  return population;
+}
+
+RunState start_cmaes_run(const RunConfig& config, const Controller* bootstrap) {
+  RunState s;
+  s.config = config;
+  s.config.elitism = false;
+  Rng rng(derive_seed(config.seed, 0, 0, kInitStream));
+  Controller reference = bootstrap ? bootstrap_individual(*bootstrap, config.topology, 0.0, rng) : random_lpd_individual(rng);
+  reference.name = control::to_string(config.topology);
+  const GenomeCoding coding(reference);
+  s.cmaes = CmaesRun{reference, cmaes_start(coding.encode(reference), config.mutation.sigma)};
+  s.population = cmaes_population(*s.cmaes, s.config, 0);
+  return s;
+}
+
+}  // namespace
+
 RunState start_run(const RunConfig& config, const Controller* bootstrap, double bootstrap_sigma) {
+  if (config.optimizer == Optimizer::kCmaes) return start_cmaes_run(config, bootstrap);
   RunState s;
   s.config = config;
   s.population.reserve(static_cast<std::size_t>(config.population));
@@ -44,9 +83,14 @@ double median_of(std::vector<double> v) {
   return m;
 }
 
+// 2. The paper's breeding (§2.7.3): the next population from the ranked current one.
+std::vector<Controller> breed(const RunState& s, const std::vector<int>& rank, int parents, const Controller& best,
+                              GenerationStats& stats);
+
 }  // namespace
 
 std::string pruning_refusal(const RunState& s, int reference_generations) {
+  if (s.config.optimizer == Optimizer::kCmaes) return "pruning continues a run of the paper's evolution strategy, not a CMA-ES run";
   if (s.config.model == "3d") return "pruning continues a 2D FIL run; the 3D walker's SIL mask is fixed (paper §2.7.3)";
   if (static_cast<int>(s.elite_history.size()) < reference_generations)
     return "pruning needs at least " + std::to_string(reference_generations) + " generations of the run it continues";
@@ -91,7 +135,6 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
   const auto wall_start = std::chrono::steady_clock::now();
   const RunConfig& cfg = s.config;
   const int size = static_cast<int>(s.population.size());
-  const auto generation = static_cast<std::uint64_t>(s.generation);
   if (completed) *completed = false;
 
   // 3. Fitness evaluation: a new terrain for every individual of every generation.
@@ -148,6 +191,34 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
     }
   }
 
+  if (cfg.optimizer == Optimizer::kCmaes) {
+    // CMA-ES: the ranked samples update the search distribution, which samples the next generation.
+    const GenomeCoding coding(s.cmaes->reference);
+    std::vector<Eigen::VectorXd> ranked;
+    ranked.reserve(static_cast<std::size_t>(size));
+    for (int i : rank) ranked.push_back(coding.encode(s.population[static_cast<std::size_t>(i)]));
+    cmaes_update(s.cmaes->state, ranked, size);
+    s.population = cmaes_population(*s.cmaes, cfg, s.generation + 1);
+  } else {
+    s.population = breed(s, rank, parents, best, stats);
+  }
+  s.evaluations += size;
+  s.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  stats.evaluations = s.evaluations;
+  stats.wall_seconds = s.wall_seconds;
+  ++s.generation;
+  if (completed) *completed = true;
+  if (observer) observer->on_generation(stats, s);
+  return stats;
+}
+
+namespace {
+
+std::vector<Controller> breed(const RunState& s, const std::vector<int>& rank, int parents, const Controller& best,
+                              GenerationStats& stats) {
+  const RunConfig& cfg = s.config;
+  const int size = static_cast<int>(s.population.size());
+  const auto generation = static_cast<std::uint64_t>(s.generation);
   // 2. Crossover and mutation. The elite is copied unchanged (2D); every other child is crossover
   // (25 %), mutation (25 %), or crossover then mutation (50 %) of random parents.
   std::vector<Controller> next;
@@ -179,15 +250,9 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
     next.push_back(std::move(child));
   }
   stats.pruning = prune_now;
-  s.population = std::move(next);
-  s.evaluations += size;
-  s.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  stats.evaluations = s.evaluations;
-  stats.wall_seconds = s.wall_seconds;
-  ++s.generation;
-  if (completed) *completed = true;
-  if (observer) observer->on_generation(stats, s);
-  return stats;
+  return next;
 }
+
+}  // namespace
 
 }  // namespace walklab::evolution

@@ -13,8 +13,11 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "biped2d/params.hpp"
 #include "control/controller.hpp"
+#include "evolution/cmaes.hpp"
 #include "evolution/operators.hpp"
 #include "trial/batch.hpp"
 #include "trial/trial2d.hpp"
@@ -33,17 +36,25 @@ struct PruningSpec {
   double reference_median = 0.0;  ///< median elite fitness of the last 50 generations before pruning
 };
 
+/// Which optimiser breeds the next generation: the paper's evolution strategy (§2.7.3), or CMA-ES
+/// (evolution/cmaes.hpp) as a second opinion on the same trials, terrains and statistics.
+enum class Optimizer { kPaperEs, kCmaes };
+std::string to_string(Optimizer o);
+/// "es" or "cmaes"; throws std::invalid_argument otherwise.
+Optimizer optimizer_from_string(const std::string& s);
+
 struct RunConfig {
   std::string model = "2d";
+  Optimizer optimizer = Optimizer::kPaperEs;
   control::Topology topology = control::Topology::kLPD;
   int population = 150;
   int generations = 500;         ///< stop after this generation count (total, across resumes)
   std::uint64_t seed = 1;
   double parent_fraction = 0.2;  ///< top 20 % are parents (§2.7.3)
-  bool elitism = true;           ///< copy the best unchanged (2D: on; 3D: off)
+  bool elitism = true;           ///< copy the best unchanged (2D: on; 3D: off; never with CMA-ES)
   double p_crossover = 0.25;     ///< crossover only
   double p_mutation = 0.25;      ///< mutation only; the rest (50 %) crossover then mutation
-  MutationSpec mutation;
+  MutationSpec mutation;         ///< with CMA-ES, mutation.sigma is its initial step size σ0
   double roughness = 1.0;
   /// A roughness schedule (paper §3.5.2, 3D: r from 0.002 to 0.02 over 800 generations): when
   /// roughness_generations > 0 the roughness rises linearly from `roughness` at generation 0 to
@@ -95,6 +106,13 @@ struct Elite {
   control::Controller controller;
 };
 
+/// A CMA-ES run's search: the controller that fixes the coordinates (its links and scales) and
+/// the strategy's state.
+struct CmaesRun {
+  control::Controller reference;
+  CmaesState state;
+};
+
 /// The state of a run between generations: what a checkpoint holds.
 struct RunState {
   RunConfig config;
@@ -107,6 +125,7 @@ struct RunState {
   // Pruning phase bookkeeping.
   bool pruning_active = false;
   int pruning_stopped_at = -1;              ///< generation at which pruning stopped, or -1
+  std::optional<CmaesRun> cmaes;            ///< with Optimizer::kCmaes
 };
 
 /// Observer of a run (SCONE-style): called on the thread that runs the generations.
@@ -117,7 +136,10 @@ struct RunObserver {
 };
 
 /// The paper's generation-0 population: random LPD individuals (§2.7.3), or, with `bootstrap`,
-/// individuals bootstrapped from it (§2.7.4) with the first kept unchanged.
+/// individuals bootstrapped from it (§2.7.4) with the first kept unchanged. With CMA-ES the
+/// search starts at `bootstrap` (its topology's links switched on at weight 0), or without one at
+/// the first of the paper's random LPD individuals, with step size config.mutation.sigma; the
+/// population is λ samples around it.
 RunState start_run(const RunConfig& config, const control::Controller* bootstrap = nullptr,
                    double bootstrap_sigma = 0.005);
 
@@ -144,7 +166,7 @@ struct PruningStart {
   std::string command;             ///< the command line, for provenance ("" keeps the run's)
 };
 
-/// Why `state` cannot continue as a pruning run, as one line ("" if it can): a 3D run, fewer
+/// Why `state` cannot continue as a pruning run, as one line ("" if it can): a CMA-ES run, a 3D run, fewer
 /// than `reference_generations` generations, or a topology other than FIL (or SIL, a pruned run).
 std::string pruning_refusal(const RunState& state, int reference_generations = 50);
 
@@ -155,6 +177,8 @@ std::string pruning_refusal(const RunState& state, int reference_generations = 5
 void begin_pruning(RunState& state, const PruningStart& start);
 
 /// Purposes of the random streams.
-enum RandomPurpose : std::uint64_t { kTerrainStream = 1, kBreedStream = 2, kPruneStream = 3, kInitStream = 4 };
+enum RandomPurpose : std::uint64_t {
+  kTerrainStream = 1, kBreedStream = 2, kPruneStream = 3, kInitStream = 4, kCmaesStream = 5
+};
 
 }  // namespace walklab::evolution

@@ -42,7 +42,9 @@ Json to_json(const RunConfig& c) {
                        {"reference_median", c.pruning.reference_median}}},
           {"elites_kept", c.elites_kept},
           {"command", c.command}};
-  // The roughness schedule (§3.5.2) only when there is one, so 2D checkpoints stay as they were.
+  // The optimiser and the roughness schedule (§3.5.2) only when they differ from the paper's, so
+  // older checkpoints stay as they were.
+  if (c.optimizer != evolution::Optimizer::kPaperEs) j["optimizer"] = evolution::to_string(c.optimizer);
   if (c.roughness_generations > 0) {
     j["roughness_end"] = c.roughness_end;
     j["roughness_generations"] = c.roughness_generations;
@@ -53,6 +55,13 @@ Json to_json(const RunConfig& c) {
 RunConfig run_config_from_json(const Field& f) {
   RunConfig c;
   c.model = f["model"].string();
+  if (f.has("optimizer")) {
+    try {
+      c.optimizer = evolution::optimizer_from_string(f["optimizer"].string());
+    } catch (const std::invalid_argument& e) {
+      f["optimizer"].fail(e.what());
+    }
+  }
   try {
     c.topology = control::topology_from_string(f["topology"].string());
   } catch (const std::invalid_argument& e) {
@@ -87,13 +96,50 @@ RunConfig run_config_from_json(const Field& f) {
   return c;
 }
 
+namespace {
+
+Json vector_json(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+Eigen::VectorXd vector_from_json(const Field& f, std::size_t size) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(f.array_size(size)));
+  for (std::size_t i = 0; i < size; ++i) v[static_cast<Eigen::Index>(i)] = f[i].number();
+  return v;
+}
+
+// CMA-ES's state: the covariance row by row, exactly (doubles round-trip).
+Json cmaes_json(const evolution::CmaesRun& run) {
+  const evolution::CmaesState& c = run.state;
+  Json covariance = Json::array();
+  for (Eigen::Index r = 0; r < c.covariance.rows(); ++r) covariance.push_back(vector_json(Eigen::VectorXd(c.covariance.row(r))));
+  return {{"reference", to_json(run.reference)}, {"mean", vector_json(c.mean)},       {"sigma", c.sigma},
+          {"covariance", covariance},            {"path_sigma", vector_json(c.path_sigma)},
+          {"path_c", vector_json(c.path_c)},         {"updates", c.updates}};
+}
+
+evolution::CmaesRun cmaes_run_from_json(const Field& f) {
+  evolution::CmaesRun run{controller_from_json(f["reference"]), {}};
+  const auto n = static_cast<std::size_t>(evolution::GenomeCoding(run.reference).dimension());
+  evolution::CmaesState& c = run.state;
+  c.mean = vector_from_json(f["mean"], n);
+  c.sigma = f["sigma"].positive();
+  const Field rows = f["covariance"];
+  c.covariance.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  for (std::size_t r = 0; r < rows.array_size(n); ++r) c.covariance.row(static_cast<Eigen::Index>(r)) = vector_from_json(rows[r], n);
+  c.path_sigma = vector_from_json(f["path_sigma"], n);
+  c.path_c = vector_from_json(f["path_c"], n);
+  c.updates = static_cast<int>(f["updates"].integer(0));
+  return run;
+}
+
+}  // namespace
+
 Json to_json(const RunState& s) {
   Json population = Json::array();
   for (const auto& c : s.population) population.push_back(to_json(c));
   Json elites = Json::array();
   for (const auto& e : s.elites)
     elites.push_back({{"generation", e.generation}, {"fitness", e.fitness}, {"controller", to_json(e.controller)}});
-  return {{"format", "walklab-checkpoint"},
+  Json j = {{"format", "walklab-checkpoint"},
           {"version", 1},
           {"config", to_json(s.config)},
           {"generation", s.generation},
@@ -104,6 +150,8 @@ Json to_json(const RunState& s) {
           {"elite_history", s.elite_history},
           {"elites", elites},
           {"population", population}};
+  if (s.cmaes) j["cmaes"] = cmaes_json(*s.cmaes);
+  return j;
 }
 
 RunState run_state_from_json(const Field& f) {
@@ -128,6 +176,10 @@ RunState run_state_from_json(const Field& f) {
     population.fail("has " + std::to_string(n) + " individuals, config.population says " +
                     std::to_string(s.config.population));
   for (std::size_t i = 0; i < n; ++i) s.population.push_back(controller_from_json(population[i]));
+  if (s.config.optimizer == evolution::Optimizer::kCmaes) {
+    if (!f.has("cmaes")) f.fail("a CMA-ES run's checkpoint needs its \"cmaes\" state");
+    s.cmaes = cmaes_run_from_json(f["cmaes"]);
+  }
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include "evolution/run_folder.hpp"
 #include "evolution/strategy.hpp"
 #include "io/controller_json.hpp"
+#include "io/run_json.hpp"
 
 namespace walklab::evolution {
 namespace {
@@ -221,6 +222,42 @@ TEST(Strategy, PruningStopsWhenRecentElitesFallBelowNinetyPercent) {
   EXPECT_FALSE(s.pruning_active);
   EXPECT_EQ(s.pruning_stopped_at, 1);
   EXPECT_EQ(s.config.generations, 3);  // stop + 1 + after
+}
+
+TEST(Strategy, CmaesRunIsThreadIndependentAndResumesExactly) {
+  const auto root = std::filesystem::temp_directory_path() / ("walklab_cmaes_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  RunConfig config = tiny_config(13);
+  config.optimizer = Optimizer::kCmaes;
+  config.topology = control::Topology::kFIL;
+  config.mutation.sigma = 0.05;
+  Rng rng(2);
+  const Controller lpd = random_lpd_individual(rng);
+
+  auto whole = RunFolder::create(root / "whole");
+  RunState a = start_run(config, &lpd);
+  EXPECT_FALSE(a.config.elitism);
+  ASSERT_TRUE(a.cmaes.has_value());
+  EXPECT_EQ(a.cmaes->reference.connection_count(), 96);
+  whole.checkpoint(a);
+  while (a.generation < a.config.generations) whole.record(run_generation(a, params(), 2), a);
+
+  auto part = RunFolder::create(root / "part");
+  RunState b = start_run(config, &lpd);
+  part.checkpoint(b);
+  part.record(run_generation(b, params(), 1), b);
+  RunState resumed = RunFolder::open(root / "part").load();
+  while (resumed.generation < resumed.config.generations) part.record(run_generation(resumed, params(), 1), resumed);
+
+  EXPECT_EQ(log_without_wall_time(whole.log_path()), log_without_wall_time(part.log_path()));
+  EXPECT_EQ(io::to_json(a)["cmaes"], io::to_json(resumed)["cmaes"]);
+  // The search moved: the mean left the start and the step size adapted.
+  EXPECT_NE(a.cmaes->state.mean, GenomeCoding(a.cmaes->reference).encode(a.cmaes->reference));
+  EXPECT_NE(a.cmaes->state.sigma, 0.05);
+  EXPECT_EQ(a.cmaes->state.updates, 3);
+  // CMA-ES runs do not prune (their mask is fixed by the coding).
+  EXPECT_NE(pruning_refusal(a, 1).find("CMA-ES"), std::string::npos);
+  std::filesystem::remove_all(root);
 }
 
 }  // namespace

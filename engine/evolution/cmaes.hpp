@@ -1,0 +1,78 @@
+#pragma once
+// CMA-ES, WalkLab's second optimiser (`evolve --optimizer cmaes`), next to the paper's evolution
+// strategy (§2.7.3). The covariance matrix adaptation evolution strategy of Hansen & Ostermeier
+// (2001) in the form and with the default constants of Hansen, "The CMA Evolution Strategy: A
+// Tutorial" (arXiv:1604.00772, 2016), eqs. (39) to (47): weighted recombination of the best half,
+// cumulative step-size adaptation, rank-one and rank-μ covariance updates.
+//
+// What it searches [A]: the weights of the connected links (walking and initiation) divided by
+// their network's gain g_n, so that one unit is the ES's mutation scale (SPEC §6); t_init in
+// seconds; in angle mode each network's kp and kd relative to the starting controller's. The
+// connection mask is fixed for a run: CMA-ES does not prune, and it has no elitism (every
+// generation is λ fresh samples around the mean). It minimises nothing: fitness is maximised.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "control/controller.hpp"
+
+namespace walklab::evolution {
+
+/// The map between a controller and the coordinates CMA-ES searches. The reference controller
+/// fixes which links exist and the scale of every coordinate.
+class GenomeCoding {
+ public:
+  explicit GenomeCoding(const control::Controller& reference);
+
+  int dimension() const { return static_cast<int>(coordinates_.size()); }
+  Eigen::VectorXd encode(const control::Controller& c) const;
+  /// The reference with the coordinates' values; t_init is clamped to [0, 2] s and PD gains to
+  /// ≥ 0, so encode(decode(x)) is x wherever x is feasible.
+  control::Controller decode(const Eigen::VectorXd& x) const;
+  const control::Controller& reference() const { return reference_; }
+
+ private:
+  enum class Kind { kWalk, kInit, kTInit, kKp, kKd };
+  struct Coordinate {
+    Kind kind;
+    int network;
+    int input;
+    double scale;  ///< value = scale · x
+  };
+  control::Controller reference_;
+  std::vector<Coordinate> coordinates_;
+};
+
+/// The state CMA-ES carries between generations: what a checkpoint holds.
+struct CmaesState {
+  Eigen::VectorXd mean;        ///< m, in GenomeCoding coordinates
+  double sigma = 0.05;         ///< σ, the overall step size
+  Eigen::MatrixXd covariance;  ///< C
+  Eigen::VectorXd path_sigma;  ///< p_σ, the conjugate evolution path
+  Eigen::VectorXd path_c;      ///< p_c, the evolution path
+  int updates = 0;             ///< generations told so far (the h_σ correction needs it)
+};
+
+/// The tutorial's default strategy constants for dimension n and λ samples (its Table 1).
+struct CmaesConstants {
+  CmaesConstants(int dimension, int lambda);
+  int n, lambda, mu;
+  std::vector<double> weights;  ///< w_1 ≥ … ≥ w_μ > 0, Σ w = 1
+  double mu_eff, c_sigma, d_sigma, c_c, c_1, c_mu, chi_n;
+};
+
+/// A new state: mean m0, step size σ0, C = I, zero paths.
+CmaesState cmaes_start(const Eigen::VectorXd& mean, double sigma);
+
+/// B D, where C = B D² Bᵀ is the eigendecomposition of the covariance: once per generation.
+Eigen::MatrixXd cmaes_square_root(const CmaesState& state);
+
+/// A sample m + σ B D z with z ~ N(0, I) drawn from `seed` (a derive_seed of the run, the
+/// generation and the sample's index, so that samples depend neither on threads nor on resuming).
+Eigen::VectorXd cmaes_sample(const CmaesState& state, const Eigen::MatrixXd& square_root, std::uint64_t seed);
+
+/// One update from a generation's samples ranked best first (at least μ of them).
+void cmaes_update(CmaesState& state, const std::vector<Eigen::VectorXd>& ranked, int lambda);
+
+}  // namespace walklab::evolution
