@@ -19,6 +19,7 @@ struct CommonTrialOptions {
   bool roughness_given = false; ///< --roughness was given (3D controllers default to r = 0.002)
   std::optional<double> budget; ///< Ct [N m s]; default the topology's (3000 LPD, 1000 others)
   std::optional<double> duration;  ///< time cap [s]
+  std::optional<double> max_lean;  ///< [rad] a fall beyond this trunk lean (default π/2, SPEC §5)
   bool json = false;
 };
 
@@ -85,6 +86,7 @@ struct EvolveOptions {
   std::optional<double> roughness_end;   ///< schedule: roughness rises linearly to this (§3.5.2)
   int roughness_generations = 0;         ///< ... over this many generations
   std::optional<double> budget;
+  std::optional<double> max_lean;        ///< [rad] a fall beyond this trunk lean (default π/2)
   std::optional<double> sigma;
   std::optional<double> bootstrap_sigma;
   bool no_elitism = false;

@@ -112,6 +112,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   }
   config.mutation.sigma = o.sigma.value_or(evolution::default_sigma(config.topology, config.model));
   config.trial.torque_budget = o.budget.value_or(trial::paper_torque_budget(config.topology));
+  if (o.max_lean) config.trial.max_body_lean = *o.max_lean;
   config.command = command_line;
 
   std::optional<control::Controller> bootstrap;

@@ -78,6 +78,7 @@ trial::TrialConfig trial_config_3d(const CommonTrialOptions& o) {
   trial::TrialConfig config = trial::default_trial_config_3d();
   if (o.budget) config.torque_budget = *o.budget;
   if (o.duration) config.max_time = *o.duration;
+  if (o.max_lean) config.max_body_lean = *o.max_lean;  // torso pitch in 3D
   return config;
 }
 

@@ -213,4 +213,43 @@ TEST(Cli, RsilRunEvolvesTheLinksOfAMaskFile) {
   EXPECT_NE(r.err.find("--mask"), std::string::npos) << r.err;
 }
 
+// CMA-ES through the command line: a run, a resume to a new target, a tournament of its elites,
+// and what it refuses (pruning, --bootstrap-sigma).
+TEST(Cli, CmaesRunResumesAndHoldsATournament) {
+  const auto dir = kTmp / "cmaes-run";
+  std::filesystem::remove_all(dir);
+  const std::string from = kAssets + "/controllers/lpd.json";
+  CliRun r = run("evolve --topology FIL --from " + from + " --optimizer cmaes --population 6 --generations 1 --budget 100 --out " +
+                 dir.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run("evolve --resume " + dir.string() + " --generations 2 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream checkpoint(dir / "checkpoint.json");
+  const auto j = nlohmann::json::parse(checkpoint);
+  EXPECT_EQ(j["config"]["optimizer"], "cmaes");
+  EXPECT_EQ(j["cmaes"]["updates"], 2);
+  EXPECT_EQ(j["cmaes"]["mean"].size(), 2u * 96 + 1);
+  r = run("tournament --run " + dir.string() + " --candidate-trials 1 --trials 2 --json -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["candidates"], 2);
+  r = run("evolve --topology FIL --from " + from + " --optimizer cmaes --bootstrap-sigma 0.1 --out " + (kTmp / "x").string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--bootstrap-sigma"), std::string::npos) << r.err;
+  r = run("evolve --topology FIL --from " + from + " --optimizer adam --out " + (kTmp / "y").string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+// --max-lean makes a trunk lean beyond it a fall: the LPD winner leans about 0.7 rad forward.
+TEST(Cli, MaxLeanTurnsAForwardLeanIntoAFall) {
+  const std::string lpd = kAssets + "/controllers/lpd.json";
+  CliRun r = run("simulate -c " + lpd + " --seed 2 --duration 10 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto free = nlohmann::json::parse(r.out);
+  r = run("simulate -c " + lpd + " --seed 2 --duration 10 --max-lean 0.3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto strict = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(strict["fell"].get<bool>());
+  EXPECT_LT(strict["time_s"].get<double>(), free["time_s"].get<double>());
+}
+
 }  // namespace
