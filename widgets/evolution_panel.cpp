@@ -41,6 +41,12 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   topology_->setToolTip(
       tr("LPD: local PD links only · FIL: every input to every network · RSIL: the paper's "
          "reduced set (Table 3)"));
+  optimizer_ = new QComboBox(this);
+  optimizer_->addItem(tr("paper's ES"), false);
+  optimizer_->addItem(QStringLiteral("CMA-ES"), true);
+  optimizer_->setToolTip(
+      tr("paper's ES: top 20 % as parents, crossover, self-adapting mutation (§2.7.3) · CMA-ES: "
+         "samples around a mean that adapts its covariance; no elitism, no pruning"));
   population_ = new QSpinBox(this);
   population_->setRange(2, 2000);
   generations_ = new QSpinBox(this);
@@ -85,9 +91,10 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   add(2, 0, tr("Threads"), threads_);
   add(2, 1, tr("Trial length"), trial_seconds_);
   add(3, 0, tr("Roughness"), roughness_);
-  form->addWidget(from_current_, 3, 2, 1, 2);
-  form->addWidget(new QLabel(tr("Run folder"), this), 4, 0);
-  form->addLayout(out_row, 4, 1, 1, 3);
+  add(3, 1, tr("Optimiser"), optimizer_);
+  form->addWidget(from_current_, 4, 0, 1, 4);
+  form->addWidget(new QLabel(tr("Run folder"), this), 5, 0);
+  form->addLayout(out_row, 5, 1, 1, 3);
   form->setColumnStretch(4, 1);  // fields keep their size; the spare width goes to the right
   left->addLayout(form);
 
@@ -166,6 +173,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
 EvolutionSettings EvolutionPanel::settings() const {
   EvolutionSettings s;
   s.topology = static_cast<control::Topology>(topology_->currentData().toInt());
+  s.cmaes = optimizer_->currentData().toBool();
   s.population = population_->value();
   s.generations = generations_->value();
   s.seed = static_cast<std::uint64_t>(seed_->value());
@@ -183,6 +191,7 @@ EvolutionSettings EvolutionPanel::settings() const {
 
 void EvolutionPanel::set_settings(const EvolutionSettings& s) {
   topology_->setCurrentIndex(std::max(0, topology_->findData(static_cast<int>(s.topology))));
+  optimizer_->setCurrentIndex(s.cmaes ? 1 : 0);
   population_->setValue(s.population);
   generations_->setValue(s.generations);
   seed_->setValue(static_cast<int>(s.seed));

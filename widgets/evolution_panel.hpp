@@ -1,5 +1,5 @@
 #pragma once
-// The evolution panel (issue 6): set up a short run (topology, population, generations, seed,
+// The evolution panel (issue 6): set up a short run (topology, optimiser, population, generations, seed,
 // threads, trial length, start from the current controller, an optional run folder), start
 // and cancel it, watch the fitness chart, progress and ETA, and adopt the best controller.
 // After a run, the run in memory can go on as a pruning run (§2.7.5; its generations join the
@@ -27,6 +27,7 @@ class FitnessChart;
 
 struct EvolutionSettings {
   control::Topology topology = control::Topology::kLPD;
+  bool cmaes = false;         ///< CMA-ES instead of the paper's evolution strategy
   int population = 30;
   int generations = 20;
   std::uint64_t seed = 1;
@@ -93,6 +94,7 @@ class EvolutionPanel : public QWidget {
   void begin_job();
 
   QComboBox* topology_;
+  QComboBox* optimizer_;
   QSpinBox* population_;
   QSpinBox* generations_;
   QSpinBox* seed_;

@@ -345,6 +345,7 @@ void MainWindow::wire() {
 void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
   evolution::RunConfig config;
   config.topology = s.topology;
+  config.optimizer = s.cmaes ? evolution::Optimizer::kCmaes : evolution::Optimizer::kPaperEs;
   config.population = s.population;
   config.generations = s.generations;
   config.seed = s.seed;
@@ -352,11 +353,12 @@ void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
   config.mutation.sigma = evolution::default_sigma(s.topology, "2d");
   config.trial.torque_budget = trial::paper_torque_budget(s.topology);
   config.trial.max_time = s.trial_seconds;
-  config.command = QStringLiteral("walklab (desktop) evolve --topology %1 -p %2 -g %3 --seed %4")
+  config.command = QStringLiteral("walklab (desktop) evolve --topology %1 --optimizer %5 -p %2 -g %3 --seed %4")
                        .arg(QString::fromStdString(control::to_string(s.topology)))
                        .arg(s.population)
                        .arg(s.generations)
                        .arg(s.seed)
+                       .arg(QString::fromStdString(evolution::to_string(config.optimizer)))
                        .toStdString();
   std::optional<control::Controller> bootstrap;
   if (s.from_current) bootstrap = model_->controller();

@@ -127,6 +127,30 @@ void EvolutionTest::fil_without_bootstrap_is_refused() {
   QVERIFY2(panel->status().contains(QStringLiteral("LPD")), qPrintable(panel->status()));
 }
 
+// The optimiser combo: a CMA-ES run from the current controller, whose follow-ups are the
+// tournament but not pruning (its links are fixed), with the reason on the prune button.
+void EvolutionTest::cmaes_run_from_gui_then_no_pruning() {
+  auto w = make_window();
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  widgets::EvolutionSettings s = tiny_run(2);
+  s.topology = control::Topology::kFIL;
+  s.cmaes = true;
+  panel->set_settings(s);
+  QCOMPARE(panel->settings().cmaes, true);
+  RUN_TO_END(*w, panel->start_button());
+  const std::optional<evolution::RunState> run = w->evolution().state();
+  QVERIFY(run.has_value());
+  QVERIFY(run->config.optimizer == evolution::Optimizer::kCmaes);
+  QVERIFY(run->cmaes.has_value());
+  QCOMPARE(run->cmaes->state.updates, 2);
+  QCOMPARE(run->population.front().connection_count(), 96);
+  QCOMPARE(panel->chart()->point_count(), 2);
+  QVERIFY(panel->tournament_button()->isEnabled());
+  QVERIFY(!panel->prune_button()->isEnabled());
+  QVERIFY2(panel->prune_button()->toolTip().contains(QStringLiteral("CMA-ES")),
+           qPrintable(panel->prune_button()->toolTip()));
+}
+
 void EvolutionTest::pruning_and_tournament_need_a_suitable_run() {
   auto w = make_window();
   widgets::EvolutionPanel* panel = w->evolution_panel();

@@ -9,6 +9,7 @@ class EvolutionTest : public QObject {
   void two_generations_from_gui_then_adopt_best();
   void cancel_stops_run();
   void fil_without_bootstrap_is_refused();
+  void cmaes_run_from_gui_then_no_pruning();
   void pruning_and_tournament_need_a_suitable_run();
   void prune_a_fil_run_from_gui_removes_links();
   void tournament_from_gui_then_adopt_winner();
