@@ -227,6 +227,11 @@ int run_command(int argc, char** argv) {
                       "a phase named pruning is split into pruning and post-pruning")->required();
   plt_pha->add_option("--lpd-scale", plot.lpd_scale, "multiply the LPD phase's fitness (the paper: 1/3)")
       ->check(CLI::PositiveNumber)->capture_default_str();
+  auto* plt_opt = plt->add_subcommand("optimizers", "fitness against evaluations, one colour per optimiser (ES vs CMA-ES)");
+  plot_common(*plt_opt);
+  plt_opt->add_option("--series", plot.series, "NAME=DIR[,DIR...] per optimiser (e.g. ES=runs/fil-s11 CMA-ES=runs/cma-s11)")->required();
+  plt_opt->add_option("--up-to", plot.up_to, "only generations within this many evaluations (default: all)")
+      ->check(CLI::NonNegativeNumber);
   auto* plt_den = plt->add_subcommand("density", "joint angle against stride phase over many strides (Figs. 6, 8)");
   plot_common(*plt_den);
   plt_den->add_option("--controller,-c", plot.controller, "controller JSON file")->required()->check(CLI::ExistingFile);
@@ -297,7 +302,7 @@ int run_command(int argc, char** argv) {
       return run_record(record);
     }
     if (*plt) {
-      plot.kind = *plt_fit ? "fitness" : *plt_pha ? "phases" : *plt_den ? "density" : "survival";
+      plot.kind = *plt_fit ? "fitness" : *plt_pha ? "phases" : *plt_opt ? "optimizers" : *plt_den ? "density" : "survival";
       plot.progress = !plot_quiet;
       return run_plot(plot);
     }

@@ -136,7 +136,7 @@ int run_record(const RecordOptions& options);
 
 /// `walklab plot fitness|density|survival`: the paper's figures as PNG (issue 7).
 struct PlotOptions {
-  std::string kind;                      ///< "fitness", "phases", "density" or "survival"
+  std::string kind;                      ///< "fitness", "phases", "optimizers", "density" or "survival"
   std::string out;                       ///< PNG file
   std::string size;                      ///< WxH; empty: the figure's default
   std::string title;
@@ -148,6 +148,9 @@ struct PlotOptions {
   // phases (Fig. 4a): "NAME=DIR[,DIR...]" in order; a phase named pruning splits in two
   std::vector<std::string> phases;
   double lpd_scale = 1.0 / 3.0;          ///< the LPD phase's fitness factor (the paper's 1/3)
+  // optimizers: "NAME=DIR[,DIR...]" per optimiser, compared up to `up_to` evaluations (0: all)
+  std::vector<std::string> series;
+  long long up_to = 0;
   // survival
   std::vector<std::string> controllers;  ///< pruned controllers
   std::string table;                     ///< a survival CSV instead

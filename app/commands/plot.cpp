@@ -1,5 +1,6 @@
 // `walklab plot`: the paper's figures from WalkLab's own runs (issue 7). Numbers come from
 // engine/analysis, drawing from engine/render.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -68,18 +69,68 @@ int plot_fitness(const PlotOptions& o) {
 }
 
 // "LPD=runs/a,runs/b" → the phase's name and its run logs.
-analysis::Phase parse_phase(const std::string& text, double lpd_scale) {
+analysis::Phase parse_phase(const std::string& text, double lpd_scale, const std::string& option = "--phase") {
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw InputError("--phase: " + text + ": expected NAME=DIR[,DIR...]");
+    throw InputError(option + ": " + text + ": expected NAME=DIR[,DIR...]");
   analysis::Phase phase;
   phase.name = text.substr(0, eq);
   std::stringstream dirs(text.substr(eq + 1));
   for (std::string dir; std::getline(dirs, dir, ',');)
     if (!dir.empty()) phase.runs.push_back(analysis::read_run_log(dir));
-  if (phase.runs.empty()) throw InputError("--phase: " + text + ": no run folders");
+  if (phase.runs.empty()) throw InputError(option + ": " + text + ": no run folders");
   if (phase.name == "LPD" || phase.name == "lpd") phase.scale = lpd_scale;
   return phase;
+}
+
+// Fitness against evaluations for each optimiser (--series NAME=DIR[,DIR...]), up to --up-to
+// evaluations; the JSON gives each one's averages over its last 10 generations.
+int plot_optimizers(const PlotOptions& o) {
+  if (o.series.empty()) throw InputError("plot optimizers: give at least one --series NAME=DIR");
+  std::vector<render::OptimizerCurves> optimizers;
+  nlohmann::json summaries = nlohmann::json::array();
+  for (const std::string& text : o.series) {
+    analysis::Phase series = parse_phase(text, 1.0, "--series");
+    long long evaluations = 0;
+    for (analysis::RunLog& run : series.runs) {
+      if (o.up_to > 0)
+        std::erase_if(run.rows, [&](const analysis::RunLogRow& r) { return r.evaluations > o.up_to; });
+      if (run.rows.empty()) throw InputError("--series: " + run.source + ": no generations within --up-to");
+      evaluations = std::max(evaluations, run.rows.back().evaluations);
+    }
+    render::OptimizerCurves curves{series.name, {}, analysis::summarise_runs(series.runs)};
+    // Evaluations per generation from the longest run (runs of one optimiser share λ).
+    const analysis::RunLog& longest = *std::max_element(series.runs.begin(), series.runs.end(), [](const auto& a, const auto& b) {
+      return a.rows.size() < b.rows.size();
+    });
+    for (const analysis::RunLogRow& r : longest.rows) curves.evaluations.push_back(static_cast<double>(r.evaluations));
+    curves.evaluations.resize(curves.curves.generation.size(), curves.evaluations.empty() ? 0.0 : curves.evaluations.back());
+    // The last 10 generations of every run, averaged: a steadier number than one noisy generation.
+    double best = 0.0, mean = 0.0, median = 0.0, falls = 0.0;
+    int count = 0;
+    for (const analysis::RunLog& run : series.runs)
+      for (std::size_t i = run.rows.size() - std::min<std::size_t>(10, run.rows.size()); i < run.rows.size(); ++i, ++count) {
+        best += run.rows[i].best;
+        mean += run.rows[i].mean;
+        median += run.rows[i].median;
+        falls += run.rows[i].fall_percent;
+      }
+    summaries.push_back({{"name", series.name}, {"runs", series.runs.size()}, {"evaluations", evaluations},
+                         {"last10_best", best / count}, {"last10_mean", mean / count},
+                         {"last10_median", median / count}, {"last10_fall_percent", falls / count}});
+    optimizers.push_back(std::move(curves));
+  }
+  write_png(o.out, render::optimizer_figure(optimizers, parse_size(o.size, {1200, 700}), o.title));
+  if (o.json) {
+    print_json({{"path", o.out}, {"kind", "optimizers"}, {"series", summaries}});
+  } else {
+    std::cout << "wrote " << o.out << "\n";
+    for (const auto& s : summaries)
+      std::printf("%s: %lld evaluations; last 10 generations: best %.2f m, mean %.2f m, median %.2f m, falls %.1f %%\n",
+                  s["name"].get<std::string>().c_str(), s["evaluations"].get<long long>(), s["last10_best"].get<double>(),
+                  s["last10_mean"].get<double>(), s["last10_median"].get<double>(), s["last10_fall_percent"].get<double>());
+  }
+  return 0;
 }
 
 int plot_phases(const PlotOptions& o) {
@@ -221,9 +272,10 @@ int run_plot(const PlotOptions& o) {
     throw InputError(o.out + ": no such folder");
   if (o.kind == "fitness") return plot_fitness(o);
   if (o.kind == "phases") return plot_phases(o);
+  if (o.kind == "optimizers") return plot_optimizers(o);
   if (o.kind == "density") return plot_density(o);
   if (o.kind == "survival") return plot_survival(o);
-  throw InputError("plot: " + o.kind + ": expected fitness, density or survival");
+  throw InputError("plot: " + o.kind + ": expected fitness, phases, optimizers, density or survival");
 }
 
 }  // namespace walklab::app

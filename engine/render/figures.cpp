@@ -116,6 +116,30 @@ cv::Mat fitness_figure(const analysis::FitnessCurves& c, const FitnessFigureOpti
   return image;
 }
 
+cv::Mat optimizer_figure(const std::vector<OptimizerCurves>& optimizers, cv::Size size, const std::string& title) {
+  // Blue for the first (the paper's ES), orange for the second, then green and purple (BGR).
+  static const cv::Scalar palette[] = {kBestColour, kMeanColour, {60, 150, 40}, {150, 60, 140}};
+  LinePlot plot;
+  plot.title = title.empty() ? "Fitness against evaluations" : title;
+  plot.x_label = "evaluations";
+  plot.y_label = "fitness: distance walked [m]";
+  plot.legend = Corner::kBottomRight;
+  plot.y_min = 0.0;
+  for (std::size_t i = 0; i < optimizers.size(); ++i) {
+    const OptimizerCurves& o = optimizers[i];
+    const cv::Scalar colour = palette[i % std::size(palette)];
+    PlotSeries mean{o.evaluations, o.curves.mean_mean, colour, 3, o.name + ": population mean", {}, {}, {}};
+    PlotSeries best{o.evaluations, o.curves.best_mean, colour, 1, o.name + ": best", {}, {}, {}};
+    plot.series.push_back(std::move(mean));
+    plot.series.push_back(std::move(best));
+  }
+  for (const PlotSeries& s : plot.series)
+    for (double y : s.y) plot.y_min = std::min(*plot.y_min, y);
+  cv::Mat image(size, CV_8UC3);
+  draw_line_plot(plot, image);
+  return image;
+}
+
 cv::Mat density_figure(const std::vector<analysis::DensityMap>& maps, const DensityFigureOptions& o,
                        std::vector<PlotArea>* areas) {
   cv::Mat image(o.size, CV_8UC3, kWhite);

@@ -31,6 +31,18 @@ struct FitnessFigureOptions {
 cv::Mat fitness_figure(const analysis::FitnessCurves& curves,
                        const FitnessFigureOptions& options = {}, PlotArea* area = nullptr);
 
+/// One optimiser's runs for the comparison figure (`walklab plot optimizers`).
+struct OptimizerCurves {
+  std::string name;
+  std::vector<double> evaluations;  ///< x: evaluations so far at each generation's end
+  analysis::FitnessCurves curves;   ///< y: best and population mean (averaged over runs)
+};
+
+/// Fitness against evaluations, one colour per optimiser: its population mean thick, its best
+/// thin, so that optimisers with different population sizes compare at equal cost.
+cv::Mat optimizer_figure(const std::vector<OptimizerCurves>& optimizers, cv::Size size = {1200, 700},
+                         const std::string& title = "");
+
 struct DensityFigureOptions {
   cv::Size size{1600, 800};
   std::string title;   ///< default names the strides counted

@@ -91,6 +91,45 @@ TEST(Plot, PhasesStitchLpdFilAndPruning) {
   std::filesystem::remove_all(dir);
 }
 
+// Two optimisers with different population sizes compare at equal evaluations: --up-to cuts
+// each log by its evaluations column, and the JSON averages each one's last 10 generations.
+TEST(Plot, OptimizersCompareAtEqualEvaluations) {
+  const auto dir = temp_dir();
+  auto write = [&](const std::string& name, int generations, int lambda, double slope) {
+    std::filesystem::create_directories(dir / name);
+    std::ofstream log(dir / name / "log.csv");
+    log << "generation,best,mean,median,sd,elite_fitness,fall_percent,evaluations,wall_seconds,"
+           "connections,pruning\n";
+    for (int g = 0; g < generations; ++g)
+      log << g << ',' << 2 * slope * g << ',' << slope * g << ',' << slope * g << ",0,0," << g % 2 * 50 << ','
+          << (g + 1) * lambda << ",0,96,0\n";
+  };
+  write("es", 40, 10, 1.0);     // 400 evaluations
+  write("cma", 100, 4, 0.5);    // 400 evaluations
+  PlotOptions o;
+  o.kind = "optimizers";
+  o.series = {"ES=" + (dir / "es").string(), "CMA-ES=" + (dir / "cma").string()};
+  o.up_to = 200;  // ES: generations 0 to 19; CMA-ES: 0 to 49
+  o.out = (dir / "optimizers.png").string();
+  o.size = "900x500";
+  const nlohmann::json j = run_json(o);
+  ASSERT_EQ(j["series"].size(), 2u);
+  EXPECT_EQ(j["series"][0]["name"], "ES");
+  EXPECT_EQ(j["series"][0]["evaluations"], 200);
+  EXPECT_DOUBLE_EQ(j["series"][0]["last10_mean"].get<double>(), 14.5);  // generations 10 to 19
+  EXPECT_DOUBLE_EQ(j["series"][0]["last10_best"].get<double>(), 29.0);
+  EXPECT_DOUBLE_EQ(j["series"][0]["last10_fall_percent"].get<double>(), 25.0);
+  EXPECT_EQ(j["series"][1]["evaluations"], 200);
+  EXPECT_DOUBLE_EQ(j["series"][1]["last10_mean"].get<double>(), 0.5 * 44.5);  // generations 40 to 49
+  EXPECT_EQ(cv::imread(o.out).size(), cv::Size(900, 500));
+  o.up_to = 1;  // nothing within one evaluation
+  EXPECT_THROW(run_plot(o), InputError);
+  o.up_to = 0;
+  o.series = {"CMA-ES"};
+  EXPECT_THROW(run_plot(o), InputError);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Plot, DensityFromTrials) {
   const auto dir = temp_dir();
   PlotOptions o;
