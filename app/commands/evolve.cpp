@@ -76,7 +76,11 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     const biped2d::Params params = load_model_params(resume3d ? "" : o.model_params);
     const auto runner3d = resume3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
     // A resumed run may be given a new target; everything else comes from the checkpoint.
-    if (o.generations && !state.config.pruning.enabled) state.config.generations = *o.generations;
+    // A new target joins the run's provenance, so that elites say how far the run was taken.
+    if (o.generations && !state.config.pruning.enabled && *o.generations != state.config.generations) {
+      state.config.generations = *o.generations;
+      state.config.command += " && " + command_line;
+    }
     if (!o.quiet) std::fprintf(stderr, "resuming %s at generation %d of %d\n", o.resume.c_str(), state.generation, state.config.generations);
     return drive(state, folder, params, o.threads, o.quiet, runner3d.get());
   }

@@ -229,6 +229,11 @@ TEST(Cli, CmaesRunResumesAndHoldsATournament) {
   EXPECT_EQ(j["config"]["optimizer"], "cmaes");
   EXPECT_EQ(j["cmaes"]["updates"], 2);
   EXPECT_EQ(j["cmaes"]["mean"].size(), 2u * 96 + 1);
+  // The new target is part of the elites' provenance.
+  std::ifstream best_file(dir / "best.json");
+  const std::string command = nlohmann::json::parse(best_file)["provenance"]["command"];
+  EXPECT_NE(command.find("--optimizer cmaes"), std::string::npos) << command;
+  EXPECT_NE(command.find("--resume"), std::string::npos) << command;
   r = run("tournament --run " + dir.string() + " --candidate-trials 1 --trials 2 --json -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["candidates"], 2);
