@@ -11,6 +11,7 @@
 #include "core/random.hpp"
 #include "evolution/cmaes.hpp"
 #include "evolution/operators.hpp"
+#include "io/controller_json.hpp"
 
 namespace walklab::evolution {
 namespace {
@@ -129,6 +130,28 @@ TEST(GenomeCoding, RoundTripsAControllerAndScalesByTheNetworkGain) {
   nudged[nudged.size() - 1] = 7.0;
   EXPECT_EQ(fil_coding.decode(nudged).t_init, 2.0);
   EXPECT_THROW(fil_coding.decode(Eigen::VectorXd::Zero(3)), std::invalid_argument);
+}
+
+// Angle mode (the 3D walker): each network's kp and kd are coordinates too, relative to the
+// starting controller's, so that one unit is 100 % of the gain.
+TEST(GenomeCoding, AngleModeSearchesThePdGainsRelativeToTheStart) {
+  const control::Controller c = io::load_controller(WALKLAB_ASSET_DIR "/controllers/3d-sil.json");
+  ASSERT_EQ(c.output, control::OutputMode::kAngle);
+  const GenomeCoding coding(c);
+  EXPECT_EQ(coding.dimension(), 2 * c.connection_count() + 2 * c.network_count + 1);
+  Eigen::VectorXd x = coding.encode(c);
+  const control::Controller same = coding.decode(x);
+  for (int n = 0; n < c.network_count; ++n) {
+    EXPECT_DOUBLE_EQ(same.networks[n].kp, c.networks[n].kp);
+    EXPECT_DOUBLE_EQ(same.networks[n].kd, c.networks[n].kd);
+  }
+  // Doubling every coordinate doubles the gains, and negative gains are cut to 0.
+  const control::Controller doubled = coding.decode(2.0 * x);
+  const control::Controller negated = coding.decode(-x);
+  for (int n = 0; n < c.network_count; ++n) {
+    EXPECT_NEAR(doubled.networks[n].kp, 2.0 * c.networks[n].kp, 1e-9 * c.networks[n].kp);
+    EXPECT_EQ(negated.networks[n].kp, 0.0);
+  }
 }
 
 }  // namespace
