@@ -2,8 +2,10 @@
 // engine/analysis, drawing from engine/render.
 #include <algorithm>
 #include <cstdio>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -95,16 +97,21 @@ int plot_optimizers(const PlotOptions& o) {
     for (analysis::RunLog& run : series.runs) {
       if (o.up_to > 0)
         std::erase_if(run.rows, [&](const analysis::RunLogRow& r) { return r.evaluations > o.up_to; });
+      // One row a generation (the last, should a log repeat one), in generation order.
+      std::map<long long, analysis::RunLogRow> by_generation;
+      for (const analysis::RunLogRow& r : run.rows) by_generation[r.generation] = r;
+      run.rows.clear();
+      for (const auto& [generation, row] : by_generation) run.rows.push_back(row);
       if (run.rows.empty()) throw InputError("--series: " + run.source + ": no generations within --up-to");
       evaluations = std::max(evaluations, run.rows.back().evaluations);
     }
     render::OptimizerCurves curves{series.name, {}, analysis::summarise_runs(series.runs)};
-    // Evaluations per generation from the longest run (runs of one optimiser share λ).
-    const analysis::RunLog& longest = *std::max_element(series.runs.begin(), series.runs.end(), [](const auto& a, const auto& b) {
-      return a.rows.size() < b.rows.size();
-    });
-    for (const analysis::RunLogRow& r : longest.rows) curves.evaluations.push_back(static_cast<double>(r.evaluations));
-    curves.evaluations.resize(curves.curves.generation.size(), curves.evaluations.empty() ? 0.0 : curves.evaluations.back());
+    // Each generation's evaluations, looked up by generation number (a log may repeat a row
+    // after a crash, or start later than 0); runs of one optimiser share λ.
+    std::map<long long, long long> evaluations_at;
+    for (const analysis::RunLog& run : series.runs)
+      for (const analysis::RunLogRow& r : run.rows) evaluations_at[r.generation] = std::max(evaluations_at[r.generation], r.evaluations);
+    for (double g : curves.curves.generation) curves.evaluations.push_back(static_cast<double>(evaluations_at[std::llround(g)]));
     // The last 10 generations of every run, averaged: a steadier number than one noisy generation.
     double best = 0.0, mean = 0.0, median = 0.0, falls = 0.0;
     int count = 0;

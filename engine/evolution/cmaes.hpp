@@ -6,8 +6,10 @@
 // cumulative step-size adaptation, rank-one and rank-μ covariance updates.
 //
 // What it searches [A]: the weights of the connected links (walking and initiation) divided by
-// their network's gain g_n, so that one unit is the ES's mutation scale (SPEC §6); t_init in
-// seconds; in angle mode each network's kp and kd relative to the starting controller's. The
+// their network's gain g_n, the ES's mutation scale before its per-network learning rate α_n
+// (SPEC §6; the ES mutates by σ0 α_n g_n, and evolved α_n drift: 0.02 to 0.2 in lpd.json, so the
+// same --sigma makes CMA-ES's first steps larger); t_init in seconds (σ0 = 0.05 is the ES's
+// 0.05 s); in angle mode each network's kp and kd relative to the starting controller's. The
 // connection mask is fixed for a run: CMA-ES does not prune, and it has no elitism (every
 // generation is λ fresh samples around the mean). It minimises nothing: fitness is maximised.
 #include <cstdint>
@@ -28,7 +30,9 @@ class GenomeCoding {
   int dimension() const { return static_cast<int>(coordinates_.size()); }
   Eigen::VectorXd encode(const control::Controller& c) const;
   /// The reference with the coordinates' values; t_init is clamped to [0, 2] s and PD gains to
-  /// ≥ 0, so encode(decode(x)) is x wherever x is feasible.
+  /// ≥ 0, so encode(decode(x)) is x (up to rounding) wherever x is feasible. A clamped sample
+  /// enters the update as its clamped value (a repair; with t_init = 0 at the start, as in
+  /// lpd.json, about half the first samples are clamped there).
   control::Controller decode(const Eigen::VectorXd& x) const;
   const control::Controller& reference() const { return reference_; }
 

@@ -106,6 +106,8 @@ TEST(Plot, OptimizersCompareAtEqualEvaluations) {
   };
   write("es", 40, 10, 1.0);     // 400 evaluations
   write("cma", 100, 4, 0.5);    // 400 evaluations
+  // A row repeated (a run killed between its log and its checkpoint) counts once.
+  { std::ofstream(dir / "es" / "log.csv", std::ios::app) << "15,30,15,15,0,0,50,160,0,96,0\n"; }
   PlotOptions o;
   o.kind = "optimizers";
   o.series = {"ES=" + (dir / "es").string(), "CMA-ES=" + (dir / "cma").string()};

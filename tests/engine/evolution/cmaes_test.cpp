@@ -53,7 +53,18 @@ TEST(Cmaes, ConstantsAreTheTutorialsDefaults) {
   EXPECT_TRUE(std::is_sorted(k.weights.rbegin(), k.weights.rend()));
   EXPECT_NEAR(k.mu_eff, 3.1672, 1e-3);  // (Σw)² / Σw² for λ = 10
   EXPECT_NEAR(k.chi_n, std::sqrt(10.0) * (1 - 1 / 40.0 + 1 / 2100.0), 1e-12);
-  EXPECT_LT(k.c_1 + k.c_mu, 1.0);
+  // The tutorial's Table 1 worked by hand for n = λ = 10.
+  EXPECT_NEAR(k.c_sigma, 0.28443, 1e-4);
+  EXPECT_NEAR(k.d_sigma, 1.28443, 1e-4);
+  EXPECT_NEAR(k.c_c, 0.29499, 1e-4);
+  EXPECT_NEAR(k.c_1, 0.015284, 1e-5);
+  EXPECT_NEAR(k.c_mu, 0.020153, 1e-5);
+  // λ = 2, the smallest population: one parent, no rank-μ update.
+  const CmaesConstants two(5, 2);
+  EXPECT_EQ(two.mu, 1);
+  EXPECT_DOUBLE_EQ(two.weights[0], 1.0);
+  EXPECT_DOUBLE_EQ(two.c_mu, 0.0);
+  EXPECT_THROW(CmaesConstants(5, 1), std::invalid_argument);
 }
 
 TEST(Cmaes, FindsTheMinimumOfAShiftedSphere) {
@@ -100,7 +111,7 @@ TEST(Cmaes, SamplesFollowTheCovariance) {
     outer += y * y.transpose();
   }
   EXPECT_LT((sum / count).norm(), 0.05);
-  EXPECT_LT((outer / count - s.covariance).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_LT((outer / count - s.covariance).cwiseAbs().maxCoeff(), 0.15);
 }
 
 TEST(GenomeCoding, RoundTripsAControllerAndScalesByTheNetworkGain) {

@@ -257,6 +257,16 @@ TEST(Strategy, CmaesRunIsThreadIndependentAndResumesExactly) {
   EXPECT_EQ(a.cmaes->state.updates, 3);
   // CMA-ES runs do not prune (their mask is fixed by the coding).
   EXPECT_NE(pruning_refusal(a, 1).find("CMA-ES"), std::string::npos);
+  // A CMA-ES checkpoint without its search state is refused; an ES checkpoint without the
+  // optimizer key (as every one before CMA-ES) loads as the paper's strategy.
+  io::Json broken = io::to_json(a);
+  broken.erase("cmaes");
+  EXPECT_THROW(io::run_state_from_json(io::Field(broken, "checkpoint.json")), InputError);
+  io::Json es = io::to_json(start_run(tiny_config(13)));
+  ASSERT_FALSE(es["config"].contains("optimizer"));
+  const RunState loaded = io::run_state_from_json(io::Field(es, "checkpoint.json"));
+  EXPECT_TRUE(loaded.config.optimizer == Optimizer::kPaperEs);
+  EXPECT_FALSE(loaded.cmaes.has_value());
   std::filesystem::remove_all(root);
 }
 
