@@ -83,9 +83,10 @@ double median_of(std::vector<double> v) {
   return m;
 }
 
-// 2. The paper's breeding (§2.7.3): the next population from the ranked current one.
+// 2. The paper's breeding (§2.7.3): the next population from the ranked current one, each child
+// but the elite losing a link when `prune_now` (§2.7.5).
 std::vector<Controller> breed(const RunState& s, const std::vector<int>& rank, int parents, const Controller& best,
-                              GenerationStats& stats);
+                              bool prune_now);
 
 }  // namespace
 
@@ -200,7 +201,8 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
     cmaes_update(s.cmaes->state, ranked, size);
     s.population = cmaes_population(*s.cmaes, cfg, s.generation + 1);
   } else {
-    s.population = breed(s, rank, parents, best, stats);
+    stats.pruning = s.pruning_active && s.generation % cfg.pruning.interval == 0;
+    s.population = breed(s, rank, parents, best, stats.pruning);
   }
   s.evaluations += size;
   s.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -215,7 +217,7 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
 namespace {
 
 std::vector<Controller> breed(const RunState& s, const std::vector<int>& rank, int parents, const Controller& best,
-                              GenerationStats& stats) {
+                              bool prune_now) {
   const RunConfig& cfg = s.config;
   const int size = static_cast<int>(s.population.size());
   const auto generation = static_cast<std::uint64_t>(s.generation);
@@ -224,7 +226,6 @@ std::vector<Controller> breed(const RunState& s, const std::vector<int>& rank, i
   std::vector<Controller> next;
   next.reserve(static_cast<std::size_t>(size));
   if (cfg.elitism) next.push_back(best);
-  const bool prune_now = s.pruning_active && s.generation % cfg.pruning.interval == 0;
   for (int k = static_cast<int>(next.size()); k < size; ++k) {
     Rng rng(derive_seed(cfg.seed, generation, static_cast<std::uint64_t>(k), kBreedStream));
     auto parent = [&]() -> const Controller& {
@@ -249,7 +250,6 @@ std::vector<Controller> breed(const RunState& s, const std::vector<int>& rank, i
     }
     next.push_back(std::move(child));
   }
-  stats.pruning = prune_now;
   return next;
 }
 
