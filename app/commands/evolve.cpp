@@ -30,9 +30,12 @@ class ProgressObserver : public evolution::RunObserver {
     const double rate = g.wall_seconds > 0 ? g.evaluations / g.wall_seconds : 0.0;
     const int remaining = std::max(0, s.config.generations - s.generation);
     const double per_generation = s.generation > 0 ? g.wall_seconds / s.generation : 0.0;
-    std::fprintf(stderr, "gen %5d/%d  best %7.2f  mean %7.2f  median %7.2f  falls %5.1f%%  links %3d%s  %6.0f eval/s  ETA %.0f min\n",
+    // CMA-ES's step size says whether its search is still wide or has narrowed.
+    char step[32] = "";
+    if (s.cmaes) std::snprintf(step, sizeof step, "  sigma %.4f", s.cmaes->state.sigma);
+    std::fprintf(stderr, "gen %5d/%d  best %7.2f  mean %7.2f  median %7.2f  falls %5.1f%%  links %3d%s%s  %6.0f eval/s  ETA %.0f min\n",
                  g.generation, s.config.generations, g.best, g.mean, g.median, g.fall_percent, g.connections,
-                 g.pruning ? " pruned" : "", rate, remaining * per_generation / 60.0);
+                 g.pruning ? " pruned" : "", step, rate, remaining * per_generation / 60.0);
     std::fflush(stderr);
   }
 

@@ -222,8 +222,10 @@ TEST(Cli, CmaesRunResumesAndHoldsATournament) {
   CliRun r = run("evolve --topology FIL --from " + from + " --optimizer cmaes --population 6 --generations 1 --budget 100 --out " +
                  dir.string() + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run("evolve --resume " + dir.string() + " --generations 2 -q");
+  r = run("evolve --resume " + dir.string() + " --generations 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("gen     1/2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sigma 0."), std::string::npos) << r.err;  // the progress line shows the step size
   std::ifstream checkpoint(dir / "checkpoint.json");
   const auto j = nlohmann::json::parse(checkpoint);
   EXPECT_EQ(j["config"]["optimizer"], "cmaes");
