@@ -4,7 +4,6 @@
 #include <numeric>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include "control/biped2d_inputs.hpp"
@@ -88,8 +87,9 @@ TEST(Cmaes, LearnsTheShapeOfAnIllConditionedEllipsoid) {
   CmaesState s;
   const int took = minimise(ellipsoid, Eigen::VectorXd::Ones(n), 1.0, 10, 1500, 1e-10, s);
   ASSERT_GT(took, 0);
-  const Eigen::VectorXd eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(s.covariance).eigenvalues();
-  const double condition = eigenvalues.maxCoeff() / eigenvalues.minCoeff();
+  // C = (B D)(B D)ᵀ with B orthonormal: the columns of B D have the lengths D, C's axes.
+  const Eigen::VectorXd axes = cmaes_square_root(s).colwise().norm();
+  const double condition = (axes.maxCoeff() / axes.minCoeff()) * (axes.maxCoeff() / axes.minCoeff());
   EXPECT_GT(condition, 1e4);
   EXPECT_LT(condition, 1e8);
   // The widest axis of C is the flattest direction of f (x_0).

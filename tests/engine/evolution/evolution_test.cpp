@@ -228,6 +228,8 @@ TEST(Strategy, CmaesRunIsThreadIndependentAndResumesExactly) {
   const auto root = std::filesystem::temp_directory_path() / ("walklab_cmaes_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);
   RunConfig config = tiny_config(13);
+  config.population = 6;
+  config.trial.max_time = 1.0;
   config.optimizer = Optimizer::kCmaes;
   config.topology = control::Topology::kFIL;
   config.mutation.sigma = 0.05;
