@@ -148,6 +148,8 @@ int run_command(int argc, char** argv) {
                   "RSIL: the links to evolve, from a survival analysis (plot survival --rsil-mask); default Table 3's")
       ->check(CLI::ExistingFile);
   evo->add_option("--resume", evolve.resume, "run folder to continue");
+  evo->add_flag("--stop-pruning", evolve.stop_pruning,
+                "with --resume: end a pruning run's pruning phase now; its generations without pruning follow");
   evo->add_option("--threads,-j", evolve.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
   evo->add_option("--roughness", evolve.roughness, "terrain roughness (3D: Appendix A's scale r, default 0.002)")
       ->check(CLI::Range(0.0, 10.0))->capture_default_str()->each([&evolve](const std::string&) { evolve.roughness_given = true; });
@@ -173,7 +175,7 @@ int run_command(int argc, char** argv) {
   prn->add_option("--from", prune.from, "FIL run folder")->required();
   prn->add_option("--out,-o", prune.out, "run folder to create")->required();
   prn->add_option("--after", prune.after_generations, "generations after pruning stops")->capture_default_str();
-  prn->add_option("--max-generations", prune.max_generations, "cap on the pruning phase")->capture_default_str();
+  prn->add_option("--max-generations", prune.max_generations, "cap on the pruning phase; its generations without pruning follow")->capture_default_str();
   prn->add_option("--threads,-j", prune.threads, "threads (0 = all cores)");
   prn->add_flag("--quiet,-q", prune.quiet, "no progress lines");
 

@@ -80,6 +80,7 @@ struct EvolveOptions {
   std::string from;             ///< controller to bootstrap from (FIL/SIL/RSIL)
   std::string mask;             ///< RSIL: a mask file (plot survival --rsil-mask) instead of Table 3's
   std::string resume;           ///< run folder to continue
+  bool stop_pruning = false;    ///< with --resume: end the pruning phase now (evolution::stop_pruning)
   int threads = 0;
   double roughness = 1.0;
   bool roughness_given = false;          ///< --roughness was given (3D defaults to r = 0.002)
@@ -100,7 +101,7 @@ struct PruneOptions {
   std::string from;             ///< a finished FIL run folder
   std::string out;
   int after_generations = 200;
-  int max_generations = 5000;   ///< cap on the pruning phase
+  int max_generations = 854;  ///< cap on the pruning phase: the paper's longest (evolution::PruningSpec)
   int threads = 0;
   bool quiet = false;
 };

@@ -284,10 +284,10 @@ void EvolutionPanel::on_evaluated(int done, int total) {
 }
 
 void EvolutionPanel::on_generation(int generation, double best, double mean, double fall_percent,
-                                   double elite, int connections, int total_generations) {
-  // A pruning run whose target shrinks has met its stop rule (§2.7.5) at this generation.
-  if (job_ == Job::kPruning && total_generations > 0 && total_generations != total_generations_ &&
-      !after_pruning_) {
+                                   double elite, int connections, int total_generations,
+                                   bool pruning_stopped) {
+  // The stop rule (§2.7.5) or the cap ended pruning at this generation.
+  if (job_ == Job::kPruning && pruning_stopped && !after_pruning_) {
     after_pruning_ = true;
     chart_->add_marker(generation, tr("pruning stopped"));
   }

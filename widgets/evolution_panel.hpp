@@ -37,7 +37,7 @@ struct EvolutionSettings {
   bool from_current = true;   ///< bootstrap the population from the live controller
   QString out_dir;            ///< write a run folder there when not empty
   int prune_after = 200;      ///< pruning: generations without pruning after the stop rule
-  int prune_cap = 1000;       ///< pruning: at most this many generations of pruning
+  int prune_cap = 854;        ///< pruning: at most this many generations of pruning (the paper's longest phase)
   int candidate_trials = 20;  ///< tournament: new terrains per elite (§2.7.3: 20)
   int final_trials = 100;     ///< tournament: new terrains for the winner (§2.7.3: 1000)
 };
@@ -65,12 +65,13 @@ class EvolutionPanel : public QWidget {
   void on_started(const walklab::widgets::EvolutionSettings& s);
   void on_evaluated(int done, int total);
   /// A generation of the run; `connections` (≥ 0) is its best's link count (shown while
-  /// pruning), `total_generations` (> 0) the run's target (a pruning run's shrinks when its stop
-  /// rule fires, which the chart marks).
+  /// pruning), `total_generations` (> 0) the run's target (a pruning run's changes when its stop
+  /// rule fires); `pruning_stopped` marks the generation that ended pruning on the chart.
   void on_generation(int generation, double best, double mean, double fall_percent, double elite,
-                     int connections = -1, int total_generations = 0);
+                     int connections = -1, int total_generations = 0, bool pruning_stopped = false);
   /// The run in memory goes on as a pruning run from `first_generation`, at most to
-  /// `max_generations` (its target until the stop rule fires).
+  /// `max_generations` (its target: the pruning cap and the generations after it, until the stop
+  /// rule fires).
   void on_pruning_started(int first_generation, int max_generations, int population);
   void on_tournament_started(int candidates, int candidate_trials, int final_trials);
   void on_tournament_progress(int done, int total);

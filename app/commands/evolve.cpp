@@ -70,19 +70,35 @@ int drive(evolution::RunState& state, const evolution::RunFolder& folder, const 
 
 }  // namespace
 
+// The walker a 2D run evolves on: its own model (evolve --model-params, kept in the checkpoint),
+// else the bundled one. A resume may not swap the model under a run.
+static biped2d::Params run_model(const evolution::RunConfig& config, const std::string& model_params = "") {
+  if (!config.model_params) return load_model_params(model_params);
+  if (!model_params.empty())
+    throw InputError("--model-params: the run evolves on the model its checkpoint holds; resume without it");
+  return *config.model_params;
+}
+
 int run_evolve(const EvolveOptions& o, const std::string& command_line) {
+  if (o.stop_pruning && o.resume.empty()) throw InputError("--stop-pruning: only with --resume DIR");
   if (!o.resume.empty()) {
     const auto folder = evolution::RunFolder::open(o.resume);
     evolution::RunState state = folder.load();
     // The run's model says what --model-params is; a 3D run has its own trial runner.
     const bool resume3d = state.config.model == "3d";
-    const biped2d::Params params = load_model_params(resume3d ? "" : o.model_params);
+    const biped2d::Params params = resume3d ? load_model_params("") : run_model(state.config, o.model_params);
     const auto runner3d = resume3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
     // A resumed run may be given a new target; everything else comes from the checkpoint.
     // A new target joins the run's provenance, so that elites say how far the run was taken.
     if (o.generations && !state.config.pruning.enabled && *o.generations != state.config.generations) {
       state.config.generations = *o.generations;
       state.config.command += " && " + command_line;
+    }
+    if (o.stop_pruning) {
+      evolution::stop_pruning(state);  // as if the stop rule had fired: its after-generations follow
+      state.config.command += " && " + command_line;
+      folder.checkpoint(state);
+      if (!o.quiet) std::fprintf(stderr, "pruning stopped after generation %d\n", state.pruning_stopped_at);
     }
     if (!o.quiet) std::fprintf(stderr, "resuming %s at generation %d of %d\n", o.resume.c_str(), state.generation, state.config.generations);
     return drive(state, folder, params, o.threads, o.quiet, runner3d.get());
@@ -121,6 +137,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   config.trial.torque_budget = o.budget.value_or(trial::paper_torque_budget(config.topology));
   if (o.max_lean) config.trial.max_body_lean = *o.max_lean;
   config.command = command_line;
+  if (!model3d && !o.model_params.empty()) config.model_params = params;
 
   std::optional<control::Controller> bootstrap;
   if (config.topology != control::Topology::kLPD) {
@@ -150,8 +167,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
 }
 
 int run_prune(const PruneOptions& o, const std::string& command_line) {
-  const biped2d::Params params = load_model_params("");
   evolution::RunState state = evolution::RunFolder::open(o.from).load();
+  const biped2d::Params params = run_model(state.config);
   // The reference median, SIL topology and the new target: evolution::begin_pruning (§2.7.5).
   evolution::PruningStart start;
   start.after_generations = o.after_generations;
@@ -169,9 +186,9 @@ int run_prune(const PruneOptions& o, const std::string& command_line) {
 }
 
 int run_tournament(const TournamentOptions& o, const std::string& command_line) {
-  const biped2d::Params params = load_model_params("");
   const auto folder = evolution::RunFolder::open(o.run);
   const evolution::RunState state = folder.load();
+  const biped2d::Params params = run_model(state.config);
   if (state.elites.empty()) throw InputError(o.run + ": the run has no elites yet");
   // A 3D run's elites walk the 3D walker; its tournament terrain is --roughness, else the last
   // generation's (paper §3.5.2 used r = 0.01 after a schedule to 0.02).

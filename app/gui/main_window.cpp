@@ -323,7 +323,7 @@ void MainWindow::wire() {
   connect(evolution_, &EvolutionRunner::generation_finished, evolution_panel_,
           [this](const evolution::GenerationStats& g, int total) {
             evolution_panel_->on_generation(g.generation, g.best, g.mean, g.fall_percent,
-                                            g.elite_fitness, g.connections, total);
+                                            g.elite_fitness, g.connections, total, g.pruning_stopped);
           });
   // Pruning and the tournament continue the run in memory (§2.7.5, §2.7.3).
   connect(evolution_panel_, &widgets::EvolutionPanel::prune_requested, this,
@@ -376,7 +376,7 @@ void MainWindow::start_pruning(const widgets::EvolutionSettings& s) {
     return;
   }
   const std::optional<evolution::RunState> run = evolution_->state();
-  evolution_panel_->on_pruning_started(run->generation, run->generation + s.prune_cap,
+  evolution_panel_->on_pruning_started(run->generation, run->config.generations,
                                        static_cast<int>(run->population.size()));
 }
 

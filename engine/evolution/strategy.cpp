@@ -100,6 +100,13 @@ std::string pruning_refusal(const RunState& s, int reference_generations) {
   return {};
 }
 
+void stop_pruning(RunState& s) {
+  if (!s.pruning_active) throw InputError("--stop-pruning: this run is not pruning");
+  s.pruning_active = false;
+  s.pruning_stopped_at = s.generation - 1;
+  s.config.generations = s.generation + s.config.pruning.after_generations;
+}
+
 void begin_pruning(RunState& s, const PruningStart& start) {
   if (const std::string why = pruning_refusal(s, start.reference_generations); !why.empty()) throw InputError(why);
   // The reference: median elite fitness over the run's last 50 generations (§2.7.5).
@@ -107,8 +114,10 @@ void begin_pruning(RunState& s, const PruningStart& start) {
   s.config.pruning.enabled = true;
   s.config.pruning.reference_median = median_of(last);
   s.config.pruning.after_generations = start.after_generations;
+  s.config.pruning.started_at = s.generation;
+  s.config.pruning.max_generations = start.max_generations;
   s.config.topology = control::Topology::kSIL;
-  s.config.generations = s.generation + start.max_generations;
+  s.config.generations = s.generation + start.max_generations + start.after_generations;
   if (!start.command.empty()) s.config.command = start.command;
   s.pruning_active = true;
   s.pruning_stopped_at = -1;
@@ -182,10 +191,15 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
   s.elite_history.push_back(stats.best);
 
   // Pruning stop rule (§2.7.5): the median of the 10 most recent elites below 90 % of the
-  // reference median stops pruning; 200 generations without pruning follow.
+  // reference median stops pruning; 200 generations without pruning follow. So does the cap
+  // (PruningSpec: WalkLab's decision).
   if (s.pruning_active && static_cast<int>(s.elite_history.size()) >= cfg.pruning.recent_elites) {
     std::vector<double> recent(s.elite_history.end() - cfg.pruning.recent_elites, s.elite_history.end());
-    if (median_of(recent) < cfg.pruning.stop_fraction * cfg.pruning.reference_median) {
+    const bool rule_fired = median_of(recent) < cfg.pruning.stop_fraction * cfg.pruning.reference_median;
+    const bool capped = cfg.pruning.max_generations > 0 && cfg.pruning.started_at >= 0 &&
+                        s.generation + 1 - cfg.pruning.started_at >= cfg.pruning.max_generations;
+    if (rule_fired || capped) {
+      stats.pruning_stopped = true;
       s.pruning_active = false;
       s.pruning_stopped_at = s.generation;
       s.config.generations = s.generation + 1 + cfg.pruning.after_generations;

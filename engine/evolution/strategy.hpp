@@ -27,6 +27,12 @@ namespace walklab::evolution {
 /// Pruning (§2.7.5): every `interval` generations one random non-local link goes from every
 /// individual but the elite, until the median of the last 10 elites falls below `stop_fraction`
 /// of the reference median; then `after_generations` more without pruning.
+///
+/// WalkLab's decision: the phase also stops after `max_generations` of pruning, and the
+/// `after_generations` follow as after the stop rule. The paper's phases lasted 353 to 854
+/// generations (§3.1); WalkLab's elite is never pruned and crossover hands its links back, so on
+/// WalkLab's walker the rule may never fire (sil-s11-g1701 held 68 links from generation 2500 to
+/// 2900 with its elites at the reference). The cap is the paper's longest phase by default.
 struct PruningSpec {
   bool enabled = false;
   int interval = 10;
@@ -34,7 +40,12 @@ struct PruningSpec {
   int recent_elites = 10;
   int after_generations = 200;
   double reference_median = 0.0;  ///< median elite fitness of the last 50 generations before pruning
+  int started_at = -1;            ///< the first pruning generation (-1: not recorded, older runs)
+  int max_generations = 0;        ///< cap on the pruning phase (0: none, older runs)
 };
+
+/// The paper's longest pruning phase (§3.1: "between 353 and 854"): the default cap.
+inline constexpr int kPaperLongestPruningPhase = 854;
 
 /// Which optimiser breeds the next generation: the paper's evolution strategy (§2.7.3), or CMA-ES
 /// (evolution/cmaes.hpp) as a second opinion on the same trials, terrains and statistics.
@@ -65,6 +76,10 @@ struct RunConfig {
   PruningSpec pruning;
   int elites_kept = 50;          ///< elites remembered for the tournament (§2.7.3)
   std::string command;           ///< the command line, for provenance
+  /// A 2D run's own walker model (`evolve --model-params`, e.g. SPEC §1.4's stiff knee stop),
+  /// kept in the checkpoint so that a resume or tournament walks the model the run evolved on;
+  /// absent: the bundled model.
+  std::optional<biped2d::Params> model_params;
 };
 
 /// The terrain roughness of a generation: config.roughness, or the schedule's value.
@@ -98,6 +113,7 @@ struct GenerationStats {
   double wall_seconds = 0.0;     ///< cumulative, across resumes
   int connections = 0;           ///< the best individual's connection count
   bool pruning = false;          ///< links were pruned this generation
+  bool pruning_stopped = false;  ///< the stop rule or the cap ended the pruning phase with this generation
 };
 
 struct Elite {
@@ -161,7 +177,7 @@ GenerationStats run_generation(RunState& state, const biped2d::Params& params, i
 /// Turning a FIL run into a pruning run (§2.7.5): `walklab prune` and the desktop application.
 struct PruningStart {
   int after_generations = 200;     ///< generations without pruning after the stop rule fires
-  int max_generations = 5000;      ///< cap on the pruning phase, counted from where it starts
+  int max_generations = kPaperLongestPruningPhase;  ///< cap on the pruning phase (PruningSpec)
   int reference_generations = 50;  ///< the reference median's window (§2.7.5: the last 50)
   std::string command;             ///< the command line, for provenance ("" keeps the run's)
 };
@@ -172,9 +188,15 @@ std::string pruning_refusal(const RunState& state, int reference_generations = 5
 
 /// Continues `state` as a pruning run (§2.7.5): the reference is the median elite fitness of the
 /// last `reference_generations` generations; the topology becomes SIL; pruning starts at the
-/// next generation and the target becomes generation + max_generations (the stop rule then sets
-/// stop + 1 + after_generations). Throws InputError(pruning_refusal(...)) if it cannot.
+/// next generation and the target becomes generation + max_generations + after_generations (the
+/// stop rule or the cap then sets stop + 1 + after_generations). Throws
+/// InputError(pruning_refusal(...)) if it cannot.
 void begin_pruning(RunState& state, const PruningStart& start);
+
+/// Ends a pruning run's pruning phase after the last generation run, as the stop rule would:
+/// `after_generations` without pruning follow (`walklab evolve --resume DIR --stop-pruning`).
+/// Throws InputError if `state` is not pruning.
+void stop_pruning(RunState& state);
 
 /// Purposes of the random streams.
 enum RandomPurpose : std::uint64_t {

@@ -1,5 +1,6 @@
 #include "io/run_json.hpp"
 
+#include "io/biped2d_json.hpp"
 #include "io/controller_json.hpp"
 
 namespace walklab::io {
@@ -45,6 +46,11 @@ Json to_json(const RunConfig& c) {
   // The optimiser and the roughness schedule (§3.5.2) only when they differ from the paper's, so
   // older checkpoints stay as they were.
   if (c.optimizer != evolution::Optimizer::kPaperEs) j["optimizer"] = evolution::to_string(c.optimizer);
+  if (c.model_params) j["model_params"] = to_json(*c.model_params);
+  if (c.pruning.max_generations > 0) {
+    j["pruning"]["max_generations"] = c.pruning.max_generations;
+    j["pruning"]["started_at"] = c.pruning.started_at;
+  }
   if (c.roughness_generations > 0) {
     j["roughness_end"] = c.roughness_end;
     j["roughness_generations"] = c.roughness_generations;
@@ -91,7 +97,13 @@ RunConfig run_config_from_json(const Field& f) {
   c.pruning.recent_elites = static_cast<int>(p["recent_elites"].integer(1, 100000));
   c.pruning.after_generations = static_cast<int>(p["after_generations"].integer(0, 100000000));
   c.pruning.reference_median = p["reference_median"].number();
+  // The cap is optional: pruning runs from before it have none.
+  if (p.has("max_generations")) {
+    c.pruning.max_generations = static_cast<int>(p["max_generations"].integer(0, 100000000));
+    c.pruning.started_at = static_cast<int>(p["started_at"].integer(-1, 100000000));
+  }
   c.elites_kept = static_cast<int>(f["elites_kept"].integer(1, 100000));
+  if (f.has("model_params")) c.model_params = biped2d_params_from_json(f["model_params"]);
   c.command = f["command"].string();
   return c;
 }

@@ -246,6 +246,36 @@ TEST(Cli, CmaesRunResumesAndHoldsATournament) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+// A run on its own model (SPEC §1.4's stiff knee stop) keeps the model in its checkpoint: a
+// resume walks it without --model-params and refuses to swap it; --stop-pruning needs a pruning run.
+TEST(Cli, RunKeepsItsOwnModelAcrossResumes) {
+  const auto dir = kTmp / "stiff-knee-run";
+  std::filesystem::remove_all(dir);
+  const std::string stiff = kAssets + "/models/biped2d-stiff-knee.json";
+  CliRun r = run("evolve --topology LPD --model-params " + stiff + " --population 4 --generations 1 --budget 100 --out " +
+                 dir.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto knee_stiffness = [&] {
+    std::ifstream checkpoint(dir / "checkpoint.json");
+    return nlohmann::json::parse(checkpoint)["config"]["model_params"]["joint_limits"]["knee"]["stiffness"];
+  };
+  EXPECT_EQ(knee_stiffness(), 5000);
+  r = run("evolve --resume " + dir.string() + " --generations 2 --model-params " + stiff + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--model-params"), std::string::npos) << r.err;
+  r = run("evolve --resume " + dir.string() + " --generations 2 --stop-pruning -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not pruning"), std::string::npos) << r.err;
+  r = run("evolve --resume " + dir.string() + " --generations 2 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(knee_stiffness(), 5000);
+  // A run on the bundled model records none.
+  r = run("evolve --topology LPD --population 4 --generations 1 --budget 100 --out " + (dir / "bundled").string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream bundled(dir / "bundled" / "checkpoint.json");
+  EXPECT_FALSE(nlohmann::json::parse(bundled)["config"].contains("model_params"));
+}
+
 // --max-lean makes a trunk lean beyond it a fall: the LPD winner leans about 0.7 rad forward.
 TEST(Cli, MaxLeanTurnsAForwardLeanIntoAFall) {
   const std::string lpd = kAssets + "/controllers/lpd.json";

@@ -198,7 +198,7 @@ void EvolutionTest::prune_a_fil_run_from_gui_removes_links() {
   s.topology = control::Topology::kFIL;
   s.trial_seconds = 2.0;  // long enough to walk: 0.5 s trials all score the same
   s.prune_after = 10;
-  s.prune_cap = 60;
+  s.prune_cap = 50;  // then the 10 after it
   panel->set_settings(s);
   RUN_TO_END(*w, panel->start_button());
   const std::optional<evolution::RunState> fil = w->evolution().state();
@@ -216,7 +216,11 @@ void EvolutionTest::prune_a_fil_run_from_gui_removes_links() {
   // The chart shows both phases, the pruning one marked.
   QCOMPARE(panel->chart()->phase_count(), 2);
   QCOMPARE(panel->chart()->point_count(), pruned->generation);
-  QVERIFY(panel->chart()->marker_count() >= 1);
+  // The stop rule or the cap ended pruning, the 10 generations after it ran, and the chart marks
+  // both the phase and where pruning stopped.
+  QVERIFY(pruned->pruning_stopped_at >= fil->generation);
+  QCOMPARE(pruned->generation, pruned->pruning_stopped_at + 1 + s.prune_after);
+  QCOMPARE(panel->chart()->marker_count(), 2);
   // Links went: the best of some pruning generation, and the newest elite, have fewer than FIL's.
   int fewest = fil_links;
   for (const evolution::Elite& e : pruned->elites)

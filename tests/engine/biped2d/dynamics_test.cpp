@@ -1,6 +1,9 @@
 // Conservation laws of the free walker and the structured solve (SPEC §1.3, §1.5).
 #include "biped2d/dynamics.hpp"
 
+#include "biped2d/joints.hpp"
+#include "biped2d/walker.hpp"
+
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
@@ -41,6 +44,53 @@ TEST(Dynamics, EnergyIsConservedWithoutContactTorquesOrLimits) {
   }
   // Free fall for 2 s: the energy moves between kinetic and potential; the total stays.
   EXPECT_LT(max_drift, 1e-3 * max_kinetic) << "kinetic " << max_kinetic;
+}
+
+// The work the motors do, as Ct and Cmt count it (torque times joint rate, trial2d.cpp), is the
+// energy the walker gains: with motor torques and damping in free flight, no limits, the energy
+// change minus the sum over joints of ∫ τ φ̇ dt is semi-implicit Euler's first-order error, and
+// goes to zero with the time step.
+struct WorkBalance {
+  double gained_minus_work = 0.0;
+  double unsigned_work = 0.0;
+};
+WorkBalance work_balance(double time_step) {
+  Params p = testing::without_limits(Params{});
+  p.time_step = time_step;
+  const auto terrain = far_below();
+  Rng rng(12);
+  State s = testing::random_state(rng);
+  s.qd *= 0.3;
+  MotorCommand motor;
+  for (int leg = 0; leg < 2; ++leg)
+    for (int joint = 0; joint < 3; ++joint) {
+      motor.torque.at(joint, leg) = rng.uniform(-20.0, 20.0);
+      motor.damping.at(joint, leg) = joint == kHip ? 0.0 : 0.5;
+    }
+  const double e0 = kinetic_energy(p, s.q, s.qd) + potential_energy(p, s.q);
+  double work = 0.0;
+  WorkBalance balance;
+  StepInfo info;
+  const int steps = static_cast<int>(std::lround(0.5 / p.time_step));
+  for (int i = 0; i < steps; ++i) {
+    if (step(p, terrain, motor, s, nullptr, &info) != StepStatus::kOk) return {1e9, 0.0};
+    for (int leg = 0; leg < 2; ++leg)
+      for (int joint = 0; joint < 3; ++joint) {
+        const double power = info.applied.at(joint, leg) * joint_rate(s.qd, joint, leg);
+        work += power * p.time_step;
+        balance.unsigned_work += std::abs(power) * p.time_step;
+      }
+  }
+  balance.gained_minus_work = kinetic_energy(p, s.q, s.qd) + potential_energy(p, s.q) - e0 - work;
+  return balance;
+}
+
+TEST(Dynamics, MotorWorkCountedAtTheJointsIsTheEnergyGained) {
+  const WorkBalance paper_step = work_balance(0.0002), quarter_step = work_balance(0.00005);
+  ASSERT_GT(paper_step.unsigned_work, 10.0);
+  // Measured: 0.44 J of 43 J at 0.2 ms, 0.11 J at 0.05 ms.
+  EXPECT_LT(std::abs(paper_step.gained_minus_work), 0.02 * paper_step.unsigned_work);
+  EXPECT_LT(std::abs(quarter_step.gained_minus_work), 0.35 * std::abs(paper_step.gained_minus_work));
 }
 
 // Linear momentum and angular momentum about the centre of mass, from segment velocities.

@@ -224,6 +224,71 @@ TEST(Strategy, PruningStopsWhenRecentElitesFallBelowNinetyPercent) {
   EXPECT_EQ(s.config.generations, 3);  // stop + 1 + after
 }
 
+// WalkLab's cap (PruningSpec): a rule that never fires still ends the phase after the cap, and
+// the generations without pruning follow; the cap survives a checkpoint, and a run from before it
+// (no cap in its checkpoint) loads without one.
+TEST(Strategy, PruningStopsAtItsCapAndTheGenerationsAfterFollow) {
+  RunConfig config = tiny_config(22);
+  config.population = 6;
+  config.trial.max_time = 0.5;
+  config.topology = control::Topology::kFIL;
+  Rng rng(1);
+  const Controller seed = bootstrap_individual(random_lpd_individual(rng), control::Topology::kFIL, 0.0, rng);
+  RunState s = start_run(config, &seed, 0.005);
+  for (int g = 0; g < 3; ++g) run_generation(s, params(), 1);
+  PruningStart start;
+  start.reference_generations = 3;
+  start.max_generations = 2;
+  start.after_generations = 1;
+  begin_pruning(s, start);
+  s.config.pruning.interval = 1;
+  s.config.pruning.recent_elites = 2;
+  s.config.pruning.reference_median = -1e9;  // the rule cannot fire: only the cap ends pruning
+  EXPECT_EQ(s.config.pruning.started_at, 3);
+  EXPECT_EQ(s.config.generations, 6);  // start + cap + after
+
+  const io::Json saved = io::to_json(s);
+  EXPECT_EQ(saved["config"]["pruning"]["max_generations"], 2);
+  const RunState loaded = io::run_state_from_json(io::Field(saved, "checkpoint.json"));
+  EXPECT_EQ(loaded.config.pruning.max_generations, 2);
+  EXPECT_EQ(loaded.config.pruning.started_at, 3);
+  io::Json old = saved;
+  old["config"]["pruning"].erase("max_generations");
+  old["config"]["pruning"].erase("started_at");
+  EXPECT_EQ(io::run_state_from_json(io::Field(old, "checkpoint.json")).config.pruning.max_generations, 0);
+
+  const GenerationStats first = run_generation(s, params(), 1);
+  EXPECT_TRUE(first.pruning);
+  EXPECT_FALSE(first.pruning_stopped);
+  EXPECT_TRUE(s.pruning_active);
+  const GenerationStats second = run_generation(s, params(), 1);
+  EXPECT_FALSE(second.pruning);  // the phase's last generation breeds the next without pruning
+  EXPECT_TRUE(second.pruning_stopped);
+  EXPECT_FALSE(s.pruning_active);
+  EXPECT_EQ(s.pruning_stopped_at, 4);
+  EXPECT_EQ(s.config.generations, 6);  // stop + 1 + after
+  EXPECT_FALSE(run_generation(s, params(), 1).pruning);
+}
+
+// `evolve --resume DIR --stop-pruning`: pruning ends after the last generation run, as if the
+// stop rule had fired there.
+TEST(Strategy, StopPruningEndsThePhaseAfterTheLastGeneration) {
+  RunState s = start_run(RunConfig{});
+  s.config.topology = control::Topology::kFIL;
+  s.generation = 60;
+  s.elite_history.assign(60, 5.0);
+  EXPECT_THROW(stop_pruning(s), InputError);
+  PruningStart start;
+  start.after_generations = 30;
+  begin_pruning(s, start);
+  s.generation = 100;
+  stop_pruning(s);
+  EXPECT_FALSE(s.pruning_active);
+  EXPECT_EQ(s.pruning_stopped_at, 99);
+  EXPECT_EQ(s.config.generations, 130);
+  EXPECT_THROW(stop_pruning(s), InputError);
+}
+
 TEST(Strategy, CmaesRunIsThreadIndependentAndResumesExactly) {
   const auto root = std::filesystem::temp_directory_path() / ("walklab_cmaes_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);

@@ -137,8 +137,10 @@ TEST(Pruning, BeginPruningTakesTheMedianOfTheLastFiftyElitesAndSwitchesToSil) {
   EXPECT_TRUE(s.pruning_active);
   EXPECT_EQ(s.pruning_stopped_at, -1);
   EXPECT_EQ(s.config.topology, control::Topology::kSIL);
-  EXPECT_EQ(s.config.generations, 460);
+  EXPECT_EQ(s.config.generations, 490);  // 60 + the cap + the generations after it
   EXPECT_EQ(s.config.pruning.after_generations, 30);
+  EXPECT_EQ(s.config.pruning.started_at, 60);
+  EXPECT_EQ(s.config.pruning.max_generations, 400);
   EXPECT_EQ(s.config.command, "prune test");
   // A pruned (SIL) run may be pruned again.
   EXPECT_EQ(pruning_refusal(s), "");

@@ -24,8 +24,11 @@ TEST(ControllerJson, RoundTripIsLossless) {
   EXPECT_EQ(to_json(back), j);
   for (int n = 0; n < c.network_count; ++n) {
     EXPECT_EQ(back.networks[n].mask, c.networks[n].mask);
-    for (int i = 0; i < c.input_count; ++i)
-      if (c.networks[n].mask[i]) EXPECT_EQ(back.networks[n].walk[i], c.networks[n].walk[i]);
+    for (int i = 0; i < c.input_count; ++i) {
+      if (c.networks[n].mask[i]) {
+        EXPECT_EQ(back.networks[n].walk[i], c.networks[n].walk[i]);
+      }
+    }
   }
   EXPECT_EQ(back.normalisation.scale, c.normalisation.scale);
   EXPECT_EQ(back.t_init, c.t_init);
