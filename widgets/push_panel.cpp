@@ -26,9 +26,13 @@ QString PushSpec::describe() const {
   const QString when = trigger_leg < 0    ? QObject::tr("now")
                        : trigger_leg == 0 ? QObject::tr("right touchdown")
                                           : QObject::tr("left touchdown");
-  return QObject::tr("%1 N at %2° on the %3 for %4 s, %5 + %6 s")
+  const QString sideways =
+      force_sideways == 0.0 ? QString()
+                            : QObject::tr(" and %1 N to the left").arg(force_sideways, 0, 'f', 0);
+  return QObject::tr("%1 N at %2°%3 on the %4 for %5 s, %6 + %7 s")
       .arg(magnitude, 0, 'f', 0)
       .arg(direction, 0, 'f', 0)
+      .arg(sideways)
       .arg(at)
       .arg(duration, 0, 'f', 2)
       .arg(when)
@@ -68,8 +72,16 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   delay_->setSingleStep(0.05);
   delay_->setSuffix(QStringLiteral(" s"));
   delay_->setToolTip(tr("After now or after the touchdown: a gait phase"));
+  sideways_ = new QDoubleSpinBox(this);
+  sideways_->setRange(-5000, 5000);
+  sideways_->setSingleStep(25);
+  sideways_->setValue(0);
+  sideways_->setSuffix(QStringLiteral(" N"));
+  sideways_->setToolTip(tr("3D walker only: a force to the walker's left (negative: right)"));
+  sideways_->setEnabled(false);
   form->addRow(tr("Magnitude"), magnitude_);
   form->addRow(tr("Direction"), direction_);
+  form->addRow(tr("Sideways"), sideways_);
   form->addRow(tr("Duration"), duration_);
   form->addRow(tr("At"), where_);
   form->addRow(tr("When"), when_);
@@ -141,7 +153,14 @@ PushSpec PushPanel::spec() const {
   s.trigger_leg = when_->currentIndex() - 1;
   s.segment = 2;
   s.fraction = where_->currentIndex() == 0 ? 0.316 / 0.6 : 0.0;
+  s.force_sideways = sideways_->value();
   return s;
+}
+
+void PushPanel::set_three_d(bool three_d) {
+  sideways_->setEnabled(three_d);
+  where_->setEnabled(!three_d);  // the 3D walker is pushed at the torso's centre of mass
+  where_->setToolTip(three_d ? tr("The 3D walker is pushed at its torso's centre of mass") : QString());
 }
 
 void PushPanel::set_spec(const PushSpec& s) {
@@ -149,6 +168,7 @@ void PushPanel::set_spec(const PushSpec& s) {
   direction_->setValue(std::atan2(s.force_y, s.force_x) * 180.0 / M_PI);
   duration_->setValue(s.duration);
   delay_->setValue(s.delay);
+  sideways_->setValue(s.force_sideways);
   when_->setCurrentIndex(s.trigger_leg + 1);
   where_->setCurrentIndex(s.fraction > 0.01 ? 0 : 1);
 }
@@ -164,7 +184,7 @@ void PushPanel::keep(const PushSpec& spec) {
 }
 
 // {"format": "walklab-pushes", "pushes": [{"segment": 2, "fraction": 0.53, "force": [300, 0],
-//  "duration": 0.1, "delay": 0, "trigger_leg": -1}, ...]}
+//  "duration": 0.1, "delay": 0, "trigger_leg": -1, "force_sideways": 0}, ...]}
 bool PushPanel::save_pushes(const QString& path, QString* error) const {
   QJsonArray pushes;
   for (const PushSpec& p : saved_)
@@ -173,7 +193,8 @@ bool PushPanel::save_pushes(const QString& path, QString* error) const {
                               {"force", QJsonArray{p.force_x, p.force_y}},
                               {"duration", p.duration},
                               {"delay", p.delay},
-                              {"trigger_leg", p.trigger_leg}});
+                              {"trigger_leg", p.trigger_leg},
+                              {"force_sideways", p.force_sideways}});
   QFile file(path);
   if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
     if (error) *error = tr("%1: cannot write: %2").arg(path, file.errorString());
@@ -212,6 +233,7 @@ bool PushPanel::load_pushes(const QString& path, QString* error) {
     p.duration = o.value("duration").toDouble(0.1);
     p.delay = o.value("delay").toDouble(0.0);
     p.trigger_leg = o.value("trigger_leg").toInt(-1);
+    p.force_sideways = o.value("force_sideways").toDouble(0.0);  // lists from before 3D pushes have none
     if (p.segment < 2 || p.segment > 8)
       return fail(where + QStringLiteral(".segment"), tr("a segment 2 to 8"));
     if (!(p.duration > 0)) return fail(where + QStringLiteral(".duration"), tr("must be positive"));

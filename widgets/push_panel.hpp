@@ -21,6 +21,7 @@ struct PushSpec {
   double duration = 0.1;    ///< [s]
   double delay = 0.0;       ///< [s] after now, or after the trigger
   int trigger_leg = -1;     ///< -1 now; 0 right, 1 left: that leg's next touchdown
+  double force_sideways = 0.0;  ///< [N] 3D walker only: to the walker's left positive
   QString describe() const;
 };
 
@@ -34,6 +35,9 @@ class PushPanel : public QWidget {
   PushSpec spec() const;
   void set_spec(const PushSpec& spec);
   QPushButton* push_button() const { return push_; }
+  /// The 3D walker is live: the sideways force counts, and every push acts on the torso.
+  void set_three_d(bool three_d);
+  QDoubleSpinBox* sideways() const { return sideways_; }
   const std::vector<PushSpec>& saved() const { return saved_; }
   /// Keeps a push in the list (what Keep does).
   void keep(const PushSpec& spec);
@@ -50,6 +54,7 @@ class PushPanel : public QWidget {
   QDoubleSpinBox* direction_;
   QDoubleSpinBox* duration_;
   QDoubleSpinBox* delay_;
+  QDoubleSpinBox* sideways_;
   QComboBox* where_;
   QComboBox* when_;
   QPushButton* push_;

@@ -413,6 +413,17 @@ void MainWindow::adopt_best() {
 }
 
 void MainWindow::send_push(const widgets::PushSpec& spec) {
+  if (simulation3d_) {
+    // The 3D walker: forward, sideways (left) and up, at the torso's centre of mass.
+    cmd::Push3D push;
+    push.force = biped3d::Vec3(spec.force_x, spec.force_sideways, spec.force_y);
+    push.duration = spec.duration;
+    push.delay = spec.delay;
+    push.trigger_leg = spec.trigger_leg;
+    simulation3d_->post(push);
+    statusBar()->showMessage(tr("push: %1").arg(spec.describe()), 4000);
+    return;
+  }
   cmd::Push push;
   push.point = BodyPoint{spec.segment, spec.fraction};
   push.force = {spec.force_x, spec.force_y};
@@ -754,8 +765,9 @@ void MainWindow::leave_3d() {
 void MainWindow::set_2d_tools_enabled(bool enabled) {
   // What works on the 2D walker only waits, greyed, and says so.
   const QString why = tr("2D only for now");
-  for (QWidget* w : std::initializer_list<QWidget*>{push_panel_, pd_tuner_, telemetry_,
-                                                    history_bar_, evolution_panel_}) {
+  push_panel_->set_three_d(!enabled);  // pushes work on both walkers
+  for (QWidget* w : std::initializer_list<QWidget*>{pd_tuner_, telemetry_, history_bar_,
+                                                    evolution_panel_}) {
     if (!enabled && !tooltips_2d_.contains(w)) {
       tooltips_2d_.insert(w, w->toolTip());
       w->setToolTip(why);
@@ -764,7 +776,6 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
     }
     w->setEnabled(enabled);
   }
-  side_tabs_->setTabToolTip(side_tabs_->indexOf(push_panel_), enabled ? QString() : why);
   bottom_tabs_->setTabToolTip(bottom_tabs_->indexOf(telemetry_), enabled ? QString() : why);
   bottom_tabs_->setTabToolTip(bottom_tabs_->indexOf(evolution_panel_), enabled ? QString() : why);
   // The roughness slider means the 3D terrain's scale r while the 3D walker runs.

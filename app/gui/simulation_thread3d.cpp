@@ -55,6 +55,10 @@ void SimulationThread3D::apply(Command3D& command) {
           start_recording(recording_, std::move(c), trial_->sensors().time);
         } else if constexpr (std::is_same_v<T, cmd::StopRecording>) {
           stop_recording(recording_);
+        } else if constexpr (std::is_same_v<T, cmd::Push3D>) {
+          ActivePush p{c, 0.0, c.trigger_leg >= 0};
+          if (!p.waiting) p.start_time = trial_->sensors().time + c.delay;
+          pushes_.push_back(p);
         } else if constexpr (std::is_same_v<T, cmd::SetWeight> || std::is_same_v<T, cmd::SetLink>) {
           // An edit of a link this controller does not have (a stale view) changes nothing.
           if (c.network >= 0 && c.network < controller_.network_count && c.input >= 0 &&
@@ -70,11 +74,48 @@ void SimulationThread3D::apply(Command3D& command) {
 void SimulationThread3D::reset_trial() {
   trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, config_);
   trial_started();
+  pushes_.clear();  // a push belongs to the trial it was given to
+  pushing_now_ = false;
+  for (int leg = 0; leg < 2; ++leg) foot_down_[leg] = trial_->sensors().foot_touching(leg);
   if (recording_) recording_->next_frame_time = trial_->sensors().time;  // the video goes on
 }
 
+void SimulationThread3D::apply_pushes() {
+  pushing_now_ = false;
+  const double now = trial_->sensors().time;
+  for (const ActivePush& p : pushes_) {
+    if (p.waiting || now < p.start_time) continue;
+    trial_->push(biped3d::kTorso, p.push.force);
+    pushing_now_ = true;
+  }
+}
+
+void SimulationThread3D::update_pushes() {
+  const biped3d::Sensors& s = trial_->sensors();
+  for (int leg = 0; leg < 2; ++leg) {
+    const bool down = s.foot_touching(leg);
+    if (down && !foot_down_[leg])
+      for (ActivePush& p : pushes_)
+        if (p.waiting && p.push.trigger_leg == leg) {
+          p.waiting = false;
+          p.start_time = s.time + p.push.delay;
+        }
+    foot_down_[leg] = down;
+  }
+  std::erase_if(pushes_, [&](const ActivePush& p) {
+    return !p.waiting && s.time >= p.start_time + p.push.duration;
+  });
+}
+
 void SimulationThread3D::step_once() {
+  if (!pushes_.empty()) apply_pushes();
   trial_->step();
+  if (!pushes_.empty()) {
+    update_pushes();
+  } else {
+    pushing_now_ = false;
+    for (int leg = 0; leg < 2; ++leg) foot_down_[leg] = trial_->sensors().foot_touching(leg);
+  }
   if (recording_ && recording_->due(trial_->sensors().time, params_.time_step)) record_frame();
 }
 
@@ -105,6 +146,8 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
   if (paused_ && !trial_->finished()) s.scene.status = "paused";
   s.terrain_seed = terrain_seed_;
   s.roughness = roughness_;
+  s.pending_pushes = static_cast<int>(pushes_.size());
+  s.pushing = pushing_now_;
   if (recording_) recording_->describe(s);
 }
 

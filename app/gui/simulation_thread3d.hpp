@@ -4,14 +4,15 @@
 // (ODE, 1 ms steps); widgets post Command3D values and read the newest Snapshot3D (latest wins).
 // The loop, the queue, the snapshot and the pacing are every walker's (LiveLoop, live_loop.hpp),
 // and so are the commands a 3D user has: pause, step, speed, reset, new terrain, controller,
-// weight, link, auto-restart, and video recording through the scene view's orbit camera. The
-// 2D-only tools (mouse spring, pushes, PD gains, history) have no 3D command yet.
+// weight, link, auto-restart, pushes on the torso, and video recording through the scene view's
+// orbit camera. The 2D-only tools (mouse spring, PD gains, history) have no 3D command yet.
 //
 // No Qt here: plain C++, tested without an event loop (tests/app/simulation_thread3d_test.cpp).
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <variant>
+#include <vector>
 
 #include "app/gui/live_loop.hpp"
 #include "biped3d/params.hpp"
@@ -36,11 +37,21 @@ struct StartRecording3D : VideoSpec {
   std::optional<render::OrbitCamera> camera;
   double metres_across = 4.0;
 };
+/// A push on the torso's centre of mass (the hip links ride on it): `force` [N, world: x
+/// forward, y to the walker's left, z up] for `duration` [s]. With trigger_leg >= 0 it waits for
+/// that leg's next touchdown, then `delay` [s] (a gait phase); otherwise it starts after `delay`.
+struct Push3D {
+  biped3d::Vec3 force = biped3d::Vec3::Zero();
+  double duration = 0.1;
+  double delay = 0.0;
+  int trigger_leg = -1;
+};
 }  // namespace cmd
 
 using Command3D = std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset, cmd::NewTerrain,
                                cmd::SetController, cmd::SetWeight, cmd::SetLink,
-                               cmd::SetAutoRestart, cmd::StartRecording3D, cmd::StopRecording>;
+                               cmd::SetAutoRestart, cmd::StartRecording3D, cmd::StopRecording,
+                               cmd::Push3D>;
 
 /// [m] r of the live 3D trial's terrain unless the setup says otherwise: the paper's "slightly
 /// rough" terrain (app::kDefaultRoughness3d, the 3D commands' default).
@@ -57,6 +68,8 @@ struct Snapshot3D : LiveStatus {
   std::array<double, control::kMaxInputs> inputs{};
   std::uint64_t terrain_seed = 1;
   double roughness = kLiveRoughness3d;  ///< r
+  int pending_pushes = 0;  ///< pushes waiting or acting
+  bool pushing = false;    ///< a push acted in the newest step
 };
 
 class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapshot3D> {
@@ -93,6 +106,15 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   void step_once();
   void record_frame();
   void describe(Snapshot3D& s) const;
+  /// Pushes due now act on the torso in the next step; touchdowns start the waiting ones.
+  void apply_pushes();
+  void update_pushes();
+
+  struct ActivePush {
+    cmd::Push3D push;
+    double start_time = 0.0;  ///< [s] simulated, once not waiting
+    bool waiting = true;      ///< for the trigger leg's touchdown
+  };
 
   const biped3d::Params params_;
   const double terrain_half_width_;
@@ -104,6 +126,9 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   std::unique_ptr<const terrain::Terrain3D> terrain_;
   std::unique_ptr<trial::Trial3D> trial_;
   std::optional<LiveRecording<cmd::StartRecording3D>> recording_;
+  std::vector<ActivePush> pushes_;
+  bool pushing_now_ = false;
+  std::array<bool, 2> foot_down_{};
 };
 
 }  // namespace walklab::gui

@@ -58,6 +58,9 @@ class Trial3D {
   const biped3d::StepInfo& last_step() const { return info_; }
   const control::Controller& controller() const { return controller_; }
   void set_controller(const control::Controller& controller) { controller_ = controller; }
+  /// A perturbation for the next step only: `force` [N, world] at a body's centre of mass
+  /// (biped3d::World::push; the GUI's pushes).
+  void push(int body, const biped3d::Vec3& force) { world_->push(body, force); }
   const biped3d::Params& params() const { return params_; }
   const terrain::Terrain3D& terrain() const { return terrain_; }
   const TrialConfig& config() const { return config_; }

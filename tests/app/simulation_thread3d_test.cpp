@@ -201,6 +201,44 @@ TEST(LiveSim3D, ResetClearsTheTrial) {
   EXPECT_DOUBLE_EQ(terrain->scene.time, 0.0);
 }
 
+// A push to the walker's left (+y) moves its hip left of where the same trial goes unpushed;
+// it acts for its duration and then goes. A push waiting for the swing leg's touchdown acts
+// only once that foot lands.
+TEST(LiveSim3D, SidewaysPushMovesTheHipSidewaysForItsDuration) {
+  SimulationThread3D pushed(make_setup(/*paused=*/true, 1.0)), alone(make_setup(/*paused=*/true, 1.0));
+  cmd::Push3D push;
+  push.force = biped3d::Vec3(0.0, 150.0, 0.0);
+  push.duration = 0.1;
+  auto s = apply(pushed, push);
+  EXPECT_EQ(s->pending_pushes, 1);
+  s = apply(pushed, cmd::Step{50});
+  EXPECT_TRUE(s->pushing);
+  EXPECT_EQ(s->pending_pushes, 1);
+  s = apply(pushed, cmd::Step{150});
+  EXPECT_FALSE(s->pushing);
+  EXPECT_EQ(s->pending_pushes, 0);
+  const auto a = apply(alone, cmd::Step{200});
+  EXPECT_NEAR(s->scene.time, a->scene.time, 1e-12);
+  // 150 N for 0.1 s on a walker of about 15 kg: about 1 m/s sideways at the end of the push.
+  EXPECT_GT(s->scene.hip.y() - a->scene.hip.y(), 0.02) << s->scene.hip.y() << " vs " << a->scene.hip.y();
+
+  SimulationThread3D waiting(make_setup(/*paused=*/true, 1.0));
+  const int swing = 1 - waiting.snapshot()->scene.stance;
+  push.trigger_leg = swing;
+  s = apply(waiting, push);
+  bool acted = false, waited = false;
+  for (int i = 0; i < 100 && !acted; ++i) {
+    s = apply(waiting, cmd::Step{10});
+    if (s->pushing) {
+      acted = true;
+    } else if (s->pending_pushes == 1) {
+      waited = true;
+    }
+  }
+  EXPECT_TRUE(waited);
+  EXPECT_TRUE(acted) << "no touchdown of leg " << swing << " in 1 s";
+}
+
 TEST(LiveSim3D, DestroyingWhileRunningJoinsPromptly) {
   auto sim = std::make_unique<SimulationThread3D>(make_setup(/*paused=*/false, /*speed=*/0.0));
   ASSERT_TRUE(sim->wait_steps(0, 50, kWait));

@@ -18,6 +18,10 @@
 #include "widgets/network_diagram.hpp"
 #include "widgets/playback_bar.hpp"
 #include "widgets/push_panel.hpp"
+
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QStatusBar>
 #include "widgets/scene_view.hpp"
 #include "widgets/scene_view3d.hpp"
 
@@ -50,10 +54,11 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   QCOMPARE(w->controller_model().controller().model, std::string("3d"));
   QCOMPARE(w->simulation3d()->snapshot()->controller.model, std::string("3d"));
   QVERIFY(w->simulation3d()->snapshot()->paused);  // as the 2D trial was
-  // The 2D-only tools wait, and say why.
-  QVERIFY(!w->push_panel()->isEnabled());
-  QCOMPARE(w->push_panel()->toolTip(), QStringLiteral("2D only for now"));
+  // The 2D-only tools wait, and say why; the push panel works on the 3D walker, sideways too.
+  QVERIFY(w->push_panel()->isEnabled());
+  QVERIFY(w->push_panel()->sideways()->isEnabled());
   QVERIFY(!w->evolution_panel()->isEnabled());
+  QCOMPARE(w->evolution_panel()->toolTip(), QStringLiteral("2D only for now"));
   settle_layout(w->scene_view3d());  // around the 3D matrix (seven networks, 26 inputs)
 
   apply3d(*w, gui::cmd::Step{200});  // 0.2 s
@@ -67,6 +72,16 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   // The playback bar's Step: 10 ms, ten 1-ms steps of the 3D walker.
   QTest::mouseClick(w->playback()->step_button(), Qt::LeftButton);
   QTRY_COMPARE(w->simulation3d()->snapshot()->total_steps, s0->total_steps + 10);
+
+  // Push: a sideways push from the panel reaches the 3D trial and acts in its next steps.
+  w->side_tabs()->setCurrentWidget(w->push_panel());
+  w->push_panel()->sideways()->setValue(150);
+  QTest::mouseClick(w->push_panel()->push_button(), Qt::LeftButton);
+  QTRY_COMPARE(w->simulation3d()->snapshot()->pending_pushes, 1);
+  apply3d(*w, gui::cmd::Step{20});
+  QVERIFY(w->simulation3d()->snapshot()->pushing);
+  QVERIFY2(w->statusBar()->currentMessage().contains(QStringLiteral("150 N to the left")),
+           qPrintable(w->statusBar()->currentMessage()));
 
   apply3d(*w, gui::cmd::Step{400});
   w->refresh();
@@ -169,8 +184,9 @@ void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {
   QVERIFY(w->simulation3d() == nullptr);
   QCOMPARE(w->scene_stack()->currentWidget(), static_cast<QWidget*>(w->scene_view()));
   QVERIFY(w->push_panel()->isEnabled());
+  QVERIFY(!w->push_panel()->sideways()->isEnabled());  // a planar walker has no sideways
   QVERIFY(w->evolution_panel()->isEnabled());
-  QVERIFY(w->push_panel()->toolTip() != QStringLiteral("2D only for now"));
+  QVERIFY(w->evolution_panel()->toolTip() != QStringLiteral("2D only for now"));
   QTRY_COMPARE(w->simulation().snapshot()->controller.model, std::string("2d"));
 
   // The 2D walker steps and draws again.
