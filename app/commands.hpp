@@ -20,6 +20,7 @@ struct CommonTrialOptions {
   std::optional<double> budget; ///< Ct [N m s]; default the topology's (3000 LPD, 1000 others)
   std::optional<double> duration;  ///< time cap [s]
   std::optional<double> max_lean;  ///< [rad] a fall beyond this trunk lean (default π/2, SPEC §5)
+  bool limits_in_ct = false;       ///< joint-limit torques count in Ct (trial::TrialConfig)
   bool json = false;
 };
 
@@ -88,6 +89,7 @@ struct EvolveOptions {
   int roughness_generations = 0;         ///< ... over this many generations
   std::optional<double> budget;
   std::optional<double> max_lean;        ///< [rad] a fall beyond this trunk lean (default π/2)
+  bool limits_in_ct = false;             ///< joint-limit torques count in Ct (trial::TrialConfig)
   std::optional<double> sigma;
   std::optional<double> bootstrap_sigma;
   bool no_elitism = false;

@@ -27,6 +27,7 @@ trial::TrialConfig trial_config(const CommonTrialOptions& o, const control::Cont
   config.torque_budget = o.budget.value_or(trial::paper_torque_budget(c.topology));
   if (o.duration) config.max_time = *o.duration;
   if (o.max_lean) config.max_body_lean = *o.max_lean;
+  config.limits_in_budget = o.limits_in_ct;
   return config;
 }
 

@@ -31,7 +31,7 @@ int run_evaluate(const EvaluateOptions& o) {
   bar.finish();
   const trial::EvaluationSummary s = trial::summarise(results);
   if (o.json) {
-    print_json({{"controller", o.controller},
+    nlohmann::json j = {{"controller", o.controller},
                 {"trials", s.trials},
                 {"seed", o.seed},
                 {"roughness", spec.roughness},
@@ -46,7 +46,9 @@ int run_evaluate(const EvaluateOptions& o) {
                 {"step_length_mean", s.step_length_mean},
                 {"double_stance_percent", s.double_stance_percent},
                 {"torque_cost_mean", s.torque_cost_mean},
-                {"max_knee_hyperextension_rad", s.max_knee_hyperextension}});
+                {"max_knee_hyperextension_rad", s.max_knee_hyperextension}};
+    if (spec.config.limits_in_budget) j["limits_in_ct"] = true;
+    print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << s.trials << " trials: " << s.fall_percent << " % fell, distance "
               << s.distance_mean << " ± " << s.distance_std << " m\n"

@@ -136,6 +136,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   config.mutation.sigma = o.sigma.value_or(evolution::default_sigma(config.topology, config.model));
   config.trial.torque_budget = o.budget.value_or(trial::paper_torque_budget(config.topology));
   if (o.max_lean) config.trial.max_body_lean = *o.max_lean;
+  if (o.limits_in_ct && model3d) throw InputError("--limits-in-ct: the 2D walker only");
+  config.trial.limits_in_budget = o.limits_in_ct;
   config.command = command_line;
   if (!model3d && !o.model_params.empty()) config.model_params = params;
 

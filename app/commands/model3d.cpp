@@ -79,6 +79,7 @@ trial::TrialConfig trial_config_3d(const CommonTrialOptions& o) {
   if (o.budget) config.torque_budget = *o.budget;
   if (o.duration) config.max_time = *o.duration;
   if (o.max_lean) config.max_body_lean = *o.max_lean;  // torso pitch in 3D
+  if (o.limits_in_ct) throw InputError("--limits-in-ct: the 2D walker only");
   return config;
 }
 

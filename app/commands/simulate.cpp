@@ -55,6 +55,7 @@ int run_simulate(const SimulateOptions& o) {
     j["seed"] = o.seed;
     j["roughness"] = o.roughness;
     j["torque_budget"] = config.torque_budget;
+    if (config.limits_in_budget) j["limits_in_ct"] = true;
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << "walked " << r.distance << " m in " << r.time << " s, "

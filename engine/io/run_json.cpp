@@ -9,8 +9,10 @@ using evolution::RunConfig;
 using evolution::RunState;
 
 Json to_json(const trial::TrialConfig& t) {
-  return {{"torque_budget", t.torque_budget}, {"max_time", t.max_time}, {"min_hip_height", t.min_hip_height},
-          {"max_body_lean", t.max_body_lean}, {"stance_lean", t.stance_lean}};
+  Json j = {{"torque_budget", t.torque_budget}, {"max_time", t.max_time}, {"min_hip_height", t.min_hip_height},
+            {"max_body_lean", t.max_body_lean}, {"stance_lean", t.stance_lean}};
+  if (t.limits_in_budget) j["limits_in_budget"] = true;  // older files have none: the paper's Ct
+  return j;
 }
 
 trial::TrialConfig trial_config_from_json(const Field& t) {
@@ -20,6 +22,7 @@ trial::TrialConfig trial_config_from_json(const Field& t) {
   c.min_hip_height = t["min_hip_height"].number(0.0, 1.0);
   c.max_body_lean = t["max_body_lean"].positive();
   c.stance_lean = t["stance_lean"].number(-1.0, 1.0);
+  if (t.has("limits_in_budget")) c.limits_in_budget = t["limits_in_budget"].boolean();
   return c;
 }
 

@@ -80,7 +80,9 @@ void Trial2D::account(const State& before) {
       // Joints are hip, knee, ankle (0, 1, 2); roles alternate stance, swing.
       const int role = 2 * joint + (leg == stance ? 0 : 1);
       add_motor_work(torque, rate, h, result_.motors.torque_cost[role], result_.motors.positive_work[role]);
-      result_.motors.limit_torque_cost[role] += std::abs(info_.limits.at(joint, leg)) * h;
+      const double limit_cost = std::abs(info_.limits.at(joint, leg)) * h;
+      result_.motors.limit_torque_cost[role] += limit_cost;
+      if (config_.limits_in_budget) result_.torque_cost += limit_cost;
     }
 
   // Touchdown of a foot that was in the air: a step. Its length is the ankle-to-ankle distance.

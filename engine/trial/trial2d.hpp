@@ -29,6 +29,11 @@ struct TrialConfig {
   double min_hip_height = 0.5;     ///< fall below this fraction of leg length above the terrain [A]
   double max_body_lean = 1.5707963267948966;  ///< [rad] fall beyond |φb| [A]
   double stance_lean = 0.06;       ///< [rad] the static starting stance's forward lean (SPEC §4)
+  /// Joint-limit torques count in Ct as motor torques do (SPEC §1.4's "other honest option"; the
+  /// paper's Ct has motors only). WalkLab's walkers park the stance knee on its stop and stop the
+  /// swing leg on its hip limit for free; with this on, evolution pays for both. 2D only; Cmt
+  /// stays the motors' positive work (§3.4).
+  bool limits_in_budget = false;
 };
 
 /// The budget the paper gives a topology (§2.7.3).
@@ -71,7 +76,7 @@ struct TrialResult {
   FallReason fall_reason = FallReason::kNone;
   double time = 0.0;            ///< [s] simulated
   long long integration_steps = 0;
-  double torque_cost = 0.0;     ///< [N m s] Σ ∫|τ| dt over the six motors (eq. 4)
+  double torque_cost = 0.0;     ///< [N m s] Σ ∫|τ| dt over the six motors (eq. 4), and the limits with TrialConfig::limits_in_budget
   double positive_work = 0.0;   ///< [J] Σ ∫ max(0, τ φ̇) dt over the six motors
   double cmt = 0.0;             ///< mechanical cost of transport W⁺ / (m g d) (§3.3)
   int heel_strikes = 0;         ///< foot touchdowns after the start (steps)

@@ -269,6 +269,14 @@ TEST(Cli, RunKeepsItsOwnModelAcrossResumes) {
   r = run("evolve --resume " + dir.string() + " --generations 2 -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(knee_stiffness(), 5000);
+  // The limits in Ct: a run records it in its trial configuration; the 3D walker refuses it.
+  r = run("evolve --topology LPD --limits-in-ct --population 4 --generations 1 --budget 100 --out " + (dir / "limits").string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream limits(dir / "limits" / "checkpoint.json");
+  EXPECT_EQ(nlohmann::json::parse(limits)["config"]["trial"]["limits_in_budget"], true);
+  r = run("evaluate -c " + kAssets + "/controllers/3d-sil.json --limits-in-ct --trials 1 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--limits-in-ct"), std::string::npos) << r.err;
   // A run on the bundled model records none.
   r = run("evolve --topology LPD --population 4 --generations 1 --budget 100 --out " + (dir / "bundled").string() + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -89,6 +89,16 @@ TEST(Trial2D, MotorCostsAddUpAndShowWhichLimitCarries) {
   EXPECT_NEAR(r.motors.limit_torque_cost[kStanceKnee], 27.3, 4.0);
   EXPECT_NEAR(r.motors.limit_torque_cost[kSwingKnee], 27.3, 4.0);
   for (int role : {kStanceHip, kSwingHip, kStanceAnkle, kSwingAnkle}) EXPECT_EQ(r.motors.limit_torque_cost[role], 0.0);
+
+  // With the limits in Ct (SPEC §1.4's other option) the same trial spends the stops' torque
+  // too, and nothing else changes.
+  config.limits_in_budget = true;
+  const TrialResult with_limits = run_from(biped2d::standing_state(kParams, kFlat), c, config);
+  double limits = 0.0;
+  for (int role = 0; role < kMotorRoles; ++role) limits += r.motors.limit_torque_cost[role];
+  EXPECT_NEAR(with_limits.torque_cost, r.torque_cost + limits, 1e-9 * with_limits.torque_cost);
+  EXPECT_EQ(with_limits.positive_work, r.positive_work);
+  EXPECT_EQ(with_limits.distance, r.distance);
 }
 
 TEST(Trial2D, FlightIsAFall) {
