@@ -6,6 +6,7 @@
 
 #include "biped2d/state.hpp"
 #include "biped2d/walker.hpp"
+#include "biped3d/state.hpp"
 
 namespace walklab::widgets {
 
@@ -17,6 +18,17 @@ struct SimSample {
   double positive_work = 0.0;    ///< [J]
   double distance = 0.0;         ///< [m] hip x travelled since the trial started
   int stance = 0;                ///< stance leg (biped2d::Leg)
+};
+
+/// The 3D walker's recorded moment: its sensors (coordinates, rates, contacts, joint positions)
+/// and what the newest step applied.
+struct SimSample3D {
+  biped3d::Sensors sensors;   ///< time [s], coordinates, rates, contacts
+  biped3d::StepInfo step;     ///< motor and limit torques of the last step [N m]
+  double torque_cost = 0.0;   ///< [N m s] spent since the trial started
+  double positive_work = 0.0; ///< [J]
+  double distance = 0.0;      ///< [m] hip x travelled since the trial started
+  int stance = 0;             ///< stance leg, as the controller sees it
 };
 
 }  // namespace walklab::widgets

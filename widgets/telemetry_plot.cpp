@@ -2,6 +2,7 @@
 
 #include <QHBoxLayout>
 #include <QListWidget>
+#include <QSignalBlocker>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
@@ -125,6 +126,125 @@ double TelemetryPlot::channel_value(int c, const SimSample& s) {
   return 0.0;
 }
 
+namespace {
+enum Channel3D : int {
+  k3RightHip,
+  k3RightKnee,
+  k3RightAnkle,
+  k3RightAnkleRoll,
+  k3LeftHip,
+  k3LeftKnee,
+  k3LeftAnkle,
+  k3LeftAnkleRoll,
+  k3HipAdduction,
+  k3TorsoPitch,
+  k3TorsoRoll,
+  k3RightHipTorque,
+  k3RightKneeTorque,
+  k3RightAnkleTorque,
+  k3LeftHipTorque,
+  k3LeftKneeTorque,
+  k3LeftAnkleTorque,
+  k3AdductionTorque,
+  k3RightFoot,
+  k3LeftFoot,
+  k3StanceLeg,
+  k3TorqueCost,
+  k3HipSpeed,
+  k3HipHeight,
+  k3HipSideways,
+  k3ChannelCount
+};
+}  // namespace
+
+const std::vector<TelemetryPlot::Channel>& TelemetryPlot::channels_3d() {
+  static const std::vector<Channel> list = {{tr("right hip angle"), QStringLiteral("rad")},
+                                            {tr("right knee angle"), QStringLiteral("rad")},
+                                            {tr("right ankle pitch"), QStringLiteral("rad")},
+                                            {tr("right ankle roll"), QStringLiteral("rad")},
+                                            {tr("left hip angle"), QStringLiteral("rad")},
+                                            {tr("left knee angle"), QStringLiteral("rad")},
+                                            {tr("left ankle pitch"), QStringLiteral("rad")},
+                                            {tr("left ankle roll"), QStringLiteral("rad")},
+                                            {tr("hip adduction"), QStringLiteral("rad")},
+                                            {tr("torso pitch"), QStringLiteral("rad")},
+                                            {tr("torso roll"), QStringLiteral("rad")},
+                                            {tr("right hip torque"), QStringLiteral("N m")},
+                                            {tr("right knee torque"), QStringLiteral("N m")},
+                                            {tr("right ankle torque"), QStringLiteral("N m")},
+                                            {tr("left hip torque"), QStringLiteral("N m")},
+                                            {tr("left knee torque"), QStringLiteral("N m")},
+                                            {tr("left ankle torque"), QStringLiteral("N m")},
+                                            {tr("hip adduction torque"), QStringLiteral("N m")},
+                                            {tr("right foot contact"), QStringLiteral("0/1")},
+                                            {tr("left foot contact"), QStringLiteral("0/1")},
+                                            {tr("stance leg (0 right)"), QStringLiteral("")},
+                                            {tr("torque cost"), QStringLiteral("N m s")},
+                                            {tr("hip speed"), QStringLiteral("m/s")},
+                                            {tr("hip height"), QStringLiteral("m")},
+                                            {tr("hip sideways (left +)"), QStringLiteral("m")}};
+  return list;
+}
+
+double TelemetryPlot::channel_value_3d(int c, const SimSample3D& s) {
+  namespace b3 = biped3d;
+  const b3::Sensors& q = s.sensors;
+  const b3::MotorCommand& m = s.step.motor;
+  switch (c) {
+    case k3RightHip:
+      return q.hip_angle(b3::kRight);
+    case k3RightKnee:
+      return q.knee_angle(b3::kRight);
+    case k3RightAnkle:
+      return q.ankle_angle(b3::kRight);
+    case k3RightAnkleRoll:
+      return q.ankle_roll(b3::kRight);
+    case k3LeftHip:
+      return q.hip_angle(b3::kLeft);
+    case k3LeftKnee:
+      return q.knee_angle(b3::kLeft);
+    case k3LeftAnkle:
+      return q.ankle_angle(b3::kLeft);
+    case k3LeftAnkleRoll:
+      return q.ankle_roll(b3::kLeft);
+    case k3HipAdduction:
+      return q.q[b3::kHipAdduction];
+    case k3TorsoPitch:
+      return q.q[b3::kTorsoPitch];
+    case k3TorsoRoll:
+      return q.q[b3::kTorsoRoll];
+    case k3RightHipTorque:
+      return m.hip[b3::kRight];
+    case k3RightKneeTorque:
+      return m.knee[b3::kRight];
+    case k3RightAnkleTorque:
+      return m.ankle[b3::kRight];
+    case k3LeftHipTorque:
+      return m.hip[b3::kLeft];
+    case k3LeftKneeTorque:
+      return m.knee[b3::kLeft];
+    case k3LeftAnkleTorque:
+      return m.ankle[b3::kLeft];
+    case k3AdductionTorque:
+      return m.hip_adduction;
+    case k3RightFoot:
+      return q.foot_touching(b3::kRight) ? 1.0 : 0.0;
+    case k3LeftFoot:
+      return q.foot_touching(b3::kLeft) ? 1.0 : 0.0;
+    case k3StanceLeg:
+      return s.stance;
+    case k3TorqueCost:
+      return s.torque_cost;
+    case k3HipSpeed:
+      return q.qd[b3::kHipX];
+    case k3HipHeight:
+      return q.q[b3::kHipZ];
+    case k3HipSideways:
+      return q.q[b3::kHipY];
+  }
+  return 0.0;
+}
+
 TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
   auto* row = new QHBoxLayout(this);
   row->setContentsMargins(4, 4, 4, 4);
@@ -144,21 +264,9 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
   row->addWidget(list_);
   row->addWidget(view_, 1);
 
-  const auto& all = channels();
-  for (int c = 0; c < static_cast<int>(all.size()); ++c) {
-    auto* item = new QListWidgetItem(all[c].unit.isEmpty()
-                                         ? all[c].name
-                                         : QStringLiteral("%1 [%2]").arg(all[c].name, all[c].unit),
-                                     list_);
-    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-    item->setCheckState(Qt::Unchecked);
-    auto* series = new QLineSeries(chart_);
-    series->setName(item->text());
-    series->setPen(QPen(channel_colour(c), 1.6));
-    series_.push_back(series);
-  }
   connect(list_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
     const int c = list_->row(item);
+    if (c < 0 || c >= static_cast<int>(series_.size())) return;
     QLineSeries* s = series_[c];
     const bool shown = item->checkState() == Qt::Checked;
     const bool attached = chart_->series().contains(s);
@@ -173,8 +281,7 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
     dirty_ = true;
     redraw();
   });
-  // The stance leg's joint angles by default: what a person tuning a gait looks at first.
-  for (int c : {kRightKnee, kLeftKnee, kRightHip, kLeftHip}) set_channel_shown(c, true);
+  build_channels();
   timer_.setInterval(100);
   connect(&timer_, &QTimer::timeout, this, [this] {
     if (dirty_ && isVisible()) redraw();
@@ -182,16 +289,80 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
   timer_.start();
 }
 
+void TelemetryPlot::build_channels() {
+  // The list and one series per channel of the walker shown; the old ones go.
+  for (QLineSeries* s : series_) {
+    if (chart_->series().contains(s)) chart_->removeSeries(s);
+    delete s;
+  }
+  series_.clear();
+  {
+    const QSignalBlocker quiet(list_);
+    list_->clear();
+  }
+  const auto& all = three_d_ ? channels_3d() : channels();
+  for (int c = 0; c < static_cast<int>(all.size()); ++c) {
+    auto* item = new QListWidgetItem(all[c].unit.isEmpty()
+                                         ? all[c].name
+                                         : QStringLiteral("%1 [%2]").arg(all[c].name, all[c].unit),
+                                     list_);
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    {
+      const QSignalBlocker quiet(list_);
+      item->setCheckState(Qt::Unchecked);
+    }
+    auto* series = new QLineSeries(chart_);
+    series->setName(item->text());
+    series->setPen(QPen(channel_colour(c), 1.6));
+    series_.push_back(series);
+  }
+  // The joint angles a person tuning a gait looks at first: knees and hips (3D: and the
+  // adduction that keeps the walker from falling sideways).
+  if (three_d_) {
+    for (int c : {k3RightKnee, k3LeftKnee, k3RightHip, k3LeftHip, k3HipAdduction}) set_channel_shown(c, true);
+  } else {
+    for (int c : {kRightKnee, kLeftKnee, kRightHip, kLeftHip}) set_channel_shown(c, true);
+  }
+}
+
+void TelemetryPlot::set_three_d(bool three_d) {
+  if (three_d == three_d_) return;
+  three_d_ = three_d;
+  rows_.clear();
+  build_channels();
+  dirty_ = true;
+}
+
 void TelemetryPlot::append(const std::vector<SimSample>& samples) {
-  if (samples.empty()) return;
-  samples_.insert(samples_.end(), samples.begin(), samples.end());
-  const double newest = samples_.back().state.time;
-  while (!samples_.empty() && samples_.front().state.time < newest - window_) samples_.pop_front();
+  if (samples.empty() || three_d_) return;
+  const int n = static_cast<int>(channels().size());
+  for (const SimSample& s : samples) {
+    Row row{s.state.time, std::vector<double>(static_cast<std::size_t>(n))};
+    for (int c = 0; c < n; ++c) row.values[static_cast<std::size_t>(c)] = channel_value(c, s);
+    rows_.push_back(std::move(row));
+  }
+  keep_window();
+}
+
+void TelemetryPlot::append(const std::vector<SimSample3D>& samples) {
+  if (samples.empty() || !three_d_) return;
+  const int n = static_cast<int>(channels_3d().size());
+  for (const SimSample3D& s : samples) {
+    Row row{s.sensors.time, std::vector<double>(static_cast<std::size_t>(n))};
+    for (int c = 0; c < n; ++c) row.values[static_cast<std::size_t>(c)] = channel_value_3d(c, s);
+    rows_.push_back(std::move(row));
+  }
+  keep_window();
+}
+
+void TelemetryPlot::keep_window() {
+  const double newest = rows_.back().time;
+  while (!rows_.empty() && rows_.front().time < newest - window_) rows_.pop_front();
   dirty_ = true;
 }
 
 void TelemetryPlot::clear() {
-  samples_.clear();
+  rows_.clear();
   dirty_ = true;
 }
 
@@ -213,14 +384,14 @@ int TelemetryPlot::point_count(int channel) const {
 void TelemetryPlot::redraw() {
   dirty_ = false;
   double lo = 1e300, hi = -1e300;
-  const double t1 = samples_.empty() ? window_ : samples_.back().state.time;
+  const double t1 = rows_.empty() ? window_ : rows_.back().time;
   const double t0 = std::max(0.0, t1 - window_);
   for (int c : shown_channels()) {
     QList<QPointF> points;
-    points.reserve(static_cast<qsizetype>(samples_.size()));
-    for (const SimSample& s : samples_) {
-      const double v = channel_value(c, s);
-      points.append({s.state.time, v});
+    points.reserve(static_cast<qsizetype>(rows_.size()));
+    for (const Row& r : rows_) {
+      const double v = r.values[static_cast<std::size_t>(c)];
+      points.append({r.time, v});
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }

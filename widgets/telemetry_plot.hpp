@@ -1,8 +1,9 @@
 #pragma once
 // Live plots of the recorded simulation (issue 6): joint angles, motor torques, contact states,
 // torque cost and more, chosen from a list, over the last seconds of simulated time (Qt Charts).
-// It is fed SimSample values the simulation thread recorded; it never steps anything. Redraws
-// at most ten times a second. GUI thread only.
+// It is fed the samples the simulation thread recorded (SimSample for the 2D walker, SimSample3D
+// for the 3D one, each with its own channels); it never steps anything. Redraws at most ten
+// times a second. GUI thread only.
 #include <QTimer>
 #include <QWidget>
 #include <deque>
@@ -29,11 +30,20 @@ class TelemetryPlot : public QWidget {
   };
   static const std::vector<Channel>& channels();
   static double channel_value(int channel, const SimSample& sample);
+  /// The 3D walker's channels and their values.
+  static const std::vector<Channel>& channels_3d();
+  static double channel_value_3d(int channel, const SimSample3D& sample);
 
   explicit TelemetryPlot(QWidget* parent = nullptr);
 
   void append(const std::vector<SimSample>& samples);
+  /// The 3D walker's samples (after set_three_d(true)).
+  void append(const std::vector<SimSample3D>& samples);
   void clear();
+  /// Switches between the 2D and the 3D walker's channels (the samples go, the default channels
+  /// show).
+  void set_three_d(bool three_d);
+  bool three_d() const { return three_d_; }
   /// Shows or hides a channel (as ticking it in the list does).
   void set_channel_shown(int channel, bool shown);
   std::vector<int> shown_channels() const;
@@ -50,8 +60,17 @@ class TelemetryPlot : public QWidget {
   QChart* chart_;
   QValueAxis* x_;
   QValueAxis* y_;
+  /// A sample's time and every channel's value, computed once on arrival.
+  struct Row {
+    double time = 0.0;
+    std::vector<double> values;
+  };
+  void build_channels();
+  void keep_window();
+
+  bool three_d_ = false;
   std::vector<QLineSeries*> series_;  // one per channel, attached while shown
-  std::deque<SimSample> samples_;
+  std::deque<Row> rows_;
   QTimer timer_;
   bool dirty_ = false;
   double window_ = 8.0;

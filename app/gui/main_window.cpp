@@ -740,6 +740,9 @@ void MainWindow::enter_3d(const control::Controller& c) {
   simulation3d_ = std::make_unique<SimulationThread3D>(std::move(setup));
   shown3d_.reset();
   seen_message3d_ = shown_trial3d_ = 0;
+  history3d_read_ = 0;
+  history3d_epoch_ = ~0ull;
+  telemetry_->set_three_d(true);
   scene3d_->reset_view();
   scene_stack_->setCurrentWidget(scene3d_);
   set_2d_tools_enabled(false);
@@ -753,6 +756,8 @@ void MainWindow::leave_3d() {
   simulation3d_.reset();  // joins the 3D thread
   shown3d_.reset();
   diagram_->clear();  // the 2D trial's samples fill it again
+  telemetry_->set_three_d(false);
+  history_epoch_ = ~0ull;  // and the telemetry reads the 2D history from its start
   scene_stack_->setCurrentWidget(scene_);
   set_2d_tools_enabled(true);
   // The 2D trial goes on from where it waited, with the playback settings made meanwhile.
@@ -765,9 +770,8 @@ void MainWindow::leave_3d() {
 void MainWindow::set_2d_tools_enabled(bool enabled) {
   // What works on the 2D walker only waits, greyed, and says so.
   const QString why = tr("2D only for now");
-  push_panel_->set_three_d(!enabled);  // pushes work on both walkers
-  for (QWidget* w : std::initializer_list<QWidget*>{pd_tuner_, telemetry_, history_bar_,
-                                                    evolution_panel_}) {
+  push_panel_->set_three_d(!enabled);  // pushes and telemetry work on both walkers
+  for (QWidget* w : std::initializer_list<QWidget*>{pd_tuner_, history_bar_, evolution_panel_}) {
     if (!enabled && !tooltips_2d_.contains(w)) {
       tooltips_2d_.insert(w, w->toolTip());
       w->setToolTip(why);
@@ -776,7 +780,6 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
     }
     w->setEnabled(enabled);
   }
-  bottom_tabs_->setTabToolTip(bottom_tabs_->indexOf(telemetry_), enabled ? QString() : why);
   bottom_tabs_->setTabToolTip(bottom_tabs_->indexOf(evolution_panel_), enabled ? QString() : why);
   // The roughness slider means the 3D terrain's scale r while the 3D walker runs.
   playback_->set_roughness_label_factor(enabled ? 1.0 : kR3dPerSlider);
@@ -791,7 +794,23 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   }
 }
 
+void MainWindow::read_history3d() {
+  // As read_history: the 3D trial's samples the telemetry has not seen; a new trial starts over.
+  const History3D& history = simulation3d_->history();
+  std::uint64_t epoch = 0;
+  std::vector<widgets::SimSample3D> fresh = history.read(history3d_read_, history3d_epoch_, &epoch);
+  if (epoch != history3d_epoch_) {
+    history3d_epoch_ = epoch;
+    history3d_read_ = 0;
+    telemetry_->clear();
+    fresh = history.read(0, epoch, &epoch);
+  }
+  history3d_read_ += fresh.size();
+  telemetry_->append(fresh);
+}
+
 void MainWindow::refresh3d() {
+  read_history3d();
   std::shared_ptr<const Snapshot3D> s = simulation3d_->snapshot();
   if (s == shown3d_) return;
   shown3d_ = s;

@@ -119,6 +119,7 @@ class MainWindow : public QMainWindow {
   void show_error(const QString& text);
   void update_title();
   void read_history();
+  void read_history3d();
   void ask_recording();
   // The 3D walker (the live simulation follows the controller's model).
   void take_controller(const control::Controller& controller);
@@ -170,6 +171,8 @@ class MainWindow : public QMainWindow {
   // How far the views have read the history, and of which epoch (a reset starts a new one).
   std::size_t history_read_ = 0;
   std::uint64_t history_epoch_ = ~0ull;
+  std::size_t history3d_read_ = 0;
+  std::uint64_t history3d_epoch_ = ~0ull;
   QString controller_path_;
   // The 3D walker, live while a 3D controller is open.
   std::optional<biped3d::Params> params3d_;

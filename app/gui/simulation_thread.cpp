@@ -38,49 +38,6 @@ Vec2 body_point_position(const biped2d::Params& params, const Vec9& q, const Bod
   return a + std::clamp(p.fraction, 0.0, 1.0) * (b - a);
 }
 
-// ---- History ----------------------------------------------------------------------------------
-
-std::vector<widgets::SimSample> History::read(std::size_t from, std::uint64_t epoch,
-                                              std::uint64_t* epoch_out) const {
-  std::lock_guard lock(mutex_);
-  if (epoch_out) *epoch_out = epoch_;
-  if (epoch != epoch_ || from >= samples_.size()) return {};
-  return {samples_.begin() + static_cast<std::ptrdiff_t>(from), samples_.end()};
-}
-
-std::optional<widgets::SimSample> History::at(std::size_t index) const {
-  std::lock_guard lock(mutex_);
-  if (index >= samples_.size()) return std::nullopt;
-  return samples_[index];
-}
-
-std::size_t History::size() const {
-  std::lock_guard lock(mutex_);
-  return samples_.size();
-}
-
-std::uint64_t History::epoch() const {
-  std::lock_guard lock(mutex_);
-  return epoch_;
-}
-
-void History::append(const widgets::SimSample& sample) {
-  std::lock_guard lock(mutex_);
-  if (samples_.size() < kMaxSamples) samples_.push_back(sample);
-}
-
-void History::clear() {
-  std::lock_guard lock(mutex_);
-  samples_.clear();
-  ++epoch_;
-}
-
-void History::truncate(std::size_t size) {
-  std::lock_guard lock(mutex_);
-  if (size < samples_.size()) samples_.resize(size);
-  ++epoch_;
-}
-
 // ---- SimulationThread -------------------------------------------------------------------------
 
 SimulationThread::SimulationThread(Setup setup)

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/gui/live_loop.hpp"
+#include "app/gui/sample_history.hpp"
 #include "biped2d/params.hpp"
 #include "control/biped2d_inputs.hpp"
 #include "control/controller.hpp"
@@ -112,31 +113,8 @@ struct Snapshot : LiveStatus {
   bool pushing = false;
 };
 
-/// The recorded trajectory of the live trial: a sample every `kSampleInterval` of simulated time.
-/// Written by the simulation thread, read by the GUI; every call locks briefly.
-class History {
- public:
-  static constexpr double kSampleInterval = 0.01;    ///< [s] simulated time between samples
-  static constexpr std::size_t kMaxSamples = 60000;  ///< 10 min of simulated time
-
-  /// Samples [from, size()) of epoch `epoch`; empty with the current epoch in `epoch_out` when
-  /// the history was cleared or cut since (the reader then starts again from 0).
-  std::vector<widgets::SimSample> read(std::size_t from, std::uint64_t epoch,
-                                       std::uint64_t* epoch_out) const;
-  std::optional<widgets::SimSample> at(std::size_t index) const;
-  std::size_t size() const;
-  std::uint64_t epoch() const;
-
-  // Simulation thread only.
-  void append(const widgets::SimSample& sample);
-  void clear();
-  void truncate(std::size_t size);
-
- private:
-  mutable std::mutex mutex_;
-  std::vector<widgets::SimSample> samples_;
-  std::uint64_t epoch_ = 0;
-};
+/// The 2D walker's recorded trajectory (sample_history.hpp).
+using History = SampleHistory<widgets::SimSample>;
 
 class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
  public:

@@ -74,6 +74,9 @@ void SimulationThread3D::apply(Command3D& command) {
 void SimulationThread3D::reset_trial() {
   trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, config_);
   trial_started();
+  history_.clear();
+  record_sample();  // the start, then one every kSampleInterval
+  next_sample_time_ = History3D::kSampleInterval;
   pushes_.clear();  // a push belongs to the trial it was given to
   pushing_now_ = false;
   for (int leg = 0; leg < 2; ++leg) foot_down_[leg] = trial_->sensors().foot_touching(leg);
@@ -116,7 +119,23 @@ void SimulationThread3D::step_once() {
     pushing_now_ = false;
     for (int leg = 0; leg < 2; ++leg) foot_down_[leg] = trial_->sensors().foot_touching(leg);
   }
+  if (trial_->sensors().time >= next_sample_time_ - 0.5 * params_.time_step) {
+    record_sample();
+    next_sample_time_ += History3D::kSampleInterval;
+  }
   if (recording_ && recording_->due(trial_->sensors().time, params_.time_step)) record_frame();
+}
+
+void SimulationThread3D::record_sample() {
+  const trial::TrialResult r = trial_->result();
+  widgets::SimSample3D sample;
+  sample.sensors = trial_->sensors();
+  sample.step = trial_->last_step();
+  sample.torque_cost = r.torque_cost;
+  sample.positive_work = r.positive_work;
+  sample.distance = r.distance;
+  sample.stance = trial_->stance();
+  history_.append(sample);
 }
 
 void SimulationThread3D::record_frame() {

@@ -5,7 +5,8 @@
 // The loop, the queue, the snapshot and the pacing are every walker's (LiveLoop, live_loop.hpp),
 // and so are the commands a 3D user has: pause, step, speed, reset, new terrain, controller,
 // weight, link, auto-restart, pushes on the torso, and video recording through the scene view's
-// orbit camera. The 2D-only tools (mouse spring, PD gains, history) have no 3D command yet.
+// orbit camera; it records a History3D for the telemetry plots. The 2D-only tools (mouse spring,
+// PD gains, scrubbing and branching the history) have no 3D command yet.
 //
 // No Qt here: plain C++, tested without an event loop (tests/app/simulation_thread3d_test.cpp).
 #include <cstdint>
@@ -15,12 +16,14 @@
 #include <vector>
 
 #include "app/gui/live_loop.hpp"
+#include "app/gui/sample_history.hpp"
 #include "biped3d/params.hpp"
 #include "biped3d/scene3d.hpp"
 #include "control/controller.hpp"
 #include "render/draw3d.hpp"
 #include "terrain/terrain3d.hpp"
 #include "trial/trial3d.hpp"
+#include "widgets/sim_sample.hpp"
 
 namespace walklab::gui {
 
@@ -52,6 +55,9 @@ using Command3D = std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset,
                                cmd::SetController, cmd::SetWeight, cmd::SetLink,
                                cmd::SetAutoRestart, cmd::StartRecording3D, cmd::StopRecording,
                                cmd::Push3D>;
+
+/// The 3D walker's recorded trajectory (sample_history.hpp), cleared with every new trial.
+using History3D = SampleHistory<widgets::SimSample3D>;
 
 /// [m] r of the live 3D trial's terrain unless the setup says otherwise: the paper's "slightly
 /// rough" terrain (app::kDefaultRoughness3d, the 3D commands' default).
@@ -90,6 +96,7 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   ~SimulationThread3D();
 
   const biped3d::Params& params() const { return params_; }
+  const History3D& history() const { return history_; }
 
  private:
   using Loop = LiveLoop<SimulationThread3D, Command3D, Snapshot3D>;
@@ -109,6 +116,7 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   /// Pushes due now act on the torso in the next step; touchdowns start the waiting ones.
   void apply_pushes();
   void update_pushes();
+  void record_sample();
 
   struct ActivePush {
     cmd::Push3D push;
@@ -129,6 +137,8 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   std::vector<ActivePush> pushes_;
   bool pushing_now_ = false;
   std::array<bool, 2> foot_down_{};
+  History3D history_;
+  double next_sample_time_ = 0.0;  ///< [s] simulated
 };
 
 }  // namespace walklab::gui

@@ -239,6 +239,30 @@ TEST(LiveSim3D, SidewaysPushMovesTheHipSidewaysForItsDuration) {
   EXPECT_TRUE(acted) << "no touchdown of leg " << swing << " in 1 s";
 }
 
+// The telemetry's record: the start, then a sample every 10 ms of simulated time, each with the
+// sensors and costs of its moment; a new trial starts a new record (epoch).
+TEST(LiveSim3D, RecordsASampleEveryTenMillisecondsAndStartsOverWithATrial) {
+  SimulationThread3D sim(make_setup(/*paused=*/true, 1.0));
+  const History3D& history = sim.history();
+  const std::uint64_t first_epoch = history.epoch();
+  EXPECT_EQ(history.size(), 1u);
+  const auto s = apply(sim, cmd::Step{100});
+  ASSERT_EQ(history.size(), 11u);
+  std::uint64_t epoch = 0;
+  const std::vector<widgets::SimSample3D> samples = history.read(0, first_epoch, &epoch);
+  ASSERT_EQ(samples.size(), 11u);
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    EXPECT_NEAR(samples[i].sensors.time, 0.01 * static_cast<double>(i), 1e-9);
+  EXPECT_EQ(samples.back().torque_cost, s->result.torque_cost);
+  EXPECT_GT(samples.back().torque_cost, samples[1].torque_cost);
+  EXPECT_NE(samples.back().sensors.q[biped3d::kRightKnee], samples.front().sensors.q[biped3d::kRightKnee]);
+
+  apply(sim, cmd::Reset{});
+  EXPECT_NE(history.epoch(), first_epoch);
+  EXPECT_EQ(history.size(), 1u);
+  EXPECT_TRUE(history.read(0, first_epoch, &epoch).empty());  // a reader of the old trial starts over
+}
+
 TEST(LiveSim3D, DestroyingWhileRunningJoinsPromptly) {
   auto sim = std::make_unique<SimulationThread3D>(make_setup(/*paused=*/false, /*speed=*/0.0));
   ASSERT_TRUE(sim->wait_steps(0, 50, kWait));

@@ -18,6 +18,7 @@
 #include "widgets/network_diagram.hpp"
 #include "widgets/playback_bar.hpp"
 #include "widgets/push_panel.hpp"
+#include "widgets/telemetry_plot.hpp"
 
 #include <QDoubleSpinBox>
 #include <QPushButton>
@@ -72,6 +73,24 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   // The playback bar's Step: 10 ms, ten 1-ms steps of the 3D walker.
   QTest::mouseClick(w->playback()->step_button(), Qt::LeftButton);
   QTRY_COMPARE(w->simulation3d()->snapshot()->total_steps, s0->total_steps + 10);
+
+  // Telemetry: the 3D walker's channels, filled from its record as it steps.
+  QVERIFY(w->telemetry()->isEnabled());
+  QVERIFY(w->telemetry()->three_d());
+  QCOMPARE(static_cast<int>(w->telemetry()->shown_channels().size()), 5);
+  w->refresh();
+  w->telemetry()->redraw();
+  const int right_knee = 1;  // TelemetryPlot::channels_3d() order
+  QVERIFY2(w->telemetry()->point_count(right_knee) >= 20,
+           qPrintable(QString::number(w->telemetry()->point_count(right_knee))));
+  widgets::SimSample3D sample;
+  sample.sensors.q[biped3d::kRightKnee] = -0.4;
+  sample.sensors.q[biped3d::kHipY] = 0.12;
+  sample.step.motor.hip_adduction = 3.5;
+  QCOMPARE(widgets::TelemetryPlot::channel_value_3d(right_knee, sample), -0.4);
+  const int channels = static_cast<int>(widgets::TelemetryPlot::channels_3d().size());
+  QCOMPARE(widgets::TelemetryPlot::channel_value_3d(channels - 1, sample), 0.12);  // hip sideways
+  QCOMPARE(widgets::TelemetryPlot::channel_value_3d(17, sample), 3.5);  // hip adduction torque
 
   // Push: a sideways push from the panel reaches the 3D trial and acts in its next steps.
   w->side_tabs()->setCurrentWidget(w->push_panel());
@@ -185,6 +204,7 @@ void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {
   QCOMPARE(w->scene_stack()->currentWidget(), static_cast<QWidget*>(w->scene_view()));
   QVERIFY(w->push_panel()->isEnabled());
   QVERIFY(!w->push_panel()->sideways()->isEnabled());  // a planar walker has no sideways
+  QVERIFY(!w->telemetry()->three_d());
   QVERIFY(w->evolution_panel()->isEnabled());
   QVERIFY(w->evolution_panel()->toolTip() != QStringLiteral("2D only for now"));
   QTRY_COMPARE(w->simulation().snapshot()->controller.model, std::string("2d"));
