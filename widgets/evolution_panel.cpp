@@ -248,6 +248,15 @@ void EvolutionPanel::on_started(const EvolutionSettings& s) {
   status_->setText(tr("running: generation 1 of %1…").arg(total_generations_));
 }
 
+void EvolutionPanel::set_three_d(bool three_d) {
+  topology_->setEnabled(!three_d);
+  roughness_->setEnabled(!three_d);
+  topology_->setToolTip(three_d ? tr("3D: SIL networks, as the 3D controller has (paper §2.7.3)")
+                                : tr("LPD: local PD links only · FIL: every input to every network · "
+                                     "RSIL: the paper's reduced set (Table 3)"));
+  roughness_->setToolTip(three_d ? tr("3D: the live terrain's scale r (the roughness slider)") : QString());
+}
+
 void EvolutionPanel::on_pruning_started(int first_generation, int max_generations, int population) {
   job_ = Job::kPruning;
   first_generation_ = first_generation;

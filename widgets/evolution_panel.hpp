@@ -50,6 +50,9 @@ class EvolutionPanel : public QWidget {
 
   EvolutionSettings settings() const;
   void set_settings(const EvolutionSettings& s);
+  /// The 3D walker is live: its runs evolve SIL networks (paper §2.7.3) on the live terrain's r,
+  /// so the topology and roughness fields wait, and say so.
+  void set_three_d(bool three_d);
   FitnessChart* chart() const { return chart_; }
   QPushButton* start_button() const { return start_; }
   QPushButton* cancel_button() const { return cancel_; }

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "evolution/run_folder.hpp"
+#include "trial/trial3d.hpp"
 
 Q_DECLARE_METATYPE(walklab::evolution::GenerationStats)
 
@@ -50,6 +51,9 @@ bool EvolutionRunner::start(const evolution::RunConfig& config,
   if (running_.load()) return fail(tr("a run is already going: cancel it first"));
   if (config.population < 2) return fail(tr("population: at least 2 individuals"));
   if (config.generations < 1) return fail(tr("generations: at least 1"));
+  if (config.model == "3d" && !params3d_) return fail(tr("3D: no 3D model loaded"));
+  if (config.model == "3d" && (!bootstrap || bootstrap->model != "3d"))
+    return fail(tr("3D runs start from a 3D controller (paper §3.5.1): tick \"start from the current controller\""));
   if (config.topology != control::Topology::kLPD && !bootstrap)
     return fail(tr("%1 runs start from an LPD controller (paper §2.7.4): tick \"start from the "
                    "current controller\"")
@@ -165,11 +169,19 @@ QString EvolutionRunner::tournament_refusal() const {
   return {};
 }
 
+std::unique_ptr<trial::BatchRunner> EvolutionRunner::runner_for(const evolution::RunState& state,
+                                                                int threads) const {
+  if (state.config.model != "3d") return nullptr;
+  if (!params3d_) throw std::runtime_error("no 3D model loaded");
+  return std::make_unique<trial::Trial3DBatchRunner>(*params3d_, threads);
+}
+
 void EvolutionRunner::work(evolution::RunState state, int threads, std::string out_dir,
                            QString what) {
   bool completed = true;
   QString message;
   try {
+    const std::unique_ptr<trial::BatchRunner> runner3d = runner_for(state, threads);
     std::optional<evolution::RunFolder> folder;
     if (!out_dir.empty()) {
       folder = evolution::RunFolder::create(out_dir);
@@ -179,7 +191,8 @@ void EvolutionRunner::work(evolution::RunState state, int threads, std::string o
     while (state.generation < state.config.generations) {
       bool done = false;
       const evolution::GenerationStats stats =
-          evolution::run_generation(state, params_, threads, &observer, &cancel_, &done);
+          runner3d ? evolution::run_generation(state, params_, *runner3d, &observer, &cancel_, &done)
+                   : evolution::run_generation(state, params_, threads, &observer, &cancel_, &done);
       if (!done) {
         completed = false;
         message = tr("cancelled after %1 generations").arg(state.generation);
@@ -221,8 +234,9 @@ void EvolutionRunner::work_tournament(evolution::RunState state, evolution::Tour
   try {
     const int candidate_total = static_cast<int>(state.elites.size()) * spec.candidate_trials;
     const int total = candidate_total + spec.final_trials;
+    const std::unique_ptr<trial::BatchRunner> runner3d = runner_for(state, spec.threads);
     std::optional<evolution::TournamentResult> result = evolution::run_tournament(
-        state, params_, spec, nullptr,
+        state, params_, spec, runner3d.get(),
         [&](evolution::TournamentPhase phase, int done, int) {
           const bool candidates = phase == evolution::TournamentPhase::kCandidates;
           emit tournament_progress(candidates ? done : candidate_total + done, total);

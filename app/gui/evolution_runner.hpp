@@ -5,7 +5,9 @@
 // for "adopt best". Optionally the run is written to a run folder like `walklab evolve --out`.
 // The finished (or cancelled) run's state stays in memory, so that it can go on as a pruning run
 // (`walklab prune`, §2.7.5) or hold its tournament (`walklab tournament`, §2.7.3) on the same
-// worker; the tournament's champion is kept for "adopt winner".
+// worker; the tournament's champion is kept for "adopt winner". A run whose config.model is "3d"
+// walks the 3D walker (trial::Trial3DBatchRunner on set_params_3d's model), as `walklab evolve
+// --model 3d` does.
 // Construct, start, cancel and read best() on the GUI thread; the signals arrive there.
 #include <QObject>
 #include <QString>
@@ -15,6 +17,7 @@
 #include <thread>
 
 #include "biped2d/params.hpp"
+#include "biped3d/params.hpp"
 #include "evolution/strategy.hpp"
 #include "evolution/tournament.hpp"
 
@@ -27,6 +30,8 @@ class EvolutionRunner : public QObject {
   explicit EvolutionRunner(const biped2d::Params& params, QObject* parent = nullptr);
   /// Cancels a run in progress and waits for its worker.
   ~EvolutionRunner() override;
+  /// The 3D walker's model, for runs and tournaments of 3D runs. GUI thread, while not running.
+  void set_params_3d(const biped3d::Params& params) { params3d_ = params; }
 
   /// Starts a run of `config`, bootstrapped from `bootstrap` when given (start_run), on
   /// `threads` threads (0 = all cores), written to `out_dir` when not empty. Returns false with
@@ -79,7 +84,11 @@ class EvolutionRunner : public QObject {
   // Joins the previous worker and marks a new job as running.
   void begin_job();
 
+  // The 3D trials of a 3D run (nullptr for a 2D one), made on the worker thread.
+  std::unique_ptr<trial::BatchRunner> runner_for(const evolution::RunState& state, int threads) const;
+
   const biped2d::Params params_;
+  std::optional<biped3d::Params> params3d_;
   std::thread worker_;
   std::atomic<bool> cancel_{false};
   std::atomic<bool> running_{false};

@@ -343,6 +343,10 @@ void MainWindow::wire() {
 }
 
 void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
+  if (simulation3d_) {
+    start_evolution_3d(s);
+    return;
+  }
   evolution::RunConfig config;
   config.topology = s.topology;
   config.optimizer = s.cmaes ? evolution::Optimizer::kCmaes : evolution::Optimizer::kPaperEs;
@@ -359,6 +363,38 @@ void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
                        .arg(s.generations)
                        .arg(s.seed)
                        .arg(QString::fromStdString(evolution::to_string(config.optimizer)))
+                       .toStdString();
+  std::optional<control::Controller> bootstrap;
+  if (s.from_current) bootstrap = model_->controller();
+  QString error;
+  if (evolution_->start(config, bootstrap, s.threads, s.out_dir, &error))
+    evolution_panel_->on_started(s);
+  else
+    evolution_panel_->on_error(error);
+}
+
+void MainWindow::start_evolution_3d(const widgets::EvolutionSettings& s) {
+  // As `walklab evolve --model 3d`: SIL networks from the live 3D controller, no elitism, the
+  // paper's σ0 = 0.005, the 3D budget, on the live terrain's r (paper §2.7.3, §3.5.1).
+  const double roughness = simulation3d_->snapshot()->roughness;
+  evolution::RunConfig config;
+  config.model = "3d";
+  config.topology = control::Topology::kSIL;
+  config.optimizer = s.cmaes ? evolution::Optimizer::kCmaes : evolution::Optimizer::kPaperEs;
+  config.population = s.population;
+  config.generations = s.generations;
+  config.seed = s.seed;
+  config.elitism = false;
+  config.roughness = roughness;
+  config.mutation.sigma = evolution::default_sigma(config.topology, config.model);
+  config.trial = trial::default_trial_config_3d();
+  config.trial.max_time = s.trial_seconds;
+  config.command = QStringLiteral("walklab (desktop) evolve --model 3d --topology SIL --optimizer %1 -p %2 -g %3 --seed %4 --roughness %5")
+                       .arg(QString::fromStdString(evolution::to_string(config.optimizer)))
+                       .arg(s.population)
+                       .arg(s.generations)
+                       .arg(s.seed)
+                       .arg(roughness)
                        .toStdString();
   std::optional<control::Controller> bootstrap;
   if (s.from_current) bootstrap = model_->controller();
@@ -405,6 +441,13 @@ void MainWindow::adopt_best() {
   }
   const std::optional<evolution::Elite> best = evolution_->best();
   if (!best) return;
+  if (best->controller.model != model_->controller().model) {
+    statusBar()->showMessage(tr("the run's walkers are %1 and the live walker is %2: open a %1 controller first")
+                                 .arg(QString::fromStdString(best->controller.model),
+                                      QString::fromStdString(model_->controller().model)),
+                             5000);
+    return;
+  }
   model_->replace(best->controller, tr("adopt the best of generation %1").arg(best->generation));
   statusBar()->showMessage(tr("adopted the best of generation %1 (%2 m in its trial)")
                                .arg(best->generation)
@@ -743,6 +786,7 @@ void MainWindow::enter_3d(const control::Controller& c) {
   history3d_read_ = 0;
   history3d_epoch_ = ~0ull;
   telemetry_->set_three_d(true);
+  evolution_->set_params_3d(*params3d_);
   scene3d_->reset_view();
   scene_stack_->setCurrentWidget(scene3d_);
   set_2d_tools_enabled(false);
@@ -770,8 +814,9 @@ void MainWindow::leave_3d() {
 void MainWindow::set_2d_tools_enabled(bool enabled) {
   // What works on the 2D walker only waits, greyed, and says so.
   const QString why = tr("2D only for now");
-  push_panel_->set_three_d(!enabled);  // pushes and telemetry work on both walkers
-  for (QWidget* w : std::initializer_list<QWidget*>{pd_tuner_, history_bar_, evolution_panel_}) {
+  push_panel_->set_three_d(!enabled);  // pushes, telemetry and evolution work on both walkers
+  evolution_panel_->set_three_d(!enabled);
+  for (QWidget* w : std::initializer_list<QWidget*>{pd_tuner_, history_bar_}) {
     if (!enabled && !tooltips_2d_.contains(w)) {
       tooltips_2d_.insert(w, w->toolTip());
       w->setToolTip(why);
@@ -780,7 +825,6 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
     }
     w->setEnabled(enabled);
   }
-  bottom_tabs_->setTabToolTip(bottom_tabs_->indexOf(evolution_panel_), enabled ? QString() : why);
   // The roughness slider means the 3D terrain's scale r while the 3D walker runs.
   playback_->set_roughness_label_factor(enabled ? 1.0 : kR3dPerSlider);
   QWidget* roughness = playback_->roughness_slider();

@@ -112,6 +112,7 @@ class MainWindow : public QMainWindow {
   void send_push(const widgets::PushSpec& spec);
   void start_evolution(const widgets::EvolutionSettings& settings);
   void start_pruning(const widgets::EvolutionSettings& settings);
+  void start_evolution_3d(const widgets::EvolutionSettings& settings);
   void start_tournament(const widgets::EvolutionSettings& settings);
   void adopt_best();
   void add_recent(const QString& path);

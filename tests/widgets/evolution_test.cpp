@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "app/gui/evolution_runner.hpp"
+#include "app/gui/simulation_thread3d.hpp"
 #include "evolution/tournament.hpp"
 #include "gui_fixture.hpp"
 #include "widgets/controller_model.hpp"
@@ -276,6 +277,46 @@ void EvolutionTest::tournament_from_gui_then_adopt_winner() {
   QTest::mouseClick(panel->adopt_button(), Qt::LeftButton);
   QTRY_VERIFY(simulation_runs(*w, t->champion));
   QVERIFY(!w->simulation().snapshot()->paused);
+}
+
+// The 3D walker evolves from the panel as `walklab evolve --model 3d` does: SIL from the live 3D
+// controller, no elitism, the live terrain's r; no pruning; its tournament's winner goes into the
+// live 3D trial.
+void EvolutionTest::three_d_run_from_gui_then_tournament_and_adopt() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QVERIFY(w->is_3d());
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  w->bottom_tabs()->setCurrentWidget(panel);
+  QVERIFY(panel->isEnabled());
+  widgets::EvolutionSettings s = tiny_run(2);
+  s.population = 3;
+  s.topology = control::Topology::kLPD;  // the 3D walker's run is SIL whatever the field says
+  s.candidate_trials = 1;
+  s.final_trials = 2;
+  panel->set_settings(s);
+  RUN_TO_END(*w, panel->start_button());
+  const std::optional<evolution::RunState> run = w->evolution().state();
+  QVERIFY(run.has_value());
+  QCOMPARE(run->config.model, std::string("3d"));
+  QCOMPARE(run->config.topology, control::Topology::kSIL);
+  QVERIFY(!run->config.elitism);
+  QCOMPARE(run->config.roughness, w->simulation3d()->snapshot()->roughness);
+  QCOMPARE(run->generation, 2);
+  QCOMPARE(run->elites.back().controller.model, std::string("3d"));
+  // The 3D walker's links are fixed (paper §3.5.1): pruning says why it cannot.
+  QVERIFY(!panel->prune_button()->isEnabled());
+  QVERIFY2(panel->prune_button()->toolTip().contains(QStringLiteral("3D")),
+           qPrintable(panel->prune_button()->toolTip()));
+
+  RUN_TO_END(*w, panel->tournament_button());
+  const std::optional<evolution::TournamentResult> t = w->evolution().tournament();
+  QVERIFY(t.has_value());
+  QCOMPARE(static_cast<int>(t->final_results.size()), 2);
+  QTest::mouseClick(panel->adopt_button(), Qt::LeftButton);
+  QTRY_VERIFY(io::to_json(w->simulation3d()->snapshot()->controller)["networks"] ==
+              io::to_json(t->champion)["networks"]);
 }
 
 void EvolutionTest::fitness_chart_marks_phases() {

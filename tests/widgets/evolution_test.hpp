@@ -14,6 +14,7 @@ class EvolutionTest : public QObject {
   void prune_a_fil_run_from_gui_removes_links();
   void tournament_from_gui_then_adopt_winner();
   void fitness_chart_marks_phases();
+  void three_d_run_from_gui_then_tournament_and_adopt();
 };
 
 }  // namespace walklab::test

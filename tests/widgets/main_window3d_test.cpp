@@ -17,6 +17,7 @@
 #include "widgets/evolution_panel.hpp"
 #include "widgets/network_diagram.hpp"
 #include "widgets/playback_bar.hpp"
+#include "widgets/pd_tuner.hpp"
 #include "widgets/push_panel.hpp"
 #include "widgets/telemetry_plot.hpp"
 
@@ -58,8 +59,9 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   // The 2D-only tools wait, and say why; the push panel works on the 3D walker, sideways too.
   QVERIFY(w->push_panel()->isEnabled());
   QVERIFY(w->push_panel()->sideways()->isEnabled());
-  QVERIFY(!w->evolution_panel()->isEnabled());
-  QCOMPARE(w->evolution_panel()->toolTip(), QStringLiteral("2D only for now"));
+  QVERIFY(w->evolution_panel()->isEnabled());
+  QVERIFY(!w->pd_tuner()->isEnabled());
+  QCOMPARE(w->pd_tuner()->toolTip(), QStringLiteral("2D only for now"));
   settle_layout(w->scene_view3d());  // around the 3D matrix (seven networks, 26 inputs)
 
   apply3d(*w, gui::cmd::Step{200});  // 0.2 s
@@ -206,7 +208,8 @@ void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {
   QVERIFY(!w->push_panel()->sideways()->isEnabled());  // a planar walker has no sideways
   QVERIFY(!w->telemetry()->three_d());
   QVERIFY(w->evolution_panel()->isEnabled());
-  QVERIFY(w->evolution_panel()->toolTip() != QStringLiteral("2D only for now"));
+  QVERIFY(w->pd_tuner()->isEnabled());
+  QVERIFY(w->pd_tuner()->toolTip() != QStringLiteral("2D only for now"));
   QTRY_COMPARE(w->simulation().snapshot()->controller.model, std::string("2d"));
 
   // The 2D walker steps and draws again.
