@@ -16,7 +16,7 @@ target_include_directories(walklab_commands PUBLIC ${PROJECT_SOURCE_DIR})
 walklab_precompile(walklab_commands <nlohmann/json.hpp> <Eigen/Core> <opencv2/core.hpp> <string> <vector>)
 target_link_libraries(walklab_commands PUBLIC walklab_trial walklab_evolution walklab_io CLI11::CLI11)
 target_link_libraries(walklab_commands PUBLIC walklab_render)
-target_link_libraries(walklab_commands PUBLIC walklab_trial3d)
+target_link_libraries(walklab_commands PUBLIC walklab_trial3d walklab_analysis3d)
 target_compile_definitions(walklab_commands PRIVATE WALKLAB_VERSION="${PROJECT_VERSION}"
                                                     WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
 

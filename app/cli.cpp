@@ -243,7 +243,9 @@ int run_command(int argc, char** argv) {
   plt_den->add_option("--strides", plot.strides, "at least this many strides")->check(CLI::Range(1, 10000000))->capture_default_str();
   plt_den->add_option("--max-trials", plot.max_trials, "never more trials than this")->check(CLI::Range(1, 10000000))->capture_default_str();
   plt_den->add_option("--seed", plot.seed, "first terrain seed")->capture_default_str();
-  plt_den->add_option("--roughness", plot.roughness, "terrain roughness")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  plt_den->add_option("--roughness", plot.roughness, "terrain roughness (3D: Appendix A's scale r, default 0.002)")
+      ->each([&plot](const std::string&) { plot.roughness_given = true; })
+      ->check(CLI::Range(0.0, 10.0))->capture_default_str();
   plt_den->add_option("--budget", plot.budget, "torque budget [N m s] (default 3000 LPD, 1000 others)")->check(CLI::PositiveNumber);
   plt_den->add_option("--duration", plot.duration, "time cap per trial [s] (default 120)")->check(CLI::PositiveNumber);
   plt_den->add_flag("--include-falls", plot.include_falls, "use trials that fell too (the paper does not)");

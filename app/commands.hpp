@@ -167,6 +167,7 @@ struct PlotOptions {
   int max_trials = 5000;
   std::uint64_t seed = 1;                ///< first terrain seed
   double roughness = 1.0;
+  bool roughness_given = false;  ///< --roughness was given (a 3D controller defaults to r = 0.002)
   std::optional<double> budget;
   std::optional<double> duration;        ///< time cap per trial [s]
   bool include_falls = false;

@@ -93,10 +93,11 @@ add_executable(engine3d_tests
   engine/biped3d/world_test.cpp
   engine/biped3d/controller3d_test.cpp
   engine/biped3d/trial3d_test.cpp
+  engine/analysis/strides3d_test.cpp
   support/allocation_counter.cpp
 )
 target_include_directories(engine3d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(engine3d_tests PRIVATE walklab_trial3d walklab_io PkgConfig::ODE GTest::gtest_main)
+target_link_libraries(engine3d_tests PRIVATE walklab_trial3d walklab_analysis3d walklab_io PkgConfig::ODE GTest::gtest_main)
 target_compile_definitions(engine3d_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
 walklab_precompile(engine3d_tests <gtest/gtest.h> <Eigen/Core> <array> <cmath> <string> <vector>)
 gtest_discover_tests(engine3d_tests DISCOVERY_TIMEOUT 60)

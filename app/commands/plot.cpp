@@ -13,8 +13,10 @@
 #include "analysis/density_map.hpp"
 #include "analysis/run_log.hpp"
 #include "analysis/strides.hpp"
+#include "analysis/strides3d.hpp"
 #include "analysis/survival.hpp"
 #include "app/commands/common.hpp"
+#include "app/commands/model3d.hpp"
 #include "core/error.hpp"
 #include "io/controller_json.hpp"
 #include "render/figures.hpp"
@@ -174,22 +176,27 @@ int plot_phases(const PlotOptions& o) {
 int plot_density(const PlotOptions& o) {
   if (o.controller.empty()) throw InputError("plot density: give --controller FILE");
   if (o.strides < 1) throw InputError("--strides: must be at least 1");
-  const biped2d::Params params = load_model_params(o.model_params);
   const control::Controller controller = io::load_controller(o.controller);
+  const bool three_d = controller.model == "3d";  // Figure 8: the 3D walker's strides
   CommonTrialOptions trial_options;
   trial_options.budget = o.budget;
   trial_options.duration = o.duration;
+  trial_options.roughness = o.roughness;
+  trial_options.roughness_given = o.roughness_given;
   analysis::StrideCollectionOptions collect;
   collect.min_strides = o.strides;
   collect.max_trials = o.max_trials;
   collect.first_seed = o.seed;
-  collect.roughness = o.roughness;
+  collect.roughness = three_d ? roughness_3d(trial_options) : o.roughness;
   collect.include_falls = o.include_falls;
   collect.threads = o.threads;
   ProgressBar bar("strides", o.strides, o.progress);
   collect.progress = [&](int strides, int) { bar.update(std::min(strides, o.strides)); };
-  const analysis::StrideCollection strides = analysis::collect_strides(
-      params, controller, trial_config(trial_options, controller), collect);
+  const analysis::StrideCollection strides =
+      three_d ? analysis::collect_strides_3d(load_model3d_params(o.model_params), controller,
+                                             trial_config_3d(trial_options), collect)
+              : analysis::collect_strides(load_model_params(o.model_params), controller,
+                                          trial_config(trial_options, controller), collect);
   bar.finish();
   if (strides.strides.empty())
     throw InputError(o.controller + ": no strides in " + std::to_string(strides.trials) +
@@ -198,8 +205,11 @@ int plot_density(const PlotOptions& o) {
   if (static_cast<int>(strides.strides.size()) < o.strides)
     std::cerr << "walklab: only " << strides.strides.size() << " strides in " << strides.trials
               << " trials (--max-trials)\n";
-  const std::vector<analysis::DensityMap> maps = analysis::density_maps(strides.strides);
+  const std::vector<analysis::DensityMap> maps =
+      three_d ? analysis::density_maps(strides.strides, {}, analysis::kKinematicNames3d)
+              : analysis::density_maps(strides.strides);
   render::DensityFigureOptions figure;
+  if (three_d) figure.size.width = figure.size.width * 5 / 4;  // five columns for nine maps
   figure.size = parse_size(o.size, figure.size);
   figure.title = o.title;
   write_png(o.out, render::density_figure(maps, figure));

@@ -7,7 +7,7 @@ namespace walklab::analysis {
 
 DensityMap density_map(const std::vector<Stride>& strides, int variable, const DensityOptions& o) {
   DensityMap map;
-  map.name = std::string(kKinematicNames[variable]);
+  if (variable < kKinematicVariables) map.name = std::string(kKinematicNames[variable]);
   map.phase_bins = std::max(1, o.phase_bins);
   map.value_bins = std::max(1, o.value_bins);
   map.cells.assign(static_cast<std::size_t>(map.phase_bins) * map.value_bins, 0.0);
@@ -55,9 +55,13 @@ DensityMap density_map(const std::vector<Stride>& strides, int variable, const D
 }
 
 std::vector<DensityMap> density_maps(const std::vector<Stride>& strides,
-                                     const DensityOptions& options) {
+                                     const DensityOptions& options,
+                                     std::span<const std::string_view> names) {
   std::vector<DensityMap> maps;
-  for (int v = 0; v < kKinematicVariables; ++v) maps.push_back(density_map(strides, v, options));
+  for (int v = 0; v < static_cast<int>(names.size()); ++v) {
+    maps.push_back(density_map(strides, v, options));
+    maps.back().name = std::string(names[static_cast<std::size_t>(v)]);
+  }
   return maps;
 }
 

@@ -48,8 +48,10 @@ struct DensityOptions {
 DensityMap density_map(const std::vector<Stride>& strides, int variable,
                        const DensityOptions& options = {});
 
-/// All seven maps of Figure 6.
+/// A map per variable of `names`, in order: by default the seven of Figure 6 (the 2D walker);
+/// kKinematicNames3d gives Figure 8's for the 3D walker's strides.
 std::vector<DensityMap> density_maps(const std::vector<Stride>& strides,
-                                     const DensityOptions& options = {});
+                                     const DensityOptions& options = {},
+                                     std::span<const std::string_view> names = kKinematicNames);
 
 }  // namespace walklab::analysis

@@ -21,18 +21,24 @@ double Stride::at(int variable, double p) const {
   return values[j - 1][variable] + f * (values[j][variable] - values[j - 1][variable]);
 }
 
-void StrideRecorder::sample(const trial::Trial2D& trial, double time) {
-  const auto raw = in::read_inputs(trial.state(), current_.stance_leg);
-  KinematicValues v;
-  for (int i = 0; i < kKinematicVariables; ++i) v[i] = raw[i];  // the angle inputs come first
+void StrideRecorder::sample(double time, const KinematicValues& values) {
   times_.push_back(time);
-  current_.values.push_back(v);
+  current_.values.push_back(values);
 }
 
 void StrideRecorder::observe(const trial::Trial2D& trial) {
   const biped2d::State& s = trial.state();
-  const std::array<bool, 2> touching = {s.foot_touching(biped2d::kRight),
-                                        s.foot_touching(biped2d::kLeft)};
+  observe(s.time, {s.foot_touching(biped2d::kRight), s.foot_touching(biped2d::kLeft)},
+          [&](int stance_leg) {
+            const auto raw = in::read_inputs(s, stance_leg);
+            KinematicValues v{};
+            for (int i = 0; i < kKinematicVariables; ++i) v[i] = raw[i];  // the angle inputs come first
+            return v;
+          });
+}
+
+void StrideRecorder::observe(double time, const std::array<bool, 2>& touching,
+                             const std::function<KinematicValues(int stance_leg)>& read) {
   if (!primed_) {
     was_touching_ = touching;
     primed_ = true;
@@ -47,8 +53,8 @@ void StrideRecorder::observe(const trial::Trial2D& trial) {
 
   if (strike >= 0) {
     if (open_) {
-      sample(trial, s.time);  // the stride's last sample, in its own stance reference
-      current_.duration = s.time - current_.start_time;
+      sample(time, read(current_.stance_leg));  // the stride's last sample, in its own stance reference
+      current_.duration = time - current_.start_time;
       if (current_.duration > 0.0) {
         current_.phase.resize(times_.size());
         for (std::size_t i = 0; i < times_.size(); ++i)
@@ -59,15 +65,15 @@ void StrideRecorder::observe(const trial::Trial2D& trial) {
     }
     current_ = Stride{};
     times_.clear();
-    current_.start_time = s.time;
+    current_.start_time = time;
     current_.stance_leg = strike;
     open_ = true;
-    sample(trial, s.time);
-    next_sample_ = s.time + interval_;
+    sample(time, read(strike));
+    next_sample_ = time + interval_;
     return;
   }
-  if (open_ && s.time >= next_sample_) {
-    sample(trial, s.time);
+  if (open_ && time >= next_sample_) {
+    sample(time, read(current_.stance_leg));
     next_sample_ += interval_;
   }
 }
@@ -76,28 +82,35 @@ StrideCollection collect_strides(const biped2d::Params& params,
                                  const control::Controller& controller,
                                  const trial::TrialConfig& config,
                                  const StrideCollectionOptions& o) {
+  terrain::RoughTerrainSpec spec;
+  spec.roughness = o.roughness;
+  return collect_strides_with(o, [&](std::uint64_t seed) {
+    const terrain::Terrain2D terrain = terrain::make_rough_terrain(seed, spec);
+    trial::Trial2D trial(params, terrain, controller, config);
+    StrideRecorder recorder(o.sample_interval);
+    recorder.observe(trial);
+    while (!trial.finished()) {
+      trial.step();
+      recorder.observe(trial);
+    }
+    return TrialStrides{recorder.take_strides(), trial.result().fell()};
+  });
+}
+
+StrideCollection collect_strides_with(const StrideCollectionOptions& o,
+                                      const std::function<TrialStrides(std::uint64_t)>& run_trial) {
   // Fixed batch size: which trials run never depends on the thread count.
   constexpr int kBatch = 16;
   StrideCollection out;
   std::vector<std::vector<Stride>> batch(kBatch);
   std::vector<char> fell(kBatch);
-  terrain::RoughTerrainSpec spec;
-  spec.roughness = o.roughness;
   while (static_cast<int>(out.strides.size()) < o.min_strides && out.trials < o.max_trials) {
     const int count = std::min(kBatch, o.max_trials - out.trials);
     const int first = out.trials;
     parallel_for(count, o.threads, [&](int i) {
-      const terrain::Terrain2D terrain =
-          terrain::make_rough_terrain(o.first_seed + first + i, spec);
-      trial::Trial2D trial(params, terrain, controller, config);
-      StrideRecorder recorder(o.sample_interval);
-      recorder.observe(trial);
-      while (!trial.finished()) {
-        trial.step();
-        recorder.observe(trial);
-      }
-      fell[i] = trial.result().fell();
-      batch[i] = recorder.take_strides();
+      TrialStrides t = run_trial(o.first_seed + static_cast<std::uint64_t>(first + i));
+      fell[i] = t.fell;
+      batch[i] = std::move(t.strides);
     });
     for (int i = 0; i < count; ++i) {
       ++out.trials;

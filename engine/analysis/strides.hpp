@@ -1,5 +1,6 @@
 #pragma once
-// Strides of the 2D walker for kinematic plots (paper §3.4, Figures 6 and 8).
+// Strides of the walkers for kinematic plots (paper §3.4, Figures 6 and 8; the 3D walker's in
+// strides3d.hpp).
 //
 // A stride runs from one heel strike (a foot that was in the air touches down) to the next heel
 // strike of the other foot, the trial's step. Within a stride the stance leg is the leg that
@@ -9,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -25,7 +27,15 @@ inline constexpr std::array<std::string_view, kKinematicVariables> kKinematicNam
     "upper-body angle", "stance thigh angle", "inter-leg angle",  "stance knee angle",
     "swing knee angle", "stance ankle angle", "swing ankle angle"};
 
-using KinematicValues = std::array<double, kKinematicVariables>;
+/// Figure 8's angles of the 3D walker [rad]: the torso's pitch and roll, the shared hip
+/// adduction, and stance and swing hip, knee and ankle pitch (strides3d.hpp).
+inline constexpr int kKinematicVariables3d = 9;
+inline constexpr std::array<std::string_view, kKinematicVariables3d> kKinematicNames3d = {
+    "torso pitch",      "torso roll",        "hip adduction",      "stance hip angle", "swing hip angle",
+    "stance knee angle", "swing knee angle", "stance ankle pitch", "swing ankle pitch"};
+
+/// A stride sample's angles: the 2D walker's first kKinematicVariables, or the 3D walker's.
+using KinematicValues = std::array<double, kKinematicVariables3d>;
 
 struct Stride {
   double start_time = 0.0;              ///< [s] heel strike that began it
@@ -45,12 +55,16 @@ class StrideRecorder {
   explicit StrideRecorder(double sample_interval = 0.005) : interval_(sample_interval) {}
   /// Call after every trial step (and once before the first).
   void observe(const trial::Trial2D& trial);
+  /// The same for any walker: the time [s], whether each foot touches, and the stride's angles
+  /// given its stance leg.
+  void observe(double time, const std::array<bool, 2>& touching,
+               const std::function<KinematicValues(int stance_leg)>& read);
   /// The completed strides so far, in time order; an unfinished stride is not included.
   const std::vector<Stride>& strides() const { return strides_; }
   std::vector<Stride> take_strides() { return std::move(strides_); }
 
  private:
-  void sample(const trial::Trial2D& trial, double time);
+  void sample(double time, const KinematicValues& values);
 
   double interval_;
   std::array<bool, 2> was_touching_{true, true};
@@ -91,5 +105,16 @@ StrideCollection collect_strides(const biped2d::Params& params,
                                  const control::Controller& controller,
                                  const trial::TrialConfig& config,
                                  const StrideCollectionOptions& options);
+
+/// One trial on the terrain of a seed: its strides and whether it fell.
+struct TrialStrides {
+  std::vector<Stride> strides;
+  bool fell = false;
+};
+/// The collection loop for any walker: `run_trial(terrain_seed)` walks one trial (called from
+/// several threads at once); the batches, their order and the stride filters are
+/// collect_strides'.
+StrideCollection collect_strides_with(const StrideCollectionOptions& options,
+                                      const std::function<TrialStrides(std::uint64_t terrain_seed)>& run_trial);
 
 }  // namespace walklab::analysis
