@@ -208,6 +208,16 @@ struct SetLink {
 struct SetAutoRestart {
   bool enabled = true;
 };
+/// Shows history sample `index` (pauses; the live trial stays where it was).
+struct Seek {
+  std::size_t index = 0;
+};
+/// Back to the live trial after a Seek.
+struct Live {};
+/// Continues from history sample `index` with the current controller; later samples go.
+struct Branch {
+  std::size_t index = 0;
+};
 /// What every walker's video takes (each walker's StartRecording adds its camera): the file
 /// (.mp4 H.264, MJPG .avi fallback), frame size and rate, slow motion (0.25 plays four times
 /// slower) and what is drawn.

@@ -304,12 +304,13 @@ void MainWindow::wire() {
     sim->post(cmd::ClearDrag{});
   });
   connect(push_panel_, &widgets::PushPanel::push_requested, this, &MainWindow::send_push);
+  // The history of whichever walker is live.
   connect(history_bar_, &widgets::HistoryBar::seek_requested, this,
-          [sim](std::size_t index) { sim->post(cmd::Seek{index}); });
+          [this](std::size_t index) { post_live(cmd::Seek{index}); });
   connect(history_bar_, &widgets::HistoryBar::live_requested, this,
-          [sim] { sim->post(cmd::Live{}); });
+          [this] { post_live(cmd::Live{}); });
   connect(history_bar_, &widgets::HistoryBar::branch_requested, this,
-          [sim](std::size_t index) { sim->post(cmd::Branch{index}); });
+          [this](std::size_t index) { post_live(cmd::Branch{index}); });
 
   // Evolution: the panel asks, the runner works on its own thread and reports back queued.
   connect(evolution_panel_, &widgets::EvolutionPanel::start_requested, this,
@@ -814,9 +815,10 @@ void MainWindow::leave_3d() {
 void MainWindow::set_2d_tools_enabled(bool enabled) {
   // What works on the 2D walker only waits, greyed, and says so.
   const QString why = tr("2D only for now");
-  push_panel_->set_three_d(!enabled);  // pushes, telemetry and evolution work on both walkers
+  // Pushes, telemetry, the history and evolution work on both walkers.
+  push_panel_->set_three_d(!enabled);
   evolution_panel_->set_three_d(!enabled);
-  for (QWidget* w : std::initializer_list<QWidget*>{pd_tuner_, history_bar_}) {
+  for (QWidget* w : std::initializer_list<QWidget*>{pd_tuner_}) {
     if (!enabled && !tooltips_2d_.contains(w)) {
       tooltips_2d_.insert(w, w->toolTip());
       w->setToolTip(why);
@@ -862,6 +864,7 @@ void MainWindow::refresh3d() {
   if (s->trial_revision != shown_trial3d_) diagram_->clear();
   diagram_->append_inputs(s->time, s->inputs);
   playback_->show_state(s->paused, s->terrain_seed, s->roughness / kR3dPerSlider);
+  history_bar_->show_state(s->history_size, s->viewing, History3D::kSampleInterval, s->result.time);
   // A warning about the trial (a divergence) goes once the trial starts again.
   if (s->trial_revision != shown_trial3d_ &&
       message_bar_->kind() == widgets::MessageBar::Kind::kWarning)

@@ -69,16 +69,6 @@ struct Push {
   double delay = 0.0;
   int trigger_leg = -1;
 };
-/// Shows history sample `index` (pauses; the live trial stays where it was).
-struct Seek {
-  std::size_t index = 0;
-};
-/// Back to the live trial after a Seek.
-struct Live {};
-/// Continues from history sample `index` with the current controller; later samples go.
-struct Branch {
-  std::size_t index = 0;
-};
 /// Records the live trial to a video (render::VideoWriter: .mp4 H.264, MJPG .avi fallback): a
 /// frame every slow_motion / fps seconds of simulated time, so 0.25 plays four times slower.
 /// The camera follows the walker with `metres_across` of world across and `pan` [m] offset.

@@ -55,6 +55,40 @@ void SimulationThread3D::apply(Command3D& command) {
           start_recording(recording_, std::move(c), trial_->sensors().time);
         } else if constexpr (std::is_same_v<T, cmd::StopRecording>) {
           stop_recording(recording_);
+        } else if constexpr (std::is_same_v<T, cmd::Pause>) {
+          apply_shared(c);
+          if (!paused_) viewing_ = -1;
+        } else if constexpr (std::is_same_v<T, cmd::Step>) {
+          apply_shared(c);
+          viewing_ = -1;
+        } else if constexpr (std::is_same_v<T, cmd::Seek>) {
+          if (const std::size_t n = history_.size(); n > 0) {
+            paused_ = true;
+            viewing_ = static_cast<long long>(std::min(c.index, n - 1));
+          }
+        } else if constexpr (std::is_same_v<T, cmd::Live>) {
+          viewing_ = -1;
+        } else if constexpr (std::is_same_v<T, cmd::Branch>) {
+          if (const auto sample = history_.at(c.index)) {
+            // The trial goes on from the recorded moment with the controller as it is now.
+            biped3d::State state;
+            state.q = sample->sensors.q;
+            state.qd = sample->sensors.qd;
+            history_.truncate(c.index + 1);
+            trial_.reset();
+            trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, config_, state);
+            trial_started();
+            pushes_.clear();
+            viewing_ = -1;
+            distance_offset_ = sample->distance;
+            cost_offset_ = sample->torque_cost;
+            work_offset_ = sample->positive_work;
+            time_offset_ = sample->sensors.time;
+            next_sample_time_ = sample->sensors.time + History3D::kSampleInterval;
+            for (int leg = 0; leg < 2; ++leg) foot_down_[leg] = trial_->sensors().foot_touching(leg);
+            if (recording_) recording_->next_frame_time = trial_->sensors().time;
+            say("branched at " + format_seconds(sample->sensors.time) + " with the current weights");
+          }
         } else if constexpr (std::is_same_v<T, cmd::Push3D>) {
           ActivePush p{c, 0.0, c.trigger_leg >= 0};
           if (!p.waiting) p.start_time = trial_->sensors().time + c.delay;
@@ -74,6 +108,8 @@ void SimulationThread3D::apply(Command3D& command) {
 void SimulationThread3D::reset_trial() {
   trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, config_);
   trial_started();
+  viewing_ = -1;
+  distance_offset_ = cost_offset_ = work_offset_ = time_offset_ = 0.0;
   history_.clear();
   record_sample();  // the start, then one every kSampleInterval
   next_sample_time_ = History3D::kSampleInterval;
@@ -119,17 +155,30 @@ void SimulationThread3D::step_once() {
     pushing_now_ = false;
     for (int leg = 0; leg < 2; ++leg) foot_down_[leg] = trial_->sensors().foot_touching(leg);
   }
-  if (trial_->sensors().time >= next_sample_time_ - 0.5 * params_.time_step) {
+  if (simulated_time() >= next_sample_time_ - 0.5 * params_.time_step) {
     record_sample();
     next_sample_time_ += History3D::kSampleInterval;
   }
   if (recording_ && recording_->due(trial_->sensors().time, params_.time_step)) record_frame();
 }
 
+trial::TrialResult SimulationThread3D::total_result() const {
+  trial::TrialResult r = trial_->result();
+  r.time += time_offset_;
+  r.distance += distance_offset_;
+  r.fitness = r.fall_reason == trial::FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
+  r.torque_cost += cost_offset_;
+  r.positive_work += work_offset_;
+  r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
+  r.cmt = trial::cost_of_transport(r.positive_work, params_.total_mass(), params_.gravity, r.distance);
+  return r;
+}
+
 void SimulationThread3D::record_sample() {
-  const trial::TrialResult r = trial_->result();
+  const trial::TrialResult r = total_result();
   widgets::SimSample3D sample;
   sample.sensors = trial_->sensors();
+  sample.sensors.time = simulated_time();
   sample.step = trial_->last_step();
   sample.torque_cost = r.torque_cost;
   sample.positive_work = r.positive_work;
@@ -157,12 +206,42 @@ void SimulationThread3D::record_frame() {
 }
 
 void SimulationThread3D::describe(Snapshot3D& s) const {
-  s.scene = trial::snapshot(*trial_, terrain_half_width_);
-  s.last_step = trial_->last_step();
-  s.result = trial_->result();
-  s.time = trial_->sensors().time;
-  s.inputs = control::biped3d_inputs::read_inputs(trial_->sensors(), trial_->stance());
-  if (paused_ && !trial_->finished()) s.scene.status = "paused";
+  const std::optional<widgets::SimSample3D> sample =
+      viewing_ >= 0 ? history_.at(static_cast<std::size_t>(viewing_)) : std::nullopt;
+  if (sample) {
+    // A recorded moment: drawn through a throw-away world put into its state.
+    biped3d::State state;
+    state.q = sample->sensors.q;
+    state.qd = sample->sensors.qd;
+    const biped3d::World world(params_, *terrain_, state);
+    s.scene = biped3d::snapshot(world, sample->stance, terrain_half_width_);
+    s.last_step = sample->step;
+    s.result.time = sample->sensors.time;
+    s.result.distance = sample->distance;
+    s.result.torque_cost = sample->torque_cost;
+    s.result.positive_work = sample->positive_work;
+    s.time = sample->sensors.time;
+    s.inputs = control::biped3d_inputs::read_inputs(sample->sensors, sample->stance);
+    s.scene.distance = sample->distance;
+    s.scene.torque_cost = sample->torque_cost;
+    s.scene.torque_budget = config_.torque_budget;
+    s.scene.controller_name = controller_.name;
+    s.scene.time = sample->sensors.time;
+    s.scene.status = "replay " + format_seconds(sample->sensors.time);
+  } else {
+    s.scene = trial::snapshot(*trial_, terrain_half_width_);
+    s.last_step = trial_->last_step();
+    s.result = total_result();
+    s.scene.distance = s.result.distance;
+    s.scene.torque_cost = s.result.torque_cost;
+    s.time = simulated_time();
+    s.scene.time = s.time;
+    s.inputs = control::biped3d_inputs::read_inputs(trial_->sensors(), trial_->stance());
+    if (paused_ && !trial_->finished()) s.scene.status = "paused";
+  }
+  s.history_size = history_.size();
+  s.history_epoch = history_.epoch();
+  s.viewing = viewing_;
   s.terrain_seed = terrain_seed_;
   s.roughness = roughness_;
   s.pending_pushes = static_cast<int>(pushes_.size());

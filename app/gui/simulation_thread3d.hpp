@@ -5,8 +5,8 @@
 // The loop, the queue, the snapshot and the pacing are every walker's (LiveLoop, live_loop.hpp),
 // and so are the commands a 3D user has: pause, step, speed, reset, new terrain, controller,
 // weight, link, auto-restart, pushes on the torso, and video recording through the scene view's
-// orbit camera; it records a History3D for the telemetry plots. The 2D-only tools (mouse spring,
-// PD gains, scrubbing and branching the history) have no 3D command yet.
+// orbit camera; it records a History3D for the telemetry plots, scrubbing (Seek, Live) and
+// branching. The 2D-only tools (mouse spring, PD gains) have no 3D command yet.
 //
 // No Qt here: plain C++, tested without an event loop (tests/app/simulation_thread3d_test.cpp).
 #include <cstdint>
@@ -54,7 +54,7 @@ struct Push3D {
 using Command3D = std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset, cmd::NewTerrain,
                                cmd::SetController, cmd::SetWeight, cmd::SetLink,
                                cmd::SetAutoRestart, cmd::StartRecording3D, cmd::StopRecording,
-                               cmd::Push3D>;
+                               cmd::Push3D, cmd::Seek, cmd::Live, cmd::Branch>;
 
 /// The 3D walker's recorded trajectory (sample_history.hpp), cleared with every new trial.
 using History3D = SampleHistory<widgets::SimSample3D>;
@@ -76,6 +76,9 @@ struct Snapshot3D : LiveStatus {
   double roughness = kLiveRoughness3d;  ///< r
   int pending_pushes = 0;  ///< pushes waiting or acting
   bool pushing = false;    ///< a push acted in the newest step
+  std::size_t history_size = 0;
+  std::uint64_t history_epoch = 0;
+  long long viewing = -1;  ///< history index shown, -1 = live
 };
 
 class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapshot3D> {
@@ -105,7 +108,12 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   // What LiveLoop asks of its walker.
   trial::Trial3D& live_trial() { return *trial_; }
   const trial::Trial3D& live_trial() const { return *trial_; }
-  double simulated_time() const { return trial_->sensors().time; }
+  /// The trial's clock, continued across a branch (a branched trial's own clock starts at 0).
+  double simulated_time() const { return trial_->sensors().time + time_offset_; }
+  /// False while a history sample is shown (Seek): the live trial waits.
+  bool live() const { return viewing_ < 0; }
+  /// The trial's result with what came before a branch.
+  trial::TrialResult total_result() const;
   /// The trial was built on the constructing thread; ODE wants its data on this one too.
   void on_thread_start();
   void apply(Command3D& command);
@@ -139,6 +147,9 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   std::array<bool, 2> foot_down_{};
   History3D history_;
   double next_sample_time_ = 0.0;  ///< [s] simulated
+  long long viewing_ = -1;         ///< history sample shown, or -1
+  // What the trial before a branch had done: its result continues from there.
+  double distance_offset_ = 0.0, cost_offset_ = 0.0, work_offset_ = 0.0, time_offset_ = 0.0;
 };
 
 }  // namespace walklab::gui

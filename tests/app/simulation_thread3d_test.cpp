@@ -263,6 +263,43 @@ TEST(LiveSim3D, RecordsASampleEveryTenMillisecondsAndStartsOverWithATrial) {
   EXPECT_TRUE(history.read(0, first_epoch, &epoch).empty());  // a reader of the old trial starts over
 }
 
+// Scrubbing the 3D history: Seek shows a recorded moment (the walker where it was then) and the
+// live trial waits; Live returns to it; Branch goes on from the moment, its clock and costs
+// continued, the later samples gone.
+TEST(LiveSim3D, SeekShowsARecordedMomentAndBranchGoesOnFromIt) {
+  SimulationThread3D sim(make_setup(/*paused=*/true, 1.0));
+  const auto live = apply(sim, cmd::Step{300});
+  ASSERT_EQ(live->history_size, 31u);
+  const widgets::SimSample3D moment = *sim.history().at(10);
+
+  auto s = apply(sim, cmd::Seek{10});
+  EXPECT_EQ(s->viewing, 10);
+  EXPECT_TRUE(s->paused);
+  EXPECT_NEAR(s->time, 0.10, 1e-9);
+  EXPECT_NEAR(s->result.torque_cost, moment.torque_cost, 1e-12);
+  EXPECT_NEAR(s->scene.hip.x(), moment.sensors.q[biped3d::kHipX], 1e-6);
+  EXPECT_NEAR(s->scene.hip.z(), moment.sensors.q[biped3d::kHipZ], 1e-6);
+  EXPECT_EQ(s->total_steps, live->total_steps);  // the live trial waited
+
+  s = apply(sim, cmd::Live{});
+  EXPECT_EQ(s->viewing, -1);
+  EXPECT_NEAR(s->time, 0.30, 1e-9);
+  EXPECT_NEAR(s->scene.hip.x(), live->scene.hip.x(), 1e-12);
+
+  s = apply(sim, cmd::Branch{10});
+  EXPECT_EQ(s->viewing, -1);
+  EXPECT_EQ(s->history_size, 11u);
+  EXPECT_NEAR(s->time, 0.10, 1e-9);
+  EXPECT_NEAR(s->result.torque_cost, moment.torque_cost, 1e-12);
+  EXPECT_NEAR(s->scene.hip.x(), moment.sensors.q[biped3d::kHipX], 1e-6);
+  s = apply(sim, cmd::Step{50});
+  EXPECT_NEAR(s->time, 0.15, 1e-9);
+  EXPECT_EQ(s->history_size, 16u);
+  EXPECT_GT(s->result.torque_cost, moment.torque_cost);
+  const widgets::SimSample3D after = *sim.history().at(15);
+  EXPECT_NEAR(after.sensors.time, 0.15, 1e-9);
+}
+
 TEST(LiveSim3D, DestroyingWhileRunningJoinsPromptly) {
   auto sim = std::make_unique<SimulationThread3D>(make_setup(/*paused=*/false, /*speed=*/0.0));
   ASSERT_TRUE(sim->wait_steps(0, 50, kWait));

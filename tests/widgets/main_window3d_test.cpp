@@ -4,6 +4,7 @@
 #include "main_window3d_test.hpp"
 
 #include <QLabel>
+#include <QSlider>
 #include <QStackedWidget>
 #include <QTemporaryDir>
 #include <QToolButton>
@@ -13,6 +14,7 @@
 
 #include "gui_fixture.hpp"
 #include "widgets/connection_matrix.hpp"
+#include "widgets/history_bar.hpp"
 #include "widgets/controller_model.hpp"
 #include "widgets/evolution_panel.hpp"
 #include "widgets/network_diagram.hpp"
@@ -93,6 +95,16 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   const int channels = static_cast<int>(widgets::TelemetryPlot::channels_3d().size());
   QCOMPARE(widgets::TelemetryPlot::channel_value_3d(channels - 1, sample), 0.12);  // hip sideways
   QCOMPARE(widgets::TelemetryPlot::channel_value_3d(17, sample), 3.5);  // hip adduction torque
+
+  // The history bar scrubs the 3D trial: a recorded moment, then back to live.
+  QVERIFY(w->history_bar()->isEnabled());
+  QVERIFY(w->history_bar()->slider()->maximum() >= 20);
+  w->history_bar()->slider()->setValue(5);
+  QTRY_COMPARE(w->simulation3d()->snapshot()->viewing, 5LL);
+  w->refresh();
+  QTest::mouseClick(w->history_bar()->live_button(), Qt::LeftButton);
+  QTRY_COMPARE(w->simulation3d()->snapshot()->viewing, -1LL);
+  w->refresh();
 
   // Push: a sideways push from the panel reaches the 3D trial and acts in its next steps.
   w->side_tabs()->setCurrentWidget(w->push_panel());
