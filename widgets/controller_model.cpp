@@ -80,6 +80,17 @@ void ControllerModel::set_pd(int network, const control::biped2d_inputs::PdGains
        false);
 }
 
+void ControllerModel::set_angle_pd(int network, double kp, double kd, double bias) {
+  control::Controller after = controller_;
+  control::Network& n = after.networks[network];
+  n.kp = kp;
+  n.kd = kd;
+  n.walk[after.bias_input()] = n.init[after.bias_input()] = bias;
+  push(std::move(after),
+       tr("PD gains of %1").arg(QString::fromStdString(controller_.network_names[network])), -1,
+       false);
+}
+
 void ControllerModel::replace(const control::Controller& controller, const QString& label) {
   push(controller, label, -1, false);
 }

@@ -29,6 +29,9 @@ class ControllerModel : public QObject {
   bool toggle_link(int network, int input);
   /// A torque-mode network's local weights as the PD controller `gains` (physical units).
   void set_pd(int network, const control::biped2d_inputs::PdGains& gains);
+  /// An angle-mode network's (the 3D walker's) PD gains and the bias weight, the constant part
+  /// of its desired angle [rad]; its other weights stay.
+  void set_angle_pd(int network, double kp, double kd, double bias);
   /// A whole new controller (file, adopted evolution result) as one undoable step.
   void replace(const control::Controller& controller, const QString& label);
   /// Takes the controller without an undo step and without `edited` (the initial controller).

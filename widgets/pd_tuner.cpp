@@ -65,28 +65,41 @@ void PdTuner::refresh() {
     for (QDoubleSpinBox* box : boxes_[n]) box->setVisible(shown);
     if (!shown) continue;
     names_[n]->setText(QStringLiteral("%1 %2").arg(n + 1).arg(readable_name(c.network_names[n])));
-    const inputs::PdGains g = inputs::pd_gains(c, n);
+    const control::Network& net = c.networks[n];
+    const inputs::PdGains g = torque_mode ? inputs::pd_gains(c, n)
+                                          : inputs::PdGains{net.kp, net.kd, net.walk[c.bias_input()]};
     const double values[3] = {g.kp, g.kd, g.set_point};
     for (int f = 0; f < 3; ++f) {
       const QSignalBlocker block(boxes_[n][f]);
+      // The 3D walker's gains are tens of N m/rad, not hundreds: finer steps there.
+      if (f == kKp) boxes_[n][f]->setDecimals(torque_mode ? 1 : 2);
+      if (f == kKd) boxes_[n][f]->setDecimals(torque_mode ? 2 : 3);
       boxes_[n][f]->setValue(values[f]);
-      boxes_[n][f]->setEnabled(torque_mode);
     }
     boxes_[n][kSetPoint]->setToolTip(
         tr("%1° ").arg(g.set_point * 180.0 / M_PI, 0, 'f', 1) +
-        tr("(knee flexion negative, ankle toes-up positive, lean forward positive)"));
+        (torque_mode ? tr("(knee flexion negative, ankle toes-up positive, lean forward positive)")
+                     : tr("(the bias weight: the desired angle's constant part)")));
   }
   note_->setText(torque_mode
                      ? tr("Each network's local angle, rate and bias weights as a PD controller "
                           "τ = kp (set point − φ) − kd φ̇. Other links are left as they are.")
-                     : tr("This controller outputs desired angles; its PD gains are evolved "
-                          "per network and not editable here."));
+                     : tr("This controller outputs desired angles (paper §2.5.3): τ = kp (φd − φ) − "
+                          "kd φ̇ with φd = the bias weight (set point) plus the other links. kp and "
+                          "kd are the network's own, evolved gains."));
 }
 
 void PdTuner::on_edited(int n, Field field) {
   // Only the edited field changes: the others keep their exact values, not the rounded display.
-  inputs::PdGains g = inputs::pd_gains(model_->controller(), n);
+  const control::Controller& c = model_->controller();
   const double v = boxes_[n][field]->value();
+  if (c.output == control::OutputMode::kAngle) {
+    const control::Network& net = c.networks[n];
+    model_->set_angle_pd(n, field == kKp ? v : net.kp, field == kKd ? v : net.kd,
+                         field == kSetPoint ? v : net.walk[c.bias_input()]);
+    return;
+  }
+  inputs::PdGains g = inputs::pd_gains(c, n);
   (field == kKp ? g.kp : field == kKd ? g.kd : g.set_point) = v;
   model_->set_pd(n, g);
 }

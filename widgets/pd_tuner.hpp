@@ -1,8 +1,10 @@
 #pragma once
 // Hand tuning in physical units (issue 6): kp [N m/rad], kd [N m s/rad] and set point [rad] of
-// each network's local PD controller, as the paper's LPD networks are (§2.7.3). The values are
-// those of the controller's local angle, local rate and bias weights (biped2d_inputs::pd_gains),
-// so the tuner and the connection matrix always agree: both are views of one ControllerModel.
+// each network's local PD controller, as the paper's LPD networks are (§2.7.3). In torque mode
+// (the 2D walker) the values are those of the controller's local angle, local rate and bias
+// weights (biped2d_inputs::pd_gains); in angle mode (the 3D walker, paper §2.5.3) they are the
+// network's evolved P and D gains and its bias weight, the constant part of the desired angle.
+// The tuner and the connection matrix always agree: both are views of one ControllerModel.
 // GUI thread only.
 #include <QWidget>
 #include <array>

@@ -813,20 +813,10 @@ void MainWindow::leave_3d() {
 }
 
 void MainWindow::set_2d_tools_enabled(bool enabled) {
-  // What works on the 2D walker only waits, greyed, and says so.
-  const QString why = tr("2D only for now");
-  // Pushes, telemetry, the history and evolution work on both walkers.
+  // Pushes, telemetry, the history, the PD tuner and evolution work on both walkers; some take
+  // the 3D walker's own settings. (Pulling a body is the 2D scene's; the 3D view's drag orbits.)
   push_panel_->set_three_d(!enabled);
   evolution_panel_->set_three_d(!enabled);
-  for (QWidget* w : std::initializer_list<QWidget*>{pd_tuner_}) {
-    if (!enabled && !tooltips_2d_.contains(w)) {
-      tooltips_2d_.insert(w, w->toolTip());
-      w->setToolTip(why);
-    } else if (enabled && tooltips_2d_.contains(w)) {
-      w->setToolTip(tooltips_2d_.take(w));
-    }
-    w->setEnabled(enabled);
-  }
   // The roughness slider means the 3D terrain's scale r while the 3D walker runs.
   playback_->set_roughness_label_factor(enabled ? 1.0 : kR3dPerSlider);
   QWidget* roughness = playback_->roughness_slider();

@@ -58,12 +58,26 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   QCOMPARE(w->controller_model().controller().model, std::string("3d"));
   QCOMPARE(w->simulation3d()->snapshot()->controller.model, std::string("3d"));
   QVERIFY(w->simulation3d()->snapshot()->paused);  // as the 2D trial was
-  // The 2D-only tools wait, and say why; the push panel works on the 3D walker, sideways too.
+  // Every tool works on the 3D walker: the push panel sideways too, the evolution panel, and the
+  // PD tuner on the angle-mode networks' gains.
   QVERIFY(w->push_panel()->isEnabled());
   QVERIFY(w->push_panel()->sideways()->isEnabled());
   QVERIFY(w->evolution_panel()->isEnabled());
-  QVERIFY(!w->pd_tuner()->isEnabled());
-  QCOMPARE(w->pd_tuner()->toolTip(), QStringLiteral("2D only for now"));
+  QVERIFY(w->pd_tuner()->isEnabled());
+  {
+    const double kp0 = w->controller_model().controller().networks[0].kp;
+    QVERIFY(std::abs(w->pd_tuner()->spin_box(0, widgets::PdTuner::kKp)->value() - kp0) < 0.01);
+    w->pd_tuner()->spin_box(0, widgets::PdTuner::kKp)->setValue(kp0 + 7.0);
+    const double kp = w->controller_model().controller().networks[0].kp;
+    QTRY_COMPARE(w->simulation3d()->snapshot()->controller.networks[0].kp, kp);
+    w->pd_tuner()->spin_box(0, widgets::PdTuner::kSetPoint)->setValue(0.25);
+    const int bias = w->controller_model().controller().bias_input();
+    QCOMPARE(w->controller_model().controller().networks[0].walk[bias], 0.25);
+    QTRY_COMPARE(w->simulation3d()->snapshot()->controller.networks[0].walk[bias], 0.25);
+    w->controller_model().undo_stack()->undo();
+    w->controller_model().undo_stack()->undo();
+    QTRY_COMPARE(w->simulation3d()->snapshot()->controller.networks[0].kp, kp0);
+  }
   settle_layout(w->scene_view3d());  // around the 3D matrix (seven networks, 26 inputs)
 
   apply3d(*w, gui::cmd::Step{200});  // 0.2 s
@@ -221,7 +235,6 @@ void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {
   QVERIFY(!w->telemetry()->three_d());
   QVERIFY(w->evolution_panel()->isEnabled());
   QVERIFY(w->pd_tuner()->isEnabled());
-  QVERIFY(w->pd_tuner()->toolTip() != QStringLiteral("2D only for now"));
   QTRY_COMPARE(w->simulation().snapshot()->controller.model, std::string("2d"));
 
   // The 2D walker steps and draws again.
