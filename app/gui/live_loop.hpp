@@ -462,7 +462,7 @@ class LiveLoop {
         restart_countdown_ -= wall;
         if (restart_countdown_ < 0.0) {
           self().reset_trial();
-          say("restarted after the fall");
+          say(restart_message_);
           dirty = true;
         }
       }
@@ -513,7 +513,12 @@ class LiveLoop {
           r.fell() ? "fell (" + trial::to_string(r.fall_reason) + ")" : trial::to_string(r.end);
       say("trial ended at " + format_seconds(r.time) + ": " + why + ", " +
           format_number(r.distance, "m"));
-      if (auto_restart_) restart_countdown_ = 1.0;
+      if (auto_restart_) {
+        restart_countdown_ = 1.0;
+        restart_message_ = r.fell()                                ? "restarted after the fall"
+                           : r.end == trial::TrialEnd::kBudgetSpent ? "restarted: the last trial spent its torque budget"
+                                                                    : "restarted: the last trial reached its time cap";
+      }
     }
   }
 
@@ -548,6 +553,7 @@ class LiveLoop {
   int pending_steps_ = 0;
   double speed_;
   bool auto_restart_;
+  std::string restart_message_;  ///< what the restart says: why the last trial ended
   double restart_countdown_ = -1.0;  ///< [s] wall clock until the automatic restart
   std::uint64_t applied_seq_ = 0;
   std::uint64_t total_steps_ = 0;

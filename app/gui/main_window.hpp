@@ -45,10 +45,12 @@ class MainWindow : public QMainWindow {
  public:
   struct Options {
     std::string controller_path;  ///< shown in the title and used by Save
-    /// Terrain 1 by default: one the shipped default controller (fil.json) walks across until
-    /// its torque budget is spent (12.8 m), so the window opens on a walking gait rather than a
-    /// fall (seeds 2 and 3 trip it within 7 m; 4, 8 and 10 also walk).
-    std::uint64_t terrain_seed = 1;
+    /// Terrain 2 by default: one the shipped default controller (default.json) walks across
+    /// until its torque budget is spent (10.4 m), so the window opens on a walking gait rather
+    /// than a fall and a restart on the same terrain. Measured with `walklab simulate -c
+    /// assets/controllers/default.json --seed N`: seeds 1, 5 and 13 of 1 to 40 trip it (seed 1
+    /// at 3.2 m); every other walks its budget.
+    std::uint64_t terrain_seed = 2;
     double roughness = 1.0;
     bool start_paused = false;
     bool auto_restart = true;
