@@ -94,12 +94,7 @@ void SimulationThread::apply(Command& command) {
           drag_.reset();
           drag_has_last_ = false;
         } else if constexpr (std::is_same_v<T, cmd::Push>) {
-          ActivePush p{c, 0.0, true};
-          if (c.trigger_leg < 0) {
-            p.waiting = false;
-            p.start_time = trial_->state().time + c.delay;
-          }
-          pushes_.push_back(p);
+          pushes_.add(c, trial_->state().time);
         } else if constexpr (std::is_same_v<T, cmd::Seek>) {
           const std::size_t n = history_.size();
           if (n > 0) {
@@ -147,10 +142,8 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
   }
   trial_started();
   viewing_ = -1;
-  pushes_.clear();
-  pushing_now_ = false;
+  pushes_.clear({trial_->state().foot_touching(biped2d::kRight), trial_->state().foot_touching(biped2d::kLeft)});
   drag_has_last_ = false;
-  for (int leg = 0; leg < 2; ++leg) foot_down_[leg] = trial_->state().foot_touching(leg);
   if (recording_) recording_->next_frame_time = trial_->state().time;
 }
 
@@ -167,13 +160,10 @@ Vec9 SimulationThread::external_force() {
     if (const double n = force.norm(); n > drag_->max_force) force *= drag_->max_force / n;
     f += biped2d::point_force_generalised(params_, s.q, drag_->point.segment, p, force);
   }
-  pushing_now_ = false;
-  for (ActivePush& p : pushes_) {
-    if (p.waiting || s.time < p.start_time) continue;
-    const Vec2 at = body_point_position(params_, s.q, p.push.point);
-    f += biped2d::point_force_generalised(params_, s.q, p.push.point.segment, at, p.push.force);
-    pushing_now_ = true;
-  }
+  pushes_.apply_acting(s.time, [&](const cmd::Push& push) {
+    const Vec2 at = body_point_position(params_, s.q, push.point);
+    f += biped2d::point_force_generalised(params_, s.q, push.point.segment, at, push.force);
+  });
   return f;
 }
 
@@ -187,20 +177,7 @@ void SimulationThread::step_once() {
   }
   const biped2d::State& s = trial_->state();
   // Pushes waiting for a touchdown start at it (plus their delay); finished ones go.
-  for (int leg = 0; leg < 2; ++leg) {
-    const bool down = s.foot_touching(leg);
-    if (down && !foot_down_[leg])
-      for (ActivePush& p : pushes_)
-        if (p.waiting && p.push.trigger_leg == leg) {
-          p.waiting = false;
-          p.start_time = s.time + p.push.delay;
-        }
-    foot_down_[leg] = down;
-  }
-  if (!pushes_.empty())
-    std::erase_if(pushes_, [&](const ActivePush& p) {
-      return !p.waiting && s.time >= p.start_time + p.push.duration;
-    });
+  pushes_.after_step({s.foot_touching(biped2d::kRight), s.foot_touching(biped2d::kLeft)}, s.time);
   if (s.time >= next_sample_time_ - 0.5 * params_.time_step) {
     record_sample();
     next_sample_time_ += History::kSampleInterval;
@@ -295,8 +272,8 @@ void SimulationThread::describe(Snapshot& s) const {
     s.drag_point = body_point_position(params_, s.state.q, drag_->point);
     s.drag_target = drag_->target;
   }
-  s.pending_pushes = static_cast<int>(pushes_.size());
-  s.pushing = pushing_now_;
+  s.pending_pushes = pushes_.pending();
+  s.pushing = pushes_.acting();
   if (recording_) recording_->describe(s);
 }
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/gui/live_loop.hpp"
+#include "app/gui/push_schedule.hpp"
 #include "app/gui/sample_history.hpp"
 #include "biped2d/params.hpp"
 #include "control/biped2d_inputs.hpp"
@@ -129,12 +130,6 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   using Loop = LiveLoop<SimulationThread, Command, Snapshot>;
   friend Loop;
 
-  struct ActivePush {
-    cmd::Push push;
-    double start_time = 0.0;  ///< [s] simulated; < 0 while waiting for the trigger
-    bool waiting = true;
-  };
-
   // What LiveLoop asks of its walker.
   trial::Trial2D& live_trial() { return *trial_; }
   const trial::Trial2D& live_trial() const { return *trial_; }
@@ -172,9 +167,7 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   std::optional<cmd::SetDrag> drag_;
   biped2d::Vec2 drag_last_point_ = biped2d::Vec2::Zero();
   bool drag_has_last_ = false;
-  std::vector<ActivePush> pushes_;
-  bool pushing_now_ = false;
-  std::array<bool, 2> foot_down_{};
+  PushSchedule<cmd::Push> pushes_;
   double next_sample_time_ = 0.0;
   std::optional<LiveRecording<cmd::StartRecording>> recording_;
 };

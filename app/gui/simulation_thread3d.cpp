@@ -78,21 +78,18 @@ void SimulationThread3D::apply(Command3D& command) {
             trial_.reset();
             trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, config_, state);
             trial_started();
-            pushes_.clear();
+            pushes_.clear(feet_down());
             viewing_ = -1;
             distance_offset_ = sample->distance;
             cost_offset_ = sample->torque_cost;
             work_offset_ = sample->positive_work;
             time_offset_ = sample->sensors.time;
             next_sample_time_ = sample->sensors.time + History3D::kSampleInterval;
-            for (int leg = 0; leg < 2; ++leg) foot_down_[leg] = trial_->sensors().foot_touching(leg);
             if (recording_) recording_->next_frame_time = trial_->sensors().time;
             say("branched at " + format_seconds(sample->sensors.time) + " with the current weights");
           }
         } else if constexpr (std::is_same_v<T, cmd::Push3D>) {
-          ActivePush p{c, 0.0, c.trigger_leg >= 0};
-          if (!p.waiting) p.start_time = trial_->sensors().time + c.delay;
-          pushes_.push_back(p);
+          pushes_.add(c, trial_->sensors().time);
         } else if constexpr (std::is_same_v<T, cmd::SetWeight> || std::is_same_v<T, cmd::SetLink>) {
           // An edit of a link this controller does not have (a stale view) changes nothing.
           if (c.network >= 0 && c.network < controller_.network_count && c.input >= 0 &&
@@ -113,48 +110,21 @@ void SimulationThread3D::reset_trial() {
   history_.clear();
   record_sample();  // the start, then one every kSampleInterval
   next_sample_time_ = History3D::kSampleInterval;
-  pushes_.clear();  // a push belongs to the trial it was given to
-  pushing_now_ = false;
-  for (int leg = 0; leg < 2; ++leg) foot_down_[leg] = trial_->sensors().foot_touching(leg);
+  pushes_.clear(feet_down());  // a push belongs to the trial it was given to
   if (recording_) recording_->next_frame_time = trial_->sensors().time;  // the video goes on
 }
 
-void SimulationThread3D::apply_pushes() {
-  pushing_now_ = false;
-  const double now = trial_->sensors().time;
-  for (const ActivePush& p : pushes_) {
-    if (p.waiting || now < p.start_time) continue;
-    trial_->push(biped3d::kTorso, p.push.force);
-    pushing_now_ = true;
-  }
-}
-
-void SimulationThread3D::update_pushes() {
+std::array<bool, 2> SimulationThread3D::feet_down() const {
   const biped3d::Sensors& s = trial_->sensors();
-  for (int leg = 0; leg < 2; ++leg) {
-    const bool down = s.foot_touching(leg);
-    if (down && !foot_down_[leg])
-      for (ActivePush& p : pushes_)
-        if (p.waiting && p.push.trigger_leg == leg) {
-          p.waiting = false;
-          p.start_time = s.time + p.push.delay;
-        }
-    foot_down_[leg] = down;
-  }
-  std::erase_if(pushes_, [&](const ActivePush& p) {
-    return !p.waiting && s.time >= p.start_time + p.push.duration;
-  });
+  return {s.foot_touching(biped3d::kRight), s.foot_touching(biped3d::kLeft)};
 }
 
 void SimulationThread3D::step_once() {
-  if (!pushes_.empty()) apply_pushes();
+  // Pushes due now act on the torso in this step; touchdowns start the waiting ones.
+  pushes_.apply_acting(trial_->sensors().time,
+                       [&](const cmd::Push3D& push) { trial_->push(biped3d::kTorso, push.force); });
   trial_->step();
-  if (!pushes_.empty()) {
-    update_pushes();
-  } else {
-    pushing_now_ = false;
-    for (int leg = 0; leg < 2; ++leg) foot_down_[leg] = trial_->sensors().foot_touching(leg);
-  }
+  pushes_.after_step(feet_down(), trial_->sensors().time);
   if (simulated_time() >= next_sample_time_ - 0.5 * params_.time_step) {
     record_sample();
     next_sample_time_ += History3D::kSampleInterval;
@@ -244,8 +214,8 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
   s.viewing = viewing_;
   s.terrain_seed = terrain_seed_;
   s.roughness = roughness_;
-  s.pending_pushes = static_cast<int>(pushes_.size());
-  s.pushing = pushing_now_;
+  s.pending_pushes = pushes_.pending();
+  s.pushing = pushes_.acting();
   if (recording_) recording_->describe(s);
 }
 

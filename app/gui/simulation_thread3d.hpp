@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/gui/live_loop.hpp"
+#include "app/gui/push_schedule.hpp"
 #include "app/gui/sample_history.hpp"
 #include "biped3d/params.hpp"
 #include "biped3d/scene3d.hpp"
@@ -121,16 +122,8 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   void step_once();
   void record_frame();
   void describe(Snapshot3D& s) const;
-  /// Pushes due now act on the torso in the next step; touchdowns start the waiting ones.
-  void apply_pushes();
-  void update_pushes();
   void record_sample();
-
-  struct ActivePush {
-    cmd::Push3D push;
-    double start_time = 0.0;  ///< [s] simulated, once not waiting
-    bool waiting = true;      ///< for the trigger leg's touchdown
-  };
+  std::array<bool, 2> feet_down() const;
 
   const biped3d::Params params_;
   const double terrain_half_width_;
@@ -142,9 +135,7 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   std::unique_ptr<const terrain::Terrain3D> terrain_;
   std::unique_ptr<trial::Trial3D> trial_;
   std::optional<LiveRecording<cmd::StartRecording3D>> recording_;
-  std::vector<ActivePush> pushes_;
-  bool pushing_now_ = false;
-  std::array<bool, 2> foot_down_{};
+  PushSchedule<cmd::Push3D> pushes_;
   History3D history_;
   double next_sample_time_ = 0.0;  ///< [s] simulated
   long long viewing_ = -1;         ///< history sample shown, or -1
