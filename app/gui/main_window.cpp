@@ -511,17 +511,12 @@ void MainWindow::refresh() {
 
 void MainWindow::read_history() {
   // The recorded samples the views have not seen yet; a reset or branch restarts the reading.
-  const History& history = simulation_->history();
-  std::uint64_t epoch = 0;
-  std::vector<widgets::SimSample> fresh = history.read(history_read_, history_epoch_, &epoch);
-  if (epoch != history_epoch_) {
-    history_epoch_ = epoch;
-    history_read_ = 0;
+  bool restarted = false;
+  const std::vector<widgets::SimSample> fresh = simulation_->history().read_new(history_, &restarted);
+  if (restarted) {
     telemetry_->clear();
     diagram_->clear();
-    fresh = history.read(0, epoch, &epoch);
   }
-  history_read_ += fresh.size();
   telemetry_->append(fresh);
   diagram_->append(fresh);
 }
@@ -784,8 +779,7 @@ void MainWindow::enter_3d(const control::Controller& c) {
   simulation3d_ = std::make_unique<SimulationThread3D>(std::move(setup));
   shown3d_.reset();
   seen_message3d_ = shown_trial3d_ = 0;
-  history3d_read_ = 0;
-  history3d_epoch_ = ~0ull;
+  history3d_ = {};
   telemetry_->set_three_d(true);
   evolution_->set_params_3d(*params3d_);
   scene3d_->reset_view();
@@ -802,7 +796,7 @@ void MainWindow::leave_3d() {
   shown3d_.reset();
   diagram_->clear();  // the 2D trial's samples fill it again
   telemetry_->set_three_d(false);
-  history_epoch_ = ~0ull;  // and the telemetry reads the 2D history from its start
+  history_ = {};  // and the telemetry reads the 2D history from its start
   scene_stack_->setCurrentWidget(scene_);
   set_2d_tools_enabled(true);
   // The 2D trial goes on from where it waited, with the playback settings made meanwhile.
@@ -832,16 +826,9 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
 
 void MainWindow::read_history3d() {
   // As read_history: the 3D trial's samples the telemetry has not seen; a new trial starts over.
-  const History3D& history = simulation3d_->history();
-  std::uint64_t epoch = 0;
-  std::vector<widgets::SimSample3D> fresh = history.read(history3d_read_, history3d_epoch_, &epoch);
-  if (epoch != history3d_epoch_) {
-    history3d_epoch_ = epoch;
-    history3d_read_ = 0;
-    telemetry_->clear();
-    fresh = history.read(0, epoch, &epoch);
-  }
-  history3d_read_ += fresh.size();
+  bool restarted = false;
+  const std::vector<widgets::SimSample3D> fresh = simulation3d_->history().read_new(history3d_, &restarted);
+  if (restarted) telemetry_->clear();
   telemetry_->append(fresh);
 }
 

@@ -172,10 +172,8 @@ class MainWindow : public QMainWindow {
   std::uint64_t seen_message_ = 0;
   std::uint64_t shown_trial_ = 0;
   // How far the views have read the history, and of which epoch (a reset starts a new one).
-  std::size_t history_read_ = 0;
-  std::uint64_t history_epoch_ = ~0ull;
-  std::size_t history3d_read_ = 0;
-  std::uint64_t history3d_epoch_ = ~0ull;
+  History::Cursor history_;      ///< what the views have read of the 2D history
+  History3D::Cursor history3d_;  ///< and of the 3D one
   QString controller_path_;
   // The 3D walker, live while a 3D controller is open.
   std::optional<biped3d::Params> params3d_;

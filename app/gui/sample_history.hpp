@@ -39,6 +39,25 @@ class SampleHistory {
     return epoch_;
   }
 
+  /// A reader's place in the history (a default one has read nothing).
+  struct Cursor {
+    std::size_t next = 0;
+    std::uint64_t epoch = ~0ull;
+  };
+  /// The samples `cursor` has not seen, moving it on. When the history was cleared or cut since
+  /// (a new trial, a branch), `restarted` is set and the samples start again from the first.
+  std::vector<Sample> read_new(Cursor& cursor, bool* restarted) const {
+    std::uint64_t epoch = 0;
+    std::vector<Sample> fresh = read(cursor.next, cursor.epoch, &epoch);
+    if (restarted) *restarted = epoch != cursor.epoch;
+    if (epoch != cursor.epoch) {
+      cursor = Cursor{0, epoch};
+      fresh = read(0, epoch, &epoch);
+    }
+    cursor.next += fresh.size();
+    return fresh;
+  }
+
   // Simulation thread only.
   void append(const Sample& sample) {
     std::lock_guard lock(mutex_);

@@ -421,6 +421,29 @@ TEST(LiveSim, RecordsTheLiveTrialToAVideoUntilStopped) {
   std::filesystem::remove(path);
 }
 
+// A reader of a history gets each sample once, and starts over when the history is cleared or
+// cut (a new trial, a branch).
+TEST(SampleHistory, ReadNewGivesEachSampleOnceAndStartsOverAfterAClear) {
+  SampleHistory<int> history;
+  SampleHistory<int>::Cursor cursor;
+  bool restarted = false;
+  for (int i = 0; i < 3; ++i) history.append(i);
+  EXPECT_EQ(history.read_new(cursor, &restarted), (std::vector<int>{0, 1, 2}));
+  EXPECT_TRUE(restarted);  // a fresh cursor has seen no epoch
+  EXPECT_TRUE(history.read_new(cursor, &restarted).empty());
+  EXPECT_FALSE(restarted);
+  history.append(3);
+  EXPECT_EQ(history.read_new(cursor, &restarted), (std::vector<int>{3}));
+  EXPECT_FALSE(restarted);
+  history.truncate(2);
+  history.append(7);
+  EXPECT_EQ(history.read_new(cursor, &restarted), (std::vector<int>{0, 1, 7}));
+  EXPECT_TRUE(restarted);
+  history.clear();
+  EXPECT_TRUE(history.read_new(cursor, &restarted).empty());
+  EXPECT_TRUE(restarted);
+}
+
 // Restart after a trial's end: a second later the walker stands again on the same terrain, and
 // the message says why the last trial ended (here its small budget, not a fall).
 TEST(LiveSim, RestartsASecondAfterTheBudgetIsSpentAndSaysWhy) {
