@@ -258,6 +258,7 @@ struct LiveStatus {
   std::uint64_t message_seq = 0;     ///< increases with every new message
   /// A failed or refused action (a video that cannot be written, a 2D controller in 3D).
   bool message_is_error = false;
+  long long viewing = -1;  ///< the history sample shown (cmd::Seek), -1 = live
   bool recording = false;
   std::string recording_path;  ///< the file being written (after any codec fallback)
   long long recorded_frames = 0;
@@ -307,6 +308,7 @@ struct LiveRecording {
 ///   step_once()        one integration step and the walker's bookkeeping
 ///   reset_trial()      a fresh trial on the same terrain; calls trial_started()
 ///   describe(Snapshot&) const   the walker's part of a snapshot (publish() fills LiveStatus)
+///   history()          its SampleHistory (Seek shows one of its samples; describe draws it)
 /// and may hide these defaults (the 2D thread does, for its replays and branches):
 ///   live()             false while a recorded moment is shown: no steps then
 ///   total_result()     what the end-of-trial message reports
@@ -356,11 +358,24 @@ class LiveLoop {
   }
 
   // The commands every walker takes alike; Derived::apply hands them here.
-  void apply_shared(cmd::Pause& c) { paused_ = c.paused; }
+  // Running or stepping shows the live trial again.
+  void apply_shared(cmd::Pause& c) {
+    paused_ = c.paused;
+    if (!paused_) viewing_ = -1;
+  }
   void apply_shared(cmd::Step& c) {
     paused_ = true;
     pending_steps_ += std::max(0, c.steps);
+    viewing_ = -1;
   }
+  /// A recorded moment of Derived's history() (it pauses; the live trial waits).
+  void apply_shared(cmd::Seek& c) {
+    if (const std::size_t n = self().history().size(); n > 0) {
+      paused_ = true;
+      viewing_ = static_cast<long long>(std::min(c.index, n - 1));
+    }
+  }
+  void apply_shared(cmd::Live&) { viewing_ = -1; }
   void apply_shared(cmd::SetSpeed& c) { speed_ = c.factor; }
   void apply_shared(cmd::Reset&) { self().reset_trial(); }
   void apply_shared(cmd::SetWeight& c) {
@@ -425,13 +440,14 @@ class LiveLoop {
   static std::string format_seconds(double t) { return format_number(t, "s"); }
 
   // The defaults Derived may hide.
-  bool live() const { return true; }
+  bool live() const { return viewing_ < 0; }
   trial::TrialResult total_result() const { return self().live_trial().result(); }
   void on_thread_start() {}
 
   // Owned by the simulation thread once it runs.
   control::Controller controller_;
   bool paused_;
+  long long viewing_ = -1;  ///< history sample shown (Seek), or -1: the live trial
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -540,6 +556,7 @@ class LiveLoop {
     status.trial_revision = trial_revision_;
     status.message = message_;
     status.message_seq = message_seq_;
+    status.viewing = viewing_;
     status.message_is_error = message_is_error_;
     snapshot_.publish(std::move(s));
   }

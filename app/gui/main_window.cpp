@@ -365,6 +365,10 @@ void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
                        .arg(s.seed)
                        .arg(QString::fromStdString(evolution::to_string(config.optimizer)))
                        .toStdString();
+  launch_run(config, s);
+}
+
+void MainWindow::launch_run(const evolution::RunConfig& config, const widgets::EvolutionSettings& s) {
   std::optional<control::Controller> bootstrap;
   if (s.from_current) bootstrap = model_->controller();
   QString error;
@@ -397,13 +401,7 @@ void MainWindow::start_evolution_3d(const widgets::EvolutionSettings& s) {
                        .arg(s.seed)
                        .arg(roughness)
                        .toStdString();
-  std::optional<control::Controller> bootstrap;
-  if (s.from_current) bootstrap = model_->controller();
-  QString error;
-  if (evolution_->start(config, bootstrap, s.threads, s.out_dir, &error))
-    evolution_panel_->on_started(s);
-  else
-    evolution_panel_->on_error(error);
+  launch_run(config, s);
 }
 
 void MainWindow::start_pruning(const widgets::EvolutionSettings& s) {

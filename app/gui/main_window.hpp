@@ -17,6 +17,10 @@ class QMenu;
 class QStackedWidget;
 class QTabWidget;
 
+namespace walklab::evolution {
+struct RunConfig;
+}
+
 namespace walklab::widgets {
 class ConnectionMatrix;
 class ControllerModel;
@@ -115,6 +119,8 @@ class MainWindow : public QMainWindow {
   void start_evolution(const widgets::EvolutionSettings& settings);
   void start_pruning(const widgets::EvolutionSettings& settings);
   void start_evolution_3d(const widgets::EvolutionSettings& settings);
+  /// Starts `config` from the panel's settings (bootstrap, threads, folder) and tells the panel.
+  void launch_run(const walklab::evolution::RunConfig& config, const widgets::EvolutionSettings& settings);
   void start_tournament(const widgets::EvolutionSettings& settings);
   void adopt_best();
   void add_recent(const QString& path);

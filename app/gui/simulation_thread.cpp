@@ -62,13 +62,7 @@ void SimulationThread::apply(Command& command) {
   std::visit(
       [&](auto& c) {
         using T = std::decay_t<decltype(c)>;
-        if constexpr (std::is_same_v<T, cmd::Pause>) {
-          apply_shared(c);
-          if (!paused_) viewing_ = -1;
-        } else if constexpr (std::is_same_v<T, cmd::Step>) {
-          apply_shared(c);
-          viewing_ = -1;
-        } else if constexpr (std::is_same_v<T, cmd::NewTerrain>) {
+        if constexpr (std::is_same_v<T, cmd::NewTerrain>) {
           terrain_seed_ = c.seed;
           roughness_ = std::clamp(c.roughness, 0.0, 10.0);
           terrain::RoughTerrainSpec spec;
@@ -95,14 +89,6 @@ void SimulationThread::apply(Command& command) {
           drag_has_last_ = false;
         } else if constexpr (std::is_same_v<T, cmd::Push>) {
           pushes_.add(c, trial_->state().time);
-        } else if constexpr (std::is_same_v<T, cmd::Seek>) {
-          const std::size_t n = history_.size();
-          if (n > 0) {
-            paused_ = true;
-            viewing_ = static_cast<long long>(std::min(c.index, n - 1));
-          }
-        } else if constexpr (std::is_same_v<T, cmd::Live>) {
-          viewing_ = -1;
         } else if constexpr (std::is_same_v<T, cmd::Branch>) {
           if (const auto sample = history_.at(c.index)) {
             history_.truncate(c.index + 1);
@@ -266,7 +252,6 @@ void SimulationThread::describe(Snapshot& s) const {
   s.roughness = roughness_;
   s.history_size = history_.size();
   s.history_epoch = history_.epoch();
-  s.viewing = viewing_;
   if (drag_) {
     s.dragging = true;
     s.drag_point = body_point_position(params_, s.state.q, drag_->point);

@@ -96,7 +96,6 @@ struct Snapshot : LiveStatus {
   double roughness = 1.0;
   std::size_t history_size = 0;
   std::uint64_t history_epoch = 0;
-  long long viewing = -1;  ///< history index shown, -1 = live
   bool dragging = false;
   biped2d::Vec2 drag_point = biped2d::Vec2::Zero();   ///< [m] world point being pulled
   biped2d::Vec2 drag_target = biped2d::Vec2::Zero();  ///< [m] where the spring pulls it
@@ -134,8 +133,6 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   trial::Trial2D& live_trial() { return *trial_; }
   const trial::Trial2D& live_trial() const { return *trial_; }
   double simulated_time() const { return trial_->state().time; }
-  /// False while a history sample is shown (Seek): the live trial waits.
-  bool live() const { return viewing_ < 0; }
   void apply(Command& command);
   /// A fresh trial standing on the terrain, or (a branch) one from `from` that has already spent
   /// `spent` [N m s] of its budget.
@@ -163,7 +160,6 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   // A branch starts a new Trial2D; these carry the totals of the trial it continues.
   double distance_offset_ = 0.0, cost_offset_ = 0.0, work_offset_ = 0.0;
   int strikes_offset_ = 0;
-  long long viewing_ = -1;
   std::optional<cmd::SetDrag> drag_;
   biped2d::Vec2 drag_last_point_ = biped2d::Vec2::Zero();
   bool drag_has_last_ = false;

@@ -55,19 +55,6 @@ void SimulationThread3D::apply(Command3D& command) {
           start_recording(recording_, std::move(c), trial_->sensors().time);
         } else if constexpr (std::is_same_v<T, cmd::StopRecording>) {
           stop_recording(recording_);
-        } else if constexpr (std::is_same_v<T, cmd::Pause>) {
-          apply_shared(c);
-          if (!paused_) viewing_ = -1;
-        } else if constexpr (std::is_same_v<T, cmd::Step>) {
-          apply_shared(c);
-          viewing_ = -1;
-        } else if constexpr (std::is_same_v<T, cmd::Seek>) {
-          if (const std::size_t n = history_.size(); n > 0) {
-            paused_ = true;
-            viewing_ = static_cast<long long>(std::min(c.index, n - 1));
-          }
-        } else if constexpr (std::is_same_v<T, cmd::Live>) {
-          viewing_ = -1;
         } else if constexpr (std::is_same_v<T, cmd::Branch>) {
           if (const auto sample = history_.at(c.index)) {
             // The trial goes on from the recorded moment with the controller as it is now.
@@ -211,7 +198,6 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
   }
   s.history_size = history_.size();
   s.history_epoch = history_.epoch();
-  s.viewing = viewing_;
   s.terrain_seed = terrain_seed_;
   s.roughness = roughness_;
   s.pending_pushes = pushes_.pending();

@@ -79,7 +79,6 @@ struct Snapshot3D : LiveStatus {
   bool pushing = false;    ///< a push acted in the newest step
   std::size_t history_size = 0;
   std::uint64_t history_epoch = 0;
-  long long viewing = -1;  ///< history index shown, -1 = live
 };
 
 class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapshot3D> {
@@ -111,8 +110,6 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   const trial::Trial3D& live_trial() const { return *trial_; }
   /// The trial's clock, continued across a branch (a branched trial's own clock starts at 0).
   double simulated_time() const { return trial_->sensors().time + time_offset_; }
-  /// False while a history sample is shown (Seek): the live trial waits.
-  bool live() const { return viewing_ < 0; }
   /// The trial's result with what came before a branch.
   trial::TrialResult total_result() const;
   /// The trial was built on the constructing thread; ODE wants its data on this one too.
@@ -138,7 +135,6 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   PushSchedule<cmd::Push3D> pushes_;
   History3D history_;
   double next_sample_time_ = 0.0;  ///< [s] simulated
-  long long viewing_ = -1;         ///< history sample shown, or -1
   // What the trial before a branch had done: its result continues from there.
   double distance_offset_ = 0.0, cost_offset_ = 0.0, work_offset_ = 0.0, time_offset_ = 0.0;
 };
