@@ -2,18 +2,53 @@
 
 #include <QMouseEvent>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace walklab::widgets {
 
 SceneView3D::SceneView3D(QWidget* parent) : ImageView(parent) {
-  setToolTip(tr("Drag to orbit about the walker · wheel to zoom · double click for the default "
-                "view"));
+  setToolTip(tr("Drag a body to pull it with a spring · drag elsewhere to orbit about the walker "
+                "· wheel to zoom · double click for the default view"));
+  setMouseTracking(true);  // the cursor shows what a press would grab
 }
 
 void SceneView3D::set_scene(const biped3d::Scene3D& scene) {
   scene_ = scene;
   scene_changed();
+  // The camera follows the hip: the cursor's point at the grab's depth moved with it.
+  if (gesture_ == Gesture::kSpring) emit drag_moved(spring_target(last_mouse_));
+}
+
+QPointF SceneView3D::world_to_widget(const biped3d::Vec3& p) const {
+  const cv::Point2d px = render::world_to_pixel(camera(), device_size(), p);
+  const double dpr = devicePixelRatioF();
+  return {px.x / dpr, px.y / dpr};
+}
+
+std::optional<biped3d::SceneHit> SceneView3D::pick(const QPointF& p) const {
+  if (!has_scene()) return std::nullopt;
+  const double dpr = devicePixelRatioF();
+  const render::OrbitCamera cam = camera();
+  const biped3d::Vec3 eye = render::camera_position(cam);
+  const biped3d::Vec3 ahead =
+      render::pixel_to_world(cam, device_size(), {p.x() * dpr, p.y() * dpr}, 1.0);
+  return biped3d::first_hit(scene_, eye, ahead - eye, kPickMargin);
+}
+
+biped3d::Vec3 SceneView3D::spring_target(const QPointF& p) const {
+  const double dpr = devicePixelRatioF();
+  return render::pixel_to_world(camera(), device_size(), {p.x() * dpr, p.y() * dpr},
+                                spring_depth_);
+}
+
+void SceneView3D::set_drag_line(bool active, const biped3d::Vec3& from, const biped3d::Vec3& to) {
+  if (!active && !drag_line_) return;
+  drag_line_ = active;
+  drag_from_ = from;
+  drag_to_ = to;
+  update();
 }
 
 void SceneView3D::set_metres_across(double metres) {
@@ -23,7 +58,7 @@ void SceneView3D::set_metres_across(double metres) {
 
 void SceneView3D::reset_view() {
   user_view_ = false;
-  orbiting_ = false;
+  if (gesture_ == Gesture::kOrbit) gesture_ = Gesture::kNone;
   update();
   emit view_changed();
 }
@@ -58,30 +93,60 @@ render::OrbitCamera SceneView3D::camera_for(cv::Size size) const {
 }
 
 void SceneView3D::draw(cv::Mat& image) const {
-  render::draw(scene_, camera_for(image.size()), options_, image);
+  const render::OrbitCamera cam = camera_for(image.size());
+  render::draw(scene_, cam, options_, image);
+  if (!drag_line_) return;
+  // The mouse spring (the 2D view's colour): a dashed line from the grabbed point to the target.
+  double depth_from = 0.0, depth_to = 0.0;
+  const cv::Point2d a = render::world_to_pixel(cam, image.size(), drag_from_, &depth_from);
+  const cv::Point2d b = render::world_to_pixel(cam, image.size(), drag_to_, &depth_to);
+  if (depth_from <= 0.0 || depth_to <= 0.0) return;
+  const cv::Scalar colour(160, 40, 200);  // BGR
+  const double scale = std::max(1.0, image.rows / 720.0);
+  const double length = std::hypot(b.x - a.x, b.y - a.y), dash = 10.0 * scale;
+  for (double t = 0.0; t < length; t += 2.0 * dash) {
+    const double u0 = t / length, u1 = std::min(1.0, (t + dash) / length);
+    cv::line(image, a + u0 * (b - a), a + u1 * (b - a), colour,
+             static_cast<int>(std::lround(2.0 * scale)), cv::LINE_AA);
+  }
+  cv::circle(image, a, static_cast<int>(std::lround(4.0 * scale)), colour, cv::FILLED, cv::LINE_AA);
+  cv::circle(image, b, static_cast<int>(std::lround(3.0 * scale)), colour, cv::FILLED, cv::LINE_AA);
 }
 
 void SceneView3D::mousePressEvent(QMouseEvent* e) {
   if (e->button() != Qt::LeftButton) return;
-  orbiting_ = true;
   last_mouse_ = e->position();
-  setCursor(Qt::ClosedHandCursor);
+  if (const std::optional<biped3d::SceneHit> hit = pick(e->position())) {
+    gesture_ = Gesture::kSpring;
+    render::world_to_pixel(camera(), device_size(), hit->point, &spring_depth_);
+    setCursor(Qt::ClosedHandCursor);
+    emit drag_started(hit->shape, hit->point, hit->point);
+  } else {
+    gesture_ = Gesture::kOrbit;
+    setCursor(Qt::SizeAllCursor);
+  }
 }
 
 void SceneView3D::mouseMoveEvent(QMouseEvent* e) {
-  if (!orbiting_) return;
   const QPointF delta = e->position() - last_mouse_;
   last_mouse_ = e->position();
-  // Grab and turn: dragging right turns the scene right (the camera goes left, azimuth falls);
-  // dragging down lifts the camera.
-  if (delta.x() != 0.0 || delta.y() != 0.0)
-    orbit_by(-delta.x() * kRadiansPerPixel, delta.y() * kRadiansPerPixel);
+  if (gesture_ == Gesture::kSpring) {
+    emit drag_moved(spring_target(e->position()));
+  } else if (gesture_ == Gesture::kOrbit) {
+    // Grab and turn: dragging right turns the scene right (the camera goes left, azimuth
+    // falls); dragging down lifts the camera.
+    if (delta.x() != 0.0 || delta.y() != 0.0)
+      orbit_by(-delta.x() * kRadiansPerPixel, delta.y() * kRadiansPerPixel);
+  } else {
+    setCursor(pick(e->position()) ? Qt::OpenHandCursor : Qt::ArrowCursor);
+  }
 }
 
 void SceneView3D::mouseReleaseEvent(QMouseEvent* e) {
   if (e->button() != Qt::LeftButton) return;
-  orbiting_ = false;
-  unsetCursor();
+  if (gesture_ == Gesture::kSpring) emit drag_finished();
+  gesture_ = Gesture::kNone;
+  setCursor(Qt::ArrowCursor);
 }
 
 void SceneView3D::mouseDoubleClickEvent(QMouseEvent* e) {

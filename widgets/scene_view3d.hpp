@@ -1,10 +1,14 @@
 #pragma once
 // The 3D scene: the 3D walker and its terrain drawn by engine/render (draw3d.hpp) through an
-// orbit camera that follows the hip. Left-drag orbits (horizontal: azimuth, vertical: elevation),
-// the wheel zooms, a double click returns to the default 3/4 view. The counterpart of SceneView
-// for a controller with model "3d". GUI thread only.
+// orbit camera that follows the hip. A left-drag on a body starts a mouse spring (MuJoCo-viewer
+// style, as SceneView's in 2D): the view reports the body and the point grabbed and where the
+// cursor pulls it, on the plane facing the camera at the grabbed point's depth, and draws the
+// spring it is told about; a left-drag elsewhere orbits (horizontal: azimuth, vertical:
+// elevation), the wheel zooms, a double click returns to the default 3/4 view. The counterpart
+// of SceneView for a controller with model "3d". GUI thread only.
 #include <QPointF>
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "biped3d/scene3d.hpp"
 #include "render/draw3d.hpp"
@@ -18,6 +22,8 @@ class SceneView3D : public ImageView {
  public:
   /// [rad] of orbit per pixel of drag.
   static constexpr double kRadiansPerPixel = 0.008;
+  /// [m] each shape grows by for picking, so that a shank is easy to grab.
+  static constexpr double kPickMargin = 0.012;
 
   explicit SceneView3D(QWidget* parent = nullptr);
 
@@ -41,9 +47,22 @@ class SceneView3D : public ImageView {
   /// The camera of the widget's own size.
   render::OrbitCamera camera() const { return camera_for(device_size()); }
 
+  /// Widget position of a world point [m] (where the view draws it).
+  QPointF world_to_widget(const biped3d::Vec3& p) const;
+  /// The body under a widget position (biped3d::Body) and where the line of sight meets it.
+  std::optional<biped3d::SceneHit> pick(const QPointF& p) const;
+  /// The spring of a drag in progress, drawn from the grabbed point to its target [m, world].
+  void set_drag_line(bool active, const biped3d::Vec3& from = biped3d::Vec3::Zero(),
+                     const biped3d::Vec3& to = biped3d::Vec3::Zero());
+
  signals:
   /// Orbit, zoom or reset.
   void view_changed();
+  /// A press on body `body` at world point `grab` starts a spring towards `target` (the grab).
+  void drag_started(int body, const biped3d::Vec3& grab, const biped3d::Vec3& target);
+  /// The cursor moved, or the camera followed the walker: the spring's new target.
+  void drag_moved(const biped3d::Vec3& target);
+  void drag_finished();
 
  protected:
   void draw(cv::Mat& image) const override;
@@ -56,6 +75,8 @@ class SceneView3D : public ImageView {
  private:
   /// Takes the view the user sees now as the one to orbit from.
   void take_user_view();
+  /// Where the cursor at widget position `p` pulls: on its line of sight at the grab's depth.
+  biped3d::Vec3 spring_target(const QPointF& p) const;
 
   biped3d::Scene3D scene_;
   render::DrawOptions3D options_;
@@ -63,8 +84,11 @@ class SceneView3D : public ImageView {
   // The user's angles, distance and field of view once orbited or zoomed; the target follows.
   bool user_view_ = false;
   render::OrbitCamera user_camera_;
-  bool orbiting_ = false;
+  enum class Gesture { kNone, kOrbit, kSpring } gesture_ = Gesture::kNone;
   QPointF last_mouse_;
+  double spring_depth_ = 1.0;  ///< [m] of the grabbed point along the view axis at the press
+  bool drag_line_ = false;
+  biped3d::Vec3 drag_from_ = biped3d::Vec3::Zero(), drag_to_ = biped3d::Vec3::Zero();
 };
 
 }  // namespace walklab::widgets

@@ -231,6 +231,8 @@ struct VideoSpec {
 };
 /// Closes the video being recorded.
 struct StopRecording {};
+/// Lets go of the body the mouse spring pulls (each walker's SetDrag starts one).
+struct ClearDrag {};
 }  // namespace cmd
 
 /// How every live simulation starts, whatever its walker (each thread's Setup adds its own).

@@ -303,6 +303,25 @@ void MainWindow::wire() {
     drag_point_.reset();
     sim->post(cmd::ClearDrag{});
   });
+  // The 3D view's spring: the same gesture on the 3D walker's thread.
+  connect(scene3d_, &widgets::SceneView3D::drag_started, this,
+          [this](int body, const biped3d::Vec3& grab, const biped3d::Vec3& target) {
+            if (!simulation3d_) return;
+            drag3d_ = cmd::SetDrag3D{};
+            drag3d_->body = body;
+            drag3d_->grab = grab;
+            drag3d_->target = target;
+            simulation3d_->post(*drag3d_);
+          });
+  connect(scene3d_, &widgets::SceneView3D::drag_moved, this, [this](const biped3d::Vec3& target) {
+    if (!simulation3d_ || !drag3d_) return;
+    drag3d_->target = target;
+    simulation3d_->post(*drag3d_);
+  });
+  connect(scene3d_, &widgets::SceneView3D::drag_finished, this, [this] {
+    drag3d_.reset();
+    if (simulation3d_) simulation3d_->post(cmd::ClearDrag{});
+  });
   connect(push_panel_, &widgets::PushPanel::push_requested, this, &MainWindow::send_push);
   // The history of whichever walker is live.
   connect(history_bar_, &widgets::HistoryBar::seek_requested, this,
@@ -791,6 +810,7 @@ void MainWindow::leave_3d() {
   seed3d_ = s->terrain_seed;
   roughness3d_ = s->roughness;
   simulation3d_.reset();  // joins the 3D thread
+  drag3d_.reset();
   shown3d_.reset();
   diagram_->clear();  // the 2D trial's samples fill it again
   telemetry_->set_three_d(false);
@@ -805,8 +825,8 @@ void MainWindow::leave_3d() {
 }
 
 void MainWindow::set_2d_tools_enabled(bool enabled) {
-  // Pushes, telemetry, the history, the PD tuner and evolution work on both walkers; some take
-  // the 3D walker's own settings. (Pulling a body is the 2D scene's; the 3D view's drag orbits.)
+  // Pushes, telemetry, the history, the PD tuner, evolution and the mouse spring work on both
+  // walkers; some take the 3D walker's own settings.
   push_panel_->set_three_d(!enabled);
   evolution_panel_->set_three_d(!enabled);
   // The roughness slider means the 3D terrain's scale r while the 3D walker runs.
@@ -835,6 +855,7 @@ void MainWindow::refresh3d() {
   std::shared_ptr<const Snapshot3D> s = simulation3d_->snapshot();
   if (s == shown3d_) return;
   shown3d_ = s;
+  scene3d_->set_drag_line(s->dragging, s->drag_point, s->drag_target);
   scene3d_->set_scene(s->scene);
   if (s->trial_revision != shown_trial3d_) diagram_->clear();
   diagram_->append_inputs(s->time, s->inputs);

@@ -174,6 +174,7 @@ class MainWindow : public QMainWindow {
   QAction* run_action_ = nullptr;
   QTimer timer_;
   std::optional<BodyPoint> drag_point_;
+  std::optional<cmd::SetDrag3D> drag3d_;  ///< the 3D spring being dragged
   std::shared_ptr<const Snapshot> shown_;
   std::uint64_t seen_message_ = 0;
   std::uint64_t shown_trial_ = 0;

@@ -51,7 +51,7 @@ struct SetPd {
   control::biped2d_inputs::PdGains gains;
 };
 /// A mouse spring (MuJoCo-viewer style): pulls `point` towards `target` [m, world] with
-/// stiffness [N/m] and damping [N s/m], force capped at max_force [N]. Active until ClearDrag.
+/// stiffness [N/m] and damping [N s/m], force capped at max_force [N]. Active until cmd::ClearDrag.
 struct SetDrag {
   BodyPoint point;
   biped2d::Vec2 target = biped2d::Vec2::Zero();
@@ -59,7 +59,6 @@ struct SetDrag {
   double damping = 150.0;
   double max_force = 2000.0;
 };
-struct ClearDrag {};
 /// A push: `force` [N, world] at `point` for `duration` [s]. With trigger_leg >= 0 it waits for
 /// that leg's next touchdown, then `delay` [s] (a gait phase); otherwise it starts after `delay`.
 struct Push {

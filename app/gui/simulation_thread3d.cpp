@@ -75,6 +75,15 @@ void SimulationThread3D::apply(Command3D& command) {
             if (recording_) recording_->next_frame_time = trial_->sensors().time;
             say("branched at " + format_seconds(sample->sensors.time) + " with the current weights");
           }
+        } else if constexpr (std::is_same_v<T, cmd::SetDrag3D>) {
+          if (c.body < 0 || c.body >= biped3d::kBodies) return;
+          // A new grab fixes the point on the body; a repeat only moves the target.
+          if (!drag_ || drag_->spec.body != c.body || drag_->spec.grab != c.grab)
+            drag_ = Drag{c, trial_->world().body_point(c.body, c.grab)};
+          else
+            drag_->spec = c;
+        } else if constexpr (std::is_same_v<T, cmd::ClearDrag>) {
+          drag_.reset();
         } else if constexpr (std::is_same_v<T, cmd::Push3D>) {
           pushes_.add(c, trial_->sensors().time);
         } else if constexpr (std::is_same_v<T, cmd::SetWeight> || std::is_same_v<T, cmd::SetLink>) {
@@ -106,7 +115,18 @@ std::array<bool, 2> SimulationThread3D::feet_down() const {
   return {s.foot_touching(biped3d::kRight), s.foot_touching(biped3d::kLeft)};
 }
 
+void SimulationThread3D::pull() {
+  const cmd::SetDrag3D& spring = drag_->spec;
+  const biped3d::World::PointMotion p =
+      trial_->world().point_motion(spring.body, drag_->point_in_body);
+  biped3d::Vec3 force =
+      spring.stiffness * (spring.target - p.position) - spring.damping * p.velocity;
+  if (const double n = force.norm(); n > spring.max_force) force *= spring.max_force / n;
+  trial_->push_at(spring.body, force, p.position);
+}
+
 void SimulationThread3D::step_once() {
+  if (drag_ && !trial_->finished()) pull();
   // Pushes due now act on the torso in this step; touchdowns start the waiting ones.
   pushes_.apply_acting(trial_->sensors().time,
                        [&](const cmd::Push3D& push) { trial_->push(biped3d::kTorso, push.force); });
@@ -202,6 +222,11 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
   s.roughness = roughness_;
   s.pending_pushes = pushes_.pending();
   s.pushing = pushes_.acting();
+  if (drag_) {
+    s.dragging = true;
+    s.drag_point = trial_->world().point_motion(drag_->spec.body, drag_->point_in_body).position;
+    s.drag_target = drag_->spec.target;
+  }
   if (recording_) recording_->describe(s);
 }
 

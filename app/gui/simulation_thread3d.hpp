@@ -5,8 +5,8 @@
 // The loop, the queue, the snapshot and the pacing are every walker's (LiveLoop, live_loop.hpp),
 // and so are the commands a 3D user has: pause, step, speed, reset, new terrain, controller,
 // weight, link, auto-restart, pushes on the torso, and video recording through the scene view's
-// orbit camera; it records a History3D for the telemetry plots, scrubbing (Seek, Live) and
-// branching. The 2D-only tools (mouse spring, PD gains) have no 3D command yet.
+// orbit camera, and the mouse spring on any body; it records a History3D for the telemetry
+// plots, scrubbing (Seek, Live) and branching. (The PD tuner edits the controller's own gains.)
 //
 // No Qt here: plain C++, tested without an event loop (tests/app/simulation_thread3d_test.cpp).
 #include <cstdint>
@@ -50,12 +50,27 @@ struct Push3D {
   double delay = 0.0;
   int trigger_leg = -1;
 };
+/// The mouse spring in 3D (MuJoCo-viewer style, as the 2D SetDrag): pulls the point of `body`
+/// (biped3d::Body; a hip link pulls the torso it rides on) that was at `grab` [m, world] when
+/// the drag began towards `target` [m, world] with stiffness [N/m] and damping [N s/m] on the
+/// point's velocity, force capped at max_force [N]. The defaults are the 2D spring's scaled by
+/// the walkers' masses (14.7 kg against 70 kg); the cap is twice the walker's weight. Repeated
+/// with the same body and grab it moves the target only; active until cmd::ClearDrag.
+struct SetDrag3D {
+  int body = biped3d::kTorso;
+  biped3d::Vec3 grab = biped3d::Vec3::Zero();
+  biped3d::Vec3 target = biped3d::Vec3::Zero();
+  double stiffness = 630.0;
+  double damping = 32.0;
+  double max_force = 290.0;
+};
 }  // namespace cmd
 
 using Command3D = std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset, cmd::NewTerrain,
                                cmd::SetController, cmd::SetWeight, cmd::SetLink,
                                cmd::SetAutoRestart, cmd::StartRecording3D, cmd::StopRecording,
-                               cmd::Push3D, cmd::Seek, cmd::Live, cmd::Branch>;
+                               cmd::Push3D, cmd::Seek, cmd::Live, cmd::Branch,
+                               cmd::SetDrag3D, cmd::ClearDrag>;
 
 /// The 3D walker's recorded trajectory (sample_history.hpp), cleared with every new trial.
 using History3D = SampleHistory<widgets::SimSample3D>;
@@ -77,6 +92,9 @@ struct Snapshot3D : LiveStatus {
   double roughness = kLiveRoughness3d;  ///< r
   int pending_pushes = 0;  ///< pushes waiting or acting
   bool pushing = false;    ///< a push acted in the newest step
+  bool dragging = false;   ///< the mouse spring holds a body
+  biped3d::Vec3 drag_point = biped3d::Vec3::Zero();   ///< [m] world point being pulled now
+  biped3d::Vec3 drag_target = biped3d::Vec3::Zero();  ///< [m] where the spring pulls it
   std::size_t history_size = 0;
   std::uint64_t history_epoch = 0;
 };
@@ -117,6 +135,8 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   void apply(Command3D& command);
   void reset_trial();
   void step_once();
+  /// The mouse spring's force on its point in the coming step.
+  void pull();
   void record_frame();
   void describe(Snapshot3D& s) const;
   void record_sample();
@@ -133,6 +153,12 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   std::unique_ptr<trial::Trial3D> trial_;
   std::optional<LiveRecording<cmd::StartRecording3D>> recording_;
   PushSchedule<cmd::Push3D> pushes_;
+  /// The mouse spring: its command and the grabbed point in the body's frame.
+  struct Drag {
+    cmd::SetDrag3D spec;
+    biped3d::Vec3 point_in_body = biped3d::Vec3::Zero();
+  };
+  std::optional<Drag> drag_;
   History3D history_;
   double next_sample_time_ = 0.0;  ///< [s] simulated
   // What the trial before a branch had done: its result continues from there.

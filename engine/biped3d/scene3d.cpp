@@ -2,10 +2,88 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "biped3d/world.hpp"
 
 namespace walklab::biped3d {
+
+namespace {
+
+// Ray parameter t >= 0 where the ray o + t d (d a unit vector, both in the box's frame) enters
+// the box of half sizes `half`, or < 0 if it misses (slab method). A ray starting inside
+// enters at t = 0.
+double ray_box(const Vec3& o, const Vec3& d, const Vec3& half) {
+  double enter = 0.0, leave = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-12) {
+      if (std::abs(o[k]) > half[k]) return -1.0;
+      continue;
+    }
+    double t0 = (-half[k] - o[k]) / d[k], t1 = (half[k] - o[k]) / d[k];
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+    if (enter > leave) return -1.0;
+  }
+  return enter;
+}
+
+// Where the ray o + t d (d a unit vector) enters the sphere of `radius` at `centre`, or < 0.
+double ray_sphere(const Vec3& o, const Vec3& d, const Vec3& centre, double radius) {
+  const Vec3 m = o - centre;
+  const double b = m.dot(d), c = m.squaredNorm() - radius * radius;
+  if (c <= 0.0) return 0.0;  // inside
+  const double disc = b * b - c;
+  if (b > 0.0 || disc < 0.0) return -1.0;
+  return -b - std::sqrt(disc);
+}
+
+// The capsule along the frame's z axis, end-cap centres at ±half_length: its cylinder (the
+// ray in the frame, d a unit vector), then the two caps; the nearest entry or < 0.
+double ray_capsule(const Vec3& o, const Vec3& d, double radius, double half_length) {
+  double best = -1.0;
+  const auto take = [&best](double t) {
+    if (t >= 0.0 && (best < 0.0 || t < best)) best = t;
+  };
+  const double a = d.x() * d.x() + d.y() * d.y();
+  const double b = o.x() * d.x() + o.y() * d.y();
+  const double c = o.x() * o.x() + o.y() * o.y() - radius * radius;
+  if (a > 1e-12) {
+    const double disc = b * b - a * c;
+    if (disc >= 0.0) {
+      const double t = c <= 0.0 ? 0.0 : (-b - std::sqrt(disc)) / a;
+      if (t >= 0.0 && std::abs(o.z() + t * d.z()) <= half_length) take(t);
+    }
+  }
+  take(ray_sphere(o, d, Vec3(0.0, 0.0, half_length), radius));
+  take(ray_sphere(o, d, Vec3(0.0, 0.0, -half_length), radius));
+  return best;
+}
+
+}  // namespace
+
+std::optional<SceneHit> first_hit(const Scene3D& scene, const Vec3& origin, const Vec3& direction,
+                                  double margin) {
+  const double length = direction.norm();
+  if (!(length > 0.0)) return std::nullopt;
+  const Vec3 d = direction / length;
+  std::optional<SceneHit> hit;
+  for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+    const SceneShape& shape = scene.shapes[i];
+    // The ray in the shape's frame (rotation is shape axes in world, orthonormal).
+    const Vec3 o_local = shape.rotation.transpose() * (origin - shape.centre);
+    const Vec3 d_local = shape.rotation.transpose() * d;
+    const double t =
+        shape.kind == ShapeKind::kBox
+            ? ray_box(o_local, d_local, 0.5 * shape.size + Vec3::Constant(margin))
+            : ray_capsule(o_local, d_local, shape.size.x() + margin, 0.5 * shape.size.z());
+    if (t >= 0.0 && (!hit || t < hit->distance))
+      hit = SceneHit{static_cast<int>(i), origin + t * d, t};
+  }
+  return hit;
+}
 
 Scene3D snapshot(const World& world, int stance, double half_width) {
   const Params& p = world.params();

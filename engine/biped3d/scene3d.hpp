@@ -4,6 +4,7 @@
 // shapes with poses, the contact spheres with their forces, and a terrain patch. Nothing here knows
 // ODE or OpenCV. Built at display or video rate, never in the simulation step, so it may allocate.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,8 @@ struct SceneTerrain {
 };
 
 struct Scene3D {
-  std::vector<SceneShape> shapes;  ///< torso, then per leg hip link, thigh, shank, foot
+  /// torso, then per leg hip link, thigh, shank, foot: shapes[i] is the body biped3d::Body i.
+  std::vector<SceneShape> shapes;
   std::array<SceneContact, kContactSpheres> contacts;
   SceneTerrain terrain;
   Vec3 hip = Vec3::Zero();        ///< [m] hip centre
@@ -59,6 +61,19 @@ struct Scene3D {
   std::string status;  ///< e.g. "walking", "fell: body_tilt"
   std::string controller_name;
 };
+
+/// Where a ray first meets one of the walker's shapes.
+struct SceneHit {
+  int shape = -1;              ///< index into Scene3D::shapes (= biped3d::Body)
+  Vec3 point = Vec3::Zero();   ///< [m] world, on the shape's surface (grown by the margin)
+  double distance = 0.0;       ///< [m] from the ray's origin
+};
+
+/// The walker shape a ray from `origin` along `direction` (any length > 0) enters first, each
+/// shape grown by `margin` [m] so that thin limbs are easy to pick with a mouse; none when it
+/// misses them all. The 3D view's mouse spring picks with it (what is under the cursor).
+std::optional<SceneHit> first_hit(const Scene3D& scene, const Vec3& origin, const Vec3& direction,
+                                  double margin = 0.0);
 
 /// The walker of `world` as shapes, its contacts, and the terrain within `terrain_half_width` [m]
 /// of the hip in x and y.

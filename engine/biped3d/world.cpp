@@ -201,11 +201,32 @@ void World::collide() {
   }
 }
 
+dxBody* World::ode_body(int body) const {
+  const bool hip_link = body == leg_body(kRight, kHipLink) || body == leg_body(kLeft, kHipLink);
+  return bodies_[hip_link ? kTorso : body];
+}
+
 void World::push(int body, const Vec3& force) {
-  dBodyID b =
-      bodies_[body == leg_body(kRight, kHipLink) || body == leg_body(kLeft, kHipLink) ? kTorso
-                                                                                      : body];
-  dBodyAddForce(b, force.x(), force.y(), force.z());
+  dBodyAddForce(ode_body(body), force.x(), force.y(), force.z());
+}
+
+void World::push_at(int body, const Vec3& force, const Vec3& world_point) {
+  dBodyAddForceAtPos(ode_body(body), force.x(), force.y(), force.z(), world_point.x(),
+                     world_point.y(), world_point.z());
+}
+
+Vec3 World::body_point(int body, const Vec3& world_point) const {
+  dVector3 local;
+  dBodyGetPosRelPoint(ode_body(body), world_point.x(), world_point.y(), world_point.z(), local);
+  return to_vec(local);
+}
+
+World::PointMotion World::point_motion(int body, const Vec3& point_in_body) const {
+  dVector3 position, velocity;
+  dBodyID b = ode_body(body);
+  dBodyGetRelPointPos(b, point_in_body.x(), point_in_body.y(), point_in_body.z(), position);
+  dBodyGetRelPointVel(b, point_in_body.x(), point_in_body.y(), point_in_body.z(), velocity);
+  return {to_vec(position), to_vec(velocity)};
 }
 
 StepStatus World::step(const MotorCommand& motor, StepInfo* info) {

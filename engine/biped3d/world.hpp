@@ -78,6 +78,19 @@ class World {
   /// Adds a force [N] at a body's centre of mass for the next step only (a perturbation: a push,
   /// a drag in the GUI). Not for the hip links (they ride on the torso).
   void push(int body, const Vec3& force);
+  /// Adds a force [N] at a world point [m] of a body for the next step only (the GUI's mouse
+  /// spring pulls the point grabbed, not the centre of mass, so it also turns the body).
+  void push_at(int body, const Vec3& force, const Vec3& world_point);
+
+  /// A point fixed on a body, in the body's own frame [m]: where a world point is on it now.
+  /// A hip link's points are the torso's (it rides on the torso).
+  Vec3 body_point(int body, const Vec3& world_point) const;
+  /// World position [m] and velocity [m/s] now of a point given in the body's frame.
+  struct PointMotion {
+    Vec3 position = Vec3::Zero();
+    Vec3 velocity = Vec3::Zero();
+  };
+  PointMotion point_motion(int body, const Vec3& point_in_body) const;
 
   /// The sensors after the last step (or set_state).
   const Sensors& sensors() const { return sensors_; }
@@ -97,6 +110,8 @@ class World {
   void build_joints();
   void collide();
   void read_sensors();
+  /// The ODE body that carries `body` (a hip link's is the torso's).
+  dxBody* ode_body(int body) const;
 
   const Params& params_;
   const terrain::Terrain3D& terrain_;

@@ -619,6 +619,14 @@ cv::Point2d world_to_pixel(const OrbitCamera& camera, cv::Size image_size, const
   return c.z() > 0.0 ? view.pixel(c) : cv::Point2d(view.cx, view.cy);
 }
 
+Vec3 pixel_to_world(const OrbitCamera& camera, cv::Size image_size, const cv::Point2d& pixel,
+                    double depth) {
+  const View view = make_view(camera, image_size);
+  const double x = (pixel.x - view.cx) * depth / view.focal;
+  const double y = (view.cy - pixel.y) * depth / view.focal;
+  return view.eye + x * view.right + y * view.up + depth * view.forward;
+}
+
 OrbitCamera follow_camera(const Scene3D& scene, cv::Size image_size, double metres_across) {
   OrbitCamera camera;
   camera.target = scene.hip;

@@ -37,6 +37,12 @@ Vec3 camera_position(const OrbitCamera& camera);
 cv::Point2d world_to_pixel(const OrbitCamera& camera, cv::Size image_size, const Vec3& p,
                            double* depth = nullptr);
 
+/// The inverse of world_to_pixel: the world point [m] seen at `pixel` at `depth` [m] along the
+/// view axis (depth > 0). With the camera's position it gives the line of sight through a pixel,
+/// which the 3D view's mouse spring picks along and pulls on.
+Vec3 pixel_to_world(const OrbitCamera& camera, cv::Size image_size, const cv::Point2d& pixel,
+                    double depth);
+
 /// The default view of a walker: a 3/4 view from the front-left, slightly above, the target on
 /// the hip, `metres_across` [m] of world across the image width at the target's distance.
 OrbitCamera follow_camera(const biped3d::Scene3D& scene, cv::Size image_size,

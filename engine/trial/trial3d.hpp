@@ -61,6 +61,10 @@ class Trial3D {
   /// A perturbation for the next step only: `force` [N, world] at a body's centre of mass
   /// (biped3d::World::push; the GUI's pushes).
   void push(int body, const biped3d::Vec3& force) { world_->push(body, force); }
+  /// The same at a world point of the body (biped3d::World::push_at; the GUI's mouse spring).
+  void push_at(int body, const biped3d::Vec3& force, const biped3d::Vec3& world_point) {
+    world_->push_at(body, force, world_point);
+  }
   const biped3d::Params& params() const { return params_; }
   const terrain::Terrain3D& terrain() const { return terrain_; }
   const TrialConfig& config() const { return config_; }

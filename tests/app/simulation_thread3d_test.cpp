@@ -201,6 +201,43 @@ TEST(LiveSim3D, ResetClearsTheTrial) {
   EXPECT_DOUBLE_EQ(terrain->scene.time, 0.0);
 }
 
+// The mouse spring: grabbing the torso at its centre and pulling it 0.15 m to the walker's left
+// (about 95 N, two thirds of its weight) moves the hip left of the same trial left alone; the
+// snapshot shows the grabbed point following the torso and the target; letting go ends the
+// pull. A repeat of the same grab moves only the target (the point stays where it is on the
+// body). (A pull harder than the walker's weight lifts it: the trial ends in flight.)
+TEST(LiveSim3D, MouseSpringPullsTheGrabbedPointTowardsTheTarget) {
+  SimulationThread3D pulled(make_setup(/*paused=*/true, 1.0)), alone(make_setup(/*paused=*/true, 1.0));
+  const auto start = pulled.snapshot();
+  const biped3d::Vec3 centre = start->scene.shapes[biped3d::kTorso].centre;
+  cmd::SetDrag3D drag;
+  drag.body = biped3d::kTorso;
+  drag.grab = centre;
+  drag.target = centre + biped3d::Vec3(0.0, 0.15, 0.0);
+  auto s = apply(pulled, drag);
+  EXPECT_TRUE(s->dragging);
+  EXPECT_LT((s->drag_point - centre).norm(), 1e-9);
+  EXPECT_LT((s->drag_target - drag.target).norm(), 1e-12);
+  s = apply(pulled, cmd::Step{200});
+  const auto a = apply(alone, cmd::Step{200});
+  EXPECT_FALSE(s->scene.fell) << s->scene.status;
+  EXPECT_GT(s->scene.hip.y() - a->scene.hip.y(), 0.02) << s->scene.hip.y() << " vs " << a->scene.hip.y();
+  // The grabbed point moved with the torso: it is the torso's centre now.
+  const biped3d::Vec3 centre_now = s->scene.shapes[biped3d::kTorso].centre;
+  EXPECT_LT((s->drag_point - centre_now).norm(), 1e-9);
+  // The same grab again with a new target keeps the point on the body.
+  drag.target = centre_now + biped3d::Vec3(0.0, -0.2, 0.0);
+  s = apply(pulled, drag);
+  EXPECT_LT((s->drag_point - centre_now).norm(), 1e-9);
+  EXPECT_LT((s->drag_target - drag.target).norm(), 1e-12);
+  s = apply(pulled, cmd::ClearDrag{});
+  EXPECT_FALSE(s->dragging);
+  // A body that does not exist changes nothing.
+  drag.body = biped3d::kBodies;
+  s = apply(pulled, drag);
+  EXPECT_FALSE(s->dragging);
+}
+
 // A push to the walker's left (+y) moves its hip left of where the same trial goes unpushed;
 // it acts for its duration and then goes. A push waiting for the swing leg's touchdown acts
 // only once that foot lands.

@@ -186,11 +186,14 @@ void MainWindow3DTest::drag_orbits_wheel_zooms_double_click_resets() {
   const render::OrbitCamera start = view->camera();
   const QImage before = view->grab().toImage();
 
+  // Drag on the sky (above the walker): a drag on a body would pull it instead.
   const QPoint centre = view->rect().center();
-  QTest::mousePress(view, Qt::LeftButton, {}, centre);
-  QTest::mouseMove(view, centre + QPoint(40, 0));
-  QTest::mouseMove(view, centre + QPoint(80, 10));
-  QTest::mouseRelease(view, Qt::LeftButton, {}, centre + QPoint(80, 10));
+  const QPoint sky(view->width() / 8, view->height() / 8);
+  QVERIFY(!view->pick(sky));
+  QTest::mousePress(view, Qt::LeftButton, {}, sky);
+  QTest::mouseMove(view, sky + QPoint(40, 0));
+  QTest::mouseMove(view, sky + QPoint(80, 10));
+  QTest::mouseRelease(view, Qt::LeftButton, {}, sky + QPoint(80, 10));
   const render::OrbitCamera turned = view->camera();
   QVERIFY2(std::abs(turned.azimuth - start.azimuth) > 0.3, "the drag did not orbit");
   QVERIFY(turned.elevation > start.elevation);             // dragged down: the camera rose
@@ -213,6 +216,54 @@ void MainWindow3DTest::drag_orbits_wheel_zooms_double_click_resets() {
   QVERIFY(!view->user_view());
   QCOMPARE(view->camera().azimuth, start.azimuth);
   QCOMPARE(view->camera().distance, start.distance);
+}
+
+// Pressing on the torso grabs it (the view picks the body under the cursor) and moving the
+// cursor sideways pulls the walker that way through the 3D thread, with the spring drawn;
+// releasing lets go, and the camera never orbited.
+void MainWindow3DTest::drag_on_body_pulls_3d_walker() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QVERIFY(w->open_controller(controller_3d()));
+  settle_layout(w->scene_view3d());
+  w->refresh();
+  widgets::SceneView3D* view = w->scene_view3d();
+  const biped3d::Vec3 torso = view->scene().shapes[biped3d::kTorso].centre;
+  const QPointF grab = view->world_to_widget(torso);
+  const std::optional<biped3d::SceneHit> hit = view->pick(grab);
+  QVERIFY(hit.has_value());
+  QCOMPARE(hit->shape, static_cast<int>(biped3d::kTorso));
+  // The same trial without the pull, from the same start.
+  apply3d(*w, gui::cmd::Step{200});
+  const biped3d::Vec3 plain_hip = w->simulation3d()->snapshot()->scene.hip;
+  apply3d(*w, gui::cmd::Reset{});
+  w->refresh();
+  const QImage before = view->grab().toImage();
+
+  const QPointF aside = grab + QPointF(view->width() / 20.0, 0.0);
+  QMouseEvent press(QEvent::MouseButtonPress, grab, view->mapToGlobal(grab), Qt::LeftButton,
+                    Qt::LeftButton, {});
+  QApplication::sendEvent(view, &press);
+  QMouseEvent move(QEvent::MouseMove, aside, view->mapToGlobal(aside), Qt::NoButton,
+                   Qt::LeftButton, {});
+  QApplication::sendEvent(view, &move);
+  QTRY_VERIFY(w->simulation3d()->snapshot()->dragging);
+  const auto held = w->simulation3d()->snapshot();
+  const biped3d::Vec3 pull = held->drag_target - held->drag_point;
+  QVERIFY2(pull.norm() > 0.1 && pull.norm() < 0.3, qPrintable(QString::number(pull.norm())));
+  w->refresh();
+  QVERIFY2(differing_pixels(before, view->grab().toImage()) > 50, "no spring drawn");
+  apply3d(*w, gui::cmd::Step{200});
+  const auto pulled = w->simulation3d()->snapshot();
+  QMouseEvent release(QEvent::MouseButtonRelease, aside, view->mapToGlobal(aside), Qt::LeftButton,
+                      Qt::NoButton, {});
+  QApplication::sendEvent(view, &release);
+  QTRY_VERIFY(!w->simulation3d()->snapshot()->dragging);
+  QVERIFY(!pulled->scene.fell);
+  const double moved = (pulled->scene.hip - plain_hip).dot(pull.normalized());
+  QVERIFY2(moved > 0.01, qPrintable(QStringLiteral("the hip moved %1 m along the pull").arg(moved)));
+  QVERIFY(!view->user_view());  // a drag on a body pulls, it does not orbit
 }
 
 void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {

@@ -9,6 +9,7 @@ class MainWindow3DTest : public QObject {
  private slots:
   void opening_3d_controller_shows_moving_3d_frame();
   void drag_orbits_wheel_zooms_double_click_resets();
+  void drag_on_body_pulls_3d_walker();
   void opening_2d_controller_returns_to_2d_view();
   void matrix_click_toggles_link_in_3d_simulation();
   void record_writes_3d_video();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <ode/ode.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "biped3d/heightfield.hpp"
@@ -127,6 +128,56 @@ TEST(World3D, BothLegsKeepTheSameAdductionAngleToTheTorso) {
   }
   EXPECT_GT(max_angle, 0.05);
   EXPECT_LT(max_difference, 1e-3);  // the stiff coupling's give (params.coupling_stiffness)
+}
+
+// The mouse spring's tools: a point fixed on a body reads back where it was grabbed and moves
+// with the body's velocity and spin; a force at the (ODE body's) centre of mass is push(); a
+// force off it gives the whole walker the same momentum but also turns the body.
+TEST(World3D, ForceAtAPointPushesAndTurnsTheBody) {
+  const Params p;
+  const State s = airborne_state(7);
+  World centred(p, flat_terrain(), s), pushed(p, flat_terrain(), s), off_centre(p, flat_terrain(), s);
+  const BodyMotion torso = centred.kinematics().bodies[kTorso];
+  const Vec3 grab = torso.position + torso.rotation * Vec3(0.05, -0.03, 0.15);
+  const Vec3 in_body = centred.body_point(kTorso, grab);
+  const World::PointMotion m = centred.point_motion(kTorso, in_body);
+  EXPECT_LT((m.position - grab).norm(), 1e-12);
+  EXPECT_LT((m.velocity - (torso.velocity + torso.angular_velocity.cross(grab - torso.position))).norm(),
+            1e-12);
+  // A hip link's points are the torso's.
+  EXPECT_LT((centred.body_point(kLeftHipLink, grab) - in_body).norm(), 1e-12);
+
+  const Vec3 force(40.0, -25.0, 60.0);
+  const MotorCommand idle;
+  auto momentum = [&p](const World& w) {
+    const Kinematics k = w.kinematics();
+    Vec3 sum = Vec3::Zero();
+    // The nine links, each with its own mass (the kinematics splits the torso's ODE body).
+    const double masses[kBodies] = {p.torso.mass, p.hip_link.mass, p.thigh.mass,
+                                    p.shank.mass, p.foot.mass,     p.hip_link.mass,
+                                    p.thigh.mass, p.shank.mass,    p.foot.mass};
+    for (int b = 0; b < kBodies; ++b) sum += masses[b] * k.bodies[b].velocity;
+    return sum;
+  };
+  // The torso's ODE body carries the hip links: its centre of mass is below the torso link's.
+  const Vec3 lumped_com = Vec3(s.q[kHipX], s.q[kHipY], s.q[kHipZ]) +
+                          torso.rotation * Vec3(0.0, 0.0, p.torso_with_hip_links_com_above_hip());
+  centred.push_at(kTorso, force, lumped_com);
+  pushed.push(kTorso, force);
+  off_centre.push_at(kTorso, force, grab);
+  ASSERT_EQ(centred.step(idle), StepStatus::kOk);
+  ASSERT_EQ(pushed.step(idle), StepStatus::kOk);
+  ASSERT_EQ(off_centre.step(idle), StepStatus::kOk);
+  for (int i = 0; i < kCoordinates; ++i) {
+    EXPECT_NEAR(centred.sensors().q[i], pushed.sensors().q[i], 1e-12) << kCoordinateNames[i];
+    EXPECT_NEAR(centred.sensors().qd[i], pushed.sensors().qd[i], 1e-9) << kCoordinateNames[i];
+  }
+  EXPECT_LT((momentum(off_centre) - momentum(pushed)).norm(), 1e-6 * force.norm());
+  const Vec3 spin = off_centre.kinematics().bodies[kTorso].angular_velocity -
+                    pushed.kinematics().bodies[kTorso].angular_velocity;
+  EXPECT_GT(spin.norm(), 1e-3);
+  // It turns the way the lever says: about (grab - com) × force.
+  EXPECT_GT(spin.dot((grab - torso.position).cross(force)), 0.0);
 }
 
 terrain::Terrain3D rough_terrain(double scale) {

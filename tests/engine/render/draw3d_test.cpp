@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <unordered_set>
@@ -153,6 +155,65 @@ TEST(FollowCamera, TargetsTheHipFromTheFrontLeftWithTheWidthAskedFor) {
   EXPECT_EQ(user.azimuth, before.azimuth);
   EXPECT_EQ(user.elevation, before.elevation);
   EXPECT_EQ(user.distance, before.distance);
+}
+
+// pixel_to_world inverts world_to_pixel, from any view and depth.
+TEST(OrbitCamera, PixelAndDepthGiveTheWorldPointBack) {
+  OrbitCamera camera;
+  camera.target = Vec3(3.0, -0.2, 0.6);
+  for (int k = 0; k < 12; ++k) {
+    orbit(camera, 0.7, k % 2 ? 0.3 : -0.2);
+    const Vec3 p = camera.target + Vec3(0.3 * std::sin(k), 0.4 * std::cos(2.0 * k), 0.05 * k - 0.3);
+    double depth = 0.0;
+    const cv::Point2d px = world_to_pixel(camera, kSize, p, &depth);
+    ASSERT_GT(depth, 0.0);
+    EXPECT_LT((pixel_to_world(camera, kSize, px, depth) - p).norm(), 1e-9) << k;
+  }
+}
+
+// The mouse spring's pick: the line of sight through a shape's projected centre meets that
+// shape first (or one in front of it) on its surface; a line through the sky meets nothing.
+TEST(ScenePick, TheLineOfSightMeetsTheShapeUnderThePixel) {
+  Walking3D w;
+  w.advance(0.5);
+  const biped3d::Scene3D scene = trial::snapshot(w.trial);
+  const OrbitCamera camera = follow_camera(scene, kSize, 3.0);
+  const Vec3 eye = camera_position(camera);
+  for (const char* name : {"torso", "right_thigh", "left_shank", "right_foot"}) {
+    const biped3d::SceneShape& target = shape(scene, name);
+    const std::optional<biped3d::SceneHit> hit =
+        biped3d::first_hit(scene, eye, target.centre - eye);
+    ASSERT_TRUE(hit) << name;
+    const double to_centre = (target.centre - eye).norm();
+    EXPECT_LT(hit->distance, to_centre) << name;  // entered before its centre
+    EXPECT_LT((hit->point - (eye + hit->distance * (target.centre - eye) / to_centre)).norm(), 1e-9);
+    if (scene.shapes[hit->shape].name == name) {
+      // On the surface: for a box one local coordinate is at the half size; for a capsule the
+      // point is one radius from its axis segment.
+      const biped3d::SceneShape& s = target;
+      const Vec3 local = s.rotation.transpose() * (hit->point - s.centre);
+      if (s.kind == biped3d::ShapeKind::kBox) {
+        const Vec3 excess = local.cwiseAbs() - 0.5 * s.size;
+        EXPECT_NEAR(excess.maxCoeff(), 0.0, 1e-9) << name;
+      } else {
+        const double z = std::clamp(local.z(), -0.5 * s.size.z(), 0.5 * s.size.z());
+        EXPECT_NEAR((local - Vec3(0.0, 0.0, z)).norm(), s.size.x(), 1e-9) << name;
+      }
+    }
+  }
+  // The torso is nearest the camera's target: its pick is the torso (nothing in front of it
+  // from the front-left), and a margin only makes the hit nearer.
+  const std::optional<biped3d::SceneHit> torso = biped3d::first_hit(scene, eye, shape(scene, "torso").centre - eye);
+  ASSERT_TRUE(torso);
+  EXPECT_EQ(scene.shapes[torso->shape].name, "torso");
+  EXPECT_EQ(torso->shape, static_cast<int>(biped3d::kTorso));
+  const auto grown = biped3d::first_hit(scene, eye, shape(scene, "torso").centre - eye, 0.02);
+  ASSERT_TRUE(grown);
+  EXPECT_LT(grown->distance, torso->distance);
+  // Straight up from the camera: sky.
+  EXPECT_FALSE(biped3d::first_hit(scene, eye, Vec3(0.0, 0.0, 1.0)));
+  // Away from the walker: nothing behind the camera is picked.
+  EXPECT_FALSE(biped3d::first_hit(scene, eye, eye - scene.hip));
 }
 
 TEST(Draw3D, AFrameIsNotBlankAndShowsTheWalkerWhereItProjects) {
