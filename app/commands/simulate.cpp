@@ -31,6 +31,12 @@ void write_row(std::ostream& out, const trial::Trial2D& t) {
   out << ',' << t.stance() << '\n';
 }
 
+nlohmann::json energy_json(const trial::EnergyLedger& e) {
+  return {{"start_j", e.start},          {"end_j", e.end},
+          {"change_j", e.end - e.start}, {"motors_net_j", e.motors},
+          {"limits_net_j", e.limits},    {"contacts_j", e.contacts()}};
+}
+
 }  // namespace
 
 int run_simulate(const SimulateOptions& o) {
@@ -45,6 +51,7 @@ int run_simulate(const SimulateOptions& o) {
   if (o.initial_state.empty()) trial.emplace(params, terrain, controller, config);
   else trial.emplace(params, terrain, controller, config, io::load_biped2d_state(o.initial_state));
 
+  const biped2d::State start = trial->state();
   run_writing_trajectory(*trial, o.trajectory, o.trajectory_rate, params.time_step, write_header,
                          [](std::ostream& out, const trial::Trial2D& t) { write_row(out, t); });
 
@@ -56,6 +63,7 @@ int run_simulate(const SimulateOptions& o) {
     j["roughness"] = o.roughness;
     j["torque_budget"] = config.torque_budget;
     if (config.limits_in_budget) j["limits_in_ct"] = true;
+    j["energy"] = energy_json(trial::energy_ledger(params, start, trial->state(), r.motors));
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << "walked " << r.distance << " m in " << r.time << " s, "

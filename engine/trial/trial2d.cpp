@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "biped2d/dynamics.hpp"
 #include "biped2d/joints.hpp"
 
 namespace walklab::trial {
@@ -66,6 +67,21 @@ void Trial2D::step(const Vec9* external) {
   end_after_step(check_fall(), state_.time, params_.time_step, config_, result_);
 }
 
+EnergyLedger energy_ledger(const biped2d::Params& params, const biped2d::State& start,
+                           const biped2d::State& end, const MotorCosts& motors) {
+  const auto energy = [&params](const biped2d::State& s) {
+    return biped2d::kinetic_energy(params, s.q, s.qd) + biped2d::potential_energy(params, s.q);
+  };
+  EnergyLedger e;
+  e.start = energy(start);
+  e.end = energy(end);
+  for (int role = 0; role < kMotorRoles; ++role) {
+    e.motors += motors.net_work[role];
+    e.limits += motors.limit_work[role];
+  }
+  return e;
+}
+
 void Trial2D::run() {
   while (!finished()) step();
 }
@@ -80,6 +96,8 @@ void Trial2D::account(const State& before) {
       // Joints are hip, knee, ankle (0, 1, 2); roles alternate stance, swing.
       const int role = 2 * joint + (leg == stance ? 0 : 1);
       add_motor_work(torque, rate, h, result_.motors.torque_cost[role], result_.motors.positive_work[role]);
+      result_.motors.net_work[role] += torque * rate * h;
+      result_.motors.limit_work[role] += info_.limits.at(joint, leg) * rate * h;
       const double limit_cost = std::abs(info_.limits.at(joint, leg)) * h;
       result_.motors.limit_torque_cost[role] += limit_cost;
       if (config_.limits_in_budget) result_.torque_cost += limit_cost;

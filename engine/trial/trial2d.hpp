@@ -66,8 +66,26 @@ inline constexpr std::array<const char*, kMotorRoles> kMotorRoleNames = {
 struct MotorCosts {
   std::array<double, kMotorRoles> torque_cost{};        ///< [N m s]
   std::array<double, kMotorRoles> positive_work{};      ///< [J]
+  /// [J] ∫ τ φ̇ dt, negative work included: next to positive_work it shows how much of a
+  /// motor's positive work it takes back (a joint that brakes as much as it drives).
+  std::array<double, kMotorRoles> net_work{};
   std::array<double, kMotorRoles> limit_torque_cost{};  ///< [N m s]
+  /// [J] ∫ τ_limit φ̇ dt: what the joint's limit stop took out (negative: its damper) or gave back.
+  std::array<double, kMotorRoles> limit_work{};
 };
+
+/// Where a trial's energy went (2D) [J]: the walker's mechanical energy (kinetic plus
+/// potential) at its start and end against the motors' and the limit stops' net work. Nothing
+/// else does work on the walker but the ground, so the rest is the contacts': their dampers and
+/// sliding friction take energy out, their springs hold a few joules at most (F² / 2k).
+struct EnergyLedger {
+  double start = 0.0, end = 0.0;
+  double motors = 0.0;  ///< Σ MotorCosts::net_work
+  double limits = 0.0;  ///< Σ MotorCosts::limit_work
+  double contacts() const { return end - start - motors - limits; }
+};
+EnergyLedger energy_ledger(const biped2d::Params& params, const biped2d::State& start,
+                           const biped2d::State& end, const MotorCosts& motors);
 
 struct TrialResult {
   double distance = 0.0;        ///< [m] hip x travelled (to the last good step if diverged)

@@ -2,11 +2,14 @@
 #include "trial/trial2d.hpp"
 
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "control/biped2d_inputs.hpp"
 #include "control/renormalise.hpp"
+#include "io/controller_json.hpp"
+#include "terrain/terrain2d.hpp"
 #include "trial/calibrate.hpp"
 #include "trial/evaluate.hpp"
 
@@ -99,6 +102,34 @@ TEST(Trial2D, MotorCostsAddUpAndShowWhichLimitCarries) {
   EXPECT_NEAR(with_limits.torque_cost, r.torque_cost + limits, 1e-9 * with_limits.torque_cost);
   EXPECT_EQ(with_limits.positive_work, r.positive_work);
   EXPECT_EQ(with_limits.distance, r.distance);
+}
+
+// Where the energy goes, for the shipped default walker on rough terrain for 4 s (a dozen
+// steps): the motors do net positive work, at most their positive work; the limit stops and
+// the ground's spring-dampers only take energy out (their springs hold a few joules at most),
+// and the walker's mechanical energy changes by what they all did.
+TEST(Trial2D, EnergyLedgerOfAWalkingTrial) {
+  const control::Controller c =
+      io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/default.json");
+  const terrain::Terrain2D terrain = terrain::make_rough_terrain(2);
+  TrialConfig config;
+  config.max_time = 4.0;
+  Trial2D trial(kParams, terrain, c, config);
+  const State start = trial.state();
+  trial.run();
+  const TrialResult r = trial.result();
+  ASSERT_FALSE(r.fell()) << to_string(r.fall_reason);
+  ASSERT_GT(r.heel_strikes, 5);
+  const EnergyLedger e = energy_ledger(kParams, start, trial.state(), r.motors);
+  for (int role = 0; role < kMotorRoles; ++role) {
+    EXPECT_LE(r.motors.net_work[role], r.motors.positive_work[role] + 1e-9) << kMotorRoleNames[role];
+    EXPECT_LT(r.motors.limit_work[role], 2.0) << kMotorRoleNames[role];
+  }
+  EXPECT_GT(e.motors, 0.25 * r.positive_work);  // walking on: the motors feed what is lost
+  EXPECT_LT(e.limits, 0.0);
+  EXPECT_LT(e.contacts(), 0.0);
+  // Over a dozen steps the walker keeps its energy within a fraction of the work done.
+  EXPECT_LT(std::abs(e.end - e.start), 0.5 * e.motors);
 }
 
 TEST(Trial2D, FlightIsAFall) {
