@@ -235,6 +235,17 @@ struct StopRecording {};
 struct ClearDrag {};
 }  // namespace cmd
 
+/// The mouse spring's force on a grabbed point at `point` moving at `velocity` (each walker's
+/// SetDrag): stiffness [N/m] towards `target`, damping [N s/m] on the velocity, capped at
+/// max_force [N]. Vec is the walker's vector (2D or 3D).
+template <class Vec>
+Vec mouse_spring_force(const Vec& target, const Vec& point, const Vec& velocity, double stiffness,
+                       double damping, double max_force) {
+  Vec force = stiffness * (target - point) - damping * velocity;
+  if (const double n = force.norm(); n > max_force) force *= max_force / n;
+  return force;
+}
+
 /// How every live simulation starts, whatever its walker (each thread's Setup adds its own).
 struct LiveSetup {
   control::Controller controller;

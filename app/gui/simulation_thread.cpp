@@ -142,8 +142,8 @@ Vec9 SimulationThread::external_force() {
     const Vec2 v = drag_has_last_ ? Vec2((p - drag_last_point_) / h) : Vec2::Zero();
     drag_last_point_ = p;
     drag_has_last_ = true;
-    Vec2 force = drag_->stiffness * (drag_->target - p) - drag_->damping * v;
-    if (const double n = force.norm(); n > drag_->max_force) force *= drag_->max_force / n;
+    const Vec2 force = mouse_spring_force(drag_->target, p, v, drag_->stiffness, drag_->damping,
+                                          drag_->max_force);
     f += biped2d::point_force_generalised(params_, s.q, drag_->point.segment, p, force);
   }
   pushes_.apply_acting(s.time, [&](const cmd::Push& push) {

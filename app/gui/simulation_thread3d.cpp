@@ -119,10 +119,10 @@ void SimulationThread3D::pull() {
   const cmd::SetDrag3D& spring = drag_->spec;
   const biped3d::World::PointMotion p =
       trial_->world().point_motion(spring.body, drag_->point_in_body);
-  biped3d::Vec3 force =
-      spring.stiffness * (spring.target - p.position) - spring.damping * p.velocity;
-  if (const double n = force.norm(); n > spring.max_force) force *= spring.max_force / n;
-  trial_->push_at(spring.body, force, p.position);
+  trial_->push_at(spring.body,
+                  mouse_spring_force(spring.target, p.position, p.velocity, spring.stiffness,
+                                     spring.damping, spring.max_force),
+                  p.position);
 }
 
 void SimulationThread3D::step_once() {
