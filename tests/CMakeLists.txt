@@ -5,6 +5,10 @@ if(WALKLAB_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
 
+# The replaced global operator new and delete stay in a translation unit of their own: in a unity
+# build GCC sees them inlined next to the code that calls them and reports mismatched pairs.
+set_source_files_properties(support/allocation_counter.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 # Engine unit tests: one executable, files mirror engine/.
 add_executable(engine_tests
   engine/terrain/terrain2d_test.cpp
@@ -119,6 +123,8 @@ add_executable(live_tests app/simulation_thread_test.cpp app/simulation_thread3d
 target_link_libraries(live_tests PRIVATE walklab_live walklab_io GTest::gtest_main)
 target_compile_definitions(live_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
 walklab_precompile(live_tests <gtest/gtest.h> <Eigen/Core> <opencv2/core.hpp> <string> <vector>)
+# Two files with the same helpers for the 2D and 3D threads: a unity build would only collide them.
+set_target_properties(live_tests PROPERTIES UNITY_BUILD OFF)
 gtest_discover_tests(live_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # libFuzzer (clang only): tests/fuzz/run.sh builds the fuzz preset and runs it for a bounded time.

@@ -11,7 +11,7 @@ std::array<double, 3> triple(const Field& f) {
   return {f[0].positive(), f[1].positive(), f[2].positive()};
 }
 
-biped3d::LimbParams limb_from_json(const Field& f) {
+biped3d::LimbParams limb3d_from_json(const Field& f) {
   f.only_keys({"mass", "length", "com_from_joint", "radius"});
   biped3d::LimbParams l{f["mass"].positive(), f["length"].positive(),
                         f["com_from_joint"].number(0.0, 10.0), f["radius"].positive()};
@@ -26,7 +26,7 @@ Json to_json(const biped3d::LimbParams& l) {
           {"radius", l.radius}};
 }
 
-biped3d::JointLimit limit_from_json(const Field& f) {
+biped3d::JointLimit limit3d_from_json(const Field& f) {
   f.only_keys({"min", "max", "stiffness", "damping"});
   biped3d::JointLimit l{f["min"].number(-3.2, 3.2), f["max"].number(-3.2, 3.2),
                         f["stiffness"].number(0.0, 1e7), f["damping"].number(0.0, 1e5)};
@@ -90,8 +90,8 @@ biped3d::Params biped3d_params_from_json(const Field& root) {
   link.only_keys({"mass", "lateral_offset", "size"});
   p.hip_link = {link["mass"].positive(), link["lateral_offset"].positive(),
                 link["size"].positive()};
-  p.thigh = limb_from_json(root["thigh"]);
-  p.shank = limb_from_json(root["shank"]);
+  p.thigh = limb3d_from_json(root["thigh"]);
+  p.shank = limb3d_from_json(root["shank"]);
 
   const Field foot = root["foot"];
   foot.only_keys({"mass", "size", "ankle_behind_centre", "contact_radius"});
@@ -109,11 +109,11 @@ biped3d::Params biped3d_params_from_json(const Field& root) {
 
   const Field limits = root["joint_limits"];
   limits.only_keys({"hip", "knee", "ankle", "hip_adduction", "ankle_roll"});
-  p.limits.hip = limit_from_json(limits["hip"]);
-  p.limits.knee = limit_from_json(limits["knee"]);
-  p.limits.ankle = limit_from_json(limits["ankle"]);
-  p.limits.hip_adduction = limit_from_json(limits["hip_adduction"]);
-  p.limits.ankle_roll = limit_from_json(limits["ankle_roll"]);
+  p.limits.hip = limit3d_from_json(limits["hip"]);
+  p.limits.knee = limit3d_from_json(limits["knee"]);
+  p.limits.ankle = limit3d_from_json(limits["ankle"]);
+  p.limits.hip_adduction = limit3d_from_json(limits["hip_adduction"]);
+  p.limits.ankle_roll = limit3d_from_json(limits["ankle_roll"]);
 
   const Field contact = root["contact"];
   contact.only_keys({"stiffness", "damping", "friction"});

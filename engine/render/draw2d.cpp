@@ -6,23 +6,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "render/overlay.hpp"
+#include "render/subpixel.hpp"
 
 namespace walklab::render {
 
 namespace {
 
-// Sub-pixel drawing: OpenCV takes fixed-point coordinates with this many fractional bits, so a
-// walker moving a fraction of a pixel per frame moves smoothly in a video.
-constexpr int kShift = 4;
-constexpr double kOne = 1 << kShift;
-
-cv::Point fixed(const cv::Point2d& p) {
-  return {static_cast<int>(std::lround(p.x * kOne)), static_cast<int>(std::lround(p.y * kOne))};
-}
-
-int px(double length) {
-  return std::max(1, static_cast<int>(std::lround(length)));
-}
+using namespace subpixel;
 
 // A thick segment with round caps, as OpenCV's thick anti-aliased lines are.
 void segment(cv::Mat& image, const cv::Point2d& a, const cv::Point2d& b, const cv::Scalar& colour,

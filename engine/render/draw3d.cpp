@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "render/overlay.hpp"
+#include "render/subpixel.hpp"
 #include <vector>
 
 namespace walklab::render {
@@ -20,21 +21,12 @@ using biped3d::ShapeKind;
 
 namespace {
 
-// Sub-pixel drawing, as in draw2d.cpp: fixed-point coordinates with 4 fractional bits.
-constexpr int kShift = 4;
-constexpr double kOne = 1 << kShift;
+using namespace subpixel;
+
 // [m] points nearer the camera than this (or behind it) are not drawn.
 constexpr double kNear = 0.05;
 // Fog levels of the terrain's far rim (grid lines are drawn in runs of one level).
 constexpr int kFogLevels = 8;
-
-cv::Point fixed(const cv::Point2d& p) {
-  return {static_cast<int>(std::lround(p.x * kOne)), static_cast<int>(std::lround(p.y * kOne))};
-}
-
-int px(double length) {
-  return std::max(1, static_cast<int>(std::lround(length)));
-}
 
 cv::Scalar scaled(const cv::Scalar& c, double k) {
   return {std::min(255.0, c[0] * k), std::min(255.0, c[1] * k), std::min(255.0, c[2] * k)};

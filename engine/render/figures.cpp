@@ -9,8 +9,6 @@ namespace walklab::render {
 
 namespace {
 
-const cv::Scalar kInk{40, 40, 40};
-const cv::Scalar kWhite{255, 255, 255};
 constexpr double kDegrees = 57.29577951308232;
 
 // "stance_knee_angle" → "stance knee angle".
@@ -41,7 +39,7 @@ void draw_phases(cv::Mat& image, const PlotArea& a, const std::vector<analysis::
       label += s;
     }
     const double centre = a.to_pixel(0.5 * (p.start + p.end), a.y_min).x;
-    draw_text(image, label, {static_cast<int>(centre), a.rect.y + static_cast<int>(24 * k)}, 0.55 * k, kInk,
+    draw_text(image, label, {static_cast<int>(centre), a.rect.y + static_cast<int>(24 * k)}, 0.55 * k, kFigureInk,
               Align::kCentre);
   }
 }
@@ -142,7 +140,7 @@ cv::Mat optimizer_figure(const std::vector<OptimizerCurves>& optimizers, cv::Siz
 
 cv::Mat density_figure(const std::vector<analysis::DensityMap>& maps, const DensityFigureOptions& o,
                        std::vector<PlotArea>* areas) {
-  cv::Mat image(o.size, CV_8UC3, kWhite);
+  cv::Mat image(o.size, CV_8UC3, kFigurePaper);
   if (areas) areas->clear();
   const int n = static_cast<int>(maps.size());
   if (n == 0) return image;
@@ -164,7 +162,7 @@ cv::Mat density_figure(const std::vector<analysis::DensityMap>& maps, const Dens
         maps.front().strides);
     title = t;
   }
-  draw_text(image, title, {o.size.width / 2, static_cast<int>(38 * k)}, 0.75 * k, kInk,
+  draw_text(image, title, {o.size.width / 2, static_cast<int>(38 * k)}, 0.75 * k, kFigureInk,
             Align::kCentre, std::max(1, static_cast<int>(std::lround(k))));
 
   for (int m = 0; m < n; ++m) {
@@ -191,13 +189,13 @@ cv::Mat density_figure(const std::vector<analysis::DensityMap>& maps, const Dens
     draw_axes(image, area, nice_ticks(0.0, 100.0, 4), nice_ticks(area.y_min, area.y_max, 5),
               tick_scale, false);
     draw_text(image, map.name, {area.rect.x + area.rect.width / 2, cy + static_cast<int>(24 * k)},
-              label_scale, kInk, Align::kCentre, std::max(1, static_cast<int>(std::lround(k))));
+              label_scale, kFigureInk, Align::kCentre, std::max(1, static_cast<int>(std::lround(k))));
     draw_text(image, "stride [%]",
               {area.rect.x + area.rect.width / 2, cy + cell_h - static_cast<int>(10 * k)},
-              tick_scale, kInk, Align::kCentre);
+              tick_scale, kFigureInk, Align::kCentre);
     draw_vertical_text(image, "angle [deg]",
                        {cx + static_cast<int>(16 * k), area.rect.y + area.rect.height / 2},
-                       tick_scale, kInk);
+                       tick_scale, kFigureInk);
     if (areas) areas->push_back(area);
   }
 
@@ -212,18 +210,18 @@ cv::Mat density_figure(const std::vector<analysis::DensityMap>& maps, const Dens
       cv::line(image, {bar.x + x, bar.y}, {bar.x + x, bar.y + bar.height - 1}, cv::Scalar(g, g, g),
                1);
     }
-    cv::rectangle(image, bar, kInk, 1);
+    cv::rectangle(image, bar, kFigureInk, 1);
     const int below = bar.y + bar.height + static_cast<int>(22 * k),
               line = static_cast<int>(24 * k);
     draw_text(image, "frequency within each time slice", {bar.x, bar.y - static_cast<int>(12 * k)},
-              tick_scale, kInk);
-    draw_text(image, "never", {bar.x, below}, tick_scale, kInk);
-    draw_text(image, "most often", {bar.x + bar.width, below}, tick_scale, kInk, Align::kRight);
+              tick_scale, kFigureInk);
+    draw_text(image, "never", {bar.x, below}, tick_scale, kFigureInk);
+    draw_text(image, "most often", {bar.x + bar.width, below}, tick_scale, kFigureInk, Align::kRight);
     const char* notes[] = {"A stride runs from a heel strike", "to the other foot's heel strike;",
                            "stance is the leg that struck first."};
     int y = below + 2 * line;
     for (const char* note : notes) {
-      draw_text(image, note, {bar.x, y}, tick_scale, kInk);
+      draw_text(image, note, {bar.x, y}, tick_scale, kFigureInk);
       y += line;
     }
   }
@@ -241,7 +239,7 @@ cv::Mat survival_figure(const analysis::SurvivalTable& t, const std::string& tit
   const int rows = t.rows(), columns = t.columns();
   const int label_w = 250, cell_w = 120, cell_h = 36, top = 120, bottom = 130, margin = 30;
   const cv::Size size(margin + label_w + columns * cell_w + margin, top + rows * cell_h + bottom);
-  cv::Mat image(size, CV_8UC3, kWhite);
+  cv::Mat image(size, CV_8UC3, kFigurePaper);
   const cv::Scalar fixed_frame(40, 40, 40), rsil_frame(0, 140, 255);
 
   std::string heading = title;
@@ -249,19 +247,19 @@ cv::Mat survival_figure(const analysis::SurvivalTable& t, const std::string& tit
     heading = "Connections remaining after pruning";
     if (t.controllers > 0) heading += " (" + std::to_string(t.controllers) + " runs)";
   }
-  draw_text(image, heading, {size.width / 2, 40}, 0.8, kInk, Align::kCentre, 2);
+  draw_text(image, heading, {size.width / 2, 40}, 0.8, kFigureInk, Align::kCentre, 2);
 
   const int x0 = margin + label_w, y0 = top;
   // Column headers: network number and name, as Table 3's "Net 1 (upper-body)".
   for (int n = 0; n < columns; ++n) {
     const int cx = x0 + n * cell_w + cell_w / 2;
-    draw_text(image, "net " + std::to_string(n + 1), {cx, y0 - 42}, 0.55, kInk, Align::kCentre, 1);
-    draw_text(image, readable(t.networks[n]), {cx, y0 - 16}, 0.5, kInk, Align::kCentre);
+    draw_text(image, "net " + std::to_string(n + 1), {cx, y0 - 42}, 0.55, kFigureInk, Align::kCentre, 1);
+    draw_text(image, readable(t.networks[n]), {cx, y0 - 16}, 0.5, kFigureInk, Align::kCentre);
   }
   char text[32];
   for (int i = 0; i < rows; ++i) {
     const int y = y0 + i * cell_h;
-    draw_text(image, readable(t.inputs[i]), {x0 - 12, y + cell_h / 2}, 0.55, kInk, Align::kRight, 1,
+    draw_text(image, readable(t.inputs[i]), {x0 - 12, y + cell_h / 2}, 0.55, kFigureInk, Align::kRight, 1,
               true);
     for (int n = 0; n < columns; ++n) {
       const double v = t.at(i, n);
@@ -269,7 +267,7 @@ cv::Mat survival_figure(const analysis::SurvivalTable& t, const std::string& tit
       cv::rectangle(image, cell, survival_colour(v), cv::FILLED);
       std::snprintf(text, sizeof text, "%.2f", v);
       const bool fixed = t.is_fixed(i, n);
-      const cv::Scalar ink = v > 0.55 ? kWhite : kInk;
+      const cv::Scalar ink = v > 0.55 ? kFigurePaper : kFigureInk;
       draw_text(image, text, {cell.x + cell_w / 2, cell.y + cell_h / 2}, 0.55, ink, Align::kCentre,
                 fixed ? 2 : 1, true);
     }
@@ -289,27 +287,27 @@ cv::Mat survival_figure(const analysis::SurvivalTable& t, const std::string& tit
       else if (t.at(i, n) >= rsil_threshold - 1e-9)
         cv::rectangle(image, cell, rsil_frame, 3);
     }
-  cv::rectangle(image, cv::Rect(x0, y0, columns * cell_w, rows * cell_h), kInk, 1);
+  cv::rectangle(image, cv::Rect(x0, y0, columns * cell_w, rows * cell_h), kFigureInk, 1);
 
   // Legend: the colour scale and what the frames mean.
   const int ly = y0 + rows * cell_h + 40;
   const int bar_w = 300, bar_h = 16;
   for (int x = 0; x < bar_w; ++x)
     cv::line(image, {x0 + x, ly}, {x0 + x, ly + bar_h}, survival_colour(x / (bar_w - 1.0)), 1);
-  cv::rectangle(image, cv::Rect(x0, ly, bar_w, bar_h), kInk, 1);
-  draw_text(image, "0", {x0, ly + bar_h + 20}, 0.5, kInk, Align::kCentre);
-  draw_text(image, "0.5", {x0 + bar_w / 2, ly + bar_h + 20}, 0.5, kInk, Align::kCentre);
-  draw_text(image, "1", {x0 + bar_w, ly + bar_h + 20}, 0.5, kInk, Align::kCentre);
-  draw_text(image, "fraction of runs keeping the link", {x0 - 12, ly + bar_h / 2}, 0.5, kInk,
+  cv::rectangle(image, cv::Rect(x0, ly, bar_w, bar_h), kFigureInk, 1);
+  draw_text(image, "0", {x0, ly + bar_h + 20}, 0.5, kFigureInk, Align::kCentre);
+  draw_text(image, "0.5", {x0 + bar_w / 2, ly + bar_h + 20}, 0.5, kFigureInk, Align::kCentre);
+  draw_text(image, "1", {x0 + bar_w, ly + bar_h + 20}, 0.5, kFigureInk, Align::kCentre);
+  draw_text(image, "fraction of runs keeping the link", {x0 - 12, ly + bar_h / 2}, 0.5, kFigureInk,
             Align::kRight, 1, true);
   const int kx = x0 + bar_w + 40;
   cv::rectangle(image, cv::Rect(kx, ly - 4, 36, 22), fixed_frame, 2);
-  draw_text(image, "local or bias: never pruned", {kx + 46, ly + 7}, 0.5, kInk, Align::kLeft, 1,
+  draw_text(image, "local or bias: never pruned", {kx + 46, ly + 7}, 0.5, kFigureInk, Align::kLeft, 1,
             true);
   cv::rectangle(image, cv::Rect(kx, ly + 30, 36, 22), rsil_frame, 3);
   std::snprintf(text, sizeof text, "%.0f", 100.0 * rsil_threshold);
   draw_text(image, std::string("kept in >= ") + text + " % of runs (RSIL)", {kx + 46, ly + 41}, 0.5,
-            kInk, Align::kLeft, 1, true);
+            kFigureInk, Align::kLeft, 1, true);
   return image;
 }
 

@@ -10,9 +10,7 @@ namespace walklab::render {
 namespace {
 
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-const cv::Scalar kInk{40, 40, 40};
 const cv::Scalar kGrid{228, 228, 228};
-const cv::Scalar kWhite{255, 255, 255};
 
 double nice_step(double lo, double hi, int target) {
   const double span = hi - lo;
@@ -95,22 +93,22 @@ void draw_axes(cv::Mat& image, const PlotArea& area, const std::vector<double>& 
   for (double t : x_ticks) {
     const int x = static_cast<int>(std::lround(area.to_pixel(t, area.y_min).x));
     if (grid) cv::line(image, {x, r.y}, {x, r.y + r.height}, kGrid, 1);
-    cv::line(image, {x, r.y + r.height}, {x, r.y + r.height + tick}, kInk, 1);
+    cv::line(image, {x, r.y + r.height}, {x, r.y + r.height + tick}, kFigureInk, 1);
     draw_text(image, tick_label(t, x_step),
-              {x, r.y + r.height + tick + static_cast<int>(22 * s / 0.55)}, s, kInk,
+              {x, r.y + r.height + tick + static_cast<int>(22 * s / 0.55)}, s, kFigureInk,
               Align::kCentre);
   }
   for (double t : y_ticks) {
     const int y = static_cast<int>(std::lround(area.to_pixel(area.x_min, t).y));
     if (grid) cv::line(image, {r.x, y}, {r.x + r.width, y}, kGrid, 1);
-    cv::line(image, {r.x - tick, y}, {r.x, y}, kInk, 1);
-    draw_text(image, tick_label(t, y_step), {r.x - tick - 4, y}, s, kInk, Align::kRight, 1, true);
+    cv::line(image, {r.x - tick, y}, {r.x, y}, kFigureInk, 1);
+    draw_text(image, tick_label(t, y_step), {r.x - tick - 4, y}, s, kFigureInk, Align::kRight, 1, true);
   }
-  cv::rectangle(image, r, kInk, 1);
+  cv::rectangle(image, r, kFigureInk, 1);
 }
 
 PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
-  image.setTo(kWhite);
+  image.setTo(kFigurePaper);
   const double k = std::min(image.cols / 1200.0, image.rows / 700.0);
   const double tick_scale = 0.55 * k, label_scale = 0.65 * k, title_scale = 0.8 * k;
   const int line_k = std::max(1, static_cast<int>(std::lround(k)));
@@ -175,18 +173,18 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
   for (const PlotSeries& s : series)
     cv::polylines(data, std::vector<std::vector<cv::Point>>{pixels(s.x, s.y)}, false, s.colour,
                   std::max(1, static_cast<int>(std::lround(s.thickness * k))), cv::LINE_AA);
-  cv::rectangle(image, area.rect, kInk, 1);
+  cv::rectangle(image, area.rect, kFigureInk, 1);
 
   // Labels and title.
   if (!plot.title.empty())
     draw_text(image, plot.title, {area.rect.x + area.rect.width / 2, static_cast<int>(38 * k)},
-              title_scale, kInk, Align::kCentre, std::max(1, line_k));
+              title_scale, kFigureInk, Align::kCentre, std::max(1, line_k));
   draw_text(image, plot.x_label,
             {area.rect.x + area.rect.width / 2, image.rows - static_cast<int>(18 * k)}, label_scale,
-            kInk, Align::kCentre);
+            kFigureInk, Align::kCentre);
   draw_vertical_text(image, plot.y_label,
                      {static_cast<int>(22 * k), area.rect.y + area.rect.height / 2}, label_scale,
-                     kInk);
+                     kFigureInk);
 
   // Legend at the top left of the data area, on white.
   struct Entry {
@@ -216,7 +214,7 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
         right_side ? area.rect.x + area.rect.width - pad - box_size.width : area.rect.x + pad,
         bottom_side ? area.rect.y + area.rect.height - pad - box_size.height : area.rect.y + pad,
         box_size.width, box_size.height);
-    cv::rectangle(image, box, kWhite, cv::FILLED);
+    cv::rectangle(image, box, kFigurePaper, cv::FILLED);
     cv::rectangle(image, box, cv::Scalar(180, 180, 180), 1);
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const Entry& e = entries[i];
@@ -231,7 +229,7 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
         cv::line(image, a, b, e.colour, std::max(1, static_cast<int>(std::lround(e.thickness * k))),
                  cv::LINE_AA);
       }
-      draw_text(image, e.text, {b.x + pad, y}, tick_scale, kInk, Align::kLeft, 1, true);
+      draw_text(image, e.text, {b.x + pad, y}, tick_scale, kFigureInk, Align::kLeft, 1, true);
     }
   }
   if (!plot.note.empty())

@@ -10,6 +10,10 @@
 
 namespace walklab::render {
 
+/// The ink and the paper of every plot and figure (BGR).
+inline const cv::Scalar kFigureInk{40, 40, 40};
+inline const cv::Scalar kFigurePaper{255, 255, 255};
+
 /// Maps data coordinates to the pixels of a chart's data area (y up).
 struct PlotArea {
   cv::Rect rect;  ///< the data area in the image [px]

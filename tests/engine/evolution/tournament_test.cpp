@@ -19,7 +19,7 @@ namespace {
 
 using control::Controller;
 
-biped2d::Params params() { return {}; }
+biped2d::Params walker_params() { return {}; }
 
 // A tiny LPD run with a handful of elites; short trials (bookkeeping, not walking).
 RunState tiny_run(std::uint64_t seed, int generations) {
@@ -29,7 +29,7 @@ RunState tiny_run(std::uint64_t seed, int generations) {
   config.seed = seed;
   config.trial.max_time = 1.0;
   RunState s = start_run(config);
-  while (s.generation < s.config.generations) run_generation(s, params(), 2);
+  while (s.generation < s.config.generations) run_generation(s, walker_params(), 2);
   return s;
 }
 
@@ -50,7 +50,7 @@ Direct direct_tournament(const RunState& state, int candidate_trials, int trials
   Direct d;
   for (std::size_t e = 0; e < state.elites.size(); ++e) {
     spec.seed = derive_seed(tournament_seed, e + 1);
-    const auto results = trial::evaluate(params(), state.elites[e].controller, spec);
+    const auto results = trial::evaluate(walker_params(), state.elites[e].controller, spec);
     double mean = 0.0;
     for (const auto& r : results) mean += r.fitness;
     mean /= results.size();
@@ -62,7 +62,7 @@ Direct direct_tournament(const RunState& state, int candidate_trials, int trials
   }
   spec.trials = trials;
   spec.seed = derive_seed(tournament_seed, 0);
-  d.summary = trial::summarise(trial::evaluate(params(), state.elites[static_cast<std::size_t>(d.winner)].controller, spec));
+  d.summary = trial::summarise(trial::evaluate(walker_params(), state.elites[static_cast<std::size_t>(d.winner)].controller, spec));
   return d;
 }
 
@@ -74,7 +74,7 @@ TEST(Tournament, SameWinnerAndFiguresAsTheCommandComputedBefore) {
   spec.final_trials = 4;
   spec.threads = 2;
   int last_candidates = 0, last_winner = 0;
-  const auto result = run_tournament(state, params(), spec, nullptr, [&](TournamentPhase phase, int done, int total) {
+  const auto result = run_tournament(state, walker_params(), spec, nullptr, [&](TournamentPhase phase, int done, int total) {
     if (phase == TournamentPhase::kCandidates) {
       EXPECT_EQ(total, 15);
       last_candidates = std::max(last_candidates, done);
@@ -111,9 +111,9 @@ TEST(Tournament, CancelReturnsNothingAndEmptyRunsAreRefused) {
   TournamentSpec spec;
   spec.candidate_trials = 2;
   spec.final_trials = 2;
-  EXPECT_FALSE(run_tournament(state, params(), spec, nullptr, {}, &cancel).has_value());
+  EXPECT_FALSE(run_tournament(state, walker_params(), spec, nullptr, {}, &cancel).has_value());
   RunState empty = start_run(state.config);
-  EXPECT_THROW(run_tournament(empty, params(), spec), std::invalid_argument);
+  EXPECT_THROW(run_tournament(empty, walker_params(), spec), std::invalid_argument);
 }
 
 TEST(Pruning, BeginPruningTakesTheMedianOfTheLastFiftyElitesAndSwitchesToSil) {

@@ -25,7 +25,7 @@ TEST(Biped2DJson, ParamsRoundTripLosslessly) {
   EXPECT_EQ(to_json(biped2d_params_from_json(Field(json, "x.json"))), json);
 }
 
-std::string error_of(const Json& json) {
+std::string params_error_of(const Json& json) {
   try {
     biped2d_params_from_json(Field(json, "model.json"));
   } catch (const InputError& e) {
@@ -38,16 +38,16 @@ TEST(Biped2DJson, BadFieldsNameFileFieldAndProblem) {
   const Json good = to_json(biped2d::Params{});
   Json j = good;
   j["thigh"]["mass"] = -1.0;
-  EXPECT_EQ(error_of(j), "model.json: thigh.mass: must be positive, found -1.0");
+  EXPECT_EQ(params_error_of(j), "model.json: thigh.mass: must be positive, found -1.0");
   j = good;
   j["contact"].erase("damping");
-  EXPECT_EQ(error_of(j), "model.json: contact.damping: missing");
+  EXPECT_EQ(params_error_of(j), "model.json: contact.damping: missing");
   j = good;
   j["joint_limits"]["knee"]["stifness"] = 3;
-  EXPECT_NE(error_of(j).find("joint_limits.knee.stifness: unknown field"), std::string::npos);
+  EXPECT_NE(params_error_of(j).find("joint_limits.knee.stifness: unknown field"), std::string::npos);
   j = good;
   j["gravity"] = "strong";
-  EXPECT_EQ(error_of(j), "model.json: gravity: expected a number, found string");
+  EXPECT_EQ(params_error_of(j), "model.json: gravity: expected a number, found string");
 }
 
 TEST(Biped2DJson, StateRoundTripAndUnknownName) {

@@ -34,7 +34,7 @@ TEST(ControllerJson, RoundTripIsLossless) {
   EXPECT_EQ(back.t_init, c.t_init);
 }
 
-std::string error_of(const Json& j) {
+std::string controller_error_of(const Json& j) {
   try {
     controller_from_json(Field(j, "c.json"));
   } catch (const InputError& e) {
@@ -47,25 +47,25 @@ TEST(ControllerJson, ErrorsNameTheField) {
   const Json good = to_json(in::make_controller(control::Topology::kLPD));
   Json j = good;
   j["networks"][2]["walk"]["stance_knee_angel"] = 1.0;
-  EXPECT_NE(error_of(j).find("networks[2].walk.stance_knee_angel: unknown input"), std::string::npos) << error_of(j);
+  EXPECT_NE(controller_error_of(j).find("networks[2].walk.stance_knee_angel: unknown input"), std::string::npos) << controller_error_of(j);
   j = good;
   j["networks"][0]["walk"].erase("bias");
-  EXPECT_NE(error_of(j).find("cannot be pruned"), std::string::npos);
+  EXPECT_NE(controller_error_of(j).find("cannot be pruned"), std::string::npos);
   j = good;
   j["t_init"] = 3.0;
-  EXPECT_NE(error_of(j).find("t_init: 3 is outside [0, 2]"), std::string::npos) << error_of(j);
+  EXPECT_NE(controller_error_of(j).find("t_init: 3 is outside [0, 2]"), std::string::npos) << controller_error_of(j);
   j = good;
   j["topology"] = "XYZ";
-  EXPECT_NE(error_of(j).find("topology: unknown topology"), std::string::npos);
+  EXPECT_NE(controller_error_of(j).find("topology: unknown topology"), std::string::npos);
   j = good;
   j["networks"].erase(5);
-  EXPECT_NE(error_of(j).find("networks: expected 6 elements, found 5"), std::string::npos);
+  EXPECT_NE(controller_error_of(j).find("networks: expected 6 elements, found 5"), std::string::npos);
   j = good;
   j["networks"][1]["walk"]["body_angle"] = 2.0;  // a non-local link in a file that says LPD
-  EXPECT_NE(error_of(j).find("do not match topology LPD"), std::string::npos);
+  EXPECT_NE(controller_error_of(j).find("do not match topology LPD"), std::string::npos);
   j = good;
   j["networks"][1]["learning_rate"] = -1.0;
-  EXPECT_NE(error_of(j).find("learning_rate"), std::string::npos);
+  EXPECT_NE(controller_error_of(j).find("learning_rate"), std::string::npos);
 }
 
 }  // namespace

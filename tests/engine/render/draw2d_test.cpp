@@ -11,9 +11,13 @@
 #include "io/controller_json.hpp"
 #include "render/scene2d.hpp"
 #include "trial/trial2d.hpp"
+#include "support/image_compare.hpp"
 
 namespace walklab::render {
 namespace {
+
+using test::colour_distance;
+using test::pixel_at;
 
 const biped2d::Params kParams;
 const terrain::Terrain2D kTerrain = terrain::make_rough_terrain(3);
@@ -28,15 +32,6 @@ int non_sky_pixels(const cv::Mat& image, const cv::Scalar& sky) {
   cv::Mat mask;
   cv::inRange(image, sky, sky, mask);
   return image.rows * image.cols - cv::countNonZero(mask);
-}
-
-double colour_distance(const cv::Vec3b& a, const cv::Scalar& b) {
-  return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
-}
-
-cv::Vec3b at(const cv::Mat& image, const cv::Point2d& p) {
-  return image.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)),
-                             static_cast<int>(std::lround(p.x)));
 }
 
 // A walker in mid-stride, built by hand: right leg (stance) under the hip, left leg behind.
@@ -146,21 +141,21 @@ TEST(Draw, WalkerPixelsAreWhereTheCameraMapsThem) {
   const Style2D& st = options.style;
   auto pixel = [&](const Vec2& p) { return world_to_pixel(camera, size, p); };
   // Mid-thigh and mid-shank of each leg carry that leg's colour; the trunk the body's.
-  EXPECT_LT(colour_distance(at(image, pixel(0.5 * (s.legs[0].hip + s.legs[0].knee))),
+  EXPECT_LT(colour_distance(pixel_at(image, pixel(0.5 * (s.legs[0].hip + s.legs[0].knee))),
                             st.walker.stance_leg),
             30);
-  EXPECT_LT(colour_distance(at(image, pixel(0.5 * (s.legs[0].knee + s.legs[0].ankle))),
+  EXPECT_LT(colour_distance(pixel_at(image, pixel(0.5 * (s.legs[0].knee + s.legs[0].ankle))),
                             st.walker.stance_leg),
             30);
-  EXPECT_LT(colour_distance(at(image, pixel(0.5 * (s.legs[1].knee + s.legs[1].ankle))),
+  EXPECT_LT(colour_distance(pixel_at(image, pixel(0.5 * (s.legs[1].knee + s.legs[1].ankle))),
                             st.walker.swing_leg),
             30);
-  EXPECT_LT(colour_distance(at(image, pixel(0.5 * (s.hip + s.body_top))), st.walker.body), 30);
-  EXPECT_LT(colour_distance(at(image, pixel(s.hip)), st.walker.stance_leg),
+  EXPECT_LT(colour_distance(pixel_at(image, pixel(0.5 * (s.hip + s.body_top))), st.walker.body), 30);
+  EXPECT_LT(colour_distance(pixel_at(image, pixel(s.hip)), st.walker.stance_leg),
             30);  // stance leg in front
   // Beside the walker: sky above the ground, ground below it.
-  EXPECT_LT(colour_distance(at(image, pixel({0.9, 0.9})), st.sky), 1);
-  EXPECT_LT(colour_distance(at(image, pixel({0.9, -0.2})), st.ground), 1);
+  EXPECT_LT(colour_distance(pixel_at(image, pixel({0.9, 0.9})), st.sky), 1);
+  EXPECT_LT(colour_distance(pixel_at(image, pixel({0.9, -0.2})), st.ground), 1);
   // The camera's centre is the image centre, and back.
   const cv::Point2d c = pixel(camera.center);
   EXPECT_NEAR(c.x, 450.0, 1e-9);
@@ -194,7 +189,7 @@ TEST(FollowCamera, KeepsTheHipCentred) {
     draw(s, camera, options, image);
     const cv::Point2d mid_thigh =
         world_to_pixel(camera, size, 0.5 * (s.legs[0].hip + s.legs[0].knee));
-    EXPECT_LT(colour_distance(at(image, mid_thigh), options.style.walker.stance_leg), 30);
+    EXPECT_LT(colour_distance(pixel_at(image, mid_thigh), options.style.walker.stance_leg), 30);
   }
   // A running trial: the hip stays centred as it moves.
   trial::Trial2D trial(kParams, kTerrain, bootstrap(), trial::TrialConfig{});

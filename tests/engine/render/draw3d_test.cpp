@@ -14,11 +14,14 @@
 #include "app/commands/model3d.hpp"
 #include "io/controller_json.hpp"
 #include "trial/trial3d.hpp"
+#include "support/image_compare.hpp"
 
 namespace walklab::render {
 namespace {
 
-const cv::Size kSize(640, 360);
+using test::mean_abs_difference;
+
+const cv::Size kFrameSize(640, 360);
 
 // A walking 3D trial of the bundled controller on the paper's slightly rough terrain.
 struct Walking3D {
@@ -43,13 +46,6 @@ int distinct_colours(const cv::Mat& image) {
   return static_cast<int>(colours.size());
 }
 
-double mean_abs_difference(const cv::Mat& a, const cv::Mat& b) {
-  cv::Mat d;
-  cv::absdiff(a, b, d);
-  const cv::Scalar m = cv::mean(d);
-  return (m[0] + m[1] + m[2]) / 3.0;
-}
-
 const biped3d::SceneShape& shape(const biped3d::Scene3D& scene, const std::string& name) {
   for (const biped3d::SceneShape& s : scene.shapes)
     if (s.name == name) return s;
@@ -67,7 +63,7 @@ TEST(OrbitCamera, TheTargetLandsAtTheImageCentre) {
         camera.elevation = elevation;
         camera.distance = distance;
         double depth = 0.0;
-        const cv::Point2d p = world_to_pixel(camera, kSize, camera.target, &depth);
+        const cv::Point2d p = world_to_pixel(camera, kFrameSize, camera.target, &depth);
         EXPECT_NEAR(p.x, 320.0, 1e-9);
         EXPECT_NEAR(p.y, 180.0, 1e-9);
         EXPECT_NEAR(depth, distance, 1e-9);
@@ -79,15 +75,15 @@ TEST(OrbitCamera, UpIsUpAndTheWalkersLeftIsOnTheRightFromTheFront) {
   OrbitCamera camera;  // azimuth 0: in front of a walker heading +x, looking back at it
   camera.azimuth = 0.0;
   camera.elevation = 0.2;
-  const cv::Point2d above = world_to_pixel(camera, kSize, Vec3(0.0, 0.0, 0.3));
+  const cv::Point2d above = world_to_pixel(camera, kFrameSize, Vec3(0.0, 0.0, 0.3));
   EXPECT_NEAR(above.x, 320.0, 1e-9);
   EXPECT_LT(above.y, 170.0);
-  EXPECT_GT(world_to_pixel(camera, kSize, Vec3(0.0, 0.3, 0.0)).x, 330.0);
+  EXPECT_GT(world_to_pixel(camera, kFrameSize, Vec3(0.0, 0.3, 0.0)).x, 330.0);
   // A point nearer the camera looks bigger: the same offset spans more pixels.
-  const double near_span = world_to_pixel(camera, kSize, Vec3(1.0, 0.3, 0.0)).x -
-                           world_to_pixel(camera, kSize, Vec3(1.0, 0.0, 0.0)).x;
-  const double far_span = world_to_pixel(camera, kSize, Vec3(-1.0, 0.3, 0.0)).x -
-                          world_to_pixel(camera, kSize, Vec3(-1.0, 0.0, 0.0)).x;
+  const double near_span = world_to_pixel(camera, kFrameSize, Vec3(1.0, 0.3, 0.0)).x -
+                           world_to_pixel(camera, kFrameSize, Vec3(1.0, 0.0, 0.0)).x;
+  const double far_span = world_to_pixel(camera, kFrameSize, Vec3(-1.0, 0.3, 0.0)).x -
+                          world_to_pixel(camera, kFrameSize, Vec3(-1.0, 0.0, 0.0)).x;
   EXPECT_GT(near_span, 1.2 * far_span);
 }
 
@@ -100,10 +96,10 @@ TEST(OrbitCamera, OrbitingHalfARoundMirrorsAPointAboutTheCentre) {
   // round puts it as far on the other side, at the same height.
   const Vec3 right(-std::sin(camera.azimuth), std::cos(camera.azimuth), 0.0);
   const Vec3 p = camera.target + 0.4 * right + Vec3(0.0, 0.0, 0.3);
-  const cv::Point2d a = world_to_pixel(camera, kSize, p);
+  const cv::Point2d a = world_to_pixel(camera, kFrameSize, p);
   OrbitCamera behind = camera;
   orbit(behind, M_PI, 0.0);
-  const cv::Point2d b = world_to_pixel(behind, kSize, p);
+  const cv::Point2d b = world_to_pixel(behind, kFrameSize, p);
   EXPECT_GT(std::abs(a.x - 320.0), 20.0);
   EXPECT_NEAR(a.x - 320.0, -(b.x - 320.0), 1e-6);
   EXPECT_NEAR(a.y, b.y, 1e-6);
@@ -165,9 +161,9 @@ TEST(OrbitCamera, PixelAndDepthGiveTheWorldPointBack) {
     orbit(camera, 0.7, k % 2 ? 0.3 : -0.2);
     const Vec3 p = camera.target + Vec3(0.3 * std::sin(k), 0.4 * std::cos(2.0 * k), 0.05 * k - 0.3);
     double depth = 0.0;
-    const cv::Point2d px = world_to_pixel(camera, kSize, p, &depth);
+    const cv::Point2d px = world_to_pixel(camera, kFrameSize, p, &depth);
     ASSERT_GT(depth, 0.0);
-    EXPECT_LT((pixel_to_world(camera, kSize, px, depth) - p).norm(), 1e-9) << k;
+    EXPECT_LT((pixel_to_world(camera, kFrameSize, px, depth) - p).norm(), 1e-9) << k;
   }
 }
 
@@ -177,7 +173,7 @@ TEST(ScenePick, TheLineOfSightMeetsTheShapeUnderThePixel) {
   Walking3D w;
   w.advance(0.5);
   const biped3d::Scene3D scene = trial::snapshot(w.trial);
-  const OrbitCamera camera = follow_camera(scene, kSize, 3.0);
+  const OrbitCamera camera = follow_camera(scene, kFrameSize, 3.0);
   const Vec3 eye = camera_position(camera);
   for (const char* name : {"torso", "right_thigh", "left_shank", "right_foot"}) {
     const biped3d::SceneShape& target = shape(scene, name);
@@ -220,9 +216,9 @@ TEST(Draw3D, AFrameIsNotBlankAndShowsTheWalkerWhereItProjects) {
   Walking3D w;
   w.advance(0.6);
   const biped3d::Scene3D scene = trial::snapshot(w.trial);
-  const OrbitCamera camera = follow_camera(scene, kSize);
+  const OrbitCamera camera = follow_camera(scene, kFrameSize);
   DrawOptions3D options;
-  cv::Mat full(kSize, CV_8UC3, cv::Scalar(0, 0, 0)), bare(kSize, CV_8UC3);
+  cv::Mat full(kFrameSize, CV_8UC3, cv::Scalar(0, 0, 0)), bare(kFrameSize, CV_8UC3);
   draw(scene, camera, options, full);
   // Sky, shaded terrain, grid, walker and text: many colours.
   EXPECT_GT(distinct_colours(full), 500);
@@ -234,10 +230,10 @@ TEST(Draw3D, AFrameIsNotBlankAndShowsTheWalkerWhereItProjects) {
   cv::absdiff(full, bare, diff);
   cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
   const int walker_pixels = cv::countNonZero(diff > 20);
-  EXPECT_GT(walker_pixels, kSize.area() / 100);
-  EXPECT_LT(walker_pixels, kSize.area() / 3);
+  EXPECT_GT(walker_pixels, kFrameSize.area() / 100);
+  EXPECT_LT(walker_pixels, kFrameSize.area() / 3);
   // The torso's centre projects onto torso-coloured pixels: a shade of the body's grey.
-  const cv::Point2d torso = world_to_pixel(camera, kSize, shape(scene, "torso").centre);
+  const cv::Point2d torso = world_to_pixel(camera, kFrameSize, shape(scene, "torso").centre);
   const cv::Vec3b c = full.at<cv::Vec3b>(static_cast<int>(torso.y), static_cast<int>(torso.x));
   EXPECT_GT(diff.at<std::uint8_t>(static_cast<int>(torso.y), static_cast<int>(torso.x)), 20);
   const cv::Scalar& body = options.style.walker.body;
@@ -246,8 +242,8 @@ TEST(Draw3D, AFrameIsNotBlankAndShowsTheWalkerWhereItProjects) {
   for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(c[ch], k * body[ch], 12.0) << ch;
   // Both legs' colours appear: blue-dominant stance pixels and orange-dominant swing pixels.
   int stance = 0, swing = 0;
-  for (int y = 0; y < kSize.height; ++y)
-    for (int x = 0; x < kSize.width; ++x) {
+  for (int y = 0; y < kFrameSize.height; ++y)
+    for (int x = 0; x < kFrameSize.width; ++x) {
       if (diff.at<std::uint8_t>(y, x) <= 20) continue;
       const cv::Vec3b p = full.at<cv::Vec3b>(y, x);
       stance += p[0] > 2 * p[2] && p[0] > 60;
@@ -263,8 +259,8 @@ TEST(Draw3D, TheFrameChangesAsTheTrialAdvancesAndIsRepeatable) {
   DrawOptions3D options;
   options.overlays = false;  // the time alone would change the image
   const biped3d::Scene3D before = trial::snapshot(w.trial);
-  const OrbitCamera camera = follow_camera(before, kSize);  // fixed: the same camera for both
-  cv::Mat a(kSize, CV_8UC3), b(kSize, CV_8UC3), again(kSize, CV_8UC3);
+  const OrbitCamera camera = follow_camera(before, kFrameSize);  // fixed: the same camera for both
+  cv::Mat a(kFrameSize, CV_8UC3), b(kFrameSize, CV_8UC3), again(kFrameSize, CV_8UC3);
   draw(before, camera, options, a);
   w.advance(0.4);
   ASSERT_FALSE(w.trial.finished());
@@ -275,7 +271,7 @@ TEST(Draw3D, TheFrameChangesAsTheTrialAdvancesAndIsRepeatable) {
   cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
   EXPECT_GT(cv::countNonZero(diff > 30), 500);
   // A following camera keeps the walker centred while the ground moves under it.
-  draw(after, follow_camera(after, kSize), options, b);
+  draw(after, follow_camera(after, kFrameSize), options, b);
   EXPECT_GT(mean_abs_difference(a, b), 0.5);
   // The same scene draws the same image.
   draw(before, camera, options, again);
@@ -291,17 +287,17 @@ TEST(Draw3D, ViewsFromAnywhereDraw) {
   const DrawOptions3D options;
   for (const double elevation : {-1.5, -0.3, 0.0, 1.5})
     for (const double distance : {kMinDistance, 3.0, kMaxDistance}) {
-      OrbitCamera camera = follow_camera(scene, kSize);
+      OrbitCamera camera = follow_camera(scene, kFrameSize);
       camera.elevation = elevation;
       camera.distance = distance;
-      cv::Mat image(kSize, CV_8UC3, cv::Scalar(0, 0, 0));
+      cv::Mat image(kFrameSize, CV_8UC3, cv::Scalar(0, 0, 0));
       draw(scene, camera, options, image);
       cv::Mat grey;
       cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
       EXPECT_EQ(cv::countNonZero(grey == 0), 0) << elevation << " " << distance;
     }
   // An empty scene (no shapes, no terrain) draws sky and overlays.
-  cv::Mat image(kSize, CV_8UC3);
+  cv::Mat image(kFrameSize, CV_8UC3);
   draw(biped3d::Scene3D{}, OrbitCamera{}, options, image);
   EXPECT_GT(distinct_colours(image), 20);
 }

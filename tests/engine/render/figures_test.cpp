@@ -1,5 +1,6 @@
 // The paper's figures: curves and maps are drawn where the data says.
 #include "render/figures.hpp"
+#include "support/image_compare.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,14 +9,8 @@
 namespace walklab::render {
 namespace {
 
-double colour_distance(const cv::Vec3b& a, const cv::Scalar& b) {
-  return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
-}
-
-cv::Vec3b at(const cv::Mat& image, const cv::Point2d& p) {
-  return image.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)),
-                             static_cast<int>(std::lround(p.x)));
-}
+using test::colour_distance;
+using test::pixel_at;
 
 bool is_background(const cv::Vec3b& c) {
   return c[0] >= 220 && c[1] >= 220 && c[2] >= 220;
@@ -51,13 +46,13 @@ TEST(FitnessFigure, CurvesAreWhereTheDataSays) {
   EXPECT_GE(area.y_max, 49.0);
   // Sample generations away from the legend (bottom right) and the frame.
   for (int g = 2; g <= 24; g += 2) {
-    EXPECT_LT(colour_distance(at(image, area.to_pixel(g, 10.0 + g)), kBestColour), 60)
+    EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(g, 10.0 + g)), kBestColour), 60)
         << "best at " << g;
-    EXPECT_LT(colour_distance(at(image, area.to_pixel(g, 0.5 * g)), kMeanColour), 60)
+    EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(g, 0.5 * g)), kMeanColour), 60)
         << "mean at " << g;
     // Between and above the curves: nothing drawn (white or a light grid line).
-    EXPECT_TRUE(is_background(at(image, area.to_pixel(g, 0.5 * (10.0 + 1.5 * g))))) << g;
-    EXPECT_TRUE(is_background(at(image, area.to_pixel(g + 0.5, 15.0 + g + 0.5)))) << g;
+    EXPECT_TRUE(is_background(pixel_at(image, area.to_pixel(g, 0.5 * (10.0 + 1.5 * g))))) << g;
+    EXPECT_TRUE(is_background(pixel_at(image, area.to_pixel(g + 0.5, 15.0 + g + 0.5)))) << g;
   }
 }
 
@@ -69,14 +64,14 @@ TEST(FitnessFigure, SeveralRunsShadeTheSdBand) {
   const cv::Mat image = fitness_figure(curves, {}, &area);
   for (int g = 4; g <= 20; g += 4) {
     const double best = 11.0 + g;
-    EXPECT_LT(colour_distance(at(image, area.to_pixel(g, best)), kBestColour), 60);
+    EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(g, best)), kBestColour), 60);
     // Inside the band: tinted, neither white nor the line colour.
-    const cv::Vec3b inside = at(image, area.to_pixel(g, best + 0.7));
+    const cv::Vec3b inside = pixel_at(image, area.to_pixel(g, best + 0.7));
     EXPECT_FALSE(is_background(inside) && inside[0] == 255 && inside[1] == 255 && inside[2] == 255);
     EXPECT_GT(colour_distance(inside, kBestColour), 150);
     EXPECT_GT(inside[0], inside[2]);  // blue tint of the best curve
     // The band's edge lines at ± sd.
-    EXPECT_LT(colour_distance(at(image, area.to_pixel(g, best + std::sqrt(2.0))), kBestColour),
+    EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(g, best + std::sqrt(2.0))), kBestColour),
               120);
   }
 }
@@ -106,7 +101,7 @@ TEST(FitnessFigure, PhasesAreMarkedWhereTheyBegin) {
   }
   EXPECT_LT(grey_inside, 3);
   // The LPD phase is drawn at a third: its best at generation 20 is (10 + 20) / 3.
-  EXPECT_LT(colour_distance(at(image, area.to_pixel(20.0, 10.0)), kBestColour), 60);
+  EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(20.0, 10.0)), kBestColour), 60);
 }
 
 TEST(DensityFigure, BrightWhereTheWalkerWasDarkElsewhere) {
@@ -130,12 +125,12 @@ TEST(DensityFigure, BrightWhereTheWalkerWasDarkElsewhere) {
   EXPECT_NEAR(a.y_max, 0.4 * 180.0 / M_PI, 1e-9);
   const double deg = 0.2 * 180.0 / M_PI;
   for (double p : {10.0, 30.0, 45.0}) {
-    EXPECT_GT(at(image, a.to_pixel(p, deg))[0], 240) << p;
-    EXPECT_LT(at(image, a.to_pixel(p, -deg))[0], 15) << p;
+    EXPECT_GT(pixel_at(image, a.to_pixel(p, deg))[0], 240) << p;
+    EXPECT_LT(pixel_at(image, a.to_pixel(p, -deg))[0], 15) << p;
   }
   for (double p : {60.0, 80.0, 95.0}) {
-    EXPECT_GT(at(image, a.to_pixel(p, -deg))[0], 240) << p;
-    EXPECT_LT(at(image, a.to_pixel(p, deg))[0], 15) << p;
+    EXPECT_GT(pixel_at(image, a.to_pixel(p, -deg))[0], 240) << p;
+    EXPECT_LT(pixel_at(image, a.to_pixel(p, deg))[0], 15) << p;
   }
 }
 

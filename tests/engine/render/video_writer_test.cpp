@@ -8,9 +8,12 @@
 #include <opencv2/videoio.hpp>
 
 #include "core/error.hpp"
+#include "support/image_compare.hpp"
 
 namespace walklab::render {
 namespace {
+
+using test::mean_abs_difference;
 
 std::filesystem::path temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -34,13 +37,6 @@ std::vector<cv::Mat> read_all(const std::filesystem::path& path) {
   cv::Mat f;
   while (capture.read(f)) frames.push_back(f.clone());
   return frames;
-}
-
-double mean_abs_difference(const cv::Mat& a, const cv::Mat& b) {
-  cv::Mat d;
-  cv::absdiff(a, b, d);
-  const cv::Scalar m = cv::mean(d);
-  return (m[0] + m[1] + m[2]) / 3.0;
 }
 
 void expect_round_trip(const std::filesystem::path& path, const char* codec, bool allow_h264) {
