@@ -32,12 +32,13 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
   cmd.add_option("--roughness", o.roughness, "terrain roughness: 1 = the paper's, 0 = flat (3D: Appendix A's scale r, default 0.002)")
       ->each([&o](const std::string&) { o.roughness_given = true; })
       ->check(CLI::Range(0.0, 10.0))->capture_default_str();
-  cmd.add_option("--budget", o.budget, "torque budget Ct [N m s] (default: 3000 LPD, 1000 others)")
+  cmd.add_option("--budget", o.budget, "torque budget Ct [N m s] (default: 3000 LPD, 1000 others; joules with --work-budget)")
       ->check(CLI::PositiveNumber);
   cmd.add_option("--duration", o.duration, "time cap [s] (default 120)")->check(CLI::PositiveNumber);
   cmd.add_option("--max-lean", o.max_lean, "a fall when the trunk leans beyond this [rad] (default pi/2)")
       ->check(CLI::Range(0.05, 1.5707963267948966));
   cmd.add_flag("--limits-in-ct", o.limits_in_ct, "joint-limit torques count in the torque budget Ct (2D)");
+  cmd.add_flag("--work-budget", o.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
   cmd.add_flag("--json", o.json, "print one JSON object on stdout");
 }
 
@@ -158,10 +159,11 @@ int run_command(int argc, char** argv) {
       ->check(CLI::Range(0.0, 10.0));
   evo->add_option("--roughness-generations", evolve.roughness_generations, "... over this many generations")
       ->check(CLI::Range(1, 100000000));
-  evo->add_option("--budget", evolve.budget, "torque budget [N m s] (default 3000 LPD, 1000 others)")->check(CLI::PositiveNumber);
+  evo->add_option("--budget", evolve.budget, "torque budget [N m s] (default 3000 LPD, 1000 others; joules with --work-budget)")->check(CLI::PositiveNumber);
   evo->add_option("--max-lean", evolve.max_lean, "a fall when the trunk leans beyond this [rad] (default pi/2)")
       ->check(CLI::Range(0.05, 1.5707963267948966));
   evo->add_flag("--limits-in-ct", evolve.limits_in_ct, "joint-limit torques count in the torque budget Ct (2D)");
+  evo->add_flag("--work-budget", evolve.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
   evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 in 2D, the paper's 0.005 for 3D; the paper: 0.005 for FIL/SIL/RSIL)")->check(CLI::PositiveNumber);
   evo->add_option("--bootstrap-sigma", evolve.bootstrap_sigma, "noise on the bootstrap population (default σ0)")->check(CLI::NonNegativeNumber);
   evo->add_flag("--no-elitism", evolve.no_elitism, "do not copy the best unchanged");

@@ -21,6 +21,7 @@ struct CommonTrialOptions {
   std::optional<double> duration;  ///< time cap [s]
   std::optional<double> max_lean;  ///< [rad] a fall beyond this trunk lean (default π/2, SPEC §5)
   bool limits_in_ct = false;       ///< joint-limit torques count in Ct (trial::TrialConfig)
+  bool work_budget = false;        ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
   bool json = false;
 };
 
@@ -90,6 +91,7 @@ struct EvolveOptions {
   std::optional<double> budget;
   std::optional<double> max_lean;        ///< [rad] a fall beyond this trunk lean (default π/2)
   bool limits_in_ct = false;             ///< joint-limit torques count in Ct (trial::TrialConfig)
+  bool work_budget = false;              ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
   std::optional<double> sigma;
   std::optional<double> bootstrap_sigma;
   bool no_elitism = false;

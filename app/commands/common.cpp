@@ -28,6 +28,8 @@ trial::TrialConfig trial_config(const CommonTrialOptions& o, const control::Cont
   if (o.duration) config.max_time = *o.duration;
   if (o.max_lean) config.max_body_lean = *o.max_lean;
   config.limits_in_budget = o.limits_in_ct;
+  if (o.work_budget && !o.budget) throw InputError("--work-budget: give the budget in joules with --budget");
+  config.budget_counts_work = o.work_budget;
   return config;
 }
 

@@ -48,6 +48,7 @@ int run_evaluate(const EvaluateOptions& o) {
                 {"torque_cost_mean", s.torque_cost_mean},
                 {"max_knee_hyperextension_rad", s.max_knee_hyperextension}};
     if (spec.config.limits_in_budget) j["limits_in_ct"] = true;
+    if (spec.config.budget_counts_work) j["work_budget"] = true;
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << s.trials << " trials: " << s.fall_percent << " % fell, distance "

@@ -138,6 +138,9 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   if (o.max_lean) config.trial.max_body_lean = *o.max_lean;
   if (o.limits_in_ct && model3d) throw InputError("--limits-in-ct: the 2D walker only");
   config.trial.limits_in_budget = o.limits_in_ct;
+  if (o.work_budget && model3d) throw InputError("--work-budget: the 2D walker only");
+  if (o.work_budget && !o.budget) throw InputError("--work-budget: give the budget in joules with --budget");
+  config.trial.budget_counts_work = o.work_budget;
   config.command = command_line;
   if (!model3d && !o.model_params.empty()) config.model_params = params;
 

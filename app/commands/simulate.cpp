@@ -63,6 +63,7 @@ int run_simulate(const SimulateOptions& o) {
     j["roughness"] = o.roughness;
     j["torque_budget"] = config.torque_budget;
     if (config.limits_in_budget) j["limits_in_ct"] = true;
+    if (config.budget_counts_work) j["work_budget"] = true;
     j["energy"] = energy_json(trial::energy_ledger(params, start, trial->state(), r.motors));
     print_json(j);
   } else {

@@ -12,6 +12,7 @@ Json to_json(const trial::TrialConfig& t) {
   Json j = {{"torque_budget", t.torque_budget}, {"max_time", t.max_time}, {"min_hip_height", t.min_hip_height},
             {"max_body_lean", t.max_body_lean}, {"stance_lean", t.stance_lean}};
   if (t.limits_in_budget) j["limits_in_budget"] = true;  // older files have none: the paper's Ct
+  if (t.budget_counts_work) j["budget_counts_work"] = true;
   return j;
 }
 
@@ -23,6 +24,7 @@ trial::TrialConfig trial_config_from_json(const Field& t) {
   c.max_body_lean = t["max_body_lean"].positive();
   c.stance_lean = t["stance_lean"].number(-1.0, 1.0);
   if (t.has("limits_in_budget")) c.limits_in_budget = t["limits_in_budget"].boolean();
+  if (t.has("budget_counts_work")) c.budget_counts_work = t["budget_counts_work"].boolean();
   return c;
 }
 

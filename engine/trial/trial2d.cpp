@@ -92,7 +92,13 @@ void Trial2D::account(const State& before) {
   for (int leg = 0; leg < 2; ++leg)
     for (int joint = 0; joint < 3; ++joint) {
       const double torque = info_.applied.at(joint, leg), rate = joint_rate(state_.qd, joint, leg);
-      add_motor_work(torque, rate, h, result_.torque_cost, result_.positive_work);
+      if (config_.budget_counts_work) {
+        double torque_time = 0.0;  // reported per role below; the budget spends work instead
+        add_motor_work(torque, rate, h, torque_time, result_.positive_work);
+        result_.torque_cost += std::abs(torque * rate) * h;
+      } else {
+        add_motor_work(torque, rate, h, result_.torque_cost, result_.positive_work);
+      }
       // Joints are hip, knee, ankle (0, 1, 2); roles alternate stance, swing.
       const int role = 2 * joint + (leg == stance ? 0 : 1);
       add_motor_work(torque, rate, h, result_.motors.torque_cost[role], result_.motors.positive_work[role]);
@@ -100,7 +106,8 @@ void Trial2D::account(const State& before) {
       result_.motors.limit_work[role] += info_.limits.at(joint, leg) * rate * h;
       const double limit_cost = std::abs(info_.limits.at(joint, leg)) * h;
       result_.motors.limit_torque_cost[role] += limit_cost;
-      if (config_.limits_in_budget) result_.torque_cost += limit_cost;
+      if (config_.limits_in_budget)
+        result_.torque_cost += config_.budget_counts_work ? std::abs(info_.limits.at(joint, leg) * rate) * h : limit_cost;
     }
 
   // Touchdown of a foot that was in the air: a step. Its length is the ankle-to-ankle distance.

@@ -34,6 +34,12 @@ struct TrialConfig {
   /// swing leg on its hip limit for free; with this on, evolution pays for both. 2D only; Cmt
   /// stays the motors' positive work (§3.4).
   bool limits_in_budget = false;
+  /// The budget counts mechanical work Σ ∫|τ φ̇| dt [J] rather than torque Σ ∫|τ| dt (paper §4:
+  /// the variant the authors tried and set aside for gaits with overly stiff joints). WalkLab's
+  /// FIL walkers spend five times the paper's Cmt (README, energy ledger); this budget selects
+  /// for work directly, to see whether the model admits the paper's efficiency. 2D only; the
+  /// result's torque_cost then holds joules.
+  bool budget_counts_work = false;
 };
 
 /// The budget the paper gives a topology (§2.7.3).
@@ -94,7 +100,7 @@ struct TrialResult {
   FallReason fall_reason = FallReason::kNone;
   double time = 0.0;            ///< [s] simulated
   long long integration_steps = 0;
-  double torque_cost = 0.0;     ///< [N m s] Σ ∫|τ| dt over the six motors (eq. 4), and the limits with TrialConfig::limits_in_budget
+  double torque_cost = 0.0;     ///< [N m s] Σ ∫|τ| dt over the six motors (eq. 4), and the limits with TrialConfig::limits_in_budget; [J] Σ ∫|τ φ̇| dt with TrialConfig::budget_counts_work
   double positive_work = 0.0;   ///< [J] Σ ∫ max(0, τ φ̇) dt over the six motors
   double cmt = 0.0;             ///< mechanical cost of transport W⁺ / (m g d) (§3.3)
   int heel_strikes = 0;         ///< foot touchdowns after the start (steps)

@@ -277,6 +277,17 @@ TEST(Cli, RunKeepsItsOwnModelAcrossResumes) {
   r = run("evaluate -c " + kAssets + "/controllers/3d-sil.json --limits-in-ct --trials 1 -q");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--limits-in-ct"), std::string::npos) << r.err;
+  // The work budget: a run records it; it needs its budget in joules; the 3D walker refuses it.
+  r = run("evolve --topology LPD --work-budget --population 4 --generations 1 --out " + (dir / "work").string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("joules"), std::string::npos) << r.err;
+  r = run("evolve --topology LPD --work-budget --population 4 --generations 1 --budget 100 --out " + (dir / "work").string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream work(dir / "work" / "checkpoint.json");
+  EXPECT_EQ(nlohmann::json::parse(work)["config"]["trial"]["budget_counts_work"], true);
+  r = run("evaluate -c " + kAssets + "/controllers/3d-sil.json --work-budget --budget 100 --trials 1 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--work-budget"), std::string::npos) << r.err;
   // A run on the bundled model records none.
   r = run("evolve --topology LPD --population 4 --generations 1 --budget 100 --out " + (dir / "bundled").string() + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -104,6 +104,42 @@ TEST(Trial2D, MotorCostsAddUpAndShowWhichLimitCarries) {
   EXPECT_EQ(with_limits.distance, r.distance);
 }
 
+// The work budget (paper §4's variant): the budget spends Σ ∫|τ φ̇| dt, which per joint and instant
+// is 2 max(0, τ φ̇) - τ φ̇, so it must equal twice the motors' positive work less their net work;
+// the walk itself is the torque-budget walk until the budget binds, and a small budget ends it.
+TEST(Trial2D, WorkBudgetSpendsTheMotorsAbsoluteWork) {
+  const control::Controller c =
+      io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/default.json");
+  const terrain::Terrain2D terrain = terrain::make_rough_terrain(2);
+  TrialConfig config;
+  config.max_time = 3.0;
+  config.torque_budget = 1e6;
+  Trial2D torque_trial(kParams, terrain, c, config);
+  torque_trial.run();
+  const TrialResult by_torque = torque_trial.result();
+  config.budget_counts_work = true;
+  Trial2D work_trial(kParams, terrain, c, config);
+  work_trial.run();
+  const TrialResult by_work = work_trial.result();
+  ASSERT_FALSE(by_work.fell());
+  double absolute_work = 0.0;
+  for (int role = 0; role < kMotorRoles; ++role)
+    absolute_work += 2.0 * by_work.motors.positive_work[role] - by_work.motors.net_work[role];
+  EXPECT_NEAR(by_work.torque_cost, absolute_work, 1e-9 * absolute_work);
+  EXPECT_GT(by_work.torque_cost, by_work.positive_work);
+  EXPECT_EQ(by_work.distance, by_torque.distance);
+  EXPECT_EQ(by_work.positive_work, by_torque.positive_work);
+  EXPECT_EQ(by_work.motors.torque_cost, by_torque.motors.torque_cost);  // each role's Ct share still in N m s
+
+  config.torque_budget = 0.5 * by_work.torque_cost;
+  Trial2D short_trial(kParams, terrain, c, config);
+  short_trial.run();
+  const TrialResult spent = short_trial.result();
+  EXPECT_EQ(spent.end, TrialEnd::kBudgetSpent);
+  EXPECT_GE(spent.torque_cost, config.torque_budget);
+  EXPECT_LT(spent.distance, by_work.distance);
+}
+
 // Where the energy goes, for the shipped default walker on rough terrain for 4 s (a dozen
 // steps): the motors do net positive work, at most their positive work; the limit stops and
 // the ground's spring-dampers only take energy out (their springs hold a few joules at most),
