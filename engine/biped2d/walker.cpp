@@ -40,12 +40,15 @@ StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const M
   MassMatrix mass = compute_mass_matrix(params, kin);
   const double implicit_damping = params.time_step * params.contact.damping;
   const std::array<ContactMemory, kContactPoints> previous_contacts = state.contacts;
+  std::array<Vec2, kContactPoints> explicit_forces;
+  std::array<GroundFrame, kContactPoints> frames;
   for (int point = 0; point < kContactPoints; ++point) {
     const Vec2 position = kin.contact_point(point);
     const Vec2 velocity = kin.contact_point_velocity(point, state.qd);
     ContactMemory& memory = state.contacts[point];
-    GroundFrame frame;
+    GroundFrame& frame = frames[point];
     const Vec2 force = contact_force(params.contact, terrain, position, velocity, memory, frame);
+    explicit_forces[point] = force;
     if (!memory.touching) continue;
     kin.add_contact_point_force(point, force, forces);
     if (memory.normal_force > 0.0) mass.add_point_damping(kin, point, frame.normal, implicit_damping);
@@ -82,6 +85,18 @@ StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const M
         const double rate = joint_rate(joint == kHip ? previous_qd : qd, joint, leg);
         info->applied.at(joint, leg) = motor.torque.at(joint, leg) - motor.damping.at(joint, leg) * rate;
       }
+    // The implicit dampers act at the new velocity: F = F(v_n) - c (v_{n+1} - v_n) along each.
+    for (int point = 0; point < kContactPoints && info->with_contact_forces; ++point) {
+      const ContactMemory& memory = state.contacts[point];
+      Vec2 force = explicit_forces[point];
+      if (memory.touching) {
+        const Vec2 change = kin.contact_point_velocity(point, qd) - kin.contact_point_velocity(point, previous_qd);
+        const GroundFrame& frame = frames[point];
+        if (memory.normal_force > 0.0) force -= params.contact.damping * change.dot(frame.normal) * frame.normal;
+        if (!memory.sliding) force -= params.contact.damping * change.dot(frame.tangent) * frame.tangent;
+      }
+      info->contact_forces[point] = force;
+    }
   }
   return StepStatus::kOk;
 }

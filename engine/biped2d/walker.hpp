@@ -48,6 +48,11 @@ struct StepInfo {
   Kinematics kinematics;  ///< at the state the step started from
   JointValues applied;    ///< motor torques as applied (knee and ankle damping at the new rates)
   JointValues limits;     ///< soft joint-limit torques
+  /// In: fill contact_forces (for an energy ledger; it costs about 7 % of a trial's step).
+  bool with_contact_forces = false;
+  /// [N] the force each heel and toe point felt over the step (ContactPointId), its implicit
+  /// dampers' share at the new velocity included; zero off the ground.
+  std::array<Vec2, kContactPoints> contact_forces{};
 };
 
 StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const MotorCommand& motor,

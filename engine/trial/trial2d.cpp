@@ -45,6 +45,7 @@ Trial2D::Trial2D(const Params& params, const terrain::Terrain2D& terrain,
   stance_.update(params_, state_);
   start_x_ = state_.q[kHipX];
   info_.kinematics = compute_kinematics(params_, state_.q);
+  info_.with_contact_forces = config_.measure_contact_work;
 }
 
 void Trial2D::step(const Vec9* external) {
@@ -68,7 +69,7 @@ void Trial2D::step(const Vec9* external) {
 }
 
 EnergyLedger energy_ledger(const biped2d::Params& params, const biped2d::State& start,
-                           const biped2d::State& end, const MotorCosts& motors) {
+                           const biped2d::State& end, const MotorCosts& motors, const ContactWork& ground) {
   const auto energy = [&params](const biped2d::State& s) {
     return biped2d::kinetic_energy(params, s.q, s.qd) + biped2d::potential_energy(params, s.q);
   };
@@ -79,6 +80,7 @@ EnergyLedger energy_ledger(const biped2d::Params& params, const biped2d::State& 
     e.motors += motors.net_work[role];
     e.limits += motors.limit_work[role];
   }
+  for (double w : ground) e.ground += w;
   return e;
 }
 
@@ -109,6 +111,12 @@ void Trial2D::account(const State& before) {
       if (config_.limits_in_budget)
         result_.torque_cost += config_.budget_counts_work ? std::abs(info_.limits.at(joint, leg) * rate) * h : limit_cost;
     }
+
+  // The ground's work over the step: force times the point's displacement, h v with v the new
+  // velocity through the step's Jacobian (semi-implicit Euler moves the points so).
+  for (int point = 0; point < biped2d::kContactPoints && config_.measure_contact_work; ++point)
+    result_.contact_work[point] +=
+        info_.contact_forces[point].dot(info_.kinematics.contact_point_velocity(point, state_.qd)) * h;
 
   // Touchdown of a foot that was in the air: a step. Its length is the ankle-to-ankle distance.
   const bool both_down = state_.foot_touching(kRight) && state_.foot_touching(kLeft);

@@ -40,6 +40,9 @@ struct TrialConfig {
   /// for work directly, to see whether the model admits the paper's efficiency. 2D only; the
   /// result's torque_cost then holds joules.
   bool budget_counts_work = false;
+  /// Measure the ground's work on each heel and toe point (TrialResult::contact_work), for
+  /// `simulate --json`'s energy ledger; off in evolution, where it would cost 7 % of each step.
+  bool measure_contact_work = false;
 };
 
 /// The budget the paper gives a topology (§2.7.3).
@@ -80,18 +83,26 @@ struct MotorCosts {
   std::array<double, kMotorRoles> limit_work{};
 };
 
+/// [J] the work the ground did on each heel and toe point (ContactPointId), ∫ F·v dt: its
+/// dampers and sliding friction take energy out, its springs give back what they stored. Which
+/// point loses most says how a gait lands (heel strike, foot slap, toe-off).
+using ContactWork = std::array<double, biped2d::kContactPoints>;
+
 /// Where a trial's energy went (2D) [J]: the walker's mechanical energy (kinetic plus
 /// potential) at its start and end against the motors' and the limit stops' net work. Nothing
 /// else does work on the walker but the ground, so the rest is the contacts': their dampers and
 /// sliding friction take energy out, their springs hold a few joules at most (F² / 2k).
+/// `ground` is the same measured point by point (ContactWork); the two differ by the
+/// integrator's energy error.
 struct EnergyLedger {
   double start = 0.0, end = 0.0;
   double motors = 0.0;  ///< Σ MotorCosts::net_work
   double limits = 0.0;  ///< Σ MotorCosts::limit_work
+  double ground = 0.0;  ///< Σ ContactWork
   double contacts() const { return end - start - motors - limits; }
 };
 EnergyLedger energy_ledger(const biped2d::Params& params, const biped2d::State& start,
-                           const biped2d::State& end, const MotorCosts& motors);
+                           const biped2d::State& end, const MotorCosts& motors, const ContactWork& ground);
 
 struct TrialResult {
   double distance = 0.0;        ///< [m] hip x travelled (to the last good step if diverged)
@@ -110,6 +121,7 @@ struct TrialResult {
   double max_knee_hyperextension = 0.0;   ///< [rad] largest knee angle above 0 (SPEC §1.4)
   double mean_stance_knee_hyperextension = 0.0;  ///< [rad] time average over stance
   MotorCosts motors;  ///< the cost by motor (2D)
+  ContactWork contact_work{};  ///< the ground's work on each heel and toe point (2D)
 
   bool fell() const { return end == TrialEnd::kFell; }
 };

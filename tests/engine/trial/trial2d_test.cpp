@@ -150,13 +150,14 @@ TEST(Trial2D, EnergyLedgerOfAWalkingTrial) {
   const terrain::Terrain2D terrain = terrain::make_rough_terrain(2);
   TrialConfig config;
   config.max_time = 4.0;
+  config.measure_contact_work = true;
   Trial2D trial(kParams, terrain, c, config);
   const State start = trial.state();
   trial.run();
   const TrialResult r = trial.result();
   ASSERT_FALSE(r.fell()) << to_string(r.fall_reason);
   ASSERT_GT(r.heel_strikes, 5);
-  const EnergyLedger e = energy_ledger(kParams, start, trial.state(), r.motors);
+  const EnergyLedger e = energy_ledger(kParams, start, trial.state(), r.motors, r.contact_work);
   for (int role = 0; role < kMotorRoles; ++role) {
     EXPECT_LE(r.motors.net_work[role], r.motors.positive_work[role] + 1e-9) << kMotorRoleNames[role];
     EXPECT_LT(r.motors.limit_work[role], 2.0) << kMotorRoleNames[role];
@@ -166,6 +167,11 @@ TEST(Trial2D, EnergyLedgerOfAWalkingTrial) {
   EXPECT_LT(e.contacts(), 0.0);
   // Over a dozen steps the walker keeps its energy within a fraction of the work done.
   EXPECT_LT(std::abs(e.end - e.start), 0.5 * e.motors);
+  // The ground's work measured point by point is what the ledger leaves for it, to within the
+  // integrator's energy error, and every point's landings lose energy.
+  EXPECT_NEAR(e.ground, e.contacts(), 0.03 * std::abs(e.contacts())) << "ledger " << e.contacts();
+  for (int point = 0; point < biped2d::kContactPoints; ++point)
+    EXPECT_LT(r.contact_work[point], 0.0) << biped2d::kContactPointNames[point];
 }
 
 TEST(Trial2D, FlightIsAFall) {
