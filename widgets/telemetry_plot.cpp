@@ -107,13 +107,13 @@ double TelemetryPlot::channel_value(int c, const SimSample& s) {
     case kLeftAnkleTorque:
       return s.applied.ankle[kLeft];
     case kRightHeel:
-      return s.state.contacts[kRightHeel].touching ? 1.0 : 0.0;
+      return s.state.contacts[biped2d::kRightHeel].touching ? 1.0 : 0.0;
     case kRightToe:
-      return s.state.contacts[kRightToe].touching ? 1.0 : 0.0;
+      return s.state.contacts[biped2d::kRightToe].touching ? 1.0 : 0.0;
     case kLeftHeel:
-      return s.state.contacts[kLeftHeel].touching ? 1.0 : 0.0;
+      return s.state.contacts[biped2d::kLeftHeel].touching ? 1.0 : 0.0;
     case kLeftToe:
-      return s.state.contacts[kLeftToe].touching ? 1.0 : 0.0;
+      return s.state.contacts[biped2d::kLeftToe].touching ? 1.0 : 0.0;
     case kStanceLeg:
       return s.stance;
     case kTorqueCost:

@@ -37,6 +37,17 @@ void HistoryFilesTest::telemetry_plots_recorded_history() {
   QVERIFY(sample.has_value());
   QCOMPARE(widgets::TelemetryPlot::channel_value(8, *sample),
            sample->applied.knee[biped2d::kRight]);
+  // The contact channels read their own heel or toe: a sample with only the left toe down.
+  widgets::SimSample toe_down = *sample;
+  for (biped2d::ContactMemory& c : toe_down.state.contacts) c.touching = false;
+  toe_down.state.contacts[biped2d::kLeftToe].touching = true;
+  const auto& channels = widgets::TelemetryPlot::channels();
+  int left_toe = -1;
+  for (std::size_t c = 0; c < channels.size(); ++c)
+    if (channels[c].name == "left toe contact") left_toe = static_cast<int>(c);
+  QVERIFY(left_toe >= 3);
+  for (int c = left_toe - 3; c <= left_toe; ++c)
+    QCOMPARE(widgets::TelemetryPlot::channel_value(c, toe_down), c == left_toe ? 1.0 : 0.0);
   // A reset starts the plot again.
   apply(*w, gui::cmd::Reset{});
   w->refresh();

@@ -248,7 +248,12 @@ void MainWindow3DTest::drag_on_body_pulls_3d_walker() {
   QMouseEvent move(QEvent::MouseMove, aside, view->mapToGlobal(aside), Qt::NoButton,
                    Qt::LeftButton, {});
   QApplication::sendEvent(view, &move);
-  QTRY_VERIFY(w->simulation3d()->snapshot()->dragging);
+  // The press and the move reach the thread as two commands: wait for a snapshot after both.
+  const auto pull_length = [&w] {
+    const auto s = w->simulation3d()->snapshot();
+    return s->dragging ? (s->drag_target - s->drag_point).norm() : 0.0;
+  };
+  QTRY_VERIFY(pull_length() > 0.1);
   const auto held = w->simulation3d()->snapshot();
   const biped3d::Vec3 pull = held->drag_target - held->drag_point;
   QVERIFY2(pull.norm() > 0.1 && pull.norm() < 0.3, qPrintable(QString::number(pull.norm())));
