@@ -34,10 +34,10 @@ trial::TrialConfig trial_config(const CommonTrialOptions& o, const control::Cont
 }
 
 namespace {
-// Per motor role: its share of Ct and W+, its net work, and what its joint limit carried (2D; zeros in 3D).
+// Per motor role: its share of Ct and W+, its net work, and what its joint limit carried.
 nlohmann::json motors_json(const trial::MotorCosts& m) {
   nlohmann::json j = nlohmann::json::object();
-  for (int role = 0; role < trial::kMotorRoles; ++role)
+  for (int role = 0; role < m.roles; ++role)
     j[trial::kMotorRoleNames[role]] = {{"torque_cost", m.torque_cost[role]},
                                        {"positive_work_j", m.positive_work[role]},
                                        {"net_work_j", m.net_work[role]},

@@ -84,6 +84,25 @@ trial::TrialConfig trial_config_3d(const CommonTrialOptions& o) {
   return config;
 }
 
+namespace {
+// The energy ledger of a 3D trial, the ground's work by foot corner (right_foot_heel_left ...).
+nlohmann::json energy_json_3d(const trial::EnergyLedger& e,
+                              const std::array<double, biped3d::kContactSpheres>& ground) {
+  static constexpr std::array<const char*, biped3d::kFootCorners> corners = {"heel_right", "heel_left",
+                                                                             "toe_right", "toe_left"};
+  nlohmann::json points = nlohmann::json::object();
+  for (int leg = 0; leg < 2; ++leg)
+    for (int corner = 0; corner < biped3d::kFootCorners; ++corner)
+      points[std::string(biped3d::kLegNames[leg]) + "_foot_" + corners[corner]] =
+          ground[biped3d::World::contact_index(leg, corner)];
+  return {{"start_j", e.start},           {"end_j", e.end},
+          {"change_j", e.end - e.start},  {"motors_net_j", e.motors},
+          {"limits_net_j", e.limits},     {"passive_net_j", e.passive}, {"integrator_loss_j", e.integrator},
+          {"contacts_j", e.contacts()},   {"ground_measured_j", e.ground},
+          {"ground_by_point_j", points}};
+}
+}  // namespace
+
 int run_simulate_3d(const SimulateOptions& o, const control::Controller& controller) {
   const biped3d::Params params = load_model3d_params(o.model_params);
   const double roughness = roughness_3d(o);
@@ -104,8 +123,8 @@ int run_simulate_3d(const SimulateOptions& o, const control::Controller& control
   const trial::TrialResult r = trial->result();
   if (o.json) {
     nlohmann::json j = to_json(r);
-    j.erase("motors");  // the per-motor breakdown is the 2D trial's only
     j["model"] = "3d";
+    j["energy"] = energy_json_3d(trial->energy_ledger(), trial->contact_work());
     j["controller"] = o.controller;
     j["seed"] = o.seed;
     j["roughness"] = roughness;

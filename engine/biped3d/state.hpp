@@ -123,6 +123,12 @@ struct StepInfo {
   MotorCommand motor;   ///< motor torques as applied
   MotorCommand limits;  ///< soft joint-limit torques (not counted in the torque cost)
   std::array<double, 2> ankle_roll_torque{};  ///< passive spring-damper plus roll limit
+  /// [N m] the hip coupling's torque on the right leg's adduction (the left leg gets its
+  /// negative): internal, but it does work on the legs (World::adduction_difference_rate).
+  double adduction_coupling = 0.0;
+  /// [J] what the step itself lost, Σ ½ Δvᵀ M Δv over the bodies (world.cpp): with every
+  /// force's work counted as f·v' h, the energy ledger closes with it.
+  double integrator_loss = 0.0;
   int contacts = 0;                           ///< contact joints made this step
 };
 

@@ -31,6 +31,14 @@ Mat3 to_mat(const dReal* r) {
   return m;
 }
 
+// A body's inertia tensor about its centre of mass, body frame (ODE stores 3 x 4 rows).
+Mat3 body_inertia(const dMass& m) {
+  Mat3 inertia;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) inertia(r, c) = m.I[4 * r + c];
+  return inertia;
+}
+
 void set_rotation(dBodyID body, const Mat3& m) {
   dMatrix3 r;
   for (int i = 0; i < 3; ++i) {
@@ -215,6 +223,20 @@ void World::push_at(int body, const Vec3& force, const Vec3& world_point) {
                      world_point.y(), world_point.z());
 }
 
+double World::mechanical_energy() const {
+  double energy = 0.0;
+  for (dBodyID b : bodies_) {
+    if (!b) continue;
+    dMass m;
+    dBodyGetMass(b, &m);
+    const Vec3 v = to_vec(dBodyGetLinearVel(b));
+    const Vec3 w_body = to_mat(dBodyGetRotation(b)).transpose() * to_vec(dBodyGetAngularVel(b));
+    energy += 0.5 * m.mass * v.squaredNorm() + 0.5 * w_body.dot(body_inertia(m) * w_body) +
+              m.mass * params_.gravity * to_vec(dBodyGetPosition(b)).z();
+  }
+  return energy;
+}
+
 Vec3 World::body_point(int body, const Vec3& world_point) const {
   dVector3 local;
   dBodyGetPosRelPoint(ode_body(body), world_point.x(), world_point.y(), world_point.z(), local);
@@ -246,6 +268,7 @@ StepStatus World::step(const MotorCommand& motor, StepInfo* info) {
   const double shared = 0.5 * (motor.hip_adduction + out.limits.hip_adduction);
   const double coupling = -p.coupling_stiffness * adduction_difference_ -
                           p.coupling_damping * adduction_difference_rate_;
+  out.adduction_coupling = coupling;
   for (int leg = 0; leg < 2; ++leg) {
     // Leg adduction (right minus left difference e): the right leg gets +coupling, the left
     // -coupling.
@@ -281,11 +304,39 @@ StepStatus World::step(const MotorCommand& motor, StepInfo* info) {
     ++out.contacts;
   }
 
+  std::array<Vec3, kBodies> velocity_before, angular_velocity_before;
+  for (int b = 0; b < kBodies; ++b)
+    if (bodies_[b]) {
+      velocity_before[b] = to_vec(dBodyGetLinearVel(bodies_[b]));
+      angular_velocity_before[b] = to_vec(dBodyGetAngularVel(bodies_[b]));
+    }
   dWorldStep(world_, h);
+  // The semi-implicit step moves each body with its new velocity v' = v + Δv, so that every
+  // force's work is f·v' h and the kinetic energy changes by that less ½ Δvᵀ M Δv: the step's
+  // own loss, O(h) (README, the 3D energy ledger).
+  for (int b = 0; b < kBodies; ++b)
+    if (bodies_[b]) {
+      dMass m;
+      dBodyGetMass(bodies_[b], &m);
+      const Vec3 dv = to_vec(dBodyGetLinearVel(bodies_[b])) - velocity_before[b];
+      const Vec3 dw = to_mat(dBodyGetRotation(bodies_[b])).transpose() *
+                      (to_vec(dBodyGetAngularVel(bodies_[b])) - angular_velocity_before[b]);
+      out.integrator_loss += 0.5 * m.mass * dv.squaredNorm() + 0.5 * dw.dot(body_inertia(m) * dw);
+    }
   sensors_.time += h;
 
-  for (int i = 0; i < kContactSpheres; ++i)
-    contacts_[i].force = store_->joints[i] ? to_vec(store_->feedback[i].f1) : Vec3::Zero();
+  for (int i = 0; i < kContactSpheres; ++i) {
+    ContactPoint& c = contacts_[i];
+    c.force = Vec3::Zero();
+    c.power = 0.0;
+    if (!store_->joints[i]) continue;
+    // The constraint's force and torque on the foot (about its centre of mass) against the
+    // foot's new velocities: the power the semi-implicit step integrates.
+    const dJointFeedback& f = store_->feedback[i];
+    dBodyID foot = dGeomGetBody(spheres_[i]);
+    c.force = to_vec(f.f1);
+    c.power = c.force.dot(to_vec(dBodyGetLinearVel(foot))) + to_vec(f.t1).dot(to_vec(dBodyGetAngularVel(foot)));
+  }
   dJointGroupEmpty(contact_group_);
 
   // Divergence first (SPEC §5): a non-finite or runaway body ends the trial.

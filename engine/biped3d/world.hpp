@@ -54,6 +54,9 @@ struct ContactPoint {
   Vec3 sphere_centre = Vec3::Zero();  ///< [m] world
   Vec3 position = Vec3::Zero();       ///< [m] contact point on the terrain (when touching)
   Vec3 force = Vec3::Zero();          ///< [N] on the foot, from the last step's contact joint
+  /// [W] the contact's power on the foot in the last step (its force and torque against the
+  /// foot's velocities): negative while the ground's damping takes energy out.
+  double power = 0.0;
   double depth = 0.0;                 ///< [m] penetration
   bool touching = false;
 };
@@ -102,6 +105,11 @@ class World {
   static constexpr int contact_index(int leg, int corner) { return kFootCorners * leg + corner; }
 
   double time() const { return sensors_.time; }
+  /// [J] kinetic plus potential energy of the nine links (the hip links ride in the torso's
+  /// body), from ODE's bodies.
+  double mechanical_energy() const;
+  /// [rad/s] right minus left leg adduction rate: what the hip coupling's torque works against.
+  double adduction_difference_rate() const { return adduction_difference_rate_; }
   const Params& params() const { return params_; }
   const terrain::Terrain3D& terrain() const { return terrain_; }
 

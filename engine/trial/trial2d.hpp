@@ -63,16 +63,19 @@ inline double cost_of_transport(double positive_work, double mass, double gravit
   return distance > 0.0 ? positive_work / (mass * gravity * distance) : 0.0;
 }
 
-/// The six motors by the role of their leg, in the networks' order of joints (2D). Stance and
-/// swing as the controller sees them at each step.
-enum MotorRole { kStanceHip, kSwingHip, kStanceKnee, kSwingKnee, kStanceAnkle, kSwingAnkle, kMotorRoles };
+/// The motors by the role of their leg, in the networks' order of joints. Stance and swing as
+/// the controller sees them at each step. The 2D walker has the first six; the 3D walker adds
+/// its one hip adduction actuator (paper §2.1).
+enum MotorRole { kStanceHip, kSwingHip, kStanceKnee, kSwingKnee, kStanceAnkle, kSwingAnkle, kHipAdductionMotor, kMotorRoles };
+inline constexpr int kMotorRoles2d = kHipAdductionMotor;
 inline constexpr std::array<const char*, kMotorRoles> kMotorRoleNames = {
-    "stance_hip", "swing_hip", "stance_knee", "swing_knee", "stance_ankle", "swing_ankle"};
+    "stance_hip", "swing_hip", "stance_knee", "swing_knee", "stance_ankle", "swing_ankle", "hip_adduction"};
 
-/// Where a trial's cost goes (2D; zero in 3D): per motor role, its share of Ct and W⁺, and the
-/// torque its joint limit exerted (∫|τ_limit| dt: not in Ct or Cmt, SPEC §1.4), so that a user can
-/// see which joint spends the budget and how much a limit carries for free.
+/// Where a trial's cost goes: per motor role, its share of Ct and W⁺, and the torque its joint
+/// limit exerted (∫|τ_limit| dt: not in Ct or Cmt, SPEC §1.4), so that a user can see which
+/// joint spends the budget and how much a limit carries for free.
 struct MotorCosts {
+  int roles = kMotorRoles2d;  ///< the walker's motors: the first `roles` entries below
   std::array<double, kMotorRoles> torque_cost{};        ///< [N m s]
   std::array<double, kMotorRoles> positive_work{};      ///< [J]
   /// [J] ∫ τ φ̇ dt, negative work included: next to positive_work it shows how much of a
@@ -98,8 +101,13 @@ struct EnergyLedger {
   double start = 0.0, end = 0.0;
   double motors = 0.0;  ///< Σ MotorCosts::net_work
   double limits = 0.0;  ///< Σ MotorCosts::limit_work
-  double ground = 0.0;  ///< Σ ContactWork
-  double contacts() const { return end - start - motors - limits; }
+  /// 3D: the passive ankle roll springs' and the hip coupling's net work (zero in 2D).
+  double passive = 0.0;
+  /// 3D: the semi-implicit step's own loss (biped3d::StepInfo::integrator_loss; zero in 2D,
+  /// whose integrator's error stays in the remainder).
+  double integrator = 0.0;
+  double ground = 0.0;  ///< Σ ContactWork (3D: over the eight contact spheres)
+  double contacts() const { return end - start - motors - limits - passive + integrator; }
 };
 EnergyLedger energy_ledger(const biped2d::Params& params, const biped2d::State& start,
                            const biped2d::State& end, const MotorCosts& motors, const ContactWork& ground);
@@ -120,7 +128,7 @@ struct TrialResult {
   double double_stance_percent = 0.0;  ///< time with both feet down, first to last touchdown
   double max_knee_hyperextension = 0.0;   ///< [rad] largest knee angle above 0 (SPEC §1.4)
   double mean_stance_knee_hyperextension = 0.0;  ///< [rad] time average over stance
-  MotorCosts motors;  ///< the cost by motor (2D)
+  MotorCosts motors;  ///< the cost by motor
   ContactWork contact_work{};  ///< the ground's work on each heel and toe point (2D)
 
   bool fell() const { return end == TrialEnd::kFell; }

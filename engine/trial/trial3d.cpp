@@ -25,6 +25,8 @@ Trial3D::Trial3D(const Params& params, const terrain::Terrain3D& terrain,
       world_(std::make_unique<World>(params, terrain, initial)) {
   stance_.update(world_->sensors());
   start_x_ = world_->sensors().q[kHipX];
+  start_energy_ = world_->mechanical_energy();
+  result_.motors.roles = kMotorRoles;
 }
 
 void Trial3D::step() {
@@ -58,13 +60,30 @@ void Trial3D::account(const Sensors& before) {
   const double h = params_.time_step;
   const Sensors& s = world_->sensors();
   const MotorCommand& m = info_.motor;
+  const MotorCommand& limit = info_.limits;
+  // Each motor's torque and its limit's against the joint's rate after the step (the power the
+  // semi-implicit step integrates), in Ct and W⁺ and by role (stance and swing as the controller
+  // saw them this step).
+  MotorCosts& costs = result_.motors;
+  auto account_motor = [&](int role, double torque, double limit_torque, double rate) {
+    add_motor_work(torque, rate, h, result_.torque_cost, result_.positive_work);
+    add_motor_work(torque, rate, h, costs.torque_cost[role], costs.positive_work[role]);
+    costs.net_work[role] += torque * rate * h;
+    costs.limit_torque_cost[role] += std::abs(limit_torque) * h;
+    costs.limit_work[role] += limit_torque * rate * h;
+  };
+  const int stance = stance_.stance();
   for (int leg = 0; leg < 2; ++leg) {
-    add_motor_work(m.hip[leg], s.hip_rate(leg), h, result_.torque_cost, result_.positive_work);
-    add_motor_work(m.knee[leg], s.knee_rate(leg), h, result_.torque_cost, result_.positive_work);
-    add_motor_work(m.ankle[leg], s.ankle_rate(leg), h, result_.torque_cost, result_.positive_work);
+    const int swing = leg == stance ? 0 : 1;
+    account_motor(kStanceHip + swing, m.hip[leg], limit.hip[leg], s.hip_rate(leg));
+    account_motor(kStanceKnee + swing, m.knee[leg], limit.knee[leg], s.knee_rate(leg));
+    account_motor(kStanceAnkle + swing, m.ankle[leg], limit.ankle[leg], s.ankle_rate(leg));
+    passive_work_ += info_.ankle_roll_torque[leg] * s.ankle_roll_rate(leg) * h;
   }
-  add_motor_work(m.hip_adduction, s.qd[kHipAdduction], h, result_.torque_cost,
-                 result_.positive_work);
+  account_motor(kHipAdductionMotor, m.hip_adduction, limit.hip_adduction, s.qd[kHipAdduction]);
+  passive_work_ += info_.adduction_coupling * world_->adduction_difference_rate() * h;
+  for (int i = 0; i < kContactSpheres; ++i) contact_work_[i] += world_->contacts()[i].power * h;
+  integrator_loss_ += info_.integrator_loss;
 
   // Touchdown of a foot that was in the air: a step. Its length: the ankles' distance along the
   // heading.
@@ -108,6 +127,20 @@ TrialResult Trial3D::result() const {
   TrialResult r = result_;
   gait_.finish(r, s.time, s.q[kHipX] - start_x_, params_.total_mass(), params_.gravity);
   return r;
+}
+
+EnergyLedger Trial3D::energy_ledger() const {
+  EnergyLedger e;
+  e.start = start_energy_;
+  e.end = world_->mechanical_energy();
+  for (int role = 0; role < result_.motors.roles; ++role) {
+    e.motors += result_.motors.net_work[role];
+    e.limits += result_.motors.limit_work[role];
+  }
+  e.passive = passive_work_;
+  e.integrator = integrator_loss_;
+  for (double w : contact_work_) e.ground += w;
+  return e;
 }
 
 biped3d::Scene3D snapshot(const Trial3D& trial, double terrain_half_width) {

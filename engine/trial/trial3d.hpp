@@ -69,6 +69,14 @@ class Trial3D {
   const terrain::Terrain3D& terrain() const { return terrain_; }
   const TrialConfig& config() const { return config_; }
 
+  /// [J] the ground's work on each contact sphere so far (World::contact_index order), ∫ f·v dt.
+  const std::array<double, biped3d::kContactSpheres>& contact_work() const { return contact_work_; }
+  /// Where the energy went so far: the walker's mechanical energy at the start and now against
+  /// the motors', the limit stops' and the passive elements' net work and the step's own loss;
+  /// the rest is the ground's (`ground` is the same measured per sphere; they differ by ODE's
+  /// joint error reduction and the rotations' integration).
+  EnergyLedger energy_ledger() const;
+
  private:
   FallReason check_fall() const;
   void account(const biped3d::Sensors& before);
@@ -81,6 +89,10 @@ class Trial3D {
   control::biped3d_inputs::StanceTracker stance_;
   biped3d::StepInfo info_{};
   double start_x_ = 0.0;
+  double start_energy_ = 0.0;
+  double passive_work_ = 0.0;  ///< [J] ankle roll springs and hip coupling
+  double integrator_loss_ = 0.0;  ///< [J] Σ StepInfo::integrator_loss
+  std::array<double, biped3d::kContactSpheres> contact_work_{};
   TrialResult result_;
   // Gait bookkeeping, as in 2D.
   GaitTally gait_;

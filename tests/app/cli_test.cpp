@@ -61,6 +61,24 @@ TEST(Cli, SimulatePrintsOneJsonObjectWithTheDocumentedKeys) {
   EXPECT_GT(j["time_s"].get<double>(), 0.0);
 }
 
+// The 3D walker's JSON breaks the cost down by its seven motors (hip adduction among them) and
+// carries the energy ledger with the ground's work on all eight contact spheres.
+TEST(Cli, Simulate3dReportsItsSevenMotorsAndTheEnergyLedger) {
+  const CliRun r = run("simulate -c " + kAssets + "/controllers/3d-sil.json --seed 2 --duration 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("motors")) << r.out;
+  EXPECT_EQ(j["motors"].size(), 7u);
+  double torque_cost = 0.0;
+  for (const auto& [role, m] : j["motors"].items()) torque_cost += m["torque_cost"].get<double>();
+  EXPECT_NEAR(torque_cost, j["torque_cost"].get<double>(), 1e-6);
+  EXPECT_GT(j["motors"]["hip_adduction"]["torque_cost"].get<double>(), 0.0);
+  ASSERT_TRUE(j.contains("energy")) << r.out;
+  EXPECT_EQ(j["energy"]["ground_by_point_j"].size(), 8u);
+  EXPECT_GT(j["energy"]["integrator_loss_j"].get<double>(), 0.0);
+  EXPECT_LT(j["energy"]["ground_measured_j"].get<double>(), 0.0);
+}
+
 TEST(Cli, SimulateWritesTheTrajectoryCsv) {
   const auto csv = kTmp / "trajectory.csv";
   const CliRun r = run("simulate -c " + kAssets + "/controllers/lpd-bootstrap.json --duration 0.5 --trajectory " +

@@ -9,6 +9,7 @@
 #include "control/biped3d_inputs.hpp"
 #include "core/random.hpp"
 #include "io/biped3d_json.hpp"
+#include "io/controller_json.hpp"
 #include "support/allocation_counter.hpp"
 #include "trial/evaluate.hpp"
 
@@ -123,6 +124,47 @@ TEST(Trial3D, TorqueBudgetEndsTheTrialWithoutAFall) {
   const TrialResult r = run_trial_3d(model(), stepping_controller(), config, 2, 0.002);
   EXPECT_EQ(r.end, TrialEnd::kBudgetSpent);
   EXPECT_GE(r.torque_cost, 2.0);
+}
+
+// The per-motor breakdown (simulate --json's "motors"): seven roles whose torque cost and
+// positive work add up to the trial's, both legs seen as stance and as swing.
+TEST(Trial3D, MotorRolesAddUpToTheTrialsCost) {
+  const TrialResult r = run_trial_3d(model(), stepping_controller(), default_trial_config_3d(), 2, 0.002);
+  ASSERT_EQ(r.motors.roles, kMotorRoles);
+  ASSERT_GT(r.heel_strikes, 0);
+  double torque_cost = 0.0, positive_work = 0.0;
+  for (int role = 0; role < r.motors.roles; ++role) {
+    torque_cost += r.motors.torque_cost[role];
+    positive_work += r.motors.positive_work[role];
+    EXPECT_LE(r.motors.net_work[role], r.motors.positive_work[role] + 1e-12) << kMotorRoleNames[role];
+    EXPECT_GT(r.motors.torque_cost[role], 0.0) << kMotorRoleNames[role];
+  }
+  EXPECT_NEAR(torque_cost, r.torque_cost, 1e-9 * r.torque_cost);
+  EXPECT_NEAR(positive_work, r.positive_work, 1e-9 * r.positive_work);
+}
+
+// The 3D energy ledger closes: the walker's energy change less the motors', limits' and passive
+// elements' work, with the step's own loss added back, is what the ground did, and it matches
+// the ground's work measured sphere by sphere. Without the step's loss (about 2.5 times the
+// ground's at 1 ms) the two would not come near each other.
+TEST(Trial3D, EnergyLedgerMatchesTheGroundsMeasuredWork) {
+  const control::Controller walker =
+      io::load_controller(std::filesystem::path(WALKLAB_ASSET_DIR) / "controllers/3d-sil.json");
+  TrialConfig config = default_trial_config_3d();
+  config.max_time = 4.0;
+  const terrain::Terrain3D terrain = make_trial_terrain_3d(3, 0.002);
+  Trial3D trial(model(), terrain, walker, config);
+  trial.run();
+  ASSERT_FALSE(trial.result().fell());
+  const EnergyLedger e = trial.energy_ledger();
+  EXPECT_LT(e.ground, -5.0);  // the ground takes energy out of walking
+  EXPECT_GT(e.integrator, 0.0);
+  EXPECT_NEAR(e.contacts(), e.ground, 0.06 * std::abs(e.ground))
+      << "motors " << e.motors << ", limits " << e.limits << ", passive " << e.passive
+      << ", step loss " << e.integrator;
+  double by_sphere = 0.0;
+  for (double w : trial.contact_work()) by_sphere += w;
+  EXPECT_DOUBLE_EQ(by_sphere, e.ground);
 }
 
 // DESIGN.md, guard the hot path: WalkLab's side of a 3D step allocates nothing. ODE allocates

@@ -130,6 +130,39 @@ TEST(World3D, BothLegsKeepTheSameAdductionAngleToTheTorso) {
   EXPECT_LT(max_difference, 1e-3);  // the stiff coupling's give (params.coupling_stiffness)
 }
 
+// Energy in flight: with no ground and no motors, the links swinging against each other change
+// the walker's mechanical energy only by what the joint limits, the ankle roll springs and the
+// hip coupling do, less the step's own loss (StepInfo::integrator_loss). A wrong inertia in
+// mechanical_energy(), or a torque whose work is missed, breaks the balance.
+TEST(World3D, EnergyInFlightBalancesTheJointsWork) {
+  const Params p;
+  const State start = airborne_state(7);
+  World world(p, flat_terrain(), start);
+  const double energy_at_start = world.mechanical_energy();
+  double joints = 0.0, integrator = 0.0, kinetic_moved = 0.0;
+  for (int i = 0; i < 400; ++i) {
+    StepInfo info;
+    ASSERT_EQ(world.step(MotorCommand{}, &info), StepStatus::kOk);
+    const Sensors& s = world.sensors();
+    const double h = p.time_step;
+    for (int leg = 0; leg < 2; ++leg) {
+      joints += (info.limits.hip[leg] * s.hip_rate(leg) + info.limits.knee[leg] * s.knee_rate(leg) +
+                 info.limits.ankle[leg] * s.ankle_rate(leg) + info.ankle_roll_torque[leg] * s.ankle_roll_rate(leg)) * h;
+      kinetic_moved += std::abs(s.knee_rate(leg)) * h;
+    }
+    joints += (info.limits.hip_adduction * s.qd[kHipAdduction] +
+               info.adduction_coupling * world.adduction_difference_rate()) * h;
+    integrator += info.integrator_loss;
+  }
+  ASSERT_GT(world.sensors().q[kHipZ], 0.5);  // still in the air
+  EXPECT_GT(kinetic_moved, 0.05);            // the knees did swing
+  EXPECT_GT(integrator, 0.0);
+  const double change = world.mechanical_energy() - energy_at_start;
+  // The change is under a joule (the joints' work and the step's loss, a third of a joule
+  // each); the books close to a milli-joule.
+  EXPECT_NEAR(change, joints - integrator, 0.01) << "joints " << joints << ", step loss " << integrator;
+}
+
 // The mouse spring's tools: a point fixed on a body reads back where it was grabbed and moves
 // with the body's velocity and spin; a force at the (ODE body's) centre of mass is push(); a
 // force off it gives the whole walker the same momentum but also turns the body.
