@@ -9,6 +9,7 @@ add_library(walklab_widgets STATIC
   image_view.cpp
   link_labels.cpp
   message_bar.cpp
+  motor_cost_table.cpp
   network_diagram.cpp
   pd_tuner.cpp
   playback_bar.cpp
@@ -19,4 +20,4 @@ add_library(walklab_widgets STATIC
 )
 set_target_properties(walklab_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(walklab_widgets PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(walklab_widgets PUBLIC walklab_render walklab_control Qt6::Widgets Qt6::Charts)
+target_link_libraries(walklab_widgets PUBLIC walklab_render walklab_control walklab_trial Qt6::Widgets Qt6::Charts)

@@ -39,6 +39,7 @@
 #include "widgets/evolution_panel.hpp"
 #include "widgets/history_bar.hpp"
 #include "widgets/message_bar.hpp"
+#include "widgets/motor_cost_table.hpp"
 #include "widgets/network_diagram.hpp"
 #include "widgets/pd_tuner.hpp"
 #include "widgets/playback_bar.hpp"
@@ -103,6 +104,8 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   bottom_tabs_->setDocumentMode(true);
   telemetry_ = new widgets::TelemetryPlot(this);
   bottom_tabs_->addTab(telemetry_, tr("Telemetry"));
+  motor_costs_ = new widgets::MotorCostTable(this);
+  bottom_tabs_->addTab(motor_costs_, tr("Cost by motor"));
   evolution_ = new EvolutionRunner(params, this);
   evolution_panel_ = new widgets::EvolutionPanel(this);
   bottom_tabs_->addTab(evolution_panel_, tr("Evolution"));
@@ -515,6 +518,7 @@ void MainWindow::refresh() {
   shown_trial_ = s->trial_revision;
   history_bar_->show_state(s->history_size, s->viewing, History::kSampleInterval, s->result.time);
   show_live_status(*s, seen_message_);
+  motor_costs_->show_result(s->result);
   status_time_->setText(tr("t %1 s · %2 m · cost %3 / %4 N m s")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)
@@ -867,6 +871,7 @@ void MainWindow::refresh3d() {
     message_bar_->hide();
   shown_trial3d_ = s->trial_revision;
   show_live_status(*s, seen_message3d_);
+  motor_costs_->show_result(s->result);
   status_time_->setText(tr("3D · t %1 s · %2 m · cost %3 / %4 N m s · r %5")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)

@@ -35,6 +35,7 @@ class PushPanel;
 class SceneView;
 class SceneView3D;
 class TelemetryPlot;
+class MotorCostTable;
 struct PushSpec;
 }  // namespace walklab::widgets
 
@@ -91,6 +92,7 @@ class MainWindow : public QMainWindow {
   widgets::MessageBar* message_bar() const { return message_bar_; }
   widgets::EvolutionPanel* evolution_panel() const { return evolution_panel_; }
   widgets::TelemetryPlot* telemetry() const { return telemetry_; }
+  widgets::MotorCostTable* motor_costs() const { return motor_costs_; }
   widgets::NetworkDiagram* network_diagram() const { return diagram_; }
   QAction* record_action() const { return record_action_; }
   QAction* stop_record_action() const { return stop_record_action_; }
@@ -158,6 +160,7 @@ class MainWindow : public QMainWindow {
   widgets::MessageBar* message_bar_;
   widgets::EvolutionPanel* evolution_panel_;
   widgets::TelemetryPlot* telemetry_;
+  widgets::MotorCostTable* motor_costs_;  ///< the live trial's cost by motor role
   widgets::NetworkDiagram* diagram_;
   widgets::HistoryBar* history_bar_;
   RunBrowser* run_browser_ = nullptr;

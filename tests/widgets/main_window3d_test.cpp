@@ -21,6 +21,7 @@
 #include "widgets/playback_bar.hpp"
 #include "widgets/pd_tuner.hpp"
 #include "widgets/push_panel.hpp"
+#include "widgets/motor_cost_table.hpp"
 #include "widgets/telemetry_plot.hpp"
 
 #include <QDoubleSpinBox>
@@ -91,6 +92,11 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   // The playback bar's Step: 10 ms, ten 1-ms steps of the 3D walker.
   QTest::mouseClick(w->playback()->step_button(), Qt::LeftButton);
   QTRY_COMPARE(w->simulation3d()->snapshot()->total_steps, s0->total_steps + 10);
+
+  // Cost by motor: the 3D walker's seven motors, hip adduction the last, and their total.
+  w->refresh();
+  QCOMPARE(w->motor_costs()->rows(), 8);
+  QVERIFY(w->motor_costs()->value(7, widgets::MotorCostTable::kTorqueCost) > 0.0);
 
   // Telemetry: the 3D walker's channels, filled from its record as it steps.
   QVERIFY(w->telemetry()->isEnabled());

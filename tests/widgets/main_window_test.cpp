@@ -14,6 +14,7 @@
 #include "widgets/connection_matrix.hpp"
 #include "widgets/controller_model.hpp"
 #include "widgets/message_bar.hpp"
+#include "widgets/motor_cost_table.hpp"
 #include "widgets/pd_tuner.hpp"
 #include "widgets/push_panel.hpp"
 #include "widgets/scene_view.hpp"
@@ -278,6 +279,37 @@ void MainWindowTest::divergence_pauses_and_says_so() {
   w->refresh();
   QVERIFY2(w->message_bar()->text().contains(QStringLiteral("diverged")),
            qPrintable(w->message_bar()->text()));
+}
+
+// The Cost by motor tab: six motors and their total, which is the trial's torque cost; as the
+// walker walks on, the numbers grow.
+void MainWindowTest::cost_tab_shows_where_the_budget_goes() {
+  auto w = make_window();
+  w->show();
+  widgets::MotorCostTable* costs = w->motor_costs();
+  w->bottom_tabs()->setCurrentWidget(costs);
+  reset_and_step(*w, 2500);  // 0.5 s
+  w->refresh();
+  using Table = widgets::MotorCostTable;
+  QCOMPARE(costs->rows(), 7);
+  const int total = 6;
+  const double budget_spent = w->simulation().snapshot()->result.torque_cost;
+  QVERIFY(budget_spent > 1.0);
+  QVERIFY2(std::abs(costs->value(total, Table::kTorqueCost) - budget_spent) < 0.051,
+           qPrintable(QString::number(costs->value(total, Table::kTorqueCost))));
+  double shares = 0.0, sum = 0.0;
+  for (int role = 0; role < total; ++role) {
+    shares += costs->value(role, Table::kShare);
+    sum += costs->value(role, Table::kTorqueCost);
+  }
+  QVERIFY(std::abs(sum - budget_spent) < 0.5);
+  QVERIFY2(std::abs(shares - 100.0) <= 3.0, qPrintable(QString::number(shares)));
+
+  const double before = costs->value(total, Table::kPositiveWork);
+  apply(*w, gui::cmd::Step{5000});  // 1 s more: on its way
+  w->refresh();
+  QVERIFY(costs->value(total, Table::kPositiveWork) > before);
+  QVERIFY2(costs->summary().contains(QStringLiteral("Cmt 0.")), qPrintable(costs->summary()));
 }
 
 }  // namespace walklab::test

@@ -15,6 +15,7 @@ class MainWindowTest : public QObject {
   void mouse_drag_pulls_walker();
   void bad_file_changes_nothing();
   void divergence_pauses_and_says_so();
+  void cost_tab_shows_where_the_budget_goes();
 };
 
 }  // namespace walklab::test

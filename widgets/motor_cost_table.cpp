@@ -1,0 +1,88 @@
+#include "widgets/motor_cost_table.hpp"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace walklab::widgets {
+namespace {
+// "stance_hip" -> "stance hip"
+QString role_label(int role) {
+  return QString::fromLatin1(trial::kMotorRoleNames[role]).replace(QLatin1Char('_'), QLatin1Char(' '));
+}
+}  // namespace
+
+MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
+  table_ = new QTableWidget(0, kColumns, this);
+  table_->setHorizontalHeaderLabels(
+      {tr("Ct [N m s]"), tr("of Ct"), tr("W⁺ [J]"), tr("net work [J]"), tr("limit [N m s]")});
+  table_->horizontalHeaderItem(kTorqueCost)->setToolTip(tr("∫|τ| dt: the motor's share of the torque budget (paper eq. 4)"));
+  table_->horizontalHeaderItem(kPositiveWork)->setToolTip(tr("∫ max(0, τ φ̇) dt: what the motor adds to Cmt (§3.3)"));
+  table_->horizontalHeaderItem(kNetWork)->setToolTip(tr("∫ τ φ̇ dt: below W⁺ when the motor also brakes"));
+  table_->horizontalHeaderItem(kLimitTorque)->setToolTip(
+      tr("∫|τ_limit| dt: what the joint's limit stop carried, in neither Ct nor Cmt (SPEC §1.4)"));
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSelectionMode(QAbstractItemView::NoSelection);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  summary_ = new QLabel(this);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(table_, 1);
+  layout->addWidget(summary_);
+}
+
+void MotorCostTable::show_result(const trial::TrialResult& r) {
+  const trial::MotorCosts& m = r.motors;
+  if (m.roles != roles_) {  // a new walker: its motors' rows, then the totals
+    roles_ = m.roles;
+    table_->setRowCount(roles_ + 1);
+    QStringList labels;
+    for (int role = 0; role < roles_; ++role) labels << role_label(role);
+    labels << tr("all motors");
+    table_->setVerticalHeaderLabels(labels);
+    for (int row = 0; row <= roles_; ++row)
+      for (int c = 0; c < kColumns; ++c) {
+        auto* item = new QTableWidgetItem;
+        item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        table_->setItem(row, c, item);
+      }
+  }
+  // Shares of the motors' own ∫|τ| dt: the trial's budget may count more (the limits with
+  // --limits-in-ct) or something else (joules with --work-budget).
+  double torque = 0.0, positive = 0.0, net = 0.0, limit = 0.0;
+  for (int role = 0; role < roles_; ++role) {
+    torque += m.torque_cost[role];
+    positive += m.positive_work[role];
+    net += m.net_work[role];
+    limit += m.limit_torque_cost[role];
+  }
+  auto fill = [this, torque](int row, double t, double p, double n, double l) {
+    const double share = torque > 0.0 ? 100.0 * t / torque : 0.0;
+    table_->item(row, kTorqueCost)->setText(QString::number(t, 'f', 1));
+    table_->item(row, kShare)->setText(QStringLiteral("%1 %").arg(share, 0, 'f', 0));
+    table_->item(row, kPositiveWork)->setText(QString::number(p, 'f', 1));
+    table_->item(row, kNetWork)->setText(QString::number(n, 'f', 1));
+    table_->item(row, kLimitTorque)->setText(QString::number(l, 'f', 1));
+  };
+  for (int role = 0; role < roles_; ++role)
+    fill(role, m.torque_cost[role], m.positive_work[role], m.net_work[role], m.limit_torque_cost[role]);
+  fill(roles_, torque, positive, net, limit);
+  summary_->setText(r.distance > 0.0 ? tr("%1 m walked · Cmt %2 · W⁺ %3 J a metre")
+                                           .arg(r.distance, 0, 'f', 2)
+                                           .arg(r.cmt, 0, 'f', 3)
+                                           .arg(positive / r.distance, 0, 'f', 0)
+                                     : tr("nothing walked yet"));
+}
+
+double MotorCostTable::value(int row, Column column) const {
+  const QTableWidgetItem* item = table_->item(row, column);
+  return item ? item->text().section(QLatin1Char(' '), 0, 0).toDouble() : 0.0;
+}
+
+int MotorCostTable::rows() const { return table_->rowCount(); }
+
+QString MotorCostTable::summary() const { return summary_->text(); }
+
+}  // namespace walklab::widgets

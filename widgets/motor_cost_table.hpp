@@ -1,0 +1,37 @@
+#pragma once
+// Where the live trial's cost goes, motor by motor: each motor role's share of the torque budget
+// Ct (paper eq. 4), its positive work W⁺ (the numerator of Cmt, §3.3), its net work, and the
+// torque its joint limit carried for free (SPEC §1.4). The question a user tuning weights by hand
+// asks: which joint spends the budget? A view of trial::TrialResult; GUI thread.
+#include <QWidget>
+
+#include "trial/trial2d.hpp"
+
+class QLabel;
+class QTableWidget;
+
+namespace walklab::widgets {
+
+class MotorCostTable : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum Column { kTorqueCost, kShare, kPositiveWork, kNetWork, kLimitTorque, kColumns };
+
+  explicit MotorCostTable(QWidget* parent = nullptr);
+
+  /// Shows a trial's costs so far: one row per motor (result.motors.roles) and the totals.
+  void show_result(const trial::TrialResult& result);
+
+  /// The number in a cell as shown (rows: the motor roles, then the totals), for tests.
+  double value(int row, Column column) const;
+  int rows() const;
+  QString summary() const;
+
+ private:
+  QTableWidget* table_;
+  QLabel* summary_;
+  int roles_ = -1;
+};
+
+}  // namespace walklab::widgets
