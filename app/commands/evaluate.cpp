@@ -47,6 +47,13 @@ int run_evaluate(const EvaluateOptions& o) {
                 {"double_stance_percent", s.double_stance_percent},
                 {"torque_cost_mean", s.torque_cost_mean},
                 {"max_knee_hyperextension_rad", s.max_knee_hyperextension}};
+    nlohmann::json reasons = nlohmann::json::object();
+    for (int reason = 1; reason < trial::kFallReasons; ++reason)
+      if (s.falls_by_reason[reason] > 0)
+        reasons[trial::to_string(static_cast<trial::FallReason>(reason))] = s.falls_by_reason[reason];
+    j["fall_reasons"] = reasons;
+    j["falls_within_2m"] = s.falls_within_2m;
+    j["fall_distance_quartiles_m"] = s.fall_distance_quartiles;
     if (spec.config.limits_in_budget) j["limits_in_ct"] = true;
     if (spec.config.budget_counts_work) j["work_budget"] = true;
     print_json(j);
@@ -55,6 +62,14 @@ int run_evaluate(const EvaluateOptions& o) {
               << s.distance_mean << " ± " << s.distance_std << " m\n"
               << "over trials that did not fall: Cmt " << s.cmt_mean << " ± " << s.cmt_std << ", speed " << s.speed_mean
               << " m/s, step length " << s.step_length_mean << " m, double stance " << s.double_stance_percent << " %\n";
+    if (s.falls > 0) {
+      std::cout << "falls: " << s.falls_within_2m << " within the first 2 m; median fall at " << s.fall_distance_quartiles[1]
+                << " m;";
+      for (int reason = 1; reason < trial::kFallReasons; ++reason)
+        if (s.falls_by_reason[reason] > 0)
+          std::cout << ' ' << trial::to_string(static_cast<trial::FallReason>(reason)) << ' ' << s.falls_by_reason[reason];
+      std::cout << "\n";
+    }
   }
   return 0;
 }

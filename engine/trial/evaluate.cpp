@@ -1,5 +1,6 @@
 #include "trial/evaluate.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/random.hpp"
@@ -26,6 +27,21 @@ MeanStd mean_std(const std::vector<TrialResult>& results, bool walked_only, F va
   return {mean, n > 1 ? std::sqrt(std::max(0.0, (sum_sq - n * mean * mean) / (n - 1))) : 0.0};
 }
 
+// The 25th, 50th and 75th percentiles, linearly interpolated between order statistics; zeros
+// for no values.
+std::array<double, 3> quartiles(std::vector<double> values) {
+  std::array<double, 3> q{};
+  if (values.empty()) return q;
+  std::sort(values.begin(), values.end());
+  for (int k = 0; k < 3; ++k) {
+    const double position = 0.25 * (k + 1) * static_cast<double>(values.size() - 1);
+    const auto below = static_cast<std::size_t>(position);
+    const std::size_t above = std::min(below + 1, values.size() - 1);
+    q[static_cast<std::size_t>(k)] = values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
+  }
+  return q;
+}
+
 }  // namespace
 
 EvaluationSummary summarise(const std::vector<TrialResult>& results) {
@@ -36,6 +52,15 @@ EvaluationSummary summarise(const std::vector<TrialResult>& results) {
     s.max_knee_hyperextension = std::max(s.max_knee_hyperextension, r.max_knee_hyperextension);
   }
   s.fall_percent = s.trials ? 100.0 * s.falls / s.trials : 0.0;
+  std::vector<double> fall_distances;
+  fall_distances.reserve(static_cast<std::size_t>(s.falls));
+  for (const TrialResult& r : results) {
+    if (!r.fell()) continue;
+    ++s.falls_by_reason[static_cast<std::size_t>(r.fall_reason)];
+    s.falls_within_2m += r.distance < 2.0;
+    fall_distances.push_back(r.distance);
+  }
+  s.fall_distance_quartiles = quartiles(fall_distances);
   const MeanStd distance = mean_std(results, false, [](const TrialResult& r) { return r.distance; });
   s.distance_mean = distance.mean;
   s.distance_std = distance.std;

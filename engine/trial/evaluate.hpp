@@ -1,5 +1,6 @@
 #pragma once
 // Many trials of one controller on new terrains, and the paper's summary metrics (§3.3, §3.4).
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -33,6 +34,11 @@ struct EvaluationSummary {
   double double_stance_percent = 0.0;
   double torque_cost_mean = 0.0;
   double max_knee_hyperextension = 0.0;  ///< [rad] the largest over all trials
+  /// How and where the falls happened, to tell a walker that fails in its first steps (within
+  /// 2 m of hip travel: the 2D gait initiation, paper §2.6) from one that walks and is tripped.
+  std::array<int, kFallReasons> falls_by_reason{};  ///< indexed by FallReason
+  int falls_within_2m = 0;                          ///< fell before 2 m of hip travel
+  std::array<double, 3> fall_distance_quartiles{};  ///< [m] 25th, 50th, 75th percentile of the falls' distance
 };
 
 EvaluationSummary summarise(const std::vector<TrialResult>& results);

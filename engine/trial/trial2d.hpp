@@ -18,6 +18,7 @@ namespace walklab::trial {
 /// kBodyTilt and kOffTerrain are the 3D walker's (trial3d.hpp): torso roll or pitch beyond 1 rad,
 /// and the hip leaving the terrain grid.
 enum class FallReason { kNone, kDiverged, kFlight, kHipTooLow, kBodyTouchesGround, kBodyLean, kBodyTilt, kOffTerrain };
+inline constexpr int kFallReasons = static_cast<int>(FallReason::kOffTerrain) + 1;
 std::string to_string(FallReason r);
 
 enum class TrialEnd { kRunning, kFell, kBudgetSpent, kTimeLimit };

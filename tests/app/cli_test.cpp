@@ -127,9 +127,15 @@ TEST(Cli, EvaluatePrintsTheSameJsonOnOneAndTwoThreads) {
   EXPECT_EQ(one.out, two.out);
   const auto j = nlohmann::json::parse(one.out);
   for (const char* key : {"trials", "fall_percent", "cmt_mean", "cmt_std", "distance_mean", "speed_mean",
-                          "step_length_mean", "double_stance_percent"})
+                          "step_length_mean", "double_stance_percent", "fall_reasons", "falls_within_2m",
+                          "fall_distance_quartiles_m"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["trials"], 6);
+  // The bootstrap walker falls (after about 1 m): every fall has a reason, counted once.
+  int by_reason = 0;
+  for (const auto& [reason, count] : j["fall_reasons"].items()) by_reason += count.get<int>();
+  EXPECT_GT(j["falls"].get<int>(), 0);
+  EXPECT_EQ(by_reason, j["falls"].get<int>());
 }
 
 TEST(Cli, SimulateIsTheSameAcrossRunsAndDiffersAcrossSeeds) {

@@ -284,5 +284,33 @@ TEST(Evaluate, SummaryCountsFallsAndAveragesWalkedTrials) {
   EXPECT_NEAR(s.cmt_std, 0.1, 1e-12);
 }
 
+// Where and why walkers fall: counts by reason, the falls before 2 m (gait initiation), and
+// the quartiles of the falls' distances, interpolated between order statistics.
+TEST(Evaluate, SummaryTellsWhereAndWhyTrialsFell) {
+  std::vector<TrialResult> results(6);
+  const double fall_distances[] = {0.5, 1.5, 4.0, 8.0, 10.0};
+  for (int i = 0; i < 5; ++i) {
+    results[i].end = TrialEnd::kFell;
+    results[i].fall_reason = i < 2 ? FallReason::kHipTooLow : FallReason::kBodyTouchesGround;
+    results[i].distance = fall_distances[i];
+  }
+  results[5].end = TrialEnd::kBudgetSpent;
+  results[5].distance = 0.1;  // did not fall: counts nowhere below
+  const EvaluationSummary s = summarise(results);
+  EXPECT_EQ(s.falls_by_reason[static_cast<int>(FallReason::kHipTooLow)], 2);
+  EXPECT_EQ(s.falls_by_reason[static_cast<int>(FallReason::kBodyTouchesGround)], 3);
+  EXPECT_EQ(s.falls_within_2m, 2);
+  EXPECT_DOUBLE_EQ(s.fall_distance_quartiles[0], 1.5);
+  EXPECT_DOUBLE_EQ(s.fall_distance_quartiles[1], 4.0);
+  EXPECT_DOUBLE_EQ(s.fall_distance_quartiles[2], 8.0);
+
+  results.resize(2);  // two falls: the quartiles interpolate between them
+  const EvaluationSummary two = summarise(results);
+  EXPECT_DOUBLE_EQ(two.fall_distance_quartiles[0], 0.75);
+  EXPECT_DOUBLE_EQ(two.fall_distance_quartiles[1], 1.0);
+  EXPECT_DOUBLE_EQ(two.fall_distance_quartiles[2], 1.25);
+  EXPECT_EQ(summarise({}).fall_distance_quartiles[1], 0.0);
+}
+
 }  // namespace
 }  // namespace walklab::trial
