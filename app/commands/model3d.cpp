@@ -107,7 +107,8 @@ int run_simulate_3d(const SimulateOptions& o, const control::Controller& control
   const biped3d::Params params = load_model3d_params(o.model_params);
   const double roughness = roughness_3d(o);
   const terrain::Terrain3D terrain = trial::make_trial_terrain_3d(o.seed, roughness);
-  const trial::TrialConfig config = trial_config_3d(o);
+  trial::TrialConfig config = trial_config_3d(o);
+  config.measure_contact_work = o.json;
   std::optional<trial::Trial3D> trial;
   if (o.initial_state.empty()) {
     trial.emplace(params, terrain, controller, config);

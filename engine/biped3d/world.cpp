@@ -305,7 +305,7 @@ StepStatus World::step(const MotorCommand& motor, StepInfo* info) {
   }
 
   std::array<Vec3, kBodies> velocity_before, angular_velocity_before;
-  for (int b = 0; b < kBodies; ++b)
+  for (int b = 0; b < kBodies && measure_energy_; ++b)
     if (bodies_[b]) {
       velocity_before[b] = to_vec(dBodyGetLinearVel(bodies_[b]));
       angular_velocity_before[b] = to_vec(dBodyGetAngularVel(bodies_[b]));
@@ -314,7 +314,7 @@ StepStatus World::step(const MotorCommand& motor, StepInfo* info) {
   // The semi-implicit step moves each body with its new velocity v' = v + Δv, so that every
   // force's work is f·v' h and the kinetic energy changes by that less ½ Δvᵀ M Δv: the step's
   // own loss, O(h) (README, the 3D energy ledger).
-  for (int b = 0; b < kBodies; ++b)
+  for (int b = 0; b < kBodies && measure_energy_; ++b)
     if (bodies_[b]) {
       dMass m;
       dBodyGetMass(bodies_[b], &m);
@@ -335,7 +335,8 @@ StepStatus World::step(const MotorCommand& motor, StepInfo* info) {
     const dJointFeedback& f = store_->feedback[i];
     dBodyID foot = dGeomGetBody(spheres_[i]);
     c.force = to_vec(f.f1);
-    c.power = c.force.dot(to_vec(dBodyGetLinearVel(foot))) + to_vec(f.t1).dot(to_vec(dBodyGetAngularVel(foot)));
+    if (measure_energy_)
+      c.power = c.force.dot(to_vec(dBodyGetLinearVel(foot))) + to_vec(f.t1).dot(to_vec(dBodyGetAngularVel(foot)));
   }
   dJointGroupEmpty(contact_group_);
 

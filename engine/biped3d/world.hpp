@@ -108,6 +108,10 @@ class World {
   /// [J] kinetic plus potential energy of the nine links (the hip links ride in the torso's
   /// body), from ODE's bodies.
   double mechanical_energy() const;
+  /// Measure what the energy ledger needs in each step: the contacts' power
+  /// (ContactPoint::power) and the step's own loss (StepInfo::integrator_loss). Off by default:
+  /// evolution does not need them.
+  void set_measure_energy(bool on) { measure_energy_ = on; }
   /// [rad/s] right minus left leg adduction rate: what the hip coupling's torque works against.
   double adduction_difference_rate() const { return adduction_difference_rate_; }
   const Params& params() const { return params_; }
@@ -131,6 +135,7 @@ class World {
   std::array<dxJoint*, 2> hip_{};          ///< torso - thigh universals (adduction, flexion)
   std::array<dxJoint*, 2> knee_{};         ///< thigh - shank hinges
   std::array<dxJoint*, 2> ankle_{};        ///< shank - foot universals (pitch, roll)
+  bool measure_energy_ = false;
   double adduction_difference_ = 0.0;  ///< [rad] right minus left leg adduction (coupling error)
   double adduction_difference_rate_ = 0.0;  ///< [rad/s]
   std::array<dxGeom*, kContactSpheres> spheres_{};

@@ -43,6 +43,7 @@ struct TrialConfig {
   bool budget_counts_work = false;
   /// Measure the ground's work on each heel and toe point (TrialResult::contact_work), for
   /// `simulate --json`'s energy ledger; off in evolution, where it would cost 7 % of each step.
+  /// In 3D: the ground's work per contact sphere and the step's own loss (Trial3D::energy_ledger).
   bool measure_contact_work = false;
 };
 

@@ -25,6 +25,7 @@ Trial3D::Trial3D(const Params& params, const terrain::Terrain3D& terrain,
       world_(std::make_unique<World>(params, terrain, initial)) {
   stance_.update(world_->sensors());
   start_x_ = world_->sensors().q[kHipX];
+  world_->set_measure_energy(config.measure_contact_work);
   start_energy_ = world_->mechanical_energy();
   result_.motors.roles = kMotorRoles;
 }
@@ -82,8 +83,10 @@ void Trial3D::account(const Sensors& before) {
   }
   account_motor(kHipAdductionMotor, m.hip_adduction, limit.hip_adduction, s.qd[kHipAdduction]);
   passive_work_ += info_.adduction_coupling * world_->adduction_difference_rate() * h;
-  for (int i = 0; i < kContactSpheres; ++i) contact_work_[i] += world_->contacts()[i].power * h;
-  integrator_loss_ += info_.integrator_loss;
+  if (config_.measure_contact_work) {
+    for (int i = 0; i < kContactSpheres; ++i) contact_work_[i] += world_->contacts()[i].power * h;
+    integrator_loss_ += info_.integrator_loss;
+  }
 
   // Touchdown of a foot that was in the air: a step. Its length: the ankles' distance along the
   // heading.

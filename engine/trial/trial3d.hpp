@@ -69,7 +69,8 @@ class Trial3D {
   const terrain::Terrain3D& terrain() const { return terrain_; }
   const TrialConfig& config() const { return config_; }
 
-  /// [J] the ground's work on each contact sphere so far (World::contact_index order), ∫ f·v dt.
+  /// [J] the ground's work on each contact sphere so far (World::contact_index order), ∫ f·v dt;
+  /// zeros unless TrialConfig::measure_contact_work, as is energy_ledger()'s step loss.
   const std::array<double, biped3d::kContactSpheres>& contact_work() const { return contact_work_; }
   /// Where the energy went so far: the walker's mechanical energy at the start and now against
   /// the motors', the limit stops' and the passive elements' net work and the step's own loss;

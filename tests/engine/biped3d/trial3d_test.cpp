@@ -152,6 +152,7 @@ TEST(Trial3D, EnergyLedgerMatchesTheGroundsMeasuredWork) {
       io::load_controller(std::filesystem::path(WALKLAB_ASSET_DIR) / "controllers/3d-sil.json");
   TrialConfig config = default_trial_config_3d();
   config.max_time = 4.0;
+  config.measure_contact_work = true;
   const terrain::Terrain3D terrain = make_trial_terrain_3d(3, 0.002);
   Trial3D trial(model(), terrain, walker, config);
   trial.run();
@@ -165,6 +166,13 @@ TEST(Trial3D, EnergyLedgerMatchesTheGroundsMeasuredWork) {
   double by_sphere = 0.0;
   for (double w : trial.contact_work()) by_sphere += w;
   EXPECT_DOUBLE_EQ(by_sphere, e.ground);
+
+  // Measuring only watches: the same walk without it (as in evolution), and no ground numbers.
+  config.measure_contact_work = false;
+  Trial3D unmeasured(model(), terrain, walker, config);
+  unmeasured.run();
+  EXPECT_TRUE(same(unmeasured.result(), trial.result()));
+  EXPECT_EQ(unmeasured.energy_ledger().ground, 0.0);
 }
 
 // DESIGN.md, guard the hot path: WalkLab's side of a 3D step allocates nothing. ODE allocates

@@ -138,6 +138,7 @@ TEST(World3D, EnergyInFlightBalancesTheJointsWork) {
   const Params p;
   const State start = airborne_state(7);
   World world(p, flat_terrain(), start);
+  world.set_measure_energy(true);
   const double energy_at_start = world.mechanical_energy();
   double joints = 0.0, integrator = 0.0, kinetic_moved = 0.0;
   for (int i = 0; i < 400; ++i) {
