@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 #include "io/biped2d_json.hpp"
 
@@ -64,6 +65,13 @@ nlohmann::json to_json(const trial::TrialResult& r) {
           {"double_stance_percent", r.double_stance_percent},
           {"max_knee_hyperextension_rad", r.max_knee_hyperextension},
           {"motors", motors_json(r.motors)}};
+}
+
+nlohmann::json energy_json(const trial::EnergyLedger& e, nlohmann::json ground_by_point) {
+  return {{"start_j", e.start},           {"end_j", e.end},
+          {"change_j", e.end - e.start},  {"motors_net_j", e.motors},
+          {"limits_net_j", e.limits},     {"contacts_j", e.contacts()},
+          {"ground_measured_j", e.ground}, {"ground_by_point_j", std::move(ground_by_point)}};
 }
 
 namespace {

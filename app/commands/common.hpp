@@ -21,6 +21,9 @@ biped2d::Params load_model_params(const std::string& path_or_empty);
 trial::TrialConfig trial_config(const CommonTrialOptions& options, const control::Controller& controller);
 /// The result of one trial as the JSON keys of DESIGN.md.
 nlohmann::json to_json(const trial::TrialResult& r);
+/// simulate --json's energy ledger, both walkers: the energies, the net works and the ground's
+/// work, in all and by contact point (`ground_by_point`, named by the caller's model).
+nlohmann::json energy_json(const trial::EnergyLedger& e, nlohmann::json ground_by_point);
 /// The runner that spreads trials over MPI ranks when walklab runs with --mpi, else null
 /// (commands then use their own threads).
 trial::BatchRunner* cluster_runner();

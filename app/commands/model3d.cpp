@@ -95,11 +95,10 @@ nlohmann::json energy_json_3d(const trial::EnergyLedger& e,
     for (int corner = 0; corner < biped3d::kFootCorners; ++corner)
       points[std::string(biped3d::kLegNames[leg]) + "_foot_" + corners[corner]] =
           ground[biped3d::World::contact_index(leg, corner)];
-  return {{"start_j", e.start},           {"end_j", e.end},
-          {"change_j", e.end - e.start},  {"motors_net_j", e.motors},
-          {"limits_net_j", e.limits},     {"passive_net_j", e.passive}, {"integrator_loss_j", e.integrator},
-          {"contacts_j", e.contacts()},   {"ground_measured_j", e.ground},
-          {"ground_by_point_j", points}};
+  nlohmann::json j = energy_json(e, std::move(points));
+  j["passive_net_j"] = e.passive;
+  j["integrator_loss_j"] = e.integrator;
+  return j;
 }
 }  // namespace
 

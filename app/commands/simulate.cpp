@@ -31,14 +31,12 @@ void write_row(std::ostream& out, const trial::Trial2D& t) {
   out << ',' << t.stance() << '\n';
 }
 
-nlohmann::json energy_json(const trial::EnergyLedger& e, const trial::ContactWork& ground) {
+// The 2D ledger's ground work by heel and toe point.
+nlohmann::json energy_json_2d(const trial::EnergyLedger& e, const trial::ContactWork& ground) {
   nlohmann::json points = nlohmann::json::object();
   for (int point = 0; point < biped2d::kContactPoints; ++point)
     points[std::string(biped2d::kContactPointNames[point])] = ground[point];
-  return {{"start_j", e.start},          {"end_j", e.end},
-          {"change_j", e.end - e.start}, {"motors_net_j", e.motors},
-          {"limits_net_j", e.limits},    {"contacts_j", e.contacts()},
-          {"ground_measured_j", e.ground}, {"ground_by_point_j", points}};
+  return energy_json(e, std::move(points));
 }
 
 }  // namespace
@@ -69,7 +67,7 @@ int run_simulate(const SimulateOptions& o) {
     j["torque_budget"] = config.torque_budget;
     if (config.limits_in_budget) j["limits_in_ct"] = true;
     if (config.budget_counts_work) j["work_budget"] = true;
-    j["energy"] = energy_json(trial::energy_ledger(params, start, trial->state(), r.motors, r.contact_work), r.contact_work);
+    j["energy"] = energy_json_2d(trial::energy_ledger(params, start, trial->state(), r.motors, r.contact_work), r.contact_work);
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << "walked " << r.distance << " m in " << r.time << " s, "
