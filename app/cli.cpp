@@ -39,6 +39,9 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
       ->check(CLI::Range(0.05, 1.5707963267948966));
   cmd.add_flag("--limits-in-ct", o.limits_in_ct, "joint-limit torques count in the torque budget Ct (2D)");
   cmd.add_flag("--work-budget", o.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
+  cmd.add_option("--flight-tolerance", o.flight_tolerance,
+                 "a diagnostic, not the paper's rule: flights (both feet off) up to this long [s] are not falls")
+      ->check(CLI::Range(0.0, 10.0));
   cmd.add_flag("--json", o.json, "print one JSON object on stdout");
 }
 

@@ -22,6 +22,7 @@ struct CommonTrialOptions {
   std::optional<double> max_lean;  ///< [rad] a fall beyond this trunk lean (default π/2, SPEC §5)
   bool limits_in_ct = false;       ///< joint-limit torques count in Ct (trial::TrialConfig)
   bool work_budget = false;        ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
+  double flight_tolerance = 0.0;   ///< [s] a diagnostic: flights up to this long are not falls (trial::TrialConfig)
   bool json = false;
 };
 

@@ -31,6 +31,7 @@ trial::TrialConfig trial_config(const CommonTrialOptions& o, const control::Cont
   config.limits_in_budget = o.limits_in_ct;
   if (o.work_budget && !o.budget) throw InputError("--work-budget: give the budget in joules with --budget");
   config.budget_counts_work = o.work_budget;
+  config.flight_tolerance = o.flight_tolerance;
   return config;
 }
 
@@ -64,6 +65,7 @@ nlohmann::json to_json(const trial::TrialResult& r) {
           {"speed_mps", r.speed},
           {"double_stance_percent", r.double_stance_percent},
           {"max_knee_hyperextension_rad", r.max_knee_hyperextension},
+          {"longest_flight_s", r.longest_flight},
           {"motors", motors_json(r.motors)}};
 }
 

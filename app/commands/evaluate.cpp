@@ -54,6 +54,9 @@ int run_evaluate(const EvaluateOptions& o) {
     j["fall_reasons"] = reasons;
     j["falls_within_2m"] = s.falls_within_2m;
     j["fall_distance_quartiles_m"] = s.fall_distance_quartiles;
+    j["trials_with_flight"] = s.trials_with_flight;
+    j["longest_flight_s"] = s.longest_flight;
+    if (spec.config.flight_tolerance > 0.0) j["flight_tolerance_s"] = spec.config.flight_tolerance;
     if (spec.config.limits_in_budget) j["limits_in_ct"] = true;
     if (spec.config.budget_counts_work) j["work_budget"] = true;
     print_json(j);
@@ -70,6 +73,9 @@ int run_evaluate(const EvaluateOptions& o) {
           std::cout << ' ' << trial::to_string(static_cast<trial::FallReason>(reason)) << ' ' << s.falls_by_reason[reason];
       std::cout << "\n";
     }
+    if (spec.config.flight_tolerance > 0.0)
+      std::cout << "flights up to " << spec.config.flight_tolerance << " s tolerated (not the paper's rule): "
+                << s.trials_with_flight << " trials flew, the longest flight " << s.longest_flight << " s\n";
   }
   return 0;
 }

@@ -55,6 +55,8 @@ EvaluationSummary summarise(const std::vector<TrialResult>& results) {
   std::vector<double> fall_distances;
   fall_distances.reserve(static_cast<std::size_t>(s.falls));
   for (const TrialResult& r : results) {
+    s.trials_with_flight += r.longest_flight > 0.0;
+    s.longest_flight = std::max(s.longest_flight, r.longest_flight);
     if (!r.fell()) continue;
     ++s.falls_by_reason[static_cast<std::size_t>(r.fall_reason)];
     s.falls_within_2m += r.distance < 2.0;

@@ -39,6 +39,10 @@ struct EvaluationSummary {
   std::array<int, kFallReasons> falls_by_reason{};  ///< indexed by FallReason
   int falls_within_2m = 0;                          ///< fell before 2 m of hip travel
   std::array<double, 3> fall_distance_quartiles{};  ///< [m] 25th, 50th, 75th percentile of the falls' distance
+  /// Trials with any flight phase, fatal or not: with the paper's rule the flight falls; with
+  /// TrialConfig::flight_tolerance the excess over them counts the walkers that hopped and landed.
+  int trials_with_flight = 0;
+  double longest_flight = 0.0;  ///< [s] over all trials
 };
 
 EvaluationSummary summarise(const std::vector<TrialResult>& results);

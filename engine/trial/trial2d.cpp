@@ -126,14 +126,15 @@ void Trial2D::account(const State& before) {
       gait_.touchdown(state_.time, std::abs(kin.ankle(leg).x() - kin.ankle(1 - leg).x()), result_);
     }
   }
-  gait_.advance(h, both_down, joint_angle(state_.q, kKnee, stance_.stance()));
+  const bool both_off = !state_.foot_touching(kRight) && !state_.foot_touching(kLeft);
+  gait_.advance(h, both_down, both_off, joint_angle(state_.q, kKnee, stance_.stance()));
   for (int leg = 0; leg < 2; ++leg)
     result_.max_knee_hyperextension = std::max(result_.max_knee_hyperextension, joint_angle(state_.q, kKnee, leg));
 }
 
 FallReason Trial2D::check_fall() const {
-  // A flight phase is a fall (paper §2.4).
-  if (!state_.foot_touching(kRight) && !state_.foot_touching(kLeft)) return FallReason::kFlight;
+  // A flight phase is a fall (paper §2.4), unless a diagnostic tolerance allows it.
+  if (gait_.in_fatal_flight(config_.flight_tolerance, params_.time_step)) return FallReason::kFlight;
   const Kinematics& kin = info_.kinematics;
   if (kin.hip.y() - terrain_.height(kin.hip.x()) < config_.min_hip_height * params_.leg_length())
     return FallReason::kHipTooLow;

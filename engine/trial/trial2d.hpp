@@ -45,6 +45,11 @@ struct TrialConfig {
   /// `simulate --json`'s energy ledger; off in evolution, where it would cost 7 % of each step.
   /// In 3D: the ground's work per contact sphere and the step's own loss (Trial3D::energy_ledger).
   bool measure_contact_work = false;
+  /// [s] A flight phase is a fall once it has lasted longer than this. 0, the default, is the
+  /// paper's rule (§2.4: any flight is a fall, checked every step). A diagnostic, not for
+  /// evolution (`evaluate --flight-tolerance`): most of the shipped walkers' falls are flights
+  /// (README), and a tolerance tells short hops a walker lands from apart from real falls.
+  double flight_tolerance = 0.0;
 };
 
 /// The budget the paper gives a topology (§2.7.3).
@@ -130,6 +135,7 @@ struct TrialResult {
   double double_stance_percent = 0.0;  ///< time with both feet down, first to last touchdown
   double max_knee_hyperextension = 0.0;   ///< [rad] largest knee angle above 0 (SPEC §1.4)
   double mean_stance_knee_hyperextension = 0.0;  ///< [rad] time average over stance
+  double longest_flight = 0.0;  ///< [s] the longest phase with both feet off (survived, or the fatal one)
   MotorCosts motors;  ///< the cost by motor
   ContactWork contact_work{};  ///< the ground's work on each heel and toe point (2D)
 
@@ -149,10 +155,18 @@ class GaitTally {
     double_stance_at_last_strike_ = double_stance_time_;
   }
   /// One step of `h` [s], after its touchdowns.
-  void advance(double h, bool both_feet_down, double stance_knee_angle) {
+  void advance(double h, bool both_feet_down, bool both_feet_off, double stance_knee_angle) {
     if (first_strike_time_ >= 0.0 && both_feet_down) double_stance_time_ += h;
     stance_knee_hyperextension_integral_ += std::max(0.0, stance_knee_angle) * h;
+    flight_time_ = both_feet_off ? flight_time_ + h : 0.0;
+    longest_flight_ = std::max(longest_flight_, flight_time_);
   }
+  /// [s] how long both feet have been off the ground, as of the last step (0 if one is down).
+  double flight_time() const { return flight_time_; }
+  /// The flight rule (paper §2.4) with TrialConfig::flight_tolerance, for steps of `h`: half a
+  /// step's slack so that summed steps do not round a tolerated flight into a fall; at 0, the
+  /// first step in flight falls.
+  bool in_fatal_flight(double tolerance, double h) const { return flight_time_ > tolerance + 0.5 * h; }
   /// Fills the result's derived fields from the trial's time [s], distance [m] and mass [kg].
   void finish(TrialResult& r, double time, double distance, double mass, double gravity) const {
     r.time = time;
@@ -164,6 +178,7 @@ class GaitTally {
     const double strides = last_strike_time_ - first_strike_time_;
     r.double_stance_percent = strides > 0.0 ? 100.0 * double_stance_at_last_strike_ / strides : 0.0;
     r.mean_stance_knee_hyperextension = r.time > 0.0 ? stance_knee_hyperextension_integral_ / r.time : 0.0;
+    r.longest_flight = longest_flight_;
   }
 
  private:
@@ -173,6 +188,8 @@ class GaitTally {
   double double_stance_at_last_strike_ = 0.0;
   double last_strike_time_ = -1.0;
   double stance_knee_hyperextension_integral_ = 0.0;
+  double flight_time_ = 0.0;
+  double longest_flight_ = 0.0;
 };
 
 /// The end rules after a step that did not diverge (SPEC §5), shared by the 2D and 3D trials:

@@ -98,15 +98,16 @@ void Trial3D::account(const Sensors& before) {
       gait_.touchdown(s.time, std::abs(std::cos(yaw) * d.x() + std::sin(yaw) * d.y()), result_);
     }
   }
-  gait_.advance(h, both_down, s.knee_angle(stance_.stance()));
+  const bool both_off = !s.foot_touching(kRight) && !s.foot_touching(kLeft);
+  gait_.advance(h, both_down, both_off, s.knee_angle(stance_.stance()));
   for (int leg = 0; leg < 2; ++leg)
     result_.max_knee_hyperextension = std::max(result_.max_knee_hyperextension, s.knee_angle(leg));
 }
 
 FallReason Trial3D::check_fall() const {
   const Sensors& s = world_->sensors();
-  // A flight phase is a fall (paper §2.4).
-  if (!s.foot_touching(kRight) && !s.foot_touching(kLeft)) return FallReason::kFlight;
+  // A flight phase is a fall (paper §2.4), unless a diagnostic tolerance allows it.
+  if (gait_.in_fatal_flight(config_.flight_tolerance, params_.time_step)) return FallReason::kFlight;
   const Vec3 hip(s.q[kHipX], s.q[kHipY], s.q[kHipZ]);
   // Beyond the grid there is no ground [A].
   if (!terrain_.contains(hip.x(), hip.y())) return FallReason::kOffTerrain;

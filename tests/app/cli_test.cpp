@@ -108,6 +108,7 @@ TEST(Cli, BadInputExitsTwoWithOneLineNamingTheProblem) {
       {"simulate --controller " + kAssets + "/controllers/lpd-bootstrap.json --roughness -1", "roughness"},
       {"simulate --controller " + kAssets + "/controllers/lpd-bootstrap.json --seed abc", "seed"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --trials 0", "trials"},
+      {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --flight-tolerance -1", "flight-tolerance"},
       {"frobnicate", "frobnicate"},
       {"evolve --topology FIL --out " + (kTmp / "fil").string(), "--from"},
       {"evolve --resume " + (kTmp / "no-such-run").string(), "no such run folder"},
@@ -136,6 +137,24 @@ TEST(Cli, EvaluatePrintsTheSameJsonOnOneAndTwoThreads) {
   for (const auto& [reason, count] : j["fall_reasons"].items()) by_reason += count.get<int>();
   EXPECT_GT(j["falls"].get<int>(), 0);
   EXPECT_EQ(by_reason, j["falls"].get<int>());
+}
+
+// --flight-tolerance, a diagnostic: trials that never flew walk exactly as under the paper's rule,
+// so no new falls appear; sil.json's falls are flights, some of them hops of under 20 ms that it
+// lands from (on these 16 terrains).
+TEST(Cli, EvaluateWithAFlightToleranceFallsOnlyWhereThePaperRuleDid) {
+  const std::string args = "evaluate -c " + kAssets + "/controllers/sil.json --trials 16 --seed 1 -q --json";
+  const CliRun paper = run(args), tolerant = run(args + " --flight-tolerance 0.02");
+  ASSERT_EQ(paper.exit_code, 0) << paper.err;
+  ASSERT_EQ(tolerant.exit_code, 0) << tolerant.err;
+  const auto p = nlohmann::json::parse(paper.out), t = nlohmann::json::parse(tolerant.out);
+  EXPECT_FALSE(p.contains("flight_tolerance_s"));
+  EXPECT_EQ(t["flight_tolerance_s"], 0.02);
+  ASSERT_GT(p["fall_reasons"].value("flight", 0), 0);
+  EXPECT_EQ(p["trials_with_flight"], p["fall_reasons"]["flight"]);  // under the paper's rule every flight falls
+  EXPECT_EQ(t["trials_with_flight"], p["trials_with_flight"]);
+  EXPECT_LT(t["falls"].get<int>(), p["falls"].get<int>());
+  EXPECT_GT(t["longest_flight_s"].get<double>(), 0.02);
 }
 
 TEST(Cli, SimulateIsTheSameAcrossRunsAndDiffersAcrossSeeds) {

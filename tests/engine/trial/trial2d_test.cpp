@@ -182,6 +182,25 @@ TEST(Trial2D, FlightIsAFall) {
   EXPECT_EQ(r.integration_steps, 1);
 }
 
+// The diagnostic flight tolerance: a walker dropped from 0.3 m flies sqrt(2 * 0.3 / g) = 0.247 s.
+// Tolerating 0.5 s it lands and stands; tolerating 0.1 s it falls 0.1 s into the flight.
+TEST(Trial2D, FlightToleranceLetsAWalkerLandFromAShortDrop) {
+  State s = biped2d::standing_state(kParams, kFlat);
+  s.q[biped2d::kHipY] += 0.3;
+  TrialConfig config;
+  config.max_time = 1.0;
+  config.flight_tolerance = 0.5;
+  const TrialResult landed = run_from(s, standing_controller(), config);
+  EXPECT_FALSE(landed.fell()) << to_string(landed.fall_reason);
+  EXPECT_NEAR(landed.longest_flight, std::sqrt(2.0 * 0.3 / kParams.gravity), 0.005);
+
+  config.flight_tolerance = 0.1;
+  const TrialResult fell = run_from(s, standing_controller(), config);
+  EXPECT_EQ(fell.fall_reason, FallReason::kFlight);
+  EXPECT_NEAR(fell.time, 0.1, 1.5 * kParams.time_step);
+  EXPECT_NEAR(fell.longest_flight, fell.time, 1e-12);
+}
+
 TEST(Trial2D, HipTooLowIsAFall) {
   // Deep squat: the feet on the ground, the hip 0.38 m above it (< 0.5 L = 0.464 m).
   State s;
@@ -310,6 +329,12 @@ TEST(Evaluate, SummaryTellsWhereAndWhyTrialsFell) {
   EXPECT_DOUBLE_EQ(two.fall_distance_quartiles[1], 1.0);
   EXPECT_DOUBLE_EQ(two.fall_distance_quartiles[2], 1.25);
   EXPECT_EQ(summarise({}).fall_distance_quartiles[1], 0.0);
+
+  results[0].longest_flight = 0.02;  // flights, fatal or not, are counted apart
+  results[1].longest_flight = 0.05;
+  const EvaluationSummary flights = summarise(results);
+  EXPECT_EQ(flights.trials_with_flight, 2);
+  EXPECT_DOUBLE_EQ(flights.longest_flight, 0.05);
 }
 
 }  // namespace
