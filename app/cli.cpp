@@ -195,6 +195,9 @@ int run_command(int argc, char** argv) {
       ->check(CLI::Range(0.0, 10.0));
   trn->add_option("--threads,-j", tournament.threads, "threads (0 = all cores)");
   trn->add_option("--out,-o", tournament.out, "winner controller (default RUN/winner.json)");
+  trn->add_option("--pick", tournament.pick,
+                  "mean: the best mean fitness wins (the paper's); falls: the fewest falls over its terrains, ties to the better mean")
+      ->check(CLI::IsMember({"mean", "falls"}))->capture_default_str();
   trn->add_flag("--json", tournament.json, "print one JSON object");
   trn->add_flag("--quiet,-q", tournament.quiet, "no progress bar");
   trn->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun)");

@@ -121,6 +121,7 @@ struct TournamentOptions {
   bool quiet = false;
   std::string out;              ///< winner controller (default RUN/winner.json)
   std::optional<double> roughness;  ///< terrain (default: the run's last generation's)
+  std::string pick = "mean";    ///< "mean" (the paper's) or "falls" (evolution::TournamentPick)
 };
 int run_tournament(const TournamentOptions& options, const std::string& command_line);
 

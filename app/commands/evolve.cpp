@@ -207,6 +207,7 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
   spec.final_trials = o.trials;
   spec.roughness = o.roughness;
   spec.threads = o.threads;
+  spec.pick = o.pick == "falls" ? evolution::TournamentPick::kFewestFalls : evolution::TournamentPick::kBestMean;
   ProgressBar bar("tournament", static_cast<int>(state.elites.size()) * o.candidate_trials, !o.quiet);
   std::optional<ProgressBar> final_bar;  // started with the winner's trials, for its ETA
   const auto result = evolution::run_tournament(state, params, spec, runner,
@@ -225,14 +226,25 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
   const trial::EvaluationSummary& s = result->summary;
   const double winner_mean = result->winner_mean;
   control::Controller champion = result->champion;
+  const int winner_falls = result->candidate_falls[static_cast<std::size_t>(result->winner)];
   champion.provenance.note = "tournament winner of " + o.run + " (" + command_line + "): elite of generation " +
                              std::to_string(champion.provenance.generation) + ", mean fitness " +
-                             std::to_string(winner_mean) + " m over " + std::to_string(o.candidate_trials) + " terrains";
+                             std::to_string(winner_mean) + " m and " + std::to_string(winner_falls) + " falls over " +
+                             std::to_string(o.candidate_trials) + " terrains" +
+                             (spec.pick == evolution::TournamentPick::kFewestFalls ? " (picked for the fewest falls)" : "");
+  // Every elite's showing, so that a user can see how close the field was.
+  nlohmann::json standings = nlohmann::json::array();
+  for (std::size_t e = 0; e < state.elites.size(); ++e)
+    standings.push_back({{"generation", state.elites[e].generation},
+                         {"mean_fitness", result->candidate_means[e]},
+                         {"falls", result->candidate_falls[e]}});
   const std::string out = o.out.empty() ? (folder.dir() / "winner.json").string() : o.out;
   io::save_controller(out, champion);
-  const nlohmann::json j = {{"run", o.run},
+  nlohmann::json j = {{"run", o.run},
                             {"winner", champion.provenance.generation},
                             {"winner_mean_fitness", winner_mean},
+                            {"winner_candidate_falls", winner_falls},
+                            {"pick", o.pick},
                             {"candidates", state.elites.size()},
                             {"trials", s.trials},
                             {"fall_percent", s.fall_percent},
@@ -244,6 +256,7 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
                             {"double_stance_percent", s.double_stance_percent},
                             {"connections", champion.connection_count()},
                             {"controller", out}};
+  j["standings"] = std::move(standings);
   if (o.json) print_json(j);
   else std::cout << j.dump(2) << "\n";
   return 0;

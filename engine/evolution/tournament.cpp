@@ -42,7 +42,6 @@ std::optional<TournamentResult> run_tournament(const RunState& state, const bipe
   result.roughness = eval.roughness;
   const int candidates = static_cast<int>(state.elites.size());
   const int candidate_total = candidates * spec.candidate_trials;
-  double winner_mean = -1e300;
   for (std::size_t e = 0; e < state.elites.size(); ++e) {
     eval.seed = derive_seed(tournament_seed, e + 1);
     const int before = static_cast<int>(e) * spec.candidate_trials;
@@ -51,15 +50,22 @@ std::optional<TournamentResult> run_tournament(const RunState& state, const bipe
     }, cancel, runner);
     if (cancelled()) return std::nullopt;
     double mean = 0.0;
-    for (const auto& r : results) mean += r.fitness;
-    mean /= results.size();
-    result.candidate_means.push_back(mean);
-    if (mean > winner_mean) {
-      winner_mean = mean;
-      result.winner = static_cast<int>(e);
+    int falls = 0;
+    for (const auto& r : results) {
+      mean += r.fitness;
+      falls += r.fell();
     }
+    result.candidate_means.push_back(mean / results.size());
+    result.candidate_falls.push_back(falls);
   }
-  result.winner_mean = winner_mean;
+  const auto better = [&](int a, int b) {  // does elite a beat elite b?
+    if (spec.pick == TournamentPick::kFewestFalls && result.candidate_falls[a] != result.candidate_falls[b])
+      return result.candidate_falls[a] < result.candidate_falls[b];
+    return result.candidate_means[a] > result.candidate_means[b];
+  };
+  for (int e = 1; e < candidates; ++e)
+    if (better(e, result.winner)) result.winner = e;
+  result.winner_mean = result.candidate_means[static_cast<std::size_t>(result.winner)];
 
   // The winner walks `final_trials` newly generated terrains for the reported figures.
   result.champion = state.elites[static_cast<std::size_t>(result.winner)].controller;

@@ -24,12 +24,18 @@ namespace walklab::evolution {
 /// The tournament seed's purpose, derived from the run seed ("tour").
 inline constexpr std::uint64_t kTournamentStream = 0x70757274ULL;
 
+/// Which elite wins. The paper's is the best mean fitness (§2.7.3); on a fixed budget that
+/// favours long fast steps over not falling (README), so a user may ask for the steadiest elite
+/// instead: the fewest falls over its candidate terrains, ties to the better mean.
+enum class TournamentPick { kBestMean, kFewestFalls };
+
 struct TournamentSpec {
   int candidate_trials = 20;        ///< new terrains per elite (§2.7.3: 20)
   int final_trials = 1000;          ///< new terrains for the winner (§2.7.3: 1000)
   /// Terrain roughness; default the run's last generation's (roughness_at(config, generation - 1)).
   std::optional<double> roughness;
   int threads = 0;                  ///< without a runner: this process's threads (0 = all cores)
+  TournamentPick pick = TournamentPick::kBestMean;
 };
 
 enum class TournamentPhase { kCandidates, kWinner };
@@ -43,6 +49,7 @@ struct TournamentResult {
   int winner = 0;                   ///< index into RunState::elites
   double winner_mean = 0.0;         ///< [m] its mean fitness over candidate_trials terrains
   std::vector<double> candidate_means;  ///< [m] every elite's mean, in RunState::elites order
+  std::vector<int> candidate_falls;     ///< every elite's falls over its candidate_trials terrains
   int candidate_trials = 0;
   double roughness = 1.0;           ///< the terrain roughness used
   /// The winning elite's controller (provenance as the elite's; the caller adds a note).
@@ -52,7 +59,7 @@ struct TournamentResult {
 };
 
 /// Runs the tournament of `state`'s elites on `runner` (nullptr: spec.threads of this process).
-/// Ties go to the earlier elite. Returns nullopt if `cancel` became true (between or during
+/// Ties (of both criteria with kFewestFalls) go to the earlier elite. Returns nullopt if `cancel` became true (between or during
 /// evaluations). Precondition: state.elites is not empty and both trial counts are ≥ 1
 /// (std::invalid_argument otherwise). Call from any one thread; `state` must not change meanwhile.
 std::optional<TournamentResult> run_tournament(const RunState& state, const biped2d::Params& params,

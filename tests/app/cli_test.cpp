@@ -225,6 +225,15 @@ TEST(Cli, EvolveThenTournamentOnATinyRun) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["trials"], 3);
   EXPECT_TRUE(std::filesystem::exists(dir / "winner.json"));
+  // Every elite's showing: the winner's is the best mean.
+  ASSERT_EQ(j["standings"].size(), j["candidates"].get<std::size_t>());
+  double best_mean = -1e300;
+  for (const auto& s : j["standings"]) {
+    best_mean = std::max(best_mean, s["mean_fitness"].get<double>());
+    EXPECT_LE(s["falls"].get<int>(), 2);
+  }
+  EXPECT_EQ(j["winner_mean_fitness"].get<double>(), best_mean);
+  EXPECT_EQ(j["pick"], "mean");
 }
 
 // §2.7.5's RSIL from a survival analysis: plot survival writes the mask Table 3 implies, and an

@@ -2,6 +2,7 @@
 // Shared set-ups for 2D walker tests.
 #include "biped2d/joints.hpp"
 #include "biped2d/walker.hpp"
+#include "control/biped2d_inputs.hpp"
 #include "core/random.hpp"
 
 namespace walklab::testing {
@@ -31,6 +32,21 @@ inline biped2d::MotorCommand hold_posture(const biped2d::State& target, const bi
       command.damping.at(joint, leg) = joint == biped2d::kAnkle ? ankle_kd : hip_knee_kd;
     }
   return command;
+}
+
+/// An LPD controller that holds the static stance: stiff PD towards its joint angles.
+inline control::Controller standing_controller() {
+  control::Controller c = control::biped2d_inputs::make_controller(control::Topology::kLPD);
+  const double lean = 0.06;
+  // Networks: upper body lean 0, inter-leg 0, knees 0, ankles +lean (SPEC §4's stance).
+  const double set[] = {0.0, 0.0, 0.0, 0.0, lean, lean};
+  const double kp[] = {2000, 2000, 3000, 3000, 3000, 3000};
+  const double kd[] = {150, 150, 150, 150, 300, 300};
+  for (int n = 0; n < control::biped2d_inputs::kNetworkCount; ++n) {
+    control::biped2d_inputs::set_pd_weights(c, n, {kp[n], kd[n], set[n]}, true);
+    control::biped2d_inputs::set_pd_weights(c, n, {kp[n], kd[n], set[n]}, false);
+  }
+  return c;
 }
 
 /// Model parameters with joint limits switched off.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include "evolution/strategy.hpp"
 #include "evolution/tournament.hpp"
 #include "io/controller_json.hpp"
+#include "support/biped2d_fixtures.hpp"
 #include "trial/evaluate.hpp"
 
 namespace walklab::evolution {
@@ -103,6 +105,35 @@ TEST(Tournament, SameWinnerAndFiguresAsTheCommandComputedBefore) {
   EXPECT_EQ(result->winner, static_cast<int>(best - result->candidate_means.begin()));
   EXPECT_EQ(result->winner_mean, *best);
   EXPECT_EQ(io::to_json(result->champion), io::to_json(state.elites[static_cast<std::size_t>(result->winner)].controller));
+}
+
+// --pick falls: on the same candidate trials the elite with the fewest falls wins, ties to the
+// better mean. A field of three: the bootstrap walker, which walks about a metre and falls; a
+// walker holding its stance, which never falls and goes nowhere; and the bootstrap again.
+TEST(Tournament, FewestFallsPickTakesTheSteadiestElite) {
+  RunConfig config;
+  config.trial.max_time = 3.0;
+  RunState state = start_run(config);
+  state.generation = 1;
+  const Controller bootstrap = io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/lpd-bootstrap.json");
+  state.elites = {{0, 0.0, bootstrap}, {0, 0.0, testing::standing_controller()}, {0, 0.0, bootstrap}};
+  TournamentSpec spec;
+  spec.candidate_trials = 3;
+  spec.final_trials = 1;
+  spec.threads = 2;
+  const auto by_mean = run_tournament(state, walker_params(), spec);
+  spec.pick = TournamentPick::kFewestFalls;
+  const auto by_falls = run_tournament(state, walker_params(), spec);
+  ASSERT_TRUE(by_mean && by_falls);
+  EXPECT_EQ(by_mean->candidate_means, by_falls->candidate_means);
+  EXPECT_EQ(by_mean->candidate_falls, by_falls->candidate_falls);
+  ASSERT_EQ(by_falls->candidate_falls.size(), 3u);
+  EXPECT_EQ(by_falls->candidate_falls[0], 3);
+  EXPECT_EQ(by_falls->candidate_falls[1], 0);
+  EXPECT_NE(by_mean->winner, 1);  // the walker that walks somewhere has the better mean
+  EXPECT_EQ(by_falls->winner, 1);
+  EXPECT_EQ(by_falls->winner_mean, by_falls->candidate_means[1]);
+  EXPECT_EQ(by_falls->final_results.front().fell(), false);
 }
 
 TEST(Tournament, CancelReturnsNothingAndEmptyRunsAreRefused) {

@@ -12,6 +12,7 @@
 #include "terrain/terrain2d.hpp"
 #include "trial/calibrate.hpp"
 #include "trial/evaluate.hpp"
+#include "support/biped2d_fixtures.hpp"
 
 namespace walklab::trial {
 namespace {
@@ -19,20 +20,7 @@ namespace {
 namespace in = control::biped2d_inputs;
 using biped2d::State;
 
-// An LPD controller that holds the static stance: stiff PD towards its joint angles.
-control::Controller standing_controller() {
-  control::Controller c = in::make_controller(control::Topology::kLPD);
-  const double lean = 0.06;
-  // Networks: upper body lean 0, inter-leg 0, knees 0, ankles +lean (SPEC §4's stance).
-  const double set[] = {0.0, 0.0, 0.0, 0.0, lean, lean};
-  const double kp[] = {2000, 2000, 3000, 3000, 3000, 3000};
-  const double kd[] = {150, 150, 150, 150, 300, 300};
-  for (int n = 0; n < in::kNetworkCount; ++n) {
-    in::set_pd_weights(c, n, {kp[n], kd[n], set[n]}, true);
-    in::set_pd_weights(c, n, {kp[n], kd[n], set[n]}, false);
-  }
-  return c;
-}
+using testing::standing_controller;
 
 const biped2d::Params kParams;
 const terrain::Terrain2D kFlat = terrain::Terrain2D::flat();
