@@ -131,6 +131,12 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   final_trials_->setSuffix(tr(" for winner"));
   final_trials_->setToolTip(
       tr("New terrains the winner walks for its fall %, Cmt and speed (§2.7.3: 1000)"));
+  tournament_pick_ = new QComboBox(this);
+  tournament_pick_->addItem(tr("best mean wins"), false);
+  tournament_pick_->addItem(tr("fewest falls wins"), true);
+  tournament_pick_->setToolTip(
+      tr("The paper's tournament picks the elite with the best mean distance (§2.7.3); "
+         "or pick the one that fell least on its terrains, ties to the better mean"));
   tournament_ = new QPushButton(tr("Tournament"), this);
   buttons->addWidget(start_, 0, 0);
   buttons->addWidget(cancel_, 0, 1);
@@ -141,6 +147,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(candidate_trials_, 2, 0);
   buttons->addWidget(final_trials_, 2, 1);
   buttons->addWidget(tournament_, 2, 2);
+  buttons->addWidget(tournament_pick_, 3, 0, 1, 2);
   left->addLayout(buttons);
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1);
@@ -186,6 +193,7 @@ EvolutionSettings EvolutionPanel::settings() const {
   s.prune_cap = prune_cap_->value();
   s.candidate_trials = candidate_trials_->value();
   s.final_trials = final_trials_->value();
+  s.pick_fewest_falls = tournament_pick_->currentData().toBool();
   return s;
 }
 
@@ -204,6 +212,7 @@ void EvolutionPanel::set_settings(const EvolutionSettings& s) {
   prune_cap_->setValue(s.prune_cap);
   candidate_trials_->setValue(s.candidate_trials);
   final_trials_->setValue(s.final_trials);
+  tournament_pick_->setCurrentIndex(s.pick_fewest_falls ? 1 : 0);
 }
 
 QString EvolutionPanel::status() const {

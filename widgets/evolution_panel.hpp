@@ -40,6 +40,9 @@ struct EvolutionSettings {
   int prune_cap = 854;        ///< pruning: at most this many generations of pruning (the paper's longest phase)
   int candidate_trials = 20;  ///< tournament: new terrains per elite (§2.7.3: 20)
   int final_trials = 100;     ///< tournament: new terrains for the winner (§2.7.3: 1000)
+  /// tournament: the fewest falls over the candidate terrains wins, not the best mean (§2.7.3's
+  /// rule; evolution::TournamentPick)
+  bool pick_fewest_falls = false;
 };
 
 class EvolutionPanel : public QWidget {
@@ -111,6 +114,7 @@ class EvolutionPanel : public QWidget {
   QSpinBox* prune_cap_;
   QSpinBox* candidate_trials_;
   QSpinBox* final_trials_;
+  QComboBox* tournament_pick_;
   QPushButton* start_;
   QPushButton* cancel_;
   QPushButton* adopt_;

@@ -112,7 +112,7 @@ bool EvolutionRunner::start_pruning(int after_generations, int max_generations, 
 }
 
 bool EvolutionRunner::start_tournament(int candidate_trials, int final_trials, int threads,
-                                       QString* error) {
+                                       QString* error, evolution::TournamentPick pick) {
   const auto fail = [&](const QString& message) {
     if (error) *error = message;
     return false;
@@ -124,6 +124,7 @@ bool EvolutionRunner::start_tournament(int candidate_trials, int final_trials, i
   spec.candidate_trials = candidate_trials;
   spec.final_trials = final_trials;
   spec.threads = threads;
+  spec.pick = pick;
   evolution::RunState state = *this->state();
   begin_job();
   {
@@ -251,7 +252,9 @@ void EvolutionRunner::work_tournament(evolution::RunState state, evolution::Tour
       result->champion.provenance.note = "tournament winner (desktop): elite of generation " +
                                          std::to_string(generation) + ", mean fitness " +
                                          std::to_string(mean) + " m over " +
-                                         std::to_string(spec.candidate_trials) + " terrains";
+                                         std::to_string(spec.candidate_trials) + " terrains" +
+                                         (spec.pick == evolution::TournamentPick::kFewestFalls
+                                              ? " (picked for the fewest falls)" : "");
       message = tr("the elite of generation %1 won the tournament of %2 elites")
                     .arg(generation)
                     .arg(state.elites.size());

@@ -47,7 +47,8 @@ class EvolutionRunner : public QObject {
   /// elite walks `candidate_trials` new terrains, the winner `final_trials`. tournament_progress
   /// reports, tournament_won then run_finished end it. False with a one-line `error` (and
   /// nothing starts) without a run that has elites, or while a run is going.
-  bool start_tournament(int candidate_trials, int final_trials, int threads, QString* error);
+  bool start_tournament(int candidate_trials, int final_trials, int threads, QString* error,
+                        evolution::TournamentPick pick = evolution::TournamentPick::kBestMean);
   /// Asks the run or tournament to stop between evaluations; run_finished(false, ...) follows.
   void cancel();
   bool running() const { return running_.load(); }

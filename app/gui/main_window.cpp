@@ -439,7 +439,8 @@ void MainWindow::start_pruning(const widgets::EvolutionSettings& s) {
 
 void MainWindow::start_tournament(const widgets::EvolutionSettings& s) {
   QString error;
-  if (!evolution_->start_tournament(s.candidate_trials, s.final_trials, s.threads, &error)) {
+  const auto pick = s.pick_fewest_falls ? evolution::TournamentPick::kFewestFalls : evolution::TournamentPick::kBestMean;
+  if (!evolution_->start_tournament(s.candidate_trials, s.final_trials, s.threads, &error, pick)) {
     evolution_panel_->on_error(error);
     return;
   }

@@ -279,6 +279,33 @@ void EvolutionTest::tournament_from_gui_then_adopt_winner() {
   QVERIFY(!w->simulation().snapshot()->paused);
 }
 
+// "fewest falls wins" reaches the tournament: the winner fell least on its terrains (ties to the
+// better mean), and its file says how it was picked.
+void EvolutionTest::tournament_picks_the_fewest_falls_when_asked() {
+  auto w = make_window();
+  w->show();
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  widgets::EvolutionSettings s = tiny_run(3);
+  s.trial_seconds = 2.0;
+  s.candidate_trials = 3;
+  s.final_trials = 2;
+  s.pick_fewest_falls = true;
+  panel->set_settings(s);
+  QVERIFY(panel->settings().pick_fewest_falls);
+  RUN_TO_END(*w, panel->start_button());
+  RUN_TO_END(*w, panel->tournament_button());
+  const std::optional<evolution::TournamentResult> t = w->evolution().tournament();
+  QVERIFY(t.has_value());
+  QCOMPARE(t->candidate_falls.size(), t->candidate_means.size());
+  const auto winner = static_cast<std::size_t>(t->winner);
+  for (std::size_t e = 0; e < t->candidate_falls.size(); ++e) {
+    QVERIFY(t->candidate_falls[winner] <= t->candidate_falls[e]);
+    if (t->candidate_falls[e] == t->candidate_falls[winner]) QVERIFY(t->candidate_means[e] <= t->winner_mean);
+  }
+  QVERIFY2(QString::fromStdString(t->champion.provenance.note).contains(QStringLiteral("fewest falls")),
+           t->champion.provenance.note.c_str());
+}
+
 // The 3D walker evolves from the panel as `walklab evolve --model 3d` does: SIL from the live 3D
 // controller, no elitism, the live terrain's r; no pruning; its tournament's winner goes into the
 // live 3D trial.

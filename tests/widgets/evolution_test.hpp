@@ -13,6 +13,7 @@ class EvolutionTest : public QObject {
   void pruning_and_tournament_need_a_suitable_run();
   void prune_a_fil_run_from_gui_removes_links();
   void tournament_from_gui_then_adopt_winner();
+  void tournament_picks_the_fewest_falls_when_asked();
   void fitness_chart_marks_phases();
   void three_d_run_from_gui_then_tournament_and_adopt();
 };
