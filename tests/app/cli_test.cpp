@@ -140,10 +140,10 @@ TEST(Cli, EvaluatePrintsTheSameJsonOnOneAndTwoThreads) {
 }
 
 // --flight-tolerance, a diagnostic: trials that never flew walk exactly as under the paper's rule,
-// so no new falls appear; sil.json's falls are flights, some of them hops of under 20 ms that it
+// so no new falls appear; fil.json's falls are flights, some of them hops of under 20 ms that it
 // lands from (on these 16 terrains).
 TEST(Cli, EvaluateWithAFlightToleranceFallsOnlyWhereThePaperRuleDid) {
-  const std::string args = "evaluate -c " + kAssets + "/controllers/sil.json --trials 16 --seed 1 -q --json";
+  const std::string args = "evaluate -c " + kAssets + "/controllers/fil.json --trials 16 --seed 1 -q --json";
   const CliRun paper = run(args), tolerant = run(args + " --flight-tolerance 0.02");
   ASSERT_EQ(paper.exit_code, 0) << paper.err;
   ASSERT_EQ(tolerant.exit_code, 0) << tolerant.err;
