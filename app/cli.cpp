@@ -1,6 +1,8 @@
 // The command line (DESIGN.md § Command line). The only file that includes CLI11.
 #include "app/cli.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -39,10 +41,18 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
       ->check(CLI::Range(0.05, 1.5707963267948966));
   cmd.add_flag("--limits-in-ct", o.limits_in_ct, "joint-limit torques count in the torque budget Ct (2D)");
   cmd.add_flag("--work-budget", o.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
+  cmd.add_flag("--json", o.json, "print one JSON object on stdout");
+}
+
+// evaluate and simulate only: calibration and evolution keep the paper's flight rule.
+void add_flight_tolerance_option(CLI::App& cmd, CommonTrialOptions& o) {
   cmd.add_option("--flight-tolerance", o.flight_tolerance,
                  "a diagnostic, not the paper's rule: flights (both feet off) up to this long [s] are not falls")
-      ->check(CLI::Range(0.0, 10.0));
-  cmd.add_flag("--json", o.json, "print one JSON object on stdout");
+      ->check(CLI::Range(0.0, 10.0))
+      ->check([](const std::string& text) {  // Range lets NaN through
+        return std::isfinite(std::strtod(text.c_str(), nullptr)) ? std::string()
+                                                                 : std::string("must be a finite number of seconds");
+      });
 }
 
 }  // namespace
@@ -96,6 +106,7 @@ int run_command(int argc, char** argv) {
   SimulateOptions simulate;
   auto* sim = app.add_subcommand("simulate", "run one trial and report what happened");
   add_trial_options(*sim, simulate);
+  add_flight_tolerance_option(*sim, simulate);
   sim->add_option("--trajectory", simulate.trajectory, "write the trajectory as CSV");
   sim->add_option("--trajectory-rate", simulate.trajectory_rate, "CSV rows per simulated second")
       ->check(CLI::Range(1.0, 5000.0))->capture_default_str();
@@ -105,6 +116,7 @@ int run_command(int argc, char** argv) {
   EvaluateOptions evaluate;
   auto* eval = app.add_subcommand("evaluate", "many trials on new terrains: falls, Cmt, speed, step length");
   add_trial_options(*eval, evaluate);
+  add_flight_tolerance_option(*eval, evaluate);
   eval->add_option("--trials,-n", evaluate.trials, "number of trials")->check(CLI::Range(1, 10000000))->capture_default_str();
   eval->add_option("--threads,-j", evaluate.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   bool quiet = false;

@@ -285,6 +285,7 @@ void EvolutionPanel::on_pruning_started(int first_generation, int max_generation
 void EvolutionPanel::on_tournament_started(int candidates, int candidate_trials, int final_trials) {
   job_ = Job::kTournament;
   tournament_final_trials_ = final_trials;
+  tournament_candidate_trials_ = candidate_trials;
   have_champion_ = false;
   show_adopt_best();
   begin_job();
@@ -348,18 +349,20 @@ void EvolutionPanel::on_tournament_progress(int done, int total) {
       tr("tournament: %1 of %2 trials · ETA %3").arg(done).arg(total).arg(duration_text(eta)));
 }
 
-void EvolutionPanel::on_tournament_won(int generation, double mean, double fall_percent, double cmt,
-                                       double speed, int connections) {
+void EvolutionPanel::on_tournament_won(int generation, double mean, int candidate_falls,
+                                       double fall_percent, double cmt, double speed, int connections) {
   have_champion_ = true;
   adopt_->setText(tr("Adopt winner"));
   adopt_->setToolTip(
       tr("Put the tournament winner, the elite of generation %1, into the live simulation "
          "(undoable)")
           .arg(generation));
-  result_text_ = tr("generation %1 won (%2 m mean); on %3 more terrains %4 % fell, Cmt %5, "
-                    "%6 m/s; %7 links")
+  result_text_ = tr("generation %1 won (%2 m mean, %3 of %4 fell); on %5 more terrains %6 % fell, "
+                    "Cmt %7, %8 m/s; %9 links")
                      .arg(generation)
                      .arg(mean, 0, 'f', 2)
+                     .arg(candidate_falls)
+                     .arg(tournament_candidate_trials_)
                      .arg(tournament_final_trials_)
                      .arg(fall_percent, 0, 'f', 1)
                      .arg(cmt, 0, 'f', 3)

@@ -40,8 +40,8 @@ struct EvolutionSettings {
   int prune_cap = 854;        ///< pruning: at most this many generations of pruning (the paper's longest phase)
   int candidate_trials = 20;  ///< tournament: new terrains per elite (§2.7.3: 20)
   int final_trials = 100;     ///< tournament: new terrains for the winner (§2.7.3: 1000)
-  /// tournament: the fewest falls over the candidate terrains wins, not the best mean (§2.7.3's
-  /// rule; evolution::TournamentPick)
+  /// tournament: the fewest falls over the candidate terrains wins rather than the best mean,
+  /// which is §2.7.3's rule (evolution::TournamentPick)
   bool pick_fewest_falls = false;
 };
 
@@ -81,8 +81,8 @@ class EvolutionPanel : public QWidget {
   void on_pruning_started(int first_generation, int max_generations, int population);
   void on_tournament_started(int candidates, int candidate_trials, int final_trials);
   void on_tournament_progress(int done, int total);
-  void on_tournament_won(int generation, double mean, double fall_percent, double cmt, double speed,
-                         int connections);
+  void on_tournament_won(int generation, double mean, int candidate_falls, double fall_percent, double cmt,
+                         double speed, int connections);
   /// The end of any run, pruning run or tournament.
   void on_finished(bool completed, const QString& message);
   void on_error(const QString& message);
@@ -127,6 +127,7 @@ class EvolutionPanel : public QWidget {
   // Progress of the job going: generations [first_generation_, total_generations_) of
   // population_size_ individuals, or a tournament's trials.
   int tournament_final_trials_ = 0;
+  int tournament_candidate_trials_ = 0;
   int first_generation_ = 0, total_generations_ = 0, population_size_ = 0, generations_done_ = 0,
       evaluated_ = 0;
   enum class Job { kNone, kRun, kPruning, kTournament } job_ = Job::kNone;

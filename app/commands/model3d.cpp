@@ -130,6 +130,7 @@ int run_simulate_3d(const SimulateOptions& o, const control::Controller& control
     j["seed"] = o.seed;
     j["roughness"] = roughness;
     j["torque_budget"] = config.torque_budget;
+    if (config.flight_tolerance > 0.0) j["flight_tolerance_s"] = config.flight_tolerance;
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << "3D walker walked " << r.distance << " m in "

@@ -67,6 +67,7 @@ int run_simulate(const SimulateOptions& o) {
     j["torque_budget"] = config.torque_budget;
     if (config.limits_in_budget) j["limits_in_ct"] = true;
     if (config.budget_counts_work) j["work_budget"] = true;
+    if (config.flight_tolerance > 0.0) j["flight_tolerance_s"] = config.flight_tolerance;
     j["energy"] = energy_json_2d(trial::energy_ledger(params, start, trial->state(), r.motors, r.contact_work), r.contact_work);
     print_json(j);
   } else {

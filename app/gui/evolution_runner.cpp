@@ -229,7 +229,7 @@ void EvolutionRunner::work(evolution::RunState state, int threads, std::string o
 void EvolutionRunner::work_tournament(evolution::RunState state, evolution::TournamentSpec spec) {
   bool completed = false;
   QString message;
-  int generation = 0, connections = 0;
+  int generation = 0, connections = 0, candidate_falls = 0;
   double mean = 0.0;
   trial::EvaluationSummary summary;
   try {
@@ -247,12 +247,13 @@ void EvolutionRunner::work_tournament(evolution::RunState state, evolution::Tour
       completed = true;
       generation = state.elites[static_cast<std::size_t>(result->winner)].generation;
       mean = result->winner_mean;
+      candidate_falls = result->candidate_falls[static_cast<std::size_t>(result->winner)];
       summary = result->summary;
       connections = result->champion.connection_count();
       result->champion.provenance.note = "tournament winner (desktop): elite of generation " +
                                          std::to_string(generation) + ", mean fitness " +
-                                         std::to_string(mean) + " m over " +
-                                         std::to_string(spec.candidate_trials) + " terrains" +
+                                         std::to_string(mean) + " m and " + std::to_string(candidate_falls) +
+                                         " falls over " + std::to_string(spec.candidate_trials) + " terrains" +
                                          (spec.pick == evolution::TournamentPick::kFewestFalls
                                               ? " (picked for the fewest falls)" : "");
       message = tr("the elite of generation %1 won the tournament of %2 elites")
@@ -268,7 +269,7 @@ void EvolutionRunner::work_tournament(evolution::RunState state, evolution::Tour
   }
   running_.store(false);
   if (completed)
-    emit tournament_won(generation, mean, summary.fall_percent, summary.cmt_mean,
+    emit tournament_won(generation, mean, candidate_falls, summary.fall_percent, summary.cmt_mean,
                         summary.speed_mean, connections);
   emit run_finished(completed, message);
 }

@@ -72,10 +72,10 @@ class EvolutionRunner : public QObject {
   void generation_finished(const walklab::evolution::GenerationStats& stats, int total_generations);
   /// Trials done of the whole tournament (the elites' and then the winner's).
   void tournament_progress(int done, int total);
-  /// The winner: its generation, mean over the candidate terrains [m], then over the final
-  /// terrains its fall %, mean Cmt, mean speed [m/s], and its connection count.
-  void tournament_won(int generation, double mean, double fall_percent, double cmt, double speed,
-                      int connections);
+  /// The winner: its generation, mean over the candidate terrains [m] and falls there, then
+  /// over the final terrains its fall %, mean Cmt, mean speed [m/s], and its connection count.
+  void tournament_won(int generation, double mean, int candidate_falls, double fall_percent, double cmt,
+                      double speed, int connections);
   void run_finished(bool completed, const QString& message);
 
  private:

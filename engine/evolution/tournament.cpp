@@ -1,12 +1,27 @@
 #include "evolution/tournament.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 
 #include "core/random.hpp"
 
 namespace walklab::evolution {
+
+int pick_winner(const std::vector<double>& means, const std::vector<int>& falls, TournamentPick pick) {
+  const auto mean = [&](std::size_t e) { return std::isnan(means[e]) ? -std::numeric_limits<double>::infinity() : means[e]; };
+  std::size_t winner = 0;
+  for (std::size_t e = 1; e < means.size(); ++e) {
+    if (pick == TournamentPick::kFewestFalls && falls[e] != falls[winner]) {
+      if (falls[e] < falls[winner]) winner = e;
+    } else if (mean(e) > mean(winner)) {
+      winner = e;
+    }
+  }
+  return static_cast<int>(winner);
+}
 
 std::optional<TournamentResult> run_tournament(const RunState& state, const biped2d::Params& params,
                                                const TournamentSpec& spec, trial::BatchRunner* runner,
@@ -36,7 +51,8 @@ std::optional<TournamentResult> run_tournament(const RunState& state, const bipe
   eval.threads = spec.threads;
   eval.config = state.config.trial;
 
-  // Each elite walks `candidate_trials` new terrains (§2.7.3); the best mean wins.
+  // Each elite walks `candidate_trials` new terrains (§2.7.3); the best mean wins (or, when
+  // asked, the fewest falls).
   TournamentResult result;
   result.candidate_trials = spec.candidate_trials;
   result.roughness = eval.roughness;
@@ -58,13 +74,7 @@ std::optional<TournamentResult> run_tournament(const RunState& state, const bipe
     result.candidate_means.push_back(mean / results.size());
     result.candidate_falls.push_back(falls);
   }
-  const auto better = [&](int a, int b) {  // does elite a beat elite b?
-    if (spec.pick == TournamentPick::kFewestFalls && result.candidate_falls[a] != result.candidate_falls[b])
-      return result.candidate_falls[a] < result.candidate_falls[b];
-    return result.candidate_means[a] > result.candidate_means[b];
-  };
-  for (int e = 1; e < candidates; ++e)
-    if (better(e, result.winner)) result.winner = e;
+  result.winner = pick_winner(result.candidate_means, result.candidate_falls, spec.pick);
   result.winner_mean = result.candidate_means[static_cast<std::size_t>(result.winner)];
 
   // The winner walks `final_trials` newly generated terrains for the reported figures.

@@ -58,6 +58,11 @@ struct TournamentResult {
   trial::EvaluationSummary summary;               ///< summarise(final_results)
 };
 
+/// The winner among elites with these mean fitnesses and falls (equal sizes, not empty) by
+/// `pick`: the best mean, or the fewest falls and then the best mean; ties go to the earlier
+/// elite, and a NaN mean counts as the worst.
+int pick_winner(const std::vector<double>& means, const std::vector<int>& falls, TournamentPick pick);
+
 /// Runs the tournament of `state`'s elites on `runner` (nullptr: spec.threads of this process).
 /// Ties (of both criteria with kFewestFalls) go to the earlier elite. Returns nullopt if `cancel` became true (between or during
 /// evaluations). Precondition: state.elites is not empty and both trial counts are ≥ 1

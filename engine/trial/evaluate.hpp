@@ -42,7 +42,9 @@ struct EvaluationSummary {
   /// Trials with any flight phase, fatal or not: with the paper's rule the flight falls; with
   /// TrialConfig::flight_tolerance the excess over them counts the walkers that hopped and landed.
   int trials_with_flight = 0;
-  double longest_flight = 0.0;  ///< [s] over all trials
+  /// [s] over all trials; under the paper's rule a flight's first step ends the trial, so this
+  /// is one integration step whenever a trial flew.
+  double longest_flight = 0.0;
 };
 
 EvaluationSummary summarise(const std::vector<TrialResult>& results);

@@ -45,10 +45,11 @@ struct TrialConfig {
   /// `simulate --json`'s energy ledger; off in evolution, where it would cost 7 % of each step.
   /// In 3D: the ground's work per contact sphere and the step's own loss (Trial3D::energy_ledger).
   bool measure_contact_work = false;
-  /// [s] A flight phase is a fall once it has lasted longer than this. 0, the default, is the
-  /// paper's rule (§2.4: any flight is a fall, checked every step). A diagnostic, not for
-  /// evolution (`evaluate --flight-tolerance`): most of the shipped walkers' falls are flights
-  /// (README), and a tolerance tells short hops a walker lands from apart from real falls.
+  /// [s] A flight phase is a fall once it has lasted longer than this (to the nearest step).
+  /// 0, the default, is the paper's rule (§2.4: any flight is a fall, checked every step). A
+  /// diagnostic, not for evolution (`evaluate` and `simulate --flight-tolerance`): most of the
+  /// shipped walkers' falls are flights (README), and a tolerance tells short hops a walker
+  /// lands from apart from real falls.
   double flight_tolerance = 0.0;
 };
 

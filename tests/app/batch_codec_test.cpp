@@ -20,7 +20,8 @@ TEST(BatchCodec, RoundTripsAPrunedFilGeneration) {
   config.roughness = 0.7;
   evolution::RunState state = evolution::start_run(config, &lpd, 0.005);
   for (auto& c : state.population) evolution::prune_random_link(c, rng);  // masks differ per genome
-  const trial::TrialBatch batch = evolution::generation_batch(state);
+  trial::TrialBatch batch = evolution::generation_batch(state);
+  batch.config.flight_tolerance = 0.025;  // evaluate --flight-tolerance reaches every rank
   biped2d::Params params;
   params.knee_limit = biped2d::Params::stiff_knee_limit();
 
@@ -31,6 +32,7 @@ TEST(BatchCodec, RoundTripsAPrunedFilGeneration) {
   EXPECT_EQ(threads, 3);
   EXPECT_EQ(params_back.knee_limit.stiffness, params.knee_limit.stiffness);
   EXPECT_EQ(back.config.torque_budget, 1234.5);
+  EXPECT_EQ(back.config.flight_tolerance, 0.025);
   EXPECT_EQ(back.roughness, 0.7);
   ASSERT_EQ(back.controllers.size(), batch.controllers.size());
   for (std::size_t i = 0; i < batch.controllers.size(); ++i)

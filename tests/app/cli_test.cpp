@@ -109,6 +109,9 @@ TEST(Cli, BadInputExitsTwoWithOneLineNamingTheProblem) {
       {"simulate --controller " + kAssets + "/controllers/lpd-bootstrap.json --seed abc", "seed"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --trials 0", "trials"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --flight-tolerance -1", "flight-tolerance"},
+      {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --flight-tolerance nan", "flight-tolerance"},
+      {"calibrate --controller " + kAssets + "/controllers/lpd-bootstrap.json --out " + (kTmp / "c.json").string() +
+           " --flight-tolerance 0.02", "flight-tolerance"},  // calibration keeps the paper's rule
       {"frobnicate", "frobnicate"},
       {"evolve --topology FIL --out " + (kTmp / "fil").string(), "--from"},
       {"evolve --resume " + (kTmp / "no-such-run").string(), "no such run folder"},
@@ -228,11 +231,13 @@ TEST(Cli, EvolveThenTournamentOnATinyRun) {
   // Every elite's showing: the winner's is the best mean.
   ASSERT_EQ(j["standings"].size(), j["candidates"].get<std::size_t>());
   double best_mean = -1e300;
+  int winner_falls = -1;
   for (const auto& s : j["standings"]) {
     best_mean = std::max(best_mean, s["mean_fitness"].get<double>());
-    EXPECT_LE(s["falls"].get<int>(), 2);
+    if (s["generation"] == j["winner"]) winner_falls = s["falls"].get<int>();
   }
   EXPECT_EQ(j["winner_mean_fitness"].get<double>(), best_mean);
+  EXPECT_EQ(j["winner_candidate_falls"].get<int>(), winner_falls);
   EXPECT_EQ(j["pick"], "mean");
 }
 

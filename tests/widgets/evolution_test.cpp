@@ -268,6 +268,8 @@ void EvolutionTest::tournament_from_gui_then_adopt_winner() {
   QVERIFY2(panel->status().contains(QStringLiteral("generation %1").arg(elite.generation)),
            qPrintable(panel->status()));
   QVERIFY2(panel->status().contains(QStringLiteral("Cmt")), qPrintable(panel->status()));
+  const int winner_falls = t->candidate_falls[static_cast<std::size_t>(t->winner)];
+  QVERIFY2(panel->status().contains(QStringLiteral("%1 of 3 fell").arg(winner_falls)), qPrintable(panel->status()));
   QVERIFY(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt winner")));
   maybe_save_shot(panel, QStringLiteral("evolution-panel-tournament"));
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -105,6 +106,20 @@ TEST(Tournament, SameWinnerAndFiguresAsTheCommandComputedBefore) {
   EXPECT_EQ(result->winner, static_cast<int>(best - result->candidate_means.begin()));
   EXPECT_EQ(result->winner_mean, *best);
   EXPECT_EQ(io::to_json(result->champion), io::to_json(state.elites[static_cast<std::size_t>(result->winner)].controller));
+}
+
+// The pick rules on made-up standings: each criterion, its ties, and a NaN mean as the worst.
+TEST(Tournament, PickWinnerRules) {
+  using P = TournamentPick;
+  EXPECT_EQ(pick_winner({5, 2, 3}, {1, 0, 0}, P::kBestMean), 0);
+  EXPECT_EQ(pick_winner({5, 2, 3}, {1, 0, 0}, P::kFewestFalls), 2);  // equal falls: the better mean
+  EXPECT_EQ(pick_winner({4, 4, 1}, {2, 2, 2}, P::kFewestFalls), 0);  // equal on both: the earlier
+  EXPECT_EQ(pick_winner({4, 4, 1}, {2, 2, 2}, P::kBestMean), 0);
+  EXPECT_EQ(pick_winner({1, 9, 3}, {3, 0, 1}, P::kFewestFalls), 1);  // fewer falls and a better mean
+  EXPECT_EQ(pick_winner({1, 2, 9}, {0, 5, 5}, P::kFewestFalls), 0);  // fewest falls beats the best mean
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(pick_winner({nan, -3.0}, {0, 0}, P::kBestMean), 1);
+  EXPECT_EQ(pick_winner({7.0}, {20}, P::kFewestFalls), 0);
 }
 
 // --pick falls: on the same candidate trials the elite with the fewest falls wins, ties to the

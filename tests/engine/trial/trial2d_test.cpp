@@ -186,6 +186,8 @@ TEST(Trial2D, FlightToleranceLetsAWalkerLandFromAShortDrop) {
   const TrialResult fell = run_from(s, standing_controller(), config);
   EXPECT_EQ(fell.fall_reason, FallReason::kFlight);
   EXPECT_NEAR(fell.time, 0.1, 1.5 * kParams.time_step);
+  // 0.1 s is 500 steps of 0.2 ms: they pass, the 501st in flight falls.
+  EXPECT_EQ(fell.integration_steps, std::lround(0.1 / kParams.time_step) + 1);
   EXPECT_NEAR(fell.longest_flight, fell.time, 1e-12);
 }
 
