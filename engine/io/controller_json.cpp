@@ -148,9 +148,10 @@ Controller controller_from_json(const Field& root) {
     if (!(c.learning_rate[n] > 0.0)) jn["learning_rate"].fail("must be positive");
     c.mutation_scale[n] = jn.has("mutation_scale") ? jn["mutation_scale"].number(0.0, 1e7) : c.mutation_scale[n];
   }
-  // LPD and RSIL name fixed masks: a file that says so must have them.
-  if (topology == control::Topology::kLPD || topology == control::Topology::kRSIL ||
-      topology == control::Topology::kFIL) {
+  // LPD and FIL name fixed masks: a file that says so must have them. An RSIL's links come from
+  // a survival analysis (§2.7.5; `evolve --mask`, Table 3's by default), so any mask with the
+  // local links is an RSIL's: the runs of WalkLab's own mask save and resume such files.
+  if (topology == control::Topology::kLPD || topology == control::Topology::kFIL) {
     for (int n = 0; n < c.network_count; ++n)
       if (c.networks[n].mask != (model == "3d" ? control::biped3d_inputs::topology_mask(topology, n)
                                                : control::topology_mask_2d(topology, n)))

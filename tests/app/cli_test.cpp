@@ -263,6 +263,13 @@ TEST(Cli, RsilRunEvolvesTheLinksOfAMaskFile) {
   for (const auto& network : best["networks"]) links += static_cast<int>(network["walk"].size());
   EXPECT_EQ(links, 18 + kept);  // 6 networks x (local angle, local rate, bias) + the mask's
   EXPECT_EQ(best["topology"], "RSIL");
+  // Its files load again: the run resumes, holds its tournament, and its winner evaluates.
+  r = run("evolve --resume " + (dir / "run").string() + " --generations 2 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run("tournament --run " + (dir / "run").string() + " --candidate-trials 1 --trials 1 --json -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run("evaluate -c " + (dir / "run" / "winner.json").string() + " --trials 1 --budget 100 --json -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   // A mask for any other topology is refused.
   r = run("evolve --topology FIL --from " + kAssets + "/controllers/lpd.json --mask " + mask +
           " --population 4 --generations 1 --out " + (dir / "fil").string() + " -q");
