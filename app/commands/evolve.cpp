@@ -227,11 +227,8 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
   const double winner_mean = result->winner_mean;
   control::Controller champion = result->champion;
   const int winner_falls = result->candidate_falls[static_cast<std::size_t>(result->winner)];
-  champion.provenance.note = "tournament winner of " + o.run + " (" + command_line + "): elite of generation " +
-                             std::to_string(champion.provenance.generation) + ", mean fitness " +
-                             std::to_string(winner_mean) + " m and " + std::to_string(winner_falls) + " falls over " +
-                             std::to_string(o.candidate_trials) + " terrains" +
-                             (spec.pick == evolution::TournamentPick::kFewestFalls ? " (picked for the fewest falls)" : "");
+  champion.provenance.note = "tournament winner of " + o.run + " (" + command_line + "): " +
+                             evolution::describe_win(*result, spec, champion.provenance.generation);
   // Every elite's showing, so that a user can see how close the field was.
   nlohmann::json standings = nlohmann::json::array();
   for (std::size_t e = 0; e < state.elites.size(); ++e)

@@ -250,12 +250,8 @@ void EvolutionRunner::work_tournament(evolution::RunState state, evolution::Tour
       candidate_falls = result->candidate_falls[static_cast<std::size_t>(result->winner)];
       summary = result->summary;
       connections = result->champion.connection_count();
-      result->champion.provenance.note = "tournament winner (desktop): elite of generation " +
-                                         std::to_string(generation) + ", mean fitness " +
-                                         std::to_string(mean) + " m and " + std::to_string(candidate_falls) +
-                                         " falls over " + std::to_string(spec.candidate_trials) + " terrains" +
-                                         (spec.pick == evolution::TournamentPick::kFewestFalls
-                                              ? " (picked for the fewest falls)" : "");
+      result->champion.provenance.note =
+          "tournament winner (desktop): " + evolution::describe_win(*result, spec, generation);
       message = tr("the elite of generation %1 won the tournament of %2 elites")
                     .arg(generation)
                     .arg(state.elites.size());

@@ -23,6 +23,14 @@ int pick_winner(const std::vector<double>& means, const std::vector<int>& falls,
   return static_cast<int>(winner);
 }
 
+std::string describe_win(const TournamentResult& result, const TournamentSpec& spec, int generation) {
+  const auto winner = static_cast<std::size_t>(result.winner);
+  return "elite of generation " + std::to_string(generation) + ", mean fitness " + std::to_string(result.winner_mean) +
+         " m and " + std::to_string(result.candidate_falls[winner]) + " falls over " +
+         std::to_string(spec.candidate_trials) + " terrains" +
+         (spec.pick == TournamentPick::kFewestFalls ? " (picked for the fewest falls)" : "");
+}
+
 std::optional<TournamentResult> run_tournament(const RunState& state, const biped2d::Params& params,
                                                const TournamentSpec& spec, trial::BatchRunner* runner,
                                                const TournamentProgress& progress,

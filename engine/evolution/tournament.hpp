@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "biped2d/params.hpp"
@@ -62,6 +63,10 @@ struct TournamentResult {
 /// `pick`: the best mean, or the fewest falls and then the best mean; ties go to the earlier
 /// elite, and a NaN mean counts as the worst.
 int pick_winner(const std::vector<double>& means, const std::vector<int>& falls, TournamentPick pick);
+
+/// How the winner won, for its provenance note: "elite of generation G, mean fitness M m and F
+/// falls over N terrains", and how it was picked if not by the paper's rule.
+std::string describe_win(const TournamentResult& result, const TournamentSpec& spec, int generation);
 
 /// Runs the tournament of `state`'s elites on `runner` (nullptr: spec.threads of this process).
 /// Ties (of both criteria with kFewestFalls) go to the earlier elite. Returns nullopt if `cancel` became true (between or during
