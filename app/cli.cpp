@@ -185,6 +185,9 @@ int run_command(int argc, char** argv) {
   evo->add_option("--optimizer", evolve.optimizer,
                   "es: the paper's evolution strategy; cmaes: CMA-ES from --from (or a random LPD individual), step size --sigma")
       ->check(CLI::IsMember({"es", "cmaes"}))->capture_default_str();
+  evo->add_option("--search", evolve.search,
+                  "cmaes: all (the default), or initiation: only the gait initiation, W_init and t_init, the walking weights kept (2D)")
+      ->check(CLI::IsMember({"all", "initiation"}))->capture_default_str();
   evo->add_option("--model-params", evolve.model_params, "model parameter JSON")->check(CLI::ExistingFile);
   evo->add_flag("--quiet,-q", evolve.quiet, "no progress lines");
   evo->add_flag("--mpi", mpi_flag, "evaluate on every MPI rank; rank 0 runs the strategy (start with mpirun)");

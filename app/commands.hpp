@@ -97,6 +97,7 @@ struct EvolveOptions {
   std::optional<double> bootstrap_sigma;
   bool no_elitism = false;
   std::string optimizer = "es";          ///< es (the paper's) or cmaes
+  std::string search = "all";            ///< cmaes: all, or initiation (W_init and t_init only)
   std::string model_params;
   bool quiet = false;
 };

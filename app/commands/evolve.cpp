@@ -123,6 +123,12 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   config.optimizer = evolution::optimizer_from_string(o.optimizer);
   if (config.optimizer == evolution::Optimizer::kCmaes && o.bootstrap_sigma)
     throw InputError("--bootstrap-sigma: CMA-ES samples its first generation around --from with step size --sigma");
+  config.cmaes_search = evolution::cmaes_search_from_string(o.search);
+  if (config.cmaes_search == evolution::CmaesSearch::kInitiation) {
+    if (config.optimizer != evolution::Optimizer::kCmaes) throw InputError("--search initiation: only with --optimizer cmaes");
+    if (model3d) throw InputError("--search initiation: the 3D walker has no gait initiation (paper §2.6)");
+    if (o.from.empty()) throw InputError("--search initiation: give the walker whose start to tune with --from");
+  }
   config.population = o.population;
   config.generations = o.generations.value_or(500);
   config.seed = o.seed;

@@ -12,7 +12,16 @@ namespace walklab::evolution {
 
 using control::Controller;
 
-GenomeCoding::GenomeCoding(const Controller& reference) : reference_(reference) {
+std::string to_string(CmaesSearch s) { return s == CmaesSearch::kInitiation ? "initiation" : "all"; }
+
+CmaesSearch cmaes_search_from_string(const std::string& s) {
+  if (s == "all") return CmaesSearch::kAll;
+  if (s == "initiation") return CmaesSearch::kInitiation;
+  throw std::invalid_argument("expected all or initiation, got \"" + s + "\"");
+}
+
+GenomeCoding::GenomeCoding(const Controller& reference, CmaesSearch search) : reference_(reference) {
+  const bool walking_too = search == CmaesSearch::kAll;
   for (int n = 0; n < reference.network_count; ++n) {
     const control::Network& net = reference.networks[n];
     // One unit is g_n, the ES's mutation scale of this network (SPEC §6); a network without
@@ -20,10 +29,10 @@ GenomeCoding::GenomeCoding(const Controller& reference) : reference_(reference) 
     const double gain = reference.mutation_scale[n] > 0 ? reference.mutation_scale[n] : 1.0;
     for (int i = 0; i < reference.input_count; ++i) {
       if (!net.mask[i]) continue;
-      coordinates_.push_back({Kind::kWalk, n, i, gain});
+      if (walking_too) coordinates_.push_back({Kind::kWalk, n, i, gain});
       coordinates_.push_back({Kind::kInit, n, i, gain});
     }
-    if (reference.output == control::OutputMode::kAngle) {
+    if (walking_too && reference.output == control::OutputMode::kAngle) {
       // PD gains relative to the reference's, as the ES mutates them [A].
       coordinates_.push_back({Kind::kKp, n, -1, net.kp > 0 ? net.kp : 1.0});
       coordinates_.push_back({Kind::kKd, n, -1, net.kd > 0 ? net.kd : 1.0});

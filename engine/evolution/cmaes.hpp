@@ -12,7 +12,13 @@
 // 0.05 s); in angle mode each network's kp and kd relative to the starting controller's. The
 // connection mask is fixed for a run: CMA-ES does not prune, and it has no elitism (every
 // generation is λ fresh samples around the mean). It minimises nothing: fitness is maximised.
+//
+// `CmaesSearch::kInitiation` [A, not in the paper] searches only the gait initiation (eq. 3):
+// W_init and t_init, the walking weights held at the reference's. A walker that walks well but
+// falls in its first steps from the static stance (most of sil.json's falls come within 2 m)
+// can mend its start without the fitness trading its gait for distance.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -21,11 +27,20 @@
 
 namespace walklab::evolution {
 
+/// Which of a controller's parameters CMA-ES searches.
+enum class CmaesSearch {
+  kAll,         ///< walking and initiation weights, t_init, PD gains in angle mode
+  kInitiation,  ///< W_init and t_init only (2D gait initiation, paper §2.6, eq. 3)
+};
+std::string to_string(CmaesSearch s);
+/// "all" or "initiation"; throws std::invalid_argument otherwise.
+CmaesSearch cmaes_search_from_string(const std::string& s);
+
 /// The map between a controller and the coordinates CMA-ES searches. The reference controller
 /// fixes which links exist and the scale of every coordinate.
 class GenomeCoding {
  public:
-  explicit GenomeCoding(const control::Controller& reference);
+  explicit GenomeCoding(const control::Controller& reference, CmaesSearch search = CmaesSearch::kAll);
 
   int dimension() const { return static_cast<int>(coordinates_.size()); }
   Eigen::VectorXd encode(const control::Controller& c) const;

@@ -25,7 +25,7 @@ namespace {
 
 // A CMA-ES generation: λ samples around the mean, sample k from its own random stream.
 std::vector<Controller> cmaes_population(const CmaesRun& run, const RunConfig& config, int generation) {
-  const GenomeCoding coding(run.reference);
+  const GenomeCoding coding(run.reference, config.cmaes_search);
   const Eigen::MatrixXd square_root = cmaes_square_root(run.state);
   std::vector<Controller> population;
   population.reserve(static_cast<std::size_t>(config.population));
@@ -43,7 +43,7 @@ RunState start_cmaes_run(const RunConfig& config, const Controller* bootstrap) {
   Rng rng(derive_seed(config.seed, 0, 0, kInitStream));
   Controller reference = bootstrap ? bootstrap_individual(*bootstrap, config.topology, 0.0, rng) : random_lpd_individual(rng);
   reference.name = control::to_string(config.topology);
-  const GenomeCoding coding(reference);
+  const GenomeCoding coding(reference, config.cmaes_search);
   s.cmaes = CmaesRun{reference, cmaes_start(coding.encode(reference), config.mutation.sigma)};
   s.population = cmaes_population(*s.cmaes, s.config, 0);
   return s;
@@ -208,7 +208,7 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
 
   if (cfg.optimizer == Optimizer::kCmaes) {
     // CMA-ES: the ranked samples update the search distribution, which samples the next generation.
-    const GenomeCoding coding(s.cmaes->reference);
+    const GenomeCoding coding(s.cmaes->reference, cfg.cmaes_search);
     std::vector<Eigen::VectorXd> ranked;
     ranked.reserve(static_cast<std::size_t>(size));
     for (int i : rank) ranked.push_back(coding.encode(s.population[static_cast<std::size_t>(i)]));

@@ -66,6 +66,7 @@ struct RunConfig {
   double p_crossover = 0.25;     ///< crossover only
   double p_mutation = 0.25;      ///< mutation only; the rest (50 %) crossover then mutation
   MutationSpec mutation;         ///< with CMA-ES, mutation.sigma is its initial step size σ0
+  CmaesSearch cmaes_search = CmaesSearch::kAll;  ///< what CMA-ES searches (evolve --search)
   double roughness = 1.0;
   /// A roughness schedule (paper §3.5.2, 3D: r from 0.002 to 0.02 over 800 generations): when
   /// roughness_generations > 0 the roughness rises linearly from `roughness` at generation 0 to

@@ -54,6 +54,7 @@ Json to_json(const RunConfig& c) {
   // The optimiser and the roughness schedule (§3.5.2) only when they differ from the paper's, so
   // older checkpoints stay as they were.
   if (c.optimizer != evolution::Optimizer::kPaperEs) j["optimizer"] = evolution::to_string(c.optimizer);
+  if (c.cmaes_search != evolution::CmaesSearch::kAll) j["cmaes_search"] = evolution::to_string(c.cmaes_search);
   if (c.model_params) j["model_params"] = to_json(*c.model_params);
   if (c.pruning.max_generations > 0) {
     j["pruning"]["max_generations"] = c.pruning.max_generations;
@@ -74,6 +75,14 @@ RunConfig run_config_from_json(const Field& f) {
       c.optimizer = evolution::optimizer_from_string(f["optimizer"].string());
     } catch (const std::invalid_argument& e) {
       f["optimizer"].fail(e.what());
+    }
+  }
+  // Optional: runs that search everything (and those from before the option) have none.
+  if (f.has("cmaes_search")) {
+    try {
+      c.cmaes_search = evolution::cmaes_search_from_string(f["cmaes_search"].string());
+    } catch (const std::invalid_argument& e) {
+      f["cmaes_search"].fail(e.what());
     }
   }
   try {
@@ -136,9 +145,9 @@ Json cmaes_json(const evolution::CmaesRun& run) {
           {"path_c", vector_json(c.path_c)},         {"updates", c.updates}};
 }
 
-evolution::CmaesRun cmaes_run_from_json(const Field& f) {
+evolution::CmaesRun cmaes_run_from_json(const Field& f, evolution::CmaesSearch search) {
   evolution::CmaesRun run{controller_from_json(f["reference"]), {}};
-  const auto n = static_cast<std::size_t>(evolution::GenomeCoding(run.reference).dimension());
+  const auto n = static_cast<std::size_t>(evolution::GenomeCoding(run.reference, search).dimension());
   evolution::CmaesState& c = run.state;
   c.mean = vector_from_json(f["mean"], n);
   c.sigma = f["sigma"].positive();
@@ -198,7 +207,7 @@ RunState run_state_from_json(const Field& f) {
   for (std::size_t i = 0; i < n; ++i) s.population.push_back(controller_from_json(population[i]));
   if (s.config.optimizer == evolution::Optimizer::kCmaes) {
     if (!f.has("cmaes")) f.fail("a CMA-ES run's checkpoint needs its \"cmaes\" state");
-    s.cmaes = cmaes_run_from_json(f["cmaes"]);
+    s.cmaes = cmaes_run_from_json(f["cmaes"], s.config.cmaes_search);
   }
   return s;
 }

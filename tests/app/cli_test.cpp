@@ -310,6 +310,31 @@ TEST(Cli, CmaesRunResumesAndHoldsATournament) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+// --search initiation: CMA-ES tunes a walker's start only; its elites walk with the --from
+// walker's weights. It needs CMA-ES, a walker to start from and the 2D model.
+TEST(Cli, CmaesInitiationSearchTunesTheStartOnly) {
+  const auto dir = kTmp / "cmaes-initiation";
+  std::filesystem::remove_all(dir);
+  const std::string from = kAssets + "/controllers/rsil.json";
+  CliRun r = run("evolve --topology RSIL --from " + from + " --optimizer cmaes --search initiation --population 4 --generations 1 --budget 50 --out " +
+                 dir.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream checkpoint(dir / "checkpoint.json");
+  const auto j = nlohmann::json::parse(checkpoint);
+  EXPECT_EQ(j["config"]["cmaes_search"], "initiation");
+  EXPECT_EQ(j["cmaes"]["mean"].size(), 33u + 1);  // rsil.json's links' initiation weights, t_init
+  std::ifstream start_file(from), best_file(dir / "best.json");
+  const auto start = nlohmann::json::parse(start_file), best = nlohmann::json::parse(best_file);
+  ASSERT_EQ(best["networks"].size(), start["networks"].size());
+  for (std::size_t n = 0; n < start["networks"].size(); ++n) EXPECT_EQ(best["networks"][n]["walk"], start["networks"][n]["walk"]) << n;
+  r = run("evolve --topology RSIL --from " + from + " --search initiation --out " + (kTmp / "z").string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--optimizer cmaes"), std::string::npos) << r.err;
+  r = run("evolve --topology LPD --optimizer cmaes --search initiation --out " + (kTmp / "z").string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--from"), std::string::npos) << r.err;
+}
+
 // A run on its own model (SPEC §1.4's stiff knee stop) keeps the model in its checkpoint: a
 // resume walks it without --model-params and refuses to swap it; --stop-pruning needs a pruning run.
 TEST(Cli, RunKeepsItsOwnModelAcrossResumes) {

@@ -143,6 +143,28 @@ TEST(GenomeCoding, RoundTripsAControllerAndScalesByTheNetworkGain) {
   EXPECT_THROW(fil_coding.decode(Eigen::VectorXd::Zero(3)), std::invalid_argument);
 }
 
+// --search initiation: only W_init and t_init are coordinates; decoding never touches a walking
+// weight, whatever the sample.
+TEST(GenomeCoding, InitiationSearchLeavesTheWalkingWeightsAlone) {
+  Rng rng(5);
+  const control::Controller fil = bootstrap_individual(random_lpd_individual(rng), control::Topology::kFIL, 0.05, rng);
+  const GenomeCoding coding(fil, CmaesSearch::kInitiation);
+  EXPECT_EQ(coding.dimension(), 96 + 1);
+  Eigen::VectorXd x = coding.encode(fil);
+  x.array() += 0.3;
+  const control::Controller moved = coding.decode(x);
+  int init_changed = 0;
+  for (int n = 0; n < fil.network_count; ++n)
+    for (int i = 0; i < fil.input_count; ++i) {
+      EXPECT_EQ(moved.networks[n].walk[i], fil.networks[n].walk[i]);
+      init_changed += moved.networks[n].init[i] != fil.networks[n].init[i];
+    }
+  EXPECT_EQ(init_changed, 96);
+  EXPECT_NEAR(moved.t_init, std::clamp(fil.t_init + 0.3, 0.0, 2.0), 1e-12);
+  EXPECT_EQ(cmaes_search_from_string(to_string(CmaesSearch::kInitiation)), CmaesSearch::kInitiation);
+  EXPECT_THROW(cmaes_search_from_string("walking"), std::invalid_argument);
+}
+
 // Angle mode (the 3D walker): each network's kp and kd are coordinates too, relative to the
 // starting controller's, so that one unit is 100 % of the gain.
 TEST(GenomeCoding, AngleModeSearchesThePdGainsRelativeToTheStart) {

@@ -337,5 +337,37 @@ TEST(Strategy, CmaesRunIsThreadIndependentAndResumesExactly) {
   std::filesystem::remove_all(root);
 }
 
+// evolve --search initiation: every individual walks with the start's walking weights, its
+// initiation differs, and the choice survives a checkpoint (a resume searches the same space).
+TEST(Strategy, CmaesInitiationSearchKeepsTheWalkingWeights) {
+  RunConfig config = tiny_config(17);
+  config.population = 6;
+  config.trial.max_time = 1.0;
+  config.optimizer = Optimizer::kCmaes;
+  config.cmaes_search = CmaesSearch::kInitiation;
+  config.mutation.sigma = 0.05;
+  Rng rng(3);
+  const Controller lpd = random_lpd_individual(rng);
+  RunState s = start_run(config, &lpd);
+  run_generation(s, params(), 1);
+  ASSERT_EQ(s.generation, 1);
+  int init_moved = 0;
+  for (const Controller& c : s.population)
+    for (int n = 0; n < c.network_count; ++n)
+      for (int i = 0; i < c.input_count; ++i) {
+        EXPECT_EQ(c.networks[n].walk[i], lpd.networks[n].walk[i]);
+        init_moved += c.networks[n].init[i] != lpd.networks[n].init[i];
+      }
+  EXPECT_GT(init_moved, 0);
+  const io::Json saved = io::to_json(s);
+  EXPECT_EQ(saved["config"]["cmaes_search"], "initiation");
+  const RunState loaded = io::run_state_from_json(io::Field(saved, "checkpoint.json"));
+  EXPECT_TRUE(loaded.config.cmaes_search == CmaesSearch::kInitiation);
+  EXPECT_EQ(io::to_json(loaded)["cmaes"], saved["cmaes"]);
+  // A search-everything run's checkpoint keeps its old form.
+  config.cmaes_search = CmaesSearch::kAll;
+  EXPECT_FALSE(io::to_json(start_run(config, &lpd))["config"].contains("cmaes_search"));
+}
+
 }  // namespace
 }  // namespace walklab::evolution
