@@ -62,6 +62,11 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   trial_seconds_->setToolTip(
       tr("Each evaluation ends at this time if the walker has not fallen or spent its budget "
          "(the paper: 120 s)"));
+  trials_per_individual_ = new QSpinBox(this);
+  trials_per_individual_->setRange(1, 100);
+  trials_per_individual_->setToolTip(
+      tr("Terrains each individual walks per generation; it is ranked by their mean distance "
+         "(the paper: 1, a new terrain every evaluation)"));
   roughness_ = new QDoubleSpinBox(this);
   roughness_->setRange(0.0, 5.0);
   roughness_->setSingleStep(0.1);
@@ -92,9 +97,10 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   add(2, 1, tr("Trial length"), trial_seconds_);
   add(3, 0, tr("Roughness"), roughness_);
   add(3, 1, tr("Optimiser"), optimizer_);
-  form->addWidget(from_current_, 4, 0, 1, 4);
-  form->addWidget(new QLabel(tr("Run folder"), this), 5, 0);
-  form->addLayout(out_row, 5, 1, 1, 3);
+  add(4, 0, tr("Terrains each"), trials_per_individual_);
+  form->addWidget(from_current_, 5, 0, 1, 4);
+  form->addWidget(new QLabel(tr("Run folder"), this), 6, 0);
+  form->addLayout(out_row, 6, 1, 1, 3);
   form->setColumnStretch(4, 1);  // fields keep their size; the spare width goes to the right
   left->addLayout(form);
 
@@ -186,6 +192,7 @@ EvolutionSettings EvolutionPanel::settings() const {
   s.seed = static_cast<std::uint64_t>(seed_->value());
   s.threads = threads_->value();
   s.trial_seconds = trial_seconds_->value();
+  s.trials_per_individual = trials_per_individual_->value();
   s.roughness = roughness_->value();
   s.from_current = from_current_->isChecked();
   s.out_dir = out_dir_->text().trimmed();
@@ -205,6 +212,7 @@ void EvolutionPanel::set_settings(const EvolutionSettings& s) {
   seed_->setValue(static_cast<int>(s.seed));
   threads_->setValue(s.threads);
   trial_seconds_->setValue(s.trial_seconds);
+  trials_per_individual_->setValue(s.trials_per_individual);
   roughness_->setValue(s.roughness);
   from_current_->setChecked(s.from_current);
   out_dir_->setText(s.out_dir);
@@ -247,7 +255,7 @@ void EvolutionPanel::on_started(const EvolutionSettings& s) {
   job_ = Job::kRun;
   first_generation_ = 0;
   total_generations_ = s.generations;
-  population_size_ = s.population;
+  population_size_ = s.population * s.trials_per_individual;  // trials a generation
   have_best_ = have_champion_ = false;
   best_text_.clear();
   show_adopt_best();

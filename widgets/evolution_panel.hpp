@@ -33,6 +33,7 @@ struct EvolutionSettings {
   std::uint64_t seed = 1;
   int threads = 1;
   double trial_seconds = 20.0;  ///< [s] each evaluation's time cap (TrialConfig::max_time)
+  int trials_per_individual = 1;  ///< terrains each individual walks a generation (the paper: 1)
   double roughness = 1.0;
   bool from_current = true;   ///< bootstrap the population from the live controller
   QString out_dir;            ///< write a run folder there when not empty
@@ -107,6 +108,7 @@ class EvolutionPanel : public QWidget {
   QSpinBox* seed_;
   QSpinBox* threads_;
   QDoubleSpinBox* trial_seconds_;
+  QSpinBox* trials_per_individual_;
   QDoubleSpinBox* roughness_;
   QCheckBox* from_current_;
   QLineEdit* out_dir_;

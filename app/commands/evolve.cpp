@@ -130,6 +130,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     if (o.from.empty()) throw InputError("--search initiation: give the walker whose start to tune with --from");
   }
   config.population = o.population;
+  config.trials_per_individual = o.trials_per_individual;
   config.generations = o.generations.value_or(500);
   config.seed = o.seed;
   config.elitism = !o.no_elitism && !model3d;  // paper §2.7.3: no elitism in 3D

@@ -374,18 +374,20 @@ void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
   config.topology = s.topology;
   config.optimizer = s.cmaes ? evolution::Optimizer::kCmaes : evolution::Optimizer::kPaperEs;
   config.population = s.population;
+  config.trials_per_individual = s.trials_per_individual;
   config.generations = s.generations;
   config.seed = s.seed;
   config.roughness = s.roughness;
   config.mutation.sigma = evolution::default_sigma(s.topology, "2d");
   config.trial.torque_budget = trial::paper_torque_budget(s.topology);
   config.trial.max_time = s.trial_seconds;
-  config.command = QStringLiteral("walklab (desktop) evolve --topology %1 --optimizer %5 -p %2 -g %3 --seed %4")
+  config.command = QStringLiteral("walklab (desktop) evolve --topology %1 --optimizer %5 -p %2 -g %3 --seed %4 --trials-per-individual %6")
                        .arg(QString::fromStdString(control::to_string(s.topology)))
                        .arg(s.population)
                        .arg(s.generations)
                        .arg(s.seed)
                        .arg(QString::fromStdString(evolution::to_string(config.optimizer)))
+                       .arg(s.trials_per_individual)
                        .toStdString();
   launch_run(config, s);
 }
@@ -409,6 +411,7 @@ void MainWindow::start_evolution_3d(const widgets::EvolutionSettings& s) {
   config.topology = control::Topology::kSIL;
   config.optimizer = s.cmaes ? evolution::Optimizer::kCmaes : evolution::Optimizer::kPaperEs;
   config.population = s.population;
+  config.trials_per_individual = s.trials_per_individual;
   config.generations = s.generations;
   config.seed = s.seed;
   config.elitism = false;

@@ -129,8 +129,10 @@ trial::TrialBatch generation_batch(const RunState& s) {
   batch.config = s.config.trial;
   batch.roughness = roughness_at(s.config, s.generation);
   const auto generation = static_cast<std::uint64_t>(s.generation);
+  // Individual i's k-th terrain; k = 0 is the one every run before trials_per_individual drew.
   for (std::size_t i = 0; i < s.population.size(); ++i)
-    batch.tasks.push_back({static_cast<int>(i), derive_seed(s.config.seed, generation, i, kTerrainStream)});
+    for (int k = 0; k < s.config.trials_per_individual; ++k)
+      batch.tasks.push_back({static_cast<int>(i), derive_seed(s.config.seed, generation, i + (static_cast<std::uint64_t>(k) << 32), kTerrainStream)});
   return batch;
 }
 
@@ -145,6 +147,7 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
   const auto wall_start = std::chrono::steady_clock::now();
   const RunConfig& cfg = s.config;
   const int size = static_cast<int>(s.population.size());
+  const int per_individual = cfg.trials_per_individual;
   if (completed) *completed = false;
 
   // 3. Fitness evaluation: a new terrain for every individual of every generation.
@@ -153,22 +156,27 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
   }, cancel);
   if (cancel && cancel->load()) return {};
 
+  // An individual's fitness: the mean over its terrains (one, as in the paper, by default).
+  std::vector<double> fitness(static_cast<std::size_t>(size), 0.0);
+  int falls = 0;
+  for (int i = 0; i < size; ++i) {
+    for (int k = 0; k < per_individual; ++k) {
+      const trial::TrialResult& r = results[static_cast<std::size_t>(i * per_individual + k)];
+      fitness[static_cast<std::size_t>(i)] += r.fitness / per_individual;
+      falls += r.fell();
+    }
+  }
+
   // 1. Selection: rank by fitness (ties by index, for determinism); the top 20 % are parents.
   std::vector<int> rank(static_cast<std::size_t>(size));
   std::iota(rank.begin(), rank.end(), 0);
   std::stable_sort(rank.begin(), rank.end(), [&](int a, int b) {
-    return results[static_cast<std::size_t>(a)].fitness > results[static_cast<std::size_t>(b)].fitness;
+    return fitness[static_cast<std::size_t>(a)] > fitness[static_cast<std::size_t>(b)];
   });
   const int parents = std::max(1, static_cast<int>(std::lround(cfg.parent_fraction * size)));
 
   GenerationStats stats;
   stats.generation = s.generation;
-  std::vector<double> fitness(static_cast<std::size_t>(size));
-  int falls = 0;
-  for (int i = 0; i < size; ++i) {
-    fitness[static_cast<std::size_t>(i)] = results[static_cast<std::size_t>(i)].fitness;
-    falls += results[static_cast<std::size_t>(i)].fell();
-  }
   const double sum = std::accumulate(fitness.begin(), fitness.end(), 0.0);
   stats.mean = sum / size;
   double var = 0.0;
@@ -177,7 +185,7 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
   stats.median = median_of(fitness);
   const Controller& best = s.population[static_cast<std::size_t>(rank[0])];
   stats.best = stats.elite_fitness = fitness[static_cast<std::size_t>(rank[0])];
-  stats.fall_percent = 100.0 * falls / size;
+  stats.fall_percent = 100.0 * falls / (size * per_individual);
   stats.connections = best.connection_count();
 
   // Remember the elite, with where it came from.
@@ -218,7 +226,7 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
     stats.pruning = s.pruning_active && s.generation % cfg.pruning.interval == 0;
     s.population = breed(s, rank, parents, best, stats.pruning);
   }
-  s.evaluations += size;
+  s.evaluations += static_cast<long long>(size) * per_individual;
   s.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   stats.evaluations = s.evaluations;
   stats.wall_seconds = s.wall_seconds;

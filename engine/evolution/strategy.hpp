@@ -74,6 +74,10 @@ struct RunConfig {
   double roughness_end = 1.0;
   int roughness_generations = 0;
   trial::TrialConfig trial;
+  /// Terrains each individual walks per generation; its fitness is their mean [A; the paper: 1,
+  /// a new terrain every evaluation]. More terrains rank individuals by how they walk rather than
+  /// by the terrain they drew (one terrain's fitness has an sd of 2 to 5 m), at that many times the cost.
+  int trials_per_individual = 1;
   PruningSpec pruning;
   int elites_kept = 50;          ///< elites remembered for the tournament (§2.7.3)
   std::string command;           ///< the command line, for provenance

@@ -55,6 +55,7 @@ Json to_json(const RunConfig& c) {
   // older checkpoints stay as they were.
   if (c.optimizer != evolution::Optimizer::kPaperEs) j["optimizer"] = evolution::to_string(c.optimizer);
   if (c.cmaes_search != evolution::CmaesSearch::kAll) j["cmaes_search"] = evolution::to_string(c.cmaes_search);
+  if (c.trials_per_individual != 1) j["trials_per_individual"] = c.trials_per_individual;
   if (c.model_params) j["model_params"] = to_json(*c.model_params);
   if (c.pruning.max_generations > 0) {
     j["pruning"]["max_generations"] = c.pruning.max_generations;
@@ -107,6 +108,7 @@ RunConfig run_config_from_json(const Field& f) {
     c.roughness_end = f["roughness_end"].number(0.0, 10.0);
   }
   c.trial = trial_config_from_json(f["trial"]);
+  if (f.has("trials_per_individual")) c.trials_per_individual = static_cast<int>(f["trials_per_individual"].integer(1, 1000));
   const Field p = f["pruning"];
   c.pruning.enabled = p["enabled"].boolean();
   c.pruning.interval = static_cast<int>(p["interval"].integer(1, 1000000));

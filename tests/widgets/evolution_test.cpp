@@ -152,6 +152,22 @@ void EvolutionTest::cmaes_run_from_gui_then_no_pruning() {
            qPrintable(panel->prune_button()->toolTip()));
 }
 
+// "Terrains each": every individual walks that many terrains a generation; the run's log counts
+// every trial and the run's config carries the count.
+void EvolutionTest::several_terrains_per_individual_from_gui() {
+  auto w = make_window();
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  widgets::EvolutionSettings s = tiny_run(2);
+  s.trials_per_individual = 3;
+  panel->set_settings(s);
+  QCOMPARE(panel->settings().trials_per_individual, 3);
+  RUN_TO_END(*w, panel->start_button());
+  const std::optional<evolution::RunState> run = w->evolution().state();
+  QVERIFY(run.has_value());
+  QCOMPARE(run->config.trials_per_individual, 3);
+  QCOMPARE(run->evaluations, 2LL * 3 * s.population);
+}
+
 void EvolutionTest::pruning_and_tournament_need_a_suitable_run() {
   auto w = make_window();
   widgets::EvolutionPanel* panel = w->evolution_panel();

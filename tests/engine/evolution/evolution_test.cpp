@@ -1,5 +1,7 @@
 // The evolution strategy (paper §2.7, SPEC §6): operators, determinism, resume, pruning.
+#include <algorithm>
 #include <filesystem>
+#include <numeric>
 #include <fstream>
 #include <sstream>
 
@@ -140,6 +142,39 @@ TEST(Strategy, SameSeedSameRunOnOneAndTwoThreads) {
   EXPECT_EQ(io::to_json(one.population.back()), io::to_json(two.population.back()));
   RunState other = start_run(tiny_config(4));
   EXPECT_NE(run_all(other, 2).back().mean, a.back().mean);
+}
+
+// --trials-per-individual K: each individual walks K terrains, the first the one a K = 1 run
+// draws; its fitness is their mean, the fall share counts every trial, and so do evaluations.
+TEST(Strategy, SeveralTerrainsPerIndividualAverageTheirFitness) {
+  RunConfig config = tiny_config(21);
+  const RunState single = start_run(config);
+  config.trials_per_individual = 3;
+  RunState s = start_run(config);
+  const trial::TrialBatch batch = generation_batch(s), one = generation_batch(single);
+  ASSERT_EQ(batch.tasks.size(), 3 * s.population.size());
+  for (std::size_t i = 0; i < s.population.size(); ++i) {
+    EXPECT_EQ(batch.tasks[3 * i].controller, static_cast<int>(i));
+    EXPECT_EQ(batch.tasks[3 * i + 2].controller, static_cast<int>(i));
+    EXPECT_EQ(batch.tasks[3 * i].terrain_seed, one.tasks[i].terrain_seed);
+    EXPECT_NE(batch.tasks[3 * i + 1].terrain_seed, batch.tasks[3 * i].terrain_seed);
+  }
+  trial::ThreadBatchRunner runner(1);
+  const std::vector<trial::TrialResult> results = runner.run(params(), batch);
+  std::vector<double> means(s.population.size(), 0.0);
+  int falls = 0;
+  for (std::size_t t = 0; t < results.size(); ++t) {
+    means[t / 3] += results[t].fitness / 3.0;
+    falls += results[t].fell();
+  }
+  const GenerationStats stats = run_generation(s, params(), 2);
+  EXPECT_DOUBLE_EQ(stats.best, *std::max_element(means.begin(), means.end()));
+  EXPECT_NEAR(stats.mean, std::accumulate(means.begin(), means.end(), 0.0) / means.size(), 1e-12);
+  EXPECT_DOUBLE_EQ(stats.fall_percent, 100.0 * falls / results.size());
+  EXPECT_EQ(stats.evaluations, static_cast<long long>(results.size()));
+  // The count travels in the checkpoint; a run with one terrain keeps its old form.
+  EXPECT_EQ(io::run_state_from_json(io::Field(io::to_json(s), "checkpoint.json")).config.trials_per_individual, 3);
+  EXPECT_FALSE(io::to_json(single)["config"].contains("trials_per_individual"));
 }
 
 TEST(Strategy, ElitismCopiesTheBestUnchanged) {
