@@ -149,9 +149,9 @@ int run_bench(const BenchOptions& o) {
   const double standing = step_rate(p, terrain, false, o.seconds);
   const double stepping = step_rate(p, terrain, true, o.seconds);
 
-  // Full trials of the shipped LPD walker (the README's figures): sensors, networks, bookkeeping
-  // and fall checks.
-  const control::Controller controller = io::load_controller(asset_path("controllers/lpd.json"));
+  // Full trials of the seed-1 ES LPD winner (the README's figures; lpd.json until session 10, a
+  // fixed file so that the figures stay comparable): sensors, networks, bookkeeping, fall checks.
+  const control::Controller controller = io::load_controller(asset_path("runs/lpd-s1/winner.json"));
   trial::TrialConfig config;
   config.torque_budget = trial::paper_torque_budget(controller.topology);
   long long trial_steps = 0;

@@ -35,7 +35,10 @@ constexpr auto kWait = std::chrono::seconds(30);
 SimulationThread::Setup make_setup(bool paused, double speed) {
   SimulationThread::Setup s;
   s.params = io::load_biped2d_params(std::string(WALKLAB_ASSET_DIR) + "/models/biped2d.json");
-  s.controller = io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/lpd.json");
+  // The seed-1 ES LPD winner (lpd.json until session 10): t_init 0, so walking weights act from
+  // the first step; a fixed file, whatever lpd.json becomes.
+  const std::filesystem::path walker = std::filesystem::path(WALKLAB_ASSET_DIR) / "runs" / "lpd-s1" / "winner.json";
+  s.controller = io::load_controller(walker);
   s.terrain_seed = 2;
   s.roughness = 1.0;
   s.start_paused = paused;

@@ -1,6 +1,8 @@
 #pragma once
-// Shared set-up of the GUI tests: a main window on the shipped LPD walker (lpd.json), paused, so a
-// test advances the simulation by exact step counts and compares runs bit for bit.
+// Shared set-up of the GUI tests: a main window on the paper's ES LPD winner of seed 1
+// (assets/runs/lpd-s1/winner.json: lpd.json until session 10, t_init 0, so an edited walking
+// weight acts from the first step), paused, so a test advances the simulation by exact step
+// counts and compares runs bit for bit. A fixed file: the shipped lpd.json may be replaced.
 #include <QtTest/QtTest>
 #include <memory>
 
@@ -17,13 +19,12 @@ inline std::string asset(const std::string& relative) {
 inline biped2d::Params model_params() {
   return io::load_biped2d_params(asset("models/biped2d.json"));
 }
-inline control::Controller default_controller() {
-  return io::load_controller(asset("controllers/lpd.json"));
-}
+inline std::string test_walker_path() { return asset("runs/lpd-s1/winner.json"); }
+inline control::Controller default_controller() { return io::load_controller(test_walker_path()); }
 
 inline std::unique_ptr<gui::MainWindow> make_window(bool paused = true) {
   gui::MainWindow::Options options;
-  options.controller_path = asset("controllers/lpd.json");
+  options.controller_path = test_walker_path();
   options.start_paused = paused;
   options.auto_restart = false;
   options.use_settings = false;
