@@ -187,10 +187,10 @@ int run_command(int argc, char** argv) {
       ->check(CLI::IsMember({"es", "cmaes"}))->capture_default_str();
   evo->add_option("--search", evolve.search,
                   "cmaes: all (the default), or initiation: only the gait initiation, W_init and t_init, the walking weights kept (2D)")
-      ->check(CLI::IsMember({"all", "initiation"}))->capture_default_str();
+      ->check(CLI::IsMember({"all", "initiation"}));
   evo->add_option("--trials-per-individual", evolve.trials_per_individual,
-                  "terrains each individual walks per generation, its fitness their mean (the paper: 1)")
-      ->check(CLI::Range(1, 1000))->capture_default_str();
+                  "terrains each individual walks per generation, its fitness their mean (default 1, the paper's)")
+      ->check(CLI::Range(1, 1000));
   evo->add_option("--model-params", evolve.model_params, "model parameter JSON")->check(CLI::ExistingFile);
   evo->add_flag("--quiet,-q", evolve.quiet, "no progress lines");
   evo->add_flag("--mpi", mpi_flag, "evaluate on every MPI rank; rank 0 runs the strategy (start with mpirun)");

@@ -97,8 +97,8 @@ struct EvolveOptions {
   std::optional<double> bootstrap_sigma;
   bool no_elitism = false;
   std::string optimizer = "es";          ///< es (the paper's) or cmaes
-  std::string search = "all";            ///< cmaes: all, or initiation (W_init and t_init only)
-  int trials_per_individual = 1;         ///< terrains per individual per generation (the paper: 1)
+  std::optional<std::string> search;     ///< cmaes: all (default), or initiation (W_init and t_init only)
+  std::optional<int> trials_per_individual;  ///< terrains per individual per generation (the paper: 1)
   std::string model_params;
   bool quiet = false;
 };

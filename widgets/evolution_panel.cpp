@@ -63,7 +63,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
       tr("Each evaluation ends at this time if the walker has not fallen or spent its budget "
          "(the paper: 120 s)"));
   trials_per_individual_ = new QSpinBox(this);
-  trials_per_individual_->setRange(1, 100);
+  trials_per_individual_->setRange(1, 10);  // generations × population × 10 still fits the progress bar's int
   trials_per_individual_->setToolTip(
       tr("Terrains each individual walks per generation; it is ranked by their mean distance "
          "(the paper: 1, a new terrain every evaluation)"));

@@ -88,6 +88,13 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     const bool resume3d = state.config.model == "3d";
     const biped2d::Params params = resume3d ? load_model_params("") : run_model(state.config, o.model_params);
     const auto runner3d = resume3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
+    // What a run searches and how it ranks are its checkpoint's: a resume may not change them.
+    if (o.search && evolution::cmaes_search_from_string(*o.search) != state.config.cmaes_search)
+      throw InputError("--search: this run searches \"" + evolution::to_string(state.config.cmaes_search) +
+                       "\" (its checkpoint); resume without it");
+    if (o.trials_per_individual && *o.trials_per_individual != state.config.trials_per_individual)
+      throw InputError("--trials-per-individual: this run gives each individual " +
+                       std::to_string(state.config.trials_per_individual) + " terrains (its checkpoint); resume without it");
     // A resumed run may be given a new target; everything else comes from the checkpoint.
     // A new target joins the run's provenance, so that elites say how far the run was taken.
     if (o.generations && !state.config.pruning.enabled && *o.generations != state.config.generations) {
@@ -123,14 +130,14 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   config.optimizer = evolution::optimizer_from_string(o.optimizer);
   if (config.optimizer == evolution::Optimizer::kCmaes && o.bootstrap_sigma)
     throw InputError("--bootstrap-sigma: CMA-ES samples its first generation around --from with step size --sigma");
-  config.cmaes_search = evolution::cmaes_search_from_string(o.search);
+  config.cmaes_search = evolution::cmaes_search_from_string(o.search.value_or("all"));
   if (config.cmaes_search == evolution::CmaesSearch::kInitiation) {
     if (config.optimizer != evolution::Optimizer::kCmaes) throw InputError("--search initiation: only with --optimizer cmaes");
     if (model3d) throw InputError("--search initiation: the 3D walker has no gait initiation (paper §2.6)");
     if (o.from.empty()) throw InputError("--search initiation: give the walker whose start to tune with --from");
   }
   config.population = o.population;
-  config.trials_per_individual = o.trials_per_individual;
+  config.trials_per_individual = o.trials_per_individual.value_or(1);
   config.generations = o.generations.value_or(500);
   config.seed = o.seed;
   config.elitism = !o.no_elitism && !model3d;  // paper §2.7.3: no elitism in 3D

@@ -419,12 +419,13 @@ void MainWindow::start_evolution_3d(const widgets::EvolutionSettings& s) {
   config.mutation.sigma = evolution::default_sigma(config.topology, config.model);
   config.trial = trial::default_trial_config_3d();
   config.trial.max_time = s.trial_seconds;
-  config.command = QStringLiteral("walklab (desktop) evolve --model 3d --topology SIL --optimizer %1 -p %2 -g %3 --seed %4 --roughness %5")
+  config.command = QStringLiteral("walklab (desktop) evolve --model 3d --topology SIL --optimizer %1 -p %2 -g %3 --seed %4 --roughness %5 --trials-per-individual %6")
                        .arg(QString::fromStdString(evolution::to_string(config.optimizer)))
                        .arg(s.population)
                        .arg(s.generations)
                        .arg(s.seed)
                        .arg(roughness)
+                       .arg(s.trials_per_individual)
                        .toStdString();
   launch_run(config, s);
 }
@@ -437,7 +438,7 @@ void MainWindow::start_pruning(const widgets::EvolutionSettings& s) {
   }
   const std::optional<evolution::RunState> run = evolution_->state();
   evolution_panel_->on_pruning_started(run->generation, run->config.generations,
-                                       static_cast<int>(run->population.size()));
+                                       static_cast<int>(run->population.size()) * run->config.trials_per_individual);
 }
 
 void MainWindow::start_tournament(const widgets::EvolutionSettings& s) {

@@ -37,6 +37,8 @@ std::vector<Controller> cmaes_population(const CmaesRun& run, const RunConfig& c
 }
 
 RunState start_cmaes_run(const RunConfig& config, const Controller* bootstrap) {
+  if (config.cmaes_search == CmaesSearch::kInitiation && config.model == "3d")
+    throw InputError("--search initiation: the 3D walker has no gait initiation (paper §2.6)");
   RunState s;
   s.config = config;
   s.config.elitism = false;

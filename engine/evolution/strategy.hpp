@@ -164,8 +164,9 @@ struct RunObserver {
 RunState start_run(const RunConfig& config, const control::Controller* bootstrap = nullptr,
                    double bootstrap_sigma = 0.005);
 
-/// The fitness trials of the current population: individual i walks terrain
-/// derive_seed(run seed, generation, i, kTerrainStream) (paper §2.7.3: a new terrain every time).
+/// The fitness trials of the current population, individual by individual: individual i walks
+/// config.trials_per_individual terrains, the k-th derive_seed(run seed, generation, i + k·2³²,
+/// kTerrainStream), so k = 0 is the paper's one new terrain every time (§2.7.3).
 trial::TrialBatch generation_batch(const RunState& state);
 
 /// Evaluates the current population on `runner`, records statistics and elites, and breeds the

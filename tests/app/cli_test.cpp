@@ -327,6 +327,19 @@ TEST(Cli, CmaesInitiationSearchTunesTheStartOnly) {
   const auto start = nlohmann::json::parse(start_file), best = nlohmann::json::parse(best_file);
   ASSERT_EQ(best["networks"].size(), start["networks"].size());
   for (std::size_t n = 0; n < start["networks"].size(); ++n) EXPECT_EQ(best["networks"][n]["walk"], start["networks"][n]["walk"]) << n;
+  // A resume keeps what the run searches and how many terrains it gives each individual.
+  r = run("evolve --resume " + dir.string() + " --generations 2 --trials-per-individual 3 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--trials-per-individual"), std::string::npos) << r.err;
+  r = run("evolve --resume " + dir.string() + " --generations 2 --search all -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--search"), std::string::npos) << r.err;
+  r = run("evolve --resume " + dir.string() + " --generations 2 --search initiation -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run("evolve --model 3d --topology SIL --from " + kAssets + "/controllers/3d-bootstrap.json --optimizer cmaes --search initiation --out " +
+          (kTmp / "z3").string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("3D"), std::string::npos) << r.err;
   r = run("evolve --topology RSIL --from " + from + " --search initiation --out " + (kTmp / "z").string() + " -q");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--optimizer cmaes"), std::string::npos) << r.err;

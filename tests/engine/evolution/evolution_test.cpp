@@ -399,9 +399,24 @@ TEST(Strategy, CmaesInitiationSearchKeepsTheWalkingWeights) {
   const RunState loaded = io::run_state_from_json(io::Field(saved, "checkpoint.json"));
   EXPECT_TRUE(loaded.config.cmaes_search == CmaesSearch::kInitiation);
   EXPECT_EQ(io::to_json(loaded)["cmaes"], saved["cmaes"]);
+  // Resumed from its checkpoint, the run goes on exactly as an uninterrupted one, here with two
+  // terrains an individual as well.
+  config.trials_per_individual = 2;
+  RunState whole = start_run(config, &lpd), part = start_run(config, &lpd);
+  run_generation(whole, params(), 2);
+  run_generation(whole, params(), 2);
+  run_generation(part, params(), 1);
+  RunState resumed = io::run_state_from_json(io::Field(io::to_json(part), "checkpoint.json"));
+  run_generation(resumed, params(), 1);
+  EXPECT_EQ(io::to_json(resumed)["cmaes"], io::to_json(whole)["cmaes"]);
+  EXPECT_EQ(resumed.evaluations, 2LL * 2 * config.population);
   // A search-everything run's checkpoint keeps its old form.
   config.cmaes_search = CmaesSearch::kAll;
   EXPECT_FALSE(io::to_json(start_run(config, &lpd))["config"].contains("cmaes_search"));
+  // The 3D walker has no gait initiation to search (paper §2.6).
+  config.cmaes_search = CmaesSearch::kInitiation;
+  config.model = "3d";
+  EXPECT_THROW(start_run(config, &lpd), InputError);
 }
 
 }  // namespace
