@@ -76,7 +76,8 @@ struct RunConfig {
   trial::TrialConfig trial;
   /// Terrains each individual walks per generation; its fitness is their mean [A; the paper: 1,
   /// a new terrain every evaluation]. More terrains rank individuals by how they walk rather than
-  /// by the terrain they drew (one terrain's fitness has an sd of 2 to 5 m), at that many times the cost.
+  /// by the terrain they drew (a walker's distance over 1000 terrains has an sd of 2.0 m for
+  /// rsil.json and 9.5 m for the seed-4 LPD winner), at that many times the cost.
   int trials_per_individual = 1;
   PruningSpec pruning;
   int elites_kept = 50;          ///< elites remembered for the tournament (§2.7.3)
