@@ -129,10 +129,14 @@ Vec2 pixel_to_world(const Camera2D& camera, cv::Size image_size, const cv::Point
 
 Camera2D follow_camera(const Scene2D& scene, cv::Size image_size, double metres_across) {
   Camera2D camera;
-  camera.pixels_per_metre = image_size.width / metres_across;
-  // The ground under the hip sits at kGroundLine of the image height: the lower third leaves the
-  // walker (1.6 m with its head) the upper part.
+  // The ground under the hip sits at kGroundLine of the image height, and the image shows at least
+  // kHeadroom above it: the walker stands 1.7 m with its head. A wide, short view (the desktop's
+  // scene under its toolbar is about 2:1) would otherwise cut the head off; from 16:9 up the
+  // width alone sets the scale.
   constexpr double kGroundLine = 0.8;
+  constexpr double kHeadroom = 1.8;  // [m]
+  camera.pixels_per_metre =
+      std::min(image_size.width / metres_across, kGroundLine * image_size.height / kHeadroom);
   const double ground = terrain_height_at(scene, scene.hip.x());
   camera.center = {scene.hip.x(),
                    ground + (kGroundLine - 0.5) * image_size.height / camera.pixels_per_metre};

@@ -191,6 +191,16 @@ TEST(FollowCamera, KeepsTheHipCentred) {
         world_to_pixel(camera, size, 0.5 * (s.legs[0].hip + s.legs[0].knee));
     EXPECT_LT(colour_distance(pixel_at(image, mid_thigh), options.style.walker.stance_leg), 30);
   }
+  // A wide, short view (the desktop's scene is about 2:1): the scale shrinks so that the whole
+  // walker, head included, stays inside the image instead of running off its top.
+  for (const cv::Size wide : {cv::Size(880, 450), cv::Size(1600, 500)}) {
+    const Scene2D s = mid_stride_scene();
+    const Camera2D camera = follow_camera(s, wide, 4.0);
+    EXPECT_LT(camera.pixels_per_metre, wide.width / 4.0);
+    const Vec2 head_top = s.hip + Vec2(0.0, 1.7 - 0.9);  // 1.7 m above the ground, hip at 0.9
+    EXPECT_GT(world_to_pixel(camera, wide, head_top).y, 0.0);
+    EXPECT_NEAR(world_to_pixel(camera, wide, s.hip).x, wide.width / 2.0, 1e-6);
+  }
   // A running trial: the hip stays centred as it moves.
   trial::Trial2D trial(kParams, kTerrain, bootstrap(), trial::TrialConfig{});
   const double start = trial.state().q[biped2d::kHipX];
