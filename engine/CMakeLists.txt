@@ -67,12 +67,14 @@ add_library(walklab_evolution STATIC
 )
 target_link_libraries(walklab_evolution PUBLIC walklab_trial walklab_io)
 
-# Gait analysis for figures: strides, kinematic density maps, run logs, survival tables. No OpenCV.
+# Gait analysis: strides, kinematic density maps, step-to-step transitions, run logs, survival
+# tables. No OpenCV.
 add_library(walklab_analysis STATIC
   analysis/run_log.cpp
   analysis/strides.cpp
   analysis/density_map.cpp
   analysis/survival.cpp
+  analysis/transitions.cpp
 )
 target_link_libraries(walklab_analysis PUBLIC walklab_trial nlohmann_json::nlohmann_json)
 

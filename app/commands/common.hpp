@@ -33,10 +33,11 @@ void set_cluster_runner(trial::BatchRunner* runner);
 void print_json(const nlohmann::json& j);
 
 /// Steps `trial` to its end; when `path` is not empty, writes a CSV trajectory there: `header`,
-/// then `row` every 1/rate simulated seconds and once at the end. simulate's loop, for any model.
-template <class Trial, class Header, class Row>
+/// then `row` every 1/rate simulated seconds and once at the end. `observe(trial)` sees the trial
+/// before the first step and after each. simulate's loop, for any model.
+template <class Trial, class Header, class Row, class Observe = void (*)(const Trial&)>
 void run_writing_trajectory(Trial& trial, const std::string& path, double rate, double time_step, Header header,
-                            Row row) {
+                            Row row, Observe observe = [](const Trial&) {}) {
   std::ofstream csv;
   if (!path.empty()) {
     csv.open(path);
@@ -45,9 +46,11 @@ void run_writing_trajectory(Trial& trial, const std::string& path, double rate, 
     header(csv);
   }
   const long long every = std::max(1LL, static_cast<long long>(1.0 / (rate * time_step) + 0.5));
+  observe(trial);
   for (long long n = 0; !trial.finished(); ++n) {
     if (csv.is_open() && n % every == 0) row(csv, trial);
     trial.step();
+    observe(trial);
   }
   if (csv.is_open()) row(csv, trial);
 }

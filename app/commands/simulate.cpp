@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "analysis/transitions.hpp"
 #include "app/commands/common.hpp"
 #include "app/commands/model3d.hpp"
 #include "core/error.hpp"
@@ -39,6 +40,23 @@ nlohmann::json energy_json_2d(const trial::EnergyLedger& e, const trial::Contact
   return energy_json(e, std::move(points));
 }
 
+// Per-step means of the step-to-step transitions (analysis/transitions.hpp).
+nlohmann::json transitions_json(const analysis::TransitionSummary& t) {
+  return {{"steps", t.steps},
+          {"step_length_m", t.step_length},
+          {"speed_mps", t.speed},
+          {"half_inter_leg_angle_rad", t.half_inter_leg_angle},
+          {"double_support_s", t.double_support_time},
+          {"stance_ankle_work_before_strike_j", t.stance_ankle_work_before_strike},
+          {"stance_ankle_work_after_strike_j", t.stance_ankle_work_after_strike},
+          {"ground_work_double_support_j", t.ground_work_double_support},
+          {"positive_work_j", t.positive_work},
+          {"com_redirection_rad", t.redirection},
+          {"cmt", t.cmt},
+          {"simplest_walker_cmt", {{"pre_emptive_push_off", t.simplest.pre_emptive_push_off},
+                                   {"heel_strike_first", t.simplest.heel_strike_first}}}};
+}
+
 }  // namespace
 
 int run_simulate(const SimulateOptions& o) {
@@ -55,8 +73,12 @@ int run_simulate(const SimulateOptions& o) {
   else trial.emplace(params, terrain, controller, config, io::load_biped2d_state(o.initial_state));
 
   const biped2d::State start = trial->state();
-  run_writing_trajectory(*trial, o.trajectory, o.trajectory_rate, params.time_step, write_header,
-                         [](std::ostream& out, const trial::Trial2D& t) { write_row(out, t); });
+  analysis::TransitionRecorder transitions;
+  run_writing_trajectory(
+      *trial, o.trajectory, o.trajectory_rate, params.time_step, write_header,
+      [](std::ostream& out, const trial::Trial2D& t) { write_row(out, t); },
+      [&transitions](const trial::Trial2D& t) { transitions.observe(t); });
+  const analysis::TransitionSummary steps = analysis::summarise(transitions.transitions(), params);
 
   const trial::TrialResult r = trial->result();
   if (o.json) {
@@ -69,12 +91,19 @@ int run_simulate(const SimulateOptions& o) {
     if (config.budget_counts_work) j["work_budget"] = true;
     if (config.flight_tolerance > 0.0) j["flight_tolerance_s"] = config.flight_tolerance;
     j["energy"] = energy_json_2d(trial::energy_ledger(params, start, trial->state(), r.motors, r.contact_work), r.contact_work);
+    j["transitions"] = transitions_json(steps);
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << "walked " << r.distance << " m in " << r.time << " s, "
               << (r.fell() ? "fell (" + trial::to_string(r.fall_reason) + ")" : trial::to_string(r.end)) << "\n"
               << "torque cost " << r.torque_cost << " of " << config.torque_budget << " N m s, Cmt " << r.cmt
               << ", " << r.heel_strikes << " steps of " << r.step_length << " m, speed " << r.speed << " m/s\n";
+    if (steps.steps > 0)
+      std::cout << steps.steps << " whole steps: Cmt " << steps.cmt << " against the simplest walker's "
+                << steps.simplest.pre_emptive_push_off << " (push-off before the strike) to "
+                << steps.simplest.heel_strike_first << " (after it); stance ankle W+ "
+                << steps.stance_ankle_work_before_strike << " J before the strike, "
+                << steps.stance_ankle_work_after_strike << " J after, a step\n";
   }
   return 0;
 }

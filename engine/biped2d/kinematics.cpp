@@ -73,4 +73,29 @@ Vec21 segment_com_coordinates(const Params& params, const Vec9& q) {
   return x;
 }
 
+Vec2 centre_of_mass(const Params& params, const Kinematics& kin) {
+  Vec2 weighted = params.body.mass * (kin.hip + kin.body_com);
+  for (int leg = 0; leg < 2; ++leg) {
+    const LegKinematics& l = kin.legs[leg];
+    weighted += params.thigh.mass * (kin.hip + l.thigh_com) + params.shank.mass * (kin.knee(leg) + l.shank_com) +
+                params.foot.mass * (kin.ankle(leg) + l.foot_com);
+  }
+  return weighted / params.total_mass();
+}
+
+Vec2 centre_of_mass_velocity(const Params& params, const Kinematics& kin, const Vec9& qd) {
+  const Vec2 hip_rate(qd[kHipX], qd[kHipY]);
+  Vec2 momentum = params.body.mass * (hip_rate + perp(kin.body_com) * qd[kBodyAngle]);
+  for (int leg = 0; leg < 2; ++leg) {
+    const LegKinematics& l = kin.legs[leg];
+    const double thigh = qd[thigh_coordinate(leg)], shank = qd[shank_coordinate(leg)], foot = qd[foot_coordinate(leg)];
+    const Vec2 knee_rate = hip_rate + perp(l.thigh) * thigh;
+    const Vec2 ankle_rate = knee_rate + perp(l.shank) * shank;
+    momentum += params.thigh.mass * (hip_rate + perp(l.thigh_com) * thigh) +
+                params.shank.mass * (knee_rate + perp(l.shank_com) * shank) +
+                params.foot.mass * (ankle_rate + perp(l.foot_com) * foot);
+  }
+  return momentum / params.total_mass();
+}
+
 }  // namespace walklab::biped2d

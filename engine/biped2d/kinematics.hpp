@@ -55,4 +55,10 @@ Kinematics compute_kinematics(const Params& params, const Vec9& q);
 using Vec21 = Eigen::Matrix<double, 21, 1>;
 Vec21 segment_com_coordinates(const Params& params, const Vec9& q);
 
+/// The whole walker's centre of mass [m] and its velocity [m/s] (Σ m_i ẋ_i / M, each segment's
+/// from the same perpendiculars as T): the point whose path the step-to-step transitions
+/// redirect (analysis/transitions.hpp).
+Vec2 centre_of_mass(const Params& params, const Kinematics& kin);
+Vec2 centre_of_mass_velocity(const Params& params, const Kinematics& kin, const Vec9& qd);
+
 }  // namespace walklab::biped2d

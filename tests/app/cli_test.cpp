@@ -168,6 +168,24 @@ TEST(Cli, SimulateIsTheSameAcrossRunsAndDiffersAcrossSeeds) {
   EXPECT_NE(nlohmann::json::parse(a.out)["distance_m"], nlohmann::json::parse(c.out)["distance_m"]);
 }
 
+TEST(Cli, SimulateReportsTheStepToStepTransitions) {
+  // default.json walks 4 s on terrain seed 7: a few whole steps, each with a strike that costs
+  // energy, and the simplest walker's two costs for the same steps below the walker's own.
+  const CliRun r = run("simulate -c " + kAssets + "/controllers/default.json --duration 4 --json --seed 7");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto t = nlohmann::json::parse(r.out)["transitions"];
+  EXPECT_GE(t["steps"].get<int>(), 3) << t;
+  EXPECT_LT(t["ground_work_double_support_j"].get<double>(), 0.0);
+  const double pre = t["simplest_walker_cmt"]["pre_emptive_push_off"].get<double>();
+  const double after = t["simplest_walker_cmt"]["heel_strike_first"].get<double>();
+  EXPECT_GT(pre, 0.0);
+  EXPECT_LT(pre, after);
+  EXPECT_LT(after, t["cmt"].get<double>());
+  // And the text output names them.
+  const CliRun text = run("simulate -c " + kAssets + "/controllers/default.json --duration 4 --seed 7");
+  EXPECT_NE(text.out.find("simplest walker"), std::string::npos) << text.out;
+}
+
 TEST(Cli, FromPdAndShowRoundTripPhysicalGains) {
   const auto out = kTmp / "pd.json";
   ASSERT_EQ(run("controller from-pd --kp 300 100 300 10 300 20 --kd 15 0 15 0 0 1 --set-points 0.1 0.2 0.3 -0.4 -0.5 0.6 "

@@ -15,7 +15,7 @@
 namespace walklab::app {
 namespace {
 
-std::filesystem::path temp_dir() {
+std::filesystem::path plot_temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   auto dir = std::filesystem::temp_directory_path() /
              ("walklab-plot-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
@@ -34,7 +34,7 @@ nlohmann::json run_json(PlotOptions o) {
 }
 
 TEST(Plot, FitnessFromRunFolders) {
-  const auto dir = temp_dir();
+  const auto dir = plot_temp_dir();
   for (int run = 0; run < 2; ++run) {
     std::filesystem::create_directories(dir / ("run" + std::to_string(run)));
     std::ofstream log(dir / ("run" + std::to_string(run)) / "log.csv");
@@ -58,7 +58,7 @@ TEST(Plot, FitnessFromRunFolders) {
 }
 
 TEST(Plot, PhasesStitchLpdFilAndPruning) {
-  const auto dir = temp_dir();
+  const auto dir = plot_temp_dir();
   // An LPD run of 20 generations, a FIL run of 30, a pruning run of 25 that pruned up to its 15th.
   auto write = [&](const std::string& name, int generations, int first, int last_pruned) {
     std::filesystem::create_directories(dir / name);
@@ -94,7 +94,7 @@ TEST(Plot, PhasesStitchLpdFilAndPruning) {
 // Two optimisers with different population sizes compare at equal evaluations: --up-to cuts
 // each log by its evaluations column, and the JSON averages each one's last 10 generations.
 TEST(Plot, OptimizersCompareAtEqualEvaluations) {
-  const auto dir = temp_dir();
+  const auto dir = plot_temp_dir();
   auto write = [&](const std::string& name, int generations, int lambda, double slope) {
     std::filesystem::create_directories(dir / name);
     std::ofstream log(dir / name / "log.csv");
@@ -133,7 +133,7 @@ TEST(Plot, OptimizersCompareAtEqualEvaluations) {
 }
 
 TEST(Plot, DensityFromTrials) {
-  const auto dir = temp_dir();
+  const auto dir = plot_temp_dir();
   PlotOptions o;
   o.kind = "density";
   o.controller = WALKLAB_TEST_DATA "/lpd-walker.json";
@@ -151,7 +151,7 @@ TEST(Plot, DensityFromTrials) {
 }
 
 TEST(Plot, SurvivalFromTableWritesCsvToo) {
-  const auto dir = temp_dir();
+  const auto dir = plot_temp_dir();
   PlotOptions o;
   o.kind = "survival";
   o.table = WALKLAB_TEST_DATA "/paper_table3.csv";
@@ -168,7 +168,7 @@ TEST(Plot, SurvivalFromTableWritesCsvToo) {
 // Table 3 at 0.80 implies the RSIL topology of SPEC §4: the mask file, applied to an LPD
 // controller, gives exactly the built-in RSIL mask (15 non-local links).
 TEST(Plot, SurvivalWritesTheRsilMaskItImplies) {
-  const auto dir = temp_dir();
+  const auto dir = plot_temp_dir();
   PlotOptions o;
   o.kind = "survival";
   o.table = WALKLAB_TEST_DATA "/paper_table3.csv";

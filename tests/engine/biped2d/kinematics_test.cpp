@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "biped2d/dynamics.hpp"
+#include "biped2d/walker.hpp"
+#include "terrain/terrain2d.hpp"
 #include "support/biped2d_fixtures.hpp"
 
 namespace walklab::biped2d {
@@ -109,6 +111,45 @@ TEST(Kinematics, StraightStandingLegReachesLegLength) {
   EXPECT_NEAR(kin.contact_point(kLeftToe).x() - kin.contact_point(kLeftHeel).x(), 0.21, 1e-12);
   EXPECT_NEAR(p.foot.com().norm(), 0.057, 0.001);  // Table 1
   EXPECT_NEAR(p.total_mass(), 70.06, 1e-9);
+}
+
+TEST(Kinematics, CentreOfMassAndItsVelocityAreTheMassWeightedSegments) {
+  const Params p;
+  const double masses[] = {p.body.mass, p.thigh.mass, p.shank.mass, p.foot.mass, p.thigh.mass, p.shank.mass, p.foot.mass};
+  Rng rng(21);
+  for (int trial = 0; trial < 5; ++trial) {
+    const State s = testing::random_state(rng);
+    auto weighted = [&](const Vec9& q) {
+      const Vec21 x = segment_com_coordinates(p, q);
+      Vec2 sum = Vec2::Zero();
+      for (int j = 0; j < 7; ++j) sum += masses[j] * x.segment<2>(3 * j);
+      return Vec2(sum / p.total_mass());
+    };
+    const Kinematics kin = compute_kinematics(p, s.q);
+    EXPECT_LT((centre_of_mass(p, kin) - weighted(s.q)).norm(), 1e-12);
+    const double eps = 1e-7;
+    const Vec2 numeric = (weighted(s.q + eps * s.qd) - weighted(s.q - eps * s.qd)) / (2 * eps);
+    EXPECT_LT(relative_error(centre_of_mass_velocity(p, kin, s.qd), numeric), 1e-6);
+  }
+}
+
+TEST(Kinematics, CentreOfMassFallsFreelyInFlight) {
+  // In the air only gravity acts on the whole walker, whatever its joints do: the centre of mass
+  // keeps its horizontal velocity and gains g t downwards.
+  const Params p = testing::without_limits(Params{});
+  const terrain::Terrain2D far_below(-100.0, 1.0, {-1000.0, -1000.0});
+  Rng rng(22);
+  State s = testing::random_state(rng);
+  const Vec2 start = centre_of_mass_velocity(p, compute_kinematics(p, s.q), s.qd);
+  MotorCommand torques;
+  torques.torque.at(0, kRight) = 30.0;
+  torques.torque.at(1, kLeft) = -20.0;
+  const int steps = 2500;  // 0.5 s
+  for (int i = 0; i < steps; ++i) ASSERT_EQ(step(p, far_below, torques, s), StepStatus::kOk);
+  const Vec2 end = centre_of_mass_velocity(p, compute_kinematics(p, s.q), s.qd);
+  // Within the first-order integrator's drift (2e-3 m/s here; gravity adds 4.9 m/s).
+  EXPECT_NEAR(end.x(), start.x(), 5e-3);
+  EXPECT_NEAR(end.y(), start.y() - p.gravity * steps * p.time_step, 5e-3);
 }
 
 }  // namespace

@@ -1,0 +1,124 @@
+#include "analysis/transitions.hpp"
+
+#include <cmath>
+
+namespace walklab::analysis {
+namespace {
+
+using biped2d::Vec2;
+
+// [rad] the unsigned angle between two vectors, 0 if either is zero.
+double angle_between(const Vec2& a, const Vec2& b) {
+  return std::atan2(std::abs(biped2d::cross(a, b)), a.dot(b));
+}
+
+double ground_work(const trial::TrialResult& r) {
+  double sum = 0.0;
+  for (const double w : r.contact_work) sum += w;
+  return sum;
+}
+
+}  // namespace
+
+double Transition::redirection() const { return angle_between(com_velocity_at_strike, com_velocity_at_toe_off); }
+
+void TransitionRecorder::observe(const trial::Trial2D& trial) {
+  const biped2d::State& s = trial.state();
+  const std::array<bool, 2> touching{s.foot_touching(biped2d::kRight), s.foot_touching(biped2d::kLeft)};
+  const int stance = trial.stance();
+  if (!primed_ || trial.finished()) {  // the step a trial ends in is not a whole transition
+    primed_ = true;
+    stance_ = stance;
+    touching_ = touching;
+    return;
+  }
+  const biped2d::Params& params = trial.params();
+
+  // The open step's swing foot touches down: the strike (its first touch; a bounce is not one).
+  const int swing = 1 - stance_;
+  if (have_start_ && !struck_ && !touching_[swing] && touching[swing]) {
+    struck_ = true;
+    const biped2d::Kinematics kin = biped2d::compute_kinematics(params, s.q);
+    open_.strike_time = s.time;
+    open_.leading_leg = swing;
+    open_.step_length = std::abs(kin.ankle(swing).x() - kin.ankle(stance_).x());
+    open_.half_inter_leg_angle = 0.5 * angle_between(kin.ankle(swing) - kin.hip, kin.ankle(stance_) - kin.hip);
+    open_.com_velocity_at_strike = biped2d::centre_of_mass_velocity(params, kin, s.qd);
+    const trial::TrialResult r = trial.result();
+    ankle_work_at_strike_ = r.motors.positive_work[trial::kStanceAnkle];
+    ground_work_at_strike_ = ground_work(r);
+  }
+
+  // The stance switches: the trailing foot has left. It ends the open step if that step's
+  // swing leg struck and now carries the walker, and it begins the next.
+  if (stance != stance_) {
+    const biped2d::Kinematics kin = biped2d::compute_kinematics(params, s.q);
+    const trial::TrialResult r = trial.result();
+    const double ankle_work = r.motors.positive_work[trial::kStanceAnkle];
+    const double com_x = biped2d::centre_of_mass(params, kin).x();
+    if (have_start_ && struck_ && stance == open_.leading_leg) {
+      open_.toe_off_time = s.time;
+      open_.com_advance = com_x - com_x_at_start_;
+      open_.com_velocity_at_toe_off = biped2d::centre_of_mass_velocity(params, kin, s.qd);
+      open_.stance_ankle_work_before_strike = ankle_work_at_strike_ - ankle_work_at_start_;
+      open_.stance_ankle_work_after_strike = ankle_work - ankle_work_at_strike_;
+      open_.ground_work_double_support = ground_work(r) - ground_work_at_strike_;
+      open_.positive_work = r.positive_work - positive_work_at_start_;
+      transitions_.push_back(open_);
+    }
+    have_start_ = true;
+    struck_ = false;
+    open_ = Transition{};
+    open_.start_time = s.time;
+    ankle_work_at_start_ = ankle_work;
+    positive_work_at_start_ = r.positive_work;
+    com_x_at_start_ = com_x;
+    stance_ = stance;
+  }
+  touching_ = touching;
+}
+
+SimplestWalkerCost simplest_walker_cost(double speed, double step_length, double half_inter_leg_angle,
+                                        double gravity) {
+  if (step_length <= 0.0) return {};
+  const double v2 = speed * speed, per_metre = 1.0 / (gravity * step_length);
+  const double tan_a = std::tan(half_inter_leg_angle), sin_2a = std::sin(2.0 * half_inter_leg_angle);
+  return {0.5 * v2 * tan_a * tan_a * per_metre, 0.5 * v2 * sin_2a * sin_2a * per_metre};
+}
+
+TransitionSummary summarise(const std::vector<Transition>& transitions, const biped2d::Params& params) {
+  TransitionSummary m;
+  m.steps = static_cast<int>(transitions.size());
+  if (m.steps == 0) return m;
+  double time = 0.0, distance = 0.0, pre_emptive = 0.0, heel_first = 0.0;
+  for (const Transition& t : transitions) {
+    m.step_length += t.step_length;
+    m.half_inter_leg_angle += t.half_inter_leg_angle;
+    m.double_support_time += t.toe_off_time - t.strike_time;
+    m.stance_ankle_work_before_strike += t.stance_ankle_work_before_strike;
+    m.stance_ankle_work_after_strike += t.stance_ankle_work_after_strike;
+    m.ground_work_double_support += t.ground_work_double_support;
+    m.positive_work += t.positive_work;
+    m.redirection += t.redirection();
+    time += t.duration();
+    distance += t.com_advance;
+    // Each step's bound at its own speed, as work per unit mass: cost × g × its advance.
+    const double speed = t.duration() > 0.0 ? t.com_advance / t.duration() : 0.0;
+    const SimplestWalkerCost c = simplest_walker_cost(speed, t.com_advance, t.half_inter_leg_angle, params.gravity);
+    pre_emptive += c.pre_emptive_push_off * params.gravity * t.com_advance;
+    heel_first += c.heel_strike_first * params.gravity * t.com_advance;
+  }
+  const double n = m.steps;
+  for (double* x : {&m.step_length, &m.half_inter_leg_angle, &m.double_support_time,
+                    &m.stance_ankle_work_before_strike, &m.stance_ankle_work_after_strike,
+                    &m.ground_work_double_support, &m.positive_work, &m.redirection})
+    *x /= n;
+  m.speed = time > 0.0 ? distance / time : 0.0;
+  if (distance > 0.0) {
+    m.cmt = trial::cost_of_transport(m.positive_work * n, params.total_mass(), params.gravity, distance);
+    m.simplest = {pre_emptive / (params.gravity * distance), heel_first / (params.gravity * distance)};
+  }
+  return m;
+}
+
+}  // namespace walklab::analysis

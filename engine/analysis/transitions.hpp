@@ -1,0 +1,102 @@
+#pragma once
+// Step-to-step transitions of the 2D walker: how each step hands the body over from the trailing
+// leg to the leading one. In dynamic walking this is where the cost of transport is decided
+// (Kuo 2002; Donelan, Kram & Kuo 2002; Ruina, Bertram & Srinivasan 2005): the heel strike
+// redirects the centre of mass's velocity from one pendular arc to the next and takes energy out,
+// and the trailing ankle's push-off has to put it back. A push-off just before the strike does
+// it at a quarter of the cost of one after it.
+//
+// The recorder cuts a trial into steps at the stance switches the controller makes (the
+// trailing foot leaving the ground, SPEC §4) and measures, for each, what the strike and the
+// push-off did. Next to it, simplest_walker_cost gives the cost of the same speed, step and
+// inter-leg angle for the simplest walking model, which bounds what a gait of that size can reach
+// by timing alone: the paper's FIL walkers (1.44 m/s, 0.966 m steps) sit at its pre-emptive bound.
+#include <vector>
+
+#include "biped2d/kinematics.hpp"
+#include "biped2d/params.hpp"
+#include "trial/trial2d.hpp"
+
+namespace walklab::analysis {
+
+/// One step, from the stance switch that began it (the previous trailing foot's toe-off) over
+/// the leading foot's strike to the next stance switch (this step's trailing foot's toe-off).
+struct Transition {
+  double start_time = 0.0;        ///< [s] the step's first stance switch
+  double strike_time = 0.0;       ///< [s] the leading foot touches down (its first touch this step)
+  double toe_off_time = 0.0;      ///< [s] the trailing foot leaves: the stance switches
+  int leading_leg = 0;            ///< the leg that struck
+  double step_length = 0.0;       ///< [m] ankle to ankle along x at the strike
+  /// [rad] half the angle between the hip-to-ankle lines of the two legs at the strike: the
+  /// simplest walking model's α.
+  double half_inter_leg_angle = 0.0;
+  double com_advance = 0.0;       ///< [m] the centre of mass's travel along x over the step
+  biped2d::Vec2 com_velocity_at_strike{0.0, 0.0};   ///< [m/s]
+  biped2d::Vec2 com_velocity_at_toe_off{0.0, 0.0};  ///< [m/s]
+  /// [J] the stance (trailing) ankle's positive work in the single support before the strike,
+  /// its push-off among it.
+  double stance_ankle_work_before_strike = 0.0;
+  /// [J] the same ankle's positive work in the double support after the strike.
+  double stance_ankle_work_after_strike = 0.0;
+  /// [J] the ground's work on all four points from the strike to the toe-off: the collision's
+  /// loss (negative). Needs TrialConfig::measure_contact_work; 0 without it.
+  double ground_work_double_support = 0.0;
+  double positive_work = 0.0;     ///< [J] all six motors' W⁺ over the step
+
+  double duration() const { return toe_off_time - start_time; }
+  /// [rad] the angle the centre of mass's velocity turned through from strike to toe-off.
+  double redirection() const;
+};
+
+/// Watches a trial step by step. Call observe() once before the first step and after every
+/// step; a step the trial ends in is not recorded. Not thread-safe; one per trial.
+class TransitionRecorder {
+ public:
+  void observe(const trial::Trial2D& trial);
+  const std::vector<Transition>& transitions() const { return transitions_; }
+
+ private:
+  bool primed_ = false;
+  bool have_start_ = false;  ///< a stance switch began the open step
+  bool struck_ = false;      ///< the open step's leading foot has touched down
+  int stance_ = 0;
+  std::array<bool, 2> touching_{true, true};
+  Transition open_;
+  // Cumulative values at the open step's start and strike.
+  double ankle_work_at_start_ = 0.0, ankle_work_at_strike_ = 0.0;
+  double ground_work_at_strike_ = 0.0, positive_work_at_start_ = 0.0;
+  double com_x_at_start_ = 0.0;
+  std::vector<Transition> transitions_;
+};
+
+/// The simplest walking model's cost of transport at a speed v, step length s and half
+/// inter-leg angle α (Kuo 2002: a point mass on massless legs, impulsive push-off and heel
+/// strike). Its heel strike alone takes ½ v² sin²(2α) a unit mass each step; a push-off along the
+/// trailing leg just before the strike redirects the velocity halfway and needs only ½ v² tan² α.
+/// Both over g s: dimensionless, as Cmt.
+struct SimplestWalkerCost {
+  double pre_emptive_push_off = 0.0;  ///< push-off just before the strike (the optimum)
+  double heel_strike_first = 0.0;     ///< the strike's loss, made up after it
+};
+SimplestWalkerCost simplest_walker_cost(double speed, double step_length, double half_inter_leg_angle,
+                                        double gravity);
+
+/// A trial's transitions, averaged per step. The bounds sum each step's simplest-walker work
+/// at its own speed (com_advance / duration), step and angle, over the distance the steps made.
+struct TransitionSummary {
+  int steps = 0;
+  double step_length = 0.0;             ///< [m]
+  double speed = 0.0;                   ///< [m/s] Σ com_advance / Σ duration
+  double half_inter_leg_angle = 0.0;    ///< [rad]
+  double double_support_time = 0.0;     ///< [s] strike to toe-off
+  double stance_ankle_work_before_strike = 0.0;  ///< [J a step]
+  double stance_ankle_work_after_strike = 0.0;   ///< [J a step]
+  double ground_work_double_support = 0.0;       ///< [J a step]
+  double positive_work = 0.0;                    ///< [J a step]
+  double redirection = 0.0;                      ///< [rad]
+  double cmt = 0.0;                     ///< Σ W⁺ / (m g Σ com_advance) over the steps
+  SimplestWalkerCost simplest;          ///< the bounds for the same steps
+};
+TransitionSummary summarise(const std::vector<Transition>& transitions, const biped2d::Params& params);
+
+}  // namespace walklab::analysis

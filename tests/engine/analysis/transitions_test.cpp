@@ -1,0 +1,135 @@
+// Step-to-step transitions and the simplest walking model's cost (analysis/transitions.hpp).
+#include "analysis/transitions.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "io/controller_json.hpp"
+
+namespace walklab::analysis {
+namespace {
+
+const biped2d::Params kModel;
+
+TEST(SimplestWalkerCost, ThePapersFilGaitSitsAtItsPreEmptiveOptimum) {
+  // The paper's FIL walkers: 1.44 m/s, 0.966 m steps (Table 5) on 0.928 m legs; their Cmt is
+  // 0.044 (Table 4). Kuo's pre-emptive push-off costs v² tan²α / (2 g s) with sin α = s / 2L.
+  const double alpha = std::asin(0.966 / (2.0 * 0.928));
+  const SimplestWalkerCost c = simplest_walker_cost(1.44, 0.966, alpha, 9.81);
+  EXPECT_NEAR(c.pre_emptive_push_off, 0.0406, 0.0005);
+  EXPECT_NEAR(c.heel_strike_first, 0.0864, 0.0005);
+  // The two differ by sin²2α / tan²α = 4 cos⁴α: four times for short steps.
+  for (const double a : {0.01, 0.2, 0.5, 0.7}) {
+    const SimplestWalkerCost k = simplest_walker_cost(1.3, 0.8, a, 9.81);
+    EXPECT_NEAR(k.heel_strike_first / k.pre_emptive_push_off, 4.0 * std::pow(std::cos(a), 4), 1e-9);
+  }
+  // Quadratic in speed, and nothing for no step.
+  EXPECT_NEAR(simplest_walker_cost(2.0, 0.8, 0.4, 9.81).pre_emptive_push_off,
+              4.0 * simplest_walker_cost(1.0, 0.8, 0.4, 9.81).pre_emptive_push_off, 1e-12);
+  EXPECT_EQ(simplest_walker_cost(1.0, 0.0, 0.4, 9.81).pre_emptive_push_off, 0.0);
+}
+
+// The evolved LPD walker of strides_test.cpp: walks 25 m on terrain seed 4 until its budget is spent.
+struct RecordedTrial {
+  trial::TrialResult result;
+  std::vector<Transition> transitions;
+};
+RecordedTrial record(std::uint64_t terrain_seed, double roughness, double max_time = 120.0) {
+  terrain::RoughTerrainSpec spec;
+  spec.roughness = roughness;
+  const terrain::Terrain2D terrain = terrain::make_rough_terrain(terrain_seed, spec);
+  trial::TrialConfig config;
+  config.measure_contact_work = true;
+  config.max_time = max_time;
+  trial::Trial2D trial(kModel, terrain, io::load_controller(WALKLAB_TEST_DATA "/lpd-walker.json"), config);
+  TransitionRecorder recorder;
+  recorder.observe(trial);
+  while (!trial.finished()) {
+    trial.step();
+    recorder.observe(trial);
+  }
+  return {trial.result(), recorder.transitions()};
+}
+
+TEST(TransitionRecorder, CutsAWalkIntoStepsBetweenStanceSwitches) {
+  const RecordedTrial t = record(4, 1.0);
+  ASSERT_FALSE(t.result.fell());
+  const std::vector<Transition>& steps = t.transitions;
+  ASSERT_GE(steps.size(), 20u);
+  // Every strike but the first one or two (gait initiation) closes a step; bounces do not.
+  EXPECT_LE(static_cast<int>(steps.size()), t.result.heel_strikes);
+  EXPECT_GE(static_cast<int>(steps.size()), t.result.heel_strikes - 3);
+  double positive_work = 0.0, advance = 0.0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const Transition& s = steps[i];
+    EXPECT_LT(s.start_time, s.strike_time);
+    EXPECT_LE(s.strike_time, s.toe_off_time);
+    EXPECT_LT(s.toe_off_time - s.strike_time, 0.3 * s.duration());  // double support is short
+    if (i > 0) {
+      EXPECT_NE(s.leading_leg, steps[i - 1].leading_leg);     // legs alternate
+      EXPECT_DOUBLE_EQ(s.start_time, steps[i - 1].toe_off_time);  // back to back
+    }
+    EXPECT_GT(s.step_length, 0.3);
+    EXPECT_LT(s.step_length, 1.3);
+    EXPECT_GT(s.half_inter_leg_angle, 0.1);
+    EXPECT_LT(s.half_inter_leg_angle, 0.8);
+    EXPECT_GT(s.com_advance, 0.3);
+    EXPECT_GE(s.stance_ankle_work_before_strike, 0.0);
+    EXPECT_GE(s.stance_ankle_work_after_strike, 0.0);
+    EXPECT_LT(s.ground_work_double_support, 0.0);  // the collision takes energy out
+    EXPECT_GT(s.com_velocity_at_strike.x(), 0.0);
+    // The strike turns the centre of mass's velocity upwards, onto the new arc.
+    EXPECT_GT(s.com_velocity_at_toe_off.y(), s.com_velocity_at_strike.y());
+    positive_work += s.positive_work;
+    advance += s.com_advance;
+  }
+  // The steps are the trial minus its start and its last, unfinished step.
+  EXPECT_LT(positive_work, t.result.positive_work);
+  EXPECT_GT(positive_work, 0.8 * t.result.positive_work);
+  // (The centre of mass, not the hip: they differ by the trunk's lean.)
+  EXPECT_NEAR(advance, t.result.distance, 3.0);
+
+  const TransitionSummary m = summarise(steps, kModel);
+  EXPECT_EQ(m.steps, static_cast<int>(steps.size()));
+  EXPECT_NEAR(m.cmt, t.result.cmt, 0.15 * t.result.cmt);
+  EXPECT_NEAR(m.speed, t.result.speed, 0.15 * t.result.speed);
+  // The bounds are below the walker's cost and ordered; the angle is the measured one's mean.
+  EXPECT_GT(m.simplest.pre_emptive_push_off, 0.0);
+  EXPECT_LT(m.simplest.pre_emptive_push_off, m.simplest.heel_strike_first);
+  EXPECT_LT(m.simplest.heel_strike_first, m.cmt);
+  double angle = 0.0;
+  for (const Transition& s : steps) angle += s.half_inter_leg_angle;
+  EXPECT_NEAR(m.half_inter_leg_angle, angle / steps.size(), 1e-12);
+}
+
+TEST(TransitionRecorder, TheStrikeLosesWhatThePlasticCollisionOfTheSimplestWalkerLoses) {
+  // On flat ground a heel strike that meets the ground plastically redirects the centre of mass
+  // by the angle between the legs and loses ½ M v² sin²(2α) (Kuo 2002). The soft ground is near
+  // plastic (restitution about 0.06 for a 70 kg walker on 50 kN/m and 2.5 kN s/m), so the
+  // double-support loss per step should be of that size. Not equal: this walker's legs are no
+  // rigid struts (its stance knee rides the 300 N m/rad hyperextension stop, which takes part of
+  // the strike: measured 0.41 of the prediction; `fil-cmaes.json` 0.94 on terrain seed 4).
+  const RecordedTrial t = record(4, 0.0);
+  ASSERT_GE(t.transitions.size(), 10u);
+  double measured = 0.0, predicted = 0.0;
+  for (const Transition& s : t.transitions) {
+    const double v = s.com_velocity_at_strike.norm(), sin_2a = std::sin(2.0 * s.half_inter_leg_angle);
+    measured += -s.ground_work_double_support;
+    predicted += 0.5 * kModel.total_mass() * v * v * sin_2a * sin_2a;
+  }
+  EXPECT_GT(measured, 0.25 * predicted);
+  EXPECT_LT(measured, 1.5 * predicted);
+}
+
+TEST(TransitionRecorder, RecordsNothingWithoutAWholeStep) {
+  // A trial that ends before its first stance switch after a strike has no transitions.
+  const RecordedTrial t = record(4, 1.0, 0.3);
+  EXPECT_TRUE(t.transitions.empty());
+  EXPECT_EQ(summarise(t.transitions, kModel).steps, 0);
+  EXPECT_EQ(summarise(t.transitions, kModel).cmt, 0.0);
+}
+
+}  // namespace
+}  // namespace walklab::analysis
