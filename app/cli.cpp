@@ -122,6 +122,9 @@ int run_command(int argc, char** argv) {
   bool quiet = false;
   eval->add_flag("--quiet,-q", quiet, "no progress bar");
   eval->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun)");
+  eval->add_flag("--transitions", evaluate.transitions,
+                 "also the step-to-step transitions over the trials that did not fall, against the simplest "
+                 "walker's cost (2D; runs the trials a second time, on this machine)");
 
   BenchOptions bench;
   auto* bch = app.add_subcommand("bench", "speed of the hot paths");

@@ -37,6 +37,7 @@ struct EvaluateOptions : CommonTrialOptions {
   int trials = 100;
   int threads = 0;
   bool progress = true;
+  bool transitions = false;  ///< also the step-to-step transitions (2D; the trials run twice)
 };
 int run_evaluate(const EvaluateOptions& options);
 

@@ -69,6 +69,32 @@ nlohmann::json to_json(const trial::TrialResult& r) {
           {"motors", motors_json(r.motors)}};
 }
 
+// Per-step means of the step-to-step transitions (analysis/transitions.hpp).
+nlohmann::json transitions_json(const analysis::TransitionSummary& t) {
+  return {{"steps", t.steps},
+          {"step_length_m", t.step_length},
+          {"speed_mps", t.speed},
+          {"half_inter_leg_angle_rad", t.half_inter_leg_angle},
+          {"double_support_s", t.double_support_time},
+          {"stance_ankle_work_before_strike_j", t.stance_ankle_work_before_strike},
+          {"stance_ankle_work_after_strike_j", t.stance_ankle_work_after_strike},
+          {"ground_work_double_support_j", t.ground_work_double_support},
+          {"positive_work_j", t.positive_work},
+          {"com_redirection_rad", t.redirection},
+          {"cmt", t.cmt},
+          {"simplest_walker_cmt", {{"pre_emptive_push_off", t.simplest.pre_emptive_push_off},
+                                   {"heel_strike_first", t.simplest.heel_strike_first}}}};
+}
+
+void print_transitions(const analysis::TransitionSummary& t) {
+  if (t.steps == 0) return;
+  std::cout << t.steps << " whole steps: Cmt " << t.cmt << " against the simplest walker's "
+            << t.simplest.pre_emptive_push_off << " (push-off before the strike) to " << t.simplest.heel_strike_first
+            << " (after it); stance ankle W+ " << t.stance_ankle_work_before_strike << " J before the strike, "
+            << t.stance_ankle_work_after_strike << " J after, ground " << t.ground_work_double_support
+            << " J in double support, a step\n";
+}
+
 nlohmann::json energy_json(const trial::EnergyLedger& e, nlohmann::json ground_by_point) {
   return {{"start_j", e.start},           {"end_j", e.end},
           {"change_j", e.end - e.start},  {"motors_net_j", e.motors},

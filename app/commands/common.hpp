@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/transitions.hpp"
 #include "app/commands.hpp"
 #include "biped2d/params.hpp"
 #include "control/controller.hpp"
@@ -24,6 +25,10 @@ nlohmann::json to_json(const trial::TrialResult& r);
 /// simulate --json's energy ledger, both walkers: the energies, the net works and the ground's
 /// work, in all and by contact point (`ground_by_point`, named by the caller's model).
 nlohmann::json energy_json(const trial::EnergyLedger& e, nlohmann::json ground_by_point);
+/// The step-to-step transitions' per-step means (analysis/transitions.hpp), as JSON and as one
+/// line of text (nothing without a whole step).
+nlohmann::json transitions_json(const analysis::TransitionSummary& t);
+void print_transitions(const analysis::TransitionSummary& t);
 /// The runner that spreads trials over MPI ranks when walklab runs with --mpi, else null
 /// (commands then use their own threads).
 trial::BatchRunner* cluster_runner();

@@ -2,7 +2,9 @@
 #include <iomanip>
 #include <iostream>
 
+#include "analysis/transitions.hpp"
 #include "app/commands/common.hpp"
+#include "core/error.hpp"
 #include "app/commands/model3d.hpp"
 #include "io/controller_json.hpp"
 #include "trial/evaluate.hpp"
@@ -14,6 +16,7 @@ int run_evaluate(const EvaluateOptions& o) {
   // A 3D controller walks the 3D walker through its own batch runner (model3d.hpp); the rest is
   // the same.
   const bool model3d = controller.model == "3d";
+  if (o.transitions && model3d) throw InputError("--transitions: the 2D walker's only");
   const biped2d::Params params = load_model_params(model3d ? "" : o.model_params);
   const std::unique_ptr<trial::BatchRunner> runner3d = model3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
   trial::EvaluationSpec spec;
@@ -30,6 +33,8 @@ int run_evaluate(const EvaluateOptions& o) {
   }, nullptr, runner3d ? runner3d.get() : cluster_runner());
   bar.finish();
   const trial::EvaluationSummary s = trial::summarise(results);
+  const analysis::TransitionSummary steps =
+      o.transitions ? analysis::evaluate_transitions(params, controller, spec) : analysis::TransitionSummary{};
   if (o.json) {
     nlohmann::json j = {{"controller", o.controller},
                 {"trials", s.trials},
@@ -59,6 +64,7 @@ int run_evaluate(const EvaluateOptions& o) {
     if (spec.config.flight_tolerance > 0.0) j["flight_tolerance_s"] = spec.config.flight_tolerance;
     if (spec.config.limits_in_budget) j["limits_in_ct"] = true;
     if (spec.config.budget_counts_work) j["work_budget"] = true;
+    if (o.transitions) j["transitions"] = transitions_json(steps);
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << s.trials << " trials: " << s.fall_percent << " % fell, distance "
@@ -76,6 +82,7 @@ int run_evaluate(const EvaluateOptions& o) {
     if (spec.config.flight_tolerance > 0.0)
       std::cout << "flights up to " << spec.config.flight_tolerance << " s tolerated (not the paper's rule): "
                 << s.trials_with_flight << " trials flew, the longest flight " << s.longest_flight << " s\n";
+    if (o.transitions) print_transitions(steps);
   }
   return 0;
 }

@@ -3,7 +3,6 @@
 #include <iomanip>
 #include <iostream>
 
-#include "analysis/transitions.hpp"
 #include "app/commands/common.hpp"
 #include "app/commands/model3d.hpp"
 #include "core/error.hpp"
@@ -38,23 +37,6 @@ nlohmann::json energy_json_2d(const trial::EnergyLedger& e, const trial::Contact
   for (int point = 0; point < biped2d::kContactPoints; ++point)
     points[std::string(biped2d::kContactPointNames[point])] = ground[point];
   return energy_json(e, std::move(points));
-}
-
-// Per-step means of the step-to-step transitions (analysis/transitions.hpp).
-nlohmann::json transitions_json(const analysis::TransitionSummary& t) {
-  return {{"steps", t.steps},
-          {"step_length_m", t.step_length},
-          {"speed_mps", t.speed},
-          {"half_inter_leg_angle_rad", t.half_inter_leg_angle},
-          {"double_support_s", t.double_support_time},
-          {"stance_ankle_work_before_strike_j", t.stance_ankle_work_before_strike},
-          {"stance_ankle_work_after_strike_j", t.stance_ankle_work_after_strike},
-          {"ground_work_double_support_j", t.ground_work_double_support},
-          {"positive_work_j", t.positive_work},
-          {"com_redirection_rad", t.redirection},
-          {"cmt", t.cmt},
-          {"simplest_walker_cmt", {{"pre_emptive_push_off", t.simplest.pre_emptive_push_off},
-                                   {"heel_strike_first", t.simplest.heel_strike_first}}}};
 }
 
 }  // namespace
@@ -98,12 +80,7 @@ int run_simulate(const SimulateOptions& o) {
               << (r.fell() ? "fell (" + trial::to_string(r.fall_reason) + ")" : trial::to_string(r.end)) << "\n"
               << "torque cost " << r.torque_cost << " of " << config.torque_budget << " N m s, Cmt " << r.cmt
               << ", " << r.heel_strikes << " steps of " << r.step_length << " m, speed " << r.speed << " m/s\n";
-    if (steps.steps > 0)
-      std::cout << steps.steps << " whole steps: Cmt " << steps.cmt << " against the simplest walker's "
-                << steps.simplest.pre_emptive_push_off << " (push-off before the strike) to "
-                << steps.simplest.heel_strike_first << " (after it); stance ankle W+ "
-                << steps.stance_ankle_work_before_strike << " J before the strike, "
-                << steps.stance_ankle_work_after_strike << " J after, a step\n";
+    print_transitions(steps);
   }
   return 0;
 }

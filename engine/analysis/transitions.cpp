@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/parallel.hpp"
+
 namespace walklab::analysis {
 namespace {
 
@@ -119,6 +121,30 @@ TransitionSummary summarise(const std::vector<Transition>& transitions, const bi
     m.simplest = {pre_emptive / (params.gravity * distance), heel_first / (params.gravity * distance)};
   }
   return m;
+}
+
+TransitionSummary evaluate_transitions(const biped2d::Params& params, const control::Controller& controller,
+                                       const trial::EvaluationSpec& spec) {
+  const trial::TrialBatch batch = trial::evaluation_batch(controller, spec);
+  trial::TrialConfig config = batch.config;
+  config.measure_contact_work = true;
+  std::vector<std::vector<Transition>> by_trial(batch.tasks.size());
+  parallel_for(static_cast<int>(batch.tasks.size()), spec.threads, [&](int i) {
+    terrain::RoughTerrainSpec terrain_spec;
+    terrain_spec.roughness = batch.roughness;
+    const terrain::Terrain2D terrain = terrain::make_rough_terrain(batch.tasks[i].terrain_seed, terrain_spec);
+    trial::Trial2D trial(params, terrain, batch.controllers[batch.tasks[i].controller], config);
+    TransitionRecorder recorder;
+    recorder.observe(trial);
+    while (!trial.finished()) {
+      trial.step();
+      recorder.observe(trial);
+    }
+    if (!trial.result().fell()) by_trial[i] = recorder.transitions();
+  });
+  std::vector<Transition> pooled;
+  for (const auto& steps : by_trial) pooled.insert(pooled.end(), steps.begin(), steps.end());
+  return summarise(pooled, params);
 }
 
 }  // namespace walklab::analysis

@@ -15,6 +15,7 @@
 
 #include "biped2d/kinematics.hpp"
 #include "biped2d/params.hpp"
+#include "trial/evaluate.hpp"
 #include "trial/trial2d.hpp"
 
 namespace walklab::analysis {
@@ -98,5 +99,11 @@ struct TransitionSummary {
   SimplestWalkerCost simplest;          ///< the bounds for the same steps
 };
 TransitionSummary summarise(const std::vector<Transition>& transitions, const biped2d::Params& params);
+
+/// The transitions of the trials trial::evaluate runs for `spec` (the same terrains), pooled
+/// over the trials that did not fall, in trial order: the same for any thread count. Each trial
+/// is run again here with the recorder (and the ground's work measured), on spec.threads threads.
+TransitionSummary evaluate_transitions(const biped2d::Params& params, const control::Controller& controller,
+                                       const trial::EvaluationSpec& spec);
 
 }  // namespace walklab::analysis

@@ -186,6 +186,25 @@ TEST(Cli, SimulateReportsTheStepToStepTransitions) {
   EXPECT_NE(text.out.find("simplest walker"), std::string::npos) << text.out;
 }
 
+TEST(Cli, EvaluatePoolsTheTransitionsOfTheTrialsThatWalked) {
+  const std::string args = "evaluate -c " + kAssets + "/controllers/default.json --trials 4 --duration 3 --transitions --json -q -j ";
+  const CliRun one = run(args + "1"), two = run(args + "2");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);  // the same for any thread count
+  const auto j = nlohmann::json::parse(one.out);
+  const int walked = j["trials"].get<int>() - j["falls"].get<int>();
+  ASSERT_GT(walked, 0) << j;
+  // A few whole steps in each 3 s walk, pooled.
+  EXPECT_GE(j["transitions"]["steps"].get<int>(), 2 * walked);
+  EXPECT_LT(j["transitions"]["simplest_walker_cmt"]["pre_emptive_push_off"].get<double>(), j["transitions"]["cmt"].get<double>());
+  // Without the flag there is none; the 3D walker has none to give.
+  EXPECT_FALSE(nlohmann::json::parse(run("evaluate -c " + kAssets + "/controllers/default.json --trials 2 --duration 1 --json -q").out)
+                   .contains("transitions"));
+  const CliRun r3d = run("evaluate -c " + kAssets + "/controllers/3d-sil.json --trials 2 --transitions -q");
+  EXPECT_NE(r3d.exit_code, 0);
+  EXPECT_NE(r3d.err.find("2D"), std::string::npos) << r3d.err;
+}
+
 TEST(Cli, FromPdAndShowRoundTripPhysicalGains) {
   const auto out = kTmp / "pd.json";
   ASSERT_EQ(run("controller from-pd --kp 300 100 300 10 300 20 --kd 15 0 15 0 0 1 --set-points 0.1 0.2 0.3 -0.4 -0.5 0.6 "
