@@ -144,6 +144,15 @@ int run_command(int argc, char** argv) {
   fpd->add_option("--t-init", from_pd.t_init, "gait initiation time [s], 0 to 2");
   fpd->add_option("--name", from_pd.name, "controller name");
   fpd->add_option("--out,-o", from_pd.out, "output controller JSON")->required();
+  EditOptions edit;
+  auto* edt = ctl->add_subcommand("edit", "change weights by name: the connection matrix's edits, headless");
+  edt->add_option("controller", edit.controller, "controller JSON")->required()->check(CLI::ExistingFile);
+  edt->add_option("--set", edit.set, "NETWORK.INPUT=WEIGHT: set a weight (repeatable)");
+  edt->add_option("--add", edit.add, "NETWORK.INPUT=DELTA: add to a weight (repeatable)");
+  edt->add_option("--scale", edit.scale, "NETWORK.INPUT=FACTOR: multiply a weight (repeatable)");
+  edt->add_flag("--init", edit.init, "edit the gait initiation weights W_init instead of the walking ones");
+  edt->add_option("--name", edit.name, "controller name (default: the input's)");
+  edt->add_option("--out,-o", edit.out, "output controller JSON")->required();
   ShowOptions show;
   auto* shw = ctl->add_subcommand("show", "a controller's networks in physical units");
   shw->add_option("controller", show.controller, "controller JSON")->required()->check(CLI::ExistingFile);
@@ -328,6 +337,7 @@ int run_command(int argc, char** argv) {
     if (*bch) return run_bench(bench);
     if (*fpd) return run_controller_from_pd(from_pd, command_line);
     if (*shw) return run_controller_show(show);
+    if (*edt) return run_controller_edit(edit, command_line);
     if (*cal) return run_calibrate(calibrate, command_line);
     if (*evo) return run_evolve(evolve, command_line);
     if (*prn) return run_prune(prune, command_line);

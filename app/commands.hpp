@@ -58,6 +58,15 @@ struct FromPdOptions {
 };
 int run_controller_from_pd(const FromPdOptions& options, const std::string& command_line);
 
+struct EditOptions {
+  std::string controller;
+  std::string out;
+  std::vector<std::string> set, add, scale;  ///< NETWORK.INPUT=VALUE, applied in this order
+  bool init = false;                         ///< edit W_init (eq. 3) instead of W_walk
+  std::string name;
+};
+int run_controller_edit(const EditOptions& options, const std::string& command_line);
+
 struct ShowOptions {
   std::string controller;
   bool json = false;

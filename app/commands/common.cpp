@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -107,6 +108,41 @@ trial::BatchRunner* g_cluster_runner = nullptr;
 }
 trial::BatchRunner* cluster_runner() { return g_cluster_runner; }
 void set_cluster_runner(trial::BatchRunner* runner) { g_cluster_runner = runner; }
+
+NamedWeight parse_named_weight(const control::Controller& c, const std::string& text, const std::string& flag) {
+  const auto dot = text.find('.'), eq = text.find('=');
+  if (dot == std::string::npos || eq == std::string::npos || eq < dot)
+    throw InputError(flag + ": expected NETWORK.INPUT=VALUE, e.g. " + c.network_names[0] + "." + c.input_names[0] +
+                     "=0.5, got \"" + text + "\"");
+  const std::string network = text.substr(0, dot), input = text.substr(dot + 1, eq - dot - 1);
+  auto names = [](const auto& list, int count) {
+    std::string all;
+    for (int k = 0; k < count; ++k) all += (k ? ", " : "") + list[k];
+    return all;
+  };
+  NamedWeight w;
+  for (int k = 0; k < c.network_count; ++k)
+    if (c.network_names[k] == network) w.network = k;
+  for (int k = 0; k < c.input_count; ++k)
+    if (c.input_names[k] == input) w.input = k;
+  if (w.network < 0)
+    throw InputError(flag + ": unknown network \"" + network + "\" (networks: " + names(c.network_names, c.network_count) + ")");
+  if (w.input < 0)
+    throw InputError(flag + ": unknown input \"" + input + "\" (inputs: " + names(c.input_names, c.input_count) + ")");
+  if (!c.networks[w.network].mask[w.input])
+    throw InputError(flag + ": " + network + " has no link from " + input + " in this " + control::to_string(c.topology) +
+                     " network");
+  const std::string number = text.substr(eq + 1);
+  std::size_t used = 0;
+  try {
+    w.value = std::stod(number, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != number.size() || !std::isfinite(w.value))
+    throw InputError(flag + ": \"" + number + "\" is not a number");
+  return w;
+}
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump() << std::endl; }
 

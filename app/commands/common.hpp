@@ -34,6 +34,16 @@ void print_transitions(const analysis::TransitionSummary& t);
 trial::BatchRunner* cluster_runner();
 void set_cluster_runner(trial::BatchRunner* runner);
 
+/// One weight named on the command line, NETWORK.INPUT=VALUE (e.g. stance_ankle.inter_leg_angle=-150).
+struct NamedWeight {
+  int network = -1;
+  int input = -1;
+  double value = 0.0;
+};
+/// Parses `text` against the controller's network and input names; the link must be connected
+/// in its topology. Errors name `flag`, what was wrong, and the names there are.
+NamedWeight parse_named_weight(const control::Controller& c, const std::string& text, const std::string& flag);
+
 /// Prints a JSON object as one line on stdout.
 void print_json(const nlohmann::json& j);
 

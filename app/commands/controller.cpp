@@ -1,4 +1,4 @@
-// `walklab controller from-pd|show` and `walklab calibrate`: controllers in physical units.
+// `walklab controller from-pd|edit|show` and `walklab calibrate`: controllers in physical units.
 #include <iomanip>
 #include <iostream>
 
@@ -40,6 +40,38 @@ int run_controller_from_pd(const FromPdOptions& o, const std::string& command_li
   }
   c.provenance.command = command_line;
   c.provenance.note = "PD gains converted to LPD weights by walklab controller from-pd";
+  io::save_controller(o.out, c);
+  std::cerr << "wrote " << o.out << "\n";
+  return 0;
+}
+
+int run_controller_edit(const EditOptions& o, const std::string& command_line) {
+  control::Controller c = io::load_controller(o.controller);
+  if (o.set.empty() && o.add.empty() && o.scale.empty())
+    throw InputError("controller edit: nothing to change; give --set, --add or --scale NETWORK.INPUT=VALUE");
+  const std::string which = o.init ? "init" : "walk";
+  auto apply = [&](const std::vector<std::string>& edits, const char* flag, auto change) {
+    for (const std::string& text : edits) {
+      const NamedWeight w = parse_named_weight(c, text, flag);
+      control::Network& net = c.networks[w.network];
+      double& weight = o.init ? net.init[w.input] : net.walk[w.input];
+      const double before = weight;
+      weight = change(weight, w.value);
+      std::cerr << c.network_names[w.network] << "." << c.input_names[w.input] << " (" << which << "): " << before
+                << " -> " << weight << "\n";
+    }
+  };
+  apply(o.set, "--set", [](double, double v) { return v; });
+  apply(o.add, "--add", [](double w, double v) { return w + v; });
+  apply(o.scale, "--scale", [](double w, double v) { return w * v; });
+  // The edited file keeps its source's seed and generation (its other weights came from there)
+  // and says in its note what it was made from.
+  const control::Provenance source = c.provenance;
+  c.provenance.command = command_line;
+  c.provenance.note = "weights edited from " + o.controller +
+                      (source.command.empty() ? std::string() : " (made by: " + source.command + ")") +
+                      (source.note.empty() ? std::string() : "; " + source.note);
+  if (!o.name.empty()) c.name = o.name;
   io::save_controller(o.out, c);
   std::cerr << "wrote " << o.out << "\n";
   return 0;

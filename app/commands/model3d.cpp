@@ -171,27 +171,8 @@ int run_controller_from_pd_3d(const FromPdOptions& o, const std::string& command
     inputs::set_pd(c, n, o.kp[n], o.kd[n], o.set_points[n]);
   // --link NETWORK.INPUT=WEIGHT: a weight on a normalised input, in radians of desired angle.
   for (const std::string& link : o.links) {
-    const auto dot = link.find('.'), eq = link.find('=');
-    if (dot == std::string::npos || eq == std::string::npos || eq < dot)
-      throw InputError(
-          "--link: expected NETWORK.INPUT=WEIGHT, e.g. hip_adduction.body_roll_angle=0.5, got \"" +
-          link + "\"");
-    const std::string network = link.substr(0, dot), input = link.substr(dot + 1, eq - dot - 1);
-    int n = -1, i = -1;
-    for (int k = 0; k < c.network_count; ++k)
-      if (c.network_names[k] == network) n = k;
-    for (int k = 0; k < c.input_count; ++k)
-      if (c.input_names[k] == input) i = k;
-    if (n < 0) throw InputError("--link: unknown network \"" + network + "\"");
-    if (i < 0) throw InputError("--link: unknown input \"" + input + "\"");
-    if (!c.networks[n].mask[i])
-      throw InputError("--link: " + network + " has no link from " + input +
-                       " in the 3D SIL network (SPEC §4)");
-    try {
-      c.networks[n].walk[i] = c.networks[n].init[i] = std::stod(link.substr(eq + 1));
-    } catch (const std::exception&) {
-      throw InputError("--link: \"" + link.substr(eq + 1) + "\" is not a number");
-    }
+    const NamedWeight w = parse_named_weight(c, link, "--link");
+    c.networks[w.network].walk[w.input] = c.networks[w.network].init[w.input] = w.value;
   }
   c.provenance.command = command_line;
   c.provenance.note =

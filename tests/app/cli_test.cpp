@@ -205,6 +205,53 @@ TEST(Cli, EvaluatePoolsTheTransitionsOfTheTrialsThatWalked) {
   EXPECT_NE(r3d.err.find("2D"), std::string::npos) << r3d.err;
 }
 
+TEST(Cli, EditChangesTheNamedWeightsOnlyAndSaysWhereTheFileCameFrom) {
+  std::filesystem::create_directories(kTmp);
+  const std::string source = kAssets + "/controllers/fil-cmaes.json";
+  const auto out = kTmp / "edited.json";
+  const CliRun r = run("controller edit " + source + " --add stance_ankle.inter_leg_angle=-150 --scale "
+                       "stance_ankle.double_stance=0.5 --set upper_body.bias=12.5 --init --set swing_knee.bias=-3 --out " +
+                       out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto read = [](const std::filesystem::path& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+  };
+  const auto before = read(source), after = read(out);
+  // --init edits W_init for every --set/--add/--scale of the command.
+  auto init = [](const nlohmann::json& c, int n, const char* input) { return c["networks"][n]["init"][input].get<double>(); };
+  EXPECT_NEAR(init(after, 4, "inter_leg_angle"), init(before, 4, "inter_leg_angle") - 150.0, 1e-9);
+  EXPECT_NEAR(init(after, 4, "double_stance"), 0.5 * init(before, 4, "double_stance"), 1e-9);
+  EXPECT_EQ(init(after, 0, "bias"), 12.5);
+  EXPECT_EQ(init(after, 3, "bias"), -3.0);
+  // Nothing else moved: the walking weights and every other initiation weight.
+  auto rest = [](nlohmann::json c) {
+    for (auto& [net, input] : {std::pair{4, "inter_leg_angle"}, {4, "double_stance"}, {0, "bias"}, {3, "bias"}})
+      c["networks"][net]["init"].erase(input);
+    c.erase("provenance");
+    return c;
+  };
+  EXPECT_EQ(rest(after), rest(before));
+  EXPECT_NE(after["provenance"]["command"].get<std::string>().find("controller edit"), std::string::npos);
+  EXPECT_EQ(after["provenance"]["generation"], before["provenance"]["generation"]);
+  EXPECT_NE(after["provenance"]["note"].get<std::string>().find("fil-cmaes.json"), std::string::npos);
+  // Bad names and values are refused with what there is; an LPD network has no non-local link.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--set stance_ankel.bias=1", "unknown network \"stance_ankel\" (networks: upper_body"},
+      {"--set stance_ankle.bias", "expected NETWORK.INPUT=VALUE"},
+      {"--add stance_ankle.bias=1x", "\"1x\" is not a number"},
+      {"", "nothing to change"}};
+  for (const auto& [args, message] : bad) {
+    const CliRun e = run("controller edit " + source + " " + args + " --out " + (kTmp / "bad.json").string());
+    EXPECT_NE(e.exit_code, 0) << args;
+    EXPECT_NE(e.err.find(message), std::string::npos) << args << ": " << e.err;
+  }
+  const CliRun lpd = run("controller edit " + kAssets + "/controllers/lpd.json --add stance_ankle.inter_leg_angle=1 --out " +
+                         (kTmp / "bad.json").string());
+  EXPECT_NE(lpd.err.find("no link from inter_leg_angle in this LPD network"), std::string::npos) << lpd.err;
+  EXPECT_FALSE(std::filesystem::exists(kTmp / "bad.json"));
+}
+
 TEST(Cli, FromPdAndShowRoundTripPhysicalGains) {
   const auto out = kTmp / "pd.json";
   ASSERT_EQ(run("controller from-pd --kp 300 100 300 10 300 20 --kd 15 0 15 0 0 1 --set-points 0.1 0.2 0.3 -0.4 -0.5 0.6 "
