@@ -242,14 +242,14 @@ TEST(Cli, EditChangesTheNamedWeightsOnlyAndSaysWhereTheFileCameFrom) {
       {"--add stance_ankle.bias=1x", "\"1x\" is not a number"},
       {"", "nothing to change"}};
   for (const auto& [args, message] : bad) {
-    const CliRun e = run("controller edit " + source + " " + args + " --out " + (kTmp / "bad.json").string());
+    const CliRun e = run("controller edit " + source + " " + args + " --out " + (kTmp / "edit-refused.json").string());
     EXPECT_NE(e.exit_code, 0) << args;
     EXPECT_NE(e.err.find(message), std::string::npos) << args << ": " << e.err;
   }
   const CliRun lpd = run("controller edit " + kAssets + "/controllers/lpd.json --add stance_ankle.inter_leg_angle=1 --out " +
-                         (kTmp / "bad.json").string());
+                         (kTmp / "edit-refused.json").string());
   EXPECT_NE(lpd.err.find("no link from inter_leg_angle in this LPD network"), std::string::npos) << lpd.err;
-  EXPECT_FALSE(std::filesystem::exists(kTmp / "bad.json"));
+  EXPECT_FALSE(std::filesystem::exists(kTmp / "edit-refused.json"));
 }
 
 TEST(Cli, FromPdAndShowRoundTripPhysicalGains) {
