@@ -31,7 +31,30 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(table_, 1);
   layout->addWidget(summary_);
+  transitions_ = new QLabel(this);
+  transitions_->setWordWrap(true);
+  transitions_->setToolTip(
+      tr("Each step from stance switch to stance switch (paper §2.4). A push-off just before the heel strike "
+         "costs the simplest walking model (Kuo 2002) a quarter of one after it: v² tan²α / 2gs against "
+         "v² sin²2α / 2gs, at this walker's speed v, step s and half inter-leg angle α."));
+  transitions_->hide();
+  layout->addWidget(transitions_);
 }
+
+void MotorCostTable::show_transitions(const analysis::TransitionSummary& t) {
+  transitions_->setVisible(t.steps > 0);
+  if (t.steps == 0) return;
+  transitions_->setText(tr("%1 whole steps · stance ankle W⁺ %2 J before the strike, %3 J after · strike %4 J · "
+                           "the simplest walker at this speed and step: Cmt %5 (push-off before) to %6 (after)")
+                            .arg(t.steps)
+                            .arg(t.stance_ankle_work_before_strike, 0, 'f', 1)
+                            .arg(t.stance_ankle_work_after_strike, 0, 'f', 1)
+                            .arg(t.ground_work_double_support, 0, 'f', 1)
+                            .arg(t.simplest.pre_emptive_push_off, 0, 'f', 3)
+                            .arg(t.simplest.heel_strike_first, 0, 'f', 3));
+}
+
+QString MotorCostTable::transitions_text() const { return transitions_->isHidden() ? QString() : transitions_->text(); }
 
 void MotorCostTable::show_result(const trial::TrialResult& r) {
   const trial::MotorCosts& m = r.motors;

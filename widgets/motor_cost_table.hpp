@@ -5,6 +5,7 @@
 // asks: which joint spends the budget? A view of trial::TrialResult; GUI thread.
 #include <QWidget>
 
+#include "analysis/transitions.hpp"
 #include "trial/trial2d.hpp"
 
 class QLabel;
@@ -22,6 +23,11 @@ class MotorCostTable : public QWidget {
 
   /// Shows a trial's costs so far: one row per motor (result.motors.roles) and the totals.
   void show_result(const trial::TrialResult& result);
+  /// The step-to-step transitions so far (analysis/transitions.hpp): the trailing ankle's push-off
+  /// before and after each heel strike, the strike's loss, and the simplest walker's cost for the
+  /// same steps. Hidden when there are none (the 3D walker, the first steps).
+  void show_transitions(const analysis::TransitionSummary& transitions);
+  QString transitions_text() const;
 
   /// The number in a cell as shown (rows: the motor roles, then the totals), for tests.
   double value(int row, Column column) const;
@@ -31,6 +37,7 @@ class MotorCostTable : public QWidget {
  private:
   QTableWidget* table_;
   QLabel* summary_;
+  QLabel* transitions_;
   int roles_ = -1;
 };
 

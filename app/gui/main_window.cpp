@@ -524,6 +524,7 @@ void MainWindow::refresh() {
   history_bar_->show_state(s->history_size, s->viewing, History::kSampleInterval, s->result.time);
   show_live_status(*s, seen_message_);
   motor_costs_->show_result(s->result);
+  motor_costs_->show_transitions(s->transitions);
   status_time_->setText(tr("t %1 s · %2 m · cost %3 / %4 N m s")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)
@@ -877,6 +878,7 @@ void MainWindow::refresh3d() {
   shown_trial3d_ = s->trial_revision;
   show_live_status(*s, seen_message3d_);
   motor_costs_->show_result(s->result);
+  motor_costs_->show_transitions({});  // 2D only
   status_time_->setText(tr("3D · t %1 s · %2 m · cost %3 / %4 N m s · r %5")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)

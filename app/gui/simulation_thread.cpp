@@ -114,6 +114,7 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
   config_ = requested_config_.value_or(trial::TrialConfig{});
   if (!requested_config_) config_.torque_budget = trial::paper_torque_budget(controller_.topology);
   trial::TrialConfig config = config_;
+  config.measure_contact_work = true;  // the transitions' strike loss (7 % of a step)
   if (from) {
     // A branch continues the trial it came from: the budget it has not yet spent.
     config.torque_budget = std::max(1e-9, config_.torque_budget - spent);
@@ -126,6 +127,8 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
     record_sample();  // t = 0; the next sample one interval later, so sample k is at k · interval
     next_sample_time_ = History::kSampleInterval;
   }
+  transitions_ = analysis::TransitionRecorder{};
+  transitions_.observe(*trial_);
   trial_started();
   viewing_ = -1;
   pushes_.clear({trial_->state().foot_touching(biped2d::kRight), trial_->state().foot_touching(biped2d::kLeft)});
@@ -161,6 +164,7 @@ void SimulationThread::step_once() {
   } else {
     trial_->step();
   }
+  transitions_.observe(*trial_);
   const biped2d::State& s = trial_->state();
   // Pushes waiting for a touchdown start at it (plus their delay); finished ones go.
   pushes_.after_step({s.foot_touching(biped2d::kRight), s.foot_touching(biped2d::kLeft)}, s.time);
@@ -243,6 +247,7 @@ void SimulationThread::describe(Snapshot& s) const {
     s.state = trial_->state();
     s.last_step = trial_->last_step();
     s.result = total_result();
+    s.transitions = analysis::summarise(transitions_.transitions(), params_);
     if (paused_ && !trial_->finished()) s.scene.status = "paused";
   }
   s.scene.distance = s.result.distance;

@@ -17,6 +17,7 @@
 #include <variant>
 #include <vector>
 
+#include "analysis/transitions.hpp"
 #include "app/gui/live_loop.hpp"
 #include "app/gui/push_schedule.hpp"
 #include "app/gui/sample_history.hpp"
@@ -90,6 +91,8 @@ struct Snapshot : LiveStatus {
   biped2d::State state;
   biped2d::StepInfo last_step;
   trial::TrialResult result;  ///< of the whole trial (a branch continues its totals)
+  /// The step-to-step transitions since the trial (or the branch) began; live trial only.
+  analysis::TransitionSummary transitions;
   std::uint64_t terrain_seed = 1;
   double roughness = 1.0;
   std::size_t history_size = 0;
@@ -155,6 +158,7 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   double roughness_;
   std::shared_ptr<const terrain::Terrain2D> terrain_;
   std::unique_ptr<trial::Trial2D> trial_;
+  analysis::TransitionRecorder transitions_;  ///< of trial_, since it began
   // A branch starts a new Trial2D; these carry the totals of the trial it continues.
   double distance_offset_ = 0.0, cost_offset_ = 0.0, work_offset_ = 0.0;
   int strikes_offset_ = 0;

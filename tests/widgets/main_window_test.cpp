@@ -310,6 +310,20 @@ void MainWindowTest::cost_tab_shows_where_the_budget_goes() {
   w->refresh();
   QVERIFY(costs->value(total, Table::kPositiveWork) > before);
   QVERIFY2(costs->summary().contains(QStringLiteral("Cmt 0.")), qPrintable(costs->summary()));
+
+  // After a few steps the transitions show: the snapshot's, as text with the simplest walker.
+  QVERIFY(costs->transitions_text().isEmpty() || w->simulation().snapshot()->transitions.steps > 0);
+  apply(*w, gui::cmd::Step{15000});  // 3 s more
+  w->refresh();
+  const int steps = w->simulation().snapshot()->transitions.steps;
+  QVERIFY2(steps >= 2, qPrintable(QString::number(steps)));
+  QVERIFY2(costs->transitions_text().startsWith(QStringLiteral("%1 whole steps").arg(steps)),
+           qPrintable(costs->transitions_text()));
+  QVERIFY(costs->transitions_text().contains(QStringLiteral("simplest walker")));
+  // A reset starts them again.
+  reset_and_step(*w, 500);
+  w->refresh();
+  QVERIFY2(costs->transitions_text().isEmpty(), qPrintable(costs->transitions_text()));
 }
 
 }  // namespace walklab::test
