@@ -45,9 +45,10 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
 }
 
 // evaluate and simulate only: calibration and evolution keep the paper's flight rule.
-void add_flight_tolerance_option(CLI::App& cmd, CommonTrialOptions& o) {
-  cmd.add_option("--flight-tolerance", o.flight_tolerance,
-                 "a diagnostic, not the paper's rule: flights (both feet off) up to this long [s] are not falls")
+template <class Target>
+void add_flight_tolerance_option(CLI::App& cmd, Target& tolerance, const std::string& description =
+    "a diagnostic, not the paper's rule: flights (both feet off) up to this long [s] are not falls") {
+  cmd.add_option("--flight-tolerance", tolerance, description)
       ->check(CLI::Range(0.0, 10.0))
       ->check([](const std::string& text) {  // Range lets NaN through
         return std::isfinite(std::strtod(text.c_str(), nullptr)) ? std::string()
@@ -106,7 +107,7 @@ int run_command(int argc, char** argv) {
   SimulateOptions simulate;
   auto* sim = app.add_subcommand("simulate", "run one trial and report what happened");
   add_trial_options(*sim, simulate);
-  add_flight_tolerance_option(*sim, simulate);
+  add_flight_tolerance_option(*sim, simulate.flight_tolerance);
   sim->add_option("--trajectory", simulate.trajectory, "write the trajectory as CSV");
   sim->add_option("--trajectory-rate", simulate.trajectory_rate, "CSV rows per simulated second")
       ->check(CLI::Range(1.0, 5000.0))->capture_default_str();
@@ -116,7 +117,7 @@ int run_command(int argc, char** argv) {
   EvaluateOptions evaluate;
   auto* eval = app.add_subcommand("evaluate", "many trials on new terrains: falls, Cmt, speed, step length");
   add_trial_options(*eval, evaluate);
-  add_flight_tolerance_option(*eval, evaluate);
+  add_flight_tolerance_option(*eval, evaluate.flight_tolerance);
   eval->add_option("--trials,-n", evaluate.trials, "number of trials")->check(CLI::Range(1, 10000000))->capture_default_str();
   eval->add_option("--threads,-j", evaluate.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   bool quiet = false;
@@ -190,6 +191,9 @@ int run_command(int argc, char** argv) {
   evo->add_option("--max-lean", evolve.max_lean, "a fall when the trunk leans beyond this [rad] (default pi/2)")
       ->check(CLI::Range(0.05, 1.5707963267948966));
   evo->add_flag("--limits-in-ct", evolve.limits_in_ct, "joint-limit torques count in the torque budget Ct (2D)");
+  add_flight_tolerance_option(*evo, evolve.flight_tolerance,
+                              "not the paper's rule (any flight is a fall, §2.4): flights up to this long [s] are not "
+                              "falls while evolving, in the run's tournament too (2D)");
   evo->add_flag("--work-budget", evolve.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
   evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 in 2D, the paper's 0.005 for 3D; the paper: 0.005 for FIL/SIL/RSIL)")->check(CLI::PositiveNumber);
   evo->add_option("--bootstrap-sigma", evolve.bootstrap_sigma, "noise on the bootstrap population (default σ0)")->check(CLI::NonNegativeNumber);

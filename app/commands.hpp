@@ -103,6 +103,8 @@ struct EvolveOptions {
   std::optional<double> max_lean;        ///< [rad] a fall beyond this trunk lean (default π/2)
   bool limits_in_ct = false;             ///< joint-limit torques count in Ct (trial::TrialConfig)
   bool work_budget = false;              ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
+  /// [s] flights up to this long are not falls (trial::TrialConfig::flight_tolerance; the paper: 0)
+  std::optional<double> flight_tolerance;
   std::optional<double> sigma;
   std::optional<double> bootstrap_sigma;
   bool no_elitism = false;

@@ -95,6 +95,9 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     if (o.trials_per_individual && *o.trials_per_individual != state.config.trials_per_individual)
       throw InputError("--trials-per-individual: this run gives each individual " +
                        std::to_string(state.config.trials_per_individual) + " terrains (its checkpoint); resume without it");
+    if (o.flight_tolerance && *o.flight_tolerance != state.config.trial.flight_tolerance)
+      throw InputError("--flight-tolerance: this run tolerates flights of " +
+                       std::to_string(state.config.trial.flight_tolerance) + " s (its checkpoint); resume without it");
     // A resumed run may be given a new target; everything else comes from the checkpoint.
     // A new target joins the run's provenance, so that elites say how far the run was taken.
     if (o.generations && !state.config.pruning.enabled && *o.generations != state.config.generations) {
@@ -155,6 +158,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   if (o.work_budget && model3d) throw InputError("--work-budget: the 2D walker only");
   if (o.work_budget && !o.budget) throw InputError("--work-budget: give the budget in joules with --budget");
   config.trial.budget_counts_work = o.work_budget;
+  if (o.flight_tolerance && model3d) throw InputError("--flight-tolerance: the 2D walker only, while evolving");
+  config.trial.flight_tolerance = o.flight_tolerance.value_or(0.0);
   config.command = command_line;
   if (!model3d && !o.model_params.empty()) config.model_params = params;
 

@@ -13,7 +13,8 @@ Json to_json(const trial::TrialConfig& t) {
             {"max_body_lean", t.max_body_lean}, {"stance_lean", t.stance_lean}};
   if (t.limits_in_budget) j["limits_in_budget"] = true;  // older files have none: the paper's Ct
   if (t.budget_counts_work) j["budget_counts_work"] = true;
-  // A diagnostic (evaluate): travels to MPI workers with a batch; runs never set it.
+  // Not the paper's rule: a diagnostic (evaluate; travels to MPI workers with a batch) or a
+  // run's choice (evolve --flight-tolerance). Older files have none: any flight is a fall.
   if (t.flight_tolerance > 0.0) j["flight_tolerance"] = t.flight_tolerance;
   return j;
 }

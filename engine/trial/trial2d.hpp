@@ -47,9 +47,11 @@ struct TrialConfig {
   bool measure_contact_work = false;
   /// [s] A flight phase is a fall once it has lasted longer than this (to the nearest step).
   /// 0, the default, is the paper's rule (§2.4: any flight is a fall, checked every step). A
-  /// diagnostic, not for evolution (`evaluate` and `simulate --flight-tolerance`): most of the
-  /// shipped walkers' falls are flights (README), and a tolerance tells short hops a walker
-  /// lands from apart from real falls.
+  /// diagnostic (`evaluate` and `simulate --flight-tolerance`): most of the shipped walkers'
+  /// falls are flights (README), and a tolerance tells short hops a walker lands from apart from
+  /// real falls. And an experiment (`evolve --flight-tolerance`): a push-off before the heel
+  /// strike, which the simplest walking model says is four times cheaper, makes WalkLab's
+  /// walkers hop (README, *Step to step*); under the paper's rule such a gait cannot be selected.
   double flight_tolerance = 0.0;
 };
 

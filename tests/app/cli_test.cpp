@@ -394,6 +394,39 @@ TEST(Cli, CmaesRunResumesAndHoldsATournament) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+// evolve --flight-tolerance (not the paper's rule): the run's trials and its checkpoint carry it,
+// a resume keeps it, the 3D walker has no such option.
+TEST(Cli, EvolveWithAFlightToleranceKeepsItInTheRun) {
+  const auto dir = kTmp / "flight-tolerant";
+  std::filesystem::remove_all(dir);
+  CliRun r = run("evolve --topology FIL --from " + kAssets + "/controllers/fil-cmaes.json --optimizer cmaes --population 4 "
+                 "--generations 1 --budget 50 --flight-tolerance 0.05 --out " + dir.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto checkpoint = [&] {
+    std::ifstream in(dir / "checkpoint.json");
+    return nlohmann::json::parse(in);
+  };
+  EXPECT_EQ(checkpoint()["config"]["trial"]["flight_tolerance"].get<double>(), 0.05);
+  r = run("evolve --resume " + dir.string() + " --generations 2 --flight-tolerance 0.02 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--flight-tolerance: this run tolerates flights of 0.05"), std::string::npos) << r.err;
+  r = run("evolve --resume " + dir.string() + " --generations 2 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(checkpoint()["generation"].get<int>(), 2);
+  EXPECT_EQ(checkpoint()["config"]["trial"]["flight_tolerance"].get<double>(), 0.05);
+  // Without the option a run has the paper's rule and writes nothing of it.
+  const auto plain = kTmp / "flight-paper";
+  std::filesystem::remove_all(plain);
+  ASSERT_EQ(run("evolve --topology FIL --from " + kAssets + "/controllers/fil-cmaes.json --optimizer cmaes --population 4 "
+                "--generations 1 --budget 50 --out " + plain.string() + " -q").exit_code, 0);
+  std::ifstream in(plain / "checkpoint.json");
+  EXPECT_FALSE(nlohmann::json::parse(in)["config"]["trial"].contains("flight_tolerance"));
+  r = run("evolve --model 3d --topology SIL --from " + kAssets + "/controllers/3d-bootstrap.json --flight-tolerance 0.02 --out " +
+          (kTmp / "z3f").string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("2D walker only"), std::string::npos) << r.err;
+}
+
 // --search initiation: CMA-ES tunes a walker's start only; its elites walk with the --from
 // walker's weights. It needs CMA-ES, a walker to start from and the 2D model.
 TEST(Cli, CmaesInitiationSearchTunesTheStartOnly) {
