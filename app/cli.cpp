@@ -146,7 +146,7 @@ int run_command(int argc, char** argv) {
   fpd->add_option("--name", from_pd.name, "controller name");
   fpd->add_option("--out,-o", from_pd.out, "output controller JSON")->required();
   EditOptions edit;
-  auto* edt = ctl->add_subcommand("edit", "change weights by name: the connection matrix's edits, headless");
+  auto* edt = ctl->add_subcommand("edit", "change weights by name (every --set, then every --add, then every --scale)");
   edt->add_option("controller", edit.controller, "controller JSON")->required()->check(CLI::ExistingFile);
   edt->add_option("--set", edit.set, "NETWORK.INPUT=WEIGHT: set a weight (repeatable)");
   edt->add_option("--add", edit.add, "NETWORK.INPUT=DELTA: add to a weight (repeatable)");

@@ -35,7 +35,7 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
   transitions_->setWordWrap(true);
   transitions_->setToolTip(
       tr("Each step from stance switch to stance switch (paper §2.4). A push-off just before the heel strike "
-         "costs the simplest walking model (Kuo 2002) a quarter of one after it: v² tan²α / 2gs against "
+         "costs the simplest walking model (Kuo 2002) up to a quarter of one after it: v² tan²α / 2gs against "
          "v² sin²2α / 2gs, at this walker's speed v, step s and half inter-leg angle α."));
   transitions_->hide();
   layout->addWidget(transitions_);
@@ -44,7 +44,7 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
 void MotorCostTable::show_transitions(const analysis::TransitionSummary& t) {
   transitions_->setVisible(t.steps > 0);
   if (t.steps == 0) return;
-  transitions_->setText(tr("%1 whole steps · stance ankle W⁺ %2 J before the strike, %3 J after · strike %4 J · "
+  transitions_->setText(tr("%1 whole steps · stance ankle W⁺ %2 J before the strike, %3 J after · ground %4 J in double support · "
                            "the simplest walker at this speed and step: Cmt %5 (push-off before) to %6 (after)")
                             .arg(t.steps)
                             .arg(t.stance_ankle_work_before_strike, 0, 'f', 1)

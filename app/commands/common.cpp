@@ -73,6 +73,7 @@ nlohmann::json to_json(const trial::TrialResult& r) {
 // Per-step means of the step-to-step transitions (analysis/transitions.hpp).
 nlohmann::json transitions_json(const analysis::TransitionSummary& t) {
   return {{"steps", t.steps},
+          {"steps_with_flight_left_out", t.flights},
           {"step_length_m", t.step_length},
           {"speed_mps", t.speed},
           {"half_inter_leg_angle_rad", t.half_inter_leg_angle},
@@ -93,7 +94,8 @@ void print_transitions(const analysis::TransitionSummary& t) {
             << t.simplest.pre_emptive_push_off << " (push-off before the strike) to " << t.simplest.heel_strike_first
             << " (after it); stance ankle W+ " << t.stance_ankle_work_before_strike << " J before the strike, "
             << t.stance_ankle_work_after_strike << " J after, ground " << t.ground_work_double_support
-            << " J in double support, a step\n";
+            << " J in double support, a step" << (t.flights > 0 ? " (" + std::to_string(t.flights) + " steps with a flight left out)" : "")
+            << "\n";
 }
 
 nlohmann::json energy_json(const trial::EnergyLedger& e, nlohmann::json ground_by_point) {

@@ -95,9 +95,13 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     if (o.trials_per_individual && *o.trials_per_individual != state.config.trials_per_individual)
       throw InputError("--trials-per-individual: this run gives each individual " +
                        std::to_string(state.config.trials_per_individual) + " terrains (its checkpoint); resume without it");
-    if (o.flight_tolerance && *o.flight_tolerance != state.config.trial.flight_tolerance)
-      throw InputError("--flight-tolerance: this run tolerates flights of " +
-                       std::to_string(state.config.trial.flight_tolerance) + " s (its checkpoint); resume without it");
+    if (o.flight_tolerance && resume3d) throw InputError("--flight-tolerance: the 2D walker only, while evolving");
+    if (o.flight_tolerance && *o.flight_tolerance != state.config.trial.flight_tolerance) {
+      char held[32];
+      std::snprintf(held, sizeof held, "%g", state.config.trial.flight_tolerance);
+      throw InputError(std::string("--flight-tolerance: this run tolerates flights of ") + held +
+                       " s (its checkpoint); resume without it");
+    }
     // A resumed run may be given a new target; everything else comes from the checkpoint.
     // A new target joins the run's provenance, so that elites say how far the run was taken.
     if (o.generations && !state.config.pruning.enabled && *o.generations != state.config.generations) {

@@ -49,7 +49,7 @@ int run_simulate(const SimulateOptions& o) {
   spec.roughness = o.roughness;
   const terrain::Terrain2D terrain = terrain::make_rough_terrain(o.seed, spec);
   trial::TrialConfig config = trial_config(o, controller);
-  config.measure_contact_work = o.json;
+  config.measure_contact_work = true;  // the ledger and the transitions' strike loss; the motion is the same
   std::optional<trial::Trial2D> trial;
   if (o.initial_state.empty()) trial.emplace(params, terrain, controller, config);
   else trial.emplace(params, terrain, controller, config, io::load_biped2d_state(o.initial_state));
@@ -60,7 +60,8 @@ int run_simulate(const SimulateOptions& o) {
       *trial, o.trajectory, o.trajectory_rate, params.time_step, write_header,
       [](std::ostream& out, const trial::Trial2D& t) { write_row(out, t); },
       [&transitions](const trial::Trial2D& t) { transitions.observe(t); });
-  const analysis::TransitionSummary steps = analysis::summarise(transitions.transitions(), params);
+  const analysis::TransitionSummary steps =
+      analysis::summarise(transitions.transitions(), params, transitions.flights());
 
   const trial::TrialResult r = trial->result();
   if (o.json) {

@@ -247,7 +247,7 @@ void SimulationThread::describe(Snapshot& s) const {
     s.state = trial_->state();
     s.last_step = trial_->last_step();
     s.result = total_result();
-    s.transitions = analysis::summarise(transitions_.transitions(), params_);
+    s.transitions = analysis::summarise(transitions_.transitions(), params_, transitions_.flights());
     if (paused_ && !trial_->finished()) s.scene.status = "paused";
   }
   s.scene.distance = s.result.distance;

@@ -27,18 +27,28 @@ double Transition::redirection() const { return angle_between(com_velocity_at_st
 void TransitionRecorder::observe(const trial::Trial2D& trial) {
   const biped2d::State& s = trial.state();
   const std::array<bool, 2> touching{s.foot_touching(biped2d::kRight), s.foot_touching(biped2d::kLeft)};
-  const int stance = trial.stance();
   if (!primed_ || trial.finished()) {  // the step a trial ends in is not a whole transition
+    if (!primed_) stance_ = trial.stance();
     primed_ = true;
-    stance_ = stance;
     touching_ = touching;
     return;
   }
   const biped2d::Params& params = trial.params();
-
-  // The open step's swing foot touches down: the strike (its first touch; a bounce is not one).
   const int swing = 1 - stance_;
-  if (have_start_ && !struck_ && !touching_[swing] && touching[swing]) {
+
+  // The support foot leaves before the swing foot has struck: a flight (a hop) or a shuffle at
+  // the start. The open step is no whole transition; the walker is handed to the other leg and
+  // the next step begins at its next toe-off.
+  if (!struck_ && touching_[stance_] && !touching[stance_]) {
+    if (!touching[swing]) ++flights_;
+    have_start_ = false;
+    stance_ = swing;
+    touching_ = touching;
+    return;
+  }
+
+  // The swing foot touches down: the strike (its first touch this step; a bounce is not one).
+  if (!struck_ && !touching_[swing] && touching[swing]) {
     struck_ = true;
     const biped2d::Kinematics kin = biped2d::compute_kinematics(params, s.q);
     open_.strike_time = s.time;
@@ -51,14 +61,16 @@ void TransitionRecorder::observe(const trial::Trial2D& trial) {
     ground_work_at_strike_ = ground_work(r);
   }
 
-  // The stance switches: the trailing foot has left. It ends the open step if that step's
-  // swing leg struck and now carries the walker, and it begins the next.
-  if (stance != stance_) {
+  // The trailing foot leaves after the strike: toe-off. It ends the open step (if a toe-off began
+  // it) and begins the next on the leading leg. The contacts say it when it happens; the
+  // controller's stance follows one integration step later, so the trailing ankle's work of
+  // this step is still booked as the stance ankle's.
+  if (struck_ && touching_[stance_] && !touching[stance_]) {
     const biped2d::Kinematics kin = biped2d::compute_kinematics(params, s.q);
     const trial::TrialResult r = trial.result();
     const double ankle_work = r.motors.positive_work[trial::kStanceAnkle];
     const double com_x = biped2d::centre_of_mass(params, kin).x();
-    if (have_start_ && struck_ && stance == open_.leading_leg) {
+    if (have_start_) {
       open_.toe_off_time = s.time;
       open_.com_advance = com_x - com_x_at_start_;
       open_.com_velocity_at_toe_off = biped2d::centre_of_mass_velocity(params, kin, s.qd);
@@ -75,7 +87,7 @@ void TransitionRecorder::observe(const trial::Trial2D& trial) {
     ankle_work_at_start_ = ankle_work;
     positive_work_at_start_ = r.positive_work;
     com_x_at_start_ = com_x;
-    stance_ = stance;
+    stance_ = swing;
   }
   touching_ = touching;
 }
@@ -88,9 +100,11 @@ SimplestWalkerCost simplest_walker_cost(double speed, double step_length, double
   return {0.5 * v2 * tan_a * tan_a * per_metre, 0.5 * v2 * sin_2a * sin_2a * per_metre};
 }
 
-TransitionSummary summarise(const std::vector<Transition>& transitions, const biped2d::Params& params) {
+TransitionSummary summarise(const std::vector<Transition>& transitions, const biped2d::Params& params,
+                            int flights) {
   TransitionSummary m;
   m.steps = static_cast<int>(transitions.size());
+  m.flights = flights;
   if (m.steps == 0) return m;
   double time = 0.0, distance = 0.0, pre_emptive = 0.0, heel_first = 0.0;
   for (const Transition& t : transitions) {
@@ -129,6 +143,7 @@ TransitionSummary evaluate_transitions(const biped2d::Params& params, const cont
   trial::TrialConfig config = batch.config;
   config.measure_contact_work = true;
   std::vector<std::vector<Transition>> by_trial(batch.tasks.size());
+  std::vector<int> flights(batch.tasks.size(), 0);
   parallel_for(static_cast<int>(batch.tasks.size()), spec.threads, [&](int i) {
     terrain::RoughTerrainSpec terrain_spec;
     terrain_spec.roughness = batch.roughness;
@@ -140,11 +155,16 @@ TransitionSummary evaluate_transitions(const biped2d::Params& params, const cont
       trial.step();
       recorder.observe(trial);
     }
-    if (!trial.result().fell()) by_trial[i] = recorder.transitions();
+    if (!trial.result().fell()) {
+      by_trial[i] = recorder.transitions();
+      flights[i] = recorder.flights();
+    }
   });
   std::vector<Transition> pooled;
   for (const auto& steps : by_trial) pooled.insert(pooled.end(), steps.begin(), steps.end());
-  return summarise(pooled, params);
+  int all_flights = 0;
+  for (const int f : flights) all_flights += f;
+  return summarise(pooled, params, all_flights);
 }
 
 }  // namespace walklab::analysis

@@ -4,13 +4,16 @@
 // (Kuo 2002; Donelan, Kram & Kuo 2002; Ruina, Bertram & Srinivasan 2005): the heel strike
 // redirects the centre of mass's velocity from one pendular arc to the next and takes energy out,
 // and the trailing ankle's push-off has to put it back. A push-off just before the strike does
-// it at a quarter of the cost of one after it.
+// it at up to a quarter of the cost of one after it (4 cos⁴α times less).
 //
-// The recorder cuts a trial into steps at the stance switches the controller makes (the
-// trailing foot leaving the ground, SPEC §4) and measures, for each, what the strike and the
-// push-off did. Next to it, simplest_walker_cost gives the cost of the same speed, step and
-// inter-leg angle for the simplest walking model, which bounds what a gait of that size can reach
-// by timing alone: the paper's FIL walkers (1.44 m/s, 0.966 m steps) sit at its pre-emptive bound.
+// The recorder cuts a trial into steps at toe-offs (the trailing foot leaving the ground, where
+// the controller's stance switches, SPEC §4) and measures, for each, what the strike and the
+// push-off did. Next to it, simplest_walker_cost gives the simplest walking model's cost at the
+// same speed, step and inter-leg angle: a reference, not a bound (a walker with feet meets the
+// ground through heel and toe, closer together than its ankles, and its strike turns the body
+// through less than the legs' angle; the paper's FIL walkers cost less than the model's
+// pre-emptive figure for their speed and step).
+#include <array>
 #include <vector>
 
 #include "biped2d/kinematics.hpp"
@@ -20,12 +23,12 @@
 
 namespace walklab::analysis {
 
-/// One step, from the stance switch that began it (the previous trailing foot's toe-off) over
-/// the leading foot's strike to the next stance switch (this step's trailing foot's toe-off).
+/// One step, from the toe-off that began it (the previous trailing foot's) over the leading
+/// foot's strike to the next toe-off (this step's trailing foot's).
 struct Transition {
-  double start_time = 0.0;        ///< [s] the step's first stance switch
+  double start_time = 0.0;        ///< [s] the toe-off that began the step
   double strike_time = 0.0;       ///< [s] the leading foot touches down (its first touch this step)
-  double toe_off_time = 0.0;      ///< [s] the trailing foot leaves: the stance switches
+  double toe_off_time = 0.0;      ///< [s] the trailing foot leaves the ground
   int leading_leg = 0;            ///< the leg that struck
   double step_length = 0.0;       ///< [m] ankle to ankle along x at the strike
   /// [rad] half the angle between the hip-to-ankle lines of the two legs at the strike: the
@@ -50,16 +53,23 @@ struct Transition {
 };
 
 /// Watches a trial step by step. Call observe() once before the first step and after every
-/// step; a step the trial ends in is not recorded. Not thread-safe; one per trial.
+/// step. Steps are cut at toe-offs, read from the feet's contacts: a step runs from one toe-off
+/// over the other foot's strike to the next toe-off. A step the trial ends in is not recorded,
+/// nor is one in which the walker left the ground with both feet before the strike (a hop: its
+/// strike is a landing, not a step-to-step transition); flights() counts those. Not
+/// thread-safe; one per trial.
 class TransitionRecorder {
  public:
   void observe(const trial::Trial2D& trial);
   const std::vector<Transition>& transitions() const { return transitions_; }
+  /// Steps left out because both feet were off the ground before the strike.
+  int flights() const { return flights_; }
 
  private:
   bool primed_ = false;
-  bool have_start_ = false;  ///< a stance switch began the open step
+  bool have_start_ = false;  ///< a toe-off began the open step
   bool struck_ = false;      ///< the open step's leading foot has touched down
+  int flights_ = 0;
   int stance_ = 0;
   std::array<bool, 2> touching_{true, true};
   Transition open_;
@@ -73,8 +83,9 @@ class TransitionRecorder {
 /// The simplest walking model's cost of transport at a speed v, step length s and half
 /// inter-leg angle α (Kuo 2002: a point mass on massless legs, impulsive push-off and heel
 /// strike). Its heel strike alone takes ½ v² sin²(2α) a unit mass each step; a push-off along the
-/// trailing leg just before the strike redirects the velocity halfway and needs only ½ v² tan² α.
-/// Both over g s: dimensionless, as Cmt.
+/// trailing leg just before the strike redirects the velocity halfway and needs only ½ v² tan² α,
+/// 4 cos⁴α times less (four for short steps, about two at α = 0.55). Both over g s:
+/// dimensionless, as Cmt.
 struct SimplestWalkerCost {
   double pre_emptive_push_off = 0.0;  ///< push-off just before the strike (the optimum)
   double heel_strike_first = 0.0;     ///< the strike's loss, made up after it
@@ -86,6 +97,7 @@ SimplestWalkerCost simplest_walker_cost(double speed, double step_length, double
 /// at its own speed (com_advance / duration), step and angle, over the distance the steps made.
 struct TransitionSummary {
   int steps = 0;
+  int flights = 0;                      ///< steps left out: a flight before the strike
   double step_length = 0.0;             ///< [m]
   double speed = 0.0;                   ///< [m/s] Σ com_advance / Σ duration
   double half_inter_leg_angle = 0.0;    ///< [rad]
@@ -98,7 +110,8 @@ struct TransitionSummary {
   double cmt = 0.0;                     ///< Σ W⁺ / (m g Σ com_advance) over the steps
   SimplestWalkerCost simplest;          ///< the bounds for the same steps
 };
-TransitionSummary summarise(const std::vector<Transition>& transitions, const biped2d::Params& params);
+TransitionSummary summarise(const std::vector<Transition>& transitions, const biped2d::Params& params,
+                            int flights = 0);
 
 /// The transitions of the trials trial::evaluate runs for `spec` (the same terrains), pooled
 /// over the trials that did not fall, in trial order: the same for any thread count. Each trial

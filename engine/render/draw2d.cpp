@@ -131,8 +131,8 @@ Camera2D follow_camera(const Scene2D& scene, cv::Size image_size, double metres_
   Camera2D camera;
   // The ground under the hip sits at kGroundLine of the image height, and the image shows at least
   // kHeadroom above it: the walker stands 1.7 m with its head. A wide, short view (the desktop's
-  // scene under its toolbar is about 2:1) would otherwise cut the head off; from 16:9 up the
-  // width alone sets the scale.
+  // scene under its toolbar is about 2:1) would otherwise cut the head off; in images up to 16:9
+  // wide the width alone sets the scale.
   constexpr double kGroundLine = 0.8;
   constexpr double kHeadroom = 1.8;  // [m]
   camera.pixels_per_metre =

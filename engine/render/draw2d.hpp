@@ -18,7 +18,7 @@ cv::Point2d world_to_pixel(const Camera2D& camera, cv::Size image_size, const Ve
 Vec2 pixel_to_world(const Camera2D& camera, cv::Size image_size, const cv::Point2d& p);
 
 /// A camera that follows the walker: centred on the hip horizontally, the terrain in the lower
-/// fifth, `metres_across` of world across the image width, or fewer metres per pixel where the
+/// fifth, `metres_across` of world across the image width, or fewer pixels per metre where the
 /// image is too short for the walker's height under that scale (wider than about 16:9).
 Camera2D follow_camera(const Scene2D& scene, cv::Size image_size, double metres_across = 4.0);
 

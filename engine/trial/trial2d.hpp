@@ -50,7 +50,7 @@ struct TrialConfig {
   /// diagnostic (`evaluate` and `simulate --flight-tolerance`): most of the shipped walkers'
   /// falls are flights (README), and a tolerance tells short hops a walker lands from apart from
   /// real falls. And an experiment (`evolve --flight-tolerance`): a push-off before the heel
-  /// strike, which the simplest walking model says is four times cheaper, makes WalkLab's
+  /// strike, which the simplest walking model says is up to four times cheaper, makes WalkLab's
   /// walkers hop (README, *Step to step*); under the paper's rule such a gait cannot be selected.
   double flight_tolerance = 0.0;
 };

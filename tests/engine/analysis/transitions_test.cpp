@@ -13,9 +13,10 @@ namespace {
 
 const biped2d::Params kModel;
 
-TEST(SimplestWalkerCost, ThePapersFilGaitSitsAtItsPreEmptiveOptimum) {
-  // The paper's FIL walkers: 1.44 m/s, 0.966 m steps (Table 5) on 0.928 m legs; their Cmt is
-  // 0.044 (Table 4). Kuo's pre-emptive push-off costs v² tan²α / (2 g s) with sin α = s / 2L.
+TEST(SimplestWalkerCost, KnownAnswersAtThePapersFilGait) {
+  // The paper's FIL walkers: 1.44 m/s, 0.966 m steps (Table 5); here on 0.928 m legs (hip to
+  // sole), sin α = s / 2L. Kuo's pre-emptive push-off costs v² tan²α / (2 g s), the strike first
+  // v² sin²2α / (2 g s).
   const double alpha = std::asin(0.966 / (2.0 * 0.928));
   const SimplestWalkerCost c = simplest_walker_cost(1.44, 0.966, alpha, 9.81);
   EXPECT_NEAR(c.pre_emptive_push_off, 0.0406, 0.0005);
@@ -53,7 +54,7 @@ RecordedTrial record(std::uint64_t terrain_seed, double roughness, double max_ti
   return {trial.result(), recorder.transitions()};
 }
 
-TEST(TransitionRecorder, CutsAWalkIntoStepsBetweenStanceSwitches) {
+TEST(TransitionRecorder, CutsAWalkIntoStepsBetweenToeOffs) {
   const RecordedTrial t = record(4, 1.0);
   ASSERT_FALSE(t.result.fell());
   const std::vector<Transition>& steps = t.transitions;
@@ -62,6 +63,7 @@ TEST(TransitionRecorder, CutsAWalkIntoStepsBetweenStanceSwitches) {
   EXPECT_LE(static_cast<int>(steps.size()), t.result.heel_strikes);
   EXPECT_GE(static_cast<int>(steps.size()), t.result.heel_strikes - 3);
   double positive_work = 0.0, advance = 0.0;
+  int turned_up = 0;
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const Transition& s = steps[i];
     EXPECT_LT(s.start_time, s.strike_time);
@@ -80,11 +82,13 @@ TEST(TransitionRecorder, CutsAWalkIntoStepsBetweenStanceSwitches) {
     EXPECT_GE(s.stance_ankle_work_after_strike, 0.0);
     EXPECT_LT(s.ground_work_double_support, 0.0);  // the collision takes energy out
     EXPECT_GT(s.com_velocity_at_strike.x(), 0.0);
-    // The strike turns the centre of mass's velocity upwards, onto the new arc.
-    EXPECT_GT(s.com_velocity_at_toe_off.y(), s.com_velocity_at_strike.y());
+    // The strike turns the centre of mass's velocity upwards, onto the new arc (nearly always;
+    // on rough ground a step down can leave it falling a little faster).
+    turned_up += s.com_velocity_at_toe_off.y() > s.com_velocity_at_strike.y();
     positive_work += s.positive_work;
     advance += s.com_advance;
   }
+  EXPECT_GE(turned_up, 0.9 * steps.size());
   // The steps are the trial minus its start and its last, unfinished step.
   EXPECT_LT(positive_work, t.result.positive_work);
   EXPECT_GT(positive_work, 0.8 * t.result.positive_work);
@@ -121,6 +125,37 @@ TEST(TransitionRecorder, TheStrikeLosesWhatThePlasticCollisionOfTheSimplestWalke
   }
   EXPECT_GT(measured, 0.25 * predicted);
   EXPECT_LT(measured, 1.5 * predicted);
+}
+
+TEST(TransitionRecorder, LeavesOutAStepWithAFlight) {
+  // Lifted by a push at the hip (flights tolerated), the walker leaves the ground with both feet
+  // and lands: that landing is no step-to-step transition. The recorder counts the flight and
+  // records no step across it; the steps before it stay recorded.
+  const terrain::Terrain2D terrain = terrain::make_rough_terrain(4);
+  trial::TrialConfig config;
+  config.flight_tolerance = 1.0;
+  trial::Trial2D trial(kModel, terrain, io::load_controller(WALKLAB_TEST_DATA "/lpd-walker.json"), config);
+  TransitionRecorder recorder;
+  recorder.observe(trial);
+  constexpr double kPushStart = 3.0, kPushEnd = 3.08;
+  biped2d::Vec9 lift = biped2d::Vec9::Zero();
+  lift[biped2d::kHipY] = 2500.0;  // [N] upwards at the hip
+  bool flew = false;
+  while (!trial.finished() && trial.state().time < 8.0) {
+    const double t = trial.state().time;
+    trial.step(t >= kPushStart && t < kPushEnd ? &lift : nullptr);
+    flew = flew || (!trial.state().foot_touching(biped2d::kRight) && !trial.state().foot_touching(biped2d::kLeft));
+    recorder.observe(trial);
+  }
+  ASSERT_TRUE(flew);
+  EXPECT_GE(recorder.flights(), 1);
+  int before = 0, after = 0;
+  for (const Transition& s : recorder.transitions()) {
+    EXPECT_TRUE(s.toe_off_time <= kPushStart + 0.05 || s.start_time >= kPushEnd) << s.start_time << " to " << s.toe_off_time;
+    (s.toe_off_time <= kPushStart + 0.05 ? before : after) += 1;
+  }
+  EXPECT_GE(before, 3);
+  EXPECT_EQ(summarise(recorder.transitions(), kModel, recorder.flights()).flights, recorder.flights());
 }
 
 TEST(TransitionRecorder, RecordsNothingWithoutAWholeStep) {
