@@ -50,6 +50,17 @@
 
 namespace walklab::gui {
 namespace {
+
+// The status bar's speed: the requested one and, once measured, what the machine achieves. The
+// achieved speed is measured over half a second of running, so after a start or a restart
+// there is only the requested one to show (not "running 0.00×").
+QString speed_text(const gui::LiveStatus& s) {
+  const QString requested =
+      s.speed <= 0 ? QObject::tr("max") : QStringLiteral("%1×").arg(s.speed);
+  if (s.paused) return QObject::tr("paused");
+  if (s.achieved_speed <= 0.0) return requested;
+  return QObject::tr("%1 (running %2×)").arg(requested).arg(s.achieved_speed, 0, 'f', 2);
+}
 constexpr int kRefreshMs = 16;   // the 60 Hz display timer
 constexpr int kFrameSteps = 50;  // Step: 10 ms of simulated time at h = 0.2 ms
 constexpr int kMaxRecent = 8;
@@ -530,10 +541,7 @@ void MainWindow::refresh() {
                             .arg(s->result.distance, 0, 'f', 2)
                             .arg(s->result.torque_cost, 0, 'f', 0)
                             .arg(s->scene.torque_budget, 0, 'f', 0));
-  const QString requested = s->speed <= 0 ? tr("max") : QStringLiteral("%1×").arg(s->speed);
-  status_speed_->setText(
-      s->paused ? tr("paused")
-                : tr("%1 (running %2×)").arg(requested).arg(s->achieved_speed, 0, 'f', 2));
+  status_speed_->setText(speed_text(*s));
 }
 
 void MainWindow::read_history() {
@@ -885,10 +893,7 @@ void MainWindow::refresh3d() {
                             .arg(s->result.torque_cost, 0, 'f', 0)
                             .arg(s->scene.torque_budget, 0, 'f', 0)
                             .arg(s->roughness, 0, 'f', 3));
-  const QString requested = s->speed <= 0 ? tr("max") : QStringLiteral("%1×").arg(s->speed);
-  status_speed_->setText(
-      s->paused ? tr("paused")
-                : tr("%1 (running %2×)").arg(requested).arg(s->achieved_speed, 0, 'f', 2));
+  status_speed_->setText(speed_text(*s));
 }
 
 void MainWindow::post_live(Command3D command) {
