@@ -2,6 +2,7 @@
 # never the simulation thread: app/gui wires them to it.
 add_library(walklab_widgets STATIC
   controller_model.cpp
+  chart_style.cpp
   evolution_panel.cpp
   fitness_chart.cpp
   connection_matrix.cpp
@@ -16,6 +17,7 @@ add_library(walklab_widgets STATIC
   push_panel.cpp
   scene_view.cpp
   scene_view3d.cpp
+  step_chart.cpp
   telemetry_plot.cpp
 )
 set_target_properties(walklab_widgets PROPERTIES AUTOMOC ON)

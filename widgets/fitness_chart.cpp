@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "widgets/chart_style.hpp"
+
 namespace walklab::widgets {
 namespace {
 // The colours of the phases after the first (pruning): orange best, teal mean.
@@ -15,24 +17,9 @@ const QColor kPhaseMean(27, 158, 119);
 }  // namespace
 
 FitnessChart::FitnessChart(QWidget* parent) : QChartView(parent) {
-  auto* chart = new QChart;
-  chart->setTitle(tr("Fitness per generation"));
-  chart->setMargins(QMargins(4, 4, 4, 4));
-  chart->legend()->setAlignment(Qt::AlignBottom);
-  // A little smaller than the labels, so that two phases' four names fit under a narrow plot.
-  QFont legend_font = chart->legend()->font();
-  legend_font.setPointSizeF(legend_font.pointSizeF() * 0.85);
-  chart->legend()->setFont(legend_font);
-  x_ = new QValueAxis(chart);
-  x_->setTitleText(tr("generation"));
-  x_->setLabelFormat(QStringLiteral("%d"));
-  y_ = new QValueAxis(chart);
-  y_->setTitleText(tr("distance [m]"));
-  chart->addAxis(x_, Qt::AlignBottom);
-  chart->addAxis(y_, Qt::AlignLeft);
-  setChart(chart);
-  setRenderHint(QPainter::Antialiasing);
-  setMinimumSize(280, 180);
+  const ChartAxes axes = set_up_chart(*this, tr("Fitness per generation"), tr("generation"), tr("distance [m]"));
+  x_ = axes.x;
+  y_ = axes.y;
   clear();
 }
 

@@ -46,6 +46,7 @@
 #include "widgets/push_panel.hpp"
 #include "widgets/scene_view.hpp"
 #include "widgets/scene_view3d.hpp"
+#include "widgets/step_chart.hpp"
 #include "widgets/telemetry_plot.hpp"
 
 namespace walklab::gui {
@@ -117,6 +118,8 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   bottom_tabs_->addTab(telemetry_, tr("Telemetry"));
   motor_costs_ = new widgets::MotorCostTable(this);
   bottom_tabs_->addTab(motor_costs_, tr("Cost by motor"));
+  step_chart_ = new widgets::StepChart(this);
+  bottom_tabs_->addTab(step_chart_, tr("Step to step"));
   evolution_ = new EvolutionRunner(params, this);
   evolution_panel_ = new widgets::EvolutionPanel(this);
   bottom_tabs_->addTab(evolution_panel_, tr("Evolution"));
@@ -536,6 +539,7 @@ void MainWindow::refresh() {
   show_live_status(*s, seen_message_);
   motor_costs_->show_result(s->result);
   motor_costs_->show_transitions(s->transitions);
+  step_chart_->show_steps(s->recent_steps, s->recent_steps_first, simulation_->params());
   status_time_->setText(tr("t %1 s · %2 m · cost %3 / %4 N m s")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)
@@ -887,6 +891,7 @@ void MainWindow::refresh3d() {
   show_live_status(*s, seen_message3d_);
   motor_costs_->show_result(s->result);
   motor_costs_->show_transitions({});  // 2D only
+  step_chart_->show_steps({}, 1, simulation_->params());
   status_time_->setText(tr("3D · t %1 s · %2 m · cost %3 / %4 N m s · r %5")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)

@@ -36,6 +36,7 @@ class SceneView;
 class SceneView3D;
 class TelemetryPlot;
 class MotorCostTable;
+class StepChart;
 struct PushSpec;
 }  // namespace walklab::widgets
 
@@ -93,6 +94,7 @@ class MainWindow : public QMainWindow {
   widgets::EvolutionPanel* evolution_panel() const { return evolution_panel_; }
   widgets::TelemetryPlot* telemetry() const { return telemetry_; }
   widgets::MotorCostTable* motor_costs() const { return motor_costs_; }
+  widgets::StepChart* step_chart() const { return step_chart_; }
   widgets::NetworkDiagram* network_diagram() const { return diagram_; }
   QAction* record_action() const { return record_action_; }
   QAction* stop_record_action() const { return stop_record_action_; }
@@ -161,6 +163,7 @@ class MainWindow : public QMainWindow {
   widgets::EvolutionPanel* evolution_panel_;
   widgets::TelemetryPlot* telemetry_;
   widgets::MotorCostTable* motor_costs_;  ///< the live trial's cost by motor role
+  widgets::StepChart* step_chart_;        ///< the live trial's transitions, step by step
   widgets::NetworkDiagram* diagram_;
   widgets::HistoryBar* history_bar_;
   RunBrowser* run_browser_ = nullptr;

@@ -247,7 +247,11 @@ void SimulationThread::describe(Snapshot& s) const {
     s.state = trial_->state();
     s.last_step = trial_->last_step();
     s.result = total_result();
-    s.transitions = analysis::summarise(transitions_.transitions(), params_, transitions_.flights());
+    const std::vector<analysis::Transition>& steps = transitions_.transitions();
+    s.transitions = analysis::summarise(steps, params_, transitions_.flights());
+    const std::size_t recent = std::min(steps.size(), Snapshot::kRecentSteps);
+    s.recent_steps.assign(steps.end() - static_cast<std::ptrdiff_t>(recent), steps.end());
+    s.recent_steps_first = static_cast<int>(steps.size() - recent) + 1;
     if (paused_ && !trial_->finished()) s.scene.status = "paused";
   }
   s.scene.distance = s.result.distance;

@@ -93,6 +93,11 @@ struct Snapshot : LiveStatus {
   trial::TrialResult result;  ///< of the whole trial (a branch continues its totals)
   /// The step-to-step transitions since the trial (or the branch) began; live trial only.
   analysis::TransitionSummary transitions;
+  /// The newest of those steps, at most kRecentSteps, the first of them the trial's step number
+  /// recent_steps_first (counted from 1): the desktop's per-step chart.
+  static constexpr std::size_t kRecentSteps = 30;
+  std::vector<analysis::Transition> recent_steps;
+  int recent_steps_first = 1;
   std::uint64_t terrain_seed = 1;
   double roughness = 1.0;
   std::size_t history_size = 0;

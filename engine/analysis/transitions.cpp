@@ -100,6 +100,14 @@ SimplestWalkerCost simplest_walker_cost(double speed, double step_length, double
   return {0.5 * v2 * tan_a * tan_a * per_metre, 0.5 * v2 * sin_2a * sin_2a * per_metre};
 }
 
+SimplestWalkerWork simplest_walker_work(const Transition& step, const biped2d::Params& params) {
+  const double speed = step.duration() > 0.0 ? step.com_advance / step.duration() : 0.0;
+  const SimplestWalkerCost c = simplest_walker_cost(speed, step.com_advance, step.half_inter_leg_angle, params.gravity);
+  // A cost is work over m g s: back to joules for this step's advance.
+  const double weight_distance = params.total_mass() * params.gravity * step.com_advance;
+  return {c.pre_emptive_push_off * weight_distance, c.heel_strike_first * weight_distance};
+}
+
 TransitionSummary summarise(const std::vector<Transition>& transitions, const biped2d::Params& params,
                             int flights) {
   TransitionSummary m;
@@ -118,11 +126,9 @@ TransitionSummary summarise(const std::vector<Transition>& transitions, const bi
     m.redirection += t.redirection();
     time += t.duration();
     distance += t.com_advance;
-    // Each step's bound at its own speed, as work per unit mass: cost × g × its advance.
-    const double speed = t.duration() > 0.0 ? t.com_advance / t.duration() : 0.0;
-    const SimplestWalkerCost c = simplest_walker_cost(speed, t.com_advance, t.half_inter_leg_angle, params.gravity);
-    pre_emptive += c.pre_emptive_push_off * params.gravity * t.com_advance;
-    heel_first += c.heel_strike_first * params.gravity * t.com_advance;
+    const SimplestWalkerWork w = simplest_walker_work(t, params);  // each step at its own speed
+    pre_emptive += w.pre_emptive_push_off;
+    heel_first += w.heel_strike_first;
   }
   const double n = m.steps;
   for (double* x : {&m.step_length, &m.half_inter_leg_angle, &m.double_support_time,
@@ -132,7 +138,8 @@ TransitionSummary summarise(const std::vector<Transition>& transitions, const bi
   m.speed = time > 0.0 ? distance / time : 0.0;
   if (distance > 0.0) {
     m.cmt = trial::cost_of_transport(m.positive_work * n, params.total_mass(), params.gravity, distance);
-    m.simplest = {pre_emptive / (params.gravity * distance), heel_first / (params.gravity * distance)};
+    const double weight_distance = params.total_mass() * params.gravity * distance;
+    m.simplest = {pre_emptive / weight_distance, heel_first / weight_distance};
   }
   return m;
 }

@@ -93,6 +93,16 @@ struct SimplestWalkerCost {
 SimplestWalkerCost simplest_walker_cost(double speed, double step_length, double half_inter_leg_angle,
                                         double gravity);
 
+/// The same model's work [J] for one recorded step of a walker of the model's mass, at the step's
+/// own speed (com_advance / duration) and angle: ½ m v² tan²α for the push-off just before the
+/// strike, ½ m v² sin²2α for the strike's loss. What a per-step plot sets the measured push-off
+/// and the ground's loss against.
+struct SimplestWalkerWork {
+  double pre_emptive_push_off = 0.0;  ///< [J]
+  double heel_strike_first = 0.0;     ///< [J]
+};
+SimplestWalkerWork simplest_walker_work(const Transition& step, const biped2d::Params& params);
+
 /// A trial's transitions, averaged per step. The bounds sum each step's simplest-walker work
 /// at its own speed (com_advance / duration), step and angle, over the distance the steps made.
 struct TransitionSummary {

@@ -18,6 +18,7 @@
 #include "widgets/pd_tuner.hpp"
 #include "widgets/push_panel.hpp"
 #include "widgets/scene_view.hpp"
+#include "widgets/step_chart.hpp"
 
 namespace walklab::test {
 
@@ -324,6 +325,36 @@ void MainWindowTest::cost_tab_shows_where_the_budget_goes() {
   reset_and_step(*w, 500);
   w->refresh();
   QVERIFY2(costs->transitions_text().isEmpty(), qPrintable(costs->transitions_text()));
+}
+
+// The Step to step tab plots each whole step of the live trial: the snapshot's steps, numbered
+// from the trial's first; each strike loses energy in the ground, and the simplest walker's
+// strike costs more than its pre-emptive push-off (4 cos⁴α > 1). A reset empties the chart.
+void MainWindowTest::step_chart_plots_each_heel_strike() {
+  auto w = make_window();
+  w->show();
+  widgets::StepChart* chart = w->step_chart();
+  w->bottom_tabs()->setCurrentWidget(chart);
+  reset_and_step(*w, 20000);  // 4 s: a few steps
+  w->refresh();
+  const std::shared_ptr<const gui::Snapshot> s = w->simulation().snapshot();
+  const int steps = static_cast<int>(s->recent_steps.size());
+  QVERIFY2(steps >= 3, qPrintable(QString::number(steps)));
+  QCOMPARE(steps, std::min(s->transitions.steps, static_cast<int>(gui::Snapshot::kRecentSteps)));
+  QCOMPARE(chart->step_count(), steps);
+  using Chart = widgets::StepChart;
+  for (int i = 0; i < steps; ++i) {
+    const analysis::Transition& t = s->recent_steps[static_cast<std::size_t>(i)];
+    QCOMPARE(chart->point(Chart::kPushOffBefore, i).x(), static_cast<double>(s->recent_steps_first + i));
+    QCOMPARE(chart->point(Chart::kPushOffBefore, i).y(), t.stance_ankle_work_before_strike);
+    QCOMPARE(chart->point(Chart::kPushOffAfter, i).y(), t.stance_ankle_work_after_strike);
+    QCOMPARE(chart->point(Chart::kStrikeLoss, i).y(), -t.ground_work_double_support);
+    QVERIFY2(chart->point(Chart::kStrikeLoss, i).y() > 1.0, qPrintable(QString::number(t.ground_work_double_support)));
+    QVERIFY(chart->point(Chart::kSimplestStrikeLoss, i).y() > chart->point(Chart::kSimplestPushOff, i).y());
+  }
+  reset_and_step(*w, 500);
+  w->refresh();
+  QCOMPARE(chart->step_count(), 0);
 }
 
 }  // namespace walklab::test

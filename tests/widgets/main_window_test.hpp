@@ -16,6 +16,7 @@ class MainWindowTest : public QObject {
   void bad_file_changes_nothing();
   void divergence_pauses_and_says_so();
   void cost_tab_shows_where_the_budget_goes();
+  void step_chart_plots_each_heel_strike();
 };
 
 }  // namespace walklab::test

@@ -32,6 +32,25 @@ TEST(SimplestWalkerCost, KnownAnswersAtThePapersFilGait) {
   EXPECT_EQ(simplest_walker_cost(1.0, 0.0, 0.4, 9.81).pre_emptive_push_off, 0.0);
 }
 
+
+TEST(SimplestWalkerWork, IsTheCostInJoulesForTheStepsOwnSpeed) {
+  // A step of 0.8 m in 0.5 s (1.6 m/s) at α = 0.45: ½ m v² sin²2α is lost in the strike.
+  Transition step;
+  step.start_time = 2.0;
+  step.toe_off_time = 2.5;
+  step.com_advance = 0.8;
+  step.half_inter_leg_angle = 0.45;
+  const SimplestWalkerWork w = simplest_walker_work(step, kModel);
+  const double m = kModel.total_mass(), v2 = 1.6 * 1.6;
+  EXPECT_NEAR(w.heel_strike_first, 0.5 * m * v2 * std::pow(std::sin(0.9), 2), 1e-9);
+  EXPECT_NEAR(w.pre_emptive_push_off, 0.5 * m * v2 * std::pow(std::tan(0.45), 2), 1e-9);
+  // Summarised alone, it is the summary's reference cost.
+  const TransitionSummary one = summarise({step}, kModel);
+  EXPECT_NEAR(one.simplest.heel_strike_first, w.heel_strike_first / (m * kModel.gravity * 0.8), 1e-12);
+  // A step of no duration has no speed and costs nothing.
+  step.toe_off_time = step.start_time;
+  EXPECT_EQ(simplest_walker_work(step, kModel).heel_strike_first, 0.0);
+}
 // The evolved LPD walker of strides_test.cpp: walks 25 m on terrain seed 4 until its budget is spent.
 struct RecordedTrial {
   trial::TrialResult result;
