@@ -157,7 +157,7 @@ int run_record(const RecordOptions& options);
 
 /// `walklab plot fitness|density|survival`: the paper's figures as PNG (issue 7).
 struct PlotOptions {
-  std::string kind;                      ///< "fitness", "phases", "optimizers", "density" or "survival"
+  std::string kind;  ///< "fitness", "phases", "optimizers", "density", "survival" or "transitions"
   std::string out;                       ///< PNG file
   std::string size;                      ///< WxH; empty: the figure's default
   std::string title;
@@ -178,7 +178,7 @@ struct PlotOptions {
   std::string csv;                       ///< also write the computed table here
   std::string rsil_mask;                 ///< also write the mask the table implies (JSON)
   double threshold = 0.8;                ///< RSIL: links kept in at least this share of runs
-  // density
+  // density, transitions (one trial on terrain `seed`)
   std::string controller;
   std::string model_params;
   int strides = 1000;                    ///< at least this many (Figures 6, 8: over 1000)

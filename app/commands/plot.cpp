@@ -15,6 +15,7 @@
 #include "analysis/strides.hpp"
 #include "analysis/strides3d.hpp"
 #include "analysis/survival.hpp"
+#include "analysis/transitions.hpp"
 #include "app/commands/common.hpp"
 #include "app/commands/model3d.hpp"
 #include "core/error.hpp"
@@ -228,6 +229,51 @@ int plot_density(const PlotOptions& o) {
   return 0;
 }
 
+// One trial's steps, as the desktop's Step to step tab shows them (2D).
+int plot_transitions(const PlotOptions& o) {
+  if (o.controller.empty()) throw InputError("plot transitions: give --controller FILE");
+  const control::Controller controller = io::load_controller(o.controller);
+  if (controller.model == "3d")
+    throw InputError("plot transitions: " + o.controller + " is a 3D controller; the transitions are the 2D walker's");
+  const biped2d::Params params = load_model_params(o.model_params);
+  CommonTrialOptions trial_options;
+  trial_options.budget = o.budget;
+  trial_options.duration = o.duration;
+  trial_options.roughness = o.roughness;
+  terrain::RoughTerrainSpec spec;
+  spec.roughness = o.roughness;
+  const analysis::RecordedSteps r = analysis::record_transitions(
+      params, terrain::make_rough_terrain(o.seed, spec), controller, trial_config(trial_options, controller));
+  if (r.steps.empty())
+    throw InputError(o.controller + ": no whole step on terrain " + std::to_string(o.seed) + " (walked " +
+                     std::to_string(r.result.distance) + " m, " +
+                     (r.result.fell() ? "fell: " + trial::to_string(r.result.fall_reason) : trial::to_string(r.result.end)) +
+                     ")");
+  render::TransitionsFigureOptions figure;
+  figure.size = parse_size(o.size, figure.size);
+  figure.title = o.title;
+  write_png(o.out, render::transitions_figure(r.steps, params, figure));
+  const analysis::TransitionSummary m = analysis::summarise(r.steps, params, r.flights);
+  if (o.json) {
+    print_json({{"path", o.out},
+                {"kind", "transitions"},
+                {"seed", o.seed},
+                {"steps", m.steps},
+                {"steps_with_flight_left_out", m.flights},
+                {"distance_m", r.result.distance},
+                {"fell", r.result.fell()},
+                {"cmt_steps", m.cmt},
+                {"simplest_walker_cmt", {{"push_off_before_strike", m.simplest.pre_emptive_push_off},
+                                         {"heel_strike_first", m.simplest.heel_strike_first}}}});
+  } else {
+    std::cout << "wrote " << o.out << ": " << m.steps << " steps of terrain " << o.seed << " ("
+              << r.result.distance << " m, " << (r.result.fell() ? "fell" : trial::to_string(r.result.end))
+              << "), Cmt " << m.cmt << " against the simplest walker's " << m.simplest.pre_emptive_push_off
+              << " to " << m.simplest.heel_strike_first << "\n";
+  }
+  return 0;
+}
+
 int plot_survival(const PlotOptions& o) {
   const int sources = !o.table.empty() + !o.controllers.empty() + !o.runs.empty();
   if (sources != 1)
@@ -292,7 +338,8 @@ int run_plot(const PlotOptions& o) {
   if (o.kind == "optimizers") return plot_optimizers(o);
   if (o.kind == "density") return plot_density(o);
   if (o.kind == "survival") return plot_survival(o);
-  throw InputError("plot: " + o.kind + ": expected fitness, phases, optimizers, density or survival");
+  if (o.kind == "transitions") return plot_transitions(o);
+  throw InputError("plot: " + o.kind + ": expected fitness, phases, optimizers, density, survival or transitions");
 }
 
 }  // namespace walklab::app

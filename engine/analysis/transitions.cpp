@@ -1,6 +1,7 @@
 #include "analysis/transitions.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "core/parallel.hpp"
 
@@ -144,27 +145,33 @@ TransitionSummary summarise(const std::vector<Transition>& transitions, const bi
   return m;
 }
 
+RecordedSteps record_transitions(const biped2d::Params& params, const terrain::Terrain2D& terrain,
+                                 const control::Controller& controller, trial::TrialConfig config) {
+  config.measure_contact_work = true;
+  trial::Trial2D trial(params, terrain, controller, config);
+  TransitionRecorder recorder;
+  recorder.observe(trial);
+  while (!trial.finished()) {
+    trial.step();
+    recorder.observe(trial);
+  }
+  return {trial.result(), recorder.transitions(), recorder.flights()};
+}
+
 TransitionSummary evaluate_transitions(const biped2d::Params& params, const control::Controller& controller,
                                        const trial::EvaluationSpec& spec) {
   const trial::TrialBatch batch = trial::evaluation_batch(controller, spec);
-  trial::TrialConfig config = batch.config;
-  config.measure_contact_work = true;
+  const trial::TrialConfig& config = batch.config;
   std::vector<std::vector<Transition>> by_trial(batch.tasks.size());
   std::vector<int> flights(batch.tasks.size(), 0);
   parallel_for(static_cast<int>(batch.tasks.size()), spec.threads, [&](int i) {
     terrain::RoughTerrainSpec terrain_spec;
     terrain_spec.roughness = batch.roughness;
     const terrain::Terrain2D terrain = terrain::make_rough_terrain(batch.tasks[i].terrain_seed, terrain_spec);
-    trial::Trial2D trial(params, terrain, batch.controllers[batch.tasks[i].controller], config);
-    TransitionRecorder recorder;
-    recorder.observe(trial);
-    while (!trial.finished()) {
-      trial.step();
-      recorder.observe(trial);
-    }
-    if (!trial.result().fell()) {
-      by_trial[i] = recorder.transitions();
-      flights[i] = recorder.flights();
+    RecordedSteps r = record_transitions(params, terrain, batch.controllers[batch.tasks[i].controller], config);
+    if (!r.result.fell()) {
+      by_trial[i] = std::move(r.steps);
+      flights[i] = r.flights;
     }
   });
   std::vector<Transition> pooled;

@@ -123,6 +123,15 @@ struct TransitionSummary {
 TransitionSummary summarise(const std::vector<Transition>& transitions, const biped2d::Params& params,
                             int flights = 0);
 
+/// One trial run to its end with a recorder watching it (the ground's work measured).
+struct RecordedSteps {
+  trial::TrialResult result;
+  std::vector<Transition> steps;
+  int flights = 0;  ///< steps left out: a flight before the strike
+};
+RecordedSteps record_transitions(const biped2d::Params& params, const terrain::Terrain2D& terrain,
+                                 const control::Controller& controller, trial::TrialConfig config);
+
 /// The transitions of the trials trial::evaluate runs for `spec` (the same terrains), pooled
 /// over the trials that did not fall, in trial order: the same for any thread count. Each trial
 /// is run again here with the recorder (and the ground's work measured), on spec.threads threads.

@@ -138,6 +138,59 @@ cv::Mat optimizer_figure(const std::vector<OptimizerCurves>& optimizers, cv::Siz
   return image;
 }
 
+cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const biped2d::Params& params,
+                           const TransitionsFigureOptions& o, PlotArea* area) {
+  // The desktop chart's colours (BGR): green before the strike, orange after, grey the ground.
+  const cv::Scalar before{119, 158, 27}, after{2, 95, 217}, ground{60, 60, 60};
+  PlotSeries push_before{{}, {}, before, 3, "trailing ankle W+ before the strike", {}, {}, {}};
+  PlotSeries push_after{{}, {}, after, 3, "trailing ankle W+ after the strike", {}, {}, {}};
+  PlotSeries loss{{}, {}, ground, 3, "lost in the strike (ground, strike to toe-off)", {}, {}, {}};
+  PlotSeries model_loss{{}, {}, {150, 150, 150}, 1, "simplest walker: strike loss 1/2 m v^2 sin^2 2a", {}, {}, {}};
+  PlotSeries model_push{{}, {}, {150, 200, 110}, 1, "simplest walker: push-off before it 1/2 m v^2 tan^2 a", {}, {}, {}};
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const analysis::Transition& t = steps[i];
+    const analysis::SimplestWalkerWork model = analysis::simplest_walker_work(t, params);
+    const double number = static_cast<double>(i + 1);
+    const std::pair<PlotSeries*, double> points[] = {{&push_before, t.stance_ankle_work_before_strike},
+                                                     {&push_after, t.stance_ankle_work_after_strike},
+                                                     {&loss, -t.ground_work_double_support},
+                                                     {&model_loss, model.heel_strike_first},
+                                                     {&model_push, model.pre_emptive_push_off}};
+    for (const auto& [series, joules] : points) {
+      series->x.push_back(number);
+      series->y.push_back(joules);
+    }
+  }
+  LinePlot plot;
+  char text[200];
+  if (steps.empty()) {
+    std::snprintf(text, sizeof text, "Step to step: no whole step");
+  } else {
+    const analysis::TransitionSummary m = analysis::summarise(steps, params);
+    std::snprintf(text, sizeof text, "Step to step, %zu steps: Cmt %.3f, simplest walker %.3f to %.3f",
+                  steps.size(), m.cmt, m.simplest.pre_emptive_push_off, m.simplest.heel_strike_first);
+  }
+  plot.title = o.title.empty() ? text : o.title;
+  plot.x_label = "step";
+  plot.y_label = "work [J]";
+  plot.legend = Corner::kTopRight;
+  plot.series = {push_after, push_before, loss, model_loss, model_push};
+  plot.x_min = 0.5;
+  plot.x_max = std::max<double>(2.0, static_cast<double>(steps.size())) + 0.5;
+  plot.y_min = 0.0;
+  double top = 10.0;
+  for (const PlotSeries& series : plot.series)
+    for (const double y : series.y) {
+      plot.y_min = std::min(*plot.y_min, y);
+      top = std::max(top, y);
+    }
+  plot.y_max = 1.45 * top;  // room for the legend above the data
+  cv::Mat image(o.size, CV_8UC3);
+  const PlotArea drawn = draw_line_plot(plot, image);
+  if (area) *area = drawn;
+  return image;
+}
+
 cv::Mat density_figure(const std::vector<analysis::DensityMap>& maps, const DensityFigureOptions& o,
                        std::vector<PlotArea>* areas) {
   cv::Mat image(o.size, CV_8UC3, kFigurePaper);

@@ -8,6 +8,7 @@
 #include "analysis/density_map.hpp"
 #include "analysis/run_log.hpp"
 #include "analysis/survival.hpp"
+#include "analysis/transitions.hpp"
 #include "render/plot.hpp"
 
 namespace walklab::render {
@@ -61,6 +62,18 @@ cv::Mat density_figure(const std::vector<analysis::DensityMap>& maps,
 /// `rsil_threshold` of runs (the RSIL set, §2.7.5) framed orange.
 cv::Mat survival_figure(const analysis::SurvivalTable& table, const std::string& title = "",
                         double rsil_threshold = 0.8);
+
+struct TransitionsFigureOptions {
+  cv::Size size{1200, 700};
+  std::string title;  ///< default: the step count, the steps' Cmt and the simplest walker's
+};
+
+/// A trial's steps one by one, as the desktop's Step to step tab draws them: the trailing
+/// ankle's W⁺ before and after each heel strike, the strike's loss in the ground, and, thin, the
+/// simplest walker's strike loss ½ m v² sin²2α and pre-emptive push-off ½ m v² tan²α for that
+/// step (analysis::simplest_walker_work).
+cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const biped2d::Params& params,
+                           const TransitionsFigureOptions& options = {}, PlotArea* area = nullptr);
 
 /// The cell colour of a survival fraction in [0, 1] (white to dark blue).
 cv::Scalar survival_colour(double value);

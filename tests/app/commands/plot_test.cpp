@@ -150,6 +150,27 @@ TEST(Plot, DensityFromTrials) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Plot, TransitionsOfOneTrial) {
+  const auto dir = plot_temp_dir();
+  PlotOptions o;
+  o.kind = "transitions";
+  o.controller = WALKLAB_TEST_DATA "/lpd-walker.json";
+  o.seed = 4;
+  o.out = (dir / "transitions.png").string();
+  o.size = "900x500";
+  const nlohmann::json j = run_json(o);
+  EXPECT_GE(j["steps"].get<int>(), 10);  // 25 m on this terrain
+  EXPECT_FALSE(j["fell"].get<bool>());
+  EXPECT_GT(j["cmt_steps"].get<double>(), j["simplest_walker_cmt"]["push_off_before_strike"].get<double>());
+  EXPECT_EQ(cv::imread(o.out).size(), cv::Size(900, 500));
+  // A walker that never takes a whole step, and a 3D controller: input errors.
+  o.controller = asset_path("controllers/lpd-bootstrap.json");
+  EXPECT_THROW(run_plot(o), InputError);
+  o.controller = asset_path("controllers/3d-bootstrap.json");
+  EXPECT_THROW(run_plot(o), InputError);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Plot, SurvivalFromTableWritesCsvToo) {
   const auto dir = plot_temp_dir();
   PlotOptions o;

@@ -52,31 +52,19 @@ TEST(SimplestWalkerWork, IsTheCostInJoulesForTheStepsOwnSpeed) {
   EXPECT_EQ(simplest_walker_work(step, kModel).heel_strike_first, 0.0);
 }
 // The evolved LPD walker of strides_test.cpp: walks 25 m on terrain seed 4 until its budget is spent.
-struct RecordedTrial {
-  trial::TrialResult result;
-  std::vector<Transition> transitions;
-};
-RecordedTrial record(std::uint64_t terrain_seed, double roughness, double max_time = 120.0) {
+RecordedSteps record(std::uint64_t terrain_seed, double roughness, double max_time = 120.0) {
   terrain::RoughTerrainSpec spec;
   spec.roughness = roughness;
-  const terrain::Terrain2D terrain = terrain::make_rough_terrain(terrain_seed, spec);
   trial::TrialConfig config;
-  config.measure_contact_work = true;
   config.max_time = max_time;
-  trial::Trial2D trial(kModel, terrain, io::load_controller(WALKLAB_TEST_DATA "/lpd-walker.json"), config);
-  TransitionRecorder recorder;
-  recorder.observe(trial);
-  while (!trial.finished()) {
-    trial.step();
-    recorder.observe(trial);
-  }
-  return {trial.result(), recorder.transitions()};
+  return record_transitions(kModel, terrain::make_rough_terrain(terrain_seed, spec),
+                            io::load_controller(WALKLAB_TEST_DATA "/lpd-walker.json"), config);
 }
 
 TEST(TransitionRecorder, CutsAWalkIntoStepsBetweenToeOffs) {
-  const RecordedTrial t = record(4, 1.0);
+  const RecordedSteps t = record(4, 1.0);
   ASSERT_FALSE(t.result.fell());
-  const std::vector<Transition>& steps = t.transitions;
+  const std::vector<Transition>& steps = t.steps;
   ASSERT_GE(steps.size(), 20u);
   // Every strike but the first one or two (gait initiation) closes a step; bounces do not.
   EXPECT_LE(static_cast<int>(steps.size()), t.result.heel_strikes);
@@ -134,10 +122,10 @@ TEST(TransitionRecorder, TheStrikeLosesWhatThePlasticCollisionOfTheSimplestWalke
   // double-support loss per step should be of that size. Not equal: this walker's legs are no
   // rigid struts (its stance knee rides the 300 N m/rad hyperextension stop, which takes part of
   // the strike: measured 0.41 of the prediction; `fil-cmaes.json` 0.94 on terrain seed 4).
-  const RecordedTrial t = record(4, 0.0);
-  ASSERT_GE(t.transitions.size(), 10u);
+  const RecordedSteps t = record(4, 0.0);
+  ASSERT_GE(t.steps.size(), 10u);
   double measured = 0.0, predicted = 0.0;
-  for (const Transition& s : t.transitions) {
+  for (const Transition& s : t.steps) {
     const double v = s.com_velocity_at_strike.norm(), sin_2a = std::sin(2.0 * s.half_inter_leg_angle);
     measured += -s.ground_work_double_support;
     predicted += 0.5 * kModel.total_mass() * v * v * sin_2a * sin_2a;
@@ -179,10 +167,10 @@ TEST(TransitionRecorder, LeavesOutAStepWithAFlight) {
 
 TEST(TransitionRecorder, RecordsNothingWithoutAWholeStep) {
   // A trial that ends before its first stance switch after a strike has no transitions.
-  const RecordedTrial t = record(4, 1.0, 0.3);
-  EXPECT_TRUE(t.transitions.empty());
-  EXPECT_EQ(summarise(t.transitions, kModel).steps, 0);
-  EXPECT_EQ(summarise(t.transitions, kModel).cmt, 0.0);
+  const RecordedSteps t = record(4, 1.0, 0.3);
+  EXPECT_TRUE(t.steps.empty());
+  EXPECT_EQ(summarise(t.steps, kModel).steps, 0);
+  EXPECT_EQ(summarise(t.steps, kModel).cmt, 0.0);
 }
 
 }  // namespace

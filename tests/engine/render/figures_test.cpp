@@ -134,6 +134,38 @@ TEST(DensityFigure, BrightWhereTheWalkerWasDarkElsewhere) {
   }
 }
 
+// Three known steps: each series' points where its joules say, in its colour.
+TEST(TransitionsFigure, EachStepsWorkIsWhereTheDataSays) {
+  std::vector<analysis::Transition> steps(3);
+  for (int i = 0; i < 3; ++i) {
+    analysis::Transition& t = steps[static_cast<std::size_t>(i)];
+    t.start_time = i * 0.6;
+    t.toe_off_time = t.start_time + 0.6;
+    t.com_advance = 0.8;
+    t.half_inter_leg_angle = 0.45;
+    t.stance_ankle_work_before_strike = 10.0 + 10.0 * i;  // 10, 20, 30
+    t.stance_ankle_work_after_strike = 90.0;
+    t.ground_work_double_support = -60.0;
+  }
+  const biped2d::Params params;
+  PlotArea area;
+  const cv::Mat image = transitions_figure(steps, params, {}, &area);
+  ASSERT_EQ(image.size(), cv::Size(1200, 700));
+  EXPECT_EQ(area.x_min, 0.5);
+  EXPECT_EQ(area.x_max, 3.5);
+  const cv::Scalar green{119, 158, 27}, orange{2, 95, 217}, grey{60, 60, 60};
+  for (int i = 0; i < 3; ++i) {
+    const double x = i + 1.0;
+    EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(x, 10.0 + 10.0 * i)), green), 60) << i;
+    EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(x, 60.0)), grey), 60) << i;
+  }
+  EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(1.5, 90.0)), orange), 60);
+  // Nothing between the after-strike line and the loss's away from the references.
+  const double strike_loss = analysis::simplest_walker_work(steps[0], params).heel_strike_first;
+  for (const double y : {75.0, 105.0})
+    if (std::abs(y - strike_loss) > 8.0) EXPECT_TRUE(is_background(pixel_at(image, area.to_pixel(1.5, y)))) << y;
+}
+
 TEST(SurvivalFigure, CellColoursFollowTheValues) {
   analysis::SurvivalTable t;
   t.inputs = {"a", "b"};
