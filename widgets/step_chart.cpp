@@ -24,11 +24,12 @@ StepChart::StepChart(QWidget* parent) : QChartView(parent) {
     Qt::PenStyle pen;
   };
   // Measured: solid with points; the simplest walker's references: dashed, in the colour of what
-  // they are a reference for (the strike's loss, the push-off before it).
+  // they are a reference for (the strike's loss, the push-off before it); the point mass: dotted.
   const std::array<Style, kSeries> styles{{
       {QT_TR_NOOP("ankle W⁺ before strike"), QColor(27, 158, 119), Qt::SolidLine},
       {QT_TR_NOOP("ankle W⁺ after strike"), QColor(217, 95, 2), Qt::SolidLine},
       {QT_TR_NOOP("strike loss (ground)"), QColor(60, 60, 60), Qt::SolidLine},
+      {QT_TR_NOOP("point mass arriving so"), QColor(117, 112, 179), Qt::DotLine},
       {QT_TR_NOOP("simplest walker: strike loss"), QColor(60, 60, 60), Qt::DashLine},
       {QT_TR_NOOP("its push-off before"), QColor(27, 158, 119), Qt::DashLine},
   }};
@@ -36,7 +37,7 @@ StepChart::StepChart(QWidget* parent) : QChartView(parent) {
     auto* s = new QLineSeries(chart);
     s->setName(tr(styles[i].name));
     s->setPen(QPen(styles[i].colour, 2, styles[i].pen));
-    s->setPointsVisible(styles[i].pen == Qt::SolidLine);
+    s->setPointsVisible(styles[i].pen == Qt::SolidLine);  // measured; the references are lines
     chart->addSeries(s);
     s->attachAxis(x_);
     s->attachAxis(y_);
@@ -45,7 +46,9 @@ StepChart::StepChart(QWidget* parent) : QChartView(parent) {
   setToolTip(tr("Each whole step of the live trial, from toe-off to toe-off. The simplest walking model "
                 "(Kuo 2002) loses ½ m v² sin²2α in a heel strike at speed v and half inter-leg angle α; a "
                 "push-off just before the strike of ½ m v² tan²α saves it (up to four times cheaper), one "
-                "after the strike has to make the loss up. Steps with a flight before the strike are left out."));
+                "after the strike has to make the loss up. Dotted: what a point mass arriving with this walker's centre of "
+                "mass velocity would lose on a rigid leading leg, ½ m u² for its approach u along that leg. Steps with a "
+                "flight before the strike are left out."));
   show_steps({}, 1, biped2d::Params{});
 }
 
@@ -64,7 +67,8 @@ void StepChart::show_steps(const std::vector<analysis::Transition>& steps, int f
     const analysis::Transition& t = steps[static_cast<std::size_t>(i)];
     const analysis::SimplestWalkerWork simplest = analysis::simplest_walker_work(t, params);
     const std::array<double, kSeries> joules{t.stance_ankle_work_before_strike, t.stance_ankle_work_after_strike,
-                                             -t.ground_work_double_support, simplest.heel_strike_first,
+                                             -t.ground_work_double_support,
+                                             t.point_mass_strike_loss(params.total_mass()), simplest.heel_strike_first,
                                              simplest.pre_emptive_push_off};
     const double x = first_number + i;
     for (int s = 0; s < kSeries; ++s) {

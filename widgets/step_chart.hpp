@@ -3,8 +3,10 @@
 // heel strike, the trailing ankle's push-off before it and after it, what the strike took out
 // through the ground, and the simplest walking model's figures for the same step (Kuo 2002):
 // the strike's loss ½ m v² sin²2α and the pre-emptive push-off ½ m v² tan²α that would make it
-// unnecessary. A user moving a weight by hand sees the push-off move across the strike, and
-// the strike's loss with it. Qt Charts; GUI thread only.
+// unnecessary; and what a point mass arriving with the walker's centre of mass velocity would
+// lose on a rigid leading leg (Transition::point_mass_strike_loss). A user moving a weight by
+// hand sees the push-off move across the strike, and the strike's loss with it. Qt Charts; GUI
+// thread only.
 #include <QtCharts/QChartView>
 #include <array>
 #include <vector>
@@ -25,6 +27,7 @@ class StepChart : public QChartView {
     kPushOffBefore,       ///< stance ankle W⁺ in the single support before the strike [J]
     kPushOffAfter,        ///< ... in the double support after it [J]
     kStrikeLoss,          ///< minus the ground's work from strike to toe-off [J]
+    kPointMassLoss,       ///< a point mass arriving as the centre of mass did: ½ m u² [J]
     kSimplestStrikeLoss,  ///< ½ m v² sin²2α [J]
     kSimplestPushOff,     ///< ½ m v² tan²α [J]
     kSeries

@@ -83,6 +83,8 @@ nlohmann::json transitions_json(const analysis::TransitionSummary& t) {
           {"ground_work_double_support_j", t.ground_work_double_support},
           {"positive_work_j", t.positive_work},
           {"com_redirection_rad", t.redirection},
+          {"point_mass_strike_loss_j", t.point_mass_strike_loss},
+          {"strike_velocity_pitch_rad", t.strike_velocity_pitch},
           {"cmt", t.cmt},
           {"simplest_walker_cmt", {{"pre_emptive_push_off", t.simplest.pre_emptive_push_off},
                                    {"heel_strike_first", t.simplest.heel_strike_first}}}};

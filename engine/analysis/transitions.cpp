@@ -1,5 +1,6 @@
 #include "analysis/transitions.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -24,6 +25,15 @@ double ground_work(const trial::TrialResult& r) {
 }  // namespace
 
 double Transition::redirection() const { return angle_between(com_velocity_at_strike, com_velocity_at_toe_off); }
+
+double Transition::point_mass_strike_loss(double mass) const {
+  const double towards_foot = std::min(0.0, strike_approach_along_leading_leg);
+  return 0.5 * mass * towards_foot * towards_foot;
+}
+
+double Transition::strike_velocity_pitch() const {
+  return std::atan2(com_velocity_at_strike.y(), com_velocity_at_strike.x());
+}
 
 void TransitionRecorder::observe(const trial::Trial2D& trial) {
   const biped2d::State& s = trial.state();
@@ -57,6 +67,10 @@ void TransitionRecorder::observe(const trial::Trial2D& trial) {
     open_.step_length = std::abs(kin.ankle(swing).x() - kin.ankle(stance_).x());
     open_.half_inter_leg_angle = 0.5 * angle_between(kin.ankle(swing) - kin.hip, kin.ankle(stance_) - kin.hip);
     open_.com_velocity_at_strike = biped2d::centre_of_mass_velocity(params, kin, s.qd);
+    const int heel = 2 * swing, toe = heel + 1;  // ContactPointId
+    const int touched = s.contacts[heel].touching ? heel : toe;
+    const Vec2 leading_leg = (biped2d::centre_of_mass(params, kin) - kin.contact_point(touched)).normalized();
+    open_.strike_approach_along_leading_leg = open_.com_velocity_at_strike.dot(leading_leg);
     const trial::TrialResult r = trial.result();
     ankle_work_at_strike_ = r.motors.positive_work[trial::kStanceAnkle];
     ground_work_at_strike_ = ground_work(r);
@@ -125,6 +139,8 @@ TransitionSummary summarise(const std::vector<Transition>& transitions, const bi
     m.ground_work_double_support += t.ground_work_double_support;
     m.positive_work += t.positive_work;
     m.redirection += t.redirection();
+    m.point_mass_strike_loss += t.point_mass_strike_loss(params.total_mass());
+    m.strike_velocity_pitch += t.strike_velocity_pitch();
     time += t.duration();
     distance += t.com_advance;
     const SimplestWalkerWork w = simplest_walker_work(t, params);  // each step at its own speed
@@ -134,7 +150,8 @@ TransitionSummary summarise(const std::vector<Transition>& transitions, const bi
   const double n = m.steps;
   for (double* x : {&m.step_length, &m.half_inter_leg_angle, &m.double_support_time,
                     &m.stance_ankle_work_before_strike, &m.stance_ankle_work_after_strike,
-                    &m.ground_work_double_support, &m.positive_work, &m.redirection})
+                    &m.ground_work_double_support, &m.positive_work, &m.redirection,
+                    &m.point_mass_strike_loss, &m.strike_velocity_pitch})
     *x /= n;
   m.speed = time > 0.0 ? distance / time : 0.0;
   if (distance > 0.0) {

@@ -37,6 +37,11 @@ struct Transition {
   double com_advance = 0.0;       ///< [m] the centre of mass's travel along x over the step
   biped2d::Vec2 com_velocity_at_strike{0.0, 0.0};   ///< [m/s]
   biped2d::Vec2 com_velocity_at_toe_off{0.0, 0.0};  ///< [m/s]
+  /// [m/s] the centre of mass's velocity at the strike along the line from the leading foot's
+  /// touching point (its heel, unless the toe lands first) to the centre of mass; negative:
+  /// towards the foot. A point mass meeting a rigid leg in a plastic collision loses this part
+  /// of its velocity (Ruina, Bertram & Srinivasan 2005): see point_mass_strike_loss.
+  double strike_approach_along_leading_leg = 0.0;
   /// [J] the stance (trailing) ankle's positive work in the single support before the strike,
   /// its push-off among it.
   double stance_ankle_work_before_strike = 0.0;
@@ -48,6 +53,13 @@ struct Transition {
   double positive_work = 0.0;     ///< [J] all six motors' W⁺ over the step
 
   double duration() const { return toe_off_time - start_time; }
+  /// [J] what the strike would take from a point mass of `mass` arriving as this walker's centre
+  /// of mass did: ½ m u² for an approach u towards the leading foot, nothing moving away. A
+  /// push-off before the strike that turns the velocity up shrinks it; the walker's real loss
+  /// (ground_work_double_support) adds its feet's and legs' own collisions.
+  double point_mass_strike_loss(double mass) const;
+  /// [rad] the centre of mass's velocity at the strike above the horizontal (negative: falling).
+  double strike_velocity_pitch() const;
   /// [rad] the angle the centre of mass's velocity turned through from strike to toe-off.
   double redirection() const;
 };
@@ -117,6 +129,8 @@ struct TransitionSummary {
   double ground_work_double_support = 0.0;       ///< [J a step]
   double positive_work = 0.0;                    ///< [J a step]
   double redirection = 0.0;                      ///< [rad]
+  double point_mass_strike_loss = 0.0;           ///< [J a step] Transition::point_mass_strike_loss
+  double strike_velocity_pitch = 0.0;            ///< [rad] Transition::strike_velocity_pitch
   double cmt = 0.0;                     ///< Σ W⁺ / (m g Σ com_advance) over the steps
   SimplestWalkerCost simplest;          ///< the bounds for the same steps
 };

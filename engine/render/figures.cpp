@@ -145,6 +145,7 @@ cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const
   PlotSeries push_before{{}, {}, before, 3, "trailing ankle W+ before the strike", {}, {}, {}};
   PlotSeries push_after{{}, {}, after, 3, "trailing ankle W+ after the strike", {}, {}, {}};
   PlotSeries loss{{}, {}, ground, 3, "lost in the strike (ground, strike to toe-off)", {}, {}, {}};
+  PlotSeries point_mass{{}, {}, {179, 112, 117}, 2, "a point mass arriving so: 1/2 m u^2", {}, {}, {}};
   PlotSeries model_loss{{}, {}, {150, 150, 150}, 1, "simplest walker: strike loss 1/2 m v^2 sin^2 2a", {}, {}, {}};
   PlotSeries model_push{{}, {}, {150, 200, 110}, 1, "simplest walker: push-off before it 1/2 m v^2 tan^2 a", {}, {}, {}};
   for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -154,6 +155,7 @@ cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const
     const std::pair<PlotSeries*, double> points[] = {{&push_before, t.stance_ankle_work_before_strike},
                                                      {&push_after, t.stance_ankle_work_after_strike},
                                                      {&loss, -t.ground_work_double_support},
+                                                     {&point_mass, t.point_mass_strike_loss(params.total_mass())},
                                                      {&model_loss, model.heel_strike_first},
                                                      {&model_push, model.pre_emptive_push_off}};
     for (const auto& [series, joules] : points) {
@@ -174,7 +176,7 @@ cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const
   plot.x_label = "step";
   plot.y_label = "work [J]";
   plot.legend = Corner::kTopRight;
-  plot.series = {push_after, push_before, loss, model_loss, model_push};
+  plot.series = {push_after, push_before, loss, point_mass, model_loss, model_push};
   plot.x_min = 0.5;
   plot.x_max = std::max<double>(2.0, static_cast<double>(steps.size())) + 0.5;
   plot.y_min = 0.0;

@@ -351,6 +351,7 @@ void MainWindowTest::step_chart_plots_each_heel_strike() {
     QCOMPARE(chart->point(Chart::kStrikeLoss, i).y(), -t.ground_work_double_support);
     QVERIFY2(chart->point(Chart::kStrikeLoss, i).y() > 1.0, qPrintable(QString::number(t.ground_work_double_support)));
     QVERIFY(chart->point(Chart::kSimplestStrikeLoss, i).y() > chart->point(Chart::kSimplestPushOff, i).y());
+    QCOMPARE(chart->point(Chart::kPointMassLoss, i).y(), t.point_mass_strike_loss(w->simulation().params().total_mass()));
   }
   reset_and_step(*w, 500);
   w->refresh();

@@ -134,6 +134,35 @@ TEST(TransitionRecorder, TheStrikeLosesWhatThePlasticCollisionOfTheSimplestWalke
   EXPECT_LT(measured, 1.5 * predicted);
 }
 
+TEST(Transition, PointMassStrikeLossIsTheApproachTowardsTheLeadingFoot) {
+  Transition t;
+  t.com_velocity_at_strike = {1.2, -0.5};
+  EXPECT_NEAR(t.strike_velocity_pitch(), std::atan2(-0.5, 1.2), 1e-12);
+  t.strike_approach_along_leading_leg = -0.6;  // towards the foot: lost
+  EXPECT_NEAR(t.point_mass_strike_loss(70.0), 0.5 * 70.0 * 0.36, 1e-12);
+  t.strike_approach_along_leading_leg = 0.3;  // away from it: the leg is not loaded, nothing lost
+  EXPECT_EQ(t.point_mass_strike_loss(70.0), 0.0);
+}
+
+TEST(TransitionRecorder, MostOfTheStrikesLossIsTheCentreOfMassMeetingTheLeadingLeg) {
+  // The ground's loss in double support against a point mass arriving with the measured centre
+  // of mass velocity on a rigid leading leg: the approach along that leg is what a plastic
+  // collision takes. The walker's legs and feet are no rigid point-mass leg, so not equal; but
+  // the strike is no foot slap either: the approach accounts for most of the loss.
+  const RecordedSteps t = record(4, 1.0);
+  ASSERT_GE(t.steps.size(), 10u);
+  double measured = 0.0, point_mass = 0.0;
+  for (const Transition& s : t.steps) {
+    measured += -s.ground_work_double_support;
+    point_mass += s.point_mass_strike_loss(kModel.total_mass());
+    EXPECT_LT(s.strike_approach_along_leading_leg, 0.0);  // every strike loads the leading leg
+    EXPECT_LT(s.strike_velocity_pitch(), 0.0);            // and meets a falling centre of mass
+  }
+  // Measured: 1411 J of 1673 J over 27 steps.
+  EXPECT_GT(point_mass, 0.5 * measured);
+  EXPECT_LT(point_mass, 1.2 * measured);
+}
+
 TEST(TransitionRecorder, LeavesOutAStepWithAFlight) {
   // Lifted by a push at the hip (flights tolerated), the walker leaves the ground with both feet
   // and lands: that landing is no step-to-step transition. The recorder counts the flight and
