@@ -254,7 +254,7 @@ int run_command(int argc, char** argv) {
 
   PlotOptions plot;
   bool plot_quiet = false;
-  auto* plt = app.add_subcommand("plot", "the paper's figures as PNG: fitness curves, density maps, survival table");
+  auto* plt = app.add_subcommand("plot", "the paper's figures as PNG: fitness curves, density maps, survival table; step-to-step transitions");
   plt->require_subcommand(1);
   auto plot_common = [&](CLI::App& cmd) {
     cmd.add_option("--out,-o", plot.out, "PNG file")->required();
@@ -278,20 +278,16 @@ int run_command(int argc, char** argv) {
   plt_opt->add_option("--series", plot.series, "NAME=DIR[,DIR...] per optimiser (e.g. ES=runs/fil-s11 CMA-ES=runs/cma-s11)")->required();
   plt_opt->add_option("--up-to", plot.up_to, "only generations within this many evaluations (default: all)")
       ->check(CLI::NonNegativeNumber);
-  // The walker and its trials, for the figures that walk one (density, transitions).
-  auto plot_trials = [&](CLI::App& cmd, const char* seed_help) {
-    cmd.add_option("--controller,-c", plot.controller, "controller JSON file")->required()->check(CLI::ExistingFile);
-    cmd.add_option("--model-params", plot.model_params, "model parameter JSON")->check(CLI::ExistingFile);
-    cmd.add_option("--seed", plot.seed, seed_help)->capture_default_str();
-    cmd.add_option("--roughness", plot.roughness, "terrain roughness (3D: Appendix A's scale r, default 0.002)")
-        ->each([&plot](const std::string&) { plot.roughness_given = true; })
-        ->check(CLI::Range(0.0, 10.0))->capture_default_str();
-    cmd.add_option("--budget", plot.budget, "torque budget [N m s] (default 3000 LPD, 1000 others)")->check(CLI::PositiveNumber);
-    cmd.add_option("--duration", plot.duration, "time cap per trial [s] (default 120)")->check(CLI::PositiveNumber);
-  };
   auto* plt_den = plt->add_subcommand("density", "joint angle against stride phase over many strides (Figs. 6, 8)");
   plot_common(*plt_den);
-  plot_trials(*plt_den, "first terrain seed");
+  plt_den->add_option("--controller,-c", plot.controller, "controller JSON file")->required()->check(CLI::ExistingFile);
+  plt_den->add_option("--model-params", plot.model_params, "model parameter JSON")->check(CLI::ExistingFile);
+  plt_den->add_option("--seed", plot.seed, "first terrain seed")->capture_default_str();
+  plt_den->add_option("--roughness", plot.roughness, "terrain roughness (3D: Appendix A's scale r, default 0.002)")
+      ->each([&plot](const std::string&) { plot.roughness_given = true; })
+      ->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  plt_den->add_option("--budget", plot.budget, "torque budget [N m s] (default 3000 LPD, 1000 others)")->check(CLI::PositiveNumber);
+  plt_den->add_option("--duration", plot.duration, "time cap per trial [s] (default 120)")->check(CLI::PositiveNumber);
   plt_den->add_option("--strides", plot.strides, "at least this many strides")->check(CLI::Range(1, 10000000))->capture_default_str();
   plt_den->add_option("--max-trials", plot.max_trials, "never more trials than this")->check(CLI::Range(1, 10000000))->capture_default_str();
   plt_den->add_flag("--include-falls", plot.include_falls, "use trials that fell too (the paper does not)");
@@ -299,8 +295,12 @@ int run_command(int argc, char** argv) {
   plt_den->add_flag("--quiet,-q", plot_quiet, "no progress bar");
   auto* plt_tra = plt->add_subcommand(
       "transitions", "one trial's steps: the push-off before and after each heel strike, its loss, the simplest walker (2D)");
-  plot_common(*plt_tra);
-  plot_trials(*plt_tra, "terrain seed");
+  // One trial, with every option simulate has (--json among them).
+  plt_tra->add_option("--out,-o", plot.out, "PNG file")->required();
+  plt_tra->add_option("--size", plot.size, "image size WxH (default: the figure's own)");
+  plt_tra->add_option("--title", plot.title, "figure title (default: says what is shown)");
+  add_trial_options(*plt_tra, plot.trial);
+  add_flight_tolerance_option(*plt_tra, plot.trial.flight_tolerance);
   auto* plt_sur = plt->add_subcommand("survival", "connection survival after pruning as a heat map (Table 3)");
   plot_common(*plt_sur);
   plt_sur->add_option("--table", plot.table, "survival CSV: input,<networks>; one row per input")->check(CLI::ExistingFile);
@@ -361,6 +361,7 @@ int run_command(int argc, char** argv) {
     if (*plt) {
       plot.kind = *plt_fit ? "fitness" : *plt_pha ? "phases" : *plt_opt ? "optimizers" : *plt_den ? "density" : *plt_tra ? "transitions" : "survival";
       plot.progress = !plot_quiet;
+      if (*plt_tra) plot.json = plot.trial.json;
       return run_plot(plot);
     }
   } catch (const InputError& e) {

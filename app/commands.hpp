@@ -155,7 +155,7 @@ struct RecordOptions : CommonTrialOptions {
 inline constexpr double kDefaultRecordSeconds = 20.0;
 int run_record(const RecordOptions& options);
 
-/// `walklab plot fitness|density|survival`: the paper's figures as PNG (issue 7).
+/// `walklab plot fitness|phases|optimizers|density|survival|transitions`: figures as PNG (issue 7).
 struct PlotOptions {
   std::string kind;  ///< "fitness", "phases", "optimizers", "density", "survival" or "transitions"
   std::string out;                       ///< PNG file
@@ -178,7 +178,9 @@ struct PlotOptions {
   std::string csv;                       ///< also write the computed table here
   std::string rsil_mask;                 ///< also write the mask the table implies (JSON)
   double threshold = 0.8;                ///< RSIL: links kept in at least this share of runs
-  // density, transitions (one trial on terrain `seed`)
+  // transitions: one trial, as simulate runs it (its controller, seed, budget, ...)
+  CommonTrialOptions trial;
+  // density
   std::string controller;
   std::string model_params;
   int strides = 1000;                    ///< at least this many (Figures 6, 8: over 1000)

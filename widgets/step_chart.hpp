@@ -2,8 +2,8 @@
 // The live trial's step-to-step transitions, step by step (analysis/transitions.hpp): for each
 // heel strike, the trailing ankle's push-off before it and after it, what the strike took out
 // through the ground, and the simplest walking model's figures for the same step (Kuo 2002):
-// the strike's loss ½ m v² sin²2α and the pre-emptive push-off ½ m v² tan²α that would make it
-// unnecessary; and what a point mass arriving with the walker's centre of mass velocity would
+// the strike's loss ½ m v² sin²2α, and the push-off just before the strike, ½ m v² tan²α, after
+// which the strike loses only as much (up to four times less); and what a point mass arriving with the walker's centre of mass velocity would
 // lose on a rigid leading leg (Transition::point_mass_strike_loss). A user moving a weight by
 // hand sees the push-off move across the strike, and the strike's loss with it. Qt Charts; GUI
 // thread only.
@@ -36,7 +36,8 @@ class StepChart : public QChartView {
   explicit StepChart(QWidget* parent = nullptr);
 
   /// Shows `steps`, the newest of a trial's steps, numbered from `first_number` (1 for the
-  /// trial's first whole step). Nothing to redraw when they are the ones already shown.
+  /// trial's first whole step). Nothing to redraw when they are the ones already shown (the
+  /// same first number, count and newest toe-off; `params` are the walker's, fixed for a window).
   void show_steps(const std::vector<analysis::Transition>& steps, int first_number,
                   const biped2d::Params& params);
   /// Steps shown.

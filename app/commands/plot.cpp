@@ -229,26 +229,22 @@ int plot_density(const PlotOptions& o) {
   return 0;
 }
 
-// One trial's steps, as the desktop's Step to step tab shows them (2D).
+// One trial's steps, as the desktop's Step to step tab shows them (2D), run as `simulate` runs it.
 int plot_transitions(const PlotOptions& o) {
-  if (o.controller.empty()) throw InputError("plot transitions: give --controller FILE");
-  const control::Controller controller = io::load_controller(o.controller);
+  const CommonTrialOptions& t = o.trial;
+  const control::Controller controller = io::load_controller(t.controller);
   if (controller.model == "3d")
-    throw InputError("plot transitions: " + o.controller + " is a 3D controller; the transitions are the 2D walker's");
-  const biped2d::Params params = load_model_params(o.model_params);
-  CommonTrialOptions trial_options;
-  trial_options.budget = o.budget;
-  trial_options.duration = o.duration;
-  trial_options.roughness = o.roughness;
+    throw InputError("plot transitions: " + t.controller + " is a 3D controller; the transitions are the 2D walker's");
+  const biped2d::Params params = load_model_params(t.model_params);
   terrain::RoughTerrainSpec spec;
-  spec.roughness = o.roughness;
+  spec.roughness = t.roughness;
   const analysis::RecordedSteps r = analysis::record_transitions(
-      params, terrain::make_rough_terrain(o.seed, spec), controller, trial_config(trial_options, controller));
+      params, terrain::make_rough_terrain(t.seed, spec), controller, trial_config(t, controller));
+  char walked[96];
+  std::snprintf(walked, sizeof walked, "%.2f m, %s", r.result.distance,
+                (r.result.fell() ? "fell: " + trial::to_string(r.result.fall_reason) : trial::to_string(r.result.end)).c_str());
   if (r.steps.empty())
-    throw InputError(o.controller + ": no whole step on terrain " + std::to_string(o.seed) + " (walked " +
-                     std::to_string(r.result.distance) + " m, " +
-                     (r.result.fell() ? "fell: " + trial::to_string(r.result.fall_reason) : trial::to_string(r.result.end)) +
-                     ")");
+    throw InputError(t.controller + ": no whole step on terrain " + std::to_string(t.seed) + " (" + walked + ")");
   render::TransitionsFigureOptions figure;
   figure.size = parse_size(o.size, figure.size);
   figure.title = o.title;
@@ -257,19 +253,14 @@ int plot_transitions(const PlotOptions& o) {
   if (o.json) {
     print_json({{"path", o.out},
                 {"kind", "transitions"},
-                {"seed", o.seed},
-                {"steps", m.steps},
-                {"steps_with_flight_left_out", m.flights},
+                {"controller", t.controller},
+                {"seed", t.seed},
                 {"distance_m", r.result.distance},
                 {"fell", r.result.fell()},
-                {"cmt_steps", m.cmt},
-                {"simplest_walker_cmt", {{"push_off_before_strike", m.simplest.pre_emptive_push_off},
-                                         {"heel_strike_first", m.simplest.heel_strike_first}}}});
+                {"transitions", transitions_json(m)}});
   } else {
-    std::cout << "wrote " << o.out << ": " << m.steps << " steps of terrain " << o.seed << " ("
-              << r.result.distance << " m, " << (r.result.fell() ? "fell" : trial::to_string(r.result.end))
-              << "), Cmt " << m.cmt << " against the simplest walker's " << m.simplest.pre_emptive_push_off
-              << " to " << m.simplest.heel_strike_first << "\n";
+    std::cout << "wrote " << o.out << ": terrain " << t.seed << " (" << walked << ")\n";
+    print_transitions(m);
   }
   return 0;
 }

@@ -93,8 +93,9 @@ struct Snapshot : LiveStatus {
   trial::TrialResult result;  ///< of the whole trial (a branch continues its totals)
   /// The step-to-step transitions since the trial (or the branch) began; live trial only.
   analysis::TransitionSummary transitions;
-  /// The newest of those steps, at most kRecentSteps, the first of them the trial's step number
-  /// recent_steps_first (counted from 1): the desktop's per-step chart.
+  /// The newest of those steps, at most kRecentSteps, the first of them whole step number
+  /// recent_steps_first (from 1) since the trial or branch began; steps with a flight are not
+  /// among them. The desktop's per-step chart. Empty while replaying the history.
   static constexpr std::size_t kRecentSteps = 30;
   std::vector<analysis::Transition> recent_steps;
   int recent_steps_first = 1;

@@ -55,8 +55,9 @@ struct Transition {
   double duration() const { return toe_off_time - start_time; }
   /// [J] what the strike would take from a point mass of `mass` arriving as this walker's centre
   /// of mass did: ½ m u² for an approach u towards the leading foot, nothing moving away. A
-  /// push-off before the strike that turns the velocity up shrinks it; the walker's real loss
-  /// (ground_work_double_support) adds its feet's and legs' own collisions.
+  /// push-off before the strike that turns the velocity up shrinks it. A reference to compare
+  /// ground_work_double_support with, not a bound: the walker's legs are no rigid strut (a knee
+  /// stop can take part of the strike) and its feet meet the ground at two points.
   double point_mass_strike_loss(double mass) const;
   /// [rad] the centre of mass's velocity at the strike above the horizontal (negative: falling).
   double strike_velocity_pitch() const;

@@ -186,7 +186,7 @@ cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const
       plot.y_min = std::min(*plot.y_min, y);
       top = std::max(top, y);
     }
-  plot.y_max = 1.45 * top;  // room for the legend above the data
+  plot.y_max = 1.75 * top;  // room for the six-line legend above the data
   cv::Mat image(o.size, CV_8UC3);
   const PlotArea drawn = draw_line_plot(plot, image);
   if (area) *area = drawn;

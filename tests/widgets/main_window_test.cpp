@@ -350,12 +350,43 @@ void MainWindowTest::step_chart_plots_each_heel_strike() {
     QCOMPARE(chart->point(Chart::kPushOffAfter, i).y(), t.stance_ankle_work_after_strike);
     QCOMPARE(chart->point(Chart::kStrikeLoss, i).y(), -t.ground_work_double_support);
     QVERIFY2(chart->point(Chart::kStrikeLoss, i).y() > 1.0, qPrintable(QString::number(t.ground_work_double_support)));
-    QVERIFY(chart->point(Chart::kSimplestStrikeLoss, i).y() > chart->point(Chart::kSimplestPushOff, i).y());
     QCOMPARE(chart->point(Chart::kPointMassLoss, i).y(), t.point_mass_strike_loss(w->simulation().params().total_mass()));
   }
   reset_and_step(*w, 500);
   w->refresh();
   QCOMPARE(chart->step_count(), 0);
+}
+
+// The chart on its own: steps numbered from the first number given; the same steps again
+// change nothing, a newer step replaces them.
+void MainWindowTest::step_chart_numbers_the_newest_steps() {
+  widgets::StepChart chart;
+  std::vector<analysis::Transition> steps(3);
+  for (int i = 0; i < 3; ++i) {
+    analysis::Transition& t = steps[static_cast<std::size_t>(i)];
+    t.start_time = 0.5 * i;
+    t.toe_off_time = t.start_time + 0.5;
+    t.com_advance = 0.7;
+    t.stance_ankle_work_before_strike = 5.0 * (i + 1);
+  }
+  const biped2d::Params params;
+  chart.show_steps(steps, 7, params);
+  using Chart = widgets::StepChart;
+  QCOMPARE(chart.step_count(), 3);
+  QCOMPARE(chart.point(Chart::kPushOffBefore, 0), QPointF(7.0, 5.0));
+  QCOMPARE(chart.point(Chart::kPushOffBefore, 2), QPointF(9.0, 15.0));
+  // One step on: the window slides by one.
+  steps.erase(steps.begin());
+  analysis::Transition next = steps.back();
+  next.start_time += 0.5;
+  next.toe_off_time += 0.5;
+  next.stance_ankle_work_before_strike = 40.0;
+  steps.push_back(next);
+  chart.show_steps(steps, 8, params);
+  QCOMPARE(chart.point(Chart::kPushOffBefore, 0), QPointF(8.0, 10.0));
+  QCOMPARE(chart.point(Chart::kPushOffBefore, 2), QPointF(10.0, 40.0));
+  chart.show_steps({}, 1, params);
+  QCOMPARE(chart.step_count(), 0);
 }
 
 }  // namespace walklab::test

@@ -17,6 +17,7 @@ class MainWindowTest : public QObject {
   void divergence_pauses_and_says_so();
   void cost_tab_shows_where_the_budget_goes();
   void step_chart_plots_each_heel_strike();
+  void step_chart_numbers_the_newest_steps();
 };
 
 }  // namespace walklab::test

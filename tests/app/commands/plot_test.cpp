@@ -154,19 +154,24 @@ TEST(Plot, TransitionsOfOneTrial) {
   const auto dir = plot_temp_dir();
   PlotOptions o;
   o.kind = "transitions";
-  o.controller = WALKLAB_TEST_DATA "/lpd-walker.json";
-  o.seed = 4;
+  o.trial.controller = WALKLAB_TEST_DATA "/lpd-walker.json";
+  o.trial.seed = 4;
   o.out = (dir / "transitions.png").string();
   o.size = "900x500";
   const nlohmann::json j = run_json(o);
-  EXPECT_GE(j["steps"].get<int>(), 10);  // 25 m on this terrain
+  EXPECT_GE(j["transitions"]["steps"].get<int>(), 10);  // 25 m on this terrain
   EXPECT_FALSE(j["fell"].get<bool>());
-  EXPECT_GT(j["cmt_steps"].get<double>(), j["simplest_walker_cmt"]["push_off_before_strike"].get<double>());
+  EXPECT_GT(j["transitions"]["cmt"].get<double>(),
+            j["transitions"]["simplest_walker_cmt"]["pre_emptive_push_off"].get<double>());
   EXPECT_EQ(cv::imread(o.out).size(), cv::Size(900, 500));
+  // The trial's options are simulate's: a work budget of 1500 J ends it sooner.
+  o.trial.work_budget = true;
+  o.trial.budget = 1500.0;
+  EXPECT_LT(run_json(o)["distance_m"].get<double>(), j["distance_m"].get<double>());
   // A walker that never takes a whole step, and a 3D controller: input errors.
-  o.controller = asset_path("controllers/lpd-bootstrap.json");
+  o.trial.controller = asset_path("controllers/lpd-bootstrap.json");
   EXPECT_THROW(run_plot(o), InputError);
-  o.controller = asset_path("controllers/3d-bootstrap.json");
+  o.trial.controller = asset_path("controllers/3d-bootstrap.json");
   EXPECT_THROW(run_plot(o), InputError);
   std::filesystem::remove_all(dir);
 }
