@@ -25,6 +25,14 @@ std::string join(int argc, char** argv) {
   return s;
 }
 
+// Not the paper's rule: trial::TrialConfig::max_collision_angle (evolve, evaluate, simulate, plot transitions).
+void add_collision_angle_option(CLI::App& cmd, std::optional<double>& angle) {
+  cmd.add_option("--max-collision-angle", angle,
+                 "not the paper's rule: a touchdown whose collision angle (the centre of mass's velocity against "
+                 "the perpendicular to the leg it lands on) exceeds this [rad] is a fall (after the first step; 2D)")
+      ->check(CLI::Range(0.0, 1.5707963267948966));
+}
+
 void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controller = true) {
   auto* c = cmd.add_option("--controller,-c", o.controller, "controller JSON file")->check(CLI::ExistingFile);
   if (needs_controller) c->required();
@@ -108,6 +116,7 @@ int run_command(int argc, char** argv) {
   auto* sim = app.add_subcommand("simulate", "run one trial and report what happened");
   add_trial_options(*sim, simulate);
   add_flight_tolerance_option(*sim, simulate.flight_tolerance);
+  add_collision_angle_option(*sim, simulate.max_collision_angle);
   sim->add_option("--trajectory", simulate.trajectory, "write the trajectory as CSV");
   sim->add_option("--trajectory-rate", simulate.trajectory_rate, "CSV rows per simulated second")
       ->check(CLI::Range(1.0, 5000.0))->capture_default_str();
@@ -118,6 +127,7 @@ int run_command(int argc, char** argv) {
   auto* eval = app.add_subcommand("evaluate", "many trials on new terrains: falls, Cmt, speed, step length");
   add_trial_options(*eval, evaluate);
   add_flight_tolerance_option(*eval, evaluate.flight_tolerance);
+  add_collision_angle_option(*eval, evaluate.max_collision_angle);
   eval->add_option("--trials,-n", evaluate.trials, "number of trials")->check(CLI::Range(1, 10000000))->capture_default_str();
   eval->add_option("--threads,-j", evaluate.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   bool quiet = false;
@@ -194,6 +204,7 @@ int run_command(int argc, char** argv) {
   add_flight_tolerance_option(*evo, evolve.flight_tolerance,
                               "not the paper's rule (any flight is a fall, §2.4): flights up to this long [s] are not "
                               "falls while evolving, in the run's tournament too (2D)");
+  add_collision_angle_option(*evo, evolve.max_collision_angle);
   evo->add_flag("--work-budget", evolve.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
   evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 in 2D, the paper's 0.005 for 3D; the paper: 0.005 for FIL/SIL/RSIL)")->check(CLI::PositiveNumber);
   evo->add_option("--bootstrap-sigma", evolve.bootstrap_sigma, "noise on the bootstrap population (default σ0)")->check(CLI::NonNegativeNumber);
@@ -301,6 +312,7 @@ int run_command(int argc, char** argv) {
   plt_tra->add_option("--title", plot.title, "figure title (default: says what is shown)");
   add_trial_options(*plt_tra, plot.trial);
   add_flight_tolerance_option(*plt_tra, plot.trial.flight_tolerance);
+  add_collision_angle_option(*plt_tra, plot.trial.max_collision_angle);
   auto* plt_sur = plt->add_subcommand("survival", "connection survival after pruning as a heat map (Table 3)");
   plot_common(*plt_sur);
   plt_sur->add_option("--table", plot.table, "survival CSV: input,<networks>; one row per input")->check(CLI::ExistingFile);

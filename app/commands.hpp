@@ -23,6 +23,7 @@ struct CommonTrialOptions {
   bool limits_in_ct = false;       ///< joint-limit torques count in Ct (trial::TrialConfig)
   bool work_budget = false;        ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
   double flight_tolerance = 0.0;   ///< [s] a diagnostic: flights up to this long are not falls (trial::TrialConfig)
+  std::optional<double> max_collision_angle;  ///< [rad] trial::TrialConfig::max_collision_angle (2D)
   bool json = false;
 };
 
@@ -105,6 +106,8 @@ struct EvolveOptions {
   bool work_budget = false;              ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
   /// [s] flights up to this long are not falls (trial::TrialConfig::flight_tolerance; the paper: 0)
   std::optional<double> flight_tolerance;
+  /// [rad] a strike with the centre of mass falling more steeply is a fall (trial::TrialConfig)
+  std::optional<double> max_collision_angle;
   std::optional<double> sigma;
   std::optional<double> bootstrap_sigma;
   bool no_elitism = false;

@@ -33,6 +33,7 @@ trial::TrialConfig trial_config(const CommonTrialOptions& o, const control::Cont
   if (o.work_budget && !o.budget) throw InputError("--work-budget: give the budget in joules with --budget");
   config.budget_counts_work = o.work_budget;
   config.flight_tolerance = o.flight_tolerance;
+  if (o.max_collision_angle) config.max_collision_angle = *o.max_collision_angle;
   return config;
 }
 
@@ -85,6 +86,7 @@ nlohmann::json transitions_json(const analysis::TransitionSummary& t) {
           {"com_redirection_rad", t.redirection},
           {"point_mass_strike_loss_j", t.point_mass_strike_loss},
           {"strike_velocity_pitch_rad", t.strike_velocity_pitch},
+          {"collision_angle_rad", t.collision_angle},
           {"cmt", t.cmt},
           {"simplest_walker_cmt", {{"pre_emptive_push_off", t.simplest.pre_emptive_push_off},
                                    {"heel_strike_first", t.simplest.heel_strike_first}}}};

@@ -62,6 +62,8 @@ int run_evaluate(const EvaluateOptions& o) {
     j["trials_with_flight"] = s.trials_with_flight;
     j["longest_flight_s"] = s.longest_flight;
     if (spec.config.flight_tolerance > 0.0) j["flight_tolerance_s"] = spec.config.flight_tolerance;
+    if (spec.config.max_collision_angle < trial::TrialConfig::kCollisionAngleOff)
+      j["max_collision_angle_rad"] = spec.config.max_collision_angle;
     if (spec.config.limits_in_budget) j["limits_in_ct"] = true;
     if (spec.config.budget_counts_work) j["work_budget"] = true;
     if (o.transitions) j["transitions"] = transitions_json(steps);

@@ -102,6 +102,13 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
       throw InputError(std::string("--flight-tolerance: this run tolerates flights of ") + held +
                        " s (its checkpoint); resume without it");
     }
+    if (o.max_collision_angle && *o.max_collision_angle != state.config.trial.max_collision_angle) {
+      char held[64] = "no limit";
+      if (state.config.trial.max_collision_angle < trial::TrialConfig::kCollisionAngleOff)
+        std::snprintf(held, sizeof held, "%g rad", state.config.trial.max_collision_angle);
+      throw InputError(std::string("--max-collision-angle: this run's strikes have ") + held +
+                       " (its checkpoint); resume without it");
+    }
     // A resumed run may be given a new target; everything else comes from the checkpoint.
     // A new target joins the run's provenance, so that elites say how far the run was taken.
     if (o.generations && !state.config.pruning.enabled && *o.generations != state.config.generations) {
@@ -164,6 +171,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   config.trial.budget_counts_work = o.work_budget;
   if (o.flight_tolerance && model3d) throw InputError("--flight-tolerance: the 2D walker only, while evolving");
   config.trial.flight_tolerance = o.flight_tolerance.value_or(0.0);
+  if (o.max_collision_angle && model3d) throw InputError("--max-collision-angle: the 2D walker only");
+  if (o.max_collision_angle) config.trial.max_collision_angle = *o.max_collision_angle;
   config.command = command_line;
   if (!model3d && !o.model_params.empty()) config.model_params = params;
 

@@ -73,6 +73,8 @@ int run_simulate(const SimulateOptions& o) {
     if (config.limits_in_budget) j["limits_in_ct"] = true;
     if (config.budget_counts_work) j["work_budget"] = true;
     if (config.flight_tolerance > 0.0) j["flight_tolerance_s"] = config.flight_tolerance;
+    if (config.max_collision_angle < trial::TrialConfig::kCollisionAngleOff)
+      j["max_collision_angle_rad"] = config.max_collision_angle;
     j["energy"] = energy_json_2d(trial::energy_ledger(params, start, trial->state(), r.motors, r.contact_work), r.contact_work);
     j["transitions"] = transitions_json(steps);
     print_json(j);

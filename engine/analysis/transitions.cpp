@@ -66,11 +66,10 @@ void TransitionRecorder::observe(const trial::Trial2D& trial) {
     open_.leading_leg = swing;
     open_.step_length = std::abs(kin.ankle(swing).x() - kin.ankle(stance_).x());
     open_.half_inter_leg_angle = 0.5 * angle_between(kin.ankle(swing) - kin.hip, kin.ankle(stance_) - kin.hip);
-    open_.com_velocity_at_strike = biped2d::centre_of_mass_velocity(params, kin, s.qd);
-    const int heel = 2 * swing, toe = heel + 1;  // ContactPointId
-    const int touched = s.contacts[heel].touching ? heel : toe;
-    const Vec2 leading_leg = (biped2d::centre_of_mass(params, kin) - kin.contact_point(touched)).normalized();
-    open_.strike_approach_along_leading_leg = open_.com_velocity_at_strike.dot(leading_leg);
+    const biped2d::StrikeGeometry strike = biped2d::strike_geometry(params, kin, s, swing);
+    open_.com_velocity_at_strike = strike.com_velocity;
+    open_.strike_approach_along_leading_leg = strike.approach;
+    open_.collision_angle = strike.collision_angle;
     const trial::TrialResult r = trial.result();
     ankle_work_at_strike_ = r.motors.positive_work[trial::kStanceAnkle];
     ground_work_at_strike_ = ground_work(r);
@@ -141,6 +140,7 @@ TransitionSummary summarise(const std::vector<Transition>& transitions, const bi
     m.redirection += t.redirection();
     m.point_mass_strike_loss += t.point_mass_strike_loss(params.total_mass());
     m.strike_velocity_pitch += t.strike_velocity_pitch();
+    m.collision_angle += t.collision_angle;
     time += t.duration();
     distance += t.com_advance;
     const SimplestWalkerWork w = simplest_walker_work(t, params);  // each step at its own speed
@@ -151,7 +151,7 @@ TransitionSummary summarise(const std::vector<Transition>& transitions, const bi
   for (double* x : {&m.step_length, &m.half_inter_leg_angle, &m.double_support_time,
                     &m.stance_ankle_work_before_strike, &m.stance_ankle_work_after_strike,
                     &m.ground_work_double_support, &m.positive_work, &m.redirection,
-                    &m.point_mass_strike_loss, &m.strike_velocity_pitch})
+                    &m.point_mass_strike_loss, &m.strike_velocity_pitch, &m.collision_angle})
     *x /= n;
   m.speed = time > 0.0 ? distance / time : 0.0;
   if (distance > 0.0) {

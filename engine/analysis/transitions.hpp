@@ -42,6 +42,8 @@ struct Transition {
   /// towards the foot. A point mass meeting a rigid leg in a plastic collision loses this part
   /// of its velocity (Ruina, Bertram & Srinivasan 2005): see point_mass_strike_loss.
   double strike_approach_along_leading_leg = 0.0;
+  /// [rad] biped2d::StrikeGeometry::collision_angle at the strike.
+  double collision_angle = 0.0;
   /// [J] the stance (trailing) ankle's positive work in the single support before the strike,
   /// its push-off among it.
   double stance_ankle_work_before_strike = 0.0;
@@ -132,6 +134,7 @@ struct TransitionSummary {
   double redirection = 0.0;                      ///< [rad]
   double point_mass_strike_loss = 0.0;           ///< [J a step] Transition::point_mass_strike_loss
   double strike_velocity_pitch = 0.0;            ///< [rad] Transition::strike_velocity_pitch
+  double collision_angle = 0.0;                  ///< [rad] Transition::collision_angle
   double cmt = 0.0;                     ///< Σ W⁺ / (m g Σ com_advance) over the steps
   SimplestWalkerCost simplest;          ///< the bounds for the same steps
 };

@@ -1,5 +1,6 @@
 #include "biped2d/kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace walklab::biped2d {
@@ -96,6 +97,18 @@ Vec2 centre_of_mass_velocity(const Params& params, const Kinematics& kin, const 
                 params.foot.mass * (ankle_rate + perp(l.foot_com) * foot);
   }
   return momentum / params.total_mass();
+}
+
+StrikeGeometry strike_geometry(const Params& params, const Kinematics& kin, const State& state, int leg) {
+  const int heel = 2 * leg, toe = heel + 1;  // ContactPointId
+  const int touched = state.contacts[heel].touching || !state.contacts[toe].touching ? heel : toe;
+  const Vec2 leg_line = (centre_of_mass(params, kin) - kin.contact_point(touched)).normalized();
+  StrikeGeometry g;
+  g.com_velocity = centre_of_mass_velocity(params, kin, state.qd);
+  g.approach = g.com_velocity.dot(leg_line);
+  const double speed = g.com_velocity.norm();
+  g.collision_angle = speed > 0.0 ? std::asin(std::clamp(-g.approach / speed, -1.0, 1.0)) : 0.0;
+  return g;
 }
 
 }  // namespace walklab::biped2d

@@ -61,4 +61,18 @@ Vec21 segment_com_coordinates(const Params& params, const Vec9& q);
 Vec2 centre_of_mass(const Params& params, const Kinematics& kin);
 Vec2 centre_of_mass_velocity(const Params& params, const Kinematics& kin, const Vec9& qd);
 
+/// How the centre of mass meets a leg whose foot has just touched down: the collisional view of
+/// a step (Ruina, Bertram & Srinivasan 2005). A point mass on a rigid leg loses, in a plastic
+/// collision, its velocity along the leg: sin² of the collision angle of its kinetic energy.
+struct StrikeGeometry {
+  Vec2 com_velocity{0.0, 0.0};  ///< [m/s]
+  /// [m/s] the velocity along the line from the foot's touching point (its heel, unless only the
+  /// toe touches) to the centre of mass; negative: into the leg.
+  double approach = 0.0;
+  /// [rad] between the velocity and the perpendicular to that line, positive into the leg: 0 for
+  /// a lossless strike, α for the simplest walker's ideal push-off, 2α for a strike first.
+  double collision_angle = 0.0;
+};
+StrikeGeometry strike_geometry(const Params& params, const Kinematics& kin, const State& state, int leg);
+
 }  // namespace walklab::biped2d

@@ -16,6 +16,8 @@ Json to_json(const trial::TrialConfig& t) {
   // Not the paper's rule: a diagnostic (evaluate; travels to MPI workers with a batch) or a
   // run's choice (evolve --flight-tolerance). Older files have none: any flight is a fall.
   if (t.flight_tolerance > 0.0) j["flight_tolerance"] = t.flight_tolerance;
+  // Not the paper's rule either (evolve --max-collision-angle); older files have none: off.
+  if (t.max_collision_angle < trial::TrialConfig::kCollisionAngleOff) j["max_collision_angle"] = t.max_collision_angle;
   return j;
 }
 
@@ -29,6 +31,8 @@ trial::TrialConfig trial_config_from_json(const Field& t) {
   if (t.has("limits_in_budget")) c.limits_in_budget = t["limits_in_budget"].boolean();
   if (t.has("budget_counts_work")) c.budget_counts_work = t["budget_counts_work"].boolean();
   if (t.has("flight_tolerance")) c.flight_tolerance = t["flight_tolerance"].number(0.0, 10.0);
+  if (t.has("max_collision_angle"))
+    c.max_collision_angle = t["max_collision_angle"].number(0.0, trial::TrialConfig::kCollisionAngleOff);
   return c;
 }
 

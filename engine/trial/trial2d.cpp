@@ -4,6 +4,7 @@
 
 #include "biped2d/dynamics.hpp"
 #include "biped2d/joints.hpp"
+#include "biped2d/kinematics.hpp"
 
 namespace walklab::trial {
 
@@ -20,6 +21,7 @@ std::string to_string(FallReason r) {
     case FallReason::kBodyLean: return "body_lean";
     case FallReason::kBodyTilt: return "body_tilt";
     case FallReason::kOffTerrain: return "off_terrain";
+    case FallReason::kCollisionAngle: return "collision_angle";
   }
   return "?";
 }
@@ -124,6 +126,9 @@ void Trial2D::account(const State& before) {
     if (!before.foot_touching(leg) && state_.foot_touching(leg)) {
       const Kinematics& kin = info_.kinematics;
       gait_.touchdown(state_.time, std::abs(kin.ankle(leg).x() - kin.ankle(1 - leg).x()), result_);
+      if (++touchdowns_ > 1 && config_.max_collision_angle < TrialConfig::kCollisionAngleOff &&
+          strike_geometry(params_, kin, state_, leg).collision_angle > config_.max_collision_angle)
+        steep_collision_ = true;
     }
   }
   const bool both_off = !state_.foot_touching(kRight) && !state_.foot_touching(kLeft);
@@ -135,6 +140,7 @@ void Trial2D::account(const State& before) {
 FallReason Trial2D::check_fall() const {
   // A flight phase is a fall (paper §2.4), unless a diagnostic tolerance allows it.
   if (gait_.in_fatal_flight(config_.flight_tolerance, params_.time_step)) return FallReason::kFlight;
+  if (steep_collision_) return FallReason::kCollisionAngle;
   const Kinematics& kin = info_.kinematics;
   if (kin.hip.y() - terrain_.height(kin.hip.x()) < config_.min_hip_height * params_.leg_length())
     return FallReason::kHipTooLow;

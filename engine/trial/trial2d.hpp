@@ -17,8 +17,8 @@ namespace walklab::trial {
 /// Why a trial fell (SPEC §5). Divergence is tested first, every step.
 /// kBodyTilt and kOffTerrain are the 3D walker's (trial3d.hpp): torso roll or pitch beyond 1 rad,
 /// and the hip leaving the terrain grid.
-enum class FallReason { kNone, kDiverged, kFlight, kHipTooLow, kBodyTouchesGround, kBodyLean, kBodyTilt, kOffTerrain };
-inline constexpr int kFallReasons = static_cast<int>(FallReason::kOffTerrain) + 1;
+enum class FallReason { kNone, kDiverged, kFlight, kHipTooLow, kBodyTouchesGround, kBodyLean, kBodyTilt, kOffTerrain, kCollisionAngle };
+inline constexpr int kFallReasons = static_cast<int>(FallReason::kCollisionAngle) + 1;
 std::string to_string(FallReason r);
 
 enum class TrialEnd { kRunning, kFell, kBudgetSpent, kTimeLimit };
@@ -53,6 +53,16 @@ struct TrialConfig {
   /// strike, which the simplest walking model says is up to four times cheaper, makes WalkLab's
   /// walkers hop (README, *Step to step*); under the paper's rule such a gait cannot be selected.
   double flight_tolerance = 0.0;
+  /// [rad] A foot touching down whose collision angle (biped2d::strike_geometry: between the
+  /// centre of mass's velocity and the perpendicular to the leg it lands on) exceeds this is a
+  /// fall; the first touchdown (gait initiation) is exempt. Off by default (π/2). Not the paper's
+  /// rule, an experiment (`evolve --max-collision-angle`): a strike loses about what a point mass
+  /// arriving with the centre of mass's velocity loses on a rigid leg, sin² of this angle of its
+  /// kinetic energy; WalkLab's walkers strike at about α plus the 10° to 18° their centre of mass
+  /// falls at, the simplest walker's ideal push-off at α (README, *Step to step*). This rule asks
+  /// evolution for the gentler strike directly. 2D only.
+  double max_collision_angle = kCollisionAngleOff;
+  static constexpr double kCollisionAngleOff = 1.5707963267948966;
 };
 
 /// The budget the paper gives a topology (§2.7.3).
@@ -252,6 +262,8 @@ class Trial2D {
   double start_x_ = 0.0;
   TrialResult result_;
   GaitTally gait_;
+  int touchdowns_ = 0;         ///< feet that touched down after the start
+  bool steep_collision_ = false;  ///< a touchdown broke TrialConfig::max_collision_angle
 };
 
 /// Convenience: one trial on a fresh terrain of the paper's generator.

@@ -22,6 +22,7 @@ TEST(BatchCodec, RoundTripsAPrunedFilGeneration) {
   for (auto& c : state.population) evolution::prune_random_link(c, rng);  // masks differ per genome
   trial::TrialBatch batch = evolution::generation_batch(state);
   batch.config.flight_tolerance = 0.025;  // evaluate --flight-tolerance reaches every rank
+  batch.config.max_collision_angle = 0.6;  // and --max-collision-angle
   biped2d::Params params;
   params.knee_limit = biped2d::Params::stiff_knee_limit();
 
@@ -33,6 +34,7 @@ TEST(BatchCodec, RoundTripsAPrunedFilGeneration) {
   EXPECT_EQ(params_back.knee_limit.stiffness, params.knee_limit.stiffness);
   EXPECT_EQ(back.config.torque_budget, 1234.5);
   EXPECT_EQ(back.config.flight_tolerance, 0.025);
+  EXPECT_EQ(back.config.max_collision_angle, 0.6);
   EXPECT_EQ(back.roughness, 0.7);
   ASSERT_EQ(back.controllers.size(), batch.controllers.size());
   for (std::size_t i = 0; i < batch.controllers.size(); ++i)

@@ -394,6 +394,31 @@ TEST(Cli, CmaesRunResumesAndHoldsATournament) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+// evolve --max-collision-angle (not the paper's rule): in the checkpoint, a resume refuses another
+// value, the 3D walker has no such rule.
+TEST(Cli, EvolveWithACollisionAngleKeepsItInTheRun) {
+  const auto dir = kTmp / "collision-angle";
+  std::filesystem::remove_all(dir);
+  CliRun r = run("evolve --topology FIL --from " + kAssets + "/controllers/fil-cmaes.json --optimizer cmaes --population 4 "
+                 "--generations 1 --budget 50 --max-collision-angle 0.7 --out " + dir.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "checkpoint.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["config"]["trial"]["max_collision_angle"].get<double>(), 0.7);
+  r = run("evolve --resume " + dir.string() + " --generations 2 --max-collision-angle 0.5 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--max-collision-angle: this run's strikes have 0.7 rad"), std::string::npos) << r.err;
+  ASSERT_EQ(run("evolve --resume " + dir.string() + " --generations 2 -q").exit_code, 0);
+  r = run("evaluate -c " + kAssets + "/controllers/3d-bootstrap.json --trials 1 --max-collision-angle 0.7");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("the 2D walker only"), std::string::npos) << r.err;
+  // evaluate names the fall.
+  r = run("evaluate -c " + kAssets + "/controllers/fil-cmaes.json --trials 2 --max-collision-angle 0.1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["fall_reasons"]["collision_angle"].get<int>(), 2);
+  EXPECT_EQ(j["max_collision_angle_rad"].get<double>(), 0.1);
+}
+
 // evolve --flight-tolerance (not the paper's rule): the run's trials and its checkpoint carry it,
 // a resume keeps it, the 3D walker has no such option.
 TEST(Cli, EvolveWithAFlightToleranceKeepsItInTheRun) {

@@ -163,6 +163,36 @@ TEST(TransitionRecorder, MostOfTheStrikesLossIsTheCentreOfMassMeetingTheLeadingL
   EXPECT_LT(point_mass, 1.2 * measured);
 }
 
+// --max-collision-angle (not the paper's rule): a walker whose touchdowns all load the leg falls
+// at its second touchdown (the first, gait initiation, is exempt) with a rule of 0 rad; a rule it
+// never breaks changes nothing.
+TEST(CollisionAngleRule, ASteepCollisionIsAFallWhenAsked) {
+  const control::Controller walker = io::load_controller(WALKLAB_TEST_DATA "/lpd-walker.json");
+  terrain::RoughTerrainSpec spec;
+  const terrain::Terrain2D terrain = terrain::make_rough_terrain(4, spec);
+  trial::TrialConfig config;
+  config.max_time = 8.0;
+  auto walk = [&](const trial::TrialConfig& c) {
+    trial::Trial2D trial(kModel, terrain, walker, c);
+    trial.run();
+    return trial.result();
+  };
+  const trial::TrialResult free = walk(config);
+  ASSERT_FALSE(free.fell());
+  ASSERT_GE(free.heel_strikes, 5);
+  // Its strikes, as the recorder measures them, all load the leading leg.
+  for (const Transition& step : record(4, 1.0, 8.0).steps) EXPECT_GT(step.collision_angle, 0.0);
+  config.max_collision_angle = 0.0;
+  const trial::TrialResult strict = walk(config);
+  EXPECT_EQ(strict.fall_reason, trial::FallReason::kCollisionAngle);
+  EXPECT_EQ(strict.heel_strikes, 2);
+  config.max_collision_angle = 1.5;  // 86°: never broken
+  const trial::TrialResult lenient = walk(config);
+  EXPECT_FALSE(lenient.fell());
+  EXPECT_EQ(lenient.distance, free.distance);
+  EXPECT_EQ(lenient.positive_work, free.positive_work);
+}
+
 TEST(TransitionRecorder, LeavesOutAStepWithAFlight) {
   // Lifted by a push at the hip (flights tolerated), the walker leaves the ground with both feet
   // and lands: that landing is no step-to-step transition. The recorder counts the flight and

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "biped2d/dynamics.hpp"
 #include "biped2d/walker.hpp"
 #include "terrain/terrain2d.hpp"
@@ -150,6 +152,42 @@ TEST(Kinematics, CentreOfMassFallsFreelyInFlight) {
   // Within the first-order integrator's drift (2e-3 m/s here; gravity adds 4.9 m/s).
   EXPECT_NEAR(end.x(), start.x(), 5e-3);
   EXPECT_NEAR(end.y(), start.y() - p.gravity * steps * p.time_step, 5e-3);
+}
+
+// The collision angle of a touchdown: the centre of mass's velocity against the perpendicular to
+// the line from the touching point (the heel, unless only the toe touches) to the centre of mass.
+TEST(Kinematics, StrikeGeometryMeasuresTheApproachIntoTheLeg) {
+  const Params p;
+  State s = standing_state(p, terrain::Terrain2D(-5.0, 0.1, std::vector<double>(100, 0.0)));
+  s.q[kRightThighAngle] = 0.4;  // the right foot ahead, its heel down
+  s.q[kRightShankAngle] = 0.4;
+  for (ContactMemory& c : s.contacts) c.touching = false;
+  s.contacts[kRightHeel].touching = true;
+  const Kinematics kin = compute_kinematics(p, s.q);
+  const Vec2 leg = (centre_of_mass(p, kin) - kin.contact_point(kRightHeel)).normalized();
+  ASSERT_LT(leg.x(), -0.2);  // the leg leans back from the heel to the centre of mass
+  auto moving = [&](const Vec2& v) {
+    State m = s;
+    m.qd.setZero();
+    m.qd[kHipX] = v.x();  // the whole walker translating: its centre of mass moves so
+    m.qd[kHipY] = v.y();
+    return strike_geometry(p, kin, m, kRight);
+  };
+  // Along the perpendicular: no approach, no loss. Straight into the leg: π/2. Away: -π/2.
+  const StrikeGeometry tangent = moving(1.3 * perp(leg) * (perp(leg).x() > 0.0 ? 1.0 : -1.0));
+  EXPECT_NEAR(tangent.approach, 0.0, 1e-12);
+  EXPECT_NEAR(tangent.collision_angle, 0.0, 1e-9);
+  EXPECT_NEAR(moving(-1.0 * leg).collision_angle, std::numbers::pi / 2, 1e-6);
+  EXPECT_NEAR(moving(0.5 * leg).collision_angle, -std::numbers::pi / 2, 1e-6);
+  // Level at 1.2 m/s onto a leg leaning back by β from the vertical: the angle is β.
+  const double beta = std::atan2(-leg.x(), leg.y());
+  const StrikeGeometry level = moving({1.2, 0.0});
+  EXPECT_NEAR(level.collision_angle, beta, 1e-9);
+  EXPECT_NEAR(level.approach, -1.2 * std::sin(beta), 1e-9);
+  // Only the toe touching: the line starts at the toe, and the angle is another.
+  s.contacts[kRightHeel].touching = false;
+  s.contacts[kRightToe].touching = true;
+  EXPECT_GT(std::abs(moving({1.2, 0.0}).collision_angle - beta), 0.01);
 }
 
 }  // namespace

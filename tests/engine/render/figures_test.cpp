@@ -162,8 +162,11 @@ TEST(TransitionsFigure, EachStepsWorkIsWhereTheDataSays) {
   EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(1.5, 90.0)), orange), 60);
   // Nothing between the after-strike line and the loss's away from the references.
   const double strike_loss = analysis::simplest_walker_work(steps[0], params).heel_strike_first;
-  for (const double y : {75.0, 105.0})
-    if (std::abs(y - strike_loss) > 8.0) EXPECT_TRUE(is_background(pixel_at(image, area.to_pixel(1.5, y)))) << y;
+  for (const double y : {75.0, 105.0}) {
+    if (std::abs(y - strike_loss) > 8.0) {
+      EXPECT_TRUE(is_background(pixel_at(image, area.to_pixel(1.5, y)))) << y;
+    }
+  }
 }
 
 TEST(SurvivalFigure, CellColoursFollowTheValues) {
