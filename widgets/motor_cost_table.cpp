@@ -36,7 +36,9 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
   transitions_->setToolTip(
       tr("Each step from stance switch to stance switch (paper §2.4). A push-off just before the heel strike "
          "costs the simplest walking model (Kuo 2002) up to a quarter of one after it: v² tan²α / 2gs against "
-         "v² sin²2α / 2gs, at this walker's speed v, step s and half inter-leg angle α."));
+         "v² sin²2α / 2gs, at this walker's speed v, step s and half inter-leg angle α. The strike's collision angle "
+         "is the centre of mass's velocity against the perpendicular to the leg it lands on: 0 loses nothing, the "
+         "simplest walker's ideal push-off meets it at α, a strike first at 2α."));
   transitions_->hide();
   layout->addWidget(transitions_);
 }
@@ -44,14 +46,18 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
 void MotorCostTable::show_transitions(const analysis::TransitionSummary& t) {
   transitions_->setVisible(t.steps > 0);
   if (t.steps == 0) return;
+  constexpr double kDegrees = 180.0 / 3.14159265358979323846;
   transitions_->setText(tr("%1 whole steps · stance ankle W⁺ %2 J before the strike, %3 J after · ground %4 J in double support · "
+                           "strikes meet the leg at %7° (α %8°) · "
                            "the simplest walker at this speed and step: Cmt %5 (push-off before) to %6 (after)")
                             .arg(t.steps)
                             .arg(t.stance_ankle_work_before_strike, 0, 'f', 1)
                             .arg(t.stance_ankle_work_after_strike, 0, 'f', 1)
                             .arg(t.ground_work_double_support, 0, 'f', 1)
                             .arg(t.simplest.pre_emptive_push_off, 0, 'f', 3)
-                            .arg(t.simplest.heel_strike_first, 0, 'f', 3));
+                            .arg(t.simplest.heel_strike_first, 0, 'f', 3)
+                            .arg(t.collision_angle * kDegrees, 0, 'f', 0)
+                            .arg(t.half_inter_leg_angle * kDegrees, 0, 'f', 0));
 }
 
 QString MotorCostTable::transitions_text() const { return transitions_->isHidden() ? QString() : transitions_->text(); }

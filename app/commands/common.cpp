@@ -98,7 +98,8 @@ void print_transitions(const analysis::TransitionSummary& t) {
             << t.simplest.pre_emptive_push_off << " (push-off before the strike) to " << t.simplest.heel_strike_first
             << " (after it); stance ankle W+ " << t.stance_ankle_work_before_strike << " J before the strike, "
             << t.stance_ankle_work_after_strike << " J after, ground " << t.ground_work_double_support
-            << " J in double support, a step" << (t.flights > 0 ? " (" + std::to_string(t.flights) + " steps with a flight left out)" : "")
+            << " J in double support, a step; collision angle " << t.collision_angle << " rad (alpha "
+            << t.half_inter_leg_angle << ")" << (t.flights > 0 ? " (" + std::to_string(t.flights) + " steps with a flight left out)" : "")
             << "\n";
 }
 
