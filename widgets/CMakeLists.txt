@@ -19,6 +19,7 @@ add_library(walklab_widgets STATIC
   scene_view3d.cpp
   step_chart.cpp
   telemetry_plot.cpp
+  trial_rules_dialog.cpp
 )
 set_target_properties(walklab_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(walklab_widgets PUBLIC ${PROJECT_SOURCE_DIR})

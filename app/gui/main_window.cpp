@@ -47,6 +47,7 @@
 #include "widgets/scene_view.hpp"
 #include "widgets/scene_view3d.hpp"
 #include "widgets/step_chart.hpp"
+#include "widgets/trial_rules_dialog.hpp"
 #include "widgets/telemetry_plot.hpp"
 
 namespace walklab::gui {
@@ -228,6 +229,13 @@ void MainWindow::build_menus() {
   sim->addAction(tr("&Step 10 ms"), QKeySequence(Qt::Key_Period), this, [this] { post_step(); });
   sim->addAction(tr("R&eset"), QKeySequence(Qt::CTRL | Qt::Key_R), this,
                  [this] { post_live(cmd::Reset{}); });
+  sim->addSeparator();
+  trial_rules_action_ = sim->addAction(tr("Trial &rules…"), this, [this] {
+    widgets::TrialRulesDialog dialog(this);
+    dialog.set_rules(trial_rules_, trial::paper_torque_budget(model_->controller().topology));
+    if (dialog.exec() == QDialog::Accepted) set_trial_rules(dialog.rules());
+  });
+  trial_rules_action_->setToolTip(tr("The 2D trial's budget and the experiments that are not the paper's rule"));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* follow = view->addAction(tr("&Follow the walker"));
@@ -540,11 +548,12 @@ void MainWindow::refresh() {
   motor_costs_->show_result(s->result);
   motor_costs_->show_transitions(s->transitions);
   step_chart_->show_steps(s->recent_steps, s->recent_steps_first, simulation_->params());
-  status_time_->setText(tr("t %1 s · %2 m · cost %3 / %4 N m s")
+  status_time_->setText(tr("t %1 s · %2 m · cost %3 / %4 %5")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)
                             .arg(s->result.torque_cost, 0, 'f', 0)
-                            .arg(s->scene.torque_budget, 0, 'f', 0));
+                            .arg(s->scene.torque_budget, 0, 'f', 0)
+                            .arg(s->scene.budget_counts_work ? tr("J") : tr("N m s")));
   status_speed_->setText(speed_text(*s));
 }
 
@@ -558,6 +567,11 @@ void MainWindow::read_history() {
   }
   telemetry_->append(fresh);
   diagram_->append(fresh);
+}
+
+void MainWindow::set_trial_rules(const trial::TrialRules& rules) {
+  trial_rules_ = rules;
+  simulation_->post(cmd::SetTrialRules{rules});
 }
 
 bool MainWindow::open_controller(const QString& path) {
@@ -647,6 +661,7 @@ void MainWindow::show_recording(const LiveStatus& s) {
   status_recording_->setVisible(s.recording);
   if (s.recording) status_recording_->setText(tr("● REC %1 frames").arg(s.recorded_frames));
   record_action_->setEnabled(!s.recording);
+  trial_rules_action_->setEnabled(!is_3d());  // the 3D trial keeps the paper's rules
   stop_record_action_->setEnabled(s.recording);
 }
 

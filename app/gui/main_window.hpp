@@ -73,6 +73,9 @@ class MainWindow : public QMainWindow {
   bool open_controller(const QString& path);
   /// Saves the current controller; a message on failure.
   bool save_controller(const QString& path);
+  /// The 2D trial's rules (Simulation → Trial rules…); the trial starts again under them.
+  void set_trial_rules(const trial::TrialRules& rules);
+  const trial::TrialRules& trial_rules() const { return trial_rules_; }
   /// Opens a run folder in the run browser; a message on failure.
   bool open_run_folder(const QString& dir);
   /// Records the live trial, 2D or 3D, to a video with the view's camera and overlays (the
@@ -164,6 +167,8 @@ class MainWindow : public QMainWindow {
   widgets::TelemetryPlot* telemetry_;
   widgets::MotorCostTable* motor_costs_;  ///< the live trial's cost by motor role
   widgets::StepChart* step_chart_;        ///< the live trial's transitions, step by step
+  QAction* trial_rules_action_ = nullptr;  ///< Simulation → Trial rules… (2D only)
+  trial::TrialRules trial_rules_;         ///< what the 2D trial was last given
   widgets::NetworkDiagram* diagram_;
   widgets::HistoryBar* history_bar_;
   RunBrowser* run_browser_ = nullptr;

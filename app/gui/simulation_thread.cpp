@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "biped2d/kinematics.hpp"
 #include "core/error.hpp"
@@ -70,12 +71,16 @@ void SimulationThread::apply(Command& command) {
           terrain_ = std::make_shared<terrain::Terrain2D>(
               terrain::make_rough_terrain(terrain_seed_, spec));
           reset_trial();
+        } else if constexpr (std::is_same_v<T, cmd::SetTrialRules>) {
+          rules_ = c.rules;
+          reset_trial();
+          say("trial rules: " + trial_rules_text());
         } else if constexpr (std::is_same_v<T, cmd::SetController>) {
           const bool budget_changes = c.controller.topology != controller_.topology;
           controller_ = std::move(c.controller);
           controller_changed();
           // A new topology has its own paper budget (§2.7.3): start that trial afresh.
-          if (budget_changes && !requested_config_) reset_trial();
+          if (budget_changes && !requested_config_ && !(rules_ && rules_->budget)) reset_trial();
         } else if constexpr (std::is_same_v<T, cmd::SetPd>) {
           inputs::set_pd_weights(controller_, c.network, c.gains);
           controller_changed();
@@ -113,6 +118,7 @@ void SimulationThread::apply(Command& command) {
 void SimulationThread::reset_trial(std::optional<biped2d::State> from, double spent) {
   config_ = requested_config_.value_or(trial::TrialConfig{});
   if (!requested_config_) config_.torque_budget = trial::paper_torque_budget(controller_.topology);
+  if (rules_) trial::apply_rules(*rules_, config_);
   trial::TrialConfig config = config_;
   config.measure_contact_work = true;  // the transitions' strike loss (7 % of a step)
   if (from) {
@@ -134,6 +140,24 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
   pushes_.clear({trial_->state().foot_touching(biped2d::kRight), trial_->state().foot_touching(biped2d::kLeft)});
   drag_has_last_ = false;
   if (recording_) recording_->next_frame_time = trial_->state().time;
+}
+
+std::string SimulationThread::trial_rules_text() const {
+  char text[200];
+  std::snprintf(text, sizeof text, config_.budget_counts_work ? "work budget %.0f J" : "torque budget %.0f N m s",
+                config_.torque_budget);
+  std::string s = text;
+  if (config_.limits_in_budget) s += ", joint limits in it";
+  if (config_.flight_tolerance > 0.0) s += ", flights up to " + format_seconds(config_.flight_tolerance) + " tolerated";
+  if (config_.max_collision_angle < trial::TrialConfig::kCollisionAngleOff) {
+    std::snprintf(text, sizeof text, ", a strike steeper than %.0f° is a fall",
+                  config_.max_collision_angle * 180.0 / 3.14159265358979323846);
+    s += text;
+  }
+  const bool papers = !config_.budget_counts_work && !config_.limits_in_budget && config_.flight_tolerance == 0.0 &&
+                      config_.max_collision_angle >= trial::TrialConfig::kCollisionAngleOff &&
+                      config_.torque_budget == trial::paper_torque_budget(controller_.topology);
+  return papers ? s + " (the paper's)" : s;
 }
 
 Vec9 SimulationThread::external_force() {
@@ -257,6 +281,7 @@ void SimulationThread::describe(Snapshot& s) const {
   s.scene.distance = s.result.distance;
   s.scene.torque_cost = s.result.torque_cost;
   s.scene.torque_budget = config_.torque_budget;
+  s.scene.budget_counts_work = config_.budget_counts_work;
   s.terrain_seed = terrain_seed_;
   s.roughness = roughness_;
   s.history_size = history_.size();

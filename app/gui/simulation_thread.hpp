@@ -78,8 +78,15 @@ struct StartRecording : VideoSpec {
 };
 }  // namespace cmd
 
+namespace cmd {
+/// The live 2D trial's rules (Simulation → Trial rules…) from the next trial on. Resets it.
+struct SetTrialRules {
+  trial::TrialRules rules;
+};
+}  // namespace cmd
+
 using Command =
-    std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset, cmd::NewTerrain,
+    std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset, cmd::NewTerrain, cmd::SetTrialRules,
                  cmd::SetController, cmd::SetWeight, cmd::SetLink, cmd::SetPd, cmd::SetDrag,
                  cmd::ClearDrag, cmd::Push, cmd::SetAutoRestart, cmd::Seek, cmd::Live, cmd::Branch,
                  cmd::StartRecording, cmd::StopRecording>;
@@ -144,6 +151,8 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   /// A fresh trial standing on the terrain, or (a branch) one from `from` that has already spent
   /// `spent` [N m s] of its budget.
   void reset_trial(std::optional<biped2d::State> from = std::nullopt, double spent = 0.0);
+  /// The live trial's rules in words, for the message bar.
+  std::string trial_rules_text() const;
   void step_once();
   void describe(Snapshot& s) const;
   /// The trial's result with the totals of the trials a branch continues.
@@ -159,6 +168,7 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
 
   // Owned by the simulation thread once it runs.
   std::optional<trial::TrialConfig> requested_config_;
+  std::optional<trial::TrialRules> rules_;  ///< the user's, over requested_config_ once given
   trial::TrialConfig config_;
   std::uint64_t terrain_seed_;
   double roughness_;

@@ -18,6 +18,7 @@ struct OverlayText {
   std::string controller_name;
   std::string status;
   bool fell = false;
+  bool work_budget = false;    ///< the budget counts work [J] (trial::TrialConfig::budget_counts_work)
 };
 
 struct OverlayColours {

@@ -41,7 +41,8 @@ struct Scene2D {
   double speed = 0.0;                ///< [m/s] recent forward speed of the hip (its x rate now)
   double mean_speed = 0.0;           ///< [m/s] distance / time since the start
   double torque_cost = 0.0;          ///< [N m s] spent
-  double torque_budget = 0.0;        ///< [N m s] Ct
+  double torque_budget = 0.0;        ///< [N m s] Ct, or [J] with budget_counts_work
+  bool budget_counts_work = false;   ///< trial::TrialConfig::budget_counts_work
   int stance = 0;                    ///< stance leg
   bool fell = false;
   std::string status;                ///< e.g. "walking", "fell: flight"

@@ -5,6 +5,7 @@
 // Fitness is the distance walked at the hip along x.
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "biped2d/walker.hpp"
@@ -64,6 +65,24 @@ struct TrialConfig {
   double max_collision_angle = kCollisionAngleOff;
   static constexpr double kCollisionAngleOff = 1.5707963267948966;
 };
+
+/// What a desktop user may change of a trial's rules (Simulation → Trial rules…): the budget's
+/// kind and size and the experiments that are not the paper's rule, each as in TrialConfig.
+struct TrialRules {
+  bool work_budget = false;      ///< the budget counts work [J]; only with a budget
+  std::optional<double> budget;  ///< [N m s], or [J] with work_budget; none: leave it (the paper's)
+  bool limits_in_budget = false;
+  double flight_tolerance = 0.0;  ///< [s]
+  double max_collision_angle = TrialConfig::kCollisionAngleOff;  ///< [rad]
+};
+/// `config` with `rules` in place of its own (a work budget without a size stays a torque budget).
+inline void apply_rules(const TrialRules& rules, TrialConfig& config) {
+  if (rules.budget) config.torque_budget = *rules.budget;
+  config.budget_counts_work = rules.work_budget && rules.budget.has_value();
+  config.limits_in_budget = rules.limits_in_budget;
+  config.flight_tolerance = rules.flight_tolerance;
+  config.max_collision_angle = rules.max_collision_angle;
+}
 
 /// The budget the paper gives a topology (§2.7.3).
 inline double paper_torque_budget(control::Topology t) {

@@ -2,12 +2,14 @@
 // what the trial does reaches the screen (issue 6 § Tests).
 #include "main_window_test.hpp"
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <cmath>
+#include <numbers>
 #include <fstream>
 
 #include "gui_fixture.hpp"
@@ -19,6 +21,7 @@
 #include "widgets/push_panel.hpp"
 #include "widgets/scene_view.hpp"
 #include "widgets/step_chart.hpp"
+#include "widgets/trial_rules_dialog.hpp"
 
 namespace walklab::test {
 
@@ -387,6 +390,59 @@ void MainWindowTest::step_chart_numbers_the_newest_steps() {
   QCOMPARE(chart.point(Chart::kPushOffBefore, 2), QPointF(10.0, 40.0));
   chart.show_steps({}, 1, params);
   QCOMPARE(chart.step_count(), 0);
+}
+
+// Simulation → Trial rules: a work budget of 600 J ends the walk once 600 J of |τ φ̇| dt are
+// spent, and the overlay counts joules; a steepest strike of 0° ends it at the second touchdown
+// with its own reason; the paper's rules come back. The dialog gives back what it was shown.
+void MainWindowTest::trial_rules_set_the_budget_and_the_falls() {
+  auto w = make_window();
+  trial::TrialRules work;
+  work.work_budget = true;
+  work.budget = 600.0;
+  w->set_trial_rules(work);
+  apply(*w, gui::cmd::Step{1});
+  std::shared_ptr<const gui::Snapshot> s = w->simulation().snapshot();
+  QVERIFY2(QString::fromStdString(s->message).contains(QStringLiteral("work budget 600 J")), s->message.c_str());
+  apply(*w, gui::cmd::Step{50000});  // 10 s: more than the budget lasts
+  s = w->simulation().snapshot();
+  QCOMPARE(s->result.end, trial::TrialEnd::kBudgetSpent);
+  QVERIFY2(s->result.torque_cost >= 600.0 && s->result.torque_cost < 601.0, qPrintable(QString::number(s->result.torque_cost)));
+  QVERIFY(s->scene.budget_counts_work);
+  QCOMPARE(s->scene.torque_budget, 600.0);
+
+  trial::TrialRules strict;
+  strict.max_collision_angle = 0.0;
+  w->set_trial_rules(strict);
+  apply(*w, gui::cmd::Step{50000});
+  s = w->simulation().snapshot();
+  QCOMPARE(s->result.fall_reason, trial::FallReason::kCollisionAngle);
+  QCOMPARE(s->result.heel_strikes, 2);
+  QVERIFY(!s->scene.budget_counts_work);
+
+  w->set_trial_rules({});
+  apply(*w, gui::cmd::Step{1});
+  s = w->simulation().snapshot();
+  QCOMPARE(s->scene.torque_budget, trial::paper_torque_budget(control::Topology::kLPD));
+  QVERIFY2(QString::fromStdString(s->message).contains(QStringLiteral("(the paper's)")), s->message.c_str());
+
+  widgets::TrialRulesDialog dialog;
+  trial::TrialRules shown;
+  shown.work_budget = true;
+  shown.budget = 2500.0;
+  shown.flight_tolerance = 0.03;
+  shown.max_collision_angle = 40.0 * std::numbers::pi / 180.0;
+  dialog.set_rules(shown, 1000.0);
+  const trial::TrialRules back = dialog.rules();
+  QVERIFY(back.work_budget);
+  QCOMPARE(*back.budget, 2500.0);
+  QCOMPARE(back.flight_tolerance, 0.03);
+  QVERIFY(std::abs(back.max_collision_angle - shown.max_collision_angle) < 1e-12);
+  dialog.budget_kind()->setCurrentIndex(widgets::TrialRulesDialog::kPapers);  // the paper's: no size of its own
+  QVERIFY(!dialog.rules().budget.has_value());
+  QVERIFY(!dialog.budget()->isEnabled());
+  dialog.max_collision_angle()->setValue(90.0);
+  QCOMPARE(dialog.rules().max_collision_angle, trial::TrialConfig::kCollisionAngleOff);
 }
 
 }  // namespace walklab::test

@@ -18,6 +18,7 @@ class MainWindowTest : public QObject {
   void cost_tab_shows_where_the_budget_goes();
   void step_chart_plots_each_heel_strike();
   void step_chart_numbers_the_newest_steps();
+  void trial_rules_set_the_budget_and_the_falls();
 };
 
 }  // namespace walklab::test

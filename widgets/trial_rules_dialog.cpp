@@ -1,0 +1,95 @@
+#include "widgets/trial_rules_dialog.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+
+namespace walklab::widgets {
+namespace {
+constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+constexpr double kWorkBudgetDefault = 3000.0;  // [J] fil-work.json's
+}  // namespace
+
+TrialRulesDialog::TrialRulesDialog(QWidget* parent) : QDialog(parent) {
+  setWindowTitle(tr("Trial rules"));
+  kind_ = new QComboBox(this);
+  kind_->addItems({tr("the paper's torque budget"), tr("a torque budget"), tr("a work budget (§4's variant)")});
+  kind_->setToolTip(tr("The paper's: Ct = Σ∫|τ| dt of 3000 N m s for LPD, 1000 for the others (§2.7.3). "
+                       "A work budget counts Σ∫|τ φ̇| dt in joules instead."));
+  budget_ = new QDoubleSpinBox(this);
+  budget_->setRange(1.0, 1e6);
+  budget_->setDecimals(0);
+  budget_->setSingleStep(100.0);
+  unit_ = new QLabel(this);
+  auto* budget_row = new QHBoxLayout;
+  budget_row->addWidget(budget_, 1);
+  budget_row->addWidget(unit_);
+  limits_ = new QCheckBox(tr("joint-limit torques count in the budget"), this);
+  flight_ = new QDoubleSpinBox(this);
+  flight_->setRange(0.0, 1.0);
+  flight_->setDecimals(3);
+  flight_->setSingleStep(0.01);
+  flight_->setSuffix(tr(" s"));
+  flight_->setSpecialValueText(tr("none (the paper's: any flight is a fall)"));
+  collision_ = new QDoubleSpinBox(this);
+  collision_->setRange(0.0, 90.0);
+  collision_->setDecimals(0);
+  collision_->setSuffix(tr("°"));
+  collision_->setToolTip(tr("A touchdown whose collision angle (the centre of mass's velocity against the perpendicular "
+                            "to the leg it lands on) is steeper is a fall; 90°: no such rule (the paper's)."));
+  auto* form = new QFormLayout;
+  form->addRow(tr("Budget"), kind_);
+  form->addRow(tr("Size"), budget_row);
+  form->addRow(QString(), limits_);
+  form->addRow(tr("Flights tolerated"), flight_);
+  form->addRow(tr("Steepest strike"), collision_);
+  auto* note = new QLabel(tr("Not the paper's rules, except the first budget: experiments (README, Step to step). "
+                             "They apply from the next trial on; this one starts again."), this);
+  note->setWordWrap(true);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+  connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addWidget(note);
+  layout->addWidget(buttons);
+  connect(kind_, &QComboBox::currentIndexChanged, this, [this] { kind_changed(); });
+  set_rules({}, papers_budget_);
+}
+
+void TrialRulesDialog::kind_changed() {
+  const int kind = kind_->currentIndex();
+  budget_->setEnabled(kind != kPapers);
+  unit_->setText(kind == kWork ? tr("J") : tr("N m s"));
+  if (kind == kPapers) budget_->setValue(papers_budget_);
+  if (kind == kWork && budget_->value() == papers_budget_) budget_->setValue(kWorkBudgetDefault);
+}
+
+void TrialRulesDialog::set_rules(const trial::TrialRules& rules, double papers_budget) {
+  papers_budget_ = papers_budget;
+  const int kind = !rules.budget ? kPapers : rules.work_budget ? kWork : kTorque;
+  kind_->setCurrentIndex(kind);
+  budget_->setValue(rules.budget.value_or(papers_budget));
+  kind_changed();
+  limits_->setChecked(rules.limits_in_budget);
+  flight_->setValue(rules.flight_tolerance);
+  collision_->setValue(rules.max_collision_angle * kDegrees);
+}
+
+trial::TrialRules TrialRulesDialog::rules() const {
+  trial::TrialRules r;
+  const int kind = kind_->currentIndex();
+  if (kind != kPapers) r.budget = budget_->value();
+  r.work_budget = kind == kWork;
+  r.limits_in_budget = limits_->isChecked();
+  r.flight_tolerance = flight_->value();
+  r.max_collision_angle = collision_->value() >= 90.0 ? trial::TrialConfig::kCollisionAngleOff : collision_->value() / kDegrees;
+  return r;
+}
+
+}  // namespace walklab::widgets
