@@ -29,7 +29,7 @@ std::string join(int argc, char** argv) {
 void add_collision_angle_option(CLI::App& cmd, std::optional<double>& angle) {
   cmd.add_option("--max-collision-angle", angle,
                  "not the paper's rule: a touchdown whose collision angle (the centre of mass's velocity against "
-                 "the perpendicular to the leg it lands on) exceeds this [rad] is a fall (after the first step; 2D)")
+                 "the perpendicular to the leg it lands on) exceeds this [rad] is a fall (not the first strike; 2D)")
       ->check(CLI::Range(0.0, 1.5707963267948966));
 }
 

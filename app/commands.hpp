@@ -106,7 +106,7 @@ struct EvolveOptions {
   bool work_budget = false;              ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
   /// [s] flights up to this long are not falls (trial::TrialConfig::flight_tolerance; the paper: 0)
   std::optional<double> flight_tolerance;
-  /// [rad] a strike with the centre of mass falling more steeply is a fall (trial::TrialConfig)
+  /// [rad] a strike with a steeper collision angle is a fall (trial::TrialConfig::max_collision_angle)
   std::optional<double> max_collision_angle;
   std::optional<double> sigma;
   std::optional<double> bootstrap_sigma;

@@ -7,6 +7,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 namespace walklab::widgets {
@@ -62,20 +63,28 @@ TrialRulesDialog::TrialRulesDialog(QWidget* parent) : QDialog(parent) {
   set_rules({}, papers_budget_);
 }
 
-void TrialRulesDialog::kind_changed() {
+void TrialRulesDialog::show_kind() {
   const int kind = kind_->currentIndex();
   budget_->setEnabled(kind != kPapers);
   unit_->setText(kind == kWork ? tr("J") : tr("N m s"));
   if (kind == kPapers) budget_->setValue(papers_budget_);
-  if (kind == kWork && budget_->value() == papers_budget_) budget_->setValue(kWorkBudgetDefault);
+}
+
+void TrialRulesDialog::kind_changed() {
+  show_kind();
+  // A user turning to a work budget from the paper's torque budget gets fil-work.json's size.
+  if (kind_->currentIndex() == kWork && budget_->value() == papers_budget_) budget_->setValue(kWorkBudgetDefault);
 }
 
 void TrialRulesDialog::set_rules(const trial::TrialRules& rules, double papers_budget) {
   papers_budget_ = papers_budget;
   const int kind = !rules.budget ? kPapers : rules.work_budget ? kWork : kTorque;
-  kind_->setCurrentIndex(kind);
+  {
+    const QSignalBlocker quiet(kind_);  // shown as given, no default size
+    kind_->setCurrentIndex(kind);
+  }
   budget_->setValue(rules.budget.value_or(papers_budget));
-  kind_changed();
+  show_kind();
   limits_->setChecked(rules.limits_in_budget);
   flight_->setValue(rules.flight_tolerance);
   collision_->setValue(rules.max_collision_angle * kDegrees);

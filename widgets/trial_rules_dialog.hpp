@@ -35,7 +35,8 @@ class TrialRulesDialog : public QDialog {
   QDoubleSpinBox* max_collision_angle() const { return collision_; }  ///< degrees; 90: off
 
  private:
-  void kind_changed();
+  void show_kind();     ///< the size's state and unit for the kind shown
+  void kind_changed();  ///< the user picked another kind
 
   QComboBox* kind_;
   QDoubleSpinBox* budget_;

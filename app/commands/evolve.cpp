@@ -102,6 +102,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
       throw InputError(std::string("--flight-tolerance: this run tolerates flights of ") + held +
                        " s (its checkpoint); resume without it");
     }
+    if (o.max_collision_angle && resume3d) throw InputError("--max-collision-angle: the 2D walker only");
     if (o.max_collision_angle && *o.max_collision_angle != state.config.trial.max_collision_angle) {
       char held[64] = "no limit";
       if (state.config.trial.max_collision_angle < trial::TrialConfig::kCollisionAngleOff)

@@ -83,6 +83,10 @@ QWidget* titled(const QString& title, QWidget* content, QWidget* parent) {
 MainWindow::MainWindow(const biped2d::Params& params, const control::Controller& controller,
                        Options options, QWidget* parent)
     : QMainWindow(parent), options_(std::move(options)) {
+  if (const std::optional<trial::TrialConfig>& c = options_.trial_config) {  // the dialog shows them
+    trial_rules_ = {c->budget_counts_work, c->torque_budget, c->limits_in_budget, c->flight_tolerance,
+                    c->max_collision_angle};
+  }
   SimulationThread::Setup setup;
   setup.params = params;
   setup.controller = controller;
@@ -231,6 +235,7 @@ void MainWindow::build_menus() {
                  [this] { post_live(cmd::Reset{}); });
   sim->addSeparator();
   trial_rules_action_ = sim->addAction(tr("Trial &rules…"), this, [this] {
+    if (is_3d()) return;  // the 3D trial keeps the paper's rules
     widgets::TrialRulesDialog dialog(this);
     dialog.set_rules(trial_rules_, trial::paper_torque_budget(model_->controller().topology));
     if (dialog.exec() == QDialog::Accepted) set_trial_rules(dialog.rules());

@@ -149,7 +149,7 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   double simulated_time() const { return trial_->state().time; }
   void apply(Command& command);
   /// A fresh trial standing on the terrain, or (a branch) one from `from` that has already spent
-  /// `spent` [N m s] of its budget.
+  /// `spent` of its budget ([N m s], or [J] for a work budget).
   void reset_trial(std::optional<biped2d::State> from = std::nullopt, double spent = 0.0);
   /// The live trial's rules in words, for the message bar.
   std::string trial_rules_text() const;

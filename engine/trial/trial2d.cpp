@@ -38,7 +38,9 @@ std::string to_string(TrialEnd e) {
 
 Trial2D::Trial2D(const Params& params, const terrain::Terrain2D& terrain,
                  const control::Controller& controller, const TrialConfig& config)
-    : Trial2D(params, terrain, controller, config, standing_state(params, terrain, config.stance_lean)) {}
+    : Trial2D(params, terrain, controller, config, standing_state(params, terrain, config.stance_lean)) {
+  exempt_strikes_ = 1;  // from the standing stance, the first strike is gait initiation's
+}
 
 Trial2D::Trial2D(const Params& params, const terrain::Terrain2D& terrain,
                  const control::Controller& controller, const TrialConfig& config, State initial)
@@ -126,15 +128,28 @@ void Trial2D::account(const State& before) {
     if (!before.foot_touching(leg) && state_.foot_touching(leg)) {
       const Kinematics& kin = info_.kinematics;
       gait_.touchdown(state_.time, std::abs(kin.ankle(leg).x() - kin.ankle(1 - leg).x()), result_);
-      if (++touchdowns_ > 1 && config_.max_collision_angle < TrialConfig::kCollisionAngleOff &&
-          strike_geometry(params_, kin, state_, leg).collision_angle > config_.max_collision_angle)
-        steep_collision_ = true;
     }
   }
+  if (config_.max_collision_angle < TrialConfig::kCollisionAngleOff) judge_strikes(before);
   const bool both_off = !state_.foot_touching(kRight) && !state_.foot_touching(kLeft);
   gait_.advance(h, both_down, both_off, joint_angle(state_.q, kKnee, stance_.stance()));
   for (int leg = 0; leg < 2; ++leg)
     result_.max_knee_hyperextension = std::max(result_.max_knee_hyperextension, joint_angle(state_.q, kKnee, leg));
+}
+
+void Trial2D::judge_strikes(const State& before) {
+  // A strike is a foot's touchdown after a swing; a bounce or a shuffle (a touchdown within
+  // kMinSwing of its lift-off) is none. Judged at the new state, as the transitions recorder does.
+  constexpr double kMinSwing = 0.05;  // [s]; a step's swing lasts about 0.35 s
+  for (int leg = 0; leg < 2; ++leg) {
+    if (before.foot_touching(leg) && !state_.foot_touching(leg)) lift_off_time_[leg] = state_.time;
+    if (before.foot_touching(leg) || !state_.foot_touching(leg) || state_.time - lift_off_time_[leg] < kMinSwing)
+      continue;
+    if (++strikes_ <= exempt_strikes_) continue;  // gait initiation
+    if (strike_geometry(params_, compute_kinematics(params_, state_.q), state_, leg).collision_angle >
+        config_.max_collision_angle)
+      steep_collision_ = true;
+  }
 }
 
 FallReason Trial2D::check_fall() const {

@@ -54,14 +54,16 @@ struct TrialConfig {
   /// strike, which the simplest walking model says is up to four times cheaper, makes WalkLab's
   /// walkers hop (README, *Step to step*); under the paper's rule such a gait cannot be selected.
   double flight_tolerance = 0.0;
-  /// [rad] A foot touching down whose collision angle (biped2d::strike_geometry: between the
-  /// centre of mass's velocity and the perpendicular to the leg it lands on) exceeds this is a
-  /// fall; the first touchdown (gait initiation) is exempt. Off by default (π/2). Not the paper's
-  /// rule, an experiment (`evolve --max-collision-angle`): a strike loses about what a point mass
-  /// arriving with the centre of mass's velocity loses on a rigid leg, sin² of this angle of its
-  /// kinetic energy; WalkLab's walkers strike at about α plus the 10° to 18° their centre of mass
-  /// falls at, the simplest walker's ideal push-off at α (README, *Step to step*). This rule asks
-  /// evolution for the gentler strike directly. 2D only.
+  /// [rad] A strike (a foot's touchdown after a swing of 50 ms or more; bounces are none) whose
+  /// collision angle (biped2d::strike_geometry: the centre of mass's velocity against the
+  /// perpendicular to the leg it lands on) exceeds this is a fall. A trial from the standing
+  /// stance has its first strike (gait initiation) exempt; one from a given state (a branch)
+  /// none. Off by default (π/2). Not the paper's rule, an experiment (`evolve
+  /// --max-collision-angle`): a strike loses about what a point mass arriving with the centre of
+  /// mass's velocity loses on a rigid leg, sin² of this angle of its kinetic energy; WalkLab's
+  /// walkers strike at about α plus the 10° to 18° their centre of mass falls at, the simplest
+  /// walker's ideal push-off at α (README, *Step to step*). This rule asks evolution for the
+  /// gentler strike directly. 2D only.
   double max_collision_angle = kCollisionAngleOff;
   static constexpr double kCollisionAngleOff = 1.5707963267948966;
 };
@@ -75,10 +77,12 @@ struct TrialRules {
   double flight_tolerance = 0.0;  ///< [s]
   double max_collision_angle = TrialConfig::kCollisionAngleOff;  ///< [rad]
 };
-/// `config` with `rules` in place of its own (a work budget without a size stays a torque budget).
+/// `config` with `rules` in place of its own; without a budget size, its budget stays as it is.
 inline void apply_rules(const TrialRules& rules, TrialConfig& config) {
-  if (rules.budget) config.torque_budget = *rules.budget;
-  config.budget_counts_work = rules.work_budget && rules.budget.has_value();
+  if (rules.budget) {
+    config.torque_budget = *rules.budget;
+    config.budget_counts_work = rules.work_budget;
+  }
   config.limits_in_budget = rules.limits_in_budget;
   config.flight_tolerance = rules.flight_tolerance;
   config.max_collision_angle = rules.max_collision_angle;
@@ -269,6 +273,7 @@ class Trial2D {
 
  private:
   FallReason check_fall() const;
+  void judge_strikes(const biped2d::State& before);
   void account(const biped2d::State& before);
 
   const biped2d::Params& params_;
@@ -281,8 +286,12 @@ class Trial2D {
   double start_x_ = 0.0;
   TrialResult result_;
   GaitTally gait_;
-  int touchdowns_ = 0;         ///< feet that touched down after the start
-  bool steep_collision_ = false;  ///< a touchdown broke TrialConfig::max_collision_angle
+  // TrialConfig::max_collision_angle: strikes so far, those exempt (a trial from the standing
+  // stance: its first), each foot's last lift-off [s], and whether a strike broke the rule.
+  int strikes_ = 0;
+  int exempt_strikes_ = 0;
+  std::array<double, 2> lift_off_time_{0.0, 0.0};
+  bool steep_collision_ = false;
 };
 
 /// Convenience: one trial on a fresh terrain of the paper's generator.

@@ -408,6 +408,10 @@ TEST(Cli, EvolveWithACollisionAngleKeepsItInTheRun) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--max-collision-angle: this run's strikes have 0.7 rad"), std::string::npos) << r.err;
   ASSERT_EQ(run("evolve --resume " + dir.string() + " --generations 2 -q").exit_code, 0);
+  std::ifstream resumed(dir / "checkpoint.json");
+  const nlohmann::json after = nlohmann::json::parse(resumed);
+  EXPECT_EQ(after["generation"].get<int>(), 2);
+  EXPECT_EQ(after["config"]["trial"]["max_collision_angle"].get<double>(), 0.7);
   r = run("evaluate -c " + kAssets + "/controllers/3d-bootstrap.json --trials 1 --max-collision-angle 0.7");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("the 2D walker only"), std::string::npos) << r.err;

@@ -438,6 +438,12 @@ void MainWindowTest::trial_rules_set_the_budget_and_the_falls() {
   QCOMPARE(*back.budget, 2500.0);
   QCOMPARE(back.flight_tolerance, 0.03);
   QVERIFY(std::abs(back.max_collision_angle - shown.max_collision_angle) < 1e-12);
+  trial::TrialRules papers_size;  // a work budget the size of the paper's torque budget stays
+  papers_size.work_budget = true;
+  papers_size.budget = 1000.0;
+  dialog.set_rules(papers_size, 1000.0);
+  QCOMPARE(*dialog.rules().budget, 1000.0);
+  QVERIFY(dialog.rules().work_budget);
   dialog.budget_kind()->setCurrentIndex(widgets::TrialRulesDialog::kPapers);  // the paper's: no size of its own
   QVERIFY(!dialog.rules().budget.has_value());
   QVERIFY(!dialog.budget()->isEnabled());

@@ -191,6 +191,25 @@ TEST(Trial2D, FlightToleranceLetsAWalkerLandFromAShortDrop) {
   EXPECT_NEAR(fell.longest_flight, fell.time, 1e-12);
 }
 
+// --max-collision-angle judges strikes: a walker dropped 0.3 m (flights tolerated) lands after
+// 0.25 s in the air, falling straight down into its legs: a collision angle near 90°, a fall
+// under a 60° rule (a trial from a given state has no strike exempt). Dropped 5 mm, it is back
+// on the ground within 32 ms: no swing, no strike, no fall.
+TEST(Trial2D, ACollisionAngleRuleJudgesStrikesNotBounces) {
+  TrialConfig config;
+  config.max_time = 0.6;
+  config.flight_tolerance = 0.5;
+  config.max_collision_angle = 60.0 * 3.14159265358979323846 / 180.0;
+  State s = biped2d::standing_state(kParams, kFlat);
+  s.q[biped2d::kHipY] += 0.3;
+  const TrialResult dropped = run_from(s, standing_controller(), config);
+  EXPECT_EQ(dropped.fall_reason, FallReason::kCollisionAngle);
+  EXPECT_NEAR(dropped.time, std::sqrt(2.0 * 0.3 / kParams.gravity), 0.01);
+  s.q[biped2d::kHipY] += 0.005 - 0.3;
+  const TrialResult hopped = run_from(s, standing_controller(), config);
+  EXPECT_FALSE(hopped.fell()) << to_string(hopped.fall_reason);
+}
+
 TEST(Trial2D, HipTooLowIsAFall) {
   // Deep squat: the feet on the ground, the hip 0.38 m above it (< 0.5 L = 0.464 m).
   State s;
