@@ -47,8 +47,9 @@ int run_controller_from_pd(const FromPdOptions& o, const std::string& command_li
 
 int run_controller_edit(const EditOptions& o, const std::string& command_line) {
   control::Controller c = io::load_controller(o.controller);
-  if (o.set.empty() && o.add.empty() && o.scale.empty())
-    throw InputError("controller edit: nothing to change; give --set, --add or --scale NETWORK.INPUT=VALUE");
+  const bool weights = !o.set.empty() || !o.add.empty() || !o.scale.empty();
+  if (!weights && o.name.empty())
+    throw InputError("controller edit: nothing to change; give --set, --add or --scale NETWORK.INPUT=VALUE, or --name");
   const std::string which = o.init ? "init" : "walk";
   auto apply = [&](const std::vector<std::string>& edits, const char* flag, auto change) {
     for (const std::string& text : edits) {
@@ -68,7 +69,7 @@ int run_controller_edit(const EditOptions& o, const std::string& command_line) {
   // and says in its note what it was made from.
   const control::Provenance source = c.provenance;
   c.provenance.command = command_line;
-  c.provenance.note = "weights edited from " + o.controller +
+  c.provenance.note = (weights ? "weights edited from " : "renamed from ") + o.controller +
                       (source.command.empty() ? std::string() : " (made by: " + source.command + ")") +
                       (source.note.empty() ? std::string() : "; " + source.note);
   if (!o.name.empty()) c.name = o.name;

@@ -246,6 +246,13 @@ TEST(Cli, EditChangesTheNamedWeightsOnlyAndSaysWhereTheFileCameFrom) {
     EXPECT_NE(e.exit_code, 0) << args;
     EXPECT_NE(e.err.find(message), std::string::npos) << args << ": " << e.err;
   }
+  // A rename alone is an edit: the weights stay, the name and the note change.
+  const auto renamed = kTmp / "renamed.json";
+  ASSERT_EQ(run("controller edit " + source + " --name other --out " + renamed.string()).exit_code, 0);
+  const auto other = read(renamed);
+  EXPECT_EQ(other["name"], "other");
+  EXPECT_EQ(other["networks"], before["networks"]);
+  EXPECT_EQ(other["provenance"]["note"].get<std::string>().rfind("renamed from ", 0), 0u);
   const CliRun lpd = run("controller edit " + kAssets + "/controllers/lpd.json --add stance_ankle.inter_leg_angle=1 --out " +
                          (kTmp / "edit-refused.json").string());
   EXPECT_NE(lpd.err.find("no link from inter_leg_angle in this LPD network"), std::string::npos) << lpd.err;
