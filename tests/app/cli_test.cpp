@@ -39,6 +39,11 @@ CliRun run(const std::string& args) {
   return r;
 }
 
+nlohmann::json read_json(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
 int line_count(const std::string& s) {
   int n = 0;
   for (char c : s) n += c == '\n';
@@ -213,11 +218,7 @@ TEST(Cli, EditChangesTheNamedWeightsOnlyAndSaysWhereTheFileCameFrom) {
                        "stance_ankle.double_stance=0.5 --set upper_body.bias=12.5 --init --set swing_knee.bias=-3 --out " +
                        out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto read = [](const std::filesystem::path& path) {
-    std::ifstream in(path);
-    return nlohmann::json::parse(in);
-  };
-  const auto before = read(source), after = read(out);
+  const auto before = read_json(source), after = read_json(out);
   // --init edits W_init for every --set/--add/--scale of the command.
   auto init = [](const nlohmann::json& c, int n, const char* input) { return c["networks"][n]["init"][input].get<double>(); };
   EXPECT_NEAR(init(after, 4, "inter_leg_angle"), init(before, 4, "inter_leg_angle") - 150.0, 1e-9);
@@ -249,7 +250,7 @@ TEST(Cli, EditChangesTheNamedWeightsOnlyAndSaysWhereTheFileCameFrom) {
   // A rename alone is an edit: the weights stay, the name and the note change.
   const auto renamed = kTmp / "renamed.json";
   ASSERT_EQ(run("controller edit " + source + " --name other --out " + renamed.string()).exit_code, 0);
-  const auto other = read(renamed);
+  const auto other = read_json(renamed);
   EXPECT_EQ(other["name"], "other");
   EXPECT_EQ(other["networks"], before["networks"]);
   EXPECT_EQ(other["provenance"]["note"].get<std::string>().rfind("renamed from ", 0), 0u);
@@ -348,8 +349,7 @@ TEST(Cli, RsilRunEvolvesTheLinksOfAMaskFile) {
   r = run("evolve --topology RSIL --from " + kAssets + "/controllers/lpd.json --mask " + mask +
           " --population 4 --generations 1 --budget 100 --out " + (dir / "run").string() + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::ifstream in(dir / "run" / "best.json");
-  const auto best = nlohmann::json::parse(in);
+  const auto best = read_json(dir / "run" / "best.json");
   int links = 0;
   for (const auto& network : best["networks"]) links += static_cast<int>(network["walk"].size());
   EXPECT_EQ(links, 18 + kept);  // 6 networks x (local angle, local rate, bias) + the mask's
@@ -409,14 +409,12 @@ TEST(Cli, EvolveWithACollisionAngleKeepsItInTheRun) {
   CliRun r = run("evolve --topology FIL --from " + kAssets + "/controllers/fil-cmaes.json --optimizer cmaes --population 4 "
                  "--generations 1 --budget 50 --max-collision-angle 0.7 --out " + dir.string() + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::ifstream in(dir / "checkpoint.json");
-  EXPECT_EQ(nlohmann::json::parse(in)["config"]["trial"]["max_collision_angle"].get<double>(), 0.7);
+  EXPECT_EQ(read_json(dir / "checkpoint.json")["config"]["trial"]["max_collision_angle"].get<double>(), 0.7);
   r = run("evolve --resume " + dir.string() + " --generations 2 --max-collision-angle 0.5 -q");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--max-collision-angle: this run's strikes have 0.7 rad"), std::string::npos) << r.err;
   ASSERT_EQ(run("evolve --resume " + dir.string() + " --generations 2 -q").exit_code, 0);
-  std::ifstream resumed(dir / "checkpoint.json");
-  const nlohmann::json after = nlohmann::json::parse(resumed);
+  const nlohmann::json after = read_json(dir / "checkpoint.json");
   EXPECT_EQ(after["generation"].get<int>(), 2);
   EXPECT_EQ(after["config"]["trial"]["max_collision_angle"].get<double>(), 0.7);
   r = run("evaluate -c " + kAssets + "/controllers/3d-bootstrap.json --trials 1 --max-collision-angle 0.7");
@@ -438,10 +436,7 @@ TEST(Cli, EvolveWithAFlightToleranceKeepsItInTheRun) {
   CliRun r = run("evolve --topology FIL --from " + kAssets + "/controllers/fil-cmaes.json --optimizer cmaes --population 4 "
                  "--generations 1 --budget 50 --flight-tolerance 0.05 --out " + dir.string() + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto checkpoint = [&] {
-    std::ifstream in(dir / "checkpoint.json");
-    return nlohmann::json::parse(in);
-  };
+  auto checkpoint = [&] { return read_json(dir / "checkpoint.json"); };
   EXPECT_EQ(checkpoint()["config"]["trial"]["flight_tolerance"].get<double>(), 0.05);
   r = run("evolve --resume " + dir.string() + " --generations 2 --flight-tolerance 0.02 -q");
   EXPECT_EQ(r.exit_code, 2);
@@ -455,8 +450,7 @@ TEST(Cli, EvolveWithAFlightToleranceKeepsItInTheRun) {
   std::filesystem::remove_all(plain);
   ASSERT_EQ(run("evolve --topology FIL --from " + kAssets + "/controllers/fil-cmaes.json --optimizer cmaes --population 4 "
                 "--generations 1 --budget 50 --out " + plain.string() + " -q").exit_code, 0);
-  std::ifstream in(plain / "checkpoint.json");
-  EXPECT_FALSE(nlohmann::json::parse(in)["config"]["trial"].contains("flight_tolerance"));
+  EXPECT_FALSE(read_json(plain / "checkpoint.json")["config"]["trial"].contains("flight_tolerance"));
   r = run("evolve --model 3d --topology SIL --from " + kAssets + "/controllers/3d-bootstrap.json --flight-tolerance 0.02 --out " +
           (kTmp / "z3f").string() + " -q");
   EXPECT_EQ(r.exit_code, 2);
