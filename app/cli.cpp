@@ -197,6 +197,10 @@ int run_command(int argc, char** argv) {
       ->check(CLI::Range(0.0, 10.0));
   evo->add_option("--roughness-generations", evolve.roughness_generations, "... over this many generations")
       ->check(CLI::Range(1, 100000000));
+  evo->add_option("--roughness-max-falls", evolve.roughness_max_falls,
+                  "hold the schedule after a generation in which more than this % of trials fell "
+                  "(WalkLab's; with --resume: from now on)")
+      ->check(CLI::Range(0.0, 100.0));
   evo->add_option("--budget", evolve.budget, "torque budget [N m s] (default 3000 LPD, 1000 others; joules with --work-budget)")->check(CLI::PositiveNumber);
   evo->add_option("--max-lean", evolve.max_lean, "a fall when the trunk leans beyond this [rad] (default pi/2)")
       ->check(CLI::Range(0.05, 1.5707963267948966));

@@ -100,6 +100,9 @@ struct EvolveOptions {
   bool roughness_given = false;          ///< --roughness was given (3D defaults to r = 0.002)
   std::optional<double> roughness_end;   ///< schedule: roughness rises linearly to this (§3.5.2)
   int roughness_generations = 0;         ///< ... over this many generations
+  /// [%] the schedule steps on only after a generation with at most this share of falls
+  /// (evolution::RunConfig::roughness_max_falls); on a resume it changes the run's schedule.
+  std::optional<double> roughness_max_falls;
   std::optional<double> budget;
   std::optional<double> max_lean;        ///< [rad] a fall beyond this trunk lean (default π/2)
   bool limits_in_ct = false;             ///< joint-limit torques count in Ct (trial::TrialConfig)

@@ -33,9 +33,14 @@ class ProgressObserver : public evolution::RunObserver {
     // CMA-ES's step size says whether its search is still wide or has narrowed.
     char step[32] = "";
     if (s.cmaes) std::snprintf(step, sizeof step, "  sigma %.4f", s.cmaes->state.sigma);
-    std::fprintf(stderr, "gen %5d/%d  best %7.2f  mean %7.2f  median %7.2f  falls %5.1f%%  links %3d%s%s  %6.0f eval/s  ETA %.0f min\n",
+    // With a schedule, the terrain this generation walked (held: the schedule did not step on).
+    char terrain[48] = "";
+    if (s.config.roughness_generations > 0)
+      std::snprintf(terrain, sizeof terrain, "  roughness %.3f%s", g.roughness,
+                    g.fall_percent > s.config.roughness_max_falls ? " held" : "");
+    std::fprintf(stderr, "gen %5d/%d  best %7.2f  mean %7.2f  median %7.2f  falls %5.1f%%  links %3d%s%s%s  %6.0f eval/s  ETA %.0f min\n",
                  g.generation, s.config.generations, g.best, g.mean, g.median, g.fall_percent, g.connections,
-                 g.pruning ? " pruned" : "", step, rate, remaining * per_generation / 60.0);
+                 g.pruning ? " pruned" : "", step, terrain, rate, remaining * per_generation / 60.0);
     std::fflush(stderr);
   }
 
@@ -116,6 +121,17 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
       state.config.generations = *o.generations;
       state.config.command += " && " + command_line;
     }
+    // The adaptive schedule may be switched on, changed or (100) off on a resume: it changes how
+    // fast the terrain gets rougher, not how individuals are ranked.
+    if (o.roughness_end || o.roughness_generations > 0)
+      throw InputError("--roughness-end/--roughness-generations: a resume keeps the run's schedule "
+                       "(--roughness-max-falls may change how it steps)");
+    if (o.roughness_max_falls && *o.roughness_max_falls != state.config.roughness_max_falls) {
+      if (state.config.roughness_generations <= 0)
+        throw InputError("--roughness-max-falls: this run has no roughness schedule (--roughness-end)");
+      state.config.roughness_max_falls = *o.roughness_max_falls;
+      state.config.command += " && " + command_line;
+    }
     if (o.stop_pruning) {
       evolution::stop_pruning(state);  // as if the stop rule had fired: its after-generations follow
       state.config.command += " && " + command_line;
@@ -161,6 +177,10 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     if (o.roughness_generations <= 0) throw InputError("--roughness-generations: required with --roughness-end");
     config.roughness_end = *o.roughness_end;
     config.roughness_generations = o.roughness_generations;
+    config.roughness_max_falls = o.roughness_max_falls.value_or(100.0);
+  } else if (o.roughness_max_falls || o.roughness_generations > 0) {
+    throw InputError(std::string(o.roughness_max_falls ? "--roughness-max-falls" : "--roughness-generations") +
+                     ": only with a schedule (--roughness-end)");
   }
   config.mutation.sigma = o.sigma.value_or(evolution::default_sigma(config.topology, config.model));
   config.trial.torque_budget = o.budget.value_or(trial::paper_torque_budget(config.topology));

@@ -10,7 +10,8 @@
 namespace walklab::evolution {
 
 const char* RunFolder::log_header() {
-  return "generation,best,mean,median,sd,elite_fitness,fall_percent,evaluations,wall_seconds,connections,pruning";
+  return "generation,best,mean,median,sd,elite_fitness,fall_percent,evaluations,wall_seconds,connections,pruning,"
+         "roughness";
 }
 
 RunFolder RunFolder::create(const std::filesystem::path& dir) {
@@ -38,20 +39,26 @@ RunState RunFolder::load() const {
   const io::Json json = io::read_json_file(checkpoint_path(), 1u << 30);
   RunState state = io::run_state_from_json(io::Field(json, checkpoint_path().string()));
 
-  // Keep the header and the rows of generations the checkpoint has seen.
+  // Keep the header and the rows of generations the checkpoint has seen. A log from before the
+  // roughness column gets it: those runs' schedules took a step every generation.
   std::ifstream in(log_path());
   std::ostringstream kept;
+  kept.precision(17);
   std::string line;
-  bool header = true;
+  bool header = true, pad_roughness = false;
   while (std::getline(in, line)) {
     if (header) {
+      pad_roughness = line.find(",roughness") == std::string::npos;
       kept << log_header() << '\n';
       header = false;
       continue;
     }
     if (line.empty()) continue;
     const int generation = std::stoi(line.substr(0, line.find(',')));
-    if (generation < state.generation) kept << line << '\n';
+    if (generation >= state.generation) continue;
+    kept << line;
+    if (pad_roughness) kept << ',' << roughness_at(state.config, generation);
+    kept << '\n';
   }
   if (header) kept << log_header() << '\n';
   const auto temporary = log_path().string() + ".tmp";
@@ -70,7 +77,7 @@ void RunFolder::record(const GenerationStats& g, const RunState& state) const {
     log.precision(17);
     log << g.generation << ',' << g.best << ',' << g.mean << ',' << g.median << ',' << g.sd << ','
         << g.elite_fitness << ',' << g.fall_percent << ',' << g.evaluations << ',' << g.wall_seconds << ','
-        << g.connections << ',' << (g.pruning ? 1 : 0) << '\n';
+        << g.connections << ',' << (g.pruning ? 1 : 0) << ',' << g.roughness << '\n';
   }
   if (!state.elites.empty()) io::save_controller(best_path(), state.elites.back().controller);
   checkpoint(state);

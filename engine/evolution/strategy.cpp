@@ -129,7 +129,7 @@ trial::TrialBatch generation_batch(const RunState& s) {
   trial::TrialBatch batch;
   batch.controllers = s.population;
   batch.config = s.config.trial;
-  batch.roughness = roughness_at(s.config, s.generation);
+  batch.roughness = current_roughness(s);
   const auto generation = static_cast<std::uint64_t>(s.generation);
   // Individual i's k-th terrain; k = 0 is the one every run before trials_per_individual drew.
   for (std::size_t i = 0; i < s.population.size(); ++i)
@@ -189,6 +189,7 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
   stats.best = stats.elite_fitness = fitness[static_cast<std::size_t>(rank[0])];
   stats.fall_percent = 100.0 * falls / (size * per_individual);
   stats.connections = best.connection_count();
+  stats.roughness = current_roughness(s);
 
   // Remember the elite, with where it came from.
   Elite elite{s.generation, stats.best, best};
@@ -232,6 +233,8 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
   s.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   stats.evaluations = s.evaluations;
   stats.wall_seconds = s.wall_seconds;
+  // The roughness schedule steps on, unless too many trials fell (RunConfig::roughness_max_falls).
+  if (stats.fall_percent <= cfg.roughness_max_falls) ++s.roughness_step;
   ++s.generation;
   if (completed) *completed = true;
   if (observer) observer->on_generation(stats, s);

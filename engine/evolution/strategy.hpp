@@ -69,10 +69,16 @@ struct RunConfig {
   CmaesSearch cmaes_search = CmaesSearch::kAll;  ///< what CMA-ES searches (evolve --search)
   double roughness = 1.0;
   /// A roughness schedule (paper §3.5.2, 3D: r from 0.002 to 0.02 over 800 generations): when
-  /// roughness_generations > 0 the roughness rises linearly from `roughness` at generation 0 to
-  /// `roughness_end` at generation roughness_generations, and stays there.
+  /// roughness_generations > 0 the roughness rises linearly from `roughness` at step 0 to
+  /// `roughness_end` at step roughness_generations, and stays there. The schedule takes one step
+  /// a generation, so step = generation, unless roughness_max_falls holds it.
   double roughness_end = 1.0;
   int roughness_generations = 0;
+  /// [%] An adaptive schedule [A, WalkLab's, not the paper's]: the schedule takes its step only
+  /// after a generation in which at most this share of the trials fell, and holds the roughness
+  /// otherwise, so that the terrain gets rougher only as fast as the population learns to walk
+  /// it. 100 (the default) never holds: the paper's linear schedule.
+  double roughness_max_falls = 100.0;
   trial::TrialConfig trial;
   /// Terrains each individual walks per generation; its fitness is their mean [A; the paper: 1,
   /// a new terrain every evaluation]. More terrains rank individuals by how they walk rather than
@@ -88,10 +94,11 @@ struct RunConfig {
   std::optional<biped2d::Params> model_params;
 };
 
-/// The terrain roughness of a generation: config.roughness, or the schedule's value.
-inline double roughness_at(const RunConfig& config, int generation) {
+/// The terrain roughness at a step of the schedule: config.roughness, or the schedule's value.
+/// Without roughness_max_falls the step is the generation.
+inline double roughness_at(const RunConfig& config, int schedule_step) {
   if (config.roughness_generations <= 0) return config.roughness;
-  const double f = std::min(1.0, static_cast<double>(generation) / config.roughness_generations);
+  const double f = std::min(1.0, static_cast<double>(schedule_step) / config.roughness_generations);
   return config.roughness + f * (config.roughness_end - config.roughness);
 }
 
@@ -118,6 +125,7 @@ struct GenerationStats {
   long long evaluations = 0;     ///< cumulative
   double wall_seconds = 0.0;     ///< cumulative, across resumes
   int connections = 0;           ///< the best individual's connection count
+  double roughness = 0.0;        ///< the terrain roughness this generation walked
   bool pruning = false;          ///< links were pruned this generation
   bool pruning_stopped = false;  ///< the stop rule or the cap ended the pruning phase with this generation
 };
@@ -144,11 +152,17 @@ struct RunState {
   std::vector<double> elite_history;        ///< every generation's elite fitness (pruning rule)
   long long evaluations = 0;
   double wall_seconds = 0.0;
+  /// The roughness schedule's step the next generation walks (roughness_at): the generation,
+  /// unless RunConfig::roughness_max_falls held the schedule.
+  int roughness_step = 0;
   // Pruning phase bookkeeping.
   bool pruning_active = false;
   int pruning_stopped_at = -1;              ///< generation at which pruning stopped, or -1
   std::optional<CmaesRun> cmaes;            ///< with Optimizer::kCmaes
 };
+
+/// The roughness the next generation walks.
+inline double current_roughness(const RunState& state) { return roughness_at(state.config, state.roughness_step); }
 
 /// Observer of a run (SCONE-style): called on the thread that runs the generations.
 struct RunObserver {

@@ -55,7 +55,7 @@ std::optional<TournamentResult> run_tournament(const RunState& state, const bipe
   const std::uint64_t tournament_seed = derive_seed(state.config.seed, kTournamentStream);
   trial::EvaluationSpec eval;
   eval.trials = spec.candidate_trials;
-  eval.roughness = spec.roughness.value_or(roughness_at(state.config, std::max(0, state.generation - 1)));
+  eval.roughness = spec.roughness.value_or(roughness_at(state.config, std::max(0, state.roughness_step - 1)));
   eval.threads = spec.threads;
   eval.config = state.config.trial;
 

@@ -33,7 +33,9 @@ enum class TournamentPick { kBestMean, kFewestFalls };
 struct TournamentSpec {
   int candidate_trials = 20;        ///< new terrains per elite (§2.7.3: 20)
   int final_trials = 1000;          ///< new terrains for the winner (§2.7.3: 1000)
-  /// Terrain roughness; default the run's last generation's (roughness_at(config, generation - 1)).
+  /// Terrain roughness; default the last step of the run's schedule that a generation walked and
+  /// passed (roughness_at(config, roughness_step - 1)): the last generation's roughness, unless an
+  /// adaptive schedule held it there, then one step gentler.
   std::optional<double> roughness;
   int threads = 0;                  ///< without a runner: this process's threads (0 = all cores)
   TournamentPick pick = TournamentPick::kBestMean;

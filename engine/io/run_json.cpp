@@ -69,6 +69,7 @@ Json to_json(const RunConfig& c) {
   if (c.roughness_generations > 0) {
     j["roughness_end"] = c.roughness_end;
     j["roughness_generations"] = c.roughness_generations;
+    if (c.roughness_max_falls < 100.0) j["roughness_max_falls"] = c.roughness_max_falls;
   }
   return j;
 }
@@ -111,6 +112,7 @@ RunConfig run_config_from_json(const Field& f) {
   if (f.has("roughness_generations")) {
     c.roughness_generations = static_cast<int>(f["roughness_generations"].integer(0, 100000000));
     c.roughness_end = f["roughness_end"].number(0.0, 10.0);
+    if (f.has("roughness_max_falls")) c.roughness_max_falls = f["roughness_max_falls"].number(0.0, 100.0);
   }
   c.trial = trial_config_from_json(f["trial"]);
   if (f.has("trials_per_individual")) c.trials_per_individual = static_cast<int>(f["trials_per_individual"].integer(1, 1000));
@@ -187,6 +189,8 @@ Json to_json(const RunState& s) {
           {"elites", elites},
           {"population", population}};
   if (s.cmaes) j["cmaes"] = cmaes_json(*s.cmaes);
+  // Only where an adaptive schedule can hold it: otherwise the step is the generation.
+  if (s.roughness_step != s.generation) j["roughness_step"] = s.roughness_step;
   return j;
 }
 
@@ -198,6 +202,7 @@ RunState run_state_from_json(const Field& f) {
   s.generation = static_cast<int>(f["generation"].integer(0));
   s.evaluations = f["evaluations"].integer(0);
   s.wall_seconds = f["wall_seconds"].number(0.0);
+  s.roughness_step = f.has("roughness_step") ? static_cast<int>(f["roughness_step"].integer(0, s.generation)) : s.generation;
   s.pruning_active = f["pruning_active"].boolean();
   s.pruning_stopped_at = static_cast<int>(f["pruning_stopped_at"].integer(-1));
   const Field history = f["elite_history"];

@@ -428,6 +428,46 @@ TEST(Cli, EvolveWithACollisionAngleKeepsItInTheRun) {
   EXPECT_EQ(j["max_collision_angle_rad"].get<double>(), 0.1);
 }
 
+// evolve --roughness-max-falls (WalkLab's adaptive schedule): the progress line shows the terrain
+// and the holds, the log has the roughness walked, a resume may change the limit (and says so in
+// the run's command) but not the schedule itself.
+TEST(Cli, EvolveWithAnAdaptiveRoughnessSchedule) {
+  const auto dir = kTmp / "adaptive-roughness";
+  std::filesystem::remove_all(dir);
+  CliRun r = run("evolve --population 6 --generations 2 --budget 30 --roughness 0 --roughness-end 1 "
+                 "--roughness-max-falls 0 --out " + dir.string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);  // the schedule needs its length
+  EXPECT_NE(r.err.find("--roughness-generations: required"), std::string::npos) << r.err;
+  r = run("evolve --population 6 --generations 2 --budget 30 --roughness-max-falls 10 --out " + dir.string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--roughness-max-falls: only with a schedule"), std::string::npos) << r.err;
+  r = run("evolve --population 6 --generations 2 --budget 300 --roughness 0 --roughness-end 1 --roughness-generations 2 "
+          "--roughness-max-falls 0 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("roughness 0.000"), std::string::npos) << r.err;
+  nlohmann::json checkpoint = read_json(dir / "checkpoint.json");
+  EXPECT_EQ(checkpoint["config"]["roughness_max_falls"].get<double>(), 0.0);
+  // Untrained LPD walkers fall within 300 N m s: a limit of 0 % held the terrain flat.
+  EXPECT_NE(r.err.find("held"), std::string::npos) << r.err;
+  EXPECT_EQ(checkpoint["roughness_step"].get<int>(), 0);
+  std::ifstream log(dir / "log.csv");
+  std::string header, row;
+  std::getline(log, header);
+  std::getline(log, row);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "roughness");
+  EXPECT_EQ(row.substr(row.rfind(',') + 1), "0");
+
+  r = run("evolve --resume " + dir.string() + " --generations 3 --roughness-end 2 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("a resume keeps the run's schedule"), std::string::npos) << r.err;
+  r = run("evolve --resume " + dir.string() + " --generations 3 --roughness-max-falls 100 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  checkpoint = read_json(dir / "checkpoint.json");
+  EXPECT_FALSE(checkpoint["config"].contains("roughness_max_falls"));  // 100: the paper's schedule
+  EXPECT_EQ(checkpoint["roughness_step"].get<int>(), 1);  // generation 2 stepped on
+  EXPECT_NE(checkpoint["config"]["command"].get<std::string>().find("--roughness-max-falls 100"), std::string::npos);
+}
+
 // evolve --flight-tolerance (not the paper's rule): the run's trials and its checkpoint carry it,
 // a resume keeps it, the 3D walker has no such option.
 TEST(Cli, EvolveWithAFlightToleranceKeepsItInTheRun) {

@@ -189,6 +189,44 @@ TEST(Strategy, ElitismCopiesTheBestUnchanged) {
   EXPECT_EQ(s.elites.back().controller.provenance.generation, 0);
 }
 
+// The paper's schedule (§3.5.2) steps on every generation; with roughness_max_falls a generation
+// in which more trials fell holds it, and the step travels in the checkpoint.
+TEST(Strategy, RoughnessScheduleStepsOnlyAfterGenerationsWithFewFalls) {
+  RunConfig config = tiny_config(31);
+  config.generations = 5;
+  config.roughness = 0.0;
+  config.roughness_end = 1.0;
+  config.roughness_generations = 4;
+  RunState linear = start_run(config);
+  const auto paper = run_all(linear, 2);
+  for (int g = 0; g < config.generations; ++g) EXPECT_DOUBLE_EQ(paper[g].roughness, std::min(1.0, g / 4.0));
+  EXPECT_EQ(linear.roughness_step, linear.generation);
+  EXPECT_FALSE(io::to_json(linear).contains("roughness_step"));
+
+  // Random LPD walkers in 1.5 s trials: some fall in every generation, so a limit of 0 % holds
+  // the terrain flat throughout, and one of 100 % is the paper's schedule again.
+  config.roughness_max_falls = 0.0;
+  RunState held = start_run(config);
+  const auto stats = run_all(held, 2);
+  int step = 0;
+  for (const GenerationStats& g : stats) {
+    EXPECT_DOUBLE_EQ(g.roughness, roughness_at(config, step)) << "generation " << g.generation;
+    step += g.fall_percent <= config.roughness_max_falls;
+  }
+  EXPECT_EQ(held.roughness_step, step);
+  ASSERT_LT(step, config.generations) << "no generation held the schedule: the test needs falls";
+  const RunState back = io::run_state_from_json(io::Field(io::to_json(held), "checkpoint.json"));
+  EXPECT_EQ(back.roughness_step, held.roughness_step);
+  EXPECT_EQ(back.config.roughness_max_falls, 0.0);
+  EXPECT_DOUBLE_EQ(current_roughness(back), current_roughness(held));
+  EXPECT_THROW(io::run_state_from_json(io::Field([&] {
+                 io::Json j = io::to_json(held);
+                 j["roughness_step"] = held.generation + 1;  // a step beyond the generations run
+                 return j;
+               }(), "checkpoint.json")),
+               InputError);
+}
+
 std::string log_without_wall_time(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::ostringstream out;
@@ -210,6 +248,10 @@ TEST(RunFolder, ResumedRunEqualsUninterruptedRun) {
   std::filesystem::remove_all(root);
   RunConfig config = tiny_config(9);
   config.generations = 4;
+  // An adaptive roughness schedule, so that its step has to survive the resume too.
+  config.roughness = 0.0;
+  config.roughness_generations = 4;
+  config.roughness_max_falls = 0.0;
 
   // Uninterrupted.
   auto whole = RunFolder::create(root / "whole");
@@ -233,6 +275,36 @@ TEST(RunFolder, ResumedRunEqualsUninterruptedRun) {
   EXPECT_EQ(log_without_wall_time(whole.log_path()), log_without_wall_time(part.log_path()));
   EXPECT_EQ(io::to_json(io::load_controller(whole.best_path())), io::to_json(io::load_controller(part.best_path())));
   EXPECT_THROW(RunFolder::create(root / "whole"), InputError);
+  std::filesystem::remove_all(root);
+}
+
+// A log written before the roughness column resumes with the column, its rows given the
+// roughness their (linear) schedule had, so that the log stays one table.
+TEST(RunFolder, OldLogGetsTheRoughnessColumnOnResume) {
+  const auto root = std::filesystem::temp_directory_path() / ("walklab_oldlog_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  RunConfig config = tiny_config(12);
+  config.roughness = 0.5;
+  config.roughness_end = 1.0;
+  config.roughness_generations = 2;
+  auto folder = RunFolder::create(root);
+  RunState s = start_run(config);
+  for (int g = 0; g < 2; ++g) folder.record(run_generation(s, params(), 2), s);
+  {
+    std::ofstream old(folder.log_path(), std::ios::trunc);
+    old << "generation,best,mean,median,sd,elite_fitness,fall_percent,evaluations,wall_seconds,connections,pruning\n"
+        << "0,1,1,1,0,1,0,8,0.1,18,0\n1,2,2,2,0,2,0,16,0.2,18,0\n";
+  }
+  const RunState resumed = RunFolder::open(root).load();
+  std::ifstream in(folder.log_path());
+  std::string header, first, second;
+  std::getline(in, header);
+  std::getline(in, first);
+  std::getline(in, second);
+  EXPECT_EQ(header, RunFolder::log_header());
+  EXPECT_EQ(first, "0,1,1,1,0,1,0,8,0.1,18,0,0.5");
+  EXPECT_EQ(second, "1,2,2,2,0,2,0,16,0.2,18,0,0.75");
+  EXPECT_EQ(resumed.generation, 2);
   std::filesystem::remove_all(root);
 }
 

@@ -47,7 +47,7 @@ Direct direct_tournament(const RunState& state, int candidate_trials, int trials
   const std::uint64_t tournament_seed = derive_seed(state.config.seed, 0x70757274ULL);
   trial::EvaluationSpec spec;
   spec.trials = candidate_trials;
-  spec.roughness = roughness_at(state.config, std::max(0, state.generation - 1));
+  spec.roughness = roughness_at(state.config, std::max(0, state.roughness_step - 1));
   spec.threads = 1;
   spec.config = state.config.trial;
   Direct d;
