@@ -50,7 +50,7 @@ RunLog read_run_log(const std::filesystem::path& folder_or_csv) {
             elite = column("elite_fitness", false);
   const int falls = column("fall_percent", false), evaluations = column("evaluations", false);
   const int wall = column("wall_seconds", false), connections = column("connections", false);
-  const int pruning = column("pruning", false);
+  const int pruning = column("pruning", false), roughness = column("roughness", false);
   int line_number = 1;
   while (std::getline(in, line)) {
     ++line_number;
@@ -73,6 +73,7 @@ RunLog read_run_log(const std::filesystem::path& folder_or_csv) {
     row.wall_seconds = get(wall);
     row.connections = static_cast<int>(get(connections));
     row.pruning = get(pruning) != 0.0;
+    if (roughness >= 0) row.roughness = get(roughness);
     log.rows.push_back(row);
   }
   if (log.rows.empty()) throw InputError(path.string() + ": no generations in the run log");
@@ -84,7 +85,10 @@ FitnessCurves summarise_runs(const std::vector<RunLog>& runs) {
   struct Sums {
     int n = 0;
     double best = 0.0, best2 = 0.0, mean = 0.0, mean2 = 0.0;
+    int rough_n = 0;
+    double roughness = 0.0;
   };
+  bool any_roughness = false;
   std::map<long long, Sums> by_generation;
   for (const RunLog& run : runs) {
     std::map<long long, const RunLogRow*> last;  // a resumed log repeats nothing, but be safe
@@ -96,6 +100,11 @@ FitnessCurves summarise_runs(const std::vector<RunLog>& runs) {
       s.best2 += row->best * row->best;
       s.mean += row->mean;
       s.mean2 += row->mean * row->mean;
+      if (std::isfinite(row->roughness)) {
+        ++s.rough_n;
+        s.roughness += row->roughness;
+        any_roughness = true;
+      }
     }
   }
   FitnessCurves c;
@@ -111,6 +120,8 @@ FitnessCurves summarise_runs(const std::vector<RunLog>& runs) {
     c.mean_mean.push_back(s.mean / s.n);
     c.mean_sd.push_back(sd(s.mean, s.mean2, s.n));
     c.runs.push_back(s.n);
+    if (any_roughness)
+      c.roughness.push_back(s.rough_n ? s.roughness / s.rough_n : std::numeric_limits<double>::quiet_NaN());
   }
   return c;
 }

@@ -4,6 +4,7 @@
 // the paper plots them (Figures 4 and 7: "maximum fitness ± the standard deviation of maximum
 // fitness values", the same for the mean).
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +23,8 @@ struct RunLogRow {
   double wall_seconds = 0.0;
   int connections = 0;
   bool pruning = false;
+  /// The terrain roughness the generation walked; NaN in logs from before the column.
+  double roughness = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct RunLog {
@@ -40,6 +43,9 @@ struct FitnessCurves {
   std::vector<double> best_mean, best_sd;  ///< mean and sample sd (n - 1) of the runs' best
   std::vector<double> mean_mean, mean_sd;  ///< the same for the runs' population means
   std::vector<int> runs;                   ///< runs that reached this generation
+  /// The terrain roughness, averaged over the runs whose logs have it (NaN where none does);
+  /// empty when no run's does.
+  std::vector<double> roughness;
   int run_count = 0;
 };
 

@@ -46,6 +46,13 @@ void draw_phases(cv::Mat& image, const PlotArea& a, const std::vector<analysis::
 
 }  // namespace
 
+bool roughness_varies(const analysis::FitnessCurves& c) {
+  double lo = 1e300, hi = -1e300;
+  for (double r : c.roughness)
+    if (std::isfinite(r)) lo = std::min(lo, r), hi = std::max(hi, r);
+  return hi > lo;
+}
+
 cv::Mat fitness_figure(const analysis::FitnessCurves& c, const FitnessFigureOptions& o,
                        PlotArea* area) {
   const bool several = c.run_count > 1;
@@ -107,6 +114,18 @@ cv::Mat fitness_figure(const analysis::FitnessCurves& c, const FitnessFigureOpti
     plot.note = note;
   }
   if (!o.phases.empty()) plot.x_label = "generation (phases one after another)";
+  // A run along a roughness schedule (§3.5.2, evolve --roughness-end): the terrain it walked.
+  if (roughness_varies(c)) {
+    RightAxis right;
+    right.series.x = c.generation;
+    right.series.y = c.roughness;
+    right.series.colour = kRoughnessColour;
+    right.series.thickness = 2;
+    right.series.label = several ? "terrain roughness (mean over runs; right axis)" : "terrain roughness (right axis)";
+    right.label = "terrain roughness";
+    right.y_min = 0.0;
+    plot.right = right;
+  }
   cv::Mat image(o.size, CV_8UC3);
   const PlotArea a = draw_line_plot(plot, image);
   draw_phases(image, a, o.phases);

@@ -16,6 +16,7 @@ namespace walklab::render {
 /// Curve colours (BGR) of the fitness figure.
 inline const cv::Scalar kBestColour{170, 80, 20};   ///< best fitness: blue
 inline const cv::Scalar kMeanColour{30, 100, 230};  ///< population mean: orange
+inline const cv::Scalar kRoughnessColour{110, 110, 110};  ///< terrain roughness (right axis): grey
 
 struct FitnessFigureOptions {
   cv::Size size{1200, 700};
@@ -27,8 +28,12 @@ struct FitnessFigureOptions {
   std::vector<analysis::PhaseSpan> phases;
 };
 
+/// Whether the curves' terrain roughness changes over the generations (a roughness schedule).
+bool roughness_varies(const analysis::FitnessCurves& curves);
+
 /// Best and mean fitness per generation; with several runs, each ± its sd across runs as a
-/// shaded band with edge lines (Figures 4 and 7). `area`, when given, receives the data area.
+/// shaded band with edge lines (Figures 4 and 7). Along a roughness schedule the terrain
+/// roughness too, on a right axis. `area`, when given, receives the data area.
 cv::Mat fitness_figure(const analysis::FitnessCurves& curves,
                        const FitnessFigureOptions& options = {}, PlotArea* area = nullptr);
 

@@ -134,7 +134,7 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
   area.x_max = x1;
   area.y_min = plot.y_min ? *plot.y_min : ny0;
   area.y_max = plot.y_max ? *plot.y_max : ny1;
-  const int left = static_cast<int>(100 * k), right = static_cast<int>(30 * k);
+  const int left = static_cast<int>(100 * k), right = static_cast<int>((plot.right ? 100 : 30) * k);
   const int top = static_cast<int>((plot.title.empty() ? 25 : 60) * k),
             bottom = static_cast<int>(80 * k);
   area.rect = cv::Rect(left, top, image.cols - left - right, image.rows - top - bottom);
@@ -153,6 +153,37 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
       if (std::isfinite(ys[i])) points.push_back(to_point(area.to_pixel(xs[i], ys[i])) - origin);
     return points;
   };
+  // The right axis's quantity first, under everything, with its ticks along the right edge.
+  if (plot.right) {
+    const RightAxis& ra = *plot.right;
+    double r0 = 1e300, r1 = -1e300;
+    for (double v : ra.series.y)
+      if (std::isfinite(v)) r0 = std::min(r0, v), r1 = std::max(r1, v);
+    if (r0 > r1) r0 = 0.0, r1 = 1.0;
+    if (ra.y_min) r0 = *ra.y_min;
+    if (ra.y_max) r1 = *ra.y_max;
+    const auto [nr0, nr1] = nice_range(r0, r1);
+    PlotArea right_area = area;
+    right_area.y_min = ra.y_min ? *ra.y_min : nr0;
+    right_area.y_max = ra.y_max ? *ra.y_max : nr1;
+    if (!(right_area.y_max > right_area.y_min)) right_area.y_max = right_area.y_min + 1.0;
+    std::vector<cv::Point> points;
+    for (std::size_t i = 0; i < ra.series.x.size() && i < ra.series.y.size(); ++i)
+      if (std::isfinite(ra.series.y[i])) points.push_back(to_point(right_area.to_pixel(ra.series.x[i], ra.series.y[i])) - origin);
+    cv::polylines(data, std::vector<std::vector<cv::Point>>{points}, false, ra.series.colour,
+                  std::max(1, static_cast<int>(std::lround(ra.series.thickness * k))), cv::LINE_AA);
+    const std::vector<double> ticks = nice_ticks(right_area.y_min, right_area.y_max, 6);
+    const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : right_area.y_max - right_area.y_min;
+    const int edge = area.rect.x + area.rect.width, tick = static_cast<int>(6 * k);
+    for (double t : ticks) {
+      const int y = static_cast<int>(std::lround(right_area.to_pixel(right_area.x_min, t).y));
+      cv::line(image, {edge, y}, {edge + tick, y}, kFigureInk, 1);
+      draw_text(image, tick_label(t, step), {edge + tick + 4, y}, tick_scale, ra.series.colour, Align::kLeft, 1, true);
+    }
+    draw_vertical_text(image, ra.label, {image.cols - static_cast<int>(22 * k), area.rect.y + area.rect.height / 2},
+                       label_scale, ra.series.colour);
+  }
+
   // Drawn last to first, so the first series ends on top.
   const std::vector<PlotSeries> series(plot.series.rbegin(), plot.series.rend());
   for (const PlotSeries& s : series) {
@@ -198,6 +229,8 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
     if (!s.label.empty()) entries.push_back({s.label, s.colour, false, s.thickness});
     if (!s.band_label.empty()) entries.push_back({s.band_label, s.colour, true, 1});
   }
+  if (plot.right && !plot.right->series.label.empty())
+    entries.push_back({plot.right->series.label, plot.right->series.colour, false, plot.right->series.thickness});
   if (!entries.empty()) {
     const int row = static_cast<int>(28 * k), swatch = static_cast<int>(40 * k),
               pad = static_cast<int>(10 * k);

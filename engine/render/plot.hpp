@@ -45,9 +45,18 @@ struct PlotSeries {
 
 enum class Corner { kTopLeft, kTopRight, kBottomLeft, kBottomRight };
 
+/// A second quantity against the same x, on its own scale along the right edge (e.g. the
+/// terrain roughness of a run's generations under its fitness).
+struct RightAxis {
+  PlotSeries series;  ///< its label goes in the legend, after the others'
+  std::string label;
+  std::optional<double> y_min, y_max;  ///< default: the data's, widened to ticks
+};
+
 struct LinePlot {
   std::string title, x_label, y_label;
   std::vector<PlotSeries> series;  ///< the first is drawn on top and listed first in the legend
+  std::optional<RightAxis> right;  ///< drawn under the series
   Corner legend = Corner::kTopLeft;
   std::optional<double> x_min, x_max, y_min, y_max;  ///< default: the data's, widened to ticks
   std::string note;  ///< small grey text at the bottom right, beside the x label

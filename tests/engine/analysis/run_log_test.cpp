@@ -42,6 +42,20 @@ TEST(RunLog, ReadsColumnsByName) {
   EXPECT_EQ(short_log.rows[0].mean, 2.0);
 }
 
+// The roughness column (logs since the adaptive schedule): read by name, NaN where a log has
+// none; the summary averages it over the runs that have it, and has none if no run does.
+TEST(RunLog, RoughnessColumnIsOptional) {
+  const RunLog with = read_run_log(write_file("r.csv", "generation,best,mean,roughness\n0,1,1,0.25\n1,2,2,0.5\n"));
+  EXPECT_EQ(with.rows[1].roughness, 0.5);
+  const RunLog without = read_run_log(write_file("n.csv", "generation,best,mean\n0,3,3\n1,4,4\n"));
+  EXPECT_TRUE(std::isnan(without.rows[0].roughness));
+  const FitnessCurves both = summarise_runs({with, without});
+  ASSERT_EQ(both.roughness.size(), 2u);
+  EXPECT_EQ(both.roughness[0], 0.25);
+  EXPECT_EQ(both.best_mean[0], 2.0);
+  EXPECT_TRUE(summarise_runs({without}).roughness.empty());
+}
+
 TEST(RunLog, BadFilesNameTheProblem) {
   EXPECT_THROW(read_run_log("/nonexistent/log.csv"), InputError);
   try {

@@ -76,6 +76,29 @@ TEST(FitnessFigure, SeveralRunsShadeTheSdBand) {
   }
 }
 
+// A run along a roughness schedule: the terrain's roughness on a right axis from 0, in grey,
+// under the curves; a run on one terrain roughness keeps the narrow right margin.
+TEST(FitnessFigure, RoughnessScheduleGetsARightAxis) {
+  analysis::RunLog ramp = known_log();
+  for (auto& row : ramp.rows) row.roughness = row.generation / 39.0;
+  const analysis::FitnessCurves curves = analysis::summarise_runs({ramp});
+  ASSERT_TRUE(roughness_varies(curves));
+  PlotArea area;
+  const cv::Mat image = fitness_figure(curves, {}, &area);
+  EXPECT_EQ(area.rect.x + area.rect.width, 1200 - 100);
+  for (int g = 4; g <= 24; g += 4) {
+    const double r = g / 39.0;  // right axis 0 to 1 over the data area's height
+    const cv::Point2d p{area.to_pixel(g, 0.0).x, area.rect.y + area.rect.height * (1.0 - r)};
+    EXPECT_LT(colour_distance(pixel_at(image, p), kRoughnessColour), 60) << "roughness at " << g;
+  }
+  analysis::RunLog flat = known_log();
+  for (auto& row : flat.rows) row.roughness = 1.0;
+  const analysis::FitnessCurves flat_curves = analysis::summarise_runs({flat});
+  EXPECT_FALSE(roughness_varies(flat_curves));
+  fitness_figure(flat_curves, {}, &area);
+  EXPECT_EQ(area.rect.x + area.rect.width, 1200 - 30);
+}
+
 TEST(FitnessFigure, PhasesAreMarkedWhereTheyBegin) {
   const analysis::StitchedCurves s =
       analysis::stitch_phases({{"LPD", {known_log()}, 1.0 / 3.0}, {"FIL", {known_log(5.0)}, 1.0}});
