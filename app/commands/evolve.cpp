@@ -225,7 +225,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
 }
 
 int run_prune(const PruneOptions& o, const std::string& command_line) {
-  evolution::RunState state = evolution::RunFolder::open(o.from).load();
+  evolution::RunState state = evolution::RunFolder::open(o.from).read();  // the FIL run's files stay as they are
   const biped2d::Params params = run_model(state.config);
   // The reference median, SIL topology and the new target: evolution::begin_pruning (§2.7.5).
   evolution::PruningStart start;
@@ -245,7 +245,7 @@ int run_prune(const PruneOptions& o, const std::string& command_line) {
 
 int run_tournament(const TournamentOptions& o, const std::string& command_line) {
   const auto folder = evolution::RunFolder::open(o.run);
-  const evolution::RunState state = folder.load();
+  const evolution::RunState state = folder.read();  // the run may still be going: its log is its own
   const biped2d::Params params = run_model(state.config);
   if (state.elites.empty()) throw InputError(o.run + ": the run has no elites yet");
   // A 3D run's elites walk the 3D walker; its tournament terrain is --roughness, else the last

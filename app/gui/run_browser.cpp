@@ -49,7 +49,7 @@ bool RunBrowser::open(const QString& dir, QString* error) {
   std::vector<Entry> entries;
   evolution::RunState state;
   try {
-    state = evolution::RunFolder::open(dir.toStdString()).load();
+    state = evolution::RunFolder::open(dir.toStdString()).read();  // the run may still be going
     for (const char* name : {"winner.json", "best.json"}) {
       const std::filesystem::path p = std::filesystem::path(dir.toStdString()) / name;
       if (std::filesystem::exists(p))

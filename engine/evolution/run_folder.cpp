@@ -35,9 +35,13 @@ RunFolder RunFolder::open(const std::filesystem::path& dir) {
   return RunFolder(dir);
 }
 
-RunState RunFolder::load() const {
+RunState RunFolder::read() const {
   const io::Json json = io::read_json_file(checkpoint_path(), 1u << 30);
-  RunState state = io::run_state_from_json(io::Field(json, checkpoint_path().string()));
+  return io::run_state_from_json(io::Field(json, checkpoint_path().string()));
+}
+
+RunState RunFolder::load() const {
+  RunState state = read();
 
   // Keep the header and the rows of generations the checkpoint has seen. A log from before the
   // roughness column gets it: those runs' schedules took a step every generation.

@@ -16,8 +16,12 @@ class RunFolder {
   static RunFolder open(const std::filesystem::path& dir);
 
   /// Loads the checkpoint and trims log.csv to the generations it covers, so that a run killed
-  /// between the two files resumes exactly.
+  /// between the two files resumes exactly. For a resume only: it rewrites the log.
   RunState load() const;
+  /// Reads the checkpoint and leaves the log alone: for readers of a run that may still be going
+  /// (a tournament, a pruning run's source, the desktop's run browser), which must not race the
+  /// running process's log.
+  RunState read() const;
   /// Writes a generation: its log row, best.json, then the checkpoint.
   void record(const GenerationStats& stats, const RunState& state) const;
   /// Writes the checkpoint alone (a new run's generation 0).

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <numeric>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -275,6 +276,30 @@ TEST(RunFolder, ResumedRunEqualsUninterruptedRun) {
   EXPECT_EQ(log_without_wall_time(whole.log_path()), log_without_wall_time(part.log_path()));
   EXPECT_EQ(io::to_json(io::load_controller(whole.best_path())), io::to_json(io::load_controller(part.best_path())));
   EXPECT_THROW(RunFolder::create(root / "whole"), InputError);
+  std::filesystem::remove_all(root);
+}
+
+// Readers of a run that may still be going (tournament, prune's source, the run browser) read
+// its checkpoint and leave its log alone; only a resume trims the log to the checkpoint.
+TEST(RunFolder, ReadLeavesTheLogAlone) {
+  const auto root = std::filesystem::temp_directory_path() / ("walklab_read_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  auto folder = RunFolder::create(root);
+  RunState s = start_run(tiny_config(14));
+  folder.record(run_generation(s, params(), 2), s);
+  // The running process has appended generation 1's row and not yet written its checkpoint.
+  { std::ofstream(folder.log_path(), std::ios::app) << "1,5,5,5,0,5,0,16,0.2,18,0,1\n"; }
+  auto text = [&] {
+    std::ifstream in(folder.log_path());
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string before = text();
+  const RunState read = RunFolder::open(root).read();
+  EXPECT_EQ(text(), before);
+  EXPECT_EQ(read.generation, 1);
+  EXPECT_EQ(io::to_json(read), io::to_json(s));
+  RunFolder::open(root).load();
+  EXPECT_EQ(text().find("1,5,5,5"), std::string::npos);  // the resume drops the unseen row
   std::filesystem::remove_all(root);
 }
 
