@@ -50,6 +50,16 @@ void FitnessChart::clear() {
   }
   phases_.clear();
   markers_.clear();
+  if (roughness_) {
+    chart()->removeSeries(roughness_);
+    delete roughness_;
+    roughness_ = nullptr;
+  }
+  if (roughness_axis_) {
+    chart()->removeAxis(roughness_axis_);
+    delete roughness_axis_;
+    roughness_axis_ = nullptr;
+  }
   phases_.push_back(
       add_phase(tr("best [m]"), tr("mean [m]"), QColor(178, 24, 43), QColor(33, 102, 172)));
   y_min_ = 0.0;
@@ -66,6 +76,40 @@ void FitnessChart::add_generation(int generation, double best, double mean) {
   x_max_ = std::max(x_max_, generation + 1);
   rescale();
 }
+
+void FitnessChart::add_roughness(int generation, double roughness) {
+  if (!std::isfinite(roughness)) return;
+  if (!roughness_) {
+    roughness_ = new QLineSeries(chart());
+    roughness_->setName(tr("terrain roughness (right axis)"));
+    roughness_->setPen(QPen(QColor(110, 110, 110), 1.5));
+    roughness_->setVisible(false);
+    roughness_min_ = roughness_max_ = roughness;
+    chart()->addSeries(roughness_);
+    roughness_axis_ = new QValueAxis(chart());
+    roughness_axis_->setTitleText(tr("roughness"));
+    roughness_axis_->setLabelFormat(QStringLiteral("%g"));
+    roughness_axis_->setVisible(false);
+    chart()->addAxis(roughness_axis_, Qt::AlignRight);
+    roughness_->attachAxis(x_);
+    roughness_->attachAxis(roughness_axis_);
+    for (QLegendMarker* m : chart()->legend()->markers(roughness_)) m->setVisible(false);
+  }
+  roughness_->append(generation, roughness);
+  roughness_min_ = std::min(roughness_min_, roughness);
+  roughness_max_ = std::max(roughness_max_, roughness);
+  if (roughness_max_ > roughness_min_ && !roughness_->isVisible()) {
+    roughness_->setVisible(true);
+    roughness_axis_->setVisible(true);
+    for (QLegendMarker* m : chart()->legend()->markers(roughness_)) m->setVisible(true);
+  }
+  roughness_axis_->setRange(std::min(0.0, roughness_min_), std::max(roughness_max_, 1e-9) * 1.05);
+  roughness_axis_->applyNiceNumbers();
+  x_max_ = std::max(x_max_, generation + 1);
+  rescale();
+}
+
+bool FitnessChart::roughness_shown() const { return roughness_ && roughness_->isVisible(); }
 
 void FitnessChart::begin_phase(const QString& name, int first_generation) {
   const Phase& last = phases_.back();

@@ -25,6 +25,11 @@ class FitnessChart : public QChartView {
   /// Later generations form a new phase called `name` (legend: "best, <name>"), drawn on from
   /// the last point in other colours, with a marker line at `first_generation`.
   void begin_phase(const QString& name, int first_generation);
+  /// The terrain roughness generation `generation` walked (a run along a roughness schedule),
+  /// on a right axis; the series and its axis appear once the roughness changes.
+  void add_roughness(int generation, double roughness);
+  /// Whether the roughness series is shown (tests).
+  bool roughness_shown() const;
   /// A labelled dashed vertical line at `generation`.
   void add_marker(double generation, const QString& label);
   /// Generations shown, over every phase.
@@ -50,6 +55,9 @@ class FitnessChart : public QChartView {
 
   std::vector<Phase> phases_;
   std::vector<Marker> markers_;
+  QLineSeries* roughness_ = nullptr;  ///< created with the first roughness, shown once it changes
+  QValueAxis* roughness_axis_ = nullptr;
+  double roughness_min_ = 0.0, roughness_max_ = 0.0;
   QValueAxis* x_;
   QValueAxis* y_;
   double y_max_ = 1.0, y_min_ = 0.0;

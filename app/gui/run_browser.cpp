@@ -73,15 +73,18 @@ bool RunBrowser::open(const QString& dir, QString* error) {
   }
   if (!entries_.empty()) table_->selectRow(0);
 
-  // log.csv: generation, best, mean, ... (RunFolder::log_header).
+  // log.csv: generation, best, mean, ... (RunFolder::log_header); the roughness column where the
+  // log has one (logs from before it do not).
   chart_->clear();
   QFile log(dir + QStringLiteral("/log.csv"));
   if (log.open(QIODevice::ReadOnly | QIODevice::Text)) {
     QTextStream in(&log);
-    in.readLine();
+    const auto roughness = static_cast<int>(in.readLine().split(QLatin1Char(',')).indexOf(QStringLiteral("roughness")));
     while (!in.atEnd()) {
       const QStringList f = in.readLine().split(QLatin1Char(','));
-      if (f.size() >= 3) chart_->add_generation(f[0].toInt(), f[1].toDouble(), f[2].toDouble());
+      if (f.size() < 3) continue;
+      chart_->add_generation(f[0].toInt(), f[1].toDouble(), f[2].toDouble());
+      if (roughness >= 0 && roughness < f.size()) chart_->add_roughness(f[0].toInt(), f[roughness].toDouble());
     }
   }
   summary_->setText(tr("<b>%1</b><br>%2 · population %3 · %4 generations · seed %5<br>%6")

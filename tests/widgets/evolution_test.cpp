@@ -383,6 +383,18 @@ void EvolutionTest::fitness_chart_marks_phases() {
   QCOMPARE(chart.phase_count(), 1);
   QCOMPARE(chart.marker_count(), 0);
   QCOMPARE(chart.point_count(), 0);
+  // A run on one roughness shows none; a schedule's rising roughness gets its series, which a
+  // clear removes again.
+  chart.add_roughness(0, 1.0);
+  chart.add_roughness(1, 1.0);
+  QVERIFY(!chart.roughness_shown());
+  chart.add_roughness(2, 1.5);
+  QVERIFY(chart.roughness_shown());
+  maybe_save_shot(&chart, QStringLiteral("fitness-chart-roughness"));
+  chart.clear();
+  QVERIFY(!chart.roughness_shown());
+  chart.add_roughness(0, 0.5);
+  QVERIFY(!chart.roughness_shown());
 }
 
 }  // namespace walklab::test

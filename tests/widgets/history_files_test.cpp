@@ -144,6 +144,9 @@ void HistoryFilesTest::run_folder_browser_loads_controller() {
   config.population = 4;
   config.generations = 2;
   config.trial.max_time = 0.3;
+  config.roughness = 0.0;  // along a schedule, so that the browser charts the terrain too
+  config.roughness_end = 1.0;
+  config.roughness_generations = 1;
   QString error;
   QVERIFY2(w->evolution().start(config, default_controller(), 1, run, &error), qPrintable(error));
   QTRY_VERIFY_WITH_TIMEOUT(!w->evolution().running(), 30000);
@@ -154,6 +157,7 @@ void HistoryFilesTest::run_folder_browser_loads_controller() {
   gui::RunBrowser* browser = w->run_browser();
   QVERIFY(browser->controller_count() >= 3);  // best.json and two elites
   QCOMPARE(browser->chart()->point_count(), 2);
+  QVERIFY(browser->chart()->roughness_shown());
   const control::Controller best =
       io::load_controller((run + QStringLiteral("/best.json")).toStdString());
   browser->choose(0);
