@@ -240,7 +240,7 @@ int run_command(int argc, char** argv) {
   trn->add_option("--run", tournament.run, "run folder")->required();
   trn->add_option("--candidate-trials", tournament.candidate_trials, "terrains per elite")->check(CLI::Range(1, 100000))->capture_default_str();
   trn->add_option("--trials,-n", tournament.trials, "terrains for the winner")->check(CLI::Range(1, 10000000))->capture_default_str();
-  trn->add_option("--roughness", tournament.roughness, "terrain roughness (default: the run's last generation's)")
+  trn->add_option("--roughness", tournament.roughness, "terrain roughness (default: the last step of the run's roughness schedule a generation passed: the last generation's, unless --roughness-max-falls held it)")
       ->check(CLI::Range(0.0, 10.0));
   trn->add_option("--threads,-j", tournament.threads, "threads (0 = all cores)");
   trn->add_option("--out,-o", tournament.out, "winner controller (default RUN/winner.json)");

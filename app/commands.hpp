@@ -140,7 +140,7 @@ struct TournamentOptions {
   bool json = false;
   bool quiet = false;
   std::string out;              ///< winner controller (default RUN/winner.json)
-  std::optional<double> roughness;  ///< terrain (default: the run's last generation's)
+  std::optional<double> roughness;  ///< terrain (default: TournamentSpec::roughness's, the last schedule step passed)
   std::string pick = "mean";    ///< "mean" (the paper's) or "falls" (evolution::TournamentPick)
 };
 int run_tournament(const TournamentOptions& options, const std::string& command_line);

@@ -36,8 +36,9 @@ class ProgressObserver : public evolution::RunObserver {
     // With a schedule, the terrain this generation walked (held: the schedule did not step on).
     char terrain[48] = "";
     if (s.config.roughness_generations > 0)
-      std::snprintf(terrain, sizeof terrain, "  roughness %.3f%s", g.roughness,
-                    g.fall_percent > s.config.roughness_max_falls ? " held" : "");
+      std::snprintf(terrain, sizeof terrain, "  roughness %.4g%s", g.roughness,
+                    s.roughness_step < s.config.roughness_generations && g.fall_percent > s.config.roughness_max_falls
+                        ? " held" : "");
     std::fprintf(stderr, "gen %5d/%d  best %7.2f  mean %7.2f  median %7.2f  falls %5.1f%%  links %3d%s%s%s  %6.0f eval/s  ETA %.0f min\n",
                  g.generation, s.config.generations, g.best, g.mean, g.median, g.fall_percent, g.connections,
                  g.pruning ? " pruned" : "", step, terrain, rate, remaining * per_generation / 60.0);
@@ -88,7 +89,9 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   if (o.stop_pruning && o.resume.empty()) throw InputError("--stop-pruning: only with --resume DIR");
   if (!o.resume.empty()) {
     const auto folder = evolution::RunFolder::open(o.resume);
-    evolution::RunState state = folder.load();
+    // Checked on the checkpoint alone: a refused resume leaves the log (maybe of a run still
+    // going) as it was; the log is trimmed just before the generations run.
+    evolution::RunState state = folder.read();
     // The run's model says what --model-params is; a 3D run has its own trial runner.
     const bool resume3d = state.config.model == "3d";
     const biped2d::Params params = resume3d ? load_model_params("") : run_model(state.config, o.model_params);
@@ -117,24 +120,28 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     }
     // A resumed run may be given a new target; everything else comes from the checkpoint.
     // A new target joins the run's provenance, so that elites say how far the run was taken.
-    if (o.generations && !state.config.pruning.enabled && *o.generations != state.config.generations) {
-      state.config.generations = *o.generations;
-      state.config.command += " && " + command_line;
-    }
     // The adaptive schedule may be switched on, changed or (100) off on a resume: it changes how
     // fast the terrain gets rougher, not how individuals are ranked.
     if (o.roughness_end || o.roughness_generations > 0)
       throw InputError("--roughness-end/--roughness-generations: a resume keeps the run's schedule "
                        "(--roughness-max-falls may change how it steps)");
-    if (o.roughness_max_falls && *o.roughness_max_falls != state.config.roughness_max_falls) {
-      if (state.config.roughness_generations <= 0)
-        throw InputError("--roughness-max-falls: this run has no roughness schedule (--roughness-end)");
-      state.config.roughness_max_falls = *o.roughness_max_falls;
-      state.config.command += " && " + command_line;
+    if (o.roughness_max_falls && state.config.roughness_generations <= 0)
+      throw InputError("--roughness-max-falls: this run has no roughness schedule (--roughness-end)");
+    // A changed run (a new target, schedule or the end of pruning) records the command once in
+    // its provenance, so that elites say how far and how the run was taken.
+    bool changed = false;
+    if (o.generations && !state.config.pruning.enabled && *o.generations != state.config.generations) {
+      state.config.generations = *o.generations;
+      changed = true;
     }
+    if (o.roughness_max_falls && *o.roughness_max_falls != state.config.roughness_max_falls) {
+      state.config.roughness_max_falls = *o.roughness_max_falls;
+      changed = true;
+    }
+    if (o.stop_pruning) evolution::stop_pruning(state);  // as if the stop rule had fired: its after-generations follow
+    if (changed || o.stop_pruning) state.config.command += " && " + command_line;
+    folder.trim_log(state);
     if (o.stop_pruning) {
-      evolution::stop_pruning(state);  // as if the stop rule had fired: its after-generations follow
-      state.config.command += " && " + command_line;
       folder.checkpoint(state);
       if (!o.quiet) std::fprintf(stderr, "pruning stopped after generation %d\n", state.pruning_stopped_at);
     }
@@ -248,8 +255,9 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
   const evolution::RunState state = folder.read();  // the run may still be going: its log is its own
   const biped2d::Params params = run_model(state.config);
   if (state.elites.empty()) throw InputError(o.run + ": the run has no elites yet");
-  // A 3D run's elites walk the 3D walker; its tournament terrain is --roughness, else the last
-  // generation's (paper §3.5.2 used r = 0.01 after a schedule to 0.02).
+  // A 3D run's elites walk the 3D walker. The tournament terrain is --roughness, else the last
+  // schedule step a generation passed (TournamentSpec::roughness; paper §3.5.2 used r = 0.01
+  // after a schedule to 0.02).
   const auto runner3d = state.config.model == "3d" ? make_batch_runner_3d("", o.threads) : nullptr;
   trial::BatchRunner* const runner = runner3d ? runner3d.get() : cluster_runner();
 

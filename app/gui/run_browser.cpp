@@ -84,7 +84,9 @@ bool RunBrowser::open(const QString& dir, QString* error) {
       const QStringList f = in.readLine().split(QLatin1Char(','));
       if (f.size() < 3) continue;
       chart_->add_generation(f[0].toInt(), f[1].toDouble(), f[2].toDouble());
-      if (roughness >= 0 && roughness < f.size()) chart_->add_roughness(f[0].toInt(), f[roughness].toDouble());
+      bool number = false;
+      const double r = roughness >= 0 && roughness < f.size() ? f[roughness].toDouble(&number) : 0.0;
+      if (number) chart_->add_roughness(f[0].toInt(), r);  // not a cell the running process is still writing
     }
   }
   summary_->setText(tr("<b>%1</b><br>%2 · population %3 · %4 generations · seed %5<br>%6")

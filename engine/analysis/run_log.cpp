@@ -88,11 +88,15 @@ FitnessCurves summarise_runs(const std::vector<RunLog>& runs) {
     int rough_n = 0;
     double roughness = 0.0;
   };
-  bool any_roughness = false;
+  bool any_schedule = false;  // some run's own roughness changes: a schedule, not runs apart
   std::map<long long, Sums> by_generation;
   for (const RunLog& run : runs) {
     std::map<long long, const RunLogRow*> last;  // a resumed log repeats nothing, but be safe
     for (const RunLogRow& row : run.rows) last[row.generation] = &row;
+    double lowest = 1e300, highest = -1e300;
+    for (const auto& [g, row] : last)
+      if (std::isfinite(row->roughness)) lowest = std::min(lowest, row->roughness), highest = std::max(highest, row->roughness);
+    any_schedule = any_schedule || highest > lowest;
     for (const auto& [g, row] : last) {
       Sums& s = by_generation[g];
       ++s.n;
@@ -103,7 +107,6 @@ FitnessCurves summarise_runs(const std::vector<RunLog>& runs) {
       if (std::isfinite(row->roughness)) {
         ++s.rough_n;
         s.roughness += row->roughness;
-        any_roughness = true;
       }
     }
   }
@@ -120,7 +123,7 @@ FitnessCurves summarise_runs(const std::vector<RunLog>& runs) {
     c.mean_mean.push_back(s.mean / s.n);
     c.mean_sd.push_back(sd(s.mean, s.mean2, s.n));
     c.runs.push_back(s.n);
-    if (any_roughness)
+    if (any_schedule)
       c.roughness.push_back(s.rough_n ? s.roughness / s.rough_n : std::numeric_limits<double>::quiet_NaN());
   }
   return c;

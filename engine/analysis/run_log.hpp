@@ -44,7 +44,8 @@ struct FitnessCurves {
   std::vector<double> mean_mean, mean_sd;  ///< the same for the runs' population means
   std::vector<int> runs;                   ///< runs that reached this generation
   /// The terrain roughness, averaged over the runs whose logs have it (NaN where none does);
-  /// empty when no run's does.
+  /// empty unless some run's roughness changes over its generations (a schedule): runs on
+  /// different fixed terrains do not make one.
   std::vector<double> roughness;
   int run_count = 0;
 };

@@ -1,5 +1,6 @@
 #include "evolution/run_folder.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -42,17 +43,24 @@ RunState RunFolder::read() const {
 
 RunState RunFolder::load() const {
   RunState state = read();
+  trim_log(state);
+  return state;
+}
 
-  // Keep the header and the rows of generations the checkpoint has seen. A log from before the
-  // roughness column gets it: those runs' schedules took a step every generation.
+void RunFolder::trim_log(const RunState& state) const {
+  // Keep the header and the rows of generations the checkpoint has seen. The rows of a log from
+  // before the roughness column (as many cells as its header) get it: those runs' schedules took
+  // a step every generation.
+  auto cells = [](const std::string& row) { return std::count(row.begin(), row.end(), ',') + 1; };
   std::ifstream in(log_path());
   std::ostringstream kept;
   kept.precision(17);
   std::string line;
-  bool header = true, pad_roughness = false;
+  bool header = true;
+  long old_columns = -1;  // the header's cell count when it lacks the roughness column
   while (std::getline(in, line)) {
     if (header) {
-      pad_roughness = line.find(",roughness") == std::string::npos;
+      if (line.find(",roughness") == std::string::npos) old_columns = cells(line);
       kept << log_header() << '\n';
       header = false;
       continue;
@@ -61,7 +69,7 @@ RunState RunFolder::load() const {
     const int generation = std::stoi(line.substr(0, line.find(',')));
     if (generation >= state.generation) continue;
     kept << line;
-    if (pad_roughness) kept << ',' << roughness_at(state.config, generation);
+    if (cells(line) == old_columns) kept << ',' << roughness_at(state.config, generation);
     kept << '\n';
   }
   if (header) kept << log_header() << '\n';
@@ -71,7 +79,6 @@ RunState RunFolder::load() const {
     out << kept.str();
   }
   std::filesystem::rename(temporary, log_path());
-  return state;
 }
 
 void RunFolder::record(const GenerationStats& g, const RunState& state) const {

@@ -18,6 +18,9 @@ class RunFolder {
   /// Loads the checkpoint and trims log.csv to the generations it covers, so that a run killed
   /// between the two files resumes exactly. For a resume only: it rewrites the log.
   RunState load() const;
+  /// The trimming half of load(): keeps log.csv's rows of the generations `state` has seen (a
+  /// resume that checks its options on read() first, then trims).
+  void trim_log(const RunState& state) const;
   /// Reads the checkpoint and leaves the log alone: for readers of a run that may still be going
   /// (a tournament, a pruning run's source, the desktop's run browser), which must not race the
   /// running process's log.

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -444,11 +445,10 @@ TEST(Cli, EvolveWithAnAdaptiveRoughnessSchedule) {
   r = run("evolve --population 6 --generations 2 --budget 300 --roughness 0 --roughness-end 1 --roughness-generations 2 "
           "--roughness-max-falls 0 --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("roughness 0.000"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("roughness 0 held"), std::string::npos) << r.err;
   nlohmann::json checkpoint = read_json(dir / "checkpoint.json");
   EXPECT_EQ(checkpoint["config"]["roughness_max_falls"].get<double>(), 0.0);
   // Untrained LPD walkers fall within 300 N m s: a limit of 0 % held the terrain flat.
-  EXPECT_NE(r.err.find("held"), std::string::npos) << r.err;
   EXPECT_EQ(checkpoint["roughness_step"].get<int>(), 0);
   std::ifstream log(dir / "log.csv");
   std::string header, row;
@@ -457,15 +457,26 @@ TEST(Cli, EvolveWithAnAdaptiveRoughnessSchedule) {
   EXPECT_EQ(header.substr(header.rfind(',') + 1), "roughness");
   EXPECT_EQ(row.substr(row.rfind(',') + 1), "0");
 
+  // A refused resume leaves the log as it was (the run may still be going, its newest row ahead
+  // of its checkpoint).
+  { std::ofstream(dir / "log.csv", std::ios::app) << "2,1,1,1,0,1,0,18,0.1,18,0,0\n"; }
   r = run("evolve --resume " + dir.string() + " --generations 3 --roughness-end 2 -q");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("a resume keeps the run's schedule"), std::string::npos) << r.err;
+  {
+    std::ifstream in(dir / "log.csv");
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(text.find("\n2,1,1,1,0,1,0,18"), std::string::npos);
+  }
   r = run("evolve --resume " + dir.string() + " --generations 3 --roughness-max-falls 100 -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   checkpoint = read_json(dir / "checkpoint.json");
   EXPECT_FALSE(checkpoint["config"].contains("roughness_max_falls"));  // 100: the paper's schedule
   EXPECT_EQ(checkpoint["roughness_step"].get<int>(), 1);  // generation 2 stepped on
-  EXPECT_NE(checkpoint["config"]["command"].get<std::string>().find("--roughness-max-falls 100"), std::string::npos);
+  // The resume changed the target and the schedule: its command joins the provenance once.
+  const std::string command = checkpoint["config"]["command"].get<std::string>();
+  EXPECT_NE(command.find("--roughness-max-falls 100"), std::string::npos) << command;
+  EXPECT_EQ(command.find("--roughness-max-falls 100"), command.rfind("--roughness-max-falls 100")) << command;
 }
 
 // evolve --flight-tolerance (not the paper's rule): the run's trials and its checkpoint carry it,

@@ -54,6 +54,10 @@ TEST(RunLog, RoughnessColumnIsOptional) {
   EXPECT_EQ(both.roughness[0], 0.25);
   EXPECT_EQ(both.best_mean[0], 2.0);
   EXPECT_TRUE(summarise_runs({without}).roughness.empty());
+  // Two runs on fixed terrains of different roughness and length make no schedule.
+  const RunLog smooth = read_run_log(write_file("s.csv", "generation,best,mean,roughness\n0,1,1,0.5\n1,1,1,0.5\n"));
+  const RunLog rough = read_run_log(write_file("t.csv", "generation,best,mean,roughness\n0,1,1,1\n"));
+  EXPECT_TRUE(summarise_runs({smooth, rough}).roughness.empty());
 }
 
 TEST(RunLog, BadFilesNameTheProblem) {

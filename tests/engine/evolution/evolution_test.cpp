@@ -273,7 +273,10 @@ TEST(RunFolder, ResumedRunEqualsUninterruptedRun) {
   EXPECT_EQ(resumed.generation, 2);
   while (resumed.generation < resumed.config.generations) part.record(run_generation(resumed, params(), 2), resumed);
 
+  ASSERT_LT(a.roughness_step, a.generation) << "no generation held the schedule: the resume did not carry a held step";
   EXPECT_EQ(log_without_wall_time(whole.log_path()), log_without_wall_time(part.log_path()));
+  a.wall_seconds = resumed.wall_seconds = 0.0;
+  EXPECT_EQ(io::to_json(a), io::to_json(resumed));
   EXPECT_EQ(io::to_json(io::load_controller(whole.best_path())), io::to_json(io::load_controller(part.best_path())));
   EXPECT_THROW(RunFolder::create(root / "whole"), InputError);
   std::filesystem::remove_all(root);
@@ -318,7 +321,7 @@ TEST(RunFolder, OldLogGetsTheRoughnessColumnOnResume) {
   {
     std::ofstream old(folder.log_path(), std::ios::trunc);
     old << "generation,best,mean,median,sd,elite_fitness,fall_percent,evaluations,wall_seconds,connections,pruning\n"
-        << "0,1,1,1,0,1,0,8,0.1,18,0\n1,2,2,2,0,2,0,16,0.2,18,0\n";
+        << "0,1,1,1,0,1,0,8,0.1,18,0\n1,2,2,2,0,2,0,16,0.2,18,0,0.75\n";  // the second row already has it
   }
   const RunState resumed = RunFolder::open(root).load();
   std::ifstream in(folder.log_path());
@@ -449,6 +452,8 @@ TEST(Strategy, CmaesRunIsThreadIndependentAndResumesExactly) {
   while (resumed.generation < resumed.config.generations) part.record(run_generation(resumed, params(), 1), resumed);
 
   EXPECT_EQ(log_without_wall_time(whole.log_path()), log_without_wall_time(part.log_path()));
+  a.wall_seconds = resumed.wall_seconds = 0.0;
+  EXPECT_EQ(io::to_json(a), io::to_json(resumed));
   EXPECT_EQ(io::to_json(a)["cmaes"], io::to_json(resumed)["cmaes"]);
   // The search moved: the mean left the start and the step size adapted.
   EXPECT_NE(a.cmaes->state.mean, GenomeCoding(a.cmaes->reference).encode(a.cmaes->reference));

@@ -151,6 +151,35 @@ TEST(Tournament, FewestFallsPickTakesTheSteadiestElite) {
   EXPECT_EQ(by_falls->final_results.front().fell(), false);
 }
 
+// Without --roughness the tournament walks the last step of the run's schedule that a
+// generation passed: after three generations of which one held the schedule, step 1 (0.25 on a
+// ramp from 0 to 1 over 4), not the last generation's 0.5.
+TEST(Tournament, DefaultRoughnessIsTheLastScheduleStepPassed) {
+  RunConfig config;
+  config.trial.max_time = 3.0;
+  config.roughness = 0.0;
+  config.roughness_end = 1.0;
+  config.roughness_generations = 4;
+  config.roughness_max_falls = 50.0;
+  RunState state = start_run(config);
+  state.generation = 3;
+  state.roughness_step = 2;
+  const Controller bootstrap = io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/lpd-bootstrap.json");
+  state.elites = {{2, 0.0, bootstrap}};
+  TournamentSpec spec;
+  spec.candidate_trials = 4;
+  spec.final_trials = 4;
+  spec.threads = 2;
+  const auto by_default = run_tournament(state, walker_params(), spec);
+  spec.roughness = 0.25;
+  const auto at_step = run_tournament(state, walker_params(), spec);
+  spec.roughness = 0.5;
+  const auto at_last_generation = run_tournament(state, walker_params(), spec);
+  ASSERT_TRUE(by_default && at_step && at_last_generation);
+  EXPECT_EQ(by_default->candidate_means, at_step->candidate_means);
+  EXPECT_NE(by_default->candidate_means, at_last_generation->candidate_means);
+}
+
 TEST(Tournament, CancelReturnsNothingAndEmptyRunsAreRefused) {
   const RunState state = tiny_run(12, 2);
   std::atomic<bool> cancel{true};
