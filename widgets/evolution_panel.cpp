@@ -101,6 +101,13 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   form->addWidget(from_current_, 5, 0, 1, 4);
   form->addWidget(new QLabel(tr("Run folder"), this), 6, 0);
   form->addLayout(out_row, 6, 1, 1, 3);
+  rules_ = new QLabel(this);
+  rules_->setWordWrap(true);
+  rules_->setToolTip(tr("The trial's budget and rules the runs use: Simulation → Trial rules…"));
+  form->addWidget(new QLabel(tr("Trial rules"), this), 7, 0);
+  form->addWidget(rules_, 7, 1, 1, 3);
+  connect(topology_, &QComboBox::currentIndexChanged, this, &EvolutionPanel::show_trial_rules);
+  show_trial_rules();
   form->setColumnStretch(4, 1);  // fields keep their size; the spare width goes to the right
   left->addLayout(form);
 
@@ -265,7 +272,28 @@ void EvolutionPanel::on_started(const EvolutionSettings& s) {
   status_->setText(tr("running: generation 1 of %1…").arg(total_generations_));
 }
 
+void EvolutionPanel::set_trial_rules(const trial::TrialRules& rules) {
+  trial_rules_ = rules;
+  show_trial_rules();
+}
+
+QString EvolutionPanel::trial_rules_text() const { return rules_->text(); }
+
+void EvolutionPanel::show_trial_rules() {
+  if (three_d_) {
+    rules_->setText(tr("the paper's (3D)"));
+    return;
+  }
+  const auto topology = static_cast<control::Topology>(topology_->currentData().toInt());
+  trial::TrialConfig config;
+  config.torque_budget = trial::paper_torque_budget(topology);
+  trial::apply_rules(trial_rules_, config);
+  rules_->setText(QString::fromStdString(trial::describe_rules(config, topology)));
+}
+
 void EvolutionPanel::set_three_d(bool three_d) {
+  three_d_ = three_d;
+  show_trial_rules();
   topology_->setEnabled(!three_d);
   roughness_->setEnabled(!three_d);
   topology_->setToolTip(three_d ? tr("3D: SIL networks, as the 3D controller has (paper §2.7.3)")

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "control/controller.hpp"
+#include "trial/trial2d.hpp"
 
 class QCheckBox;
 class QComboBox;
@@ -57,6 +58,10 @@ class EvolutionPanel : public QWidget {
   /// The 3D walker is live: its runs evolve SIL networks (paper §2.7.3) on the live terrain's r,
   /// so the topology and roughness fields wait, and say so.
   void set_three_d(bool three_d);
+  /// The 2D trial rules runs use (the window's Simulation → Trial rules…), shown in words for the
+  /// chosen topology; a 3D run keeps the paper's.
+  void set_trial_rules(const trial::TrialRules& rules);
+  QString trial_rules_text() const;
   FitnessChart* chart() const { return chart_; }
   QPushButton* start_button() const { return start_; }
   QPushButton* cancel_button() const { return cancel_; }
@@ -111,6 +116,10 @@ class EvolutionPanel : public QWidget {
   QSpinBox* trials_per_individual_;
   QDoubleSpinBox* roughness_;
   QCheckBox* from_current_;
+  QLabel* rules_;
+  trial::TrialRules trial_rules_;
+  bool three_d_ = false;
+  void show_trial_rules();
   QLineEdit* out_dir_;
   QSpinBox* prune_after_;
   QSpinBox* prune_cap_;

@@ -127,6 +127,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   bottom_tabs_->addTab(step_chart_, tr("Step to step"));
   evolution_ = new EvolutionRunner(params, this);
   evolution_panel_ = new widgets::EvolutionPanel(this);
+  evolution_panel_->set_trial_rules(trial_rules_);  // rules given on the command line
   bottom_tabs_->addTab(evolution_panel_, tr("Evolution"));
   auto* left = new QSplitter(Qt::Vertical, this);
   left->addWidget(scene_column);
@@ -407,14 +408,16 @@ void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
   config.roughness = s.roughness;
   config.mutation.sigma = evolution::default_sigma(s.topology, "2d");
   config.trial.torque_budget = trial::paper_torque_budget(s.topology);
+  trial::apply_rules(trial_rules_, config.trial);  // Simulation → Trial rules… (the panel shows them)
   config.trial.max_time = s.trial_seconds;
-  config.command = QStringLiteral("walklab (desktop) evolve --topology %1 --optimizer %5 -p %2 -g %3 --seed %4 --trials-per-individual %6")
+  config.command = QStringLiteral("walklab (desktop) evolve --topology %1 --optimizer %5 -p %2 -g %3 --seed %4 --trials-per-individual %6%7")
                        .arg(QString::fromStdString(control::to_string(s.topology)))
                        .arg(s.population)
                        .arg(s.generations)
                        .arg(s.seed)
                        .arg(QString::fromStdString(evolution::to_string(config.optimizer)))
                        .arg(s.trials_per_individual)
+                       .arg(QString::fromStdString(trial::rules_options(config.trial, s.topology)))
                        .toStdString();
   launch_run(config, s);
 }
@@ -453,6 +456,7 @@ void MainWindow::start_evolution_3d(const widgets::EvolutionSettings& s) {
                        .arg(s.seed)
                        .arg(roughness)
                        .arg(s.trials_per_individual)
+                       .arg(QString::fromStdString(trial::rules_options(config.trial, s.topology)))
                        .toStdString();
   launch_run(config, s);
 }
@@ -576,6 +580,7 @@ void MainWindow::read_history() {
 
 void MainWindow::set_trial_rules(const trial::TrialRules& rules) {
   trial_rules_ = rules;
+  evolution_panel_->set_trial_rules(rules);  // the panel's runs walk them too
   simulation_->post(cmd::SetTrialRules{rules});
 }
 

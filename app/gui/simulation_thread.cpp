@@ -142,23 +142,7 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
   if (recording_) recording_->next_frame_time = trial_->state().time;
 }
 
-std::string SimulationThread::trial_rules_text() const {
-  char text[200];
-  std::snprintf(text, sizeof text, config_.budget_counts_work ? "work budget %.0f J" : "torque budget %.0f N m s",
-                config_.torque_budget);
-  std::string s = text;
-  if (config_.limits_in_budget) s += ", joint limits in it";
-  if (config_.flight_tolerance > 0.0) s += ", flights up to " + format_seconds(config_.flight_tolerance) + " tolerated";
-  if (config_.max_collision_angle < trial::TrialConfig::kCollisionAngleOff) {
-    std::snprintf(text, sizeof text, ", a strike steeper than %.0f° is a fall",
-                  config_.max_collision_angle * 180.0 / 3.14159265358979323846);
-    s += text;
-  }
-  const bool papers = !config_.budget_counts_work && !config_.limits_in_budget && config_.flight_tolerance == 0.0 &&
-                      config_.max_collision_angle >= trial::TrialConfig::kCollisionAngleOff &&
-                      config_.torque_budget == trial::paper_torque_budget(controller_.topology);
-  return papers ? s + " (the paper's)" : s;
-}
+std::string SimulationThread::trial_rules_text() const { return trial::describe_rules(config_, controller_.topology); }
 
 Vec9 SimulationThread::external_force() {
   Vec9 f = Vec9::Zero();

@@ -1,6 +1,8 @@
 #include "trial/trial2d.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 
 #include "biped2d/dynamics.hpp"
 #include "biped2d/joints.hpp"
@@ -10,6 +12,45 @@ namespace walklab::trial {
 
 using namespace walklab::biped2d;
 namespace inputs = walklab::control::biped2d_inputs;
+
+namespace {
+bool collision_angle_on(const TrialConfig& c) { return c.max_collision_angle < TrialConfig::kCollisionAngleOff; }
+}  // namespace
+
+std::string describe_rules(const TrialConfig& c, control::Topology topology) {
+  char text[200];
+  std::snprintf(text, sizeof text, c.budget_counts_work ? "work budget %.0f J" : "torque budget %.0f N m s", c.torque_budget);
+  std::string s = text;
+  if (c.limits_in_budget) s += ", joint limits in it";
+  if (c.flight_tolerance > 0.0) {
+    std::snprintf(text, sizeof text, ", flights up to %.2f s tolerated", c.flight_tolerance);
+    s += text;
+  }
+  if (collision_angle_on(c)) {
+    std::snprintf(text, sizeof text, ", a strike steeper than %.0f° is a fall", c.max_collision_angle * 180.0 / std::numbers::pi);
+    s += text;
+  }
+  return rules_options(c, topology).empty() ? s + " (the paper's)" : s;
+}
+
+std::string rules_options(const TrialConfig& c, control::Topology topology) {
+  char text[64];
+  std::string s;
+  if (c.budget_counts_work || c.torque_budget != paper_torque_budget(topology)) {
+    std::snprintf(text, sizeof text, "%s --budget %g", c.budget_counts_work ? " --work-budget" : "", c.torque_budget);
+    s += text;
+  }
+  if (c.limits_in_budget) s += " --limits-in-ct";
+  if (c.flight_tolerance > 0.0) {
+    std::snprintf(text, sizeof text, " --flight-tolerance %g", c.flight_tolerance);
+    s += text;
+  }
+  if (collision_angle_on(c)) {
+    std::snprintf(text, sizeof text, " --max-collision-angle %g", c.max_collision_angle);
+    s += text;
+  }
+  return s;
+}
 
 std::string to_string(FallReason r) {
   switch (r) {

@@ -93,6 +93,13 @@ inline double paper_torque_budget(control::Topology t) {
   return t == control::Topology::kLPD ? 3000.0 : 1000.0;
 }
 
+/// The trial's budget and the rules that are not the paper's, in words ("work budget 6000 J,
+/// flights up to 0.03 s tolerated"; "torque budget 1000 N m s (the paper's)" for `topology`'s).
+std::string describe_rules(const TrialConfig& config, control::Topology topology);
+/// The same as `walklab evolve` options (" --work-budget --budget 6000 --flight-tolerance 0.03"),
+/// "" for the paper's rules: for a desktop run's provenance.
+std::string rules_options(const TrialConfig& config, control::Topology topology);
+
 /// Adds one step of a motor to its torque cost (eq. 4: ∫|τ| dt) and positive work (∫ max(0, τ φ̇) dt:
 /// negative work counts as zero, per joint and instant, SPEC §7).
 inline void add_motor_work(double torque, double rate, double h, double& torque_cost, double& positive_work) {

@@ -168,6 +168,39 @@ void EvolutionTest::several_terrains_per_individual_from_gui() {
   QCOMPARE(run->evaluations, 2LL * 3 * s.population);
 }
 
+// Simulation → Trial rules… apply to the panel's runs: the panel says which, the run's trials
+// spend a work budget, and the run's command records it; the paper's rules come back, per
+// topology.
+void EvolutionTest::runs_walk_the_windows_trial_rules() {
+  auto w = make_window();
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  QVERIFY2(panel->trial_rules_text().contains(QStringLiteral("torque budget 3000 N m s (the paper's)")),
+           qPrintable(panel->trial_rules_text()));
+  trial::TrialRules work;
+  work.work_budget = true;
+  work.budget = 200.0;
+  work.flight_tolerance = 0.02;
+  w->set_trial_rules(work);
+  QVERIFY2(panel->trial_rules_text().startsWith(QStringLiteral("work budget 200 J, flights up to 0.02 s")),
+           qPrintable(panel->trial_rules_text()));
+  widgets::EvolutionSettings s = tiny_run(1);
+  s.trial_seconds = 20.0;  // long enough for the budget to end some trials
+  panel->set_settings(s);
+  RUN_TO_END(*w, panel->start_button());
+  const std::optional<evolution::RunState> run = w->evolution().state();
+  QVERIFY(run.has_value());
+  QVERIFY(run->config.trial.budget_counts_work);
+  QCOMPARE(run->config.trial.torque_budget, 200.0);
+  QCOMPARE(run->config.trial.flight_tolerance, 0.02);
+  QVERIFY2(QString::fromStdString(run->config.command).endsWith(QStringLiteral("--work-budget --budget 200 --flight-tolerance 0.02")),
+           run->config.command.c_str());
+
+  w->set_trial_rules({});
+  s.topology = control::Topology::kFIL;
+  panel->set_settings(s);
+  QCOMPARE(panel->trial_rules_text(), QStringLiteral("torque budget 1000 N m s (the paper's)"));
+}
+
 void EvolutionTest::pruning_and_tournament_need_a_suitable_run() {
   auto w = make_window();
   widgets::EvolutionPanel* panel = w->evolution_panel();
