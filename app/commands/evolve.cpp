@@ -118,10 +118,9 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
       throw InputError(std::string("--max-collision-angle: this run's strikes have ") + held +
                        " (its checkpoint); resume without it");
     }
-    // A resumed run may be given a new target; everything else comes from the checkpoint.
-    // A new target joins the run's provenance, so that elites say how far the run was taken.
-    // The adaptive schedule may be switched on, changed or (100) off on a resume: it changes how
-    // fast the terrain gets rougher, not how individuals are ranked.
+    // A resumed run may be given a new target; everything else comes from the checkpoint. The
+    // adaptive schedule may be switched on, changed or (100) off too: it changes how fast the
+    // terrain gets rougher, not how individuals are ranked.
     if (o.roughness_end || o.roughness_generations > 0)
       throw InputError("--roughness-end/--roughness-generations: a resume keeps the run's schedule "
                        "(--roughness-max-falls may change how it steps)");

@@ -146,11 +146,13 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
   // Inside the data area, clipped to it: bands first (blended), then their edges, then lines.
   cv::Mat data = image(area.rect);
   const cv::Point origin = area.rect.tl();
-  auto pixels = [&](const std::vector<double>& xs, const std::vector<double>& ys) {
+  // On the left axis's scale, or on another's (the right axis).
+  auto pixels = [&](const std::vector<double>& xs, const std::vector<double>& ys, const PlotArea* scale = nullptr) {
+    const PlotArea& a = scale ? *scale : area;
     std::vector<cv::Point> points;
     points.reserve(xs.size());
     for (std::size_t i = 0; i < xs.size() && i < ys.size(); ++i)
-      if (std::isfinite(ys[i])) points.push_back(to_point(area.to_pixel(xs[i], ys[i])) - origin);
+      if (std::isfinite(ys[i])) points.push_back(to_point(a.to_pixel(xs[i], ys[i])) - origin);
     return points;
   };
   // The right axis's quantity first, under everything, with its ticks along the right edge.
@@ -167,10 +169,7 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
     right_area.y_min = ra.y_min ? *ra.y_min : nr0;
     right_area.y_max = ra.y_max ? *ra.y_max : nr1;
     if (!(right_area.y_max > right_area.y_min)) right_area.y_max = right_area.y_min + 1.0;
-    std::vector<cv::Point> points;
-    for (std::size_t i = 0; i < ra.series.x.size() && i < ra.series.y.size(); ++i)
-      if (std::isfinite(ra.series.y[i])) points.push_back(to_point(right_area.to_pixel(ra.series.x[i], ra.series.y[i])) - origin);
-    cv::polylines(data, std::vector<std::vector<cv::Point>>{points}, false, ra.series.colour,
+    cv::polylines(data, std::vector<std::vector<cv::Point>>{pixels(ra.series.x, ra.series.y, &right_area)}, false, ra.series.colour,
                   std::max(1, static_cast<int>(std::lround(ra.series.thickness * k))), cv::LINE_AA);
     const std::vector<double> ticks = nice_ticks(right_area.y_min, right_area.y_max, 6);
     const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : right_area.y_max - right_area.y_min;
