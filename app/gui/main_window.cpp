@@ -456,7 +456,6 @@ void MainWindow::start_evolution_3d(const widgets::EvolutionSettings& s) {
                        .arg(s.seed)
                        .arg(roughness)
                        .arg(s.trials_per_individual)
-                       .arg(QString::fromStdString(trial::rules_options(config.trial, s.topology)))
                        .toStdString();
   launch_run(config, s);
 }

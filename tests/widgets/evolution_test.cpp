@@ -3,6 +3,7 @@
 #include "evolution_test.hpp"
 
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <filesystem>
@@ -34,8 +35,10 @@ widgets::EvolutionSettings tiny_run(int generations) {
 QString run_to_end(gui::MainWindow& w, QPushButton* button, int timeout_ms = 60000) {
   widgets::EvolutionPanel* panel = w.evolution_panel();
   if (!button->isEnabled()) return QStringLiteral("disabled: ") + button->toolTip();
+  const QString before = panel->status();
   QTest::mouseClick(button, Qt::LeftButton);
-  if (!w.evolution().running()) return QStringLiteral("did not start: ") + panel->status();
+  // A short job may be over already (a busy machine); one that started changed the status.
+  if (!w.evolution().running() && panel->status() == before) return QStringLiteral("did not start: ") + panel->status();
   if (!QTest::qWaitFor(
           [&] { return !w.evolution().running() && panel->start_button()->isEnabled(); },
           timeout_ms))
@@ -361,6 +364,7 @@ void EvolutionTest::tournament_picks_the_fewest_falls_when_asked() {
 // controller, no elitism, the live terrain's r; no pruning; its tournament's winner goes into the
 // live 3D trial.
 void EvolutionTest::three_d_run_from_gui_then_tournament_and_adopt() {
+  QTest::failOnWarning(QRegularExpression(QStringLiteral("QString::arg")));  // the run's command is whole
   auto w = make_window();
   w->show();
   QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
@@ -378,6 +382,8 @@ void EvolutionTest::three_d_run_from_gui_then_tournament_and_adopt() {
   const std::optional<evolution::RunState> run = w->evolution().state();
   QVERIFY(run.has_value());
   QCOMPARE(run->config.model, std::string("3d"));
+  QVERIFY2(QString::fromStdString(run->config.command).endsWith(QStringLiteral("--trials-per-individual 1")),
+           run->config.command.c_str());
   QCOMPARE(run->config.topology, control::Topology::kSIL);
   QVERIFY(!run->config.elitism);
   QCOMPARE(run->config.roughness, w->simulation3d()->snapshot()->roughness);
