@@ -46,12 +46,7 @@ void draw_phases(cv::Mat& image, const PlotArea& a, const std::vector<analysis::
 
 }  // namespace
 
-bool roughness_varies(const analysis::FitnessCurves& c) {
-  double lo = 1e300, hi = -1e300;
-  for (double r : c.roughness)
-    if (std::isfinite(r)) lo = std::min(lo, r), hi = std::max(hi, r);
-  return hi > lo;
-}
+bool roughness_varies(const analysis::FitnessCurves& c) { return !c.roughness.empty(); }
 
 cv::Mat fitness_figure(const analysis::FitnessCurves& c, const FitnessFigureOptions& o,
                        PlotArea* area) {

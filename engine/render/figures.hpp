@@ -28,7 +28,8 @@ struct FitnessFigureOptions {
   std::vector<analysis::PhaseSpan> phases;
 };
 
-/// Whether the curves' terrain roughness changes over the generations (a roughness schedule).
+/// Whether the curves' terrain roughness changes over the generations (a roughness schedule):
+/// analysis::summarise_runs keeps a roughness only then.
 bool roughness_varies(const analysis::FitnessCurves& curves);
 
 /// Best and mean fitness per generation; with several runs, each ± its sd across runs as a
