@@ -307,6 +307,7 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
                             {"fall_percent", s.fall_percent},
                             {"cmt_mean", s.cmt_mean},
                             {"cmt_std", s.cmt_std},
+                            {"cmt_all_mean", s.cmt_all_mean},
                             {"distance_mean", s.distance_mean},
                             {"speed_mean", s.speed_mean},
                             {"step_length_mean", s.step_length_mean},

@@ -11,12 +11,15 @@ namespace {
 struct MeanStd {
   double mean = 0.0, std = 0.0;
 };
-template <class F>
-MeanStd mean_std(const std::vector<TrialResult>& results, bool walked_only, F value) {
+struct MeanStdCount : MeanStd {
+  int n = 0;
+};
+template <class Keep, class F>
+MeanStdCount mean_std_where(const std::vector<TrialResult>& results, Keep keep, F value) {
   double sum = 0.0, sum_sq = 0.0;
   int n = 0;
   for (const TrialResult& r : results) {
-    if (walked_only && r.fell()) continue;
+    if (!keep(r)) continue;
     const double v = value(r);
     sum += v;
     sum_sq += v * v;
@@ -24,7 +27,11 @@ MeanStd mean_std(const std::vector<TrialResult>& results, bool walked_only, F va
   }
   if (n == 0) return {};
   const double mean = sum / n;
-  return {mean, n > 1 ? std::sqrt(std::max(0.0, (sum_sq - n * mean * mean) / (n - 1))) : 0.0};
+  return {{mean, n > 1 ? std::sqrt(std::max(0.0, (sum_sq - n * mean * mean) / (n - 1))) : 0.0}, n};
+}
+template <class F>
+MeanStd mean_std(const std::vector<TrialResult>& results, bool walked_only, F value) {
+  return mean_std_where(results, [walked_only](const TrialResult& r) { return !walked_only || !r.fell(); }, value);
 }
 
 // The 25th, 50th and 75th percentiles, linearly interpolated between order statistics; zeros
@@ -59,7 +66,7 @@ EvaluationSummary summarise(const std::vector<TrialResult>& results) {
     s.longest_flight = std::max(s.longest_flight, r.longest_flight);
     if (!r.fell()) continue;
     ++s.falls_by_reason[static_cast<std::size_t>(r.fall_reason)];
-    s.falls_within_2m += r.distance < 2.0;
+    s.falls_within_2m += r.distance < kStartDistance;
     fall_distances.push_back(r.distance);
   }
   s.fall_distance_quartiles = quartiles(fall_distances);
@@ -69,6 +76,11 @@ EvaluationSummary summarise(const std::vector<TrialResult>& results) {
   const MeanStd cmt = mean_std(results, true, [](const TrialResult& r) { return r.cmt; });
   s.cmt_mean = cmt.mean;
   s.cmt_std = cmt.std;
+  const MeanStdCount cmt_all = mean_std_where(
+      results, [](const TrialResult& r) { return r.distance >= kStartDistance; }, [](const TrialResult& r) { return r.cmt; });
+  s.cmt_all_mean = cmt_all.mean;
+  s.cmt_all_std = cmt_all.std;
+  s.cmt_all_trials = cmt_all.n;
   s.speed_mean = mean_std(results, true, [](const TrialResult& r) { return r.speed; }).mean;
   s.step_length_mean = mean_std(results, true, [](const TrialResult& r) { return r.step_length; }).mean;
   s.double_stance_percent = mean_std(results, true, [](const TrialResult& r) { return r.double_stance_percent; }).mean;

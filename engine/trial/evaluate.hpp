@@ -21,6 +21,9 @@ struct EvaluationSpec {
 
 /// Summary over trials (SPEC §7). Gait metrics (speed, step length, double stance, Cmt) are
 /// averaged over the trials that did not fall, as the paper's Table 5 uses successful trials.
+/// [m] The hip travel that tells a fall in the gait initiation (paper §2.6) from one while walking.
+inline constexpr double kStartDistance = 2.0;
+
 struct EvaluationSummary {
   int trials = 0;
   int falls = 0;
@@ -29,6 +32,14 @@ struct EvaluationSummary {
   double distance_std = 0.0;
   double cmt_mean = 0.0;
   double cmt_std = 0.0;
+  /// Cmt over every trial, fallen or not, that got past the start (kStartDistance of hip
+  /// travel): the paper's Table 4 averages "the Cmt values computed over the 1000 runs" (§3.3),
+  /// falls included, where its Table 5 uses successful trials. A trial that falls within its
+  /// first steps has no cost per distance worth the name (a few joules over centimetres), so it
+  /// is left out [A]; cmt_all_trials says how many counted.
+  double cmt_all_mean = 0.0;
+  double cmt_all_std = 0.0;
+  int cmt_all_trials = 0;
   double speed_mean = 0.0;
   double step_length_mean = 0.0;
   double double_stance_percent = 0.0;
@@ -37,7 +48,7 @@ struct EvaluationSummary {
   /// How and where the falls happened, to tell a walker that fails in its first steps (within
   /// 2 m of hip travel: the 2D gait initiation, paper §2.6) from one that walks and is tripped.
   std::array<int, kFallReasons> falls_by_reason{};  ///< indexed by FallReason
-  int falls_within_2m = 0;                          ///< fell before 2 m of hip travel
+  int falls_within_2m = 0;                          ///< fell before kStartDistance of hip travel
   std::array<double, 3> fall_distance_quartiles{};  ///< [m] 25th, 50th, 75th percentile of the falls' distance
   /// Trials with any flight phase, fatal or not: with the paper's rule the flight falls; with
   /// TrialConfig::flight_tolerance the excess over them counts the walkers that hopped and landed.

@@ -310,6 +310,15 @@ TEST(Evaluate, SummaryCountsFallsAndAveragesWalkedTrials) {
   EXPECT_DOUBLE_EQ(s.distance_mean, 61.0 / 4);
   EXPECT_NEAR(s.cmt_mean, 0.2, 1e-12);  // the fallen trial's 9.0 is left out
   EXPECT_NEAR(s.cmt_std, 0.1, 1e-12);
+  // Table 4's Cmt takes the falls too, but not a fall within the start: the one at 1 m is out...
+  EXPECT_EQ(s.cmt_all_trials, 3);
+  EXPECT_NEAR(s.cmt_all_mean, 0.2, 1e-12);
+  // ...and one that walked 5 m before it fell is in.
+  results[0].distance = 5.0;
+  const EvaluationSummary with_fall = summarise(results);
+  EXPECT_EQ(with_fall.cmt_all_trials, 4);
+  EXPECT_NEAR(with_fall.cmt_all_mean, (9.0 + 0.1 + 0.2 + 0.3) / 4, 1e-12);
+  EXPECT_NEAR(with_fall.cmt_mean, 0.2, 1e-12);
 }
 
 // Where and why walkers fall: counts by reason, the falls before 2 m (gait initiation), and
