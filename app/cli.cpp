@@ -269,7 +269,7 @@ int run_command(int argc, char** argv) {
 
   PlotOptions plot;
   bool plot_quiet = false;
-  auto* plt = app.add_subcommand("plot", "the paper's figures as PNG: fitness curves, density maps, survival table; step-to-step transitions");
+  auto* plt = app.add_subcommand("plot", "the paper's figures as PNG: fitness curves, density maps, survival table; step-to-step transitions, roughness");
   plt->require_subcommand(1);
   auto plot_common = [&](CLI::App& cmd) {
     cmd.add_option("--out,-o", plot.out, "PNG file")->required();
@@ -328,6 +328,27 @@ int run_command(int argc, char** argv) {
   plt_sur->add_option("--threshold", plot.threshold, "RSIL: keep links that survived in this share of runs")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
 
+  auto* plt_rgh = plt->add_subcommand(
+      "roughness", "falls and Cmt against terrain roughness, one line per walker (the same terrains scaled)");
+  plot_common(*plt_rgh);
+  plt_rgh->add_option("--controller,-c", plot.walkers, "controller JSON file (repeat for several walkers)")
+      ->required()->check(CLI::ExistingFile);
+  plt_rgh->add_option("--label", plot.labels, "a legend label per controller, in order (default: the file names)");
+  plt_rgh->add_option("--roughness-values", plot.roughness_values,
+                      "roughness values, comma separated (default 0,0.1,...,1; 3D: 0,0.002,0.005,0.01,0.015,0.02)")
+      ->delimiter(',');
+  plt_rgh->add_option("--trials,-n", plot.trials, "trials at each roughness")->check(CLI::Range(1, 10000000))->capture_default_str();
+  plt_rgh->add_option("--seed", plot.trial.seed, "terrain seed (trial i walks the same terrain at every roughness)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  plt_rgh->add_option("--model-params", plot.trial.model_params, "model parameter JSON")->check(CLI::ExistingFile);
+  plt_rgh->add_option("--budget", plot.trial.budget, "torque budget Ct [N m s] (default: 3000 LPD, 1000 others; joules with --work-budget)")
+      ->check(CLI::PositiveNumber);
+  plt_rgh->add_flag("--work-budget", plot.trial.work_budget, "the budget counts mechanical work [J] (paper §4's variant; 2D)");
+  plt_rgh->add_option("--duration", plot.trial.duration, "time cap per trial [s] (default 120)")->check(CLI::PositiveNumber);
+  plt_rgh->add_option("--csv", plot.csv, "also write the curves as CSV");
+  plt_rgh->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  plt_rgh->add_flag("--quiet,-q", plot_quiet, "no progress bar");
+
   // An unknown first word is a mistyped command: name it and the commands there are.
   if (argc > 1 && argv[1][0] != '-') {
     const std::string word = argv[1];
@@ -375,7 +396,13 @@ int run_command(int argc, char** argv) {
       return run_record(record);
     }
     if (*plt) {
-      plot.kind = *plt_fit ? "fitness" : *plt_pha ? "phases" : *plt_opt ? "optimizers" : *plt_den ? "density" : *plt_tra ? "transitions" : "survival";
+      plot.kind = *plt_fit   ? "fitness"
+                  : *plt_pha ? "phases"
+                  : *plt_opt ? "optimizers"
+                  : *plt_den ? "density"
+                  : *plt_tra ? "transitions"
+                  : *plt_rgh ? "roughness"
+                             : "survival";
       plot.progress = !plot_quiet;
       if (*plt_tra) plot.json = plot.trial.json;
       return run_plot(plot);

@@ -163,7 +163,7 @@ int run_record(const RecordOptions& options);
 
 /// `walklab plot fitness|phases|optimizers|density|survival|transitions`: figures as PNG (issue 7).
 struct PlotOptions {
-  std::string kind;  ///< "fitness", "phases", "optimizers", "density", "survival" or "transitions"
+  std::string kind;  ///< "fitness", "phases", "optimizers", "density", "survival", "transitions" or "roughness"
   std::string out;                       ///< PNG file
   std::string size;                      ///< WxH; empty: the figure's default
   std::string title;
@@ -181,11 +181,18 @@ struct PlotOptions {
   // survival
   std::vector<std::string> controllers;  ///< pruned controllers
   std::string table;                     ///< a survival CSV instead
-  std::string csv;                       ///< also write the computed table here
+  std::string csv;                       ///< also write the computed table (survival) or the curves (roughness) here
   std::string rsil_mask;                 ///< also write the mask the table implies (JSON)
   double threshold = 0.8;                ///< RSIL: links kept in at least this share of runs
-  // transitions: one trial, as simulate runs it (its controller, seed, budget, ...)
+  // transitions: one trial, as simulate runs it (its controller, seed, budget, ...); roughness:
+  // the trial options of every walker swept (seed, budget, work budget, model, duration)
   CommonTrialOptions trial;
+  // roughness: the walkers, their legend labels (default: each controller's name), the
+  // roughness values (default: 0 to 1 by 0.1 in 2D, 0 to 0.02 in 3D) and trials at each
+  std::vector<std::string> walkers;
+  std::vector<std::string> labels;
+  std::vector<double> roughness_values;
+  int trials = 200;
   // density
   std::string controller;
   std::string model_params;
@@ -197,7 +204,7 @@ struct PlotOptions {
   std::optional<double> budget;
   std::optional<double> duration;        ///< time cap per trial [s]
   bool include_falls = false;
-  int threads = 0;
+  int threads = 0;                       ///< density, roughness
 };
 int run_plot(const PlotOptions& options);
 

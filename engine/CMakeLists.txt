@@ -75,6 +75,7 @@ add_library(walklab_analysis STATIC
   analysis/density_map.cpp
   analysis/survival.cpp
   analysis/transitions.cpp
+  analysis/roughness_sweep.cpp
 )
 target_link_libraries(walklab_analysis PUBLIC walklab_trial nlohmann_json::nlohmann_json)
 

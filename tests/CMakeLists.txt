@@ -82,6 +82,7 @@ add_executable(render_tests
   engine/analysis/run_log_test.cpp
   engine/analysis/survival_test.cpp
   engine/analysis/transitions_test.cpp
+  engine/analysis/roughness_sweep_test.cpp
   app/commands/record_test.cpp
   app/commands/plot_test.cpp
 )

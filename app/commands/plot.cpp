@@ -5,12 +5,16 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <fstream>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "analysis/density_map.hpp"
+#include "analysis/roughness_sweep.hpp"
 #include "analysis/run_log.hpp"
 #include "analysis/strides.hpp"
 #include "analysis/strides3d.hpp"
@@ -316,6 +320,81 @@ int plot_survival(const PlotOptions& o) {
   return 0;
 }
 
+// Falls and Cmt against terrain roughness for one or more walkers (analysis::sweep_roughness).
+int plot_roughness(const PlotOptions& o) {
+  if (o.walkers.empty()) throw InputError("plot roughness: give at least one --controller FILE");
+  if (!o.labels.empty() && o.labels.size() != o.walkers.size())
+    throw InputError("plot roughness: " + std::to_string(o.labels.size()) + " --label for " +
+                     std::to_string(o.walkers.size()) + " --controller: give one each, or none");
+  std::vector<control::Controller> controllers;
+  for (const std::string& file : o.walkers) controllers.push_back(io::load_controller(file));
+  const bool three_d = controllers.front().model == "3d";
+  for (std::size_t i = 1; i < controllers.size(); ++i)
+    if ((controllers[i].model == "3d") != three_d)
+      throw InputError("plot roughness: " + o.walkers[i] + " is a " + controllers[i].model + " controller and " +
+                       o.walkers.front() + " a " + controllers.front().model +
+                       " one; their roughness means different terrains (SPEC §2), so sweep them apart");
+  std::vector<double> values = o.roughness_values;
+  if (values.empty())
+    values = three_d ? std::vector<double>{0.0, 0.002, 0.005, 0.01, 0.015, 0.02}
+                     : std::vector<double>{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+  for (double r : values)
+    if (!(r >= 0.0 && r <= 10.0)) throw InputError("--roughness-values: " + std::to_string(r) + ": expected 0 to 10");
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  const biped2d::Params params = load_model_params(three_d ? "" : o.trial.model_params);
+  const std::unique_ptr<trial::BatchRunner> runner3d = three_d ? make_batch_runner_3d(o.trial.model_params, o.threads) : nullptr;
+  const int total = o.trials * static_cast<int>(values.size() * controllers.size());
+  ProgressBar bar("trials", total, o.progress);
+  std::vector<analysis::RoughnessCurve> curves;
+  for (std::size_t i = 0; i < controllers.size(); ++i) {
+    trial::EvaluationSpec spec;
+    spec.trials = o.trials;
+    spec.seed = o.trial.seed;
+    spec.threads = o.threads;
+    spec.config = three_d ? trial_config_3d(o.trial) : trial_config(o.trial, controllers[i]);
+    const int before = o.trials * static_cast<int>(values.size() * i);
+    std::mutex bar_mutex;
+    curves.push_back(analysis::sweep_roughness(params, controllers[i], values, spec, [&](int done, int) {
+      std::lock_guard lock(bar_mutex);
+      bar.update(before + done);
+    }, runner3d ? runner3d.get() : cluster_runner()));
+    curves.back().name = o.labels.empty() ? std::filesystem::path(o.walkers[i]).stem().string() : o.labels[i];
+  }
+  bar.finish();
+  write_png(o.out, render::roughness_figure(curves, parse_size(o.size, {1600, 650}), o.title));
+  if (!o.csv.empty()) {
+    std::ofstream csv(o.csv);
+    csv << analysis::roughness_csv(curves);
+    if (!csv) throw InputError(o.csv + ": cannot write the curves");
+  }
+  nlohmann::json walkers = nlohmann::json::array();
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const analysis::RoughnessPoint& p : curves[i].points)
+      points.push_back({{"roughness", p.roughness},
+                        {"fall_percent", p.summary.fall_percent},
+                        {"cmt_mean", p.summary.cmt_mean},
+                        {"cmt_all_mean", p.summary.cmt_all_mean},
+                        {"distance_mean", p.summary.distance_mean},
+                        {"speed_mean", p.summary.speed_mean}});
+    walkers.push_back({{"label", curves[i].name}, {"controller", o.walkers[i]}, {"points", std::move(points)}});
+  }
+  if (o.json) {
+    print_json({{"path", o.out}, {"kind", "roughness"}, {"trials", o.trials}, {"seed", o.trial.seed}, {"walkers", walkers}});
+  } else {
+    std::cout << "wrote " << o.out << ": " << curves.size() << " walker(s) at " << values.size() << " roughness values, "
+              << o.trials << " trials each\n";
+    for (const analysis::RoughnessCurve& c : curves) {
+      std::cout << c.name << ":";
+      for (const analysis::RoughnessPoint& p : c.points)
+        std::printf(" %.3g: %.1f %% falls, Cmt %.3f;", p.roughness, p.summary.fall_percent, p.summary.cmt_mean);
+      std::cout << "\n";
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_plot(const PlotOptions& o) {
@@ -330,7 +409,8 @@ int run_plot(const PlotOptions& o) {
   if (o.kind == "density") return plot_density(o);
   if (o.kind == "survival") return plot_survival(o);
   if (o.kind == "transitions") return plot_transitions(o);
-  throw InputError("plot: " + o.kind + ": expected fitness, phases, optimizers, density, survival or transitions");
+  if (o.kind == "roughness") return plot_roughness(o);
+  throw InputError("plot: " + o.kind + ": expected fitness, phases, optimizers, density, survival, transitions or roughness");
 }
 
 }  // namespace walklab::app

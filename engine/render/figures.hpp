@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/density_map.hpp"
+#include "analysis/roughness_sweep.hpp"
 #include "analysis/run_log.hpp"
 #include "analysis/survival.hpp"
 #include "analysis/transitions.hpp"
@@ -81,6 +82,16 @@ struct TransitionsFigureOptions {
 /// velocity would lose on a rigid leading leg (Transition::point_mass_strike_loss).
 cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const biped2d::Params& params,
                            const TransitionsFigureOptions& options = {}, PlotArea* area = nullptr);
+
+/// One colour per walker of the roughness figure (BGR), in the order the curves come.
+cv::Scalar roughness_curve_colour(std::size_t index);
+
+/// `walklab plot roughness`: two panels against the terrain roughness, the share of trials that
+/// fell (left) and the Cmt of those that did not (right; a roughness at which every trial fell
+/// has no point), one line per walker, with the paper's targets (15 % falls, Cmt 0.06) dashed.
+/// `areas`, when given, receives both panels' data areas (in the whole image's pixels).
+cv::Mat roughness_figure(const std::vector<analysis::RoughnessCurve>& curves, cv::Size size = {1600, 650},
+                         const std::string& title = "", std::vector<PlotArea>* areas = nullptr);
 
 /// The cell colour of a survival fraction in [0, 1] (white to dark blue).
 cv::Scalar survival_colour(double value);

@@ -176,6 +176,41 @@ TEST(Plot, TransitionsOfOneTrial) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Plot, RoughnessSweepsWalkersOverTheSameTerrains) {
+  const auto dir = plot_temp_dir();
+  PlotOptions o;
+  o.kind = "roughness";
+  o.walkers = {WALKLAB_TEST_DATA "/lpd-walker.json", WALKLAB_TEST_DATA "/lpd-walker.json"};
+  o.labels = {"first", "again"};
+  o.roughness_values = {1.0, 0.0, 1.0};  // sorted, once each
+  o.trials = 2;
+  o.trial.seed = 4;
+  o.trial.duration = 3.0;
+  o.threads = 1;
+  o.out = (dir / "roughness.png").string();
+  o.csv = (dir / "roughness.csv").string();
+  const nlohmann::json j = run_json(o);
+  ASSERT_EQ(j["walkers"].size(), 2u);
+  ASSERT_EQ(j["walkers"][0]["points"].size(), 2u);
+  EXPECT_EQ(j["walkers"][0]["points"][0]["roughness"].get<double>(), 0.0);
+  EXPECT_EQ(j["walkers"][1]["label"], "again");
+  EXPECT_EQ(j["walkers"][0]["points"], j["walkers"][1]["points"]);  // the same walker, the same terrains
+  EXPECT_EQ(cv::imread(o.out).size(), cv::Size(1600, 650));
+  std::ifstream csv(o.csv);
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 1 + 4);
+  // Labels must match the controllers; a 2D and a 3D walker do not share a roughness.
+  o.labels = {"one"};
+  EXPECT_THROW(run_plot(o), InputError);
+  o.labels.clear();
+  o.walkers = {WALKLAB_TEST_DATA "/lpd-walker.json", asset_path("controllers/3d-bootstrap.json")};
+  EXPECT_THROW(run_plot(o), InputError);
+  o.walkers.clear();
+  EXPECT_THROW(run_plot(o), InputError);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Plot, SurvivalFromTableWritesCsvToo) {
   const auto dir = plot_temp_dir();
   PlotOptions o;

@@ -192,6 +192,43 @@ TEST(TransitionsFigure, EachStepsWorkIsWhereTheDataSays) {
   }
 }
 
+TEST(RoughnessFigure, FallsAndCostAreWhereTheDataSays) {
+  // One walker: 10 %, 50 % and 100 % falls at roughness 0, 0.5 and 1, Cmt 0.1 and 0.2 where
+  // some trials walked; at 1 every trial fell, so it has no cost.
+  analysis::RoughnessCurve walker{"walker", {}};
+  const double roughness[] = {0.0, 0.5, 1.0}, falls[] = {1, 5, 10}, cmt[] = {0.1, 0.2, 0.0};
+  for (int i = 0; i < 3; ++i) {
+    analysis::RoughnessPoint p{roughness[i], {}};
+    p.summary.trials = 10;
+    p.summary.falls = static_cast<int>(falls[i]);
+    p.summary.fall_percent = 10.0 * falls[i];
+    p.summary.cmt_mean = cmt[i];
+    walker.points.push_back(p);
+  }
+  std::vector<PlotArea> areas;
+  const cv::Mat image = roughness_figure({walker}, {1600, 650}, "", &areas);
+  ASSERT_EQ(image.size(), cv::Size(1600, 650));
+  ASSERT_EQ(areas.size(), 2u);
+  EXPECT_LT(areas[0].rect.x + areas[0].rect.width, areas[1].rect.x);  // side by side
+  EXPECT_EQ(areas[0].y_max, 100.0);
+  const cv::Scalar colour = roughness_curve_colour(0);
+  // Along the falls line, halfway between the points: 30 % at 0.25, 75 % at 0.75.
+  EXPECT_LT(colour_distance(pixel_at(image, areas[0].to_pixel(0.25, 30.0)), colour), 80);
+  EXPECT_LT(colour_distance(pixel_at(image, areas[0].to_pixel(0.75, 75.0)), colour), 80);
+  EXPECT_LT(colour_distance(pixel_at(image, areas[1].to_pixel(0.25, 0.15)), colour), 80);
+  // Where every trial fell the cost has no point, and the line does not go on to one.
+  EXPECT_TRUE(is_background(pixel_at(image, areas[1].to_pixel(0.75, 0.19))));
+  EXPECT_TRUE(is_background(pixel_at(image, areas[1].to_pixel(0.95, 0.19))));
+  EXPECT_TRUE(is_background(pixel_at(image, areas[1].to_pixel(0.75, 0.1))));
+  // The targets, dashed grey: 15 % falls, Cmt 0.06.
+  int grey = 0;
+  for (int x = areas[1].rect.x + 5; x < areas[1].rect.x + areas[1].rect.width - 5; ++x) {
+    const cv::Vec3b c = image.at<cv::Vec3b>(static_cast<int>(areas[1].to_pixel(0.0, 0.06).y), x);
+    grey += c[0] < 200 && std::abs(c[0] - c[2]) < 10;
+  }
+  EXPECT_GT(grey, areas[1].rect.width / 4);
+}
+
 TEST(SurvivalFigure, CellColoursFollowTheValues) {
   analysis::SurvivalTable t;
   t.inputs = {"a", "b"};

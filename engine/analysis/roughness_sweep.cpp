@@ -1,0 +1,48 @@
+#include "analysis/roughness_sweep.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace walklab::analysis {
+
+RoughnessCurve sweep_roughness(const biped2d::Params& params, const control::Controller& controller,
+                               const std::vector<double>& roughness, trial::EvaluationSpec spec,
+                               const std::function<void(int, int)>& progress,
+                               trial::BatchRunner* runner) {
+  RoughnessCurve curve;
+  curve.name = controller.name;
+  const int total = spec.trials * static_cast<int>(roughness.size());
+  int done_before = 0;
+  for (const double r : roughness) {
+    spec.roughness = r;
+    auto step_progress = [&](int done, int) {
+      if (progress) progress(done_before + done, total);
+    };
+    curve.points.push_back({r, trial::summarise(trial::evaluate(params, controller, spec,
+                                                                step_progress, nullptr, runner))});
+    done_before += spec.trials;
+  }
+  return curve;
+}
+
+std::string roughness_csv(const std::vector<RoughnessCurve>& curves) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "controller,roughness,trials,falls,fall_percent,cmt_mean,cmt_std,cmt_all_mean,distance_"
+         "mean,speed_mean,"
+         "step_length_mean,double_stance_percent\n";
+  for (const RoughnessCurve& c : curves) {
+    std::string name = c.name;  // a label: a comma in it would shift the columns
+    std::replace(name.begin(), name.end(), ',', ';');
+    for (const RoughnessPoint& p : c.points) {
+      const trial::EvaluationSummary& s = p.summary;
+      out << name << ',' << p.roughness << ',' << s.trials << ',' << s.falls << ','
+          << s.fall_percent << ',' << s.cmt_mean << ',' << s.cmt_std << ',' << s.cmt_all_mean << ','
+          << s.distance_mean << ',' << s.speed_mean << ',' << s.step_length_mean << ','
+          << s.double_stance_percent << '\n';
+    }
+  }
+  return out.str();
+}
+
+}  // namespace walklab::analysis
