@@ -341,13 +341,16 @@ int run_command(int argc, char** argv) {
   plt_rgh->add_option("--seed", plot.trial.seed, "terrain seed (trial i walks the same terrain at every roughness)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   plt_rgh->add_option("--model-params", plot.trial.model_params, "model parameter JSON")->check(CLI::ExistingFile);
-  plt_rgh->add_option("--budget", plot.trial.budget, "torque budget Ct [N m s] (default: 3000 LPD, 1000 others; joules with --work-budget)")
+  plt_rgh->add_option("--budget", plot.trial.budget,
+                      "budget of every walker swept: Ct [N m s], joules with --work-budget (default: each one's "
+                      "topology's, 3000 LPD, 1000 others)")
       ->check(CLI::PositiveNumber);
   plt_rgh->add_flag("--work-budget", plot.trial.work_budget, "the budget counts mechanical work [J] (paper §4's variant; 2D)");
   plt_rgh->add_option("--duration", plot.trial.duration, "time cap per trial [s] (default 120)")->check(CLI::PositiveNumber);
   plt_rgh->add_option("--csv", plot.csv, "also write the curves as CSV");
   plt_rgh->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
   plt_rgh->add_flag("--quiet,-q", plot_quiet, "no progress bar");
+  plt_rgh->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun; 2D)");
 
   // An unknown first word is a mistyped command: name it and the commands there are.
   if (argc > 1 && argv[1][0] != '-') {

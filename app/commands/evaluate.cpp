@@ -47,8 +47,8 @@ int run_evaluate(const EvaluateOptions& o) {
                 {"distance_std", s.distance_std},
                 {"cmt_mean", s.cmt_mean},
                 {"cmt_std", s.cmt_std},
-                {"cmt_all_mean", s.cmt_all_mean},
-                {"cmt_all_std", s.cmt_all_std},
+                {"cmt_all_mean", s.cmt_all_trials > 0 ? nlohmann::json(s.cmt_all_mean) : nlohmann::json()},
+                {"cmt_all_std", s.cmt_all_trials > 0 ? nlohmann::json(s.cmt_all_std) : nlohmann::json()},
                 {"cmt_all_trials", s.cmt_all_trials},
                 {"speed_mean", s.speed_mean},
                 {"step_length_mean", s.step_length_mean},
@@ -75,9 +75,10 @@ int run_evaluate(const EvaluateOptions& o) {
     std::cout << std::fixed << std::setprecision(3) << s.trials << " trials: " << s.fall_percent << " % fell, distance "
               << s.distance_mean << " ± " << s.distance_std << " m\n"
               << "over trials that did not fall: Cmt " << s.cmt_mean << " ± " << s.cmt_std << ", speed " << s.speed_mean
-              << " m/s, step length " << s.step_length_mean << " m, double stance " << s.double_stance_percent << " %\n"
-              << "over all " << s.cmt_all_trials << " trials past the start (" << trial::kStartDistance
-              << " m), falls included as in Table 4: Cmt " << s.cmt_all_mean << " ± " << s.cmt_all_std << "\n";
+              << " m/s, step length " << s.step_length_mean << " m, double stance " << s.double_stance_percent << " %\n";
+    if (s.cmt_all_trials > 0)
+      std::cout << "over all " << s.cmt_all_trials << " trials past the start (" << trial::kStartDistance
+                << " m), falls included as in Table 4: Cmt " << s.cmt_all_mean << " ± " << s.cmt_all_std << "\n";
     if (s.falls > 0) {
       std::cout << "falls: " << s.falls_within_2m << " within the first 2 m; median fall at " << s.fall_distance_quartiles[1]
                 << " m;";

@@ -320,12 +320,28 @@ int plot_survival(const PlotOptions& o) {
   return 0;
 }
 
+// The legend's labels: each file's name, with its folder where two names are the same
+// (runs/a/winner.json and runs/b/winner.json: "a/winner", "b/winner").
+std::vector<std::string> default_labels(const std::vector<std::string>& files) {
+  std::vector<std::string> labels;
+  for (const std::string& f : files) labels.push_back(std::filesystem::path(f).stem().string());
+  for (std::size_t i = 0; i < files.size(); ++i)
+    if (std::count(labels.begin(), labels.end(), std::filesystem::path(files[i]).stem().string()) > 1) {
+      const std::filesystem::path path(files[i]);
+      labels[i] = (path.parent_path().filename() / path.stem()).string();
+    }
+  return labels;
+}
+
 // Falls and Cmt against terrain roughness for one or more walkers (analysis::sweep_roughness).
 int plot_roughness(const PlotOptions& o) {
   if (o.walkers.empty()) throw InputError("plot roughness: give at least one --controller FILE");
   if (!o.labels.empty() && o.labels.size() != o.walkers.size())
     throw InputError("plot roughness: " + std::to_string(o.labels.size()) + " --label for " +
                      std::to_string(o.walkers.size()) + " --controller: give one each, or none");
+  if (const auto folder = std::filesystem::path(o.csv).parent_path();
+      !o.csv.empty() && !folder.empty() && !std::filesystem::is_directory(folder))
+    throw InputError(o.csv + ": no such folder");
   std::vector<control::Controller> controllers;
   for (const std::string& file : o.walkers) controllers.push_back(io::load_controller(file));
   const bool three_d = controllers.front().model == "3d";
@@ -342,9 +358,12 @@ int plot_roughness(const PlotOptions& o) {
     if (!(r >= 0.0 && r <= 10.0)) throw InputError("--roughness-values: " + std::to_string(r) + ": expected 0 to 10");
   std::sort(values.begin(), values.end());
   values.erase(std::unique(values.begin(), values.end()), values.end());
+  const double total_trials = static_cast<double>(o.trials) * static_cast<double>(values.size() * controllers.size());
+  if (total_trials > 1e9) throw InputError("plot roughness: more than 10^9 trials; fewer --trials or values");
+  const int total = static_cast<int>(total_trials);
   const biped2d::Params params = load_model_params(three_d ? "" : o.trial.model_params);
   const std::unique_ptr<trial::BatchRunner> runner3d = three_d ? make_batch_runner_3d(o.trial.model_params, o.threads) : nullptr;
-  const int total = o.trials * static_cast<int>(values.size() * controllers.size());
+  const std::vector<std::string> labels = o.labels.empty() ? default_labels(o.walkers) : o.labels;
   ProgressBar bar("trials", total, o.progress);
   std::vector<analysis::RoughnessCurve> curves;
   for (std::size_t i = 0; i < controllers.size(); ++i) {
@@ -359,25 +378,42 @@ int plot_roughness(const PlotOptions& o) {
       std::lock_guard lock(bar_mutex);
       bar.update(before + done);
     }, runner3d ? runner3d.get() : cluster_runner()));
-    curves.back().name = o.labels.empty() ? std::filesystem::path(o.walkers[i]).stem().string() : o.labels[i];
+    curves.back().name = labels[i];
   }
   bar.finish();
-  write_png(o.out, render::roughness_figure(curves, parse_size(o.size, {1600, 650}), o.title));
+  // The targets where every walker shares them: LPD's, or FIL, SIL and RSIL's (2D).
+  render::RoughnessFigureOptions figure;
+  figure.size = parse_size(o.size, figure.size);
+  figure.title = o.title;
+  if (three_d) {
+    figure.x_label = "terrain scale r (Appendix A; the paper's tournament: 0.01)";
+  } else {
+    const auto lpd = [](const control::Controller& c) { return c.topology == control::Topology::kLPD; };
+    if (std::all_of(controllers.begin(), controllers.end(), lpd)) figure.falls_target = 25.0, figure.cmt_target = 0.22;
+    else if (std::none_of(controllers.begin(), controllers.end(), lpd)) figure.falls_target = 15.0, figure.cmt_target = 0.06;
+  }
+  write_png(o.out, render::roughness_figure(curves, figure));
   if (!o.csv.empty()) {
     std::ofstream csv(o.csv);
     csv << analysis::roughness_csv(curves);
     if (!csv) throw InputError(o.csv + ": cannot write the curves");
   }
+  // A mean over no trials is null, not 0.
+  auto mean = [](bool defined, double value) { return defined ? nlohmann::json(value) : nlohmann::json(); };
   nlohmann::json walkers = nlohmann::json::array();
   for (std::size_t i = 0; i < curves.size(); ++i) {
     nlohmann::json points = nlohmann::json::array();
-    for (const analysis::RoughnessPoint& p : curves[i].points)
+    for (const analysis::RoughnessPoint& p : curves[i].points) {
+      const trial::EvaluationSummary& s = p.summary;
+      const bool walked = s.falls < s.trials;
       points.push_back({{"roughness", p.roughness},
-                        {"fall_percent", p.summary.fall_percent},
-                        {"cmt_mean", p.summary.cmt_mean},
-                        {"cmt_all_mean", p.summary.cmt_all_mean},
-                        {"distance_mean", p.summary.distance_mean},
-                        {"speed_mean", p.summary.speed_mean}});
+                        {"fall_percent", s.fall_percent},
+                        {"cmt_mean", mean(walked, s.cmt_mean)},
+                        {"speed_mean", mean(walked, s.speed_mean)},
+                        {"cmt_all_mean", mean(s.cmt_all_trials > 0, s.cmt_all_mean)},
+                        {"cmt_all_trials", s.cmt_all_trials},
+                        {"distance_mean", s.distance_mean}});
+    }
     walkers.push_back({{"label", curves[i].name}, {"controller", o.walkers[i]}, {"points", std::move(points)}});
   }
   if (o.json) {
@@ -387,8 +423,11 @@ int plot_roughness(const PlotOptions& o) {
               << o.trials << " trials each\n";
     for (const analysis::RoughnessCurve& c : curves) {
       std::cout << c.name << ":";
-      for (const analysis::RoughnessPoint& p : c.points)
-        std::printf(" %.3g: %.1f %% falls, Cmt %.3f;", p.roughness, p.summary.fall_percent, p.summary.cmt_mean);
+      for (const analysis::RoughnessPoint& p : c.points) {
+        std::printf(" %.3g: %.1f %% falls", p.roughness, p.summary.fall_percent);
+        if (p.summary.falls < p.summary.trials) std::printf(", Cmt %.3f", p.summary.cmt_mean);
+        std::printf(";");
+      }
       std::cout << "\n";
     }
   }

@@ -28,18 +28,28 @@ RoughnessCurve sweep_roughness(const biped2d::Params& params, const control::Con
 std::string roughness_csv(const std::vector<RoughnessCurve>& curves) {
   std::ostringstream out;
   out.precision(17);
-  out << "controller,roughness,trials,falls,fall_percent,cmt_mean,cmt_std,cmt_all_mean,distance_"
-         "mean,speed_mean,"
-         "step_length_mean,double_stance_percent\n";
+  out << "label,roughness,trials,falls,fall_percent,cmt_mean,cmt_std,speed_mean,step_length_mean,"
+         "double_stance_percent,cmt_all_trials,cmt_all_mean,distance_mean\n";
+  // A mean over no trials: an empty cell.
+  auto cell = [&out](bool defined, double value) {
+    out << ',';
+    if (defined) out << value;
+  };
   for (const RoughnessCurve& c : curves) {
     std::string name = c.name;  // a label: a comma in it would shift the columns
     std::replace(name.begin(), name.end(), ',', ';');
     for (const RoughnessPoint& p : c.points) {
       const trial::EvaluationSummary& s = p.summary;
-      out << name << ',' << p.roughness << ',' << s.trials << ',' << s.falls << ','
-          << s.fall_percent << ',' << s.cmt_mean << ',' << s.cmt_std << ',' << s.cmt_all_mean << ','
-          << s.distance_mean << ',' << s.speed_mean << ',' << s.step_length_mean << ','
-          << s.double_stance_percent << '\n';
+      const bool walked = s.falls < s.trials;
+      out << name << ',' << p.roughness << ',' << s.trials << ',' << s.falls;
+      cell(s.trials > 0, s.fall_percent);
+      for (const double v :
+           {s.cmt_mean, s.cmt_std, s.speed_mean, s.step_length_mean, s.double_stance_percent})
+        cell(walked, v);
+      out << ',' << s.cmt_all_trials;
+      cell(s.cmt_all_trials > 0, s.cmt_all_mean);
+      cell(s.trials > 0, s.distance_mean);
+      out << '\n';
     }
   }
   return out.str();

@@ -33,9 +33,10 @@ RoughnessCurve sweep_roughness(const biped2d::Params& params, const control::Con
                                const std::function<void(int, int)>& progress = {},
                                trial::BatchRunner* runner = nullptr);
 
-/// The curves as CSV: one row per controller and roughness (controller, roughness, trials,
-/// falls, fall_percent, cmt_mean, cmt_std, cmt_all_mean, distance_mean, speed_mean,
-/// step_length_mean, double_stance_percent).
+/// The curves as CSV: one row per walker and roughness (label, roughness, trials, falls,
+/// fall_percent, then over the trials that did not fall cmt_mean, cmt_std, speed_mean,
+/// step_length_mean, double_stance_percent, then cmt_all_trials, cmt_all_mean, distance_mean).
+/// A mean over no trial is an empty cell, not 0.
 std::string roughness_csv(const std::vector<RoughnessCurve>& curves);
 
 }  // namespace walklab::analysis

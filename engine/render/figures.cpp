@@ -153,71 +153,63 @@ cv::Mat optimizer_figure(const std::vector<OptimizerCurves>& optimizers, cv::Siz
 }
 
 cv::Scalar roughness_curve_colour(std::size_t index) {
-  // Blue, orange, green, purple, red, grey (BGR): distinct in print and for most colour vision.
-  static const cv::Scalar palette[] = {kBestColour, kMeanColour, {60, 150, 40}, {150, 60, 140}, {40, 40, 200}, {120, 120, 120}};
+  // Blue, orange, green, purple, red, teal (BGR), then again; grey is the targets'.
+  static const cv::Scalar palette[] = {kBestColour, kMeanColour, {60, 150, 40}, {150, 60, 140}, {40, 40, 200}, {150, 140, 20}};
   return palette[index % std::size(palette)];
 }
 
-cv::Mat roughness_figure(const std::vector<analysis::RoughnessCurve>& curves, cv::Size size, const std::string& title,
+cv::Mat roughness_figure(const std::vector<analysis::RoughnessCurve>& curves, const RoughnessFigureOptions& o,
                          std::vector<PlotArea>* areas) {
+  const cv::Size size = o.size;
   cv::Mat image(size, CV_8UC3, kFigurePaper);
-  const int title_height = static_cast<int>(std::lround(50.0 * size.width / 1600.0));
-  draw_text(image, title.empty() ? "Falls and cost against terrain roughness" : title,
-            {size.width / 2, title_height * 2 / 3}, 0.8 * size.width / 1600.0, kFigureInk, Align::kCentre, 2);
-  const double x_max = [&] {
-    double m = 0.0;
-    for (const auto& c : curves)
-      for (const auto& p : c.points) m = std::max(m, p.roughness);
-    return m > 0.0 ? m : 1.0;
-  }();
-  // A dashed horizontal target line across a panel.
-  auto target = [&](const PlotArea& a, double y) {
-    const cv::Scalar grey{150, 150, 150};
-    const cv::Point2d from = a.to_pixel(a.x_min, y), to = a.to_pixel(a.x_max, y);
-    const double dash = 10.0 * size.width / 1600.0;
-    for (double x = from.x; x < to.x; x += 2.0 * dash)
-      cv::line(image, {static_cast<int>(x), static_cast<int>(from.y)},
-               {static_cast<int>(std::min(x + dash, to.x)), static_cast<int>(from.y)}, grey, 1, cv::LINE_AA);
-  };
+  const double k = size.width / 1600.0;
+  const int title_height = static_cast<int>(std::lround(50.0 * k));
+  draw_text(image, o.title.empty() ? "Falls and cost against terrain roughness" : o.title,
+            {size.width / 2, title_height * 2 / 3}, 0.8 * k, kFigureInk, Align::kCentre, 2);
+  double x_max = 0.0;
+  for (const auto& c : curves)
+    for (const auto& p : c.points) x_max = std::max(x_max, p.roughness);
+  if (!(x_max > 0.0)) x_max = 1.0;
   for (int panel = 0; panel < 2; ++panel) {
     const bool falls = panel == 0;
     LinePlot plot;
-    plot.x_label = "terrain roughness (1 = the paper's)";
+    plot.x_label = o.x_label;
     plot.y_label = falls ? "trials that fell [%]" : "Cmt of the trials that did not fall";
     plot.legend = falls ? Corner::kTopLeft : Corner::kBottomRight;
     plot.x_min = 0.0;
     plot.x_max = x_max;
-    plot.y_min = 0.0;
-    if (falls) plot.y_max = 100.0;
+    // A little room under 0 % and over 100 %, so that lines there stay off the frame.
+    plot.y_min = falls ? -3.0 : 0.0;
+    if (falls) plot.y_max = 103.0;
     for (std::size_t i = 0; i < curves.size(); ++i) {
       PlotSeries s;
       s.colour = roughness_curve_colour(i);
       s.thickness = 3;
+      s.marker = 5;
       s.label = curves[i].name;
       for (const analysis::RoughnessPoint& p : curves[i].points) {
         const trial::EvaluationSummary& summary = p.summary;
         s.x.push_back(p.roughness);
-        // No walked trial, no cost: no point (the plot skips what is not finite).
+        // No walked trial, no cost: no point (the plot leaves out what is not finite).
         s.y.push_back(falls ? summary.fall_percent
                             : summary.falls < summary.trials ? summary.cmt_mean : std::nan(""));
       }
       plot.series.push_back(std::move(s));
+    }
+    // The target last, so that it is drawn under the walkers (and its value is in the range).
+    if (const double target = falls ? o.falls_target : o.cmt_target; std::isfinite(target)) {
+      PlotSeries line{{0.0, x_max}, {target, target}, {150, 150, 150}, 1, "", {}, {}, {}};
+      char label[64];
+      std::snprintf(label, sizeof label, falls ? "target: %g %%" : "target: %g", target);
+      line.label = label;
+      line.dashed = true;
+      plot.series.push_back(std::move(line));
     }
     const cv::Rect rect(panel * size.width / 2, title_height, size.width / 2, size.height - title_height);
     cv::Mat part = image(rect);
     PlotArea a = draw_line_plot(plot, part);
     a.rect.x += rect.x;
     a.rect.y += rect.y;
-    target(a, falls ? 15.0 : 0.06);
-    // A dot at each measured roughness: the lines between are only a guide.
-    const int radius = std::max(2, static_cast<int>(std::lround(5.0 * size.width / 1600.0)));
-    for (const PlotSeries& s : plot.series)
-      for (std::size_t k = 0; k < s.x.size(); ++k)
-        if (std::isfinite(s.y[k]) && s.y[k] <= a.y_max) {
-          const cv::Point2d c = a.to_pixel(s.x[k], s.y[k]);
-          cv::circle(image, {static_cast<int>(std::lround(c.x)), static_cast<int>(std::lround(c.y))}, radius, s.colour,
-                     cv::FILLED, cv::LINE_AA);
-        }
     if (areas) areas->push_back(a);
   }
   return image;

@@ -1,6 +1,7 @@
 #pragma once
 // The paper's figures from WalkLab's own data (issue 7): fitness per generation (Figures 4 and 7),
 // kinematic density maps (Figures 6 and 8) and the connection survival table (Table 3).
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -86,12 +87,22 @@ cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const
 /// One colour per walker of the roughness figure (BGR), in the order the curves come.
 cv::Scalar roughness_curve_colour(std::size_t index);
 
+struct RoughnessFigureOptions {
+  cv::Size size{1600, 650};
+  std::string title;  ///< default: "Falls and cost against terrain roughness"
+  std::string x_label = "terrain roughness (1 = the paper's)";
+  /// Dashed reference lines, e.g. the issue's targets for FIL, SIL and RSIL (15 %, 0.06); NaN:
+  /// none.
+  double falls_target = std::nan("");
+  double cmt_target = std::nan("");
+};
+
 /// `walklab plot roughness`: two panels against the terrain roughness, the share of trials that
 /// fell (left) and the Cmt of those that did not (right; a roughness at which every trial fell
-/// has no point), one line per walker, with the paper's targets (15 % falls, Cmt 0.06) dashed.
-/// `areas`, when given, receives both panels' data areas (in the whole image's pixels).
-cv::Mat roughness_figure(const std::vector<analysis::RoughnessCurve>& curves, cv::Size size = {1600, 650},
-                         const std::string& title = "", std::vector<PlotArea>* areas = nullptr);
+/// has no point, and the line breaks there), one line per walker with a dot at each roughness
+/// measured. `areas`, when given, receives both panels' data areas (in the whole image's pixels).
+cv::Mat roughness_figure(const std::vector<analysis::RoughnessCurve>& curves, const RoughnessFigureOptions& options = {},
+                         std::vector<PlotArea>* areas = nullptr);
 
 /// The cell colour of a survival fraction in [0, 1] (white to dark blue).
 cv::Scalar survival_colour(double value);

@@ -26,6 +26,26 @@ cv::Point to_point(const cv::Point2d& p) {
   return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))};
 }
 
+// A polyline as dashes of `dash` pixels with gaps as long, the pattern running on across corners.
+void dashed_polyline(cv::Mat& image, const std::vector<cv::Point>& points, const cv::Scalar& colour, int thickness,
+                     double dash) {
+  double phase = 0.0;  // distance along the pattern of one dash and one gap
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const cv::Point2d a = points[i - 1], b = points[i];
+    const double length = std::hypot(b.x - a.x, b.y - a.y);
+    for (double done = 0.0; done < length;) {
+      const bool on = phase < dash;
+      const double run = std::min(length - done, (on ? dash : 2.0 * dash) - phase);
+      if (on) {
+        const cv::Point2d from = a + (b - a) * (done / length), to = a + (b - a) * ((done + run) / length);
+        cv::line(image, to_point(from), to_point(to), colour, thickness, cv::LINE_AA);
+      }
+      done += run;
+      phase = std::fmod(phase + run, 2.0 * dash);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<double> nice_ticks(double lo, double hi, int target) {
@@ -200,9 +220,25 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
       cv::polylines(data, std::vector<std::vector<cv::Point>>{pixels(s.x, *edge)}, false, s.colour,
                     line_k, cv::LINE_AA);
   }
-  for (const PlotSeries& s : series)
-    cv::polylines(data, std::vector<std::vector<cv::Point>>{pixels(s.x, s.y)}, false, s.colour,
-                  std::max(1, static_cast<int>(std::lround(s.thickness * k))), cv::LINE_AA);
+  // Lines break where a value is missing, rather than bridging it.
+  auto pieces = [&](const std::vector<double>& xs, const std::vector<double>& ys) {
+    std::vector<std::vector<cv::Point>> out(1);
+    for (std::size_t i = 0; i < xs.size() && i < ys.size(); ++i) {
+      if (std::isfinite(ys[i])) out.back().push_back(to_point(area.to_pixel(xs[i], ys[i])) - origin);
+      else if (!out.back().empty()) out.emplace_back();
+    }
+    return out;
+  };
+  for (const PlotSeries& s : series) {
+    const int thickness = std::max(1, static_cast<int>(std::lround(s.thickness * k)));
+    for (const std::vector<cv::Point>& piece : pieces(s.x, s.y)) {
+      if (s.dashed) dashed_polyline(data, piece, s.colour, thickness, 10.0 * k);
+      else cv::polylines(data, std::vector<std::vector<cv::Point>>{piece}, false, s.colour, thickness, cv::LINE_AA);
+      if (s.marker > 0)
+        for (const cv::Point& p : piece)
+          cv::circle(data, p, std::max(2, static_cast<int>(std::lround(s.marker * k))), s.colour, cv::FILLED, cv::LINE_AA);
+    }
+  }
   cv::rectangle(image, area.rect, kFigureInk, 1);
 
   // Labels and title.
@@ -222,10 +258,12 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
     cv::Scalar colour;
     bool band;
     int thickness;
+    bool dashed = false;
+    int marker = 0;
   };
   std::vector<Entry> entries;
   for (const PlotSeries& s : plot.series) {
-    if (!s.label.empty()) entries.push_back({s.label, s.colour, false, s.thickness});
+    if (!s.label.empty()) entries.push_back({s.label, s.colour, false, s.thickness, s.dashed, s.marker});
     if (!s.band_label.empty()) entries.push_back({s.band_label, s.colour, true, 1});
   }
   if (plot.right && !plot.right->series.label.empty())
@@ -258,8 +296,12 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
         cv::addWeighted(tint, 0.18, patch, 0.82, 0.0, patch);
         cv::rectangle(image, cv::Rect(a.x, y - row / 4, swatch, row / 2), e.colour, 1);
       } else {
-        cv::line(image, a, b, e.colour, std::max(1, static_cast<int>(std::lround(e.thickness * k))),
-                 cv::LINE_AA);
+        const int thickness = std::max(1, static_cast<int>(std::lround(e.thickness * k)));
+        if (e.dashed) dashed_polyline(image, {a, b}, e.colour, thickness, 8.0 * k);
+        else cv::line(image, a, b, e.colour, thickness, cv::LINE_AA);
+        if (e.marker > 0)
+          cv::circle(image, (a + b) / 2, std::max(2, static_cast<int>(std::lround(e.marker * k))), e.colour, cv::FILLED,
+                     cv::LINE_AA);
       }
       draw_text(image, e.text, {b.x + pad, y}, tick_scale, kFigureInk, Align::kLeft, 1, true);
     }

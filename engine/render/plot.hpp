@@ -32,6 +32,7 @@ std::pair<double, double> nice_range(double lo, double hi, int target = 6);
 /// A tick label with as many decimals as the step needs ("0.25", "1500").
 std::string tick_label(double value, double step);
 
+/// One line of a chart. A point whose y is not finite is left out, and the line breaks there.
 struct PlotSeries {
   std::vector<double> x, y;
   cv::Scalar colour{0, 0, 0};  ///< BGR
@@ -41,6 +42,8 @@ struct PlotSeries {
   /// paper's Figures 4 and 7 draw them.
   std::vector<double> band_low, band_high;
   std::string band_label;  ///< legend entry for the band; empty: none
+  bool dashed = false;     ///< a dashed line (a target, a reference)
+  int marker = 0;          ///< [px at 1200x700] radius of a dot at every point; 0: none
 };
 
 enum class Corner { kTopLeft, kTopRight, kBottomLeft, kBottomRight };

@@ -19,11 +19,11 @@ struct EvaluationSpec {
   TrialConfig config;
 };
 
-/// Summary over trials (SPEC §7). Gait metrics (speed, step length, double stance, Cmt) are
-/// averaged over the trials that did not fall, as the paper's Table 5 uses successful trials.
 /// [m] The hip travel that tells a fall in the gait initiation (paper §2.6) from one while walking.
 inline constexpr double kStartDistance = 2.0;
 
+/// Summary over trials (SPEC §7). Gait metrics (speed, step length, double stance, Cmt) are
+/// averaged over the trials that did not fall, as the paper's Table 5 uses successful trials.
 struct EvaluationSummary {
   int trials = 0;
   int falls = 0;
@@ -34,9 +34,10 @@ struct EvaluationSummary {
   double cmt_std = 0.0;
   /// Cmt over every trial, fallen or not, that got past the start (kStartDistance of hip
   /// travel): the paper's Table 4 averages "the Cmt values computed over the 1000 runs" (§3.3),
-  /// falls included, where its Table 5 uses successful trials. A trial that falls within its
+  /// falls included, where its Table 5 uses successful trials. A trial that ends within its
   /// first steps has no cost per distance worth the name (a few joules over centimetres), so it
-  /// is left out [A]; cmt_all_trials says how many counted.
+  /// is left out [A], whether it fell or not (a time cap that short, a walker standing still);
+  /// cmt_all_trials says how many counted, and with none the mean and sd are 0.
   double cmt_all_mean = 0.0;
   double cmt_all_std = 0.0;
   int cmt_all_trials = 0;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "analysis/csv.hpp"
@@ -32,7 +33,7 @@ TEST(RoughnessSweep, EveryRoughnessWalksTheSameTerrainsScaled) {
   ASSERT_EQ(curve.points.size(), 2u);
   EXPECT_EQ(curve.points[0].roughness, 0.0);
   // Roughness 0 scales every seed's terrain to the same flat ground: one trial, three times.
-  EXPECT_EQ(curve.points[0].summary.distance_std, 0.0);
+  EXPECT_NEAR(curve.points[0].summary.distance_std, 0.0, 1e-9);  // the sd's rounding, no more
   EXPECT_GT(curve.points[0].summary.distance_mean, 2.0);
   // At 0.5 the seeds' profiles differ, and the point is the evaluation at that roughness.
   EXPECT_GT(curve.points[1].summary.distance_std, 0.0);
@@ -50,9 +51,11 @@ TEST(RoughnessSweep, CsvHasARowPerWalkerAndRoughness) {
   for (double r : {0.0, 1.0}) {
     RoughnessPoint p{r, {}};
     p.summary.trials = 10;
-    p.summary.falls = static_cast<int>(r * 4);
-    p.summary.fall_percent = 40.0 * r;
-    p.summary.cmt_mean = 0.05 + r;
+    p.summary.falls = r > 0.0 ? 10 : 4;  // at roughness 1 every trial fell
+    p.summary.fall_percent = 10.0 * p.summary.falls;
+    p.summary.cmt_mean = 0.05;
+    p.summary.cmt_all_trials = r > 0.0 ? 3 : 10;
+    p.summary.cmt_all_mean = 0.05 + r;
     a.points.push_back(p);
     b.points.push_back(p);
   }
@@ -60,16 +63,21 @@ TEST(RoughnessSweep, CsvHasARowPerWalkerAndRoughness) {
   std::string line;
   std::getline(csv, line);
   const std::vector<std::string> header = split_csv_line(line);
-  ASSERT_EQ(header.size(), 12u);
+  ASSERT_EQ(header.size(), 13u);
   EXPECT_EQ(header[1], "roughness");
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(csv, line)) rows.push_back(split_csv_line(line));
-  ASSERT_EQ(rows.size(), 4u);
-  for (const auto& row : rows) EXPECT_EQ(row.size(), header.size());
-  EXPECT_EQ(rows[0][0], "fil; flat");  // a comma in a label would shift the columns
-  EXPECT_EQ(std::stod(rows[1][1]), 1.0);
-  EXPECT_EQ(std::stoi(rows[1][3]), 4);
-  EXPECT_DOUBLE_EQ(std::stod(rows[3][5]), 1.05);
+  EXPECT_EQ(header[5], "cmt_mean");
+  std::vector<std::string> lines;
+  while (std::getline(csv, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u);
+  for (const std::string& l : lines) EXPECT_EQ(std::count(l.begin(), l.end(), ','), 12) << l;
+  const std::vector<std::string> flat = split_csv_line(lines[0]), rough = split_csv_line(lines[1]);
+  EXPECT_EQ(flat[0], "fil; flat");  // a comma in a label would shift the columns
+  EXPECT_DOUBLE_EQ(std::stod(flat[5]), 0.05);
+  EXPECT_EQ(std::stod(rough[1]), 1.0);
+  EXPECT_EQ(std::stoi(rough[3]), 10);
+  EXPECT_EQ(rough[5], "");  // no trial walked: no Cmt, not 0
+  EXPECT_EQ(std::stoi(rough[10]), 3);
+  EXPECT_DOUBLE_EQ(std::stod(rough[11]), 1.05);  // the falls past the start still have one
 }
 
 }  // namespace

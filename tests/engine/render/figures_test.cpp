@@ -206,11 +206,14 @@ TEST(RoughnessFigure, FallsAndCostAreWhereTheDataSays) {
     walker.points.push_back(p);
   }
   std::vector<PlotArea> areas;
-  const cv::Mat image = roughness_figure({walker}, {1600, 650}, "", &areas);
+  RoughnessFigureOptions options;
+  options.falls_target = 15.0;
+  options.cmt_target = 0.06;
+  const cv::Mat image = roughness_figure({walker}, options, &areas);
   ASSERT_EQ(image.size(), cv::Size(1600, 650));
   ASSERT_EQ(areas.size(), 2u);
   EXPECT_LT(areas[0].rect.x + areas[0].rect.width, areas[1].rect.x);  // side by side
-  EXPECT_EQ(areas[0].y_max, 100.0);
+  EXPECT_GE(areas[0].y_max, 100.0);
   const cv::Scalar colour = roughness_curve_colour(0);
   // Along the falls line, halfway between the points: 30 % at 0.25, 75 % at 0.75.
   EXPECT_LT(colour_distance(pixel_at(image, areas[0].to_pixel(0.25, 30.0)), colour), 80);
@@ -220,13 +223,39 @@ TEST(RoughnessFigure, FallsAndCostAreWhereTheDataSays) {
   EXPECT_TRUE(is_background(pixel_at(image, areas[1].to_pixel(0.75, 0.19))));
   EXPECT_TRUE(is_background(pixel_at(image, areas[1].to_pixel(0.95, 0.19))));
   EXPECT_TRUE(is_background(pixel_at(image, areas[1].to_pixel(0.75, 0.1))));
-  // The targets, dashed grey: 15 % falls, Cmt 0.06.
+  // The targets, dashed grey: 15 % falls, Cmt 0.06; dashes, so grey along part of the way.
+  for (int panel = 0; panel < 2; ++panel) {
+    const PlotArea& a = areas[static_cast<std::size_t>(panel)];
+    int grey = 0;
+    for (int x = a.rect.x + a.rect.width / 2; x < a.rect.x + a.rect.width - 5; ++x) {
+      const cv::Vec3b c = image.at<cv::Vec3b>(static_cast<int>(std::lround(a.to_pixel(0.0, panel ? 0.06 : 15.0).y)), x);
+      grey += c[0] < 200 && std::abs(c[0] - c[2]) < 10 && std::abs(c[0] - c[1]) < 10;
+    }
+    EXPECT_GT(grey, a.rect.width / 10) << panel;
+    EXPECT_LT(grey, a.rect.width / 2 - 5) << panel;  // not a solid line
+  }
+  // Without targets, nothing grey there.
+  const cv::Mat bare = roughness_figure({walker}, {}, nullptr);
   int grey = 0;
-  for (int x = areas[1].rect.x + 5; x < areas[1].rect.x + areas[1].rect.width - 5; ++x) {
-    const cv::Vec3b c = image.at<cv::Vec3b>(static_cast<int>(areas[1].to_pixel(0.0, 0.06).y), x);
+  for (int x = areas[1].rect.x + areas[1].rect.width / 2; x < areas[1].rect.x + areas[1].rect.width - 5; ++x) {
+    const cv::Vec3b c = bare.at<cv::Vec3b>(static_cast<int>(std::lround(areas[1].to_pixel(0.0, 0.06).y)), x);
     grey += c[0] < 200 && std::abs(c[0] - c[2]) < 10;
   }
-  EXPECT_GT(grey, areas[1].rect.width / 4);
+  EXPECT_EQ(grey, 0);
+}
+
+TEST(LinePlot, AMissingValueBreaksTheLine) {
+  // 1, 2, missing, 4, 5 along x: the line must not bridge x = 1 to 3.
+  PlotSeries s{{0, 1, 2, 3, 4}, {1, 2, std::nan(""), 4, 5}, {200, 50, 50}, 3, "", {}, {}, {}};
+  LinePlot plot;
+  plot.series = {s};
+  plot.y_min = 0.0;
+  plot.y_max = 6.0;
+  cv::Mat image(700, 1200, CV_8UC3);
+  const PlotArea a = draw_line_plot(plot, image);
+  EXPECT_LT(colour_distance(pixel_at(image, a.to_pixel(0.5, 1.5)), s.colour), 60);
+  EXPECT_LT(colour_distance(pixel_at(image, a.to_pixel(3.5, 4.5)), s.colour), 60);
+  EXPECT_TRUE(is_background(pixel_at(image, a.to_pixel(2.0, 3.0))));  // where the bridge would run
 }
 
 TEST(SurvivalFigure, CellColoursFollowTheValues) {
