@@ -163,6 +163,9 @@ int run_command(int argc, char** argv) {
   edt->add_option("--scale", edit.scale, "NETWORK.INPUT=FACTOR: multiply a weight (repeatable)");
   edt->add_flag("--init", edit.init, "edit the gait initiation weights W_init instead of the walking ones");
   edt->add_option("--name", edit.name, "controller name (default: the input's)");
+  edt->add_option("--topology", edit.topology,
+                  "relabel the links as this topology (LPD, FIL, SIL or RSIL; LPD and FIL only with their own links), "
+                  "e.g. SIL for an RSIL run on a pruned SIL's mask");
   edt->add_option("--out,-o", edit.out, "output controller JSON")->required();
   ShowOptions show;
   auto* shw = ctl->add_subcommand("show", "a controller's networks in physical units");

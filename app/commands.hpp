@@ -65,6 +65,9 @@ struct EditOptions {
   std::vector<std::string> set, add, scale;  ///< NETWORK.INPUT=VALUE, applied in this order
   bool init = false;                         ///< edit W_init (eq. 3) instead of W_walk
   std::string name;
+  /// Relabel the network structure (e.g. an RSIL run on a pruned controller's mask is that
+  /// SIL's links): the links must be the topology's, as the file loader checks.
+  std::string topology;
 };
 int run_controller_edit(const EditOptions& options, const std::string& command_line);
 

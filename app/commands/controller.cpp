@@ -48,8 +48,9 @@ int run_controller_from_pd(const FromPdOptions& o, const std::string& command_li
 int run_controller_edit(const EditOptions& o, const std::string& command_line) {
   control::Controller c = io::load_controller(o.controller);
   const bool weights = !o.set.empty() || !o.add.empty() || !o.scale.empty();
-  if (!weights && o.name.empty())
-    throw InputError("controller edit: nothing to change; give --set, --add or --scale NETWORK.INPUT=VALUE, or --name");
+  if (!weights && o.name.empty() && o.topology.empty())
+    throw InputError(
+        "controller edit: nothing to change; give --set, --add or --scale NETWORK.INPUT=VALUE, --name or --topology");
   const std::string which = o.init ? "init" : "walk";
   auto apply = [&](const std::vector<std::string>& edits, const char* flag, auto change) {
     for (const std::string& text : edits) {
@@ -67,9 +68,21 @@ int run_controller_edit(const EditOptions& o, const std::string& command_line) {
   apply(o.scale, "--scale", [](double w, double v) { return w * v; });
   // The edited file keeps its source's seed and generation (its other weights came from there)
   // and says in its note what it was made from.
+  std::string change = weights ? "weights edited" : o.topology.empty() ? "renamed" : "";
+  if (!o.topology.empty()) {
+    const control::Topology from = c.topology;
+    try {
+      c.topology = control::topology_from_string(o.topology);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--topology: ") + e.what());
+    }
+    // The links must be what the topology allows: the same check a file of it gets on loading.
+    (void)io::controller_from_json(io::Field(io::to_json(c), o.controller + " as " + o.topology));
+    change += (change.empty() ? "" : ", ") + std::string("topology ") + control::to_string(from) + " -> " + o.topology;
+  }
   const control::Provenance source = c.provenance;
   c.provenance.command = command_line;
-  c.provenance.note = (weights ? "weights edited from " : "renamed from ") + o.controller +
+  c.provenance.note = change + " from " + o.controller +
                       (source.command.empty() ? std::string() : " (made by: " + source.command + ")") +
                       (source.note.empty() ? std::string() : "; " + source.note);
   if (!o.name.empty()) c.name = o.name;

@@ -261,6 +261,32 @@ TEST(Cli, EditChangesTheNamedWeightsOnlyAndSaysWhereTheFileCameFrom) {
   EXPECT_FALSE(std::filesystem::exists(kTmp / "edit-refused.json"));
 }
 
+// --topology relabels the links, as an RSIL run on a pruned SIL's mask is that SIL's; LPD and
+// FIL keep their fixed links.
+TEST(Cli, EditRelabelsTheTopologyWhereTheLinksAllowIt) {
+  std::filesystem::create_directories(kTmp);
+  const std::string rsil = kAssets + "/controllers/rsil.json";
+  const auto out = kTmp / "relabelled.json";
+  const CliRun r = run("controller edit " + rsil + " --topology SIL --name probe --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto before = read_json(rsil), after = read_json(out);
+  EXPECT_EQ(after["topology"], "SIL");
+  EXPECT_EQ(after["networks"], before["networks"]);
+  EXPECT_NE(after["provenance"]["note"].get<std::string>().find("topology RSIL -> SIL"), std::string::npos);
+  // And it loads and walks as a SIL: the same trial as the RSIL it came from.
+  const auto walked = [&](const std::string& file) {
+    return nlohmann::json::parse(run("simulate -c " + file + " --seed 3 --duration 2 --json").out)["distance_m"].get<double>();
+  };
+  EXPECT_EQ(walked(out.string()), walked(rsil));
+  // An RSIL's links are not FIL's; a name that is no topology is refused.
+  for (const std::string& bad : {"FIL", "LPD", "XIL"}) {
+    const CliRun e = run("controller edit " + rsil + " --topology " + bad + " --out " + (kTmp / "relabel-refused.json").string());
+    EXPECT_NE(e.exit_code, 0) << bad;
+    EXPECT_NE(e.err.find(bad), std::string::npos) << e.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(kTmp / "relabel-refused.json"));
+}
+
 TEST(Cli, FromPdAndShowRoundTripPhysicalGains) {
   const auto out = kTmp / "pd.json";
   ASSERT_EQ(run("controller from-pd --kp 300 100 300 10 300 20 --kd 15 0 15 0 0 1 --set-points 0.1 0.2 0.3 -0.4 -0.5 0.6 "
