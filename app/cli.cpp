@@ -188,7 +188,8 @@ int run_command(int argc, char** argv) {
   evo->add_option("--out,-o", evolve.out, "run folder to create");
   evo->add_option("--from", evolve.from, "controller to bootstrap from (FIL, RSIL: an LPD winner)")->check(CLI::ExistingFile);
   evo->add_option("--mask", evolve.mask,
-                  "RSIL: the links to evolve, from a survival analysis (plot survival --rsil-mask); default Table 3's")
+                  "RSIL: the links to evolve, from a survival analysis (plot survival --rsil-mask; of one pruned SIL "
+                  "controller, its links: then `controller edit --topology SIL` names the winner); default Table 3's")
       ->check(CLI::ExistingFile);
   evo->add_option("--resume", evolve.resume, "run folder to continue");
   evo->add_flag("--stop-pruning", evolve.stop_pruning,
