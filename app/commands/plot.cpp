@@ -405,7 +405,7 @@ int plot_roughness(const PlotOptions& o) {
     nlohmann::json points = nlohmann::json::array();
     for (const analysis::RoughnessPoint& p : curves[i].points) {
       const trial::EvaluationSummary& s = p.summary;
-      const bool walked = s.falls < s.trials;
+      const bool walked = s.walked() > 0;
       points.push_back({{"roughness", p.roughness},
                         {"fall_percent", s.fall_percent},
                         {"cmt_mean", mean(walked, s.cmt_mean)},
@@ -425,7 +425,7 @@ int plot_roughness(const PlotOptions& o) {
       std::cout << c.name << ":";
       for (const analysis::RoughnessPoint& p : c.points) {
         std::printf(" %.3g: %.1f %% falls", p.roughness, p.summary.fall_percent);
-        if (p.summary.falls < p.summary.trials) std::printf(", Cmt %.3f", p.summary.cmt_mean);
+        if (p.summary.walked() > 0) std::printf(", Cmt %.3f", p.summary.cmt_mean);
         std::printf(";");
       }
       std::cout << "\n";

@@ -40,7 +40,7 @@ std::string roughness_csv(const std::vector<RoughnessCurve>& curves) {
     std::replace(name.begin(), name.end(), ',', ';');
     for (const RoughnessPoint& p : c.points) {
       const trial::EvaluationSummary& s = p.summary;
-      const bool walked = s.falls < s.trials;
+      const bool walked = s.walked() > 0;
       out << name << ',' << p.roughness << ',' << s.trials << ',' << s.falls;
       cell(s.trials > 0, s.fall_percent);
       for (const double v :

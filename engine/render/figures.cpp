@@ -192,7 +192,7 @@ cv::Mat roughness_figure(const std::vector<analysis::RoughnessCurve>& curves, co
         s.x.push_back(p.roughness);
         // No walked trial, no cost: no point (the plot leaves out what is not finite).
         s.y.push_back(falls ? summary.fall_percent
-                            : summary.falls < summary.trials ? summary.cmt_mean : std::nan(""));
+                            : summary.walked() > 0 ? summary.cmt_mean : std::nan(""));
       }
       plot.series.push_back(std::move(s));
     }

@@ -27,6 +27,8 @@ inline constexpr double kStartDistance = 2.0;
 struct EvaluationSummary {
   int trials = 0;
   int falls = 0;
+  /// The trials the gait metrics average over; with none they are 0, which means "no value".
+  int walked() const { return trials - falls; }
   double fall_percent = 0.0;
   double distance_mean = 0.0;
   double distance_std = 0.0;
