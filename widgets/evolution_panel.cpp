@@ -285,10 +285,7 @@ void EvolutionPanel::show_trial_rules() {
     return;
   }
   const auto topology = static_cast<control::Topology>(topology_->currentData().toInt());
-  trial::TrialConfig config;
-  config.torque_budget = trial::paper_torque_budget(topology);
-  trial::apply_rules(trial_rules_, config);
-  rules_->setText(QString::fromStdString(trial::describe_rules(config, topology)));
+  rules_->setText(QString::fromStdString(trial::describe_rules(trial::config_with_rules(trial_rules_, topology), topology)));
 }
 
 void EvolutionPanel::set_three_d(bool three_d) {

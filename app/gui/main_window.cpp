@@ -407,8 +407,7 @@ void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
   config.seed = s.seed;
   config.roughness = s.roughness;
   config.mutation.sigma = evolution::default_sigma(s.topology, "2d");
-  config.trial.torque_budget = trial::paper_torque_budget(s.topology);
-  trial::apply_rules(trial_rules_, config.trial);  // Simulation → Trial rules… (the panel shows them)
+  config.trial = trial::config_with_rules(trial_rules_, s.topology);  // Simulation → Trial rules… (the panel shows them)
   config.trial.max_time = s.trial_seconds;
   config.command = QStringLiteral("walklab (desktop) evolve --topology %1 --optimizer %5 -p %2 -g %3 --seed %4 --trials-per-individual %6%7")
                        .arg(QString::fromStdString(control::to_string(s.topology)))

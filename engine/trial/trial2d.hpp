@@ -93,6 +93,14 @@ inline double paper_torque_budget(control::Topology t) {
   return t == control::Topology::kLPD ? 3000.0 : 1000.0;
 }
 
+/// A trial of `topology` under `rules`: the paper's budget for it unless the rules give one.
+inline TrialConfig config_with_rules(const TrialRules& rules, control::Topology topology) {
+  TrialConfig config;
+  config.torque_budget = paper_torque_budget(topology);
+  apply_rules(rules, config);
+  return config;
+}
+
 /// The trial's budget and the rules that are not the paper's, in words ("work budget 6000 J,
 /// flights up to 0.03 s tolerated"; "torque budget 1000 N m s (the paper's)" for `topology`'s).
 std::string describe_rules(const TrialConfig& config, control::Topology topology);
