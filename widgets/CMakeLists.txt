@@ -5,6 +5,7 @@ add_library(walklab_widgets STATIC
   chart_style.cpp
   evolution_panel.cpp
   fitness_chart.cpp
+  form_fields.cpp
   connection_matrix.cpp
   history_bar.cpp
   image_view.cpp
@@ -15,6 +16,7 @@ add_library(walklab_widgets STATIC
   pd_tuner.cpp
   playback_bar.cpp
   push_panel.cpp
+  roughness_panel.cpp
   scene_view.cpp
   scene_view3d.cpp
   step_chart.cpp

@@ -16,6 +16,7 @@
 #include <QVBoxLayout>
 
 #include "widgets/fitness_chart.hpp"
+#include "widgets/form_fields.hpp"
 
 namespace walklab::widgets {
 namespace {
@@ -53,15 +54,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   generations_->setRange(1, 100000);
   seed_ = new QSpinBox(this);
   seed_->setRange(0, 2147483647);
-  threads_ = new QSpinBox(this);
-  threads_->setRange(1, std::max(1, QThread::idealThreadCount()));
-  threads_->setToolTip(tr("Evaluation threads; the live simulation needs some of one core"));
-  trial_seconds_ = new QDoubleSpinBox(this);
-  trial_seconds_->setRange(0.1, 120.0);
-  trial_seconds_->setSuffix(QStringLiteral(" s"));
-  trial_seconds_->setToolTip(
-      tr("Each evaluation ends at this time if the walker has not fallen or spent its budget "
-         "(the paper: 120 s)"));
+  threads_ = threads_field(this);
+  trial_seconds_ = trial_seconds_field(this, tr("Each evaluation"));
   trials_per_individual_ = new QSpinBox(this);
   trials_per_individual_->setRange(1, 10);  // generations × population × 10 still fits the progress bar's int
   trials_per_individual_->setToolTip(
@@ -83,12 +77,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   auto* out_row = new QHBoxLayout;
   out_row->addWidget(out_dir_, 1);
   out_row->addWidget(browse);
-  const auto add = [&](int r, int c, const QString& label, QWidget* field) {
-    auto* l = new QLabel(label, this);
-    l->setBuddy(field);
-    form->addWidget(l, r, 2 * c);
-    form->addWidget(field, r, 2 * c + 1);
-  };
+  const auto add = [&](int r, int c, const QString& label, QWidget* field) { add_field(*form, r, c, label, field); };
   add(0, 0, tr("Topology"), topology_);
   add(0, 1, tr("Population"), population_);
   add(1, 0, tr("Generations"), generations_);

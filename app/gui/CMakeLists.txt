@@ -2,6 +2,7 @@
 # The simulation thread itself is walklab_live (app/CMakeLists.txt), built without Qt too.
 add_library(walklab_gui STATIC
   evolution_runner.cpp
+  roughness_runner.cpp
   run_browser.cpp
   main_window.cpp
   run_gui.cpp

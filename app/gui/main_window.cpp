@@ -31,6 +31,7 @@
 
 #include "app/commands/model3d.hpp"
 #include "app/gui/evolution_runner.hpp"
+#include "app/gui/roughness_runner.hpp"
 #include "app/gui/run_browser.hpp"
 #include "core/error.hpp"
 #include "io/controller_json.hpp"
@@ -44,6 +45,7 @@
 #include "widgets/pd_tuner.hpp"
 #include "widgets/playback_bar.hpp"
 #include "widgets/push_panel.hpp"
+#include "widgets/roughness_panel.hpp"
 #include "widgets/scene_view.hpp"
 #include "widgets/scene_view3d.hpp"
 #include "widgets/step_chart.hpp"
@@ -129,6 +131,9 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   evolution_panel_ = new widgets::EvolutionPanel(this);
   evolution_panel_->set_trial_rules(trial_rules_);  // rules given on the command line
   bottom_tabs_->addTab(evolution_panel_, tr("Evolution"));
+  roughness_runner_ = new RoughnessRunner(params, this);
+  roughness_panel_ = new widgets::RoughnessPanel(this);
+  bottom_tabs_->addTab(roughness_panel_, tr("Terrain sweep"));
   auto* left = new QSplitter(Qt::Vertical, this);
   left->addWidget(scene_column);
   left->addWidget(bottom_tabs_);
@@ -185,6 +190,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
 MainWindow::~MainWindow() {
   timer_.stop();
   evolution_->cancel();
+  roughness_runner_->cancel();
   simulation3d_.reset();
   simulation_.reset();  // joins the simulation thread before the views go
 }
@@ -391,6 +397,42 @@ void MainWindow::wire() {
             evolution_panel_->set_follow_ups(evolution_->pruning_refusal(),
                                              evolution_->tournament_refusal());
           });
+
+  // Terrain sweep: the same pattern, one controller over several roughness values.
+  connect(roughness_panel_, &widgets::RoughnessPanel::sweep_requested, this, &MainWindow::start_sweep);
+  connect(roughness_panel_, &widgets::RoughnessPanel::cancel_requested, roughness_runner_,
+          &RoughnessRunner::cancel);
+  connect(roughness_runner_, &RoughnessRunner::progress, roughness_panel_, &widgets::RoughnessPanel::on_progress);
+  connect(roughness_runner_, &RoughnessRunner::point_ready, roughness_panel_,
+          &widgets::RoughnessPanel::add_point);
+  connect(roughness_runner_, &RoughnessRunner::finished, roughness_panel_, &widgets::RoughnessPanel::on_finished);
+}
+
+void MainWindow::start_sweep(const widgets::SweepSettings& s) {
+  // The controller as edited, under the trial rules the live walker and the runs use (2D:
+  // Simulation → Trial rules…; 3D: the paper's), as `walklab plot roughness` evaluates it.
+  const control::Controller controller = model_->controller();
+  trial::EvaluationSpec spec;
+  spec.trials = s.trials;
+  spec.seed = s.seed;
+  spec.threads = s.threads;
+  spec.config = simulation3d_ ? trial::default_trial_config_3d()
+                              : trial::config_with_rules(trial_rules_, controller.topology);
+  spec.config.max_time = s.trial_seconds;
+  std::vector<double> roughness = s.values();
+  if (simulation3d_)
+    for (double& r : roughness) r *= kR3dPerSlider;  // the playback bar's units to Appendix A's r
+  QString error;
+  if (!roughness_runner_->start(controller, roughness, spec, &error)) {
+    roughness_panel_->on_error(error);
+    return;
+  }
+  const QString label = controller.name.empty() ? QFileInfo(controller_path_).baseName()
+                                                : QString::fromStdString(controller.name);
+  roughness_panel_->on_started(label, spec.trials * static_cast<int>(roughness.size()),
+                               simulation3d_ ? tr("(the paper's 3D trial)")
+                                             : QStringLiteral("(%1)").arg(QString::fromStdString(trial::describe_rules(
+                                                   spec.config, controller.topology))));
 }
 
 void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
@@ -844,6 +886,7 @@ void MainWindow::enter_3d(const control::Controller& c) {
   history3d_ = {};
   telemetry_->set_three_d(true);
   evolution_->set_params_3d(*params3d_);
+  roughness_runner_->set_params_3d(*params3d_);
   scene3d_->reset_view();
   scene_stack_->setCurrentWidget(scene3d_);
   set_2d_tools_enabled(false);
@@ -874,6 +917,7 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   // walkers; some take the 3D walker's own settings.
   push_panel_->set_three_d(!enabled);
   evolution_panel_->set_three_d(!enabled);
+  roughness_panel_->set_three_d(!enabled);
   // The roughness slider means the 3D terrain's scale r while the 3D walker runs.
   playback_->set_roughness_label_factor(enabled ? 1.0 : kR3dPerSlider);
   QWidget* roughness = playback_->roughness_slider();

@@ -32,6 +32,8 @@ class MessageBar;
 class PdTuner;
 class PlaybackBar;
 class PushPanel;
+class RoughnessPanel;
+struct SweepSettings;
 class SceneView;
 class SceneView3D;
 class TelemetryPlot;
@@ -43,6 +45,7 @@ struct PushSpec;
 namespace walklab::gui {
 
 class EvolutionRunner;
+class RoughnessRunner;
 class RunBrowser;
 
 class MainWindow : public QMainWindow {
@@ -104,6 +107,8 @@ class MainWindow : public QMainWindow {
   widgets::HistoryBar* history_bar() const { return history_bar_; }
   RunBrowser* run_browser() const { return run_browser_; }
   EvolutionRunner& evolution() { return *evolution_; }
+  widgets::RoughnessPanel* roughness_panel() const { return roughness_panel_; }
+  RoughnessRunner& roughness_runner() { return *roughness_runner_; }
   QTabWidget* side_tabs() const { return side_tabs_; }
   QTabWidget* bottom_tabs() const { return bottom_tabs_; }
   // The 3D walker: a controller with model "3d" (File → Open, recent, undo) runs on its own
@@ -124,6 +129,8 @@ class MainWindow : public QMainWindow {
   void wire();
   void send_push(const widgets::PushSpec& spec);
   void start_evolution(const widgets::EvolutionSettings& settings);
+  /// A terrain sweep of the current controller (the Terrain sweep tab).
+  void start_sweep(const widgets::SweepSettings& settings);
   void start_pruning(const widgets::EvolutionSettings& settings);
   void start_evolution_3d(const widgets::EvolutionSettings& settings);
   /// Starts `config` from the panel's settings (bootstrap, threads, folder) and tells the panel.
@@ -176,6 +183,8 @@ class MainWindow : public QMainWindow {
   QAction* record_action_ = nullptr;
   QAction* stop_record_action_ = nullptr;
   EvolutionRunner* evolution_;
+  RoughnessRunner* roughness_runner_;
+  widgets::RoughnessPanel* roughness_panel_;
   QTabWidget* side_tabs_;
   QTabWidget* bottom_tabs_;
   QLabel* status_time_ = nullptr;

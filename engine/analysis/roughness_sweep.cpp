@@ -8,7 +8,8 @@ namespace walklab::analysis {
 RoughnessCurve sweep_roughness(const biped2d::Params& params, const control::Controller& controller,
                                const std::vector<double>& roughness, trial::EvaluationSpec spec,
                                const std::function<void(int, int)>& progress,
-                               trial::BatchRunner* runner) {
+                               trial::BatchRunner* runner, const std::atomic<bool>* cancel,
+                               const std::function<void(const RoughnessPoint&)>& on_point) {
   RoughnessCurve curve;
   curve.name = controller.name;
   const int total = spec.trials * static_cast<int>(roughness.size());
@@ -18,8 +19,12 @@ RoughnessCurve sweep_roughness(const biped2d::Params& params, const control::Con
     auto step_progress = [&](int done, int) {
       if (progress) progress(done_before + done, total);
     };
-    curve.points.push_back({r, trial::summarise(trial::evaluate(params, controller, spec,
-                                                                step_progress, nullptr, runner))});
+    if (cancel && cancel->load()) break;
+    std::vector<trial::TrialResult> results =
+        trial::evaluate(params, controller, spec, step_progress, cancel, runner);
+    if (cancel && cancel->load()) break;  // the results are incomplete
+    curve.points.push_back({r, trial::summarise(results)});
+    if (on_point) on_point(curve.points.back());
     done_before += spec.trials;
   }
   return curve;

@@ -27,11 +27,16 @@ struct RoughnessCurve {
 /// ignored). Every roughness walks the same terrain seeds, and a terrain's roughness scales its
 /// random walk's steps (SPEC §2.1), so trial i meets the same profile, flatter or steeper, at
 /// every point of the curve: the curve's wiggles are the walker's, not the draw's (common
-/// random numbers). `progress(done, total)` counts trials over the whole sweep.
+/// random numbers). `progress(done, total)` counts trials over the whole sweep; `on_point` has
+/// each roughness's point as soon as it is done (the desktop draws the curve as it grows). If
+/// `cancel` becomes true the sweep stops and returns the points done so far, without the one it
+/// was walking.
 RoughnessCurve sweep_roughness(const biped2d::Params& params, const control::Controller& controller,
                                const std::vector<double>& roughness, trial::EvaluationSpec spec,
                                const std::function<void(int, int)>& progress = {},
-                               trial::BatchRunner* runner = nullptr);
+                               trial::BatchRunner* runner = nullptr,
+                               const std::atomic<bool>* cancel = nullptr,
+                               const std::function<void(const RoughnessPoint&)>& on_point = {});
 
 /// The curves as CSV: one row per walker and roughness (label, roughness, trials, falls,
 /// fall_percent, then over the trials that did not fall cmt_mean, cmt_std, speed_mean,

@@ -6,6 +6,7 @@ add_executable(widgets_tests
   main_window3d_test.cpp
   evolution_test.cpp
   history_files_test.cpp
+  roughness_sweep_test.cpp
 )
 set_target_properties(widgets_tests PROPERTIES AUTOMOC ON)
 walklab_test_target(widgets_tests)
@@ -13,7 +14,7 @@ target_include_directories(widgets_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${P
 target_link_libraries(widgets_tests PRIVATE walklab_gui Qt6::Test)
 target_compile_definitions(widgets_tests PRIVATE WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
 
-foreach(test_class MainWindowTest MainWindow3DTest EvolutionTest HistoryFilesTest)
+foreach(test_class MainWindowTest MainWindow3DTest EvolutionTest HistoryFilesTest RoughnessSweepTest)
   add_test(NAME widgets.${test_class} COMMAND widgets_tests ${test_class})
   set_tests_properties(widgets.${test_class} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;WALKLAB_ASSETS=${WALKLAB_ASSET_DIR};XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg"

@@ -62,14 +62,6 @@ bool simulation_runs(gui::MainWindow& w, const control::Controller& c) {
       return false;
   return true;
 }
-
-// With WALKLAB_TEST_SHOTS=DIR, saves a picture of `widget` there (to look at the layout). Its
-// window must be shown and it the current tab: grabbing a hidden widget lays it out at zero size
-// (and then clicks miss its buttons).
-void maybe_save_shot(QWidget* widget, const QString& name) {
-  const QString dir = qEnvironmentVariable("WALKLAB_TEST_SHOTS");
-  if (!dir.isEmpty()) widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
-}
 }  // namespace
 
 void EvolutionTest::two_generations_from_gui_then_adopt_best() {

@@ -54,6 +54,14 @@ inline void settle_layout(QWidget* widget) {
   }
 }
 
+/// With WALKLAB_TEST_SHOTS=DIR, saves a picture of `widget` there (to look at the layout). Its
+/// window must be shown and it the current tab: grabbing a hidden widget lays it out at zero size
+/// (and then clicks miss its buttons).
+inline void maybe_save_shot(QWidget* widget, const QString& name) {
+  const QString dir = qEnvironmentVariable("WALKLAB_TEST_SHOTS");
+  if (!dir.isEmpty()) widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+}
+
 /// Pixels that differ between two images of one size.
 inline int differing_pixels(const QImage& a, const QImage& b) {
   int n = 0;

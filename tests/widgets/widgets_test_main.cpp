@@ -11,6 +11,7 @@
 #include "history_files_test.hpp"
 #include "main_window3d_test.hpp"
 #include "main_window_test.hpp"
+#include "roughness_sweep_test.hpp"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
       {"MainWindow3DTest", [] { return std::make_unique<walklab::test::MainWindow3DTest>(); }},
       {"EvolutionTest", [] { return std::make_unique<walklab::test::EvolutionTest>(); }},
       {"HistoryFilesTest", [] { return std::make_unique<walklab::test::HistoryFilesTest>(); }},
+      {"RoughnessSweepTest", [] { return std::make_unique<walklab::test::RoughnessSweepTest>(); }},
   };
   std::vector<std::string> chosen;
   int first_option = 1;

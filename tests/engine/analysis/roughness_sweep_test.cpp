@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <sstream>
 
 #include "analysis/csv.hpp"
@@ -44,6 +45,27 @@ TEST(RoughnessSweep, EveryRoughnessWalksTheSameTerrainsScaled) {
   // Progress counts the trials of the whole sweep.
   EXPECT_EQ(last_total, 6);
   EXPECT_EQ(last_done, 6);
+}
+
+TEST(RoughnessSweep, HandsOverEachPointAndStopsWhenCancelled) {
+  const control::Controller walker = io::load_controller(WALKLAB_TEST_DATA "/lpd-walker.json");
+  const biped2d::Params model;
+  std::atomic<bool> cancel{false};
+  std::vector<RoughnessPoint> handed;
+  // Cancelled once the first roughness is done: the second is not walked to its end.
+  const RoughnessCurve curve = sweep_roughness(
+      model, walker, {0.2, 0.4, 0.6}, short_trials(), {}, nullptr, &cancel,
+      [&](const RoughnessPoint& p) {
+        handed.push_back(p);
+        cancel.store(true);
+      });
+  ASSERT_EQ(curve.points.size(), 1u);
+  ASSERT_EQ(handed.size(), 1u);
+  EXPECT_EQ(handed[0].roughness, 0.2);
+  EXPECT_EQ(handed[0].summary.distance_mean, curve.points[0].summary.distance_mean);
+  EXPECT_EQ(handed[0].summary.trials, 3);
+  // Cancelled before it begins: nothing.
+  EXPECT_TRUE(sweep_roughness(model, walker, {0.0}, short_trials(), {}, nullptr, &cancel).points.empty());
 }
 
 TEST(RoughnessSweep, CsvHasARowPerWalkerAndRoughness) {

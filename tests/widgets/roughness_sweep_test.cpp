@@ -1,0 +1,148 @@
+// The terrain sweep tab end to end: a sweep started from the GUI evaluates the live controller
+// at each roughness exactly as the engine's sweep does (the same terrains, the window's trial
+// rules), adds one curve per sweep, stops when cancelled, and takes the 3D walker's scale r.
+#include "roughness_sweep_test.hpp"
+
+#include <QPushButton>
+
+#include "app/gui/roughness_runner.hpp"
+#include "gui_fixture.hpp"
+#include "trial/trial3d.hpp"
+#include "widgets/roughness_panel.hpp"
+
+namespace walklab::test {
+
+namespace {
+// Two roughness values, two short trials each, one thread.
+widgets::SweepSettings tiny_sweep() {
+  widgets::SweepSettings s;
+  s.max_roughness = 0.6;
+  s.points = 2;
+  s.trials = 2;
+  s.seed = 5;
+  s.threads = 1;
+  s.trial_seconds = 3.0;
+  return s;
+}
+
+// Clicks Sweep and waits for the sweep to end; "" or what went wrong.
+QString sweep_to_end(gui::MainWindow& w) {
+  widgets::RoughnessPanel* panel = w.roughness_panel();
+  if (!panel->sweep_button()->isEnabled()) return QStringLiteral("Sweep is disabled");
+  QTest::mouseClick(panel->sweep_button(), Qt::LeftButton);
+  if (!QTest::qWaitFor(
+          [&] { return !w.roughness_runner().running() && panel->sweep_button()->isEnabled(); },
+          60000))
+    return QStringLiteral("still running: ") + panel->status();
+  if (!panel->status().startsWith(QStringLiteral("swept"))) return panel->status();
+  return {};
+}
+#define SWEEP_TO_END(w)                                 \
+  do {                                                  \
+    const QString problem_ = sweep_to_end(w);           \
+    QVERIFY2(problem_.isEmpty(), qPrintable(problem_)); \
+  } while (0)
+
+// The engine's sweep of `c` with tiny_sweep()'s settings under `config`.
+analysis::RoughnessCurve engine_sweep(const control::Controller& c, trial::TrialConfig config) {
+  const widgets::SweepSettings s = tiny_sweep();
+  trial::EvaluationSpec spec;
+  spec.trials = s.trials;
+  spec.seed = s.seed;
+  spec.threads = 1;
+  spec.config = config;
+  spec.config.max_time = s.trial_seconds;
+  return analysis::sweep_roughness(model_params(), c, s.values(), spec);
+}
+}  // namespace
+
+void RoughnessSweepTest::sweep_from_gui_matches_the_engine_under_the_windows_rules() {
+  auto w = make_window();
+  widgets::RoughnessPanel* panel = w->roughness_panel();
+  w->bottom_tabs()->setCurrentWidget(panel);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  panel->set_settings(tiny_sweep());
+  QVERIFY(!panel->clear_button()->isEnabled());
+  SWEEP_TO_END(*w);
+  QCOMPARE(panel->curve_count(), 1);
+  const control::Controller c = default_controller();
+  const analysis::RoughnessCurve paper =
+      engine_sweep(c, trial::config_with_rules({}, c.topology));  // the paper's rules
+  const QList<QPointF> falls = panel->fall_points(0), cmt = panel->cmt_points(0);
+  QCOMPARE(falls.size(), 2);
+  QCOMPARE(falls[0].x(), 0.0);
+  QCOMPARE(falls[1].x(), 0.6);
+  for (int i = 0; i < 2; ++i) {
+    const trial::EvaluationSummary& s = paper.points[static_cast<std::size_t>(i)].summary;
+    QCOMPARE(falls[i].y(), s.fall_percent);
+    QVERIFY(s.walked() > 0);  // 3 s: the walker is still going
+  }
+  QCOMPARE(cmt.size(), 2);
+  QCOMPARE(cmt[1].y(), paper.points[1].summary.cmt_mean);
+
+  // A second sweep under other rules (a budget on work): a second curve, numbered, whose
+  // points are the engine's under those rules, with a cost that differs.
+  trial::TrialRules work;
+  work.work_budget = true;
+  work.budget = 1500.0;  // [J]: spent within the 3 s, so the budget, not the time, ends a trial
+  w->set_trial_rules(work);
+  SWEEP_TO_END(*w);
+  QCOMPARE(panel->curve_count(), 2);
+  QCOMPARE(panel->curve_name(1), panel->curve_name(0) + QStringLiteral(" (2)"));
+  const analysis::RoughnessCurve on_work =
+      engine_sweep(c, trial::config_with_rules(work, c.topology));
+  QCOMPARE(panel->fall_points(1)[1].y(), on_work.points[1].summary.fall_percent);
+  QCOMPARE(panel->cmt_points(1)[1].y(), on_work.points[1].summary.cmt_mean);
+  QVERIFY(on_work.points[1].summary.distance_mean < paper.points[1].summary.distance_mean);
+  QVERIFY(panel->cmt_points(1)[1].y() != panel->cmt_points(0)[1].y());
+  maybe_save_shot(panel, QStringLiteral("terrain-sweep"));
+
+  QVERIFY(panel->clear_button()->isEnabled());
+  QTest::mouseClick(panel->clear_button(), Qt::LeftButton);
+  QCOMPARE(panel->curve_count(), 0);
+  QVERIFY(!panel->clear_button()->isEnabled());
+}
+
+void RoughnessSweepTest::cancel_stops_the_sweep() {
+  auto w = make_window();
+  widgets::RoughnessPanel* panel = w->roughness_panel();
+  widgets::SweepSettings s = tiny_sweep();
+  s.points = 6;
+  s.trials = 1000;
+  s.trial_seconds = 20.0;
+  panel->set_settings(s);
+  QTest::mouseClick(panel->sweep_button(), Qt::LeftButton);
+  QVERIFY(w->roughness_runner().running());
+  QVERIFY(panel->cancel_button()->isEnabled());
+  QVERIFY(!panel->sweep_button()->isEnabled());
+  QTest::mouseClick(panel->cancel_button(), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(!w->roughness_runner().running() && panel->sweep_button()->isEnabled(),
+                           20000);
+  QVERIFY2(panel->status().startsWith(QStringLiteral("sweep cancelled")),
+           qPrintable(panel->status()));
+  QCOMPARE(panel->curve_count(), 1);
+  QVERIFY(panel->fall_points(0).size() < 6);
+}
+
+void RoughnessSweepTest::three_d_sweeps_walk_appendix_a_scale() {
+  auto w = make_window();
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QVERIFY(w->is_3d());
+  widgets::RoughnessPanel* panel = w->roughness_panel();
+  widgets::SweepSettings s = tiny_sweep();
+  s.max_roughness = 1.0;
+  s.trials = 1;
+  s.trial_seconds = 1.0;
+  panel->set_settings(s);
+  SWEEP_TO_END(*w);
+  const QList<QPointF> falls = panel->fall_points(0);
+  QCOMPARE(falls.size(), 2);
+  QCOMPARE(falls[1].x(), 0.01);  // 1 on the playback bar's scale: the tournament's r (Appendix A)
+  // Back to the 2D walker: the 3D curve, in r, does not share the 2D axis.
+  QVERIFY(w->open_controller(QString::fromStdString(test_walker_path())));
+  QVERIFY(!w->is_3d());
+  QCOMPARE(panel->curve_count(), 0);
+}
+
+}  // namespace walklab::test

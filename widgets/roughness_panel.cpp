@@ -1,0 +1,256 @@
+#include "widgets/roughness_panel.hpp"
+
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QThread>
+#include <QVBoxLayout>
+#include <QtCharts/QChart>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
+#include <algorithm>
+#include <array>
+
+#include "widgets/chart_style.hpp"
+#include "widgets/form_fields.hpp"
+
+namespace walklab::widgets {
+namespace {
+// One colour per curve, in the order the sweeps were made (ColorBrewer's Dark2, then Set1).
+constexpr std::array<QRgb, 8> kCurveColours{0x1b9e77, 0xd95f02, 0x7570b3, 0xe7298a,
+                                            0x66a61e, 0xe6ab02, 0xa6761d, 0x377eb8};
+}  // namespace
+
+std::vector<double> SweepSettings::values() const {
+  std::vector<double> v;
+  const int n = std::max(1, points);
+  for (int i = 0; i < n; ++i) v.push_back(n == 1 ? max_roughness : max_roughness * i / (n - 1));
+  return v;
+}
+
+RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
+  auto* row = new QHBoxLayout(this);
+  row->setContentsMargins(4, 4, 4, 4);
+  auto* left = new QVBoxLayout;
+  auto* form = new QGridLayout;
+  form->setHorizontalSpacing(6);
+  form->setVerticalSpacing(4);
+  max_roughness_ = new QDoubleSpinBox(this);
+  max_roughness_->setRange(0.0, 5.0);
+  max_roughness_->setSingleStep(0.1);
+  max_roughness_->setToolTip(
+      tr("The roughest terrain, as on the playback bar: 1 is the paper's terrain (2D), the "
+         "tournament's r = 0.01 (3D)"));
+  points_ = new QSpinBox(this);
+  points_->setRange(1, 21);
+  points_->setToolTip(tr("Roughness values from 0 to the roughest, evenly spaced"));
+  trials_ = new QSpinBox(this);
+  trials_->setRange(1, 10000);
+  trials_->setToolTip(
+      tr("Terrains at each roughness: the same terrains, flatter or steeper, at every point"));
+  seed_ = new QSpinBox(this);
+  seed_->setRange(0, 2147483647);
+  threads_ = threads_field(this);
+  trial_seconds_ = trial_seconds_field(this, tr("Each trial"));
+  const auto add = [&](int r, int c, const QString& label, QWidget* field) { add_field(*form, r, c, label, field); };
+  add(0, 0, tr("Roughest"), max_roughness_);
+  add(0, 1, tr("Points"), points_);
+  add(1, 0, tr("Terrains"), trials_);
+  add(1, 1, tr("Seed"), seed_);
+  add(2, 0, tr("Threads"), threads_);
+  add(2, 1, tr("Trial length"), trial_seconds_);
+  left->addLayout(form);
+  auto* buttons = new QHBoxLayout;
+  sweep_ = new QPushButton(tr("Sweep"), this);
+  sweep_->setToolTip(
+      tr("Evaluate the current controller (with its edits) at every roughness under the "
+         "window's trial rules; a new curve"));
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  cancel_->setEnabled(false);
+  clear_ = new QPushButton(tr("Clear curves"), this);
+  clear_->setEnabled(false);
+  buttons->addWidget(sweep_);
+  buttons->addWidget(cancel_);
+  buttons->addWidget(clear_);
+  left->addLayout(buttons);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  left->addWidget(progress_);
+  status_ = new QLabel(
+      tr("Sweep the current controller over rougher and rougher terrain; each sweep adds a "
+         "curve, to compare a controller with its edits."),
+      this);
+  status_->setWordWrap(true);
+  status_->setMinimumHeight(3 * status_->fontMetrics().lineSpacing());  // a wrapped line or three
+  left->addWidget(status_);
+  left->addStretch(1);
+  row->addLayout(left, 0);
+
+  falls_view_ = new QChartView(this);
+  const ChartAxes falls = set_up_chart(*falls_view_, tr("Falls"), tr("roughness"), tr("falls [%]"));
+  falls_x_ = falls.x;
+  falls_y_ = falls.y;
+  cmt_view_ = new QChartView(this);
+  const ChartAxes cmt = set_up_chart(*cmt_view_, tr("Cost of transport of the trials that walked"),
+                                     tr("roughness"), tr("Cmt"));
+  cmt_x_ = cmt.x;
+  cmt_y_ = cmt.y;
+  for (QValueAxis* x : {falls_x_, cmt_x_}) x->setLabelFormat(QStringLiteral("%.2g"));
+  falls_y_->setLabelFormat(QStringLiteral("%d"));
+  cmt_y_->setLabelFormat(QStringLiteral("%.2f"));
+  row->addWidget(falls_view_, 1);
+  row->addWidget(cmt_view_, 1);
+
+  set_settings(SweepSettings{});
+  rescale();
+  connect(sweep_, &QPushButton::clicked, this, [this] { emit sweep_requested(settings()); });
+  connect(cancel_, &QPushButton::clicked, this, &RoughnessPanel::cancel_requested);
+  connect(clear_, &QPushButton::clicked, this, &RoughnessPanel::clear_curves);
+}
+
+SweepSettings RoughnessPanel::settings() const {
+  SweepSettings s;
+  s.max_roughness = max_roughness_->value();
+  s.points = points_->value();
+  s.trials = trials_->value();
+  s.seed = static_cast<std::uint64_t>(seed_->value());
+  s.threads = threads_->value();
+  s.trial_seconds = trial_seconds_->value();
+  return s;
+}
+
+void RoughnessPanel::set_settings(const SweepSettings& s) {
+  max_roughness_->setValue(s.max_roughness);
+  points_->setValue(s.points);
+  trials_->setValue(s.trials);
+  seed_->setValue(static_cast<int>(s.seed));
+  threads_->setValue(s.threads);
+  trial_seconds_->setValue(s.trial_seconds);
+}
+
+void RoughnessPanel::set_three_d(bool three_d) {
+  if (three_d == three_d_) return;
+  three_d_ = three_d;
+  // A curve's roughness is the terrain's own (2D: SPEC §2.1's scale; 3D: r), so curves of the
+  // other walker would share an axis with other units: they go.
+  clear_curves();
+  const QString title = three_d ? tr("terrain scale r") : tr("roughness");
+  falls_x_->setTitleText(title);
+  cmt_x_->setTitleText(title);
+}
+
+QString RoughnessPanel::status() const {
+  return status_->text();
+}
+
+QString RoughnessPanel::curve_name(int curve) const {
+  return curves_.at(curve).name;
+}
+
+QList<QPointF> RoughnessPanel::fall_points(int curve) const {
+  return curves_.at(curve).falls->points();
+}
+QList<QPointF> RoughnessPanel::cmt_points(int curve) const {
+  return curves_.at(curve).cmt->points();
+}
+
+void RoughnessPanel::on_started(const QString& label, int total, const QString& rules) {
+  // Two sweeps of one name (the same file, before and after an edit): number the later ones.
+  QString name = label;
+  for (int n = 2;
+       std::any_of(curves_.begin(), curves_.end(), [&](const Curve& c) { return c.name == name; });
+       ++n)
+    name = QStringLiteral("%1 (%2)").arg(label).arg(n);
+  const QColor colour(kCurveColours[curves_.size() % kCurveColours.size()]);
+  Curve c{name, new QLineSeries(falls_view_->chart()), new QLineSeries(cmt_view_->chart())};
+  struct View {
+    QLineSeries* series;
+    QChart* chart;
+    QValueAxis* x;
+    QValueAxis* y;
+  };
+  for (const View& v : {View{c.falls, falls_view_->chart(), falls_x_, falls_y_},
+                        View{c.cmt, cmt_view_->chart(), cmt_x_, cmt_y_}}) {
+    v.series->setName(name);
+    v.series->setPen(QPen(colour, 2));
+    v.series->setPointsVisible(true);
+    v.chart->addSeries(v.series);
+    v.series->attachAxis(v.x);
+    v.series->attachAxis(v.y);
+  }
+  curves_.push_back(c);
+  progress_->setRange(0, std::max(1, total));
+  progress_->setValue(0);
+  status_->setText(tr("Sweeping %1: %2 trials…").arg(name).arg(total) +
+                   (rules.isEmpty() ? QString() : QStringLiteral(" ") + rules));
+  set_running(true);
+}
+
+void RoughnessPanel::on_progress(int done, int total) {
+  progress_->setRange(0, std::max(1, total));
+  progress_->setValue(done);
+}
+
+void RoughnessPanel::add_point(const analysis::RoughnessPoint& point) {
+  if (curves_.empty()) return;
+  const Curve& c = curves_.back();
+  const trial::EvaluationSummary& s = point.summary;
+  c.falls->append(point.roughness, s.fall_percent);
+  // Where every trial fell there is no Cmt of walked trials: no point (the line joins its
+  // neighbours; the falls chart shows why).
+  if (s.walked() > 0) c.cmt->append(point.roughness, s.cmt_mean);
+  status_->setText(
+      tr("%1 at roughness %2: %3 % falls, Cmt %4")
+          .arg(c.name)
+          .arg(point.roughness)
+          .arg(s.fall_percent, 0, 'f', 1)
+          .arg(s.walked() > 0 ? QString::number(s.cmt_mean, 'f', 3) : tr("none (all fell)")));
+  rescale();
+}
+
+void RoughnessPanel::on_finished(bool completed, const QString& message) {
+  set_running(false);
+  if (!completed) progress_->setValue(0);
+  status_->setText(message);
+}
+
+void RoughnessPanel::on_error(const QString& message) {
+  set_running(false);
+  status_->setText(tr("Cannot sweep: %1").arg(message));
+}
+
+void RoughnessPanel::clear_curves() {
+  for (const Curve& c : curves_)
+    for (QLineSeries* s : {c.falls, c.cmt}) {
+      s->chart()->removeSeries(s);
+      delete s;
+    }
+  curves_.clear();
+  clear_->setEnabled(false);
+  rescale();
+}
+
+void RoughnessPanel::set_running(bool running) {
+  sweep_->setEnabled(!running);
+  cancel_->setEnabled(running);
+  clear_->setEnabled(!running && !curves_.empty());
+}
+
+void RoughnessPanel::rescale() {
+  double x_max = 0.0, cmt_max = 0.1;
+  for (const Curve& c : curves_) {
+    for (const QPointF& p : c.falls->points()) x_max = std::max(x_max, p.x());
+    for (const QPointF& p : c.cmt->points()) cmt_max = std::max(cmt_max, p.y());
+  }
+  if (x_max <= 0.0) x_max = 1.0;  // no curve yet, or a sweep of flat ground only
+  for (QValueAxis* x : {falls_x_, cmt_x_}) x->setRange(0.0, x_max);
+  falls_y_->setRange(0.0, 100.0);
+  cmt_y_->setRange(0.0, 1.1 * cmt_max);
+}
+
+}  // namespace walklab::widgets

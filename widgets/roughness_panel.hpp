@@ -1,0 +1,108 @@
+#pragma once
+// The terrain sweep panel: how the live controller's falls and cost change with the terrain's
+// roughness, the desktop's `walklab plot roughness`. Each sweep evaluates the controller on the
+// same terrain seeds at every roughness (analysis::sweep_roughness: common random numbers) and
+// adds a curve; the curves stay until cleared, so that a controller can be compared with its
+// edits (a pruned link, a changed gain) or with another file. Falls on the left, the walked
+// trials' Cmt on the right (paper §3.3's two measures). A view: it emits what the user asks for;
+// app/gui's RoughnessRunner does the work and reports back through the on_* slots and
+// add_point. GUI thread only.
+#include <QWidget>
+#include <QtCharts/QChartView>
+#include <cstdint>
+#include <vector>
+
+#include "analysis/roughness_sweep.hpp"
+
+class QDoubleSpinBox;
+class QLabel;
+class QLineSeries;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QValueAxis;
+
+namespace walklab::widgets {
+
+struct SweepSettings {
+  /// The roughest terrain, in the playback bar's units: 1 is the paper's 2D terrain; for the 3D
+  /// walker 1 is the tournament's r = 0.01 (Appendix A).
+  double max_roughness = 1.0;
+  int points = 6;          ///< roughness values from 0 to max_roughness, evenly spaced
+  int trials = 50;         ///< terrains at each roughness
+  std::uint64_t seed = 1;  ///< trial i walks terrain derive_seed(seed, i) at every roughness
+  int threads = 1;
+  double trial_seconds = 120.0;  ///< [s] each trial's time cap (TrialConfig::max_time)
+
+  /// The roughness values the sweep walks, in the playback bar's units.
+  std::vector<double> values() const;
+};
+
+class RoughnessPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit RoughnessPanel(QWidget* parent = nullptr);
+
+  SweepSettings settings() const;
+  void set_settings(const SweepSettings& s);
+  /// The 3D walker is live: the x axis is Appendix A's terrain scale r.
+  void set_three_d(bool three_d);
+
+  QPushButton* sweep_button() const { return sweep_; }
+  QPushButton* cancel_button() const { return cancel_; }
+  QPushButton* clear_button() const { return clear_; }
+  QString status() const;
+  int curve_count() const { return static_cast<int>(curves_.size()); }
+  QString curve_name(int curve) const;
+  /// The points of `curve`: (roughness, fall %) and, where some trial walked, (roughness, Cmt).
+  QList<QPointF> fall_points(int curve) const;
+  QList<QPointF> cmt_points(int curve) const;
+
+ public slots:
+  /// A sweep of the controller called `label` has begun under `rules` (in words): a new curve,
+  /// `total` trials in all.
+  void on_started(const QString& label, int total, const QString& rules = {});
+  void on_progress(int done, int total);
+  /// One roughness of the sweep going.
+  void add_point(const walklab::analysis::RoughnessPoint& point);
+  void on_finished(bool completed, const QString& message);
+  void on_error(const QString& message);
+  /// Removes every curve.
+  void clear_curves();
+
+ signals:
+  void sweep_requested(const walklab::widgets::SweepSettings& settings);
+  void cancel_requested();
+
+ private:
+  struct Curve {
+    QString name;
+    QLineSeries* falls;
+    QLineSeries* cmt;
+  };
+  void rescale();
+  void set_running(bool running);
+
+  QDoubleSpinBox* max_roughness_;
+  QSpinBox* points_;
+  QSpinBox* trials_;
+  QSpinBox* seed_;
+  QSpinBox* threads_;
+  QDoubleSpinBox* trial_seconds_;
+  QPushButton* sweep_;
+  QPushButton* cancel_;
+  QPushButton* clear_;
+  QProgressBar* progress_;
+  QLabel* status_;
+  QChartView* falls_view_;
+  QChartView* cmt_view_;
+  QValueAxis* falls_x_;
+  QValueAxis* falls_y_;
+  QValueAxis* cmt_x_;
+  QValueAxis* cmt_y_;
+  std::vector<Curve> curves_;
+  bool three_d_ = false;
+};
+
+}  // namespace walklab::widgets
