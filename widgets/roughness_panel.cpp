@@ -1,11 +1,14 @@
 #include "widgets/roughness_panel.hpp"
 
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSaveFile>
 #include <QSpinBox>
 #include <QThread>
 #include <QVBoxLayout>
@@ -56,7 +59,9 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   seed_->setRange(0, 2147483647);
   threads_ = threads_field(this);
   trial_seconds_ = trial_seconds_field(this, tr("Each trial"));
-  const auto add = [&](int r, int c, const QString& label, QWidget* field) { add_field(*form, r, c, label, field); };
+  const auto add = [&](int r, int c, const QString& label, QWidget* field) {
+    add_field(*form, r, c, label, field);
+  };
   add(0, 0, tr("Roughest"), max_roughness_);
   add(0, 1, tr("Points"), points_);
   add(1, 0, tr("Terrains"), trials_);
@@ -76,6 +81,11 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(sweep_);
   buttons->addWidget(cancel_);
   buttons->addWidget(clear_);
+  save_ = new QPushButton(tr("Save CSV…"), this);
+  save_->setEnabled(false);
+  save_->setToolTip(
+      tr("The curves' points with every measure, as walklab plot roughness --csv writes them"));
+  buttons->addWidget(save_);
   left->addLayout(buttons);
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1);
@@ -111,6 +121,13 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   connect(sweep_, &QPushButton::clicked, this, [this] { emit sweep_requested(settings()); });
   connect(cancel_, &QPushButton::clicked, this, &RoughnessPanel::cancel_requested);
   connect(clear_, &QPushButton::clicked, this, &RoughnessPanel::clear_curves);
+  connect(save_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save the sweeps"), QStringLiteral("roughness.csv"), tr("CSV (*.csv)"));
+    QString error;
+    if (!path.isEmpty() && !save_csv(path, &error))
+      QMessageBox::warning(this, tr("Save the sweeps"), error);
+  });
 }
 
 SweepSettings RoughnessPanel::settings() const {
@@ -167,7 +184,10 @@ void RoughnessPanel::on_started(const QString& label, int total, const QString& 
        ++n)
     name = QStringLiteral("%1 (%2)").arg(label).arg(n);
   const QColor colour(kCurveColours[curves_.size() % kCurveColours.size()]);
-  Curve c{name, new QLineSeries(falls_view_->chart()), new QLineSeries(cmt_view_->chart())};
+  Curve c{name,
+          {name.toStdString(), {}},
+          new QLineSeries(falls_view_->chart()),
+          new QLineSeries(cmt_view_->chart())};
   struct View {
     QLineSeries* series;
     QChart* chart;
@@ -198,7 +218,8 @@ void RoughnessPanel::on_progress(int done, int total) {
 
 void RoughnessPanel::add_point(const analysis::RoughnessPoint& point) {
   if (curves_.empty()) return;
-  const Curve& c = curves_.back();
+  Curve& c = curves_.back();
+  c.data.points.push_back(point);
   const trial::EvaluationSummary& s = point.summary;
   c.falls->append(point.roughness, s.fall_percent);
   // Where every trial fell there is no Cmt of walked trials: no point (the line joins its
@@ -232,13 +253,28 @@ void RoughnessPanel::clear_curves() {
     }
   curves_.clear();
   clear_->setEnabled(false);
+  save_->setEnabled(false);
   rescale();
+}
+
+bool RoughnessPanel::save_csv(const QString& path, QString* error) const {
+  std::vector<analysis::RoughnessCurve> curves;
+  for (const Curve& c : curves_) curves.push_back(c.data);
+  QSaveFile file(path);  // a crash or a full disk leaves the old file, not half a new one
+  const std::string text = analysis::roughness_csv(curves);
+  if (!file.open(QIODevice::WriteOnly) ||
+      file.write(text.data(), static_cast<qint64>(text.size())) < 0 || !file.commit()) {
+    if (error) *error = tr("%1: cannot write: %2").arg(path, file.errorString());
+    return false;
+  }
+  return true;
 }
 
 void RoughnessPanel::set_running(bool running) {
   sweep_->setEnabled(!running);
   cancel_->setEnabled(running);
   clear_->setEnabled(!running && !curves_.empty());
+  save_->setEnabled(!running && !curves_.empty());
 }
 
 void RoughnessPanel::rescale() {

@@ -52,6 +52,10 @@ class RoughnessPanel : public QWidget {
   QPushButton* sweep_button() const { return sweep_; }
   QPushButton* cancel_button() const { return cancel_; }
   QPushButton* clear_button() const { return clear_; }
+  QPushButton* save_button() const { return save_; }
+  /// Writes the curves as `walklab plot roughness --csv` does (analysis::roughness_csv), whole
+  /// or not at all; false with a one-line `error`.
+  bool save_csv(const QString& path, QString* error) const;
   QString status() const;
   int curve_count() const { return static_cast<int>(curves_.size()); }
   QString curve_name(int curve) const;
@@ -78,6 +82,7 @@ class RoughnessPanel : public QWidget {
  private:
   struct Curve {
     QString name;
+    analysis::RoughnessCurve data;  ///< for Save CSV
     QLineSeries* falls;
     QLineSeries* cmt;
   };
@@ -93,6 +98,7 @@ class RoughnessPanel : public QWidget {
   QPushButton* sweep_;
   QPushButton* cancel_;
   QPushButton* clear_;
+  QPushButton* save_;
   QProgressBar* progress_;
   QLabel* status_;
   QChartView* falls_view_;

@@ -4,6 +4,7 @@
 #include "roughness_sweep_test.hpp"
 
 #include <QPushButton>
+#include <QTemporaryDir>
 
 #include "app/gui/roughness_runner.hpp"
 #include "gui_fixture.hpp"
@@ -98,10 +99,26 @@ void RoughnessSweepTest::sweep_from_gui_matches_the_engine_under_the_windows_rul
   QVERIFY(panel->cmt_points(1)[1].y() != panel->cmt_points(0)[1].y());
   maybe_save_shot(panel, QStringLiteral("terrain-sweep"));
 
+  // Save CSV: the rows `plot roughness --csv` writes for these two curves.
+  QVERIFY(panel->save_button()->isEnabled());
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("sweeps.csv"));
+  QString error;
+  QVERIFY2(panel->save_csv(path, &error), qPrintable(error));
+  analysis::RoughnessCurve first = paper, second = on_work;
+  first.name = panel->curve_name(0).toStdString();
+  second.name = panel->curve_name(1).toStdString();
+  QFile saved(path);
+  QVERIFY(saved.open(QIODevice::ReadOnly));
+  QCOMPARE(saved.readAll().toStdString(), analysis::roughness_csv({first, second}));
+  QVERIFY(!panel->save_csv(dir.filePath(QStringLiteral("no/such/folder/sweeps.csv")), &error));
+  QVERIFY2(error.contains(QStringLiteral("cannot write")), qPrintable(error));
+
   QVERIFY(panel->clear_button()->isEnabled());
   QTest::mouseClick(panel->clear_button(), Qt::LeftButton);
   QCOMPARE(panel->curve_count(), 0);
   QVERIFY(!panel->clear_button()->isEnabled());
+  QVERIFY(!panel->save_button()->isEnabled());
 }
 
 void RoughnessSweepTest::cancel_stops_the_sweep() {
