@@ -154,7 +154,8 @@ void RoughnessPanel::set_three_d(bool three_d) {
   if (three_d == three_d_) return;
   three_d_ = three_d;
   // A curve's roughness is the terrain's own (2D: SPEC §2.1's scale; 3D: r), so curves of the
-  // other walker would share an axis with other units: they go.
+  // other walker would share an axis with other units: they go, the one being swept too (its
+  // remaining points are dropped; the window cancels its sweep).
   clear_curves();
   const QString title = three_d ? tr("terrain scale r") : tr("roughness");
   falls_x_->setTitleText(title);
@@ -204,6 +205,7 @@ void RoughnessPanel::on_started(const QString& label, int total, const QString& 
     v.series->attachAxis(v.y);
   }
   curves_.push_back(c);
+  sweeping_ = true;
   progress_->setRange(0, std::max(1, total));
   progress_->setValue(0);
   status_->setText(tr("Sweeping %1: %2 trials…").arg(name).arg(total) +
@@ -213,11 +215,12 @@ void RoughnessPanel::on_started(const QString& label, int total, const QString& 
 
 void RoughnessPanel::on_progress(int done, int total) {
   progress_->setRange(0, std::max(1, total));
-  progress_->setValue(done);
+  // Reports come from several evaluation threads and may arrive out of order: never go back.
+  progress_->setValue(std::max(progress_->value(), done));
 }
 
 void RoughnessPanel::add_point(const analysis::RoughnessPoint& point) {
-  if (curves_.empty()) return;
+  if (!sweeping_) return;  // its curve was cleared (the walker changed)
   Curve& c = curves_.back();
   c.data.points.push_back(point);
   const trial::EvaluationSummary& s = point.summary;
@@ -235,9 +238,16 @@ void RoughnessPanel::add_point(const analysis::RoughnessPoint& point) {
 }
 
 void RoughnessPanel::on_finished(bool completed, const QString& message) {
+  const bool dropped = !sweeping_;
+  // A sweep stopped before its first point leaves no curve (nor a name the next one counts on).
+  if (sweeping_ && curves_.back().data.points.empty()) remove_last_curve();
+  sweeping_ = false;
   set_running(false);
-  if (!completed) progress_->setValue(0);
-  status_->setText(message);
+  if (completed)
+    progress_->setValue(progress_->maximum());
+  else
+    progress_->setValue(0);
+  status_->setText(dropped ? tr("sweep dropped: the walker changed") : message);
 }
 
 void RoughnessPanel::on_error(const QString& message) {
@@ -246,15 +256,19 @@ void RoughnessPanel::on_error(const QString& message) {
 }
 
 void RoughnessPanel::clear_curves() {
-  for (const Curve& c : curves_)
-    for (QLineSeries* s : {c.falls, c.cmt}) {
-      s->chart()->removeSeries(s);
-      delete s;
-    }
-  curves_.clear();
+  while (!curves_.empty()) remove_last_curve();
+  sweeping_ = false;
   clear_->setEnabled(false);
   save_->setEnabled(false);
   rescale();
+}
+
+void RoughnessPanel::remove_last_curve() {
+  for (QLineSeries* s : {curves_.back().falls, curves_.back().cmt}) {
+    s->chart()->removeSeries(s);
+    delete s;
+  }
+  curves_.pop_back();
 }
 
 bool RoughnessPanel::save_csv(const QString& path, QString* error) const {

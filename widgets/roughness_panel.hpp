@@ -88,6 +88,7 @@ class RoughnessPanel : public QWidget {
   };
   void rescale();
   void set_running(bool running);
+  void remove_last_curve();
 
   QDoubleSpinBox* max_roughness_;
   QSpinBox* points_;
@@ -109,6 +110,7 @@ class RoughnessPanel : public QWidget {
   QValueAxis* cmt_y_;
   std::vector<Curve> curves_;
   bool three_d_ = false;
+  bool sweeping_ = false;  ///< the last curve is the running sweep's, and takes its points
 };
 
 }  // namespace walklab::widgets

@@ -917,7 +917,8 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   // walkers; some take the 3D walker's own settings.
   push_panel_->set_three_d(!enabled);
   evolution_panel_->set_three_d(!enabled);
-  roughness_panel_->set_three_d(!enabled);
+  roughness_panel_->set_three_d(!enabled);  // clears the curves of the other walker's scale
+  roughness_runner_->cancel();               // and a sweep of the walker that went
   // The roughness slider means the 3D terrain's scale r while the 3D walker runs.
   playback_->set_roughness_label_factor(enabled ? 1.0 : kR3dPerSlider);
   QWidget* roughness = playback_->roughness_slider();

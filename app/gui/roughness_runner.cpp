@@ -6,13 +6,11 @@
 
 #include "trial/trial3d.hpp"
 
-Q_DECLARE_METATYPE(walklab::analysis::RoughnessPoint)
-
 namespace walklab::gui {
 
 RoughnessRunner::RoughnessRunner(const biped2d::Params& params, QObject* parent)
     : QObject(parent), params_(params) {
-  qRegisterMetaType<walklab::analysis::RoughnessPoint>();
+  qRegisterMetaType<walklab::analysis::RoughnessPoint>();  // for the queued point_ready
 }
 
 RoughnessRunner::~RoughnessRunner() {
@@ -33,18 +31,19 @@ bool RoughnessRunner::start(const control::Controller& controller, std::vector<d
   if (worker_.joinable()) worker_.join();  // the previous sweep has finished
   cancel_.store(false);
   running_.store(true);
-  worker_ = std::thread(&RoughnessRunner::work, this, controller, std::move(roughness), spec);
+  worker_ =
+      std::thread(&RoughnessRunner::work, this, controller, std::move(roughness), spec, params3d_);
   return true;
 }
 
 void RoughnessRunner::work(control::Controller controller, std::vector<double> roughness,
-                           trial::EvaluationSpec spec) {
+                           trial::EvaluationSpec spec, std::optional<biped3d::Params> params3d) {
   bool completed = false;
   QString message;
   try {
     std::unique_ptr<trial::BatchRunner> runner3d;
     if (controller.model == "3d")
-      runner3d = std::make_unique<trial::Trial3DBatchRunner>(*params3d_, spec.threads);
+      runner3d = std::make_unique<trial::Trial3DBatchRunner>(*params3d, spec.threads);
     const analysis::RoughnessCurve curve = analysis::sweep_roughness(
         params_, controller, roughness, spec,
         [this](int done, int total) { emit progress(done, total); }, runner3d.get(), &cancel_,

@@ -25,7 +25,7 @@ class RoughnessRunner : public QObject {
   explicit RoughnessRunner(const biped2d::Params& params, QObject* parent = nullptr);
   /// Cancels a sweep in progress and waits for its worker.
   ~RoughnessRunner() override;
-  /// The 3D walker's model, for sweeps of 3D controllers. GUI thread, while not running.
+  /// The 3D walker's model, for sweeps of 3D controllers; a sweep going keeps its own copy.
   void set_params_3d(const biped3d::Params& params) { params3d_ = params; }
 
   /// Sweeps `controller` over `roughness` (the terrain's own values: 2D SPEC §2.1's scale, 3D
@@ -45,7 +45,7 @@ class RoughnessRunner : public QObject {
 
  private:
   void work(control::Controller controller, std::vector<double> roughness,
-            trial::EvaluationSpec spec);
+            trial::EvaluationSpec spec, std::optional<biped3d::Params> params3d);
 
   const biped2d::Params params_;
   std::optional<biped3d::Params> params3d_;

@@ -4,6 +4,7 @@
 #include "roughness_sweep_test.hpp"
 
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 
 #include "app/gui/roughness_runner.hpp"
@@ -126,20 +127,50 @@ void RoughnessSweepTest::cancel_stops_the_sweep() {
   widgets::RoughnessPanel* panel = w->roughness_panel();
   widgets::SweepSettings s = tiny_sweep();
   s.points = 6;
-  s.trials = 1000;
-  s.trial_seconds = 20.0;
+  s.trials = 20;
+  s.trial_seconds = 2.0;
   panel->set_settings(s);
+  QSignalSpy points(&w->roughness_runner(), &gui::RoughnessRunner::point_ready);
   QTest::mouseClick(panel->sweep_button(), Qt::LeftButton);
-  QVERIFY(w->roughness_runner().running());
+  QVERIFY(w->roughness_runner().running());  // start() marks it running before it returns
   QVERIFY(panel->cancel_button()->isEnabled());
   QVERIFY(!panel->sweep_button()->isEnabled());
+  // Cancelled once the first roughness is done: the points done so far stay, the rest never come.
+  QVERIFY(points.wait(60000));
   QTest::mouseClick(panel->cancel_button(), Qt::LeftButton);
   QTRY_VERIFY_WITH_TIMEOUT(!w->roughness_runner().running() && panel->sweep_button()->isEnabled(),
-                           20000);
+                           30000);
   QVERIFY2(panel->status().startsWith(QStringLiteral("sweep cancelled")),
            qPrintable(panel->status()));
   QCOMPARE(panel->curve_count(), 1);
-  QVERIFY(panel->fall_points(0).size() < 6);
+  const qsizetype kept = panel->fall_points(0).size();
+  QVERIFY2(kept >= 1 && kept < 6, qPrintable(QString::number(kept)));
+  QVERIFY(panel->save_button()->isEnabled());
+
+  // Cancelled before its first point: no empty curve is left.
+  QTest::mouseClick(panel->sweep_button(), Qt::LeftButton);
+  QTest::mouseClick(panel->cancel_button(), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(!w->roughness_runner().running() && panel->sweep_button()->isEnabled(),
+                           30000);
+  QCOMPARE(panel->curve_count(), 1);
+}
+
+void RoughnessSweepTest::changing_walker_drops_the_sweep() {
+  auto w = make_window();
+  widgets::RoughnessPanel* panel = w->roughness_panel();
+  widgets::SweepSettings s = tiny_sweep();
+  s.points = 6;
+  s.trials = 200;
+  s.trial_seconds = 2.0;
+  panel->set_settings(s);
+  QTest::mouseClick(panel->sweep_button(), Qt::LeftButton);
+  QVERIFY(w->roughness_runner().running());
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  // The 2D sweep stops, its curve (in the 2D walker's roughness) goes, and it says why.
+  QTRY_VERIFY_WITH_TIMEOUT(!w->roughness_runner().running() && panel->sweep_button()->isEnabled(),
+                           30000);
+  QCOMPARE(panel->curve_count(), 0);
+  QVERIFY2(panel->status().contains(QStringLiteral("dropped")), qPrintable(panel->status()));
 }
 
 void RoughnessSweepTest::three_d_sweeps_walk_appendix_a_scale() {

@@ -8,6 +8,7 @@ class RoughnessSweepTest : public QObject {
  private slots:
   void sweep_from_gui_matches_the_engine_under_the_windows_rules();
   void cancel_stops_the_sweep();
+  void changing_walker_drops_the_sweep();
   void three_d_sweeps_walk_appendix_a_scale();
 };
 
