@@ -31,12 +31,20 @@ void write_row(std::ostream& out, const trial::Trial2D& t) {
   out << ',' << t.stance() << '\n';
 }
 
-// The 2D ledger's ground work by heel and toe point.
-nlohmann::json energy_json_2d(const trial::EnergyLedger& e, const trial::ContactWork& ground) {
+nlohmann::json by_point(const trial::ContactWork& work) {
   nlohmann::json points = nlohmann::json::object();
   for (int point = 0; point < biped2d::kContactPoints; ++point)
-    points[std::string(biped2d::kContactPointNames[point])] = ground[point];
-  return energy_json(e, std::move(points));
+    points[std::string(biped2d::kContactPointNames[point])] = work[point];
+  return points;
+}
+
+// The 2D ledger's ground work by heel and toe point, and its horizontal part (the tangential
+// stick spring-damper and friction of SPEC §1.6: how much of a strike's loss is the foot's
+// forward speed arrested rather than its fall).
+nlohmann::json energy_json_2d(const trial::EnergyLedger& e, const trial::TrialResult& r) {
+  nlohmann::json j = energy_json(e, by_point(r.contact_work));
+  j["ground_horizontal_by_point_j"] = by_point(r.contact_work_horizontal);
+  return j;
 }
 
 }  // namespace
@@ -75,7 +83,7 @@ int run_simulate(const SimulateOptions& o) {
     if (config.flight_tolerance > 0.0) j["flight_tolerance_s"] = config.flight_tolerance;
     if (config.max_collision_angle < trial::TrialConfig::kCollisionAngleOff)
       j["max_collision_angle_rad"] = config.max_collision_angle;
-    j["energy"] = energy_json_2d(trial::energy_ledger(params, start, trial->state(), r.motors, r.contact_work), r.contact_work);
+    j["energy"] = energy_json_2d(trial::energy_ledger(params, start, trial->state(), r.motors, r.contact_work), r);
     j["transitions"] = transitions_json(steps);
     print_json(j);
   } else {

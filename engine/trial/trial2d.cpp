@@ -159,9 +159,12 @@ void Trial2D::account(const State& before) {
 
   // The ground's work over the step: force times the point's displacement, h v with v the new
   // velocity through the step's Jacobian (semi-implicit Euler moves the points so).
-  for (int point = 0; point < biped2d::kContactPoints && config_.measure_contact_work; ++point)
-    result_.contact_work[point] +=
-        info_.contact_forces[point].dot(info_.kinematics.contact_point_velocity(point, state_.qd)) * h;
+  for (int point = 0; point < biped2d::kContactPoints && config_.measure_contact_work; ++point) {
+    const Vec2 force = info_.contact_forces[point];
+    const Vec2 velocity = info_.kinematics.contact_point_velocity(point, state_.qd);
+    result_.contact_work[point] += force.dot(velocity) * h;
+    result_.contact_work_horizontal[point] += force.x() * velocity.x() * h;
+  }
 
   // Touchdown of a foot that was in the air: a step. Its length is the ankle-to-ankle distance.
   const bool both_down = state_.foot_touching(kRight) && state_.foot_touching(kLeft);

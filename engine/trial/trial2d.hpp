@@ -189,6 +189,9 @@ struct TrialResult {
   double longest_flight = 0.0;  ///< [s] the longest phase with both feet off (survived, or the fatal one)
   MotorCosts motors;  ///< the cost by motor
   ContactWork contact_work{};  ///< the ground's work on each heel and toe point (2D)
+  /// Its horizontal part: the stick spring-damper and the sliding friction (SPEC §1.6's
+  /// tangential force, along the world horizontal); the rest is the normal spring-damper's.
+  ContactWork contact_work_horizontal{};
 
   bool fell() const { return end == TrialEnd::kFell; }
 };

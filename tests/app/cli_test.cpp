@@ -65,6 +65,14 @@ TEST(Cli, SimulatePrintsOneJsonObjectWithTheDocumentedKeys) {
   for (const char* key : {"distance_m", "fell", "fall_reason", "time_s", "torque_cost", "cmt", "steps"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_GT(j["time_s"].get<double>(), 0.0);
+  // The energy ledger: the ground's work on the four heel and toe points, and its horizontal
+  // part on each, never more than the whole loss of a point that loses energy.
+  const auto& ground = j["energy"]["ground_by_point_j"];
+  const auto& horizontal = j["energy"]["ground_horizontal_by_point_j"];
+  ASSERT_EQ(ground.size(), 4u) << j["energy"];
+  ASSERT_EQ(horizontal.size(), 4u) << j["energy"];
+  for (const auto& [point, work] : ground.items())
+    if (work.get<double>() < -1.0) EXPECT_GT(horizontal[point].get<double>(), work.get<double>()) << point;
 }
 
 // The 3D walker's JSON breaks the cost down by its seven motors (hip adduction among them) and

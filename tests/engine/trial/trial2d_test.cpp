@@ -160,6 +160,16 @@ TEST(Trial2D, EnergyLedgerOfAWalkingTrial) {
   EXPECT_NEAR(e.ground, e.contacts(), 0.03 * std::abs(e.contacts())) << "ledger " << e.contacts();
   for (int point = 0; point < biped2d::kContactPoints; ++point)
     EXPECT_LT(r.contact_work[point], 0.0) << biped2d::kContactPointNames[point];
+  // Both parts of it take energy out: the normal spring-damper as a foot lands, the tangential
+  // one and friction as its forward speed is arrested (their springs hold a joule at most).
+  for (int point = 0; point < biped2d::kContactPoints; ++point) {
+    const double horizontal = r.contact_work_horizontal[point];
+    EXPECT_LT(horizontal, 1.0) << biped2d::kContactPointNames[point];
+    EXPECT_LT(r.contact_work[point] - horizontal, 0.0) << biped2d::kContactPointNames[point];
+  }
+  double horizontal = 0.0;
+  for (const double w : r.contact_work_horizontal) horizontal += w;
+  EXPECT_LT(horizontal, 0.0);
 }
 
 TEST(Trial2D, FlightIsAFall) {
