@@ -41,6 +41,15 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
          "simplest walker's ideal push-off meets it at α, a strike first at 2α."));
   transitions_->hide();
   layout->addWidget(transitions_);
+  work_destination_ = new QLabel(this);
+  work_destination_->setWordWrap(true);
+  work_destination_->setToolTip(
+      tr("What the motors put in, W⁺, is lost again in walking: in the ground's heel and toe spring-dampers (mostly "
+         "as a foot lands; 'horizontal' is the part the tangential spring and friction took), in the motors' own "
+         "negative work, in the joint-limit stops; the rest is the walker's energy (the start from rest, the "
+         "terrain's climb)."));
+  work_destination_->hide();
+  layout->addWidget(work_destination_);
 }
 
 void MotorCostTable::show_transitions(const analysis::TransitionSummary& t) {
@@ -61,6 +70,10 @@ void MotorCostTable::show_transitions(const analysis::TransitionSummary& t) {
 }
 
 QString MotorCostTable::transitions_text() const { return transitions_->isHidden() ? QString() : transitions_->text(); }
+
+QString MotorCostTable::work_destination_text() const {
+  return work_destination_->isHidden() ? QString() : work_destination_->text();
+}
 
 void MotorCostTable::show_result(const trial::TrialResult& r) {
   const trial::MotorCosts& m = r.motors;
@@ -103,6 +116,22 @@ void MotorCostTable::show_result(const trial::TrialResult& r) {
                                            .arg(r.cmt, 0, 'f', 3)
                                            .arg(positive / r.distance, 0, 'f', 0)
                                      : tr("nothing walked yet"));
+
+  const trial::WorkDestination w = trial::where_work_went(r);
+  work_destination_->setVisible(w.positive > 0.0);
+  if (w.positive <= 0.0) return;
+  const auto percent = [&w](double joules) { return QString::number(100.0 * joules / w.positive, 'f', 0); };
+  // The 3D walker's trial measures its contact spheres elsewhere: its ground stays in the rest.
+  const bool ground = w.ground_heels + w.ground_toes != 0.0;
+  work_destination_->setText(
+      tr("Where W⁺ went: ") +
+      (ground ? tr("ground %1 % (heels %2 %, toes %3 %; %4 % horizontal) · ")
+                    .arg(percent(w.ground_heels + w.ground_toes), percent(w.ground_heels), percent(w.ground_toes),
+                         percent(w.ground_horizontal))
+              : QString()) +
+      tr("motors braking %1 % · limit stops %2 % · the rest %3 %")
+          .arg(percent(w.motors_braking), percent(w.limits), percent(w.rest())) +
+      (ground ? tr(" (the walker's energy)") : tr(" (the ground, the walker's energy)")));
 }
 
 double MotorCostTable::value(int row, Column column) const {

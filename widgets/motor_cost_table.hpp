@@ -28,6 +28,9 @@ class MotorCostTable : public QWidget {
   /// same steps. Hidden when there are none (the 3D walker, the first steps).
   void show_transitions(const analysis::TransitionSummary& transitions);
   QString transitions_text() const;
+  /// Where the motors' positive work went (trial::where_work_went), as shares of it: "" before
+  /// any was done.
+  QString work_destination_text() const;
 
   /// The number in a cell as shown (rows: the motor roles, then the totals), for tests.
   double value(int row, Column column) const;
@@ -38,6 +41,7 @@ class MotorCostTable : public QWidget {
   QTableWidget* table_;
   QLabel* summary_;
   QLabel* transitions_;
+  QLabel* work_destination_;
   int roles_ = -1;
 };
 

@@ -129,6 +129,21 @@ EnergyLedger energy_ledger(const biped2d::Params& params, const biped2d::State& 
   return e;
 }
 
+WorkDestination where_work_went(const TrialResult& r) {
+  WorkDestination w;
+  for (int role = 0; role < kMotorRoles; ++role) {
+    w.positive += r.motors.positive_work[role];
+    w.motors_braking += r.motors.positive_work[role] - r.motors.net_work[role];
+    w.limits -= r.motors.limit_work[role];
+  }
+  for (int point = 0; point < biped2d::kContactPoints; ++point) {
+    const bool heel = point == biped2d::kRightHeel || point == biped2d::kLeftHeel;
+    (heel ? w.ground_heels : w.ground_toes) -= r.contact_work[point];
+    w.ground_horizontal -= r.contact_work_horizontal[point];
+  }
+  return w;
+}
+
 void Trial2D::run() {
   while (!finished()) step();
 }

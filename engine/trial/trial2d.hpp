@@ -196,6 +196,23 @@ struct TrialResult {
   bool fell() const { return end == TrialEnd::kFell; }
 };
 
+/// Where a 2D trial's positive motor work W⁺ (the numerator of Cmt, §3.3) went [J]. In steady
+/// walking all of it is lost again: in the ground's heel and toe spring-dampers (mostly as a
+/// foot lands: the strike), in the motors' own negative work (a motor that brakes), or in the
+/// joint-limit stops; the rest stays as the walker's energy (the start from rest, the
+/// terrain's net climb) or is the integrator's error. The ground's part needs
+/// TrialConfig::measure_contact_work (without it the rest holds it too).
+struct WorkDestination {
+  double positive = 0.0;           ///< Σ MotorCosts::positive_work
+  double ground_heels = 0.0;       ///< −Σ contact_work at the heels
+  double ground_toes = 0.0;        ///< −Σ contact_work at the toes
+  double ground_horizontal = 0.0;  ///< −Σ contact_work_horizontal: the part of the two above that is tangential
+  double motors_braking = 0.0;     ///< Σ (positive_work − net_work)
+  double limits = 0.0;             ///< −Σ MotorCosts::limit_work
+  double rest() const { return positive - ground_heels - ground_toes - motors_braking - limits; }
+};
+WorkDestination where_work_went(const TrialResult& result);
+
 /// The gait bookkeeping both trials keep (SPEC §7): touchdowns and their step lengths, double
 /// stance from the first touchdown to the last, and stance-knee hyperextension over time.
 class GaitTally {

@@ -73,6 +73,15 @@ TEST(Cli, SimulatePrintsOneJsonObjectWithTheDocumentedKeys) {
   ASSERT_EQ(horizontal.size(), 4u) << j["energy"];
   for (const auto& [point, work] : ground.items())
     if (work.get<double>() < -1.0) EXPECT_GT(horizontal[point].get<double>(), work.get<double>()) << point;
+  // Where the positive work went: what the ground, the braking motors and the limit stops did
+  // not take is the walker's energy change, to within the integrator's error and the few joules
+  // the contact springs hold at the end (F² / 2k: not in the walker's energy); the shares are
+  // ten and a hundred times that.
+  const auto& w = j["work_destination"];
+  EXPECT_GT(w["positive_j"].get<double>(), 0.0);
+  EXPECT_NEAR(w["rest_j"].get<double>(), j["energy"]["change_j"].get<double>(),
+              0.03 * std::abs(j["energy"]["contacts_j"].get<double>()) + 5.0)
+      << w;
 }
 
 // The 3D walker's JSON breaks the cost down by its seven motors (hip adduction among them) and

@@ -324,6 +324,12 @@ void MainWindowTest::cost_tab_shows_where_the_budget_goes() {
   QVERIFY2(costs->transitions_text().startsWith(QStringLiteral("%1 whole steps").arg(steps)),
            qPrintable(costs->transitions_text()));
   QVERIFY(costs->transitions_text().contains(QStringLiteral("simplest walker")));
+  // Where W⁺ went, after a dozen steps: the ground and the braking motors took some of it.
+  const QString went = costs->work_destination_text();
+  const QRegularExpression went_shares(QStringLiteral("^Where W⁺ went: ground (\\d+) % .* motors braking (\\d+) %"));
+  const QRegularExpressionMatch m = went_shares.match(went);
+  QVERIFY2(m.hasMatch(), qPrintable(went));
+  QVERIFY2(m.captured(1).toInt() > 5 && m.captured(2).toInt() > 5, qPrintable(went));
   // A reset starts them again.
   reset_and_step(*w, 500);
   w->refresh();

@@ -170,6 +170,18 @@ TEST(Trial2D, EnergyLedgerOfAWalkingTrial) {
   double horizontal = 0.0;
   for (const double w : r.contact_work_horizontal) horizontal += w;
   EXPECT_LT(horizontal, 0.0);
+
+  // Where W⁺ went: every share takes some, and what none took is the walker's energy change,
+  // to within the integrator's error (the ledger's two ground measures differ by it).
+  const WorkDestination w = where_work_went(r);
+  EXPECT_NEAR(w.positive, r.positive_work, 1e-6 * r.positive_work);
+  EXPECT_GT(w.ground_heels, 0.0);
+  EXPECT_GT(w.ground_toes, 0.0);
+  EXPECT_GT(w.motors_braking, 0.0);
+  EXPECT_GT(w.limits, 0.0);
+  EXPECT_GT(w.ground_horizontal, 0.0);
+  EXPECT_LT(w.ground_horizontal, w.ground_heels + w.ground_toes);
+  EXPECT_NEAR(w.rest(), e.end - e.start, 0.03 * std::abs(e.contacts()));
 }
 
 TEST(Trial2D, FlightIsAFall) {
