@@ -136,6 +136,10 @@ int run_command(int argc, char** argv) {
   eval->add_flag("--transitions", evaluate.transitions,
                  "also the step-to-step transitions over the trials that did not fall, against the simplest "
                  "walker's cost (2D; runs the trials a second time, on this machine)");
+  eval->add_flag("--ledger", evaluate.ledger,
+                 "also where the positive work went, per metre as Cmt, over the trials that did not fall: the "
+                 "ground's heels and toes, the motors' braking, the limit stops, the rest (2D; the trials measure the "
+                 "ground's work, a few per cent slower; the motion is the same)");
 
   BenchOptions bench;
   auto* bch = app.add_subcommand("bench", "speed of the hot paths");

@@ -39,6 +39,7 @@ struct EvaluateOptions : CommonTrialOptions {
   int threads = 0;
   bool progress = true;
   bool transitions = false;  ///< also the step-to-step transitions (2D; the trials run twice)
+  bool ledger = false;       ///< also where the positive work went, per metre (2D; measures the ground's work)
 };
 int run_evaluate(const EvaluateOptions& options);
 

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <utility>
 
 #include "io/biped2d_json.hpp"
@@ -101,6 +103,22 @@ void print_transitions(const analysis::TransitionSummary& t) {
             << " J in double support, a step; collision angle " << t.collision_angle << " rad (alpha "
             << t.half_inter_leg_angle << ")" << (t.flights > 0 ? " (" + std::to_string(t.flights) + " steps with a flight left out)" : "")
             << "\n";
+}
+
+nlohmann::json work_destination_json(const trial::WorkDestination& w) {
+  return {{"positive", w.positive},         {"ground_heels", w.ground_heels},
+          {"ground_toes", w.ground_toes},   {"ground_horizontal", w.ground_horizontal},
+          {"motors_braking", w.motors_braking}, {"limits", w.limits},
+          {"rest", w.rest()}};
+}
+
+std::string describe_work_destination(const trial::WorkDestination& w, const std::string& unit) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(3) << "ground " << w.ground_heels + w.ground_toes << unit << " (heels "
+      << w.ground_heels << ", toes " << w.ground_toes << "; " << w.ground_horizontal
+      << " of it horizontal), motors braking " << w.motors_braking << unit << ", limit stops " << w.limits << unit
+      << ", the rest " << w.rest() << unit << " (kept as the walker's energy, or the integrator's error)";
+  return out.str();
 }
 
 nlohmann::json energy_json(const trial::EnergyLedger& e, nlohmann::json ground_by_point) {

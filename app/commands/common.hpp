@@ -29,6 +29,11 @@ nlohmann::json energy_json(const trial::EnergyLedger& e, nlohmann::json ground_b
 /// line of text (nothing without a whole step).
 nlohmann::json transitions_json(const analysis::TransitionSummary& t);
 void print_transitions(const analysis::TransitionSummary& t);
+/// Where the positive work went (trial::WorkDestination), in joules or per metre as Cmt: as JSON
+/// (positive, ground_heels, ground_toes, ground_horizontal, motors_braking, limits, rest) and in
+/// words, each number followed by `unit` (" J", or "" for Cmt).
+nlohmann::json work_destination_json(const trial::WorkDestination& w);
+std::string describe_work_destination(const trial::WorkDestination& w, const std::string& unit);
 /// The runner that spreads trials over MPI ranks when walklab runs with --mpi, else null
 /// (commands then use their own threads).
 trial::BatchRunner* cluster_runner();

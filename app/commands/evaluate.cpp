@@ -17,6 +17,7 @@ int run_evaluate(const EvaluateOptions& o) {
   // the same.
   const bool model3d = controller.model == "3d";
   if (o.transitions && model3d) throw InputError("--transitions: the 2D walker's only");
+  if (o.ledger && model3d) throw InputError("--ledger: the 2D walker's only");
   const biped2d::Params params = load_model_params(model3d ? "" : o.model_params);
   const std::unique_ptr<trial::BatchRunner> runner3d = model3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
   trial::EvaluationSpec spec;
@@ -25,6 +26,7 @@ int run_evaluate(const EvaluateOptions& o) {
   spec.roughness = model3d && !o.roughness_given ? kDefaultRoughness3d : o.roughness;
   spec.threads = o.threads;
   spec.config = model3d ? trial_config_3d(o) : trial_config(o, controller);
+  spec.config.measure_contact_work = o.ledger;  // the motion is the same either way
   ProgressBar bar("evaluate", o.trials, o.progress);
   std::mutex bar_mutex;
   const auto results = trial::evaluate(params, controller, spec, [&](int done, int) {
@@ -33,6 +35,8 @@ int run_evaluate(const EvaluateOptions& o) {
   }, nullptr, runner3d ? runner3d.get() : cluster_runner());
   bar.finish();
   const trial::EvaluationSummary s = trial::summarise(results);
+  // Per metre of walked trial as Cmt: J/m over the walker's weight m g (§3.3).
+  const trial::WorkDestination ledger = s.work_per_metre * (1.0 / (params.total_mass() * params.gravity));
   const analysis::TransitionSummary steps =
       o.transitions ? analysis::evaluate_transitions(params, controller, spec) : analysis::TransitionSummary{};
   if (o.json) {
@@ -70,6 +74,7 @@ int run_evaluate(const EvaluateOptions& o) {
     if (spec.config.limits_in_budget) j["limits_in_ct"] = true;
     if (spec.config.budget_counts_work) j["work_budget"] = true;
     if (o.transitions) j["transitions"] = transitions_json(steps);
+    if (o.ledger) j["work_destination_cmt"] = s.walked() > 0 ? work_destination_json(ledger) : nlohmann::json();
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << s.trials << " trials: " << s.fall_percent << " % fell, distance "
@@ -91,6 +96,9 @@ int run_evaluate(const EvaluateOptions& o) {
       std::cout << "flights up to " << spec.config.flight_tolerance << " s tolerated (not the paper's rule): "
                 << s.trials_with_flight << " trials flew, the longest flight " << s.longest_flight << " s\n";
     if (o.transitions) print_transitions(steps);
+    if (o.ledger && s.walked() > 0)
+      std::cout << "where W+ went, per metre as Cmt (" << ledger.positive << "): " << describe_work_destination(ledger, "")
+                << "\n";
   }
   return 0;
 }

@@ -47,19 +47,6 @@ nlohmann::json energy_json_2d(const trial::EnergyLedger& e, const trial::TrialRe
   return j;
 }
 
-nlohmann::json work_destination_json(const trial::WorkDestination& w) {
-  return {{"positive_j", w.positive},         {"ground_heels_j", w.ground_heels},
-          {"ground_toes_j", w.ground_toes},   {"ground_horizontal_j", w.ground_horizontal},
-          {"motors_braking_j", w.motors_braking}, {"limits_j", w.limits},
-          {"rest_j", w.rest()}};
-}
-
-void print_work_destination(const trial::WorkDestination& w) {
-  std::cout << "W+ " << w.positive << " J went: ground " << w.ground_heels + w.ground_toes << " J (heels "
-            << w.ground_heels << ", toes " << w.ground_toes << "; " << w.ground_horizontal
-            << " of it horizontal), motors braking " << w.motors_braking << " J, limit stops " << w.limits
-            << " J, the rest " << w.rest() << " J (kept as the walker's energy, or the integrator's error)\n";
-}
 
 }  // namespace
 
@@ -99,7 +86,7 @@ int run_simulate(const SimulateOptions& o) {
       j["max_collision_angle_rad"] = config.max_collision_angle;
     j["energy"] = energy_json_2d(trial::energy_ledger(params, start, trial->state(), r.motors, r.contact_work), r);
     j["transitions"] = transitions_json(steps);
-    j["work_destination"] = work_destination_json(trial::where_work_went(r));
+    j["work_destination_j"] = work_destination_json(trial::where_work_went(r));
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << "walked " << r.distance << " m in " << r.time << " s, "
@@ -107,7 +94,8 @@ int run_simulate(const SimulateOptions& o) {
               << "torque cost " << r.torque_cost << " of " << config.torque_budget << " N m s, Cmt " << r.cmt
               << ", " << r.heel_strikes << " steps of " << r.step_length << " m, speed " << r.speed << " m/s\n";
     print_transitions(steps);
-    print_work_destination(trial::where_work_went(r));
+    std::cout << "W+ " << r.positive_work << " J went: " << describe_work_destination(trial::where_work_went(r), " J")
+              << "\n";
   }
   return 0;
 }

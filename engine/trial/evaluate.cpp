@@ -85,6 +85,13 @@ EvaluationSummary summarise(const std::vector<TrialResult>& results) {
   s.step_length_mean = mean_std(results, true, [](const TrialResult& r) { return r.step_length; }).mean;
   s.double_stance_percent = mean_std(results, true, [](const TrialResult& r) { return r.double_stance_percent; }).mean;
   s.torque_cost_mean = mean_std(results, false, [](const TrialResult& r) { return r.torque_cost; }).mean;
+  int walked = 0;
+  for (const TrialResult& r : results) {
+    if (r.fell() || r.distance <= 0.0) continue;
+    s.work_per_metre += where_work_went(r) * (1.0 / r.distance);
+    ++walked;
+  }
+  if (walked > 0) s.work_per_metre = s.work_per_metre * (1.0 / walked);
   return s;
 }
 

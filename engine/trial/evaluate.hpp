@@ -47,6 +47,10 @@ struct EvaluationSummary {
   double step_length_mean = 0.0;
   double double_stance_percent = 0.0;
   double torque_cost_mean = 0.0;
+  /// Where the positive work went (where_work_went) per metre walked [J/m], averaged over the
+  /// trials that did not fall; its ground shares need TrialConfig::measure_contact_work (else 0,
+  /// and the rest holds them).
+  WorkDestination work_per_metre;
   double max_knee_hyperextension = 0.0;  ///< [rad] the largest over all trials
   /// How and where the falls happened, to tell a walker that fails in its first steps (within
   /// 2 m of hip travel: the 2D gait initiation, paper §2.6) from one that walks and is tripped.

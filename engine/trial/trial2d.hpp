@@ -210,6 +210,20 @@ struct WorkDestination {
   double motors_braking = 0.0;     ///< Σ (positive_work − net_work)
   double limits = 0.0;             ///< −Σ MotorCosts::limit_work
   double rest() const { return positive - ground_heels - ground_toes - motors_braking - limits; }
+  /// Sums and scalings, for means over trials and shares per metre.
+  WorkDestination& operator+=(const WorkDestination& o) {
+    positive += o.positive;
+    ground_heels += o.ground_heels;
+    ground_toes += o.ground_toes;
+    ground_horizontal += o.ground_horizontal;
+    motors_braking += o.motors_braking;
+    limits += o.limits;
+    return *this;
+  }
+  WorkDestination operator*(double factor) const {
+    return {positive * factor,       ground_heels * factor,   ground_toes * factor,
+            ground_horizontal * factor, motors_braking * factor, limits * factor};
+  }
 };
 WorkDestination where_work_went(const TrialResult& result);
 

@@ -77,9 +77,9 @@ TEST(Cli, SimulatePrintsOneJsonObjectWithTheDocumentedKeys) {
   // not take is the walker's energy change, to within the integrator's error and the few joules
   // the contact springs hold at the end (F² / 2k: not in the walker's energy); the shares are
   // ten and a hundred times that.
-  const auto& w = j["work_destination"];
-  EXPECT_GT(w["positive_j"].get<double>(), 0.0);
-  EXPECT_NEAR(w["rest_j"].get<double>(), j["energy"]["change_j"].get<double>(),
+  const auto& w = j["work_destination_j"];
+  EXPECT_GT(w["positive"].get<double>(), 0.0);
+  EXPECT_NEAR(w["rest"].get<double>(), j["energy"]["change_j"].get<double>(),
               0.03 * std::abs(j["energy"]["contacts_j"].get<double>()) + 5.0)
       << w;
 }
@@ -224,6 +224,27 @@ TEST(Cli, EvaluatePoolsTheTransitionsOfTheTrialsThatWalked) {
   EXPECT_FALSE(nlohmann::json::parse(run("evaluate -c " + kAssets + "/controllers/default.json --trials 2 --duration 1 --json -q").out)
                    .contains("transitions"));
   const CliRun r3d = run("evaluate -c " + kAssets + "/controllers/3d-sil.json --trials 2 --transitions -q");
+  EXPECT_NE(r3d.exit_code, 0);
+  EXPECT_NE(r3d.err.find("2D"), std::string::npos) << r3d.err;
+}
+
+// evaluate --ledger: per metre as Cmt, the positive work is the walked trials' Cmt itself, and
+// the ground, the braking motors and the limits take parts of it; measuring the ground's work
+// changes no trial.
+TEST(Cli, EvaluateLedgerSharesTheWalkedTrialsCmt) {
+  const std::string args = "evaluate -c " + kAssets + "/controllers/default.json --trials 4 --duration 3 --json -q -j 1";
+  const CliRun with = run(args + " --ledger"), without = run(args);
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  const auto j = nlohmann::json::parse(with.out), plain = nlohmann::json::parse(without.out);
+  EXPECT_FALSE(plain.contains("work_destination_cmt"));
+  EXPECT_EQ(j["distance_mean"], plain["distance_mean"]);
+  EXPECT_EQ(j["cmt_mean"], plain["cmt_mean"]);
+  const auto& w = j["work_destination_cmt"];
+  EXPECT_NEAR(w["positive"].get<double>(), j["cmt_mean"].get<double>(), 1e-9) << w;
+  for (const char* share : {"ground_heels", "ground_toes", "motors_braking", "limits"})
+    EXPECT_GT(w[share].get<double>(), 0.0) << share << ' ' << w;
+  EXPECT_LT(w["ground_heels"].get<double>() + w["ground_toes"].get<double>(), w["positive"].get<double>());
+  const CliRun r3d = run("evaluate -c " + kAssets + "/controllers/3d-sil.json --trials 2 --ledger -q");
   EXPECT_NE(r3d.exit_code, 0);
   EXPECT_NE(r3d.err.find("2D"), std::string::npos) << r3d.err;
 }

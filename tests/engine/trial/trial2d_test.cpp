@@ -343,6 +343,30 @@ TEST(Evaluate, SummaryCountsFallsAndAveragesWalkedTrials) {
   EXPECT_NEAR(with_fall.cmt_mean, 0.2, 1e-12);
 }
 
+// Where the positive work went, per metre, averaged over the trials that walked: trial 1 put
+// 30 J into 10 m (20 J lost in a heel, 5 braking), trial 2 60 J into 20 m; the fall is left out.
+TEST(Evaluate, SummaryAveragesWhereTheWorkWentPerMetre) {
+  std::vector<TrialResult> results(3);
+  results[0].end = TrialEnd::kFell;
+  results[0].distance = 1.0;
+  results[0].motors.positive_work[0] = 500.0;
+  for (int i = 1; i < 3; ++i) {
+    results[i].end = TrialEnd::kBudgetSpent;
+    results[i].distance = 10.0 * i;
+    results[i].motors.positive_work[0] = 30.0 * i;
+    results[i].motors.net_work[0] = 25.0 * i;
+    results[i].contact_work[biped2d::kRightHeel] = -20.0 * i;
+    results[i].contact_work_horizontal[biped2d::kRightHeel] = -2.0 * i;
+  }
+  const WorkDestination w = summarise(results).work_per_metre;
+  EXPECT_NEAR(w.positive, 3.0, 1e-12);
+  EXPECT_NEAR(w.ground_heels, 2.0, 1e-12);
+  EXPECT_NEAR(w.ground_toes, 0.0, 1e-12);
+  EXPECT_NEAR(w.ground_horizontal, 0.2, 1e-12);
+  EXPECT_NEAR(w.motors_braking, 0.5, 1e-12);
+  EXPECT_NEAR(w.rest(), 0.5, 1e-12);
+}
+
 // Where and why walkers fall: counts by reason, the falls before 2 m (gait initiation), and
 // the quartiles of the falls' distances, interpolated between order statistics.
 TEST(Evaluate, SummaryTellsWhereAndWhyTrialsFell) {
