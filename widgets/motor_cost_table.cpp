@@ -40,6 +40,8 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
          "is the centre of mass's velocity against the perpendicular to the leg it lands on: 0 loses nothing, the "
          "simplest walker's ideal push-off meets it at α, a strike first at 2α."));
   transitions_->hide();
+  // Wrapped lines under a table that takes the height: give them theirs.
+  transitions_->setMinimumHeight(3 * transitions_->fontMetrics().lineSpacing());
   layout->addWidget(transitions_);
   work_destination_ = new QLabel(this);
   work_destination_->setWordWrap(true);
@@ -49,6 +51,7 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
          "negative work, in the joint-limit stops; the rest is the walker's energy (the start from rest, the "
          "terrain's climb)."));
   work_destination_->hide();
+  work_destination_->setMinimumHeight(2 * work_destination_->fontMetrics().lineSpacing());
   layout->addWidget(work_destination_);
 }
 

@@ -330,6 +330,7 @@ void MainWindowTest::cost_tab_shows_where_the_budget_goes() {
   const QRegularExpressionMatch m = went_shares.match(went);
   QVERIFY2(m.hasMatch(), qPrintable(went));
   QVERIFY2(m.captured(1).toInt() > 5 && m.captured(2).toInt() > 5, qPrintable(went));
+  maybe_save_shot(costs, QStringLiteral("cost-by-motor"));
   // A reset starts them again.
   reset_and_step(*w, 500);
   w->refresh();
