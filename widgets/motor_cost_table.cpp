@@ -47,7 +47,7 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
   work_destination_->setWordWrap(true);
   work_destination_->setToolTip(
       tr("What the motors put in, W⁺, is lost again in walking: in the ground's heel and toe spring-dampers (mostly "
-         "as a foot lands; 'horizontal' is the part the tangential spring and friction took), in the motors' own "
+         "as a foot lands; 'tangential' is the part the stick spring-damper and friction took, along the ground), in the motors' own "
          "negative work, in the joint-limit stops; the rest is the walker's energy (the start from rest, the "
          "terrain's climb)."));
   work_destination_->hide();
@@ -128,13 +128,13 @@ void MotorCostTable::show_result(const trial::TrialResult& r) {
   const bool ground = w.ground_heels + w.ground_toes != 0.0;
   work_destination_->setText(
       tr("Where W⁺ went: ") +
-      (ground ? tr("ground %1 % (heels %2 %, toes %3 %; %4 % horizontal) · ")
+      (ground ? tr("ground %1 % (heels %2 %, toes %3 %; %4 % tangential) · ")
                     .arg(percent(w.ground_heels + w.ground_toes), percent(w.ground_heels), percent(w.ground_toes),
-                         percent(w.ground_horizontal))
+                         percent(w.ground_tangential))
               : QString()) +
       tr("motors braking %1 % · limit stops %2 % · the rest %3 %")
           .arg(percent(w.motors_braking), percent(w.limits), percent(w.rest())) +
-      (ground ? tr(" (the walker's energy)") : tr(" (the ground, the walker's energy)")));
+      (ground ? tr(" (the walker's energy)") : tr(" (the ground, the passive ankle joints, the walker's energy)")));
 }
 
 double MotorCostTable::value(int row, Column column) const {

@@ -107,7 +107,7 @@ void print_transitions(const analysis::TransitionSummary& t) {
 
 nlohmann::json work_destination_json(const trial::WorkDestination& w) {
   return {{"positive", w.positive},         {"ground_heels", w.ground_heels},
-          {"ground_toes", w.ground_toes},   {"ground_horizontal", w.ground_horizontal},
+          {"ground_toes", w.ground_toes},   {"ground_tangential", w.ground_tangential},
           {"motors_braking", w.motors_braking}, {"limits", w.limits},
           {"rest", w.rest()}};
 }
@@ -115,8 +115,8 @@ nlohmann::json work_destination_json(const trial::WorkDestination& w) {
 std::string describe_work_destination(const trial::WorkDestination& w, const std::string& unit) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(3) << "ground " << w.ground_heels + w.ground_toes << unit << " (heels "
-      << w.ground_heels << ", toes " << w.ground_toes << "; " << w.ground_horizontal
-      << " of it horizontal), motors braking " << w.motors_braking << unit << ", limit stops " << w.limits << unit
+      << w.ground_heels << ", toes " << w.ground_toes << "; " << w.ground_tangential
+      << " of it tangential), motors braking " << w.motors_braking << unit << ", limit stops " << w.limits << unit
       << ", the rest " << w.rest() << unit << " (kept as the walker's energy, or the integrator's error)";
   return out.str();
 }

@@ -30,7 +30,7 @@ nlohmann::json energy_json(const trial::EnergyLedger& e, nlohmann::json ground_b
 nlohmann::json transitions_json(const analysis::TransitionSummary& t);
 void print_transitions(const analysis::TransitionSummary& t);
 /// Where the positive work went (trial::WorkDestination), in joules or per metre as Cmt: as JSON
-/// (positive, ground_heels, ground_toes, ground_horizontal, motors_braking, limits, rest) and in
+/// (positive, ground_heels, ground_toes, ground_tangential, motors_braking, limits, rest) and in
 /// words, each number followed by `unit` (" J", or "" for Cmt).
 nlohmann::json work_destination_json(const trial::WorkDestination& w);
 std::string describe_work_destination(const trial::WorkDestination& w, const std::string& unit);

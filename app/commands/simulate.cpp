@@ -38,12 +38,12 @@ nlohmann::json by_point(const trial::ContactWork& work) {
   return points;
 }
 
-// The 2D ledger's ground work by heel and toe point, and its horizontal part (the tangential
+// The 2D ledger's ground work by heel and toe point, and its tangential part (the
 // stick spring-damper and friction of SPEC §1.6: how much of a strike's loss is the foot's
 // forward speed arrested rather than its fall).
 nlohmann::json energy_json_2d(const trial::EnergyLedger& e, const trial::TrialResult& r) {
   nlohmann::json j = energy_json(e, by_point(r.contact_work));
-  j["ground_horizontal_by_point_j"] = by_point(r.contact_work_horizontal);
+  j["ground_tangential_by_point_j"] = by_point(r.contact_work_tangential);
   return j;
 }
 

@@ -89,6 +89,7 @@ StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const M
     for (int point = 0; point < kContactPoints && info->with_contact_forces; ++point) {
       const ContactMemory& memory = state.contacts[point];
       Vec2 force = explicit_forces[point];
+      info->contact_tangents[point] = memory.touching ? frames[point].tangent : Vec2::Zero();
       if (memory.touching) {
         const Vec2 change = kin.contact_point_velocity(point, qd) - kin.contact_point_velocity(point, previous_qd);
         const GroundFrame& frame = frames[point];

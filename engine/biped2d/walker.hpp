@@ -53,6 +53,9 @@ struct StepInfo {
   /// [N] the force each heel and toe point felt over the step (ContactPointId), its implicit
   /// dampers' share at the new velocity included; zero off the ground.
   std::array<Vec2, kContactPoints> contact_forces{};
+  /// The ground's unit tangent under each point that touched (contact.hpp's frame), zero off the
+  /// ground: splits the ground's work into its normal and tangential parts.
+  std::array<Vec2, kContactPoints> contact_tangents{};
 };
 
 StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const MotorCommand& motor,

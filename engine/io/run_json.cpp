@@ -18,6 +18,8 @@ Json to_json(const trial::TrialConfig& t) {
   if (t.flight_tolerance > 0.0) j["flight_tolerance"] = t.flight_tolerance;
   // Not the paper's rule either (evolve --max-collision-angle); older files have none: off.
   if (t.max_collision_angle < trial::TrialConfig::kCollisionAngleOff) j["max_collision_angle"] = t.max_collision_angle;
+  // A measurement, not a rule (evaluate --ledger): the MPI workers must measure too.
+  if (t.measure_contact_work) j["measure_contact_work"] = true;
   return j;
 }
 
@@ -33,6 +35,7 @@ trial::TrialConfig trial_config_from_json(const Field& t) {
   if (t.has("flight_tolerance")) c.flight_tolerance = t["flight_tolerance"].number(0.0, 10.0);
   if (t.has("max_collision_angle"))
     c.max_collision_angle = t["max_collision_angle"].number(0.0, trial::TrialConfig::kCollisionAngleOff);
+  if (t.has("measure_contact_work")) c.measure_contact_work = t["measure_contact_work"].boolean();
   return c;
 }
 

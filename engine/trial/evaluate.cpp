@@ -85,13 +85,11 @@ EvaluationSummary summarise(const std::vector<TrialResult>& results) {
   s.step_length_mean = mean_std(results, true, [](const TrialResult& r) { return r.step_length; }).mean;
   s.double_stance_percent = mean_std(results, true, [](const TrialResult& r) { return r.double_stance_percent; }).mean;
   s.torque_cost_mean = mean_std(results, false, [](const TrialResult& r) { return r.torque_cost; }).mean;
-  int walked = 0;
-  for (const TrialResult& r : results) {
-    if (r.fell() || r.distance <= 0.0) continue;
-    s.work_per_metre += where_work_went(r) * (1.0 / r.distance);
-    ++walked;
-  }
-  if (walked > 0) s.work_per_metre = s.work_per_metre * (1.0 / walked);
+  // Over the same trials as cmt_mean, a trial that did not get anywhere counting as nothing
+  // (as its Cmt is 0), so that work_per_metre.positive / (m g) is cmt_mean.
+  for (const TrialResult& r : results)
+    if (!r.fell() && r.distance > 0.0) s.work_per_metre += where_work_went(r) * (1.0 / r.distance);
+  if (s.walked() > 0) s.work_per_metre = s.work_per_metre * (1.0 / s.walked());
   return s;
 }
 

@@ -139,7 +139,7 @@ WorkDestination where_work_went(const TrialResult& r) {
   for (int point = 0; point < biped2d::kContactPoints; ++point) {
     const bool heel = point == biped2d::kRightHeel || point == biped2d::kLeftHeel;
     (heel ? w.ground_heels : w.ground_toes) -= r.contact_work[point];
-    w.ground_horizontal -= r.contact_work_horizontal[point];
+    w.ground_tangential -= r.contact_work_tangential[point];
   }
   return w;
 }
@@ -178,7 +178,8 @@ void Trial2D::account(const State& before) {
     const Vec2 force = info_.contact_forces[point];
     const Vec2 velocity = info_.kinematics.contact_point_velocity(point, state_.qd);
     result_.contact_work[point] += force.dot(velocity) * h;
-    result_.contact_work_horizontal[point] += force.x() * velocity.x() * h;
+    const Vec2 tangent = info_.contact_tangents[point];
+    result_.contact_work_tangential[point] += force.dot(tangent) * velocity.dot(tangent) * h;
   }
 
   // Touchdown of a foot that was in the air: a step. Its length is the ankle-to-ankle distance.

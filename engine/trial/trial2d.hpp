@@ -189,9 +189,9 @@ struct TrialResult {
   double longest_flight = 0.0;  ///< [s] the longest phase with both feet off (survived, or the fatal one)
   MotorCosts motors;  ///< the cost by motor
   ContactWork contact_work{};  ///< the ground's work on each heel and toe point (2D)
-  /// Its horizontal part: the stick spring-damper and the sliding friction (SPEC §1.6's
-  /// tangential force, along the world horizontal); the rest is the normal spring-damper's.
-  ContactWork contact_work_horizontal{};
+  /// Its tangential part, along the ground under the point (biped2d/contact.hpp's frame): the
+  /// stick spring-damper and the sliding friction; the rest is the normal spring-damper's.
+  ContactWork contact_work_tangential{};
 
   bool fell() const { return end == TrialEnd::kFell; }
 };
@@ -206,7 +206,7 @@ struct WorkDestination {
   double positive = 0.0;           ///< Σ MotorCosts::positive_work
   double ground_heels = 0.0;       ///< −Σ contact_work at the heels
   double ground_toes = 0.0;        ///< −Σ contact_work at the toes
-  double ground_horizontal = 0.0;  ///< −Σ contact_work_horizontal: the part of the two above that is tangential
+  double ground_tangential = 0.0;  ///< −Σ contact_work_tangential: the part of the two above that is tangential
   double motors_braking = 0.0;     ///< Σ (positive_work − net_work)
   double limits = 0.0;             ///< −Σ MotorCosts::limit_work
   double rest() const { return positive - ground_heels - ground_toes - motors_braking - limits; }
@@ -215,14 +215,14 @@ struct WorkDestination {
     positive += o.positive;
     ground_heels += o.ground_heels;
     ground_toes += o.ground_toes;
-    ground_horizontal += o.ground_horizontal;
+    ground_tangential += o.ground_tangential;
     motors_braking += o.motors_braking;
     limits += o.limits;
     return *this;
   }
   WorkDestination operator*(double factor) const {
     return {positive * factor,       ground_heels * factor,   ground_toes * factor,
-            ground_horizontal * factor, motors_braking * factor, limits * factor};
+            ground_tangential * factor, motors_braking * factor, limits * factor};
   }
 };
 WorkDestination where_work_went(const TrialResult& result);

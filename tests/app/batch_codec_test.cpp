@@ -23,6 +23,7 @@ TEST(BatchCodec, RoundTripsAPrunedFilGeneration) {
   trial::TrialBatch batch = evolution::generation_batch(state);
   batch.config.flight_tolerance = 0.025;  // evaluate --flight-tolerance reaches every rank
   batch.config.max_collision_angle = 0.6;  // and --max-collision-angle
+  batch.config.measure_contact_work = true;  // and evaluate --ledger's measurement
   biped2d::Params params;
   params.knee_limit = biped2d::Params::stiff_knee_limit();
 
@@ -34,6 +35,7 @@ TEST(BatchCodec, RoundTripsAPrunedFilGeneration) {
   EXPECT_EQ(params_back.knee_limit.stiffness, params.knee_limit.stiffness);
   EXPECT_EQ(back.config.torque_budget, 1234.5);
   EXPECT_EQ(back.config.flight_tolerance, 0.025);
+  EXPECT_TRUE(back.config.measure_contact_work);
   EXPECT_EQ(back.config.max_collision_angle, 0.6);
   EXPECT_EQ(back.roughness, 0.7);
   ASSERT_EQ(back.controllers.size(), batch.controllers.size());

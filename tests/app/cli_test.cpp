@@ -65,14 +65,14 @@ TEST(Cli, SimulatePrintsOneJsonObjectWithTheDocumentedKeys) {
   for (const char* key : {"distance_m", "fell", "fall_reason", "time_s", "torque_cost", "cmt", "steps"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_GT(j["time_s"].get<double>(), 0.0);
-  // The energy ledger: the ground's work on the four heel and toe points, and its horizontal
+  // The energy ledger: the ground's work on the four heel and toe points, and its tangential
   // part on each, never more than the whole loss of a point that loses energy.
   const auto& ground = j["energy"]["ground_by_point_j"];
-  const auto& horizontal = j["energy"]["ground_horizontal_by_point_j"];
+  const auto& tangential = j["energy"]["ground_tangential_by_point_j"];
   ASSERT_EQ(ground.size(), 4u) << j["energy"];
-  ASSERT_EQ(horizontal.size(), 4u) << j["energy"];
+  ASSERT_EQ(tangential.size(), 4u) << j["energy"];
   for (const auto& [point, work] : ground.items())
-    if (work.get<double>() < -1.0) EXPECT_GT(horizontal[point].get<double>(), work.get<double>()) << point;
+    if (work.get<double>() < -1.0) EXPECT_GT(tangential[point].get<double>(), work.get<double>()) << point;
   // Where the positive work went: what the ground, the braking motors and the limit stops did
   // not take is the walker's energy change, to within the integrator's error and the few joules
   // the contact springs hold at the end (F² / 2k: not in the walker's energy); the shares are

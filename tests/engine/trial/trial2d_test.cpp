@@ -160,27 +160,24 @@ TEST(Trial2D, EnergyLedgerOfAWalkingTrial) {
   EXPECT_NEAR(e.ground, e.contacts(), 0.03 * std::abs(e.contacts())) << "ledger " << e.contacts();
   for (int point = 0; point < biped2d::kContactPoints; ++point)
     EXPECT_LT(r.contact_work[point], 0.0) << biped2d::kContactPointNames[point];
-  // Both parts of it take energy out: the normal spring-damper as a foot lands, the tangential
-  // one and friction as its forward speed is arrested (their springs hold a joule at most).
+  // Both parts of it, along the ground under the point and along its normal, take energy out
+  // at every point: the normal spring-damper as a foot lands, the tangential one and friction
+  // as its speed along the ground is arrested (a spring still stretched at the end only makes
+  // its part more negative).
   for (int point = 0; point < biped2d::kContactPoints; ++point) {
-    const double horizontal = r.contact_work_horizontal[point];
-    EXPECT_LT(horizontal, 1.0) << biped2d::kContactPointNames[point];
-    EXPECT_LT(r.contact_work[point] - horizontal, 0.0) << biped2d::kContactPointNames[point];
+    const double tangential = r.contact_work_tangential[point];
+    EXPECT_LT(tangential, 0.0) << biped2d::kContactPointNames[point];
+    EXPECT_LT(r.contact_work[point] - tangential, 0.0) << biped2d::kContactPointNames[point];
   }
-  double horizontal = 0.0;
-  for (const double w : r.contact_work_horizontal) horizontal += w;
-  EXPECT_LT(horizontal, 0.0);
 
-  // Where W⁺ went: every share takes some, and what none took is the walker's energy change,
-  // to within the integrator's error (the ledger's two ground measures differ by it).
+  // Where W⁺ went: every share takes some, and (a check of where_work_went's signs, since the
+  // rest is the ledger's ground measure again) what none took is the walker's energy change.
   const WorkDestination w = where_work_went(r);
   EXPECT_NEAR(w.positive, r.positive_work, 1e-6 * r.positive_work);
   EXPECT_GT(w.ground_heels, 0.0);
   EXPECT_GT(w.ground_toes, 0.0);
   EXPECT_GT(w.motors_braking, 0.0);
   EXPECT_GT(w.limits, 0.0);
-  EXPECT_GT(w.ground_horizontal, 0.0);
-  EXPECT_LT(w.ground_horizontal, w.ground_heels + w.ground_toes);
   EXPECT_NEAR(w.rest(), e.end - e.start, 0.03 * std::abs(e.contacts()));
 }
 
@@ -343,28 +340,34 @@ TEST(Evaluate, SummaryCountsFallsAndAveragesWalkedTrials) {
   EXPECT_NEAR(with_fall.cmt_mean, 0.2, 1e-12);
 }
 
-// Where the positive work went, per metre, averaged over the trials that walked: trial 1 put
-// 30 J into 10 m (20 J lost in a heel, 5 braking), trial 2 60 J into 20 m; the fall is left out.
+// Where the positive work went, per metre, averaged as cmt_mean is, over the trials that did
+// not fall: trial 1 put 30 J into 10 m (20 J lost in a heel, 2 of it tangential, 5 braking),
+// trial 2 60 J into 40 m (20 J in a toe); trial 3 ran out of time where it stood and counts as
+// nothing, as its Cmt does; the fall is left out. A mean of the ratios, not a ratio of sums.
 TEST(Evaluate, SummaryAveragesWhereTheWorkWentPerMetre) {
-  std::vector<TrialResult> results(3);
+  std::vector<TrialResult> results(4);
   results[0].end = TrialEnd::kFell;
   results[0].distance = 1.0;
   results[0].motors.positive_work[0] = 500.0;
-  for (int i = 1; i < 3; ++i) {
-    results[i].end = TrialEnd::kBudgetSpent;
-    results[i].distance = 10.0 * i;
-    results[i].motors.positive_work[0] = 30.0 * i;
-    results[i].motors.net_work[0] = 25.0 * i;
-    results[i].contact_work[biped2d::kRightHeel] = -20.0 * i;
-    results[i].contact_work_horizontal[biped2d::kRightHeel] = -2.0 * i;
-  }
+  results[1].end = results[2].end = TrialEnd::kBudgetSpent;
+  results[1].distance = 10.0;
+  results[1].motors.positive_work[0] = 30.0;
+  results[1].motors.net_work[0] = 25.0;
+  results[1].contact_work[biped2d::kRightHeel] = -20.0;
+  results[1].contact_work_tangential[biped2d::kRightHeel] = -2.0;
+  results[2].distance = 40.0;
+  results[2].motors.positive_work[1] = 60.0;
+  results[2].motors.net_work[1] = 60.0;
+  results[2].contact_work[biped2d::kLeftToe] = -20.0;
+  results[3].end = TrialEnd::kTimeLimit;
+  results[3].motors.positive_work[0] = 7.0;
   const WorkDestination w = summarise(results).work_per_metre;
-  EXPECT_NEAR(w.positive, 3.0, 1e-12);
-  EXPECT_NEAR(w.ground_heels, 2.0, 1e-12);
-  EXPECT_NEAR(w.ground_toes, 0.0, 1e-12);
-  EXPECT_NEAR(w.ground_horizontal, 0.2, 1e-12);
-  EXPECT_NEAR(w.motors_braking, 0.5, 1e-12);
-  EXPECT_NEAR(w.rest(), 0.5, 1e-12);
+  EXPECT_NEAR(w.positive, (3.0 + 1.5 + 0.0) / 3, 1e-12);
+  EXPECT_NEAR(w.ground_heels, 2.0 / 3, 1e-12);
+  EXPECT_NEAR(w.ground_toes, 0.5 / 3, 1e-12);
+  EXPECT_NEAR(w.ground_tangential, 0.2 / 3, 1e-12);
+  EXPECT_NEAR(w.motors_braking, 0.5 / 3, 1e-12);
+  EXPECT_NEAR(w.rest(), (0.5 + 1.0) / 3, 1e-12);
 }
 
 // Where and why walkers fall: counts by reason, the falls before 2 m (gait initiation), and
