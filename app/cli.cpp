@@ -360,6 +360,26 @@ int run_command(int argc, char** argv) {
   plt_rgh->add_flag("--quiet,-q", plot_quiet, "no progress bar");
   plt_rgh->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun; 2D)");
 
+  auto* plt_led = plt->add_subcommand(
+      "ledger", "where each walker's positive work goes a metre, as bars: ground at heels and toes, braking, limits (2D)");
+  plot_common(*plt_led);
+  plt_led->add_option("--controller,-c", plot.walkers, "controller JSON file (repeat for several walkers)")
+      ->required()->check(CLI::ExistingFile);
+  plt_led->add_option("--label", plot.labels, "a label per controller, in order (default: the file names)");
+  plt_led->add_option("--trials,-n", plot.trials, "trials per walker (their walked trials are averaged)")
+      ->check(CLI::Range(1, 10000000))->capture_default_str();
+  plt_led->add_option("--seed", plot.trial.seed, "terrain seed")->check(CLI::NonNegativeNumber)->capture_default_str();
+  plt_led->add_option("--roughness", plot.trial.roughness, "terrain roughness: 1 = the paper's, 0 = flat")
+      ->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  plt_led->add_option("--model-params", plot.trial.model_params, "model parameter JSON")->check(CLI::ExistingFile);
+  plt_led->add_option("--budget", plot.trial.budget,
+                      "budget of every walker: Ct [N m s], joules with --work-budget (default: each one's topology's)")
+      ->check(CLI::PositiveNumber);
+  plt_led->add_flag("--work-budget", plot.trial.work_budget, "the budget counts mechanical work [J] (paper §4's variant)");
+  plt_led->add_option("--duration", plot.trial.duration, "time cap per trial [s] (default 120)")->check(CLI::PositiveNumber);
+  plt_led->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  plt_led->add_flag("--quiet,-q", plot_quiet, "no progress bar");
+
   // An unknown first word is a mistyped command: name it and the commands there are.
   if (argc > 1 && argv[1][0] != '-') {
     const std::string word = argv[1];
@@ -413,6 +433,7 @@ int run_command(int argc, char** argv) {
                   : *plt_den ? "density"
                   : *plt_tra ? "transitions"
                   : *plt_rgh ? "roughness"
+                  : *plt_led ? "ledger"
                              : "survival";
       plot.progress = !plot_quiet;
       if (*plt_tra) plot.json = plot.trial.json;

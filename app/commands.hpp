@@ -167,7 +167,7 @@ int run_record(const RecordOptions& options);
 
 /// `walklab plot fitness|phases|optimizers|density|survival|transitions`: figures as PNG (issue 7).
 struct PlotOptions {
-  std::string kind;  ///< "fitness", "phases", "optimizers", "density", "survival", "transitions" or "roughness"
+  std::string kind;  ///< "fitness", "phases", "optimizers", "density", "survival", "transitions", "roughness" or "ledger"
   std::string out;                       ///< PNG file
   std::string size;                      ///< WxH; empty: the figure's default
   std::string title;
@@ -191,7 +191,7 @@ struct PlotOptions {
   // transitions: one trial, as simulate runs it (its controller, seed, budget, ...); roughness:
   // the trial options of every walker swept (seed, budget, work budget, model, duration)
   CommonTrialOptions trial;
-  // roughness: the walkers, their legend labels (default: each controller's name), the
+  // roughness and ledger: the walkers, their labels (default: each controller's name); roughness: the
   // roughness values (default: 0 to 1 by 0.1 in 2D, 0 to 0.02 in 3D) and trials at each
   std::vector<std::string> walkers;
   std::vector<std::string> labels;

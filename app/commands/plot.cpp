@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <fstream>
 #include <map>
@@ -434,6 +435,68 @@ int plot_roughness(const PlotOptions& o) {
   return 0;
 }
 
+// Where each walker's positive work goes a metre (evaluate --ledger's numbers as bars).
+int plot_ledger(const PlotOptions& o) {
+  if (o.walkers.empty()) throw InputError("plot ledger: give at least one --controller FILE");
+  if (!o.labels.empty() && o.labels.size() != o.walkers.size())
+    throw InputError("plot ledger: " + std::to_string(o.labels.size()) + " --label for " +
+                     std::to_string(o.walkers.size()) + " --controller: give one each, or none");
+  std::vector<control::Controller> controllers;
+  for (const std::string& file : o.walkers) {
+    controllers.push_back(io::load_controller(file));
+    if (controllers.back().model == "3d") throw InputError("plot ledger: " + file + ": the 2D walker's only");
+  }
+  const biped2d::Params params = load_model_params(o.trial.model_params);
+  const double weight = params.total_mass() * params.gravity;
+  const std::vector<std::string> labels = o.labels.empty() ? default_labels(o.walkers) : o.labels;
+  ProgressBar bar("trials", o.trials * static_cast<int>(controllers.size()), o.progress);
+  std::vector<render::LedgerBar> bars;
+  nlohmann::json walkers = nlohmann::json::array();
+  for (std::size_t i = 0; i < controllers.size(); ++i) {
+    trial::EvaluationSpec spec;
+    spec.trials = o.trials;
+    spec.seed = o.trial.seed;
+    spec.roughness = o.trial.roughness;
+    spec.threads = o.threads;
+    spec.config = trial_config(o.trial, controllers[i]);
+    spec.config.measure_contact_work = true;
+    const int before = o.trials * static_cast<int>(i);
+    std::mutex bar_mutex;
+    const trial::EvaluationSummary s = trial::summarise(trial::evaluate(params, controllers[i], spec, [&](int done, int) {
+      std::lock_guard lock(bar_mutex);
+      bar.update(before + done);
+    }, nullptr, cluster_runner()));
+    bars.push_back({labels[i], s.work_per_metre * (1.0 / weight)});
+    walkers.push_back({{"label", labels[i]},
+                       {"controller", o.walkers[i]},
+                       {"trials", s.trials},
+                       {"falls", s.falls},
+                       {"work_destination_cmt", s.walked() > 0 ? work_destination_json(bars.back().cmt) : nlohmann::json()}});
+  }
+  bar.finish();
+  // The paper's mean Cmt (Table 4): LPD's 0.218 if all are LPD walkers, FIL's 0.044 if none is
+  // (its SIL 0.047 and RSIL 0.043 are as good).
+  render::LedgerFigureOptions figure;
+  figure.size = parse_size(o.size, figure.size);
+  figure.title = o.title;
+  const auto lpd = [](const control::Controller& c) { return c.topology == control::Topology::kLPD; };
+  if (std::all_of(controllers.begin(), controllers.end(), lpd))
+    figure.reference = 0.218, figure.reference_label = "the paper's LPD (Table 4): 0.218";
+  else if (std::none_of(controllers.begin(), controllers.end(), lpd))
+    figure.reference = 0.044, figure.reference_label = "the paper's FIL (Table 4): 0.044";
+  write_png(o.out, render::ledger_figure(bars, figure));
+  if (o.json) {
+    print_json({{"path", o.out}, {"kind", "ledger"}, {"trials", o.trials}, {"seed", o.trial.seed},
+                {"roughness", o.trial.roughness}, {"walkers", walkers}});
+  } else {
+    std::cout << "wrote " << o.out << ": " << bars.size() << " walker(s), " << o.trials << " trials each\n";
+    for (const render::LedgerBar& b : bars)
+      std::cout << b.label << ": Cmt " << std::fixed << std::setprecision(3) << b.cmt.positive << ": "
+                << describe_work_destination(b.cmt, "") << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_plot(const PlotOptions& o) {
@@ -449,6 +512,7 @@ int run_plot(const PlotOptions& o) {
   if (o.kind == "survival") return plot_survival(o);
   if (o.kind == "transitions") return plot_transitions(o);
   if (o.kind == "roughness") return plot_roughness(o);
+  if (o.kind == "ledger") return plot_ledger(o);
   throw InputError("plot: " + o.kind + ": expected fitness, phases, optimizers, density, survival, transitions or roughness");
 }
 

@@ -8,6 +8,12 @@
 namespace walklab::render {
 
 namespace {
+// ledger_figure's parts of a bar, in kLedgerColours' order.
+using WorkParts = std::array<double, 5>;
+WorkParts ledger_parts(const trial::WorkDestination& w) {
+  return {w.ground_heels, w.ground_toes, w.motors_braking, w.limits, w.rest()};
+}
+
 
 constexpr double kDegrees = 57.29577951308232;
 
@@ -212,6 +218,73 @@ cv::Mat roughness_figure(const std::vector<analysis::RoughnessCurve>& curves, co
     a.rect.y += rect.y;
     if (areas) areas->push_back(a);
   }
+  return image;
+}
+
+cv::Mat ledger_figure(const std::vector<LedgerBar>& bars, const LedgerFigureOptions& o, PlotArea* area_out) {
+  const int rows = std::max<int>(1, static_cast<int>(bars.size()));
+  const double k = o.size.width / 1400.0;
+  const int bar_pitch = static_cast<int>(std::lround(56.0 * k));
+  const int top = static_cast<int>(std::lround(90.0 * k)), bottom = static_cast<int>(std::lround(130.0 * k));
+  const cv::Size size(o.size.width, o.size.height > 0 ? o.size.height : top + rows * bar_pitch + bottom);
+  cv::Mat image(size, CV_8UC3, kFigurePaper);
+  const double text = 0.55 * k;
+  draw_text(image, o.title.empty() ? "Where the positive work goes, a metre" : o.title,
+            {size.width / 2, top / 2}, 0.8 * k, kFigureInk, Align::kCentre, 2);
+  double x_max = std::isfinite(o.reference) ? o.reference : 0.0;
+  for (const LedgerBar& b : bars) x_max = std::max(x_max, b.cmt.positive);
+  const auto [x0, x1] = nice_range(0.0, x_max > 0.0 ? 1.05 * x_max : 0.1);
+  PlotArea area;
+  area.rect = cv::Rect(static_cast<int>(0.30 * size.width), top, static_cast<int>(0.66 * size.width),
+                       size.height - top - bottom);
+  area.x_min = x0;
+  area.x_max = x1;
+  area.y_min = 0.0;  // bar i at y = rows - i - 0.5: the first on top
+  area.y_max = rows;
+  draw_axes(image, area, nice_ticks(x0, x1), {}, text, true);
+  draw_text(image, "Cmt: positive work a metre over the walker's weight",
+            {area.rect.x + area.rect.width / 2, area.rect.y + area.rect.height + static_cast<int>(62 * k)}, 0.6 * k,
+            kFigureInk, Align::kCentre);
+  const int half = static_cast<int>(std::lround(0.32 * bar_pitch));
+  for (std::size_t i = 0; i < bars.size(); ++i) {
+    const WorkParts parts = ledger_parts(bars[i].cmt);
+    const double centre = area.to_pixel(0.0, rows - static_cast<double>(i) - 0.5).y;
+    const int y = static_cast<int>(std::lround(centre));
+    double from = 0.0;
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      const double to = from + std::max(0.0, parts[p]);
+      const int x_from = static_cast<int>(std::lround(area.to_pixel(from, 0.0).x));
+      const int x_to = static_cast<int>(std::lround(area.to_pixel(to, 0.0).x));
+      if (x_to > x_from) cv::rectangle(image, {x_from, y - half}, {x_to - 1, y + half}, kLedgerColours[p], cv::FILLED);
+      from = to;
+    }
+    draw_text(image, bars[i].label, {area.rect.x - static_cast<int>(10 * k), y}, text, kFigureInk, Align::kRight, 1, true);
+    char value[32];
+    std::snprintf(value, sizeof value, "%.3f", bars[i].cmt.positive);
+    draw_text(image, value, {static_cast<int>(std::lround(area.to_pixel(from, 0.0).x)) + static_cast<int>(8 * k), y},
+              text, kFigureInk, Align::kLeft, 1, true);
+  }
+  if (std::isfinite(o.reference)) {
+    const int x = static_cast<int>(std::lround(area.to_pixel(o.reference, 0.0).x));
+    for (int y = area.rect.y; y < area.rect.y + area.rect.height; y += 12) {
+      cv::line(image, {x, y}, {x, std::min(y + 6, area.rect.y + area.rect.height)}, kFigureInk, 1);
+    }
+    draw_text(image, o.reference_label, {x, area.rect.y - static_cast<int>(8 * k)}, text, kFigureInk, Align::kCentre);
+  }
+  // The legend: the parts in order, under the axis.
+  static const char* const names[] = {"ground at the heels", "ground at the toes", "motors braking", "limit stops",
+                                      "the rest (the walker's energy)"};
+  const int box = static_cast<int>(16 * k), gap = static_cast<int>(30 * k), pad = static_cast<int>(6 * k);
+  int legend_width = -gap;
+  for (const char* name : names) legend_width += box + pad + text_width(name, text) + gap;
+  int x = std::max(0, (size.width - legend_width) / 2);  // centred under the figure
+  const int legend_y = size.height - static_cast<int>(28 * k);
+  for (std::size_t p = 0; p < kLedgerColours.size(); ++p) {
+    cv::rectangle(image, {x, legend_y - box / 2}, {x + box, legend_y + box / 2}, kLedgerColours[p], cv::FILLED);
+    draw_text(image, names[p], {x + box + pad, legend_y}, text, kFigureInk, Align::kLeft, 1, true);
+    x += box + pad + text_width(names[p], text) + gap;
+  }
+  if (area_out) *area_out = area;
   return image;
 }
 

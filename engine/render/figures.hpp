@@ -1,6 +1,7 @@
 #pragma once
 // The paper's figures from WalkLab's own data (issue 7): fitness per generation (Figures 4 and 7),
 // kinematic density maps (Figures 6 and 8) and the connection survival table (Table 3).
+#include <array>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <string>
@@ -103,6 +104,31 @@ struct RoughnessFigureOptions {
 /// measured. `areas`, when given, receives both panels' data areas (in the whole image's pixels).
 cv::Mat roughness_figure(const std::vector<analysis::RoughnessCurve>& curves, const RoughnessFigureOptions& options = {},
                          std::vector<PlotArea>* areas = nullptr);
+
+/// One walker's bar in ledger_figure: where its positive work went a metre, as Cmt.
+struct LedgerBar {
+  std::string label;
+  trial::WorkDestination cmt;  ///< per metre over m g (evaluate --ledger's work_destination_cmt)
+};
+
+struct LedgerFigureOptions {
+  cv::Size size{1400, 0};  ///< height 0: enough for the bars
+  std::string title;       ///< default: "Where the positive work goes, a metre"
+  /// A dashed reference line, e.g. the paper's FIL mean Cmt 0.044 (Table 4); NaN: none.
+  double reference = std::nan("");
+  std::string reference_label;
+};
+
+/// `walklab plot ledger`: one horizontal bar per walker, as long as its Cmt, cut into where the
+/// positive work went (the heels, the toes, the motors' braking, the limit stops, the rest; a
+/// negative rest, energy the walker lost over the trial, is not drawn). `area` gets the bars'
+/// data area: x in Cmt, bar i centred at y = i + 0.5 from the top.
+cv::Mat ledger_figure(const std::vector<LedgerBar>& bars, const LedgerFigureOptions& options = {},
+                      PlotArea* area = nullptr);
+/// The colours of ledger_figure's parts, in their order (BGR).
+inline const std::array<cv::Scalar, 5> kLedgerColours{
+    cv::Scalar{43, 57, 192}, cv::Scalar{96, 134, 244}, cv::Scalar{170, 110, 40}, cv::Scalar{60, 160, 60},
+    cv::Scalar{190, 190, 190}};
 
 /// The cell colour of a survival fraction in [0, 1] (white to dark blue).
 cv::Scalar survival_colour(double value);

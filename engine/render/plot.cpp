@@ -77,6 +77,11 @@ std::string tick_label(double value, double step) {
   return text;
 }
 
+int text_width(const std::string& text, double scale, int thickness) {
+  int baseline = 0;
+  return cv::getTextSize(text, kFont, scale, thickness, &baseline).width;
+}
+
 void draw_text(cv::Mat& image, const std::string& text, cv::Point anchor, double scale,
                const cv::Scalar& colour, Align align, int thickness, bool vertical_centre) {
   int baseline = 0;

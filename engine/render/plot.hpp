@@ -70,6 +70,8 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image);
 
 /// Text helpers shared by the figures. Scale 1 suits a 1200-pixel-wide figure.
 enum class Align { kLeft, kCentre, kRight };
+/// [px] the width draw_text gives `text` (for laying out legends).
+int text_width(const std::string& text, double scale, int thickness = 1);
 void draw_text(cv::Mat& image, const std::string& text, cv::Point anchor, double scale,
                const cv::Scalar& colour, Align align = Align::kLeft, int thickness = 1,
                bool vertical_centre = false);

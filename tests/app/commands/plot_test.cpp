@@ -11,6 +11,7 @@
 #include "control/controller.hpp"
 #include "io/controller_json.hpp"
 #include "core/error.hpp"
+#include "trial/evaluate.hpp"
 
 namespace walklab::app {
 namespace {
@@ -207,6 +208,43 @@ TEST(Plot, RoughnessSweepsWalkersOverTheSameTerrains) {
   o.walkers = {WALKLAB_TEST_DATA "/lpd-walker.json", asset_path("controllers/3d-bootstrap.json")};
   EXPECT_THROW(run_plot(o), InputError);
   o.walkers.clear();
+  EXPECT_THROW(run_plot(o), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+// plot ledger: each walker's bar is evaluate --ledger's numbers on the same terrains.
+TEST(Plot, LedgerIsTheEvaluationsWorkDestination) {
+  const auto dir = plot_temp_dir();
+  PlotOptions o;
+  o.kind = "ledger";
+  o.walkers = {WALKLAB_TEST_DATA "/lpd-walker.json", asset_path("controllers/default.json")};
+  o.trials = 2;
+  o.trial.seed = 4;
+  o.trial.roughness = 0.5;
+  o.trial.duration = 3.0;
+  o.threads = 1;
+  o.out = (dir / "ledger.png").string();
+  const nlohmann::json j = run_json(o);
+  ASSERT_EQ(j["walkers"].size(), 2u);
+  EXPECT_EQ(j["walkers"][1]["label"], "default");
+  const control::Controller walker = io::load_controller(o.walkers[1]);
+  trial::EvaluationSpec spec;
+  spec.trials = 2;
+  spec.seed = 4;
+  spec.roughness = 0.5;
+  spec.threads = 1;
+  spec.config.torque_budget = 1000.0;  // the FIL walker's paper budget
+  spec.config.max_time = 3.0;
+  spec.config.measure_contact_work = true;
+  const trial::EvaluationSummary s = trial::summarise(trial::evaluate(biped2d::Params{}, walker, spec));
+  ASSERT_GT(s.walked(), 0);
+  const auto& w = j["walkers"][1]["work_destination_cmt"];
+  EXPECT_NEAR(w["positive"].get<double>(), s.cmt_mean, 1e-9) << w;
+  EXPECT_GT(w["ground_heels"].get<double>(), 0.0);
+  EXPECT_GT(w["motors_braking"].get<double>(), 0.0);
+  EXPECT_EQ(cv::imread(o.out).cols, 1400);
+  // A 3D walker has no such ledger here.
+  o.walkers = {asset_path("controllers/3d-bootstrap.json")};
   EXPECT_THROW(run_plot(o), InputError);
   std::filesystem::remove_all(dir);
 }

@@ -192,6 +192,38 @@ TEST(TransitionsFigure, EachStepsWorkIsWhereTheDataSays) {
   }
 }
 
+TEST(LedgerFigure, EachPartIsAsLongAsItsShare) {
+  // Two walkers: the first's Cmt 0.10 is 0.04 at the heels, 0.01 at the toes, 0.03 braking, 0.01
+  // in the limits and 0.01 kept; the second loses 0.16 at the heels alone.
+  trial::WorkDestination first;
+  first.positive = 0.10;
+  first.ground_heels = 0.04;
+  first.ground_toes = 0.01;
+  first.motors_braking = 0.03;
+  first.limits = 0.01;
+  trial::WorkDestination second;
+  second.positive = 0.16;
+  second.ground_heels = 0.16;
+  LedgerFigureOptions options;
+  options.reference = 0.044;
+  options.reference_label = "paper";
+  PlotArea area;
+  const cv::Mat image = ledger_figure({{"first", first}, {"second", second}}, options, &area);
+  ASSERT_EQ(image.cols, 1400);
+  EXPECT_GE(area.x_max, 0.16);
+  const double top = 1.5, bottom = 0.5;  // bar i at y = bars - i - 0.5
+  // The middle of each part of the first bar has its colour, in order; past its end, paper.
+  const double middles[] = {0.02, 0.045, 0.065, 0.085, 0.095};
+  for (std::size_t p = 0; p < kLedgerColours.size(); ++p)
+    EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(middles[p], top)), kLedgerColours[p]), 10) << p;
+  EXPECT_FALSE(colour_distance(pixel_at(image, area.to_pixel(0.13, top)), kLedgerColours[0]) < 10);
+  // The second bar is heel all the way to 0.16, and nothing after it.
+  EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(0.15, bottom)), kLedgerColours[0]), 10);
+  EXPECT_FALSE(colour_distance(pixel_at(image, area.to_pixel(0.15, top)), kLedgerColours[0]) < 10);
+  for (const cv::Scalar& c : kLedgerColours)
+    EXPECT_FALSE(colour_distance(pixel_at(image, area.to_pixel(0.17, bottom)), c) < 10);
+}
+
 TEST(RoughnessFigure, FallsAndCostAreWhereTheDataSays) {
   // One walker: 10 %, 50 % and 100 % falls at roughness 0, 0.5 and 1, Cmt 0.1 and 0.2 where
   // some trials walked; at 1 every trial fell, so it has no cost.
