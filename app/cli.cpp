@@ -277,7 +277,7 @@ int run_command(int argc, char** argv) {
 
   PlotOptions plot;
   bool plot_quiet = false;
-  auto* plt = app.add_subcommand("plot", "the paper's figures as PNG: fitness curves, density maps, survival table; step-to-step transitions, roughness");
+  auto* plt = app.add_subcommand("plot", "the paper's figures as PNG: fitness curves, density maps, survival table; step-to-step transitions, roughness, the ledger");
   plt->require_subcommand(1);
   auto plot_common = [&](CLI::App& cmd) {
     cmd.add_option("--out,-o", plot.out, "PNG file")->required();
@@ -376,9 +376,13 @@ int run_command(int argc, char** argv) {
                       "budget of every walker: Ct [N m s], joules with --work-budget (default: each one's topology's)")
       ->check(CLI::PositiveNumber);
   plt_led->add_flag("--work-budget", plot.trial.work_budget, "the budget counts mechanical work [J] (paper §4's variant)");
+  plt_led->add_flag("--limits-in-ct", plot.trial.limits_in_ct, "joint-limit torques count in the torque budget Ct");
+  add_flight_tolerance_option(*plt_led, plot.trial.flight_tolerance);
+  add_collision_angle_option(*plt_led, plot.trial.max_collision_angle);
   plt_led->add_option("--duration", plot.trial.duration, "time cap per trial [s] (default 120)")->check(CLI::PositiveNumber);
   plt_led->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
   plt_led->add_flag("--quiet,-q", plot_quiet, "no progress bar");
+  plt_led->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun)");
 
   // An unknown first word is a mistyped command: name it and the commands there are.
   if (argc > 1 && argv[1][0] != '-') {

@@ -448,6 +448,8 @@ int plot_ledger(const PlotOptions& o) {
   }
   const biped2d::Params params = load_model_params(o.trial.model_params);
   const double weight = params.total_mass() * params.gravity;
+  if (static_cast<double>(o.trials) * static_cast<double>(controllers.size()) > 1e9)
+    throw InputError("plot ledger: more than 10^9 trials; fewer --trials or walkers");
   const std::vector<std::string> labels = o.labels.empty() ? default_labels(o.walkers) : o.labels;
   ProgressBar bar("trials", o.trials * static_cast<int>(controllers.size()), o.progress);
   std::vector<render::LedgerBar> bars;
@@ -466,11 +468,13 @@ int plot_ledger(const PlotOptions& o) {
       std::lock_guard lock(bar_mutex);
       bar.update(before + done);
     }, nullptr, cluster_runner()));
-    bars.push_back({labels[i], s.work_per_metre * (1.0 / weight)});
+    bars.push_back({labels[i], s.work_per_metre * (1.0 / weight), s.walked()});
     walkers.push_back({{"label", labels[i]},
                        {"controller", o.walkers[i]},
                        {"trials", s.trials},
                        {"falls", s.falls},
+                       {"budget", spec.config.torque_budget},
+                       {"work_budget", spec.config.budget_counts_work},
                        {"work_destination_cmt", s.walked() > 0 ? work_destination_json(bars.back().cmt) : nlohmann::json()}});
   }
   bar.finish();
@@ -491,7 +495,8 @@ int plot_ledger(const PlotOptions& o) {
   } else {
     std::cout << "wrote " << o.out << ": " << bars.size() << " walker(s), " << o.trials << " trials each\n";
     for (const render::LedgerBar& b : bars)
-      std::cout << b.label << ": Cmt " << std::fixed << std::setprecision(3) << b.cmt.positive << ": "
+      if (b.walked == 0) std::cout << b.label << ": every trial fell\n";
+      else std::cout << b.label << ": Cmt " << std::fixed << std::setprecision(3) << b.cmt.positive << ": "
                 << describe_work_destination(b.cmt, "") << "\n";
   }
   return 0;
@@ -513,7 +518,7 @@ int run_plot(const PlotOptions& o) {
   if (o.kind == "transitions") return plot_transitions(o);
   if (o.kind == "roughness") return plot_roughness(o);
   if (o.kind == "ledger") return plot_ledger(o);
-  throw InputError("plot: " + o.kind + ": expected fitness, phases, optimizers, density, survival, transitions or roughness");
+  throw InputError("plot: " + o.kind + ": expected fitness, phases, optimizers, density, survival, transitions, roughness or ledger");
 }
 
 }  // namespace walklab::app

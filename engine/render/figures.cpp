@@ -223,20 +223,34 @@ cv::Mat roughness_figure(const std::vector<analysis::RoughnessCurve>& curves, co
 
 cv::Mat ledger_figure(const std::vector<LedgerBar>& bars, const LedgerFigureOptions& o, PlotArea* area_out) {
   const int rows = std::max<int>(1, static_cast<int>(bars.size()));
-  const double k = o.size.width / 1400.0;
-  const int bar_pitch = static_cast<int>(std::lround(56.0 * k));
-  const int top = static_cast<int>(std::lround(90.0 * k)), bottom = static_cast<int>(std::lround(130.0 * k));
-  const cv::Size size(o.size.width, o.size.height > 0 ? o.size.height : top + rows * bar_pitch + bottom);
+  // Layout at 1400 px wide, scaled to the size asked (its height too, when given).
+  constexpr double kPitch = 56.0, kTop = 90.0, kBottom = 130.0;
+  const double natural_height = kTop + rows * kPitch + kBottom;
+  const double k = o.size.height > 0 ? std::min(o.size.width / 1400.0, o.size.height / natural_height)
+                                     : o.size.width / 1400.0;
+  const int top = static_cast<int>(std::lround(kTop * k)), bottom = static_cast<int>(std::lround(kBottom * k));
+  const cv::Size size(o.size.width,
+                      o.size.height > 0 ? o.size.height : static_cast<int>(std::lround(natural_height * k)));
   cv::Mat image(size, CV_8UC3, kFigurePaper);
   const double text = 0.55 * k;
   draw_text(image, o.title.empty() ? "Where the positive work goes, a metre" : o.title,
             {size.width / 2, top / 2}, 0.8 * k, kFigureInk, Align::kCentre, 2);
+  // The axis reaches the longest bar: its Cmt, or the sum of its losses where they exceed it
+  // (the walker ended with less energy than it started with).
   double x_max = std::isfinite(o.reference) ? o.reference : 0.0;
-  for (const LedgerBar& b : bars) x_max = std::max(x_max, b.cmt.positive);
+  int label_width = 0;
+  for (const LedgerBar& b : bars) {
+    double losses = 0.0;
+    for (const double part : ledger_parts(b.cmt)) losses += std::max(0.0, part);
+    x_max = std::max({x_max, b.cmt.positive, losses});
+    label_width = std::max(label_width, text_width(b.label, text));
+  }
   const auto [x0, x1] = nice_range(0.0, x_max > 0.0 ? 1.05 * x_max : 0.1);
   PlotArea area;
-  area.rect = cv::Rect(static_cast<int>(0.30 * size.width), top, static_cast<int>(0.66 * size.width),
-                       size.height - top - bottom);
+  // Room on the left for the longest label, within a sixth and a half of the width.
+  const int left = std::clamp(label_width + static_cast<int>(24 * k), size.width / 6, size.width / 2);
+  area.rect = cv::Rect(left, top, size.width - left - static_cast<int>(0.06 * size.width),
+                       std::max(1, size.height - top - bottom));
   area.x_min = x0;
   area.x_max = x1;
   area.y_min = 0.0;  // bar i at y = rows - i - 0.5: the first on top
@@ -245,11 +259,17 @@ cv::Mat ledger_figure(const std::vector<LedgerBar>& bars, const LedgerFigureOpti
   draw_text(image, "Cmt: positive work a metre over the walker's weight",
             {area.rect.x + area.rect.width / 2, area.rect.y + area.rect.height + static_cast<int>(62 * k)}, 0.6 * k,
             kFigureInk, Align::kCentre);
-  const int half = static_cast<int>(std::lround(0.32 * bar_pitch));
+  const int half = std::max(1, static_cast<int>(std::lround(0.32 * area.rect.height / rows)));
   for (std::size_t i = 0; i < bars.size(); ++i) {
-    const WorkParts parts = ledger_parts(bars[i].cmt);
     const double centre = area.to_pixel(0.0, rows - static_cast<double>(i) - 0.5).y;
     const int y = static_cast<int>(std::lround(centre));
+    draw_text(image, bars[i].label, {area.rect.x - static_cast<int>(10 * k), y}, text, kFigureInk, Align::kRight, 1, true);
+    if (bars[i].walked == 0) {  // no trial to average: no bar, rather than one of length 0
+      draw_text(image, "every trial fell", {area.rect.x + static_cast<int>(8 * k), y}, text, kFigureInk, Align::kLeft, 1,
+                true);
+      continue;
+    }
+    const WorkParts parts = ledger_parts(bars[i].cmt);
     double from = 0.0;
     for (std::size_t p = 0; p < parts.size(); ++p) {
       const double to = from + std::max(0.0, parts[p]);
@@ -258,7 +278,6 @@ cv::Mat ledger_figure(const std::vector<LedgerBar>& bars, const LedgerFigureOpti
       if (x_to > x_from) cv::rectangle(image, {x_from, y - half}, {x_to - 1, y + half}, kLedgerColours[p], cv::FILLED);
       from = to;
     }
-    draw_text(image, bars[i].label, {area.rect.x - static_cast<int>(10 * k), y}, text, kFigureInk, Align::kRight, 1, true);
     char value[32];
     std::snprintf(value, sizeof value, "%.3f", bars[i].cmt.positive);
     draw_text(image, value, {static_cast<int>(std::lround(area.to_pixel(from, 0.0).x)) + static_cast<int>(8 * k), y},

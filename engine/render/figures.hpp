@@ -109,6 +109,7 @@ cv::Mat roughness_figure(const std::vector<analysis::RoughnessCurve>& curves, co
 struct LedgerBar {
   std::string label;
   trial::WorkDestination cmt;  ///< per metre over m g (evaluate --ledger's work_destination_cmt)
+  int walked = 1;              ///< trials averaged; 0: every trial fell, and there is no bar
 };
 
 struct LedgerFigureOptions {
@@ -119,10 +120,11 @@ struct LedgerFigureOptions {
   std::string reference_label;
 };
 
-/// `walklab plot ledger`: one horizontal bar per walker, as long as its Cmt, cut into where the
-/// positive work went (the heels, the toes, the motors' braking, the limit stops, the rest; a
-/// negative rest, energy the walker lost over the trial, is not drawn). `area` gets the bars'
-/// data area: x in Cmt, bar i centred at y = i + 0.5 from the top.
+/// `walklab plot ledger`: one horizontal bar per walker, cut into where the positive work went
+/// (the heels, the toes, the motors' braking, the limit stops, the rest), and so as long as its
+/// Cmt, which is written at its end; a negative rest (the walker ended with less energy than it
+/// started with) is not drawn, and the losses drawn then add up to more. `area` gets the bars'
+/// data area: x in Cmt, bar i (from the top) centred at y = bars − i − 0.5.
 cv::Mat ledger_figure(const std::vector<LedgerBar>& bars, const LedgerFigureOptions& options = {},
                       PlotArea* area = nullptr);
 /// The colours of ledger_figure's parts, in their order (BGR).

@@ -238,10 +238,18 @@ TEST(Plot, LedgerIsTheEvaluationsWorkDestination) {
   spec.config.measure_contact_work = true;
   const trial::EvaluationSummary s = trial::summarise(trial::evaluate(biped2d::Params{}, walker, spec));
   ASSERT_GT(s.walked(), 0);
+  // Every part is the evaluation's, per metre over the walker's weight.
+  const biped2d::Params model;
+  const trial::WorkDestination expected = s.work_per_metre * (1.0 / (model.total_mass() * model.gravity));
   const auto& w = j["walkers"][1]["work_destination_cmt"];
   EXPECT_NEAR(w["positive"].get<double>(), s.cmt_mean, 1e-9) << w;
-  EXPECT_GT(w["ground_heels"].get<double>(), 0.0);
-  EXPECT_GT(w["motors_braking"].get<double>(), 0.0);
+  EXPECT_NEAR(w["ground_heels"].get<double>(), expected.ground_heels, 1e-12) << w;
+  EXPECT_NEAR(w["ground_toes"].get<double>(), expected.ground_toes, 1e-12) << w;
+  EXPECT_NEAR(w["ground_tangential"].get<double>(), expected.ground_tangential, 1e-12) << w;
+  EXPECT_NEAR(w["motors_braking"].get<double>(), expected.motors_braking, 1e-12) << w;
+  EXPECT_NEAR(w["limits"].get<double>(), expected.limits, 1e-12) << w;
+  EXPECT_GT(expected.ground_heels, 0.0);
+  EXPECT_EQ(j["walkers"][0]["budget"].get<double>(), 3000.0);  // the LPD walker's paper budget
   EXPECT_EQ(cv::imread(o.out).cols, 1400);
   // A 3D walker has no such ledger here.
   o.walkers = {asset_path("controllers/3d-bootstrap.json")};

@@ -216,12 +216,24 @@ TEST(LedgerFigure, EachPartIsAsLongAsItsShare) {
   const double middles[] = {0.02, 0.045, 0.065, 0.085, 0.095};
   for (std::size_t p = 0; p < kLedgerColours.size(); ++p)
     EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(middles[p], top)), kLedgerColours[p]), 10) << p;
-  EXPECT_FALSE(colour_distance(pixel_at(image, area.to_pixel(0.13, top)), kLedgerColours[0]) < 10);
-  // The second bar is heel all the way to 0.16, and nothing after it.
+  EXPECT_TRUE(is_background(pixel_at(image, area.to_pixel(0.13, top))));
+  // The second bar is heel all the way to 0.16, and nothing after it (its value written there).
   EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(0.15, bottom)), kLedgerColours[0]), 10);
   EXPECT_FALSE(colour_distance(pixel_at(image, area.to_pixel(0.15, top)), kLedgerColours[0]) < 10);
+  EXPECT_TRUE(is_background(pixel_at(image, area.to_pixel(0.19, bottom))));
+
+  // A walker whose every trial fell has no bar (not one of length 0 that reads as the cheapest),
+  // and a short image still lays out its bars inside it.
+  const cv::Mat fell = ledger_figure({{"first", first}, {"fell", second, 0}}, options, &area);
   for (const cv::Scalar& c : kLedgerColours)
-    EXPECT_FALSE(colour_distance(pixel_at(image, area.to_pixel(0.17, bottom)), c) < 10);
+    EXPECT_FALSE(colour_distance(pixel_at(fell, area.to_pixel(0.02, bottom - 0.25)), c) < 10);  // under its text
+  EXPECT_LT(colour_distance(pixel_at(fell, area.to_pixel(0.02, top - 0.25)), kLedgerColours[0]), 10);  // the other's bar
+  options.size = {1400, 200};
+  const cv::Mat small = ledger_figure({{"first", first}, {"second", second}}, options, &area);
+  EXPECT_EQ(small.size(), cv::Size(1400, 200));
+  EXPECT_GT(area.rect.height, 20);
+  EXPECT_LE(area.rect.y + area.rect.height, 200);
+  EXPECT_LT(colour_distance(pixel_at(small, area.to_pixel(0.15, bottom)), kLedgerColours[0]), 10);
 }
 
 TEST(RoughnessFigure, FallsAndCostAreWhereTheDataSays) {
