@@ -27,6 +27,21 @@ widgets::SweepSettings tiny_sweep() {
   return s;
 }
 
+// Six roughness values of `trials` 2 s trials each: a sweep long enough to stop on the way.
+widgets::SweepSettings long_sweep(int trials) {
+  widgets::SweepSettings s = tiny_sweep();
+  s.points = 6;
+  s.trials = trials;
+  s.trial_seconds = 2.0;
+  return s;
+}
+
+// Waits until the sweep going has stopped and the Sweep button is back.
+bool sweep_stopped(gui::MainWindow& w) {
+  return QTest::qWaitFor(
+      [&] { return !w.roughness_runner().running() && w.roughness_panel()->sweep_button()->isEnabled(); }, 30000);
+}
+
 // Clicks Sweep and waits for the sweep to end; "" or what went wrong.
 QString sweep_to_end(gui::MainWindow& w) {
   widgets::RoughnessPanel* panel = w.roughness_panel();
@@ -125,11 +140,7 @@ void RoughnessSweepTest::sweep_from_gui_matches_the_engine_under_the_windows_rul
 void RoughnessSweepTest::cancel_stops_the_sweep() {
   auto w = make_window();
   widgets::RoughnessPanel* panel = w->roughness_panel();
-  widgets::SweepSettings s = tiny_sweep();
-  s.points = 6;
-  s.trials = 20;
-  s.trial_seconds = 2.0;
-  panel->set_settings(s);
+  panel->set_settings(long_sweep(20));
   QSignalSpy points(&w->roughness_runner(), &gui::RoughnessRunner::point_ready);
   QTest::mouseClick(panel->sweep_button(), Qt::LeftButton);
   QVERIFY(w->roughness_runner().running());  // start() marks it running before it returns
@@ -138,8 +149,7 @@ void RoughnessSweepTest::cancel_stops_the_sweep() {
   // Cancelled once the first roughness is done: the points done so far stay, the rest never come.
   QVERIFY(points.wait(60000));
   QTest::mouseClick(panel->cancel_button(), Qt::LeftButton);
-  QTRY_VERIFY_WITH_TIMEOUT(!w->roughness_runner().running() && panel->sweep_button()->isEnabled(),
-                           30000);
+  QVERIFY(sweep_stopped(*w));
   QVERIFY2(panel->status().startsWith(QStringLiteral("sweep cancelled")),
            qPrintable(panel->status()));
   QCOMPARE(panel->curve_count(), 1);
@@ -150,25 +160,19 @@ void RoughnessSweepTest::cancel_stops_the_sweep() {
   // Cancelled before its first point: no empty curve is left.
   QTest::mouseClick(panel->sweep_button(), Qt::LeftButton);
   QTest::mouseClick(panel->cancel_button(), Qt::LeftButton);
-  QTRY_VERIFY_WITH_TIMEOUT(!w->roughness_runner().running() && panel->sweep_button()->isEnabled(),
-                           30000);
+  QVERIFY(sweep_stopped(*w));
   QCOMPARE(panel->curve_count(), 1);
 }
 
 void RoughnessSweepTest::changing_walker_drops_the_sweep() {
   auto w = make_window();
   widgets::RoughnessPanel* panel = w->roughness_panel();
-  widgets::SweepSettings s = tiny_sweep();
-  s.points = 6;
-  s.trials = 200;
-  s.trial_seconds = 2.0;
-  panel->set_settings(s);
+  panel->set_settings(long_sweep(200));
   QTest::mouseClick(panel->sweep_button(), Qt::LeftButton);
   QVERIFY(w->roughness_runner().running());
   QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
   // The 2D sweep stops, its curve (in the 2D walker's roughness) goes, and it says why.
-  QTRY_VERIFY_WITH_TIMEOUT(!w->roughness_runner().running() && panel->sweep_button()->isEnabled(),
-                           30000);
+  QVERIFY(sweep_stopped(*w));
   QCOMPARE(panel->curve_count(), 0);
   QVERIFY2(panel->status().contains(QStringLiteral("dropped")), qPrintable(panel->status()));
 }
