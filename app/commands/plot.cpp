@@ -334,12 +334,17 @@ std::vector<std::string> default_labels(const std::vector<std::string>& files) {
   return labels;
 }
 
+// The walkers of plot roughness and plot ledger: at least one, and a label for each or none.
+void check_walkers(const PlotOptions& o, const std::string& command) {
+  if (o.walkers.empty()) throw InputError(command + ": give at least one --controller FILE");
+  if (!o.labels.empty() && o.labels.size() != o.walkers.size())
+    throw InputError(command + ": " + std::to_string(o.labels.size()) + " --label for " +
+                     std::to_string(o.walkers.size()) + " --controller: give one each, or none");
+}
+
 // Falls and Cmt against terrain roughness for one or more walkers (analysis::sweep_roughness).
 int plot_roughness(const PlotOptions& o) {
-  if (o.walkers.empty()) throw InputError("plot roughness: give at least one --controller FILE");
-  if (!o.labels.empty() && o.labels.size() != o.walkers.size())
-    throw InputError("plot roughness: " + std::to_string(o.labels.size()) + " --label for " +
-                     std::to_string(o.walkers.size()) + " --controller: give one each, or none");
+  check_walkers(o, "plot roughness");
   if (const auto folder = std::filesystem::path(o.csv).parent_path();
       !o.csv.empty() && !folder.empty() && !std::filesystem::is_directory(folder))
     throw InputError(o.csv + ": no such folder");
@@ -437,10 +442,7 @@ int plot_roughness(const PlotOptions& o) {
 
 // Where each walker's positive work goes a metre (evaluate --ledger's numbers as bars).
 int plot_ledger(const PlotOptions& o) {
-  if (o.walkers.empty()) throw InputError("plot ledger: give at least one --controller FILE");
-  if (!o.labels.empty() && o.labels.size() != o.walkers.size())
-    throw InputError("plot ledger: " + std::to_string(o.labels.size()) + " --label for " +
-                     std::to_string(o.walkers.size()) + " --controller: give one each, or none");
+  check_walkers(o, "plot ledger");
   std::vector<control::Controller> controllers;
   for (const std::string& file : o.walkers) {
     controllers.push_back(io::load_controller(file));
