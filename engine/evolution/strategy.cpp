@@ -93,7 +93,11 @@ std::vector<Controller> breed(const RunState& s, const std::vector<int>& rank, i
 }  // namespace
 
 std::string pruning_refusal(const RunState& s, int reference_generations) {
-  if (s.config.optimizer == Optimizer::kCmaes) return "pruning continues a run of the paper's evolution strategy, not a CMA-ES run";
+  // CMA-ES keeps one mean and covariance, not a population whose masks can differ, so a
+  // CMA-ES walker is pruned through a short run of the paper's strategy started from it.
+  if (s.config.optimizer == Optimizer::kCmaes)
+    return "pruning continues a run of the paper's evolution strategy, not a CMA-ES run: start one from its walker "
+           "(walklab evolve --topology FIL --from RUN/best.json --generations 60 ...) and prune that";
   if (s.config.model == "3d") return "pruning continues a 2D FIL run; the 3D walker's SIL mask is fixed (paper §2.7.3)";
   if (static_cast<int>(s.elite_history.size()) < reference_generations)
     return "pruning needs at least " + std::to_string(reference_generations) + " generations of the run it continues";
