@@ -16,4 +16,10 @@ struct ChartAxes {
 /// Gives `view` a new chart titled `title` with a bottom axis `x_title` and a left one `y_title`.
 ChartAxes set_up_chart(QChartView& view, const QString& title, const QString& x_title, const QString& y_title);
 
+/// The axis from 0 to `max` rounded up to a tick, with ticks every 1, 2, 2.5 or 5 × 10^k so that
+/// there are about four of them (0, 0.2, 0.4, 0.6 rather than Qt's evenly split 0, 0.15, 0.3).
+/// QValueAxis::applyNiceNumbers would also round the ends but may halve the ticks and double
+/// the range.
+void set_nice_range(QValueAxis& axis, double max);
+
 }  // namespace walklab::widgets

@@ -298,9 +298,9 @@ void RoughnessPanel::rescale() {
     for (const QPointF& p : c.cmt->points()) cmt_max = std::max(cmt_max, p.y());
   }
   if (x_max <= 0.0) x_max = 1.0;  // no curve yet, or a sweep of flat ground only
-  for (QValueAxis* x : {falls_x_, cmt_x_}) x->setRange(0.0, x_max);
+  for (QValueAxis* x : {falls_x_, cmt_x_}) set_nice_range(*x, x_max);
   falls_y_->setRange(0.0, 100.0);
-  cmt_y_->setRange(0.0, 1.1 * cmt_max);
+  set_nice_range(*cmt_y_, 1.05 * cmt_max);
 }
 
 }  // namespace walklab::widgets

@@ -4,8 +4,13 @@
 #include "roughness_sweep_test.hpp"
 
 #include <QPushButton>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QValueAxis>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <algorithm>
+#include <cmath>
 
 #include "app/gui/roughness_runner.hpp"
 #include "gui_fixture.hpp"
@@ -114,6 +119,27 @@ void RoughnessSweepTest::sweep_from_gui_matches_the_engine_under_the_windows_rul
   QVERIFY(on_work.points[1].summary.distance_mean < paper.points[1].summary.distance_mean);
   QVERIFY(panel->cmt_points(1)[1].y() != panel->cmt_points(0)[1].y());
   maybe_save_shot(panel, QStringLiteral("terrain-sweep"));
+
+  // Both charts' axes end on a round tick past the data (0.6 in steps of 0.2, not Qt's
+  // 0, 0.15, 0.3, ...), and the cost axis holds the dearest point.
+  const QList<QChartView*> views = panel->findChildren<QChartView*>();
+  QCOMPARE(views.size(), 2);
+  for (QChartView* view : views) {
+    const auto x_axes = view->chart()->axes(Qt::Horizontal), y_axes = view->chart()->axes(Qt::Vertical);
+    auto* x = qobject_cast<QValueAxis*>(x_axes.value(0));
+    QVERIFY(x);
+    QCOMPARE(x->max(), 0.6);
+    QCOMPARE(x->tickInterval(), 0.2);
+    QCOMPARE(x->tickType(), QValueAxis::TicksDynamic);
+    auto* y = qobject_cast<QValueAxis*>(y_axes.value(0));
+    QVERIFY(y);
+    QCOMPARE(y->min(), 0.0);
+  }
+  auto* cost_axis = qobject_cast<QValueAxis*>(views[1]->chart()->axes(Qt::Vertical).value(0));
+  const double dearest = std::max({cmt[0].y(), cmt[1].y(), panel->cmt_points(1)[0].y(), panel->cmt_points(1)[1].y()});
+  QVERIFY(cost_axis->max() >= dearest);
+  const double ticks = cost_axis->max() / cost_axis->tickInterval();
+  QVERIFY2(std::abs(ticks - std::round(ticks)) < 1e-6 && ticks >= 2 && ticks <= 6, qPrintable(QString::number(ticks)));
 
   // Save CSV: the rows `plot roughness --csv` writes for these two curves.
   QVERIFY(panel->save_button()->isEnabled());
