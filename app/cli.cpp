@@ -146,7 +146,7 @@ int run_command(int argc, char** argv) {
   bch->add_flag("--json", bench.json, "print one JSON object");
   bch->add_option("--seconds", bench.seconds, "minimum time per measurement")->check(CLI::PositiveNumber);
 
-  auto* ctl = app.add_subcommand("controller", "convert and inspect controllers");
+  auto* ctl = app.add_subcommand("controller", "make (from PD gains), edit and inspect controllers");
   ctl->require_subcommand(1);
   FromPdOptions from_pd;
   auto* fpd = ctl->add_subcommand("from-pd", "LPD controller from physical PD gains and set points");
