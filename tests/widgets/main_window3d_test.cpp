@@ -169,14 +169,20 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   for (int i = 0; i < s1->controller.input_count; ++i)
     if (!s1->controller.networks[0].mask[i]) QCOMPARE(diagram->contribution(0, i), 0.0);
 
-  // WALKLAB_SCREENSHOT=file.png: the whole window with the 3D walker, for a look.
+  // WALKLAB_SCREENSHOT=file.png: the whole window with an evolved 3D walker walking (this test's
+  // pushed walker falls), for the README's picture.
   if (const QString shot = qEnvironmentVariable("WALKLAB_SCREENSHOT"); !shot.isEmpty()) {
-    for (int frame = 0; frame < 28; ++frame) {  // 1.4 s, refreshed as the window's timer would
-      apply3d(*w, gui::cmd::Step{50});
-      w->refresh();
+    auto fresh = make_window();
+    fresh->resize(1600, 1000);
+    fresh->show();
+    QVERIFY(QTest::qWaitForWindowExposed(fresh.get()));
+    QVERIFY(fresh->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+    for (int frame = 0; frame < 60; ++frame) {  // 3 s, refreshed as the window's timer would
+      apply3d(*fresh, gui::cmd::Step{50});
+      fresh->refresh();
     }
     QTest::qWait(50);  // the status bar lays out its new text
-    QVERIFY(w->grab().save(shot));
+    QVERIFY(fresh->grab().save(shot));
   }
 }
 
