@@ -30,21 +30,37 @@ ChartAxes set_up_chart(QChartView& view, const QString& title, const QString& x_
   return axes;
 }
 
-void set_nice_range(QValueAxis& axis, double max) {
-  if (!(max > 0.0)) max = 1.0;
-  const double rough_step = max / 4.0;
+double nice_tick_interval(double span) {
+  if (!(span > 0.0) || !std::isfinite(span)) span = 1.0;
+  const double rough_step = span / 4.0;
   const double decade = std::pow(10.0, std::floor(std::log10(rough_step)));
-  double step = 10.0 * decade;
   for (const double m : {1.0, 2.0, 2.5, 5.0})
-    if (m * decade >= rough_step) {
-      step = m * decade;
-      break;
-    }
-  const double top = step * std::ceil(max / step - 1e-9);
+    if (m * decade >= rough_step) return m * decade;
+  return 10.0 * decade;
+}
+
+void set_nice_ticks(QValueAxis& axis, double span) {
   axis.setTickType(QValueAxis::TicksDynamic);
   axis.setTickAnchor(0.0);
-  axis.setTickInterval(step);
-  axis.setRange(0.0, top);
+  axis.setTickInterval(nice_tick_interval(span));
+}
+
+void set_nice_range(QValueAxis& axis, double max) {
+  if (!(max > 0.0)) max = 1.0;
+  set_nice_range(axis, 0.0, max);
+}
+
+void set_nice_range(QValueAxis& axis, double min, double max) {
+  if (!(max > min)) {  // one value (or none): a unit around it
+    const double centre = std::isfinite(min) ? min : 0.0;
+    min = centre - 0.5;
+    max = centre + 0.5;
+  }
+  const double step = nice_tick_interval(max - min);
+  const double bottom = step * std::floor(min / step + 1e-9);
+  const double top = step * std::ceil(max / step - 1e-9);
+  set_nice_ticks(axis, max - min);
+  axis.setRange(bottom, top);
 }
 
 }  // namespace walklab::widgets

@@ -22,4 +22,15 @@ ChartAxes set_up_chart(QChartView& view, const QString& title, const QString& x_
 /// the range.
 void set_nice_range(QValueAxis& axis, double max);
 
+/// The axis from `min` to `max`, both rounded outwards to a tick of the same kind (for values of
+/// either sign, as the live telemetry's: -0.4, 0, 0.4, 0.8 rather than -0.39, 0.31, 0.66).
+void set_nice_range(QValueAxis& axis, double min, double max);
+
+/// Ticks every 1, 2, 2.5 or 5 × 10^k on multiples of it, about four over `span`, the range left
+/// as it is: a window that scrolls (the telemetry's last seconds) keeps its ticks on round values.
+void set_nice_ticks(QValueAxis& axis, double span);
+
+/// The tick interval the functions above use for `span`: 1, 2, 2.5 or 5 × 10^k, at least span / 4.
+double nice_tick_interval(double span);
+
 }  // namespace walklab::widgets

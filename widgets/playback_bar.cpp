@@ -89,7 +89,9 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
                   tr("Generate the terrain of this seed and roughness and start again on it"));
   row->addWidget(new_terrain_);
   row->addWidget(separator(this));
-  auto_restart_ = new QCheckBox(tr("Restart after a fall"), this);
+  auto_restart_ = new QCheckBox(tr("Restart when a trial ends"), this);
+  auto_restart_->setToolTip(
+      tr("After a fall, a spent budget or the time cap, start again on the same terrain a second later"));
   auto_restart_->setChecked(true);
   row->addWidget(auto_restart_);
   row->addStretch(1);

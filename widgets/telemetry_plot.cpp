@@ -1,5 +1,7 @@
 #include "widgets/telemetry_plot.hpp"
 
+#include "widgets/chart_style.hpp"
+
 #include <QHBoxLayout>
 #include <QListWidget>
 #include <QSignalBlocker>
@@ -398,9 +400,12 @@ void TelemetryPlot::redraw() {
     series_[c]->replace(points);
   }
   if (lo > hi) lo = -1.0, hi = 1.0;
-  const double pad = std::max(0.05 * (hi - lo), 1e-3);
-  x_->setRange(t0, std::max(t0 + window_, t1));
-  y_->setRange(lo - pad, hi + pad);
+  const double pad = std::max(0.02 * (hi - lo), 1e-3);
+  // Round ticks: the time axis scrolls under ticks on whole values, the value axis ends on ticks.
+  const double t_end = std::max(t0 + window_, t1);
+  x_->setRange(t0, t_end);
+  set_nice_ticks(*x_, t_end - t0);
+  set_nice_range(*y_, lo - pad, hi + pad);
 }
 
 }  // namespace walklab::widgets

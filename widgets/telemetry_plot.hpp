@@ -51,6 +51,9 @@ class TelemetryPlot : public QWidget {
   int point_count(int channel) const;
   /// Redraws now instead of at the next tick (tests).
   void redraw();
+  /// The time (bottom) and value (left) axes (tests).
+  const QValueAxis& time_axis() const { return *x_; }
+  const QValueAxis& value_axis() const { return *y_; }
   /// Simulated seconds shown [s].
   void set_window(double seconds) { window_ = seconds; }
 

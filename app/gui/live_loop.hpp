@@ -204,7 +204,7 @@ struct SetLink {
   int input = 0;
   bool connected = true;
 };
-/// Restart on the same terrain one wall-clock second after a fall.
+/// Restart on the same terrain one wall-clock second after a trial ends (a fall, a spent budget, the time cap).
 struct SetAutoRestart {
   bool enabled = true;
 };

@@ -5,6 +5,9 @@
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QUndoStack>
+#include <QtCharts/QValueAxis>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "app/gui/evolution_runner.hpp"
@@ -32,6 +35,26 @@ void HistoryFilesTest::telemetry_plots_recorded_history() {
   plot->redraw();
   QVERIFY2(plot->point_count(right_knee) >= 20,
            qPrintable(QString::number(plot->point_count(right_knee))));
+  // The value axis ends on round ticks (1, 2, 2.5 or 5 × 10^k apart) around every value shown.
+  const QValueAxis& y = plot->value_axis();
+  const double tick = y.tickInterval();
+  const double mantissa = tick / std::pow(10.0, std::floor(std::log10(tick)));
+  QVERIFY2(std::abs(mantissa - 1.0) < 1e-9 || std::abs(mantissa - 2.0) < 1e-9 ||
+               std::abs(mantissa - 2.5) < 1e-9 || std::abs(mantissa - 5.0) < 1e-9,
+           qPrintable(QString::number(tick)));
+  for (const double end : {y.min(), y.max()})
+    QVERIFY2(std::abs(end / tick - std::round(end / tick)) < 1e-6, qPrintable(QString::number(end)));
+  const double ticks = (y.max() - y.min()) / tick;
+  QVERIFY2(ticks >= 1.99 && ticks <= 6.01, qPrintable(QString::number(ticks)));  // span / 4 <= tick <= span / 2
+  double knee_lo = 1e300, knee_hi = -1e300;
+  const gui::History& recorded = w->simulation().history();
+  for (std::size_t i = 0; i < recorded.size(); ++i)
+    if (const auto s = recorded.at(i)) {
+      knee_lo = std::min(knee_lo, widgets::TelemetryPlot::channel_value(right_knee, *s));
+      knee_hi = std::max(knee_hi, widgets::TelemetryPlot::channel_value(right_knee, *s));
+    }
+  QVERIFY(y.min() <= knee_lo && knee_hi <= y.max());
+  QCOMPARE(plot->time_axis().tickType(), QValueAxis::TicksDynamic);
   // Torque channels read the recorded motor torques.
   const auto sample = w->simulation().history().at(w->simulation().history().size() - 1);
   QVERIFY(sample.has_value());
