@@ -3,7 +3,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <functional>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -25,12 +28,42 @@ std::string join(int argc, char** argv) {
   return s;
 }
 
+// Number checks that name the rule ("--duration: 0 is not > 0"). CLI11 2.1's own PositiveNumber and
+// Range print their bounds as 300-digit doubles and call a word that is not a number "not in range".
+std::string format_bound(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  std::ostringstream out;
+  out << std::setprecision(6) << v;
+  return out.str();
+}
+
+CLI::Validator number_rule(const std::string& rule, const std::function<bool(double)>& ok, const std::string& help) {
+  return CLI::Validator(
+      [rule, ok](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
+        if (!std::isfinite(value) || !ok(value)) return text + " is not " + rule;
+        return std::string();
+      },
+      help);
+}
+
+const CLI::Validator kPositive = number_rule("> 0", [](double v) { return v > 0.0; }, "POSITIVE");
+const CLI::Validator kNonNegative = number_rule(">= 0", [](double v) { return v >= 0.0; }, "NONNEGATIVE");
+
+CLI::Validator in_range(double lo, double hi) {
+  return number_rule("between " + format_bound(lo) + " and " + format_bound(hi),
+                     [lo, hi](double v) { return lo <= v && v <= hi; },
+                     "in [" + format_bound(lo) + ", " + format_bound(hi) + "]");
+}
+
 // Not the paper's rule: trial::TrialConfig::max_collision_angle (evolve, evaluate, simulate, plot transitions).
 void add_collision_angle_option(CLI::App& cmd, std::optional<double>& angle) {
   cmd.add_option("--max-collision-angle", angle,
                  "not the paper's rule: a touchdown whose collision angle (the centre of mass's velocity against "
                  "the perpendicular to the leg it lands on) exceeds this [rad] is a fall (not the first strike; 2D)")
-      ->check(CLI::Range(0.0, 1.5707963267948966));
+      ->check(in_range(0.0, 1.5707963267948966));
 }
 
 void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controller = true) {
@@ -38,15 +71,15 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
   if (needs_controller) c->required();
   cmd.add_option("--model-params", o.model_params, "model parameter JSON (default: assets/models/biped2d.json)")
       ->check(CLI::ExistingFile);
-  cmd.add_option("--seed", o.seed, "terrain seed")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd.add_option("--seed", o.seed, "terrain seed")->check(kNonNegative)->capture_default_str();
   cmd.add_option("--roughness", o.roughness, "terrain roughness: 1 = the paper's, 0 = flat (3D: Appendix A's scale r, default 0.002)")
       ->each([&o](const std::string&) { o.roughness_given = true; })
-      ->check(CLI::Range(0.0, 10.0))->capture_default_str();
+      ->check(in_range(0.0, 10.0))->capture_default_str();
   cmd.add_option("--budget", o.budget, "torque budget Ct [N m s] (default: 3000 LPD, 1000 others; joules with --work-budget)")
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--duration", o.duration, "time cap [s] (default 120)")->check(CLI::PositiveNumber);
+      ->check(kPositive);
+  cmd.add_option("--duration", o.duration, "time cap [s] (default 120)")->check(kPositive);
   cmd.add_option("--max-lean", o.max_lean, "a fall when the trunk leans beyond this [rad] (default pi/2)")
-      ->check(CLI::Range(0.05, 1.5707963267948966));
+      ->check(in_range(0.05, 1.5707963267948966));
   cmd.add_flag("--limits-in-ct", o.limits_in_ct, "joint-limit torques count in the torque budget Ct (2D)");
   cmd.add_flag("--work-budget", o.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
   cmd.add_flag("--json", o.json, "print one JSON object on stdout");
@@ -57,7 +90,7 @@ template <class Target>
 void add_flight_tolerance_option(CLI::App& cmd, Target& tolerance, const std::string& description =
     "a diagnostic, not the paper's rule: flights (both feet off) up to this long [s] are not falls") {
   cmd.add_option("--flight-tolerance", tolerance, description)
-      ->check(CLI::Range(0.0, 10.0))
+      ->check(in_range(0.0, 10.0))
       ->check([](const std::string& text) {  // Range lets NaN through
         return std::isfinite(std::strtod(text.c_str(), nullptr)) ? std::string()
                                                                  : std::string("must be a finite number of seconds");
@@ -72,11 +105,12 @@ int run_command(int argc, char** argv);
 
 int run_cli(int argc, char** argv) {
   // With --mpi every rank starts here: rank 0 runs the command, the others serve its batches.
-  bool mpi = false;
+  bool mpi = false, evolving = false;
   int threads = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     mpi = mpi || a == "--mpi";
+    evolving = evolving || a == "evolve" || a == "prune";
     if ((a == "--threads" || a == "-j") && i + 1 < argc) threads = std::atoi(argv[i + 1]);
   }
   if (!mpi) return run_command(argc, argv);
@@ -88,8 +122,11 @@ int run_cli(int argc, char** argv) {
       mpi::finalise();
       return code;
     }
-    std::cerr << "walklab: MPI with " << size << " ranks; if a rank fails, the run's last checkpoint is intact: "
-                 "resume it with --resume, with or without --mpi\n";
+    std::cerr << "walklab: MPI with " << size << " ranks"
+              << (evolving ? "; if a rank fails, the run's last checkpoint is intact: resume it with --resume, with "
+                             "or without --mpi"
+                           : "")
+              << "\n";
     const auto runner = mpi::make_runner(threads);
     set_cluster_runner(runner.get());
     const int code = run_command(argc, argv);
@@ -119,7 +156,7 @@ int run_command(int argc, char** argv) {
   add_collision_angle_option(*sim, simulate.max_collision_angle);
   sim->add_option("--trajectory", simulate.trajectory, "write the trajectory as CSV");
   sim->add_option("--trajectory-rate", simulate.trajectory_rate, "CSV rows per simulated second")
-      ->check(CLI::Range(1.0, 5000.0))->capture_default_str();
+      ->check(in_range(1.0, 5000.0))->capture_default_str();
   sim->add_option("--initial-state", simulate.initial_state, "initial state JSON (coordinates and rates by name)")
       ->check(CLI::ExistingFile);
 
@@ -128,8 +165,8 @@ int run_command(int argc, char** argv) {
   add_trial_options(*eval, evaluate);
   add_flight_tolerance_option(*eval, evaluate.flight_tolerance);
   add_collision_angle_option(*eval, evaluate.max_collision_angle);
-  eval->add_option("--trials,-n", evaluate.trials, "number of trials")->check(CLI::Range(1, 10000000))->capture_default_str();
-  eval->add_option("--threads,-j", evaluate.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+  eval->add_option("--trials,-n", evaluate.trials, "number of trials")->check(in_range(1, 10000000))->capture_default_str();
+  eval->add_option("--threads,-j", evaluate.threads, "threads (0 = all cores)")->check(in_range(0, 1024))->capture_default_str();
   bool quiet = false;
   eval->add_flag("--quiet,-q", quiet, "no progress bar");
   eval->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun)");
@@ -144,7 +181,7 @@ int run_command(int argc, char** argv) {
   BenchOptions bench;
   auto* bch = app.add_subcommand("bench", "speed of the hot paths");
   bch->add_flag("--json", bench.json, "print one JSON object");
-  bch->add_option("--seconds", bench.seconds, "minimum time per measurement")->check(CLI::PositiveNumber);
+  bch->add_option("--seconds", bench.seconds, "minimum time per measurement")->check(kPositive);
 
   auto* ctl = app.add_subcommand("controller", "make (from PD gains), edit and inspect controllers");
   ctl->require_subcommand(1);
@@ -185,10 +222,10 @@ int run_command(int argc, char** argv) {
   auto* evo = app.add_subcommand("evolve", "an evolution run (paper §2.7); --resume DIR continues one");
   evo->add_option("--model", evolve.model, "2d or 3d")->capture_default_str();
   evo->add_option("--topology", evolve.topology, "LPD, FIL, SIL or RSIL")->capture_default_str();
-  evo->add_option("--population,-p", evolve.population, "individuals")->check(CLI::Range(2, 100000))->capture_default_str();
+  evo->add_option("--population,-p", evolve.population, "individuals")->check(in_range(2, 100000))->capture_default_str();
   evo->add_option("--generations,-g", evolve.generations, "generations in total (default 500; with --resume: a new target)")
-      ->check(CLI::Range(1, 10000000));
-  evo->add_option("--seed", evolve.seed, "run seed")->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(in_range(1, 10000000));
+  evo->add_option("--seed", evolve.seed, "run seed")->check(kNonNegative)->capture_default_str();
   evo->add_option("--out,-o", evolve.out, "run folder to create");
   evo->add_option("--from", evolve.from, "controller to bootstrap from (FIL, RSIL: an LPD winner)")->check(CLI::ExistingFile);
   evo->add_option("--mask", evolve.mask,
@@ -198,28 +235,28 @@ int run_command(int argc, char** argv) {
   evo->add_option("--resume", evolve.resume, "run folder to continue");
   evo->add_flag("--stop-pruning", evolve.stop_pruning,
                 "with --resume: end a pruning run's pruning phase now; its generations without pruning follow");
-  evo->add_option("--threads,-j", evolve.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  evo->add_option("--threads,-j", evolve.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
   evo->add_option("--roughness", evolve.roughness, "terrain roughness (3D: Appendix A's scale r, default 0.002)")
-      ->check(CLI::Range(0.0, 10.0))->capture_default_str()->each([&evolve](const std::string&) { evolve.roughness_given = true; });
+      ->check(in_range(0.0, 10.0))->capture_default_str()->each([&evolve](const std::string&) { evolve.roughness_given = true; });
   evo->add_option("--roughness-end", evolve.roughness_end, "raise the roughness linearly to this (paper §3.5.2)")
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(in_range(0.0, 10.0));
   evo->add_option("--roughness-generations", evolve.roughness_generations, "... over this many generations")
-      ->check(CLI::Range(1, 100000000));
+      ->check(in_range(1, 100000000));
   evo->add_option("--roughness-max-falls", evolve.roughness_max_falls,
                   "hold the schedule after a generation in which more than this % of trials fell "
                   "(WalkLab's; with --resume: from now on)")
-      ->check(CLI::Range(0.0, 100.0));
-  evo->add_option("--budget", evolve.budget, "torque budget [N m s] (default 3000 LPD, 1000 others; joules with --work-budget)")->check(CLI::PositiveNumber);
+      ->check(in_range(0.0, 100.0));
+  evo->add_option("--budget", evolve.budget, "torque budget [N m s] (default 3000 LPD, 1000 others; joules with --work-budget)")->check(kPositive);
   evo->add_option("--max-lean", evolve.max_lean, "a fall when the trunk leans beyond this [rad] (default pi/2)")
-      ->check(CLI::Range(0.05, 1.5707963267948966));
+      ->check(in_range(0.05, 1.5707963267948966));
   evo->add_flag("--limits-in-ct", evolve.limits_in_ct, "joint-limit torques count in the torque budget Ct (2D)");
   add_flight_tolerance_option(*evo, evolve.flight_tolerance,
                               "not the paper's rule (any flight is a fall, §2.4): flights up to this long [s] are not "
                               "falls while evolving, in the run's tournament too (2D)");
   add_collision_angle_option(*evo, evolve.max_collision_angle);
   evo->add_flag("--work-budget", evolve.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
-  evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 in 2D, the paper's 0.005 for 3D; the paper: 0.005 for FIL/SIL/RSIL)")->check(CLI::PositiveNumber);
-  evo->add_option("--bootstrap-sigma", evolve.bootstrap_sigma, "noise on the bootstrap population (default σ0)")->check(CLI::NonNegativeNumber);
+  evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 in 2D, the paper's 0.005 for 3D; the paper: 0.005 for FIL/SIL/RSIL)")->check(kPositive);
+  evo->add_option("--bootstrap-sigma", evolve.bootstrap_sigma, "noise on the bootstrap population (default σ0)")->check(kNonNegative);
   evo->add_flag("--no-elitism", evolve.no_elitism, "do not copy the best unchanged");
   evo->add_option("--optimizer", evolve.optimizer,
                   "es: the paper's evolution strategy; cmaes: CMA-ES from --from (or a random LPD individual), step size --sigma")
@@ -229,7 +266,7 @@ int run_command(int argc, char** argv) {
       ->check(CLI::IsMember({"all", "initiation"}));
   evo->add_option("--trials-per-individual", evolve.trials_per_individual,
                   "terrains each individual walks per generation, its fitness their mean (default 1, the paper's)")
-      ->check(CLI::Range(1, 1000));
+      ->check(in_range(1, 1000));
   evo->add_option("--model-params", evolve.model_params, "model parameter JSON")->check(CLI::ExistingFile);
   evo->add_flag("--quiet,-q", evolve.quiet, "no progress lines");
   evo->add_flag("--mpi", mpi_flag, "evaluate on every MPI rank; rank 0 runs the strategy (start with mpirun)");
@@ -238,19 +275,21 @@ int run_command(int argc, char** argv) {
   auto* prn = app.add_subcommand("prune", "continue a FIL run, pruning links until fitness drops (§2.7.5)");
   prn->add_option("--from", prune.from, "FIL run folder")->required();
   prn->add_option("--out,-o", prune.out, "run folder to create")->required();
-  prn->add_option("--after", prune.after_generations, "generations after pruning stops")->capture_default_str();
-  prn->add_option("--max-generations", prune.max_generations, "cap on the pruning phase; its generations without pruning follow")->capture_default_str();
-  prn->add_option("--threads,-j", prune.threads, "threads (0 = all cores)");
+  prn->add_option("--after", prune.after_generations, "generations after pruning stops")
+      ->check(in_range(0, 100000000))->capture_default_str();
+  prn->add_option("--max-generations", prune.max_generations, "cap on the pruning phase; its generations without pruning follow")
+      ->check(in_range(1, 100000000))->capture_default_str();
+  prn->add_option("--threads,-j", prune.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
   prn->add_flag("--quiet,-q", prune.quiet, "no progress lines");
 
   TournamentOptions tournament;
   auto* trn = app.add_subcommand("tournament", "the paper's tournament of a run's last 50 elites (§2.7.3)");
   trn->add_option("--run", tournament.run, "run folder")->required();
-  trn->add_option("--candidate-trials", tournament.candidate_trials, "terrains per elite")->check(CLI::Range(1, 100000))->capture_default_str();
-  trn->add_option("--trials,-n", tournament.trials, "terrains for the winner")->check(CLI::Range(1, 10000000))->capture_default_str();
+  trn->add_option("--candidate-trials", tournament.candidate_trials, "terrains per elite")->check(in_range(1, 100000))->capture_default_str();
+  trn->add_option("--trials,-n", tournament.trials, "terrains for the winner")->check(in_range(1, 10000000))->capture_default_str();
   trn->add_option("--roughness", tournament.roughness, "terrain roughness (default: the last step of the run's roughness schedule a generation passed: the last generation's, unless --roughness-max-falls held it)")
-      ->check(CLI::Range(0.0, 10.0));
-  trn->add_option("--threads,-j", tournament.threads, "threads (0 = all cores)");
+      ->check(in_range(0.0, 10.0));
+  trn->add_option("--threads,-j", tournament.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
   trn->add_option("--out,-o", tournament.out, "winner controller (default RUN/winner.json)");
   trn->add_option("--pick", tournament.pick,
                   "mean: the best mean fitness wins (the paper's); falls: the fewest falls over its terrains, ties to the better mean")
@@ -264,14 +303,16 @@ int run_command(int argc, char** argv) {
   add_trial_options(*rec, record, false);  // --model 3d defaults to 3d-bootstrap.json
   rec->get_option("--duration")->description("simulated seconds to record (default 20)");
   rec->add_option("--out,-o", record.out, "video file (.mp4; .avi for MJPG)");
-  rec->add_option("--model", record.model, "2d")->capture_default_str();
+  rec->add_option("--model", record.model,
+                  "2d or 3d (default: the controller's; 3d without --controller records the bundled 3D walker)")
+      ->check(CLI::IsMember({"2d", "3d"}));
   rec->add_option("--fps", record.fps, "video frames per second")->capture_default_str();
   rec->add_option("--size", record.size, "frame size WxH (even numbers)")->capture_default_str();
   rec->add_option("--slowmo", record.slowmo, "slow motion: K times more frames per simulated second")->capture_default_str();
   rec->add_option("--strip", record.strip, "write a stick-figure strip PNG (paper Fig. 5)");
   rec->add_option("--strip-interval", record.strip_interval, "simulated seconds between strip figures")->capture_default_str();
   rec->add_option("--metres-across", record.metres_across, "metres of world across the frame")
-      ->check(CLI::Range(0.5, 200.0))->capture_default_str();
+      ->check(in_range(0.5, 200.0))->capture_default_str();
   bool record_quiet = false;
   rec->add_flag("--quiet,-q", record_quiet, "no progress bar");
 
@@ -295,12 +336,12 @@ int run_command(int argc, char** argv) {
                       "NAME=DIR[,DIR...] in order (e.g. LPD=runs/lpd-s1 FIL=runs/fil-s1 pruning=runs/prune-s1); "
                       "a phase named pruning is split into pruning and post-pruning")->required();
   plt_pha->add_option("--lpd-scale", plot.lpd_scale, "multiply the LPD phase's fitness (the paper: 1/3)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(kPositive)->capture_default_str();
   auto* plt_opt = plt->add_subcommand("optimizers", "fitness against evaluations, one colour per optimiser (ES vs CMA-ES)");
   plot_common(*plt_opt);
   plt_opt->add_option("--series", plot.series, "NAME=DIR[,DIR...] per optimiser (e.g. ES=runs/fil-s11 CMA-ES=runs/cma-s11)")->required();
   plt_opt->add_option("--up-to", plot.up_to, "only generations within this many evaluations (default: all)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   auto* plt_den = plt->add_subcommand("density", "joint angle against stride phase over many strides (Figs. 6, 8)");
   plot_common(*plt_den);
   plt_den->add_option("--controller,-c", plot.controller, "controller JSON file")->required()->check(CLI::ExistingFile);
@@ -308,13 +349,13 @@ int run_command(int argc, char** argv) {
   plt_den->add_option("--seed", plot.seed, "first terrain seed")->capture_default_str();
   plt_den->add_option("--roughness", plot.roughness, "terrain roughness (3D: Appendix A's scale r, default 0.002)")
       ->each([&plot](const std::string&) { plot.roughness_given = true; })
-      ->check(CLI::Range(0.0, 10.0))->capture_default_str();
-  plt_den->add_option("--budget", plot.budget, "torque budget [N m s] (default 3000 LPD, 1000 others)")->check(CLI::PositiveNumber);
-  plt_den->add_option("--duration", plot.duration, "time cap per trial [s] (default 120)")->check(CLI::PositiveNumber);
-  plt_den->add_option("--strides", plot.strides, "at least this many strides")->check(CLI::Range(1, 10000000))->capture_default_str();
-  plt_den->add_option("--max-trials", plot.max_trials, "never more trials than this")->check(CLI::Range(1, 10000000))->capture_default_str();
+      ->check(in_range(0.0, 10.0))->capture_default_str();
+  plt_den->add_option("--budget", plot.budget, "torque budget [N m s] (default 3000 LPD, 1000 others)")->check(kPositive);
+  plt_den->add_option("--duration", plot.duration, "time cap per trial [s] (default 120)")->check(kPositive);
+  plt_den->add_option("--strides", plot.strides, "at least this many strides")->check(in_range(1, 10000000))->capture_default_str();
+  plt_den->add_option("--max-trials", plot.max_trials, "never more trials than this")->check(in_range(1, 10000000))->capture_default_str();
   plt_den->add_flag("--include-falls", plot.include_falls, "use trials that fell too (the paper does not)");
-  plt_den->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  plt_den->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
   plt_den->add_flag("--quiet,-q", plot_quiet, "no progress bar");
   auto* plt_tra = plt->add_subcommand(
       "transitions", "one trial's steps: the push-off before and after each heel strike, its loss, the simplest walker (2D)");
@@ -334,7 +375,7 @@ int run_command(int argc, char** argv) {
   plt_sur->add_option("--rsil-mask", plot.rsil_mask,
                       "also write the RSIL mask the table implies (JSON, for evolve --topology RSIL --mask)");
   plt_sur->add_option("--threshold", plot.threshold, "RSIL: keep links that survived in this share of runs")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+      ->check(in_range(0.0, 1.0))->capture_default_str();
 
   auto* plt_rgh = plt->add_subcommand(
       "roughness", "falls and Cmt against terrain roughness, one line per walker (the same terrains scaled)");
@@ -345,18 +386,18 @@ int run_command(int argc, char** argv) {
   plt_rgh->add_option("--roughness-values", plot.roughness_values,
                       "roughness values, comma separated (default 0,0.1,...,1; 3D: 0,0.002,0.005,0.01,0.015,0.02)")
       ->delimiter(',');
-  plt_rgh->add_option("--trials,-n", plot.trials, "trials at each roughness")->check(CLI::Range(1, 10000000))->capture_default_str();
+  plt_rgh->add_option("--trials,-n", plot.trials, "trials at each roughness")->check(in_range(1, 10000000))->capture_default_str();
   plt_rgh->add_option("--seed", plot.trial.seed, "terrain seed (trial i walks the same terrain at every roughness)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(kNonNegative)->capture_default_str();
   plt_rgh->add_option("--model-params", plot.trial.model_params, "model parameter JSON")->check(CLI::ExistingFile);
   plt_rgh->add_option("--budget", plot.trial.budget,
                       "budget of every walker swept: Ct [N m s], joules with --work-budget (default: each one's "
                       "topology's, 3000 LPD, 1000 others)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   plt_rgh->add_flag("--work-budget", plot.trial.work_budget, "the budget counts mechanical work [J] (paper §4's variant; 2D)");
-  plt_rgh->add_option("--duration", plot.trial.duration, "time cap per trial [s] (default 120)")->check(CLI::PositiveNumber);
+  plt_rgh->add_option("--duration", plot.trial.duration, "time cap per trial [s] (default 120)")->check(kPositive);
   plt_rgh->add_option("--csv", plot.csv, "also write the curves as CSV");
-  plt_rgh->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  plt_rgh->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
   plt_rgh->add_flag("--quiet,-q", plot_quiet, "no progress bar");
   plt_rgh->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun; 2D)");
 
@@ -367,20 +408,20 @@ int run_command(int argc, char** argv) {
       ->required()->check(CLI::ExistingFile);
   plt_led->add_option("--label", plot.labels, "a label per controller, in order (default: the file names)");
   plt_led->add_option("--trials,-n", plot.trials, "trials per walker (their walked trials are averaged)")
-      ->check(CLI::Range(1, 10000000))->capture_default_str();
-  plt_led->add_option("--seed", plot.trial.seed, "terrain seed")->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(in_range(1, 10000000))->capture_default_str();
+  plt_led->add_option("--seed", plot.trial.seed, "terrain seed")->check(kNonNegative)->capture_default_str();
   plt_led->add_option("--roughness", plot.trial.roughness, "terrain roughness: 1 = the paper's, 0 = flat")
-      ->check(CLI::Range(0.0, 10.0))->capture_default_str();
+      ->check(in_range(0.0, 10.0))->capture_default_str();
   plt_led->add_option("--model-params", plot.trial.model_params, "model parameter JSON")->check(CLI::ExistingFile);
   plt_led->add_option("--budget", plot.trial.budget,
                       "budget of every walker: Ct [N m s], joules with --work-budget (default: each one's topology's)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   plt_led->add_flag("--work-budget", plot.trial.work_budget, "the budget counts mechanical work [J] (paper §4's variant)");
   plt_led->add_flag("--limits-in-ct", plot.trial.limits_in_ct, "joint-limit torques count in the torque budget Ct");
   add_flight_tolerance_option(*plt_led, plot.trial.flight_tolerance);
   add_collision_angle_option(*plt_led, plot.trial.max_collision_angle);
-  plt_led->add_option("--duration", plot.trial.duration, "time cap per trial [s] (default 120)")->check(CLI::PositiveNumber);
-  plt_led->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  plt_led->add_option("--duration", plot.trial.duration, "time cap per trial [s] (default 120)")->check(kPositive);
+  plt_led->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
   plt_led->add_flag("--quiet,-q", plot_quiet, "no progress bar");
   plt_led->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun)");
 
@@ -423,7 +464,14 @@ int run_command(int argc, char** argv) {
     if (*shw) return run_controller_show(show);
     if (*edt) return run_controller_edit(edit, command_line);
     if (*cal) return run_calibrate(calibrate, command_line);
-    if (*evo) return run_evolve(evolve, command_line);
+    if (*evo) {
+      // A resume keeps what its checkpoint holds; the options below would only make a new run.
+      for (const char* name : {"--model", "--topology", "--population", "--seed", "--out", "--from", "--mask",
+                               "--roughness", "--budget", "--max-lean", "--limits-in-ct", "--work-budget", "--sigma",
+                               "--bootstrap-sigma", "--no-elitism", "--optimizer"})
+        if (evo->count(name) > 0) evolve.new_run_options_given.push_back(name);
+      return run_evolve(evolve, command_line);
+    }
     if (*prn) return run_prune(prune, command_line);
     if (*trn) return run_tournament(tournament, command_line);
     if (*rec) {

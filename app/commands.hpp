@@ -123,6 +123,9 @@ struct EvolveOptions {
   std::optional<int> trials_per_individual;  ///< terrains per individual per generation (the paper: 1)
   std::string model_params;
   bool quiet = false;
+  /// The options that define a new run (--topology, --seed, --out, ...) given on this command
+  /// line: a resume refuses them rather than quietly keep its checkpoint's.
+  std::vector<std::string> new_run_options_given;
 };
 int run_evolve(const EvolveOptions& options, const std::string& command_line);
 
@@ -152,7 +155,7 @@ int run_tournament(const TournamentOptions& options, const std::string& command_
 /// `walklab record`: a gait video and/or a Figure 5 stick-figure strip (issue 7).
 struct RecordOptions : CommonTrialOptions {
   std::string out;              ///< video file (.mp4 H.264, falling back to .avi MJPG)
-  std::string model = "2d";
+  std::string model;             ///< empty: the controller's; 3d without a controller: the bundled 3D one
   double fps = 30.0;            ///< video frames per second
   std::string size = "1280x720";  ///< WxH, both even
   double slowmo = 1.0;          ///< K: K times more frames per simulated second

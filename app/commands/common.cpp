@@ -171,6 +171,24 @@ NamedWeight parse_named_weight(const control::Controller& c, const std::string& 
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump() << std::endl; }
 
+nlohmann::json walked_metrics_json(const trial::EvaluationSummary& s) {
+  const bool walked = s.walked() > 0;
+  return {{"cmt_mean", mean_or_null(walked, s.cmt_mean)},
+          {"cmt_std", mean_or_null(walked, s.cmt_std)},
+          {"speed_mean", mean_or_null(walked, s.speed_mean)},
+          {"step_length_mean", mean_or_null(walked, s.step_length_mean)},
+          {"double_stance_percent", mean_or_null(walked, s.double_stance_percent)}};
+}
+
+std::string describe_walked_metrics(const trial::EvaluationSummary& s) {
+  if (s.walked() == 0) return "over trials that did not fall: none, every trial fell";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(3) << "over trials that did not fall: Cmt " << s.cmt_mean << " ± "
+      << s.cmt_std << ", speed " << s.speed_mean << " m/s, step length " << s.step_length_mean
+      << " m, double stance " << s.double_stance_percent << " %";
+  return out.str();
+}
+
 namespace {
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

@@ -52,6 +52,17 @@ NamedWeight parse_named_weight(const control::Controller& c, const std::string& 
 /// Prints a JSON object as one line on stdout.
 void print_json(const nlohmann::json& j);
 
+/// A mean over trials, or null when there were none to take it over: a Cmt or speed of 0 for a
+/// walker that fell in every trial would read as a perfect walker or a standing one.
+inline nlohmann::json mean_or_null(bool defined, double value) {
+  return defined ? nlohmann::json(value) : nlohmann::json();
+}
+
+/// The means over the trials that did not fall (Cmt, speed, step length, double stance), as the
+/// keys of evaluate --json, each null when every trial fell; and the same as one line of text.
+nlohmann::json walked_metrics_json(const trial::EvaluationSummary& s);
+std::string describe_walked_metrics(const trial::EvaluationSummary& s);
+
 /// Steps `trial` to its end; when `path` is not empty, writes a CSV trajectory there: `header`,
 /// then `row` every 1/rate simulated seconds and once at the end. `observe(trial)` sees the trial
 /// before the first step and after each. simulate's loop, for any model.

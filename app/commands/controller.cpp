@@ -151,6 +151,9 @@ int run_calibrate(const CalibrateOptions& o, const std::string& command_line) {
                             "renormalised by: " + command_line + " (terrain seed " + std::to_string(o.seed + attempt) + ")";
       io::save_controller(o.out, out);
       std::cerr << "calibrated on terrain seed " << o.seed + attempt << ", wrote " << o.out << "\n";
+      if (o.json)
+        print_json({{"controller", o.controller}, {"out", o.out}, {"terrain_seed", o.seed + attempt},
+                    {"terrains_tried", attempt + 1}});
       return 0;
     }
   }

@@ -40,7 +40,8 @@ int run_evaluate(const EvaluateOptions& o) {
   const analysis::TransitionSummary steps =
       o.transitions ? analysis::evaluate_transitions(params, controller, spec) : analysis::TransitionSummary{};
   if (o.json) {
-    nlohmann::json j = {{"controller", o.controller},
+    nlohmann::json j = {{"model", controller.model},
+                {"controller", o.controller},
                 {"trials", s.trials},
                 {"seed", o.seed},
                 {"roughness", spec.roughness},
@@ -49,14 +50,9 @@ int run_evaluate(const EvaluateOptions& o) {
                 {"fall_percent", s.fall_percent},
                 {"distance_mean", s.distance_mean},
                 {"distance_std", s.distance_std},
-                {"cmt_mean", s.cmt_mean},
-                {"cmt_std", s.cmt_std},
-                {"cmt_all_mean", s.cmt_all_trials > 0 ? nlohmann::json(s.cmt_all_mean) : nlohmann::json()},
-                {"cmt_all_std", s.cmt_all_trials > 0 ? nlohmann::json(s.cmt_all_std) : nlohmann::json()},
+                {"cmt_all_mean", mean_or_null(s.cmt_all_trials > 0, s.cmt_all_mean)},
+                {"cmt_all_std", mean_or_null(s.cmt_all_trials > 0, s.cmt_all_std)},
                 {"cmt_all_trials", s.cmt_all_trials},
-                {"speed_mean", s.speed_mean},
-                {"step_length_mean", s.step_length_mean},
-                {"double_stance_percent", s.double_stance_percent},
                 {"torque_cost_mean", s.torque_cost_mean},
                 {"max_knee_hyperextension_rad", s.max_knee_hyperextension}};
     nlohmann::json reasons = nlohmann::json::object();
@@ -65,7 +61,8 @@ int run_evaluate(const EvaluateOptions& o) {
         reasons[trial::to_string(static_cast<trial::FallReason>(reason))] = s.falls_by_reason[reason];
     j["fall_reasons"] = reasons;
     j["falls_within_2m"] = s.falls_within_2m;
-    j["fall_distance_quartiles_m"] = s.fall_distance_quartiles;
+    j.update(walked_metrics_json(s));
+    j["fall_distance_quartiles_m"] = s.falls > 0 ? nlohmann::json(s.fall_distance_quartiles) : nlohmann::json();
     j["trials_with_flight"] = s.trials_with_flight;
     j["longest_flight_s"] = s.longest_flight;
     if (spec.config.flight_tolerance > 0.0) j["flight_tolerance_s"] = spec.config.flight_tolerance;
@@ -79,8 +76,7 @@ int run_evaluate(const EvaluateOptions& o) {
   } else {
     std::cout << std::fixed << std::setprecision(3) << s.trials << " trials: " << s.fall_percent << " % fell, distance "
               << s.distance_mean << " ± " << s.distance_std << " m\n"
-              << "over trials that did not fall: Cmt " << s.cmt_mean << " ± " << s.cmt_std << ", speed " << s.speed_mean
-              << " m/s, step length " << s.step_length_mean << " m, double stance " << s.double_stance_percent << " %\n";
+              << describe_walked_metrics(s) << "\n";
     if (s.cmt_all_trials > 0)
       std::cout << "over all " << s.cmt_all_trials << " trials past the start (" << trial::kStartDistance
                 << " m), falls included as in Table 4: Cmt " << s.cmt_all_mean << " ± " << s.cmt_all_std << "\n";

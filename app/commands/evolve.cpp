@@ -88,6 +88,10 @@ static biped2d::Params run_model(const evolution::RunConfig& config, const std::
 int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   if (o.stop_pruning && o.resume.empty()) throw InputError("--stop-pruning: only with --resume DIR");
   if (!o.resume.empty()) {
+    if (!o.new_run_options_given.empty())
+      throw InputError(o.new_run_options_given.front() +
+                       ": a resume continues the run as its checkpoint holds it; resume without it (a resume "
+                       "takes --generations, --roughness-max-falls, --stop-pruning, --threads, --quiet, --mpi)");
     const auto folder = evolution::RunFolder::open(o.resume);
     // Checked on the checkpoint alone: a refused resume leaves the log (maybe of a run still
     // going) as it was; the log is trimmed just before the generations run.
@@ -129,6 +133,9 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     // A changed run (a new target, schedule or the end of pruning) records the command once in
     // its provenance, so that elites say how far and how the run was taken.
     bool changed = false;
+    if (o.generations && !state.config.pruning.enabled && *o.generations < state.generation)
+      throw InputError("--generations " + std::to_string(*o.generations) + ": the run is already at generation " +
+                       std::to_string(state.generation) + "; a new target must be later");
     if (o.generations && !state.config.pruning.enabled && *o.generations != state.config.generations) {
       state.config.generations = *o.generations;
       changed = true;
@@ -145,6 +152,9 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
       if (!o.quiet) std::fprintf(stderr, "pruning stopped after generation %d\n", state.pruning_stopped_at);
     }
     if (!o.quiet) std::fprintf(stderr, "resuming %s at generation %d of %d\n", o.resume.c_str(), state.generation, state.config.generations);
+    if (!o.quiet && !state.config.pruning.enabled && state.generation >= state.config.generations)
+      std::fprintf(stderr, "the run has reached its target: nothing to do (--generations N, N > %d, goes on)\n",
+                   state.generation);
     return drive(state, folder, params, o.threads, o.quiet, runner3d.get());
   }
   const bool model3d = o.model == "3d";
@@ -152,7 +162,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   if (o.out.empty()) throw InputError("--out: required (the run folder), or --resume DIR");
   if (o.model != "2d" && !model3d) throw InputError("--model: expected 2d or 3d, got \"" + o.model + "\"");
   // 3D (paper §2.7.3, §3.5.1): SIL networks only, bootstrapped from a hand-made 3D controller.
-  if (model3d && o.topology != "SIL") throw InputError("--topology: the 3D walker evolves SIL networks (paper §2.7.3)");
+  if (model3d && o.topology != "SIL")
+    throw InputError("--topology: the 3D walker evolves SIL networks (paper §2.7.3, §3.5.1); give --topology SIL");
   if (model3d && o.from.empty())
     throw InputError("--from: a 3D run starts from a 3D controller (paper §3.5.1: an LPD set chosen by hand)");
   const auto runner3d = model3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
@@ -207,6 +218,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   if (config.topology != control::Topology::kLPD) {
     if (o.from.empty()) throw InputError("--from: " + o.topology + " runs start from an LPD winner (paper §2.7.4)");
     bootstrap = io::load_controller(o.from);
+    if (bootstrap->model != config.model)  // the first thing wrong with a 2D file in a 3D run
+      throw InputError(o.from + ": a " + bootstrap->model + " controller cannot start a " + config.model + " run");
     if (config.topology == control::Topology::kSIL && bootstrap->topology == control::Topology::kLPD)
       throw InputError("--topology SIL: SIL networks come from pruning a FIL run (walklab prune)");
   } else if (!o.from.empty()) {
@@ -305,18 +318,22 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
                             {"candidates", state.elites.size()},
                             {"trials", s.trials},
                             {"fall_percent", s.fall_percent},
-                            {"cmt_mean", s.cmt_mean},
-                            {"cmt_std", s.cmt_std},
-                            {"cmt_all_mean", s.cmt_all_mean},
+                            {"cmt_all_mean", mean_or_null(s.cmt_all_trials > 0, s.cmt_all_mean)},
                             {"distance_mean", s.distance_mean},
-                            {"speed_mean", s.speed_mean},
-                            {"step_length_mean", s.step_length_mean},
-                            {"double_stance_percent", s.double_stance_percent},
                             {"connections", champion.connection_count()},
                             {"controller", out}};
+  j.update(walked_metrics_json(s));
   j["standings"] = std::move(standings);
-  if (o.json) print_json(j);
-  else std::cout << j.dump(2) << "\n";
+  if (o.json) {
+    print_json(j);
+  } else {
+    std::cout << std::fixed << std::setprecision(3) << "winner: " << evolution::describe_win(*result, spec, champion.provenance.generation)
+              << "; " << champion.connection_count() << " connections, saved to " << out << "\n"
+              << "on " << s.trials << " new terrains: " << s.fall_percent << " % fell, distance " << s.distance_mean
+              << " m\n"
+              << describe_walked_metrics(s) << "\n"
+              << "(--json adds every elite's standing)\n";
+  }
   return 0;
 }
 

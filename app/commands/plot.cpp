@@ -404,8 +404,7 @@ int plot_roughness(const PlotOptions& o) {
     csv << analysis::roughness_csv(curves);
     if (!csv) throw InputError(o.csv + ": cannot write the curves");
   }
-  // A mean over no trials is null, not 0.
-  auto mean = [](bool defined, double value) { return defined ? nlohmann::json(value) : nlohmann::json(); };
+  const auto mean = mean_or_null;
   nlohmann::json walkers = nlohmann::json::array();
   for (std::size_t i = 0; i < curves.size(); ++i) {
     nlohmann::json points = nlohmann::json::array();

@@ -149,7 +149,7 @@ Recording record_3d(const RecordOptions& o, const control::Controller& controlle
 }  // namespace
 
 int run_record(const RecordOptions& o) {
-  if (o.model != "2d" && o.model != "3d")
+  if (!o.model.empty() && o.model != "2d" && o.model != "3d")
     throw InputError("--model: " + o.model + ": expected 2d or 3d");
   if (o.out.empty() && o.strip.empty())
     throw InputError("nothing to write: give --out FILE.mp4, --strip FILE.png or both");
@@ -173,6 +173,7 @@ int run_record(const RecordOptions& o) {
   if (o.model == "3d" && !model3d)
     throw InputError("--model 3d: " + controller_path +
                      " is a 2D controller (a 3D one: assets/controllers/3d-bootstrap.json)");
+  if (o.model == "2d" && model3d) throw InputError("--model 2d: " + controller_path + " is a 3D controller");
   if (model3d && !o.strip.empty())
     throw InputError("--strip: the stick-figure strip is 2D only; record the 3D walker with --out");
 

@@ -75,6 +75,7 @@ int run_simulate(const SimulateOptions& o) {
   const trial::TrialResult r = trial->result();
   if (o.json) {
     nlohmann::json j = to_json(r);
+    j["model"] = "2d";
     j["controller"] = o.controller;
     j["seed"] = o.seed;
     j["roughness"] = o.roughness;

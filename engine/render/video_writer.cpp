@@ -19,6 +19,9 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, double fps, cv::Size
     if (try_open(path, "MJPG")) return;
   } else if (ext == ".webm") {
     if (try_open(path, "VP80")) return;
+  } else if (ext != ".mp4" && !ext.empty()) {
+    // OpenCV would guess a container from any name (and .gif is not one it writes): say so now.
+    throw InputError(path.string() + ": not a video type WalkLab writes; give .mp4 (H.264), .avi (MJPG) or .webm (VP8)");
   } else {
     std::filesystem::path mp4 = path;
     if (ext.empty()) mp4 += ".mp4";

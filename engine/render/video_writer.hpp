@@ -12,9 +12,9 @@ namespace walklab::render {
 class VideoWriter {
  public:
   /// Opens `path` for frames of `size` at `fps` [1/s]. By extension: .avi writes MJPG, .webm VP8;
-  /// any other (.mp4; none adds .mp4) tries H.264 (`avc1`) and, if no H.264 encoder opens, writes
-  /// MJPG to the same name with .avi, saying so on stderr. Throws InputError when nothing opens
-  /// (an unwritable folder, a size the codec rejects). `allow_h264` false skips H.264 as if no
+  /// .mp4 (none adds .mp4) tries H.264 (`avc1`) and, if no H.264 encoder opens, writes MJPG to the
+  /// same name with .avi, saying so on stderr. Throws InputError for any other extension and when
+  /// nothing opens (an unwritable folder, a size the codec rejects). `allow_h264` false skips H.264 as if no
   /// encoder were present (tests of the fallback; a user's choice of a simpler file).
   VideoWriter(const std::filesystem::path& path, double fps, cv::Size size, bool allow_h264 = true);
 

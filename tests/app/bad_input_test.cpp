@@ -182,6 +182,15 @@ TEST_F(BadInput, RunFoldersAndCheckpoints) {
   expect_rejected("evolve -p 4 -g 1 --out " + run_dir.string(), "already holds a run");
   EXPECT_EQ(fs::last_write_time(run_dir / "checkpoint.json"), before);
   expect_rejected("prune --from " + run_dir.string() + " --out " + (kTmp / "pruned").string(), "at least 50 generations");
+  // A resume keeps its checkpoint's run: options that would make another run are refused, and so
+  // is a target the run has passed; the checkpoint stays as it was.
+  expect_rejected("evolve --resume " + run_dir.string() + " --topology FIL", "--topology: a resume continues the run");
+  expect_rejected("evolve --resume " + run_dir.string() + " --seed 9 -g 3", "--seed: a resume continues the run");
+  expect_rejected("evolve --resume " + run_dir.string() + " -p 8", "--population: a resume continues the run");
+  ASSERT_EQ(run("evolve --resume " + run_dir.string() + " -g 2 -q").exit_code, 0);
+  const auto at_two = fs::last_write_time(run_dir / "checkpoint.json");
+  expect_rejected("evolve --resume " + run_dir.string() + " -g 1", "already at generation 2");
+  EXPECT_EQ(fs::last_write_time(run_dir / "checkpoint.json"), at_two);
 }
 
 TEST_F(BadInput, Flags) {
@@ -189,8 +198,13 @@ TEST_F(BadInput, Flags) {
   expect_rejected("simulate", "--controller is required");
   expect_rejected("simulate " + c + " --roughness 11", "roughness");
   expect_rejected("simulate " + c + " --budget -3", "budget");
-  expect_rejected("simulate " + c + " --duration 0", "duration");
-  expect_rejected("simulate " + c + " --seed -1", "seed");
+  expect_rejected("simulate " + c + " --duration 0", "--duration: 0 is not > 0");
+  expect_rejected("simulate " + c + " --seed -1", "--seed: -1 is not >= 0");
+  expect_rejected("simulate " + c + " --roughness abc", "--roughness: 'abc' is not a number");
+  expect_rejected("simulate " + c + " --max-lean 2", "--max-lean: 2 is not between 0.05 and 1.5708");
+  expect_rejected("prune --from x --out y --after -5", "--after: -5 is not between 0 and");
+  expect_rejected("prune --from x --out y --max-generations 0", "--max-generations: 0 is not between 1 and");
+  expect_rejected("tournament --run x -j -1", "--threads: -1 is not between 0 and 1024");
   expect_rejected("evaluate " + c + " --threads 5000", "threads");
   expect_rejected("evaluate " + c + " --trials many", "trials");
   expect_rejected("evolve --topology QQQ --out " + (kTmp / "q").string(), "--topology: unknown topology");

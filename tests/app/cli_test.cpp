@@ -163,6 +163,24 @@ TEST(Cli, EvaluatePrintsTheSameJsonOnOneAndTwoThreads) {
   for (const auto& [reason, count] : j["fall_reasons"].items()) by_reason += count.get<int>();
   EXPECT_GT(j["falls"].get<int>(), 0);
   EXPECT_EQ(by_reason, j["falls"].get<int>());
+  // It falls in every trial: the means over the trials that walked are null, not a Cmt of 0.
+  ASSERT_EQ(j["falls"], 6);
+  for (const char* key : {"cmt_mean", "cmt_std", "speed_mean", "step_length_mean", "double_stance_percent"})
+    EXPECT_TRUE(j[key].is_null()) << key << " " << j[key];
+  EXPECT_EQ(j["fall_distance_quartiles_m"].size(), 3u);
+  const CliRun text = run("evaluate -c " + kAssets + "/controllers/lpd-bootstrap.json --trials 6 --seed 4 -q -j 1");
+  EXPECT_NE(text.out.find("none, every trial fell"), std::string::npos) << text.out;
+}
+
+TEST(Cli, CalibratePrintsWhereItWroteAsJson) {
+  const auto out = kTmp / "calibrated.json";
+  const CliRun r = run("calibrate -c " + kAssets + "/controllers/lpd.json --out " + out.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["out"], out.string());
+  EXPECT_EQ(j["terrain_seed"], 1);  // lpd.json walks the first terrain tried
+  EXPECT_EQ(j["terrains_tried"], 1);
+  EXPECT_TRUE(std::filesystem::exists(out));
 }
 
 // --flight-tolerance, a diagnostic: trials that never flew walk exactly as under the paper's rule,
@@ -370,6 +388,17 @@ TEST(Cli, RecordsThe3DWalker) {
   EXPECT_EQ(mismatch.exit_code, 2);
   EXPECT_EQ(line_count(mismatch.err), 1) << mismatch.err;
   EXPECT_NE(mismatch.err.find("--model 3d"), std::string::npos) << mismatch.err;
+  const CliRun two_d = run("record --model 2d -c " + controller + " --out " + video.string() + " --duration 0.5");
+  EXPECT_EQ(two_d.exit_code, 2);
+  EXPECT_NE(two_d.err.find("--model 2d"), std::string::npos) << two_d.err;
+  // A file type OpenCV would only guess at is refused before anything is written.
+  const auto gif = kTmp / "walk.gif";
+  const CliRun unknown = run("record -c " + controller + " --out " + gif.string() + " --duration 0.5");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(line_count(unknown.err), 1) << unknown.err;
+  EXPECT_NE(unknown.err.find("not a video type"), std::string::npos) << unknown.err;
+  EXPECT_FALSE(std::filesystem::exists(gif));
+  EXPECT_FALSE(std::filesystem::exists(kTmp / "walk.avi"));
 }
 
 TEST(Cli, EvolveThenTournamentOnATinyRun) {
