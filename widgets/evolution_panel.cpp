@@ -28,8 +28,14 @@ QString duration_text(double seconds) {
 }  // namespace
 
 EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
-  auto* row = new QHBoxLayout(this);
-  row->setContentsMargins(4, 4, 4, 4);
+  // The settings and the chart side by side; the progress and the status under both, at the
+  // panel's full width, so that a tournament's result (two or three lines in the settings
+  // column) fits a short bottom dock.
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(4, 4, 4, 4);
+  auto* row = new QHBoxLayout;
+  row->setContentsMargins(0, 0, 0, 0);
+  outer->addLayout(row, 1);
   auto* left = new QVBoxLayout;
   // The run's settings, two to a row so that the panel fits a short bottom dock.
   auto* form = new QGridLayout;
@@ -154,11 +160,11 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1);
   progress_->setValue(0);
-  left->addWidget(progress_);
+  outer->addWidget(progress_);
   status_ =
       new QLabel(tr("Set up a run and press Start. The window stays usable while it runs."), this);
   status_->setWordWrap(true);
-  left->addWidget(status_);
+  outer->addWidget(status_);
   left->addStretch(1);
   row->addLayout(left, 0);
   chart_ = new FitnessChart(this);
@@ -379,16 +385,18 @@ void EvolutionPanel::on_tournament_won(int generation, double mean, int candidat
       tr("Put the tournament winner, the elite of generation %1, into the live simulation "
          "(undoable)")
           .arg(generation));
+  const QString walked = fall_percent >= 100.0
+                             ? tr("every trial fell")
+                             : tr("Cmt %1, %2 m/s").arg(cmt, 0, 'f', 3).arg(speed, 0, 'f', 2);
   result_text_ = tr("generation %1 won (%2 m mean, %3 of %4 fell); on %5 more terrains %6 % fell, "
-                    "Cmt %7, %8 m/s; %9 links")
+                    "%7; %8 links")
                      .arg(generation)
                      .arg(mean, 0, 'f', 2)
                      .arg(candidate_falls)
                      .arg(tournament_candidate_trials_)
                      .arg(tournament_final_trials_)
                      .arg(fall_percent, 0, 'f', 1)
-                     .arg(cmt, 0, 'f', 3)
-                     .arg(speed, 0, 'f', 2)
+                     .arg(walked)
                      .arg(connections);
   update_buttons();
 }
