@@ -130,9 +130,12 @@ int run_controller_show(const ShowOptions& o) {
               << std::setw(12) << g.kp << std::setw(14) << g.kd << std::setw(11) << g.set_point << " rad"
               << std::setw(10) << non_local << "\n";
   }
-  if (!c.provenance.command.empty())
-    std::cout << "made by: " << c.provenance.command << " (seed " << c.provenance.seed << ", generation "
-              << c.provenance.generation << ")\n";
+  if (!c.provenance.command.empty()) {
+    std::cout << "made by: " << c.provenance.command;
+    if (c.provenance.generation >= 0)  // an evolved walker; a hand-made one (from-pd) has no run
+      std::cout << " (seed " << c.provenance.seed << ", generation " << c.provenance.generation << ")";
+    std::cout << "\n";
+  }
   return 0;
 }
 

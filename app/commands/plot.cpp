@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -123,6 +124,8 @@ int plot_optimizers(const PlotOptions& o) {
     // The last 10 generations of every run, averaged: a steadier number than one noisy generation.
     double best = 0.0, mean = 0.0, median = 0.0, falls = 0.0;
     int count = 0;
+    std::size_t shortest = std::numeric_limits<std::size_t>::max();
+    for (const analysis::RunLog& run : series.runs) shortest = std::min(shortest, run.rows.size());
     for (const analysis::RunLog& run : series.runs)
       for (std::size_t i = run.rows.size() - std::min<std::size_t>(10, run.rows.size()); i < run.rows.size(); ++i, ++count) {
         best += run.rows[i].best;
@@ -132,7 +135,8 @@ int plot_optimizers(const PlotOptions& o) {
       }
     summaries.push_back({{"name", series.name}, {"runs", series.runs.size()}, {"evaluations", evaluations},
                          {"last10_best", best / count}, {"last10_mean", mean / count},
-                         {"last10_median", median / count}, {"last10_fall_percent", falls / count}});
+                         {"last10_median", median / count}, {"last10_fall_percent", falls / count},
+                         {"last_generations", std::min<std::size_t>(10, shortest)}});
     optimizers.push_back(std::move(curves));
   }
   write_png(o.out, render::optimizer_figure(optimizers, parse_size(o.size, {1200, 700}), o.title));
@@ -141,8 +145,9 @@ int plot_optimizers(const PlotOptions& o) {
   } else {
     std::cout << "wrote " << o.out << "\n";
     for (const auto& s : summaries)
-      std::printf("%s: %lld evaluations; last 10 generations: best %.2f m, mean %.2f m, median %.2f m, falls %.1f %%\n",
-                  s["name"].get<std::string>().c_str(), s["evaluations"].get<long long>(), s["last10_best"].get<double>(),
+      std::printf("%s: %lld evaluations; last %d generations: best %.2f m, mean %.2f m, median %.2f m, falls %.1f %%\n",
+                  s["name"].get<std::string>().c_str(), s["evaluations"].get<long long>(),
+                  s["last_generations"].get<int>(), s["last10_best"].get<double>(),
                   s["last10_mean"].get<double>(), s["last10_median"].get<double>(), s["last10_fall_percent"].get<double>());
   }
   return 0;
@@ -428,12 +433,12 @@ int plot_roughness(const PlotOptions& o) {
               << o.trials << " trials each\n";
     for (const analysis::RoughnessCurve& c : curves) {
       std::cout << c.name << ":";
-      for (const analysis::RoughnessPoint& p : c.points) {
-        std::printf(" %.3g: %.1f %% falls", p.roughness, p.summary.fall_percent);
+      for (std::size_t i = 0; i < c.points.size(); ++i) {
+        const analysis::RoughnessPoint& p = c.points[i];
+        std::printf("%s %.3g: %.1f %% falls", i == 0 ? "" : ";", p.roughness, p.summary.fall_percent);
         if (p.summary.walked() > 0) std::printf(", Cmt %.3f", p.summary.cmt_mean);
-        std::printf(";");
       }
-      std::cout << "\n";
+      std::printf("\n");
     }
   }
   return 0;
