@@ -1,12 +1,11 @@
 // The command line (DESIGN.md § Command line). The only file that includes CLI11.
 #include "app/cli.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
-#include <iomanip>
 #include <iostream>
-#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -30,11 +29,12 @@ std::string join(int argc, char** argv) {
 
 // Number checks that name the rule ("--duration: 0 is not > 0"). CLI11 2.1's own PositiveNumber and
 // Range print their bounds as 300-digit doubles and call a word that is not a number "not in range".
+// The shortest text that reads back as `v` (1.5707963267948966 for pi/2): a bound the message names
+// must pass the check.
 std::string format_bound(double v) {
-  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
-  std::ostringstream out;
-  out << std::setprecision(6) << v;
-  return out.str();
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
 }
 
 CLI::Validator number_rule(const std::string& rule, const std::function<bool(double)>& ok, const std::string& help) {
@@ -43,7 +43,8 @@ CLI::Validator number_rule(const std::string& rule, const std::function<bool(dou
         char* end = nullptr;
         const double value = std::strtod(text.c_str(), &end);
         if (text.empty() || end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
-        if (!std::isfinite(value) || !ok(value)) return text + " is not " + rule;
+        if (!std::isfinite(value)) return text + " is not a finite number";
+        if (!ok(value)) return text + " is not " + rule;
         return std::string();
       },
       help);

@@ -51,8 +51,9 @@ void set_nice_range(QValueAxis& axis, double max) {
 }
 
 void set_nice_range(QValueAxis& axis, double min, double max) {
+  if (!std::isfinite(min) || !std::isfinite(max)) return;  // Qt refuses such a range; keep the last
   if (!(max > min)) {  // one value (or none): a unit around it
-    const double centre = std::isfinite(min) ? min : 0.0;
+    const double centre = min;
     min = centre - 0.5;
     max = centre + 0.5;
   }

@@ -394,6 +394,7 @@ void TelemetryPlot::redraw() {
     for (const Row& r : rows_) {
       const double v = r.values[static_cast<std::size_t>(c)];
       points.append({r.time, v});
+      if (!std::isfinite(v)) continue;  // a blown-up state: drawn, not let into the range
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }

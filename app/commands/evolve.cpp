@@ -133,9 +133,12 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     // A changed run (a new target, schedule or the end of pruning) records the command once in
     // its provenance, so that elites say how far and how the run was taken.
     bool changed = false;
-    if (o.generations && !state.config.pruning.enabled && *o.generations < state.generation)
+    if (o.generations && state.config.pruning.enabled)
+      throw InputError("--generations: a pruning run's length comes from its stop rule and `prune --max-generations` "
+                       "and `--after`; end its pruning with --stop-pruning");
+    if (o.generations && *o.generations < state.generation)
       throw InputError("--generations " + std::to_string(*o.generations) + ": the run is already at generation " +
-                       std::to_string(state.generation) + "; a new target must be later");
+                       std::to_string(state.generation) + "; a new target cannot be earlier");
     if (o.generations && !state.config.pruning.enabled && *o.generations != state.config.generations) {
       state.config.generations = *o.generations;
       changed = true;

@@ -126,8 +126,9 @@ int plot_optimizers(const PlotOptions& o) {
     int count = 0;
     std::size_t shortest = std::numeric_limits<std::size_t>::max();
     for (const analysis::RunLog& run : series.runs) shortest = std::min(shortest, run.rows.size());
+    const std::size_t last = std::min<std::size_t>(10, shortest);  // the same number from every run
     for (const analysis::RunLog& run : series.runs)
-      for (std::size_t i = run.rows.size() - std::min<std::size_t>(10, run.rows.size()); i < run.rows.size(); ++i, ++count) {
+      for (std::size_t i = run.rows.size() - last; i < run.rows.size(); ++i, ++count) {
         best += run.rows[i].best;
         mean += run.rows[i].mean;
         median += run.rows[i].median;
@@ -136,7 +137,7 @@ int plot_optimizers(const PlotOptions& o) {
     summaries.push_back({{"name", series.name}, {"runs", series.runs.size()}, {"evaluations", evaluations},
                          {"last10_best", best / count}, {"last10_mean", mean / count},
                          {"last10_median", median / count}, {"last10_fall_percent", falls / count},
-                         {"last_generations", std::min<std::size_t>(10, shortest)}});
+                         {"last_generations", last}});
     optimizers.push_back(std::move(curves));
   }
   write_png(o.out, render::optimizer_figure(optimizers, parse_size(o.size, {1200, 700}), o.title));

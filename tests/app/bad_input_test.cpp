@@ -191,6 +191,13 @@ TEST_F(BadInput, RunFoldersAndCheckpoints) {
   const auto at_two = fs::last_write_time(run_dir / "checkpoint.json");
   expect_rejected("evolve --resume " + run_dir.string() + " -g 1", "already at generation 2");
   EXPECT_EQ(fs::last_write_time(run_dir / "checkpoint.json"), at_two);
+  // A pruning run's length is its stop rule's and prune's: a resume refuses a --generations target.
+  const fs::path fil = kTmp / "fil", pruned = kTmp / "pruned-run";
+  ASSERT_EQ(run("evolve --topology FIL --from " + (kAssets / "controllers/lpd-bootstrap.json").string() +
+                " -p 4 -g 50 --budget 30 -j 1 -q --out " + fil.string()).exit_code, 0);
+  ASSERT_EQ(run("prune --from " + fil.string() + " --out " + pruned.string() + " --max-generations 1 --after 1 -j 1 -q")
+                .exit_code, 0);
+  expect_rejected("evolve --resume " + pruned.string() + " -g 500", "--generations: a pruning run's length");
 }
 
 TEST_F(BadInput, Flags) {
@@ -201,7 +208,7 @@ TEST_F(BadInput, Flags) {
   expect_rejected("simulate " + c + " --duration 0", "--duration: 0 is not > 0");
   expect_rejected("simulate " + c + " --seed -1", "--seed: -1 is not >= 0");
   expect_rejected("simulate " + c + " --roughness abc", "--roughness: 'abc' is not a number");
-  expect_rejected("simulate " + c + " --max-lean 2", "--max-lean: 2 is not between 0.05 and 1.5708");
+  expect_rejected("simulate " + c + " --max-lean 2", "--max-lean: 2 is not between 0.05 and 1.5707963267948966");
   expect_rejected("prune --from x --out y --after -5", "--after: -5 is not between 0 and");
   expect_rejected("prune --from x --out y --max-generations 0", "--max-generations: 0 is not between 1 and");
   expect_rejected("tournament --run x -j -1", "--threads: -1 is not between 0 and 1024");

@@ -428,4 +428,18 @@ void EvolutionTest::fitness_chart_marks_phases() {
   QVERIFY(!chart.roughness_shown());
 }
 
+// A winner that fell on every terrain has no Cmt or speed to show: the panel says so instead of 0.
+void EvolutionTest::tournament_result_says_when_every_trial_fell() {
+  widgets::EvolutionPanel panel;
+  panel.on_tournament_started(3, 2, 4);
+  panel.on_tournament_won(7, 1.25, 2, 100.0, 0.0, 0.0, 18);
+  panel.on_finished(true, QString());
+  QVERIFY2(panel.status().contains("every trial fell"), qPrintable(panel.status()));
+  QVERIFY2(!panel.status().contains("Cmt"), qPrintable(panel.status()));
+  panel.on_tournament_started(3, 2, 4);
+  panel.on_tournament_won(7, 1.25, 0, 25.0, 0.123, 1.1, 18);
+  panel.on_finished(true, QString());
+  QVERIFY2(panel.status().contains("Cmt 0.123, 1.10 m/s"), qPrintable(panel.status()));
+}
+
 }  // namespace walklab::test

@@ -16,6 +16,7 @@ class EvolutionTest : public QObject {
   void prune_a_fil_run_from_gui_removes_links();
   void tournament_from_gui_then_adopt_winner();
   void tournament_picks_the_fewest_falls_when_asked();
+  void tournament_result_says_when_every_trial_fell();
   void fitness_chart_marks_phases();
   void three_d_run_from_gui_then_tournament_and_adopt();
 };
