@@ -11,6 +11,7 @@
 #include <QtCharts/QValueAxis>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "biped2d/joints.hpp"
 
@@ -381,6 +382,38 @@ std::vector<int> TelemetryPlot::shown_channels() const {
 
 int TelemetryPlot::point_count(int channel) const {
   return static_cast<int>(series_[channel]->count());
+}
+
+namespace {
+double sample_time(const SimSample& s) { return s.state.time; }
+double sample_time(const SimSample3D& s) { return s.sensors.time; }
+
+template <class Sample, class Value>
+void write_samples_csv(std::ostream& out, const std::vector<TelemetryPlot::Channel>& channels,
+                       const std::vector<Sample>& samples, Value value) {
+  out << "time [s]";
+  for (const TelemetryPlot::Channel& c : channels)
+    out << ',' << c.name.toStdString() << (c.unit.isEmpty() ? "" : " [" + c.unit.toStdString() + "]");
+  out << '\n';
+  char number[32];
+  for (const Sample& s : samples) {
+    std::snprintf(number, sizeof number, "%.4f", sample_time(s));
+    out << number;
+    for (int c = 0; c < static_cast<int>(channels.size()); ++c) {
+      std::snprintf(number, sizeof number, "%.9g", value(c, s));
+      out << ',' << number;
+    }
+    out << '\n';
+  }
+}
+}  // namespace
+
+void TelemetryPlot::write_csv(std::ostream& out, const std::vector<SimSample>& samples) {
+  write_samples_csv(out, channels(), samples, &TelemetryPlot::channel_value);
+}
+
+void TelemetryPlot::write_csv(std::ostream& out, const std::vector<SimSample3D>& samples) {
+  write_samples_csv(out, channels_3d(), samples, &TelemetryPlot::channel_value_3d);
 }
 
 void TelemetryPlot::redraw() {

@@ -7,6 +7,7 @@
 #include <QTimer>
 #include <QWidget>
 #include <deque>
+#include <ostream>
 #include <vector>
 
 #include "widgets/sim_sample.hpp"
@@ -33,6 +34,10 @@ class TelemetryPlot : public QWidget {
   /// The 3D walker's channels and their values.
   static const std::vector<Channel>& channels_3d();
   static double channel_value_3d(int channel, const SimSample3D& sample);
+  /// The samples as CSV for a spreadsheet or a script: a header (`time [s]`, then every channel
+  /// as `name [unit]`), then a row a sample (the desktop's File → Export telemetry).
+  static void write_csv(std::ostream& out, const std::vector<SimSample>& samples);
+  static void write_csv(std::ostream& out, const std::vector<SimSample3D>& samples);
 
   explicit TelemetryPlot(QWidget* parent = nullptr);
 

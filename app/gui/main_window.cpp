@@ -28,6 +28,7 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <fstream>
 
 #include "app/commands/model3d.hpp"
 #include "app/gui/evolution_runner.hpp"
@@ -219,6 +220,12 @@ void MainWindow::build_menus() {
     if (!dir.isEmpty()) open_run_folder(dir);
   });
   file->addSeparator();
+  file->addAction(tr("&Export telemetry (CSV)…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export telemetry"),
+                                                      QDir::home().filePath(QStringLiteral("walklab-telemetry.csv")),
+                                                      tr("CSV (*.csv)"));
+    if (!path.isEmpty()) export_telemetry(path);
+  });
   record_action_ = file->addAction(tr("Record &video…"), this, &MainWindow::ask_recording);
   stop_record_action_ = file->addAction(tr("S&top recording"), this, &MainWindow::stop_recording);
   stop_record_action_->setEnabled(false);
@@ -786,6 +793,36 @@ bool MainWindow::save_controller(const QString& path) {
   add_recent(path);
   statusBar()->showMessage(tr("saved %1").arg(path), 4000);
   update_title();
+  return true;
+}
+
+bool MainWindow::export_telemetry(const QString& path) {
+  // The whole recorded trial (up to the history's ten minutes), not just the plot's window.
+  std::ofstream out(path.toStdString());
+  std::size_t rows = 0;
+  double seconds = 0.0;
+  if (out) {
+    if (is_3d()) {
+      const auto& history = simulation3d_->history();
+      const auto samples = history.read(0, history.epoch(), nullptr);
+      widgets::TelemetryPlot::write_csv(out, samples);
+      rows = samples.size();
+      if (!samples.empty()) seconds = samples.back().sensors.time - samples.front().sensors.time;
+    } else {
+      const auto& history = simulation_->history();
+      const auto samples = history.read(0, history.epoch(), nullptr);
+      widgets::TelemetryPlot::write_csv(out, samples);
+      rows = samples.size();
+      if (!samples.empty()) seconds = samples.back().state.time - samples.front().state.time;
+    }
+    out.close();
+  }
+  if (!out) {
+    show_error(tr("Could not write the telemetry to %1").arg(path));
+    return false;
+  }
+  statusBar()->showMessage(
+      tr("wrote %1 samples (%2 s of the trial) to %3").arg(rows).arg(seconds, 0, 'f', 2).arg(path), 5000);
   return true;
 }
 

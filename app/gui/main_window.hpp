@@ -76,6 +76,9 @@ class MainWindow : public QMainWindow {
   bool open_controller(const QString& path);
   /// Saves the current controller; a message on failure.
   bool save_controller(const QString& path);
+  /// Writes the live trial's recorded history (every telemetry channel, a row each 10 ms of
+  /// simulated time) as CSV; says where in the status bar, or why not in the message bar.
+  bool export_telemetry(const QString& path);
   /// The 2D trial's rules (Simulation → Trial rules…); the trial starts again under them.
   void set_trial_rules(const trial::TrialRules& rules);
   const trial::TrialRules& trial_rules() const { return trial_rules_; }

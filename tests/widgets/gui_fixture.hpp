@@ -62,6 +62,15 @@ inline void maybe_save_shot(QWidget* widget, const QString& name) {
   if (!dir.isEmpty()) widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
 }
 
+/// A CSV file's lines, each split at its commas (the telemetry export has no quoted fields).
+inline std::vector<QStringList> read_csv(const QString& path) {
+  QFile file(path);
+  std::vector<QStringList> rows;
+  if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) return rows;
+  while (!file.atEnd()) rows.push_back(QString::fromUtf8(file.readLine()).trimmed().split(QLatin1Char(',')));
+  return rows;
+}
+
 /// Pixels that differ between two images of one size.
 inline int differing_pixels(const QImage& a, const QImage& b) {
   int n = 0;

@@ -78,6 +78,37 @@ void HistoryFilesTest::telemetry_plots_recorded_history() {
   QVERIFY(plot->point_count(right_knee) <= 1);
 }
 
+// File → Export telemetry: a header of every channel, then one row per recorded sample with the
+// values the plot shows; an unwritable path says so and returns false.
+void HistoryFilesTest::telemetry_exports_the_whole_trial_as_csv() {
+  auto w = make_window();
+  reset_and_step(*w, 1000);  // 0.2 s: 21 samples at 10 ms
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("telemetry.csv"));
+  QVERIFY(w->export_telemetry(path));
+  const std::vector<QStringList> rows = read_csv(path);
+  const auto& channels = widgets::TelemetryPlot::channels();
+  const gui::History& history = w->simulation().history();
+  QCOMPARE(rows.size(), history.size() + 1);
+  QCOMPARE(rows[0].size(), static_cast<qsizetype>(channels.size() + 1));
+  QCOMPARE(rows[0][0], QStringLiteral("time [s]"));
+  QCOMPARE(rows[0][2], QStringLiteral("right knee angle [rad]"));
+  for (const std::size_t i : {std::size_t{0}, std::size_t{10}, history.size() - 1}) {
+    const auto sample = history.at(i);
+    QVERIFY(sample.has_value());
+    const QStringList& row = rows[i + 1];
+    QCOMPARE(row.size(), rows[0].size());
+    QVERIFY(std::abs(row[0].toDouble() - sample->state.time) < 1e-4);
+    for (int c = 0; c < static_cast<int>(channels.size()); ++c) {
+      const double want = widgets::TelemetryPlot::channel_value(c, *sample);
+      QVERIFY2(std::abs(row[c + 1].toDouble() - want) <= 1e-7 * std::max(1.0, std::abs(want)),
+               qPrintable(QStringLiteral("sample %1, channel %2: %3 against %4").arg(i).arg(c).arg(row[c + 1]).arg(want)));
+    }
+  }
+  QVERIFY(!w->export_telemetry(dir.filePath(QStringLiteral("no-such-folder/t.csv"))));
+  QVERIFY2(w->message_bar()->text().contains(QStringLiteral("Could not write")), qPrintable(w->message_bar()->text()));
+}
+
 void HistoryFilesTest::scrub_then_branch_with_edited_weight() {
   auto w = make_window();
   w->show();

@@ -115,6 +115,19 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   const int channels = static_cast<int>(widgets::TelemetryPlot::channels_3d().size());
   QCOMPARE(widgets::TelemetryPlot::channel_value_3d(channels - 1, sample), 0.12);  // hip sideways
   QCOMPARE(widgets::TelemetryPlot::channel_value_3d(17, sample), 3.5);  // hip adduction torque
+  // Export: the 3D walker's channels, a row a recorded sample.
+  {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("telemetry3d.csv"));
+    QVERIFY(w->export_telemetry(path));
+    const std::vector<QStringList> rows = read_csv(path);
+    QVERIFY(rows.size() >= 21);
+    QCOMPARE(rows[0].size(), static_cast<qsizetype>(channels + 1));
+    const auto last = w->simulation3d()->history().at(rows.size() - 2);
+    QVERIFY(last.has_value());
+    QVERIFY(std::abs(rows.back()[right_knee + 1].toDouble() -
+                     widgets::TelemetryPlot::channel_value_3d(right_knee, *last)) < 1e-6);
+  }
 
   // The history bar scrubs the 3D trial: a recorded moment, then back to live.
   QVERIFY(w->history_bar()->isEnabled());
