@@ -61,7 +61,8 @@ void MotorCostTable::show_transitions(const analysis::TransitionSummary& t) {
   constexpr double kDegrees = 180.0 / 3.14159265358979323846;
   transitions_->setText(tr("%1 whole steps · stance ankle W⁺ %2 J before the strike, %3 J after · ground %4 J in double support · "
                            "strikes meet the leg at %7° (α %8°) · "
-                           "the simplest walker at this speed and step: Cmt %5 (push-off before) to %6 (after)")
+                           "the simplest walker at this step: Cmt %5 (push-off before) to %6 (after) at the mean "
+                           "speed, %9 to %10 at the strike's %11 m/s")
                             .arg(t.steps)
                             .arg(t.stance_ankle_work_before_strike, 0, 'f', 1)
                             .arg(t.stance_ankle_work_after_strike, 0, 'f', 1)
@@ -69,7 +70,10 @@ void MotorCostTable::show_transitions(const analysis::TransitionSummary& t) {
                             .arg(t.simplest.pre_emptive_push_off, 0, 'f', 3)
                             .arg(t.simplest.heel_strike_first, 0, 'f', 3)
                             .arg(t.collision_angle * kDegrees, 0, 'f', 0)
-                            .arg(t.half_inter_leg_angle * kDegrees, 0, 'f', 0));
+                            .arg(t.half_inter_leg_angle * kDegrees, 0, 'f', 0)
+                            .arg(t.simplest_at_strike.pre_emptive_push_off, 0, 'f', 3)
+                            .arg(t.simplest_at_strike.heel_strike_first, 0, 'f', 3)
+                            .arg(t.com_speed_at_strike, 0, 'f', 2));
 }
 
 QString MotorCostTable::transitions_text() const { return transitions_->isHidden() ? QString() : transitions_->text(); }

@@ -89,16 +89,21 @@ nlohmann::json transitions_json(const analysis::TransitionSummary& t) {
           {"point_mass_strike_loss_j", t.point_mass_strike_loss},
           {"strike_velocity_pitch_rad", t.strike_velocity_pitch},
           {"collision_angle_rad", t.collision_angle},
+          {"com_speed_at_strike_mps", t.com_speed_at_strike},
           {"cmt", t.cmt},
           {"simplest_walker_cmt", {{"pre_emptive_push_off", t.simplest.pre_emptive_push_off},
-                                   {"heel_strike_first", t.simplest.heel_strike_first}}}};
+                                   {"heel_strike_first", t.simplest.heel_strike_first}}},
+          {"simplest_walker_cmt_at_strike_speed", {{"pre_emptive_push_off", t.simplest_at_strike.pre_emptive_push_off},
+                                                   {"heel_strike_first", t.simplest_at_strike.heel_strike_first}}}};
 }
 
 void print_transitions(const analysis::TransitionSummary& t) {
   if (t.steps == 0) return;
   std::cout << t.steps << " whole steps: Cmt " << t.cmt << " against the simplest walker's "
             << t.simplest.pre_emptive_push_off << " (push-off before the strike) to " << t.simplest.heel_strike_first
-            << " (after it); stance ankle W+ " << t.stance_ankle_work_before_strike << " J before the strike, "
+            << " (after it) at the mean speed " << t.speed << " m/s, " << t.simplest_at_strike.pre_emptive_push_off << " to "
+            << t.simplest_at_strike.heel_strike_first << " at the " << t.com_speed_at_strike
+            << " m/s the centre of mass meets the ground with; stance ankle W+ " << t.stance_ankle_work_before_strike << " J before the strike, "
             << t.stance_ankle_work_after_strike << " J after, ground " << t.ground_work_double_support
             << " J in double support, a step; collision angle " << t.collision_angle << " rad (alpha "
             << t.half_inter_leg_angle << ")" << (t.flights > 0 ? " (" + std::to_string(t.flights) + " steps with a flight left out)" : "")

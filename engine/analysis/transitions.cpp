@@ -114,12 +114,22 @@ SimplestWalkerCost simplest_walker_cost(double speed, double step_length, double
   return {0.5 * v2 * tan_a * tan_a * per_metre, 0.5 * v2 * sin_2a * sin_2a * per_metre};
 }
 
-SimplestWalkerWork simplest_walker_work(const Transition& step, const biped2d::Params& params) {
-  const double speed = step.duration() > 0.0 ? step.com_advance / step.duration() : 0.0;
+namespace {
+// The model's work for `step` at `speed`: a cost is work over m g s, back to joules for this
+// step's advance.
+SimplestWalkerWork simplest_work_at(const Transition& step, const biped2d::Params& params, double speed) {
   const SimplestWalkerCost c = simplest_walker_cost(speed, step.com_advance, step.half_inter_leg_angle, params.gravity);
-  // A cost is work over m g s: back to joules for this step's advance.
   const double weight_distance = params.total_mass() * params.gravity * step.com_advance;
   return {c.pre_emptive_push_off * weight_distance, c.heel_strike_first * weight_distance};
+}
+}  // namespace
+
+SimplestWalkerWork simplest_walker_work(const Transition& step, const biped2d::Params& params) {
+  return simplest_work_at(step, params, step.duration() > 0.0 ? step.com_advance / step.duration() : 0.0);
+}
+
+SimplestWalkerWork simplest_walker_work_at_strike(const Transition& step, const biped2d::Params& params) {
+  return simplest_work_at(step, params, step.com_velocity_at_strike.norm());
 }
 
 TransitionSummary summarise(const std::vector<Transition>& transitions, const biped2d::Params& params,
@@ -129,6 +139,7 @@ TransitionSummary summarise(const std::vector<Transition>& transitions, const bi
   m.flights = flights;
   if (m.steps == 0) return m;
   double time = 0.0, distance = 0.0, pre_emptive = 0.0, heel_first = 0.0;
+  double pre_emptive_at_strike = 0.0, heel_first_at_strike = 0.0;
   for (const Transition& t : transitions) {
     m.step_length += t.step_length;
     m.half_inter_leg_angle += t.half_inter_leg_angle;
@@ -141,23 +152,29 @@ TransitionSummary summarise(const std::vector<Transition>& transitions, const bi
     m.point_mass_strike_loss += t.point_mass_strike_loss(params.total_mass());
     m.strike_velocity_pitch += t.strike_velocity_pitch();
     m.collision_angle += t.collision_angle;
+    m.com_speed_at_strike += t.com_velocity_at_strike.norm();
     time += t.duration();
     distance += t.com_advance;
     const SimplestWalkerWork w = simplest_walker_work(t, params);  // each step at its own speed
     pre_emptive += w.pre_emptive_push_off;
     heel_first += w.heel_strike_first;
+    const SimplestWalkerWork at_strike = simplest_walker_work_at_strike(t, params);
+    pre_emptive_at_strike += at_strike.pre_emptive_push_off;
+    heel_first_at_strike += at_strike.heel_strike_first;
   }
   const double n = m.steps;
   for (double* x : {&m.step_length, &m.half_inter_leg_angle, &m.double_support_time,
                     &m.stance_ankle_work_before_strike, &m.stance_ankle_work_after_strike,
                     &m.ground_work_double_support, &m.positive_work, &m.redirection,
-                    &m.point_mass_strike_loss, &m.strike_velocity_pitch, &m.collision_angle})
+                    &m.point_mass_strike_loss, &m.strike_velocity_pitch, &m.collision_angle,
+                    &m.com_speed_at_strike})
     *x /= n;
   m.speed = time > 0.0 ? distance / time : 0.0;
   if (distance > 0.0) {
     m.cmt = trial::cost_of_transport(m.positive_work * n, params.total_mass(), params.gravity, distance);
     const double weight_distance = params.total_mass() * params.gravity * distance;
     m.simplest = {pre_emptive / weight_distance, heel_first / weight_distance};
+    m.simplest_at_strike = {pre_emptive_at_strike / weight_distance, heel_first_at_strike / weight_distance};
   }
   return m;
 }

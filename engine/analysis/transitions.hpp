@@ -117,6 +117,12 @@ struct SimplestWalkerWork {
   double heel_strike_first = 0.0;     ///< [J]
 };
 SimplestWalkerWork simplest_walker_work(const Transition& step, const biped2d::Params& params);
+/// The same at the speed the centre of mass meets the ground with (|com_velocity_at_strike|),
+/// the model's own v: its point mass arrives at the strike with the speed its pendular arc
+/// ends with. A stiff-legged walker's centre of mass is fastest at the transition (measured,
+/// session 17: 1.68 m/s at the strike for fil-work-flight.json's 1.27 m/s a step on flat
+/// ground), so the mean speed underestimates what its strike takes by that ratio squared.
+SimplestWalkerWork simplest_walker_work_at_strike(const Transition& step, const biped2d::Params& params);
 
 /// A trial's transitions, averaged per step. The bounds sum each step's simplest-walker work
 /// at its own speed (com_advance / duration), step and angle, over the distance the steps made.
@@ -135,8 +141,10 @@ struct TransitionSummary {
   double point_mass_strike_loss = 0.0;           ///< [J a step] Transition::point_mass_strike_loss
   double strike_velocity_pitch = 0.0;            ///< [rad] Transition::strike_velocity_pitch
   double collision_angle = 0.0;                  ///< [rad] Transition::collision_angle
+  double com_speed_at_strike = 0.0;              ///< [m/s] |com_velocity_at_strike|, a step's mean
   double cmt = 0.0;                     ///< Σ W⁺ / (m g Σ com_advance) over the steps
-  SimplestWalkerCost simplest;          ///< the bounds for the same steps
+  SimplestWalkerCost simplest;          ///< the bounds for the same steps, at each step's mean speed
+  SimplestWalkerCost simplest_at_strike;  ///< the same at each step's speed at the strike
 };
 TransitionSummary summarise(const std::vector<Transition>& transitions, const biped2d::Params& params,
                             int flights = 0);

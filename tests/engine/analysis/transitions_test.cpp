@@ -51,6 +51,32 @@ TEST(SimplestWalkerWork, IsTheCostInJoulesForTheStepsOwnSpeed) {
   step.toe_off_time = step.start_time;
   EXPECT_EQ(simplest_walker_work(step, kModel).heel_strike_first, 0.0);
 }
+
+TEST(SimplestWalkerWork, AtTheStrikeSpeedGoesWithItsSquare) {
+  // The centre of mass meets the ground at 2.0 m/s on a step of 1.6 m/s: the model's work at the
+  // strike speed is (2.0 / 1.6)² times the one at the mean speed, whatever the direction.
+  Transition step;
+  step.start_time = 2.0;
+  step.toe_off_time = 2.5;
+  step.com_advance = 0.8;
+  step.half_inter_leg_angle = 0.45;
+  step.com_velocity_at_strike = biped2d::Vec2(1.6, -1.2);  // |v| = 2.0
+  const double ratio = (2.0 / 1.6) * (2.0 / 1.6);
+  const SimplestWalkerWork mean = simplest_walker_work(step, kModel), strike = simplest_walker_work_at_strike(step, kModel);
+  EXPECT_NEAR(strike.heel_strike_first, ratio * mean.heel_strike_first, 1e-9);
+  EXPECT_NEAR(strike.pre_emptive_push_off, ratio * mean.pre_emptive_push_off, 1e-9);
+  // Summarised with a slower step, the summary's strike speed is the two speeds' mean and its
+  // costs sum each step's own.
+  Transition slow = step;
+  slow.com_velocity_at_strike = biped2d::Vec2(1.0, 0.0);
+  const TransitionSummary two = summarise({step, slow}, kModel);
+  EXPECT_NEAR(two.com_speed_at_strike, 1.5, 1e-12);
+  const double weight_distance = kModel.total_mass() * kModel.gravity * 1.6;
+  EXPECT_NEAR(two.simplest_at_strike.heel_strike_first,
+              (strike.heel_strike_first + simplest_walker_work_at_strike(slow, kModel).heel_strike_first) / weight_distance,
+              1e-12);
+  EXPECT_NEAR(two.simplest.heel_strike_first, 2.0 * mean.heel_strike_first / weight_distance, 1e-12);
+}
 // The evolved LPD walker of strides_test.cpp: walks 25 m on terrain seed 4 until its budget is spent.
 RecordedSteps record(std::uint64_t terrain_seed, double roughness, double max_time = 120.0) {
   terrain::RoughTerrainSpec spec;
