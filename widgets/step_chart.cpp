@@ -44,8 +44,8 @@ StepChart::StepChart(QWidget* parent) : QChartView(parent) {
     series_[i] = s;
   }
   setToolTip(tr("Each whole step of the live trial, from toe-off to toe-off. The simplest walking model "
-                "(Kuo 2002) loses ½ m v² sin²2α in a heel strike at speed v (here the centre of mass's at the "
-                "strike) and half inter-leg angle α; a "
+                "(Kuo 2002) loses ½ m v² sin²2α in a heel strike at speed v (here the step's mean) and half "
+                "inter-leg angle α; a "
                 "push-off just before the strike of ½ m v² tan²α saves it (up to four times cheaper), one "
                 "after the strike has to make the loss up. Dotted: what a point mass arriving with this walker's centre of "
                 "mass velocity would lose on a rigid leading leg, ½ m u² for its approach u along that leg. Steps with a "
@@ -66,8 +66,10 @@ void StepChart::show_steps(const std::vector<analysis::Transition>& steps, int f
   double top = 10.0, bottom = 0.0;  // the ground can give a little back
   for (int i = 0; i < count; ++i) {
     const analysis::Transition& t = steps[static_cast<std::size_t>(i)];
-    // The model's v is the speed its point mass meets the ground with (transitions.hpp).
-    const analysis::SimplestWalkerWork simplest = analysis::simplest_walker_work_at_strike(t, params);
+    // At the step's mean speed, as `plot transitions` draws it: the walker's centre of mass
+    // arrives faster but at a shallower angle than the model's 2α, and the two nearly cancel
+    // (README, Inside one strike); the point-mass line shows the arrival itself.
+    const analysis::SimplestWalkerWork simplest = analysis::simplest_walker_work(t, params);
     const std::array<double, kSeries> joules{t.stance_ankle_work_before_strike, t.stance_ankle_work_after_strike,
                                              -t.ground_work_double_support,
                                              t.point_mass_strike_loss(params.total_mass()), simplest.heel_strike_first,

@@ -28,7 +28,7 @@ class StepChart : public QChartView {
     kPushOffAfter,        ///< ... in the double support after it [J]
     kStrikeLoss,          ///< minus the ground's work from strike to toe-off [J]
     kPointMassLoss,       ///< a point mass arriving as the centre of mass did: ½ m u² [J]
-    kSimplestStrikeLoss,  ///< ½ m v² sin²2α [J], v the centre of mass's speed at the strike
+    kSimplestStrikeLoss,  ///< ½ m v² sin²2α [J], v the step's mean speed
     kSimplestPushOff,     ///< ½ m v² tan²α [J]
     kSeries
   };

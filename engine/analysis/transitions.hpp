@@ -121,7 +121,9 @@ SimplestWalkerWork simplest_walker_work(const Transition& step, const biped2d::P
 /// the model's own v: its point mass arrives at the strike with the speed its pendular arc
 /// ends with. A stiff-legged walker's centre of mass is fastest at the transition (measured,
 /// session 17: 1.68 m/s at the strike for fil-work-flight.json's 1.27 m/s a step on flat
-/// ground), so the mean speed underestimates what its strike takes by that ratio squared.
+/// ground) but meets the leading leg at a shallower angle than the model's 2α, so that for such
+/// walkers this figure overstates the strike's loss and the mean speed's comes close to it
+/// (README, Inside one strike); Transition::point_mass_strike_loss is the arrival itself.
 SimplestWalkerWork simplest_walker_work_at_strike(const Transition& step, const biped2d::Params& params);
 
 /// A trial's transitions, averaged per step. The bounds sum each step's simplest-walker work

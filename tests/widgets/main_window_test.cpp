@@ -361,10 +361,10 @@ void MainWindowTest::step_chart_plots_each_heel_strike() {
     QCOMPARE(chart->point(Chart::kStrikeLoss, i).y(), -t.ground_work_double_support);
     QVERIFY2(chart->point(Chart::kStrikeLoss, i).y() > 1.0, qPrintable(QString::number(t.ground_work_double_support)));
     QCOMPARE(chart->point(Chart::kPointMassLoss, i).y(), t.point_mass_strike_loss(w->simulation().params().total_mass()));
-    // The simplest walker's references at the speed the centre of mass meets the ground with.
-    const analysis::SimplestWalkerWork at_strike = analysis::simplest_walker_work_at_strike(t, w->simulation().params());
-    QCOMPARE(chart->point(Chart::kSimplestStrikeLoss, i).y(), at_strike.heel_strike_first);
-    QCOMPARE(chart->point(Chart::kSimplestPushOff, i).y(), at_strike.pre_emptive_push_off);
+    // The simplest walker's references at the step's mean speed, as `plot transitions` draws them.
+    const analysis::SimplestWalkerWork simplest = analysis::simplest_walker_work(t, w->simulation().params());
+    QCOMPARE(chart->point(Chart::kSimplestStrikeLoss, i).y(), simplest.heel_strike_first);
+    QCOMPARE(chart->point(Chart::kSimplestPushOff, i).y(), simplest.pre_emptive_push_off);
   }
   reset_and_step(*w, 500);
   w->refresh();
