@@ -801,20 +801,17 @@ bool MainWindow::export_telemetry(const QString& path) {
   std::ofstream out(path.toStdString());
   std::size_t rows = 0;
   double seconds = 0.0;
+  const auto write = [&](const auto& history, auto time_of) {
+    const auto samples = history.read(0, history.epoch(), nullptr);
+    widgets::TelemetryPlot::write_csv(out, samples);
+    rows = samples.size();
+    if (!samples.empty()) seconds = time_of(samples.back()) - time_of(samples.front());
+  };
   if (out) {
-    if (is_3d()) {
-      const auto& history = simulation3d_->history();
-      const auto samples = history.read(0, history.epoch(), nullptr);
-      widgets::TelemetryPlot::write_csv(out, samples);
-      rows = samples.size();
-      if (!samples.empty()) seconds = samples.back().sensors.time - samples.front().sensors.time;
-    } else {
-      const auto& history = simulation_->history();
-      const auto samples = history.read(0, history.epoch(), nullptr);
-      widgets::TelemetryPlot::write_csv(out, samples);
-      rows = samples.size();
-      if (!samples.empty()) seconds = samples.back().state.time - samples.front().state.time;
-    }
+    if (is_3d())
+      write(simulation3d_->history(), [](const widgets::SimSample3D& s) { return s.sensors.time; });
+    else
+      write(simulation_->history(), [](const widgets::SimSample& s) { return s.state.time; });
     out.close();
   }
   if (!out) {

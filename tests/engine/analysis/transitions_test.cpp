@@ -33,13 +33,19 @@ TEST(SimplestWalkerCost, KnownAnswersAtThePapersFilGait) {
 }
 
 
-TEST(SimplestWalkerWork, IsTheCostInJoulesForTheStepsOwnSpeed) {
-  // A step of 0.8 m in 0.5 s (1.6 m/s) at α = 0.45: ½ m v² sin²2α is lost in the strike.
+// A step of 0.8 m in 0.5 s (1.6 m/s) at α = 0.45.
+Transition step_at_1_6_metres_a_second() {
   Transition step;
   step.start_time = 2.0;
   step.toe_off_time = 2.5;
   step.com_advance = 0.8;
   step.half_inter_leg_angle = 0.45;
+  return step;
+}
+
+TEST(SimplestWalkerWork, IsTheCostInJoulesForTheStepsOwnSpeed) {
+  // ½ m v² sin²2α is lost in the strike.
+  Transition step = step_at_1_6_metres_a_second();
   const SimplestWalkerWork w = simplest_walker_work(step, kModel);
   const double m = kModel.total_mass(), v2 = 1.6 * 1.6;
   EXPECT_NEAR(w.heel_strike_first, 0.5 * m * v2 * std::pow(std::sin(0.9), 2), 1e-9);
@@ -55,11 +61,7 @@ TEST(SimplestWalkerWork, IsTheCostInJoulesForTheStepsOwnSpeed) {
 TEST(SimplestWalkerWork, AtTheStrikeSpeedGoesWithItsSquare) {
   // The centre of mass meets the ground at 2.0 m/s on a step of 1.6 m/s: the model's work at the
   // strike speed is (2.0 / 1.6)² times the one at the mean speed, whatever the direction.
-  Transition step;
-  step.start_time = 2.0;
-  step.toe_off_time = 2.5;
-  step.com_advance = 0.8;
-  step.half_inter_leg_angle = 0.45;
+  Transition step = step_at_1_6_metres_a_second();
   step.com_velocity_at_strike = biped2d::Vec2(1.6, -1.2);  // |v| = 2.0
   const double ratio = (2.0 / 1.6) * (2.0 / 1.6);
   const SimplestWalkerWork mean = simplest_walker_work(step, kModel), strike = simplest_walker_work_at_strike(step, kModel);
