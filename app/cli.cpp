@@ -90,12 +90,7 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
 template <class Target>
 void add_flight_tolerance_option(CLI::App& cmd, Target& tolerance, const std::string& description =
     "a diagnostic, not the paper's rule: flights (both feet off) up to this long [s] are not falls") {
-  cmd.add_option("--flight-tolerance", tolerance, description)
-      ->check(in_range(0.0, 10.0))
-      ->check([](const std::string& text) {  // Range lets NaN through
-        return std::isfinite(std::strtod(text.c_str(), nullptr)) ? std::string()
-                                                                 : std::string("must be a finite number of seconds");
-      });
+  cmd.add_option("--flight-tolerance", tolerance, description)->check(in_range(0.0, 10.0));  // NaN too
 }
 
 }  // namespace
