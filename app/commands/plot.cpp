@@ -410,7 +410,6 @@ int plot_roughness(const PlotOptions& o) {
     csv << analysis::roughness_csv(curves);
     if (!csv) throw InputError(o.csv + ": cannot write the curves");
   }
-  const auto mean = mean_or_null;
   nlohmann::json walkers = nlohmann::json::array();
   for (std::size_t i = 0; i < curves.size(); ++i) {
     nlohmann::json points = nlohmann::json::array();
@@ -419,9 +418,9 @@ int plot_roughness(const PlotOptions& o) {
       const bool walked = s.walked() > 0;
       points.push_back({{"roughness", p.roughness},
                         {"fall_percent", s.fall_percent},
-                        {"cmt_mean", mean(walked, s.cmt_mean)},
-                        {"speed_mean", mean(walked, s.speed_mean)},
-                        {"cmt_all_mean", mean(s.cmt_all_trials > 0, s.cmt_all_mean)},
+                        {"cmt_mean", mean_or_null(walked, s.cmt_mean)},
+                        {"speed_mean", mean_or_null(walked, s.speed_mean)},
+                        {"cmt_all_mean", mean_or_null(s.cmt_all_trials > 0, s.cmt_all_mean)},
                         {"cmt_all_trials", s.cmt_all_trials},
                         {"distance_mean", s.distance_mean}});
     }
