@@ -99,7 +99,10 @@ nlohmann::json transitions_json(const analysis::TransitionSummary& t) {
 
 void print_transitions(const analysis::TransitionSummary& t) {
   if (t.steps == 0) return;
-  std::cout << t.steps << " whole steps: Cmt " << t.cmt << " against the simplest walker's "
+  // Three decimals whatever the stream's state (plot transitions prints nothing before it).
+  const std::ios_base::fmtflags flags = std::cout.flags();
+  const std::streamsize precision = std::cout.precision();
+  std::cout << std::fixed << std::setprecision(3) << t.steps << " whole steps: Cmt " << t.cmt << " against the simplest walker's "
             << t.simplest.pre_emptive_push_off << " (push-off before the strike) to " << t.simplest.heel_strike_first
             << " (after it) at the mean speed " << t.speed << " m/s, " << t.simplest_at_strike.pre_emptive_push_off << " to "
             << t.simplest_at_strike.heel_strike_first << " at the " << t.com_speed_at_strike
@@ -108,6 +111,8 @@ void print_transitions(const analysis::TransitionSummary& t) {
             << " J in double support, a step; collision angle " << t.collision_angle << " rad (alpha "
             << t.half_inter_leg_angle << ")" << (t.flights > 0 ? " (" + std::to_string(t.flights) + " steps with a flight left out)" : "")
             << "\n";
+  std::cout.flags(flags);
+  std::cout.precision(precision);
 }
 
 nlohmann::json work_destination_json(const trial::WorkDestination& w) {

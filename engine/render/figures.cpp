@@ -317,16 +317,22 @@ cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const
   PlotSeries point_mass{{}, {}, {179, 112, 117}, 2, "a point mass arriving so: 1/2 m u^2", {}, {}, {}};
   PlotSeries model_loss{{}, {}, {150, 150, 150}, 1, "simplest walker: strike loss 1/2 m v^2 sin^2 2a", {}, {}, {}};
   PlotSeries model_push{{}, {}, {150, 200, 110}, 1, "simplest walker: push-off before it 1/2 m v^2 tan^2 a", {}, {}, {}};
+  // Its v is where the model's point mass meets the ground; the walker's centre of mass arrives
+  // faster than it walks (analysis::simplest_walker_work_at_strike), so the figure at that speed too.
+  PlotSeries model_loss_at_strike{{}, {}, {150, 150, 150}, 1, "... its strike loss at the strike's speed", {}, {}, {}};
+  model_loss_at_strike.dashed = true;
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const analysis::Transition& t = steps[i];
     const analysis::SimplestWalkerWork model = analysis::simplest_walker_work(t, params);
+    const analysis::SimplestWalkerWork model_at_strike = analysis::simplest_walker_work_at_strike(t, params);
     const double number = static_cast<double>(i + 1);
     const std::pair<PlotSeries*, double> points[] = {{&push_before, t.stance_ankle_work_before_strike},
                                                      {&push_after, t.stance_ankle_work_after_strike},
                                                      {&loss, -t.ground_work_double_support},
                                                      {&point_mass, t.point_mass_strike_loss(params.total_mass())},
                                                      {&model_loss, model.heel_strike_first},
-                                                     {&model_push, model.pre_emptive_push_off}};
+                                                     {&model_push, model.pre_emptive_push_off},
+                                                     {&model_loss_at_strike, model_at_strike.heel_strike_first}};
     for (const auto& [series, joules] : points) {
       series->x.push_back(number);
       series->y.push_back(joules);
@@ -338,14 +344,16 @@ cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const
     std::snprintf(text, sizeof text, "Step to step: no whole step");
   } else {
     const analysis::TransitionSummary m = analysis::summarise(steps, params);
-    std::snprintf(text, sizeof text, "Step to step, %zu steps: Cmt %.3f, simplest walker %.3f to %.3f",
-                  steps.size(), m.cmt, m.simplest.pre_emptive_push_off, m.simplest.heel_strike_first);
+    std::snprintf(text, sizeof text,
+                  "Step to step, %zu steps: Cmt %.3f, simplest walker %.3f to %.3f (%.3f to %.3f at the strike's speed)",
+                  steps.size(), m.cmt, m.simplest.pre_emptive_push_off, m.simplest.heel_strike_first,
+                  m.simplest_at_strike.pre_emptive_push_off, m.simplest_at_strike.heel_strike_first);
   }
   plot.title = o.title.empty() ? text : o.title;
   plot.x_label = "step";
   plot.y_label = "work [J]";
   plot.legend = Corner::kTopRight;
-  plot.series = {push_after, push_before, loss, point_mass, model_loss, model_push};
+  plot.series = {push_after, push_before, loss, point_mass, model_loss, model_loss_at_strike, model_push};
   plot.x_min = 0.5;
   plot.x_max = std::max<double>(2.0, static_cast<double>(steps.size())) + 0.5;
   plot.y_min = 0.0;
@@ -355,7 +363,7 @@ cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const
       plot.y_min = std::min(*plot.y_min, y);
       top = std::max(top, y);
     }
-  plot.y_max = 1.75 * top;  // room for the six-line legend above the data
+  plot.y_max = 1.85 * top;  // room for the seven-line legend above the data
   cv::Mat image(o.size, CV_8UC3);
   const PlotArea drawn = draw_line_plot(plot, image);
   if (area) *area = drawn;

@@ -80,8 +80,10 @@ struct TransitionsFigureOptions {
 /// A trial's steps one by one, as the desktop's Step to step tab draws them: the trailing
 /// ankle's W⁺ before and after each heel strike, the strike's loss in the ground, and, thin, the
 /// simplest walker's strike loss ½ m v² sin²2α and pre-emptive push-off ½ m v² tan²α for that
-/// step (analysis::simplest_walker_work), and what a point mass arriving with the centre of mass's
-/// velocity would lose on a rigid leading leg (Transition::point_mass_strike_loss).
+/// step (analysis::simplest_walker_work), dashed the same strike loss at the speed the centre of
+/// mass meets the ground with (analysis::simplest_walker_work_at_strike), and what a point mass
+/// arriving with the centre of mass's velocity would lose on a rigid leading leg
+/// (Transition::point_mass_strike_loss).
 cv::Mat transitions_figure(const std::vector<analysis::Transition>& steps, const biped2d::Params& params,
                            const TransitionsFigureOptions& options = {}, PlotArea* area = nullptr);
 

@@ -247,9 +247,16 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
   cv::rectangle(image, area.rect, kFigureInk, 1);
 
   // Labels and title.
-  if (!plot.title.empty())
-    draw_text(image, plot.title, {area.rect.x + area.rect.width / 2, static_cast<int>(38 * k)},
-              title_scale, kFigureInk, Align::kCentre, std::max(1, line_k));
+  if (!plot.title.empty()) {
+    // Over the data area; a title too long for it moves towards the image's centre and, if it is
+    // wider than the image, shrinks to fit, rather than running off the edge.
+    const int margin = static_cast<int>(10 * k), room = image.cols - 2 * margin;
+    const int width = text_width(plot.title, title_scale, line_k);
+    const double scale = width > room ? title_scale * room / width : title_scale;
+    const int half = std::min(width, room) / 2;
+    const int centre = std::clamp(area.rect.x + area.rect.width / 2, margin + half, image.cols - margin - half);
+    draw_text(image, plot.title, {centre, static_cast<int>(38 * k)}, scale, kFigureInk, Align::kCentre, line_k);
+  }
   draw_text(image, plot.x_label,
             {area.rect.x + area.rect.width / 2, image.rows - static_cast<int>(18 * k)}, label_scale,
             kFigureInk, Align::kCentre);

@@ -169,6 +169,7 @@ TEST(TransitionsFigure, EachStepsWorkIsWhereTheDataSays) {
     t.stance_ankle_work_before_strike = 10.0 + 10.0 * i;  // 10, 20, 30
     t.stance_ankle_work_after_strike = 90.0;
     t.ground_work_double_support = -60.0;
+    t.com_velocity_at_strike = {1.9, -0.4};  // faster than the step's 1.33 m/s
   }
   const biped2d::Params params;
   PlotArea area;
@@ -185,11 +186,28 @@ TEST(TransitionsFigure, EachStepsWorkIsWhereTheDataSays) {
   EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(1.5, 90.0)), orange), 60);
   // Nothing between the after-strike line and the loss's away from the references.
   const double strike_loss = analysis::simplest_walker_work(steps[0], params).heel_strike_first;
+  const double strike_loss_at_strike = analysis::simplest_walker_work_at_strike(steps[0], params).heel_strike_first;
+  ASSERT_GT(strike_loss_at_strike, strike_loss + 20.0);
   for (const double y : {75.0, 105.0}) {
-    if (std::abs(y - strike_loss) > 8.0) {
+    if (std::abs(y - strike_loss) > 8.0 && std::abs(y - strike_loss_at_strike) > 8.0) {
       EXPECT_TRUE(is_background(pixel_at(image, area.to_pixel(1.5, y)))) << y;
     }
   }
+  // The strike loss at the strike's speed: a dashed grey line at its joules, not 15 J off it.
+  const auto grey_pixels_along = [&](double joules) {
+    const cv::Point from = area.to_pixel(1.2, joules), to = area.to_pixel(2.8, joules);
+    int grey_count = 0;
+    for (int x = from.x; x <= to.x; ++x)
+      for (int dy = -1; dy <= 1; ++dy)
+        if (colour_distance(pixel_at(image, cv::Point2d(x, from.y + dy)), cv::Scalar{150, 150, 150}) < 40) {
+          ++grey_count;
+          break;
+        }
+    return static_cast<double>(grey_count) / (to.x - from.x + 1);
+  };
+  EXPECT_GT(grey_pixels_along(strike_loss_at_strike), 0.3);
+  EXPECT_LT(grey_pixels_along(strike_loss_at_strike + 15.0), 0.05);
+  EXPECT_LT(grey_pixels_along(strike_loss_at_strike - 15.0), 0.05);
 }
 
 TEST(LedgerFigure, EachPartIsAsLongAsItsShare) {
@@ -300,6 +318,23 @@ TEST(LinePlot, AMissingValueBreaksTheLine) {
   EXPECT_LT(colour_distance(pixel_at(image, a.to_pixel(0.5, 1.5)), s.colour), 60);
   EXPECT_LT(colour_distance(pixel_at(image, a.to_pixel(3.5, 4.5)), s.colour), 60);
   EXPECT_TRUE(is_background(pixel_at(image, a.to_pixel(2.0, 3.0))));  // where the bridge would run
+}
+
+// A title wider than the image shrinks to fit: its ink stays clear of both edges.
+TEST(LinePlot, ALongTitleStaysInsideTheImage) {
+  LinePlot plot;
+  plot.series = {PlotSeries{{0, 1}, {0, 1}, {200, 50, 50}, 3, "", {}, {}, {}}};
+  plot.title = std::string(150, 'W');
+  cv::Mat image(700, 1200, CV_8UC3);
+  draw_line_plot(plot, image);
+  int ink_left = image.cols, ink_right = -1;
+  for (int y = 0; y < 55; ++y)
+    for (int x = 0; x < image.cols; ++x)
+      if (!is_background(image.at<cv::Vec3b>(y, x))) ink_left = std::min(ink_left, x), ink_right = std::max(ink_right, x);
+  ASSERT_GE(ink_right, 0) << "no title drawn";
+  EXPECT_GE(ink_left, 5);
+  EXPECT_LE(ink_right, image.cols - 6);
+  EXPECT_GT(ink_right - ink_left, image.cols / 2);  // shrunk to fit, not to nothing
 }
 
 TEST(SurvivalFigure, CellColoursFollowTheValues) {
