@@ -18,6 +18,9 @@ ChartAxes set_up_chart(QChartView& view, const QString& title, const QString& x_
   QFont legend_font = chart->legend()->font();
   legend_font.setPointSizeF(legend_font.pointSizeF() * 0.85);
   chart->legend()->setFont(legend_font);
+  // Each line's own pen in the legend, so that a dashed reference and the solid measurement of
+  // one colour are told apart.
+  chart->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
   ChartAxes axes{new QValueAxis(chart), new QValueAxis(chart)};
   axes.x->setTitleText(x_title);
   axes.x->setLabelFormat(QStringLiteral("%d"));

@@ -239,7 +239,7 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
 
   // Legend.
   const int y = l.top + l.cell_h * c.network_count + 4;
-  p.setPen(faint);
+  p.setPen(QColor(95, 95, 95));  // the key is read, not a rule: darker than the grid's faint lines
   p.setFont(small);
   p.drawText(
       QRect(4, y, width() - 8, kLegend), Qt::AlignLeft | Qt::AlignVCenter,

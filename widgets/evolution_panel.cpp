@@ -431,8 +431,12 @@ void EvolutionPanel::update_buttons() {
   start_->setEnabled(!busy);
   cancel_->setEnabled(busy);
   adopt_->setEnabled(have_best_ || have_champion_);
-  prune_->setEnabled(!busy && prune_refusal_.isEmpty());
-  tournament_->setEnabled(!busy && tournament_refusal_.isEmpty());
+  // Each row's settings with its button: a setting of an action that cannot run does nothing.
+  const bool can_prune = !busy && prune_refusal_.isEmpty();
+  for (QWidget* w : std::initializer_list<QWidget*>{prune_, prune_after_, prune_cap_}) w->setEnabled(can_prune);
+  const bool can_hold_tournament = !busy && tournament_refusal_.isEmpty();
+  for (QWidget* w : std::initializer_list<QWidget*>{tournament_, candidate_trials_, final_trials_, tournament_pick_})
+    w->setEnabled(can_hold_tournament);
 }
 
 }  // namespace walklab::widgets

@@ -145,14 +145,15 @@ void FitnessChart::add_marker(double generation, const QString& label) {
 
 void FitnessChart::rescale() {
   x_->setRange(0, x_max_);
-  y_->setRange(y_min_, y_max_ * 1.05);
+  // Marked phases get a band above the data for their labels (the curves run near the top).
+  y_->setRange(y_min_, y_max_ * (markers_.empty() ? 1.05 : 1.3));
   x_->applyNiceNumbers();  // round ticks: 0, 2, 4, ... rather than 0, 2.5, 5
   y_->applyNiceNumbers();
   // Markers span the plot, their labels under its top, each lower than the one before so that
   // close markers' labels do not overlap.
   for (std::size_t i = 0; i < markers_.size(); ++i) {
     const double top =
-        y_->min() + (0.92 - 0.09 * static_cast<double>(i % 3)) * (y_->max() - y_->min());
+        y_->min() + (0.96 - 0.06 * static_cast<double>(i % 3)) * (y_->max() - y_->min());
     markers_[i].line->replace(0, QPointF(markers_[i].x, y_->min()));
     markers_[i].line->replace(1, QPointF(markers_[i].x, top));
   }

@@ -29,7 +29,7 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
   summary_ = new QLabel(this);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(table_, 1);
+  layout->addWidget(table_);
   layout->addWidget(summary_);
   transitions_ = new QLabel(this);
   transitions_->setWordWrap(true);
@@ -53,6 +53,7 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
   work_destination_->hide();
   work_destination_->setMinimumHeight(2 * work_destination_->fontMetrics().lineSpacing());
   layout->addWidget(work_destination_);
+  layout->addStretch(1);  // spare height under the lines, not as empty rows in the table
 }
 
 void MotorCostTable::show_transitions(const analysis::TransitionSummary& t) {
@@ -97,6 +98,12 @@ void MotorCostTable::show_result(const trial::TrialResult& r) {
         item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         table_->setItem(row, c, item);
       }
+    // As tall as its rows, no taller: a short tab scrolls the table, a tall one leaves the
+    // spare height to the wrapped lines under it.
+    table_->resizeRowsToContents();
+    int rows_height = table_->horizontalHeader()->sizeHint().height() + 2 * table_->frameWidth();
+    for (int row = 0; row <= roles_; ++row) rows_height += table_->rowHeight(row);
+    table_->setMaximumHeight(rows_height);
   }
   // Shares of the motors' own ∫|τ| dt: the trial's budget may count more (the limits with
   // --limits-in-ct) or something else (joules with --work-budget).

@@ -16,7 +16,7 @@ namespace inputs = control::biped2d_inputs;
 
 NetworkDiagram::NetworkDiagram(ControllerModel* model, QWidget* parent)
     : QWidget(parent), model_(model) {
-  setMinimumSize(300, 260);
+  setMinimumSize(300, 200);
   connect(model_, &ControllerModel::changed, this, qOverload<>(&QWidget::update));
   setToolTip(
       tr("Link width: |weight| × the input's range over the last stride (its contribution); "

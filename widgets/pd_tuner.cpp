@@ -49,7 +49,7 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent) : QWidget(parent), mod
   }
   note_ = new QLabel(this);
   note_->setWordWrap(true);
-  note_->setStyleSheet(QStringLiteral("color: palette(mid);"));
+  note_->setStyleSheet(QStringLiteral("color: #5f5f5f;"));  // a help line, but readable (7:1 on white)
   grid->addWidget(note_, control::kMaxNetworks + 1, 0, 1, 4);
   grid->setRowStretch(control::kMaxNetworks + 2, 1);
   connect(model_, &ControllerModel::changed, this, &PdTuner::refresh);
@@ -83,9 +83,9 @@ void PdTuner::refresh() {
   }
   note_->setText(torque_mode
                      ? tr("Each network's local angle, rate and bias weights as a PD controller "
-                          "τ = kp (set point − φ) − kd φ̇. Other links are left as they are.")
+                          "τ = kp (set point − φ) − kd φ′ (φ′ the rate). Other links are left as they are.")
                      : tr("This controller outputs desired angles (paper §2.5.3): τ = kp (φd − φ) − "
-                          "kd φ̇ with φd = the bias weight (set point) plus the other links. kp and "
+                          "kd φ′ with φd = the bias weight (set point) plus the other links. kp and "
                           "kd are the network's own, evolved gains."));
 }
 

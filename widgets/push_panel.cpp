@@ -95,6 +95,7 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   keep->setToolTip(tr("Add this push to the list below"));
   auto* replay = new QPushButton(tr("Replay"), this);
   replay->setToolTip(tr("Apply the selected kept push again"));
+  replay->setObjectName(QStringLiteral("replay"));
   buttons->addWidget(push_);
   buttons->addWidget(keep);
   buttons->addWidget(replay);
@@ -102,10 +103,11 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   list_ = new QListWidget(this);
   list_->setToolTip(tr("Kept pushes: double click one to apply it"));
   list_->setMaximumHeight(220);
-  column->addWidget(new QLabel(tr("Kept pushes"), this));
+  column->addWidget(new QLabel(tr("Kept pushes (Keep adds the push above)"), this));
   column->addWidget(list_);
   auto* file_row = new QHBoxLayout;
   auto* save = new QPushButton(tr("Save list…"), this);
+  save->setObjectName(QStringLiteral("save_list"));
   auto* load = new QPushButton(tr("Load list…"), this);
   file_row->addWidget(save);
   file_row->addWidget(load);
@@ -141,6 +143,17 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   };
   connect(replay, &QPushButton::clicked, this, replay_selected);
   connect(list_, &QListWidget::itemDoubleClicked, this, replay_selected);
+  replay_ = replay;
+  save_list_ = save;
+  connect(list_, &QListWidget::currentRowChanged, this, &PushPanel::update_list_buttons);
+  update_list_buttons();
+}
+
+void PushPanel::update_list_buttons() {
+  // Replay needs a kept push chosen, Save list one kept. The list's own signals also come while
+  // the panel is taken down, after its buttons: hence the guards.
+  if (replay_) replay_->setEnabled(list_->currentRow() >= 0);
+  if (save_list_) save_list_->setEnabled(list_->count() > 0);
 }
 
 PushSpec PushPanel::spec() const {

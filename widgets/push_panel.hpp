@@ -3,6 +3,7 @@
 // upper body's centre of mass or the hip, now or at a gait phase (a leg's next touchdown plus a
 // delay). Pushes can be kept in a list and replayed. A view: it emits push_requested and the
 // owner sends it to the simulation. GUI thread only.
+#include <QPointer>
 #include <QWidget>
 #include <vector>
 
@@ -59,6 +60,8 @@ class PushPanel : public QWidget {
   QComboBox* when_;
   QPushButton* push_;
   QListWidget* list_;
+  QPointer<QPushButton> replay_, save_list_;
+  void update_list_buttons();
   std::vector<PushSpec> saved_;
 };
 

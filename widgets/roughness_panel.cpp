@@ -112,6 +112,9 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   cmt_y_ = cmt.y;
   for (QValueAxis* x : {falls_x_, cmt_x_}) x->setLabelFormat(QStringLiteral("%.2g"));
   falls_y_->setLabelFormat(QStringLiteral("%d"));
+  falls_y_->setTickType(QValueAxis::TicksDynamic);  // 0, 50, 100 on the axis's -3 to 103
+  falls_y_->setTickAnchor(0.0);
+  falls_y_->setTickInterval(50.0);
   cmt_y_->setLabelFormat(QStringLiteral("%.2f"));
   row->addWidget(falls_view_, 1);
   row->addWidget(cmt_view_, 1);
@@ -299,7 +302,7 @@ void RoughnessPanel::rescale() {
   }
   if (x_max <= 0.0) x_max = 1.0;  // no curve yet, or a sweep of flat ground only
   for (QValueAxis* x : {falls_x_, cmt_x_}) set_nice_range(*x, x_max);
-  falls_y_->setRange(0.0, 100.0);
+  falls_y_->setRange(-3.0, 103.0);  // a curve at 0 % or 100 % clear of the axis line
   set_nice_range(*cmt_y_, 1.05 * cmt_max);
 }
 

@@ -1,6 +1,7 @@
 #include "widgets/step_chart.hpp"
 
 #include <QtCharts/QChart>
+#include <QtCharts/QLegend>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
@@ -17,6 +18,7 @@ StepChart::StepChart(QWidget* parent) : QChartView(parent) {
   y_->setLabelFormat(QStringLiteral("%d"));
   y_->setTickCount(5);
   QChart* chart = this->chart();
+  chart->legend()->setAlignment(Qt::AlignRight);  // six names in a column: a row under a narrow plot cuts them
 
   struct Style {
     const char* name;
@@ -26,12 +28,12 @@ StepChart::StepChart(QWidget* parent) : QChartView(parent) {
   // Measured: solid with points; the simplest walker's references: dashed, in the colour of what
   // they are a reference for (the strike's loss, the push-off before it); the point mass: dotted.
   const std::array<Style, kSeries> styles{{
-      {QT_TR_NOOP("ankle W⁺ before strike"), QColor(27, 158, 119), Qt::SolidLine},
-      {QT_TR_NOOP("ankle W⁺ after strike"), QColor(217, 95, 2), Qt::SolidLine},
+      {QT_TR_NOOP("ankle W⁺ before the strike"), QColor(27, 158, 119), Qt::SolidLine},
+      {QT_TR_NOOP("ankle W⁺ after it"), QColor(217, 95, 2), Qt::SolidLine},
       {QT_TR_NOOP("strike loss (ground)"), QColor(60, 60, 60), Qt::SolidLine},
-      {QT_TR_NOOP("point mass arriving so"), QColor(117, 112, 179), Qt::DotLine},
-      {QT_TR_NOOP("simplest walker: strike loss"), QColor(60, 60, 60), Qt::DashLine},
-      {QT_TR_NOOP("its push-off before"), QColor(27, 158, 119), Qt::DashLine},
+      {QT_TR_NOOP("point mass: ½ m u² (dotted)"), QColor(117, 112, 179), Qt::DotLine},
+      {QT_TR_NOOP("simplest walker: strike loss (dashed)"), QColor(60, 60, 60), Qt::DashLine},
+      {QT_TR_NOOP("simplest: push-off before (dashed)"), QColor(27, 158, 119), Qt::DashLine},
   }};
   for (int i = 0; i < kSeries; ++i) {
     auto* s = new QLineSeries(chart);

@@ -45,15 +45,36 @@ enum ChannelId : int {
   kChannelCount
 };
 
-// Colours that tell right (blue family) from left (orange family).
-QColor channel_colour(int c) {
-  static const QColor palette[] = {
-      QColor(31, 119, 180),  QColor(255, 127, 14), QColor(44, 160, 44),   QColor(214, 39, 40),
-      QColor(148, 103, 189), QColor(140, 86, 75),  QColor(227, 119, 194), QColor(127, 127, 127),
-      QColor(188, 189, 34),  QColor(23, 190, 207)};
-  return palette[c % 10];
-}
 }  // namespace
+
+QPen TelemetryPlot::channel_pen(const Channel& channel) {
+  // First match wins: the hip's speed, height and sideways place before the hip joint.
+  struct Hue {
+    const char* word;
+    QColor colour;
+  };
+  static const Hue hues[] = {
+      {"hip speed", QColor(23, 170, 190)},  {"hip height", QColor(160, 160, 20)},
+      {"hip sideways", QColor(220, 100, 180)}, {"adduction", QColor(148, 103, 189)},
+      {"hip", QColor(31, 119, 180)},        {"knee", QColor(240, 120, 10)},
+      {"ankle", QColor(44, 160, 44)},       {"heel", QColor(148, 103, 189)},
+      {"toe", QColor(140, 86, 75)},         {"foot", QColor(140, 86, 75)},
+      {"lean", QColor(80, 80, 80)},         {"torso", QColor(80, 80, 80)},
+      {"stance leg", QColor(0, 0, 0)},      {"cost", QColor(214, 39, 40)},
+  };
+  const QString& name = channel.name;
+  QColor colour(127, 127, 127);
+  for (const Hue& h : hues)
+    if (name.contains(QLatin1String(h.word))) {
+      colour = h.colour;
+      break;
+    }
+  if (name.contains(QLatin1String("torque"))) colour = colour.darker(165);
+  if (name.contains(QLatin1String("roll"))) colour = colour.lighter(150);  // the ankle's second angle (3D)
+  QPen pen(colour, 1.6);
+  if (name.startsWith(QLatin1String("left"))) pen.setStyle(Qt::DashLine);
+  return pen;
+}
 
 const std::vector<TelemetryPlot::Channel>& TelemetryPlot::channels() {
   static const std::vector<Channel> list = {{tr("right hip angle"), QStringLiteral("rad")},
@@ -316,7 +337,7 @@ void TelemetryPlot::build_channels() {
     }
     auto* series = new QLineSeries(chart_);
     series->setName(item->text());
-    series->setPen(QPen(channel_colour(c), 1.6));
+    series->setPen(channel_pen(all[c]));
     series_.push_back(series);
   }
   // The joint angles a person tuning a gait looks at first: knees and hips (3D: and the

@@ -4,6 +4,7 @@
 // It is fed the samples the simulation thread recorded (SimSample for the 2D walker, SimSample3D
 // for the 3D one, each with its own channels); it never steps anything. Redraws at most ten
 // times a second. GUI thread only.
+#include <QPen>
 #include <QTimer>
 #include <QWidget>
 #include <deque>
@@ -30,6 +31,9 @@ class TelemetryPlot : public QWidget {
     QString unit;
   };
   static const std::vector<Channel>& channels();
+  /// How a channel is drawn: its joint or quantity by hue (hips blue, knees orange, ankles
+  /// green, ...), a torque darker than its angle, the left leg dashed where the right is solid.
+  static QPen channel_pen(const Channel& channel);
   static double channel_value(int channel, const SimSample& sample);
   /// The 3D walker's channels and their values.
   static const std::vector<Channel>& channels_3d();

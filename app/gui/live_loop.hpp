@@ -538,15 +538,13 @@ class LiveLoop {
       say("the simulation diverged at " + format_seconds(r.time) +
           " (a state blew up): paused. Reset, or undo the last edit.");
     } else {
-      const std::string why =
-          r.fell() ? "fell (" + trial::to_string(r.fall_reason) + ")" : trial::to_string(r.end);
-      say("trial ended at " + format_seconds(r.time) + ": " + why + ", " +
-          format_number(r.distance, "m"));
+      const std::string where = format_seconds(r.time) + ", " + format_number(r.distance, "m");
+      say(r.fell() ? "the walker fell at " + where + ": " + trial::describe(r.fall_reason)
+                   : "the trial ended at " + where + ": the walker " + trial::describe(r.end, self().budget_counts_work()));
       if (auto_restart_) {
         restart_countdown_ = 1.0;
-        restart_message_ = r.fell()                                ? "restarted after the fall"
-                           : r.end == trial::TrialEnd::kBudgetSpent ? "restarted: the last trial spent its torque budget"
-                                                                    : "restarted: the last trial reached its time cap";
+        restart_message_ = r.fell() ? "restarted after the fall (" + trial::describe(r.fall_reason) + ")"
+                                    : "restarted: the last trial " + trial::describe(r.end, self().budget_counts_work());
       }
     }
   }

@@ -19,6 +19,8 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QStackedWidget>
@@ -73,6 +75,16 @@ constexpr double kFrameSeconds = 0.01;  // Step, in the 3D walker's 1 ms steps
 // 3D: the playback bar's roughness times this is the terrain scale r (Appendix A): 0.2 is the
 // paper's slightly rough 0.002, 1 the tournament's 0.01, 2 the roughest 0.02.
 constexpr double kR3dPerSlider = 0.01;
+
+// A tab page in a scroll area, so that its form sets no minimum on the window: a 1280x720
+// screen shows the whole window, and a small tab scrolls instead.
+QWidget* scrolling(QWidget* page, QWidget* parent) {
+  auto* area = new QScrollArea(parent);
+  area->setWidget(page);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  return area;
+}
 
 QWidget* titled(const QString& title, QWidget* content, QWidget* parent) {
   auto* box = new QGroupBox(title, parent);
@@ -131,10 +143,10 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   evolution_ = new EvolutionRunner(params, this);
   evolution_panel_ = new widgets::EvolutionPanel(this);
   evolution_panel_->set_trial_rules(trial_rules_);  // rules given on the command line
-  bottom_tabs_->addTab(evolution_panel_, tr("Evolution"));
+  bottom_tabs_->addTab(scrolling(evolution_panel_, this), tr("Evolution"));
   roughness_runner_ = new RoughnessRunner(params, this);
   roughness_panel_ = new widgets::RoughnessPanel(this);
-  bottom_tabs_->addTab(roughness_panel_, tr("Terrain sweep"));
+  bottom_tabs_->addTab(scrolling(roughness_panel_, this), tr("Terrain sweep"));
   auto* left = new QSplitter(Qt::Vertical, this);
   left->addWidget(scene_column);
   left->addWidget(bottom_tabs_);
@@ -156,8 +168,9 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
       titled(tr("Network: link width = contribution over the last stride"), diagram_, this), 1);
   push_panel_ = new widgets::PushPanel(this);
   side_tabs_ = new QTabWidget(this);
-  side_tabs_->addTab(controller_page, tr("Controller"));
-  side_tabs_->addTab(push_panel_, tr("Perturb"));
+  side_tabs_->addTab(scrolling(controller_page, this), tr("Controller"));
+  side_tabs_->addTab(scrolling(push_panel_, this), tr("Perturb"));
+  side_tabs_->setMinimumWidth(340);  // the splitter squeezes it no further: a matrix scrolls, not vanishes
 
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->addWidget(left);
@@ -177,7 +190,12 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   build_status_bar();
   wire();
   update_title();
-  resize(1600, 1000);
+  // 1600x1000, or as much of a smaller screen as it leaves (a panel, the title bar).
+  const QRect available = screen() ? screen()->availableGeometry() : QRect(0, 0, 1600, 1000);
+  resize(std::min(1600, available.width() - 20), std::min(1000, available.height() - 40));
+  // The controller's matrix is about 600 px wide: give it that, or 42 % of a narrower window.
+  const int side = std::min(620, width() * 42 / 100);
+  split->setSizes({width() - side, side});
   if (options_.use_settings) {
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -194,6 +212,16 @@ MainWindow::~MainWindow() {
   roughness_runner_->cancel();
   simulation3d_.reset();
   simulation_.reset();  // joins the simulation thread before the views go
+}
+
+bool MainWindow::show_tab(QWidget* page) {
+  for (QTabWidget* tabs : {bottom_tabs_, side_tabs_})
+    for (int i = 0; i < tabs->count(); ++i)
+      if (tabs->widget(i) == page || tabs->widget(i)->isAncestorOf(page)) {
+        tabs->setCurrentIndex(i);
+        return true;
+      }
+  return false;
 }
 
 void MainWindow::build_menus() {

@@ -114,6 +114,9 @@ class MainWindow : public QMainWindow {
   RoughnessRunner& roughness_runner() { return *roughness_runner_; }
   QTabWidget* side_tabs() const { return side_tabs_; }
   QTabWidget* bottom_tabs() const { return bottom_tabs_; }
+  /// Brings the tab holding `page` (a tab's page or a widget inside one, e.g. a panel in its
+  /// scroll area) to the front. False: no tab holds it.
+  bool show_tab(QWidget* page);
   // The 3D walker: a controller with model "3d" (File → Open, recent, undo) runs on its own
   // thread in the 3D view; a 2D one brings the 2D walker back. The 2D-only tools wait meanwhile.
   bool is_3d() const { return simulation3d_ != nullptr; }

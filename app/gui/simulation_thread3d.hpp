@@ -130,6 +130,7 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   double simulated_time() const { return trial_->sensors().time + time_offset_; }
   /// The trial's result with what came before a branch.
   trial::TrialResult total_result() const;
+  bool budget_counts_work() const { return false; }  // the 3D trial keeps the paper's torque budget
   /// The trial was built on the constructing thread; ODE wants its data on this one too.
   void on_thread_start();
   void apply(Command3D& command);

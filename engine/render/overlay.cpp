@@ -37,15 +37,15 @@ void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat&
   std::snprintf(line, sizeof line, o.work_budget ? "work budget left %.0f of %.0f J" : "torque budget left %.0f of %.0f N m s",
                 left, o.torque_budget);
   next_line(line, colours.text);
-  // The budget as a bar under its line.
+  // The budget as a bar under its line, clear of the line's descenders (the g of "budget").
   const int bar_width = text.line_height * 9;
   const int bar_height = std::max(4, text.line_height / 3);
-  const cv::Rect bar(margin, y - text.line_height * 3 / 4, bar_width, bar_height);
+  const cv::Rect bar(margin, y - text.line_height * 3 / 5, bar_width, bar_height);
   const double fraction = o.torque_budget > 0.0 ? left / o.torque_budget : 0.0;
   cv::rectangle(image, cv::Rect(bar.x, bar.y, static_cast<int>(bar.width * fraction), bar.height),
                 colours.budget_bar, cv::FILLED);
   cv::rectangle(image, bar, colours.text, 1);
-  y += bar_height;
+  y += bar_height + text.line_height / 8;
   std::snprintf(line, sizeof line, "stance leg: %s", o.stance == 0 ? "right" : "left");
   next_line(line, colours.stance_leg);
 

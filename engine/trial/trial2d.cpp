@@ -77,6 +77,31 @@ std::string to_string(TrialEnd e) {
   return "?";
 }
 
+std::string describe(FallReason r) {
+  switch (r) {
+    case FallReason::kNone: return "no fall";
+    case FallReason::kDiverged: return "the simulation diverged";
+    case FallReason::kFlight: return "both feet left the ground";
+    case FallReason::kHipTooLow: return "the hip sank too low";
+    case FallReason::kBodyTouchesGround: return "the body touched the ground";
+    case FallReason::kBodyLean: return "the upper body leaned too far";
+    case FallReason::kBodyTilt: return "the torso tilted too far";
+    case FallReason::kOffTerrain: return "the walker left the terrain";
+    case FallReason::kCollisionAngle: return "a strike steeper than the rule allows";
+  }
+  return "?";
+}
+
+std::string describe(TrialEnd e, bool budget_counts_work) {
+  switch (e) {
+    case TrialEnd::kRunning: return "running";
+    case TrialEnd::kFell: return "fell";
+    case TrialEnd::kBudgetSpent: return budget_counts_work ? "spent its work budget" : "spent its torque budget";
+    case TrialEnd::kTimeLimit: return "reached the time cap";
+  }
+  return "?";
+}
+
 Trial2D::Trial2D(const Params& params, const terrain::Terrain2D& terrain,
                  const control::Controller& controller, const TrialConfig& config)
     : Trial2D(params, terrain, controller, config, standing_state(params, terrain, config.stance_lean)) {

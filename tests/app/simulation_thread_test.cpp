@@ -450,21 +450,26 @@ TEST(SampleHistory, ReadNewGivesEachSampleOnceAndStartsOverAfterAClear) {
 // Restart after a trial's end: a second later the walker stands again on the same terrain, and
 // the message says why the last trial ended (here its small budget, not a fall).
 TEST(LiveSim, RestartsASecondAfterTheBudgetIsSpentAndSaysWhy) {
-  SimulationThread::Setup setup = make_setup(/*paused=*/false, /*speed=*/1.0);
-  setup.auto_restart = true;
-  trial::TrialConfig config;
-  config.torque_budget = 60.0;  // spent in about 0.2 s of real time: the restart's message shows that long
-  setup.config = config;
-  SimulationThread sim(std::move(setup));
-  const auto first = wait_for(sim, [](const Snapshot& s) { return s.finished; });
-  ASSERT_TRUE(first->finished);
-  ASSERT_FALSE(first->result.fell()) << first->message;
-  EXPECT_EQ(first->result.end, trial::TrialEnd::kBudgetSpent);
-  const auto again = wait_for(sim, [&](const Snapshot& s) { return s.trial_revision > first->trial_revision; },
-                              std::chrono::seconds(10));
-  ASSERT_GT(again->trial_revision, first->trial_revision);
-  const auto said = wait_for(sim, [](const Snapshot& s) { return s.message.find("restarted") != std::string::npos; });
-  EXPECT_NE(said->message.find("spent its torque budget"), std::string::npos) << said->message;
+  for (const bool work : {false, true}) {
+    SCOPED_TRACE(work ? "a work budget" : "a torque budget");
+    SimulationThread::Setup setup = make_setup(/*paused=*/false, /*speed=*/1.0);
+    setup.auto_restart = true;
+    trial::TrialConfig config;
+    config.torque_budget = work ? 20.0 : 60.0;  // spent in about 0.2 s of real time: the restart's message shows that long
+    config.budget_counts_work = work;
+    setup.config = config;
+    SimulationThread sim(std::move(setup));
+    const auto first = wait_for(sim, [](const Snapshot& s) { return s.finished; });
+    ASSERT_TRUE(first->finished);
+    ASSERT_FALSE(first->result.fell()) << first->message;
+    EXPECT_EQ(first->result.end, trial::TrialEnd::kBudgetSpent);
+    const auto again = wait_for(sim, [&](const Snapshot& s) { return s.trial_revision > first->trial_revision; },
+                                std::chrono::seconds(10));
+    ASSERT_GT(again->trial_revision, first->trial_revision);
+    const auto said = wait_for(sim, [](const Snapshot& s) { return s.message.find("restarted") != std::string::npos; });
+    EXPECT_NE(said->message.find(work ? "spent its work budget" : "spent its torque budget"), std::string::npos)
+        << said->message;
+  }
 }
 
 TEST(LiveSim, DestroyingWhileRunningOrWithCommandsQueuedJoinsPromptly) {

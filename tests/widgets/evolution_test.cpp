@@ -2,6 +2,7 @@
 // and "adopt best" puts its result into the live simulation (issue 6 § Tests).
 #include "evolution_test.hpp"
 
+#include <QGridLayout>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -145,6 +146,20 @@ void EvolutionTest::cmaes_run_from_gui_then_no_pruning() {
   QVERIFY(!panel->prune_button()->isEnabled());
   QVERIFY2(panel->prune_button()->toolTip().contains(QStringLiteral("CMA-ES")),
            qPrintable(panel->prune_button()->toolTip()));
+  // Each row's settings go with its button: the pruning row's are off, the tournament's on.
+  const auto same_row = [&](QPushButton* button) {
+    QGridLayout* grid = nullptr;
+    for (QGridLayout* g : panel->findChildren<QGridLayout*>())
+      if (g->indexOf(button) >= 0) grid = g;
+    int row = -1, column = 0, row_span = 0, column_span = 0;
+    QVERIFY(grid);
+    grid->getItemPosition(grid->indexOf(button), &row, &column, &row_span, &column_span);
+    for (int c = 0; c < grid->columnCount(); ++c)
+      if (QLayoutItem* item = grid->itemAtPosition(row, c); item && item->widget())
+        QVERIFY2(item->widget()->isEnabled() == button->isEnabled(), qPrintable(button->text()));
+  };
+  same_row(panel->prune_button());
+  same_row(panel->tournament_button());
 }
 
 // "Terrains each": every individual walks that many terrains a generation; the run's log counts
@@ -236,7 +251,7 @@ void EvolutionTest::prune_a_fil_run_from_gui_removes_links() {
   auto w = make_window();
   w->show();
   widgets::EvolutionPanel* panel = w->evolution_panel();
-  w->bottom_tabs()->setCurrentWidget(panel);
+  QVERIFY(w->show_tab(panel));
   // A FIL run of 50 generations (the pruning rule's reference window), bootstrapped from the
   // live LPD controller.
   widgets::EvolutionSettings s = tiny_run(gui::EvolutionRunner::kPruningReference);
@@ -288,7 +303,7 @@ void EvolutionTest::tournament_from_gui_then_adopt_winner() {
   auto w = make_window();
   w->show();
   widgets::EvolutionPanel* panel = w->evolution_panel();
-  w->bottom_tabs()->setCurrentWidget(panel);
+  QVERIFY(w->show_tab(panel));
   widgets::EvolutionSettings s = tiny_run(4);
   s.candidate_trials = 3;
   s.final_trials = 4;
@@ -362,7 +377,7 @@ void EvolutionTest::three_d_run_from_gui_then_tournament_and_adopt() {
   QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
   QVERIFY(w->is_3d());
   widgets::EvolutionPanel* panel = w->evolution_panel();
-  w->bottom_tabs()->setCurrentWidget(panel);
+  QVERIFY(w->show_tab(panel));
   QVERIFY(panel->isEnabled());
   widgets::EvolutionSettings s = tiny_run(2);
   s.population = 3;

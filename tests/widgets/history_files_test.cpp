@@ -234,6 +234,25 @@ void HistoryFilesTest::save_then_open_round_trip() {
   QVERIFY(w->message_bar()->text().contains(QStringLiteral("x.json")));
 }
 
+// No two channels of a walker are drawn alike, a leg's pair differs only in its pen (left
+// dashed), and a joint's torque is its angle's hue, darker.
+void HistoryFilesTest::telemetry_channels_are_told_apart() {
+  using widgets::TelemetryPlot;
+  for (const auto* list : {&TelemetryPlot::channels(), &TelemetryPlot::channels_3d()}) {
+    for (std::size_t a = 0; a < list->size(); ++a)
+      for (std::size_t b = a + 1; b < list->size(); ++b) {
+        const QPen pa = TelemetryPlot::channel_pen((*list)[a]), pb = TelemetryPlot::channel_pen((*list)[b]);
+        QVERIFY2(pa.color() != pb.color() || pa.style() != pb.style(),
+                 qPrintable((*list)[a].name + QStringLiteral(" and ") + (*list)[b].name + QStringLiteral(" look alike")));
+      }
+  }
+  const auto pen = [](const char* name) { return TelemetryPlot::channel_pen({QString::fromLatin1(name), {}}); };
+  QCOMPARE(pen("right knee angle").color(), pen("left knee angle").color());
+  QVERIFY(pen("right knee angle").style() == Qt::SolidLine && pen("left knee angle").style() == Qt::DashLine);
+  QVERIFY(pen("right knee angle").color() != pen("right hip angle").color());
+  QVERIFY(pen("right knee torque").color().lightness() < pen("right knee angle").color().lightness());
+}
+
 void HistoryFilesTest::pushes_save_load_and_replay() {
   auto w = make_window();
   widgets::PushPanel* panel = w->push_panel();
@@ -244,7 +263,13 @@ void HistoryFilesTest::pushes_save_load_and_replay() {
   b.force_y = 150;
   b.trigger_leg = 1;
   b.delay = 0.05;
+  // Replay and Save list wait for a kept push.
+  auto* replay = panel->findChild<QPushButton*>(QStringLiteral("replay"));
+  auto* save = panel->findChild<QPushButton*>(QStringLiteral("save_list"));
+  QVERIFY(replay && save);
+  QVERIFY(!replay->isEnabled() && !save->isEnabled());
   panel->keep(a);
+  QVERIFY(replay->isEnabled() && save->isEnabled());
   panel->keep(b);
   QTemporaryDir dir;
   const QString path = dir.filePath(QStringLiteral("pushes.json"));

@@ -8,6 +8,7 @@ class HistoryFilesTest : public QObject {
  private slots:
   void telemetry_plots_recorded_history();
   void telemetry_exports_the_whole_trial_as_csv();
+  void telemetry_channels_are_told_apart();
   void scrub_then_branch_with_edited_weight();
   void network_diagram_widths_follow_contributions();
   void record_writes_video();

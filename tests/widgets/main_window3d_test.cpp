@@ -140,7 +140,7 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   w->refresh();
 
   // Push: a sideways push from the panel reaches the 3D trial and acts in its next steps.
-  w->side_tabs()->setCurrentWidget(w->push_panel());
+  QVERIFY(w->show_tab(w->push_panel()));
   w->push_panel()->sideways()->setValue(150);
   QTest::mouseClick(w->push_panel()->push_button(), Qt::LeftButton);
   QTRY_COMPARE(w->simulation3d()->snapshot()->pending_pushes, 1);

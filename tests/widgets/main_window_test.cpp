@@ -291,7 +291,7 @@ void MainWindowTest::cost_tab_shows_where_the_budget_goes() {
   auto w = make_window();
   w->show();
   widgets::MotorCostTable* costs = w->motor_costs();
-  w->bottom_tabs()->setCurrentWidget(costs);
+  QVERIFY(w->show_tab(costs));
   reset_and_step(*w, 2500);  // 0.5 s
   w->refresh();
   using Table = widgets::MotorCostTable;
@@ -344,7 +344,7 @@ void MainWindowTest::step_chart_plots_each_heel_strike() {
   auto w = make_window();
   w->show();
   widgets::StepChart* chart = w->step_chart();
-  w->bottom_tabs()->setCurrentWidget(chart);
+  QVERIFY(w->show_tab(chart));
   reset_and_step(*w, 20000);  // 4 s: a few steps
   w->refresh();
   const std::shared_ptr<const gui::Snapshot> s = w->simulation().snapshot();
@@ -460,6 +460,35 @@ void MainWindowTest::trial_rules_set_the_budget_and_the_falls() {
   QVERIFY(!dialog.budget()->isEnabled());
   dialog.max_collision_angle()->setValue(90.0);
   QCOMPARE(dialog.rules().max_collision_angle, trial::TrialConfig::kCollisionAngleOff);
+}
+
+// A 1280x720 laptop screen, less a panel: the whole window fits on it, on the 2D walker and on
+// the 3D one, with every tab's content reachable (the window's minimum size is no larger).
+void MainWindowTest::window_fits_a_small_screen() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  const QSize screen(1280, 680);
+  const auto fits = [&](const char* walker) {
+    const QSize minimum = w->minimumSizeHint().expandedTo(w->minimumSize());
+    QVERIFY2(minimum.width() <= screen.width() && minimum.height() <= screen.height(),
+             qPrintable(QStringLiteral("%1: the window needs at least %2x%3")
+                            .arg(walker).arg(minimum.width()).arg(minimum.height())));
+    for (QTabWidget* tabs : {w->bottom_tabs(), w->side_tabs()})
+      for (int i = 0; i < tabs->count(); ++i) {
+        tabs->setCurrentIndex(i);
+        const QSize again = w->minimumSizeHint();
+        QVERIFY2(again.width() <= screen.width() && again.height() <= screen.height(),
+                 qPrintable(QStringLiteral("%1, tab %2: the window needs at least %3x%4")
+                                .arg(walker, tabs->tabText(i)).arg(again.width()).arg(again.height())));
+      }
+  };
+  fits("2D");
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-bootstrap.json"))));
+  QVERIFY(w->is_3d());
+  fits("3D");
+  w->resize(screen);
+  QTRY_VERIFY(w->width() <= screen.width() && w->height() <= screen.height());
 }
 
 }  // namespace walklab::test

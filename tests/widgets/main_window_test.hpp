@@ -19,6 +19,7 @@ class MainWindowTest : public QObject {
   void step_chart_plots_each_heel_strike();
   void step_chart_numbers_the_newest_steps();
   void trial_rules_set_the_budget_and_the_falls();
+  void window_fits_a_small_screen();
 };
 
 }  // namespace walklab::test

@@ -81,7 +81,7 @@ analysis::RoughnessCurve engine_sweep(const control::Controller& c, trial::Trial
 void RoughnessSweepTest::sweep_from_gui_matches_the_engine_under_the_windows_rules() {
   auto w = make_window();
   widgets::RoughnessPanel* panel = w->roughness_panel();
-  w->bottom_tabs()->setCurrentWidget(panel);
+  QVERIFY(w->show_tab(panel));
   w->show();
   QVERIFY(QTest::qWaitForWindowExposed(w.get()));
   panel->set_settings(tiny_sweep());
@@ -133,7 +133,13 @@ void RoughnessSweepTest::sweep_from_gui_matches_the_engine_under_the_windows_rul
     QCOMPARE(x->tickType(), QValueAxis::TicksDynamic);
     auto* y = qobject_cast<QValueAxis*>(y_axes.value(0));
     QVERIFY(y);
-    QCOMPARE(y->min(), 0.0);
+    if (view == views[0]) {  // falls: 0 % and 100 % drawn clear of the plot's edges, ticks on round percentages
+      QVERIFY(y->min() < 0.0 && y->max() > 100.0);
+      QCOMPARE(y->tickAnchor(), 0.0);
+      QCOMPARE(y->tickInterval(), 50.0);
+    } else {
+      QCOMPARE(y->min(), 0.0);
+    }
   }
   auto* cost_axis = qobject_cast<QValueAxis*>(views[1]->chart()->axes(Qt::Vertical).value(0));
   const double dearest = std::max({cmt[0].y(), cmt[1].y(), panel->cmt_points(1)[0].y(), panel->cmt_points(1)[1].y()});
