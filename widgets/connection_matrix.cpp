@@ -22,7 +22,7 @@ namespace {
 
 constexpr int kRowHeader = 96;     // [px] network names, at least
 constexpr int kColumnHeader = 52;  // [px] input symbols, written upwards
-constexpr int kLegend = 22;        // [px] the key under the matrix
+constexpr int kLegend = 34;        // [px] the key under the matrix: two lines
 constexpr int kMinCellW = 28, kMinCellH = 22;
 // The 3D walker's 26 inputs (SPEC §4) get narrower cells (colour only, the value on hover).
 constexpr int kManyInputs = 16, kMinCellWMany = 20;
@@ -242,9 +242,9 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
   p.setPen(QColor(95, 95, 95));  // the key is read, not a rule: darker than the grid's faint lines
   p.setFont(small);
   p.drawText(
-      QRect(4, y, width() - 8, kLegend), Qt::AlignLeft | Qt::AlignVCenter,
-      tr("◤ local/bias link (kept)   ⬚ pruned   click: prune/restore · wheel or drag: weight · "
-         "double click: type"));
+      QRect(4, y, width() - 8, kLegend), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
+      tr("red positive, blue negative, shaded by the row's largest weight · ◤ local/bias link (kept) · ⬚ pruned\n"
+         "click: prune/restore · wheel or drag: weight · double click: type"));
 }
 
 void ConnectionMatrix::resizeEvent(QResizeEvent*) {

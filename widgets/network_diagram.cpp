@@ -98,7 +98,7 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
   p.drawText(QRectF(0, 2, x_in + 10, fm.height() + 4), Qt::AlignCenter, tr("inputs"));
   p.drawText(QRectF(x_sum - 60, 2, 120, fm.height() + 4), Qt::AlignCenter, tr("networks Σ"));
   p.drawText(QRectF(x_out - 20, 2, width() - x_out + 20, fm.height() + 4), Qt::AlignCenter,
-             tr("actuators"));
+             tr("outputs"));  // a network's torque, to its motor (stance hip for inter leg: Cost by motor)
   p.setFont(font());
 
   // Links: width by contribution, normalised per network so each network's strongest link is thick.

@@ -7,6 +7,7 @@
 #include <QSignalBlocker>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
+#include <QtCharts/QLegend>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
@@ -278,6 +279,7 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
   chart_ = new QChart;
   chart_->setMargins(QMargins(2, 2, 2, 2));
   chart_->legend()->setAlignment(Qt::AlignRight);
+  chart_->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);  // the left leg's dashes too
   x_ = new QValueAxis(chart_);
   x_->setTitleText(tr("time [s]"));
   y_ = new QValueAxis(chart_);

@@ -632,7 +632,8 @@ void MainWindow::refresh() {
   motor_costs_->show_result(s->result);
   motor_costs_->show_transitions(s->transitions);
   step_chart_->show_steps(s->recent_steps, s->recent_steps_first, simulation_->params());
-  status_time_->setText(tr("t %1 s · %2 m · cost %3 / %4 %5")
+  // The budget as spent (the scene's overlay shows what is left; the Cost by motor tab calls it Ct).
+  status_time_->setText(tr("t %1 s · %2 m · budget spent %3 of %4 %5")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)
                             .arg(s->result.torque_cost, 0, 'f', 0)
@@ -1022,7 +1023,7 @@ void MainWindow::refresh3d() {
   motor_costs_->show_result(s->result);
   motor_costs_->show_transitions({});  // 2D only
   step_chart_->show_steps({}, 1, simulation_->params());
-  status_time_->setText(tr("3D · t %1 s · %2 m · cost %3 / %4 N m s · r %5")
+  status_time_->setText(tr("3D · t %1 s · %2 m · budget spent %3 of %4 N m s · r %5")
                             .arg(s->result.time, 0, 'f', 2)
                             .arg(s->result.distance, 0, 'f', 2)
                             .arg(s->result.torque_cost, 0, 'f', 0)
