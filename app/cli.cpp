@@ -83,6 +83,7 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
       ->check(in_range(0.05, 1.5707963267948966));
   cmd.add_flag("--limits-in-ct", o.limits_in_ct, "joint-limit torques count in the torque budget Ct (2D)");
   cmd.add_flag("--work-budget", o.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
+  cmd.add_flag("--positive-work-only", o.positive_work_only, "with --work-budget: the budget counts only the motors' positive work, sum of max(0, torque x joint rate) dt [J], Cmt's W+ (not the paper's fitness; 2D)");
   cmd.add_flag("--json", o.json, "print one JSON object on stdout");
 }
 
@@ -251,6 +252,7 @@ int run_command(int argc, char** argv) {
                               "falls while evolving, in the run's tournament too (2D)");
   add_collision_angle_option(*evo, evolve.max_collision_angle);
   evo->add_flag("--work-budget", evolve.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
+  evo->add_flag("--positive-work-only", evolve.positive_work_only, "with --work-budget: the budget counts only the motors' positive work, sum of max(0, torque x joint rate) dt [J], Cmt's W+ (not the paper's fitness; 2D)");
   evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 in 2D, the paper's 0.005 for 3D; the paper: 0.005 for FIL/SIL/RSIL)")->check(kPositive);
   evo->add_option("--bootstrap-sigma", evolve.bootstrap_sigma, "noise on the bootstrap population (default σ0)")->check(kNonNegative);
   evo->add_flag("--no-elitism", evolve.no_elitism, "do not copy the best unchanged");
@@ -391,6 +393,7 @@ int run_command(int argc, char** argv) {
                       "topology's, 3000 LPD, 1000 others)")
       ->check(kPositive);
   plt_rgh->add_flag("--work-budget", plot.trial.work_budget, "the budget counts mechanical work [J] (paper §4's variant; 2D)");
+  plt_rgh->add_flag("--positive-work-only", plot.trial.positive_work_only, "with --work-budget: only the motors' positive work counts [J]");
   plt_rgh->add_option("--duration", plot.trial.duration, "time cap per trial [s] (default 120)")->check(kPositive);
   plt_rgh->add_option("--csv", plot.csv, "also write the curves as CSV");
   plt_rgh->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
@@ -413,6 +416,7 @@ int run_command(int argc, char** argv) {
                       "budget of every walker: Ct [N m s], joules with --work-budget (default: each one's topology's)")
       ->check(kPositive);
   plt_led->add_flag("--work-budget", plot.trial.work_budget, "the budget counts mechanical work [J] (paper §4's variant)");
+  plt_led->add_flag("--positive-work-only", plot.trial.positive_work_only, "with --work-budget: only the motors' positive work counts [J]");
   plt_led->add_flag("--limits-in-ct", plot.trial.limits_in_ct, "joint-limit torques count in the torque budget Ct");
   add_flight_tolerance_option(*plt_led, plot.trial.flight_tolerance);
   add_collision_angle_option(*plt_led, plot.trial.max_collision_angle);
@@ -463,7 +467,7 @@ int run_command(int argc, char** argv) {
     if (*evo) {
       // A resume keeps what its checkpoint holds; the options below would only make a new run.
       for (const char* name : {"--model", "--topology", "--population", "--seed", "--out", "--from", "--mask",
-                               "--roughness", "--budget", "--max-lean", "--limits-in-ct", "--work-budget", "--sigma",
+                               "--roughness", "--budget", "--max-lean", "--limits-in-ct", "--work-budget", "--positive-work-only", "--sigma",
                                "--bootstrap-sigma", "--no-elitism", "--optimizer"})
         if (evo->count(name) > 0) evolve.new_run_options_given.push_back(name);
       return run_evolve(evolve, command_line);

@@ -22,6 +22,7 @@ struct CommonTrialOptions {
   std::optional<double> max_lean;  ///< [rad] a fall beyond this trunk lean (default π/2, SPEC §5)
   bool limits_in_ct = false;       ///< joint-limit torques count in Ct (trial::TrialConfig)
   bool work_budget = false;        ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
+  bool positive_work_only = false; ///< ... only max(0, τ φ̇) (trial::TrialConfig::budget_counts_only_positive_work)
   double flight_tolerance = 0.0;   ///< [s] a diagnostic: flights up to this long are not falls (trial::TrialConfig)
   std::optional<double> max_collision_angle;  ///< [rad] trial::TrialConfig::max_collision_angle (2D)
   bool json = false;
@@ -111,6 +112,7 @@ struct EvolveOptions {
   std::optional<double> max_lean;        ///< [rad] a fall beyond this trunk lean (default π/2)
   bool limits_in_ct = false;             ///< joint-limit torques count in Ct (trial::TrialConfig)
   bool work_budget = false;              ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
+  bool positive_work_only = false;       ///< ... only max(0, τ φ̇) (trial::TrialConfig::budget_counts_only_positive_work)
   /// [s] flights up to this long are not falls (trial::TrialConfig::flight_tolerance; the paper: 0)
   std::optional<double> flight_tolerance;
   /// [rad] a strike with a steeper collision angle is a fall (trial::TrialConfig::max_collision_angle)

@@ -14,14 +14,17 @@ namespace walklab::widgets {
 namespace {
 constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 constexpr double kWorkBudgetDefault = 3000.0;  // [J] fil-work.json's
+constexpr double kPositiveWorkBudgetDefault = 1000.0;  // [J] about 11 m of sil.json's W⁺
 }  // namespace
 
 TrialRulesDialog::TrialRulesDialog(QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("Trial rules"));
   kind_ = new QComboBox(this);
-  kind_->addItems({tr("the paper's torque budget"), tr("a torque budget"), tr("a work budget (§4's variant)")});
+  kind_->addItems({tr("the paper's torque budget"), tr("a torque budget"), tr("a work budget (§4's variant)"),
+                   tr("a positive-work budget (Cmt's W⁺)")});
   kind_->setToolTip(tr("The paper's: Ct = Σ∫|τ| dt of 3000 N m s for LPD, 1000 for the others (§2.7.3). "
-                       "A work budget counts Σ∫|τ φ̇| dt in joules instead."));
+                       "A work budget counts Σ∫|τ φ̇| dt in joules instead; a positive-work budget only "
+                       "Σ∫max(0, τ φ̇) dt, the W⁺ of the cost of transport."));
   budget_ = new QDoubleSpinBox(this);
   budget_->setRange(1.0, 1e6);
   budget_->setDecimals(0);
@@ -66,19 +69,24 @@ TrialRulesDialog::TrialRulesDialog(QWidget* parent) : QDialog(parent) {
 void TrialRulesDialog::show_kind() {
   const int kind = kind_->currentIndex();
   budget_->setEnabled(kind != kPapers);
-  unit_->setText(kind == kWork ? tr("J") : tr("N m s"));
+  unit_->setText(kind == kWork || kind == kPositiveWork ? tr("J") : tr("N m s"));
   if (kind == kPapers) budget_->setValue(papers_budget_);
 }
 
 void TrialRulesDialog::kind_changed() {
   show_kind();
   // A user turning to a work budget from the paper's torque budget gets fil-work.json's size.
-  if (kind_->currentIndex() == kWork && budget_->value() == papers_budget_) budget_->setValue(kWorkBudgetDefault);
+  if (budget_->value() != papers_budget_) return;
+  if (kind_->currentIndex() == kWork) budget_->setValue(kWorkBudgetDefault);
+  if (kind_->currentIndex() == kPositiveWork) budget_->setValue(kPositiveWorkBudgetDefault);
 }
 
 void TrialRulesDialog::set_rules(const trial::TrialRules& rules, double papers_budget) {
   papers_budget_ = papers_budget;
-  const int kind = !rules.budget ? kPapers : rules.work_budget ? kWork : kTorque;
+  const int kind = !rules.budget                                   ? kPapers
+                   : rules.work_budget && rules.positive_work_only ? kPositiveWork
+                   : rules.work_budget                             ? kWork
+                                                                   : kTorque;
   {
     const QSignalBlocker quiet(kind_);  // shown as given, no default size
     kind_->setCurrentIndex(kind);
@@ -94,7 +102,8 @@ trial::TrialRules TrialRulesDialog::rules() const {
   trial::TrialRules r;
   const int kind = kind_->currentIndex();
   if (kind != kPapers) r.budget = budget_->value();
-  r.work_budget = kind == kWork;
+  r.work_budget = kind == kWork || kind == kPositiveWork;
+  r.positive_work_only = kind == kPositiveWork;
   r.limits_in_budget = limits_->isChecked();
   r.flight_tolerance = flight_->value();
   r.max_collision_angle = collision_->value() >= 90.0 ? trial::TrialConfig::kCollisionAngleOff : collision_->value() / kDegrees;

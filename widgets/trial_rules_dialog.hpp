@@ -19,7 +19,7 @@ class TrialRulesDialog : public QDialog {
   Q_OBJECT
 
  public:
-  enum Budget { kPapers, kTorque, kWork };
+  enum Budget { kPapers, kTorque, kWork, kPositiveWork };
 
   explicit TrialRulesDialog(QWidget* parent = nullptr);
 

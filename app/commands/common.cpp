@@ -34,6 +34,8 @@ trial::TrialConfig trial_config(const CommonTrialOptions& o, const control::Cont
   config.limits_in_budget = o.limits_in_ct;
   if (o.work_budget && !o.budget) throw InputError("--work-budget: give the budget in joules with --budget");
   config.budget_counts_work = o.work_budget;
+  if (o.positive_work_only && !o.work_budget) throw InputError("--positive-work-only: only with --work-budget");
+  config.budget_counts_only_positive_work = o.positive_work_only;
   config.flight_tolerance = o.flight_tolerance;
   if (o.max_collision_angle) config.max_collision_angle = *o.max_collision_angle;
   return config;

@@ -210,6 +210,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   if (o.work_budget && model3d) throw InputError("--work-budget: the 2D walker only");
   if (o.work_budget && !o.budget) throw InputError("--work-budget: give the budget in joules with --budget");
   config.trial.budget_counts_work = o.work_budget;
+  if (o.positive_work_only && !o.work_budget) throw InputError("--positive-work-only: only with --work-budget");
+  config.trial.budget_counts_only_positive_work = o.positive_work_only;
   if (o.flight_tolerance && model3d) throw InputError("--flight-tolerance: the 2D walker only, while evolving");
   config.trial.flight_tolerance = o.flight_tolerance.value_or(0.0);
   if (o.max_collision_angle && model3d) throw InputError("--max-collision-angle: the 2D walker only");

@@ -481,6 +481,7 @@ int plot_ledger(const PlotOptions& o) {
                        {"falls", s.falls},
                        {"budget", spec.config.torque_budget},
                        {"work_budget", spec.config.budget_counts_work},
+                       {"positive_work_only", spec.config.budget_counts_only_positive_work},
                        {"work_destination_cmt", s.walked() > 0 ? work_destination_json(bars.back().cmt) : nlohmann::json()}});
   }
   bar.finish();

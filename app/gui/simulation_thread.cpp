@@ -266,6 +266,7 @@ void SimulationThread::describe(Snapshot& s) const {
   s.scene.torque_cost = s.result.torque_cost;
   s.scene.torque_budget = config_.torque_budget;
   s.scene.budget_counts_work = config_.budget_counts_work;
+  s.scene.budget_counts_only_positive_work = config_.budget_counts_only_positive_work;
   s.terrain_seed = terrain_seed_;
   s.roughness = roughness_;
   s.history_size = history_.size();

@@ -13,6 +13,7 @@ Json to_json(const trial::TrialConfig& t) {
             {"max_body_lean", t.max_body_lean}, {"stance_lean", t.stance_lean}};
   if (t.limits_in_budget) j["limits_in_budget"] = true;  // older files have none: the paper's Ct
   if (t.budget_counts_work) j["budget_counts_work"] = true;
+  if (t.budget_counts_only_positive_work) j["budget_counts_only_positive_work"] = true;
   // Not the paper's rule: a diagnostic (evaluate; travels to MPI workers with a batch) or a
   // run's choice (evolve --flight-tolerance). Older files have none: any flight is a fall.
   if (t.flight_tolerance > 0.0) j["flight_tolerance"] = t.flight_tolerance;
@@ -32,6 +33,8 @@ trial::TrialConfig trial_config_from_json(const Field& t) {
   c.stance_lean = t["stance_lean"].number(-1.0, 1.0);
   if (t.has("limits_in_budget")) c.limits_in_budget = t["limits_in_budget"].boolean();
   if (t.has("budget_counts_work")) c.budget_counts_work = t["budget_counts_work"].boolean();
+  if (t.has("budget_counts_only_positive_work"))
+    c.budget_counts_only_positive_work = t["budget_counts_only_positive_work"].boolean();
   if (t.has("flight_tolerance")) c.flight_tolerance = t["flight_tolerance"].number(0.0, 10.0);
   if (t.has("max_collision_angle"))
     c.max_collision_angle = t["max_collision_angle"].number(0.0, trial::TrialConfig::kCollisionAngleOff);

@@ -34,7 +34,10 @@ void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat&
   next_line(line, colours.text);
   next_line(o.speed, colours.text);
   const double left = std::max(0.0, o.torque_budget - o.torque_cost);
-  std::snprintf(line, sizeof line, o.work_budget ? "work budget left %.0f of %.0f J" : "torque budget left %.0f of %.0f N m s",
+  std::snprintf(line, sizeof line,
+                !o.work_budget        ? "torque budget left %.0f of %.0f N m s"
+                : o.positive_work_only ? "positive-work budget left %.0f of %.0f J"
+                                       : "work budget left %.0f of %.0f J",
                 left, o.torque_budget);
   next_line(line, colours.text);
   // The budget as a bar under its line, clear of the line's descenders (the g of "budget").

@@ -19,6 +19,7 @@ struct OverlayText {
   std::string status;
   bool fell = false;
   bool work_budget = false;    ///< the budget counts work [J] (trial::TrialConfig::budget_counts_work)
+  bool positive_work_only = false;  ///< ... only W⁺ (trial::TrialConfig::budget_counts_only_positive_work)
 };
 
 struct OverlayColours {

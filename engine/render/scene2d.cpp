@@ -93,6 +93,7 @@ Scene2D snapshot(const trial::Trial2D& trial, double terrain_half_width) {
   scene.torque_cost = r.torque_cost;
   scene.torque_budget = trial.config().torque_budget;
   scene.budget_counts_work = trial.config().budget_counts_work;
+  scene.budget_counts_only_positive_work = trial.config().budget_counts_only_positive_work;
   scene.stance = stance;
   scene.fell = r.fell();
   scene.status = status_text(r);

@@ -19,7 +19,11 @@ bool collision_angle_on(const TrialConfig& c) { return c.max_collision_angle < T
 
 std::string describe_rules(const TrialConfig& c, control::Topology topology) {
   char text[200];
-  std::snprintf(text, sizeof text, c.budget_counts_work ? "work budget %.0f J" : "torque budget %.0f N m s", c.torque_budget);
+  std::snprintf(text, sizeof text,
+                !c.budget_counts_work                ? "torque budget %.0f N m s"
+                : c.budget_counts_only_positive_work ? "positive-work budget %.0f J"
+                                                     : "work budget %.0f J",
+                c.torque_budget);
   std::string s = text;
   if (c.limits_in_budget) s += ", joint limits in it";
   if (c.flight_tolerance > 0.0) {
@@ -37,7 +41,9 @@ std::string rules_options(const TrialConfig& c, control::Topology topology) {
   char text[64];
   std::string s;
   if (c.budget_counts_work || c.torque_budget != paper_torque_budget(topology)) {
-    std::snprintf(text, sizeof text, "%s --budget %g", c.budget_counts_work ? " --work-budget" : "", c.torque_budget);
+    std::snprintf(text, sizeof text, "%s%s --budget %g", c.budget_counts_work ? " --work-budget" : "",
+                  c.budget_counts_work && c.budget_counts_only_positive_work ? " --positive-work-only" : "",
+                  c.torque_budget);
     s += text;
   }
   if (c.limits_in_budget) s += " --limits-in-ct";
@@ -182,7 +188,8 @@ void Trial2D::account(const State& before) {
       if (config_.budget_counts_work) {
         double torque_time = 0.0;  // reported per role below; the budget spends work instead
         add_motor_work(torque, rate, h, torque_time, result_.positive_work);
-        result_.torque_cost += std::abs(torque * rate) * h;
+        result_.torque_cost += (config_.budget_counts_only_positive_work ? std::max(0.0, torque * rate)
+                                                                         : std::abs(torque * rate)) * h;
       } else {
         add_motor_work(torque, rate, h, result_.torque_cost, result_.positive_work);
       }
@@ -194,7 +201,10 @@ void Trial2D::account(const State& before) {
       const double limit_cost = std::abs(info_.limits.at(joint, leg)) * h;
       result_.motors.limit_torque_cost[role] += limit_cost;
       if (config_.limits_in_budget)
-        result_.torque_cost += config_.budget_counts_work ? std::abs(info_.limits.at(joint, leg) * rate) * h : limit_cost;
+        result_.torque_cost += !config_.budget_counts_work ? limit_cost
+                               : config_.budget_counts_only_positive_work
+                                   ? std::max(0.0, info_.limits.at(joint, leg) * rate) * h
+                                   : std::abs(info_.limits.at(joint, leg) * rate) * h;
     }
 
   // The ground's work over the step: force times the point's displacement, h v with v the new

@@ -46,6 +46,12 @@ struct TrialConfig {
   /// for work directly, to see whether the model admits the paper's efficiency. 2D only; the
   /// result's torque_cost then holds joules.
   bool budget_counts_work = false;
+  /// With budget_counts_work: the budget counts only the motors' positive work Σ ∫ max(0, τ φ̇) dt
+  /// [J], Cmt's W⁺ (§3.3). Not the paper's fitness, WalkLab's: a budget on |τ φ̇| charges a joule
+  /// the motors brake twice (as braking, and again as the W⁺ that makes it up) and a joule the
+  /// ground takes at a strike once, so it prefers losing energy in strikes; this one charges every
+  /// loss alike, as Cmt does (README, *A budget on positive work*). 2D only.
+  bool budget_counts_only_positive_work = false;
   /// Measure the ground's work on each heel and toe point (TrialResult::contact_work), for
   /// `simulate --json`'s energy ledger; off in evolution, where it would cost 7 % of each step.
   /// In 3D: the ground's work per contact sphere and the step's own loss (Trial3D::energy_ledger).
@@ -80,12 +86,14 @@ struct TrialRules {
   bool limits_in_budget = false;
   double flight_tolerance = 0.0;  ///< [s]
   double max_collision_angle = TrialConfig::kCollisionAngleOff;  ///< [rad]
+  bool positive_work_only = false;  ///< with work_budget: only the motors' W⁺ counts
 };
 /// `config` with `rules` in place of its own; without a budget size, its budget stays as it is.
 inline void apply_rules(const TrialRules& rules, TrialConfig& config) {
   if (rules.budget) {
     config.torque_budget = *rules.budget;
     config.budget_counts_work = rules.work_budget;
+    config.budget_counts_only_positive_work = rules.work_budget && rules.positive_work_only;
   }
   config.limits_in_budget = rules.limits_in_budget;
   config.flight_tolerance = rules.flight_tolerance;

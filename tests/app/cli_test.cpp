@@ -681,6 +681,25 @@ TEST(Cli, RunKeepsItsOwnModelAcrossResumes) {
   r = run("evaluate -c " + kAssets + "/controllers/3d-sil.json --work-budget --budget 100 --trials 1 -q");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--work-budget"), std::string::npos) << r.err;
+  // Its positive part only: needs --work-budget; a run records it and its resume keeps it.
+  r = run("evolve --topology LPD --positive-work-only --budget 100 --population 4 --generations 1 --out " +
+          (dir / "positive").string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--positive-work-only: only with --work-budget"), std::string::npos) << r.err;
+  r = run("evolve --topology LPD --work-budget --positive-work-only --budget 100 --population 4 --generations 1 --out " +
+          (dir / "positive").string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream positive(dir / "positive" / "checkpoint.json");
+  EXPECT_EQ(nlohmann::json::parse(positive)["config"]["trial"]["budget_counts_only_positive_work"], true);
+  r = run("evolve --resume " + (dir / "positive").string() + " --generations 2 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream resumed(dir / "positive" / "checkpoint.json");
+  EXPECT_EQ(nlohmann::json::parse(resumed)["config"]["trial"]["budget_counts_only_positive_work"], true);
+  r = run("simulate -c " + kAssets + "/controllers/lpd.json --work-budget --positive-work-only --budget 200 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto spent = nlohmann::json::parse(r.out);
+  EXPECT_EQ(spent["positive_work_only"], true);
+  EXPECT_EQ(spent["end"], "budget_spent");
   // A run on the bundled model records none.
   r = run("evolve --topology LPD --population 4 --generations 1 --budget 100 --out " + (dir / "bundled").string() + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;

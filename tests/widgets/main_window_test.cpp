@@ -460,6 +460,17 @@ void MainWindowTest::trial_rules_set_the_budget_and_the_falls() {
   QVERIFY(!dialog.budget()->isEnabled());
   dialog.max_collision_angle()->setValue(90.0);
   QCOMPARE(dialog.rules().max_collision_angle, trial::TrialConfig::kCollisionAngleOff);
+  // A positive-work budget: shown as such, read back as a work budget on W⁺ alone.
+  trial::TrialRules positive;
+  positive.work_budget = true;
+  positive.positive_work_only = true;
+  positive.budget = 900.0;
+  dialog.set_rules(positive, 1000.0);
+  QCOMPARE(dialog.budget_kind()->currentIndex(), int(widgets::TrialRulesDialog::kPositiveWork));
+  QVERIFY(dialog.rules().work_budget && dialog.rules().positive_work_only);
+  QCOMPARE(*dialog.rules().budget, 900.0);
+  dialog.budget_kind()->setCurrentIndex(widgets::TrialRulesDialog::kWork);
+  QVERIFY(dialog.rules().work_budget && !dialog.rules().positive_work_only);
 }
 
 // A 1280x720 laptop screen, less a panel: the whole window fits on it, on the 2D walker and on

@@ -126,6 +126,18 @@ TEST(Trial2D, WorkBudgetSpendsTheMotorsAbsoluteWork) {
   EXPECT_EQ(spent.end, TrialEnd::kBudgetSpent);
   EXPECT_GE(spent.torque_cost, config.torque_budget);
   EXPECT_LT(spent.distance, by_work.distance);
+
+  // Only the positive part: the budget is W⁺ itself, the same walk, less than the absolute work.
+  config.torque_budget = 1e6;
+  config.budget_counts_only_positive_work = true;
+  Trial2D positive_trial(kParams, terrain, c, config);
+  positive_trial.run();
+  const TrialResult by_positive = positive_trial.result();
+  EXPECT_NEAR(by_positive.torque_cost, by_positive.positive_work, 1e-9 * by_positive.positive_work);
+  EXPECT_LT(by_positive.torque_cost, 0.9 * by_work.torque_cost);
+  EXPECT_EQ(by_positive.distance, by_work.distance);
+  EXPECT_NE(describe_rules(config, c.topology).find("positive-work budget"), std::string::npos);
+  EXPECT_NE(rules_options(config, c.topology).find("--work-budget --positive-work-only --budget"), std::string::npos);
 }
 
 // Where the energy goes, for the shipped default walker on rough terrain for 4 s (a dozen
