@@ -463,6 +463,15 @@ void TelemetryPlot::redraw() {
   x_->setRange(t0, t_end);
   set_nice_ticks(*x_, t_end - t0);
   set_nice_range(*y_, lo - pad, hi + pad);
+  // The value axis names the unit its channels share; channels of several units share the axis,
+  // and say so (each name in the legend carries its own).
+  const auto& all = three_d_ ? channels_3d() : channels();
+  QStringList units;
+  for (int c : shown_channels())
+    if (!units.contains(all[static_cast<std::size_t>(c)].unit)) units << all[static_cast<std::size_t>(c)].unit;
+  y_->setTitleText(units.size() == 1 && !units.front().isEmpty() ? QStringLiteral("[%1]").arg(units.front())
+                   : units.size() > 1                          ? tr("mixed units: see the legend")
+                                                               : QString());
 }
 
 }  // namespace walklab::widgets

@@ -55,6 +55,16 @@ void HistoryFilesTest::telemetry_plots_recorded_history() {
     }
   QVERIFY(y.min() <= knee_lo && knee_hi <= y.max());
   QCOMPARE(plot->time_axis().tickType(), QValueAxis::TicksDynamic);
+  // The value axis names the unit the shown channels share, and says when they mix.
+  QCOMPARE(y.titleText(), QStringLiteral("[rad]"));
+  const int right_knee_torque = 8;  // TelemetryPlot::channels() order
+  QCOMPARE(widgets::TelemetryPlot::channels()[right_knee_torque].unit, QStringLiteral("N m"));
+  plot->set_channel_shown(right_knee_torque, true);
+  plot->redraw();
+  QVERIFY2(y.titleText().contains(QStringLiteral("mixed")), qPrintable(y.titleText()));
+  plot->set_channel_shown(right_knee_torque, false);
+  plot->redraw();
+  QCOMPARE(y.titleText(), QStringLiteral("[rad]"));
   // Torque channels read the recorded motor torques.
   const auto sample = w->simulation().history().at(w->simulation().history().size() - 1);
   QVERIFY(sample.has_value());
