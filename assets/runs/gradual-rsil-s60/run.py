@@ -4,6 +4,8 @@
 Each stage drops the smallest-|w| links still outside the mask, runs CMA-ES on the
 remaining links under sil.json's own rules, and starts the next stage from its
 tournament winner. Resumable: a stage whose winner exists is skipped.
+Run from a copy in runs/gradual-rsil-s60/ (two levels below the repository, as the paths say),
+with W naming a walklab binary.
 """
 import json, os, subprocess, sys
 
