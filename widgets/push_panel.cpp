@@ -149,11 +149,14 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   update_list_buttons();
 }
 
+// The list signals while QWidget takes the panel's children down, after the buttons are gone:
+// it must not reach update_list_buttons then.
+PushPanel::~PushPanel() { disconnect(list_, nullptr, this, nullptr); }
+
 void PushPanel::update_list_buttons() {
-  // Replay needs a kept push chosen, Save list one kept. The list's own signals also come while
-  // the panel is taken down, after its buttons: hence the guards.
-  if (replay_) replay_->setEnabled(list_->currentRow() >= 0);
-  if (save_list_) save_list_->setEnabled(list_->count() > 0);
+  // Replay needs a kept push chosen, Save list one kept.
+  replay_->setEnabled(list_->currentRow() >= 0);
+  save_list_->setEnabled(list_->count() > 0);
 }
 
 PushSpec PushPanel::spec() const {

@@ -3,7 +3,6 @@
 // upper body's centre of mass or the hip, now or at a gait phase (a leg's next touchdown plus a
 // delay). Pushes can be kept in a list and replayed. A view: it emits push_requested and the
 // owner sends it to the simulation. GUI thread only.
-#include <QPointer>
 #include <QWidget>
 #include <vector>
 
@@ -31,6 +30,7 @@ class PushPanel : public QWidget {
 
  public:
   explicit PushPanel(QWidget* parent = nullptr);
+  ~PushPanel() override;
 
   /// The push the fields describe.
   PushSpec spec() const;
@@ -60,7 +60,8 @@ class PushPanel : public QWidget {
   QComboBox* when_;
   QPushButton* push_;
   QListWidget* list_;
-  QPointer<QPushButton> replay_, save_list_;
+  QPushButton* replay_ = nullptr;
+  QPushButton* save_list_ = nullptr;
   void update_list_buttons();
   std::vector<PushSpec> saved_;
 };

@@ -467,11 +467,13 @@ void TelemetryPlot::redraw() {
   // and say so (each name in the legend carries its own).
   const auto& all = three_d_ ? channels_3d() : channels();
   QStringList units;
-  for (int c : shown_channels())
-    if (!units.contains(all[static_cast<std::size_t>(c)].unit)) units << all[static_cast<std::size_t>(c)].unit;
-  y_->setTitleText(units.size() == 1 && !units.front().isEmpty() ? QStringLiteral("[%1]").arg(units.front())
-                   : units.size() > 1                          ? tr("mixed units: see the legend")
-                                                               : QString());
+  for (int c : shown_channels()) {
+    const QString& unit = all[static_cast<std::size_t>(c)].unit;
+    if (!unit.isEmpty() && !units.contains(unit)) units << unit;  // the stance leg's 0/1 has none
+  }
+  y_->setTitleText(units.size() == 1 ? QStringLiteral("[%1]").arg(units.front())
+                   : units.size() > 1 ? tr("mixed units: see the legend")
+                                      : QString());
 }
 
 }  // namespace walklab::widgets

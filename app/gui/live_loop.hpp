@@ -540,11 +540,11 @@ class LiveLoop {
     } else {
       const std::string where = format_seconds(r.time) + ", " + format_number(r.distance, "m");
       say(r.fell() ? "the walker fell at " + where + ": " + trial::describe(r.fall_reason)
-                   : "the trial ended at " + where + ": the walker " + trial::describe(r.end, self().budget_counts_work()));
+                   : "the trial ended at " + where + ": the walker " + trial::describe(r.end, self().budget_counts_work(), self().budget_counts_only_positive_work()));
       if (auto_restart_) {
         restart_countdown_ = 1.0;
         restart_message_ = r.fell() ? "restarted after the fall (" + trial::describe(r.fall_reason) + ")"
-                                    : "restarted: the last trial " + trial::describe(r.end, self().budget_counts_work());
+                                    : "restarted: the last trial " + trial::describe(r.end, self().budget_counts_work(), self().budget_counts_only_positive_work());
       }
     }
   }

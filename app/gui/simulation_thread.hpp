@@ -158,6 +158,7 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   /// The trial's result with the totals of the trials a branch continues.
   trial::TrialResult total_result() const;
   bool budget_counts_work() const { return config_.budget_counts_work; }
+  bool budget_counts_only_positive_work() const { return config_.budget_counts_only_positive_work; }
 
   biped2d::Vec9 external_force();
   void record_sample();

@@ -98,11 +98,14 @@ std::string describe(FallReason r) {
   return "?";
 }
 
-std::string describe(TrialEnd e, bool budget_counts_work) {
+std::string describe(TrialEnd e, bool budget_counts_work, bool only_positive_work) {
   switch (e) {
     case TrialEnd::kRunning: return "running";
     case TrialEnd::kFell: return "fell";
-    case TrialEnd::kBudgetSpent: return budget_counts_work ? "spent its work budget" : "spent its torque budget";
+    case TrialEnd::kBudgetSpent:
+      return !budget_counts_work ? "spent its torque budget"
+             : only_positive_work ? "spent its positive-work budget"
+                                  : "spent its work budget";
     case TrialEnd::kTimeLimit: return "reached the time cap";
   }
   return "?";

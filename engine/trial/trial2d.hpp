@@ -27,7 +27,7 @@ std::string to_string(TrialEnd e);
 /// The same in words, for people rather than files: "the upper body leaned too far", "spent its
 /// work budget" (to_string's names stay the JSON's and CSV's).
 std::string describe(FallReason r);
-std::string describe(TrialEnd e, bool budget_counts_work = false);
+std::string describe(TrialEnd e, bool budget_counts_work = false, bool only_positive_work = false);
 
 struct TrialConfig {
   double torque_budget = 3000.0;   ///< [N m s] Ct; 3000 for LPD, 1000 for FIL/SIL/RSIL (§2.7.3)

@@ -24,6 +24,8 @@ TEST(BatchCodec, RoundTripsAPrunedFilGeneration) {
   batch.config.flight_tolerance = 0.025;  // evaluate --flight-tolerance reaches every rank
   batch.config.max_collision_angle = 0.6;  // and --max-collision-angle
   batch.config.measure_contact_work = true;  // and evaluate --ledger's measurement
+  batch.config.budget_counts_work = true;    // and a budget on positive work alone
+  batch.config.budget_counts_only_positive_work = true;
   biped2d::Params params;
   params.knee_limit = biped2d::Params::stiff_knee_limit();
 
@@ -36,6 +38,8 @@ TEST(BatchCodec, RoundTripsAPrunedFilGeneration) {
   EXPECT_EQ(back.config.torque_budget, 1234.5);
   EXPECT_EQ(back.config.flight_tolerance, 0.025);
   EXPECT_TRUE(back.config.measure_contact_work);
+  EXPECT_TRUE(back.config.budget_counts_work);
+  EXPECT_TRUE(back.config.budget_counts_only_positive_work);
   EXPECT_EQ(back.config.max_collision_angle, 0.6);
   EXPECT_EQ(back.roughness, 0.7);
   ASSERT_EQ(back.controllers.size(), batch.controllers.size());

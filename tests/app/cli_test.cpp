@@ -681,6 +681,9 @@ TEST(Cli, RunKeepsItsOwnModelAcrossResumes) {
   r = run("evaluate -c " + kAssets + "/controllers/3d-sil.json --work-budget --budget 100 --trials 1 -q");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--work-budget"), std::string::npos) << r.err;
+  r = run("evaluate -c " + kAssets + "/controllers/3d-sil.json --positive-work-only --trials 1 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--positive-work-only: the 2D walker only"), std::string::npos) << r.err;
   // Its positive part only: needs --work-budget; a run records it and its resume keeps it.
   r = run("evolve --topology LPD --positive-work-only --budget 100 --population 4 --generations 1 --out " +
           (dir / "positive").string() + " -q");

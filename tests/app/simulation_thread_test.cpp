@@ -472,6 +472,20 @@ TEST(LiveSim, RestartsASecondAfterTheBudgetIsSpentAndSaysWhy) {
   }
 }
 
+// A fall is said in words, with why: the paper's hand-set LPD start falls within a few metres.
+TEST(LiveSim, SaysInWordsWhyTheWalkerFell) {
+  SimulationThread::Setup setup = make_setup(/*paused=*/false, /*speed=*/0.0);
+  setup.controller = io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/lpd-bootstrap.json");
+  SimulationThread sim(std::move(setup));
+  const auto ended = wait_for(sim, [](const Snapshot& s) { return s.finished && !s.message.empty(); },
+                              std::chrono::seconds(30));
+  ASSERT_TRUE(ended->finished);
+  ASSERT_TRUE(ended->result.fell()) << ended->message;
+  EXPECT_EQ(ended->message.rfind("the walker fell at ", 0), 0u) << ended->message;
+  EXPECT_NE(ended->message.find(trial::describe(ended->result.fall_reason)), std::string::npos) << ended->message;
+  EXPECT_EQ(ended->message.find('_'), std::string::npos) << "a code name: " << ended->message;
+}
+
 TEST(LiveSim, DestroyingWhileRunningOrWithCommandsQueuedJoinsPromptly) {
   struct Case {
     bool paused;

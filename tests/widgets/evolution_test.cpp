@@ -205,6 +205,18 @@ void EvolutionTest::runs_walk_the_windows_trial_rules() {
   QVERIFY2(QString::fromStdString(run->config.command).endsWith(QStringLiteral("--work-budget --budget 200 --flight-tolerance 0.02")),
            run->config.command.c_str());
 
+  // A budget on positive work alone reaches the run too.
+  work.positive_work_only = true;
+  w->set_trial_rules(work);
+  QVERIFY2(panel->trial_rules_text().startsWith(QStringLiteral("positive-work budget 200 J")),
+           qPrintable(panel->trial_rules_text()));
+  RUN_TO_END(*w, panel->start_button());
+  const std::optional<evolution::RunState> positive = w->evolution().state();
+  QVERIFY(positive.has_value());
+  QVERIFY(positive->config.trial.budget_counts_work && positive->config.trial.budget_counts_only_positive_work);
+  QVERIFY2(QString::fromStdString(positive->config.command).contains(QStringLiteral("--work-budget --positive-work-only --budget 200")),
+           positive->config.command.c_str());
+
   w->set_trial_rules({});
   s.topology = control::Topology::kFIL;
   panel->set_settings(s);

@@ -188,7 +188,7 @@ TEST(TransitionsFigure, EachStepsWorkIsWhereTheDataSays) {
   const double strike_loss = analysis::simplest_walker_work(steps[0], params).heel_strike_first;
   const double strike_loss_at_strike = analysis::simplest_walker_work_at_strike(steps[0], params).heel_strike_first;
   ASSERT_GT(strike_loss_at_strike, strike_loss + 20.0);
-  for (const double y : {75.0, 105.0}) {
+  for (const double y : {70.0, 105.0}) {
     if (std::abs(y - strike_loss) > 8.0 && std::abs(y - strike_loss_at_strike) > 8.0) {
       EXPECT_TRUE(is_background(pixel_at(image, area.to_pixel(1.5, y)))) << y;
     }
@@ -206,6 +206,7 @@ TEST(TransitionsFigure, EachStepsWorkIsWhereTheDataSays) {
     return static_cast<double>(grey_count) / (to.x - from.x + 1);
   };
   EXPECT_GT(grey_pixels_along(strike_loss_at_strike), 0.3);
+  EXPECT_LT(grey_pixels_along(strike_loss_at_strike), 0.85);  // dashed: gaps a solid line would not have
   EXPECT_LT(grey_pixels_along(strike_loss_at_strike + 15.0), 0.05);
   EXPECT_LT(grey_pixels_along(strike_loss_at_strike - 15.0), 0.05);
 }
