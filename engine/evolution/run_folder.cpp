@@ -31,8 +31,13 @@ RunFolder RunFolder::create(const std::filesystem::path& dir) {
 
 RunFolder RunFolder::open(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir)) throw InputError(dir.string() + ": no such run folder");
-  if (!std::filesystem::exists(dir / "checkpoint.json"))
+  if (!std::filesystem::exists(dir / "checkpoint.json")) {
+    // The runs shipped in assets/runs keep their checkpoints compressed.
+    if (std::filesystem::exists(dir / "checkpoint.json.gz"))
+      throw InputError(dir.string() + ": its checkpoint is compressed; unpack it first (gunzip -k " +
+                       (dir / "checkpoint.json.gz").string() + ")");
     throw InputError(dir.string() + ": has no checkpoint.json (not a run folder?)");
+  }
   return RunFolder(dir);
 }
 

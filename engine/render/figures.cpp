@@ -44,9 +44,12 @@ void draw_phases(cv::Mat& image, const PlotArea& a, const std::vector<analysis::
       std::snprintf(s, sizeof s, " (x%.3g)", p.scale);
       label += s;
     }
-    const double centre = a.to_pixel(0.5 * (p.start + p.end), a.y_min).x;
-    draw_text(image, label, {static_cast<int>(centre), a.rect.y + static_cast<int>(24 * k)}, 0.55 * k, kFigureInk,
-              Align::kCentre);
+    // Over the phase's middle, but inside the plot: a short last phase's label would run off
+    // its right edge.
+    const int half = text_width(label, 0.55 * k) / 2 + static_cast<int>(4 * k);
+    const int centre = std::clamp(static_cast<int>(a.to_pixel(0.5 * (p.start + p.end), a.y_min).x),
+                                  a.rect.x + half, std::max(a.rect.x + half, a.rect.x + a.rect.width - half));
+    draw_text(image, label, {centre, a.rect.y + static_cast<int>(24 * k)}, 0.55 * k, kFigureInk, Align::kCentre);
   }
 }
 

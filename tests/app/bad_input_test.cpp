@@ -171,6 +171,9 @@ TEST_F(BadInput, InitialStateFiles) {
 TEST_F(BadInput, RunFoldersAndCheckpoints) {
   fs::create_directories(kTmp / "not-a-run");
   expect_rejected("evolve --resume " + (kTmp / "not-a-run").string(), "has no checkpoint.json");
+  fs::create_directories(kTmp / "shipped-run");  // as assets/runs keeps them: compressed
+  write("shipped-run/checkpoint.json.gz", std::string("\x1f\x8b"));
+  expect_rejected("tournament --run " + (kTmp / "shipped-run").string(), "gunzip -k");
   fs::create_directories(kTmp / "corrupt-run");
   write("corrupt-run/checkpoint.json", std::string(R"({"format": "walklab-checkpoint", "version": 1, "config": {}})"));
   expect_rejected("evolve --resume " + (kTmp / "corrupt-run").string(), "config.model: missing");
