@@ -28,6 +28,8 @@ std::string readable(std::string name) {
 void draw_phases(cv::Mat& image, const PlotArea& a, const std::vector<analysis::PhaseSpan>& phases) {
   const double k = image.cols / 1200.0;
   const cv::Scalar line{150, 150, 150};
+  int previous_label_right = -1 << 20;  // a label that would overlap the one before goes a line lower
+  int row = 0;
   for (std::size_t i = 0; i < phases.size(); ++i) {
     const analysis::PhaseSpan& p = phases[i];
     if (i > 0) {
@@ -49,7 +51,10 @@ void draw_phases(cv::Mat& image, const PlotArea& a, const std::vector<analysis::
     const int half = text_width(label, 0.55 * k) / 2 + static_cast<int>(4 * k);
     const int centre = std::clamp(static_cast<int>(a.to_pixel(0.5 * (p.start + p.end), a.y_min).x),
                                   a.rect.x + half, std::max(a.rect.x + half, a.rect.x + a.rect.width - half));
-    draw_text(image, label, {centre, a.rect.y + static_cast<int>(24 * k)}, 0.55 * k, kFigureInk, Align::kCentre);
+    row = centre - half < previous_label_right ? row + 1 : 0;
+    previous_label_right = centre + half;
+    draw_text(image, label, {centre, a.rect.y + static_cast<int>((24 + 22 * row) * k)}, 0.55 * k, kFigureInk,
+              Align::kCentre);
   }
 }
 

@@ -127,6 +127,36 @@ TEST(FitnessFigure, PhasesAreMarkedWhereTheyBegin) {
   EXPECT_LT(colour_distance(pixel_at(image, area.to_pixel(20.0, 10.0)), kBestColour), 60);
 }
 
+// A short last phase's label stays inside the plot, and two close labels do not overprint.
+TEST(FitnessFigure, PhaseLabelsStayInsideAndApart) {
+  analysis::RunLog one = known_log();
+  one.rows.resize(1);
+  const analysis::StitchedCurves s = analysis::stitch_phases(
+      {{"FIL", {known_log()}, 1.0}, {"a long phase name", {one}, 1.0}, {"another long name", {one}, 1.0}});
+  FitnessFigureOptions options;
+  options.phases = s.phases;
+  PlotArea area;
+  const cv::Mat image = fitness_figure(s.curves, options, &area);
+  const int right = area.rect.x + area.rect.width;
+  int ink_beyond = 0;
+  for (int y = area.rect.y; y < area.rect.y + 80; ++y)
+    for (int x = right + 4; x < image.cols; ++x)  // past the frame and a phase line on it
+      if (!is_background(image.at<cv::Vec3b>(y, x))) ++ink_beyond;
+  EXPECT_EQ(ink_beyond, 0);
+  // Each label on its own line: ink in two separate bands of rows near the top right.
+  std::vector<int> inked_rows;
+  for (int y = area.rect.y + 2; y < area.rect.y + 80; ++y) {
+    bool ink = false;
+    for (int x = right - 250; x < right - 4 && !ink; ++x) ink = image.at<cv::Vec3b>(y, x)[0] < 100;
+    if (ink) inked_rows.push_back(y);
+  }
+  ASSERT_FALSE(inked_rows.empty());
+  int bands = 1;
+  for (std::size_t i = 1; i < inked_rows.size(); ++i)
+    if (inked_rows[i] > inked_rows[i - 1] + 1) ++bands;
+  EXPECT_GE(bands, 2);
+}
+
 TEST(DensityFigure, BrightWhereTheWalkerWasDarkElsewhere) {
   // Every stride holds variable 0 at 0.2 rad for the first half and -0.2 rad after.
   std::vector<analysis::Stride> strides(10);
