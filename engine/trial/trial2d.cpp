@@ -15,15 +15,16 @@ namespace inputs = walklab::control::biped2d_inputs;
 
 namespace {
 bool collision_angle_on(const TrialConfig& c) { return c.max_collision_angle < TrialConfig::kCollisionAngleOff; }
+// What the budget counts, as the rules and the end of a trial name it.
+const char* budget_kind(bool counts_work, bool only_positive_work) {
+  return !counts_work ? "torque budget" : only_positive_work ? "positive-work budget" : "work budget";
+}
 }  // namespace
 
 std::string describe_rules(const TrialConfig& c, control::Topology topology) {
   char text[200];
-  std::snprintf(text, sizeof text,
-                !c.budget_counts_work                ? "torque budget %.0f N m s"
-                : c.budget_counts_only_positive_work ? "positive-work budget %.0f J"
-                                                     : "work budget %.0f J",
-                c.torque_budget);
+  std::snprintf(text, sizeof text, "%s %.0f %s", budget_kind(c.budget_counts_work, c.budget_counts_only_positive_work),
+                c.torque_budget, c.budget_counts_work ? "J" : "N m s");
   std::string s = text;
   if (c.limits_in_budget) s += ", joint limits in it";
   if (c.flight_tolerance > 0.0) {
@@ -102,10 +103,7 @@ std::string describe(TrialEnd e, bool budget_counts_work, bool only_positive_wor
   switch (e) {
     case TrialEnd::kRunning: return "running";
     case TrialEnd::kFell: return "fell";
-    case TrialEnd::kBudgetSpent:
-      return !budget_counts_work ? "spent its torque budget"
-             : only_positive_work ? "spent its positive-work budget"
-                                  : "spent its work budget";
+    case TrialEnd::kBudgetSpent: return std::string("spent its ") + budget_kind(budget_counts_work, only_positive_work);
     case TrialEnd::kTimeLimit: return "reached the time cap";
   }
   return "?";
