@@ -15,6 +15,10 @@ namespace inputs = walklab::control::biped2d_inputs;
 
 namespace {
 bool collision_angle_on(const TrialConfig& c) { return c.max_collision_angle < TrialConfig::kCollisionAngleOff; }
+// A work budget's charge for a torque at a joint rate, per second: |τ φ̇|, or only its positive part.
+double budget_power(const TrialConfig& c, double torque, double rate) {
+  return c.budget_counts_only_positive_work ? std::max(0.0, torque * rate) : std::abs(torque * rate);
+}
 // What the budget counts, as the rules and the end of a trial name it.
 const char* budget_kind(bool counts_work, bool only_positive_work) {
   return !counts_work ? "torque budget" : only_positive_work ? "positive-work budget" : "work budget";
@@ -189,8 +193,7 @@ void Trial2D::account(const State& before) {
       if (config_.budget_counts_work) {
         double torque_time = 0.0;  // reported per role below; the budget spends work instead
         add_motor_work(torque, rate, h, torque_time, result_.positive_work);
-        result_.torque_cost += (config_.budget_counts_only_positive_work ? std::max(0.0, torque * rate)
-                                                                         : std::abs(torque * rate)) * h;
+        result_.torque_cost += budget_power(config_, torque, rate) * h;
       } else {
         add_motor_work(torque, rate, h, result_.torque_cost, result_.positive_work);
       }
@@ -202,10 +205,8 @@ void Trial2D::account(const State& before) {
       const double limit_cost = std::abs(info_.limits.at(joint, leg)) * h;
       result_.motors.limit_torque_cost[role] += limit_cost;
       if (config_.limits_in_budget)
-        result_.torque_cost += !config_.budget_counts_work ? limit_cost
-                               : config_.budget_counts_only_positive_work
-                                   ? std::max(0.0, info_.limits.at(joint, leg) * rate) * h
-                                   : std::abs(info_.limits.at(joint, leg) * rate) * h;
+        result_.torque_cost +=
+            config_.budget_counts_work ? budget_power(config_, info_.limits.at(joint, leg), rate) * h : limit_cost;
     }
 
   // The ground's work over the step: force times the point's displacement, h v with v the new
