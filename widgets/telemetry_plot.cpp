@@ -1,7 +1,5 @@
 #include "widgets/telemetry_plot.hpp"
 
-#include "widgets/chart_style.hpp"
-
 #include <QHBoxLayout>
 #include <QListWidget>
 #include <QSignalBlocker>
@@ -15,6 +13,7 @@
 #include <cstdio>
 
 #include "biped2d/joints.hpp"
+#include "widgets/chart_style.hpp"
 
 namespace walklab::widgets {
 
@@ -48,57 +47,72 @@ enum ChannelId : int {
 
 }  // namespace
 
+namespace {
+QColor part_colour(TelemetryPlot::Part part) {
+  using Part = TelemetryPlot::Part;
+  switch (part) {
+    case Part::kHip:
+      return {31, 119, 180};
+    case Part::kKnee:
+      return {240, 120, 10};
+    case Part::kAnkle:
+      return {44, 160, 44};
+    case Part::kAnkleRoll:  // the ankle's second angle (3D): its first's hue, lighter
+      return QColor(44, 160, 44).lighter(150);
+    case Part::kAdduction:
+    case Part::kHeel:
+      return {148, 103, 189};
+    case Part::kToe:
+    case Part::kFoot:
+      return {140, 86, 75};
+    case Part::kLean:
+      return {80, 80, 80};
+    case Part::kTorsoRoll:
+      return QColor(80, 80, 80).lighter(150);
+    case Part::kStance:
+      return {0, 0, 0};
+    case Part::kCost:
+      return {214, 39, 40};
+    case Part::kHipSpeed:
+      return {23, 170, 190};
+    case Part::kHipHeight:
+      return {160, 160, 20};
+    case Part::kHipSideways:
+      return {220, 100, 180};
+  }
+  return {127, 127, 127};
+}
+}  // namespace
+
 QPen TelemetryPlot::channel_pen(const Channel& channel) {
-  // First match wins: the hip's speed, height and sideways place before the hip joint.
-  struct Hue {
-    const char* word;
-    QColor colour;
-  };
-  static const Hue hues[] = {
-      {"hip speed", QColor(23, 170, 190)},  {"hip height", QColor(160, 160, 20)},
-      {"hip sideways", QColor(220, 100, 180)}, {"adduction", QColor(148, 103, 189)},
-      {"hip", QColor(31, 119, 180)},        {"knee", QColor(240, 120, 10)},
-      {"ankle", QColor(44, 160, 44)},       {"heel", QColor(148, 103, 189)},
-      {"toe", QColor(140, 86, 75)},         {"foot", QColor(140, 86, 75)},
-      {"lean", QColor(80, 80, 80)},         {"torso", QColor(80, 80, 80)},
-      {"stance leg", QColor(0, 0, 0)},      {"cost", QColor(214, 39, 40)},
-  };
-  const QString& name = channel.name;
-  QColor colour(127, 127, 127);
-  for (const Hue& h : hues)
-    if (name.contains(QLatin1String(h.word))) {
-      colour = h.colour;
-      break;
-    }
-  if (name.contains(QLatin1String("torque"))) colour = colour.darker(165);
-  if (name.contains(QLatin1String("roll"))) colour = colour.lighter(150);  // the ankle's second angle (3D)
-  QPen pen(colour, 1.6);
-  if (name.startsWith(QLatin1String("left"))) pen.setStyle(Qt::DashLine);
+  QPen pen(channel.torque ? part_colour(channel.part).darker(165) : part_colour(channel.part), 1.6);
+  if (channel.side == Side::kLeft) pen.setStyle(Qt::DashLine);
   return pen;
 }
 
 const std::vector<TelemetryPlot::Channel>& TelemetryPlot::channels() {
-  static const std::vector<Channel> list = {{tr("right hip angle"), QStringLiteral("rad")},
-                                            {tr("right knee angle"), QStringLiteral("rad")},
-                                            {tr("right ankle angle"), QStringLiteral("rad")},
-                                            {tr("left hip angle"), QStringLiteral("rad")},
-                                            {tr("left knee angle"), QStringLiteral("rad")},
-                                            {tr("left ankle angle"), QStringLiteral("rad")},
-                                            {tr("upper-body lean"), QStringLiteral("rad")},
-                                            {tr("right hip torque"), QStringLiteral("N m")},
-                                            {tr("right knee torque"), QStringLiteral("N m")},
-                                            {tr("right ankle torque"), QStringLiteral("N m")},
-                                            {tr("left hip torque"), QStringLiteral("N m")},
-                                            {tr("left knee torque"), QStringLiteral("N m")},
-                                            {tr("left ankle torque"), QStringLiteral("N m")},
-                                            {tr("right heel contact"), QStringLiteral("0/1")},
-                                            {tr("right toe contact"), QStringLiteral("0/1")},
-                                            {tr("left heel contact"), QStringLiteral("0/1")},
-                                            {tr("left toe contact"), QStringLiteral("0/1")},
-                                            {tr("stance leg (0 right)"), QStringLiteral("")},
-                                            {tr("torque cost"), QStringLiteral("N m s")},
-                                            {tr("hip speed"), QStringLiteral("m/s")},
-                                            {tr("hip height"), QStringLiteral("m")}};
+  static const std::vector<Channel> list = {
+      {tr("right hip angle"), QStringLiteral("rad"), Part::kHip, Side::kRight},
+      {tr("right knee angle"), QStringLiteral("rad"), Part::kKnee, Side::kRight},
+      {tr("right ankle angle"), QStringLiteral("rad"), Part::kAnkle, Side::kRight},
+      {tr("left hip angle"), QStringLiteral("rad"), Part::kHip, Side::kLeft},
+      {tr("left knee angle"), QStringLiteral("rad"), Part::kKnee, Side::kLeft},
+      {tr("left ankle angle"), QStringLiteral("rad"), Part::kAnkle, Side::kLeft},
+      {tr("upper-body lean"), QStringLiteral("rad"), Part::kLean},
+      {tr("right hip torque"), QStringLiteral("N m"), Part::kHip, Side::kRight, true},
+      {tr("right knee torque"), QStringLiteral("N m"), Part::kKnee, Side::kRight, true},
+      {tr("right ankle torque"), QStringLiteral("N m"), Part::kAnkle, Side::kRight, true},
+      {tr("left hip torque"), QStringLiteral("N m"), Part::kHip, Side::kLeft, true},
+      {tr("left knee torque"), QStringLiteral("N m"), Part::kKnee, Side::kLeft, true},
+      {tr("left ankle torque"), QStringLiteral("N m"), Part::kAnkle, Side::kLeft, true},
+      {tr("right heel contact"), QStringLiteral("0/1"), Part::kHeel, Side::kRight},
+      {tr("right toe contact"), QStringLiteral("0/1"), Part::kToe, Side::kRight},
+      {tr("left heel contact"), QStringLiteral("0/1"), Part::kHeel, Side::kLeft},
+      {tr("left toe contact"), QStringLiteral("0/1"), Part::kToe, Side::kLeft},
+      {tr("stance leg (0 right)"), QStringLiteral(""), Part::kStance},
+      {tr("torque cost"), QStringLiteral("N m s"), Part::kCost},
+      {tr("hip speed"), QStringLiteral("m/s"), Part::kHipSpeed},
+      {tr("hip height"), QStringLiteral("m"), Part::kHipHeight}};
   return list;
 }
 
@@ -183,31 +197,32 @@ enum Channel3D : int {
 }  // namespace
 
 const std::vector<TelemetryPlot::Channel>& TelemetryPlot::channels_3d() {
-  static const std::vector<Channel> list = {{tr("right hip angle"), QStringLiteral("rad")},
-                                            {tr("right knee angle"), QStringLiteral("rad")},
-                                            {tr("right ankle pitch"), QStringLiteral("rad")},
-                                            {tr("right ankle roll"), QStringLiteral("rad")},
-                                            {tr("left hip angle"), QStringLiteral("rad")},
-                                            {tr("left knee angle"), QStringLiteral("rad")},
-                                            {tr("left ankle pitch"), QStringLiteral("rad")},
-                                            {tr("left ankle roll"), QStringLiteral("rad")},
-                                            {tr("hip adduction"), QStringLiteral("rad")},
-                                            {tr("torso pitch"), QStringLiteral("rad")},
-                                            {tr("torso roll"), QStringLiteral("rad")},
-                                            {tr("right hip torque"), QStringLiteral("N m")},
-                                            {tr("right knee torque"), QStringLiteral("N m")},
-                                            {tr("right ankle torque"), QStringLiteral("N m")},
-                                            {tr("left hip torque"), QStringLiteral("N m")},
-                                            {tr("left knee torque"), QStringLiteral("N m")},
-                                            {tr("left ankle torque"), QStringLiteral("N m")},
-                                            {tr("hip adduction torque"), QStringLiteral("N m")},
-                                            {tr("right foot contact"), QStringLiteral("0/1")},
-                                            {tr("left foot contact"), QStringLiteral("0/1")},
-                                            {tr("stance leg (0 right)"), QStringLiteral("")},
-                                            {tr("torque cost"), QStringLiteral("N m s")},
-                                            {tr("hip speed"), QStringLiteral("m/s")},
-                                            {tr("hip height"), QStringLiteral("m")},
-                                            {tr("hip sideways (left +)"), QStringLiteral("m")}};
+  static const std::vector<Channel> list = {
+      {tr("right hip angle"), QStringLiteral("rad"), Part::kHip, Side::kRight},
+      {tr("right knee angle"), QStringLiteral("rad"), Part::kKnee, Side::kRight},
+      {tr("right ankle pitch"), QStringLiteral("rad"), Part::kAnkle, Side::kRight},
+      {tr("right ankle roll"), QStringLiteral("rad"), Part::kAnkleRoll, Side::kRight},
+      {tr("left hip angle"), QStringLiteral("rad"), Part::kHip, Side::kLeft},
+      {tr("left knee angle"), QStringLiteral("rad"), Part::kKnee, Side::kLeft},
+      {tr("left ankle pitch"), QStringLiteral("rad"), Part::kAnkle, Side::kLeft},
+      {tr("left ankle roll"), QStringLiteral("rad"), Part::kAnkleRoll, Side::kLeft},
+      {tr("hip adduction"), QStringLiteral("rad"), Part::kAdduction},
+      {tr("torso pitch"), QStringLiteral("rad"), Part::kLean},
+      {tr("torso roll"), QStringLiteral("rad"), Part::kTorsoRoll},
+      {tr("right hip torque"), QStringLiteral("N m"), Part::kHip, Side::kRight, true},
+      {tr("right knee torque"), QStringLiteral("N m"), Part::kKnee, Side::kRight, true},
+      {tr("right ankle torque"), QStringLiteral("N m"), Part::kAnkle, Side::kRight, true},
+      {tr("left hip torque"), QStringLiteral("N m"), Part::kHip, Side::kLeft, true},
+      {tr("left knee torque"), QStringLiteral("N m"), Part::kKnee, Side::kLeft, true},
+      {tr("left ankle torque"), QStringLiteral("N m"), Part::kAnkle, Side::kLeft, true},
+      {tr("hip adduction torque"), QStringLiteral("N m"), Part::kAdduction, Side::kNone, true},
+      {tr("right foot contact"), QStringLiteral("0/1"), Part::kFoot, Side::kRight},
+      {tr("left foot contact"), QStringLiteral("0/1"), Part::kFoot, Side::kLeft},
+      {tr("stance leg (0 right)"), QStringLiteral(""), Part::kStance},
+      {tr("torque cost"), QStringLiteral("N m s"), Part::kCost},
+      {tr("hip speed"), QStringLiteral("m/s"), Part::kHipSpeed},
+      {tr("hip height"), QStringLiteral("m"), Part::kHipHeight},
+      {tr("hip sideways (left +)"), QStringLiteral("m"), Part::kHipSideways}};
   return list;
 }
 
@@ -345,7 +360,8 @@ void TelemetryPlot::build_channels() {
   // The joint angles a person tuning a gait looks at first: knees and hips (3D: and the
   // adduction that keeps the walker from falling sideways).
   if (three_d_) {
-    for (int c : {k3RightKnee, k3LeftKnee, k3RightHip, k3LeftHip, k3HipAdduction}) set_channel_shown(c, true);
+    for (int c : {k3RightKnee, k3LeftKnee, k3RightHip, k3LeftHip, k3HipAdduction})
+      set_channel_shown(c, true);
   } else {
     for (int c : {kRightKnee, kLeftKnee, kRightHip, kLeftHip}) set_channel_shown(c, true);
   }
@@ -408,15 +424,20 @@ int TelemetryPlot::point_count(int channel) const {
 }
 
 namespace {
-double sample_time(const SimSample& s) { return s.state.time; }
-double sample_time(const SimSample3D& s) { return s.sensors.time; }
+double sample_time(const SimSample& s) {
+  return s.state.time;
+}
+double sample_time(const SimSample3D& s) {
+  return s.sensors.time;
+}
 
 template <class Sample, class Value>
 void write_samples_csv(std::ostream& out, const std::vector<TelemetryPlot::Channel>& channels,
                        const std::vector<Sample>& samples, Value value) {
   out << "time [s]";
   for (const TelemetryPlot::Channel& c : channels)
-    out << ',' << c.name.toStdString() << (c.unit.isEmpty() ? "" : " [" + c.unit.toStdString() + "]");
+    out << ',' << c.name.toStdString()
+        << (c.unit.isEmpty() ? "" : " [" + c.unit.toStdString() + "]");
   out << '\n';
   char number[32];
   for (const Sample& s : samples) {
@@ -471,7 +492,7 @@ void TelemetryPlot::redraw() {
     const QString& unit = all[static_cast<std::size_t>(c)].unit;
     if (!unit.isEmpty() && !units.contains(unit)) units << unit;  // the stance leg's 0/1 has none
   }
-  y_->setTitleText(units.size() == 1 ? QStringLiteral("[%1]").arg(units.front())
+  y_->setTitleText(units.size() == 1  ? QStringLiteral("[%1]").arg(units.front())
                    : units.size() > 1 ? tr("mixed units: see the legend")
                                       : QString());
 }

@@ -25,14 +25,37 @@ class TelemetryPlot : public QWidget {
   Q_OBJECT
 
  public:
+  /// What a channel measures, for its colour: a joint or a quantity of the whole walker.
+  enum class Part {
+    kHip,
+    kKnee,
+    kAnkle,
+    kAnkleRoll,
+    kAdduction,
+    kLean,
+    kTorsoRoll,
+    kHeel,
+    kToe,
+    kFoot,
+    kStance,
+    kCost,
+    kHipSpeed,
+    kHipHeight,
+    kHipSideways
+  };
+  enum class Side { kNone, kRight, kLeft };
   /// What can be plotted; the value of each channel in a sample is channel_value().
   struct Channel {
     QString name;
     QString unit;
+    Part part;
+    Side side = Side::kNone;
+    bool torque = false;  ///< a motor's torque rather than its joint's angle
   };
   static const std::vector<Channel>& channels();
   /// How a channel is drawn: its joint or quantity by hue (hips blue, knees orange, ankles
   /// green, ...), a torque darker than its angle, the left leg dashed where the right is solid.
+  /// It reads the channel's part, side and kind, never its name, which a translation changes.
   static QPen channel_pen(const Channel& channel);
   static double channel_value(int channel, const SimSample& sample);
   /// The 3D walker's channels and their values.

@@ -256,11 +256,22 @@ void HistoryFilesTest::telemetry_channels_are_told_apart() {
                  qPrintable((*list)[a].name + QStringLiteral(" and ") + (*list)[b].name + QStringLiteral(" look alike")));
       }
   }
-  const auto pen = [](const char* name) { return TelemetryPlot::channel_pen({QString::fromLatin1(name), {}}); };
-  QCOMPARE(pen("right knee angle").color(), pen("left knee angle").color());
-  QVERIFY(pen("right knee angle").style() == Qt::SolidLine && pen("left knee angle").style() == Qt::DashLine);
-  QVERIFY(pen("right knee angle").color() != pen("right hip angle").color());
-  QVERIFY(pen("right knee torque").color().lightness() < pen("right knee angle").color().lightness());
+  using Part = TelemetryPlot::Part;
+  using Side = TelemetryPlot::Side;
+  const auto pen = [](Part part, Side side, bool torque = false) {
+    return TelemetryPlot::channel_pen({QStringLiteral("any name"), {}, part, side, torque});
+  };
+  QCOMPARE(pen(Part::kKnee, Side::kRight).color(), pen(Part::kKnee, Side::kLeft).color());
+  QVERIFY(pen(Part::kKnee, Side::kRight).style() == Qt::SolidLine &&
+          pen(Part::kKnee, Side::kLeft).style() == Qt::DashLine);
+  QVERIFY(pen(Part::kKnee, Side::kRight).color() != pen(Part::kHip, Side::kRight).color());
+  QVERIFY(pen(Part::kKnee, Side::kRight, true).color().lightness() <
+          pen(Part::kKnee, Side::kRight).color().lightness());
+  // The look comes from what a channel measures, not from its name: a translated name (here a
+  // German one) draws as the English one does.
+  TelemetryPlot::Channel translated = TelemetryPlot::channels()[1];
+  translated.name = QStringLiteral("Kniewinkel rechts");
+  QCOMPARE(TelemetryPlot::channel_pen(translated), TelemetryPlot::channel_pen(TelemetryPlot::channels()[1]));
 }
 
 void HistoryFilesTest::pushes_save_load_and_replay() {
