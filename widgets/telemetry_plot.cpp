@@ -50,18 +50,21 @@ enum ChannelId : int {
 namespace {
 QColor part_colour(TelemetryPlot::Part part) {
   using Part = TelemetryPlot::Part;
+  // Hues of their own: the scene draws the stance leg blue and the swing leg orange, and the
+  // connection matrix weights red and blue, so no joint here is either.
   switch (part) {
     case Part::kHip:
-      return {31, 119, 180};
+      return {148, 103, 189};
     case Part::kKnee:
-      return {240, 120, 10};
+      return {23, 170, 190};
     case Part::kAnkle:
       return {44, 160, 44};
     case Part::kAnkleRoll:  // the ankle's second angle (3D): its first's hue, lighter
       return QColor(44, 160, 44).lighter(150);
     case Part::kAdduction:
+      return {199, 21, 133};
     case Part::kHeel:
-      return {148, 103, 189};
+      return {188, 189, 34};
     case Part::kToe:
     case Part::kFoot:
       return {140, 86, 75};
@@ -74,11 +77,11 @@ QColor part_colour(TelemetryPlot::Part part) {
     case Part::kCost:
       return {214, 39, 40};
     case Part::kHipSpeed:
-      return {23, 170, 190};
+      return {227, 119, 194};
     case Part::kHipHeight:
-      return {160, 160, 20};
+      return {0, 100, 0};
     case Part::kHipSideways:
-      return {220, 100, 180};
+      return {128, 0, 0};
   }
   return {127, 127, 127};
 }

@@ -53,9 +53,10 @@ class TelemetryPlot : public QWidget {
     bool torque = false;  ///< a motor's torque rather than its joint's angle
   };
   static const std::vector<Channel>& channels();
-  /// How a channel is drawn: its joint or quantity by hue (hips blue, knees orange, ankles
-  /// green, ...), a torque darker than its angle, the left leg dashed where the right is solid.
-  /// It reads the channel's part, side and kind, never its name, which a translation changes.
+  /// How a channel is drawn: its joint or quantity by hue (hips purple, knees cyan, ankles
+  /// green, ...; not the scene's blue and orange legs), a torque darker than its angle, the left
+  /// leg dashed where the right is solid. It reads the channel's part, side and kind, never its
+  /// name, which a translation changes.
   static QPen channel_pen(const Channel& channel);
   static double channel_value(int channel, const SimSample& sample);
   /// The 3D walker's channels and their values.

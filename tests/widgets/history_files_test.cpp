@@ -12,6 +12,7 @@
 
 #include "app/gui/evolution_runner.hpp"
 #include "app/gui/run_browser.hpp"
+#include "render/draw2d.hpp"
 #include "gui_fixture.hpp"
 #include "widgets/controller_model.hpp"
 #include "widgets/fitness_chart.hpp"
@@ -267,6 +268,15 @@ void HistoryFilesTest::telemetry_channels_are_told_apart() {
   QVERIFY(pen(Part::kKnee, Side::kRight).color() != pen(Part::kHip, Side::kRight).color());
   QVERIFY(pen(Part::kKnee, Side::kRight, true).color().lightness() <
           pen(Part::kKnee, Side::kRight).color().lightness());
+  // A joint's hue is none of the scene's leg colours (stance blue, swing orange), so that a blue
+  // line is not read as the stance leg.
+  const render::WalkerColours legs;
+  for (const cv::Scalar& leg : {legs.stance_leg, legs.swing_leg})
+    for (const Part part : {Part::kHip, Part::kKnee, Part::kAnkle}) {
+      const QColor hue = pen(part, Side::kRight).color();
+      const double apart = std::abs(hue.red() - leg[2]) + std::abs(hue.green() - leg[1]) + std::abs(hue.blue() - leg[0]);
+      QVERIFY2(apart > 90, qPrintable(hue.name()));
+    }
   // The look comes from what a channel measures, not from its name: a translated name (here a
   // German one) draws as the English one does.
   TelemetryPlot::Channel translated = TelemetryPlot::channels()[1];
