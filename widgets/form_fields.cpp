@@ -1,7 +1,11 @@
 #include "widgets/form_fields.hpp"
 
+#include <QAbstractSpinBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QGridLayout>
+#include <QKeyEvent>
+#include <QKeySequence>
 #include <QLabel>
 #include <QSpinBox>
 #include <QThread>
@@ -32,6 +36,33 @@ QDoubleSpinBox* trial_seconds_field(QWidget* parent, const QString& what) {
                                   "budget (the paper: 120 s)")
                           .arg(what));
   return seconds;
+}
+
+bool FieldGuard::eventFilter(QObject* watched, QEvent* event) {
+  // The field itself, or the line edit inside it that has the keyboard.
+  auto* field = qobject_cast<QAbstractSpinBox*>(watched);
+  if (!field && watched->parent()) field = qobject_cast<QAbstractSpinBox*>(watched->parent());
+  if (!field) return false;
+  switch (event->type()) {
+    case QEvent::Polish:
+      // Not Qt's WheelFocus: a wheel turned over a field must not give it the keyboard (and
+      // with it the wheel).
+      if (field == watched) field->setFocusPolicy(Qt::StrongFocus);
+      return false;
+    case QEvent::Wheel:
+      if (field == watched && !field->hasFocus()) {
+        event->ignore();  // on to the field's parents: the panel scrolls
+        return true;
+      }
+      return false;
+    case QEvent::ShortcutOverride: {
+      auto* key = static_cast<QKeyEvent*>(event);
+      // Not accepted, so the window's Undo and Redo shortcuts take the key.
+      return key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo);
+    }
+    default:
+      return false;
+  }
 }
 
 }  // namespace walklab::widgets

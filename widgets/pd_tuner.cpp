@@ -39,7 +39,9 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent) : QWidget(parent), mod
       } else {
         box->setRange(-100000.0, 100000.0);
         box->setDecimals(f == kKp ? 1 : 2);
-        box->setSingleStep(f == kKp ? 10.0 : 1.0);
+        // A step of about a tenth of the gain's size, not a fixed 10 or 1 that would take a
+        // swing knee's kp of 3 to 13.
+        box->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
       }
       grid->addWidget(box, n + 1, f + 1);
       boxes_[n][f] = box;

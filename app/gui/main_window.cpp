@@ -18,6 +18,7 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QScreen>
 #include <QScrollArea>
@@ -41,6 +42,7 @@
 #include "widgets/connection_matrix.hpp"
 #include "widgets/controller_model.hpp"
 #include "widgets/evolution_panel.hpp"
+#include "widgets/form_fields.hpp"
 #include "widgets/history_bar.hpp"
 #include "widgets/message_bar.hpp"
 #include "widgets/motor_cost_table.hpp"
@@ -98,6 +100,7 @@ QWidget* titled(const QString& title, QWidget* content, QWidget* parent) {
 MainWindow::MainWindow(const biped2d::Params& params, const control::Controller& controller,
                        Options options, QWidget* parent)
     : QMainWindow(parent), options_(std::move(options)) {
+  qApp->installEventFilter(new widgets::FieldGuard(this));  // no gain changed by a stray wheel
   if (const std::optional<trial::TrialConfig>& c = options_.trial_config) {  // the dialog shows them
     trial_rules_ = {c->budget_counts_work, c->torque_budget, c->limits_in_budget, c->flight_tolerance,
                     c->max_collision_angle, c->budget_counts_only_positive_work};
@@ -235,11 +238,8 @@ void MainWindow::build_menus() {
   open->setShortcut(QKeySequence::Open);
   recent_menu_ = file->addMenu(tr("Open &recent"));
   rebuild_recent_menu();
-  QAction* save = file->addAction(tr("&Save controller as…"), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save controller"), controller_path_,
-                                                      tr("Controllers (*.json)"));
-    if (!path.isEmpty()) save_controller(path);
-  });
+  QAction* save =
+      file->addAction(tr("&Save controller as…"), this, &MainWindow::ask_save_controller);
   save->setShortcut(QKeySequence::SaveAs);
   file->addSeparator();
   file->addAction(tr("Open run &folder…"), this, [this] {
@@ -893,7 +893,35 @@ void MainWindow::update_title() {
             .arg(c.connection_count()));
 }
 
+bool MainWindow::ask_save_controller() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save controller"), controller_path_,
+                                                    tr("Controllers (*.json)"));
+  return !path.isEmpty() && save_controller(path);
+}
+
+bool MainWindow::may_drop_edits() {
+  if (model_->undo_stack()->isClean()) return true;
+  QMessageBox box(QMessageBox::Question, tr("Unsaved edits"),
+                  tr("The controller has edits that are not saved (the last: %1). Save it first?")
+                      .arg(model_->undo_stack()->undoText()),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName(QStringLiteral("unsaved_edits"));
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save:
+      return ask_save_controller();
+    case QMessageBox::Discard:
+      return true;
+    default:
+      return false;
+  }
+}
+
 void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!may_drop_edits()) {
+    e->ignore();
+    return;
+  }
   if (options_.use_settings)
     QSettings().setValue(QStringLiteral("window/geometry"), saveGeometry());
   e->accept();

@@ -147,6 +147,11 @@ class MainWindow : public QMainWindow {
   void rebuild_recent_menu();
   void show_error(const QString& text);
   void update_title();
+  /// Asks where to save the controller (a file dialog); false when cancelled or the save failed.
+  bool ask_save_controller();
+  /// True when the controller has no unsaved edits, or the user saved or dropped them when asked;
+  /// false to keep the window open.
+  bool may_drop_edits();
   void read_history();
   void read_history3d();
   void ask_recording();

@@ -5,9 +5,12 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <cmath>
 #include <numbers>
 #include <fstream>
@@ -163,6 +166,73 @@ void MainWindowTest::pd_tuner_changes_matrix_and_simulation() {
   // Undo brings the tuner back.
   w->controller_model().undo_stack()->undo();
   QVERIFY(std::abs(kp->value() - old_kp) < 0.05);
+}
+
+// A wheel turned over a gain field that has not been clicked scrolls the panel and leaves the
+// gain; in a clicked field one notch moves the gain by about a tenth of its size, and Ctrl+Z
+// there undoes it through the window's history.
+void MainWindowTest::stray_wheel_leaves_gains_and_undo_reaches_the_window() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  w->activateWindow();
+  const int n = inputs::kSwingKneeNetwork;
+  QDoubleSpinBox* kp = w->pd_tuner()->spin_box(n, widgets::PdTuner::kKp);
+  w->show_tab(w->pd_tuner());
+  kp->setValue(3.1);
+  const int steps = w->controller_model().undo_stack()->count();
+  const auto notch = [kp] {
+    const QPointF at(kp->width() / 2.0, kp->height() / 2.0);
+    QWheelEvent wheel(at, kp->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(kp, &wheel);
+  };
+  QVERIFY(!kp->hasFocus());
+  notch();
+  QCOMPARE(kp->value(), 3.1);
+  QCOMPARE(w->controller_model().undo_stack()->count(), steps);
+  QCOMPARE(kp->focusPolicy(), Qt::StrongFocus);
+  kp->setFocus();
+  QTRY_VERIFY(kp->hasFocus());
+  notch();
+  QVERIFY2(kp->value() > 3.15 && kp->value() < 3.5, qPrintable(QString::number(kp->value())));
+  QCOMPARE(w->controller_model().undo_stack()->count(), steps + 1);
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Z, Qt::ControlModifier);
+  QTRY_COMPARE(kp->value(), 3.1);
+  QCOMPARE(w->controller_model().undo_stack()->index(), steps);
+}
+
+// Closing the window (File → Quit) with unsaved edits asks first: Cancel keeps the window and
+// the edit, Discard closes it. Without edits it closes at once.
+void MainWindowTest::closing_with_edits_asks_first() {
+  const auto answer = [](QMessageBox::StandardButton button, bool* asked) {
+    QTimer::singleShot(0, [button, asked] {
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      *asked = box && box->objectName() == QStringLiteral("unsaved_edits");
+      if (box) box->button(button)->click();
+    });
+  };
+  {
+    auto w = make_window();
+    w->show();
+    QVERIFY(w->close());  // nothing edited: no question
+  }
+  auto w = make_window();
+  w->show();
+  QDoubleSpinBox* kp = w->pd_tuner()->spin_box(inputs::kStanceKneeNetwork, widgets::PdTuner::kKp);
+  kp->setValue(kp->value() + 50.0);
+  QVERIFY(w->windowTitle().contains(QStringLiteral("edited")));
+  bool asked = false;
+  answer(QMessageBox::Cancel, &asked);
+  QVERIFY(!w->close());
+  QVERIFY(asked);
+  QVERIFY(w->isVisible());
+  QVERIFY(!w->controller_model().undo_stack()->isClean());
+  asked = false;
+  answer(QMessageBox::Discard, &asked);
+  QVERIFY(w->close());
+  QVERIFY(asked);
+  QVERIFY(!w->isVisible());
 }
 
 void MainWindowTest::push_changes_velocity() {

@@ -11,6 +11,8 @@ class MainWindowTest : public QObject {
   void weight_edit_changes_next_torque();
   void wheel_and_drag_change_weight_in_one_undo_step();
   void pd_tuner_changes_matrix_and_simulation();
+  void stray_wheel_leaves_gains_and_undo_reaches_the_window();
+  void closing_with_edits_asks_first();
   void push_changes_velocity();
   void mouse_drag_pulls_walker();
   void bad_file_changes_nothing();
