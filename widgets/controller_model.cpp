@@ -62,6 +62,7 @@ bool ControllerModel::set_link(int network, int input, bool connected) {
   if (controller_.networks[network].mask[input] == connected) return true;
   control::Controller after = controller_;
   after.networks[network].mask[input] = connected;
+  after.topology = control::topology_of_links(after);  // a pruned FIL is a SIL
   push(std::move(after),
        (connected ? tr("restore %1") : tr("prune %1")).arg(link_name(controller_, network, input)),
        -1, false);
@@ -98,6 +99,12 @@ void ControllerModel::replace(const control::Controller& controller, const QStri
 void ControllerModel::reset(const control::Controller& controller) {
   controller_ = controller;
   undo_.clear();
+  emit changed();
+}
+
+void ControllerModel::set_identity(const std::string& name, const control::Provenance& provenance) {
+  controller_.name = name;
+  controller_.provenance = provenance;
   emit changed();
 }
 

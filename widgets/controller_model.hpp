@@ -37,6 +37,10 @@ class ControllerModel : public QObject {
   /// Takes the controller without an undo step and without `edited` (the initial controller).
   void reset(const control::Controller& controller);
 
+  /// Gives the controller a new name and provenance (a file saved from it), without an undo step
+  /// and without `edited`: the walker is the same.
+  void set_identity(const std::string& name, const control::Provenance& provenance);
+
   /// Applies a state from the undo stack (used by the undo commands).
   void apply(const control::Controller& controller);
 

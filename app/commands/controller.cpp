@@ -67,7 +67,7 @@ int run_controller_edit(const EditOptions& o, const std::string& command_line) {
   apply(o.add, "--add", [](double w, double v) { return w + v; });
   apply(o.scale, "--scale", [](double w, double v) { return w * v; });
   // The edited file keeps its source's seed and generation (its other weights came from there)
-  // and says in its note what it was made from.
+  // and says in its note what it was made from (control::edited_provenance).
   std::string change = weights ? "weights edited" : o.topology.empty() ? "renamed" : "";
   if (!o.topology.empty()) {
     const control::Topology from = c.topology;
@@ -80,11 +80,7 @@ int run_controller_edit(const EditOptions& o, const std::string& command_line) {
     (void)io::controller_from_json(io::Field(io::to_json(c), o.controller + " as " + o.topology));
     change += (change.empty() ? "" : ", ") + std::string("topology ") + control::to_string(from) + " -> " + o.topology;
   }
-  const control::Provenance source = c.provenance;
-  c.provenance.command = command_line;
-  c.provenance.note = change + " from " + o.controller +
-                      (source.command.empty() ? std::string() : " (made by: " + source.command + ")") +
-                      (source.note.empty() ? std::string() : "; " + source.note);
+  c.provenance = control::edited_provenance(c.provenance, command_line, change + " from " + o.controller, weights);
   if (!o.name.empty()) c.name = o.name;
   io::save_controller(o.out, c);
   std::cerr << "wrote " << o.out << "\n";

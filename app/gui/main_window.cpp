@@ -118,6 +118,8 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
 
   model_ = new widgets::ControllerModel(this);
   model_->reset(controller);
+  note_origin(controller_path_.isEmpty() ? tr("the controller the window opened on")
+                                         : QFileInfo(controller_path_).fileName());
 
   // Left: messages over the scene, and the plots and evolution under it.
   message_bar_ = new widgets::MessageBar(this);
@@ -563,6 +565,7 @@ void MainWindow::adopt_best() {
   if (const std::optional<evolution::TournamentResult> t = evolution_->tournament()) {
     const int generation = t->champion.provenance.generation;
     model_->replace(t->champion, tr("adopt the tournament winner (generation %1)").arg(generation));
+    note_origin(tr("the desktop run's tournament winner (generation %1)").arg(generation));
     statusBar()->showMessage(tr("adopted the tournament winner, the elite of generation %1 "
                                 "(%2 m mean over %3 terrains)")
                                  .arg(generation)
@@ -581,6 +584,7 @@ void MainWindow::adopt_best() {
     return;
   }
   model_->replace(best->controller, tr("adopt the best of generation %1").arg(best->generation));
+  note_origin(tr("the desktop run's best of generation %1").arg(best->generation));
   statusBar()->showMessage(tr("adopted the best of generation %1 (%2 m in its trial)")
                                .arg(best->generation)
                                .arg(best->fitness, 0, 'f', 2),
@@ -683,6 +687,7 @@ bool MainWindow::open_controller(const QString& path) {
   }
   controller_path_ = path;
   model_->replace(loaded, tr("open %1").arg(QFileInfo(path).fileName()));
+  note_origin(QFileInfo(path).fileName());
   model_->undo_stack()->setClean();  // the title says "edited" once it differs from the file
   add_recent(path);
   message_bar_->hide();
@@ -697,6 +702,7 @@ bool MainWindow::open_run_folder(const QString& dir) {
     connect(run_browser_, &RunBrowser::controller_chosen, this,
             [this](const control::Controller& c, const QString& label) {
               model_->replace(c, tr("load %1").arg(label));
+              note_origin(label);
               statusBar()->showMessage(tr("loaded %1 from the run folder").arg(label), 5000);
             });
   }
@@ -809,15 +815,39 @@ void MainWindow::ask_recording() {
   start_recording(spec);
 }
 
+void MainWindow::note_origin(const QString& source) {
+  const int index = model_->undo_stack()->index();
+  // Origins past this point belong to a history the undo stack has dropped.
+  while (!origins_.empty() && origins_.back().undo_index >= index) origins_.pop_back();
+  origins_.push_back({index, model_->controller(), source});
+}
+
 bool MainWindow::save_controller(const QString& path) {
+  // A walker edited by hand since it came in is a new walker: its file says what changed and
+  // from what, keeps its source's run in the provenance (control::edited_provenance), and takes
+  // the file's name. One saved unchanged keeps its name and provenance.
+  control::Controller c = model_->controller();
+  const int index = model_->undo_stack()->index();
+  const Origin* origin = nullptr;
+  for (const Origin& o : origins_)
+    if (o.undo_index <= index) origin = &o;
+  const std::string edits = origin ? control::describe_edits(origin->controller, c) : std::string();
+  if (!edits.empty()) {
+    c.provenance = control::edited_provenance(
+        c.provenance, "walklab desktop: edited by hand",
+        edits + " from " + origin->source.toStdString(), true);
+    c.name = QFileInfo(path).completeBaseName().toStdString();
+  }
   try {
-    io::save_controller(path.toStdString(), model_->controller());
+    io::save_controller(path.toStdString(), c);
   } catch (const std::exception& e) {
     show_error(
         tr("Could not save the controller to %1: %2").arg(path, QString::fromUtf8(e.what())));
     return false;
   }
+  model_->set_identity(c.name, c.provenance);
   controller_path_ = path;
+  note_origin(QFileInfo(path).fileName());
   model_->undo_stack()->setClean();
   add_recent(path);
   statusBar()->showMessage(tr("saved %1").arg(path), 4000);

@@ -7,6 +7,7 @@
 #include <QTimer>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "app/gui/simulation_thread.hpp"
 #include "app/gui/simulation_thread3d.hpp"
@@ -152,6 +153,10 @@ class MainWindow : public QMainWindow {
   /// True when the controller has no unsaved edits, or the user saved or dropped them when asked;
   /// false to keep the window open.
   bool may_drop_edits();
+  /// Remembers the controller as it came in (a file opened or saved, a run's elite loaded or
+  /// adopted, the one the window opened on) at this point of the undo history, with where it
+  /// came from; what a save says was edited by hand is measured from it.
+  void note_origin(const QString& source);
   void read_history();
   void read_history3d();
   void ask_recording();
@@ -213,6 +218,12 @@ class MainWindow : public QMainWindow {
   History::Cursor history_;      ///< what the views have read of the 2D history
   History3D::Cursor history3d_;  ///< and of the 3D one
   QString controller_path_;
+  struct Origin {
+    int undo_index;
+    control::Controller controller;
+    QString source;  ///< a file name, or a run's elite in words
+  };
+  std::vector<Origin> origins_;  ///< by undo index, rising
   // The 3D walker, live while a 3D controller is open.
   std::optional<biped3d::Params> params3d_;
   std::unique_ptr<SimulationThread3D> simulation3d_;

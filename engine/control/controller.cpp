@@ -1,22 +1,30 @@
 #include "control/controller.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "control/biped2d_inputs.hpp"
+#include "control/biped3d_inputs.hpp"
 
 namespace walklab::control {
 
 std::string to_string(Topology t) {
   switch (t) {
-    case Topology::kLPD: return "LPD";
-    case Topology::kFIL: return "FIL";
-    case Topology::kSIL: return "SIL";
-    case Topology::kRSIL: return "RSIL";
+    case Topology::kLPD:
+      return "LPD";
+    case Topology::kFIL:
+      return "FIL";
+    case Topology::kSIL:
+      return "SIL";
+    case Topology::kRSIL:
+      return "RSIL";
   }
   return "?";
 }
 
-std::string to_string(OutputMode m) { return m == OutputMode::kTorque ? "torque" : "angle"; }
+std::string to_string(OutputMode m) {
+  return m == OutputMode::kTorque ? "torque" : "angle";
+}
 
 Topology topology_from_string(const std::string& s) {
   for (Topology t : {Topology::kLPD, Topology::kFIL, Topology::kSIL, Topology::kRSIL})
@@ -40,13 +48,15 @@ int Controller::connection_count() const {
 int Controller::parameter_count() const {
   // W_init and W_walk per connection, a learning rate per network, t_init (§2.7.1), and the PD
   // gains per network in angle mode.
-  return 2 * connection_count() + network_count + 1 + (output == OutputMode::kAngle ? 2 * network_count : 0);
+  return 2 * connection_count() + network_count + 1 +
+         (output == OutputMode::kAngle ? 2 * network_count : 0);
 }
 
 void Controller::evaluate(const std::array<double, kMaxInputs>& raw, double time,
                           std::array<NetworkOutput, kMaxNetworks>& out) const {
   std::array<double, kMaxInputs> x;
-  for (int i = 0; i < input_count; ++i) x[i] = normalisation.scale[i] * raw[i] + normalisation.shift[i];
+  for (int i = 0; i < input_count; ++i)
+    x[i] = normalisation.scale[i] * raw[i] + normalisation.shift[i];
 
   for (int n = 0; n < network_count; ++n) {
     const Network& net = networks[n];
@@ -80,7 +90,8 @@ void Controller::set_topology(Topology t) {
 Mask topology_mask_2d(Topology t, int network) {
   using namespace biped2d_inputs;
   Mask mask{};
-  if (t == Topology::kSIL) throw std::invalid_argument("SIL has no fixed mask: it is what pruning left");
+  if (t == Topology::kSIL)
+    throw std::invalid_argument("SIL has no fixed mask: it is what pruning left");
   if (t == Topology::kFIL) {
     for (int i = 0; i < kInputCount; ++i) mask[i] = true;
     return mask;
@@ -91,13 +102,71 @@ Mask topology_mask_2d(Topology t, int network) {
     auto add = [&mask](std::initializer_list<int> inputs) {
       for (int i : inputs) mask[i] = true;
     };
-    if (network == kUpperBodyNetwork) add({kStanceAnkleAngle, kStanceKneeRate, kSwingKneeRate, kStanceAnkleRate});
-    if (network == kInterLegNetwork) add({kStanceThighAngle, kStanceKneeAngle, kSwingKneeAngle, kStanceAnkleAngle});
+    if (network == kUpperBodyNetwork)
+      add({kStanceAnkleAngle, kStanceKneeRate, kSwingKneeRate, kStanceAnkleRate});
+    if (network == kInterLegNetwork)
+      add({kStanceThighAngle, kStanceKneeAngle, kSwingKneeAngle, kStanceAnkleAngle});
     if (network == kStanceAnkleNetwork)
-      add({kBodyAngle, kStanceKneeAngle, kSwingAnkleAngle, kStanceThighRate, kInterLegRate, kStanceKneeRate,
-           kSwingAnkleRate});
+      add({kBodyAngle, kStanceKneeAngle, kSwingAnkleAngle, kStanceThighRate, kInterLegRate,
+           kStanceKneeRate, kSwingAnkleRate});
   }
   return mask;
+}
+
+bool links_match_topology(const Controller& c) {
+  if (c.topology != Topology::kLPD && c.topology != Topology::kFIL) return true;
+  for (int n = 0; n < c.network_count; ++n)
+    if (c.networks[n].mask != (c.model == "3d" ? biped3d_inputs::topology_mask(c.topology, n)
+                                               : topology_mask_2d(c.topology, n)))
+      return false;
+  return true;
+}
+
+Topology topology_of_links(const Controller& c) {
+  return links_match_topology(c) ? c.topology : Topology::kSIL;
+}
+
+std::string describe_edits(const Controller& before, const Controller& after) {
+  int weights = 0, pruned = 0, added = 0, gains = 0;
+  for (int n = 0; n < after.network_count; ++n) {
+    const Network &was = before.networks[n], &is = after.networks[n];
+    for (int i = 0; i < after.input_count; ++i) {
+      if (was.mask[i] && !is.mask[i]) ++pruned;
+      if (!was.mask[i] && is.mask[i]) ++added;
+      if (was.mask[i] && is.mask[i] && (was.walk[i] != is.walk[i] || was.init[i] != is.init[i]))
+        ++weights;
+    }
+    if (after.output == OutputMode::kAngle && (was.kp != is.kp || was.kd != is.kd)) ++gains;
+  }
+  std::string words;
+  const auto say = [&words](int count, const char* one, const char* many, const char* what) {
+    if (count == 0) return;
+    words += (words.empty() ? "" : ", ") + std::to_string(count) + " " + (count == 1 ? one : many) +
+             what;
+  };
+  say(weights, "weight", "weights", " changed");
+  say(pruned, "link", "links", " pruned");
+  say(added, "link", "links", " added");
+  say(gains, "network's", "networks'", " PD gains changed");
+  if (before.t_init != after.t_init)
+    words += (words.empty() ? "" : ", ") + std::string("t_init changed");
+  return words;
+}
+
+Provenance edited_provenance(const Provenance& source, const std::string& command,
+                             const std::string& change, bool weights_changed) {
+  Provenance p = source;
+  p.command = command;
+  p.note = change;
+  if (!source.command.empty()) p.note += " (made by: " + source.command + ")";
+  if (weights_changed && source.fitness != 0.0) {
+    char fitness[32];
+    std::snprintf(fitness, sizeof fitness, "%.2f", source.fitness);
+    p.note += std::string("; its fitness there ") + fitness + " m, before the edits";
+    p.fitness = 0.0;
+  }
+  if (!source.note.empty()) p.note += "; " + source.note;
+  return p;
 }
 
 }  // namespace walklab::control

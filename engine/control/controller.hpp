@@ -128,4 +128,27 @@ struct Controller {
 /// SIL has no fixed mask (it is whatever pruning left): asking for it throws.
 Mask topology_mask_2d(Topology t, int network);
 
+/// Whether every network's links are what `c.topology` names: LPD and FIL have fixed masks (for
+/// the controller's model), SIL and RSIL any (an RSIL's come from a survival analysis, §2.7.5).
+bool links_match_topology(const Controller& c);
+
+/// The topology a controller's links make it: its own while they match, SIL once a link of an
+/// LPD or FIL walker has been pruned or added by hand (any mask is a SIL's), so that the file
+/// saved from it loads.
+Topology topology_of_links(const Controller& c);
+
+/// What was changed by hand between two versions of one walker, in words ("3 weights changed,
+/// 1 link pruned, t_init changed"): walking and initiation weights of the links both keep,
+/// links pruned or added, angle-mode PD gains, t_init. Empty when the walker is the same (a new
+/// name or provenance changes no walker).
+std::string describe_edits(const Controller& before, const Controller& after);
+
+/// The provenance of a walker made by hand from one with provenance `source`: `command` made it
+/// and `change` says how and from what ("weights edited from sil.json"). The source's command and
+/// note follow in the note. Its seed and generation stay (the other weights came from that run);
+/// its fitness, measured on the source's weights, goes into the note and the field is 0 when the
+/// weights changed (`weights_changed`), as it no longer describes this walker.
+Provenance edited_provenance(const Provenance& source, const std::string& command,
+                             const std::string& change, bool weights_changed);
+
 }  // namespace walklab::control

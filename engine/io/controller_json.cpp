@@ -151,7 +151,7 @@ Controller controller_from_json(const Field& root) {
   // LPD and FIL name fixed masks: a file that says so must have them. An RSIL's links come from
   // a survival analysis (§2.7.5; `evolve --mask`, Table 3's by default), so any mask with the
   // local links is an RSIL's: the runs of WalkLab's own mask save and resume such files.
-  if (topology == control::Topology::kLPD || topology == control::Topology::kFIL) {
+  if (!control::links_match_topology(c)) {
     for (int n = 0; n < c.network_count; ++n)
       if (c.networks[n].mask != (model == "3d" ? control::biped3d_inputs::topology_mask(topology, n)
                                                : control::topology_mask_2d(topology, n)))

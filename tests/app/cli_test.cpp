@@ -293,6 +293,9 @@ TEST(Cli, EditChangesTheNamedWeightsOnlyAndSaysWhereTheFileCameFrom) {
   EXPECT_NE(after["provenance"]["command"].get<std::string>().find("controller edit"), std::string::npos);
   EXPECT_EQ(after["provenance"]["generation"], before["provenance"]["generation"]);
   EXPECT_NE(after["provenance"]["note"].get<std::string>().find("fil-cmaes.json"), std::string::npos);
+  // Its weights are not the source's, so neither is the fitness: the note keeps the source's.
+  EXPECT_EQ(after["provenance"]["fitness"], 0.0);
+  EXPECT_NE(after["provenance"]["note"].get<std::string>().find("before the edits"), std::string::npos);
   // Bad names and values are refused with what there is; an LPD network has no non-local link.
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"--set stance_ankel.bias=1", "unknown network \"stance_ankel\" (networks: upper_body"},

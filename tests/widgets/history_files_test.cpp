@@ -284,6 +284,45 @@ void HistoryFilesTest::telemetry_channels_are_told_apart() {
   QCOMPARE(TelemetryPlot::channel_pen(translated), TelemetryPlot::channel_pen(TelemetryPlot::channels()[1]));
 }
 
+// A walker edited by hand and saved is a new walker: its file takes the file's name, says what
+// changed and from what, keeps the source run's seed and generation but not its fitness, and a
+// pruned FIL is saved as the SIL it is, so that the file opens again. Saved unchanged, a walker
+// keeps its name and provenance.
+void HistoryFilesTest::saving_an_edited_walker_says_what_changed() {
+  auto w = make_window();
+  QTemporaryDir dir;
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/fil-cmaes.json"))));
+  const control::Controller source = w->controller_model().controller();
+  QVERIFY(source.topology == control::Topology::kFIL && source.provenance.fitness > 0.0);
+  const QString copy = dir.filePath(QStringLiteral("copy.json"));
+  QVERIFY(w->save_controller(copy));
+  const control::Controller same = io::load_controller(copy.toStdString());
+  QCOMPARE(same.name, source.name);
+  QCOMPARE(same.provenance.command, source.provenance.command);
+
+  w->controller_model().set_weight(inputs::kSwingAnkleNetwork, inputs::kBias, 42.5);
+  QVERIFY(w->controller_model().toggle_link(inputs::kStanceAnkleNetwork, inputs::kInterLegAngle));
+  QVERIFY(w->controller_model().controller().topology == control::Topology::kSIL);
+  const QString path = dir.filePath(QStringLiteral("fil-tuned.json"));
+  QVERIFY(w->save_controller(path));
+  const control::Controller tuned = io::load_controller(path.toStdString());  // it loads: a SIL
+  QVERIFY(tuned.topology == control::Topology::kSIL);
+  QCOMPARE(tuned.name, std::string("fil-tuned"));
+  QVERIFY(tuned.provenance.command.find("desktop") != std::string::npos);
+  QVERIFY2(tuned.provenance.note.rfind("1 weight changed, 1 link pruned from copy.json", 0) == 0,
+           tuned.provenance.note.c_str());
+  QCOMPARE(tuned.provenance.seed, source.provenance.seed);
+  QCOMPARE(tuned.provenance.generation, source.provenance.generation);
+  QCOMPARE(tuned.provenance.fitness, 0.0);
+  QVERIFY(w->windowTitle().contains(QStringLiteral("fil-tuned")));
+  // Saved again unchanged, it stays what the last save made it.
+  const QString again = dir.filePath(QStringLiteral("again.json"));
+  QVERIFY(w->save_controller(again));
+  const control::Controller kept = io::load_controller(again.toStdString());
+  QCOMPARE(kept.name, std::string("fil-tuned"));
+  QCOMPARE(kept.provenance.note, tuned.provenance.note);
+}
+
 void HistoryFilesTest::pushes_save_load_and_replay() {
   auto w = make_window();
   widgets::PushPanel* panel = w->push_panel();

@@ -14,6 +14,7 @@ class HistoryFilesTest : public QObject {
   void record_writes_video();
   void run_folder_browser_loads_controller();
   void save_then_open_round_trip();
+  void saving_an_edited_walker_says_what_changed();
   void pushes_save_load_and_replay();
 };
 

@@ -148,6 +148,57 @@ TEST(Controller, RsilHasExactlyTheFifteenNonLocalLinksOfTable3) {
   EXPECT_FALSE(c.networks[in::kStanceKneeNetwork].mask[in::kSwingAnkleRate]);
 }
 
+// A FIL or LPD walker with a link pruned or added by hand is a SIL (its file must say so to load);
+// a SIL or RSIL takes any mask.
+TEST(Controller, LinksOffTheFixedMasksMakeASil) {
+  Controller fil = in::make_controller(Topology::kFIL);
+  EXPECT_TRUE(links_match_topology(fil));
+  fil.networks[in::kStanceAnkleNetwork].mask[in::kInterLegAngle] = false;
+  EXPECT_FALSE(links_match_topology(fil));
+  EXPECT_EQ(topology_of_links(fil), Topology::kSIL);
+  Controller lpd = in::make_controller(Topology::kLPD);
+  EXPECT_EQ(topology_of_links(lpd), Topology::kLPD);
+  lpd.networks[in::kUpperBodyNetwork].mask[in::kSwingKneeRate] = true;
+  EXPECT_EQ(topology_of_links(lpd), Topology::kSIL);
+  Controller rsil = in::make_controller(Topology::kRSIL);
+  rsil.networks[in::kInterLegNetwork].mask[in::kStanceKneeAngle] = false;
+  EXPECT_EQ(topology_of_links(rsil), Topology::kRSIL);
+}
+
+// The words for a hand edit count what changed, and a walker changed in name only has none.
+TEST(Controller, DescribeEditsCountsWeightsLinksAndTheStart) {
+  const Controller before = in::make_controller(Topology::kFIL);
+  Controller after = before;
+  EXPECT_EQ(describe_edits(before, after), "");
+  after.name = "renamed";
+  after.provenance.command = "another";
+  EXPECT_EQ(describe_edits(before, after), "");
+  after.networks[0].walk[in::kBias] += 1.0;
+  after.networks[1].init[in::kBodyAngle] -= 2.0;
+  after.networks[2].mask[in::kSwingAnkleRate] = false;
+  after.networks[2].walk[in::kSwingAnkleRate] = 5.0;  // a pruned link's weight is no change
+  after.t_init = 0.5;
+  EXPECT_EQ(describe_edits(before, after), "2 weights changed, 1 link pruned, t_init changed");
+  EXPECT_EQ(describe_edits(after, before), "2 weights changed, 1 link added, t_init changed");
+}
+
+// A hand-edited walker keeps its source's run (seed, generation) and history in the note; the
+// source's fitness no longer describes it once its weights changed.
+TEST(Controller, EditedProvenanceKeepsTheLineageAndDropsTheFitness) {
+  Provenance source{"walklab evolve --seed 7", 7, 364, 17.08, "three terrains"};
+  const Provenance renamed = edited_provenance(source, "walklab controller edit --name x", "renamed from a.json", false);
+  EXPECT_EQ(renamed.fitness, 17.08);
+  EXPECT_EQ(renamed.note, "renamed from a.json (made by: walklab evolve --seed 7); three terrains");
+  const Provenance edited = edited_provenance(source, "desktop", "2 weights changed from a.json", true);
+  EXPECT_EQ(edited.command, "desktop");
+  EXPECT_EQ(edited.seed, 7u);
+  EXPECT_EQ(edited.generation, 364);
+  EXPECT_EQ(edited.fitness, 0.0);
+  EXPECT_EQ(edited.note,
+            "2 weights changed from a.json (made by: walklab evolve --seed 7); its fitness there 17.08 m, "
+            "before the edits; three terrains");
+}
+
 TEST(Controller, ParameterCountsAreThePapers) {
   EXPECT_EQ(in::make_controller(Topology::kLPD).parameter_count(), 43);   // §2.7.1
   EXPECT_EQ(in::make_controller(Topology::kFIL).parameter_count(), 199);  // §2.7.1
