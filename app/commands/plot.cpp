@@ -253,7 +253,7 @@ int plot_transitions(const PlotOptions& o) {
       params, terrain::make_rough_terrain(t.seed, spec), controller, trial_config(t, controller));
   char walked[96];
   std::snprintf(walked, sizeof walked, "%.2f m, %s", r.result.distance,
-                (r.result.fell() ? "fell: " + trial::to_string(r.result.fall_reason) : trial::to_string(r.result.end)).c_str());
+                trial::status_words(r.result).c_str());
   if (r.steps.empty())
     throw InputError(t.controller + ": no whole step on terrain " + std::to_string(t.seed) + " (" + walked + ")");
   render::TransitionsFigureOptions figure;

@@ -109,7 +109,8 @@ void draw_contact_forces(const Scene2D& scene, const Camera2D& camera, const Dra
 // The shared overlays (overlay.hpp) with the 2D view's current and mean speed.
 void draw_overlays(const Scene2D& scene, const Style2D& style, cv::Mat& image) {
   char speed[96];
-  std::snprintf(speed, sizeof speed, "speed %.2f m/s (mean %.2f)", scene.speed, scene.mean_speed);
+  std::snprintf(speed, sizeof speed, "speed %.2f m/s (mean %.2f)", printable(scene.speed),
+                printable(scene.mean_speed));
   render::draw_overlays({scene.time, scene.distance, speed, scene.torque_cost, scene.torque_budget, scene.stance,
                          scene.controller_name, scene.status, scene.fell, scene.budget_counts_work,
                          scene.budget_counts_only_positive_work},

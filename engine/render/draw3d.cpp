@@ -588,7 +588,8 @@ void draw_contact_forces(const Scene3D& scene, const View& view, const DrawOptio
 // The shared overlays (overlay.hpp); the 3D scene has no current speed, so the mean.
 void draw_overlays(const Scene3D& scene, const Style3D& style, cv::Mat& image) {
   char speed[96];
-  std::snprintf(speed, sizeof speed, "mean speed %.2f m/s", scene.time > 0.0 ? scene.distance / scene.time : 0.0);
+  std::snprintf(speed, sizeof speed, "mean speed %.2f m/s",
+                printable(scene.time > 0.0 ? scene.distance / scene.time : 0.0));
   render::draw_overlays({scene.time, scene.distance, speed, scene.torque_cost, scene.torque_budget, scene.stance,
                          scene.controller_name, scene.status, scene.fell},
                         {style.text, style.fell, style.budget_bar, style.walker.stance_leg}, image);

@@ -19,6 +19,10 @@ void put_text(cv::Mat& image, const std::string& text, cv::Point origin, const T
               style.thickness, cv::LINE_AA);
 }
 
+double printable(double value, int decimals) {
+  return std::abs(value) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : value;
+}
+
 void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat& image) {
   const TextStyle text = text_style(image);
   const int margin = text.line_height / 2;
@@ -30,7 +34,7 @@ void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat&
   };
   std::snprintf(line, sizeof line, "t = %.2f s", o.time);
   next_line(line, colours.text);
-  std::snprintf(line, sizeof line, "distance %.2f m", o.distance);
+  std::snprintf(line, sizeof line, "distance %.2f m", printable(o.distance));
   next_line(line, colours.text);
   next_line(o.speed, colours.text);
   const double left = std::max(0.0, o.torque_budget - o.torque_cost);

@@ -35,6 +35,10 @@ struct TextStyle {
 TextStyle text_style(const cv::Mat& image);
 
 /// Anti-aliased Hershey text at `origin` (its baseline's left end).
+/// `value` as a figure printed to `decimals` shows it, but without the minus of a rounded zero:
+/// a walker standing still reads "distance 0.00 m", not "-0.00 m".
+double printable(double value, int decimals = 2);
+
 void put_text(cv::Mat& image, const std::string& text, cv::Point origin, const TextStyle& style,
               const cv::Scalar& colour, double scale_factor = 1.0);
 

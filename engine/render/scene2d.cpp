@@ -15,20 +15,6 @@ namespace {
 // about as long as a thigh and a half; its centre of mass (0.316 m) sits on it.
 constexpr double kTrunkLength = 0.6;
 
-std::string status_text(const trial::TrialResult& r) {
-  switch (r.end) {
-    case trial::TrialEnd::kRunning:
-      return "walking";
-    case trial::TrialEnd::kFell:
-      return "fell: " + trial::to_string(r.fall_reason);
-    case trial::TrialEnd::kBudgetSpent:
-      return "budget spent";
-    case trial::TrialEnd::kTimeLimit:
-      return "time limit";
-  }
-  return "";
-}
-
 }  // namespace
 
 Scene2D snapshot(const trial::Trial2D& trial, double terrain_half_width) {
@@ -96,7 +82,7 @@ Scene2D snapshot(const trial::Trial2D& trial, double terrain_half_width) {
   scene.budget_counts_only_positive_work = trial.config().budget_counts_only_positive_work;
   scene.stance = stance;
   scene.fell = r.fell();
-  scene.status = status_text(r);
+  scene.status = trial::status_words(r);
   scene.controller_name = trial.controller().name;
   return scene;
 }

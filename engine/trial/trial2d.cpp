@@ -103,6 +103,16 @@ std::string describe(FallReason r) {
   return "?";
 }
 
+std::string status_words(const TrialResult& r) {
+  switch (r.end) {
+    case TrialEnd::kRunning: return "walking";
+    case TrialEnd::kFell: return "fell: " + describe(r.fall_reason);
+    case TrialEnd::kBudgetSpent: return "budget spent";
+    case TrialEnd::kTimeLimit: return "time cap";
+  }
+  return "";
+}
+
 std::string describe(TrialEnd e, bool budget_counts_work, bool only_positive_work) {
   switch (e) {
     case TrialEnd::kRunning: return "running";

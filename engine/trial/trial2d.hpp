@@ -208,6 +208,10 @@ struct TrialResult {
   bool fell() const { return end == TrialEnd::kFell; }
 };
 
+/// A trial's state in a few words, for the corner of a scene or a video: "walking", "fell: the
+/// hip sank too low", "budget spent", "time cap".
+std::string status_words(const TrialResult& r);
+
 /// Where a 2D trial's positive motor work W⁺ (the numerator of Cmt, §3.3) went [J]. In steady
 /// walking all of it is lost again: in the ground's heel and toe spring-dampers (mostly as a
 /// foot lands: the strike), in the motors' own negative work (a motor that brakes), or in the

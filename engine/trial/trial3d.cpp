@@ -154,9 +154,7 @@ biped3d::Scene3D snapshot(const Trial3D& trial, double terrain_half_width) {
   scene.torque_cost = r.torque_cost;
   scene.torque_budget = trial.config().torque_budget;
   scene.fell = r.fell();
-  scene.status = r.fell()                      ? "fell: " + to_string(r.fall_reason)
-                 : r.end == TrialEnd::kRunning ? "walking"
-                                               : to_string(r.end);
+  scene.status = status_words(r);
   scene.controller_name = trial.controller().name;
   return scene;
 }

@@ -255,7 +255,7 @@ TEST(Trial3D, SnapshotDescribesTheWalker) {
   EXPECT_EQ(scene.terrain.heights.size(),
             static_cast<std::size_t>(scene.terrain.nx * scene.terrain.ny));
   EXPECT_EQ(scene.status,
-            trial.finished() ? "fell: " + to_string(trial.result().fall_reason) : "walking");
+            trial.finished() ? "fell: " + describe(trial.result().fall_reason) : "walking");
 }
 
 }  // namespace

@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "control/biped2d_inputs.hpp"
 #include "io/controller_json.hpp"
+#include "render/overlay.hpp"
 #include "render/scene2d.hpp"
 #include "trial/trial2d.hpp"
 #include "support/image_compare.hpp"
@@ -68,6 +70,24 @@ TEST(Snapshot, DescribesTheStandingWalker) {
   }
   EXPECT_EQ(s.status, "walking");
   EXPECT_DOUBLE_EQ(s.torque_budget, 3000.0);
+}
+
+// The scene's corner says how a trial ended in words, and a rounded zero has no minus sign.
+TEST(Snapshot, StatusInWordsAndNoNegativeZero) {
+  trial::TrialResult r;
+  EXPECT_EQ(trial::status_words(r), "walking");
+  r.end = trial::TrialEnd::kFell;
+  r.fall_reason = trial::FallReason::kHipTooLow;
+  EXPECT_EQ(trial::status_words(r), "fell: the hip sank too low");
+  r.end = trial::TrialEnd::kBudgetSpent;
+  EXPECT_EQ(trial::status_words(r), "budget spent");
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", printable(-0.004));
+  EXPECT_STREQ(text, "0.00");
+  std::snprintf(text, sizeof text, "%.2f", printable(-0.006));
+  EXPECT_STREQ(text, "-0.01");
+  std::snprintf(text, sizeof text, "%.0f", printable(-0.4, 0));
+  EXPECT_STREQ(text, "0");
 }
 
 TEST(Snapshot, ContactForcesCarryTheWeightAfterSettling) {
