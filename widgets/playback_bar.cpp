@@ -98,7 +98,12 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
 
   show_roughness();
   connect(roughness_, &QSlider::valueChanged, this, &PlaybackBar::show_roughness);
-  connect(run_, &QToolButton::clicked, this, [this] { emit pause_requested(!paused_); });
+  connect(run_, &QToolButton::clicked, this, [this] {
+    if (ended_)
+      emit reset_requested();
+    else
+      emit pause_requested(!paused_);
+  });
   connect(step_, &QToolButton::clicked, this, &PlaybackBar::step_requested);
   connect(reset_, &QToolButton::clicked, this, &PlaybackBar::reset_requested);
   connect(speed_, qOverload<int>(&QComboBox::currentIndexChanged), this,
@@ -117,11 +122,14 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   connect(auto_restart_, &QCheckBox::toggled, this, &PlaybackBar::auto_restart_requested);
 }
 
-void PlaybackBar::show_state(bool paused, std::uint64_t seed, double roughness) {
-  if (paused != paused_) {
+void PlaybackBar::show_state(bool paused, std::uint64_t seed, double roughness, bool ended) {
+  if (paused != paused_ || ended != ended_) {
     paused_ = paused;
-    run_->setIcon(style()->standardIcon(paused ? QStyle::SP_MediaPlay : QStyle::SP_MediaPause));
-    run_->setText(paused ? tr("Run") : tr("Pause"));
+    ended_ = ended;
+    run_->setIcon(style()->standardIcon(ended    ? QStyle::SP_BrowserReload
+                                        : paused ? QStyle::SP_MediaPlay
+                                                 : QStyle::SP_MediaPause));
+    run_->setText(ended ? tr("Restart") : paused ? tr("Run") : tr("Pause"));
   }
   shown_seed_ = seed;
   if (!seed_->hasFocus() && static_cast<std::uint64_t>(seed_->value()) != seed) {

@@ -21,7 +21,9 @@ class PlaybackBar : public QWidget {
   explicit PlaybackBar(QWidget* parent = nullptr);
 
   /// Reflects the simulation: paused or running, the terrain it walks on.
-  void show_state(bool paused, std::uint64_t seed, double roughness);
+  /// `ended`: the trial is over and waits (no restart when it ends): the Run/Pause button becomes
+  /// Restart, which asks for a reset, since pausing a trial that has ended does nothing.
+  void show_state(bool paused, std::uint64_t seed, double roughness, bool ended = false);
   std::uint64_t seed() const;
   double roughness() const;
   /// The label beside the slider shows roughness() times `factor`, as "r = ..." when the factor
@@ -62,6 +64,7 @@ class PlaybackBar : public QWidget {
   QToolButton* new_terrain_;
   QCheckBox* auto_restart_;
   bool paused_ = false;
+  bool ended_ = false;
   std::uint64_t shown_seed_ = 1;
 };
 

@@ -624,7 +624,8 @@ void MainWindow::refresh() {
   read_history();
   scene_->set_drag_line(s->dragging, s->drag_point, s->drag_target);
   scene_->set_scene(s->scene);
-  playback_->show_state(s->paused, s->terrain_seed, s->roughness);
+  playback_->show_state(s->paused, s->terrain_seed, s->roughness,
+                        !auto_restart_ && s->viewing < 0 && s->result.end != trial::TrialEnd::kRunning);
 
   // A warning about the trial (a divergence) goes once the trial starts again.
   if (s->trial_revision != shown_trial_ &&
@@ -1070,7 +1071,8 @@ void MainWindow::refresh3d() {
   scene3d_->set_scene(s->scene);
   if (s->trial_revision != shown_trial3d_) diagram_->clear();
   diagram_->append_inputs(s->time, s->inputs);
-  playback_->show_state(s->paused, s->terrain_seed, s->roughness / kR3dPerSlider);
+  playback_->show_state(s->paused, s->terrain_seed, s->roughness / kR3dPerSlider,
+                        !auto_restart_ && s->viewing < 0 && s->result.end != trial::TrialEnd::kRunning);
   history_bar_->show_state(s->history_size, s->viewing, History3D::kSampleInterval, s->result.time);
   // A warning about the trial (a divergence) goes once the trial starts again.
   if (s->trial_revision != shown_trial3d_ &&

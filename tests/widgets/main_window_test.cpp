@@ -9,6 +9,7 @@
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QWheelEvent>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "widgets/message_bar.hpp"
 #include "widgets/motor_cost_table.hpp"
 #include "widgets/pd_tuner.hpp"
+#include "widgets/playback_bar.hpp"
 #include "widgets/push_panel.hpp"
 #include "widgets/scene_view.hpp"
 #include "widgets/step_chart.hpp"
@@ -233,6 +235,30 @@ void MainWindowTest::closing_with_edits_asks_first() {
   QVERIFY(w->close());
   QVERIFY(asked);
   QVERIFY(!w->isVisible());
+}
+
+// A trial that has ended and waits (no restart when a trial ends) turns Run/Pause into Restart,
+// which stands the walker up again; then it is Pause again.
+void MainWindowTest::ended_trial_offers_a_restart() {
+  gui::MainWindow::Options options;
+  options.controller_path = test_walker_path();
+  options.auto_restart = false;
+  options.use_settings = false;
+  trial::TrialConfig rules;
+  rules.torque_budget = 40.0;  // spent within a second
+  options.trial_config = rules;
+  gui::MainWindow w(model_params(), default_controller(), options);
+  w.show();
+  QToolButton* run = w.playback()->run_button();
+  QTRY_VERIFY_WITH_TIMEOUT(w.simulation().snapshot()->result.end != trial::TrialEnd::kRunning, 20000);
+  w.refresh();
+  QCOMPARE(run->text(), QStringLiteral("Restart"));
+  const double ended_at = w.simulation().snapshot()->result.time;
+  run->click();
+  QTRY_VERIFY(w.simulation().snapshot()->result.end == trial::TrialEnd::kRunning &&
+              w.simulation().snapshot()->result.time < ended_at);
+  w.refresh();
+  QCOMPARE(run->text(), QStringLiteral("Pause"));
 }
 
 void MainWindowTest::push_changes_velocity() {
