@@ -27,7 +27,7 @@ bool display_available() {
   return set("DISPLAY") || set("WAYLAND_DISPLAY");
 }
 
-int run_gui(int argc, char** argv) {
+int run_gui(int argc, char** argv, const std::string& controller_path) {
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("WalkLab"));
   QApplication::setOrganizationName(QStringLiteral("WalkLab"));
@@ -51,6 +51,7 @@ int run_gui(int argc, char** argv) {
   options.controller_path = path;
   MainWindow window(params, controller, options);
   window.show();
+  if (!controller_path.empty()) window.open_controller(QString::fromStdString(controller_path));
   return QApplication::exec();
 }
 

@@ -118,6 +118,18 @@ TEST(Cli, SimulateWritesTheTrajectoryCsv) {
   EXPECT_GE(rows, 40);  // 100 rows per simulated second until it ends
 }
 
+// `walklab FILE.json` opens the desktop on that controller; a file that will not load is refused
+// before any window, in one line that names it (exit 2). A build without the desktop says so.
+TEST(Cli, AControllerFileThatWillNotLoadIsRefusedBeforeTheWindow) {
+  ::setenv("QT_QPA_PLATFORM", "offscreen", 1);
+  const CliRun r = run((kTmp / "no-such-walker.json").string());
+  ::unsetenv("QT_QPA_PLATFORM");
+  if (r.err.find("no desktop application") != std::string::npos) GTEST_SKIP() << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("no-such-walker.json"), std::string::npos) << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+}
+
 TEST(Cli, BadInputExitsTwoWithOneLineNamingTheProblem) {
   std::filesystem::create_directories(kTmp);
   const auto bad = kTmp / "bad.json";
