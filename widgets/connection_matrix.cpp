@@ -115,12 +115,26 @@ QSize ConnectionMatrix::minimumSizeHint() const {
 int ConnectionMatrix::row_header_width() const {
   // Wide enough for the longest network name (drawn from x = 4 to left - 6), e.g. "7 hip
   // adduction" of the 3D walker.
+  // The row under the mouse is drawn bold: measure bold, so that it is not clipped then.
   const control::Controller& c = model_->controller();
-  const QFontMetrics fm(font());
+  QFont bold = font();
+  bold.setBold(true);
+  const QFontMetrics fm(bold);
   int widest = 0;
   for (int n = 0; n < c.network_count; ++n)
     widest = std::max(widest, fm.horizontalAdvance(row_name(c, n)));
   return std::max(kRowHeader, widest + 14);
+}
+
+QRect ConnectionMatrix::editor_rect(int network, int input) const {
+  // Over the cell, wide enough for a weight typed in full ("-1234.56789"), inside the widget.
+  const QRect cell = cell_rect(network, input);
+  const int w = std::max(cell.width() + 24, fontMetrics().horizontalAdvance(QStringLiteral("-0000.000000")) + 16);
+  QRect r(0, cell.top() - 2, w, cell.height() + 4);
+  r.moveCenter({cell.center().x(), r.center().y()});
+  if (r.right() > width() - 1) r.moveRight(width() - 1);
+  if (r.left() < 0) r.moveLeft(0);
+  return r;
 }
 
 QRect ConnectionMatrix::cell_rect(int network, int input) const {
@@ -213,10 +227,14 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
           p.drawText(r, Qt::AlignCenter, compact(w));
         }
       } else {
-        // Pruned: an empty cell, outlined in dashes.
+        // Pruned: an empty cell, outlined in dots, with the weight a click restores in grey.
         p.fillRect(r, palette().base());
         p.setPen(QPen(faint, 1, Qt::DotLine));
         p.drawRect(r.adjusted(1, 1, -1, -1));
+        if (w != 0.0 && r.width() >= 26) {
+          p.setPen(faint);
+          p.drawText(r, Qt::AlignCenter, compact(w));
+        }
       }
       if (!c.prunable(n, i)) {
         // Not prunable: a dark corner.
@@ -248,7 +266,7 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
 }
 
 void ConnectionMatrix::resizeEvent(QResizeEvent*) {
-  if (editor_) editor_->setGeometry(cell_rect(edit_network_, edit_input_));
+  if (editor_) editor_->setGeometry(editor_rect(edit_network_, edit_input_));
 }
 
 void ConnectionMatrix::mousePressEvent(QMouseEvent* e) {
@@ -346,7 +364,7 @@ void ConnectionMatrix::edit_cell(int network, int input) {
   editor_->setValidator(new QDoubleValidator(editor_));
   editor_->setAlignment(Qt::AlignCenter);
   editor_->setText(QString::number(model_->controller().networks[network].walk[input], 'g', 8));
-  editor_->setGeometry(cell_rect(network, input).adjusted(-12, -2, 12, 2));
+  editor_->setGeometry(editor_rect(network, input));
   editor_->selectAll();
   editor_->installEventFilter(this);
   editor_->show();

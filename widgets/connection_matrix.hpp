@@ -24,6 +24,8 @@ class ConnectionMatrix : public QWidget {
 
   /// The cell of link (network, input) in widget coordinates (tests, tooltips).
   QRect cell_rect(int network, int input) const;
+  /// Where the typed-weight editor sits: over the cell, wide enough for a whole number.
+  QRect editor_rect(int network, int input) const;
   /// The link under a widget point, or false.
   bool cell_at(const QPoint& p, int* network, int* input) const;
   /// What hovering over a cell shows.

@@ -98,6 +98,10 @@ void MainWindowTest::weight_edit_changes_next_torque() {
   QVERIFY(editor != nullptr);
   editor->selectAll();
   QTest::keyClicks(editor, QString::number(old_bias + 100.0, 'g', 17));
+  // The editor shows the typed weight whole (it once showed "1.05101" of "101.05101"), inside the
+  // matrix though the bias is its last column.
+  QVERIFY(editor->width() >= editor->fontMetrics().horizontalAdvance(QString::number(old_bias + 100.0, 'f', 6)) + 8);
+  QVERIFY(matrix->rect().contains(editor->geometry()));
   QTest::keyClick(editor, Qt::Key_Return);
   QTRY_COMPARE(w->simulation().snapshot()->controller.networks[n].walk[bias], old_bias + 100.0);
 
