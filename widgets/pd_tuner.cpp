@@ -78,10 +78,32 @@ void PdTuner::refresh() {
       if (f == kKd) boxes_[n][f]->setDecimals(torque_mode ? 2 : 3);
       boxes_[n][f]->setValue(values[f]);
     }
-    boxes_[n][kSetPoint]->setToolTip(
-        tr("%1° ").arg(g.set_point * 180.0 / M_PI, 0, 'f', 1) +
-        (torque_mode ? tr("(knee flexion negative, ankle toes-up positive, lean forward positive)")
-                     : tr("(the bias weight: the desired angle's constant part)")));
+    // A network whose kp is not positive, or whose set point lies far outside the joint's range
+    // (more than half its width), holds no angle: its local weights are a constant torque plus
+    // a spring the wrong way or too weak to matter. The set point is greyed and the tooltip says
+    // so. A set point a little past a stop is meaningful: the stance knee presses on its
+    // hyperextension stop that way (SPEC §1.4).
+    const double lo = c.normalisation.scaled[net.local_angle] ? c.normalisation.min[net.local_angle] : -M_PI;
+    const double hi = c.normalisation.scaled[net.local_angle] ? c.normalisation.max[net.local_angle] : M_PI;
+    const double slack = 0.5 * (hi - lo);
+    const bool holds = g.kp > 0.0 && g.set_point >= lo - slack && g.set_point <= hi + slack;
+    boxes_[n][kSetPoint]->setStyleSheet(holds ? QString() : QStringLiteral("color: #8a8a8a;"));
+    if (holds)
+      boxes_[n][kSetPoint]->setToolTip(
+          tr("%1° ").arg(g.set_point * 180.0 / M_PI, 0, 'f', 1) +
+          (torque_mode ? tr("(knee flexion negative, ankle toes-up positive, lean forward positive)")
+                       : tr("(the bias weight: the desired angle's constant part)")));
+    else
+      boxes_[n][kSetPoint]->setToolTip(
+          tr("No set point to speak of: kp is %1 and the set point %2 rad, %3 the joint's range "
+             "[%4, %5] rad. These local links act as a torque of %6 N m at φ = 0 that %7 as φ grows.")
+              .arg(g.kp, 0, 'f', 1)
+              .arg(g.set_point, 0, 'f', 2)
+              .arg(g.set_point >= lo && g.set_point <= hi ? tr("within") : tr("far outside"))
+              .arg(lo, 0, 'f', 2)
+              .arg(hi, 0, 'f', 2)
+              .arg(g.kp * g.set_point, 0, 'f', 1)
+              .arg(g.kp > 0.0 ? tr("falls") : tr("grows")));
   }
   note_->setText(torque_mode
                      ? tr("Each network's local angle, rate and bias weights as a PD controller "

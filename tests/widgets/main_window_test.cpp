@@ -172,6 +172,14 @@ void MainWindowTest::pd_tuner_changes_matrix_and_simulation() {
   // Undo brings the tuner back.
   w->controller_model().undo_stack()->undo();
   QVERIFY(std::abs(kp->value() - old_kp) < 0.05);
+  QVERIFY(w->pd_tuner()->spin_box(n, widgets::PdTuner::kSetPoint)->styleSheet().isEmpty());
+  // sil.json's swing knee has a kp of 1 N m/rad and a set point beyond the knee's range: the
+  // set point is greyed and says why.
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/sil.json"))));
+  QDoubleSpinBox* set_point = w->pd_tuner()->spin_box(inputs::kSwingKneeNetwork, widgets::PdTuner::kSetPoint);
+  QVERIFY(!set_point->styleSheet().isEmpty());
+  QVERIFY2(set_point->toolTip().startsWith(QStringLiteral("No set point")), qPrintable(set_point->toolTip()));
+  QVERIFY(w->pd_tuner()->spin_box(inputs::kStanceAnkleNetwork, widgets::PdTuner::kSetPoint)->styleSheet().isEmpty());
 }
 
 // A wheel turned over a gain field that has not been clicked scrolls the panel and leaves the
