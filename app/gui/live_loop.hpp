@@ -7,6 +7,7 @@
 // No Qt here: plain C++, testable without an event loop (tests/app/simulation_thread*_test.cpp).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <cstdio>
@@ -302,6 +303,11 @@ struct LiveRecording {
     writer->write(frame);
     next_frame_time += spec.slow_motion / spec.fps;
   }
+  /// Appends `frame` again for `seconds` of video: the end of a trial stays on screen a moment,
+  /// as `walklab record` holds it, before the next trial (or the end of the file).
+  void hold(double seconds) {
+    for (int i = 0; i < static_cast<int>(std::lround(seconds * spec.fps)); ++i) writer->write(frame);
+  }
   void describe(LiveStatus& s) const {
     s.recording = true;
     s.recording_path = writer->path().string();
@@ -319,6 +325,7 @@ struct LiveRecording {
 ///   params()           the walker's, with time_step [s]
 ///   apply(Command&)    one command; apply_shared() takes the ones every walker has
 ///   step_once()        one integration step and the walker's bookkeeping
+///   trial_ended()      the trial has just ended (once): a video being recorded shows its end
 ///   reset_trial()      a fresh trial on the same terrain; calls trial_started()
 ///   describe(Snapshot&) const   the walker's part of a snapshot (publish() fills LiveStatus)
 ///   history()          its SampleHistory (Seek shows one of its samples; describe draws it)
@@ -533,6 +540,7 @@ class LiveLoop {
   void report_end() {
     const trial::TrialResult r = self().total_result();
     end_reported_ = true;
+    self().trial_ended();
     if (r.fall_reason == trial::FallReason::kDiverged) {
       paused_ = true;
       say("the simulation diverged at " + format_seconds(r.time) +

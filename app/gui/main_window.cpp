@@ -770,7 +770,12 @@ void MainWindow::ask_recording() {
   QDialog dialog(this);
   dialog.setWindowTitle(tr("Record video"));
   auto* form = new QFormLayout(&dialog);
-  auto* path = new QLineEdit(QDir::home().filePath(QStringLiteral("walklab.mp4")), &dialog);
+  // Named after the walker and its terrain, so that a second recording does not overwrite the
+  // first of another walker.
+  auto* path = new QLineEdit(QDir::home().filePath(QStringLiteral("%1-terrain%2.mp4")
+                                                       .arg(controller_name())
+                                                       .arg(playback_->seed())),
+                             &dialog);
   auto* browse = new QToolButton(&dialog);
   browse->setText(QStringLiteral("…"));
   auto* path_row = new QHBoxLayout;
@@ -911,10 +916,14 @@ void MainWindow::rebuild_recent_menu() {
   recent_menu_->setEnabled(!recent.isEmpty());
 }
 
+QString MainWindow::controller_name() const {
+  const control::Controller& c = model_->controller();
+  return c.name.empty() ? QFileInfo(controller_path_).completeBaseName() : QString::fromStdString(c.name);
+}
+
 void MainWindow::update_title() {
   const control::Controller& c = model_->controller();
-  const QString name = c.name.empty() ? QFileInfo(controller_path_).completeBaseName()
-                                      : QString::fromStdString(c.name);
+  const QString name = controller_name();
   const bool edited = !model_->undo_stack()->isClean();
   setWindowTitle(tr("WalkLab — %1%2").arg(name, edited ? tr(" (edited)") : QString()));
   if (status_controller_)

@@ -147,6 +147,8 @@ class MainWindow : public QMainWindow {
   void add_recent(const QString& path);
   void rebuild_recent_menu();
   void show_error(const QString& text);
+  /// The controller's name, or its file's when it has none.
+  QString controller_name() const;
   void update_title();
   /// Asks where to save the controller (a file dialog); false when cancelled or the save failed.
   bool ask_save_controller();

@@ -183,6 +183,12 @@ void SimulationThread::step_once() {
   if (recording_ && recording_->due(s.time, params_.time_step)) record_frame();
 }
 
+void SimulationThread::trial_ended() {
+  if (!recording_) return;
+  record_frame();
+  recording_->hold(1.0);
+}
+
 void SimulationThread::record_frame() {
   // A video frame of the live trial, drawn as the scene view draws it.
   render::Scene2D scene = render::snapshot(*trial_);

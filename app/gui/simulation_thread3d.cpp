@@ -164,6 +164,12 @@ void SimulationThread3D::record_sample() {
   history_.append(sample);
 }
 
+void SimulationThread3D::trial_ended() {
+  if (!recording_) return;
+  record_frame();
+  recording_->hold(1.0);
+}
+
 void SimulationThread3D::record_frame() {
   // A video frame of the live trial, drawn as the scene view draws it.
   const biped3d::Scene3D scene = trial::snapshot(*trial_, terrain_half_width_);

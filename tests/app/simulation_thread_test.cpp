@@ -424,6 +424,40 @@ TEST(LiveSim, RecordsTheLiveTrialToAVideoUntilStopped) {
   std::filesystem::remove(path);
 }
 
+// The end of a trial stays on a video a second, as `walklab record` holds it: a frame of the last
+// state, then the same for one second of frames.
+TEST(LiveSim, AVideoHoldsTheEndOfATrial) {
+  SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
+  trial::TrialConfig rules;
+  rules.torque_budget = 30.0;  // spent well within a second
+  setup.config = rules;
+  setup.auto_restart = false;
+  SimulationThread sim(std::move(setup));
+  const std::filesystem::path path = std::filesystem::path(testing::TempDir()) /
+                                     ("walklab_live_end_" + std::to_string(::getpid()) + ".avi");
+  std::filesystem::remove(path);
+  cmd::StartRecording start;
+  start.path = path.string();
+  start.width = 160;
+  start.height = 120;
+  start.fps = 50.0;
+  std::uint64_t seq = 0;
+  std::thread([&] {
+    sim.post(std::move(start));
+    seq = sim.post(cmd::Step{25000});  // 5 s: past the budget's end
+  }).join();
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  const auto s = sim.snapshot();
+  ASSERT_TRUE(s->finished);
+  ASSERT_TRUE(s->recording) << s->message;
+  // Frames every 0.02 s from 0 up to the end, the end's own, and 50 more.
+  const long long walking = static_cast<long long>(s->result.time / 0.02) + 1;
+  EXPECT_GE(s->recorded_frames, walking + 1 + 50);
+  EXPECT_LE(s->recorded_frames, walking + 2 + 50);
+  ASSERT_TRUE(sim.wait_applied(sim.post(cmd::StopRecording{}), kWait));
+  std::filesystem::remove(path);
+}
+
 // A reader of a history gets each sample once, and starts over when the history is cleared or
 // cut (a new trial, a branch).
 TEST(SampleHistory, ReadNewGivesEachSampleOnceAndStartsOverAfterAClear) {
