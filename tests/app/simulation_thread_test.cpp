@@ -393,16 +393,26 @@ TEST(LiveSim, SeekAndBranchFromAnotherThreadCutTheHistory) {
   EXPECT_NEAR(sim.snapshot()->state.time, sample->state.time + 10 * h, 1e-9);
 }
 
-TEST(LiveSim, RecordsTheLiveTrialToAVideoUntilStopped) {
-  SimulationThread sim(make_setup(/*paused=*/true, 1.0));
-  const std::filesystem::path path = std::filesystem::path(testing::TempDir()) /
-                                     ("walklab_live_test_" + std::to_string(::getpid()) + ".avi");
+// A fresh path for a test's video, and a small, quick recording to it: 160x120 at 50 fps.
+std::filesystem::path temp_video(const std::string& stem) {
+  const std::filesystem::path path =
+      std::filesystem::path(testing::TempDir()) / (stem + std::to_string(::getpid()) + ".avi");
   std::filesystem::remove(path);
+  return path;
+}
+cmd::StartRecording small_video(const std::filesystem::path& path) {
   cmd::StartRecording start;
   start.path = path.string();
   start.width = 160;
   start.height = 120;
   start.fps = 50.0;
+  return start;
+}
+
+TEST(LiveSim, RecordsTheLiveTrialToAVideoUntilStopped) {
+  SimulationThread sim(make_setup(/*paused=*/true, 1.0));
+  const std::filesystem::path path = temp_video("walklab_live_test_");
+  cmd::StartRecording start = small_video(path);
   std::uint64_t seq = 0;
   std::thread([&] {
     sim.post(std::move(start));
@@ -433,14 +443,8 @@ TEST(LiveSim, AVideoHoldsTheEndOfATrial) {
   setup.config = rules;
   setup.auto_restart = false;
   SimulationThread sim(std::move(setup));
-  const std::filesystem::path path = std::filesystem::path(testing::TempDir()) /
-                                     ("walklab_live_end_" + std::to_string(::getpid()) + ".avi");
-  std::filesystem::remove(path);
-  cmd::StartRecording start;
-  start.path = path.string();
-  start.width = 160;
-  start.height = 120;
-  start.fps = 50.0;
+  const std::filesystem::path path = temp_video("walklab_live_end_");
+  cmd::StartRecording start = small_video(path);
   std::uint64_t seq = 0;
   std::thread([&] {
     sim.post(std::move(start));
