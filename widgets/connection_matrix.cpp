@@ -45,10 +45,12 @@ QString compact(double v) {
   return QStringLiteral("0");
 }
 
-double network_scale(const control::Controller& c, int network) {
+double network_scale(const control::Controller& c, int network, bool initiation) {
+  const control::Network& net = c.networks[network];
+  const control::Weights& w = initiation ? net.init : net.walk;
   double scale = 0.0;
   for (int i = 0; i < c.input_count; ++i)
-    if (c.networks[network].mask[i]) scale = std::max(scale, std::abs(c.networks[network].walk[i]));
+    if (net.mask[i]) scale = std::max(scale, std::abs(w[i]));
   return scale > 0.0 ? scale : 1.0;
 }
 
@@ -126,6 +128,18 @@ int ConnectionMatrix::row_header_width() const {
   return std::max(kRowHeader, widest + 14);
 }
 
+void ConnectionMatrix::show_initiation(bool initiation) {
+  if (initiation == initiation_) return;
+  close_editor();
+  initiation_ = initiation;
+  update();
+}
+
+double ConnectionMatrix::shown_weight(int network, int input) const {
+  const control::Network& n = model_->controller().networks[network];
+  return initiation_ ? n.init[input] : n.walk[input];
+}
+
 QRect ConnectionMatrix::editor_rect(int network, int input) const {
   // Over the cell, wide enough for a weight typed in full ("-1234.56789"), inside the widget.
   const QRect cell = cell_rect(network, input);
@@ -167,12 +181,12 @@ QString ConnectionMatrix::tooltip_text(int n, int i) const {
     kind = on ? tr("click to prune") : tr("pruned: click to restore");
   return tr("<b>%1</b> → network <b>%2</b><br>input %3<br>weight %4%5<br><i>%6</i>")
       .arg(input_symbol(c.input_names[i]).toHtmlEscaped(), readable_name(c.network_names[n]),
-           QString::fromStdString(c.input_names[i]), QString::number(c.networks[n].walk[i], 'g', 6),
+           QString::fromStdString(c.input_names[i]), QString::number(shown_weight(n, i), 'g', 6),
            on ? QString() : tr(" (not applied)"), kind);
 }
 
 double ConnectionMatrix::weight_step(int network) const {
-  return std::max(0.05, 0.02 * network_scale(model_->controller(), network));
+  return std::max(0.05, 0.02 * network_scale(model_->controller(), network, initiation_));
 }
 
 void ConnectionMatrix::paintEvent(QPaintEvent*) {
@@ -214,11 +228,11 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
   // Cells.
   p.setFont(small);
   for (int n = 0; n < c.network_count; ++n) {
-    const double scale = network_scale(c, n);
+    const double scale = network_scale(c, n, initiation_);
     for (int i = 0; i < c.input_count; ++i) {
       const QRect r = cell_rect(n, i).adjusted(1, 1, -1, -1);
       const bool on = c.networks[n].mask[i];
-      const double w = c.networks[n].walk[i];
+      const double w = shown_weight(n, i);
       if (on) {
         const QColor fill = diverging_colour(w, scale);
         p.fillRect(r, fill);
@@ -276,7 +290,7 @@ void ConnectionMatrix::mousePressEvent(QMouseEvent* e) {
   press_network_ = n;
   press_input_ = i;
   press_pos_ = e->position().toPoint();
-  press_weight_ = model_->controller().networks[n].walk[i];
+  press_weight_ = shown_weight(n, i);
   dragging_ = false;
 }
 
@@ -290,7 +304,7 @@ void ConnectionMatrix::mouseMoveEvent(QMouseEvent* e) {
     dragging_ = true;
     const double fine = (e->modifiers() & Qt::ShiftModifier) ? 0.1 : 1.0;
     const double value = press_weight_ + fine * weight_step(press_network_) * dy / 10.0;
-    model_->set_weight(press_network_, press_input_, value, !first);
+    model_->set_weight(press_network_, press_input_, value, !first, initiation_);
     return;
   }
   int n = -1, i = -1;
@@ -331,8 +345,7 @@ void ConnectionMatrix::wheelEvent(QWheelEvent* e) {
   wheel_network_ = n;
   wheel_input_ = i;
   wheel_clock_.start();
-  model_->set_weight(
-      n, i, model_->controller().networks[n].walk[i] + notches * fine * weight_step(n), merge);
+  model_->set_weight(n, i, shown_weight(n, i) + notches * fine * weight_step(n), merge, initiation_);
   e->accept();
 }
 
@@ -363,7 +376,7 @@ void ConnectionMatrix::edit_cell(int network, int input) {
   editor_ = new QLineEdit(this);
   editor_->setValidator(new QDoubleValidator(editor_));
   editor_->setAlignment(Qt::AlignCenter);
-  editor_->setText(QString::number(model_->controller().networks[network].walk[input], 'g', 8));
+  editor_->setText(QString::number(shown_weight(network, input), 'g', 8));
   editor_->setGeometry(editor_rect(network, input));
   editor_->selectAll();
   editor_->installEventFilter(this);
@@ -389,7 +402,7 @@ void ConnectionMatrix::commit_editor() {
   bool ok = false;
   const double value = QLocale().toDouble(editor_->text(), &ok);
   const double c_value = ok ? value : editor_->text().toDouble(&ok);
-  if (ok && std::isfinite(c_value)) model_->set_weight(edit_network_, edit_input_, c_value);
+  if (ok && std::isfinite(c_value)) model_->set_weight(edit_network_, edit_input_, c_value, false, initiation_);
   close_editor();
 }
 

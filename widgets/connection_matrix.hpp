@@ -34,6 +34,13 @@ class ConnectionMatrix : public QWidget {
   void edit_cell(int network, int input);
   /// The inline editor while it is open (tests), else null.
   QLineEdit* editor() const { return editor_; }
+  /// Which weights the cells show and edit: the walking weights W_walk (the default) or the
+  /// initiation weights W_init the walker blends from over its first t_init seconds (eq. 3).
+  /// The links, and pruning them, are the same for both.
+  void show_initiation(bool initiation);
+  bool showing_initiation() const { return initiation_; }
+  /// The weight of link (network, input) the cells show.
+  double shown_weight(int network, int input) const;
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
@@ -51,6 +58,7 @@ class ConnectionMatrix : public QWidget {
   bool eventFilter(QObject* watched, QEvent* e) override;
 
  private:
+  bool initiation_ = false;
   struct Layout {
     int left = 0, top = 0, cell_w = 30, cell_h = 26;
   };

@@ -50,11 +50,13 @@ void ControllerModel::push(control::Controller after, const QString& label, int 
   undo_.push(new ControllerEdit(this, controller_, std::move(after), label, merge_key, joins));
 }
 
-void ControllerModel::set_weight(int network, int input, double value, bool merge) {
+void ControllerModel::set_weight(int network, int input, double value, bool merge, bool initiation) {
   control::Controller after = controller_;
-  after.networks[network].walk[input] = value;
-  push(std::move(after), tr("weight %1").arg(link_name(controller_, network, input)),
-       network * control::kMaxInputs + input, merge);
+  (initiation ? after.networks[network].init : after.networks[network].walk)[input] = value;
+  const int key = network * control::kMaxInputs + input;
+  push(std::move(after),
+       (initiation ? tr("initiation weight %1") : tr("weight %1")).arg(link_name(controller_, network, input)),
+       initiation ? control::kMaxNetworks * control::kMaxInputs + key : key, merge);
 }
 
 bool ControllerModel::set_link(int network, int input, bool connected) {

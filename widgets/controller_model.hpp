@@ -22,7 +22,8 @@ class ControllerModel : public QObject {
 
   /// A walking weight. `merge` joins it with the previous edit of the same cell into one undo
   /// step (a wheel turn or a drag is one step, not a hundred).
-  void set_weight(int network, int input, double value, bool merge = false);
+  /// `initiation`: the initiation weight W_init rather than the walking one.
+  void set_weight(int network, int input, double value, bool merge = false, bool initiation = false);
   /// Prunes or restores a link. Local and bias links are not prunable: asking does nothing and
   /// returns false.
   bool set_link(int network, int input, bool connected);

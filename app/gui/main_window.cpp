@@ -20,6 +20,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QRadioButton>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
@@ -165,7 +166,38 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   auto* controller_page = new QWidget(this);
   auto* controller_layout = new QVBoxLayout(controller_page);
   controller_layout->setContentsMargins(4, 4, 4, 4);
-  controller_layout->addWidget(titled(tr("Connections: walking weights W(n, i)"), matrix_, this));
+  // Above the matrix: which weights it shows, walking or initiation (eq. 3), and for how long the
+  // initiation weights act.
+  auto* weights_row = new QWidget(this);
+  auto* weights_layout = new QHBoxLayout(weights_row);
+  weights_layout->setContentsMargins(0, 0, 0, 0);
+  auto* walk_weights = new QRadioButton(tr("walking W_walk"), weights_row);
+  walk_weights->setObjectName(QStringLiteral("weights_walk"));
+  walk_weights->setChecked(true);
+  auto* init_weights = new QRadioButton(tr("initiation W_init"), weights_row);
+  init_weights->setObjectName(QStringLiteral("weights_init"));
+  init_weights->setToolTip(tr("The weights the walker starts with: it blends from them to the walking "
+                              "weights over its first t_init seconds (paper eq. 3)"));
+  auto* t_init = new QLabel(weights_row);
+  t_init->setObjectName(QStringLiteral("t_init"));
+  weights_layout->addWidget(walk_weights);
+  weights_layout->addWidget(init_weights);
+  weights_layout->addStretch(1);
+  weights_layout->addWidget(t_init);
+  connect(init_weights, &QRadioButton::toggled, matrix_, &widgets::ConnectionMatrix::show_initiation);
+  const auto show_t_init = [this, t_init] {
+    const double t = model_->controller().t_init;
+    t_init->setText(t > 0.0 ? tr("t_init %1 s").arg(t, 0, 'f', 2)
+                            : tr("t_init 0: W_init unused"));
+  };
+  connect(model_, &widgets::ControllerModel::changed, t_init, show_t_init);
+  show_t_init();
+  auto* matrix_column = new QWidget(this);
+  auto* matrix_layout = new QVBoxLayout(matrix_column);
+  matrix_layout->setContentsMargins(0, 0, 0, 0);
+  matrix_layout->addWidget(weights_row);
+  matrix_layout->addWidget(matrix_);
+  controller_layout->addWidget(titled(tr("Connections: weights W(n, i)"), matrix_column, this));
   controller_layout->addWidget(
       titled(tr("PD gains of the local links (physical units)"), pd_tuner_, this));
   diagram_ = new widgets::NetworkDiagram(model_, this);

@@ -4,9 +4,11 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QRadioButton>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolButton>
@@ -271,6 +273,35 @@ void MainWindowTest::ended_trial_offers_a_restart() {
               w.simulation().snapshot()->result.time < ended_at);
   w.refresh();
   QCOMPARE(run->text(), QStringLiteral("Pause"));
+}
+
+// The matrix shows the walking weights, or, chosen above it, the initiation weights the walker
+// starts from (eq. 3); a wheel notch then turns an initiation weight and leaves the walking one.
+void MainWindowTest::matrix_shows_and_edits_the_initiation_weights() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/sil.json"))));
+  auto* init = w->findChild<QRadioButton*>(QStringLiteral("weights_init"));
+  auto* t_init = w->findChild<QLabel*>(QStringLiteral("t_init"));
+  QVERIFY(init && t_init);
+  const control::Controller before = w->controller_model().controller();
+  QVERIFY(before.t_init > 0.0);
+  QCOMPARE(t_init->text(), QStringLiteral("t_init %1 s").arg(before.t_init, 0, 'f', 2));
+  widgets::ConnectionMatrix* matrix = w->matrix();
+  const int n = inputs::kStanceAnkleNetwork, i = inputs::kBias;
+  QVERIFY(before.networks[n].init[i] != before.networks[n].walk[i]);
+  QCOMPARE(matrix->shown_weight(n, i), before.networks[n].walk[i]);
+  init->click();
+  QVERIFY(matrix->showing_initiation());
+  QCOMPARE(matrix->shown_weight(n, i), before.networks[n].init[i]);
+  const QPointF at = matrix->cell_rect(n, i).center();
+  QWheelEvent wheel(at, matrix->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                    Qt::NoScrollPhase, false);
+  QApplication::sendEvent(matrix, &wheel);
+  const control::Controller after = w->controller_model().controller();
+  QVERIFY(after.networks[n].init[i] > before.networks[n].init[i]);
+  QCOMPARE(after.networks[n].walk[i], before.networks[n].walk[i]);
+  QTRY_COMPARE(w->simulation().snapshot()->controller.networks[n].init[i], after.networks[n].init[i]);
 }
 
 void MainWindowTest::push_changes_velocity() {

@@ -14,6 +14,7 @@ class MainWindowTest : public QObject {
   void stray_wheel_leaves_gains_and_undo_reaches_the_window();
   void closing_with_edits_asks_first();
   void ended_trial_offers_a_restart();
+  void matrix_shows_and_edits_the_initiation_weights();
   void push_changes_velocity();
   void mouse_drag_pulls_walker();
   void bad_file_changes_nothing();
