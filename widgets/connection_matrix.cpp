@@ -143,7 +143,8 @@ double ConnectionMatrix::shown_weight(int network, int input) const {
 QRect ConnectionMatrix::editor_rect(int network, int input) const {
   // Over the cell, wide enough for a weight typed in full ("-1234.56789"), inside the widget.
   const QRect cell = cell_rect(network, input);
-  const int w = std::max(cell.width() + 24, fontMetrics().horizontalAdvance(QStringLiteral("-0000.000000")) + 16);
+  const int w = std::max(cell.width() + 24,
+                         fontMetrics().horizontalAdvance(QStringLiteral("-0000.000000")) + 16);
   QRect r(0, cell.top() - 2, w, cell.height() + 4);
   r.moveCenter({cell.center().x(), r.center().y()});
   if (r.right() > width() - 1) r.moveRight(width() - 1);
@@ -273,10 +274,10 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
   const int y = l.top + l.cell_h * c.network_count + 4;
   p.setPen(QColor(95, 95, 95));  // the key is read, not a rule: darker than the grid's faint lines
   p.setFont(small);
-  p.drawText(
-      QRect(4, y, width() - 8, kLegend), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
-      tr("red positive, blue negative, shaded by the row's largest weight · ◤ local/bias link (kept) · ⬚ pruned\n"
-         "click: prune/restore · wheel or drag: weight · double click: type"));
+  p.drawText(QRect(4, y, width() - 8, kLegend), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
+             tr("red positive, blue negative, shaded by the row's largest weight · ◤ local/bias "
+                "link (kept) · ⬚ pruned\n"
+                "click: prune/restore · wheel or drag: weight · double click: type"));
 }
 
 void ConnectionMatrix::resizeEvent(QResizeEvent*) {
@@ -345,7 +346,8 @@ void ConnectionMatrix::wheelEvent(QWheelEvent* e) {
   wheel_network_ = n;
   wheel_input_ = i;
   wheel_clock_.start();
-  model_->set_weight(n, i, shown_weight(n, i) + notches * fine * weight_step(n), merge, initiation_);
+  model_->set_weight(n, i, shown_weight(n, i) + notches * fine * weight_step(n), merge,
+                     initiation_);
   e->accept();
 }
 
@@ -402,7 +404,8 @@ void ConnectionMatrix::commit_editor() {
   bool ok = false;
   const double value = QLocale().toDouble(editor_->text(), &ok);
   const double c_value = ok ? value : editor_->text().toDouble(&ok);
-  if (ok && std::isfinite(c_value)) model_->set_weight(edit_network_, edit_input_, c_value, false, initiation_);
+  if (ok && std::isfinite(c_value))
+    model_->set_weight(edit_network_, edit_input_, c_value, false, initiation_);
   close_editor();
 }
 

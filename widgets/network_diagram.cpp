@@ -1,9 +1,12 @@
 #include "widgets/network_diagram.hpp"
 
+#include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QToolTip>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "control/biped2d_inputs.hpp"
 #include "widgets/connection_matrix.hpp"
@@ -17,10 +20,12 @@ namespace inputs = control::biped2d_inputs;
 NetworkDiagram::NetworkDiagram(ControllerModel* model, QWidget* parent)
     : QWidget(parent), model_(model) {
   setMinimumSize(300, 200);
+  setMouseTracking(true);
   connect(model_, &ControllerModel::changed, this, qOverload<>(&QWidget::update));
   setToolTip(
       tr("Link width: |weight| × the input's range over the last stride (its contribution); "
-         "red positive, blue negative; pruned links are not drawn"));
+         "red positive, blue negative; pruned links are not drawn. Point at an input or a "
+         "network to see its links alone, listed strongest first"));
 }
 
 void NetworkDiagram::append(const std::vector<SimSample>& samples) {
@@ -73,6 +78,98 @@ double NetworkDiagram::contribution(int n, int i) const {
   return std::abs(c.networks[n].walk[i]) * reach;
 }
 
+NetworkDiagram::Geometry NetworkDiagram::geometry() const {
+  const control::Controller& c = model_->controller();
+  const QFontMetrics fm(font());
+  Geometry g;
+  g.margin = 8;
+  g.label_w = fm.horizontalAdvance(QStringLiteral("φk,st′ ")) + 8;
+  g.top = fm.height() + 14;
+  g.bottom = height() - 10.0;
+  g.x_in = g.margin + g.label_w;
+  g.x_sum = width() * 0.62;
+  g.x_out = width() - g.margin - fm.horizontalAdvance(QStringLiteral("stance ankle")) - 16;
+  g.in_step = (g.bottom - g.top) / std::max(1, c.input_count);
+  g.net_step = (g.bottom - g.top) / std::max(1, c.network_count);
+  return g;
+}
+
+QPointF NetworkDiagram::input_point(int input) const {
+  const Geometry g = geometry();
+  return {g.x_in, g.in_y(input)};
+}
+
+QPointF NetworkDiagram::network_point(int network) const {
+  const Geometry g = geometry();
+  return {g.x_sum, g.net_y(network)};
+}
+
+bool NetworkDiagram::in_focus(int network, int input) const {
+  if (focus_network_ >= 0) return network == focus_network_;
+  if (focus_input_ >= 0) return input == focus_input_;
+  return true;
+}
+
+QString NetworkDiagram::focus_summary() const {
+  const control::Controller& c = model_->controller();
+  if (focus_network_ < 0 && focus_input_ < 0) return {};
+  struct Link {
+    int n, i;
+    double share;
+  };
+  std::vector<Link> links;
+  for (int n = 0; n < c.network_count; ++n)
+    for (int i = 0; i < c.input_count; ++i)
+      if (c.networks[n].mask[i] && in_focus(n, i)) links.push_back({n, i, contribution(n, i)});
+  std::stable_sort(links.begin(), links.end(),
+                   [](const Link& a, const Link& b) { return a.share > b.share; });
+  const QString count = links.size() == 1 ? tr("1 link") : tr("%1 links").arg(links.size());
+  QString text =
+      focus_network_ >= 0
+          ? tr("<b>%1</b>: %2").arg(readable_name(c.network_names[focus_network_]), count)
+          : tr("<b>%1</b> (%2): %3")
+                .arg(input_symbol(c.input_names[focus_input_]).toHtmlEscaped(),
+                     QString::fromStdString(c.input_names[focus_input_]), count);
+  constexpr std::size_t kListed = 10;
+  for (std::size_t k = 0; k < std::min(links.size(), kListed); ++k) {
+    const Link& l = links[k];
+    const QString other = focus_network_ >= 0 ? input_symbol(c.input_names[l.i]).toHtmlEscaped()
+                                              : readable_name(c.network_names[l.n]);
+    text += tr("<br>%1: W %2, %3 N m")
+                .arg(other)
+                .arg(c.networks[l.n].walk[l.i], 0, 'g', 3)
+                .arg(l.share, 0, 'f', 1);
+  }
+  if (links.size() > kListed) text += tr("<br>… and %1 more").arg(links.size() - kListed);
+  return text;
+}
+
+void NetworkDiagram::mouseMoveEvent(QMouseEvent* e) {
+  // An input's label and dot, or a network's summing node and output: whichever row is nearest.
+  const control::Controller& c = model_->controller();
+  const Geometry g = geometry();
+  const QPointF at = e->position();
+  int input = -1, network = -1;
+  if (at.x() <= g.x_in + 12 && c.input_count > 0)
+    input = std::clamp(static_cast<int>((at.y() - g.top) / g.in_step), 0, c.input_count - 1);
+  else if (at.x() >= g.x_sum - 16 && c.network_count > 0)
+    network = std::clamp(static_cast<int>((at.y() - g.top) / g.net_step), 0, c.network_count - 1);
+  if (at.y() < g.top || at.y() > g.bottom) input = network = -1;
+  if (input == focus_input_ && network == focus_network_) return;
+  focus_input_ = input;
+  focus_network_ = network;
+  update();
+  if (input >= 0 || network >= 0)
+    QToolTip::showText(e->globalPosition().toPoint(), focus_summary(), this);
+  else
+    QToolTip::hideText();
+}
+
+void NetworkDiagram::leaveEvent(QEvent*) {
+  focus_input_ = focus_network_ = -1;
+  update();
+}
+
 void NetworkDiagram::paintEvent(QPaintEvent*) {
   const control::Controller& c = model_->controller();
   QPainter p(this);
@@ -81,14 +178,12 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
   if (c.input_count == 0 || c.network_count == 0) return;
 
   const QFontMetrics fm(font());
-  const double margin = 8, label_w = fm.horizontalAdvance(QStringLiteral("φk,st′ ")) + 8;
-  const double top = fm.height() + 14, bottom = height() - 10.0;
-  const double x_in = margin + label_w, x_sum = width() * 0.62,
-               x_out = width() - margin - fm.horizontalAdvance(QStringLiteral("stance ankle")) - 16;
-  const double in_step = (bottom - top) / c.input_count,
-               net_step = (bottom - top) / c.network_count;
-  const auto in_y = [&](int i) { return top + (i + 0.5) * in_step; };
-  const auto net_y = [&](int n) { return top + (n + 0.5) * net_step; };
+  const Geometry g = geometry();
+  const double margin = g.margin, label_w = g.label_w, x_in = g.x_in, x_sum = g.x_sum,
+               x_out = g.x_out;
+  const double in_step = g.in_step, net_step = g.net_step;
+  const auto in_y = [&](int i) { return g.in_y(i); };
+  const auto net_y = [&](int n) { return g.net_y(n); };
 
   // Headings, as in Figure 3.
   p.setPen(palette().color(QPalette::Text));
@@ -97,8 +192,9 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
   p.setFont(bold);
   p.drawText(QRectF(0, 2, x_in + 10, fm.height() + 4), Qt::AlignCenter, tr("inputs"));
   p.drawText(QRectF(x_sum - 60, 2, 120, fm.height() + 4), Qt::AlignCenter, tr("networks Σ"));
-  p.drawText(QRectF(x_out - 20, 2, width() - x_out + 20, fm.height() + 4), Qt::AlignCenter,
-             tr("outputs"));  // a network's torque, to its motor (stance hip for inter leg: Cost by motor)
+  p.drawText(
+      QRectF(x_out - 20, 2, width() - x_out + 20, fm.height() + 4), Qt::AlignCenter,
+      tr("outputs"));  // a network's torque, to its motor (stance hip for inter leg: Cost by motor)
   p.setFont(font());
 
   // Links: width by contribution, normalised per network so each network's strongest link is thick.
@@ -111,7 +207,7 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
       const double share = strongest > 0 ? contribution(n, i) / strongest : 0.0;
       const double w = c.networks[n].walk[i];
       QColor colour = diverging_colour(w, std::abs(w) > 0 ? std::abs(w) : 1.0);
-      colour.setAlphaF(0.35 + 0.65 * std::sqrt(share));
+      colour.setAlphaF(in_focus(n, i) ? 0.35 + 0.65 * std::sqrt(share) : 0.06);
       p.setPen(QPen(colour, 0.6 + kMaxWidth * share, Qt::SolidLine, Qt::RoundCap));
       QPainterPath path(QPointF(x_in, in_y(i)));
       const double mid = 0.5 * (x_in + x_sum);
@@ -128,6 +224,9 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
   }
   p.setFont(label_font);
   for (int i = 0; i < c.input_count; ++i) {
+    QFont f = label_font;
+    f.setBold(i == focus_input_);
+    p.setFont(f);
     p.setPen(palette().color(QPalette::Text));
     p.drawText(QRectF(margin, in_y(i) - in_step / 2, label_w - 6, in_step),
                Qt::AlignRight | Qt::AlignVCenter, input_symbol(c.input_names[i]));
@@ -150,9 +249,13 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
     p.setBrush(QColor(60, 60, 60));
     p.drawPolygon(arrow);
     p.setPen(palette().color(QPalette::Text));
+    QFont f = font();
+    f.setBold(n == focus_network_);
+    p.setFont(f);
     p.drawText(QRectF(x_out, net_y(n) - net_step / 2, width() - x_out, net_step),
                Qt::AlignLeft | Qt::AlignVCenter, readable_name(c.network_names[n]));
   }
+  p.setFont(font());
   if (readings_.size() < 2) {
     p.setPen(palette().color(QPalette::Mid));
     p.drawText(QRectF(0, height() - fm.height() - 4, width(), fm.height()), Qt::AlignCenter,

@@ -37,11 +37,33 @@ class NetworkDiagram : public QWidget {
 
   QSize sizeHint() const override { return {520, 520}; }
 
+  /// The input or network under the mouse (-1 for none): its links are drawn, the rest faded, and
+  /// focus_summary() lists them, strongest first (also the tooltip), so that one network's or
+  /// one input's links can be read out of a full network's tangle.
+  int focus_input() const { return focus_input_; }
+  int focus_network() const { return focus_network_; }
+  QString focus_summary() const;
+  /// Where input i's dot and network n's summing node are drawn (tests, hover).
+  QPointF input_point(int input) const;
+  QPointF network_point(int network) const;
+
  protected:
   void paintEvent(QPaintEvent*) override;
+  void mouseMoveEvent(QMouseEvent*) override;
+  void leaveEvent(QEvent*) override;
 
  private:
   void recompute_spread();
+  struct Geometry {
+    double margin, label_w, top, bottom, x_in, x_sum, x_out, in_step, net_step;
+    double in_y(int i) const { return top + (i + 0.5) * in_step; }
+    double net_y(int n) const { return top + (n + 0.5) * net_step; }
+  };
+  Geometry geometry() const;
+  /// Whether link (n, i) is drawn in full: no focus, or it touches the focus.
+  bool in_focus(int network, int input) const;
+  int focus_input_ = -1;
+  int focus_network_ = -1;
 
   ControllerModel* model_;
   struct Reading {

@@ -1,6 +1,7 @@
 // History (telemetry, scrubbing, branching), the network diagram, video recording and files.
 #include "history_files_test.hpp"
 
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -172,6 +173,22 @@ void HistoryFilesTest::network_diagram_widths_follow_contributions() {
   QCOMPARE(d->contribution(n, c.bias_input()), std::abs(c.networks[n].walk[c.bias_input()]));
   QCOMPARE(d->contribution(n, inputs::kDoubleStance), 0.0);  // pruned in LPD
   QVERIFY(!d->grab().toImage().isNull());
+  // Pointing at a network's node picks it: its links alone, strongest first. An LPD network has
+  // three: its local angle, local rate and bias.
+  const auto point_at = [d](QPointF at) {
+    QMouseEvent move(QEvent::MouseMove, at, d->mapToGlobal(at), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(d, &move);
+  };
+  point_at(d->network_point(n));
+  QCOMPARE(d->focus_network(), n);
+  QCOMPARE(d->focus_input(), -1);
+  const QString summary = d->focus_summary();
+  QVERIFY2(summary.contains(QStringLiteral("3 links")), qPrintable(summary));
+  QCOMPARE(summary.count(QStringLiteral("<br>")), 3);
+  // Pointing at an input picks it: one link to each network it reaches (LPD: its own).
+  point_at(d->input_point(local));
+  QCOMPARE(d->focus_input(), local);
+  QVERIFY2(d->focus_summary().contains(QStringLiteral(": 1 link<br>")), qPrintable(d->focus_summary()));
 }
 
 void HistoryFilesTest::record_writes_video() {
