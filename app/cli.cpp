@@ -300,7 +300,7 @@ int run_command(int argc, char** argv) {
   auto* rec = app.add_subcommand("record", "a gait video (H.264 MP4) and/or a Figure 5 stick-figure strip");
   add_trial_options(*rec, record, false);  // --model 3d defaults to 3d-bootstrap.json
   rec->get_option("--duration")->description("simulated seconds to record (default 20)");
-  rec->add_option("--out,-o", record.out, "video file (.mp4; .avi for MJPG)");
+  rec->add_option("--out,-o", record.out, "video file: .mp4 (H.264), .webm (VP8) or .avi (MJPG)");
   rec->add_option("--model", record.model,
                   "2d or 3d (default: the controller's; 3d without --controller records the bundled 3D walker)")
       ->check(CLI::IsMember({"2d", "3d"}));

@@ -102,7 +102,8 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   row->addLayout(left, 0);
 
   falls_view_ = new QChartView(this);
-  const ChartAxes falls = set_up_chart(*falls_view_, tr("Falls"), tr("roughness"), tr("falls [%]"));
+  const ChartAxes falls = // A short axis title: the bottom dock is low and a rotated "falls [%]" was cut to "falls …".
+  set_up_chart(*falls_view_, tr("Falls [%]"), tr("roughness"), tr("%"));
   falls_x_ = falls.x;
   falls_y_ = falls.y;
   cmt_view_ = new QChartView(this);

@@ -496,9 +496,7 @@ void MainWindow::start_sweep(const widgets::SweepSettings& s) {
     roughness_panel_->on_error(error);
     return;
   }
-  const QString label = controller.name.empty() ? QFileInfo(controller_path_).baseName()
-                                                : QString::fromStdString(controller.name);
-  roughness_panel_->on_started(label, spec.trials * static_cast<int>(roughness.size()),
+  roughness_panel_->on_started(walker_label(), spec.trials * static_cast<int>(roughness.size()),
                                simulation3d_ ? tr("(the paper's 3D trial)")
                                              : QStringLiteral("(%1)").arg(QString::fromStdString(trial::describe_rules(
                                                    spec.config, controller.topology))));
@@ -865,10 +863,7 @@ bool MainWindow::save_controller(const QString& path) {
   // from what, keeps its source's run in the provenance (control::edited_provenance), and takes
   // the file's name. One saved unchanged keeps its name and provenance.
   control::Controller c = model_->controller();
-  const int index = model_->undo_stack()->index();
-  const Origin* origin = nullptr;
-  for (const Origin& o : origins_)
-    if (o.undo_index <= index) origin = &o;
+  const Origin* origin = current_origin();
   const std::string edits = origin ? control::describe_edits(origin->controller, c) : std::string();
   if (!edits.empty()) {
     c.provenance = control::edited_provenance(
@@ -946,6 +941,20 @@ void MainWindow::rebuild_recent_menu() {
                                 QFileInfo(path).path() + QStringLiteral(")"),
                             this, [this, path] { open_controller(path); });
   recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+QString MainWindow::walker_label() const {
+  const Origin* origin = current_origin();
+  const std::string edits = origin ? control::describe_edits(origin->controller, model_->controller()) : std::string();
+  return edits.empty() ? controller_name() : tr("%1 (%2)").arg(controller_name(), QString::fromStdString(edits));
+}
+
+const MainWindow::Origin* MainWindow::current_origin() const {
+  const int index = model_->undo_stack()->index();
+  const Origin* origin = nullptr;
+  for (const Origin& o : origins_)
+    if (o.undo_index <= index) origin = &o;
+  return origin;
 }
 
 QString MainWindow::controller_name() const {

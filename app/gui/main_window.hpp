@@ -149,6 +149,9 @@ class MainWindow : public QMainWindow {
   void show_error(const QString& text);
   /// The controller's name, or its file's when it has none.
   QString controller_name() const;
+  /// The name and, if it was edited by hand since it came in, what changed ("sil (1 weight
+  /// changed)"): a terrain sweep's curve is named so.
+  QString walker_label() const;
   void update_title();
   /// Asks where to save the controller (a file dialog); false when cancelled or the save failed.
   bool ask_save_controller();
@@ -226,6 +229,8 @@ class MainWindow : public QMainWindow {
     QString source;  ///< a file name, or a run's elite in words
   };
   std::vector<Origin> origins_;  ///< by undo index, rising
+  /// The origin of the controller at the undo stack's index, or null.
+  const Origin* current_origin() const;
   // The 3D walker, live while a 3D controller is open.
   std::optional<biped3d::Params> params3d_;
   std::unique_ptr<SimulationThread3D> simulation3d_;

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "app/gui/roughness_runner.hpp"
+#include "control/biped2d_inputs.hpp"
 #include "gui_fixture.hpp"
 #include "trial/trial3d.hpp"
 #include "widgets/roughness_panel.hpp"
@@ -20,6 +21,8 @@
 namespace walklab::test {
 
 namespace {
+namespace inputs = control::biped2d_inputs;
+
 // Two roughness values, two short trials each, one thread.
 widgets::SweepSettings tiny_sweep() {
   widgets::SweepSettings s;
@@ -161,6 +164,12 @@ void RoughnessSweepTest::sweep_from_gui_matches_the_engine_under_the_windows_rul
   QCOMPARE(saved.readAll().toStdString(), analysis::roughness_csv({first, second}));
   QVERIFY(!panel->save_csv(dir.filePath(QStringLiteral("no/such/folder/sweeps.csv")), &error));
   QVERIFY2(error.contains(QStringLiteral("cannot write")), qPrintable(error));
+
+  // A walker edited by hand: its curve says what changed.
+  w->controller_model().set_weight(inputs::kSwingAnkleNetwork, inputs::kBias, 1.5);
+  SWEEP_TO_END(*w);
+  QCOMPARE(panel->curve_count(), 3);
+  QCOMPARE(panel->curve_name(2), panel->curve_name(0) + QStringLiteral(" (1 weight changed)"));
 
   QVERIFY(panel->clear_button()->isEnabled());
   QTest::mouseClick(panel->clear_button(), Qt::LeftButton);
