@@ -48,14 +48,17 @@ ControllerModel::ControllerModel(QObject* parent) : QObject(parent) {}
 void ControllerModel::push(control::Controller after, const QString& label, int merge_key,
                            bool joins) {
   undo_.push(new ControllerEdit(this, controller_, std::move(after), label, merge_key, joins));
+  emit pushed();
 }
 
-void ControllerModel::set_weight(int network, int input, double value, bool merge, bool initiation) {
+void ControllerModel::set_weight(int network, int input, double value, bool merge,
+                                 bool initiation) {
   control::Controller after = controller_;
   (initiation ? after.networks[network].init : after.networks[network].walk)[input] = value;
   const int key = network * control::kMaxInputs + input;
   push(std::move(after),
-       (initiation ? tr("initiation weight %1") : tr("weight %1")).arg(link_name(controller_, network, input)),
+       (initiation ? tr("initiation weight %1") : tr("weight %1"))
+           .arg(link_name(controller_, network, input)),
        initiation ? control::kMaxNetworks * control::kMaxInputs + key : key, merge);
 }
 
@@ -64,7 +67,6 @@ bool ControllerModel::set_link(int network, int input, bool connected) {
   if (controller_.networks[network].mask[input] == connected) return true;
   control::Controller after = controller_;
   after.networks[network].mask[input] = connected;
-  after.topology = control::topology_of_links(after);  // a pruned FIL is a SIL
   push(std::move(after),
        (connected ? tr("restore %1") : tr("prune %1")).arg(link_name(controller_, network, input)),
        -1, false);

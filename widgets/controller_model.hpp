@@ -48,6 +48,9 @@ class ControllerModel : public QObject {
  signals:
   /// The controller changed (an edit, an undo, a replacement): views redraw.
   void changed();
+  /// A new edit went onto the undo stack (or merged into its newest): what lay above the
+  /// stack's index before it is gone.
+  void pushed();
   /// The user changed the controller: the simulation should take it.
   void edited(const walklab::control::Controller& controller);
 

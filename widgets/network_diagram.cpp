@@ -1,5 +1,6 @@
 #include "widgets/network_diagram.hpp"
 
+#include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -163,6 +164,15 @@ void NetworkDiagram::mouseMoveEvent(QMouseEvent* e) {
     QToolTip::showText(e->globalPosition().toPoint(), focus_summary(), this);
   else
     QToolTip::hideText();
+}
+
+bool NetworkDiagram::event(QEvent* e) {
+  // Qt's tooltip, when the mouse rests, would put the widget's general text over the summary.
+  if (e->type() == QEvent::ToolTip && (focus_input_ >= 0 || focus_network_ >= 0)) {
+    QToolTip::showText(static_cast<QHelpEvent*>(e)->globalPos(), focus_summary(), this);
+    return true;
+  }
+  return QWidget::event(e);
 }
 
 void NetworkDiagram::leaveEvent(QEvent*) {

@@ -51,6 +51,7 @@ class NetworkDiagram : public QWidget {
   void paintEvent(QPaintEvent*) override;
   void mouseMoveEvent(QMouseEvent*) override;
   void leaveEvent(QEvent*) override;
+  bool event(QEvent*) override;  ///< the tooltip: the focus's links, else what the widths mean
 
  private:
   void recompute_spread();

@@ -99,8 +99,10 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   show_roughness();
   connect(roughness_, &QSlider::valueChanged, this, &PlaybackBar::show_roughness);
   connect(run_, &QToolButton::clicked, this, [this] {
-    if (ended_)
+    if (ended_) {
       emit reset_requested();
+      emit pause_requested(false);  // a walker stood up again walks (after a divergence paused it, too)
+    }
     else
       emit pause_requested(!paused_);
   });

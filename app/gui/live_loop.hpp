@@ -262,6 +262,8 @@ struct LiveStatus {
   std::uint64_t controller_revision = 0;  ///< increases whenever the controller changes
   bool paused = false;
   bool finished = false;
+  /// Finished and no restart on its way (none asked for when it ended): it waits for a reset.
+  bool waiting = false;
   bool diverged = false;
   double speed = 1.0;                ///< requested factor; <= 0 = as fast as possible
   double achieved_speed = 0.0;       ///< simulated seconds per wall second, recently
@@ -566,6 +568,7 @@ class LiveLoop {
     status.controller_revision = controller_revision_;
     status.paused = paused_;
     status.finished = self().live_trial().finished();
+    status.waiting = status.finished && restart_countdown_ < 0.0;
     status.diverged =
         status.finished && self().live_trial().result().fall_reason == trial::FallReason::kDiverged;
     status.speed = speed_;

@@ -371,6 +371,21 @@ void MainWindow::wire() {
           [this](const control::Controller& c) { take_controller(c); });
   connect(model_, &widgets::ControllerModel::changed, this, &MainWindow::update_title);
   connect(model_->undo_stack(), &QUndoStack::cleanChanged, this, &MainWindow::update_title);
+  // An edit pushed after an undo drops the history above it, and with it those origins.
+  connect(model_, &widgets::ControllerModel::pushed, this, [this] {
+    const int index = model_->undo_stack()->index();
+    while (!origins_.empty() && origins_.back().undo_index >= index) origins_.pop_back();
+  });
+  // Back (by undo or redo) at a walker as it came in, the controller takes that walker's name
+  // and provenance: the undo history keeps the ones from before a save renamed it.
+  connect(model_->undo_stack(), &QUndoStack::indexChanged, this, [this] {
+    const Origin* origin = current_origin();
+    const control::Controller& c = model_->controller();
+    if (origin && control::describe_edits(origin->controller, c).empty() &&
+        (c.name != origin->controller.name || c.provenance.note != origin->controller.provenance.note ||
+         c.provenance.command != origin->controller.provenance.command))
+      model_->set_identity(origin->controller.name, origin->controller.provenance);
+  });
 
   connect(playback_, &widgets::PlaybackBar::pause_requested, this,
           [this](bool paused) { post_live(cmd::Pause{paused}); });
@@ -655,7 +670,7 @@ void MainWindow::refresh() {
   scene_->set_drag_line(s->dragging, s->drag_point, s->drag_target);
   scene_->set_scene(s->scene);
   playback_->show_state(s->paused, s->terrain_seed, s->roughness,
-                        !auto_restart_ && s->viewing < 0 && s->result.end != trial::TrialEnd::kRunning);
+                        s->waiting && s->viewing < 0);
 
   // A warning about the trial (a divergence) goes once the trial starts again.
   if (s->trial_revision != shown_trial_ &&
@@ -695,7 +710,7 @@ void MainWindow::set_trial_rules(const trial::TrialRules& rules) {
   simulation_->post(cmd::SetTrialRules{rules});
 }
 
-bool MainWindow::open_controller(const QString& path) {
+bool MainWindow::open_controller(const QString& path, bool undoable) {
   control::Controller loaded;
   try {
     loaded = io::load_controller(path.toStdString());
@@ -717,7 +732,14 @@ bool MainWindow::open_controller(const QString& path) {
     return false;
   }
   controller_path_ = path;
-  model_->replace(loaded, tr("open %1").arg(QFileInfo(path).fileName()));
+  if (undoable) {
+    model_->replace(loaded, tr("open %1").arg(QFileInfo(path).fileName()));
+  } else {
+    // The walker the window starts from: no history before it, nothing to undo back to.
+    model_->reset(loaded);
+    origins_.clear();
+    take_controller(loaded);
+  }
   note_origin(QFileInfo(path).fileName());
   model_->undo_stack()->setClean();  // the title says "edited" once it differs from the file
   add_recent(path);
@@ -853,7 +875,7 @@ void MainWindow::ask_recording() {
 
 void MainWindow::note_origin(const QString& source) {
   const int index = model_->undo_stack()->index();
-  // Origins past this point belong to a history the undo stack has dropped.
+  // One origin a point of the history: a save replaces what the same point came in as.
   while (!origins_.empty() && origins_.back().undo_index >= index) origins_.pop_back();
   origins_.push_back({index, model_->controller(), source});
 }
@@ -865,6 +887,9 @@ bool MainWindow::save_controller(const QString& path) {
   control::Controller c = model_->controller();
   const Origin* origin = current_origin();
   const std::string edits = origin ? control::describe_edits(origin->controller, c) : std::string();
+  // A FIL or LPD walker with a link pruned or added is saved as the SIL it is, so that its file
+  // loads again. The live walker keeps its label: its trial and budget go on as they were.
+  c.topology = control::topology_of_links(c);
   if (!edits.empty()) {
     c.provenance = control::edited_provenance(
         c.provenance, "walklab desktop: edited by hand",
@@ -983,8 +1008,10 @@ bool MainWindow::ask_save_controller() {
 bool MainWindow::may_drop_edits() {
   if (model_->undo_stack()->isClean()) return true;
   QMessageBox box(QMessageBox::Question, tr("Unsaved edits"),
-                  tr("The controller has edits that are not saved (the last: %1). Save it first?")
-                      .arg(model_->undo_stack()->undoText()),
+                  model_->undo_stack()->undoText().isEmpty()
+                      ? tr("The controller has edits that are not saved. Save it first?")
+                      : tr("The controller has edits that are not saved (the last: %1). Save it first?")
+                            .arg(model_->undo_stack()->undoText()),
                   QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
   box.setObjectName(QStringLiteral("unsaved_edits"));
   box.setDefaultButton(QMessageBox::Save);
@@ -1122,7 +1149,7 @@ void MainWindow::refresh3d() {
   if (s->trial_revision != shown_trial3d_) diagram_->clear();
   diagram_->append_inputs(s->time, s->inputs);
   playback_->show_state(s->paused, s->terrain_seed, s->roughness / kR3dPerSlider,
-                        !auto_restart_ && s->viewing < 0 && s->result.end != trial::TrialEnd::kRunning);
+                        s->waiting && s->viewing < 0);
   history_bar_->show_state(s->history_size, s->viewing, History3D::kSampleInterval, s->result.time);
   // A warning about the trial (a divergence) goes once the trial starts again.
   if (s->trial_revision != shown_trial3d_ &&

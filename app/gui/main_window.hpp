@@ -73,8 +73,9 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   /// Loads a controller file into the live simulation. On any problem it shows a message that
-  /// names it, changes nothing and returns false.
-  bool open_controller(const QString& path);
+  /// names it, changes nothing and returns false. Not `undoable`: the file becomes the start of
+  /// the history (`walklab FILE.json`), with nothing before it to undo back to.
+  bool open_controller(const QString& path, bool undoable = true);
   /// Saves the current controller; a message on failure.
   bool save_controller(const QString& path);
   /// Writes the live trial's recorded history (every telemetry channel, a row each 10 ms of

@@ -1,6 +1,7 @@
 #include "app/gui/run_gui.hpp"
 
 #include <QApplication>
+#include <QFileInfo>
 #include <QIcon>
 #include <QMessageBox>
 #include <cstdio>
@@ -51,7 +52,9 @@ int run_gui(int argc, char** argv, const std::string& controller_path) {
   options.controller_path = path;
   MainWindow window(params, controller, options);
   window.show();
-  if (!controller_path.empty()) window.open_controller(QString::fromStdString(controller_path));
+  if (!controller_path.empty())  // absolute, so that Open recent finds it from anywhere
+    window.open_controller(QFileInfo(QString::fromStdString(controller_path)).absoluteFilePath(),
+                           /*undoable=*/false);
   return QApplication::exec();
 }
 

@@ -184,12 +184,19 @@ void SimulationThread::step_once() {
 }
 
 void SimulationThread::trial_ended() {
+  // The last state (drawn, not yet written: the last step may have written its frame already),
+  // then a second of it.
   if (!recording_) return;
-  record_frame();
+  draw_frame();
   recording_->hold(1.0);
 }
 
 void SimulationThread::record_frame() {
+  draw_frame();
+  recording_->write();
+}
+
+void SimulationThread::draw_frame() {
   // A video frame of the live trial, drawn as the scene view draws it.
   render::Scene2D scene = render::snapshot(*trial_);
   const trial::TrialResult r = total_result();
@@ -204,7 +211,6 @@ void SimulationThread::record_frame() {
   options.overlays = spec.overlays;
   options.contact_forces = spec.contact_forces;
   render::draw(scene, camera, options, recording_->frame);
-  recording_->write();
 }
 
 widgets::SimSample SimulationThread::current_sample() const {

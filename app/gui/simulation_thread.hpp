@@ -163,6 +163,8 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   biped2d::Vec9 external_force();
   void record_sample();
   void record_frame();
+  /// Draws the live trial into the recording's frame (record_frame then writes it).
+  void draw_frame();
   /// The trial ended: a video being recorded gets the last state, held a second.
   void trial_ended();
   widgets::SimSample current_sample() const;

@@ -165,12 +165,19 @@ void SimulationThread3D::record_sample() {
 }
 
 void SimulationThread3D::trial_ended() {
+  // The last state (drawn, not yet written: the last step may have written its frame already),
+  // then a second of it.
   if (!recording_) return;
-  record_frame();
+  draw_frame();
   recording_->hold(1.0);
 }
 
 void SimulationThread3D::record_frame() {
+  draw_frame();
+  recording_->write();
+}
+
+void SimulationThread3D::draw_frame() {
   // A video frame of the live trial, drawn as the scene view draws it.
   const biped3d::Scene3D scene = trial::snapshot(*trial_, terrain_half_width_);
   const cmd::StartRecording3D& spec = recording_->spec;
@@ -185,7 +192,6 @@ void SimulationThread3D::record_frame() {
   options.overlays = spec.overlays;
   options.contact_forces = spec.contact_forces;
   render::draw(scene, camera, options, recording_->frame);
-  recording_->write();
 }
 
 void SimulationThread3D::describe(Snapshot3D& s) const {

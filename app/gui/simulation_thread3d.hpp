@@ -140,6 +140,8 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   /// The mouse spring's force on its point in the coming step.
   void pull();
   void record_frame();
+  /// Draws the live trial into the recording's frame (record_frame then writes it).
+  void draw_frame();
   /// The trial ended: a video being recorded gets the last state, held a second.
   void trial_ended();
   void describe(Snapshot3D& s) const;

@@ -127,6 +127,7 @@ TEST(Cli, AControllerFileThatWillNotLoadIsRefusedBeforeTheWindow) {
   if (r.err.find("no desktop application") != std::string::npos) GTEST_SKIP() << r.err;
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("no-such-walker.json"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("command"), std::string::npos) << r.err;  // the loader's error, not the CLI's
   EXPECT_EQ(line_count(r.err), 1) << r.err;
 }
 

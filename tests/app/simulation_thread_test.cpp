@@ -434,8 +434,8 @@ TEST(LiveSim, RecordsTheLiveTrialToAVideoUntilStopped) {
   std::filesystem::remove(path);
 }
 
-// The end of a trial stays on a video a second, as `walklab record` holds it: a frame of the last
-// state, then the same for one second of frames.
+// The end of a trial stays on a video a second, as `walklab record` holds it: the last state
+// for one second of frames.
 TEST(LiveSim, AVideoHoldsTheEndOfATrial) {
   SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
   trial::TrialConfig rules;
@@ -454,10 +454,10 @@ TEST(LiveSim, AVideoHoldsTheEndOfATrial) {
   const auto s = sim.snapshot();
   ASSERT_TRUE(s->finished);
   ASSERT_TRUE(s->recording) << s->message;
-  // Frames every 0.02 s from 0 up to the end, the end's own, and 50 more.
+  // Frames every 0.02 s from 0 up to the end, then the end itself for 50 more.
   const long long walking = static_cast<long long>(s->result.time / 0.02) + 1;
-  EXPECT_GE(s->recorded_frames, walking + 1 + 50);
-  EXPECT_LE(s->recorded_frames, walking + 2 + 50);
+  EXPECT_GE(s->recorded_frames, walking + 50);
+  EXPECT_LE(s->recorded_frames, walking + 51);
   ASSERT_TRUE(sim.wait_applied(sim.post(cmd::StopRecording{}), kWait));
   std::filesystem::remove(path);
 }

@@ -318,8 +318,13 @@ void HistoryFilesTest::saving_an_edited_walker_says_what_changed() {
   QCOMPARE(same.provenance.command, source.provenance.command);
 
   w->controller_model().set_weight(inputs::kSwingAnkleNetwork, inputs::kBias, 42.5);
+  QTRY_COMPARE(w->simulation().snapshot()->controller.networks[inputs::kSwingAnkleNetwork].walk[inputs::kBias], 42.5);
+  const std::uint64_t trial = w->simulation().snapshot()->trial_revision;
   QVERIFY(w->controller_model().toggle_link(inputs::kStanceAnkleNetwork, inputs::kInterLegAngle));
-  QVERIFY(w->controller_model().controller().topology == control::Topology::kSIL);
+  // The live walker keeps its label, its trial and its budget; the file will say SIL.
+  QVERIFY(w->controller_model().controller().topology == control::Topology::kFIL);
+  QTRY_VERIFY(!w->simulation().snapshot()->controller.networks[inputs::kStanceAnkleNetwork].mask[inputs::kInterLegAngle]);
+  QCOMPARE(w->simulation().snapshot()->trial_revision, trial);
   const QString path = dir.filePath(QStringLiteral("fil-tuned.json"));
   QVERIFY(w->save_controller(path));
   const control::Controller tuned = io::load_controller(path.toStdString());  // it loads: a SIL
@@ -338,6 +343,21 @@ void HistoryFilesTest::saving_an_edited_walker_says_what_changed() {
   const control::Controller kept = io::load_controller(again.toStdString());
   QCOMPARE(kept.name, std::string("fil-tuned"));
   QCOMPARE(kept.provenance.note, tuned.provenance.note);
+  // Undone past the save and redone, the walker is the saved one again, name and provenance.
+  QUndoStack* history = w->controller_model().undo_stack();
+  history->undo();
+  QCOMPARE(w->controller_model().controller().name, source.name);
+  history->redo();
+  QCOMPARE(w->controller_model().controller().name, std::string("fil-tuned"));
+  QCOMPARE(w->controller_model().controller().provenance.note, tuned.provenance.note);
+  // Undone to before the first open and edited, what changed is measured from the walker the
+  // window opened on, not from the file whose history the edit dropped.
+  while (history->canUndo()) history->undo();
+  w->controller_model().set_weight(inputs::kSwingAnkleNetwork, inputs::kBias, 7.0);
+  const QString other = dir.filePath(QStringLiteral("other.json"));
+  QVERIFY(w->save_controller(other));
+  const std::string note = io::load_controller(other.toStdString()).provenance.note;
+  QVERIFY2(note.find("1 weight changed from winner.json") == 0, note.c_str());
 }
 
 void HistoryFilesTest::pushes_save_load_and_replay() {

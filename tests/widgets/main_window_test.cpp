@@ -221,12 +221,18 @@ void MainWindowTest::stray_wheel_leaves_gains_and_undo_reaches_the_window() {
 // Closing the window (File → Quit) with unsaved edits asks first: Cancel keeps the window and
 // the edit, Discard closes it. Without edits it closes at once.
 void MainWindowTest::closing_with_edits_asks_first() {
+  // Answers the question once it shows (polling: a missed one would leave close() waiting).
   const auto answer = [](QMessageBox::StandardButton button, bool* asked) {
-    QTimer::singleShot(0, [button, asked] {
+    auto* poll = new QTimer;
+    poll->setInterval(10);
+    QObject::connect(poll, &QTimer::timeout, poll, [poll, button, asked] {
       auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-      *asked = box && box->objectName() == QStringLiteral("unsaved_edits");
-      if (box) box->button(button)->click();
+      if (!box || box->objectName() != QStringLiteral("unsaved_edits")) return;
+      *asked = true;
+      box->button(button)->click();
+      poll->deleteLater();
     });
+    poll->start();
   };
   {
     auto w = make_window();
