@@ -205,6 +205,11 @@ struct SetLink {
   int input = 0;
   bool connected = true;
 };
+/// The walker's name as the scene's corner and a video show it: the controller's, and what was
+/// edited by hand since it came in ("sil (1 weight changed)"); empty: the controller's name.
+struct SetLabel {
+  std::string label;
+};
 /// Restart on the same terrain one wall-clock second after a trial ends (a fall, a spent budget, the time cap).
 struct SetAutoRestart {
   bool enabled = true;
@@ -408,10 +413,14 @@ class LiveLoop {
     controller_.networks[c.network].mask[c.input] = c.connected;
     controller_changed();
   }
+  void apply_shared(cmd::SetLabel& c) { label_ = std::move(c.label); }
   void apply_shared(cmd::SetAutoRestart& c) {
     auto_restart_ = c.enabled;
     if (!auto_restart_) restart_countdown_ = -1.0;
   }
+
+  /// The walker's name in the scene's corner and in videos.
+  const std::string& shown_name() const { return label_.empty() ? controller_.name : label_; }
 
   /// controller_ was edited: the trial takes it from its next step.
   void controller_changed() {
@@ -589,6 +598,7 @@ class LiveLoop {
 
   // Owned by the simulation thread once it runs.
   std::uint64_t controller_revision_ = 1;
+  std::string label_;  ///< cmd::SetLabel's; shown_name() gives what the scene shows
   int pending_steps_ = 0;
   double speed_;
   bool auto_restart_;

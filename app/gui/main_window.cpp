@@ -244,6 +244,10 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
 }
 
 MainWindow::~MainWindow() {
+  // The controller's model and its undo stack outlive the simulations (children go last) and
+  // signal as they go: nothing of this window may answer them then.
+  disconnect(model_, nullptr, this, nullptr);
+  disconnect(model_->undo_stack(), nullptr, this, nullptr);
   timer_.stop();
   evolution_->cancel();
   roughness_runner_->cancel();
@@ -878,6 +882,7 @@ void MainWindow::note_origin(const QString& source) {
   // One origin a point of the history: a save replaces what the same point came in as.
   while (!origins_.empty() && origins_.back().undo_index >= index) origins_.pop_back();
   origins_.push_back({index, model_->controller(), source});
+  update_title();  // what the title and the scene's label measure edits from has changed
 }
 
 bool MainWindow::save_controller(const QString& path) {
@@ -990,6 +995,12 @@ QString MainWindow::controller_name() const {
 void MainWindow::update_title() {
   const control::Controller& c = model_->controller();
   const QString name = controller_name();
+  // The scene's corner and a video being recorded name the walker and its hand edits.
+  if (const QString label = walker_label(); label != posted_label_) {
+    posted_label_ = label;
+    simulation_->post(cmd::SetLabel{label.toStdString()});
+    if (simulation3d_) simulation3d_->post(cmd::SetLabel{label.toStdString()});
+  }
   const bool edited = !model_->undo_stack()->isClean();
   setWindowTitle(tr("WalkLab — %1%2").arg(name, edited ? tr(" (edited)") : QString()));
   if (status_controller_)
@@ -1080,6 +1091,7 @@ void MainWindow::enter_3d(const control::Controller& c) {
   setup.speed = playback_->speed();
   setup.auto_restart = auto_restart_;
   simulation3d_ = std::make_unique<SimulationThread3D>(std::move(setup));
+  simulation3d_->post(cmd::SetLabel{posted_label_.toStdString()});
   shown3d_.reset();
   seen_message3d_ = shown_trial3d_ = 0;
   history3d_ = {};

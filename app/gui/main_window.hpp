@@ -230,6 +230,7 @@ class MainWindow : public QMainWindow {
     QString source;  ///< a file name, or a run's elite in words
   };
   std::vector<Origin> origins_;  ///< by undo index, rising
+  QString posted_label_;  ///< the last walker_label() the simulations were given
   /// The origin of the controller at the undo stack's index, or null.
   const Origin* current_origin() const;
   // The 3D walker, live while a 3D controller is open.

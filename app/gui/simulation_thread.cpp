@@ -199,6 +199,7 @@ void SimulationThread::record_frame() {
 void SimulationThread::draw_frame() {
   // A video frame of the live trial, drawn as the scene view draws it.
   render::Scene2D scene = render::snapshot(*trial_);
+  scene.controller_name = shown_name();
   const trial::TrialResult r = total_result();
   scene.distance = r.distance;
   scene.torque_cost = r.torque_cost;
@@ -277,6 +278,7 @@ void SimulationThread::describe(Snapshot& s) const {
   s.scene.distance = s.result.distance;
   s.scene.torque_cost = s.result.torque_cost;
   s.scene.torque_budget = config_.torque_budget;
+  s.scene.controller_name = shown_name();
   s.scene.budget_counts_work = config_.budget_counts_work;
   s.scene.budget_counts_only_positive_work = config_.budget_counts_only_positive_work;
   s.terrain_seed = terrain_seed_;

@@ -88,7 +88,7 @@ struct SetTrialRules {
 using Command =
     std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset, cmd::NewTerrain, cmd::SetTrialRules,
                  cmd::SetController, cmd::SetWeight, cmd::SetLink, cmd::SetPd, cmd::SetDrag,
-                 cmd::ClearDrag, cmd::Push, cmd::SetAutoRestart, cmd::Seek, cmd::Live, cmd::Branch,
+                 cmd::ClearDrag, cmd::Push, cmd::SetAutoRestart, cmd::SetLabel, cmd::Seek, cmd::Live, cmd::Branch,
                  cmd::StartRecording, cmd::StopRecording>;
 
 /// What the GUI reads: a consistent picture of the live trial at one moment (with LiveStatus:

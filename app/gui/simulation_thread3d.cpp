@@ -179,7 +179,8 @@ void SimulationThread3D::record_frame() {
 
 void SimulationThread3D::draw_frame() {
   // A video frame of the live trial, drawn as the scene view draws it.
-  const biped3d::Scene3D scene = trial::snapshot(*trial_, terrain_half_width_);
+  biped3d::Scene3D scene = trial::snapshot(*trial_, terrain_half_width_);
+  scene.controller_name = shown_name();
   const cmd::StartRecording3D& spec = recording_->spec;
   render::OrbitCamera camera;
   if (spec.camera) {
@@ -214,7 +215,6 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
     s.scene.distance = sample->distance;
     s.scene.torque_cost = sample->torque_cost;
     s.scene.torque_budget = config_.torque_budget;
-    s.scene.controller_name = controller_.name;
     s.scene.time = sample->sensors.time;
     s.scene.status = "replay " + format_seconds(sample->sensors.time);
   } else {
@@ -228,6 +228,7 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
     s.inputs = control::biped3d_inputs::read_inputs(trial_->sensors(), trial_->stance());
     if (paused_ && !trial_->finished()) s.scene.status = "paused";
   }
+  s.scene.controller_name = shown_name();
   s.history_size = history_.size();
   s.history_epoch = history_.epoch();
   s.terrain_seed = terrain_seed_;

@@ -68,7 +68,7 @@ struct SetDrag3D {
 
 using Command3D = std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset, cmd::NewTerrain,
                                cmd::SetController, cmd::SetWeight, cmd::SetLink,
-                               cmd::SetAutoRestart, cmd::StartRecording3D, cmd::StopRecording,
+                               cmd::SetAutoRestart, cmd::SetLabel, cmd::StartRecording3D, cmd::StopRecording,
                                cmd::Push3D, cmd::Seek, cmd::Live, cmd::Branch,
                                cmd::SetDrag3D, cmd::ClearDrag>;
 

@@ -325,8 +325,12 @@ void HistoryFilesTest::saving_an_edited_walker_says_what_changed() {
   QVERIFY(w->controller_model().controller().topology == control::Topology::kFIL);
   QTRY_VERIFY(!w->simulation().snapshot()->controller.networks[inputs::kStanceAnkleNetwork].mask[inputs::kInterLegAngle]);
   QCOMPARE(w->simulation().snapshot()->trial_revision, trial);
+  // The scene (and a video) names the walker with its hand edits.
+  QTRY_COMPARE(w->simulation().snapshot()->scene.controller_name,
+               source.name + " (1 weight changed, 1 link pruned)");
   const QString path = dir.filePath(QStringLiteral("fil-tuned.json"));
   QVERIFY(w->save_controller(path));
+  QTRY_COMPARE(w->simulation().snapshot()->scene.controller_name, std::string("fil-tuned"));
   const control::Controller tuned = io::load_controller(path.toStdString());  // it loads: a SIL
   QVERIFY(tuned.topology == control::Topology::kSIL);
   QCOMPARE(tuned.name, std::string("fil-tuned"));
