@@ -128,6 +128,18 @@ int ConnectionMatrix::row_header_width() const {
   return std::max(kRowHeader, widest + 14);
 }
 
+void ConnectionMatrix::set_reference(const control::Controller& reference) {
+  reference_ = reference;
+  update();
+}
+
+bool ConnectionMatrix::is_edited(int network, int input) const {
+  if (!reference_) return false;
+  const control::Network &was = reference_->networks[network], &is = model_->controller().networks[network];
+  if (was.mask[input] != is.mask[input]) return true;
+  return is.mask[input] && (initiation_ ? was.init[input] != is.init[input] : was.walk[input] != is.walk[input]);
+}
+
 void ConnectionMatrix::show_initiation(bool initiation) {
   if (initiation == initiation_) return;
   close_editor();
@@ -251,6 +263,15 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
           p.drawText(r, Qt::AlignCenter, compact(w));
         }
       }
+      if (reference_ && is_edited(n, i)) {
+        // Changed by hand since the walker came in: an amber corner, bottom right.
+        const QPoint b = r.bottomRight();
+        const QPolygon mark({b, b - QPoint(7, 0), b - QPoint(0, 7)});
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(255, 170, 0));
+        p.drawPolygon(mark);
+        p.setBrush(Qt::NoBrush);
+      }
       if (!c.prunable(n, i)) {
         // Not prunable: a dark corner.
         const QPoint a = r.topLeft();
@@ -276,7 +297,7 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
   p.setFont(small);
   p.drawText(QRect(4, y, width() - 8, kLegend), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
              tr("red positive, blue negative, shaded by the row's largest weight · ◤ local/bias "
-                "link (kept) · ⬚ pruned\n"
+                "link (kept) · ⬚ pruned · ◢ edited\n"
                 "click: prune/restore · wheel or drag: weight · double click: type"));
 }
 

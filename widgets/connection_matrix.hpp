@@ -9,6 +9,9 @@
 #include <QPoint>
 #include <QTimer>
 #include <QWidget>
+#include <optional>
+
+#include "control/controller.hpp"
 
 class QLineEdit;
 
@@ -41,6 +44,10 @@ class ConnectionMatrix : public QWidget {
   bool showing_initiation() const { return initiation_; }
   /// The weight of link (network, input) the cells show.
   double shown_weight(int network, int input) const;
+  /// The walker as it came in (opened, loaded, adopted, saved): links whose shown weight or
+  /// whose being pruned differs from it are marked, so that hand edits show.
+  void set_reference(const control::Controller& reference);
+  bool is_edited(int network, int input) const;
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
@@ -59,6 +66,7 @@ class ConnectionMatrix : public QWidget {
 
  private:
   bool initiation_ = false;
+  std::optional<control::Controller> reference_;
   struct Layout {
     int left = 0, top = 0, cell_w = 30, cell_h = 26;
   };

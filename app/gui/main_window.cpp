@@ -162,6 +162,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
 
   // Right: the controller (matrix and PD tuner) and the push tool.
   matrix_ = new widgets::ConnectionMatrix(model_, this);
+  if (const Origin* origin = current_origin()) matrix_->set_reference(origin->controller);
   pd_tuner_ = new widgets::PdTuner(model_, this);
   auto* controller_page = new QWidget(this);
   auto* controller_layout = new QVBoxLayout(controller_page);
@@ -996,6 +997,7 @@ void MainWindow::update_title() {
   const control::Controller& c = model_->controller();
   const QString name = controller_name();
   // The scene's corner and a video being recorded name the walker and its hand edits.
+  if (const Origin* origin = current_origin(); origin && matrix_) matrix_->set_reference(origin->controller);
   if (const QString label = walker_label(); label != posted_label_) {
     posted_label_ = label;
     simulation_->post(cmd::SetLabel{label.toStdString()});

@@ -187,7 +187,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<SimulationThread> simulation_;
   widgets::ControllerModel* model_;
   widgets::SceneView* scene_;
-  widgets::ConnectionMatrix* matrix_;
+  widgets::ConnectionMatrix* matrix_ = nullptr;
   widgets::PdTuner* pd_tuner_;
   widgets::PlaybackBar* playback_;
   widgets::PushPanel* push_panel_;

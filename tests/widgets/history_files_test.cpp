@@ -15,6 +15,7 @@
 #include "app/gui/run_browser.hpp"
 #include "render/draw2d.hpp"
 #include "gui_fixture.hpp"
+#include "widgets/connection_matrix.hpp"
 #include "widgets/controller_model.hpp"
 #include "widgets/fitness_chart.hpp"
 #include "widgets/history_bar.hpp"
@@ -325,12 +326,18 @@ void HistoryFilesTest::saving_an_edited_walker_says_what_changed() {
   QVERIFY(w->controller_model().controller().topology == control::Topology::kFIL);
   QTRY_VERIFY(!w->simulation().snapshot()->controller.networks[inputs::kStanceAnkleNetwork].mask[inputs::kInterLegAngle]);
   QCOMPARE(w->simulation().snapshot()->trial_revision, trial);
+  // The matrix marks the two edited links, and only them.
+  widgets::ConnectionMatrix* matrix = w->matrix();
+  QVERIFY(matrix->is_edited(inputs::kSwingAnkleNetwork, inputs::kBias));
+  QVERIFY(matrix->is_edited(inputs::kStanceAnkleNetwork, inputs::kInterLegAngle));
+  QVERIFY(!matrix->is_edited(inputs::kStanceAnkleNetwork, inputs::kBias));
   // The scene (and a video) names the walker with its hand edits.
   QTRY_COMPARE(w->simulation().snapshot()->scene.controller_name,
                source.name + " (1 weight changed, 1 link pruned)");
   const QString path = dir.filePath(QStringLiteral("fil-tuned.json"));
   QVERIFY(w->save_controller(path));
   QTRY_COMPARE(w->simulation().snapshot()->scene.controller_name, std::string("fil-tuned"));
+  QVERIFY(!matrix->is_edited(inputs::kSwingAnkleNetwork, inputs::kBias));  // saved: the new reference
   const control::Controller tuned = io::load_controller(path.toStdString());  // it loads: a SIL
   QVERIFY(tuned.topology == control::Topology::kSIL);
   QCOMPARE(tuned.name, std::string("fil-tuned"));
