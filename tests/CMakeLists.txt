@@ -78,6 +78,7 @@ add_executable(render_tests
   engine/render/draw3d_test.cpp
   engine/render/video_writer_test.cpp
   engine/render/figures_test.cpp
+  engine/render/strip2d_test.cpp
   engine/analysis/strides_test.cpp
   engine/analysis/run_log_test.cpp
   engine/analysis/survival_test.cpp

@@ -43,6 +43,69 @@ std::vector<Vec2> merged_terrain(const std::vector<Scene2D>& frames) {
   return points;
 }
 
+// Time labels: Hershey simplex at a size that follows the scale, `kLabelGap` px apart.
+constexpr int kLabelGap = 6;
+constexpr int kLabelRows = 2;
+
+double label_scale(const Camera2D& camera) {
+  return 0.45 * std::max(0.5, camera.pixels_per_metre / 180.0);
+}
+
+cv::Size label_size(const std::string& text, const Camera2D& camera) {
+  int baseline = 0;
+  return cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, label_scale(camera), 1, &baseline);
+}
+
+// The point a figure's label sits on: a little above the head, along the trunk.
+Vec2 label_anchor(const Scene2D& s) {
+  return s.body_top + 0.2 * (s.body_top - s.hip).normalized();
+}
+
+std::string time_text(const Scene2D& s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f s", s.time);
+  return text;
+}
+
+// A label row's height [px]: the text and the gap under it.
+int row_height(const Camera2D& camera) { return label_size("0.0 s", camera).height + 4; }
+
+// The labels' boxes and rows, each tried in row 0 then row 1 against those already placed.
+// Moving the camera vertically moves every box alike, so which row each label takes depends
+// only on the scale and the horizontal centre.
+std::vector<StripLabel> place_labels(const std::vector<Scene2D>& frames, const Camera2D& camera,
+                                     cv::Size size) {
+  std::vector<StripLabel> labels;
+  labels.reserve(frames.size());
+  for (const Scene2D& s : frames) {
+    StripLabel label;
+    label.text = time_text(s);
+    const cv::Size text = label_size(label.text, camera);
+    const cv::Point2d anchor = world_to_pixel(camera, size, label_anchor(s));
+    label.row = -1;
+    for (int row = 0; row < kLabelRows && label.row < 0; ++row) {
+      const cv::Rect box(static_cast<int>(anchor.x) - text.width / 2,
+                         static_cast<int>(anchor.y) - 4 - row * row_height(camera) - text.height,
+                         text.width, text.height);
+      const cv::Rect padded(box.x - kLabelGap, box.y - 2, box.width + 2 * kLabelGap,
+                            box.height + 4);
+      const bool clear = std::none_of(labels.begin(), labels.end(), [&](const StripLabel& l) {
+        return l.row >= 0 && (l.box & padded).area() > 0;
+      });
+      if (clear) {
+        label.box = box;
+        label.row = row;
+      }
+    }
+    labels.push_back(std::move(label));
+  }
+  return labels;
+}
+
+bool uses_second_row(const std::vector<StripLabel>& labels) {
+  return std::any_of(labels.begin(), labels.end(), [](const StripLabel& l) { return l.row > 0; });
+}
+
 }  // namespace
 
 Camera2D strip_camera(const std::vector<Scene2D>& frames, const StripOptions& options,
@@ -57,10 +120,23 @@ Camera2D strip_camera(const std::vector<Scene2D>& frames, const StripOptions& op
   Camera2D camera;
   camera.pixels_per_metre =
       std::min(options.pixels_per_metre, options.max_width / (e.right - e.left));
-  size = cv::Size(static_cast<int>(std::ceil((e.right - e.left) * camera.pixels_per_metre)),
-                  static_cast<int>(std::ceil((e.top - e.bottom) * camera.pixels_per_metre)));
-  camera.center = {0.5 * (e.left + e.right), 0.5 * (e.bottom + e.top)};
+  camera.center = {0.5 * (e.left + e.right), 0.0};
+  size.width = static_cast<int>(std::ceil((e.right - e.left) * camera.pixels_per_metre));
+  size.height = 1;
+  // Room for a second row of labels where figures crowd.
+  if (options.time_labels && uses_second_row(place_labels(frames, camera, size)))
+    e.top += row_height(camera) / camera.pixels_per_metre;
+  size.height = static_cast<int>(std::ceil((e.top - e.bottom) * camera.pixels_per_metre));
+  camera.center.y() = 0.5 * (e.bottom + e.top);
   return camera;
+}
+
+std::vector<StripLabel> strip_labels(const std::vector<Scene2D>& frames,
+                                     const StripOptions& options) {
+  if (frames.empty()) return {};
+  cv::Size size;
+  const Camera2D camera = strip_camera(frames, options, size);
+  return place_labels(frames, camera, size);
 }
 
 cv::Mat draw_strip(const std::vector<Scene2D>& frames, const StripOptions& options) {
@@ -84,23 +160,13 @@ cv::Mat draw_strip(const std::vector<Scene2D>& frames, const StripOptions& optio
   stick.body_width = 0.03;
   stick.head_radius = 0.07;
   stick.joints = false;
-  const double k = std::max(0.5, camera.pixels_per_metre / 180.0);
-  double last_label_right = -1e300;
-  char label[32];
-  for (const Scene2D& s : frames) {
-    draw_walker(s, camera, stick, image);
-    if (!options.time_labels) continue;
-    std::snprintf(label, sizeof label, "%.1f s", s.time);
-    int baseline = 0;
-    const double scale = 0.45 * k;
-    const cv::Size extent = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
-    const cv::Point2d top =
-        world_to_pixel(camera, size, s.body_top + 0.2 * (s.body_top - s.hip).normalized());
-    const int x = static_cast<int>(top.x) - extent.width / 2;
-    if (x < last_label_right + 6) continue;
-    cv::putText(image, label, {x, std::max(extent.height + 2, static_cast<int>(top.y) - 4)},
-                cv::FONT_HERSHEY_SIMPLEX, scale, stick.text, 1, cv::LINE_AA);
-    last_label_right = x + extent.width;
+  for (const Scene2D& s : frames) draw_walker(s, camera, stick, image);
+  if (!options.time_labels) return image;
+
+  for (const StripLabel& label : place_labels(frames, camera, size)) {
+    if (label.row < 0) continue;
+    cv::putText(image, label.text, {label.box.x, std::max(label.box.height + 2, label.box.br().y)},
+                cv::FONT_HERSHEY_SIMPLEX, label_scale(camera), stick.text, 1, cv::LINE_AA);
   }
   return image;
 }
