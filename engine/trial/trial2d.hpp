@@ -317,6 +317,11 @@ class Trial2D {
   /// Starts from a given state instead (its contacts are settled onto the terrain).
   Trial2D(const biped2d::Params& params, const terrain::Terrain2D& terrain,
           const control::Controller& controller, const TrialConfig& config, biped2d::State initial);
+  // A temporary model or terrain would dangle: refused at compile time.
+  Trial2D(biped2d::Params&&, const terrain::Terrain2D&, const control::Controller&,
+          const TrialConfig&, biped2d::State = {}) = delete;
+  Trial2D(const biped2d::Params&, terrain::Terrain2D&&, const control::Controller&,
+          const TrialConfig&, biped2d::State = {}) = delete;
 
   /// One integration step; does nothing once finished. `external` adds generalised forces.
   void step(const biped2d::Vec9* external = nullptr);

@@ -43,6 +43,15 @@ class Trial3D {
   Trial3D(const biped3d::Params& params, const terrain::Terrain3D& terrain,
           const control::Controller& controller, const TrialConfig& config,
           const biped3d::State& initial);
+  // A temporary model or terrain would dangle: refused at compile time.
+  Trial3D(biped3d::Params&&, const terrain::Terrain3D&, const control::Controller&,
+          const TrialConfig&) = delete;
+  Trial3D(const biped3d::Params&, terrain::Terrain3D&&, const control::Controller&,
+          const TrialConfig&) = delete;
+  Trial3D(biped3d::Params&&, const terrain::Terrain3D&, const control::Controller&,
+          const TrialConfig&, const biped3d::State&) = delete;
+  Trial3D(const biped3d::Params&, terrain::Terrain3D&&, const control::Controller&,
+          const TrialConfig&, const biped3d::State&) = delete;
 
   /// One integration step; does nothing once finished.
   void step();

@@ -93,7 +93,8 @@ TEST(Snapshot, StatusInWordsAndNoNegativeZero) {
 TEST(Snapshot, ContactForcesCarryTheWeightAfterSettling) {
   // Stand for a moment: the contact springs then carry about the walker's weight.
   trial::TrialConfig config;
-  trial::Trial2D trial(kParams, terrain::Terrain2D::flat(), bootstrap(), config);
+  const terrain::Terrain2D flat = terrain::Terrain2D::flat();  // the trial keeps a reference
+  trial::Trial2D trial(kParams, flat, bootstrap(), config);
   for (int i = 0; i < 500; ++i) trial.step();
   const Scene2D s = snapshot(trial);
   Vec2 total = Vec2::Zero();
