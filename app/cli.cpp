@@ -244,6 +244,8 @@ int run_command(int argc, char** argv) {
                   "(WalkLab's; with --resume: from now on)")
       ->check(in_range(0.0, 100.0));
   evo->add_option("--budget", evolve.budget, "torque budget [N m s] (default 3000 LPD, 1000 others; joules with --work-budget)")->check(kPositive);
+  evo->add_option("--duration", evolve.duration, "time cap per trial [s] (default 120; the desktop's runs: 20)")
+      ->check(kPositive);
   evo->add_option("--max-lean", evolve.max_lean, "a fall when the trunk leans beyond this [rad] (default pi/2)")
       ->check(in_range(0.05, 1.5707963267948966));
   evo->add_flag("--limits-in-ct", evolve.limits_in_ct, "joint-limit torques count in the torque budget Ct (2D)");
@@ -467,7 +469,7 @@ int run_command(int argc, char** argv) {
     if (*evo) {
       // A resume keeps what its checkpoint holds; the options below would only make a new run.
       for (const char* name : {"--model", "--topology", "--population", "--seed", "--out", "--from", "--mask",
-                               "--roughness", "--budget", "--max-lean", "--limits-in-ct", "--work-budget", "--positive-work-only", "--sigma",
+                               "--roughness", "--budget", "--duration", "--max-lean", "--limits-in-ct", "--work-budget", "--positive-work-only", "--sigma",
                                "--bootstrap-sigma", "--no-elitism", "--optimizer"})
         if (evo->count(name) > 0) evolve.new_run_options_given.push_back(name);
       return run_evolve(evolve, command_line);

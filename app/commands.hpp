@@ -110,6 +110,7 @@ struct EvolveOptions {
   std::optional<double> roughness_max_falls;
   std::optional<double> budget;
   std::optional<double> max_lean;        ///< [rad] a fall beyond this trunk lean (default π/2)
+  std::optional<double> duration;        ///< [s] each trial's time cap (default 120, SPEC §5)
   bool limits_in_ct = false;             ///< joint-limit torques count in Ct (trial::TrialConfig)
   bool work_budget = false;              ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
   bool positive_work_only = false;       ///< ... only max(0, τ φ̇) (trial::TrialConfig::budget_counts_only_positive_work)

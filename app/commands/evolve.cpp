@@ -205,6 +205,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   config.mutation.sigma = o.sigma.value_or(evolution::default_sigma(config.topology, config.model));
   config.trial.torque_budget = o.budget.value_or(trial::paper_torque_budget(config.topology));
   if (o.max_lean) config.trial.max_body_lean = *o.max_lean;
+  if (o.duration) config.trial.max_time = *o.duration;
   if (o.limits_in_ct && model3d) throw InputError("--limits-in-ct: the 2D walker only");
   config.trial.limits_in_budget = o.limits_in_ct;
   if (o.work_budget && model3d) throw InputError("--work-budget: the 2D walker only");

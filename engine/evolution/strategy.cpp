@@ -201,6 +201,12 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
   elite.controller.provenance.seed = cfg.seed;
   elite.controller.provenance.generation = s.generation;
   elite.controller.provenance.fitness = stats.best;
+  // An individual is a copy of the run's start, provenance note and all: that note told the
+  // start's story (a tournament it won, a conversion), so it is kept as the start's.
+  const std::string& start_note = best.provenance.note;
+  elite.controller.provenance.note =
+      "the best individual of generation " + std::to_string(s.generation) +
+      (start_note.empty() ? std::string() : "; the run's start: " + start_note);
   s.elites.push_back(elite);
   while (static_cast<int>(s.elites.size()) > cfg.elites_kept) s.elites.pop_front();
   s.elite_history.push_back(stats.best);

@@ -188,6 +188,23 @@ TEST(Strategy, ElitismCopiesTheBestUnchanged) {
   for (const auto& c : before) found = found || io::to_json(c)["networks"] == io::to_json(elite)["networks"];
   EXPECT_TRUE(found);
   EXPECT_EQ(s.elites.back().controller.provenance.generation, 0);
+  EXPECT_EQ(s.elites.back().controller.provenance.note, "the best individual of generation 0");
+}
+
+// An elite of a run from a start that carries a note (a tournament winner, say) says it is this
+// run's elite, and keeps the start's note as the start's, not as its own.
+TEST(Strategy, AnElitesNoteIsItsOwnAndNamesTheStartsAsTheStarts) {
+  Controller start = io::load_controller(WALKLAB_ASSET_DIR "/controllers/lpd-bootstrap.json");
+  start.provenance.note = "tournament winner of some-run: the elite of generation 198";
+  RunConfig config = tiny_config(5);
+  config.generations = 2;
+  RunState s = start_run(config, &start);
+  run_all(s, 1);
+  const control::Provenance& p = s.elites.back().controller.provenance;
+  EXPECT_EQ(p.generation, 1);
+  EXPECT_EQ(p.note, "the best individual of generation 1; the run's start: " + start.provenance.note);
+  // The population itself is untouched: the next generation's elite says the same of itself.
+  EXPECT_EQ(s.population[0].provenance.note, start.provenance.note);
 }
 
 // The paper's schedule (§3.5.2) steps on every generation; with roughness_max_falls a generation
