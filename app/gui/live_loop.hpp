@@ -12,9 +12,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <deque>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <system_error>
 #include <string>
 #include <thread>
 #include <utility>
@@ -446,7 +448,10 @@ class LiveLoop {
     recording.reset();
     try {
       recording.emplace(std::move(spec), now);
-      say("recording to " + recording->writer->path().string());
+      // A trial that has ended and waits draws no frames until it starts again.
+      const bool waiting = self().live_trial().finished() && restart_countdown_ < 0.0;
+      say("recording to " + recording->writer->path().string() +
+          (waiting ? ": the trial has ended, the video starts when it is restarted" : ""));
     } catch (const std::exception& e) {
       recording.reset();
       say(std::string("could not record: ") + e.what(), true);
@@ -459,6 +464,13 @@ class LiveLoop {
     const long long frames = recording->writer->frames();
     recording->writer->close();
     recording.reset();
+    if (frames == 0) {
+      // A file without frames does not play: leave none behind.
+      std::error_code ignored;
+      std::filesystem::remove(path, ignored);
+      say("recorded nothing (no frame was due: the trial had ended), so no video was written");
+      return;
+    }
     say("recorded " + std::to_string(frames) + " frames to " + path);
   }
 

@@ -50,6 +50,18 @@ class PushSchedule {
     if (pushes_.empty()) acting_ = false;
     std::erase_if(pushes_, [&](const Active& a) { return !a.waiting && now >= a.start_time + a.push.duration; });
   }
+  /// Calls `f(push)` for every push that acts at `now` (for the scene), changing nothing.
+  template <class F>
+  void for_each_acting(double now, F&& f) const {
+    for (const Active& a : pushes_)
+      if (!a.waiting && now >= a.start_time) f(a.push);
+  }
+  /// Pushes given that do not act at `now`: waiting for a touchdown or their delay.
+  int waiting(double now) const {
+    return static_cast<int>(std::count_if(pushes_.begin(), pushes_.end(), [now](const Active& a) {
+      return a.waiting || now < a.start_time;
+    }));
+  }
   bool empty() const { return pushes_.empty(); }
   /// Pushes waiting or acting.
   int pending() const { return static_cast<int>(pushes_.size()); }

@@ -259,6 +259,10 @@ void SimulationThread::describe(Snapshot& s) const {
       s.result.distance = sample->distance;
       s.result.torque_cost = sample->torque_cost;
       s.result.positive_work = sample->positive_work;
+      // The throw-away trial has not stepped: the forces and mean speed are the recorded moment's.
+      render::describe_contacts(params_, *terrain_, sample->state, s.scene);
+      s.scene.mean_speed = sample->state.time > 0.0 ? sample->distance / sample->state.time : 0.0;
+      s.result.speed = s.scene.mean_speed;
       s.scene.stance = sample->stance;
       for (int leg = 0; leg < 2; ++leg) s.scene.legs[leg].stance = leg == sample->stance;
       s.scene.status = "replay " + format_seconds(sample->state.time);
@@ -274,6 +278,14 @@ void SimulationThread::describe(Snapshot& s) const {
     s.recent_steps.assign(steps.end() - static_cast<std::ptrdiff_t>(recent), steps.end());
     s.recent_steps_first = static_cast<int>(steps.size() - recent) + 1;
     if (paused_ && !trial_->finished()) s.scene.status = "paused";
+    // The pushes as the walker feels them, and those still to come.
+    const biped2d::State& now = trial_->state();
+    pushes_.for_each_acting(now.time, [&](const cmd::Push& push) {
+      s.scene.pushes.push_back({body_point_position(params_, now.q, push.point), push.force});
+    });
+    s.scene.pushes_waiting = pushes_.waiting(now.time);
+    if (!trial_->finished() && s.scene.pushes_waiting > 0)
+      s.scene.status += s.scene.pushes_waiting == 1 ? " · a push to come" : " · pushes to come";
   }
   s.scene.distance = s.result.distance;
   s.scene.torque_cost = s.result.torque_cost;

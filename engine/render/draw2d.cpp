@@ -106,6 +106,32 @@ void draw_contact_forces(const Scene2D& scene, const Camera2D& camera, const Dra
   }
 }
 
+// An arrow into the body at each acting push, its tail a length that grows with the force
+// (0.3 m at 100 N, within 0.25 to 1 m: pushes are tens to hundreds of newtons, far below the
+// ground's forces), and its size in newtons at the tail.
+void draw_pushes(const Scene2D& scene, const Camera2D& camera, const Style2D& style, cv::Mat& image) {
+  const cv::Size size = image.size();
+  const int thickness = std::max(2, px(0.015 * camera.pixels_per_metre));
+  for (const PushScene& p : scene.pushes) {
+    const double newtons = p.force.norm();
+    if (newtons < 1e-6) continue;
+    const double length = std::clamp(0.003 * newtons, 0.25, 1.0);
+    const Vec2 tail = p.point - length * p.force / newtons;
+    const cv::Point2d a = world_to_pixel(camera, size, tail);
+    const cv::Point2d b = world_to_pixel(camera, size, p.point);
+    cv::arrowedLine(image, fixed(a), fixed(b), style.push, thickness, cv::LINE_AA, kShift,
+                    std::min(0.4, 0.08 * camera.pixels_per_metre / std::max(1.0, cv::norm(b - a))));
+    char label[32];
+    std::snprintf(label, sizeof label, "%.0f N", newtons);
+    const double scale = std::clamp(camera.pixels_per_metre / 600.0, 0.4, 0.9);
+    int baseline = 0;
+    const cv::Size extent = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
+    const int x = static_cast<int>(a.x) - (p.force.x() >= 0.0 ? extent.width + 4 : -4);
+    cv::putText(image, label, {x, static_cast<int>(a.y) + extent.height / 2}, cv::FONT_HERSHEY_SIMPLEX,
+                scale, style.push, 1, cv::LINE_AA);
+  }
+}
+
 // The shared overlays (overlay.hpp) with the 2D view's current and mean speed.
 void draw_overlays(const Scene2D& scene, const Style2D& style, cv::Mat& image) {
   char speed[96];
@@ -198,6 +224,7 @@ void draw(const Scene2D& scene, const Camera2D& camera, const DrawOptions& optio
   if (options.metre_marks) draw_metre_marks(scene, camera, style, image);
   if (options.walker) draw_walker(scene, camera, style, image);
   if (options.contact_forces) draw_contact_forces(scene, camera, options, style, image);
+  if (options.pushes) draw_pushes(scene, camera, style, image);
   if (options.overlays) draw_overlays(scene, style, image);
 }
 

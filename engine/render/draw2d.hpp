@@ -40,6 +40,7 @@ struct Style2D {
   cv::Scalar budget_bar{90, 170, 90};
   cv::Scalar force{40, 150, 40};        ///< sticking contact
   cv::Scalar sliding_force{40, 40, 220};
+  cv::Scalar push{170, 40, 200};        ///< an external push (magenta)
   WalkerColours walker;
   double leg_width = 0.04;     ///< [m]
   double body_width = 0.06;    ///< [m]
@@ -51,6 +52,7 @@ struct Style2D {
 struct DrawOptions {
   bool overlays = true;        ///< time, distance, speed, budget left, stance leg, controller
   bool contact_forces = true;  ///< arrows at touching heels and toes
+  bool pushes = true;          ///< an arrow into the body where a push acts, with its size
   double newtons_per_metre = 2000.0;  ///< arrow length scale
   bool walker = true;          ///< false: terrain (and marks) only
   bool metre_marks = true;     ///< ticks and labels along the ground every metre

@@ -8,7 +8,10 @@
 namespace walklab::render {
 
 TextStyle text_style(const cv::Mat& image) {
-  const double k = std::max(0.5, image.rows / 720.0);
+  // It grows with the image (a 1080p video's text as a 720p one's, larger), and shrinks with it
+  // only to 20-pixel lines (scale 0.45): smaller, in a short desktop scene under a tall bottom
+  // dock, it could not be read.
+  const double k = std::max(0.75, image.rows / 720.0);
   return {0.6 * k, std::max(1, static_cast<int>(std::lround(1.4 * k))),
           static_cast<int>(std::lround(26 * k))};
 }

@@ -26,7 +26,8 @@ struct OverlayColours {
   cv::Scalar text, fell, budget_bar, stance_leg;
 };
 
-/// Text size and weight for an image: scale 0.6, 26-pixel lines at 720 rows.
+/// Text size and weight for an image: scale 0.6, 26-pixel lines at 720 rows, in proportion to
+/// the rows down to 540 rows, and no smaller below.
 struct TextStyle {
   double scale;
   int thickness;

@@ -43,20 +43,7 @@ Scene2D snapshot(const trial::Trial2D& trial, double terrain_half_width) {
     l.stance = leg == stance;
   }
 
-  // Contact forces as the last step applied them, along the local ground frame (contact.hpp).
-  for (int i = 0; i < kContactPoints; ++i) {
-    const ContactMemory& memory = state.contacts[i];
-    ContactScene& c = scene.contacts[i];
-    c.point = kin.contact_point(i);
-    c.touching = memory.touching;
-    c.sliding = memory.touching && memory.sliding;
-    if (memory.touching) {
-      const GroundFrame frame = ground_frame(ground.slope(c.point.x()));
-      c.force = memory.normal_force * frame.normal + memory.tangential_force * frame.tangent;
-    } else {
-      c.force = Vec2::Zero();
-    }
-  }
+  describe_contacts(params, ground, state, scene);
 
   // The terrain's own grid points inside the window, plus its two ends.
   const double x0 = kin.hip.x() - terrain_half_width;
@@ -85,6 +72,26 @@ Scene2D snapshot(const trial::Trial2D& trial, double terrain_half_width) {
   scene.status = trial::status_words(r);
   scene.controller_name = trial.controller().name;
   return scene;
+}
+
+void describe_contacts(const biped2d::Params& params, const terrain::Terrain2D& ground,
+                       const biped2d::State& state, Scene2D& scene) {
+  using namespace walklab::biped2d;
+  const Kinematics kin = compute_kinematics(params, state.q);
+  // Contact forces as the last step applied them, along the local ground frame (contact.hpp).
+  for (int i = 0; i < kContactPoints; ++i) {
+    const ContactMemory& memory = state.contacts[i];
+    ContactScene& c = scene.contacts[i];
+    c.point = kin.contact_point(i);
+    c.touching = memory.touching;
+    c.sliding = memory.touching && memory.sliding;
+    if (memory.touching) {
+      const GroundFrame frame = ground_frame(ground.slope(c.point.x()));
+      c.force = memory.normal_force * frame.normal + memory.tangential_force * frame.tangent;
+    } else {
+      c.force = Vec2::Zero();
+    }
+  }
 }
 
 double terrain_height_at(const Scene2D& scene, double x) {

@@ -11,6 +11,13 @@
 namespace walklab::trial {
 class Trial2D;
 }
+namespace walklab::biped2d {
+struct Params;
+struct State;
+}  // namespace walklab::biped2d
+namespace walklab::terrain {
+class Terrain2D;
+}
 
 namespace walklab::render {
 
@@ -28,6 +35,12 @@ struct ContactScene {
   bool sliding = false;
 };
 
+/// An external push acting on the walker (the desktop's Perturb panel): where and how hard.
+struct PushScene {
+  Vec2 point;  ///< the body point it acts at
+  Vec2 force;  ///< [N] world force on the walker
+};
+
 struct Scene2D {
   Vec2 hip;
   Vec2 body_top;                     ///< end of the upper-body line (drawn 0.6 m along the trunk)
@@ -35,6 +48,8 @@ struct Scene2D {
   std::array<LegScene, 2> legs;      ///< index 0 right, 1 left
   std::array<ContactScene, 4> contacts;  ///< right heel, right toe, left heel, left toe
   std::vector<Vec2> terrain;         ///< terrain profile points around the walker, left to right
+  std::vector<PushScene> pushes;     ///< pushes acting now (none in a trial's own snapshot)
+  int pushes_waiting = 0;            ///< pushes given that do not act yet (a delay, a touchdown)
   // Overlays.
   double time = 0.0;                 ///< [s]
   double distance = 0.0;             ///< [m] hip x travelled
@@ -53,6 +68,11 @@ struct Scene2D {
 /// The scene of a running trial; the terrain window spans `terrain_half_width` either side of
 /// the hip.
 Scene2D snapshot(const trial::Trial2D& trial, double terrain_half_width = 6.0);
+
+/// The scene's contact points and the forces `state`'s contacts carried, as its last step applied
+/// them (snapshot uses it; a replay of a recorded state too, whose trial has not stepped).
+void describe_contacts(const biped2d::Params& params, const terrain::Terrain2D& ground,
+                       const biped2d::State& state, Scene2D& scene);
 
 /// Height of the scene's terrain profile at x [m], linear between its points; the end heights
 /// beyond them, 0 for an empty profile.

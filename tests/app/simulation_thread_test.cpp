@@ -378,6 +378,16 @@ TEST(LiveSim, SeekAndBranchFromAnotherThreadCutTheHistory) {
   EXPECT_EQ(s->viewing, 30);
   EXPECT_EQ(s->state.time, sample->state.time);
   EXPECT_EQ(s->total_steps, s0->total_steps);  // the live trial stays where it was
+  // The recorded moment as it was, not as a trial started from it: its mean speed and the
+  // forces its contacts carried.
+  ASSERT_GT(sample->state.time, 0.0);
+  EXPECT_DOUBLE_EQ(s->scene.mean_speed, sample->distance / sample->state.time);
+  double carried = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(s->scene.contacts[i].touching, sample->state.contacts[i].touching) << i;
+    carried += s->scene.contacts[i].force.y();
+  }
+  EXPECT_GT(carried, 100.0);  // the walker stands on the ground
 
   std::thread([&] { seq = sim.post(cmd::Branch{30}); }).join();
   ASSERT_TRUE(sim.wait_applied(seq, kWait));
@@ -460,6 +470,30 @@ TEST(LiveSim, AVideoHoldsTheEndOfATrial) {
   EXPECT_LE(s->recorded_frames, walking + 51);
   ASSERT_TRUE(sim.wait_applied(sim.post(cmd::StopRecording{}), kWait));
   std::filesystem::remove(path);
+}
+
+// A recording started on a trial that has ended and waits says it will start with the next
+// trial; stopped before that, it leaves no empty, unplayable file behind.
+TEST(LiveSim, ARecordingOfAnEndedTrialStoppedAtOnceLeavesNoFile) {
+  SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
+  trial::TrialConfig rules;
+  rules.torque_budget = 30.0;
+  setup.config = rules;
+  setup.auto_restart = false;
+  SimulationThread sim(std::move(setup));
+  ASSERT_TRUE(sim.wait_applied(sim.post(cmd::Step{25000}), kWait));
+  ASSERT_TRUE(sim.snapshot()->waiting);
+  const std::filesystem::path path = temp_video("walklab_live_ended_");
+  ASSERT_TRUE(sim.wait_applied(sim.post(small_video(path)), kWait));
+  auto s = sim.snapshot();
+  ASSERT_TRUE(s->recording) << s->message;
+  EXPECT_EQ(s->recorded_frames, 0);
+  EXPECT_NE(s->message.find("restarted"), std::string::npos) << s->message;
+  ASSERT_TRUE(sim.wait_applied(sim.post(cmd::StopRecording{}), kWait));
+  s = sim.snapshot();
+  EXPECT_FALSE(s->recording);
+  EXPECT_NE(s->message.find("no video was written"), std::string::npos) << s->message;
+  EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 // A reader of a history gets each sample once, and starts over when the history is cleared or

@@ -184,6 +184,35 @@ TEST(Draw, WalkerPixelsAreWhereTheCameraMapsThem) {
   EXPECT_TRUE(pixel_to_world(camera, size, pixel({1.2, -0.4})).isApprox(Vec2(1.2, -0.4)));
 }
 
+// A push acting on the walker is an arrow into the body at its point, in the push colour, its
+// length growing with the force; without it the same place is sky.
+TEST(Draw, APushIsAnArrowIntoTheBody) {
+  Scene2D s = mid_stride_scene();
+  Camera2D camera;
+  camera.center = {0.0, 0.8};
+  camera.pixels_per_metre = 300.0;
+  DrawOptions options;
+  options.overlays = false;
+  options.contact_forces = false;
+  options.metre_marks = false;
+  const cv::Size size(900, 600);
+  cv::Mat bare(size, CV_8UC3), pushed(size, CV_8UC3);
+  draw(s, camera, options, bare);
+  s.pushes.push_back({s.body_com, Vec2(200.0, 0.0)});  // 200 N forward: the arrow comes from behind
+  draw(s, camera, options, pushed);
+  auto pixel = [&](const Vec2& p) { return world_to_pixel(camera, size, p); };
+  const Vec2 mid_arrow = s.body_com - Vec2(0.3, 0.0);  // 0.6 m long at 200 N
+  EXPECT_LT(colour_distance(pixel_at(pushed, pixel(mid_arrow)), options.style.push), 60);
+  EXPECT_LT(colour_distance(pixel_at(bare, pixel(mid_arrow)), options.style.sky), 1);
+  // In front of the body, where the force points, nothing is drawn.
+  const Vec2 ahead = s.body_com + Vec2(0.3, 0.0);
+  EXPECT_LT(colour_distance(pixel_at(pushed, pixel(ahead)), options.style.sky), 1);
+  // Switched off, no arrow.
+  options.pushes = false;
+  draw(s, camera, options, pushed);
+  EXPECT_LT(colour_distance(pixel_at(pushed, pixel(mid_arrow)), options.style.sky), 1);
+}
+
 TEST(FollowCamera, KeepsTheHipCentred) {
   const cv::Size size(1280, 720);
   // The same walker carried along a slope: wherever it is, the hip stays at the centre column
