@@ -93,6 +93,14 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   add(3, 0, tr("Roughness"), roughness_);
   add(3, 1, tr("Optimiser"), optimizer_);
   add(4, 0, tr("Terrains each"), trials_per_individual_);
+  // What a 3D run uses in place of the two 2D fields, shown in their cells while 3D is live.
+  three_d_topology_ = new QLabel(tr("SIL (the 3D networks)"), this);
+  three_d_roughness_ = new QLabel(tr("the live terrain's r"), this);
+  three_d_topology_->setObjectName(QStringLiteral("three_d_topology"));
+  form->addWidget(three_d_topology_, 0, 1);
+  form->addWidget(three_d_roughness_, 3, 1);
+  three_d_topology_->hide();
+  three_d_roughness_->hide();
   form->addWidget(from_current_, 5, 0, 1, 4);
   form->addWidget(new QLabel(tr("Run folder"), this), 6, 0);
   form->addLayout(out_row, 6, 1, 1, 3);
@@ -248,6 +256,7 @@ void EvolutionPanel::begin_job() {
   generations_done_ = evaluated_ = 0;
   after_pruning_ = false;
   result_text_.clear();
+  last_generation_text_.clear();
   clock_.start();
   update_buttons();
   progress_->setValue(0);
@@ -286,6 +295,11 @@ void EvolutionPanel::show_trial_rules() {
 void EvolutionPanel::set_three_d(bool three_d) {
   three_d_ = three_d;
   show_trial_rules();
+  // The 2D fields keep their values for the next 2D run; a 3D run is SIL on the live r.
+  topology_->setVisible(!three_d);
+  roughness_->setVisible(!three_d);
+  three_d_topology_->setVisible(three_d);
+  three_d_roughness_->setVisible(three_d);
   topology_->setEnabled(!three_d);
   roughness_->setEnabled(!three_d);
   topology_->setToolTip(three_d ? tr("3D: SIL networks, as the 3D controller has (paper §2.7.3)")
@@ -356,14 +370,16 @@ void EvolutionPanel::on_generation(int generation, double best, double mean, dou
     what = (after_pruning_ ? tr("after pruning, %1") : tr("pruning, %1")).arg(what);
   QString links;
   if (connections >= 0 && job_ == Job::kPruning) links = tr(", best has %1 links").arg(connections);
-  status_->setText(tr("%1: best %2 m, mean %3 m, %4 % fell%5 · ETA %6")
-                       .arg(what)
-                       .arg(best, 0, 'f', 2)
-                       .arg(mean, 0, 'f', 2)
-                       .arg(fall_percent, 0, 'f', 0)
-                       .arg(links)
-                       .arg(duration_text(eta)));
-  best_text_ = tr("Adopt best (%1 m)").arg(elite, 0, 'f', 1);
+  last_generation_text_ = tr("%1: best %2 m, mean %3 m, %4 % fell%5")
+                              .arg(what)
+                              .arg(best, 0, 'f', 2)
+                              .arg(mean, 0, 'f', 2)
+                              .arg(fall_percent, 0, 'f', 0)
+                              .arg(links);
+  status_->setText(tr("%1 · ETA %2").arg(last_generation_text_, duration_text(eta)));
+  // The newest elite, which is what Adopt takes (not the best of all generations: each walked
+  // its own terrain).
+  best_text_ = tr("Adopt elite of gen. %1 (%2 m)").arg(generation).arg(elite, 0, 'f', 1);
   show_adopt_best();
   update_buttons();
 }
@@ -404,10 +420,14 @@ void EvolutionPanel::on_tournament_won(int generation, double mean, int candidat
 void EvolutionPanel::on_finished(bool completed, const QString& message) {
   job_ = Job::kNone;
   if (completed) progress_->setValue(progress_->maximum());
-  if (completed && !result_text_.isEmpty())
+  if (completed && !result_text_.isEmpty()) {
     status_->setText(tr("done: %1").arg(result_text_));
-  else
-    status_->setText((completed ? tr("done: %1") : tr("stopped: %1")).arg(message));
+  } else {
+    // What the run said, and where its last generation left it.
+    QString text = (completed ? tr("done: %1") : tr("stopped: %1")).arg(message);
+    if (!last_generation_text_.isEmpty()) text += tr(" · last, %1").arg(last_generation_text_);
+    status_->setText(text);
+  }
   update_buttons();
 }
 

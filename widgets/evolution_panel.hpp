@@ -145,6 +145,9 @@ class EvolutionPanel : public QWidget {
   bool after_pruning_ = false;  // the pruning run's stop rule has fired
   bool have_best_ = false, have_champion_ = false;
   QString best_text_;    // the adopt button's text for the newest elite
+  QString last_generation_text_;  // the newest generation's numbers, kept in the final line
+  QLabel* three_d_topology_ = nullptr;   // shown for the topology field while 3D is live
+  QLabel* three_d_roughness_ = nullptr;  // ... and for the roughness field
   QString result_text_;  // the tournament's result, shown when it ends
   QString prune_refusal_ = QStringLiteral("run a FIL run first");
   QString tournament_refusal_ = QStringLiteral("run first");

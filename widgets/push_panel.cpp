@@ -42,6 +42,8 @@ QString PushSpec::describe() const {
 PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   auto* column = new QVBoxLayout(this);
   auto* form = new QFormLayout;
+  // Fields at their own width: in a wide bottom dock a stretched spin box reads badly.
+  form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
   magnitude_ = new QDoubleSpinBox(this);
   magnitude_->setRange(0, 5000);
   magnitude_->setSingleStep(50);

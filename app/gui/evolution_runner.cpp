@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "evolution/run_folder.hpp"
+#include "io/controller_json.hpp"
 #include "trial/trial3d.hpp"
 
 Q_DECLARE_METATYPE(walklab::evolution::GenerationStats)
@@ -74,7 +75,7 @@ bool EvolutionRunner::start(const evolution::RunConfig& config,
     tournament_.reset();
   }
   worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), threads,
-                        out_dir.toStdString(), tr("finished %1 generations"));
+                        out_dir.toStdString(), tr("finished %1 generations"), std::move(bootstrap));
   return true;
 }
 
@@ -107,7 +108,7 @@ bool EvolutionRunner::start_pruning(int after_generations, int max_generations, 
     tournament_.reset();
   }
   worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), threads, std::string(),
-                        tr("pruning finished at generation %1"));
+                        tr("pruning finished at generation %1"), std::nullopt);
   return true;
 }
 
@@ -178,7 +179,7 @@ std::unique_ptr<trial::BatchRunner> EvolutionRunner::runner_for(const evolution:
 }
 
 void EvolutionRunner::work(evolution::RunState state, int threads, std::string out_dir,
-                           QString what) {
+                           QString what, std::optional<control::Controller> start) {
   bool completed = true;
   QString message;
   try {
@@ -186,6 +187,7 @@ void EvolutionRunner::work(evolution::RunState state, int threads, std::string o
     std::optional<evolution::RunFolder> folder;
     if (!out_dir.empty()) {
       folder = evolution::RunFolder::create(out_dir);
+      if (start) io::save_controller(std::filesystem::path(out_dir) / kStartFile, *start);
       folder->checkpoint(state);
     }
     SignalObserver observer(this);
@@ -197,6 +199,9 @@ void EvolutionRunner::work(evolution::RunState state, int threads, std::string o
       if (!done) {
         completed = false;
         message = tr("cancelled after %1 generations").arg(state.generation);
+        // The folder's checkpoint holds the last whole generation.
+        if (folder)
+          message += tr("; walklab evolve --resume %1 continues it").arg(QString::fromStdString(out_dir));
         break;
       }
       if (folder) folder->record(stats, state);

@@ -27,6 +27,9 @@ class EvolutionRunner : public QObject {
   Q_OBJECT
 
  public:
+  /// The controller a desktop run started from, in its run folder.
+  static constexpr const char* kStartFile = "start.json";
+
   explicit EvolutionRunner(const biped2d::Params& params, QObject* parent = nullptr);
   /// Cancels a run in progress and waits for its worker.
   ~EvolutionRunner() override;
@@ -36,6 +39,8 @@ class EvolutionRunner : public QObject {
   /// Starts a run of `config`, bootstrapped from `bootstrap` when given (start_run), on
   /// `threads` threads (0 = all cores), written to `out_dir` when not empty. Returns false with
   /// a one-line `error` (and starts nothing) if a run is going or the settings cannot work.
+  /// A run folder also gets the bootstrap as `start.json` (kStartFile), so that the command
+  /// its files record (`--from DIR/start.json`) can be run again.
   bool start(const evolution::RunConfig& config, std::optional<control::Controller> bootstrap,
              int threads, const QString& out_dir, QString* error);
   /// Continues the run in memory as a pruning run (evolution::begin_pruning, §2.7.5):
@@ -80,7 +85,8 @@ class EvolutionRunner : public QObject {
 
  private:
   // Runs `state`'s generations up to its target on the worker thread, then keeps it in state_.
-  void work(evolution::RunState state, int threads, std::string out_dir, QString what);
+  void work(evolution::RunState state, int threads, std::string out_dir, QString what,
+            std::optional<control::Controller> start);
   void work_tournament(evolution::RunState state, evolution::TournamentSpec spec);
   // Joins the previous worker and marks a new job as running.
   void begin_job();

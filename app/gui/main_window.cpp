@@ -96,6 +96,26 @@ QWidget* titled(const QString& title, QWidget* content, QWidget* parent) {
   layout->addWidget(content);
   return box;
 }
+// The command a desktop run's files record, as `walklab evolve` would make the same run:
+// `options` (what is searched, how), then the terrain, the trial length, the trial rules, the
+// start and the folder. The start is the live walker, which the runner saves in the run folder
+// (EvolutionRunner::kStartFile); a run without a folder lives in memory only and says so.
+std::string evolve_command(const QString& options, const widgets::EvolutionSettings& s,
+                           double roughness, const std::string& rules) {
+  QString command = QStringLiteral("walklab evolve %1 --roughness %2 --duration %3%4")
+                        .arg(options)
+                        .arg(roughness)
+                        .arg(s.trial_seconds)
+                        .arg(QString::fromStdString(rules));
+  if (s.from_current)
+    command += s.out_dir.isEmpty()
+                   ? QStringLiteral(" --from (the live walker; no run folder, so not saved)")
+                   : QStringLiteral(" --from %1").arg(QDir(s.out_dir).filePath(
+                         QString::fromLatin1(EvolutionRunner::kStartFile)));
+  if (!s.out_dir.isEmpty()) command += QStringLiteral(" --out %1").arg(s.out_dir);
+  return command.toStdString();
+}
+
 }  // namespace
 
 MainWindow::MainWindow(const biped2d::Params& params, const control::Controller& controller,
@@ -269,6 +289,7 @@ bool MainWindow::show_tab(QWidget* page) {
 void MainWindow::build_menus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open controller…"), this, [this] {
+    if (!may_drop_edits()) return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Open controller"),
                                                       QFileInfo(controller_path_).path(),
                                                       tr("Controllers (*.json);;All files (*)"));
@@ -279,7 +300,11 @@ void MainWindow::build_menus() {
   rebuild_recent_menu();
   QAction* save =
       file->addAction(tr("&Save controller as…"), this, &MainWindow::ask_save_controller);
-  save->setShortcut(QKeySequence::SaveAs);
+  // QKeySequence::SaveAs is empty on some desktops (X11 without one): Ctrl+Shift+S there too.
+  save->setShortcuts(QKeySequence::keyBindings(QKeySequence::SaveAs).isEmpty()
+                         ? QList<QKeySequence>{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)}
+                         : QKeySequence::keyBindings(QKeySequence::SaveAs));
+  save->setObjectName(QStringLiteral("save_as"));
   file->addSeparator();
   file->addAction(tr("Open run &folder…"), this, [this] {
     const QString dir =
@@ -308,8 +333,9 @@ void MainWindow::build_menus() {
   edit->addAction(redo);
 
   QMenu* sim = menuBar()->addMenu(tr("&Simulation"));
-  run_action_ =
-      sim->addAction(tr("&Run / pause"), this, [this] { post_live(cmd::Pause{!live_paused()}); });
+  // The same as the playback bar's button: on a trial that has ended and waits, Restart.
+  run_action_ = sim->addAction(tr("&Run / pause"), this, [this] { playback_->run_button()->click(); });
+  run_action_->setObjectName(QStringLiteral("run_pause"));
   run_action_->setShortcut(Qt::Key_Space);
   sim->addAction(tr("&Step 10 ms"), QKeySequence(Qt::Key_Period), this, [this] { post_step(); });
   sim->addAction(tr("R&eset"), QKeySequence(Qt::CTRL | Qt::Key_R), this,
@@ -538,15 +564,14 @@ void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
   config.mutation.sigma = evolution::default_sigma(s.topology, "2d");
   config.trial = trial::config_with_rules(trial_rules_, s.topology);  // Simulation → Trial rules… (the panel shows them)
   config.trial.max_time = s.trial_seconds;
-  config.command = QStringLiteral("walklab (desktop) evolve --topology %1 --optimizer %5 -p %2 -g %3 --seed %4 --trials-per-individual %6%7")
-                       .arg(QString::fromStdString(control::to_string(s.topology)))
-                       .arg(s.population)
-                       .arg(s.generations)
-                       .arg(s.seed)
-                       .arg(QString::fromStdString(evolution::to_string(config.optimizer)))
-                       .arg(s.trials_per_individual)
-                       .arg(QString::fromStdString(trial::rules_options(config.trial, s.topology)))
-                       .toStdString();
+  config.command = evolve_command(QStringLiteral("--topology %1 --optimizer %5 -p %2 -g %3 --seed %4 --trials-per-individual %6")
+                                      .arg(QString::fromStdString(control::to_string(s.topology)))
+                                      .arg(s.population)
+                                      .arg(s.generations)
+                                      .arg(s.seed)
+                                      .arg(QString::fromStdString(evolution::to_string(config.optimizer)))
+                                      .arg(s.trials_per_individual),
+                                  s, s.roughness, trial::rules_options(config.trial, s.topology));
   launch_run(config, s);
 }
 
@@ -577,14 +602,13 @@ void MainWindow::start_evolution_3d(const widgets::EvolutionSettings& s) {
   config.mutation.sigma = evolution::default_sigma(config.topology, config.model);
   config.trial = trial::default_trial_config_3d();
   config.trial.max_time = s.trial_seconds;
-  config.command = QStringLiteral("walklab (desktop) evolve --model 3d --topology SIL --optimizer %1 -p %2 -g %3 --seed %4 --roughness %5 --trials-per-individual %6")
-                       .arg(QString::fromStdString(evolution::to_string(config.optimizer)))
-                       .arg(s.population)
-                       .arg(s.generations)
-                       .arg(s.seed)
-                       .arg(roughness)
-                       .arg(s.trials_per_individual)
-                       .toStdString();
+  config.command = evolve_command(QStringLiteral("--model 3d --topology SIL --optimizer %1 -p %2 -g %3 --seed %4 --trials-per-individual %5")
+                                      .arg(QString::fromStdString(evolution::to_string(config.optimizer)))
+                                      .arg(s.population)
+                                      .arg(s.generations)
+                                      .arg(s.seed)
+                                      .arg(s.trials_per_individual),
+                                  s, roughness, "");
   launch_run(config, s);
 }
 
@@ -613,8 +637,9 @@ void MainWindow::start_tournament(const widgets::EvolutionSettings& s) {
 void MainWindow::adopt_best() {
   // After a tournament, the winner; otherwise the newest elite.
   if (const std::optional<evolution::TournamentResult> t = evolution_->tournament()) {
+    if (!same_model(t->champion)) return;
     const int generation = t->champion.provenance.generation;
-    model_->replace(t->champion, tr("adopt the tournament winner (generation %1)").arg(generation));
+    replace_walker(t->champion, tr("adopt the tournament winner (generation %1)").arg(generation));
     note_origin(tr("the desktop run's tournament winner (generation %1)").arg(generation));
     statusBar()->showMessage(tr("adopted the tournament winner, the elite of generation %1 "
                                 "(%2 m mean over %3 terrains)")
@@ -625,15 +650,8 @@ void MainWindow::adopt_best() {
     return;
   }
   const std::optional<evolution::Elite> best = evolution_->best();
-  if (!best) return;
-  if (best->controller.model != model_->controller().model) {
-    statusBar()->showMessage(tr("the run's walkers are %1 and the live walker is %2: open a %1 controller first")
-                                 .arg(QString::fromStdString(best->controller.model),
-                                      QString::fromStdString(model_->controller().model)),
-                             5000);
-    return;
-  }
-  model_->replace(best->controller, tr("adopt the best of generation %1").arg(best->generation));
+  if (!best || !same_model(best->controller)) return;
+  replace_walker(best->controller, tr("adopt the best of generation %1").arg(best->generation));
   note_origin(tr("the desktop run's best of generation %1").arg(best->generation));
   statusBar()->showMessage(tr("adopted the best of generation %1 (%2 m in its trial)")
                                .arg(best->generation)
@@ -738,7 +756,7 @@ bool MainWindow::open_controller(const QString& path, bool undoable) {
   }
   controller_path_ = path;
   if (undoable) {
-    model_->replace(loaded, tr("open %1").arg(QFileInfo(path).fileName()));
+    replace_walker(loaded, tr("open %1").arg(QFileInfo(path).fileName()));
   } else {
     // The walker the window starts from: no history before it, nothing to undo back to.
     model_->reset(loaded);
@@ -759,7 +777,8 @@ bool MainWindow::open_run_folder(const QString& dir) {
     run_browser_ = new RunBrowser(this);
     connect(run_browser_, &RunBrowser::controller_chosen, this,
             [this](const control::Controller& c, const QString& label) {
-              model_->replace(c, tr("load %1").arg(label));
+              if (!may_drop_edits()) return;
+              replace_walker(c, tr("load %1").arg(label));
               note_origin(label);
               statusBar()->showMessage(tr("loaded %1 from the run folder").arg(label), 5000);
             });
@@ -826,6 +845,7 @@ void MainWindow::ask_recording() {
   // Where, how big, how fast: then the simulation thread writes a frame per simulated interval.
   QDialog dialog(this);
   dialog.setWindowTitle(tr("Record video"));
+  dialog.setMinimumWidth(560);  // the whole path shows
   auto* form = new QFormLayout(&dialog);
   // Named after the walker and its terrain, so that a second recording does not overwrite the
   // first of another walker.
@@ -970,7 +990,7 @@ void MainWindow::rebuild_recent_menu() {
   for (const QString& path : recent)
     recent_menu_->addAction(QFileInfo(path).fileName() + QStringLiteral("  (") +
                                 QFileInfo(path).path() + QStringLiteral(")"),
-                            this, [this, path] { open_controller(path); });
+                            this, [this, path] { open_controller_asking(path); });
   recent_menu_->setEnabled(!recent.isEmpty());
 }
 
@@ -1004,7 +1024,8 @@ void MainWindow::update_title() {
     if (simulation3d_) simulation3d_->post(cmd::SetLabel{label.toStdString()});
   }
   const bool edited = !model_->undo_stack()->isClean();
-  setWindowTitle(tr("WalkLab — %1%2").arg(name, edited ? tr(" (edited)") : QString()));
+  // Qt appends the application's display name ("— WalkLab") itself.
+  setWindowTitle(tr("%1%2").arg(name, edited ? tr(" (edited)") : QString()));
   if (status_controller_)
     status_controller_->setText(
         tr("%1 · %2 · %3 links")
@@ -1013,9 +1034,19 @@ void MainWindow::update_title() {
 }
 
 bool MainWindow::ask_save_controller() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save controller"), controller_path_,
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save controller"), proposed_save_path(),
                                                     tr("Controllers (*.json)"));
   return !path.isEmpty() && save_controller(path);
+}
+
+QString MainWindow::proposed_save_path() const {
+  // A walker that came from the bundled assets is not offered for saving over them (one Enter
+  // would replace a shipped controller): a file of its name in the home folder instead.
+  const QString bundled = QDir(QString::fromStdString(app::asset_path(""))).canonicalPath();
+  const QString current = QFileInfo(controller_path_).canonicalFilePath();
+  if (controller_path_.isEmpty() || (!bundled.isEmpty() && current.startsWith(bundled + QLatin1Char('/'))))
+    return QDir::home().filePath(controller_name() + QStringLiteral(".json"));
+  return controller_path_;
 }
 
 bool MainWindow::may_drop_edits() {
@@ -1132,6 +1163,10 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   evolution_panel_->set_three_d(!enabled);
   roughness_panel_->set_three_d(!enabled);  // clears the curves of the other walker's scale
   roughness_runner_->cancel();               // and a sweep of the walker that went
+  // Step to step measures the 2D walker's strikes (analysis::TransitionTracker): 2D only.
+  const int steps_tab = bottom_tabs_->indexOf(step_chart_);
+  bottom_tabs_->setTabEnabled(steps_tab, enabled);
+  bottom_tabs_->setTabToolTip(steps_tab, enabled ? QString() : tr("2D only: the 3D walker's steps are not measured"));
   // The roughness slider means the 3D terrain's scale r while the 3D walker runs.
   playback_->set_roughness_label_factor(enabled ? 1.0 : kR3dPerSlider);
   QWidget* roughness = playback_->roughness_slider();
@@ -1202,6 +1237,33 @@ void MainWindow::post_step() {
         1, static_cast<int>(std::lround(kFrameSeconds / simulation3d_->params().time_step)))});
   else
     simulation_->post(cmd::Step{kFrameSteps});
+}
+
+bool MainWindow::same_model(const control::Controller& c) {
+  if (c.model == model_->controller().model) return true;
+  statusBar()->showMessage(tr("the run's walkers are %1 and the live walker is %2: open a %1 controller first")
+                               .arg(QString::fromStdString(c.model),
+                                    QString::fromStdString(model_->controller().model)),
+                           5000);
+  return false;
+}
+
+void MainWindow::replace_walker(const control::Controller& c, const QString& undo_text) {
+  const bool was_waiting = live_waiting();
+  model_->replace(c, undo_text);
+  if (was_waiting) post_live(cmd::Reset{});
+}
+
+bool MainWindow::open_controller_asking(const QString& path) {
+  return may_drop_edits() && open_controller(path);
+}
+
+bool MainWindow::live_waiting() const {
+  if (simulation3d_) {
+    const auto s = shown3d_ ? shown3d_ : simulation3d_->snapshot();
+    return s->waiting && s->viewing < 0;
+  }
+  return shown_ && shown_->waiting && shown_->viewing < 0;
 }
 
 bool MainWindow::live_paused() const {

@@ -76,6 +76,11 @@ class MainWindow : public QMainWindow {
   /// names it, changes nothing and returns false. Not `undoable`: the file becomes the start of
   /// the history (`walklab FILE.json`), with nothing before it to undo back to.
   bool open_controller(const QString& path, bool undoable = true);
+  /// As File → Open recent does: asks first about unsaved edits (may_drop_edits), then
+  /// open_controller. False when the user kept the edits or the file did not load.
+  bool open_controller_asking(const QString& path);
+  /// Where the save dialog starts: the controller's own file, unless it is a bundled one.
+  QString proposed_save_path() const;
   /// Saves the current controller; a message on failure.
   bool save_controller(const QString& path);
   /// Writes the live trial's recorded history (every telemetry channel, a row each 10 ms of
@@ -182,6 +187,14 @@ class MainWindow : public QMainWindow {
   void post_live(Command3D command);
   void post_step();
   bool live_paused() const;
+  /// The live trial has ended and waits (no restart when a trial ends), shown as it ended.
+  bool live_waiting() const;
+  /// A walker brought in whole (opened, adopted, loaded from a run folder) in place of the
+  /// current one, undoably. If the trial had ended and waits, it starts again: the result on
+  /// screen was the old walker's.
+  void replace_walker(const control::Controller& controller, const QString& undo_text);
+  /// True when `controller` runs on the live walker's model; otherwise says so in the status bar.
+  bool same_model(const control::Controller& controller);
 
   Options options_;
   std::unique_ptr<SimulationThread> simulation_;

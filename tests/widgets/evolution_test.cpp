@@ -3,6 +3,7 @@
 #include "evolution_test.hpp"
 
 #include <QGridLayout>
+#include <QLabel>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -13,6 +14,7 @@
 #include "app/gui/simulation_thread3d.hpp"
 #include "evolution/tournament.hpp"
 #include "gui_fixture.hpp"
+#include "io/controller_json.hpp"
 #include "widgets/controller_model.hpp"
 #include "widgets/evolution_panel.hpp"
 #include "widgets/fitness_chart.hpp"
@@ -79,11 +81,28 @@ void EvolutionTest::two_generations_from_gui_then_adopt_best() {
   QVERIFY2(panel->status().startsWith(QStringLiteral("done")), qPrintable(panel->status()));
   QCOMPARE(panel->chart()->point_count(), 2);
   QVERIFY(std::filesystem::exists((s.out_dir + QStringLiteral("/best.json")).toStdString()));
+  // The folder keeps the walker the run started from, and the files' command names it, so that
+  // `walklab evolve` can make the run again; the elite's note is its own.
+  const std::string start_path = (s.out_dir + QStringLiteral("/start.json")).toStdString();
+  QVERIFY(std::filesystem::exists(start_path));
+  QVERIFY(io::to_json(io::load_controller(start_path))["networks"] == io::to_json(default_controller())["networks"]);
+  const control::Controller saved_best = io::load_controller((s.out_dir + QStringLiteral("/best.json")).toStdString());
+  const QString command = QString::fromStdString(saved_best.provenance.command);
+  QVERIFY2(command.startsWith(QStringLiteral("walklab evolve --topology LPD")), qPrintable(command));
+  QVERIFY2(command.contains(QStringLiteral(" --roughness 1 --duration 0.5")), qPrintable(command));
+  QVERIFY2(command.endsWith(QStringLiteral(" --from %1 --out %2").arg(QString::fromStdString(start_path), s.out_dir)),
+           qPrintable(command));
+  QVERIFY2(QString::fromStdString(saved_best.provenance.note).startsWith(QStringLiteral("the best individual of generation 1")),
+           saved_best.provenance.note.c_str());
 
   const std::optional<evolution::Elite> best = w->evolution().best();
   QVERIFY(best.has_value());
   QCOMPARE(best->generation, 1);
   QVERIFY(panel->adopt_button()->isEnabled());
+  // The button names what it adopts: the newest elite, and the end keeps the run's numbers.
+  QVERIFY2(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt elite of gen. 1 (")),
+           qPrintable(panel->adopt_button()->text()));
+  QVERIFY2(panel->status().contains(QStringLiteral("last, generation 2 of 2: best ")), qPrintable(panel->status()));
   QTest::mouseClick(panel->adopt_button(), Qt::LeftButton);
   const control::Controller& c = best->controller;
   QTRY_VERIFY(w->simulation().snapshot()->controller.networks[0].walk == c.networks[0].walk);
@@ -202,7 +221,7 @@ void EvolutionTest::runs_walk_the_windows_trial_rules() {
   QVERIFY(run->config.trial.budget_counts_work);
   QCOMPARE(run->config.trial.torque_budget, 200.0);
   QCOMPARE(run->config.trial.flight_tolerance, 0.02);
-  QVERIFY2(QString::fromStdString(run->config.command).endsWith(QStringLiteral("--work-budget --budget 200 --flight-tolerance 0.02")),
+  QVERIFY2(QString::fromStdString(run->config.command).contains(QStringLiteral(" --duration 20 --work-budget --budget 200 --flight-tolerance 0.02")),
            run->config.command.c_str());
 
   // A budget on positive work alone reaches the run too.
@@ -391,6 +410,10 @@ void EvolutionTest::three_d_run_from_gui_then_tournament_and_adopt() {
   widgets::EvolutionPanel* panel = w->evolution_panel();
   QVERIFY(w->show_tab(panel));
   QVERIFY(panel->isEnabled());
+  // The fields a 3D run does not use say what it uses instead.
+  auto* sil = panel->findChild<QLabel*>(QStringLiteral("three_d_topology"));
+  QVERIFY(sil);
+  QTRY_VERIFY(sil->isVisible());
   widgets::EvolutionSettings s = tiny_run(2);
   s.population = 3;
   s.topology = control::Topology::kLPD;  // the 3D walker's run is SIL whatever the field says
@@ -401,7 +424,7 @@ void EvolutionTest::three_d_run_from_gui_then_tournament_and_adopt() {
   const std::optional<evolution::RunState> run = w->evolution().state();
   QVERIFY(run.has_value());
   QCOMPARE(run->config.model, std::string("3d"));
-  QVERIFY2(QString::fromStdString(run->config.command).endsWith(QStringLiteral("--trials-per-individual 1")),
+  QVERIFY2(QString::fromStdString(run->config.command).contains(QStringLiteral("--trials-per-individual 1 --roughness ")),
            run->config.command.c_str());
   QCOMPARE(run->config.topology, control::Topology::kSIL);
   QVERIFY(!run->config.elitism);

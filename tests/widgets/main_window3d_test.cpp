@@ -3,6 +3,7 @@
 // camera, and a 2D controller brings the 2D walker back.
 #include "main_window3d_test.hpp"
 
+#include <QTabWidget>
 #include <QLabel>
 #include <QSlider>
 #include <QStackedWidget>
@@ -303,12 +304,21 @@ void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {
   QVERIFY(w->open_controller(controller_3d()));
   settle_layout(w->scene_view3d());
   QVERIFY(w->is_3d());
+  // Step to step measures the 2D walker's strikes: its tab is off in 3D, and says why.
+  QTabWidget* tabs = w->bottom_tabs();
+  int steps_tab = -1;
+  for (int i = 0; i < tabs->count(); ++i)
+    if (tabs->tabText(i) == QStringLiteral("Step to step")) steps_tab = i;
+  QVERIFY(steps_tab >= 0);
+  QVERIFY(!tabs->isTabEnabled(steps_tab));
+  QVERIFY(tabs->tabToolTip(steps_tab).startsWith(QStringLiteral("2D only")));
   // New terrain in 3D: the roughness means r (0.01 × the slider).
   apply3d(*w, gui::cmd::NewTerrain{5, 0.01});
   w->refresh();
 
   QVERIFY(w->open_controller(controller_2d()));
   QVERIFY(!w->is_3d());
+  QVERIFY(tabs->isTabEnabled(steps_tab));
   QVERIFY(w->simulation3d() == nullptr);
   QCOMPARE(w->scene_stack()->currentWidget(), static_cast<QWidget*>(w->scene_view()));
   QVERIFY(w->push_panel()->isEnabled());

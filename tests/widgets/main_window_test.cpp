@@ -2,7 +2,9 @@
 // what the trial does reaches the screen (issue 6 § Tests).
 #include "main_window_test.hpp"
 
+#include <QAction>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -34,6 +36,24 @@ namespace walklab::test {
 
 namespace inputs = control::biped2d_inputs;
 using biped2d::kHipX;
+
+namespace {
+// Answers the unsaved-edits question once it shows (polling: a missed one would leave the
+// caller waiting), and notes that it was asked. The poll, to stop if no question came.
+QTimer* answer_unsaved_edits(QMessageBox::StandardButton button, bool* asked) {
+  auto* poll = new QTimer;
+  poll->setInterval(10);
+  QObject::connect(poll, &QTimer::timeout, poll, [poll, button, asked] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box || box->objectName() != QStringLiteral("unsaved_edits")) return;
+    *asked = true;
+    box->button(button)->click();
+    poll->deleteLater();
+  });
+  poll->start();
+  return poll;
+}
+}  // namespace
 
 void MainWindowTest::scene_is_drawn_and_moves() {
   auto w = make_window();
@@ -221,19 +241,7 @@ void MainWindowTest::stray_wheel_leaves_gains_and_undo_reaches_the_window() {
 // Closing the window (File → Quit) with unsaved edits asks first: Cancel keeps the window and
 // the edit, Discard closes it. Without edits it closes at once.
 void MainWindowTest::closing_with_edits_asks_first() {
-  // Answers the question once it shows (polling: a missed one would leave close() waiting).
-  const auto answer = [](QMessageBox::StandardButton button, bool* asked) {
-    auto* poll = new QTimer;
-    poll->setInterval(10);
-    QObject::connect(poll, &QTimer::timeout, poll, [poll, button, asked] {
-      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-      if (!box || box->objectName() != QStringLiteral("unsaved_edits")) return;
-      *asked = true;
-      box->button(button)->click();
-      poll->deleteLater();
-    });
-    poll->start();
-  };
+  const auto answer = answer_unsaved_edits;
   {
     auto w = make_window();
     w->show();
@@ -257,6 +265,43 @@ void MainWindowTest::closing_with_edits_asks_first() {
   QVERIFY(!w->isVisible());
 }
 
+// Opening another walker over unsaved edits asks first: Cancel keeps the edits and the walker,
+// Discard opens the file. A walker from the bundled assets is offered for saving in the home
+// folder rather than over its shipped file; one saved elsewhere, at its own file.
+void MainWindowTest::opening_over_edits_asks_and_shipped_files_are_kept() {
+  auto w = make_window();
+  w->show();
+  const QString proposed = w->proposed_save_path();
+  QVERIFY2(proposed.startsWith(QDir::homePath() + QLatin1Char('/')) && proposed.endsWith(QStringLiteral(".json")),
+           qPrintable(proposed));
+  QDoubleSpinBox* kp = w->pd_tuner()->spin_box(inputs::kStanceKneeNetwork, widgets::PdTuner::kKp);
+  kp->setValue(kp->value() + 50.0);
+  const control::Controller edited = w->controller_model().controller();
+  const QString sil = QString::fromStdString(asset("controllers/sil.json"));
+  bool asked = false;
+  answer_unsaved_edits(QMessageBox::Cancel, &asked);
+  QVERIFY(!w->open_controller_asking(sil));
+  QVERIFY(asked);
+  QVERIFY(!w->controller_model().undo_stack()->isClean());
+  QCOMPARE(w->controller_model().controller().topology, edited.topology);
+  asked = false;
+  answer_unsaved_edits(QMessageBox::Discard, &asked);
+  QVERIFY(w->open_controller_asking(sil));
+  QVERIFY(asked);
+  QCOMPARE(w->controller_model().controller().topology, control::Topology::kSIL);
+  QVERIFY(w->controller_model().undo_stack()->isClean());
+  // Nothing edited now: no question.
+  asked = false;
+  QTimer* unused = answer_unsaved_edits(QMessageBox::Cancel, &asked);
+  QVERIFY(w->open_controller_asking(QString::fromStdString(test_walker_path())));
+  QVERIFY(!asked);
+  delete unused;
+  QTemporaryDir dir;
+  const QString mine = dir.filePath(QStringLiteral("mine.json"));
+  QVERIFY(w->save_controller(mine));
+  QCOMPARE(w->proposed_save_path(), mine);
+}
+
 // A trial that has ended and waits (no restart when a trial ends) turns Run/Pause into Restart,
 // which stands the walker up again; then it is Pause again.
 void MainWindowTest::ended_trial_offers_a_restart() {
@@ -273,7 +318,22 @@ void MainWindowTest::ended_trial_offers_a_restart() {
   QTRY_VERIFY_WITH_TIMEOUT(w.simulation().snapshot()->result.end != trial::TrialEnd::kRunning, 20000);
   w.refresh();
   QCOMPARE(run->text(), QStringLiteral("Restart"));
-  const double ended_at = w.simulation().snapshot()->result.time;
+  // Space (Simulation → Run / pause) restarts it as the button does, rather than pausing it.
+  auto* space = w.findChild<QAction*>(QStringLiteral("run_pause"));
+  QVERIFY(space);
+  QCOMPARE(space->shortcut(), QKeySequence(Qt::Key_Space));
+  double ended_at = w.simulation().snapshot()->result.time;
+  space->trigger();
+  QTRY_VERIFY(w.simulation().snapshot()->result.end == trial::TrialEnd::kRunning &&
+              w.simulation().snapshot()->result.time < ended_at);
+  QVERIFY(!w.simulation().snapshot()->paused);
+  w.refresh();
+  QCOMPARE(run->text(), QStringLiteral("Pause"));
+  // It ends again; the button restarts it too.
+  QTRY_VERIFY_WITH_TIMEOUT(w.simulation().snapshot()->result.end != trial::TrialEnd::kRunning, 20000);
+  w.refresh();
+  QCOMPARE(run->text(), QStringLiteral("Restart"));
+  ended_at = w.simulation().snapshot()->result.time;
   run->click();
   QTRY_VERIFY(w.simulation().snapshot()->result.end == trial::TrialEnd::kRunning &&
               w.simulation().snapshot()->result.time < ended_at);
@@ -322,10 +382,29 @@ void MainWindowTest::push_changes_velocity() {
   spec.fraction = 0.316 / 0.6;
   panel->set_spec(spec);
   QTest::mouseClick(panel->push_button(), Qt::LeftButton);
-  apply(*w, gui::cmd::Step{500});
+  // While it acts, the scene shows it where it acts (the upper body's centre of mass) and as
+  // large as it is; once over, not.
+  apply(*w, gui::cmd::Step{100});
+  const auto during = w->simulation().snapshot();
+  QCOMPARE(during->scene.pushes.size(), std::size_t{1});
+  QCOMPARE(during->scene.pushes[0].force.x(), 300.0);
+  QVERIFY((during->scene.pushes[0].point - during->scene.body_com).norm() < 0.01);
+  QCOMPARE(during->scene.pushes_waiting, 0);
+  apply(*w, gui::cmd::Step{400});
   const auto pushed = w->simulation().snapshot();
+  QVERIFY(pushed->scene.pushes.empty());
   const double dv = pushed->state.qd[kHipX] - plain->state.qd[kHipX];
   QVERIFY2(dv > 0.15, qPrintable(QStringLiteral("hip speed changed by %1 m/s").arg(dv)));
+  // A push still to come is said in the scene's status.
+  spec.delay = 5.0;
+  panel->set_spec(spec);
+  QTest::mouseClick(panel->push_button(), Qt::LeftButton);
+  apply(*w, gui::cmd::Step{10});
+  const auto waiting = w->simulation().snapshot();
+  QCOMPARE(waiting->scene.pushes_waiting, 1);
+  QVERIFY(waiting->scene.pushes.empty());
+  QVERIFY2(QString::fromStdString(waiting->scene.status).contains(QStringLiteral("a push to come")),
+           waiting->scene.status.c_str());
 }
 
 void MainWindowTest::mouse_drag_pulls_walker() {

@@ -13,6 +13,7 @@ class MainWindowTest : public QObject {
   void pd_tuner_changes_matrix_and_simulation();
   void stray_wheel_leaves_gains_and_undo_reaches_the_window();
   void closing_with_edits_asks_first();
+  void opening_over_edits_asks_and_shipped_files_are_kept();
   void ended_trial_offers_a_restart();
   void matrix_shows_and_edits_the_initiation_weights();
   void push_changes_velocity();
