@@ -101,7 +101,16 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   form->addWidget(three_d_roughness_, 3, 1);
   three_d_topology_->hide();
   three_d_roughness_->hide();
-  form->addWidget(from_current_, 5, 0, 1, 4);
+  dropped_links_ = new QLabel(this);
+  dropped_links_->setObjectName(QStringLiteral("dropped_links"));
+  dropped_links_->setWordWrap(true);
+  dropped_links_->setStyleSheet(QStringLiteral("color: #a15c00"));
+  dropped_links_->hide();
+  auto* from_row = new QVBoxLayout;
+  from_row->setSpacing(0);
+  from_row->addWidget(from_current_);
+  from_row->addWidget(dropped_links_);
+  form->addLayout(from_row, 5, 0, 1, 4);
   form->addWidget(new QLabel(tr("Run folder"), this), 6, 0);
   form->addLayout(out_row, 6, 1, 1, 3);
   rules_ = new QLabel(this);
@@ -110,6 +119,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   form->addWidget(new QLabel(tr("Trial rules"), this), 7, 0);
   form->addWidget(rules_, 7, 1, 1, 3);
   connect(topology_, &QComboBox::currentIndexChanged, this, &EvolutionPanel::show_trial_rules);
+  connect(topology_, &QComboBox::currentIndexChanged, this, &EvolutionPanel::show_dropped_links);
+  connect(from_current_, &QCheckBox::toggled, this, &EvolutionPanel::show_dropped_links);
   show_trial_rules();
   form->setColumnStretch(4, 1);  // fields keep their size; the spare width goes to the right
   left->addLayout(form);
@@ -290,6 +301,37 @@ void EvolutionPanel::show_trial_rules() {
   }
   const auto topology = static_cast<control::Topology>(topology_->currentData().toInt());
   rules_->setText(QString::fromStdString(trial::describe_rules(trial::config_with_rules(trial_rules_, topology), topology)));
+}
+
+void EvolutionPanel::set_live_walker(const control::Controller& c, bool take_topology) {
+  live_walker_ = c;
+  if (const int index = topology_->findData(static_cast<int>(c.topology)); take_topology && index >= 0)
+    topology_->setCurrentIndex(index);
+  show_dropped_links();
+}
+
+QString EvolutionPanel::dropped_links_text() const { return dropped_links_->text(); }
+
+void EvolutionPanel::show_dropped_links() {
+  // The links of the live walker outside the chosen topology's mask: start_run switches them
+  // off (an LPD run keeps the local links alone).
+  int dropped = 0;
+  if (live_walker_ && live_walker_->model == "2d" && from_current_->isChecked()) {
+    const auto topology = static_cast<control::Topology>(topology_->currentData().toInt());
+    for (int n = 0; n < live_walker_->network_count; ++n) {
+      const control::Mask allowed = control::topology_mask_2d(topology, n);
+      for (int i = 0; i < live_walker_->input_count; ++i)
+        dropped += live_walker_->networks[n].mask[i] && !allowed[i];
+    }
+  }
+  dropped_links_->setText(dropped == 0 ? QString()
+                                       : tr("The live walker is %1 with %2 links: a %3 run starts "
+                                            "from it with %4 of them switched off.")
+                                             .arg(QString::fromStdString(control::to_string(live_walker_->topology)))
+                                             .arg(live_walker_->connection_count())
+                                             .arg(topology_->currentText())
+                                             .arg(dropped));
+  dropped_links_->setVisible(dropped > 0 && !three_d_);
 }
 
 void EvolutionPanel::set_three_d(bool three_d) {

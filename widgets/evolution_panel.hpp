@@ -9,6 +9,7 @@
 #include <QElapsedTimer>
 #include <QWidget>
 #include <cstdint>
+#include <optional>
 
 #include "control/controller.hpp"
 #include "trial/trial2d.hpp"
@@ -62,6 +63,13 @@ class EvolutionPanel : public QWidget {
   /// chosen topology; a 3D run keeps the paper's.
   void set_trial_rules(const trial::TrialRules& rules);
   QString trial_rules_text() const;
+  /// The live 2D walker a run "from the current controller" starts from. With `take_topology`
+  /// (a walker brought in whole, not an edit) the topology field takes its topology when it is
+  /// one of the field's, so that a run does not quietly drop its links; a chosen topology that
+  /// would switch off links it uses is said under the checkbox.
+  void set_live_walker(const control::Controller& controller, bool take_topology);
+  /// The warning under "from the current controller"; empty when nothing is dropped.
+  QString dropped_links_text() const;
   FitnessChart* chart() const { return chart_; }
   QPushButton* start_button() const { return start_; }
   QPushButton* cancel_button() const { return cancel_; }
@@ -146,6 +154,9 @@ class EvolutionPanel : public QWidget {
   bool have_best_ = false, have_champion_ = false;
   QString best_text_;    // the adopt button's text for the newest elite
   QString last_generation_text_;  // the newest generation's numbers, kept in the final line
+  QLabel* dropped_links_ = nullptr;      // a run from the live walker would switch off its links
+  std::optional<control::Controller> live_walker_;
+  void show_dropped_links();
   QLabel* three_d_topology_ = nullptr;   // shown for the topology field while 3D is live
   QLabel* three_d_roughness_ = nullptr;  // ... and for the roughness field
   QString result_text_;  // the tournament's result, shown when it ends

@@ -169,6 +169,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   evolution_ = new EvolutionRunner(params, this);
   evolution_panel_ = new widgets::EvolutionPanel(this);
   evolution_panel_->set_trial_rules(trial_rules_);  // rules given on the command line
+  evolution_panel_->set_live_walker(controller, true);
   bottom_tabs_->addTab(scrolling(evolution_panel_, this), tr("Evolution"));
   roughness_runner_ = new RoughnessRunner(params, this);
   roughness_panel_ = new widgets::RoughnessPanel(this);
@@ -230,13 +231,13 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   side_tabs_->addTab(scrolling(push_panel_, this), tr("Perturb"));
   side_tabs_->setMinimumWidth(340);  // the splitter squeezes it no further: a matrix scrolls, not vanishes
 
-  auto* split = new QSplitter(Qt::Horizontal, this);
-  split->addWidget(left);
-  split->addWidget(side_tabs_);
-  split->setStretchFactor(0, 3);
-  split->setStretchFactor(1, 2);
-  split->setChildrenCollapsible(false);
-  setCentralWidget(split);
+  split_ = new QSplitter(Qt::Horizontal, this);
+  split_->addWidget(left);
+  split_->addWidget(side_tabs_);
+  split_->setStretchFactor(0, 3);
+  split_->setStretchFactor(1, 2);
+  split_->setChildrenCollapsible(false);
+  setCentralWidget(split_);
 
   playback_ = new widgets::PlaybackBar(this);
   auto* toolbar = addToolBar(tr("Playback"));
@@ -253,7 +254,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   resize(std::min(1600, available.width() - 20), std::min(1000, available.height() - 40));
   // The controller's matrix is about 600 px wide: give it that, or 42 % of a narrower window.
   const int side = std::min(620, width() * 42 / 100);
-  split->setSizes({width() - side, side});
+  split_->setSizes({width() - side, side});
   if (options_.use_settings) {
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -399,7 +400,10 @@ void MainWindow::wire() {
   SimulationThread* sim = simulation_.get();
   // Every controller edit (matrix, tuner, undo, a file, an adopted result) goes to the live trial.
   connect(model_, &widgets::ControllerModel::edited, this,
-          [this](const control::Controller& c) { take_controller(c); });
+          [this](const control::Controller& c) {
+            take_controller(c);
+            evolution_panel_->set_live_walker(c, false);
+          });
   connect(model_, &widgets::ControllerModel::changed, this, &MainWindow::update_title);
   connect(model_->undo_stack(), &QUndoStack::cleanChanged, this, &MainWindow::update_title);
   // An edit pushed after an undo drops the history above it, and with it those origins.
@@ -903,6 +907,8 @@ void MainWindow::note_origin(const QString& source) {
   // One origin a point of the history: a save replaces what the same point came in as.
   while (!origins_.empty() && origins_.back().undo_index >= index) origins_.pop_back();
   origins_.push_back({index, model_->controller(), source});
+  // A walker brought in whole: the evolution panel's runs start from it, on its topology.
+  if (evolution_panel_) evolution_panel_->set_live_walker(model_->controller(), true);
   update_title();  // what the title and the scene's label measure edits from has changed
 }
 
@@ -1163,6 +1169,19 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   evolution_panel_->set_three_d(!enabled);
   roughness_panel_->set_three_d(!enabled);  // clears the curves of the other walker's scale
   roughness_runner_->cancel();               // and a sweep of the walker that went
+  // The 3D walker's matrix has twice the inputs: the side panel widens to show it whole where
+  // the window has room (the scene keeps 600 px), and the 2D walker gets its layout back.
+  if (!enabled) {
+    const QList<int> sizes = split_->sizes();
+    const int need = matrix_->minimumSizeHint().width() + kSidePanelMargins;
+    if (sizes.size() == 2 && sizes[1] < need && sizes[0] + sizes[1] >= need + 600) {
+      if (split_sizes_2d_.isEmpty()) split_sizes_2d_ = sizes;
+      split_->setSizes({sizes[0] + sizes[1] - need, need});
+    }
+  } else if (!split_sizes_2d_.isEmpty()) {
+    split_->setSizes(split_sizes_2d_);
+    split_sizes_2d_.clear();
+  }
   // Step to step measures the 2D walker's strikes (analysis::TransitionTracker): 2D only.
   const int steps_tab = bottom_tabs_->indexOf(step_chart_);
   bottom_tabs_->setTabEnabled(steps_tab, enabled);

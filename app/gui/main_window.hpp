@@ -15,6 +15,7 @@
 class QAction;
 class QLabel;
 class QMenu;
+class QSplitter;
 class QStackedWidget;
 class QTabWidget;
 
@@ -205,7 +206,7 @@ class MainWindow : public QMainWindow {
   widgets::PlaybackBar* playback_;
   widgets::PushPanel* push_panel_;
   widgets::MessageBar* message_bar_;
-  widgets::EvolutionPanel* evolution_panel_;
+  widgets::EvolutionPanel* evolution_panel_ = nullptr;
   widgets::TelemetryPlot* telemetry_;
   widgets::MotorCostTable* motor_costs_;  ///< the live trial's cost by motor role
   widgets::StepChart* step_chart_;        ///< the live trial's transitions, step by step
@@ -222,6 +223,10 @@ class MainWindow : public QMainWindow {
   widgets::RoughnessPanel* roughness_panel_;
   QTabWidget* side_tabs_;
   QTabWidget* bottom_tabs_;
+  QSplitter* split_ = nullptr;  ///< the scene and bottom tabs | the side tabs
+  QList<int> split_sizes_2d_;   ///< the split as it was before the 3D walker widened the side
+  /// The side tabs' frame, scroll bar and group box around the matrix [px].
+  static constexpr int kSidePanelMargins = 64;
   QLabel* status_time_ = nullptr;
   QLabel* status_speed_ = nullptr;
   QLabel* status_controller_ = nullptr;

@@ -12,6 +12,7 @@
 
 #include "app/gui/evolution_runner.hpp"
 #include "app/gui/simulation_thread3d.hpp"
+#include "control/biped2d_inputs.hpp"
 #include "evolution/tournament.hpp"
 #include "gui_fixture.hpp"
 #include "io/controller_json.hpp"
@@ -195,6 +196,36 @@ void EvolutionTest::several_terrains_per_individual_from_gui() {
   QVERIFY(run.has_value());
   QCOMPARE(run->config.trials_per_individual, 3);
   QCOMPARE(run->evaluations, 2LL * 3 * s.population);
+}
+
+// A walker brought in sets the panel's topology to its own, so that a run from it keeps its
+// links; a topology chosen that would switch some off says how many, and edits keep the choice.
+void EvolutionTest::topology_follows_the_walker_and_dropped_links_are_said() {
+  auto w = make_window();
+  w->show();
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  QVERIFY(w->show_tab(panel));
+  QCOMPARE(panel->settings().topology, control::Topology::kLPD);  // the test walker is LPD
+  QVERIFY(panel->dropped_links_text().isEmpty());
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/fil-cmaes.json"))));
+  QCOMPARE(panel->settings().topology, control::Topology::kFIL);
+  QVERIFY(panel->dropped_links_text().isEmpty());
+  widgets::EvolutionSettings s = panel->settings();
+  s.topology = control::Topology::kLPD;
+  panel->set_settings(s);
+  const control::Controller fil = w->controller_model().controller();
+  const int lpd_links = control::biped2d_inputs::make_controller(control::Topology::kLPD).connection_count();
+  const QString text = panel->dropped_links_text();
+  QVERIFY2(text.contains(QStringLiteral("FIL with %1 links").arg(fil.connection_count())), qPrintable(text));
+  QVERIFY2(text.contains(QStringLiteral("%1 of them switched off").arg(fil.connection_count() - lpd_links)),
+           qPrintable(text));
+  auto* label = panel->findChild<QLabel*>(QStringLiteral("dropped_links"));
+  QVERIFY(label && label->isVisible());
+  // Not from the live walker: nothing is dropped.
+  s.from_current = false;
+  panel->set_settings(s);
+  QVERIFY(panel->dropped_links_text().isEmpty());
+  QVERIFY(!label->isVisible());
 }
 
 // Simulation → Trial rules… apply to the panel's runs: the panel says which, the run's trials

@@ -11,6 +11,7 @@ class EvolutionTest : public QObject {
   void fil_without_bootstrap_is_refused();
   void cmaes_run_from_gui_then_no_pruning();
   void several_terrains_per_individual_from_gui();
+  void topology_follows_the_walker_and_dropped_links_are_said();
   void runs_walk_the_windows_trial_rules();
   void pruning_and_tournament_need_a_suitable_run();
   void prune_a_fil_run_from_gui_removes_links();

@@ -3,6 +3,8 @@
 // camera, and a 2D controller brings the 2D walker back.
 #include "main_window3d_test.hpp"
 
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTabWidget>
 #include <QLabel>
 #include <QSlider>
@@ -299,11 +301,19 @@ void MainWindow3DTest::drag_on_body_pulls_3d_walker() {
 
 void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {
   auto w = make_window();
+  w->resize(1600, 1000);
   w->show();
   QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  const int side_2d = w->side_tabs()->width();
   QVERIFY(w->open_controller(controller_3d()));
   settle_layout(w->scene_view3d());
   QVERIFY(w->is_3d());
+  // The 3D matrix (twice the inputs) shows whole: the side panel widened, no sideways scrolling.
+  QScrollArea* area = nullptr;
+  for (QWidget* p = w->matrix(); p && !area; p = p->parentWidget()) area = qobject_cast<QScrollArea*>(p);
+  QVERIFY(area);
+  QTRY_VERIFY(w->side_tabs()->width() > side_2d);
+  QTRY_COMPARE(area->horizontalScrollBar()->maximum(), 0);
   // Step to step measures the 2D walker's strikes: its tab is off in 3D, and says why.
   QTabWidget* tabs = w->bottom_tabs();
   int steps_tab = -1;
@@ -319,6 +329,7 @@ void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {
   QVERIFY(w->open_controller(controller_2d()));
   QVERIFY(!w->is_3d());
   QVERIFY(tabs->isTabEnabled(steps_tab));
+  QTRY_COMPARE(w->side_tabs()->width(), side_2d);  // the 2D layout back
   QVERIFY(w->simulation3d() == nullptr);
   QCOMPARE(w->scene_stack()->currentWidget(), static_cast<QWidget*>(w->scene_view()));
   QVERIFY(w->push_panel()->isEnabled());
