@@ -313,11 +313,13 @@ void EvolutionPanel::set_live_walker(const control::Controller& c, bool take_top
 QString EvolutionPanel::dropped_links_text() const { return dropped_links_->text(); }
 
 void EvolutionPanel::show_dropped_links() {
-  // The links of the live walker outside the chosen topology's mask: start_run switches them
-  // off (an LPD run keeps the local links alone).
+  // The links of the live walker outside the chosen topology's mask, when the run's bootstrap
+  // sets its links to that mask (control::bootstrap_keeps_links; the start named by its links,
+  // as MainWindow::launch_run names it): an LPD run keeps the local links alone.
   int dropped = 0;
-  if (live_walker_ && live_walker_->model == "2d" && from_current_->isChecked()) {
-    const auto topology = static_cast<control::Topology>(topology_->currentData().toInt());
+  const auto topology = static_cast<control::Topology>(topology_->currentData().toInt());
+  if (live_walker_ && live_walker_->model == "2d" && from_current_->isChecked() &&
+      !control::bootstrap_keeps_links(control::topology_of_links(*live_walker_), topology)) {
     for (int n = 0; n < live_walker_->network_count; ++n) {
       const control::Mask allowed = control::topology_mask_2d(topology, n);
       for (int i = 0; i < live_walker_->input_count; ++i)
@@ -325,8 +327,8 @@ void EvolutionPanel::show_dropped_links() {
     }
   }
   dropped_links_->setText(dropped == 0 ? QString()
-                                       : tr("The live walker is %1 with %2 links: a %3 run starts "
-                                            "from it with %4 of them switched off.")
+                                       : tr("The live walker is %1 with %2 links: run as %3, it "
+                                            "starts with %4 of them switched off.")
                                              .arg(QString::fromStdString(control::to_string(live_walker_->topology)))
                                              .arg(live_walker_->connection_count())
                                              .arg(topology_->currentText())
@@ -407,7 +409,9 @@ void EvolutionPanel::on_generation(int generation, double best, double mean, dou
   const double elapsed = clock_.elapsed() / 1000.0;
   const int done = generations_done_ - first_generation_;
   const double eta = done > 0 ? elapsed / done * (total_generations_ - generations_done_) : 0.0;
-  QString what = tr("generation %1 of %2").arg(generations_done_).arg(total_generations_);
+  // A count ("3 of 10 generations"), where a generation's own name counts from 0 as its files do
+  // ("the elite of generation 2").
+  QString what = tr("%1 of %2 generations").arg(generations_done_).arg(total_generations_);
   if (job_ == Job::kPruning)
     what = (after_pruning_ ? tr("after pruning, %1") : tr("pruning, %1")).arg(what);
   QString links;

@@ -3,6 +3,7 @@
 #include <QMetaType>
 #include <filesystem>
 
+#include "core/command_text.hpp"
 #include "core/error.hpp"
 #include "evolution/run_folder.hpp"
 #include "io/controller_json.hpp"
@@ -201,7 +202,7 @@ void EvolutionRunner::work(evolution::RunState state, int threads, std::string o
         message = tr("cancelled after %1 generations").arg(state.generation);
         // The folder's checkpoint holds the last whole generation.
         if (folder)
-          message += tr("; walklab evolve --resume %1 continues it").arg(QString::fromStdString(out_dir));
+          message += tr("; walklab evolve --resume %1 continues it").arg(QString::fromStdString(shell_word(out_dir)));
         break;
       }
       if (folder) folder->record(stats, state);

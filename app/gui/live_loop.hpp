@@ -468,7 +468,7 @@ class LiveLoop {
       // A file without frames does not play: leave none behind.
       std::error_code ignored;
       std::filesystem::remove(path, ignored);
-      say("recorded nothing (no frame was due: the trial had ended), so no video was written");
+      say("recorded nothing (no frame was due before it stopped), so no video was written");
       return;
     }
     say("recorded " + std::to_string(frames) + " frames to " + path);

@@ -32,12 +32,14 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <filesystem>
 #include <fstream>
 
 #include "app/commands/model3d.hpp"
 #include "app/gui/evolution_runner.hpp"
 #include "app/gui/roughness_runner.hpp"
 #include "app/gui/run_browser.hpp"
+#include "core/command_text.hpp"
 #include "core/error.hpp"
 #include "io/controller_json.hpp"
 #include "widgets/connection_matrix.hpp"
@@ -96,24 +98,23 @@ QWidget* titled(const QString& title, QWidget* content, QWidget* parent) {
   layout->addWidget(content);
   return box;
 }
-// The command a desktop run's files record, as `walklab evolve` would make the same run:
-// `options` (what is searched, how), then the terrain, the trial length, the trial rules, the
-// start and the folder. The start is the live walker, which the runner saves in the run folder
-// (EvolutionRunner::kStartFile); a run without a folder lives in memory only and says so.
+// The command a desktop run's files record: the `walklab evolve` line that made it, which,
+// pasted into a shell with a new --out folder, makes the same run again. `options` (what is
+// searched, how), then the terrain, the trial length, the trial rules (numbers that read back
+// exactly, paths as single shell words), the start and the folder. The start is the live
+// walker, which the runner saves in the run folder (EvolutionRunner::kStartFile); a run
+// without a folder lives in memory only and says so.
 std::string evolve_command(const QString& options, const widgets::EvolutionSettings& s,
                            double roughness, const std::string& rules) {
-  QString command = QStringLiteral("walklab evolve %1 --roughness %2 --duration %3%4")
-                        .arg(options)
-                        .arg(roughness)
-                        .arg(s.trial_seconds)
-                        .arg(QString::fromStdString(rules));
+  std::string command = "walklab evolve " + options.toStdString() + " --roughness " +
+                        round_trip_text(roughness) + " --duration " + round_trip_text(s.trial_seconds) +
+                        rules;
+  const std::string folder = s.out_dir.toStdString();
   if (s.from_current)
-    command += s.out_dir.isEmpty()
-                   ? QStringLiteral(" --from (the live walker; no run folder, so not saved)")
-                   : QStringLiteral(" --from %1").arg(QDir(s.out_dir).filePath(
-                         QString::fromLatin1(EvolutionRunner::kStartFile)));
-  if (!s.out_dir.isEmpty()) command += QStringLiteral(" --out %1").arg(s.out_dir);
-  return command.toStdString();
+    command += " --from " + shell_word(folder.empty() ? "(the live walker: no run folder, so not saved)"
+                                                      : (std::filesystem::path(folder) / EvolutionRunner::kStartFile).string());
+  if (!folder.empty()) command += " --out " + shell_word(folder);
+  return command;
 }
 
 }  // namespace
@@ -581,7 +582,12 @@ void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
 
 void MainWindow::launch_run(const evolution::RunConfig& config, const widgets::EvolutionSettings& s) {
   std::optional<control::Controller> bootstrap;
-  if (s.from_current) bootstrap = model_->controller();
+  if (s.from_current) {
+    // Named by its links, as a save names it (an LPD or FIL walker with a link pruned by hand
+    // is a SIL): its start.json then loads, and `--from` it starts the same population.
+    bootstrap = model_->controller();
+    bootstrap->topology = control::topology_of_links(*bootstrap);
+  }
   QString error;
   if (evolution_->start(config, bootstrap, s.threads, s.out_dir, &error))
     evolution_panel_->on_started(s);
@@ -766,6 +772,7 @@ bool MainWindow::open_controller(const QString& path, bool undoable) {
     model_->reset(loaded);
     origins_.clear();
     take_controller(loaded);
+    evolution_panel_->set_live_walker(loaded, true);
   }
   note_origin(QFileInfo(path).fileName());
   model_->undo_stack()->setClean();  // the title says "edited" once it differs from the file
@@ -907,8 +914,6 @@ void MainWindow::note_origin(const QString& source) {
   // One origin a point of the history: a save replaces what the same point came in as.
   while (!origins_.empty() && origins_.back().undo_index >= index) origins_.pop_back();
   origins_.push_back({index, model_->controller(), source});
-  // A walker brought in whole: the evolution panel's runs start from it, on its topology.
-  if (evolution_panel_) evolution_panel_->set_live_walker(model_->controller(), true);
   update_title();  // what the title and the scene's label measure edits from has changed
 }
 
@@ -1270,7 +1275,12 @@ bool MainWindow::same_model(const control::Controller& c) {
 void MainWindow::replace_walker(const control::Controller& c, const QString& undo_text) {
   const bool was_waiting = live_waiting();
   model_->replace(c, undo_text);
-  if (was_waiting) post_live(cmd::Reset{});
+  // As Restart does: a trial that diverged waits paused too.
+  if (was_waiting) {
+    post_live(cmd::Reset{});
+    post_live(cmd::Pause{false});
+  }
+  evolution_panel_->set_live_walker(model_->controller(), true);
 }
 
 bool MainWindow::open_controller_asking(const QString& path) {

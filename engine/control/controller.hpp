@@ -128,6 +128,13 @@ struct Controller {
 /// SIL has no fixed mask (it is whatever pruning left): asking for it throws.
 Mask topology_mask_2d(Topology t, int network);
 
+/// Whether a run of topology `run` bootstrapped from a walker of topology `start` keeps the
+/// walker's links (SIL runs, and runs of its own topology), rather than setting them to `run`'s
+/// mask, links switched on at weight 0 (§2.7.4: FIL from an LPD winner).
+inline bool bootstrap_keeps_links(Topology start, Topology run) {
+  return run == Topology::kSIL || start == run;
+}
+
 /// Whether every network's links are what `c.topology` names: LPD and FIL have fixed masks (for
 /// the controller's model), SIL and RSIL any (an RSIL's come from a survival analysis, §2.7.5).
 bool links_match_topology(const Controller& c);

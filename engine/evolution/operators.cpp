@@ -85,7 +85,7 @@ Controller bootstrap_individual(const Controller& seed, control::Topology topolo
   c.topology = topology;
   for (int n = 0; n < c.network_count; ++n) {
     control::Network& net = c.networks[n];
-    const bool keep_links = topology == control::Topology::kSIL || seed.topology == topology;
+    const bool keep_links = control::bootstrap_keeps_links(seed.topology, topology);
     if (!keep_links) {
       const control::Mask mask = control::topology_mask_2d(topology, n);
       for (int i = 0; i < c.input_count; ++i) {

@@ -84,8 +84,9 @@ std::vector<StripLabel> place_labels(const std::vector<Scene2D>& frames, const C
     const cv::Point2d anchor = world_to_pixel(camera, size, label_anchor(s));
     label.row = -1;
     for (int row = 0; row < kLabelRows && label.row < 0; ++row) {
-      const cv::Rect box(static_cast<int>(anchor.x) - text.width / 2,
-                         static_cast<int>(anchor.y) - 4 - row * row_height(camera) - text.height,
+      // floor, not a cast: the provisional camera's coordinates may be negative.
+      const cv::Rect box(static_cast<int>(std::floor(anchor.x)) - text.width / 2,
+                         static_cast<int>(std::floor(anchor.y)) - 4 - row * row_height(camera) - text.height,
                          text.width, text.height);
       const cv::Rect padded(box.x - kLabelGap, box.y - 2, box.width + 2 * kLabelGap,
                             box.height + 4);

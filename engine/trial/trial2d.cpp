@@ -7,6 +7,7 @@
 #include "biped2d/dynamics.hpp"
 #include "biped2d/joints.hpp"
 #include "biped2d/kinematics.hpp"
+#include "core/command_text.hpp"
 
 namespace walklab::trial {
 
@@ -43,23 +44,16 @@ std::string describe_rules(const TrialConfig& c, control::Topology topology) {
 }
 
 std::string rules_options(const TrialConfig& c, control::Topology topology) {
-  char text[64];
+  // Numbers as they read back exactly: the command makes the same run again.
   std::string s;
   if (c.budget_counts_work || c.torque_budget != paper_torque_budget(topology)) {
-    std::snprintf(text, sizeof text, "%s%s --budget %g", c.budget_counts_work ? " --work-budget" : "",
-                  c.budget_counts_work && c.budget_counts_only_positive_work ? " --positive-work-only" : "",
-                  c.torque_budget);
-    s += text;
+    if (c.budget_counts_work) s += " --work-budget";
+    if (c.budget_counts_work && c.budget_counts_only_positive_work) s += " --positive-work-only";
+    s += " --budget " + round_trip_text(c.torque_budget);
   }
   if (c.limits_in_budget) s += " --limits-in-ct";
-  if (c.flight_tolerance > 0.0) {
-    std::snprintf(text, sizeof text, " --flight-tolerance %g", c.flight_tolerance);
-    s += text;
-  }
-  if (collision_angle_on(c)) {
-    std::snprintf(text, sizeof text, " --max-collision-angle %g", c.max_collision_angle);
-    s += text;
-  }
+  if (c.flight_tolerance > 0.0) s += " --flight-tolerance " + round_trip_text(c.flight_tolerance);
+  if (collision_angle_on(c)) s += " --max-collision-angle " + round_trip_text(c.max_collision_angle);
   return s;
 }
 

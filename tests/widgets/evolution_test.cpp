@@ -103,7 +103,7 @@ void EvolutionTest::two_generations_from_gui_then_adopt_best() {
   // The button names what it adopts: the newest elite, and the end keeps the run's numbers.
   QVERIFY2(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt elite of gen. 1 (")),
            qPrintable(panel->adopt_button()->text()));
-  QVERIFY2(panel->status().contains(QStringLiteral("last, generation 2 of 2: best ")), qPrintable(panel->status()));
+  QVERIFY2(panel->status().contains(QStringLiteral("last, 2 of 2 generations: best ")), qPrintable(panel->status()));
   QTest::mouseClick(panel->adopt_button(), Qt::LeftButton);
   const control::Controller& c = best->controller;
   QTRY_VERIFY(w->simulation().snapshot()->controller.networks[0].walk == c.networks[0].walk);
@@ -221,7 +221,12 @@ void EvolutionTest::topology_follows_the_walker_and_dropped_links_are_said() {
            qPrintable(text));
   auto* label = panel->findChild<QLabel*>(QStringLiteral("dropped_links"));
   QVERIFY(label && label->isVisible());
+  // FIL, the walker's own topology, drops none.
+  s.topology = control::Topology::kFIL;
+  panel->set_settings(s);
+  QVERIFY(panel->dropped_links_text().isEmpty());
   // Not from the live walker: nothing is dropped.
+  s.topology = control::Topology::kLPD;
   s.from_current = false;
   panel->set_settings(s);
   QVERIFY(panel->dropped_links_text().isEmpty());

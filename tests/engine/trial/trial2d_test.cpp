@@ -8,6 +8,7 @@
 
 #include "control/biped2d_inputs.hpp"
 #include "control/renormalise.hpp"
+#include "core/command_text.hpp"
 #include "io/controller_json.hpp"
 #include "terrain/terrain2d.hpp"
 #include "trial/calibrate.hpp"
@@ -138,6 +139,25 @@ TEST(Trial2D, WorkBudgetSpendsTheMotorsAbsoluteWork) {
   EXPECT_EQ(by_positive.distance, by_work.distance);
   EXPECT_NE(describe_rules(config, c.topology).find("positive-work budget"), std::string::npos);
   EXPECT_NE(rules_options(config, c.topology).find("--work-budget --positive-work-only --budget"), std::string::npos);
+}
+
+// The rules as command-line options read back as the same numbers, bit for bit: a desktop
+// run's recorded command makes the same run again.
+TEST(Trial2D, RulesAsOptionsReadBackExactly) {
+  EXPECT_EQ(round_trip_text(0.5), "0.5");
+  EXPECT_EQ(round_trip_text(1100.0), "1100");
+  for (const double v : {0.03, 1e-05, 3 * 0.05 * 0.01, 0.1 + 0.2, 1100.7, 1.0 / 3.0})
+    EXPECT_EQ(std::stod(round_trip_text(v)), v) << round_trip_text(v);
+  TrialConfig config;
+  config.budget_counts_work = true;
+  config.torque_budget = 1000.0 / 3.0;
+  config.flight_tolerance = 0.1 + 0.2;
+  const std::string options = rules_options(config, control::Topology::kFIL);
+  const auto value_after = [&](const std::string& flag) {
+    return std::stod(options.substr(options.find(flag) + flag.size()));
+  };
+  EXPECT_EQ(value_after("--budget "), config.torque_budget) << options;
+  EXPECT_EQ(value_after("--flight-tolerance "), config.flight_tolerance) << options;
 }
 
 // Where the energy goes, for the shipped default walker on rough terrain for 4 s (a dozen
