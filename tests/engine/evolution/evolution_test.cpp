@@ -197,12 +197,14 @@ TEST(Strategy, AnElitesNoteIsItsOwnAndNamesTheStartsAsTheStarts) {
   Controller start = io::load_controller(WALKLAB_ASSET_DIR "/controllers/lpd-bootstrap.json");
   start.provenance.note = "tournament winner of some-run: the elite of generation 198";
   RunConfig config = tiny_config(5);
-  config.generations = 2;
+  config.population = 4;
+  config.generations = 1;
+  config.trial.max_time = 0.3;  // the note, not the walking: kept cheap under the sanitizers
   RunState s = start_run(config, &start);
   run_all(s, 1);
   const control::Provenance& p = s.elites.back().controller.provenance;
-  EXPECT_EQ(p.generation, 1);
-  EXPECT_EQ(p.note, "the best individual of generation 1; the run's start: " + start.provenance.note);
+  EXPECT_EQ(p.generation, 0);
+  EXPECT_EQ(p.note, "the best individual of generation 0; the run's start: " + start.provenance.note);
   // The population itself is untouched: the next generation's elite says the same of itself.
   EXPECT_EQ(s.population[0].provenance.note, start.provenance.note);
 }
