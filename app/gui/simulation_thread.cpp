@@ -202,6 +202,7 @@ void SimulationThread::draw_frame() {
   scene.controller_name = shown_name();
   const trial::TrialResult r = total_result();
   scene.distance = r.distance;
+  scene.mean_speed = r.speed;
   scene.torque_cost = r.torque_cost;
   scene.torque_budget = config_.torque_budget;
   const cmd::StartRecording& spec = recording_->spec;
@@ -261,8 +262,7 @@ void SimulationThread::describe(Snapshot& s) const {
       s.result.positive_work = sample->positive_work;
       // The throw-away trial has not stepped: the forces and mean speed are the recorded moment's.
       render::describe_contacts(params_, *terrain_, sample->state, s.scene);
-      s.scene.mean_speed = sample->state.time > 0.0 ? sample->distance / sample->state.time : 0.0;
-      s.result.speed = s.scene.mean_speed;
+      s.result.speed = sample->state.time > 0.0 ? sample->distance / sample->state.time : 0.0;
       s.scene.stance = sample->stance;
       for (int leg = 0; leg < 2; ++leg) s.scene.legs[leg].stance = leg == sample->stance;
       s.scene.status = "replay " + format_seconds(sample->state.time);
@@ -287,7 +287,9 @@ void SimulationThread::describe(Snapshot& s) const {
     if (!trial_->finished() && s.scene.pushes_waiting > 0)
       s.scene.status += s.scene.pushes_waiting == 1 ? " · a push to come" : " · pushes to come";
   }
+  // The whole walk's, a branch's earlier part included (the trial's own start at the branch).
   s.scene.distance = s.result.distance;
+  s.scene.mean_speed = s.result.speed;
   s.scene.torque_cost = s.result.torque_cost;
   s.scene.torque_budget = config_.torque_budget;
   s.scene.controller_name = shown_name();

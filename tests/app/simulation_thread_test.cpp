@@ -401,6 +401,11 @@ TEST(LiveSim, SeekAndBranchFromAnotherThreadCutTheHistory) {
   seq = sim.post(cmd::Step{10});
   ASSERT_TRUE(sim.wait_applied(seq, kWait));
   EXPECT_NEAR(sim.snapshot()->state.time, sample->state.time + 10 * h, 1e-9);
+  // After the branch the overlay's mean speed is the whole walk's, the distance before the
+  // branch included, as the result's is.
+  const auto branched = sim.snapshot();
+  EXPECT_DOUBLE_EQ(branched->scene.mean_speed, branched->result.distance / branched->result.time);
+  EXPECT_DOUBLE_EQ(branched->scene.distance, branched->result.distance);
 }
 
 // A fresh path for a test's video, and a small, quick recording to it: 160x120 at 50 fps.
