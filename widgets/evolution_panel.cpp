@@ -80,9 +80,14 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
       tr("A new folder for log.csv, best.json and checkpoint.json, like walklab evolve --out"));
   auto* browse = new QToolButton(this);
   browse->setText(QStringLiteral("…"));
+  resume_ = new QPushButton(tr("Resume…"), this);
+  resume_->setToolTip(
+      tr("Go on with a run in its folder from its checkpoint, as walklab evolve --resume does: "
+         "the run's own settings, this panel's threads"));
   auto* out_row = new QHBoxLayout;
   out_row->addWidget(out_dir_, 1);
   out_row->addWidget(browse);
+  out_row->addWidget(resume_);
   const auto add = [&](int r, int c, const QString& label, QWidget* field) { add_field(*form, r, c, label, field); };
   add(0, 0, tr("Topology"), topology_);
   add(0, 1, tr("Population"), population_);
@@ -198,6 +203,10 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
           [this] { emit tournament_requested(settings()); });
   set_follow_ups(tr("pruning continues a FIL run: run one first"),
                  tr("the tournament needs a run with elites: run one first"));
+  connect(resume_, &QPushButton::clicked, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Run folder to resume"), out_dir_->text());
+    if (!dir.isEmpty()) request_resume(dir);
+  });
   connect(browse, &QToolButton::clicked, this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Parent folder of the new run"));
     if (!dir.isEmpty()) out_dir_->setText(dir + QStringLiteral("/run-seed%1").arg(seed_->value()));
@@ -285,6 +294,41 @@ void EvolutionPanel::on_started(const EvolutionSettings& s) {
   begin_job();
   progress_->setRange(0, std::max(1, total_generations_ * population_size_));
   status_->setText(tr("running: generation 1 of %1…").arg(total_generations_));
+}
+
+void EvolutionPanel::request_resume(const QString& dir) { emit resume_requested(dir, threads_->value()); }
+
+void EvolutionPanel::on_resumed(const ResumedRun& run) {
+  job_ = run.pruning ? Job::kPruning : Job::kRun;
+  first_generation_ = run.first_generation;
+  total_generations_ = run.total_generations;
+  population_size_ = run.trials_per_generation;
+  have_champion_ = false;
+  have_best_ = run.elite_generation >= 0;
+  best_text_ = have_best_ ? tr("Adopt elite of gen. %1 (%2 m)").arg(run.elite_generation).arg(run.elite_fitness, 0, 'f', 1)
+                          : QString();
+  show_adopt_best();
+  // The log so far, its pruning in the pruning phase's colours (§2.7.5), then where it resumed.
+  chart_->clear();
+  bool pruned = false, stopped = false;
+  for (const analysis::RunLogRow& row : run.history) {
+    const int generation = static_cast<int>(row.generation);
+    if (row.pruning && !pruned) {
+      chart_->begin_phase(tr("pruning"), generation);
+      pruned = true;
+    } else if (!row.pruning && pruned && !stopped) {
+      chart_->add_marker(generation, tr("pruning stopped"));
+      stopped = true;
+    }
+    chart_->add_generation(generation, row.best, row.mean);
+  }
+  if (run.pruning && !pruned) chart_->begin_phase(tr("pruning"), run.first_generation);
+  chart_->add_marker(run.first_generation, tr("resumed"));
+  begin_job();
+  after_pruning_ = stopped;
+  generations_done_ = run.first_generation;
+  progress_->setRange(0, std::max(1, (total_generations_ - first_generation_) * population_size_));
+  status_->setText(tr("resumed %1: generation %2 of %3…").arg(run.dir).arg(run.first_generation + 1).arg(total_generations_));
 }
 
 void EvolutionPanel::set_trial_rules(const trial::TrialRules& rules) {
@@ -495,6 +539,7 @@ void EvolutionPanel::show_adopt_best() {
 void EvolutionPanel::update_buttons() {
   const bool busy = job_ != Job::kNone;
   start_->setEnabled(!busy);
+  resume_->setEnabled(!busy);
   cancel_->setEnabled(busy);
   adopt_->setEnabled(have_best_ || have_champion_);
   // Each row's settings with its button: a setting of an action that cannot run does nothing.

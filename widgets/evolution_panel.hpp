@@ -11,6 +11,9 @@
 #include <cstdint>
 #include <optional>
 
+#include <vector>
+
+#include "analysis/run_log.hpp"
 #include "control/controller.hpp"
 #include "trial/trial2d.hpp"
 
@@ -48,6 +51,18 @@ struct EvolutionSettings {
   bool pick_fewest_falls = false;
 };
 
+/// A run that goes on from its folder's checkpoint (Resume…), as the panel shows it.
+struct ResumedRun {
+  QString dir;
+  int first_generation = 0;       ///< the checkpoint's generation, the first to run
+  int total_generations = 0;      ///< the run's target
+  int trials_per_generation = 0;  ///< population × terrains each
+  bool pruning = false;           ///< a pruning run (§2.7.5)
+  int elite_generation = -1;      ///< the newest elite the checkpoint holds (-1: none yet)
+  double elite_fitness = 0.0;     ///< [m]
+  std::vector<analysis::RunLogRow> history;  ///< the log's generations before the resume
+};
+
 class EvolutionPanel : public QWidget {
   Q_OBJECT
 
@@ -76,6 +91,10 @@ class EvolutionPanel : public QWidget {
   QPushButton* adopt_button() const { return adopt_; }
   QPushButton* prune_button() const { return prune_; }
   QPushButton* tournament_button() const { return tournament_; }
+  QPushButton* resume_button() const { return resume_; }
+  /// Asks to resume the run in `dir` on the panel's threads (what Resume… does once a folder
+  /// is chosen).
+  void request_resume(const QString& dir);
   QString status() const;
   /// Whether pruning and the tournament can work now: an empty text enables the button, any
   /// other text is why not (shown as its tooltip). Both start disabled.
@@ -83,6 +102,8 @@ class EvolutionPanel : public QWidget {
 
  public slots:
   void on_started(const walklab::widgets::EvolutionSettings& s);
+  /// A run resumed from its folder: the chart shows its log so far, marked where it resumed.
+  void on_resumed(const walklab::widgets::ResumedRun& run);
   void on_evaluated(int done, int total);
   /// A generation of the run; `connections` (≥ 0) is its best's link count (shown while
   /// pruning), `total_generations` (> 0) the run's target (a pruning run's changes when its stop
@@ -104,6 +125,7 @@ class EvolutionPanel : public QWidget {
  signals:
   void start_requested(const walklab::widgets::EvolutionSettings& settings);
   void cancel_requested();
+  void resume_requested(const QString& dir, int threads);
   void adopt_requested();
   void prune_requested(const walklab::widgets::EvolutionSettings& settings);
   void tournament_requested(const walklab::widgets::EvolutionSettings& settings);
@@ -139,6 +161,7 @@ class EvolutionPanel : public QWidget {
   QPushButton* adopt_;
   QPushButton* prune_;
   QPushButton* tournament_;
+  QPushButton* resume_;
   QProgressBar* progress_;
   QLabel* status_;
   FitnessChart* chart_;

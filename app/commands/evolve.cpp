@@ -149,6 +149,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     }
     if (o.stop_pruning) evolution::stop_pruning(state);  // as if the stop rule had fired: its after-generations follow
     if (changed || o.stop_pruning) state.config.command += " && " + command_line;
+    const evolution::RunFolderLock writing = folder.lock_for_writing();  // before the log is touched
     folder.trim_log(state);
     if (o.stop_pruning) {
       folder.checkpoint(state);
@@ -243,6 +244,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     bootstrap->topology = control::Topology::kRSIL;
   }
   const auto folder = evolution::RunFolder::create(o.out);
+  const evolution::RunFolderLock writing = folder.lock_for_writing();
   evolution::RunState state = evolution::start_run(config, bootstrap ? &*bootstrap : nullptr,
                                                    o.bootstrap_sigma.value_or(config.mutation.sigma));
   folder.checkpoint(state);
@@ -261,6 +263,7 @@ int run_prune(const PruneOptions& o, const std::string& command_line) {
     throw InputError(o.from + ": " + why);
   evolution::begin_pruning(state, start);
   const auto folder = evolution::RunFolder::create(o.out);
+  const evolution::RunFolderLock writing = folder.lock_for_writing();
   folder.checkpoint(state);
   if (!o.quiet)
     std::fprintf(stderr, "pruning from generation %d; reference median elite fitness %.2f m\n", state.generation,

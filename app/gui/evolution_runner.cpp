@@ -64,8 +64,18 @@ bool EvolutionRunner::start(const evolution::RunConfig& config,
       !std::filesystem::is_empty(out_dir.toStdString()))
     return fail(tr("%1: the folder exists and is not empty; choose a new one").arg(out_dir));
   evolution::RunState state;
+  std::optional<WrittenFolder> folder;
   try {
     state = evolution::start_run(config, bootstrap ? &*bootstrap : nullptr, config.mutation.sigma);
+    // The folder is made here, so that a path that cannot be written is said before the run.
+    if (!out_dir.isEmpty()) {
+      const std::filesystem::path dir = out_dir.toStdString();
+      evolution::RunFolder created = evolution::RunFolder::create(dir);
+      evolution::RunFolderLock lock = created.lock_for_writing();
+      if (bootstrap) io::save_controller(dir / kStartFile, *bootstrap);
+      created.checkpoint(state);
+      folder.emplace(WrittenFolder{std::move(created), std::move(lock)});
+    }
   } catch (const std::exception& e) {
     return fail(QString::fromUtf8(e.what()));
   }
@@ -75,8 +85,56 @@ bool EvolutionRunner::start(const evolution::RunConfig& config,
     best_.reset();
     tournament_.reset();
   }
-  worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), threads,
-                        out_dir.toStdString(), tr("finished %1 generations"), std::move(bootstrap));
+  worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), params_, threads, std::move(folder),
+                        tr("finished %1 generations"));
+  return true;
+}
+
+bool EvolutionRunner::resume(const QString& dir, int threads, QString* error, Resumed* resumed) {
+  const auto fail = [&](const QString& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (running_.load()) return fail(tr("a run is already going: cancel it first"));
+  if (dir.trimmed().isEmpty()) return fail(tr("choose the run folder to resume"));
+  evolution::RunState state;
+  std::optional<WrittenFolder> folder;
+  try {
+    evolution::RunFolder opened = evolution::RunFolder::open(dir.toStdString());
+    // Checked on the checkpoint before the folder is taken and its log trimmed, as `evolve
+    // --resume` checks: a refused resume leaves the folder as it was.
+    state = opened.read();
+    if (state.config.model == "3d" && !params3d_) return fail(tr("%1 is a 3D run: no 3D model loaded").arg(dir));
+    if (state.generation >= state.config.generations && state.config.pruning.enabled)
+      return fail(tr("%1: its pruning run ended at generation %2").arg(dir).arg(state.generation));
+    if (state.generation >= state.config.generations)
+      return fail(tr("%1 has reached its target of %2 generations; walklab evolve --resume %3 --generations N "
+                     "takes it further")
+                      .arg(dir)
+                      .arg(state.config.generations)
+                      .arg(QString::fromStdString(shell_word(dir.toStdString()))));
+    evolution::RunFolderLock lock = opened.lock_for_writing();
+    opened.trim_log(state);
+    folder.emplace(WrittenFolder{std::move(opened), std::move(lock)});
+  } catch (const std::exception& e) {
+    return fail(QString::fromUtf8(e.what()));
+  }
+  if (resumed) {
+    resumed->generation = state.generation;
+    resumed->generations = state.config.generations;
+    resumed->trials_per_generation = static_cast<int>(state.population.size()) * state.config.trials_per_individual;
+    resumed->pruning = state.config.pruning.enabled;
+    resumed->model = state.config.model;
+  }
+  begin_job();
+  {
+    std::lock_guard lock(mutex_);
+    best_ = state.elites.empty() ? std::nullopt : std::optional(state.elites.back());
+    tournament_.reset();
+  }
+  const biped2d::Params walker = walker_of(state);
+  worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), walker, threads, std::move(folder),
+                        tr("finished the run at generation %1"));
   return true;
 }
 
@@ -108,8 +166,9 @@ bool EvolutionRunner::start_pruning(int after_generations, int max_generations, 
     std::lock_guard lock(mutex_);
     tournament_.reset();
   }
-  worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), threads, std::string(),
-                        tr("pruning finished at generation %1"), std::nullopt);
+  const biped2d::Params walker = walker_of(state);
+  worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), walker, threads, std::nullopt,
+                        tr("pruning finished at generation %1"));
   return true;
 }
 
@@ -172,6 +231,10 @@ QString EvolutionRunner::tournament_refusal() const {
   return {};
 }
 
+biped2d::Params EvolutionRunner::walker_of(const evolution::RunState& state) const {
+  return state.config.model_params ? *state.config.model_params : params_;
+}
+
 std::unique_ptr<trial::BatchRunner> EvolutionRunner::runner_for(const evolution::RunState& state,
                                                                 int threads) const {
   if (state.config.model != "3d") return nullptr;
@@ -179,33 +242,29 @@ std::unique_ptr<trial::BatchRunner> EvolutionRunner::runner_for(const evolution:
   return std::make_unique<trial::Trial3DBatchRunner>(*params3d_, threads);
 }
 
-void EvolutionRunner::work(evolution::RunState state, int threads, std::string out_dir,
-                           QString what, std::optional<control::Controller> start) {
+void EvolutionRunner::work(evolution::RunState state, biped2d::Params params2d, int threads,
+                           std::optional<WrittenFolder> folder, QString what) {
   bool completed = true;
   QString message;
+  const std::string out_dir = folder ? folder->folder.dir().string() : std::string();
   try {
     const std::unique_ptr<trial::BatchRunner> runner3d = runner_for(state, threads);
-    std::optional<evolution::RunFolder> folder;
-    if (!out_dir.empty()) {
-      folder = evolution::RunFolder::create(out_dir);
-      if (start) io::save_controller(std::filesystem::path(out_dir) / kStartFile, *start);
-      folder->checkpoint(state);
-    }
     SignalObserver observer(this);
     while (state.generation < state.config.generations) {
       bool done = false;
       const evolution::GenerationStats stats =
-          runner3d ? evolution::run_generation(state, params_, *runner3d, &observer, &cancel_, &done)
-                   : evolution::run_generation(state, params_, threads, &observer, &cancel_, &done);
+          runner3d ? evolution::run_generation(state, params2d, *runner3d, &observer, &cancel_, &done)
+                   : evolution::run_generation(state, params2d, threads, &observer, &cancel_, &done);
       if (!done) {
         completed = false;
         message = tr("cancelled after %1 generations").arg(state.generation);
         // The folder's checkpoint holds the last whole generation.
         if (folder)
-          message += tr("; walklab evolve --resume %1 continues it").arg(QString::fromStdString(shell_word(out_dir)));
+          message += tr("; Resume… here, or walklab evolve --resume %1, continues it")
+                         .arg(QString::fromStdString(shell_word(out_dir)));
         break;
       }
-      if (folder) folder->record(stats, state);
+      if (folder) folder->folder.record(stats, state);
       if (!state.elites.empty()) {
         std::lock_guard lock(mutex_);
         best_ = state.elites.back();
@@ -228,6 +287,7 @@ void EvolutionRunner::work(evolution::RunState state, int threads, std::string o
     completed = false;
     message = tr("the run stopped: %1").arg(QString::fromUtf8(e.what()));
   }
+  folder.reset();  // lets go of the run folder before the run is said to be over
   running_.store(false);
   emit run_finished(completed, message);
 }
@@ -243,7 +303,7 @@ void EvolutionRunner::work_tournament(evolution::RunState state, evolution::Tour
     const int total = candidate_total + spec.final_trials;
     const std::unique_ptr<trial::BatchRunner> runner3d = runner_for(state, spec.threads);
     std::optional<evolution::TournamentResult> result = evolution::run_tournament(
-        state, params_, spec, runner3d.get(),
+        state, walker_of(state), spec, runner3d.get(),
         [&](evolution::TournamentPhase phase, int done, int) {
           const bool candidates = phase == evolution::TournamentPhase::kCandidates;
           emit tournament_progress(candidates ? done : candidate_total + done, total);

@@ -18,6 +18,7 @@
 
 #include "biped2d/params.hpp"
 #include "biped3d/params.hpp"
+#include "evolution/run_folder.hpp"
 #include "evolution/strategy.hpp"
 #include "evolution/tournament.hpp"
 
@@ -43,6 +44,21 @@ class EvolutionRunner : public QObject {
   /// its files record (`--from DIR/start.json`) can be run again.
   bool start(const evolution::RunConfig& config, std::optional<control::Controller> bootstrap,
              int threads, const QString& out_dir, QString* error);
+  /// What a resumed run is, for the panel: where its checkpoint left it and its target.
+  struct Resumed {
+    int generation = 0;           ///< the first generation to run (the checkpoint's)
+    int generations = 0;          ///< the run's target
+    int trials_per_generation = 0;  ///< population × terrains each
+    bool pruning = false;         ///< a pruning run (its target moves when the stop rule fires)
+    std::string model;            ///< "2d" or "3d"
+  };
+  /// Goes on with the run in folder `dir` from its checkpoint, as `walklab evolve --resume DIR`
+  /// does: the checkpoint's settings, `threads` threads (0 = all cores). The folder is taken for
+  /// writing (evolution::RunFolderLock) until the run ends, and its log is trimmed to the
+  /// checkpoint. False with a one-line `error` (and nothing starts, the folder untouched) while
+  /// a run is going, for a folder that is not a run's, one another run is writing, a run at its
+  /// target, or a 3D run without the 3D model loaded.
+  bool resume(const QString& dir, int threads, QString* error, Resumed* resumed = nullptr);
   /// Continues the run in memory as a pruning run (evolution::begin_pruning, §2.7.5):
   /// `after_generations` without pruning once the stop rule fires, at most `max_generations`
   /// of pruning. In memory only (no run folder). False with a one-line `error` (and nothing
@@ -84,13 +100,22 @@ class EvolutionRunner : public QObject {
   void run_finished(bool completed, const QString& message);
 
  private:
-  // Runs `state`'s generations up to its target on the worker thread, then keeps it in state_.
-  void work(evolution::RunState state, int threads, std::string out_dir, QString what,
-            std::optional<control::Controller> start);
+  // A run folder being written, with its lock (held by the worker until the run ends).
+  struct WrittenFolder {
+    evolution::RunFolder folder;
+    evolution::RunFolderLock lock;
+  };
+  // Runs `state`'s generations up to its target on the worker thread (on the 2D walker
+  // `params2d`), recording each in `folder` when given, then keeps the state in state_.
+  void work(evolution::RunState state, biped2d::Params params2d, int threads,
+            std::optional<WrittenFolder> folder, QString what);
   void work_tournament(evolution::RunState state, evolution::TournamentSpec spec);
   // Joins the previous worker and marks a new job as running.
   void begin_job();
 
+  // The 2D walker a run walks: the model its checkpoint holds (evolve --model-params), else the
+  // window's.
+  biped2d::Params walker_of(const evolution::RunState& state) const;
   // The 3D trials of a 3D run (nullptr for a 2D one), made on the worker thread.
   std::unique_ptr<trial::BatchRunner> runner_for(const evolution::RunState& state, int threads) const;
 

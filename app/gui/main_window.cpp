@@ -38,6 +38,7 @@
 #include "app/commands/model3d.hpp"
 #include "app/gui/evolution_runner.hpp"
 #include "app/gui/roughness_runner.hpp"
+#include "analysis/run_log.hpp"
 #include "app/gui/run_browser.hpp"
 #include "core/command_text.hpp"
 #include "core/error.hpp"
@@ -495,6 +496,8 @@ void MainWindow::wire() {
           &EvolutionRunner::cancel);
   connect(evolution_panel_, &widgets::EvolutionPanel::adopt_requested, this,
           &MainWindow::adopt_best);
+  connect(evolution_panel_, &widgets::EvolutionPanel::resume_requested, this,
+          &MainWindow::resume_evolution);
   connect(evolution_, &EvolutionRunner::evaluated, evolution_panel_,
           &widgets::EvolutionPanel::on_evaluated);
   connect(evolution_, &EvolutionRunner::generation_finished, evolution_panel_,
@@ -642,6 +645,33 @@ void MainWindow::start_tournament(const widgets::EvolutionSettings& s) {
   }
   evolution_panel_->on_tournament_started(static_cast<int>(evolution_->state()->elites.size()),
                                           s.candidate_trials, s.final_trials);
+}
+
+void MainWindow::resume_evolution(const QString& dir, int threads) {
+  // A 3D run walks the 3D model, which may not be loaded while the 2D walker is live.
+  if (load_params3d(nullptr)) evolution_->set_params_3d(*params3d_);
+  QString error;
+  EvolutionRunner::Resumed resumed;
+  if (!evolution_->resume(dir, threads, &error, &resumed)) {
+    evolution_panel_->on_error(error);
+    return;
+  }
+  widgets::ResumedRun run;
+  run.dir = dir;
+  run.first_generation = resumed.generation;
+  run.total_generations = resumed.generations;
+  run.trials_per_generation = resumed.trials_per_generation;
+  run.pruning = resumed.pruning;
+  if (const std::optional<evolution::Elite> elite = evolution_->best()) {
+    run.elite_generation = elite->generation;
+    run.elite_fitness = elite->fitness;
+  }
+  try {
+    run.history = analysis::read_run_log(dir.toStdString()).rows;  // trimmed to the checkpoint by the resume
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("the run's log could not be read: %1").arg(QString::fromUtf8(e.what())), 5000);
+  }
+  evolution_panel_->on_resumed(run);
 }
 
 void MainWindow::adopt_best() {

@@ -1,6 +1,12 @@
 #include "evolution/run_folder.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -101,6 +107,34 @@ void RunFolder::record(const GenerationStats& g, const RunState& state) const {
 
 void RunFolder::checkpoint(const RunState& state) const {
   io::write_json_file_atomically(checkpoint_path(), io::to_json(state));
+}
+
+RunFolderLock& RunFolderLock::operator=(RunFolderLock&& other) noexcept {
+  if (this != &other) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = other.fd_;
+    other.fd_ = -1;
+  }
+  return *this;
+}
+
+RunFolderLock::~RunFolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases its flock
+}
+
+RunFolderLock RunFolder::lock_for_writing() const {
+  const std::filesystem::path path = dir_ / ".writer";
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(path.string() + ": cannot open the run's lock file: " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    ::close(fd);
+    if (error == EWOULDBLOCK)
+      throw InputError(dir_.string() + ": another run is writing this folder (a walklab evolve or prune, or a "
+                       "desktop run); wait for it or stop it first");
+    throw InputError(path.string() + ": cannot lock the run folder: " + std::strerror(error));
+  }
+  return RunFolderLock(fd);
 }
 
 }  // namespace walklab::evolution

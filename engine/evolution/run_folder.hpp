@@ -8,6 +8,24 @@
 
 namespace walklab::evolution {
 
+/// The right to write a run folder, held by one process (or desktop run) at a time: an advisory
+/// lock (flock) on DIR/.writer. The system drops it when its holder ends, a crash included, so
+/// no stale lock outlives a run. Two writers would interleave their log rows and overwrite each
+/// other's checkpoints; readers (a tournament, the run browser) take no lock.
+class RunFolderLock {
+ public:
+  RunFolderLock(RunFolderLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+  RunFolderLock& operator=(RunFolderLock&& other) noexcept;
+  RunFolderLock(const RunFolderLock&) = delete;
+  RunFolderLock& operator=(const RunFolderLock&) = delete;
+  ~RunFolderLock();
+
+ private:
+  friend class RunFolder;
+  explicit RunFolderLock(int fd) : fd_(fd) {}
+  int fd_ = -1;
+};
+
 class RunFolder {
  public:
   /// Creates `dir` for a new run; InputError if it already holds a run (use resume).
@@ -29,6 +47,9 @@ class RunFolder {
   void record(const GenerationStats& stats, const RunState& state) const;
   /// Writes the checkpoint alone (a new run's generation 0).
   void checkpoint(const RunState& state) const;
+  /// Takes the folder for writing (RunFolderLock), before a run goes on in it; InputError
+  /// naming the folder if another run (a `walklab evolve` or `prune`, or a desktop run) has it.
+  RunFolderLock lock_for_writing() const;
 
   const std::filesystem::path& dir() const { return dir_; }
   std::filesystem::path log_path() const { return dir_ / "log.csv"; }

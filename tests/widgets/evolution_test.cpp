@@ -9,10 +9,13 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "app/gui/evolution_runner.hpp"
 #include "app/gui/simulation_thread3d.hpp"
 #include "control/biped2d_inputs.hpp"
+#include "evolution/run_folder.hpp"
 #include "evolution/tournament.hpp"
 #include "gui_fixture.hpp"
 #include "io/controller_json.hpp"
@@ -130,6 +133,54 @@ void EvolutionTest::cancel_stops_run() {
   QTest::mouseClick(panel->cancel_button(), Qt::LeftButton);
   QTRY_VERIFY_WITH_TIMEOUT(!w->evolution().running() && panel->start_button()->isEnabled(), 20000);
   QVERIFY2(panel->status().startsWith(QStringLiteral("stopped")), qPrintable(panel->status()));
+}
+
+// Resume… goes on with a run in its folder from its checkpoint, as `walklab evolve --resume`:
+// refused (the folder untouched) at its target or while another run writes the folder, then
+// its next generations join its log and the chart after its history.
+void EvolutionTest::resume_a_run_folder_from_gui() {
+  auto w = make_window();
+  QTemporaryDir tmp;
+  widgets::EvolutionSettings s = tiny_run(1);
+  s.out_dir = tmp.filePath(QStringLiteral("run"));
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  panel->set_settings(s);
+  RUN_TO_END(*w, panel->start_button());
+  const std::filesystem::path dir = s.out_dir.toStdString();
+  auto log_rows = [&] {
+    std::ifstream in(dir / "log.csv");
+    return static_cast<int>(std::count(std::istreambuf_iterator<char>(in), {}, '\n')) - 1;
+  };
+  QCOMPARE(log_rows(), 1);
+
+  panel->request_resume(s.out_dir);
+  QVERIFY(!w->evolution().running());
+  QVERIFY2(panel->status().contains(QStringLiteral("reached its target of 1 generations")), qPrintable(panel->status()));
+
+  // A new target, as `evolve --resume DIR --generations 3` gives one.
+  const evolution::RunFolder folder = evolution::RunFolder::open(dir);
+  evolution::RunState state = folder.read();
+  state.config.generations = 3;
+  folder.checkpoint(state);
+  {
+    const evolution::RunFolderLock other = folder.lock_for_writing();  // another run writes it
+    panel->request_resume(s.out_dir);
+    QVERIFY(!w->evolution().running());
+    QVERIFY2(panel->status().contains(QStringLiteral("another run is writing")), qPrintable(panel->status()));
+  }
+  panel->request_resume(s.out_dir);
+  QVERIFY2(w->evolution().running() || w->evolution().state(), qPrintable(panel->status()));
+  QVERIFY(!panel->resume_button()->isEnabled() || !w->evolution().running());
+  QTRY_VERIFY_WITH_TIMEOUT(!w->evolution().running() && panel->start_button()->isEnabled(), 30000);
+  QVERIFY2(panel->status().startsWith(QStringLiteral("done")), qPrintable(panel->status()));
+  QCOMPARE(log_rows(), 3);
+  QCOMPARE(folder.read().generation, 3);
+  QCOMPARE(panel->chart()->point_count(), 3);  // generation 0 from the log, then 1 and 2
+  QCOMPARE(panel->chart()->marker_count(), 1);  // "resumed"
+  QCOMPARE(w->evolution().best()->generation, 2);
+  QVERIFY2(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt elite of gen. 2")),
+           qPrintable(panel->adopt_button()->text()));
+  QVERIFY_THROWS_NO_EXCEPTION((void)folder.lock_for_writing());  // let go once the run is over
 }
 
 void EvolutionTest::fil_without_bootstrap_is_refused() {

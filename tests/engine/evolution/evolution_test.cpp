@@ -325,6 +325,28 @@ TEST(RunFolder, ReadLeavesTheLogAlone) {
   std::filesystem::remove_all(root);
 }
 
+// One writer at a time: a second lock on a folder being written is refused, with the folder
+// named, and the folder is free again once the first run lets go.
+TEST(RunFolder, OneWriterAtATime) {
+  const auto root = std::filesystem::temp_directory_path() / ("walklab_lock_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  const auto folder = RunFolder::create(root);
+  folder.checkpoint(start_run(tiny_config(3)));
+  {
+    RunFolderLock held = folder.lock_for_writing();
+    try {
+      (void)RunFolder::open(root).lock_for_writing();
+      ADD_FAILURE() << "a second writer was let in";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(root.string() + ": another run is writing"), std::string::npos) << e.what();
+    }
+    const RunFolderLock moved = std::move(held);
+    EXPECT_THROW((void)folder.lock_for_writing(), InputError);  // the lock went with the move
+  }
+  EXPECT_NO_THROW((void)folder.lock_for_writing());
+  std::filesystem::remove_all(root);
+}
+
 // A log written before the roughness column resumes with the column, its rows given the
 // roughness their (linear) schedule had, so that the log stays one table.
 TEST(RunFolder, OldLogGetsTheRoughnessColumnOnResume) {
