@@ -18,6 +18,9 @@ struct SimSample {
   double positive_work = 0.0;    ///< [J]
   double distance = 0.0;         ///< [m] hip x travelled since the trial started
   int stance = 0;                ///< stance leg (biped2d::Leg)
+  /// [N] size of the sum of the external forces of the last step: the pushes acting and a
+  /// mouse drag (0 when nothing perturbs the walker), so that a plot shows when and how hard.
+  double external_force = 0.0;
 };
 
 /// The 3D walker's recorded moment: its sensors (coordinates, rates, contacts, joint positions)
@@ -29,6 +32,7 @@ struct SimSample3D {
   double positive_work = 0.0; ///< [J]
   double distance = 0.0;      ///< [m] hip x travelled since the trial started
   int stance = 0;             ///< stance leg, as the controller sees it
+  double external_force = 0.0;  ///< [N] as SimSample's: the pushes and a mouse drag of the last step
 };
 
 }  // namespace walklab::widgets

@@ -42,6 +42,7 @@ enum ChannelId : int {
   kTorqueCost,
   kHipSpeed,
   kHipHeight,
+  kExternalForce,
   kChannelCount
 };
 
@@ -82,6 +83,8 @@ QColor part_colour(TelemetryPlot::Part part) {
       return {0, 100, 0};
     case Part::kHipSideways:
       return {128, 0, 0};
+    case Part::kPush:  // the scene's push arrows' magenta
+      return {200, 40, 170};
   }
   return {127, 127, 127};
 }
@@ -115,7 +118,8 @@ const std::vector<TelemetryPlot::Channel>& TelemetryPlot::channels() {
       {tr("stance leg (0 right)"), QStringLiteral(""), Part::kStance},
       {tr("torque cost"), QStringLiteral("N m s"), Part::kCost},
       {tr("hip speed"), QStringLiteral("m/s"), Part::kHipSpeed},
-      {tr("hip height"), QStringLiteral("m"), Part::kHipHeight}};
+      {tr("hip height"), QStringLiteral("m"), Part::kHipHeight},
+      {tr("push / drag force"), QStringLiteral("N"), Part::kPush}};
   return list;
 }
 
@@ -164,6 +168,8 @@ double TelemetryPlot::channel_value(int c, const SimSample& s) {
       return s.state.qd[kHipX];
     case kHipHeight:
       return q[kHipY];
+    case kExternalForce:
+      return s.external_force;
   }
   return 0.0;
 }
@@ -195,6 +201,7 @@ enum Channel3D : int {
   k3HipSpeed,
   k3HipHeight,
   k3HipSideways,
+  k3ExternalForce,
   k3ChannelCount
 };
 }  // namespace
@@ -225,7 +232,8 @@ const std::vector<TelemetryPlot::Channel>& TelemetryPlot::channels_3d() {
       {tr("torque cost"), QStringLiteral("N m s"), Part::kCost},
       {tr("hip speed"), QStringLiteral("m/s"), Part::kHipSpeed},
       {tr("hip height"), QStringLiteral("m"), Part::kHipHeight},
-      {tr("hip sideways (left +)"), QStringLiteral("m"), Part::kHipSideways}};
+      {tr("hip sideways (left +)"), QStringLiteral("m"), Part::kHipSideways},
+      {tr("push / drag force"), QStringLiteral("N"), Part::kPush}};
   return list;
 }
 
@@ -284,6 +292,8 @@ double TelemetryPlot::channel_value_3d(int c, const SimSample3D& s) {
       return q.q[b3::kHipZ];
     case k3HipSideways:
       return q.q[b3::kHipY];
+    case k3ExternalForce:
+      return s.external_force;
   }
   return 0.0;
 }

@@ -41,7 +41,8 @@ class TelemetryPlot : public QWidget {
     kCost,
     kHipSpeed,
     kHipHeight,
-    kHipSideways
+    kHipSideways,
+    kPush
   };
   enum class Side { kNone, kRight, kLeft };
   /// What can be plotted; the value of each channel in a sample is channel_value().

@@ -126,6 +126,7 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
     config.torque_budget = std::max(1e-9, config_.torque_budget - spent);
     trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, controller_, config, *from);
   } else {
+    external_force_size_ = 0.0;  // nothing has pushed the new trial's start
     trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, controller_, config);
     history_.clear();
     distance_offset_ = cost_offset_ = work_offset_ = 0.0;
@@ -146,6 +147,7 @@ std::string SimulationThread::trial_rules_text() const { return trial::describe_
 
 Vec9 SimulationThread::external_force() {
   Vec9 f = Vec9::Zero();
+  Vec2 sum = Vec2::Zero();
   const biped2d::State& s = trial_->state();
   const double h = params_.time_step;
   if (drag_) {
@@ -156,11 +158,14 @@ Vec9 SimulationThread::external_force() {
     const Vec2 force = mouse_spring_force(drag_->target, p, v, drag_->stiffness, drag_->damping,
                                           drag_->max_force);
     f += biped2d::point_force_generalised(params_, s.q, drag_->point.segment, p, force);
+    sum += force;
   }
   pushes_.apply_acting(s.time, [&](const cmd::Push& push) {
     const Vec2 at = body_point_position(params_, s.q, push.point);
     f += biped2d::point_force_generalised(params_, s.q, push.point.segment, at, push.force);
+    sum += push.force;
   });
+  external_force_size_ = sum.norm();
   return f;
 }
 
@@ -170,6 +175,7 @@ void SimulationThread::step_once() {
     const Vec9 f = external_force();
     trial_->step(&f);
   } else {
+    external_force_size_ = 0.0;
     trial_->step();
   }
   transitions_.observe(*trial_);
@@ -225,6 +231,7 @@ widgets::SimSample SimulationThread::current_sample() const {
   sample.positive_work = r.positive_work;
   sample.distance = r.distance;
   sample.stance = trial_->stance();
+  sample.external_force = external_force_size_;
   return sample;
 }
 

@@ -104,6 +104,7 @@ void SimulationThread3D::reset_trial() {
   viewing_ = -1;
   distance_offset_ = cost_offset_ = work_offset_ = time_offset_ = 0.0;
   history_.clear();
+  external_force_size_ = 0.0;  // nothing has pushed the new trial's start
   record_sample();  // the start, then one every kSampleInterval
   next_sample_time_ = History3D::kSampleInterval;
   pushes_.clear(feet_down());  // a push belongs to the trial it was given to
@@ -115,21 +116,25 @@ std::array<bool, 2> SimulationThread3D::feet_down() const {
   return {s.foot_touching(biped3d::kRight), s.foot_touching(biped3d::kLeft)};
 }
 
-void SimulationThread3D::pull() {
+biped3d::Vec3 SimulationThread3D::pull() {
   const cmd::SetDrag3D& spring = drag_->spec;
   const biped3d::World::PointMotion p =
       trial_->world().point_motion(spring.body, drag_->point_in_body);
-  trial_->push_at(spring.body,
-                  mouse_spring_force(spring.target, p.position, p.velocity, spring.stiffness,
-                                     spring.damping, spring.max_force),
-                  p.position);
+  const biped3d::Vec3 force = mouse_spring_force(spring.target, p.position, p.velocity, spring.stiffness,
+                                                 spring.damping, spring.max_force);
+  trial_->push_at(spring.body, force, p.position);
+  return force;
 }
 
 void SimulationThread3D::step_once() {
-  if (drag_ && !trial_->finished()) pull();
+  biped3d::Vec3 sum = biped3d::Vec3::Zero();
+  if (drag_ && !trial_->finished()) sum += pull();
   // Pushes due now act on the torso in this step; touchdowns start the waiting ones.
-  pushes_.apply_acting(trial_->sensors().time,
-                       [&](const cmd::Push3D& push) { trial_->push(biped3d::kTorso, push.force); });
+  pushes_.apply_acting(trial_->sensors().time, [&](const cmd::Push3D& push) {
+    trial_->push(biped3d::kTorso, push.force);
+    sum += push.force;
+  });
+  external_force_size_ = sum.norm();
   trial_->step();
   pushes_.after_step(feet_down(), trial_->sensors().time);
   if (simulated_time() >= next_sample_time_ - 0.5 * params_.time_step) {
@@ -161,6 +166,7 @@ void SimulationThread3D::record_sample() {
   sample.positive_work = r.positive_work;
   sample.distance = r.distance;
   sample.stance = trial_->stance();
+  sample.external_force = external_force_size_;
   history_.append(sample);
 }
 

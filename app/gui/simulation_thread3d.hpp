@@ -137,8 +137,9 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   void apply(Command3D& command);
   void reset_trial();
   void step_once();
-  /// The mouse spring's force on its point in the coming step.
-  void pull();
+  /// The mouse spring's force on its point in the coming step; returns it.
+  biped3d::Vec3 pull();
+  double external_force_size_ = 0.0;  // [N] of the last step: the pushes and the drag, summed
   void record_frame();
   /// Draws the live trial into the recording's frame (record_frame then writes it).
   void draw_frame();

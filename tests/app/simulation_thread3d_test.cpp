@@ -254,6 +254,13 @@ TEST(LiveSim3D, SidewaysPushMovesTheHipSidewaysForItsDuration) {
   s = apply(pushed, cmd::Step{150});
   EXPECT_FALSE(s->pushing);
   EXPECT_EQ(s->pending_pushes, 0);
+  // The record says when it pushed and how hard: 150 N while it acted, none before or after.
+  std::uint64_t epoch = 0;
+  const std::vector<widgets::SimSample3D> samples = pushed.history().read(0, pushed.history().epoch(), &epoch);
+  ASSERT_GT(samples.size(), 15u);
+  EXPECT_EQ(samples.front().external_force, 0.0);
+  EXPECT_NEAR(samples[5].external_force, 150.0, 1e-9) << "at " << samples[5].sensors.time << " s";
+  EXPECT_EQ(samples.back().external_force, 0.0) << "at " << samples.back().sensors.time << " s";
   const auto a = apply(alone, cmd::Step{200});
   EXPECT_NEAR(s->scene.time, a->scene.time, 1e-12);
   // 150 N for 0.1 s on a walker of about 15 kg: about 1 m/s sideways at the end of the push.

@@ -114,9 +114,11 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   sample.sensors.q[biped3d::kRightKnee] = -0.4;
   sample.sensors.q[biped3d::kHipY] = 0.12;
   sample.step.motor.hip_adduction = 3.5;
+  sample.external_force = 40.0;
   QCOMPARE(widgets::TelemetryPlot::channel_value_3d(right_knee, sample), -0.4);
   const int channels = static_cast<int>(widgets::TelemetryPlot::channels_3d().size());
-  QCOMPARE(widgets::TelemetryPlot::channel_value_3d(channels - 1, sample), 0.12);  // hip sideways
+  QCOMPARE(widgets::TelemetryPlot::channel_value_3d(channels - 2, sample), 0.12);  // hip sideways
+  QCOMPARE(widgets::TelemetryPlot::channel_value_3d(channels - 1, sample), 40.0);  // push / drag force
   QCOMPARE(widgets::TelemetryPlot::channel_value_3d(17, sample), 3.5);  // hip adduction torque
   // Export: the 3D walker's channels, a row a recorded sample.
   {

@@ -16,6 +16,7 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <fstream>
@@ -30,6 +31,7 @@
 #include "widgets/push_panel.hpp"
 #include "widgets/scene_view.hpp"
 #include "widgets/step_chart.hpp"
+#include "widgets/telemetry_plot.hpp"
 #include "widgets/trial_rules_dialog.hpp"
 
 namespace walklab::test {
@@ -395,6 +397,27 @@ void MainWindowTest::push_changes_velocity() {
   QVERIFY(pushed->scene.pushes.empty());
   const double dv = pushed->state.qd[kHipX] - plain->state.qd[kHipX];
   QVERIFY2(dv > 0.15, qPrintable(QStringLiteral("hip speed changed by %1 m/s").arg(dv)));
+  // The telemetry records the push: 300 N while it acts, nothing at the start or after it.
+  const auto& channels = widgets::TelemetryPlot::channels();
+  const auto push_channel = static_cast<int>(
+      std::find_if(channels.begin(), channels.end(), [](const auto& c) { return c.part == widgets::TelemetryPlot::Part::kPush; }) -
+      channels.begin());
+  QVERIFY(push_channel < static_cast<int>(channels.size()));
+  apply(*w, gui::cmd::Step{100});
+  const gui::History& history = w->simulation().history();
+  int acting = 0;
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    const auto sample = history.at(i);
+    const double force = widgets::TelemetryPlot::channel_value(push_channel, *sample);
+    const double t = sample->state.time;
+    if (i == 0 || t > 0.1 + 1e-3) {
+      QVERIFY2(force == 0.0, qPrintable(QStringLiteral("%1 N at %2 s").arg(force).arg(t)));
+    } else if (t < 0.1 - 1e-3) {
+      QVERIFY2(std::abs(force - 300.0) < 1e-9, qPrintable(QStringLiteral("%1 N at %2 s").arg(force).arg(t)));
+      ++acting;
+    }
+  }
+  QCOMPARE(acting, 9);  // 10 ms to 90 ms
   // A push still to come is said in the scene's status.
   spec.delay = 5.0;
   panel->set_spec(spec);
