@@ -308,24 +308,24 @@ void EvolutionPanel::on_resumed(const ResumedRun& run) {
   best_text_ = have_best_ ? tr("Adopt elite of gen. %1 (%2 m)").arg(run.elite_generation).arg(run.elite_fitness, 0, 'f', 1)
                           : QString();
   show_adopt_best();
-  // The log so far, its pruning in the pruning phase's colours (§2.7.5), then where it resumed.
+  // The log so far, from its pruning start in the pruning phase's colours (§2.7.5; where the
+  // checkpoint does not say, from the first generation that pruned), then where it resumed.
   chart_->clear();
-  bool pruned = false, stopped = false;
+  bool phase_begun = false;
   for (const analysis::RunLogRow& row : run.history) {
     const int generation = static_cast<int>(row.generation);
-    if (row.pruning && !pruned) {
+    const bool starts = run.pruning_started_at >= 0 ? generation == run.pruning_started_at : row.pruning;
+    if (run.pruning && starts && !phase_begun) {
       chart_->begin_phase(tr("pruning"), generation);
-      pruned = true;
-    } else if (!row.pruning && pruned && !stopped) {
-      chart_->add_marker(generation, tr("pruning stopped"));
-      stopped = true;
+      phase_begun = true;
     }
     chart_->add_generation(generation, row.best, row.mean);
+    if (generation == run.pruning_stopped_at) chart_->add_marker(generation, tr("pruning stopped"));
   }
-  if (run.pruning && !pruned) chart_->begin_phase(tr("pruning"), run.first_generation);
+  if (run.pruning && !phase_begun) chart_->begin_phase(tr("pruning"), run.first_generation);
   chart_->add_marker(run.first_generation, tr("resumed"));
   begin_job();
-  after_pruning_ = stopped;
+  after_pruning_ = run.pruning_stopped_at >= 0;
   generations_done_ = run.first_generation;
   progress_->setRange(0, std::max(1, (total_generations_ - first_generation_) * population_size_));
   status_->setText(tr("resumed %1: generation %2 of %3…").arg(run.dir).arg(run.first_generation + 1).arg(total_generations_));

@@ -58,6 +58,8 @@ struct ResumedRun {
   int total_generations = 0;      ///< the run's target
   int trials_per_generation = 0;  ///< population × terrains each
   bool pruning = false;           ///< a pruning run (§2.7.5)
+  int pruning_started_at = -1;    ///< its first pruning generation (-1: not recorded)
+  int pruning_stopped_at = -1;    ///< the generation that ended its pruning (-1: not yet)
   int elite_generation = -1;      ///< the newest elite the checkpoint holds (-1: none yet)
   double elite_fitness = 0.0;     ///< [m]
   std::vector<analysis::RunLogRow> history;  ///< the log's generations before the resume

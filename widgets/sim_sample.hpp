@@ -18,8 +18,9 @@ struct SimSample {
   double positive_work = 0.0;    ///< [J]
   double distance = 0.0;         ///< [m] hip x travelled since the trial started
   int stance = 0;                ///< stance leg (biped2d::Leg)
-  /// [N] size of the sum of the external forces of the last step: the pushes acting and a
-  /// mouse drag (0 when nothing perturbs the walker), so that a plot shows when and how hard.
+  /// [N] the largest size of the sum of the external forces (the pushes acting and a mouse drag)
+  /// over the steps since the previous sample (0 when nothing perturbed the walker), so that a
+  /// plot shows when and how hard, a push shorter than the sample interval too.
   double external_force = 0.0;
 };
 
@@ -32,7 +33,7 @@ struct SimSample3D {
   double positive_work = 0.0; ///< [J]
   double distance = 0.0;      ///< [m] hip x travelled since the trial started
   int stance = 0;             ///< stance leg, as the controller sees it
-  double external_force = 0.0;  ///< [N] as SimSample's: the pushes and a mouse drag of the last step
+  double external_force = 0.0;  ///< [N] as SimSample's: the pushes and a mouse drag since the previous sample
 };
 
 }  // namespace walklab::widgets

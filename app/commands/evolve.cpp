@@ -93,8 +93,10 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
                        ": a resume continues the run as its checkpoint holds it; resume without it (a resume "
                        "takes --generations, --roughness-max-falls, --stop-pruning, --threads, --quiet, --mpi)");
     const auto folder = evolution::RunFolder::open(o.resume);
-    // Checked on the checkpoint alone: a refused resume leaves the log (maybe of a run still
-    // going) as it was; the log is trimmed just before the generations run.
+    // Taken first, so that the checkpoint read is the last one (no other run writes after it).
+    const evolution::RunFolderLock writing = folder.lock_for_writing();
+    // Checked on the checkpoint alone: a refused resume leaves the log as it was; the log is
+    // trimmed just before the generations run.
     evolution::RunState state = folder.read();
     // The run's model says what --model-params is; a 3D run has its own trial runner.
     const bool resume3d = state.config.model == "3d";
@@ -149,7 +151,6 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     }
     if (o.stop_pruning) evolution::stop_pruning(state);  // as if the stop rule had fired: its after-generations follow
     if (changed || o.stop_pruning) state.config.command += " && " + command_line;
-    const evolution::RunFolderLock writing = folder.lock_for_writing();  // before the log is touched
     folder.trim_log(state);
     if (o.stop_pruning) {
       folder.checkpoint(state);
@@ -243,8 +244,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     analysis::apply_mask(analysis::read_mask_json(o.mask), o.mask, *bootstrap);
     bootstrap->topology = control::Topology::kRSIL;
   }
-  const auto folder = evolution::RunFolder::create(o.out);
-  const evolution::RunFolderLock writing = folder.lock_for_writing();
+  evolution::RunFolderLock writing;
+  const auto folder = evolution::RunFolder::create(o.out, &writing);
   evolution::RunState state = evolution::start_run(config, bootstrap ? &*bootstrap : nullptr,
                                                    o.bootstrap_sigma.value_or(config.mutation.sigma));
   folder.checkpoint(state);
@@ -262,8 +263,8 @@ int run_prune(const PruneOptions& o, const std::string& command_line) {
   if (const std::string why = evolution::pruning_refusal(state, start.reference_generations); !why.empty())
     throw InputError(o.from + ": " + why);
   evolution::begin_pruning(state, start);
-  const auto folder = evolution::RunFolder::create(o.out);
-  const evolution::RunFolderLock writing = folder.lock_for_writing();
+  evolution::RunFolderLock writing;
+  const auto folder = evolution::RunFolder::create(o.out, &writing);
   folder.checkpoint(state);
   if (!o.quiet)
     std::fprintf(stderr, "pruning from generation %d; reference median elite fitness %.2f m\n", state.generation,

@@ -67,17 +67,25 @@ bool EvolutionRunner::start(const evolution::RunConfig& config,
   std::optional<WrittenFolder> folder;
   try {
     state = evolution::start_run(config, bootstrap ? &*bootstrap : nullptr, config.mutation.sigma);
-    // The folder is made here, so that a path that cannot be written is said before the run.
-    if (!out_dir.isEmpty()) {
-      const std::filesystem::path dir = out_dir.toStdString();
-      evolution::RunFolder created = evolution::RunFolder::create(dir);
-      evolution::RunFolderLock lock = created.lock_for_writing();
+  } catch (const std::exception& e) {
+    return fail(QString::fromUtf8(e.what()));
+  }
+  // The folder is made here, so that a path that cannot be written is said before the run.
+  if (!out_dir.isEmpty()) {
+    const std::filesystem::path dir = out_dir.toStdString();
+    const bool existed = std::filesystem::exists(dir);
+    try {
+      evolution::RunFolderLock lock;
+      evolution::RunFolder created = evolution::RunFolder::create(dir, &lock);
       if (bootstrap) io::save_controller(dir / kStartFile, *bootstrap);
       created.checkpoint(state);
       folder.emplace(WrittenFolder{std::move(created), std::move(lock)});
+    } catch (const std::exception& e) {
+      // A folder half made here would refuse the next try as "not empty".
+      std::error_code ignored;
+      if (!existed && !folder) std::filesystem::remove_all(dir, ignored);
+      return fail(QString::fromUtf8(e.what()));
     }
-  } catch (const std::exception& e) {
-    return fail(QString::fromUtf8(e.what()));
   }
   begin_job();
   {
@@ -101,30 +109,39 @@ bool EvolutionRunner::resume(const QString& dir, int threads, QString* error, Re
   std::optional<WrittenFolder> folder;
   try {
     evolution::RunFolder opened = evolution::RunFolder::open(dir.toStdString());
-    // Checked on the checkpoint before the folder is taken and its log trimmed, as `evolve
-    // --resume` checks: a refused resume leaves the folder as it was.
+    // Taken first, so that the checkpoint read is the last (no other run writes after it);
+    // a refused resume leaves the log and checkpoint as they were.
+    evolution::RunFolderLock lock = opened.lock_for_writing();
     state = opened.read();
     if (state.config.model == "3d" && !params3d_) return fail(tr("%1 is a 3D run: no 3D model loaded").arg(dir));
     if (state.generation >= state.config.generations && state.config.pruning.enabled)
-      return fail(tr("%1: its pruning run ended at generation %2").arg(dir).arg(state.generation));
+      return fail(tr("%1: its pruning run has ended (its last generation: %2)").arg(dir).arg(state.generation - 1));
     if (state.generation >= state.config.generations)
-      return fail(tr("%1 has reached its target of %2 generations; walklab evolve --resume %3 --generations N "
-                     "takes it further")
+      return fail(tr("%1 has run all %2 of its generations; walklab evolve --resume %3 --generations N "
+                     "(N > %2) takes it further")
                       .arg(dir)
                       .arg(state.config.generations)
                       .arg(QString::fromStdString(shell_word(dir.toStdString()))));
-    evolution::RunFolderLock lock = opened.lock_for_writing();
     opened.trim_log(state);
+    if (resumed) {
+      resumed->generation = state.generation;
+      resumed->generations = state.config.generations;
+      resumed->trials_per_generation = static_cast<int>(state.population.size()) * state.config.trials_per_individual;
+      resumed->pruning = state.config.pruning.enabled;
+      resumed->pruning_started_at = state.config.pruning.started_at;
+      resumed->pruning_stopped_at = state.pruning_stopped_at;
+      if (!state.elites.empty()) resumed->elite = state.elites.back();
+      // Read before the worker appends to it. A run cancelled in its first generation has no
+      // rows yet, which read_run_log refuses: its history is empty.
+      try {
+        resumed->history = analysis::read_run_log(opened.log_path()).rows;
+      } catch (const InputError&) {
+        resumed->history.clear();
+      }
+    }
     folder.emplace(WrittenFolder{std::move(opened), std::move(lock)});
   } catch (const std::exception& e) {
     return fail(QString::fromUtf8(e.what()));
-  }
-  if (resumed) {
-    resumed->generation = state.generation;
-    resumed->generations = state.config.generations;
-    resumed->trials_per_generation = static_cast<int>(state.population.size()) * state.config.trials_per_individual;
-    resumed->pruning = state.config.pruning.enabled;
-    resumed->model = state.config.model;
   }
   begin_job();
   {
@@ -134,7 +151,7 @@ bool EvolutionRunner::resume(const QString& dir, int threads, QString* error, Re
   }
   const biped2d::Params walker = walker_of(state);
   worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), walker, threads, std::move(folder),
-                        tr("finished the run at generation %1"));
+                        tr("finished the run's %1 generations"));
   return true;
 }
 
@@ -260,7 +277,7 @@ void EvolutionRunner::work(evolution::RunState state, biped2d::Params params2d, 
         message = tr("cancelled after %1 generations").arg(state.generation);
         // The folder's checkpoint holds the last whole generation.
         if (folder)
-          message += tr("; Resume… here, or walklab evolve --resume %1, continues it")
+          message += tr("; Resume… in this panel, or walklab evolve --resume %1, continues it")
                          .arg(QString::fromStdString(shell_word(out_dir)));
         break;
       }

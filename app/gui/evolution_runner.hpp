@@ -16,6 +16,9 @@
 #include <optional>
 #include <thread>
 
+#include <vector>
+
+#include "analysis/run_log.hpp"
 #include "biped2d/params.hpp"
 #include "biped3d/params.hpp"
 #include "evolution/run_folder.hpp"
@@ -34,8 +37,11 @@ class EvolutionRunner : public QObject {
   explicit EvolutionRunner(const biped2d::Params& params, QObject* parent = nullptr);
   /// Cancels a run in progress and waits for its worker.
   ~EvolutionRunner() override;
-  /// The 3D walker's model, for runs and tournaments of 3D runs. GUI thread, while not running.
-  void set_params_3d(const biped3d::Params& params) { params3d_ = params; }
+  /// The 3D walker's model, for runs and tournaments of 3D runs. GUI thread; ignored while a job
+  /// runs (its worker's trials read the model), so give it again before starting a 3D job.
+  void set_params_3d(const biped3d::Params& params) {
+    if (!running()) params3d_ = params;
+  }
 
   /// Starts a run of `config`, bootstrapped from `bootstrap` when given (start_run), on
   /// `threads` threads (0 = all cores), written to `out_dir` when not empty. Returns false with
@@ -50,7 +56,10 @@ class EvolutionRunner : public QObject {
     int generations = 0;          ///< the run's target
     int trials_per_generation = 0;  ///< population × terrains each
     bool pruning = false;         ///< a pruning run (its target moves when the stop rule fires)
-    std::string model;            ///< "2d" or "3d"
+    int pruning_started_at = -1;  ///< its first pruning generation (-1: not recorded)
+    int pruning_stopped_at = -1;  ///< the generation its stop rule (or cap) ended pruning, or -1
+    std::optional<evolution::Elite> elite;       ///< the checkpoint's newest elite
+    std::vector<analysis::RunLogRow> history;    ///< the log's rows, as trimmed to the checkpoint
   };
   /// Goes on with the run in folder `dir` from its checkpoint, as `walklab evolve --resume DIR`
   /// does: the checkpoint's settings, `threads` threads (0 = all cores). The folder is taken for

@@ -38,7 +38,6 @@
 #include "app/commands/model3d.hpp"
 #include "app/gui/evolution_runner.hpp"
 #include "app/gui/roughness_runner.hpp"
-#include "analysis/run_log.hpp"
 #include "app/gui/run_browser.hpp"
 #include "core/command_text.hpp"
 #include "core/error.hpp"
@@ -602,6 +601,7 @@ void MainWindow::start_evolution_3d(const widgets::EvolutionSettings& s) {
   // As `walklab evolve --model 3d`: SIL networks from the live 3D controller, no elitism, the
   // paper's σ0 = 0.005, the 3D budget, on the live terrain's r (paper §2.7.3, §3.5.1).
   const double roughness = simulation3d_->snapshot()->roughness;
+  evolution_->set_params_3d(*params3d_);  // not taken while the previous job ran
   evolution::RunConfig config;
   config.model = "3d";
   config.topology = control::Topology::kSIL;
@@ -639,6 +639,7 @@ void MainWindow::start_pruning(const widgets::EvolutionSettings& s) {
 void MainWindow::start_tournament(const widgets::EvolutionSettings& s) {
   QString error;
   const auto pick = s.pick_fewest_falls ? evolution::TournamentPick::kFewestFalls : evolution::TournamentPick::kBestMean;
+  if (params3d_) evolution_->set_params_3d(*params3d_);  // a 3D run's elites walk it
   if (!evolution_->start_tournament(s.candidate_trials, s.final_trials, s.threads, &error, pick)) {
     evolution_panel_->on_error(error);
     return;
@@ -649,11 +650,12 @@ void MainWindow::start_tournament(const widgets::EvolutionSettings& s) {
 
 void MainWindow::resume_evolution(const QString& dir, int threads) {
   // A 3D run walks the 3D model, which may not be loaded while the 2D walker is live.
-  if (load_params3d(nullptr)) evolution_->set_params_3d(*params3d_);
+  QString model_error;
+  if (load_params3d(&model_error)) evolution_->set_params_3d(*params3d_);
   QString error;
   EvolutionRunner::Resumed resumed;
   if (!evolution_->resume(dir, threads, &error, &resumed)) {
-    evolution_panel_->on_error(error);
+    evolution_panel_->on_error(model_error.isEmpty() ? error : tr("%1 (%2)").arg(error, model_error));
     return;
   }
   widgets::ResumedRun run;
@@ -662,15 +664,13 @@ void MainWindow::resume_evolution(const QString& dir, int threads) {
   run.total_generations = resumed.generations;
   run.trials_per_generation = resumed.trials_per_generation;
   run.pruning = resumed.pruning;
-  if (const std::optional<evolution::Elite> elite = evolution_->best()) {
-    run.elite_generation = elite->generation;
-    run.elite_fitness = elite->fitness;
+  run.pruning_started_at = resumed.pruning_started_at;
+  run.pruning_stopped_at = resumed.pruning_stopped_at;
+  if (resumed.elite) {
+    run.elite_generation = resumed.elite->generation;
+    run.elite_fitness = resumed.elite->fitness;
   }
-  try {
-    run.history = analysis::read_run_log(dir.toStdString()).rows;  // trimmed to the checkpoint by the resume
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("the run's log could not be read: %1").arg(QString::fromUtf8(e.what())), 5000);
-  }
+  run.history = std::move(resumed.history);
   evolution_panel_->on_resumed(run);
 }
 
@@ -823,6 +823,10 @@ bool MainWindow::open_run_folder(const QString& dir) {
               note_origin(label);
               statusBar()->showMessage(tr("loaded %1 from the run folder").arg(label), 5000);
             });
+    connect(run_browser_, &RunBrowser::resume_requested, this, [this](const QString& dir) {
+      show_tab(evolution_panel_);
+      evolution_panel_->request_resume(dir);
+    });
   }
   QString error;
   if (!run_browser_->open(dir, &error)) {

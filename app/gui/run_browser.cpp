@@ -39,6 +39,8 @@ RunBrowser::RunBrowser(QWidget* parent) : QDialog(parent) {
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   QPushButton* load =
       buttons->addButton(tr("Load into the simulation"), QDialogButtonBox::ActionRole);
+  resume_ = buttons->addButton(tr("Resume the run"), QDialogButtonBox::ActionRole);
+  connect(resume_, &QPushButton::clicked, this, [this] { emit resume_requested(dir_); });
   column->addWidget(buttons);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::close);
   connect(load, &QPushButton::clicked, this, [this] { choose(table_->currentRow()); });
@@ -97,6 +99,18 @@ bool RunBrowser::open(const QString& dir, QString* error) {
                         .arg(state.config.seed)
                         .arg(QString::fromStdString(state.config.command).toHtmlEscaped()));
   setWindowTitle(tr("Run folder %1").arg(dir));
+  dir_ = dir;
+  // Whether it can go on, as the evolution panel's Resume… would take it.
+  const bool at_end = state.generation >= state.config.generations;
+  resume_->setEnabled(!at_end);
+  resume_->setToolTip(!at_end ? tr("Go on with the run from its checkpoint (generation %1 of %2) in the Evolution tab")
+                                    .arg(state.generation)
+                                    .arg(state.config.generations)
+                      : state.config.pruning.enabled
+                          ? tr("Its pruning run has ended")
+                          : tr("It has run all %1 of its generations: walklab evolve --resume DIR "
+                               "--generations N (N > %1) takes it further")
+                                .arg(state.config.generations));
   return true;
 }
 

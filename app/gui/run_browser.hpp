@@ -1,13 +1,15 @@
 #pragma once
 // Browses a run folder (walklab evolve --out DIR): its fitness per generation from log.csv, and
 // the controllers it holds, the last elites of its checkpoint, best.json and winner.json, any of
-// which can be put into the live simulation. A non-modal dialog; GUI thread only.
+// which can be put into the live simulation; a run short of its target can be resumed from
+// here (the evolution panel's Resume…). A non-modal dialog; GUI thread only.
 #include <QDialog>
 #include <vector>
 
 #include "control/controller.hpp"
 
 class QLabel;
+class QPushButton;
 class QTableWidget;
 
 namespace walklab::widgets {
@@ -28,9 +30,12 @@ class RunBrowser : public QDialog {
   /// Emits controller_chosen for row `row` (what a double click or Load does).
   void choose(int row);
   widgets::FitnessChart* chart() const { return chart_; }
+  /// "Resume the run": enabled for a run short of its target, its tooltip says why not otherwise.
+  QPushButton* resume_button() const { return resume_; }
 
  signals:
   void controller_chosen(const walklab::control::Controller& controller, const QString& label);
+  void resume_requested(const QString& dir);
 
  private:
   struct Entry {
@@ -41,6 +46,8 @@ class RunBrowser : public QDialog {
   QLabel* summary_;
   QTableWidget* table_;
   widgets::FitnessChart* chart_;
+  QPushButton* resume_;
+  QString dir_;
 };
 
 }  // namespace walklab::gui

@@ -120,13 +120,13 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
   if (!requested_config_) config_.torque_budget = trial::paper_torque_budget(controller_.topology);
   if (rules_) trial::apply_rules(*rules_, config_);
   trial::TrialConfig config = config_;
-  config.measure_contact_work = true;  // the transitions' strike loss (7 % of a step)
+  config.measure_contact_work = true;
+  external_force_peak_ = 0.0;  // nothing has pushed the new trial (a branch's neither)  // the transitions' strike loss (7 % of a step)
   if (from) {
     // A branch continues the trial it came from: the budget it has not yet spent.
     config.torque_budget = std::max(1e-9, config_.torque_budget - spent);
     trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, controller_, config, *from);
   } else {
-    external_force_size_ = 0.0;  // nothing has pushed the new trial's start
     trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, controller_, config);
     history_.clear();
     distance_offset_ = cost_offset_ = work_offset_ = 0.0;
@@ -165,7 +165,7 @@ Vec9 SimulationThread::external_force() {
     f += biped2d::point_force_generalised(params_, s.q, push.point.segment, at, push.force);
     sum += push.force;
   });
-  external_force_size_ = sum.norm();
+  external_force_peak_ = std::max(external_force_peak_, sum.norm());
   return f;
 }
 
@@ -175,7 +175,6 @@ void SimulationThread::step_once() {
     const Vec9 f = external_force();
     trial_->step(&f);
   } else {
-    external_force_size_ = 0.0;
     trial_->step();
   }
   transitions_.observe(*trial_);
@@ -231,12 +230,13 @@ widgets::SimSample SimulationThread::current_sample() const {
   sample.positive_work = r.positive_work;
   sample.distance = r.distance;
   sample.stance = trial_->stance();
-  sample.external_force = external_force_size_;
+  sample.external_force = external_force_peak_;
   return sample;
 }
 
 void SimulationThread::record_sample() {
   history_.append(current_sample());
+  external_force_peak_ = 0.0;  // the next sample's starts now
 }
 
 trial::TrialResult SimulationThread::total_result() const {

@@ -161,9 +161,10 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   bool budget_counts_only_positive_work() const { return config_.budget_counts_only_positive_work; }
 
   /// The generalised force of the pushes acting and a mouse drag in the coming step; keeps the
-  /// size of their sum (as a force at a point) for the telemetry.
+  /// largest size of their sum (as a force at a point) since the last sample for the telemetry,
+  /// so that a push shorter than the sample interval is seen too.
   biped2d::Vec9 external_force();
-  double external_force_size_ = 0.0;  // [N] of the last step
+  double external_force_peak_ = 0.0;  // [N] since the last sample
   void record_sample();
   void record_frame();
   /// Draws the live trial into the recording's frame (record_frame then writes it).

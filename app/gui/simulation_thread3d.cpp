@@ -66,6 +66,7 @@ void SimulationThread3D::apply(Command3D& command) {
             trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, config_, state);
             trial_started();
             pushes_.clear(feet_down());
+            external_force_peak_ = 0.0;  // the branch is pushed by nothing before its own steps
             viewing_ = -1;
             distance_offset_ = sample->distance;
             cost_offset_ = sample->torque_cost;
@@ -104,7 +105,7 @@ void SimulationThread3D::reset_trial() {
   viewing_ = -1;
   distance_offset_ = cost_offset_ = work_offset_ = time_offset_ = 0.0;
   history_.clear();
-  external_force_size_ = 0.0;  // nothing has pushed the new trial's start
+  external_force_peak_ = 0.0;  // nothing has pushed the new trial's start
   record_sample();  // the start, then one every kSampleInterval
   next_sample_time_ = History3D::kSampleInterval;
   pushes_.clear(feet_down());  // a push belongs to the trial it was given to
@@ -134,7 +135,7 @@ void SimulationThread3D::step_once() {
     trial_->push(biped3d::kTorso, push.force);
     sum += push.force;
   });
-  external_force_size_ = sum.norm();
+  external_force_peak_ = std::max(external_force_peak_, sum.norm());
   trial_->step();
   pushes_.after_step(feet_down(), trial_->sensors().time);
   if (simulated_time() >= next_sample_time_ - 0.5 * params_.time_step) {
@@ -166,8 +167,9 @@ void SimulationThread3D::record_sample() {
   sample.positive_work = r.positive_work;
   sample.distance = r.distance;
   sample.stance = trial_->stance();
-  sample.external_force = external_force_size_;
+  sample.external_force = external_force_peak_;
   history_.append(sample);
+  external_force_peak_ = 0.0;  // the next sample's starts now
 }
 
 void SimulationThread3D::trial_ended() {

@@ -139,7 +139,9 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   void step_once();
   /// The mouse spring's force on its point in the coming step; returns it.
   biped3d::Vec3 pull();
-  double external_force_size_ = 0.0;  // [N] of the last step: the pushes and the drag, summed
+  // [N] the largest sum of the pushes and the drag since the last sample (a push shorter than
+  // the sample interval is seen too)
+  double external_force_peak_ = 0.0;
   void record_frame();
   /// Draws the live trial into the recording's frame (record_frame then writes it).
   void draw_frame();

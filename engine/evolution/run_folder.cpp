@@ -21,17 +21,21 @@ const char* RunFolder::log_header() {
          "roughness";
 }
 
-RunFolder RunFolder::create(const std::filesystem::path& dir) {
+RunFolder RunFolder::create(const std::filesystem::path& dir, RunFolderLock* writing) {
   std::error_code ec;
-  if (std::filesystem::exists(dir / "checkpoint.json"))
-    throw InputError(dir.string() + ": already holds a run (resume it with --resume, or choose another --out)");
   if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir))
     throw InputError(dir.string() + ": exists and is not a folder");
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create the run folder: " + ec.message());
+  // Taken before the checks and the log, so that two runs started on one folder cannot both
+  // pass them and truncate each other's log.
+  RunFolderLock lock = RunFolder(dir).lock_for_writing();
+  if (std::filesystem::exists(dir / "checkpoint.json"))
+    throw InputError(dir.string() + ": already holds a run (resume it with --resume, or choose another --out)");
   std::ofstream log(dir / "log.csv", std::ios::trunc);
   if (!log) throw InputError((dir / "log.csv").string() + ": cannot write");
   log << log_header() << '\n';
+  if (writing) *writing = std::move(lock);
   return RunFolder(dir);
 }
 

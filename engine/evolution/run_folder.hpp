@@ -14,11 +14,13 @@ namespace walklab::evolution {
 /// other's checkpoints; readers (a tournament, the run browser) take no lock.
 class RunFolderLock {
  public:
+  RunFolderLock() = default;  ///< holds nothing
   RunFolderLock(RunFolderLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
   RunFolderLock& operator=(RunFolderLock&& other) noexcept;
   RunFolderLock(const RunFolderLock&) = delete;
   RunFolderLock& operator=(const RunFolderLock&) = delete;
   ~RunFolderLock();
+  bool held() const { return fd_ >= 0; }
 
  private:
   friend class RunFolder;
@@ -28,8 +30,10 @@ class RunFolderLock {
 
 class RunFolder {
  public:
-  /// Creates `dir` for a new run; InputError if it already holds a run (use resume).
-  static RunFolder create(const std::filesystem::path& dir);
+  /// Creates `dir` for a new run; InputError if it already holds a run (use resume), or if
+  /// another run is writing it. With `writing`, the folder is taken for writing (RunFolderLock)
+  /// before anything is written in it, and stays taken in *writing: what a run does.
+  static RunFolder create(const std::filesystem::path& dir, RunFolderLock* writing = nullptr);
   /// Opens an existing run folder; InputError if it has no valid checkpoint.
   static RunFolder open(const std::filesystem::path& dir);
 

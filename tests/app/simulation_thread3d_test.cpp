@@ -261,6 +261,17 @@ TEST(LiveSim3D, SidewaysPushMovesTheHipSidewaysForItsDuration) {
   EXPECT_EQ(samples.front().external_force, 0.0);
   EXPECT_NEAR(samples[5].external_force, 150.0, 1e-9) << "at " << samples[5].sensors.time << " s";
   EXPECT_EQ(samples.back().external_force, 0.0) << "at " << samples.back().sensors.time << " s";
+  // A push shorter than the sample interval, between two samples, is in the next one.
+  SimulationThread3D brief(make_setup(/*paused=*/true, 1.0));
+  apply(brief, cmd::Step{3});
+  cmd::Push3D jab = push;
+  jab.duration = 0.004;
+  apply(brief, jab);
+  apply(brief, cmd::Step{17});  // to 20 ms: samples at 10 and 20 ms
+  const std::vector<widgets::SimSample3D> after = brief.history().read(0, brief.history().epoch(), &epoch);
+  ASSERT_EQ(after.size(), 3u);
+  EXPECT_NEAR(after[1].external_force, 150.0, 1e-9);
+  EXPECT_EQ(after[2].external_force, 0.0);
   const auto a = apply(alone, cmd::Step{200});
   EXPECT_NEAR(s->scene.time, a->scene.time, 1e-12);
   // 150 N for 0.1 s on a walker of about 15 kg: about 1 m/s sideways at the end of the push.

@@ -155,7 +155,7 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
 
   panel->request_resume(s.out_dir);
   QVERIFY(!w->evolution().running());
-  QVERIFY2(panel->status().contains(QStringLiteral("reached its target of 1 generations")), qPrintable(panel->status()));
+  QVERIFY2(panel->status().contains(QStringLiteral("has run all 1 of its generations")), qPrintable(panel->status()));
 
   // A new target, as `evolve --resume DIR --generations 3` gives one.
   const evolution::RunFolder folder = evolution::RunFolder::open(dir);
@@ -169,7 +169,7 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
     QVERIFY2(panel->status().contains(QStringLiteral("another run is writing")), qPrintable(panel->status()));
   }
   panel->request_resume(s.out_dir);
-  QVERIFY2(w->evolution().running() || w->evolution().state(), qPrintable(panel->status()));
+  QVERIFY2(panel->status().startsWith(QStringLiteral("resumed")), qPrintable(panel->status()));
   QVERIFY(!panel->resume_button()->isEnabled() || !w->evolution().running());
   QTRY_VERIFY_WITH_TIMEOUT(!w->evolution().running() && panel->start_button()->isEnabled(), 30000);
   QVERIFY2(panel->status().startsWith(QStringLiteral("done")), qPrintable(panel->status()));
@@ -181,6 +181,44 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
   QVERIFY2(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt elite of gen. 2")),
            qPrintable(panel->adopt_button()->text()));
   QVERIFY_THROWS_NO_EXCEPTION((void)folder.lock_for_writing());  // let go once the run is over
+}
+
+// A resumed pruning run's chart: its pruning phase from the generation it began (the log marks
+// only the generations that removed a link), the stop where the checkpoint says, then the resume;
+// its next generations are after pruning.
+void EvolutionTest::resumed_pruning_run_shows_its_phases() {
+  widgets::EvolutionPanel panel;
+  widgets::ResumedRun run;
+  run.dir = QStringLiteral("sil-run");
+  run.first_generation = 10;
+  run.total_generations = 20;
+  run.trials_per_generation = 4;
+  run.pruning = true;
+  run.pruning_started_at = 5;
+  run.pruning_stopped_at = 8;
+  run.elite_generation = 9;
+  run.elite_fitness = 3.2;
+  for (int g = 0; g < 10; ++g) {
+    analysis::RunLogRow row;
+    row.generation = g;
+    row.best = 1.0 + g;
+    row.mean = 0.5;
+    row.pruning = g == 5;
+    run.history.push_back(row);
+  }
+  panel.on_resumed(run);
+  QCOMPARE(panel.chart()->point_count(), 10);
+  QCOMPARE(panel.chart()->phase_count(), 2);
+  QCOMPARE(panel.chart()->marker_count(), 3);  // pruning began, pruning stopped, resumed
+  QCOMPARE(panel.chart()->best_point(5), QPointF(5, 6.0));
+  QVERIFY2(panel.status().startsWith(QStringLiteral("resumed sil-run: generation 11 of 20")), qPrintable(panel.status()));
+  QVERIFY(panel.adopt_button()->isEnabled());
+  QVERIFY2(panel.adopt_button()->text().startsWith(QStringLiteral("Adopt elite of gen. 9 (3.2")),
+           qPrintable(panel.adopt_button()->text()));
+  QVERIFY(!panel.start_button()->isEnabled() && !panel.resume_button()->isEnabled());
+  panel.on_generation(10, 12.0, 6.0, 25.0, 12.0, 40, 20, true);
+  QCOMPARE(panel.chart()->marker_count(), 3);  // the stop is marked once
+  QVERIFY2(panel.status().startsWith(QStringLiteral("after pruning, 11 of 20 generations")), qPrintable(panel.status()));
 }
 
 void EvolutionTest::fil_without_bootstrap_is_refused() {

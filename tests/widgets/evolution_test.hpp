@@ -9,6 +9,7 @@ class EvolutionTest : public QObject {
   void two_generations_from_gui_then_adopt_best();
   void cancel_stops_run();
   void resume_a_run_folder_from_gui();
+  void resumed_pruning_run_shows_its_phases();
   void fil_without_bootstrap_is_refused();
   void cmaes_run_from_gui_then_no_pruning();
   void several_terrains_per_individual_from_gui();

@@ -13,10 +13,12 @@
 
 #include "app/gui/evolution_runner.hpp"
 #include "app/gui/run_browser.hpp"
+#include "evolution/run_folder.hpp"
 #include "render/draw2d.hpp"
 #include "gui_fixture.hpp"
 #include "widgets/connection_matrix.hpp"
 #include "widgets/controller_model.hpp"
+#include "widgets/evolution_panel.hpp"
 #include "widgets/fitness_chart.hpp"
 #include "widgets/history_bar.hpp"
 #include "widgets/message_bar.hpp"
@@ -232,7 +234,10 @@ void HistoryFilesTest::run_folder_browser_loads_controller() {
   config.roughness_generations = 1;
   QString error;
   QVERIFY2(w->evolution().start(config, default_controller(), 1, run, &error), qPrintable(error));
-  QTRY_VERIFY_WITH_TIMEOUT(!w->evolution().running(), 30000);
+  // Until the run's last signals have reached the panel too (its generations join the chart).
+  QTRY_VERIFY_WITH_TIMEOUT(!w->evolution().running() &&
+                               w->evolution_panel()->status().startsWith(QStringLiteral("done")),
+                           30000);
 
   QVERIFY(!w->open_run_folder(dir.filePath(QStringLiteral("nothing-here"))));
   QVERIFY(w->message_bar()->text().contains(QStringLiteral("run folder")));
@@ -245,6 +250,25 @@ void HistoryFilesTest::run_folder_browser_loads_controller() {
       io::load_controller((run + QStringLiteral("/best.json")).toStdString());
   browser->choose(0);
   QTRY_VERIFY(w->simulation().snapshot()->controller.networks[0].walk == best.networks[0].walk);
+
+  // A run at its target cannot be resumed; given a new one (evolve --resume --generations), the
+  // browser's Resume goes on with it in the Evolution tab.
+  QVERIFY(!browser->resume_button()->isEnabled());
+  QVERIFY2(browser->resume_button()->toolTip().contains(QStringLiteral("all 2 of its generations")),
+           qPrintable(browser->resume_button()->toolTip()));
+  const evolution::RunFolder folder = evolution::RunFolder::open(run.toStdString());
+  evolution::RunState state = folder.read();
+  state.config.generations = 3;
+  folder.checkpoint(state);
+  QVERIFY(w->open_run_folder(run));
+  QVERIFY(browser->resume_button()->isEnabled());
+  QTest::mouseClick(browser->resume_button(), Qt::LeftButton);
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  QVERIFY2(panel->status().startsWith(QStringLiteral("resumed")), qPrintable(panel->status()));
+  QTRY_VERIFY_WITH_TIMEOUT(!w->evolution().running() && panel->start_button()->isEnabled(), 30000);
+  QVERIFY2(panel->status().startsWith(QStringLiteral("done")), qPrintable(panel->status()));
+  QCOMPARE(folder.read().generation, 3);
+  QCOMPARE(panel->chart()->point_count(), 3);
 }
 
 void HistoryFilesTest::save_then_open_round_trip() {

@@ -344,6 +344,16 @@ TEST(RunFolder, OneWriterAtATime) {
     EXPECT_THROW((void)folder.lock_for_writing(), InputError);  // the lock went with the move
   }
   EXPECT_NO_THROW((void)folder.lock_for_writing());
+  // A run made with its lock holds it from the start: a second start on the folder is refused
+  // before it can truncate the first's log.
+  const auto second = root / "second";
+  RunFolderLock writing;
+  const auto made = RunFolder::create(second, &writing);
+  EXPECT_TRUE(writing.held());
+  { std::ofstream(made.log_path(), std::ios::app) << "0,1,1,1,0,1,0,4,0.1,18,0,1\n"; }
+  EXPECT_THROW(RunFolder::create(second), InputError);
+  std::ifstream log(made.log_path());
+  EXPECT_EQ(std::count(std::istreambuf_iterator<char>(log), {}, '\n'), 2) << "the first run's log was touched";
   std::filesystem::remove_all(root);
 }
 
