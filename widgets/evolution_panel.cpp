@@ -83,7 +83,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   resume_ = new QPushButton(tr("Resume…"), this);
   resume_->setToolTip(
       tr("Go on with a run in its folder from its checkpoint, as walklab evolve --resume does: "
-         "the run's own settings, this panel's threads"));
+         "the run's own settings, this panel's threads; a run that has run all its generations "
+         "goes on to the Generations field's"));
   auto* out_row = new QHBoxLayout;
   out_row->addWidget(out_dir_, 1);
   out_row->addWidget(browse);
@@ -296,7 +297,9 @@ void EvolutionPanel::on_started(const EvolutionSettings& s) {
   status_->setText(tr("running: generation 1 of %1…").arg(total_generations_));
 }
 
-void EvolutionPanel::request_resume(const QString& dir) { emit resume_requested(dir, threads_->value()); }
+void EvolutionPanel::request_resume(const QString& dir) {
+  emit resume_requested(dir, threads_->value(), generations_->value());
+}
 
 void EvolutionPanel::on_resumed(const ResumedRun& run) {
   job_ = run.pruning ? Job::kPruning : Job::kRun;

@@ -94,8 +94,9 @@ class EvolutionPanel : public QWidget {
   QPushButton* prune_button() const { return prune_; }
   QPushButton* tournament_button() const { return tournament_; }
   QPushButton* resume_button() const { return resume_; }
-  /// Asks to resume the run in `dir` on the panel's threads (what Resume… does once a folder
-  /// is chosen).
+  /// Asks to resume the run in `dir` on the panel's threads, with the Generations field as the
+  /// new target of a run that has run all its generations (what Resume… does once a folder is
+  /// chosen).
   void request_resume(const QString& dir);
   QString status() const;
   /// Whether pruning and the tournament can work now: an empty text enables the button, any
@@ -127,7 +128,7 @@ class EvolutionPanel : public QWidget {
  signals:
   void start_requested(const walklab::widgets::EvolutionSettings& settings);
   void cancel_requested();
-  void resume_requested(const QString& dir, int threads);
+  void resume_requested(const QString& dir, int threads, int generations);
   void adopt_requested();
   void prune_requested(const walklab::widgets::EvolutionSettings& settings);
   void tournament_requested(const walklab::widgets::EvolutionSettings& settings);

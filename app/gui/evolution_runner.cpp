@@ -98,7 +98,7 @@ bool EvolutionRunner::start(const evolution::RunConfig& config,
   return true;
 }
 
-bool EvolutionRunner::resume(const QString& dir, int threads, QString* error, Resumed* resumed) {
+bool EvolutionRunner::resume(const QString& dir, int threads, QString* error, Resumed* resumed, int new_target) {
   const auto fail = [&](const QString& message) {
     if (error) *error = message;
     return false;
@@ -116,12 +116,16 @@ bool EvolutionRunner::resume(const QString& dir, int threads, QString* error, Re
     if (state.config.model == "3d" && !params3d_) return fail(tr("%1 is a 3D run: no 3D model loaded").arg(dir));
     if (state.generation >= state.config.generations && state.config.pruning.enabled)
       return fail(tr("%1: its pruning run has ended (its last generation: %2)").arg(dir).arg(state.generation - 1));
-    if (state.generation >= state.config.generations)
-      return fail(tr("%1 has run all %2 of its generations; walklab evolve --resume %3 --generations N "
-                     "(N > %2) takes it further")
-                      .arg(dir)
-                      .arg(state.config.generations)
-                      .arg(QString::fromStdString(shell_word(dir.toStdString()))));
+    if (state.generation >= state.config.generations) {
+      if (new_target <= state.generation)
+        return fail(tr("%1 has run all %2 of its generations: set Generations above %2 to take it further")
+                        .arg(dir)
+                        .arg(state.config.generations));
+      // As `walklab evolve --resume DIR --generations N`, which the elites' command then names.
+      state.config.generations = new_target;
+      state.config.command += " && walklab evolve --resume " + shell_word(dir.toStdString()) +
+                              " --generations " + std::to_string(new_target);
+    }
     opened.trim_log(state);
     if (resumed) {
       resumed->generation = state.generation;

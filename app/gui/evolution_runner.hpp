@@ -64,10 +64,12 @@ class EvolutionRunner : public QObject {
   /// Goes on with the run in folder `dir` from its checkpoint, as `walklab evolve --resume DIR`
   /// does: the checkpoint's settings, `threads` threads (0 = all cores). The folder is taken for
   /// writing (evolution::RunFolderLock) until the run ends, and its log is trimmed to the
-  /// checkpoint. False with a one-line `error` (and nothing starts, the folder untouched) while
-  /// a run is going, for a folder that is not a run's, one another run is writing, a run at its
-  /// target, or a 3D run without the 3D model loaded.
-  bool resume(const QString& dir, int threads, QString* error, Resumed* resumed = nullptr);
+  /// checkpoint. A run that has run all its generations goes on to `new_target` when that is
+  /// more (as `--resume DIR --generations N`, and its files' command says so). False with a
+  /// one-line `error` (and nothing starts, the folder untouched) while a run is going, for a
+  /// folder that is not a run's, one another run is writing, a run at its target with no later
+  /// one given, an ended pruning run, or a 3D run without the 3D model loaded.
+  bool resume(const QString& dir, int threads, QString* error, Resumed* resumed = nullptr, int new_target = 0);
   /// Continues the run in memory as a pruning run (evolution::begin_pruning, §2.7.5):
   /// `after_generations` without pruning once the stop rule fires, at most `max_generations`
   /// of pruning. In memory only (no run folder). False with a one-line `error` (and nothing

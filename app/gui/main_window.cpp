@@ -648,13 +648,13 @@ void MainWindow::start_tournament(const widgets::EvolutionSettings& s) {
                                           s.candidate_trials, s.final_trials);
 }
 
-void MainWindow::resume_evolution(const QString& dir, int threads) {
+void MainWindow::resume_evolution(const QString& dir, int threads, int generations) {
   // A 3D run walks the 3D model, which may not be loaded while the 2D walker is live.
   QString model_error;
   if (load_params3d(&model_error)) evolution_->set_params_3d(*params3d_);
   QString error;
   EvolutionRunner::Resumed resumed;
-  if (!evolution_->resume(dir, threads, &error, &resumed)) {
+  if (!evolution_->resume(dir, threads, &error, &resumed, generations)) {
     evolution_panel_->on_error(model_error.isEmpty() ? error : tr("%1 (%2)").arg(error, model_error));
     return;
   }

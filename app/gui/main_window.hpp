@@ -150,8 +150,9 @@ class MainWindow : public QMainWindow {
   /// Starts `config` from the panel's settings (bootstrap, threads, folder) and tells the panel.
   void launch_run(const walklab::evolution::RunConfig& config, const widgets::EvolutionSettings& settings);
   void start_tournament(const widgets::EvolutionSettings& settings);
-  /// Goes on with the run in folder `dir` from its checkpoint (the panel's Resume…).
-  void resume_evolution(const QString& dir, int threads);
+  /// Goes on with the run in folder `dir` from its checkpoint (the panel's Resume…), to
+  /// `generations` if it has run all of its own.
+  void resume_evolution(const QString& dir, int threads, int generations);
   void adopt_best();
   void add_recent(const QString& path);
   void rebuild_recent_menu();

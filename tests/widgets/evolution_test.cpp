@@ -155,13 +155,13 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
 
   panel->request_resume(s.out_dir);
   QVERIFY(!w->evolution().running());
-  QVERIFY2(panel->status().contains(QStringLiteral("has run all 1 of its generations")), qPrintable(panel->status()));
+  QVERIFY2(panel->status().contains(QStringLiteral("has run all 1 of its generations: set Generations above 1")),
+           qPrintable(panel->status()));
 
-  // A new target, as `evolve --resume DIR --generations 3` gives one.
+  // The Generations field gives it a new target, as `evolve --resume DIR --generations 3` does.
+  s.generations = 3;
+  panel->set_settings(s);
   const evolution::RunFolder folder = evolution::RunFolder::open(dir);
-  evolution::RunState state = folder.read();
-  state.config.generations = 3;
-  folder.checkpoint(state);
   {
     const evolution::RunFolderLock other = folder.lock_for_writing();  // another run writes it
     panel->request_resume(s.out_dir);
@@ -180,6 +180,10 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
   QCOMPARE(w->evolution().best()->generation, 2);
   QVERIFY2(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt elite of gen. 2")),
            qPrintable(panel->adopt_button()->text()));
+  const std::string command = io::load_controller(dir / "best.json").provenance.command;
+  QVERIFY2(QString::fromStdString(command).endsWith(
+               QStringLiteral(" && walklab evolve --resume %1 --generations 3").arg(s.out_dir)),
+           command.c_str());
   QVERIFY_THROWS_NO_EXCEPTION((void)folder.lock_for_writing());  // let go once the run is over
 }
 
