@@ -22,6 +22,7 @@ add_library(walklab_widgets STATIC
   step_chart.cpp
   telemetry_plot.cpp
   trial_rules_dialog.cpp
+  widget_image.cpp
 )
 set_target_properties(walklab_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(walklab_widgets PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,7 +1,10 @@
 #include "widgets/connection_matrix.hpp"
 
 #include <QApplication>
+#include <QContextMenuEvent>
+#include <QMenu>
 #include <QDoubleValidator>
+#include <QFontMetrics>
 #include <QHelpEvent>
 #include <QKeyEvent>
 #include <QLineEdit>
@@ -16,6 +19,7 @@
 
 #include "widgets/controller_model.hpp"
 #include "widgets/link_labels.hpp"
+#include "widgets/widget_image.hpp"
 
 namespace walklab::widgets {
 namespace {
@@ -36,13 +40,33 @@ QString row_name(const control::Controller& c, int n) {
 }
 constexpr int kDragThreshold = 4;  // [px] a press that moves less is a click
 
+// A weight in a cell's few characters: whole numbers from 100 (to 9999, which fits a cell),
+// thousands as "12k" beyond, three decimals below 0.005 so that no small weight reads "-0.00".
 QString compact(double v) {
   const double a = std::abs(v);
-  if (a >= 999.5) return QString::number(v, 'g', 3);
+  if (a >= 9999.5) return QString::number(v / 1000.0, 'f', 0) + QLatin1Char('k');
   if (a >= 99.5) return QString::number(v, 'f', 0);
   if (a >= 9.95) return QString::number(v, 'f', 1);
-  if (a >= 0.0005) return QString::number(v, 'f', 2);
+  if (a >= 0.005) return QString::number(v, 'f', 2);
+  if (a >= 0.0005) return QString::number(v, 'f', 3);
   return QStringLiteral("0");
+}
+
+// compact(v), or where that does not fit `width` the same with fewer decimals, then in thousands
+// ("-1.2k", "-1k"); nothing where no form fits (the cell's colour still shows the weight).
+QString fitted(double v, const QFontMetrics& fm, int width) {
+  const QString text = compact(v);
+  if (fm.horizontalAdvance(text) <= width) return text;
+  QStringList shorter;
+  const double a = std::abs(v);
+  if (a >= 0.005 && a < 99.5)
+    for (int decimals : {1, 0})
+      if (a >= 0.5 * std::pow(10.0, -decimals)) shorter << QString::number(v, 'f', decimals);
+  if (a >= 999.5)
+    for (int decimals : {1, 0}) shorter << QString::number(v / 1000.0, 'f', decimals) + QLatin1Char('k');
+  for (const QString& s : shorter)
+    if (fm.horizontalAdvance(s) <= width && s != text) return s;
+  return {};
 }
 
 double network_scale(const control::Controller& c, int network, bool initiation) {
@@ -147,6 +171,24 @@ void ConnectionMatrix::show_initiation(bool initiation) {
   update();
 }
 
+void ConnectionMatrix::contextMenuEvent(QContextMenuEvent* event) {
+  QMenu menu(this);
+  add_save_image_action(menu, *this, QStringLiteral("connection-matrix.png"));
+  menu.exec(event->globalPos());
+}
+
+QFont ConnectionMatrix::small_font() const {
+  QFont small = font();
+  small.setPointSizeF(std::max(6.5, font().pointSizeF() * 0.85));
+  return small;
+}
+
+QString ConnectionMatrix::cell_text(int network, int input) const {
+  const QRect r = cell_rect(network, input).adjusted(1, 1, -1, -1);
+  if (r.width() < 26) return {};
+  return fitted(shown_weight(network, input), QFontMetrics(small_font()), r.width() - 2);
+}
+
 double ConnectionMatrix::shown_weight(int network, int input) const {
   const control::Network& n = model_->controller().networks[network];
   return initiation_ ? n.init[input] : n.walk[input];
@@ -208,8 +250,7 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
   p.setRenderHint(QPainter::Antialiasing, false);
   p.fillRect(rect(), palette().base());
   const Layout l = layout();
-  QFont small = font();
-  small.setPointSizeF(std::max(6.5, font().pointSizeF() * 0.85));
+  const QFont small = small_font();
   const QColor text = palette().color(QPalette::Text);
   const QColor faint = palette().color(QPalette::Mid);
 
@@ -249,18 +290,16 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
       if (on) {
         const QColor fill = diverging_colour(w, scale);
         p.fillRect(r, fill);
-        if (r.width() >= 26) {
-          p.setPen(fill.lightness() < 120 ? Qt::white : QColor(30, 30, 30));
-          p.drawText(r, Qt::AlignCenter, compact(w));
-        }
+        p.setPen(fill.lightness() < 120 ? Qt::white : QColor(30, 30, 30));
+        p.drawText(r, Qt::AlignCenter, cell_text(n, i));
       } else {
         // Pruned: an empty cell, outlined in dots, with the weight a click restores in grey.
         p.fillRect(r, palette().base());
         p.setPen(QPen(faint, 1, Qt::DotLine));
         p.drawRect(r.adjusted(1, 1, -1, -1));
-        if (w != 0.0 && r.width() >= 26) {
+        if (w != 0.0) {
           p.setPen(faint);
-          p.drawText(r, Qt::AlignCenter, compact(w));
+          p.drawText(r, Qt::AlignCenter, cell_text(n, i));
         }
       }
       if (reference_ && is_edited(n, i)) {

@@ -44,6 +44,9 @@ class ConnectionMatrix : public QWidget {
   bool showing_initiation() const { return initiation_; }
   /// The weight of link (network, input) the cells show.
   double shown_weight(int network, int input) const;
+  /// The text its cell shows: the weight in as few characters as fit the cell ("-1233", or
+  /// "-1.2k" in a narrow one); empty where the cell is too narrow for any.
+  QString cell_text(int network, int input) const;
   /// The walker as it came in (opened, loaded, adopted, saved): links whose shown weight or
   /// whose being pruned differs from it are marked, so that hand edits show.
   void set_reference(const control::Controller& reference);
@@ -54,6 +57,7 @@ class ConnectionMatrix : public QWidget {
 
  protected:
   void paintEvent(QPaintEvent*) override;
+  void contextMenuEvent(QContextMenuEvent*) override;  ///< Save image…
   void mousePressEvent(QMouseEvent*) override;
   void mouseMoveEvent(QMouseEvent*) override;
   void mouseReleaseEvent(QMouseEvent*) override;
@@ -71,6 +75,8 @@ class ConnectionMatrix : public QWidget {
     int left = 0, top = 0, cell_w = 30, cell_h = 26;
   };
   Layout layout() const;
+  /// The cells' and headers' font, a little smaller than the widget's.
+  QFont small_font() const;
   /// [px] the network names' column: kRowHeader or the longest name.
   int row_header_width() const;
   /// A weight change of one wheel notch or ten pixels of drag: 2 % of the network's largest

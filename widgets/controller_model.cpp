@@ -1,5 +1,7 @@
 #include "widgets/controller_model.hpp"
 
+#include "widgets/link_labels.hpp"
+
 #include <QUndoCommand>
 
 namespace walklab::widgets {
@@ -36,9 +38,9 @@ class ControllerEdit : public QUndoCommand {
   bool joins_;
 };
 
+// As the matrix and the diagram name a link: "upper body ← φk,st".
 QString link_name(const control::Controller& c, int network, int input) {
-  return QString::fromStdString(c.network_names[network]) + QStringLiteral(" ← ") +
-         QString::fromStdString(c.input_names[input]);
+  return readable_name(c.network_names[network]) + QStringLiteral(" ← ") + input_symbol(c.input_names[input]);
 }
 
 }  // namespace

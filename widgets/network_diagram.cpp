@@ -1,6 +1,8 @@
 #include "widgets/network_diagram.hpp"
 
+#include <QContextMenuEvent>
 #include <QHelpEvent>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -13,6 +15,7 @@
 #include "widgets/connection_matrix.hpp"
 #include "widgets/controller_model.hpp"
 #include "widgets/link_labels.hpp"
+#include "widgets/widget_image.hpp"
 
 namespace walklab::widgets {
 
@@ -26,7 +29,8 @@ NetworkDiagram::NetworkDiagram(ControllerModel* model, QWidget* parent)
   setToolTip(
       tr("Link width: |weight| × the input's range over the last stride (its contribution); "
          "red positive, blue negative; pruned links are not drawn. Point at an input or a "
-         "network to see its links alone, listed strongest first"));
+         "network to see its links alone, listed strongest first. Right-click: one width scale "
+         "for all networks or each its own, and Save image…"));
 }
 
 void NetworkDiagram::append(const std::vector<SimSample>& samples) {
@@ -207,14 +211,13 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
       tr("outputs"));  // a network's torque, to its motor (stance hip for inter leg: Cost by motor)
   p.setFont(font());
 
-  // Links: width by contribution, normalised per network so each network's strongest link is thick.
+  // Links: width by contribution, on one scale for all networks or on each network's own.
   constexpr double kMaxWidth = 9.0;
   for (int n = 0; n < c.network_count; ++n) {
-    double strongest = 0.0;
-    for (int i = 0; i < c.input_count; ++i) strongest = std::max(strongest, contribution(n, i));
+    const double thickest = strongest(n);
     for (int i = 0; i < c.input_count; ++i) {
       if (!c.networks[n].mask[i]) continue;
-      const double share = strongest > 0 ? contribution(n, i) / strongest : 0.0;
+      const double share = thickest > 0 ? contribution(n, i) / thickest : 0.0;
       const double w = c.networks[n].walk[i];
       QColor colour = diverging_colour(w, std::abs(w) > 0 ? std::abs(w) : 1.0);
       colour.setAlphaF(in_focus(n, i) ? 0.35 + 0.65 * std::sqrt(share) : 0.06);
@@ -266,11 +269,40 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
                Qt::AlignLeft | Qt::AlignVCenter, readable_name(c.network_names[n]));
   }
   p.setFont(font());
-  if (readings_.size() < 2) {
-    p.setPen(palette().color(QPalette::Mid));
-    p.drawText(QRectF(0, height() - fm.height() - 4, width(), fm.height()), Qt::AlignCenter,
-               tr("widths appear once the walker moves"));
-  }
+  p.setPen(palette().color(QPalette::Mid));
+  p.drawText(QRectF(0, height() - fm.height() - 4, width(), fm.height()), Qt::AlignCenter, scale_text());
+}
+
+double NetworkDiagram::strongest(int network) const {
+  const control::Controller& c = model_->controller();
+  double most = 0.0;
+  for (int n = 0; n < c.network_count; ++n)
+    if (shared_scale_ || n == network)
+      for (int i = 0; i < c.input_count; ++i)
+        if (c.networks[n].mask[i]) most = std::max(most, contribution(n, i));
+  return most;
+}
+
+void NetworkDiagram::set_shared_scale(bool shared) {
+  shared_scale_ = shared;
+  update();
+}
+
+QString NetworkDiagram::scale_text() const {
+  if (readings_.size() < 2) return tr("widths appear once the walker moves");
+  if (!shared_scale_) return tr("widths: each network's strongest link the thickest");
+  return tr("widths: one scale, the thickest %1 N m").arg(strongest(0), 0, 'f', 1);
+}
+
+void NetworkDiagram::contextMenuEvent(QContextMenuEvent* event) {
+  QMenu menu(this);
+  QAction* shared = menu.addAction(tr("One width scale for all networks"));
+  shared->setCheckable(true);
+  shared->setChecked(shared_scale_);
+  connect(shared, &QAction::toggled, this, &NetworkDiagram::set_shared_scale);
+  menu.addSeparator();
+  add_save_image_action(menu, *this, QStringLiteral("network-diagram.png"));
+  menu.exec(event->globalPos());
 }
 
 }  // namespace walklab::widgets

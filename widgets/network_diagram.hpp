@@ -6,7 +6,10 @@
 // negative. A pruned link is not drawn, so a sparse network reads at a glance. The 2D walker
 // feeds it every recorded step; the 3D walker, which records no history, one reading of its
 // inputs per refreshed frame (about 60 a second at 1×), which gives the same spread to within
-// the inputs' change in a frame. GUI thread only.
+// the inputs' change in a frame. Widths share one scale over all networks (the strongest link
+// anywhere is the thickest), so that networks compare; or, to read a weak network's own
+// structure, each network's strongest link is the thickest (set_shared_scale(false), also in the
+// context menu, with Save image…). GUI thread only.
 #include <QWidget>
 #include <array>
 #include <deque>
@@ -37,6 +40,12 @@ class NetworkDiagram : public QWidget {
 
   QSize sizeHint() const override { return {520, 520}; }
 
+  /// One width scale for all networks (the default), or each network its own.
+  void set_shared_scale(bool shared);
+  bool shared_scale() const { return shared_scale_; }
+  /// What the widths mean now, as the diagram's last line says it.
+  QString scale_text() const;
+
   /// The input or network under the mouse (-1 for none): its links are drawn, the rest faded, and
   /// focus_summary() lists them, strongest first (also the tooltip), so that one network's or
   /// one input's links can be read out of a full network's tangle.
@@ -51,6 +60,7 @@ class NetworkDiagram : public QWidget {
   void paintEvent(QPaintEvent*) override;
   void mouseMoveEvent(QMouseEvent*) override;
   void leaveEvent(QEvent*) override;
+  void contextMenuEvent(QContextMenuEvent*) override;
   bool event(QEvent*) override;  ///< the tooltip: the focus's links, else what the widths mean
 
  private:
@@ -65,6 +75,9 @@ class NetworkDiagram : public QWidget {
   bool in_focus(int network, int input) const;
   int focus_input_ = -1;
   int focus_network_ = -1;
+  bool shared_scale_ = true;
+  /// The strongest contribution of network n's links, or of all networks' with a shared scale.
+  double strongest(int network) const;
 
   ControllerModel* model_;
   struct Reading {

@@ -58,6 +58,7 @@
 #include "widgets/scene_view3d.hpp"
 #include "widgets/step_chart.hpp"
 #include "widgets/trial_rules_dialog.hpp"
+#include "widgets/widget_image.hpp"
 #include "widgets/telemetry_plot.hpp"
 
 namespace walklab::gui {
@@ -319,6 +320,16 @@ void MainWindow::build_menus() {
                                                       QDir::home().filePath(QStringLiteral("walklab-telemetry.csv")),
                                                       tr("CSV (*.csv)"));
     if (!path.isEmpty()) export_telemetry(path);
+  });
+  // The controller as figures (also in the two views' context menus), at twice their size.
+  QMenu* images = file->addMenu(tr("Save &image of"));
+  images->addAction(tr("the &connection matrix…"), this, [this] {
+    show_tab(matrix_);  // drawn at its size in the window
+    widgets::ask_save_widget_image(*matrix_, QStringLiteral("connection-matrix.png"));
+  });
+  images->addAction(tr("the &network diagram…"), this, [this] {
+    show_tab(diagram_);
+    widgets::ask_save_widget_image(*diagram_, QStringLiteral("network-diagram.png"));
   });
   record_action_ = file->addAction(tr("Record &video…"), this, &MainWindow::ask_recording);
   stop_record_action_ = file->addAction(tr("S&top recording"), this, &MainWindow::stop_recording);

@@ -482,10 +482,12 @@ cv::Mat survival_figure(const analysis::SurvivalTable& t, const std::string& tit
   cv::Mat image(size, CV_8UC3, kFigurePaper);
   const cv::Scalar fixed_frame(40, 40, 40), rsil_frame(0, 140, 255);
 
+  // One controller's figure is its network's links, kept or pruned: no fractions, no RSIL.
+  const bool one = t.controllers == 1;
   std::string heading = title;
   if (heading.empty()) {
-    heading = "Connections remaining after pruning";
-    if (t.controllers > 0) heading += " (" + std::to_string(t.controllers) + " runs)";
+    heading = one ? "The controller's links: kept or pruned" : "Connections remaining after pruning";
+    if (t.controllers > 1) heading += " (" + std::to_string(t.controllers) + " runs)";
   }
   draw_text(image, heading, {size.width / 2, 40}, 0.8, kFigureInk, Align::kCentre, 2);
 
@@ -505,7 +507,10 @@ cv::Mat survival_figure(const analysis::SurvivalTable& t, const std::string& tit
       const double v = t.at(i, n);
       const cv::Rect cell(x0 + n * cell_w, y, cell_w, cell_h);
       cv::rectangle(image, cell, survival_colour(v), cv::FILLED);
-      std::snprintf(text, sizeof text, "%.2f", v);
+      if (one)
+        std::snprintf(text, sizeof text, "%s", v > 0.5 ? "kept" : "pruned");
+      else
+        std::snprintf(text, sizeof text, "%.2f", v);
       const bool fixed = t.is_fixed(i, n);
       const cv::Scalar ink = v > 0.55 ? kFigurePaper : kFigureInk;
       draw_text(image, text, {cell.x + cell_w / 2, cell.y + cell_h / 2}, 0.55, ink, Align::kCentre,
@@ -524,7 +529,7 @@ cv::Mat survival_figure(const analysis::SurvivalTable& t, const std::string& tit
       const cv::Rect cell(x0 + n * cell_w + 2, y0 + i * cell_h + 2, cell_w - 4, cell_h - 4);
       if (t.is_fixed(i, n))
         cv::rectangle(image, cell, fixed_frame, 2);
-      else if (t.at(i, n) >= rsil_threshold - 1e-9)
+      else if (!one && t.at(i, n) >= rsil_threshold - 1e-9)
         cv::rectangle(image, cell, rsil_frame, 3);
     }
   cv::rectangle(image, cv::Rect(x0, y0, columns * cell_w, rows * cell_h), kFigureInk, 1);
@@ -532,6 +537,18 @@ cv::Mat survival_figure(const analysis::SurvivalTable& t, const std::string& tit
   // Legend: the colour scale and what the frames mean.
   const int ly = y0 + rows * cell_h + 40;
   const int bar_w = 300, bar_h = 16;
+  if (one) {
+    const int sw = 36;
+    cv::rectangle(image, cv::Rect(x0, ly - 4, sw, 22), survival_colour(1.0), cv::FILLED);
+    draw_text(image, "kept", {x0 + sw + 10, ly + 7}, 0.5, kFigureInk, Align::kLeft, 1, true);
+    cv::rectangle(image, cv::Rect(x0 + 130, ly - 4, sw, 22), survival_colour(0.0), cv::FILLED);
+    cv::rectangle(image, cv::Rect(x0 + 130, ly - 4, sw, 22), kFigureInk, 1);
+    draw_text(image, "pruned", {x0 + 130 + sw + 10, ly + 7}, 0.5, kFigureInk, Align::kLeft, 1, true);
+    cv::rectangle(image, cv::Rect(x0 + 280, ly - 4, sw, 22), fixed_frame, 2);
+    draw_text(image, "local or bias: never pruned", {x0 + 280 + sw + 10, ly + 7}, 0.5, kFigureInk,
+              Align::kLeft, 1, true);
+    return image;
+  }
   for (int x = 0; x < bar_w; ++x)
     cv::line(image, {x0 + x, ly}, {x0 + x, ly + bar_h}, survival_colour(x / (bar_w - 1.0)), 1);
   cv::rectangle(image, cv::Rect(x0, ly, bar_w, bar_h), kFigureInk, 1);

@@ -25,6 +25,7 @@
 #include "widgets/network_diagram.hpp"
 #include "widgets/push_panel.hpp"
 #include "widgets/telemetry_plot.hpp"
+#include "widgets/widget_image.hpp"
 
 namespace walklab::test {
 
@@ -192,6 +193,27 @@ void HistoryFilesTest::network_diagram_widths_follow_contributions() {
   point_at(d->input_point(local));
   QCOMPARE(d->focus_input(), local);
   QVERIFY2(d->focus_summary().contains(QStringLiteral(": 1 link<br>")), qPrintable(d->focus_summary()));
+  // The widths' scale is said: one for all networks, the thickest link's contribution in N m,
+  // or each network's own.
+  double thickest = 0.0;
+  for (int k = 0; k < c.network_count; ++k)
+    for (int i = 0; i < c.input_count; ++i) thickest = std::max(thickest, d->contribution(k, i));
+  QCOMPARE(d->scale_text(), QStringLiteral("widths: one scale, the thickest %1 N m").arg(thickest, 0, 'f', 1));
+  d->set_shared_scale(false);
+  QVERIFY2(d->scale_text().contains(QStringLiteral("each network")), qPrintable(d->scale_text()));
+
+  // Save image: the diagram as drawn, at twice its size; a path that cannot be written says so.
+  QTemporaryDir dir;
+  d->resize(400, 300);
+  const QString path = dir.filePath(QStringLiteral("diagram.png"));
+  QString error;
+  QVERIFY2(widgets::save_widget_image(*d, path, &error), qPrintable(error));
+  const QImage image(path);
+  QCOMPARE(image.size(), QSize(800, 600));
+  QVERIFY(image.pixelColor(0, 0) != image.pixelColor(image.width() / 2, image.height() / 2) ||
+          image.pixelColor(0, 0) != image.pixelColor(image.width() / 4, image.height() / 3));
+  QVERIFY(!widgets::save_widget_image(*d, dir.filePath(QStringLiteral("no-such-folder/d.png")), &error));
+  QVERIFY2(error.contains(QStringLiteral("no-such-folder")), qPrintable(error));
 }
 
 void HistoryFilesTest::record_writes_video() {

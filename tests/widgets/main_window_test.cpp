@@ -372,6 +372,47 @@ void MainWindowTest::matrix_shows_and_edits_the_initiation_weights() {
   QTRY_COMPARE(w->simulation().snapshot()->controller.networks[n].init[i], after.networks[n].init[i]);
 }
 
+// Every shipped 2D walker's weights read in their cells, at the matrix's narrowest and at its
+// size: no exponent,
+// no "-0.00", nothing wider than the cell, and the number is the weight to its shown precision
+// (rsil.json has a weight of -1233, which read "23e+" in a cell).
+void MainWindowTest::matrix_cells_show_every_weight_readably() {
+  widgets::ControllerModel model;
+  widgets::ConnectionMatrix matrix(&model);
+  for (const char* name : {"rsil.json", "fil.json", "fil-cmaes.json", "sil.json"})
+  for (const bool narrowest : {true, false}) {
+    model.reset(io::load_controller(asset(std::string("controllers/") + name)));
+    matrix.resize(narrowest ? matrix.minimumSizeHint() : matrix.sizeHint());
+    const control::Controller& c = model.controller();
+    QFont small = matrix.font();
+    small.setPointSizeF(std::max(6.5, matrix.font().pointSizeF() * 0.85));
+    const QFontMetrics fm(small);
+    int shown = 0;
+    for (int n = 0; n < c.network_count; ++n)
+      for (int i = 0; i < c.input_count; ++i) {
+        const QString text = matrix.cell_text(n, i);
+        if (text.isEmpty() || !c.networks[n].mask[i]) continue;
+        ++shown;
+        const double w = c.networks[n].walk[i];
+        const QString where = QStringLiteral("%1 (%2, %3): \"%4\" for %5").arg(name).arg(n).arg(i).arg(text).arg(w);
+        QVERIFY2(!text.contains(QLatin1Char('e')) && text != QStringLiteral("-0.00"), qPrintable(where));
+        QVERIFY2(fm.horizontalAdvance(text) <= matrix.cell_rect(n, i).width() - 4, qPrintable(where));
+        // Within half a unit of its last digit.
+        const bool thousands = text.endsWith(QLatin1Char('k'));
+        const QString number = thousands ? text.chopped(1) : text;
+        const auto point = number.indexOf(QLatin1Char('.'));
+        const double unit = std::pow(10.0, point < 0 ? 0 : -(number.size() - point - 1)) * (thousands ? 1000.0 : 1.0);
+        QVERIFY2(std::abs(number.toDouble() * (thousands ? 1000.0 : 1.0) - w) <= 0.5 * unit + 1e-9, qPrintable(where));
+      }
+    QVERIFY2(shown > 0, name);
+  }
+  model.reset(io::load_controller(asset("controllers/rsil.json")));
+  matrix.resize(matrix.sizeHint());
+  const int local = model.controller().networks[0].local_angle;
+  model.set_weight(0, local, -0.003);
+  QCOMPARE(matrix.cell_text(0, local), QStringLiteral("-0.003"));
+}
+
 void MainWindowTest::push_changes_velocity() {
   auto w = make_window();
   w->show();

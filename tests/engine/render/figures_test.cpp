@@ -386,5 +386,31 @@ TEST(SurvivalFigure, CellColoursFollowTheValues) {
   EXPECT_GT(colour_distance(cv::Vec3b(255, 255, 255), survival_colour(1.0)), 300);
 }
 
+// One controller's figure is its links, kept or pruned: no RSIL frames (a fraction of one run
+// says nothing of RSIL), while a table of several runs frames the links most of them kept.
+TEST(SurvivalFigure, OneControllerShowsKeptAndPrunedWithoutRsilFrames) {
+  analysis::SurvivalTable t;
+  t.inputs = {"a", "b"};
+  t.networks = {"n1", "n2"};
+  t.values = {1.0, 0.0, 1.0, 1.0};
+  t.fixed.assign(4, false);
+  const auto rsil_pixels = [](const cv::Mat& image) {
+    cv::Mat mask;
+    cv::inRange(image, cv::Scalar(0, 139, 254), cv::Scalar(1, 141, 255), mask);
+    return cv::countNonZero(mask);
+  };
+  t.controllers = 5;
+  EXPECT_GT(rsil_pixels(survival_figure(t)), 500);
+  t.controllers = 1;
+  const cv::Mat one = survival_figure(t);
+  EXPECT_EQ(rsil_pixels(one), 0);
+  for (double v : {0.0, 1.0}) {
+    const cv::Scalar c = survival_colour(v);
+    cv::Mat mask;
+    cv::inRange(one, c - cv::Scalar(1, 1, 1), c + cv::Scalar(1, 1, 1), mask);
+    EXPECT_GT(cv::countNonZero(mask), 1500) << v;
+  }
+}
+
 }  // namespace
 }  // namespace walklab::render
