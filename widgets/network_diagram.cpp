@@ -80,7 +80,17 @@ double NetworkDiagram::contribution(int n, int i) const {
   if (!c.networks[n].mask[i]) return 0.0;
   // A constant input (the bias) contributes its value, not a spread.
   const double reach = i == c.bias_input() ? 1.0 : spread_[i];
-  return std::abs(c.networks[n].walk[i]) * reach;
+  return std::abs(weight(n, i)) * reach;
+}
+
+double NetworkDiagram::weight(int n, int i) const {
+  const control::Network& net = model_->controller().networks[n];
+  return initiation_ ? net.init[i] : net.walk[i];
+}
+
+void NetworkDiagram::show_initiation(bool initiation) {
+  initiation_ = initiation;
+  update();
 }
 
 NetworkDiagram::Geometry NetworkDiagram::geometry() const {
@@ -142,7 +152,7 @@ QString NetworkDiagram::focus_summary() const {
                                               : readable_name(c.network_names[l.n]);
     text += tr("<br>%1: W %2, %3 N m")
                 .arg(other)
-                .arg(c.networks[l.n].walk[l.i], 0, 'g', 3)
+                .arg(weight(l.n, l.i), 0, 'g', 3)
                 .arg(l.share, 0, 'f', 1);
   }
   if (links.size() > kListed) text += tr("<br>… and %1 more").arg(links.size() - kListed);
@@ -218,7 +228,7 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
     for (int i = 0; i < c.input_count; ++i) {
       if (!c.networks[n].mask[i]) continue;
       const double share = thickest > 0 ? contribution(n, i) / thickest : 0.0;
-      const double w = c.networks[n].walk[i];
+      const double w = weight(n, i);
       QColor colour = diverging_colour(w, std::abs(w) > 0 ? std::abs(w) : 1.0);
       colour.setAlphaF(in_focus(n, i) ? 0.35 + 0.65 * std::sqrt(share) : 0.06);
       p.setPen(QPen(colour, 0.6 + kMaxWidth * share, Qt::SolidLine, Qt::RoundCap));
@@ -289,9 +299,10 @@ void NetworkDiagram::set_shared_scale(bool shared) {
 }
 
 QString NetworkDiagram::scale_text() const {
-  if (readings_.size() < 2) return tr("widths appear once the walker moves");
-  if (!shared_scale_) return tr("widths: each network's strongest link the thickest");
-  return tr("widths: one scale, the thickest %1 N m").arg(strongest(0), 0, 'f', 1);
+  const QString weights = initiation_ ? tr("initiation weights W_init · ") : QString();
+  if (readings_.size() < 2) return weights + tr("widths appear once the walker moves");
+  if (!shared_scale_) return weights + tr("widths: each network's strongest link the thickest");
+  return weights + tr("widths: one scale, the thickest %1 N m").arg(strongest(0), 0, 'f', 1);
 }
 
 void NetworkDiagram::contextMenuEvent(QContextMenuEvent* event) {

@@ -40,6 +40,10 @@ class NetworkDiagram : public QWidget {
 
   QSize sizeHint() const override { return {520, 520}; }
 
+  /// Draws the initiation weights W_init rather than the walking ones (as the matrix shows them),
+  /// and says so in its last line.
+  void show_initiation(bool initiation);
+  bool showing_initiation() const { return initiation_; }
   /// One width scale for all networks (the default), or each network its own.
   void set_shared_scale(bool shared);
   bool shared_scale() const { return shared_scale_; }
@@ -76,6 +80,9 @@ class NetworkDiagram : public QWidget {
   int focus_input_ = -1;
   int focus_network_ = -1;
   bool shared_scale_ = true;
+  bool initiation_ = false;
+  /// The weight of link (n, i) drawn: walking or initiation.
+  double weight(int network, int input) const;
   /// The strongest contribution of network n's links, or of all networks' with a shared scale.
   double strongest(int network) const;
 

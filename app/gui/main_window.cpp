@@ -225,6 +225,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   controller_layout->addWidget(
       titled(tr("PD gains of the local links (physical units)"), pd_tuner_, this));
   diagram_ = new widgets::NetworkDiagram(model_, this);
+  connect(init_weights, &QRadioButton::toggled, diagram_, &widgets::NetworkDiagram::show_initiation);
   controller_layout->addWidget(
       titled(tr("Network: link width = contribution over the last stride"), diagram_, this), 1);
   push_panel_ = new widgets::PushPanel(this);

@@ -26,6 +26,7 @@
 #include "widgets/controller_model.hpp"
 #include "widgets/message_bar.hpp"
 #include "widgets/motor_cost_table.hpp"
+#include "widgets/network_diagram.hpp"
 #include "widgets/pd_tuner.hpp"
 #include "widgets/playback_bar.hpp"
 #include "widgets/push_panel.hpp"
@@ -361,6 +362,9 @@ void MainWindowTest::matrix_shows_and_edits_the_initiation_weights() {
   QCOMPARE(matrix->shown_weight(n, i), before.networks[n].walk[i]);
   init->click();
   QVERIFY(matrix->showing_initiation());
+  QVERIFY(w->network_diagram()->showing_initiation());  // the diagram draws what the matrix shows
+  QVERIFY2(w->network_diagram()->scale_text().startsWith(QStringLiteral("initiation weights")),
+           qPrintable(w->network_diagram()->scale_text()));
   QCOMPARE(matrix->shown_weight(n, i), before.networks[n].init[i]);
   const QPointF at = matrix->cell_rect(n, i).center();
   QWheelEvent wheel(at, matrix->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
