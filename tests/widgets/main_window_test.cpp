@@ -198,9 +198,9 @@ void MainWindowTest::pd_tuner_changes_matrix_and_simulation() {
   w->controller_model().undo_stack()->undo();
   QVERIFY(std::abs(kp->value() - old_kp) < 0.05);
   QVERIFY(w->pd_tuner()->spin_box(n, widgets::PdTuner::kSetPoint)->styleSheet().isEmpty());
-  // sil.json's swing knee has a kp of 1 N m/rad and a set point beyond the knee's range: the
-  // set point is greyed and says why.
-  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/sil.json"))));
+  // Session 17's sil.json (a fixed file: the shipped one may be replaced) has a swing knee kp
+  // of 1 N m/rad and a set point beyond the knee's range: the set point is greyed and says why.
+  QVERIFY(w->open_controller(QString::fromStdString(asset("runs/cmaes-sil72-work-flight-k3-s55/winner-400.json"))));
   QDoubleSpinBox* set_point = w->pd_tuner()->spin_box(inputs::kSwingKneeNetwork, widgets::PdTuner::kSetPoint);
   QVERIFY(!set_point->styleSheet().isEmpty());
   QVERIFY2(set_point->toolTip().startsWith(QStringLiteral("No set point")), qPrintable(set_point->toolTip()));
@@ -349,7 +349,7 @@ void MainWindowTest::ended_trial_offers_a_restart() {
 void MainWindowTest::matrix_shows_and_edits_the_initiation_weights() {
   auto w = make_window();
   w->show();
-  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/sil.json"))));
+  QVERIFY(w->open_controller(QString::fromStdString(asset("runs/cmaes-sil72-work-flight-k3-s55/winner-400.json"))));
   auto* init = w->findChild<QRadioButton*>(QStringLiteral("weights_init"));
   auto* t_init = w->findChild<QLabel*>(QStringLiteral("t_init"));
   QVERIFY(init && t_init);
