@@ -109,7 +109,10 @@ ConnectionMatrix::ConnectionMatrix(ControllerModel* model, QWidget* parent)
   click_timer_.setSingleShot(true);
   click_timer_.setInterval(QApplication::doubleClickInterval());
   connect(&click_timer_, &QTimer::timeout, this, [this] {
-    if (pending_network_ >= 0) model_->toggle_link(pending_network_, pending_input_);
+    // A local or bias link is not prunable: the click says so where it was, rather than nothing.
+    if (pending_network_ >= 0 && !model_->toggle_link(pending_network_, pending_input_))
+      QToolTip::showText(mapToGlobal(cell_rect(pending_network_, pending_input_).center()),
+                         tooltip_text(pending_network_, pending_input_), this);
     pending_network_ = pending_input_ = -1;
   });
 }

@@ -255,8 +255,11 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   // 1600x1000, or as much of a smaller screen as it leaves (a panel, the title bar).
   const QRect available = screen() ? screen()->availableGeometry() : QRect(0, 0, 1600, 1000);
   resize(std::min(1600, available.width() - 20), std::min(1000, available.height() - 40));
-  // The controller's matrix is about 600 px wide: give it that, or 42 % of a narrower window.
-  const int side = std::min(620, width() * 42 / 100);
+  // The controller's matrix is about 600 px wide: give it that, or 42 % of a narrower window,
+  // but its whole narrowest width where the scene keeps 600 px (a 1280 px screen), so that no
+  // column of the matrix hides behind a scroll bar.
+  const int matrix_needs = matrix_->minimumSizeHint().width() + kSidePanelMargins;
+  const int side = std::max(std::min(620, width() * 42 / 100), std::min(matrix_needs, width() - 600));
   split_->setSizes({width() - side, side});
   if (options_.use_settings) {
     QSettings settings;

@@ -13,6 +13,7 @@
 #include <QRadioButton>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QToolTip>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QWheelEvent>
@@ -104,6 +105,9 @@ void MainWindowTest::matrix_click_toggles_link_in_simulation() {
   QVERIFY(w->simulation().snapshot()->controller.networks[n].mask[local]);
   QCOMPARE(w->simulation().snapshot()->controller_revision, revision);
   QVERIFY(matrix->tooltip_text(n, local).contains(QStringLiteral("not prunable")));
+  // ... and says why where it was clicked.
+  QTRY_VERIFY(QToolTip::isVisible());
+  QVERIFY2(QToolTip::text().contains(QStringLiteral("not prunable")), qPrintable(QToolTip::text()));
   QVERIFY(matrix->tooltip_text(n, i).contains(QStringLiteral("upper body")));
   QVERIFY(matrix->tooltip_text(n, i).contains(QStringLiteral("stance_thigh_angle")));
 }
