@@ -119,7 +119,7 @@ RunConfig tiny_config(std::uint64_t seed) {
   config.population = 8;
   config.generations = 3;
   config.seed = seed;
-  config.trial.max_time = 1.5;  // short trials: the test checks bookkeeping, not walking
+  config.trial.max_time = 0.8;  // short trials: the test checks bookkeeping, not walking
   return config;
 }
 

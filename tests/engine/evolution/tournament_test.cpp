@@ -156,7 +156,7 @@ TEST(Tournament, FewestFallsPickTakesTheSteadiestElite) {
 // ramp from 0 to 1 over 4), not the last generation's 0.5.
 TEST(Tournament, DefaultRoughnessIsTheLastScheduleStepPassed) {
   RunConfig config;
-  config.trial.max_time = 3.0;
+  config.trial.max_time = 1.5;  // enough terrain under the walker to tell two roughnesses apart
   config.roughness = 0.0;
   config.roughness_end = 1.0;
   config.roughness_generations = 4;
