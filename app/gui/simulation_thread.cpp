@@ -120,8 +120,8 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
   if (!requested_config_) config_.torque_budget = trial::paper_torque_budget(controller_.topology);
   if (rules_) trial::apply_rules(*rules_, config_);
   trial::TrialConfig config = config_;
-  config.measure_contact_work = true;
-  external_force_peak_ = 0.0;  // nothing has pushed the new trial (a branch's neither)  // the transitions' strike loss (7 % of a step)
+  config.measure_contact_work = true;  // the transitions' strike loss (7 % of a step)
+  external_force_peak_ = 0.0;           // nothing has pushed the new trial (a branch's neither)
   if (from) {
     // A branch continues the trial it came from: the budget it has not yet spent.
     config.torque_budget = std::max(1e-9, config_.torque_budget - spent);
