@@ -66,6 +66,8 @@ nlohmann::json to_json(const trial::TrialResult& r) {
           {"torque_cost", r.torque_cost},
           {"positive_work_j", r.positive_work},
           {"cmt", r.cmt},
+          {"pooled_positive_work_j", r.pooled_positive_work},
+          {"cmt_pooled", r.cmt_pooled},
           {"steps", r.heel_strikes},
           {"step_length_m", r.step_length},
           {"speed_mps", r.speed},
@@ -187,6 +189,7 @@ nlohmann::json walked_metrics_json(const trial::EvaluationSummary& s) {
   const bool walked = s.walked() > 0;
   return {{"cmt_mean", mean_or_null(walked, s.cmt_mean)},
           {"cmt_std", mean_or_null(walked, s.cmt_std)},
+          {"cmt_pooled_mean", mean_or_null(walked, s.cmt_pooled_mean)},
           {"speed_mean", mean_or_null(walked, s.speed_mean)},
           {"step_length_mean", mean_or_null(walked, s.step_length_mean)},
           {"double_stance_percent", mean_or_null(walked, s.double_stance_percent)}};

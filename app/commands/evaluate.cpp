@@ -78,6 +78,10 @@ int run_evaluate(const EvaluateOptions& o) {
     std::cout << std::fixed << std::setprecision(3) << s.trials << " trials: " << s.fall_percent << " % fell, distance "
               << s.distance_mean << " ± " << s.distance_std << " m\n"
               << describe_walked_metrics(s) << "\n";
+    if (s.walked() > 0)
+      std::cout << "Cmt with the motors' powers summed before the negative part is dropped (a diagnostic, not the "
+                   "paper's W+): "
+                << s.cmt_pooled_mean << "\n";
     if (s.cmt_all_trials > 0)
       std::cout << "over all " << s.cmt_all_trials << " trials past the start (" << trial::kStartDistance
                 << " m), falls included as in Table 4: Cmt " << s.cmt_all_mean << " ± " << s.cmt_all_std << "\n";

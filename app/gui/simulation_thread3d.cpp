@@ -152,6 +152,8 @@ trial::TrialResult SimulationThread3D::total_result() const {
   r.fitness = r.fall_reason == trial::FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
   r.torque_cost += cost_offset_;
   r.positive_work += work_offset_;
+  // pooled_positive_work and cmt_pooled (evaluate's diagnostic, not shown here) stay the
+  // branch's own trial's.
   r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
   r.cmt = trial::cost_of_transport(r.positive_work, params_.total_mass(), params_.gravity, r.distance);
   return r;

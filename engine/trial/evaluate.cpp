@@ -81,6 +81,7 @@ EvaluationSummary summarise(const std::vector<TrialResult>& results) {
   s.cmt_all_mean = cmt_all.mean;
   s.cmt_all_std = cmt_all.std;
   s.cmt_all_trials = cmt_all.n;
+  s.cmt_pooled_mean = mean_std(results, true, [](const TrialResult& r) { return r.cmt_pooled; }).mean;
   s.speed_mean = mean_std(results, true, [](const TrialResult& r) { return r.speed; }).mean;
   s.step_length_mean = mean_std(results, true, [](const TrialResult& r) { return r.step_length; }).mean;
   s.double_stance_percent = mean_std(results, true, [](const TrialResult& r) { return r.double_stance_percent; }).mean;

@@ -43,6 +43,9 @@ struct EvaluationSummary {
   double cmt_all_mean = 0.0;
   double cmt_all_std = 0.0;
   int cmt_all_trials = 0;
+  /// TrialResult::cmt_pooled over the same trials as cmt_mean: Cmt were the motors' powers
+  /// summed before the negative part is dropped (a diagnostic of W⁺'s definition, not the paper's).
+  double cmt_pooled_mean = 0.0;
   double speed_mean = 0.0;
   double step_length_mean = 0.0;
   double double_stance_percent = 0.0;

@@ -191,9 +191,11 @@ void Trial2D::run() {
 void Trial2D::account(const State& before) {
   const double h = params_.time_step;
   const int stance = stance_.stance();
+  double motors_power = 0.0;
   for (int leg = 0; leg < 2; ++leg)
     for (int joint = 0; joint < 3; ++joint) {
       const double torque = info_.applied.at(joint, leg), rate = joint_rate(state_.qd, joint, leg);
+      motors_power += torque * rate;
       if (config_.budget_counts_work) {
         double torque_time = 0.0;  // reported per role below; the budget spends work instead
         add_motor_work(torque, rate, h, torque_time, result_.positive_work);
@@ -212,6 +214,7 @@ void Trial2D::account(const State& before) {
         result_.torque_cost +=
             config_.budget_counts_work ? budget_power(config_, info_.limits.at(joint, leg), rate) * h : limit_cost;
     }
+  if (motors_power > 0.0) result_.pooled_positive_work += motors_power * h;
 
   // The ground's work over the step: force times the point's displacement, h v with v the new
   // velocity through the step's Jacobian (semi-implicit Euler moves the points so).

@@ -192,6 +192,13 @@ struct TrialResult {
   double torque_cost = 0.0;     ///< [N m s] Σ ∫|τ| dt over the six motors (eq. 4), and the limits with TrialConfig::limits_in_budget; [J] Σ ∫|τ φ̇| dt with TrialConfig::budget_counts_work
   double positive_work = 0.0;   ///< [J] Σ ∫ max(0, τ φ̇) dt over the six motors
   double cmt = 0.0;             ///< mechanical cost of transport W⁺ / (m g d) (§3.3)
+  /// [J] ∫ max(0, Σ τ φ̇) dt: the positive part of the motors' summed power, as if they drew on
+  /// one supply that takes back what a braking joint gives (regenerative drives). The paper
+  /// defines W⁺ only in words (§3.3); SPEC §7 and `positive_work` charge each joint's positive
+  /// power alone, which is never less. A diagnostic of how much the definition could matter,
+  /// never in a budget or a fitness [A].
+  double pooled_positive_work = 0.0;
+  double cmt_pooled = 0.0;      ///< pooled_positive_work / (m g d)
   int heel_strikes = 0;         ///< foot touchdowns after the start (steps)
   double step_length = 0.0;     ///< [m] mean ankle-to-ankle distance at touchdown
   double speed = 0.0;           ///< [m/s] distance / time
@@ -275,6 +282,7 @@ class GaitTally {
     r.fitness = r.fall_reason == FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
     r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
     r.cmt = cost_of_transport(r.positive_work, mass, gravity, r.distance);
+    r.cmt_pooled = cost_of_transport(r.pooled_positive_work, mass, gravity, r.distance);
     r.step_length = r.heel_strikes > 0 ? step_length_sum_ / r.heel_strikes : 0.0;
     const double strides = last_strike_time_ - first_strike_time_;
     r.double_stance_percent = strides > 0.0 ? 100.0 * double_stance_at_last_strike_ / strides : 0.0;

@@ -66,7 +66,9 @@ void Trial3D::account(const Sensors& before) {
   // semi-implicit step integrates), in Ct and W⁺ and by role (stance and swing as the controller
   // saw them this step).
   MotorCosts& costs = result_.motors;
+  double motors_power = 0.0;
   auto account_motor = [&](int role, double torque, double limit_torque, double rate) {
+    motors_power += torque * rate;
     add_motor_work(torque, rate, h, result_.torque_cost, result_.positive_work);
     add_motor_work(torque, rate, h, costs.torque_cost[role], costs.positive_work[role]);
     costs.net_work[role] += torque * rate * h;
@@ -82,6 +84,7 @@ void Trial3D::account(const Sensors& before) {
     passive_work_ += info_.ankle_roll_torque[leg] * s.ankle_roll_rate(leg) * h;
   }
   account_motor(kHipAdductionMotor, m.hip_adduction, limit.hip_adduction, s.qd[kHipAdduction]);
+  if (motors_power > 0.0) result_.pooled_positive_work += motors_power * h;
   passive_work_ += info_.adduction_coupling * world_->adduction_difference_rate() * h;
   if (config_.measure_contact_work) {
     for (int i = 0; i < kContactSpheres; ++i) contact_work_[i] += world_->contacts()[i].power * h;

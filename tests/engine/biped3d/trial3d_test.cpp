@@ -141,6 +141,13 @@ TEST(Trial3D, MotorRolesAddUpToTheTrialsCost) {
   }
   EXPECT_NEAR(torque_cost, r.torque_cost, 1e-9 * r.torque_cost);
   EXPECT_NEAR(positive_work, r.positive_work, 1e-9 * r.positive_work);
+  // The motors' powers pooled before the negative part is dropped: between their net and their
+  // positive work.
+  double net_work = 0.0;
+  for (int role = 0; role < r.motors.roles; ++role) net_work += r.motors.net_work[role];
+  EXPECT_GE(r.pooled_positive_work, net_work - 1e-9);
+  EXPECT_LE(r.pooled_positive_work, r.positive_work + 1e-9);
+  EXPECT_GT(r.pooled_positive_work, 0.0);
 }
 
 // The 3D energy ledger closes: the walker's energy change less the motors', limits' and passive

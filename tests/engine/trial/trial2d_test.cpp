@@ -183,6 +183,12 @@ TEST(Trial2D, EnergyLedgerOfAWalkingTrial) {
     EXPECT_LT(r.motors.limit_work[role], 2.0) << kMotorRoleNames[role];
   }
   EXPECT_GT(e.motors, 0.25 * r.positive_work);  // walking on: the motors feed what is lost
+  // Pooling the motors' powers before the negative part is dropped lets one joint's braking
+  // pay for another's drive, so it lies between the motors' net work and their positive work,
+  // strictly below the latter in a gait where some joint brakes while another drives.
+  EXPECT_GE(r.pooled_positive_work, e.motors - 1e-9);
+  EXPECT_LT(r.pooled_positive_work, 0.99 * r.positive_work);
+  EXPECT_NEAR(r.cmt_pooled / r.cmt, r.pooled_positive_work / r.positive_work, 1e-12);
   EXPECT_LT(e.limits, 0.0);
   EXPECT_LT(e.contacts(), 0.0);
   // Over a dozen steps the walker keeps its energy within a fraction of the work done.
