@@ -95,6 +95,7 @@ ConnectionMatrix::ConnectionMatrix(ControllerModel* model, QWidget* parent)
   setMouseTracking(true);
   setFocusPolicy(Qt::ClickFocus);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  connect(model_, &ControllerModel::comparison_changed, this, qOverload<>(&QWidget::update));
   connect(model_, &ControllerModel::changed, this, [this] {
     // Another walker's controller (2D ↔ 3D) has another shape: the layout asks again.
     const control::Controller& c = model_->controller();
@@ -167,6 +168,11 @@ bool ConnectionMatrix::is_edited(int network, int input) const {
   return is.mask[input] && (initiation_ ? was.init[input] != is.init[input] : was.walk[input] != is.walk[input]);
 }
 
+bool ConnectionMatrix::differs_from_comparison(int network, int input) const {
+  const control::Controller* other = model_->comparison();
+  return other && other->networks[network].mask[input] != model_->controller().networks[network].mask[input];
+}
+
 void ConnectionMatrix::show_initiation(bool initiation) {
   if (initiation == initiation_) return;
   close_editor();
@@ -237,10 +243,19 @@ QString ConnectionMatrix::tooltip_text(int n, int i) const {
     kind = tr("bias: not prunable");
   else
     kind = on ? tr("click to prune") : tr("pruned: click to restore");
-  return tr("<b>%1</b> → network <b>%2</b><br>input %3<br>weight %4%5<br><i>%6</i>")
+  QString compared;
+  if (const control::Controller* other = model_->comparison()) {
+    const control::Network& there = other->networks[n];
+    const QString name = model_->comparison_name().toHtmlEscaped();
+    compared = there.mask[i] ? tr("<br>in %1: weight %2%3")
+                                   .arg(name, QString::number(initiation_ ? there.init[i] : there.walk[i], 'g', 6),
+                                        on ? QString() : tr(", <b>kept there, pruned here</b>"))
+                             : tr("<br>in %1: pruned%2").arg(name, on ? tr(", <b>kept here</b>") : QString());
+  }
+  return tr("<b>%1</b> → network <b>%2</b><br>input %3<br>weight %4%5%6<br><i>%7</i>")
       .arg(input_symbol(c.input_names[i]).toHtmlEscaped(), readable_name(c.network_names[n]),
            QString::fromStdString(c.input_names[i]), QString::number(shown_weight(n, i), 'g', 6),
-           on ? QString() : tr(" (not applied)"), kind);
+           on ? QString() : tr(" (not applied)"), compared, kind);
 }
 
 double ConnectionMatrix::weight_step(int network) const {
@@ -314,6 +329,15 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
         p.drawPolygon(mark);
         p.setBrush(Qt::NoBrush);
       }
+      if (differs_from_comparison(n, i)) {
+        // Kept by only one of this walker and the one compared with: a teal corner, top right.
+        const QPoint a = r.topRight();
+        const QPolygon mark({a, a - QPoint(9, 0), a + QPoint(0, 9)});
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(0, 140, 140));
+        p.drawPolygon(mark);
+        p.setBrush(Qt::NoBrush);
+      }
       if (!c.prunable(n, i)) {
         // Not prunable: a dark corner.
         const QPoint a = r.topLeft();
@@ -339,8 +363,9 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
   p.setFont(small);
   p.drawText(QRect(4, y, width() - 8, kLegend), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
              tr("red positive, blue negative, shaded by the row's largest weight · ◤ local/bias "
-                "link (kept) · ⬚ pruned · ◢ edited\n"
-                "click: prune/restore · wheel or drag: weight · double click: type"));
+                "link (kept) · ⬚ pruned · ◢ edited\n") +
+                 (model_->comparison() ? tr("◥ kept here or in %1, not both").arg(model_->comparison_name())
+                               : tr("click: prune/restore · wheel or drag: weight · double click: type")));
 }
 
 void ConnectionMatrix::resizeEvent(QResizeEvent*) {

@@ -51,6 +51,10 @@ class ConnectionMatrix : public QWidget {
   /// whose being pruned differs from it are marked, so that hand edits show.
   void set_reference(const control::Controller& reference);
   bool is_edited(int network, int input) const;
+  /// Whether link (network, input) is kept by one of this walker and the one it is compared
+  /// with (ControllerModel::comparison) and pruned by the other: such cells are marked, and the
+  /// tooltip gives the other's weight.
+  bool differs_from_comparison(int network, int input) const;
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;

@@ -79,23 +79,51 @@ bool ControllerModel::toggle_link(int network, int input) {
   return set_link(network, input, !controller_.networks[network].mask[input]);
 }
 
-void ControllerModel::set_pd(int network, const control::biped2d_inputs::PdGains& gains) {
+namespace {
+QString pd_label(const control::Controller& c, int network, bool initiation) {
+  const QString name = readable_name(c.network_names[network]);
+  if (!initiation) return ControllerModel::tr("PD gains of %1").arg(name);
+  // In angle mode kp and kd are the network's own, shared by both weight sets.
+  return c.output == control::OutputMode::kAngle ? ControllerModel::tr("PD gains of %1 (W_init's set point)").arg(name)
+                                                 : ControllerModel::tr("initiation PD gains of %1").arg(name);
+}
+}  // namespace
+
+// A walker without a gait initiation (t_init 0, every 3D walker) never uses W_init: there an edit
+// of either set moves both, so that they stay equal (biped3d_inputs::set_pd keeps them so).
+
+void ControllerModel::set_pd(int network, const control::biped2d_inputs::PdGains& gains, bool initiation) {
   control::Controller after = controller_;
-  control::biped2d_inputs::set_pd_weights(after, network, gains);
-  push(std::move(after),
-       tr("PD gains of %1").arg(QString::fromStdString(controller_.network_names[network])), -1,
-       false);
+  if (initiation || after.t_init <= 0.0) control::biped2d_inputs::set_pd_weights(after, network, gains, false);
+  if (!initiation || after.t_init <= 0.0) control::biped2d_inputs::set_pd_weights(after, network, gains, true);
+  push(std::move(after), pd_label(controller_, network, initiation), -1, false);
 }
 
-void ControllerModel::set_angle_pd(int network, double kp, double kd, double bias) {
+void ControllerModel::set_angle_pd(int network, double kp, double kd, double bias, bool initiation) {
   control::Controller after = controller_;
   control::Network& n = after.networks[network];
   n.kp = kp;
   n.kd = kd;
-  n.walk[after.bias_input()] = n.init[after.bias_input()] = bias;
-  push(std::move(after),
-       tr("PD gains of %1").arg(QString::fromStdString(controller_.network_names[network])), -1,
-       false);
+  if (initiation || after.t_init <= 0.0) n.init[after.bias_input()] = bias;
+  if (!initiation || after.t_init <= 0.0) n.walk[after.bias_input()] = bias;
+  push(std::move(after), pd_label(controller_, network, initiation), -1, false);
+}
+
+void ControllerModel::set_comparison(const control::Controller& other, const QString& name) {
+  comparison_ = other;
+  comparison_name_ = name;
+  emit comparison_changed();
+}
+
+void ControllerModel::clear_comparison() {
+  comparison_.reset();
+  comparison_name_.clear();
+  emit comparison_changed();
+}
+
+const control::Controller* ControllerModel::comparison() const {
+  if (!comparison_ || !control::why_not_comparable(controller_, *comparison_).empty()) return nullptr;
+  return &*comparison_;
 }
 
 void ControllerModel::replace(const control::Controller& controller, const QString& label) {

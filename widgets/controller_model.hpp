@@ -5,6 +5,7 @@
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
+#include <optional>
 
 #include "control/biped2d_inputs.hpp"
 #include "control/controller.hpp"
@@ -28,11 +29,14 @@ class ControllerModel : public QObject {
   /// returns false.
   bool set_link(int network, int input, bool connected);
   bool toggle_link(int network, int input);
-  /// A torque-mode network's local weights as the PD controller `gains` (physical units).
-  void set_pd(int network, const control::biped2d_inputs::PdGains& gains);
-  /// An angle-mode network's (the 3D walker's) PD gains and the bias weight, the constant part
-  /// of its desired angle [rad]; its other weights stay.
-  void set_angle_pd(int network, double kp, double kd, double bias);
+  /// A torque-mode network's local weights as the PD controller `gains` (physical units): the
+  /// walking weights, or with `initiation` the initiation weights W_init (eq. 3); both while the
+  /// walker has no initiation (t_init 0), so that unused W_init stays equal to W_walk.
+  void set_pd(int network, const control::biped2d_inputs::PdGains& gains, bool initiation = false);
+  /// An angle-mode network's (the 3D walker's) PD gains, which walking and initiation share, and
+  /// the bias weight of the walking (or with `initiation` the initiation) weights, the constant
+  /// part of its desired angle [rad], of both while t_init is 0; its other weights stay.
+  void set_angle_pd(int network, double kp, double kd, double bias, bool initiation = false);
   /// A whole new controller (file, adopted evolution result) as one undoable step.
   void replace(const control::Controller& controller, const QString& label);
   /// Takes the controller without an undo step and without `edited` (the initial controller).
@@ -45,6 +49,17 @@ class ControllerModel : public QObject {
   /// Applies a state from the undo stack (used by the undo commands).
   void apply(const control::Controller& controller);
 
+  /// Another walker to hold this one's links against, `name` its file: a SIL against the FIL it
+  /// was pruned from, a hand-pruned walker against its source. The views mark the links only one
+  /// of the two keeps. Not part of the walker: no undo step, nothing sent to the simulation.
+  void set_comparison(const control::Controller& other, const QString& name);
+  void clear_comparison();
+  /// The walker compared with, while it compares link by link with the one shown
+  /// (control::why_not_comparable: opening a 3D walker suspends a 2D comparison), else null.
+  const control::Controller* comparison() const;
+  /// The file compared with, while set_comparison holds one (even if it is suspended).
+  const QString& comparison_name() const { return comparison_name_; }
+
  signals:
   /// The controller changed (an edit, an undo, a replacement): views redraw.
   void changed();
@@ -53,12 +68,16 @@ class ControllerModel : public QObject {
   void pushed();
   /// The user changed the controller: the simulation should take it.
   void edited(const walklab::control::Controller& controller);
+  /// set_comparison or clear_comparison: views redraw.
+  void comparison_changed();
 
  private:
   void push(control::Controller after, const QString& label, int merge_key, bool joins);
 
   control::Controller controller_;
   QUndoStack undo_;
+  std::optional<control::Controller> comparison_;
+  QString comparison_name_;
 };
 
 }  // namespace walklab::widgets

@@ -26,6 +26,7 @@ NetworkDiagram::NetworkDiagram(ControllerModel* model, QWidget* parent)
   setMinimumSize(300, 200);
   setMouseTracking(true);
   connect(model_, &ControllerModel::changed, this, qOverload<>(&QWidget::update));
+  connect(model_, &ControllerModel::comparison_changed, this, qOverload<>(&QWidget::update));
   setToolTip(
       tr("Link width: |weight| × the input's range over the last stride (its contribution); "
          "red positive, blue negative; pruned links are not drawn. Point at an input or a "
@@ -221,6 +222,25 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
       tr("outputs"));  // a network's torque, to its motor (stance hip for inter leg: Cost by motor)
   p.setFont(font());
 
+  const auto link_path = [&](int n, int i) {
+    QPainterPath path(QPointF(x_in, in_y(i)));
+    const double mid = 0.5 * (x_in + x_sum);
+    path.cubicTo(QPointF(mid, in_y(i)), QPointF(mid, net_y(n)), QPointF(x_sum - 12, net_y(n)));
+    return path;
+  };
+  // Links the walker compared with keeps and this one has pruned: thin, dashed, teal (as the
+  // matrix marks them), under the links this walker has.
+  if (const control::Controller* other = model_->comparison()) {
+    for (int n = 0; n < c.network_count; ++n)
+      for (int i = 0; i < c.input_count; ++i) {
+        if (c.networks[n].mask[i] || !other->networks[n].mask[i]) continue;
+        QColor teal(0, 140, 140);
+        teal.setAlphaF(in_focus(n, i) ? 0.8 : 0.15);
+        p.setPen(QPen(teal, 1.2, Qt::DashLine, Qt::RoundCap));
+        p.drawPath(link_path(n, i));
+      }
+  }
+
   // Links: width by contribution, on one scale for all networks or on each network's own.
   constexpr double kMaxWidth = 9.0;
   for (int n = 0; n < c.network_count; ++n) {
@@ -232,10 +252,7 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
       QColor colour = diverging_colour(w, std::abs(w) > 0 ? std::abs(w) : 1.0);
       colour.setAlphaF(in_focus(n, i) ? 0.35 + 0.65 * std::sqrt(share) : 0.06);
       p.setPen(QPen(colour, 0.6 + kMaxWidth * share, Qt::SolidLine, Qt::RoundCap));
-      QPainterPath path(QPointF(x_in, in_y(i)));
-      const double mid = 0.5 * (x_in + x_sum);
-      path.cubicTo(QPointF(mid, in_y(i)), QPointF(mid, net_y(n)), QPointF(x_sum - 12, net_y(n)));
-      p.drawPath(path);
+      p.drawPath(link_path(n, i));
     }
   }
 
@@ -299,7 +316,8 @@ void NetworkDiagram::set_shared_scale(bool shared) {
 }
 
 QString NetworkDiagram::scale_text() const {
-  const QString weights = initiation_ ? tr("initiation weights W_init · ") : QString();
+  QString weights = initiation_ ? tr("initiation weights W_init · ") : QString();
+  if (model_->comparison()) weights += tr("dashed: kept by %1 only · ").arg(model_->comparison_name());
   if (readings_.size() < 2) return weights + tr("widths appear once the walker moves");
   if (!shared_scale_) return weights + tr("widths: each network's strongest link the thickest");
   return weights + tr("widths: one scale, the thickest %1 N m").arg(strongest(0), 0, 'f', 1);

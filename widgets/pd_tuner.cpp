@@ -58,6 +58,12 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent) : QWidget(parent), mod
   refresh();
 }
 
+void PdTuner::show_initiation(bool initiation) {
+  if (initiation_ == initiation) return;
+  initiation_ = initiation;
+  refresh();
+}
+
 void PdTuner::refresh() {
   const control::Controller& c = model_->controller();
   const bool torque_mode = c.output == control::OutputMode::kTorque;
@@ -68,8 +74,9 @@ void PdTuner::refresh() {
     if (!shown) continue;
     names_[n]->setText(QStringLiteral("%1 %2").arg(n + 1).arg(readable_name(c.network_names[n])));
     const control::Network& net = c.networks[n];
-    const inputs::PdGains g = torque_mode ? inputs::pd_gains(c, n)
-                                          : inputs::PdGains{net.kp, net.kd, net.walk[c.bias_input()]};
+    const control::Weights& shown_weights = initiation_ ? net.init : net.walk;
+    const inputs::PdGains g = torque_mode ? inputs::pd_gains(c, n, !initiation_)
+                                          : inputs::PdGains{net.kp, net.kd, shown_weights[c.bias_input()]};
     const double values[3] = {g.kp, g.kd, g.set_point};
     for (int f = 0; f < 3; ++f) {
       const QSignalBlocker block(boxes_[n][f]);
@@ -105,12 +112,15 @@ void PdTuner::refresh() {
               .arg(g.kp * g.set_point, 0, 'f', 1)
               .arg(g.kp > 0.0 ? tr("falls") : tr("grows")));
   }
-  note_->setText(torque_mode
+  const QString which = initiation_ ? tr("<b>Initiation weights W_init</b>, which the walker blends from over "
+                                        "its first t_init seconds (eq. 3). ")
+                                     : QString();
+  note_->setText(which + (torque_mode
                      ? tr("Each network's local angle, rate and bias weights as a PD controller "
                           "τ = kp (set point − φ) − kd φ′ (φ′ the rate). Other links are left as they are.")
                      : tr("This controller outputs desired angles (paper §2.5.3): τ = kp (φd − φ) − "
                           "kd φ′ with φd = the bias weight (set point) plus the other links. kp and "
-                          "kd are the network's own, evolved gains."));
+                          "kd are the network's own, evolved gains, shared by walking and initiation.")));
 }
 
 void PdTuner::on_edited(int n, Field field) {
@@ -119,13 +129,14 @@ void PdTuner::on_edited(int n, Field field) {
   const double v = boxes_[n][field]->value();
   if (c.output == control::OutputMode::kAngle) {
     const control::Network& net = c.networks[n];
+    const control::Weights& shown_weights = initiation_ ? net.init : net.walk;
     model_->set_angle_pd(n, field == kKp ? v : net.kp, field == kKd ? v : net.kd,
-                         field == kSetPoint ? v : net.walk[c.bias_input()]);
+                         field == kSetPoint ? v : shown_weights[c.bias_input()], initiation_);
     return;
   }
-  inputs::PdGains g = inputs::pd_gains(c, n);
+  inputs::PdGains g = inputs::pd_gains(c, n, !initiation_);
   (field == kKp ? g.kp : field == kKd ? g.kd : g.set_point) = v;
-  model_->set_pd(n, g);
+  model_->set_pd(n, g, initiation_);
 }
 
 }  // namespace walklab::widgets

@@ -28,6 +28,13 @@ class PdTuner : public QWidget {
   /// The spin box of a network's field (tests).
   QDoubleSpinBox* spin_box(int network, Field field) const { return boxes_[network][field]; }
 
+  /// Shows and edits the PD controllers of the initiation weights W_init the walker starts from
+  /// (eq. 3) rather than the walking ones, as the matrix does when it shows them. In angle mode
+  /// the gains kp and kd are the network's own, shared by both; the set point is the bias weight
+  /// of the weights shown.
+  void show_initiation(bool initiation);
+  bool showing_initiation() const { return initiation_; }
+
  private:
   void refresh();
   void on_edited(int network, Field field);
@@ -36,6 +43,7 @@ class PdTuner : public QWidget {
   std::array<std::array<QDoubleSpinBox*, 3>, control::kMaxNetworks> boxes_{};
   std::array<QLabel*, control::kMaxNetworks> names_{};
   QLabel* note_ = nullptr;
+  bool initiation_ = false;
 };
 
 }  // namespace walklab::widgets

@@ -220,14 +220,37 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   auto* matrix_layout = new QVBoxLayout(matrix_column);
   matrix_layout->setContentsMargins(0, 0, 0, 0);
   matrix_layout->addWidget(weights_row);
+  comparison_label_ = new QLabel(matrix_column);
+  comparison_label_->setObjectName(QStringLiteral("comparison"));
+  comparison_label_->setWordWrap(true);
+  comparison_label_->setTextFormat(Qt::RichText);
+  comparison_label_->hide();
+  connect(comparison_label_, &QLabel::linkActivated, this, &MainWindow::stop_comparing);
+  const auto show_comparison = [this] {
+    const QString text = comparison_text();
+    comparison_label_->setText(text.isEmpty() ? QString()
+                                              : text.toHtmlEscaped() + QStringLiteral(" · <a href=\"stop\">") +
+                                                    tr("stop comparing") + QStringLiteral("</a>"));
+    comparison_label_->setVisible(!text.isEmpty());
+  };
+  connect(model_, &widgets::ControllerModel::changed, comparison_label_, show_comparison);
+  connect(model_, &widgets::ControllerModel::comparison_changed, comparison_label_, show_comparison);
+  matrix_layout->addWidget(comparison_label_);
   matrix_layout->addWidget(matrix_);
   controller_layout->addWidget(titled(tr("Connections: weights W(n, i)"), matrix_column, this));
-  controller_layout->addWidget(
-      titled(tr("PD gains of the local links (physical units)"), pd_tuner_, this));
   diagram_ = new widgets::NetworkDiagram(model_, this);
   connect(init_weights, &QRadioButton::toggled, diagram_, &widgets::NetworkDiagram::show_initiation);
-  controller_layout->addWidget(
-      titled(tr("Network: link width = contribution over the last stride"), diagram_, this), 1);
+  connect(init_weights, &QRadioButton::toggled, pd_tuner_, &widgets::PdTuner::show_initiation);
+  // Under the matrix, the diagram or the PD gains: the matrix and the diagram together fit a
+  // 1600 × 1000 screen, so that a pruned network is read in both at once.
+  controller_views_ = new QTabWidget(this);
+  controller_views_->setObjectName(QStringLiteral("controller_views"));
+  controller_views_->addTab(diagram_, tr("Network diagram"));
+  controller_views_->setTabToolTip(0, tr("The controller as the paper's Figure 3: link width = its contribution "
+                                         "over the last stride"));
+  controller_views_->addTab(pd_tuner_, tr("PD gains (physical units)"));
+  controller_views_->setTabToolTip(1, tr("Each network's local angle, rate and bias links as kp, kd and a set point"));
+  controller_layout->addWidget(controller_views_, 1);
   push_panel_ = new widgets::PushPanel(this);
   side_tabs_ = new QTabWidget(this);
   side_tabs_->addTab(scrolling(controller_page, this), tr("Controller"));
@@ -284,13 +307,16 @@ MainWindow::~MainWindow() {
 }
 
 bool MainWindow::show_tab(QWidget* page) {
-  for (QTabWidget* tabs : {bottom_tabs_, side_tabs_})
-    for (int i = 0; i < tabs->count(); ++i)
+  // Outer tab widgets first: the controller views sit inside the side panel's Controller tab.
+  bool found = false;
+  for (QTabWidget* tabs : {bottom_tabs_, side_tabs_, controller_views_})
+    for (int i = 0; tabs && i < tabs->count(); ++i)
       if (tabs->widget(i) == page || tabs->widget(i)->isAncestorOf(page)) {
         tabs->setCurrentIndex(i);
-        return true;
+        found = true;
+        break;
       }
-  return false;
+  return found;
 }
 
 void MainWindow::build_menus() {
@@ -312,6 +338,12 @@ void MainWindow::build_menus() {
                          ? QList<QKeySequence>{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)}
                          : QKeySequence::keyBindings(QKeySequence::SaveAs));
   save->setObjectName(QStringLiteral("save_as"));
+  file->addAction(tr("Co&mpare links with…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Compare the links with a controller"),
+                                                      QFileInfo(controller_path_).path(),
+                                                      tr("Controllers (*.json);;All files (*)"));
+    if (!path.isEmpty()) compare_with(path);
+  });
   file->addSeparator();
   file->addAction(tr("Open run &folder…"), this, [this] {
     const QString dir =
@@ -788,6 +820,41 @@ void MainWindow::set_trial_rules(const trial::TrialRules& rules) {
   simulation_->post(cmd::SetTrialRules{rules});
 }
 
+bool MainWindow::compare_with(const QString& path) {
+  control::Controller other;
+  try {
+    other = io::load_controller(path.toStdString());
+  } catch (const std::exception& e) {
+    show_error(tr("Could not compare with %1: %2").arg(path, QString::fromUtf8(e.what())));
+    return false;
+  }
+  if (const std::string why = control::why_not_comparable(model_->controller(), other); !why.empty()) {
+    show_error(tr("Cannot compare %1's links with this walker's: %2.")
+                   .arg(QFileInfo(path).fileName(), QString::fromStdString(why)));
+    return false;
+  }
+  model_->set_comparison(other, QFileInfo(path).fileName());
+  show_tab(diagram_);  // the matrix and the diagram, where the comparison shows
+  return true;
+}
+
+void MainWindow::stop_comparing() { model_->clear_comparison(); }
+
+QString MainWindow::comparison_text() const {
+  const control::Controller* other = model_->comparison();
+  if (!other) return model_->comparison_name().isEmpty()
+                         ? QString()
+                         : tr("%1 does not compare with this walker (other networks or inputs)")
+                               .arg(model_->comparison_name());
+  const control::LinkComparison links = control::compare_links(model_->controller(), *other);
+  return tr("Against %1: %2 of its links pruned here, %3 kept here only, %4 in both (◥ in the matrix, "
+            "dashed in the diagram)")
+      .arg(model_->comparison_name())
+      .arg(links.only_there)
+      .arg(links.only_here)
+      .arg(links.in_both);
+}
+
 bool MainWindow::open_controller(const QString& path, bool undoable) {
   control::Controller loaded;
   try {
@@ -972,7 +1039,8 @@ bool MainWindow::save_controller(const QString& path) {
   // the file's name. One saved unchanged keeps its name and provenance.
   control::Controller c = model_->controller();
   const Origin* origin = current_origin();
-  const std::string edits = origin ? control::describe_edits(origin->controller, c) : std::string();
+  // The file names the links changed, up to a dozen of a kind (the scene's label counts them).
+  const std::string edits = origin ? control::describe_edits(origin->controller, c, 12) : std::string();
   // A FIL or LPD walker with a link pruned or added is saved as the SIL it is, so that its file
   // loads again. The live walker keeps its label: its trial and budget go on as they were.
   c.topology = control::topology_of_links(c);

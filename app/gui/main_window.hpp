@@ -92,6 +92,14 @@ class MainWindow : public QMainWindow {
   const trial::TrialRules& trial_rules() const { return trial_rules_; }
   /// Opens a run folder in the run browser; a message on failure.
   bool open_run_folder(const QString& dir);
+  /// File → Compare links with…: holds the live walker's links against another walker's file
+  /// (a SIL against the FIL it was pruned from): the matrix and the diagram mark the links only
+  /// one of the two keeps, and a line over the matrix counts them. A message, and no change, if
+  /// the file does not load or its networks are not the live walker's.
+  bool compare_with(const QString& path);
+  void stop_comparing();
+  /// The line over the matrix while comparing ("against fil.json: ..."), else empty.
+  QString comparison_text() const;
   /// Records the live trial, 2D or 3D, to a video with the view's camera and overlays (the
   /// simulation thread writes it); `spec` gives the file, size, frame rate and slow motion.
   /// stop_recording ends it.
@@ -121,6 +129,8 @@ class MainWindow : public QMainWindow {
   widgets::RoughnessPanel* roughness_panel() const { return roughness_panel_; }
   RoughnessRunner& roughness_runner() { return *roughness_runner_; }
   QTabWidget* side_tabs() const { return side_tabs_; }
+  /// Under the matrix: the network diagram and the PD tuner, one at a time.
+  QTabWidget* controller_views() const { return controller_views_; }
   QTabWidget* bottom_tabs() const { return bottom_tabs_; }
   /// Brings the tab holding `page` (a tab's page or a widget inside one, e.g. a panel in its
   /// scroll area) to the front. False: no tab holds it.
@@ -205,6 +215,7 @@ class MainWindow : public QMainWindow {
   widgets::ControllerModel* model_;
   widgets::SceneView* scene_;
   widgets::ConnectionMatrix* matrix_ = nullptr;
+  QLabel* comparison_label_ = nullptr;  ///< over the matrix, while comparing (compare_with)
   widgets::PdTuner* pd_tuner_;
   widgets::PlaybackBar* playback_;
   widgets::PushPanel* push_panel_;
@@ -225,6 +236,7 @@ class MainWindow : public QMainWindow {
   RoughnessRunner* roughness_runner_;
   widgets::RoughnessPanel* roughness_panel_;
   QTabWidget* side_tabs_;
+  QTabWidget* controller_views_ = nullptr;  ///< the diagram and the PD tuner, under the matrix
   QTabWidget* bottom_tabs_;
   QSplitter* split_ = nullptr;  ///< the scene and bottom tabs | the side tabs
   QList<int> split_sizes_2d_;   ///< the split as it was before the 3D walker widened the side

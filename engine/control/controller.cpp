@@ -126,31 +126,70 @@ Topology topology_of_links(const Controller& c) {
   return links_match_topology(c) ? c.topology : Topology::kSIL;
 }
 
-std::string describe_edits(const Controller& before, const Controller& after) {
-  int weights = 0, pruned = 0, added = 0, gains = 0;
+std::string describe_edits(const Controller& before, const Controller& after, int max_named) {
+  // Each kind of change: how many, and the links by name (NETWORK.INPUT).
+  struct Changes {
+    int count = 0;
+    std::string names;
+    void add(const Controller& c, int network, int input) {
+      names += (count++ == 0 ? "" : ", ") + c.network_names[network] + "." + c.input_names[input];
+    }
+  };
+  Changes weights, pruned, added;
+  int gains = 0;
   for (int n = 0; n < after.network_count; ++n) {
     const Network &was = before.networks[n], &is = after.networks[n];
     for (int i = 0; i < after.input_count; ++i) {
-      if (was.mask[i] && !is.mask[i]) ++pruned;
-      if (!was.mask[i] && is.mask[i]) ++added;
+      if (was.mask[i] && !is.mask[i]) pruned.add(after, n, i);
+      if (!was.mask[i] && is.mask[i]) added.add(after, n, i);
       if (was.mask[i] && is.mask[i] && (was.walk[i] != is.walk[i] || was.init[i] != is.init[i]))
-        ++weights;
+        weights.add(after, n, i);
     }
     if (after.output == OutputMode::kAngle && (was.kp != is.kp || was.kd != is.kd)) ++gains;
   }
   std::string words;
-  const auto say = [&words](int count, const char* one, const char* many, const char* what) {
-    if (count == 0) return;
-    words += (words.empty() ? "" : ", ") + std::to_string(count) + " " + (count == 1 ? one : many) +
+  const auto say = [&words, max_named](const Changes& changes, const char* one, const char* many, const char* what) {
+    if (changes.count == 0) return;
+    words += (words.empty() ? "" : ", ") + std::to_string(changes.count) + " " + (changes.count == 1 ? one : many) +
              what;
+    if (changes.count <= max_named && !changes.names.empty()) words += " (" + changes.names + ")";
   };
   say(weights, "weight", "weights", " changed");
   say(pruned, "link", "links", " pruned");
   say(added, "link", "links", " added");
-  say(gains, "network's", "networks'", " PD gains changed");
+  say({gains, {}}, "network's", "networks'", " PD gains changed");
   if (before.t_init != after.t_init)
     words += (words.empty() ? "" : ", ") + std::string("t_init changed");
   return words;
+}
+
+std::string why_not_comparable(const Controller& here, const Controller& there) {
+  if (here.model != there.model) return "one is a " + here.model + " walker, the other a " + there.model + " walker";
+  if (here.network_count != there.network_count || here.input_count != there.input_count)
+    return "their networks differ: " + std::to_string(here.network_count) + " × " + std::to_string(here.input_count) +
+           " against " + std::to_string(there.network_count) + " × " + std::to_string(there.input_count) + " links";
+  for (int n = 0; n < here.network_count; ++n)
+    if (here.network_names[n] != there.network_names[n])
+      return "network " + std::to_string(n + 1) + " is " + here.network_names[n] + " in one and " +
+             there.network_names[n] + " in the other";
+  for (int i = 0; i < here.input_count; ++i)
+    if (here.input_names[i] != there.input_names[i])
+      return "input " + std::to_string(i + 1) + " is " + here.input_names[i] + " in one and " + there.input_names[i] +
+             " in the other";
+  return {};
+}
+
+LinkComparison compare_links(const Controller& here, const Controller& there) {
+  LinkComparison c;
+  for (int n = 0; n < here.network_count; ++n)
+    for (int i = 0; i < here.input_count; ++i) {
+      if (!here.prunable(n, i)) continue;
+      const bool a = here.networks[n].mask[i], b = there.networks[n].mask[i];
+      c.in_both += a && b;
+      c.only_here += a && !b;
+      c.only_there += b && !a;
+    }
+  return c;
 }
 
 Provenance edited_provenance(const Provenance& source, const std::string& command,

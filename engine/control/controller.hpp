@@ -147,8 +147,24 @@ Topology topology_of_links(const Controller& c);
 /// What was changed by hand between two versions of one walker, in words ("3 weights changed,
 /// 1 link pruned, t_init changed"): walking and initiation weights of the links both keep,
 /// links pruned or added, angle-mode PD gains, t_init. Empty when the walker is the same (a new
-/// name or provenance changes no walker).
-std::string describe_edits(const Controller& before, const Controller& after);
+/// name or provenance changes no walker). With `max_named` > 0, each kind of change with at most
+/// that many links names them as `walklab controller edit` does ("1 link pruned
+/// (stance_knee.inter_leg_rate)"), so that a saved file says which; the scene's label keeps counts.
+std::string describe_edits(const Controller& before, const Controller& after, int max_named = 0);
+
+/// How two walkers' links compare: a pruned walker against the FIL walker it was pruned from, a
+/// SIL against an RSIL. Counts the prunable links only (§2.7.5: every network keeps its local
+/// angle, rate and bias).
+struct LinkComparison {
+  int in_both = 0;     ///< prunable links both keep
+  int only_here = 0;   ///< links `here` keeps and `there` has pruned
+  int only_there = 0;  ///< links `there` keeps and `here` has pruned
+};
+/// Empty when two walkers' links can be compared link by link (the same model, networks and
+/// inputs, in the same order); otherwise why not, in words.
+std::string why_not_comparable(const Controller& here, const Controller& there);
+/// The comparison of two comparable walkers' links (why_not_comparable empty).
+LinkComparison compare_links(const Controller& here, const Controller& there);
 
 /// The provenance of a walker made by hand from one with provenance `source`: `command` made it
 /// and `change` says how and from what ("weights edited from sil.json"). The source's command and

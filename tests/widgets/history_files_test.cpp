@@ -388,7 +388,9 @@ void HistoryFilesTest::saving_an_edited_walker_says_what_changed() {
   QVERIFY(tuned.topology == control::Topology::kSIL);
   QCOMPARE(tuned.name, std::string("fil-tuned"));
   QVERIFY(tuned.provenance.command.find("desktop") != std::string::npos);
-  QVERIFY2(tuned.provenance.note.rfind("1 weight changed, 1 link pruned from copy.json", 0) == 0,
+  // The file names the links, as `walklab controller edit` does; the scene above only counts them.
+  QVERIFY2(tuned.provenance.note.rfind("1 weight changed (swing_ankle.bias), 1 link pruned "
+                                       "(stance_ankle.inter_leg_angle) from copy.json", 0) == 0,
            tuned.provenance.note.c_str());
   QCOMPARE(tuned.provenance.seed, source.provenance.seed);
   QCOMPARE(tuned.provenance.generation, source.provenance.generation);
@@ -414,7 +416,7 @@ void HistoryFilesTest::saving_an_edited_walker_says_what_changed() {
   const QString other = dir.filePath(QStringLiteral("other.json"));
   QVERIFY(w->save_controller(other));
   const std::string note = io::load_controller(other.toStdString()).provenance.note;
-  QVERIFY2(note.find("1 weight changed from winner.json") == 0, note.c_str());
+  QVERIFY2(note.find("1 weight changed (swing_ankle.bias) from winner.json") == 0, note.c_str());
 }
 
 void HistoryFilesTest::pushes_save_load_and_replay() {

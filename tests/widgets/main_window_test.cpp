@@ -378,6 +378,89 @@ void MainWindowTest::matrix_shows_and_edits_the_initiation_weights() {
   QVERIFY(after.networks[n].init[i] > before.networks[n].init[i]);
   QCOMPARE(after.networks[n].walk[i], before.networks[n].walk[i]);
   QTRY_COMPARE(w->simulation().snapshot()->controller.networks[n].init[i], after.networks[n].init[i]);
+  // The PD tuner follows: it shows the initiation weights' PD controller, and a set point typed
+  // there moves the initiation bias and leaves the walking weights as they were.
+  widgets::PdTuner* tuner = w->pd_tuner();
+  QVERIFY(tuner->showing_initiation());
+  QDoubleSpinBox* set_point = tuner->spin_box(n, widgets::PdTuner::kSetPoint);
+  const inputs::PdGains init_gains = inputs::pd_gains(after, n, false);
+  QVERIFY(std::abs(inputs::pd_gains(after, n, true).set_point - init_gains.set_point) > 0.01);
+  QVERIFY(std::abs(set_point->value() - init_gains.set_point) < 0.001);
+  set_point->setValue(init_gains.set_point + 0.05);
+  const control::Controller tuned = w->controller_model().controller();
+  QVERIFY(std::abs(inputs::pd_gains(tuned, n, false).set_point - set_point->value()) < 1e-9);
+  QVERIFY(tuned.networks[n].walk == after.networks[n].walk);
+  QVERIFY(tuned.networks[n].init[i] != after.networks[n].init[i]);
+  QVERIFY(w->controller_model().undo_stack()->undoText().startsWith(QStringLiteral("initiation PD gains")));
+  // Back on the walking weights, it shows theirs again.
+  w->findChild<QRadioButton*>(QStringLiteral("weights_walk"))->click();
+  QVERIFY(!tuner->showing_initiation());
+  QVERIFY(std::abs(set_point->value() - inputs::pd_gains(tuned, n, true).set_point) < 0.001);
+}
+
+// File → Compare links with…: a pruned walker held against the FIL walker it came from marks, in
+// the matrix and the diagram, exactly the links it has pruned, and counts them over the matrix;
+// a prune by hand shows at once; a walker of other networks is refused with the reason.
+void MainWindowTest::comparison_marks_the_links_only_one_walker_keeps() {
+  auto w = make_window();
+  w->show();
+  // Session 17's 72-link SIL (a fixed file) against the FIL it was pruned from.
+  QVERIFY(w->open_controller(QString::fromStdString(asset("runs/cmaes-sil72-work-flight-k3-s55/winner-400.json"))));
+  const QString fil = QString::fromStdString(asset("controllers/fil-work-flight.json"));
+  QVERIFY(w->comparison_text().isEmpty());
+  QVERIFY(w->compare_with(fil));
+  const control::Controller sil = w->controller_model().controller();
+  const control::Controller other = io::load_controller(fil.toStdString());
+  int pruned = 0, kept = 0;
+  for (int n = 0; n < sil.network_count; ++n)
+    for (int i = 0; i < sil.input_count; ++i) {
+      if (!sil.prunable(n, i)) continue;
+      (sil.networks[n].mask[i] ? kept : pruned) += 1;
+      QCOMPARE(w->matrix()->differs_from_comparison(n, i), !sil.networks[n].mask[i]);
+    }
+  QVERIFY(pruned > 0 && kept > 0);
+  QCOMPARE(w->comparison_text(),
+           QStringLiteral("Against fil-work-flight.json: %1 of its links pruned here, 0 kept here only, %2 in both "
+                          "(◥ in the matrix, dashed in the diagram)")
+               .arg(pruned)
+               .arg(kept));
+  auto* label = w->findChild<QLabel*>(QStringLiteral("comparison"));
+  QVERIFY(label && label->isVisible());
+  QVERIFY(w->network_diagram()->scale_text().contains(QStringLiteral("dashed: kept by fil-work-flight.json only")));
+  // A pruned cell's tooltip gives the other walker's weight.
+  int n = -1, i = -1;
+  for (int a = 0; a < sil.network_count && n < 0; ++a)
+    for (int b = 0; b < sil.input_count; ++b)
+      if (sil.prunable(a, b) && !sil.networks[a].mask[b]) {
+        n = a, i = b;
+        break;
+      }
+  const QString tip = w->matrix()->tooltip_text(n, i);
+  QVERIFY2(tip.contains(QStringLiteral("kept there, pruned here")) &&
+               tip.contains(QString::number(other.networks[n].walk[i], 'g', 6)),
+           qPrintable(tip));
+  // A link pruned by hand is one more.
+  int kn = -1, ki = -1;
+  for (int a = 0; a < sil.network_count && kn < 0; ++a)
+    for (int b = 0; b < sil.input_count; ++b)
+      if (sil.prunable(a, b) && sil.networks[a].mask[b]) {
+        kn = a, ki = b;
+        break;
+      }
+  QVERIFY(w->controller_model().set_link(kn, ki, false));
+  QVERIFY(w->matrix()->differs_from_comparison(kn, ki));
+  QVERIFY(label->text().contains(QStringLiteral("%1 of its links pruned here").arg(pruned + 1)));
+  // A 3D walker's file does not compare, and the comparison stays as it was.
+  QVERIFY(!w->compare_with(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QVERIFY2(w->message_bar()->text().contains(QStringLiteral("one is a 2d walker, the other a 3d walker")),
+           qPrintable(w->message_bar()->text()));
+  QVERIFY(w->controller_model().comparison());
+  // Stopping clears every mark.
+  w->stop_comparing();
+  QVERIFY(w->comparison_text().isEmpty());
+  QVERIFY(!label->isVisible());
+  QVERIFY(!w->matrix()->differs_from_comparison(n, i));
+  QVERIFY(!w->network_diagram()->scale_text().contains(QStringLiteral("dashed")));
 }
 
 // Every shipped 2D walker's weights read in their cells, at the matrix's narrowest and at its

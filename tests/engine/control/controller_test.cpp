@@ -180,6 +180,47 @@ TEST(Controller, DescribeEditsCountsWeightsLinksAndTheStart) {
   after.t_init = 0.5;
   EXPECT_EQ(describe_edits(before, after), "2 weights changed, 1 link pruned, t_init changed");
   EXPECT_EQ(describe_edits(after, before), "2 weights changed, 1 link added, t_init changed");
+  // Named, as `walklab controller edit` names links, while there are few enough of a kind.
+  const std::string hip = after.network_names[0], knee = after.network_names[1], ankle = after.network_names[2];
+  EXPECT_EQ(describe_edits(before, after, 2),
+            "2 weights changed (" + hip + ".bias, " + knee + "." + after.input_names[in::kBodyAngle] +
+                "), 1 link pruned (" + ankle + "." + after.input_names[in::kSwingAnkleRate] + "), t_init changed");
+  EXPECT_EQ(describe_edits(before, after, 1),
+            "2 weights changed, 1 link pruned (" + ankle + "." + after.input_names[in::kSwingAnkleRate] +
+                "), t_init changed");
+  // An angle-mode network's gains are no link: counted, never named.
+  Controller angle = before;
+  angle.output = OutputMode::kAngle;
+  Controller tuned = angle;
+  tuned.networks[1].kp += 1.0;
+  EXPECT_EQ(describe_edits(angle, tuned, 12), "1 network's PD gains changed");
+}
+
+// Two walkers' links compare link by link: the RSIL keeps 15 of FIL's 78 prunable links, LPD
+// none; walkers with other networks or inputs do not compare, and say why.
+TEST(Controller, CompareLinksCountsWhatEachKeeps) {
+  const Controller fil = in::make_controller(Topology::kFIL), rsil = in::make_controller(Topology::kRSIL),
+                   lpd = in::make_controller(Topology::kLPD);
+  EXPECT_EQ(why_not_comparable(rsil, fil), "");
+  const LinkComparison r = compare_links(rsil, fil);
+  EXPECT_EQ(r.in_both, 15);
+  EXPECT_EQ(r.only_here, 0);
+  EXPECT_EQ(r.only_there, 63);
+  const LinkComparison f = compare_links(fil, rsil);
+  EXPECT_EQ(f.only_here, 63);
+  EXPECT_EQ(f.only_there, 0);
+  const LinkComparison l = compare_links(lpd, fil);
+  EXPECT_EQ(l.in_both + l.only_here, 0);
+  EXPECT_EQ(l.only_there, 78);
+  Controller other = fil;
+  other.model = "3d";
+  EXPECT_EQ(why_not_comparable(fil, other), "one is a 2d walker, the other a 3d walker");
+  other = fil;
+  other.input_names[3] = "something_else";
+  EXPECT_NE(why_not_comparable(fil, other).find("input 4"), std::string::npos);
+  other = fil;
+  other.network_count = 5;
+  EXPECT_NE(why_not_comparable(fil, other).find("networks differ"), std::string::npos);
 }
 
 // A hand-edited walker keeps its source's run (seed, generation) and history in the note; the
