@@ -200,6 +200,7 @@ int run_command(int argc, char** argv) {
   edt->add_option("--add", edit.add, "NETWORK.INPUT=DELTA: add to a weight (repeatable)");
   edt->add_option("--scale", edit.scale, "NETWORK.INPUT=FACTOR: multiply a weight (repeatable)");
   edt->add_flag("--init", edit.init, "edit the gait initiation weights W_init instead of the walking ones");
+  edt->add_option("--t-init", edit.t_init, "gait initiation time [s], 0 to 2 (eq. 3: W_init blends into W_walk over it)");
   edt->add_option("--name", edit.name, "controller name (default: the input's)");
   edt->add_option("--topology", edit.topology,
                   "relabel the links as this topology (LPD, FIL, SIL or RSIL; LPD and FIL only with their own links), "
@@ -313,6 +314,8 @@ int run_command(int argc, char** argv) {
   rec->add_option("--strip-interval", record.strip_interval, "simulated seconds between strip figures")->capture_default_str();
   rec->add_option("--metres-across", record.metres_across, "metres of world across the frame")
       ->check(in_range(0.5, 200.0))->capture_default_str();
+  rec->add_flag("!--no-overlays", record.overlays, "no text overlays (time, distance, speed, budget): a clean frame for a paper");
+  rec->add_flag("!--no-forces", record.contact_forces, "no contact-force arrows");
   bool record_quiet = false;
   rec->add_flag("--quiet,-q", record_quiet, "no progress bar");
 

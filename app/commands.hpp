@@ -70,6 +70,7 @@ struct EditOptions {
   /// Relabel the network structure (e.g. an RSIL run on a pruned controller's mask is that
   /// SIL's links): the links must be the topology's, as the file loader checks.
   std::string topology;
+  std::optional<double> t_init;  ///< [s] the gait initiation time (eq. 3), 0 to 2
 };
 int run_controller_edit(const EditOptions& options, const std::string& command_line);
 
@@ -165,6 +166,8 @@ struct RecordOptions : CommonTrialOptions {
   std::string strip;            ///< PNG stick-figure strip, or empty
   double strip_interval = 0.5;  ///< [s] between strip figures (paper Fig. 5: 0.5 s)
   double metres_across = 4.0;   ///< [m] of world across the video's width
+  bool overlays = true;         ///< the text overlays (time, distance, speed, budget, stance)
+  bool contact_forces = true;   ///< the ground's forces as arrows
   bool progress = true;
 };
 /// Default length of a recording [s] when --duration is not given.

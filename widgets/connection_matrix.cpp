@@ -182,6 +182,11 @@ void ConnectionMatrix::show_initiation(bool initiation) {
 
 void ConnectionMatrix::contextMenuEvent(QContextMenuEvent* event) {
   QMenu menu(this);
+  menu.addAction(tr("Compare links with…"), this, &ConnectionMatrix::compare_requested);
+  if (!model_->comparison_name().isEmpty())
+    menu.addAction(tr("Stop comparing with %1").arg(model_->comparison_name()), model_,
+                   &ControllerModel::clear_comparison);
+  menu.addSeparator();
   add_save_image_action(menu, *this, QStringLiteral("connection-matrix.png"));
   menu.exec(event->globalPos());
 }

@@ -59,6 +59,10 @@ class ConnectionMatrix : public QWidget {
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
 
+ signals:
+  /// The context menu's "Compare links with…": the window asks for the file.
+  void compare_requested();
+
  protected:
   void paintEvent(QPaintEvent*) override;
   void contextMenuEvent(QContextMenuEvent*) override;  ///< Save image…

@@ -3,6 +3,7 @@
 #include "widgets/link_labels.hpp"
 
 #include <QUndoCommand>
+#include <algorithm>
 
 namespace walklab::widgets {
 namespace {
@@ -89,24 +90,41 @@ QString pd_label(const control::Controller& c, int network, bool initiation) {
 }
 }  // namespace
 
-// A walker without a gait initiation (t_init 0, every 3D walker) never uses W_init: there an edit
-// of either set moves both, so that they stay equal (biped3d_inputs::set_pd keeps them so).
-
-void ControllerModel::set_pd(int network, const control::biped2d_inputs::PdGains& gains, bool initiation) {
-  control::Controller after = controller_;
-  if (initiation || after.t_init <= 0.0) control::biped2d_inputs::set_pd_weights(after, network, gains, false);
-  if (!initiation || after.t_init <= 0.0) control::biped2d_inputs::set_pd_weights(after, network, gains, true);
-  push(std::move(after), pd_label(controller_, network, initiation), -1, false);
-}
-
-void ControllerModel::set_angle_pd(int network, double kp, double kd, double bias, bool initiation) {
+void ControllerModel::edit_pd(int network, const std::function<void(control::biped2d_inputs::PdGains&)>& edit,
+                              bool initiation, int merge_key, bool joins) {
+  namespace inputs = control::biped2d_inputs;
   control::Controller after = controller_;
   control::Network& n = after.networks[network];
-  n.kp = kp;
-  n.kd = kd;
-  if (initiation || after.t_init <= 0.0) n.init[after.bias_input()] = bias;
-  if (!initiation || after.t_init <= 0.0) n.walk[after.bias_input()] = bias;
-  push(std::move(after), pd_label(controller_, network, initiation), -1, false);
+  const int bias = after.bias_input();
+  // A walker without a gait initiation never uses W_init: there both sets move, each by the edit.
+  const bool both = after.t_init <= 0.0;
+  const bool walk_too = !initiation || both, init_too = initiation || both;
+  if (after.output == control::OutputMode::kAngle) {
+    inputs::PdGains g{n.kp, n.kd, (initiation ? n.init : n.walk)[bias]};
+    edit(g);
+    n.kp = g.kp;
+    n.kd = g.kd;
+    if (walk_too) {
+      inputs::PdGains w{0, 0, n.walk[bias]};
+      edit(w);
+      n.walk[bias] = w.set_point;
+    }
+    if (init_too) {
+      inputs::PdGains i{0, 0, n.init[bias]};
+      edit(i);
+      n.init[bias] = i.set_point;
+    }
+  } else {
+    for (const bool walk : {true, false}) {
+      if (walk ? !walk_too : !init_too) continue;
+      inputs::PdGains g = inputs::pd_gains(after, network, walk);
+      const double kp_before = g.kp;
+      edit(g);
+      inputs::set_pd_weights(after, network, g, walk);
+      if (walk && g.kp != kp_before && g.kp > 0.0) after.mutation_scale[network] = g.kp;
+    }
+  }
+  push(std::move(after), pd_label(controller_, network, initiation), merge_key, joins);
 }
 
 void ControllerModel::set_comparison(const control::Controller& other, const QString& name) {
@@ -124,6 +142,14 @@ void ControllerModel::clear_comparison() {
 const control::Controller* ControllerModel::comparison() const {
   if (!comparison_ || !control::why_not_comparable(controller_, *comparison_).empty()) return nullptr;
   return &*comparison_;
+}
+
+void ControllerModel::set_t_init(double seconds) {
+  if (seconds == controller_.t_init) return;
+  control::Controller after = controller_;
+  after.t_init = std::clamp(seconds, 0.0, 2.0);
+  constexpr int kTInitKey = (1 << 16) - 1;  // below the PD tuner's keys, above every cell's
+  push(std::move(after), tr("t_init %1 s").arg(after.t_init, 0, 'f', 2), kTInitKey, true);
 }
 
 void ControllerModel::replace(const control::Controller& controller, const QString& label) {

@@ -5,6 +5,7 @@
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
+#include <functional>
 #include <optional>
 
 #include "control/biped2d_inputs.hpp"
@@ -29,14 +30,21 @@ class ControllerModel : public QObject {
   /// returns false.
   bool set_link(int network, int input, bool connected);
   bool toggle_link(int network, int input);
-  /// A torque-mode network's local weights as the PD controller `gains` (physical units): the
-  /// walking weights, or with `initiation` the initiation weights W_init (eq. 3); both while the
-  /// walker has no initiation (t_init 0), so that unused W_init stays equal to W_walk.
-  void set_pd(int network, const control::biped2d_inputs::PdGains& gains, bool initiation = false);
-  /// An angle-mode network's (the 3D walker's) PD gains, which walking and initiation share, and
-  /// the bias weight of the walking (or with `initiation` the initiation) weights, the constant
-  /// part of its desired angle [rad], of both while t_init is 0; its other weights stay.
-  void set_angle_pd(int network, double kp, double kd, double bias, bool initiation = false);
+  /// Edits a network's PD controller in physical units: `edit` changes the gains (kp, kd, set
+  /// point) of the weights shown, the walking ones or with `initiation` W_init (eq. 3), and,
+  /// while the walker has no initiation (t_init 0: every 3D walker), the other set's own gains
+  /// too, so that unused W_init keeps up with W_walk and each set only moves in what was edited.
+  /// Torque mode: the local angle, rate and bias weights (biped2d_inputs::set_pd_weights); angle
+  /// mode: the network's own kp and kd, which both sets share, and the bias weight (the set
+  /// point). A walking kp > 0 set in torque mode also becomes the network's mutation scale g_n,
+  /// as `walklab controller from-pd` sets it (SPEC §6: g_n is the network's starting kp, so that
+  /// evolution from a hand-tuned walker mutates its set points by about σ0 rad). Consecutive
+  /// edits with one `merge_key` >= 0 and `joins` are one undo step (a wheel turned on a field).
+  void edit_pd(int network, const std::function<void(control::biped2d_inputs::PdGains&)>& edit,
+               bool initiation = false, int merge_key = -1, bool joins = false);
+  /// The gait initiation time t_init [s], 0 to 2 (eq. 3). Consecutive changes (a wheel turned)
+  /// are one undo step.
+  void set_t_init(double seconds);
   /// A whole new controller (file, adopted evolution result) as one undoable step.
   void replace(const control::Controller& controller, const QString& label);
   /// Takes the controller without an undo step and without `edited` (the initial controller).

@@ -1,6 +1,7 @@
 #include "widgets/pd_tuner.hpp"
 
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
 #include <QSignalBlocker>
@@ -33,7 +34,8 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent) : QWidget(parent), mod
       box->setKeyboardTracking(false);  // a typed value applies on Enter, not at every digit
       box->setAccelerated(true);
       if (f == kSetPoint) {
-        box->setRange(-3.2, 3.2);
+        // Wider than a joint's range: an evolved set point far outside it shows as it is (greyed).
+        box->setRange(-1000.0, 1000.0);
         box->setDecimals(3);
         box->setSingleStep(0.01);
       } else {
@@ -44,6 +46,7 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent) : QWidget(parent), mod
         box->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
       }
       grid->addWidget(box, n + 1, f + 1);
+      box->installEventFilter(this);
       boxes_[n][f] = box;
       connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
               [this, n, f] { on_edited(n, static_cast<Field>(f)); });
@@ -58,9 +61,22 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent) : QWidget(parent), mod
   refresh();
 }
 
+bool PdTuner::eventFilter(QObject* watched, QEvent* event) {
+  // A wheel event reaches the spin box after this (and after the window's FieldGuard, which
+  // keeps it from fields not clicked): the value it changes, if any, is a wheel edit.
+  if (event->type() == QEvent::Wheel) {
+    wheel_edit_ = true;
+    const bool handled = watched->event(event);
+    wheel_edit_ = false;
+    return handled;
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
 void PdTuner::show_initiation(bool initiation) {
   if (initiation_ == initiation) return;
   initiation_ = initiation;
+  parked_set_point_.fill(std::nullopt);  // parked for the other weight set
   refresh();
 }
 
@@ -72,6 +88,7 @@ void PdTuner::refresh() {
     names_[n]->setVisible(shown);
     for (QDoubleSpinBox* box : boxes_[n]) box->setVisible(shown);
     if (!shown) continue;
+    if (torque_mode && inputs::pd_gains(c, n, !initiation_).kp != 0.0) parked_set_point_[n].reset();
     names_[n]->setText(QStringLiteral("%1 %2").arg(n + 1).arg(readable_name(c.network_names[n])));
     const control::Network& net = c.networks[n];
     const control::Weights& shown_weights = initiation_ ? net.init : net.walk;
@@ -95,6 +112,8 @@ void PdTuner::refresh() {
     const double slack = 0.5 * (hi - lo);
     const bool holds = g.kp > 0.0 && g.set_point >= lo - slack && g.set_point <= hi + slack;
     boxes_[n][kSetPoint]->setStyleSheet(holds ? QString() : QStringLiteral("color: #8a8a8a;"));
+    // With kp 0 there is no set point to type (torque mode): the box waits for a gain.
+    boxes_[n][kSetPoint]->setEnabled(!torque_mode || g.kp != 0.0);
     if (holds)
       boxes_[n][kSetPoint]->setToolTip(
           tr("%1° ").arg(g.set_point * 180.0 / M_PI, 0, 'f', 1) +
@@ -127,16 +146,29 @@ void PdTuner::on_edited(int n, Field field) {
   // Only the edited field changes: the others keep their exact values, not the rounded display.
   const control::Controller& c = model_->controller();
   const double v = boxes_[n][field]->value();
-  if (c.output == control::OutputMode::kAngle) {
-    const control::Network& net = c.networks[n];
-    const control::Weights& shown_weights = initiation_ ? net.init : net.walk;
-    model_->set_angle_pd(n, field == kKp ? v : net.kp, field == kKd ? v : net.kd,
-                         field == kSetPoint ? v : shown_weights[c.bias_input()], initiation_);
-    return;
+  const bool torque_mode = c.output == control::OutputMode::kTorque;
+  // A torque-mode kp of 0 holds no set point (the weights cannot keep one): the tuner parks
+  // the set point it had and gives it back when kp is set again, so that typing 0 on the way
+  // to another gain loses nothing.
+  std::optional<double> set_point;
+  if (torque_mode && field == kKp) {
+    const inputs::PdGains now = inputs::pd_gains(c, n, !initiation_);
+    if (v == 0.0 && now.kp != 0.0) parked_set_point_[n] = now.set_point;
+    if (v != 0.0 && now.kp == 0.0 && parked_set_point_[n]) set_point = parked_set_point_[n];
   }
-  inputs::PdGains g = inputs::pd_gains(c, n, !initiation_);
-  (field == kKp ? g.kp : field == kKd ? g.kd : g.set_point) = v;
-  model_->set_pd(n, g, initiation_);
+  // Wheel notches on one field within a second of each other (a wheel turned) are one undo step.
+  const int key = kMergeKeyBase + n * 3 + field;
+  const bool wheel = wheel_edit_;
+  const bool joins = wheel && key == last_key_ && last_edit_.isValid() && last_edit_.elapsed() < 1000;
+  last_key_ = wheel ? key : -1;
+  last_edit_.start();
+  model_->edit_pd(
+      n,
+      [field, v, set_point](inputs::PdGains& g) {
+        (field == kKp ? g.kp : field == kKd ? g.kd : g.set_point) = v;
+        if (set_point) g.set_point = *set_point;
+      },
+      initiation_, key, joins);
 }
 
 }  // namespace walklab::widgets

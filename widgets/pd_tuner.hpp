@@ -6,8 +6,10 @@
 // network's evolved P and D gains and its bias weight, the constant part of the desired angle.
 // The tuner and the connection matrix always agree: both are views of one ControllerModel.
 // GUI thread only.
+#include <QElapsedTimer>
 #include <QWidget>
 #include <array>
+#include <optional>
 
 #include "control/controller.hpp"
 
@@ -35,6 +37,9 @@ class PdTuner : public QWidget {
   void show_initiation(bool initiation);
   bool showing_initiation() const { return initiation_; }
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;  ///< notes a wheel turned on a field
+
  private:
   void refresh();
   void on_edited(int network, Field field);
@@ -44,6 +49,15 @@ class PdTuner : public QWidget {
   std::array<QLabel*, control::kMaxNetworks> names_{};
   QLabel* note_ = nullptr;
   bool initiation_ = false;
+  /// The set point a network had when its kp was set to 0 (on_edited), given back with a new kp.
+  std::array<std::optional<double>, control::kMaxNetworks> parked_set_point_{};
+  /// The newest wheel-made edit's field (kMergeKeyBase + network · 3 + field) and when: the
+  /// notches of one wheel turn on one field are one undo step; a typed value is a step of its
+  /// own. The keys lie above the matrix's cells' (network · inputs + input).
+  static constexpr int kMergeKeyBase = 1 << 16;
+  int last_key_ = -1;
+  QElapsedTimer last_edit_;
+  bool wheel_edit_ = false;  ///< the value now changing comes from a wheel notch
 };
 
 }  // namespace walklab::widgets

@@ -35,6 +35,9 @@ class SceneView : public ImageView {
   /// Back to following the walker at zoom 1, no pan.
   void reset_view();
   double zoom() const { return zoom_; }
+  /// [m] The offset from the walker while following; where the camera stays while not.
+  const render::Vec2& pan() const { return pan_; }
+  const render::Vec2& fixed_centre() const { return fixed_centre_; }
   render::DrawOptions& draw_options() { return options_; }
 
   /// The camera for an image of `size` device pixels, as the view uses it now.

@@ -1,6 +1,7 @@
 // `walklab controller from-pd|edit|show` and `walklab calibrate`: controllers in physical units.
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "app/commands/common.hpp"
 #include "app/commands/model3d.hpp"
@@ -47,10 +48,13 @@ int run_controller_from_pd(const FromPdOptions& o, const std::string& command_li
 
 int run_controller_edit(const EditOptions& o, const std::string& command_line) {
   control::Controller c = io::load_controller(o.controller);
-  const bool weights = !o.set.empty() || !o.add.empty() || !o.scale.empty();
+  const bool weights = !o.set.empty() || !o.add.empty() || !o.scale.empty() || o.t_init.has_value();
   if (!weights && o.name.empty() && o.topology.empty())
     throw InputError(
-        "controller edit: nothing to change; give --set, --add or --scale NETWORK.INPUT=VALUE, --name or --topology");
+        "controller edit: nothing to change; give --set, --add or --scale NETWORK.INPUT=VALUE, --t-init, --name or "
+        "--topology");
+  if (o.t_init && !(*o.t_init >= 0.0 && *o.t_init <= 2.0))
+    throw InputError("--t-init: must be within 0 to 2 s (paper §2.6)");
   const std::string which = o.init ? "init" : "walk";
   auto apply = [&](const std::vector<std::string>& edits, const char* flag, auto change) {
     for (const std::string& text : edits) {
@@ -66,9 +70,17 @@ int run_controller_edit(const EditOptions& o, const std::string& command_line) {
   apply(o.set, "--set", [](double, double v) { return v; });
   apply(o.add, "--add", [](double w, double v) { return w + v; });
   apply(o.scale, "--scale", [](double w, double v) { return w * v; });
+  std::string change = !o.set.empty() || !o.add.empty() || !o.scale.empty() ? "weights edited" : "";
+  if (o.t_init) {
+    std::ostringstream words;
+    words << "t_init " << c.t_init << " -> " << *o.t_init << " s";
+    std::cerr << words.str() << "\n";
+    change += (change.empty() ? "" : ", ") + words.str();
+    c.t_init = *o.t_init;
+  }
+  if (change.empty() && o.topology.empty()) change = "renamed";
   // The edited file keeps its source's seed and generation (its other weights came from there)
   // and says in its note what it was made from (control::edited_provenance).
-  std::string change = weights ? "weights edited" : o.topology.empty() ? "renamed" : "";
   if (!o.topology.empty()) {
     const control::Topology from = c.topology;
     try {

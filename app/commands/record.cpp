@@ -41,14 +41,21 @@ constexpr double kHoldSeconds = 1.0;
 double simulated_time(const trial::Trial2D& t) { return t.state().time; }
 double simulated_time(const trial::Trial3D& t) { return t.sensors().time; }
 
-// The frame loop of both models. Frame k shows simulated time k / (fps · K): the video plays K
-// (--slowmo) times slower than the walker. `advance_to(t)` steps the trial up to simulated time
-// t, `draw_frame(frame)` renders its present state. A trial that ends before the duration (a
-// fall, a spent budget) is held for kHoldSeconds, then the video stops.
+// The simulated time between frames: 1 / (fps · K) to whole simulation steps of `h`
+// (render::frame_interval_in_steps), so that frames are evenly spaced.
+double frame_interval(const RecordOptions& o, double h) {
+  return render::frame_interval_in_steps(1.0 / (o.fps * o.slowmo), h);
+}
+
+// The frame loop of both models. Frame k shows simulated time k · frame_interval, about
+// k / (fps · K): the video plays K (--slowmo) times slower than the walker, to whole steps.
+// `advance_to(t)` steps the trial up to simulated time t, `draw_frame(frame)` renders its
+// present state. A trial that ends before the duration (a fall, a spent budget) is held for
+// kHoldSeconds, then the video stops.
 template <class Trial, class AdvanceTo, class DrawFrame>
-void write_frames(const Trial& trial, const RecordOptions& o, double duration, cv::Size size,
+void write_frames(const Trial& trial, const RecordOptions& o, double h, double duration, cv::Size size,
                   render::VideoWriter& video, AdvanceTo advance_to, DrawFrame draw_frame) {
-  const double frame_dt = 1.0 / (o.fps * o.slowmo);
+  const double frame_dt = frame_interval(o, h);
   const long long planned = std::max(1LL, std::llround(duration / frame_dt));
   ProgressBar progress("recording", static_cast<int>(planned), o.progress);
   cv::Mat frame(size, CV_8UC3);
@@ -72,6 +79,8 @@ struct Recording {
   trial::TrialResult result;
   double simulated = 0.0;          // [s]
   std::size_t strip_figures = 0;
+  double frame_interval = 0.0;     // [s] simulated between frames
+  double time_step = 0.0;          // [s] of the simulation
 };
 
 // The 2D walker: video and/or the stick-figure strip.
@@ -85,7 +94,9 @@ Recording record_2d(const RecordOptions& o, const control::Controller& controlle
   trial_options.duration = duration;
   trial::Trial2D trial(params, terrain, controller, trial_config(trial_options, controller));
 
-  const render::DrawOptions draw_options;
+  render::DrawOptions draw_options;
+  draw_options.overlays = o.overlays;
+  draw_options.contact_forces = o.contact_forces;
   std::vector<render::Scene2D> strip_frames;
   double next_strip = 0.0;
   const double h = params.time_step;
@@ -101,7 +112,7 @@ Recording record_2d(const RecordOptions& o, const control::Controller& controlle
     }
   };
   if (video)
-    write_frames(trial, o, duration, size, *video, advance_to, [&](cv::Mat& frame) {
+    write_frames(trial, o, h, duration, size, *video, advance_to, [&](cv::Mat& frame) {
       const render::Scene2D scene = render::snapshot(trial);
       render::draw(scene, render::follow_camera(scene, size, o.metres_across), draw_options,
                    frame);
@@ -119,7 +130,7 @@ Recording record_2d(const RecordOptions& o, const control::Controller& controlle
     if (!written)
       throw InputError(o.strip + ": cannot write the strip image (a .png in a writable folder?)");
   }
-  return {trial.result(), trial.state().time, strip_frames.size()};
+  return {trial.result(), trial.state().time, strip_frames.size(), frame_interval(o, h), h};
 }
 
 // The 3D walker (model3d.hpp's model, terrain and trial configuration): a video through the
@@ -132,18 +143,20 @@ Recording record_3d(const RecordOptions& o, const control::Controller& controlle
   trial_options.duration = duration;
   trial::Trial3D trial(params, terrain, controller, trial_config_3d(trial_options));
 
-  const render::DrawOptions3D draw_options;
+  render::DrawOptions3D draw_options;
+  draw_options.overlays = o.overlays;
+  draw_options.contact_forces = o.contact_forces;
   // Terrain drawn around the hip [m]: enough to reach the frame's edges at the walker.
   const double terrain_half_width = std::max(3.0, o.metres_across);
   const double h = params.time_step;
   auto advance_to = [&](double t) {
     while (!trial.finished() && trial.sensors().time < t - 0.5 * h) trial.step();
   };
-  write_frames(trial, o, duration, size, video, advance_to, [&](cv::Mat& frame) {
+  write_frames(trial, o, h, duration, size, video, advance_to, [&](cv::Mat& frame) {
     const biped3d::Scene3D scene = trial::snapshot(trial, terrain_half_width);
     render::draw(scene, render::follow_camera(scene, size, o.metres_across), draw_options, frame);
   });
-  return {trial.result(), trial.sensors().time, 0};
+  return {trial.result(), trial.sensors().time, 0, frame_interval(o, h), h};
 }
 
 }  // namespace
@@ -162,6 +175,9 @@ int run_record(const RecordOptions& o) {
     if (const auto folder = std::filesystem::path(file).parent_path();
         !folder.empty() && !std::filesystem::is_directory(folder))
       throw InputError(file + ": no such folder");
+  // Before minutes of rendering, not after them.
+  if (!o.strip.empty() && !cv::haveImageWriter(o.strip))
+    throw InputError("--strip: " + o.strip + ": not an image type WalkLab writes; give .png");
 
   // The model follows the controller (as simulate and evaluate do); --model 3d asks for a 3D one
   // and, without --controller, takes the bundled 3D controller.
@@ -197,6 +213,7 @@ int run_record(const RecordOptions& o) {
                         {"seconds_simulated", rec.simulated},
                         {"fps", o.fps},
                         {"slowmo", o.slowmo},
+                        {"slowmo_effective", 1.0 / (o.fps * rec.frame_interval)},
                         {"width", size.width},
                         {"height", size.height},
                         {"wall_seconds", wall},
@@ -207,10 +224,16 @@ int run_record(const RecordOptions& o) {
                         {"fall_reason", trial::to_string(r.fall_reason)}};
     print_json(j);
   } else {
-    if (video)
+    if (video) {
       std::cout << "wrote " << video->frames() << " frames (" << video->codec() << ", "
                 << size.width << "x" << size.height << " at " << o.fps << " fps) to "
                 << video->path().string() << "\n";
+      const double slowmo = 1.0 / (o.fps * rec.frame_interval);
+      if (std::abs(slowmo - o.slowmo) > 0.005 * o.slowmo)
+        std::cout << "frames every " << std::lround(rec.frame_interval / rec.time_step)
+                  << " simulation steps: the video plays " << slowmo << " times slower (asked " << o.slowmo
+                  << "), so that its frames are evenly spaced\n";
+    }
     if (!o.strip.empty())
       std::cout << "wrote a strip of " << rec.strip_figures << " figures to " << o.strip << "\n";
     std::cout << std::fixed << std::setprecision(2) << (model3d ? "3D walker: " : "")

@@ -289,28 +289,32 @@ struct LiveStatus {
 
 /// A video of a live trial being written (render::VideoWriter: .mp4 H.264, MJPG .avi fallback):
 /// a frame every spec.slow_motion / spec.fps seconds of simulated time from the start, so 0.25
-/// plays four times slower. `Spec` is the walker's StartRecording (path, width, height, fps,
-/// slow_motion and how to draw). The simulation thread only.
+/// plays four times slower, to a whole number of simulation steps (render::frame_interval_in_steps:
+/// evenly spaced frames, the slow motion as close as whole steps allow). `Spec` is the walker's
+/// StartRecording (path, width, height, fps, slow_motion and how to draw). The simulation thread only.
 template <class Spec>
 struct LiveRecording {
   Spec spec;
   std::unique_ptr<render::VideoWriter> writer;
   double next_frame_time = 0.0;  ///< [s] simulated
+  double interval = 0.0;         ///< [s] simulated between frames, whole steps
   cv::Mat frame;                 ///< drawn into by the walker's thread, then write()
 
-  /// Opens the file for frames from simulated time `now`; throws what VideoWriter throws.
-  LiveRecording(Spec s, double now)
+  /// Opens the file for frames from simulated time `now` of a trial that steps `h` [s]; throws
+  /// what VideoWriter throws.
+  LiveRecording(Spec s, double now, double h)
       : spec(std::move(s)),
         writer(std::make_unique<render::VideoWriter>(spec.path, spec.fps,
                                                      cv::Size(spec.width, spec.height))),
         next_frame_time(now),
+        interval(render::frame_interval_in_steps(spec.slow_motion / spec.fps, h)),
         frame(cv::Size(spec.width, spec.height), CV_8UC3) {}
   /// True when the trial at `time` has reached the next frame (steps of `h` [s]).
   bool due(double time, double h) const { return time >= next_frame_time - 0.5 * h; }
   /// Appends `frame` and schedules the next one.
   void write() {
     writer->write(frame);
-    next_frame_time += spec.slow_motion / spec.fps;
+    next_frame_time += interval;
   }
   /// Appends `frame` again for `seconds` of video: the end of a trial stays on screen a moment,
   /// as `walklab record` holds it, before the next trial (or the end of the file).
@@ -444,10 +448,10 @@ class LiveLoop {
   /// Starts a video at simulated time `now` (a running one ends first); a file that cannot be
   /// written is said as an error and records nothing.
   template <class Spec>
-  void start_recording(std::optional<LiveRecording<Spec>>& recording, Spec spec, double now) {
+  void start_recording(std::optional<LiveRecording<Spec>>& recording, Spec spec, double now, double h) {
     recording.reset();
     try {
-      recording.emplace(std::move(spec), now);
+      recording.emplace(std::move(spec), now, h);
       // A trial that has ended and waits draws no frames until it starts again.
       const bool waiting = self().live_trial().finished() && restart_countdown_ < 0.0;
       say("recording to " + recording->writer->path().string() +

@@ -185,6 +185,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
 
   // Right: the controller (matrix and PD tuner) and the push tool.
   matrix_ = new widgets::ConnectionMatrix(model_, this);
+  connect(matrix_, &widgets::ConnectionMatrix::compare_requested, this, &MainWindow::ask_compare);
   if (const Origin* origin = current_origin()) matrix_->set_reference(origin->controller);
   pd_tuner_ = new widgets::PdTuner(model_, this);
   auto* controller_page = new QWidget(this);
@@ -202,19 +203,30 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   init_weights->setObjectName(QStringLiteral("weights_init"));
   init_weights->setToolTip(tr("The weights the walker starts with: it blends from them to the walking "
                               "weights over its first t_init seconds (paper eq. 3)"));
-  auto* t_init = new QLabel(weights_row);
+  // How long the start blends from W_init into W_walk (eq. 3): typed or turned, one undo step.
+  auto* t_init = new QDoubleSpinBox(weights_row);
   t_init->setObjectName(QStringLiteral("t_init"));
+  t_init->setRange(0.0, 2.0);  // paper §2.6
+  t_init->setDecimals(2);
+  t_init->setSingleStep(0.05);
+  t_init->setKeyboardTracking(false);
+  t_init->setPrefix(tr("t_init "));
+  t_init->setSuffix(tr(" s"));
+  t_init->setSpecialValueText(tr("t_init 0: W_init unused"));
+  t_init->setToolTip(tr("The gait initiation time (eq. 3): the walker blends from the initiation weights W_init "
+                        "into the walking ones over its first t_init seconds"));
   weights_layout->addWidget(walk_weights);
   weights_layout->addWidget(init_weights);
   weights_layout->addStretch(1);
   weights_layout->addWidget(t_init);
   connect(init_weights, &QRadioButton::toggled, matrix_, &widgets::ConnectionMatrix::show_initiation);
   const auto show_t_init = [this, t_init] {
-    const double t = model_->controller().t_init;
-    t_init->setText(t > 0.0 ? tr("t_init %1 s").arg(t, 0, 'f', 2)
-                            : tr("t_init 0: W_init unused"));
+    const QSignalBlocker quiet(t_init);
+    t_init->setValue(model_->controller().t_init);
   };
   connect(model_, &widgets::ControllerModel::changed, t_init, show_t_init);
+  connect(t_init, qOverload<double>(&QDoubleSpinBox::valueChanged), model_,
+          [this](double seconds) { model_->set_t_init(seconds); });
   show_t_init();
   auto* matrix_column = new QWidget(this);
   auto* matrix_layout = new QVBoxLayout(matrix_column);
@@ -338,12 +350,7 @@ void MainWindow::build_menus() {
                          ? QList<QKeySequence>{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)}
                          : QKeySequence::keyBindings(QKeySequence::SaveAs));
   save->setObjectName(QStringLiteral("save_as"));
-  file->addAction(tr("Co&mpare links with…"), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Compare the links with a controller"),
-                                                      QFileInfo(controller_path_).path(),
-                                                      tr("Controllers (*.json);;All files (*)"));
-    if (!path.isEmpty()) compare_with(path);
-  });
+  file->addAction(tr("Co&mpare links with…"), this, &MainWindow::ask_compare);
   file->addSeparator();
   file->addAction(tr("Open run &folder…"), this, [this] {
     const QString dir =
@@ -631,12 +638,10 @@ void MainWindow::start_evolution(const widgets::EvolutionSettings& s) {
 
 void MainWindow::launch_run(const evolution::RunConfig& config, const widgets::EvolutionSettings& s) {
   std::optional<control::Controller> bootstrap;
-  if (s.from_current) {
-    // Named by its links, as a save names it (an LPD or FIL walker with a link pruned by hand
-    // is a SIL): its start.json then loads, and `--from` it starts the same population.
-    bootstrap = model_->controller();
-    bootstrap->topology = control::topology_of_links(*bootstrap);
-  }
+  // As a save writes it (walker_as_saved): named by its links (an LPD or FIL walker with a link
+  // pruned by hand is a SIL), so that its start.json loads and `--from` it starts the same
+  // population, and with its hand edits in its provenance, which every elite's note carries.
+  if (s.from_current) bootstrap = walker_as_saved();
   QString error;
   if (evolution_->start(config, bootstrap, s.threads, s.out_dir, &error))
     evolution_panel_->on_started(s);
@@ -838,6 +843,13 @@ bool MainWindow::compare_with(const QString& path) {
   return true;
 }
 
+void MainWindow::ask_compare() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Compare the links with a controller"),
+                                                    QFileInfo(controller_path_).path(),
+                                                    tr("Controllers (*.json);;All files (*)"));
+  if (!path.isEmpty()) compare_with(path);
+}
+
 void MainWindow::stop_comparing() { model_->clear_comparison(); }
 
 QString MainWindow::comparison_text() const {
@@ -931,7 +943,10 @@ void MainWindow::start_recording(cmd::StartRecording spec) {
     simulation3d_->post(std::move(spec3d));
     return;
   }
+  // The 2D video takes the view as it is when recording starts: zoom, pan, following or not.
   spec.metres_across = 4.0 / scene_->zoom();
+  spec.pan = scene_->pan();
+  if (!scene_->follow()) spec.fixed_centre = scene_->fixed_centre();
   spec.overlays = scene_->draw_options().overlays;
   spec.contact_forces = scene_->draw_options().contact_forces;
   simulation_->post(std::move(spec));
@@ -974,12 +989,16 @@ void MainWindow::ask_recording() {
   dialog.setWindowTitle(tr("Record video"));
   dialog.setMinimumWidth(560);  // the whole path shows
   auto* form = new QFormLayout(&dialog);
-  // Named after the walker and its terrain, so that a second recording does not overwrite the
-  // first of another walker.
-  auto* path = new QLineEdit(QDir::home().filePath(QStringLiteral("%1-terrain%2.mp4")
-                                                       .arg(controller_name())
-                                                       .arg(playback_->seed())),
-                             &dialog);
+  // Named after the walker and its terrain, numbered after the takes already there (as .mp4 or
+  // its .avi fallback), so that a second take does not overwrite the first.
+  const QString stem = QDir::home().filePath(QStringLiteral("%1-terrain%2").arg(controller_name()).arg(playback_->seed()));
+  QString proposed = stem + QStringLiteral(".mp4");
+  for (int take = 2; QFileInfo::exists(proposed) || QFileInfo::exists(QFileInfo(proposed).path() + QLatin1Char('/') +
+                                                                        QFileInfo(proposed).completeBaseName() +
+                                                                        QStringLiteral(".avi"));
+       ++take)
+    proposed = stem + QStringLiteral("-take%1.mp4").arg(take);
+  auto* path = new QLineEdit(proposed, &dialog);
   auto* browse = new QToolButton(&dialog);
   browse->setText(QStringLiteral("…"));
   auto* path_row = new QHBoxLayout;
@@ -1033,23 +1052,28 @@ void MainWindow::note_origin(const QString& source) {
   update_title();  // what the title and the scene's label measure edits from has changed
 }
 
+control::Controller MainWindow::walker_as_saved(bool* edited) const {
+  control::Controller c = model_->controller();
+  const Origin* origin = current_origin();
+  // The note names the links changed, up to a dozen of a kind (the scene's label counts them).
+  const std::string edits = origin ? control::describe_edits(origin->controller, c, 12) : std::string();
+  // A FIL or LPD walker with a link pruned or added is the SIL it is, so that its file loads.
+  // The live walker keeps its label: its trial and budget go on as they were.
+  c.topology = control::topology_of_links(c);
+  if (!edits.empty())
+    c.provenance = control::edited_provenance(c.provenance, "walklab desktop: edited by hand",
+                                              edits + " from " + origin->source.toStdString(), true);
+  if (edited) *edited = !edits.empty();
+  return c;
+}
+
 bool MainWindow::save_controller(const QString& path) {
   // A walker edited by hand since it came in is a new walker: its file says what changed and
   // from what, keeps its source's run in the provenance (control::edited_provenance), and takes
   // the file's name. One saved unchanged keeps its name and provenance.
-  control::Controller c = model_->controller();
-  const Origin* origin = current_origin();
-  // The file names the links changed, up to a dozen of a kind (the scene's label counts them).
-  const std::string edits = origin ? control::describe_edits(origin->controller, c, 12) : std::string();
-  // A FIL or LPD walker with a link pruned or added is saved as the SIL it is, so that its file
-  // loads again. The live walker keeps its label: its trial and budget go on as they were.
-  c.topology = control::topology_of_links(c);
-  if (!edits.empty()) {
-    c.provenance = control::edited_provenance(
-        c.provenance, "walklab desktop: edited by hand",
-        edits + " from " + origin->source.toStdString(), true);
-    c.name = QFileInfo(path).completeBaseName().toStdString();
-  }
+  bool edited = false;
+  control::Controller c = walker_as_saved(&edited);
+  if (edited) c.name = QFileInfo(path).completeBaseName().toStdString();
   try {
     io::save_controller(path.toStdString(), c);
   } catch (const std::exception& e) {
@@ -1269,7 +1293,12 @@ void MainWindow::leave_3d() {
   const std::shared_ptr<const Snapshot3D> s = simulation3d_->snapshot();
   seed3d_ = s->terrain_seed;
   roughness3d_ = s->roughness;
-  simulation3d_.reset();  // joins the 3D thread
+  if (s->recording)
+    statusBar()->showMessage(tr("recording stopped with the 3D walker: %1 (%2 frames)")
+                                 .arg(QString::fromStdString(s->recording_path))
+                                 .arg(s->recorded_frames),
+                             8000);
+  simulation3d_.reset();  // joins the 3D thread, and ends its recording
   drag3d_.reset();
   shown3d_.reset();
   diagram_->clear();  // the 2D trial's samples fill it again

@@ -84,6 +84,10 @@ class MainWindow : public QMainWindow {
   QString proposed_save_path() const;
   /// Saves the current controller; a message on failure.
   bool save_controller(const QString& path);
+  /// The live walker as a file of it says it (a save, a desktop run's start.json): named by its
+  /// links (control::topology_of_links), and, edited by hand since it came in, with what
+  /// changed and from what in its provenance (control::edited_provenance); `edited` says which.
+  control::Controller walker_as_saved(bool* edited = nullptr) const;
   /// Writes the live trial's recorded history (every telemetry channel, a row each 10 ms of
   /// simulated time) as CSV; says where in the status bar, or why not in the message bar.
   bool export_telemetry(const QString& path);
@@ -97,6 +101,7 @@ class MainWindow : public QMainWindow {
   /// one of the two keeps, and a line over the matrix counts them. A message, and no change, if
   /// the file does not load or its networks are not the live walker's.
   bool compare_with(const QString& path);
+  void ask_compare();  ///< asks for the file, then compare_with
   void stop_comparing();
   /// The line over the matrix while comparing ("against fil.json: ..."), else empty.
   QString comparison_text() const;

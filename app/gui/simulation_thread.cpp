@@ -56,6 +56,7 @@ SimulationThread::SimulationThread(Setup setup)
 
 SimulationThread::~SimulationThread() {
   stop();
+  stop_recording(recording_);  // the thread has ended: finish the file (or remove an empty one)
 }
 
 void SimulationThread::apply(Command& command) {
@@ -105,7 +106,7 @@ void SimulationThread::apply(Command& command) {
             say("branched at " + format_seconds(sample->state.time) + " with the current weights");
           }
         } else if constexpr (std::is_same_v<T, cmd::StartRecording>) {
-          start_recording(recording_, std::move(c), trial_->state().time);
+          start_recording(recording_, std::move(c), trial_->state().time, params_.time_step);
         } else if constexpr (std::is_same_v<T, cmd::StopRecording>) {
           stop_recording(recording_);
         } else {
@@ -205,6 +206,12 @@ void SimulationThread::draw_frame() {
   // A video frame of the live trial, drawn as the scene view draws it.
   render::Scene2D scene = render::snapshot(*trial_);
   scene.controller_name = shown_name();
+  if (paused_ && !trial_->finished()) scene.status = "paused";
+  // The pushes and the mouse spring, as the screen shows them (the scene view draws its own
+  // spring line, at the mouse's rate).
+  describe_perturbations(scene);
+  if (drag_) scene.spring = render::SpringScene{body_point_position(params_, trial_->state().q, drag_->point),
+                                                drag_->target};
   const trial::TrialResult r = total_result();
   scene.distance = r.distance;
   scene.mean_speed = r.speed;
@@ -213,7 +220,7 @@ void SimulationThread::draw_frame() {
   const cmd::StartRecording& spec = recording_->spec;
   render::Camera2D camera =
       render::follow_camera(scene, recording_->frame.size(), spec.metres_across);
-  camera.center += spec.pan;
+  camera.center = spec.fixed_centre ? *spec.fixed_centre : Vec2(camera.center + spec.pan);
   render::DrawOptions options;
   options.overlays = spec.overlays;
   options.contact_forces = spec.contact_forces;
@@ -254,6 +261,17 @@ trial::TrialResult SimulationThread::total_result() const {
   return r;
 }
 
+void SimulationThread::describe_perturbations(render::Scene2D& scene) const {
+  // The pushes as the walker feels them, and those still to come.
+  const biped2d::State& now = trial_->state();
+  pushes_.for_each_acting(now.time, [&](const cmd::Push& push) {
+    scene.pushes.push_back({body_point_position(params_, now.q, push.point), push.force});
+  });
+  scene.pushes_waiting = pushes_.waiting(now.time);
+  if (!trial_->finished() && scene.pushes_waiting > 0)
+    scene.status += scene.pushes_waiting == 1 ? " · a push to come" : " · pushes to come";
+}
+
 void SimulationThread::describe(Snapshot& s) const {
   if (viewing_ >= 0) {
     // A recorded moment: draw it through a throw-away trial started from its state.
@@ -287,14 +305,7 @@ void SimulationThread::describe(Snapshot& s) const {
     s.recent_steps.assign(steps.end() - static_cast<std::ptrdiff_t>(recent), steps.end());
     s.recent_steps_first = static_cast<int>(steps.size() - recent) + 1;
     if (paused_ && !trial_->finished()) s.scene.status = "paused";
-    // The pushes as the walker feels them, and those still to come.
-    const biped2d::State& now = trial_->state();
-    pushes_.for_each_acting(now.time, [&](const cmd::Push& push) {
-      s.scene.pushes.push_back({body_point_position(params_, now.q, push.point), push.force});
-    });
-    s.scene.pushes_waiting = pushes_.waiting(now.time);
-    if (!trial_->finished() && s.scene.pushes_waiting > 0)
-      s.scene.status += s.scene.pushes_waiting == 1 ? " · a push to come" : " · pushes to come";
+    describe_perturbations(s.scene);
   }
   // The whole walk's, a branch's earlier part included (the trial's own start at the branch).
   s.scene.distance = s.result.distance;

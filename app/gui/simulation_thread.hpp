@@ -71,10 +71,12 @@ struct Push {
 };
 /// Records the live trial to a video (render::VideoWriter: .mp4 H.264, MJPG .avi fallback): a
 /// frame every slow_motion / fps seconds of simulated time, so 0.25 plays four times slower.
-/// The camera follows the walker with `metres_across` of world across and `pan` [m] offset.
+/// The camera follows the walker with `metres_across` of world across and `pan` [m] offset, or,
+/// with `fixed_centre`, stays there (the scene view's Follow unticked).
 struct StartRecording : VideoSpec {
   double metres_across = 4.0;
   biped2d::Vec2 pan = biped2d::Vec2::Zero();
+  std::optional<biped2d::Vec2> fixed_centre;
 };
 }  // namespace cmd
 
@@ -155,6 +157,8 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   std::string trial_rules_text() const;
   void step_once();
   void describe(Snapshot& s) const;
+  /// The pushes acting now and those still to come, into a scene (the screen's and a video's).
+  void describe_perturbations(render::Scene2D& scene) const;
   /// The trial's result with the totals of the trials a branch continues.
   trial::TrialResult total_result() const;
   bool budget_counts_work() const { return config_.budget_counts_work; }

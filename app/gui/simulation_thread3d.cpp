@@ -26,6 +26,7 @@ SimulationThread3D::SimulationThread3D(Setup setup)
 
 SimulationThread3D::~SimulationThread3D() {
   stop();
+  stop_recording(recording_);  // the thread has ended: finish the file (or remove an empty one)
 }
 
 void SimulationThread3D::on_thread_start() {
@@ -52,7 +53,7 @@ void SimulationThread3D::apply(Command3D& command) {
           controller_ = std::move(c.controller);
           controller_changed();
         } else if constexpr (std::is_same_v<T, cmd::StartRecording3D>) {
-          start_recording(recording_, std::move(c), trial_->sensors().time);
+          start_recording(recording_, std::move(c), trial_->sensors().time, params_.time_step);
         } else if constexpr (std::is_same_v<T, cmd::StopRecording>) {
           stop_recording(recording_);
         } else if constexpr (std::is_same_v<T, cmd::Branch>) {
@@ -191,6 +192,12 @@ void SimulationThread3D::draw_frame() {
   // A video frame of the live trial, drawn as the scene view draws it.
   biped3d::Scene3D scene = trial::snapshot(*trial_, terrain_half_width_);
   scene.controller_name = shown_name();
+  // The whole walk's time, distance and cost, a branch's earlier part included, as the screen.
+  const trial::TrialResult r = total_result();
+  scene.distance = r.distance;
+  scene.torque_cost = r.torque_cost;
+  scene.time = simulated_time();
+  if (paused_ && !trial_->finished()) scene.status = "paused";
   const cmd::StartRecording3D& spec = recording_->spec;
   render::OrbitCamera camera;
   if (spec.camera) {

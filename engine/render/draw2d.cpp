@@ -132,6 +132,18 @@ void draw_pushes(const Scene2D& scene, const Camera2D& camera, const Style2D& st
   }
 }
 
+// The mouse spring: a line from the pulled point to where it pulls, in the pushes' colour, as
+// the desktop's scene draws it.
+void draw_spring(const Scene2D& scene, const Camera2D& camera, const Style2D& style, cv::Mat& image) {
+  if (!scene.spring) return;
+  const cv::Point2d a = world_to_pixel(camera, image.size(), scene.spring->point);
+  const cv::Point2d b = world_to_pixel(camera, image.size(), scene.spring->target);
+  const double width = std::max(2.0, 0.008 * camera.pixels_per_metre);
+  segment(image, a, b, style.push, px(width));
+  disc(image, a, 2.0 * width, style.push);
+  disc(image, b, 1.5 * width, style.push);
+}
+
 // The shared overlays (overlay.hpp) with the 2D view's current and mean speed.
 void draw_overlays(const Scene2D& scene, const Style2D& style, cv::Mat& image) {
   char speed[96];
@@ -224,7 +236,10 @@ void draw(const Scene2D& scene, const Camera2D& camera, const DrawOptions& optio
   if (options.metre_marks) draw_metre_marks(scene, camera, style, image);
   if (options.walker) draw_walker(scene, camera, style, image);
   if (options.contact_forces) draw_contact_forces(scene, camera, options, style, image);
-  if (options.pushes) draw_pushes(scene, camera, style, image);
+  if (options.pushes) {
+    draw_pushes(scene, camera, style, image);
+    draw_spring(scene, camera, style, image);
+  }
   if (options.overlays) draw_overlays(scene, style, image);
 }
 

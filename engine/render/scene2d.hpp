@@ -3,6 +3,7 @@
 // it). Everything here is in world coordinates [m]; nothing knows the model's equations.
 // Built at display or video rate, never in the simulation step, so it may allocate.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,12 @@ struct PushScene {
   Vec2 force;  ///< [N] world force on the walker
 };
 
+/// The desktop's mouse spring pulling a body point towards the cursor.
+struct SpringScene {
+  Vec2 point;   ///< the body point pulled
+  Vec2 target;  ///< where the spring pulls it
+};
+
 struct Scene2D {
   Vec2 hip;
   Vec2 body_top;                     ///< end of the upper-body line (drawn 0.6 m along the trunk)
@@ -50,6 +57,9 @@ struct Scene2D {
   std::vector<Vec2> terrain;         ///< terrain profile points around the walker, left to right
   std::vector<PushScene> pushes;     ///< pushes acting now (none in a trial's own snapshot)
   int pushes_waiting = 0;            ///< pushes given that do not act yet (a delay, a touchdown)
+  /// The mouse spring while it pulls, in a video of the desktop (the scene view draws its own,
+  /// at the mouse's rate).
+  std::optional<SpringScene> spring;
   // Overlays.
   double time = 0.0;                 ///< [s]
   double distance = 0.0;             ///< [m] hip x travelled

@@ -42,11 +42,14 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, double fps, cv::Size
 
 bool VideoWriter::try_open(const std::filesystem::path& path, const char* fourcc) {
   const int code = cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]);
+  std::error_code ignored;
+  const bool existed = std::filesystem::exists(path, ignored);
   if (!writer_.open(path.string(), cv::CAP_FFMPEG, code, fps_, size_, true) ||
       !writer_.isOpened()) {
     writer_.release();
-    std::error_code ignored;
-    std::filesystem::remove(path, ignored);  // a failed open may leave an empty file behind
+    // A failed open may leave an empty file behind: remove it, but never a file that was there
+    // before (an earlier take of the same name when H.264 falls back to MJPG).
+    if (!existed) std::filesystem::remove(path, ignored);
     return false;
   }
   path_ = path;

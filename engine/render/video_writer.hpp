@@ -2,12 +2,25 @@
 // Writes frames to a video file through OpenCV's FFMPEG backend (DESIGN.md: `avc1` in .mp4 is
 // H.264; MJPG in .avi is the fallback that always works). `walklab record` and the GUI's
 // recorder both use it.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
 
 namespace walklab::render {
+
+/// [s] The simulated time between two video frames, `interval` rounded to a whole number of
+/// simulation steps of `h` (at least one). A frame can only show the state after a whole step:
+/// an interval of 1.67 steps (the 3D walker at a tenth of real time, 60 fps) would show the
+/// walker 2, 1, 2, 2, 1 ... steps apart, a visible judder in slow motion. Rounded, the frames are
+/// evenly spaced and the video plays a little faster or slower than asked (2 steps: 8.3× slower
+/// rather than 10×); callers report the factor they got.
+inline double frame_interval_in_steps(double interval, double h) {
+  const double steps = std::max(1.0, std::round(interval / h));
+  return steps * h;
+}
 
 class VideoWriter {
  public:

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 namespace {
@@ -314,6 +315,7 @@ TEST(Cli, EditChangesTheNamedWeightsOnlyAndSaysWhereTheFileCameFrom) {
       {"--set stance_ankel.bias=1", "unknown network \"stance_ankel\" (networks: upper_body"},
       {"--set stance_ankle.bias", "expected NETWORK.INPUT=VALUE"},
       {"--add stance_ankle.bias=1x", "\"1x\" is not a number"},
+      {"--t-init 2.5", "--t-init: must be within 0 to 2 s"},
       {"", "nothing to change"}};
   for (const auto& [args, message] : bad) {
     const CliRun e = run("controller edit " + source + " " + args + " --out " + (kTmp / "edit-refused.json").string());
@@ -327,6 +329,13 @@ TEST(Cli, EditChangesTheNamedWeightsOnlyAndSaysWhereTheFileCameFrom) {
   EXPECT_EQ(other["name"], "other");
   EXPECT_EQ(other["networks"], before["networks"]);
   EXPECT_EQ(other["provenance"]["note"].get<std::string>().rfind("renamed from ", 0), 0u);
+  // The gait initiation's length: t_init alone changes, and the note says from what to what.
+  const auto longer = kTmp / "t-init.json";
+  ASSERT_EQ(run("controller edit " + source + " --t-init 0.6 --out " + longer.string()).exit_code, 0);
+  const auto start = read_json(longer);
+  EXPECT_EQ(start["t_init"], 0.6);
+  EXPECT_EQ(start["networks"], before["networks"]);
+  EXPECT_EQ(start["provenance"]["note"].get<std::string>().rfind("t_init ", 0), 0u) << start["provenance"]["note"];
   const CliRun lpd = run("controller edit " + kAssets + "/controllers/lpd.json --add stance_ankle.inter_leg_angle=1 --out " +
                          (kTmp / "edit-refused.json").string());
   EXPECT_NE(lpd.err.find("no link from inter_leg_angle in this LPD network"), std::string::npos) << lpd.err;
@@ -415,6 +424,42 @@ TEST(Cli, RecordsThe3DWalker) {
   EXPECT_NE(unknown.err.find("not a video type"), std::string::npos) << unknown.err;
   EXPECT_FALSE(std::filesystem::exists(gif));
   EXPECT_FALSE(std::filesystem::exists(kTmp / "walk.avi"));
+  // Slow motion to whole steps of 1 ms: a tenth of real time at 60 fps asks for a frame every
+  // 1.67 ms, gets one every 2 ms (evenly spaced), and says it plays 8.33 times slower.
+  const CliRun slow = run("record --model 3d -c " + controller + " --out " + video.string() +
+                          " --duration 0.05 --fps 60 --slowmo 10 --size 160x120 --json -q");
+  ASSERT_EQ(slow.exit_code, 0) << slow.err;
+  const auto s = nlohmann::json::parse(slow.out);
+  EXPECT_EQ(s["frames"], 25);
+  EXPECT_NEAR(s["slowmo_effective"].get<double>(), 1.0 / (60 * 0.002), 1e-9);
+  EXPECT_EQ(s["slowmo"], 10.0);
+}
+
+// A 2D video without overlays (a clean frame for a paper) differs from one with them only where
+// the text is; a strip of a type no image writer takes is refused before any frame is drawn.
+TEST(Cli, RecordsWithoutOverlaysAndRefusesABadStripAtOnce) {
+  std::filesystem::create_directories(kTmp);
+  const std::string controller = kAssets + "/controllers/default.json";
+  const auto with = kTmp / "with.avi", without = kTmp / "without.avi";
+  const std::string common = " -c " + controller + " --duration 0.1 --fps 20 --size 320x240 -q --out ";
+  ASSERT_EQ(run("record" + common + with.string()).exit_code, 0);
+  const CliRun clean = run("record --no-overlays" + common + without.string());
+  ASSERT_EQ(clean.exit_code, 0) << clean.err;
+  cv::VideoCapture a(with.string(), cv::CAP_FFMPEG), b(without.string(), cv::CAP_FFMPEG);
+  cv::Mat fa, fb;
+  ASSERT_TRUE(a.read(fa) && b.read(fb));
+  cv::Mat diff;
+  cv::absdiff(fa, fb, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  const cv::Rect text_corner(0, 0, fa.cols / 2, fa.rows / 4);  // time, distance, speed, budget
+  EXPECT_GT(cv::countNonZero(diff(text_corner) > 40), 50);
+  const auto strip = kTmp / "strip.xyz", video = kTmp / "strip-video.avi";
+  std::filesystem::remove(video);
+  const CliRun bad = run("record" + common + video.string() + " --strip " + strip.string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(line_count(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("--strip"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(video));
 }
 
 TEST(Cli, EvolveThenTournamentOnATinyRun) {

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
 #include <unistd.h>
 
 #include "control/biped2d_inputs.hpp"
@@ -446,6 +448,42 @@ TEST(LiveSim, RecordsTheLiveTrialToAVideoUntilStopped) {
   EXPECT_NE(s->message.find("recorded"), std::string::npos) << s->message;
   EXPECT_TRUE(std::filesystem::exists(path));
   EXPECT_GT(std::filesystem::file_size(path), 0u);
+  std::filesystem::remove(path);
+}
+
+// A push while the desktop records shows in the video as on the screen: the magenta arrow into
+// the body while it acts (render::Style2D::push), none once it has ended.
+TEST(LiveSim, AVideoShowsAPushWhileItActs) {
+  SimulationThread sim(make_setup(/*paused=*/true, 1.0));
+  const std::filesystem::path path = temp_video("walklab_live_push_");
+  cmd::StartRecording start = small_video(path);
+  start.width = 320;
+  start.height = 240;
+  start.overlays = false;  // at this size the text would cover the arrow at the upper body
+  cmd::Push push;
+  push.point = {biped2d::kBodyAngle, 0.5};
+  push.force = {150.0, 0.0};
+  push.duration = 0.1;
+  std::uint64_t seq = 0;
+  std::thread([&] {
+    sim.post(std::move(start));
+    sim.post(push);
+    seq = sim.post(cmd::Step{1000});  // 0.2 s at 50 fps: frames at 0, 0.02, ..., 0.2 s
+  }).join();
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  ASSERT_TRUE(sim.wait_applied(sim.post(cmd::StopRecording{}), kWait));
+  cv::VideoCapture capture(path.string(), cv::CAP_FFMPEG);
+  ASSERT_TRUE(capture.isOpened());
+  std::vector<cv::Mat> frames;
+  for (cv::Mat f; capture.read(f);) frames.push_back(f.clone());
+  ASSERT_GE(frames.size(), 10u);
+  const auto magenta_pixels = [](const cv::Mat& frame) {
+    cv::Mat near;
+    cv::inRange(frame, cv::Scalar(130, 0, 160), cv::Scalar(210, 80, 240), near);  // BGR around (170, 40, 200)
+    return cv::countNonZero(near);
+  };
+  EXPECT_GT(magenta_pixels(frames[2]), 40);  // 0.04 s: pushing
+  EXPECT_LT(magenta_pixels(frames[8]), 5);   // 0.16 s: the push ended at 0.1 s
   std::filesystem::remove(path);
 }
 

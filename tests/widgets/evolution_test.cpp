@@ -77,6 +77,10 @@ void EvolutionTest::two_generations_from_gui_then_adopt_best() {
   QTemporaryDir dir;
   widgets::EvolutionSettings s = tiny_run(2);
   s.out_dir = dir.filePath(QStringLiteral("run"));
+  // Tuned by hand before the run: its start says so, as a saved file would.
+  const int bias = default_controller().bias_input();
+  w->controller_model().set_weight(0, bias, default_controller().networks[0].walk[bias] + 1.0);
+  const control::Controller tuned = w->controller_model().controller();
   widgets::EvolutionPanel* panel = w->evolution_panel();
   panel->set_settings(s);
   QTest::mouseClick(panel->start_button(), Qt::LeftButton);
@@ -89,7 +93,10 @@ void EvolutionTest::two_generations_from_gui_then_adopt_best() {
   // `walklab evolve` can make the run again; the elite's note is its own.
   const std::string start_path = (s.out_dir + QStringLiteral("/start.json")).toStdString();
   QVERIFY(std::filesystem::exists(start_path));
-  QVERIFY(io::to_json(io::load_controller(start_path))["networks"] == io::to_json(default_controller())["networks"]);
+  const control::Controller start = io::load_controller(start_path);
+  QVERIFY(io::to_json(start)["networks"] == io::to_json(tuned)["networks"]);
+  QVERIFY2(start.provenance.note.rfind("1 weight changed (" + tuned.network_names[0] + ".bias) from ", 0) == 0,
+           start.provenance.note.c_str());
   const control::Controller saved_best = io::load_controller((s.out_dir + QStringLiteral("/best.json")).toStdString());
   const QString command = QString::fromStdString(saved_best.provenance.command);
   QVERIFY2(command.startsWith(QStringLiteral("walklab evolve --topology LPD")), qPrintable(command));
@@ -117,8 +124,7 @@ void EvolutionTest::two_generations_from_gui_then_adopt_best() {
   QCOMPARE(w->simulation().snapshot()->controller.t_init, c.t_init);
   // Adopting is one undo step.
   w->controller_model().undo_stack()->undo();
-  QTRY_VERIFY(w->simulation().snapshot()->controller.networks[0].walk ==
-              default_controller().networks[0].walk);
+  QTRY_VERIFY(w->simulation().snapshot()->controller.networks[0].walk == tuned.networks[0].walk);
 }
 
 void EvolutionTest::cancel_stops_run() {

@@ -198,9 +198,20 @@ void MainWindowTest::pd_tuner_changes_matrix_and_simulation() {
   QTRY_VERIFY(
       std::abs(w->simulation().snapshot()->controller.networks[n].walk[c.networks[n].local_angle] -
                expected) < 1e-9);
+  // The new kp is the network's mutation scale g_n, as `controller from-pd` makes it (SPEC §6).
+  QCOMPARE(c.mutation_scale[n], new_kp);
   // Undo brings the tuner back.
   w->controller_model().undo_stack()->undo();
   QVERIFY(std::abs(kp->value() - old_kp) < 0.05);
+  // A kp of 0 holds no set point (greyed out, not typed), and the one it had comes back with
+  // the next kp: typing 0 on the way to another gain loses nothing.
+  QDoubleSpinBox* set = w->pd_tuner()->spin_box(n, widgets::PdTuner::kSetPoint);
+  const double old_set = inputs::pd_gains(w->controller_model().controller(), n).set_point;
+  kp->setValue(0.0);
+  QVERIFY(!set->isEnabled());
+  kp->setValue(old_kp);
+  QVERIFY(set->isEnabled());
+  QVERIFY(std::abs(inputs::pd_gains(w->controller_model().controller(), n).set_point - old_set) < 1e-9);
   QVERIFY(w->pd_tuner()->spin_box(n, widgets::PdTuner::kSetPoint)->styleSheet().isEmpty());
   // Session 17's sil.json (a fixed file: the shipped one may be replaced) has a swing knee kp
   // of 1 N m/rad and a set point beyond the knee's range: the set point is greyed and says why.
@@ -239,6 +250,11 @@ void MainWindowTest::stray_wheel_leaves_gains_and_undo_reaches_the_window() {
   QTRY_VERIFY(kp->hasFocus());
   notch();
   QVERIFY2(kp->value() > 3.15 && kp->value() < 3.5, qPrintable(QString::number(kp->value())));
+  QCOMPARE(w->controller_model().undo_stack()->count(), steps + 1);
+  // The next notch of the same turn joins that undo step, as a wheel turn on a matrix cell does.
+  const double one_notch = kp->value();
+  notch();
+  QVERIFY(kp->value() > one_notch);
   QCOMPARE(w->controller_model().undo_stack()->count(), steps + 1);
   QTest::keyClick(QApplication::focusWidget(), Qt::Key_Z, Qt::ControlModifier);
   QTRY_COMPARE(kp->value(), 3.1);
@@ -355,11 +371,18 @@ void MainWindowTest::matrix_shows_and_edits_the_initiation_weights() {
   w->show();
   QVERIFY(w->open_controller(QString::fromStdString(asset("runs/cmaes-sil72-work-flight-k3-s55/winner-400.json"))));
   auto* init = w->findChild<QRadioButton*>(QStringLiteral("weights_init"));
-  auto* t_init = w->findChild<QLabel*>(QStringLiteral("t_init"));
+  auto* t_init = w->findChild<QDoubleSpinBox*>(QStringLiteral("t_init"));
   QVERIFY(init && t_init);
   const control::Controller before = w->controller_model().controller();
   QVERIFY(before.t_init > 0.0);
   QCOMPARE(t_init->text(), QStringLiteral("t_init %1 s").arg(before.t_init, 0, 'f', 2));
+  // t_init itself is edited there, one undo step, and reaches the simulation.
+  t_init->setValue(0.5);
+  QCOMPARE(w->controller_model().controller().t_init, 0.5);
+  QTRY_COMPARE(w->simulation().snapshot()->controller.t_init, 0.5);
+  w->controller_model().undo_stack()->undo();
+  QCOMPARE(w->controller_model().controller().t_init, before.t_init);
+  QCOMPARE(t_init->value(), std::round(before.t_init * 100) / 100);
   widgets::ConnectionMatrix* matrix = w->matrix();
   const int n = inputs::kStanceAnkleNetwork, i = inputs::kBias;
   QVERIFY(before.networks[n].init[i] != before.networks[n].walk[i]);
