@@ -363,16 +363,10 @@ void EvolutionPanel::show_dropped_links() {
   // The links of the live walker outside the chosen topology's mask, when the run's bootstrap
   // sets its links to that mask (control::bootstrap_keeps_links; the start named by its links,
   // as MainWindow::launch_run names it): an LPD run keeps the local links alone.
-  int dropped = 0;
   const auto topology = static_cast<control::Topology>(topology_->currentData().toInt());
-  if (live_walker_ && live_walker_->model == "2d" && from_current_->isChecked() &&
-      !control::bootstrap_keeps_links(control::topology_of_links(*live_walker_), topology)) {
-    for (int n = 0; n < live_walker_->network_count; ++n) {
-      const control::Mask allowed = control::topology_mask_2d(topology, n);
-      for (int i = 0; i < live_walker_->input_count; ++i)
-        dropped += live_walker_->networks[n].mask[i] && !allowed[i];
-    }
-  }
+  const int dropped = live_walker_ && from_current_->isChecked()
+                          ? control::links_dropped_by_bootstrap(*live_walker_, topology)
+                          : 0;
   dropped_links_->setText(dropped == 0 ? QString()
                                        : tr("The live walker is %1 with %2 links: run as %3, it "
                                             "starts with %4 of them switched off.")

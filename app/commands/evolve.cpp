@@ -233,6 +233,12 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   } else if (!o.from.empty()) {
     bootstrap = io::load_controller(o.from);
   }
+  // Said, as the desktop's panel says it: a start with links its run's topology does not have.
+  if (bootstrap)
+    if (const int dropped = control::links_dropped_by_bootstrap(*bootstrap, config.topology); dropped > 0)
+      std::cerr << "walklab evolve: " << o.from << " has " << dropped << " link" << (dropped == 1 ? "" : "s")
+                << " outside the " << control::to_string(config.topology) << " mask; the run starts with "
+                << (dropped == 1 ? "it" : "them") << " switched off\n";
   if (bootstrap && bootstrap->model != config.model)
     throw InputError(o.from + ": a " + bootstrap->model + " controller cannot start a " + config.model + " run");
   if (!o.mask.empty()) {

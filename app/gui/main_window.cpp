@@ -142,7 +142,8 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   model_ = new widgets::ControllerModel(this);
   model_->reset(controller);
   note_origin(controller_path_.isEmpty() ? tr("the controller the window opened on")
-                                         : QFileInfo(controller_path_).fileName());
+                                         : QFileInfo(controller_path_).fileName(),
+              controller_path_);
 
   // Left: messages over the scene, and the plots and evolution under it.
   message_bar_ = new widgets::MessageBar(this);
@@ -898,7 +899,7 @@ bool MainWindow::open_controller(const QString& path, bool undoable) {
     take_controller(loaded);
     evolution_panel_->set_live_walker(loaded, true);
   }
-  note_origin(QFileInfo(path).fileName());
+  note_origin(QFileInfo(path).fileName(), path);
   model_->undo_stack()->setClean();  // the title says "edited" once it differs from the file
   add_recent(path);
   message_bar_->hide();
@@ -1044,11 +1045,11 @@ void MainWindow::ask_recording() {
   start_recording(spec);
 }
 
-void MainWindow::note_origin(const QString& source) {
+void MainWindow::note_origin(const QString& source, const QString& path) {
   const int index = model_->undo_stack()->index();
   // One origin a point of the history: a save replaces what the same point came in as.
   while (!origins_.empty() && origins_.back().undo_index >= index) origins_.pop_back();
-  origins_.push_back({index, model_->controller(), source});
+  origins_.push_back({index, model_->controller(), source, path});
   update_title();  // what the title and the scene's label measure edits from has changed
 }
 
@@ -1083,10 +1084,23 @@ bool MainWindow::save_controller(const QString& path) {
   }
   model_->set_identity(c.name, c.provenance);
   controller_path_ = path;
-  note_origin(QFileInfo(path).fileName());
+  note_origin(QFileInfo(path).fileName(), path);
   model_->undo_stack()->setClean();
   add_recent(path);
-  statusBar()->showMessage(tr("saved %1").arg(path), 4000);
+  // An LPD walker with a link added by hand is saved as the SIL it is: off the desktop
+  // (`walklab evaluate`, `simulate`) it gets SIL's budget, not the live trial's LPD one.
+  const control::Topology live = model_->controller().topology;
+  if (c.topology != live && trial::paper_torque_budget(c.topology) != trial::paper_torque_budget(live))
+    statusBar()->showMessage(
+        tr("saved %1 as %2, by its links: walklab evaluate and simulate give it %2's budget, %3 N m s, where "
+           "the live %4 trial has %5")
+            .arg(path, QString::fromStdString(control::to_string(c.topology)))
+            .arg(trial::paper_torque_budget(c.topology), 0, 'f', 0)
+            .arg(QString::fromStdString(control::to_string(live)))
+            .arg(trial::paper_torque_budget(live), 0, 'f', 0),
+        12000);
+  else
+    statusBar()->showMessage(tr("saved %1").arg(path), 4000);
   update_title();
   return true;
 }
@@ -1194,11 +1208,15 @@ bool MainWindow::ask_save_controller() {
 QString MainWindow::proposed_save_path() const {
   // A walker that came from the bundled assets is not offered for saving over them (one Enter
   // would replace a shipped controller): a file of its name in the home folder instead.
+  // The file of the walker as it came in at this point of the history: after an undone Open,
+  // the earlier walker's, not the file opened since (nor any file for a run's elite).
+  const Origin* origin = current_origin();
+  const QString from = origin ? origin->path : controller_path_;
   const QString bundled = QDir(QString::fromStdString(app::asset_path(""))).canonicalPath();
-  const QString current = QFileInfo(controller_path_).canonicalFilePath();
-  if (controller_path_.isEmpty() || (!bundled.isEmpty() && current.startsWith(bundled + QLatin1Char('/'))))
+  const QString current = QFileInfo(from).canonicalFilePath();
+  if (from.isEmpty() || (!bundled.isEmpty() && current.startsWith(bundled + QLatin1Char('/'))))
     return QDir::home().filePath(controller_name() + QStringLiteral(".json"));
-  return controller_path_;
+  return from;
 }
 
 bool MainWindow::may_drop_edits() {

@@ -186,7 +186,7 @@ class MainWindow : public QMainWindow {
   /// Remembers the controller as it came in (a file opened or saved, a run's elite loaded or
   /// adopted, the one the window opened on) at this point of the undo history, with where it
   /// came from; what a save says was edited by hand is measured from it.
-  void note_origin(const QString& source);
+  void note_origin(const QString& source, const QString& path = {});
   void read_history();
   void read_history3d();
   void ask_recording();
@@ -266,6 +266,7 @@ class MainWindow : public QMainWindow {
     int undo_index;
     control::Controller controller;
     QString source;  ///< a file name, or a run's elite in words
+    QString path;    ///< the file it came from or was saved to; empty for a run's elite
   };
   std::vector<Origin> origins_;  ///< by undo index, rising
   QString posted_label_;  ///< the last walker_label() the simulations were given

@@ -163,6 +163,16 @@ std::string describe_edits(const Controller& before, const Controller& after, in
   return words;
 }
 
+int links_dropped_by_bootstrap(const Controller& seed, Topology run) {
+  if (seed.model != "2d" || bootstrap_keeps_links(topology_of_links(seed), run)) return 0;
+  int dropped = 0;
+  for (int n = 0; n < seed.network_count; ++n) {
+    const Mask allowed = topology_mask_2d(run, n);
+    for (int i = 0; i < seed.input_count; ++i) dropped += seed.networks[n].mask[i] && !allowed[i];
+  }
+  return dropped;
+}
+
 std::string why_not_comparable(const Controller& here, const Controller& there) {
   if (here.model != there.model) return "one is a " + here.model + " walker, the other a " + there.model + " walker";
   if (here.network_count != there.network_count || here.input_count != there.input_count)

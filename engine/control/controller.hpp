@@ -135,6 +135,12 @@ inline bool bootstrap_keeps_links(Topology start, Topology run) {
   return run == Topology::kSIL || start == run;
 }
 
+/// The links of a 2D `seed` that a run of `run` switches off, its bootstrap setting the seed's
+/// links to the topology's mask (unless bootstrap_keeps_links): an LPD run from a hand-edited
+/// SIL keeps the local links alone. The seed is named by its links (topology_of_links), as a
+/// file saved from the desktop names it.
+int links_dropped_by_bootstrap(const Controller& seed, Topology run);
+
 /// Whether every network's links are what `c.topology` names: LPD and FIL have fixed masks (for
 /// the controller's model), SIL and RSIL any (an RSIL's come from a survival analysis, §2.7.5).
 bool links_match_topology(const Controller& c);

@@ -6,7 +6,9 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLabel>
+#include <QStatusBar>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
@@ -323,6 +325,23 @@ void MainWindowTest::opening_over_edits_asks_and_shipped_files_are_kept() {
   const QString mine = dir.filePath(QStringLiteral("mine.json"));
   QVERIFY(w->save_controller(mine));
   QCOMPARE(w->proposed_save_path(), mine);
+  // Another file opened, then the opening undone: the walker back is mine.json's, and so is
+  // the file a save proposes, not the one opened since.
+  const QString other = dir.filePath(QStringLiteral("other.json"));
+  QVERIFY(QFile::copy(mine, other));
+  QVERIFY(w->open_controller_asking(other));
+  QCOMPARE(w->proposed_save_path(), other);
+  w->controller_model().undo_stack()->undo();
+  QCOMPARE(w->proposed_save_path(), mine);
+  // An LPD walker with a link added is saved as the SIL it is, and the save says what budget
+  // that gives it off the desktop.
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/lpd.json"))));
+  QVERIFY(w->controller_model().set_link(inputs::kStanceAnkleNetwork, inputs::kInterLegAngle, true));
+  QVERIFY(w->save_controller(dir.filePath(QStringLiteral("lpd-plus.json"))));
+  const QString said = w->statusBar()->currentMessage();
+  QVERIFY2(said.contains(QStringLiteral("as SIL")) && said.contains(QStringLiteral("1000 N m s")) &&
+               said.contains(QStringLiteral("3000")),
+           qPrintable(said));
 }
 
 // A trial that has ended and waits (no restart when a trial ends) turns Run/Pause into Restart,

@@ -223,6 +223,20 @@ TEST(Controller, CompareLinksCountsWhatEachKeeps) {
   EXPECT_NE(why_not_comparable(fil, other).find("networks differ"), std::string::npos);
 }
 
+// The links a run's bootstrap switches off: an LPD run from a FIL walker drops all 78 non-local
+// links, an RSIL run from it the 63 outside Table 3's; a FIL run from an LPD walker drops
+// none, and a SIL run keeps its seed's links whatever they are.
+TEST(Controller, LinksDroppedByBootstrapAreThoseOutsideTheRunsMask) {
+  const Controller fil = in::make_controller(Topology::kFIL), lpd = in::make_controller(Topology::kLPD);
+  EXPECT_EQ(links_dropped_by_bootstrap(fil, Topology::kLPD), 78);
+  EXPECT_EQ(links_dropped_by_bootstrap(fil, Topology::kRSIL), 63);
+  EXPECT_EQ(links_dropped_by_bootstrap(lpd, Topology::kFIL), 0);
+  Controller hand_pruned = fil;
+  hand_pruned.networks[0].mask[in::kSwingKneeRate] = false;  // a SIL now, by its links
+  EXPECT_EQ(links_dropped_by_bootstrap(hand_pruned, Topology::kSIL), 0);
+  EXPECT_EQ(links_dropped_by_bootstrap(hand_pruned, Topology::kLPD), 77);
+}
+
 // A hand-edited walker keeps its source's run (seed, generation) and history in the note; the
 // source's fitness no longer describes it once its weights changed.
 TEST(Controller, EditedProvenanceKeepsTheLineageAndDropsTheFitness) {
