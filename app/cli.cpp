@@ -314,6 +314,9 @@ int run_command(int argc, char** argv) {
   rec->add_option("--strip-interval", record.strip_interval, "simulated seconds between strip figures")->capture_default_str();
   rec->add_option("--metres-across", record.metres_across, "metres of world across the frame")
       ->check(in_range(0.5, 200.0))->capture_default_str();
+  rec->add_option("--ghost", record.ghost,
+                  "a second 2D controller on the same terrain, drawn paler behind the first (e.g. a SIL against its FIL)")
+      ->check(CLI::ExistingFile);
   rec->add_flag("!--no-overlays", record.overlays, "no text overlays (time, distance, speed, budget): a clean frame for a paper");
   rec->add_flag("!--no-forces", record.contact_forces, "no contact-force arrows");
   bool record_quiet = false;

@@ -166,6 +166,9 @@ struct RecordOptions : CommonTrialOptions {
   std::string strip;            ///< PNG stick-figure strip, or empty
   double strip_interval = 0.5;  ///< [s] between strip figures (paper Fig. 5: 0.5 s)
   double metres_across = 4.0;   ///< [m] of world across the video's width
+  /// A second 2D controller walking the same terrain, drawn as a paler ghost behind the first
+  /// (a SIL against the FIL it was pruned from), or empty.
+  std::string ghost;
   bool overlays = true;         ///< the text overlays (time, distance, speed, budget, stance)
   bool contact_forces = true;   ///< the ground's forces as arrows
   bool progress = true;

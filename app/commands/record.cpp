@@ -77,6 +77,7 @@ void write_frames(const Trial& trial, const RecordOptions& o, double h, double d
 // What a recording did, for the report.
 struct Recording {
   trial::TrialResult result;
+  std::optional<trial::TrialResult> ghost;  // the --ghost walker's trial
   double simulated = 0.0;          // [s]
   std::size_t strip_figures = 0;
   double frame_interval = 0.0;     // [s] simulated between frames
@@ -93,6 +94,13 @@ Recording record_2d(const RecordOptions& o, const control::Controller& controlle
   CommonTrialOptions trial_options = o;
   trial_options.duration = duration;
   trial::Trial2D trial(params, terrain, controller, trial_config(trial_options, controller));
+  // The ghost walks the same terrain under its own topology's budget, and stops where it ends.
+  std::optional<control::Controller> ghost_controller;
+  std::optional<trial::Trial2D> ghost;
+  if (!o.ghost.empty()) {
+    ghost_controller = io::load_controller(o.ghost);
+    ghost.emplace(params, terrain, *ghost_controller, trial_config(trial_options, *ghost_controller));
+  }
 
   render::DrawOptions draw_options;
   draw_options.overlays = o.overlays;
@@ -107,6 +115,8 @@ Recording record_2d(const RecordOptions& o, const control::Controller& controlle
         strip_frames.push_back(render::snapshot(trial, 1.5));
         next_strip += o.strip_interval;
       }
+      if (ghost)
+        while (!ghost->finished() && ghost->state().time < std::min(t, trial.state().time) - 0.5 * h) ghost->step();
       if (trial.finished() || trial.state().time >= t - 0.5 * h) return;
       trial.step();
     }
@@ -114,8 +124,11 @@ Recording record_2d(const RecordOptions& o, const control::Controller& controlle
   if (video)
     write_frames(trial, o, h, duration, size, *video, advance_to, [&](cv::Mat& frame) {
       const render::Scene2D scene = render::snapshot(trial);
-      render::draw(scene, render::follow_camera(scene, size, o.metres_across), draw_options,
-                   frame);
+      const render::Camera2D camera = render::follow_camera(scene, size, o.metres_across);
+      if (!ghost) return render::draw(scene, camera, draw_options, frame);
+      render::Scene2D behind = render::snapshot(*ghost);
+      behind.controller_name = ghost_controller->name.empty() ? "ghost" : ghost_controller->name;
+      render::draw(scene, behind, camera, draw_options, frame);
     });
   // A strip alone (or a video cut short by a fall) still covers the whole duration.
   if (!o.strip.empty()) {
@@ -130,7 +143,12 @@ Recording record_2d(const RecordOptions& o, const control::Controller& controlle
     if (!written)
       throw InputError(o.strip + ": cannot write the strip image (a .png in a writable folder?)");
   }
-  return {trial.result(), trial.state().time, strip_frames.size(), frame_interval(o, h), h};
+  return {trial.result(),
+          ghost ? std::optional<trial::TrialResult>(ghost->result()) : std::nullopt,
+          trial.state().time,
+          strip_frames.size(),
+          frame_interval(o, h),
+          h};
 }
 
 // The 3D walker (model3d.hpp's model, terrain and trial configuration): a video through the
@@ -156,7 +174,7 @@ Recording record_3d(const RecordOptions& o, const control::Controller& controlle
     const biped3d::Scene3D scene = trial::snapshot(trial, terrain_half_width);
     render::draw(scene, render::follow_camera(scene, size, o.metres_across), draw_options, frame);
   });
-  return {trial.result(), trial.sensors().time, 0, frame_interval(o, h), h};
+  return {trial.result(), std::nullopt, trial.sensors().time, 0, frame_interval(o, h), h};
 }
 
 }  // namespace
@@ -192,6 +210,12 @@ int run_record(const RecordOptions& o) {
   if (o.model == "2d" && model3d) throw InputError("--model 2d: " + controller_path + " is a 3D controller");
   if (model3d && !o.strip.empty())
     throw InputError("--strip: the stick-figure strip is 2D only; record the 3D walker with --out");
+  if (!o.ghost.empty()) {
+    if (model3d) throw InputError("--ghost: the 2D walker only");
+    if (o.out.empty()) throw InputError("--ghost: a ghost is drawn in the video; give --out FILE.mp4");
+    if (const control::Controller g = io::load_controller(o.ghost); g.model != "2d")
+      throw InputError("--ghost: " + o.ghost + " is a " + g.model + " controller; the ghost walks the 2D walker's terrain");
+  }
 
   const double duration = o.duration.value_or(kDefaultRecordSeconds);
   std::optional<render::VideoWriter> video;
@@ -222,6 +246,11 @@ int run_record(const RecordOptions& o) {
                         {"distance_m", r.distance},
                         {"end", trial::to_string(r.end)},
                         {"fall_reason", trial::to_string(r.fall_reason)}};
+    if (rec.ghost)
+      j["ghost"] = {{"controller", o.ghost},
+                    {"distance_m", rec.ghost->distance},
+                    {"end", trial::to_string(rec.ghost->end)},
+                    {"fall_reason", trial::to_string(rec.ghost->fall_reason)}};
     print_json(j);
   } else {
     if (video) {
@@ -240,6 +269,10 @@ int run_record(const RecordOptions& o) {
               << rec.simulated << " s simulated in " << wall << " s; walked " << r.distance
               << " m, " << trial::to_string(r.end)
               << (r.fell() ? " (" + trial::to_string(r.fall_reason) + ")" : "") << "\n";
+    if (rec.ghost)
+      std::cout << "the ghost " << o.ghost << " walked " << rec.ghost->distance << " m, "
+                << trial::to_string(rec.ghost->end)
+                << (rec.ghost->fell() ? " (" + trial::to_string(rec.ghost->fall_reason) + ")" : "") << "\n";
   }
   return 0;
 }

@@ -227,13 +227,46 @@ void draw_walker(const Scene2D& scene, const Camera2D& camera, const Style2D& st
   }
 }
 
-void draw(const Scene2D& scene, const Camera2D& camera, const DrawOptions& options,
-          cv::Mat& image) {
+namespace {
+// The ghost walker and its name, centred over its head; out of the frame, its name and how far
+// ahead or behind it is, at that edge of the frame ("fil-cmaes 3.9 m ahead").
+void draw_ghost(const Scene2D& ghost, const Scene2D& scene, const Camera2D& camera, const Style2D& style,
+                cv::Mat& image) {
+  draw_walker(ghost, camera, style, image, &style.ghost);
+  const double scale = std::clamp(camera.pixels_per_metre / 500.0, 0.35, 0.9);
+  const cv::Point2d hip = world_to_pixel(camera, image.size(), ghost.hip);
+  const bool ahead = hip.x >= image.cols, behind = hip.x < 0.0;
+  std::string label = ghost.controller_name;
+  if (ahead || behind) {
+    char gap[48];
+    std::snprintf(gap, sizeof gap, " %.1f m %s", std::abs(ghost.hip.x() - scene.hip.x()), ahead ? "ahead >" : "behind");
+    label = (behind ? "< " : "") + label + gap;
+  }
+  if (label.empty()) return;
+  int baseline = 0;
+  const cv::Size extent = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
+  const Vec2 above = ghost.body_top + Vec2(0.0, 2.5 * style.head_radius + 0.05);
+  const cv::Point2d at = world_to_pixel(camera, image.size(), above);
+  const int margin = 8;
+  const int x = ahead    ? image.cols - extent.width - margin
+                : behind ? margin
+                         : static_cast<int>(at.x) - extent.width / 2;
+  const int y = ahead || behind ? static_cast<int>(world_to_pixel(camera, image.size(), scene.body_top).y)
+                                : static_cast<int>(at.y);
+  // Kept inside the frame: over a head near the top edge, the name sits at the edge.
+  const cv::Scalar ink = 0.6 * style.ghost.body;  // the ghost's grey, dark enough to read on the sky
+  cv::putText(image, label, {x, std::max(y, extent.height + margin)}, cv::FONT_HERSHEY_SIMPLEX, scale, ink, 1,
+              cv::LINE_AA);
+}
+
+void draw_scene(const Scene2D& scene, const Scene2D* ghost, const Camera2D& camera, const DrawOptions& options,
+                cv::Mat& image) {
   const Style2D& style = options.style;
   image.setTo(style.sky);
   thread_local std::vector<cv::Point> polygon;  // reused: no allocation per frame once warm
   draw_terrain(scene, camera, style, image, polygon);
   if (options.metre_marks) draw_metre_marks(scene, camera, style, image);
+  if (ghost && options.walker) draw_ghost(*ghost, scene, camera, style, image);
   if (options.walker) draw_walker(scene, camera, style, image);
   if (options.contact_forces) draw_contact_forces(scene, camera, options, style, image);
   if (options.pushes) {
@@ -241,6 +274,16 @@ void draw(const Scene2D& scene, const Camera2D& camera, const DrawOptions& optio
     draw_spring(scene, camera, style, image);
   }
   if (options.overlays) draw_overlays(scene, style, image);
+}
+}  // namespace
+
+void draw(const Scene2D& scene, const Camera2D& camera, const DrawOptions& options, cv::Mat& image) {
+  draw_scene(scene, nullptr, camera, options, image);
+}
+
+void draw(const Scene2D& scene, const Scene2D& ghost, const Camera2D& camera, const DrawOptions& options,
+          cv::Mat& image) {
+  draw_scene(scene, &ghost, camera, options, image);
 }
 
 }  // namespace walklab::render

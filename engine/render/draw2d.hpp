@@ -42,6 +42,8 @@ struct Style2D {
   cv::Scalar sliding_force{40, 40, 220};
   cv::Scalar push{170, 40, 200};        ///< an external push (magenta)
   WalkerColours walker;
+  /// A second walker drawn behind the first (`record --ghost`): the same legs, paler.
+  WalkerColours ghost{{205, 170, 140}, {150, 200, 240}, {165, 160, 155}, {250, 250, 250}};
   double leg_width = 0.04;     ///< [m]
   double body_width = 0.06;    ///< [m]
   double head_radius = 0.09;   ///< [m]
@@ -63,6 +65,11 @@ struct DrawOptions {
 /// Under 4 ms at 1280x720 on one core (`walklab bench`: draw_ms_2d_1280x720). Any thread; each
 /// call uses only its arguments (and a thread-local scratch buffer).
 void draw(const Scene2D& scene, const Camera2D& camera, const DrawOptions& options, cv::Mat& image);
+/// The same with `ghost`, another walker on the same terrain (`walklab record --ghost`: a SIL
+/// against the FIL it was pruned from), drawn in style.ghost behind `scene`'s walker with its
+/// name over its head; the terrain, forces and overlays are `scene`'s.
+void draw(const Scene2D& scene, const Scene2D& ghost, const Camera2D& camera, const DrawOptions& options,
+          cv::Mat& image);
 
 /// Draws only the walker (legs, feet, upper body) over what `image` holds, in `colours` when
 /// given (stick-figure strips, ghosts), else in style.walker.

@@ -435,6 +435,32 @@ TEST(Cli, RecordsThe3DWalker) {
   EXPECT_EQ(s["slowmo"], 10.0);
 }
 
+// A ghost: a second walker on the same terrain, drawn paler behind the first, with its own
+// trial in the report; the 3D walker and a strip alone take none.
+TEST(Cli, RecordsAGhostWalkerBehindTheFirst) {
+  std::filesystem::create_directories(kTmp);
+  const std::string sil = kAssets + "/controllers/sil.json", fil = kAssets + "/controllers/fil-positive-work.json";
+  const auto alone = kTmp / "alone.avi", with_ghost = kTmp / "ghost.avi";
+  const std::string common = " -c " + sil + " --duration 0.5 --fps 10 --size 320x240 -q --no-overlays --out ";
+  ASSERT_EQ(run("record" + common + alone.string()).exit_code, 0);
+  const CliRun r = run("record --json --ghost " + fil + common + with_ghost.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["ghost"]["controller"], fil);
+  EXPECT_GT(j["ghost"]["distance_m"].get<double>(), 0.0);
+  const auto ghost_pixels = [](const std::filesystem::path& video) {
+    cv::VideoCapture capture(video.string(), cv::CAP_FFMPEG);
+    cv::Mat frame, near;
+    for (int k = 0; k < 4; ++k) capture.read(frame);  // 0.3 s: both walking
+    cv::inRange(frame, cv::Scalar(180, 145, 115), cv::Scalar(230, 195, 165), near);  // around the ghost's stance leg
+    return cv::countNonZero(near);
+  };
+  EXPECT_GT(ghost_pixels(with_ghost), ghost_pixels(alone) + 30);
+  const CliRun three_d = run("record --model 3d --ghost " + fil + " --out " + (kTmp / "g3.mp4").string() + " --duration 0.1");
+  EXPECT_EQ(three_d.exit_code, 2);
+  EXPECT_NE(three_d.err.find("--ghost"), std::string::npos) << three_d.err;
+}
+
 // A 2D video without overlays (a clean frame for a paper) differs from one with them only where
 // the text is; a strip of a type no image writer takes is refused before any frame is drawn.
 TEST(Cli, RecordsWithoutOverlaysAndRefusesABadStripAtOnce) {

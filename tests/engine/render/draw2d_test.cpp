@@ -213,6 +213,57 @@ TEST(Draw, APushIsAnArrowIntoTheBody) {
   EXPECT_LT(colour_distance(pixel_at(pushed, pixel(mid_arrow)), options.style.sky), 1);
 }
 
+// The mouse spring: a line in the pushes' colour from the pulled point to where it pulls.
+TEST(Draw, TheMouseSpringIsALineToTheTarget) {
+  Scene2D s = mid_stride_scene();
+  Camera2D camera;
+  camera.center = {0.0, 0.8};
+  camera.pixels_per_metre = 300.0;
+  DrawOptions options;
+  options.overlays = options.contact_forces = options.metre_marks = false;
+  const cv::Size size(900, 600);
+  cv::Mat image(size, CV_8UC3);
+  s.spring = SpringScene{s.body_com, s.body_com + Vec2(0.0, 0.5)};
+  draw(s, camera, options, image);
+  const Vec2 mid = s.body_com + Vec2(0.0, 0.4);  // past the head's top, on the line
+  EXPECT_LT(colour_distance(pixel_at(image, world_to_pixel(camera, size, mid)), options.style.push), 60);
+}
+
+// A ghost walker is drawn in its paler colours behind the walker, and out of the frame its name
+// and distance ahead stand at the frame's edge.
+TEST(Draw, AGhostWalksBehindAndIsNamedAtTheEdgeOutOfView) {
+  const Scene2D s = mid_stride_scene();
+  Scene2D ghost = mid_stride_scene();
+  for (Vec2* p : {&ghost.hip, &ghost.body_top, &ghost.body_com}) *p += Vec2(0.6, 0.0);
+  for (LegScene& leg : ghost.legs)
+    for (Vec2* p : {&leg.hip, &leg.knee, &leg.ankle, &leg.heel, &leg.toe}) *p += Vec2(0.6, 0.0);
+  ghost.controller_name = "FIL";
+  Camera2D camera;
+  camera.center = {0.0, 0.8};
+  camera.pixels_per_metre = 300.0;
+  DrawOptions options;
+  options.overlays = options.contact_forces = options.metre_marks = false;
+  const cv::Size size(900, 600);
+  cv::Mat image(size, CV_8UC3);
+  draw(s, ghost, camera, options, image);
+  const Vec2 ghost_shank = 0.5 * (ghost.legs[0].knee + ghost.legs[0].ankle);  // between the joint dots
+  EXPECT_LT(colour_distance(pixel_at(image, world_to_pixel(camera, size, ghost_shank)), options.style.ghost.stance_leg),
+            60);
+  // 10 m ahead: off the frame, named at its right edge.
+  for (Vec2* p : {&ghost.hip, &ghost.body_top, &ghost.body_com}) *p += Vec2(10.0, 0.0);
+  for (LegScene& leg : ghost.legs)
+    for (Vec2* p : {&leg.hip, &leg.knee, &leg.ankle, &leg.heel, &leg.toe}) *p += Vec2(10.0, 0.0);
+  cv::Mat alone(size, CV_8UC3), ahead(size, CV_8UC3);
+  draw(s, camera, options, alone);
+  draw(s, ghost, camera, options, ahead);
+  cv::Mat diff;
+  cv::absdiff(alone, ahead, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  const cv::Rect right_edge(size.width - 350, 0, 350, size.height);
+  EXPECT_GT(cv::countNonZero(diff(right_edge) > 30), 30);
+  EXPECT_EQ(cv::countNonZero(diff(cv::Rect(0, 0, size.width - 350, size.height)) > 30), 0);
+}
+
 TEST(FollowCamera, KeepsTheHipCentred) {
   const cv::Size size(1280, 720);
   // The same walker carried along a slope: wherever it is, the hip stays at the centre column
