@@ -184,18 +184,28 @@ TEST(Draw, WalkerPixelsAreWhereTheCameraMapsThem) {
   EXPECT_TRUE(pixel_to_world(camera, size, pixel({1.2, -0.4})).isApprox(Vec2(1.2, -0.4)));
 }
 
+// A close view of mid_stride_scene (300 px a metre, 900 × 600), and the walker with pushes and
+// springs but no text, forces or metre marks.
+const cv::Size kCloseSize(900, 600);
+Camera2D close_camera() {
+  Camera2D camera;
+  camera.center = {0.0, 0.8};
+  camera.pixels_per_metre = 300.0;
+  return camera;
+}
+DrawOptions walker_only() {
+  DrawOptions options;
+  options.overlays = options.contact_forces = options.metre_marks = false;
+  return options;
+}
+
 // A push acting on the walker is an arrow into the body at its point, in the push colour, its
 // length growing with the force; without it the same place is sky.
 TEST(Draw, APushIsAnArrowIntoTheBody) {
   Scene2D s = mid_stride_scene();
-  Camera2D camera;
-  camera.center = {0.0, 0.8};
-  camera.pixels_per_metre = 300.0;
-  DrawOptions options;
-  options.overlays = false;
-  options.contact_forces = false;
-  options.metre_marks = false;
-  const cv::Size size(900, 600);
+  const Camera2D camera = close_camera();
+  DrawOptions options = walker_only();
+  const cv::Size size = kCloseSize;
   cv::Mat bare(size, CV_8UC3), pushed(size, CV_8UC3);
   draw(s, camera, options, bare);
   s.pushes.push_back({s.body_com, Vec2(200.0, 0.0)});  // 200 N forward: the arrow comes from behind
@@ -216,12 +226,9 @@ TEST(Draw, APushIsAnArrowIntoTheBody) {
 // The mouse spring: a line in the pushes' colour from the pulled point to where it pulls.
 TEST(Draw, TheMouseSpringIsALineToTheTarget) {
   Scene2D s = mid_stride_scene();
-  Camera2D camera;
-  camera.center = {0.0, 0.8};
-  camera.pixels_per_metre = 300.0;
-  DrawOptions options;
-  options.overlays = options.contact_forces = options.metre_marks = false;
-  const cv::Size size(900, 600);
+  const Camera2D camera = close_camera();
+  const DrawOptions options = walker_only();
+  const cv::Size size = kCloseSize;
   cv::Mat image(size, CV_8UC3);
   s.spring = SpringScene{s.body_com, s.body_com + Vec2(0.0, 0.5)};
   draw(s, camera, options, image);
@@ -238,12 +245,9 @@ TEST(Draw, AGhostWalksBehindAndIsNamedAtTheEdgeOutOfView) {
   for (LegScene& leg : ghost.legs)
     for (Vec2* p : {&leg.hip, &leg.knee, &leg.ankle, &leg.heel, &leg.toe}) *p += Vec2(0.6, 0.0);
   ghost.controller_name = "FIL";
-  Camera2D camera;
-  camera.center = {0.0, 0.8};
-  camera.pixels_per_metre = 300.0;
-  DrawOptions options;
-  options.overlays = options.contact_forces = options.metre_marks = false;
-  const cv::Size size(900, 600);
+  const Camera2D camera = close_camera();
+  const DrawOptions options = walker_only();
+  const cv::Size size = kCloseSize;
   cv::Mat image(size, CV_8UC3);
   draw(s, ghost, camera, options, image);
   const Vec2 ghost_shank = 0.5 * (ghost.legs[0].knee + ghost.legs[0].ankle);  // between the joint dots
