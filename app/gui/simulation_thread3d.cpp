@@ -198,6 +198,7 @@ void SimulationThread3D::draw_frame() {
   scene.torque_cost = r.torque_cost;
   scene.time = simulated_time();
   if (paused_ && !trial_->finished()) scene.status = "paused";
+  describe_pushes(scene);
   const cmd::StartRecording3D& spec = recording_->spec;
   render::OrbitCamera camera;
   if (spec.camera) {
@@ -210,6 +211,13 @@ void SimulationThread3D::draw_frame() {
   options.overlays = spec.overlays;
   options.contact_forces = spec.contact_forces;
   render::draw(scene, camera, options, recording_->frame);
+}
+
+void SimulationThread3D::describe_pushes(biped3d::Scene3D& scene) const {
+  // The pushes acting now, at the torso's centre of mass where they act (its shape's centre).
+  pushes_.for_each_acting(trial_->sensors().time, [&](const cmd::Push3D& push) {
+    scene.pushes.push_back({scene.shapes[biped3d::kTorso].centre, push.force});
+  });
 }
 
 void SimulationThread3D::describe(Snapshot3D& s) const {
@@ -244,6 +252,7 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
     s.scene.time = s.time;
     s.inputs = control::biped3d_inputs::read_inputs(trial_->sensors(), trial_->stance());
     if (paused_ && !trial_->finished()) s.scene.status = "paused";
+    describe_pushes(s.scene);
   }
   s.scene.controller_name = shown_name();
   s.history_size = history_.size();

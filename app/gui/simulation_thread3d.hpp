@@ -148,6 +148,8 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   /// The trial ended: a video being recorded gets the last state, held a second.
   void trial_ended();
   void describe(Snapshot3D& s) const;
+  /// The pushes acting now into a scene (the screen's and a video's).
+  void describe_pushes(biped3d::Scene3D& scene) const;
   void record_sample();
   std::array<bool, 2> feet_down() const;
 

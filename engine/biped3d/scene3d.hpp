@@ -36,6 +36,12 @@ struct SceneContact {
   int leg = 0;
 };
 
+/// An external push acting on the walker (the desktop's Perturb panel): where and how hard.
+struct ScenePush {
+  Vec3 point = Vec3::Zero();  ///< [m] where it acts (the torso's centre of mass)
+  Vec3 force = Vec3::Zero();  ///< [N] world force on the walker
+};
+
 /// Terrain nodes around the walker: heights[iy · nx + ix] at (start_x + ix·spacing,
 /// start_y + iy·spacing), the same nodes the heightfield and the fall checks use.
 struct SceneTerrain {
@@ -53,6 +59,7 @@ struct Scene3D {
   Vec3 torso_rpy = Vec3::Zero();  ///< [rad] roll, pitch, yaw
   double time = 0.0;              ///< [s]
   int stance = 0;                 ///< stance leg, as the controller sees it
+  std::vector<ScenePush> pushes;  ///< pushes acting now (none in a world's own snapshot)
   // Overlays, filled by whoever knows them (trial3d.hpp's snapshot).
   double distance = 0.0;       ///< [m] hip x travelled
   double torque_cost = 0.0;    ///< [N m s] spent

@@ -585,6 +585,27 @@ void draw_contact_forces(const Scene3D& scene, const View& view, const DrawOptio
   }
 }
 
+// An arrow into the torso at each acting push, its tail 0.25 to 1 m back along the force (0.3 m
+// at 100 N, as in 2D), and its size in newtons at the tail.
+void draw_pushes(const Scene3D& scene, const View& view, const Style3D& style, double line_scale, cv::Mat& image) {
+  for (const biped3d::ScenePush& p : scene.pushes) {
+    const double newtons = p.force.norm();
+    if (newtons < 1e-6) continue;
+    const double length = std::clamp(0.003 * newtons, 0.25, 1.0);
+    const Vec3 a = view.to_camera(p.point - length * p.force / newtons), b = view.to_camera(p.point);
+    if (a.z() <= kNear || b.z() <= kNear) continue;
+    const cv::Point2d pa = view.pixel(a), pb = view.pixel(b);
+    const double pixels = cv::norm(pb - pa);
+    if (pixels < 1.0) continue;
+    cv::arrowedLine(image, fixed(pa), fixed(pb), style.push, px(3.0 * line_scale), cv::LINE_AA, kShift,
+                    std::min(0.4, 14.0 * line_scale / pixels));
+    char label[32];
+    std::snprintf(label, sizeof label, "%.0f N", newtons);
+    cv::putText(image, label, {static_cast<int>(pa.x) + 4, static_cast<int>(pa.y) - 4}, cv::FONT_HERSHEY_SIMPLEX,
+                0.5 * line_scale, style.push, 1, cv::LINE_AA);
+  }
+}
+
 // The shared overlays (overlay.hpp); the 3D scene has no current speed, so the mean.
 void draw_overlays(const Scene3D& scene, const Style3D& style, cv::Mat& image) {
   char speed[96];
@@ -662,6 +683,7 @@ void draw(const Scene3D& scene, const OrbitCamera& camera, const DrawOptions3D& 
     draw_walker(scene, view, style, pieces, scratch, line_scale, image);
   }
   if (options.contact_forces) draw_contact_forces(scene, view, options, line_scale, image);
+  if (options.pushes) draw_pushes(scene, view, style, line_scale, image);
   if (options.overlays) draw_overlays(scene, style, image);
 }
 

@@ -71,6 +71,7 @@ struct Style3D {
   cv::Scalar fell{30, 30, 200};
   cv::Scalar budget_bar{90, 170, 90};
   cv::Scalar force{40, 150, 40};
+  cv::Scalar push{170, 40, 200};  ///< an external push (magenta, as in 2D)
   WalkerColours walker{{170, 85, 25}, {30, 135, 235}, {150, 138, 130}, {245, 245, 245}};
   Vec3 light{0.45, 0.75, 1.0};   ///< direction towards the light (any length)
   double ambient = 0.45;         ///< brightness of a face turned away from the light (0..1)
@@ -86,6 +87,7 @@ struct Style3D {
 struct DrawOptions3D {
   bool overlays = true;        ///< time, distance, speed, budget left, stance leg, controller
   bool contact_forces = true;  ///< one arrow per foot: the sum of its contacts' forces
+  bool pushes = true;          ///< an arrow into the torso where a push acts, with its size
   double newtons_per_metre = 400.0;  ///< arrow length scale
   bool walker = true;          ///< false: terrain (and marks) only
   bool terrain_grid = true;    ///< lines along the terrain nodes, so the roughness reads

@@ -251,8 +251,13 @@ TEST(LiveSim3D, SidewaysPushMovesTheHipSidewaysForItsDuration) {
   s = apply(pushed, cmd::Step{50});
   EXPECT_TRUE(s->pushing);
   EXPECT_EQ(s->pending_pushes, 1);
+  // The scene draws it where it acts, at the torso, as long as it acts.
+  ASSERT_EQ(s->scene.pushes.size(), 1u);
+  EXPECT_EQ(s->scene.pushes[0].force, push.force);
+  EXPECT_EQ(s->scene.pushes[0].point, s->scene.shapes[biped3d::kTorso].centre);
   s = apply(pushed, cmd::Step{150});
   EXPECT_FALSE(s->pushing);
+  EXPECT_TRUE(s->scene.pushes.empty());
   EXPECT_EQ(s->pending_pushes, 0);
   // The record says when it pushed and how hard: 150 N while it acted, none before or after.
   std::uint64_t epoch = 0;

@@ -253,6 +253,27 @@ TEST(Draw3D, AFrameIsNotBlankAndShowsTheWalkerWhereItProjects) {
   EXPECT_GT(swing, 100);
 }
 
+// A push acting on the torso is a magenta arrow into it, as in 2D; switched off, none.
+TEST(Draw3D, APushIsAnArrowIntoTheTorso) {
+  Walking3D w;
+  w.advance(0.3);
+  biped3d::Scene3D scene = trial::snapshot(w.trial);
+  const OrbitCamera camera = follow_camera(scene, kFrameSize);
+  DrawOptions3D options;
+  options.overlays = false;
+  const auto magenta = [&](const biped3d::Scene3D& s) {
+    cv::Mat image(kFrameSize, CV_8UC3), near;
+    draw(s, camera, options, image);
+    cv::inRange(image, cv::Scalar(150, 20, 180), cv::Scalar(190, 60, 220), near);
+    return cv::countNonZero(near);
+  };
+  const int before = magenta(scene);
+  scene.pushes.push_back({shape(scene, "torso").centre, biped3d::Vec3(0.0, 200.0, 0.0)});  // 200 N to the left
+  EXPECT_GT(magenta(scene), before + 100);
+  options.pushes = false;
+  EXPECT_EQ(magenta(scene), before);
+}
+
 TEST(Draw3D, TheFrameChangesAsTheTrialAdvancesAndIsRepeatable) {
   Walking3D w;
   w.advance(0.3);
