@@ -144,12 +144,18 @@ const control::Controller* ControllerModel::comparison() const {
   return &*comparison_;
 }
 
-void ControllerModel::set_t_init(double seconds) {
+void ControllerModel::set_t_init(double seconds, bool wheel) {
   if (seconds == controller_.t_init) return;
   control::Controller after = controller_;
   after.t_init = std::clamp(seconds, 0.0, 2.0);
   constexpr int kTInitKey = (1 << 16) - 1;  // below the PD tuner's keys, above every cell's
-  push(std::move(after), tr("t_init %1 s").arg(after.t_init, 0, 'f', 2), kTInitKey, true);
+  // Joins the previous step only if both are wheel notches under a second apart and nothing
+  // has moved the history since (an undo, another edit): a wheel turn, not two typed values.
+  const bool joins = wheel && t_init_edit_index_ == undo_.index() && t_init_clock_.isValid() &&
+                     t_init_clock_.elapsed() < 1000;
+  push(std::move(after), tr("t_init %1 s").arg(after.t_init, 0, 'f', 2), kTInitKey, joins);
+  t_init_edit_index_ = wheel ? undo_.index() : -1;
+  t_init_clock_.start();
 }
 
 void ControllerModel::replace(const control::Controller& controller, const QString& label) {

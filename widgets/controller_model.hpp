@@ -2,6 +2,7 @@
 // The GUI thread's copy of the live controller, with undo and redo. The connection matrix, the
 // PD tuner and the network diagram are views of it; every edit is one undo step and is handed
 // on (signal `edited`) for the simulation thread to take at once. GUI thread only.
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
@@ -42,9 +43,9 @@ class ControllerModel : public QObject {
   /// edits with one `merge_key` >= 0 and `joins` are one undo step (a wheel turned on a field).
   void edit_pd(int network, const std::function<void(control::biped2d_inputs::PdGains&)>& edit,
                bool initiation = false, int merge_key = -1, bool joins = false);
-  /// The gait initiation time t_init [s], 0 to 2 (eq. 3). Consecutive changes (a wheel turned)
-  /// are one undo step.
-  void set_t_init(double seconds);
+  /// The gait initiation time t_init [s], 0 to 2 (eq. 3). Wheel notches (`wheel`) less than a
+  /// second apart with nothing between them (one wheel turn) are one undo step.
+  void set_t_init(double seconds, bool wheel = false);
   /// A whole new controller (file, adopted evolution result) as one undoable step.
   void replace(const control::Controller& controller, const QString& label);
   /// Takes the controller without an undo step and without `edited` (the initial controller).
@@ -86,6 +87,8 @@ class ControllerModel : public QObject {
   QUndoStack undo_;
   std::optional<control::Controller> comparison_;
   QString comparison_name_;
+  int t_init_edit_index_ = -1;  ///< the history's index after the newest t_init change
+  QElapsedTimer t_init_clock_;  ///< since it
 };
 
 }  // namespace walklab::widgets

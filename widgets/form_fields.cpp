@@ -38,6 +38,17 @@ QDoubleSpinBox* trial_seconds_field(QWidget* parent, const QString& what) {
   return seconds;
 }
 
+bool WheelTurns::eventFilter(QObject* watched, QEvent* event) {
+  // The window's FieldGuard (an application filter) has run first and kept the wheel from a
+  // field not clicked. Handled here, the event is not delivered again; its accepted flag still
+  // decides whether it goes on to the field's parents.
+  if (event->type() != QEvent::Wheel) return false;
+  turning_ = true;
+  const bool handled = watched->event(event);
+  turning_ = false;
+  return handled;
+}
+
 bool FieldGuard::eventFilter(QObject* watched, QEvent* event) {
   // The field itself, or the line edit inside it that has the keyboard.
   auto* field = qobject_cast<QAbstractSpinBox*>(watched);

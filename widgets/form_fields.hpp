@@ -26,6 +26,24 @@ QDoubleSpinBox* trial_seconds_field(QWidget* parent, const QString& what);
 /// once it has been clicked or tabbed into: scrolling a panel past its fields leaves them as they
 /// are. In a field, Undo and Redo (Ctrl+Z, Ctrl+Shift+Z) go to the window's history, not to the
 /// field's own text, so they undo a gain as they undo a pruned link.
+/// Tells a field's change made by a wheel notch from a typed one, so that the notches of one
+/// wheel turn can be one undo step and a typed value a step of its own: installed on fields
+/// (`field->installEventFilter(&turns)`), turning() is true while one of them handles a wheel
+/// event, and so while the valueChanged it causes is delivered.
+class WheelTurns : public QObject {
+  Q_OBJECT
+
+ public:
+  using QObject::QObject;
+  bool turning() const { return turning_; }
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  bool turning_ = false;
+};
+
 class FieldGuard : public QObject {
   Q_OBJECT
 

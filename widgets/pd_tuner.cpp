@@ -1,7 +1,6 @@
 #include "widgets/pd_tuner.hpp"
 
 #include <QDoubleSpinBox>
-#include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
 #include <QSignalBlocker>
@@ -15,7 +14,8 @@ namespace walklab::widgets {
 
 namespace inputs = control::biped2d_inputs;
 
-PdTuner::PdTuner(ControllerModel* model, QWidget* parent) : QWidget(parent), model_(model) {
+PdTuner::PdTuner(ControllerModel* model, QWidget* parent)
+    : QWidget(parent), model_(model), wheel_(new WheelTurns(this)) {
   auto* grid = new QGridLayout(this);
   grid->setContentsMargins(4, 4, 4, 4);
   grid->setHorizontalSpacing(8);
@@ -46,7 +46,7 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent) : QWidget(parent), mod
         box->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
       }
       grid->addWidget(box, n + 1, f + 1);
-      box->installEventFilter(this);
+      box->installEventFilter(wheel_);
       boxes_[n][f] = box;
       connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
               [this, n, f] { on_edited(n, static_cast<Field>(f)); });
@@ -59,18 +59,6 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent) : QWidget(parent), mod
   grid->setRowStretch(control::kMaxNetworks + 2, 1);
   connect(model_, &ControllerModel::changed, this, &PdTuner::refresh);
   refresh();
-}
-
-bool PdTuner::eventFilter(QObject* watched, QEvent* event) {
-  // A wheel event reaches the spin box after this (and after the window's FieldGuard, which
-  // keeps it from fields not clicked): the value it changes, if any, is a wheel edit.
-  if (event->type() == QEvent::Wheel) {
-    wheel_edit_ = true;
-    const bool handled = watched->event(event);
-    wheel_edit_ = false;
-    return handled;
-  }
-  return QWidget::eventFilter(watched, event);
 }
 
 void PdTuner::show_initiation(bool initiation) {
@@ -154,11 +142,13 @@ void PdTuner::on_edited(int n, Field field) {
   if (torque_mode && field == kKp) {
     const inputs::PdGains now = inputs::pd_gains(c, n, !initiation_);
     if (v == 0.0 && now.kp != 0.0) parked_set_point_[n] = now.set_point;
-    if (v != 0.0 && now.kp == 0.0 && parked_set_point_[n]) set_point = parked_set_point_[n];
+    // Given back only to the walker it was parked from, with nothing edited since.
+    if (v != 0.0 && now.kp == 0.0 && parked_set_point_[n] && parked_at_ == model_->undo_stack()->index())
+      set_point = parked_set_point_[n];
   }
   // Wheel notches on one field within a second of each other (a wheel turned) are one undo step.
   const int key = kMergeKeyBase + n * 3 + field;
-  const bool wheel = wheel_edit_;
+  const bool wheel = wheel_->turning();
   const bool joins = wheel && key == last_key_ && last_edit_.isValid() && last_edit_.elapsed() < 1000;
   last_key_ = wheel ? key : -1;
   last_edit_.start();
@@ -169,6 +159,7 @@ void PdTuner::on_edited(int n, Field field) {
         if (set_point) g.set_point = *set_point;
       },
       initiation_, key, joins);
+  if (torque_mode && field == kKp && v == 0.0) parked_at_ = model_->undo_stack()->index();
 }
 
 }  // namespace walklab::widgets

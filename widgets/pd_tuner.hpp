@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "control/controller.hpp"
+#include "widgets/form_fields.hpp"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -37,9 +38,6 @@ class PdTuner : public QWidget {
   void show_initiation(bool initiation);
   bool showing_initiation() const { return initiation_; }
 
- protected:
-  bool eventFilter(QObject* watched, QEvent* event) override;  ///< notes a wheel turned on a field
-
  private:
   void refresh();
   void on_edited(int network, Field field);
@@ -51,13 +49,14 @@ class PdTuner : public QWidget {
   bool initiation_ = false;
   /// The set point a network had when its kp was set to 0 (on_edited), given back with a new kp.
   std::array<std::optional<double>, control::kMaxNetworks> parked_set_point_{};
+  int parked_at_ = -1;  ///< the history's index right after the kp-to-0 edit that parked it
   /// The newest wheel-made edit's field (kMergeKeyBase + network · 3 + field) and when: the
   /// notches of one wheel turn on one field are one undo step; a typed value is a step of its
   /// own. The keys lie above the matrix's cells' (network · inputs + input).
   static constexpr int kMergeKeyBase = 1 << 16;
   int last_key_ = -1;
   QElapsedTimer last_edit_;
-  bool wheel_edit_ = false;  ///< the value now changing comes from a wheel notch
+  WheelTurns* wheel_ = nullptr;  ///< on every field: whether a change comes from a wheel notch
 };
 
 }  // namespace walklab::widgets

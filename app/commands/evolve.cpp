@@ -233,12 +233,6 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   } else if (!o.from.empty()) {
     bootstrap = io::load_controller(o.from);
   }
-  // Said, as the desktop's panel says it: a start with links its run's topology does not have.
-  if (bootstrap)
-    if (const int dropped = control::links_dropped_by_bootstrap(*bootstrap, config.topology); dropped > 0)
-      std::cerr << "walklab evolve: " << o.from << " has " << dropped << " link" << (dropped == 1 ? "" : "s")
-                << " outside the " << control::to_string(config.topology) << " mask; the run starts with "
-                << (dropped == 1 ? "it" : "them") << " switched off\n";
   if (bootstrap && bootstrap->model != config.model)
     throw InputError(o.from + ": a " + bootstrap->model + " controller cannot start a " + config.model + " run");
   if (!o.mask.empty()) {
@@ -250,6 +244,12 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     analysis::apply_mask(analysis::read_mask_json(o.mask), o.mask, *bootstrap);
     bootstrap->topology = control::Topology::kRSIL;
   }
+  // Said, as the desktop's panel says it: a start with links its run's topology does not have.
+  if (bootstrap)
+    if (const int dropped = control::links_dropped_by_bootstrap(*bootstrap, config.topology); dropped > 0)
+      std::cerr << "walklab evolve: " << o.from << " has " << dropped << " link" << (dropped == 1 ? "" : "s")
+                << " outside the " << control::to_string(config.topology) << " mask; the run starts with "
+                << (dropped == 1 ? "it" : "them") << " switched off\n";
   evolution::RunFolderLock writing;
   const auto folder = evolution::RunFolder::create(o.out, &writing);
   evolution::RunState state = evolution::start_run(config, bootstrap ? &*bootstrap : nullptr,

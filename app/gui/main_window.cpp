@@ -224,10 +224,14 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   const auto show_t_init = [this, t_init] {
     const QSignalBlocker quiet(t_init);
     t_init->setValue(model_->controller().t_init);
+    // The 3D walker starts from a fixed mid-swing state (paper §2.6): no gait initiation.
+    t_init->setEnabled(model_->controller().model == "2d");
   };
   connect(model_, &widgets::ControllerModel::changed, t_init, show_t_init);
+  auto* t_init_turns = new widgets::WheelTurns(t_init);
+  t_init->installEventFilter(t_init_turns);
   connect(t_init, qOverload<double>(&QDoubleSpinBox::valueChanged), model_,
-          [this](double seconds) { model_->set_t_init(seconds); });
+          [this, t_init_turns](double seconds) { model_->set_t_init(seconds, t_init_turns->turning()); });
   show_t_init();
   auto* matrix_column = new QWidget(this);
   auto* matrix_layout = new QVBoxLayout(matrix_column);

@@ -336,6 +336,10 @@ TEST(Cli, EditChangesTheNamedWeightsOnlyAndSaysWhereTheFileCameFrom) {
   EXPECT_EQ(start["t_init"], 0.6);
   EXPECT_EQ(start["networks"], before["networks"]);
   EXPECT_EQ(start["provenance"]["note"].get<std::string>().rfind("t_init ", 0), 0u) << start["provenance"]["note"];
+  const CliRun three_d = run("controller edit " + kAssets + "/controllers/3d-sil.json --t-init 0.5 --out " +
+                             (kTmp / "edit-refused.json").string());
+  EXPECT_EQ(three_d.exit_code, 2);
+  EXPECT_NE(three_d.err.find("without a gait initiation"), std::string::npos) << three_d.err;
   const CliRun lpd = run("controller edit " + kAssets + "/controllers/lpd.json --add stance_ankle.inter_leg_angle=1 --out " +
                          (kTmp / "edit-refused.json").string());
   EXPECT_NE(lpd.err.find("no link from inter_leg_angle in this LPD network"), std::string::npos) << lpd.err;

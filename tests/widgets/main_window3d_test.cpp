@@ -77,8 +77,10 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
     w->pd_tuner()->spin_box(0, widgets::PdTuner::kSetPoint)->setValue(0.25);
     const int bias = w->controller_model().controller().bias_input();
     QCOMPARE(w->controller_model().controller().networks[0].walk[bias], 0.25);
-    // The 3D walker has no gait initiation (t_init 0): its unused W_init moves with W_walk.
+    // The 3D walker has no gait initiation (t_init 0, not editable): its unused W_init moves
+    // with W_walk.
     QCOMPARE(w->controller_model().controller().t_init, 0.0);
+    QVERIFY(!w->findChild<QDoubleSpinBox*>(QStringLiteral("t_init"))->isEnabled());
     QCOMPARE(w->controller_model().controller().networks[0].init[bias], 0.25);
     QTRY_COMPARE(w->simulation3d()->snapshot()->controller.networks[0].walk[bias], 0.25);
     w->controller_model().undo_stack()->undo();

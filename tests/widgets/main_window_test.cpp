@@ -399,6 +399,10 @@ void MainWindowTest::matrix_shows_and_edits_the_initiation_weights() {
   t_init->setValue(0.5);
   QCOMPARE(w->controller_model().controller().t_init, 0.5);
   QTRY_COMPARE(w->simulation().snapshot()->controller.t_init, 0.5);
+  // A second typed value is a step of its own, however soon it follows.
+  t_init->setValue(0.6);
+  w->controller_model().undo_stack()->undo();
+  QCOMPARE(w->controller_model().controller().t_init, 0.5);
   w->controller_model().undo_stack()->undo();
   QCOMPARE(w->controller_model().controller().t_init, before.t_init);
   QCOMPARE(t_init->value(), std::round(before.t_init * 100) / 100);
