@@ -314,6 +314,12 @@ int run_command(int argc, char** argv) {
   rec->add_option("--strip-interval", record.strip_interval, "simulated seconds between strip figures")->capture_default_str();
   rec->add_option("--metres-across", record.metres_across, "metres of world across the frame")
       ->check(in_range(0.5, 200.0))->capture_default_str();
+  rec->add_option("--azimuth", record.azimuth_deg,
+                  "3D: the camera's direction from the hip [deg], from the walker's front towards its left (-90: "
+                  "its right side, walking left to right as the 2D walker does; default 46)")
+      ->check(CLI::Range(-180.0, 180.0));
+  rec->add_option("--elevation", record.elevation_deg, "3D: the camera's height above the horizontal [deg] (default 14)")
+      ->check(CLI::Range(-85.0, 85.0));
   rec->add_option("--ghost", record.ghost,
                   "a second 2D controller on the same terrain, drawn paler behind the first (e.g. a SIL against its FIL)")
       ->check(CLI::ExistingFile);

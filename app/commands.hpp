@@ -166,6 +166,10 @@ struct RecordOptions : CommonTrialOptions {
   std::string strip;            ///< PNG stick-figure strip, or empty
   double strip_interval = 0.5;  ///< [s] between strip figures (paper Fig. 5: 0.5 s)
   double metres_across = 4.0;   ///< [m] of world across the video's width
+  /// The 3D camera's direction from the hip [degrees]: azimuth about the vertical from the
+  /// walker's front towards its left (90: a side view from its left), elevation above the
+  /// horizontal. Unset: the front-left view (render::OrbitCamera's defaults).
+  std::optional<double> azimuth_deg, elevation_deg;
   /// A second 2D controller walking the same terrain, drawn as a paler ghost behind the first
   /// (a SIL against the FIL it was pruned from), or empty.
   std::string ghost;

@@ -172,7 +172,10 @@ Recording record_3d(const RecordOptions& o, const control::Controller& controlle
   };
   write_frames(trial, o, h, duration, size, video, advance_to, [&](cv::Mat& frame) {
     const biped3d::Scene3D scene = trial::snapshot(trial, terrain_half_width);
-    render::draw(scene, render::follow_camera(scene, size, o.metres_across), draw_options, frame);
+    render::OrbitCamera camera = render::follow_camera(scene, size, o.metres_across);
+    if (o.azimuth_deg) camera.azimuth = *o.azimuth_deg * M_PI / 180.0;
+    if (o.elevation_deg) camera.elevation = *o.elevation_deg * M_PI / 180.0;
+    render::draw(scene, camera, draw_options, frame);
   });
   return {trial.result(), std::nullopt, trial.sensors().time, 0, frame_interval(o, h), h};
 }
@@ -210,6 +213,9 @@ int run_record(const RecordOptions& o) {
   if (o.model == "2d" && model3d) throw InputError("--model 2d: " + controller_path + " is a 3D controller");
   if (model3d && !o.strip.empty())
     throw InputError("--strip: the stick-figure strip is 2D only; record the 3D walker with --out");
+  if (!model3d && (o.azimuth_deg || o.elevation_deg))
+    throw InputError(std::string(o.azimuth_deg ? "--azimuth" : "--elevation") +
+                     ": the 3D walker's camera; the 2D walker is seen from its side");
   if (!o.ghost.empty()) {
     if (model3d) throw InputError("--ghost: the 2D walker only");
     if (o.out.empty()) throw InputError("--ghost: a ghost is drawn in the video; give --out FILE.mp4");

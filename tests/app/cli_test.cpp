@@ -437,6 +437,21 @@ TEST(Cli, RecordsThe3DWalker) {
   EXPECT_EQ(s["frames"], 25);
   EXPECT_NEAR(s["slowmo_effective"].get<double>(), 1.0 / (60 * 0.002), 1e-9);
   EXPECT_EQ(s["slowmo"], 10.0);
+  // A side view: the camera from the walker's left, another picture of the same moment; the
+  // 2D walker, always seen from its side, takes no camera angles.
+  const auto front = kTmp / "front.avi", side = kTmp / "side.avi";
+  const std::string brief = " -c " + controller + " --duration 0.05 --fps 20 --size 160x120 -q --out ";
+  ASSERT_EQ(run("record" + brief + front.string()).exit_code, 0);
+  ASSERT_EQ(run("record --azimuth 90 --elevation 5" + brief + side.string()).exit_code, 0);
+  cv::VideoCapture fa(front.string(), cv::CAP_FFMPEG), sa(side.string(), cv::CAP_FFMPEG);
+  cv::Mat f, g, d;
+  ASSERT_TRUE(fa.read(f) && sa.read(g));
+  cv::absdiff(f, g, d);
+  EXPECT_GT(cv::sum(d)[0] + cv::sum(d)[1] + cv::sum(d)[2], 10.0 * 160 * 120);
+  const CliRun flat = run("record --azimuth 90 -c " + kAssets + "/controllers/sil.json --out " +
+                          (kTmp / "x.avi").string() + " --duration 0.1");
+  EXPECT_EQ(flat.exit_code, 2);
+  EXPECT_NE(flat.err.find("--azimuth"), std::string::npos) << flat.err;
 }
 
 // A ghost: a second walker on the same terrain, drawn paler behind the first, with its own
