@@ -1,5 +1,6 @@
 #include "widgets/scene_view.hpp"
 
+#include <QHideEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -145,6 +146,7 @@ void SceneView::mousePressEvent(QMouseEvent* e) {
 
 void SceneView::mouseMoveEvent(QMouseEvent* e) {
   const QPointF pos = e->position();
+  if (gesture_ != Gesture::kNone && !(e->buttons() & Qt::LeftButton)) end_gesture();  // a lost release
   if (gesture_ == Gesture::kSpring) {
     const Vec2 target = widget_to_world(pos);
     emit drag_moved(QPointF(target.x(), target.y()));
@@ -166,9 +168,23 @@ void SceneView::mouseMoveEvent(QMouseEvent* e) {
 
 void SceneView::mouseReleaseEvent(QMouseEvent* e) {
   if (e->button() != Qt::LeftButton) return;
+  end_gesture();
+}
+
+void SceneView::end_gesture() {
   if (gesture_ == Gesture::kSpring) emit drag_finished();
   gesture_ = Gesture::kNone;
   setCursor(Qt::ArrowCursor);
+}
+
+void SceneView::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::ActivationChange && !isActiveWindow()) end_gesture();
+  ImageView::changeEvent(e);
+}
+
+void SceneView::hideEvent(QHideEvent* e) {
+  end_gesture();
+  ImageView::hideEvent(e);
 }
 
 void SceneView::mouseDoubleClickEvent(QMouseEvent* e) {

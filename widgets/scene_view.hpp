@@ -62,6 +62,10 @@ class SceneView : public ImageView {
   void mousePressEvent(QMouseEvent*) override;
   void mouseMoveEvent(QMouseEvent*) override;
   void mouseReleaseEvent(QMouseEvent*) override;
+  /// A drag whose button release never arrived (the window lost the mouse to another, the view
+  /// was hidden) ends there, so that the spring does not stay on the walker.
+  void changeEvent(QEvent*) override;
+  void hideEvent(QHideEvent*) override;
   void mouseDoubleClickEvent(QMouseEvent*) override;
   void wheelEvent(QWheelEvent*) override;
 
@@ -76,6 +80,7 @@ class SceneView : public ImageView {
   bool drag_line_ = false;
   render::Vec2 drag_from_ = render::Vec2::Zero(), drag_to_ = render::Vec2::Zero();
   enum class Gesture { kNone, kPan, kSpring } gesture_ = Gesture::kNone;
+  void end_gesture();  ///< a drag or pan ends (the spring lets go)
   QPointF last_mouse_;
 };
 

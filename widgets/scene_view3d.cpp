@@ -1,5 +1,6 @@
 #include "widgets/scene_view3d.hpp"
 
+#include <QHideEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <algorithm>
@@ -128,6 +129,7 @@ void SceneView3D::mousePressEvent(QMouseEvent* e) {
 }
 
 void SceneView3D::mouseMoveEvent(QMouseEvent* e) {
+  if (gesture_ != Gesture::kNone && !(e->buttons() & Qt::LeftButton)) end_gesture();  // a lost release
   const QPointF delta = e->position() - last_mouse_;
   last_mouse_ = e->position();
   if (gesture_ == Gesture::kSpring) {
@@ -144,9 +146,23 @@ void SceneView3D::mouseMoveEvent(QMouseEvent* e) {
 
 void SceneView3D::mouseReleaseEvent(QMouseEvent* e) {
   if (e->button() != Qt::LeftButton) return;
+  end_gesture();
+}
+
+void SceneView3D::end_gesture() {
   if (gesture_ == Gesture::kSpring) emit drag_finished();
   gesture_ = Gesture::kNone;
   setCursor(Qt::ArrowCursor);
+}
+
+void SceneView3D::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::ActivationChange && !isActiveWindow()) end_gesture();
+  ImageView::changeEvent(e);
+}
+
+void SceneView3D::hideEvent(QHideEvent* e) {
+  end_gesture();
+  ImageView::hideEvent(e);
 }
 
 void SceneView3D::mouseDoubleClickEvent(QMouseEvent* e) {

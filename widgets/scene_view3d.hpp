@@ -69,6 +69,10 @@ class SceneView3D : public ImageView {
   void mousePressEvent(QMouseEvent*) override;
   void mouseMoveEvent(QMouseEvent*) override;
   void mouseReleaseEvent(QMouseEvent*) override;
+  /// A drag whose button release never arrived (the window lost the mouse to another, the view
+  /// was hidden) ends there, so that the spring does not stay on the walker.
+  void changeEvent(QEvent*) override;
+  void hideEvent(QHideEvent*) override;
   void mouseDoubleClickEvent(QMouseEvent*) override;
   void wheelEvent(QWheelEvent*) override;
 
@@ -85,6 +89,7 @@ class SceneView3D : public ImageView {
   bool user_view_ = false;
   render::OrbitCamera user_camera_;
   enum class Gesture { kNone, kOrbit, kSpring } gesture_ = Gesture::kNone;
+  void end_gesture();  ///< a drag or orbit ends (the spring lets go)
   QPointF last_mouse_;
   double spring_depth_ = 1.0;  ///< [m] of the grabbed point along the view axis at the press
   bool drag_line_ = false;

@@ -9,10 +9,14 @@
 namespace walklab::gui {
 
 /// `Push` has `duration`, `delay` [s] and `trigger_leg` (-1: no trigger; 0, 1: that leg's
-/// touchdown), as cmd::Push and cmd::Push3D do.
+/// touchdown), as cmd::Push and cmd::Push3D do. A touchdown is a foot landing after a swing of
+/// kMinSwing or more, as the trials count strikes: a heel's bounce or a scuffing swing foot
+/// starts no push, so that a push "at touchdown" lands at the same phase of every walker's step.
 template <class Push>
 class PushSchedule {
  public:
+  static constexpr double kMinSwing = 0.05;  ///< [s], as trial::Trial2D counts strikes
+
   /// A push given at simulated time `now` [s].
   void add(const Push& push, double now) {
     Active a{push, 0.0, push.trigger_leg >= 0};
@@ -23,6 +27,7 @@ class PushSchedule {
   void clear(const std::array<bool, 2>& feet_down) {
     pushes_.clear();
     foot_down_ = feet_down;
+    lift_off_.fill(-1e9);  // a foot in the air at the start has swung long enough
     acting_ = false;
   }
   /// Calls `apply(push)` for every push acting at `now` (before a step); says whether any did.
@@ -39,7 +44,8 @@ class PushSchedule {
   /// After a step: touchdowns start the pushes waiting for them, finished pushes go.
   void after_step(const std::array<bool, 2>& feet_down, double now) {
     for (int leg = 0; leg < 2; ++leg) {
-      if (feet_down[leg] && !foot_down_[leg])
+      if (!feet_down[leg] && foot_down_[leg]) lift_off_[leg] = now;
+      if (feet_down[leg] && !foot_down_[leg] && now - lift_off_[leg] >= kMinSwing)
         for (Active& a : pushes_)
           if (a.waiting && a.push.trigger_leg == leg) {
             a.waiting = false;
@@ -76,6 +82,7 @@ class PushSchedule {
   };
   std::vector<Active> pushes_;
   std::array<bool, 2> foot_down_{};
+  std::array<double, 2> lift_off_{-1e9, -1e9};  ///< [s] when each foot last left the ground
   bool acting_ = false;
 };
 

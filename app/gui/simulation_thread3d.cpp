@@ -64,7 +64,12 @@ void SimulationThread3D::apply(Command3D& command) {
             state.qd = sample->sensors.qd;
             history_.truncate(c.index + 1);
             trial_.reset();
-            trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, config_, state);
+            // The branch goes on with what the trial it came from has left, as in 2D: the budget
+            // not yet spent and the time cap less the time walked (its own clock starts at 0).
+            trial::TrialConfig rest = config_;
+            rest.torque_budget = std::max(1e-9, config_.torque_budget - sample->torque_cost);
+            rest.max_time = std::max(params_.time_step, config_.max_time - sample->sensors.time);
+            trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, rest, state);
             trial_started();
             pushes_.clear(feet_down());
             external_force_peak_ = 0.0;  // the branch is pushed by nothing before its own steps

@@ -360,6 +360,33 @@ TEST(LiveSim3D, SeekShowsARecordedMomentAndBranchGoesOnFromIt) {
   EXPECT_NEAR(after.sensors.time, 0.15, 1e-9);
 }
 
+// A branch goes on with what its trial has left: the budget not yet spent (and the time cap
+// less the time walked), not a fresh one, so that the whole walk's cost stops at the budget.
+TEST(LiveSim3D, ABranchSpendsOnlyWhatItsTrialHadLeft) {
+  SimulationThread3D::Setup setup = make_setup(/*paused=*/true, 1.0);
+  trial::TrialConfig rules = trial::default_trial_config_3d();
+  setup.config = rules;
+  setup.auto_restart = false;
+  SimulationThread3D sim(std::move(setup));
+  apply(sim, cmd::Step{300});
+  const widgets::SimSample3D moment = *sim.history().at(20);
+  ASSERT_GT(moment.torque_cost, 1.0);
+  // A budget that the branch spends within a few tenths of a second: the rest after 0.2 s.
+  trial::TrialConfig tight = rules;
+  tight.torque_budget = moment.torque_cost + 5.0;
+  SimulationThread3D::Setup again = make_setup(/*paused=*/true, 1.0);
+  again.config = tight;
+  again.auto_restart = false;
+  SimulationThread3D branched(std::move(again));
+  apply(branched, cmd::Step{300});
+  ASSERT_NEAR(branched.history().at(20)->torque_cost, moment.torque_cost, 1e-9);  // the same walk
+  apply(branched, cmd::Branch{20});
+  const auto s = apply(branched, cmd::Step{2000});
+  ASSERT_TRUE(s->finished);
+  EXPECT_EQ(s->result.end, trial::TrialEnd::kBudgetSpent);
+  EXPECT_NEAR(s->result.torque_cost, tight.torque_budget, 0.5);  // the whole walk's, not 5 + a fresh budget
+}
+
 TEST(LiveSim3D, DestroyingWhileRunningJoinsPromptly) {
   auto sim = std::make_unique<SimulationThread3D>(make_setup(/*paused=*/false, /*speed=*/0.0));
   ASSERT_TRUE(sim->wait_steps(0, 50, kWait));

@@ -451,6 +451,26 @@ TEST(LiveSim, RecordsTheLiveTrialToAVideoUntilStopped) {
   std::filesystem::remove(path);
 }
 
+// A push at a touchdown waits for a real one: a foot that lands again within 50 ms of leaving
+// the ground (a heel's bounce) starts nothing; its next landing after a swing does.
+TEST(PushSchedule, ABounceIsNoTouchdown) {
+  PushSchedule<cmd::Push> pushes;
+  pushes.clear({true, true});
+  cmd::Push push;
+  push.trigger_leg = 0;
+  push.duration = 0.1;
+  pushes.add(push, 0.0);
+  pushes.after_step({false, true}, 0.10);  // the right foot lifts
+  pushes.after_step({true, true}, 0.12);   // and lands 20 ms later: a bounce
+  EXPECT_EQ(pushes.waiting(0.13), 1);
+  pushes.after_step({false, true}, 0.13);
+  pushes.after_step({true, true}, 0.50);  // a swing of 0.37 s
+  EXPECT_EQ(pushes.waiting(0.50), 0);
+  int acting = 0;
+  pushes.for_each_acting(0.55, [&](const cmd::Push&) { ++acting; });
+  EXPECT_EQ(acting, 1);
+}
+
 // A push while the desktop records shows in the video as on the screen: the magenta arrow into
 // the body while it acts (render::Style2D::push), none once it has ended.
 TEST(LiveSim, AVideoShowsAPushWhileItActs) {

@@ -640,6 +640,19 @@ void MainWindowTest::mouse_drag_pulls_walker() {
   QTRY_VERIFY(!w->simulation().snapshot()->dragging);
   const double dv = dragged->state.qd[kHipX] - plain->state.qd[kHipX];
   QVERIFY2(dv < -0.1, qPrintable(QStringLiteral("hip speed changed by %1 m/s").arg(dv)));
+  // A drag whose release never came (the button let go over another window): the next move
+  // without the button ends it, and the spring lets go.
+  w->refresh();
+  const QPointF again = view->world_to_widget(view->scene().body_com);
+  QVERIFY(view->pick(again, &segment, &fraction));
+  QMouseEvent press_again(QEvent::MouseButtonPress, again, view->mapToGlobal(again), Qt::LeftButton,
+                          Qt::LeftButton, {});
+  QApplication::sendEvent(view, &press_again);
+  QApplication::sendEvent(view, &move);
+  QTRY_VERIFY(w->simulation().snapshot()->dragging);
+  QMouseEvent hover(QEvent::MouseMove, again, view->mapToGlobal(again), Qt::NoButton, Qt::NoButton, {});
+  QApplication::sendEvent(view, &hover);
+  QTRY_VERIFY(!w->simulation().snapshot()->dragging);
 }
 
 void MainWindowTest::bad_file_changes_nothing() {
