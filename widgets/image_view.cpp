@@ -1,5 +1,7 @@
 #include "widgets/image_view.hpp"
 
+#include <QEvent>
+#include <QHideEvent>
 #include <QPainter>
 #include <algorithm>
 #include <cmath>
@@ -41,6 +43,16 @@ cv::Mat ImageView::render_frame(cv::Size size) const {
 QImage ImageView::frame() const {
   if (frame_.empty()) return {};
   return wrap(frame_).copy();
+}
+
+void ImageView::changeEvent(QEvent* e) {
+  if (e->type() == QEvent::ActivationChange && !isActiveWindow()) mouse_lost();
+  QWidget::changeEvent(e);
+}
+
+void ImageView::hideEvent(QHideEvent* e) {
+  mouse_lost();
+  QWidget::hideEvent(e);
 }
 
 void ImageView::paintEvent(QPaintEvent*) {

@@ -31,12 +31,17 @@ class ImageView : public QWidget {
   virtual void draw(cv::Mat& image) const = 0;
   /// Paints over the drawn image, in widget coordinates (the 2D view's mouse spring).
   virtual void paint_over(QPainter&) {}
+  /// The mouse is gone without a button release (the window deactivated, the view hidden): a
+  /// drag in progress ends, so that a spring does not stay on the walker.
+  virtual void mouse_lost() {}
   /// A new scene to show: redraws at the next paint.
   void scene_changed();
   /// The widget's size in device pixels, at least 1 x 1.
   cv::Size device_size() const;
 
   void paintEvent(QPaintEvent*) override;
+  void changeEvent(QEvent*) override;  ///< deactivation: mouse_lost()
+  void hideEvent(QHideEvent*) override;  ///< mouse_lost()
 
  private:
   bool has_scene_ = false;

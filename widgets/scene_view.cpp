@@ -1,6 +1,5 @@
 #include "widgets/scene_view.hpp"
 
-#include <QHideEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -177,15 +176,7 @@ void SceneView::end_gesture() {
   setCursor(Qt::ArrowCursor);
 }
 
-void SceneView::changeEvent(QEvent* e) {
-  if (e->type() == QEvent::ActivationChange && !isActiveWindow()) end_gesture();
-  ImageView::changeEvent(e);
-}
 
-void SceneView::hideEvent(QHideEvent* e) {
-  end_gesture();
-  ImageView::hideEvent(e);
-}
 
 void SceneView::mouseDoubleClickEvent(QMouseEvent* e) {
   int segment;

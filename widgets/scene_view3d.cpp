@@ -1,6 +1,5 @@
 #include "widgets/scene_view3d.hpp"
 
-#include <QHideEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <algorithm>
@@ -155,15 +154,7 @@ void SceneView3D::end_gesture() {
   setCursor(Qt::ArrowCursor);
 }
 
-void SceneView3D::changeEvent(QEvent* e) {
-  if (e->type() == QEvent::ActivationChange && !isActiveWindow()) end_gesture();
-  ImageView::changeEvent(e);
-}
 
-void SceneView3D::hideEvent(QHideEvent* e) {
-  end_gesture();
-  ImageView::hideEvent(e);
-}
 
 void SceneView3D::mouseDoubleClickEvent(QMouseEvent* e) {
   if (e->button() == Qt::LeftButton) reset_view();

@@ -69,10 +69,7 @@ class SceneView3D : public ImageView {
   void mousePressEvent(QMouseEvent*) override;
   void mouseMoveEvent(QMouseEvent*) override;
   void mouseReleaseEvent(QMouseEvent*) override;
-  /// A drag whose button release never arrived (the window lost the mouse to another, the view
-  /// was hidden) ends there, so that the spring does not stay on the walker.
-  void changeEvent(QEvent*) override;
-  void hideEvent(QHideEvent*) override;
+  void mouse_lost() override { end_gesture(); }
   void mouseDoubleClickEvent(QMouseEvent*) override;
   void wheelEvent(QWheelEvent*) override;
 
