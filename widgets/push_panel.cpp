@@ -18,16 +18,17 @@
 
 namespace walklab::widgets {
 
-QString PushSpec::describe() const {
+QString PushSpec::describe(bool three_d) const {
   const double magnitude = std::hypot(force_x, force_y);
   const double direction = std::atan2(force_y, force_x) * 180.0 / M_PI;
-  const QString at =
-      segment == 2 && fraction > 0.01 ? QObject::tr("upper body") : QObject::tr("hip");
+  const QString at = three_d                          ? QObject::tr("torso")
+                     : segment == 2 && fraction > 0.01 ? QObject::tr("upper body")
+                                                       : QObject::tr("hip");
   const QString when = trigger_leg < 0    ? QObject::tr("now")
                        : trigger_leg == 0 ? QObject::tr("right touchdown")
                                           : QObject::tr("left touchdown");
   const QString sideways =
-      force_sideways == 0.0 ? QString()
+      force_sideways == 0.0 || !three_d ? QString()
                             : QObject::tr(" and %1 N to the left").arg(force_sideways, 0, 'f', 0);
   return QObject::tr("%1 N at %2°%3 on the %4 for %5 s, %6 + %7 s")
       .arg(magnitude, 0, 'f', 0)
@@ -179,6 +180,13 @@ void PushPanel::set_three_d(bool three_d) {
   sideways_->setEnabled(three_d);
   where_->setEnabled(!three_d);  // the 3D walker is pushed at the torso's centre of mass
   where_->setToolTip(three_d ? tr("The 3D walker is pushed at its torso's centre of mass") : QString());
+  three_d_ = three_d;
+  relabel_list();
+}
+
+void PushPanel::relabel_list() {
+  for (int i = 0; i < list_->count() && i < static_cast<int>(saved_.size()); ++i)
+    list_->item(i)->setText(saved_[static_cast<std::size_t>(i)].describe(three_d_));
 }
 
 void PushPanel::set_spec(const PushSpec& s) {
@@ -197,7 +205,7 @@ namespace walklab::widgets {
 
 void PushPanel::keep(const PushSpec& spec) {
   saved_.push_back(spec);
-  list_->addItem(spec.describe());
+  list_->addItem(spec.describe(three_d_));
   list_->setCurrentRow(list_->count() - 1);
 }
 

@@ -22,7 +22,9 @@ struct PushSpec {
   double delay = 0.0;       ///< [s] after now, or after the trigger
   int trigger_leg = -1;     ///< -1 now; 0 right, 1 left: that leg's next touchdown
   double force_sideways = 0.0;  ///< [N] 3D walker only: to the walker's left positive
-  QString describe() const;
+  /// In words, for the list and the status bar. The 3D walker is pushed at its torso's centre of
+  /// mass, with the sideways force; the 2D walker where `segment` and `fraction` say, without it.
+  QString describe(bool three_d = false) const;
 };
 
 class PushPanel : public QWidget {
@@ -63,7 +65,9 @@ class PushPanel : public QWidget {
   QPushButton* replay_ = nullptr;
   QPushButton* save_list_ = nullptr;
   void update_list_buttons();
+  void relabel_list();  ///< the kept pushes in words, for the walker live
   std::vector<PushSpec> saved_;
+  bool three_d_ = false;
 };
 
 }  // namespace walklab::widgets

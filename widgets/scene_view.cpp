@@ -32,6 +32,13 @@ SceneView::SceneView(QWidget* parent) : ImageView(parent) {
 
 void SceneView::set_scene(const render::Scene2D& scene) {
   scene_ = scene;
+  ghost_.reset();
+  scene_changed();
+}
+
+void SceneView::set_scene(const render::Scene2D& scene, const std::optional<render::Scene2D>& ghost) {
+  scene_ = scene;
+  ghost_ = ghost;
   scene_changed();
 }
 
@@ -111,7 +118,10 @@ bool SceneView::pick(const QPointF& p, int* segment, double* fraction) const {
 }
 
 void SceneView::draw(cv::Mat& image) const {
-  render::draw(scene_, camera_for(image.size()), options_, image);
+  if (ghost_)
+    render::draw(scene_, *ghost_, camera_for(image.size()), options_, image);
+  else
+    render::draw(scene_, camera_for(image.size()), options_, image);
 }
 
 void SceneView::paint_over(QPainter& painter) {

@@ -6,6 +6,7 @@
 // the owner turns that into a force in the simulation. GUI thread only.
 #include <QPointF>
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "render/draw2d.hpp"
 #include "render/scene2d.hpp"
@@ -22,6 +23,10 @@ class SceneView : public ImageView {
   /// Shows a new scene (redraws at the next paint).
   void set_scene(const render::Scene2D& scene);
   const render::Scene2D& scene() const { return scene_; }
+  /// With a ghost: another walker drawn paler behind the first, named over its head or at the
+  /// view's edge when out of it (render::draw's ghost). Set with each scene; empty: none.
+  void set_scene(const render::Scene2D& scene, const std::optional<render::Scene2D>& ghost);
+  const std::optional<render::Scene2D>& ghost() const { return ghost_; }
   /// The spring of a drag in progress, drawn from the grabbed point to the cursor [m, world].
   void set_drag_line(bool active, const render::Vec2& from = {}, const render::Vec2& to = {});
 
@@ -68,6 +73,7 @@ class SceneView : public ImageView {
 
  private:
   render::Scene2D scene_;
+  std::optional<render::Scene2D> ghost_;
   render::DrawOptions options_;
   double metres_across_ = 4.0;
   double zoom_ = 1.0;

@@ -356,19 +356,16 @@ void TelemetryPlot::build_channels() {
   }
   const auto& all = three_d_ ? channels_3d() : channels();
   for (int c = 0; c < static_cast<int>(all.size()); ++c) {
-    auto* item = new QListWidgetItem(all[c].unit.isEmpty()
-                                         ? all[c].name
-                                         : QStringLiteral("%1 [%2]").arg(all[c].name, all[c].unit),
-                                     list_);
+    auto* item = new QListWidgetItem(list_);
     item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
     {
       const QSignalBlocker quiet(list_);
       item->setCheckState(Qt::Unchecked);
     }
     auto* series = new QLineSeries(chart_);
-    series->setName(item->text());
     series->setPen(channel_pen(all[c]));
     series_.push_back(series);
+    label_channel(c);
   }
   // The joint angles a person tuning a gait looks at first: knees and hips (3D: and the
   // adduction that keeps the walker from falling sideways).
@@ -378,6 +375,33 @@ void TelemetryPlot::build_channels() {
   } else {
     for (int c : {kRightKnee, kLeftKnee, kRightHip, kLeftHip}) set_channel_shown(c, true);
   }
+}
+
+TelemetryPlot::Channel TelemetryPlot::as_shown(const Channel& channel, bool budget_in_joules) {
+  if (channel.part != Part::kCost || !budget_in_joules) return channel;
+  Channel work = channel;
+  work.name = tr("budget spent (work)");
+  work.unit = QStringLiteral("J");
+  return work;
+}
+
+void TelemetryPlot::label_channel(int c) {
+  const Channel shown = as_shown((three_d_ ? channels_3d() : channels())[static_cast<std::size_t>(c)],
+                                 budget_in_joules_ && !three_d_);
+  const QString text =
+      shown.unit.isEmpty() ? shown.name : QStringLiteral("%1 [%2]").arg(shown.name, shown.unit);
+  {
+    const QSignalBlocker quiet(list_);
+    list_->item(c)->setText(text);
+  }
+  series_[static_cast<std::size_t>(c)]->setName(text);
+}
+
+void TelemetryPlot::set_budget_in_joules(bool joules) {
+  if (joules == budget_in_joules_) return;
+  budget_in_joules_ = joules;
+  for (int c = 0; c < list_->count(); ++c) label_channel(c);
+  dirty_ = true;
 }
 
 void TelemetryPlot::set_three_d(bool three_d) {
@@ -446,11 +470,12 @@ double sample_time(const SimSample3D& s) {
 
 template <class Sample, class Value>
 void write_samples_csv(std::ostream& out, const std::vector<TelemetryPlot::Channel>& channels,
-                       const std::vector<Sample>& samples, Value value) {
+                       const std::vector<Sample>& samples, Value value, bool budget_in_joules) {
   out << "time [s]";
-  for (const TelemetryPlot::Channel& c : channels)
-    out << ',' << c.name.toStdString()
-        << (c.unit.isEmpty() ? "" : " [" + c.unit.toStdString() + "]");
+  for (const TelemetryPlot::Channel& channel : channels) {
+    const TelemetryPlot::Channel c = TelemetryPlot::as_shown(channel, budget_in_joules);
+    out << ',' << c.name.toStdString() << (c.unit.isEmpty() ? "" : " [" + c.unit.toStdString() + "]");
+  }
   out << '\n';
   char number[32];
   for (const Sample& s : samples) {
@@ -465,12 +490,12 @@ void write_samples_csv(std::ostream& out, const std::vector<TelemetryPlot::Chann
 }
 }  // namespace
 
-void TelemetryPlot::write_csv(std::ostream& out, const std::vector<SimSample>& samples) {
-  write_samples_csv(out, channels(), samples, &TelemetryPlot::channel_value);
+void TelemetryPlot::write_csv(std::ostream& out, const std::vector<SimSample>& samples, bool budget_in_joules) {
+  write_samples_csv(out, channels(), samples, &TelemetryPlot::channel_value, budget_in_joules);
 }
 
-void TelemetryPlot::write_csv(std::ostream& out, const std::vector<SimSample3D>& samples) {
-  write_samples_csv(out, channels_3d(), samples, &TelemetryPlot::channel_value_3d);
+void TelemetryPlot::write_csv(std::ostream& out, const std::vector<SimSample3D>& samples, bool /*budget_in_joules*/) {
+  write_samples_csv(out, channels_3d(), samples, &TelemetryPlot::channel_value_3d, false);
 }
 
 void TelemetryPlot::redraw() {
@@ -502,7 +527,7 @@ void TelemetryPlot::redraw() {
   const auto& all = three_d_ ? channels_3d() : channels();
   QStringList units;
   for (int c : shown_channels()) {
-    const QString& unit = all[static_cast<std::size_t>(c)].unit;
+    const QString unit = as_shown(all[static_cast<std::size_t>(c)], budget_in_joules_ && !three_d_).unit;
     if (!unit.isEmpty() && !units.contains(unit)) units << unit;  // the stance leg's 0/1 has none
   }
   y_->setTitleText(units.size() == 1  ? QStringLiteral("[%1]").arg(units.front())

@@ -63,10 +63,14 @@ class TelemetryPlot : public QWidget {
   /// The 3D walker's channels and their values.
   static const std::vector<Channel>& channels_3d();
   static double channel_value_3d(int channel, const SimSample3D& sample);
+  /// A channel as shown: the torque cost channel holds joules while the trial's budget counts
+  /// work (trial::TrialConfig::budget_counts_work), and says so.
+  static Channel as_shown(const Channel& channel, bool budget_in_joules);
   /// The samples as CSV for a spreadsheet or a script: a header (`time [s]`, then every channel
   /// as `name [unit]`), then a row a sample (the desktop's File → Export telemetry).
-  static void write_csv(std::ostream& out, const std::vector<SimSample>& samples);
-  static void write_csv(std::ostream& out, const std::vector<SimSample3D>& samples);
+  static void write_csv(std::ostream& out, const std::vector<SimSample>& samples, bool budget_in_joules = false);
+  /// The 3D trial keeps the paper's torque budget: `budget_in_joules` does not apply.
+  static void write_csv(std::ostream& out, const std::vector<SimSample3D>& samples, bool budget_in_joules = false);
 
   explicit TelemetryPlot(QWidget* parent = nullptr);
 
@@ -88,6 +92,10 @@ class TelemetryPlot : public QWidget {
   /// The time (bottom) and value (left) axes (tests).
   const QValueAxis& time_axis() const { return *x_; }
   const QValueAxis& value_axis() const { return *y_; }
+  /// The live trial's budget counts work [J] rather than torque [N m s]: the cost channel's
+  /// name and unit follow (2D).
+  void set_budget_in_joules(bool joules);
+  bool budget_in_joules() const { return budget_in_joules_; }
   /// Simulated seconds shown [s].
   void set_window(double seconds) { window_ = seconds; }
 
@@ -106,6 +114,8 @@ class TelemetryPlot : public QWidget {
   void keep_window();
 
   bool three_d_ = false;
+  bool budget_in_joules_ = false;
+  void label_channel(int channel);  ///< the list's and the legend's name of a channel
   std::vector<QLineSeries*> series_;  // one per channel, attached while shown
   std::deque<Row> rows_;
   QTimer timer_;

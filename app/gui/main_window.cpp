@@ -409,6 +409,17 @@ void MainWindow::build_menus() {
     if (dialog.exec() == QDialog::Accepted) set_trial_rules(dialog.rules());
   });
   trial_rules_action_->setToolTip(tr("The 2D trial's budget and the experiments that are not the paper's rule"));
+  ghost_menu_ = sim->addMenu(tr("&Ghost"));
+  ghost_menu_->setToolTipsVisible(true);
+  ghost_menu_->addAction(tr("Ghost of &this walker"), this, &MainWindow::ghost_of_this_walker)
+      ->setToolTip(tr("The weights as they are now walk beside the walker: edit or push it and see how it differs"));
+  ghost_menu_->addAction(tr("Ghost from &file…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("A ghost to walk beside the walker"),
+                                                      QFileInfo(controller_path_).path(),
+                                                      tr("Controllers (*.json);;All files (*)"));
+    if (!path.isEmpty()) ghost_from_file(path);
+  });
+  ghost_menu_->addAction(tr("&No ghost"), this, &MainWindow::clear_ghost);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* follow = view->addAction(tr("&Follow the walker"));
@@ -452,6 +463,9 @@ void MainWindow::build_status_bar() {
   status_recording_->hide();
   statusBar()->addPermanentWidget(status_recording_);
   statusBar()->addPermanentWidget(status_controller_);
+  status_ghost_ = new QLabel(this);
+  status_ghost_->hide();
+  statusBar()->addPermanentWidget(status_ghost_);
   statusBar()->addPermanentWidget(status_time_);
   statusBar()->addPermanentWidget(status_speed_);
 }
@@ -765,7 +779,7 @@ void MainWindow::send_push(const widgets::PushSpec& spec) {
     push.delay = spec.delay;
     push.trigger_leg = spec.trigger_leg;
     simulation3d_->post(push);
-    statusBar()->showMessage(tr("push: %1").arg(spec.describe()), 4000);
+    statusBar()->showMessage(tr("push: %1").arg(spec.describe(true)), 4000);
     return;
   }
   cmd::Push push;
@@ -788,7 +802,9 @@ void MainWindow::refresh() {
   shown_ = s;
   read_history();
   scene_->set_drag_line(s->dragging, s->drag_point, s->drag_target);
-  scene_->set_scene(s->scene);
+  scene_->set_scene(s->scene, s->ghost);
+  status_ghost_->setVisible(s->ghost.has_value());
+  if (s->ghost) status_ghost_->setText(ghost_text());
   playback_->show_state(s->paused, s->terrain_seed, s->roughness,
                         s->waiting && s->viewing < 0);
 
@@ -810,6 +826,7 @@ void MainWindow::refresh() {
                             .arg(s->scene.torque_budget, 0, 'f', 0)
                             .arg(s->scene.budget_counts_work ? tr("J") : tr("N m s")));
   status_speed_->setText(speed_text(*s));
+  telemetry_->set_budget_in_joules(s->scene.budget_counts_work);
 }
 
 void MainWindow::read_history() {
@@ -856,6 +873,50 @@ void MainWindow::ask_compare() {
 }
 
 void MainWindow::stop_comparing() { model_->clear_comparison(); }
+
+bool MainWindow::ghost_from_file(const QString& path) {
+  control::Controller ghost;
+  try {
+    ghost = io::load_controller(path.toStdString());
+  } catch (const std::exception& e) {
+    show_error(tr("Could not load the ghost %1: %2").arg(path, QString::fromUtf8(e.what())));
+    return false;
+  }
+  if (ghost.model != "2d") {
+    show_error(tr("%1 is a %2 walker; a ghost walks the 2D walker's terrain.")
+                   .arg(QFileInfo(path).fileName(), QString::fromStdString(ghost.model)));
+    return false;
+  }
+  if (is_3d()) {
+    show_error(tr("A ghost walks beside the 2D walker; open a 2D walker first."));
+    return false;
+  }
+  simulation_->post(cmd::SetGhost{std::move(ghost), QFileInfo(path).fileName().toStdString()});
+  return true;
+}
+
+void MainWindow::ghost_of_this_walker() {
+  if (is_3d()) return;
+  simulation_->post(cmd::SetGhost{model_->controller(), controller_name().toStdString() + " as it was"});
+}
+
+void MainWindow::clear_ghost() {
+  if (!is_3d()) simulation_->post(cmd::SetGhost{});
+}
+
+QString MainWindow::ghost_text() const {
+  if (!shown_ || !shown_->ghost || !shown_->ghost_result) return {};
+  const render::Scene2D& ghost = *shown_->ghost;
+  const trial::TrialResult& r = *shown_->ghost_result;
+  const double gap = ghost.hip.x() - shown_->scene.hip.x();
+  const QString name = QString::fromStdString(ghost.controller_name);
+  const QString where = std::abs(gap) < 0.005 ? tr("level with the walker")
+                        : gap > 0             ? tr("%1 m ahead").arg(gap, 0, 'f', 2)
+                                              : tr("%1 m behind").arg(-gap, 0, 'f', 2);
+  if (r.end != trial::TrialEnd::kRunning)
+    return tr("ghost %1: %2 at %3 m, %4").arg(name, QString::fromStdString(trial::status_words(r))).arg(r.distance, 0, 'f', 2).arg(where);
+  return tr("ghost %1: %2").arg(name, where);
+}
 
 QString MainWindow::comparison_text() const {
   const control::Controller* other = model_->comparison();
@@ -978,6 +1039,7 @@ void MainWindow::show_recording(const LiveStatus& s) {
   if (s.recording) status_recording_->setText(tr("● REC %1 frames").arg(s.recorded_frames));
   record_action_->setEnabled(!s.recording);
   trial_rules_action_->setEnabled(!is_3d());  // the 3D trial keeps the paper's rules
+  ghost_menu_->setEnabled(!is_3d());
   stop_record_action_->setEnabled(s.recording);
 }
 
@@ -1114,9 +1176,10 @@ bool MainWindow::export_telemetry(const QString& path) {
   std::ofstream out(path.toStdString());
   std::size_t rows = 0;
   double seconds = 0.0;
+  const bool budget_in_joules = !is_3d() && shown_ && shown_->scene.budget_counts_work;
   const auto write = [&](const auto& history, auto time_of) {
-    const auto samples = history.read(0, history.epoch(), nullptr);
-    widgets::TelemetryPlot::write_csv(out, samples);
+    const auto samples = history.all();
+    widgets::TelemetryPlot::write_csv(out, samples, budget_in_joules);
     rows = samples.size();
     if (!samples.empty()) seconds = time_of(samples.back()) - time_of(samples.front());
   };

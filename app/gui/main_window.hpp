@@ -105,6 +105,15 @@ class MainWindow : public QMainWindow {
   void stop_comparing();
   /// The line over the matrix while comparing ("against fil.json: ..."), else empty.
   QString comparison_text() const;
+  /// Simulation → Ghost: another walker, or this one as it is now, walks the same terrain beside
+  /// the live one, paler and unpushed, from a new trial (cmd::SetGhost): a SIL against its FIL,
+  /// or the walker before hand edits against the same walker after them. The 2D walker only; a
+  /// message, and no change, if the file does not load or is not a 2D walker.
+  bool ghost_from_file(const QString& path);
+  void ghost_of_this_walker();  ///< the weights as they are now
+  void clear_ghost();
+  /// The status bar's line about the ghost ("ghost fil.json 0.4 m ahead"), empty without one.
+  QString ghost_text() const;
   /// Records the live trial, 2D or 3D, to a video with the view's camera and overlays (the
   /// simulation thread writes it); `spec` gives the file, size, frame rate and slow motion.
   /// stop_recording ends it.
@@ -250,6 +259,8 @@ class MainWindow : public QMainWindow {
   QLabel* status_time_ = nullptr;
   QLabel* status_speed_ = nullptr;
   QLabel* status_controller_ = nullptr;
+  QLabel* status_ghost_ = nullptr;  ///< ghost_text(), while a ghost walks
+  QMenu* ghost_menu_ = nullptr;     ///< Simulation → Ghost (2D only)
   QMenu* recent_menu_ = nullptr;
   QAction* run_action_ = nullptr;
   QTimer timer_;

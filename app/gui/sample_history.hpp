@@ -25,6 +25,11 @@ class SampleHistory {
     if (epoch != epoch_ || from >= samples_.size()) return {};
     return {samples_.begin() + static_cast<std::ptrdiff_t>(from), samples_.end()};
   }
+  /// Every sample, as one consistent read (File → Export telemetry).
+  std::vector<Sample> all() const {
+    std::lock_guard lock(mutex_);
+    return samples_;
+  }
   std::optional<Sample> at(std::size_t index) const {
     std::lock_guard lock(mutex_);
     if (index >= samples_.size()) return std::nullopt;

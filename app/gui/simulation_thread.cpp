@@ -85,6 +85,14 @@ void SimulationThread::apply(Command& command) {
         } else if constexpr (std::is_same_v<T, cmd::SetPd>) {
           inputs::set_pd_weights(controller_, c.network, c.gains);
           controller_changed();
+        } else if constexpr (std::is_same_v<T, cmd::SetGhost>) {
+          ghost_controller_ = std::move(c.controller);
+          ghost_name_ = std::move(c.name);
+          if (ghost_controller_ && ghost_name_.empty())
+            ghost_name_ = ghost_controller_->name.empty() ? "ghost" : ghost_controller_->name;
+          reset_trial();  // both walkers from the start, so that they walk the same terrain in step
+          say(ghost_controller_ ? "a new trial with the ghost " + ghost_name_ + " beside the walker"
+                                : "the ghost is gone");
         } else if constexpr (std::is_same_v<T, cmd::SetDrag>) {
           if (!drag_ || drag_->point.segment != c.point.segment ||
               drag_->point.fraction != c.point.fraction)
@@ -103,6 +111,17 @@ void SimulationThread::apply(Command& command) {
             cost_offset_ = sample->torque_cost;
             work_offset_ = sample->positive_work;
             next_sample_time_ = sample->state.time + History::kSampleInterval;
+            if (ghost_controller_) {
+              // The ghost goes back to the same moment; without a record of it (none was kept
+              // past the history's end) it starts afresh with the next trial.
+              if (c.index < ghost_history_.size()) {
+                ghost_history_.resize(c.index + 1);
+                const GhostSample moment = ghost_history_.back();
+                reset_ghost(&moment);
+              } else {
+                ghost_trial_.reset();
+              }
+            }
             say("branched at " + format_seconds(sample->state.time) + " with the current weights");
           }
         } else if constexpr (std::is_same_v<T, cmd::StartRecording>) {
@@ -116,10 +135,62 @@ void SimulationThread::apply(Command& command) {
       command);
 }
 
+trial::TrialConfig SimulationThread::config_for(const control::Controller& controller) const {
+  trial::TrialConfig config = requested_config_.value_or(trial::TrialConfig{});
+  if (!requested_config_) config.torque_budget = trial::paper_torque_budget(controller.topology);
+  if (rules_) trial::apply_rules(*rules_, config);
+  return config;
+}
+
+void SimulationThread::reset_ghost(const GhostSample* from) {
+  if (!ghost_controller_) {
+    ghost_trial_.reset();
+    ghost_history_.clear();
+    return;
+  }
+  const trial::TrialConfig config = config_for(*ghost_controller_);
+  if (from) {
+    trial::TrialConfig rest = config;
+    rest.torque_budget = std::max(1e-9, config.torque_budget - from->torque_cost);
+    ghost_trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, *ghost_controller_, rest, from->state);
+    ghost_distance_offset_ = from->distance;
+    ghost_cost_offset_ = from->torque_cost;
+    ghost_work_offset_ = from->positive_work;
+    ghost_end_offset_ = from->end;
+    ghost_fall_offset_ = from->fall_reason;
+  } else {
+    ghost_trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, *ghost_controller_, config);
+    ghost_history_.clear();
+    ghost_distance_offset_ = ghost_cost_offset_ = ghost_work_offset_ = 0.0;
+    ghost_end_offset_ = trial::TrialEnd::kRunning;
+    ghost_fall_offset_ = trial::FallReason::kNone;
+  }
+}
+
+trial::TrialResult SimulationThread::ghost_total_result() const {
+  trial::TrialResult r = ghost_trial_->result();
+  r.distance += ghost_distance_offset_;
+  r.fitness = r.distance;
+  r.torque_cost += ghost_cost_offset_;
+  r.positive_work += ghost_work_offset_;
+  if (ghost_end_offset_ != trial::TrialEnd::kRunning) {  // it had ended at the branch's moment
+    r.end = ghost_end_offset_;
+    r.fall_reason = ghost_fall_offset_;
+  }
+  r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
+  r.cmt = trial::cost_of_transport(r.positive_work, params_.total_mass(), params_.gravity, r.distance);
+  return r;
+}
+
+render::Scene2D SimulationThread::ghost_scene(const biped2d::State& state) const {
+  const trial::Trial2D at(params_, *terrain_, *ghost_controller_, config_for(*ghost_controller_), state);
+  render::Scene2D scene = render::snapshot(at);
+  scene.controller_name = ghost_name_;
+  return scene;
+}
+
 void SimulationThread::reset_trial(std::optional<biped2d::State> from, double spent) {
-  config_ = requested_config_.value_or(trial::TrialConfig{});
-  if (!requested_config_) config_.torque_budget = trial::paper_torque_budget(controller_.topology);
-  if (rules_) trial::apply_rules(*rules_, config_);
+  config_ = config_for(controller_);
   trial::TrialConfig config = config_;
   config.measure_contact_work = true;  // the transitions' strike loss (7 % of a step)
   external_force_peak_ = 0.0;           // nothing has pushed the new trial (a branch's neither)
@@ -129,6 +200,7 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
     trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, controller_, config, *from);
   } else {
     trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, controller_, config);
+    reset_ghost();  // before the first sample, which records the ghost's start too
     history_.clear();
     distance_offset_ = cost_offset_ = work_offset_ = 0.0;
     strikes_offset_ = 0;
@@ -179,6 +251,10 @@ void SimulationThread::step_once() {
     trial_->step();
   }
   transitions_.observe(*trial_);
+  // The ghost steps with the walker, unperturbed, until its own trial ends (or had ended before a
+  // branch).
+  if (ghost_trial_ && !ghost_trial_->finished() && ghost_end_offset_ == trial::TrialEnd::kRunning)
+    ghost_trial_->step();
   const biped2d::State& s = trial_->state();
   // Pushes waiting for a touchdown start at it (plus their delay); finished ones go.
   pushes_.after_step({s.foot_touching(biped2d::kRight), s.foot_touching(biped2d::kLeft)}, s.time);
@@ -224,7 +300,13 @@ void SimulationThread::draw_frame() {
   render::DrawOptions options;
   options.overlays = spec.overlays;
   options.contact_forces = spec.contact_forces;
-  render::draw(scene, camera, options, recording_->frame);
+  if (ghost_trial_) {
+    render::Scene2D ghost = render::snapshot(*ghost_trial_);
+    ghost.controller_name = ghost_name_;
+    render::draw(scene, ghost, camera, options, recording_->frame);
+  } else {
+    render::draw(scene, camera, options, recording_->frame);
+  }
 }
 
 widgets::SimSample SimulationThread::current_sample() const {
@@ -243,6 +325,10 @@ widgets::SimSample SimulationThread::current_sample() const {
 
 void SimulationThread::record_sample() {
   history_.append(current_sample());
+  if (ghost_trial_ && ghost_history_.size() < history_.size()) {
+    const trial::TrialResult r = ghost_total_result();
+    ghost_history_.push_back({ghost_trial_->state(), r.torque_cost, r.positive_work, r.distance, r.end, r.fall_reason});
+  }
   external_force_peak_ = 0.0;  // the next sample's starts now
 }
 
@@ -293,6 +379,18 @@ void SimulationThread::describe(Snapshot& s) const {
       s.scene.stance = sample->stance;
       for (int leg = 0; leg < 2; ++leg) s.scene.legs[leg].stance = leg == sample->stance;
       s.scene.status = "replay " + format_seconds(sample->state.time);
+      if (ghost_trial_ && static_cast<std::size_t>(viewing_) < ghost_history_.size()) {
+        const GhostSample& g = ghost_history_[static_cast<std::size_t>(viewing_)];
+        s.ghost = ghost_scene(g.state);
+        trial::TrialResult r;
+        r.time = g.state.time;
+        r.distance = r.fitness = g.distance;
+        r.torque_cost = g.torque_cost;
+        r.positive_work = g.positive_work;
+        r.end = g.end;
+        r.fall_reason = g.fall_reason;
+        s.ghost_result = r;
+      }
     }
   } else {
     s.scene = render::snapshot(*trial_);
@@ -306,6 +404,11 @@ void SimulationThread::describe(Snapshot& s) const {
     s.recent_steps_first = static_cast<int>(steps.size() - recent) + 1;
     if (paused_ && !trial_->finished()) s.scene.status = "paused";
     describe_perturbations(s.scene);
+    if (ghost_trial_) {
+      s.ghost = render::snapshot(*ghost_trial_);
+      s.ghost->controller_name = ghost_name_;
+      s.ghost_result = ghost_total_result();
+    }
   }
   // The whole walk's, a branch's earlier part included (the trial's own start at the branch).
   s.scene.distance = s.result.distance;

@@ -85,11 +85,21 @@ namespace cmd {
 struct SetTrialRules {
   trial::TrialRules rules;
 };
+/// A ghost: `controller` walks the live walker's terrain under the same rules (its own
+/// topology's paper budget unless the rules give one), in step with it, from the start of a new
+/// trial, which this begins. Pushes, the mouse spring and weight edits act on the live walker
+/// only, so a ghost of the walker itself is its unperturbed, unedited reference; a ghost from
+/// another file compares two walkers on one terrain (as `walklab record --ghost`). A branch takes
+/// the ghost back to where it was at that moment. `controller` empty: no ghost.
+struct SetGhost {
+  std::optional<control::Controller> controller;
+  std::string name;  ///< drawn over its head; empty: the controller's name, else "ghost"
+};
 }  // namespace cmd
 
 using Command =
     std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset, cmd::NewTerrain, cmd::SetTrialRules,
-                 cmd::SetController, cmd::SetWeight, cmd::SetLink, cmd::SetPd, cmd::SetDrag,
+                 cmd::SetController, cmd::SetWeight, cmd::SetLink, cmd::SetPd, cmd::SetGhost, cmd::SetDrag,
                  cmd::ClearDrag, cmd::Push, cmd::SetAutoRestart, cmd::SetLabel, cmd::Seek, cmd::Live, cmd::Branch,
                  cmd::StartRecording, cmd::StopRecording>;
 
@@ -117,10 +127,24 @@ struct Snapshot : LiveStatus {
   biped2d::Vec2 drag_target = biped2d::Vec2::Zero();  ///< [m] where the spring pulls it
   int pending_pushes = 0;
   bool pushing = false;
+  /// The ghost (cmd::SetGhost) at the moment shown, a recorded one too, and its trial's result
+  /// (a branch's earlier part included); empty without a ghost.
+  std::optional<render::Scene2D> ghost;
+  std::optional<trial::TrialResult> ghost_result;
 };
 
 /// The 2D walker's recorded trajectory (sample_history.hpp).
 using History = SampleHistory<widgets::SimSample>;
+
+/// The ghost's moment at a history sample: where it was and what its trial had spent and done.
+struct GhostSample {
+  biped2d::State state;
+  double torque_cost = 0.0;    ///< [N m s], or [J] with a work budget
+  double positive_work = 0.0;  ///< [J]
+  double distance = 0.0;       ///< [m]
+  trial::TrialEnd end = trial::TrialEnd::kRunning;
+  trial::FallReason fall_reason = trial::FallReason::kNone;
+};
 
 class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
  public:
@@ -161,6 +185,13 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   void describe_perturbations(render::Scene2D& scene) const;
   /// The trial's result with the totals of the trials a branch continues.
   trial::TrialResult total_result() const;
+  /// The live trial's rules for a walker of `controller`'s topology: the requested config or
+  /// the default with that topology's paper budget, then the user's rules.
+  trial::TrialConfig config_for(const control::Controller& controller) const;
+  /// A fresh ghost trial (a new trial), or one from its recorded moment `from` (a branch).
+  void reset_ghost(const GhostSample* from = nullptr);
+  trial::TrialResult ghost_total_result() const;
+  render::Scene2D ghost_scene(const biped2d::State& state) const;
   bool budget_counts_work() const { return config_.budget_counts_work; }
   bool budget_counts_only_positive_work() const { return config_.budget_counts_only_positive_work; }
 
@@ -197,6 +228,15 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   bool drag_has_last_ = false;
   PushSchedule<cmd::Push> pushes_;
   double next_sample_time_ = 0.0;
+  // The ghost (cmd::SetGhost): its controller, trial and a moment for each history sample, so
+  // that scrubbing shows it and a branch takes it back.
+  std::optional<control::Controller> ghost_controller_;
+  std::string ghost_name_;
+  std::unique_ptr<trial::Trial2D> ghost_trial_;
+  std::vector<GhostSample> ghost_history_;  ///< ghost_history_[i] with history_ sample i
+  double ghost_distance_offset_ = 0.0, ghost_cost_offset_ = 0.0, ghost_work_offset_ = 0.0;
+  trial::TrialEnd ghost_end_offset_ = trial::TrialEnd::kRunning;  ///< it had ended before the branch
+  trial::FallReason ghost_fall_offset_ = trial::FallReason::kNone;
   std::optional<LiveRecording<cmd::StartRecording>> recording_;
 };
 

@@ -28,6 +28,7 @@ namespace walklab::gui {
 namespace {
 
 namespace in = control::biped2d_inputs;
+using biped2d::Vec2;
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
@@ -408,6 +409,64 @@ TEST(LiveSim, SeekAndBranchFromAnotherThreadCutTheHistory) {
   const auto branched = sim.snapshot();
   EXPECT_DOUBLE_EQ(branched->scene.mean_speed, branched->result.distance / branched->result.time);
   EXPECT_DOUBLE_EQ(branched->scene.distance, branched->result.distance);
+}
+
+// A ghost of the walker itself walks in step with it, exactly as a trial of its own would on
+// the same terrain; a push moves the walker only; a branch takes the ghost back to where it was
+// at that moment of the history.
+TEST(LiveSim, AGhostWalksUnpushedInStepAndABranchTakesItBack) {
+  SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
+  const control::Controller walker = setup.controller;
+  SimulationThread sim(setup);
+  // The ghost's own trial, stepped here: the same terrain, rules and start.
+  const terrain::Terrain2D ground = terrain::make_rough_terrain(setup.terrain_seed, {});
+  trial::TrialConfig config;
+  config.torque_budget = trial::paper_torque_budget(walker.topology);
+  trial::Trial2D alone(setup.params, ground, walker, config);
+  std::uint64_t seq = sim.post(cmd::SetGhost{walker, "reference"});
+  seq = sim.post(cmd::Step{1500});  // 0.3 s
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  for (int i = 0; i < 1500; ++i) alone.step();
+  auto s = sim.snapshot();
+  ASSERT_TRUE(s->ghost.has_value());
+  EXPECT_EQ(s->ghost->controller_name, "reference");
+  EXPECT_EQ(s->ghost->hip, render::snapshot(alone).hip);
+  EXPECT_EQ(s->scene.hip, s->ghost->hip);  // the same walker, unpushed so far: the same place
+  const Vec2 ghost_at_branch = s->ghost->hip;
+  const auto sample = sim.history().at(30);
+  ASSERT_TRUE(sample && std::abs(sample->state.time - 0.3) < 1e-9);
+
+  cmd::Push push;  // 400 N backwards on the trunk for 0.1 s
+  push.force = Vec2(-400.0, 0.0);
+  push.duration = 0.1;
+  sim.post(push);
+  seq = sim.post(cmd::Step{1000});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  for (int i = 0; i < 1000; ++i) alone.step();
+  s = sim.snapshot();
+  EXPECT_EQ(s->ghost->hip, render::snapshot(alone).hip);  // the ghost felt nothing
+  EXPECT_GT(s->ghost->hip.x() - s->scene.hip.x(), 0.01);  // the walker was held back
+  ASSERT_TRUE(s->ghost_result.has_value());
+  EXPECT_EQ(s->ghost_result->torque_cost, alone.result().torque_cost);
+
+  seq = sim.post(cmd::Branch{30});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  s = sim.snapshot();
+  EXPECT_EQ(s->ghost->hip, ghost_at_branch);
+  EXPECT_EQ(s->scene.hip, ghost_at_branch);
+  // Both go on from there together (the same weights, no push since), the ghost's budget where
+  // its trial had it.
+  seq = sim.post(cmd::Step{1000});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  s = sim.snapshot();
+  EXPECT_GT((s->ghost->hip - ghost_at_branch).norm(), 1e-3);
+  EXPECT_EQ(s->ghost->hip, s->scene.hip);
+  EXPECT_GT(s->ghost_result->torque_cost, sample->torque_cost);
+  EXPECT_EQ(s->ghost_result->torque_cost, s->result.torque_cost);
+  // No ghost: none drawn, from a new trial.
+  seq = sim.post(cmd::SetGhost{});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  EXPECT_FALSE(sim.snapshot()->ghost.has_value());
 }
 
 // A fresh path for a test's video, and a small, quick recording to it: 160x120 at 50 fps.

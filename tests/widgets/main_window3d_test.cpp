@@ -156,7 +156,8 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   QTRY_COMPARE(w->simulation3d()->snapshot()->pending_pushes, 1);
   apply3d(*w, gui::cmd::Step{20});
   QVERIFY(w->simulation3d()->snapshot()->pushing);
-  QVERIFY2(w->statusBar()->currentMessage().contains(QStringLiteral("150 N to the left")),
+  // Where the 3D walker is pushed, whatever the 2D field says (it may be left at "hip").
+  QVERIFY2(w->statusBar()->currentMessage().contains(QStringLiteral("150 N to the left on the torso")),
            qPrintable(w->statusBar()->currentMessage()));
 
   apply3d(*w, gui::cmd::Step{400});

@@ -8,6 +8,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
+#include <QListWidget>
 #include <QStatusBar>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -509,6 +510,48 @@ void MainWindowTest::comparison_marks_the_links_only_one_walker_keeps() {
   QVERIFY(!w->network_diagram()->scale_text().contains(QStringLiteral("dashed")));
 }
 
+// Simulation → Ghost: a file's walker walks beside the live one from a new trial and is drawn
+// behind it (the view's image changes), the status bar says where it is, scrubbing the history
+// shows it where it was, a 3D file is refused, and No ghost takes it away.
+void MainWindowTest::ghost_walks_beside_the_walker() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  reset_and_step(*w, 2500);
+  w->refresh();
+  QVERIFY(!w->scene_view()->ghost());
+  const QImage alone = w->scene_view()->grab().toImage();
+  QVERIFY(w->ghost_from_file(QString::fromStdString(asset("controllers/fil-cmaes.json"))));
+  apply(*w, gui::cmd::Step{2500});  // the same 0.5 s of the new trial, the ghost beside it
+  w->refresh();
+  const auto s = w->simulation().snapshot();
+  QCOMPARE(s->state.time, 0.5);
+  QVERIFY(w->scene_view()->ghost().has_value());
+  QCOMPARE(w->scene_view()->ghost()->controller_name, std::string("fil-cmaes.json"));
+  QVERIFY(s->ghost_result && s->ghost_result->time == s->state.time);
+  // Another walker from the same start: by 0.5 s the two stand apart, and the ghost shows.
+  QVERIFY((s->ghost->legs[0].knee - s->scene.legs[0].knee).norm() > 0.01);
+  QVERIFY2(differing_pixels(alone, w->scene_view()->grab().toImage()) > 100, "the ghost is not drawn");
+  QVERIFY2(w->ghost_text().startsWith(QStringLiteral("ghost fil-cmaes.json: ")), qPrintable(w->ghost_text()));
+  // Scrubbing back shows the ghost where it was then.
+  apply(*w, gui::cmd::Seek{10});
+  w->refresh();
+  const auto back = w->simulation().snapshot();
+  QVERIFY(back->ghost.has_value());
+  QCOMPARE(back->ghost_result->time, back->state.time);
+  QVERIFY(back->ghost->hip.x() < s->ghost->hip.x() || back->ghost->legs[0].knee != s->ghost->legs[0].knee);
+  apply(*w, gui::cmd::Live{});
+  // A 3D walker cannot be the ghost; the ghost there stays.
+  QVERIFY(!w->ghost_from_file(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QVERIFY2(w->message_bar()->text().contains(QStringLiteral("a ghost walks the 2D walker's terrain")),
+           qPrintable(w->message_bar()->text()));
+  w->clear_ghost();
+  apply(*w, gui::cmd::Step{1});
+  w->refresh();
+  QVERIFY(!w->scene_view()->ghost());
+  QVERIFY(w->ghost_text().isEmpty());
+}
+
 // Every shipped 2D walker's weights read in their cells, at the matrix's narrowest and at its
 // size: no exponent,
 // no "-0.00", nothing wider than the cell, and the number is the weight to its shown precision
@@ -859,6 +902,22 @@ void MainWindowTest::trial_rules_set_the_budget_and_the_falls() {
   QVERIFY2(s->result.torque_cost >= 600.0 && s->result.torque_cost < 601.0, qPrintable(QString::number(s->result.torque_cost)));
   QVERIFY(s->scene.budget_counts_work);
   QCOMPARE(s->scene.torque_budget, 600.0);
+  // The telemetry's cost channel holds joules now, and says so on screen and in the export.
+  const auto& channels = widgets::TelemetryPlot::channels();
+  const int cost = static_cast<int>(
+      std::find_if(channels.begin(), channels.end(), [](const auto& c) { return c.part == widgets::TelemetryPlot::Part::kCost; }) -
+      channels.begin());
+  auto* telemetry_list = w->telemetry()->findChild<QListWidget*>();
+  QVERIFY(telemetry_list && cost < telemetry_list->count());
+  w->refresh();
+  QCOMPARE(telemetry_list->item(cost)->text(), QStringLiteral("budget spent (work) [J]"));
+  const QString csv = QDir(QDir::tempPath()).filePath(QStringLiteral("walklab-work-telemetry.csv"));
+  QVERIFY(w->export_telemetry(csv));
+  QFile exported(csv);
+  QVERIFY(exported.open(QIODevice::ReadOnly));
+  const QString header = QString::fromUtf8(exported.readLine());
+  QVERIFY2(header.contains(QStringLiteral(",budget spent (work) [J],")), qPrintable(header));
+  exported.remove();
 
   trial::TrialRules strict;
   strict.max_collision_angle = 0.0;
@@ -868,6 +927,8 @@ void MainWindowTest::trial_rules_set_the_budget_and_the_falls() {
   QCOMPARE(s->result.fall_reason, trial::FallReason::kCollisionAngle);
   QCOMPARE(s->result.heel_strikes, 2);
   QVERIFY(!s->scene.budget_counts_work);
+  w->refresh();
+  QCOMPARE(telemetry_list->item(cost)->text(), QStringLiteral("torque cost [N m s]"));
 
   w->set_trial_rules({});
   apply(*w, gui::cmd::Step{1});

@@ -17,6 +17,7 @@ class MainWindowTest : public QObject {
   void ended_trial_offers_a_restart();
   void matrix_shows_and_edits_the_initiation_weights();
   void comparison_marks_the_links_only_one_walker_keeps();
+  void ghost_walks_beside_the_walker();
   void matrix_cells_show_every_weight_readably();
   void push_changes_velocity();
   void mouse_drag_pulls_walker();
