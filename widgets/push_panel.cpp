@@ -30,6 +30,14 @@ QString PushSpec::describe(bool three_d) const {
   const QString sideways =
       force_sideways == 0.0 || !three_d ? QString()
                             : QObject::tr(" and %1 N to the left").arg(force_sideways, 0, 'f', 0);
+  if (every_trial && trigger_leg < 0)
+    return QObject::tr("%1 N at %2°%3 on the %4 for %5 s, at %6 s of every trial")
+        .arg(magnitude, 0, 'f', 0)
+        .arg(direction, 0, 'f', 0)
+        .arg(sideways)
+        .arg(at)
+        .arg(duration, 0, 'f', 2)
+        .arg(delay, 0, 'f', 2);
   return QObject::tr("%1 N at %2°%3 on the %4 for %5 s, %6 + %7 s")
       .arg(magnitude, 0, 'f', 0)
       .arg(direction, 0, 'f', 0)
@@ -69,8 +77,10 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   when_->addItem(tr("now"));
   when_->addItem(tr("at the right foot's next touchdown"));
   when_->addItem(tr("at the left foot's next touchdown"));
+  when_->addItem(tr("at a time of every trial"));
+  when_->setItemData(3, tr("This trial (if the time is still to come) and every new one, until Cancel"), Qt::ToolTipRole);
   delay_ = new QDoubleSpinBox(this);
-  delay_->setRange(0, 5);
+  delay_->setRange(0, 600);
   delay_->setDecimals(3);
   delay_->setSingleStep(0.05);
   delay_->setSuffix(QStringLiteral(" s"));
@@ -88,8 +98,15 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Duration"), duration_);
   form->addRow(tr("At"), where_);
   form->addRow(tr("When"), when_);
-  form->addRow(tr("Delay"), delay_);
+  delay_label_ = new QLabel(tr("Delay"), this);
+  form->addRow(delay_label_, delay_);
   column->addLayout(form);
+  connect(when_, &QComboBox::currentIndexChanged, this, [this](int index) {
+    const bool at_time = index == 3;
+    delay_label_->setText(at_time ? tr("At time") : tr("Delay"));
+    delay_->setToolTip(at_time ? tr("The trial's time [s] at which the push starts, in every trial")
+                               : tr("After now or after the touchdown: a gait phase"));
+  });
 
   auto* buttons = new QHBoxLayout;
   push_ = new QPushButton(tr("Push"), this);
@@ -99,10 +116,20 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   auto* replay = new QPushButton(tr("Replay"), this);
   replay->setToolTip(tr("Apply the selected kept push again"));
   replay->setObjectName(QStringLiteral("replay"));
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  cancel_->setObjectName(QStringLiteral("cancel_pushes"));
+  cancel_->setToolTip(tr("Cancel the pushes given: those still to come, acting, and of every trial"));
+  cancel_->setEnabled(false);
   buttons->addWidget(push_);
   buttons->addWidget(keep);
   buttons->addWidget(replay);
+  buttons->addWidget(cancel_);
   column->addLayout(buttons);
+  given_ = new QLabel(this);
+  given_->setObjectName(QStringLiteral("pushes_given"));
+  given_->hide();
+  column->addWidget(given_);
+  connect(cancel_, &QPushButton::clicked, this, &PushPanel::cancel_requested);
   list_ = new QListWidget(this);
   list_->setToolTip(tr("Kept pushes: double click one to apply it"));
   list_->setMaximumHeight(220);
@@ -169,7 +196,8 @@ PushSpec PushPanel::spec() const {
   s.force_y = magnitude_->value() * std::sin(angle);
   s.duration = duration_->value();
   s.delay = delay_->value();
-  s.trigger_leg = when_->currentIndex() - 1;
+  s.every_trial = when_->currentIndex() == 3;
+  s.trigger_leg = s.every_trial ? -1 : when_->currentIndex() - 1;
   s.segment = 2;
   s.fraction = where_->currentIndex() == 0 ? 0.316 / 0.6 : 0.0;
   s.force_sideways = sideways_->value();
@@ -184,6 +212,14 @@ void PushPanel::set_three_d(bool three_d) {
   relabel_list();
 }
 
+void PushPanel::show_pushes_given(int pending, int every_trial) {
+  cancel_->setEnabled(pending > 0 || every_trial > 0);
+  given_->setVisible(every_trial > 0);
+  if (every_trial > 0)
+    given_->setText(every_trial == 1 ? tr("1 push acts in every trial (Cancel ends it)")
+                                     : tr("%1 pushes act in every trial (Cancel ends them)").arg(every_trial));
+}
+
 void PushPanel::relabel_list() {
   for (int i = 0; i < list_->count() && i < static_cast<int>(saved_.size()); ++i)
     list_->item(i)->setText(saved_[static_cast<std::size_t>(i)].describe(three_d_));
@@ -195,7 +231,7 @@ void PushPanel::set_spec(const PushSpec& s) {
   duration_->setValue(s.duration);
   delay_->setValue(s.delay);
   sideways_->setValue(s.force_sideways);
-  when_->setCurrentIndex(s.trigger_leg + 1);
+  when_->setCurrentIndex(s.every_trial && s.trigger_leg < 0 ? 3 : s.trigger_leg + 1);
   where_->setCurrentIndex(s.fraction > 0.01 ? 0 : 1);
 }
 
@@ -220,6 +256,7 @@ bool PushPanel::save_pushes(const QString& path, QString* error) const {
                               {"duration", p.duration},
                               {"delay", p.delay},
                               {"trigger_leg", p.trigger_leg},
+                              {"every_trial", p.every_trial},
                               {"force_sideways", p.force_sideways}});
   QFile file(path);
   if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
@@ -259,6 +296,7 @@ bool PushPanel::load_pushes(const QString& path, QString* error) {
     p.duration = o.value("duration").toDouble(0.1);
     p.delay = o.value("delay").toDouble(0.0);
     p.trigger_leg = o.value("trigger_leg").toInt(-1);
+    p.every_trial = o.value("every_trial").toBool(false);  // lists from before session 23 have none
     p.force_sideways = o.value("force_sideways").toDouble(0.0);  // lists from before 3D pushes have none
     if (p.segment < 2 || p.segment > 8)
       return fail(where + QStringLiteral(".segment"), tr("a segment 2 to 8"));

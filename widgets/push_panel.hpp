@@ -1,12 +1,13 @@
 #pragma once
 // The push tool (issue 6): a force of a chosen magnitude and direction for a chosen time, at the
-// upper body's centre of mass or the hip, now or at a gait phase (a leg's next touchdown plus a
-// delay). Pushes can be kept in a list and replayed. A view: it emits push_requested and the
-// owner sends it to the simulation. GUI thread only.
+// upper body's centre of mass or the hip, now, at a gait phase (a leg's next touchdown plus a
+// delay) or at a time of every trial. Pushes can be kept in a list and replayed. A view: it emits
+// push_requested (cancel_requested) and the owner sends it to the simulation. GUI thread only.
 #include <QWidget>
 #include <vector>
 
 class QComboBox;
+class QLabel;
 class QDoubleSpinBox;
 class QListWidget;
 class QPushButton;
@@ -21,6 +22,9 @@ struct PushSpec {
   double duration = 0.1;    ///< [s]
   double delay = 0.0;       ///< [s] after now, or after the trigger
   int trigger_leg = -1;     ///< -1 now; 0 right, 1 left: that leg's next touchdown
+  /// At trial time `delay` [s] of this trial (if still to come) and every trial after it, until
+  /// cancelled: one push met alike by two walkers or by one walker before and after an edit.
+  bool every_trial = false;
   double force_sideways = 0.0;  ///< [N] 3D walker only: to the walker's left positive
   /// In words, for the list and the status bar. The 3D walker is pushed at its torso's centre of
   /// mass, with the sideways force; the 2D walker where `segment` and `fraction` say, without it.
@@ -38,6 +42,9 @@ class PushPanel : public QWidget {
   PushSpec spec() const;
   void set_spec(const PushSpec& spec);
   QPushButton* push_button() const { return push_; }
+  QPushButton* cancel_button() const { return cancel_; }
+  /// What the live trial has: `pending` pushes waiting or acting, `every_trial` of every trial.
+  void show_pushes_given(int pending, int every_trial);
   /// The 3D walker is live: the sideways force counts, and every push acts on the torso.
   void set_three_d(bool three_d);
   QDoubleSpinBox* sideways() const { return sideways_; }
@@ -51,6 +58,8 @@ class PushPanel : public QWidget {
 
  signals:
   void push_requested(const walklab::widgets::PushSpec& spec);
+  /// Cancel: every push given goes, those of every trial too.
+  void cancel_requested();
 
  private:
   QDoubleSpinBox* magnitude_;
@@ -61,6 +70,9 @@ class PushPanel : public QWidget {
   QComboBox* where_;
   QComboBox* when_;
   QPushButton* push_;
+  QPushButton* cancel_ = nullptr;
+  QLabel* given_ = nullptr;        ///< the pushes the live trial has
+  QLabel* delay_label_ = nullptr;  ///< "Delay", or "At time" for a push of every trial
   QListWidget* list_;
   QPushButton* replay_ = nullptr;
   QPushButton* save_list_ = nullptr;

@@ -241,6 +241,8 @@ struct VideoSpec {
 struct StopRecording {};
 /// Lets go of the body the mouse spring pulls (each walker's SetDrag starts one).
 struct ClearDrag {};
+/// Cancels every push given: those waiting or acting and those of every trial.
+struct CancelPushes {};
 }  // namespace cmd
 
 /// The mouse spring's force on a grabbed point at `point` moving at `velocity` (each walker's

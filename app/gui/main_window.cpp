@@ -553,6 +553,12 @@ void MainWindow::wire() {
     if (simulation3d_) simulation3d_->post(cmd::ClearDrag{});
   });
   connect(push_panel_, &widgets::PushPanel::push_requested, this, &MainWindow::send_push);
+  connect(push_panel_, &widgets::PushPanel::cancel_requested, this, [this] {
+    if (is_3d())
+      simulation3d_->post(cmd::CancelPushes{});
+    else
+      simulation_->post(cmd::CancelPushes{});
+  });
   // The history of whichever walker is live.
   connect(history_bar_, &widgets::HistoryBar::seek_requested, this,
           [this](std::size_t index) { post_live(cmd::Seek{index}); });
@@ -778,6 +784,7 @@ void MainWindow::send_push(const widgets::PushSpec& spec) {
     push.duration = spec.duration;
     push.delay = spec.delay;
     push.trigger_leg = spec.trigger_leg;
+    push.every_trial = spec.every_trial;
     simulation3d_->post(push);
     statusBar()->showMessage(tr("push: %1").arg(spec.describe(true)), 4000);
     return;
@@ -788,6 +795,7 @@ void MainWindow::send_push(const widgets::PushSpec& spec) {
   push.duration = spec.duration;
   push.delay = spec.delay;
   push.trigger_leg = spec.trigger_leg;
+  push.every_trial = spec.every_trial;
   simulation_->post(push);
   statusBar()->showMessage(tr("push: %1").arg(spec.describe()), 4000);
 }
@@ -803,6 +811,7 @@ void MainWindow::refresh() {
   read_history();
   scene_->set_drag_line(s->dragging, s->drag_point, s->drag_target);
   scene_->set_scene(s->scene, s->ghost);
+  push_panel_->show_pushes_given(s->pending_pushes, s->every_trial_pushes);
   status_ghost_->setVisible(s->ghost.has_value());
   if (s->ghost) status_ghost_->setText(ghost_text());
   playback_->show_state(s->paused, s->terrain_seed, s->roughness,
@@ -1450,6 +1459,7 @@ void MainWindow::refresh3d() {
   shown3d_ = s;
   scene3d_->set_drag_line(s->dragging, s->drag_point, s->drag_target);
   scene3d_->set_scene(s->scene);
+  push_panel_->show_pushes_given(s->pending_pushes, s->every_trial_pushes);
   if (s->trial_revision != shown_trial3d_) diagram_->clear();
   diagram_->append_inputs(s->time, s->inputs);
   playback_->show_state(s->paused, s->terrain_seed, s->roughness / kR3dPerSlider,

@@ -103,6 +103,10 @@ void SimulationThread::apply(Command& command) {
           drag_has_last_ = false;
         } else if constexpr (std::is_same_v<T, cmd::Push>) {
           pushes_.add(c, trial_->state().time);
+        } else if constexpr (std::is_same_v<T, cmd::CancelPushes>) {
+          const int given = pushes_.pending() + pushes_.every_trial();
+          pushes_.cancel_all();
+          if (given > 0) say("pushes cancelled");
         } else if constexpr (std::is_same_v<T, cmd::Branch>) {
           if (const auto sample = history_.at(c.index)) {
             history_.truncate(c.index + 1);
@@ -211,7 +215,8 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
   transitions_.observe(*trial_);
   trial_started();
   viewing_ = -1;
-  pushes_.clear({trial_->state().foot_touching(biped2d::kRight), trial_->state().foot_touching(biped2d::kLeft)});
+  pushes_.clear({trial_->state().foot_touching(biped2d::kRight), trial_->state().foot_touching(biped2d::kLeft)},
+                trial_->state().time);  // a branch goes on at its moment: the pushes of every trial after it
   drag_has_last_ = false;
   if (recording_) recording_->next_frame_time = trial_->state().time;
 }
@@ -429,6 +434,7 @@ void SimulationThread::describe(Snapshot& s) const {
   }
   s.pending_pushes = pushes_.pending();
   s.pushing = pushes_.acting();
+  s.every_trial_pushes = pushes_.every_trial();
   if (recording_) recording_->describe(s);
 }
 

@@ -61,13 +61,16 @@ struct SetDrag {
   double max_force = 2000.0;
 };
 /// A push: `force` [N, world] at `point` for `duration` [s]. With trigger_leg >= 0 it waits for
-/// that leg's next touchdown, then `delay` [s] (a gait phase); otherwise it starts after `delay`.
+/// that leg's next touchdown, then `delay` [s] (a gait phase); with every_trial it acts at trial
+/// time `delay` in every trial until cmd::CancelPushes (PushSchedule); otherwise it starts after
+/// `delay`.
 struct Push {
   BodyPoint point;
   biped2d::Vec2 force = biped2d::Vec2::Zero();
   double duration = 0.1;
   double delay = 0.0;
   int trigger_leg = -1;
+  bool every_trial = false;
 };
 /// Records the live trial to a video (render::VideoWriter: .mp4 H.264, MJPG .avi fallback): a
 /// frame every slow_motion / fps seconds of simulated time, so 0.25 plays four times slower.
@@ -100,7 +103,7 @@ struct SetGhost {
 using Command =
     std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset, cmd::NewTerrain, cmd::SetTrialRules,
                  cmd::SetController, cmd::SetWeight, cmd::SetLink, cmd::SetPd, cmd::SetGhost, cmd::SetDrag,
-                 cmd::ClearDrag, cmd::Push, cmd::SetAutoRestart, cmd::SetLabel, cmd::Seek, cmd::Live, cmd::Branch,
+                 cmd::ClearDrag, cmd::Push, cmd::CancelPushes, cmd::SetAutoRestart, cmd::SetLabel, cmd::Seek, cmd::Live, cmd::Branch,
                  cmd::StartRecording, cmd::StopRecording>;
 
 /// What the GUI reads: a consistent picture of the live trial at one moment (with LiveStatus:
@@ -127,6 +130,7 @@ struct Snapshot : LiveStatus {
   biped2d::Vec2 drag_target = biped2d::Vec2::Zero();  ///< [m] where the spring pulls it
   int pending_pushes = 0;
   bool pushing = false;
+  int every_trial_pushes = 0;  ///< pushes given for every trial (cmd::Push::every_trial)
   /// The ghost (cmd::SetGhost) at the moment shown, a recorded one too, and its trial's result
   /// (a branch's earlier part included); empty without a ghost.
   std::optional<render::Scene2D> ghost;

@@ -71,7 +71,7 @@ void SimulationThread3D::apply(Command3D& command) {
             rest.max_time = std::max(params_.time_step, config_.max_time - sample->sensors.time);
             trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, rest, state);
             trial_started();
-            pushes_.clear(feet_down());
+            pushes_.clear(feet_down(), 0.0, sample->sensors.time);  // its clock starts at 0 there
             external_force_peak_ = 0.0;  // the branch is pushed by nothing before its own steps
             viewing_ = -1;
             distance_offset_ = sample->distance;
@@ -93,6 +93,10 @@ void SimulationThread3D::apply(Command3D& command) {
           drag_.reset();
         } else if constexpr (std::is_same_v<T, cmd::Push3D>) {
           pushes_.add(c, trial_->sensors().time);
+        } else if constexpr (std::is_same_v<T, cmd::CancelPushes>) {
+          const int given = pushes_.pending() + pushes_.every_trial();
+          pushes_.cancel_all();
+          if (given > 0) say("pushes cancelled");
         } else if constexpr (std::is_same_v<T, cmd::SetWeight> || std::is_same_v<T, cmd::SetLink>) {
           // An edit of a link this controller does not have (a stale view) changes nothing.
           if (c.network >= 0 && c.network < controller_.network_count && c.input >= 0 &&
@@ -114,7 +118,7 @@ void SimulationThread3D::reset_trial() {
   external_force_peak_ = 0.0;  // nothing has pushed the new trial's start
   record_sample();  // the start, then one every kSampleInterval
   next_sample_time_ = History3D::kSampleInterval;
-  pushes_.clear(feet_down());  // a push belongs to the trial it was given to
+  pushes_.clear(feet_down());  // a push belongs to the trial it was given to, but those of every trial
   if (recording_) recording_->next_frame_time = trial_->sensors().time;  // the video goes on
 }
 
@@ -266,6 +270,7 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
   s.roughness = roughness_;
   s.pending_pushes = pushes_.pending();
   s.pushing = pushes_.acting();
+  s.every_trial_pushes = pushes_.every_trial();
   if (drag_) {
     s.dragging = true;
     s.drag_point = trial_->world().point_motion(drag_->spec.body, drag_->point_in_body).position;

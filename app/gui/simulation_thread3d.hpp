@@ -49,6 +49,7 @@ struct Push3D {
   double duration = 0.1;
   double delay = 0.0;
   int trigger_leg = -1;
+  bool every_trial = false;  ///< at trial time `delay` of every trial, as cmd::Push's
 };
 /// The mouse spring in 3D (MuJoCo-viewer style, as the 2D SetDrag): pulls the point of `body`
 /// (biped3d::Body; a hip link pulls the torso it rides on) that was at `grab` [m, world] when
@@ -69,7 +70,7 @@ struct SetDrag3D {
 using Command3D = std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset, cmd::NewTerrain,
                                cmd::SetController, cmd::SetWeight, cmd::SetLink,
                                cmd::SetAutoRestart, cmd::SetLabel, cmd::StartRecording3D, cmd::StopRecording,
-                               cmd::Push3D, cmd::Seek, cmd::Live, cmd::Branch,
+                               cmd::Push3D, cmd::CancelPushes, cmd::Seek, cmd::Live, cmd::Branch,
                                cmd::SetDrag3D, cmd::ClearDrag>;
 
 /// The 3D walker's recorded trajectory (sample_history.hpp), cleared with every new trial.
@@ -91,6 +92,7 @@ struct Snapshot3D : LiveStatus {
   std::uint64_t terrain_seed = 1;
   double roughness = kLiveRoughness3d;  ///< r
   int pending_pushes = 0;  ///< pushes waiting or acting
+  int every_trial_pushes = 0;  ///< pushes given for every trial
   bool pushing = false;    ///< a push acted in the newest step
   bool dragging = false;   ///< the mouse spring holds a body
   biped3d::Vec3 drag_point = biped3d::Vec3::Zero();   ///< [m] world point being pulled now

@@ -530,6 +530,81 @@ TEST(PushSchedule, ABounceIsNoTouchdown) {
   EXPECT_EQ(acting, 1);
 }
 
+// A push of every trial acts at its trial time in the trial it is given to, if that is still to
+// come, and in every new trial; a branch re-arms those after its moment (a 3D branch's clock
+// starting again at 0); cancel_all ends them.
+TEST(PushSchedule, APushOfEveryTrialActsAtItsTimeInEachTrialUntilCancelled) {
+  PushSchedule<cmd::Push> pushes;
+  pushes.clear({true, true});
+  const auto acting_at = [&](double t) {
+    int n = 0;
+    pushes.for_each_acting(t, [&](const cmd::Push&) { ++n; });
+    return n;
+  };
+  cmd::Push at_half;
+  at_half.every_trial = true;
+  at_half.delay = 0.5;
+  at_half.duration = 0.1;
+  pushes.add(at_half, 0.2);
+  EXPECT_EQ(acting_at(0.45), 0);
+  EXPECT_EQ(acting_at(0.55), 1);
+  pushes.after_step({true, true}, 0.61);
+  EXPECT_EQ(pushes.pending(), 0);  // over in this trial
+  EXPECT_EQ(pushes.every_trial(), 1);
+  cmd::Push at_third = at_half;
+  at_third.delay = 0.3;
+  pushes.add(at_third, 0.7);  // too late for this trial
+  EXPECT_EQ(pushes.pending(), 0);
+  pushes.clear({true, true});  // a new trial: both again
+  EXPECT_EQ(pushes.pending(), 2);
+  EXPECT_EQ(acting_at(0.35), 1);
+  pushes.after_step({true, true}, 0.45);  // the push at 0.3 s is over
+  EXPECT_EQ(pushes.pending(), 1);
+  EXPECT_EQ(acting_at(0.55), 1);
+  pushes.clear({true, true}, 0.4);  // a 2D branch at 0.4 s: only the push at 0.5 is to come
+  EXPECT_EQ(pushes.pending(), 1);
+  EXPECT_EQ(acting_at(0.55), 1);
+  pushes.clear({true, true}, 0.0, 0.4);  // a 3D branch at 0.4 s: its clock's 0.1 is 0.5
+  EXPECT_EQ(pushes.pending(), 1);
+  EXPECT_EQ(acting_at(0.05), 0);
+  EXPECT_EQ(acting_at(0.15), 1);
+  pushes.cancel_all();
+  EXPECT_EQ(pushes.pending() + pushes.every_trial(), 0);
+  pushes.clear({true, true});
+  EXPECT_EQ(pushes.pending(), 0);
+}
+
+// The same push at the same moment of two trials: the same walk, exactly; cancelled, the walk
+// of no push.
+TEST(LiveSim, APushOfEveryTrialMeetsEachTrialAlike) {
+  SimulationThread sim(make_setup(/*paused=*/true, 1.0));
+  cmd::Push push;
+  push.force = Vec2(-300.0, 0.0);
+  push.duration = 0.1;
+  push.delay = 0.2;
+  push.every_trial = true;
+  sim.post(push);
+  std::uint64_t seq = sim.post(cmd::Step{2500});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  const auto first = sim.snapshot();
+  EXPECT_EQ(first->every_trial_pushes, 1);
+  sim.post(cmd::Reset{});
+  seq = sim.post(cmd::Step{2500});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  const auto second = sim.snapshot();
+  EXPECT_EQ(second->state.q, first->state.q);
+  EXPECT_GT(second->history_size, 30u);
+  EXPECT_GT(sim.history().at(25)->external_force, 250.0);  // acting at 0.25 s, as in the first
+  sim.post(cmd::CancelPushes{});
+  sim.post(cmd::Reset{});
+  seq = sim.post(cmd::Step{2500});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  const auto unpushed = sim.snapshot();
+  EXPECT_EQ(unpushed->every_trial_pushes, 0);
+  EXPECT_EQ(sim.history().at(25)->external_force, 0.0);
+  EXPECT_GT(unpushed->state.q.x() - first->state.q.x(), 0.005);  // no push held it back
+}
+
 // A push while the desktop records shows in the video as on the screen: the magenta arrow into
 // the body while it acts (render::Style2D::push), none once it has ended.
 TEST(LiveSim, AVideoShowsAPushWhileItActs) {

@@ -429,6 +429,19 @@ void HistoryFilesTest::pushes_save_load_and_replay() {
   b.force_y = 150;
   b.trigger_leg = 1;
   b.delay = 0.05;
+  widgets::PushSpec c;  // at 2 s of every trial
+  c.force_x = 250;
+  c.delay = 2.0;
+  c.every_trial = true;
+  // The fields show it as given, and give it back.
+  panel->set_spec(c);
+  QVERIFY(panel->spec().every_trial && panel->spec().delay == 2.0 && panel->spec().trigger_leg == -1);
+  QVERIFY2(c.describe().endsWith(QStringLiteral("at 2.00 s of every trial")), qPrintable(c.describe()));
+  // Cancel waits for a push given.
+  QVERIFY(!panel->cancel_button()->isEnabled());
+  panel->show_pushes_given(0, 1);
+  QVERIFY(panel->cancel_button()->isEnabled());
+  panel->show_pushes_given(0, 0);
   // Replay and Save list wait for a kept push.
   auto* replay = panel->findChild<QPushButton*>(QStringLiteral("replay"));
   auto* save = panel->findChild<QPushButton*>(QStringLiteral("save_list"));
@@ -437,13 +450,15 @@ void HistoryFilesTest::pushes_save_load_and_replay() {
   panel->keep(a);
   QVERIFY(replay->isEnabled() && save->isEnabled());
   panel->keep(b);
+  panel->keep(c);
   QTemporaryDir dir;
   const QString path = dir.filePath(QStringLiteral("pushes.json"));
   QString error;
   QVERIFY2(panel->save_pushes(path, &error), qPrintable(error));
   panel->keep(a);
   QVERIFY2(panel->load_pushes(path, &error), qPrintable(error));
-  QCOMPARE(panel->saved().size(), std::size_t{2});
+  QCOMPARE(panel->saved().size(), std::size_t{3});
+  QVERIFY(panel->saved()[2].every_trial && !panel->saved()[1].every_trial);
   QCOMPARE(panel->saved()[1].trigger_leg, 1);
   QCOMPARE(panel->saved()[1].force_y, 150.0);
   QCOMPARE(panel->saved()[0].duration, 0.2);
@@ -457,7 +472,7 @@ void HistoryFilesTest::pushes_save_load_and_replay() {
   QVERIFY2(error.contains(QStringLiteral("bad.json")) &&
                error.contains(QStringLiteral("pushes[0].force")),
            qPrintable(error));
-  QCOMPARE(panel->saved().size(), std::size_t{2});
+  QCOMPARE(panel->saved().size(), std::size_t{3});
 }
 
 }  // namespace walklab::test
