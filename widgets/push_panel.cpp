@@ -24,28 +24,22 @@ QString PushSpec::describe(bool three_d) const {
   const QString at = three_d                          ? QObject::tr("torso")
                      : segment == 2 && fraction > 0.01 ? QObject::tr("upper body")
                                                        : QObject::tr("hip");
-  const QString when = trigger_leg < 0    ? QObject::tr("now")
-                       : trigger_leg == 0 ? QObject::tr("right touchdown")
-                                          : QObject::tr("left touchdown");
+  const QString trigger = trigger_leg < 0    ? QObject::tr("now")
+                          : trigger_leg == 0 ? QObject::tr("right touchdown")
+                                             : QObject::tr("left touchdown");
+  const QString when = every_trial && trigger_leg < 0
+                           ? QObject::tr("at %1 s of every trial").arg(delay, 0, 'f', 2)
+                           : QObject::tr("%1 + %2 s").arg(trigger).arg(delay, 0, 'f', 2);
   const QString sideways =
       force_sideways == 0.0 || !three_d ? QString()
                             : QObject::tr(" and %1 N to the left").arg(force_sideways, 0, 'f', 0);
-  if (every_trial && trigger_leg < 0)
-    return QObject::tr("%1 N at %2°%3 on the %4 for %5 s, at %6 s of every trial")
-        .arg(magnitude, 0, 'f', 0)
-        .arg(direction, 0, 'f', 0)
-        .arg(sideways)
-        .arg(at)
-        .arg(duration, 0, 'f', 2)
-        .arg(delay, 0, 'f', 2);
-  return QObject::tr("%1 N at %2°%3 on the %4 for %5 s, %6 + %7 s")
+  return QObject::tr("%1 N at %2°%3 on the %4 for %5 s, %6")
       .arg(magnitude, 0, 'f', 0)
       .arg(direction, 0, 'f', 0)
       .arg(sideways)
       .arg(at)
       .arg(duration, 0, 'f', 2)
-      .arg(when)
-      .arg(delay, 0, 'f', 2);
+      .arg(when);
 }
 
 PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
