@@ -74,7 +74,7 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   when_->addItem(tr("at a time of every trial"));
   when_->setItemData(3, tr("This trial (if the time is still to come) and every new one, until Cancel"), Qt::ToolTipRole);
   delay_ = new QDoubleSpinBox(this);
-  delay_->setRange(0, 600);
+  delay_->setRange(0, 5);
   delay_->setDecimals(3);
   delay_->setSingleStep(0.05);
   delay_->setSuffix(QStringLiteral(" s"));
@@ -98,6 +98,7 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   connect(when_, &QComboBox::currentIndexChanged, this, [this](int index) {
     const bool at_time = index == 3;
     delay_label_->setText(at_time ? tr("At time") : tr("Delay"));
+    delay_->setMaximum(at_time ? 600.0 : 5.0);  // a trial time, or a gait phase's delay
     delay_->setToolTip(at_time ? tr("The trial's time [s] at which the push starts, in every trial")
                                : tr("After now or after the touchdown: a gait phase"));
   });
@@ -223,9 +224,9 @@ void PushPanel::set_spec(const PushSpec& s) {
   magnitude_->setValue(std::hypot(s.force_x, s.force_y));
   direction_->setValue(std::atan2(s.force_y, s.force_x) * 180.0 / M_PI);
   duration_->setValue(s.duration);
+  when_->setCurrentIndex(s.every_trial && s.trigger_leg < 0 ? 3 : s.trigger_leg + 1);  // first: the delay's range
   delay_->setValue(s.delay);
   sideways_->setValue(s.force_sideways);
-  when_->setCurrentIndex(s.every_trial && s.trigger_leg < 0 ? 3 : s.trigger_leg + 1);
   where_->setCurrentIndex(s.fraction > 0.01 ? 0 : 1);
 }
 
@@ -297,6 +298,8 @@ bool PushPanel::load_pushes(const QString& path, QString* error) {
     if (!(p.duration > 0)) return fail(where + QStringLiteral(".duration"), tr("must be positive"));
     if (p.trigger_leg < -1 || p.trigger_leg > 1)
       return fail(where + QStringLiteral(".trigger_leg"), tr("-1, 0 or 1"));
+    if (!(p.delay >= 0)) return fail(where + QStringLiteral(".delay"), tr("must be 0 or more"));
+    if (p.trigger_leg >= 0) p.every_trial = false;  // a touchdown's push is the trial's own
     loaded.push_back(p);
   }
   saved_.clear();

@@ -456,7 +456,14 @@ class LiveLoop {
       recording.emplace(std::move(spec), now, h);
       // A trial that has ended and waits draws no frames until it starts again.
       const bool waiting = self().live_trial().finished() && restart_countdown_ < 0.0;
-      say("recording to " + recording->writer->path().string() +
+      // Frames fall on whole steps: where that changes the slow motion by more than 0.5 % (as
+      // `walklab record` says it), say what the video plays at.
+      const double asked = recording->spec.slow_motion, got = recording->interval * recording->spec.fps;
+      char rounded[128] = "";
+      if (std::abs(got - asked) > 0.005 * asked)
+        std::snprintf(rounded, sizeof rounded, " (frames on whole %.2g ms steps: %.3g s of the trial a second, %.3g times slower)",
+                      1e3 * h, got, 1.0 / got);
+      say("recording to " + recording->writer->path().string() + rounded +
           (waiting ? ": the trial has ended, the video starts when it is restarted" : ""));
     } catch (const std::exception& e) {
       recording.reset();

@@ -777,6 +777,11 @@ void MainWindow::adopt_best() {
 }
 
 void MainWindow::send_push(const widgets::PushSpec& spec) {
+  // A push of every trial given after its time in this trial first acts in the next one.
+  const double now = is_3d() ? simulation3d_->snapshot()->result.time : simulation_->snapshot()->result.time;
+  const QString later = spec.every_trial && spec.trigger_leg < 0 && now > spec.delay
+                            ? tr(" (this trial is past it: from the next trial)")
+                            : QString();
   if (simulation3d_) {
     // The 3D walker: forward, sideways (left) and up, at the torso's centre of mass.
     cmd::Push3D push;
@@ -786,7 +791,7 @@ void MainWindow::send_push(const widgets::PushSpec& spec) {
     push.trigger_leg = spec.trigger_leg;
     push.every_trial = spec.every_trial;
     simulation3d_->post(push);
-    statusBar()->showMessage(tr("push: %1").arg(spec.describe(true)), 4000);
+    statusBar()->showMessage(tr("push: %1%2").arg(spec.describe(true), later), 4000);
     return;
   }
   cmd::Push push;
@@ -797,7 +802,7 @@ void MainWindow::send_push(const widgets::PushSpec& spec) {
   push.trigger_leg = spec.trigger_leg;
   push.every_trial = spec.every_trial;
   simulation_->post(push);
-  statusBar()->showMessage(tr("push: %1").arg(spec.describe()), 4000);
+  statusBar()->showMessage(tr("push: %1%2").arg(spec.describe(), later), 4000);
 }
 
 void MainWindow::refresh() {
@@ -1185,7 +1190,7 @@ bool MainWindow::export_telemetry(const QString& path) {
   std::ofstream out(path.toStdString());
   std::size_t rows = 0;
   double seconds = 0.0;
-  const bool budget_in_joules = !is_3d() && shown_ && shown_->scene.budget_counts_work;
+  const bool budget_in_joules = !is_3d() && simulation_->snapshot()->scene.budget_counts_work;
   const auto write = [&](const auto& history, auto time_of) {
     const auto samples = history.all();
     widgets::TelemetryPlot::write_csv(out, samples, budget_in_joules);
@@ -1358,6 +1363,7 @@ void MainWindow::take_controller(const control::Controller& c) {
 void MainWindow::enter_3d(const control::Controller& c) {
   // The 2D trial waits, paused where it is; the 3D walker takes over playback as it was.
   const bool paused = live_paused();
+  status_ghost_->hide();  // a 2D ghost waits with its walker
   simulation_->post(cmd::StopRecording{});
   simulation_->post(cmd::ClearDrag{});
   simulation_->post(cmd::Pause{true});

@@ -26,7 +26,8 @@ class PushSchedule {
   void add(const Push& push, double now) {
     if (push.every_trial && push.trigger_leg < 0) {
       standing_.push_back(push);
-      if (now + clock_offset_ <= push.delay) pushes_.push_back(Active{push, push.delay - clock_offset_, false});
+      if (now + clock_offset_ <= push.delay + 1e-9)
+        pushes_.push_back(Active{push, push.delay - clock_offset_, false});
       return;
     }
     Active a{push, 0.0, push.trigger_leg >= 0};
@@ -39,8 +40,11 @@ class PushSchedule {
   void clear(const std::array<bool, 2>& feet_down, double now = 0.0, double clock_offset = 0.0) {
     pushes_.clear();
     clock_offset_ = clock_offset;
+    // A branch in the middle of one keeps the rest of it (a hair's tolerance: the branch's time
+    // is a sum of steps, its push's a number typed).
     for (const Push& p : standing_)
-      if (now + clock_offset <= p.delay) pushes_.push_back(Active{p, p.delay - clock_offset, false});
+      if (now + clock_offset < p.delay + p.duration - 1e-9)
+        pushes_.push_back(Active{p, p.delay - clock_offset, false});
     foot_down_ = feet_down;
     lift_off_.fill(-1e9);  // a foot in the air at the start has swung long enough
     acting_ = false;

@@ -86,13 +86,18 @@ void SimulationThread::apply(Command& command) {
           inputs::set_pd_weights(controller_, c.network, c.gains);
           controller_changed();
         } else if constexpr (std::is_same_v<T, cmd::SetGhost>) {
+          if (!c.controller) {  // the walk goes on, alone
+            if (!ghost_controller_) return;
+            ghost_controller_.reset();
+            reset_ghost();
+            say("the ghost is gone");
+            return;
+          }
           ghost_controller_ = std::move(c.controller);
-          ghost_name_ = std::move(c.name);
-          if (ghost_controller_ && ghost_name_.empty())
-            ghost_name_ = ghost_controller_->name.empty() ? "ghost" : ghost_controller_->name;
+          ghost_name_ = c.name.empty() ? (ghost_controller_->name.empty() ? "ghost" : ghost_controller_->name)
+                                       : std::move(c.name);
           reset_trial();  // both walkers from the start, so that they walk the same terrain in step
-          say(ghost_controller_ ? "a new trial with the ghost " + ghost_name_ + " beside the walker"
-                                : "the ghost is gone");
+          say("a new trial with the ghost " + ghost_name_ + " beside the walker");
         } else if constexpr (std::is_same_v<T, cmd::SetDrag>) {
           if (!drag_ || drag_->point.segment != c.point.segment ||
               drag_->point.fraction != c.point.fraction)
@@ -115,16 +120,11 @@ void SimulationThread::apply(Command& command) {
             cost_offset_ = sample->torque_cost;
             work_offset_ = sample->positive_work;
             next_sample_time_ = sample->state.time + History::kSampleInterval;
-            if (ghost_controller_) {
-              // The ghost goes back to the same moment; without a record of it (none was kept
-              // past the history's end) it starts afresh with the next trial.
-              if (c.index < ghost_history_.size()) {
-                ghost_history_.resize(c.index + 1);
-                const GhostSample moment = ghost_history_.back();
-                reset_ghost(&moment);
-              } else {
-                ghost_trial_.reset();
-              }
+            // The ghost goes back to the same moment (its record fills with the history's).
+            if (ghost_controller_ && c.index < ghost_history_.size()) {
+              ghost_history_.resize(c.index + 1);
+              const GhostSample moment = ghost_history_.back();
+              reset_ghost(&moment);
             }
             say("branched at " + format_seconds(sample->state.time) + " with the current weights");
           }
@@ -174,7 +174,7 @@ void SimulationThread::reset_ghost(const GhostSample* from) {
 trial::TrialResult SimulationThread::ghost_total_result() const {
   trial::TrialResult r = ghost_trial_->result();
   r.distance += ghost_distance_offset_;
-  r.fitness = r.distance;
+  r.fitness = r.fall_reason == trial::FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
   r.torque_cost += ghost_cost_offset_;
   r.positive_work += ghost_work_offset_;
   if (ghost_end_offset_ != trial::TrialEnd::kRunning) {  // it had ended at the branch's moment
@@ -257,7 +257,7 @@ void SimulationThread::step_once() {
   }
   transitions_.observe(*trial_);
   // The ghost steps with the walker, unperturbed, until its own trial ends (or had ended before a
-  // branch).
+  // branch) or the walker's does: the loop steps only a live walker.
   if (ghost_trial_ && !ghost_trial_->finished() && ghost_end_offset_ == trial::TrialEnd::kRunning)
     ghost_trial_->step();
   const biped2d::State& s = trial_->state();

@@ -89,11 +89,12 @@ struct SetTrialRules {
   trial::TrialRules rules;
 };
 /// A ghost: `controller` walks the live walker's terrain under the same rules (its own
-/// topology's paper budget unless the rules give one), in step with it, from the start of a new
-/// trial, which this begins. Pushes, the mouse spring and weight edits act on the live walker
-/// only, so a ghost of the walker itself is its unperturbed, unedited reference; a ghost from
-/// another file compares two walkers on one terrain (as `walklab record --ghost`). A branch takes
-/// the ghost back to where it was at that moment. `controller` empty: no ghost.
+/// topology's paper budget unless the rules or the launch's config give one), in step with it,
+/// from the start of a new trial, which this begins; it stops where its own trial ends or the
+/// walker's does. Pushes, the mouse spring and weight edits act on the live walker only, so a
+/// ghost of the walker itself is its unperturbed, unedited reference; a ghost from another file
+/// compares two walkers on one terrain (as `walklab record --ghost`). A branch takes the ghost
+/// back to where it was at that moment. `controller` empty: the ghost goes, the walk goes on.
 struct SetGhost {
   std::optional<control::Controller> controller;
   std::string name;  ///< drawn over its head; empty: the controller's name, else "ghost"

@@ -463,10 +463,13 @@ TEST(LiveSim, AGhostWalksUnpushedInStepAndABranchTakesItBack) {
   EXPECT_EQ(s->ghost->hip, s->scene.hip);
   EXPECT_GT(s->ghost_result->torque_cost, sample->torque_cost);
   EXPECT_EQ(s->ghost_result->torque_cost, s->result.torque_cost);
-  // No ghost: none drawn, from a new trial.
+  // No ghost: none drawn, and the walk goes on where it was.
+  const auto before = sim.snapshot();
   seq = sim.post(cmd::SetGhost{});
   ASSERT_TRUE(sim.wait_applied(seq, kWait));
   EXPECT_FALSE(sim.snapshot()->ghost.has_value());
+  EXPECT_EQ(sim.snapshot()->state.time, before->state.time);
+  EXPECT_EQ(sim.snapshot()->history_size, before->history_size);
 }
 
 // A fresh path for a test's video, and a small, quick recording to it: 160x120 at 50 fps.
@@ -507,6 +510,29 @@ TEST(LiveSim, RecordsTheLiveTrialToAVideoUntilStopped) {
   EXPECT_NE(s->message.find("recorded"), std::string::npos) << s->message;
   EXPECT_TRUE(std::filesystem::exists(path));
   EXPECT_GT(std::filesystem::file_size(path), 0u);
+  std::filesystem::remove(path);
+}
+
+// Frames fall on whole simulation steps: a slow motion they cannot give exactly is said with the
+// one they give (0.25 at 30 fps is a frame every 41.7 steps of 0.2 ms: 42 steps, 0.252), one
+// they can is not.
+TEST(LiveSim, ARecordingSaysTheSlowMotionWholeStepsGive) {
+  SimulationThread sim(make_setup(/*paused=*/true, 1.0));
+  const std::filesystem::path path = temp_video("walklab_slowmo_test_");
+  cmd::StartRecording start = small_video(path);  // 50 fps, 1×: a frame every 100 steps
+  std::uint64_t seq = sim.post(start);
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  EXPECT_EQ(sim.snapshot()->message.find("slow motion"), std::string::npos) << sim.snapshot()->message;
+  start.fps = 30.0;
+  start.slow_motion = 0.25;
+  seq = sim.post(start);
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  const std::string said = sim.snapshot()->message;
+  EXPECT_NE(said.find("(frames on whole 0.2 ms steps: 0.252 s of the trial a second, 3.97 times slower)"),
+            std::string::npos)
+      << said;
+  seq = sim.post(cmd::StopRecording{});
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
   std::filesystem::remove(path);
 }
 
@@ -568,6 +594,11 @@ TEST(PushSchedule, APushOfEveryTrialActsAtItsTimeInEachTrialUntilCancelled) {
   EXPECT_EQ(pushes.pending(), 1);
   EXPECT_EQ(acting_at(0.05), 0);
   EXPECT_EQ(acting_at(0.15), 1);
+  pushes.clear({true, true}, 0.55);  // a branch while the push at 0.5 s acts: the rest of it
+  EXPECT_EQ(pushes.pending(), 1);
+  EXPECT_EQ(acting_at(0.56), 1);
+  pushes.after_step({true, true}, 0.6);
+  EXPECT_EQ(pushes.pending(), 0);
   pushes.cancel_all();
   EXPECT_EQ(pushes.pending() + pushes.every_trial(), 0);
   pushes.clear({true, true});

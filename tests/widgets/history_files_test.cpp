@@ -429,14 +429,14 @@ void HistoryFilesTest::pushes_save_load_and_replay() {
   b.force_y = 150;
   b.trigger_leg = 1;
   b.delay = 0.05;
-  widgets::PushSpec c;  // at 2 s of every trial
+  widgets::PushSpec c;  // at 12 s of every trial: past a gait phase's 5 s
   c.force_x = 250;
-  c.delay = 2.0;
+  c.delay = 12.0;
   c.every_trial = true;
   // The fields show it as given, and give it back.
   panel->set_spec(c);
-  QVERIFY(panel->spec().every_trial && panel->spec().delay == 2.0 && panel->spec().trigger_leg == -1);
-  QVERIFY2(c.describe().endsWith(QStringLiteral("at 2.00 s of every trial")), qPrintable(c.describe()));
+  QVERIFY(panel->spec().every_trial && panel->spec().delay == 12.0 && panel->spec().trigger_leg == -1);
+  QVERIFY2(c.describe().endsWith(QStringLiteral("at 12.00 s of every trial")), qPrintable(c.describe()));
   // Cancel waits for a push given.
   QVERIFY(!panel->cancel_button()->isEnabled());
   panel->show_pushes_given(0, 1);
