@@ -346,6 +346,8 @@ struct LiveRecording {
 ///   history()          its SampleHistory (Seek shows one of its samples; describe draws it)
 /// and may hide these defaults (the 2D thread does, for its replays and branches):
 ///   live()             false while a recorded moment is shown: no steps then
+///   keeps_stepping()   whether there is more to step: by default while the live trial runs (the
+///                      2D thread's ghost walks on after its walker's trial ends)
 ///   total_result()     what the end-of-trial message reports
 ///   on_thread_start()  first thing on the simulation thread
 /// Derived's constructor calls start() last and its destructor stop() first, so that the thread
@@ -422,6 +424,7 @@ class LiveLoop {
     controller_changed();
   }
   void apply_shared(cmd::SetLabel& c) { label_ = std::move(c.label); }
+  bool keeps_stepping() const { return !self().live_trial().finished(); }
   void apply_shared(cmd::SetAutoRestart& c) {
     auto_restart_ = c.enabled;
     if (!auto_restart_) restart_countdown_ = -1.0;
@@ -530,7 +533,8 @@ class LiveLoop {
       const auto now = Clock::now();
       const double wall = std::chrono::duration<double>(now - last).count();
       last = now;
-      if (restart_countdown_ >= 0.0) {
+      // A restart waits for what still walks (a ghost) to end too.
+      if (restart_countdown_ >= 0.0 && !self().keeps_stepping()) {
         restart_countdown_ -= wall;
         if (restart_countdown_ < 0.0) {
           self().reset_trial();
@@ -540,7 +544,7 @@ class LiveLoop {
       }
 
       // How many steps this round: a requested single step, or what the clock asks for.
-      const auto finished = [&] { return self().live_trial().finished(); };
+      const auto finished = [&] { return !self().keeps_stepping(); };
       const bool live = self().live();
       const bool running = !paused_ && live && !finished();
       const double sim_before = self().simulated_time();
@@ -554,7 +558,7 @@ class LiveLoop {
       pacer.measure(running, self().simulated_time() - sim_before, wall);
       achieved_speed_ = pacer.achieved_speed();
 
-      if (stepped && finished() && restart_countdown_ < 0.0 && !end_reported_) report_end();
+      if (stepped && self().live_trial().finished() && restart_countdown_ < 0.0 && !end_reported_) report_end();
 
       // Publish what changed: at most every kPublishInterval while running, at once when the
       // trial stops (a fall, a pause) so the last state is never left unpublished.
@@ -583,8 +587,13 @@ class LiveLoop {
           " (a state blew up): paused. Reset, or undo the last edit.");
     } else {
       const std::string where = format_seconds(r.time) + ", " + format_number(r.distance, "m");
-      say(r.fell() ? "the walker fell at " + where + ": " + trial::describe(r.fall_reason)
-                   : "the trial ended at " + where + ": the walker " + trial::describe(r.end, self().budget_counts_work(), self().budget_counts_only_positive_work()));
+      // What keeps stepping after the walker is the 2D thread's ghost.
+      const std::string ghost = !self().keeps_stepping() ? ""
+                                : auto_restart_            ? "; the ghost walks on, and the restart waits for it"
+                                                           : "; the ghost walks on";
+      say((r.fell() ? "the walker fell at " + where + ": " + trial::describe(r.fall_reason)
+                    : "the trial ended at " + where + ": the walker " + trial::describe(r.end, self().budget_counts_work(), self().budget_counts_only_positive_work())) +
+          ghost);
       if (auto_restart_) {
         restart_countdown_ = 1.0;
         restart_message_ = r.fell() ? "restarted after the fall (" + trial::describe(r.fall_reason) + ")"

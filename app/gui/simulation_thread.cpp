@@ -248,6 +248,10 @@ Vec9 SimulationThread::external_force() {
 }
 
 void SimulationThread::step_once() {
+  if (trial_->finished()) {  // the ghost walks on alone (keeps_stepping)
+    if (ghost_walking()) ghost_trial_->step();
+    return;
+  }
   const bool perturbed = drag_.has_value() || !pushes_.empty();
   if (perturbed) {
     const Vec9 f = external_force();
@@ -257,9 +261,8 @@ void SimulationThread::step_once() {
   }
   transitions_.observe(*trial_);
   // The ghost steps with the walker, unperturbed, until its own trial ends (or had ended before a
-  // branch) or the walker's does: the loop steps only a live walker.
-  if (ghost_trial_ && !ghost_trial_->finished() && ghost_end_offset_ == trial::TrialEnd::kRunning)
-    ghost_trial_->step();
+  // branch).
+  if (ghost_walking()) ghost_trial_->step();
   const biped2d::State& s = trial_->state();
   // Pushes waiting for a touchdown start at it (plus their delay); finished ones go.
   pushes_.after_step({s.foot_touching(biped2d::kRight), s.foot_touching(biped2d::kLeft)}, s.time);

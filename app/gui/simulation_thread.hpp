@@ -90,8 +90,9 @@ struct SetTrialRules {
 };
 /// A ghost: `controller` walks the live walker's terrain under the same rules (its own
 /// topology's paper budget unless the rules or the launch's config give one), in step with it,
-/// from the start of a new trial, which this begins; it stops where its own trial ends or the
-/// walker's does. Pushes, the mouse spring and weight edits act on the live walker only, so a
+/// from the start of a new trial, which this begins; it walks on after the walker's trial ends,
+/// to where its own ends (a restart waits for it; the history and a video stop with the
+/// walker). Pushes, the mouse spring and weight edits act on the live walker only, so a
 /// ghost of the walker itself is its unperturbed, unedited reference; a ghost from another file
 /// compares two walkers on one terrain (as `walklab record --ghost`). A branch takes the ghost
 /// back to where it was at that moment. `controller` empty: the ghost goes, the walk goes on.
@@ -177,7 +178,14 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   // What LiveLoop asks of its walker.
   trial::Trial2D& live_trial() { return *trial_; }
   const trial::Trial2D& live_trial() const { return *trial_; }
-  double simulated_time() const { return trial_->state().time; }
+  /// The clock the loop paces: the trial's, or the ghost's while it walks on alone.
+  double simulated_time() const { return ghost_walks_alone() ? ghost_trial_->state().time : trial_->state().time; }
+  /// The ghost walks on after the walker's trial has ended, until its own ends.
+  bool keeps_stepping() const { return !trial_->finished() || ghost_walks_alone(); }
+  bool ghost_walking() const {
+    return ghost_trial_ && !ghost_trial_->finished() && ghost_end_offset_ == trial::TrialEnd::kRunning;
+  }
+  bool ghost_walks_alone() const { return trial_->finished() && ghost_walking(); }
   void apply(Command& command);
   /// A fresh trial standing on the terrain, or (a branch) one from `from` that has already spent
   /// `spent` of its budget ([N m s], or [J] for a work budget).

@@ -472,6 +472,31 @@ TEST(LiveSim, AGhostWalksUnpushedInStepAndABranchTakesItBack) {
   EXPECT_EQ(sim.snapshot()->history_size, before->history_size);
 }
 
+// The walker pushed over, its ghost walks on to where its own trial goes, the steps counted on
+// the ghost's clock; the walker stays where it fell.
+TEST(LiveSim, AGhostWalksOnAfterTheWalkerFalls) {
+  SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
+  const control::Controller walker = setup.controller;
+  SimulationThread sim(setup);
+  sim.post(cmd::SetGhost{walker, "unpushed"});
+  cmd::Push shove;  // 1500 N backwards for 0.3 s: over it goes
+  shove.force = Vec2(-1500.0, 0.0);
+  shove.duration = 0.3;
+  sim.post(shove);
+  const std::uint64_t seq = sim.post(cmd::Step{15000});  // 3 s
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));
+  const auto s = sim.snapshot();
+  ASSERT_TRUE(s->finished);
+  EXPECT_EQ(s->result.end, trial::TrialEnd::kFell);
+  EXPECT_LT(s->result.time, 2.0);
+  ASSERT_TRUE(s->ghost_result.has_value());
+  EXPECT_EQ(s->ghost_result->end, trial::TrialEnd::kRunning);
+  EXPECT_NEAR(s->ghost_result->time, 3.0, 1e-6);
+  EXPECT_GT(s->ghost->hip.x() - s->scene.hip.x(), 0.1);
+  EXPECT_NE(s->message.find("the walker fell at"), std::string::npos) << s->message;
+  EXPECT_NE(s->message.find("; the ghost walks on"), std::string::npos) << s->message;
+}
+
 // A fresh path for a test's video, and a small, quick recording to it: 160x120 at 50 fps.
 std::filesystem::path temp_video(const std::string& stem) {
   const std::filesystem::path path =
