@@ -7,6 +7,9 @@ walklab=$1
 shot=$2
 rm -f "$shot"
 unset QT_QPA_PLATFORM
+# One retry: once in some hundred runs under ctest -j 2 it failed within a second, before any
+# log (the virtual X server's start, as far as could be told); a second failure is a failure.
+shoot() {
 xvfb-run -a -s "-screen 0 1600x1000x24" bash -c '
   walklab=$1; shot=$2
   "$walklab" > "$shot.log" 2>&1 &
@@ -23,6 +26,12 @@ xvfb-run -a -s "-screen 0 1600x1000x24" bash -c '
   kill $pid
   wait $pid || true
 ' bash "$walklab" "$shot"
+}
+if ! shoot; then
+  echo "smoke test: the first attempt failed (above); once more"
+  rm -f "$shot"
+  shoot
+fi
 test -s "$shot" || { echo "no screenshot"; exit 1; }
 colours=$(identify -format "%k" "$shot")
 echo "screenshot $shot: $(identify -format "%wx%h" "$shot"), $colours colours"
