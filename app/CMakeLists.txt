@@ -4,6 +4,7 @@ add_library(walklab_commands STATIC
   commands/common.cpp
   commands/simulate.cpp
   commands/evaluate.cpp
+  commands/perturb.cpp
   commands/controller.cpp
   commands/bench.cpp
   commands/evolve.cpp

@@ -175,6 +175,34 @@ int run_command(int argc, char** argv) {
                  "ground's heels and toes, the motors' braking, the limit stops, the rest (2D; the trials measure the "
                  "ground's work, a few per cent slower; the motion is the same)");
 
+  PerturbOptions perturb;
+  auto* ptb = app.add_subcommand("perturb", "the largest push each walker recovers from, terrain by terrain (2D; WalkLab's measure)");
+  ptb->add_option("--controller,-c", perturb.controllers, "controller JSON file; several compare on the same pushes")
+      ->required()->check(CLI::ExistingFile);
+  ptb->add_option("--model-params", perturb.model_params, "model parameter JSON (default: assets/models/biped2d.json)")
+      ->check(CLI::ExistingFile);
+  ptb->add_option("--seed", perturb.seed, "terrain seed (trial i walks terrain i of it, as evaluate)")->check(kNonNegative)->capture_default_str();
+  ptb->add_option("--roughness", perturb.roughness, "terrain roughness: 1 = the paper's, 0 = flat")
+      ->check(in_range(0.0, 10.0))->capture_default_str();
+  ptb->add_option("--trials,-n", perturb.trials, "terrains")->check(in_range(1, 100000))->capture_default_str();
+  ptb->add_option("--threads,-j", perturb.threads, "threads (0 = all cores)")->check(in_range(0, 1024))->capture_default_str();
+  ptb->add_option("--direction", perturb.directions, "forward, backward, up, down, or degrees (0 forward, 90 up); comma separated")
+      ->delimiter(',')->capture_default_str();
+  ptb->add_option("--after-steps", perturb.after_touchdowns, "the push follows this touchdown, counted from the start")
+      ->check(in_range(1, 1000))->capture_default_str();
+  ptb->add_option("--phase", perturb.phase, "[s] after that touchdown: the gait phase pushed")
+      ->check(in_range(0.0, 10.0))->capture_default_str();
+  ptb->add_option("--push-duration", perturb.push_duration, "[s] the push acts")->check(in_range(0.001, 5.0))->capture_default_str();
+  ptb->add_option("--max-force", perturb.max_force, "[N] the largest force tried")->check(kPositive)->capture_default_str();
+  ptb->add_option("--tolerance", perturb.tolerance, "[N] the bisection stops within this")->check(kPositive)->capture_default_str();
+  ptb->add_option("--recovery-steps", perturb.recovery_steps, "touchdowns after the push, without a fall, that count as recovered (within 10 s)")
+      ->check(in_range(1, 1000))->capture_default_str();
+  ptb->add_option("--budget", perturb.budget, "torque budget [N m s] (default: none, so that the budget ends no test)")->check(kPositive);
+  ptb->add_option("--duration", perturb.duration, "time cap of a trial [s] (default 120)")->check(kPositive);
+  bool perturb_quiet = false;
+  ptb->add_flag("--quiet,-q", perturb_quiet, "no progress bar");
+  ptb->add_flag("--json", perturb.json, "print one JSON object on stdout");
+
   BenchOptions bench;
   auto* bch = app.add_subcommand("bench", "speed of the hot paths");
   bch->add_flag("--json", bench.json, "print one JSON object");
@@ -472,6 +500,10 @@ int run_command(int argc, char** argv) {
     if (*eval) {
       evaluate.progress = !quiet;
       return run_evaluate(evaluate);
+    }
+    if (*ptb) {
+      perturb.progress = !perturb_quiet;
+      return run_perturb(perturb);
     }
     if (*bch) return run_bench(bench);
     if (*fpd) return run_controller_from_pd(from_pd, command_line);

@@ -44,6 +44,22 @@ struct EvaluateOptions : CommonTrialOptions {
 };
 int run_evaluate(const EvaluateOptions& options);
 
+/// `walklab perturb`: the largest push each walker recovers from (analysis/push_recovery.hpp).
+struct PerturbOptions : CommonTrialOptions {
+  std::vector<std::string> controllers;
+  std::vector<std::string> directions = {"forward", "backward"};  ///< forward, backward, up, down or degrees
+  int trials = 20;
+  int threads = 0;
+  int after_touchdowns = 6;
+  double phase = 0.1;           ///< [s] after the touchdown
+  double push_duration = 0.1;   ///< [s]
+  double max_force = 3000.0;    ///< [N]
+  double tolerance = 5.0;       ///< [N]
+  int recovery_steps = 4;
+  bool progress = true;
+};
+int run_perturb(const PerturbOptions& options);
+
 struct BenchOptions {
   bool json = false;
   double seconds = 1.0;         ///< minimum time per measurement

@@ -76,6 +76,7 @@ add_library(walklab_analysis STATIC
   analysis/survival.cpp
   analysis/transitions.cpp
   analysis/roughness_sweep.cpp
+  analysis/push_recovery.cpp
 )
 target_link_libraries(walklab_analysis PUBLIC walklab_trial nlohmann_json::nlohmann_json)
 

@@ -84,6 +84,7 @@ add_executable(render_tests
   engine/analysis/survival_test.cpp
   engine/analysis/transitions_test.cpp
   engine/analysis/roughness_sweep_test.cpp
+  engine/analysis/push_recovery_test.cpp
   app/commands/record_test.cpp
   app/commands/plot_test.cpp
 )

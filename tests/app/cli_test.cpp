@@ -145,6 +145,9 @@ TEST(Cli, BadInputExitsTwoWithOneLineNamingTheProblem) {
       {"simulate --controller " + kAssets + "/controllers/lpd-bootstrap.json --roughness -1", "roughness"},
       {"simulate --controller " + kAssets + "/controllers/lpd-bootstrap.json --seed abc", "seed"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --trials 0", "trials"},
+      {"perturb -c " + kAssets + "/controllers/lpd-bootstrap.json --direction sideways", "\"sideways\" is none of forward"},
+      {"perturb -c " + kAssets + "/controllers/3d-sil.json", "perturb pushes the 2D walker"},
+      {"perturb -c " + kAssets + "/controllers/lpd-bootstrap.json --max-force 0", "max-force"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --flight-tolerance -1", "flight-tolerance"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --flight-tolerance nan", "flight-tolerance"},
       {"calibrate --controller " + kAssets + "/controllers/lpd-bootstrap.json --out " + (kTmp / "c.json").string() +

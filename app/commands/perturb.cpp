@@ -1,0 +1,146 @@
+// `walklab perturb`: the largest push each walker recovers from, on the same terrains at the same
+// gait phase (analysis/push_recovery.hpp). The JSON is identical for any thread count.
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <sstream>
+
+#include "analysis/push_recovery.hpp"
+#include "app/commands/common.hpp"
+#include "core/error.hpp"
+#include "io/controller_json.hpp"
+
+namespace walklab::app {
+
+namespace {
+
+struct Direction {
+  std::string name;  ///< as given: forward, backward, up, down, or degrees
+  double radians = 0.0;
+};
+
+Direction parse_direction(const std::string& text) {
+  if (text == "forward") return {text, 0.0};
+  if (text == "backward") return {text, std::numbers::pi};
+  if (text == "up") return {text, 0.5 * std::numbers::pi};
+  if (text == "down") return {text, -0.5 * std::numbers::pi};
+  std::size_t used = 0;
+  double degrees = 0.0;
+  try {
+    degrees = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(degrees))
+    throw InputError("--direction: \"" + text + "\" is none of forward, backward, up, down or an angle in degrees");
+  return {text + "°", degrees * std::numbers::pi / 180.0};
+}
+
+// "the 6th touchdown"
+std::string ordinal(int n) {
+  const int tens = n % 100;
+  const char* suffix = tens >= 11 && tens <= 13 ? "th" : n % 10 == 1 ? "st" : n % 10 == 2 ? "nd" : n % 10 == 3 ? "rd" : "th";
+  return std::to_string(n) + suffix;
+}
+
+}  // namespace
+
+int run_perturb(const PerturbOptions& o) {
+  std::vector<Direction> directions;
+  for (const std::string& d : o.directions) directions.push_back(parse_direction(d));
+  if (directions.empty()) throw InputError("--direction: give at least one");
+  const biped2d::Params params = load_model_params(o.model_params);
+  std::vector<control::Controller> controllers;
+  for (const std::string& path : o.controllers) {
+    controllers.push_back(io::load_controller(path));
+    if (controllers.back().model != "2d")
+      throw InputError(path + ": a " + controllers.back().model + " walker; perturb pushes the 2D walker");
+  }
+
+  analysis::PushRecoverySpec spec;
+  spec.trials = o.trials;
+  spec.seed = o.seed;
+  spec.roughness = o.roughness;
+  spec.threads = o.threads;
+  spec.after_touchdowns = o.after_touchdowns;
+  spec.delay = o.phase;
+  spec.duration = o.push_duration;
+  spec.max_force = o.max_force;
+  spec.tolerance = o.tolerance;
+  spec.recovery_steps = o.recovery_steps;
+
+  const int total = static_cast<int>(controllers.size() * directions.size()) * o.trials;
+  ProgressBar bar("perturb", total, o.progress);
+  std::mutex bar_mutex;
+  int finished_before = 0;
+  nlohmann::json out_controllers = nlohmann::json::array();
+  std::ostringstream text;
+  text << std::fixed;
+  for (std::size_t k = 0; k < controllers.size(); ++k) {
+    CommonTrialOptions trial_options = o;
+    trial_options.controller = o.controllers[k];
+    spec.config = trial_config(trial_options, controllers[k]);
+    // The measure is recovery, not economy: no budget ends a test unless one is asked for.
+    if (!o.budget) spec.config.torque_budget = std::numeric_limits<double>::infinity();
+    nlohmann::json out_directions = nlohmann::json::array();
+    text << o.controllers[k] << ": " << o.trials << " terrains (seed " << o.seed << ", roughness "
+         << std::setprecision(2) << o.roughness << "), a push of " << std::setprecision(3) << o.push_duration
+         << " s on the upper body's centre of mass " << o.phase << " s after the " << ordinal(o.after_touchdowns)
+         << " touchdown; the largest it recovers from (" << o.recovery_steps << " steps without a fall):\n";
+    for (const Direction& d : directions) {
+      spec.direction = d.radians;
+      const analysis::PushRecoveryResult r = analysis::push_recovery(params, controllers[k], spec, [&](int done, int) {
+        std::lock_guard lock(bar_mutex);
+        bar.update(finished_before + done);
+      });
+      finished_before += o.trials;
+      nlohmann::json per_trial = nlohmann::json::array();
+      for (const analysis::PushRecoveryTrial& t : r.trials)
+        per_trial.push_back(t.reached ? nlohmann::json(t.largest_force) : nlohmann::json());
+      out_directions.push_back({{"direction", d.name},
+                                {"direction_rad", d.radians},
+                                {"reached", r.reached},
+                                {"censored", r.censored},
+                                {"force_quartiles_n", r.reached > 0 ? nlohmann::json(std::vector<double>(
+                                                                          r.force_quartiles, r.force_quartiles + 3))
+                                                                    : nlohmann::json()},
+                                {"impulse_median_ns", r.reached > 0 ? nlohmann::json(r.impulse_median) : nlohmann::json()},
+                                {"largest_force_n", per_trial}});
+      text << "  " << std::left << std::setw(9) << d.name << std::right;
+      if (r.reached == 0) {
+        text << "no walk reached the push (each fell or ended first)\n";
+        continue;
+      }
+      text << std::setprecision(0) << "median " << r.force_quartiles[1] << " N (" << std::setprecision(1)
+           << r.impulse_median << " N s), quartiles " << std::setprecision(0) << r.force_quartiles[0] << " to "
+           << r.force_quartiles[2] << " N; " << r.reached << " of " << o.trials << " reached the push";
+      if (r.censored > 0) text << ", " << r.censored << " recovered from the most tried, " << o.max_force << " N";
+      text << "\n";
+    }
+    out_controllers.push_back({{"controller", o.controllers[k]}, {"directions", out_directions}});
+  }
+  bar.finish();
+  if (o.json) {
+    print_json({{"trials", o.trials},
+                {"seed", o.seed},
+                {"roughness", o.roughness},
+                {"push",
+                 {{"at", "upper body centre of mass"},
+                  {"after_touchdowns", o.after_touchdowns},
+                  {"phase_s", o.phase},
+                  {"duration_s", o.push_duration},
+                  {"max_force_n", o.max_force},
+                  {"tolerance_n", o.tolerance},
+                  {"recovery_steps", o.recovery_steps}}},
+                {"torque_budget", o.budget ? nlohmann::json(*o.budget) : nlohmann::json()},
+                {"controllers", out_controllers}});
+  } else {
+    std::cout << text.str();
+  }
+  return 0;
+}
+
+}  // namespace walklab::app

@@ -1,0 +1,164 @@
+#include "analysis/push_recovery.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "biped2d/kinematics.hpp"
+#include "biped2d/walker.hpp"
+#include "core/parallel.hpp"
+#include "core/random.hpp"
+#include "terrain/terrain2d.hpp"
+
+namespace walklab::analysis {
+
+namespace {
+
+// A touchdown as the trials count a strike: a foot landing after 50 ms or more in the air, so
+// that a heel's bounce is none (the desktop's pushes "at touchdown" count them the same way).
+constexpr double kMinSwing = 0.05;  // [s]
+
+class TouchdownCounter {
+ public:
+  explicit TouchdownCounter(const biped2d::State& s) {
+    for (int leg = 0; leg < 2; ++leg) down_[leg] = s.foot_touching(leg);
+  }
+  /// After a step: whether a foot touched down in it.
+  bool observe(const biped2d::State& s) {
+    bool landed = false;
+    for (int leg = 0; leg < 2; ++leg) {
+      const bool down = s.foot_touching(leg);
+      if (!down && down_[leg]) lift_off_[leg] = s.time;
+      if (down && !down_[leg] && s.time - lift_off_[leg] >= kMinSwing) landed = true;
+      down_[leg] = down;
+    }
+    return landed;
+  }
+
+ private:
+  std::array<bool, 2> down_{};
+  std::array<double, 2> lift_off_{-1e9, -1e9};  // a foot in the air at the start has swung long enough
+};
+
+// Walks the trial to the push's start: spec.after_touchdowns touchdowns, then spec.delay. False
+// if the trial ends first.
+bool walk_to_push(trial::Trial2D& trial, TouchdownCounter& touchdowns, const PushRecoverySpec& spec) {
+  const double h = trial.params().time_step;
+  for (int landed = 0; landed < spec.after_touchdowns && !trial.finished();) {
+    trial.step();
+    if (touchdowns.observe(trial.state())) ++landed;
+  }
+  const double start = trial.state().time + spec.delay;
+  while (!trial.finished() && trial.state().time < start - 0.5 * h) {
+    trial.step();
+    touchdowns.observe(trial.state());
+  }
+  return !trial.finished();
+}
+
+// From the push's start (the trial and its counter copied there): the push, then the recovery.
+bool recovers(trial::Trial2D trial, TouchdownCounter touchdowns, const PushRecoverySpec& spec, double force) {
+  const biped2d::Params& params = trial.params();
+  const double h = params.time_step;
+  const biped2d::Vec2 push(force * std::cos(spec.direction), force * std::sin(spec.direction));
+  const double push_end = trial.state().time + spec.duration;
+  while (!trial.finished() && trial.state().time < push_end - 0.5 * h) {
+    const biped2d::Vec9& q = trial.state().q;
+    const biped2d::Kinematics kin = biped2d::compute_kinematics(params, q);
+    const biped2d::Vec9 generalised =
+        biped2d::point_force_generalised(params, q, biped2d::kBodyAngle, kin.hip + kin.body_com, push);
+    trial.step(&generalised);
+    touchdowns.observe(trial.state());
+  }
+  const double give_up = trial.state().time + spec.recovery_time;
+  int steps = 0;
+  while (!trial.finished() && steps < spec.recovery_steps && trial.state().time < give_up) {
+    trial.step();
+    if (touchdowns.observe(trial.state())) ++steps;
+  }
+  // Ended by its budget or time cap before the steps, the walker had not fallen: recovered.
+  if (trial.finished()) return !trial.result().fell();
+  return steps >= spec.recovery_steps;
+}
+
+double quantile(const std::vector<double>& sorted, double p) {
+  if (sorted.empty()) return 0.0;
+  const double at = p * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(at));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (at - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
+terrain::Terrain2D terrain_of(std::uint64_t seed, double roughness) {
+  terrain::RoughTerrainSpec spec;
+  spec.roughness = roughness;
+  return terrain::make_rough_terrain(seed, spec);
+}
+
+}  // namespace
+
+PushOutcome try_push(const biped2d::Params& params, const terrain::Terrain2D& terrain,
+                     const control::Controller& controller, const PushRecoverySpec& spec, double force) {
+  trial::Trial2D trial(params, terrain, controller, spec.config);
+  TouchdownCounter touchdowns(trial.state());
+  PushOutcome out;
+  out.reached = walk_to_push(trial, touchdowns, spec);
+  out.push_time = trial.state().time;
+  out.recovered = out.reached && recovers(trial, touchdowns, spec, force);
+  return out;
+}
+
+PushRecoveryResult push_recovery(const biped2d::Params& params, const control::Controller& controller,
+                                 const PushRecoverySpec& spec, const std::function<void(int, int)>& progress,
+                                 const std::atomic<bool>* cancel) {
+  PushRecoveryResult result;
+  result.trials.resize(static_cast<std::size_t>(std::max(0, spec.trials)));
+  std::atomic<int> done{0};
+  parallel_for(
+      spec.trials, spec.threads,
+      [&](int i) {
+        PushRecoveryTrial& out = result.trials[static_cast<std::size_t>(i)];
+        out.terrain_seed = derive_seed(spec.seed, static_cast<std::uint64_t>(i));
+        const terrain::Terrain2D terrain = terrain_of(out.terrain_seed, spec.roughness);
+        trial::Trial2D trial(params, terrain, controller, spec.config);
+        TouchdownCounter touchdowns(trial.state());
+        out.reached = walk_to_push(trial, touchdowns, spec);
+        out.push_time = trial.state().time;
+        if (out.reached) {
+          // Every force tried walks on from the same moment (the trial copied there).
+          const auto recovers_from = [&](double force) { return recovers(trial, touchdowns, spec, force); };
+          if (recovers_from(spec.max_force)) {
+            out.largest_force = spec.max_force;
+            out.censored = true;
+          } else if (recovers_from(0.0)) {
+            // The boundary between a force it recovers from and one it does not, within the
+            // tolerance (with several such boundaries, the one bisection finds).
+            double lo = 0.0, hi = spec.max_force;
+            while (hi - lo > spec.tolerance) {
+              const double mid = 0.5 * (lo + hi);
+              if (recovers_from(mid))
+                lo = mid;
+              else
+                hi = mid;
+            }
+            out.largest_force = lo;
+          }
+        }
+        const int n = done.fetch_add(1) + 1;
+        if (progress) progress(n, spec.trials);
+      },
+      cancel);
+  std::vector<double> forces;
+  for (const PushRecoveryTrial& t : result.trials) {
+    if (!t.reached) continue;
+    ++result.reached;
+    result.censored += t.censored ? 1 : 0;
+    forces.push_back(t.largest_force);
+  }
+  std::sort(forces.begin(), forces.end());
+  for (int k = 0; k < 3; ++k) result.force_quartiles[k] = quantile(forces, 0.25 * (k + 1));
+  result.impulse_median = result.force_quartiles[1] * spec.duration;
+  return result;
+}
+
+}  // namespace walklab::analysis

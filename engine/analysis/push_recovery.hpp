@@ -1,0 +1,78 @@
+#pragma once
+// How hard a push a 2D walker recovers from: WalkLab's robustness measure, not the paper's (the
+// paper measures robustness as falls on rough terrain, §3.3). On each of many terrains the
+// walker walks to a chosen touchdown; a chosen time later a horizontal force acts on its upper
+// body's centre of mass for a chosen time; the walker has recovered if it then takes a number of
+// steps without falling. Bisection on the force finds, terrain by terrain, the largest push it
+// recovers from, so that walkers (a FIL against the SIL pruned from it, one before and after a
+// hand edit) compare on the same pushes at the same gait phase on the same terrains.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "biped2d/params.hpp"
+#include "control/controller.hpp"
+#include "trial/trial2d.hpp"
+
+namespace walklab::analysis {
+
+struct PushRecoverySpec {
+  int trials = 20;          ///< terrains; trial i walks terrain derive_seed(seed, i), as evaluate
+  std::uint64_t seed = 1;
+  double roughness = 1.0;
+  int threads = 0;          ///< 0 = all cores; the result is the same whatever the count
+  /// The trial's rules. The budget and time cap should not end a trial before its test does:
+  /// walklab perturb gives an unlimited budget unless asked (the measure is recovery, not economy).
+  trial::TrialConfig config;
+  double direction = 0.0;   ///< [rad] of the force: 0 pushes forward, π backward
+  int after_touchdowns = 6; ///< the push follows this touchdown, counted from the start (the walk settled)
+  double delay = 0.1;       ///< [s] after that touchdown: the gait phase pushed
+  double duration = 0.1;    ///< [s] the push acts
+  int recovery_steps = 4;   ///< touchdowns after the push's end, without a fall, that count as recovered
+  double recovery_time = 10.0;  ///< [s] after the push's end: a walker that has not taken them by then has not recovered
+  double max_force = 3000.0;    ///< [N] the bisection's top; a walker that recovers from it is censored there
+  double tolerance = 5.0;       ///< [N] the bisection stops within this
+};
+
+/// One terrain's test.
+struct PushRecoveryTrial {
+  std::uint64_t terrain_seed = 0;
+  /// The walker reached the push: it took after_touchdowns touchdowns without falling and the
+  /// trial did not end first. A trial that did not reach it has no largest force.
+  bool reached = false;
+  double largest_force = 0.0;  ///< [N] the largest recovered from (0: not even the smallest tried)
+  bool censored = false;       ///< it recovered from max_force: the largest is at least that
+  /// [s] the push's start, in trial time.
+  double push_time = 0.0;
+};
+
+struct PushRecoveryResult {
+  std::vector<PushRecoveryTrial> trials;
+  int reached = 0;
+  int censored = 0;
+  /// Over the trials that reached the push [N]: the 25th, 50th and 75th percentile of the
+  /// largest force; 0 with none.
+  double force_quartiles[3] = {0.0, 0.0, 0.0};
+  double impulse_median = 0.0;  ///< [N s] the median force times the push's duration
+};
+
+/// Whether the walker recovers from a push of `force` [N] on `terrain` under `spec` (the
+/// building block of the bisection, exposed for tests and one-off questions).
+struct PushOutcome {
+  bool reached = false;
+  bool recovered = false;
+  double push_time = 0.0;
+};
+PushOutcome try_push(const biped2d::Params& params, const terrain::Terrain2D& terrain,
+                     const control::Controller& controller, const PushRecoverySpec& spec, double force);
+
+/// The largest push recovered from on each of spec.trials terrains. `progress(done, total)`
+/// counts terrains, from worker threads; `cancel` stops handing out terrains (the result is then
+/// incomplete, its trials not reached).
+PushRecoveryResult push_recovery(const biped2d::Params& params, const control::Controller& controller,
+                                 const PushRecoverySpec& spec,
+                                 const std::function<void(int, int)>& progress = {},
+                                 const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace walklab::analysis
