@@ -13,6 +13,7 @@
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -152,6 +153,33 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
     if (!path.isEmpty() && !load_pushes(path, &error))
       QMessageBox::warning(this, tr("Load pushes"), error);
   });
+  // How hard a push of this direction and duration the walker recovers from (walklab perturb).
+  auto* largest_row = new QHBoxLayout;
+  find_largest_ = new QPushButton(tr("Find the largest push"), this);
+  find_largest_->setObjectName(QStringLiteral("find_largest"));
+  find_largest_->setToolTip(
+      tr("On new terrains of the live roughness: the largest force of this direction and duration the walker "
+         "recovers from (4 steps without a fall), the delay after its 6th touchdown; as walklab perturb"));
+  largest_terrains_ = new QSpinBox(this);
+  largest_terrains_->setRange(1, 200);
+  largest_terrains_->setValue(10);
+  largest_terrains_->setSuffix(tr(" terrains"));
+  largest_row->addWidget(find_largest_);
+  largest_row->addWidget(largest_terrains_);
+  largest_row->addStretch(1);
+  column->addLayout(largest_row);
+  largest_ = new QLabel(this);
+  largest_->setObjectName(QStringLiteral("largest_push"));
+  largest_->setWordWrap(true);
+  largest_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  column->addWidget(largest_);
+  connect(find_largest_, &QPushButton::clicked, this, [this] {
+    if (searching_)
+      emit largest_cancel_requested();
+    else
+      emit largest_requested(spec(), largest_terrains_->value());
+  });
+
   auto* hint =
       new QLabel(tr("Or drag any body segment in the scene to pull it with a spring."), this);
   hint->setWordWrap(true);
@@ -205,6 +233,9 @@ void PushPanel::set_three_d(bool three_d) {
   where_->setToolTip(three_d ? tr("The 3D walker is pushed at its torso's centre of mass") : QString());
   three_d_ = three_d;
   relabel_list();
+  find_largest_->setEnabled(!three_d);  // the search walks the 2D walker (walklab perturb)
+  largest_terrains_->setEnabled(!three_d);
+  if (three_d) largest_->clear();
 }
 
 void PushPanel::show_pushes_given(int pending, int every_trial) {
@@ -213,6 +244,22 @@ void PushPanel::show_pushes_given(int pending, int every_trial) {
   if (every_trial > 0)
     given_->setText(every_trial == 1 ? tr("1 push acts in every trial (Cancel ends it)")
                                      : tr("%1 pushes act in every trial (Cancel ends them)").arg(every_trial));
+}
+
+void PushPanel::on_largest_started() {
+  searching_ = true;
+  find_largest_->setText(tr("Stop"));
+  largest_->setText(tr("searching…"));
+}
+
+void PushPanel::on_largest_progress(int done, int total) {
+  largest_->setText(tr("searching: %1 of %2 terrains").arg(done).arg(total));
+}
+
+void PushPanel::on_largest_finished(const QString& text) {
+  searching_ = false;
+  find_largest_->setText(tr("Find the largest push"));
+  largest_->setText(text);
 }
 
 void PushPanel::relabel_list() {

@@ -8,6 +8,7 @@
 
 class QComboBox;
 class QLabel;
+class QSpinBox;
 class QDoubleSpinBox;
 class QListWidget;
 class QPushButton;
@@ -45,6 +46,14 @@ class PushPanel : public QWidget {
   QPushButton* cancel_button() const { return cancel_; }
   /// What the live trial has: `pending` pushes waiting or acting, `every_trial` of every trial.
   void show_pushes_given(int pending, int every_trial);
+  /// Find the largest push (2D): the search's progress and its result in words; while it runs
+  /// the button stops it.
+  void on_largest_started();
+  void on_largest_progress(int done, int total);
+  void on_largest_finished(const QString& text);
+  QPushButton* find_largest_button() const { return find_largest_; }
+  QLabel* largest_label() const { return largest_; }
+  QSpinBox* largest_terrains() const { return largest_terrains_; }
   /// The 3D walker is live: the sideways force counts, and every push acts on the torso.
   void set_three_d(bool three_d);
   QDoubleSpinBox* sideways() const { return sideways_; }
@@ -60,6 +69,10 @@ class PushPanel : public QWidget {
   void push_requested(const walklab::widgets::PushSpec& spec);
   /// Cancel: every push given goes, those of every trial too.
   void cancel_requested();
+  /// Find the largest push of the fields' direction and duration that the walker recovers from,
+  /// `spec.delay` after its 6th touchdown, on `terrains` terrains; or stop the search going.
+  void largest_requested(const walklab::widgets::PushSpec& spec, int terrains);
+  void largest_cancel_requested();
 
  private:
   QDoubleSpinBox* magnitude_;
@@ -73,6 +86,10 @@ class PushPanel : public QWidget {
   QPushButton* cancel_ = nullptr;
   QLabel* given_ = nullptr;        ///< the pushes the live trial has
   QLabel* delay_label_ = nullptr;  ///< "Delay", or "At time" for a push of every trial
+  QPushButton* find_largest_ = nullptr;
+  QSpinBox* largest_terrains_ = nullptr;
+  QLabel* largest_ = nullptr;
+  bool searching_ = false;
   QListWidget* list_;
   QPushButton* replay_ = nullptr;
   QPushButton* save_list_ = nullptr;

@@ -3,6 +3,7 @@
 add_library(walklab_gui STATIC
   evolution_runner.cpp
   roughness_runner.cpp
+  push_recovery_runner.cpp
   run_browser.cpp
   main_window.cpp
   run_gui.cpp

@@ -24,6 +24,7 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
+#include <limits>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -37,6 +38,7 @@
 
 #include "app/commands/model3d.hpp"
 #include "app/gui/evolution_runner.hpp"
+#include "app/gui/push_recovery_runner.hpp"
 #include "app/gui/roughness_runner.hpp"
 #include "app/gui/run_browser.hpp"
 #include "core/command_text.hpp"
@@ -175,6 +177,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   evolution_panel_->set_live_walker(controller, true);
   bottom_tabs_->addTab(scrolling(evolution_panel_, this), tr("Evolution"));
   roughness_runner_ = new RoughnessRunner(params, this);
+  push_recovery_ = new PushRecoveryRunner(params, this);
   roughness_panel_ = new widgets::RoughnessPanel(this);
   bottom_tabs_->addTab(scrolling(roughness_panel_, this), tr("Terrain sweep"));
   auto* left = new QSplitter(Qt::Vertical, this);
@@ -319,6 +322,7 @@ MainWindow::~MainWindow() {
   timer_.stop();
   evolution_->cancel();
   roughness_runner_->cancel();
+  push_recovery_->cancel();
   simulation3d_.reset();
   simulation_.reset();  // joins the simulation thread before the views go
 }
@@ -607,6 +611,51 @@ void MainWindow::wire() {
   connect(roughness_runner_, &RoughnessRunner::point_ready, roughness_panel_,
           &widgets::RoughnessPanel::add_point);
   connect(roughness_runner_, &RoughnessRunner::finished, roughness_panel_, &widgets::RoughnessPanel::on_finished);
+
+  // Find the largest push: the same pattern again.
+  connect(push_panel_, &widgets::PushPanel::largest_requested, this, &MainWindow::find_largest_push);
+  connect(push_panel_, &widgets::PushPanel::largest_cancel_requested, push_recovery_, &PushRecoveryRunner::cancel);
+  connect(push_recovery_, &PushRecoveryRunner::progress, push_panel_, &widgets::PushPanel::on_largest_progress);
+  connect(push_recovery_, &PushRecoveryRunner::finished, this,
+          [this](bool completed, const QString& message, const analysis::PushRecoveryResult& r) {
+            if (!completed) {
+              push_panel_->on_largest_finished(message);
+              return;
+            }
+            if (r.reached == 0) {
+              push_panel_->on_largest_finished(tr("no walk reached the push: each fell or ended before its 6th touchdown"));
+              return;
+            }
+            QString text = tr("median %1 N (%2 N s), quartiles %3 to %4 N, over the %5 of %6 terrains that reached the push")
+                               .arg(r.force_quartiles[1], 0, 'f', 0)
+                               .arg(r.impulse_median, 0, 'f', 1)
+                               .arg(r.force_quartiles[0], 0, 'f', 0)
+                               .arg(r.force_quartiles[2], 0, 'f', 0)
+                               .arg(r.reached)
+                               .arg(r.trials.size());
+            if (r.censored > 0) text += tr("; %1 recovered from the most tried, 3000 N").arg(r.censored);
+            push_panel_->on_largest_finished(text);
+          });
+}
+
+void MainWindow::find_largest_push(const widgets::PushSpec& p, int terrains) {
+  if (is_3d()) return;
+  const control::Controller controller = model_->controller();
+  analysis::PushRecoverySpec spec;
+  spec.trials = terrains;
+  spec.seed = playback_->seed();
+  spec.roughness = playback_->roughness();
+  spec.config = trial::config_with_rules(trial_rules_, controller.topology);
+  spec.config.torque_budget = std::numeric_limits<double>::infinity();  // recovery, not economy
+  spec.direction = std::atan2(p.force_y, p.force_x);
+  spec.duration = p.duration;
+  spec.delay = p.delay;
+  QString error;
+  if (!push_recovery_->start(controller, spec, &error)) {
+    push_panel_->on_largest_finished(error);
+    return;
+  }
+  push_panel_->on_largest_started();
 }
 
 void MainWindow::start_sweep(const widgets::SweepSettings& s) {
@@ -1420,6 +1469,7 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   evolution_panel_->set_three_d(!enabled);
   roughness_panel_->set_three_d(!enabled);  // clears the curves of the other walker's scale
   roughness_runner_->cancel();               // and a sweep of the walker that went
+  push_recovery_->cancel();
   // The 3D walker's matrix has twice the inputs: the side panel widens to show it whole where
   // the window has room (the scene keeps 600 px), and the 2D walker gets its layout back.
   if (!enabled) {

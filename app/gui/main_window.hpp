@@ -47,6 +47,7 @@ struct PushSpec;
 namespace walklab::gui {
 
 class EvolutionRunner;
+class PushRecoveryRunner;
 class RoughnessRunner;
 class RunBrowser;
 
@@ -114,6 +115,10 @@ class MainWindow : public QMainWindow {
   void clear_ghost();
   /// The status bar's line about the ghost ("ghost fil.json 0.4 m ahead"), empty without one.
   QString ghost_text() const;
+  /// The push panel's Find the largest push: the walker as edited, on `terrains` new terrains
+  /// of the live roughness (seeds from the live terrain's), under the trial rules but no budget,
+  /// pushed as `spec` says `spec.delay` after its 6th touchdown (analysis::push_recovery).
+  void find_largest_push(const widgets::PushSpec& spec, int terrains);
   /// Records the live trial, 2D or 3D, to a video with the view's camera and overlays (the
   /// simulation thread writes it); `spec` gives the file, size, frame rate and slow motion.
   /// stop_recording ends it.
@@ -261,6 +266,7 @@ class MainWindow : public QMainWindow {
   QLabel* status_controller_ = nullptr;
   QLabel* status_ghost_ = nullptr;  ///< ghost_text(), while a ghost walks
   QMenu* ghost_menu_ = nullptr;     ///< Simulation → Ghost (2D only)
+  PushRecoveryRunner* push_recovery_ = nullptr;  ///< Find the largest push
   QMenu* recent_menu_ = nullptr;
   QAction* run_action_ = nullptr;
   QTimer timer_;

@@ -3,6 +3,7 @@
 #include "main_window_test.hpp"
 
 #include <QAction>
+#include <QSpinBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -22,9 +23,11 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <fstream>
 
+#include "analysis/push_recovery.hpp"
 #include "gui_fixture.hpp"
 #include "widgets/connection_matrix.hpp"
 #include "widgets/controller_model.hpp"
@@ -550,6 +553,39 @@ void MainWindowTest::ghost_walks_beside_the_walker() {
   w->refresh();
   QVERIFY(!w->scene_view()->ghost());
   QVERIFY(w->ghost_text().isEmpty());
+}
+
+// The push panel's Find the largest push: the button stops the search while it runs, and the
+// result is analysis::push_recovery's for the walker, the fields' push and the live terrains.
+void MainWindowTest::find_the_largest_push_reports_the_search() {
+  auto w = make_window();
+  w->show();
+  auto* panel = w->push_panel();
+  widgets::PushSpec spec;
+  spec.force_x = -300.0;  // backward, 0.1 s, 0.05 s after the touchdown
+  spec.duration = 0.1;
+  spec.delay = 0.05;
+  panel->set_spec(spec);
+  panel->largest_terrains()->setValue(2);
+  QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
+  QCOMPARE(panel->find_largest_button()->text(), QStringLiteral("Stop"));
+  QTRY_VERIFY_WITH_TIMEOUT(panel->largest_label()->text().startsWith(QStringLiteral("median")), 120000);
+  QCOMPARE(panel->find_largest_button()->text(), QStringLiteral("Find the largest push"));
+  analysis::PushRecoverySpec expected;
+  expected.trials = 2;
+  expected.seed = w->simulation().snapshot()->terrain_seed;
+  expected.roughness = w->simulation().snapshot()->roughness;
+  const control::Controller walker = w->controller_model().controller();
+  expected.config = trial::config_with_rules(w->trial_rules(), walker.topology);
+  expected.config.torque_budget = std::numeric_limits<double>::infinity();
+  expected.direction = std::atan2(0.0, -300.0);
+  expected.duration = 0.1;
+  expected.delay = 0.05;
+  const analysis::PushRecoveryResult r = analysis::push_recovery(w->simulation().params(), walker, expected);
+  QVERIFY(r.reached > 0);
+  QVERIFY2(panel->largest_label()->text().startsWith(
+               QStringLiteral("median %1 N (").arg(r.force_quartiles[1], 0, 'f', 0)),
+           qPrintable(panel->largest_label()->text()));
 }
 
 // Every shipped 2D walker's weights read in their cells, at the matrix's narrowest and at its

@@ -1,0 +1,55 @@
+#include "app/gui/push_recovery_runner.hpp"
+
+#include <QMetaType>
+
+namespace walklab::gui {
+
+PushRecoveryRunner::PushRecoveryRunner(const biped2d::Params& params, QObject* parent)
+    : QObject(parent), params_(params) {
+  qRegisterMetaType<walklab::analysis::PushRecoveryResult>();  // for the queued finished
+}
+
+PushRecoveryRunner::~PushRecoveryRunner() {
+  cancel_.store(true);
+  if (worker_.joinable()) worker_.join();
+}
+
+bool PushRecoveryRunner::start(const control::Controller& controller, const analysis::PushRecoverySpec& spec,
+                               QString* error) {
+  const auto fail = [&](const QString& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (running_.load()) return fail(tr("a search is already going: stop it first"));
+  if (controller.model != "2d") return fail(tr("the largest push is found for the 2D walker"));
+  if (spec.trials < 1) return fail(tr("terrains: at least 1"));
+  if (worker_.joinable()) worker_.join();  // the previous search has finished
+  cancel_.store(false);
+  running_.store(true);
+  worker_ = std::thread(&PushRecoveryRunner::work, this, controller, spec);
+  return true;
+}
+
+void PushRecoveryRunner::work(control::Controller controller, analysis::PushRecoverySpec spec) {
+  analysis::PushRecoveryResult result;
+  bool completed = false;
+  QString message;
+  try {
+    std::atomic<int> done{0};
+    result = analysis::push_recovery(
+        params_, controller, spec,
+        [&](int n, int total) {
+          done.store(n);
+          emit progress(n, total);
+        },
+        &cancel_);
+    completed = !cancel_.load() || done.load() == spec.trials;
+    if (!completed) message = tr("stopped after %1 of %2 terrains").arg(done.load()).arg(spec.trials);
+  } catch (const std::exception& e) {
+    message = tr("the search stopped: %1").arg(QString::fromUtf8(e.what()));
+  }
+  running_.store(false);
+  emit finished(completed, message, result);
+}
+
+}  // namespace walklab::gui

@@ -1,0 +1,44 @@
+#pragma once
+// The push panel's "Find the largest push" (DESIGN.md § Threads): analysis::push_recovery, as
+// `walklab perturb` runs it, for the walker as edited, on a worker thread; the result reaches the
+// GUI as a queued signal and a cancel flag stops it between terrains. The 2D walker only.
+// Construct, start and cancel on the GUI thread; the signals arrive there.
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <thread>
+
+#include "analysis/push_recovery.hpp"
+#include "biped2d/params.hpp"
+
+namespace walklab::gui {
+
+class PushRecoveryRunner : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit PushRecoveryRunner(const biped2d::Params& params, QObject* parent = nullptr);
+  /// Cancels a search in progress and waits for its worker.
+  ~PushRecoveryRunner() override;
+
+  /// Starts the search; false with a one-line `error` (and nothing started) if one is going or
+  /// the controller is not a 2D walker's.
+  bool start(const control::Controller& controller, const analysis::PushRecoverySpec& spec, QString* error);
+  void cancel() { cancel_.store(true); }
+  bool running() const { return running_.load(); }
+
+ signals:
+  void progress(int done, int total);
+  /// `completed` false: cancelled or failed, `message` says which; the result is then partial.
+  void finished(bool completed, const QString& message, const walklab::analysis::PushRecoveryResult& result);
+
+ private:
+  void work(control::Controller controller, analysis::PushRecoverySpec spec);
+
+  const biped2d::Params params_;
+  std::thread worker_;
+  std::atomic<bool> cancel_{false};
+  std::atomic<bool> running_{false};
+};
+
+}  // namespace walklab::gui
