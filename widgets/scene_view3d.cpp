@@ -16,6 +16,7 @@ SceneView3D::SceneView3D(QWidget* parent) : ImageView(parent) {
 
 void SceneView3D::set_scene(const biped3d::Scene3D& scene) {
   scene_ = scene;
+  show_spring();
   scene_changed();
   // The camera follows the hip: the cursor's point at the grab's depth moved with it.
   if (gesture_ == Gesture::kSpring) emit drag_moved(spring_target(last_mouse_));
@@ -48,7 +49,13 @@ void SceneView3D::set_drag_line(bool active, const biped3d::Vec3& from, const bi
   drag_line_ = active;
   drag_from_ = from;
   drag_to_ = to;
+  show_spring();
   update();
+}
+
+void SceneView3D::show_spring() {
+  // The mouse spring is drawn by the renderer (render::draw), as a video draws it.
+  scene_.spring = drag_line_ ? std::optional<biped3d::Scene3D::Spring>({drag_from_, drag_to_}) : std::nullopt;
 }
 
 void SceneView3D::set_metres_across(double metres) {
@@ -93,24 +100,7 @@ render::OrbitCamera SceneView3D::camera_for(cv::Size size) const {
 }
 
 void SceneView3D::draw(cv::Mat& image) const {
-  const render::OrbitCamera cam = camera_for(image.size());
-  render::draw(scene_, cam, options_, image);
-  if (!drag_line_) return;
-  // The mouse spring (the 2D view's colour): a dashed line from the grabbed point to the target.
-  double depth_from = 0.0, depth_to = 0.0;
-  const cv::Point2d a = render::world_to_pixel(cam, image.size(), drag_from_, &depth_from);
-  const cv::Point2d b = render::world_to_pixel(cam, image.size(), drag_to_, &depth_to);
-  if (depth_from <= 0.0 || depth_to <= 0.0) return;
-  const cv::Scalar colour(160, 40, 200);  // BGR
-  const double scale = std::max(1.0, image.rows / 720.0);
-  const double length = std::hypot(b.x - a.x, b.y - a.y), dash = 10.0 * scale;
-  for (double t = 0.0; t < length; t += 2.0 * dash) {
-    const double u0 = t / length, u1 = std::min(1.0, (t + dash) / length);
-    cv::line(image, a + u0 * (b - a), a + u1 * (b - a), colour,
-             static_cast<int>(std::lround(2.0 * scale)), cv::LINE_AA);
-  }
-  cv::circle(image, a, static_cast<int>(std::lround(4.0 * scale)), colour, cv::FILLED, cv::LINE_AA);
-  cv::circle(image, b, static_cast<int>(std::lround(3.0 * scale)), colour, cv::FILLED, cv::LINE_AA);
+  render::draw(scene_, camera_for(image.size()), options_, image);
 }
 
 void SceneView3D::mousePressEvent(QMouseEvent* e) {

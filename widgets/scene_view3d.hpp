@@ -74,6 +74,7 @@ class SceneView3D : public ImageView {
   void wheelEvent(QWheelEvent*) override;
 
  private:
+  void show_spring();  ///< the drag line into the scene drawn
   /// Takes the view the user sees now as the one to orbit from.
   void take_user_view();
   /// Where the cursor at widget position `p` pulls: on its line of sight at the grab's depth.

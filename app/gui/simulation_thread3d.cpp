@@ -208,6 +208,9 @@ void SimulationThread3D::draw_frame() {
   scene.time = simulated_time();
   if (paused_ && !trial_->finished()) scene.status = "paused";
   describe_pushes(scene);
+  if (drag_)  // the mouse spring, as the screen shows it
+    scene.spring = biped3d::Scene3D::Spring{
+        trial_->world().point_motion(drag_->spec.body, drag_->point_in_body).position, drag_->spec.target};
   const cmd::StartRecording3D& spec = recording_->spec;
   render::OrbitCamera camera;
   if (spec.camera) {

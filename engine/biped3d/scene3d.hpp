@@ -60,6 +60,11 @@ struct Scene3D {
   double time = 0.0;              ///< [s]
   int stance = 0;                 ///< stance leg, as the controller sees it
   std::vector<ScenePush> pushes;  ///< pushes acting now (none in a world's own snapshot)
+  /// The mouse spring while it pulls: from the grabbed point to where it pulls it [m, world].
+  struct Spring {
+    Vec3 from = Vec3::Zero(), to = Vec3::Zero();
+  };
+  std::optional<Spring> spring;
   // Overlays, filled by whoever knows them (trial3d.hpp's snapshot).
   double distance = 0.0;       ///< [m] hip x travelled
   double torque_cost = 0.0;    ///< [N m s] spent

@@ -663,6 +663,24 @@ void orbit(OrbitCamera& camera, double d_azimuth, double d_elevation) {
   camera.elevation = std::clamp(camera.elevation + d_elevation, -kMaxElevation, kMaxElevation);
 }
 
+namespace {
+// The mouse spring: a dashed line from the grabbed point to where it pulls, dots at both ends
+// (the desktop's view and its videos alike).
+void draw_spring(const Scene3D& scene, const View& view, const Style3D& style, double line_scale, cv::Mat& image) {
+  if (!scene.spring) return;
+  const Vec3 a = view.to_camera(scene.spring->from), b = view.to_camera(scene.spring->to);
+  if (a.z() <= kNear || b.z() <= kNear) return;
+  const cv::Point2d pa = view.pixel(a), pb = view.pixel(b);
+  const double length = cv::norm(pb - pa), dash = 10.0 * line_scale;
+  for (double t = 0.0; t < length; t += 2.0 * dash) {
+    const double u0 = t / length, u1 = std::min(1.0, (t + dash) / length);
+    cv::line(image, pa + u0 * (pb - pa), pa + u1 * (pb - pa), style.spring, px(2.0 * line_scale), cv::LINE_AA);
+  }
+  cv::circle(image, pa, px(4.0 * line_scale), style.spring, cv::FILLED, cv::LINE_AA);
+  cv::circle(image, pb, px(3.0 * line_scale), style.spring, cv::FILLED, cv::LINE_AA);
+}
+}  // namespace
+
 void zoom(OrbitCamera& camera, double factor) {
   camera.distance = std::clamp(camera.distance / factor, kMinDistance, kMaxDistance);
 }
@@ -683,7 +701,10 @@ void draw(const Scene3D& scene, const OrbitCamera& camera, const DrawOptions3D& 
     draw_walker(scene, view, style, pieces, scratch, line_scale, image);
   }
   if (options.contact_forces) draw_contact_forces(scene, view, options, line_scale, image);
-  if (options.pushes) draw_pushes(scene, view, style, line_scale, image);
+  if (options.pushes) {
+    draw_pushes(scene, view, style, line_scale, image);
+    draw_spring(scene, view, style, line_scale, image);
+  }
   if (options.overlays) draw_overlays(scene, style, image);
 }
 

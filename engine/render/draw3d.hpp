@@ -72,6 +72,7 @@ struct Style3D {
   cv::Scalar budget_bar{90, 170, 90};
   cv::Scalar force{40, 150, 40};
   cv::Scalar push{170, 40, 200};  ///< an external push (magenta, as in 2D)
+  cv::Scalar spring{200, 40, 160};  ///< the mouse spring (BGR; the 2D view's colour)
   WalkerColours walker{{170, 85, 25}, {30, 135, 235}, {150, 138, 130}, {245, 245, 245}};
   Vec3 light{0.45, 0.75, 1.0};   ///< direction towards the light (any length)
   double ambient = 0.45;         ///< brightness of a face turned away from the light (0..1)
@@ -87,7 +88,7 @@ struct Style3D {
 struct DrawOptions3D {
   bool overlays = true;        ///< time, distance, speed, budget left, stance leg, controller
   bool contact_forces = true;  ///< one arrow per foot: the sum of its contacts' forces
-  bool pushes = true;          ///< an arrow into the torso where a push acts, with its size
+  bool pushes = true;          ///< an arrow into the torso where a push acts, with its size, and the mouse spring
   double newtons_per_metre = 400.0;  ///< arrow length scale
   bool walker = true;          ///< false: terrain (and marks) only
   bool terrain_grid = true;    ///< lines along the terrain nodes, so the roughness reads

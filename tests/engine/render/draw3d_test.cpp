@@ -274,6 +274,30 @@ TEST(Draw3D, APushIsAnArrowIntoTheTorso) {
   EXPECT_EQ(magenta(scene), before);
 }
 
+// The mouse spring is a dashed line in its colour from the grabbed point to the target, on
+// screen and in a video alike (the renderer draws it); with the pushes switched off, none.
+TEST(Draw3D, TheMouseSpringIsADashedLineToItsTarget) {
+  Walking3D w;
+  w.advance(0.3);
+  biped3d::Scene3D scene = trial::snapshot(w.trial);
+  const OrbitCamera camera = follow_camera(scene, kFrameSize);
+  DrawOptions3D options;
+  options.overlays = false;
+  const cv::Scalar colour = options.style.spring;
+  const auto spring_pixels = [&](const biped3d::Scene3D& s) {
+    cv::Mat image(kFrameSize, CV_8UC3), near;
+    draw(s, camera, options, image);
+    cv::inRange(image, colour - cv::Scalar(15, 15, 15), colour + cv::Scalar(15, 15, 15), near);
+    return cv::countNonZero(near);
+  };
+  const int before = spring_pixels(scene);
+  const biped3d::Vec3 grab = shape(scene, "torso").centre;
+  scene.spring = biped3d::Scene3D::Spring{grab, grab + biped3d::Vec3(0.0, 0.6, 0.3)};
+  EXPECT_GT(spring_pixels(scene), before + 25);  // a 2 px dashed line across a fifth of the frame
+  options.pushes = false;
+  EXPECT_EQ(spring_pixels(scene), before);
+}
+
 TEST(Draw3D, TheFrameChangesAsTheTrialAdvancesAndIsRepeatable) {
   Walking3D w;
   w.advance(0.3);
