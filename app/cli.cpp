@@ -188,17 +188,21 @@ int run_command(int argc, char** argv) {
   ptb->add_option("--threads,-j", perturb.threads, "threads (0 = all cores)")->check(in_range(0, 1024))->capture_default_str();
   ptb->add_option("--direction", perturb.directions, "forward, backward, up, down, or degrees (0 forward, 90 up); comma separated")
       ->delimiter(',')->capture_default_str();
+  ptb->add_option("--at", perturb.at, "where the push acts: body (the upper body's centre of mass) or hip")
+      ->check(CLI::IsMember({"body", "hip"}))->capture_default_str();
   ptb->add_option("--after-steps", perturb.after_touchdowns, "the push follows this touchdown, counted from the start")
       ->check(in_range(1, 1000))->capture_default_str();
-  ptb->add_option("--phase", perturb.phase, "[s] after that touchdown: the gait phase pushed")
-      ->check(in_range(0.0, 10.0))->capture_default_str();
+  ptb->add_option("--phase", perturb.phase, "[s] after that touchdown, within the step that follows: the gait phase pushed")
+      ->check(in_range(0.0, 1.0))->capture_default_str();
   ptb->add_option("--push-duration", perturb.push_duration, "[s] the push acts")->check(in_range(0.001, 5.0))->capture_default_str();
   ptb->add_option("--max-force", perturb.max_force, "[N] the largest force tried")->check(kPositive)->capture_default_str();
+  ptb->add_option("--force-step", perturb.force_step, "[N] the force rises by this until the walker fails, then bisection")
+      ->check(kPositive)->capture_default_str();
   ptb->add_option("--tolerance", perturb.tolerance, "[N] the bisection stops within this")->check(kPositive)->capture_default_str();
-  ptb->add_option("--recovery-steps", perturb.recovery_steps, "touchdowns after the push, without a fall, that count as recovered (within 10 s)")
+  ptb->add_option("--recovery-steps", perturb.recovery_steps, "touchdowns after the push, without a fall, that count as recovered")
       ->check(in_range(1, 1000))->capture_default_str();
-  ptb->add_option("--budget", perturb.budget, "torque budget [N m s] (default: none, so that the budget ends no test)")->check(kPositive);
-  ptb->add_option("--duration", perturb.duration, "time cap of a trial [s] (default 120)")->check(kPositive);
+  ptb->add_option("--recovery-time", perturb.recovery_time, "[s] after the push, to take them in")
+      ->check(in_range(0.1, 600.0))->capture_default_str();
   bool perturb_quiet = false;
   ptb->add_flag("--quiet,-q", perturb_quiet, "no progress bar");
   ptb->add_flag("--json", perturb.json, "print one JSON object on stdout");

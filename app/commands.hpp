@@ -50,12 +50,15 @@ struct PerturbOptions : CommonTrialOptions {
   std::vector<std::string> directions = {"forward", "backward"};  ///< forward, backward, up, down or degrees
   int trials = 20;
   int threads = 0;
+  std::string at = "body";      ///< body (the upper body's centre of mass) or hip
   int after_touchdowns = 6;
   double phase = 0.1;           ///< [s] after the touchdown
   double push_duration = 0.1;   ///< [s]
   double max_force = 3000.0;    ///< [N]
+  double force_step = 50.0;     ///< [N]
   double tolerance = 5.0;       ///< [N]
-  int recovery_steps = 4;
+  int recovery_steps = 8;
+  double recovery_time = 15.0;  ///< [s]
   bool progress = true;
 };
 int run_perturb(const PerturbOptions& options);

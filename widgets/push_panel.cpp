@@ -158,8 +158,9 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   find_largest_ = new QPushButton(tr("Find the largest push"), this);
   find_largest_->setObjectName(QStringLiteral("find_largest"));
   find_largest_->setToolTip(
-      tr("On new terrains of the live roughness: the largest force of this direction and duration the walker "
-         "recovers from (4 steps without a fall), the delay after its 6th touchdown; as walklab perturb"));
+      tr("On new terrains of the live roughness: the largest force of this direction and duration, at the upper "
+         "body or the hip, that the walker as edited recovers from (8 steps without a fall), the delay after its "
+         "6th touchdown (either foot's), under the window's trial rules; as walklab perturb"));
   largest_terrains_ = new QSpinBox(this);
   largest_terrains_->setRange(1, 200);
   largest_terrains_->setValue(10);
@@ -215,6 +216,7 @@ void PushPanel::update_list_buttons() {
 PushSpec PushPanel::spec() const {
   PushSpec s;
   const double angle = direction_->value() * M_PI / 180.0;
+  s.direction = angle;
   s.force_x = magnitude_->value() * std::cos(angle);
   s.force_y = magnitude_->value() * std::sin(angle);
   s.duration = duration_->value();
@@ -269,7 +271,8 @@ void PushPanel::relabel_list() {
 
 void PushPanel::set_spec(const PushSpec& s) {
   magnitude_->setValue(std::hypot(s.force_x, s.force_y));
-  direction_->setValue(std::atan2(s.force_y, s.force_x) * 180.0 / M_PI);
+  direction_->setValue((std::hypot(s.force_x, s.force_y) > 0.0 ? std::atan2(s.force_y, s.force_x) : s.direction) * 180.0 /
+                       M_PI);
   duration_->setValue(s.duration);
   when_->setCurrentIndex(s.every_trial && s.trigger_leg < 0 ? 3 : s.trigger_leg + 1);  // first: the delay's range
   delay_->setValue(s.delay);

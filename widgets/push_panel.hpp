@@ -27,6 +27,7 @@ struct PushSpec {
   /// cancelled: one push met alike by two walkers or by one walker before and after an edit.
   bool every_trial = false;
   double force_sideways = 0.0;  ///< [N] 3D walker only: to the walker's left positive
+  double direction = 0.0;  ///< [rad] the direction field's, kept at a magnitude of 0 too (0 forward, π/2 up)
   /// In words, for the list and the status bar. The 3D walker is pushed at its torso's centre of
   /// mass, with the sideways force; the 2D walker where `segment` and `fraction` say, without it.
   QString describe(bool three_d = false) const;

@@ -27,14 +27,16 @@ Direction parse_direction(const std::string& text) {
   if (text == "backward") return {text, std::numbers::pi};
   if (text == "up") return {text, 0.5 * std::numbers::pi};
   if (text == "down") return {text, -0.5 * std::numbers::pi};
+  // An angle in degrees: a decimal number, nothing else (no hex, no spaces, finite).
+  const bool decimal = !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
   std::size_t used = 0;
   double degrees = 0.0;
   try {
-    degrees = std::stod(text, &used);
+    if (decimal) degrees = std::stod(text, &used);
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != text.size() || !std::isfinite(degrees))
+  if (!decimal || used != text.size() || !std::isfinite(degrees))
     throw InputError("--direction: \"" + text + "\" is none of forward, backward, up, down or an angle in degrees");
   return {text + "°", degrees * std::numbers::pi / 180.0};
 }
@@ -65,12 +67,16 @@ int run_perturb(const PerturbOptions& o) {
   spec.seed = o.seed;
   spec.roughness = o.roughness;
   spec.threads = o.threads;
+  spec.at_hip = o.at == "hip";
   spec.after_touchdowns = o.after_touchdowns;
   spec.delay = o.phase;
   spec.duration = o.push_duration;
   spec.max_force = o.max_force;
+  spec.force_step = o.force_step;
   spec.tolerance = o.tolerance;
   spec.recovery_steps = o.recovery_steps;
+  spec.recovery_time = o.recovery_time;
+  const std::string where = spec.at_hip ? "the hip" : "the upper body's centre of mass";
 
   const int total = static_cast<int>(controllers.size() * directions.size()) * o.trials;
   ProgressBar bar("perturb", total, o.progress);
@@ -82,14 +88,13 @@ int run_perturb(const PerturbOptions& o) {
   for (std::size_t k = 0; k < controllers.size(); ++k) {
     CommonTrialOptions trial_options = o;
     trial_options.controller = o.controllers[k];
-    spec.config = trial_config(trial_options, controllers[k]);
-    // The measure is recovery, not economy: no budget ends a test unless one is asked for.
-    if (!o.budget) spec.config.torque_budget = std::numeric_limits<double>::infinity();
+    spec.config = trial_config(trial_options, controllers[k]);  // its rules; no budget or cap ends a test
     nlohmann::json out_directions = nlohmann::json::array();
-    text << o.controllers[k] << ": " << o.trials << " terrains (seed " << o.seed << ", roughness "
-         << std::setprecision(2) << o.roughness << "), a push of " << std::setprecision(3) << o.push_duration
-         << " s on the upper body's centre of mass " << o.phase << " s after the " << ordinal(o.after_touchdowns)
-         << " touchdown; the largest it recovers from (" << o.recovery_steps << " steps without a fall):\n";
+    text << o.controllers[k] << ": " << o.trials << (o.trials == 1 ? " terrain" : " terrains") << " (seed " << o.seed
+         << ", roughness " << std::setprecision(2) << o.roughness << "), a push of " << std::setprecision(3)
+         << o.push_duration << " s on " << where << " " << o.phase << " s after the " << ordinal(o.after_touchdowns)
+         << " touchdown; the largest it recovers from (" << o.recovery_steps << " steps without a fall within "
+         << std::setprecision(0) << o.recovery_time << " s):\n";
     for (const Direction& d : directions) {
       spec.direction = d.radians;
       const analysis::PushRecoveryResult r = analysis::push_recovery(params, controllers[k], spec, [&](int done, int) {
@@ -97,27 +102,39 @@ int run_perturb(const PerturbOptions& o) {
         bar.update(finished_before + done);
       });
       finished_before += o.trials;
-      nlohmann::json per_trial = nlohmann::json::array();
-      for (const analysis::PushRecoveryTrial& t : r.trials)
-        per_trial.push_back(t.reached ? nlohmann::json(t.largest_force) : nlohmann::json());
-      out_directions.push_back({{"direction", d.name},
-                                {"direction_rad", d.radians},
-                                {"reached", r.reached},
-                                {"censored", r.censored},
-                                {"force_quartiles_n", r.reached > 0 ? nlohmann::json(std::vector<double>(
-                                                                          r.force_quartiles, r.force_quartiles + 3))
-                                                                    : nlohmann::json()},
-                                {"impulse_median_ns", r.reached > 0 ? nlohmann::json(r.impulse_median) : nlohmann::json()},
-                                {"largest_force_n", per_trial}});
+      // Per terrain: the largest force (null where none: not reached, or failing unpushed) and
+      // when the push started.
+      nlohmann::json per_trial = nlohmann::json::array(), push_times = nlohmann::json::array();
+      for (const analysis::PushRecoveryTrial& t : r.trials) {
+        per_trial.push_back(t.reached && !t.fails_unpushed ? nlohmann::json(t.largest_force) : nlohmann::json());
+        push_times.push_back(t.reached ? nlohmann::json(t.push_time) : nlohmann::json());
+      }
+      const bool any = r.measured() > 0;
+      out_directions.push_back(
+          {{"direction", d.name},
+           {"direction_rad", d.radians},
+           {"reached", r.reached},
+           {"fails_unpushed", r.fails_unpushed},
+           {"measured", r.measured()},
+           {"censored", r.censored},
+           {"force_quartiles_n",
+            any ? nlohmann::json(std::vector<double>(r.force_quartiles, r.force_quartiles + 3)) : nlohmann::json()},
+           {"impulse_median_ns", any ? nlohmann::json(r.impulse_median) : nlohmann::json()},
+           {"largest_force_n", per_trial},
+           {"push_time_s", push_times}});
       text << "  " << std::left << std::setw(9) << d.name << std::right;
-      if (r.reached == 0) {
-        text << "no walk reached the push (each fell or ended first)\n";
+      if (!any) {
+        text << (r.reached == 0 ? "no walk reached the push (each fell first)"
+                                : "every walk that reached the push failed its recovery even unpushed")
+             << "\n";
         continue;
       }
       text << std::setprecision(0) << "median " << r.force_quartiles[1] << " N (" << std::setprecision(1)
            << r.impulse_median << " N s), quartiles " << std::setprecision(0) << r.force_quartiles[0] << " to "
-           << r.force_quartiles[2] << " N; " << r.reached << " of " << o.trials << " reached the push";
-      if (r.censored > 0) text << ", " << r.censored << " recovered from the most tried, " << o.max_force << " N";
+           << r.force_quartiles[2] << " N, over the " << r.measured() << " of " << o.trials
+           << " that reached the push and recovered unpushed";
+      if (r.fails_unpushed > 0) text << " (" << r.fails_unpushed << " reached it and failed even unpushed)";
+      if (r.censored > 0) text << "; " << r.censored << " recovered from every force to " << o.max_force << " N";
       text << "\n";
     }
     out_controllers.push_back({{"controller", o.controllers[k]}, {"directions", out_directions}});
@@ -128,14 +145,16 @@ int run_perturb(const PerturbOptions& o) {
                 {"seed", o.seed},
                 {"roughness", o.roughness},
                 {"push",
-                 {{"at", "upper body centre of mass"},
+                 {{"at", spec.at_hip ? "hip" : "upper body centre of mass"},
                   {"after_touchdowns", o.after_touchdowns},
                   {"phase_s", o.phase},
                   {"duration_s", o.push_duration},
                   {"max_force_n", o.max_force},
+                  {"force_step_n", o.force_step},
                   {"tolerance_n", o.tolerance},
-                  {"recovery_steps", o.recovery_steps}}},
-                {"torque_budget", o.budget ? nlohmann::json(*o.budget) : nlohmann::json()},
+                  {"recovery_steps", o.recovery_steps},
+                  {"recovery_time_s", o.recovery_time}}},
+                {"flight_rule", "the paper's: any flight is a fall"},
                 {"controllers", out_controllers}});
   } else {
     std::cout << text.str();

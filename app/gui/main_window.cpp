@@ -622,18 +622,21 @@ void MainWindow::wire() {
               push_panel_->on_largest_finished(message);
               return;
             }
-            if (r.reached == 0) {
-              push_panel_->on_largest_finished(tr("no walk reached the push: each fell or ended before its 6th touchdown"));
+            if (r.measured() == 0) {
+              push_panel_->on_largest_finished(
+                  r.reached == 0 ? tr("no walk reached the push: each fell before its 6th touchdown")
+                                 : tr("every walk that reached the push failed its recovery even unpushed"));
               return;
             }
-            QString text = tr("median %1 N (%2 N s), quartiles %3 to %4 N, over the %5 of %6 terrains that reached the push")
+            QString text = tr("median %1 N (%2 N s), quartiles %3 to %4 N, over the %5 of %6 terrains that reached "
+                              "the push and recovered unpushed")
                                .arg(r.force_quartiles[1], 0, 'f', 0)
                                .arg(r.impulse_median, 0, 'f', 1)
                                .arg(r.force_quartiles[0], 0, 'f', 0)
                                .arg(r.force_quartiles[2], 0, 'f', 0)
-                               .arg(r.reached)
+                               .arg(r.measured())
                                .arg(r.trials.size());
-            if (r.censored > 0) text += tr("; %1 recovered from the most tried, 3000 N").arg(r.censored);
+            if (r.censored > 0) text += tr("; %1 recovered from every force to 3000 N").arg(r.censored);
             push_panel_->on_largest_finished(text);
           });
 }
@@ -647,10 +650,17 @@ void MainWindow::find_largest_push(const widgets::PushSpec& p, int terrains) {
   spec.roughness = playback_->roughness();
   spec.config = trial::config_with_rules(trial_rules_, controller.topology);
   spec.config.torque_budget = std::numeric_limits<double>::infinity();  // recovery, not economy
-  spec.direction = std::atan2(p.force_y, p.force_x);
+  spec.direction = p.direction;  // the field's, whatever the magnitude
+  spec.at_hip = p.fraction <= 0.01;
   spec.duration = p.duration;
   spec.delay = p.delay;
   QString error;
+  if (p.delay > 1.0) {  // a trial time of every trial: not a gait phase
+    push_panel_->on_largest_finished(
+        tr("the search pushes within the step after the 6th touchdown: a delay of at most 1 s, not %1 s")
+            .arg(p.delay, 0, 'f', 2));
+    return;
+  }
   if (!push_recovery_->start(controller, spec, &error)) {
     push_panel_->on_largest_finished(error);
     return;

@@ -39,8 +39,11 @@ void PushRecoveryRunner::work(control::Controller controller, analysis::PushReco
     result = analysis::push_recovery(
         params_, controller, spec,
         [&](int n, int total) {
-          done.store(n);
-          emit progress(n, total);
+          // Workers finish out of order: report the most done, never fewer than before.
+          int before = done.load();
+          while (n > before && !done.compare_exchange_weak(before, n)) {
+          }
+          if (n > before) emit progress(n, total);
         },
         &cancel_);
     completed = !cancel_.load() || done.load() == spec.trials;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "biped2d/kinematics.hpp"
 #include "biped2d/walker.hpp"
@@ -40,11 +41,21 @@ class TouchdownCounter {
   std::array<double, 2> lift_off_{-1e9, -1e9};  // a foot in the air at the start has swung long enough
 };
 
+// The trial's rules without its budget and time cap: only a fall (or a flight, as the rules
+// say) ends a test, and the test's own times (reach_time, recovery_time) bound it.
+trial::TrialConfig test_config(const PushRecoverySpec& spec) {
+  trial::TrialConfig config = spec.config;
+  config.torque_budget = std::numeric_limits<double>::infinity();
+  config.max_time = std::numeric_limits<double>::infinity();
+  return config;
+}
+
 // Walks the trial to the push's start: spec.after_touchdowns touchdowns, then spec.delay. False
-// if the trial ends first.
+// if it falls first or has not got there by spec.reach_time.
 bool walk_to_push(trial::Trial2D& trial, TouchdownCounter& touchdowns, const PushRecoverySpec& spec) {
   const double h = trial.params().time_step;
   for (int landed = 0; landed < spec.after_touchdowns && !trial.finished();) {
+    if (trial.state().time >= spec.reach_time) return false;
     trial.step();
     if (touchdowns.observe(trial.state())) ++landed;
   }
@@ -56,19 +67,34 @@ bool walk_to_push(trial::Trial2D& trial, TouchdownCounter& touchdowns, const Pus
   return !trial.finished();
 }
 
+biped2d::Vec2 com_velocity(const trial::Trial2D& trial) {
+  const biped2d::State& s = trial.state();
+  return biped2d::centre_of_mass_velocity(trial.params(), biped2d::compute_kinematics(trial.params(), s.q), s.qd);
+}
+
 // From the push's start (the trial and its counter copied there): the push, then the recovery.
-bool recovers(trial::Trial2D trial, TouchdownCounter touchdowns, const PushRecoverySpec& spec, double force) {
+// `out`, if given, gets the changes over the push of the walker's centre-of-mass velocity and
+// its upper body's rate.
+bool recovers(trial::Trial2D trial, TouchdownCounter touchdowns, const PushRecoverySpec& spec, double force,
+              PushOutcome* out = nullptr) {
   const biped2d::Params& params = trial.params();
   const double h = params.time_step;
   const biped2d::Vec2 push(force * std::cos(spec.direction), force * std::sin(spec.direction));
+  const biped2d::Vec2 before = out ? com_velocity(trial) : biped2d::Vec2::Zero();
+  const double body_rate_before = trial.state().qd[biped2d::kBodyAngle];
   const double push_end = trial.state().time + spec.duration;
   while (!trial.finished() && trial.state().time < push_end - 0.5 * h) {
     const biped2d::Vec9& q = trial.state().q;
     const biped2d::Kinematics kin = biped2d::compute_kinematics(params, q);
-    const biped2d::Vec9 generalised =
-        biped2d::point_force_generalised(params, q, biped2d::kBodyAngle, kin.hip + kin.body_com, push);
+    // Both points ride on the upper body's segment (the hip is its joint with the thighs).
+    const biped2d::Vec2 at = spec.at_hip ? kin.hip : biped2d::Vec2(kin.hip + kin.body_com);
+    const biped2d::Vec9 generalised = biped2d::point_force_generalised(params, q, biped2d::kBodyAngle, at, push);
     trial.step(&generalised);
     touchdowns.observe(trial.state());
+  }
+  if (out) {
+    out->com_velocity_change = com_velocity(trial) - before;
+    out->body_rate_change = trial.state().qd[biped2d::kBodyAngle] - body_rate_before;
   }
   const double give_up = trial.state().time + spec.recovery_time;
   int steps = 0;
@@ -76,9 +102,7 @@ bool recovers(trial::Trial2D trial, TouchdownCounter touchdowns, const PushRecov
     trial.step();
     if (touchdowns.observe(trial.state())) ++steps;
   }
-  // Ended by its budget or time cap before the steps, the walker had not fallen: recovered.
-  if (trial.finished()) return !trial.result().fell();
-  return steps >= spec.recovery_steps;
+  return !trial.finished() && steps >= spec.recovery_steps;  // nothing but a fall ends the trial
 }
 
 double quantile(const std::vector<double>& sorted, double p) {
@@ -99,12 +123,13 @@ terrain::Terrain2D terrain_of(std::uint64_t seed, double roughness) {
 
 PushOutcome try_push(const biped2d::Params& params, const terrain::Terrain2D& terrain,
                      const control::Controller& controller, const PushRecoverySpec& spec, double force) {
-  trial::Trial2D trial(params, terrain, controller, spec.config);
+  const trial::TrialConfig config = test_config(spec);
+  trial::Trial2D trial(params, terrain, controller, config);
   TouchdownCounter touchdowns(trial.state());
   PushOutcome out;
   out.reached = walk_to_push(trial, touchdowns, spec);
   out.push_time = trial.state().time;
-  out.recovered = out.reached && recovers(trial, touchdowns, spec, force);
+  out.recovered = out.reached && recovers(trial, touchdowns, spec, force, &out);
   return out;
 }
 
@@ -114,34 +139,52 @@ PushRecoveryResult push_recovery(const biped2d::Params& params, const control::C
   PushRecoveryResult result;
   result.trials.resize(static_cast<std::size_t>(std::max(0, spec.trials)));
   std::atomic<int> done{0};
+  const trial::TrialConfig config = test_config(spec);
+  // Guards against a loop without end: a rise and a tolerance of at least a millionth of the top.
+  const double step = std::max(spec.force_step, 1e-6 * spec.max_force);
+  const double tolerance = std::max(spec.tolerance, 1e-6 * spec.max_force);
   parallel_for(
       spec.trials, spec.threads,
       [&](int i) {
         PushRecoveryTrial& out = result.trials[static_cast<std::size_t>(i)];
         out.terrain_seed = derive_seed(spec.seed, static_cast<std::uint64_t>(i));
         const terrain::Terrain2D terrain = terrain_of(out.terrain_seed, spec.roughness);
-        trial::Trial2D trial(params, terrain, controller, spec.config);
+        trial::Trial2D trial(params, terrain, controller, config);
         TouchdownCounter touchdowns(trial.state());
         out.reached = walk_to_push(trial, touchdowns, spec);
         out.push_time = trial.state().time;
         if (out.reached) {
           // Every force tried walks on from the same moment (the trial copied there).
           const auto recovers_from = [&](double force) { return recovers(trial, touchdowns, spec, force); };
-          if (recovers_from(spec.max_force)) {
-            out.largest_force = spec.max_force;
-            out.censored = true;
-          } else if (recovers_from(0.0)) {
-            // The boundary between a force it recovers from and one it does not, within the
-            // tolerance (with several such boundaries, the one bisection finds).
-            double lo = 0.0, hi = spec.max_force;
-            while (hi - lo > spec.tolerance) {
-              const double mid = 0.5 * (lo + hi);
-              if (recovers_from(mid))
-                lo = mid;
-              else
-                hi = mid;
+          if (!recovers_from(0.0)) {
+            out.fails_unpushed = true;
+          } else {
+            // Up in force_step steps to the first failure, then bisection within that step:
+            // below the answer every force tried was recovered from (recovery need not be
+            // monotone in the force; a bisection over the whole range could land on any of
+            // several boundaries).
+            double lo = 0.0, hi = -1.0;
+            for (double f = std::min(step, spec.max_force);; f = std::min(f + step, spec.max_force)) {
+              if (!recovers_from(f)) {
+                hi = f;
+                break;
+              }
+              lo = f;
+              if (f >= spec.max_force) break;
             }
-            out.largest_force = lo;
+            if (hi < 0.0) {
+              out.largest_force = spec.max_force;
+              out.censored = true;
+            } else {
+              while (hi - lo > tolerance) {
+                const double mid = 0.5 * (lo + hi);
+                if (recovers_from(mid))
+                  lo = mid;
+                else
+                  hi = mid;
+              }
+              out.largest_force = lo;
+            }
           }
         }
         const int n = done.fetch_add(1) + 1;
@@ -152,6 +195,10 @@ PushRecoveryResult push_recovery(const biped2d::Params& params, const control::C
   for (const PushRecoveryTrial& t : result.trials) {
     if (!t.reached) continue;
     ++result.reached;
+    if (t.fails_unpushed) {
+      ++result.fails_unpushed;
+      continue;
+    }
     result.censored += t.censored ? 1 : 0;
     forces.push_back(t.largest_force);
   }

@@ -1,11 +1,13 @@
 #pragma once
 // How hard a push a 2D walker recovers from: WalkLab's robustness measure, not the paper's (the
 // paper measures robustness as falls on rough terrain, §3.3). On each of many terrains the
-// walker walks to a chosen touchdown; a chosen time later a horizontal force acts on its upper
-// body's centre of mass for a chosen time; the walker has recovered if it then takes a number of
-// steps without falling. Bisection on the force finds, terrain by terrain, the largest push it
-// recovers from, so that walkers (a FIL against the SIL pruned from it, one before and after a
-// hand edit) compare on the same pushes at the same gait phase on the same terrains.
+// walker walks to a chosen touchdown; a chosen time later a force (horizontal unless asked
+// otherwise) acts on its upper body's centre of mass or its hip for a chosen time; the walker
+// has recovered if it then takes a number of steps without falling. Terrain by terrain, the
+// force rises in steps until the walker fails, then bisection closes in: the largest push below
+// which it recovered from every push tried. Walkers (a FIL against the SIL pruned from it, one
+// before and after a hand edit) so compare on the same pushes at the same gait phase on the
+// same terrains. No budget and no time cap end a test: the measure is recovery, not economy.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -22,27 +24,32 @@ struct PushRecoverySpec {
   std::uint64_t seed = 1;
   double roughness = 1.0;
   int threads = 0;          ///< 0 = all cores; the result is the same whatever the count
-  /// The trial's rules. The budget and time cap should not end a trial before its test does:
-  /// walklab perturb gives an unlimited budget unless asked (the measure is recovery, not economy).
+  /// The trial's rules (falls, flights); its budget and time cap are set aside (see above).
   trial::TrialConfig config;
-  double direction = 0.0;   ///< [rad] of the force: 0 pushes forward, π backward
+  double direction = 0.0;   ///< [rad] of the force: 0 pushes forward, π backward, π/2 up
+  bool at_hip = false;      ///< at the hip rather than the upper body's centre of mass
   int after_touchdowns = 6; ///< the push follows this touchdown, counted from the start (the walk settled)
-  double delay = 0.1;       ///< [s] after that touchdown: the gait phase pushed
+  double delay = 0.1;       ///< [s] after that touchdown: the gait phase pushed (within the step)
   double duration = 0.1;    ///< [s] the push acts
-  int recovery_steps = 4;   ///< touchdowns after the push's end, without a fall, that count as recovered
-  double recovery_time = 10.0;  ///< [s] after the push's end: a walker that has not taken them by then has not recovered
-  double max_force = 3000.0;    ///< [N] the bisection's top; a walker that recovers from it is censored there
-  double tolerance = 5.0;       ///< [N] the bisection stops within this
+  int recovery_steps = 8;   ///< touchdowns after the push's end, without a fall, that count as recovered
+  double recovery_time = 15.0;  ///< [s] after the push's end: a walker that has not taken them by then has not recovered
+  double reach_time = 60.0;     ///< [s] a walk that has not reached the push by then does not reach it
+  double max_force = 3000.0;    ///< [N] the top; a walker that recovers from every force to it is censored there
+  double force_step = 50.0;     ///< [N] the rise between forces tried before the first failure
+  double tolerance = 5.0;       ///< [N] the bisection then stops within this
 };
 
 /// One terrain's test.
 struct PushRecoveryTrial {
   std::uint64_t terrain_seed = 0;
-  /// The walker reached the push: it took after_touchdowns touchdowns without falling and the
-  /// trial did not end first. A trial that did not reach it has no largest force.
+  /// The walker reached the push: it took after_touchdowns touchdowns without falling, within
+  /// reach_time. A trial that did not reach it has no largest force.
   bool reached = false;
-  double largest_force = 0.0;  ///< [N] the largest recovered from (0: not even the smallest tried)
-  bool censored = false;       ///< it recovered from max_force: the largest is at least that
+  /// It reached the push but did not take the recovery steps even unpushed (a fall or a stall
+  /// of its own): no largest force either.
+  bool fails_unpushed = false;
+  double largest_force = 0.0;  ///< [N] below it, every push tried was recovered from
+  bool censored = false;       ///< it recovered from every force up to max_force: the largest is at least that
   /// [s] the push's start, in trial time.
   double push_time = 0.0;
 };
@@ -50,9 +57,11 @@ struct PushRecoveryTrial {
 struct PushRecoveryResult {
   std::vector<PushRecoveryTrial> trials;
   int reached = 0;
+  int fails_unpushed = 0;  ///< of those reached
   int censored = 0;
-  /// Over the trials that reached the push [N]: the 25th, 50th and 75th percentile of the
-  /// largest force; 0 with none.
+  int measured() const { return reached - fails_unpushed; }
+  /// Over the trials measured (reached, and recovering unpushed) [N]: the 25th, 50th and 75th
+  /// percentile of the largest force; 0 with none.
   double force_quartiles[3] = {0.0, 0.0, 0.0};
   double impulse_median = 0.0;  ///< [N s] the median force times the push's duration
 };
@@ -62,7 +71,9 @@ struct PushRecoveryResult {
 struct PushOutcome {
   bool reached = false;
   bool recovered = false;
-  double push_time = 0.0;
+  double push_time = 0.0;            ///< [s] the push's start
+  biped2d::Vec2 com_velocity_change = biped2d::Vec2::Zero();  ///< [m/s] of the whole walker, over the push
+  double body_rate_change = 0.0;  ///< [rad/s] of the upper body's angle (counter-clockwise), over the push
 };
 PushOutcome try_push(const biped2d::Params& params, const terrain::Terrain2D& terrain,
                      const control::Controller& controller, const PushRecoverySpec& spec, double force);

@@ -582,9 +582,22 @@ void MainWindowTest::find_the_largest_push_reports_the_search() {
   expected.duration = 0.1;
   expected.delay = 0.05;
   const analysis::PushRecoveryResult r = analysis::push_recovery(w->simulation().params(), walker, expected);
-  QVERIFY(r.reached > 0);
+  QVERIFY(r.measured() > 0);
   QVERIFY2(panel->largest_label()->text().startsWith(
                QStringLiteral("median %1 N (").arg(r.force_quartiles[1], 0, 'f', 0)),
+           qPrintable(panel->largest_label()->text()));
+  // Stop ends a long search between terrains and says so.
+  panel->largest_terrains()->setValue(200);
+  QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
+  QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);  // now "Stop"
+  QTRY_VERIFY_WITH_TIMEOUT(panel->largest_label()->text().startsWith(QStringLiteral("stopped after")), 60000);
+  QCOMPARE(panel->find_largest_button()->text(), QStringLiteral("Find the largest push"));
+  // A trial time of every trial is no gait phase: refused with the reason.
+  spec.every_trial = true;
+  spec.delay = 12.0;
+  panel->set_spec(spec);
+  QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
+  QVERIFY2(panel->largest_label()->text().contains(QStringLiteral("a delay of at most 1 s")),
            qPrintable(panel->largest_label()->text()));
 }
 

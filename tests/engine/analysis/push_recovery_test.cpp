@@ -3,24 +3,27 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "io/controller_json.hpp"
+#include "core/random.hpp"
 #include "terrain/terrain2d.hpp"
 
 namespace walklab::analysis {
 namespace {
 
-// A few terrains and short trials: the push after the 3rd touchdown, 3 steps to recover.
+// A few terrains: the push after the 3rd touchdown, 3 steps to recover.
 PushRecoverySpec quick_spec() {
   PushRecoverySpec spec;
   spec.trials = 3;
   spec.seed = 5;
   spec.threads = 1;
-  spec.config.torque_budget = std::numeric_limits<double>::infinity();
-  spec.config.max_time = 30.0;
   spec.after_touchdowns = 3;
   spec.recovery_steps = 3;
+  spec.force_step = 100.0;
   spec.tolerance = 10.0;
   return spec;
 }
@@ -32,14 +35,15 @@ const control::Controller& walker() {
 
 terrain::Terrain2D terrain_of(std::uint64_t seed) { return terrain::make_rough_terrain(seed, {}); }
 
-// The bisection's answer holds when the push is tried alone: recovered at the largest force,
-// fallen at the most tried; and an unpushed walk recovers trivially, so the largest is above 0.
-TEST(PushRecovery, TheLargestForceIsRecoveredFromAndTheMostTriedIsNot) {
+// The answer holds when pushes are tried alone: recovered at the largest force, and at every
+// rise of the scan below it; fallen at the most tried.
+TEST(PushRecovery, BelowTheLargestForceEveryScannedPushIsRecoveredFrom) {
   const biped2d::Params model;
   const PushRecoverySpec spec = quick_spec();
   const PushRecoveryResult r = push_recovery(model, walker(), spec);
   ASSERT_EQ(r.trials.size(), 3u);
   EXPECT_EQ(r.reached, 3);
+  EXPECT_EQ(r.measured(), 3);
   for (const PushRecoveryTrial& t : r.trials) {
     const terrain::Terrain2D ground = terrain_of(t.terrain_seed);
     ASSERT_FALSE(t.censored);
@@ -47,11 +51,48 @@ TEST(PushRecovery, TheLargestForceIsRecoveredFromAndTheMostTriedIsNot) {
     const PushOutcome at_largest = try_push(model, ground, walker(), spec, t.largest_force);
     EXPECT_TRUE(at_largest.reached && at_largest.recovered) << t.largest_force;
     EXPECT_EQ(at_largest.push_time, t.push_time);
+    for (double f = spec.force_step; f < t.largest_force; f += spec.force_step)
+      EXPECT_TRUE(try_push(model, ground, walker(), spec, f).recovered) << f << " below " << t.largest_force;
+    // The first rise above the answer's step fails: the scan stopped there.
+    const double first_failure = std::floor(t.largest_force / spec.force_step + 1.0) * spec.force_step;
+    EXPECT_FALSE(try_push(model, ground, walker(), spec, first_failure).recovered) << first_failure;
     EXPECT_FALSE(try_push(model, ground, walker(), spec, spec.max_force).recovered);
   }
   EXPECT_LE(r.force_quartiles[0], r.force_quartiles[1]);
   EXPECT_LE(r.force_quartiles[1], r.force_quartiles[2]);
   EXPECT_DOUBLE_EQ(r.impulse_median, r.force_quartiles[1] * spec.duration);
+}
+
+// Momentum: a horizontal push changes the walker's centre-of-mass velocity by about its impulse
+// over the walker's mass (the ground's friction takes some), in the push's direction.
+TEST(PushRecovery, APushChangesTheWalkersMomentumInItsDirection) {
+  const biped2d::Params model;
+  const terrain::Terrain2D ground = terrain_of(derive_seed(5, 0));
+  PushRecoverySpec spec = quick_spec();
+  const double impulse_speed = 200.0 * spec.duration / model.total_mass();  // 0.29 m/s
+  const PushOutcome unpushed = try_push(model, ground, walker(), spec, 0.0);
+  const PushOutcome forward = try_push(model, ground, walker(), spec, 200.0);
+  spec.direction = std::numbers::pi;
+  const PushOutcome backward = try_push(model, ground, walker(), spec, 200.0);
+  const double dv_forward = forward.com_velocity_change.x() - unpushed.com_velocity_change.x();
+  const double dv_backward = backward.com_velocity_change.x() - unpushed.com_velocity_change.x();
+  EXPECT_NEAR(dv_forward, impulse_speed, 0.35 * impulse_speed);
+  EXPECT_NEAR(dv_backward, -impulse_speed, 0.35 * impulse_speed);
+}
+
+// Where it acts: a forward push on the upper body's centre of mass, above the hip the legs hold,
+// tips the trunk forward (its angle, counter-clockwise from up, turns down); the same push at
+// the hip carries the hip forward from under the trunk, which tips back.
+TEST(PushRecovery, APushAtTheUpperBodyTipsItForwardAndAtTheHipBack) {
+  const biped2d::Params model;
+  const terrain::Terrain2D ground = terrain_of(derive_seed(5, 0));
+  PushRecoverySpec spec = quick_spec();
+  const double unpushed = try_push(model, ground, walker(), spec, 0.0).body_rate_change;
+  const double at_body = try_push(model, ground, walker(), spec, 200.0).body_rate_change - unpushed;
+  spec.at_hip = true;
+  const double at_hip = try_push(model, ground, walker(), spec, 200.0).body_rate_change - unpushed;
+  EXPECT_LT(at_body, -0.05);
+  EXPECT_GT(at_hip, 0.05);
 }
 
 TEST(PushRecovery, TheSameForEveryThreadCount) {
@@ -64,6 +105,7 @@ TEST(PushRecovery, TheSameForEveryThreadCount) {
   for (std::size_t i = 0; i < one.trials.size(); ++i) {
     EXPECT_EQ(one.trials[i].largest_force, two.trials[i].largest_force) << i;
     EXPECT_EQ(one.trials[i].push_time, two.trials[i].push_time) << i;
+    EXPECT_EQ(one.trials[i].censored, two.trials[i].censored) << i;
   }
 }
 
@@ -78,17 +120,49 @@ TEST(PushRecovery, ALongerPushIsRecoveredFromOnlyWeaker) {
   EXPECT_LT(long_push.force_quartiles[1], short_push.force_quartiles[1]);
 }
 
-// A walk that ends before the push (here the time cap, before the 1000th touchdown) has no
-// largest force: it is not counted.
-TEST(PushRecovery, AWalkThatEndsFirstReachesNoPush) {
+// The budget and the time cap end no test: a budget that runs out before the push changes
+// nothing (the measure is recovery, not economy).
+TEST(PushRecovery, NoBudgetEndsATest) {
   const biped2d::Params model;
   PushRecoverySpec spec = quick_spec();
-  spec.after_touchdowns = 1000;
-  spec.config.max_time = 2.0;
-  const PushRecoveryResult r = push_recovery(model, walker(), spec);
-  EXPECT_EQ(r.reached, 0);
-  for (const PushRecoveryTrial& t : r.trials) EXPECT_FALSE(t.reached);
+  const PushRecoveryResult free = push_recovery(model, walker(), spec);
+  spec.config.torque_budget = 50.0;
+  spec.config.max_time = 1.0;
+  const PushRecoveryResult capped = push_recovery(model, walker(), spec);
+  for (std::size_t i = 0; i < free.trials.size(); ++i)
+    EXPECT_EQ(free.trials[i].largest_force, capped.trials[i].largest_force) << i;
+}
+
+// A walker that recovers from every force to the top is censored there; one that cannot take
+// the recovery steps even unpushed (here: 50 steps in 2 s) is measured not at all; a walk that
+// has not reached the push in time, nor one cancelled, reaches none.
+TEST(PushRecovery, CensoredUnpushedFailuresAndWalksThatReachNoPush) {
+  const biped2d::Params model;
+  PushRecoverySpec spec = quick_spec();
+  spec.max_force = 1.0;
+  PushRecoveryResult r = push_recovery(model, walker(), spec);
+  EXPECT_EQ(r.censored, r.measured());
+  EXPECT_GT(r.censored, 0);
+  for (const PushRecoveryTrial& t : r.trials) EXPECT_EQ(t.largest_force, 1.0);
+
+  spec = quick_spec();
+  spec.recovery_steps = 50;
+  spec.recovery_time = 2.0;
+  r = push_recovery(model, walker(), spec);
+  EXPECT_EQ(r.reached, 3);
+  EXPECT_EQ(r.fails_unpushed, 3);
+  EXPECT_EQ(r.measured(), 0);
   EXPECT_EQ(r.force_quartiles[1], 0.0);
+
+  spec = quick_spec();
+  spec.after_touchdowns = 1000;
+  spec.reach_time = 2.0;
+  r = push_recovery(model, walker(), spec);
+  EXPECT_EQ(r.reached, 0);
+
+  const std::atomic<bool> cancelled{true};
+  r = push_recovery(model, walker(), quick_spec(), {}, &cancelled);
+  EXPECT_EQ(r.reached, 0);
 }
 
 }  // namespace
