@@ -955,16 +955,20 @@ bool MainWindow::ghost_from_file(const QString& path) {
     show_error(tr("Could not load the ghost %1: %2").arg(path, QString::fromUtf8(e.what())));
     return false;
   }
+  return set_ghost(std::move(ghost), QFileInfo(path).fileName());
+}
+
+bool MainWindow::set_ghost(control::Controller ghost, const QString& name) {
   if (ghost.model != "2d") {
     show_error(tr("%1 is a %2 walker; a ghost walks the 2D walker's terrain.")
-                   .arg(QFileInfo(path).fileName(), QString::fromStdString(ghost.model)));
+                   .arg(name, QString::fromStdString(ghost.model)));
     return false;
   }
   if (is_3d()) {
     show_error(tr("A ghost walks beside the 2D walker; open a 2D walker first."));
     return false;
   }
-  simulation_->post(cmd::SetGhost{std::move(ghost), QFileInfo(path).fileName().toStdString()});
+  simulation_->post(cmd::SetGhost{std::move(ghost), name.toStdString()});
   return true;
 }
 
@@ -1056,6 +1060,9 @@ bool MainWindow::open_run_folder(const QString& dir) {
               note_origin(label);
               statusBar()->showMessage(tr("loaded %1 from the run folder").arg(label), 5000);
             });
+    connect(run_browser_, &RunBrowser::ghost_chosen, this, [this](const control::Controller& c, const QString& label) {
+      set_ghost(c, label);
+    });
     connect(run_browser_, &RunBrowser::resume_requested, this, [this](const QString& dir) {
       show_tab(evolution_panel_);
       evolution_panel_->request_resume(dir);

@@ -111,6 +111,8 @@ class MainWindow : public QMainWindow {
   /// or the walker before hand edits against the same walker after them. The 2D walker only; a
   /// message, and no change, if the file does not load or is not a 2D walker.
   bool ghost_from_file(const QString& path);
+  /// The same for a walker at hand (the run browser's Walk beside as a ghost), named `name`.
+  bool set_ghost(control::Controller ghost, const QString& name);
   void ghost_of_this_walker();  ///< the weights as they are now
   void clear_ghost();
   /// The status bar's line about the ghost ("ghost fil.json 0.4 m ahead"), empty without one.

@@ -1,6 +1,7 @@
 #include "app/gui/run_browser.hpp"
 
 #include <QDialogButtonBox>
+#include <QFileInfo>
 #include <QFile>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -39,6 +40,10 @@ RunBrowser::RunBrowser(QWidget* parent) : QDialog(parent) {
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   QPushButton* load =
       buttons->addButton(tr("Load into the simulation"), QDialogButtonBox::ActionRole);
+  QPushButton* ghost = buttons->addButton(tr("Walk beside as a ghost"), QDialogButtonBox::ActionRole);
+  ghost->setObjectName(QStringLiteral("as_ghost"));
+  ghost->setToolTip(tr("The chosen walker walks beside the live one, on its terrain (2D; Simulation → Ghost)"));
+  connect(ghost, &QPushButton::clicked, this, [this] { choose_as_ghost(table_->currentRow()); });
   resume_ = buttons->addButton(tr("Resume the run"), QDialogButtonBox::ActionRole);
   connect(resume_, &QPushButton::clicked, this, [this] { emit resume_requested(dir_); });
   column->addWidget(buttons);
@@ -117,6 +122,12 @@ bool RunBrowser::open(const QString& dir, QString* error) {
 void RunBrowser::choose(int row) {
   if (row < 0 || row >= static_cast<int>(entries_.size())) return;
   emit controller_chosen(entries_[row].controller, entries_[row].label);
+}
+
+void RunBrowser::choose_as_ghost(int row) {
+  if (row < 0 || row >= static_cast<int>(entries_.size())) return;
+  // Named with its run, over its head: "lpd-s1: elite of generation 40".
+  emit ghost_chosen(entries_[row].controller, QFileInfo(dir_).fileName() + QStringLiteral(": ") + entries_[row].label);
 }
 
 }  // namespace walklab::gui

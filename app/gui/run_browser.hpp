@@ -29,6 +29,9 @@ class RunBrowser : public QDialog {
   int controller_count() const { return static_cast<int>(entries_.size()); }
   /// Emits controller_chosen for row `row` (what a double click or Load does).
   void choose(int row);
+  /// Emits ghost_chosen for row `row` (Walk beside as a ghost: one generation's elite beside
+  /// another's, or beside the live walker).
+  void choose_as_ghost(int row);
   widgets::FitnessChart* chart() const { return chart_; }
   /// "Resume the run": enabled for a run short of its target, its tooltip says why not otherwise.
   QPushButton* resume_button() const { return resume_; }
@@ -36,6 +39,7 @@ class RunBrowser : public QDialog {
  signals:
   void controller_chosen(const walklab::control::Controller& controller, const QString& label);
   void resume_requested(const QString& dir);
+  void ghost_chosen(const walklab::control::Controller& controller, const QString& label);
 
  private:
   struct Entry {

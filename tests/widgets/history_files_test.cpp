@@ -1,6 +1,7 @@
 // History (telemetry, scrubbing, branching), the network diagram, video recording and files.
 #include "history_files_test.hpp"
 
+#include <QFileInfo>
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSlider>
@@ -272,6 +273,12 @@ void HistoryFilesTest::run_folder_browser_loads_controller() {
       io::load_controller((run + QStringLiteral("/best.json")).toStdString());
   browser->choose(0);
   QTRY_VERIFY(w->simulation().snapshot()->controller.networks[0].walk == best.networks[0].walk);
+  // Any of its walkers walks beside the live one as a ghost, named with its run.
+  browser->choose_as_ghost(1);
+  QTRY_VERIFY(w->simulation().snapshot()->ghost.has_value());
+  QVERIFY2(QString::fromStdString(w->simulation().snapshot()->ghost->controller_name)
+               .startsWith(QFileInfo(run).fileName() + QStringLiteral(": ")),
+           w->simulation().snapshot()->ghost->controller_name.c_str());
 
   // A run at its target cannot be resumed; given a new one (evolve --resume --generations), the
   // browser's Resume goes on with it in the Evolution tab.
