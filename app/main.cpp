@@ -13,7 +13,7 @@
 
 namespace {
 constexpr const char* kHeadless =
-    "headless commands: simulate, evaluate, evolve, prune, tournament, record, plot, calibrate, "
+    "headless commands: simulate, evaluate, perturb, evolve, prune, tournament, record, plot, calibrate, "
     "controller, bench (walklab --help)";
 
 // `walklab FILE.json`: the desktop on that controller rather than a command.
