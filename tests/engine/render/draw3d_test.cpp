@@ -253,20 +253,24 @@ TEST(Draw3D, AFrameIsNotBlankAndShowsTheWalkerWhereItProjects) {
   EXPECT_GT(swing, 100);
 }
 
+// The pixels of `scene` drawn within `tolerance` of `colour` (BGR), by the camera following it.
+int pixels_near(const biped3d::Scene3D& scene, const DrawOptions3D& options, const cv::Scalar& colour,
+                double tolerance) {
+  cv::Mat image(kFrameSize, CV_8UC3), near;
+  draw(scene, follow_camera(scene, kFrameSize), options, image);
+  const cv::Scalar spread(tolerance, tolerance, tolerance);
+  cv::inRange(image, colour - spread, colour + spread, near);
+  return cv::countNonZero(near);
+}
+
 // A push acting on the torso is a magenta arrow into it, as in 2D; switched off, none.
 TEST(Draw3D, APushIsAnArrowIntoTheTorso) {
   Walking3D w;
   w.advance(0.3);
   biped3d::Scene3D scene = trial::snapshot(w.trial);
-  const OrbitCamera camera = follow_camera(scene, kFrameSize);
   DrawOptions3D options;
   options.overlays = false;
-  const auto magenta = [&](const biped3d::Scene3D& s) {
-    cv::Mat image(kFrameSize, CV_8UC3), near;
-    draw(s, camera, options, image);
-    cv::inRange(image, cv::Scalar(150, 20, 180), cv::Scalar(190, 60, 220), near);
-    return cv::countNonZero(near);
-  };
+  const auto magenta = [&](const biped3d::Scene3D& s) { return pixels_near(s, options, cv::Scalar(170, 40, 200), 20); };
   const int before = magenta(scene);
   scene.pushes.push_back({shape(scene, "torso").centre, biped3d::Vec3(0.0, 200.0, 0.0)});  // 200 N to the left
   EXPECT_GT(magenta(scene), before + 100);
@@ -280,16 +284,9 @@ TEST(Draw3D, TheMouseSpringIsADashedLineToItsTarget) {
   Walking3D w;
   w.advance(0.3);
   biped3d::Scene3D scene = trial::snapshot(w.trial);
-  const OrbitCamera camera = follow_camera(scene, kFrameSize);
   DrawOptions3D options;
   options.overlays = false;
-  const cv::Scalar colour = options.style.spring;
-  const auto spring_pixels = [&](const biped3d::Scene3D& s) {
-    cv::Mat image(kFrameSize, CV_8UC3), near;
-    draw(s, camera, options, image);
-    cv::inRange(image, colour - cv::Scalar(15, 15, 15), colour + cv::Scalar(15, 15, 15), near);
-    return cv::countNonZero(near);
-  };
+  const auto spring_pixels = [&](const biped3d::Scene3D& s) { return pixels_near(s, options, options.style.spring, 15); };
   const int before = spring_pixels(scene);
   const biped3d::Vec3 grab = shape(scene, "torso").centre;
   scene.spring = biped3d::Scene3D::Spring{grab, grab + biped3d::Vec3(0.0, 0.6, 0.3)};
