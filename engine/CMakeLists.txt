@@ -36,6 +36,12 @@ add_library(walklab_io STATIC
 )
 target_link_libraries(walklab_io PUBLIC walklab_core walklab_biped2d walklab_control nlohmann_json::nlohmann_json)
 walklab_precompile(walklab_io <nlohmann/json.hpp> <Eigen/Core> <string> <vector>)
+# libFuzzer's coverage (tests/fuzz) only where the fuzzer looks, the loaders: on every target,
+# its call at each comparison (trace-cmp) nearly doubled the ASan tests of the physics and
+# evolution (measured: 101 s to 55 s of the test command's ASan step on 2 cores).
+if(WALKLAB_FUZZ)
+  target_compile_options(walklab_io PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 add_library(walklab_control STATIC
   control/controller.cpp
