@@ -90,16 +90,27 @@ target_link_libraries(walklab_analysis PUBLIC walklab_trial nlohmann_json::nlohm
 add_library(walklab_analysis3d STATIC analysis/strides3d.cpp)
 target_link_libraries(walklab_analysis3d PUBLIC walklab_analysis walklab_trial3d)
 
-# Drawing (OpenCV) and video: the only engine target that sees OpenCV.
+# Drawing (OpenCV) and video: the only engine targets that see OpenCV.
+# Image and video files go through a module that the first file loads (render/media_module.cpp
+# says why), built beside the walklab executable, where render/media.cpp looks first; its path
+# in this build is compiled in for the test executables elsewhere.
+add_library(walklab_media MODULE render/media_module.cpp)
+target_link_libraries(walklab_media PRIVATE walklab_core opencv_core opencv_imgcodecs opencv_videoio)
+target_include_directories(walklab_media SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+set_target_properties(walklab_media PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/app)
+
 add_library(walklab_render STATIC
   render/scene2d.cpp
   render/draw2d.cpp
   render/draw3d.cpp
   render/overlay.cpp
   render/video_writer.cpp
+  render/media.cpp
   render/strip2d.cpp
   render/plot.cpp
   render/figures.cpp
 )
-target_link_libraries(walklab_render PUBLIC walklab_trial walklab_analysis opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+target_link_libraries(walklab_render PUBLIC walklab_trial walklab_analysis opencv_core opencv_imgproc PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(walklab_render PRIVATE WALKLAB_MEDIA_MODULE="$<TARGET_FILE:walklab_media>")
+add_dependencies(walklab_render walklab_media)
 target_include_directories(walklab_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

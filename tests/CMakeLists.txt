@@ -48,8 +48,7 @@ endif()
 # End-to-end tests of the walklab executable.
 add_executable(cli_tests app/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
-                                        opencv_core opencv_imgproc opencv_videoio)  # reads back recorded videos
-target_include_directories(cli_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+                                        walklab_render)  # reads back recorded videos
 target_compile_definitions(cli_tests PRIVATE WALKLAB_BINARY="$<TARGET_FILE:walklab>" WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}"
                                              WALKLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/engine/analysis/data")
 add_dependencies(cli_tests walklab)

@@ -12,7 +12,6 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "analysis/density_map.hpp"
@@ -27,6 +26,7 @@
 #include "core/error.hpp"
 #include "io/controller_json.hpp"
 #include "render/figures.hpp"
+#include "render/media.hpp"
 
 namespace walklab::app {
 namespace {
@@ -44,13 +44,7 @@ cv::Size parse_size(const std::string& text, cv::Size fallback) {
 }
 
 void write_png(const std::string& path, const cv::Mat& image) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception&) {
-    ok = false;
-  }
-  if (!ok) throw InputError(path + ": cannot write the figure (a .png in a writable folder?)");
+  if (!render::write_image(path, image)) throw InputError(path + ": cannot write the figure (a .png in a writable folder?)");
 }
 
 int plot_fitness(const PlotOptions& o) {

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 
 #include "app/commands/common.hpp"
@@ -15,6 +14,7 @@
 #include "io/controller_json.hpp"
 #include "render/draw2d.hpp"
 #include "render/draw3d.hpp"
+#include "render/media.hpp"
 #include "render/strip2d.hpp"
 #include "render/video_writer.hpp"
 #include "trial/trial3d.hpp"
@@ -134,13 +134,7 @@ Recording record_2d(const RecordOptions& o, const control::Controller& controlle
   if (!o.strip.empty()) {
     advance_to(duration);
     const cv::Mat strip = render::draw_strip(strip_frames);
-    bool written = false;
-    try {
-      written = cv::imwrite(o.strip, strip);
-    } catch (const cv::Exception&) {
-      written = false;
-    }
-    if (!written)
+    if (!render::write_image(o.strip, strip))
       throw InputError(o.strip + ": cannot write the strip image (a .png in a writable folder?)");
   }
   return {trial.result(),
@@ -197,7 +191,7 @@ int run_record(const RecordOptions& o) {
         !folder.empty() && !std::filesystem::is_directory(folder))
       throw InputError(file + ": no such folder");
   // Before minutes of rendering, not after them.
-  if (!o.strip.empty() && !cv::haveImageWriter(o.strip))
+  if (!o.strip.empty() && !render::can_write_image(o.strip))
     throw InputError("--strip: " + o.strip + ": not an image type WalkLab writes; give .png");
 
   // The model follows the controller (as simulate and evaluate do); --model 3d asks for a 3D one

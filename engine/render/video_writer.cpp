@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include "core/error.hpp"
+#include "render/media_api.hpp"
+#include "render/media.hpp"
 
 namespace walklab::render {
 
@@ -41,12 +43,10 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, double fps, cv::Size
 }
 
 bool VideoWriter::try_open(const std::filesystem::path& path, const char* fourcc) {
-  const int code = cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]);
   std::error_code ignored;
   const bool existed = std::filesystem::exists(path, ignored);
-  if (!writer_.open(path.string(), cv::CAP_FFMPEG, code, fps_, size_, true) ||
-      !writer_.isOpened()) {
-    writer_.release();
+  writer_ = media::api().open_writer(path.c_str(), fourcc, fps_, size_.width, size_.height);
+  if (!writer_) {
     // A failed open may leave an empty file behind: remove it, but never a file that was there
     // before (an earlier take of the same name when H.264 falls back to MJPG).
     if (!existed) std::filesystem::remove(path, ignored);
@@ -59,12 +59,15 @@ bool VideoWriter::try_open(const std::filesystem::path& path, const char* fourcc
 
 void VideoWriter::write(const cv::Mat& frame) {
   assert(frame.type() == CV_8UC3 && frame.size() == size_);
-  writer_.write(frame);
+  if (!writer_) return;  // closed: nothing more goes into the file
+  media::api().write_frame(writer_, frame);
   ++frames_;
 }
 
 void VideoWriter::close() {
-  writer_.release();
+  if (!writer_) return;
+  media::api().close_writer(writer_);
+  writer_ = nullptr;
 }
 
 }  // namespace walklab::render

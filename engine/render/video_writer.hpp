@@ -1,12 +1,11 @@
 #pragma once
 // Writes frames to a video file through OpenCV's FFMPEG backend (DESIGN.md: `avc1` in .mp4 is
-// H.264; MJPG in .avi is the fallback that always works). `walklab record` and the GUI's
-// recorder both use it.
+// H.264; MJPG in .avi is the fallback that always works), in the media module that the first
+// video loads (render/media.hpp). `walklab record` and the GUI's recorder both use it.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 #include <string>
 
 namespace walklab::render {
@@ -30,10 +29,13 @@ class VideoWriter {
   /// nothing opens (an unwritable folder, a size the codec rejects). `allow_h264` false skips H.264 as if no
   /// encoder were present (tests of the fallback; a user's choice of a simpler file).
   VideoWriter(const std::filesystem::path& path, double fps, cv::Size size, bool allow_h264 = true);
+  ~VideoWriter() { close(); }
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
 
   /// Appends a frame (CV_8UC3, BGR, of the size given at opening; a bug otherwise).
   void write(const cv::Mat& frame);
-  /// Finishes the file; the destructor does it too.
+  /// Finishes the file (once; later calls do nothing); the destructor does it too.
   void close();
 
   const std::filesystem::path& path() const {
@@ -47,7 +49,7 @@ class VideoWriter {
  private:
   bool try_open(const std::filesystem::path& path, const char* fourcc);
 
-  cv::VideoWriter writer_;
+  void* writer_ = nullptr;  ///< the module's writer; null before opening and after close()
   std::filesystem::path path_;
   std::string codec_;
   cv::Size size_;

@@ -12,7 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+
+#include "render/media.hpp"
 
 namespace {
 
@@ -399,10 +400,7 @@ TEST(Cli, RecordsThe3DWalker) {
   EXPECT_EQ(j["model"], "3d");
   EXPECT_EQ(j["frames"], 10);  // 0.5 s at 20 fps
   // Read back: the frames and size asked for, and the walker moves.
-  cv::VideoCapture capture(j["path"].get<std::string>(), cv::CAP_FFMPEG);
-  ASSERT_TRUE(capture.isOpened());
-  std::vector<cv::Mat> frames;
-  for (cv::Mat f; capture.read(f);) frames.push_back(f.clone());
+  const std::vector<cv::Mat> frames = walklab::render::read_video(j["path"].get<std::string>());
   ASSERT_EQ(frames.size(), 10u);
   EXPECT_EQ(frames[0].cols, 320);
   EXPECT_EQ(frames[0].rows, 240);
@@ -446,9 +444,10 @@ TEST(Cli, RecordsThe3DWalker) {
   const std::string brief = " -c " + controller + " --duration 0.05 --fps 20 --size 160x120 -q --out ";
   ASSERT_EQ(run("record" + brief + front.string()).exit_code, 0);
   ASSERT_EQ(run("record --azimuth 90 --elevation 5" + brief + side.string()).exit_code, 0);
-  cv::VideoCapture fa(front.string(), cv::CAP_FFMPEG), sa(side.string(), cv::CAP_FFMPEG);
-  cv::Mat f, g, d;
-  ASSERT_TRUE(fa.read(f) && sa.read(g));
+  const auto fa = walklab::render::read_video(front, 1), sa = walklab::render::read_video(side, 1);
+  ASSERT_TRUE(fa.size() == 1 && sa.size() == 1);
+  const cv::Mat &f = fa[0], &g = sa[0];
+  cv::Mat d;
   cv::absdiff(f, g, d);
   EXPECT_GT(cv::sum(d)[0] + cv::sum(d)[1] + cv::sum(d)[2], 10.0 * 160 * 120);
   const CliRun flat = run("record --azimuth 90 -c " + kAssets + "/controllers/sil.json --out " +
@@ -471,9 +470,10 @@ TEST(Cli, RecordsAGhostWalkerBehindTheFirst) {
   EXPECT_EQ(j["ghost"]["controller"], fil);
   EXPECT_GT(j["ghost"]["distance_m"].get<double>(), 0.0);
   const auto ghost_pixels = [](const std::filesystem::path& video) {
-    cv::VideoCapture capture(video.string(), cv::CAP_FFMPEG);
-    cv::Mat frame, near;
-    for (int k = 0; k < 4; ++k) capture.read(frame);  // 0.3 s: both walking
+    const std::vector<cv::Mat> frames = walklab::render::read_video(video, 4);
+    if (frames.size() < 4) return -1;
+    const cv::Mat& frame = frames[3];  // 0.3 s: both walking
+    cv::Mat near;
     cv::inRange(frame, cv::Scalar(180, 145, 115), cv::Scalar(230, 195, 165), near);  // around the ghost's stance leg
     return cv::countNonZero(near);
   };
@@ -493,9 +493,9 @@ TEST(Cli, RecordsWithoutOverlaysAndRefusesABadStripAtOnce) {
   ASSERT_EQ(run("record" + common + with.string()).exit_code, 0);
   const CliRun clean = run("record --no-overlays" + common + without.string());
   ASSERT_EQ(clean.exit_code, 0) << clean.err;
-  cv::VideoCapture a(with.string(), cv::CAP_FFMPEG), b(without.string(), cv::CAP_FFMPEG);
-  cv::Mat fa, fb;
-  ASSERT_TRUE(a.read(fa) && b.read(fb));
+  const auto a = walklab::render::read_video(with, 1), b = walklab::render::read_video(without, 1);
+  ASSERT_TRUE(a.size() == 1 && b.size() == 1);
+  const cv::Mat &fa = a[0], &fb = b[0];
   cv::Mat diff;
   cv::absdiff(fa, fb, diff);
   cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);

@@ -13,13 +13,13 @@
 #include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 #include <string>
 #include <thread>
 
 #include "control/biped3d_inputs.hpp"
 #include "io/biped3d_json.hpp"
 #include "io/controller_json.hpp"
+#include "render/media.hpp"
 
 namespace walklab::gui {
 namespace {
@@ -91,10 +91,7 @@ TEST(LiveSim3D, RecordsTheLiveTrialToAVideoOfMovingFramesUntilStopped) {
   EXPECT_NE(s->message.find("recorded"), std::string::npos) << s->message;
 
   // Read back: the frames written, of the size asked, and they change as the walker moves.
-  cv::VideoCapture video(path.string());
-  ASSERT_TRUE(video.isOpened());
-  std::vector<cv::Mat> frames;
-  for (cv::Mat frame; video.read(frame);) frames.push_back(frame.clone());
+  const std::vector<cv::Mat> frames = render::read_video(path);
   ASSERT_GE(frames.size(), 10u);
   EXPECT_EQ(frames.front().cols, 160);
   EXPECT_EQ(frames.front().rows, 120);

@@ -17,12 +17,12 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 #include <unistd.h>
 
 #include "control/biped2d_inputs.hpp"
 #include "io/biped2d_json.hpp"
 #include "io/controller_json.hpp"
+#include "render/media.hpp"
 
 namespace walklab::gui {
 namespace {
@@ -682,10 +682,7 @@ TEST(LiveSim, AVideoShowsAPushWhileItActs) {
   }).join();
   ASSERT_TRUE(sim.wait_applied(seq, kWait));
   ASSERT_TRUE(sim.wait_applied(sim.post(cmd::StopRecording{}), kWait));
-  cv::VideoCapture capture(path.string(), cv::CAP_FFMPEG);
-  ASSERT_TRUE(capture.isOpened());
-  std::vector<cv::Mat> frames;
-  for (cv::Mat f; capture.read(f);) frames.push_back(f.clone());
+  const std::vector<cv::Mat> frames = render::read_video(path);
   ASSERT_GE(frames.size(), 10u);
   const auto magenta_pixels = [](const cv::Mat& frame) {
     cv::Mat near;

@@ -4,12 +4,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "analysis/survival.hpp"
 #include "app/commands.hpp"
 #include "control/controller.hpp"
 #include "io/controller_json.hpp"
+#include "render/media.hpp"
 #include "core/error.hpp"
 #include "trial/evaluate.hpp"
 
@@ -53,7 +53,7 @@ TEST(Plot, FitnessFromRunFolders) {
   EXPECT_EQ(j["runs"], 2);
   EXPECT_EQ(j["generations"], 30);
   EXPECT_DOUBLE_EQ(j["best_final"].get<double>(), 34.5);
-  const cv::Mat png = cv::imread(o.out);
+  const cv::Mat png = render::read_image(o.out);
   EXPECT_EQ(png.size(), cv::Size(800, 500));
   std::filesystem::remove_all(dir);
 }
@@ -86,7 +86,7 @@ TEST(Plot, PhasesStitchLpdFilAndPruning) {
   EXPECT_EQ(j["phases"][2]["end"], 66.0);  // 50 + 16 pruning generations (0 to 15)
   EXPECT_EQ(j["phases"][3]["name"], "post-pruning");
   EXPECT_EQ(j["phases"][3]["end"], 75.0);
-  EXPECT_FALSE(cv::imread(o.out).empty());
+  EXPECT_FALSE(render::read_image(o.out).empty());
   o.phases = {"FIL"};
   EXPECT_THROW(run_plot(o), InputError);
   std::filesystem::remove_all(dir);
@@ -124,7 +124,7 @@ TEST(Plot, OptimizersCompareAtEqualEvaluations) {
   EXPECT_DOUBLE_EQ(j["series"][0]["last10_fall_percent"].get<double>(), 25.0);
   EXPECT_EQ(j["series"][1]["evaluations"], 200);
   EXPECT_DOUBLE_EQ(j["series"][1]["last10_mean"].get<double>(), 0.5 * 44.5);  // generations 40 to 49
-  EXPECT_EQ(cv::imread(o.out).size(), cv::Size(900, 500));
+  EXPECT_EQ(render::read_image(o.out).size(), cv::Size(900, 500));
   o.up_to = 1;  // nothing within one evaluation
   EXPECT_THROW(run_plot(o), InputError);
   o.up_to = 0;
@@ -143,7 +143,7 @@ TEST(Plot, DensityFromTrials) {
   o.out = (dir / "density.png").string();
   const nlohmann::json j = run_json(o);
   EXPECT_GE(j["strides"].get<int>(), 30);
-  EXPECT_FALSE(cv::imread(o.out).empty());
+  EXPECT_FALSE(render::read_image(o.out).empty());
   // A walker that never strides: no strides is an input error that says so.
   o.controller = asset_path("controllers/lpd-bootstrap.json");
   o.max_trials = 4;
@@ -164,7 +164,7 @@ TEST(Plot, TransitionsOfOneTrial) {
   EXPECT_FALSE(j["fell"].get<bool>());
   EXPECT_GT(j["transitions"]["cmt"].get<double>(),
             j["transitions"]["simplest_walker_cmt"]["pre_emptive_push_off"].get<double>());
-  EXPECT_EQ(cv::imread(o.out).size(), cv::Size(900, 500));
+  EXPECT_EQ(render::read_image(o.out).size(), cv::Size(900, 500));
   // The trial's options are simulate's: a work budget of 1500 J ends it sooner.
   o.trial.work_budget = true;
   o.trial.budget = 1500.0;
@@ -196,7 +196,7 @@ TEST(Plot, RoughnessSweepsWalkersOverTheSameTerrains) {
   EXPECT_EQ(j["walkers"][0]["points"][0]["roughness"].get<double>(), 0.0);
   EXPECT_EQ(j["walkers"][1]["label"], "again");
   EXPECT_EQ(j["walkers"][0]["points"], j["walkers"][1]["points"]);  // the same walker, the same terrains
-  EXPECT_EQ(cv::imread(o.out).size(), cv::Size(1600, 650));
+  EXPECT_EQ(render::read_image(o.out).size(), cv::Size(1600, 650));
   std::ifstream csv(o.csv);
   int lines = 0;
   for (std::string line; std::getline(csv, line);) ++lines;
@@ -250,7 +250,7 @@ TEST(Plot, LedgerIsTheEvaluationsWorkDestination) {
   EXPECT_NEAR(w["limits"].get<double>(), expected.limits, 1e-12) << w;
   EXPECT_GT(expected.ground_heels, 0.0);
   EXPECT_EQ(j["walkers"][0]["budget"].get<double>(), 3000.0);  // the LPD walker's paper budget
-  EXPECT_EQ(cv::imread(o.out).cols, 1400);
+  EXPECT_EQ(render::read_image(o.out).cols, 1400);
   // A 3D walker has no such ledger here.
   o.walkers = {asset_path("controllers/3d-bootstrap.json")};
   EXPECT_THROW(run_plot(o), InputError);
@@ -267,7 +267,7 @@ TEST(Plot, SurvivalFromTableWritesCsvToo) {
   const nlohmann::json j = run_json(o);
   EXPECT_EQ(j["rows"], 16);
   EXPECT_EQ(j["columns"], 6);
-  EXPECT_FALSE(cv::imread(o.out).empty());
+  EXPECT_FALSE(render::read_image(o.out).empty());
   EXPECT_TRUE(std::filesystem::exists(o.csv));
   std::filesystem::remove_all(dir);
 }

@@ -4,11 +4,10 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
+#include "render/media.hpp"
 
 namespace walklab::app {
 namespace {
@@ -34,11 +33,7 @@ RecordOptions options(const std::filesystem::path& out) {
 }
 
 std::vector<cv::Mat> read_all(const std::filesystem::path& path) {
-  cv::VideoCapture capture(path.string(), cv::CAP_FFMPEG);
-  std::vector<cv::Mat> frames;
-  cv::Mat f;
-  while (capture.read(f)) frames.push_back(f.clone());
-  return frames;
+  return render::read_video(path);
 }
 
 double mean_abs_difference(const cv::Mat& a, const cv::Mat& b) {
@@ -62,7 +57,7 @@ TEST(Record, VideoHasTheFramesAndSizeAskedForAndChanges) {
     EXPECT_GT(mean_abs_difference(frames[i - 1], frames[i]), 0.05);
   EXPECT_GT(mean_abs_difference(frames.front(), frames.back()), 0.5);
   // The strip: figures at 0, 0.5 and 1 s side by side, wider than tall.
-  const cv::Mat strip = cv::imread(o.strip);
+  const cv::Mat strip = render::read_image(o.strip);
   ASSERT_FALSE(strip.empty());
   EXPECT_GT(strip.cols, strip.rows / 2);
   std::filesystem::remove_all(dir);

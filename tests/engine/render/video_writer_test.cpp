@@ -5,9 +5,9 @@
 
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "core/error.hpp"
+#include "render/media.hpp"
 #include "support/image_compare.hpp"
 
 namespace walklab::render {
@@ -32,11 +32,7 @@ cv::Mat moving_disc(cv::Size size, int i) {
 }
 
 std::vector<cv::Mat> read_all(const std::filesystem::path& path) {
-  cv::VideoCapture capture(path.string(), cv::CAP_FFMPEG);
-  std::vector<cv::Mat> frames;
-  cv::Mat f;
-  while (capture.read(f)) frames.push_back(f.clone());
-  return frames;
+  return render::read_video(path);
 }
 
 void expect_round_trip(const std::filesystem::path& path, const char* codec, bool allow_h264) {

@@ -1,0 +1,83 @@
+// The media module: OpenCV's imgcodecs and videoio behind the functions of render/media_api.hpp.
+// On Debian 12 those two libraries bring 250 shared objects with them (FFmpeg, GStreamer, GDAL),
+// and loading them took 0.3 s of every start of walklab and of every test process, most of it
+// spent resolving symbols. Loaded with dlopen when the first image or video is read or written,
+// they cost that only where a file is made.
+#include <exception>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "render/media_api.hpp"
+
+namespace {
+
+using walklab::render::media::Api;
+
+void* open_writer(const char* path, const char* fourcc, double fps, int width, int height) {
+  auto* writer = new cv::VideoWriter;
+  const int code = cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]);
+  if (writer->open(path, cv::CAP_FFMPEG, code, fps, cv::Size(width, height), true) &&
+      writer->isOpened())
+    return writer;
+  delete writer;
+  return nullptr;
+}
+
+void write_frame(void* writer, const cv::Mat& frame) {
+  static_cast<cv::VideoWriter*>(writer)->write(frame);
+}
+
+void close_writer(void* writer) {
+  delete static_cast<cv::VideoWriter*>(writer);  // releases, which finishes the file
+}
+
+void* open_reader(const char* path) {
+  auto* reader = new cv::VideoCapture;
+  if (reader->open(path, cv::CAP_FFMPEG) && reader->isOpened()) return reader;
+  delete reader;
+  return nullptr;
+}
+
+bool read_frame(void* reader, cv::Mat& frame) {
+  return static_cast<cv::VideoCapture*>(reader)->read(frame);
+}
+
+void close_reader(void* reader) {
+  delete static_cast<cv::VideoCapture*>(reader);
+}
+
+bool write_image(const char* path, const cv::Mat& image) {
+  try {
+    return cv::imwrite(path, image);
+  } catch (const cv::Exception&) {
+    return false;  // an extension no encoder takes
+  }
+}
+
+bool read_image(const char* path, cv::Mat& image) {
+  try {
+    image = cv::imread(path);
+  } catch (const cv::Exception&) {
+    image.release();
+  }
+  return !image.empty();
+}
+
+bool can_write_image(const char* path) {
+  try {
+    return cv::haveImageWriter(path);
+  } catch (const cv::Exception&) {
+    return false;
+  }
+}
+
+constexpr Api kApi{walklab::render::media::kApiVersion,
+                   open_writer, write_frame, close_writer,
+                   open_reader, read_frame,  close_reader,
+                   write_image, read_image,  can_write_image};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const Api* walklab_media_api() {
+  return &kApi;
+}
