@@ -16,23 +16,27 @@ namespace walklab::gui {
 /// walker's step. A push of `every_trial` (no trigger) acts at trial time `delay` in the trial it
 /// is given to, if that time is still to come, and in every trial after it (a reset, a restart,
 /// a new terrain), until cancel_all(): the same push at the same moment of every trial, so that
-/// two walkers, or a walker before and after an edit, meet it alike.
+/// two walkers, or a walker before and after an edit, meet it alike. The same push of every
+/// trial given twice (a second click of Push) is one push, not two forces at once.
 template <class Push>
 class PushSchedule {
  public:
   static constexpr double kMinSwing = 0.05;  ///< [s], as trial::Trial2D counts strikes
 
-  /// A push given at simulated time `now` [s].
-  void add(const Push& push, double now) {
+  /// A push given at simulated time `now` [s]. False for a push of every trial that is given
+  /// already, which changes nothing.
+  bool add(const Push& push, double now) {
     if (push.every_trial && push.trigger_leg < 0) {
+      if (std::find(standing_.begin(), standing_.end(), push) != standing_.end()) return false;
       standing_.push_back(push);
       if (now + clock_offset_ <= push.delay + 1e-9)
         pushes_.push_back(Active{push, push.delay - clock_offset_, false});
-      return;
+      return true;
     }
     Active a{push, 0.0, push.trigger_leg >= 0};
     if (!a.waiting) a.start_time = now + push.delay;
     pushes_.push_back(a);
+    return true;
   }
   /// A new trial, or a branch from time `now` of a trial, the feet as they are in it: the pushes
   /// given go, those of every trial still to come wait for their times. `clock_offset` [s] is

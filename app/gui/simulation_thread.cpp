@@ -121,7 +121,7 @@ void SimulationThread::apply(Command& command) {
           drag_.reset();
           drag_has_last_ = false;
         } else if constexpr (std::is_same_v<T, cmd::Push>) {
-          pushes_.add(c, trial_->state().time);
+          if (!pushes_.add(c, trial_->state().time)) say("that push is given for every trial already");
         } else if constexpr (std::is_same_v<T, cmd::CancelPushes>) {
           const int given = pushes_.pending() + pushes_.every_trial();
           pushes_.cancel_all();

@@ -39,6 +39,7 @@ namespace walklab::gui {
 struct BodyPoint {
   int segment = biped2d::kBodyAngle;
   double fraction = 0.5;
+  bool operator==(const BodyPoint&) const = default;
 };
 
 /// World position of a BodyPoint for coordinates `q`.
@@ -71,6 +72,7 @@ struct Push {
   double delay = 0.0;
   int trigger_leg = -1;
   bool every_trial = false;
+  bool operator==(const Push&) const = default;
 };
 /// Records the live trial to a video (render::VideoWriter: .mp4 H.264, MJPG .avi fallback): a
 /// frame every slow_motion / fps seconds of simulated time, so 0.25 plays four times slower.

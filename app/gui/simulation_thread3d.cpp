@@ -92,7 +92,7 @@ void SimulationThread3D::apply(Command3D& command) {
         } else if constexpr (std::is_same_v<T, cmd::ClearDrag>) {
           drag_.reset();
         } else if constexpr (std::is_same_v<T, cmd::Push3D>) {
-          pushes_.add(c, trial_->sensors().time);
+          if (!pushes_.add(c, trial_->sensors().time)) say("that push is given for every trial already");
         } else if constexpr (std::is_same_v<T, cmd::CancelPushes>) {
           const int given = pushes_.pending() + pushes_.every_trial();
           pushes_.cancel_all();

@@ -50,6 +50,7 @@ struct Push3D {
   double delay = 0.0;
   int trigger_leg = -1;
   bool every_trial = false;  ///< at trial time `delay` of every trial, as cmd::Push's
+  bool operator==(const Push3D&) const = default;
 };
 /// The mouse spring in 3D (MuJoCo-viewer style, as the 2D SetDrag): pulls the point of `body`
 /// (biped3d::Body; a hip link pulls the torso it rides on) that was at `grab` [m, world] when

@@ -596,7 +596,10 @@ TEST(PushSchedule, APushOfEveryTrialActsAtItsTimeInEachTrialUntilCancelled) {
   at_half.every_trial = true;
   at_half.delay = 0.5;
   at_half.duration = 0.1;
-  pushes.add(at_half, 0.2);
+  EXPECT_TRUE(pushes.add(at_half, 0.2));
+  EXPECT_FALSE(pushes.add(at_half, 0.25));  // given twice: one push, not twice the force
+  EXPECT_EQ(pushes.every_trial(), 1);
+  EXPECT_EQ(pushes.pending(), 1);
   EXPECT_EQ(acting_at(0.45), 0);
   EXPECT_EQ(acting_at(0.55), 1);
   pushes.after_step({true, true}, 0.61);
@@ -640,10 +643,13 @@ TEST(LiveSim, APushOfEveryTrialMeetsEachTrialAlike) {
   push.delay = 0.2;
   push.every_trial = true;
   sim.post(push);
+  sim.post(push);  // a second click of Push: the same push, once
   std::uint64_t seq = sim.post(cmd::Step{2500});
   ASSERT_TRUE(sim.wait_applied(seq, kWait));
   const auto first = sim.snapshot();
   EXPECT_EQ(first->every_trial_pushes, 1);
+  EXPECT_NE(first->message.find("already"), std::string::npos) << first->message;
+  EXPECT_NEAR(sim.history().at(25)->external_force, 300.0, 1e-6);
   sim.post(cmd::Reset{});
   seq = sim.post(cmd::Step{2500});
   ASSERT_TRUE(sim.wait_applied(seq, kWait));
