@@ -41,13 +41,6 @@ Direction parse_direction(const std::string& text) {
   return {text + "°", degrees * std::numbers::pi / 180.0};
 }
 
-// "the 6th touchdown"
-std::string ordinal(int n) {
-  const int tens = n % 100;
-  const char* suffix = tens >= 11 && tens <= 13 ? "th" : n % 10 == 1 ? "st" : n % 10 == 2 ? "nd" : n % 10 == 3 ? "rd" : "th";
-  return std::to_string(n) + suffix;
-}
-
 }  // namespace
 
 int run_perturb(const PerturbOptions& o) {
@@ -76,7 +69,6 @@ int run_perturb(const PerturbOptions& o) {
   spec.tolerance = o.tolerance;
   spec.recovery_steps = o.recovery_steps;
   spec.recovery_time = o.recovery_time;
-  const std::string where = spec.at_hip ? "the hip" : "the upper body's centre of mass";
 
   const int total = static_cast<int>(controllers.size() * directions.size()) * o.trials;
   ProgressBar bar("perturb", total, o.progress);
@@ -90,11 +82,7 @@ int run_perturb(const PerturbOptions& o) {
     trial_options.controller = o.controllers[k];
     spec.config = trial_config(trial_options, controllers[k]);  // its rules; no budget or cap ends a test
     nlohmann::json out_directions = nlohmann::json::array();
-    text << o.controllers[k] << ": " << o.trials << (o.trials == 1 ? " terrain" : " terrains") << " (seed " << o.seed
-         << ", roughness " << std::setprecision(2) << o.roughness << "), a push of " << std::setprecision(3)
-         << o.push_duration << " s on " << where << " " << o.phase << " s after the " << ordinal(o.after_touchdowns)
-         << " touchdown; the largest it recovers from (" << o.recovery_steps << " steps without a fall within "
-         << std::setprecision(0) << o.recovery_time << " s):\n";
+    text << o.controllers[k] << ": " << analysis::describe(spec) << ":\n";
     for (const Direction& d : directions) {
       spec.direction = d.radians;
       const analysis::PushRecoveryResult r = analysis::push_recovery(params, controllers[k], spec, [&](int done, int) {

@@ -24,7 +24,9 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
+#include <cmath>
 #include <limits>
+#include <numbers>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -637,7 +639,7 @@ void MainWindow::wire() {
                                .arg(r.measured())
                                .arg(r.trials.size());
             if (r.censored > 0) text += tr("; %1 recovered from every force to 3000 N").arg(r.censored);
-            push_panel_->on_largest_finished(text);
+            push_panel_->on_largest_finished(text + QLatin1Char('\n') + largest_asked_);
           });
 }
 
@@ -665,6 +667,17 @@ void MainWindow::find_largest_push(const widgets::PushSpec& p, int terrains) {
     push_panel_->on_largest_finished(error);
     return;
   }
+  // The result says what was asked, as walklab perturb's header does: a number to copy into
+  // notes is worth little without its push, terrains and rules.
+  const double degrees = spec.direction * 180.0 / std::numbers::pi;
+  const QString direction = std::abs(degrees) < 0.5           ? tr("forward")
+                            : std::abs(std::abs(degrees) - 180.0) < 0.5 ? tr("backward")
+                            : std::abs(degrees - 90.0) < 0.5           ? tr("up")
+                            : std::abs(degrees + 90.0) < 0.5           ? tr("down")
+                                                                       : tr("%1°").arg(degrees, 0, 'f', 0);
+  largest_asked_ = tr("%1 pushes on %2; %3")
+                       .arg(direction, QString::fromStdString(analysis::describe(spec)),
+                            QString::fromStdString(trial::describe_rules(spec.config, controller.topology)));
   push_panel_->on_largest_started();
 }
 

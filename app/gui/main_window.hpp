@@ -269,6 +269,7 @@ class MainWindow : public QMainWindow {
   QLabel* status_ghost_ = nullptr;  ///< ghost_text(), while a ghost walks
   QMenu* ghost_menu_ = nullptr;     ///< Simulation → Ghost (2D only)
   PushRecoveryRunner* push_recovery_ = nullptr;  ///< Find the largest push
+  QString largest_asked_;  ///< what the running search asks, in words, for its result's second line
   QMenu* recent_menu_ = nullptr;
   QAction* run_action_ = nullptr;
   QTimer timer_;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include "biped2d/kinematics.hpp"
 #include "biped2d/walker.hpp"
@@ -131,6 +133,23 @@ PushOutcome try_push(const biped2d::Params& params, const terrain::Terrain2D& te
   out.push_time = trial.state().time;
   out.recovered = out.reached && recovers(trial, touchdowns, spec, force, &out);
   return out;
+}
+
+std::string ordinal(int n) {
+  const int tens = n % 100;
+  const char* suffix = tens >= 11 && tens <= 13 ? "th" : n % 10 == 1 ? "st" : n % 10 == 2 ? "nd" : n % 10 == 3 ? "rd" : "th";
+  return std::to_string(n) + suffix;
+}
+
+std::string describe(const PushRecoverySpec& spec) {
+  std::ostringstream text;
+  text << std::fixed << spec.trials << (spec.trials == 1 ? " terrain" : " terrains") << " (seed " << spec.seed
+       << ", roughness " << std::setprecision(2) << spec.roughness << "), a push of " << std::setprecision(3)
+       << spec.duration << " s on " << (spec.at_hip ? "the hip" : "the upper body's centre of mass") << " "
+       << spec.delay << " s after the " << ordinal(spec.after_touchdowns)
+       << " touchdown; the largest it recovers from (" << spec.recovery_steps << " steps without a fall within "
+       << std::setprecision(0) << spec.recovery_time << " s)";
+  return text.str();
 }
 
 PushRecoveryResult push_recovery(const biped2d::Params& params, const control::Controller& controller,

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "biped2d/params.hpp"
@@ -65,6 +66,14 @@ struct PushRecoveryResult {
   double force_quartiles[3] = {0.0, 0.0, 0.0};
   double impulse_median = 0.0;  ///< [N s] the median force times the push's duration
 };
+
+/// What the search asks, in words: "20 terrains (seed 1, roughness 1.00), a push of 0.100 s on
+/// the hip 0.100 s after the 6th touchdown; the largest it recovers from (8 steps without a fall
+/// within 15 s)". Not the direction (a search often tries several) nor the trial's rules.
+std::string describe(const PushRecoverySpec& spec);
+
+/// "the 6th": English ordinals for touchdowns.
+std::string ordinal(int n);
 
 /// Whether the walker recovers from a push of `force` [N] on `terrain` under `spec` (the
 /// building block of the bisection, exposed for tests and one-off questions).

@@ -586,6 +586,12 @@ void MainWindowTest::find_the_largest_push_reports_the_search() {
   QVERIFY2(panel->largest_label()->text().startsWith(
                QStringLiteral("median %1 N (").arg(r.force_quartiles[1], 0, 'f', 0)),
            qPrintable(panel->largest_label()->text()));
+  // Its second line says what was asked: the push, the terrains and the rules.
+  const QString asked = panel->largest_label()->text().section(QLatin1Char('\n'), 1);
+  QVERIFY2(asked.startsWith(QStringLiteral("backward pushes on ") + QString::fromStdString(analysis::describe(expected))),
+           qPrintable(asked));
+  QVERIFY2(asked.endsWith(QString::fromStdString(trial::describe_rules(expected.config, walker.topology))),
+           qPrintable(asked));
   // Stop ends a long search between terrains and says so.
   panel->largest_terrains()->setValue(200);
   QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
