@@ -172,6 +172,29 @@ class StepPacer {
   double window_sim_ = 0.0, window_wall_ = 0.0, achieved_ = 0.0;
 };
 
+/// What is done before a branch, added to the branch's own trial: the 2D and 3D threads' totals.
+struct TrialSoFar {
+  double time = 0.0;      ///< [s] (the 2D branch's clock goes on, so 0 there; a 3D one starts at 0)
+  double distance = 0.0;  ///< [m]
+  double cost = 0.0;      ///< the budget's unit
+  double work = 0.0;      ///< [J] positive work
+};
+
+/// A branch's trial result with the totals of the trial it continues, speed and Cmt over the
+/// whole. pooled_positive_work and cmt_pooled (evaluate's diagnostic, not shown live) stay the
+/// branch's own trial's.
+inline trial::TrialResult continued(trial::TrialResult r, const TrialSoFar& before, double total_mass,
+                                    double gravity) {
+  r.time += before.time;
+  r.distance += before.distance;
+  r.fitness = r.fall_reason == trial::FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
+  r.torque_cost += before.cost;
+  r.positive_work += before.work;
+  r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
+  r.cmt = trial::cost_of_transport(r.positive_work, total_mass, gravity, r.distance);
+  return r;
+}
+
 // The commands every walker takes: values a widget posts; the simulation thread applies them
 // before its next step. The 2D walker has more (simulation_thread.hpp).
 namespace cmd {

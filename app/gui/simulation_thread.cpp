@@ -17,19 +17,6 @@ namespace {
 // The drawn length of the upper body in render::Scene2D (hip to body_top).
 constexpr double kBodyDrawnLength = 0.6;
 
-// A branch's trial result with the totals of the trial it continues: `distance` [m], `cost`
-// (its budget's unit) and `work` [J] done before it. pooled_positive_work and cmt_pooled
-// (evaluate's diagnostic, not shown here) stay the branch's own trial's.
-trial::TrialResult continued(trial::TrialResult r, double distance, double cost, double work,
-                             const biped2d::Params& params) {
-  r.distance += distance;
-  r.fitness = r.fall_reason == trial::FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
-  r.torque_cost += cost;
-  r.positive_work += work;
-  r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
-  r.cmt = trial::cost_of_transport(r.positive_work, params.total_mass(), params.gravity, r.distance);
-  return r;
-}
 }  // namespace
 
 Vec2 body_point_position(const biped2d::Params& params, const Vec9& q, const BodyPoint& p) {
@@ -187,7 +174,8 @@ void SimulationThread::reset_ghost(const GhostSample* from) {
 
 trial::TrialResult SimulationThread::ghost_total_result() const {
   trial::TrialResult r =
-      continued(ghost_trial_->result(), ghost_distance_offset_, ghost_cost_offset_, ghost_work_offset_, params_);
+      continued(ghost_trial_->result(), {0.0, ghost_distance_offset_, ghost_cost_offset_, ghost_work_offset_},
+                params_.total_mass(), params_.gravity);
   if (ghost_end_offset_ != trial::TrialEnd::kRunning) {  // it had ended at the branch's moment
     r.end = ghost_end_offset_;
     r.fall_reason = ghost_fall_offset_;
@@ -351,7 +339,8 @@ void SimulationThread::record_sample() {
 
 
 trial::TrialResult SimulationThread::total_result() const {
-  return continued(trial_->result(), distance_offset_, cost_offset_, work_offset_, params_);
+  return continued(trial_->result(), {0.0, distance_offset_, cost_offset_, work_offset_}, params_.total_mass(),
+                   params_.gravity);
 }
 
 void SimulationThread::describe_perturbations(render::Scene2D& scene) const {

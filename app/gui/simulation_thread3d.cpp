@@ -156,17 +156,8 @@ void SimulationThread3D::step_once() {
 }
 
 trial::TrialResult SimulationThread3D::total_result() const {
-  trial::TrialResult r = trial_->result();
-  r.time += time_offset_;
-  r.distance += distance_offset_;
-  r.fitness = r.fall_reason == trial::FallReason::kDiverged ? std::min(0.0, r.distance) : r.distance;
-  r.torque_cost += cost_offset_;
-  r.positive_work += work_offset_;
-  // pooled_positive_work and cmt_pooled (evaluate's diagnostic, not shown here) stay the
-  // branch's own trial's.
-  r.speed = r.time > 0.0 ? r.distance / r.time : 0.0;
-  r.cmt = trial::cost_of_transport(r.positive_work, params_.total_mass(), params_.gravity, r.distance);
-  return r;
+  return continued(trial_->result(), {time_offset_, distance_offset_, cost_offset_, work_offset_},
+                   params_.total_mass(), params_.gravity);
 }
 
 void SimulationThread3D::record_sample() {
