@@ -353,7 +353,7 @@ int run_command(int argc, char** argv) {
   rec->add_option("--elevation", record.elevation_deg, "3D: the camera's height above the horizontal [deg] (default 14)")
       ->check(CLI::Range(-85.0, 85.0));
   rec->add_option("--ghost", record.ghost,
-                  "a second 2D controller on the same terrain, drawn paler behind the first (e.g. a SIL against its FIL)")
+                  "a second controller of the same model on the same terrain, drawn paler behind the first (e.g. a SIL against its FIL)")
       ->check(CLI::ExistingFile);
   rec->add_flag("!--no-overlays", record.overlays, "no text overlays (time, distance, speed, budget): a clean frame for a paper");
   rec->add_flag("!--no-forces", record.contact_forces, "no contact-force arrows");

@@ -38,7 +38,9 @@ target_link_libraries(walklab_io PUBLIC walklab_core walklab_biped2d walklab_con
 walklab_precompile(walklab_io <nlohmann/json.hpp> <Eigen/Core> <string> <vector>)
 # libFuzzer's coverage (tests/fuzz) only where the fuzzer looks, the loaders: on every target,
 # its call at each comparison (trace-cmp) nearly doubled the ASan tests of the physics and
-# evolution (measured: 101 s to 55 s of the test command's ASan step on 2 cores).
+# evolution (measured: 101 s to 55 s of the test command's ASan step on 2 cores). The few
+# name parsers the loader calls in walklab_control (topology_from_string and its like) lose
+# their coverage with it (10 s of fuzzing: 1355 features covered instead of 1413).
 if(WALKLAB_FUZZ)
   target_compile_options(walklab_io PRIVATE -fsanitize=fuzzer-no-link)
 endif()
@@ -95,9 +97,12 @@ target_link_libraries(walklab_analysis3d PUBLIC walklab_analysis walklab_trial3d
 # says why), built beside the walklab executable, where render/media.cpp looks first; its path
 # in this build is compiled in for the test executables elsewhere.
 add_library(walklab_media MODULE render/media_module.cpp)
-target_link_libraries(walklab_media PRIVATE walklab_core opencv_core opencv_imgcodecs opencv_videoio)
+target_link_libraries(walklab_media PRIVATE opencv_core opencv_imgcodecs opencv_videoio)
+target_include_directories(walklab_media PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(walklab_media SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-set_target_properties(walklab_media PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/app)
+# One symbol exported, walklab_media_api (its source marks it); nothing else leaks from the module.
+set_target_properties(walklab_media PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/app
+                                               CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(walklab_render STATIC
   render/scene2d.cpp

@@ -154,6 +154,13 @@ Recording record_3d(const RecordOptions& o, const control::Controller& controlle
   CommonTrialOptions trial_options = o;
   trial_options.duration = duration;
   trial::Trial3D trial(params, terrain, controller, trial_config_3d(trial_options));
+  // The ghost walks the same terrain under the same rules, and stops where it ends (as in 2D).
+  std::optional<control::Controller> ghost_controller;
+  std::optional<trial::Trial3D> ghost;
+  if (!o.ghost.empty()) {
+    ghost_controller = io::load_controller(o.ghost);
+    ghost.emplace(params, terrain, *ghost_controller, trial_config_3d(trial_options));
+  }
 
   render::DrawOptions3D draw_options;
   draw_options.overlays = o.overlays;
@@ -163,15 +170,21 @@ Recording record_3d(const RecordOptions& o, const control::Controller& controlle
   const double h = params.time_step;
   auto advance_to = [&](double t) {
     while (!trial.finished() && trial.sensors().time < t - 0.5 * h) trial.step();
+    if (ghost)
+      while (!ghost->finished() && ghost->sensors().time < std::min(t, trial.sensors().time) - 0.5 * h) ghost->step();
   };
   write_frames(trial, o, h, duration, size, video, advance_to, [&](cv::Mat& frame) {
     const biped3d::Scene3D scene = trial::snapshot(trial, terrain_half_width);
     render::OrbitCamera camera = render::follow_camera(scene, size, o.metres_across);
     if (o.azimuth_deg) camera.azimuth = *o.azimuth_deg * M_PI / 180.0;
     if (o.elevation_deg) camera.elevation = *o.elevation_deg * M_PI / 180.0;
-    render::draw(scene, camera, draw_options, frame);
+    if (!ghost) return render::draw(scene, camera, draw_options, frame);
+    biped3d::Scene3D behind = trial::snapshot(*ghost, terrain_half_width);
+    behind.controller_name = ghost_controller->name.empty() ? "ghost" : ghost_controller->name;
+    render::draw(scene, behind, camera, draw_options, frame);
   });
-  return {trial.result(), std::nullopt, trial.sensors().time, 0, frame_interval(o, h), h};
+  return {trial.result(), ghost ? std::optional<trial::TrialResult>(ghost->result()) : std::nullopt,
+          trial.sensors().time, 0, frame_interval(o, h), h};
 }
 
 }  // namespace
@@ -211,10 +224,11 @@ int run_record(const RecordOptions& o) {
     throw InputError(std::string(o.azimuth_deg ? "--azimuth" : "--elevation") +
                      ": the 3D walker's camera; the 2D walker is seen from its side");
   if (!o.ghost.empty()) {
-    if (model3d) throw InputError("--ghost: the 2D walker only");
     if (o.out.empty()) throw InputError("--ghost: a ghost is drawn in the video; give --out FILE.mp4");
-    if (const control::Controller g = io::load_controller(o.ghost); g.model != "2d")
-      throw InputError("--ghost: " + o.ghost + " is a " + g.model + " controller; the ghost walks the 2D walker's terrain");
+    const std::string walker_model = model3d ? "3d" : "2d";
+    if (const control::Controller g = io::load_controller(o.ghost); g.model != walker_model)
+      throw InputError("--ghost: " + o.ghost + " is a " + g.model + " controller; the ghost walks the " +
+                       walker_model + " walker's terrain");
   }
 
   const double duration = o.duration.value_or(kDefaultRecordSeconds);

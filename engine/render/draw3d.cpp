@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <string>
 #include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
@@ -423,7 +424,7 @@ void draw_head(const Piece& head, const View& view, const Style3D& style, const 
 
 // The walker, shape by shape from far to near (each shape is convex, so its own front faces
 // never overlap).
-void draw_walker(const Scene3D& scene, const View& view, const Style3D& style,
+void draw_walker(const Scene3D& scene, const View& view, const Style3D& style, const WalkerColours& colours,
                  std::vector<Piece>& pieces, Scratch& scratch, double line_scale, cv::Mat& image) {
   const Vec3 light = style.light.normalized();
   pieces.clear();
@@ -448,11 +449,11 @@ void draw_walker(const Scene3D& scene, const View& view, const Style3D& style,
   for (const Scratch::Item& item : items) {
     const Piece& piece = pieces[item.index];
     if (!piece.shape) {
-      draw_head(piece, view, style, light, style.walker.body, line_scale, image);
+      draw_head(piece, view, style, light, colours.body, line_scale, image);
       continue;
     }
     const SceneShape& s = *piece.shape;
-    const cv::Scalar colour = shape_colour(s, scene.stance, style.walker);
+    const cv::Scalar colour = shape_colour(s, scene.stance, colours);
     if (s.kind == ShapeKind::kBox) draw_box(s, view, style, light, colour, line_scale, image);
     else draw_capsule(s, view, style, light, colour, line_scale, image);
   }
@@ -685,8 +686,46 @@ void zoom(OrbitCamera& camera, double factor) {
   camera.distance = std::clamp(camera.distance / factor, kMinDistance, kMaxDistance);
 }
 
-void draw(const Scene3D& scene, const OrbitCamera& camera, const DrawOptions3D& options,
-          cv::Mat& image) {
+namespace {
+
+// The ghost's name over its head (the top of its torso and a head's height); out of the frame,
+// its name and how far ahead or behind it is along x, at that edge, as in 2D.
+void draw_ghost_label(const Scene3D& ghost, const Scene3D& scene, const View& view, const Style3D& style,
+                      double line_scale, cv::Mat& image) {
+  Vec3 above = ghost.hip + Vec3(0.0, 0.0, 0.9);
+  for (const SceneShape& s : ghost.shapes)
+    if (s.leg < 0 && s.kind == ShapeKind::kBox) {
+      above = s.centre + (0.5 * s.size.z() + 2.5 * style.head_radius + 0.05) * s.rotation.col(2);
+      break;
+    }
+  const Vec3 c = view.to_camera(above);
+  const cv::Point2d at = c.z() > 0.0 ? view.pixel(c) : cv::Point2d(-1.0, view.cy);
+  const bool outside = c.z() <= 0.0 || at.x < 0.0 || at.x >= image.cols;
+  const bool ahead = ghost.hip.x() >= scene.hip.x();
+  std::string label = ghost.controller_name.empty() ? "ghost" : ghost.controller_name;
+  if (outside) {
+    char gap[48];
+    std::snprintf(gap, sizeof gap, " %.1f m %s", std::abs(ghost.hip.x() - scene.hip.x()), ahead ? "ahead" : "behind");
+    label += gap;
+  }
+  const double scale = 0.5 * line_scale;
+  int baseline = 0;
+  const cv::Size extent = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
+  const int margin = 8;
+  // Off the frame it goes to the edge on the side it lies, found from where x runs on screen.
+  const Vec3 forward_on_screen = view.to_camera(scene.hip + Vec3::UnitX()) - view.to_camera(scene.hip);
+  const bool right_edge = (forward_on_screen.x() >= 0.0) == ahead;
+  const int x = !outside    ? static_cast<int>(at.x) - extent.width / 2
+                : right_edge ? image.cols - extent.width - margin
+                             : margin;
+  const int y = outside ? static_cast<int>(view.cy) : static_cast<int>(at.y);
+  cv::putText(image, label, {std::clamp(x, margin, std::max(margin, image.cols - extent.width - margin)),
+                             std::clamp(y, extent.height + margin, std::max(extent.height + margin, image.rows - margin))},
+              cv::FONT_HERSHEY_SIMPLEX, scale, 0.6 * style.ghost.body, 1, cv::LINE_AA);
+}
+
+void draw_scene(const Scene3D& scene, const Scene3D* ghost, const OrbitCamera& camera, const DrawOptions3D& options,
+                cv::Mat& image) {
   const Style3D& style = options.style;
   const View view = make_view(camera, image.size());
   thread_local Scratch scratch;             // reused: no allocation per frame once warm
@@ -698,7 +737,15 @@ void draw(const Scene3D& scene, const OrbitCamera& camera, const DrawOptions3D& 
   draw_terrain_lines(scene, view, camera, options, scratch, image);
   if (options.walker) {
     if (options.shadow) draw_shadow(scene, view, style, scratch, image);
-    draw_walker(scene, view, style, pieces, scratch, line_scale, image);
+    if (ghost) {
+      // See-through: drawn on a copy, then blended in where it was drawn.
+      thread_local cv::Mat behind;
+      image.copyTo(behind);
+      draw_walker(*ghost, view, style, style.ghost, pieces, scratch, line_scale, image);
+      cv::addWeighted(image, style.ghost_opacity, behind, 1.0 - style.ghost_opacity, 0.0, image);
+      draw_ghost_label(*ghost, scene, view, style, line_scale, image);
+    }
+    draw_walker(scene, view, style, style.walker, pieces, scratch, line_scale, image);
   }
   if (options.contact_forces) draw_contact_forces(scene, view, options, line_scale, image);
   if (options.pushes) {
@@ -706,6 +753,17 @@ void draw(const Scene3D& scene, const OrbitCamera& camera, const DrawOptions3D& 
     draw_spring(scene, view, style, line_scale, image);
   }
   if (options.overlays) draw_overlays(scene, style, image);
+}
+
+}  // namespace
+
+void draw(const Scene3D& scene, const OrbitCamera& camera, const DrawOptions3D& options, cv::Mat& image) {
+  draw_scene(scene, nullptr, camera, options, image);
+}
+
+void draw(const Scene3D& scene, const Scene3D& ghost, const OrbitCamera& camera, const DrawOptions3D& options,
+          cv::Mat& image) {
+  draw_scene(scene, &ghost, camera, options, image);
 }
 
 }  // namespace walklab::render

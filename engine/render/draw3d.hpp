@@ -74,6 +74,9 @@ struct Style3D {
   cv::Scalar push{170, 40, 200};  ///< an external push (magenta, as in 2D)
   cv::Scalar spring{200, 40, 160};  ///< the mouse spring (BGR; the 2D view's colour)
   WalkerColours walker{{170, 85, 25}, {30, 135, 235}, {150, 138, 130}, {245, 245, 245}};
+  /// A second walker on the same terrain (`record --ghost`): paler, as in 2D, and see-through.
+  WalkerColours ghost{{205, 170, 140}, {150, 200, 240}, {215, 210, 205}, {250, 250, 250}};
+  double ghost_opacity = 0.55;  ///< of the ghost over what lies behind it (0..1)
   Vec3 light{0.45, 0.75, 1.0};   ///< direction towards the light (any length)
   double ambient = 0.45;         ///< brightness of a face turned away from the light (0..1)
   /// Terrain slopes are multiplied by this for its shading only, so the paper's few-millimetre
@@ -103,5 +106,12 @@ struct DrawOptions3D {
 /// buffers, reused from frame to frame).
 void draw(const biped3d::Scene3D& scene, const OrbitCamera& camera, const DrawOptions3D& options,
           cv::Mat& image);
+
+/// The same with `ghost`, another walker on the same terrain (`walklab record --ghost`: a 3D
+/// walker against another), drawn in style.ghost before `scene`'s walker, without a shadow, with
+/// its controller name over its head; out of the frame, its name and how far ahead or behind it
+/// is, at that edge. Its pushes, forces and overlays are not drawn: the ghost is unpushed.
+void draw(const biped3d::Scene3D& scene, const biped3d::Scene3D& ghost, const OrbitCamera& camera,
+          const DrawOptions3D& options, cv::Mat& image);
 
 }  // namespace walklab::render

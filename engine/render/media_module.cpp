@@ -3,7 +3,7 @@
 // and loading them took 0.3 s of every start of walklab and of every test process, most of it
 // spent resolving symbols. Loaded with dlopen when the first image or video is read or written,
 // they cost that only where a file is made.
-#include <exception>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -14,12 +14,13 @@ namespace {
 using walklab::render::media::Api;
 
 void* open_writer(const char* path, const char* fourcc, double fps, int width, int height) {
-  auto* writer = new cv::VideoWriter;
+  auto writer = std::make_unique<cv::VideoWriter>();
   const int code = cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]);
-  if (writer->open(path, cv::CAP_FFMPEG, code, fps, cv::Size(width, height), true) &&
-      writer->isOpened())
-    return writer;
-  delete writer;
+  try {
+    if (writer->open(path, cv::CAP_FFMPEG, code, fps, cv::Size(width, height), true) && writer->isOpened())
+      return writer.release();
+  } catch (const cv::Exception&) {
+  }
   return nullptr;
 }
 
@@ -32,9 +33,11 @@ void close_writer(void* writer) {
 }
 
 void* open_reader(const char* path) {
-  auto* reader = new cv::VideoCapture;
-  if (reader->open(path, cv::CAP_FFMPEG) && reader->isOpened()) return reader;
-  delete reader;
+  auto reader = std::make_unique<cv::VideoCapture>();
+  try {
+    if (reader->open(path, cv::CAP_FFMPEG) && reader->isOpened()) return reader.release();
+  } catch (const cv::Exception&) {
+  }
   return nullptr;
 }
 

@@ -26,7 +26,8 @@ class VideoWriter {
   /// Opens `path` for frames of `size` at `fps` [1/s]. By extension: .avi writes MJPG, .webm VP8;
   /// .mp4 (none adds .mp4) tries H.264 (`avc1`) and, if no H.264 encoder opens, writes MJPG to the
   /// same name with .avi, saying so on stderr. Throws InputError for any other extension and when
-  /// nothing opens (an unwritable folder, a size the codec rejects). `allow_h264` false skips H.264 as if no
+  /// nothing opens (an unwritable folder, a size the codec rejects); std::runtime_error when the
+  /// media module is missing (render/media.hpp). `allow_h264` false skips H.264 as if no
   /// encoder were present (tests of the fallback; a user's choice of a simpler file).
   VideoWriter(const std::filesystem::path& path, double fps, cv::Size size, bool allow_h264 = true);
   ~VideoWriter() { close(); }

@@ -457,7 +457,7 @@ TEST(Cli, RecordsThe3DWalker) {
 }
 
 // A ghost: a second walker on the same terrain, drawn paler behind the first, with its own
-// trial in the report; the 3D walker and a strip alone take none.
+// trial in the report, in 2D and in 3D; a ghost of the other model and a strip alone take none.
 TEST(Cli, RecordsAGhostWalkerBehindTheFirst) {
   std::filesystem::create_directories(kTmp);
   const std::string sil = kAssets + "/controllers/sil.json", fil = kAssets + "/controllers/fil-positive-work.json";
@@ -478,9 +478,22 @@ TEST(Cli, RecordsAGhostWalkerBehindTheFirst) {
     return cv::countNonZero(near);
   };
   EXPECT_GT(ghost_pixels(with_ghost), ghost_pixels(alone) + 30);
-  const CliRun three_d = run("record --model 3d --ghost " + fil + " --out " + (kTmp / "g3.mp4").string() + " --duration 0.1");
-  EXPECT_EQ(three_d.exit_code, 2);
-  EXPECT_NE(three_d.err.find("--ghost"), std::string::npos) << three_d.err;
+  const CliRun mixed = run("record --model 3d --ghost " + fil + " --out " + (kTmp / "g3.mp4").string() + " --duration 0.1");
+  EXPECT_EQ(mixed.exit_code, 2);
+  EXPECT_NE(mixed.err.find("--ghost"), std::string::npos) << mixed.err;
+  const std::string rough = kAssets + "/controllers/3d-sil-rough.json";
+  const auto alone3d = kTmp / "alone3d.avi", ghost3d = kTmp / "ghost3d.avi";
+  const std::string common3d = " --model 3d --duration 0.3 --fps 10 --size 320x240 -q --no-overlays --out ";
+  ASSERT_EQ(run("record" + common3d + alone3d.string()).exit_code, 0);
+  const CliRun three_d = run("record --json --ghost " + rough + common3d + ghost3d.string());
+  ASSERT_EQ(three_d.exit_code, 0) << three_d.err;
+  EXPECT_GT(nlohmann::json::parse(three_d.out)["ghost"]["distance_m"].get<double>(), 0.0);
+  const auto a3 = walklab::render::read_video(alone3d), g3 = walklab::render::read_video(ghost3d);
+  ASSERT_TRUE(!a3.empty() && a3.size() == g3.size());
+  cv::Mat d3;
+  cv::absdiff(a3.back(), g3.back(), d3);
+  cv::cvtColor(d3, d3, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(d3 > 10), 200);  // the ghost drawn beside the walker
 }
 
 // A 2D video without overlays (a clean frame for a paper) differs from one with them only where

@@ -263,6 +263,60 @@ int pixels_near(const biped3d::Scene3D& scene, const DrawOptions3D& options, con
   return cv::countNonZero(near);
 }
 
+// The same walker moved by `offset` [m], as a ghost.
+biped3d::Scene3D moved(biped3d::Scene3D scene, const biped3d::Vec3& offset) {
+  for (biped3d::SceneShape& s : scene.shapes) s.centre += offset;
+  scene.hip += offset;
+  scene.controller_name = "other";
+  return scene;
+}
+
+int pixels_changed(const cv::Mat& a, const cv::Mat& b, int threshold) {
+  cv::Mat diff;
+  cv::absdiff(a, b, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  return cv::countNonZero(diff > threshold);
+}
+
+// A ghost (record --ghost) is a second walker, paler and see-through, that leaves the walker's
+// own pixels alone; out of the frame, only its name shows, at an edge.
+TEST(Draw3D, AGhostIsAPaleSeeThroughWalkerBesideTheFirst) {
+  Walking3D w;
+  w.advance(0.6);
+  const biped3d::Scene3D scene = trial::snapshot(w.trial);
+  const OrbitCamera camera = follow_camera(scene, kFrameSize);
+  DrawOptions3D options;
+  options.overlays = false;
+  cv::Mat alone(kFrameSize, CV_8UC3), with(kFrameSize, CV_8UC3), bare(kFrameSize, CV_8UC3);
+  draw(scene, camera, options, alone);
+  const biped3d::Scene3D beside = moved(scene, {0.0, 0.7, 0.0});  // 0.7 m to the walker's left
+  draw(scene, beside, camera, options, with);
+  EXPECT_GT(pixels_changed(alone, with, 10), kFrameSize.area() / 200);
+  const auto at = [&](const cv::Mat& image, const biped3d::Scene3D& s) {
+    const cv::Point2d p = world_to_pixel(camera, kFrameSize, shape(s, "torso").centre);
+    return image.at<cv::Vec3b>(static_cast<int>(p.y), static_cast<int>(p.x));
+  };
+  EXPECT_EQ(at(with, scene), at(alone, scene));  // the walker over it, unchanged
+  // The ghost's torso: brighter than the walker's, and what lay behind shows through it.
+  const cv::Vec3b ghost_torso = at(with, beside), walker_torso = at(alone, scene);
+  EXPECT_GT(ghost_torso[0] + ghost_torso[1] + ghost_torso[2], walker_torso[0] + walker_torso[1] + walker_torso[2] + 60);
+  DrawOptions3D opaque = options;
+  opaque.style.ghost_opacity = 1.0;
+  cv::Mat solid(kFrameSize, CV_8UC3);
+  draw(scene, beside, camera, opaque, solid);
+  options.walker = false;
+  draw(scene, camera, options, bare);
+  const double k = options.style.ghost_opacity;
+  for (int ch = 0; ch < 3; ++ch)
+    EXPECT_NEAR(ghost_torso[ch], k * at(solid, beside)[ch] + (1.0 - k) * at(bare, beside)[ch], 1.0) << ch;
+  // Far ahead: its name alone, a few pixels at an edge.
+  options.walker = true;
+  draw(scene, moved(scene, {30.0, 0.0, 0.0}), camera, options, with);
+  const int label = pixels_changed(alone, with, 10);
+  EXPECT_GT(label, 20);
+  EXPECT_LT(label, kFrameSize.area() / 100);
+}
+
 // A push acting on the torso is a magenta arrow into it, as in 2D; switched off, none.
 TEST(Draw3D, APushIsAnArrowIntoTheTorso) {
   Walking3D w;
