@@ -15,7 +15,12 @@ SceneView3D::SceneView3D(QWidget* parent) : ImageView(parent) {
 }
 
 void SceneView3D::set_scene(const biped3d::Scene3D& scene) {
+  set_scene(scene, std::nullopt);
+}
+
+void SceneView3D::set_scene(const biped3d::Scene3D& scene, const std::optional<biped3d::Scene3D>& ghost) {
   scene_ = scene;
+  ghost_ = ghost;
   show_spring();
   scene_changed();
   // The camera follows the hip: the cursor's point at the grab's depth moved with it.
@@ -100,7 +105,10 @@ render::OrbitCamera SceneView3D::camera_for(cv::Size size) const {
 }
 
 void SceneView3D::draw(cv::Mat& image) const {
-  render::draw(scene_, camera_for(image.size()), options_, image);
+  if (ghost_)
+    render::draw(scene_, *ghost_, camera_for(image.size()), options_, image);
+  else
+    render::draw(scene_, camera_for(image.size()), options_, image);
 }
 
 void SceneView3D::mousePressEvent(QMouseEvent* e) {

@@ -27,9 +27,14 @@ class SceneView3D : public ImageView {
 
   explicit SceneView3D(QWidget* parent = nullptr);
 
-  /// Shows a new scene (redraws at the next paint).
+  /// Shows a new scene (redraws at the next paint), without a ghost.
   void set_scene(const biped3d::Scene3D& scene);
+  /// With a ghost: another walker drawn pale and see-through beside the first, named over its
+  /// head or at the view's edge when out of it (render::draw's ghost). Set with each scene;
+  /// empty: none.
+  void set_scene(const biped3d::Scene3D& scene, const std::optional<biped3d::Scene3D>& ghost);
   const biped3d::Scene3D& scene() const { return scene_; }
+  const std::optional<biped3d::Scene3D>& ghost() const { return ghost_; }
 
   /// World width across the view [m] at the hip in the default view.
   void set_metres_across(double metres);
@@ -81,6 +86,7 @@ class SceneView3D : public ImageView {
   biped3d::Vec3 spring_target(const QPointF& p) const;
 
   biped3d::Scene3D scene_;
+  std::optional<biped3d::Scene3D> ghost_;
   render::DrawOptions3D options_;
   double metres_across_ = 4.0;
   // The user's angles, distance and field of view once orbited or zoomed; the target follows.

@@ -195,9 +195,53 @@ inline trial::TrialResult continued(trial::TrialResult r, const TrialSoFar& befo
   return r;
 }
 
+/// A ghost's trial after a branch: what it had done before (its result continues from there)
+/// and how it had ended, if it had (a ghost that fell before the branch's moment stays fallen).
+struct GhostSoFar {
+  TrialSoFar before;
+  trial::TrialEnd end = trial::TrialEnd::kRunning;
+  trial::FallReason fall_reason = trial::FallReason::kNone;
+
+  bool ended() const { return end != trial::TrialEnd::kRunning; }
+  trial::TrialResult continued(const trial::TrialResult& own, double total_mass, double gravity) const {
+    trial::TrialResult r = gui::continued(own, before, total_mass, gravity);
+    if (ended()) {
+      r.end = end;
+      r.fall_reason = fall_reason;
+    }
+    return r;
+  }
+};
+
+/// A ghost's result at a recorded moment at `time` [s], from what its sample (GhostSample,
+/// GhostSample3D) keeps: distance, torque_cost, positive_work, end and fall_reason.
+template <class GhostMoment>
+trial::TrialResult recorded_result(const GhostMoment& g, double time) {
+  trial::TrialResult r;
+  r.time = time;
+  r.distance = r.fitness = g.distance;
+  r.torque_cost = g.torque_cost;
+  r.positive_work = g.positive_work;
+  r.end = g.end;
+  r.fall_reason = g.fall_reason;
+  return r;
+}
+
 // The commands every walker takes: values a widget posts; the simulation thread applies them
 // before its next step. The 2D walker has more (simulation_thread.hpp).
 namespace cmd {
+/// A ghost: `controller` walks the live walker (2D or 3D, of its model)'s terrain under the same rules (its own
+/// topology's paper budget unless the rules or the launch's config give one), in step with it,
+/// from the start of a new trial, which this begins; it walks on after the walker's trial ends,
+/// to where its own ends (a restart waits for it; the history and a video stop with the
+/// walker). Pushes, the mouse spring and weight edits act on the live walker only, so a
+/// ghost of the walker itself is its unperturbed, unedited reference; a ghost from another file
+/// compares two walkers on one terrain (as `walklab record --ghost`). A branch takes the ghost
+/// back to where it was at that moment. `controller` empty: the ghost goes, the walk goes on.
+struct SetGhost {
+  std::optional<control::Controller> controller;
+  std::string name;  ///< drawn over its head; empty: the controller's name, else "ghost"
+};
 struct Pause {
   bool paused = true;
 };
@@ -369,8 +413,10 @@ struct LiveRecording {
 ///   history()          its SampleHistory (Seek shows one of its samples; describe draws it)
 /// and may hide these defaults (the 2D thread does, for its replays and branches):
 ///   live()             false while a recorded moment is shown: no steps then
-///   keeps_stepping()   whether there is more to step: by default while the live trial runs (the
-///                      2D thread's ghost walks on after its walker's trial ends)
+///   keeps_stepping()   whether there is more to step: by default while the live trial runs (a
+///                      ghost walks on after its walker's trial ends)
+/// A walker with a ghost (cmd::SetGhost, apply_shared's) provides reset_ghost(): the ghost's trial
+/// anew for ghost_controller_, or none without one.
 ///   total_result()     what the end-of-trial message reports
 ///   on_thread_start()  first thing on the simulation thread
 /// Derived's constructor calls start() last and its destructor stop() first, so that the thread
@@ -447,6 +493,27 @@ class LiveLoop {
     controller_changed();
   }
   void apply_shared(cmd::SetLabel& c) { label_ = std::move(c.label); }
+  /// A ghost of the live walker's model from a new trial, or none (the walk goes on).
+  void apply_shared(cmd::SetGhost& c) {
+    if (!c.controller) {
+      if (!ghost_controller_) return;
+      ghost_controller_.reset();
+      self().reset_ghost();
+      say("the ghost is gone");
+      return;
+    }
+    if (c.controller->model != controller_.model) {
+      say("a ghost walks beside a walker of its own model: " + c.controller->model + " beside " + controller_.model +
+              ", ignored",
+          true);
+      return;
+    }
+    ghost_controller_ = std::move(c.controller);
+    ghost_name_ = c.name.empty() ? (ghost_controller_->name.empty() ? "ghost" : ghost_controller_->name)
+                                 : std::move(c.name);
+    self().reset_trial();  // both walkers from the start, so that they walk the same terrain in step
+    say("a new trial with the ghost " + ghost_name_ + " beside the walker");
+  }
   bool keeps_stepping() const { return !self().live_trial().finished(); }
   void apply_shared(cmd::SetAutoRestart& c) {
     auto_restart_ = c.enabled;
@@ -528,6 +595,8 @@ class LiveLoop {
 
   // Owned by the simulation thread once it runs.
   control::Controller controller_;
+  std::optional<control::Controller> ghost_controller_;  ///< cmd::SetGhost's, if any
+  std::string ghost_name_;                               ///< drawn over its head
   bool paused_;
   long long viewing_ = -1;  ///< history sample shown (Seek), or -1: the live trial
 
@@ -610,7 +679,7 @@ class LiveLoop {
           " (a state blew up): paused. Reset, or undo the last edit.");
     } else {
       const std::string where = format_seconds(r.time) + ", " + format_number(r.distance, "m");
-      // What keeps stepping after the walker is the 2D thread's ghost.
+      // What keeps stepping after the walker is its ghost (cmd::SetGhost).
       const std::string ghost = !self().keeps_stepping() ? ""
                                 : auto_restart_            ? "; the ghost walks on, and the restart waits for it"
                                                            : "; the ghost walks on";

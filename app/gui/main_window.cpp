@@ -972,34 +972,36 @@ bool MainWindow::ghost_from_file(const QString& path) {
 }
 
 bool MainWindow::set_ghost(control::Controller ghost, const QString& name) {
-  if (ghost.model != "2d") {
-    show_error(tr("%1 is a %2 walker; a ghost walks the 2D walker's terrain.")
-                   .arg(name, QString::fromStdString(ghost.model)));
+  const std::string walker_model = is_3d() ? "3d" : "2d";
+  if (ghost.model != walker_model) {
+    show_error(tr("%1 is a %2 walker; a ghost walks the %3 walker's terrain.")
+                   .arg(name, QString::fromStdString(ghost.model), is_3d() ? tr("3D") : tr("2D")));
     return false;
   }
-  if (is_3d()) {
-    show_error(tr("A ghost walks beside the 2D walker; open a 2D walker first."));
-    return false;
-  }
-  simulation_->post(cmd::SetGhost{std::move(ghost), name.toStdString()});
+  post_live(cmd::SetGhost{std::move(ghost), name.toStdString()});
   return true;
 }
 
 void MainWindow::ghost_of_this_walker() {
-  if (is_3d()) return;
-  simulation_->post(cmd::SetGhost{model_->controller(), controller_name().toStdString() + " as it was"});
+  post_live(cmd::SetGhost{model_->controller(), controller_name().toStdString() + " as it was"});
 }
 
 void MainWindow::clear_ghost() {
-  if (!is_3d()) simulation_->post(cmd::SetGhost{});
+  post_live(cmd::SetGhost{});
 }
 
 QString MainWindow::ghost_text() const {
+  if (is_3d()) {
+    if (!shown3d_ || !shown3d_->ghost || !shown3d_->ghost_result) return {};
+    return ghost_words(QString::fromStdString(shown3d_->ghost->controller_name),
+                       shown3d_->ghost->hip.x() - shown3d_->scene.hip.x(), *shown3d_->ghost_result);
+  }
   if (!shown_ || !shown_->ghost || !shown_->ghost_result) return {};
-  const render::Scene2D& ghost = *shown_->ghost;
-  const trial::TrialResult& r = *shown_->ghost_result;
-  const double gap = ghost.hip.x() - shown_->scene.hip.x();
-  const QString name = QString::fromStdString(ghost.controller_name);
+  return ghost_words(QString::fromStdString(shown_->ghost->controller_name),
+                     shown_->ghost->hip.x() - shown_->scene.hip.x(), *shown_->ghost_result);
+}
+
+QString MainWindow::ghost_words(const QString& name, double gap, const trial::TrialResult& r) const {
   const QString where = std::abs(gap) < 0.005 ? tr("level with the walker")
                         : gap > 0             ? tr("%1 m ahead").arg(gap, 0, 'f', 2)
                                               : tr("%1 m behind").arg(-gap, 0, 'f', 2);
@@ -1132,7 +1134,6 @@ void MainWindow::show_recording(const LiveStatus& s) {
   if (s.recording) status_recording_->setText(tr("● REC %1 frames").arg(s.recorded_frames));
   record_action_->setEnabled(!s.recording);
   trial_rules_action_->setEnabled(!is_3d());  // the 3D trial keeps the paper's rules
-  ghost_menu_->setEnabled(!is_3d());
   stop_record_action_->setEnabled(s.recording);
 }
 
@@ -1442,7 +1443,7 @@ void MainWindow::take_controller(const control::Controller& c) {
 void MainWindow::enter_3d(const control::Controller& c) {
   // The 2D trial waits, paused where it is; the 3D walker takes over playback as it was.
   const bool paused = live_paused();
-  status_ghost_->hide();  // a 2D ghost waits with its walker
+  status_ghost_->hide();  // a 2D ghost waits with its walker; the 3D walker starts alone
   simulation_->post(cmd::StopRecording{});
   simulation_->post(cmd::ClearDrag{});
   simulation_->post(cmd::Pause{true});
@@ -1544,8 +1545,10 @@ void MainWindow::refresh3d() {
   if (s == shown3d_) return;
   shown3d_ = s;
   scene3d_->set_drag_line(s->dragging, s->drag_point, s->drag_target);
-  scene3d_->set_scene(s->scene);
+  scene3d_->set_scene(s->scene, s->ghost);
   push_panel_->show_pushes_given(s->pending_pushes, s->every_trial_pushes);
+  status_ghost_->setVisible(s->ghost.has_value());
+  if (s->ghost) status_ghost_->setText(ghost_text());
   if (s->trial_revision != shown_trial3d_) diagram_->clear();
   diagram_->append_inputs(s->time, s->inputs);
   playback_->show_state(s->paused, s->terrain_seed, s->roughness / kR3dPerSlider,

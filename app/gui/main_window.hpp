@@ -108,8 +108,9 @@ class MainWindow : public QMainWindow {
   QString comparison_text() const;
   /// Simulation → Ghost: another walker, or this one as it is now, walks the same terrain beside
   /// the live one, paler and unpushed, from a new trial (cmd::SetGhost): a SIL against its FIL,
-  /// or the walker before hand edits against the same walker after them. The 2D walker only; a
-  /// message, and no change, if the file does not load or is not a 2D walker.
+  /// or the walker before hand edits against the same walker after them. Either model (the 3D
+  /// ghost since session 24); a message, and no change, if the file does not load or is of the
+  /// other model than the live walker.
   bool ghost_from_file(const QString& path);
   /// The same for a walker at hand (the run browser's Walk beside as a ghost), named `name`.
   bool set_ghost(control::Controller ghost, const QString& name);
@@ -117,6 +118,8 @@ class MainWindow : public QMainWindow {
   void clear_ghost();
   /// The status bar's line about the ghost ("ghost fil.json 0.4 m ahead"), empty without one.
   QString ghost_text() const;
+  /// ghost_text's words for a ghost named `name` whose hip is `gap` [m] ahead of the walker's.
+  QString ghost_words(const QString& name, double gap, const trial::TrialResult& r) const;
   /// The push panel's Find the largest push: the walker as edited, on `terrains` new terrains
   /// of the live roughness (seeds from the live terrain's), under the trial rules but no budget,
   /// pushed as `spec` says `spec.delay` after its 6th touchdown (analysis::push_recovery).
@@ -267,7 +270,7 @@ class MainWindow : public QMainWindow {
   QLabel* status_speed_ = nullptr;
   QLabel* status_controller_ = nullptr;
   QLabel* status_ghost_ = nullptr;  ///< ghost_text(), while a ghost walks
-  QMenu* ghost_menu_ = nullptr;     ///< Simulation → Ghost (2D only)
+  QMenu* ghost_menu_ = nullptr;     ///< Simulation → Ghost
   PushRecoveryRunner* push_recovery_ = nullptr;  ///< Find the largest push
   QString largest_asked_;  ///< what the running search asks, in words, for its result's second line
   QMenu* recent_menu_ = nullptr;

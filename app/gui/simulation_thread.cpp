@@ -86,19 +86,6 @@ void SimulationThread::apply(Command& command) {
         } else if constexpr (std::is_same_v<T, cmd::SetPd>) {
           inputs::set_pd_weights(controller_, c.network, c.gains);
           controller_changed();
-        } else if constexpr (std::is_same_v<T, cmd::SetGhost>) {
-          if (!c.controller) {  // the walk goes on, alone
-            if (!ghost_controller_) return;
-            ghost_controller_.reset();
-            reset_ghost();
-            say("the ghost is gone");
-            return;
-          }
-          ghost_controller_ = std::move(c.controller);
-          ghost_name_ = c.name.empty() ? (ghost_controller_->name.empty() ? "ghost" : ghost_controller_->name)
-                                       : std::move(c.name);
-          reset_trial();  // both walkers from the start, so that they walk the same terrain in step
-          say("a new trial with the ghost " + ghost_name_ + " beside the walker");
         } else if constexpr (std::is_same_v<T, cmd::SetDrag>) {
           if (!drag_ || drag_->point.segment != c.point.segment ||
               drag_->point.fraction != c.point.fraction)
@@ -158,29 +145,16 @@ void SimulationThread::reset_ghost(const GhostSample* from) {
     trial::TrialConfig rest = config;
     rest.torque_budget = std::max(1e-9, config.torque_budget - from->torque_cost);
     ghost_trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, *ghost_controller_, rest, from->state);
-    ghost_distance_offset_ = from->distance;
-    ghost_cost_offset_ = from->torque_cost;
-    ghost_work_offset_ = from->positive_work;
-    ghost_end_offset_ = from->end;
-    ghost_fall_offset_ = from->fall_reason;
+    ghost_before_ = {{0.0, from->distance, from->torque_cost, from->positive_work}, from->end, from->fall_reason};
   } else {
     ghost_trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, *ghost_controller_, config);
     ghost_history_.clear();
-    ghost_distance_offset_ = ghost_cost_offset_ = ghost_work_offset_ = 0.0;
-    ghost_end_offset_ = trial::TrialEnd::kRunning;
-    ghost_fall_offset_ = trial::FallReason::kNone;
+    ghost_before_ = {};
   }
 }
 
 trial::TrialResult SimulationThread::ghost_total_result() const {
-  trial::TrialResult r =
-      continued(ghost_trial_->result(), {0.0, ghost_distance_offset_, ghost_cost_offset_, ghost_work_offset_},
-                params_.total_mass(), params_.gravity);
-  if (ghost_end_offset_ != trial::TrialEnd::kRunning) {  // it had ended at the branch's moment
-    r.end = ghost_end_offset_;
-    r.fall_reason = ghost_fall_offset_;
-  }
-  return r;
+  return ghost_before_.continued(ghost_trial_->result(), params_.total_mass(), params_.gravity);
 }
 
 render::Scene2D SimulationThread::ghost_scene(const biped2d::State& state) const {
@@ -378,14 +352,7 @@ void SimulationThread::describe(Snapshot& s) const {
       if (ghost_trial_ && static_cast<std::size_t>(viewing_) < ghost_history_.size()) {
         const GhostSample& g = ghost_history_[static_cast<std::size_t>(viewing_)];
         s.ghost = ghost_scene(g.state);
-        trial::TrialResult r;
-        r.time = g.state.time;
-        r.distance = r.fitness = g.distance;
-        r.torque_cost = g.torque_cost;
-        r.positive_work = g.positive_work;
-        r.end = g.end;
-        r.fall_reason = g.fall_reason;
-        s.ghost_result = r;
+        s.ghost_result = recorded_result(g, g.state.time);
       }
     }
   } else {

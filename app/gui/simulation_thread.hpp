@@ -90,18 +90,6 @@ namespace cmd {
 struct SetTrialRules {
   trial::TrialRules rules;
 };
-/// A ghost: `controller` walks the live walker's terrain under the same rules (its own
-/// topology's paper budget unless the rules or the launch's config give one), in step with it,
-/// from the start of a new trial, which this begins; it walks on after the walker's trial ends,
-/// to where its own ends (a restart waits for it; the history and a video stop with the
-/// walker). Pushes, the mouse spring and weight edits act on the live walker only, so a
-/// ghost of the walker itself is its unperturbed, unedited reference; a ghost from another file
-/// compares two walkers on one terrain (as `walklab record --ghost`). A branch takes the ghost
-/// back to where it was at that moment. `controller` empty: the ghost goes, the walk goes on.
-struct SetGhost {
-  std::optional<control::Controller> controller;
-  std::string name;  ///< drawn over its head; empty: the controller's name, else "ghost"
-};
 }  // namespace cmd
 
 using Command =
@@ -185,7 +173,7 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   /// The ghost walks on after the walker's trial has ended, until its own ends.
   bool keeps_stepping() const { return !trial_->finished() || ghost_walks_alone(); }
   bool ghost_walking() const {
-    return ghost_trial_ && !ghost_trial_->finished() && ghost_end_offset_ == trial::TrialEnd::kRunning;
+    return ghost_trial_ && !ghost_trial_->finished() && !ghost_before_.ended();
   }
   bool ghost_walks_alone() const { return trial_->finished() && ghost_walking(); }
   void apply(Command& command);
@@ -243,15 +231,11 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   bool drag_has_last_ = false;
   PushSchedule<cmd::Push> pushes_;
   double next_sample_time_ = 0.0;
-  // The ghost (cmd::SetGhost): its controller, trial and a moment for each history sample, so
+  // The ghost (cmd::SetGhost, its controller LiveLoop's): its trial and a moment for each history sample, so
   // that scrubbing shows it and a branch takes it back.
-  std::optional<control::Controller> ghost_controller_;
-  std::string ghost_name_;
   std::unique_ptr<trial::Trial2D> ghost_trial_;
   std::vector<GhostSample> ghost_history_;  ///< ghost_history_[i] with history_ sample i
-  double ghost_distance_offset_ = 0.0, ghost_cost_offset_ = 0.0, ghost_work_offset_ = 0.0;
-  trial::TrialEnd ghost_end_offset_ = trial::TrialEnd::kRunning;  ///< it had ended before the branch
-  trial::FallReason ghost_fall_offset_ = trial::FallReason::kNone;
+  GhostSoFar ghost_before_;  ///< the ghost's trial before a branch
   std::optional<LiveRecording<cmd::StartRecording>> recording_;
 };
 

@@ -40,8 +40,9 @@ void SimulationThread3D::apply(Command3D& command) {
         if constexpr (std::is_same_v<T, cmd::NewTerrain>) {
           terrain_seed_ = c.seed;
           roughness_ = std::clamp(c.roughness, 0.0, kMaxRoughness3d);
-          // The old trial walks on the old terrain: it goes first.
+          // The old trials walk on the old terrain: they go first.
           trial_.reset();
+          ghost_trial_.reset();
           terrain_ = std::make_unique<const terrain::Terrain3D>(
               trial::make_trial_terrain_3d(terrain_seed_, roughness_));
           reset_trial();
@@ -80,6 +81,12 @@ void SimulationThread3D::apply(Command3D& command) {
             time_offset_ = sample->sensors.time;
             next_sample_time_ = sample->sensors.time + History3D::kSampleInterval;
             if (recording_) recording_->next_frame_time = trial_->sensors().time;
+            // The ghost goes back to the same moment (its record fills with the history's).
+            if (ghost_controller_ && c.index < ghost_history_.size()) {
+              ghost_history_.resize(c.index + 1);
+              const GhostSample3D moment = ghost_history_.back();
+              reset_ghost(&moment);
+            }
             say("branched at " + format_seconds(sample->sensors.time) + " with the current weights");
           }
         } else if constexpr (std::is_same_v<T, cmd::SetDrag3D>) {
@@ -114,6 +121,7 @@ void SimulationThread3D::reset_trial() {
   trial_started();
   viewing_ = -1;
   distance_offset_ = cost_offset_ = work_offset_ = time_offset_ = 0.0;
+  reset_ghost();  // before the first sample, which records the ghost's start too
   history_.clear();
   external_force_peak_ = 0.0;  // nothing has pushed the new trial's start
   record_sample();  // the start, then one every kSampleInterval
@@ -137,7 +145,44 @@ biped3d::Vec3 SimulationThread3D::pull() {
   return force;
 }
 
+void SimulationThread3D::reset_ghost(const GhostSample3D* from) {
+  if (!ghost_controller_) {
+    ghost_trial_.reset();
+    ghost_history_.clear();
+    return;
+  }
+  if (from) {
+    // What the ghost's trial had left at that moment, as a branch of the walker's.
+    trial::TrialConfig rest = config_;
+    rest.torque_budget = std::max(1e-9, config_.torque_budget - from->torque_cost);
+    rest.max_time = std::max(params_.time_step, config_.max_time - from->time);
+    ghost_trial_.reset();
+    ghost_trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, *ghost_controller_, rest, from->state);
+    ghost_before_ = {{from->time, from->distance, from->torque_cost, from->positive_work}, from->end, from->fall_reason};
+  } else {
+    ghost_trial_.reset();
+    ghost_trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, *ghost_controller_, config_);
+    ghost_history_.clear();
+    ghost_before_ = {};
+  }
+}
+
+trial::TrialResult SimulationThread3D::ghost_total_result() const {
+  return ghost_before_.continued(ghost_trial_->result(), params_.total_mass(), params_.gravity);
+}
+
+biped3d::Scene3D SimulationThread3D::ghost_scene(const GhostSample3D& moment) const {
+  const biped3d::World world(params_, *terrain_, moment.state);
+  biped3d::Scene3D scene = biped3d::snapshot(world, moment.stance, terrain_half_width_);
+  scene.controller_name = ghost_name_;
+  return scene;
+}
+
 void SimulationThread3D::step_once() {
+  if (trial_->finished()) {  // the ghost walks on alone (keeps_stepping)
+    if (ghost_walking()) ghost_trial_->step();
+    return;
+  }
   biped3d::Vec3 sum = biped3d::Vec3::Zero();
   if (drag_ && !trial_->finished()) sum += pull();
   // Pushes due now act on the torso in this step; touchdowns start the waiting ones.
@@ -147,6 +192,9 @@ void SimulationThread3D::step_once() {
   });
   external_force_peak_ = std::max(external_force_peak_, sum.norm());
   trial_->step();
+  // The ghost steps with the walker, unpushed, until its own trial ends (or had ended before a
+  // branch).
+  if (ghost_walking()) ghost_trial_->step();
   pushes_.after_step(feet_down(), trial_->sensors().time);
   if (simulated_time() >= next_sample_time_ - 0.5 * params_.time_step) {
     record_sample();
@@ -172,6 +220,17 @@ void SimulationThread3D::record_sample() {
   sample.stance = trial_->stance();
   sample.external_force = external_force_peak_;
   history_.append(sample);
+  if (ghost_trial_ && ghost_history_.size() < history_.size()) {
+    const trial::TrialResult g = ghost_total_result();
+    ghost_history_.push_back({{ghost_trial_->sensors().q, ghost_trial_->sensors().qd},
+                              ghost_trial_->sensors().time + ghost_before_.before.time,
+                              ghost_trial_->stance(),
+                              g.torque_cost,
+                              g.positive_work,
+                              g.distance,
+                              g.end,
+                              g.fall_reason});
+  }
   external_force_peak_ = 0.0;  // the next sample's starts now
 }
 
@@ -213,7 +272,13 @@ void SimulationThread3D::draw_frame() {
   render::DrawOptions3D options;
   options.overlays = spec.overlays;
   options.contact_forces = spec.contact_forces;
-  render::draw(scene, camera, options, recording_->frame);
+  if (ghost_trial_) {
+    biped3d::Scene3D ghost = trial::snapshot(*ghost_trial_, terrain_half_width_);
+    ghost.controller_name = ghost_name_;
+    render::draw(scene, ghost, camera, options, recording_->frame);
+  } else {
+    render::draw(scene, camera, options, recording_->frame);
+  }
 }
 
 void SimulationThread3D::describe_pushes(biped3d::Scene3D& scene) const {
@@ -245,6 +310,11 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
     s.scene.torque_budget = config_.torque_budget;
     s.scene.time = sample->sensors.time;
     s.scene.status = "replay " + format_seconds(sample->sensors.time);
+    if (ghost_trial_ && static_cast<std::size_t>(viewing_) < ghost_history_.size()) {
+      const GhostSample3D& g = ghost_history_[static_cast<std::size_t>(viewing_)];
+      s.ghost = ghost_scene(g);
+      s.ghost_result = recorded_result(g, g.time);
+    }
   } else {
     s.scene = trial::snapshot(*trial_, terrain_half_width_);
     s.last_step = trial_->last_step();
@@ -256,6 +326,11 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
     s.inputs = control::biped3d_inputs::read_inputs(trial_->sensors(), trial_->stance());
     if (paused_ && !trial_->finished()) s.scene.status = "paused";
     describe_pushes(s.scene);
+    if (ghost_trial_) {
+      s.ghost = trial::snapshot(*ghost_trial_, terrain_half_width_);
+      s.ghost->controller_name = ghost_name_;
+      s.ghost_result = ghost_total_result();
+    }
   }
   s.scene.controller_name = shown_name();
   s.history_size = history_.size();

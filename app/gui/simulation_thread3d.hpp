@@ -72,7 +72,7 @@ using Command3D = std::variant<cmd::Pause, cmd::Step, cmd::SetSpeed, cmd::Reset,
                                cmd::SetController, cmd::SetWeight, cmd::SetLink,
                                cmd::SetAutoRestart, cmd::SetLabel, cmd::StartRecording3D, cmd::StopRecording,
                                cmd::Push3D, cmd::CancelPushes, cmd::Seek, cmd::Live, cmd::Branch,
-                               cmd::SetDrag3D, cmd::ClearDrag>;
+                               cmd::SetDrag3D, cmd::ClearDrag, cmd::SetGhost>;
 
 /// The 3D walker's recorded trajectory (sample_history.hpp), cleared with every new trial.
 using History3D = SampleHistory<widgets::SimSample3D>;
@@ -100,6 +100,22 @@ struct Snapshot3D : LiveStatus {
   biped3d::Vec3 drag_target = biped3d::Vec3::Zero();  ///< [m] where the spring pulls it
   std::size_t history_size = 0;
   std::uint64_t history_epoch = 0;
+  /// The ghost (cmd::SetGhost) at the moment shown, a recorded one too, and its trial's result
+  /// (a branch's earlier part included); empty without a ghost.
+  std::optional<biped3d::Scene3D> ghost;
+  std::optional<trial::TrialResult> ghost_result;
+};
+
+/// The 3D ghost's moment at a history sample, as the 2D GhostSample.
+struct GhostSample3D {
+  biped3d::State state;
+  double time = 0.0;  ///< [s] the walk's clock, a branch's earlier part included
+  int stance = 0;
+  double torque_cost = 0.0;    ///< [N m s]
+  double positive_work = 0.0;  ///< [J]
+  double distance = 0.0;       ///< [m]
+  trial::TrialEnd end = trial::TrialEnd::kRunning;
+  trial::FallReason fall_reason = trial::FallReason::kNone;
 };
 
 class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapshot3D> {
@@ -129,8 +145,18 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   // What LiveLoop asks of its walker.
   trial::Trial3D& live_trial() { return *trial_; }
   const trial::Trial3D& live_trial() const { return *trial_; }
-  /// The trial's clock, continued across a branch (a branched trial's own clock starts at 0).
-  double simulated_time() const { return trial_->sensors().time + time_offset_; }
+  /// The trial's clock, continued across a branch (a branched trial's own clock starts at 0); the
+  /// ghost's while it walks on alone.
+  double simulated_time() const {
+    return ghost_walks_alone() ? ghost_trial_->sensors().time + ghost_before_.before.time
+                               : trial_->sensors().time + time_offset_;
+  }
+  /// The ghost walks on after the walker's trial has ended, until its own ends.
+  bool keeps_stepping() const { return !trial_->finished() || ghost_walks_alone(); }
+  bool ghost_walking() const {
+    return ghost_trial_ && !ghost_trial_->finished() && !ghost_before_.ended();
+  }
+  bool ghost_walks_alone() const { return trial_->finished() && ghost_walking(); }
   /// The trial's result with what came before a branch.
   trial::TrialResult total_result() const;
   bool budget_counts_work() const { return false; }  // the 3D trial keeps the paper's torque budget
@@ -155,6 +181,11 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   void describe_pushes(biped3d::Scene3D& scene) const;
   void record_sample();
   std::array<bool, 2> feet_down() const;
+  /// A fresh ghost trial (a new trial), or one from its recorded moment `from` (a branch).
+  void reset_ghost(const GhostSample3D* from = nullptr);
+  trial::TrialResult ghost_total_result() const;
+  /// The ghost's scene at a recorded moment (a throw-away world in its state).
+  biped3d::Scene3D ghost_scene(const GhostSample3D& moment) const;
 
   const biped3d::Params params_;
   const double terrain_half_width_;
@@ -177,6 +208,11 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   double next_sample_time_ = 0.0;  ///< [s] simulated
   // What the trial before a branch had done: its result continues from there.
   double distance_offset_ = 0.0, cost_offset_ = 0.0, work_offset_ = 0.0, time_offset_ = 0.0;
+  // The ghost (cmd::SetGhost, its controller LiveLoop's), as the 2D thread's: its trial and a moment for each
+  // history sample, so that a replay shows it and a branch takes it back.
+  std::unique_ptr<trial::Trial3D> ghost_trial_;
+  std::vector<GhostSample3D> ghost_history_;  ///< ghost_history_[i] with history_ sample i
+  GhostSoFar ghost_before_;  ///< the ghost's trial before a branch (its clock starts at 0 there)
 };
 
 }  // namespace walklab::gui

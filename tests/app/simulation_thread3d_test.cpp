@@ -357,6 +357,66 @@ TEST(LiveSim3D, SeekShowsARecordedMomentAndBranchGoesOnFromIt) {
   EXPECT_NEAR(after.sensors.time, 0.15, 1e-9);
 }
 
+// A ghost of the walker itself walks with it, in step, and feels none of its pushes; a replay
+// shows the ghost where it was, a branch takes it back there, and No ghost takes it away. Of
+// the other model, it is refused.
+TEST(LiveSim3D, AGhostWalksUnpushedInStepAndABranchTakesItBack) {
+  const SimulationThread3D::Setup setup = make_setup(/*paused=*/true, 1.0);
+  SimulationThread3D sim(setup);
+  auto s = apply(sim, cmd::SetGhost{setup.controller, "reference"});
+  ASSERT_TRUE(s->ghost.has_value());
+  s = apply(sim, cmd::Step{300});  // 0.3 s
+  EXPECT_EQ(s->ghost->controller_name, "reference");
+  EXPECT_EQ(s->ghost->hip, s->scene.hip);  // the same walker, unpushed so far: the same place
+  const biped3d::Vec3 ghost_at = s->ghost->hip;
+  cmd::Push3D push;  // 150 N to the walker's left for 0.1 s
+  push.force = biped3d::Vec3(0.0, 150.0, 0.0);
+  push.duration = 0.1;
+  apply(sim, push);
+  s = apply(sim, cmd::Step{200});
+  EXPECT_GT(s->scene.hip.y() - s->ghost->hip.y(), 0.005);  // the walker moved left, the ghost did not
+  ASSERT_TRUE(s->ghost_result.has_value());
+  EXPECT_NEAR(s->ghost_result->time, 0.5, 1e-9);
+  EXPECT_GT(s->ghost_result->torque_cost, 0.0);
+  s = apply(sim, cmd::Seek{30});
+  ASSERT_TRUE(s->ghost.has_value());
+  EXPECT_NEAR((s->ghost->hip - ghost_at).norm(), 0.0, 1e-6);
+  s = apply(sim, cmd::Branch{30});
+  EXPECT_NEAR((s->ghost->hip - ghost_at).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((s->scene.hip - ghost_at).norm(), 0.0, 1e-6);
+  s = apply(sim, cmd::Step{100});  // both go on from the same moment, unpushed
+  EXPECT_GT((s->ghost->hip - ghost_at).norm(), 1e-3);
+  EXPECT_NEAR((s->ghost->hip - s->scene.hip).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(s->ghost_result->time, 0.4, 1e-9);
+  EXPECT_NEAR(s->ghost_result->torque_cost, s->result.torque_cost, 1e-9);
+  const auto before = s;
+  s = apply(sim, cmd::SetGhost{});
+  EXPECT_FALSE(s->ghost.has_value());
+  EXPECT_EQ(s->time, before->time);
+  s = apply(sim, cmd::SetGhost{io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/sil.json"), ""});
+  EXPECT_FALSE(s->ghost.has_value());
+  EXPECT_TRUE(s->message_is_error) << s->message;
+}
+
+// The walker pushed over, its ghost walks on to where its own trial goes, on the ghost's clock.
+TEST(LiveSim3D, AGhostWalksOnAfterTheWalkerFalls) {
+  SimulationThread3D::Setup setup = make_setup(/*paused=*/true, 1.0);
+  setup.auto_restart = false;
+  SimulationThread3D sim(setup);
+  apply(sim, cmd::SetGhost{setup.controller, "unpushed"});
+  cmd::Push3D shove;  // 400 N to the left for 0.3 s: over it goes
+  shove.force = biped3d::Vec3(0.0, 400.0, 0.0);
+  shove.duration = 0.3;
+  apply(sim, shove);
+  const auto s = apply(sim, cmd::Step{1500});  // 1.5 s
+  ASSERT_TRUE(s->finished);
+  EXPECT_EQ(s->result.end, trial::TrialEnd::kFell);
+  ASSERT_TRUE(s->ghost_result.has_value());
+  EXPECT_EQ(s->ghost_result->end, trial::TrialEnd::kRunning);
+  EXPECT_NEAR(s->ghost_result->time, 1.5, 1e-6);
+  EXPECT_NE(s->message.find("; the ghost walks on"), std::string::npos) << s->message;
+}
+
 // A branch goes on with what its trial has left: the budget not yet spent (and the time cap
 // less the time walked), not a fresh one, so that the whole walk's cost stops at the budget.
 TEST(LiveSim3D, ABranchSpendsOnlyWhatItsTrialHadLeft) {

@@ -413,4 +413,35 @@ void MainWindow3DTest::matrix_click_toggles_link_in_3d_simulation() {
   QTRY_COMPARE(w->simulation3d()->snapshot()->controller.networks[0].walk[bias], old_bias + 0.25);
 }
 
+// Simulation → Ghost in 3D: another 3D walker walks beside the live one, drawn in the view and
+// named in the status bar; a 2D file is refused; No ghost takes it away.
+void MainWindow3DTest::ghost_walks_beside_the_3d_walker() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QVERIFY(w->open_controller(controller_3d()));
+  apply3d(*w, gui::cmd::Step{300});
+  w->refresh();
+  const QImage alone = w->scene_view3d()->grab().toImage();
+  QVERIFY(!w->scene_view3d()->ghost());
+  QVERIFY(w->ghost_from_file(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  apply3d(*w, gui::cmd::Step{300});  // the same 0.3 s of the new trial, the ghost beside it
+  w->refresh();
+  const auto s = w->simulation3d()->snapshot();
+  QVERIFY(s->ghost.has_value());
+  QVERIFY(w->scene_view3d()->ghost().has_value());
+  QCOMPARE(w->scene_view3d()->ghost()->controller_name, std::string("3d-sil.json"));
+  QVERIFY(s->ghost_result && std::abs(s->ghost_result->time - s->time) < 1e-9);
+  QVERIFY2(differing_pixels(alone, w->scene_view3d()->grab().toImage()) > 100, "the ghost is not drawn");
+  QVERIFY2(w->ghost_text().startsWith(QStringLiteral("ghost 3d-sil.json: ")), qPrintable(w->ghost_text()));
+  // A 2D walker cannot be the 3D walker's ghost; the ghost there stays.
+  QVERIFY(!w->ghost_from_file(controller_2d()));
+  QVERIFY(w->simulation3d()->snapshot()->ghost.has_value());
+  w->clear_ghost();
+  apply3d(*w, gui::cmd::Step{1});
+  w->refresh();
+  QVERIFY(!w->scene_view3d()->ghost());
+  QVERIFY(w->ghost_text().isEmpty());
+}
+
 }  // namespace walklab::test

@@ -13,6 +13,7 @@ class MainWindow3DTest : public QObject {
   void opening_2d_controller_returns_to_2d_view();
   void matrix_click_toggles_link_in_3d_simulation();
   void record_writes_3d_video();
+  void ghost_walks_beside_the_3d_walker();
 };
 
 }  // namespace walklab::test
