@@ -176,29 +176,31 @@ int run_command(int argc, char** argv) {
                  "ground's work, a few per cent slower; the motion is the same)");
 
   PerturbOptions perturb;
-  auto* ptb = app.add_subcommand("perturb", "the largest push each walker recovers from, terrain by terrain (2D; WalkLab's measure)");
+  auto* ptb = app.add_subcommand("perturb", "the largest push each walker recovers from, terrain by terrain (2D or 3D; WalkLab's measure)");
   ptb->add_option("--controller,-c", perturb.controllers, "controller JSON file; several compare on the same pushes")
       ->required()->check(CLI::ExistingFile);
-  ptb->add_option("--model-params", perturb.model_params, "model parameter JSON (default: assets/models/biped2d.json)")
+  ptb->add_option("--model-params", perturb.model_params, "model parameter JSON (default: assets/models/biped2d.json, or biped3d.json for 3D walkers)")
       ->check(CLI::ExistingFile);
   ptb->add_option("--seed", perturb.seed, "terrain seed (trial i walks terrain i of it, as evaluate)")->check(kNonNegative)->capture_default_str();
-  ptb->add_option("--roughness", perturb.roughness, "terrain roughness: 1 = the paper's, 0 = flat")
-      ->check(in_range(0.0, 10.0))->capture_default_str();
+  ptb->add_option("--roughness", perturb.roughness, "terrain roughness: 1 = the paper's, 0 = flat (3D: r, default 0.002)")
+      ->check(in_range(0.0, 10.0))->capture_default_str()->each([&perturb](const std::string&) { perturb.roughness_given = true; });
   ptb->add_option("--trials,-n", perturb.trials, "terrains")->check(in_range(1, 100000))->capture_default_str();
   ptb->add_option("--threads,-j", perturb.threads, "threads (0 = all cores)")->check(in_range(0, 1024))->capture_default_str();
-  ptb->add_option("--direction", perturb.directions, "forward, backward, up, down, or degrees (0 forward, 90 up); comma separated")
+  ptb->add_option("--direction", perturb.directions, "forward, backward, up, down, or degrees (0 forward, 90 up); 3D: forward, backward, left, right, or degrees (90 left); comma separated")
       ->delimiter(',')->capture_default_str();
-  ptb->add_option("--at", perturb.at, "where the push acts: body (the upper body's centre of mass) or hip")
+  ptb->add_option("--at", perturb.at, "where the push acts: body (the upper body's centre of mass) or hip (2D)")
       ->check(CLI::IsMember({"body", "hip"}))->capture_default_str();
   ptb->add_option("--after-steps", perturb.after_touchdowns, "the push follows this touchdown, counted from the start")
       ->check(in_range(1, 1000))->capture_default_str();
   ptb->add_option("--phase", perturb.phase, "[s] after that touchdown, within the step that follows: the gait phase pushed")
       ->check(in_range(0.0, 1.0))->capture_default_str();
   ptb->add_option("--push-duration", perturb.push_duration, "[s] the push acts")->check(in_range(0.001, 5.0))->capture_default_str();
-  ptb->add_option("--max-force", perturb.max_force, "[N] the largest force tried")->check(kPositive)->capture_default_str();
-  ptb->add_option("--force-step", perturb.force_step, "[N] the force rises by this until the walker fails, then bisection")
-      ->check(kPositive)->capture_default_str();
-  ptb->add_option("--tolerance", perturb.tolerance, "[N] the bisection stops within this")->check(kPositive)->capture_default_str();
+  ptb->add_option("--max-force", perturb.max_force, "[N] the largest force tried (3D default 500)")->check(kPositive)->capture_default_str()
+      ->each([&perturb](const std::string&) { perturb.max_force_given = true; });
+  ptb->add_option("--force-step", perturb.force_step, "[N] the force rises by this until the walker fails, then bisection (3D default 10)")
+      ->check(kPositive)->capture_default_str()->each([&perturb](const std::string&) { perturb.force_step_given = true; });
+  ptb->add_option("--tolerance", perturb.tolerance, "[N] the bisection stops within this (3D default 1)")->check(kPositive)->capture_default_str()
+      ->each([&perturb](const std::string&) { perturb.tolerance_given = true; });
   ptb->add_option("--recovery-steps", perturb.recovery_steps, "touchdowns after the push, without a fall, that count as recovered")
       ->check(in_range(1, 1000))->capture_default_str();
   ptb->add_option("--recovery-time", perturb.recovery_time, "[s] after the push, to take them in")

@@ -54,9 +54,10 @@ struct PerturbOptions : CommonTrialOptions {
   int after_touchdowns = 6;
   double phase = 0.1;           ///< [s] after the touchdown
   double push_duration = 0.1;   ///< [s]
-  double max_force = 3000.0;    ///< [N]
-  double force_step = 50.0;     ///< [N]
-  double tolerance = 5.0;       ///< [N]
+  double max_force = 3000.0;    ///< [N] (the 3D walker's default: PushRecoverySpec3D's, unless given)
+  double force_step = 50.0;     ///< [N] (likewise)
+  double tolerance = 5.0;       ///< [N] (likewise)
+  bool max_force_given = false, force_step_given = false, tolerance_given = false;
   int recovery_steps = 8;
   double recovery_time = 15.0;  ///< [s]
   bool progress = true;

@@ -89,7 +89,7 @@ add_library(walklab_analysis STATIC
 target_link_libraries(walklab_analysis PUBLIC walklab_trial nlohmann_json::nlohmann_json)
 
 # The 3D walker's strides (Figure 8): ODE through walklab_trial3d, kept out of walklab_analysis.
-add_library(walklab_analysis3d STATIC analysis/strides3d.cpp)
+add_library(walklab_analysis3d STATIC analysis/strides3d.cpp analysis/push_recovery3d.cpp)
 target_link_libraries(walklab_analysis3d PUBLIC walklab_analysis walklab_trial3d)
 
 # Drawing (OpenCV) and video: the only engine targets that see OpenCV.

@@ -101,6 +101,7 @@ add_executable(engine3d_tests
   engine/biped3d/controller3d_test.cpp
   engine/biped3d/trial3d_test.cpp
   engine/analysis/strides3d_test.cpp
+  engine/analysis/push_recovery3d_test.cpp
   support/allocation_counter.cpp
 )
 target_include_directories(engine3d_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

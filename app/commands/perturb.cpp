@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include "analysis/push_recovery.hpp"
+#include "analysis/push_recovery3d.hpp"
 #include "app/commands/common.hpp"
+#include "app/commands/model3d.hpp"
 #include "core/error.hpp"
 #include "io/controller_json.hpp"
 
@@ -22,11 +24,16 @@ struct Direction {
   double radians = 0.0;
 };
 
-Direction parse_direction(const std::string& text) {
+// In 2D the angle is in the walker's plane (90: up); in 3D in the ground plane (90: to the left).
+Direction parse_direction(const std::string& text, bool three_d) {
   if (text == "forward") return {text, 0.0};
   if (text == "backward") return {text, std::numbers::pi};
-  if (text == "up") return {text, 0.5 * std::numbers::pi};
-  if (text == "down") return {text, -0.5 * std::numbers::pi};
+  const char* const named = three_d ? "forward, backward, left, right" : "forward, backward, up, down";
+  if (three_d ? text == "up" || text == "down" : text == "left" || text == "right")
+    throw InputError("--direction: " + text + " is not a push of the " + (three_d ? "3D" : "2D") +
+                     " walker's; give " + named + " or an angle in degrees");
+  if (text == "up" || text == "left") return {text, 0.5 * std::numbers::pi};
+  if (text == "down" || text == "right") return {text, -0.5 * std::numbers::pi};
   // An angle in degrees: a decimal number, nothing else (no hex, no spaces, finite).
   const bool decimal = !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
   std::size_t used = 0;
@@ -37,23 +44,30 @@ Direction parse_direction(const std::string& text) {
     used = 0;
   }
   if (!decimal || used != text.size() || !std::isfinite(degrees))
-    throw InputError("--direction: \"" + text + "\" is none of forward, backward, up, down or an angle in degrees");
+    throw InputError("--direction: \"" + text + "\" is none of " + named + " or an angle in degrees");
   return {text + "°", degrees * std::numbers::pi / 180.0};
 }
 
 }  // namespace
 
 int run_perturb(const PerturbOptions& o) {
-  std::vector<Direction> directions;
-  for (const std::string& d : o.directions) directions.push_back(parse_direction(d));
-  if (directions.empty()) throw InputError("--direction: give at least one");
-  const biped2d::Params params = load_model_params(o.model_params);
   std::vector<control::Controller> controllers;
   for (const std::string& path : o.controllers) {
     controllers.push_back(io::load_controller(path));
-    if (controllers.back().model != "2d")
-      throw InputError(path + ": a " + controllers.back().model + " walker; perturb pushes the 2D walker");
+    if (controllers.back().model != controllers.front().model)
+      throw InputError(path + ": a " + controllers.back().model + " walker beside a " + controllers.front().model +
+                       " one; perturb compares walkers of one model");
   }
+  if (controllers.empty()) throw InputError("--controller: give at least one");
+  const bool three_d = controllers.front().model == "3d";
+  std::vector<Direction> directions;
+  for (const std::string& d : o.directions) directions.push_back(parse_direction(d, three_d));
+  if (directions.empty()) throw InputError("--direction: give at least one");
+  if (three_d && o.at == "hip")
+    throw InputError("--at hip: the 3D walker is pushed on its torso, as on the desktop");
+  const biped2d::Params params = three_d ? biped2d::Params{} : load_model_params(o.model_params);
+  const std::optional<biped3d::Params> params3d =
+      three_d ? std::optional<biped3d::Params>(load_model3d_params(o.model_params)) : std::nullopt;
 
   analysis::PushRecoverySpec spec;
   spec.trials = o.trials;
@@ -69,6 +83,21 @@ int run_perturb(const PerturbOptions& o) {
   spec.tolerance = o.tolerance;
   spec.recovery_steps = o.recovery_steps;
   spec.recovery_time = o.recovery_time;
+  // The 3D walker weighs a fifth of the 2D one: its own scale of forces unless given.
+  analysis::PushRecoverySpec3D spec3d;
+  spec3d.trials = o.trials;
+  spec3d.seed = o.seed;
+  spec3d.roughness = o.roughness_given ? o.roughness : kDefaultRoughness3d;
+  spec3d.threads = o.threads;
+  spec3d.after_touchdowns = o.after_touchdowns;
+  spec3d.delay = o.phase;
+  spec3d.duration = o.push_duration;
+  if (o.max_force_given) spec3d.max_force = o.max_force;
+  if (o.force_step_given) spec3d.force_step = o.force_step;
+  if (o.tolerance_given) spec3d.tolerance = o.tolerance;
+  spec3d.recovery_steps = o.recovery_steps;
+  spec3d.recovery_time = o.recovery_time;
+  const double max_force = three_d ? spec3d.max_force : spec.max_force;
 
   const int total = static_cast<int>(controllers.size() * directions.size()) * o.trials;
   ProgressBar bar("perturb", total, o.progress);
@@ -80,15 +109,21 @@ int run_perturb(const PerturbOptions& o) {
   for (std::size_t k = 0; k < controllers.size(); ++k) {
     CommonTrialOptions trial_options = o;
     trial_options.controller = o.controllers[k];
-    spec.config = trial_config(trial_options, controllers[k]);  // its rules; no budget or cap ends a test
+    // Its rules; no budget or cap ends a test.
+    if (three_d)
+      spec3d.config = trial_config_3d(trial_options);
+    else
+      spec.config = trial_config(trial_options, controllers[k]);
     nlohmann::json out_directions = nlohmann::json::array();
-    text << o.controllers[k] << ": " << analysis::describe(spec) << ":\n";
+    text << o.controllers[k] << ": " << (three_d ? analysis::describe(spec3d) : analysis::describe(spec)) << ":\n";
     for (const Direction& d : directions) {
-      spec.direction = d.radians;
-      const analysis::PushRecoveryResult r = analysis::push_recovery(params, controllers[k], spec, [&](int done, int) {
+      const auto progress = [&](int done, int) {
         std::lock_guard lock(bar_mutex);
         bar.update(finished_before + done);
-      });
+      };
+      spec.direction = spec3d.direction = d.radians;
+      const analysis::PushRecoveryResult r = three_d ? analysis::push_recovery_3d(*params3d, controllers[k], spec3d, progress)
+                                                     : analysis::push_recovery(params, controllers[k], spec, progress);
       finished_before += o.trials;
       // Per terrain: the largest force (null where none: not reached, or failing unpushed) and
       // when the push started.
@@ -122,7 +157,7 @@ int run_perturb(const PerturbOptions& o) {
            << r.force_quartiles[2] << " N, over the " << r.measured() << " of " << o.trials
            << " that reached the push and recovered unpushed";
       if (r.fails_unpushed > 0) text << " (" << r.fails_unpushed << " reached it and failed even unpushed)";
-      if (r.censored > 0) text << "; " << r.censored << " recovered from every force to " << o.max_force << " N";
+      if (r.censored > 0) text << "; " << r.censored << " recovered from every force to " << max_force << " N";
       text << "\n";
     }
     out_controllers.push_back({{"controller", o.controllers[k]}, {"directions", out_directions}});
@@ -131,15 +166,16 @@ int run_perturb(const PerturbOptions& o) {
   if (o.json) {
     print_json({{"trials", o.trials},
                 {"seed", o.seed},
-                {"roughness", o.roughness},
+                {"model", three_d ? "3d" : "2d"},
+                {"roughness", three_d ? spec3d.roughness : o.roughness},
                 {"push",
-                 {{"at", spec.at_hip ? "hip" : "upper body centre of mass"},
+                 {{"at", three_d ? "torso centre of mass" : spec.at_hip ? "hip" : "upper body centre of mass"},
                   {"after_touchdowns", o.after_touchdowns},
                   {"phase_s", o.phase},
                   {"duration_s", o.push_duration},
-                  {"max_force_n", o.max_force},
-                  {"force_step_n", o.force_step},
-                  {"tolerance_n", o.tolerance},
+                  {"max_force_n", max_force},
+                  {"force_step_n", three_d ? spec3d.force_step : spec.force_step},
+                  {"tolerance_n", three_d ? spec3d.tolerance : spec.tolerance},
                   {"recovery_steps", o.recovery_steps},
                   {"recovery_time_s", o.recovery_time}}},
                 {"flight_rule", "the paper's: any flight is a fall"},

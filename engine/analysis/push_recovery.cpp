@@ -17,31 +17,7 @@ namespace walklab::analysis {
 
 namespace {
 
-// A touchdown as the trials count a strike: a foot landing after 50 ms or more in the air, so
-// that a heel's bounce is none (the desktop's pushes "at touchdown" count them the same way).
-constexpr double kMinSwing = 0.05;  // [s]
-
-class TouchdownCounter {
- public:
-  explicit TouchdownCounter(const biped2d::State& s) {
-    for (int leg = 0; leg < 2; ++leg) down_[leg] = s.foot_touching(leg);
-  }
-  /// After a step: whether a foot touched down in it.
-  bool observe(const biped2d::State& s) {
-    bool landed = false;
-    for (int leg = 0; leg < 2; ++leg) {
-      const bool down = s.foot_touching(leg);
-      if (!down && down_[leg]) lift_off_[leg] = s.time;
-      if (down && !down_[leg] && s.time - lift_off_[leg] >= kMinSwing) landed = true;
-      down_[leg] = down;
-    }
-    return landed;
-  }
-
- private:
-  std::array<bool, 2> down_{};
-  std::array<double, 2> lift_off_{-1e9, -1e9};  // a foot in the air at the start has swung long enough
-};
+using TouchdownCounter = push_search::TouchdownCounter<biped2d::State>;
 
 // The trial's rules without its budget and time cap: only a fall (or a flight, as the rules
 // say) ends a test, and the test's own times (reach_time, recovery_time) bound it.
@@ -107,6 +83,11 @@ bool recovers(trial::Trial2D trial, TouchdownCounter touchdowns, const PushRecov
   return !trial.finished() && steps >= spec.recovery_steps;  // nothing but a fall ends the trial
 }
 
+}  // namespace
+
+namespace push_search {
+
+namespace {
 double quantile(const std::vector<double>& sorted, double p) {
   if (sorted.empty()) return 0.0;
   const double at = p * static_cast<double>(sorted.size() - 1);
@@ -114,6 +95,62 @@ double quantile(const std::vector<double>& sorted, double p) {
   const std::size_t above = std::min(below + 1, sorted.size() - 1);
   return sorted[below] + (at - static_cast<double>(below)) * (sorted[above] - sorted[below]);
 }
+
+}  // namespace
+
+void search(const std::function<bool(double)>& recovers_from, double max_force, double force_step,
+            double tolerance, PushRecoveryTrial& out) {
+  if (!recovers_from(0.0)) {
+    out.fails_unpushed = true;
+    return;
+  }
+  // Guards against a loop without end: a rise and a tolerance of at least a millionth of the top.
+  const double step = std::max(force_step, 1e-6 * max_force);
+  tolerance = std::max(tolerance, 1e-6 * max_force);
+  double lo = 0.0, hi = -1.0;
+  for (double f = std::min(step, max_force);; f = std::min(f + step, max_force)) {
+    if (!recovers_from(f)) {
+      hi = f;
+      break;
+    }
+    lo = f;
+    if (f >= max_force) break;
+  }
+  if (hi < 0.0) {
+    out.largest_force = max_force;
+    out.censored = true;
+    return;
+  }
+  while (hi - lo > tolerance) {
+    const double mid = 0.5 * (lo + hi);
+    if (recovers_from(mid))
+      lo = mid;
+    else
+      hi = mid;
+  }
+  out.largest_force = lo;
+}
+
+void summarise(PushRecoveryResult& result, double duration) {
+  std::vector<double> forces;
+  for (const PushRecoveryTrial& t : result.trials) {
+    if (!t.reached) continue;
+    ++result.reached;
+    if (t.fails_unpushed) {
+      ++result.fails_unpushed;
+      continue;
+    }
+    result.censored += t.censored ? 1 : 0;
+    forces.push_back(t.largest_force);
+  }
+  std::sort(forces.begin(), forces.end());
+  for (int k = 0; k < 3; ++k) result.force_quartiles[k] = quantile(forces, 0.25 * (k + 1));
+  result.impulse_median = result.force_quartiles[1] * duration;
+}
+
+}  // namespace push_search
+
+namespace {
 
 terrain::Terrain2D terrain_of(std::uint64_t seed, double roughness) {
   terrain::RoughTerrainSpec spec;
@@ -159,9 +196,6 @@ PushRecoveryResult push_recovery(const biped2d::Params& params, const control::C
   result.trials.resize(static_cast<std::size_t>(std::max(0, spec.trials)));
   std::atomic<int> done{0};
   const trial::TrialConfig config = test_config(spec);
-  // Guards against a loop without end: a rise and a tolerance of at least a millionth of the top.
-  const double step = std::max(spec.force_step, 1e-6 * spec.max_force);
-  const double tolerance = std::max(spec.tolerance, 1e-6 * spec.max_force);
   parallel_for(
       spec.trials, spec.threads,
       [&](int i) {
@@ -174,56 +208,14 @@ PushRecoveryResult push_recovery(const biped2d::Params& params, const control::C
         out.push_time = trial.state().time;
         if (out.reached) {
           // Every force tried walks on from the same moment (the trial copied there).
-          const auto recovers_from = [&](double force) { return recovers(trial, touchdowns, spec, force); };
-          if (!recovers_from(0.0)) {
-            out.fails_unpushed = true;
-          } else {
-            // Up in force_step steps to the first failure, then bisection within that step:
-            // below the answer every force tried was recovered from (recovery need not be
-            // monotone in the force; a bisection over the whole range could land on any of
-            // several boundaries).
-            double lo = 0.0, hi = -1.0;
-            for (double f = std::min(step, spec.max_force);; f = std::min(f + step, spec.max_force)) {
-              if (!recovers_from(f)) {
-                hi = f;
-                break;
-              }
-              lo = f;
-              if (f >= spec.max_force) break;
-            }
-            if (hi < 0.0) {
-              out.largest_force = spec.max_force;
-              out.censored = true;
-            } else {
-              while (hi - lo > tolerance) {
-                const double mid = 0.5 * (lo + hi);
-                if (recovers_from(mid))
-                  lo = mid;
-                else
-                  hi = mid;
-              }
-              out.largest_force = lo;
-            }
-          }
+          push_search::search([&](double force) { return recovers(trial, touchdowns, spec, force); },
+                              spec.max_force, spec.force_step, spec.tolerance, out);
         }
         const int n = done.fetch_add(1) + 1;
         if (progress) progress(n, spec.trials);
       },
       cancel);
-  std::vector<double> forces;
-  for (const PushRecoveryTrial& t : result.trials) {
-    if (!t.reached) continue;
-    ++result.reached;
-    if (t.fails_unpushed) {
-      ++result.fails_unpushed;
-      continue;
-    }
-    result.censored += t.censored ? 1 : 0;
-    forces.push_back(t.largest_force);
-  }
-  std::sort(forces.begin(), forces.end());
-  for (int k = 0; k < 3; ++k) result.force_quartiles[k] = quantile(forces, 0.25 * (k + 1));
-  result.impulse_median = result.force_quartiles[1] * spec.duration;
+  push_search::summarise(result, spec.duration);
   return result;
 }
 

@@ -67,6 +67,51 @@ struct PushRecoveryResult {
   double impulse_median = 0.0;  ///< [N s] the median force times the push's duration
 };
 
+/// The pieces the 2D and 3D measures (push_recovery3d.hpp) share.
+namespace push_search {
+
+/// [s] A touchdown as the trials count a strike: a foot landing after this long in the air, so
+/// that a heel's bounce is none (the desktop's pushes "at touchdown" count them the same way).
+inline constexpr double kMinSwing = 0.05;
+
+/// Counts touchdowns of a walker's state or sensors (`foot_touching(leg)` for legs 0 and 1,
+/// `time` [s]).
+template <class Sensed>
+class TouchdownCounter {
+ public:
+  explicit TouchdownCounter(const Sensed& s) {
+    for (int leg = 0; leg < 2; ++leg) down_[leg] = s.foot_touching(leg);
+  }
+  /// After a step: whether a foot touched down in it.
+  bool observe(const Sensed& s) {
+    bool landed = false;
+    for (int leg = 0; leg < 2; ++leg) {
+      const bool down = s.foot_touching(leg);
+      if (!down && down_[leg]) lift_off_[leg] = s.time;
+      if (down && !down_[leg] && s.time - lift_off_[leg] >= kMinSwing) landed = true;
+      down_[leg] = down;
+    }
+    return landed;
+  }
+
+ private:
+  bool down_[2] = {false, false};
+  double lift_off_[2] = {-1e9, -1e9};  // a foot in the air at the start has swung long enough
+};
+
+/// One terrain's search, given whether the walker recovers from a push of a force [N]: none if
+/// it fails even unpushed; else up in `force_step` steps to the first failure, then bisection
+/// within that step to `tolerance`. Below the answer every force tried was recovered from
+/// (recovery need not be monotone in the force; a bisection over the whole range could land on
+/// any of several boundaries). Fills `out`'s fails_unpushed, largest_force and censored.
+void search(const std::function<bool(double)>& recovers_from, double max_force, double force_step,
+            double tolerance, PushRecoveryTrial& out);
+
+/// The counts and quartiles of `result.trials`, for pushes of `duration` [s].
+void summarise(PushRecoveryResult& result, double duration);
+
+}  // namespace push_search
+
 /// What the search asks, in words: "20 terrains (seed 1, roughness 1.00), a push of 0.100 s on
 /// the hip 0.100 s after the 6th touchdown; the largest it recovers from (8 steps without a fall
 /// within 15 s)". Not the direction (a search often tries several) nor the trial's rules.

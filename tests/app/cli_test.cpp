@@ -147,7 +147,10 @@ TEST(Cli, BadInputExitsTwoWithOneLineNamingTheProblem) {
       {"simulate --controller " + kAssets + "/controllers/lpd-bootstrap.json --seed abc", "seed"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --trials 0", "trials"},
       {"perturb -c " + kAssets + "/controllers/lpd-bootstrap.json --direction sideways", "\"sideways\" is none of forward"},
-      {"perturb -c " + kAssets + "/controllers/3d-sil.json", "perturb pushes the 2D walker"},
+      {"perturb -c " + kAssets + "/controllers/3d-sil.json -c " + kAssets + "/controllers/sil.json", "perturb compares walkers of one model"},
+      {"perturb -c " + kAssets + "/controllers/3d-sil.json --direction up", "up is not a push of the 3D walker's"},
+      {"perturb -c " + kAssets + "/controllers/sil.json --direction left", "left is not a push of the 2D walker's"},
+      {"perturb -c " + kAssets + "/controllers/3d-sil.json --at hip", "pushed on its torso"},
       {"perturb -c " + kAssets + "/controllers/lpd-bootstrap.json --max-force 0", "max-force"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --flight-tolerance -1", "flight-tolerance"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --flight-tolerance nan", "flight-tolerance"},
@@ -163,6 +166,25 @@ TEST(Cli, BadInputExitsTwoWithOneLineNamingTheProblem) {
     EXPECT_EQ(line_count(r.err), 1) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
   }
+}
+
+// perturb on the 3D walker: sideways pushes on the torso, on the 3D terrain and at the 3D walker's
+// scale of forces, in the JSON as in 2D.
+TEST(Cli, PerturbPushesThe3dWalkerSideways) {
+  const CliRun r = run("perturb -c " + kAssets + "/controllers/3d-sil-rough.json -n 1 --direction left --recovery-steps 3 "
+                       "--force-step 25 --tolerance 5 -q --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["model"], "3d");
+  EXPECT_DOUBLE_EQ(j["roughness"].get<double>(), 0.002);
+  EXPECT_EQ(j["push"]["at"], "torso centre of mass");
+  EXPECT_DOUBLE_EQ(j["push"]["max_force_n"].get<double>(), 500.0);
+  const auto& left = j["controllers"][0]["directions"][0];
+  EXPECT_EQ(left["direction"], "left");
+  EXPECT_NEAR(left["direction_rad"].get<double>(), 1.5707963267948966, 1e-12);
+  ASSERT_EQ(left["measured"], 1);
+  EXPECT_GT(left["largest_force_n"][0].get<double>(), 10.0);
+  EXPECT_LT(left["largest_force_n"][0].get<double>(), 500.0);
 }
 
 TEST(Cli, EvaluatePrintsTheSameJsonOnOneAndTwoThreads) {
