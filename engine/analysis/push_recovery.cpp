@@ -19,30 +19,13 @@ namespace {
 
 using TouchdownCounter = push_search::TouchdownCounter<biped2d::State>;
 
-// The trial's rules without its budget and time cap: only a fall (or a flight, as the rules
-// say) ends a test, and the test's own times (reach_time, recovery_time) bound it.
-trial::TrialConfig test_config(const PushRecoverySpec& spec) {
-  trial::TrialConfig config = spec.config;
-  config.torque_budget = std::numeric_limits<double>::infinity();
-  config.max_time = std::numeric_limits<double>::infinity();
-  return config;
-}
+const biped2d::State& state_of(const trial::Trial2D& trial) { return trial.state(); }
 
-// Walks the trial to the push's start: spec.after_touchdowns touchdowns, then spec.delay. False
-// if it falls first or has not got there by spec.reach_time.
+trial::TrialConfig test_config(const PushRecoverySpec& spec) { return push_search::without_budget_or_cap(spec.config); }
+
 bool walk_to_push(trial::Trial2D& trial, TouchdownCounter& touchdowns, const PushRecoverySpec& spec) {
-  const double h = trial.params().time_step;
-  for (int landed = 0; landed < spec.after_touchdowns && !trial.finished();) {
-    if (trial.state().time >= spec.reach_time) return false;
-    trial.step();
-    if (touchdowns.observe(trial.state())) ++landed;
-  }
-  const double start = trial.state().time + spec.delay;
-  while (!trial.finished() && trial.state().time < start - 0.5 * h) {
-    trial.step();
-    touchdowns.observe(trial.state());
-  }
-  return !trial.finished();
+  return push_search::walk_to_push(trial, touchdowns, spec.after_touchdowns, spec.delay, spec.reach_time,
+                                   trial.params().time_step, state_of);
 }
 
 biped2d::Vec2 com_velocity(const trial::Trial2D& trial) {
@@ -74,13 +57,7 @@ bool recovers(trial::Trial2D trial, TouchdownCounter touchdowns, const PushRecov
     out->com_velocity_change = com_velocity(trial) - before;
     out->body_rate_change = trial.state().qd[biped2d::kBodyAngle] - body_rate_before;
   }
-  const double give_up = trial.state().time + spec.recovery_time;
-  int steps = 0;
-  while (!trial.finished() && steps < spec.recovery_steps && trial.state().time < give_up) {
-    trial.step();
-    if (touchdowns.observe(trial.state())) ++steps;
-  }
-  return !trial.finished() && steps >= spec.recovery_steps;  // nothing but a fall ends the trial
+  return push_search::takes_steps(trial, touchdowns, spec.recovery_steps, spec.recovery_time, state_of);
 }
 
 }  // namespace
@@ -97,6 +74,12 @@ double quantile(const std::vector<double>& sorted, double p) {
 }
 
 }  // namespace
+
+trial::TrialConfig without_budget_or_cap(trial::TrialConfig config) {
+  config.torque_budget = std::numeric_limits<double>::infinity();
+  config.max_time = std::numeric_limits<double>::infinity();
+  return config;
+}
 
 void search(const std::function<bool(double)>& recovers_from, double max_force, double force_step,
             double tolerance, PushRecoveryTrial& out) {
@@ -129,6 +112,26 @@ void search(const std::function<bool(double)>& recovers_from, double max_force, 
       hi = mid;
   }
   out.largest_force = lo;
+}
+
+PushRecoveryResult over_terrains(int trials, std::uint64_t seed, int threads, double duration,
+                                 const std::function<void(PushRecoveryTrial&)>& test,
+                                 const std::function<void(int, int)>& progress, const std::atomic<bool>* cancel) {
+  PushRecoveryResult result;
+  result.trials.resize(static_cast<std::size_t>(std::max(0, trials)));
+  std::atomic<int> done{0};
+  parallel_for(
+      trials, threads,
+      [&](int i) {
+        PushRecoveryTrial& out = result.trials[static_cast<std::size_t>(i)];
+        out.terrain_seed = derive_seed(seed, static_cast<std::uint64_t>(i));
+        test(out);
+        const int n = done.fetch_add(1) + 1;
+        if (progress) progress(n, trials);
+      },
+      cancel);
+  summarise(result, duration);
+  return result;
 }
 
 void summarise(PushRecoveryResult& result, double duration) {
@@ -179,44 +182,28 @@ std::string ordinal(int n) {
 }
 
 std::string describe(const PushRecoverySpec& spec) {
-  std::ostringstream text;
-  text << std::fixed << spec.trials << (spec.trials == 1 ? " terrain" : " terrains") << " (seed " << spec.seed
-       << ", roughness " << std::setprecision(2) << spec.roughness << "), a push of " << std::setprecision(3)
-       << spec.duration << " s on " << (spec.at_hip ? "the hip" : "the upper body's centre of mass") << " "
-       << spec.delay << " s after the " << ordinal(spec.after_touchdowns)
-       << " touchdown; the largest it recovers from (" << spec.recovery_steps << " steps without a fall within "
-       << std::setprecision(0) << spec.recovery_time << " s)";
-  return text.str();
+  std::ostringstream terrain;
+  terrain << "roughness " << std::fixed << std::setprecision(2) << spec.roughness;
+  return push_search::describe_search(spec, terrain.str(), spec.at_hip ? "the hip" : "the upper body's centre of mass");
 }
 
 PushRecoveryResult push_recovery(const biped2d::Params& params, const control::Controller& controller,
                                  const PushRecoverySpec& spec, const std::function<void(int, int)>& progress,
                                  const std::atomic<bool>* cancel) {
-  PushRecoveryResult result;
-  result.trials.resize(static_cast<std::size_t>(std::max(0, spec.trials)));
-  std::atomic<int> done{0};
   const trial::TrialConfig config = test_config(spec);
-  parallel_for(
-      spec.trials, spec.threads,
-      [&](int i) {
-        PushRecoveryTrial& out = result.trials[static_cast<std::size_t>(i)];
-        out.terrain_seed = derive_seed(spec.seed, static_cast<std::uint64_t>(i));
+  return push_search::over_terrains(
+      spec.trials, spec.seed, spec.threads, spec.duration,
+      [&](PushRecoveryTrial& out) {
         const terrain::Terrain2D terrain = terrain_of(out.terrain_seed, spec.roughness);
         trial::Trial2D trial(params, terrain, controller, config);
         TouchdownCounter touchdowns(trial.state());
         out.reached = walk_to_push(trial, touchdowns, spec);
         out.push_time = trial.state().time;
-        if (out.reached) {
-          // Every force tried walks on from the same moment (the trial copied there).
+        if (out.reached)  // every force tried walks on from the same moment (the trial copied there)
           push_search::search([&](double force) { return recovers(trial, touchdowns, spec, force); },
                               spec.max_force, spec.force_step, spec.tolerance, out);
-        }
-        const int n = done.fetch_add(1) + 1;
-        if (progress) progress(n, spec.trials);
       },
-      cancel);
-  push_search::summarise(result, spec.duration);
-  return result;
+      progress, cancel);
 }
 
 }  // namespace walklab::analysis

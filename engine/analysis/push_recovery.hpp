@@ -11,6 +11,8 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,9 @@ struct PushRecoveryResult {
   double impulse_median = 0.0;  ///< [N s] the median force times the push's duration
 };
 
+/// "the 6th": English ordinals for touchdowns.
+std::string ordinal(int n);
+
 /// The pieces the 2D and 3D measures (push_recovery3d.hpp) share.
 namespace push_search {
 
@@ -99,6 +104,54 @@ class TouchdownCounter {
   double lift_off_[2] = {-1e9, -1e9};  // a foot in the air at the start has swung long enough
 };
 
+/// The trial's rules without its budget and time cap: only a fall (or a flight, as the rules
+/// say) ends a test, and the test's own times (reach_time, recovery_time) bound it.
+trial::TrialConfig without_budget_or_cap(trial::TrialConfig config);
+
+/// Walks `trial` to a push's start: `after_touchdowns` touchdowns, then `delay` [s]. False if it
+/// falls first or has not got there by `reach_time` [s]. `sensed(trial)` is what the counter
+/// reads (the 2D state, the 3D sensors), with `time` [s].
+template <class Trial, class Sensed, class Sense>
+bool walk_to_push(Trial& trial, TouchdownCounter<Sensed>& touchdowns, int after_touchdowns, double delay,
+                  double reach_time, double h, Sense sensed) {
+  for (int landed = 0; landed < after_touchdowns && !trial.finished();) {
+    if (sensed(trial).time >= reach_time) return false;
+    trial.step();
+    if (touchdowns.observe(sensed(trial))) ++landed;
+  }
+  const double start = sensed(trial).time + delay;
+  while (!trial.finished() && sensed(trial).time < start - 0.5 * h) {
+    trial.step();
+    touchdowns.observe(sensed(trial));
+  }
+  return !trial.finished();
+}
+
+/// After the push: whether the walker takes `steps` touchdowns without a fall within `time` [s]
+/// (nothing but a fall ends the trial).
+template <class Trial, class Sensed, class Sense>
+bool takes_steps(Trial& trial, TouchdownCounter<Sensed>& touchdowns, int steps, double time, Sense sensed) {
+  const double give_up = sensed(trial).time + time;
+  int taken = 0;
+  while (!trial.finished() && taken < steps && sensed(trial).time < give_up) {
+    trial.step();
+    if (touchdowns.observe(sensed(trial))) ++taken;
+  }
+  return !trial.finished() && taken >= steps;
+}
+
+/// describe()'s sentence for either spec (their fields of the same names), with the terrain
+/// ("roughness 1.00") and the point pushed ("the hip") in words.
+template <class Spec>
+std::string describe_search(const Spec& spec, const std::string& terrain, const std::string& where) {
+  std::ostringstream text;
+  text << std::fixed << spec.trials << (spec.trials == 1 ? " terrain" : " terrains") << " (seed " << spec.seed << ", "
+       << terrain << "), a push of " << std::setprecision(3) << spec.duration << " s on " << where << " " << spec.delay
+       << " s after the " << ordinal(spec.after_touchdowns) << " touchdown; the largest it recovers from ("
+       << spec.recovery_steps << " steps without a fall within " << std::setprecision(0) << spec.recovery_time << " s)";
+  return text.str();
+}
+
 /// One terrain's search, given whether the walker recovers from a push of a force [N]: none if
 /// it fails even unpushed; else up in `force_step` steps to the first failure, then bisection
 /// within that step to `tolerance`. Below the answer every force tried was recovered from
@@ -110,15 +163,18 @@ void search(const std::function<bool(double)>& recovers_from, double max_force, 
 /// The counts and quartiles of `result.trials`, for pushes of `duration` [s].
 void summarise(PushRecoveryResult& result, double duration);
 
+/// `trials` terrains on `threads`: `test(out)` fills terrain `i`'s trial (its terrain_seed,
+/// derive_seed(seed, i), set), then the summary. `progress` and `cancel` as push_recovery's.
+PushRecoveryResult over_terrains(int trials, std::uint64_t seed, int threads, double duration,
+                                 const std::function<void(PushRecoveryTrial&)>& test,
+                                 const std::function<void(int, int)>& progress, const std::atomic<bool>* cancel);
+
 }  // namespace push_search
 
 /// What the search asks, in words: "20 terrains (seed 1, roughness 1.00), a push of 0.100 s on
 /// the hip 0.100 s after the 6th touchdown; the largest it recovers from (8 steps without a fall
 /// within 15 s)". Not the direction (a search often tries several) nor the trial's rules.
 std::string describe(const PushRecoverySpec& spec);
-
-/// "the 6th": English ordinals for touchdowns.
-std::string ordinal(int n);
 
 /// Whether the walker recovers from a push of `force` [N] on `terrain` under `spec` (the
 /// building block of the bisection, exposed for tests and one-off questions).
