@@ -160,7 +160,8 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   find_largest_->setToolTip(
       tr("On new terrains of the live roughness: the largest force of this direction and duration, at the upper "
          "body or the hip, that the walker as edited recovers from (8 steps without a fall), the delay after its "
-         "6th touchdown (either foot's), under the window's trial rules; as walklab perturb"));
+         "6th touchdown (either foot's), under the window's trial rules; as walklab perturb. The 3D walker: a "
+         "horizontal push on its torso, forward and sideways as the fields say"));
   largest_terrains_ = new QSpinBox(this);
   largest_terrains_->setRange(1, 200);
   largest_terrains_->setValue(10);
@@ -235,9 +236,7 @@ void PushPanel::set_three_d(bool three_d) {
   where_->setToolTip(three_d ? tr("The 3D walker is pushed at its torso's centre of mass") : QString());
   three_d_ = three_d;
   relabel_list();
-  find_largest_->setEnabled(!three_d);  // the search walks the 2D walker (walklab perturb)
-  largest_terrains_->setEnabled(!three_d);
-  if (three_d) largest_->clear();
+  largest_->clear();  // the other walker's answer
 }
 
 void PushPanel::show_pushes_given(int pending, int every_trial) {

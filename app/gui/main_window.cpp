@@ -638,14 +638,56 @@ void MainWindow::wire() {
                                .arg(r.force_quartiles[2], 0, 'f', 0)
                                .arg(r.measured())
                                .arg(r.trials.size());
-            if (r.censored > 0) text += tr("; %1 recovered from every force to 3000 N").arg(r.censored);
+            if (r.censored > 0)
+              text += tr("; %1 recovered from every force to %2 N").arg(r.censored).arg(largest_top_, 0, 'f', 0);
             push_panel_->on_largest_finished(text + QLatin1Char('\n') + largest_asked_);
           });
 }
 
 void MainWindow::find_largest_push(const widgets::PushSpec& p, int terrains) {
-  if (is_3d()) return;
   const control::Controller controller = model_->controller();
+  if (p.delay > 1.0) {  // a trial time of every trial: not a gait phase
+    push_panel_->on_largest_finished(
+        tr("the search pushes within the step after the 6th touchdown: a delay of at most 1 s, not %1 s")
+            .arg(p.delay, 0, 'f', 2));
+    return;
+  }
+  // The result says what was asked, as walklab perturb's header does: a number to copy into
+  // notes is worth little without its push, terrains and rules.
+  const auto direction_words = [this](double radians, bool three_d) {
+    const double degrees = radians * 180.0 / std::numbers::pi;
+    return std::abs(degrees) < 0.5                          ? tr("forward")
+           : std::abs(std::abs(degrees) - 180.0) < 0.5      ? tr("backward")
+           : std::abs(degrees - 90.0) < 0.5                 ? (three_d ? tr("left") : tr("up"))
+           : std::abs(degrees + 90.0) < 0.5                 ? (three_d ? tr("right") : tr("down"))
+                                                            : tr("%1°").arg(degrees, 0, 'f', 0);
+  };
+  QString error;
+  if (simulation3d_) {
+    // The 3D walker: the panel's forward and sideways force give the direction in the ground
+    // plane; the search pushes the torso horizontally, at the walker's own scale of forces.
+    if (std::hypot(p.force_x, p.force_sideways) < 1e-9) {
+      push_panel_->on_largest_finished(
+          tr("the 3D search pushes horizontally: give a forward or sideways force for its direction"));
+      return;
+    }
+    analysis::PushRecoverySpec3D spec;
+    spec.trials = terrains;
+    spec.seed = playback_->seed();
+    spec.roughness = simulation3d_->snapshot()->roughness;
+    spec.direction = std::atan2(p.force_sideways, p.force_x);
+    spec.duration = p.duration;
+    spec.delay = p.delay;
+    if (!push_recovery_->start_3d(*params3d_, controller, spec, &error)) {
+      push_panel_->on_largest_finished(error);
+      return;
+    }
+    largest_top_ = spec.max_force;
+    largest_asked_ = tr("%1 pushes on %2; the paper's 3D rules")
+                         .arg(direction_words(spec.direction, true), QString::fromStdString(analysis::describe(spec)));
+    push_panel_->on_largest_started();
+    return;
+  }
   analysis::PushRecoverySpec spec;
   spec.trials = terrains;
   spec.seed = playback_->seed();
@@ -656,27 +698,13 @@ void MainWindow::find_largest_push(const widgets::PushSpec& p, int terrains) {
   spec.at_hip = p.fraction <= 0.01;
   spec.duration = p.duration;
   spec.delay = p.delay;
-  QString error;
-  if (p.delay > 1.0) {  // a trial time of every trial: not a gait phase
-    push_panel_->on_largest_finished(
-        tr("the search pushes within the step after the 6th touchdown: a delay of at most 1 s, not %1 s")
-            .arg(p.delay, 0, 'f', 2));
-    return;
-  }
   if (!push_recovery_->start(controller, spec, &error)) {
     push_panel_->on_largest_finished(error);
     return;
   }
-  // The result says what was asked, as walklab perturb's header does: a number to copy into
-  // notes is worth little without its push, terrains and rules.
-  const double degrees = spec.direction * 180.0 / std::numbers::pi;
-  const QString direction = std::abs(degrees) < 0.5           ? tr("forward")
-                            : std::abs(std::abs(degrees) - 180.0) < 0.5 ? tr("backward")
-                            : std::abs(degrees - 90.0) < 0.5           ? tr("up")
-                            : std::abs(degrees + 90.0) < 0.5           ? tr("down")
-                                                                       : tr("%1°").arg(degrees, 0, 'f', 0);
+  largest_top_ = spec.max_force;
   largest_asked_ = tr("%1 pushes on %2; %3")
-                       .arg(direction, QString::fromStdString(analysis::describe(spec)),
+                       .arg(direction_words(spec.direction, false), QString::fromStdString(analysis::describe(spec)),
                             QString::fromStdString(trial::describe_rules(spec.config, controller.topology)));
   push_panel_->on_largest_started();
 }

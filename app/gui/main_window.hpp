@@ -273,6 +273,7 @@ class MainWindow : public QMainWindow {
   QMenu* ghost_menu_ = nullptr;     ///< Simulation → Ghost
   PushRecoveryRunner* push_recovery_ = nullptr;  ///< Find the largest push
   QString largest_asked_;  ///< what the running search asks, in words, for its result's second line
+  double largest_top_ = 0.0;  ///< [N] the running search's largest force
   QMenu* recent_menu_ = nullptr;
   QAction* run_action_ = nullptr;
   QTimer timer_;

@@ -16,28 +16,51 @@ PushRecoveryRunner::~PushRecoveryRunner() {
 
 bool PushRecoveryRunner::start(const control::Controller& controller, const analysis::PushRecoverySpec& spec,
                                QString* error) {
+  if (controller.model != "2d") {
+    if (error) *error = tr("a 2D search for a %1 walker").arg(QString::fromStdString(controller.model));
+    return false;
+  }
+  return launch(
+      [this, controller, spec](const std::function<void(int, int)>& progress, const std::atomic<bool>* cancel) {
+        return analysis::push_recovery(params_, controller, spec, progress, cancel);
+      },
+      spec.trials, error);
+}
+
+bool PushRecoveryRunner::start_3d(const biped3d::Params& params, const control::Controller& controller,
+                                  const analysis::PushRecoverySpec3D& spec, QString* error) {
+  if (controller.model != "3d") {
+    if (error) *error = tr("a 3D search for a %1 walker").arg(QString::fromStdString(controller.model));
+    return false;
+  }
+  return launch(
+      [params, controller, spec](const std::function<void(int, int)>& progress, const std::atomic<bool>* cancel) {
+        return analysis::push_recovery_3d(params, controller, spec, progress, cancel);
+      },
+      spec.trials, error);
+}
+
+bool PushRecoveryRunner::launch(Search search, int trials, QString* error) {
   const auto fail = [&](const QString& message) {
     if (error) *error = message;
     return false;
   };
   if (running_.load()) return fail(tr("a search is already going: stop it first"));
-  if (controller.model != "2d") return fail(tr("the largest push is found for the 2D walker"));
-  if (spec.trials < 1) return fail(tr("terrains: at least 1"));
+  if (trials < 1) return fail(tr("terrains: at least 1"));
   if (worker_.joinable()) worker_.join();  // the previous search has finished
   cancel_.store(false);
   running_.store(true);
-  worker_ = std::thread(&PushRecoveryRunner::work, this, controller, spec);
+  worker_ = std::thread(&PushRecoveryRunner::work, this, std::move(search), trials);
   return true;
 }
 
-void PushRecoveryRunner::work(control::Controller controller, analysis::PushRecoverySpec spec) {
+void PushRecoveryRunner::work(Search search, int trials) {
   analysis::PushRecoveryResult result;
   bool completed = false;
   QString message;
   try {
     std::atomic<int> done{0};
-    result = analysis::push_recovery(
-        params_, controller, spec,
+    result = search(
         [&](int n, int total) {
           // Workers finish out of order: report the most done, never fewer than before.
           int before = done.load();
@@ -46,8 +69,8 @@ void PushRecoveryRunner::work(control::Controller controller, analysis::PushReco
           if (n > before) emit progress(n, total);
         },
         &cancel_);
-    completed = !cancel_.load() || done.load() == spec.trials;
-    if (!completed) message = tr("stopped after %1 of %2 terrains").arg(done.load()).arg(spec.trials);
+    completed = !cancel_.load() || done.load() == trials;
+    if (!completed) message = tr("stopped after %1 of %2 terrains").arg(done.load()).arg(trials);
   } catch (const std::exception& e) {
     message = tr("the search stopped: %1").arg(QString::fromUtf8(e.what()));
   }

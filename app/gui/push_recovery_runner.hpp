@@ -1,15 +1,19 @@
 #pragma once
 // The push panel's "Find the largest push" (DESIGN.md § Threads): analysis::push_recovery, as
 // `walklab perturb` runs it, for the walker as edited, on a worker thread; the result reaches the
-// GUI as a queued signal and a cancel flag stops it between terrains. The 2D walker only.
+// GUI as a queued signal and a cancel flag stops it between terrains; for the 3D walker
+// analysis::push_recovery_3d.
 // Construct, start and cancel on the GUI thread; the signals arrive there.
 #include <QObject>
 #include <QString>
 #include <atomic>
+#include <functional>
 #include <thread>
 
 #include "analysis/push_recovery.hpp"
+#include "analysis/push_recovery3d.hpp"
 #include "biped2d/params.hpp"
+#include "biped3d/params.hpp"
 
 namespace walklab::gui {
 
@@ -24,6 +28,9 @@ class PushRecoveryRunner : public QObject {
   /// Starts the search; false with a one-line `error` (and nothing started) if one is going or
   /// the controller is not a 2D walker's.
   bool start(const control::Controller& controller, const analysis::PushRecoverySpec& spec, QString* error);
+  /// The same for a 3D walker of `params` (copied for the search).
+  bool start_3d(const biped3d::Params& params, const control::Controller& controller,
+                const analysis::PushRecoverySpec3D& spec, QString* error);
   void cancel() { cancel_.store(true); }
   bool running() const { return running_.load(); }
 
@@ -33,7 +40,10 @@ class PushRecoveryRunner : public QObject {
   void finished(bool completed, const QString& message, const walklab::analysis::PushRecoveryResult& result);
 
  private:
-  void work(control::Controller controller, analysis::PushRecoverySpec spec);
+  /// One search: the measure with its progress report and cancel flag.
+  using Search = std::function<analysis::PushRecoveryResult(const std::function<void(int, int)>&, const std::atomic<bool>*)>;
+  bool launch(Search search, int trials, QString* error);
+  void work(Search search, int trials);
 
   const biped2d::Params params_;
   std::thread worker_;

@@ -13,8 +13,10 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <cmath>
+#include <numbers>
 #include <filesystem>
 
+#include "analysis/push_recovery3d.hpp"
 #include "gui_fixture.hpp"
 #include "widgets/connection_matrix.hpp"
 #include "widgets/history_bar.hpp"
@@ -442,6 +444,47 @@ void MainWindow3DTest::ghost_walks_beside_the_3d_walker() {
   w->refresh();
   QVERIFY(!w->scene_view3d()->ghost());
   QVERIFY(w->ghost_text().isEmpty());
+}
+
+// The push panel's Find the largest push in 3D: the fields' forward and sideways force give the
+// direction in the ground plane, and the answer is analysis::push_recovery_3d's for the walker
+// as edited on the live terrains.
+void MainWindow3DTest::find_the_largest_sideways_push() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil-rough.json"))));
+  auto* panel = w->push_panel();
+  widgets::PushSpec spec;
+  spec.force_sideways = -30.0;  // to the right, 0.1 s, 0.1 s after the touchdown
+  spec.duration = 0.1;
+  spec.delay = 0.1;
+  panel->set_spec(spec);
+  panel->largest_terrains()->setValue(1);
+  QVERIFY(panel->find_largest_button()->isEnabled());
+  QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(panel->largest_label()->text().startsWith(QStringLiteral("median")), 120000);
+  analysis::PushRecoverySpec3D expected;
+  expected.trials = 1;
+  expected.seed = w->simulation3d()->snapshot()->terrain_seed;
+  expected.roughness = w->simulation3d()->snapshot()->roughness;
+  expected.direction = -0.5 * std::numbers::pi;
+  expected.duration = 0.1;
+  expected.delay = 0.1;
+  const analysis::PushRecoveryResult r =
+      analysis::push_recovery_3d(w->simulation3d()->params(), w->controller_model().controller(), expected);
+  QVERIFY(r.measured() == 1);
+  QVERIFY2(panel->largest_label()->text().startsWith(QStringLiteral("median %1 N (").arg(r.force_quartiles[1], 0, 'f', 0)),
+           qPrintable(panel->largest_label()->text()));
+  QVERIFY2(panel->largest_label()->text().contains(QStringLiteral("right pushes on ") +
+                                                   QString::fromStdString(analysis::describe(expected))),
+           qPrintable(panel->largest_label()->text()));
+  // Up alone is no direction in the ground plane: refused with the reason.
+  spec.force_sideways = 0.0;
+  spec.force_y = 50.0;
+  panel->set_spec(spec);
+  QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
+  QVERIFY2(panel->largest_label()->text().contains(QStringLiteral("pushes horizontally")),
+           qPrintable(panel->largest_label()->text()));
 }
 
 }  // namespace walklab::test

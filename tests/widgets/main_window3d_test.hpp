@@ -14,6 +14,7 @@ class MainWindow3DTest : public QObject {
   void matrix_click_toggles_link_in_3d_simulation();
   void record_writes_3d_video();
   void ghost_walks_beside_the_3d_walker();
+  void find_the_largest_sideways_push();
 };
 
 }  // namespace walklab::test
