@@ -88,6 +88,8 @@ int run_perturb(const PerturbOptions& o) {
   spec3d.trials = o.trials;
   spec3d.seed = o.seed;
   spec3d.roughness = o.roughness_given ? o.roughness : kDefaultRoughness3d;
+  if (three_d && spec3d.roughness > 0.1)
+    throw InputError("--roughness: the 3D terrain's r is at most 0.1 (the paper's roughest is 0.02)");
   spec3d.threads = o.threads;
   spec3d.after_touchdowns = o.after_touchdowns;
   spec3d.delay = o.phase;

@@ -683,8 +683,10 @@ void MainWindow::find_largest_push(const widgets::PushSpec& p, int terrains) {
       return;
     }
     largest_top_ = spec.max_force;
-    largest_asked_ = tr("%1 pushes on %2; the paper's 3D rules")
-                         .arg(direction_words(spec.direction, true), QString::fromStdString(analysis::describe(spec)));
+    largest_asked_ = tr("%1 pushes on %2; the paper's 3D rules%3")
+                         .arg(direction_words(spec.direction, true), QString::fromStdString(analysis::describe(spec)),
+                              std::abs(p.force_y) > 1e-9 ? tr(" (the panel's up part left out: the search pushes horizontally)")
+                                                         : QString());
     push_panel_->on_largest_started();
     return;
   }
@@ -1528,7 +1530,7 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   evolution_panel_->set_three_d(!enabled);
   roughness_panel_->set_three_d(!enabled);  // clears the curves of the other walker's scale
   roughness_runner_->cancel();               // and a sweep of the walker that went
-  push_recovery_->cancel();
+  push_recovery_->forget();                  // and its push search, whose answer would land in the other's panel
   // The 3D walker's matrix has twice the inputs: the side panel widens to show it whole where
   // the window has room (the scene keeps 600 px), and the 2D walker gets its layout back.
   if (!enabled) {

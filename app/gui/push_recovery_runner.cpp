@@ -7,6 +7,16 @@ namespace walklab::gui {
 PushRecoveryRunner::PushRecoveryRunner(const biped2d::Params& params, QObject* parent)
     : QObject(parent), params_(params) {
   qRegisterMetaType<walklab::analysis::PushRecoveryResult>();  // for the queued finished
+  connect(this, &PushRecoveryRunner::worker_progress, this,
+          [this](int search, int done, int total) {
+            if (search == search_) emit progress(done, total);
+          },
+          Qt::QueuedConnection);
+  connect(this, &PushRecoveryRunner::worker_finished, this,
+          [this](int search, bool completed, const QString& message, const analysis::PushRecoveryResult& result) {
+            if (search == search_) emit finished(completed, message, result);
+          },
+          Qt::QueuedConnection);
 }
 
 PushRecoveryRunner::~PushRecoveryRunner() {
@@ -50,11 +60,11 @@ bool PushRecoveryRunner::launch(Search search, int trials, QString* error) {
   if (worker_.joinable()) worker_.join();  // the previous search has finished
   cancel_.store(false);
   running_.store(true);
-  worker_ = std::thread(&PushRecoveryRunner::work, this, std::move(search), trials);
+  worker_ = std::thread(&PushRecoveryRunner::work, this, std::move(search), trials, ++search_);
   return true;
 }
 
-void PushRecoveryRunner::work(Search search, int trials) {
+void PushRecoveryRunner::work(Search search, int trials, int number) {
   analysis::PushRecoveryResult result;
   bool completed = false;
   QString message;
@@ -66,7 +76,7 @@ void PushRecoveryRunner::work(Search search, int trials) {
           int before = done.load();
           while (n > before && !done.compare_exchange_weak(before, n)) {
           }
-          if (n > before) emit progress(n, total);
+          if (n > before) emit worker_progress(number, n, total);
         },
         &cancel_);
     completed = !cancel_.load() || done.load() == trials;
@@ -75,7 +85,7 @@ void PushRecoveryRunner::work(Search search, int trials) {
     message = tr("the search stopped: %1").arg(QString::fromUtf8(e.what()));
   }
   running_.store(false);
-  emit finished(completed, message, result);
+  emit worker_finished(number, completed, message, result);
 }
 
 }  // namespace walklab::gui

@@ -32,6 +32,12 @@ class PushRecoveryRunner : public QObject {
   bool start_3d(const biped3d::Params& params, const control::Controller& controller,
                 const analysis::PushRecoverySpec3D& spec, QString* error);
   void cancel() { cancel_.store(true); }
+  /// Cancels the search in progress and drops what it would still report: the walker it was
+  /// for has gone (a switch between 2D and 3D). GUI thread.
+  void forget() {
+    cancel();
+    ++search_;
+  }
   bool running() const { return running_.load(); }
 
  signals:
@@ -39,16 +45,23 @@ class PushRecoveryRunner : public QObject {
   /// `completed` false: cancelled or failed, `message` says which; the result is then partial.
   void finished(bool completed, const QString& message, const walklab::analysis::PushRecoveryResult& result);
 
+  // The worker's reports, numbered by its search; passed on as progress and finished on the GUI
+  // thread only while that search is the current one (not forgotten, no newer one started).
+  void worker_progress(int search, int done, int total);
+  void worker_finished(int search, bool completed, const QString& message,
+                       const walklab::analysis::PushRecoveryResult& result);
+
  private:
   /// One search: the measure with its progress report and cancel flag.
   using Search = std::function<analysis::PushRecoveryResult(const std::function<void(int, int)>&, const std::atomic<bool>*)>;
   bool launch(Search search, int trials, QString* error);
-  void work(Search search, int trials);
+  void work(Search search, int trials, int number);
 
   const biped2d::Params params_;
   std::thread worker_;
   std::atomic<bool> cancel_{false};
   std::atomic<bool> running_{false};
+  int search_ = 0;  ///< the current search's number (GUI thread)
 };
 
 }  // namespace walklab::gui

@@ -196,7 +196,7 @@ void SimulationThread3D::step_once() {
   // branch).
   if (ghost_walking()) ghost_trial_->step();
   pushes_.after_step(feet_down(), trial_->sensors().time);
-  if (simulated_time() >= next_sample_time_ - 0.5 * params_.time_step) {
+  if (walker_time() >= next_sample_time_ - 0.5 * params_.time_step) {
     record_sample();
     next_sample_time_ += History3D::kSampleInterval;
   }
@@ -212,7 +212,7 @@ void SimulationThread3D::record_sample() {
   const trial::TrialResult r = total_result();
   widgets::SimSample3D sample;
   sample.sensors = trial_->sensors();
-  sample.sensors.time = simulated_time();
+  sample.sensors.time = walker_time();
   sample.step = trial_->last_step();
   sample.torque_cost = r.torque_cost;
   sample.positive_work = r.positive_work;
@@ -255,7 +255,7 @@ void SimulationThread3D::draw_frame() {
   const trial::TrialResult r = total_result();
   scene.distance = r.distance;
   scene.torque_cost = r.torque_cost;
-  scene.time = simulated_time();
+  scene.time = walker_time();
   if (paused_ && !trial_->finished()) scene.status = "paused";
   describe_pushes(scene);
   if (drag_)  // the mouse spring, as the screen shows it
@@ -321,7 +321,7 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
     s.result = total_result();
     s.scene.distance = s.result.distance;
     s.scene.torque_cost = s.result.torque_cost;
-    s.time = simulated_time();
+    s.time = walker_time();
     s.scene.time = s.time;
     s.inputs = control::biped3d_inputs::read_inputs(trial_->sensors(), trial_->stance());
     if (paused_ && !trial_->finished()) s.scene.status = "paused";

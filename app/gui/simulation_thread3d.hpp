@@ -145,8 +145,10 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   // What LiveLoop asks of its walker.
   trial::Trial3D& live_trial() { return *trial_; }
   const trial::Trial3D& live_trial() const { return *trial_; }
-  /// The trial's clock, continued across a branch (a branched trial's own clock starts at 0); the
-  /// ghost's while it walks on alone.
+  /// The walker's clock, continued across a branch (a branched trial's own clock starts at 0):
+  /// what the scene, the samples and videos show.
+  double walker_time() const { return trial_->sensors().time + time_offset_; }
+  /// The clock the loop paces: the walker's, or the ghost's while it walks on alone.
   double simulated_time() const {
     return ghost_walks_alone() ? ghost_trial_->sensors().time + ghost_before_.before.time
                                : trial_->sensors().time + time_offset_;

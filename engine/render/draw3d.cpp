@@ -702,19 +702,20 @@ void draw_ghost_label(const Scene3D& ghost, const Scene3D& scene, const View& vi
   const cv::Point2d at = c.z() > 0.0 ? view.pixel(c) : cv::Point2d(-1.0, view.cy);
   const bool outside = c.z() <= 0.0 || at.x < 0.0 || at.x >= image.cols;
   const bool ahead = ghost.hip.x() >= scene.hip.x();
+  // Off the frame it goes to the edge on the side it lies, an arrow pointing there; behind the
+  // camera, on the side the walking direction points to on screen if it is ahead.
+  const Vec3 forward_on_screen = view.to_camera(scene.hip + Vec3::UnitX()) - view.to_camera(scene.hip);
+  const bool right_edge = c.z() > 0.0 ? at.x >= image.cols : (forward_on_screen.x() >= 0.0) == ahead;
   std::string label = ghost.controller_name.empty() ? "ghost" : ghost.controller_name;
   if (outside) {
     char gap[48];
     std::snprintf(gap, sizeof gap, " %.1f m %s", std::abs(ghost.hip.x() - scene.hip.x()), ahead ? "ahead" : "behind");
-    label += gap;
+    label = (right_edge ? "" : "< ") + label + gap + (right_edge ? " >" : "");
   }
   const double scale = 0.5 * line_scale;
   int baseline = 0;
   const cv::Size extent = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
   const int margin = 8;
-  // Off the frame it goes to the edge on the side it lies, found from where x runs on screen.
-  const Vec3 forward_on_screen = view.to_camera(scene.hip + Vec3::UnitX()) - view.to_camera(scene.hip);
-  const bool right_edge = (forward_on_screen.x() >= 0.0) == ahead;
   const int x = !outside    ? static_cast<int>(at.x) - extent.width / 2
                 : right_edge ? image.cols - extent.width - margin
                              : margin;

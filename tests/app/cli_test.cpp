@@ -151,6 +151,7 @@ TEST(Cli, BadInputExitsTwoWithOneLineNamingTheProblem) {
       {"perturb -c " + kAssets + "/controllers/3d-sil.json --direction up", "up is not a push of the 3D walker's"},
       {"perturb -c " + kAssets + "/controllers/sil.json --direction left", "left is not a push of the 2D walker's"},
       {"perturb -c " + kAssets + "/controllers/3d-sil.json --at hip", "pushed on its torso"},
+      {"perturb -c " + kAssets + "/controllers/3d-sil.json --roughness 1", "r is at most 0.1"},
       {"perturb -c " + kAssets + "/controllers/lpd-bootstrap.json --max-force 0", "max-force"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --flight-tolerance -1", "flight-tolerance"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --flight-tolerance nan", "flight-tolerance"},

@@ -411,6 +411,9 @@ TEST(LiveSim3D, AGhostWalksOnAfterTheWalkerFalls) {
   const auto s = apply(sim, cmd::Step{1500});  // 1.5 s
   ASSERT_TRUE(s->finished);
   EXPECT_EQ(s->result.end, trial::TrialEnd::kFell);
+  EXPECT_EQ(s->time, s->result.time);  // the walker's clock stopped where it fell
+  EXPECT_EQ(s->scene.time, s->result.time);
+  EXPECT_LT(s->time, 1.4);
   ASSERT_TRUE(s->ghost_result.has_value());
   EXPECT_EQ(s->ghost_result->end, trial::TrialEnd::kRunning);
   EXPECT_NEAR(s->ghost_result->time, 1.5, 1e-6);
