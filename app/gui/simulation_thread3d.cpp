@@ -151,16 +151,15 @@ void SimulationThread3D::reset_ghost(const GhostSample3D* from) {
     ghost_history_.clear();
     return;
   }
+  ghost_trial_.reset();  // its ODE world goes before the next is made
   if (from) {
     // What the ghost's trial had left at that moment, as a branch of the walker's.
     trial::TrialConfig rest = config_;
     rest.torque_budget = std::max(1e-9, config_.torque_budget - from->torque_cost);
     rest.max_time = std::max(params_.time_step, config_.max_time - from->time);
-    ghost_trial_.reset();
     ghost_trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, *ghost_controller_, rest, from->state);
     ghost_before_ = {{from->time, from->distance, from->torque_cost, from->positive_work}, from->end, from->fall_reason};
   } else {
-    ghost_trial_.reset();
     ghost_trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, *ghost_controller_, config_);
     ghost_history_.clear();
     ghost_before_ = {};
@@ -184,7 +183,7 @@ void SimulationThread3D::step_once() {
     return;
   }
   biped3d::Vec3 sum = biped3d::Vec3::Zero();
-  if (drag_ && !trial_->finished()) sum += pull();
+  if (drag_) sum += pull();
   // Pushes due now act on the torso in this step; touchdowns start the waiting ones.
   pushes_.apply_acting(trial_->sensors().time, [&](const cmd::Push3D& push) {
     trial_->push(biped3d::kTorso, push.force);
@@ -223,7 +222,7 @@ void SimulationThread3D::record_sample() {
   if (ghost_trial_ && ghost_history_.size() < history_.size()) {
     const trial::TrialResult g = ghost_total_result();
     ghost_history_.push_back({{ghost_trial_->sensors().q, ghost_trial_->sensors().qd},
-                              ghost_trial_->sensors().time + ghost_before_.before.time,
+                              g.time,
                               ghost_trial_->stance(),
                               g.torque_cost,
                               g.positive_work,
