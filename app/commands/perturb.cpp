@@ -69,36 +69,33 @@ int run_perturb(const PerturbOptions& o) {
   const std::optional<biped3d::Params> params3d =
       three_d ? std::optional<biped3d::Params>(load_model3d_params(o.model_params)) : std::nullopt;
 
+  // What the 2D and 3D searches share comes from the options alike.
+  const auto common = [&o](auto& spec) {
+    spec.trials = o.trials;
+    spec.seed = o.seed;
+    spec.threads = o.threads;
+    spec.after_touchdowns = o.after_touchdowns;
+    spec.delay = o.phase;
+    spec.duration = o.push_duration;
+    spec.recovery_steps = o.recovery_steps;
+    spec.recovery_time = o.recovery_time;
+  };
   analysis::PushRecoverySpec spec;
-  spec.trials = o.trials;
-  spec.seed = o.seed;
+  common(spec);
   spec.roughness = o.roughness;
-  spec.threads = o.threads;
   spec.at_hip = o.at == "hip";
-  spec.after_touchdowns = o.after_touchdowns;
-  spec.delay = o.phase;
-  spec.duration = o.push_duration;
   spec.max_force = o.max_force;
   spec.force_step = o.force_step;
   spec.tolerance = o.tolerance;
-  spec.recovery_steps = o.recovery_steps;
-  spec.recovery_time = o.recovery_time;
   // The 3D walker weighs a fifth of the 2D one: its own scale of forces unless given.
   analysis::PushRecoverySpec3D spec3d;
-  spec3d.trials = o.trials;
-  spec3d.seed = o.seed;
+  common(spec3d);
   spec3d.roughness = o.roughness_given ? o.roughness : kDefaultRoughness3d;
   if (three_d && spec3d.roughness > 0.1)
     throw InputError("--roughness: the 3D terrain's r is at most 0.1 (the paper's roughest is 0.02)");
-  spec3d.threads = o.threads;
-  spec3d.after_touchdowns = o.after_touchdowns;
-  spec3d.delay = o.phase;
-  spec3d.duration = o.push_duration;
   if (o.max_force_given) spec3d.max_force = o.max_force;
   if (o.force_step_given) spec3d.force_step = o.force_step;
   if (o.tolerance_given) spec3d.tolerance = o.tolerance;
-  spec3d.recovery_steps = o.recovery_steps;
-  spec3d.recovery_time = o.recovery_time;
   const double max_force = three_d ? spec3d.max_force : spec.max_force;
 
   const int total = static_cast<int>(controllers.size() * directions.size()) * o.trials;
