@@ -42,7 +42,7 @@ RunBrowser::RunBrowser(QWidget* parent) : QDialog(parent) {
       buttons->addButton(tr("Load into the simulation"), QDialogButtonBox::ActionRole);
   QPushButton* ghost = buttons->addButton(tr("Walk beside as a ghost"), QDialogButtonBox::ActionRole);
   ghost->setObjectName(QStringLiteral("as_ghost"));
-  ghost->setToolTip(tr("The chosen walker walks beside the live one, on its terrain (2D; Simulation → Ghost)"));
+  ghost->setToolTip(tr("The chosen walker walks beside the live one, on its terrain, as Simulation → Ghost does (a 2D walker beside a 2D one, 3D beside 3D)"));
   connect(ghost, &QPushButton::clicked, this, [this] { choose_as_ghost(table_->currentRow()); });
   resume_ = buttons->addButton(tr("Resume the run"), QDialogButtonBox::ActionRole);
   connect(resume_, &QPushButton::clicked, this, [this] { emit resume_requested(dir_); });

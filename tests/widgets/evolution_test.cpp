@@ -13,6 +13,7 @@
 #include <iterator>
 
 #include "app/gui/evolution_runner.hpp"
+#include "app/gui/run_browser.hpp"
 #include "app/gui/simulation_thread3d.hpp"
 #include "control/biped2d_inputs.hpp"
 #include "evolution/run_folder.hpp"
@@ -554,6 +555,8 @@ void EvolutionTest::three_d_run_from_gui_then_tournament_and_adopt() {
   s.topology = control::Topology::kLPD;  // the 3D walker's run is SIL whatever the field says
   s.candidate_trials = 1;
   s.final_trials = 2;
+  QTemporaryDir dir;
+  s.out_dir = dir.filePath(QStringLiteral("run3d"));
   panel->set_settings(s);
   RUN_TO_END(*w, panel->start_button());
   const std::optional<evolution::RunState> run = w->evolution().state();
@@ -578,6 +581,17 @@ void EvolutionTest::three_d_run_from_gui_then_tournament_and_adopt() {
   QTest::mouseClick(panel->adopt_button(), Qt::LeftButton);
   QTRY_VERIFY(io::to_json(w->simulation3d()->snapshot()->controller)["networks"] ==
               io::to_json(t->champion)["networks"]);
+
+  // The run browser's elites walk beside the 3D walker as ghosts, as Simulation → Ghost's do.
+  QVERIFY(w->open_run_folder(s.out_dir));
+  gui::RunBrowser* browser = w->run_browser();
+  QVERIFY(browser->controller_count() >= 2);
+  browser->choose_as_ghost(browser->controller_count() - 1);  // the oldest elite
+  QTRY_VERIFY(w->simulation3d()->snapshot()->ghost.has_value());
+  const auto snapshot = w->simulation3d()->snapshot();
+  QVERIFY2(QString::fromStdString(snapshot->ghost->controller_name).startsWith(QStringLiteral("run3d: elite of generation ")),
+           snapshot->ghost->controller_name.c_str());
+  QVERIFY2(w->ghost_text().startsWith(QStringLiteral("ghost run3d: ")), qPrintable(w->ghost_text()));
 }
 
 void EvolutionTest::fitness_chart_marks_phases() {
