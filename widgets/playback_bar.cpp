@@ -1,5 +1,7 @@
 #include "widgets/playback_bar.hpp"
 
+#include <algorithm>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -46,6 +48,15 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
                       tr("Advance 10 ms of simulated time (paused)"));
   reset_ = make_button(this, QStyle::SP_BrowserReload, tr("Reset"),
                        tr("Stand the walker up again on the same terrain"));
+  // As wide as its widest label, so that the bar does not shift when Pause turns to Run or
+  // Restart (a click aimed at a control beyond it would miss).
+  int run_width = 0;
+  for (const QString& label : {tr("Pause"), tr("Run"), tr("Restart")}) {
+    run_->setText(label);
+    run_width = std::max(run_width, run_->sizeHint().width());
+  }
+  run_->setText(tr("Pause"));
+  run_->setMinimumWidth(run_width);
   row->addWidget(run_);
   row->addWidget(step_);
   row->addWidget(reset_);
@@ -66,7 +77,8 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   seed_ = new QSpinBox(this);
   seed_->setRange(0, 2147483647);
   seed_->setValue(1);
-  seed_->setToolTip(tr("The same seed gives the same terrain"));
+  seed_->setToolTip(tr("The same seed gives the same terrain: its arrows make it at once, a typed seed on Enter"));
+  seed_->setKeyboardTracking(false);  // a seed typed digit by digit is one new terrain, on Enter
   row->addWidget(seed_);
   dice_ = make_button(this, QStyle::SP_BrowserReload, QString(),
                       tr("A random seed, and a new terrain from it"));
@@ -112,13 +124,21 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
           [this] { emit speed_requested(speed()); });
   connect(new_terrain_, &QToolButton::clicked, this,
           [this] { emit new_terrain_requested(seed(), roughness()); });
+  // What the bar shows is the terrain walked: a drag makes the new one on release, a click on the
+  // track, the wheel or a key at once, as the seed's arrows do.
   connect(roughness_, &QSlider::sliderReleased, this,
           [this] { emit new_terrain_requested(seed(), roughness()); });
+  connect(roughness_, &QSlider::valueChanged, this, [this] {
+    if (!roughness_->isSliderDown()) emit new_terrain_requested(seed(), roughness());
+  });
   connect(dice_, &QToolButton::clicked, this, [this] {
-    seed_->setValue(static_cast<int>(QRandomGenerator::global()->bounded(1, 1000000)));
+    {
+      const QSignalBlocker block(seed_);
+      seed_->setValue(static_cast<int>(QRandomGenerator::global()->bounded(1, 1000000)));
+    }
     emit new_terrain_requested(seed(), roughness());
   });
-  connect(seed_, &QSpinBox::editingFinished, this, [this] {
+  connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] {
     if (seed() != shown_seed_) emit new_terrain_requested(seed(), roughness());
   });
   connect(auto_restart_, &QCheckBox::toggled, this, &PlaybackBar::auto_restart_requested);
@@ -132,6 +152,10 @@ void PlaybackBar::show_state(bool paused, std::uint64_t seed, double roughness, 
                                         : paused ? QStyle::SP_MediaPlay
                                                  : QStyle::SP_MediaPause));
     run_->setText(ended ? tr("Restart") : paused ? tr("Run") : tr("Pause"));
+    // A trial that has ended and waits has no next step: Restart starts it again.
+    step_->setEnabled(!ended);
+    step_->setToolTip(ended ? tr("The trial has ended: Restart starts it again")
+                            : tr("Advance 10 ms of simulated time (paused)"));
   }
   shown_seed_ = seed;
   if (!seed_->hasFocus() && static_cast<std::uint64_t>(seed_->value()) != seed) {

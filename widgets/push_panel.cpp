@@ -231,12 +231,20 @@ PushSpec PushPanel::spec() const {
 }
 
 void PushPanel::set_three_d(bool three_d) {
+  const bool was_three_d = three_d_;
   sideways_->setEnabled(three_d);
   where_->setEnabled(!three_d);  // the 3D walker is pushed at the torso's centre of mass
   where_->setToolTip(three_d ? tr("The 3D walker is pushed at its torso's centre of mass") : QString());
   three_d_ = three_d;
   relabel_list();
-  largest_->clear();  // the other walker's answer
+  if (searching_ && three_d != was_three_d) {
+    // The window forgets a search of the walker that went: nothing more will come of it.
+    searching_ = false;
+    find_largest_->setText(tr("Find the largest push"));
+    largest_->setText(tr("search dropped: the walker changed"));
+  } else if (three_d != was_three_d) {
+    largest_->clear();  // the other walker's answer
+  }
 }
 
 void PushPanel::show_pushes_given(int pending, int every_trial) {

@@ -147,7 +147,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   model_->reset(controller);
   note_origin(controller_path_.isEmpty() ? tr("the controller the window opened on")
                                          : QFileInfo(controller_path_).fileName(),
-              controller_path_);
+              controller_path_, true);
 
   // Left: messages over the scene, and the plots and evolution under it.
   message_bar_ = new widgets::MessageBar(this);
@@ -404,7 +404,8 @@ void MainWindow::build_menus() {
   run_action_ = sim->addAction(tr("&Run / pause"), this, [this] { playback_->run_button()->click(); });
   run_action_->setObjectName(QStringLiteral("run_pause"));
   run_action_->setShortcut(Qt::Key_Space);
-  sim->addAction(tr("&Step 10 ms"), QKeySequence(Qt::Key_Period), this, [this] { post_step(); });
+  sim->addAction(tr("&Step 10 ms"), QKeySequence(Qt::Key_Period), this, [this] { post_step(); })
+      ->setObjectName(QStringLiteral("step"));
   sim->addAction(tr("R&eset"), QKeySequence(Qt::CTRL | Qt::Key_R), this,
                  [this] { post_live(cmd::Reset{}); });
   sim->addSeparator();
@@ -671,10 +672,13 @@ void MainWindow::find_largest_push(const widgets::PushSpec& p, int terrains) {
           tr("the 3D search pushes horizontally: give a forward or sideways force for its direction"));
       return;
     }
+    // On new terrains of the live one's roughness and from its seed (not the bar's, which may
+    // be half typed).
+    const auto live = simulation3d_->snapshot();
     analysis::PushRecoverySpec3D spec;
     spec.trials = terrains;
-    spec.seed = playback_->seed();
-    spec.roughness = simulation3d_->snapshot()->roughness;
+    spec.seed = live->terrain_seed;
+    spec.roughness = live->roughness;
     spec.direction = std::atan2(p.force_sideways, p.force_x);
     spec.duration = p.duration;
     spec.delay = p.delay;
@@ -690,10 +694,11 @@ void MainWindow::find_largest_push(const widgets::PushSpec& p, int terrains) {
     push_panel_->on_largest_started();
     return;
   }
+  const auto live = simulation_->snapshot();
   analysis::PushRecoverySpec spec;
   spec.trials = terrains;
-  spec.seed = playback_->seed();
-  spec.roughness = playback_->roughness();
+  spec.seed = live->terrain_seed;
+  spec.roughness = live->roughness;
   spec.config = trial::config_with_rules(trial_rules_, controller.topology);
   spec.config.torque_budget = std::numeric_limits<double>::infinity();  // recovery, not economy
   spec.direction = p.direction;  // the field's, whatever the magnitude
@@ -1086,7 +1091,7 @@ bool MainWindow::open_controller(const QString& path, bool undoable) {
     take_controller(loaded);
     evolution_panel_->set_live_walker(loaded, true);
   }
-  note_origin(QFileInfo(path).fileName(), path);
+  note_origin(QFileInfo(path).fileName(), path, true);
   model_->undo_stack()->setClean();  // the title says "edited" once it differs from the file
   add_recent(path);
   message_bar_->hide();
@@ -1235,11 +1240,11 @@ void MainWindow::ask_recording() {
   start_recording(spec);
 }
 
-void MainWindow::note_origin(const QString& source, const QString& path) {
+void MainWindow::note_origin(const QString& source, const QString& path, bool as_in_file) {
   const int index = model_->undo_stack()->index();
   // One origin a point of the history: a save replaces what the same point came in as.
   while (!origins_.empty() && origins_.back().undo_index >= index) origins_.pop_back();
-  origins_.push_back({index, model_->controller(), source, path});
+  origins_.push_back({index, model_->controller(), source, path, as_in_file});
   update_title();  // what the title and the scene's label measure edits from has changed
 }
 
@@ -1274,7 +1279,11 @@ bool MainWindow::save_controller(const QString& path) {
   }
   model_->set_identity(c.name, c.provenance);
   controller_path_ = path;
-  note_origin(QFileInfo(path).fileName(), path);
+  // Earlier walkers of the history that came from this file are no longer what it holds.
+  const QString saved = QFileInfo(path).absoluteFilePath();
+  for (Origin& o : origins_)
+    if (!o.path.isEmpty() && QFileInfo(o.path).absoluteFilePath() == saved) o.as_in_file = false;
+  note_origin(QFileInfo(path).fileName(), path, true);
   model_->undo_stack()->setClean();
   add_recent(path);
   // An LPD walker with a link added by hand is saved as the SIL it is: off the desktop
@@ -1357,6 +1366,12 @@ QString MainWindow::walker_label() const {
   return edits.empty() ? controller_name() : tr("%1 (%2)").arg(controller_name(), QString::fromStdString(edits));
 }
 
+bool MainWindow::has_unsaved_edits() const {
+  if (model_->undo_stack()->isClean()) return false;
+  const Origin* origin = current_origin();
+  return !(origin && origin->as_in_file && origin->undo_index == model_->undo_stack()->index());
+}
+
 const MainWindow::Origin* MainWindow::current_origin() const {
   const int index = model_->undo_stack()->index();
   const Origin* origin = nullptr;
@@ -1380,7 +1395,7 @@ void MainWindow::update_title() {
     simulation_->post(cmd::SetLabel{label.toStdString()});
     if (simulation3d_) simulation3d_->post(cmd::SetLabel{label.toStdString()});
   }
-  const bool edited = !model_->undo_stack()->isClean();
+  const bool edited = has_unsaved_edits();
   // Qt appends the application's display name ("— WalkLab") itself.
   setWindowTitle(tr("%1%2").arg(name, edited ? tr(" (edited)") : QString()));
   if (status_controller_)
@@ -1411,7 +1426,7 @@ QString MainWindow::proposed_save_path() const {
 }
 
 bool MainWindow::may_drop_edits() {
-  if (model_->undo_stack()->isClean()) return true;
+  if (!has_unsaved_edits()) return true;
   QMessageBox box(QMessageBox::Question, tr("Unsaved edits"),
                   model_->undo_stack()->undoText().isEmpty()
                       ? tr("The controller has edits that are not saved. Save it first?")
@@ -1616,6 +1631,10 @@ void MainWindow::post_live(Command3D command) {
 }
 
 void MainWindow::post_step() {
+  if (live_waiting()) {  // an ended trial has no next step (the bar's Step is off then too)
+    statusBar()->showMessage(tr("the trial has ended: Restart (Space) starts it again"), 4000);
+    return;
+  }
   if (simulation3d_)
     simulation3d_->post(cmd::Step{std::max(
         1, static_cast<int>(std::lround(kFrameSeconds / simulation3d_->params().time_step)))});

@@ -205,7 +205,10 @@ class MainWindow : public QMainWindow {
   /// Remembers the controller as it came in (a file opened or saved, a run's elite loaded or
   /// adopted, the one the window opened on) at this point of the undo history, with where it
   /// came from; what a save says was edited by hand is measured from it.
-  void note_origin(const QString& source, const QString& path = {});
+  void note_origin(const QString& source, const QString& path = {}, bool as_in_file = false);
+  /// Edits not in any file: the undo history is away from the last open or save, and not at
+  /// another walker as its file has it (an undone Open is the earlier walker, unedited).
+  bool has_unsaved_edits() const;
   void read_history();
   void read_history3d();
   void ask_recording();
@@ -291,6 +294,9 @@ class MainWindow : public QMainWindow {
     control::Controller controller;
     QString source;  ///< a file name, or a run's elite in words
     QString path;    ///< the file it came from or was saved to; empty for a run's elite
+    /// The walker as its file has it (opened or saved there, the file not saved over since), or
+    /// as the window started: back at this point, nothing is unsaved.
+    bool as_in_file = false;
   };
   std::vector<Origin> origins_;  ///< by undo index, rising
   QString posted_label_;  ///< the last walker_label() the simulations were given

@@ -55,9 +55,12 @@ bool PushRecoveryRunner::launch(Search search, int trials, QString* error) {
     if (error) *error = message;
     return false;
   };
-  if (running_.load()) return fail(tr("a search is already going: stop it first"));
+  if (running_.load() && !forgotten_) return fail(tr("a search is already going: stop it first"));
   if (trials < 1) return fail(tr("terrains: at least 1"));
-  if (worker_.joinable()) worker_.join();  // the previous search has finished
+  // The previous search has finished, or, forgotten and cancelled, ends within the push it is
+  // trying.
+  if (worker_.joinable()) worker_.join();
+  forgotten_ = false;
   cancel_.store(false);
   running_.store(true);
   worker_ = std::thread(&PushRecoveryRunner::work, this, std::move(search), trials, ++search_);

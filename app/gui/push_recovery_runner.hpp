@@ -37,6 +37,7 @@ class PushRecoveryRunner : public QObject {
   void forget() {
     cancel();
     ++search_;
+    forgotten_ = true;
   }
   bool running() const { return running_.load(); }
 
@@ -62,6 +63,9 @@ class PushRecoveryRunner : public QObject {
   std::atomic<bool> cancel_{false};
   std::atomic<bool> running_{false};
   int search_ = 0;  ///< the current search's number (GUI thread)
+  /// The worker's search was forgotten: a new one waits for it to stop (within one push tried)
+  /// rather than being refused. GUI thread.
+  bool forgotten_ = false;
 };
 
 }  // namespace walklab::gui

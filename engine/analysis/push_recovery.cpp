@@ -125,7 +125,13 @@ PushRecoveryResult over_terrains(int trials, std::uint64_t seed, int threads, do
       [&](int i) {
         PushRecoveryTrial& out = result.trials[static_cast<std::size_t>(i)];
         out.terrain_seed = derive_seed(seed, static_cast<std::uint64_t>(i));
-        test(out);
+        try {
+          test(out);
+        } catch (const Cancelled&) {
+          out = PushRecoveryTrial{};
+          out.terrain_seed = derive_seed(seed, static_cast<std::uint64_t>(i));
+          return;
+        }
         const int n = done.fetch_add(1) + 1;
         if (progress) progress(n, trials);
       },
@@ -200,7 +206,11 @@ PushRecoveryResult push_recovery(const biped2d::Params& params, const control::C
         out.reached = walk_to_push(trial, touchdowns, spec);
         out.push_time = trial.state().time;
         if (out.reached)  // every force tried walks on from the same moment (the trial copied there)
-          push_search::search([&](double force) { return recovers(trial, touchdowns, spec, force); },
+          push_search::search(
+              [&](double force) {
+                push_search::stop_if_cancelled(cancel);
+                return recovers(trial, touchdowns, spec, force);
+              },
                               spec.max_force, spec.force_step, spec.tolerance, out);
       },
       progress, cancel);

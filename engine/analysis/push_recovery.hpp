@@ -163,8 +163,18 @@ void search(const std::function<bool(double)>& recovers_from, double max_force, 
 /// The counts and quartiles of `result.trials`, for pushes of `duration` [s].
 void summarise(PushRecoveryResult& result, double duration);
 
+/// Thrown by a terrain's test between its pushes once the search is cancelled: that terrain is
+/// left unmeasured (not reached) rather than answered from the pushes tried so far.
+struct Cancelled {};
+/// Throws Cancelled if `cancel` is set (a test calls it before each push it tries, so that a
+/// cancel does not wait for a terrain's whole search).
+inline void stop_if_cancelled(const std::atomic<bool>* cancel) {
+  if (cancel && cancel->load(std::memory_order_relaxed)) throw Cancelled{};
+}
+
 /// `trials` terrains on `threads`: `test(out)` fills terrain `i`'s trial (its terrain_seed,
-/// derive_seed(seed, i), set), then the summary. `progress` and `cancel` as push_recovery's.
+/// derive_seed(seed, i), set), then the summary. `progress` and `cancel` as push_recovery's; a
+/// terrain whose test throws Cancelled is not reached and not counted done.
 PushRecoveryResult over_terrains(int trials, std::uint64_t seed, int threads, double duration,
                                  const std::function<void(PushRecoveryTrial&)>& test,
                                  const std::function<void(int, int)>& progress, const std::atomic<bool>* cancel);

@@ -64,14 +64,16 @@ PushRecoveryResult push_recovery_3d(const biped3d::Params& params, const control
       [&](PushRecoveryTrial& out) {
         const terrain::Terrain3D terrain = trial::make_trial_terrain_3d(out.terrain_seed, spec.roughness);
         // The unpushed walk answers whether it reaches the push at all.
+        push_search::stop_if_cancelled(cancel);
         const PushTest3D unpushed = run_test(params, terrain, controller, config, spec, 0.0);
         out.reached = unpushed.reached;
         out.push_time = unpushed.push_time;
         if (out.reached)
           push_search::search(
               [&](double force) {
-                return force == 0.0 ? unpushed.recovered
-                                    : run_test(params, terrain, controller, config, spec, force).recovered;
+                if (force == 0.0) return unpushed.recovered;
+                push_search::stop_if_cancelled(cancel);
+                return run_test(params, terrain, controller, config, spec, force).recovered;
               },
               spec.max_force, spec.force_step, spec.tolerance, out);
       },

@@ -3,6 +3,7 @@
 #include "main_window_test.hpp"
 
 #include <QAction>
+#include <QSlider>
 #include <QSpinBox>
 #include <QComboBox>
 #include <QDir>
@@ -337,6 +338,23 @@ void MainWindowTest::opening_over_edits_asks_and_shipped_files_are_kept() {
   QCOMPARE(w->proposed_save_path(), other);
   w->controller_model().undo_stack()->undo();
   QCOMPARE(w->proposed_save_path(), mine);
+  // That walker is mine.json's as saved: nothing unsaved, and another Open asks nothing.
+  QVERIFY2(!w->windowTitle().contains(QStringLiteral("edited")), qPrintable(w->windowTitle()));
+  asked = false;
+  unused = answer_unsaved_edits(QMessageBox::Cancel, &asked);
+  QVERIFY(w->open_controller_asking(other));
+  QVERIFY(!asked);
+  delete unused;
+  w->controller_model().undo_stack()->undo();
+  // Saved over since, a file no longer holds the walker that came from it: an edit saved to
+  // mine.json, then undone, leaves an edit unsaved.
+  QVERIFY(w->controller_model().set_link(inputs::kStanceAnkleNetwork, inputs::kInterLegAngle,
+                                         !w->controller_model().controller().networks[inputs::kStanceAnkleNetwork].mask[inputs::kInterLegAngle]));
+  QVERIFY(w->save_controller(mine));
+  w->controller_model().undo_stack()->undo();
+  QVERIFY2(w->windowTitle().contains(QStringLiteral("edited")), qPrintable(w->windowTitle()));
+  w->controller_model().undo_stack()->redo();
+  QVERIFY2(!w->windowTitle().contains(QStringLiteral("edited")), qPrintable(w->windowTitle()));
   // An LPD walker with a link added is saved as the SIL it is, and the save says what budget
   // that gives it off the desktop.
   QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/lpd.json"))));
@@ -364,6 +382,14 @@ void MainWindowTest::ended_trial_offers_a_restart() {
   QTRY_VERIFY_WITH_TIMEOUT(w.simulation().snapshot()->result.end != trial::TrialEnd::kRunning, 20000);
   w.refresh();
   QCOMPARE(run->text(), QStringLiteral("Restart"));
+  // An ended trial has no next step: Step is off, and its key says what to do instead.
+  QVERIFY(!w.playback()->step_button()->isEnabled());
+  const double waiting_at = w.simulation().snapshot()->result.time;
+  auto* step_key = w.findChild<QAction*>(QStringLiteral("step"));
+  QVERIFY(step_key);
+  step_key->trigger();
+  QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("Restart")), qPrintable(w.statusBar()->currentMessage()));
+  QCOMPARE(w.simulation().snapshot()->result.time, waiting_at);
   // Space (Simulation → Run / pause) restarts it as the button does, rather than pausing it.
   auto* space = w.findChild<QAction*>(QStringLiteral("run_pause"));
   QVERIFY(space);
@@ -375,6 +401,7 @@ void MainWindowTest::ended_trial_offers_a_restart() {
   QVERIFY(!w.simulation().snapshot()->paused);
   w.refresh();
   QCOMPARE(run->text(), QStringLiteral("Pause"));
+  QVERIFY(w.playback()->step_button()->isEnabled());
   // It ends again; the button restarts it too.
   QTRY_VERIFY_WITH_TIMEOUT(w.simulation().snapshot()->result.end != trial::TrialEnd::kRunning, 20000);
   w.refresh();
@@ -385,6 +412,31 @@ void MainWindowTest::ended_trial_offers_a_restart() {
               w.simulation().snapshot()->result.time < ended_at);
   w.refresh();
   QCOMPARE(run->text(), QStringLiteral("Pause"));
+}
+
+// The bar shows the terrain walked: the seed's arrows, a click on the roughness slider's track
+// and a typed seed on Enter each make the new terrain; a seed half typed makes none.
+void MainWindowTest::terrain_controls_make_the_terrain_they_show() {
+  auto w = make_window();
+  w->show();
+  widgets::PlaybackBar* bar = w->playback();
+  QTRY_VERIFY(w->simulation().snapshot()->terrain_seed == bar->seed());
+  const std::uint64_t seed = bar->seed();
+  const double roughness = w->simulation().snapshot()->roughness;
+  bar->seed_box()->stepBy(1);  // the up arrow
+  QTRY_COMPARE(w->simulation().snapshot()->terrain_seed, seed + 1);
+  bar->roughness_slider()->triggerAction(QAbstractSlider::SliderPageStepSub);  // a click left of the handle
+  QTRY_VERIFY(w->simulation().snapshot()->roughness < roughness - 1e-9);
+  QCOMPARE(w->simulation().snapshot()->roughness, bar->roughness());
+  QCOMPARE(w->simulation().snapshot()->terrain_seed, seed + 1);
+  // Typed: nothing until Enter.
+  bar->seed_box()->setFocus();
+  bar->seed_box()->selectAll();
+  QTest::keyClicks(bar->seed_box(), QStringLiteral("17"));
+  QTest::qWait(100);
+  QCOMPARE(w->simulation().snapshot()->terrain_seed, seed + 1);
+  QTest::keyClick(bar->seed_box(), Qt::Key_Return);
+  QTRY_COMPARE(w->simulation().snapshot()->terrain_seed, std::uint64_t{17});
 }
 
 // The matrix shows the walking weights, or, chosen above it, the initiation weights the walker
@@ -598,6 +650,19 @@ void MainWindowTest::find_the_largest_push_reports_the_search() {
   QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);  // now "Stop"
   QTRY_VERIFY_WITH_TIMEOUT(panel->largest_label()->text().startsWith(QStringLiteral("stopped after")), 60000);
   QCOMPARE(panel->find_largest_button()->text(), QStringLiteral("Find the largest push"));
+  // A search of a walker that goes (to the 3D walker) is dropped, and says so; the button is
+  // free for the next.
+  QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
+  QCOMPARE(panel->find_largest_button()->text(), QStringLiteral("Stop"));
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QCOMPARE(panel->find_largest_button()->text(), QStringLiteral("Find the largest push"));
+  QCOMPARE(panel->largest_label()->text(), QStringLiteral("search dropped: the walker changed"));
+  QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
+  QCOMPARE(panel->find_largest_button()->text(), QStringLiteral("Stop"));
+  QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(panel->largest_label()->text().startsWith(QStringLiteral("stopped after")), 120000);
+  QVERIFY(w->open_controller(QString::fromStdString(test_walker_path())));
+  QVERIFY(panel->largest_label()->text().isEmpty());  // the 3D walker's answer went with it
   // A trial time of every trial is no gait phase: refused with the reason.
   spec.every_trial = true;
   spec.delay = 12.0;

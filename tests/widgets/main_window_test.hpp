@@ -15,6 +15,7 @@ class MainWindowTest : public QObject {
   void closing_with_edits_asks_first();
   void opening_over_edits_asks_and_shipped_files_are_kept();
   void ended_trial_offers_a_restart();
+  void terrain_controls_make_the_terrain_they_show();
   void matrix_shows_and_edits_the_initiation_weights();
   void comparison_marks_the_links_only_one_walker_keeps();
   void ghost_walks_beside_the_walker();

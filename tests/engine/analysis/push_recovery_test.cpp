@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <thread>
 
 #include "io/controller_json.hpp"
 #include "core/random.hpp"
@@ -163,6 +165,30 @@ TEST(PushRecovery, CensoredUnpushedFailuresAndWalksThatReachNoPush) {
   const std::atomic<bool> cancelled{true};
   r = push_recovery(model, walker(), quick_spec(), {}, &cancelled);
   EXPECT_EQ(r.reached, 0);
+}
+
+// A cancel stops a terrain between the pushes it tries, not after its whole search (hundreds of
+// pushes here), and leaves that terrain unmeasured rather than answered from the pushes so far.
+TEST(PushRecovery, CancelStopsATerrainBetweenItsPushes) {
+  const biped2d::Params model;
+  PushRecoverySpec spec = quick_spec();
+  spec.trials = 1;
+  spec.force_step = 0.5;  // a rise of half a newton a push: a search far longer than the cancel's wait
+  spec.tolerance = 0.01;
+  std::atomic<bool> cancel{false};
+  int reported = 0;
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    cancel.store(true);
+  });
+  const PushRecoveryResult r = push_recovery(model, walker(), spec, [&](int, int) { ++reported; }, &cancel);
+  canceller.join();
+  EXPECT_EQ(reported, 0);
+  ASSERT_EQ(r.trials.size(), 1u);
+  EXPECT_FALSE(r.trials[0].reached);
+  EXPECT_EQ(r.trials[0].largest_force, 0.0);
+  EXPECT_EQ(r.trials[0].terrain_seed, derive_seed(spec.seed, 0));
+  EXPECT_EQ(r.measured(), 0);
 }
 
 }  // namespace
