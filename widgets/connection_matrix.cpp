@@ -430,9 +430,16 @@ void ConnectionMatrix::mouseDoubleClickEvent(QMouseEvent* e) {
 
 void ConnectionMatrix::wheelEvent(QWheelEvent* e) {
   int n, i;
-  if (!cell_at(e->position().toPoint(), &n, &i)) return;
+  // Off the cells (the headers, the key) or sideways, the wheel scrolls the panel instead.
+  if (!cell_at(e->position().toPoint(), &n, &i)) {
+    e->ignore();
+    return;
+  }
   const double notches = e->angleDelta().y() / 120.0;
-  if (notches == 0.0) return;
+  if (notches == 0.0) {
+    e->ignore();
+    return;
+  }
   const double fine = (e->modifiers() & Qt::ShiftModifier) ? 0.1 : 1.0;
   const bool merge = wheel_network_ == n && wheel_input_ == i && wheel_clock_.isValid() &&
                      wheel_clock_.elapsed() < 1500;

@@ -25,7 +25,15 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionMode(QAbstractItemView::NoSelection);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Rows of one line of text, no taller: the seven show whole under the scene.
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().lineSpacing() + 4);
+  // Every row whole, the totals included, for either walker (the 3D one's seven motors): the
+  // lines under the table give way first. Fixed once, so that the first result does not move
+  // the layout under a running scene.
+  table_->setMinimumHeight(table_->horizontalHeader()->sizeHint().height() +
+                           (trial::kMotorRoles + 1) * table_->verticalHeader()->defaultSectionSize() +
+                           2 * table_->frameWidth());
   summary_ = new QLabel(this);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -41,7 +49,7 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
          "simplest walker's ideal push-off meets it at α, a strike first at 2α."));
   transitions_->hide();
   // Wrapped lines under a table that takes the height: give them theirs.
-  transitions_->setMinimumHeight(3 * transitions_->fontMetrics().lineSpacing());
+  transitions_->setMinimumHeight(2 * transitions_->fontMetrics().lineSpacing());
   layout->addWidget(transitions_);
   work_destination_ = new QLabel(this);
   work_destination_->setWordWrap(true);
@@ -60,11 +68,11 @@ void MotorCostTable::show_transitions(const analysis::TransitionSummary& t) {
   transitions_->setVisible(t.steps > 0);
   if (t.steps == 0) return;
   constexpr double kDegrees = 180.0 / 3.14159265358979323846;
-  transitions_->setText(tr("%1 whole steps · stance ankle W⁺ %2 J before the strike, %3 J after · ground %4 J in double support · "
+  transitions_->setText(tr("%1 · stance ankle W⁺ %2 J before the strike, %3 J after · ground %4 J in double support · "
                            "strikes meet the leg at %7° (α %8°) · "
                            "the simplest walker at this step: Cmt %5 (push-off before) to %6 (after) at the mean "
                            "speed, %9 to %10 at the strike's %11 m/s")
-                            .arg(t.steps)
+                            .arg(t.steps == 1 ? tr("1 whole step") : tr("%1 whole steps").arg(t.steps))
                             .arg(t.stance_ankle_work_before_strike, 0, 'f', 1)
                             .arg(t.stance_ankle_work_after_strike, 0, 'f', 1)
                             .arg(t.ground_work_double_support, 0, 'f', 1)

@@ -101,7 +101,7 @@ NetworkDiagram::Geometry NetworkDiagram::geometry() const {
   g.margin = 8;
   g.label_w = fm.horizontalAdvance(QStringLiteral("φk,st′ ")) + 8;
   g.top = fm.height() + 14;
-  g.bottom = height() - 10.0;
+  g.bottom = height() - fm.height() - 10.0;  // the scale's caption goes under the drawing
   g.x_in = g.margin + g.label_w;
   g.x_sum = width() * 0.62;
   g.x_out = width() - g.margin - fm.horizontalAdvance(QStringLiteral("stance ankle")) - 16;
@@ -151,10 +151,11 @@ QString NetworkDiagram::focus_summary() const {
     const Link& l = links[k];
     const QString other = focus_network_ >= 0 ? input_symbol(c.input_names[l.i]).toHtmlEscaped()
                                               : readable_name(c.network_names[l.n]);
-    text += tr("<br>%1: W %2, %3 N m")
+    text += tr("<br>%1: W %2, %3 %4")
                 .arg(other)
                 .arg(weight(l.n, l.i), 0, 'g', 3)
-                .arg(l.share, 0, 'f', 1);
+                .arg(l.share, 0, 'f', output_decimals())
+                .arg(output_unit());
   }
   if (links.size() > kListed) text += tr("<br>… and %1 more").arg(links.size() - kListed);
   return text;
@@ -320,8 +321,16 @@ QString NetworkDiagram::scale_text() const {
   if (model_->comparison()) weights += tr("dashed: kept by %1 only · ").arg(model_->comparison_name());
   if (readings_.size() < 2) return weights + tr("widths appear once the walker moves");
   if (!shared_scale_) return weights + tr("widths: each network's strongest link the thickest");
-  return weights + tr("widths: one scale, the thickest %1 N m").arg(strongest(0), 0, 'f', 1);
+  return weights + tr("widths: one scale, the thickest %1 %2").arg(strongest(0), 0, 'f', output_decimals()).arg(output_unit());
 }
+
+// The 2D networks' outputs are torques; the 3D walker's are the joints' desired angles, which
+// its servos follow (paper §2.5), so a link's contribution there is in radians.
+QString NetworkDiagram::output_unit() const {
+  return model_->controller().model == "3d" ? tr("rad") : tr("N m");
+}
+
+int NetworkDiagram::output_decimals() const { return model_->controller().model == "3d" ? 3 : 1; }
 
 void NetworkDiagram::contextMenuEvent(QContextMenuEvent* event) {
   QMenu menu(this);

@@ -75,6 +75,9 @@ class NetworkDiagram : public QWidget {
     double net_y(int n) const { return top + (n + 0.5) * net_step; }
   };
   Geometry geometry() const;
+  /// What the networks put out: "N m" (2D torques) or "rad" (the 3D walker's desired angles).
+  QString output_unit() const;
+  int output_decimals() const;
   /// Whether link (n, i) is drawn in full: no focus, or it touches the focus.
   bool in_focus(int network, int input) const;
   int focus_input_ = -1;

@@ -53,7 +53,7 @@ TrialRulesDialog::TrialRulesDialog(QWidget* parent) : QDialog(parent) {
   form->addRow(tr("Flights tolerated"), flight_);
   form->addRow(tr("Steepest strike"), collision_);
   auto* note = new QLabel(tr("Not the paper's rules, except the first budget: experiments (README, Step to step). "
-                             "They apply from the next trial on; this one starts again."), this);
+                             "On OK the trial starts again under them, and every trial after it."), this);
   note->setWordWrap(true);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);

@@ -182,11 +182,13 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   push_recovery_ = new PushRecoveryRunner(params, this);
   roughness_panel_ = new widgets::RoughnessPanel(this);
   bottom_tabs_->addTab(scrolling(roughness_panel_, this), tr("Terrain sweep"));
-  auto* left = new QSplitter(Qt::Vertical, this);
+  auto* left = scene_split_ = new QSplitter(Qt::Vertical, this);
   left->addWidget(scene_column);
   left->addWidget(bottom_tabs_);
+  // The tabs under the scene get two fifths: the Cost by motor table's seven rows and the
+  // evolution chart show whole at 1600×1000 (the scene keeps the rest; the handle moves it).
   left->setStretchFactor(0, 3);
-  left->setStretchFactor(1, 1);
+  left->setStretchFactor(1, 2);
   left->setChildrenCollapsible(false);
 
   // Right: the controller (matrix and PD tuner) and the push tool.
@@ -207,8 +209,6 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   walk_weights->setChecked(true);
   auto* init_weights = new QRadioButton(tr("initiation W_init"), weights_row);
   init_weights->setObjectName(QStringLiteral("weights_init"));
-  init_weights->setToolTip(tr("The weights the walker starts with: it blends from them to the walking "
-                              "weights over its first t_init seconds (paper eq. 3)"));
   // How long the start blends from W_init into W_walk (eq. 3): typed or turned, one undo step.
   auto* t_init = new QDoubleSpinBox(weights_row);
   t_init->setObjectName(QStringLiteral("t_init"));
@@ -226,11 +226,20 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   weights_layout->addStretch(1);
   weights_layout->addWidget(t_init);
   connect(init_weights, &QRadioButton::toggled, matrix_, &widgets::ConnectionMatrix::show_initiation);
-  const auto show_t_init = [this, t_init] {
+  const auto show_t_init = [this, t_init, walk_weights, init_weights] {
+    // The 3D walker starts from a fixed mid-swing state (paper §2.6): no gait initiation, so
+    // neither t_init nor W_init means anything there; the matrix shows the walking weights.
+    const bool two_d = model_->controller().model == "2d";
     const QSignalBlocker quiet(t_init);
-    t_init->setValue(model_->controller().t_init);
-    // The 3D walker starts from a fixed mid-swing state (paper §2.6): no gait initiation.
-    t_init->setEnabled(model_->controller().model == "2d");
+    t_init->setValue(two_d ? model_->controller().t_init : 0.0);
+    t_init->setSpecialValueText(two_d ? tr("t_init 0: W_init unused") : tr("no gait initiation (3D)"));
+    t_init->setEnabled(two_d);
+    if (!two_d && init_weights->isChecked()) walk_weights->setChecked(true);
+    init_weights->setEnabled(two_d);
+    init_weights->setToolTip(two_d ? tr("The weights the walker starts with: it blends from them to the walking "
+                                        "weights over its first t_init seconds (paper eq. 3)")
+                                   : tr("The 3D walker starts in mid-swing (paper §2.6), without a gait "
+                                        "initiation: it walks on W_walk alone"));
   };
   connect(model_, &widgets::ControllerModel::changed, t_init, show_t_init);
   auto* t_init_turns = new widgets::WheelTurns(t_init);
@@ -309,6 +318,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   if (options_.use_settings) {
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    scene_split_->restoreState(settings.value(QStringLiteral("window/scene_split")).toByteArray());
   }
   timer_.setInterval(kRefreshMs);
   connect(&timer_, &QTimer::timeout, this, &MainWindow::refresh);
@@ -1450,8 +1460,11 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     e->ignore();
     return;
   }
-  if (options_.use_settings)
-    QSettings().setValue(QStringLiteral("window/geometry"), saveGeometry());
+  if (options_.use_settings) {
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/scene_split"), scene_split_->saveState());
+  }
   e->accept();
 }
 

@@ -266,6 +266,7 @@ class MainWindow : public QMainWindow {
   QTabWidget* controller_views_ = nullptr;  ///< the diagram and the PD tuner, under the matrix
   QTabWidget* bottom_tabs_;
   QSplitter* split_ = nullptr;  ///< the scene and bottom tabs | the side tabs
+  QSplitter* scene_split_ = nullptr;  ///< the scene over the bottom tabs (kept between sessions)
   QList<int> split_sizes_2d_;   ///< the split as it was before the 3D walker widened the side
   /// The side tabs' frame, scroll bar and group box around the matrix [px].
   static constexpr int kSidePanelMargins = 64;

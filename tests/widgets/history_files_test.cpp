@@ -211,8 +211,10 @@ void HistoryFilesTest::network_diagram_widths_follow_contributions() {
   QVERIFY2(widgets::save_widget_image(*d, path, &error), qPrintable(error));
   const QImage image(path);
   QCOMPARE(image.size(), QSize(800, 600));
-  QVERIFY(image.pixelColor(0, 0) != image.pixelColor(image.width() / 2, image.height() / 2) ||
-          image.pixelColor(0, 0) != image.pixelColor(image.width() / 4, image.height() / 3));
+  int drawn = 0;  // pixels not the background's, on a grid over the picture
+  for (int y = 0; y < image.height(); y += 4)
+    for (int x = 0; x < image.width(); x += 4) drawn += image.pixelColor(x, y) != image.pixelColor(0, 0);
+  QVERIFY2(drawn > 200, qPrintable(QString::number(drawn)));
   QVERIFY(!widgets::save_widget_image(*d, dir.filePath(QStringLiteral("no-such-folder/d.png")), &error));
   QVERIFY2(error.contains(QStringLiteral("no-such-folder")), qPrintable(error));
 }

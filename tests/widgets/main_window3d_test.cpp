@@ -3,6 +3,7 @@
 // camera, and a 2D controller brings the 2D walker back.
 #include "main_window3d_test.hpp"
 
+#include <QRadioButton>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QTabWidget>
@@ -194,6 +195,11 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
           1e-12);
   for (int i = 0; i < s1->controller.input_count; ++i)
     if (!s1->controller.networks[0].mask[i]) QCOMPARE(diagram->contribution(0, i), 0.0);
+  // Its networks put out desired angles, not torques; and it has no gait initiation, so the
+  // matrix offers no initiation weights.
+  QVERIFY2(diagram->scale_text().endsWith(QStringLiteral(" rad")), qPrintable(diagram->scale_text()));
+  auto* init_weights = w->findChild<QRadioButton*>(QStringLiteral("weights_init"));
+  QVERIFY(init_weights && !init_weights->isEnabled() && !init_weights->isChecked());
 
   // WALKLAB_SCREENSHOT=file.png: the whole window with an evolved 3D walker walking (this test's
   // pushed walker falls), for the README's picture.

@@ -169,6 +169,14 @@ void MainWindowTest::wheel_and_drag_change_weight_in_one_undo_step() {
   const double turned = model.controller().networks[n].walk[i];
   QVERIFY(turned > start);
   QCOMPARE(model.undo_stack()->count(), steps_before + 1);
+  // Over the headers above the cells the wheel is not the matrix's: it goes on to the panel
+  // (its scroll area) and edits nothing.
+  const QPointF header(matrix->cell_rect(0, 0).center().x(), matrix->cell_rect(0, 0).top() - 4);
+  QWheelEvent off_cells(header, matrix->mapToGlobal(header), QPoint(), QPoint(0, 120), Qt::NoButton,
+                        Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(matrix, &off_cells);
+  QVERIFY(!off_cells.isAccepted());
+  QCOMPARE(model.undo_stack()->count(), steps_before + 1);
   QTRY_COMPARE(w->simulation().snapshot()->controller.networks[n].walk[i], turned);
 
   // A drag upwards raises the weight further, again as one undo step, and toggles nothing.
