@@ -170,7 +170,8 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   telemetry_ = new widgets::TelemetryPlot(this);
   bottom_tabs_->addTab(telemetry_, tr("Telemetry"));
   motor_costs_ = new widgets::MotorCostTable(this);
-  bottom_tabs_->addTab(motor_costs_, tr("Cost by motor"));
+  // Scrolling, so that its whole table does not push the scene smaller on a short window.
+  bottom_tabs_->addTab(scrolling(motor_costs_, this), tr("Cost by motor"));
   step_chart_ = new widgets::StepChart(this);
   bottom_tabs_->addTab(step_chart_, tr("Step to step"));
   evolution_ = new EvolutionRunner(params, this);

@@ -587,7 +587,8 @@ void EvolutionTest::three_d_run_from_gui_then_tournament_and_adopt() {
   gui::RunBrowser* browser = w->run_browser();
   QVERIFY(browser->controller_count() >= 2);
   browser->choose_as_ghost(browser->controller_count() - 1);  // the oldest elite
-  QTRY_VERIFY(w->simulation3d()->snapshot()->ghost.has_value());
+  QTRY_VERIFY(w->simulation3d()->snapshot()->ghost_result.has_value());
+  w->refresh();
   const auto snapshot = w->simulation3d()->snapshot();
   QVERIFY2(QString::fromStdString(snapshot->ghost->controller_name).startsWith(QStringLiteral("run3d: elite of generation ")),
            snapshot->ghost->controller_name.c_str());
