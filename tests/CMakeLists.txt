@@ -66,7 +66,7 @@ gtest_discover_tests(bad_input_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(crash_tests app/crash_test.cpp)
 target_link_libraries(crash_tests PRIVATE GTest::gtest_main)
-target_compile_definitions(crash_tests PRIVATE WALKLAB_BINARY="$<TARGET_FILE:walklab>")
+target_compile_definitions(crash_tests PRIVATE WALKLAB_BINARY="$<TARGET_FILE:walklab>" WALKLAB_ASSET_DIR="${WALKLAB_ASSET_DIR}")
 add_dependencies(crash_tests walklab)
 gtest_discover_tests(crash_tests DISCOVERY_TIMEOUT 60)
 

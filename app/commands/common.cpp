@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,7 +16,20 @@
 
 #include "io/biped2d_json.hpp"
 
+namespace {
+std::atomic<bool> g_interrupted{false};
+}  // namespace
+
+extern "C" void walklab_on_interrupt(int) { g_interrupted.store(true); }
+
 namespace walklab::app {
+
+void catch_interrupts() {
+  std::signal(SIGINT, walklab_on_interrupt);
+  std::signal(SIGTERM, walklab_on_interrupt);
+}
+
+const std::atomic<bool>& interrupted() { return g_interrupted; }
 
 std::string asset_path(const std::string& relative) {
   if (const char* env = std::getenv("WALKLAB_ASSETS"); env && *env)

@@ -1,6 +1,7 @@
 #pragma once
 // Pieces the headless commands share.
 #include <algorithm>
+#include <atomic>
 #include <fstream>
 #include <iomanip>
 #include <string>
@@ -85,6 +86,11 @@ void run_writing_trajectory(Trial& trial, const std::string& path, double rate, 
   }
   if (csv.is_open()) row(csv, trial);
 }
+
+/// From catch_interrupts() on, SIGINT (Ctrl-C) and SIGTERM set this flag instead of killing the
+/// process: a long command (evolve, record) stops at a point where nothing is half written.
+void catch_interrupts();
+const std::atomic<bool>& interrupted();
 
 /// A progress bar on stderr, redrawn in place; silent when stderr is not a terminal except for
 /// a line every 10 %.

@@ -1,7 +1,6 @@
 // `walklab evolve`, `walklab prune`, `walklab tournament` (paper §2.7, SPEC §6).
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -17,9 +16,6 @@
 
 namespace walklab::app {
 namespace {
-
-std::atomic<bool> g_cancel{false};
-extern "C" void on_signal(int) { g_cancel.store(true); }
 
 // One line per generation on stderr: what a person watching a long run wants to see.
 class ProgressObserver : public evolution::RunObserver {
@@ -54,15 +50,14 @@ class ProgressObserver : public evolution::RunObserver {
 // `runner` (the 3D walker's, model3d.hpp) replaces the 2D trials when given.
 int drive(evolution::RunState& state, const evolution::RunFolder& folder, const biped2d::Params& params,
           int threads, bool quiet, trial::BatchRunner* runner = nullptr) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  catch_interrupts();
   ProgressObserver observer(state.config.generations, quiet);
   while (state.generation < state.config.generations) {
     bool completed = false;
     const evolution::GenerationStats stats =
-        runner ? evolution::run_generation(state, params, *runner, &observer, &g_cancel, &completed)
-        : cluster_runner() ? evolution::run_generation(state, params, *cluster_runner(), &observer, &g_cancel, &completed)
-                         : evolution::run_generation(state, params, threads, &observer, &g_cancel, &completed);
+        runner ? evolution::run_generation(state, params, *runner, &observer, &interrupted(), &completed)
+        : cluster_runner() ? evolution::run_generation(state, params, *cluster_runner(), &observer, &interrupted(), &completed)
+                         : evolution::run_generation(state, params, threads, &observer, &interrupted(), &completed);
     if (!completed) {
       std::fprintf(stderr, "stopped; the checkpoint holds generation %d: resume with --resume %s\n",
                    state.generation, folder.dir().c_str());

@@ -60,7 +60,7 @@ void write_frames(const Trial& trial, const RecordOptions& o, double h, double d
   ProgressBar progress("recording", static_cast<int>(planned), o.progress);
   cv::Mat frame(size, CV_8UC3);
   long long hold = -1;  // frames of the final picture still to write once the trial has ended
-  for (long long k = 0; k < planned; ++k) {
+  for (long long k = 0; k < planned && !interrupted().load(); ++k) {
     const double t = static_cast<double>(k) * frame_dt;
     advance_to(t);
     if (trial.finished() && hold < 0 && t > simulated_time(trial) + 0.5 * frame_dt)
@@ -117,7 +117,7 @@ Recording record_2d(const RecordOptions& o, const control::Controller& controlle
       }
       if (ghost)
         while (!ghost->finished() && ghost->state().time < std::min(t, trial.state().time) - 0.5 * h) ghost->step();
-      if (trial.finished() || trial.state().time >= t - 0.5 * h) return;
+      if (trial.finished() || trial.state().time >= t - 0.5 * h || interrupted().load()) return;
       trial.step();
     }
   };
@@ -130,8 +130,9 @@ Recording record_2d(const RecordOptions& o, const control::Controller& controlle
       behind.controller_name = ghost_controller->name.empty() ? "ghost" : ghost_controller->name;
       render::draw(scene, behind, camera, draw_options, frame);
     });
-  // A strip alone (or a video cut short by a fall) still covers the whole duration.
-  if (!o.strip.empty()) {
+  // A strip alone (or a video cut short by a fall) still covers the whole duration; an
+  // interrupted recording writes none.
+  if (!o.strip.empty() && !interrupted().load()) {
     advance_to(duration);
     const cv::Mat strip = render::draw_strip(strip_frames);
     if (!render::write_image(o.strip, strip))
@@ -235,9 +236,23 @@ int run_record(const RecordOptions& o) {
   std::optional<render::VideoWriter> video;
   if (!o.out.empty()) video.emplace(o.out, o.fps, size);
   const auto start = std::chrono::steady_clock::now();
+  // Ctrl-C ends the recording between frames: the video so far is finished, playable, and left
+  // under its partial name, so that an earlier take of the name is not replaced by a cut one.
+  catch_interrupts();
   const Recording rec = model3d ? record_3d(o, controller, size, duration, *video)
                                 : record_2d(o, controller, size, duration,
                                             video ? &*video : nullptr);
+  if (interrupted().load()) {
+    if (video) {
+      video->close_unfinished();
+      std::cerr << "interrupted after " << video->frames() << " frames (" << std::fixed << std::setprecision(2)
+                << rec.simulated << " s simulated): the video so far is in " << video->partial_path().string()
+                << (std::filesystem::exists(video->path()) ? "; " + video->path().string() + " is as it was" : "")
+                << "\n";
+    }
+    if (!o.strip.empty()) std::cerr << "no strip written (" << o.strip << ")\n";
+    return 130;
+  }
   if (video) video->close();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

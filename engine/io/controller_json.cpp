@@ -180,7 +180,15 @@ Controller load_controller(const std::filesystem::path& path) {
 }
 
 void save_controller(const std::filesystem::path& path, const Controller& controller) {
-  write_json_file_atomically(path, to_json(controller));
+  const Json json = to_json(controller);
+  // What no command could load again (a weight of inf or 1e308 from `controller from-pd`, say)
+  // is not written: the loader's own checks, with its words.
+  try {
+    (void)controller_from_json(Field(json, path.string()));
+  } catch (const InputError& e) {
+    throw InputError(std::string("not written, since it would not load: ") + e.what());
+  }
+  write_json_file_atomically(path, json);
 }
 
 }  // namespace walklab::io

@@ -36,16 +36,27 @@ Json read_json_file(const std::filesystem::path& path, std::size_t max_bytes) {
 
 void write_json_file_atomically(const std::filesystem::path& path, const Json& value) {
   const std::filesystem::path temporary = path.string() + ".tmp";
+  std::error_code ec;
+  // A folder of the name (say `--out runs/x`) is no file to replace: said before anything is
+  // written beside it.
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, not a file");
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path.string() + ": cannot write");
     out << value.dump(2) << '\n';
     out.flush();
-    if (!out) throw InputError(path.string() + ": write failed (disk full?)");
+    if (!out) {
+      out.close();
+      std::filesystem::remove(temporary, ec);
+      throw InputError(path.string() + ": write failed (disk full?)");
+    }
   }
-  std::error_code ec;
   std::filesystem::rename(temporary, path, ec);
-  if (ec) throw InputError(path.string() + ": cannot move into place: " + ec.message());
+  if (ec) {
+    const std::string why = ec.message();
+    std::filesystem::remove(temporary, ec);  // nothing half made stays behind
+    throw InputError(path.string() + ": cannot move into place: " + why);
+  }
 }
 
 Field Field::operator[](const std::string& key) const {

@@ -44,15 +44,19 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, double fps, cv::Size
 
 bool VideoWriter::try_open(const std::filesystem::path& path, const char* fourcc) {
   std::error_code ignored;
-  const bool existed = std::filesystem::exists(path, ignored);
-  writer_ = media::api().open_writer(path.c_str(), fourcc, fps_, size_.width, size_.height);
+  // The container follows the extension (OpenCV reads it), so the partial name keeps it.
+  std::filesystem::path partial = path;
+  partial.replace_filename(path.stem().string() + ".part" + path.extension().string());
+  const bool existed = std::filesystem::exists(partial, ignored);
+  writer_ = media::api().open_writer(partial.c_str(), fourcc, fps_, size_.width, size_.height);
   if (!writer_) {
     // A failed open may leave an empty file behind: remove it, but never a file that was there
-    // before (an earlier take of the same name when H.264 falls back to MJPG).
-    if (!existed) std::filesystem::remove(path, ignored);
+    // before.
+    if (!existed) std::filesystem::remove(partial, ignored);
     return false;
   }
   path_ = path;
+  partial_ = partial;
   codec_ = fourcc;
   return true;
 }
@@ -64,10 +68,23 @@ void VideoWriter::write(const cv::Mat& frame) {
   ++frames_;
 }
 
-void VideoWriter::close() {
-  if (!writer_) return;
+void VideoWriter::finish() {
   media::api().close_writer(writer_);
   writer_ = nullptr;
+}
+
+void VideoWriter::close() {
+  if (!writer_) return;
+  finish();
+  std::error_code error;
+  std::filesystem::rename(partial_, path_, error);  // in one folder: the old file goes at once
+  if (error)
+    std::cerr << "walklab: could not name the video " << path_.string() << " (" << error.message()
+              << "); its frames are in " << partial_.string() << "\n";
+}
+
+void VideoWriter::close_unfinished() {
+  if (writer_) finish();
 }
 
 }  // namespace walklab::render

@@ -36,8 +36,17 @@ class VideoWriter {
 
   /// Appends a frame (CV_8UC3, BGR, of the size given at opening; a bug otherwise).
   void write(const cv::Mat& frame);
-  /// Finishes the file (once; later calls do nothing); the destructor does it too.
+  /// Finishes the file (once; later calls do nothing); the destructor does it too. Frames go to
+  /// partial_path() while they are written and the file takes its name only here, so that a
+  /// recording killed halfway leaves an earlier file of the name as it was. Says on stderr if
+  /// the rename fails (the frames then stay at partial_path()).
   void close();
+  /// Finishes the file but leaves it at partial_path(): a recording interrupted before its end
+  /// (Ctrl-C), playable, and not put in the place of a finished one.
+  void close_unfinished();
+
+  /// Where the frames go until close(): "walk.part.mp4" for "walk.mp4", in the same folder.
+  const std::filesystem::path& partial_path() const { return partial_; }
 
   const std::filesystem::path& path() const {
     return path_;
@@ -50,8 +59,11 @@ class VideoWriter {
  private:
   bool try_open(const std::filesystem::path& path, const char* fourcc);
 
+  void finish();
+
   void* writer_ = nullptr;  ///< the module's writer; null before opening and after close()
   std::filesystem::path path_;
+  std::filesystem::path partial_;
   std::string codec_;
   cv::Size size_;
   double fps_;

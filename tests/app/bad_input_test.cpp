@@ -223,6 +223,20 @@ TEST_F(BadInput, Flags) {
   expect_rejected("controller from-pd --kp 1 2 3 4 5 6 --kd 1 2 3 4 5 6 --set-points 1 2 3 4 5 6 --t-init 5 --out " +
                       (kTmp / "x.json").string(), "--t-init");
   EXPECT_FALSE(fs::exists(kTmp / "x.json"));
+  // A walker no command could load again is not written at all (an infinite set point, a gain
+  // that overflows the weights).
+  expect_rejected("controller from-pd --kp 300 300 300 300 300 300 --kd 30 30 30 30 30 30 --set-points 0.3 0.7 0.1 "
+                  "-0.6 -0.1 inf --out " + (kTmp / "x.json").string(),
+                  "would not load");
+  expect_rejected("controller from-pd --kp 1e308 300 300 300 300 300 --kd 30 30 30 30 30 30 --set-points 0 0 0 0 0 0 "
+                  "--out " + (kTmp / "x.json").string(),
+                  "outside");
+  EXPECT_FALSE(fs::exists(kTmp / "x.json"));
+  EXPECT_FALSE(fs::exists(kTmp / "x.json.tmp"));
+  // A folder given for a controller file is said to be one, and nothing is left beside it.
+  expect_rejected("controller edit " + (kAssets / "controllers/sil.json").string() + " --name x --out " + kTmp.string(),
+                  "is a folder");
+  EXPECT_FALSE(fs::exists(kTmp.string() + ".tmp"));
 }
 
 }  // namespace

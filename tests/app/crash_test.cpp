@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -93,6 +94,48 @@ TEST(CrashSafety, KilledRunResumesToTheSameResult) {
   EXPECT_EQ(log_rows(part / "log.csv"), 8);
   EXPECT_EQ(log_without_wall_time(kTmp / "whole" / "log.csv"), log_without_wall_time(part / "log.csv"));
   EXPECT_EQ(read_without_command(kTmp / "whole" / "best.json"), read_without_command(part / "best.json"));
+  fs::remove_all(kTmp);
+}
+
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Ctrl-C during `record` finishes the video so far under its partial name (a playable MP4: its
+// index, the moov box, is written at the end) and leaves an earlier take of the name as it was.
+TEST(CrashSafety, InterruptedRecordingKeepsTheEarlierVideo) {
+  fs::remove_all(kTmp);
+  fs::create_directories(kTmp);
+  const fs::path video = kTmp / "walk.mp4", partial = kTmp / "walk.part.mp4";
+  const std::string controller = std::string(WALKLAB_ASSET_DIR) + "/controllers/default.json";
+  ASSERT_EQ(run_to_end({kWalklab, "record", "-c", controller, "--duration", "0.2", "--size", "320x240", "-q",
+                        "--out", video.string()}),
+            0);
+  const std::string before = file_bytes(video);
+  ASSERT_NE(before.find("moov"), std::string::npos);
+  ASSERT_FALSE(fs::exists(partial));
+
+  // Long enough to be stopped: a terrain it walks its whole budget on (README), in slow motion.
+  std::vector<std::string> args = {kWalklab, "record", "-c",      controller, "--seed", "2", "--duration", "60",
+                                   "--slowmo", "20", "--size", "320x240", "-q",     "--out", video.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, kWalklab.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(partial) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // some frames in
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_TRUE(file_bytes(video) == before) << "the earlier take was changed";
+  ASSERT_TRUE(fs::exists(partial));
+  EXPECT_NE(file_bytes(partial).find("moov"), std::string::npos) << "the partial video was not finished";
   fs::remove_all(kTmp);
 }
 
