@@ -231,7 +231,7 @@ void RoughnessPanel::add_point(const analysis::RoughnessPoint& point) {
   c.falls->append(point.roughness, s.fall_percent);
   // Where every trial fell there is no Cmt of walked trials: no point (the line joins its
   // neighbours; the falls chart shows why).
-  if (s.walked() > 0) c.cmt->append(point.roughness, s.cmt_mean);
+  if (s.cmt_trials > 0) c.cmt->append(point.roughness, s.cmt_mean);
   status_->setText(
       tr("%1 at roughness %2: %3 % falls, Cmt %4")
           .arg(c.name)

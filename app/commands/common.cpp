@@ -80,9 +80,9 @@ nlohmann::json to_json(const trial::TrialResult& r) {
           {"integration_steps", r.integration_steps},
           {"torque_cost", r.torque_cost},
           {"positive_work_j", r.positive_work},
-          {"cmt", r.cmt},
+          {"cmt", mean_or_null(r.distance > 0.0, r.cmt)},  // no cost per distance without one
           {"pooled_positive_work_j", r.pooled_positive_work},
-          {"cmt_pooled", r.cmt_pooled},
+          {"cmt_pooled", mean_or_null(r.distance > 0.0, r.cmt_pooled)},
           {"steps", r.heel_strikes},
           {"step_length_m", r.step_length},
           {"speed_mps", r.speed},
@@ -201,10 +201,10 @@ NamedWeight parse_named_weight(const control::Controller& c, const std::string& 
 void print_json(const nlohmann::json& j) { std::cout << j.dump() << std::endl; }
 
 nlohmann::json walked_metrics_json(const trial::EvaluationSummary& s) {
-  const bool walked = s.walked() > 0;
-  return {{"cmt_mean", mean_or_null(walked, s.cmt_mean)},
-          {"cmt_std", mean_or_null(walked, s.cmt_std)},
-          {"cmt_pooled_mean", mean_or_null(walked, s.cmt_pooled_mean)},
+  const bool walked = s.walked() > 0, forward = s.cmt_trials > 0;
+  return {{"cmt_mean", mean_or_null(forward, s.cmt_mean)},
+          {"cmt_std", mean_or_null(forward, s.cmt_std)},
+          {"cmt_pooled_mean", mean_or_null(forward, s.cmt_pooled_mean)},
           {"speed_mean", mean_or_null(walked, s.speed_mean)},
           {"step_length_mean", mean_or_null(walked, s.step_length_mean)},
           {"double_stance_percent", mean_or_null(walked, s.double_stance_percent)}};
@@ -213,8 +213,12 @@ nlohmann::json walked_metrics_json(const trial::EvaluationSummary& s) {
 std::string describe_walked_metrics(const trial::EvaluationSummary& s) {
   if (s.walked() == 0) return "over trials that did not fall: none, every trial fell";
   std::ostringstream out;
-  out << std::fixed << std::setprecision(3) << "over trials that did not fall: Cmt " << s.cmt_mean << " ± "
-      << s.cmt_std << ", speed " << s.speed_mean << " m/s, step length " << s.step_length_mean
+  out << std::fixed << std::setprecision(3) << "over trials that did not fall: Cmt ";
+  if (s.cmt_trials > 0)
+    out << s.cmt_mean << " ± " << s.cmt_std;
+  else
+    out << "none (no trial got forward)";
+  out << ", speed " << s.speed_mean << " m/s, step length " << s.step_length_mean
       << " m, double stance " << s.double_stance_percent << " %";
   return out.str();
 }

@@ -412,7 +412,7 @@ int plot_roughness(const PlotOptions& o) {
       const bool walked = s.walked() > 0;
       points.push_back({{"roughness", p.roughness},
                         {"fall_percent", s.fall_percent},
-                        {"cmt_mean", mean_or_null(walked, s.cmt_mean)},
+                        {"cmt_mean", mean_or_null(s.cmt_trials > 0, s.cmt_mean)},
                         {"speed_mean", mean_or_null(walked, s.speed_mean)},
                         {"cmt_all_mean", mean_or_null(s.cmt_all_trials > 0, s.cmt_all_mean)},
                         {"cmt_all_trials", s.cmt_all_trials},
@@ -430,7 +430,7 @@ int plot_roughness(const PlotOptions& o) {
       for (std::size_t i = 0; i < c.points.size(); ++i) {
         const analysis::RoughnessPoint& p = c.points[i];
         std::printf("%s %.3g: %.1f %% falls", i == 0 ? "" : ";", p.roughness, p.summary.fall_percent);
-        if (p.summary.walked() > 0) std::printf(", Cmt %.3f", p.summary.cmt_mean);
+        if (p.summary.cmt_trials > 0) std::printf(", Cmt %.3f", p.summary.cmt_mean);
       }
       std::printf("\n");
     }

@@ -206,9 +206,18 @@ cv::Mat roughness_figure(const std::vector<analysis::RoughnessCurve>& curves, co
         s.x.push_back(p.roughness);
         // No walked trial, no cost: no point (the plot leaves out what is not finite).
         s.y.push_back(falls ? summary.fall_percent
-                            : summary.walked() > 0 ? summary.cmt_mean : std::nan(""));
+                            : summary.cmt_trials > 0 ? summary.cmt_mean : std::nan(""));
       }
       plot.series.push_back(std::move(s));
+    }
+    // The cost panel reaches a little over its highest value, the target's included, so that a
+    // line there stays off the frame.
+    if (!falls) {
+      double highest = std::isfinite(o.cmt_target) ? o.cmt_target : 0.0;
+      for (const PlotSeries& s : plot.series)
+        for (const double v : s.y)
+          if (std::isfinite(v)) highest = std::max(highest, v);
+      if (highest > 0.0) plot.y_max = nice_range(0.0, 1.1 * highest).second;
     }
     // The target last, so that it is drawn under the walkers (and its value is in the range).
     if (const double target = falls ? o.falls_target : o.cmt_target; std::isfinite(target)) {

@@ -153,12 +153,18 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
   if (plot.y_min) y0 = *plot.y_min;
   if (plot.y_max) y1 = *plot.y_max;
   if (!(x1 > x0)) x1 = x0 + 1.0;
+  if (!(y1 > y0)) {  // one value (a target line alone, say): a range around it, not of none
+    const double pad = y0 != 0.0 ? 0.5 * std::abs(y0) : 1.0;
+    if (!plot.y_min) y0 -= pad;
+    if (!plot.y_max) y1 += pad;
+  }
   const auto [ny0, ny1] = nice_range(y0, y1);
   PlotArea area;
   area.x_min = x0;
   area.x_max = x1;
   area.y_min = plot.y_min ? *plot.y_min : ny0;
   area.y_max = plot.y_max ? *plot.y_max : ny1;
+  if (!(area.y_max > area.y_min)) area.y_max = area.y_min + 1.0;
   const int left = static_cast<int>(100 * k), right = static_cast<int>((plot.right ? 100 : 30) * k);
   const int top = static_cast<int>((plot.title.empty() ? 25 : 60) * k),
             bottom = static_cast<int>(80 * k);

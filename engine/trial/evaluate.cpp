@@ -73,24 +73,25 @@ EvaluationSummary summarise(const std::vector<TrialResult>& results) {
   const MeanStd distance = mean_std(results, false, [](const TrialResult& r) { return r.distance; });
   s.distance_mean = distance.mean;
   s.distance_std = distance.std;
-  const MeanStd cmt = mean_std(results, true, [](const TrialResult& r) { return r.cmt; });
+  const auto walked_forward = [](const TrialResult& r) { return !r.fell() && r.distance > 0.0; };
+  const MeanStdCount cmt = mean_std_where(results, walked_forward, [](const TrialResult& r) { return r.cmt; });
   s.cmt_mean = cmt.mean;
   s.cmt_std = cmt.std;
+  s.cmt_trials = cmt.n;
   const MeanStdCount cmt_all = mean_std_where(
       results, [](const TrialResult& r) { return r.distance >= kStartDistance; }, [](const TrialResult& r) { return r.cmt; });
   s.cmt_all_mean = cmt_all.mean;
   s.cmt_all_std = cmt_all.std;
   s.cmt_all_trials = cmt_all.n;
-  s.cmt_pooled_mean = mean_std(results, true, [](const TrialResult& r) { return r.cmt_pooled; }).mean;
+  s.cmt_pooled_mean = mean_std_where(results, walked_forward, [](const TrialResult& r) { return r.cmt_pooled; }).mean;
   s.speed_mean = mean_std(results, true, [](const TrialResult& r) { return r.speed; }).mean;
   s.step_length_mean = mean_std(results, true, [](const TrialResult& r) { return r.step_length; }).mean;
   s.double_stance_percent = mean_std(results, true, [](const TrialResult& r) { return r.double_stance_percent; }).mean;
   s.torque_cost_mean = mean_std(results, false, [](const TrialResult& r) { return r.torque_cost; }).mean;
-  // Over the same trials as cmt_mean, a trial that did not get anywhere counting as nothing
-  // (as its Cmt is 0), so that work_per_metre.positive / (m g) is cmt_mean.
+  // Over the same trials as cmt_mean, so that work_per_metre.positive / (m g) is cmt_mean.
   for (const TrialResult& r : results)
-    if (!r.fell() && r.distance > 0.0) s.work_per_metre += where_work_went(r) * (1.0 / r.distance);
-  if (s.walked() > 0) s.work_per_metre = s.work_per_metre * (1.0 / s.walked());
+    if (walked_forward(r)) s.work_per_metre += where_work_went(r) * (1.0 / r.distance);
+  if (s.cmt_trials > 0) s.work_per_metre = s.work_per_metre * (1.0 / s.cmt_trials);
   return s;
 }
 

@@ -32,8 +32,12 @@ struct EvaluationSummary {
   double fall_percent = 0.0;
   double distance_mean = 0.0;
   double distance_std = 0.0;
+  /// Cmt over the trials that did not fall and got forward (a trial that ends where it began, a
+  /// time cap of milliseconds say, has no cost per distance); cmt_trials counts them, and with
+  /// none the mean and sd are 0, which means "no value".
   double cmt_mean = 0.0;
   double cmt_std = 0.0;
+  int cmt_trials = 0;
   /// Cmt over every trial, fallen or not, that got past the start (kStartDistance of hip
   /// travel): the paper's Table 4 averages "the Cmt values computed over the 1000 runs" (§3.3),
   /// falls included, where its Table 5 uses successful trials. A trial that ends within its

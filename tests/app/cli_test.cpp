@@ -73,8 +73,11 @@ TEST(Cli, SimulatePrintsOneJsonObjectWithTheDocumentedKeys) {
   const auto& tangential = j["energy"]["ground_tangential_by_point_j"];
   ASSERT_EQ(ground.size(), 4u) << j["energy"];
   ASSERT_EQ(tangential.size(), 4u) << j["energy"];
-  for (const auto& [point, work] : ground.items())
-    if (work.get<double>() < -1.0) EXPECT_GT(tangential[point].get<double>(), work.get<double>()) << point;
+  for (const auto& [point, work] : ground.items()) {
+    if (work.get<double>() < -1.0) {
+      EXPECT_GT(tangential[point].get<double>(), work.get<double>()) << point;
+    }
+  }
   // Where the positive work went: what the ground, the braking motors and the limit stops did
   // not take is the walker's energy change, to within the integrator's error and the few joules
   // the contact springs hold at the end (F² / 2k: not in the walker's energy); the shares are
@@ -211,6 +214,24 @@ TEST(Cli, EvaluatePrintsTheSameJsonOnOneAndTwoThreads) {
   EXPECT_EQ(j["fall_distance_quartiles_m"].size(), 3u);
   const CliRun text = run("evaluate -c " + kAssets + "/controllers/lpd-bootstrap.json --trials 6 --seed 4 -q -j 1");
   EXPECT_NE(text.out.find("none, every trial fell"), std::string::npos) << text.out;
+}
+
+// Trials that end before the walker gets forward (a time cap of 10 ms) fall not, but have no
+// cost per distance either: their Cmt is null, not 0.
+TEST(Cli, NoCmtWithoutADistance) {
+  const std::string walker = " -c " + kAssets + "/controllers/lpd.json --duration 0.01";
+  const CliRun sim = run("simulate" + walker + " --json");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const auto s = nlohmann::json::parse(sim.out);
+  ASSERT_LE(s["distance_m"].get<double>(), 0.0);
+  EXPECT_GT(s["positive_work_j"].get<double>(), 0.0);
+  EXPECT_TRUE(s["cmt"].is_null()) << s["cmt"];
+  const CliRun ev = run("evaluate" + walker + " --trials 2 -q -j 1 --json");
+  ASSERT_EQ(ev.exit_code, 0) << ev.err;
+  const auto e = nlohmann::json::parse(ev.out);
+  EXPECT_EQ(e["falls"], 0);
+  EXPECT_TRUE(e["cmt_mean"].is_null()) << e["cmt_mean"];
+  EXPECT_FALSE(e["speed_mean"].is_null());  // the trials walked (did not fall): their speed is a value
 }
 
 TEST(Cli, CalibratePrintsWhereItWroteAsJson) {
@@ -391,7 +412,7 @@ TEST(Cli, EditRelabelsTheTopologyWhereTheLinksAllowIt) {
   };
   EXPECT_EQ(walked(out.string()), walked(rsil));
   // An RSIL's links are not FIL's; a name that is no topology is refused.
-  for (const std::string& bad : {"FIL", "LPD", "XIL"}) {
+  for (const char* bad : {"FIL", "LPD", "XIL"}) {
     const CliRun e = run("controller edit " + rsil + " --topology " + bad + " --out " + (kTmp / "relabel-refused.json").string());
     EXPECT_NE(e.exit_code, 0) << bad;
     EXPECT_NE(e.err.find(bad), std::string::npos) << e.err;

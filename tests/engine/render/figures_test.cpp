@@ -285,6 +285,29 @@ TEST(LedgerFigure, EachPartIsAsLongAsItsShare) {
   EXPECT_LT(colour_distance(pixel_at(small, area.to_pixel(0.15, bottom)), kLedgerColours[0]), 10);
 }
 
+// A walker that falls everywhere has no cost to plot: the cost panel has only its target line,
+// and still a range around it to draw on.
+TEST(RoughnessFigure, NoCostAnywhereStillDraws) {
+  analysis::RoughnessCurve walker{"walker", {}};
+  for (const double r : {0.0, 1.0}) {
+    analysis::RoughnessPoint p{r, {}};
+    p.summary.trials = p.summary.falls = 10;
+    p.summary.fall_percent = 100.0;
+    walker.points.push_back(p);
+  }
+  std::vector<PlotArea> areas;
+  RoughnessFigureOptions options;
+  options.cmt_target = 0.06;
+  const cv::Mat image = roughness_figure({walker}, options, &areas);
+  ASSERT_EQ(areas.size(), 2u);
+  EXPECT_LT(areas[1].y_min, 0.06);
+  EXPECT_GT(areas[1].y_max, 0.06);
+  int drawn = 0;  // the target's dashed line, within a pixel of where it lies
+  for (double x = 0.05; x < 0.95; x += 0.01)
+    for (int dy = -1; dy <= 1; ++dy) drawn += !is_background(pixel_at(image, areas[1].to_pixel(x, 0.06) + cv::Point2d(0.0, dy)));
+  EXPECT_GT(drawn, 20);
+}
+
 TEST(RoughnessFigure, FallsAndCostAreWhereTheDataSays) {
   // One walker: 10 %, 50 % and 100 % falls at roughness 0, 0.5 and 1, Cmt 0.1 and 0.2 where
   // some trials walked; at 1 every trial fell, so it has no cost.
@@ -296,6 +319,7 @@ TEST(RoughnessFigure, FallsAndCostAreWhereTheDataSays) {
     p.summary.falls = static_cast<int>(falls[i]);
     p.summary.fall_percent = 10.0 * falls[i];
     p.summary.cmt_mean = cmt[i];
+    p.summary.cmt_trials = p.summary.walked();
     walker.points.push_back(p);
   }
   std::vector<PlotArea> areas;

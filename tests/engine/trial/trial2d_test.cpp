@@ -380,8 +380,9 @@ TEST(Evaluate, SummaryCountsFallsAndAveragesWalkedTrials) {
 
 // Where the positive work went, per metre, averaged as cmt_mean is, over the trials that did
 // not fall: trial 1 put 30 J into 10 m (20 J lost in a heel, 2 of it tangential, 5 braking),
-// trial 2 60 J into 40 m (20 J in a toe); trial 3 ran out of time where it stood and counts as
-// nothing, as its Cmt does; the fall is left out. A mean of the ratios, not a ratio of sums.
+// trial 2 60 J into 40 m (20 J in a toe); trial 3 ran out of time where it stood and, having no
+// cost per distance, is left out as its Cmt is; so is the fall. A mean of the ratios, not a
+// ratio of sums.
 TEST(Evaluate, SummaryAveragesWhereTheWorkWentPerMetre) {
   std::vector<TrialResult> results(4);
   results[0].end = TrialEnd::kFell;
@@ -399,13 +400,16 @@ TEST(Evaluate, SummaryAveragesWhereTheWorkWentPerMetre) {
   results[2].contact_work[biped2d::kLeftToe] = -20.0;
   results[3].end = TrialEnd::kTimeLimit;
   results[3].motors.positive_work[0] = 7.0;
-  const WorkDestination w = summarise(results).work_per_metre;
-  EXPECT_NEAR(w.positive, (3.0 + 1.5 + 0.0) / 3, 1e-12);
-  EXPECT_NEAR(w.ground_heels, 2.0 / 3, 1e-12);
-  EXPECT_NEAR(w.ground_toes, 0.5 / 3, 1e-12);
-  EXPECT_NEAR(w.ground_tangential, 0.2 / 3, 1e-12);
-  EXPECT_NEAR(w.motors_braking, 0.5 / 3, 1e-12);
-  EXPECT_NEAR(w.rest(), (0.5 + 1.0) / 3, 1e-12);
+  const EvaluationSummary s = summarise(results);
+  EXPECT_EQ(s.walked(), 3);
+  EXPECT_EQ(s.cmt_trials, 2);
+  const WorkDestination& w = s.work_per_metre;
+  EXPECT_NEAR(w.positive, (3.0 + 1.5) / 2, 1e-12);
+  EXPECT_NEAR(w.ground_heels, 2.0 / 2, 1e-12);
+  EXPECT_NEAR(w.ground_toes, 0.5 / 2, 1e-12);
+  EXPECT_NEAR(w.ground_tangential, 0.2 / 2, 1e-12);
+  EXPECT_NEAR(w.motors_braking, 0.5 / 2, 1e-12);
+  EXPECT_NEAR(w.rest(), (0.5 + 1.0) / 2, 1e-12);
 }
 
 // Where and why walkers fall: counts by reason, the falls before 2 m (gait initiation), and
