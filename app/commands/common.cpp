@@ -31,6 +31,13 @@ void catch_interrupts() {
 
 const std::atomic<bool>& interrupted() { return g_interrupted; }
 
+void check_output_file(const std::string& path) {
+  if (path.empty()) return;
+  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a folder, not a file");
+  if (const auto folder = std::filesystem::path(path).parent_path(); !folder.empty() && !std::filesystem::is_directory(folder))
+    throw InputError(path + ": no such folder");
+}
+
 std::string asset_path(const std::string& relative) {
   if (const char* env = std::getenv("WALKLAB_ASSETS"); env && *env)
     return (std::filesystem::path(env) / relative).string();

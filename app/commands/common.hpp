@@ -87,6 +87,10 @@ void run_writing_trajectory(Trial& trial, const std::string& path, double rate, 
   if (csv.is_open()) row(csv, trial);
 }
 
+/// Before any work: an output file (empty: none asked) that could not be written once the work
+/// is done, its folder missing or the name a folder, is an InputError now.
+void check_output_file(const std::string& path);
+
 /// From catch_interrupts() on, SIGINT (Ctrl-C) and SIGTERM set this flag instead of killing the
 /// process: a long command (evolve, record) stops at a point where nothing is half written.
 void catch_interrupts();

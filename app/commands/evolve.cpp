@@ -219,12 +219,19 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
 
   std::optional<control::Controller> bootstrap;
   if (config.topology != control::Topology::kLPD) {
-    if (o.from.empty()) throw InputError("--from: " + o.topology + " runs start from an LPD winner (paper §2.7.4)");
+    if (o.from.empty()) {
+      if (model3d) throw InputError("--from: a 3D run starts from a 3D controller (e.g. assets/controllers/3d-bootstrap.json)");
+      if (config.topology == control::Topology::kSIL)
+        throw InputError("--from: a SIL run keeps the links of the walker it starts from: give a pruned walker "
+                         "(walklab prune, then walklab tournament), not an LPD one (paper §2.7.4)");
+      throw InputError("--from: " + o.topology + " runs start from an LPD winner (paper §2.7.4)");
+    }
     bootstrap = io::load_controller(o.from);
     if (bootstrap->model != config.model)  // the first thing wrong with a 2D file in a 3D run
       throw InputError(o.from + ": a " + bootstrap->model + " controller cannot start a " + config.model + " run");
     if (config.topology == control::Topology::kSIL && bootstrap->topology == control::Topology::kLPD)
-      throw InputError("--topology SIL: SIL networks come from pruning a FIL run (walklab prune)");
+      throw InputError("--topology SIL: " + o.from + " is an LPD walker; SIL networks come from pruning a FIL run "
+                       "(walklab prune), and a SIL run starts from such a pruned walker");
   } else if (!o.from.empty()) {
     bootstrap = io::load_controller(o.from);
   }
@@ -274,6 +281,7 @@ int run_prune(const PruneOptions& o, const std::string& command_line) {
 }
 
 int run_tournament(const TournamentOptions& o, const std::string& command_line) {
+  check_output_file(o.out);  // before the trials, not after them
   const auto folder = evolution::RunFolder::open(o.run);
   const evolution::RunState state = folder.read();  // the run may still be going: its log is its own
   const biped2d::Params params = run_model(state.config);

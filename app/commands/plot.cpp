@@ -345,9 +345,7 @@ void check_walkers(const PlotOptions& o, const std::string& command) {
 // Falls and Cmt against terrain roughness for one or more walkers (analysis::sweep_roughness).
 int plot_roughness(const PlotOptions& o) {
   check_walkers(o, "plot roughness");
-  if (const auto folder = std::filesystem::path(o.csv).parent_path();
-      !o.csv.empty() && !folder.empty() && !std::filesystem::is_directory(folder))
-    throw InputError(o.csv + ": no such folder");
+  check_output_file(o.csv);
   std::vector<control::Controller> controllers;
   for (const std::string& file : o.walkers) controllers.push_back(io::load_controller(file));
   const bool three_d = controllers.front().model == "3d";
@@ -508,9 +506,7 @@ int plot_ledger(const PlotOptions& o) {
 int run_plot(const PlotOptions& o) {
   if (o.out.empty()) throw InputError("plot: give --out FILE.png");
   // Before any work: a figure that cannot be written should fail now, not after the trials.
-  if (const auto folder = std::filesystem::path(o.out).parent_path();
-      !folder.empty() && !std::filesystem::is_directory(folder))
-    throw InputError(o.out + ": no such folder");
+  check_output_file(o.out);
   if (o.kind == "fitness") return plot_fitness(o);
   if (o.kind == "phases") return plot_phases(o);
   if (o.kind == "optimizers") return plot_optimizers(o);

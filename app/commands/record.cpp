@@ -200,10 +200,7 @@ int run_record(const RecordOptions& o) {
     throw InputError("--slowmo: must be within 0.01 to 1000");
   if (!(o.strip_interval > 0.0)) throw InputError("--strip-interval: must be positive");
   const cv::Size size = parse_size(o.size);
-  for (const std::string& file : {o.out, o.strip})
-    if (const auto folder = std::filesystem::path(file).parent_path();
-        !folder.empty() && !std::filesystem::is_directory(folder))
-      throw InputError(file + ": no such folder");
+  for (const std::string& file : {o.out, o.strip}) check_output_file(file);
   // Before minutes of rendering, not after them.
   if (!o.strip.empty() && !render::can_write_image(o.strip))
     throw InputError("--strip: " + o.strip + ": not an image type WalkLab writes; give .png");

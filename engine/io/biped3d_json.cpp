@@ -54,7 +54,11 @@ void read_named(const Field& f, biped3d::Coordinates& values, double limit) {
 biped3d::State biped3d_state_from_json(const Field& root) {
   root.only_keys({"description", "coordinates", "rates"});
   biped3d::State s;
-  read_named(root["coordinates"], s.q, 1e4);
+  // Every coordinate, as in 2D: a pose with one left out would stand the walker at a zero there
+  // (a hip at height 0 falls at once). Rates left out are 0.
+  const Field coordinates = root["coordinates"];
+  read_named(coordinates, s.q, 1e4);
+  for (const std::string_view name : biped3d::kCoordinateNames) (void)coordinates[std::string(name)];
   if (root.has("rates")) read_named(root["rates"], s.qd, biped3d::kDivergenceSpeed);
   return s;
 }

@@ -166,6 +166,10 @@ TEST_F(BadInput, InitialStateFiles) {
   full["hip_z"] = 1.0;
   expect_rejected("simulate -c " + controller + " --initial-state " + write("s2.json", Json{{"coordinates", full}}).string(),
                   "coordinates.hip_z: unknown coordinate name");
+  // The 3D walker's pose needs every coordinate too.
+  expect_rejected("simulate -c " + (kAssets / "controllers/3d-sil.json").string() + " --initial-state " +
+                      write("s3.json", Json{{"coordinates", {{"hip_x", 0.0}}}}).string(),
+                  "coordinates.hip_y: missing");
 }
 
 TEST_F(BadInput, RunFoldersAndCheckpoints) {
@@ -184,6 +188,12 @@ TEST_F(BadInput, RunFoldersAndCheckpoints) {
   const auto before = fs::last_write_time(run_dir / "checkpoint.json");
   expect_rejected("evolve -p 4 -g 1 --out " + run_dir.string(), "already holds a run");
   EXPECT_EQ(fs::last_write_time(run_dir / "checkpoint.json"), before);
+  // A winner's file that could not be written is refused before the tournament's trials, and
+  // nothing is left beside it.
+  expect_rejected("tournament --run " + run_dir.string() + " --trials 2 --out " + (kTmp / "no-such/w.json").string(),
+                  "no such folder");
+  expect_rejected("tournament --run " + run_dir.string() + " --trials 2 --out " + run_dir.string(), "is a folder");
+  EXPECT_FALSE(fs::exists(run_dir.string() + ".tmp"));
   expect_rejected("prune --from " + run_dir.string() + " --out " + (kTmp / "pruned").string(), "at least 50 generations");
   // A resume keeps its checkpoint's run: options that would make another run are refused, and so
   // is a target the run has passed; the checkpoint stays as it was.
@@ -219,6 +229,12 @@ TEST_F(BadInput, Flags) {
   expect_rejected("evaluate " + c + " --trials many", "trials");
   expect_rejected("evolve --topology QQQ --out " + (kTmp / "q").string(), "--topology: unknown topology");
   expect_rejected("evolve --model 5d --out " + (kTmp / "q5").string(), "--model");
+  // SIL starts from a pruned walker: its advice without --from agrees with its refusal of an LPD one.
+  expect_rejected("evolve --topology SIL -p 6 -g 2 --out " + (kTmp / "s1").string(), "give a pruned walker");
+  expect_rejected("evolve --topology SIL --from " + (kAssets / "controllers/lpd.json").string() + " -p 6 -g 2 --out " +
+                      (kTmp / "s2").string(),
+                  "is an LPD walker");
+  EXPECT_FALSE(fs::exists(kTmp / "s1"));
   expect_rejected("controller from-pd --kp 1 2 3 --kd 1 2 3 4 5 6 --set-points 1 2 3 4 5 6 --out x.json", "kp");
   expect_rejected("controller from-pd --kp 1 2 3 4 5 6 --kd 1 2 3 4 5 6 --set-points 1 2 3 4 5 6 --t-init 5 --out " +
                       (kTmp / "x.json").string(), "--t-init");
