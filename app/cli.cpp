@@ -192,7 +192,7 @@ int run_command(int argc, char** argv) {
       ->check(CLI::IsMember({"body", "hip"}))->capture_default_str();
   ptb->add_option("--after-steps", perturb.after_touchdowns, "the push follows this touchdown, counted from the start")
       ->check(in_range(1, 1000))->capture_default_str();
-  ptb->add_option("--phase", perturb.phase, "[s] after that touchdown, within the step that follows: the gait phase pushed")
+  ptb->add_option("--phase", perturb.phase, "[s] the push's delay after that touchdown (0 to 1 s; a step lasts about 0.5 s, so this chooses the gait phase pushed)")
       ->check(in_range(0.0, 1.0))->capture_default_str();
   ptb->add_option("--push-duration", perturb.push_duration, "[s] the push acts")->check(in_range(0.001, 5.0))->capture_default_str();
   ptb->add_option("--max-force", perturb.max_force, "[N] the largest force tried (3D default 500)")->check(kPositive)->capture_default_str()

@@ -29,18 +29,21 @@ int main(int argc, char** argv) {
   const bool open_file = names_a_controller_file(argc, argv);
   if (argc > 1 && !open_file) return walklab::app::run_cli(argc, argv);
 #ifdef WALKLAB_HAVE_GUI
-  if (!walklab::gui::display_available()) {
-    std::fprintf(stderr, "walklab: no display (DISPLAY is not set), so no window; %s\n", kHeadless);
-    return 1;
-  }
+  // A file that will not load is refused first, in one line, as a command's bad input is,
+  // display or not.
   if (open_file) {
-    // A file that will not load is refused here, in one line, as a command's bad input is.
     try {
       (void)walklab::io::load_controller(argv[1]);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "walklab: %s\n", e.what());
       return 2;
     }
+  }
+  if (!walklab::gui::display_available()) {
+    std::fprintf(stderr, "walklab: no display (DISPLAY is not set), so no window; %s\n", kHeadless);
+    return 1;
+  }
+  if (open_file) {
     char* program[] = {argv[0], nullptr};
     int one = 1;
     return walklab::gui::run_gui(one, program, argv[1]);

@@ -185,7 +185,8 @@ int run_bench(const BenchOptions& o) {
     j.update(live);
     print_json(j);
   } else {
-    std::cout << std::fixed << std::setprecision(0) << "2D walker, one core, h = " << p.time_step << " s:\n"
+    std::cout << std::fixed << std::setprecision(4) << "2D walker, one core, h = " << p.time_step << " s:\n"
+              << std::setprecision(0)
               << "  standing, 4 contacts    " << standing << " steps/s\n"
               << "  stepping                " << stepping << " steps/s\n"
               << "  full trial (" << controller.name << ")  " << trial_step_rate << " steps/s ("

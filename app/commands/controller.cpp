@@ -57,6 +57,9 @@ int run_controller_edit(const EditOptions& o, const std::string& command_line) {
     throw InputError("--t-init: must be within 0 to 2 s (paper §2.6)");
   if (o.t_init && c.model != "2d")
     throw InputError("--t-init: the 3D walker starts from a mid-swing state, without a gait initiation (paper §2.6)");
+  if (o.init && c.model != "2d")
+    throw InputError("--init: the 3D walker starts from a mid-swing state and walks on its walking weights alone, "
+                     "without a gait initiation (paper §2.6)");
   const std::string which = o.init ? "init" : "walk";
   auto apply = [&](const std::vector<std::string>& edits, const char* flag, auto change) {
     for (const std::string& text : edits) {

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -59,8 +60,13 @@ int drive(evolution::RunState& state, const evolution::RunFolder& folder, const 
         : cluster_runner() ? evolution::run_generation(state, params, *cluster_runner(), &observer, &interrupted(), &completed)
                          : evolution::run_generation(state, params, threads, &observer, &interrupted(), &completed);
     if (!completed) {
-      std::fprintf(stderr, "stopped; the checkpoint holds generation %d: resume with --resume %s\n",
-                   state.generation, folder.dir().c_str());
+      // Generation numbers count from 0, as the run's files do: state.generation is the next.
+      if (state.generation > 0)
+        std::fprintf(stderr, "stopped; generations 0 to %d are in the checkpoint: resume with --resume %s\n",
+                     state.generation - 1, folder.dir().c_str());
+      else
+        std::fprintf(stderr, "stopped in the first generation; resume with --resume %s to start it again\n",
+                     folder.dir().c_str());
       return 130;
     }
     folder.record(stats, state);
@@ -190,9 +196,11 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   config.seed = o.seed;
   config.elitism = !o.no_elitism && !model3d;  // paper §2.7.3: no elitism in 3D
   config.roughness = model3d && !o.roughness_given ? kDefaultRoughness3d : o.roughness;
+  if (model3d) check_roughness_3d(config.roughness);
   if (o.roughness_end) {
     if (o.roughness_generations <= 0) throw InputError("--roughness-generations: required with --roughness-end");
     config.roughness_end = *o.roughness_end;
+    if (model3d) check_roughness_3d(config.roughness_end);
     config.roughness_generations = o.roughness_generations;
     config.roughness_max_falls = o.roughness_max_falls.value_or(100.0);
   } else if (o.roughness_max_falls || o.roughness_generations > 0) {
@@ -261,6 +269,9 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
 }
 
 int run_prune(const PruneOptions& o, const std::string& command_line) {
+  std::error_code same_error;
+  if (std::filesystem::equivalent(o.from, o.out, same_error))
+    throw InputError("--out: " + o.out + " is the run pruned (--from); the pruning run goes into a new folder");
   evolution::RunState state = evolution::RunFolder::open(o.from).read();  // the FIL run's files stay as they are
   const biped2d::Params params = run_model(state.config);
   // The reference median, SIL topology and the new target: evolution::begin_pruning (§2.7.5).

@@ -4,9 +4,11 @@
 // and the trial, which come in through a trial::BatchRunner or the functions here.
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "app/commands.hpp"
+#include "core/error.hpp"
 #include "biped3d/params.hpp"
 #include "control/controller.hpp"
 #include "trial/batch.hpp"
@@ -21,9 +23,24 @@ inline constexpr double kDefaultRoughness3d = 0.002;
 /// The bundled assets/models/biped3d.json, or the given file (InputError naming it on problems).
 biped3d::Params load_model3d_params(const std::string& path_or_empty);
 
+/// The largest 3D terrain scale r a command takes: five times the paper's roughest (0.02).
+/// --roughness means r for the 3D walker, not the 2D walker's factor of up to 10.
+inline constexpr double kMaxRoughness3d = 0.1;
+
+/// Throws InputError unless `r` is a 3D terrain scale WalkLab takes.
+inline void check_roughness_3d(double r) {
+  if (!(r >= 0.0 && r <= kMaxRoughness3d)) {
+    std::ostringstream given;
+    given << r;
+    throw InputError("--roughness: the 3D terrain's r is at most 0.1 (the paper's roughest is 0.02), not " + given.str());
+  }
+}
+
 /// The terrain scale r of a 3D command: --roughness when given, else kDefaultRoughness3d.
 inline double roughness_3d(const CommonTrialOptions& options) {
-  return options.roughness_given ? options.roughness : kDefaultRoughness3d;
+  if (!options.roughness_given) return kDefaultRoughness3d;
+  check_roughness_3d(options.roughness);
+  return options.roughness;
 }
 
 /// The bundled 3D controller the commands fall back to: assets/controllers/3d-bootstrap.json.

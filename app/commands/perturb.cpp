@@ -91,8 +91,7 @@ int run_perturb(const PerturbOptions& o) {
   analysis::PushRecoverySpec3D spec3d;
   common(spec3d);
   spec3d.roughness = o.roughness_given ? o.roughness : kDefaultRoughness3d;
-  if (three_d && spec3d.roughness > 0.1)
-    throw InputError("--roughness: the 3D terrain's r is at most 0.1 (the paper's roughest is 0.02)");
+  if (three_d) check_roughness_3d(spec3d.roughness);
   if (o.max_force_given) spec3d.max_force = o.max_force;
   if (o.force_step_given) spec3d.force_step = o.force_step;
   if (o.tolerance_given) spec3d.tolerance = o.tolerance;

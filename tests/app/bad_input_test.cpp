@@ -211,6 +211,32 @@ TEST_F(BadInput, RunFoldersAndCheckpoints) {
   ASSERT_EQ(run("prune --from " + fil.string() + " --out " + pruned.string() + " --max-generations 1 --after 1 -j 1 -q")
                 .exit_code, 0);
   expect_rejected("evolve --resume " + pruned.string() + " -g 500", "--generations: a pruning run's length");
+  // A pruning run goes into a folder of its own, never into the run it prunes.
+  expect_rejected("prune --from " + fil.string() + " --out " + fil.string(), "is the run pruned");
+}
+
+TEST_F(BadInput, ThreeDimensionalWalker) {
+  const std::string walker = (kAssets / "controllers/3d-sil.json").string();
+  // --roughness is the 3D terrain's scale r there, not the 2D walker's factor of up to 10.
+  expect_rejected("simulate -c " + walker + " --roughness 0.5", "r is at most 0.1");
+  expect_rejected("evolve --model 3d --topology SIL --from " + walker + " --roughness 5 -p 4 -g 1 --out " +
+                      (kTmp / "r3d").string(),
+                  "r is at most 0.1");
+  EXPECT_FALSE(fs::exists(kTmp / "r3d"));
+  // The 3D walker has no initiation weights to edit.
+  expect_rejected("controller edit " + walker + " --init --set upper_body.bias=1 --out " + (kTmp / "e3.json").string(),
+                  "--init: the 3D walker");
+  EXPECT_FALSE(fs::exists(kTmp / "e3.json"));
+}
+
+// `walklab FILE.json` refuses a file that will not load, display or none.
+TEST_F(BadInput, ABrokenFileToOpenIsRefusedWithoutADisplay) {
+  const fs::path broken = write("broken.json", std::string("{\"model\": "));
+  const std::string command =
+      "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + kWalklab + " " + broken.string() + " >/dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
 }
 
 TEST_F(BadInput, Flags) {
