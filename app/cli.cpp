@@ -2,6 +2,7 @@
 #include "app/cli.hpp"
 
 #include <charconv>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -53,6 +54,19 @@ CLI::Validator number_rule(const std::string& rule, const std::function<bool(dou
 const CLI::Validator kPositive = number_rule("> 0", [](double v) { return v > 0.0; }, "POSITIVE");
 const CLI::Validator kNonNegative = number_rule(">= 0", [](double v) { return v >= 0.0; }, "NONNEGATIVE");
 
+// A terrain or run seed: a whole number from 0 to 2^64 - 1, said so rather than clamped or
+// rounded (CLI11 would take 1e30 as the largest seed, and 1.5 with a bare "Could not convert").
+const CLI::Validator kSeed(
+    [](std::string& text) -> std::string {
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+        return "'" + text + "' is not a seed (a whole number from 0 to 18446744073709551615)";
+      errno = 0;
+      (void)std::strtoull(text.c_str(), nullptr, 10);
+      if (errno == ERANGE) return text + " is larger than the largest seed, 18446744073709551615";
+      return std::string();
+    },
+    "SEED");
+
 CLI::Validator in_range(double lo, double hi) {
   return number_rule("between " + format_bound(lo) + " and " + format_bound(hi),
                      [lo, hi](double v) { return lo <= v && v <= hi; },
@@ -72,7 +86,7 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
   if (needs_controller) c->required();
   cmd.add_option("--model-params", o.model_params, "model parameter JSON (default: assets/models/biped2d.json)")
       ->check(CLI::ExistingFile);
-  cmd.add_option("--seed", o.seed, "terrain seed")->check(kNonNegative)->capture_default_str();
+  cmd.add_option("--seed", o.seed, "terrain seed")->check(kSeed)->capture_default_str();
   cmd.add_option("--roughness", o.roughness, "terrain roughness: 1 = the paper's, 0 = flat (3D: Appendix A's scale r, default 0.002)")
       ->each([&o](const std::string&) { o.roughness_given = true; })
       ->check(in_range(0.0, 10.0))->capture_default_str();
@@ -181,7 +195,7 @@ int run_command(int argc, char** argv) {
       ->required()->check(CLI::ExistingFile);
   ptb->add_option("--model-params", perturb.model_params, "model parameter JSON (default: assets/models/biped2d.json, or biped3d.json for 3D walkers)")
       ->check(CLI::ExistingFile);
-  ptb->add_option("--seed", perturb.seed, "terrain seed (trial i walks terrain i of it, as evaluate)")->check(kNonNegative)->capture_default_str();
+  ptb->add_option("--seed", perturb.seed, "terrain seed (trial i walks terrain i of it, as evaluate)")->check(kSeed)->capture_default_str();
   ptb->add_option("--roughness", perturb.roughness, "terrain roughness: 1 = the paper's, 0 = flat (3D: r, default 0.002)")
       ->check(in_range(0.0, 10.0))->capture_default_str()->each([&perturb](const std::string&) { perturb.roughness_given = true; });
   ptb->add_option("--trials,-n", perturb.trials, "terrains")->check(in_range(1, 100000))->capture_default_str();
@@ -257,7 +271,7 @@ int run_command(int argc, char** argv) {
   evo->add_option("--population,-p", evolve.population, "individuals")->check(in_range(2, 100000))->capture_default_str();
   evo->add_option("--generations,-g", evolve.generations, "generations in total (default 500; with --resume: a new target)")
       ->check(in_range(1, 10000000));
-  evo->add_option("--seed", evolve.seed, "run seed")->check(kNonNegative)->capture_default_str();
+  evo->add_option("--seed", evolve.seed, "run seed")->check(kSeed)->capture_default_str();
   evo->add_option("--out,-o", evolve.out, "run folder to create");
   evo->add_option("--from", evolve.from, "controller to bootstrap from (FIL, RSIL: an LPD winner)")->check(CLI::ExistingFile);
   evo->add_option("--mask", evolve.mask,
@@ -341,9 +355,9 @@ int run_command(int argc, char** argv) {
   rec->add_option("--model", record.model,
                   "2d or 3d (default: the controller's; 3d without --controller records the bundled 3D walker)")
       ->check(CLI::IsMember({"2d", "3d"}));
-  rec->add_option("--fps", record.fps, "video frames per second")->capture_default_str();
+  rec->add_option("--fps", record.fps, "video frames per second (up to 1000)")->capture_default_str();
   rec->add_option("--size", record.size, "frame size WxH (even numbers)")->capture_default_str();
-  rec->add_option("--slowmo", record.slowmo, "slow motion: K times more frames per simulated second")->capture_default_str();
+  rec->add_option("--slowmo", record.slowmo, "slow motion: K times more frames per simulated second (0.01 to 1000)")->capture_default_str();
   rec->add_option("--strip", record.strip, "write a stick-figure strip PNG (paper Fig. 5)");
   rec->add_option("--strip-interval", record.strip_interval, "simulated seconds between strip figures")->capture_default_str();
   rec->add_option("--metres-across", record.metres_across, "metres of world across the frame")
@@ -351,14 +365,16 @@ int run_command(int argc, char** argv) {
   rec->add_option("--azimuth", record.azimuth_deg,
                   "3D: the camera's direction from the hip [deg], from the walker's front towards its left (-90: "
                   "its right side, walking left to right as the 2D walker does; default 46)")
-      ->check(CLI::Range(-180.0, 180.0));
+      ->check(in_range(-180.0, 180.0));
   rec->add_option("--elevation", record.elevation_deg, "3D: the camera's height above the horizontal [deg] (default 14)")
-      ->check(CLI::Range(-85.0, 85.0));
+      ->check(in_range(-85.0, 85.0));
   rec->add_option("--ghost", record.ghost,
                   "a second controller of the same model on the same terrain, drawn paler behind the first (e.g. a SIL against its FIL)")
       ->check(CLI::ExistingFile);
-  rec->add_flag("!--no-overlays", record.overlays, "no text overlays (time, distance, speed, budget): a clean frame for a paper");
-  rec->add_flag("!--no-forces", record.contact_forces, "no contact-force arrows");
+  // Flags that switch a default off (CLI11's "!--no-x" would show as "--no-x{false}" in the help).
+  rec->add_flag_callback("--no-overlays", [&record] { record.overlays = false; },
+                         "no text overlays (time, distance, speed, budget): a clean frame for a paper");
+  rec->add_flag_callback("--no-forces", [&record] { record.contact_forces = false; }, "no contact-force arrows");
   bool record_quiet = false;
   rec->add_flag("--quiet,-q", record_quiet, "no progress bar");
 
@@ -375,7 +391,7 @@ int run_command(int argc, char** argv) {
   auto* plt_fit = plt->add_subcommand("fitness", "best and mean fitness per generation, +/- sd across runs (Figs. 4, 7)");
   plot_common(*plt_fit);
   plt_fit->add_option("--run,-r", plot.runs, "run folder or log.csv (repeat for several runs)")->required();
-  plt_fit->add_option("--scale", plot.scale, "multiply fitness (Fig. 4a shows LPD runs by 1/3)")->capture_default_str();
+  plt_fit->add_option("--scale", plot.scale, "multiply fitness (Fig. 4a shows LPD runs by 1/3)")->check(kPositive)->capture_default_str();
   auto* plt_pha = plt->add_subcommand("phases", "Fig. 4a: LPD, FIL, pruning and post-pruning runs one after another");
   plot_common(*plt_pha);
   plt_pha->add_option("--phase", plot.phases,
@@ -392,7 +408,7 @@ int run_command(int argc, char** argv) {
   plot_common(*plt_den);
   plt_den->add_option("--controller,-c", plot.controller, "controller JSON file")->required()->check(CLI::ExistingFile);
   plt_den->add_option("--model-params", plot.model_params, "model parameter JSON")->check(CLI::ExistingFile);
-  plt_den->add_option("--seed", plot.seed, "first terrain seed")->capture_default_str();
+  plt_den->add_option("--seed", plot.seed, "first terrain seed")->check(kSeed)->capture_default_str();
   plt_den->add_option("--roughness", plot.roughness, "terrain roughness (3D: Appendix A's scale r, default 0.002)")
       ->each([&plot](const std::string&) { plot.roughness_given = true; })
       ->check(in_range(0.0, 10.0))->capture_default_str();
@@ -434,7 +450,7 @@ int run_command(int argc, char** argv) {
       ->delimiter(',');
   plt_rgh->add_option("--trials,-n", plot.trials, "trials at each roughness")->check(in_range(1, 10000000))->capture_default_str();
   plt_rgh->add_option("--seed", plot.trial.seed, "terrain seed (trial i walks the same terrain at every roughness)")
-      ->check(kNonNegative)->capture_default_str();
+      ->check(kSeed)->capture_default_str();
   plt_rgh->add_option("--model-params", plot.trial.model_params, "model parameter JSON")->check(CLI::ExistingFile);
   plt_rgh->add_option("--budget", plot.trial.budget,
                       "budget of every walker swept: Ct [N m s], joules with --work-budget (default: each one's "
@@ -456,7 +472,7 @@ int run_command(int argc, char** argv) {
   plt_led->add_option("--label", plot.labels, "a label per controller, in order (default: the file names)");
   plt_led->add_option("--trials,-n", plot.trials, "trials per walker (their walked trials are averaged)")
       ->check(in_range(1, 10000000))->capture_default_str();
-  plt_led->add_option("--seed", plot.trial.seed, "terrain seed")->check(kNonNegative)->capture_default_str();
+  plt_led->add_option("--seed", plot.trial.seed, "terrain seed")->check(kSeed)->capture_default_str();
   plt_led->add_option("--roughness", plot.trial.roughness, "terrain roughness: 1 = the paper's, 0 = flat")
       ->check(in_range(0.0, 10.0))->capture_default_str();
   plt_led->add_option("--model-params", plot.trial.model_params, "model parameter JSON")->check(CLI::ExistingFile);

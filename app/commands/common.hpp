@@ -87,6 +87,11 @@ void run_writing_trajectory(Trial& trial, const std::string& path, double rate, 
   if (csv.is_open()) row(csv, trial);
 }
 
+/// "1 trial", "3 trials": a count with its noun (a regular plural).
+inline std::string count_of(long long n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 /// Before any work: an output file (empty: none asked) that could not be written once the work
 /// is done, its folder missing or the name a folder, is an InputError now.
 void check_output_file(const std::string& path);

@@ -75,7 +75,7 @@ int run_evaluate(const EvaluateOptions& o) {
     if (o.ledger) j["work_destination_cmt"] = s.walked() > 0 ? work_destination_json(ledger) : nlohmann::json();
     print_json(j);
   } else {
-    std::cout << std::fixed << std::setprecision(3) << s.trials << " trials: " << s.fall_percent << " % fell, distance "
+    std::cout << std::fixed << std::setprecision(3) << count_of(s.trials, "trial") << ": " << s.fall_percent << " % fell, distance "
               << s.distance_mean << " ± " << s.distance_std << " m\n"
               << describe_walked_metrics(s) << "\n";
     if (s.walked() > 0)
@@ -83,7 +83,7 @@ int run_evaluate(const EvaluateOptions& o) {
                    "paper's W+): "
                 << s.cmt_pooled_mean << "\n";
     if (s.cmt_all_trials > 0)
-      std::cout << "over all " << s.cmt_all_trials << " trials past the start (" << trial::kStartDistance
+      std::cout << "over all " << count_of(s.cmt_all_trials, "trial") << " past the start (" << trial::kStartDistance
                 << " m), falls included as in Table 4: Cmt " << s.cmt_all_mean << " ± " << s.cmt_all_std << "\n";
     if (s.falls > 0) {
       std::cout << "falls: " << s.falls_within_2m << " within the first 2 m; median fall at " << s.fall_distance_quartiles[1]
@@ -95,7 +95,7 @@ int run_evaluate(const EvaluateOptions& o) {
     }
     if (spec.config.flight_tolerance > 0.0)
       std::cout << "flights up to " << spec.config.flight_tolerance << " s tolerated (not the paper's rule): "
-                << s.trials_with_flight << " trials flew, the longest flight " << s.longest_flight << " s\n";
+                << count_of(s.trials_with_flight, "trial") << " flew, the longest flight " << s.longest_flight << " s\n";
     if (o.transitions) print_transitions(steps);
     if (o.ledger && s.walked() > 0)
       std::cout << "where W+ went, per metre as Cmt (" << ledger.positive << "): " << describe_work_destination(ledger, "")

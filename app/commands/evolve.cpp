@@ -152,6 +152,14 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     }
     if (o.stop_pruning) evolution::stop_pruning(state);  // as if the stop rule had fired: its after-generations follow
     if (changed || o.stop_pruning) state.config.command += " && " + command_line;
+    if (state.generation > 0 && !std::filesystem::exists(folder.log_path())) {
+      const std::string lost = state.generation == 1 ? "generation 0's row is" : "the rows of generations 0 to " +
+                                                                                   std::to_string(state.generation - 1) + " are";
+      std::fprintf(stderr,
+                   "walklab: %s is missing: the run goes on from its checkpoint, and a new log starts at "
+                   "generation %d (%s not in it)\n",
+                   folder.log_path().c_str(), state.generation, lost.c_str());
+    }
     folder.trim_log(state);
     if (o.stop_pruning) {
       folder.checkpoint(state);
@@ -182,6 +190,9 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     throw InputError(std::string("--topology: ") + e.what());
   }
   config.optimizer = evolution::optimizer_from_string(o.optimizer);
+  if (o.bootstrap_sigma && o.from.empty())
+    throw InputError("--bootstrap-sigma: the noise around a walker given with --from; without one the run starts "
+                     "from the paper's PD gains (SPEC §6)");
   if (config.optimizer == evolution::Optimizer::kCmaes && o.bootstrap_sigma)
     throw InputError("--bootstrap-sigma: CMA-ES samples its first generation around --from with step size --sigma");
   config.cmaes_search = evolution::cmaes_search_from_string(o.search.value_or("all"));

@@ -289,6 +289,11 @@ int plot_survival(const PlotOptions& o) {
         controllers.push_back(io::load_controller(best));
       else
         throw InputError(run + ": no winner.json or best.json (not a run folder?)");
+      // Table 3 counts the links pruning runs kept: a run whose links are fixed pruned nothing.
+      if (const control::Topology t = controllers.back().topology; t == control::Topology::kLPD || t == control::Topology::kFIL)
+        throw InputError(run + ": its walker is " + control::to_string(t) +
+                         ", whose links are fixed: give pruning runs' folders (walklab prune), or --controllers for one "
+                         "walker's links");
     }
     table = analysis::survival_from_controllers(controllers);
   }
@@ -422,7 +427,7 @@ int plot_roughness(const PlotOptions& o) {
     print_json({{"path", o.out}, {"kind", "roughness"}, {"trials", o.trials}, {"seed", o.trial.seed}, {"walkers", walkers}});
   } else {
     std::cout << "wrote " << o.out << ": " << curves.size() << " walker(s) at " << values.size() << " roughness values, "
-              << o.trials << " trials each\n";
+              << count_of(o.trials, "trial") << " each\n";
     for (const analysis::RoughnessCurve& c : curves) {
       std::cout << c.name << ":";
       for (std::size_t i = 0; i < c.points.size(); ++i) {
@@ -492,7 +497,7 @@ int plot_ledger(const PlotOptions& o) {
     print_json({{"path", o.out}, {"kind", "ledger"}, {"trials", o.trials}, {"seed", o.trial.seed},
                 {"roughness", o.trial.roughness}, {"walkers", walkers}});
   } else {
-    std::cout << "wrote " << o.out << ": " << bars.size() << " walker(s), " << o.trials << " trials each\n";
+    std::cout << "wrote " << o.out << ": " << bars.size() << " walker(s), " << count_of(o.trials, "trial") << " each\n";
     for (const render::LedgerBar& b : bars)
       if (b.walked == 0) std::cout << b.label << ": every trial fell\n";
       else std::cout << b.label << ": Cmt " << std::fixed << std::setprecision(3) << b.cmt.positive << ": "

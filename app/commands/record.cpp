@@ -290,7 +290,7 @@ int run_record(const RecordOptions& o) {
                   << "), so that its frames are evenly spaced\n";
     }
     if (!o.strip.empty())
-      std::cout << "wrote a strip of " << rec.strip_figures << " figures to " << o.strip << "\n";
+      std::cout << "wrote a strip of " << count_of(static_cast<long long>(rec.strip_figures), "figure") << " to " << o.strip << "\n";
     std::cout << std::fixed << std::setprecision(2) << (model3d ? "3D walker: " : "")
               << rec.simulated << " s simulated in " << wall << " s; walked " << r.distance
               << " m, " << trial::to_string(r.end)

@@ -154,7 +154,11 @@ ConnectionMask read_mask_json(const std::filesystem::path& path) {
   try {
     j = nlohmann::ordered_json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(file + ": not JSON (" + std::string(e.what()) + ")");
+    // nlohmann's "[json.exception.parse_error.101] parse error at line 3, column 5: ...": from
+    // "parse error" on, as the other loaders say it.
+    const std::string what = e.what();
+    const auto at = what.find("parse error");
+    throw InputError(file + ": not valid JSON: " + (at == std::string::npos ? what : what.substr(at)));
   }
   auto fail = [&](const std::string& field, const std::string& problem) -> void {
     throw InputError(file + ": " + field + ": " + problem);

@@ -211,6 +211,9 @@ TEST_F(BadInput, RunFoldersAndCheckpoints) {
   ASSERT_EQ(run("prune --from " + fil.string() + " --out " + pruned.string() + " --max-generations 1 --after 1 -j 1 -q")
                 .exit_code, 0);
   expect_rejected("evolve --resume " + pruned.string() + " -g 500", "--generations: a pruning run's length");
+  // Table 3's survival counts links pruning kept: an unpruned FIL run's are all there by rule.
+  expect_rejected("plot survival --run " + fil.string() + " --out " + (kTmp / "survival.png").string(),
+                  "whose links are fixed");
   // A pruning run goes into a folder of its own, never into the run it prunes.
   expect_rejected("prune --from " + fil.string() + " --out " + fil.string(), "is the run pruned");
 }
@@ -245,7 +248,12 @@ TEST_F(BadInput, Flags) {
   expect_rejected("simulate " + c + " --roughness 11", "roughness");
   expect_rejected("simulate " + c + " --budget -3", "budget");
   expect_rejected("simulate " + c + " --duration 0", "--duration: 0 is not > 0");
-  expect_rejected("simulate " + c + " --seed -1", "--seed: -1 is not >= 0");
+  expect_rejected("simulate " + c + " --seed -1", "--seed: '-1' is not a seed");
+  expect_rejected("plot density " + c + " --seed -1 --out " + (kTmp / "d.png").string(), "--seed: '-1' is not a seed");
+  expect_rejected("simulate " + c + " --seed 1.5", "'1.5' is not a seed");
+  expect_rejected("simulate " + c + " --seed 99999999999999999999", "larger than the largest seed");
+  expect_rejected("plot fitness --run x --out " + (kTmp / "f.png").string() + " --scale nan", "--scale");
+  expect_rejected("evolve -p 4 -g 1 --bootstrap-sigma 0.1 --out " + (kTmp / "bs").string(), "--bootstrap-sigma");
   expect_rejected("simulate " + c + " --roughness abc", "--roughness: 'abc' is not a number");
   expect_rejected("simulate " + c + " --max-lean 2", "--max-lean: 2 is not between 0.05 and 1.5707963267948966");
   expect_rejected("prune --from x --out y --after -5", "--after: -5 is not between 0 and");
