@@ -394,7 +394,7 @@ void TelemetryPlot::label_channel(int c) {
     const QSignalBlocker quiet(list_);
     list_->item(c)->setText(text);
   }
-  series_[static_cast<std::size_t>(c)]->setName(text);
+  series_[static_cast<std::size_t>(c)]->setName(legend_units_ ? text : shown.name);
 }
 
 void TelemetryPlot::set_budget_in_joules(bool joules) {
@@ -455,6 +455,8 @@ std::vector<int> TelemetryPlot::shown_channels() const {
     if (list_->item(c)->checkState() == Qt::Checked) out.push_back(c);
   return out;
 }
+
+QString TelemetryPlot::legend_name(int channel) const { return series_[static_cast<std::size_t>(channel)]->name(); }
 
 int TelemetryPlot::point_count(int channel) const {
   return static_cast<int>(series_[channel]->count());
@@ -533,6 +535,10 @@ void TelemetryPlot::redraw() {
   y_->setTitleText(units.size() == 1  ? QStringLiteral("[%1]").arg(units.front())
                    : units.size() > 1 ? tr("mixed units: see the legend")
                                       : QString());
+  if (const bool with_units = units.size() > 1; with_units != legend_units_) {
+    legend_units_ = with_units;
+    for (int c = 0; c < list_->count(); ++c) label_channel(c);
+  }
 }
 
 }  // namespace walklab::widgets

@@ -87,6 +87,8 @@ class TelemetryPlot : public QWidget {
   std::vector<int> shown_channels() const;
   /// Points of a shown channel's series after the last redraw (tests).
   int point_count(int channel) const;
+  /// The channel's name in the chart's legend (with its unit only where the shown units mix).
+  QString legend_name(int channel) const;
   /// Redraws now instead of at the next tick (tests).
   void redraw();
   /// The time (bottom) and value (left) axes (tests).
@@ -116,6 +118,9 @@ class TelemetryPlot : public QWidget {
   bool three_d_ = false;
   bool budget_in_joules_ = false;
   void label_channel(int channel);  ///< the list's and the legend's name of a channel
+  /// The legend gives each channel's unit only while the shown channels have several (else the
+  /// value axis names the one they share, and the names stay short enough to read whole).
+  bool legend_units_ = true;
   std::vector<QLineSeries*> series_;  // one per channel, attached while shown
   std::deque<Row> rows_;
   QTimer timer_;

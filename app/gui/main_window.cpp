@@ -233,7 +233,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
     const bool two_d = model_->controller().model == "2d";
     const QSignalBlocker quiet(t_init);
     t_init->setValue(two_d ? model_->controller().t_init : 0.0);
-    t_init->setSpecialValueText(two_d ? tr("t_init 0: W_init unused") : tr("no gait initiation (3D)"));
+    t_init->setSpecialValueText(two_d ? tr("t_init 0: W_init unused") : tr("no initiation (3D)"));
     t_init->setEnabled(two_d);
     if (!two_d && init_weights->isChecked()) walk_weights->setChecked(true);
     init_weights->setEnabled(two_d);
@@ -1560,12 +1560,15 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   roughness_panel_->set_three_d(!enabled);  // clears the curves of the other walker's scale
   roughness_runner_->cancel();               // and a sweep of the walker that went
   push_recovery_->forget();                  // and its push search, whose answer would land in the other's panel
-  // The 3D walker's matrix has twice the inputs: the side panel widens to show it whole where
-  // the window has room (the scene keeps 600 px), and the 2D walker gets its layout back.
+  // The 3D walker's matrix has 25 inputs to the 2D walker's 15: the side panel widens to show it
+  // whole where the window has room, the scene keeping 480 px (on a 1280 px screen the 3D
+  // scene's perspective view reads well at that width, and a matrix behind a scroll bar does
+  // not), and the 2D walker gets its layout back.
   if (!enabled) {
+    constexpr int kSceneKeeps = 480;
     const QList<int> sizes = split_->sizes();
     const int need = matrix_->minimumSizeHint().width() + kSidePanelMargins;
-    if (sizes.size() == 2 && sizes[1] < need && sizes[0] + sizes[1] >= need + 600) {
+    if (sizes.size() == 2 && sizes[1] < need && sizes[0] + sizes[1] >= need + kSceneKeeps) {
       if (split_sizes_2d_.isEmpty()) split_sizes_2d_ = sizes;
       split_->setSizes({sizes[0] + sizes[1] - need, need});
     }

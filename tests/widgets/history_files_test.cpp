@@ -66,12 +66,17 @@ void HistoryFilesTest::telemetry_plots_recorded_history() {
   QCOMPARE(y.titleText(), QStringLiteral("[rad]"));
   const int right_knee_torque = 8;  // TelemetryPlot::channels() order
   QCOMPARE(widgets::TelemetryPlot::channels()[right_knee_torque].unit, QStringLiteral("N m"));
+  // The legend then names the channel alone (the axis has its unit), with its unit once they mix.
+  QCOMPARE(plot->legend_name(right_knee), QStringLiteral("right knee angle"));
   plot->set_channel_shown(right_knee_torque, true);
   plot->redraw();
   QVERIFY2(y.titleText().contains(QStringLiteral("mixed")), qPrintable(y.titleText()));
+  QCOMPARE(plot->legend_name(right_knee), QStringLiteral("right knee angle [rad]"));
+  QCOMPARE(plot->legend_name(right_knee_torque), QStringLiteral("right knee torque [N m]"));
   plot->set_channel_shown(right_knee_torque, false);
   plot->redraw();
   QCOMPARE(y.titleText(), QStringLiteral("[rad]"));
+  QCOMPARE(plot->legend_name(right_knee), QStringLiteral("right knee angle"));
   // Torque channels read the recorded motor torques.
   const auto sample = w->simulation().history().at(w->simulation().history().size() - 1);
   QVERIFY(sample.has_value());
