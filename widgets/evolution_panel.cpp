@@ -1,5 +1,6 @@
 #include "widgets/evolution_panel.hpp"
 
+#include <cmath>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -488,9 +489,9 @@ void EvolutionPanel::on_tournament_won(int generation, double mean, int candidat
       tr("Put the tournament winner, the elite of generation %1, into the live simulation "
          "(undoable)")
           .arg(generation));
-  const QString walked = fall_percent >= 100.0
-                             ? tr("every trial fell")
-                             : tr("Cmt %1, %2 m/s").arg(cmt, 0, 'f', 3).arg(speed, 0, 'f', 2);
+  const QString walked = fall_percent >= 100.0 ? tr("every trial fell")
+                         : !std::isfinite(cmt) ? tr("no Cmt (no trial got forward), %1 m/s").arg(speed, 0, 'f', 2)
+                                               : tr("Cmt %1, %2 m/s").arg(cmt, 0, 'f', 3).arg(speed, 0, 'f', 2);
   result_text_ = tr("generation %1 won (%2 m mean, %3 of %4 fell); on %5 more terrains %6 % fell, "
                     "%7; %8 links")
                      .arg(generation)

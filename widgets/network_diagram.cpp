@@ -324,13 +324,15 @@ QString NetworkDiagram::scale_text() const {
   return weights + tr("widths: one scale, the thickest %1 %2").arg(strongest(0), 0, 'f', output_decimals()).arg(output_unit());
 }
 
-// The 2D networks' outputs are torques; the 3D walker's are the joints' desired angles, which
-// its servos follow (paper §2.5), so a link's contribution there is in radians.
+// Networks put out torques, or (the 3D walker's) the joints' desired angles, which servos
+// follow (paper §2.5): a link's contribution is then in radians.
 QString NetworkDiagram::output_unit() const {
-  return model_->controller().model == "3d" ? tr("rad") : tr("N m");
+  return model_->controller().output == control::OutputMode::kAngle ? tr("rad") : tr("N m");
 }
 
-int NetworkDiagram::output_decimals() const { return model_->controller().model == "3d" ? 3 : 1; }
+int NetworkDiagram::output_decimals() const {
+  return model_->controller().output == control::OutputMode::kAngle ? 3 : 1;
+}
 
 void NetworkDiagram::contextMenuEvent(QContextMenuEvent* event) {
   QMenu menu(this);

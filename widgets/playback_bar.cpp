@@ -90,6 +90,7 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   roughness_->setRange(0, 40);
   roughness_->setValue(20);
   roughness_->setFixedWidth(110);
+  roughness_->setTracking(false);  // a drag makes one terrain, on release; a click or key at once
   roughness_->setToolTip(
       tr("0 = flat, 1 = the paper's terrain (slopes within ±10°), 2 = twice as rough"));
   row->addWidget(roughness_);
@@ -110,6 +111,7 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
 
   show_roughness();
   connect(roughness_, &QSlider::valueChanged, this, &PlaybackBar::show_roughness);
+  connect(roughness_, &QSlider::sliderMoved, this, &PlaybackBar::show_roughness);  // the value while dragged
   connect(run_, &QToolButton::clicked, this, [this] {
     if (ended_) {
       emit reset_requested();
@@ -122,24 +124,19 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   connect(reset_, &QToolButton::clicked, this, &PlaybackBar::reset_requested);
   connect(speed_, qOverload<int>(&QComboBox::currentIndexChanged), this,
           [this] { emit speed_requested(speed()); });
-  connect(new_terrain_, &QToolButton::clicked, this,
-          [this] { emit new_terrain_requested(seed(), roughness()); });
+  connect(new_terrain_, &QToolButton::clicked, this, &PlaybackBar::request_terrain);
   // What the bar shows is the terrain walked: a drag makes the new one on release, a click on the
-  // track, the wheel or a key at once, as the seed's arrows do.
-  connect(roughness_, &QSlider::sliderReleased, this,
-          [this] { emit new_terrain_requested(seed(), roughness()); });
-  connect(roughness_, &QSlider::valueChanged, this, [this] {
-    if (!roughness_->isSliderDown()) emit new_terrain_requested(seed(), roughness());
-  });
+  // track, the wheel or a key at once (the slider does not track), as the seed's arrows do.
+  connect(roughness_, &QSlider::valueChanged, this, &PlaybackBar::request_terrain);
   connect(dice_, &QToolButton::clicked, this, [this] {
     {
       const QSignalBlocker block(seed_);
       seed_->setValue(static_cast<int>(QRandomGenerator::global()->bounded(1, 1000000)));
     }
-    emit new_terrain_requested(seed(), roughness());
+    request_terrain();
   });
   connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] {
-    if (seed() != shown_seed_) emit new_terrain_requested(seed(), roughness());
+    if (seed() != shown_seed_) request_terrain();
   });
   connect(auto_restart_, &QCheckBox::toggled, this, &PlaybackBar::auto_restart_requested);
 }
@@ -162,11 +159,25 @@ void PlaybackBar::show_state(bool paused, std::uint64_t seed, double roughness, 
     const QSignalBlocker block(seed_);
     seed_->setValue(static_cast<int>(seed));
   }
-  if (!roughness_->isSliderDown()) {
+  const int tick = static_cast<int>(std::lround(roughness / kRoughnessPerTick));
+  if (asked_tick_ && (tick == *asked_tick_ || asked_clock_.elapsed() > 1000)) asked_tick_.reset();
+  if (!roughness_->isSliderDown() && !asked_tick_) {
     const QSignalBlocker block(roughness_);
-    roughness_->setValue(static_cast<int>(std::lround(roughness / kRoughnessPerTick)));
+    roughness_->setValue(tick);
     show_roughness();
   }
+}
+
+void PlaybackBar::request_terrain() {
+  {
+    // A seed typed and not yet entered is the one meant (New terrain takes no focus from it);
+    // taken quietly, so that it makes no second terrain of its own.
+    const QSignalBlocker quiet(seed_);
+    seed_->interpretText();
+  }
+  asked_tick_ = roughness_->value();
+  asked_clock_.start();
+  emit new_terrain_requested(seed(), roughness());
 }
 
 std::uint64_t PlaybackBar::seed() const {
@@ -185,7 +196,7 @@ void PlaybackBar::set_roughness_label_factor(double factor) {
 }
 
 void PlaybackBar::show_roughness() {
-  const double value = roughness() * roughness_label_factor_;
+  const double value = roughness_->sliderPosition() * kRoughnessPerTick * roughness_label_factor_;
   roughness_label_->setText(roughness_label_factor_ == 1.0 ? QString::number(value, 'f', 2)
                                                            : tr("r = %1").arg(value, 0, 'f', 3));
 }

@@ -2,7 +2,9 @@
 // Playback controls (issue 6): run/pause, single step, speed from 0.1× to as fast as the machine
 // can, reset, and a new terrain from a seed and a roughness. A view: it emits what the user asks
 // for and shows what the simulation reports (show_state). GUI thread only.
+#include <QElapsedTimer>
 #include <QWidget>
+#include <optional>
 #include <cstdint>
 
 class QCheckBox;
@@ -66,6 +68,12 @@ class PlaybackBar : public QWidget {
   bool paused_ = false;
   bool ended_ = false;
   std::uint64_t shown_seed_ = 1;
+  /// The roughness tick asked for last, until a snapshot shows it (or a second has passed): a
+  /// snapshot from before the new terrain does not move the slider back meanwhile.
+  std::optional<int> asked_tick_;
+  QElapsedTimer asked_clock_;
+  /// Asks for a new terrain of the seed and roughness shown (a seed being typed taken as it is).
+  void request_terrain();
 };
 
 }  // namespace walklab::widgets

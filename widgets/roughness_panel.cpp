@@ -237,7 +237,8 @@ void RoughnessPanel::add_point(const analysis::RoughnessPoint& point) {
           .arg(c.name)
           .arg(point.roughness)
           .arg(s.fall_percent, 0, 'f', 1)
-          .arg(s.walked() > 0 ? QString::number(s.cmt_mean, 'f', 3) : tr("none (all fell)")));
+          .arg(s.cmt_trials > 0 ? QString::number(s.cmt_mean, 'f', 3)
+                               : s.walked() > 0 ? tr("none (no trial got forward)") : tr("none (all fell)")));
   rescale();
 }
 

@@ -72,13 +72,13 @@ int run_evaluate(const EvaluateOptions& o) {
     if (spec.config.budget_counts_work) j["work_budget"] = true;
     if (spec.config.budget_counts_only_positive_work) j["positive_work_only"] = true;
     if (o.transitions) j["transitions"] = transitions_json(steps);
-    if (o.ledger) j["work_destination_cmt"] = s.walked() > 0 ? work_destination_json(ledger) : nlohmann::json();
+    if (o.ledger) j["work_destination_cmt"] = s.cmt_trials > 0 ? work_destination_json(ledger) : nlohmann::json();
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << count_of(s.trials, "trial") << ": " << s.fall_percent << " % fell, distance "
               << s.distance_mean << " ± " << s.distance_std << " m\n"
               << describe_walked_metrics(s) << "\n";
-    if (s.walked() > 0)
+    if (s.cmt_trials > 0)
       std::cout << "Cmt with the motors' powers summed before the negative part is dropped (a diagnostic, not the "
                    "paper's W+): "
                 << s.cmt_pooled_mean << "\n";
@@ -97,7 +97,7 @@ int run_evaluate(const EvaluateOptions& o) {
       std::cout << "flights up to " << spec.config.flight_tolerance << " s tolerated (not the paper's rule): "
                 << count_of(s.trials_with_flight, "trial") << " flew, the longest flight " << s.longest_flight << " s\n";
     if (o.transitions) print_transitions(steps);
-    if (o.ledger && s.walked() > 0)
+    if (o.ledger && s.cmt_trials > 0)
       std::cout << "where W+ went, per metre as Cmt (" << ledger.positive << "): " << describe_work_destination(ledger, "")
                 << "\n";
   }

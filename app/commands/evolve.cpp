@@ -320,6 +320,7 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
   spec.candidate_trials = o.candidate_trials;
   spec.final_trials = o.trials;
   spec.roughness = o.roughness;
+  if (o.roughness && state.config.model == "3d") check_roughness_3d(*o.roughness);
   spec.threads = o.threads;
   spec.pick = o.pick == "falls" ? evolution::TournamentPick::kFewestFalls : evolution::TournamentPick::kBestMean;
   ProgressBar bar("tournament", static_cast<int>(state.elites.size()) * o.candidate_trials, !o.quiet);

@@ -471,7 +471,7 @@ int plot_ledger(const PlotOptions& o) {
       std::lock_guard lock(bar_mutex);
       bar.update(before + done);
     }, nullptr, cluster_runner()));
-    bars.push_back({labels[i], s.work_per_metre * (1.0 / weight), s.walked()});
+    bars.push_back({labels[i], s.work_per_metre * (1.0 / weight), s.cmt_trials});
     walkers.push_back({{"label", labels[i]},
                        {"controller", o.walkers[i]},
                        {"trials", s.trials},
@@ -479,7 +479,7 @@ int plot_ledger(const PlotOptions& o) {
                        {"budget", spec.config.torque_budget},
                        {"work_budget", spec.config.budget_counts_work},
                        {"positive_work_only", spec.config.budget_counts_only_positive_work},
-                       {"work_destination_cmt", s.walked() > 0 ? work_destination_json(bars.back().cmt) : nlohmann::json()}});
+                       {"work_destination_cmt", s.cmt_trials > 0 ? work_destination_json(bars.back().cmt) : nlohmann::json()}});
   }
   bar.finish();
   // The paper's mean Cmt (Table 4): LPD's 0.218 if all are LPD walkers, FIL's 0.044 if none is
@@ -499,7 +499,7 @@ int plot_ledger(const PlotOptions& o) {
   } else {
     std::cout << "wrote " << o.out << ": " << bars.size() << " walker(s), " << count_of(o.trials, "trial") << " each\n";
     for (const render::LedgerBar& b : bars)
-      if (b.walked == 0) std::cout << b.label << ": every trial fell\n";
+      if (b.walked == 0) std::cout << b.label << ": no trial got forward without a fall\n";
       else std::cout << b.label << ": Cmt " << std::fixed << std::setprecision(3) << b.cmt.positive << ": "
                 << describe_work_destination(b.cmt, "") << "\n";
   }

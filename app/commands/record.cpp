@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 
 #include "app/commands/common.hpp"
 #include "app/commands/model3d.hpp"
@@ -229,13 +230,21 @@ int run_record(const RecordOptions& o) {
                        walker_model + " walker's terrain");
   }
 
+  // The rest of the input (model files, the 3D terrain's r) before any file is opened.
+  if (model3d) {
+    (void)load_model3d_params(o.model_params);
+    (void)roughness_3d(o);
+  } else {
+    (void)load_model_params(o.model_params);
+  }
+
   const double duration = o.duration.value_or(kDefaultRecordSeconds);
-  std::optional<render::VideoWriter> video;
-  if (!o.out.empty()) video.emplace(o.out, o.fps, size);
-  const auto start = std::chrono::steady_clock::now();
   // Ctrl-C ends the recording between frames: the video so far is finished, playable, and left
   // under its partial name, so that an earlier take of the name is not replaced by a cut one.
   catch_interrupts();
+  std::optional<render::VideoWriter> video;
+  if (!o.out.empty()) video.emplace(o.out, o.fps, size);
+  const auto start = std::chrono::steady_clock::now();
   const Recording rec = model3d ? record_3d(o, controller, size, duration, *video)
                                 : record_2d(o, controller, size, duration,
                                             video ? &*video : nullptr);
@@ -250,7 +259,7 @@ int run_record(const RecordOptions& o) {
     if (!o.strip.empty()) std::cerr << "no strip written (" << o.strip << ")\n";
     return 130;
   }
-  if (video) video->close();
+  if (std::string error; video && !video->close(&error)) throw std::runtime_error(error);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -1,5 +1,6 @@
 #include "app/gui/evolution_runner.hpp"
 
+#include <cmath>
 #include <QMetaType>
 #include <filesystem>
 
@@ -352,7 +353,8 @@ void EvolutionRunner::work_tournament(evolution::RunState state, evolution::Tour
   }
   running_.store(false);
   if (completed)
-    emit tournament_won(generation, mean, candidate_falls, summary.fall_percent, summary.cmt_mean,
+    emit tournament_won(generation, mean, candidate_falls, summary.fall_percent,
+                        summary.cmt_trials > 0 ? summary.cmt_mean : std::nan(""),  // none without a distance
                         summary.speed_mean, connections);
   emit run_finished(completed, message);
 }

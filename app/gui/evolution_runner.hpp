@@ -106,6 +106,7 @@ class EvolutionRunner : public QObject {
   void tournament_progress(int done, int total);
   /// The winner: its generation, mean over the candidate terrains [m] and falls there, then
   /// over the final terrains its fall %, mean Cmt, mean speed [m/s], and its connection count.
+  /// `cmt` is NaN when no trial got forward without a fall.
   void tournament_won(int generation, double mean, int candidate_falls, double fall_percent, double cmt,
                       double speed, int connections);
   void run_finished(bool completed, const QString& message);

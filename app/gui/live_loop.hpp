@@ -568,13 +568,18 @@ class LiveLoop {
     if (!recording) return;
     const std::string path = recording->writer->path().string();
     const long long frames = recording->writer->frames();
-    recording->writer->close();
-    recording.reset();
     if (frames == 0) {
-      // A file without frames does not play: leave none behind.
-      std::error_code ignored;
-      std::filesystem::remove(path, ignored);
+      // A file without frames does not play: leave none behind, and an earlier take of the
+      // name as it was.
+      recording.reset();  // abandons the partial file
       say("recorded nothing (no frame was due before it stopped), so no video was written");
+      return;
+    }
+    std::string error;
+    const bool named = recording->writer->close(&error);
+    recording.reset();
+    if (!named) {
+      say("recorded " + std::to_string(frames) + " frames, but " + error, true);
       return;
     }
     say("recorded " + std::to_string(frames) + " frames to " + path);

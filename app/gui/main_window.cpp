@@ -1291,9 +1291,14 @@ bool MainWindow::save_controller(const QString& path) {
   model_->set_identity(c.name, c.provenance);
   controller_path_ = path;
   // Earlier walkers of the history that came from this file are no longer what it holds.
-  const QString saved = QFileInfo(path).absoluteFilePath();
+  // The file by its canonical name (a link or another spelling of the path is the same file).
+  const auto same_file = [](const QString& p) {
+    const QFileInfo info(p);
+    return info.exists() ? info.canonicalFilePath() : info.absoluteFilePath();
+  };
+  const QString saved = same_file(path);
   for (Origin& o : origins_)
-    if (!o.path.isEmpty() && QFileInfo(o.path).absoluteFilePath() == saved) o.as_in_file = false;
+    if (!o.path.isEmpty() && same_file(o.path) == saved) o.as_in_file = false;
   note_origin(QFileInfo(path).fileName(), path, true);
   model_->undo_stack()->setClean();
   add_recent(path);

@@ -23,9 +23,10 @@ const biped2d::State& state_of(const trial::Trial2D& trial) { return trial.state
 
 trial::TrialConfig test_config(const PushRecoverySpec& spec) { return push_search::without_budget_or_cap(spec.config); }
 
-bool walk_to_push(trial::Trial2D& trial, TouchdownCounter& touchdowns, const PushRecoverySpec& spec) {
+bool walk_to_push(trial::Trial2D& trial, TouchdownCounter& touchdowns, const PushRecoverySpec& spec,
+                  const std::atomic<bool>* cancel = nullptr) {
   return push_search::walk_to_push(trial, touchdowns, spec.after_touchdowns, spec.delay, spec.reach_time,
-                                   trial.params().time_step, state_of);
+                                   trial.params().time_step, state_of, cancel);
 }
 
 biped2d::Vec2 com_velocity(const trial::Trial2D& trial) {
@@ -37,7 +38,7 @@ biped2d::Vec2 com_velocity(const trial::Trial2D& trial) {
 // `out`, if given, gets the changes over the push of the walker's centre-of-mass velocity and
 // its upper body's rate.
 bool recovers(trial::Trial2D trial, TouchdownCounter touchdowns, const PushRecoverySpec& spec, double force,
-              PushOutcome* out = nullptr) {
+              PushOutcome* out = nullptr, const std::atomic<bool>* cancel = nullptr) {
   const biped2d::Params& params = trial.params();
   const double h = params.time_step;
   const biped2d::Vec2 push(force * std::cos(spec.direction), force * std::sin(spec.direction));
@@ -57,7 +58,7 @@ bool recovers(trial::Trial2D trial, TouchdownCounter touchdowns, const PushRecov
     out->com_velocity_change = com_velocity(trial) - before;
     out->body_rate_change = trial.state().qd[biped2d::kBodyAngle] - body_rate_before;
   }
-  return push_search::takes_steps(trial, touchdowns, spec.recovery_steps, spec.recovery_time, state_of);
+  return push_search::takes_steps(trial, touchdowns, spec.recovery_steps, spec.recovery_time, state_of, cancel);
 }
 
 }  // namespace
@@ -119,12 +120,14 @@ PushRecoveryResult over_terrains(int trials, std::uint64_t seed, int threads, do
                                  const std::function<void(int, int)>& progress, const std::atomic<bool>* cancel) {
   PushRecoveryResult result;
   result.trials.resize(static_cast<std::size_t>(std::max(0, trials)));
+  // Every terrain's seed, those a cancel leaves untried too.
+  for (int i = 0; i < trials; ++i)
+    result.trials[static_cast<std::size_t>(i)].terrain_seed = derive_seed(seed, static_cast<std::uint64_t>(i));
   std::atomic<int> done{0};
   parallel_for(
       trials, threads,
       [&](int i) {
         PushRecoveryTrial& out = result.trials[static_cast<std::size_t>(i)];
-        out.terrain_seed = derive_seed(seed, static_cast<std::uint64_t>(i));
         try {
           test(out);
         } catch (const Cancelled&) {
@@ -203,13 +206,13 @@ PushRecoveryResult push_recovery(const biped2d::Params& params, const control::C
         const terrain::Terrain2D terrain = terrain_of(out.terrain_seed, spec.roughness);
         trial::Trial2D trial(params, terrain, controller, config);
         TouchdownCounter touchdowns(trial.state());
-        out.reached = walk_to_push(trial, touchdowns, spec);
+        out.reached = walk_to_push(trial, touchdowns, spec, cancel);
         out.push_time = trial.state().time;
         if (out.reached)  // every force tried walks on from the same moment (the trial copied there)
           push_search::search(
               [&](double force) {
                 push_search::stop_if_cancelled(cancel);
-                return recovers(trial, touchdowns, spec, force);
+                return recovers(trial, touchdowns, spec, force, nullptr, cancel);
               },
                               spec.max_force, spec.force_step, spec.tolerance, out);
       },

@@ -108,14 +108,29 @@ class TouchdownCounter {
 /// say) ends a test, and the test's own times (reach_time, recovery_time) bound it.
 trial::TrialConfig without_budget_or_cap(trial::TrialConfig config);
 
+/// Thrown by a terrain's test once the search is cancelled (between its pushes, and every few
+/// hundred steps of a walk): that terrain is left unmeasured (not reached) rather than answered
+/// from the pushes tried so far.
+struct Cancelled {};
+/// Throws Cancelled if `cancel` is set (a test calls it before each push it tries, and the walks
+/// below every kCancelCheckSteps steps, so that a cancel waits for neither a terrain's whole
+/// search nor one walk).
+inline void stop_if_cancelled(const std::atomic<bool>* cancel) {
+  if (cancel && cancel->load(std::memory_order_relaxed)) throw Cancelled{};
+}
+
+inline constexpr int kCancelCheckSteps = 500;
+
 /// Walks `trial` to a push's start: `after_touchdowns` touchdowns, then `delay` [s]. False if it
 /// falls first or has not got there by `reach_time` [s]. `sensed(trial)` is what the counter
 /// reads (the 2D state, the 3D sensors), with `time` [s].
 template <class Trial, class Sensed, class Sense>
 bool walk_to_push(Trial& trial, TouchdownCounter<Sensed>& touchdowns, int after_touchdowns, double delay,
-                  double reach_time, double h, Sense sensed) {
+                  double reach_time, double h, Sense sensed, const std::atomic<bool>* cancel = nullptr) {
+  long steps = 0;
   for (int landed = 0; landed < after_touchdowns && !trial.finished();) {
     if (sensed(trial).time >= reach_time) return false;
+    if (++steps % kCancelCheckSteps == 0) stop_if_cancelled(cancel);
     trial.step();
     if (touchdowns.observe(sensed(trial))) ++landed;
   }
@@ -130,10 +145,12 @@ bool walk_to_push(Trial& trial, TouchdownCounter<Sensed>& touchdowns, int after_
 /// After the push: whether the walker takes `steps` touchdowns without a fall within `time` [s]
 /// (nothing but a fall ends the trial).
 template <class Trial, class Sensed, class Sense>
-bool takes_steps(Trial& trial, TouchdownCounter<Sensed>& touchdowns, int steps, double time, Sense sensed) {
+bool takes_steps(Trial& trial, TouchdownCounter<Sensed>& touchdowns, int steps, double time, Sense sensed,
+                 const std::atomic<bool>* cancel = nullptr) {
   const double give_up = sensed(trial).time + time;
   int taken = 0;
-  while (!trial.finished() && taken < steps && sensed(trial).time < give_up) {
+  for (long k = 1; !trial.finished() && taken < steps && sensed(trial).time < give_up; ++k) {
+    if (k % kCancelCheckSteps == 0) stop_if_cancelled(cancel);
     trial.step();
     if (touchdowns.observe(sensed(trial))) ++taken;
   }
@@ -162,15 +179,6 @@ void search(const std::function<bool(double)>& recovers_from, double max_force, 
 
 /// The counts and quartiles of `result.trials`, for pushes of `duration` [s].
 void summarise(PushRecoveryResult& result, double duration);
-
-/// Thrown by a terrain's test between its pushes once the search is cancelled: that terrain is
-/// left unmeasured (not reached) rather than answered from the pushes tried so far.
-struct Cancelled {};
-/// Throws Cancelled if `cancel` is set (a test calls it before each push it tries, so that a
-/// cancel does not wait for a terrain's whole search).
-inline void stop_if_cancelled(const std::atomic<bool>* cancel) {
-  if (cancel && cancel->load(std::memory_order_relaxed)) throw Cancelled{};
-}
 
 /// `trials` terrains on `threads`: `test(out)` fills terrain `i`'s trial (its terrain_seed,
 /// derive_seed(seed, i), set), then the summary. `progress` and `cancel` as push_recovery's; a

@@ -22,12 +22,14 @@ trial::TrialConfig test_config(const PushRecoverySpec3D& spec) { return push_sea
 // One test on a fresh trial: walk to the push (false in `reached` if it falls first or has not
 // got there by reach_time), push with `force` [N], then the recovery.
 PushTest3D run_test(const biped3d::Params& params, const terrain::Terrain3D& terrain, const control::Controller& controller,
-              const trial::TrialConfig& config, const PushRecoverySpec3D& spec, double force) {
+              const trial::TrialConfig& config, const PushRecoverySpec3D& spec, double force,
+              const std::atomic<bool>* cancel = nullptr) {
   trial::Trial3D trial(params, terrain, controller, config);
   TouchdownCounter touchdowns(trial.sensors());
   const double h = params.time_step;
   PushTest3D test;
-  if (!push_search::walk_to_push(trial, touchdowns, spec.after_touchdowns, spec.delay, spec.reach_time, h, sensors_of))
+  if (!push_search::walk_to_push(trial, touchdowns, spec.after_touchdowns, spec.delay, spec.reach_time, h, sensors_of,
+                                 cancel))
     return test;
   test.reached = true;
   test.push_time = trial.sensors().time;
@@ -38,7 +40,8 @@ PushTest3D run_test(const biped3d::Params& params, const terrain::Terrain3D& ter
     trial.step();
     touchdowns.observe(trial.sensors());
   }
-  test.recovered = push_search::takes_steps(trial, touchdowns, spec.recovery_steps, spec.recovery_time, sensors_of);
+  test.recovered =
+      push_search::takes_steps(trial, touchdowns, spec.recovery_steps, spec.recovery_time, sensors_of, cancel);
   return test;
 }
 
@@ -65,7 +68,7 @@ PushRecoveryResult push_recovery_3d(const biped3d::Params& params, const control
         const terrain::Terrain3D terrain = trial::make_trial_terrain_3d(out.terrain_seed, spec.roughness);
         // The unpushed walk answers whether it reaches the push at all.
         push_search::stop_if_cancelled(cancel);
-        const PushTest3D unpushed = run_test(params, terrain, controller, config, spec, 0.0);
+        const PushTest3D unpushed = run_test(params, terrain, controller, config, spec, 0.0, cancel);
         out.reached = unpushed.reached;
         out.push_time = unpushed.push_time;
         if (out.reached)
@@ -73,7 +76,7 @@ PushRecoveryResult push_recovery_3d(const biped3d::Params& params, const control
               [&](double force) {
                 if (force == 0.0) return unpushed.recovered;
                 push_search::stop_if_cancelled(cancel);
-                return run_test(params, terrain, controller, config, spec, force).recovered;
+                return run_test(params, terrain, controller, config, spec, force, cancel).recovered;
               },
               spec.max_force, spec.force_step, spec.tolerance, out);
       },

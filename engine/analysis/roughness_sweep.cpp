@@ -48,9 +48,9 @@ std::string roughness_csv(const std::vector<RoughnessCurve>& curves) {
       const bool walked = s.walked() > 0;
       out << name << ',' << p.roughness << ',' << s.trials << ',' << s.falls;
       cell(s.trials > 0, s.fall_percent);
-      for (const double v :
-           {s.cmt_mean, s.cmt_std, s.speed_mean, s.step_length_mean, s.double_stance_percent})
-        cell(walked, v);
+      cell(s.cmt_trials > 0, s.cmt_mean);  // no Cmt where no trial got forward
+      cell(s.cmt_trials > 0, s.cmt_std);
+      for (const double v : {s.speed_mean, s.step_length_mean, s.double_stance_percent}) cell(walked, v);
       out << ',' << s.cmt_all_trials;
       cell(s.cmt_all_trials > 0, s.cmt_all_mean);
       cell(s.trials > 0, s.distance_mean);

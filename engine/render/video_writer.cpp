@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <iostream>
+#include <string>
 
 #include "core/error.hpp"
 #include "render/media_api.hpp"
@@ -44,15 +45,18 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, double fps, cv::Size
 
 bool VideoWriter::try_open(const std::filesystem::path& path, const char* fourcc) {
   std::error_code ignored;
-  // The container follows the extension (OpenCV reads it), so the partial name keeps it.
-  std::filesystem::path partial = path;
-  partial.replace_filename(path.stem().string() + ".part" + path.extension().string());
-  const bool existed = std::filesystem::exists(partial, ignored);
+  // The container follows the extension (OpenCV reads it), so the partial name keeps it; a name
+  // no file has, so that an earlier interrupted take's frames stay where it said they are.
+  std::filesystem::path partial;
+  for (int n = 1;; ++n) {
+    partial = path;
+    partial.replace_filename(path.stem().string() + ".part" + (n > 1 ? std::to_string(n) : "") +
+                             path.extension().string());
+    if (!std::filesystem::exists(partial, ignored)) break;
+  }
   writer_ = media::api().open_writer(partial.c_str(), fourcc, fps_, size_.width, size_.height);
   if (!writer_) {
-    // A failed open may leave an empty file behind: remove it, but never a file that was there
-    // before.
-    if (!existed) std::filesystem::remove(partial, ignored);
+    std::filesystem::remove(partial, ignored);  // a failed open may leave an empty file behind
     return false;
   }
   path_ = path;
@@ -73,18 +77,29 @@ void VideoWriter::finish() {
   writer_ = nullptr;
 }
 
-void VideoWriter::close() {
-  if (!writer_) return;
+bool VideoWriter::close(std::string* error) {
+  if (!writer_) return true;
   finish();
-  std::error_code error;
-  std::filesystem::rename(partial_, path_, error);  // in one folder: the old file goes at once
+  std::error_code ec;
+  std::filesystem::rename(partial_, path_, ec);  // in one folder: the old file goes at once
+  if (!ec) return true;
   if (error)
-    std::cerr << "walklab: could not name the video " << path_.string() << " (" << error.message()
-              << "); its frames are in " << partial_.string() << "\n";
+    *error = "could not name the video " + path_.string() + " (" + ec.message() + "); its frames are in " +
+             partial_.string();
+  return false;
 }
 
 void VideoWriter::close_unfinished() {
   if (writer_) finish();
+}
+
+void VideoWriter::abandon() {
+  if (!writer_) return;
+  finish();
+  if (frames_ == 0) {
+    std::error_code ignored;
+    std::filesystem::remove(partial_, ignored);
+  }
 }
 
 }  // namespace walklab::render

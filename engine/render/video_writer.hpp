@@ -30,22 +30,29 @@ class VideoWriter {
   /// media module is missing (render/media.hpp). `allow_h264` false skips H.264 as if no
   /// encoder were present (tests of the fallback; a user's choice of a simpler file).
   VideoWriter(const std::filesystem::path& path, double fps, cv::Size size, bool allow_h264 = true);
-  ~VideoWriter() { close(); }
+  /// Without close(), nothing takes path()'s name: an exception on the way (bad input found
+  /// after opening) leaves an earlier file of the name as it was. Frames written stay at
+  /// partial_path(), finished; a partial file without frames is removed.
+  ~VideoWriter() { abandon(); }
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
   /// Appends a frame (CV_8UC3, BGR, of the size given at opening; a bug otherwise).
   void write(const cv::Mat& frame);
-  /// Finishes the file (once; later calls do nothing); the destructor does it too. Frames go to
-  /// partial_path() while they are written and the file takes its name only here, so that a
-  /// recording killed halfway leaves an earlier file of the name as it was. Says on stderr if
-  /// the rename fails (the frames then stay at partial_path()).
-  void close();
+  /// Finishes the file and gives it path()'s name (once; later calls do nothing and return
+  /// true). Frames go to partial_path() while they are written and the file takes its name only
+  /// here, so that a recording killed halfway leaves an earlier file of the name as it was.
+  /// False, with the reason in `error`, if the rename fails: the frames are then at
+  /// partial_path().
+  bool close(std::string* error = nullptr);
   /// Finishes the file but leaves it at partial_path(): a recording interrupted before its end
   /// (Ctrl-C), playable, and not put in the place of a finished one.
   void close_unfinished();
+  /// Finishes the file at partial_path(), or removes it if it has no frame.
+  void abandon();
 
-  /// Where the frames go until close(): "walk.part.mp4" for "walk.mp4", in the same folder.
+  /// Where the frames go until close(): "walk.part.mp4" for "walk.mp4" in the same folder, or
+  /// "walk.part2.mp4" and on where an earlier interrupted take keeps that name.
   const std::filesystem::path& partial_path() const { return partial_; }
 
   const std::filesystem::path& path() const {

@@ -112,9 +112,16 @@ TEST(CrashSafety, InterruptedRecordingKeepsTheEarlierVideo) {
   ASSERT_EQ(run_to_end({kWalklab, "record", "-c", controller, "--duration", "0.2", "--size", "320x240", "-q",
                         "--out", video.string()}),
             0);
+  if (!fs::exists(video)) GTEST_SKIP() << "no H.264 encoder here: the take went to walk.avi";
   const std::string before = file_bytes(video);
   ASSERT_NE(before.find("moov"), std::string::npos);
   ASSERT_FALSE(fs::exists(partial));
+  // A recording refused on its input touches no file of the name.
+  EXPECT_EQ(run_to_end({kWalklab, "record", "-c", std::string(WALKLAB_ASSET_DIR) + "/controllers/3d-sil.json",
+                        "--roughness", "0.5", "--out", video.string()}),
+            2);
+  EXPECT_TRUE(file_bytes(video) == before) << "a refused recording changed the earlier take";
+  EXPECT_FALSE(fs::exists(partial));
 
   // Long enough to be stopped: a terrain it walks its whole budget on (README), in slow motion.
   std::vector<std::string> args = {kWalklab, "record", "-c",      controller, "--seed", "2", "--duration", "60",
@@ -125,9 +132,16 @@ TEST(CrashSafety, InterruptedRecordingKeepsTheEarlierVideo) {
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, kWalklab.c_str(), nullptr, nullptr, argv.data(), environ), 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!fs::exists(partial) && std::chrono::steady_clock::now() < deadline)
+  // Frames in: the encoder has written past the container's 48-byte header (its handler for
+  // Ctrl-C is installed before the file is opened).
+  const auto size_of = [](const fs::path& p) {
+    std::error_code ec;
+    const auto n = fs::file_size(p, ec);
+    return ec ? std::uintmax_t{0} : n;
+  };
+  while (size_of(partial) < 4096 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // some frames in
+  ASSERT_GE(size_of(partial), 4096u) << "no frames were written within a minute";
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);

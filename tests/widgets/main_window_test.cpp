@@ -445,6 +445,17 @@ void MainWindowTest::terrain_controls_make_the_terrain_they_show() {
   QCOMPARE(w->simulation().snapshot()->terrain_seed, seed + 1);
   QTest::keyClick(bar->seed_box(), Qt::Key_Return);
   QTRY_COMPARE(w->simulation().snapshot()->terrain_seed, std::uint64_t{17});
+  // A seed typed and then New terrain clicked (the button takes no focus): the typed seed.
+  bar->seed_box()->selectAll();
+  QTest::keyClicks(bar->seed_box(), QStringLiteral("23"));
+  QTest::mouseClick(bar->new_terrain_button(), Qt::LeftButton);
+  QTRY_COMPARE(w->simulation().snapshot()->terrain_seed, std::uint64_t{23});
+  // A snapshot from before a new roughness does not move the slider back.
+  const int tick = bar->roughness_slider()->value();
+  bar->roughness_slider()->triggerAction(QAbstractSlider::SliderSingleStepAdd);
+  bar->show_state(false, 23, roughness, false);  // the old terrain's roughness, late
+  QCOMPARE(bar->roughness_slider()->value(), tick + 1);
+  QTRY_VERIFY(std::abs(w->simulation().snapshot()->roughness - bar->roughness()) < 1e-12);
 }
 
 // The matrix shows the walking weights, or, chosen above it, the initiation weights the walker

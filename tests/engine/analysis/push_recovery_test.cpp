@@ -173,6 +173,9 @@ TEST(PushRecovery, CancelStopsATerrainBetweenItsPushes) {
   const biped2d::Params model;
   PushRecoverySpec spec = quick_spec();
   spec.trials = 1;
+  // Uncancelled, this terrain is reached and measured: what the cancel below leaves out.
+  const PushRecoveryResult whole = push_recovery(model, walker(), spec);
+  ASSERT_EQ(whole.measured(), 1);
   spec.force_step = 0.5;  // a rise of half a newton a push: a search far longer than the cancel's wait
   spec.tolerance = 0.01;
   std::atomic<bool> cancel{false};

@@ -76,6 +76,7 @@ TEST(RoughnessSweep, CsvHasARowPerWalkerAndRoughness) {
     p.summary.falls = r > 0.0 ? 10 : 4;  // at roughness 1 every trial fell
     p.summary.fall_percent = 10.0 * p.summary.falls;
     p.summary.cmt_mean = 0.05;
+    p.summary.cmt_trials = p.summary.walked();
     p.summary.cmt_all_trials = r > 0.0 ? 3 : 10;
     p.summary.cmt_all_mean = 0.05 + r;
     a.points.push_back(p);

@@ -76,6 +76,40 @@ TEST(VideoWriter, FallsBackToMjpgAvi) {
   std::filesystem::remove_all(dir);
 }
 
+// Frames go to a partial file; the video takes its name only on close(). Left without close()
+// (an exception on the way), an earlier file of the name stays as it was: the partial file is
+// kept if it has frames, under a name of its own beside an earlier interrupted take, and goes
+// if it has none.
+TEST(VideoWriter, TheNameIsTakenOnlyWhenTheVideoIsFinished) {
+  const auto dir = temp_dir();
+  const auto file = dir / "take.avi";
+  const cv::Size size(64, 48);
+  expect_round_trip(file, "MJPG", true);
+  const auto before = std::filesystem::file_size(file);
+  {
+    VideoWriter unfinished(file, 25.0, size);
+    EXPECT_EQ(unfinished.partial_path(), dir / "take.part.avi");
+  }  // no frame, no close
+  EXPECT_EQ(std::filesystem::file_size(file), before);
+  EXPECT_FALSE(std::filesystem::exists(dir / "take.part.avi"));
+  {
+    VideoWriter interrupted(file, 25.0, size);
+    for (int i = 0; i < 3; ++i) interrupted.write(moving_disc(size, i));
+  }
+  EXPECT_EQ(std::filesystem::file_size(file), before);
+  EXPECT_EQ(read_all(dir / "take.part.avi").size(), 3u);
+  {
+    VideoWriter next(file, 25.0, size);
+    EXPECT_EQ(next.partial_path(), dir / "take.part2.avi");  // the interrupted take's frames stay
+    for (int i = 0; i < 5; ++i) next.write(moving_disc(size, i));
+    EXPECT_TRUE(next.close());
+  }
+  EXPECT_EQ(read_all(file).size(), 5u);
+  EXPECT_FALSE(std::filesystem::exists(dir / "take.part2.avi"));
+  EXPECT_EQ(read_all(dir / "take.part.avi").size(), 3u);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(VideoWriter, UnwritableFolderIsAnInputError) {
   EXPECT_THROW(VideoWriter("/nonexistent-folder/x/y.mp4", 30.0, {64, 48}), InputError);
   EXPECT_THROW(VideoWriter("/tmp/z.mp4", 0.0, {64, 48}), InputError);
