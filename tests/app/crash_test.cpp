@@ -59,6 +59,16 @@ std::string read_without_command(const fs::path& p) {
   return out.str();
 }
 
+// Starts walklab with `args` (args[0] the binary) without waiting for it.
+pid_t spawn(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, kWalklab.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  return pid;
+}
+
 int run_to_end(std::vector<std::string> args) {
   std::string command;
   for (const auto& a : args) command += a + " ";
@@ -73,12 +83,8 @@ TEST(CrashSafety, KilledRunResumesToTheSameResult) {
 
   // Start the same run and kill it once a few generations are in, while it evaluates.
   const fs::path part = kTmp / "part";
-  std::vector<std::string> args = evolve_args(part);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, kWalklab.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  const pid_t pid = spawn(evolve_args(part));
+  ASSERT_GT(pid, 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (log_rows(part / "log.csv") < 3 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -124,13 +130,9 @@ TEST(CrashSafety, InterruptedRecordingKeepsTheEarlierVideo) {
   EXPECT_FALSE(fs::exists(partial));
 
   // Long enough to be stopped: a terrain it walks its whole budget on (README), in slow motion.
-  std::vector<std::string> args = {kWalklab, "record", "-c",      controller, "--seed", "2", "--duration", "60",
-                                   "--slowmo", "20", "--size", "320x240", "-q",     "--out", video.string()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, kWalklab.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  const pid_t pid = spawn({kWalklab, "record", "-c", controller, "--seed", "2", "--duration", "60", "--slowmo", "20",
+                           "--size", "320x240", "-q", "--out", video.string()});
+  ASSERT_GT(pid, 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   // Frames in: the encoder has written past the container's 48-byte header (its handler for
   // Ctrl-C is installed before the file is opened).
