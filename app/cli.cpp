@@ -98,6 +98,7 @@ void add_trial_options(CLI::App& cmd, CommonTrialOptions& o, bool needs_controll
   cmd.add_flag("--limits-in-ct", o.limits_in_ct, "joint-limit torques count in the torque budget Ct (2D)");
   cmd.add_flag("--work-budget", o.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
   cmd.add_flag("--positive-work-only", o.positive_work_only, "with --work-budget: the budget counts only the motors' positive work, sum of max(0, torque x joint rate) dt [J], Cmt's W+ (not the paper's fitness; 2D)");
+  cmd.add_flag("--pooled-power", o.pooled_power, "with --positive-work-only: the budget counts the positive part of the motors' summed power, max(0, sum of torque x joint rate) dt, not each joint's (an experiment; 2D)");
   cmd.add_flag("--json", o.json, "print one JSON object on stdout");
 }
 
@@ -304,6 +305,7 @@ int run_command(int argc, char** argv) {
   add_collision_angle_option(*evo, evolve.max_collision_angle);
   evo->add_flag("--work-budget", evolve.work_budget, "the budget counts mechanical work, sum of |torque x joint rate| dt [J], not torque (paper §4's variant; 2D)");
   evo->add_flag("--positive-work-only", evolve.positive_work_only, "with --work-budget: the budget counts only the motors' positive work, sum of max(0, torque x joint rate) dt [J], Cmt's W+ (not the paper's fitness; 2D)");
+  evo->add_flag("--pooled-power", evolve.pooled_power, "with --positive-work-only: the budget counts the positive part of the motors' summed power, max(0, sum of torque x joint rate) dt, not each joint's: the pooled reading of Cmt's W+ (an experiment, not SPEC §7's; 2D)");
   evo->add_option("--sigma", evolve.sigma, "mutation size σ0 (default 0.05 in 2D, the paper's 0.005 for 3D; the paper: 0.005 for FIL/SIL/RSIL)")->check(kPositive);
   evo->add_option("--bootstrap-sigma", evolve.bootstrap_sigma, "noise on the bootstrap population (default σ0)")->check(kNonNegative);
   evo->add_flag("--no-elitism", evolve.no_elitism, "do not copy the best unchanged");
@@ -535,7 +537,8 @@ int run_command(int argc, char** argv) {
     if (*evo) {
       // A resume keeps what its checkpoint holds; the options below would only make a new run.
       for (const char* name : {"--model", "--topology", "--population", "--seed", "--out", "--from", "--mask",
-                               "--roughness", "--budget", "--duration", "--max-lean", "--limits-in-ct", "--work-budget", "--positive-work-only", "--sigma",
+                               "--roughness", "--budget", "--duration", "--max-lean", "--limits-in-ct", "--work-budget", "--positive-work-only", "--pooled-power",
+                               "--sigma",
                                "--bootstrap-sigma", "--no-elitism", "--optimizer"})
         if (evo->count(name) > 0) evolve.new_run_options_given.push_back(name);
       return run_evolve(evolve, command_line);

@@ -23,6 +23,7 @@ struct CommonTrialOptions {
   bool limits_in_ct = false;       ///< joint-limit torques count in Ct (trial::TrialConfig)
   bool work_budget = false;        ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
   bool positive_work_only = false; ///< ... only max(0, τ φ̇) (trial::TrialConfig::budget_counts_only_positive_work)
+  bool pooled_power = false;       ///< ... of the motors' summed power (trial::TrialConfig::budget_pools_motor_power)
   double flight_tolerance = 0.0;   ///< [s] a diagnostic: flights up to this long are not falls (trial::TrialConfig)
   std::optional<double> max_collision_angle;  ///< [rad] trial::TrialConfig::max_collision_angle (2D)
   bool json = false;
@@ -135,6 +136,7 @@ struct EvolveOptions {
   bool limits_in_ct = false;             ///< joint-limit torques count in Ct (trial::TrialConfig)
   bool work_budget = false;              ///< the budget counts |τ φ̇| [J] (trial::TrialConfig::budget_counts_work)
   bool positive_work_only = false;       ///< ... only max(0, τ φ̇) (trial::TrialConfig::budget_counts_only_positive_work)
+  bool pooled_power = false;             ///< ... of the motors' summed power (trial::TrialConfig::budget_pools_motor_power)
   /// [s] flights up to this long are not falls (trial::TrialConfig::flight_tolerance; the paper: 0)
   std::optional<double> flight_tolerance;
   /// [rad] a strike with a steeper collision angle is a fall (trial::TrialConfig::max_collision_angle)

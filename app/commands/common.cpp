@@ -58,6 +58,8 @@ trial::TrialConfig trial_config(const CommonTrialOptions& o, const control::Cont
   config.budget_counts_work = o.work_budget;
   if (o.positive_work_only && !o.work_budget) throw InputError("--positive-work-only: only with --work-budget");
   config.budget_counts_only_positive_work = o.positive_work_only;
+  if (o.pooled_power && !o.positive_work_only) throw InputError("--pooled-power: only with --positive-work-only");
+  config.budget_pools_motor_power = o.pooled_power;
   config.flight_tolerance = o.flight_tolerance;
   if (o.max_collision_angle) config.max_collision_angle = *o.max_collision_angle;
   return config;

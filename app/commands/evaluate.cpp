@@ -71,6 +71,7 @@ int run_evaluate(const EvaluateOptions& o) {
     if (spec.config.limits_in_budget) j["limits_in_ct"] = true;
     if (spec.config.budget_counts_work) j["work_budget"] = true;
     if (spec.config.budget_counts_only_positive_work) j["positive_work_only"] = true;
+    if (spec.config.budget_pools_motor_power) j["pooled_power"] = true;
     if (o.transitions) j["transitions"] = transitions_json(steps);
     if (o.ledger) j["work_destination_cmt"] = s.cmt_trials > 0 ? work_destination_json(ledger) : nlohmann::json();
     print_json(j);

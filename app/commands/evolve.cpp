@@ -229,6 +229,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   config.trial.budget_counts_work = o.work_budget;
   if (o.positive_work_only && !o.work_budget) throw InputError("--positive-work-only: only with --work-budget");
   config.trial.budget_counts_only_positive_work = o.positive_work_only;
+  if (o.pooled_power && !o.positive_work_only) throw InputError("--pooled-power: only with --positive-work-only");
+  config.trial.budget_pools_motor_power = o.pooled_power;
   if (o.flight_tolerance && model3d) throw InputError("--flight-tolerance: the 2D walker only, while evolving");
   config.trial.flight_tolerance = o.flight_tolerance.value_or(0.0);
   if (o.max_collision_angle && model3d) throw InputError("--max-collision-angle: the 2D walker only");

@@ -82,6 +82,7 @@ trial::TrialConfig trial_config_3d(const CommonTrialOptions& o) {
   if (o.limits_in_ct) throw InputError("--limits-in-ct: the 2D walker only");
   if (o.work_budget) throw InputError("--work-budget: the 2D walker only");
   if (o.positive_work_only) throw InputError("--positive-work-only: the 2D walker only");
+  if (o.pooled_power) throw InputError("--pooled-power: the 2D walker only");
   if (o.max_collision_angle) throw InputError("--max-collision-angle: the 2D walker only");
   config.flight_tolerance = o.flight_tolerance;
   return config;

@@ -83,6 +83,7 @@ int run_simulate(const SimulateOptions& o) {
     if (config.limits_in_budget) j["limits_in_ct"] = true;
     if (config.budget_counts_work) j["work_budget"] = true;
     if (config.budget_counts_only_positive_work) j["positive_work_only"] = true;
+    if (config.budget_pools_motor_power) j["pooled_power"] = true;
     if (config.flight_tolerance > 0.0) j["flight_tolerance_s"] = config.flight_tolerance;
     if (config.max_collision_angle < trial::TrialConfig::kCollisionAngleOff)
       j["max_collision_angle_rad"] = config.max_collision_angle;

@@ -14,6 +14,7 @@ Json to_json(const trial::TrialConfig& t) {
   if (t.limits_in_budget) j["limits_in_budget"] = true;  // older files have none: the paper's Ct
   if (t.budget_counts_work) j["budget_counts_work"] = true;
   if (t.budget_counts_only_positive_work) j["budget_counts_only_positive_work"] = true;
+  if (t.budget_pools_motor_power) j["budget_pools_motor_power"] = true;  // older files: each joint's own
   // Not the paper's rule: a diagnostic (evaluate; travels to MPI workers with a batch) or a
   // run's choice (evolve --flight-tolerance). Older files have none: any flight is a fall.
   if (t.flight_tolerance > 0.0) j["flight_tolerance"] = t.flight_tolerance;
@@ -35,6 +36,7 @@ trial::TrialConfig trial_config_from_json(const Field& t) {
   if (t.has("budget_counts_work")) c.budget_counts_work = t["budget_counts_work"].boolean();
   if (t.has("budget_counts_only_positive_work"))
     c.budget_counts_only_positive_work = t["budget_counts_only_positive_work"].boolean();
+  if (t.has("budget_pools_motor_power")) c.budget_pools_motor_power = t["budget_pools_motor_power"].boolean();
   if (t.has("flight_tolerance")) c.flight_tolerance = t["flight_tolerance"].number(0.0, 10.0);
   if (t.has("max_collision_angle"))
     c.max_collision_angle = t["max_collision_angle"].number(0.0, trial::TrialConfig::kCollisionAngleOff);

@@ -21,14 +21,18 @@ double budget_power(const TrialConfig& c, double torque, double rate) {
   return c.budget_counts_only_positive_work ? std::max(0.0, torque * rate) : std::abs(torque * rate);
 }
 // What the budget counts, as the rules and the end of a trial name it.
-const char* budget_kind(bool counts_work, bool only_positive_work) {
-  return !counts_work ? "torque budget" : only_positive_work ? "positive-work budget" : "work budget";
+const char* budget_kind(bool counts_work, bool only_positive_work, bool pooled = false) {
+  return !counts_work           ? "torque budget"
+         : !only_positive_work  ? "work budget"
+         : pooled               ? "pooled positive-work budget"
+                                : "positive-work budget";
 }
 }  // namespace
 
 std::string describe_rules(const TrialConfig& c, control::Topology topology) {
   char text[200];
-  std::snprintf(text, sizeof text, "%s %.0f %s", budget_kind(c.budget_counts_work, c.budget_counts_only_positive_work),
+  std::snprintf(text, sizeof text, "%s %.0f %s", budget_kind(c.budget_counts_work, c.budget_counts_only_positive_work,
+                                                      c.budget_pools_motor_power),
                 c.torque_budget, c.budget_counts_work ? "J" : "N m s");
   std::string s = text;
   if (c.limits_in_budget) s += ", joint limits in it";
@@ -49,6 +53,8 @@ std::string rules_options(const TrialConfig& c, control::Topology topology) {
   if (c.budget_counts_work || c.torque_budget != paper_torque_budget(topology)) {
     if (c.budget_counts_work) s += " --work-budget";
     if (c.budget_counts_work && c.budget_counts_only_positive_work) s += " --positive-work-only";
+    if (c.budget_counts_work && c.budget_counts_only_positive_work && c.budget_pools_motor_power)
+      s += " --pooled-power";
     s += " --budget " + round_trip_text(c.torque_budget);
   }
   if (c.limits_in_budget) s += " --limits-in-ct";
@@ -192,6 +198,8 @@ void Trial2D::account(const State& before) {
   const double h = params_.time_step;
   const int stance = stance_.stance();
   double motors_power = 0.0;
+  double pooled_budget_power = 0.0;  // with budget_pools_motor_power: charged once, after the loop
+  const bool pooled = config_.budget_counts_work && config_.budget_pools_motor_power;
   for (int leg = 0; leg < 2; ++leg)
     for (int joint = 0; joint < 3; ++joint) {
       const double torque = info_.applied.at(joint, leg), rate = joint_rate(state_.qd, joint, leg);
@@ -199,7 +207,10 @@ void Trial2D::account(const State& before) {
       if (config_.budget_counts_work) {
         double torque_time = 0.0;  // reported per role below; the budget spends work instead
         add_motor_work(torque, rate, h, torque_time, result_.positive_work);
-        result_.torque_cost += budget_power(config_, torque, rate) * h;
+        if (pooled)
+          pooled_budget_power += torque * rate;
+        else
+          result_.torque_cost += budget_power(config_, torque, rate) * h;
       } else {
         add_motor_work(torque, rate, h, result_.torque_cost, result_.positive_work);
       }
@@ -210,11 +221,14 @@ void Trial2D::account(const State& before) {
       result_.motors.limit_work[role] += info_.limits.at(joint, leg) * rate * h;
       const double limit_cost = std::abs(info_.limits.at(joint, leg)) * h;
       result_.motors.limit_torque_cost[role] += limit_cost;
-      if (config_.limits_in_budget)
+      if (config_.limits_in_budget && pooled)
+        pooled_budget_power += info_.limits.at(joint, leg) * rate;
+      else if (config_.limits_in_budget)
         result_.torque_cost +=
             config_.budget_counts_work ? budget_power(config_, info_.limits.at(joint, leg), rate) * h : limit_cost;
     }
   if (motors_power > 0.0) result_.pooled_positive_work += motors_power * h;
+  if (pooled_budget_power > 0.0) result_.torque_cost += pooled_budget_power * h;
 
   // The ground's work over the step: force times the point's displacement, h v with v the new
   // velocity through the step's Jacobian (semi-implicit Euler moves the points so).

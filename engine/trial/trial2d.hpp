@@ -52,6 +52,14 @@ struct TrialConfig {
   /// ground takes at a strike once, so it prefers losing energy in strikes; this one charges every
   /// loss alike, as Cmt does (README, *A budget on positive work*). 2D only.
   bool budget_counts_only_positive_work = false;
+  /// With budget_counts_only_positive_work: the budget counts the positive part of the six
+  /// motors' summed power, max(0, Σ τ φ̇) dt, as if they drew on one supply that takes back what a
+  /// braking joint gives (regenerative drives), instead of each joint's own. The paper's words for
+  /// Cmt's W⁺ (§3.3) allow this reading; SPEC §7 clips joint by joint, and Cmt stays so. An
+  /// experiment, WalkLab's: does a walker evolved for the pooled reading reach the paper's cost
+  /// by it (TrialResult::cmt_pooled; README, *What W⁺'s definition does*)? With
+  /// limits_in_budget the limits' powers join the pool. 2D only.
+  bool budget_pools_motor_power = false;
   /// Measure the ground's work on each heel and toe point (TrialResult::contact_work), for
   /// `simulate --json`'s energy ledger; off in evolution, where it would cost 7 % of each step.
   /// In 3D: the ground's work per contact sphere and the step's own loss (Trial3D::energy_ledger).
@@ -87,6 +95,7 @@ struct TrialRules {
   double flight_tolerance = 0.0;  ///< [s]
   double max_collision_angle = TrialConfig::kCollisionAngleOff;  ///< [rad]
   bool positive_work_only = false;  ///< with work_budget: only the motors' W⁺ counts
+  bool pooled_power = false;        ///< with positive_work_only: the motors' powers summed first
 };
 /// `config` with `rules` in place of its own; without a budget size, its budget stays as it is.
 inline void apply_rules(const TrialRules& rules, TrialConfig& config) {
@@ -94,6 +103,7 @@ inline void apply_rules(const TrialRules& rules, TrialConfig& config) {
     config.torque_budget = *rules.budget;
     config.budget_counts_work = rules.work_budget;
     config.budget_counts_only_positive_work = rules.work_budget && rules.positive_work_only;
+    config.budget_pools_motor_power = config.budget_counts_only_positive_work && rules.pooled_power;
   }
   config.limits_in_budget = rules.limits_in_budget;
   config.flight_tolerance = rules.flight_tolerance;

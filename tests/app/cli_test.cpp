@@ -869,6 +869,31 @@ TEST(Cli, RunKeepsItsOwnModelAcrossResumes) {
   const auto spent = nlohmann::json::parse(r.out);
   EXPECT_EQ(spent["positive_work_only"], true);
   EXPECT_EQ(spent["end"], "budget_spent");
+  // Pooled: needs --positive-work-only; a run records it, a resume keeps it and refuses it given again.
+  r = run("evolve --topology LPD --work-budget --pooled-power --budget 100 --population 4 --generations 1 --out " +
+          (dir / "pooled").string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--pooled-power: only with --positive-work-only"), std::string::npos) << r.err;
+  r = run("evolve --topology LPD --work-budget --positive-work-only --pooled-power --budget 100 --population 4 "
+          "--generations 1 --out " + (dir / "pooled").string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream pooled(dir / "pooled" / "checkpoint.json");
+  const auto pooled_config = nlohmann::json::parse(pooled)["config"];
+  EXPECT_EQ(pooled_config["trial"]["budget_pools_motor_power"], true);
+  EXPECT_NE(pooled_config["command"].get<std::string>().find("--pooled-power"), std::string::npos);
+  r = run("evolve --resume " + (dir / "pooled").string() + " --pooled-power --generations 2 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--pooled-power: a resume continues the run"), std::string::npos) << r.err;
+  r = run("simulate -c " + kAssets + "/controllers/lpd.json --work-budget --positive-work-only --pooled-power "
+          "--budget 200 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto pooled_spent = nlohmann::json::parse(r.out);
+  EXPECT_EQ(pooled_spent["pooled_power"], true);
+  EXPECT_EQ(pooled_spent["end"], "budget_spent");
+  EXPECT_GT(pooled_spent["distance_m"].get<double>(), spent["distance_m"].get<double>());  // 200 J pooled go further
+  r = run("evaluate -c " + kAssets + "/controllers/3d-sil.json --pooled-power --trials 1 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--pooled-power: the 2D walker only"), std::string::npos) << r.err;
   // A run on the bundled model records none.
   r = run("evolve --topology LPD --population 4 --generations 1 --budget 100 --out " + (dir / "bundled").string() + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;

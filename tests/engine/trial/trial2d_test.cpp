@@ -139,6 +139,19 @@ TEST(Trial2D, WorkBudgetSpendsTheMotorsAbsoluteWork) {
   EXPECT_EQ(by_positive.distance, by_work.distance);
   EXPECT_NE(describe_rules(config, c.topology).find("positive-work budget"), std::string::npos);
   EXPECT_NE(rules_options(config, c.topology).find("--work-budget --positive-work-only --budget"), std::string::npos);
+
+  // The motors' powers pooled before the positive part: the budget is the pooled W⁺, never more
+  // than each joint's own (a braking joint pays for another's drive), the walk the same.
+  config.budget_pools_motor_power = true;
+  Trial2D pooled_trial(kParams, terrain, c, config);
+  pooled_trial.run();
+  const TrialResult by_pooled = pooled_trial.result();
+  EXPECT_NEAR(by_pooled.torque_cost, by_pooled.pooled_positive_work, 1e-9 * by_pooled.pooled_positive_work);
+  EXPECT_LT(by_pooled.torque_cost, 0.95 * by_positive.torque_cost);
+  EXPECT_EQ(by_pooled.positive_work, by_positive.positive_work);  // Cmt's W⁺ stays SPEC §7's
+  EXPECT_EQ(by_pooled.distance, by_positive.distance);
+  EXPECT_NE(describe_rules(config, c.topology).find("pooled positive-work budget"), std::string::npos);
+  EXPECT_NE(rules_options(config, c.topology).find("--positive-work-only --pooled-power --budget"), std::string::npos);
 }
 
 // The rules as command-line options read back as the same numbers, bit for bit: a desktop
