@@ -233,12 +233,12 @@ int run_command(int argc, char** argv) {
   ctl->require_subcommand(1);
   FromPdOptions from_pd;
   auto* fpd = ctl->add_subcommand("from-pd", "LPD controller from physical PD gains and set points");
-  fpd->add_option("--kp", from_pd.kp, "6 stiffnesses [N m/rad], network order (3D: 7)")->required()->expected(6, 7);
-  fpd->add_option("--kd", from_pd.kd, "6 dampings [N m s/rad] (3D: 7)")->required()->expected(6, 7);
-  fpd->add_option("--set-points", from_pd.set_points, "6 set points [rad] (3D: 7)")->required()->expected(6, 7);
+  fpd->add_option("--kp", from_pd.kp, "6 stiffnesses [N m/rad], network order (3D: 7)")->required()->expected(1, 64);  // counted by the command, per model
+  fpd->add_option("--kd", from_pd.kd, "6 dampings [N m s/rad] (3D: 7)")->required()->expected(1, 64);  // counted by the command, per model
+  fpd->add_option("--set-points", from_pd.set_points, "6 set points [rad] (3D: 7)")->required()->expected(1, 64);  // counted by the command, per model
   fpd->add_option("--model", from_pd.model, "2d or 3d (3D: SIL mask, desired-angle output)")->capture_default_str();
   fpd->add_option("--link", from_pd.links, "3D: an extra SIL weight NETWORK.INPUT=WEIGHT (repeatable)");
-  fpd->add_option("--init-set-points", from_pd.init_set_points, "6 gait-initiation set points [rad]")->expected(6);
+  fpd->add_option("--init-set-points", from_pd.init_set_points, "6 gait-initiation set points [rad]")->expected(1, 64);
   fpd->add_option("--t-init", from_pd.t_init, "gait initiation time [s], 0 to 2");
   fpd->add_option("--name", from_pd.name, "controller name");
   fpd->add_option("--out,-o", from_pd.out, "output controller JSON")->required();

@@ -269,7 +269,17 @@ TEST_F(BadInput, Flags) {
                       (kTmp / "s2").string(),
                   "is an LPD walker");
   EXPECT_FALSE(fs::exists(kTmp / "s1"));
-  expect_rejected("controller from-pd --kp 1 2 3 --kd 1 2 3 4 5 6 --set-points 1 2 3 4 5 6 --out x.json", "kp");
+  // Counts are the command's, in the walker's words, too many as too few (not CLI11's "At Most 7").
+  expect_rejected("controller from-pd --kp 1 2 3 --kd 1 2 3 4 5 6 --set-points 1 2 3 4 5 6 --out x.json",
+                  "--kp: expected 6 values (networks upper_body");
+  expect_rejected("controller from-pd --kp 1 2 3 4 5 6 7 8 --kd 1 2 3 4 5 6 --set-points 1 2 3 4 5 6 --out x.json",
+                  "--kp: expected 6 values");
+  expect_rejected("controller from-pd --model 3d --kp 1 2 3 4 5 6 --kd 1 2 3 4 5 6 7 --set-points 1 2 3 4 5 6 7 "
+                  "--out x.json",
+                  "--kp: expected 7 values for the 3D walker");
+  expect_rejected("controller from-pd --kp 1 2 3 4 5 6 --kd 1 2 3 4 5 6 --set-points 1 2 3 4 5 6 --init-set-points 1 "
+                  "--out x.json",
+                  "--init-set-points: expected 6 values");
   expect_rejected("controller from-pd --kp 1 2 3 4 5 6 --kd 1 2 3 4 5 6 --set-points 1 2 3 4 5 6 --t-init 5 --out " +
                       (kTmp / "x.json").string(), "--t-init");
   EXPECT_FALSE(fs::exists(kTmp / "x.json"));
