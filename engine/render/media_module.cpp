@@ -3,6 +3,10 @@
 // and loading them took 0.3 s of every start of walklab and of every test process, most of it
 // spent resolving symbols. Loaded with dlopen when the first image or video is read or written,
 // they cost that only where a file is made.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -13,7 +17,55 @@ namespace {
 
 using walklab::render::media::Api;
 
+// While it lives, what is written to stderr goes to a temporary file; it then gives back every
+// line but one FFmpeg notice that is not a problem. WebM has no codec tags, so OpenCV says of
+// any tag WalkLab could give ("VP80") that it "is not supported with codec id 139 and format
+// 'webm / WebM'", and then writes a good VP8 file: a user would read that as a failure. Other
+// threads' lines in that moment are kept and given back, later but whole.
+class QuietWebmTagNotice {
+ public:
+  QuietWebmTagNotice() {
+    std::fflush(stderr);
+    saved_ = dup(STDERR_FILENO);
+    capture_ = std::tmpfile();
+    if (saved_ < 0 || capture_ == nullptr || dup2(fileno(capture_), STDERR_FILENO) < 0) restore();
+  }
+  ~QuietWebmTagNotice() {
+    if (saved_ < 0 || capture_ == nullptr) {
+      restore();
+      return;
+    }
+    std::fflush(stderr);
+    dup2(saved_, STDERR_FILENO);
+    std::rewind(capture_);
+    char line[1024];
+    while (std::fgets(line, sizeof line, capture_) != nullptr)
+      if (!harmless(line)) std::fputs(line, stderr);
+    restore();
+  }
+  QuietWebmTagNotice(const QuietWebmTagNotice&) = delete;
+  QuietWebmTagNotice& operator=(const QuietWebmTagNotice&) = delete;
+
+ private:
+  static bool harmless(const char* line) {
+    return std::strstr(line, "OpenCV: FFMPEG: tag ") == line && std::strstr(line, "is not supported with codec id") &&
+           std::strstr(line, "format 'webm / WebM'");
+  }
+  void restore() {
+    if (saved_ >= 0) {
+      dup2(saved_, STDERR_FILENO);
+      close(saved_);
+      saved_ = -1;
+    }
+    if (capture_ != nullptr) std::fclose(capture_);
+    capture_ = nullptr;
+  }
+  int saved_ = -1;
+  std::FILE* capture_ = nullptr;
+};
+
 void* open_writer(const char* path, const char* fourcc, double fps, int width, int height) {
+  const QuietWebmTagNotice quiet;
   auto writer = std::make_unique<cv::VideoWriter>();
   const int code = cv::VideoWriter::fourcc(fourcc[0], fourcc[1], fourcc[2], fourcc[3]);
   try {

@@ -465,6 +465,15 @@ TEST(Cli, RecordsThe3DWalker) {
   const CliRun two_d = run("record --model 2d -c " + controller + " --out " + video.string() + " --duration 0.5");
   EXPECT_EQ(two_d.exit_code, 2);
   EXPECT_NE(two_d.err.find("--model 2d"), std::string::npos) << two_d.err;
+  // WebM: a VP8 video, and nothing on stderr that reads like a failure (FFmpeg's notice that
+  // WebM has no codec tags is dropped: media_module.cpp).
+  const auto webm = kTmp / "walk.webm";
+  std::filesystem::remove(webm);
+  const CliRun vp8 = run("record --model 3d -c " + controller + " --out " + webm.string() +
+                         " --duration 0.25 --fps 20 --size 320x240 -q");
+  ASSERT_EQ(vp8.exit_code, 0) << vp8.err;
+  EXPECT_EQ(vp8.err.find("not supported"), std::string::npos) << vp8.err;
+  EXPECT_EQ(walklab::render::read_video(webm.string()).size(), 5u);
   // A file type OpenCV would only guess at is refused before anything is written.
   const auto gif = kTmp / "walk.gif";
   const CliRun unknown = run("record -c " + controller + " --out " + gif.string() + " --duration 0.5");
