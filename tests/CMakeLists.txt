@@ -131,7 +131,7 @@ walklab_precompile(live_tests <gtest/gtest.h> <Eigen/Core> <opencv2/core.hpp> <s
 set_target_properties(live_tests PROPERTIES UNITY_BUILD OFF)
 gtest_discover_tests(live_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
-# libFuzzer (clang only): tests/fuzz/run.sh builds the fuzz preset and runs it for a bounded time.
+# libFuzzer (clang only; the asan preset turns it on): tests/fuzz/run.sh runs it for a bounded time.
 if(WALKLAB_FUZZ)
   add_executable(controller_fuzzer fuzz/controller_fuzzer.cpp)
   target_link_libraries(controller_fuzzer PRIVATE walklab_io)
