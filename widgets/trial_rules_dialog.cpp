@@ -15,16 +15,22 @@ namespace {
 constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 constexpr double kWorkBudgetDefault = 3000.0;  // [J] fil-work.json's
 constexpr double kPositiveWorkBudgetDefault = 1000.0;  // [J] about 11 m of sil.json's W⁺
+constexpr double kPooledPositiveWorkBudgetDefault = 800.0;  // [J] the pooled runs' (README)
+bool counts_joules(int kind) {
+  return kind == TrialRulesDialog::kWork || kind == TrialRulesDialog::kPositiveWork ||
+         kind == TrialRulesDialog::kPooledPositiveWork;
+}
 }  // namespace
 
 TrialRulesDialog::TrialRulesDialog(QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("Trial rules"));
   kind_ = new QComboBox(this);
   kind_->addItems({tr("the paper's torque budget"), tr("a torque budget"), tr("a work budget (§4's variant)"),
-                   tr("a positive-work budget (Cmt's W⁺)")});
+                   tr("a positive-work budget (Cmt's W⁺)"), tr("a pooled positive-work budget (motors' powers summed)")});
   kind_->setToolTip(tr("The paper's: Ct = Σ∫|τ| dt of 3000 N m s for LPD, 1000 for the others (§2.7.3). "
                        "A work budget counts Σ∫|τ φ̇| dt in joules instead; a positive-work budget only "
-                       "Σ∫max(0, τ φ̇) dt, the W⁺ of the cost of transport."));
+                       "Σ∫max(0, τ φ̇) dt, the W⁺ of the cost of transport; a pooled one ∫max(0, Σ τ φ̇) dt, as "
+                       "if the motors shared one supply that takes back what a braking joint gives."));
   budget_ = new QDoubleSpinBox(this);
   budget_->setRange(1.0, 1e6);
   budget_->setDecimals(0);
@@ -69,7 +75,7 @@ TrialRulesDialog::TrialRulesDialog(QWidget* parent) : QDialog(parent) {
 void TrialRulesDialog::show_kind() {
   const int kind = kind_->currentIndex();
   budget_->setEnabled(kind != kPapers);
-  unit_->setText(kind == kWork || kind == kPositiveWork ? tr("J") : tr("N m s"));
+  unit_->setText(counts_joules(kind) ? tr("J") : tr("N m s"));
   if (kind == kPapers) budget_->setValue(papers_budget_);
 }
 
@@ -79,11 +85,13 @@ void TrialRulesDialog::kind_changed() {
   if (budget_->value() != papers_budget_) return;
   if (kind_->currentIndex() == kWork) budget_->setValue(kWorkBudgetDefault);
   if (kind_->currentIndex() == kPositiveWork) budget_->setValue(kPositiveWorkBudgetDefault);
+  if (kind_->currentIndex() == kPooledPositiveWork) budget_->setValue(kPooledPositiveWorkBudgetDefault);
 }
 
 void TrialRulesDialog::set_rules(const trial::TrialRules& rules, double papers_budget) {
   papers_budget_ = papers_budget;
   const int kind = !rules.budget                                   ? kPapers
+                   : rules.work_budget && rules.positive_work_only && rules.pooled_power ? kPooledPositiveWork
                    : rules.work_budget && rules.positive_work_only ? kPositiveWork
                    : rules.work_budget                             ? kWork
                                                                    : kTorque;
@@ -102,8 +110,9 @@ trial::TrialRules TrialRulesDialog::rules() const {
   trial::TrialRules r;
   const int kind = kind_->currentIndex();
   if (kind != kPapers) r.budget = budget_->value();
-  r.work_budget = kind == kWork || kind == kPositiveWork;
-  r.positive_work_only = kind == kPositiveWork;
+  r.work_budget = counts_joules(kind);
+  r.positive_work_only = kind == kPositiveWork || kind == kPooledPositiveWork;
+  r.pooled_power = kind == kPooledPositiveWork;
   r.limits_in_budget = limits_->isChecked();
   r.flight_tolerance = flight_->value();
   r.max_collision_angle = collision_->value() >= 90.0 ? trial::TrialConfig::kCollisionAngleOff : collision_->value() / kDegrees;

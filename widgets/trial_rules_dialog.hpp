@@ -19,7 +19,7 @@ class TrialRulesDialog : public QDialog {
   Q_OBJECT
 
  public:
-  enum Budget { kPapers, kTorque, kWork, kPositiveWork };
+  enum Budget { kPapers, kTorque, kWork, kPositiveWork, kPooledPositiveWork };
 
   explicit TrialRulesDialog(QWidget* parent = nullptr);
 
@@ -30,6 +30,7 @@ class TrialRulesDialog : public QDialog {
   // The controls, for tests.
   QComboBox* budget_kind() const { return kind_; }
   QDoubleSpinBox* budget() const { return budget_; }
+  QLabel* unit() const { return unit_; }  ///< "J" or "N m s", by the kind shown
   QCheckBox* limits_in_budget() const { return limits_; }
   QDoubleSpinBox* flight_tolerance() const { return flight_; }
   QDoubleSpinBox* max_collision_angle() const { return collision_; }  ///< degrees; 90: off

@@ -130,7 +130,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   qApp->installEventFilter(new widgets::FieldGuard(this));  // no gain changed by a stray wheel
   if (const std::optional<trial::TrialConfig>& c = options_.trial_config) {  // the dialog shows them
     trial_rules_ = {c->budget_counts_work, c->torque_budget, c->limits_in_budget, c->flight_tolerance,
-                    c->max_collision_angle, c->budget_counts_only_positive_work};
+                    c->max_collision_angle, c->budget_counts_only_positive_work, c->budget_pools_motor_power};
   }
   SimulationThread::Setup setup;
   setup.params = params;

@@ -381,6 +381,7 @@ void SimulationThread::describe(Snapshot& s) const {
   s.scene.controller_name = shown_name();
   s.scene.budget_counts_work = config_.budget_counts_work;
   s.scene.budget_counts_only_positive_work = config_.budget_counts_only_positive_work;
+  s.scene.budget_pools_motor_power = config_.budget_pools_motor_power;
   s.terrain_seed = terrain_seed_;
   s.roughness = roughness_;
   s.history_size = history_.size();

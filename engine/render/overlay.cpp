@@ -43,6 +43,7 @@ void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat&
   const double left = std::max(0.0, o.torque_budget - o.torque_cost);
   std::snprintf(line, sizeof line,
                 !o.work_budget        ? "torque budget left %.0f of %.0f N m s"
+                : o.pooled_power       ? "pooled positive-work budget left %.0f of %.0f J"
                 : o.positive_work_only ? "positive-work budget left %.0f of %.0f J"
                                        : "work budget left %.0f of %.0f J",
                 left, o.torque_budget);

@@ -20,6 +20,7 @@ struct OverlayText {
   bool fell = false;
   bool work_budget = false;    ///< the budget counts work [J] (trial::TrialConfig::budget_counts_work)
   bool positive_work_only = false;  ///< ... only W⁺ (trial::TrialConfig::budget_counts_only_positive_work)
+  bool pooled_power = false;        ///< ... of the motors' summed power (trial::TrialConfig::budget_pools_motor_power)
 };
 
 struct OverlayColours {

@@ -67,6 +67,7 @@ Scene2D snapshot(const trial::Trial2D& trial, double terrain_half_width) {
   scene.torque_budget = trial.config().torque_budget;
   scene.budget_counts_work = trial.config().budget_counts_work;
   scene.budget_counts_only_positive_work = trial.config().budget_counts_only_positive_work;
+  scene.budget_pools_motor_power = trial.config().budget_pools_motor_power;
   scene.stance = stance;
   scene.fell = r.fell();
   scene.status = trial::status_words(r);

@@ -69,6 +69,7 @@ struct Scene2D {
   double torque_budget = 0.0;        ///< [N m s] Ct, or [J] with budget_counts_work
   bool budget_counts_work = false;   ///< trial::TrialConfig::budget_counts_work
   bool budget_counts_only_positive_work = false;  ///< trial::TrialConfig::budget_counts_only_positive_work
+  bool budget_pools_motor_power = false;          ///< trial::TrialConfig::budget_pools_motor_power
   int stance = 0;                    ///< stance leg
   bool fell = false;
   std::string status;                ///< e.g. "walking", "fell: flight"

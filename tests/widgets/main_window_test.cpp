@@ -1109,6 +1109,15 @@ void MainWindowTest::trial_rules_set_the_budget_and_the_falls() {
   QCOMPARE(*dialog.rules().budget, 900.0);
   dialog.budget_kind()->setCurrentIndex(widgets::TrialRulesDialog::kWork);
   QVERIFY(dialog.rules().work_budget && !dialog.rules().positive_work_only);
+  // Pooled: shown as such, read back with the motors' powers summed, and so to a trial's config.
+  positive.pooled_power = true;
+  dialog.set_rules(positive, 1000.0);
+  QCOMPARE(dialog.budget_kind()->currentIndex(), int(widgets::TrialRulesDialog::kPooledPositiveWork));
+  QVERIFY(dialog.rules().positive_work_only && dialog.rules().pooled_power);
+  QCOMPARE(dialog.unit()->text(), QStringLiteral("J"));
+  QVERIFY(trial::config_with_rules(dialog.rules(), control::Topology::kFIL).budget_pools_motor_power);
+  dialog.budget_kind()->setCurrentIndex(widgets::TrialRulesDialog::kPositiveWork);
+  QVERIFY(!dialog.rules().pooled_power);
 }
 
 // A 1280x720 laptop screen, less a panel: the whole window fits on it, on the 2D walker and on
