@@ -15,7 +15,7 @@ namespace {
 constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 constexpr double kWorkBudgetDefault = 3000.0;  // [J] fil-work.json's
 constexpr double kPositiveWorkBudgetDefault = 1000.0;  // [J] about 11 m of sil.json's W⁺
-constexpr double kPooledPositiveWorkBudgetDefault = 800.0;  // [J] the pooled runs' (README)
+constexpr double kPooledPositiveWorkBudgetDefault = 800.0;  // [J] the pooled runs' (README, *A budget on pooled W⁺*)
 bool counts_joules(int kind) {
   return kind == TrialRulesDialog::kWork || kind == TrialRulesDialog::kPositiveWork ||
          kind == TrialRulesDialog::kPooledPositiveWork;

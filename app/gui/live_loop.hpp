@@ -689,12 +689,12 @@ class LiveLoop {
                                 : auto_restart_            ? "; the ghost walks on, and the restart waits for it"
                                                            : "; the ghost walks on";
       say((r.fell() ? "the walker fell at " + where + ": " + trial::describe(r.fall_reason)
-                    : "the trial ended at " + where + ": the walker " + trial::describe(r.end, self().budget_counts_work(), self().budget_counts_only_positive_work())) +
+                    : "the trial ended at " + where + ": the walker " + trial::describe(r.end, self().budget_counts_work(), self().budget_counts_only_positive_work(), self().budget_pools_motor_power())) +
           ghost);
       if (auto_restart_) {
         restart_countdown_ = 1.0;
         restart_message_ = r.fell() ? "restarted after the fall (" + trial::describe(r.fall_reason) + ")"
-                                    : "restarted: the last trial " + trial::describe(r.end, self().budget_counts_work(), self().budget_counts_only_positive_work());
+                                    : "restarted: the last trial " + trial::describe(r.end, self().budget_counts_work(), self().budget_counts_only_positive_work(), self().budget_pools_motor_power());
       }
     }
   }

@@ -197,6 +197,7 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   render::Scene2D ghost_scene(const biped2d::State& state) const;
   bool budget_counts_work() const { return config_.budget_counts_work; }
   bool budget_counts_only_positive_work() const { return config_.budget_counts_only_positive_work; }
+  bool budget_pools_motor_power() const { return config_.budget_pools_motor_power; }
 
   /// The generalised force of the pushes acting and a mouse drag in the coming step; keeps the
   /// largest size of their sum (as a force at a point) since the last sample for the telemetry,

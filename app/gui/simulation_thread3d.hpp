@@ -163,6 +163,7 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   trial::TrialResult total_result() const;
   bool budget_counts_work() const { return false; }  // the 3D trial keeps the paper's torque budget
   bool budget_counts_only_positive_work() const { return false; }
+  bool budget_pools_motor_power() const { return false; }
   /// The trial was built on the constructing thread; ODE wants its data on this one too.
   void on_thread_start();
   void apply(Command3D& command);

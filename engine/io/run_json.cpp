@@ -37,6 +37,8 @@ trial::TrialConfig trial_config_from_json(const Field& t) {
   if (t.has("budget_counts_only_positive_work"))
     c.budget_counts_only_positive_work = t["budget_counts_only_positive_work"].boolean();
   if (t.has("budget_pools_motor_power")) c.budget_pools_motor_power = t["budget_pools_motor_power"].boolean();
+  if (c.budget_pools_motor_power && !(c.budget_counts_work && c.budget_counts_only_positive_work))
+    t["budget_pools_motor_power"].fail("only with budget_counts_work and budget_counts_only_positive_work");
   if (t.has("flight_tolerance")) c.flight_tolerance = t["flight_tolerance"].number(0.0, 10.0);
   if (t.has("max_collision_angle"))
     c.max_collision_angle = t["max_collision_angle"].number(0.0, trial::TrialConfig::kCollisionAngleOff);

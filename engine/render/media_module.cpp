@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -21,10 +22,11 @@ using walklab::render::media::Api;
 // line but one FFmpeg notice that is not a problem. WebM has no codec tags, so OpenCV says of
 // any tag WalkLab could give ("VP80") that it "is not supported with codec id 139 and format
 // 'webm / WebM'", and then writes a good VP8 file: a user would read that as a failure. Other
-// threads' lines in that moment are kept and given back, later but whole.
+// threads' lines in that moment are kept and given back, later but whole. fd 2 is the
+// process's: one guard at a time (the desktop's 2D and 3D threads may both open a writer).
 class QuietWebmTagNotice {
  public:
-  QuietWebmTagNotice() {
+  QuietWebmTagNotice() : one_at_a_time_(mutex()) {
     std::fflush(stderr);
     saved_ = dup(STDERR_FILENO);
     capture_ = std::tmpfile();
@@ -36,7 +38,10 @@ class QuietWebmTagNotice {
       return;
     }
     std::fflush(stderr);
-    dup2(saved_, STDERR_FILENO);
+    if (dup2(saved_, STDERR_FILENO) < 0) {  // stderr still the capture: replaying would read its own output
+      restore();
+      return;
+    }
     std::rewind(capture_);
     char line[1024];
     while (std::fgets(line, sizeof line, capture_) != nullptr)
@@ -60,6 +65,11 @@ class QuietWebmTagNotice {
     if (capture_ != nullptr) std::fclose(capture_);
     capture_ = nullptr;
   }
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> one_at_a_time_;
   int saved_ = -1;
   std::FILE* capture_ = nullptr;
 };

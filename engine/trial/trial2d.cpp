@@ -113,11 +113,11 @@ std::string status_words(const TrialResult& r) {
   return "";
 }
 
-std::string describe(TrialEnd e, bool budget_counts_work, bool only_positive_work) {
+std::string describe(TrialEnd e, bool budget_counts_work, bool only_positive_work, bool pooled) {
   switch (e) {
     case TrialEnd::kRunning: return "running";
     case TrialEnd::kFell: return "fell";
-    case TrialEnd::kBudgetSpent: return std::string("spent its ") + budget_kind(budget_counts_work, only_positive_work);
+    case TrialEnd::kBudgetSpent: return std::string("spent its ") + budget_kind(budget_counts_work, only_positive_work, pooled);
     case TrialEnd::kTimeLimit: return "reached the time cap";
   }
   return "?";
@@ -199,7 +199,8 @@ void Trial2D::account(const State& before) {
   const int stance = stance_.stance();
   double motors_power = 0.0;
   double pooled_budget_power = 0.0;  // with budget_pools_motor_power: charged once, after the loop
-  const bool pooled = config_.budget_counts_work && config_.budget_pools_motor_power;
+  const bool pooled = config_.budget_counts_work && config_.budget_counts_only_positive_work &&
+                      config_.budget_pools_motor_power;
   for (int leg = 0; leg < 2; ++leg)
     for (int joint = 0; joint < 3; ++joint) {
       const double torque = info_.applied.at(joint, leg), rate = joint_rate(state_.qd, joint, leg);
@@ -221,9 +222,9 @@ void Trial2D::account(const State& before) {
       result_.motors.limit_work[role] += info_.limits.at(joint, leg) * rate * h;
       const double limit_cost = std::abs(info_.limits.at(joint, leg)) * h;
       result_.motors.limit_torque_cost[role] += limit_cost;
-      if (config_.limits_in_budget && pooled)
-        pooled_budget_power += info_.limits.at(joint, leg) * rate;
-      else if (config_.limits_in_budget)
+      // The limits stay out of the pool: their stops almost only absorb energy, and a pool would
+      // let that pay for the motors' drive, a walker buying budget by slamming into them.
+      if (config_.limits_in_budget)
         result_.torque_cost +=
             config_.budget_counts_work ? budget_power(config_, info_.limits.at(joint, leg), rate) * h : limit_cost;
     }

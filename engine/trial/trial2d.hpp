@@ -27,7 +27,7 @@ std::string to_string(TrialEnd e);
 /// The same in words, for people rather than files: "the upper body leaned too far", "spent its
 /// work budget" (to_string's names stay the JSON's and CSV's).
 std::string describe(FallReason r);
-std::string describe(TrialEnd e, bool budget_counts_work = false, bool only_positive_work = false);
+std::string describe(TrialEnd e, bool budget_counts_work = false, bool only_positive_work = false, bool pooled = false);
 
 struct TrialConfig {
   double torque_budget = 3000.0;   ///< [N m s] Ct; 3000 for LPD, 1000 for FIL/SIL/RSIL (§2.7.3)
@@ -58,7 +58,8 @@ struct TrialConfig {
   /// Cmt's W⁺ (§3.3) allow this reading; SPEC §7 clips joint by joint, and Cmt stays so. An
   /// experiment, WalkLab's: does a walker evolved for the pooled reading reach the paper's cost
   /// by it (TrialResult::cmt_pooled; README, *What W⁺'s definition does*)? With
-  /// limits_in_budget the limits' powers join the pool. 2D only.
+  /// limits_in_budget the limits' positive powers are charged joint by joint, outside the pool:
+  /// their stops almost only absorb energy, which must not pay for the motors' drive. 2D only.
   bool budget_pools_motor_power = false;
   /// Measure the ground's work on each heel and toe point (TrialResult::contact_work), for
   /// `simulate --json`'s energy ledger; off in evolution, where it would cost 7 % of each step.
@@ -199,14 +200,14 @@ struct TrialResult {
   FallReason fall_reason = FallReason::kNone;
   double time = 0.0;            ///< [s] simulated
   long long integration_steps = 0;
-  double torque_cost = 0.0;     ///< [N m s] Σ ∫|τ| dt over the six motors (eq. 4), and the limits with TrialConfig::limits_in_budget; [J] Σ ∫|τ φ̇| dt with TrialConfig::budget_counts_work
+  double torque_cost = 0.0;     ///< [N m s] Σ ∫|τ| dt over the six motors (eq. 4), and the limits with TrialConfig::limits_in_budget; [J] Σ ∫|τ φ̇| dt with TrialConfig::budget_counts_work, Σ ∫max(0, τ φ̇) dt with budget_counts_only_positive_work too, ∫max(0, Σ τ φ̇) dt with budget_pools_motor_power
   double positive_work = 0.0;   ///< [J] Σ ∫ max(0, τ φ̇) dt over the six motors
   double cmt = 0.0;             ///< mechanical cost of transport W⁺ / (m g d) (§3.3)
   /// [J] ∫ max(0, Σ τ φ̇) dt: the positive part of the motors' summed power, as if they drew on
   /// one supply that takes back what a braking joint gives (regenerative drives). The paper
   /// defines W⁺ only in words (§3.3); SPEC §7 and `positive_work` charge each joint's positive
-  /// power alone, which is never less. A diagnostic of how much the definition could matter,
-  /// never in a budget or a fitness [A].
+  /// power alone, which is never less. A diagnostic of how much the definition could matter;
+  /// in a budget only with TrialConfig::budget_pools_motor_power, an experiment [A].
   double pooled_positive_work = 0.0;
   double cmt_pooled = 0.0;      ///< pooled_positive_work / (m g d)
   int heel_strikes = 0;         ///< foot touchdowns after the start (steps)

@@ -26,6 +26,7 @@ TEST(BatchCodec, RoundTripsAPrunedFilGeneration) {
   batch.config.measure_contact_work = true;  // and evaluate --ledger's measurement
   batch.config.budget_counts_work = true;    // and a budget on positive work alone
   batch.config.budget_counts_only_positive_work = true;
+  batch.config.budget_pools_motor_power = true;  // and pooled
   biped2d::Params params;
   params.knee_limit = biped2d::Params::stiff_knee_limit();
 
@@ -40,6 +41,7 @@ TEST(BatchCodec, RoundTripsAPrunedFilGeneration) {
   EXPECT_TRUE(back.config.measure_contact_work);
   EXPECT_TRUE(back.config.budget_counts_work);
   EXPECT_TRUE(back.config.budget_counts_only_positive_work);
+  EXPECT_TRUE(back.config.budget_pools_motor_power);
   EXPECT_EQ(back.config.max_collision_angle, 0.6);
   EXPECT_EQ(back.roughness, 0.7);
   ASSERT_EQ(back.controllers.size(), batch.controllers.size());

@@ -893,6 +893,10 @@ TEST(Cli, RunKeepsItsOwnModelAcrossResumes) {
   r = run("evolve --resume " + (dir / "pooled").string() + " --pooled-power --generations 2 -q");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--pooled-power: a resume continues the run"), std::string::npos) << r.err;
+  r = run("evolve --resume " + (dir / "pooled").string() + " --generations 2 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream pooled_resumed(dir / "pooled" / "checkpoint.json");
+  EXPECT_EQ(nlohmann::json::parse(pooled_resumed)["config"]["trial"]["budget_pools_motor_power"], true);
   r = run("simulate -c " + kAssets + "/controllers/lpd.json --work-budget --positive-work-only --pooled-power "
           "--budget 200 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;

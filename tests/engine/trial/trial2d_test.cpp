@@ -152,6 +152,12 @@ TEST(Trial2D, WorkBudgetSpendsTheMotorsAbsoluteWork) {
   EXPECT_EQ(by_pooled.distance, by_positive.distance);
   EXPECT_NE(describe_rules(config, c.topology).find("pooled positive-work budget"), std::string::npos);
   EXPECT_NE(rules_options(config, c.topology).find("--positive-work-only --pooled-power --budget"), std::string::npos);
+  // The limits in it add their positive powers: never a discount for the energy their stops absorb.
+  config.limits_in_budget = true;
+  Trial2D pooled_limits_trial(kParams, terrain, c, config);
+  pooled_limits_trial.run();
+  EXPECT_GT(pooled_limits_trial.result().torque_cost, by_pooled.torque_cost);
+  EXPECT_EQ(pooled_limits_trial.result().distance, by_pooled.distance);
 }
 
 // The rules as command-line options read back as the same numbers, bit for bit: a desktop
