@@ -100,16 +100,17 @@ TEST(Trial2D, WorkBudgetSpendsTheMotorsAbsoluteWork) {
   const control::Controller c =
       io::load_controller(std::string(WALKLAB_ASSET_DIR) + "/controllers/default.json");
   const terrain::Terrain2D terrain = terrain::make_rough_terrain(2);
+  const auto walk = [&](const TrialConfig& rules) {
+    Trial2D trial(kParams, terrain, c, rules);
+    trial.run();
+    return trial.result();
+  };
   TrialConfig config;
   config.max_time = 3.0;
   config.torque_budget = 1e6;
-  Trial2D torque_trial(kParams, terrain, c, config);
-  torque_trial.run();
-  const TrialResult by_torque = torque_trial.result();
+  const TrialResult by_torque = walk(config);
   config.budget_counts_work = true;
-  Trial2D work_trial(kParams, terrain, c, config);
-  work_trial.run();
-  const TrialResult by_work = work_trial.result();
+  const TrialResult by_work = walk(config);
   ASSERT_FALSE(by_work.fell());
   double absolute_work = 0.0;
   for (int role = 0; role < kMotorRoles; ++role)
@@ -121,9 +122,7 @@ TEST(Trial2D, WorkBudgetSpendsTheMotorsAbsoluteWork) {
   EXPECT_EQ(by_work.motors.torque_cost, by_torque.motors.torque_cost);  // each role's Ct share still in N m s
 
   config.torque_budget = 0.5 * by_work.torque_cost;
-  Trial2D short_trial(kParams, terrain, c, config);
-  short_trial.run();
-  const TrialResult spent = short_trial.result();
+  const TrialResult spent = walk(config);
   EXPECT_EQ(spent.end, TrialEnd::kBudgetSpent);
   EXPECT_GE(spent.torque_cost, config.torque_budget);
   EXPECT_LT(spent.distance, by_work.distance);
@@ -131,9 +130,7 @@ TEST(Trial2D, WorkBudgetSpendsTheMotorsAbsoluteWork) {
   // Only the positive part: the budget is W⁺ itself, the same walk, less than the absolute work.
   config.torque_budget = 1e6;
   config.budget_counts_only_positive_work = true;
-  Trial2D positive_trial(kParams, terrain, c, config);
-  positive_trial.run();
-  const TrialResult by_positive = positive_trial.result();
+  const TrialResult by_positive = walk(config);
   EXPECT_NEAR(by_positive.torque_cost, by_positive.positive_work, 1e-9 * by_positive.positive_work);
   EXPECT_LT(by_positive.torque_cost, 0.9 * by_work.torque_cost);
   EXPECT_EQ(by_positive.distance, by_work.distance);
@@ -143,9 +140,7 @@ TEST(Trial2D, WorkBudgetSpendsTheMotorsAbsoluteWork) {
   // The motors' powers pooled before the positive part: the budget is the pooled W⁺, never more
   // than each joint's own (a braking joint pays for another's drive), the walk the same.
   config.budget_pools_motor_power = true;
-  Trial2D pooled_trial(kParams, terrain, c, config);
-  pooled_trial.run();
-  const TrialResult by_pooled = pooled_trial.result();
+  const TrialResult by_pooled = walk(config);
   EXPECT_NEAR(by_pooled.torque_cost, by_pooled.pooled_positive_work, 1e-9 * by_pooled.pooled_positive_work);
   EXPECT_LT(by_pooled.torque_cost, 0.95 * by_positive.torque_cost);
   EXPECT_EQ(by_pooled.positive_work, by_positive.positive_work);  // Cmt's W⁺ stays SPEC §7's
@@ -154,10 +149,9 @@ TEST(Trial2D, WorkBudgetSpendsTheMotorsAbsoluteWork) {
   EXPECT_NE(rules_options(config, c.topology).find("--positive-work-only --pooled-power --budget"), std::string::npos);
   // The limits in it add their positive powers: never a discount for the energy their stops absorb.
   config.limits_in_budget = true;
-  Trial2D pooled_limits_trial(kParams, terrain, c, config);
-  pooled_limits_trial.run();
-  EXPECT_GT(pooled_limits_trial.result().torque_cost, by_pooled.torque_cost);
-  EXPECT_EQ(pooled_limits_trial.result().distance, by_pooled.distance);
+  const TrialResult by_pooled_with_limits = walk(config);
+  EXPECT_GT(by_pooled_with_limits.torque_cost, by_pooled.torque_cost);
+  EXPECT_EQ(by_pooled_with_limits.distance, by_pooled.distance);
 }
 
 // The rules as command-line options read back as the same numbers, bit for bit: a desktop
