@@ -197,8 +197,7 @@ void Trial2D::run() {
 void Trial2D::account(const State& before) {
   const double h = params_.time_step;
   const int stance = stance_.stance();
-  double motors_power = 0.0;
-  double pooled_budget_power = 0.0;  // with budget_pools_motor_power: charged once, after the loop
+  double motors_power = 0.0;  // Σ τ φ̇: the pooled W⁺'s integrand, and a pooled budget's
   const bool pooled = config_.budget_counts_work && config_.budget_counts_only_positive_work &&
                       config_.budget_pools_motor_power;
   for (int leg = 0; leg < 2; ++leg)
@@ -208,10 +207,7 @@ void Trial2D::account(const State& before) {
       if (config_.budget_counts_work) {
         double torque_time = 0.0;  // reported per role below; the budget spends work instead
         add_motor_work(torque, rate, h, torque_time, result_.positive_work);
-        if (pooled)
-          pooled_budget_power += torque * rate;
-        else
-          result_.torque_cost += budget_power(config_, torque, rate) * h;
+        if (!pooled) result_.torque_cost += budget_power(config_, torque, rate) * h;  // else after the loop
       } else {
         add_motor_work(torque, rate, h, result_.torque_cost, result_.positive_work);
       }
@@ -228,8 +224,10 @@ void Trial2D::account(const State& before) {
         result_.torque_cost +=
             config_.budget_counts_work ? budget_power(config_, info_.limits.at(joint, leg), rate) * h : limit_cost;
     }
-  if (motors_power > 0.0) result_.pooled_positive_work += motors_power * h;
-  if (pooled_budget_power > 0.0) result_.torque_cost += pooled_budget_power * h;
+  if (motors_power > 0.0) {
+    result_.pooled_positive_work += motors_power * h;
+    if (pooled) result_.torque_cost += motors_power * h;
+  }
 
   // The ground's work over the step: force times the point's displacement, h v with v the new
   // velocity through the step's Jacobian (semi-implicit Euler moves the points so).
