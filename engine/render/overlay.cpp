@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "trial/trial2d.hpp"
+
 namespace walklab::render {
 
 TextStyle text_style(const cv::Mat& image) {
@@ -41,12 +43,9 @@ void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat&
   next_line(line, colours.text);
   next_line(o.speed, colours.text);
   const double left = std::max(0.0, o.torque_budget - o.torque_cost);
-  std::snprintf(line, sizeof line,
-                !o.work_budget        ? "torque budget left %.0f of %.0f N m s"
-                : o.pooled_power       ? "pooled positive-work budget left %.0f of %.0f J"
-                : o.positive_work_only ? "positive-work budget left %.0f of %.0f J"
-                                       : "work budget left %.0f of %.0f J",
-                left, o.torque_budget);
+  std::snprintf(line, sizeof line, "%s left %.0f of %.0f %s",
+                trial::budget_kind(o.work_budget, o.positive_work_only, o.pooled_power), left, o.torque_budget,
+                o.work_budget ? "J" : "N m s");
   next_line(line, colours.text);
   // The budget as a bar under its line, clear of the line's descenders (the g of "budget").
   const int bar_width = text.line_height * 9;

@@ -20,14 +20,14 @@ bool collision_angle_on(const TrialConfig& c) { return c.max_collision_angle < T
 double budget_power(const TrialConfig& c, double torque, double rate) {
   return c.budget_counts_only_positive_work ? std::max(0.0, torque * rate) : std::abs(torque * rate);
 }
-// What the budget counts, as the rules and the end of a trial name it.
-const char* budget_kind(bool counts_work, bool only_positive_work, bool pooled = false) {
+}  // namespace
+
+const char* budget_kind(bool counts_work, bool only_positive_work, bool pooled) {
   return !counts_work           ? "torque budget"
          : !only_positive_work  ? "work budget"
          : pooled               ? "pooled positive-work budget"
                                 : "positive-work budget";
 }
-}  // namespace
 
 std::string describe_rules(const TrialConfig& c, control::Topology topology) {
   char text[200];

@@ -28,6 +28,9 @@ std::string to_string(TrialEnd e);
 /// work budget" (to_string's names stay the JSON's and CSV's).
 std::string describe(FallReason r);
 std::string describe(TrialEnd e, bool budget_counts_work = false, bool only_positive_work = false, bool pooled = false);
+/// What the budget counts, as the rules, the end of a trial and the overlay name it ("torque
+/// budget", "work budget", "positive-work budget", "pooled positive-work budget").
+const char* budget_kind(bool counts_work, bool only_positive_work = false, bool pooled = false);
 
 struct TrialConfig {
   double torque_budget = 3000.0;   ///< [N m s] Ct; 3000 for LPD, 1000 for FIL/SIL/RSIL (§2.7.3)
