@@ -54,6 +54,17 @@ struct ContactParams {
   double kinetic_friction = 0.6;   ///< μk
 };
 
+/// How a step integrates the equations of motion (paper §2.1: "first-order Euler", h = 0.0002 s).
+enum class Integrator {
+  /// WalkLab's default [A]: velocity first, then position with the new velocity, and the heel,
+  /// toe, knee and ankle dampers at the new velocity (implicit), so a standing walker rests.
+  kSemiImplicitEuler,
+  /// The paper's words read literally: every force at the step's start, position with the old
+  /// velocity. The contact dampers (2500 N s/m on a 1 kg foot) then sit at the method's stability
+  /// limit and the feet chatter (SPEC §1.5); kept to measure what that reading costs.
+  kExplicitEuler,
+};
+
 struct Params {
   BodySegment body{47.5, 0.316, 2.966};
   LimbSegment thigh{7.00, 0.430, 0.186, 0.134};
@@ -64,7 +75,8 @@ struct Params {
   JointLimit ankle_limit{-0.7853981633974483, 0.7853981633974483, 5.0, 0.25};
   ContactParams contact;
   double gravity = 9.81;       ///< [m/s²]
-  double time_step = 0.0002;   ///< [s] semi-implicit Euler step (paper §2.1: 0.0002 s)
+  double time_step = 0.0002;   ///< [s] integration step (paper §2.1: 0.0002 s)
+  Integrator integrator = Integrator::kSemiImplicitEuler;
 
   double total_mass() const { return body.mass + 2.0 * (thigh.mass + shank.mass + foot.mass); }
   /// Hip to sole with straight legs [m]: 0.928 for Table 1 (the paper's "leg length").

@@ -37,6 +37,8 @@ StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const M
   // explicit Euler's stability limit and make a standing walker chatter, so they are implicit:
   // with F = F_n - c v_{n+1} the step solves (M + h C) q̈ = f(q_n, q̇_n), C = Σ c jᵀ j over the
   // dampers that act (normal while the normal force is positive, tangential while sticking).
+  // Integrator::kExplicitEuler leaves every damper at the step's start velocity instead.
+  const bool implicit = params.integrator == Integrator::kSemiImplicitEuler;
   MassMatrix mass = compute_mass_matrix(params, kin);
   const double implicit_damping = params.time_step * params.contact.damping;
   const std::array<ContactMemory, kContactPoints> previous_contacts = state.contacts;
@@ -51,12 +53,13 @@ StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const M
     explicit_forces[point] = force;
     if (!memory.touching) continue;
     kin.add_contact_point_force(point, force, forces);
+    if (!implicit) continue;
     if (memory.normal_force > 0.0) mass.add_point_damping(kin, point, frame.normal, implicit_damping);
     if (!memory.sliding) mass.add_point_damping(kin, point, frame.tangent, implicit_damping);
   }
 
   // Knee and ankle motor dampers, implicit as the contact dampers: + h d eᵀe with e = ∂φ̇/∂q̇.
-  for (int leg = 0; leg < 2; ++leg)
+  for (int leg = 0; leg < 2 && implicit; ++leg)
     for (int joint : {kKnee, kAnkle}) {
       const int child = joint_child(joint, leg) - thigh_coordinate(leg);
       const double weight = params.time_step * motor.damping.at(joint, leg);
@@ -69,7 +72,7 @@ StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const M
   const Vec9 qdd = solve_accelerations(mass, forces);
   const Vec9 previous_qd = state.qd;
   const Vec9 qd = state.qd + params.time_step * qdd;
-  const Vec9 q = state.q + params.time_step * qd;
+  const Vec9 q = state.q + params.time_step * (implicit ? qd : previous_qd);
   if (!q.allFinite() || !qd.allFinite() || qd.cwiseAbs().maxCoeff() > kDivergenceSpeed) {
     state.contacts = previous_contacts;
     return StepStatus::kDiverged;
@@ -79,10 +82,11 @@ StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const M
   state.time += params.time_step;
   if (info) {
     info->kinematics = kin;
+    info->displacement_rates = implicit ? qd : previous_qd;
     info->limits = limits;
     for (int leg = 0; leg < 2; ++leg)
       for (int joint = 0; joint < 3; ++joint) {
-        const double rate = joint_rate(joint == kHip ? previous_qd : qd, joint, leg);
+        const double rate = joint_rate(joint == kHip || !implicit ? previous_qd : qd, joint, leg);
         info->applied.at(joint, leg) = motor.torque.at(joint, leg) - motor.damping.at(joint, leg) * rate;
       }
     // The implicit dampers act at the new velocity: F = F(v_n) - c (v_{n+1} - v_n) along each.
@@ -90,7 +94,7 @@ StepStatus step(const Params& params, const terrain::Terrain2D& terrain, const M
       const ContactMemory& memory = state.contacts[point];
       Vec2 force = explicit_forces[point];
       info->contact_tangents[point] = memory.touching ? frames[point].tangent : Vec2::Zero();
-      if (memory.touching) {
+      if (memory.touching && implicit) {
         const Vec2 change = kin.contact_point_velocity(point, qd) - kin.contact_point_velocity(point, previous_qd);
         const GroundFrame& frame = frames[point];
         if (memory.normal_force > 0.0) force -= params.contact.damping * change.dot(frame.normal) * frame.normal;

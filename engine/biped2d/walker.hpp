@@ -47,6 +47,9 @@ inline constexpr double kDivergenceSpeed = 100.0;
 struct StepInfo {
   Kinematics kinematics;  ///< at the state the step started from
   JointValues applied;    ///< motor torques as applied (knee and ankle damping at the new rates)
+  /// (q_{n+1} - q_n) / h: the new rates, or under Integrator::kExplicitEuler the old ones. A
+  /// force's work over the step is its generalised force times these, h.
+  Vec9 displacement_rates = Vec9::Zero();
   JointValues limits;     ///< soft joint-limit torques
   /// In: fill contact_forces (for an energy ledger; it costs about 7 % of a trial's step).
   bool with_contact_forces = false;

@@ -32,14 +32,28 @@ Json to_json(const biped2d::JointLimit& l) {
   return {{"min", l.min}, {"max", l.max}, {"stiffness", l.stiffness}, {"damping", l.damping}};
 }
 
+constexpr const char* kSemiImplicitEuler = "semi_implicit_euler";
+constexpr const char* kExplicitEuler = "explicit_euler";
+
+/// Optional, so that files written before it (checkpoints, batches) read as they were run.
+biped2d::Integrator integrator_from_json(const Field& root) {
+  if (!root.has("integrator")) return biped2d::Integrator::kSemiImplicitEuler;
+  const Field f = root["integrator"];
+  const std::string name = f.string();
+  if (name == kSemiImplicitEuler) return biped2d::Integrator::kSemiImplicitEuler;
+  if (name == kExplicitEuler) return biped2d::Integrator::kExplicitEuler;
+  f.fail("\"" + name + "\" is not an integrator (" + kSemiImplicitEuler + " or " + kExplicitEuler + ")");
+}
+
 }  // namespace
 
 biped2d::Params biped2d_params_from_json(const Field& root) {
-  root.only_keys({"description", "gravity", "time_step", "upper_body", "thigh", "shank", "foot",
-                  "joint_limits", "contact"});
+  root.only_keys({"description", "gravity", "time_step", "integrator", "upper_body", "thigh", "shank",
+                  "foot", "joint_limits", "contact"});
   biped2d::Params p;
   p.gravity = root["gravity"].number(0.0, 100.0);
   p.time_step = root["time_step"].number(1e-6, 0.01);
+  p.integrator = integrator_from_json(root);
 
   const Field body = root["upper_body"];
   body.only_keys({"mass", "com_above_hip", "inertia"});
@@ -73,6 +87,7 @@ Json to_json(const biped2d::Params& p) {
   return {
       {"gravity", p.gravity},
       {"time_step", p.time_step},
+      {"integrator", p.integrator == biped2d::Integrator::kExplicitEuler ? kExplicitEuler : kSemiImplicitEuler},
       {"upper_body", {{"mass", p.body.mass}, {"com_above_hip", p.body.com_distance}, {"inertia", p.body.inertia}}},
       {"thigh", to_json(p.thigh)},
       {"shank", to_json(p.shank)},

@@ -202,7 +202,7 @@ void Trial2D::account(const State& before) {
                       config_.budget_pools_motor_power;
   for (int leg = 0; leg < 2; ++leg)
     for (int joint = 0; joint < 3; ++joint) {
-      const double torque = info_.applied.at(joint, leg), rate = joint_rate(state_.qd, joint, leg);
+      const double torque = info_.applied.at(joint, leg), rate = joint_rate(info_.displacement_rates, joint, leg);
       motors_power += torque * rate;
       if (config_.budget_counts_work) {
         double torque_time = 0.0;  // reported per role below; the budget spends work instead
@@ -229,11 +229,11 @@ void Trial2D::account(const State& before) {
     if (pooled) result_.torque_cost += motors_power * h;
   }
 
-  // The ground's work over the step: force times the point's displacement, h v with v the new
-  // velocity through the step's Jacobian (semi-implicit Euler moves the points so).
+  // The ground's work over the step: force times the point's displacement, h v with v the rates
+  // that moved it (the new ones under semi-implicit Euler) through the step's Jacobian.
   for (int point = 0; point < biped2d::kContactPoints && config_.measure_contact_work; ++point) {
     const Vec2 force = info_.contact_forces[point];
-    const Vec2 velocity = info_.kinematics.contact_point_velocity(point, state_.qd);
+    const Vec2 velocity = info_.kinematics.contact_point_velocity(point, info_.displacement_rates);
     result_.contact_work[point] += force.dot(velocity) * h;
     const Vec2 tangent = info_.contact_tangents[point];
     result_.contact_work_tangential[point] += force.dot(tangent) * velocity.dot(tangent) * h;

@@ -76,6 +76,52 @@ TEST(Walker, HeldPostureSlidesDownTenDegreeSlopeWithLowFriction) {
   EXPECT_LT(slide_after(p, 10.0, 1.0), -0.05);
 }
 
+// In the air, with no torques, every segment falls alike in uniform gravity and the angles stay:
+// the hip's height after n steps is each integrator's sum of g h² k, k = 1..n (semi-implicit
+// Euler moves with the new velocity) or k = 0..n-1 (explicit Euler with the old).
+TEST(Walker, FreeFallFollowsEachIntegratorsDiscreteParabola) {
+  const auto terrain = terrain::Terrain2D::flat();
+  for (Integrator integrator : {Integrator::kSemiImplicitEuler, Integrator::kExplicitEuler}) {
+    Params p;
+    p.integrator = integrator;
+    State s = standing_state(p, terrain);
+    s.q[kHipY] += 1.0;
+    settle_contacts(p, terrain, s);
+    const State start = s;
+    const int n = 1000;
+    for (int i = 0; i < n; ++i) ASSERT_EQ(step(p, terrain, MotorCommand{}, s), StepStatus::kOk);
+    const double h = p.time_step;
+    const double steps_of_velocity = integrator == Integrator::kSemiImplicitEuler ? n * (n + 1) / 2.0 : n * (n - 1) / 2.0;
+    EXPECT_NEAR(start.q[kHipY] - s.q[kHipY], p.gravity * h * h * steps_of_velocity, 1e-9);
+    EXPECT_NEAR(s.qd[kHipY], -p.gravity * h * n, 1e-9);
+    for (int i = kBodyAngle; i < kCoordinates; ++i) EXPECT_NEAR(s.q[i], start.q[i], 1e-9) << i;
+  }
+}
+
+// SPEC §1.5: the heel and toe dampers sit at explicit Euler's stability limit. Held in its
+// posture on flat ground, the walker rests under WalkLab's semi-implicit step and its feet
+// chatter, leaving the ground again and again, under the paper's words read literally.
+TEST(Walker, ExplicitEulerMakesAStandingWalkersFeetChatter) {
+  const auto terrain = terrain::Terrain2D::flat();
+  auto touchdowns_after_settling = [&](Integrator integrator) {
+    Params p;
+    p.integrator = integrator;
+    const State posture = standing_state(p, terrain);
+    State s = posture;
+    int touchdowns = 0;
+    for (int i = 0; i < static_cast<int>(2.0 / p.time_step); ++i) {
+      const State before = s;
+      EXPECT_EQ(step(p, terrain, testing::hold_posture(posture, s, 2000.0, 40.0, 300.0, 10.0), s), StepStatus::kOk);
+      if (s.time < 0.5) continue;
+      for (int point = 0; point < kContactPoints; ++point)
+        touchdowns += !before.contacts[point].touching && s.contacts[point].touching;
+    }
+    return touchdowns;
+  };
+  EXPECT_EQ(touchdowns_after_settling(Integrator::kSemiImplicitEuler), 0);
+  EXPECT_GT(touchdowns_after_settling(Integrator::kExplicitEuler), 100);
+}
+
 TEST(Walker, DivergenceIsReportedAndLeavesTheStateFinite) {
   const Params p;
   const auto terrain = terrain::Terrain2D::flat();

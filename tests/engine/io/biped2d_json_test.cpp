@@ -50,6 +50,27 @@ TEST(Biped2DJson, BadFieldsNameFileFieldAndProblem) {
   EXPECT_EQ(params_error_of(j), "model.json: gravity: expected a number, found string");
 }
 
+TEST(Biped2DJson, IntegratorIsOptionalNamedAndRoundTrips) {
+  Json j = to_json(biped2d::Params{});
+  EXPECT_EQ(j["integrator"], "semi_implicit_euler");
+  j.erase("integrator");  // files written before the field read as they were run
+  EXPECT_EQ(biped2d_params_from_json(Field(j, "old.json")).integrator, biped2d::Integrator::kSemiImplicitEuler);
+  j["integrator"] = "explicit_euler";
+  const biped2d::Params explicit_euler = biped2d_params_from_json(Field(j, "x.json"));
+  EXPECT_EQ(explicit_euler.integrator, biped2d::Integrator::kExplicitEuler);
+  EXPECT_EQ(to_json(explicit_euler)["integrator"], "explicit_euler");
+  j["integrator"] = "rk4";
+  EXPECT_EQ(params_error_of(j),
+            "model.json: integrator: \"rk4\" is not an integrator (semi_implicit_euler or explicit_euler)");
+}
+
+TEST(Biped2DJson, BundledExplicitEulerModelDiffersOnlyInItsIntegrator) {
+  biped2d::Params p = load_biped2d_params(kModel.parent_path() / "biped2d-explicit-euler.json");
+  EXPECT_EQ(p.integrator, biped2d::Integrator::kExplicitEuler);
+  p.integrator = biped2d::Integrator::kSemiImplicitEuler;
+  EXPECT_EQ(to_json(p), to_json(biped2d::Params{}));
+}
+
 TEST(Biped2DJson, StateRoundTripAndUnknownName) {
   biped2d::State s;
   for (int i = 0; i < biped2d::kCoordinates; ++i) {
