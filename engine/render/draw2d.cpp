@@ -152,7 +152,7 @@ void draw_overlays(const Scene2D& scene, const Style2D& style, cv::Mat& image) {
   render::draw_overlays({scene.time, scene.distance, speed, scene.torque_cost, scene.torque_budget, scene.stance,
                          scene.controller_name, scene.status, scene.fell, scene.budget_counts_work,
                          scene.budget_counts_only_positive_work, scene.budget_pools_motor_power},
-                        {style.text, style.fell, style.budget_bar, style.walker.stance_leg}, image);
+                        {style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky}, image);
 }
 
 }  // namespace

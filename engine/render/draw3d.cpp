@@ -614,7 +614,7 @@ void draw_overlays(const Scene3D& scene, const Style3D& style, cv::Mat& image) {
                 printable(scene.time > 0.0 ? scene.distance / scene.time : 0.0));
   render::draw_overlays({scene.time, scene.distance, speed, scene.torque_cost, scene.torque_budget, scene.stance,
                          scene.controller_name, scene.status, scene.fell},
-                        {style.text, style.fell, style.budget_bar, style.walker.stance_leg}, image);
+                        {style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky_top}, image);
 }
 
 }  // namespace

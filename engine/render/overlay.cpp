@@ -28,13 +28,24 @@ double printable(double value, int decimals) {
   return std::abs(value) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : value;
 }
 
+namespace {
+// The text over a wider stroke of the halo's colour.
+void put_haloed_text(cv::Mat& image, const std::string& s, cv::Point origin, const TextStyle& style,
+                     const cv::Scalar& colour, const cv::Scalar& halo) {
+  TextStyle wide = style;
+  wide.thickness = 3 * style.thickness + 1;
+  put_text(image, s, origin, wide, halo);
+  put_text(image, s, origin, style, colour);
+}
+}  // namespace
+
 void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat& image) {
   const TextStyle text = text_style(image);
   const int margin = text.line_height / 2;
   int y = margin + text.line_height * 3 / 4;
   char line[160];
   auto next_line = [&](const std::string& s, const cv::Scalar& colour) {
-    put_text(image, s, {margin, y}, text, colour);
+    put_haloed_text(image, s, {margin, y}, text, colour, colours.halo);
     y += text.line_height;
   };
   std::snprintf(line, sizeof line, "t = %.2f s", o.time);
@@ -63,8 +74,9 @@ void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat&
   auto right_aligned = [&](const std::string& s, int row, const cv::Scalar& colour) {
     int baseline = 0;
     const cv::Size extent = cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, text.scale, text.thickness, &baseline);
-    put_text(image, s, {image.cols - margin - extent.width, margin + text.line_height * 3 / 4 + row * text.line_height},
-             text, colour);
+    put_haloed_text(image, s,
+                    {image.cols - margin - extent.width, margin + text.line_height * 3 / 4 + row * text.line_height},
+                    text, colour, colours.halo);
   };
   right_aligned(o.controller_name.empty() ? "(unnamed controller)" : o.controller_name, 0, colours.text);
   if (!o.status.empty()) right_aligned(o.status, 1, o.fell ? colours.fell : colours.text);

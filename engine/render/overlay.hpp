@@ -25,6 +25,9 @@ struct OverlayText {
 
 struct OverlayColours {
   cv::Scalar text, fell, budget_bar, stance_leg;
+  /// Drawn around every letter (the sky's colour): the text stays readable where the walker
+  /// passes behind it, as in a small video where the head reaches the budget's line.
+  cv::Scalar halo;
 };
 
 /// Text size and weight for an image: scale 0.6, 26-pixel lines at 720 rows, in proportion to

@@ -125,6 +125,30 @@ TEST(Draw, ImageIsNotBlank) {
   EXPECT_GT(non_sky_pixels(image(cv::Rect(0, 0, 200, 40)), options.style.sky), 100);
 }
 
+// Over the walker's dark ink (its head behind the budget's line in a small video) the text
+// is ringed with the sky's colour, and every line keeps a ring: none is swallowed.
+TEST(Overlays, TextOverTheWalkerIsRingedWithTheSky) {
+  const Style2D style;
+  const cv::Scalar ink = style.walker.body;
+  cv::Mat image(cv::Size(480, 270), CV_8UC3, ink);
+  OverlayText text;
+  text.speed = "speed 1.00 m/s (mean 1.00)";
+  text.torque_budget = 1000.0;
+  text.controller_name = "default";
+  text.status = "walking";
+  draw_overlays(text, {style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky}, image);
+  const TextStyle lines = text_style(image);
+  for (int row = 0; row < 4; ++row) {
+    const cv::Rect line(0, lines.line_height / 2 + row * lines.line_height, 240, lines.line_height);
+    const cv::Mat ring = image(line);
+    EXPECT_GT(ring.rows * ring.cols - non_sky_pixels(ring, style.sky), 50) << "line " << row;
+  }
+  // The right column too, and the rest of the frame is untouched.
+  const cv::Mat name = image(cv::Rect(380, 0, 100, 30));
+  EXPECT_GT(name.rows * name.cols - non_sky_pixels(name, style.sky), 30);
+  EXPECT_EQ(colour_distance(pixel_at(image, {240, 240}), ink), 0.0);
+}
+
 TEST(Draw, ImageChangesWhenTheWalkerMoves) {
   trial::Trial2D trial(kParams, kTerrain, bootstrap(), trial::TrialConfig{});
   DrawOptions options;
