@@ -25,7 +25,8 @@ struct JointValues {
 /// What the motors do in one step: at each joint τ = torque - damping · φ̇, acting +τ on the
 /// joint's child segment and -τ on its parent. The damping term is separate so that the step can
 /// treat it implicitly at the knees and ankles (φ̇ at the end of the step): a foot weighs 1 kg,
-/// and an explicit ankle damper above about 30 N m s/rad makes it diverge at h = 0.2 ms. Hip
+/// and an explicit ankle damper above about 30 N m s/rad makes it diverge at h = 0.2 ms, as it
+/// does under Integrator::kExplicitEuler, which keeps every damper explicit. Hip
 /// damping is applied explicitly (its segments are heavy, and an implicit hip damper would couple
 /// the upper body with both legs). Joint limits and contacts are added by the model.
 struct MotorCommand {
@@ -39,14 +40,15 @@ enum class StepStatus { kOk, kDiverged };
 /// joint at 100 rad/s, but evolved negative damping blows up through it within milliseconds.
 inline constexpr double kDivergenceSpeed = 100.0;
 
-/// Advances `state` by params.time_step with semi-implicit Euler (velocity first, then position
-/// with the new velocity; SPEC §1.5). `external` adds generalised forces (perturbations) when not
+/// Advances `state` by params.time_step with params.integrator: semi-implicit Euler (velocity
+/// first, then position with the new velocity; SPEC §1.5) or explicit Euler. `external` adds generalised forces (perturbations) when not
 /// null. Returns kDiverged, and leaves the state as it was, if the new state is not finite or a
 /// speed exceeds kDivergenceSpeed. Allocates nothing.
 /// What a step computed on the way, for bookkeeping without recomputing it.
 struct StepInfo {
   Kinematics kinematics;  ///< at the state the step started from
-  JointValues applied;    ///< motor torques as applied (knee and ankle damping at the new rates)
+  /// Motor torques as applied: knee and ankle damping at the new rates (explicit Euler: the old).
+  JointValues applied;
   /// (q_{n+1} - q_n) / h: the new rates, or under Integrator::kExplicitEuler the old ones. A
   /// force's work over the step is its generalised force times these, h.
   Vec9 displacement_rates = Vec9::Zero();
@@ -54,7 +56,8 @@ struct StepInfo {
   /// In: fill contact_forces (for an energy ledger; it costs about 7 % of a trial's step).
   bool with_contact_forces = false;
   /// [N] the force each heel and toe point felt over the step (ContactPointId), its implicit
-  /// dampers' share at the new velocity included; zero off the ground.
+  /// dampers' share at the new velocity included (explicit Euler: all at the old); zero off the
+  /// ground.
   std::array<Vec2, kContactPoints> contact_forces{};
   /// The ground's unit tangent under each point that touched (contact.hpp's frame), zero off the
   /// ground: splits the ground's work into its normal and tangential parts.

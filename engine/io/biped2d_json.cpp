@@ -42,7 +42,7 @@ biped2d::Integrator integrator_from_json(const Field& root) {
   const std::string name = f.string();
   if (name == kSemiImplicitEuler) return biped2d::Integrator::kSemiImplicitEuler;
   if (name == kExplicitEuler) return biped2d::Integrator::kExplicitEuler;
-  f.fail("\"" + name + "\" is not an integrator (" + kSemiImplicitEuler + " or " + kExplicitEuler + ")");
+  f.fail("unknown integrator \"" + name + "\" (expected " + kSemiImplicitEuler + " or " + kExplicitEuler + ")");
 }
 
 }  // namespace

@@ -100,7 +100,9 @@ TEST(Walker, FreeFallFollowsEachIntegratorsDiscreteParabola) {
 
 // SPEC §1.5: the heel and toe dampers sit at explicit Euler's stability limit. Held in its
 // posture on flat ground, the walker rests under WalkLab's semi-implicit step and its feet
-// chatter, leaving the ground again and again, under the paper's words read literally.
+// chatter, leaving the ground again and again, under the paper's words read literally. The
+// ankles are held softly (300 N m/rad, 10 N m s/rad): an explicit ankle damper of the usual
+// 300 N m s/rad would make the foot diverge instead (MotorCommand).
 TEST(Walker, ExplicitEulerMakesAStandingWalkersFeetChatter) {
   const auto terrain = terrain::Terrain2D::flat();
   auto touchdowns_after_settling = [&](Integrator integrator) {
@@ -111,7 +113,10 @@ TEST(Walker, ExplicitEulerMakesAStandingWalkersFeetChatter) {
     int touchdowns = 0;
     for (int i = 0; i < static_cast<int>(2.0 / p.time_step); ++i) {
       const State before = s;
-      EXPECT_EQ(step(p, terrain, testing::hold_posture(posture, s, 2000.0, 40.0, 300.0, 10.0), s), StepStatus::kOk);
+      if (step(p, terrain, testing::hold_posture(posture, s, 2000.0, 40.0, 300.0, 10.0), s) != StepStatus::kOk) {
+        ADD_FAILURE() << "diverged at " << s.time << " s";
+        return -1;
+      }
       if (s.time < 0.5) continue;
       for (int point = 0; point < kContactPoints; ++point)
         touchdowns += !before.contacts[point].touching && s.contacts[point].touching;
@@ -120,6 +125,30 @@ TEST(Walker, ExplicitEulerMakesAStandingWalkersFeetChatter) {
   };
   EXPECT_EQ(touchdowns_after_settling(Integrator::kSemiImplicitEuler), 0);
   EXPECT_GT(touchdowns_after_settling(Integrator::kExplicitEuler), 100);
+}
+
+// A step reports the rates that moved the coordinates, the ones a trial counts work at: the
+// new under semi-implicit Euler, the old under explicit (so W⁺ is τ Δφ under either).
+TEST(Walker, DisplacementRatesAreTheCoordinatesChangeOverTheStep) {
+  Rng rng(27);
+  const auto terrain = terrain::Terrain2D::flat();
+  for (Integrator integrator : {Integrator::kSemiImplicitEuler, Integrator::kExplicitEuler}) {
+    Params p;
+    p.integrator = integrator;
+    State s = testing::random_state(rng);
+    s.q[kHipY] = 0.93;  // a foot or two on the ground
+    settle_contacts(p, terrain, s);
+    MotorCommand command;
+    command.torque.knee = {20.0, -15.0};
+    command.damping.ankle = {5.0, 5.0};
+    StepInfo info;
+    const State before = s;
+    ASSERT_EQ(step(p, terrain, command, s, nullptr, &info), StepStatus::kOk);
+    const Vec9 moved = (s.q - before.q) / p.time_step;
+    EXPECT_LT((info.displacement_rates - moved).cwiseAbs().maxCoeff(), 1e-9);
+    const Vec9& expected = integrator == Integrator::kSemiImplicitEuler ? s.qd : before.qd;
+    EXPECT_EQ(info.displacement_rates, expected);
+  }
 }
 
 TEST(Walker, DivergenceIsReportedAndLeavesTheStateFinite) {

@@ -61,7 +61,7 @@ TEST(Biped2DJson, IntegratorIsOptionalNamedAndRoundTrips) {
   EXPECT_EQ(to_json(explicit_euler)["integrator"], "explicit_euler");
   j["integrator"] = "rk4";
   EXPECT_EQ(params_error_of(j),
-            "model.json: integrator: \"rk4\" is not an integrator (semi_implicit_euler or explicit_euler)");
+            "model.json: integrator: unknown integrator \"rk4\" (expected semi_implicit_euler or explicit_euler)");
 }
 
 TEST(Biped2DJson, BundledExplicitEulerModelDiffersOnlyInItsIntegrator) {

@@ -93,6 +93,30 @@ TEST(Trial2D, MotorCostsAddUpAndShowWhichLimitCarries) {
   EXPECT_EQ(with_limits.distance, r.distance);
 }
 
+// W⁺ is each motor's τ Δφ over a step, Δφ what the step moved the joint, under either integrator:
+// under explicit Euler the joints move at the step's old rates, not its new ones.
+TEST(Trial2D, MotorWorkIsTorqueTimesTheStepsJointDisplacement) {
+  const control::Controller c = io::load_controller(WALKLAB_ASSET_DIR "/controllers/fil-cmaes.json");
+  for (biped2d::Integrator integrator : {biped2d::Integrator::kSemiImplicitEuler, biped2d::Integrator::kExplicitEuler}) {
+    biped2d::Params p;
+    p.integrator = integrator;
+    Trial2D trial(p, kFlat, c, TrialConfig{});
+    double positive_work = 0.0;
+    for (int i = 0; i < 2500 && !trial.finished(); ++i) {
+      const State before = trial.state();
+      trial.step();
+      for (int leg = 0; leg < 2; ++leg)
+        for (int joint = 0; joint < 3; ++joint) {
+          const double moved = biped2d::joint_angle(trial.state().q, joint, leg) - biped2d::joint_angle(before.q, joint, leg);
+          positive_work += std::max(0.0, trial.last_step().applied.at(joint, leg) * moved);
+        }
+    }
+    ASSERT_FALSE(trial.finished());
+    EXPECT_GT(positive_work, 10.0);
+    EXPECT_NEAR(trial.result().positive_work, positive_work, 1e-9 * positive_work);
+  }
+}
+
 // The work budget (paper §4's variant): the budget spends Σ ∫|τ φ̇| dt, which per joint and instant
 // is 2 max(0, τ φ̇) - τ φ̇, so it must equal twice the motors' positive work less their net work;
 // the walk itself is the torque-budget walk until the budget binds, and a small budget ends it.
