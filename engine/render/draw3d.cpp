@@ -607,14 +607,19 @@ void draw_pushes(const Scene3D& scene, const View& view, const Style3D& style, d
   }
 }
 
-// The shared overlays (overlay.hpp); the 3D scene has no current speed, so the mean.
+// The shared overlays (overlay.hpp); the 3D scene has no current speed, so the mean. The halo
+// takes the top-left corner's colour: the sky is a gradient (the ground, looking down steeply),
+// and the corner, under the text's margin, is what the text stands on.
 void draw_overlays(const Scene3D& scene, const Style3D& style, cv::Mat& image) {
+  const cv::Vec3b corner = image.at<cv::Vec3b>(0, 0);
   char speed[96];
   std::snprintf(speed, sizeof speed, "mean speed %.2f m/s",
                 printable(scene.time > 0.0 ? scene.distance / scene.time : 0.0));
   render::draw_overlays({scene.time, scene.distance, speed, scene.torque_cost, scene.torque_budget, scene.stance,
                          scene.controller_name, scene.status, scene.fell},
-                        {style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky_top}, image);
+                        {style.text, style.fell, style.budget_bar, style.walker.stance_leg,
+                         cv::Scalar(corner[0], corner[1], corner[2])},
+                        image);
 }
 
 }  // namespace

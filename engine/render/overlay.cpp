@@ -63,6 +63,7 @@ void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat&
   const int bar_height = std::max(4, text.line_height / 3);
   const cv::Rect bar(margin, y - text.line_height * 3 / 5, bar_width, bar_height);
   const double fraction = o.torque_budget > 0.0 ? left / o.torque_budget : 0.0;
+  cv::rectangle(image, bar, colours.halo, 3);  // the ring, as the letters'
   cv::rectangle(image, cv::Rect(bar.x, bar.y, static_cast<int>(bar.width * fraction), bar.height),
                 colours.budget_bar, cv::FILLED);
   cv::rectangle(image, bar, colours.text, 1);

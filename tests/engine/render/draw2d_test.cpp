@@ -136,12 +136,17 @@ TEST(Overlays, TextOverTheWalkerIsRingedWithTheSky) {
   text.torque_budget = 1000.0;
   text.controller_name = "default";
   text.status = "walking";
-  draw_overlays(text, {style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky}, image);
+  const OverlayColours colours{style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky};
+  draw_overlays(text, colours, image);
+  cv::Mat on_sky(image.size(), CV_8UC3, style.sky);
+  draw_overlays(text, colours, on_sky);
   const TextStyle lines = text_style(image);
   for (int row = 0; row < 4; ++row) {
     const cv::Rect line(0, lines.line_height / 2 + row * lines.line_height, 240, lines.line_height);
     const cv::Mat ring = image(line);
     EXPECT_GT(ring.rows * ring.cols - non_sky_pixels(ring, style.sky), 50) << "line " << row;
+    // On the sky the ring is invisible and the letters alone show: the ring is under them.
+    EXPECT_GT(non_sky_pixels(on_sky(line), style.sky), 50) << "line " << row << ": the text over its ring";
   }
   // The right column too, and the rest of the frame is untouched.
   const cv::Mat name = image(cv::Rect(380, 0, 100, 30));
