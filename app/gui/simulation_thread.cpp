@@ -144,7 +144,8 @@ void SimulationThread::reset_ghost(const GhostSample* from) {
   if (from) {
     trial::TrialConfig rest = config;
     rest.torque_budget = std::max(1e-9, config.torque_budget - from->torque_cost);
-    ghost_trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, *ghost_controller_, rest, from->state);
+    ghost_trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, *ghost_controller_, rest, from->state,
+                                                    trial::StartContacts::kRecorded);
     ghost_before_ = {{0.0, from->distance, from->torque_cost, from->positive_work}, from->end, from->fall_reason};
   } else {
     ghost_trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, *ghost_controller_, config);
@@ -172,7 +173,9 @@ void SimulationThread::reset_trial(std::optional<biped2d::State> from, double sp
   if (from) {
     // A branch continues the trial it came from: the budget it has not yet spent.
     config.torque_budget = std::max(1e-9, config_.torque_budget - spent);
-    trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, controller_, config, *from);
+    // Its contacts as recorded: the stance foot's anchors and forces go on, not re-settled.
+    trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, controller_, config, *from,
+                                              trial::StartContacts::kRecorded);
   } else {
     trial_ = std::make_unique<trial::Trial2D>(params_, *terrain_, controller_, config);
     reset_ghost();  // before the first sample, which records the ghost's start too

@@ -130,9 +130,10 @@ Trial2D::Trial2D(const Params& params, const terrain::Terrain2D& terrain,
 }
 
 Trial2D::Trial2D(const Params& params, const terrain::Terrain2D& terrain,
-                 const control::Controller& controller, const TrialConfig& config, State initial)
+                 const control::Controller& controller, const TrialConfig& config, State initial,
+                 StartContacts contacts)
     : params_(params), terrain_(terrain), controller_(controller), config_(config), state_(initial) {
-  settle_contacts(params_, terrain_, state_);
+  if (contacts == StartContacts::kSettled) settle_contacts(params_, terrain_, state_);
   stance_.update(params_, state_);
   start_x_ = state_.q[kHipX];
   info_.kinematics = compute_kinematics(params_, state_.q);

@@ -330,20 +330,31 @@ inline void end_after_step(FallReason fall, double time, double time_step, const
   }
 }
 
+/// How a trial started from a given state takes that state's heel and toe contacts.
+enum class StartContacts {
+  /// Settled where they are, anchored afresh (biped2d::settle_contacts): a state put on the
+  /// ground by hand or read from a file.
+  kSettled,
+  /// As the state recorded them, the sticking points' anchors and the last forces included: a
+  /// state taken from a running trial (the desktop's Branch here) goes on as that trial would.
+  kRecorded,
+};
+
 class Trial2D {
  public:
   /// `params` and `terrain` must outlive the trial; the controller is copied. Starts from the
   /// static stance of `config`.
   Trial2D(const biped2d::Params& params, const terrain::Terrain2D& terrain,
           const control::Controller& controller, const TrialConfig& config);
-  /// Starts from a given state instead (its contacts are settled onto the terrain).
+  /// Starts from a given state instead, its contacts as `contacts` says.
   Trial2D(const biped2d::Params& params, const terrain::Terrain2D& terrain,
-          const control::Controller& controller, const TrialConfig& config, biped2d::State initial);
+          const control::Controller& controller, const TrialConfig& config, biped2d::State initial,
+          StartContacts contacts = StartContacts::kSettled);
   // A temporary model or terrain would dangle: refused at compile time.
   Trial2D(biped2d::Params&&, const terrain::Terrain2D&, const control::Controller&,
-          const TrialConfig&, biped2d::State = {}) = delete;
+          const TrialConfig&, biped2d::State = {}, StartContacts = StartContacts::kSettled) = delete;
   Trial2D(const biped2d::Params&, terrain::Terrain2D&&, const control::Controller&,
-          const TrialConfig&, biped2d::State = {}) = delete;
+          const TrialConfig&, biped2d::State = {}, StartContacts = StartContacts::kSettled) = delete;
 
   /// One integration step; does nothing once finished. `external` adds generalised forces.
   void step(const biped2d::Vec9* external = nullptr);

@@ -386,9 +386,11 @@ TEST(LiveSim, SeekAndBranchFromAnotherThreadCutTheHistory) {
   ASSERT_GT(sample->state.time, 0.0);
   EXPECT_DOUBLE_EQ(s->scene.mean_speed, sample->distance / sample->state.time);
   double carried = 0.0;
+  std::array<biped2d::Vec2, 4> replayed_forces;
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(s->scene.contacts[i].touching, sample->state.contacts[i].touching) << i;
     carried += s->scene.contacts[i].force.y();
+    replayed_forces[i] = s->scene.contacts[i].force;
   }
   EXPECT_GT(carried, 100.0);  // the walker stands on the ground
 
@@ -400,6 +402,11 @@ TEST(LiveSim, SeekAndBranchFromAnotherThreadCutTheHistory) {
   EXPECT_GT(s->history_epoch, s0->history_epoch);
   EXPECT_EQ(s->state.time, sample->state.time);
   EXPECT_EQ(s->trial_revision, s0->trial_revision + 1);
+  // Branched, before a step: the moment's contacts and forces, not contacts settled afresh.
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(s->state.contacts[i].anchor_x, sample->state.contacts[i].anchor_x) << i;
+    EXPECT_EQ(s->scene.contacts[i].force, replayed_forces[i]) << i;
+  }
 
   seq = sim.post(cmd::Step{10});
   ASSERT_TRUE(sim.wait_applied(seq, kWait));

@@ -93,6 +93,32 @@ TEST(Trial2D, MotorCostsAddUpAndShowWhichLimitCarries) {
   EXPECT_EQ(with_limits.distance, r.distance);
 }
 
+// A trial started from a running trial's state with its contacts as recorded walks on exactly
+// as the running one does (the desktop's Branch here); settled afresh, the sticking feet lose
+// their anchors' pull and the walk goes another way.
+TEST(Trial2D, AStartFromARecordedStateWithItsContactsGoesOnAsTheTrialDid) {
+  const control::Controller c = io::load_controller(WALKLAB_ASSET_DIR "/controllers/default.json");
+  const terrain::Terrain2D terrain = terrain::make_rough_terrain(2);
+  TrialConfig config;
+  config.torque_budget = 1e6;
+  Trial2D original(kParams, terrain, c, config);
+  for (int i = 0; i < 4000; ++i) original.step();  // 0.8 s: a foot on the ground, sticking
+  const State moment = original.state();
+  ASSERT_TRUE(moment.foot_touching(biped2d::kRight) || moment.foot_touching(biped2d::kLeft));
+  Trial2D recorded(kParams, terrain, c, config, moment, StartContacts::kRecorded);
+  Trial2D settled(kParams, terrain, c, config, moment, StartContacts::kSettled);
+  EXPECT_EQ(recorded.state().contacts[0].normal_force, moment.contacts[0].normal_force);
+  for (int i = 0; i < 2500; ++i) {
+    original.step();
+    recorded.step();
+    settled.step();
+  }
+  ASSERT_FALSE(original.finished());
+  EXPECT_EQ(recorded.state().q, original.state().q);
+  EXPECT_EQ(recorded.state().qd, original.state().qd);
+  EXPECT_NE(settled.state().q, original.state().q);
+}
+
 // W⁺ is each motor's τ Δφ over a step, Δφ what the step moved the joint, under either integrator:
 // under explicit Euler the joints move at the step's old rates, not its new ones.
 TEST(Trial2D, MotorWorkIsTorqueTimesTheStepsJointDisplacement) {
