@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QResizeEvent>
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -295,6 +296,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   split_->setStretchFactor(0, 3);
   split_->setStretchFactor(1, 2);
   split_->setChildrenCollapsible(false);
+  split_->installEventFilter(this);  // resizeEvent's width before a resize
   setCentralWidget(split_);
 
   playback_ = new widgets::PlaybackBar(this);
@@ -1459,6 +1461,29 @@ bool MainWindow::may_drop_edits() {
     default:
       return false;
   }
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  // Before the splitter shares out its new width: the side's width as it was.
+  if (watched == split_ && event->type() == QEvent::Resize && split_->count() == 2)
+    side_width_before_resize_ = split_->sizes().value(1);
+  return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* e) {
+  QMainWindow::resizeEvent(e);
+  // The splitter shares a change of width by its stretch factors, 3 : 2, so a window made
+  // narrower would hide the matrix's last columns behind a scroll bar while the scene still had
+  // width to give. Give the side what it lost back from the scene, up to the matrix's whole
+  // width (a side dragged narrower stays so) and down to what the scene keeps when the window
+  // is laid out (600 px; 480 for the 3D walker's wider matrix, as set_2d_tools_enabled does).
+  if (!split_ || e->size().width() >= e->oldSize().width() || e->oldSize().width() <= 0) return;
+  const QList<int> sizes = split_->sizes();
+  if (sizes.size() != 2 || side_width_before_resize_ <= 0) return;
+  const int need = matrix_->minimumSizeHint().width() + kSidePanelMargins;
+  const int scene_keeps = is_3d() ? 480 : 600;
+  const int give = std::min({side_width_before_resize_ - sizes[1], need - sizes[1], sizes[0] - scene_keeps});
+  if (give > 0) split_->setSizes({sizes[0] - give, sizes[1] + give});
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

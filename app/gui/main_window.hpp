@@ -170,6 +170,10 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent*) override;
+  /// A narrower window takes from the scene first what the matrix needs to stay whole.
+  void resizeEvent(QResizeEvent*) override;
+  /// Notes the side's width as a resize of the splitter begins (for resizeEvent).
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void build_menus();
@@ -267,6 +271,7 @@ class MainWindow : public QMainWindow {
   QTabWidget* bottom_tabs_;
   QSplitter* split_ = nullptr;  ///< the scene and bottom tabs | the side tabs
   QSplitter* scene_split_ = nullptr;  ///< the scene over the bottom tabs (kept between sessions)
+  int side_width_before_resize_ = 0;  ///< the side tabs' width as the splitter's last resize began
   QList<int> split_sizes_2d_;   ///< the split as it was before the 3D walker widened the side
   /// The side tabs' frame, scroll bar and group box around the matrix [px].
   static constexpr int kSidePanelMargins = 64;

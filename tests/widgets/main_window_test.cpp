@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStackedWidget>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -1147,6 +1148,26 @@ void MainWindowTest::window_fits_a_small_screen() {
   fits("3D");
   w->resize(screen);
   QTRY_VERIFY(w->width() <= screen.width() && w->height() <= screen.height());
+}
+
+// Made narrower, the window takes the width from the scene first: the side panel keeps the
+// matrix's whole width where the scene has more than 600 px to give (the splitter alone would
+// take two fifths from the side and hide its last columns).
+void MainWindowTest::a_narrower_window_keeps_the_matrix_whole() {
+  auto w = make_window();
+  w->resize(1580, 960);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  const int need = w->matrix()->minimumSizeHint().width();
+  QTRY_VERIFY(w->side_tabs()->width() >= need);
+  const int side_before = w->side_tabs()->width();
+  w->resize(1280, 720);
+  QTRY_COMPARE(w->width(), 1280);
+  QCoreApplication::processEvents();
+  QVERIFY2(w->side_tabs()->width() >= need,
+           qPrintable(QStringLiteral("side %1 px, the matrix needs %2").arg(w->side_tabs()->width()).arg(need)));
+  QVERIFY(w->side_tabs()->width() <= side_before);  // given back what it lost, no more
+  QVERIFY(w->scene_stack()->width() >= 600);
 }
 
 }  // namespace walklab::test

@@ -30,6 +30,7 @@ class MainWindowTest : public QObject {
   void step_chart_numbers_the_newest_steps();
   void trial_rules_set_the_budget_and_the_falls();
   void window_fits_a_small_screen();
+  void a_narrower_window_keeps_the_matrix_whole();
 };
 
 }  // namespace walklab::test
