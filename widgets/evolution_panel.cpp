@@ -364,18 +364,25 @@ void EvolutionPanel::show_dropped_links() {
   // The links of the live walker outside the chosen topology's mask, when the run's bootstrap
   // sets its links to that mask (control::bootstrap_keeps_links; the start named by its links,
   // as MainWindow::launch_run names it): an LPD run keeps the local links alone.
+  // A FIL run from a FIL walker pruned by hand switches its pruned links back on: said too.
   const auto topology = static_cast<control::Topology>(topology_->currentData().toInt());
-  const int dropped = live_walker_ && from_current_->isChecked()
-                          ? control::links_dropped_by_bootstrap(*live_walker_, topology)
-                          : 0;
-  dropped_links_->setText(dropped == 0 ? QString()
-                                       : tr("The live walker is %1 with %2 links: run as %3, it "
-                                            "starts with %4 of them switched off.")
-                                             .arg(QString::fromStdString(control::to_string(live_walker_->topology)))
-                                             .arg(live_walker_->connection_count())
-                                             .arg(topology_->currentText())
-                                             .arg(dropped));
-  dropped_links_->setVisible(dropped > 0 && !three_d_);
+  const bool from_live = live_walker_ && from_current_->isChecked();
+  const int dropped = from_live ? control::links_dropped_by_bootstrap(*live_walker_, topology) : 0;
+  const int added = from_live ? control::links_added_by_bootstrap(*live_walker_, topology) : 0;
+  QString change;
+  if (dropped > 0 && added > 0)
+    change = tr("%1 of them switched off and %2 more switched on at weight 0").arg(dropped).arg(added);
+  else if (dropped > 0)
+    change = tr("%1 of them switched off").arg(dropped);
+  else if (added > 0)
+    change = tr("%1 more switched on at weight 0").arg(added);
+  dropped_links_->setText(change.isEmpty() ? QString()
+                                           : tr("The live walker is %1 with %2 links: run as %3, it starts with %4.")
+                                                 .arg(QString::fromStdString(control::to_string(live_walker_->topology)))
+                                                 .arg(live_walker_->connection_count())
+                                                 .arg(topology_->currentText())
+                                                 .arg(change));
+  dropped_links_->setVisible(!change.isEmpty() && !three_d_);
 }
 
 void EvolutionPanel::set_three_d(bool three_d) {

@@ -85,7 +85,8 @@ class EvolutionPanel : public QWidget {
   /// one of the field's, so that a run does not quietly drop its links; a chosen topology that
   /// would switch off links it uses is said under the checkbox.
   void set_live_walker(const control::Controller& controller, bool take_topology);
-  /// The warning under "from the current controller"; empty when nothing is dropped.
+  /// The warning under "from the current controller": links the run's start switches off or on
+  /// (a hand-pruned link back on in a FIL run); empty when it keeps the walker's links.
   QString dropped_links_text() const;
   FitnessChart* chart() const { return chart_; }
   QPushButton* start_button() const { return start_; }

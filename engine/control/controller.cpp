@@ -163,14 +163,27 @@ std::string describe_edits(const Controller& before, const Controller& after, in
   return words;
 }
 
-int links_dropped_by_bootstrap(const Controller& seed, Topology run) {
+namespace {
+// The seed's links that `run`'s mask does not have (`switched_on` false), or the mask's links
+// the seed does not have (true), when its bootstrap sets the links to the mask.
+int links_changed_by_bootstrap(const Controller& seed, Topology run, bool switched_on) {
   if (seed.model != "2d" || bootstrap_keeps_links(topology_of_links(seed), run)) return 0;
-  int dropped = 0;
+  int changed = 0;
   for (int n = 0; n < seed.network_count; ++n) {
     const Mask allowed = topology_mask_2d(run, n);
-    for (int i = 0; i < seed.input_count; ++i) dropped += seed.networks[n].mask[i] && !allowed[i];
+    for (int i = 0; i < seed.input_count; ++i)
+      changed += switched_on ? allowed[i] && !seed.networks[n].mask[i] : seed.networks[n].mask[i] && !allowed[i];
   }
-  return dropped;
+  return changed;
+}
+}  // namespace
+
+int links_dropped_by_bootstrap(const Controller& seed, Topology run) {
+  return links_changed_by_bootstrap(seed, run, false);
+}
+
+int links_added_by_bootstrap(const Controller& seed, Topology run) {
+  return links_changed_by_bootstrap(seed, run, true);
 }
 
 std::string why_not_comparable(const Controller& here, const Controller& there) {

@@ -140,6 +140,9 @@ inline bool bootstrap_keeps_links(Topology start, Topology run) {
 /// SIL keeps the local links alone. The seed is named by its links (topology_of_links), as a
 /// file saved from the desktop names it.
 int links_dropped_by_bootstrap(const Controller& seed, Topology run);
+/// The other side of it: the links of `run`'s mask the seed lacks, which its bootstrap switches
+/// on at weight 0 (a FIL run from an LPD walker, §2.7.4, or from a FIL walker pruned by hand).
+int links_added_by_bootstrap(const Controller& seed, Topology run);
 
 /// Whether every network's links are what `c.topology` names: LPD and FIL have fixed masks (for
 /// the controller's model), SIL and RSIL any (an RSIL's come from a survival analysis, §2.7.5).

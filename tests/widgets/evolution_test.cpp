@@ -325,6 +325,15 @@ void EvolutionTest::topology_follows_the_walker_and_dropped_links_are_said() {
   s.topology = control::Topology::kFIL;
   panel->set_settings(s);
   QVERIFY(panel->dropped_links_text().isEmpty());
+  // A link pruned by hand: a FIL run would switch it back on, and says so.
+  QVERIFY(w->controller_model().set_link(control::biped2d_inputs::kStanceAnkleNetwork,
+                                         control::biped2d_inputs::kInterLegAngle, false));
+  QTRY_VERIFY2(panel->dropped_links_text().contains(QStringLiteral("1 more switched on at weight 0")),
+               qPrintable(panel->dropped_links_text()));
+  QCOMPARE(panel->settings().topology, control::Topology::kFIL);  // the edit kept the choice
+  QVERIFY(w->controller_model().set_link(control::biped2d_inputs::kStanceAnkleNetwork,
+                                         control::biped2d_inputs::kInterLegAngle, true));
+  QTRY_VERIFY(panel->dropped_links_text().isEmpty());
   // Not from the live walker: nothing is dropped.
   s.topology = control::Topology::kLPD;
   s.from_current = false;

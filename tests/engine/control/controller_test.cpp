@@ -235,6 +235,13 @@ TEST(Controller, LinksDroppedByBootstrapAreThoseOutsideTheRunsMask) {
   hand_pruned.networks[0].mask[in::kSwingKneeRate] = false;  // a SIL now, by its links
   EXPECT_EQ(links_dropped_by_bootstrap(hand_pruned, Topology::kSIL), 0);
   EXPECT_EQ(links_dropped_by_bootstrap(hand_pruned, Topology::kLPD), 77);
+  // And the links it switches on: FIL from LPD (§2.7.4) the 78, from the hand-pruned FIL its
+  // one pruned link; none where the seed's links are kept or already the mask's.
+  EXPECT_EQ(links_added_by_bootstrap(lpd, Topology::kFIL), 78);
+  EXPECT_EQ(links_added_by_bootstrap(hand_pruned, Topology::kFIL), 1);
+  EXPECT_EQ(links_added_by_bootstrap(hand_pruned, Topology::kSIL), 0);
+  EXPECT_EQ(links_added_by_bootstrap(fil, Topology::kFIL), 0);
+  EXPECT_EQ(links_added_by_bootstrap(fil, Topology::kLPD), 0);
 }
 
 // A hand-edited walker keeps its source's run (seed, generation) and history in the note; the
