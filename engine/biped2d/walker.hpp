@@ -26,9 +26,9 @@ struct JointValues {
 /// joint's child segment and -τ on its parent. The damping term is separate so that the step can
 /// treat it implicitly at the knees and ankles (φ̇ at the end of the step): a foot weighs 1 kg,
 /// and an explicit ankle damper above about 30 N m s/rad makes it diverge at h = 0.2 ms, as it
-/// does under Integrator::kExplicitEuler, which keeps every damper explicit. Hip
-/// damping is applied explicitly (its segments are heavy, and an implicit hip damper would couple
-/// the upper body with both legs). Joint limits and contacts are added by the model.
+/// does under Integrator::kExplicitEuler, which keeps every damper explicit. Hip damping is
+/// applied explicitly (its segments are heavy, and an implicit hip damper would couple the upper
+/// body with both legs). Joint limits and contacts are added by the model.
 struct MotorCommand {
   JointValues torque;
   JointValues damping;
@@ -41,9 +41,9 @@ enum class StepStatus { kOk, kDiverged };
 inline constexpr double kDivergenceSpeed = 100.0;
 
 /// Advances `state` by params.time_step with params.integrator: semi-implicit Euler (velocity
-/// first, then position with the new velocity; SPEC §1.5) or explicit Euler. `external` adds generalised forces (perturbations) when not
-/// null. Returns kDiverged, and leaves the state as it was, if the new state is not finite or a
-/// speed exceeds kDivergenceSpeed. Allocates nothing.
+/// first, then position with the new velocity; SPEC §1.5) or explicit Euler. `external` adds
+/// generalised forces (perturbations) when not null. Returns kDiverged, and leaves the state as
+/// it was, if the new state is not finite or a speed exceeds kDivergenceSpeed. Allocates nothing.
 /// What a step computed on the way, for bookkeeping without recomputing it.
 struct StepInfo {
   Kinematics kinematics;  ///< at the state the step started from
