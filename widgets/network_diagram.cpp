@@ -102,12 +102,33 @@ NetworkDiagram::Geometry NetworkDiagram::geometry() const {
   g.label_w = fm.horizontalAdvance(QStringLiteral("φk,st′ ")) + 8;
   g.top = fm.height() + 14;
   g.bottom = height() - fm.height() - 10.0;  // the scale's caption goes under the drawing
-  g.x_in = g.margin + g.label_w;
-  g.x_sum = width() * 0.62;
-  g.x_out = width() - g.margin - fm.horizontalAdvance(QStringLiteral("stance ankle")) - 16;
   g.in_step = (g.bottom - g.top) / std::max(1, c.input_count);
   g.net_step = (g.bottom - g.top) / std::max(1, c.network_count);
+  // A label may span as many rows as there are columns: the fewest columns that fit the font.
+  const double rows_needed = fm.height() / std::max(1e-9, g.in_step);
+  g.label_columns = std::clamp(static_cast<int>(std::ceil(rows_needed - 1e-9)), 1, 3);
+  g.label_scale = std::min(1.0, g.label_columns / rows_needed);
+  g.x_in = g.margin + g.label_columns * g.label_w;
+  g.x_sum = width() * 0.62;
+  g.x_out = width() - g.margin - fm.horizontalAdvance(QStringLiteral("stance ankle")) - 16;
   return g;
+}
+
+QFont NetworkDiagram::input_label_font() const {
+  QFont f = font();
+  const double scale = geometry().label_scale;
+  if (scale < 1.0 && f.pointSizeF() > 0) f.setPointSizeF(std::max(5.0, f.pointSizeF() * scale));
+  if (scale < 1.0 && f.pixelSize() > 0) f.setPixelSize(std::max(6, static_cast<int>(f.pixelSize() * scale)));
+  return f;
+}
+
+QRectF NetworkDiagram::input_label_rect(int input) const {
+  // Column 0 is next to the dots; input i sits in column i mod columns, centred on its row.
+  const Geometry g = geometry();
+  const int column = input % g.label_columns;
+  const double right = g.x_in - 6 - column * g.label_w;
+  const double tall = g.label_columns * g.in_step;
+  return {right - (g.label_w - 6), g.in_y(input) - tall / 2, g.label_w - 6, tall};
 }
 
 QPointF NetworkDiagram::input_point(int input) const {
@@ -205,9 +226,7 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
 
   const QFontMetrics fm(font());
   const Geometry g = geometry();
-  const double margin = g.margin, label_w = g.label_w, x_in = g.x_in, x_sum = g.x_sum,
-               x_out = g.x_out;
-  const double in_step = g.in_step, net_step = g.net_step;
+  const double x_in = g.x_in, x_sum = g.x_sum, x_out = g.x_out, net_step = g.net_step;
   const auto in_y = [&](int i) { return g.in_y(i); };
   const auto net_y = [&](int n) { return g.net_y(n); };
 
@@ -257,20 +276,21 @@ void NetworkDiagram::paintEvent(QPaintEvent*) {
     }
   }
 
-  // Input labels and dots; the 3D walker's 26 labels shrink to their rows.
-  QFont label_font = font();
-  if (label_font.pixelSize() > 0 || label_font.pointSizeF() > 0) {
-    const double fits = in_step / std::max(1, fm.height());
-    if (fits < 1.0) label_font.setPointSizeF(std::max(5.0, label_font.pointSizeF() * fits));
-  }
-  p.setFont(label_font);
+  // Input labels and dots; the 3D walker's 26 labels stagger into columns (input_label_rect).
+  const QFont label_font = input_label_font();
   for (int i = 0; i < c.input_count; ++i) {
+    const QRectF box = input_label_rect(i);
+    if (box.right() < x_in - 7) {  // a leader from a column further out to the dot
+      QColor leader = palette().color(QPalette::Mid);
+      leader.setAlphaF(0.6);
+      p.setPen(QPen(leader, 0.8, Qt::DotLine));
+      p.drawLine(QPointF(box.right() + 2, in_y(i)), QPointF(x_in - 4, in_y(i)));
+    }
     QFont f = label_font;
     f.setBold(i == focus_input_);
     p.setFont(f);
     p.setPen(palette().color(QPalette::Text));
-    p.drawText(QRectF(margin, in_y(i) - in_step / 2, label_w - 6, in_step),
-               Qt::AlignRight | Qt::AlignVCenter, input_symbol(c.input_names[i]));
+    p.drawText(box, Qt::AlignRight | Qt::AlignVCenter, input_symbol(c.input_names[i]));
     p.setBrush(palette().color(QPalette::Text));
     p.setPen(Qt::NoPen);
     p.drawEllipse(QPointF(x_in, in_y(i)), 2.5, 2.5);

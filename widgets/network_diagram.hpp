@@ -59,6 +59,12 @@ class NetworkDiagram : public QWidget {
   /// Where input i's dot and network n's summing node are drawn (tests, hover).
   QPointF input_point(int input) const;
   QPointF network_point(int network) const;
+  /// Where input i's label is written and in what font. Rows too low for the widget's font
+  /// (the 3D walker's 26 inputs in a short diagram) put their labels in up to three staggered
+  /// columns, each label with a leader to its dot, so that a label may be as tall as two or
+  /// three rows: at 1280 × 720 they stay near the widget's size instead of shrinking to 5 pt.
+  QRectF input_label_rect(int input) const;
+  QFont input_label_font() const;
 
  protected:
   void paintEvent(QPaintEvent*) override;
@@ -71,6 +77,8 @@ class NetworkDiagram : public QWidget {
   void recompute_spread();
   struct Geometry {
     double margin, label_w, top, bottom, x_in, x_sum, x_out, in_step, net_step;
+    int label_columns;   ///< staggered columns of input labels, 1 to 3
+    double label_scale;  ///< the labels' font size over the widget's (at most 1)
     double in_y(int i) const { return top + (i + 0.5) * in_step; }
     double net_y(int n) const { return top + (n + 0.5) * net_step; }
   };

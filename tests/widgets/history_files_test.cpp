@@ -22,6 +22,7 @@
 #include "widgets/evolution_panel.hpp"
 #include "widgets/fitness_chart.hpp"
 #include "widgets/history_bar.hpp"
+#include "widgets/link_labels.hpp"
 #include "widgets/message_bar.hpp"
 #include "widgets/network_diagram.hpp"
 #include "widgets/push_panel.hpp"
@@ -222,6 +223,48 @@ void HistoryFilesTest::network_diagram_widths_follow_contributions() {
   QVERIFY2(drawn > 200, qPrintable(QString::number(drawn)));
   QVERIFY(!widgets::save_widget_image(*d, dir.filePath(QStringLiteral("no-such-folder/d.png")), &error));
   QVERIFY2(error.contains(QStringLiteral("no-such-folder")), qPrintable(error));
+}
+
+// The 3D walker's 26 inputs in the height the diagram has on a 1280 × 720 screen (about 230 px):
+// the labels stagger into columns rather than shrink to 5 pt. Each label sits on its dot's row,
+// its symbol fits its box, no two boxes of a column overlap, and the font keeps at least three
+// quarters of the widget's size. A tall diagram (and the 2D walker's 16 inputs) keeps one column
+// at full size.
+void HistoryFilesTest::network_diagram_labels_stay_readable_in_a_short_diagram() {
+  widgets::ControllerModel model;
+  widgets::NetworkDiagram d(&model);
+  const auto check = [&](const char* file, QSize size, int columns_at_most) {
+    model.reset(io::load_controller(asset(std::string("controllers/") + file)));
+    d.resize(size);
+    const control::Controller& c = model.controller();
+    const QFont font = d.input_label_font();
+    const QString where = QStringLiteral("%1 at %2×%3").arg(file).arg(size.width()).arg(size.height());
+    QVERIFY2(font.pointSizeF() >= 0.75 * d.font().pointSizeF(),
+             qPrintable(where + QStringLiteral(": %1 pt").arg(font.pointSizeF())));
+    const QFontMetricsF fm(font);
+    std::vector<double> column_rights;
+    for (int i = 0; i < c.input_count; ++i) {
+      const QRectF box = d.input_label_rect(i);
+      QVERIFY2(std::abs(box.center().y() - d.input_point(i).y()) < 1e-9, qPrintable(where));
+      QVERIFY2(box.right() < d.input_point(i).x(), qPrintable(where));
+      QVERIFY2(fm.horizontalAdvance(widgets::input_symbol(c.input_names[i])) <= box.width(),
+               qPrintable(where + QStringLiteral(": input %1").arg(i)));
+      QVERIFY2(fm.height() <= box.height() + 0.5, qPrintable(where + QStringLiteral(": %1 px rows").arg(box.height())));
+      if (std::find(column_rights.begin(), column_rights.end(), box.right()) == column_rights.end())
+        column_rights.push_back(box.right());
+      for (int k = 0; k < i; ++k) {
+        const QRectF other = d.input_label_rect(k);
+        if (other.right() == box.right())
+          QVERIFY2(!other.intersects(box.adjusted(0, 0.01, 0, -0.01)),
+                   qPrintable(where + QStringLiteral(": inputs %1 and %2").arg(k).arg(i)));
+      }
+    }
+    QVERIFY2(static_cast<int>(column_rights.size()) <= columns_at_most,
+             qPrintable(where + QStringLiteral(": %1 columns").arg(column_rights.size())));
+  };
+  check("3d-sil.json", QSize(690, 230), 3);
+  check("3d-sil.json", QSize(690, 900), 1);
+  check("sil.json", QSize(690, 700), 1);
 }
 
 void HistoryFilesTest::record_writes_video() {

@@ -11,6 +11,7 @@ class HistoryFilesTest : public QObject {
   void telemetry_channels_are_told_apart();
   void scrub_then_branch_with_edited_weight();
   void network_diagram_widths_follow_contributions();
+  void network_diagram_labels_stay_readable_in_a_short_diagram();
   void record_writes_video();
   void run_folder_browser_loads_controller();
   void save_then_open_round_trip();
