@@ -24,6 +24,15 @@ struct SimSample {
   double external_force = 0.0;
 };
 
+/// A 3D contact sphere's ground contact at a recorded moment, as the scene draws it. A world
+/// rebuilt from a moment's coordinates has no contacts until it steps (ODE makes its contact
+/// joints in the step), so a replay and a branch's first frame draw these instead.
+struct ContactMoment3D {
+  biped3d::Vec3 point = biped3d::Vec3::Zero();  ///< [m] on the terrain
+  biped3d::Vec3 force = biped3d::Vec3::Zero();  ///< [N] on the foot, from the last step
+  bool touching = false;
+};
+
 /// The 3D walker's recorded moment: its sensors (coordinates, rates, contacts, joint positions)
 /// and what the newest step applied.
 struct SimSample3D {
@@ -34,6 +43,7 @@ struct SimSample3D {
   double distance = 0.0;      ///< [m] hip x travelled since the trial started
   int stance = 0;             ///< stance leg, as the controller sees it
   double external_force = 0.0;  ///< [N] as SimSample's: the pushes and a mouse drag since the previous sample
+  std::array<ContactMoment3D, biped3d::kContactSpheres> contacts{};  ///< each sole corner's
 };
 
 }  // namespace walklab::widgets

@@ -72,6 +72,7 @@ void SimulationThread3D::apply(Command3D& command) {
             rest.max_time = std::max(params_.time_step, config_.max_time - sample->sensors.time);
             trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, rest, state);
             trial_started();
+            branch_contacts_ = sample->contacts;
             pushes_.clear(feet_down(), 0.0, sample->sensors.time);  // its clock starts at 0 there
             external_force_peak_ = 0.0;  // the branch is pushed by nothing before its own steps
             viewing_ = -1;
@@ -119,6 +120,7 @@ void SimulationThread3D::apply(Command3D& command) {
 void SimulationThread3D::reset_trial() {
   trial_ = std::make_unique<trial::Trial3D>(params_, *terrain_, controller_, config_);
   trial_started();
+  branch_contacts_.reset();
   viewing_ = -1;
   distance_offset_ = cost_offset_ = work_offset_ = time_offset_ = 0.0;
   reset_ghost();  // before the first sample, which records the ghost's start too
@@ -218,6 +220,10 @@ void SimulationThread3D::record_sample() {
   sample.distance = r.distance;
   sample.stance = trial_->stance();
   sample.external_force = external_force_peak_;
+  for (int i = 0; i < biped3d::kContactSpheres; ++i) {
+    const biped3d::ContactPoint& c = trial_->world().contacts()[i];
+    sample.contacts[i] = {c.position, c.force, c.touching};
+  }
   history_.append(sample);
   if (ghost_trial_ && ghost_history_.size() < history_.size()) {
     const trial::TrialResult g = ghost_total_result();
@@ -287,6 +293,18 @@ void SimulationThread3D::describe_pushes(biped3d::Scene3D& scene) const {
   });
 }
 
+namespace {
+/// A recorded moment's contacts in a scene drawn from a world rebuilt at that moment.
+void show_contacts(biped3d::Scene3D& scene,
+                   const std::array<widgets::ContactMoment3D, biped3d::kContactSpheres>& contacts) {
+  for (int i = 0; i < biped3d::kContactSpheres; ++i) {
+    scene.contacts[i].point = contacts[i].point;
+    scene.contacts[i].force = contacts[i].force;
+    scene.contacts[i].touching = contacts[i].touching;
+  }
+}
+}  // namespace
+
 void SimulationThread3D::describe(Snapshot3D& s) const {
   const std::optional<widgets::SimSample3D> sample =
       viewing_ >= 0 ? history_.at(static_cast<std::size_t>(viewing_)) : std::nullopt;
@@ -297,6 +315,7 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
     state.qd = sample->sensors.qd;
     const biped3d::World world(params_, *terrain_, state);
     s.scene = biped3d::snapshot(world, sample->stance, terrain_half_width_);
+    show_contacts(s.scene, sample->contacts);
     s.last_step = sample->step;
     s.result.time = sample->sensors.time;
     s.result.distance = sample->distance;
@@ -316,6 +335,7 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
     }
   } else {
     s.scene = trial::snapshot(*trial_, terrain_half_width_);
+    if (branch_contacts_ && trial_->sensors().time == 0.0) show_contacts(s.scene, *branch_contacts_);
     s.last_step = trial_->last_step();
     s.result = total_result();
     s.scene.distance = s.result.distance;

@@ -216,6 +216,8 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   std::unique_ptr<trial::Trial3D> ghost_trial_;
   std::vector<GhostSample3D> ghost_history_;  ///< ghost_history_[i] with history_ sample i
   GhostSoFar ghost_before_;  ///< the ghost's trial before a branch (its clock starts at 0 there)
+  /// The contacts of the moment a branch started from, drawn until the branch's first step.
+  std::optional<std::array<widgets::ContactMoment3D, biped3d::kContactSpheres>> branch_contacts_;
 };
 
 }  // namespace walklab::gui

@@ -320,14 +320,29 @@ TEST(LiveSim3D, RecordsASampleEveryTenMillisecondsAndStartsOverWithATrial) {
   EXPECT_TRUE(history.read(0, first_epoch, &epoch).empty());  // a reader of the old trial starts over
 }
 
-// Scrubbing the 3D history: Seek shows a recorded moment (the walker where it was then) and the
-// live trial waits; Live returns to it; Branch goes on from the moment, its clock and costs
-// continued, the later samples gone.
+// Scrubbing the 3D history: Seek shows a recorded moment (the walker where it was then, and
+// its contact forces) and the live trial waits; Live returns to it; Branch goes on from the
+// moment, its clock and costs continued, the later samples gone, the moment's contact forces
+// drawn until its first step.
 TEST(LiveSim3D, SeekShowsARecordedMomentAndBranchGoesOnFromIt) {
   SimulationThread3D sim(make_setup(/*paused=*/true, 1.0));
   const auto live = apply(sim, cmd::Step{300});
   ASSERT_EQ(live->history_size, 31u);
   const widgets::SimSample3D moment = *sim.history().at(10);
+  // The walker stands on its soles at 0.1 s: the moment's contacts as the trial had them.
+  const auto expect_moment_contacts = [&moment](const biped3d::Scene3D& scene) {
+    int touching = 0;
+    for (int i = 0; i < biped3d::kContactSpheres; ++i) {
+      EXPECT_EQ(scene.contacts[i].touching, moment.contacts[i].touching) << i;
+      EXPECT_EQ(scene.contacts[i].force, moment.contacts[i].force) << i;
+      EXPECT_EQ(scene.contacts[i].point, moment.contacts[i].point) << i;
+      touching += scene.contacts[i].touching;
+    }
+    EXPECT_GT(touching, 0);
+  };
+  double weight_borne = 0.0;
+  for (const widgets::ContactMoment3D& c : moment.contacts) weight_borne += c.force.z();
+  EXPECT_GT(weight_borne, 20.0);  // [N] the ground pushes on the landing walker then
 
   auto s = apply(sim, cmd::Seek{10});
   EXPECT_EQ(s->viewing, 10);
@@ -336,6 +351,7 @@ TEST(LiveSim3D, SeekShowsARecordedMomentAndBranchGoesOnFromIt) {
   EXPECT_NEAR(s->result.torque_cost, moment.torque_cost, 1e-12);
   EXPECT_NEAR(s->scene.hip.x(), moment.sensors.q[biped3d::kHipX], 1e-6);
   EXPECT_NEAR(s->scene.hip.z(), moment.sensors.q[biped3d::kHipZ], 1e-6);
+  expect_moment_contacts(s->scene);
   EXPECT_EQ(s->total_steps, live->total_steps);  // the live trial waited
 
   s = apply(sim, cmd::Live{});
@@ -349,7 +365,13 @@ TEST(LiveSim3D, SeekShowsARecordedMomentAndBranchGoesOnFromIt) {
   EXPECT_NEAR(s->time, 0.10, 1e-9);
   EXPECT_NEAR(s->result.torque_cost, moment.torque_cost, 1e-12);
   EXPECT_NEAR(s->scene.hip.x(), moment.sensors.q[biped3d::kHipX], 1e-6);
-  s = apply(sim, cmd::Step{50});
+  expect_moment_contacts(s->scene);
+  s = apply(sim, cmd::Step{1});  // the branch's own contacts from its first step on
+  double borne = 0.0;
+  for (const biped3d::SceneContact& c : s->scene.contacts) borne += c.force.z();
+  EXPECT_NE(s->scene.contacts[0].force, moment.contacts[0].force);
+  EXPECT_GT(borne, 20.0);
+  s = apply(sim, cmd::Step{49});
   EXPECT_NEAR(s->time, 0.15, 1e-9);
   EXPECT_EQ(s->history_size, 16u);
   EXPECT_GT(s->result.torque_cost, moment.torque_cost);
