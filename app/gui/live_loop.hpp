@@ -407,7 +407,9 @@ struct LiveRecording {
 ///   params()           the walker's, with time_step [s]
 ///   apply(Command&)    one command; apply_shared() takes the ones every walker has
 ///   step_once()        one integration step and the walker's bookkeeping
-///   trial_ended()      the trial has just ended (once): a video being recorded shows its end
+///   trial_ended(last)  the trial has just ended (once): a video being recorded shows its end,
+///                      and with `last` (no restart follows) stops; returns what it said of the
+///                      video (stop_recording's words), or nothing
 ///   reset_trial()      a fresh trial on the same terrain; calls trial_started()
 ///   describe(Snapshot&) const   the walker's part of a snapshot (publish() fills LiveStatus)
 ///   history()          its SampleHistory (Seek shows one of its samples; describe draws it)
@@ -563,9 +565,10 @@ class LiveLoop {
       say(std::string("could not record: ") + e.what(), true);
     }
   }
+  /// Finishes the video (the file takes its name) and says so; returns what it said.
   template <class Spec>
-  void stop_recording(std::optional<LiveRecording<Spec>>& recording) {
-    if (!recording) return;
+  std::string stop_recording(std::optional<LiveRecording<Spec>>& recording) {
+    if (!recording) return {};
     const std::string path = recording->writer->path().string();
     const long long frames = recording->writer->frames();
     if (frames == 0) {
@@ -573,16 +576,17 @@ class LiveLoop {
       // name as it was.
       recording.reset();  // abandons the partial file
       say("recorded nothing (no frame was due before it stopped), so no video was written");
-      return;
+      return message_;
     }
     std::string error;
     const bool named = recording->writer->close(&error);
     recording.reset();
     if (!named) {
       say("recorded " + std::to_string(frames) + " frames, but " + error, true);
-      return;
+      return message_;
     }
     say("recorded " + std::to_string(frames) + " frames to " + path);
+    return message_;
   }
 
   /// "1.23 m": two decimals and the unit.
@@ -677,11 +681,14 @@ class LiveLoop {
   void report_end() {
     const trial::TrialResult r = self().total_result();
     end_reported_ = true;
-    self().trial_ended();
-    if (r.fall_reason == trial::FallReason::kDiverged) {
+    const bool diverged = r.fall_reason == trial::FallReason::kDiverged;
+    // Without a restart to come the video ends with the trial, as `walklab record`'s does.
+    std::string video = self().trial_ended(/*last=*/diverged || !auto_restart_);
+    if (!video.empty()) video = "; the video ends with it: " + video;
+    if (diverged) {
       paused_ = true;
       say("the simulation diverged at " + format_seconds(r.time) +
-          " (a state blew up): paused. Reset, or undo the last edit.");
+          " (a state blew up): paused. Reset, or undo the last edit." + video);
     } else {
       const std::string where = format_seconds(r.time) + ", " + format_number(r.distance, "m");
       // What keeps stepping after the walker is its ghost (cmd::SetGhost).
@@ -690,7 +697,7 @@ class LiveLoop {
                                                            : "; the ghost walks on";
       say((r.fell() ? "the walker fell at " + where + ": " + trial::describe(r.fall_reason)
                     : "the trial ended at " + where + ": the walker " + trial::describe(r.end, self().budget_counts_work(), self().budget_counts_only_positive_work(), self().budget_pools_motor_power())) +
-          ghost);
+          ghost + video);
       if (auto_restart_) {
         restart_countdown_ = 1.0;
         restart_message_ = r.fell() ? "restarted after the fall (" + trial::describe(r.fall_reason) + ")"

@@ -239,12 +239,13 @@ void SimulationThread3D::record_sample() {
   external_force_peak_ = 0.0;  // the next sample's starts now
 }
 
-void SimulationThread3D::trial_ended() {
+std::string SimulationThread3D::trial_ended(bool last) {
   // The last state (drawn, not yet written: the last step may have written its frame already),
-  // then a second of it.
-  if (!recording_) return;
+  // then a second of it; the end of the file when no trial follows.
+  if (!recording_) return {};
   draw_frame();
   recording_->hold(1.0);
+  return last ? stop_recording(recording_) : std::string();
 }
 
 void SimulationThread3D::record_frame() {
@@ -254,15 +255,7 @@ void SimulationThread3D::record_frame() {
 
 void SimulationThread3D::draw_frame() {
   // A video frame of the live trial, drawn as the scene view draws it.
-  biped3d::Scene3D scene = trial::snapshot(*trial_, terrain_half_width_);
-  scene.controller_name = shown_name();
-  // The whole walk's time, distance and cost, a branch's earlier part included, as the screen.
-  const trial::TrialResult r = total_result();
-  scene.distance = r.distance;
-  scene.torque_cost = r.torque_cost;
-  scene.time = walker_time();
-  if (paused_ && !trial_->finished()) scene.status = "paused";
-  describe_pushes(scene);
+  biped3d::Scene3D scene = live_scene();
   if (drag_)  // the mouse spring, as the screen shows it
     scene.spring = biped3d::Scene3D::Spring{
         trial_->world().point_motion(drag_->spec.body, drag_->point_in_body).position, drag_->spec.target};
@@ -277,20 +270,10 @@ void SimulationThread3D::draw_frame() {
   render::DrawOptions3D options;
   options.overlays = spec.overlays;
   options.contact_forces = spec.contact_forces;
-  if (ghost_trial_) {
-    biped3d::Scene3D ghost = trial::snapshot(*ghost_trial_, terrain_half_width_);
-    ghost.controller_name = ghost_name_;
-    render::draw(scene, ghost, camera, options, recording_->frame);
-  } else {
+  if (ghost_trial_)
+    render::draw(scene, live_ghost_scene(), camera, options, recording_->frame);
+  else
     render::draw(scene, camera, options, recording_->frame);
-  }
-}
-
-void SimulationThread3D::describe_pushes(biped3d::Scene3D& scene) const {
-  // The pushes acting now, at the torso's centre of mass where they act (its shape's centre).
-  pushes_.for_each_acting(trial_->sensors().time, [&](const cmd::Push3D& push) {
-    scene.pushes.push_back({scene.shapes[biped3d::kTorso].centre, push.force});
-  });
 }
 
 namespace {
@@ -304,6 +287,32 @@ void show_contacts(biped3d::Scene3D& scene,
   }
 }
 }  // namespace
+
+biped3d::Scene3D SimulationThread3D::live_scene() const {
+  biped3d::Scene3D scene = trial::snapshot(*trial_, terrain_half_width_);
+  if (branch_contacts_ && trial_->sensors().time == 0.0) show_contacts(scene, *branch_contacts_);
+  scene.controller_name = shown_name();
+  // The whole walk's time, distance and cost, a branch's earlier part included, and the whole
+  // walk's budget (a branched trial's own is what was left at the branch).
+  const trial::TrialResult r = total_result();
+  scene.distance = r.distance;
+  scene.torque_cost = r.torque_cost;
+  scene.torque_budget = config_.torque_budget;
+  scene.time = walker_time();
+  if (paused_ && !trial_->finished()) scene.status = "paused";
+  // The pushes acting now, at the torso's centre of mass where they act (its shape's centre).
+  pushes_.for_each_acting(trial_->sensors().time, [&](const cmd::Push3D& push) {
+    scene.pushes.push_back({scene.shapes[biped3d::kTorso].centre, push.force});
+  });
+  return scene;
+}
+
+biped3d::Scene3D SimulationThread3D::live_ghost_scene() const {
+  biped3d::Scene3D ghost = trial::snapshot(*ghost_trial_, terrain_half_width_);
+  ghost.controller_name = ghost_name_;
+  ghost.torque_budget = config_.torque_budget;
+  return ghost;
+}
 
 void SimulationThread3D::describe(Snapshot3D& s) const {
   const std::optional<widgets::SimSample3D> sample =
@@ -334,20 +343,13 @@ void SimulationThread3D::describe(Snapshot3D& s) const {
       s.ghost_result = recorded_result(g, g.time);
     }
   } else {
-    s.scene = trial::snapshot(*trial_, terrain_half_width_);
-    if (branch_contacts_ && trial_->sensors().time == 0.0) show_contacts(s.scene, *branch_contacts_);
+    s.scene = live_scene();
     s.last_step = trial_->last_step();
     s.result = total_result();
-    s.scene.distance = s.result.distance;
-    s.scene.torque_cost = s.result.torque_cost;
     s.time = walker_time();
-    s.scene.time = s.time;
     s.inputs = control::biped3d_inputs::read_inputs(trial_->sensors(), trial_->stance());
-    if (paused_ && !trial_->finished()) s.scene.status = "paused";
-    describe_pushes(s.scene);
     if (ghost_trial_) {
-      s.ghost = trial::snapshot(*ghost_trial_, terrain_half_width_);
-      s.ghost->controller_name = ghost_name_;
+      s.ghost = live_ghost_scene();
       s.ghost_result = ghost_total_result();
     }
   }

@@ -178,10 +178,13 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   /// Draws the live trial into the recording's frame (record_frame then writes it).
   void draw_frame();
   /// The trial ended: a video being recorded gets the last state, held a second.
-  void trial_ended();
+  std::string trial_ended(bool last);
   void describe(Snapshot3D& s) const;
   /// The pushes acting now into a scene (the screen's and a video's).
-  void describe_pushes(biped3d::Scene3D& scene) const;
+  /// The live walker as the screen and a video draw it: the whole walk's clock, distance, cost
+  /// and budget (a branch's earlier part included), its pushes, a branch's first contacts.
+  biped3d::Scene3D live_scene() const;
+  biped3d::Scene3D live_ghost_scene() const;
   void record_sample();
   std::array<bool, 2> feet_down() const;
   /// A fresh ghost trial (a new trial), or one from its recorded moment `from` (a branch).

@@ -462,11 +462,16 @@ TEST(LiveSim3D, ABranchSpendsOnlyWhatItsTrialHadLeft) {
   SimulationThread3D branched(std::move(again));
   apply(branched, cmd::Step{300});
   ASSERT_NEAR(branched.history().at(20)->torque_cost, moment.torque_cost, 1e-9);  // the same walk
-  apply(branched, cmd::Branch{20});
-  const auto s = apply(branched, cmd::Step{2000});
+  // The overlay shows the whole walk's budget and its cost so far, not the branch's rest as its
+  // total (it read "30 left of 515" where 515 were left of 1000).
+  auto s = apply(branched, cmd::Branch{20});
+  EXPECT_EQ(s->scene.torque_budget, tight.torque_budget);
+  EXPECT_NEAR(s->scene.torque_cost, moment.torque_cost, 1e-9);
+  s = apply(branched, cmd::Step{2000});
   ASSERT_TRUE(s->finished);
   EXPECT_EQ(s->result.end, trial::TrialEnd::kBudgetSpent);
   EXPECT_NEAR(s->result.torque_cost, tight.torque_budget, 0.5);  // the whole walk's, not 5 + a fresh budget
+  EXPECT_EQ(s->scene.torque_budget, tight.torque_budget);
 }
 
 TEST(LiveSim3D, DestroyingWhileRunningJoinsPromptly) {

@@ -708,31 +708,48 @@ TEST(LiveSim, AVideoShowsAPushWhileItActs) {
 }
 
 // The end of a trial stays on a video a second, as `walklab record` holds it: the last state
-// for one second of frames.
-TEST(LiveSim, AVideoHoldsTheEndOfATrial) {
-  SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
-  trial::TrialConfig rules;
-  rules.torque_budget = 30.0;  // spent well within a second
-  setup.config = rules;
-  setup.auto_restart = false;
-  SimulationThread sim(std::move(setup));
-  const std::filesystem::path path = temp_video("walklab_live_end_");
-  cmd::StartRecording start = small_video(path);
-  std::uint64_t seq = 0;
-  std::thread([&] {
-    sim.post(std::move(start));
-    seq = sim.post(cmd::Step{25000});  // 5 s: past the budget's end
-  }).join();
-  ASSERT_TRUE(sim.wait_applied(seq, kWait));
-  const auto s = sim.snapshot();
-  ASSERT_TRUE(s->finished);
-  ASSERT_TRUE(s->recording) << s->message;
-  // Frames every 0.02 s from 0 up to the end, then the end itself for 50 more.
-  const long long walking = static_cast<long long>(s->result.time / 0.02) + 1;
-  EXPECT_GE(s->recorded_frames, walking + 50);
-  EXPECT_LE(s->recorded_frames, walking + 51);
-  ASSERT_TRUE(sim.wait_applied(sim.post(cmd::StopRecording{}), kWait));
-  std::filesystem::remove(path);
+// for one second of frames. With a restart to come the video goes on into the next trial;
+// without one it ends there and takes its name, as `walklab record`'s does, and the end's
+// message says so (it used to wait, recording nothing, until File → Stop recording).
+TEST(LiveSim, AVideoHoldsTheEndOfATrialAndEndsWithItWhenNoRestartFollows) {
+  for (const bool restart : {false, true}) {
+    SCOPED_TRACE(restart ? "restart when a trial ends" : "no restart");
+    SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
+    trial::TrialConfig rules;
+    rules.torque_budget = 30.0;  // spent well within a second
+    setup.config = rules;
+    setup.auto_restart = restart;
+    SimulationThread sim(std::move(setup));
+    const std::filesystem::path path = temp_video("walklab_live_end_");
+    cmd::StartRecording start = small_video(path);
+    std::uint64_t seq = 0;
+    std::thread([&] {
+      sim.post(std::move(start));
+      seq = sim.post(cmd::Step{25000});  // 5 s: past the budget's end
+    }).join();
+    ASSERT_TRUE(sim.wait_applied(seq, kWait));
+    const auto s = sim.snapshot();
+    ASSERT_TRUE(s->finished || restart);
+    // Frames every 0.02 s from 0 up to the end, then the end itself for 50 more.
+    const auto expect_frames = [](long long frames, double end) {
+      const long long walking = static_cast<long long>(end / 0.02) + 1;
+      EXPECT_GE(frames, walking + 50);
+      EXPECT_LE(frames, walking + 51);
+    };
+    if (restart) {
+      ASSERT_TRUE(s->recording) << s->message;
+      EXPECT_GE(s->recorded_frames, static_cast<long long>(s->result.time / 0.02) + 51);
+      ASSERT_TRUE(sim.wait_applied(sim.post(cmd::StopRecording{}), kWait));
+    } else {
+      EXPECT_FALSE(s->recording) << s->message;
+      EXPECT_NE(s->message.find("the walker spent its torque budget"), std::string::npos) << s->message;
+      EXPECT_NE(s->message.find("; the video ends with it: recorded "), std::string::npos) << s->message;
+      EXPECT_NE(s->message.find(path.string()), std::string::npos) << s->message;
+      ASSERT_TRUE(std::filesystem::exists(path));  // named, not NAME.part
+      expect_frames(static_cast<long long>(render::read_video(path).size()), s->result.time);
+    }
+    std::filesystem::remove(path);
+  }
 }
 
 // A recording started on a trial that has ended and waits says it will start with the next
