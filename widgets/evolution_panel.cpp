@@ -29,11 +29,20 @@ QString duration_text(double seconds) {
 }  // namespace
 
 EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
-  // The settings and the chart side by side; the progress and the status under both, at the
-  // panel's full width, so that a tournament's result (two or three lines in the settings
-  // column) fits a short bottom dock.
+  // The progress and the status first, at the panel's full width, where they are seen without
+  // scrolling (a refusal to start, a tournament's result); then the settings and the chart
+  // side by side, and the buttons under both (so that the chart is as wide as the form leaves,
+  // not the wider rows of buttons: at 1280 × 720 nothing scrolls sideways).
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(4, 4, 4, 4);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  outer->addWidget(progress_);
+  status_ =
+      new QLabel(tr("Set up a run and press Start. The window stays usable while it runs."), this);
+  status_->setWordWrap(true);
+  outer->addWidget(status_);
   auto* row = new QHBoxLayout;
   row->setContentsMargins(0, 0, 0, 0);
   outer->addLayout(row, 1);
@@ -142,6 +151,9 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   cancel_->setEnabled(false);
   adopt_ = new QPushButton(tr("Adopt best"), this);
   adopt_->setEnabled(false);
+  // As wide as its longest text from the start, so that the column (and the chart beside it)
+  // does not jump when a run's first generation names its elite.
+  adopt_->setMinimumWidth(adopt_->fontMetrics().horizontalAdvance(tr("Adopt gen. 000 (00.0 m)")) + 24);
   adopt_->setToolTip(tr("Put the newest elite into the live simulation (undoable)"));
   prune_after_ = new QSpinBox(this);
   prune_after_->setRange(0, 100000);
@@ -174,27 +186,21 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   tournament_ = new QPushButton(tr("Tournament"), this);
   buttons->addWidget(start_, 0, 0);
   buttons->addWidget(cancel_, 0, 1);
-  buttons->addWidget(adopt_, 0, 2);
+  buttons->addWidget(adopt_, 0, 2, 1, 2);
   buttons->addWidget(prune_after_, 1, 0);
   buttons->addWidget(prune_cap_, 1, 1);
-  buttons->addWidget(prune_, 1, 2);
+  buttons->addWidget(prune_, 1, 2, 1, 2);
   buttons->addWidget(candidate_trials_, 2, 0);
   buttons->addWidget(final_trials_, 2, 1);
-  buttons->addWidget(tournament_, 2, 2);
-  buttons->addWidget(tournament_pick_, 3, 0, 1, 2);
-  left->addLayout(buttons);
-  progress_ = new QProgressBar(this);
-  progress_->setRange(0, 1);
-  progress_->setValue(0);
-  outer->addWidget(progress_);
-  status_ =
-      new QLabel(tr("Set up a run and press Start. The window stays usable while it runs."), this);
-  status_->setWordWrap(true);
-  outer->addWidget(status_);
+  buttons->addWidget(tournament_pick_, 2, 2);
+  buttons->addWidget(tournament_, 2, 3);
   left->addStretch(1);
   row->addLayout(left, 0);
   chart_ = new FitnessChart(this);
+  // The chart gives way first on a narrow window (its axes still read at 200 px).
+  chart_->setMinimumWidth(200);
   row->addWidget(chart_, 1);
+  outer->addLayout(buttons);  // under the settings and the chart: the chart has the form's height
 
   set_settings(EvolutionSettings{});
   connect(start_, &QPushButton::clicked, this, [this] { emit start_requested(settings()); });
@@ -309,7 +315,7 @@ void EvolutionPanel::on_resumed(const ResumedRun& run) {
   population_size_ = run.trials_per_generation;
   have_champion_ = false;
   have_best_ = run.elite_generation >= 0;
-  best_text_ = have_best_ ? tr("Adopt elite of gen. %1 (%2 m)").arg(run.elite_generation).arg(run.elite_fitness, 0, 'f', 1)
+  best_text_ = have_best_ ? tr("Adopt gen. %1 (%2 m)").arg(run.elite_generation).arg(run.elite_fitness, 0, 'f', 1)
                           : QString();
   show_adopt_best();
   // The log so far, from its pruning start in the pruning phase's colours (§2.7.5; where the
@@ -474,7 +480,7 @@ void EvolutionPanel::on_generation(int generation, double best, double mean, dou
   status_->setText(tr("%1 · ETA %2").arg(last_generation_text_, duration_text(eta)));
   // The newest elite, which is what Adopt takes (not the best of all generations: each walked
   // its own terrain).
-  best_text_ = tr("Adopt elite of gen. %1 (%2 m)").arg(generation).arg(elite, 0, 'f', 1);
+  best_text_ = tr("Adopt gen. %1 (%2 m)").arg(generation).arg(elite, 0, 'f', 1);
   show_adopt_best();
   update_buttons();
 }
@@ -538,7 +544,8 @@ void EvolutionPanel::update_progress() {
 
 void EvolutionPanel::show_adopt_best() {
   adopt_->setText(best_text_.isEmpty() ? tr("Adopt best") : best_text_);
-  adopt_->setToolTip(tr("Put the newest elite into the live simulation (undoable)"));
+  adopt_->setToolTip(tr("Put the newest elite (the best of the newest generation, on its own terrain) "
+                        "into the live simulation (undoable)"));
 }
 
 void EvolutionPanel::update_buttons() {

@@ -24,6 +24,7 @@
 #include <QRadioButton>
 #include <QScreen>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <cmath>
 #include <limits>
@@ -192,6 +193,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   left->setStretchFactor(0, 3);
   left->setStretchFactor(1, 2);
   left->setChildrenCollapsible(false);
+  connect(bottom_tabs_, &QTabWidget::currentChanged, this, &MainWindow::fit_bottom_page);
 
   // Right: the controller (matrix and PD tuner) and the push tool.
   matrix_ = new widgets::ConnectionMatrix(model_, this);
@@ -1494,9 +1496,40 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   if (options_.use_settings) {
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    // The user's split, not the one a tall page borrowed.
+    if (!scene_split_fitted_.isEmpty() && scene_split_->sizes() == scene_split_fitted_)
+      scene_split_->setSizes(scene_split_before_fit_);
     settings.setValue(QStringLiteral("window/scene_split"), scene_split_->saveState());
   }
   e->accept();
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  fit_bottom_page();  // a page chosen before the window had its size
+}
+
+void MainWindow::fit_bottom_page() {
+  if (!scene_split_ || scene_split_->count() != 2) return;
+  // Leaving a page that borrowed height: the split the user had.
+  if (!scene_split_fitted_.isEmpty() && scene_split_->sizes() == scene_split_fitted_)
+    scene_split_->setSizes(scene_split_before_fit_);
+  scene_split_fitted_.clear();
+  const auto* area = qobject_cast<const QScrollArea*>(bottom_tabs_->currentWidget());
+  if (!area || !area->widget() || !isVisible()) return;
+  const QList<int> sizes = scene_split_->sizes();
+  const int total = sizes[0] + sizes[1];
+  if (total <= 0) return;
+  const QSize page = area->widget()->sizeHint();
+  int wanted = page.height() + (bottom_tabs_->height() - area->height());  // and the tab bar
+  if (page.width() > area->viewport()->width())  // a horizontal scroll bar takes a line
+    wanted += area->horizontalScrollBar()->sizeHint().height();
+  // The scene keeps 30 % of the column and at least 200 px: still a walker to watch.
+  const int bottom = std::min(wanted, total - std::max(200, total * 30 / 100));
+  if (bottom <= sizes[1]) return;
+  scene_split_before_fit_ = sizes;
+  scene_split_->setSizes({total - bottom, bottom});
+  scene_split_fitted_ = scene_split_->sizes();
 }
 
 // ---- The 3D walker -----------------------------------------------------------------------------

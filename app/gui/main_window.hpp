@@ -156,6 +156,7 @@ class MainWindow : public QMainWindow {
   /// Under the matrix: the network diagram and the PD tuner, one at a time.
   QTabWidget* controller_views() const { return controller_views_; }
   QTabWidget* bottom_tabs() const { return bottom_tabs_; }
+  QSplitter* scene_split() const { return scene_split_; }
   /// Brings the tab holding `page` (a tab's page or a widget inside one, e.g. a panel in its
   /// scroll area) to the front. False: no tab holds it.
   bool show_tab(QWidget* page);
@@ -172,6 +173,7 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent*) override;
   /// A narrower window takes from the scene first what the matrix needs to stay whole.
   void resizeEvent(QResizeEvent*) override;
+  void showEvent(QShowEvent*) override;
   /// Notes the side's width as a resize of the splitter begins (for resizeEvent).
   bool eventFilter(QObject* watched, QEvent* event) override;
 
@@ -272,6 +274,12 @@ class MainWindow : public QMainWindow {
   QSplitter* split_ = nullptr;  ///< the scene and bottom tabs | the side tabs
   QSplitter* scene_split_ = nullptr;  ///< the scene over the bottom tabs (kept between sessions)
   int side_width_before_resize_ = 0;  ///< the side tabs' width as the splitter's last resize began
+  /// A bottom page taller than its pane (the Evolution panel at 1280 × 720) grows the pane while
+  /// it is shown, up to what the scene keeps: the split as it was, and as fit_bottom_page() set
+  /// it (empty when it did not), so that leaving the page gives the user's split back unless the
+  /// user has moved the handle since.
+  QList<int> scene_split_before_fit_, scene_split_fitted_;
+  void fit_bottom_page();
   QList<int> split_sizes_2d_;   ///< the split as it was before the 3D walker widened the side
   /// The side tabs' frame, scroll bar and group box around the matrix [px].
   static constexpr int kSidePanelMargins = 64;

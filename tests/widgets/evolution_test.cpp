@@ -112,7 +112,7 @@ void EvolutionTest::two_generations_from_gui_then_adopt_best() {
   QCOMPARE(best->generation, 1);
   QVERIFY(panel->adopt_button()->isEnabled());
   // The button names what it adopts: the newest elite, and the end keeps the run's numbers.
-  QVERIFY2(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt elite of gen. 1 (")),
+  QVERIFY2(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt gen. 1 (")),
            qPrintable(panel->adopt_button()->text()));
   QVERIFY2(panel->status().contains(QStringLiteral("last, 2 of 2 generations: best ")), qPrintable(panel->status()));
   QTest::mouseClick(panel->adopt_button(), Qt::LeftButton);
@@ -185,7 +185,7 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
   QCOMPARE(panel->chart()->point_count(), 3);  // generation 0 from the log, then 1 and 2
   QCOMPARE(panel->chart()->marker_count(), 1);  // "resumed"
   QCOMPARE(w->evolution().best()->generation, 2);
-  QVERIFY2(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt elite of gen. 2")),
+  QVERIFY2(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt gen. 2")),
            qPrintable(panel->adopt_button()->text()));
   const std::string command = io::load_controller(dir / "best.json").provenance.command;
   QVERIFY2(QString::fromStdString(command).endsWith(
@@ -224,7 +224,7 @@ void EvolutionTest::resumed_pruning_run_shows_its_phases() {
   QCOMPARE(panel.chart()->best_point(5), QPointF(5, 6.0));
   QVERIFY2(panel.status().startsWith(QStringLiteral("resumed sil-run: generation 11 of 20")), qPrintable(panel.status()));
   QVERIFY(panel.adopt_button()->isEnabled());
-  QVERIFY2(panel.adopt_button()->text().startsWith(QStringLiteral("Adopt elite of gen. 9 (3.2")),
+  QVERIFY2(panel.adopt_button()->text().startsWith(QStringLiteral("Adopt gen. 9 (3.2")),
            qPrintable(panel.adopt_button()->text()));
   QVERIFY(!panel.start_button()->isEnabled() && !panel.resume_button()->isEnabled());
   panel.on_generation(10, 12.0, 6.0, 25.0, 12.0, 40, 20, true);

@@ -2,6 +2,9 @@
 // what the trial does reaches the screen (issue 6 § Tests).
 #include "main_window_test.hpp"
 
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSplitter>
 #include <QAction>
 #include <QSlider>
 #include <QSpinBox>
@@ -31,6 +34,7 @@
 
 #include "analysis/push_recovery.hpp"
 #include "gui_fixture.hpp"
+#include "widgets/evolution_panel.hpp"
 #include "widgets/connection_matrix.hpp"
 #include "widgets/controller_model.hpp"
 #include "widgets/message_bar.hpp"
@@ -1168,6 +1172,38 @@ void MainWindowTest::a_narrower_window_keeps_the_matrix_whole() {
            qPrintable(QStringLiteral("side %1 px, the matrix needs %2").arg(w->side_tabs()->width()).arg(need)));
   QVERIFY(w->side_tabs()->width() <= side_before);  // given back what it lost, no more
   QVERIFY(w->scene_stack()->width() >= 600);
+}
+
+// On a 1280 × 720 screen the Evolution panel was 180 px of a taller page, its Start button,
+// progress bar and status (where "cannot start: ..." is said) reached only by scrolling, its
+// chart cut off sideways. Chosen, it now takes the height it needs from the scene (which keeps
+// at least 200 px) and nothing scrolls; the user's split comes back with the next page.
+void MainWindowTest::the_evolution_panel_shows_whole_at_1280x720() {
+  auto w = make_window();
+  w->resize(1280, 720);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QTRY_COMPARE(w->width(), 1280);
+  QTabWidget* tabs = w->bottom_tabs();
+  tabs->setCurrentIndex(0);  // the telemetry
+  QCoreApplication::processEvents();
+  const QList<int> split = w->scene_split()->sizes();
+  int page = -1;
+  for (int i = 0; i < tabs->count(); ++i)
+    if (const auto* area = qobject_cast<QScrollArea*>(tabs->widget(i)); area && area->widget() == w->evolution_panel()) page = i;
+  QVERIFY(page >= 0);
+  tabs->setCurrentIndex(page);
+  const auto* area = qobject_cast<QScrollArea*>(tabs->widget(page));
+  QTRY_VERIFY(w->scene_split()->sizes() != split);
+  QCoreApplication::processEvents();
+  QVERIFY2(area->verticalScrollBar()->maximum() == 0,
+           qPrintable(QStringLiteral("scrolls %1 px down").arg(area->verticalScrollBar()->maximum())));
+  QVERIFY2(area->horizontalScrollBar()->maximum() == 0,
+           qPrintable(QStringLiteral("scrolls %1 px sideways").arg(area->horizontalScrollBar()->maximum())));
+  QVERIFY(w->scene_stack()->height() >= 150);
+  QVERIFY(w->scene_split()->sizes().value(0) >= 200);
+  tabs->setCurrentIndex(0);
+  QCOMPARE(w->scene_split()->sizes(), split);
 }
 
 }  // namespace walklab::test

@@ -31,6 +31,7 @@ class MainWindowTest : public QObject {
   void trial_rules_set_the_budget_and_the_falls();
   void window_fits_a_small_screen();
   void a_narrower_window_keeps_the_matrix_whole();
+  void the_evolution_panel_shows_whole_at_1280x720();
 };
 
 }  // namespace walklab::test
