@@ -72,11 +72,13 @@ namespace {
 
 // The status bar's speed: the requested one and, once measured, what the machine achieves. The
 // achieved speed is measured over half a second of running, so after a start or a restart
-// there is only the requested one to show (not "running 0.00×").
+// there is only the requested one to show (not "running 0.00×"); a trial that has ended and
+// waits for Restart runs at no speed at all.
 QString speed_text(const gui::LiveStatus& s) {
   const QString requested =
       s.speed <= 0 ? QObject::tr("max") : QStringLiteral("%1×").arg(s.speed);
   if (s.paused) return QObject::tr("paused");
+  if (s.waiting) return QObject::tr("%1 (the trial has ended)").arg(requested);
   if (s.achieved_speed <= 0.0) return requested;
   return QObject::tr("%1 (running %2×)").arg(requested).arg(s.achieved_speed, 0, 'f', 2);
 }

@@ -395,6 +395,15 @@ void MainWindowTest::ended_trial_offers_a_restart() {
   QTRY_VERIFY_WITH_TIMEOUT(w.simulation().snapshot()->result.end != trial::TrialEnd::kRunning, 20000);
   w.refresh();
   QCOMPARE(run->text(), QStringLiteral("Restart"));
+  // The status bar says it has ended, not that it runs at the speed it ran at.
+  const auto speed_said = [&w] {
+    QString said;
+    for (const QLabel* label : w.statusBar()->findChildren<QLabel*>())
+      if (label->text().contains(QStringLiteral("×")) || label->text().contains(QStringLiteral("max"))) said += label->text();
+    return said;
+  };
+  QVERIFY2(speed_said().contains(QStringLiteral("the trial has ended")) && !speed_said().contains(QStringLiteral("running")),
+           qPrintable(speed_said()));
   // An ended trial has no next step: Step is off, and its key says what to do instead.
   QVERIFY(!w.playback()->step_button()->isEnabled());
   const double waiting_at = w.simulation().snapshot()->result.time;
