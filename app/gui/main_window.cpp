@@ -880,7 +880,10 @@ void MainWindow::adopt_best() {
   if (const std::optional<evolution::TournamentResult> t = evolution_->tournament()) {
     if (!same_model(t->champion)) return;
     const int generation = t->champion.provenance.generation;
-    replace_walker(t->champion, tr("adopt the tournament winner (generation %1)").arg(generation));
+    // Named for where it came from: a run's walkers are named only by their topology.
+    control::Controller winner = t->champion;
+    winner.name = tr("%1 winner, gen. %2").arg(QString::fromStdString(winner.name)).arg(generation).toStdString();
+    replace_walker(winner, tr("adopt the tournament winner (generation %1)").arg(generation));
     note_origin(tr("the desktop run's tournament winner (generation %1)").arg(generation));
     statusBar()->showMessage(tr("adopted the tournament winner, the elite of generation %1 "
                                 "(%2 m mean over %3 terrains)")
@@ -892,7 +895,9 @@ void MainWindow::adopt_best() {
   }
   const std::optional<evolution::Elite> best = evolution_->best();
   if (!best || !same_model(best->controller)) return;
-  replace_walker(best->controller, tr("adopt the best of generation %1").arg(best->generation));
+  control::Controller elite = best->controller;
+  elite.name = tr("%1 elite, gen. %2").arg(QString::fromStdString(elite.name)).arg(best->generation).toStdString();
+  replace_walker(elite, tr("adopt the best of generation %1").arg(best->generation));
   note_origin(tr("the desktop run's best of generation %1").arg(best->generation));
   statusBar()->showMessage(tr("adopted the best of generation %1 (%2 m in its trial)")
                                .arg(best->generation)

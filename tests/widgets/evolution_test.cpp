@@ -123,6 +123,9 @@ void EvolutionTest::two_generations_from_gui_then_adopt_best() {
     QVERIFY(w->simulation().snapshot()->controller.networks[n].mask == c.networks[n].mask);
   }
   QCOMPARE(w->simulation().snapshot()->controller.t_init, c.t_init);
+  // It is named for where it came from, on the scene too (not just "LPD").
+  QCOMPARE(w->controller_model().controller().name, std::string("LPD elite, gen. 1"));
+  QTRY_COMPARE(w->simulation().snapshot()->scene.controller_name, std::string("LPD elite, gen. 1"));
   // Adopting is one undo step.
   w->controller_model().undo_stack()->undo();
   QTRY_VERIFY(w->simulation().snapshot()->controller.networks[0].walk == tuned.networks[0].walk);
@@ -514,6 +517,8 @@ void EvolutionTest::tournament_from_gui_then_adopt_winner() {
   QTest::mouseClick(panel->adopt_button(), Qt::LeftButton);
   QTRY_VERIFY(simulation_runs(*w, t->champion));
   QVERIFY(!w->simulation().snapshot()->paused);
+  QCOMPARE(w->controller_model().controller().name,
+           t->champion.name + " winner, gen. " + std::to_string(t->champion.provenance.generation));
 }
 
 // "fewest falls wins" reaches the tournament: the winner fell least on its terrains (ties to the
