@@ -1004,6 +1004,7 @@ bool MainWindow::compare_with(const QString& path) {
     return false;
   }
   model_->set_comparison(other, QFileInfo(path).fileName());
+  clear_error();  // an earlier refusal no longer applies
   show_tab(diagram_);  // the matrix and the diagram, where the comparison shows
   return true;
 }
@@ -1015,7 +1016,10 @@ void MainWindow::ask_compare() {
   if (!path.isEmpty()) compare_with(path);
 }
 
-void MainWindow::stop_comparing() { model_->clear_comparison(); }
+void MainWindow::stop_comparing() {
+  model_->clear_comparison();
+  clear_error();
+}
 
 bool MainWindow::ghost_from_file(const QString& path) {
   control::Controller ghost;
@@ -1036,6 +1040,7 @@ bool MainWindow::set_ghost(control::Controller ghost, const QString& name) {
     return false;
   }
   post_live(cmd::SetGhost{std::move(ghost), name.toStdString()});
+  clear_error();
   return true;
 }
 
@@ -1145,6 +1150,7 @@ bool MainWindow::open_run_folder(const QString& dir) {
     show_error(tr("Could not open the run folder: %1").arg(error));
     return false;
   }
+  clear_error();
   run_browser_->show();
   run_browser_->raise();
   return true;
@@ -1361,6 +1367,12 @@ bool MainWindow::export_telemetry(const QString& path) {
 
 void MainWindow::show_error(const QString& text) {
   message_bar_->show_message(text, widgets::MessageBar::Kind::kError);
+}
+
+void MainWindow::clear_error() {
+  // An error stays until dismissed or until what it refused succeeds (a later compare, ghost,
+  // run folder); a warning about the trial goes with the trial, as refresh() does.
+  if (message_bar_->kind() == widgets::MessageBar::Kind::kError) message_bar_->hide();
 }
 
 void MainWindow::add_recent(const QString& path) {

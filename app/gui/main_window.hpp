@@ -197,6 +197,7 @@ class MainWindow : public QMainWindow {
   void add_recent(const QString& path);
   void rebuild_recent_menu();
   void show_error(const QString& text);
+  void clear_error();
   /// The controller's name, or its file's when it has none.
   QString controller_name() const;
   /// The name and, if it was edited by hand since it came in, what changed ("sil (1 weight

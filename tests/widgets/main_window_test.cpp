@@ -590,8 +590,14 @@ void MainWindowTest::comparison_marks_the_links_only_one_walker_keeps() {
   QVERIFY2(w->message_bar()->text().contains(QStringLiteral("one is a 2d walker, the other a 3d walker")),
            qPrintable(w->message_bar()->text()));
   QVERIFY(w->controller_model().comparison());
-  // Stopping clears every mark.
+  // A compare that works takes the refusal away (it stayed up until dismissed).
+  QVERIFY(w->compare_with(fil));
+  QVERIFY2(w->message_bar()->text().isEmpty(), qPrintable(w->message_bar()->text()));
+  QVERIFY(!w->compare_with(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QVERIFY(!w->message_bar()->text().isEmpty());
+  // Stopping clears every mark, and the refusal.
   w->stop_comparing();
+  QVERIFY(w->message_bar()->text().isEmpty());
   QVERIFY(w->comparison_text().isEmpty());
   QVERIFY(!label->isVisible());
   QVERIFY(!w->matrix()->differs_from_comparison(n, i));
