@@ -154,7 +154,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   // As wide as its longest text from the start, so that the column (and the chart beside it)
   // does not jump when a run's first generation names its elite.
   adopt_->setMinimumWidth(adopt_->fontMetrics().horizontalAdvance(tr("Adopt gen. 000 (00.0 m)")) + 24);
-  adopt_->setToolTip(tr("Put the newest elite into the live simulation (undoable)"));
+  adopt_tooltip_ = tr("Put the newest elite into the live simulation (undoable)");
+  adopt_->setToolTip(adopt_tooltip_);
   prune_after_ = new QSpinBox(this);
   prune_after_->setRange(0, 100000);
   prune_after_->setPrefix(tr("then "));
@@ -263,6 +264,11 @@ void EvolutionPanel::set_settings(const EvolutionSettings& s) {
 
 QString EvolutionPanel::status() const {
   return status_->text();
+}
+
+void EvolutionPanel::set_adopt_refusal(const QString& why) {
+  adopt_refusal_ = why;
+  update_buttons();
 }
 
 void EvolutionPanel::set_follow_ups(const QString& prune_refusal,
@@ -498,10 +504,9 @@ void EvolutionPanel::on_tournament_won(int generation, double mean, int candidat
                                        double fall_percent, double cmt, double speed, int connections) {
   have_champion_ = true;
   adopt_->setText(tr("Adopt winner"));
-  adopt_->setToolTip(
-      tr("Put the tournament winner, the elite of generation %1, into the live simulation "
-         "(undoable)")
-          .arg(generation));
+  adopt_tooltip_ = tr("Put the tournament winner, the elite of generation %1, into the live simulation "
+                      "(undoable)")
+                       .arg(generation);
   const QString walked = fall_percent >= 100.0 ? tr("every trial fell")
                          : !std::isfinite(cmt) ? tr("no Cmt (no trial got forward), %1 m/s").arg(speed, 0, 'f', 2)
                                                : tr("Cmt %1, %2 m/s").arg(cmt, 0, 'f', 3).arg(speed, 0, 'f', 2);
@@ -544,8 +549,9 @@ void EvolutionPanel::update_progress() {
 
 void EvolutionPanel::show_adopt_best() {
   adopt_->setText(best_text_.isEmpty() ? tr("Adopt best") : best_text_);
-  adopt_->setToolTip(tr("Put the newest elite (the best of the newest generation, on its own terrain) "
-                        "into the live simulation (undoable)"));
+  adopt_tooltip_ = tr("Put the newest elite (the best of the newest generation, on its own terrain) "
+                      "into the live simulation (undoable)");
+  update_buttons();
 }
 
 void EvolutionPanel::update_buttons() {
@@ -553,7 +559,8 @@ void EvolutionPanel::update_buttons() {
   start_->setEnabled(!busy);
   resume_->setEnabled(!busy);
   cancel_->setEnabled(busy);
-  adopt_->setEnabled(have_best_ || have_champion_);
+  adopt_->setEnabled((have_best_ || have_champion_) && adopt_refusal_.isEmpty());
+  adopt_->setToolTip(adopt_refusal_.isEmpty() ? adopt_tooltip_ : adopt_refusal_);
   // Each row's settings with its button: a setting of an action that cannot run does nothing.
   const bool can_prune = !busy && prune_refusal_.isEmpty();
   for (QWidget* w : std::initializer_list<QWidget*>{prune_, prune_after_, prune_cap_}) w->setEnabled(can_prune);

@@ -103,6 +103,9 @@ class EvolutionPanel : public QWidget {
   /// Whether pruning and the tournament can work now: an empty text enables the button, any
   /// other text is why not (shown as its tooltip). Both start disabled.
   void set_follow_ups(const QString& prune_refusal, const QString& tournament_refusal);
+  /// Why the run's walkers cannot be adopted now (a 3D run while the 2D walker is live), or
+  /// empty: the Adopt button is off with this as its tooltip, and the status line says it.
+  void set_adopt_refusal(const QString& why);
 
  public slots:
   void on_started(const walklab::widgets::EvolutionSettings& s);
@@ -188,6 +191,8 @@ class EvolutionPanel : public QWidget {
   QLabel* three_d_roughness_ = nullptr;  // ... and for the roughness field
   QString result_text_;  // the tournament's result, shown when it ends
   QString prune_refusal_ = QStringLiteral("run a FIL run first");
+  QString adopt_refusal_;
+  QString adopt_tooltip_;  // what Adopt puts in, while it may
   QString tournament_refusal_ = QStringLiteral("run first");
 };
 

@@ -606,7 +606,11 @@ void MainWindow::wire() {
           [this](const evolution::GenerationStats& g, int total) {
             evolution_panel_->on_generation(g.generation, g.best, g.mean, g.fall_percent,
                                             g.elite_fitness, g.connections, total, g.pruning_stopped);
+            show_adopt_refusal();
           });
+  // A run of the other model's walkers is kept (its tournament still works), but not adopted.
+  connect(model_, &widgets::ControllerModel::changed, this, &MainWindow::show_adopt_refusal);
+  connect(evolution_, &EvolutionRunner::tournament_won, this, &MainWindow::show_adopt_refusal);
   // Pruning and the tournament continue the run in memory (§2.7.5, §2.7.3).
   connect(evolution_panel_, &widgets::EvolutionPanel::prune_requested, this,
           &MainWindow::start_pruning);
@@ -621,6 +625,7 @@ void MainWindow::wire() {
             evolution_panel_->on_finished(completed, message);
             evolution_panel_->set_follow_ups(evolution_->pruning_refusal(),
                                              evolution_->tournament_refusal());
+            show_adopt_refusal();
           });
 
   // Terrain sweep: the same pattern, one controller over several roughness values.
@@ -873,6 +878,7 @@ void MainWindow::resume_evolution(const QString& dir, int threads, int generatio
   }
   run.history = std::move(resumed.history);
   evolution_panel_->on_resumed(run);
+  show_adopt_refusal();
 }
 
 void MainWindow::adopt_best() {
@@ -1739,6 +1745,20 @@ void MainWindow::post_step() {
         1, static_cast<int>(std::lround(kFrameSeconds / simulation3d_->params().time_step)))});
   else
     simulation_->post(cmd::Step{kFrameSteps});
+}
+
+void MainWindow::show_adopt_refusal() {
+  std::string run_model;
+  if (const std::optional<evolution::TournamentResult> t = evolution_->tournament())
+    run_model = t->champion.model;
+  else if (const std::optional<evolution::Elite> best = evolution_->best())
+    run_model = best->controller.model;
+  const std::string& live = model_->controller().model;
+  evolution_panel_->set_adopt_refusal(
+      run_model.empty() || run_model == live
+          ? QString()
+          : tr("The run's walkers are %1 and the live walker is %2: open a %1 controller to adopt them")
+                .arg(QString::fromStdString(run_model), QString::fromStdString(live)));
 }
 
 bool MainWindow::same_model(const control::Controller& c) {

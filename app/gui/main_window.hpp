@@ -198,6 +198,8 @@ class MainWindow : public QMainWindow {
   void rebuild_recent_menu();
   void show_error(const QString& text);
   void clear_error();
+  /// Adopt off, with why, while the run in memory is of the other model than the live walker.
+  void show_adopt_refusal();
   /// The controller's name, or its file's when it has none.
   QString controller_name() const;
   /// The name and, if it was edited by hand since it came in, what changed ("sil (1 weight

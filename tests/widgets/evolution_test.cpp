@@ -607,6 +607,20 @@ void EvolutionTest::three_d_run_from_gui_then_tournament_and_adopt() {
   QVERIFY2(QString::fromStdString(snapshot->ghost->controller_name).startsWith(QStringLiteral("run3d: elite of generation ")),
            snapshot->ghost->controller_name.c_str());
   QVERIFY2(w->ghost_text().startsWith(QStringLiteral("ghost run3d: ")), qPrintable(w->ghost_text()));
+
+  // On the 2D walker the 3D run stays (its chart, its tournament), but Adopt is off and says
+  // why (it was on, and refused when pressed); back on a 3D walker it is on again.
+  QVERIFY(panel->adopt_button()->isEnabled());
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/lpd.json"))));
+  QTRY_VERIFY(!w->is_3d());
+  QVERIFY(!panel->adopt_button()->isEnabled());
+  QVERIFY2(panel->adopt_button()->toolTip().contains(QStringLiteral("The run's walkers are 3d and the live walker is 2d")),
+           qPrintable(panel->adopt_button()->toolTip()));
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QTRY_VERIFY(w->is_3d());
+  QVERIFY(panel->adopt_button()->isEnabled());
+  QVERIFY2(panel->adopt_button()->toolTip().contains(QStringLiteral("tournament winner")),
+           qPrintable(panel->adopt_button()->toolTip()));
 }
 
 void EvolutionTest::fitness_chart_marks_phases() {
