@@ -38,7 +38,10 @@ class NetworkDiagram : public QWidget {
   /// Spread of normalised input i over the kept samples (0 with fewer than two).
   double input_spread(int input) const { return spread_[input]; }
 
-  QSize sizeHint() const override { return {520, 520}; }
+  /// Short: it takes the height the side panel has left (a stretch), and a page of the side
+  /// panel whose sizeHint outgrows its viewport scrolls once a wrapped label (the comparison's)
+  /// gives the page a height for its width.
+  QSize sizeHint() const override { return {520, 300}; }
 
   /// Draws the initiation weights W_init rather than the walking ones (as the matrix shows them),
   /// and says so in its last line.

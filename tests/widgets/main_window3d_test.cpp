@@ -455,6 +455,29 @@ void MainWindow3DTest::ghost_walks_beside_the_3d_walker() {
 // The push panel's Find the largest push in 3D: the fields' forward and sideways force give the
 // direction in the ground plane, and the answer is analysis::push_recovery_3d's for the walker
 // as edited on the live terrains.
+// At 1600 × 1000 the 3D walker's matrix and diagram show together without scrolling, and still
+// do while its links are compared with another 3D walker's (the comparison's line above the
+// matrix pushed the diagram below the fold).
+void MainWindow3DTest::comparing_keeps_the_matrix_and_diagram_in_view() {
+  auto w = make_window();
+  w->resize(1580, 960);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QTRY_VERIFY(w->is_3d());
+  const auto* area = qobject_cast<QScrollArea*>(w->side_tabs()->widget(0));
+  QVERIFY(area);
+  const auto scrolls = [area] {
+    QCoreApplication::processEvents();
+    return area->verticalScrollBar()->maximum();
+  };
+  QTRY_COMPARE(scrolls(), 0);
+  QVERIFY(w->compare_with(QString::fromStdString(asset("controllers/3d-sil-rough.json"))));
+  QTRY_VERIFY(!w->comparison_text().isEmpty());
+  QCOMPARE(scrolls(), 0);
+  QVERIFY(w->network_diagram()->visibleRegion().boundingRect().height() >= 250);
+}
+
 void MainWindow3DTest::find_the_largest_sideways_push() {
   auto w = make_window();
   w->show();

@@ -15,6 +15,7 @@ class MainWindow3DTest : public QObject {
   void record_writes_3d_video();
   void ghost_walks_beside_the_3d_walker();
   void find_the_largest_sideways_push();
+  void comparing_keeps_the_matrix_and_diagram_in_view();
 };
 
 }  // namespace walklab::test
