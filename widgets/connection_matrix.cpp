@@ -264,7 +264,10 @@ QString ConnectionMatrix::tooltip_text(int n, int i) const {
 }
 
 double ConnectionMatrix::weight_step(int network) const {
-  return std::max(0.05, 0.02 * network_scale(model_->controller(), network, initiation_));
+  // 2 % of the row's largest weight a notch, whatever its units: the 2D walker's torque weights
+  // run to hundreds, the 3D walker's desired-angle weights to about one (a floor of 0.05 made
+  // three notches there turn -0.07 into +0.08 and the walker fall).
+  return 0.02 * network_scale(model_->controller(), network, initiation_);
 }
 
 void ConnectionMatrix::paintEvent(QPaintEvent*) {

@@ -157,6 +157,36 @@ void MainWindowTest::weight_edit_changes_next_torque() {
           1e-3);
 }
 
+// A wheel notch on a cell turns its weight by 2 % of the row's largest weight, in the 2D
+// walker's torque weights and in the 3D walker's desired-angle weights alike; Shift a tenth.
+void MainWindowTest::a_wheel_notch_turns_a_weight_by_a_share_of_its_row() {
+  widgets::ControllerModel model;
+  widgets::ConnectionMatrix matrix(&model);
+  for (const char* file : {"sil.json", "3d-sil.json"}) {
+    model.reset(io::load_controller(asset(std::string("controllers/") + file)));
+    matrix.resize(matrix.sizeHint());
+    const control::Controller& c = model.controller();
+    const int n = 0, i = c.bias_input();
+    double row_max = 0.0;
+    for (int k = 0; k < c.input_count; ++k)
+      if (c.networks[n].mask[k]) row_max = std::max(row_max, std::abs(c.networks[n].walk[k]));
+    const QPointF at = matrix.cell_rect(n, i).center();
+    for (const Qt::KeyboardModifiers modifiers : {Qt::KeyboardModifiers(Qt::NoModifier), Qt::KeyboardModifiers(Qt::ShiftModifier)}) {
+      const double before = model.controller().networks[n].walk[i];
+      QWheelEvent wheel(at, matrix.mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, modifiers,
+                        Qt::NoScrollPhase, false);
+      QApplication::sendEvent(&matrix, &wheel);
+      const double expected = (modifiers & Qt::ShiftModifier ? 0.002 : 0.02) * row_max;
+      const double turned = before - model.controller().networks[n].walk[i];
+      QVERIFY2(std::abs(turned - expected) < 1e-9 * row_max,
+               qPrintable(QStringLiteral("%1: turned by %2, expected %3").arg(file).arg(turned).arg(expected)));
+      row_max = 0.0;  // the bias may have been the row's largest
+      for (int k = 0; k < c.input_count; ++k)
+        if (c.networks[n].mask[k]) row_max = std::max(row_max, std::abs(c.networks[n].walk[k]));
+    }
+  }
+}
+
 void MainWindowTest::wheel_and_drag_change_weight_in_one_undo_step() {
   auto w = make_window();
   w->show();

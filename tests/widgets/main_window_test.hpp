@@ -10,6 +10,7 @@ class MainWindowTest : public QObject {
   void matrix_click_toggles_link_in_simulation();
   void weight_edit_changes_next_torque();
   void wheel_and_drag_change_weight_in_one_undo_step();
+  void a_wheel_notch_turns_a_weight_by_a_share_of_its_row();
   void pd_tuner_changes_matrix_and_simulation();
   void stray_wheel_leaves_gains_and_undo_reaches_the_window();
   void closing_with_edits_asks_first();
