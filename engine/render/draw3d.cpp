@@ -574,7 +574,8 @@ void draw_contact_forces(const Scene3D& scene, const View& view, const DrawOptio
                    style.force, cv::FILLED, cv::LINE_AA, kShift);
     }
     if (weight <= 0.0 || force.squaredNorm() < 1e-6) continue;
-    const Vec3 from = weighted / weight, to = from + force / options.newtons_per_metre;
+    const double metres = std::min(force.norm() / options.newtons_per_metre, options.longest_force_arrow);
+    const Vec3 from = weighted / weight, to = from + metres * force.normalized();
     const Vec3 a = view.to_camera(from), b = view.to_camera(to);
     if (a.z() <= kNear || b.z() <= kNear) continue;
     const cv::Point2d pa = view.pixel(a), pb = view.pixel(b);

@@ -93,6 +93,9 @@ struct DrawOptions3D {
   bool contact_forces = true;  ///< one arrow per foot: the sum of its contacts' forces
   bool pushes = true;          ///< an arrow into the torso where a push acts, with its size, and the mouse spring
   double newtons_per_metre = 400.0;  ///< arrow length scale
+  /// [m] the longest contact-force arrow: a strike's spike (ODE's contact joints meet a landing
+  /// foot with 1 kN and more) would otherwise reach out of the frame, 2.5 m and more at 400 N/m.
+  double longest_force_arrow = 0.8;
   bool walker = true;          ///< false: terrain (and marks) only
   bool terrain_grid = true;    ///< lines along the terrain nodes, so the roughness reads
   bool metre_marks = true;     ///< a line across the terrain every metre of x, labelled

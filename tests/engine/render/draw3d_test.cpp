@@ -332,6 +332,29 @@ TEST(Draw3D, APushIsAnArrowIntoTheTorso) {
   EXPECT_EQ(magenta(scene), before);
 }
 
+// A contact-force arrow grows with the force up to options.longest_force_arrow and no further:
+// a strike's spike of a few kN stays in the frame as an arrow of that length (at 400 N/m it
+// reached 12 m out of the view). The camera stays on the walker (the hip), whatever the force.
+TEST(Draw3D, AContactForceArrowStopsGrowingAtItsLongest) {
+  Walking3D w;
+  w.advance(0.3);
+  biped3d::Scene3D scene = trial::snapshot(w.trial);
+  DrawOptions3D options;
+  options.overlays = false;
+  const auto arrow_pixels = [&](double newtons) {
+    biped3d::Scene3D s = scene;
+    for (biped3d::SceneContact& c : s.contacts) c.touching = false;
+    s.contacts[0].touching = true;
+    s.contacts[0].point = s.contacts[0].sphere_centre - biped3d::Vec3(0.0, 0.0, s.contacts[0].radius);
+    s.contacts[0].force = biped3d::Vec3(0.0, 0.0, newtons);
+    return pixels_near(s, options, options.style.force, 20);
+  };
+  const double longest = options.longest_force_arrow * options.newtons_per_metre;  // [N]
+  const int half = arrow_pixels(0.5 * longest), full = arrow_pixels(longest), spike = arrow_pixels(5000.0);
+  EXPECT_GT(full, 1.3 * half);                 // longer up to the longest
+  EXPECT_NEAR(spike, full, 0.02 * full + 4);   // then no longer
+}
+
 // The mouse spring is a dashed line in its colour from the grabbed point to the target, on
 // screen and in a video alike (the renderer draws it); with the pushes switched off, none.
 TEST(Draw3D, TheMouseSpringIsADashedLineToItsTarget) {
