@@ -718,7 +718,9 @@ void draw_ghost_label(const Scene3D& ghost, const Scene3D& scene, const View& vi
     std::snprintf(gap, sizeof gap, " %.1f m %s", std::abs(ghost.hip.x() - scene.hip.x()), ahead ? "ahead" : "behind");
     label = (right_edge ? "" : "< ") + label + gap + (right_edge ? " >" : "");
   }
-  const double scale = 0.5 * line_scale;
+  // As the overlay's text shrinks, down to its floor and no further (the 2D ghost's name keeps
+  // 0.35): at half line_scale, in the desktop's 360-row scene, the name was too small to read.
+  const double scale = std::max(0.5 * line_scale, 0.75 * text_style(image).scale);
   int baseline = 0;
   const cv::Size extent = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
   const int margin = 8;
