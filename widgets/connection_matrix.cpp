@@ -267,7 +267,8 @@ double ConnectionMatrix::weight_step(int network) const {
   // 2 % of the row's largest weight a notch, whatever its units: the 2D walker's torque weights
   // run to hundreds, the 3D walker's desired-angle weights to about one (a floor of 0.05 made
   // three notches there turn -0.07 into +0.08 and the walker fall).
-  return 0.02 * network_scale(model_->controller(), network, initiation_);
+  // (A floor of 1e-3 keeps a row of tiny weights turning.)
+  return std::max(1e-3, 0.02 * network_scale(model_->controller(), network, initiation_));
 }
 
 void ConnectionMatrix::paintEvent(QPaintEvent*) {

@@ -104,7 +104,7 @@ class EvolutionPanel : public QWidget {
   /// other text is why not (shown as its tooltip). Both start disabled.
   void set_follow_ups(const QString& prune_refusal, const QString& tournament_refusal);
   /// Why the run's walkers cannot be adopted now (a 3D run while the 2D walker is live), or
-  /// empty: the Adopt button is off with this as its tooltip, and the status line says it.
+  /// empty: the Adopt button is off with this as its tooltip.
   void set_adopt_refusal(const QString& why);
 
  public slots:

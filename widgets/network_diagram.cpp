@@ -188,8 +188,12 @@ void NetworkDiagram::mouseMoveEvent(QMouseEvent* e) {
   const Geometry g = geometry();
   const QPointF at = e->position();
   int input = -1, network = -1;
-  if (at.x() <= g.x_in + 12 && c.input_count > 0)
+  if (at.x() <= g.x_in + 12 && c.input_count > 0) {
     input = std::clamp(static_cast<int>((at.y() - g.top) / g.in_step), 0, c.input_count - 1);
+    // Over a staggered label (2 or 3 rows tall), the input whose label it is.
+    for (int k = 0; k < c.input_count; ++k)
+      if (input_label_rect(k).contains(at)) input = k;
+  }
   else if (at.x() >= g.x_sum - 16 && c.network_count > 0)
     network = std::clamp(static_cast<int>((at.y() - g.top) / g.net_step), 0, c.network_count - 1);
   if (at.y() < g.top || at.y() > g.bottom) input = network = -1;

@@ -26,10 +26,11 @@ struct SimSample {
 
 /// A 3D contact sphere's ground contact at a recorded moment, as the scene draws it. A world
 /// rebuilt from a moment's coordinates has no contacts until it steps (ODE makes its contact
-/// joints in the step), so a replay and a branch's first frame draw these instead.
+/// joints in the step), so a replay and a branch's first frame draw these instead. Single
+/// precision, for drawing only: ten minutes of history hold 60000 of them per corner.
 struct ContactMoment3D {
-  biped3d::Vec3 point = biped3d::Vec3::Zero();  ///< [m] on the terrain
-  biped3d::Vec3 force = biped3d::Vec3::Zero();  ///< [N] on the foot, from the last step
+  Eigen::Vector3f point = Eigen::Vector3f::Zero();  ///< [m] on the terrain
+  Eigen::Vector3f force = Eigen::Vector3f::Zero();  ///< [N] on the foot, from the last step
   bool touching = false;
 };
 

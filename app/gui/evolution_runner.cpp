@@ -245,6 +245,12 @@ QString EvolutionRunner::pruning_refusal() const {
   return QString::fromStdString(why);
 }
 
+std::string EvolutionRunner::adoptable_model() const {
+  std::lock_guard lock(mutex_);
+  if (tournament_) return tournament_->champion.model;
+  return best_ ? best_->controller.model : std::string();
+}
+
 QString EvolutionRunner::tournament_refusal() const {
   if (running_.load()) return tr("a run is going: wait for it or cancel it");
   std::lock_guard lock(mutex_);

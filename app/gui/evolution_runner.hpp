@@ -93,6 +93,9 @@ class EvolutionRunner : public QObject {
   std::optional<evolution::TournamentResult> tournament() const;
   /// Why start_pruning / start_tournament would refuse now, as one line ("" if they would not).
   QString pruning_refusal() const;
+  /// The model ("2d", "3d") of what Adopt would take, the tournament's winner or the newest
+  /// elite, or empty without either; cheap (each edit of the live walker asks).
+  std::string adoptable_model() const;
   QString tournament_refusal() const;
 
   /// Generations a run must have before it can be pruned (§2.7.5's reference window).

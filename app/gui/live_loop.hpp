@@ -407,9 +407,8 @@ struct LiveRecording {
 ///   params()           the walker's, with time_step [s]
 ///   apply(Command&)    one command; apply_shared() takes the ones every walker has
 ///   step_once()        one integration step and the walker's bookkeeping
-///   trial_ended(last)  the trial has just ended (once): a video being recorded shows its end,
-///                      and with `last` (no restart follows) stops; returns what it said of the
-///                      video (stop_recording's words), or nothing
+///   recording_         its std::optional<LiveRecording<Spec>>, and draw_frame(), which draws
+///                      the live trial into recording_->frame (the end of a trial: end_video())
 ///   reset_trial()      a fresh trial on the same terrain; calls trial_started()
 ///   describe(Snapshot&) const   the walker's part of a snapshot (publish() fills LiveStatus)
 ///   history()          its SampleHistory (Seek shows one of its samples; describe draws it)
@@ -519,7 +518,11 @@ class LiveLoop {
   bool keeps_stepping() const { return !self().live_trial().finished(); }
   void apply_shared(cmd::SetAutoRestart& c) {
     auto_restart_ = c.enabled;
-    if (!auto_restart_) restart_countdown_ = -1.0;
+    if (auto_restart_ || restart_countdown_ < 0.0) return;
+    // The restart that was coming will not: the video ends with the trial it showed.
+    restart_countdown_ = -1.0;
+    if (const std::string video = stop_recording(self().recording_); !video.empty())
+      say("the video ends with the trial: " + video, message_is_error_);
   }
 
   /// The walker's name in the scene's corner and in videos.
@@ -564,6 +567,16 @@ class LiveLoop {
       recording.reset();
       say(std::string("could not record: ") + e.what(), true);
     }
+  }
+  /// The end of a trial on a video being recorded: its last state (drawn, not yet written: the
+  /// last step may have written its frame already), then a second of it, and with `last` (no
+  /// trial follows) the end of the file. Returns what stop_recording() said, or nothing.
+  std::string end_video(bool last) {
+    auto& recording = self().recording_;
+    if (!recording) return {};
+    self().draw_frame();
+    recording->hold(1.0);
+    return last ? stop_recording(recording) : std::string();
   }
   /// Finishes the video (the file takes its name) and says so; returns what it said.
   template <class Spec>
@@ -683,12 +696,13 @@ class LiveLoop {
     end_reported_ = true;
     const bool diverged = r.fall_reason == trial::FallReason::kDiverged;
     // Without a restart to come the video ends with the trial, as `walklab record`'s does.
-    std::string video = self().trial_ended(/*last=*/diverged || !auto_restart_);
+    std::string video = end_video(/*last=*/diverged || !auto_restart_);
+    const bool video_failed = !video.empty() && message_is_error_;  // its file was not named
     if (!video.empty()) video = "; the video ends with it: " + video;
     if (diverged) {
       paused_ = true;
       say("the simulation diverged at " + format_seconds(r.time) +
-          " (a state blew up): paused. Reset, or undo the last edit." + video);
+          " (a state blew up): paused. Reset, or undo the last edit." + video, video_failed);
     } else {
       const std::string where = format_seconds(r.time) + ", " + format_number(r.distance, "m");
       // What keeps stepping after the walker is its ghost (cmd::SetGhost).
@@ -697,7 +711,7 @@ class LiveLoop {
                                                            : "; the ghost walks on";
       say((r.fell() ? "the walker fell at " + where + ": " + trial::describe(r.fall_reason)
                     : "the trial ended at " + where + ": the walker " + trial::describe(r.end, self().budget_counts_work(), self().budget_counts_only_positive_work(), self().budget_pools_motor_power())) +
-          ghost + video);
+          ghost + video, video_failed);
       if (auto_restart_) {
         restart_countdown_ = 1.0;
         restart_message_ = r.fell() ? "restarted after the fall (" + trial::describe(r.fall_reason) + ")"

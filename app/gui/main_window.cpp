@@ -196,6 +196,8 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   left->setStretchFactor(1, 2);
   left->setChildrenCollapsible(false);
   connect(bottom_tabs_, &QTabWidget::currentChanged, this, &MainWindow::fit_bottom_page);
+  // A drag of the handle makes the split the user's, as it is.
+  connect(left, &QSplitter::splitterMoved, this, [this] { scene_split_borrowed_ = false; });
 
   // Right: the controller (matrix and PD tuner) and the push tool.
   matrix_ = new widgets::ConnectionMatrix(model_, this);
@@ -888,7 +890,7 @@ void MainWindow::adopt_best() {
     const int generation = t->champion.provenance.generation;
     // Named for where it came from: a run's walkers are named only by their topology.
     control::Controller winner = t->champion;
-    winner.name = tr("%1 winner, gen. %2").arg(QString::fromStdString(winner.name)).arg(generation).toStdString();
+    winner.name += " winner, gen. " + std::to_string(generation);  // saved with it: not translated
     replace_walker(winner, tr("adopt the tournament winner (generation %1)").arg(generation));
     note_origin(tr("the desktop run's tournament winner (generation %1)").arg(generation));
     statusBar()->showMessage(tr("adopted the tournament winner, the elite of generation %1 "
@@ -902,7 +904,7 @@ void MainWindow::adopt_best() {
   const std::optional<evolution::Elite> best = evolution_->best();
   if (!best || !same_model(best->controller)) return;
   control::Controller elite = best->controller;
-  elite.name = tr("%1 elite, gen. %2").arg(QString::fromStdString(elite.name)).arg(best->generation).toStdString();
+  elite.name += " elite, gen. " + std::to_string(best->generation);
   replace_walker(elite, tr("adopt the best of generation %1").arg(best->generation));
   note_origin(tr("the desktop run's best of generation %1").arg(best->generation));
   statusBar()->showMessage(tr("adopted the best of generation %1 (%2 m in its trial)")
@@ -1001,16 +1003,16 @@ bool MainWindow::compare_with(const QString& path) {
   try {
     other = io::load_controller(path.toStdString());
   } catch (const std::exception& e) {
-    show_error(tr("Could not compare with %1: %2").arg(path, QString::fromUtf8(e.what())));
+    show_error(ErrorSource::kCompare, tr("Could not compare with %1: %2").arg(path, QString::fromUtf8(e.what())));
     return false;
   }
   if (const std::string why = control::why_not_comparable(model_->controller(), other); !why.empty()) {
-    show_error(tr("Cannot compare %1's links with this walker's: %2.")
+    show_error(ErrorSource::kCompare, tr("Cannot compare %1's links with this walker's: %2.")
                    .arg(QFileInfo(path).fileName(), QString::fromStdString(why)));
     return false;
   }
   model_->set_comparison(other, QFileInfo(path).fileName());
-  clear_error();  // an earlier refusal no longer applies
+  clear_error(ErrorSource::kCompare);  // an earlier refusal no longer applies
   show_tab(diagram_);  // the matrix and the diagram, where the comparison shows
   return true;
 }
@@ -1024,7 +1026,7 @@ void MainWindow::ask_compare() {
 
 void MainWindow::stop_comparing() {
   model_->clear_comparison();
-  clear_error();
+  clear_error(ErrorSource::kCompare);
 }
 
 bool MainWindow::ghost_from_file(const QString& path) {
@@ -1032,7 +1034,7 @@ bool MainWindow::ghost_from_file(const QString& path) {
   try {
     ghost = io::load_controller(path.toStdString());
   } catch (const std::exception& e) {
-    show_error(tr("Could not load the ghost %1: %2").arg(path, QString::fromUtf8(e.what())));
+    show_error(ErrorSource::kGhost, tr("Could not load the ghost %1: %2").arg(path, QString::fromUtf8(e.what())));
     return false;
   }
   return set_ghost(std::move(ghost), QFileInfo(path).fileName());
@@ -1041,12 +1043,12 @@ bool MainWindow::ghost_from_file(const QString& path) {
 bool MainWindow::set_ghost(control::Controller ghost, const QString& name) {
   const std::string walker_model = is_3d() ? "3d" : "2d";
   if (ghost.model != walker_model) {
-    show_error(tr("%1 is a %2 walker; a ghost walks the %3 walker's terrain.")
+    show_error(ErrorSource::kGhost, tr("%1 is a %2 walker; a ghost walks the %3 walker's terrain.")
                    .arg(name, QString::fromStdString(ghost.model), is_3d() ? tr("3D") : tr("2D")));
     return false;
   }
   post_live(cmd::SetGhost{std::move(ghost), name.toStdString()});
-  clear_error();
+  clear_error(ErrorSource::kGhost);
   return true;
 }
 
@@ -1153,10 +1155,10 @@ bool MainWindow::open_run_folder(const QString& dir) {
   }
   QString error;
   if (!run_browser_->open(dir, &error)) {
-    show_error(tr("Could not open the run folder: %1").arg(error));
+    show_error(ErrorSource::kRunFolder, tr("Could not open the run folder: %1").arg(error));
     return false;
   }
-  clear_error();
+  clear_error(ErrorSource::kRunFolder);
   run_browser_->show();
   run_browser_->raise();
   return true;
@@ -1371,14 +1373,18 @@ bool MainWindow::export_telemetry(const QString& path) {
   return true;
 }
 
-void MainWindow::show_error(const QString& text) {
+void MainWindow::show_error(const QString& text) { show_error(ErrorSource::kOther, text); }
+
+void MainWindow::show_error(ErrorSource source, const QString& text) {
   message_bar_->show_message(text, widgets::MessageBar::Kind::kError);
+  error_source_ = source;
 }
 
-void MainWindow::clear_error() {
+void MainWindow::clear_error(ErrorSource source) {
   // An error stays until dismissed or until what it refused succeeds (a later compare, ghost,
-  // run folder); a warning about the trial goes with the trial, as refresh() does.
-  if (message_bar_->kind() == widgets::MessageBar::Kind::kError) message_bar_->hide();
+  // run folder); another's error stays. A warning about the trial goes with the trial, as
+  // refresh() does.
+  if (message_bar_->kind() == widgets::MessageBar::Kind::kError && error_source_ == source) message_bar_->hide();
 }
 
 void MainWindow::add_recent(const QString& path) {
@@ -1499,6 +1505,8 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
 
 void MainWindow::resizeEvent(QResizeEvent* e) {
   QMainWindow::resizeEvent(e);
+  // A page that borrowed height borrows anew for the new size, once the splitter has it.
+  if (scene_split_borrowed_) QTimer::singleShot(0, this, &MainWindow::fit_bottom_page);
   // The splitter shares a change of width by its stretch factors, 3 : 2, so a window made
   // narrower would hide the matrix's last columns behind a scroll bar while the scene still had
   // width to give. Give the side what it lost back from the scene, up to the matrix's whole
@@ -1522,8 +1530,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     // The user's split, not the one a tall page borrowed.
-    if (!scene_split_fitted_.isEmpty() && scene_split_->sizes() == scene_split_fitted_)
-      scene_split_->setSizes(scene_split_before_fit_);
+    if (scene_split_borrowed_) scene_split_->setSizes(scene_split_before_fit_);
     settings.setValue(QStringLiteral("window/scene_split"), scene_split_->saveState());
   }
   e->accept();
@@ -1537,24 +1544,27 @@ void MainWindow::showEvent(QShowEvent* e) {
 void MainWindow::fit_bottom_page() {
   if (!scene_split_ || scene_split_->count() != 2) return;
   // Leaving a page that borrowed height: the split the user had.
-  if (!scene_split_fitted_.isEmpty() && scene_split_->sizes() == scene_split_fitted_)
-    scene_split_->setSizes(scene_split_before_fit_);
-  scene_split_fitted_.clear();
+  if (scene_split_borrowed_) scene_split_->setSizes(scene_split_before_fit_);
+  scene_split_borrowed_ = false;
   const auto* area = qobject_cast<const QScrollArea*>(bottom_tabs_->currentWidget());
   if (!area || !area->widget() || !isVisible()) return;
   const QList<int> sizes = scene_split_->sizes();
   const int total = sizes[0] + sizes[1];
   if (total <= 0) return;
-  const QSize page = area->widget()->sizeHint();
-  int wanted = page.height() + (bottom_tabs_->height() - area->height());  // and the tab bar
-  if (page.width() > area->viewport()->width())  // a horizontal scroll bar takes a line
+  // The page's height at the viewport's width (its wrapped lines), and the tab bar's.
+  const QWidget* page = area->widget();
+  const QSize hint = page->sizeHint();
+  const int width = std::max(hint.width(), area->viewport()->width());
+  int wanted = (page->hasHeightForWidth() ? std::max(hint.height(), page->heightForWidth(width)) : hint.height()) +
+               (bottom_tabs_->height() - area->height());
+  if (hint.width() > area->viewport()->width())  // a horizontal scroll bar takes a line
     wanted += area->horizontalScrollBar()->sizeHint().height();
   // The scene keeps 30 % of the column and at least 200 px: still a walker to watch.
   const int bottom = std::min(wanted, total - std::max(200, total * 30 / 100));
   if (bottom <= sizes[1]) return;
   scene_split_before_fit_ = sizes;
   scene_split_->setSizes({total - bottom, bottom});
-  scene_split_fitted_ = scene_split_->sizes();
+  scene_split_borrowed_ = true;
 }
 
 // ---- The 3D walker -----------------------------------------------------------------------------
@@ -1748,11 +1758,7 @@ void MainWindow::post_step() {
 }
 
 void MainWindow::show_adopt_refusal() {
-  std::string run_model;
-  if (const std::optional<evolution::TournamentResult> t = evolution_->tournament())
-    run_model = t->champion.model;
-  else if (const std::optional<evolution::Elite> best = evolution_->best())
-    run_model = best->controller.model;
+  const std::string run_model = evolution_->adoptable_model();
   const std::string& live = model_->controller().model;
   evolution_panel_->set_adopt_refusal(
       run_model.empty() || run_model == live

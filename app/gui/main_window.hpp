@@ -178,6 +178,10 @@ class MainWindow : public QMainWindow {
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
+  /// A bottom page taller than its pane (the Evolution panel at 1280 × 720) grows the pane while
+  /// it is shown, up to what the scene keeps; the next page gets the user's split back. Again
+  /// on a resize of the window.
+  void fit_bottom_page();
   void build_menus();
   void build_status_bar();
   void wire();
@@ -196,8 +200,11 @@ class MainWindow : public QMainWindow {
   void adopt_best();
   void add_recent(const QString& path);
   void rebuild_recent_menu();
+  /// What an error in the message bar refused, so that its success alone takes it away.
+  enum class ErrorSource { kOther, kCompare, kGhost, kRunFolder };
   void show_error(const QString& text);
-  void clear_error();
+  void show_error(ErrorSource source, const QString& text);
+  void clear_error(ErrorSource source);
   /// Adopt off, with why, while the run in memory is of the other model than the live walker.
   void show_adopt_refusal();
   /// The controller's name, or its file's when it has none.
@@ -277,12 +284,11 @@ class MainWindow : public QMainWindow {
   QSplitter* split_ = nullptr;  ///< the scene and bottom tabs | the side tabs
   QSplitter* scene_split_ = nullptr;  ///< the scene over the bottom tabs (kept between sessions)
   int side_width_before_resize_ = 0;  ///< the side tabs' width as the splitter's last resize began
-  /// A bottom page taller than its pane (the Evolution panel at 1280 × 720) grows the pane while
-  /// it is shown, up to what the scene keeps: the split as it was, and as fit_bottom_page() set
-  /// it (empty when it did not), so that leaving the page gives the user's split back unless the
-  /// user has moved the handle since.
-  QList<int> scene_split_before_fit_, scene_split_fitted_;
-  void fit_bottom_page();
+  /// The split before fit_bottom_page() borrowed height for a tall page, given back when the
+  /// page is left (and kept in the settings) unless the user has moved the handle since.
+  QList<int> scene_split_before_fit_;
+  bool scene_split_borrowed_ = false;  ///< set by fit_bottom_page(), cleared by a drag of the handle
+  ErrorSource error_source_ = ErrorSource::kOther;  ///< of the error the message bar shows
   QList<int> split_sizes_2d_;   ///< the split as it was before the 3D walker widened the side
   /// The side tabs' frame, scroll bar and group box around the matrix [px].
   static constexpr int kSidePanelMargins = 64;

@@ -247,15 +247,6 @@ void SimulationThread::step_once() {
   if (recording_ && recording_->due(s.time, params_.time_step)) record_frame();
 }
 
-std::string SimulationThread::trial_ended(bool last) {
-  // The last state (drawn, not yet written: the last step may have written its frame already),
-  // then a second of it; the end of the file when no trial follows.
-  if (!recording_) return {};
-  draw_frame();
-  recording_->hold(1.0);
-  return last ? stop_recording(recording_) : std::string();
-}
-
 void SimulationThread::record_frame() {
   draw_frame();
   recording_->write();

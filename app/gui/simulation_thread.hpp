@@ -208,8 +208,6 @@ class SimulationThread : public LiveLoop<SimulationThread, Command, Snapshot> {
   void record_frame();
   /// Draws the live trial into the recording's frame (record_frame then writes it).
   void draw_frame();
-  /// The trial ended: a video being recorded gets the last state, held a second.
-  std::string trial_ended(bool last);
   widgets::SimSample current_sample() const;
 
   const biped2d::Params params_;

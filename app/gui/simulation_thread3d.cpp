@@ -222,7 +222,7 @@ void SimulationThread3D::record_sample() {
   sample.external_force = external_force_peak_;
   for (int i = 0; i < biped3d::kContactSpheres; ++i) {
     const biped3d::ContactPoint& c = trial_->world().contacts()[i];
-    sample.contacts[i] = {c.position, c.force, c.touching};
+    sample.contacts[i] = {c.position.cast<float>(), c.force.cast<float>(), c.touching};
   }
   history_.append(sample);
   if (ghost_trial_ && ghost_history_.size() < history_.size()) {
@@ -237,15 +237,6 @@ void SimulationThread3D::record_sample() {
                               g.fall_reason});
   }
   external_force_peak_ = 0.0;  // the next sample's starts now
-}
-
-std::string SimulationThread3D::trial_ended(bool last) {
-  // The last state (drawn, not yet written: the last step may have written its frame already),
-  // then a second of it; the end of the file when no trial follows.
-  if (!recording_) return {};
-  draw_frame();
-  recording_->hold(1.0);
-  return last ? stop_recording(recording_) : std::string();
 }
 
 void SimulationThread3D::record_frame() {
@@ -281,8 +272,8 @@ namespace {
 void show_contacts(biped3d::Scene3D& scene,
                    const std::array<widgets::ContactMoment3D, biped3d::kContactSpheres>& contacts) {
   for (int i = 0; i < biped3d::kContactSpheres; ++i) {
-    scene.contacts[i].point = contacts[i].point;
-    scene.contacts[i].force = contacts[i].force;
+    scene.contacts[i].point = contacts[i].point.cast<double>();
+    scene.contacts[i].force = contacts[i].force.cast<double>();
     scene.contacts[i].touching = contacts[i].touching;
   }
 }
@@ -309,8 +300,7 @@ biped3d::Scene3D SimulationThread3D::live_scene() const {
 
 biped3d::Scene3D SimulationThread3D::live_ghost_scene() const {
   biped3d::Scene3D ghost = trial::snapshot(*ghost_trial_, terrain_half_width_);
-  ghost.controller_name = ghost_name_;
-  ghost.torque_budget = config_.torque_budget;
+  ghost.controller_name = ghost_name_;  // its overlay is not drawn: no totals needed
   return ghost;
 }
 

@@ -177,10 +177,7 @@ class SimulationThread3D : public LiveLoop<SimulationThread3D, Command3D, Snapsh
   void record_frame();
   /// Draws the live trial into the recording's frame (record_frame then writes it).
   void draw_frame();
-  /// The trial ended: a video being recorded gets the last state, held a second.
-  std::string trial_ended(bool last);
   void describe(Snapshot3D& s) const;
-  /// The pushes acting now into a scene (the screen's and a video's).
   /// The live walker as the screen and a video draw it: the whole walk's clock, distance, cost
   /// and budget (a branch's earlier part included), its pushes, a branch's first contacts.
   biped3d::Scene3D live_scene() const;

@@ -334,8 +334,8 @@ TEST(LiveSim3D, SeekShowsARecordedMomentAndBranchGoesOnFromIt) {
     int touching = 0;
     for (int i = 0; i < biped3d::kContactSpheres; ++i) {
       EXPECT_EQ(scene.contacts[i].touching, moment.contacts[i].touching) << i;
-      EXPECT_EQ(scene.contacts[i].force, moment.contacts[i].force) << i;
-      EXPECT_EQ(scene.contacts[i].point, moment.contacts[i].point) << i;
+      EXPECT_EQ(scene.contacts[i].force, moment.contacts[i].force.cast<double>()) << i;
+      EXPECT_EQ(scene.contacts[i].point, moment.contacts[i].point.cast<double>()) << i;
       touching += scene.contacts[i].touching;
     }
     EXPECT_GT(touching, 0);
@@ -369,7 +369,7 @@ TEST(LiveSim3D, SeekShowsARecordedMomentAndBranchGoesOnFromIt) {
   s = apply(sim, cmd::Step{1});  // the branch's own contacts from its first step on
   double borne = 0.0;
   for (const biped3d::SceneContact& c : s->scene.contacts) borne += c.force.z();
-  EXPECT_NE(s->scene.contacts[0].force, moment.contacts[0].force);
+  EXPECT_NE(s->scene.contacts[0].force, moment.contacts[0].force.cast<double>());
   EXPECT_GT(borne, 20.0);
   s = apply(sim, cmd::Step{49});
   EXPECT_NEAR(s->time, 0.15, 1e-9);

@@ -738,7 +738,15 @@ TEST(LiveSim, AVideoHoldsTheEndOfATrialAndEndsWithItWhenNoRestartFollows) {
     };
     if (restart) {
       ASSERT_TRUE(s->recording) << s->message;
-      EXPECT_GE(s->recorded_frames, static_cast<long long>(s->result.time / 0.02) + 51);
+      const long long held = s->recorded_frames;
+      EXPECT_GE(held, static_cast<long long>(s->result.time / 0.02) + 51);
+      // A second later the next trial starts, and the video goes on with it.
+      const auto restarted = wait_for(sim, [&](const Snapshot& now) { return now.trial_revision != s->trial_revision; });
+      ASSERT_NE(restarted->trial_revision, s->trial_revision);
+      ASSERT_TRUE(sim.wait_applied(sim.post(cmd::Step{500}), kWait));  // 0.1 s: five more frames
+      const auto next = sim.snapshot();
+      ASSERT_TRUE(next->recording) << next->message;
+      EXPECT_GE(next->recorded_frames, held + 5);
       ASSERT_TRUE(sim.wait_applied(sim.post(cmd::StopRecording{}), kWait));
     } else {
       EXPECT_FALSE(s->recording) << s->message;
@@ -750,6 +758,34 @@ TEST(LiveSim, AVideoHoldsTheEndOfATrialAndEndsWithItWhenNoRestartFollows) {
     }
     std::filesystem::remove(path);
   }
+}
+
+// Restart switched off while the restart after a trial's end is still counting down: that
+// trial is the last, and its video ends (it was left recording nothing, REC on, NAME.part).
+TEST(LiveSim, SwitchingRestartOffBeforeTheRestartEndsTheVideo) {
+  SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
+  trial::TrialConfig rules;
+  rules.torque_budget = 30.0;
+  setup.config = rules;
+  setup.auto_restart = true;
+  SimulationThread sim(std::move(setup));
+  const std::filesystem::path path = temp_video("walklab_live_restart_off_");
+  std::uint64_t seq = 0;
+  std::thread([&] {
+    sim.post(small_video(path));
+    seq = sim.post(cmd::Step{25000});
+  }).join();
+  ASSERT_TRUE(sim.wait_applied(seq, kWait));  // the trial has ended; its restart counts down a second
+  const auto ended = sim.snapshot();
+  ASSERT_TRUE(ended->finished && ended->recording) << ended->message;
+  ASSERT_TRUE(sim.wait_applied(sim.post(cmd::SetAutoRestart{false}), kWait));
+  const auto s = sim.snapshot();
+  if (s->trial_revision != ended->trial_revision) GTEST_SKIP() << "the restart came first (a slow machine)";
+  ASSERT_TRUE(s->waiting) << s->message;  // no restart comes
+  EXPECT_FALSE(s->recording) << s->message;
+  EXPECT_NE(s->message.find("the video ends with the trial: recorded "), std::string::npos) << s->message;
+  EXPECT_TRUE(std::filesystem::exists(path));
+  std::filesystem::remove(path);
 }
 
 // A recording started on a trial that has ended and waits says it will start with the next

@@ -263,6 +263,16 @@ void HistoryFilesTest::network_diagram_labels_stay_readable_in_a_short_diagram()
              qPrintable(where + QStringLiteral(": %1 columns").arg(column_rights.size())));
   };
   check("3d-sil.json", QSize(690, 230), 3);
+  // Pointing at a staggered label's text, above or below its own row, picks its input.
+  for (const int i : {1, 2, 13}) {
+    const QRectF box = d.input_label_rect(i);
+    for (const double dy : {-0.4, 0.4}) {
+      const QPointF at(box.right() - 4, box.center().y() + dy * box.height());
+      QMouseEvent move(QEvent::MouseMove, at, d.mapToGlobal(at), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+      QApplication::sendEvent(&d, &move);
+      QCOMPARE(d.focus_input(), i);
+    }
+  }
   check("3d-sil.json", QSize(690, 900), 1);
   check("sil.json", QSize(690, 700), 1);
 }

@@ -452,12 +452,9 @@ void MainWindow3DTest::ghost_walks_beside_the_3d_walker() {
   QVERIFY(w->ghost_text().isEmpty());
 }
 
-// The push panel's Find the largest push in 3D: the fields' forward and sideways force give the
-// direction in the ground plane, and the answer is analysis::push_recovery_3d's for the walker
-// as edited on the live terrains.
-// At 1600 × 1000 the 3D walker's matrix and diagram show together without scrolling, and still
-// do while its links are compared with another 3D walker's (the comparison's line above the
-// matrix pushed the diagram below the fold).
+// In a 1580 × 960 window (a 1600 × 1000 screen's) the 3D walker's matrix and diagram show
+// together without scrolling, and still do while its links are compared with another 3D
+// walker's (the comparison's line above the matrix pushed the diagram below the fold).
 void MainWindow3DTest::comparing_keeps_the_matrix_and_diagram_in_view() {
   auto w = make_window();
   w->resize(1580, 960);
@@ -478,6 +475,9 @@ void MainWindow3DTest::comparing_keeps_the_matrix_and_diagram_in_view() {
   QVERIFY(w->network_diagram()->visibleRegion().boundingRect().height() >= 250);
 }
 
+// The push panel's Find the largest push in 3D: the fields' forward and sideways force give the
+// direction in the ground plane, and the answer is analysis::push_recovery_3d's for the walker
+// as edited on the live terrains.
 void MainWindow3DTest::find_the_largest_sideways_push() {
   auto w = make_window();
   w->show();

@@ -629,6 +629,17 @@ void MainWindowTest::comparison_marks_the_links_only_one_walker_keeps() {
   w->stop_comparing();
   QVERIFY(w->message_bar()->text().isEmpty());
   QVERIFY(w->comparison_text().isEmpty());
+  // Another error stays when a compare works: only what refused it is undone.
+  QVERIFY(!w->ghost_from_file(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  const QString ghost_refused = w->message_bar()->text();
+  QVERIFY2(ghost_refused.contains(QStringLiteral("a ghost walks")), qPrintable(ghost_refused));
+  QVERIFY(w->compare_with(fil));
+  QCOMPARE(w->message_bar()->text(), ghost_refused);
+  w->stop_comparing();
+  QCOMPARE(w->message_bar()->text(), ghost_refused);
+  // A ghost that walks takes the ghost's refusal away.
+  QVERIFY(w->ghost_from_file(fil));
+  QVERIFY2(w->message_bar()->text().isEmpty(), qPrintable(w->message_bar()->text()));
   QVERIFY(!label->isVisible());
   QVERIFY(!w->matrix()->differs_from_comparison(n, i));
   QVERIFY(!w->network_diagram()->scale_text().contains(QStringLiteral("dashed")));
@@ -1249,6 +1260,19 @@ void MainWindowTest::the_evolution_panel_shows_whole_at_1280x720() {
   QVERIFY(w->scene_split()->sizes().value(0) >= 200);
   tabs->setCurrentIndex(0);
   QCOMPARE(w->scene_split()->sizes(), split);
+  // A window resized while the page shows: the page still fits, and leaving it still gives the
+  // scene back its share (the borrowed split was kept for good once a resize changed it).
+  tabs->setCurrentIndex(page);
+  QTRY_VERIFY(w->scene_split()->sizes() != split);
+  w->resize(1280, 760);
+  QTRY_COMPARE(w->height(), 760);
+  QTest::qWait(50);
+  QVERIFY2(area->verticalScrollBar()->maximum() == 0,
+           qPrintable(QStringLiteral("scrolls %1 px down").arg(area->verticalScrollBar()->maximum())));
+  const int scene_on_page = w->scene_split()->sizes().value(0);
+  tabs->setCurrentIndex(0);
+  QVERIFY2(w->scene_split()->sizes().value(0) > scene_on_page + 50,
+           qPrintable(QStringLiteral("scene %1 px on the page, %2 after").arg(scene_on_page).arg(w->scene_split()->sizes().value(0))));
 }
 
 }  // namespace walklab::test
