@@ -36,6 +36,13 @@ struct Walking3D {
   }
 };
 
+// The walker's scene after `seconds` of the walking trial.
+biped3d::Scene3D walked_scene(double seconds) {
+  Walking3D w;
+  w.advance(seconds);
+  return trial::snapshot(w.trial);
+}
+
 int distinct_colours(const cv::Mat& image) {
   std::unordered_set<int> colours;
   for (int y = 0; y < image.rows; ++y)
@@ -170,9 +177,7 @@ TEST(OrbitCamera, PixelAndDepthGiveTheWorldPointBack) {
 // The mouse spring's pick: the line of sight through a shape's projected centre meets that
 // shape first (or one in front of it) on its surface; a line through the sky meets nothing.
 TEST(ScenePick, TheLineOfSightMeetsTheShapeUnderThePixel) {
-  Walking3D w;
-  w.advance(0.5);
-  const biped3d::Scene3D scene = trial::snapshot(w.trial);
+  const biped3d::Scene3D scene = walked_scene(0.5);
   const OrbitCamera camera = follow_camera(scene, kFrameSize, 3.0);
   const Vec3 eye = camera_position(camera);
   for (const char* name : {"torso", "right_thigh", "left_shank", "right_foot"}) {
@@ -213,9 +218,7 @@ TEST(ScenePick, TheLineOfSightMeetsTheShapeUnderThePixel) {
 }
 
 TEST(Draw3D, AFrameIsNotBlankAndShowsTheWalkerWhereItProjects) {
-  Walking3D w;
-  w.advance(0.6);
-  const biped3d::Scene3D scene = trial::snapshot(w.trial);
+  const biped3d::Scene3D scene = walked_scene(0.6);
   const OrbitCamera camera = follow_camera(scene, kFrameSize);
   DrawOptions3D options;
   cv::Mat full(kFrameSize, CV_8UC3, cv::Scalar(0, 0, 0)), bare(kFrameSize, CV_8UC3);
@@ -281,9 +284,7 @@ int pixels_changed(const cv::Mat& a, const cv::Mat& b, int threshold) {
 // A ghost (record --ghost) is a second walker, paler and see-through, that leaves the walker's
 // own pixels alone; out of the frame, only its name shows, at an edge.
 TEST(Draw3D, AGhostIsAPaleSeeThroughWalkerBesideTheFirst) {
-  Walking3D w;
-  w.advance(0.6);
-  const biped3d::Scene3D scene = trial::snapshot(w.trial);
+  const biped3d::Scene3D scene = walked_scene(0.6);
   const OrbitCamera camera = follow_camera(scene, kFrameSize);
   DrawOptions3D options;
   options.overlays = false;
@@ -319,9 +320,7 @@ TEST(Draw3D, AGhostIsAPaleSeeThroughWalkerBesideTheFirst) {
 
 // A push acting on the torso is a magenta arrow into it, as in 2D; switched off, none.
 TEST(Draw3D, APushIsAnArrowIntoTheTorso) {
-  Walking3D w;
-  w.advance(0.3);
-  biped3d::Scene3D scene = trial::snapshot(w.trial);
+  biped3d::Scene3D scene = walked_scene(0.3);
   DrawOptions3D options;
   options.overlays = false;
   const auto magenta = [&](const biped3d::Scene3D& s) { return pixels_near(s, options, cv::Scalar(170, 40, 200), 20); };
@@ -336,9 +335,7 @@ TEST(Draw3D, APushIsAnArrowIntoTheTorso) {
 // a strike's spike of a few kN stays in the frame as an arrow of that length (at 400 N/m it
 // reached 12 m out of the view). The camera stays on the walker (the hip), whatever the force.
 TEST(Draw3D, AContactForceArrowStopsGrowingAtItsLongest) {
-  Walking3D w;
-  w.advance(0.3);
-  biped3d::Scene3D scene = trial::snapshot(w.trial);
+  biped3d::Scene3D scene = walked_scene(0.3);
   DrawOptions3D options;
   options.overlays = false;
   const auto arrow_pixels = [&](double newtons) {
@@ -358,9 +355,7 @@ TEST(Draw3D, AContactForceArrowStopsGrowingAtItsLongest) {
 // The mouse spring is a dashed line in its colour from the grabbed point to the target, on
 // screen and in a video alike (the renderer draws it); with the pushes switched off, none.
 TEST(Draw3D, TheMouseSpringIsADashedLineToItsTarget) {
-  Walking3D w;
-  w.advance(0.3);
-  biped3d::Scene3D scene = trial::snapshot(w.trial);
+  biped3d::Scene3D scene = walked_scene(0.3);
   DrawOptions3D options;
   options.overlays = false;
   const auto spring_pixels = [&](const biped3d::Scene3D& s) { return pixels_near(s, options, options.style.spring, 15); };
