@@ -110,8 +110,11 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   add(3, 1, tr("Optimiser"), optimizer_);
   add(4, 0, tr("Terrains each"), trials_per_individual_);
   // What a 3D run uses in place of the two 2D fields, shown in their cells while 3D is live.
-  three_d_topology_ = new QLabel(tr("SIL (the 3D networks)"), this);
-  three_d_roughness_ = new QLabel(tr("the live terrain's r"), this);
+  // Short, so that the settings leave the chart room in the 3D walker's narrower column.
+  three_d_topology_ = new QLabel(tr("SIL (3D)"), this);
+  three_d_topology_->setToolTip(tr("The 3D networks' links: SIL, as the 3D controller has (paper §2.7.3)"));
+  three_d_roughness_ = new QLabel(tr("live r"), this);
+  three_d_roughness_->setToolTip(tr("The live terrain's scale r (the roughness slider)"));
   three_d_topology_->setObjectName(QStringLiteral("three_d_topology"));
   form->addWidget(three_d_topology_, 0, 1);
   form->addWidget(three_d_roughness_, 3, 1);
@@ -198,8 +201,8 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   left->addStretch(1);
   row->addLayout(left, 0);
   chart_ = new FitnessChart(this);
-  // The chart gives way first on a narrow window (its axes still read at 200 px).
-  chart_->setMinimumWidth(200);
+  // The chart gives way first on a narrow window (its axes still read at 180 px).
+  chart_->setMinimumWidth(180);
   row->addWidget(chart_, 1);
   outer->addLayout(buttons);  // under the settings and the chart: the chart has the form's height
 

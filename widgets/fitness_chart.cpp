@@ -17,7 +17,7 @@ const QColor kPhaseMean(27, 158, 119);
 }  // namespace
 
 FitnessChart::FitnessChart(QWidget* parent) : QChartView(parent) {
-  const ChartAxes axes = set_up_chart(*this, tr("Fitness per generation"), tr("generation"), tr("distance [m]"));
+  const ChartAxes axes = set_up_chart(*this, tr("Fitness per generation"), tr("generation"), tr("m"));  // short: the chart may be 80 px tall; "best [m]" says what
   x_ = axes.x;
   y_ = axes.y;
   clear();

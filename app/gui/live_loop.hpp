@@ -518,6 +518,14 @@ class LiveLoop {
   bool keeps_stepping() const { return !self().live_trial().finished(); }
   void apply_shared(cmd::SetAutoRestart& c) {
     auto_restart_ = c.enabled;
+    // Switched on while a trial that ended waits: it restarts a second later, as if it had been
+    // on (a divergence stays paused for the user to see).
+    if (auto_restart_ && end_reported_ && restart_countdown_ < 0.0 && self().live_trial().finished() &&
+        self().live_trial().result().fall_reason != trial::FallReason::kDiverged) {
+      restart_countdown_ = 1.0;
+      restart_message_ = "restarted";
+      return;
+    }
     if (auto_restart_ || restart_countdown_ < 0.0) return;
     // The restart that was coming will not: the video ends with the trial it showed.
     restart_countdown_ = -1.0;

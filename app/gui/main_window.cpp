@@ -72,13 +72,14 @@ namespace {
 
 // The status bar's speed: the requested one and, once measured, what the machine achieves. The
 // achieved speed is measured over half a second of running, so after a start or a restart
-// there is only the requested one to show (not "running 0.00×"); a trial that has ended and
-// waits for Restart runs at no speed at all.
+// there is only the requested one to show (not "running 0.00×"); a trial that has ended runs at
+// no speed at all, while it waits for Restart or for its restart a second later.
 QString speed_text(const gui::LiveStatus& s) {
   const QString requested =
       s.speed <= 0 ? QObject::tr("max") : QStringLiteral("%1×").arg(s.speed);
   if (s.paused) return QObject::tr("paused");
   if (s.waiting) return QObject::tr("%1 (the trial has ended)").arg(requested);
+  if (s.finished && s.viewing < 0) return QObject::tr("%1 (the trial has ended: restarting)").arg(requested);
   if (s.achieved_speed <= 0.0) return requested;
   return QObject::tr("%1 (running %2×)").arg(requested).arg(s.achieved_speed, 0, 'f', 2);
 }
@@ -482,7 +483,9 @@ void MainWindow::build_menus() {
 
 void MainWindow::build_status_bar() {
   status_time_ = new QLabel(this);
+  status_time_->setObjectName(QStringLiteral("status_time"));
   status_speed_ = new QLabel(this);
+  status_speed_->setObjectName(QStringLiteral("status_speed"));
   status_controller_ = new QLabel(this);
   status_recording_ = new QLabel(this);
   status_recording_->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold;"));
@@ -613,6 +616,10 @@ void MainWindow::wire() {
   // A run of the other model's walkers is kept (its tournament still works), but not adopted.
   connect(model_, &widgets::ControllerModel::changed, this, &MainWindow::show_adopt_refusal);
   connect(evolution_, &EvolutionRunner::tournament_won, this, &MainWindow::show_adopt_refusal);
+  // A result or a refusal of two lines makes the page taller: it borrows again (once laid out).
+  const auto refit = [this] { QTimer::singleShot(0, this, &MainWindow::fit_bottom_page); };
+  connect(evolution_, &EvolutionRunner::tournament_won, this, refit);
+  connect(evolution_, &EvolutionRunner::run_finished, this, refit);
   // Pruning and the tournament continue the run in memory (§2.7.5, §2.7.3).
   connect(evolution_panel_, &widgets::EvolutionPanel::prune_requested, this,
           &MainWindow::start_pruning);
@@ -799,10 +806,12 @@ void MainWindow::launch_run(const evolution::RunConfig& config, const widgets::E
   // population, and with its hand edits in its provenance, which every elite's note carries.
   if (s.from_current) bootstrap = walker_as_saved();
   QString error;
-  if (evolution_->start(config, bootstrap, s.threads, s.out_dir, &error))
+  if (evolution_->start(config, bootstrap, s.threads, s.out_dir, &error)) {
     evolution_panel_->on_started(s);
-  else
+  } else {
     evolution_panel_->on_error(error);
+    QTimer::singleShot(0, this, &MainWindow::fit_bottom_page);  // its refusal may wrap
+  }
 }
 
 void MainWindow::start_evolution_3d(const widgets::EvolutionSettings& s) {
@@ -837,6 +846,7 @@ void MainWindow::start_pruning(const widgets::EvolutionSettings& s) {
   QString error;
   if (!evolution_->start_pruning(s.prune_after, s.prune_cap, s.threads, &error)) {
     evolution_panel_->on_error(error);
+    QTimer::singleShot(0, this, &MainWindow::fit_bottom_page);  // its refusal may wrap
     return;
   }
   const std::optional<evolution::RunState> run = evolution_->state();
@@ -850,6 +860,7 @@ void MainWindow::start_tournament(const widgets::EvolutionSettings& s) {
   if (params3d_) evolution_->set_params_3d(*params3d_);  // a 3D run's elites walk it
   if (!evolution_->start_tournament(s.candidate_trials, s.final_trials, s.threads, &error, pick)) {
     evolution_panel_->on_error(error);
+    QTimer::singleShot(0, this, &MainWindow::fit_bottom_page);  // its refusal may wrap
     return;
   }
   evolution_panel_->on_tournament_started(static_cast<int>(evolution_->state()->elites.size()),
@@ -864,6 +875,7 @@ void MainWindow::resume_evolution(const QString& dir, int threads, int generatio
   EvolutionRunner::Resumed resumed;
   if (!evolution_->resume(dir, threads, &error, &resumed, generations)) {
     evolution_panel_->on_error(model_error.isEmpty() ? error : tr("%1 (%2)").arg(error, model_error));
+    QTimer::singleShot(0, this, &MainWindow::fit_bottom_page);  // its refusal may wrap
     return;
   }
   widgets::ResumedRun run;
@@ -1505,6 +1517,10 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
 
 void MainWindow::resizeEvent(QResizeEvent* e) {
   QMainWindow::resizeEvent(e);
+  // Under 1400 px the time, distance and budget go from the status bar (the scene's overlay
+  // shows them), so that its messages are not cut off where its fields begin: at 1280 px a
+  // fall's message lost the end, where a video it ended went.
+  status_time_->setVisible(e->size().width() >= kStatusTimeWidth);
   // A page that borrowed height borrows anew for the new size, once the splitter has it.
   if (scene_split_borrowed_) QTimer::singleShot(0, this, &MainWindow::fit_bottom_page);
   // The splitter shares a change of width by its stretch factors, 3 : 2, so a window made
@@ -1543,8 +1559,15 @@ void MainWindow::showEvent(QShowEvent* e) {
 
 void MainWindow::fit_bottom_page() {
   if (!scene_split_ || scene_split_->count() != 2) return;
-  // Leaving a page that borrowed height: the split the user had.
-  if (scene_split_borrowed_) scene_split_->setSizes(scene_split_before_fit_);
+  // Leaving a page that borrowed height: the split the user had, in proportion if the window
+  // has been resized since.
+  if (scene_split_borrowed_ && scene_split_before_fit_.size() == 2) {
+    const QList<int> now = scene_split_->sizes();
+    const double before_total = scene_split_before_fit_[0] + scene_split_before_fit_[1];
+    const int total = now.value(0) + now.value(1);
+    const int scene = before_total > 0 ? static_cast<int>(std::lround(total * scene_split_before_fit_[0] / before_total)) : now.value(0);
+    scene_split_->setSizes({scene, total - scene});
+  }
   scene_split_borrowed_ = false;
   const auto* area = qobject_cast<const QScrollArea*>(bottom_tabs_->currentWidget());
   if (!area || !area->widget() || !isVisible()) return;

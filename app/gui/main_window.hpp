@@ -292,6 +292,8 @@ class MainWindow : public QMainWindow {
   QList<int> split_sizes_2d_;   ///< the split as it was before the 3D walker widened the side
   /// The side tabs' frame, scroll bar and group box around the matrix [px].
   static constexpr int kSidePanelMargins = 64;
+  /// [px] the narrowest window whose status bar also shows the time, distance and budget.
+  static constexpr int kStatusTimeWidth = 1400;
   QLabel* status_time_ = nullptr;
   QLabel* status_speed_ = nullptr;
   QLabel* status_controller_ = nullptr;

@@ -788,6 +788,25 @@ TEST(LiveSim, SwitchingRestartOffBeforeTheRestartEndsTheVideo) {
   std::filesystem::remove(path);
 }
 
+// Restart switched on while a trial that ended waits: it restarts a second later, as though it
+// had been on when the trial ended (it waited for the Restart button).
+TEST(LiveSim, SwitchingRestartOnRestartsAWaitingTrial) {
+  SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
+  trial::TrialConfig rules;
+  rules.torque_budget = 30.0;
+  setup.config = rules;
+  setup.auto_restart = false;
+  SimulationThread sim(std::move(setup));
+  ASSERT_TRUE(sim.wait_applied(sim.post(cmd::Step{25000}), kWait));
+  const auto ended = sim.snapshot();
+  ASSERT_TRUE(ended->waiting);
+  ASSERT_TRUE(sim.wait_applied(sim.post(cmd::SetAutoRestart{true}), kWait));
+  EXPECT_FALSE(sim.snapshot()->waiting);  // its restart counts down
+  const auto restarted = wait_for(sim, [&](const Snapshot& s) { return s.trial_revision != ended->trial_revision; });
+  EXPECT_NE(restarted->trial_revision, ended->trial_revision);
+  EXPECT_FALSE(restarted->finished);
+}
+
 // A recording started on a trial that has ended and waits says it will start with the next
 // trial; stopped before that, it leaves no empty, unplayable file behind.
 TEST(LiveSim, ARecordingOfAnEndedTrialStoppedAtOnceLeavesNoFile) {

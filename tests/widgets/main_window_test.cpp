@@ -1230,6 +1230,31 @@ void MainWindowTest::a_narrower_window_keeps_the_matrix_whole() {
   QVERIFY(w->scene_stack()->width() >= 600);
 }
 
+// Under 1400 px the status bar leaves out the time, distance and budget (the overlay has them),
+// so that a message has room: at 1280 px a fall's message lost where its video went. While a
+// trial that ended waits its second for the restart, the speed says so (it read "running").
+void MainWindowTest::the_status_bar_leaves_room_and_says_a_restart_is_coming() {
+  gui::MainWindow::Options options;
+  options.controller_path = test_walker_path();
+  options.auto_restart = true;
+  options.use_settings = false;
+  trial::TrialConfig rules;
+  rules.torque_budget = 40.0;  // spent within a second
+  options.trial_config = rules;
+  gui::MainWindow w(model_params(), default_controller(), options);
+  w.resize(1280, 720);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  auto* time = w.statusBar()->findChild<QLabel*>(QStringLiteral("status_time"));
+  auto* speed = w.statusBar()->findChild<QLabel*>(QStringLiteral("status_speed"));
+  QVERIFY(time && speed);
+  QTRY_VERIFY(!time->isVisible());
+  QTRY_VERIFY_WITH_TIMEOUT(speed->text().contains(QStringLiteral("the trial has ended: restarting")), 20000);
+  QVERIFY2(!speed->text().contains(QStringLiteral("running")), qPrintable(speed->text()));
+  w.resize(1580, 960);
+  QTRY_VERIFY(time->isVisible());
+}
+
 // On a 1280 × 720 screen the Evolution panel was 180 px of a taller page, its Start button,
 // progress bar and status (where "cannot start: ..." is said) reached only by scrolling, its
 // chart cut off sideways. Chosen, it now takes the height it needs from the scene (which keeps
