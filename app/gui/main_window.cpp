@@ -23,6 +23,7 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QScreen>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
@@ -1177,6 +1178,7 @@ bool MainWindow::open_run_folder(const QString& dir) {
 }
 
 void MainWindow::start_recording(cmd::StartRecording spec) {
+  video_dir_ = QFileInfo(QString::fromStdString(spec.path)).absolutePath();  // the next take's folder
   if (is_3d()) {
     // The 3D video keeps the view as the user turned it, following the hip.
     cmd::StartRecording3D spec3d;
@@ -1227,22 +1229,31 @@ void MainWindow::stop_recording() {
     simulation_->post(cmd::StopRecording{});
 }
 
-void MainWindow::ask_recording() {
-  // Where, how big, how fast: then the simulation thread writes a frame per simulated interval.
-  QDialog dialog(this);
-  dialog.setWindowTitle(tr("Record video"));
-  dialog.setMinimumWidth(560);  // the whole path shows
-  auto* form = new QFormLayout(&dialog);
-  // Named after the walker and its terrain, numbered after the takes already there (as .mp4 or
-  // its .avi fallback), so that a second take does not overwrite the first.
-  const QString stem = QDir::home().filePath(QStringLiteral("%1-terrain%2").arg(controller_name()).arg(playback_->seed()));
+QString MainWindow::proposed_video_path() const {
+  // Named after the walker and its terrain (in a file name's characters: "FIL elite, gen. 2"
+  // gives FIL-elite-gen.-2), in the folder of the last video (else the home folder), numbered
+  // after the takes already there (as .mp4 or its .avi fallback), so that a second take does
+  // not overwrite the first.
+  QString walker = controller_name();
+  walker.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]+")), QStringLiteral("-"));
+  const QDir folder(!video_dir_.isEmpty() && QFileInfo(video_dir_).isDir() ? video_dir_ : QDir::homePath());
+  const QString stem = folder.filePath(QStringLiteral("%1-terrain%2").arg(walker).arg(playback_->seed()));
   QString proposed = stem + QStringLiteral(".mp4");
   for (int take = 2; QFileInfo::exists(proposed) || QFileInfo::exists(QFileInfo(proposed).path() + QLatin1Char('/') +
                                                                         QFileInfo(proposed).completeBaseName() +
                                                                         QStringLiteral(".avi"));
        ++take)
     proposed = stem + QStringLiteral("-take%1.mp4").arg(take);
-  auto* path = new QLineEdit(proposed, &dialog);
+  return proposed;
+}
+
+void MainWindow::ask_recording() {
+  // Where, how big, how fast: then the simulation thread writes a frame per simulated interval.
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Record video"));
+  dialog.setMinimumWidth(560);  // the whole path shows
+  auto* form = new QFormLayout(&dialog);
+  auto* path = new QLineEdit(proposed_video_path(), &dialog);
   auto* browse = new QToolButton(&dialog);
   browse->setText(QStringLiteral("…"));
   auto* path_row = new QHBoxLayout;

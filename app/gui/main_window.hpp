@@ -128,6 +128,9 @@ class MainWindow : public QMainWindow {
   /// simulation thread writes it); `spec` gives the file, size, frame rate and slow motion.
   /// stop_recording ends it.
   void start_recording(cmd::StartRecording spec);
+  /// What File → Record video… proposes: the walker's name and terrain seed, in the last
+  /// video's folder (else the home folder), numbered after the takes there.
+  QString proposed_video_path() const;
   void stop_recording();
   /// One tick of the display timer: takes the newest snapshot into the views (tests call it).
   void refresh();
@@ -289,6 +292,7 @@ class MainWindow : public QMainWindow {
   QList<int> scene_split_before_fit_;
   bool scene_split_borrowed_ = false;  ///< set by fit_bottom_page(), cleared by a drag of the handle
   ErrorSource error_source_ = ErrorSource::kOther;  ///< of the error the message bar shows
+  QString video_dir_;  ///< the folder of the last video recorded (Record video… proposes it)
   QList<int> split_sizes_2d_;   ///< the split as it was before the 3D walker widened the side
   /// The side tabs' frame, scroll bar and group box around the matrix [px].
   static constexpr int kSidePanelMargins = 64;

@@ -294,6 +294,14 @@ void HistoryFilesTest::record_writes_video() {
   QTRY_VERIFY(!w->simulation().snapshot()->recording);
   QVERIFY(std::filesystem::file_size(written) > 1000);
   QVERIFY(w->simulation().snapshot()->message.find("frames") != std::string::npos);
+  // The next take is proposed in the same folder (it was always the home folder), named in a
+  // file name's characters after the walker, and numbered after a take already there.
+  w->controller_model().set_identity("FIL elite, gen. 2", w->controller_model().controller().provenance);
+  const QString first = w->proposed_video_path();
+  QCOMPARE(QFileInfo(first).absolutePath(), QFileInfo(dir.path()).absoluteFilePath());
+  QVERIFY2(QFileInfo(first).fileName().startsWith(QStringLiteral("FIL-elite-gen.-2-terrain")), qPrintable(first));
+  QFile(first).open(QIODevice::WriteOnly);
+  QVERIFY2(w->proposed_video_path().endsWith(QStringLiteral("-take2.mp4")), qPrintable(w->proposed_video_path()));
 
   // A video that cannot be written says so and records nothing.
   spec.path = "/nonexistent-folder/x.mp4";
