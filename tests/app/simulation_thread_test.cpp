@@ -505,6 +505,16 @@ TEST(LiveSim, AGhostWalksOnAfterTheWalkerFalls) {
 }
 
 // A fresh path for a test's video, and a small, quick recording to it: 160x120 at 50 fps.
+// A paused walker on a torque budget of 30 N m s, spent well within a second of walking.
+SimulationThread::Setup short_budget_setup(bool auto_restart) {
+  SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
+  trial::TrialConfig rules;
+  rules.torque_budget = 30.0;
+  setup.config = rules;
+  setup.auto_restart = auto_restart;
+  return setup;
+}
+
 std::filesystem::path temp_video(const std::string& stem) {
   const std::filesystem::path path =
       std::filesystem::path(testing::TempDir()) / (stem + std::to_string(::getpid()) + ".avi");
@@ -714,12 +724,7 @@ TEST(LiveSim, AVideoShowsAPushWhileItActs) {
 TEST(LiveSim, AVideoHoldsTheEndOfATrialAndEndsWithItWhenNoRestartFollows) {
   for (const bool restart : {false, true}) {
     SCOPED_TRACE(restart ? "restart when a trial ends" : "no restart");
-    SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
-    trial::TrialConfig rules;
-    rules.torque_budget = 30.0;  // spent well within a second
-    setup.config = rules;
-    setup.auto_restart = restart;
-    SimulationThread sim(std::move(setup));
+    SimulationThread sim(short_budget_setup(/*auto_restart=*/restart));
     const std::filesystem::path path = temp_video("walklab_live_end_");
     cmd::StartRecording start = small_video(path);
     std::uint64_t seq = 0;
@@ -763,12 +768,7 @@ TEST(LiveSim, AVideoHoldsTheEndOfATrialAndEndsWithItWhenNoRestartFollows) {
 // Restart switched off while the restart after a trial's end is still counting down: that
 // trial is the last, and its video ends (it was left recording nothing, REC on, NAME.part).
 TEST(LiveSim, SwitchingRestartOffBeforeTheRestartEndsTheVideo) {
-  SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
-  trial::TrialConfig rules;
-  rules.torque_budget = 30.0;
-  setup.config = rules;
-  setup.auto_restart = true;
-  SimulationThread sim(std::move(setup));
+  SimulationThread sim(short_budget_setup(/*auto_restart=*/true));
   const std::filesystem::path path = temp_video("walklab_live_restart_off_");
   std::uint64_t seq = 0;
   std::thread([&] {
@@ -791,12 +791,7 @@ TEST(LiveSim, SwitchingRestartOffBeforeTheRestartEndsTheVideo) {
 // Restart switched on while a trial that ended waits: it restarts a second later, as though it
 // had been on when the trial ended (it waited for the Restart button).
 TEST(LiveSim, SwitchingRestartOnRestartsAWaitingTrial) {
-  SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
-  trial::TrialConfig rules;
-  rules.torque_budget = 30.0;
-  setup.config = rules;
-  setup.auto_restart = false;
-  SimulationThread sim(std::move(setup));
+  SimulationThread sim(short_budget_setup(/*auto_restart=*/false));
   ASSERT_TRUE(sim.wait_applied(sim.post(cmd::Step{25000}), kWait));
   const auto ended = sim.snapshot();
   ASSERT_TRUE(ended->waiting);
@@ -810,12 +805,7 @@ TEST(LiveSim, SwitchingRestartOnRestartsAWaitingTrial) {
 // A recording started on a trial that has ended and waits says it will start with the next
 // trial; stopped before that, it leaves no empty, unplayable file behind.
 TEST(LiveSim, ARecordingOfAnEndedTrialStoppedAtOnceLeavesNoFile) {
-  SimulationThread::Setup setup = make_setup(/*paused=*/true, 1.0);
-  trial::TrialConfig rules;
-  rules.torque_budget = 30.0;
-  setup.config = rules;
-  setup.auto_restart = false;
-  SimulationThread sim(std::move(setup));
+  SimulationThread sim(short_budget_setup(/*auto_restart=*/false));
   ASSERT_TRUE(sim.wait_applied(sim.post(cmd::Step{25000}), kWait));
   ASSERT_TRUE(sim.snapshot()->waiting);
   const std::filesystem::path path = temp_video("walklab_live_ended_");

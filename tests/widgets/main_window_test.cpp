@@ -54,6 +54,17 @@ namespace inputs = control::biped2d_inputs;
 using biped2d::kHipX;
 
 namespace {
+// The test walker on a torque budget of 40 N m s, spent within a second of walking.
+gui::MainWindow::Options short_budget_options(bool auto_restart) {
+  gui::MainWindow::Options options;
+  options.controller_path = test_walker_path();
+  options.auto_restart = auto_restart;
+  options.use_settings = false;
+  trial::TrialConfig rules;
+  rules.torque_budget = 40.0;
+  options.trial_config = rules;
+  return options;
+}
 // Answers the unsaved-edits question once it shows (polling: a missed one would leave the
 // caller waiting), and notes that it was asked. The poll, to stop if no question came.
 QTimer* answer_unsaved_edits(QMessageBox::StandardButton button, bool* asked) {
@@ -412,14 +423,7 @@ void MainWindowTest::opening_over_edits_asks_and_shipped_files_are_kept() {
 // A trial that has ended and waits (no restart when a trial ends) turns Run/Pause into Restart,
 // which stands the walker up again; then it is Pause again.
 void MainWindowTest::ended_trial_offers_a_restart() {
-  gui::MainWindow::Options options;
-  options.controller_path = test_walker_path();
-  options.auto_restart = false;
-  options.use_settings = false;
-  trial::TrialConfig rules;
-  rules.torque_budget = 40.0;  // spent within a second
-  options.trial_config = rules;
-  gui::MainWindow w(model_params(), default_controller(), options);
+  gui::MainWindow w(model_params(), default_controller(), short_budget_options(/*auto_restart=*/false));
   w.show();
   QToolButton* run = w.playback()->run_button();
   QTRY_VERIFY_WITH_TIMEOUT(w.simulation().snapshot()->result.end != trial::TrialEnd::kRunning, 20000);
@@ -1234,14 +1238,7 @@ void MainWindowTest::a_narrower_window_keeps_the_matrix_whole() {
 // so that a message has room: at 1280 px a fall's message lost where its video went. While a
 // trial that ended waits its second for the restart, the speed says so (it read "running").
 void MainWindowTest::the_status_bar_leaves_room_and_says_a_restart_is_coming() {
-  gui::MainWindow::Options options;
-  options.controller_path = test_walker_path();
-  options.auto_restart = true;
-  options.use_settings = false;
-  trial::TrialConfig rules;
-  rules.torque_budget = 40.0;  // spent within a second
-  options.trial_config = rules;
-  gui::MainWindow w(model_params(), default_controller(), options);
+  gui::MainWindow w(model_params(), default_controller(), short_budget_options(/*auto_restart=*/true));
   w.resize(1280, 720);
   w.show();
   QVERIFY(QTest::qWaitForWindowExposed(&w));
