@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include "trial/trial2d.hpp"
@@ -29,6 +30,11 @@ double printable(double value, int decimals) {
 }
 
 namespace {
+int text_width(const std::string& s, const TextStyle& style) {
+  int baseline = 0;
+  return cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, style.scale, style.thickness, &baseline).width;
+}
+
 // The text over a wider stroke of the halo's colour.
 void put_haloed_text(cv::Mat& image, const std::string& s, cv::Point origin, const TextStyle& style,
                      const cv::Scalar& colour, const cv::Scalar& halo) {
@@ -39,27 +45,75 @@ void put_haloed_text(cv::Mat& image, const std::string& s, cv::Point origin, con
 }
 }  // namespace
 
+bool compact_overlays(const cv::Mat& image) { return image.rows < 540 || image.cols < 720; }
+
+std::string elided(const std::string& s, int width, const TextStyle& style) {
+  auto fits = [&](const std::string& t) { return text_width(t, style) <= width; };
+  if (fits(s)) return s;
+  // Whole UTF-8 characters off the end (a name may hold any), then the dots.
+  std::string kept = s;
+  while (!kept.empty()) {
+    unsigned char removed = 0;
+    do {
+      removed = static_cast<unsigned char>(kept.back());
+      kept.pop_back();
+    } while (!kept.empty() && (removed & 0xC0) == 0x80);  // continuation bytes, then the lead
+    if (fits(kept + "...")) return kept + "...";
+  }
+  return fits("...") ? "..." : "";
+}
+
+namespace {
+// The budget's words in a small frame: the torque budget is the paper's and plain "budget";
+// the others keep what they count.
+const char* short_budget_kind(const OverlayText& o) {
+  return !o.work_budget          ? "budget"
+         : !o.positive_work_only ? "work budget"
+         : o.pooled_power        ? "pooled W+ budget"
+                                 : "W+ budget";
+}
+}  // namespace
+
 void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat& image) {
   const TextStyle text = text_style(image);
+  const bool compact = compact_overlays(image);
   const int margin = text.line_height / 2;
-  int y = margin + text.line_height * 3 / 4;
-  char line[160];
-  auto next_line = [&](const std::string& s, const cv::Scalar& colour) {
-    put_haloed_text(image, s, {margin, y}, text, colour, colours.halo);
-    y += text.line_height;
-  };
-  std::snprintf(line, sizeof line, "t = %.2f s", o.time);
-  next_line(line, colours.text);
-  std::snprintf(line, sizeof line, "distance %.2f m", printable(o.distance));
-  next_line(line, colours.text);
-  next_line(o.speed, colours.text);
+  const int first_baseline = margin + text.line_height * 3 / 4;
+  const char* unit = o.work_budget ? "J" : "N m s";
   const double left = std::max(0.0, o.torque_budget - o.torque_cost);
-  std::snprintf(line, sizeof line, "%s left %.0f of %.0f %s",
-                trial::budget_kind(o.work_budget, o.positive_work_only, o.pooled_power), left, o.torque_budget,
-                o.work_budget ? "J" : "N m s");
-  next_line(line, colours.text);
+  char line[160];
+
+  // The left column's lines, measured first so that the right column can stay clear of them.
+  std::vector<std::string> lines;
+  if (compact) {
+    std::snprintf(line, sizeof line, "t = %.2f s, %.2f m", o.time, printable(o.distance));
+    lines.emplace_back(line);
+    lines.push_back(o.speed);
+    std::snprintf(line, sizeof line, "%s left %.0f/%.0f %s", short_budget_kind(o), left, o.torque_budget, unit);
+    lines.emplace_back(line);
+  } else {
+    std::snprintf(line, sizeof line, "t = %.2f s", o.time);
+    lines.emplace_back(line);
+    std::snprintf(line, sizeof line, "distance %.2f m", printable(o.distance));
+    lines.emplace_back(line);
+    lines.push_back(o.speed);
+    std::snprintf(line, sizeof line, "%s left %.0f of %.0f %s",
+                  trial::budget_kind(o.work_budget, o.positive_work_only, o.pooled_power), left, o.torque_budget, unit);
+    lines.emplace_back(line);
+  }
+  std::snprintf(line, sizeof line, compact ? "stance: %s" : "stance leg: %s", o.stance == 0 ? "right" : "left");
+  const std::string stance = line;
+  int left_width = 0;
+  for (const std::string& s : lines) left_width = std::max(left_width, text_width(s, text));
+  if (!compact) left_width = std::max(left_width, text_width(stance, text));
+
+  int y = first_baseline;
+  for (const std::string& s : lines) {
+    put_haloed_text(image, s, {margin, y}, text, colours.text, colours.halo);
+    y += text.line_height;
+  }
   // The budget as a bar under its line, clear of the line's descenders (the g of "budget").
-  const int bar_width = text.line_height * 9;
+  const int bar_width = text.line_height * (compact ? 6 : 9);
   const int bar_height = std::max(4, text.line_height / 3);
   const cv::Rect bar(margin, y - text.line_height * 3 / 5, bar_width, bar_height);
   const double fraction = o.torque_budget > 0.0 ? left / o.torque_budget : 0.0;
@@ -68,19 +122,21 @@ void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat&
                 colours.budget_bar, cv::FILLED);
   cv::rectangle(image, bar, colours.text, 1);
   y += bar_height + text.line_height / 8;
-  std::snprintf(line, sizeof line, "stance leg: %s", o.stance == 0 ? "right" : "left");
-  next_line(line, colours.stance_leg);
+  if (!compact) put_haloed_text(image, stance, {margin, y}, text, colours.stance_leg, colours.halo);
 
-  // Right column, right-aligned.
-  auto right_aligned = [&](const std::string& s, int row, const cv::Scalar& colour) {
-    int baseline = 0;
-    const cv::Size extent = cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, text.scale, text.thickness, &baseline);
-    put_haloed_text(image, s,
-                    {image.cols - margin - extent.width, margin + text.line_height * 3 / 4 + row * text.line_height},
+  // Right column, right-aligned, cut short with dots where it would run into the left one.
+  const int right_width = image.cols - 3 * margin - left_width;
+  int row = 0;
+  auto right_aligned = [&](const std::string& s, const cv::Scalar& colour) {
+    const std::string shown = elided(s, right_width, text);
+    put_haloed_text(image, shown, {image.cols - margin - text_width(shown, text), first_baseline + row * text.line_height},
                     text, colour, colours.halo);
+    ++row;
   };
-  right_aligned(o.controller_name.empty() ? "(unnamed controller)" : o.controller_name, 0, colours.text);
-  if (!o.status.empty()) right_aligned(o.status, 1, o.fell ? colours.fell : colours.text);
+  right_aligned(o.controller_name.empty() ? "(unnamed controller)" : o.controller_name, colours.text);
+  if (!o.status.empty()) right_aligned(o.status, o.fell ? colours.fell : colours.text);
+  // A small frame has no room for the stance leg's own line on the left.
+  if (compact) right_aligned(stance, colours.stance_leg);
 }
 
 }  // namespace walklab::render

@@ -47,6 +47,17 @@ double printable(double value, int decimals = 2);
 void put_text(cv::Mat& image, const std::string& text, cv::Point origin, const TextStyle& style,
               const cv::Scalar& colour, double scale_factor = 1.0);
 
+/// Whether `draw_overlays` uses its compact layout: under 540 rows, where the text stops
+/// shrinking with the image (text_style), or under 720 columns. It merges the time and the
+/// distance into one line, shortens the budget's, and moves the stance leg to the right column,
+/// so that the text of a 480×270 video covers a fifth of it rather than two fifths.
+bool compact_overlays(const cv::Mat& image);
+
+/// `s` cut short with "..." (at a whole UTF-8 character) to fit `width` pixels in `style`.
+std::string elided(const std::string& s, int width, const TextStyle& style);
+
+/// The left column (time, distance, speed, budget and its bar, stance leg) and, right-aligned,
+/// the controller's name and the trial's status, cut short where they would meet the left one.
 void draw_overlays(const OverlayText& text, const OverlayColours& colours, cv::Mat& image);
 
 }  // namespace walklab::render

@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -141,7 +143,8 @@ TEST(Overlays, TextOverTheWalkerIsRingedWithTheSky) {
   cv::Mat on_sky(image.size(), CV_8UC3, style.sky);
   draw_overlays(text, colours, on_sky);
   const TextStyle lines = text_style(image);
-  for (int row = 0; row < 4; ++row) {
+  ASSERT_TRUE(compact_overlays(image));  // three lines of text over the budget's bar
+  for (int row = 0; row < 3; ++row) {
     const cv::Rect line(0, lines.line_height / 2 + row * lines.line_height, 240, lines.line_height);
     const cv::Mat ring = image(line);
     EXPECT_GT(ring.rows * ring.cols - non_sky_pixels(ring, style.sky), 50) << "line " << row;
@@ -152,6 +155,65 @@ TEST(Overlays, TextOverTheWalkerIsRingedWithTheSky) {
   const cv::Mat name = image(cv::Rect(380, 0, 100, 30));
   EXPECT_GT(name.rows * name.cols - non_sky_pixels(name, style.sky), 30);
   EXPECT_EQ(colour_distance(pixel_at(image, {240, 240}), ink), 0.0);
+}
+
+// A small video keeps its text to the top of the frame: the compact layout's three lines and
+// the bar end within its top third (the full layout's six reached down to 44 % at 480×270).
+TEST(Overlays, SmallFrameKeepsTheTextInItsTopThird) {
+  const Style2D style;
+  const OverlayColours colours{style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky};
+  OverlayText text;
+  text.time = 12.34;
+  text.distance = 12.34;
+  text.speed = "speed 1.52 m/s (mean 1.48)";
+  text.torque_budget = 1000.0;
+  text.controller_name = "fil-positive-work";
+  text.status = "walking";
+  auto lowest_ink_row = [&](cv::Size size) {
+    cv::Mat image(size, CV_8UC3, style.sky);
+    draw_overlays(text, colours, image);
+    for (int y = image.rows - 1; y >= 0; --y)
+      if (non_sky_pixels(image.row(y), style.sky) > 0) return y;
+    return -1;
+  };
+  EXPECT_LT(lowest_ink_row({480, 270}), 270 / 3);
+  EXPECT_LT(lowest_ink_row({640, 360}), 360 / 3);
+  // A 720p frame keeps the full layout, stance leg and all, in its top quarter.
+  const int full = lowest_ink_row({1280, 720});
+  EXPECT_GT(full, 4 * 26);
+  EXPECT_LT(full, 720 / 4);
+}
+
+// A controller's name too long for the space the left column leaves is cut short with dots, so
+// the two columns never run into each other; a short one is left whole.
+TEST(Overlays, LongNameIsCutShortClearOfTheLeftColumn) {
+  const Style2D style;
+  const OverlayColours colours{style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky};
+  OverlayText text;
+  text.speed = "speed 1.52 m/s (mean 1.48)";
+  text.torque_budget = 1000.0;
+  text.controller_name = "fil-positive-work, edited: stance ankle from the swing knee, gen. 400 elite";
+  cv::Mat image(cv::Size(480, 270), CV_8UC3, style.sky);
+  draw_overlays(text, colours, image);
+  // In the first line's band a gap of sky at least a margin wide stands between the columns.
+  const TextStyle lines = text_style(image);
+  const cv::Mat band = image(cv::Rect(0, lines.line_height / 4, image.cols, lines.line_height));
+  int longest_gap = 0, gap = 0;
+  for (int x = 150; x < image.cols - 60; ++x) {
+    gap = non_sky_pixels(band.col(x), style.sky) == 0 ? gap + 1 : 0;
+    longest_gap = std::max(longest_gap, gap);
+  }
+  EXPECT_GE(longest_gap, lines.line_height / 2);
+
+  EXPECT_EQ(elided("default", 200, lines), "default");
+  const std::string cut = elided(text.controller_name, 120, lines);
+  EXPECT_LT(cut.size(), text.controller_name.size());
+  EXPECT_EQ(cut.substr(cut.size() - 3), "...");
+  int baseline = 0;
+  EXPECT_LE(cv::getTextSize(cut, cv::FONT_HERSHEY_SIMPLEX, lines.scale, lines.thickness, &baseline).width, 120);
+  // Cut at a whole character: "é" is two bytes, and neither is left alone.
+  const std::string accented = elided("éééééééééééééééééééééééééééé", 60, lines);
+  EXPECT_EQ((accented.size() - 3) % 2, 0u);
 }
 
 TEST(Draw, ImageChangesWhenTheWalkerMoves) {
