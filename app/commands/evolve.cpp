@@ -78,12 +78,17 @@ int drive(evolution::RunState& state, const evolution::RunFolder& folder, const 
 }  // namespace
 
 // The walker a 2D run evolves on: its own model (evolve --model-params, kept in the checkpoint),
-// else the bundled one. A resume may not swap the model under a run.
-static biped2d::Params run_model(const evolution::RunConfig& config, const std::string& model_params = "") {
-  if (!config.model_params) return load_model_params(model_params);
-  if (!model_params.empty())
-    throw InputError("--model-params: the run evolves on the model its checkpoint holds; resume without it");
-  return *config.model_params;
+// else the bundled one. A resume may not swap the model under a run (cli.cpp refuses
+// --model-params with --resume).
+static biped2d::Params run_model(const evolution::RunConfig& config) {
+  return config.model_params ? *config.model_params : load_model_params("");
+}
+
+// The same for a 3D run: the trials of its resume and its tournament walk the model it evolved on.
+static std::unique_ptr<trial::BatchRunner> run_runner_3d(const evolution::RunConfig& config, int threads) {
+  if (config.model != "3d") return nullptr;
+  return config.model3d_params ? make_batch_runner_3d(*config.model3d_params, threads)
+                               : make_batch_runner_3d(std::string(), threads);
 }
 
 int run_evolve(const EvolveOptions& o, const std::string& command_line) {
@@ -101,8 +106,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     evolution::RunState state = folder.read();
     // The run's model says what --model-params is; a 3D run has its own trial runner.
     const bool resume3d = state.config.model == "3d";
-    const biped2d::Params params = resume3d ? load_model_params("") : run_model(state.config, o.model_params);
-    const auto runner3d = resume3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
+    const biped2d::Params params = resume3d ? load_model_params("") : run_model(state.config);
+    const auto runner3d = run_runner_3d(state.config, o.threads);
     // What a run searches and how it ranks are its checkpoint's: a resume may not change them.
     if (o.search && evolution::cmaes_search_from_string(*o.search) != state.config.cmaes_search)
       throw InputError("--search: this run searches \"" + evolution::to_string(state.config.cmaes_search) +
@@ -180,7 +185,9 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     throw InputError("--topology: the 3D walker evolves SIL networks (paper §2.7.3, §3.5.1); give --topology SIL");
   if (model3d && o.from.empty())
     throw InputError("--from: a 3D run starts from a 3D controller (paper §3.5.1: an LPD set chosen by hand)");
-  const auto runner3d = model3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
+  const std::optional<biped3d::Params> params3d =
+      model3d ? std::optional(load_model3d_params(o.model_params)) : std::nullopt;
+  const auto runner3d = model3d ? make_batch_runner_3d(*params3d, o.threads) : nullptr;
 
   evolution::RunConfig config;
   config.model = o.model;
@@ -237,6 +244,7 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
   if (o.max_collision_angle) config.trial.max_collision_angle = *o.max_collision_angle;
   config.command = command_line;
   if (!model3d && !o.model_params.empty()) config.model_params = params;
+  if (model3d && !o.model_params.empty()) config.model3d_params = params3d;
 
   std::optional<control::Controller> bootstrap;
   if (config.topology != control::Topology::kLPD) {
@@ -313,7 +321,7 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
   // A 3D run's elites walk the 3D walker. The tournament terrain is --roughness, else the last
   // schedule step a generation passed (TournamentSpec::roughness; paper §3.5.2 used r = 0.01
   // after a schedule to 0.02).
-  const auto runner3d = state.config.model == "3d" ? make_batch_runner_3d("", o.threads) : nullptr;
+  const auto runner3d = run_runner_3d(state.config, o.threads);
   trial::BatchRunner* const runner = runner3d ? runner3d.get() : cluster_runner();
 
   // Each elite of the last 50 generations walks `candidate_trials` new terrains, the winner

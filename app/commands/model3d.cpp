@@ -31,22 +31,6 @@ std::string default_controller_3d() {
 
 namespace {
 
-// The runner and the model it runs, in one object the commands can hold.
-class OwningBatchRunner3D : public trial::BatchRunner {
- public:
-  OwningBatchRunner3D(biped3d::Params params, int threads)
-      : params_(std::move(params)), runner_(params_, threads) {}
-  std::vector<trial::TrialResult> run(const biped2d::Params& unused, const trial::TrialBatch& batch,
-                                      const trial::BatchProgress& progress,
-                                      const std::atomic<bool>* cancel) override {
-    return runner_.run(unused, batch, progress, cancel);
-  }
-
- private:
-  biped3d::Params params_;
-  trial::Trial3DBatchRunner runner_;
-};
-
 // Trajectory columns: time, the 15 coordinates and their rates by name, the heel and toe switches
 // of each foot, and the stance leg (0 right, 1 left).
 void write_header(std::ostream& out) {
@@ -67,11 +51,15 @@ void write_row(std::ostream& out, const trial::Trial3D& t) {
 
 }  // namespace
 
+std::unique_ptr<trial::BatchRunner> make_batch_runner_3d(const biped3d::Params& params, int threads) {
+  // With --mpi the 3D trials spread over the ranks like the 2D ones, the model travelling along.
+  if (cluster_runner()) return mpi::make_runner_3d(threads, params);
+  return std::make_unique<trial::OwningTrial3DBatchRunner>(params, threads);
+}
+
 std::unique_ptr<trial::BatchRunner> make_batch_runner_3d(const std::string& model_params,
                                                          int threads) {
-  // With --mpi the 3D trials spread over the ranks like the 2D ones, the model travelling along.
-  if (cluster_runner()) return mpi::make_runner_3d(threads, load_model3d_params(model_params));
-  return std::make_unique<OwningBatchRunner3D>(load_model3d_params(model_params), threads);
+  return make_batch_runner_3d(load_model3d_params(model_params), threads);
 }
 
 trial::TrialConfig trial_config_3d(const CommonTrialOptions& o) {

@@ -46,8 +46,9 @@ inline double roughness_3d(const CommonTrialOptions& options) {
 /// The bundled 3D controller the commands fall back to: assets/controllers/3d-bootstrap.json.
 std::string default_controller_3d();
 
-/// Runs 3D trials on `threads` threads (0 = all cores), owning the model it loads. Throws
-/// InputError when walklab runs with --mpi, which only serves 2D trials so far.
+/// Runs 3D trials of `params` on `threads` threads (0 = all cores), or over the ranks with --mpi.
+std::unique_ptr<trial::BatchRunner> make_batch_runner_3d(const biped3d::Params& params, int threads);
+/// The same with the model file `model_params` loads (the bundled one when empty).
 std::unique_ptr<trial::BatchRunner> make_batch_runner_3d(const std::string& model_params,
                                                          int threads);
 

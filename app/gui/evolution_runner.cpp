@@ -266,6 +266,9 @@ biped2d::Params EvolutionRunner::walker_of(const evolution::RunState& state) con
 std::unique_ptr<trial::BatchRunner> EvolutionRunner::runner_for(const evolution::RunState& state,
                                                                 int threads) const {
   if (state.config.model != "3d") return nullptr;
+  // The model the run evolved on (evolve --model 3d --model-params), else the desktop's.
+  if (state.config.model3d_params)
+    return std::make_unique<trial::OwningTrial3DBatchRunner>(*state.config.model3d_params, threads);
   if (!params3d_) throw std::runtime_error("no 3D model loaded");
   return std::make_unique<trial::Trial3DBatchRunner>(*params3d_, threads);
 }

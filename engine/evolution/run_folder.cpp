@@ -30,8 +30,12 @@ RunFolder RunFolder::create(const std::filesystem::path& dir, RunFolderLock* wri
   // Taken before the checks and the log, so that two runs started on one folder cannot both
   // pass them and truncate each other's log.
   RunFolderLock lock = RunFolder(dir).lock_for_writing();
-  if (std::filesystem::exists(dir / "checkpoint.json"))
-    throw InputError(dir.string() + ": already holds a run (resume it with --resume, or choose another --out)");
+  // Any of a run's files, not just a checkpoint to resume: a shipped run keeps its checkpoint
+  // compressed, a finished one may keep only its log and winner, and a new log would cut them.
+  for (const char* file : {"checkpoint.json", "checkpoint.json.gz", "log.csv", "best.json", "winner.json"})
+    if (std::filesystem::exists(dir / file))
+      throw InputError(dir.string() + ": already holds a run (its " + file +
+                       "); resume it with --resume, or choose another --out");
   std::ofstream log(dir / "log.csv", std::ios::trunc);
   if (!log) throw InputError((dir / "log.csv").string() + ": cannot write");
   log << log_header() << '\n';

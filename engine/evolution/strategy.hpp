@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "biped2d/params.hpp"
+#include "biped3d/params.hpp"
 #include "control/controller.hpp"
 #include "evolution/cmaes.hpp"
 #include "evolution/operators.hpp"
@@ -92,6 +93,9 @@ struct RunConfig {
   /// kept in the checkpoint so that a resume or tournament walks the model the run evolved on;
   /// absent: the bundled model.
   std::optional<biped2d::Params> model_params;
+  /// The same for a 3D run (`evolve --model 3d --model-params`): the model its resume and its
+  /// tournament walk; absent: the bundled biped3d.json.
+  std::optional<biped3d::Params> model3d_params;
 };
 
 /// The terrain roughness at a step of the schedule: config.roughness, or the schedule's value.

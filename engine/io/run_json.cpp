@@ -1,6 +1,7 @@
 #include "io/run_json.hpp"
 
 #include "io/biped2d_json.hpp"
+#include "io/biped3d_json.hpp"
 #include "io/controller_json.hpp"
 
 namespace walklab::io {
@@ -72,6 +73,7 @@ Json to_json(const RunConfig& c) {
   if (c.cmaes_search != evolution::CmaesSearch::kAll) j["cmaes_search"] = evolution::to_string(c.cmaes_search);
   if (c.trials_per_individual != 1) j["trials_per_individual"] = c.trials_per_individual;
   if (c.model_params) j["model_params"] = to_json(*c.model_params);
+  if (c.model3d_params) j["model3d_params"] = to_json(*c.model3d_params);
   if (c.pruning.max_generations > 0) {
     j["pruning"]["max_generations"] = c.pruning.max_generations;
     j["pruning"]["started_at"] = c.pruning.started_at;
@@ -140,6 +142,10 @@ RunConfig run_config_from_json(const Field& f) {
   }
   c.elites_kept = static_cast<int>(f["elites_kept"].integer(1, 100000));
   if (f.has("model_params")) c.model_params = biped2d_params_from_json(f["model_params"]);
+  if (f.has("model3d_params")) {
+    if (c.model != "3d") f["model3d_params"].fail("a 3D model in a 2D run");
+    c.model3d_params = biped3d_params_from_json(f["model3d_params"]);
+  }
   c.command = f["command"].string();
   return c;
 }

@@ -9,6 +9,7 @@
 // t = 0); torso roll or pitch beyond 1 rad is a fall (SPEC §5); ODE steps at 1 ms.
 #include <cstdint>
 #include <memory>
+#include <utility>
 
 #include "biped3d/params.hpp"
 #include "biped3d/scene3d.hpp"
@@ -135,6 +136,22 @@ class Trial3DBatchRunner : public BatchRunner {
  private:
   const biped3d::Params& params_;
   int threads_;
+};
+
+/// A Trial3DBatchRunner with its own copy of the model, for holders that keep no model of their
+/// own (a command, a desktop run walking its checkpoint's model).
+class OwningTrial3DBatchRunner : public BatchRunner {
+ public:
+  OwningTrial3DBatchRunner(biped3d::Params params, int threads) : params_(std::move(params)), runner_(params_, threads) {}
+  std::vector<TrialResult> run(const biped2d::Params& unused, const TrialBatch& batch,
+                               const BatchProgress& progress = {},
+                               const std::atomic<bool>* cancel = nullptr) override {
+    return runner_.run(unused, batch, progress, cancel);
+  }
+
+ private:
+  biped3d::Params params_;
+  Trial3DBatchRunner runner_;
 };
 
 }  // namespace walklab::trial

@@ -188,6 +188,13 @@ TEST_F(BadInput, RunFoldersAndCheckpoints) {
   const auto before = fs::last_write_time(run_dir / "checkpoint.json");
   expect_rejected("evolve -p 4 -g 1 --out " + run_dir.string(), "already holds a run");
   EXPECT_EQ(fs::last_write_time(run_dir / "checkpoint.json"), before);
+  // Nor is one that holds only a compressed checkpoint (as shipped) or only a finished run's log:
+  // a new log would cut it.
+  expect_rejected("evolve -p 4 -g 1 --out " + (kTmp / "shipped-run").string(), "already holds a run (its checkpoint.json.gz)");
+  fs::create_directories(kTmp / "logged-run");
+  write("logged-run/log.csv", std::string("generation,best\n0,1.5\n1,2.5\n"));
+  expect_rejected("evolve -p 4 -g 1 --out " + (kTmp / "logged-run").string(), "already holds a run (its log.csv)");
+  EXPECT_EQ(fs::file_size(kTmp / "logged-run/log.csv"), 28u);
   // A winner's file that could not be written is refused before the tournament's trials, and
   // nothing is left beside it.
   expect_rejected("tournament --run " + run_dir.string() + " --trials 2 --out " + (kTmp / "no-such/w.json").string(),

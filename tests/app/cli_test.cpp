@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -912,6 +913,47 @@ TEST(Cli, RunKeepsItsOwnModelAcrossResumes) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream bundled(dir / "bundled" / "checkpoint.json");
   EXPECT_FALSE(nlohmann::json::parse(bundled)["config"].contains("model_params"));
+}
+
+// A 3D run on its own model keeps it too: its resume and its tournament walk it, and a resume
+// refuses another. The model here pulls three times harder than the Earth, so that every trial
+// on it falls where the bundled model's walk.
+TEST(Cli, ThreeDRunKeepsItsOwnModelAcrossResumesAndTournaments) {
+  const auto dir = kTmp / "heavy-3d-run";
+  std::filesystem::remove_all(dir);
+  nlohmann::json heavy = read_json(kAssets + "/models/biped3d.json");
+  heavy["gravity"] = 30.0;
+  std::filesystem::create_directories(kTmp);
+  const auto heavy_file = kTmp / "biped3d-heavy.json";
+  std::ofstream(heavy_file) << heavy.dump();
+  CliRun r = run("evolve --model 3d --topology SIL --from " + kAssets + "/controllers/3d-sil.json --model-params " +
+                 heavy_file.string() + " --population 4 --generations 1 --duration 1 --out " + dir.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_json(dir / "checkpoint.json")["config"]["model3d_params"]["gravity"].get<double>(), 30.0);
+  r = run("evolve --resume " + dir.string() + " --generations 2 --model-params " + heavy_file.string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--model-params: a resume continues the run"), std::string::npos) << r.err;
+  r = run("evolve --resume " + dir.string() + " --generations 2 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_json(dir / "checkpoint.json")["config"]["model3d_params"]["gravity"].get<double>(), 30.0);
+  // Every individual of both generations fell on the heavy model (a resume on the bundled one
+  // walked on: the bug this guards against).
+  std::ifstream log(dir / "log.csv");
+  std::string line;
+  std::getline(log, line);
+  int rows = 0;
+  while (std::getline(log, line)) {
+    ++rows;
+    std::vector<std::string> cells;
+    std::stringstream cut(line);
+    for (std::string cell; std::getline(cut, cell, ',');) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 7u) << line;
+    EXPECT_EQ(std::stod(cells[6]), 100.0) << line;  // fall_percent
+  }
+  EXPECT_EQ(rows, 2);
+  r = run("tournament --run " + dir.string() + " --candidate-trials 1 --trials 2 --json -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["fall_percent"].get<double>(), 100.0) << r.out;
 }
 
 // --max-lean makes a trunk lean beyond it a fall: the LPD winner leans about 0.7 rad forward.
