@@ -1,5 +1,6 @@
 #include "app/commands/common.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -8,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <cerrno>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -34,8 +37,33 @@ const std::atomic<bool>& interrupted() { return g_interrupted; }
 void check_output_file(const std::string& path) {
   if (path.empty()) return;
   if (std::filesystem::is_directory(path)) throw InputError(path + ": is a folder, not a file");
-  if (const auto folder = std::filesystem::path(path).parent_path(); !folder.empty() && !std::filesystem::is_directory(folder))
-    throw InputError(path + ": no such folder");
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder)) throw InputError(path + ": no such folder");
+  // Permissions alone do not say it (root may "write" /proc, a read-only mount says yes): a file
+  // made and removed again does.
+  const std::filesystem::path probe =
+      (folder.empty() ? std::filesystem::path(".") : folder) / (".walklab-probe-" + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) throw InputError(path + ": cannot write in " + (folder.empty() ? std::string(".") : folder.string()) + ": " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+std::string cmt_text(const trial::TrialResult& r) {
+  if (r.distance < trial::kMinCostOfTransportDistance) return "none";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", r.cmt);
+  return text;
+}
+
+double motors_torque_cost(const trial::TrialResult& r) {
+  double sum = 0.0;
+  for (double c : r.motors.torque_cost) sum += c;
+  return sum;
+}
+
+std::filesystem::path partial_path(const std::filesystem::path& path) {
+  return path.parent_path() / (path.stem().string() + ".part" + path.extension().string());
 }
 
 std::string asset_path(const std::string& relative) {
@@ -89,9 +117,10 @@ nlohmann::json to_json(const trial::TrialResult& r) {
           {"integration_steps", r.integration_steps},
           {"torque_cost", r.torque_cost},
           {"positive_work_j", r.positive_work},
-          {"cmt", mean_or_null(r.distance > 0.0, r.cmt)},  // no cost per distance without one
+          // No cost per distance without a distance (trial::kMinCostOfTransportDistance).
+          {"cmt", mean_or_null(r.distance >= trial::kMinCostOfTransportDistance, r.cmt)},
           {"pooled_positive_work_j", r.pooled_positive_work},
-          {"cmt_pooled", mean_or_null(r.distance > 0.0, r.cmt_pooled)},
+          {"cmt_pooled", mean_or_null(r.distance >= trial::kMinCostOfTransportDistance, r.cmt_pooled)},
           {"steps", r.heel_strikes},
           {"step_length_m", r.step_length},
           {"speed_mps", r.speed},

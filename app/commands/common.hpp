@@ -2,6 +2,8 @@
 // Pieces the headless commands share.
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <string>
@@ -64,15 +66,28 @@ inline nlohmann::json mean_or_null(bool defined, double value) {
 nlohmann::json walked_metrics_json(const trial::EvaluationSummary& s);
 std::string describe_walked_metrics(const trial::EvaluationSummary& s);
 
+/// From catch_interrupts() on, SIGINT (Ctrl-C) and SIGTERM set this flag instead of killing the
+/// process: a long command (evolve, record) stops at a point where nothing is half written.
+void catch_interrupts();
+const std::atomic<bool>& interrupted();
+
+/// "walk.part.csv" for "walk.csv", in the same folder: where a file is written until it is whole.
+std::filesystem::path partial_path(const std::filesystem::path& path);
+
 /// Steps `trial` to its end; when `path` is not empty, writes a CSV trajectory there: `header`,
 /// then `row` every 1/rate simulated seconds and once at the end. `observe(trial)` sees the trial
-/// before the first step and after each. simulate's loop, for any model.
+/// before the first step and after each. simulate's loop, for any model. False when Ctrl-C
+/// stopped it (said on stderr, the rows so far kept in the part file): exit with 130.
 template <class Trial, class Header, class Row, class Observe = void (*)(const Trial&)>
-void run_writing_trajectory(Trial& trial, const std::string& path, double rate, double time_step, Header header,
+bool run_writing_trajectory(Trial& trial, const std::string& path, double rate, double time_step, Header header,
                             Row row, Observe observe = [](const Trial&) {}) {
+  // The rows go to NAME.part.csv and take the name once the trial is over: a file under the
+  // name asked for is whole. Ctrl-C stops the trial and keeps the part file, said.
   std::ofstream csv;
+  const std::filesystem::path part = partial_path(path);
   if (!path.empty()) {
-    csv.open(path);
+    catch_interrupts();
+    csv.open(part);
     if (!csv) throw InputError(path + ": cannot write the trajectory");
     csv << std::setprecision(10);
     header(csv);
@@ -81,11 +96,31 @@ void run_writing_trajectory(Trial& trial, const std::string& path, double rate, 
   observe(trial);
   for (long long n = 0; !trial.finished(); ++n) {
     if (csv.is_open() && n % every == 0) row(csv, trial);
+    if (csv.is_open() && interrupted().load()) {
+      csv.close();
+      std::fprintf(stderr, "walklab simulate: interrupted at t = %.3f s; the trajectory so far is in %s\n",
+                   trial.result().time, part.string().c_str());
+      return false;
+    }
     trial.step();
     observe(trial);
   }
-  if (csv.is_open()) row(csv, trial);
+  if (!csv.is_open()) return true;
+  row(csv, trial);
+  csv.close();
+  if (!csv) throw InputError(part.string() + ": could not be written in full");
+  std::error_code ec;
+  std::filesystem::rename(part, path, ec);
+  if (ec) throw InputError(path + ": cannot write the trajectory (it stays in " + part.string() + "): " + ec.message());
+  return true;
 }
+
+/// A trial's Cmt as text, three decimals, or "none" where it has none (under
+/// trial::kMinCostOfTransportDistance walked), as its JSON's null.
+std::string cmt_text(const trial::TrialResult& r);
+
+/// Σ ∫|τ| dt over the six motors [N m s] (paper eq. 4), whatever the trial's budget counted.
+double motors_torque_cost(const trial::TrialResult& r);
 
 /// "1 trial", "3 trials": a count with its noun (a regular plural).
 inline std::string count_of(long long n, const std::string& noun) {
@@ -93,13 +128,9 @@ inline std::string count_of(long long n, const std::string& noun) {
 }
 
 /// Before any work: an output file (empty: none asked) that could not be written once the work
-/// is done, its folder missing or the name a folder, is an InputError now.
+/// is done, its folder missing, not writable (a file is made there and removed again) or the
+/// name a folder, is an InputError now.
 void check_output_file(const std::string& path);
-
-/// From catch_interrupts() on, SIGINT (Ctrl-C) and SIGTERM set this flag instead of killing the
-/// process: a long command (evolve, record) stops at a point where nothing is half written.
-void catch_interrupts();
-const std::atomic<bool>& interrupted();
 
 /// A progress bar on stderr, redrawn in place; silent when stderr is not a terminal except for
 /// a line every 10 %.

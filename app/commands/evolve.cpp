@@ -315,6 +315,16 @@ int run_prune(const PruneOptions& o, const std::string& command_line) {
 int run_tournament(const TournamentOptions& o, const std::string& command_line) {
   check_output_file(o.out);  // before the trials, not after them
   const auto folder = evolution::RunFolder::open(o.run);
+  // The winner may go beside the run's files (winner.json by default), never over one of them.
+  if (!o.out.empty()) {
+    std::error_code ec;
+    const std::filesystem::path out(o.out);
+    const std::string name = out.filename().string();
+    if (std::filesystem::equivalent(out.parent_path().empty() ? "." : out.parent_path(), folder.dir(), ec) &&
+        (name == "checkpoint.json" || name == "log.csv" || name == "best.json" || name == "start.json" || name == "mask.json"))
+      throw InputError("--out: " + o.out + " is one of the run's own files; give another name (default " +
+                       (folder.dir() / "winner.json").string() + ")");
+  }
   const evolution::RunState state = folder.read();  // the run may still be going: its log is its own
   const biped2d::Params params = run_model(state.config);
   if (state.elites.empty()) throw InputError(o.run + ": the run has no elites yet");

@@ -109,8 +109,10 @@ int run_simulate_3d(const SimulateOptions& o, const control::Controller& control
                   io::biped3d_state_from_json(io::Field(json, o.initial_state)));
   }
 
-  run_writing_trajectory(*trial, o.trajectory, o.trajectory_rate, params.time_step, write_header,
-                         [](std::ostream& out, const trial::Trial3D& t) { write_row(out, t); });
+  check_output_file(o.trajectory);
+  if (!run_writing_trajectory(*trial, o.trajectory, o.trajectory_rate, params.time_step, write_header,
+                              [](std::ostream& out, const trial::Trial3D& t) { write_row(out, t); }))
+    return 130;
 
   const trial::TrialResult r = trial->result();
   if (o.json) {
@@ -130,7 +132,7 @@ int run_simulate_3d(const SimulateOptions& o, const control::Controller& control
                            : trial::to_string(r.end))
               << "\n"
               << "torque cost " << r.torque_cost << " of " << config.torque_budget << " N m s, Cmt "
-              << r.cmt << ", " << r.heel_strikes << " steps of " << r.step_length << " m, speed "
+              << cmt_text(r) << ", " << count_of(r.heel_strikes, "step") << " of " << r.step_length << " m, speed "
               << r.speed << " m/s\n";
   }
   return 0;

@@ -24,6 +24,7 @@
 #include "app/commands/common.hpp"
 #include "app/commands/model3d.hpp"
 #include "core/error.hpp"
+#include "evolution/run_folder.hpp"
 #include "io/controller_json.hpp"
 #include "render/figures.hpp"
 #include "render/media.hpp"
@@ -290,10 +291,16 @@ int plot_survival(const PlotOptions& o) {
       else
         throw InputError(run + ": no winner.json or best.json (not a run folder?)");
       // Table 3 counts the links pruning runs kept: a run whose links are fixed pruned nothing.
-      if (const control::Topology t = controllers.back().topology; t == control::Topology::kLPD || t == control::Topology::kFIL)
+      if (const control::Topology t = controllers.back().topology; t == control::Topology::kLPD || t == control::Topology::kFIL) {
+        // A pruning run that has not pruned a link yet still walks its FIL walker.
+        if (std::filesystem::exists(dir / "checkpoint.json"))
+          if (const evolution::RunState state = evolution::RunFolder::open(dir).read(); state.config.pruning.enabled)
+            throw InputError(run + ": a pruning run that has pruned no link yet (generation " +
+                             std::to_string(state.generation) + "); let it run further");
         throw InputError(run + ": its walker is " + control::to_string(t) +
                          ", whose links are fixed: give pruning runs' folders (walklab prune), or --controllers for one "
                          "walker's links");
+      }
     }
     table = analysis::survival_from_controllers(controllers);
   }

@@ -65,10 +65,12 @@ int run_simulate(const SimulateOptions& o) {
 
   const biped2d::State start = trial->state();
   analysis::TransitionRecorder transitions;
-  run_writing_trajectory(
-      *trial, o.trajectory, o.trajectory_rate, params.time_step, write_header,
-      [](std::ostream& out, const trial::Trial2D& t) { write_row(out, t); },
-      [&transitions](const trial::Trial2D& t) { transitions.observe(t); });
+  check_output_file(o.trajectory);
+  if (!run_writing_trajectory(
+          *trial, o.trajectory, o.trajectory_rate, params.time_step, write_header,
+          [](std::ostream& out, const trial::Trial2D& t) { write_row(out, t); },
+          [&transitions](const trial::Trial2D& t) { transitions.observe(t); }))
+    return 130;
   const analysis::TransitionSummary steps =
       analysis::summarise(transitions.transitions(), params, transitions.flights());
 
@@ -81,7 +83,12 @@ int run_simulate(const SimulateOptions& o) {
     j["roughness"] = o.roughness;
     j["torque_budget"] = config.torque_budget;
     if (config.limits_in_budget) j["limits_in_ct"] = true;
-    if (config.budget_counts_work) j["work_budget"] = true;
+    if (config.budget_counts_work) {
+      // The budget spent is work here, not torque: its own key, and torque_cost the motors'.
+      j["work_budget"] = true;
+      j["budget_spent_j"] = r.torque_cost;
+      j["torque_cost"] = motors_torque_cost(r);
+    }
     if (config.budget_counts_only_positive_work) j["positive_work_only"] = true;
     if (config.budget_pools_motor_power) j["pooled_power"] = true;
     if (config.flight_tolerance > 0.0) j["flight_tolerance_s"] = config.flight_tolerance;
@@ -93,9 +100,15 @@ int run_simulate(const SimulateOptions& o) {
     print_json(j);
   } else {
     std::cout << std::fixed << std::setprecision(3) << "walked " << r.distance << " m in " << r.time << " s, "
-              << (r.fell() ? "fell (" + trial::to_string(r.fall_reason) + ")" : trial::to_string(r.end)) << "\n"
-              << "torque cost " << r.torque_cost << " of " << config.torque_budget << " N m s, Cmt " << r.cmt
-              << ", " << r.heel_strikes << " steps of " << r.step_length << " m, speed " << r.speed << " m/s\n";
+              << (r.fell() ? "fell (" + trial::to_string(r.fall_reason) + ")" : trial::to_string(r.end)) << "\n";
+    if (config.budget_counts_work)
+      std::cout << trial::budget_kind(true, config.budget_counts_only_positive_work, config.budget_pools_motor_power)
+                << " spent " << r.torque_cost << " of " << config.torque_budget << " J (torque cost "
+                << motors_torque_cost(r) << " N m s)";
+    else
+      std::cout << "torque cost " << r.torque_cost << " of " << config.torque_budget << " N m s";
+    std::cout << ", Cmt " << cmt_text(r) << ", " << count_of(r.heel_strikes, "step") << " of " << r.step_length
+              << " m, speed " << r.speed << " m/s\n";
     print_transitions(steps);
     std::cout << "W+ " << r.positive_work << " J went: " << describe_work_destination(trial::where_work_went(r), " J")
               << "\n";

@@ -5,6 +5,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
+#include <string>
+#include <vector>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -69,26 +72,50 @@ RunState RunFolder::load() const {
 void RunFolder::trim_log(const RunState& state) const {
   // Keep the header and the rows of generations the checkpoint has seen. The rows of a log from
   // before the roughness column (as many cells as its header) get it: those runs' schedules took
-  // a step every generation.
+  // a step every generation. A row the log cannot hold (a first cell that is not a generation,
+  // another count of cells than the header's) is refused with its line, so that the log stays
+  // one every reader takes; only the last line may be cut, by a crash while it was appended,
+  // and is dropped.
   auto cells = [](const std::string& row) { return std::count(row.begin(), row.end(), ',') + 1; };
   std::ifstream in(log_path());
+  std::vector<std::string> lines;
+  std::vector<int> line_numbers;  // in the file, blank lines counted
+  int number = 0;
+  for (std::string line; std::getline(in, line);)
+    if (++number, !line.empty()) {
+      lines.push_back(line);
+      line_numbers.push_back(number);
+    }
   std::ostringstream kept;
   kept.precision(17);
-  std::string line;
   bool header = true;
   long old_columns = -1;  // the header's cell count when it lacks the roughness column
-  while (std::getline(in, line)) {
+  long header_columns = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& line = lines[i];
     if (header) {
-      if (line.find(",roughness") == std::string::npos) old_columns = cells(line);
+      header_columns = cells(line);
+      if (line.find(",roughness") == std::string::npos) old_columns = header_columns;
       kept << log_header() << '\n';
       header = false;
       continue;
     }
-    if (line.empty()) continue;
-    const int generation = std::stoi(line.substr(0, line.find(',')));
+    int generation = -1;
+    const char* const first = line.data();
+    const char* const comma = first + std::min(line.size(), line.find(','));
+    const auto [end, error] = std::from_chars(first, comma, generation);
+    // Under an old header, rows a later WalkLab appended have the roughness column already.
+    const long n = cells(line);
+    const bool fits = n == header_columns || (old_columns >= 0 && n == old_columns + 1);
+    if (error != std::errc() || end != comma || generation < 0 || !fits) {
+      if (i + 1 == lines.size()) break;  // the row a crash cut short
+      throw InputError(log_path().string() + ": line " + std::to_string(line_numbers[i]) + " is not a row of this log (" +
+                       std::to_string(n) + " values, the header has " + std::to_string(header_columns) +
+                       "); mend or remove it, then resume again");
+    }
     if (generation >= state.generation) continue;
     kept << line;
-    if (cells(line) == old_columns) kept << ',' << roughness_at(state.config, generation);
+    if (n == old_columns) kept << ',' << roughness_at(state.config, generation);
     kept << '\n';
   }
   if (header) kept << log_header() << '\n';

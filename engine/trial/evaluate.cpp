@@ -73,7 +73,7 @@ EvaluationSummary summarise(const std::vector<TrialResult>& results) {
   const MeanStd distance = mean_std(results, false, [](const TrialResult& r) { return r.distance; });
   s.distance_mean = distance.mean;
   s.distance_std = distance.std;
-  const auto walked_forward = [](const TrialResult& r) { return !r.fell() && r.distance > 0.0; };
+  const auto walked_forward = [](const TrialResult& r) { return !r.fell() && r.distance >= kMinCostOfTransportDistance; };
   const MeanStdCount cmt = mean_std_where(results, walked_forward, [](const TrialResult& r) { return r.cmt; });
   s.cmt_mean = cmt.mean;
   s.cmt_std = cmt.std;

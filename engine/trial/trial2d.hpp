@@ -142,9 +142,16 @@ inline void add_motor_work(double torque, double rate, double h, double& torque_
   if (power > 0.0) positive_work += power * h;
 }
 
-/// Mechanical cost of transport C_mt = W⁺ / (m g d) (paper §3.3); 0 when nothing was walked.
+/// The least forward distance [m] a cost of transport is given for: over less (a trial of a few
+/// milliseconds, a start that only sways) W⁺ over a fraction of a millimetre gives a Cmt of 10
+/// or 70, noise rather than a cost of transport. WalkLab's choice [A]; every walking trial goes
+/// metres.
+inline constexpr double kMinCostOfTransportDistance = 0.01;
+
+/// Mechanical cost of transport C_mt = W⁺ / (m g d) (paper §3.3); 0 when nothing was walked
+/// (under kMinCostOfTransportDistance), which reports say as null or "none".
 inline double cost_of_transport(double positive_work, double mass, double gravity, double distance) {
-  return distance > 0.0 ? positive_work / (mass * gravity * distance) : 0.0;
+  return distance >= kMinCostOfTransportDistance ? positive_work / (mass * gravity * distance) : 0.0;
 }
 
 /// The motors by the role of their leg, in the networks' order of joints. Stance and swing as

@@ -200,6 +200,15 @@ TEST_F(BadInput, RunFoldersAndCheckpoints) {
   expect_rejected("tournament --run " + run_dir.string() + " --trials 2 --out " + (kTmp / "no-such/w.json").string(),
                   "no such folder");
   expect_rejected("tournament --run " + run_dir.string() + " --trials 2 --out " + run_dir.string(), "is a folder");
+  // Nor over one of the run's own files: its checkpoint stays a checkpoint.
+  expect_rejected("tournament --run " + run_dir.string() + " --trials 2 --out " + (run_dir / "checkpoint.json").string(),
+                  "is one of the run's own files");
+  EXPECT_EQ(fs::last_write_time(run_dir / "checkpoint.json"), before);
+  // A folder no file can be made in is refused before the work too (/proc takes no new files,
+  // whoever asks).
+  expect_rejected("tournament --run " + run_dir.string() + " --trials 2 --out /proc/w.json", "cannot write in /proc");
+  expect_rejected("simulate -c " + (kAssets / "controllers/default.json").string() + " --trajectory /proc/t.csv",
+                  "cannot write in /proc");
   EXPECT_FALSE(fs::exists(run_dir.string() + ".tmp"));
   expect_rejected("prune --from " + run_dir.string() + " --out " + (kTmp / "pruned").string(), "at least 50 generations");
   // A resume keeps its checkpoint's run: options that would make another run are refused, and so

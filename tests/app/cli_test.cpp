@@ -956,6 +956,31 @@ TEST(Cli, ThreeDRunKeepsItsOwnModelAcrossResumesAndTournaments) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["fall_percent"].get<double>(), 100.0) << r.out;
 }
 
+// On a budget of work, simulate says the joules it spent as work and the torque cost as torque
+// cost; a trial that went nowhere has no Cmt, in the text as in the JSON.
+TEST(Cli, SimulateNamesTheBudgetItSpent) {
+  const std::string sil = kAssets + "/controllers/sil.json";
+  CliRun r = run("simulate -c " + sil + " --work-budget --budget 50 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["end"], "budget_spent");
+  EXPECT_NEAR(j["budget_spent_j"].get<double>(), 50.0, 0.5);
+  double motors = 0.0;
+  for (const auto& [role, m] : j["motors"].items()) motors += m["torque_cost"].get<double>();
+  EXPECT_NEAR(j["torque_cost"].get<double>(), motors, 1e-9);
+  EXPECT_GT(std::abs(j["torque_cost"].get<double>() - 50.0), 1.0);  // N m s, not the 50 J
+  r = run("simulate -c " + sil + " --work-budget --budget 50");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("work budget spent 50."), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("torque cost 50."), std::string::npos) << r.out;
+  // 10 ms: the hip sways a fraction of a millimetre, no cost of transport.
+  r = run("simulate -c " + kAssets + "/controllers/default.json --duration 0.01 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out)["cmt"].is_null()) << r.out;
+  r = run("simulate -c " + kAssets + "/controllers/default.json --duration 0.01");
+  EXPECT_NE(r.out.find("Cmt none"), std::string::npos) << r.out;
+}
+
 // --max-lean makes a trunk lean beyond it a fall: the LPD winner leans about 0.7 rad forward.
 TEST(Cli, MaxLeanTurnsAForwardLeanIntoAFall) {
   const std::string lpd = kAssets + "/controllers/lpd.json";

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -152,6 +153,46 @@ TEST(CrashSafety, InterruptedRecordingKeepsTheEarlierVideo) {
   EXPECT_TRUE(file_bytes(video) == before) << "the earlier take was changed";
   ASSERT_TRUE(fs::exists(partial));
   EXPECT_NE(file_bytes(partial).find("moov"), std::string::npos) << "the partial video was not finished";
+  fs::remove_all(kTmp);
+}
+
+// simulate --trajectory writes its rows under a part name: Ctrl-C leaves the earlier file of
+// the name alone and keeps the rows so far beside it, each row whole; a finished trial's file
+// takes the name.
+TEST(CrashSafety, InterruptedTrajectoryKeepsTheEarlierFile) {
+  fs::remove_all(kTmp);
+  fs::create_directories(kTmp);
+  const fs::path csv = kTmp / "walk.csv", partial = kTmp / "walk.part.csv";
+  const std::string controller = std::string(WALKLAB_ASSET_DIR) + "/controllers/default.json";
+  ASSERT_EQ(run_to_end({kWalklab, "simulate", "-c", controller, "--duration", "0.05", "--trajectory", csv.string()}), 0);
+  ASSERT_FALSE(fs::exists(partial));
+  const std::string before = file_bytes(csv);
+  ASSERT_GT(before.size(), 100u);
+  // A trial that would go on for hours on a budget it never spends, every step a row.
+  const pid_t pid = spawn({kWalklab, "simulate", "-c", controller, "--duration", "100000", "--budget", "1e9",
+                           "--trajectory", csv.string(), "--trajectory-rate", "5000"});
+  ASSERT_GT(pid, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto size_of = [](const fs::path& p) {
+    std::error_code ec;
+    const auto n = fs::file_size(p, ec);
+    return ec ? std::uintmax_t{0} : n;
+  };
+  while (size_of(partial) < 100000 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_GE(size_of(partial), 100000u) << "no rows were written within a minute";
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_TRUE(file_bytes(csv) == before) << "the earlier trajectory was changed";
+  std::ifstream rows(partial);
+  std::string header, row, last;
+  std::getline(rows, header);
+  const auto cells = [](const std::string& line) { return std::count(line.begin(), line.end(), ',') + 1; };
+  while (std::getline(rows, row)) last = row;
+  EXPECT_EQ(cells(last), cells(header)) << "the last row was cut: " << last;
   fs::remove_all(kTmp);
 }
 

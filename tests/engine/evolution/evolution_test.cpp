@@ -325,6 +325,36 @@ TEST(RunFolder, ReadLeavesTheLogAlone) {
   std::filesystem::remove_all(root);
 }
 
+// A resume refuses a log row it cannot keep (a mended log with a stray line), naming the line and
+// leaving the log as it was; a last row cut short by a crash is dropped, and the rows the
+// checkpoint has seen stay.
+TEST(RunFolder, ResumeRefusesAStrayRowAndDropsACutOne) {
+  const auto root = std::filesystem::temp_directory_path() / ("walklab_stray_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  auto folder = RunFolder::create(root);
+  RunState s = start_run(tiny_config(14));
+  folder.record(run_generation(s, params(), 2), s);
+  folder.record(run_generation(s, params(), 2), s);
+  auto text = [&] {
+    std::ifstream in(folder.log_path());
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string whole = text();
+  { std::ofstream(folder.log_path(), std::ios::app) << "2,5,5,5,0,5,0,16,0.2"; }  // cut mid-row
+  RunFolder::open(root).load();
+  EXPECT_EQ(text(), whole);
+  { std::ofstream(folder.log_path(), std::ios::app) << "garbage\n1,5,5\n"; }
+  const std::string stray = text();
+  try {
+    RunFolder::open(root).load();
+    ADD_FAILURE() << "a stray row was kept";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("log.csv: line 4 is not a row of this log"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(text(), stray);
+  std::filesystem::remove_all(root);
+}
+
 // One writer at a time: a second lock on a folder being written is refused, with the folder
 // named, and the folder is free again once the first run lets go.
 TEST(RunFolder, OneWriterAtATime) {
