@@ -173,6 +173,10 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   scene_layout->addWidget(history_bar_);
   bottom_tabs_ = new QTabWidget(this);
   bottom_tabs_->setDocumentMode(true);
+  // The tabs along the window's bottom edge: a page taller than its pane borrows height from the
+  // scene (fit_bottom_page), and with the tabs on top the bar jumped up under the mouse as the
+  // page changed, so that the next click could land in the scene. At the bottom it stays put.
+  bottom_tabs_->setTabPosition(QTabWidget::South);
   telemetry_ = new widgets::TelemetryPlot(this);
   bottom_tabs_->addTab(telemetry_, tr("Telemetry"));
   motor_costs_ = new widgets::MotorCostTable(this);

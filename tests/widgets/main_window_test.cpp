@@ -5,6 +5,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSplitter>
+#include <QTabBar>
 #include <QAction>
 #include <QSlider>
 #include <QSpinBox>
@@ -1266,6 +1267,10 @@ void MainWindowTest::the_evolution_panel_shows_whole_at_1280x720() {
   tabs->setCurrentIndex(0);  // the telemetry
   QCoreApplication::processEvents();
   const QList<int> split = w->scene_split()->sizes();
+  // Where the tab bar is on the window: it stays there as the page borrows height, so that the
+  // next tab is where it was (with the tabs on top, the bar jumped up under the mouse).
+  const QTabBar* bar = tabs->tabBar();
+  const int bar_top = bar->mapTo(w.get(), QPoint(0, 0)).y();
   int page = -1;
   for (int i = 0; i < tabs->count(); ++i)
     if (const auto* area = qobject_cast<QScrollArea*>(tabs->widget(i)); area && area->widget() == w->evolution_panel()) page = i;
@@ -1280,6 +1285,7 @@ void MainWindowTest::the_evolution_panel_shows_whole_at_1280x720() {
            qPrintable(QStringLiteral("scrolls %1 px sideways").arg(area->horizontalScrollBar()->maximum())));
   QVERIFY(w->scene_stack()->height() >= 150);
   QVERIFY(w->scene_split()->sizes().value(0) >= 200);
+  QCOMPARE(bar->mapTo(w.get(), QPoint(0, 0)).y(), bar_top);
   tabs->setCurrentIndex(0);
   QCOMPARE(w->scene_split()->sizes(), split);
   // A window resized while the page shows: the page still fits, and leaving it still gives the
