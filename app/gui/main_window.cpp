@@ -23,6 +23,7 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QScreen>
+#include <algorithm>
 #include <QRegularExpression>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -333,6 +334,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   if (options_.use_settings) {
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    if (screen()) setGeometry(fitted_to_screen(geometry(), screen()->availableGeometry()));
     scene_split_->restoreState(settings.value(QStringLiteral("window/scene_split")).toByteArray());
   }
   timer_.setInterval(kRefreshMs);
@@ -1550,6 +1552,15 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
   const int scene_keeps = is_3d() ? 480 : 600;
   const int give = std::min({side_width_before_resize_ - sizes[1], need - sizes[1], sizes[0] - scene_keeps});
   if (give > 0) split_->setSizes({sizes[0] - give, sizes[1] + give});
+}
+
+QRect fitted_to_screen(const QRect& window, const QRect& available) {
+  constexpr int kFrameWidth = 20, kFrameHeight = 40;
+  const int width = std::min(window.width(), available.width() - kFrameWidth);
+  const int height = std::min(window.height(), available.height() - kFrameHeight);
+  const int x = std::clamp(window.x(), available.left(), std::max(available.left(), available.right() + 1 - kFrameWidth - width));
+  const int y = std::clamp(window.y(), available.top(), std::max(available.top(), available.bottom() + 1 - kFrameHeight - height));
+  return {x, y, std::max(1, width), std::max(1, height)};
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

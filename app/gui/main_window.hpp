@@ -4,6 +4,7 @@
 // views; a 60 Hz timer moves the newest snapshot into them. GUI thread only.
 #include <QHash>
 #include <QMainWindow>
+#include <QRect>
 #include <QTimer>
 #include <memory>
 #include <optional>
@@ -50,6 +51,12 @@ class EvolutionRunner;
 class PushRecoveryRunner;
 class RoughnessRunner;
 class RunBrowser;
+
+/// A window's geometry (without its frame) made to fit `available`, a screen's free area: no
+/// larger than it leaves for a frame (20 px across, 40 down, as the first size allows), and moved
+/// inside it. A size saved on a larger screen, or a position under the screen's bottom, would
+/// leave the status bar or the side panel out of reach.
+QRect fitted_to_screen(const QRect& window, const QRect& available);
 
 class MainWindow : public QMainWindow {
   Q_OBJECT

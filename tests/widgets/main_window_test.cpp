@@ -1303,4 +1303,22 @@ void MainWindowTest::the_evolution_panel_shows_whole_at_1280x720() {
            qPrintable(QStringLiteral("scene %1 px on the page, %2 after").arg(scene_on_page).arg(w->scene_split()->sizes().value(0))));
 }
 
+// A size saved on a larger screen comes back fitted to the screen there is: a walkthrough's
+// 1198 × 728 from a 1024 × 768 session reopened on a 1280 × 720 screen at y = 40, its status
+// bar under the screen's edge.
+void MainWindowTest::a_saved_geometry_is_fitted_to_a_smaller_screen() {
+  const QRect screen(0, 0, 1280, 720);
+  const QRect fitted = gui::fitted_to_screen(QRect(10, 40, 1198, 728), screen);
+  QCOMPARE(fitted.size(), QSize(1198, 680));
+  QCOMPARE(fitted.y(), 0);
+  QVERIFY(fitted.y() + fitted.height() + 40 <= screen.height());
+  // A window that fits stays where it is, as it is.
+  QCOMPARE(gui::fitted_to_screen(QRect(100, 50, 1000, 600), screen), QRect(100, 50, 1000, 600));
+  // Off the right edge of the screen: moved back in, whole.
+  QCOMPARE(gui::fitted_to_screen(QRect(1500, 50, 800, 600), screen), QRect(460, 50, 800, 600));
+  // A second screen to the right of the first: fitted inside that one.
+  const QRect second(1280, 0, 1024, 768);
+  QCOMPARE(gui::fitted_to_screen(QRect(1300, 100, 1600, 1000), second), QRect(1280, 0, 1004, 728));
+}
+
 }  // namespace walklab::test
