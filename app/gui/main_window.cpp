@@ -1149,7 +1149,12 @@ bool MainWindow::open_controller(const QString& path, bool undoable) {
   model_->undo_stack()->setClean();  // the title says "edited" once it differs from the file
   add_recent(path);
   message_bar_->hide();
-  statusBar()->showMessage(tr("opened %1").arg(path), 4000);
+  // What the file says it is (an edited walker's changes, a winner's run), the start of it.
+  QString note = QString::fromStdString(loaded.provenance.note);
+  if (const int made_by = note.indexOf(QStringLiteral(" (made by")); made_by > 0) note.truncate(made_by);
+  if (note.size() > 160) note = note.left(157) + QStringLiteral("...");
+  statusBar()->showMessage(note.isEmpty() ? tr("opened %1").arg(path) : tr("opened %1: %2").arg(path, note),
+                           note.isEmpty() ? 4000 : 10000);
   update_title();
   return true;
 }
@@ -1478,11 +1483,27 @@ void MainWindow::update_title() {
   const bool edited = has_unsaved_edits();
   // Qt appends the application's display name ("— WalkLab") itself.
   setWindowTitle(tr("%1%2").arg(name, edited ? tr(" (edited)") : QString()));
-  if (status_controller_)
+  if (status_controller_) {
     status_controller_->setText(
         tr("%1 · %2 · %3 links")
             .arg(name, QString::fromStdString(control::to_string(c.topology)))
             .arg(c.connection_count()));
+    status_controller_->setToolTip(provenance_text(c.provenance));
+  }
+}
+
+QString MainWindow::provenance_text(const control::Provenance& p) {
+  // What the file says of where the walker came from (its provenance), for the status bar's
+  // walker label: the note first, as it says what was done, then the command that made it.
+  QStringList lines;
+  if (!p.note.empty()) lines << QString::fromStdString(p.note);
+  if (!p.command.empty()) lines << tr("made by: %1").arg(QString::fromStdString(p.command));
+  QStringList facts;
+  if (p.seed != 0 || p.generation >= 0) facts << tr("seed %1").arg(p.seed);
+  if (p.generation >= 0) facts << tr("generation %1").arg(p.generation);
+  if (p.fitness != 0.0) facts << tr("fitness %1 m").arg(p.fitness, 0, 'f', 2);
+  if (!facts.isEmpty()) lines << facts.join(QStringLiteral(", "));
+  return lines.isEmpty() ? tr("no provenance recorded") : lines.join(QLatin1Char('\n'));
 }
 
 bool MainWindow::ask_save_controller() {

@@ -62,6 +62,10 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
+  /// A controller's provenance as the status bar's walker label shows it on pointing: its note,
+  /// the command that made it, and its seed, generation and fitness where it has them.
+  static QString provenance_text(const control::Provenance& provenance);
+
   struct Options {
     std::string controller_path;  ///< shown in the title and used by Save
     /// Terrain 2 by default: one the shipped default controller (default.json) walks across

@@ -419,6 +419,19 @@ void MainWindowTest::opening_over_edits_asks_and_shipped_files_are_kept() {
   QVERIFY2(said.contains(QStringLiteral("as SIL")) && said.contains(QStringLiteral("1000 N m s")) &&
                said.contains(QStringLiteral("3000")),
            qPrintable(said));
+  // Opened again, the file says what was done to it, and the walker's label in the status bar
+  // holds the whole of its provenance on pointing.
+  QVERIFY(w->open_controller(dir.filePath(QStringLiteral("lpd-plus.json"))));
+  const QString opened = w->statusBar()->currentMessage();
+  QVERIFY2(opened.contains(QStringLiteral("lpd-plus.json: ")) && opened.contains(QStringLiteral("stance_ankle.inter_leg_angle")),
+           qPrintable(opened));
+  QLabel* walker = nullptr;
+  for (QLabel* label : w->statusBar()->findChildren<QLabel*>())
+    if (label->text().contains(QStringLiteral(" links"))) walker = label;
+  QVERIFY(walker);
+  QVERIFY2(walker->toolTip().contains(QStringLiteral("stance_ankle.inter_leg_angle")) &&
+               walker->toolTip().contains(QStringLiteral("made by: walklab desktop")),
+           qPrintable(walker->toolTip()));
 }
 
 // A trial that has ended and waits (no restart when a trial ends) turns Run/Pause into Restart,
