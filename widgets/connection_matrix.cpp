@@ -52,16 +52,21 @@ QString compact(double v) {
   return QStringLiteral("0");
 }
 
-// compact(v), or where that does not fit `width` the same with fewer decimals, then in thousands
-// ("-1.2k", "-1k"); nothing where no form fits (the cell's colour still shows the weight).
+// compact(v), or where that does not fit `width` the same without its leading zero ("-.01"),
+// with fewer decimals, then in thousands ("-1.2k", "-1k"); "~0" for a live weight too small for
+// any of them, so that it never looks like a pruned link's empty cell; nothing where no form
+// fits (the cell's colour still shows the weight).
 QString fitted(double v, const QFontMetrics& fm, int width) {
   const QString text = compact(v);
   if (fm.horizontalAdvance(text) <= width) return text;
   QStringList shorter;
   const double a = std::abs(v);
+  if (a < 1.0 && text.contains(QStringLiteral("0.")))
+    shorter << QString(text).replace(text.startsWith(QLatin1Char('-')) ? 1 : 0, 1, QString());
   if (a >= 0.005 && a < 99.5)
     for (int decimals : {1, 0})
       if (a >= 0.5 * std::pow(10.0, -decimals)) shorter << QString::number(v, 'f', decimals);
+  if (a < 0.5) shorter << QStringLiteral("~0");
   if (a >= 999.5)
     for (int decimals : {1, 0}) shorter << QString::number(v / 1000.0, 'f', decimals) + QLatin1Char('k');
   for (const QString& s : shorter)

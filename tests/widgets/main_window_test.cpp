@@ -789,6 +789,10 @@ void MainWindowTest::matrix_cells_show_every_weight_readably() {
     for (int n = 0; n < c.network_count; ++n)
       for (int i = 0; i < c.input_count; ++i) {
         const QString text = matrix.cell_text(n, i);
+        // A live link's cell is never blank where a cell has room for text: blank is a pruned
+        // link's look (a -0.01 once read as one in a narrow window).
+        if (c.networks[n].mask[i] && matrix.cell_rect(n, i).width() >= 28)
+          QVERIFY2(!text.isEmpty(), qPrintable(QStringLiteral("%1 (%2, %3): blank for %4").arg(name).arg(n).arg(i).arg(c.networks[n].walk[i])));
         if (text.isEmpty() || !c.networks[n].mask[i]) continue;
         ++shown;
         const double w = c.networks[n].walk[i];
@@ -809,6 +813,13 @@ void MainWindowTest::matrix_cells_show_every_weight_readably() {
   const int local = model.controller().networks[0].local_angle;
   model.set_weight(0, local, -0.003);
   QCOMPARE(matrix.cell_text(0, local), QStringLiteral("-0.003"));
+  // At the narrowest, a small weight drops its leading zero, and one too small for that reads
+  // "~0": a live link, not an empty cell.
+  matrix.resize(matrix.minimumSizeHint());
+  model.set_weight(0, local, -0.013);
+  const QString small_weight = matrix.cell_text(0, local);
+  QVERIFY2(small_weight == QStringLiteral("-0.01") || small_weight == QStringLiteral("-.01") || small_weight == QStringLiteral("~0"),
+           qPrintable(small_weight));
 }
 
 void MainWindowTest::push_changes_velocity() {
