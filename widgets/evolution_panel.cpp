@@ -413,7 +413,8 @@ void EvolutionPanel::set_three_d(bool three_d) {
   topology_->setToolTip(three_d ? tr("3D: SIL networks, as the 3D controller has (paper §2.7.3)")
                                 : tr("LPD: local PD links only · FIL: every input to every network · "
                                      "RSIL: the paper's reduced set (Table 3)"));
-  roughness_->setToolTip(three_d ? tr("3D: the live terrain's scale r (the roughness slider)") : QString());
+  roughness_->setToolTip(three_d ? tr("3D: the live terrain's scale r (the roughness slider)")
+                                 : tr("The terrain every evaluation draws anew: 1 is the paper's, 0 flat"));
 }
 
 void EvolutionPanel::on_pruning_started(int first_generation, int max_generations, int population) {

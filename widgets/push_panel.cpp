@@ -53,6 +53,8 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   magnitude_->setSingleStep(50);
   magnitude_->setValue(300);
   magnitude_->setSuffix(QStringLiteral(" N"));
+  magnitude_->setToolTip(tr("The push in the walker's plane, along Direction; on the 3D walker Sideways adds a "
+                            "force across it, and the push drawn is the two together"));
   direction_ = new QDoubleSpinBox(this);
   direction_->setRange(-180, 180);
   direction_->setSingleStep(15);

@@ -381,8 +381,13 @@ void MainWindow::build_menus() {
   open->setShortcut(QKeySequence::Open);
   recent_menu_ = file->addMenu(tr("Open &recent"));
   rebuild_recent_menu();
+  // Save: into the file the walker came from, where that is the user's; a shipped walker, a
+  // run's elite or a new one asks where (Save as).
+  QAction* save_here = file->addAction(tr("&Save controller"), this, &MainWindow::save_controller_here);
+  save_here->setShortcut(QKeySequence::Save);
+  save_here->setObjectName(QStringLiteral("save"));
   QAction* save =
-      file->addAction(tr("&Save controller as…"), this, &MainWindow::ask_save_controller);
+      file->addAction(tr("Save controller &as…"), this, &MainWindow::ask_save_controller);
   // QKeySequence::SaveAs is empty on some desktops (X11 without one): Ctrl+Shift+S there too.
   save->setShortcuts(QKeySequence::keyBindings(QKeySequence::SaveAs).isEmpty()
                          ? QList<QKeySequence>{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)}
@@ -414,6 +419,9 @@ void MainWindow::build_menus() {
   });
   record_action_ = file->addAction(tr("Record &video…"), this, &MainWindow::ask_recording);
   stop_record_action_ = file->addAction(tr("S&top recording"), this, &MainWindow::stop_recording);
+  // One key for both: only one of the two is enabled at a time.
+  record_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
+  stop_record_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
   stop_record_action_->setEnabled(false);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -1504,6 +1512,14 @@ QString MainWindow::provenance_text(const control::Provenance& p) {
   if (p.fitness != 0.0) facts << tr("fitness %1 m").arg(p.fitness, 0, 'f', 2);
   if (!facts.isEmpty()) lines << facts.join(QStringLiteral(", "));
   return lines.isEmpty() ? tr("no provenance recorded") : lines.join(QLatin1Char('\n'));
+}
+
+bool MainWindow::save_controller_here() {
+  const Origin* origin = current_origin();
+  const QString from = origin ? origin->path : controller_path_;
+  // proposed_save_path() offers the walker's own file only where it is the user's.
+  if (from.isEmpty() || proposed_save_path() != from) return ask_save_controller();
+  return save_controller(from);
 }
 
 bool MainWindow::ask_save_controller() {

@@ -229,6 +229,9 @@ class MainWindow : public QMainWindow {
   void update_title();
   /// Asks where to save the controller (a file dialog); false when cancelled or the save failed.
   bool ask_save_controller();
+  /// File → Save (Ctrl+S): into the file the walker came from where it is the user's (not a
+  /// shipped one), else as ask_save_controller().
+  bool save_controller_here();
   /// True when the controller has no unsaved edits, or the user saved or dropped them when asked;
   /// false to keep the window open.
   bool may_drop_edits();

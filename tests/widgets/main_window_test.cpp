@@ -419,12 +419,23 @@ void MainWindowTest::opening_over_edits_asks_and_shipped_files_are_kept() {
   QVERIFY2(said.contains(QStringLiteral("as SIL")) && said.contains(QStringLiteral("1000 N m s")) &&
                said.contains(QStringLiteral("3000")),
            qPrintable(said));
+  // Ctrl+S saves a user's file where it is, without asking: the edit is in it and the window
+  // clean again.
+  const double before = w->controller_model().controller().networks[0].walk[0];
+  w->controller_model().set_weight(0, 0, before + 1.5);
+  QVERIFY(w->windowTitle().contains(QStringLiteral("edited")));
+  QAction* save_here = w->findChild<QAction*>(QStringLiteral("save"));
+  QVERIFY(save_here);
+  QCOMPARE(save_here->shortcut(), QKeySequence(QKeySequence::Save));
+  save_here->trigger();
+  QVERIFY2(!w->windowTitle().contains(QStringLiteral("edited")), qPrintable(w->windowTitle()));
+  QCOMPARE(io::load_controller(dir.filePath(QStringLiteral("lpd-plus.json")).toStdString()).networks[0].walk[0], before + 1.5);
   // Opened again, the file says what was done to it, and the walker's label in the status bar
   // holds the whole of its provenance on pointing.
   QVERIFY(w->open_controller(dir.filePath(QStringLiteral("lpd-plus.json"))));
   const QString opened = w->statusBar()->currentMessage();
-  QVERIFY2(opened.contains(QStringLiteral("lpd-plus.json: ")) && opened.contains(QStringLiteral("stance_ankle.inter_leg_angle")),
-           qPrintable(opened));
+  // The newest change first; the earlier ones (the link added) in the label's tooltip.
+  QVERIFY2(opened.contains(QStringLiteral("lpd-plus.json: 1 weight changed (upper_body.body_angle)")), qPrintable(opened));
   QLabel* walker = nullptr;
   for (QLabel* label : w->statusBar()->findChildren<QLabel*>())
     if (label->text().contains(QStringLiteral(" links"))) walker = label;
