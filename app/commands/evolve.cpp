@@ -379,6 +379,10 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
                             {"pick", o.pick},
                             {"candidates", state.elites.size()},
                             {"trials", s.trials},
+                            // The terrain and the rules the trials walked: the run's own.
+                            {"roughness", result->roughness},
+                            {"torque_budget", state.config.trial.torque_budget},
+                            {"max_time_s", state.config.trial.max_time},
                             {"fall_percent", s.fall_percent},
                             {"cmt_all_mean", mean_or_null(s.cmt_all_trials > 0, s.cmt_all_mean)},
                             {"distance_mean", s.distance_mean},
@@ -391,8 +395,10 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
   } else {
     std::cout << std::fixed << std::setprecision(3) << "winner: " << evolution::describe_win(*result, spec, champion.provenance.generation)
               << "; " << champion.connection_count() << " connections, saved to " << out << "\n"
-              << "on " << s.trials << " new terrains: " << s.fall_percent << " % fell, distance " << s.distance_mean
-              << " m\n"
+              << "on " << count_of(s.trials, "new terrain") << " of roughness " << std::defaultfloat << result->roughness
+              << std::fixed << " (the run's rules: "
+              << trial::describe_rules(state.config.trial, state.config.topology) << "): " << s.fall_percent
+              << " % fell, distance " << s.distance_mean << " m\n"
               << describe_walked_metrics(s) << "\n"
               << "(--json adds every elite's standing)\n";
   }

@@ -25,9 +25,9 @@ int pick_winner(const std::vector<double>& means, const std::vector<int>& falls,
 
 std::string describe_win(const TournamentResult& result, const TournamentSpec& spec, int generation) {
   const auto winner = static_cast<std::size_t>(result.winner);
+  const auto count = [](int n, const char* noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); };
   return "elite of generation " + std::to_string(generation) + ", mean fitness " + std::to_string(result.winner_mean) +
-         " m and " + std::to_string(result.candidate_falls[winner]) + " falls over " +
-         std::to_string(spec.candidate_trials) + " terrains" +
+         " m and " + count(result.candidate_falls[winner], "fall") + " over " + count(spec.candidate_trials, "terrain") +
          (spec.pick == TournamentPick::kFewestFalls ? " (picked for the fewest falls)" : "");
 }
 
