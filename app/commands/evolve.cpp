@@ -281,6 +281,13 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
       std::cerr << "walklab evolve: " << o.from << " has " << dropped << " link" << (dropped == 1 ? "" : "s")
                 << " outside the " << control::to_string(config.topology) << " mask; the run starts with "
                 << (dropped == 1 ? "it" : "them") << " switched off\n";
+  // And the other way: links the start lacks come back at weight 0. The paper's FIL phase from
+  // an LPD winner (§2.7.4) does that by design; from a pruned walker it undoes its pruning.
+  if (bootstrap && bootstrap->topology != control::Topology::kLPD)
+    if (const int added = control::links_added_by_bootstrap(*bootstrap, config.topology); added > 0)
+      std::cerr << "walklab evolve: " << o.from << " lacks " << added << " link" << (added == 1 ? "" : "s")
+                << " of the " << control::to_string(config.topology) << " mask; the run starts with "
+                << (added == 1 ? "it" : "them") << " switched on at weight 0\n";
   evolution::RunFolderLock writing;
   const auto folder = evolution::RunFolder::create(o.out, &writing);
   evolution::RunState state = evolution::start_run(config, bootstrap ? &*bootstrap : nullptr,

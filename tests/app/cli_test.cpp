@@ -981,6 +981,23 @@ TEST(Cli, SimulateNamesTheBudgetItSpent) {
   EXPECT_NE(r.out.find("Cmt none"), std::string::npos) << r.out;
 }
 
+// A FIL run from a pruned walker says that it switches the pruned links back on; from an LPD
+// winner, the paper's path (§2.7.4), it says nothing of it.
+TEST(Cli, EvolveSaysWhatItsStartLacks) {
+  const auto dir = kTmp / "fil-from-sil";
+  std::filesystem::remove_all(dir);
+  CliRun r = run("evolve --topology FIL --from " + kAssets + "/controllers/sil.json -p 4 -g 1 --budget 50 --out " +
+                 dir.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("sil.json lacks 31 links of the FIL mask; the run starts with them switched on at weight 0"),
+            std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
+  r = run("evolve --topology FIL --from " + kAssets + "/controllers/lpd.json -p 4 -g 1 --budget 50 --out " +
+          dir.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("lacks"), std::string::npos) << r.err;
+}
+
 // --max-lean makes a trunk lean beyond it a fall: the LPD winner leans about 0.7 rad forward.
 TEST(Cli, MaxLeanTurnsAForwardLeanIntoAFall) {
   const std::string lpd = kAssets + "/controllers/lpd.json";
