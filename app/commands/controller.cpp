@@ -129,8 +129,12 @@ int run_controller_show(const ShowOptions& o) {
                 {"provenance", io::to_json(c)["provenance"]}});
     return 0;
   }
+  // The 3D walker starts from a fixed mid-swing state (paper §2.6): its file's t_init is unused.
+  std::ostringstream start;
+  if (c.model == "3d") start << "no gait initiation (3D)";
+  else start << "t_init " << c.t_init << " s";
   std::cout << c.name << ": " << control::to_string(c.topology) << ", " << control::to_string(c.output)
-            << " output, t_init " << c.t_init << " s, " << c.connection_count() << " connections, "
+            << " output, " << start.str() << ", " << c.connection_count() << " connections, "
             << c.parameter_count() << " parameters\n";
   std::cout << "local PD equivalent (walking weights; non-local links not shown):\n";
   std::cout << std::left << std::setw(14) << "network" << std::right << std::setw(12) << "kp [Nm/rad]"

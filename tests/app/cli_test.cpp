@@ -431,6 +431,11 @@ TEST(Cli, FromPdAndShowRoundTripPhysicalGains) {
   EXPECT_NEAR(j["networks"][3]["set_point"].get<double>(), -0.4, 1e-12);
   EXPECT_NEAR(j["networks"][0]["kd"].get<double>(), 15.0, 1e-12);
   EXPECT_NE(j["provenance"]["command"].get<std::string>().find("controller from-pd"), std::string::npos);
+  // The 3D walker has no gait initiation: its t_init is not shown as if it had one.
+  const CliRun shown3d = run("controller show " + kAssets + "/controllers/3d-sil.json");
+  ASSERT_EQ(shown3d.exit_code, 0) << shown3d.err;
+  EXPECT_NE(shown3d.out.find("no gait initiation (3D)"), std::string::npos) << shown3d.out;
+  EXPECT_EQ(shown3d.out.find("t_init"), std::string::npos) << shown3d.out;
 }
 
 TEST(Cli, RecordsThe3DWalker) {
