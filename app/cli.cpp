@@ -282,7 +282,7 @@ int run_command(int argc, char** argv) {
   evo->add_option("--resume", evolve.resume, "run folder to continue");
   evo->add_flag("--stop-pruning", evolve.stop_pruning,
                 "with --resume: end a pruning run's pruning phase now; its generations without pruning follow");
-  evo->add_option("--threads,-j", evolve.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
+  evo->add_option("--threads,-j", evolve.threads, "threads (0 = all cores)")->check(in_range(0, 1024))->capture_default_str();
   evo->add_option("--roughness", evolve.roughness, "terrain roughness (3D: Appendix A's scale r, default 0.002)")
       ->check(in_range(0.0, 10.0))->capture_default_str()->each([&evolve](const std::string&) { evolve.roughness_given = true; });
   evo->add_option("--roughness-end", evolve.roughness_end, "raise the roughness linearly to this (paper §3.5.2)")
@@ -330,7 +330,7 @@ int run_command(int argc, char** argv) {
       ->check(in_range(0, 100000000))->capture_default_str();
   prn->add_option("--max-generations", prune.max_generations, "cap on the pruning phase; its generations without pruning follow")
       ->check(in_range(1, 100000000))->capture_default_str();
-  prn->add_option("--threads,-j", prune.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
+  prn->add_option("--threads,-j", prune.threads, "threads (0 = all cores)")->check(in_range(0, 1024))->capture_default_str();
   prn->add_flag("--quiet,-q", prune.quiet, "no progress lines");
 
   TournamentOptions tournament;
@@ -340,7 +340,7 @@ int run_command(int argc, char** argv) {
   trn->add_option("--trials,-n", tournament.trials, "terrains for the winner")->check(in_range(1, 10000000))->capture_default_str();
   trn->add_option("--roughness", tournament.roughness, "terrain roughness (default: the last step of the run's roughness schedule a generation passed: the last generation's, unless --roughness-max-falls held it)")
       ->check(in_range(0.0, 10.0));
-  trn->add_option("--threads,-j", tournament.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
+  trn->add_option("--threads,-j", tournament.threads, "threads (0 = all cores)")->check(in_range(0, 1024))->capture_default_str();
   trn->add_option("--out,-o", tournament.out, "winner controller (default RUN/winner.json)");
   trn->add_option("--pick", tournament.pick,
                   "mean: the best mean fitness wins (the paper's); falls: the fewest falls over its terrains, ties to the better mean")
@@ -419,7 +419,7 @@ int run_command(int argc, char** argv) {
   plt_den->add_option("--strides", plot.strides, "at least this many strides")->check(in_range(1, 10000000))->capture_default_str();
   plt_den->add_option("--max-trials", plot.max_trials, "never more trials than this")->check(in_range(1, 10000000))->capture_default_str();
   plt_den->add_flag("--include-falls", plot.include_falls, "use trials that fell too (the paper does not)");
-  plt_den->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
+  plt_den->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(in_range(0, 1024))->capture_default_str();
   plt_den->add_flag("--quiet,-q", plot_quiet, "no progress bar");
   auto* plt_tra = plt->add_subcommand(
       "transitions", "one trial's steps: the push-off before and after each heel strike, its loss, the simplest walker (2D)");
@@ -462,7 +462,7 @@ int run_command(int argc, char** argv) {
   plt_rgh->add_flag("--positive-work-only", plot.trial.positive_work_only, "with --work-budget: only the motors' positive work counts [J]");
   plt_rgh->add_option("--duration", plot.trial.duration, "time cap per trial [s] (default 120)")->check(kPositive);
   plt_rgh->add_option("--csv", plot.csv, "also write the curves as CSV");
-  plt_rgh->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
+  plt_rgh->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(in_range(0, 1024))->capture_default_str();
   plt_rgh->add_flag("--quiet,-q", plot_quiet, "no progress bar");
   plt_rgh->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun; 2D)");
 
@@ -487,7 +487,7 @@ int run_command(int argc, char** argv) {
   add_flight_tolerance_option(*plt_led, plot.trial.flight_tolerance);
   add_collision_angle_option(*plt_led, plot.trial.max_collision_angle);
   plt_led->add_option("--duration", plot.trial.duration, "time cap per trial [s] (default 120)")->check(kPositive);
-  plt_led->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(in_range(0, 1024));
+  plt_led->add_option("--threads,-j", plot.threads, "threads (0 = all cores)")->check(in_range(0, 1024))->capture_default_str();
   plt_led->add_flag("--quiet,-q", plot_quiet, "no progress bar");
   plt_led->add_flag("--mpi", mpi_flag, "spread the trials over MPI ranks (start with mpirun)");
 
