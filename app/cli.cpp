@@ -538,7 +538,6 @@ int run_command(int argc, char** argv) {
       // A resume keeps what its checkpoint holds; the options below would only make a new run.
       for (const char* name : {"--model", "--topology", "--population", "--seed", "--out", "--from", "--mask",
                                "--roughness", "--budget", "--duration", "--max-lean", "--limits-in-ct", "--work-budget", "--positive-work-only", "--pooled-power",
-                               "--model-params",
                                "--sigma",
                                "--bootstrap-sigma", "--no-elitism", "--optimizer"})
         if (evo->count(name) > 0) evolve.new_run_options_given.push_back(name);

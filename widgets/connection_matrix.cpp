@@ -61,12 +61,21 @@ QString fitted(double v, const QFontMetrics& fm, int width) {
   if (fm.horizontalAdvance(text) <= width) return text;
   QStringList shorter;
   const double a = std::abs(v);
-  if (a < 1.0 && text.contains(QStringLiteral("0.")))
-    shorter << QString(text).replace(text.startsWith(QLatin1Char('-')) ? 1 : 0, 1, QString());
+  // "0.45" as ".45", "-0.4" as "-.4".
+  const auto without_leading_zero = [](QString s) {
+    const int at = s.startsWith(QLatin1Char('-')) ? 1 : 0;
+    if (s.mid(at, 2) == QStringLiteral("0.")) s.remove(at, 1);
+    return s;
+  };
+  if (a < 1.0) shorter << without_leading_zero(text);
   if (a >= 0.005 && a < 99.5)
     for (int decimals : {1, 0})
-      if (a >= 0.5 * std::pow(10.0, -decimals)) shorter << QString::number(v, 'f', decimals);
-  if (a < 0.5) shorter << QStringLiteral("~0");
+      if (a >= 0.5 * std::pow(10.0, -decimals)) {
+        const QString rounded = QString::number(v, 'f', decimals);
+        shorter << rounded;
+        if (decimals == 1) shorter << without_leading_zero(rounded);
+      }
+  if (a < 0.05) shorter << QStringLiteral("~0");
   if (a >= 999.5)
     for (int decimals : {1, 0}) shorter << QString::number(v / 1000.0, 'f', decimals) + QLatin1Char('k');
   for (const QString& s : shorter)

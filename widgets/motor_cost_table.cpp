@@ -133,7 +133,7 @@ void MotorCostTable::show_result(const trial::TrialResult& r) {
   for (int role = 0; role < roles_; ++role)
     fill(role, m.torque_cost[role], m.positive_work[role], m.net_work[role], m.limit_torque_cost[role]);
   fill(roles_, torque, positive, net, limit);
-  summary_->setText(r.distance > 0.0 ? tr("%1 m walked · Cmt %2 · W⁺ %3 J a metre")
+  summary_->setText(r.distance >= trial::kMinCostOfTransportDistance ? tr("%1 m walked · Cmt %2 · W⁺ %3 J a metre")
                                            .arg(r.distance, 0, 'f', 2)
                                            .arg(r.cmt, 0, 'f', 3)
                                            .arg(positive / r.distance, 0, 'f', 0)

@@ -34,17 +34,29 @@ void catch_interrupts() {
 
 const std::atomic<bool>& interrupted() { return g_interrupted; }
 
+bool writes_in_place(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::symlink_status(path, ec);
+  return !ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status);
+}
+
 void check_output_file(const std::string& path) {
   if (path.empty()) return;
-  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a folder, not a file");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file");
+  // A device, a pipe or a link (/dev/stdout) is written as it is: it only has to take writing.
+  if (writes_in_place(path)) {
+    if (::access(path.c_str(), W_OK) != 0) throw InputError(path + ": cannot write: " + std::strerror(errno));
+    return;
+  }
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  if (!folder.empty() && !std::filesystem::is_directory(folder)) throw InputError(path + ": no such folder");
+  if (!folder.empty() && !std::filesystem::is_directory(folder, ec)) throw InputError(path + ": no such folder");
   // Permissions alone do not say it (root may "write" /proc, a read-only mount says yes): a file
   // made and removed again does.
-  const std::filesystem::path probe =
-      (folder.empty() ? std::filesystem::path(".") : folder) / (".walklab-probe-" + std::to_string(::getpid()));
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
-  if (fd < 0) throw InputError(path + ": cannot write in " + (folder.empty() ? std::string(".") : folder.string()) + ": " + std::strerror(errno));
+  const std::string where = folder.empty() ? std::string(".") : folder.string();
+  std::string probe = where + "/.walklab-probe-XXXXXX";
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) throw InputError(path + ": cannot write in " + where + ": " + std::strerror(errno));
   ::close(fd);
   ::unlink(probe.c_str());
 }

@@ -71,6 +71,10 @@ std::string describe_walked_metrics(const trial::EvaluationSummary& s);
 void catch_interrupts();
 const std::atomic<bool>& interrupted();
 
+/// Whether `path` names something that is written as it is, not replaced through a part file: a
+/// device, a pipe, a link (/dev/stdout, /dev/fd/1).
+bool writes_in_place(const std::filesystem::path& path);
+
 /// "walk.part.csv" for "walk.csv", in the same folder: where a file is written until it is whole.
 std::filesystem::path partial_path(const std::filesystem::path& path);
 
@@ -82,9 +86,11 @@ template <class Trial, class Header, class Row, class Observe = void (*)(const T
 bool run_writing_trajectory(Trial& trial, const std::string& path, double rate, double time_step, Header header,
                             Row row, Observe observe = [](const Trial&) {}) {
   // The rows go to NAME.part.csv and take the name once the trial is over: a file under the
-  // name asked for is whole. Ctrl-C stops the trial and keeps the part file, said.
+  // name asked for is whole. Ctrl-C stops the trial and keeps the part file, said. A device, a
+  // pipe or a link (/dev/stdout) takes the rows as they come.
   std::ofstream csv;
-  const std::filesystem::path part = partial_path(path);
+  const bool in_place = !path.empty() && writes_in_place(path);
+  const std::filesystem::path part = in_place ? std::filesystem::path(path) : partial_path(path);
   if (!path.empty()) {
     catch_interrupts();
     csv.open(part);
@@ -109,6 +115,7 @@ bool run_writing_trajectory(Trial& trial, const std::string& path, double rate, 
   row(csv, trial);
   csv.close();
   if (!csv) throw InputError(part.string() + ": could not be written in full");
+  if (in_place) return true;
   std::error_code ec;
   std::filesystem::rename(part, path, ec);
   if (ec) throw InputError(path + ": cannot write the trajectory (it stays in " + part.string() + "): " + ec.message());

@@ -78,15 +78,39 @@ int drive(evolution::RunState& state, const evolution::RunFolder& folder, const 
 }  // namespace
 
 // The walker a 2D run evolves on: its own model (evolve --model-params, kept in the checkpoint),
-// else the bundled one. A resume may not swap the model under a run (cli.cpp refuses
-// --model-params with --resume).
+// else the bundled one. A resume may not swap the model under a run.
 static biped2d::Params run_model(const evolution::RunConfig& config) {
   return config.model_params ? *config.model_params : load_model_params("");
+}
+
+// A 3D run started on its own model before checkpoints kept a 3D model (session 29): its command
+// names --model-params, its checkpoint holds none.
+static bool lost_its_3d_model(const evolution::RunConfig& config) {
+  return config.model == "3d" && !config.model3d_params && config.command.find("--model-params") != std::string::npos;
+}
+
+// What a resume does with --model-params: nothing given, the checkpoint's model; given, only for
+// a run that lost its 3D model, which takes it for good (the next checkpoint keeps it).
+static bool take_resume_model(evolution::RunConfig& config, const std::string& model_params) {
+  if (model_params.empty()) {
+    if (lost_its_3d_model(config))
+      throw InputError("this 3D run was started with --model-params (" + config.command +
+                       ") before checkpoints kept a 3D model: resume it once with the same --model-params");
+    return false;
+  }
+  if (!lost_its_3d_model(config))
+    throw InputError("--model-params: a resume continues the run as its checkpoint holds it; resume without it");
+  config.model3d_params = load_model3d_params(model_params);
+  return true;
 }
 
 // The same for a 3D run: the trials of its resume and its tournament walk the model it evolved on.
 static std::unique_ptr<trial::BatchRunner> run_runner_3d(const evolution::RunConfig& config, int threads) {
   if (config.model != "3d") return nullptr;
+  if (lost_its_3d_model(config))
+    throw InputError("this 3D run was started with --model-params (" + config.command +
+                     ") before checkpoints kept a 3D model: resume it once with the same --model-params, then hold "
+                     "its tournament");
   return config.model3d_params ? make_batch_runner_3d(*config.model3d_params, threads)
                                : make_batch_runner_3d(std::string(), threads);
 }
@@ -106,6 +130,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     evolution::RunState state = folder.read();
     // The run's model says what --model-params is; a 3D run has its own trial runner.
     const bool resume3d = state.config.model == "3d";
+    // Kept at once, so that a run already at its target keeps the model it was given too.
+    if (take_resume_model(state.config, o.model_params)) folder.checkpoint(state);
     const biped2d::Params params = resume3d ? load_model_params("") : run_model(state.config);
     const auto runner3d = run_runner_3d(state.config, o.threads);
     // What a run searches and how it ranks are its checkpoint's: a resume may not change them.
@@ -320,15 +346,18 @@ int run_prune(const PruneOptions& o, const std::string& command_line) {
 }
 
 int run_tournament(const TournamentOptions& o, const std::string& command_line) {
-  check_output_file(o.out);  // before the trials, not after them
   const auto folder = evolution::RunFolder::open(o.run);
-  // The winner may go beside the run's files (winner.json by default), never over one of them.
+  // The winner may go beside the run's files (winner.json by default), never over one of them;
+  // checked, as the default's folder, before the trials, not after them.
+  const std::string winner_path = o.out.empty() ? (folder.dir() / "winner.json").string() : o.out;
+  check_output_file(winner_path);
   if (!o.out.empty()) {
     std::error_code ec;
     const std::filesystem::path out(o.out);
     const std::string name = out.filename().string();
     if (std::filesystem::equivalent(out.parent_path().empty() ? "." : out.parent_path(), folder.dir(), ec) &&
-        (name == "checkpoint.json" || name == "log.csv" || name == "best.json" || name == "start.json" || name == "mask.json"))
+        (name == "checkpoint.json" || name == "checkpoint.json.gz" || name == "log.csv" || name == "best.json" ||
+         name == "start.json" || name == "mask.json"))
       throw InputError("--out: " + o.out + " is one of the run's own files; give another name (default " +
                        (folder.dir() / "winner.json").string() + ")");
   }
@@ -377,7 +406,7 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
     standings.push_back({{"generation", state.elites[e].generation},
                          {"mean_fitness", result->candidate_means[e]},
                          {"falls", result->candidate_falls[e]}});
-  const std::string out = o.out.empty() ? (folder.dir() / "winner.json").string() : o.out;
+  const std::string& out = winner_path;
   io::save_controller(out, champion);
   nlohmann::json j = {{"run", o.run},
                             {"winner", champion.provenance.generation},
@@ -404,7 +433,8 @@ int run_tournament(const TournamentOptions& o, const std::string& command_line) 
               << "; " << champion.connection_count() << " connections, saved to " << out << "\n"
               << "on " << count_of(s.trials, "new terrain") << " of roughness " << std::defaultfloat << result->roughness
               << std::fixed << " (the run's rules: "
-              << trial::describe_rules(state.config.trial, state.config.topology) << "): " << s.fall_percent
+              << trial::describe_rules(state.config.trial, state.config.topology) << ", trials of up to "
+              << std::defaultfloat << state.config.trial.max_time << std::fixed << " s): " << s.fall_percent
               << " % fell, distance " << s.distance_mean << " m\n"
               << describe_walked_metrics(s) << "\n"
               << "(--json adds every elite's standing)\n";

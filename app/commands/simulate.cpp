@@ -84,10 +84,11 @@ int run_simulate(const SimulateOptions& o) {
     j["torque_budget"] = config.torque_budget;
     if (config.limits_in_budget) j["limits_in_ct"] = true;
     if (config.budget_counts_work) {
-      // The budget spent is work here, not torque: its own key, and torque_cost the motors'.
+      // torque_cost is the budget spent, as everywhere (evaluate's torque_cost_mean): joules
+      // here. Said as such, with the motors' torque cost beside it.
       j["work_budget"] = true;
       j["budget_spent_j"] = r.torque_cost;
-      j["torque_cost"] = motors_torque_cost(r);
+      j["motors_torque_cost"] = motors_torque_cost(r);
     }
     if (config.budget_counts_only_positive_work) j["positive_work_only"] = true;
     if (config.budget_pools_motor_power) j["pooled_power"] = true;

@@ -333,8 +333,15 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   split_->setSizes({width() - side, side});
   if (options_.use_settings) {
     QSettings settings;
-    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    if (screen()) setGeometry(fitted_to_screen(geometry(), screen()->availableGeometry()));
+    // Only a restored geometry: a first start leaves the window to the window manager to place.
+    // Placed by its frame's corner (move), sized by its inside (resize), as QWidget takes them.
+    if (restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()) && screen()) {
+      const QRect now(pos(), size());
+      if (const QRect fitted = fitted_to_screen(now, screen()->availableGeometry()); fitted != now) {
+        resize(fitted.size());
+        move(fitted.topLeft());
+      }
+    }
     scene_split_->restoreState(settings.value(QStringLiteral("window/scene_split")).toByteArray());
   }
   timer_.setInterval(kRefreshMs);
@@ -1517,8 +1524,12 @@ QString MainWindow::provenance_text(const control::Provenance& p) {
 bool MainWindow::save_controller_here() {
   const Origin* origin = current_origin();
   const QString from = origin ? origin->path : controller_path_;
-  // proposed_save_path() offers the walker's own file only where it is the user's.
-  if (from.isEmpty() || proposed_save_path() != from) return ask_save_controller();
+  // proposed_save_path() offers the walker's own file only where it is the user's; a file in a
+  // run's folder (its winner.json, best.json) is the run's, and is asked about too.
+  const QDir folder = QFileInfo(from).dir();
+  const bool in_a_run = folder.exists(QStringLiteral("checkpoint.json")) ||
+                        folder.exists(QStringLiteral("checkpoint.json.gz")) || folder.exists(QStringLiteral("log.csv"));
+  if (from.isEmpty() || proposed_save_path() != from || in_a_run) return ask_save_controller();
   return save_controller(from);
 }
 
@@ -1554,7 +1565,7 @@ bool MainWindow::may_drop_edits() {
   box.setDefaultButton(QMessageBox::Save);
   switch (box.exec()) {
     case QMessageBox::Save:
-      return ask_save_controller();
+      return save_controller_here();  // as File → Save: in place where the file is the user's
     case QMessageBox::Discard:
       return true;
     default:
@@ -1592,7 +1603,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
 }
 
 QRect fitted_to_screen(const QRect& window, const QRect& available) {
-  constexpr int kFrameWidth = 20, kFrameHeight = 40;
+  constexpr int kFrameWidth = 20, kFrameHeight = 40;  // the frame's share, the title bar's in it
   const int width = std::min(window.width(), available.width() - kFrameWidth);
   const int height = std::min(window.height(), available.height() - kFrameHeight);
   const int x = std::clamp(window.x(), available.left(), std::max(available.left(), available.right() + 1 - kFrameWidth - width));

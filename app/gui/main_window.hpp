@@ -52,9 +52,10 @@ class PushRecoveryRunner;
 class RoughnessRunner;
 class RunBrowser;
 
-/// A window's geometry (without its frame) made to fit `available`, a screen's free area: no
-/// larger than it leaves for a frame (20 px across, 40 down, as the first size allows), and moved
-/// inside it. A size saved on a larger screen, or a position under the screen's bottom, would
+/// A window made to fit `available`, a screen's free area: `window` holds its frame's top-left
+/// corner (QWidget::pos) and its size inside the frame (QWidget::size); the result is no larger
+/// than the screen leaves for a frame (20 px across, 40 down, as the first size allows), and its
+/// frame moved inside the screen. A size saved on a larger screen, or a position under the screen's bottom, would
 /// leave the status bar or the side panel out of reach.
 QRect fitted_to_screen(const QRect& window, const QRect& available);
 

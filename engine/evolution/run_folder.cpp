@@ -94,6 +94,9 @@ void RunFolder::trim_log(const RunState& state) const {
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string& line = lines[i];
     if (header) {
+      if (line.rfind("generation,", 0) != 0)
+        throw InputError(log_path().string() + ": line " + std::to_string(line_numbers[i]) +
+                         " is not this log's header (it starts \"generation,\"); mend it, then resume again");
       header_columns = cells(line);
       if (line.find(",roughness") == std::string::npos) old_columns = header_columns;
       kept << log_header() << '\n';
@@ -109,9 +112,10 @@ void RunFolder::trim_log(const RunState& state) const {
     const bool fits = n == header_columns || (old_columns >= 0 && n == old_columns + 1);
     if (error != std::errc() || end != comma || generation < 0 || !fits) {
       if (i + 1 == lines.size()) break;  // the row a crash cut short
+      const std::string why = fits ? "its first value is not a generation"
+                                   : std::to_string(n) + " values, the header has " + std::to_string(header_columns);
       throw InputError(log_path().string() + ": line " + std::to_string(line_numbers[i]) + " is not a row of this log (" +
-                       std::to_string(n) + " values, the header has " + std::to_string(header_columns) +
-                       "); mend or remove it, then resume again");
+                       why + "); mend or remove it, then resume again");
     }
     if (generation >= state.generation) continue;
     kept << line;

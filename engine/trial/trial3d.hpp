@@ -143,6 +143,9 @@ class Trial3DBatchRunner : public BatchRunner {
 class OwningTrial3DBatchRunner : public BatchRunner {
  public:
   OwningTrial3DBatchRunner(biped3d::Params params, int threads) : params_(std::move(params)), runner_(params_, threads) {}
+  // The runner points at this object's model: a copy would point at the other's.
+  OwningTrial3DBatchRunner(const OwningTrial3DBatchRunner&) = delete;
+  OwningTrial3DBatchRunner& operator=(const OwningTrial3DBatchRunner&) = delete;
   std::vector<TrialResult> run(const biped2d::Params& unused, const TrialBatch& batch,
                                const BatchProgress& progress = {},
                                const std::atomic<bool>* cancel = nullptr) override {

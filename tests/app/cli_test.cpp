@@ -958,7 +958,26 @@ TEST(Cli, ThreeDRunKeepsItsOwnModelAcrossResumesAndTournaments) {
   EXPECT_EQ(rows, 2);
   r = run("tournament --run " + dir.string() + " --candidate-trials 1 --trials 2 --json -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["fall_percent"].get<double>(), 100.0) << r.out;
+  const auto won = nlohmann::json::parse(r.out);
+  EXPECT_EQ(won["fall_percent"].get<double>(), 100.0) << r.out;
+  // It says what its trials walked: the run's 3D terrain and trial length.
+  EXPECT_EQ(won["roughness"].get<double>(), 0.002);
+  EXPECT_EQ(won["max_time_s"].get<double>(), 1.0);
+  EXPECT_EQ(won["torque_budget"].get<double>(), 1000.0);
+  // A checkpoint from before 3D models were kept (its command names --model-params, the model
+  // is not in it): refused until resumed once with the model, which it then keeps.
+  nlohmann::json old = read_json(dir / "checkpoint.json");
+  old["config"].erase("model3d_params");
+  std::ofstream(dir / "checkpoint.json") << old.dump();
+  r = run("tournament --run " + dir.string() + " --candidate-trials 1 --trials 2 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("resume it once with the same --model-params"), std::string::npos) << r.err;
+  r = run("evolve --resume " + dir.string() + " --generations 2 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("resume it once with the same --model-params"), std::string::npos) << r.err;
+  r = run("evolve --resume " + dir.string() + " --generations 2 --model-params " + heavy_file.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_json(dir / "checkpoint.json")["config"]["model3d_params"]["gravity"].get<double>(), 30.0);
 }
 
 // On a budget of work, simulate says the joules it spent as work and the torque cost as torque
@@ -970,10 +989,11 @@ TEST(Cli, SimulateNamesTheBudgetItSpent) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["end"], "budget_spent");
   EXPECT_NEAR(j["budget_spent_j"].get<double>(), 50.0, 0.5);
+  EXPECT_EQ(j["torque_cost"], j["budget_spent_j"]);  // the budget spent, as evaluate's mean of it
   double motors = 0.0;
   for (const auto& [role, m] : j["motors"].items()) motors += m["torque_cost"].get<double>();
-  EXPECT_NEAR(j["torque_cost"].get<double>(), motors, 1e-9);
-  EXPECT_GT(std::abs(j["torque_cost"].get<double>() - 50.0), 1.0);  // N m s, not the 50 J
+  EXPECT_NEAR(j["motors_torque_cost"].get<double>(), motors, 1e-9);
+  EXPECT_GT(std::abs(motors - 50.0), 1.0);  // N m s, not the 50 J
   r = run("simulate -c " + sil + " --work-budget --budget 50");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("work budget spent 50."), std::string::npos) << r.out;
@@ -984,6 +1004,12 @@ TEST(Cli, SimulateNamesTheBudgetItSpent) {
   EXPECT_TRUE(nlohmann::json::parse(r.out)["cmt"].is_null()) << r.out;
   r = run("simulate -c " + kAssets + "/controllers/default.json --duration 0.01");
   EXPECT_NE(r.out.find("Cmt none"), std::string::npos) << r.out;
+  // A trajectory into /dev/stdout streams there (no part file beside a device, no rename over it).
+  r = run("simulate -c " + kAssets + "/controllers/default.json --duration 0.01 --trajectory /dev/stdout");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("time,hip_x,", 0), 0u) << r.out.substr(0, 200);
+  EXPECT_TRUE(std::filesystem::is_symlink("/dev/stdout"));
+  EXPECT_FALSE(std::filesystem::exists("/dev/stdout.part"));
 }
 
 // A FIL run from a pruned walker says that it switches the pruned links back on; from an LPD

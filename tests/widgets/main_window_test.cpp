@@ -1345,8 +1345,8 @@ void MainWindowTest::a_saved_geometry_is_fitted_to_a_smaller_screen() {
   const QRect screen(0, 0, 1280, 720);
   const QRect fitted = gui::fitted_to_screen(QRect(10, 40, 1198, 728), screen);
   QCOMPARE(fitted.size(), QSize(1198, 680));
-  QCOMPARE(fitted.y(), 0);
-  QVERIFY(fitted.y() + fitted.height() + 40 <= screen.height());
+  QCOMPARE(fitted.y(), 0);  // the frame's top on the screen's
+  QVERIFY(fitted.y() + fitted.height() + 40 <= screen.height());  // and its bottom edge on it
   // A window that fits stays where it is, as it is.
   QCOMPARE(gui::fitted_to_screen(QRect(100, 50, 1000, 600), screen), QRect(100, 50, 1000, 600));
   // Off the right edge of the screen: moved back in, whole.

@@ -287,7 +287,7 @@ TEST(RunFolder, ResumedRunEqualsUninterruptedRun) {
   RunState b = start_run(config);
   part.checkpoint(b);
   for (int g = 0; g < 2; ++g) part.record(run_generation(b, params(), 1), b);
-  { std::ofstream(part.log_path(), std::ios::app) << "2,999,999,999,999,999,0,0,0,0,0\n"; }
+  { std::ofstream(part.log_path(), std::ios::app) << "2,999,999,999,999,999,0,0,0,0,0,1\n"; }  // a whole row
   RunState resumed = RunFolder::open(root / "part").load();
   EXPECT_EQ(resumed.generation, 2);
   while (resumed.generation < resumed.config.generations) part.record(run_generation(resumed, params(), 2), resumed);
