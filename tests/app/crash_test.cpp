@@ -111,6 +111,33 @@ std::string file_bytes(const fs::path& p) {
 
 // Ctrl-C during `record` finishes the video so far under its partial name (a playable MP4: its
 // index, the moov box, is written at the end) and leaves an earlier take of the name as it was.
+struct Interrupted {
+  bool written = false;  ///< the file reached its size within a minute (then Ctrl-C was sent)
+  bool exited = false;   ///< the process ended by itself, not by the signal
+  int exit_code = -1;
+};
+
+// Waits, a minute at most, for `file` to reach `bytes`, then sends Ctrl-C to `pid` and waits for
+// it to end.
+Interrupted interrupt_once_written(pid_t pid, const fs::path& file, std::uintmax_t bytes) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto size_of = [](const fs::path& p) {
+    std::error_code ec;
+    const auto n = fs::file_size(p, ec);
+    return ec ? std::uintmax_t{0} : n;
+  };
+  while (size_of(file) < bytes && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  Interrupted result;
+  result.written = size_of(file) >= bytes;
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  result.exited = WIFEXITED(status);
+  if (result.exited) result.exit_code = WEXITSTATUS(status);
+  return result;
+}
+
 TEST(CrashSafety, InterruptedRecordingKeepsTheEarlierVideo) {
   fs::remove_all(kTmp);
   fs::create_directories(kTmp);
@@ -134,22 +161,12 @@ TEST(CrashSafety, InterruptedRecordingKeepsTheEarlierVideo) {
   const pid_t pid = spawn({kWalklab, "record", "-c", controller, "--seed", "2", "--duration", "60", "--slowmo", "20",
                            "--size", "320x240", "-q", "--out", video.string()});
   ASSERT_GT(pid, 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   // Frames in: the encoder has written past the container's 48-byte header (its handler for
   // Ctrl-C is installed before the file is opened).
-  const auto size_of = [](const fs::path& p) {
-    std::error_code ec;
-    const auto n = fs::file_size(p, ec);
-    return ec ? std::uintmax_t{0} : n;
-  };
-  while (size_of(partial) < 4096 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  ASSERT_GE(size_of(partial), 4096u) << "no frames were written within a minute";
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const Interrupted stopped = interrupt_once_written(pid, partial, 4096);
+  ASSERT_TRUE(stopped.written) << "no frames were written within a minute";
+  ASSERT_TRUE(stopped.exited) << "killed by the signal instead of stopping";
+  EXPECT_EQ(stopped.exit_code, 130);
   EXPECT_TRUE(file_bytes(video) == before) << "the earlier take was changed";
   ASSERT_TRUE(fs::exists(partial));
   EXPECT_NE(file_bytes(partial).find("moov"), std::string::npos) << "the partial video was not finished";
@@ -172,20 +189,10 @@ TEST(CrashSafety, InterruptedTrajectoryKeepsTheEarlierFile) {
   const pid_t pid = spawn({kWalklab, "simulate", "-c", controller, "--duration", "100000", "--budget", "1e9",
                            "--trajectory", csv.string(), "--trajectory-rate", "5000"});
   ASSERT_GT(pid, 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  const auto size_of = [](const fs::path& p) {
-    std::error_code ec;
-    const auto n = fs::file_size(p, ec);
-    return ec ? std::uintmax_t{0} : n;
-  };
-  while (size_of(partial) < 100000 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  ASSERT_GE(size_of(partial), 100000u) << "no rows were written within a minute";
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const Interrupted stopped = interrupt_once_written(pid, partial, 100000);
+  ASSERT_TRUE(stopped.written) << "no rows were written within a minute";
+  ASSERT_TRUE(stopped.exited) << "killed by the signal instead of stopping";
+  EXPECT_EQ(stopped.exit_code, 130);
   EXPECT_TRUE(file_bytes(csv) == before) << "the earlier trajectory was changed";
   std::ifstream rows(partial);
   std::string header, row, last;
