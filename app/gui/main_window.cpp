@@ -343,6 +343,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
       }
     }
     scene_split_->restoreState(settings.value(QStringLiteral("window/scene_split")).toByteArray());
+    video_dir_ = settings.value(QStringLiteral("video/folder")).toString();
   }
   timer_.setInterval(kRefreshMs);
   connect(&timer_, &QTimer::timeout, this, &MainWindow::refresh);
@@ -1205,6 +1206,7 @@ bool MainWindow::open_run_folder(const QString& dir) {
 
 void MainWindow::start_recording(cmd::StartRecording spec) {
   video_dir_ = QFileInfo(QString::fromStdString(spec.path)).absolutePath();  // the next take's folder
+  if (options_.use_settings) QSettings().setValue(QStringLiteral("video/folder"), video_dir_);  // and the next session's
   if (is_3d()) {
     // The 3D video keeps the view as the user turned it, following the hip.
     cmd::StartRecording3D spec3d;

@@ -307,7 +307,7 @@ class MainWindow : public QMainWindow {
   QList<int> scene_split_before_fit_;
   bool scene_split_borrowed_ = false;  ///< set by fit_bottom_page(), cleared by a drag of the handle
   ErrorSource error_source_ = ErrorSource::kOther;  ///< of the error the message bar shows
-  QString video_dir_;  ///< the folder of the last video recorded (Record video… proposes it)
+  QString video_dir_;  ///< the folder of the last video recorded (Record video… proposes it), kept between sessions
   QList<int> split_sizes_2d_;   ///< the split as it was before the 3D walker widened the side
   /// The side tabs' frame, scroll bar and group box around the matrix [px].
   static constexpr int kSidePanelMargins = 64;
