@@ -21,9 +21,21 @@
 
 namespace {
 std::atomic<bool> g_interrupted{false};
+const char* g_interrupt_note = nullptr;
+std::size_t g_interrupt_note_length = 0;
 }  // namespace
 
 extern "C" void walklab_on_interrupt(int) { g_interrupted.store(true); }
+
+// Says the note (write(2) is safe in a handler), then dies of the signal as it would have.
+extern "C" void walklab_say_and_stop(int signal_number) {
+  if (g_interrupt_note) {
+    const ssize_t written = ::write(STDERR_FILENO, g_interrupt_note, g_interrupt_note_length);
+    (void)written;
+  }
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
 
 namespace walklab::app {
 
@@ -33,6 +45,13 @@ void catch_interrupts() {
 }
 
 const std::atomic<bool>& interrupted() { return g_interrupted; }
+
+void say_when_interrupted(const char* note) {
+  g_interrupt_note = note;
+  g_interrupt_note_length = std::strlen(note);
+  std::signal(SIGINT, walklab_say_and_stop);
+  std::signal(SIGTERM, walklab_say_and_stop);
+}
 
 bool writes_in_place(const std::filesystem::path& path) {
   std::error_code ec;

@@ -71,6 +71,11 @@ std::string describe_walked_metrics(const trial::EvaluationSummary& s);
 void catch_interrupts();
 const std::atomic<bool>& interrupted();
 
+/// For a command that writes its files at its end (evaluate, tournament, perturb, plot): Ctrl-C
+/// or SIGTERM still stops it at once, as the signal does, but says `note` first ("walklab
+/// evaluate: interrupted; nothing was written"). `note` must outlive the command.
+void say_when_interrupted(const char* note);
+
 /// Whether `path` names something that is written as it is, not replaced through a part file: a
 /// device, a pipe, a link (/dev/stdout, /dev/fd/1).
 bool writes_in_place(const std::filesystem::path& path);

@@ -12,6 +12,7 @@
 namespace walklab::app {
 
 int run_evaluate(const EvaluateOptions& o) {
+  say_when_interrupted("walklab evaluate: interrupted; nothing was written\n");
   const control::Controller controller = io::load_controller(o.controller);
   // A 3D controller walks the 3D walker through its own batch runner (model3d.hpp); the rest is
   // the same.

@@ -346,6 +346,7 @@ int run_prune(const PruneOptions& o, const std::string& command_line) {
 }
 
 int run_tournament(const TournamentOptions& o, const std::string& command_line) {
+  say_when_interrupted("walklab tournament: interrupted; no winner was written\n");
   const auto folder = evolution::RunFolder::open(o.run);
   // The winner may go beside the run's files (winner.json by default), never over one of them;
   // checked, as the default's folder, before the trials, not after them.

@@ -51,6 +51,7 @@ Direction parse_direction(const std::string& text, bool three_d) {
 }  // namespace
 
 int run_perturb(const PerturbOptions& o) {
+  say_when_interrupted("walklab perturb: interrupted; nothing was written\n");
   std::vector<control::Controller> controllers;
   for (const std::string& path : o.controllers) {
     controllers.push_back(io::load_controller(path));

@@ -516,6 +516,7 @@ int plot_ledger(const PlotOptions& o) {
 }  // namespace
 
 int run_plot(const PlotOptions& o) {
+  say_when_interrupted("walklab plot: interrupted; no figure was written\n");
   if (o.out.empty()) throw InputError("plot: give --out FILE.png");
   // Before any work: a figure that cannot be written should fail now, not after the trials.
   check_output_file(o.out);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <utility>
 #include <iomanip>
 #include <iostream>
 #include <optional>
@@ -202,6 +203,11 @@ int run_record(const RecordOptions& o) {
   if (!(o.strip_interval > 0.0)) throw InputError("--strip-interval: must be positive");
   const cv::Size size = parse_size(o.size);
   for (const std::string& file : {o.out, o.strip}) check_output_file(file);
+  // ".mp4" alone is a hidden file's name with no type to std::filesystem: it became ".mp4.mp4".
+  for (const auto& [flag, file] : {std::pair{"--out", o.out}, std::pair{"--strip", o.strip}})
+    if (const std::string name = std::filesystem::path(file).filename().string();
+        !name.empty() && name.front() == '.' && name.find('.', 1) == std::string::npos)
+      throw InputError(std::string(flag) + ": " + file + " is a type without a name; give one (walk" + name + ")");
   // Before minutes of rendering, not after them.
   if (!o.strip.empty() && !render::can_write_image(o.strip))
     throw InputError("--strip: " + o.strip + ": not an image type WalkLab writes; give .png");

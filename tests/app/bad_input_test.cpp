@@ -209,6 +209,11 @@ TEST_F(BadInput, RunFoldersAndCheckpoints) {
   expect_rejected("tournament --run " + run_dir.string() + " --trials 2 --out /proc/w.json", "cannot write in /proc");
   expect_rejected("simulate -c " + (kAssets / "controllers/default.json").string() + " --trajectory /proc/t.csv",
                   "cannot write in /proc");
+  // A video named by its type alone (".mp4", a hidden file with no type) is refused, not
+  // written as ".mp4.mp4".
+  expect_rejected("record -c " + (kAssets / "controllers/default.json").string() + " --out " + (kTmp / ".mp4").string(),
+                  "is a type without a name");
+  EXPECT_FALSE(fs::exists(kTmp / ".mp4.mp4"));
   EXPECT_FALSE(fs::exists(run_dir.string() + ".tmp"));
   expect_rejected("prune --from " + run_dir.string() + " --out " + (kTmp / "pruned").string(), "at least 50 generations");
   // A resume keeps its checkpoint's run: options that would make another run are refused, and so

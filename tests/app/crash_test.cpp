@@ -1,5 +1,6 @@
 // Issue 8: an evolution run killed with SIGKILL in the middle of a generation resumes from its
 // checkpoint and ends with the same log and best controller as a run that was never stopped.
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -61,12 +62,19 @@ std::string read_without_command(const fs::path& p) {
 }
 
 // Starts walklab with `args` (args[0] the binary) without waiting for it.
-pid_t spawn(std::vector<std::string> args) {
+// Starts walklab with `args` (args[0] the binary) without waiting for it; its stderr into
+// `stderr_file` when one is given.
+pid_t spawn(std::vector<std::string> args, const fs::path& stderr_file = {}) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!stderr_file.empty())
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
-  EXPECT_EQ(posix_spawn(&pid, kWalklab.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  EXPECT_EQ(posix_spawn(&pid, kWalklab.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
   return pid;
 }
 
@@ -200,6 +208,36 @@ TEST(CrashSafety, InterruptedTrajectoryKeepsTheEarlierFile) {
   const auto cells = [](const std::string& line) { return std::count(line.begin(), line.end(), ',') + 1; };
   while (std::getline(rows, row)) last = row;
   EXPECT_EQ(cells(last), cells(header)) << "the last row was cut: " << last;
+  fs::remove_all(kTmp);
+}
+
+// A command that writes its result at its end (evaluate) still stops at Ctrl-C as the signal
+// stops it, but says first that nothing was written.
+TEST(CrashSafety, InterruptedEvaluationSaysNothingWasWritten) {
+  fs::remove_all(kTmp);
+  fs::create_directories(kTmp);
+  const fs::path said = kTmp / "stderr.txt";
+  const std::string controller = std::string(WALKLAB_ASSET_DIR) + "/controllers/default.json";
+  const pid_t pid = spawn({kWalklab, "evaluate", "-c", controller, "--trials", "100000", "-j", "1", "-q"}, said);
+  ASSERT_GT(pid, 0);
+  // Once it catches SIGINT (the kernel's mask of caught signals says so), not before.
+  const auto catches_sigint = [pid] {
+    std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+    for (std::string line; std::getline(status, line);)
+      if (line.rfind("SigCgt:", 0) == 0) return ((std::stoull(line.substr(7), nullptr, 16) >> (SIGINT - 1)) & 1u) != 0;
+    return false;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!catches_sigint() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(catches_sigint()) << "it never caught SIGINT";
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "it should die of the signal, as before";
+  EXPECT_EQ(WTERMSIG(status), SIGINT);
+  EXPECT_NE(file_bytes(said).find("walklab evaluate: interrupted; nothing was written"), std::string::npos)
+      << file_bytes(said);
   fs::remove_all(kTmp);
 }
 
