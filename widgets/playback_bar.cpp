@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <QCheckBox>
+#include <QEvent>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -50,13 +51,6 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
                        tr("Stand the walker up again on the same terrain"));
   // As wide as its widest label, so that the bar does not shift when Pause turns to Run or
   // Restart (a click aimed at a control beyond it would miss).
-  int run_width = 0;
-  for (const QString& label : {tr("Pause"), tr("Run"), tr("Restart")}) {
-    run_->setText(label);
-    run_width = std::max(run_width, run_->sizeHint().width());
-  }
-  run_->setText(tr("Pause"));
-  run_->setMinimumWidth(run_width);
   row->addWidget(run_);
   row->addWidget(step_);
   row->addWidget(reset_);
@@ -73,7 +67,8 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   row->addWidget(speed_);
   row->addWidget(separator(this));
 
-  row->addWidget(new QLabel(tr("Terrain seed"), this));
+  seed_label_ = new QLabel(tr("Terrain seed"), this);
+  row->addWidget(seed_label_);
   seed_ = new QSpinBox(this);
   seed_->setRange(0, 2147483647);
   seed_->setValue(1);
@@ -109,6 +104,7 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   row->addWidget(auto_restart_);
   row->addStretch(1);
 
+  measure();
   show_roughness();
   connect(roughness_, &QSlider::valueChanged, this, &PlaybackBar::show_roughness);
   connect(roughness_, &QSlider::sliderMoved, this, &PlaybackBar::show_roughness);  // the value while dragged
@@ -139,6 +135,51 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
     if (seed() != shown_seed_) request_terrain();
   });
   connect(auto_restart_, &QCheckBox::toggled, this, &PlaybackBar::auto_restart_requested);
+}
+
+void PlaybackBar::measure() {
+  const bool was_compact = compact_;
+  set_compact(false);
+  run_width_ = 0;
+  const QString shown = run_->text();
+  for (const QString& label : {tr("Pause"), tr("Run"), tr("Restart")}) {
+    run_->setText(label);
+    run_width_ = std::max(run_width_, run_->sizeHint().width());
+  }
+  run_->setText(shown);
+  run_->setMinimumWidth(run_width_);
+  layout()->invalidate();  // the children's new hints, before the bar is shown
+  full_width_ = layout()->sizeHint().width();
+  set_compact(true);
+  layout()->invalidate();
+  compact_minimum_ = layout()->minimumSize();
+  set_compact(was_compact);
+  updateGeometry();
+}
+
+void PlaybackBar::set_compact(bool compact) {
+  compact_ = compact;
+  const auto style = compact ? Qt::ToolButtonIconOnly : Qt::ToolButtonTextBesideIcon;
+  for (QToolButton* button : {run_, step_, reset_, new_terrain_}) button->setToolButtonStyle(style);
+  run_->setMinimumWidth(compact ? 0 : run_width_);  // an icon alone keeps its width
+  seed_label_->setText(compact ? tr("Seed") : tr("Terrain seed"));
+  auto_restart_->setText(compact ? tr("Auto-restart") : tr("Restart when a trial ends"));
+}
+
+QSize PlaybackBar::minimumSizeHint() const {
+  return compact_minimum_;
+}
+
+void PlaybackBar::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  // The words go only where they would not fit: the decision rests on the width given, which
+  // the compact layout does not change, so the bar does not flicker between the two.
+  if (const bool compact = width() < full_width_; compact != compact_) set_compact(compact);
+}
+
+void PlaybackBar::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  if (event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange) measure();
 }
 
 void PlaybackBar::show_state(bool paused, std::uint64_t seed, double roughness, bool ended) {

@@ -42,6 +42,10 @@ class PlaybackBar : public QWidget {
   QSpinBox* seed_box() const { return seed_; }
   QSlider* roughness_slider() const { return roughness_; }
   QLabel* roughness_label() const { return roughness_label_; }
+  /// Under the width its labels need, the bar drops the buttons' words (their icons and
+  /// tooltips stay) and shortens its labels, so that a window fits a 1024 px screen.
+  bool compact() const { return compact_; }
+  QSize minimumSizeHint() const override;
 
  signals:
   void pause_requested(bool paused);
@@ -74,6 +78,19 @@ class PlaybackBar : public QWidget {
   QElapsedTimer asked_clock_;
   /// Asks for a new terrain of the seed and roughness shown (a seed being typed taken as it is).
   void request_terrain();
+
+  QLabel* seed_label_;
+  bool compact_ = false;
+  int run_width_ = 0;           ///< the Run button's width with its widest word
+  int full_width_ = 0;          ///< the whole bar's, with every word
+  QSize compact_minimum_;       ///< the whole bar's, compact
+  void set_compact(bool compact);
+  /// Measures both layouts (again after a change of font or style).
+  void measure();
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+  void changeEvent(QEvent* event) override;
 };
 
 }  // namespace walklab::widgets

@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QSaveFile>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QThread>
 #include <QVBoxLayout>
 #include <QtCharts/QChart>
@@ -37,6 +38,7 @@ std::vector<double> SweepSettings::values() const {
 
 RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   auto* row = new QHBoxLayout(this);
+  row_ = row;
   row->setContentsMargins(4, 4, 4, 4);
   auto* left = new QVBoxLayout;
   auto* form = new QGridLayout;
@@ -119,6 +121,18 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   cmt_y_->setLabelFormat(QStringLiteral("%.2f"));
   row->addWidget(falls_view_, 1);
   row->addWidget(cmt_view_, 1);
+  chart_tabs_ = new QTabWidget(this);
+  chart_tabs_->setDocumentMode(true);
+  chart_tabs_->hide();
+  row->addWidget(chart_tabs_, 1);
+  // 250 px a chart rather than chart_style's 280: side by side they fit a 1600 px window's
+  // 912 px page.
+  chart_minimum_ = QSize(250, falls_view_->minimumHeight());
+  for (QChartView* view : {falls_view_, cmt_view_}) view->setMinimumSize(chart_minimum_);
+  side_by_side_width_ = row->minimumSize().width();
+  set_charts_tabbed(true);
+  tabbed_minimum_ = row->minimumSize();
+  set_charts_tabbed(false);
 
   set_settings(SweepSettings{});
   rescale();
@@ -132,6 +146,48 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
     if (!path.isEmpty() && !save_csv(path, &error))
       QMessageBox::warning(this, tr("Save the sweeps"), error);
   });
+}
+
+void RoughnessPanel::set_charts_tabbed(bool tabbed) {
+  charts_tabbed_ = tabbed;
+  // One chart at a time has the whole place: it may be a little narrower and lower (the tab bar).
+  for (QChartView* view : {falls_view_, cmt_view_})
+    view->setMinimumSize(tabbed ? QSize(chart_minimum_.width() * 4 / 5, chart_minimum_.height() * 5 / 6) : chart_minimum_);
+  if (tabbed) {
+    row_->removeWidget(falls_view_);
+    row_->removeWidget(cmt_view_);
+    chart_tabs_->addTab(falls_view_, tr("Falls"));
+    chart_tabs_->addTab(cmt_view_, tr("Cost of transport"));
+    // The page asks for the height its form and a chart's least height need, not for a chart
+    // view's hint, which grows with the height it was last given (the page borrowed 600 px).
+    chart_tabs_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
+    chart_tabs_->setMinimumHeight(0);
+    chart_tabs_->setMinimumHeight(chart_tabs_->minimumSizeHint().height());
+    chart_tabs_->show();
+  } else {
+    while (chart_tabs_->count() > 0) chart_tabs_->removeTab(0);
+    chart_tabs_->hide();
+    row_->insertWidget(row_->indexOf(chart_tabs_), falls_view_, 1);
+    row_->insertWidget(row_->indexOf(chart_tabs_), cmt_view_, 1);
+    for (QChartView* view : {falls_view_, cmt_view_}) {
+      view->setParent(this);
+      view->show();
+    }
+  }
+  row_->invalidate();
+}
+
+QSize RoughnessPanel::minimumSizeHint() const {
+  return tabbed_minimum_;
+}
+
+void RoughnessPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  // Decided on the width given, which the tabs do not change: no flicker between the two.
+  if (const bool tabbed = width() < side_by_side_width_; tabbed != charts_tabbed_) {
+    set_charts_tabbed(tabbed);
+    emit charts_tabbed_changed(tabbed);
+  }
 }
 
 SweepSettings RoughnessPanel::settings() const {

@@ -15,6 +15,8 @@
 #include "analysis/roughness_sweep.hpp"
 
 class QDoubleSpinBox;
+class QHBoxLayout;
+class QTabWidget;
 class QLabel;
 class QLineSeries;
 class QProgressBar;
@@ -62,6 +64,13 @@ class RoughnessPanel : public QWidget {
   /// The points of `curve`: (roughness, fall %) and, where some trial walked, (roughness, Cmt).
   QList<QPointF> fall_points(int curve) const;
   QList<QPointF> cmt_points(int curve) const;
+  /// Where the two charts do not fit side by side (a 1280 px screen), they share one place as
+  /// tabs, rather than the second hiding behind a scroll bar.
+  bool charts_tabbed() const { return charts_tabbed_; }
+  QChartView* falls_view() const { return falls_view_; }
+  QChartView* cmt_view() const { return cmt_view_; }
+  QTabWidget* chart_tabs() const { return chart_tabs_; }
+  QSize minimumSizeHint() const override;
 
  public slots:
   /// A sweep of the controller called `label` has begun under `rules` (in words): a new curve,
@@ -78,6 +87,8 @@ class RoughnessPanel : public QWidget {
  signals:
   void sweep_requested(const walklab::widgets::SweepSettings& settings);
   void cancel_requested();
+  /// The charts went into tabs or out of them: the page's height has changed.
+  void charts_tabbed_changed(bool tabbed);
 
  private:
   struct Curve {
@@ -89,6 +100,9 @@ class RoughnessPanel : public QWidget {
   void rescale();
   void set_running(bool running);
   void remove_last_curve();
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
 
   QDoubleSpinBox* max_roughness_;
   QSpinBox* points_;
@@ -108,6 +122,13 @@ class RoughnessPanel : public QWidget {
   QValueAxis* falls_y_;
   QValueAxis* cmt_x_;
   QValueAxis* cmt_y_;
+  QHBoxLayout* row_;
+  QTabWidget* chart_tabs_;
+  bool charts_tabbed_ = false;
+  int side_by_side_width_ = 0;  ///< the panel's least width with the charts side by side
+  QSize tabbed_minimum_;
+  QSize chart_minimum_;  ///< a chart's, side by side; in tabs a little less
+  void set_charts_tabbed(bool tabbed);
   std::vector<Curve> curves_;
   bool three_d_ = false;
   bool sweeping_ = false;  ///< the last curve is the running sweep's, and takes its points

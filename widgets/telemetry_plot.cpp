@@ -2,6 +2,7 @@
 
 #include <QHBoxLayout>
 #include <QListWidget>
+#include <QRegularExpression>
 #include <QSignalBlocker>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
@@ -303,6 +304,10 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
   row->setContentsMargins(4, 4, 4, 4);
   list_ = new QListWidget(this);
   list_->setMaximumWidth(190);
+  // A long name ("right ankle pitch torque [N m]") ends in dots, its whole name in its tooltip,
+  // rather than the list scrolling sideways under its last rows.
+  list_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  list_->setTextElideMode(Qt::ElideMiddle);
   list_->setToolTip(tr("Tick what to plot"));
   chart_ = new QChart;
   chart_->setMargins(QMargins(2, 2, 2, 2));
@@ -393,8 +398,23 @@ void TelemetryPlot::label_channel(int c) {
   {
     const QSignalBlocker quiet(list_);
     list_->item(c)->setText(text);
+    list_->item(c)->setToolTip(text);
   }
-  series_[static_cast<std::size_t>(c)]->setName(legend_units_ ? text : shown.name);
+  QString legend = legend_units_ ? text : shown.name;
+  if (short_legend_) {
+    legend.replace(QRegularExpression(QStringLiteral("\\bright\\b")), QStringLiteral("R"));
+    legend.replace(QRegularExpression(QStringLiteral("\\bleft\\b")), QStringLiteral("L"));
+  }
+  series_[static_cast<std::size_t>(c)]->setName(legend);
+}
+
+void TelemetryPlot::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  const int chart_width = width() - list_->width();
+  if (const bool short_legend = chart_width < kShortLegendWidth; short_legend != short_legend_) {
+    short_legend_ = short_legend;
+    for (int c = 0; c < list_->count(); ++c) label_channel(c);
+  }
 }
 
 void TelemetryPlot::set_budget_in_joules(bool joules) {

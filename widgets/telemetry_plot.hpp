@@ -100,6 +100,11 @@ class TelemetryPlot : public QWidget {
   bool budget_in_joules() const { return budget_in_joules_; }
   /// Simulated seconds shown [s].
   void set_window(double seconds) { window_ = seconds; }
+  /// The list of channels, ticked where shown (tests).
+  const QListWidget& channel_list() const { return *list_; }
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   QListWidget* list_;
@@ -121,6 +126,10 @@ class TelemetryPlot : public QWidget {
   /// The legend gives each channel's unit only while the shown channels have several (else the
   /// value axis names the one they share, and the names stay short enough to read whole).
   bool legend_units_ = true;
+  /// Under kShortLegendWidth px of chart the legend writes right and left as R and L (the list
+  /// keeps the words): at 1280 px a 3D walker's "right knee angle" was cut to "right knee a...".
+  bool short_legend_ = false;
+  static constexpr int kShortLegendWidth = 560;
   std::vector<QLineSeries*> series_;  // one per channel, attached while shown
   std::deque<Row> rows_;
   QTimer timer_;

@@ -2,6 +2,8 @@
 #include "history_files_test.hpp"
 
 #include <QFileInfo>
+#include <QListWidget>
+#include <QScrollBar>
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSlider>
@@ -386,6 +388,29 @@ void HistoryFilesTest::save_then_open_round_trip() {
 
 // No two channels of a walker are drawn alike, a leg's pair differs only in its pen (left
 // dashed), and a joint's torque is its angle's hue, darker.
+// At 1280 px the 3D walker's telemetry cut its legend's names ("right knee a...") and its list
+// scrolled sideways under its last rows. Narrow, the legend writes R and L; the list keeps
+// every word, a long name ending in dots with the whole of it in its tooltip.
+void HistoryFilesTest::a_narrow_telemetry_shortens_its_legend_not_its_list() {
+  widgets::TelemetryPlot plot;
+  plot.set_three_d(true);
+  const int right_knee = static_cast<int>(std::find_if(widgets::TelemetryPlot::channels_3d().begin(),
+                                                       widgets::TelemetryPlot::channels_3d().end(),
+                                                       [](const auto& c) { return c.name == QStringLiteral("right knee angle"); }) -
+                                          widgets::TelemetryPlot::channels_3d().begin());
+  QVERIFY(right_knee < static_cast<int>(widgets::TelemetryPlot::channels_3d().size()));
+  plot.resize(540, 200);
+  plot.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&plot));
+  QTRY_COMPARE(plot.legend_name(right_knee), QStringLiteral("R knee angle"));
+  QVERIFY(!plot.channel_list().horizontalScrollBar()->isVisible());
+  const QListWidgetItem* knee = plot.channel_list().item(right_knee);
+  QCOMPARE(knee->text(), QStringLiteral("right knee angle [rad]"));  // the list keeps the words
+  QCOMPARE(knee->toolTip(), knee->text());
+  plot.resize(1200, 300);
+  QTRY_COMPARE(plot.legend_name(right_knee), QStringLiteral("right knee angle"));
+}
+
 void HistoryFilesTest::telemetry_channels_are_told_apart() {
   using widgets::TelemetryPlot;
   for (const auto* list : {&TelemetryPlot::channels(), &TelemetryPlot::channels_3d()}) {

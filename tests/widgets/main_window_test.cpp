@@ -1221,13 +1221,15 @@ void MainWindowTest::trial_rules_set_the_budget_and_the_falls() {
   QVERIFY(!dialog.rules().pooled_power);
 }
 
-// A 1280x720 laptop screen, less a panel: the whole window fits on it, on the 2D walker and on
-// the 3D one, with every tab's content reachable (the window's minimum size is no larger).
+// A 1024 px wide screen and a 1280x720 one, less a panel: the whole window fits on them, on the
+// 2D walker and on the 3D one, with every tab's content reachable (the window's minimum size is
+// no larger). The playback bar alone needed 1198 px: narrower, it drops its buttons' words, and
+// every control stays inside the bar.
 void MainWindowTest::window_fits_a_small_screen() {
   auto w = make_window();
   w->show();
   QVERIFY(QTest::qWaitForWindowExposed(w.get()));
-  const QSize screen(1280, 680);
+  const QSize screen(1004, 680);
   const auto fits = [&](const char* walker) {
     const QSize minimum = w->minimumSizeHint().expandedTo(w->minimumSize());
     QVERIFY2(minimum.width() <= screen.width() && minimum.height() <= screen.height(),
@@ -1248,6 +1250,21 @@ void MainWindowTest::window_fits_a_small_screen() {
   fits("3D");
   w->resize(screen);
   QTRY_VERIFY(w->width() <= screen.width() && w->height() <= screen.height());
+  widgets::PlaybackBar* bar = w->playback();
+  QTRY_VERIFY(bar->compact());
+  QCOMPARE(bar->run_button()->toolButtonStyle(), Qt::ToolButtonIconOnly);
+  QVERIFY(!bar->run_button()->toolTip().isEmpty());
+  const QRect shown = bar->rect().intersected(bar->visibleRegion().boundingRect());
+  for (QWidget* control : bar->findChildren<QWidget*>(Qt::FindDirectChildrenOnly)) {
+    if (!control->isVisible()) continue;
+    QVERIFY2(shown.contains(control->geometry()),
+             qPrintable(QStringLiteral("%1 at %2..%3 of %4 px shown")
+                            .arg(control->metaObject()->className())
+                            .arg(control->geometry().left()).arg(control->geometry().right()).arg(shown.width())));
+  }
+  w->resize(1580, 960);
+  QTRY_VERIFY(!bar->compact());
+  QCOMPARE(bar->run_button()->toolButtonStyle(), Qt::ToolButtonTextBesideIcon);
 }
 
 // Made narrower, the window takes the width from the scene first: the side panel keeps the

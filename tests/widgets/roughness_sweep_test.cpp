@@ -4,6 +4,9 @@
 #include "roughness_sweep_test.hpp"
 
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QTabWidget>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QValueAxis>
@@ -125,8 +128,8 @@ void RoughnessSweepTest::sweep_from_gui_matches_the_engine_under_the_windows_rul
 
   // Both charts' axes end on a round tick past the data (0.6 in steps of 0.2, not Qt's
   // 0, 0.15, 0.3, ...), and the cost axis holds the dearest point.
-  const QList<QChartView*> views = panel->findChildren<QChartView*>();
-  QCOMPARE(views.size(), 2);
+  QCOMPARE(panel->findChildren<QChartView*>().size(), 2);
+  const QList<QChartView*> views{panel->falls_view(), panel->cmt_view()};
   for (QChartView* view : views) {
     const auto x_axes = view->chart()->axes(Qt::Horizontal), y_axes = view->chart()->axes(Qt::Vertical);
     auto* x = qobject_cast<QValueAxis*>(x_axes.value(0));
@@ -236,6 +239,41 @@ void RoughnessSweepTest::three_d_sweeps_walk_appendix_a_scale() {
   QVERIFY(w->open_controller(QString::fromStdString(test_walker_path())));
   QVERIFY(!w->is_3d());
   QCOMPARE(panel->curve_count(), 0);
+}
+
+// At 1280 x 720 the falls and Cmt charts side by side needed 920 px of a 630 px page: the Cmt
+// chart sat behind a horizontal scroll bar. There they share one place as tabs, the page
+// scrolls neither way, and each chart is whole when chosen; on a wide window, side by side.
+void RoughnessSweepTest::both_charts_show_at_1280x720() {
+  auto w = make_window();
+  w->resize(1280, 720);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  widgets::RoughnessPanel* panel = w->roughness_panel();
+  QTabWidget* pages = w->bottom_tabs();
+  auto* area = qobject_cast<QScrollArea*>(pages->widget(pages->count() - 1));
+  QVERIFY(area && area->widget() == panel);
+  pages->setCurrentIndex(pages->count() - 1);
+  QTRY_VERIFY(panel->charts_tabbed());
+  QCOMPARE(panel->chart_tabs()->count(), 2);
+  const auto whole = [&](QChartView* chart) {
+    const QRect in_viewport(chart->mapTo(area->viewport(), QPoint(0, 0)), chart->size());
+    return chart->isVisible() && area->viewport()->rect().contains(in_viewport);
+  };
+  for (int tab = 0; tab < 2; ++tab) {
+    panel->chart_tabs()->setCurrentIndex(tab);
+    QChartView* chart = tab == 0 ? panel->falls_view() : panel->cmt_view();
+    QTRY_VERIFY2(whole(chart) && !area->horizontalScrollBar()->isVisible() && !area->verticalScrollBar()->isVisible(),
+                 qPrintable(QStringLiteral("chart %1: %2x%3 at %4,%5 of a %6x%7 viewport")
+                                .arg(tab).arg(chart->width()).arg(chart->height())
+                                .arg(chart->mapTo(area->viewport(), QPoint(0, 0)).x())
+                                .arg(chart->mapTo(area->viewport(), QPoint(0, 0)).y())
+                                .arg(area->viewport()->width()).arg(area->viewport()->height())));
+  }
+  w->resize(1600, 1000);
+  QTRY_VERIFY2(!panel->charts_tabbed(), qPrintable(QStringLiteral("panel %1 px, minimum %2").arg(panel->width()).arg(panel->minimumSizeHint().width())));
+  QTRY_VERIFY(whole(panel->falls_view()) && whole(panel->cmt_view()));
+  QVERIFY(!panel->chart_tabs()->isVisible());
 }
 
 }  // namespace walklab::test

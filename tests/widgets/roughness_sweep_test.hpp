@@ -10,6 +10,7 @@ class RoughnessSweepTest : public QObject {
   void cancel_stops_the_sweep();
   void changing_walker_drops_the_sweep();
   void three_d_sweeps_walk_appendix_a_scale();
+  void both_charts_show_at_1280x720();
 };
 
 }  // namespace walklab::test
