@@ -129,6 +129,21 @@ FitnessCurves summarise_runs(const std::vector<RunLog>& runs) {
   return c;
 }
 
+std::vector<PhaseSpan> run_count_spans(const FitnessCurves& curves) {
+  std::vector<PhaseSpan> spans;
+  for (std::size_t i = 0; i < curves.generation.size(); ++i) {
+    const double g = curves.generation[i];
+    if (spans.empty() || curves.runs[i] != curves.runs[i - 1]) {
+      if (!spans.empty()) spans.back().end = g;
+      const int n = curves.runs[i];
+      spans.push_back({std::to_string(n) + (n == 1 ? " run" : " runs"), g, g + 1.0, 1.0});
+    } else {
+      spans.back().end = g + 1.0;
+    }
+  }
+  return spans;
+}
+
 namespace {
 
 // Mean ± sample sd of values (two passes: equal values give exactly 0).

@@ -69,6 +69,11 @@ struct PhaseSpan {
   double scale = 1.0;
 };
 
+/// Runs of different lengths average fewer runs where the shorter ones have ended (or a later
+/// one has not begun): the generations over which the number of runs stays the same, each
+/// named "N runs" (or "1 run"). One span when every run covers every generation.
+std::vector<PhaseSpan> run_count_spans(const FitnessCurves& curves);
+
 struct StitchedCurves {
   FitnessCurves curves;  ///< over the stitched axis; `generation` counts from 0
   std::vector<PhaseSpan> phases;

@@ -53,8 +53,37 @@ TEST(Plot, FitnessFromRunFolders) {
   EXPECT_EQ(j["runs"], 2);
   EXPECT_EQ(j["generations"], 30);
   EXPECT_DOUBLE_EQ(j["best_final"].get<double>(), 34.5);
+  EXPECT_EQ(j["runs_by_generation"].size(), 1u);
   const cv::Mat png = render::read_image(o.out);
   EXPECT_EQ(png.size(), cv::Size(800, 500));
+
+  // A third run of 20 generations: from generation 20 the curves are two runs' (said, not
+  // silently averaged), their end the mean of those two.
+  {
+    std::filesystem::create_directories(dir / "run2");
+    std::ofstream log(dir / "run2" / "log.csv");
+    log << "generation,best,mean\n";
+    for (int g = 0; g < 20; ++g) log << g << ',' << 100 << ',' << 1 << "\n";
+  }
+  o.runs.push_back((dir / "run2").string());
+  const nlohmann::json three = run_json(o);
+  EXPECT_EQ(three["runs"], 3);
+  EXPECT_EQ(three["runs_final"], 2);
+  EXPECT_DOUBLE_EQ(three["best_final"].get<double>(), 34.5);
+  ASSERT_EQ(three["runs_by_generation"].size(), 2u);
+  EXPECT_EQ(three["runs_by_generation"][0]["runs"], 3);
+  EXPECT_EQ(three["runs_by_generation"][0]["last_generation"], 19);
+  EXPECT_EQ(three["runs_by_generation"][1]["first_generation"], 20);
+  EXPECT_EQ(three["runs_by_generation"][1]["runs"], 2);
+  o.json = false;
+  o.progress = false;
+  ::testing::internal::CaptureStdout();
+  EXPECT_EQ(run_plot(o), 0);
+  const std::string text = ::testing::internal::GetCapturedStdout();
+  EXPECT_NE(text.find("the runs differ in length, so the curves average 3 runs over generations 0 to 19 and 2 runs "
+                      "over generations 20 to 29"),
+            std::string::npos)
+      << text;
   std::filesystem::remove_all(dir);
 }
 

@@ -60,6 +60,29 @@ TEST(RunLog, RoughnessColumnIsOptional) {
   EXPECT_TRUE(summarise_runs({smooth, rough}).roughness.empty());
 }
 
+// Runs of 3 and 5 generations: the last two generations are one run's, and the spans say so,
+// as the figure marks and `plot fitness` tells.
+TEST(RunLog, RunCountSpansShowWhereRunsEnd) {
+  const RunLog longer = read_run_log(write_file("l.csv", "generation,best,mean\n0,1,1\n1,2,2\n2,3,3\n3,4,4\n4,5,5\n"));
+  const RunLog shorter = read_run_log(write_file("h.csv", "generation,best,mean\n0,3,3\n1,4,4\n2,5,5\n"));
+  const FitnessCurves both = summarise_runs({longer, shorter});
+  const std::vector<PhaseSpan> spans = run_count_spans(both);
+  ASSERT_EQ(spans.size(), 2u);
+  EXPECT_EQ(spans[0].name, "2 runs");
+  EXPECT_EQ(spans[0].start, 0.0);
+  EXPECT_EQ(spans[0].end, 3.0);
+  EXPECT_EQ(spans[1].name, "1 run");
+  EXPECT_EQ(spans[1].start, 3.0);
+  EXPECT_EQ(spans[1].end, 5.0);
+  EXPECT_EQ(both.best_mean[2], 4.0);  // (3 + 5) / 2
+  EXPECT_EQ(both.best_mean[3], 4.0);  // the longer run's alone
+  // Runs of one length: one span over them all.
+  const std::vector<PhaseSpan> one = run_count_spans(summarise_runs({shorter, shorter}));
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].name, "2 runs");
+  EXPECT_EQ(one[0].end, 3.0);
+}
+
 TEST(RunLog, BadFilesNameTheProblem) {
   EXPECT_THROW(read_run_log("/nonexistent/log.csv"), InputError);
   try {
