@@ -62,13 +62,12 @@ int plot_fitness(const PlotOptions& o) {
   const std::size_t last = curves.generation.size() - 1;
   // Runs of different lengths: the curves' end is the longest run's alone, which a reader
   // would otherwise take for the mean of them all.
-  const std::vector<analysis::PhaseSpan> spans = analysis::run_count_spans(curves);
+  const std::vector<analysis::RunCountSpan> spans = analysis::run_count_spans(curves);
   if (o.json) {
     nlohmann::json runs_by_generation = nlohmann::json::array();
-    for (const analysis::PhaseSpan& span : spans)
-      runs_by_generation.push_back({{"first_generation", span.start},
-                                    {"last_generation", span.end - 1.0},
-                                    {"runs", std::stoi(span.name)}});
+    for (const analysis::RunCountSpan& span : spans)
+      runs_by_generation.push_back(
+          {{"first_generation", span.first_generation}, {"last_generation", span.last_generation}, {"runs", span.runs}});
     print_json({{"path", o.out},
                 {"kind", "fitness"},
                 {"runs", curves.run_count},
@@ -81,10 +80,11 @@ int plot_fitness(const PlotOptions& o) {
     std::cout << "wrote " << o.out << ": " << curves.run_count << (curves.run_count == 1 ? " run" : " runs")
               << ", generations " << curves.generation.front() << " to " << curves.generation.back() << "\n";
     if (spans.size() > 1) {
-      std::cout << "the runs differ in length, so the curves average";
+      std::cout << "not every run has every generation, so the curves average";
       for (std::size_t i = 0; i < spans.size(); ++i)
-        std::cout << (i == 0 ? " " : i + 1 == spans.size() ? " and " : ", ") << spans[i].name << " over generations "
-                  << spans[i].start << " to " << spans[i].end - 1.0;
+        std::cout << (i == 0 ? " " : i + 1 == spans.size() ? " and " : ", ") << spans[i].runs
+                  << (spans[i].runs == 1 ? " run" : " runs") << " over generations " << spans[i].first_generation
+                  << " to " << spans[i].last_generation;
       std::cout << " (marked on the figure)\n";
     }
   }

@@ -129,19 +129,31 @@ FitnessCurves summarise_runs(const std::vector<RunLog>& runs) {
   return c;
 }
 
-std::vector<PhaseSpan> run_count_spans(const FitnessCurves& curves) {
-  std::vector<PhaseSpan> spans;
+std::vector<RunCountSpan> run_count_spans(const FitnessCurves& curves) {
+  std::vector<RunCountSpan> spans;
   for (std::size_t i = 0; i < curves.generation.size(); ++i) {
-    const double g = curves.generation[i];
-    if (spans.empty() || curves.runs[i] != curves.runs[i - 1]) {
-      if (!spans.empty()) spans.back().end = g;
-      const int n = curves.runs[i];
-      spans.push_back({std::to_string(n) + (n == 1 ? " run" : " runs"), g, g + 1.0, 1.0});
-    } else {
-      spans.back().end = g + 1.0;
-    }
+    const long long g = std::llround(curves.generation[i]);
+    if (spans.empty() || curves.runs[i] != spans.back().runs)
+      spans.push_back({g, g, curves.runs[i]});
+    else
+      spans.back().last_generation = g;
   }
   return spans;
+}
+
+std::vector<PhaseSpan> run_count_marks(const FitnessCurves& curves) {
+  const std::vector<RunCountSpan> spans = run_count_spans(curves);
+  std::vector<PhaseSpan> marks;
+  for (std::size_t i = 0; i < spans.size(); ++i) {
+    const RunCountSpan& s = spans[i];
+    const double start = i == 0 ? static_cast<double>(s.first_generation)
+                                : 0.5 * static_cast<double>(spans[i - 1].last_generation + s.first_generation);
+    const double end = i + 1 < spans.size()
+                           ? 0.5 * static_cast<double>(s.last_generation + spans[i + 1].first_generation)
+                           : static_cast<double>(s.last_generation) + 1.0;
+    marks.push_back({std::to_string(s.runs) + (s.runs == 1 ? " run" : " runs"), start, end, 1.0});
+  }
+  return marks;
 }
 
 namespace {

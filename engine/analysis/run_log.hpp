@@ -69,10 +69,20 @@ struct PhaseSpan {
   double scale = 1.0;
 };
 
+/// Generations over which the curves average the same number of runs.
+struct RunCountSpan {
+  long long first_generation = 0, last_generation = 0;  ///< both in the curves
+  int runs = 0;
+};
+
 /// Runs of different lengths average fewer runs where the shorter ones have ended (or a later
-/// one has not begun): the generations over which the number of runs stays the same, each
-/// named "N runs" (or "1 run"). One span when every run covers every generation.
-std::vector<PhaseSpan> run_count_spans(const FitnessCurves& curves);
+/// one has not begun, or a log lacks a row): the spans of generations over which the number of
+/// runs stays the same, in order. One span when every run has every generation.
+std::vector<RunCountSpan> run_count_spans(const FitnessCurves& curves);
+
+/// The same as the figure's marks: each span named "N runs" (or "1 run"), its dashed line
+/// halfway between the last generation of the span before and its own first.
+std::vector<PhaseSpan> run_count_marks(const FitnessCurves& curves);
 
 struct StitchedCurves {
   FitnessCurves curves;  ///< over the stitched axis; `generation` counts from 0

@@ -138,7 +138,7 @@ cv::Mat fitness_figure(const analysis::FitnessCurves& c, const FitnessFigureOpti
   cv::Mat image(o.size, CV_8UC3);
   const PlotArea a = draw_line_plot(plot, image);
   // Runs of different lengths: where the curves average fewer runs, marked as phases are.
-  const std::vector<analysis::PhaseSpan> counts = analysis::run_count_spans(c);
+  const std::vector<analysis::PhaseSpan> counts = analysis::run_count_marks(c);
   draw_phases(image, a, !o.phases.empty() || counts.size() < 2 ? o.phases : counts);
   if (area) *area = a;
   return image;

@@ -80,8 +80,8 @@ TEST(Plot, FitnessFromRunFolders) {
   ::testing::internal::CaptureStdout();
   EXPECT_EQ(run_plot(o), 0);
   const std::string text = ::testing::internal::GetCapturedStdout();
-  EXPECT_NE(text.find("the runs differ in length, so the curves average 3 runs over generations 0 to 19 and 2 runs "
-                      "over generations 20 to 29"),
+  EXPECT_NE(text.find("not every run has every generation, so the curves average 3 runs over generations 0 to 19 and "
+                      "2 runs over generations 20 to 29"),
             std::string::npos)
       << text;
   std::filesystem::remove_all(dir);

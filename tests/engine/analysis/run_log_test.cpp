@@ -66,21 +66,45 @@ TEST(RunLog, RunCountSpansShowWhereRunsEnd) {
   const RunLog longer = read_run_log(write_file("l.csv", "generation,best,mean\n0,1,1\n1,2,2\n2,3,3\n3,4,4\n4,5,5\n"));
   const RunLog shorter = read_run_log(write_file("h.csv", "generation,best,mean\n0,3,3\n1,4,4\n2,5,5\n"));
   const FitnessCurves both = summarise_runs({longer, shorter});
-  const std::vector<PhaseSpan> spans = run_count_spans(both);
+  const std::vector<RunCountSpan> spans = run_count_spans(both);
   ASSERT_EQ(spans.size(), 2u);
-  EXPECT_EQ(spans[0].name, "2 runs");
-  EXPECT_EQ(spans[0].start, 0.0);
-  EXPECT_EQ(spans[0].end, 3.0);
-  EXPECT_EQ(spans[1].name, "1 run");
-  EXPECT_EQ(spans[1].start, 3.0);
-  EXPECT_EQ(spans[1].end, 5.0);
+  EXPECT_EQ(spans[0].runs, 2);
+  EXPECT_EQ(spans[0].first_generation, 0);
+  EXPECT_EQ(spans[0].last_generation, 2);
+  EXPECT_EQ(spans[1].runs, 1);
+  EXPECT_EQ(spans[1].first_generation, 3);
+  EXPECT_EQ(spans[1].last_generation, 4);
   EXPECT_EQ(both.best_mean[2], 4.0);  // (3 + 5) / 2
   EXPECT_EQ(both.best_mean[3], 4.0);  // the longer run's alone
+  // The figure's marks: the dashed line between the two runs' last and the one run's first.
+  const std::vector<PhaseSpan> marks = run_count_marks(both);
+  ASSERT_EQ(marks.size(), 2u);
+  EXPECT_EQ(marks[0].name, "2 runs");
+  EXPECT_EQ(marks[1].name, "1 run");
+  EXPECT_EQ(marks[1].start, 2.5);
+  EXPECT_EQ(marks[1].end, 5.0);
   // Runs of one length: one span over them all.
-  const std::vector<PhaseSpan> one = run_count_spans(summarise_runs({shorter, shorter}));
+  const std::vector<RunCountSpan> one = run_count_spans(summarise_runs({shorter, shorter}));
   ASSERT_EQ(one.size(), 1u);
-  EXPECT_EQ(one[0].name, "2 runs");
-  EXPECT_EQ(one[0].end, 3.0);
+  EXPECT_EQ(one[0].runs, 2);
+  EXPECT_EQ(one[0].last_generation, 2);
+}
+
+// Logs written every 10 generations, and a run that begins later (a continuation): each span
+// ends on a generation the logs have, not on one before the next span's first.
+TEST(RunLog, RunCountSpansFollowGappedAndLaterRuns) {
+  const RunLog sparse = read_run_log(write_file("g.csv", "generation,best,mean\n0,1,1\n10,2,2\n20,3,3\n30,4,4\n"));
+  const RunLog early = read_run_log(write_file("e2.csv", "generation,best,mean\n0,1,1\n10,2,2\n"));
+  const RunLog later = read_run_log(write_file("k.csv", "generation,best,mean\n20,1,1\n30,2,2\n"));
+  const std::vector<RunCountSpan> spans = run_count_spans(summarise_runs({sparse, early, later}));
+  ASSERT_EQ(spans.size(), 1u);  // 0-10 by two runs, 20-30 by two others: the count stays 2
+  EXPECT_EQ(spans[0].runs, 2);
+  const std::vector<RunCountSpan> two = run_count_spans(summarise_runs({sparse, early}));
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].last_generation, 10);
+  EXPECT_EQ(two[1].first_generation, 20);
+  EXPECT_EQ(two[1].last_generation, 30);
+  EXPECT_EQ(two[1].runs, 1);
 }
 
 TEST(RunLog, BadFilesNameTheProblem) {
