@@ -31,9 +31,12 @@ const char* budget_kind(bool counts_work, bool only_positive_work, bool pooled) 
 
 std::string describe_rules(const TrialConfig& c, control::Topology topology) {
   char text[200];
-  std::snprintf(text, sizeof text, "%s %.0f %s", budget_kind(c.budget_counts_work, c.budget_counts_only_positive_work,
-                                                      c.budget_pools_motor_power),
-                c.torque_budget, c.budget_counts_work ? "J" : "N m s");
+  const char* kind = budget_kind(c.budget_counts_work, c.budget_counts_only_positive_work, c.budget_pools_motor_power);
+  // A search for the largest push walks without a budget: "no torque budget", not "inf N m s".
+  if (std::isfinite(c.torque_budget))
+    std::snprintf(text, sizeof text, "%s %.0f %s", kind, c.torque_budget, c.budget_counts_work ? "J" : "N m s");
+  else
+    std::snprintf(text, sizeof text, "no %s", kind);
   std::string s = text;
   if (c.limits_in_budget) s += ", joint limits in it";
   if (c.flight_tolerance > 0.0) {

@@ -2,6 +2,7 @@
 #include "trial/trial2d.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -196,6 +197,12 @@ TEST(Trial2D, WorkBudgetSpendsTheMotorsAbsoluteWork) {
   EXPECT_EQ(by_pooled.positive_work, by_positive.positive_work);  // Cmt's W⁺ stays SPEC §7's
   EXPECT_EQ(by_pooled.distance, by_positive.distance);
   EXPECT_NE(describe_rules(config, c.topology).find("pooled positive-work budget"), std::string::npos);
+  {
+    TrialConfig unbounded = config;
+    unbounded.torque_budget = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(describe_rules(unbounded, c.topology).rfind("no pooled positive-work budget", 0), 0u)
+        << describe_rules(unbounded, c.topology);
+  }
   EXPECT_NE(rules_options(config, c.topology).find("--positive-work-only --pooled-power --budget"), std::string::npos);
   // The limits in it add their positive powers: never a discount for the energy their stops absorb.
   config.limits_in_budget = true;
