@@ -7,11 +7,13 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPainter>
 #include <QRandomGenerator>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStyle>
+#include <QTimer>
 #include <QToolButton>
 #include <cmath>
 
@@ -28,6 +30,24 @@ QToolButton* make_button(QWidget* parent, QStyle::StandardPixmap icon, const QSt
   b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   b->setAutoRaise(true);
   return b;
+}
+
+// New terrain's icon: a rough ground profile under a light sky, as the scene draws terrain
+// (Qt's standard icons have none; its new-folder icon read as "make a folder").
+QIcon terrain_icon() {
+  QPixmap pixmap(32, 32);
+  pixmap.fill(Qt::transparent);
+  QPainter painter(&pixmap);
+  painter.setRenderHint(QPainter::Antialiasing);
+  QPolygonF ground;
+  ground << QPointF(1, 31);
+  const double heights[] = {20, 17, 19, 14, 16, 12, 15, 18, 16};
+  for (int i = 0; i < 9; ++i) ground << QPointF(1 + i * 30.0 / 8.0, heights[i]);
+  ground << QPointF(31, 31);
+  painter.setPen(QPen(QColor(110, 80, 45), 2.0));
+  painter.setBrush(QColor(176, 140, 96));
+  painter.drawPolygon(ground);
+  return QIcon(pixmap);
 }
 
 QFrame* separator(QWidget* parent) {
@@ -49,9 +69,7 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
                       tr("Advance 10 ms of simulated time (paused)"));
   reset_ = make_button(this, QStyle::SP_BrowserReload, tr("Reset"),
                        tr("Stand the walker up again on the same terrain"));
-  // As wide as its widest label, so that the bar does not shift when Pause turns to Run or
-  // Restart (a click aimed at a control beyond it would miss).
-  row->addWidget(run_);
+  row->addWidget(run_);  // as wide as its widest word: measure()
   row->addWidget(step_);
   row->addWidget(reset_);
   row->addWidget(separator(this));
@@ -95,6 +113,7 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   new_terrain_ =
       make_button(this, QStyle::SP_FileDialogNewFolder, tr("New terrain"),
                   tr("Generate the terrain of this seed and roughness and start again on it"));
+  new_terrain_->setIcon(terrain_icon());
   row->addWidget(new_terrain_);
   row->addWidget(separator(this));
   auto_restart_ = new QCheckBox(tr("Restart when a trial ends"), this);
@@ -147,13 +166,17 @@ void PlaybackBar::measure() {
     run_width_ = std::max(run_width_, run_->sizeHint().width());
   }
   run_->setText(shown);
+  // As wide as its widest word, so that the bar does not shift when Pause turns to Run or
+  // Restart (a click aimed at a control beyond it would miss).
   run_->setMinimumWidth(run_width_);
   layout()->invalidate();  // the children's new hints, before the bar is shown
   full_width_ = layout()->sizeHint().width();
   set_compact(true);
   layout()->invalidate();
   compact_minimum_ = layout()->minimumSize();
-  set_compact(was_compact);
+  // Shown, the bar decides anew on the width it has (a style may change the widths alone, with
+  // no resize to decide on); before, its first resize decides.
+  set_compact(isVisible() ? width() < full_width_ : was_compact);
   updateGeometry();
 }
 
@@ -179,17 +202,28 @@ void PlaybackBar::resizeEvent(QResizeEvent* event) {
 
 void PlaybackBar::changeEvent(QEvent* event) {
   QWidget::changeEvent(event);
-  if (event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange) measure();
+  // A new font or style reaches the children in no set order: measure once they all have it.
+  if ((event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange) && !remeasure_pending_) {
+    remeasure_pending_ = true;
+    QTimer::singleShot(0, this, [this] {
+      remeasure_pending_ = false;
+      measure();
+    });
+  }
 }
 
 void PlaybackBar::show_state(bool paused, std::uint64_t seed, double roughness, bool ended) {
   if (paused != paused_ || ended != ended_) {
     paused_ = paused;
     ended_ = ended;
-    run_->setIcon(style()->standardIcon(ended    ? QStyle::SP_BrowserReload
+    // Restart's icon is not Reset's (circular arrows): without its word, in the compact bar, the
+    // two buttons side by side looked alike.
+    run_->setIcon(style()->standardIcon(ended    ? QStyle::SP_MediaSkipBackward
                                         : paused ? QStyle::SP_MediaPlay
                                                  : QStyle::SP_MediaPause));
     run_->setText(ended ? tr("Restart") : paused ? tr("Run") : tr("Pause"));
+    run_->setToolTip(ended ? tr("The trial has ended: stand the walker up again and run (Space)")
+                           : tr("Run or pause the simulation (Space)"));
     // A trial that has ended and waits has no next step: Restart starts it again.
     step_->setEnabled(!ended);
     step_->setToolTip(ended ? tr("The trial has ended: Restart starts it again")

@@ -57,18 +57,18 @@ class PlaybackBar : public QWidget {
   void auto_restart_requested(bool enabled);
 
  private:
-  QToolButton* run_;
-  QToolButton* step_;
-  QToolButton* reset_;
-  QComboBox* speed_;
-  QSpinBox* seed_;
-  QToolButton* dice_;
-  QSlider* roughness_;
-  QLabel* roughness_label_;
+  QToolButton* run_ = nullptr;
+  QToolButton* step_ = nullptr;
+  QToolButton* reset_ = nullptr;
+  QComboBox* speed_ = nullptr;
+  QSpinBox* seed_ = nullptr;
+  QToolButton* dice_ = nullptr;
+  QSlider* roughness_ = nullptr;
+  QLabel* roughness_label_ = nullptr;
   double roughness_label_factor_ = 1.0;
   void show_roughness();
-  QToolButton* new_terrain_;
-  QCheckBox* auto_restart_;
+  QToolButton* new_terrain_ = nullptr;
+  QCheckBox* auto_restart_ = nullptr;
   bool paused_ = false;
   bool ended_ = false;
   std::uint64_t shown_seed_ = 1;
@@ -79,11 +79,12 @@ class PlaybackBar : public QWidget {
   /// Asks for a new terrain of the seed and roughness shown (a seed being typed taken as it is).
   void request_terrain();
 
-  QLabel* seed_label_;
+  QLabel* seed_label_ = nullptr;
   bool compact_ = false;
   int run_width_ = 0;           ///< the Run button's width with its widest word
   int full_width_ = 0;          ///< the whole bar's, with every word
   QSize compact_minimum_;       ///< the whole bar's, compact
+  bool remeasure_pending_ = false;
   void set_compact(bool compact);
   /// Measures both layouts (again after a change of font or style).
   void measure();

@@ -1,6 +1,7 @@
 #include "widgets/roughness_panel.hpp"
 
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -9,9 +10,11 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSaveFile>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QThread>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QtCharts/QChart>
 #include <QtCharts/QLineSeries>
@@ -78,7 +81,8 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
          "window's trial rules; a new curve"));
   cancel_ = new QPushButton(tr("Cancel"), this);
   cancel_->setEnabled(false);
-  clear_ = new QPushButton(tr("Clear curves"), this);
+  clear_ = new QPushButton(tr("Clear"), this);  // short: the buttons set the form's least width
+  clear_->setToolTip(tr("Remove every curve"));
   clear_->setEnabled(false);
   buttons->addWidget(sweep_);
   buttons->addWidget(cancel_);
@@ -93,10 +97,7 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   progress_->setRange(0, 1);
   progress_->setValue(0);
   left->addWidget(progress_);
-  status_ = new QLabel(
-      tr("Sweep the current controller over rougher and rougher terrain; each sweep adds a "
-         "curve, to compare a controller with its edits."),
-      this);
+  status_ = new QLabel(hint_text(), this);
   status_->setWordWrap(true);
   status_->setMinimumHeight(3 * status_->fontMetrics().lineSpacing());  // a wrapped line or three
   left->addWidget(status_);
@@ -128,11 +129,18 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   // 250 px a chart rather than chart_style's 280: side by side they fit a 1600 px window's
   // 912 px page.
   chart_minimum_ = QSize(250, falls_view_->minimumHeight());
-  for (QChartView* view : {falls_view_, cmt_view_}) view->setMinimumSize(chart_minimum_);
-  side_by_side_width_ = row->minimumSize().width();
-  set_charts_tabbed(true);
-  tabbed_minimum_ = row->minimumSize();
-  set_charts_tabbed(false);
+  for (QChartView* view : {falls_view_, cmt_view_}) {
+    view->setToolTip(view->chart()->title());
+    // The page asks for the height its form and a chart's least height need, not for a chart
+    // view's hint, which grows with the height it was last given (the page kept what it had
+    // borrowed once, and borrowed it again at every resize).
+    view->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
+  }
+  chart_tabs_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
+  connect(chart_tabs_, &QTabWidget::currentChanged, this, [this](int tab) {
+    if (charts_tabbed_ && tab >= 0) chart_tab_ = tab;
+  });
+  measure();
 
   set_settings(SweepSettings{});
   rescale();
@@ -150,21 +158,33 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
 
 void RoughnessPanel::set_charts_tabbed(bool tabbed) {
   charts_tabbed_ = tabbed;
-  // One chart at a time has the whole place: it may be a little narrower and lower (the tab bar).
-  for (QChartView* view : {falls_view_, cmt_view_})
-    view->setMinimumSize(tabbed ? QSize(chart_minimum_.width() * 4 / 5, chart_minimum_.height() * 5 / 6) : chart_minimum_);
+  // One chart at a time has the place: a little narrower, but taller, so that the page borrows
+  // the height its axes need from the scene (at 190 px a curve's legend turned every tick label
+  // into "..."); the tab names the chart, its tooltip has the title.
+  for (QChartView* view : {falls_view_, cmt_view_}) {
+    view->setMinimumSize(tabbed ? QSize(chart_minimum_.width() * 4 / 5, kTabbedChartHeight) : chart_minimum_);
+    view->chart()->setTitle(tabbed ? QString() : view->toolTip());
+  }
+  if (tabbed != (chart_tabs_->count() > 0)) move_charts(tabbed);
+  if (tabbed) {  // the tab widget's least height is its chart's and its bar's (its hint is ignored)
+    chart_tabs_->setMinimumHeight(0);
+    chart_tabs_->setMinimumHeight(chart_tabs_->minimumSizeHint().height());
+  }
+  row_->invalidate();
+}
+
+void RoughnessPanel::move_charts(bool tabbed) {
   if (tabbed) {
     row_->removeWidget(falls_view_);
     row_->removeWidget(cmt_view_);
     chart_tabs_->addTab(falls_view_, tr("Falls"));
     chart_tabs_->addTab(cmt_view_, tr("Cost of transport"));
-    // The page asks for the height its form and a chart's least height need, not for a chart
-    // view's hint, which grows with the height it was last given (the page borrowed 600 px).
-    chart_tabs_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Ignored);
-    chart_tabs_->setMinimumHeight(0);
-    chart_tabs_->setMinimumHeight(chart_tabs_->minimumSizeHint().height());
+    chart_tabs_->setTabToolTip(0, falls_view_->toolTip());
+    chart_tabs_->setTabToolTip(1, cmt_view_->toolTip());
+    chart_tabs_->setCurrentIndex(chart_tab_);  // the one chosen before they went side by side
     chart_tabs_->show();
   } else {
+    const QSignalBlocker keep(chart_tabs_);  // emptying the tabs is not the user choosing one
     while (chart_tabs_->count() > 0) chart_tabs_->removeTab(0);
     chart_tabs_->hide();
     row_->insertWidget(row_->indexOf(chart_tabs_), falls_view_, 1);
@@ -174,7 +194,22 @@ void RoughnessPanel::set_charts_tabbed(bool tabbed) {
       view->show();
     }
   }
+}
+
+void RoughnessPanel::measure() {
+  remeasure_pending_ = false;
+  set_charts_tabbed(false);
+  row_->invalidate();  // the children's new hints, before the panel is shown
+  side_by_side_width_ = row_->minimumSize().width();
+  set_charts_tabbed(true);
   row_->invalidate();
+  tabbed_minimum_ = row_->minimumSize();
+  set_charts_tabbed(isVisible() && width() < side_by_side_width_);
+  updateGeometry();
+}
+
+QSize RoughnessPanel::sizeHint() const {
+  return QWidget::sizeHint().expandedTo(QSize(0, row_->totalMinimumSize().height()));
 }
 
 QSize RoughnessPanel::minimumSizeHint() const {
@@ -188,6 +223,24 @@ void RoughnessPanel::resizeEvent(QResizeEvent* event) {
     set_charts_tabbed(tabbed);
     emit charts_tabbed_changed(tabbed);
   }
+}
+
+void RoughnessPanel::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  // A new font or style reaches the children in no set order: measure once they all have it.
+  if ((event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange) && !remeasure_pending_) {
+    remeasure_pending_ = true;
+    QTimer::singleShot(0, this, [this] {
+      const bool was = charts_tabbed_;
+      measure();
+      if (charts_tabbed_ != was) emit charts_tabbed_changed(charts_tabbed_);
+    });
+  }
+}
+
+QString RoughnessPanel::hint_text() const {
+  return tr("Sweep the current controller over rougher and rougher terrain; each sweep adds a "
+            "curve, to compare a controller with its edits.");
 }
 
 SweepSettings RoughnessPanel::settings() const {
@@ -216,7 +269,15 @@ void RoughnessPanel::set_three_d(bool three_d) {
   // A curve's roughness is the terrain's own (2D: SPEC §2.1's scale; 3D: r), so curves of the
   // other walker would share an axis with other units: they go, the one being swept too (its
   // remaining points are dropped; the window cancels its sweep).
+  const bool running = cancel_->isEnabled();  // its end, "sweep dropped", follows
+  const bool had_curves = !curves_.empty();
   clear_curves();
+  if (!running) {  // the last sweep's summary and full bar go with its curves
+    progress_->setValue(0);
+    status_->setText(!had_curves ? hint_text()
+                     : three_d   ? tr("The 2D walker's curves went: sweep the 3D walker over terrain scale r.")
+                                 : tr("The 3D walker's curves went: sweep the 2D walker over roughness."));
+  }
   const QString title = three_d ? tr("terrain scale r") : tr("roughness");
   falls_x_->setTitleText(title);
   cmt_x_->setTitleText(title);
@@ -365,3 +426,4 @@ void RoughnessPanel::rescale() {
 }
 
 }  // namespace walklab::widgets
+

@@ -71,6 +71,9 @@ class RoughnessPanel : public QWidget {
   QChartView* cmt_view() const { return cmt_view_; }
   QTabWidget* chart_tabs() const { return chart_tabs_; }
   QSize minimumSizeHint() const override;
+  /// At least the least height (the charts' hints are ignored: see the constructor), so that the
+  /// page borrows what a chart needs.
+  QSize sizeHint() const override;
 
  public slots:
   /// A sweep of the controller called `label` has begun under `rules` (in words): a new curve,
@@ -101,9 +104,6 @@ class RoughnessPanel : public QWidget {
   void set_running(bool running);
   void remove_last_curve();
 
- protected:
-  void resizeEvent(QResizeEvent* event) override;
-
   QDoubleSpinBox* max_roughness_;
   QSpinBox* points_;
   QSpinBox* trials_;
@@ -127,11 +127,22 @@ class RoughnessPanel : public QWidget {
   bool charts_tabbed_ = false;
   int side_by_side_width_ = 0;  ///< the panel's least width with the charts side by side
   QSize tabbed_minimum_;
-  QSize chart_minimum_;  ///< a chart's, side by side; in tabs a little less
+  QSize chart_minimum_;  ///< a chart's, side by side; in tabs a little narrower, kTabbedChartHeight tall
+  static constexpr int kTabbedChartHeight = 230;
+  QString hint_text() const;  ///< what the status says before any sweep
   void set_charts_tabbed(bool tabbed);
+  void move_charts(bool tabbed);  ///< the two views into the tabs, or back into the row
+  /// Measures both layouts (again after a change of font or style), then decides.
+  void measure();
+  bool remeasure_pending_ = false;
+  int chart_tab_ = 0;  ///< the chart chosen in tabs, kept while they are side by side
   std::vector<Curve> curves_;
   bool three_d_ = false;
   bool sweeping_ = false;  ///< the last curve is the running sweep's, and takes its points
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+  void changeEvent(QEvent* event) override;
 };
 
 }  // namespace walklab::widgets

@@ -2,6 +2,7 @@
 
 #include <QHBoxLayout>
 #include <QListWidget>
+#include <QPainter>
 #include <QRegularExpression>
 #include <QSignalBlocker>
 #include <QtCharts/QChart>
@@ -88,6 +89,21 @@ QColor part_colour(TelemetryPlot::Part part) {
       return {200, 40, 170};
   }
   return {127, 127, 127};
+}
+}  // namespace
+
+namespace {
+// A short stroke in a channel's pen, before its name in the list: the list is the legend too,
+// where the chart's has no room for every name.
+QIcon pen_icon(QPen pen) {
+  QPixmap pixmap(28, 12);
+  pixmap.fill(Qt::transparent);
+  QPainter painter(&pixmap);
+  painter.setRenderHint(QPainter::Antialiasing);
+  pen.setWidthF(2.5);
+  painter.setPen(pen);
+  painter.drawLine(QPointF(1, 6), QPointF(27, 6));
+  return QIcon(pixmap);
 }
 }  // namespace
 
@@ -304,10 +320,11 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
   row->setContentsMargins(4, 4, 4, 4);
   list_ = new QListWidget(this);
   list_->setMaximumWidth(190);
-  // A long name ("right ankle pitch torque [N m]") ends in dots, its whole name in its tooltip,
-  // rather than the list scrolling sideways under its last rows.
+  // A long name ("hip adduction torque [N m]") loses its middle, keeping its unit, and has its
+  // whole name in its tooltip, rather than the list scrolling sideways under its last rows.
   list_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   list_->setTextElideMode(Qt::ElideMiddle);
+  list_->setIconSize(QSize(28, 12));
   list_->setToolTip(tr("Tick what to plot"));
   chart_ = new QChart;
   chart_->setMargins(QMargins(2, 2, 2, 2));
@@ -367,6 +384,7 @@ void TelemetryPlot::build_channels() {
       const QSignalBlocker quiet(list_);
       item->setCheckState(Qt::Unchecked);
     }
+    item->setIcon(pen_icon(channel_pen(all[c])));
     auto* series = new QLineSeries(chart_);
     series->setPen(channel_pen(all[c]));
     series_.push_back(series);
@@ -401,15 +419,27 @@ void TelemetryPlot::label_channel(int c) {
     list_->item(c)->setToolTip(text);
   }
   QString legend = legend_units_ ? text : shown.name;
-  if (short_legend_) {
-    legend.replace(QRegularExpression(QStringLiteral("\\bright\\b")), QStringLiteral("R"));
-    legend.replace(QRegularExpression(QStringLiteral("\\bleft\\b")), QStringLiteral("L"));
+  if (short_legend_) {  // the leg a name begins with, not a direction within it ("(left +)")
+    static const QRegularExpression right(QStringLiteral("^right\\b")), left(QStringLiteral("^left\\b"));
+    legend.replace(right, QStringLiteral("R"));
+    legend.replace(left, QStringLiteral("L"));
   }
   series_[static_cast<std::size_t>(c)]->setName(legend);
 }
 
+void TelemetryPlot::fit_legend() {
+  // The legend stands beside the plot, a line a channel: where the shown channels' lines do not
+  // fit the chart's height, it goes (the list's strokes say which line is which) rather than
+  // showing some names and cutting the rest.
+  const int line = QFontMetrics(chart_->legend()->font()).height() + 6;
+  const int lines = static_cast<int>(shown_channels().size());
+  const bool fits = lines * line <= view_->height() - 24;
+  if (chart_->legend()->isVisible() != fits) chart_->legend()->setVisible(fits);
+}
+
 void TelemetryPlot::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
+  fit_legend();
   const int chart_width = width() - list_->width();
   if (const bool short_legend = chart_width < kShortLegendWidth; short_legend != short_legend_) {
     short_legend_ = short_legend;
@@ -477,6 +507,7 @@ std::vector<int> TelemetryPlot::shown_channels() const {
 }
 
 QString TelemetryPlot::legend_name(int channel) const { return series_[static_cast<std::size_t>(channel)]->name(); }
+bool TelemetryPlot::legend_shown() const { return chart_->legend()->isVisible(); }
 
 int TelemetryPlot::point_count(int channel) const {
   return static_cast<int>(series_[channel]->count());
@@ -552,8 +583,10 @@ void TelemetryPlot::redraw() {
     const QString unit = as_shown(all[static_cast<std::size_t>(c)], budget_in_joules_ && !three_d_).unit;
     if (!unit.isEmpty() && !units.contains(unit)) units << unit;  // the stance leg's 0/1 has none
   }
+  fit_legend();
   y_->setTitleText(units.size() == 1  ? QStringLiteral("[%1]").arg(units.front())
-                   : units.size() > 1 ? tr("mixed units: see the legend")
+                   : units.size() > 1 ? (chart_->legend()->isVisible() ? tr("mixed units: see the legend")
+                                                                       : tr("mixed units: see the list"))
                                       : QString());
   if (const bool with_units = units.size() > 1; with_units != legend_units_) {
     legend_units_ = with_units;

@@ -100,8 +100,10 @@ class TelemetryPlot : public QWidget {
   bool budget_in_joules() const { return budget_in_joules_; }
   /// Simulated seconds shown [s].
   void set_window(double seconds) { window_ = seconds; }
-  /// The list of channels, ticked where shown (tests).
+  /// The list of channels, ticked where shown, each after a stroke of its line's pen (tests).
   const QListWidget& channel_list() const { return *list_; }
+  /// Whether the chart's legend shows: only where every shown channel's name fits beside it.
+  bool legend_shown() const;
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
@@ -123,6 +125,7 @@ class TelemetryPlot : public QWidget {
   bool three_d_ = false;
   bool budget_in_joules_ = false;
   void label_channel(int channel);  ///< the list's and the legend's name of a channel
+  void fit_legend();
   /// The legend gives each channel's unit only while the shown channels have several (else the
   /// value axis names the one they share, and the names stay short enough to read whole).
   bool legend_units_ = true;

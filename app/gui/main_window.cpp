@@ -238,8 +238,11 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
                         "into the walking ones over its first t_init seconds"));
   weights_layout->addWidget(walk_weights);
   weights_layout->addWidget(init_weights);
-  weights_layout->addStretch(1);
+  // Beside the radio buttons, not at the row's right end: where the matrix is wider than the
+  // panel (a 1024 px screen) the end of the row is off to the right with the matrix's last columns.
+  weights_layout->addSpacing(12);
   weights_layout->addWidget(t_init);
+  weights_layout->addStretch(1);
   connect(init_weights, &QRadioButton::toggled, matrix_, &widgets::ConnectionMatrix::show_initiation);
   const auto show_t_init = [this, t_init, walk_weights, init_weights] {
     // The 3D walker starts from a fixed mid-swing state (paper §2.6): no gait initiation, so
@@ -310,6 +313,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   split_->setStretchFactor(1, 2);
   split_->setChildrenCollapsible(false);
   split_->installEventFilter(this);  // resizeEvent's width before a resize
+  connect(split_, &QSplitter::splitterMoved, this, [this] { side_before_narrowing_ = 0; });  // the user's split stays
   setCentralWidget(split_);
 
   playback_ = new widgets::PlaybackBar(this);
@@ -1596,9 +1600,23 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
   // width to give. Give the side what it lost back from the scene, up to the matrix's whole
   // width (a side dragged narrower stays so) and down to what the scene keeps when the window
   // is laid out (600 px; 480 for the 3D walker's wider matrix, as set_2d_tools_enabled does).
-  if (!split_ || e->size().width() >= e->oldSize().width() || e->oldSize().width() <= 0) return;
+  if (!split_ || e->oldSize().width() <= 0 || e->size().width() == e->oldSize().width()) return;
   const QList<int> sizes = split_->sizes();
-  if (sizes.size() != 2 || side_width_before_resize_ <= 0) return;
+  if (sizes.size() != 2) return;
+  if (e->size().width() > e->oldSize().width()) {
+    // Made wider again, the splitter would share the new width 3 : 2 too, and the side would
+    // keep what it was given when narrower: the same size would not give the same layout. The
+    // side goes back to no more than it had before the window was made narrower.
+    if (side_before_narrowing_ > 0 && sizes[1] > side_before_narrowing_)
+      split_->setSizes({sizes[0] + sizes[1] - side_before_narrowing_, side_before_narrowing_});
+    if (e->size().width() >= width_before_narrowing_) side_before_narrowing_ = 0;
+    return;
+  }
+  if (side_width_before_resize_ <= 0) return;
+  if (side_before_narrowing_ == 0) {
+    side_before_narrowing_ = side_width_before_resize_;
+    width_before_narrowing_ = e->oldSize().width();
+  }
   const int need = matrix_->minimumSizeHint().width() + kSidePanelMargins;
   const int scene_keeps = is_3d() ? 480 : 600;
   const int give = std::min({side_width_before_resize_ - sizes[1], need - sizes[1], sizes[0] - scene_keeps});
@@ -1774,6 +1792,7 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
     split_->setSizes(split_sizes_2d_);
     split_sizes_2d_.clear();
   }
+  side_before_narrowing_ = 0;  // the other walker's layout is the one to keep
   // Step to step measures the 2D walker's strikes (analysis::TransitionTracker): 2D only.
   const int steps_tab = bottom_tabs_->indexOf(step_chart_);
   bottom_tabs_->setTabEnabled(steps_tab, enabled);

@@ -302,6 +302,10 @@ class MainWindow : public QMainWindow {
   QSplitter* split_ = nullptr;  ///< the scene and bottom tabs | the side tabs
   QSplitter* scene_split_ = nullptr;  ///< the scene over the bottom tabs (kept between sessions)
   int side_width_before_resize_ = 0;  ///< the side tabs' width as the splitter's last resize began
+  /// The side tabs' width and the window's before the window was made narrower (0: it was not,
+  /// or the split has been dragged since): made wider again, the window gets that split back.
+  int side_before_narrowing_ = 0;
+  int width_before_narrowing_ = 0;
   /// The split before fit_bottom_page() borrowed height for a tall page, given back when the
   /// page is left (and kept in the settings) unless the user has moved the handle since.
   QList<int> scene_split_before_fit_;

@@ -386,11 +386,11 @@ void HistoryFilesTest::save_then_open_round_trip() {
   QVERIFY(w->message_bar()->text().contains(QStringLiteral("x.json")));
 }
 
-// No two channels of a walker are drawn alike, a leg's pair differs only in its pen (left
-// dashed), and a joint's torque is its angle's hue, darker.
 // At 1280 px the 3D walker's telemetry cut its legend's names ("right knee a...") and its list
-// scrolled sideways under its last rows. Narrow, the legend writes R and L; the list keeps
-// every word, a long name ending in dots with the whole of it in its tooltip.
+// scrolled sideways under its last rows; nine channels ticked showed six names and half of
+// another. Narrow, the legend writes R and L; the list keeps every word (a long name loses its
+// middle, the whole of it in its tooltip), a stroke of each line's pen before it; where the
+// shown names do not fit the chart's height, the legend goes and the list is the legend.
 void HistoryFilesTest::a_narrow_telemetry_shortens_its_legend_not_its_list() {
   widgets::TelemetryPlot plot;
   plot.set_three_d(true);
@@ -407,9 +407,21 @@ void HistoryFilesTest::a_narrow_telemetry_shortens_its_legend_not_its_list() {
   const QListWidgetItem* knee = plot.channel_list().item(right_knee);
   QCOMPARE(knee->text(), QStringLiteral("right knee angle [rad]"));  // the list keeps the words
   QCOMPARE(knee->toolTip(), knee->text());
-  plot.resize(1200, 300);
+  QVERIFY(!knee->icon().isNull());
+  QVERIFY(plot.legend_shown());  // the default five fit
+  for (int c = 0; c < plot.channel_list().count(); ++c) plot.set_channel_shown(c, true);  // angles, torques, ...
+  plot.redraw();
+  QVERIFY(!plot.legend_shown());
+  QVERIFY2(plot.value_axis().titleText().contains(QStringLiteral("list")), qPrintable(plot.value_axis().titleText()));
+  for (int c = 0; c < plot.channel_list().count(); ++c) plot.set_channel_shown(c, c == right_knee);
+  plot.resize(1200, 600);
+  plot.redraw();
   QTRY_COMPARE(plot.legend_name(right_knee), QStringLiteral("right knee angle"));
+  QTRY_VERIFY(plot.legend_shown());
 }
+
+// No two channels of a walker are drawn alike, a leg's pair differs only in its pen (left
+// dashed), and a joint's torque is its angle's hue, darker.
 
 void HistoryFilesTest::telemetry_channels_are_told_apart() {
   using widgets::TelemetryPlot;

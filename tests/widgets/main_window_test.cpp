@@ -15,6 +15,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
+#include <QLayout>
 #include <QListWidget>
 #include <QStatusBar>
 #include <QLineEdit>
@@ -454,6 +455,9 @@ void MainWindowTest::ended_trial_offers_a_restart() {
   QTRY_VERIFY_WITH_TIMEOUT(w.simulation().snapshot()->result.end != trial::TrialEnd::kRunning, 20000);
   w.refresh();
   QCOMPARE(run->text(), QStringLiteral("Restart"));
+  // Told from Reset beside it without its word (the compact bar), and its tooltip says so.
+  QVERIFY(run->icon().pixmap(16).toImage() != w.playback()->reset_button()->icon().pixmap(16).toImage());
+  QVERIFY2(run->toolTip().contains(QStringLiteral("ended")), qPrintable(run->toolTip()));
   // The status bar says it has ended, not that it runs at the speed it ran at.
   const auto speed_said = [&w] {
     QString said;
@@ -1251,17 +1255,30 @@ void MainWindowTest::window_fits_a_small_screen() {
   w->resize(screen);
   QTRY_VERIFY(w->width() <= screen.width() && w->height() <= screen.height());
   widgets::PlaybackBar* bar = w->playback();
-  QTRY_VERIFY(bar->compact());
-  QCOMPARE(bar->run_button()->toolButtonStyle(), Qt::ToolButtonIconOnly);
-  QVERIFY(!bar->run_button()->toolTip().isEmpty());
-  const QRect shown = bar->rect().intersected(bar->visibleRegion().boundingRect());
-  for (QWidget* control : bar->findChildren<QWidget*>(Qt::FindDirectChildrenOnly)) {
-    if (!control->isVisible()) continue;
-    QVERIFY2(shown.contains(control->geometry()),
-             qPrintable(QStringLiteral("%1 at %2..%3 of %4 px shown")
-                            .arg(control->metaObject()->className())
-                            .arg(control->geometry().left()).arg(control->geometry().right()).arg(shown.width())));
-  }
+  // Laid out (the compact layout's own pass too), every control of the bar has its least width
+  // and lies inside it: at this screen's width and at the narrowest the window allows.
+  const auto whole_bar = [&](int width) {
+    w->resize(width, screen.height());
+    QTRY_VERIFY(w->width() <= width);
+    QTest::qWait(50);
+    QCoreApplication::processEvents();
+    QVERIFY(bar->compact());
+    QCOMPARE(bar->run_button()->toolButtonStyle(), Qt::ToolButtonIconOnly);
+    QVERIFY(!bar->run_button()->toolTip().isEmpty());
+    QVERIFY2(bar->width() >= bar->layout()->minimumSize().width(),
+             qPrintable(QStringLiteral("the bar has %1 px of the %2 it needs").arg(bar->width()).arg(bar->layout()->minimumSize().width())));
+    for (QWidget* control : bar->findChildren<QWidget*>(Qt::FindDirectChildrenOnly)) {
+      if (!control->isVisible()) continue;
+      QVERIFY2(bar->rect().contains(control->geometry()) && control->width() >= control->minimumSizeHint().width(),
+               qPrintable(QStringLiteral("%1 at %2..%3 (%4 px of %5) in a bar of %6 px, window %7 px")
+                              .arg(control->metaObject()->className())
+                              .arg(control->geometry().left()).arg(control->geometry().right())
+                              .arg(control->width()).arg(control->minimumSizeHint().width())
+                              .arg(bar->width()).arg(w->width())));
+    }
+  };
+  whole_bar(screen.width());
+  whole_bar(w->minimumSizeHint().width());
   w->resize(1580, 960);
   QTRY_VERIFY(!bar->compact());
   QCOMPARE(bar->run_button()->toolButtonStyle(), Qt::ToolButtonTextBesideIcon);
@@ -1285,6 +1302,12 @@ void MainWindowTest::a_narrower_window_keeps_the_matrix_whole() {
            qPrintable(QStringLiteral("side %1 px, the matrix needs %2").arg(w->side_tabs()->width()).arg(need)));
   QVERIFY(w->side_tabs()->width() <= side_before);  // given back what it lost, no more
   QVERIFY(w->scene_stack()->width() >= 600);
+  // Wider again: the same layout as before (the side kept 145 px more, the scene lost them).
+  w->resize(1580, 960);
+  QTRY_COMPARE(w->width(), 1580);
+  QCoreApplication::processEvents();
+  QVERIFY2(std::abs(w->side_tabs()->width() - side_before) <= 2,
+           qPrintable(QStringLiteral("side %1 px, before %2").arg(w->side_tabs()->width()).arg(side_before)));
 }
 
 // Under 1400 px the status bar leaves out the time, distance and budget (the overlay has them),

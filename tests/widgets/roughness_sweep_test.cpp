@@ -219,6 +219,9 @@ void RoughnessSweepTest::changing_walker_drops_the_sweep() {
   QVERIFY(sweep_stopped(*w));
   QCOMPARE(panel->curve_count(), 0);
   QVERIFY2(panel->status().contains(QStringLiteral("dropped")), qPrintable(panel->status()));
+  // Back to a 2D walker with no sweep going: the last words about the other walker's sweep go.
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/default.json"))));
+  QVERIFY2(panel->status().startsWith(QStringLiteral("Sweep the current controller")), qPrintable(panel->status()));
 }
 
 void RoughnessSweepTest::three_d_sweeps_walk_appendix_a_scale() {
