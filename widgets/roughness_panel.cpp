@@ -21,6 +21,7 @@
 #include <QtCharts/QValueAxis>
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "widgets/chart_style.hpp"
 #include "widgets/form_fields.hpp"
@@ -162,10 +163,11 @@ void RoughnessPanel::set_charts_tabbed(bool tabbed) {
   // the height its axes need from the scene (at 190 px a curve's legend turned every tick label
   // into "..."); the tab names the chart, its tooltip has the title.
   for (QChartView* view : {falls_view_, cmt_view_}) {
-    view->setMinimumSize(tabbed ? QSize(chart_minimum_.width() * 4 / 5, kTabbedChartHeight) : chart_minimum_);
+    view->setMinimumSize(tabbed ? QSize(chart_minimum_.width() * 7 / 10, kTabbedChartHeight) : chart_minimum_);
     view->chart()->setTitle(tabbed ? QString() : view->toolTip());
   }
   if (tabbed != (chart_tabs_->count() > 0)) move_charts(tabbed);
+  if (falls_x_) rescale();  // the ticks a chart has room for (not while the constructor builds it)
   if (tabbed) {  // the tab widget's least height is its chart's and its bar's (its hint is ignored)
     chart_tabs_->setMinimumHeight(0);
     chart_tabs_->setMinimumHeight(chart_tabs_->minimumSizeHint().height());
@@ -174,6 +176,7 @@ void RoughnessPanel::set_charts_tabbed(bool tabbed) {
 }
 
 void RoughnessPanel::move_charts(bool tabbed) {
+  const QSignalBlocker keep(chart_tabs_);  // filling or emptying the tabs is not the user choosing one
   if (tabbed) {
     row_->removeWidget(falls_view_);
     row_->removeWidget(cmt_view_);
@@ -184,7 +187,6 @@ void RoughnessPanel::move_charts(bool tabbed) {
     chart_tabs_->setCurrentIndex(chart_tab_);  // the one chosen before they went side by side
     chart_tabs_->show();
   } else {
-    const QSignalBlocker keep(chart_tabs_);  // emptying the tabs is not the user choosing one
     while (chart_tabs_->count() > 0) chart_tabs_->removeTab(0);
     chart_tabs_->hide();
     row_->insertWidget(row_->indexOf(chart_tabs_), falls_view_, 1);
@@ -420,7 +422,13 @@ void RoughnessPanel::rescale() {
     for (const QPointF& p : c.cmt->points()) cmt_max = std::max(cmt_max, p.y());
   }
   if (x_max <= 0.0) x_max = 1.0;  // no curve yet, or a sweep of flat ground only
-  for (QValueAxis* x : {falls_x_, cmt_x_}) set_nice_range(*x, x_max);
+  for (QValueAxis* x : {falls_x_, cmt_x_}) {
+    set_nice_range(*x, x_max);
+    // In tabs a chart has some 200 px: four intervals or more become half as many (the axis
+    // still ends on a tick), or "0.25" and "0.75" read "0...." there.
+    const long intervals = std::lround(x->max() / x->tickInterval());
+    if (charts_tabbed_ && intervals >= 4 && intervals % 2 == 0) x->setTickInterval(2.0 * x->tickInterval());
+  }
   falls_y_->setRange(-3.0, 103.0);  // a curve at 0 % or 100 % clear of the axis line
   set_nice_range(*cmt_y_, 1.05 * cmt_max);
 }

@@ -118,10 +118,10 @@ class RoughnessPanel : public QWidget {
   QLabel* status_;
   QChartView* falls_view_;
   QChartView* cmt_view_;
-  QValueAxis* falls_x_;
-  QValueAxis* falls_y_;
-  QValueAxis* cmt_x_;
-  QValueAxis* cmt_y_;
+  QValueAxis* falls_x_ = nullptr;
+  QValueAxis* falls_y_ = nullptr;
+  QValueAxis* cmt_x_ = nullptr;
+  QValueAxis* cmt_y_ = nullptr;
   QHBoxLayout* row_;
   QTabWidget* chart_tabs_;
   bool charts_tabbed_ = false;

@@ -54,11 +54,13 @@ void RoughnessRunner::work(control::Controller controller, std::vector<double> r
                                           [](const auto& a, const auto& b) {
                                             return a.summary.fall_percent < b.summary.fall_percent;
                                           });
-      message = tr("swept %1 roughness values, %2 terrains each: ")
+      // The 3D walker's terrain is Appendix A's scale r, the 2D walker's SPEC §2.1's roughness.
+      const bool three_d = controller.model == "3d";
+      message = (three_d ? tr("swept %1 terrain scales, %2 terrains each: ") : tr("swept %1 roughness values, %2 terrains each: "))
                     .arg(curve.points.size())
                     .arg(spec.trials) +
                 (worst->summary.falls == 0 ? tr("no falls")
-                                           : tr("most falls %1 % at roughness %2")
+                                           : (three_d ? tr("most falls %1 % at r = %2") : tr("most falls %1 % at roughness %2"))
                                                  .arg(worst->summary.fall_percent, 0, 'f', 1)
                                                  .arg(worst->roughness));
     } else {

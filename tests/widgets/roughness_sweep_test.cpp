@@ -238,10 +238,13 @@ void RoughnessSweepTest::three_d_sweeps_walk_appendix_a_scale() {
   const QList<QPointF> falls = panel->fall_points(0);
   QCOMPARE(falls.size(), 2);
   QCOMPARE(falls[1].x(), 0.01);  // 1 on the playback bar's scale: the tournament's r (Appendix A)
-  // Back to the 2D walker: the 3D curve, in r, does not share the 2D axis.
+  QVERIFY2(panel->status().startsWith(QStringLiteral("swept 2 terrain scales")), qPrintable(panel->status()));
+  // Back to the 2D walker, with the 3D sweep's summary gone: the 3D curve, in r, does not share
+  // the 2D axis.
   QVERIFY(w->open_controller(QString::fromStdString(test_walker_path())));
   QVERIFY(!w->is_3d());
   QCOMPARE(panel->curve_count(), 0);
+  QVERIFY2(panel->status().contains(QStringLiteral("3D walker's curves went")), qPrintable(panel->status()));
 }
 
 // At 1280 x 720 the falls and Cmt charts side by side needed 920 px of a 630 px page: the Cmt
@@ -259,6 +262,11 @@ void RoughnessSweepTest::both_charts_show_at_1280x720() {
   pages->setCurrentIndex(pages->count() - 1);
   QTRY_VERIFY(panel->charts_tabbed());
   QCOMPARE(panel->chart_tabs()->count(), 2);
+  // Half the ticks on a chart of some 200 px: 0, 0.5, 1 ("0.25" read "0....").
+  auto* x = qobject_cast<QValueAxis*>(panel->falls_view()->chart()->axes(Qt::Horizontal).value(0));
+  QVERIFY(x);
+  QCOMPARE(x->max(), 1.0);
+  QCOMPARE(x->tickInterval(), 0.5);
   const auto whole = [&](QChartView* chart) {
     const QRect in_viewport(chart->mapTo(area->viewport(), QPoint(0, 0)), chart->size());
     return chart->isVisible() && area->viewport()->rect().contains(in_viewport);
@@ -273,10 +281,15 @@ void RoughnessSweepTest::both_charts_show_at_1280x720() {
                                 .arg(chart->mapTo(area->viewport(), QPoint(0, 0)).y())
                                 .arg(area->viewport()->width()).arg(area->viewport()->height())));
   }
+  panel->chart_tabs()->setCurrentIndex(1);  // kept through a spell side by side
   w->resize(1600, 1000);
   QTRY_VERIFY2(!panel->charts_tabbed(), qPrintable(QStringLiteral("panel %1 px, minimum %2").arg(panel->width()).arg(panel->minimumSizeHint().width())));
   QTRY_VERIFY(whole(panel->falls_view()) && whole(panel->cmt_view()));
   QVERIFY(!panel->chart_tabs()->isVisible());
+  QCOMPARE(x->tickInterval(), 0.25);
+  w->resize(1280, 720);
+  QTRY_VERIFY(panel->charts_tabbed());
+  QCOMPARE(panel->chart_tabs()->currentIndex(), 1);
 }
 
 }  // namespace walklab::test
