@@ -130,7 +130,9 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   connect(cancel_, &QPushButton::clicked, this, &PushPanel::cancel_requested);
   list_ = new QListWidget(this);
   list_->setToolTip(tr("Kept pushes: double click one to apply it"));
-  list_->setMaximumHeight(220);
+  // Six rows, then it scrolls: at 1280x720 an empty list of 190 px pushed the answer of Find the
+  // largest push below the panel's edge.
+  list_->setMaximumHeight(6 * (list_->fontMetrics().lineSpacing() + 2) + 2 * list_->frameWidth());
   column->addWidget(new QLabel(tr("Kept pushes (Keep adds the push above)"), this));
   column->addWidget(list_);
   auto* file_row = new QHBoxLayout;
