@@ -64,8 +64,16 @@ MotorCostTable::MotorCostTable(QWidget* parent) : QWidget(parent) {
   layout->addStretch(1);  // spare height under the lines, not as empty rows in the table
 }
 
+void MotorCostTable::show_line(QLabel* line, bool shown) {
+  if (line->isHidden() != shown) return;  // as it was
+  line->setVisible(shown);
+  // Only a line that comes: one that goes at a restart leaves the page its height, so that the
+  // split does not move twice a trial.
+  if (shown) emit lines_changed();
+}
+
 void MotorCostTable::show_transitions(const analysis::TransitionSummary& t) {
-  transitions_->setVisible(t.steps > 0);
+  show_line(transitions_, t.steps > 0);
   if (t.steps == 0) return;
   constexpr double kDegrees = 180.0 / 3.14159265358979323846;
   transitions_->setText(tr("%1 · stance ankle W⁺ %2 J before the strike, %3 J after · ground %4 J in double support · "
@@ -140,7 +148,7 @@ void MotorCostTable::show_result(const trial::TrialResult& r) {
                                      : tr("nothing walked yet"));
 
   const trial::WorkDestination w = trial::where_work_went(r);
-  work_destination_->setVisible(w.positive > 0.0);
+  show_line(work_destination_, w.positive > 0.0);
   if (w.positive <= 0.0) return;
   const auto percent = [&w](double joules) { return QString::number(100.0 * joules / w.positive, 'f', 0); };
   // The 3D walker's trial measures its contact spheres elsewhere: its ground stays in the rest.

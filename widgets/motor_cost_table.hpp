@@ -37,7 +37,13 @@ class MotorCostTable : public QWidget {
   int rows() const;
   QString summary() const;
 
+ signals:
+  /// A line under the table came (the first steps show the transitions and where the work
+  /// went): the page is taller, and a page that borrowed height borrows anew.
+  void lines_changed();
+
  private:
+  void show_line(QLabel* line, bool shown);
   QTableWidget* table_;
   QLabel* summary_;
   QLabel* transitions_;

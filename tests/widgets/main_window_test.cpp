@@ -1062,6 +1062,29 @@ void MainWindowTest::cost_tab_shows_where_the_budget_goes() {
   QVERIFY2(costs->transitions_text().isEmpty(), qPrintable(costs->transitions_text()));
 }
 
+// At 1280 x 720 the Cost by motor page borrowed its height while its lines under the table were
+// hidden (no step yet), and then "Where W⁺ went" sat below the pane, behind a scroll bar. A line
+// that comes makes the page borrow again.
+void MainWindowTest::the_cost_page_borrows_for_its_lines_at_1280x720() {
+  auto w = make_window();
+  w->resize(1280, 720);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QTRY_COMPARE(w->width(), 1280);
+  widgets::MotorCostTable* costs = w->motor_costs();
+  reset_and_step(*w, 1);
+  w->refresh();
+  QVERIFY(w->show_tab(costs));
+  auto* area = qobject_cast<QScrollArea*>(w->bottom_tabs()->currentWidget());
+  QVERIFY(area);
+  apply(*w, gui::cmd::Step{20000});  // 4 s: steps, and where their work went
+  w->refresh();
+  QVERIFY(!costs->work_destination_text().isEmpty());
+  QTRY_VERIFY2(!area->verticalScrollBar()->isVisible(),
+               qPrintable(QStringLiteral("the page %1 px in a %2 px viewport")
+                              .arg(costs->height()).arg(area->viewport()->height())));
+}
+
 // The Step to step tab plots each whole step of the live trial: the snapshot's steps, numbered
 // from the trial's first; each strike loses energy in the ground, and the simplest walker's
 // strike costs more than its pre-emptive push-off (4 cos⁴α > 1). A reset empties the chart.

@@ -27,6 +27,7 @@ class MainWindowTest : public QObject {
   void bad_file_changes_nothing();
   void divergence_pauses_and_says_so();
   void cost_tab_shows_where_the_budget_goes();
+  void the_cost_page_borrows_for_its_lines_at_1280x720();
   void step_chart_plots_each_heel_strike();
   void step_chart_numbers_the_newest_steps();
   void trial_rules_set_the_budget_and_the_falls();
