@@ -524,6 +524,10 @@ void MainWindow::build_status_bar() {
   statusBar()->addPermanentWidget(status_ghost_);
   statusBar()->addPermanentWidget(status_time_);
   statusBar()->addPermanentWidget(status_speed_);
+  // A message longer than the room the fields on the right leave is cut off there: pointing at
+  // it shows the whole of it (an opened file's note, where a video went).
+  connect(statusBar(), &QStatusBar::messageChanged, this,
+          [this](const QString& message) { statusBar()->setToolTip(message); });
 }
 
 void MainWindow::wire() {

@@ -1347,6 +1347,10 @@ void MainWindowTest::the_status_bar_leaves_room_and_says_a_restart_is_coming() {
   QTRY_VERIFY(!time->isVisible());
   QTRY_VERIFY_WITH_TIMEOUT(speed->text().contains(QStringLiteral("the trial has ended: restarting")), 20000);
   QVERIFY2(!speed->text().contains(QStringLiteral("running")), qPrintable(speed->text()));
+  // A message cut off by the fields on the right is whole in the bar's tooltip.
+  const QString long_message = QStringLiteral("opened x.json: ") + QString(300, QLatin1Char('a'));
+  w.statusBar()->showMessage(long_message);
+  QCOMPARE(w.statusBar()->toolTip(), long_message);
   w.resize(1580, 960);
   QTRY_VERIFY(time->isVisible());
 }
