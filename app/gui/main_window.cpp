@@ -202,6 +202,10 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   left->setStretchFactor(0, 3);
   left->setStretchFactor(1, 2);
   left->setChildrenCollapsible(false);
+  // The handle under the History row was a few dotted pixels that a walkthrough could not find:
+  // a little wider, and it says what it does.
+  left->setHandleWidth(8);
+  left->handle(1)->setToolTip(tr("Drag to share the height between the scene and the tabs under it"));
   connect(bottom_tabs_, &QTabWidget::currentChanged, this, &MainWindow::fit_bottom_page);
   // A drag of the handle makes the split the user's, as it is.
   connect(left, &QSplitter::splitterMoved, this, [this] { scene_split_borrowed_ = false; });
