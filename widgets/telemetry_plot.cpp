@@ -96,13 +96,15 @@ namespace {
 // A short stroke in a channel's pen, before its name in the list: the list is the legend too,
 // where the chart's has no room for every name.
 QIcon pen_icon(QPen pen) {
-  QPixmap pixmap(28, 12);
+  QPixmap pixmap(18, 10);
   pixmap.fill(Qt::transparent);
   QPainter painter(&pixmap);
   painter.setRenderHint(QPainter::Antialiasing);
   pen.setWidthF(2.5);
+  // The left leg's dashes short enough that a stroke this long shows some.
+  if (pen.style() != Qt::SolidLine) pen.setDashPattern({2.0, 1.2});
   painter.setPen(pen);
-  painter.drawLine(QPointF(1, 6), QPointF(27, 6));
+  painter.drawLine(QPointF(1, 5), QPointF(17, 5));
   return QIcon(pixmap);
 }
 }  // namespace
@@ -319,12 +321,12 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
   auto* row = new QHBoxLayout(this);
   row->setContentsMargins(4, 4, 4, 4);
   list_ = new QListWidget(this);
-  list_->setMaximumWidth(190);
+  list_->setMaximumWidth(215);  // "right knee angle [rad]" whole after its stroke
   // A long name ("hip adduction torque [N m]") loses its middle, keeping its unit, and has its
   // whole name in its tooltip, rather than the list scrolling sideways under its last rows.
   list_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   list_->setTextElideMode(Qt::ElideMiddle);
-  list_->setIconSize(QSize(28, 12));
+  list_->setIconSize(QSize(18, 10));
   list_->setToolTip(tr("Tick what to plot"));
   chart_ = new QChart;
   chart_->setMargins(QMargins(2, 2, 2, 2));
@@ -333,8 +335,11 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
   x_ = new QValueAxis(chart_);
   x_->setTitleText(tr("time [s]"));
   y_ = new QValueAxis(chart_);
+  y2_ = new QValueAxis(chart_);
   chart_->addAxis(x_, Qt::AlignBottom);
   chart_->addAxis(y_, Qt::AlignLeft);
+  chart_->addAxis(y2_, Qt::AlignRight);
+  y2_->setVisible(false);
   view_ = new QChartView(chart_, this);
   view_->setRenderHint(QPainter::Antialiasing);
   row->addWidget(list_);
@@ -553,41 +558,56 @@ void TelemetryPlot::write_csv(std::ostream& out, const std::vector<SimSample3D>&
 
 void TelemetryPlot::redraw() {
   dirty_ = false;
-  double lo = 1e300, hi = -1e300;
   const double t1 = rows_.empty() ? window_ : rows_.back().time;
   const double t0 = std::max(0.0, t1 - window_);
+  // The units of the channels shown, in the list's order (the stance leg's 0/1 has none). The
+  // first unit's channels (and those without one) are read on the left axis, the others on the
+  // right: a torque of 200 N m on the axis of a 0.5 rad angle flattened the angle to a line.
+  const auto& all = three_d_ ? channels_3d() : channels();
+  const auto unit_of = [&](int c) {
+    return as_shown(all[static_cast<std::size_t>(c)], budget_in_joules_ && !three_d_).unit;
+  };
+  QStringList units;
+  for (int c : shown_channels())
+    if (const QString unit = unit_of(c); !unit.isEmpty() && !units.contains(unit)) units << unit;
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  QValueAxis* axes[2] = {y_, y2_};
   for (int c : shown_channels()) {
+    const QString unit = unit_of(c);
+    const int side = unit.isEmpty() || unit == units.value(0) ? 0 : 1;
+    QLineSeries* series = series_[static_cast<std::size_t>(c)];
+    if (!series->attachedAxes().contains(axes[side])) {
+      series->detachAxis(axes[1 - side]);
+      series->attachAxis(axes[side]);
+    }
     QList<QPointF> points;
     points.reserve(static_cast<qsizetype>(rows_.size()));
     for (const Row& r : rows_) {
       const double v = r.values[static_cast<std::size_t>(c)];
       points.append({r.time, v});
       if (!std::isfinite(v)) continue;  // a blown-up state: drawn, not let into the range
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
+      lo[side] = std::min(lo[side], v);
+      hi[side] = std::max(hi[side], v);
     }
-    series_[c]->replace(points);
+    series->replace(points);
   }
-  if (lo > hi) lo = -1.0, hi = 1.0;
-  const double pad = std::max(0.02 * (hi - lo), 1e-3);
-  // Round ticks: the time axis scrolls under ticks on whole values, the value axis ends on ticks.
+  // Round ticks: the time axis scrolls under ticks on whole values, the value axes end on ticks.
   const double t_end = std::max(t0 + window_, t1);
   x_->setRange(t0, t_end);
   set_nice_ticks(*x_, t_end - t0);
-  set_nice_range(*y_, lo - pad, hi + pad);
-  // The value axis names the unit its channels share; channels of several units share the axis,
-  // and say so (each name in the legend carries its own).
-  const auto& all = three_d_ ? channels_3d() : channels();
-  QStringList units;
-  for (int c : shown_channels()) {
-    const QString unit = as_shown(all[static_cast<std::size_t>(c)], budget_in_joules_ && !three_d_).unit;
-    if (!unit.isEmpty() && !units.contains(unit)) units << unit;  // the stance leg's 0/1 has none
+  for (int side = 0; side < 2; ++side) {
+    if (lo[side] > hi[side]) lo[side] = -1.0, hi[side] = 1.0;
+    const double pad = std::max(0.02 * (hi[side] - lo[side]), 1e-3);
+    set_nice_range(*axes[side], lo[side] - pad, hi[side] + pad);
   }
+  y2_->setVisible(units.size() > 1);
   fit_legend();
-  y_->setTitleText(units.size() == 1  ? QStringLiteral("[%1]").arg(units.front())
-                   : units.size() > 1 ? (chart_->legend()->isVisible() ? tr("mixed units: see the legend")
-                                                                       : tr("mixed units: see the list"))
-                                      : QString());
+  // Each axis names its unit; a third unit shares the right axis, and the names say theirs.
+  y_->setTitleText(units.isEmpty() ? QString() : QStringLiteral("[%1]").arg(units.front()));
+  y2_->setTitleText(units.size() == 2  ? QStringLiteral("[%1]").arg(units[1])
+                    : units.size() > 2 ? (chart_->legend()->isVisible() ? tr("mixed: see the legend")
+                                                                        : tr("mixed: see the list"))
+                                       : QString());
   if (const bool with_units = units.size() > 1; with_units != legend_units_) {
     legend_units_ = with_units;
     for (int c = 0; c < list_->count(); ++c) label_channel(c);

@@ -94,6 +94,8 @@ class TelemetryPlot : public QWidget {
   /// The time (bottom) and value (left) axes (tests).
   const QValueAxis& time_axis() const { return *x_; }
   const QValueAxis& value_axis() const { return *y_; }
+  /// The right axis: the channels of a second unit (a third shares it), hidden while one unit shows.
+  const QValueAxis& second_value_axis() const { return *y2_; }
   /// The live trial's budget counts work [J] rather than torque [N m s]: the cost channel's
   /// name and unit follow (2D).
   void set_budget_in_joules(bool joules);
@@ -114,6 +116,7 @@ class TelemetryPlot : public QWidget {
   QChart* chart_;
   QValueAxis* x_;
   QValueAxis* y_;
+  QValueAxis* y2_;
   /// A sample's time and every channel's value, computed once on arrival.
   struct Row {
     double time = 0.0;

@@ -518,6 +518,7 @@ void MainWindow::build_status_bar() {
   status_speed_ = new QLabel(this);
   status_speed_->setObjectName(QStringLiteral("status_speed"));
   status_controller_ = new QLabel(this);
+  status_controller_->setContentsMargins(16, 0, 0, 0);  // a gap after a message cut off against it
   status_recording_ = new QLabel(this);
   status_recording_->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold;"));
   status_recording_->hide();

@@ -60,7 +60,7 @@ void RoughnessRunner::work(control::Controller controller, std::vector<double> r
                     .arg(curve.points.size())
                     .arg(spec.trials) +
                 (worst->summary.falls == 0 ? tr("no falls")
-                                           : (three_d ? tr("most falls %1 % at r = %2") : tr("most falls %1 % at roughness %2"))
+                                           : (three_d ? tr("most falls %1\u00a0% at r\u00a0=\u00a0%2") : tr("most falls %1\u00a0% at roughness %2"))
                                                  .arg(worst->summary.fall_percent, 0, 'f', 1)
                                                  .arg(worst->roughness));
     } else {

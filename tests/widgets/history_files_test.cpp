@@ -73,12 +73,26 @@ void HistoryFilesTest::telemetry_plots_recorded_history() {
   QCOMPARE(plot->legend_name(right_knee), QStringLiteral("right knee angle"));
   plot->set_channel_shown(right_knee_torque, true);
   plot->redraw();
-  QVERIFY2(y.titleText().contains(QStringLiteral("mixed")), qPrintable(y.titleText()));
+  // A second unit has the right axis: the angles keep their range on the left.
+  QCOMPARE(y.titleText(), QStringLiteral("[rad]"));
+  const QValueAxis& y2 = plot->second_value_axis();
+  QVERIFY(y2.isVisible());
+  QCOMPARE(y2.titleText(), QStringLiteral("[N m]"));
+  QVERIFY(y.min() <= knee_lo && knee_hi <= y.max());
+  QVERIFY2(y.max() - y.min() < 10.0, qPrintable(QStringLiteral("%1 to %2").arg(y.min()).arg(y.max())));
+  double torque_lo = 1e300, torque_hi = -1e300;
+  for (std::size_t i = 0; i < recorded.size(); ++i)
+    if (const auto s = recorded.at(i)) {
+      torque_lo = std::min(torque_lo, widgets::TelemetryPlot::channel_value(right_knee_torque, *s));
+      torque_hi = std::max(torque_hi, widgets::TelemetryPlot::channel_value(right_knee_torque, *s));
+    }
+  QVERIFY(y2.min() <= torque_lo && torque_hi <= y2.max());
   QCOMPARE(plot->legend_name(right_knee), QStringLiteral("right knee angle [rad]"));
   QCOMPARE(plot->legend_name(right_knee_torque), QStringLiteral("right knee torque [N m]"));
   plot->set_channel_shown(right_knee_torque, false);
   plot->redraw();
   QCOMPARE(y.titleText(), QStringLiteral("[rad]"));
+  QVERIFY(!y2.isVisible());
   QCOMPARE(plot->legend_name(right_knee), QStringLiteral("right knee angle"));
   // Torque channels read the recorded motor torques.
   const auto sample = w->simulation().history().at(w->simulation().history().size() - 1);
@@ -412,7 +426,8 @@ void HistoryFilesTest::a_narrow_telemetry_shortens_its_legend_not_its_list() {
   for (int c = 0; c < plot.channel_list().count(); ++c) plot.set_channel_shown(c, true);  // angles, torques, ...
   plot.redraw();
   QVERIFY(!plot.legend_shown());
-  QVERIFY2(plot.value_axis().titleText().contains(QStringLiteral("list")), qPrintable(plot.value_axis().titleText()));
+  QVERIFY2(plot.second_value_axis().titleText().contains(QStringLiteral("list")),
+           qPrintable(plot.second_value_axis().titleText()));
   for (int c = 0; c < plot.channel_list().count(); ++c) plot.set_channel_shown(c, c == right_knee);
   plot.resize(1200, 600);
   plot.redraw();
