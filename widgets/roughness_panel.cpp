@@ -200,13 +200,16 @@ void RoughnessPanel::move_charts(bool tabbed) {
 
 void RoughnessPanel::measure() {
   remeasure_pending_ = false;
+  const bool was_tabbed = charts_tabbed_;
   set_charts_tabbed(false);
   row_->invalidate();  // the children's new hints, before the panel is shown
   side_by_side_width_ = row_->minimumSize().width();
   set_charts_tabbed(true);
   row_->invalidate();
   tabbed_minimum_ = row_->minimumSize();
-  set_charts_tabbed(isVisible() && width() < side_by_side_width_);
+  // Laid out once, the width it has decides (a hidden page keeps its width); before, its first
+  // resize does.
+  set_charts_tabbed(testAttribute(Qt::WA_Resized) ? width() < side_by_side_width_ : was_tabbed);
   updateGeometry();
 }
 

@@ -340,6 +340,7 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
   chart_->addAxis(y_, Qt::AlignLeft);
   chart_->addAxis(y2_, Qt::AlignRight);
   y2_->setVisible(false);
+  y2_->setGridLineVisible(false);  // its ticks are not the left axis's: one grid
   view_ = new QChartView(chart_, this);
   view_->setRenderHint(QPainter::Antialiasing);
   row->addWidget(list_);
@@ -439,7 +440,10 @@ void TelemetryPlot::fit_legend() {
   const int line = QFontMetrics(chart_->legend()->font()).height() + 6;
   const int lines = static_cast<int>(shown_channels().size());
   const bool fits = lines * line <= view_->height() - 24;
-  if (chart_->legend()->isVisible() != fits) chart_->legend()->setVisible(fits);
+  if (chart_->legend()->isVisible() != fits) {
+    chart_->legend()->setVisible(fits);
+    dirty_ = true;  // the right axis's title says where the names are
+  }
 }
 
 void TelemetryPlot::resizeEvent(QResizeEvent* event) {

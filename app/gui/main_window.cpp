@@ -529,8 +529,8 @@ void MainWindow::build_status_bar() {
   statusBar()->addPermanentWidget(status_ghost_);
   statusBar()->addPermanentWidget(status_time_);
   statusBar()->addPermanentWidget(status_speed_);
-  // A message longer than the room the fields on the right leave is cut off there: pointing at
-  // it shows the whole of it (an opened file's note, where a video went).
+  // A message longer than the room the fields on the right leave is cut off there: the bar's
+  // tooltip has the whole of it (an opened file's note, where a video went), whatever its length.
   connect(statusBar(), &QStatusBar::messageChanged, this,
           [this](const QString& message) { statusBar()->setToolTip(message); });
 }
@@ -1592,8 +1592,11 @@ bool MainWindow::may_drop_edits() {
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
   // Before the splitter shares out its new width: the side's width as it was.
-  if (watched == split_ && event->type() == QEvent::Resize && split_->count() == 2)
-    side_width_before_resize_ = split_->sizes().value(1);
+  if (watched == split_ && event->type() == QEvent::Resize && split_->count() == 2) {
+    const QList<int> sizes = split_->sizes();
+    side_width_before_resize_ = sizes.value(1);
+    split_total_before_resize_ = sizes.value(0) + sizes.value(1);
+  }
   return QMainWindow::eventFilter(watched, event);
 }
 
@@ -1617,15 +1620,24 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
     // Made wider again, the splitter would share the new width 3 : 2 too, and the side would
     // keep what it was given when narrower: the same size would not give the same layout. The
     // side goes back to no more than it had before the window was made narrower.
-    if (side_before_narrowing_ > 0 && sizes[1] > side_before_narrowing_)
-      split_->setSizes({sizes[0] + sizes[1] - side_before_narrowing_, side_before_narrowing_});
-    if (e->size().width() >= width_before_narrowing_) side_before_narrowing_ = 0;
+    // Past the width it had then, the side keeps its share of the splitter, as the splitter
+    // would have kept it from there.
+    if (side_before_narrowing_ > 0) {
+      const int beyond = std::max(0, e->size().width() - width_before_narrowing_);
+      const int total = sizes[0] + sizes[1];
+      const int cap = beyond > 0 && split_total_before_narrowing_ > 0
+                          ? static_cast<int>(std::lround(double(side_before_narrowing_) * total / split_total_before_narrowing_))
+                          : side_before_narrowing_;
+      if (sizes[1] > cap) split_->setSizes({sizes[0] + sizes[1] - cap, cap});
+      if (beyond > 0 || e->size().width() == width_before_narrowing_) side_before_narrowing_ = 0;
+    }
     return;
   }
   if (side_width_before_resize_ <= 0) return;
   if (side_before_narrowing_ == 0) {
     side_before_narrowing_ = side_width_before_resize_;
     width_before_narrowing_ = e->oldSize().width();
+    split_total_before_narrowing_ = split_total_before_resize_;
   }
   const int need = matrix_->minimumSizeHint().width() + kSidePanelMargins;
   const int scene_keeps = is_3d() ? 480 : 600;

@@ -306,6 +306,8 @@ class MainWindow : public QMainWindow {
   /// or the split has been dragged since): made wider again, the window gets that split back.
   int side_before_narrowing_ = 0;
   int width_before_narrowing_ = 0;
+  int split_total_before_narrowing_ = 0;  ///< the splitter's two widths then, summed
+  int split_total_before_resize_ = 0;     ///< the same as the splitter's last resize began
   /// The split before fit_bottom_page() borrowed height for a tall page, given back when the
   /// page is left (and kept in the settings) unless the user has moved the handle since.
   QList<int> scene_split_before_fit_;

@@ -1331,6 +1331,21 @@ void MainWindowTest::a_narrower_window_keeps_the_matrix_whole() {
   QCoreApplication::processEvents();
   QVERIFY2(std::abs(w->side_tabs()->width() - side_before) <= 2,
            qPrintable(QStringLiteral("side %1 px, before %2").arg(w->side_tabs()->width()).arg(side_before)));
+  // Narrower, then wider than ever (a maximise): the side as a window made that wide at once has
+  // it, not held at its old width.
+  auto direct = make_window();
+  direct->resize(1580, 960);
+  direct->show();
+  QVERIFY(QTest::qWaitForWindowExposed(direct.get()));
+  direct->resize(1900, 960);
+  QTRY_COMPARE(direct->width(), 1900);
+  w->resize(1280, 720);
+  QTRY_COMPARE(w->width(), 1280);
+  w->resize(1900, 960);
+  QTRY_COMPARE(w->width(), 1900);
+  QCoreApplication::processEvents();
+  QVERIFY2(std::abs(w->side_tabs()->width() - direct->side_tabs()->width()) <= 4,
+           qPrintable(QStringLiteral("side %1 px, made wide at once %2").arg(w->side_tabs()->width()).arg(direct->side_tabs()->width())));
 }
 
 // Under 1400 px the status bar leaves out the time, distance and budget (the overlay has them),
