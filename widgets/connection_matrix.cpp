@@ -30,13 +30,24 @@ constexpr int kLegend = 34;        // [px] the key under the matrix: two lines
 constexpr int kMinCellW = 28, kMinCellH = 22;
 // The 3D walker's 26 inputs (SPEC §4) get narrower cells (colour only, the value on hover).
 constexpr int kManyInputs = 16, kMinCellWMany = 20;
+// Compact (a 1024 px screen's side panel, about 380 px inside): colour-only cells, narrower
+// still, so that all 16 (or 26) columns show in it.
+constexpr int kCompactCellW = 18, kCompactCellWMany = 12;
 
-int min_cell_width(const control::Controller& c) {
+int min_cell_width(const control::Controller& c, bool compact) {
+  if (compact) return c.input_count > kManyInputs ? kCompactCellWMany : kCompactCellW;
   return c.input_count > kManyInputs ? kMinCellWMany : kMinCellW;
 }
 
 QString row_name(const control::Controller& c, int n) {
   return QStringLiteral("%1 %2").arg(n + 1).arg(readable_name(c.network_names[n]));
+}
+// Compact: the network by the joint it drives, its own angle's symbol ("3 φk,st"), which is
+// also its column's header: the row's local link sits under it.
+QString short_row_name(const control::Controller& c, int n) {
+  const int own = c.networks[n].local_angle;
+  if (own < 0 || own >= c.input_count) return QString::number(n + 1);
+  return QStringLiteral("%1 %2").arg(n + 1).arg(input_symbol(c.input_names[own]));
 }
 constexpr int kDragThreshold = 4;  // [px] a press that moves less is a click
 
@@ -135,28 +146,46 @@ ConnectionMatrix::ConnectionMatrix(ControllerModel* model, QWidget* parent)
 ConnectionMatrix::Layout ConnectionMatrix::layout() const {
   const control::Controller& c = model_->controller();
   Layout l;
-  l.left = row_header_width();
+  l.compact = width() < readable_width();
+  l.left = row_header_width(l.compact);
   l.top = kColumnHeader;
   const int inputs = std::max(1, c.input_count), networks = std::max(1, c.network_count);
-  l.cell_w = std::max(min_cell_width(c), (width() - l.left - 4) / inputs);
-  l.cell_h = std::clamp((height() - kColumnHeader - kLegend - 4) / networks, kMinCellH, 40);
+  l.cell_w = std::max(min_cell_width(c, l.compact), (width() - l.left - 4) / inputs);
+  l.legend_h = legend_height(l.compact, width());
+  l.cell_h = std::clamp((height() - kColumnHeader - l.legend_h - 4) / networks, kMinCellH, 40);
   return l;
 }
 
 QSize ConnectionMatrix::sizeHint() const {
   const control::Controller& c = model_->controller();
   const int cell_w = c.input_count > kManyInputs ? 24 : 40;
-  return {row_header_width() + cell_w * std::max(16, c.input_count) + 4,
-          kColumnHeader + 32 * std::max(6, c.network_count) + kLegend + 4};
+  const int width = row_header_width(false) + cell_w * std::max(16, c.input_count) + 4;
+  return {width, kColumnHeader + 32 * std::max(6, c.network_count) + legend_height(false, width) + 4};
+}
+
+int ConnectionMatrix::readable_width() const {
+  const control::Controller& c = model_->controller();
+  return row_header_width(false) + min_cell_width(c, false) * std::max(16, c.input_count) + 4;
+}
+
+QSize ConnectionMatrix::readable_size() const {
+  const control::Controller& c = model_->controller();
+  const int width = readable_width();
+  return {width, kColumnHeader + kMinCellH * std::max(6, c.network_count) + legend_height(false, width) + 4};
 }
 
 QSize ConnectionMatrix::minimumSizeHint() const {
   const control::Controller& c = model_->controller();
-  return {row_header_width() + min_cell_width(c) * std::max(16, c.input_count) + 4,
-          kColumnHeader + kMinCellH * std::max(6, c.network_count) + kLegend + 4};
+  const int width = row_header_width(true) + min_cell_width(c, true) * std::max(16, c.input_count) + 4;
+  // The key wraps tallest at the narrowest width: the least height has room for it there.
+  return {width, kColumnHeader + kMinCellH * std::max(6, c.network_count) + legend_height(true, width) + 4};
 }
 
-int ConnectionMatrix::row_header_width() const {
+QString ConnectionMatrix::row_label(int network) const {
+  return layout().compact ? short_row_name(model_->controller(), network) : row_name(model_->controller(), network);
+}
+
+int ConnectionMatrix::row_header_width(bool compact) const {
   // Wide enough for the longest network name (drawn from x = 4 to left - 6), e.g. "7 hip
   // adduction" of the 3D walker.
   // The row under the mouse is drawn bold: measure bold, so that it is not clipped then.
@@ -166,8 +195,34 @@ int ConnectionMatrix::row_header_width() const {
   const QFontMetrics fm(bold);
   int widest = 0;
   for (int n = 0; n < c.network_count; ++n)
-    widest = std::max(widest, fm.horizontalAdvance(row_name(c, n)));
-  return std::max(kRowHeader, widest + 14);
+    widest = std::max(widest, fm.horizontalAdvance(compact ? short_row_name(c, n) : row_name(c, n)));
+  return compact ? widest + 14 : std::max(kRowHeader, widest + 14);
+}
+
+QString ConnectionMatrix::legend_text(bool compact) const {
+  const QString marks = compact ? tr("red +, blue −, shaded by row · ◤ local/bias · ⬚ pruned · ◢ edited")
+                                : tr("red positive, blue negative, shaded by the row's largest weight · ◤ local/bias "
+                                     "link (kept) · ⬚ pruned · ◢ edited");
+  const QString actions =
+      model_->comparison() ? tr("◥ kept here or in %1, not both").arg(model_->comparison_name())
+      : compact            ? tr("hover: weight · click: prune · wheel, drag: turn · double click: type")
+                           : tr("click: prune/restore · wheel or drag: weight · double click: type");
+  return marks + QLatin1Char('\n') + actions;
+}
+
+int ConnectionMatrix::legend_height(bool compact, int width) const {
+  // Two lines where they fit (kLegend), more where the panel wraps them.
+  const QFontMetrics fm(small_font());
+  const QRect wrapped = fm.boundingRect(QRect(0, 0, std::max(1, width - 8), 1000),
+                                        Qt::AlignLeft | Qt::TextWordWrap, legend_text(compact));
+  return std::max(kLegend, wrapped.height() + 4);
+}
+
+int ConnectionMatrix::row_at(const QPoint& p) const {
+  const Layout l = layout();
+  if (p.x() < 0 || p.x() >= l.left || p.y() < l.top) return -1;
+  const int n = (p.y() - l.top) / l.cell_h;
+  return n < model_->controller().network_count ? n : -1;
 }
 
 void ConnectionMatrix::set_reference(const control::Controller& reference) {
@@ -212,7 +267,11 @@ QFont ConnectionMatrix::small_font() const {
 }
 
 QString ConnectionMatrix::cell_text(int network, int input) const {
-  const QRect r = cell_rect(network, input).adjusted(1, 1, -1, -1);
+  return cell_text(network, input, cell_rect(network, input));
+}
+
+QString ConnectionMatrix::cell_text(int network, int input, const QRect& cell) const {
+  const QRect r = cell.adjusted(1, 1, -1, -1);
   if (r.width() < 26) return {};
   return fitted(shown_weight(network, input), QFontMetrics(small_font()), r.width() - 2);
 }
@@ -234,8 +293,9 @@ QRect ConnectionMatrix::editor_rect(int network, int input) const {
   return r;
 }
 
-QRect ConnectionMatrix::cell_rect(int network, int input) const {
-  const Layout l = layout();
+QRect ConnectionMatrix::cell_rect(int network, int input) const { return cell_rect(layout(), network, input); }
+
+QRect ConnectionMatrix::cell_rect(const Layout& l, int network, int input) {
   return {l.left + input * l.cell_w, l.top + network * l.cell_h, l.cell_w, l.cell_h};
 }
 
@@ -298,8 +358,9 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
   // Column headers: the paper's symbols; row headers: the networks.
   p.setFont(font());
   for (int i = 0; i < c.input_count; ++i) {
-    // Written upwards so that 16 (or 26) symbols fit over narrow cells.
-    QFont f = font();
+    // Written upwards so that 16 (or 26) symbols fit over narrow cells; in the cells' smaller
+    // font over cells narrower than a line of the widget's.
+    QFont f = l.cell_w < fontMetrics().height() ? small : font();
     f.setBold(i == hover_input_);
     p.setFont(f);
     p.setPen(text);
@@ -317,22 +378,23 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
     f.setBold(n == hover_network_);
     p.setFont(f);
     p.setPen(text);
-    p.drawText(r, Qt::AlignRight | Qt::AlignVCenter, row_name(c, n));
+    p.drawText(r, Qt::AlignRight | Qt::AlignVCenter, l.compact ? short_row_name(c, n) : row_name(c, n));
   }
 
-  // Cells.
+  // Cells. The corner marks shrink with a compact cell, so that three of them leave its colour.
   p.setFont(small);
+  const int mark = std::clamp((l.cell_w - 2) / 2, 4, 8);
   for (int n = 0; n < c.network_count; ++n) {
     const double scale = network_scale(c, n, initiation_);
     for (int i = 0; i < c.input_count; ++i) {
-      const QRect r = cell_rect(n, i).adjusted(1, 1, -1, -1);
+      const QRect cell = cell_rect(l, n, i), r = cell.adjusted(1, 1, -1, -1);
       const bool on = c.networks[n].mask[i];
       const double w = shown_weight(n, i);
       if (on) {
         const QColor fill = diverging_colour(w, scale);
         p.fillRect(r, fill);
         p.setPen(fill.lightness() < 120 ? Qt::white : QColor(30, 30, 30));
-        p.drawText(r, Qt::AlignCenter, cell_text(n, i));
+        p.drawText(r, Qt::AlignCenter, cell_text(n, i, cell));
       } else {
         // Pruned: an empty cell, outlined in dots, with the weight a click restores in grey.
         p.fillRect(r, palette().base());
@@ -340,31 +402,31 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
         p.drawRect(r.adjusted(1, 1, -1, -1));
         if (w != 0.0) {
           p.setPen(faint);
-          p.drawText(r, Qt::AlignCenter, cell_text(n, i));
+          p.drawText(r, Qt::AlignCenter, cell_text(n, i, cell));
         }
       }
       if (reference_ && is_edited(n, i)) {
         // Changed by hand since the walker came in: an amber corner, bottom right.
         const QPoint b = r.bottomRight();
-        const QPolygon mark({b, b - QPoint(7, 0), b - QPoint(0, 7)});
+        const QPolygon edited({b, b - QPoint(mark - 1, 0), b - QPoint(0, mark - 1)});
         p.setPen(Qt::NoPen);
         p.setBrush(QColor(255, 170, 0));
-        p.drawPolygon(mark);
+        p.drawPolygon(edited);
         p.setBrush(Qt::NoBrush);
       }
       if (differs_from_comparison(n, i)) {
         // Kept by only one of this walker and the one compared with: a teal corner, top right.
         const QPoint a = r.topRight();
-        const QPolygon mark({a, a - QPoint(9, 0), a + QPoint(0, 9)});
+        const QPolygon one_only({a, a - QPoint(mark + 1, 0), a + QPoint(0, mark + 1)});
         p.setPen(Qt::NoPen);
         p.setBrush(QColor(0, 140, 140));
-        p.drawPolygon(mark);
+        p.drawPolygon(one_only);
         p.setBrush(Qt::NoBrush);
       }
       if (!c.prunable(n, i)) {
         // Not prunable: a dark corner.
         const QPoint a = r.topLeft();
-        const QPolygon corner({a, a + QPoint(8, 0), a + QPoint(0, 8)});
+        const QPolygon corner({a, a + QPoint(mark, 0), a + QPoint(0, mark)});
         p.setPen(Qt::NoPen);
         p.setBrush(QColor(40, 40, 40));
         p.drawPolygon(corner);
@@ -377,18 +439,15 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
   p.drawRect(QRect(l.left, l.top, l.cell_w * c.input_count, l.cell_h * c.network_count));
   if (hover_network_ >= 0) {
     p.setPen(QPen(palette().color(QPalette::Highlight), 2));
-    p.drawRect(cell_rect(hover_network_, hover_input_).adjusted(1, 1, -1, -1));
+    p.drawRect(cell_rect(l, hover_network_, hover_input_).adjusted(1, 1, -1, -1));
   }
 
   // Legend.
   const int y = l.top + l.cell_h * c.network_count + 4;
   p.setPen(QColor(95, 95, 95));  // the key is read, not a rule: darker than the grid's faint lines
   p.setFont(small);
-  p.drawText(QRect(4, y, width() - 8, kLegend), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
-             tr("red positive, blue negative, shaded by the row's largest weight · ◤ local/bias "
-                "link (kept) · ⬚ pruned · ◢ edited\n") +
-                 (model_->comparison() ? tr("◥ kept here or in %1, not both").arg(model_->comparison_name())
-                               : tr("click: prune/restore · wheel or drag: weight · double click: type")));
+  p.drawText(QRect(4, y, width() - 8, l.legend_h), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
+             legend_text(l.compact));
 }
 
 void ConnectionMatrix::resizeEvent(QResizeEvent*) {
@@ -480,6 +539,11 @@ bool ConnectionMatrix::event(QEvent* e) {
     int n, i;
     if (cell_at(help->pos(), &n, &i)) {
       QToolTip::showText(help->globalPos(), tooltip_text(n, i), this, cell_rect(n, i));
+    } else if (const int row = row_at(help->pos()); row >= 0) {
+      // A compact row says only its joint's symbol: the name is here.
+      const Layout l = layout();
+      QToolTip::showText(help->globalPos(), tr("network %1: <b>%2</b>").arg(row + 1).arg(readable_name(model_->controller().network_names[row])),
+                         this, QRect(0, l.top + row * l.cell_h, l.left, l.cell_h));
     } else {
       QToolTip::hideText();
       e->ignore();

@@ -57,7 +57,18 @@ class ConnectionMatrix : public QWidget {
   bool differs_from_comparison(int network, int input) const;
 
   QSize sizeHint() const override;
+  /// The compact layout's least size: where the panel is narrower than readable_size() (a
+  /// 1024 px screen), the rows are named by their joint's symbol ("3 φk,st", the full name on
+  /// hover), the cells narrow to colour alone (the weight on hover) and the key is shorter,
+  /// so that every column shows rather than hiding behind a scroll bar.
   QSize minimumSizeHint() const override;
+  /// The least size with the networks' names and a weight in every cell: what the window gives
+  /// the side panel where the scene can spare it.
+  QSize readable_size() const;
+  /// Whether the matrix is laid out compact (narrower than readable_size()).
+  bool compact() const { return layout().compact; }
+  /// What a row's header reads: "3 stance knee", or "3 φk,st" when compact.
+  QString row_label(int network) const;
 
  signals:
   /// The context menu's "Compare links with…": the window asks for the file.
@@ -80,13 +91,23 @@ class ConnectionMatrix : public QWidget {
   bool initiation_ = false;
   std::optional<control::Controller> reference_;
   struct Layout {
-    int left = 0, top = 0, cell_w = 30, cell_h = 26;
+    int left = 0, top = 0, cell_w = 30, cell_h = 26, legend_h = 34;
+    bool compact = false;
   };
   Layout layout() const;
+  static QRect cell_rect(const Layout& l, int network, int input);
+  QString cell_text(int network, int input, const QRect& cell) const;
+  int readable_width() const;
   /// The cells' and headers' font, a little smaller than the widget's.
   QFont small_font() const;
-  /// [px] the network names' column: kRowHeader or the longest name.
-  int row_header_width() const;
+  /// [px] the network names' column: kRowHeader or the longest name; or, compact, the longest
+  /// short label.
+  int row_header_width(bool compact) const;
+  /// The key under the cells, and [px] the height it takes wrapped at a width.
+  QString legend_text(bool compact) const;
+  int legend_height(bool compact, int width) const;
+  /// The network whose row header is under a point, or -1.
+  int row_at(const QPoint& p) const;
   /// A weight change of one wheel notch or ten pixels of drag: 2 % of the network's largest
   /// weight (at least 0.05), so every network turns at a rate that shows.
   double weight_step(int network) const;

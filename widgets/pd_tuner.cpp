@@ -18,7 +18,7 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent)
     : QWidget(parent), model_(model), wheel_(new WheelTurns(this)) {
   auto* grid = new QGridLayout(this);
   grid->setContentsMargins(4, 4, 4, 4);
-  grid->setHorizontalSpacing(8);
+  grid->setHorizontalSpacing(6);  // the tab fits a 1024 px screen's side panel
   grid->setVerticalSpacing(3);
   const QStringList headers = {tr("network"), tr("kp [N m/rad]"), tr("kd [N m s/rad]"),
                                tr("set point [rad]")};

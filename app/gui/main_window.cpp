@@ -237,14 +237,14 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   t_init->setKeyboardTracking(false);
   t_init->setPrefix(tr("t_init "));
   t_init->setSuffix(tr(" s"));
-  t_init->setSpecialValueText(tr("t_init 0: W_init unused"));
+  t_init->setSpecialValueText(tr("t_init 0: unused"));
   t_init->setToolTip(tr("The gait initiation time (eq. 3): the walker blends from the initiation weights W_init "
-                        "into the walking ones over its first t_init seconds"));
+                        "into the walking ones over its first t_init seconds (at 0, W_init is unused)"));
   weights_layout->addWidget(walk_weights);
   weights_layout->addWidget(init_weights);
-  // Beside the radio buttons, not at the row's right end: where the matrix is wider than the
-  // panel (a 1024 px screen) the end of the row is off to the right with the matrix's last columns.
-  weights_layout->addSpacing(12);
+  // Beside the radio buttons, not at the row's right end, and short enough (its text at 0 too)
+  // that the row fits a 1024 px screen's side panel with the compact matrix under it.
+  weights_layout->addSpacing(8);
   weights_layout->addWidget(t_init);
   weights_layout->addStretch(1);
   connect(init_weights, &QRadioButton::toggled, matrix_, &widgets::ConnectionMatrix::show_initiation);
@@ -254,7 +254,8 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
     const bool two_d = model_->controller().model == "2d";
     const QSignalBlocker quiet(t_init);
     t_init->setValue(two_d ? model_->controller().t_init : 0.0);
-    t_init->setSpecialValueText(two_d ? tr("t_init 0: W_init unused") : tr("no initiation (3D)"));
+    t_init->setSpecialValueText(two_d ? tr("t_init 0: unused") : tr("no t_init (3D)"));
+    t_init->updateGeometry();  // the row measures the box again for its other text
     t_init->setEnabled(two_d);
     if (!two_d && init_weights->isChecked()) walk_weights->setChecked(true);
     init_weights->setEnabled(two_d);
@@ -336,7 +337,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   // The controller's matrix is about 600 px wide: give it that, or 42 % of a narrower window,
   // but its whole narrowest width where the scene keeps 600 px (a 1280 px screen), so that no
   // column of the matrix hides behind a scroll bar.
-  const int matrix_needs = matrix_->minimumSizeHint().width() + kSidePanelMargins;
+  const int matrix_needs = matrix_->readable_size().width() + kSidePanelMargins;
   const int side = std::max(std::min(620, width() * 42 / 100), std::min(matrix_needs, width() - 600));
   split_->setSizes({width() - side, side});
   if (options_.use_settings) {
@@ -1639,7 +1640,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
     width_before_narrowing_ = e->oldSize().width();
     split_total_before_narrowing_ = split_total_before_resize_;
   }
-  const int need = matrix_->minimumSizeHint().width() + kSidePanelMargins;
+  const int need = matrix_->readable_size().width() + kSidePanelMargins;
   const int scene_keeps = is_3d() ? 480 : 600;
   const int give = std::min({side_width_before_resize_ - sizes[1], need - sizes[1], sizes[0] - scene_keeps});
   if (give > 0) split_->setSizes({sizes[0] - give, sizes[1] + give});
@@ -1805,7 +1806,7 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   if (!enabled) {
     constexpr int kSceneKeeps = 480;
     const QList<int> sizes = split_->sizes();
-    const int need = matrix_->minimumSizeHint().width() + kSidePanelMargins;
+    const int need = matrix_->readable_size().width() + kSidePanelMargins;
     if (sizes.size() == 2 && sizes[1] < need && sizes[0] + sizes[1] >= need + kSceneKeeps) {
       if (split_sizes_2d_.isEmpty()) split_sizes_2d_ = sizes;
       split_->setSizes({sizes[0] + sizes[1] - need, need});

@@ -39,6 +39,7 @@
 #include "widgets/evolution_panel.hpp"
 #include "widgets/connection_matrix.hpp"
 #include "widgets/controller_model.hpp"
+#include "widgets/link_labels.hpp"
 #include "widgets/message_bar.hpp"
 #include "widgets/motor_cost_table.hpp"
 #include "widgets/network_diagram.hpp"
@@ -785,6 +786,55 @@ void MainWindowTest::find_the_largest_push_reports_the_search() {
            qPrintable(panel->largest_label()->text()));
 }
 
+// Narrower than its names and values need (a 1024 px screen's side panel), the matrix goes
+// compact rather than hiding columns: every cell inside the widget and right of the row headers,
+// the rows named by their joint's symbol (the name on hover), the key whole under the cells;
+// wider again, the names come back. 2D (16 inputs) and 3D (26).
+void MainWindowTest::a_narrow_matrix_goes_compact_and_shows_every_column() {
+  widgets::ControllerModel model;
+  widgets::ConnectionMatrix matrix(&model);
+  matrix.show();
+  for (const char* name : {"sil.json", "3d-sil.json"}) {
+    model.reset(io::load_controller(asset(std::string("controllers/") + name)));
+    const control::Controller& c = model.controller();
+    QVERIFY2(matrix.minimumSizeHint().width() < matrix.readable_size().width() - 100, name);
+    matrix.resize(matrix.minimumSizeHint());
+    QVERIFY2(matrix.compact(), name);
+    QFont bold = matrix.font();
+    bold.setBold(true);
+    const QFontMetrics fm(bold);
+    for (int n = 0; n < c.network_count; ++n) {
+      const QString label = matrix.row_label(n);
+      QCOMPARE(label, QStringLiteral("%1 %2").arg(n + 1).arg(widgets::input_symbol(c.input_names[c.networks[n].local_angle])));
+      QVERIFY2(4 + fm.horizontalAdvance(label) <= matrix.cell_rect(n, 0).left() - 6, qPrintable(label));
+      for (int i = 0; i < c.input_count; ++i)
+        QVERIFY2(matrix.rect().contains(matrix.cell_rect(n, i)),
+                 qPrintable(QStringLiteral("%1: cell (%2, %3) at %4 in a %5 px matrix").arg(name).arg(n).arg(i)
+                                .arg(matrix.cell_rect(n, i).right()).arg(matrix.width())));
+    }
+    // The compact key, wrapped at this width, fits between the last row and the bottom.
+    QFont small = matrix.font();
+    small.setPointSizeF(std::max(6.5, matrix.font().pointSizeF() * 0.85));
+    const int last = matrix.cell_rect(c.network_count - 1, 0).bottom();
+    const QString key = QStringLiteral("red +, blue −, shaded by row · ◤ local/bias · ⬚ pruned · ◢ edited\n"
+                                       "hover: weight · click: prune · wheel, drag: turn · double click: type");
+    const int key_height = QFontMetrics(small).boundingRect(QRect(0, 0, matrix.width() - 8, 1000), Qt::TextWordWrap, key).height();
+    QVERIFY2(last + 4 + key_height <= matrix.height(),
+             qPrintable(QStringLiteral("%1: the key needs %2 px under row %3's bottom at %4, the matrix is %5 px tall")
+                            .arg(name).arg(key_height).arg(c.network_count).arg(last).arg(matrix.height())));
+    // A row header's tooltip names the network.
+    const QPoint header(matrix.cell_rect(2, 0).left() / 2, matrix.cell_rect(2, 0).center().y());
+    QHelpEvent help(QEvent::ToolTip, header, matrix.mapToGlobal(header));
+    QApplication::sendEvent(&matrix, &help);
+    QTRY_VERIFY(QToolTip::isVisible());
+    QVERIFY2(QToolTip::text().contains(QStringLiteral("stance knee")), qPrintable(QToolTip::text()));
+    QToolTip::hideText();
+    matrix.resize(matrix.readable_size());
+    QVERIFY2(!matrix.compact(), name);
+    QCOMPARE(matrix.row_label(2), QStringLiteral("3 stance knee"));
+  }
+}
+
 // Every shipped 2D walker's weights read in their cells, at the matrix's narrowest and at its
 // size: no exponent,
 // no "-0.00", nothing wider than the cell, and the number is the weight to its shown precision
@@ -795,7 +845,7 @@ void MainWindowTest::matrix_cells_show_every_weight_readably() {
   for (const char* name : {"rsil.json", "fil.json", "fil-cmaes.json", "sil.json"})
   for (const bool narrowest : {true, false}) {
     model.reset(io::load_controller(asset(std::string("controllers/") + name)));
-    matrix.resize(narrowest ? matrix.minimumSizeHint() : matrix.sizeHint());
+    matrix.resize(narrowest ? matrix.readable_size() : matrix.sizeHint());
     const control::Controller& c = model.controller();
     QFont small = matrix.font();
     small.setPointSizeF(std::max(6.5, matrix.font().pointSizeF() * 0.85));
@@ -828,9 +878,9 @@ void MainWindowTest::matrix_cells_show_every_weight_readably() {
   const int local = model.controller().networks[0].local_angle;
   model.set_weight(0, local, -0.003);
   QCOMPARE(matrix.cell_text(0, local), QStringLiteral("-0.003"));
-  // At the narrowest, a small weight drops its leading zero, and one too small for that reads
-  // "~0": a live link, not an empty cell.
-  matrix.resize(matrix.minimumSizeHint());
+  // At the narrowest with values, a small weight drops its leading zero, and one too small for
+  // that reads "~0": a live link, not an empty cell.
+  matrix.resize(matrix.readable_size());
   model.set_weight(0, local, -0.013);
   const QString small_weight = matrix.cell_text(0, local);
   QVERIFY2(small_weight == QStringLiteral("-0.01") || small_weight == QStringLiteral("-.01") || small_weight == QStringLiteral("~0"),
@@ -1300,8 +1350,30 @@ void MainWindowTest::window_fits_a_small_screen() {
                               .arg(bar->width()).arg(w->width())));
     }
   };
+  // The side panel's pages fit it whole at this width: no scrolling sideways to the matrix's
+  // last columns (DS, bias) or the diagram's outputs, 3D and 2D.
+  const auto side_fits = [&](const char* walker) {
+    for (int i = 0; i < w->side_tabs()->count(); ++i) {
+      w->side_tabs()->setCurrentIndex(i);
+      auto* area = qobject_cast<QScrollArea*>(w->side_tabs()->widget(i));
+      QVERIFY(area);
+      QTest::qWait(50);
+      QCoreApplication::processEvents();
+      QVERIFY2(area->horizontalScrollBar()->maximum() == 0,
+               qPrintable(QStringLiteral("%1, %2: the page needs %3 px, its view has %4")
+                              .arg(walker, w->side_tabs()->tabText(i)).arg(area->widget()->minimumSizeHint().width())
+                              .arg(area->viewport()->width())));
+    }
+    w->side_tabs()->setCurrentIndex(0);
+  };
+  side_fits("3D");
   whole_bar(screen.width());
   whole_bar(w->minimumSizeHint().width());
+  w->resize(screen);
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/default.json"))));
+  QTRY_VERIFY(w->width() <= screen.width());
+  side_fits("2D");
+  QVERIFY(w->matrix()->compact());
   w->resize(1580, 960);
   QTRY_VERIFY(!bar->compact());
   QCOMPARE(bar->run_button()->toolButtonStyle(), Qt::ToolButtonTextBesideIcon);
@@ -1315,7 +1387,7 @@ void MainWindowTest::a_narrower_window_keeps_the_matrix_whole() {
   w->resize(1580, 960);
   w->show();
   QVERIFY(QTest::qWaitForWindowExposed(w.get()));
-  const int need = w->matrix()->minimumSizeHint().width();
+  const int need = w->matrix()->readable_size().width();
   QTRY_VERIFY(w->side_tabs()->width() >= need);
   const int side_before = w->side_tabs()->width();
   w->resize(1280, 720);

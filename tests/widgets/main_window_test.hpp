@@ -21,6 +21,7 @@ class MainWindowTest : public QObject {
   void comparison_marks_the_links_only_one_walker_keeps();
   void ghost_walks_beside_the_walker();
   void find_the_largest_push_reports_the_search();
+  void a_narrow_matrix_goes_compact_and_shows_every_column();
   void matrix_cells_show_every_weight_readably();
   void push_changes_velocity();
   void mouse_drag_pulls_walker();
