@@ -10,6 +10,7 @@
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QResizeEvent>
 #include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
@@ -27,7 +28,7 @@ namespace {
 constexpr int kRowHeader = 96;     // [px] network names, at least
 constexpr int kColumnHeader = 52;  // [px] input symbols, written upwards
 constexpr int kLegend = 34;        // [px] the key under the matrix: two lines
-constexpr int kMinCellW = 28, kMinCellH = 22;
+constexpr int kMinCellW = 28, kMinCellH = 20;  // 20: the 3D page fits 1280×720 tall
 // The 3D walker's 26 inputs (SPEC §4) get narrower cells (colour only, the value on hover).
 constexpr int kManyInputs = 16, kMinCellWMany = 20;
 // Compact (a 1024 px screen's side panel, about 380 px inside): colour-only cells, narrower
@@ -176,9 +177,12 @@ QSize ConnectionMatrix::readable_size() const {
 
 QSize ConnectionMatrix::minimumSizeHint() const {
   const control::Controller& c = model_->controller();
-  const int width = row_header_width(true) + min_cell_width(c, true) * std::max(16, c.input_count) + 4;
-  // The key wraps tallest at the narrowest width: the least height has room for it there.
-  return {width, kColumnHeader + kMinCellH * std::max(6, c.network_count) + legend_height(true, width) + 4};
+  const int least = row_header_width(true) + min_cell_width(c, true) * std::max(16, c.input_count) + 4;
+  // Room for the key as it wraps at the width the matrix has (resizeEvent asks again when that
+  // changes its lines): at the least width it takes four lines, where the matrix has more
+  // width two, and a 1280×720 screen's side panel has no height to spare for the other two.
+  const int at = std::max(least, width());
+  return {least, kColumnHeader + kMinCellH * std::max(6, c.network_count) + legend_height(at < readable_width(), at) + 4};
 }
 
 QString ConnectionMatrix::row_label(int network) const {
@@ -450,8 +454,17 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
              legend_text(l.compact));
 }
 
-void ConnectionMatrix::resizeEvent(QResizeEvent*) {
+void ConnectionMatrix::resizeEvent(QResizeEvent* e) {
   if (editor_) editor_->setGeometry(editor_rect(edit_network_, edit_input_));
+  // The key's lines follow the width, and the least height follows them (minimumSizeHint).
+  if (e->oldSize().width() > 0 && e->size().width() != e->oldSize().width()) {
+    const int least = minimumSizeHint().width();
+    const auto key_height = [&](int width) {
+      const int at = std::max(least, width);
+      return legend_height(at < readable_width(), at);
+    };
+    if (key_height(e->size().width()) != key_height(e->oldSize().width())) updateGeometry();
+  }
 }
 
 void ConnectionMatrix::mousePressEvent(QMouseEvent* e) {

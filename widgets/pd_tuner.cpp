@@ -3,6 +3,7 @@
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QSignalBlocker>
 #include <cmath>
 
@@ -19,7 +20,7 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent)
   auto* grid = new QGridLayout(this);
   grid->setContentsMargins(4, 4, 4, 4);
   grid->setHorizontalSpacing(6);  // the tab fits a 1024 px screen's side panel
-  grid->setVerticalSpacing(3);
+  grid->setVerticalSpacing(2);  // the 3D walker's seven rows and note fit a 1280×720 screen's side panel
   const QStringList headers = {tr("network"), tr("kp [N m/rad]"), tr("kd [N m s/rad]"),
                                tr("set point [rad]")};
   for (int c = 0; c < headers.size(); ++c) {
@@ -59,6 +60,27 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent)
   grid->setRowStretch(control::kMaxNetworks + 2, 1);
   connect(model_, &ControllerModel::changed, this, &PdTuner::refresh);
   refresh();
+}
+
+int PdTuner::width_to_wrap_at() const {
+  // A tab not yet shown has not been given its width: it will have its stack's.
+  return isVisible() || !parentWidget() ? width() : parentWidget()->contentsRect().width();
+}
+
+QSize PdTuner::minimumSizeHint() const {
+  const QSize least = layout()->minimumSize();
+  return {least.width(), std::max(least.height(), layout()->totalHeightForWidth(std::max(least.width(), width_to_wrap_at())))};
+}
+
+QSize PdTuner::sizeHint() const {
+  const QSize preferred = layout()->sizeHint();
+  return {preferred.width(), std::max(preferred.height(), layout()->totalHeightForWidth(std::max(preferred.width(), width_to_wrap_at())))};
+}
+
+void PdTuner::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  // The note's lines, and so the least height, follow the width; the height follows nothing.
+  if (e->size().width() != e->oldSize().width()) updateGeometry();
 }
 
 void PdTuner::show_initiation(bool initiation) {
@@ -125,9 +147,8 @@ void PdTuner::refresh() {
   note_->setText(which + (torque_mode
                      ? tr("Each network's local angle, rate and bias weights as a PD controller "
                           "τ = kp (set point − φ) − kd φ′ (φ′ the rate). Other links are left as they are.")
-                     : tr("This controller outputs desired angles (paper §2.5.3): τ = kp (φd − φ) − "
-                          "kd φ′ with φd = the bias weight (set point) plus the other links. kp and "
-                          "kd are the network's own, evolved gains, shared by walking and initiation.")));
+                     : tr("Desired angles (paper §2.5.3): τ = kp (φd − φ) − kd φ′, φd the bias weight "
+                          "(set point) plus the other links; kp and kd are the network's own evolved gains.")));
 }
 
 void PdTuner::on_edited(int n, Field field) {

@@ -38,7 +38,20 @@ class PdTuner : public QWidget {
   void show_initiation(bool initiation);
   bool showing_initiation() const { return initiation_; }
 
+  /// The note under the gains wraps, but the tuner does not say its height is the width's: a
+  /// scroll area sizes a page of height-for-width widgets by their preferred heights, which
+  /// scrolled the Controller page at 1280×720 with room to spare at its least heights. The
+  /// tuner's least height has room for the note wrapped at the width it has instead (asked
+  /// again when that width changes).
+  bool hasHeightForWidth() const override { return false; }
+  QSize minimumSizeHint() const override;
+  QSize sizeHint() const override;
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
  private:
+  int width_to_wrap_at() const;
   void refresh();
   void on_edited(int network, Field field);
 

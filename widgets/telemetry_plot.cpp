@@ -1,5 +1,6 @@
 #include "widgets/telemetry_plot.hpp"
 
+#include <QGraphicsLayout>
 #include <QHBoxLayout>
 #include <QListWidget>
 #include <QPainter>
@@ -436,10 +437,17 @@ void TelemetryPlot::label_channel(int c) {
 void TelemetryPlot::fit_legend() {
   // The legend stands beside the plot, a line a channel: where the shown channels' lines do not
   // fit the chart's height, it goes (the list's strokes say which line is which) rather than
-  // showing some names and cutting the rest.
+  // showing some names and cutting the rest. So too where its widest name does not fit the
+  // width Qt Charts gives a legend at the side, 0.4 of the chart's inside: it cut the names
+  // short with dots ("R knee an...") in the 3D walker's chart at 1280×720.
   const int line = QFontMetrics(chart_->legend()->font()).height() + 6;
   const int lines = static_cast<int>(shown_channels().size());
-  const bool fits = lines * line <= view_->height() - 24;
+  const QMargins margins = chart_->margins();
+  qreal layout_left = 0.0, layout_right = 0.0;  // the chart layout's own, as it lays out (its background)
+  if (chart_->layout()) chart_->layout()->getContentsMargins(&layout_left, nullptr, &layout_right, nullptr);
+  const qreal inside = chart_->size().width() - layout_left - layout_right - margins.left() - margins.right();
+  const qreal wanted = chart_->legend()->effectiveSizeHint(Qt::PreferredSize).width();
+  const bool fits = lines * line <= view_->height() - 24 && wanted <= 0.4 * inside + 0.5;
   if (chart_->legend()->isVisible() != fits) {
     chart_->legend()->setVisible(fits);
     dirty_ = true;  // the right axis's title says where the names are

@@ -318,7 +318,10 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   split_->setStretchFactor(1, 2);
   split_->setChildrenCollapsible(false);
   split_->installEventFilter(this);  // resizeEvent's width before a resize
-  connect(split_, &QSplitter::splitterMoved, this, [this] { side_before_narrowing_ = 0; });  // the user's split stays
+  connect(split_, &QSplitter::splitterMoved, this, [this] {  // the user's split stays
+    side_before_narrowing_ = 0;
+    split_dragged_ = true;
+  });
   setCentralWidget(split_);
 
   playback_ = new widgets::PlaybackBar(this);
@@ -1632,6 +1635,13 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
       if (sizes[1] > cap) split_->setSizes({sizes[0] + sizes[1] - cap, cap});
       if (beyond > 0 || e->size().width() == width_before_narrowing_) side_before_narrowing_ = 0;
     }
+    // Short of the matrix's names and values (it went compact in the narrower window), the
+    // side takes what the scene can spare up to them, unless the user dragged it so.
+    const QList<int> now = split_->sizes();
+    const int need = matrix_->readable_size().width() + kSidePanelMargins;
+    const int scene_keeps = is_3d() ? 480 : 600;
+    const int give = std::min(need - now[1], now[0] - scene_keeps);
+    if (!split_dragged_ && give > 0) split_->setSizes({now[0] - give, now[1] + give});
     return;
   }
   if (side_width_before_resize_ <= 0) return;

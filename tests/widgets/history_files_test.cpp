@@ -9,6 +9,8 @@
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QUndoStack>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLegend>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
 #include <cmath>
@@ -422,7 +424,9 @@ void HistoryFilesTest::a_narrow_telemetry_shortens_its_legend_not_its_list() {
   QCOMPARE(knee->text(), QStringLiteral("right knee angle [rad]"));  // the list keeps the words
   QCOMPARE(knee->toolTip(), knee->text());
   QVERIFY(!knee->icon().isNull());
-  QVERIFY(plot.legend_shown());  // the default five fit
+  plot.resize(720, 200);  // at 540 px the names are wider than a side legend may be (below)
+  QTRY_VERIFY(plot.legend_shown());  // the default five fit
+  QCOMPARE(plot.legend_name(right_knee), QStringLiteral("R knee angle"));
   for (int c = 0; c < plot.channel_list().count(); ++c) plot.set_channel_shown(c, true);  // angles, torques, ...
   plot.redraw();
   QVERIFY(!plot.legend_shown());
@@ -433,6 +437,27 @@ void HistoryFilesTest::a_narrow_telemetry_shortens_its_legend_not_its_list() {
   plot.redraw();
   QTRY_COMPARE(plot.legend_name(right_knee), QStringLiteral("right knee angle"));
   QTRY_VERIFY(plot.legend_shown());
+  // Shown, the legend has the whole width its names want (Qt Charts gives a side legend at most
+  // 0.4 of the chart, and cut the names short with dots at the 3D walker's 300 px chart);
+  // narrower, it goes. The default channels at every width from 420 to 760 px.
+  for (int c = 0; c < plot.channel_list().count(); ++c) plot.set_channel_shown(c, c < 5);
+  int hidden = 0, shown = 0;
+  for (int width = 420; width <= 760; width += 20) {
+    plot.resize(width, 240);
+    plot.redraw();
+    QTest::qWait(20);
+    QCoreApplication::processEvents();
+    const QLegend* legend = plot.findChild<QChartView*>()->chart()->legend();
+    if (!plot.legend_shown()) {
+      ++hidden;
+      continue;
+    }
+    ++shown;
+    QVERIFY2(legend->geometry().width() + 0.5 >= legend->effectiveSizeHint(Qt::PreferredSize).width(),
+             qPrintable(QStringLiteral("at %1 px the legend has %2 of the %3 px its names want")
+                            .arg(width).arg(legend->geometry().width()).arg(legend->effectiveSizeHint(Qt::PreferredSize).width())));
+  }
+  QVERIFY2(hidden > 0 && shown > 0, qPrintable(QStringLiteral("hidden at %1 widths, shown at %2").arg(hidden).arg(shown)));
 }
 
 // No two channels of a walker are drawn alike, a leg's pair differs only in its pen (left

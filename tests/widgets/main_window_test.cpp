@@ -1350,21 +1350,28 @@ void MainWindowTest::window_fits_a_small_screen() {
                               .arg(bar->width()).arg(w->width())));
     }
   };
-  // The side panel's pages fit it whole at this width: no scrolling sideways to the matrix's
-  // last columns (DS, bias) or the diagram's outputs, 3D and 2D.
+  // The side panel's pages fit it whole on this screen: no scrolling sideways to the matrix's
+  // last columns (DS, bias) or the diagram's outputs, nor down to the PD gains' note (the
+  // note's wrapping once made the page ask its preferred height), 3D and 2D.
+  auto* controller_views = w->findChild<QTabWidget*>(QStringLiteral("controller_views"));
+  QVERIFY(controller_views);
   const auto side_fits = [&](const char* walker) {
-    for (int i = 0; i < w->side_tabs()->count(); ++i) {
-      w->side_tabs()->setCurrentIndex(i);
-      auto* area = qobject_cast<QScrollArea*>(w->side_tabs()->widget(i));
-      QVERIFY(area);
-      QTest::qWait(50);
-      QCoreApplication::processEvents();
-      QVERIFY2(area->horizontalScrollBar()->maximum() == 0,
-               qPrintable(QStringLiteral("%1, %2: the page needs %3 px, its view has %4")
-                              .arg(walker, w->side_tabs()->tabText(i)).arg(area->widget()->minimumSizeHint().width())
-                              .arg(area->viewport()->width())));
-    }
+    for (int i = 0; i < w->side_tabs()->count(); ++i)
+      for (int view = 0; view < controller_views->count(); ++view) {
+        w->side_tabs()->setCurrentIndex(i);
+        controller_views->setCurrentIndex(view);
+        auto* area = qobject_cast<QScrollArea*>(w->side_tabs()->widget(i));
+        QVERIFY(area);
+        QTest::qWait(50);
+        QCoreApplication::processEvents();
+        QVERIFY2(area->horizontalScrollBar()->maximum() == 0 && area->verticalScrollBar()->maximum() == 0,
+                 qPrintable(QStringLiteral("%1, %2 (%3): the page needs %4x%5 px, its view has %6x%7")
+                                .arg(walker, w->side_tabs()->tabText(i), controller_views->tabText(view))
+                                .arg(area->widget()->minimumSizeHint().width()).arg(area->widget()->minimumSizeHint().height())
+                                .arg(area->viewport()->width()).arg(area->viewport()->height())));
+      }
     w->side_tabs()->setCurrentIndex(0);
+    controller_views->setCurrentIndex(0);
   };
   side_fits("3D");
   whole_bar(screen.width());
@@ -1374,6 +1381,12 @@ void MainWindowTest::window_fits_a_small_screen() {
   QTRY_VERIFY(w->width() <= screen.width());
   side_fits("2D");
   QVERIFY(w->matrix()->compact());
+  w->resize(1260, 680);  // a 1280×720 screen's
+  QTRY_COMPARE(w->width(), 1260);
+  side_fits("2D at 1280x720");
+  QVERIFY(!w->matrix()->compact());
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  side_fits("3D at 1280x720");
   w->resize(1580, 960);
   QTRY_VERIFY(!bar->compact());
   QCOMPARE(bar->run_button()->toolButtonStyle(), Qt::ToolButtonTextBesideIcon);
