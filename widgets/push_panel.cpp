@@ -130,9 +130,8 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   connect(cancel_, &QPushButton::clicked, this, &PushPanel::cancel_requested);
   list_ = new QListWidget(this);
   list_->setToolTip(tr("Kept pushes: double click one to apply it"));
-  // Six rows, then it scrolls: at 1280x720 an empty list of 190 px pushed the answer of Find the
-  // largest push below the panel's edge.
-  list_->setMaximumHeight(6 * (list_->fontMetrics().lineSpacing() + 2) + 2 * list_->frameWidth());
+  fit_list_height();
+  list_->installEventFilter(this);
   column->addWidget(new QLabel(tr("Kept pushes (Keep adds the push above)"), this));
   column->addWidget(list_);
   auto* file_row = new QHBoxLayout;
@@ -367,6 +366,17 @@ bool PushPanel::load_pushes(const QString& path, QString* error) {
   list_->clear();
   for (const PushSpec& p : loaded) keep(p);
   return true;
+}
+
+void PushPanel::fit_list_height() {
+  // Six rows, then it scrolls: at 1280x720 an empty list of 190 px pushed the answer of Find the
+  // largest push below the panel's edge.
+  list_->setMaximumHeight(6 * (list_->fontMetrics().lineSpacing() + 2) + 2 * list_->frameWidth());
+}
+
+bool PushPanel::eventFilter(QObject* watched, QEvent* e) {
+  if (watched == list_ && (e->type() == QEvent::FontChange || e->type() == QEvent::StyleChange)) fit_list_height();
+  return QWidget::eventFilter(watched, e);
 }
 
 }  // namespace walklab::widgets

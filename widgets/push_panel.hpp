@@ -75,7 +75,12 @@ class PushPanel : public QWidget {
   void largest_requested(const walklab::widgets::PushSpec& spec, int terrains);
   void largest_cancel_requested();
 
+ protected:
+  /// The kept pushes' list is measured again when its font or style changes.
+  bool eventFilter(QObject* watched, QEvent* e) override;
+
  private:
+  void fit_list_height();  ///< six rows of the list's font, then it scrolls
   QDoubleSpinBox* magnitude_;
   QDoubleSpinBox* direction_;
   QDoubleSpinBox* duration_;

@@ -887,6 +887,23 @@ void MainWindowTest::matrix_cells_show_every_weight_readably() {
            qPrintable(small_weight));
 }
 
+// The kept pushes' list holds six rows, then scrolls: six rows of the font it has, after a
+// change of font too (it was measured once, at start).
+void MainWindowTest::kept_pushes_list_holds_six_rows_of_its_font() {
+  widgets::PushPanel panel;
+  auto* list = panel.findChild<QListWidget*>();
+  QVERIFY(list);
+  const auto six_rows = [list] { return 6 * (list->fontMetrics().lineSpacing() + 2) + 2 * list->frameWidth(); };
+  QCOMPARE(list->maximumHeight(), six_rows());
+  const int before = list->maximumHeight();
+  QFont larger = panel.font();
+  larger.setPointSizeF(panel.font().pointSizeF() * 2.0);
+  panel.setFont(larger);
+  QCoreApplication::processEvents();
+  QCOMPARE(list->maximumHeight(), six_rows());
+  QVERIFY2(list->maximumHeight() > before + 30, qPrintable(QStringLiteral("%1 px, %2 before").arg(list->maximumHeight()).arg(before)));
+}
+
 void MainWindowTest::push_changes_velocity() {
   auto w = make_window();
   w->show();

@@ -23,6 +23,7 @@ class MainWindowTest : public QObject {
   void find_the_largest_push_reports_the_search();
   void a_narrow_matrix_goes_compact_and_shows_every_column();
   void matrix_cells_show_every_weight_readably();
+  void kept_pushes_list_holds_six_rows_of_its_font();
   void push_changes_velocity();
   void mouse_drag_pulls_walker();
   void bad_file_changes_nothing();
