@@ -1,5 +1,6 @@
 #include "widgets/connection_matrix.hpp"
 
+#include <QAbstractScrollArea>
 #include <QApplication>
 #include <QContextMenuEvent>
 #include <QMenu>
@@ -10,6 +11,7 @@
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QScrollBar>
 #include <QResizeEvent>
 #include <QToolTip>
 #include <QWheelEvent>
@@ -43,12 +45,14 @@ int min_cell_width(const control::Controller& c, bool compact) {
 QString row_name(const control::Controller& c, int n) {
   return QStringLiteral("%1 %2").arg(n + 1).arg(readable_name(c.network_names[n]));
 }
-// Compact: the network by the joint it drives, its own angle's symbol ("3 φk,st"), which is
-// also its column's header: the row's local link sits under it.
+// Compact: the network by the torque it makes, τ with its joint's subscript ("3 τk,st" for the
+// stance knee, whose own angle φk,st heads a column): a row reads as an output, not an input.
 QString short_row_name(const control::Controller& c, int n) {
   const int own = c.networks[n].local_angle;
   if (own < 0 || own >= c.input_count) return QString::number(n + 1);
-  return QStringLiteral("%1 %2").arg(n + 1).arg(input_symbol(c.input_names[own]));
+  QString symbol = input_symbol(c.input_names[own]);
+  if (!symbol.isEmpty()) symbol[0] = QChar(0x03C4);  // φ (θ, ψ) → τ
+  return QStringLiteral("%1 %2").arg(n + 1).arg(symbol);
 }
 constexpr int kDragThreshold = 4;  // [px] a press that moves less is a click
 
@@ -121,7 +125,11 @@ ConnectionMatrix::ConnectionMatrix(ControllerModel* model, QWidget* parent)
   setMouseTracking(true);
   setFocusPolicy(Qt::ClickFocus);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
-  connect(model_, &ControllerModel::comparison_changed, this, qOverload<>(&QWidget::update));
+  // The key names the walker compared with: its lines, and so the least height, may change.
+  connect(model_, &ControllerModel::comparison_changed, this, [this] {
+    updateGeometry();
+    update();
+  });
   connect(model_, &ControllerModel::changed, this, [this] {
     // Another walker's controller (2D ↔ 3D) has another shape: the layout asks again.
     const control::Controller& c = model_->controller();
@@ -178,11 +186,16 @@ QSize ConnectionMatrix::readable_size() const {
 QSize ConnectionMatrix::minimumSizeHint() const {
   const control::Controller& c = model_->controller();
   const int least = row_header_width(true) + min_cell_width(c, true) * std::max(16, c.input_count) + 4;
+  return {least, kColumnHeader + kMinCellH * std::max(6, c.network_count) + key_room(std::max(least, width())) + 4};
+}
+
+int ConnectionMatrix::key_room(int width) const {
   // Room for the key as it wraps at the width the matrix has (resizeEvent asks again when that
-  // changes its lines): at the least width it takes four lines, where the matrix has more
-  // width two, and a 1280×720 screen's side panel has no height to spare for the other two.
-  const int at = std::max(least, width());
-  return {least, kColumnHeader + kMinCellH * std::max(6, c.network_count) + legend_height(at < readable_width(), at) + 4};
+  // changes its lines): narrow, it wraps to more lines than a 1280×720 side panel can spare at
+  // the least width. Room for the taller of the two keys: the long key may wrap to a line more
+  // than the compact one where the matrix turns readable, and a least height that grew with
+  // the width would make a scroll bar come and go for ever (it takes the width that decides).
+  return std::max(legend_height(true, width), legend_height(false, width));
 }
 
 QString ConnectionMatrix::row_label(int network) const {
@@ -209,7 +222,7 @@ QString ConnectionMatrix::legend_text(bool compact) const {
                                      "link (kept) · ⬚ pruned · ◢ edited");
   const QString actions =
       model_->comparison() ? tr("◥ kept here or in %1, not both").arg(model_->comparison_name())
-      : compact            ? tr("hover: weight · click: prune · wheel, drag: turn · double click: type")
+      : compact            ? tr("hover: weight · click: prune · wheel, drag: weight · double click: type")
                            : tr("click: prune/restore · wheel or drag: weight · double click: type");
   return marks + QLatin1Char('\n') + actions;
 }
@@ -220,6 +233,13 @@ int ConnectionMatrix::legend_height(bool compact, int width) const {
   const QRect wrapped = fm.boundingRect(QRect(0, 0, std::max(1, width - 8), 1000),
                                         Qt::AlignLeft | Qt::TextWordWrap, legend_text(compact));
   return std::max(kLegend, wrapped.height() + 4);
+}
+
+int ConnectionMatrix::column_at(const QPoint& p) const {
+  const Layout l = layout();
+  if (p.y() < 0 || p.y() >= l.top || p.x() < l.left) return -1;
+  const int i = (p.x() - l.left) / l.cell_w;
+  return i < model_->controller().input_count ? i : -1;
 }
 
 int ConnectionMatrix::row_at(const QPoint& p) const {
@@ -387,7 +407,7 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
 
   // Cells. The corner marks shrink with a compact cell, so that three of them leave its colour.
   p.setFont(small);
-  const int mark = std::clamp((l.cell_w - 2) / 2, 4, 8);
+  const int mark = std::clamp((l.cell_w - 2) / 2, 5, 8);
   for (int n = 0; n < c.network_count; ++n) {
     const double scale = network_scale(c, n, initiation_);
     for (int i = 0; i < c.input_count; ++i) {
@@ -457,14 +477,9 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
 void ConnectionMatrix::resizeEvent(QResizeEvent* e) {
   if (editor_) editor_->setGeometry(editor_rect(edit_network_, edit_input_));
   // The key's lines follow the width, and the least height follows them (minimumSizeHint).
-  if (e->oldSize().width() > 0 && e->size().width() != e->oldSize().width()) {
-    const int least = minimumSizeHint().width();
-    const auto key_height = [&](int width) {
-      const int at = std::max(least, width);
-      return legend_height(at < readable_width(), at);
-    };
-    if (key_height(e->size().width()) != key_height(e->oldSize().width())) updateGeometry();
-  }
+  if (e->size().width() != e->oldSize().width() &&
+      (e->oldSize().width() <= 0 || key_room(e->size().width()) != key_room(e->oldSize().width())))
+    updateGeometry();
 }
 
 void ConnectionMatrix::mousePressEvent(QMouseEvent* e) {
@@ -486,9 +501,17 @@ void ConnectionMatrix::mouseMoveEvent(QMouseEvent* e) {
     if (!dragging_ && std::abs(dy) < kDragThreshold) return;
     const bool first = !dragging_;
     dragging_ = true;
+    const QPoint tip = mapToGlobal(cell_rect(press_network_, press_input_).topRight());
+    if (!model_->controller().networks[press_network_].mask[press_input_]) {
+      // A pruned link's weight is not applied: turning it would change nothing to see.
+      if (first) QToolTip::showText(tip, tr("pruned: click to restore it, then turn its weight"), this);
+      return;
+    }
     const double fine = (e->modifiers() & Qt::ShiftModifier) ? 0.1 : 1.0;
     const double value = press_weight_ + fine * weight_step(press_network_) * dy / 10.0;
     model_->set_weight(press_network_, press_input_, value, !first, initiation_);
+    // The number as it turns: a compact cell shows only its colour, shaded by its row.
+    QToolTip::showText(tip, tr("weight %1").arg(QString::number(shown_weight(press_network_, press_input_), 'g', 5)), this);
     return;
   }
   int n = -1, i = -1;
@@ -518,10 +541,20 @@ void ConnectionMatrix::mouseDoubleClickEvent(QMouseEvent* e) {
   if (cell_at(e->position().toPoint(), &n, &i)) edit_cell(n, i);
 }
 
+bool ConnectionMatrix::in_scrolling_panel() const {
+  for (const QWidget* p = parentWidget(); p; p = p->parentWidget())
+    if (const auto* area = qobject_cast<const QAbstractScrollArea*>(p))
+      return area->verticalScrollBar()->maximum() > 0;
+  return false;
+}
+
 void ConnectionMatrix::wheelEvent(QWheelEvent* e) {
   int n, i;
-  // Off the cells (the headers, the key) or sideways, the wheel scrolls the panel instead.
-  if (!cell_at(e->position().toPoint(), &n, &i)) {
+  // Off the cells (the headers, the key) or sideways, the wheel scrolls the panel instead; so
+  // too over a pruned link (its weight is not applied), and, where the panel scrolls, until the
+  // matrix has been clicked: a wheel turned to scroll the page edited the weight under it.
+  if (!cell_at(e->position().toPoint(), &n, &i) || !model_->controller().networks[n].mask[i] ||
+      (!hasFocus() && in_scrolling_panel())) {
     e->ignore();
     return;
   }
@@ -553,10 +586,19 @@ bool ConnectionMatrix::event(QEvent* e) {
     if (cell_at(help->pos(), &n, &i)) {
       QToolTip::showText(help->globalPos(), tooltip_text(n, i), this, cell_rect(n, i));
     } else if (const int row = row_at(help->pos()); row >= 0) {
-      // A compact row says only its joint's symbol: the name is here.
+      // A compact row says only its torque's symbol: the name is here (on one line).
       const Layout l = layout();
-      QToolTip::showText(help->globalPos(), tr("network %1: <b>%2</b>").arg(row + 1).arg(readable_name(model_->controller().network_names[row])),
-                         this, QRect(0, l.top + row * l.cell_h, l.left, l.cell_h));
+      const QString name = readable_name(model_->controller().network_names[row]).replace(QLatin1Char(' '), QStringLiteral("&nbsp;"));
+      QToolTip::showText(help->globalPos(), tr("network&nbsp;%1:&nbsp;<b>%2</b>").arg(row + 1).arg(name), this,
+                         QRect(0, l.top + row * l.cell_h, l.left, l.cell_h));
+    } else if (const int column = column_at(help->pos()); column >= 0) {
+      // A column header is the paper's symbol: its input in words.
+      const control::Controller& c = model_->controller();
+      const Layout l = layout();
+      QToolTip::showText(help->globalPos(),
+                         tr("<b>%1</b>: input %2, %3").arg(input_symbol(c.input_names[column]).toHtmlEscaped()).arg(column + 1)
+                             .arg(readable_name(c.input_names[column])),
+                         this, QRect(l.left + column * l.cell_w, 0, l.cell_w, l.top));
     } else {
       QToolTip::hideText();
       e->ignore();

@@ -58,7 +58,7 @@ class ConnectionMatrix : public QWidget {
 
   QSize sizeHint() const override;
   /// The compact layout's least size: where the panel is narrower than readable_size() (a
-  /// 1024 px screen), the rows are named by their joint's symbol ("3 φk,st", the full name on
+  /// 1024 px screen), the rows are named by their torque's symbol ("3 τk,st", the full name on
   /// hover), the cells narrow to colour alone (the weight on hover) and the key is shorter,
   /// so that every column shows rather than hiding behind a scroll bar.
   QSize minimumSizeHint() const override;
@@ -67,7 +67,7 @@ class ConnectionMatrix : public QWidget {
   QSize readable_size() const;
   /// Whether the matrix is laid out compact (narrower than readable_size()).
   bool compact() const { return layout().compact; }
-  /// What a row's header reads: "3 stance knee", or "3 φk,st" when compact.
+  /// What a row's header reads: "3 stance knee", or "3 τk,st" when compact.
   QString row_label(int network) const;
 
  signals:
@@ -97,6 +97,7 @@ class ConnectionMatrix : public QWidget {
   Layout layout() const;
   static QRect cell_rect(const Layout& l, int network, int input);
   QString cell_text(int network, int input, const QRect& cell) const;
+  /// [px] readable_size()'s width, without measuring the key.
   int readable_width() const;
   /// The cells' and headers' font, a little smaller than the widget's.
   QFont small_font() const;
@@ -106,8 +107,14 @@ class ConnectionMatrix : public QWidget {
   /// The key under the cells, and [px] the height it takes wrapped at a width.
   QString legend_text(bool compact) const;
   int legend_height(bool compact, int width) const;
-  /// The network whose row header is under a point, or -1.
+  /// [px] the key's room in the least height at a width: the taller of the two keys'.
+  int key_room(int width) const;
+  /// The network whose row header is under a point, or -1; the input whose column header is.
   int row_at(const QPoint& p) const;
+  int column_at(const QPoint& p) const;
+  /// Whether the panel the matrix sits in scrolls up and down (its wheel is then the page's
+  /// until the matrix is clicked).
+  bool in_scrolling_panel() const;
   /// A weight change of one wheel notch or ten pixels of drag: 2 % of the network's largest
   /// weight (at least 0.05), so every network turns at a rate that shows.
   double weight_step(int network) const;

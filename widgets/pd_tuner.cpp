@@ -36,12 +36,14 @@ PdTuner::PdTuner(ControllerModel* model, QWidget* parent)
       box->setAccelerated(true);
       if (f == kSetPoint) {
         // Wider than a joint's range: an evolved set point far outside it shows as it is (greyed).
-        box->setRange(-1000.0, 1000.0);
+        // (999.999, not 1000: a digit fewer keeps the column narrow enough for a 1024 px screen.)
+        box->setRange(-999.999, 999.999);
         box->setDecimals(3);
         box->setSingleStep(0.01);
       } else {
-        box->setRange(-100000.0, 100000.0);
         box->setDecimals(f == kKp ? 1 : 2);
+        const double largest = f == kKp ? 99999.9 : 99999.99;  // 1e5 less a last digit, as above
+        box->setRange(-largest, largest);
         // A step of about a tenth of the gain's size, not a fixed 10 or 1 that would take a
         // swing knee's kp of 3 to 13.
         box->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
@@ -147,8 +149,8 @@ void PdTuner::refresh() {
   note_->setText(which + (torque_mode
                      ? tr("Each network's local angle, rate and bias weights as a PD controller "
                           "τ = kp (set point − φ) − kd φ′ (φ′ the rate). Other links are left as they are.")
-                     : tr("Desired angles (paper §2.5.3): τ = kp (φd − φ) − kd φ′, φd the bias weight "
-                          "(set point) plus the other links; kp and kd are the network's own evolved gains.")));
+                     : tr("Desired angles (paper §2.5.3): τ = kp (φd − φ) − kd φ′, φd = the bias weight "
+                          "(set point) + the other links; kp, kd evolved.")));
 }
 
 void PdTuner::on_edited(int n, Field field) {

@@ -456,12 +456,12 @@ void TelemetryPlot::fit_legend() {
 
 void TelemetryPlot::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
-  fit_legend();
   const int chart_width = width() - list_->width();
   if (const bool short_legend = chart_width < kShortLegendWidth; short_legend != short_legend_) {
     short_legend_ = short_legend;
     for (int c = 0; c < list_->count(); ++c) label_channel(c);
   }
+  fit_legend();  // after the names change: their width decides
 }
 
 void TelemetryPlot::set_budget_in_joules(bool joules) {
@@ -613,6 +613,11 @@ void TelemetryPlot::redraw() {
     set_nice_range(*axes[side], lo[side] - pad, hi[side] + pad);
   }
   y2_->setVisible(units.size() > 1);
+  // The names first (with their units where there are two), then whether they fit.
+  if (const bool with_units = units.size() > 1; with_units != legend_units_) {
+    legend_units_ = with_units;
+    for (int c = 0; c < list_->count(); ++c) label_channel(c);
+  }
   fit_legend();
   // Each axis names its unit; a third unit shares the right axis, and the names say theirs.
   y_->setTitleText(units.isEmpty() ? QString() : QStringLiteral("[%1]").arg(units.front()));
@@ -620,10 +625,6 @@ void TelemetryPlot::redraw() {
                     : units.size() > 2 ? (chart_->legend()->isVisible() ? tr("mixed: see the legend")
                                                                         : tr("mixed: see the list"))
                                        : QString());
-  if (const bool with_units = units.size() > 1; with_units != legend_units_) {
-    legend_units_ = with_units;
-    for (int c = 0; c < list_->count(); ++c) label_channel(c);
-  }
 }
 
 }  // namespace walklab::widgets

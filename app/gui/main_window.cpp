@@ -32,6 +32,7 @@
 #include <limits>
 #include <numbers>
 #include <QSplitter>
+#include <QStyle>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -95,6 +96,26 @@ constexpr double kR3dPerSlider = 0.01;
 
 // A tab page in a scroll area, so that its form sets no minimum on the window: a 1280x720
 // screen shows the whole window, and a small tab scrolls instead.
+// A word-wrapped label whose least height is its text wrapped at the width it has, and that
+// does not say its height hangs on its width: a scroll area sizes a page of such widgets by
+// their preferred heights, which scrolled the Controller page 148 px while a comparison's line
+// showed (the PD tuner's note is kept the same way).
+class WrappedLabel : public QLabel {
+ public:
+  using QLabel::QLabel;
+  bool hasHeightForWidth() const override { return false; }
+  QSize minimumSizeHint() const override {
+    return {QLabel::minimumSizeHint().width(), heightForWidth(std::max(width(), QLabel::minimumSizeHint().width()))};
+  }
+  QSize sizeHint() const override { return {QLabel::sizeHint().width(), minimumSizeHint().height()}; }
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override {
+    QLabel::resizeEvent(e);
+    if (e->size().width() != e->oldSize().width()) updateGeometry();
+  }
+};
+
 QWidget* scrolling(QWidget* page, QWidget* parent) {
   auto* area = new QScrollArea(parent);
   area->setWidget(page);
@@ -274,7 +295,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   auto* matrix_layout = new QVBoxLayout(matrix_column);
   matrix_layout->setContentsMargins(0, 0, 0, 0);
   matrix_layout->addWidget(weights_row);
-  comparison_label_ = new QLabel(matrix_column);
+  comparison_label_ = new WrappedLabel(matrix_column);
   comparison_label_->setObjectName(QStringLiteral("comparison"));
   comparison_label_->setWordWrap(true);
   comparison_label_->setTextFormat(Qt::RichText);
@@ -309,7 +330,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   side_tabs_ = new QTabWidget(this);
   side_tabs_->addTab(scrolling(controller_page, this), tr("Controller"));
   side_tabs_->addTab(scrolling(push_panel_, this), tr("Perturb"));
-  side_tabs_->setMinimumWidth(340);  // the splitter squeezes it no further: a matrix scrolls, not vanishes
+  side_tabs_->setMinimumWidth(340);  // the splitter squeezes it no further (keep_side_least keeps more)
 
   split_ = new QSplitter(Qt::Horizontal, this);
   split_->addWidget(left);
@@ -318,10 +339,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   split_->setStretchFactor(1, 2);
   split_->setChildrenCollapsible(false);
   split_->installEventFilter(this);  // resizeEvent's width before a resize
-  connect(split_, &QSplitter::splitterMoved, this, [this] {  // the user's split stays
-    side_before_narrowing_ = 0;
-    split_dragged_ = true;
-  });
+  connect(split_, &QSplitter::splitterMoved, this, [this] { side_before_narrowing_ = 0; });  // the user's split stays
   setCentralWidget(split_);
 
   playback_ = new widgets::PlaybackBar(this);
@@ -343,6 +361,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   const int matrix_needs = matrix_->readable_size().width() + kSidePanelMargins;
   const int side = std::max(std::min(620, width() * 42 / 100), std::min(matrix_needs, width() - 600));
   split_->setSizes({width() - side, side});
+  keep_side_least();
   if (options_.use_settings) {
     QSettings settings;
     // Only a restored geometry: a first start leaves the window to the window manager to place.
@@ -1635,13 +1654,6 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
       if (sizes[1] > cap) split_->setSizes({sizes[0] + sizes[1] - cap, cap});
       if (beyond > 0 || e->size().width() == width_before_narrowing_) side_before_narrowing_ = 0;
     }
-    // Short of the matrix's names and values (it went compact in the narrower window), the
-    // side takes what the scene can spare up to them, unless the user dragged it so.
-    const QList<int> now = split_->sizes();
-    const int need = matrix_->readable_size().width() + kSidePanelMargins;
-    const int scene_keeps = is_3d() ? 480 : 600;
-    const int give = std::min(need - now[1], now[0] - scene_keeps);
-    if (!split_dragged_ && give > 0) split_->setSizes({now[0] - give, now[1] + give});
     return;
   }
   if (side_width_before_resize_ <= 0) return;
@@ -1654,6 +1666,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
   const int scene_keeps = is_3d() ? 480 : 600;
   const int give = std::min({side_width_before_resize_ - sizes[1], need - sizes[1], sizes[0] - scene_keeps});
   if (give > 0) split_->setSizes({sizes[0] - give, sizes[1] + give});
+  keep_side_least();
 }
 
 QRect fitted_to_screen(const QRect& window, const QRect& available) {
@@ -1801,6 +1814,26 @@ void MainWindow::leave_3d() {
   shown_.reset();  // the next refresh shows the 2D trial again
 }
 
+void MainWindow::keep_side_least() {
+  // The side no narrower than its pages at their least (the compact matrix, the PD gains),
+  // with room for a vertical scroll bar, where the scene keeps 400 px: a window made narrower
+  // in one step (1580 to 1004 px), or opened on the 3D walker at 1004 px, left it 400 px wide
+  // and the Controller page scrolling sideways. (Not the splitter's minimum: a larger one
+  // changed how the splitter shares a wider window.)
+  int page = 0;
+  for (int i = 0; i < side_tabs_->count(); ++i)
+    if (const auto* area = qobject_cast<const QScrollArea*>(side_tabs_->widget(i)); area && area->widget())
+      page = std::max(page, area->widget()->minimumSizeHint().width());
+  const QStyle* style = side_tabs_->style();
+  const int least = page + 2 * style->pixelMetric(QStyle::PM_DefaultFrameWidth, nullptr, side_tabs_) +
+                    style->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, side_tabs_) + 2;
+  constexpr int kSceneLeast = 400;
+  const QList<int> sizes = split_->sizes();
+  if (sizes.size() != 2 || sizes[1] >= least) return;
+  const int give = std::min(least - sizes[1], sizes[0] - kSceneLeast);
+  if (give > 0) split_->setSizes({sizes[0] - give, sizes[1] + give});
+}
+
 void MainWindow::set_2d_tools_enabled(bool enabled) {
   // Pushes, telemetry, the history, the PD tuner, evolution and the mouse spring work on both
   // walkers; some take the 3D walker's own settings.
@@ -1825,6 +1858,7 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
     split_->setSizes(split_sizes_2d_);
     split_sizes_2d_.clear();
   }
+  keep_side_least();           // the other walker's matrix and gains
   side_before_narrowing_ = 0;  // the other walker's layout is the one to keep
   // Step to step measures the 2D walker's strikes (analysis::TransitionTracker): 2D only.
   const int steps_tab = bottom_tabs_->indexOf(step_chart_);

@@ -305,9 +305,8 @@ class MainWindow : public QMainWindow {
   /// The side tabs' width and the window's before the window was made narrower (0: it was not,
   /// or the split has been dragged since): made wider again, the window gets that split back.
   int side_before_narrowing_ = 0;
-  /// The user has dragged the scene/side handle: a wider window then leaves the side as it is,
-  /// even where the matrix is compact.
-  bool split_dragged_ = false;
+  /// Widens the side to its pages' least width and a scroll bar's, from the scene's spare.
+  void keep_side_least();
   int width_before_narrowing_ = 0;
   int split_total_before_narrowing_ = 0;  ///< the splitter's two widths then, summed
   int split_total_before_resize_ = 0;     ///< the same as the splitter's last resize began

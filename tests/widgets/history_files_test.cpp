@@ -439,12 +439,22 @@ void HistoryFilesTest::a_narrow_telemetry_shortens_its_legend_not_its_list() {
   QTRY_VERIFY(plot.legend_shown());
   // Shown, the legend has the whole width its names want (Qt Charts gives a side legend at most
   // 0.4 of the chart, and cut the names short with dots at the 3D walker's 300 px chart);
-  // narrower, it goes. The default channels at every width from 420 to 760 px.
-  for (int c = 0; c < plot.channel_list().count(); ++c) plot.set_channel_shown(c, c < 5);
+  // narrower, it goes. The default channels at every width from 420 to 760 px, then three
+  // angles and a torque (whose second unit lengthens the names) resized without a redraw.
+  int torque = -1;
+  for (int c = 0; c < plot.channel_list().count() && torque < 0; ++c)
+    if (plot.channel_list().item(c)->text().contains(QStringLiteral("torque"))) torque = c;
+  QVERIFY(torque >= 0);
   int hidden = 0, shown = 0;
+  for (const bool with_torque : {false, true})
   for (int width = 420; width <= 760; width += 20) {
+    if (width == 420) {
+      for (int c = 0; c < plot.channel_list().count(); ++c)
+        plot.set_channel_shown(c, with_torque ? (c < 3 || c == torque) : c < 5);
+      plot.redraw();
+    }
     plot.resize(width, 240);
-    plot.redraw();
+    if (!with_torque) plot.redraw();
     QTest::qWait(20);
     QCoreApplication::processEvents();
     const QLegend* legend = plot.findChild<QChartView*>()->chart()->legend();

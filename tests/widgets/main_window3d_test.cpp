@@ -328,7 +328,7 @@ void MainWindow3DTest::opening_2d_controller_returns_to_2d_view() {
   QScrollArea* area = nullptr;
   for (QWidget* p = w->matrix(); p && !area; p = p->parentWidget()) area = qobject_cast<QScrollArea*>(p);
   QVERIFY(area);
-  QTRY_VERIFY(w->side_tabs()->width() > side_2d);
+  QTRY_VERIFY(w->side_tabs()->width() >= w->matrix()->readable_size().width());
   QTRY_COMPARE(area->horizontalScrollBar()->maximum(), 0);
   QVERIFY(!w->matrix()->compact());  // and with room for its names, not the 1024 px layout
   // Step to step measures the 2D walker's strikes: its tab is off in 3D, and says why.

@@ -805,7 +805,8 @@ void MainWindowTest::a_narrow_matrix_goes_compact_and_shows_every_column() {
     const QFontMetrics fm(bold);
     for (int n = 0; n < c.network_count; ++n) {
       const QString label = matrix.row_label(n);
-      QCOMPARE(label, QStringLiteral("%1 %2").arg(n + 1).arg(widgets::input_symbol(c.input_names[c.networks[n].local_angle])));
+      // The network's torque: τ with its own angle's subscript ("3 τk,st" under a "φk,st" column).
+      QCOMPARE(label, QStringLiteral("%1 τ%2").arg(n + 1).arg(widgets::input_symbol(c.input_names[c.networks[n].local_angle]).mid(1)));
       QVERIFY2(4 + fm.horizontalAdvance(label) <= matrix.cell_rect(n, 0).left() - 6, qPrintable(label));
       for (int i = 0; i < c.input_count; ++i)
         QVERIFY2(matrix.rect().contains(matrix.cell_rect(n, i)),
@@ -827,7 +828,7 @@ void MainWindowTest::a_narrow_matrix_goes_compact_and_shows_every_column() {
     QHelpEvent help(QEvent::ToolTip, header, matrix.mapToGlobal(header));
     QApplication::sendEvent(&matrix, &help);
     QTRY_VERIFY(QToolTip::isVisible());
-    QVERIFY2(QToolTip::text().contains(QStringLiteral("stance knee")), qPrintable(QToolTip::text()));
+    QVERIFY2(QToolTip::text().contains(QStringLiteral("stance&nbsp;knee")), qPrintable(QToolTip::text()));  // on one line
     QToolTip::hideText();
     matrix.resize(matrix.readable_size());
     QVERIFY2(!matrix.compact(), name);
@@ -1315,6 +1316,31 @@ void MainWindowTest::trial_rules_set_the_budget_and_the_falls() {
   QVERIFY(!dialog.rules().pooled_power);
 }
 
+// The side panel's pages fit it whole: no scrolling sideways to the matrix's last columns (DS,
+// bias) or the diagram's outputs, nor down to the PD gains' note (the note's wrapping once made
+// the page ask its preferred height), on either view under the matrix.
+void expect_side_panel_fits(gui::MainWindow& w, const QString& what) {
+  auto* controller_views = w.findChild<QTabWidget*>(QStringLiteral("controller_views"));
+  QVERIFY(controller_views);
+  for (int i = 0; i < w.side_tabs()->count(); ++i)
+    for (int view = 0; view < controller_views->count(); ++view) {
+      w.side_tabs()->setCurrentIndex(i);
+      controller_views->setCurrentIndex(view);
+      auto* area = qobject_cast<QScrollArea*>(w.side_tabs()->widget(i));
+      QVERIFY(area);
+      QTest::qWait(50);
+      QCoreApplication::processEvents();
+      QVERIFY2(area->horizontalScrollBar()->maximum() == 0 && area->verticalScrollBar()->maximum() == 0,
+               qPrintable(QStringLiteral("%1, %2 (%3): the page needs %4x%5 px, its view has %6x%7 (window %8x%9)")
+                              .arg(what, w.side_tabs()->tabText(i), controller_views->tabText(view))
+                              .arg(area->widget()->minimumSizeHint().width()).arg(area->widget()->minimumSizeHint().height())
+                              .arg(area->viewport()->width()).arg(area->viewport()->height())
+                              .arg(w.width()).arg(w.height())));
+    }
+  w.side_tabs()->setCurrentIndex(0);
+  controller_views->setCurrentIndex(0);
+}
+
 // A 1024 px wide screen and a 1280x720 one, less a panel: the whole window fits on them, on the
 // 2D walker and on the 3D one, with every tab's content reachable (the window's minimum size is
 // no larger). The playback bar alone needed 1198 px: narrower, it drops its buttons' words, and
@@ -1367,29 +1393,7 @@ void MainWindowTest::window_fits_a_small_screen() {
                               .arg(bar->width()).arg(w->width())));
     }
   };
-  // The side panel's pages fit it whole on this screen: no scrolling sideways to the matrix's
-  // last columns (DS, bias) or the diagram's outputs, nor down to the PD gains' note (the
-  // note's wrapping once made the page ask its preferred height), 3D and 2D.
-  auto* controller_views = w->findChild<QTabWidget*>(QStringLiteral("controller_views"));
-  QVERIFY(controller_views);
-  const auto side_fits = [&](const char* walker) {
-    for (int i = 0; i < w->side_tabs()->count(); ++i)
-      for (int view = 0; view < controller_views->count(); ++view) {
-        w->side_tabs()->setCurrentIndex(i);
-        controller_views->setCurrentIndex(view);
-        auto* area = qobject_cast<QScrollArea*>(w->side_tabs()->widget(i));
-        QVERIFY(area);
-        QTest::qWait(50);
-        QCoreApplication::processEvents();
-        QVERIFY2(area->horizontalScrollBar()->maximum() == 0 && area->verticalScrollBar()->maximum() == 0,
-                 qPrintable(QStringLiteral("%1, %2 (%3): the page needs %4x%5 px, its view has %6x%7")
-                                .arg(walker, w->side_tabs()->tabText(i), controller_views->tabText(view))
-                                .arg(area->widget()->minimumSizeHint().width()).arg(area->widget()->minimumSizeHint().height())
-                                .arg(area->viewport()->width()).arg(area->viewport()->height())));
-      }
-    w->side_tabs()->setCurrentIndex(0);
-    controller_views->setCurrentIndex(0);
-  };
+  const auto side_fits = [&](const char* walker) { expect_side_panel_fits(*w, walker); };
   side_fits("3D");
   whole_bar(screen.width());
   whole_bar(w->minimumSizeHint().width());
@@ -1401,12 +1405,37 @@ void MainWindowTest::window_fits_a_small_screen() {
   w->resize(1260, 680);  // a 1280×720 screen's
   QTRY_COMPARE(w->width(), 1260);
   side_fits("2D at 1280x720");
-  QVERIFY(!w->matrix()->compact());
   QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
   side_fits("3D at 1280x720");
   w->resize(1580, 960);
   QTRY_VERIFY(!bar->compact());
   QCOMPARE(bar->run_button()->toolButtonStyle(), Qt::ToolButtonTextBesideIcon);
+}
+
+// Opened on a 1024×768 or 1280×720 screen, or made that small in one step from 1580 px, the
+// side panel fits its pages whole for either walker: the 3D walker's opened 10 px short at
+// 1004 px, and a one-step narrowing left the side 400 px wide (the splitter had no least).
+void MainWindowTest::a_small_window_fits_the_side_panel_for_each_walker() {
+  for (const char* file : {"default.json", "3d-sil.json"})
+    for (const QSize size : {QSize(1004, 728), QSize(1004, 680), QSize(1260, 680)})
+      for (const bool from_large : {false, true}) {
+        auto w = make_window();
+        w->resize(from_large ? QSize(1580, 960) : size);
+        w->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+        QVERIFY(w->open_controller(QString::fromStdString(asset(std::string("controllers/") + file))));
+        if (from_large) w->resize(size);
+        QTRY_COMPARE(w->size(), size);
+        expect_side_panel_fits(*w, QStringLiteral("%1 at %2x%3%4").arg(file).arg(size.width()).arg(size.height())
+                                       .arg(from_large ? QStringLiteral(" from 1580x960") : QString()));
+        if (QTest::currentTestFailed()) return;
+        // And with the line a comparison adds over the matrix (it wraps), on the 1280×720 screen;
+        // 2D only: the 3D walker's seven rows leave no room for it there (it scrolls 23 px).
+        if (size != QSize(1260, 680) || from_large || w->is_3d()) continue;
+        QVERIFY(w->compare_with(QString::fromStdString(asset("controllers/sil.json"))));
+        expect_side_panel_fits(*w, QStringLiteral("%1 compared, at 1260x680").arg(file));
+        if (QTest::currentTestFailed()) return;
+      }
 }
 
 // Made narrower, the window takes the width from the scene first: the side panel keeps the

@@ -34,6 +34,7 @@ class MainWindowTest : public QObject {
   void step_chart_numbers_the_newest_steps();
   void trial_rules_set_the_budget_and_the_falls();
   void window_fits_a_small_screen();
+  void a_small_window_fits_the_side_panel_for_each_walker();
   void a_narrower_window_keeps_the_matrix_whole();
   void the_evolution_panel_shows_whole_at_1280x720();
   void a_saved_geometry_is_fitted_to_a_smaller_screen();
