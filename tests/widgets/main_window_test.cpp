@@ -836,6 +836,86 @@ void MainWindowTest::a_narrow_matrix_goes_compact_and_shows_every_column() {
   }
 }
 
+// The matrix's least height never grows with its width, at any font: where it grew (the long
+// key a line taller than the compact one where the matrix turns readable), a scroll bar that
+// took the width back made it shorter again, for ever, and a plain scroll area recursed to a
+// crash at 10 and 11 pt.
+void MainWindowTest::the_matrix_least_height_never_grows_with_its_width() {
+  widgets::ControllerModel model;
+  widgets::ConnectionMatrix matrix(&model);
+  for (const char* name : {"sil.json", "3d-sil.json"})
+    for (const double points : {8.0, 9.0, 10.0, 11.0, 12.0, 14.0}) {
+      model.reset(io::load_controller(asset(std::string("controllers/") + name)));
+      QFont f = matrix.font();
+      f.setPointSizeF(points);
+      matrix.setFont(f);
+      int before = std::numeric_limits<int>::max();
+      const int from = matrix.minimumSizeHint().width(), to = matrix.readable_size().width() + 200;
+      for (int width = from; width <= to; width += 3) {
+        matrix.resize(width, 300);
+        const int least = matrix.minimumSizeHint().height();
+        QVERIFY2(least <= before, qPrintable(QStringLiteral("%1 at %2 pt: %3 px tall at %4 px wide, %5 just narrower")
+                                                 .arg(name).arg(points).arg(least).arg(width).arg(before)));
+        before = least;
+      }
+    }
+}
+
+// Where the panel scrolls, a wheel turned over the matrix scrolls it until the matrix has been
+// clicked (it edited the weight under the pointer); over a pruned link the wheel and a drag
+// never turn the weight, which is not applied. A column header says its input in words.
+void MainWindowTest::the_wheel_scrolls_a_scrolling_panel_and_leaves_pruned_links() {
+  widgets::ControllerModel model;
+  model.reset(io::load_controller(asset("controllers/sil.json")));
+  QScrollArea area;
+  auto* matrix = new widgets::ConnectionMatrix(&model);
+  area.setWidget(matrix);
+  area.setWidgetResizable(true);
+  area.resize(matrix->readable_size().width() + 40, matrix->minimumSizeHint().height() / 2);
+  area.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&area));
+  QTRY_VERIFY(area.verticalScrollBar()->maximum() > 0);
+  const control::Controller& c = model.controller();
+  int live_n = -1, live_i = -1, pruned_n = -1, pruned_i = -1;
+  for (int n = 0; n < c.network_count; ++n)
+    for (int i = 0; i < c.input_count; ++i) {
+      if (c.networks[n].mask[i] && c.prunable(n, i) && live_n < 0) live_n = n, live_i = i;
+      if (!c.networks[n].mask[i] && pruned_n < 0) pruned_n = n, pruned_i = i;
+    }
+  QVERIFY(live_n >= 0 && pruned_n >= 0);
+  const auto wheel_on = [&](int n, int i) {
+    const QPointF at = matrix->cell_rect(n, i).center();
+    QWheelEvent wheel(at, matrix->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(matrix, &wheel);
+    return wheel.isAccepted();
+  };
+  const double live_before = c.networks[live_n].walk[live_i];
+  QVERIFY(!matrix->hasFocus());
+  QVERIFY(!wheel_on(live_n, live_i));  // left to the panel, which scrolls
+  QCOMPARE(model.controller().networks[live_n].walk[live_i], live_before);
+  matrix->setFocus();
+  QTRY_VERIFY(matrix->hasFocus());
+  QVERIFY(wheel_on(live_n, live_i));
+  QVERIFY(model.controller().networks[live_n].walk[live_i] != live_before);
+  const double pruned_before = model.controller().networks[pruned_n].walk[pruned_i];
+  QVERIFY(!wheel_on(pruned_n, pruned_i));
+  const QPoint press = matrix->cell_rect(pruned_n, pruned_i).center();
+  QTest::mousePress(matrix, Qt::LeftButton, Qt::NoModifier, press);
+  QTest::mouseMove(matrix, press - QPoint(0, 40));
+  QTest::mouseRelease(matrix, Qt::LeftButton, Qt::NoModifier, press - QPoint(0, 40));
+  QCOMPARE(model.controller().networks[pruned_n].walk[pruned_i], pruned_before);
+  QVERIFY(!model.controller().networks[pruned_n].mask[pruned_i]);  // a drag is not a click: still pruned
+  // The DS column's header.
+  const int ds = c.input_count - 2;
+  const QPoint header(matrix->cell_rect(0, ds).center().x(), matrix->cell_rect(0, ds).top() / 2);
+  QHelpEvent help(QEvent::ToolTip, header, matrix->mapToGlobal(header));
+  QApplication::sendEvent(matrix, &help);
+  QTRY_VERIFY(QToolTip::isVisible());
+  QVERIFY2(QToolTip::text().contains(QStringLiteral("double stance")), qPrintable(QToolTip::text()));
+  QToolTip::hideText();
+}
+
 // Every shipped 2D walker's weights read in their cells, at the matrix's narrowest and at its
 // size: no exponent,
 // no "-0.00", nothing wider than the cell, and the number is the weight to its shown precision

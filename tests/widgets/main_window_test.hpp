@@ -22,6 +22,8 @@ class MainWindowTest : public QObject {
   void ghost_walks_beside_the_walker();
   void find_the_largest_push_reports_the_search();
   void a_narrow_matrix_goes_compact_and_shows_every_column();
+  void the_matrix_least_height_never_grows_with_its_width();
+  void the_wheel_scrolls_a_scrolling_panel_and_leaves_pruned_links();
   void matrix_cells_show_every_weight_readably();
   void kept_pushes_list_holds_six_rows_of_its_font();
   void push_changes_velocity();
