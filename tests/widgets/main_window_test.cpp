@@ -6,6 +6,8 @@
 #include <QScrollBar>
 #include <QSplitter>
 #include <QTabBar>
+#include <QtCharts/QChart>
+#include <QtCharts/QLegend>
 #include <QAction>
 #include <QSlider>
 #include <QSpinBox>
@@ -1265,6 +1267,27 @@ void MainWindowTest::step_chart_plots_each_heel_strike() {
   reset_and_step(*w, 500);
   w->refresh();
   QCOMPARE(chart->step_count(), 0);
+}
+
+// On a 1024 px screen the Step to step chart's names stand whole beside it: the legend has the
+// width they want (its "(dashed)" had cut one to "(dash…"), the pens' strokes saying which
+// line is dashed or dotted.
+void MainWindowTest::step_chart_names_stand_whole_on_a_small_screen() {
+  auto w = make_window();
+  w->resize(1004, 728);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QTabWidget* tabs = w->bottom_tabs();
+  for (int i = 0; i < tabs->count(); ++i)
+    if (tabs->tabText(i) == QStringLiteral("Step to step")) tabs->setCurrentIndex(i);
+  widgets::StepChart* chart = w->step_chart();
+  QTRY_VERIFY(chart->isVisible());
+  QTest::qWait(50);
+  const QLegend* legend = chart->chart()->legend();
+  QCOMPARE(legend->markerShape(), QLegend::MarkerShapeFromSeries);
+  QVERIFY2(legend->geometry().width() + 0.5 >= legend->effectiveSizeHint(Qt::PreferredSize).width(),
+           qPrintable(QStringLiteral("the legend has %1 of the %2 px its names want, in a %3 px chart")
+                          .arg(legend->geometry().width()).arg(legend->effectiveSizeHint(Qt::PreferredSize).width()).arg(chart->width())));
 }
 
 // The chart on its own: steps numbered from the first number given; the same steps again

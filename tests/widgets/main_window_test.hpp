@@ -34,6 +34,7 @@ class MainWindowTest : public QObject {
   void the_cost_page_borrows_for_its_lines_at_1280x720();
   void step_chart_plots_each_heel_strike();
   void step_chart_numbers_the_newest_steps();
+  void step_chart_names_stand_whole_on_a_small_screen();
   void trial_rules_set_the_budget_and_the_falls();
   void window_fits_a_small_screen();
   void a_small_window_fits_the_side_panel_for_each_walker();
