@@ -33,19 +33,19 @@ ChartAxes set_up_chart(QChartView& view, const QString& title, const QString& x_
   return axes;
 }
 
-double nice_tick_interval(double span) {
+double nice_tick_interval(double span, int intervals) {
   if (!(span > 0.0) || !std::isfinite(span)) span = 1.0;
-  const double rough_step = span / 4.0;
+  const double rough_step = span / std::max(1, intervals);
   const double decade = std::pow(10.0, std::floor(std::log10(rough_step)));
   for (const double m : {1.0, 2.0, 2.5, 5.0})
     if (m * decade >= rough_step) return m * decade;
   return 10.0 * decade;
 }
 
-void set_nice_ticks(QValueAxis& axis, double span) {
+void set_nice_ticks(QValueAxis& axis, double span, int intervals) {
   axis.setTickType(QValueAxis::TicksDynamic);
   axis.setTickAnchor(0.0);
-  axis.setTickInterval(nice_tick_interval(span));
+  axis.setTickInterval(nice_tick_interval(span, intervals));
 }
 
 void set_nice_range(QValueAxis& axis, double max) {

@@ -26,11 +26,13 @@ void set_nice_range(QValueAxis& axis, double max);
 /// either sign, as the live telemetry's: -0.4, 0, 0.4, 0.8 rather than -0.39, 0.31, 0.66).
 void set_nice_range(QValueAxis& axis, double min, double max);
 
-/// Ticks every 1, 2, 2.5 or 5 × 10^k on multiples of it, about four over `span`, the range left
-/// as it is: a window that scrolls (the telemetry's last seconds) keeps its ticks on round values.
-void set_nice_ticks(QValueAxis& axis, double span);
+/// Ticks every 1, 2, 2.5 or 5 × 10^k on multiples of it, about `intervals` (four) over `span`,
+/// the range left as it is: a window that scrolls (the telemetry's last seconds) keeps its
+/// ticks on round values. Fewer intervals for a narrow chart, whose labels Qt cuts to "…".
+void set_nice_ticks(QValueAxis& axis, double span, int intervals = 4);
 
-/// The tick interval the functions above use for `span`: 1, 2, 2.5 or 5 × 10^k, at least span / 4.
-double nice_tick_interval(double span);
+/// The tick interval the functions above use for `span`: 1, 2, 2.5 or 5 × 10^k, at least
+/// span / intervals.
+double nice_tick_interval(double span, int intervals = 4);
 
 }  // namespace walklab::widgets

@@ -338,6 +338,9 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
   y_ = new QValueAxis(chart_);
   y2_ = new QValueAxis(chart_);
   chart_->addAxis(x_, Qt::AlignBottom);
+  // The time's labels follow the plot's width as the chart lays it out (after a resize or a
+  // legend that comes or goes), not as it was when the curves were drawn.
+  connect(chart_, &QChart::plotAreaChanged, this, &TelemetryPlot::fit_time_ticks);
   chart_->addAxis(y_, Qt::AlignLeft);
   chart_->addAxis(y2_, Qt::AlignRight);
   y2_->setVisible(false);
@@ -432,6 +435,12 @@ void TelemetryPlot::label_channel(int c) {
     legend.replace(left, QStringLiteral("L"));
   }
   series_[static_cast<std::size_t>(c)]->setName(legend);
+}
+
+void TelemetryPlot::fit_time_ticks() {
+  // About one label for every 60 px of plot, four at most: under some 240 px the time's labels
+  // ("10.0") read "…" at four intervals.
+  set_nice_ticks(*x_, x_->max() - x_->min(), std::clamp(static_cast<int>(chart_->plotArea().width() / 60.0), 2, 4));
 }
 
 void TelemetryPlot::fit_legend() {
@@ -606,7 +615,7 @@ void TelemetryPlot::redraw() {
   // Round ticks: the time axis scrolls under ticks on whole values, the value axes end on ticks.
   const double t_end = std::max(t0 + window_, t1);
   x_->setRange(t0, t_end);
-  set_nice_ticks(*x_, t_end - t0);
+  fit_time_ticks();
   for (int side = 0; side < 2; ++side) {
     if (lo[side] > hi[side]) lo[side] = -1.0, hi[side] = 1.0;
     const double pad = std::max(0.02 * (hi[side] - lo[side]), 1e-3);

@@ -128,6 +128,7 @@ class TelemetryPlot : public QWidget {
   bool three_d_ = false;
   bool budget_in_joules_ = false;
   void label_channel(int channel);  ///< the list's and the legend's name of a channel
+  void fit_time_ticks();  ///< the time axis's tick interval for the plot's width
   void fit_legend();
   /// The legend gives each channel's unit only while the shown channels have several (else the
   /// value axis names the one they share, and the names stay short enough to read whole).

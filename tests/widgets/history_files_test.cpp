@@ -457,7 +457,18 @@ void HistoryFilesTest::a_narrow_telemetry_shortens_its_legend_not_its_list() {
     if (!with_torque) plot.redraw();
     QTest::qWait(20);
     QCoreApplication::processEvents();
-    const QLegend* legend = plot.findChild<QChartView*>()->chart()->legend();
+    const QChart* chart = plot.findChild<QChartView*>()->chart();
+    const QLegend* legend = chart->legend();
+    if (!with_torque) {
+      // The time axis's labels have room: no "…" (at four intervals under some 240 px of plot).
+      const auto* time = qobject_cast<const QValueAxis*>(chart->axes(Qt::Horizontal).value(0));
+      QVERIFY(time);
+      const int labels = static_cast<int>(std::floor((time->max() - time->min()) / time->tickInterval() + 1e-9)) + 1;
+      const int label_width = QFontMetrics(time->labelsFont()).horizontalAdvance(QStringLiteral("10.0"));
+      QVERIFY2(labels * (label_width + 4) <= chart->plotArea().width(),
+               qPrintable(QStringLiteral("at %1 px: %2 time labels of %3 px on %4 px of plot")
+                              .arg(width).arg(labels).arg(label_width).arg(chart->plotArea().width())));
+    }
     if (!plot.legend_shown()) {
       ++hidden;
       continue;
