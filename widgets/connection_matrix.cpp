@@ -553,8 +553,11 @@ void ConnectionMatrix::wheelEvent(QWheelEvent* e) {
   // Off the cells (the headers, the key) or sideways, the wheel scrolls the panel instead; so
   // too over a pruned link (its weight is not applied), and, where the panel scrolls, until the
   // matrix has been clicked: a wheel turned to scroll the page edited the weight under it.
+  // A wheel turn that went to the page stays with it while it goes on (notches less than
+  // 0.4 s apart), though the pointer passes over live cells.
   if (!cell_at(e->position().toPoint(), &n, &i) || !model_->controller().networks[n].mask[i] ||
-      (!hasFocus() && in_scrolling_panel())) {
+      (!hasFocus() && in_scrolling_panel()) || (page_wheel_clock_.isValid() && page_wheel_clock_.elapsed() < 400)) {
+    page_wheel_clock_.start();
     e->ignore();
     return;
   }

@@ -132,6 +132,7 @@ class ConnectionMatrix : public QWidget {
   int pending_network_ = -1, pending_input_ = -1;
   // Consecutive wheel notches on one cell are one undo step.
   QElapsedTimer wheel_clock_;
+  QElapsedTimer page_wheel_clock_;  ///< the last wheel notch left to the panel
   int wheel_network_ = -1, wheel_input_ = -1;
   QLineEdit* editor_ = nullptr;
   int edit_network_ = -1, edit_input_ = -1;

@@ -19,9 +19,6 @@ StepChart::StepChart(QWidget* parent) : QChartView(parent) {
   y_->setTickCount(5);
   QChart* chart = this->chart();
   chart->legend()->setAlignment(Qt::AlignRight);  // six names in a column: a row under a narrow plot cuts them
-  // Each name after a stroke of its line's pen, dashes and dots too: the names need not say
-  // "(dashed)", which made them wider than a side legend may be at 1024 px ("(dash…").
-  chart->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
 
   struct Style {
     const char* name;
@@ -30,13 +27,15 @@ StepChart::StepChart(QWidget* parent) : QChartView(parent) {
   };
   // Measured: solid with points; the simplest walker's references: dashed, in the colour of what
   // they are a reference for (the strike's loss, the push-off before it); the point mass: dotted.
+  // The names say so (a legend's stroke is too short to show a dash), and "simplest" for "the
+  // simplest walker", so that they stand whole beside the chart at 1024 px.
   const std::array<Style, kSeries> styles{{
       {QT_TR_NOOP("ankle W⁺ before the strike"), QColor(27, 158, 119), Qt::SolidLine},
       {QT_TR_NOOP("ankle W⁺ after it"), QColor(217, 95, 2), Qt::SolidLine},
       {QT_TR_NOOP("strike loss (ground)"), QColor(60, 60, 60), Qt::SolidLine},
-      {QT_TR_NOOP("point mass: ½ m u²"), QColor(117, 112, 179), Qt::DotLine},
-      {QT_TR_NOOP("simplest walker: strike loss"), QColor(60, 60, 60), Qt::DashLine},
-      {QT_TR_NOOP("simplest: push-off before"), QColor(27, 158, 119), Qt::DashLine},
+      {QT_TR_NOOP("point mass: ½ m u² (dotted)"), QColor(117, 112, 179), Qt::DotLine},
+      {QT_TR_NOOP("simplest: strike loss (dashed)"), QColor(60, 60, 60), Qt::DashLine},
+      {QT_TR_NOOP("simplest: push-off before (dashed)"), QColor(27, 158, 119), Qt::DashLine},
   }};
   for (int i = 0; i < kSeries; ++i) {
     auto* s = new QLineSeries(chart);

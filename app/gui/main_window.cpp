@@ -1696,6 +1696,8 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 void MainWindow::showEvent(QShowEvent* e) {
   QMainWindow::showEvent(e);
   fit_bottom_page();  // a page chosen before the window had its size
+  // A window sized before it showed (a restored geometry) has its split only once laid out.
+  QTimer::singleShot(0, this, &MainWindow::keep_side_least);
 }
 
 void MainWindow::fit_bottom_page() {
@@ -1858,7 +1860,8 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
     split_->setSizes(split_sizes_2d_);
     split_sizes_2d_.clear();
   }
-  keep_side_least();           // the other walker's matrix and gains
+  // The other walker's matrix and gains, once their sizes are measured again.
+  QTimer::singleShot(0, this, &MainWindow::keep_side_least);
   side_before_narrowing_ = 0;  // the other walker's layout is the one to keep
   // Step to step measures the 2D walker's strikes (analysis::TransitionTracker): 2D only.
   const int steps_tab = bottom_tabs_->indexOf(step_chart_);

@@ -887,15 +887,16 @@ void MainWindowTest::the_wheel_scrolls_a_scrolling_panel_and_leaves_pruned_links
   QVERIFY(live_n >= 0 && pruned_n >= 0);
   const auto wheel_on = [&](int n, int i) {
     const QPointF at = matrix->cell_rect(n, i).center();
-    QWheelEvent wheel(at, matrix->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+    QWheelEvent wheel(at, matrix->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
                       Qt::NoScrollPhase, false);
     QApplication::sendEvent(matrix, &wheel);
     return wheel.isAccepted();
   };
   const double live_before = c.networks[live_n].walk[live_i];
   QVERIFY(!matrix->hasFocus());
-  QVERIFY(!wheel_on(live_n, live_i));  // left to the panel, which scrolls
+  QVERIFY(!wheel_on(live_n, live_i));  // down a notch: left to the panel, the weight as it was
   QCOMPARE(model.controller().networks[live_n].walk[live_i], live_before);
+  QTest::qWait(450);  // that turn of the wheel over (a turn left to the panel stays with it)
   matrix->setFocus();
   QTRY_VERIFY(matrix->hasFocus());
   QVERIFY(wheel_on(live_n, live_i));
@@ -907,6 +908,7 @@ void MainWindowTest::the_wheel_scrolls_a_scrolling_panel_and_leaves_pruned_links
   QTest::mouseMove(matrix, press - QPoint(0, 40));
   QTest::mouseRelease(matrix, Qt::LeftButton, Qt::NoModifier, press - QPoint(0, 40));
   QCOMPARE(model.controller().networks[pruned_n].walk[pruned_i], pruned_before);
+  QTest::qWait(QApplication::doubleClickInterval() + 100);  // past the wait that makes a click a toggle
   QVERIFY(!model.controller().networks[pruned_n].mask[pruned_i]);  // a drag is not a click: still pruned
   // The DS column's header.
   const int ds = c.input_count - 2;
@@ -1270,8 +1272,7 @@ void MainWindowTest::step_chart_plots_each_heel_strike() {
 }
 
 // On a 1024 px screen the Step to step chart's names stand whole beside it: the legend has the
-// width they want (its "(dashed)" had cut one to "(dash…"), the pens' strokes saying which
-// line is dashed or dotted.
+// width they want (one had read "simplest walker: strike loss (dash…").
 void MainWindowTest::step_chart_names_stand_whole_on_a_small_screen() {
   auto w = make_window();
   w->resize(1004, 728);
@@ -1284,7 +1285,6 @@ void MainWindowTest::step_chart_names_stand_whole_on_a_small_screen() {
   QTRY_VERIFY(chart->isVisible());
   QTest::qWait(50);
   const QLegend* legend = chart->chart()->legend();
-  QCOMPARE(legend->markerShape(), QLegend::MarkerShapeFromSeries);
   QVERIFY2(legend->geometry().width() + 0.5 >= legend->effectiveSizeHint(Qt::PreferredSize).width(),
            qPrintable(QStringLiteral("the legend has %1 of the %2 px its names want, in a %3 px chart")
                           .arg(legend->geometry().width()).arg(legend->effectiveSizeHint(Qt::PreferredSize).width()).arg(chart->width())));
