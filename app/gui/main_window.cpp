@@ -339,7 +339,10 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   split_->setStretchFactor(1, 2);
   split_->setChildrenCollapsible(false);
   split_->installEventFilter(this);  // resizeEvent's width before a resize
-  connect(split_, &QSplitter::splitterMoved, this, [this] { side_before_narrowing_ = 0; });  // the user's split stays
+  connect(split_, &QSplitter::splitterMoved, this, [this] {  // the user's split stays
+    side_before_narrowing_ = 0;
+    split_dragged_ = true;
+  });
   setCentralWidget(split_);
 
   playback_ = new widgets::PlaybackBar(this);
@@ -355,11 +358,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   // 1600x1000, or as much of a smaller screen as it leaves (a panel, the title bar).
   const QRect available = screen() ? screen()->availableGeometry() : QRect(0, 0, 1600, 1000);
   resize(std::min(1600, available.width() - 20), std::min(1000, available.height() - 40));
-  // The controller's matrix is about 600 px wide: give it that, or 42 % of a narrower window,
-  // but its whole narrowest width where the scene keeps 600 px (a 1280 px screen), so that no
-  // column of the matrix hides behind a scroll bar.
-  const int matrix_needs = matrix_->readable_size().width() + kSidePanelMargins;
-  const int side = std::max(std::min(620, width() * 42 / 100), std::min(matrix_needs, width() - 600));
+  const int side = side_width_for(width());
   split_->setSizes({width() - side, side});
   keep_side_least();
   if (options_.use_settings) {
@@ -1637,6 +1636,9 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
   // width (a side dragged narrower stays so) and down to what the scene keeps when the window
   // is laid out (600 px; 480 for the 3D walker's wider matrix, as set_2d_tools_enabled does).
   if (!split_ || e->oldSize().width() <= 0 || e->size().width() == e->oldSize().width()) return;
+  if (!split_dragged_) return lay_out_split();
+  // The user's split: the splitter's shares, but no column of the matrix lost while the scene
+  // has width to give.
   const QList<int> sizes = split_->sizes();
   if (sizes.size() != 2) return;
   if (e->size().width() > e->oldSize().width()) {
@@ -1697,7 +1699,10 @@ void MainWindow::showEvent(QShowEvent* e) {
   QMainWindow::showEvent(e);
   fit_bottom_page();  // a page chosen before the window had its size
   // A window sized before it showed (a restored geometry) has its split only once laid out.
-  QTimer::singleShot(0, this, &MainWindow::keep_side_least);
+  QTimer::singleShot(0, this, [this] {
+    if (!split_dragged_) lay_out_split();
+    keep_side_least();
+  });
 }
 
 void MainWindow::fit_bottom_page() {
@@ -1836,6 +1841,20 @@ void MainWindow::keep_side_least() {
   if (give > 0) split_->setSizes({sizes[0] - give, sizes[1] + give});
 }
 
+int MainWindow::side_width_for(int split_width) const {
+  const int need = matrix_->readable_size().width() + kSidePanelMargins;
+  if (is_3d() && split_width - need >= 480) return need;
+  return std::max(std::min(620, split_width * 42 / 100), std::min(need, split_width - 600));
+}
+
+void MainWindow::lay_out_split() {
+  const QList<int> sizes = split_->sizes();
+  if (sizes.size() != 2) return;
+  const int total = sizes[0] + sizes[1];
+  if (const int side = side_width_for(total); side != sizes[1]) split_->setSizes({total - side, side});
+  keep_side_least();
+}
+
 void MainWindow::set_2d_tools_enabled(bool enabled) {
   // Pushes, telemetry, the history, the PD tuner, evolution and the mouse spring work on both
   // walkers; some take the 3D walker's own settings.
@@ -1845,10 +1864,11 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   roughness_runner_->cancel();               // and a sweep of the walker that went
   push_recovery_->forget();                  // and its push search, whose answer would land in the other's panel
   // The 3D walker's matrix has 25 inputs to the 2D walker's 15: the side panel widens to show it
-  // whole where the window has room, the scene keeping 480 px (on a 1280 px screen the 3D
-  // scene's perspective view reads well at that width, and a matrix behind a scroll bar does
-  // not), and the 2D walker gets its layout back.
-  if (!enabled) {
+  // whole where the window has room (side_width_for), and the 2D walker gets its layout back; a
+  // split the user dragged included.
+  if (!split_dragged_) {
+    lay_out_split();
+  } else if (!enabled) {
     constexpr int kSceneKeeps = 480;
     const QList<int> sizes = split_->sizes();
     const int need = matrix_->readable_size().width() + kSidePanelMargins;

@@ -186,7 +186,8 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent*) override;
-  /// A narrower window takes from the scene first what the matrix needs to stay whole.
+  /// Lays the split out for the new width (lay_out_split); once the user has dragged it, a
+  /// narrower window takes from the scene first what the matrix needs to stay whole.
   void resizeEvent(QResizeEvent*) override;
   void showEvent(QShowEvent*) override;
   /// Notes the side's width as a resize of the splitter begins (for resizeEvent).
@@ -307,6 +308,17 @@ class MainWindow : public QMainWindow {
   int side_before_narrowing_ = 0;
   /// Widens the side to its pages' least width and a scroll bar's, from the scene's spare.
   void keep_side_least();
+  /// The side's width in a splitter this wide as the window lays it out: about 600 px for the
+  /// matrix, or 42 % of a narrower window, but the matrix's whole readable width where the
+  /// scene keeps 600 px (a 1280 px screen), or 480 px for the 3D walker, whose perspective
+  /// view reads well at that width where a matrix behind a scroll bar does not.
+  int side_width_for(int split_width) const;
+  /// Until the user drags the split, the window lays it out by side_width_for at every size
+  /// and walker, so that one size gives one layout however it was reached: opened narrow and
+  /// made wider, the splitter's shares kept a compact matrix; a restored geometry, the split
+  /// laid out for the default size.
+  void lay_out_split();
+  bool split_dragged_ = false;  ///< the user has moved the handle: the split is theirs from then on
   int width_before_narrowing_ = 0;
   int split_total_before_narrowing_ = 0;  ///< the splitter's two widths then, summed
   int split_total_before_resize_ = 0;     ///< the same as the splitter's last resize began

@@ -1541,6 +1541,71 @@ void MainWindowTest::a_small_window_fits_the_side_panel_for_each_walker() {
       }
 }
 
+// Opened narrow and made wider, a compact matrix gets its names and values back from the scene
+// as a window opened at the wider size has them (it kept the splitter's shares, and stayed
+// compact until the split was dragged), and a window sized before it showed (a restored
+// geometry) too, for either walker; all or nothing (a 3D window at 1100 px made 10 px wider
+// once gave the side 156 px and stayed compact); and a split the user dragged stays theirs.
+void MainWindowTest::a_wider_window_gives_a_compact_matrix_its_names_back() {
+  for (const char* file : {"default.json", "3d-sil.json"}) {
+    const QString name = QString::fromLatin1(file);
+    const auto open_at = [&](QSize size) {
+      auto w = make_window();
+      w->resize(size);
+      w->show();
+      if (QTest::qWaitForWindowExposed(w.get())) w->open_controller(QString::fromStdString(asset(std::string("controllers/") + file)));
+      QTest::qWait(50);  // the deferred keep_side_least
+      return w;
+    };
+    auto direct = open_at({1260, 680});
+    QVERIFY2(!direct->matrix()->compact(), qPrintable(name));
+    auto w = open_at({1004, 680});
+    QTRY_VERIFY2(w->matrix()->compact(), qPrintable(name));
+    w->resize(1260, 680);
+    QTRY_COMPARE(w->width(), 1260);
+    QTRY_VERIFY2(!w->matrix()->compact(), qPrintable(name + QStringLiteral(" widened to 1260 px")));
+    QVERIFY2(std::abs(w->side_tabs()->width() - direct->side_tabs()->width()) <= 4,
+             qPrintable(QStringLiteral("%1: side %2 px widened, %3 opened at 1260 px").arg(name)
+                            .arg(w->side_tabs()->width()).arg(direct->side_tabs()->width())));
+  }
+  // All or nothing: where the scene cannot spare the whole matrix, the splitter's share alone.
+  auto w = make_window();
+  w->resize(1100, 680);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QTest::qWait(50);
+  QVERIFY(w->matrix()->compact());
+  const int side_at_1100 = w->side_tabs()->width();
+  w->resize(1110, 680);
+  QTRY_COMPARE(w->width(), 1110);
+  QCoreApplication::processEvents();
+  QVERIFY2(w->side_tabs()->width() - side_at_1100 <= 10 + 2,  // no more than the window gained
+           qPrintable(QStringLiteral("side %1 px at 1100, %2 at 1110").arg(side_at_1100).arg(w->side_tabs()->width())));
+  // A dragged split stays (setSizes and the signal a drag of the handle gives).
+  auto* split = qobject_cast<QSplitter*>(w->side_tabs()->parentWidget());
+  QVERIFY(split);
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/default.json"))));
+  w->resize(1004, 680);
+  QTRY_COMPARE(w->width(), 1004);
+  QCoreApplication::processEvents();
+  const int total = split->sizes().value(0) + split->sizes().value(1);
+  split->setSizes({total - 440, 440});
+  emit split->splitterMoved(total - 440, 1);
+  w->resize(1260, 680);
+  QTRY_COMPARE(w->width(), 1260);
+  QCoreApplication::processEvents();
+  QVERIFY2(w->matrix()->compact(), qPrintable(QStringLiteral("dragged to 440 px, widened: side %1 px").arg(w->side_tabs()->width())));
+  QVERIFY(w->side_tabs()->width() - 440 <= 256 / 2);  // the splitter's share of the 256 px (about 2/5)
+  // The user's split through a change of walker and back (the 3D walker's wider matrix widens it).
+  const int dragged_side = w->side_tabs()->width();
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QTRY_VERIFY(!w->matrix()->compact());
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/default.json"))));
+  QTRY_VERIFY2(std::abs(w->side_tabs()->width() - dragged_side) <= 2,
+               qPrintable(QStringLiteral("side %1 px, %2 before the 3D walker").arg(w->side_tabs()->width()).arg(dragged_side)));
+}
+
 // Made narrower, the window takes the width from the scene first: the side panel keeps the
 // matrix's whole width where the scene has more than 600 px to give (the splitter alone would
 // take two fifths from the side and hide its last columns).
