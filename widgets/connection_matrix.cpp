@@ -13,6 +13,7 @@
 #include <QPainter>
 #include <QScrollBar>
 #include <QResizeEvent>
+#include <QTextDocument>
 #include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
@@ -36,6 +37,9 @@ constexpr int kManyInputs = 16, kMinCellWMany = 20;
 // Compact (a 1024 px screen's side panel, about 380 px inside): colour-only cells, narrower
 // still, so that all 16 (or 26) columns show in it.
 constexpr int kCompactCellW = 18, kCompactCellWMany = 12;
+// The cells' corner marks, drawn in the key in the same colours; the key's text.
+const QColor kEditedMark(255, 170, 0), kOneOnlyMark(0, 140, 140), kFixedMark(40, 40, 40);
+const QColor kKeyText(95, 95, 95);  // read, not a rule: darker than the grid's faint lines
 
 int min_cell_width(const control::Controller& c, bool compact) {
   if (compact) return c.input_count > kManyInputs ? kCompactCellWMany : kCompactCellW;
@@ -217,22 +221,38 @@ int ConnectionMatrix::row_header_width(bool compact) const {
 }
 
 QString ConnectionMatrix::legend_text(bool compact) const {
-  const QString marks = compact ? tr("red +, blue −, shaded by row · ◤ local/bias · ⬚ pruned · ◢ edited")
-                                : tr("red positive, blue negative, shaded by the row's largest weight · ◤ local/bias "
-                                     "link (kept) · ⬚ pruned · ◢ edited");
+  // The marks and words in the colours the cells draw them in (the key's ◢ was grey beside
+  // the cells' amber), the rest in the key's grey.
+  const auto in = [](const QColor& colour, const QString& text) {
+    return QStringLiteral("<span style=\"color:%1\">%2</span>").arg(colour.name(), text);
+  };
+  const QString red = in(diverging_colour(1.0, 1.0), compact ? tr("red +") : tr("red positive"));
+  const QString blue = in(diverging_colour(-1.0, 1.0), compact ? tr("blue −") : tr("blue negative"));
+  const QString fixed = in(kFixedMark, QStringLiteral("◤")), pruned = QStringLiteral("⬚");
+  const QString edited = in(kEditedMark, QStringLiteral("◢")), one_only = in(kOneOnlyMark, QStringLiteral("◥"));
+  const QString marks =
+      compact ? tr("%1, %2, shaded by row · %3 local/bias · %4 pruned · %5 edited").arg(red, blue, fixed, pruned, edited)
+              : tr("%1, %2, shaded by the row's largest weight · %3 local/bias link (kept) · %4 pruned · %5 edited")
+                    .arg(red, blue, fixed, pruned, edited);
   const QString actions =
-      model_->comparison() ? tr("◥ kept here or in %1, not both").arg(model_->comparison_name())
+      model_->comparison() ? tr("%1 kept here or in %2, not both").arg(one_only, model_->comparison_name().toHtmlEscaped())
       : compact            ? tr("hover: weight · click: prune · wheel, drag: weight · double click: type")
                            : tr("click: prune/restore · wheel or drag: weight · double click: type");
-  return marks + QLatin1Char('\n') + actions;
+  return in(kKeyText, marks + QStringLiteral("<br>") + actions);
+}
+
+void ConnectionMatrix::lay_out_key(QTextDocument& key, bool compact, int width) const {
+  key.setDocumentMargin(0);
+  key.setDefaultFont(small_font());
+  key.setTextWidth(std::max(1, width - 8));
+  key.setHtml(legend_text(compact));
 }
 
 int ConnectionMatrix::legend_height(bool compact, int width) const {
   // Two lines where they fit (kLegend), more where the panel wraps them.
-  const QFontMetrics fm(small_font());
-  const QRect wrapped = fm.boundingRect(QRect(0, 0, std::max(1, width - 8), 1000),
-                                        Qt::AlignLeft | Qt::TextWordWrap, legend_text(compact));
-  return std::max(kLegend, wrapped.height() + 4);
+  QTextDocument key;
+  lay_out_key(key, compact, width);
+  return std::max(kLegend, static_cast<int>(std::ceil(key.size().height())) + 4);
 }
 
 int ConnectionMatrix::column_at(const QPoint& p) const {
@@ -434,7 +454,7 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
         const QPoint b = r.bottomRight();
         const QPolygon edited({b, b - QPoint(mark - 1, 0), b - QPoint(0, mark - 1)});
         p.setPen(Qt::NoPen);
-        p.setBrush(QColor(255, 170, 0));
+        p.setBrush(kEditedMark);
         p.drawPolygon(edited);
         p.setBrush(Qt::NoBrush);
       }
@@ -443,7 +463,7 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
         const QPoint a = r.topRight();
         const QPolygon one_only({a, a - QPoint(mark + 1, 0), a + QPoint(0, mark + 1)});
         p.setPen(Qt::NoPen);
-        p.setBrush(QColor(0, 140, 140));
+        p.setBrush(kOneOnlyMark);
         p.drawPolygon(one_only);
         p.setBrush(Qt::NoBrush);
       }
@@ -452,7 +472,7 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
         const QPoint a = r.topLeft();
         const QPolygon corner({a, a + QPoint(mark, 0), a + QPoint(0, mark)});
         p.setPen(Qt::NoPen);
-        p.setBrush(QColor(40, 40, 40));
+        p.setBrush(kFixedMark);
         p.drawPolygon(corner);
         p.setBrush(Qt::NoBrush);
       }
@@ -468,10 +488,12 @@ void ConnectionMatrix::paintEvent(QPaintEvent*) {
 
   // Legend.
   const int y = l.top + l.cell_h * c.network_count + 4;
-  p.setPen(QColor(95, 95, 95));  // the key is read, not a rule: darker than the grid's faint lines
-  p.setFont(small);
-  p.drawText(QRect(4, y, width() - 8, l.legend_h), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
-             legend_text(l.compact));
+  QTextDocument key;
+  lay_out_key(key, l.compact, width());
+  p.save();
+  p.translate(4, y + std::max(0.0, (l.legend_h - key.size().height()) / 2));
+  key.drawContents(&p);
+  p.restore();
 }
 
 void ConnectionMatrix::resizeEvent(QResizeEvent* e) {

@@ -14,6 +14,7 @@
 #include "control/controller.hpp"
 
 class QLineEdit;
+class QTextDocument;
 
 namespace walklab::widgets {
 
@@ -104,8 +105,10 @@ class ConnectionMatrix : public QWidget {
   /// [px] the network names' column: kRowHeader or the longest name; or, compact, the longest
   /// short label.
   int row_header_width(bool compact) const;
-  /// The key under the cells, and [px] the height it takes wrapped at a width.
+  /// The key under the cells (rich text: its marks in their cells' colours), laid out for a
+  /// width, and [px] the height it takes wrapped there.
   QString legend_text(bool compact) const;
+  void lay_out_key(QTextDocument& key, bool compact, int width) const;
   int legend_height(bool compact, int width) const;
   /// [px] the key's room in the least height at a width: the taller of the two keys'.
   int key_room(int width) const;

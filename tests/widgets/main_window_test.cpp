@@ -1606,6 +1606,30 @@ void MainWindowTest::a_wider_window_gives_a_compact_matrix_its_names_back() {
                qPrintable(QStringLiteral("side %1 px, %2 before the 3D walker").arg(w->side_tabs()->width()).arg(dragged_side)));
 }
 
+// The key under the matrix draws its marks in the colours the cells draw them in: its ◢
+// (edited) and ◥ (kept by one walker only) were grey beside the cells' amber and teal.
+void MainWindowTest::the_matrix_key_draws_its_marks_in_the_cells_colours() {
+  auto w = make_window();
+  w->resize(1580, 960);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  widgets::ConnectionMatrix* matrix = w->matrix();
+  const auto key_pixels = [&](auto is_colour) {
+    const QImage image = matrix->grab().toImage();
+    const int key_top = matrix->cell_rect(default_controller().network_count - 1, 0).bottom() + 2;
+    int found = 0;
+    for (int y = key_top; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) found += is_colour(image.pixelColor(x, y)) ? 1 : 0;
+    return found;
+  };
+  const auto amber = [](const QColor& c) { return c.red() > 220 && c.green() > 130 && c.green() < 200 && c.blue() < 80; };
+  const auto teal = [](const QColor& c) { return c.red() < 60 && c.green() > 110 && c.green() < 170 && std::abs(c.green() - c.blue()) < 30; };
+  QVERIFY2(key_pixels(amber) > 0, "no amber in the key");
+  QCOMPARE(key_pixels(teal), 0);  // no comparison yet: the key does not name ◥
+  QVERIFY(w->compare_with(QString::fromStdString(asset("controllers/sil.json"))));
+  QTRY_VERIFY2(key_pixels(teal) > 0, "no teal in the key of a comparison");
+}
+
 // Made narrower, the window takes the width from the scene first: the side panel keeps the
 // matrix's whole width where the scene has more than 600 px to give (the splitter alone would
 // take two fifths from the side and hide its last columns).
