@@ -15,6 +15,9 @@ HistoryBar::HistoryBar(QWidget* parent) : QWidget(parent) {
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setRange(0, 0);
   slider_->setToolTip(tr("Scrub back through the recorded trial (pauses the simulation)"));
+  // Room to scrub: with the split dragged far left the slider shrank to its handle (it read as
+  // an unchecked box); this keeps the scene's column from going narrower instead.
+  slider_->setMinimumWidth(kSliderLeast);
   row->addWidget(slider_, 1);
   label_ = new QLabel(this);
   label_->setMinimumWidth(120);

@@ -17,6 +17,7 @@ class HistoryBar : public QWidget {
 
  public:
   explicit HistoryBar(QWidget* parent = nullptr);
+  static constexpr int kSliderLeast = 120;  ///< [px] the slider's least width
 
   /// `size` samples recorded every `interval` [s]; `viewing` the one shown or -1 when live.
   void show_state(std::size_t size, long long viewing, double interval, double live_time);

@@ -39,6 +39,7 @@
 #include "analysis/push_recovery.hpp"
 #include "gui_fixture.hpp"
 #include "widgets/evolution_panel.hpp"
+#include "widgets/history_bar.hpp"
 #include "widgets/connection_matrix.hpp"
 #include "widgets/controller_model.hpp"
 #include "widgets/link_labels.hpp"
@@ -1628,6 +1629,30 @@ void MainWindowTest::the_matrix_key_draws_its_marks_in_the_cells_colours() {
   QCOMPARE(key_pixels(teal), 0);  // no comparison yet: the key does not name ◥
   QVERIFY(w->compare_with(QString::fromStdString(asset("controllers/sil.json"))));
   QTRY_VERIFY2(key_pixels(teal) > 0, "no teal in the key of a comparison");
+}
+
+// With the split dragged as far left as it goes, on a 1280×720 screen and a 1024×768 one, the
+// History slider keeps room to scrub (it shrank to its handle and read as an unchecked box) and
+// the tabs under the scene stay whole (they scrolled, "Evoluti◂▸").
+void MainWindowTest::a_split_dragged_far_left_leaves_history_and_tabs_whole() {
+  for (const QSize size : {QSize(1260, 680), QSize(1004, 680)}) {
+    auto w = make_window();
+    w->resize(size);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    auto* split = qobject_cast<QSplitter*>(w->side_tabs()->parentWidget());
+    QVERIFY(split);
+    const int total = split->sizes().value(0) + split->sizes().value(1);
+    split->setSizes({0, total});  // the splitter keeps the left column's least
+    emit split->splitterMoved(0, 1);
+    QCoreApplication::processEvents();
+    const QString at = QStringLiteral("%1 px window, scene column %2 px").arg(size.width()).arg(split->sizes().value(0));
+    QVERIFY2(w->history_bar()->slider()->width() >= widgets::HistoryBar::kSliderLeast, qPrintable(at));
+    const QTabBar* tabs = w->bottom_tabs()->tabBar();
+    for (int i = 0; i < tabs->count(); ++i)
+      QVERIFY2(tabs->rect().contains(tabs->tabRect(i)),
+               qPrintable(at + QStringLiteral(": tab '%1' outside the bar").arg(tabs->tabText(i))));
+  }
 }
 
 // Made narrower, the window takes the width from the scene first: the side panel keeps the
