@@ -269,9 +269,10 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   weights_layout->addWidget(t_init);
   weights_layout->addStretch(1);
   connect(init_weights, &QRadioButton::toggled, matrix_, &widgets::ConnectionMatrix::show_initiation);
-  const auto show_t_init = [this, t_init, walk_weights, init_weights] {
+  const auto show_t_init = [this, weights_row, t_init, walk_weights, init_weights] {
     // The 3D walker starts from a fixed mid-swing state (paper §2.6): no gait initiation, so
-    // neither t_init nor W_init means anything there; the matrix shows the walking weights.
+    // neither t_init nor W_init means anything there; the matrix shows the walking weights,
+    // and the row goes (its room let the 3D page fit 1280×720 with a comparison's line).
     const bool two_d = model_->controller().model == "2d";
     const QSignalBlocker quiet(t_init);
     t_init->setValue(two_d ? model_->controller().t_init : 0.0);
@@ -280,6 +281,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
     t_init->setEnabled(two_d);
     if (!two_d && init_weights->isChecked()) walk_weights->setChecked(true);
     init_weights->setEnabled(two_d);
+    weights_row->setVisible(two_d);
     init_weights->setToolTip(two_d ? tr("The weights the walker starts with: it blends from them to the walking "
                                         "weights over its first t_init seconds (paper eq. 3)")
                                    : tr("The 3D walker starts in mid-swing (paper §2.6), without a gait "

@@ -199,7 +199,7 @@ void MainWindow3DTest::opening_3d_controller_shows_moving_3d_frame() {
   // matrix offers no initiation weights.
   QVERIFY2(diagram->scale_text().endsWith(QStringLiteral(" rad")), qPrintable(diagram->scale_text()));
   auto* init_weights = w->findChild<QRadioButton*>(QStringLiteral("weights_init"));
-  QVERIFY(init_weights && !init_weights->isEnabled() && !init_weights->isChecked());
+  QVERIFY(init_weights && !init_weights->isEnabled() && !init_weights->isChecked() && !init_weights->isVisible());
 
   // WALKLAB_SCREENSHOT=file.png: the whole window with an evolved 3D walker walking (this test's
   // pushed walker falls), for the README's picture.

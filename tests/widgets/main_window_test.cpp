@@ -1533,10 +1533,10 @@ void MainWindowTest::a_small_window_fits_the_side_panel_for_each_walker() {
         expect_side_panel_fits(*w, QStringLiteral("%1 at %2x%3%4").arg(file).arg(size.width()).arg(size.height())
                                        .arg(from_large ? QStringLiteral(" from 1580x960") : QString()));
         if (QTest::currentTestFailed()) return;
-        // And with the line a comparison adds over the matrix (it wraps), on the 1280×720 screen;
-        // 2D only: the 3D walker's seven rows leave no room for it there (it scrolls 23 px).
-        if (size != QSize(1260, 680) || from_large || w->is_3d()) continue;
-        QVERIFY(w->compare_with(QString::fromStdString(asset("controllers/sil.json"))));
+        // And with the line a comparison adds over the matrix (it wraps), on the 1280×720 screen
+        // (the 3D page scrolled 23 px while the row of W_walk and W_init it has no use for showed).
+        if (size != QSize(1260, 680) || from_large) continue;
+        QVERIFY(w->compare_with(QString::fromStdString(asset(w->is_3d() ? "controllers/3d-sil-rough.json" : "controllers/sil.json"))));
         expect_side_panel_fits(*w, QStringLiteral("%1 compared, at 1260x680").arg(file));
         if (QTest::currentTestFailed()) return;
       }
