@@ -109,6 +109,7 @@ add_library(walklab_render STATIC
   render/draw2d.cpp
   render/draw3d.cpp
   render/overlay.cpp
+  render/hershey.cpp
   render/video_writer.cpp
   render/media.cpp
   render/strip2d.cpp

@@ -320,7 +320,7 @@ void SimulationThread::describe_perturbations(render::Scene2D& scene) const {
   });
   scene.pushes_waiting = pushes_.waiting(now.time);
   if (!trial_->finished() && scene.pushes_waiting > 0)
-    scene.status += scene.pushes_waiting == 1 ? " · a push to come" : " · pushes to come";
+    scene.status += scene.pushes_waiting == 1 ? ", a push to come" : ", pushes to come";
 }
 
 void SimulationThread::describe(Snapshot& s) const {

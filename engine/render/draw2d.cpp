@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "render/hershey.hpp"
 #include "render/overlay.hpp"
 #include "render/subpixel.hpp"
 
@@ -242,6 +243,7 @@ void draw_ghost(const Scene2D& ghost, const Scene2D& scene, const Camera2D& came
     std::snprintf(gap, sizeof gap, " %.1f m %s", std::abs(ghost.hip.x() - scene.hip.x()), ahead ? "ahead >" : "behind");
     label = (behind ? "< " : "") + label + gap;
   }
+  label = hershey_text(label);  // a name may hold any character
   if (label.empty()) return;
   int baseline = 0;
   const cv::Size extent = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);

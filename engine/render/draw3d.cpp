@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
+#include "render/hershey.hpp"
 #include "render/overlay.hpp"
 #include "render/subpixel.hpp"
 #include <vector>
@@ -718,6 +719,7 @@ void draw_ghost_label(const Scene3D& ghost, const Scene3D& scene, const View& vi
     std::snprintf(gap, sizeof gap, " %.1f m %s", std::abs(ghost.hip.x() - scene.hip.x()), ahead ? "ahead" : "behind");
     label = (right_edge ? "" : "< ") + label + gap + (right_edge ? " >" : "");
   }
+  label = hershey_text(label);  // a name may hold any character
   // As the overlay's text shrinks, down to its floor and no further (the 2D ghost's name keeps
   // 0.35): at half line_scale, in the desktop's 360-row scene, the name was too small to read.
   const double scale = std::max(0.5 * line_scale, 0.75 * text_style(image).scale);

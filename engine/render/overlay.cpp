@@ -6,6 +6,7 @@
 #include <vector>
 #include <opencv2/imgproc.hpp>
 
+#include "render/hershey.hpp"
 #include "trial/trial2d.hpp"
 
 namespace walklab::render {
@@ -21,7 +22,7 @@ TextStyle text_style(const cv::Mat& image) {
 
 void put_text(cv::Mat& image, const std::string& text, cv::Point origin, const TextStyle& style,
               const cv::Scalar& colour, double scale_factor) {
-  cv::putText(image, text, origin, cv::FONT_HERSHEY_SIMPLEX, style.scale * scale_factor, colour,
+  cv::putText(image, hershey_text(text), origin, cv::FONT_HERSHEY_SIMPLEX, style.scale * scale_factor, colour,
               style.thickness, cv::LINE_AA);
 }
 
@@ -32,7 +33,7 @@ double printable(double value, int decimals) {
 namespace {
 int text_width(const std::string& s, const TextStyle& style) {
   int baseline = 0;
-  return cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, style.scale, style.thickness, &baseline).width;
+  return cv::getTextSize(hershey_text(s), cv::FONT_HERSHEY_SIMPLEX, style.scale, style.thickness, &baseline).width;
 }
 
 // The text over a wider stroke of the halo's colour.

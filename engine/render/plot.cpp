@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "render/hershey.hpp"
+
 namespace walklab::render {
 
 namespace {
@@ -79,11 +81,12 @@ std::string tick_label(double value, double step) {
 
 int text_width(const std::string& text, double scale, int thickness) {
   int baseline = 0;
-  return cv::getTextSize(text, kFont, scale, thickness, &baseline).width;
+  return cv::getTextSize(hershey_text(text), kFont, scale, thickness, &baseline).width;
 }
 
-void draw_text(cv::Mat& image, const std::string& text, cv::Point anchor, double scale,
+void draw_text(cv::Mat& image, const std::string& utf8, cv::Point anchor, double scale,
                const cv::Scalar& colour, Align align, int thickness, bool vertical_centre) {
+  const std::string text = hershey_text(utf8);
   int baseline = 0;
   const cv::Size size = cv::getTextSize(text, kFont, scale, thickness, &baseline);
   int x = anchor.x;
@@ -93,8 +96,9 @@ void draw_text(cv::Mat& image, const std::string& text, cv::Point anchor, double
   cv::putText(image, text, {x, y}, kFont, scale, colour, thickness, cv::LINE_AA);
 }
 
-void draw_vertical_text(cv::Mat& image, const std::string& text, cv::Point centre, double scale,
+void draw_vertical_text(cv::Mat& image, const std::string& utf8, cv::Point centre, double scale,
                         const cv::Scalar& colour, int thickness) {
+  const std::string text = hershey_text(utf8);
   int baseline = 0;
   const cv::Size size = cv::getTextSize(text, kFont, scale, thickness, &baseline);
   // Draw horizontally on a patch of the background, turn it, and put it back.
@@ -292,7 +296,7 @@ PlotArea draw_line_plot(const LinePlot& plot, cv::Mat& image) {
     int width = 0;
     for (const Entry& e : entries) {
       int baseline = 0;
-      width = std::max(width, cv::getTextSize(e.text, kFont, tick_scale, 1, &baseline).width);
+      width = std::max(width, cv::getTextSize(hershey_text(e.text), kFont, tick_scale, 1, &baseline).width);
     }
     const cv::Size box_size(width + swatch + 3 * pad, static_cast<int>(entries.size()) * row + pad);
     const bool right_side = plot.legend == Corner::kTopRight || plot.legend == Corner::kBottomRight;

@@ -12,6 +12,7 @@
 
 #include "control/biped2d_inputs.hpp"
 #include "io/controller_json.hpp"
+#include "render/hershey.hpp"
 #include "render/overlay.hpp"
 #include "render/scene2d.hpp"
 #include "trial/trial2d.hpp"
@@ -155,6 +156,36 @@ TEST(Overlays, TextOverTheWalkerIsRingedWithTheSky) {
   const cv::Mat name = image(cv::Rect(380, 0, 100, 30));
   EXPECT_GT(name.rows * name.cols - non_sky_pixels(name, style.sky), 30);
   EXPECT_EQ(colour_distance(pixel_at(image, {240, 240}), ink), 0.0);
+}
+
+// Hershey fonts have ASCII alone: the overlay's "walking · a push to come" read "walking ??
+// a push to come", on the desktop and in videos. The text is spelt in ASCII first.
+TEST(Overlays, TextOutsideAsciiIsSpeltInIt) {
+  EXPECT_EQ(hershey_text("walking · a push to come"), "walking - a push to come");
+  EXPECT_EQ(hershey_text("φb′ τk,st W⁺ Σ 3–4 … ×2"), "phib' tauk,st W+ Sigma 3-4 ... x2");
+  EXPECT_EQ(hershey_text("Müller-Gómez ÆØ"), "Muller-Gomez AO");
+  EXPECT_EQ(hershey_text("plain ASCII, 1.52 m/s"), "plain ASCII, 1.52 m/s");
+  EXPECT_EQ(hershey_text("\xff\xfe ok \xe2\x82"), "?? ok ??");  // bytes that are not UTF-8: one '?' each
+  EXPECT_EQ(hershey_text("日本"), "??");                      // a character it cannot spell: one '?'
+  for (const char c : hershey_text("≤ ≥ ≈ ° ± → ← “x” ‘y’ ½")) EXPECT_GE(static_cast<unsigned char>(c), 0x20u);
+
+  // Drawn: a status with a middle dot draws as the same status with a hyphen.
+  const Style2D style;
+  const OverlayColours colours{style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky};
+  OverlayText text;
+  text.speed = "speed 1.00 m/s (mean 1.00)";
+  text.torque_budget = 1000.0;
+  text.controller_name = "sil · edited";
+  text.status = "walking · a push to come";
+  cv::Mat dotted(cv::Size(1280, 720), CV_8UC3, style.sky);
+  draw_overlays(text, colours, dotted);
+  text.controller_name = "sil - edited";
+  text.status = "walking - a push to come";
+  cv::Mat hyphenated(dotted.size(), CV_8UC3, style.sky);
+  draw_overlays(text, colours, hyphenated);
+  cv::Mat difference;
+  cv::absdiff(dotted, hyphenated, difference);
+  EXPECT_EQ(cv::countNonZero(difference.reshape(1)), 0);
 }
 
 // A small video keeps its text to the top of the frame: the compact layout's three lines and
