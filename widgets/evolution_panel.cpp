@@ -318,6 +318,20 @@ void EvolutionPanel::request_resume(const QString& dir) {
 }
 
 void EvolutionPanel::on_resumed(const ResumedRun& run) {
+  // The fields say what runs: the run's own settings, not the last ones typed.
+  EvolutionSettings shown = settings();
+  shown.topology = run.settings.topology;
+  shown.cmaes = run.settings.cmaes;
+  shown.population = run.settings.population;
+  shown.generations = run.settings.generations;
+  shown.seed = run.settings.seed;
+  shown.trial_seconds = run.settings.trial_seconds;
+  shown.trials_per_individual = run.settings.trials_per_individual;
+  shown.roughness = run.settings.roughness;
+  shown.out_dir = run.dir;
+  set_settings(shown);
+  resumed_rules_ = run.rules;
+  show_trial_rules();
   job_ = run.pruning ? Job::kPruning : Job::kRun;
   first_generation_ = run.first_generation;
   total_generations_ = run.total_generations;
@@ -358,6 +372,10 @@ void EvolutionPanel::set_trial_rules(const trial::TrialRules& rules) {
 QString EvolutionPanel::trial_rules_text() const { return rules_->text(); }
 
 void EvolutionPanel::show_trial_rules() {
+  if (!resumed_rules_.isEmpty()) {
+    rules_->setText(tr("the resumed run's: %1").arg(resumed_rules_));
+    return;
+  }
   if (three_d_) {
     rules_->setText(tr("the paper's (3D)"));
     return;
@@ -529,6 +547,8 @@ void EvolutionPanel::on_tournament_won(int generation, double mean, int candidat
 
 void EvolutionPanel::on_finished(bool completed, const QString& message) {
   job_ = Job::kNone;
+  resumed_rules_.clear();  // the next run takes the window's
+  show_trial_rules();
   if (completed) progress_->setValue(progress_->maximum());
   if (completed && !result_text_.isEmpty()) {
     status_->setText(tr("done: %1").arg(result_text_));

@@ -63,6 +63,11 @@ struct ResumedRun {
   int elite_generation = -1;      ///< the newest elite the checkpoint holds (-1: none yet)
   double elite_fitness = 0.0;     ///< [m]
   std::vector<analysis::RunLogRow> history;  ///< the log's generations before the resume
+  /// The run's own settings and its trial rules in words, which the panel shows while it goes
+  /// (it showed the last run's folder and the window's rules); threads, the start, pruning and
+  /// tournament fields stay the user's.
+  EvolutionSettings settings;
+  QString rules;
 };
 
 class EvolutionPanel : public QWidget {
@@ -155,6 +160,7 @@ class EvolutionPanel : public QWidget {
   QCheckBox* from_current_;
   QLabel* rules_;
   trial::TrialRules trial_rules_;
+  QString resumed_rules_;  ///< a resumed run's rules in words, shown while it goes (else empty)
   bool three_d_ = false;
   void show_trial_rules();
   QLineEdit* out_dir_;

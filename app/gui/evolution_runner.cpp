@@ -136,6 +136,7 @@ bool EvolutionRunner::resume(const QString& dir, int threads, QString* error, Re
       resumed->pruning_started_at = state.config.pruning.started_at;
       resumed->pruning_stopped_at = state.pruning_stopped_at;
       if (!state.elites.empty()) resumed->elite = state.elites.back();
+      resumed->config = state.config;
       // Read before the worker appends to it. A run cancelled in its first generation has no
       // rows yet, which read_run_log refuses: its history is empty.
       try {

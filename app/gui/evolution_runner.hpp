@@ -60,6 +60,7 @@ class EvolutionRunner : public QObject {
     int pruning_stopped_at = -1;  ///< the generation its stop rule (or cap) ended pruning, or -1
     std::optional<evolution::Elite> elite;       ///< the checkpoint's newest elite
     std::vector<analysis::RunLogRow> history;    ///< the log's rows, as trimmed to the checkpoint
+    evolution::RunConfig config;                 ///< the run's settings and trial rules
   };
   /// Goes on with the run in folder `dir` from its checkpoint, as `walklab evolve --resume DIR`
   /// does: the checkpoint's settings, `threads` threads (0 = all cores). The folder is taken for

@@ -953,6 +953,17 @@ void MainWindow::resume_evolution(const QString& dir, int threads, int generatio
     run.elite_fitness = resumed.elite->fitness;
   }
   run.history = std::move(resumed.history);
+  const evolution::RunConfig& config = resumed.config;
+  run.settings.topology = config.topology;
+  run.settings.cmaes = config.optimizer == evolution::Optimizer::kCmaes;
+  run.settings.population = config.population;
+  run.settings.generations = config.generations;
+  run.settings.seed = config.seed;
+  run.settings.trial_seconds = config.trial.max_time;
+  run.settings.trials_per_individual = config.trials_per_individual;
+  run.settings.roughness = config.roughness;
+  run.rules = config.model == "3d" ? tr("the paper's (3D)")
+                                   : QString::fromStdString(trial::describe_rules(config.trial, config.topology));
   evolution_panel_->on_resumed(run);
   show_adopt_refusal();
 }

@@ -178,11 +178,29 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
     QVERIFY(!w->evolution().running());
     QVERIFY2(panel->status().contains(QStringLiteral("another run is writing")), qPrintable(panel->status()));
   }
+  // The fields and rules typed since for another run; the panel shows the resumed run's own
+  // while it goes (it showed the other folder and the window's rules), the window's after.
+  widgets::EvolutionSettings other = s;
+  other.out_dir = tmp.filePath(QStringLiteral("another"));
+  other.seed = s.seed + 90;
+  other.population = s.population + 3;
+  panel->set_settings(other);
+  trial::TrialRules work;
+  work.work_budget = true;
+  work.budget = 200.0;
+  w->set_trial_rules(work);
   panel->request_resume(s.out_dir);
   QVERIFY2(panel->status().startsWith(QStringLiteral("resumed")), qPrintable(panel->status()));
+  QCOMPARE(panel->settings().out_dir, s.out_dir);
+  QCOMPARE(panel->settings().seed, s.seed);
+  QCOMPARE(panel->settings().population, s.population);
+  QCOMPARE(panel->settings().generations, 3);
+  QVERIFY2(panel->trial_rules_text().startsWith(QStringLiteral("the resumed run's: torque budget 3000 N m s")),
+           qPrintable(panel->trial_rules_text()));
   QVERIFY(!panel->resume_button()->isEnabled() || !w->evolution().running());
   QTRY_VERIFY_WITH_TIMEOUT(!w->evolution().running() && panel->start_button()->isEnabled(), 30000);
   QVERIFY2(panel->status().startsWith(QStringLiteral("done")), qPrintable(panel->status()));
+  QVERIFY2(panel->trial_rules_text().startsWith(QStringLiteral("work budget 200 J")), qPrintable(panel->trial_rules_text()));
   QCOMPARE(log_rows(), 3);
   QCOMPARE(folder.read().generation, 3);
   QCOMPARE(panel->chart()->point_count(), 3);  // generation 0 from the log, then 1 and 2
