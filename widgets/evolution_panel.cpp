@@ -308,6 +308,7 @@ void EvolutionPanel::on_started(const EvolutionSettings& s) {
   best_text_.clear();
   show_adopt_best();
   chart_->clear();
+  chart_->set_target(total_generations_);
   begin_job();
   progress_->setRange(0, std::max(1, total_generations_ * population_size_));
   status_->setText(tr("running: generation 1 of %1…").arg(total_generations_));
@@ -356,6 +357,7 @@ void EvolutionPanel::on_resumed(const ResumedRun& run) {
     if (generation == run.pruning_stopped_at) chart_->add_marker(generation, tr("pruning stopped"));
   }
   if (run.pruning && !phase_begun) chart_->begin_phase(tr("pruning"), run.first_generation);
+  chart_->set_target(run.total_generations);
   chart_->add_marker(run.first_generation, tr("resumed"));
   begin_job();
   after_pruning_ = run.pruning_stopped_at >= 0;

@@ -77,6 +77,14 @@ void FitnessChart::add_generation(int generation, double best, double mean) {
   rescale();
 }
 
+void FitnessChart::set_target(int generations) {
+  x_max_ = std::max(1, generations);
+  rescale();
+}
+
+double FitnessChart::x_end() const { return x_->max(); }
+double FitnessChart::x_tick_interval() const { return x_->tickInterval(); }
+
 void FitnessChart::add_roughness(int generation, double roughness) {
   if (!std::isfinite(roughness)) return;
   if (!roughness_) {
@@ -144,11 +152,17 @@ void FitnessChart::add_marker(double generation, const QString& label) {
 }
 
 void FitnessChart::rescale() {
-  x_->setRange(0, x_max_);
+  // Whole generations on round ticks (0, 2, 4 rather than 0, 2.5, 5), the axis ending at the
+  // first tick past the last generation. (Qt's applyNiceNumbers may double the range: a run of
+  // 51 generations drew on 0 to 100.)
+  double step = nice_tick_interval(x_max_);
+  if (step != std::floor(step)) step = std::max(1.0, std::floor(step));
+  x_->setTickType(QValueAxis::TicksDynamic);
+  x_->setTickAnchor(0.0);
+  x_->setTickInterval(step);
+  x_->setRange(0, step * std::ceil(x_max_ / step - 1e-9));
   // Marked phases get a band above the data for their labels (the curves run near the top).
-  y_->setRange(y_min_, y_max_ * (markers_.empty() ? 1.05 : 1.3));
-  x_->applyNiceNumbers();  // round ticks: 0, 2, 4, ... rather than 0, 2.5, 5
-  y_->applyNiceNumbers();
+  set_nice_range(*y_, y_min_, y_max_ * (markers_.empty() ? 1.05 : 1.3));
   // Markers span the plot, their labels under its top, each lower than the one before so that
   // close markers' labels do not overlap.
   for (std::size_t i = 0; i < markers_.size(); ++i) {

@@ -22,6 +22,12 @@ class FitnessChart : public QChartView {
   void clear();
   /// Appends generation `generation`'s statistics [m] to the current phase.
   void add_generation(int generation, double best, double mean);
+  /// The generation axis spans the run's `generations` from the start, so that the curve shows
+  /// how far the run has come (it spanned 0 to 10 for a run of 3, as for one of 10).
+  void set_target(int generations);
+  /// The generation axis's end and its tick interval (tests).
+  double x_end() const;
+  double x_tick_interval() const;
   /// Later generations form a new phase called `name` (legend: "best, <name>"), drawn on from
   /// the last point in other colours, with a marker line at `first_generation`.
   void begin_phase(const QString& name, int first_generation);

@@ -205,6 +205,7 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
   QCOMPARE(folder.read().generation, 3);
   QCOMPARE(panel->chart()->point_count(), 3);  // generation 0 from the log, then 1 and 2
   QCOMPARE(panel->chart()->marker_count(), 1);  // "resumed"
+  QCOMPARE(panel->chart()->x_end(), 3.0);  // the run's target
   QCOMPARE(w->evolution().best()->generation, 2);
   QVERIFY2(panel->adopt_button()->text().startsWith(QStringLiteral("Adopt gen. 2")),
            qPrintable(panel->adopt_button()->text()));
@@ -672,6 +673,21 @@ void EvolutionTest::fitness_chart_marks_phases() {
   QVERIFY(!chart.roughness_shown());
   chart.add_roughness(0, 0.5);
   QVERIFY(!chart.roughness_shown());
+  // The generation axis spans the run's target from its start, on whole round ticks, and ends at
+  // the first tick past it: a 3-generation run drew on 0 to 10, a 51-generation one on 0 to 100.
+  for (const int target : {3, 7, 10, 51, 150, 3000}) {
+    chart.clear();
+    chart.set_target(target);
+    chart.add_generation(0, 1.0, 0.5);
+    const double step = chart.x_tick_interval();
+    QVERIFY2(step >= 1.0 && step == std::floor(step), qPrintable(QStringLiteral("target %1: ticks every %2").arg(target).arg(step)));
+    QVERIFY2(chart.x_end() >= target && chart.x_end() < target + step,
+             qPrintable(QStringLiteral("target %1: the axis ends at %2").arg(target).arg(chart.x_end())));
+    QVERIFY(chart.x_end() / step <= 8);  // a readable number of labels
+  }
+  // Past the target (a resumed run's new one, a pruning run's later generations), it grows.
+  chart.add_generation(3200, 2.0, 1.0);
+  QVERIFY(chart.x_end() > 3200);
 }
 
 // A winner that fell on every terrain has no Cmt or speed to show: the panel says so instead of 0.
