@@ -468,21 +468,31 @@ class LiveLoop {
   // Running or stepping shows the live trial again.
   void apply_shared(cmd::Pause& c) {
     paused_ = c.paused;
+    run_after_seek_ = false;  // the user's choice stands
     if (!paused_) viewing_ = -1;
   }
   void apply_shared(cmd::Step& c) {
     paused_ = true;
+    run_after_seek_ = false;
     pending_steps_ += std::max(0, c.steps);
     viewing_ = -1;
   }
   /// A recorded moment of Derived's history() (it pauses; the live trial waits).
   void apply_shared(cmd::Seek& c) {
     if (const std::size_t n = self().history().size(); n > 0) {
+      if (viewing_ < 0) run_after_seek_ = !paused_;
       paused_ = true;
       viewing_ = static_cast<long long>(std::min(c.index, n - 1));
     }
   }
-  void apply_shared(cmd::Live&) { viewing_ = -1; }
+  void apply_shared(cmd::Live&) { end_seek(); }
+  /// Back from the history (Live, or a Branch from the moment shown): the trial runs on if it
+  /// ran before the first Seek paused it (Live and Branch here left it paused).
+  void end_seek() {
+    viewing_ = -1;
+    if (run_after_seek_) paused_ = false;
+    run_after_seek_ = false;
+  }
   void apply_shared(cmd::SetSpeed& c) { speed_ = c.factor; }
   void apply_shared(cmd::Reset&) { self().reset_trial(); }
   void apply_shared(cmd::SetWeight& c) {
@@ -629,6 +639,7 @@ class LiveLoop {
   std::string ghost_name_;                               ///< drawn over its head
   bool paused_;
   long long viewing_ = -1;  ///< history sample shown (Seek), or -1: the live trial
+  bool run_after_seek_ = false;  ///< the trial ran when a Seek paused it (end_seek runs it again)
 
  private:
   using Clock = std::chrono::steady_clock;

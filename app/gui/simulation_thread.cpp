@@ -104,6 +104,7 @@ void SimulationThread::apply(Command& command) {
           if (const auto sample = history_.at(c.index)) {
             history_.truncate(c.index + 1);
             reset_trial(sample->state, sample->torque_cost);
+            end_seek();
             distance_offset_ = sample->distance;
             cost_offset_ = sample->torque_cost;
             work_offset_ = sample->positive_work;

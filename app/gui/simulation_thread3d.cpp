@@ -75,7 +75,7 @@ void SimulationThread3D::apply(Command3D& command) {
             branch_contacts_ = sample->contacts;
             pushes_.clear(feet_down(), 0.0, sample->sensors.time);  // its clock starts at 0 there
             external_force_peak_ = 0.0;  // the branch is pushed by nothing before its own steps
-            viewing_ = -1;
+            end_seek();
             distance_offset_ = sample->distance;
             cost_offset_ = sample->torque_cost;
             work_offset_ = sample->positive_work;

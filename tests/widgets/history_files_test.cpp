@@ -189,6 +189,42 @@ void HistoryFilesTest::scrub_then_branch_with_edited_weight() {
   QCOMPARE(w->simulation().history().size(), std::size_t{21});
 }
 
+// A scrub pauses the trial; Live and Branch here run it on again if it ran before the scrub
+// (both left it paused, and Space had to start it), and leave a paused one paused.
+void HistoryFilesTest::live_and_branch_run_on_a_trial_that_ran() {
+  auto w = make_window();
+  w->show();
+  reset_and_step(*w, 2000);  // 0.4 s recorded, paused
+  w->refresh();
+  QSlider* slider = w->history_bar()->slider();
+  // Paused before the scrub: paused after Live.
+  slider->setValue(10);
+  QTRY_COMPARE(w->simulation().snapshot()->viewing, 10LL);
+  w->refresh();  // the bar enables Live for the moment shown
+  QTest::mouseClick(w->history_bar()->live_button(), Qt::LeftButton);
+  QTRY_COMPARE(w->simulation().snapshot()->viewing, -1LL);
+  QVERIFY(w->simulation().snapshot()->paused);
+  // Running before the scrub: the scrub pauses it, Live runs it on.
+  apply(*w, gui::cmd::Pause{false});
+  QTRY_VERIFY(!w->simulation().snapshot()->paused);
+  w->refresh();
+  slider->setValue(5);
+  QTRY_COMPARE(w->simulation().snapshot()->viewing, 5LL);
+  QVERIFY(w->simulation().snapshot()->paused);
+  w->refresh();  // the bar enables Live for the moment shown
+  QTest::mouseClick(w->history_bar()->live_button(), Qt::LeftButton);
+  QTRY_VERIFY(w->simulation().snapshot()->viewing == -1 && !w->simulation().snapshot()->paused);
+  // And Branch here.
+  w->refresh();
+  slider->setValue(8);
+  QTRY_COMPARE(w->simulation().snapshot()->viewing, 8LL);
+  w->refresh();
+  QTest::mouseClick(w->history_bar()->branch_button(), Qt::LeftButton);
+  QTRY_VERIFY(w->simulation().snapshot()->viewing == -1 && !w->simulation().snapshot()->paused);
+  const double t = w->simulation().snapshot()->state.time;
+  QTRY_VERIFY(w->simulation().snapshot()->state.time > t);  // it walks on
+}
+
 void HistoryFilesTest::network_diagram_widths_follow_contributions() {
   auto w = make_window();
   reset_and_step(*w, 5000);  // 1 s of walking

@@ -11,6 +11,7 @@ class HistoryFilesTest : public QObject {
   void telemetry_channels_are_told_apart();
   void a_narrow_telemetry_shortens_its_legend_not_its_list();
   void scrub_then_branch_with_edited_weight();
+  void live_and_branch_run_on_a_trial_that_ran();
   void network_diagram_widths_follow_contributions();
   void network_diagram_labels_stay_readable_in_a_short_diagram();
   void record_writes_video();
