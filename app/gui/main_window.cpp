@@ -2001,11 +2001,12 @@ bool MainWindow::same_model(const control::Controller& c) {
 void MainWindow::replace_walker(const control::Controller& c, const QString& undo_text) {
   const bool was_waiting = live_waiting();
   model_->replace(c, undo_text);
-  // As Restart does: a trial that diverged waits paused too.
-  if (was_waiting) {
-    post_live(cmd::Reset{});
-    post_live(cmd::Pause{false});
-  }
+  // A walker brought in walks a trial of its own, on the same terrain: carried on from the
+  // other's moment, its distance, budget and cost mixed the two walkers' (an edit of a weight
+  // goes on in the trial instead). A trial that had ended and waited runs, as Restart does (a
+  // trial that diverged waits paused too).
+  post_live(cmd::Reset{});
+  if (was_waiting) post_live(cmd::Pause{false});
   evolution_panel_->set_live_walker(model_->controller(), true);
 }
 

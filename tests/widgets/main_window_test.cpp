@@ -1655,6 +1655,30 @@ void MainWindowTest::a_split_dragged_far_left_leaves_history_and_tabs_whole() {
   }
 }
 
+// A walker opened while another's trial is under way walks a trial of its own on the same
+// terrain: it carried on from the other's moment (8.67 s, 14.60 m, 197 of 1000 N m s left), its
+// distance, budget and cost the two walkers' mixed. An edited weight goes on in the trial.
+void MainWindowTest::a_walker_opened_mid_trial_walks_a_trial_of_its_own() {
+  auto w = make_window();
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  reset_and_step(*w, 2500);  // 0.5 s
+  auto s = w->simulation().snapshot();
+  QVERIFY(s->state.time > 0.4 && s->result.torque_cost > 0.0);
+  const std::uint64_t terrain = s->terrain_seed;
+  const int n = inputs::kUpperBodyNetwork;
+  w->controller_model().set_weight(n, inputs::kBias, w->controller_model().controller().networks[n].walk[inputs::kBias] + 1.0);
+  QTRY_COMPARE(w->simulation().snapshot()->controller.networks[n].walk[inputs::kBias],
+               w->controller_model().controller().networks[n].walk[inputs::kBias]);
+  QVERIFY(w->simulation().snapshot()->state.time > 0.4);  // the edit goes on in the trial
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/lpd.json"))));
+  QTRY_VERIFY(w->simulation().snapshot()->state.time < 1e-9);
+  s = w->simulation().snapshot();
+  QCOMPARE(s->result.torque_cost, 0.0);
+  QCOMPARE(s->terrain_seed, terrain);
+  QCOMPARE(s->controller.topology, control::Topology::kLPD);
+}
+
 // Made narrower, the window takes the width from the scene first: the side panel keeps the
 // matrix's whole width where the scene has more than 600 px to give (the splitter alone would
 // take two fifths from the side and hide its last columns).
