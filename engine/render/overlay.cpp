@@ -75,11 +75,47 @@ const char* short_budget_kind(const OverlayText& o) {
 }
 }  // namespace
 
+namespace {
+// Where draw_overlays puts its lines, for an image's size.
+struct OverlayLayout {
+  TextStyle text;
+  bool compact;
+  int margin, first_baseline;
+  int left_lines;  ///< lines above the budget's bar
+  int bar_width, bar_height;
+  /// The bar's top under the left column's last line (clear of its descenders), and the
+  /// stance line's baseline under the bar (the full layout's).
+  int bar_top() const { return first_baseline + left_lines * text.line_height - text.line_height * 3 / 5; }
+  int stance_baseline() const { return first_baseline + left_lines * text.line_height + bar_height + text.line_height / 8; }
+};
+OverlayLayout overlay_layout(const cv::Mat& image) {
+  OverlayLayout l;
+  l.text = text_style(image);
+  l.compact = compact_overlays(image);
+  l.margin = l.text.line_height / 2;
+  l.first_baseline = l.margin + l.text.line_height * 3 / 4;
+  l.left_lines = l.compact ? 3 : 4;
+  l.bar_width = l.text.line_height * (l.compact ? 6 : 9);
+  l.bar_height = std::max(4, l.text.line_height / 3);
+  return l;
+}
+}  // namespace
+
+int overlays_bottom(const cv::Mat& image) {
+  const OverlayLayout l = overlay_layout(image);
+  const int descent = l.text.line_height / 4;
+  // The left column's bar (compact) or stance line; the right column's three lines at most.
+  const int left = l.compact ? l.bar_top() + l.bar_height : l.stance_baseline() + descent;
+  const int right = l.first_baseline + 2 * l.text.line_height + descent;
+  return std::max(left, right) + 2;  // the halo
+}
+
 void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat& image) {
-  const TextStyle text = text_style(image);
-  const bool compact = compact_overlays(image);
-  const int margin = text.line_height / 2;
-  const int first_baseline = margin + text.line_height * 3 / 4;
+  const OverlayLayout layout = overlay_layout(image);
+  const TextStyle text = layout.text;
+  const bool compact = layout.compact;
+  const int margin = layout.margin;
+  const int first_baseline = layout.first_baseline;
   const char* unit = o.work_budget ? "J" : "N m s";
   const double left = std::max(0.0, o.torque_budget - o.torque_cost);
   char line[160];
@@ -114,16 +150,13 @@ void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat&
     y += text.line_height;
   }
   // The budget as a bar under its line, clear of the line's descenders (the g of "budget").
-  const int bar_width = text.line_height * (compact ? 6 : 9);
-  const int bar_height = std::max(4, text.line_height / 3);
-  const cv::Rect bar(margin, y - text.line_height * 3 / 5, bar_width, bar_height);
+  const cv::Rect bar(margin, layout.bar_top(), layout.bar_width, layout.bar_height);
   const double fraction = o.torque_budget > 0.0 ? left / o.torque_budget : 0.0;
   cv::rectangle(image, bar, colours.halo, 3);  // the ring, as the letters'
   cv::rectangle(image, cv::Rect(bar.x, bar.y, static_cast<int>(bar.width * fraction), bar.height),
                 colours.budget_bar, cv::FILLED);
   cv::rectangle(image, bar, colours.text, 1);
-  y += bar_height + text.line_height / 8;
-  if (!compact) put_haloed_text(image, stance, {margin, y}, text, colours.stance_leg, colours.halo);
+  if (!compact) put_haloed_text(image, stance, {margin, layout.stance_baseline()}, text, colours.stance_leg, colours.halo);
 
   // Right column, right-aligned, cut short with dots where it would run into the left one.
   const int right_width = image.cols - 3 * margin - left_width;

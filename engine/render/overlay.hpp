@@ -60,4 +60,9 @@ std::string elided(const std::string& s, int width, const TextStyle& style);
 /// the controller's name and the trial's status, cut short where they would meet the left one.
 void draw_overlays(const OverlayText& text, const OverlayColours& colours, cv::Mat& image);
 
+/// [px] The row under the overlays' lowest text or bar in an image of this size (either layout,
+/// both columns): a ghost's name is kept below it (it was drawn over the budget's line and the
+/// status).
+int overlays_bottom(const cv::Mat& image);
+
 }  // namespace walklab::render

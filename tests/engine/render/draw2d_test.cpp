@@ -390,6 +390,37 @@ TEST(Draw, AGhostWalksBehindAndIsNamedAtTheEdgeOutOfView) {
   EXPECT_EQ(cv::countNonZero(diff(cv::Rect(0, 0, size.width - 350, size.height)) > 30), 0);
 }
 
+// A ghost's name keeps under the overlays' text: ahead out of the frame at the height of the
+// walker's head, or over a head high in the frame, it was drawn over the budget's line and the
+// status ("lpd as it was" across "budget left ...").
+TEST(Draw, AGhostsNameKeepsUnderTheOverlays) {
+  const Scene2D s = mid_stride_scene();
+  for (const double ahead : {0.6, 10.0}) {  // in the frame, and out of it
+    Scene2D ghost = mid_stride_scene();
+    for (Vec2* p : {&ghost.hip, &ghost.body_top, &ghost.body_com}) *p += Vec2(ahead, 0.0);
+    for (LegScene& leg : ghost.legs)
+      for (Vec2* p : {&leg.hip, &leg.knee, &leg.ankle, &leg.heel, &leg.toe}) *p += Vec2(ahead, 0.0);
+    Camera2D camera;  // the head 30 px under the top edge: the overlays' band
+    camera.pixels_per_metre = 300.0;
+    camera.center = {0.0, 0.4};
+    DrawOptions options;
+    options.contact_forces = options.metre_marks = false;
+    cv::Mat named(cv::Size(1280, 720), CV_8UC3), unnamed(named.size(), CV_8UC3);
+    ghost.controller_name = "lpd as it was";
+    draw(s, ghost, camera, options, named);
+    ghost.controller_name.clear();
+    draw(s, ghost, camera, options, unnamed);
+    cv::Mat diff;
+    cv::absdiff(named, unnamed, diff);
+    cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+    const int band = overlays_bottom(named);
+    ASSERT_GT(band, 100);
+    ASSERT_LT(band, 250);
+    EXPECT_EQ(cv::countNonZero(diff(cv::Rect(0, 0, named.cols, band)) > 0), 0) << "ghost " << ahead << " m ahead";
+    EXPECT_GT(cv::countNonZero(diff > 30), 30) << "ghost " << ahead << " m ahead: its name is drawn";
+  }
+}
+
 TEST(FollowCamera, KeepsTheHipCentred) {
   const cv::Size size(1280, 720);
   // The same walker carried along a slope: wherever it is, the hip stays at the centre column
