@@ -1431,17 +1431,18 @@ bool MainWindow::save_controller(const QString& path) {
   // An LPD walker with a link added by hand is saved as the SIL it is: off the desktop
   // (`walklab evaluate`, `simulate`) it gets SIL's budget, not the live trial's LPD one.
   const control::Topology live = model_->controller().topology;
+  // A warning that stays until dismissed: in the status bar it went after a few seconds, and
+  // the walker opened again stopped at a third of the distance with its budget spent.
+  statusBar()->showMessage(tr("saved %1").arg(path), 4000);
   if (c.topology != live && trial::paper_torque_budget(c.topology) != trial::paper_torque_budget(live))
-    statusBar()->showMessage(
-        tr("saved %1 as %2, by its links: walklab evaluate and simulate give it %2's budget, %3 N m s, where "
-           "the live %4 trial has %5")
+    message_bar_->show_message(
+        tr("Saved %1 as %2, by its links: opened again, and in walklab evaluate and simulate, it has %2's "
+           "budget, %3 N m s, where the live %4 trial has %5 (Simulation → Trial rules… sets another).")
             .arg(path, QString::fromStdString(control::to_string(c.topology)))
             .arg(trial::paper_torque_budget(c.topology), 0, 'f', 0)
             .arg(QString::fromStdString(control::to_string(live)))
             .arg(trial::paper_torque_budget(live), 0, 'f', 0),
-        12000);
-  else
-    statusBar()->showMessage(tr("saved %1").arg(path), 4000);
+        widgets::MessageBar::Kind::kWarning);
   update_title();
   return true;
 }

@@ -420,8 +420,10 @@ void MainWindowTest::opening_over_edits_asks_and_shipped_files_are_kept() {
   QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/lpd.json"))));
   QVERIFY(w->controller_model().set_link(inputs::kStanceAnkleNetwork, inputs::kInterLegAngle, true));
   QVERIFY(w->save_controller(dir.filePath(QStringLiteral("lpd-plus.json"))));
-  const QString said = w->statusBar()->currentMessage();
-  QVERIFY2(said.contains(QStringLiteral("as SIL")) && said.contains(QStringLiteral("1000 N m s")) &&
+  // A warning that stays until dismissed (in the status bar it went after a few seconds).
+  const QString said = w->message_bar()->text();
+  QVERIFY2(w->message_bar()->isVisible() && w->message_bar()->kind() == widgets::MessageBar::Kind::kWarning &&
+               said.contains(QStringLiteral("as SIL")) && said.contains(QStringLiteral("1000 N m s")) &&
                said.contains(QStringLiteral("3000")),
            qPrintable(said));
   // Ctrl+S saves a user's file where it is, without asking: the edit is in it and the window
