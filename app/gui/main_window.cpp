@@ -227,7 +227,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   // a little wider, and it says what it does.
   left->setHandleWidth(8);
   left->handle(1)->setToolTip(tr("Drag to share the height between the scene and the tabs under it"));
-  connect(bottom_tabs_, &QTabWidget::currentChanged, this, &MainWindow::fit_bottom_page);
+  connect(bottom_tabs_, &QTabWidget::currentChanged, this, [this] { fit_bottom_page(); });
   // A drag of the handle makes the split the user's, as it is.
   connect(left, &QSplitter::splitterMoved, this, [this] { scene_split_borrowed_ = false; });
 
@@ -677,7 +677,7 @@ void MainWindow::wire() {
   connect(model_, &widgets::ControllerModel::changed, this, &MainWindow::show_adopt_refusal);
   connect(evolution_, &EvolutionRunner::tournament_won, this, &MainWindow::show_adopt_refusal);
   // A result or a refusal of two lines makes the page taller: it borrows again (once laid out).
-  const auto refit = [this] { QTimer::singleShot(0, this, &MainWindow::fit_bottom_page); };
+  const auto refit = [this] { QTimer::singleShot(0, this, [this] { fit_bottom_page(/*may_shrink=*/false); }); };
   connect(evolution_, &EvolutionRunner::tournament_won, this, refit);
   connect(evolution_, &EvolutionRunner::run_finished, this, refit);
   connect(roughness_panel_, &widgets::RoughnessPanel::charts_tabbed_changed, this, refit);
@@ -872,7 +872,7 @@ void MainWindow::launch_run(const evolution::RunConfig& config, const widgets::E
     evolution_panel_->on_started(s);
   } else {
     evolution_panel_->on_error(error);
-    QTimer::singleShot(0, this, &MainWindow::fit_bottom_page);  // its refusal may wrap
+    QTimer::singleShot(0, this, [this] { fit_bottom_page(false); });  // its refusal may wrap
   }
 }
 
@@ -908,7 +908,7 @@ void MainWindow::start_pruning(const widgets::EvolutionSettings& s) {
   QString error;
   if (!evolution_->start_pruning(s.prune_after, s.prune_cap, s.threads, &error)) {
     evolution_panel_->on_error(error);
-    QTimer::singleShot(0, this, &MainWindow::fit_bottom_page);  // its refusal may wrap
+    QTimer::singleShot(0, this, [this] { fit_bottom_page(false); });  // its refusal may wrap
     return;
   }
   const std::optional<evolution::RunState> run = evolution_->state();
@@ -922,7 +922,7 @@ void MainWindow::start_tournament(const widgets::EvolutionSettings& s) {
   if (params3d_) evolution_->set_params_3d(*params3d_);  // a 3D run's elites walk it
   if (!evolution_->start_tournament(s.candidate_trials, s.final_trials, s.threads, &error, pick)) {
     evolution_panel_->on_error(error);
-    QTimer::singleShot(0, this, &MainWindow::fit_bottom_page);  // its refusal may wrap
+    QTimer::singleShot(0, this, [this] { fit_bottom_page(false); });  // its refusal may wrap
     return;
   }
   evolution_panel_->on_tournament_started(static_cast<int>(evolution_->state()->elites.size()),
@@ -937,7 +937,7 @@ void MainWindow::resume_evolution(const QString& dir, int threads, int generatio
   EvolutionRunner::Resumed resumed;
   if (!evolution_->resume(dir, threads, &error, &resumed, generations)) {
     evolution_panel_->on_error(model_error.isEmpty() ? error : tr("%1 (%2)").arg(error, model_error));
-    QTimer::singleShot(0, this, &MainWindow::fit_bottom_page);  // its refusal may wrap
+    QTimer::singleShot(0, this, [this] { fit_bottom_page(false); });  // its refusal may wrap
     return;
   }
   widgets::ResumedRun run;
@@ -1643,7 +1643,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
   // fall's message lost the end, where a video it ended went.
   status_time_->setVisible(e->size().width() >= kStatusTimeWidth);
   // A page that borrowed height borrows anew for the new size, once the splitter has it.
-  if (scene_split_borrowed_) QTimer::singleShot(0, this, &MainWindow::fit_bottom_page);
+  if (scene_split_borrowed_) QTimer::singleShot(0, this, [this] { fit_bottom_page(); });
   // The splitter shares a change of width by its stretch factors, 3 : 2, so a window made
   // narrower would hide the matrix's last columns behind a scroll bar while the scene still had
   // width to give. Give the side what it lost back from the scene, up to the matrix's whole
@@ -1719,18 +1719,19 @@ void MainWindow::showEvent(QShowEvent* e) {
   });
 }
 
-void MainWindow::fit_bottom_page() {
+void MainWindow::fit_bottom_page(bool may_shrink) {
   if (!scene_split_ || scene_split_->count() != 2) return;
+  const bool grow_only = !may_shrink && scene_split_borrowed_;
   // Leaving a page that borrowed height: the split the user had, in proportion if the window
   // has been resized since.
-  if (scene_split_borrowed_ && scene_split_before_fit_.size() == 2) {
+  if (!grow_only && scene_split_borrowed_ && scene_split_before_fit_.size() == 2) {
     const QList<int> now = scene_split_->sizes();
     const double before_total = scene_split_before_fit_[0] + scene_split_before_fit_[1];
     const int total = now.value(0) + now.value(1);
     const int scene = before_total > 0 ? static_cast<int>(std::lround(total * scene_split_before_fit_[0] / before_total)) : now.value(0);
     scene_split_->setSizes({scene, total - scene});
   }
-  scene_split_borrowed_ = false;
+  if (!grow_only) scene_split_borrowed_ = false;
   const auto* area = qobject_cast<const QScrollArea*>(bottom_tabs_->currentWidget());
   if (!area || !area->widget() || !isVisible()) return;
   const QList<int> sizes = scene_split_->sizes();
@@ -1747,7 +1748,7 @@ void MainWindow::fit_bottom_page() {
   // The scene keeps 30 % of the column and at least 200 px: still a walker to watch.
   const int bottom = std::min(wanted, total - std::max(200, total * 30 / 100));
   if (bottom <= sizes[1]) return;
-  scene_split_before_fit_ = sizes;
+  if (!scene_split_borrowed_) scene_split_before_fit_ = sizes;  // the user's, given back on leaving
   scene_split_->setSizes({total - bottom, bottom});
   scene_split_borrowed_ = true;
 }

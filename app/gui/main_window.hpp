@@ -197,7 +197,10 @@ class MainWindow : public QMainWindow {
   /// A bottom page taller than its pane (the Evolution panel at 1280 × 720) grows the pane while
   /// it is shown, up to what the scene keeps; the next page gets the user's split back. Again
   /// on a resize of the window.
-  void fit_bottom_page();
+  /// `may_shrink` false (the page's content changed: a result, a refusal): it only grows, so
+  /// that a shorter line does not move the page's buttons under the mouse (the History bar
+  /// and the Evolution panel had moved 55 px as a tournament's result line came).
+  void fit_bottom_page(bool may_shrink = true);
   void build_menus();
   void build_status_bar();
   void wire();

@@ -37,6 +37,7 @@
 #include <fstream>
 
 #include "analysis/push_recovery.hpp"
+#include "app/gui/evolution_runner.hpp"
 #include "gui_fixture.hpp"
 #include "widgets/evolution_panel.hpp"
 #include "widgets/history_bar.hpp"
@@ -1792,6 +1793,51 @@ void MainWindowTest::the_evolution_panel_shows_whole_at_1280x720() {
   tabs->setCurrentIndex(0);
   QVERIFY2(w->scene_split()->sizes().value(0) > scene_on_page + 50,
            qPrintable(QStringLiteral("scene %1 px on the page, %2 after").arg(scene_on_page).arg(w->scene_split()->sizes().value(0))));
+}
+
+// The Evolution page borrows height for its lines, and holds it while they change: a result
+// line one line shorter than the last gave height back, and the panel's buttons moved 55 px
+// under the mouse. An error's bar over the scene leaves it whole.
+void MainWindowTest::the_evolution_page_holds_still_as_its_lines_change() {
+  auto w = make_window();
+  w->resize(1280, 720);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QTabWidget* tabs = w->bottom_tabs();
+  int page = -1;
+  for (int i = 0; i < tabs->count(); ++i)
+    if (const auto* area = qobject_cast<QScrollArea*>(tabs->widget(i)); area && area->widget() == w->evolution_panel()) page = i;
+  QVERIFY(page >= 0);
+  tabs->setCurrentIndex(page);
+  const auto* area = qobject_cast<QScrollArea*>(tabs->widget(page));
+  QTest::qWait(50);
+  const auto fits = [&] { return area->verticalScrollBar()->maximum() == 0; };
+  QTRY_VERIFY(fits());
+  // The error bar comes and goes: the page fits all the while.
+  QTemporaryDir dir;
+  const QString garbage = dir.filePath(QStringLiteral("garbage.json"));
+  std::ofstream(garbage.toStdString()) << "{ this is not json";
+  QVERIFY(!w->open_controller(garbage));
+  QVERIFY(w->message_bar()->isVisible());
+  QTest::qWait(50);
+  QTRY_VERIFY2(fits(), qPrintable(QStringLiteral("scrolls %1 px with the bar").arg(area->verticalScrollBar()->maximum())));
+  w->message_bar()->hide();
+  QTest::qWait(50);
+  QTRY_VERIFY(fits());
+  // A result of three lines, then one of one: the page grows for the first and holds.
+  emit w->evolution().run_finished(false, QStringLiteral(" a long result").repeated(24));
+  QTest::qWait(50);
+  QTRY_VERIFY(fits());
+  const QList<int> tall = w->scene_split()->sizes();
+  const int start_y = w->evolution_panel()->start_button()->mapTo(w.get(), QPoint(0, 0)).y();
+  emit w->evolution().run_finished(false, QStringLiteral("short"));
+  QTest::qWait(50);
+  QCOMPARE(w->scene_split()->sizes(), tall);
+  QCOMPARE(w->evolution_panel()->start_button()->mapTo(w.get(), QPoint(0, 0)).y(), start_y);
+  // Another page and back: the user's split, and the page as it needs.
+  tabs->setCurrentIndex(0);
+  tabs->setCurrentIndex(page);
+  QTRY_VERIFY(fits());
 }
 
 // A size saved on a larger screen comes back fitted to the screen there is: a walkthrough's
