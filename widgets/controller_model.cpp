@@ -69,9 +69,23 @@ bool ControllerModel::set_link(int network, int input, bool connected) {
   if (!controller_.prunable(network, input)) return false;
   if (controller_.networks[network].mask[input] == connected) return true;
   control::Controller after = controller_;
-  after.networks[network].mask[input] = connected;
+  control::Network& n = after.networks[network];
+  n.mask[input] = connected;
+  // A link pruned with its weight gone (the paper's pruning zeroes it) comes back, while a
+  // walker that keeps it is compared with, with that walker's weights: at 0 it did nothing,
+  // though the tooltip gave the other's (a SIL's link restored from the FIL it came from).
+  const control::Controller* other = comparison();
+  const bool from_other = connected && n.walk[input] == 0.0 && n.init[input] == 0.0 && other &&
+                          other->networks[network].mask[input];
+  if (from_other) {
+    n.walk[input] = other->networks[network].walk[input];
+    n.init[input] = other->networks[network].init[input];
+  }
+  const QString name = link_name(controller_, network, input);
   push(std::move(after),
-       (connected ? tr("restore %1") : tr("prune %1")).arg(link_name(controller_, network, input)),
+       from_other  ? tr("restore %1 with %2's weight").arg(name, comparison_name_)
+       : connected ? tr("restore %1").arg(name)
+                   : tr("prune %1").arg(name),
        -1, false);
   return true;
 }

@@ -644,6 +644,18 @@ void MainWindowTest::comparison_marks_the_links_only_one_walker_keeps() {
   QVERIFY2(tip.contains(QStringLiteral("kept there, pruned here")) &&
                tip.contains(QString::number(other.networks[n].walk[i], 'g', 6)),
            qPrintable(tip));
+  // Restored, a link whose weight went with its pruning takes the other walker's weights (it
+  // came back at 0, doing nothing); undone, it is pruned at 0 again.
+  QCOMPARE(sil.networks[n].walk[i], 0.0);
+  QVERIFY(other.networks[n].walk[i] != 0.0);
+  QVERIFY(w->controller_model().set_link(n, i, true));
+  QCOMPARE(w->controller_model().controller().networks[n].walk[i], other.networks[n].walk[i]);
+  QCOMPARE(w->controller_model().controller().networks[n].init[i], other.networks[n].init[i]);
+  QVERIFY2(w->controller_model().undo_stack()->undoText().contains(QStringLiteral("with fil-work-flight.json's weight")),
+           qPrintable(w->controller_model().undo_stack()->undoText()));
+  w->controller_model().undo_stack()->undo();
+  QVERIFY(!w->controller_model().controller().networks[n].mask[i]);
+  QCOMPARE(w->controller_model().controller().networks[n].walk[i], 0.0);
   // A link pruned by hand is one more.
   int kn = -1, ki = -1;
   for (int a = 0; a < sil.network_count && kn < 0; ++a)
