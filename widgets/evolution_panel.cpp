@@ -54,10 +54,9 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   topology_ = new QComboBox(this);
   topology_->addItem(QStringLiteral("LPD"), static_cast<int>(control::Topology::kLPD));
   topology_->addItem(QStringLiteral("FIL"), static_cast<int>(control::Topology::kFIL));
+  topology_->addItem(QStringLiteral("SIL"), static_cast<int>(control::Topology::kSIL));
   topology_->addItem(QStringLiteral("RSIL"), static_cast<int>(control::Topology::kRSIL));
-  topology_->setToolTip(
-      tr("LPD: local PD links only · FIL: every input to every network · RSIL: the paper's "
-         "reduced set (Table 3)"));
+  topology_->setToolTip(topology_tip());
   optimizer_ = new QComboBox(this);
   optimizer_->addItem(tr("paper's ES"), false);
   optimizer_->addItem(QStringLiteral("CMA-ES"), true);
@@ -420,6 +419,11 @@ void EvolutionPanel::show_dropped_links() {
   dropped_links_->setVisible(!change.isEmpty() && !three_d_);
 }
 
+QString EvolutionPanel::topology_tip() {
+  return tr("LPD: local PD links only · FIL: every input to every network · SIL: the links of the walker "
+            "it starts from (a pruned one, §2.7.5) · RSIL: the paper's reduced set (Table 3)");
+}
+
 void EvolutionPanel::set_three_d(bool three_d) {
   three_d_ = three_d;
   show_trial_rules();
@@ -431,8 +435,7 @@ void EvolutionPanel::set_three_d(bool three_d) {
   topology_->setEnabled(!three_d);
   roughness_->setEnabled(!three_d);
   topology_->setToolTip(three_d ? tr("3D: SIL networks, as the 3D controller has (paper §2.7.3)")
-                                : tr("LPD: local PD links only · FIL: every input to every network · "
-                                     "RSIL: the paper's reduced set (Table 3)"));
+                                : topology_tip());
   roughness_->setToolTip(three_d ? tr("3D: the live terrain's scale r (the roughness slider)")
                                  : tr("The terrain every evaluation draws anew: 1 is the paper's, 0 flat"));
 }

@@ -159,6 +159,7 @@ class EvolutionPanel : public QWidget {
   QDoubleSpinBox* roughness_;
   QCheckBox* from_current_;
   QLabel* rules_;
+  static QString topology_tip();
   trial::TrialRules trial_rules_;
   QString resumed_rules_;  ///< a resumed run's rules in words, shown while it goes (else empty)
   bool three_d_ = false;

@@ -57,6 +57,10 @@ bool EvolutionRunner::start(const evolution::RunConfig& config,
   if (config.model == "3d" && !params3d_) return fail(tr("3D: no 3D model loaded"));
   if (config.model == "3d" && (!bootstrap || bootstrap->model != "3d"))
     return fail(tr("3D runs start from a 3D controller (paper §3.5.1): tick \"start from the current controller\""));
+  if (config.topology == control::Topology::kSIL && config.model == "2d" &&
+      (!bootstrap || control::topology_of_links(*bootstrap) == control::Topology::kLPD))
+    return fail(tr("SIL runs keep the links of the walker they start from: start from a pruned walker "
+                   "(tick \"start from the current controller\"), not an LPD one (paper §2.7.4)"));
   if (config.topology != control::Topology::kLPD && !bootstrap)
     return fail(tr("%1 runs start from an LPD controller (paper §2.7.4): tick \"start from the "
                    "current controller\"")

@@ -266,6 +266,36 @@ void EvolutionTest::fil_without_bootstrap_is_refused() {
   QVERIFY2(panel->status().contains(QStringLiteral("LPD")), qPrintable(panel->status()));
 }
 
+// The Topology offers SIL: a run that evolves the live walker's own links, as `walklab evolve
+// --topology SIL --from F` (as LPD the panel switched 47 of a SIL's links off, as FIL it brought
+// 31 back at 0). A pruned walker opened chooses it; an LPD walker is refused.
+void EvolutionTest::sil_run_from_gui_keeps_the_walkers_links() {
+  auto w = make_window();
+  widgets::EvolutionPanel* panel = w->evolution_panel();
+  widgets::EvolutionSettings s = tiny_run(1);
+  s.topology = control::Topology::kSIL;
+  panel->set_settings(s);
+  QTest::mouseClick(panel->start_button(), Qt::LeftButton);  // the test walker is LPD
+  QVERIFY(!w->evolution().running());
+  QVERIFY2(panel->status().contains(QStringLiteral("pruned walker")), qPrintable(panel->status()));
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/sil.json"))));
+  QCOMPARE(panel->settings().topology, control::Topology::kSIL);
+  QVERIFY(panel->dropped_links_text().isEmpty());
+  s = panel->settings();
+  s.population = 4;
+  s.generations = 1;
+  s.trial_seconds = 0.5;
+  s.threads = 1;
+  panel->set_settings(s);
+  RUN_TO_END(*w, panel->start_button());
+  const control::Controller& sil = w->controller_model().controller();
+  const auto best = w->evolution().best();
+  QVERIFY(best);
+  QCOMPARE(best->controller.connection_count(), sil.connection_count());
+  for (int n = 0; n < sil.network_count; ++n)
+    for (int i = 0; i < sil.input_count; ++i) QCOMPARE(best->controller.networks[n].mask[i], sil.networks[n].mask[i]);
+}
+
 // The optimiser combo: a CMA-ES run from the current controller, whose follow-ups are the
 // tournament but not pruning (its links are fixed), with the reason on the prune button.
 void EvolutionTest::cmaes_run_from_gui_then_no_pruning() {

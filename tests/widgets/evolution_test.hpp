@@ -11,6 +11,7 @@ class EvolutionTest : public QObject {
   void resume_a_run_folder_from_gui();
   void resumed_pruning_run_shows_its_phases();
   void fil_without_bootstrap_is_refused();
+  void sil_run_from_gui_keeps_the_walkers_links();
   void cmaes_run_from_gui_then_no_pruning();
   void several_terrains_per_individual_from_gui();
   void topology_follows_the_walker_and_dropped_links_are_said();
