@@ -550,6 +550,10 @@ void EvolutionPanel::on_tournament_won(int generation, double mean, int candidat
   update_buttons();
 }
 
+void EvolutionPanel::note_winner_saved(const QString& where) {
+  if (!where.isEmpty() && !result_text_.isEmpty()) result_text_ += QStringLiteral("; ") + where;
+}
+
 void EvolutionPanel::on_finished(bool completed, const QString& message) {
   job_ = Job::kNone;
   resumed_rules_.clear();  // the next run takes the window's

@@ -128,6 +128,8 @@ class EvolutionPanel : public QWidget {
   void on_pruning_started(int first_generation, int max_generations, int population);
   void on_tournament_started(int candidates, int candidate_trials, int final_trials);
   void on_tournament_progress(int done, int total);
+  /// Where the winner just announced was saved (EvolutionRunner::winner_saved), said after it.
+  void note_winner_saved(const QString& where);
   void on_tournament_won(int generation, double mean, int candidate_falls, double fall_percent, double cmt,
                          double speed, int connections);
   /// The end of any run, pruning run or tournament.

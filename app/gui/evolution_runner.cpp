@@ -214,12 +214,14 @@ bool EvolutionRunner::start_tournament(int candidate_trials, int final_trials, i
   spec.threads = threads;
   spec.pick = pick;
   evolution::RunState state = *this->state();
+  std::string folder;
   begin_job();
   {
     std::lock_guard lock(mutex_);
     tournament_.reset();
+    folder = state_folder_;
   }
-  worker_ = std::thread(&EvolutionRunner::work_tournament, this, std::move(state), spec);
+  worker_ = std::thread(&EvolutionRunner::work_tournament, this, std::move(state), spec, std::move(folder));
   return true;
 }
 
@@ -240,6 +242,11 @@ std::optional<evolution::RunState> EvolutionRunner::state() const {
 std::optional<evolution::TournamentResult> EvolutionRunner::tournament() const {
   std::lock_guard lock(mutex_);
   return tournament_;
+}
+
+QString EvolutionRunner::winner_saved() const {
+  std::lock_guard lock(mutex_);
+  return tournament_ ? winner_saved_ : QString();
 }
 
 QString EvolutionRunner::pruning_refusal() const {
@@ -319,6 +326,7 @@ void EvolutionRunner::work(evolution::RunState state, biped2d::Params params2d, 
     // Keep the run (between generations, so also when cancelled) for pruning and the tournament.
     std::lock_guard lock(mutex_);
     state_ = std::move(state);
+    state_folder_ = out_dir;  // the folder's checkpoint holds it (none: in memory only)
   } catch (const std::exception& e) {
     completed = false;
     message = tr("the run stopped: %1").arg(QString::fromUtf8(e.what()));
@@ -328,7 +336,7 @@ void EvolutionRunner::work(evolution::RunState state, biped2d::Params params2d, 
   emit run_finished(completed, message);
 }
 
-void EvolutionRunner::work_tournament(evolution::RunState state, evolution::TournamentSpec spec) {
+void EvolutionRunner::work_tournament(evolution::RunState state, evolution::TournamentSpec spec, std::string folder) {
   bool completed = false;
   QString message;
   int generation = 0, connections = 0, candidate_falls = 0;
@@ -353,12 +361,27 @@ void EvolutionRunner::work_tournament(evolution::RunState state, evolution::Tour
       summary = result->summary;
       connections = result->champion.connection_count();
       result->champion.provenance.note =
-          "tournament winner (desktop): " + evolution::describe_win(*result, spec, generation);
+          (folder.empty() ? std::string("tournament winner (desktop): ")
+                          : "tournament winner of " + folder + " (desktop): ") +
+          evolution::describe_win(*result, spec, generation);
       message = tr("the elite of generation %1 won the tournament of %2 elites")
                     .arg(generation)
                     .arg(state.elites.size());
+      // Beside the run's files, as `walklab tournament --run DIR` writes it.
+      QString saved;
+      if (!folder.empty()) {
+        const std::string path = (std::filesystem::path(folder) / "winner.json").string();
+        try {
+          io::save_controller(path, result->champion);
+          saved = tr("saved to %1").arg(QString::fromStdString(path));
+        } catch (const std::exception& e) {
+          saved = tr("could not save it to %1: %2").arg(QString::fromStdString(path), QString::fromUtf8(e.what()));
+        }
+        message += QStringLiteral("; ") + saved;
+      }
       std::lock_guard lock(mutex_);
       tournament_ = std::move(result);
+      winner_saved_ = saved;
     } else {
       message = tr("tournament cancelled");
     }

@@ -92,6 +92,9 @@ class EvolutionRunner : public QObject {
   std::optional<evolution::RunState> state() const;
   /// The last tournament of the run in memory; reset when a run or pruning run starts.
   std::optional<evolution::TournamentResult> tournament() const;
+  /// Where the last tournament's winner was saved ("saved to DIR/winner.json", or why it
+  /// could not be), for a run with a folder; empty otherwise.
+  QString winner_saved() const;
   /// Why start_pruning / start_tournament would refuse now, as one line ("" if they would not).
   QString pruning_refusal() const;
   /// The model ("2d", "3d") of what Adopt would take, the tournament's winner or the newest
@@ -125,7 +128,7 @@ class EvolutionRunner : public QObject {
   // `params2d`), recording each in `folder` when given, then keeps the state in state_.
   void work(evolution::RunState state, biped2d::Params params2d, int threads,
             std::optional<WrittenFolder> folder, QString what);
-  void work_tournament(evolution::RunState state, evolution::TournamentSpec spec);
+  void work_tournament(evolution::RunState state, evolution::TournamentSpec spec, std::string folder);
   // Joins the previous worker and marks a new job as running.
   void begin_job();
 
@@ -144,6 +147,11 @@ class EvolutionRunner : public QObject {
   std::optional<evolution::Elite> best_;
   std::optional<evolution::RunState> state_;
   std::optional<evolution::TournamentResult> tournament_;
+  /// The run folder whose checkpoint holds state_ (empty: a run without one, or pruned in
+  /// memory since): a tournament's winner goes there as winner.json, as `walklab tournament`
+  /// writes it (it was lost with the window).
+  std::string state_folder_;
+  QString winner_saved_;  ///< where the last tournament's winner was saved, in words (or why not)
 };
 
 }  // namespace walklab::gui

@@ -691,6 +691,8 @@ void MainWindow::wire() {
           &widgets::EvolutionPanel::on_tournament_progress);
   connect(evolution_, &EvolutionRunner::tournament_won, evolution_panel_,
           &widgets::EvolutionPanel::on_tournament_won);
+  connect(evolution_, &EvolutionRunner::tournament_won, evolution_panel_,
+          [this] { evolution_panel_->note_winner_saved(evolution_->winner_saved()); });
   connect(evolution_, &EvolutionRunner::run_finished, evolution_panel_,
           [this](bool completed, const QString& message) {
             evolution_panel_->on_finished(completed, message);

@@ -214,6 +214,22 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
                QStringLiteral(" && walklab evolve --resume %1 --generations 3").arg(s.out_dir)),
            command.c_str());
   QVERIFY_THROWS_NO_EXCEPTION((void)folder.lock_for_writing());  // let go once the run is over
+  // Its tournament's winner goes beside its files, as `walklab tournament --run DIR` writes it
+  // (it was lost with the window), and the panel says where.
+  other.candidate_trials = 2;
+  other.final_trials = 2;
+  other.out_dir = s.out_dir;
+  panel->set_settings(other);
+  RUN_TO_END(*w, panel->tournament_button());
+  const auto won = w->evolution().tournament();
+  QVERIFY(won.has_value());
+  QVERIFY(std::filesystem::exists(dir / "winner.json"));
+  const control::Controller winner = io::load_controller(dir / "winner.json");
+  QCOMPARE(winner.provenance.generation, won->champion.provenance.generation);
+  QVERIFY2(QString::fromStdString(winner.provenance.note).startsWith(QStringLiteral("tournament winner of %1").arg(s.out_dir)),
+           winner.provenance.note.c_str());
+  QVERIFY2(panel->status().contains(QStringLiteral("saved to %1").arg(QString::fromStdString((dir / "winner.json").string()))),
+           qPrintable(panel->status()));
 }
 
 // A resumed pruning run's chart: its pruning phase from the generation it began (the log marks
