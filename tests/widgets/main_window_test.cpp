@@ -208,6 +208,8 @@ void MainWindowTest::a_wheel_notch_turns_a_weight_by_a_share_of_its_row() {
 void MainWindowTest::wheel_and_drag_change_weight_in_one_undo_step() {
   auto w = make_window();
   w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QTest::qWait(50);  // the split as the shown window lays it out (the cells move with it)
   auto* matrix = w->matrix();
   widgets::ControllerModel& model = w->controller_model();
   const int n = inputs::kStanceKneeNetwork, i = inputs::kBias;
@@ -233,7 +235,7 @@ void MainWindowTest::wheel_and_drag_change_weight_in_one_undo_step() {
   QTRY_COMPARE(w->simulation().snapshot()->controller.networks[n].walk[i], turned);
 
   // A drag upwards raises the weight further, again as one undo step, and toggles nothing.
-  const QPoint p = at.toPoint();
+  const QPoint p = matrix->cell_rect(n, i).center();  // where the cell is now
   QTest::mousePress(matrix, Qt::LeftButton, {}, p);
   for (int dy = 5; dy <= 40; dy += 5) {
     QMouseEvent move(QEvent::MouseMove, QPointF(p.x(), p.y() - dy),
