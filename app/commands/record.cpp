@@ -132,10 +132,11 @@ Recording record_2d(const RecordOptions& o, const control::Controller& controlle
       behind.controller_name = ghost_controller->name.empty() ? "ghost" : ghost_controller->name;
       render::draw(scene, behind, camera, draw_options, frame);
     });
-  // A strip alone (or a video cut short by a fall) still covers the whole duration; an
-  // interrupted recording writes none.
+  // The trial runs to the duration (the last frame is a frame's time short of it), so that its
+  // end reads time_limit as a trial of that --duration's does; a strip alone, or a video cut
+  // short by a fall, covers the whole of it. An interrupted recording writes no strip.
+  if (!interrupted().load()) advance_to(duration);
   if (!o.strip.empty() && !interrupted().load()) {
-    advance_to(duration);
     const cv::Mat strip = render::draw_strip(strip_frames);
     if (!render::write_image(o.strip, strip))
       throw InputError(o.strip + ": cannot write the strip image (a .png in a writable folder?)");
@@ -186,6 +187,7 @@ Recording record_3d(const RecordOptions& o, const control::Controller& controlle
     behind.controller_name = ghost_controller->name.empty() ? "ghost" : ghost_controller->name;
     render::draw(scene, behind, camera, draw_options, frame);
   });
+  if (!interrupted().load()) advance_to(duration);  // to the duration, as in 2D: its end reads time_limit
   return {trial.result(), ghost ? std::optional<trial::TrialResult>(ghost->result()) : std::nullopt,
           trial.sensors().time, 0, frame_interval(o, h), h};
 }

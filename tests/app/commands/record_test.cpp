@@ -93,6 +93,26 @@ TEST(Record, ATrialThatEndsEarlyIsHeldForASecondThenStops) {
   std::filesystem::remove_all(dir);
 }
 
+// A video of a walker that does not fall runs its trial to the duration, 2D and 3D alike: the
+// JSON's end read time_limit for a 2D clip with a strip but running for one without, and for a
+// 3D clip (its last frame is a frame's time short of the duration).
+TEST(Record, AWholeClipEndsAtItsTimeLimit) {
+  const auto dir = temp_dir();
+  for (const char* walker : {"controllers/default.json", "controllers/3d-sil.json"}) {
+    RecordOptions o = options(dir / "whole.mp4");
+    o.controller = asset_path(walker);
+    o.duration = 0.5;
+    o.seed = 2;  // a terrain default.json walks (the desktop's)
+    ::testing::internal::CaptureStdout();
+    ASSERT_EQ(run_record(o), 0);
+    const nlohmann::json j = nlohmann::json::parse(::testing::internal::GetCapturedStdout());
+    EXPECT_EQ(j["end"], "time_limit") << walker;
+    EXPECT_NEAR(j["seconds_simulated"].get<double>(), 0.5, 1e-3) << walker;
+    EXPECT_EQ(j["frames"], 5) << walker;  // 0.5 s at 10 fps
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Record, BadFlagsAreInputErrors) {
   const auto dir = temp_dir();
   RecordOptions o = options(dir / "x.mp4");
