@@ -728,7 +728,10 @@ class LiveLoop {
       const std::string ghost = !self().keeps_stepping() ? ""
                                 : auto_restart_            ? "; the ghost walks on, and the restart waits for it"
                                                            : "; the ghost walks on";
-      say((r.fell() ? "the walker fell at " + where + ": " + trial::describe(r.fall_reason)
+      // Which terrain: a walker that falls in a tenth of the paper's terrains falls on some of
+      // them (sil.json on terrains 1 to 3), which a user took for the walker being broken.
+      const std::string terrain = " on terrain " + std::to_string(self().terrain_seed_) + " (Random tries another)";
+      say((r.fell() ? "the walker fell at " + where + ": " + trial::describe(r.fall_reason) + terrain
                     : "the trial ended at " + where + ": the walker " + trial::describe(r.end, self().budget_counts_work(), self().budget_counts_only_positive_work(), self().budget_pools_motor_power())) +
           ghost + video, video_failed);
       if (auto_restart_) {

@@ -501,6 +501,8 @@ TEST(LiveSim, AGhostWalksOnAfterTheWalkerFalls) {
   EXPECT_NEAR(s->ghost_result->time, 3.0, 1e-6);
   EXPECT_GT(s->ghost->hip.x() - s->scene.hip.x(), 0.1);
   EXPECT_NE(s->message.find("the walker fell at"), std::string::npos) << s->message;
+  EXPECT_NE(s->message.find(" on terrain " + std::to_string(s->terrain_seed) + " (Random tries another)"), std::string::npos)
+      << s->message;  // which terrain, and that another may go otherwise
   EXPECT_NE(s->message.find("; the ghost walks on"), std::string::npos) << s->message;
 }
 
