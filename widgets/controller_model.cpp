@@ -14,16 +14,17 @@ class ControllerEdit : public QUndoCommand {
   /// `merge_key` names the cell a weight edit changes (-1: not a weight edit); `joins` lets this
   /// edit merge into the previous edit of the same cell.
   ControllerEdit(ControllerModel* model, control::Controller before, control::Controller after,
-                 const QString& label, int merge_key, bool joins)
+                 const QString& label, int merge_key, bool joins, bool replaces = false)
       : QUndoCommand(label),
         model_(model),
         before_(std::move(before)),
         after_(std::move(after)),
         merge_key_(merge_key),
-        joins_(joins) {}
+        joins_(joins),
+        replaces_(replaces) {}
 
-  void redo() override { model_->apply(after_); }
-  void undo() override { model_->apply(before_); }
+  void redo() override { model_->apply(after_, replaces_); }
+  void undo() override { model_->apply(before_, replaces_); }
   int id() const override { return merge_key_ >= 0 ? 1 : -1; }
   bool mergeWith(const QUndoCommand* other) override {
     const auto* o = static_cast<const ControllerEdit*>(other);
@@ -37,6 +38,7 @@ class ControllerEdit : public QUndoCommand {
   control::Controller before_, after_;
   int merge_key_;
   bool joins_;
+  bool replaces_;  ///< one walker for another (ControllerModel::replace), done, undone or redone
 };
 
 // As the matrix and the diagram name a link: "upper body ← φk,st".
@@ -49,8 +51,8 @@ QString link_name(const control::Controller& c, int network, int input) {
 ControllerModel::ControllerModel(QObject* parent) : QObject(parent) {}
 
 void ControllerModel::push(control::Controller after, const QString& label, int merge_key,
-                           bool joins) {
-  undo_.push(new ControllerEdit(this, controller_, std::move(after), label, merge_key, joins));
+                           bool joins, bool replaces) {
+  undo_.push(new ControllerEdit(this, controller_, std::move(after), label, merge_key, joins, replaces));
   emit pushed();
 }
 
@@ -173,7 +175,7 @@ void ControllerModel::set_t_init(double seconds, bool wheel) {
 }
 
 void ControllerModel::replace(const control::Controller& controller, const QString& label) {
-  push(controller, label, -1, false);
+  push(controller, label, -1, false, /*replaces=*/true);
 }
 
 void ControllerModel::reset(const control::Controller& controller) {
@@ -188,10 +190,11 @@ void ControllerModel::set_identity(const std::string& name, const control::Prove
   emit changed();
 }
 
-void ControllerModel::apply(const control::Controller& controller) {
+void ControllerModel::apply(const control::Controller& controller, bool replaced) {
   controller_ = controller;
   emit changed();
   emit edited(controller_);
+  if (replaced) emit walker_replaced();
 }
 
 }  // namespace walklab::widgets

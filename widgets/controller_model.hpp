@@ -55,8 +55,9 @@ class ControllerModel : public QObject {
   /// and without `edited`: the walker is the same.
   void set_identity(const std::string& name, const control::Provenance& provenance);
 
-  /// Applies a state from the undo stack (used by the undo commands).
-  void apply(const control::Controller& controller);
+  /// Applies a state from the undo stack (used by the undo commands); `replaced`: a step of
+  /// replace(), done, undone or redone.
+  void apply(const control::Controller& controller, bool replaced = false);
 
   /// Another walker to hold this one's links against, `name` its file: a SIL against the FIL it
   /// was pruned from, a hand-pruned walker against its source. The views mark the links only one
@@ -79,9 +80,12 @@ class ControllerModel : public QObject {
   void edited(const walklab::control::Controller& controller);
   /// set_comparison or clear_comparison: views redraw.
   void comparison_changed();
+  /// One walker took another's place (replace(), or its undo or redo), after `edited`: the
+  /// window starts it a trial of its own.
+  void walker_replaced();
 
  private:
-  void push(control::Controller after, const QString& label, int merge_key, bool joins);
+  void push(control::Controller after, const QString& label, int merge_key, bool joins, bool replaces = false);
 
   control::Controller controller_;
   QUndoStack undo_;

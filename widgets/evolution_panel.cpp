@@ -299,6 +299,10 @@ void EvolutionPanel::begin_job() {
 }
 
 void EvolutionPanel::on_started(const EvolutionSettings& s) {
+  // A new run walks the window's rules; until it, the resumed run's were those its pruning and
+  // tournament walk.
+  resumed_rules_.clear();
+  show_trial_rules();
   job_ = Job::kRun;
   first_generation_ = 0;
   total_generations_ = s.generations;
@@ -320,14 +324,16 @@ void EvolutionPanel::request_resume(const QString& dir) {
 void EvolutionPanel::on_resumed(const ResumedRun& run) {
   // The fields say what runs: the run's own settings, not the last ones typed.
   EvolutionSettings shown = settings();
-  shown.topology = run.settings.topology;
+  if (!run.three_d) {  // a 3D run's are SIL and r, which the 2D fields do not hold
+    shown.topology = run.settings.topology;
+    shown.roughness = run.settings.roughness;
+  }
   shown.cmaes = run.settings.cmaes;
   shown.population = run.settings.population;
   shown.generations = run.settings.generations;
   shown.seed = run.settings.seed;
   shown.trial_seconds = run.settings.trial_seconds;
   shown.trials_per_individual = run.settings.trials_per_individual;
-  shown.roughness = run.settings.roughness;
   shown.out_dir = run.dir;
   set_settings(shown);
   resumed_rules_ = run.rules;
@@ -556,8 +562,6 @@ void EvolutionPanel::note_winner_saved(const QString& where) {
 
 void EvolutionPanel::on_finished(bool completed, const QString& message) {
   job_ = Job::kNone;
-  resumed_rules_.clear();  // the next run takes the window's
-  show_trial_rules();
   if (completed) progress_->setValue(progress_->maximum());
   if (completed && !result_text_.isEmpty()) {
     status_->setText(tr("done: %1").arg(result_text_));

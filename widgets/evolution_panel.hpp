@@ -68,6 +68,7 @@ struct ResumedRun {
   /// tournament fields stay the user's.
   EvolutionSettings settings;
   QString rules;
+  bool three_d = false;  ///< a 3D run: the 2D fields (topology, roughness) keep the user's
 };
 
 class EvolutionPanel : public QWidget {
@@ -163,7 +164,7 @@ class EvolutionPanel : public QWidget {
   QLabel* rules_;
   static QString topology_tip();
   trial::TrialRules trial_rules_;
-  QString resumed_rules_;  ///< a resumed run's rules in words, shown while it goes (else empty)
+  QString resumed_rules_;  ///< a resumed run's rules in words, shown until a new run starts (else empty)
   bool three_d_ = false;
   void show_trial_rules();
   QLineEdit* out_dir_;

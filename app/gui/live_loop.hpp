@@ -494,7 +494,11 @@ class LiveLoop {
     run_after_seek_ = false;
   }
   void apply_shared(cmd::SetSpeed& c) { speed_ = c.factor; }
-  void apply_shared(cmd::Reset&) { self().reset_trial(); }
+  /// A new trial leaves the history as Live does: it runs if the trial ran before a scrub.
+  void apply_shared(cmd::Reset&) {
+    self().reset_trial();
+    end_seek();
+  }
   void apply_shared(cmd::SetWeight& c) {
     controller_.networks[c.network].walk[c.input] = c.value;
     controller_changed();

@@ -585,6 +585,15 @@ void MainWindow::wire() {
       model_->set_identity(origin->controller.name, origin->controller.provenance);
   });
 
+  // A walker brought in (opened, loaded, adopted; its undo and redo too) walks a trial of its
+  // own on the same terrain: carried on from the other's moment, its distance, budget and cost
+  // mixed the two walkers' (an edited weight goes on in the trial instead). A trial that had
+  // ended and waited runs, as Restart does (a trial that diverged waits paused too).
+  connect(model_, &widgets::ControllerModel::walker_replaced, this, [this] {
+    const bool waiting = live_waiting();
+    post_live(cmd::Reset{});
+    if (waiting) post_live(cmd::Pause{false});
+  });
   connect(playback_, &widgets::PlaybackBar::pause_requested, this,
           [this](bool paused) { post_live(cmd::Pause{paused}); });
   connect(playback_, &widgets::PlaybackBar::step_requested, this, [this] { post_step(); });
@@ -964,6 +973,7 @@ void MainWindow::resume_evolution(const QString& dir, int threads, int generatio
   run.settings.trial_seconds = config.trial.max_time;
   run.settings.trials_per_individual = config.trials_per_individual;
   run.settings.roughness = config.roughness;
+  run.three_d = config.model == "3d";
   run.rules = config.model == "3d" ? tr("the paper's (3D)")
                                    : QString::fromStdString(trial::describe_rules(config.trial, config.topology));
   evolution_panel_->on_resumed(run);
@@ -1436,7 +1446,8 @@ bool MainWindow::save_controller(const QString& path) {
   // A warning that stays until dismissed: in the status bar it went after a few seconds, and
   // the walker opened again stopped at a third of the distance with its budget spent.
   statusBar()->showMessage(tr("saved %1").arg(path), 4000);
-  if (c.topology != live && trial::paper_torque_budget(c.topology) != trial::paper_torque_budget(live))
+  if (!trial_rules_.budget && c.topology != live &&  // the paper's budgets, not the window's own
+      trial::paper_torque_budget(c.topology) != trial::paper_torque_budget(live))
     message_bar_->show_message(
         tr("Saved %1 as %2, by its links: opened again, and in walklab evaluate and simulate, it has %2's "
            "budget, %3 N m s, where the live %4 trial has %5 (Simulation → Trial rules… sets another).")
@@ -2003,14 +2014,7 @@ bool MainWindow::same_model(const control::Controller& c) {
 }
 
 void MainWindow::replace_walker(const control::Controller& c, const QString& undo_text) {
-  const bool was_waiting = live_waiting();
-  model_->replace(c, undo_text);
-  // A walker brought in walks a trial of its own, on the same terrain: carried on from the
-  // other's moment, its distance, budget and cost mixed the two walkers' (an edit of a weight
-  // goes on in the trial instead). A trial that had ended and waited runs, as Restart does (a
-  // trial that diverged waits paused too).
-  post_live(cmd::Reset{});
-  if (was_waiting) post_live(cmd::Pause{false});
+  model_->replace(c, undo_text);  // its walker_replaced starts the walker's own trial
   evolution_panel_->set_live_walker(model_->controller(), true);
 }
 

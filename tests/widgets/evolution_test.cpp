@@ -200,7 +200,9 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
   QVERIFY(!panel->resume_button()->isEnabled() || !w->evolution().running());
   QTRY_VERIFY_WITH_TIMEOUT(!w->evolution().running() && panel->start_button()->isEnabled(), 30000);
   QVERIFY2(panel->status().startsWith(QStringLiteral("done")), qPrintable(panel->status()));
-  QVERIFY2(panel->trial_rules_text().startsWith(QStringLiteral("work budget 200 J")), qPrintable(panel->trial_rules_text()));
+  // After it, its pruning and tournament walk its rules, which the panel says until a new run.
+  QVERIFY2(panel->trial_rules_text().startsWith(QStringLiteral("the resumed run's: torque budget 3000 N m s")),
+           qPrintable(panel->trial_rules_text()));
   QCOMPARE(log_rows(), 3);
   QCOMPARE(folder.read().generation, 3);
   QCOMPARE(panel->chart()->point_count(), 3);  // generation 0 from the log, then 1 and 2
@@ -221,6 +223,7 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
   other.out_dir = s.out_dir;
   panel->set_settings(other);
   RUN_TO_END(*w, panel->tournament_button());
+  QVERIFY(panel->trial_rules_text().startsWith(QStringLiteral("the resumed run's")));
   const auto won = w->evolution().tournament();
   QVERIFY(won.has_value());
   QVERIFY(std::filesystem::exists(dir / "winner.json"));
@@ -230,6 +233,40 @@ void EvolutionTest::resume_a_run_folder_from_gui() {
            winner.provenance.note.c_str());
   QVERIFY2(panel->status().contains(QStringLiteral("saved to %1").arg(QString::fromStdString((dir / "winner.json").string()))),
            qPrintable(panel->status()));
+  // A new run walks the window's rules, and the panel says them again.
+  other.out_dir.clear();
+  other.generations = 1;
+  panel->set_settings(other);
+  RUN_TO_END(*w, panel->start_button());
+  QVERIFY2(panel->trial_rules_text().startsWith(QStringLiteral("work budget 200 J")), qPrintable(panel->trial_rules_text()));
+}
+
+// A resumed 3D run shows its own population and seed, but leaves the 2D fields it has no value
+// for: its roughness is the 3D terrain's r (0.01 put into the 2D field made the next 2D run's
+// terrain nearly flat) and its topology SIL.
+void EvolutionTest::a_resumed_3d_run_leaves_the_2d_fields() {
+  widgets::EvolutionPanel panel;
+  widgets::EvolutionSettings mine = tiny_run(5);
+  mine.topology = control::Topology::kFIL;
+  mine.roughness = 0.8;
+  panel.set_settings(mine);
+  widgets::ResumedRun run;
+  run.dir = QStringLiteral("run3d");
+  run.first_generation = 2;
+  run.total_generations = 10;
+  run.trials_per_generation = 7;
+  run.three_d = true;
+  run.settings.topology = control::Topology::kSIL;
+  run.settings.roughness = 0.01;
+  run.settings.population = 7;
+  run.settings.seed = 42;
+  run.rules = QStringLiteral("the paper's (3D)");
+  panel.on_resumed(run);
+  QCOMPARE(panel.settings().topology, control::Topology::kFIL);
+  QCOMPARE(panel.settings().roughness, 0.8);
+  QCOMPARE(panel.settings().population, 7);
+  QCOMPARE(panel.settings().seed, std::uint64_t{42});
+  QCOMPARE(panel.settings().out_dir, QStringLiteral("run3d"));
 }
 
 // A resumed pruning run's chart: its pruning phase from the generation it began (the log marks

@@ -223,6 +223,17 @@ void HistoryFilesTest::live_and_branch_run_on_a_trial_that_ran() {
   QTRY_VERIFY(w->simulation().snapshot()->viewing == -1 && !w->simulation().snapshot()->paused);
   const double t = w->simulation().snapshot()->state.time;
   QTRY_VERIFY(w->simulation().snapshot()->state.time > t);  // it walks on
+  // A Reset while scrubbing a running trial (a walker opened, Reset) leaves the history as Live
+  // does, and the new trial runs; a Live after it changes nothing (the scrub's flag stayed, and a
+  // late Live ran a trial the user had paused since).
+  w->refresh();
+  slider->setValue(3);
+  QTRY_COMPARE(w->simulation().snapshot()->viewing, 3LL);
+  apply(*w, gui::cmd::Reset{});
+  QTRY_VERIFY(w->simulation().snapshot()->viewing == -1 && !w->simulation().snapshot()->paused);
+  apply(*w, gui::cmd::Pause{true});
+  apply(*w, gui::cmd::Live{});
+  QVERIFY(w->simulation().snapshot()->paused);
 }
 
 void HistoryFilesTest::network_diagram_widths_follow_contributions() {

@@ -1694,6 +1694,18 @@ void MainWindowTest::a_walker_opened_mid_trial_walks_a_trial_of_its_own() {
   QCOMPARE(s->result.torque_cost, 0.0);
   QCOMPARE(s->terrain_seed, terrain);
   QCOMPARE(s->controller.topology, control::Topology::kLPD);
+  // Undone and redone, the open brings each walker in with a trial of its own too.
+  for (const bool undo : {true, false}) {
+    apply(*w, gui::cmd::Step{2500});
+    QVERIFY(w->simulation().snapshot()->state.time > 0.4);
+    if (undo)
+      w->controller_model().undo_stack()->undo();
+    else
+      w->controller_model().undo_stack()->redo();
+    QTRY_VERIFY(w->simulation().snapshot()->state.time < 1e-9);
+    QCOMPARE(w->simulation().snapshot()->controller.name, w->controller_model().controller().name);
+    QCOMPARE(w->controller_model().controller().name == "lpd", !undo);
+  }
 }
 
 // Made narrower, the window takes the width from the scene first: the side panel keeps the
