@@ -4,6 +4,7 @@
 #include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
+#include <QFontMetricsF>
 #include <algorithm>
 #include <cmath>
 
@@ -17,10 +18,11 @@ const QColor kPhaseMean(27, 158, 119);
 }  // namespace
 
 FitnessChart::FitnessChart(QWidget* parent) : QChartView(parent) {
-  const ChartAxes axes = set_up_chart(*this, tr("Fitness per generation"), tr("generation"), tr("m"));  // short: the chart may be 80 px tall; "best [m]" says what
+  const ChartAxes axes = set_up_chart(*this, tr("Fitness per generation"), tr("generation"), tr("m"));  // short, as the legend's "best" and "mean" (of the distances): the chart may be 80 px tall
   x_ = axes.x;
   y_ = axes.y;
   clear();
+  connect(chart(), &QChart::plotAreaChanged, this, &FitnessChart::place_markers);
 }
 
 FitnessChart::Phase FitnessChart::add_phase(const QString& best_name, const QString& mean_name,
@@ -61,7 +63,7 @@ void FitnessChart::clear() {
     roughness_axis_ = nullptr;
   }
   phases_.push_back(
-      add_phase(tr("best [m]"), tr("mean [m]"), QColor(178, 24, 43), QColor(33, 102, 172)));
+      add_phase(tr("best"), tr("mean"), QColor(178, 24, 43), QColor(33, 102, 172)));
   y_min_ = 0.0;
   y_max_ = 1.0;
   x_max_ = 10;
@@ -163,14 +165,28 @@ void FitnessChart::rescale() {
   x_->setRange(0, step * std::ceil(x_max_ / step - 1e-9));
   // Marked phases get a band above the data for their labels (the curves run near the top).
   set_nice_range(*y_, y_min_, y_max_ * (markers_.empty() ? 1.05 : 1.3));
-  // Markers span the plot, their labels under its top, each lower than the one before so that
-  // close markers' labels do not overlap.
+  place_markers();
+}
+
+void FitnessChart::place_markers() {
+  // Markers span the plot, their labels under its top, each a label's line lower than the one
+  // before so that close markers' labels do not overlap (a fixed 6 % of the range put "pruning"
+  // and "pruning stopped" over each other in a chart 90 px tall); before the chart is laid out,
+  // 6 %.
+  const double plot_height = chart()->plotArea().height();
+  const double line = markers_.empty() ? 0.0 : QFontMetricsF(markers_.front().line->pointLabelsFont()).height() + 2.0;
+  const double step = plot_height > 0.0 ? std::min(0.25, line / plot_height) : 0.06;
   for (std::size_t i = 0; i < markers_.size(); ++i) {
-    const double top =
-        y_->min() + (0.96 - 0.06 * static_cast<double>(i % 3)) * (y_->max() - y_->min());
+    const double top = y_->min() + (0.96 - step * static_cast<double>(i % 3)) * (y_->max() - y_->min());
     markers_[i].line->replace(0, QPointF(markers_[i].x, y_->min()));
     markers_[i].line->replace(1, QPointF(markers_[i].x, top));
   }
+}
+
+QList<QPointF> FitnessChart::marker_tops() const {
+  QList<QPointF> tops;
+  for (const Marker& m : markers_) tops.push_back(chart()->mapToPosition(m.line->at(1), m.line));
+  return tops;
 }
 
 int FitnessChart::point_count() const {

@@ -42,6 +42,8 @@ class FitnessChart : public QChartView {
   int point_count() const;
   int phase_count() const { return static_cast<int>(phases_.size()); }
   int marker_count() const { return static_cast<int>(markers_.size()); }
+  /// [px] The top ends of the marker lines, where their labels sit, in the chart (tests).
+  QList<QPointF> marker_tops() const;
   /// The (generation, best) of point `index`, counted over every phase (tests).
   QPointF best_point(int index) const;
 
@@ -55,6 +57,8 @@ class FitnessChart : public QChartView {
     QLineSeries* line;
     double x;
   };
+  /// The marker lines' tops, their labels a line apart (again when the plot is laid out).
+  void place_markers();
   Phase add_phase(const QString& best_name, const QString& mean_name, QColor best_colour,
                   QColor mean_colour);
   void rescale();

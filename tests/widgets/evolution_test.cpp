@@ -2,6 +2,7 @@
 // and "adopt best" puts its result into the live simulation (issue 6 § Tests).
 #include "evolution_test.hpp"
 
+#include <QFontMetricsF>
 #include <QGridLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -733,6 +734,24 @@ void EvolutionTest::fitness_chart_marks_phases() {
   chart.add_marker(4, QStringLiteral("pruning stopped"));
   QCOMPARE(chart.phase_count(), 2);
   QCOMPARE(chart.marker_count(), 2);
+  // Two close markers' labels a label's line apart in a short chart (6 % of the range put
+  // "pruning" over "pruning stopped" in one 90 px tall).
+  {
+    widgets::FitnessChart small;
+    for (int g = 0; g < 50; ++g) small.add_generation(g, 9.0 + 0.01 * g, 6.0);
+    small.begin_phase(QStringLiteral("pruning"), 50);
+    for (int g = 50; g < 58; ++g) small.add_generation(g, 9.5, 7.0);
+    small.add_marker(55, QStringLiteral("pruning stopped"));
+    small.resize(260, 200);
+    small.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&small));
+    QTest::qWait(20);
+    const QList<QPointF> tops = small.marker_tops();
+    QCOMPARE(tops.size(), 2);
+    const double line = QFontMetricsF(QFont()).height();
+    QVERIFY2(std::abs(tops[1].y() - tops[0].y()) >= line,
+             qPrintable(QStringLiteral("labels %1 px apart, a line is %2").arg(std::abs(tops[1].y() - tops[0].y())).arg(line)));
+  }
   // The pruning curves join the first phase's last point, which is not counted twice.
   QCOMPARE(chart.point_count(), 5);
   QCOMPARE(chart.best_point(2), QPointF(2, 3.0));
