@@ -303,6 +303,7 @@ void EvolutionPanel::on_started(const EvolutionSettings& s) {
   // tournament walk.
   resumed_rules_.clear();
   show_trial_rules();
+  show_dropped_links();
   job_ = Job::kRun;
   first_generation_ = 0;
   total_generations_ = s.generations;
@@ -338,6 +339,7 @@ void EvolutionPanel::on_resumed(const ResumedRun& run) {
   set_settings(shown);
   resumed_rules_ = run.rules;
   show_trial_rules();
+  show_dropped_links();
   job_ = run.pruning ? Job::kPruning : Job::kRun;
   first_generation_ = run.first_generation;
   total_generations_ = run.total_generations;
@@ -406,7 +408,8 @@ void EvolutionPanel::show_dropped_links() {
   // as MainWindow::launch_run names it): an LPD run keeps the local links alone.
   // A FIL run from a FIL walker pruned by hand switches its pruned links back on: said too.
   const auto topology = static_cast<control::Topology>(topology_->currentData().toInt());
-  const bool from_live = live_walker_ && from_current_->isChecked();
+  // A resumed run in view goes on from its checkpoint, not from the live walker.
+  const bool from_live = live_walker_ && from_current_->isChecked() && resumed_rules_.isEmpty();
   const int dropped = from_live ? control::links_dropped_by_bootstrap(*live_walker_, topology) : 0;
   const int added = from_live ? control::links_added_by_bootstrap(*live_walker_, topology) : 0;
   QString change;

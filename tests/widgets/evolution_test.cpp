@@ -268,6 +268,11 @@ void EvolutionTest::a_resumed_3d_run_leaves_the_2d_fields() {
   QCOMPARE(panel.settings().population, 7);
   QCOMPARE(panel.settings().seed, std::uint64_t{42});
   QCOMPARE(panel.settings().out_dir, QStringLiteral("run3d"));
+  // Nor does a resumed run say what it would drop of the live walker's links: it goes on from
+  // its checkpoint (a 2D run resumed as FIL said an LPD live walker's links would come back).
+  control::Controller lpd = io::load_controller(asset("controllers/lpd.json"));
+  panel.set_live_walker(lpd, false);
+  QVERIFY2(panel.dropped_links_text().isEmpty(), qPrintable(panel.dropped_links_text()));
 }
 
 // A resumed pruning run's chart: its pruning phase from the generation it began (the log marks
