@@ -61,6 +61,14 @@ namespace inputs = control::biped2d_inputs;
 using biped2d::kHipX;
 
 namespace {
+// The index of the bottom tab whose scroll area holds `panel`, or -1.
+int bottom_page_of(const gui::MainWindow& w, const QWidget* panel) {
+  const QTabWidget* tabs = w.bottom_tabs();
+  for (int i = 0; i < tabs->count(); ++i)
+    if (const auto* area = qobject_cast<const QScrollArea*>(tabs->widget(i)); area && area->widget() == panel) return i;
+  return -1;
+}
+
 // The test walker on a torque budget of 40 N m s, spent within a second of walking.
 gui::MainWindow::Options short_budget_options(bool auto_restart) {
   gui::MainWindow::Options options;
@@ -1158,10 +1166,9 @@ void MainWindowTest::bad_file_changes_nothing() {
 
 void MainWindowTest::divergence_pauses_and_says_so() {
   auto w = make_window(/*paused=*/false);
-  // A stance knee torque far beyond anything physical blows the state up within a step.
-  control::Controller wild = w->controller_model().controller();
-  wild.networks[inputs::kStanceKneeNetwork].walk[inputs::kBias] = 1e12;
-  w->controller_model().replace(wild, QStringLiteral("wild"));
+  // A stance knee torque far beyond anything physical blows the state up within a step (an
+  // edit, which goes on in the trial; a walker brought in starts a trial of its own).
+  w->controller_model().set_weight(inputs::kStanceKneeNetwork, inputs::kBias, 1e12);
   QTRY_VERIFY2_WITH_TIMEOUT(
       w->simulation().snapshot()->diverged,
       qPrintable(QStringLiteral("%1 / %2 / steps %3 / t %4 / paused %5 / seq %6 / bias %7")
@@ -1789,9 +1796,7 @@ void MainWindowTest::the_evolution_panel_shows_whole_at_1280x720() {
   // next tab is where it was (with the tabs on top, the bar jumped up under the mouse).
   const QTabBar* bar = tabs->tabBar();
   const int bar_top = bar->mapTo(w.get(), QPoint(0, 0)).y();
-  int page = -1;
-  for (int i = 0; i < tabs->count(); ++i)
-    if (const auto* area = qobject_cast<QScrollArea*>(tabs->widget(i)); area && area->widget() == w->evolution_panel()) page = i;
+  const int page = bottom_page_of(*w, w->evolution_panel());
   QVERIFY(page >= 0);
   tabs->setCurrentIndex(page);
   const auto* area = qobject_cast<QScrollArea*>(tabs->widget(page));
@@ -1830,9 +1835,7 @@ void MainWindowTest::the_evolution_page_holds_still_as_its_lines_change() {
   w->show();
   QVERIFY(QTest::qWaitForWindowExposed(w.get()));
   QTabWidget* tabs = w->bottom_tabs();
-  int page = -1;
-  for (int i = 0; i < tabs->count(); ++i)
-    if (const auto* area = qobject_cast<QScrollArea*>(tabs->widget(i)); area && area->widget() == w->evolution_panel()) page = i;
+  const int page = bottom_page_of(*w, w->evolution_panel());
   QVERIFY(page >= 0);
   tabs->setCurrentIndex(page);
   const auto* area = qobject_cast<QScrollArea*>(tabs->widget(page));
