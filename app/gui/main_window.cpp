@@ -1692,7 +1692,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
     split_total_before_narrowing_ = split_total_before_resize_;
   }
   const int need = matrix_->readable_size().width() + kSidePanelMargins;
-  const int scene_keeps = is_3d() ? 480 : 600;
+  const int scene_keeps = is_3d() ? kSceneKeeps3D : kSceneKeeps2D;
   const int give = std::min({side_width_before_resize_ - sizes[1], need - sizes[1], sizes[0] - scene_keeps});
   if (give > 0) split_->setSizes({sizes[0] - give, sizes[1] + give});
   keep_side_least();
@@ -1871,8 +1871,8 @@ void MainWindow::keep_side_least() {
 
 int MainWindow::side_width_for(int split_width) const {
   const int need = matrix_->readable_size().width() + kSidePanelMargins;
-  if (is_3d() && split_width - need >= 480) return need;
-  return std::max(std::min(620, split_width * 42 / 100), std::min(need, split_width - 600));
+  if (is_3d() && split_width - need >= kSceneKeeps3D) return need;
+  return std::max(std::min(620, split_width * 42 / 100), std::min(need, split_width - kSceneKeeps2D));
 }
 
 void MainWindow::lay_out_split() {
@@ -1897,10 +1897,9 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   if (!split_dragged_) {
     lay_out_split();
   } else if (!enabled) {
-    constexpr int kSceneKeeps = 480;
     const QList<int> sizes = split_->sizes();
     const int need = matrix_->readable_size().width() + kSidePanelMargins;
-    if (sizes.size() == 2 && sizes[1] < need && sizes[0] + sizes[1] >= need + kSceneKeeps) {
+    if (sizes.size() == 2 && sizes[1] < need && sizes[0] + sizes[1] >= need + kSceneKeeps3D) {
       if (split_sizes_2d_.isEmpty()) split_sizes_2d_ = sizes;
       split_->setSizes({sizes[0] + sizes[1] - need, need});
     }

@@ -334,6 +334,9 @@ class MainWindow : public QMainWindow {
   QList<int> split_sizes_2d_;   ///< the split as it was before the 3D walker widened the side
   /// The side tabs' frame, scroll bar and group box around the matrix [px].
   static constexpr int kSidePanelMargins = 64;
+  /// [px] The scene's least width where the side takes the matrix's whole readable width: 600,
+  /// or 480 for the 3D walker, whose perspective view reads well at that width (side_width_for).
+  static constexpr int kSceneKeeps2D = 600, kSceneKeeps3D = 480;
   /// [px] the narrowest window whose status bar also shows the time, distance and budget.
   static constexpr int kStatusTimeWidth = 1400;
   QLabel* status_time_ = nullptr;

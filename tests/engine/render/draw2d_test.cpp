@@ -32,6 +32,11 @@ control::Controller bootstrap() {
   return io::load_controller(WALKLAB_ASSET_DIR "/controllers/lpd-bootstrap.json");
 }
 
+// The overlays' colours as draw() takes them from the 2D style.
+OverlayColours overlay_colours(const Style2D& style) {
+  return {style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky};
+}
+
 // Pixels that differ from the sky colour.
 int non_sky_pixels(const cv::Mat& image, const cv::Scalar& sky) {
   cv::Mat mask;
@@ -139,7 +144,7 @@ TEST(Overlays, TextOverTheWalkerIsRingedWithTheSky) {
   text.torque_budget = 1000.0;
   text.controller_name = "default";
   text.status = "walking";
-  const OverlayColours colours{style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky};
+  const OverlayColours colours = overlay_colours(style);
   draw_overlays(text, colours, image);
   cv::Mat on_sky(image.size(), CV_8UC3, style.sky);
   draw_overlays(text, colours, on_sky);
@@ -171,7 +176,7 @@ TEST(Overlays, TextOutsideAsciiIsSpeltInIt) {
 
   // Drawn: a status with a middle dot draws as the same status with a hyphen.
   const Style2D style;
-  const OverlayColours colours{style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky};
+  const OverlayColours colours = overlay_colours(style);
   OverlayText text;
   text.speed = "speed 1.00 m/s (mean 1.00)";
   text.torque_budget = 1000.0;
@@ -192,7 +197,7 @@ TEST(Overlays, TextOutsideAsciiIsSpeltInIt) {
 // the bar end within its top third (the full layout's six reached down to 44 % at 480×270).
 TEST(Overlays, SmallFrameKeepsTheTextInItsTopThird) {
   const Style2D style;
-  const OverlayColours colours{style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky};
+  const OverlayColours colours = overlay_colours(style);
   OverlayText text;
   text.time = 12.34;
   text.distance = 12.34;
@@ -219,7 +224,7 @@ TEST(Overlays, SmallFrameKeepsTheTextInItsTopThird) {
 // the two columns never run into each other; a short one is left whole.
 TEST(Overlays, LongNameIsCutShortClearOfTheLeftColumn) {
   const Style2D style;
-  const OverlayColours colours{style.text, style.fell, style.budget_bar, style.walker.stance_leg, style.sky};
+  const OverlayColours colours = overlay_colours(style);
   OverlayText text;
   text.speed = "speed 1.52 m/s (mean 1.48)";
   text.torque_budget = 1000.0;
