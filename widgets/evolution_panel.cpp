@@ -67,8 +67,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   population_->setRange(2, 2000);
   generations_ = new QSpinBox(this);
   generations_->setRange(1, 100000);
-  seed_ = new QSpinBox(this);
-  seed_->setRange(0, 2147483647);
+  seed_ = new SeedField(this);
   threads_ = threads_field(this);
   trial_seconds_ = trial_seconds_field(this, tr("Each evaluation"));
   trials_per_individual_ = new QSpinBox(this);
@@ -230,7 +229,7 @@ EvolutionSettings EvolutionPanel::settings() const {
   s.cmaes = optimizer_->currentData().toBool();
   s.population = population_->value();
   s.generations = generations_->value();
-  s.seed = static_cast<std::uint64_t>(seed_->value());
+  s.seed = seed_->value();
   s.threads = threads_->value();
   s.trial_seconds = trial_seconds_->value();
   s.trials_per_individual = trials_per_individual_->value();
@@ -250,7 +249,7 @@ void EvolutionPanel::set_settings(const EvolutionSettings& s) {
   optimizer_->setCurrentIndex(s.cmaes ? 1 : 0);
   population_->setValue(s.population);
   generations_->setValue(s.generations);
-  seed_->setValue(static_cast<int>(s.seed));
+  seed_->setValue(s.seed);
   threads_->setValue(s.threads);
   trial_seconds_->setValue(s.trial_seconds);
   trials_per_individual_->setValue(s.trials_per_individual);

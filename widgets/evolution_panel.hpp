@@ -29,6 +29,7 @@ class QSpinBox;
 namespace walklab::widgets {
 
 class FitnessChart;
+class SeedField;
 
 struct EvolutionSettings {
   control::Topology topology = control::Topology::kLPD;
@@ -155,7 +156,7 @@ class EvolutionPanel : public QWidget {
   QComboBox* optimizer_;
   QSpinBox* population_;
   QSpinBox* generations_;
-  QSpinBox* seed_;
+  SeedField* seed_;
   QSpinBox* threads_;
   QDoubleSpinBox* trial_seconds_;
   QSpinBox* trials_per_individual_;

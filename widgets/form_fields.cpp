@@ -7,9 +7,15 @@
 #include <QKeyEvent>
 #include <QKeySequence>
 #include <QLabel>
+#include <QLineEdit>
 #include <QSpinBox>
+#include <QStyle>
+#include <QStyleOptionSpinBox>
 #include <QThread>
 #include <algorithm>
+#include <charconv>
+#include <limits>
+#include <optional>
 
 namespace walklab::widgets {
 
@@ -36,6 +42,85 @@ QDoubleSpinBox* trial_seconds_field(QWidget* parent, const QString& what) {
                                   "budget (the paper: 120 s)")
                           .arg(what));
   return seconds;
+}
+
+namespace {
+/// The seed `text` spells: decimal digits only, within 64 bits.
+std::optional<std::uint64_t> parse_seed(const QString& text) {
+  const QByteArray digits = text.trimmed().toLatin1();
+  if (digits.isEmpty()) return std::nullopt;
+  std::uint64_t seed = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), seed);
+  if (error != std::errc{} || end != digits.data() + digits.size()) return std::nullopt;
+  return seed;
+}
+}  // namespace
+
+SeedField::SeedField(QWidget* parent) : QAbstractSpinBox(parent) {
+  lineEdit()->setText(QStringLiteral("0"));
+  connect(this, &QAbstractSpinBox::editingFinished, this, &SeedField::take_typed);
+  connect(lineEdit(), &QLineEdit::textEdited, this, [this] {
+    if (keyboardTracking() && parse_seed(lineEdit()->text())) take_typed();
+  });
+}
+
+void SeedField::setValue(std::uint64_t seed) {
+  const QString text = QString::number(seed);
+  if (lineEdit()->text() != text) lineEdit()->setText(text);
+  if (seed == value_) return;
+  value_ = seed;
+  update();  // the arrows' enabled look
+  emit valueChanged(seed);
+}
+
+void SeedField::take_typed() {
+  const std::optional<std::uint64_t> typed = parse_seed(lineEdit()->text());
+  if (typed && *typed != value_) {
+    // Keep the cursor where it is while typing: the text is already the value's.
+    value_ = *typed;
+    update();
+    emit valueChanged(value_);
+  } else if (!typed) {
+    lineEdit()->setText(QString::number(value_));
+  }
+}
+
+void SeedField::stepBy(int steps) {
+  take_typed();
+  constexpr std::uint64_t kMost = std::numeric_limits<std::uint64_t>::max();
+  const auto by = static_cast<std::uint64_t>(steps < 0 ? -static_cast<std::int64_t>(steps) : steps);
+  const std::uint64_t next = steps < 0 ? (value_ < by ? 0 : value_ - by) : (kMost - value_ < by ? kMost : value_ + by);
+  setValue(next);
+  selectAll();
+}
+
+QValidator::State SeedField::validate(QString& input, int& /*pos*/) const {
+  if (input.trimmed().isEmpty()) return QValidator::Intermediate;
+  return parse_seed(input) ? QValidator::Acceptable : QValidator::Invalid;
+}
+
+void SeedField::fixup(QString& input) const {
+  if (!parse_seed(input)) input = QString::number(value_);
+}
+
+QAbstractSpinBox::StepEnabled SeedField::stepEnabled() const {
+  StepEnabled enabled = StepNone;
+  if (value_ > 0) enabled |= StepDownEnabled;
+  if (value_ < std::numeric_limits<std::uint64_t>::max()) enabled |= StepUpEnabled;
+  return enabled;
+}
+
+QSize SeedField::sizeHint() const {
+  // As QSpinBox sizes itself for 0 to 2³¹ − 1: ten digits, a space and the cursor.
+  ensurePolished();
+  const int width = fontMetrics().horizontalAdvance(QStringLiteral("2147483647 ")) + 2;
+  QStyleOptionSpinBox option;
+  initStyleOption(&option);
+  return style()->sizeFromContents(QStyle::CT_SpinBox, &option, QSize(width, lineEdit()->sizeHint().height()), this);
+}
+
+QSize SeedField::minimumSizeHint() const {
+  return sizeHint();
 }
 
 bool WheelTurns::eventFilter(QObject* watched, QEvent* event) {

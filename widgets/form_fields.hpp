@@ -2,8 +2,10 @@
 // The fields the panels that launch background work share (evolution, terrain sweep): the
 // same ranges and tooltips in both, and one way to lay a label and its field on a grid.
 // GUI thread only.
+#include <QAbstractSpinBox>
 #include <QObject>
 #include <QString>
+#include <cstdint>
 
 class QDoubleSpinBox;
 class QEvent;
@@ -20,6 +22,37 @@ void add_field(QGridLayout& form, int row, int column, const QString& label, QWi
 QSpinBox* threads_field(QWidget* parent);
 /// A trial's time cap [s] (TrialConfig::max_time), `what` ends at it ("Each evaluation").
 QDoubleSpinBox* trial_seconds_field(QWidget* parent, const QString& what);
+
+/// A seed: any 64-bit one, as the command line takes. (A QSpinBox holds an int: a run resumed
+/// from a seed above 2³¹ showed another in its Seed field.) Arrows, the wheel and typing as in a
+/// spin box; sized for ten digits, a longer seed scrolling in the field. With keyboard tracking
+/// off, a typed seed counts on Enter or when the field loses the keyboard.
+class SeedField : public QAbstractSpinBox {
+  Q_OBJECT
+
+ public:
+  explicit SeedField(QWidget* parent = nullptr);
+  std::uint64_t value() const { return value_; }
+  /// Shows `seed`; valueChanged if it is another.
+  void setValue(std::uint64_t seed);
+  /// Takes the text being typed as the value now, as QSpinBox::interpretText does; a text that
+  /// is not a seed gives way to the value's.
+  void take_typed();
+  void stepBy(int steps) override;
+  QValidator::State validate(QString& input, int& pos) const override;
+  void fixup(QString& input) const override;
+  QSize sizeHint() const override;
+  QSize minimumSizeHint() const override;
+
+ signals:
+  void valueChanged(std::uint64_t seed);
+
+ protected:
+  StepEnabled stepEnabled() const override;
+
+ private:
+  std::uint64_t value_ = 0;
+};
 
 /// Keeps number fields from changing by accident, installed on the application while a window
 /// lives (`qApp->installEventFilter(new FieldGuard(window))`). A field takes the mouse wheel only

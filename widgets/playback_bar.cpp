@@ -11,11 +11,12 @@
 #include <QRandomGenerator>
 #include <QSignalBlocker>
 #include <QSlider>
-#include <QSpinBox>
 #include <QStyle>
 #include <QTimer>
 #include <QToolButton>
 #include <cmath>
+
+#include "widgets/form_fields.hpp"
 
 namespace walklab::widgets {
 namespace {
@@ -87,8 +88,7 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
 
   seed_label_ = new QLabel(tr("Terrain seed"), this);
   row->addWidget(seed_label_);
-  seed_ = new QSpinBox(this);
-  seed_->setRange(0, 2147483647);
+  seed_ = new SeedField(this);
   seed_->setValue(1);
   seed_->setToolTip(tr("The same seed gives the same terrain: its arrows make it at once, a typed seed on Enter"));
   seed_->setKeyboardTracking(false);  // a seed typed digit by digit is one new terrain, on Enter
@@ -146,11 +146,11 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   connect(dice_, &QToolButton::clicked, this, [this] {
     {
       const QSignalBlocker block(seed_);
-      seed_->setValue(static_cast<int>(QRandomGenerator::global()->bounded(1, 1000000)));
+      seed_->setValue(QRandomGenerator::global()->bounded(1, 1000000));
     }
     request_terrain();
   });
-  connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, [this] {
+  connect(seed_, &SeedField::valueChanged, this, [this] {
     if (seed() != shown_seed_) request_terrain();
   });
   connect(auto_restart_, &QCheckBox::toggled, this, &PlaybackBar::auto_restart_requested);
@@ -230,9 +230,9 @@ void PlaybackBar::show_state(bool paused, std::uint64_t seed, double roughness, 
                             : tr("Advance 10 ms of simulated time (paused)"));
   }
   shown_seed_ = seed;
-  if (!seed_->hasFocus() && static_cast<std::uint64_t>(seed_->value()) != seed) {
+  if (!seed_->hasFocus() && seed_->value() != seed) {
     const QSignalBlocker block(seed_);
-    seed_->setValue(static_cast<int>(seed));
+    seed_->setValue(seed);
   }
   const int tick = static_cast<int>(std::lround(roughness / kRoughnessPerTick));
   if (asked_tick_ && (tick == *asked_tick_ || asked_clock_.elapsed() > 1000)) asked_tick_.reset();
@@ -248,7 +248,7 @@ void PlaybackBar::request_terrain() {
     // A seed typed and not yet entered is the one meant (New terrain takes no focus from it);
     // taken quietly, so that it makes no second terrain of its own.
     const QSignalBlocker quiet(seed_);
-    seed_->interpretText();
+    seed_->take_typed();
   }
   asked_tick_ = roughness_->value();
   asked_clock_.start();
@@ -256,7 +256,7 @@ void PlaybackBar::request_terrain() {
 }
 
 std::uint64_t PlaybackBar::seed() const {
-  return static_cast<std::uint64_t>(seed_->value());
+  return seed_->value();
 }
 double PlaybackBar::roughness() const {
   return roughness_->value() * kRoughnessPerTick;

@@ -11,10 +11,11 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QSlider;
-class QSpinBox;
 class QToolButton;
 
 namespace walklab::widgets {
+
+class SeedField;
 
 class PlaybackBar : public QWidget {
   Q_OBJECT
@@ -39,7 +40,7 @@ class PlaybackBar : public QWidget {
   QToolButton* reset_button() const { return reset_; }
   QToolButton* new_terrain_button() const { return new_terrain_; }
   QComboBox* speed_box() const { return speed_; }
-  QSpinBox* seed_box() const { return seed_; }
+  SeedField* seed_box() const { return seed_; }
   QSlider* roughness_slider() const { return roughness_; }
   QLabel* roughness_label() const { return roughness_label_; }
   /// Under the width its labels need, the bar drops the buttons' words (their icons and
@@ -61,7 +62,7 @@ class PlaybackBar : public QWidget {
   QToolButton* step_ = nullptr;
   QToolButton* reset_ = nullptr;
   QComboBox* speed_ = nullptr;
-  QSpinBox* seed_ = nullptr;
+  SeedField* seed_ = nullptr;
   QToolButton* dice_ = nullptr;
   QSlider* roughness_ = nullptr;
   QLabel* roughness_label_ = nullptr;

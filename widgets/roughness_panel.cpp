@@ -61,8 +61,7 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   trials_->setRange(1, 10000);
   trials_->setToolTip(
       tr("Terrains at each roughness: the same terrains, flatter or steeper, at every point"));
-  seed_ = new QSpinBox(this);
-  seed_->setRange(0, 2147483647);
+  seed_ = new SeedField(this);
   threads_ = threads_field(this);
   trial_seconds_ = trial_seconds_field(this, tr("Each trial"));
   const auto add = [&](int r, int c, const QString& label, QWidget* field) {
@@ -253,7 +252,7 @@ SweepSettings RoughnessPanel::settings() const {
   s.max_roughness = max_roughness_->value();
   s.points = points_->value();
   s.trials = trials_->value();
-  s.seed = static_cast<std::uint64_t>(seed_->value());
+  s.seed = seed_->value();
   s.threads = threads_->value();
   s.trial_seconds = trial_seconds_->value();
   return s;
@@ -263,7 +262,7 @@ void RoughnessPanel::set_settings(const SweepSettings& s) {
   max_roughness_->setValue(s.max_roughness);
   points_->setValue(s.points);
   trials_->setValue(s.trials);
-  seed_->setValue(static_cast<int>(s.seed));
+  seed_->setValue(s.seed);
   threads_->setValue(s.threads);
   trial_seconds_->setValue(s.trial_seconds);
 }

@@ -26,6 +26,8 @@ class QValueAxis;
 
 namespace walklab::widgets {
 
+class SeedField;
+
 struct SweepSettings {
   /// The roughest terrain, in the playback bar's units: 1 is the paper's 2D terrain; for the 3D
   /// walker 1 is the tournament's r = 0.01 (Appendix A).
@@ -107,7 +109,7 @@ class RoughnessPanel : public QWidget {
   QDoubleSpinBox* max_roughness_;
   QSpinBox* points_;
   QSpinBox* trials_;
-  QSpinBox* seed_;
+  SeedField* seed_;
   QSpinBox* threads_;
   QDoubleSpinBox* trial_seconds_;
   QPushButton* sweep_;

@@ -24,6 +24,7 @@
 #include "widgets/controller_model.hpp"
 #include "widgets/evolution_panel.hpp"
 #include "widgets/fitness_chart.hpp"
+#include "widgets/form_fields.hpp"
 
 namespace walklab::test {
 
@@ -273,6 +274,55 @@ void EvolutionTest::a_resumed_3d_run_leaves_the_2d_fields() {
   control::Controller lpd = io::load_controller(asset("controllers/lpd.json"));
   panel.set_live_walker(lpd, false);
   QVERIFY2(panel.dropped_links_text().isEmpty(), qPrintable(panel.dropped_links_text()));
+}
+
+// The command line takes any 64-bit seed; the panel's Seed field, an int, showed
+// 12345678901234567890 as -350287150 and a run started after it used another seed.
+void EvolutionTest::a_resumed_run_shows_its_64_bit_seed() {
+  widgets::EvolutionPanel panel;
+  panel.set_settings(tiny_run(5));
+  widgets::ResumedRun run;
+  run.dir = QStringLiteral("run-big-seed");
+  run.first_generation = 2;
+  run.total_generations = 10;
+  run.trials_per_generation = 4;
+  run.settings.population = 4;
+  run.settings.seed = 12345678901234567890ULL;
+  panel.on_resumed(run);
+  QCOMPARE(panel.settings().seed, std::uint64_t{12345678901234567890ULL});
+  auto* field = panel.findChild<widgets::SeedField*>();
+  QVERIFY(field);
+  QCOMPARE(field->text(), QStringLiteral("12345678901234567890"));
+}
+
+// Typed, stepped and at the ends of its range, the seed field keeps a 64-bit seed whole.
+void EvolutionTest::the_seed_field_takes_any_64_bit_seed() {
+  widgets::SeedField field;
+  field.setKeyboardTracking(false);
+  field.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&field));
+  std::vector<std::uint64_t> changes;
+  connect(&field, &widgets::SeedField::valueChanged, &field, [&](std::uint64_t s) { changes.push_back(s); });
+  field.setFocus();
+  field.selectAll();
+  QTest::keyClicks(&field, QStringLiteral("18446744073709551615"));  // 2⁶⁴ − 1
+  QVERIFY(changes.empty());  // not before Enter, with keyboard tracking off
+  QTest::keyClick(&field, Qt::Key_Return);
+  QCOMPARE(changes, std::vector<std::uint64_t>{18446744073709551615ULL});
+  field.stepBy(1);  // the top: no wrap to 0
+  QCOMPARE(field.value(), std::uint64_t{18446744073709551615ULL});
+  field.stepBy(-5);
+  QCOMPARE(field.value(), std::uint64_t{18446744073709551610ULL});
+  QCOMPARE(field.text(), QStringLiteral("18446744073709551610"));
+  // A digit past 64 bits and a letter are refused as they are typed.
+  field.selectAll();
+  QTest::keyClicks(&field, QStringLiteral("184467440737095516159x"));
+  QCOMPARE(field.text(), QStringLiteral("18446744073709551615"));
+  QTest::keyClick(&field, Qt::Key_Return);
+  QCOMPARE(field.value(), std::uint64_t{18446744073709551615ULL});
+  field.setValue(0);
+  field.stepBy(-1);  // the bottom: no wrap to 2⁶⁴ − 1
+  QCOMPARE(field.value(), std::uint64_t{0});
 }
 
 // A resumed pruning run's chart: its pruning phase from the generation it began (the log marks

@@ -11,6 +11,8 @@ class EvolutionTest : public QObject {
   void resume_a_run_folder_from_gui();
   void resumed_pruning_run_shows_its_phases();
   void a_resumed_3d_run_leaves_the_2d_fields();
+  void a_resumed_run_shows_its_64_bit_seed();
+  void the_seed_field_takes_any_64_bit_seed();
   void fil_without_bootstrap_is_refused();
   void sil_run_from_gui_keeps_the_walkers_links();
   void cmaes_run_from_gui_then_no_pruning();
