@@ -278,7 +278,8 @@ void EvolutionPanel::set_follow_ups(const QString& prune_refusal,
   tournament_refusal_ = tournament_refusal;
   prune_->setToolTip(prune_refusal.isEmpty()
                          ? tr("Go on with this FIL run, pruning a random link from every "
-                              "individual but the elite every 10th generation (§2.7.5)")
+                              "individual but the elite every 10th generation (§2.7.5); a run "
+                              "with a folder prunes into a new one beside it, RUN-prune")
                          : prune_refusal);
   tournament_->setToolTip(tournament_refusal.isEmpty()
                               ? tr("Every remembered elite walks new terrains; the best mean "
@@ -448,7 +449,8 @@ void EvolutionPanel::set_three_d(bool three_d) {
                                  : tr("The terrain every evaluation draws anew: 1 is the paper's, 0 flat"));
 }
 
-void EvolutionPanel::on_pruning_started(int first_generation, int max_generations, int population) {
+void EvolutionPanel::on_pruning_started(int first_generation, int max_generations, int population,
+                                        const QString& folder) {
   job_ = Job::kPruning;
   first_generation_ = first_generation;
   total_generations_ = max_generations;
@@ -459,9 +461,10 @@ void EvolutionPanel::on_pruning_started(int first_generation, int max_generation
   begin_job();
   generations_done_ = first_generation;
   progress_->setRange(0, std::max(1, (total_generations_ - first_generation_) * population_size_));
-  status_->setText(tr("pruning from generation %1 (at most %2)…")
-                       .arg(first_generation + 1)
-                       .arg(max_generations));
+  if (!folder.isEmpty()) out_dir_->setText(folder);
+  const QString text = folder.isEmpty() ? tr("pruning from generation %1 (at most %2)…")
+                                        : tr("pruning from generation %1 (at most %2) into %3…");
+  status_->setText(text.arg(first_generation + 1).arg(max_generations).arg(folder));
 }
 
 void EvolutionPanel::on_tournament_started(int candidates, int candidate_trials, int final_trials) {

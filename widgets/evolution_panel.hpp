@@ -126,8 +126,10 @@ class EvolutionPanel : public QWidget {
                      int connections = -1, int total_generations = 0, bool pruning_stopped = false);
   /// The run in memory goes on as a pruning run from `first_generation`, at most to
   /// `max_generations` (its target: the pruning cap and the generations after it, until the stop
-  /// rule fires).
-  void on_pruning_started(int first_generation, int max_generations, int population);
+  /// rule fires), written to `folder` when not empty (then the Run folder field's, so that
+  /// Resume… goes on with it).
+  void on_pruning_started(int first_generation, int max_generations, int population,
+                          const QString& folder = {});
   void on_tournament_started(int candidates, int candidate_trials, int final_trials);
   void on_tournament_progress(int done, int total);
   /// Where the winner just announced was saved (EvolutionRunner::winner_saved), said after it.

@@ -165,26 +165,63 @@ bool EvolutionRunner::resume(const QString& dir, int threads, QString* error, Re
   return true;
 }
 
+std::filesystem::path EvolutionRunner::pruning_folder_for(const std::filesystem::path& run_dir) {
+  // A run folder named with a trailing separator has an empty file name.
+  const std::filesystem::path run = run_dir.has_filename() ? run_dir : run_dir.parent_path();
+  for (int n = 1;; ++n) {
+    std::filesystem::path candidate = run;
+    candidate += n == 1 ? std::string("-prune") : "-prune-" + std::to_string(n);
+    std::error_code ec;
+    if (!std::filesystem::exists(candidate, ec) || std::filesystem::is_empty(candidate, ec)) return candidate;
+  }
+}
+
 bool EvolutionRunner::start_pruning(int after_generations, int max_generations, int threads,
-                                    QString* error) {
+                                    QString* error, QString* folder_made) {
   const auto fail = [&](const QString& message) {
     if (error) *error = message;
     return false;
   };
+  if (folder_made) folder_made->clear();
   if (const QString why = pruning_refusal(); !why.isEmpty()) return fail(why);
   if (after_generations < 0) return fail(tr("generations after pruning: 0 or more"));
   if (max_generations < 1) return fail(tr("pruning cap: at least 1 generation"));
   evolution::RunState state = *this->state();
+  std::string run_dir;
+  {
+    std::lock_guard lock(mutex_);
+    run_dir = state_folder_;
+  }
+  const std::filesystem::path out = run_dir.empty() ? std::filesystem::path() : pruning_folder_for(run_dir);
   evolution::PruningStart start;
   start.after_generations = after_generations;
   start.max_generations = max_generations;
   start.reference_generations = kPruningReference;
-  start.command = QStringLiteral("walklab (desktop) prune --after %1 --max-generations %2")
-                      .arg(after_generations)
-                      .arg(max_generations)
-                      .toStdString();
+  // The command that makes the same pruning run again: from the run's folder, whose checkpoint
+  // holds the state pruned here.
+  start.command = run_dir.empty() ? QStringLiteral("walklab (desktop) prune --after %1 --max-generations %2")
+                                        .arg(after_generations)
+                                        .arg(max_generations)
+                                        .toStdString()
+                                  : "walklab prune --from " + shell_word(run_dir) + " --out " +
+                                        shell_word(out.string()) + " --after " + std::to_string(after_generations) +
+                                        " --max-generations " + std::to_string(max_generations);
+  std::optional<WrittenFolder> folder;
   try {
     evolution::begin_pruning(state, start);
+    if (!out.empty()) {
+      const bool existed = std::filesystem::exists(out);
+      try {
+        evolution::RunFolderLock lock;
+        evolution::RunFolder created = evolution::RunFolder::create(out, &lock);
+        created.checkpoint(state);
+        folder.emplace(WrittenFolder{std::move(created), std::move(lock)});
+      } catch (...) {
+        std::error_code ignored;
+        if (!existed && !folder) std::filesystem::remove_all(out, ignored);  // refused as "not empty" next
+        throw;
+      }
+    }
   } catch (const std::exception& e) {
     return fail(QString::fromUtf8(e.what()));
   }
@@ -193,8 +230,9 @@ bool EvolutionRunner::start_pruning(int after_generations, int max_generations, 
     std::lock_guard lock(mutex_);
     tournament_.reset();
   }
+  if (folder_made) *folder_made = QString::fromStdString(out.string());
   const biped2d::Params walker = walker_of(state);
-  worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), walker, threads, std::nullopt,
+  worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), walker, threads, std::move(folder),
                         tr("pruning finished at generation %1"));
   return true;
 }

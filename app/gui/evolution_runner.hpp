@@ -12,6 +12,7 @@
 #include <QObject>
 #include <QString>
 #include <atomic>
+#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -71,11 +72,19 @@ class EvolutionRunner : public QObject {
   /// folder that is not a run's, one another run is writing, a run at its target with no later
   /// one given, an ended pruning run, or a 3D run without the 3D model loaded.
   bool resume(const QString& dir, int threads, QString* error, Resumed* resumed = nullptr, int new_target = 0);
-  /// Continues the run in memory as a pruning run (evolution::begin_pruning, §2.7.5):
+  /// Continues the last run as a pruning run (evolution::begin_pruning, §2.7.5):
   /// `after_generations` without pruning once the stop rule fires, at most `max_generations`
-  /// of pruning. In memory only (no run folder). False with a one-line `error` (and nothing
-  /// starts) without a finished FIL run of at least 50 generations, or while a run is going.
-  bool start_pruning(int after_generations, int max_generations, int threads, QString* error);
+  /// of pruning. A run with a folder prunes into a new one beside it (pruning_folder_for), as
+  /// `walklab prune --from DIR --out DIR-prune` does and with that command in its files, so
+  /// that it resumes and holds its tournament as that one's would; `folder` is set to it. A run
+  /// without a folder prunes in memory (`folder` empty). False with a one-line `error` (and
+  /// nothing starts) without a finished FIL run of at least 50 generations, while a run is
+  /// going, or if the new folder cannot be made.
+  bool start_pruning(int after_generations, int max_generations, int threads, QString* error,
+                     QString* folder = nullptr);
+  /// Where the pruning of the run in `run_dir` goes: `run_dir`-prune, or -prune-2, -prune-3, …
+  /// the first that does not exist or is empty.
+  static std::filesystem::path pruning_folder_for(const std::filesystem::path& run_dir);
   /// Holds the tournament of the run in memory (evolution::run_tournament, §2.7.3): every kept
   /// elite walks `candidate_trials` new terrains, the winner `final_trials`. tournament_progress
   /// reports, tournament_won then run_finished end it. False with a one-line `error` (and

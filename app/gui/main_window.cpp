@@ -917,14 +917,16 @@ void MainWindow::start_evolution_3d(const widgets::EvolutionSettings& s) {
 
 void MainWindow::start_pruning(const widgets::EvolutionSettings& s) {
   QString error;
-  if (!evolution_->start_pruning(s.prune_after, s.prune_cap, s.threads, &error)) {
+  QString folder;
+  if (!evolution_->start_pruning(s.prune_after, s.prune_cap, s.threads, &error, &folder)) {
     evolution_panel_->on_error(error);
     QTimer::singleShot(0, this, [this] { fit_bottom_page(false); });  // its refusal may wrap
     return;
   }
   const std::optional<evolution::RunState> run = evolution_->state();
   evolution_panel_->on_pruning_started(run->generation, run->config.generations,
-                                       static_cast<int>(run->population.size()) * run->config.trials_per_individual);
+                                       static_cast<int>(run->population.size()) * run->config.trials_per_individual,
+                                       folder);
 }
 
 void MainWindow::start_tournament(const widgets::EvolutionSettings& s) {

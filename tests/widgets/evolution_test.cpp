@@ -2,6 +2,8 @@
 // and "adopt best" puts its result into the live simulation (issue 6 § Tests).
 #include "evolution_test.hpp"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QFontMetricsF>
 #include <QGridLayout>
 #include <QLabel>
@@ -596,6 +598,13 @@ void EvolutionTest::prune_a_fil_run_from_gui_removes_links() {
   s.trial_seconds = 2.0;  // long enough to walk: 0.5 s trials all score the same
   s.prune_after = 10;
   s.prune_cap = 50;  // then the 10 after it
+  // In a run folder, so that the pruning goes into one beside it (it had been held in memory
+  // only, lost with the window). A folder of that name left empty is taken.
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  s.out_dir = dir.filePath(QStringLiteral("fil"));
+  const QString prune_dir = dir.filePath(QStringLiteral("fil-prune"));
+  QVERIFY(QDir().mkpath(prune_dir));
   panel->set_settings(s);
   RUN_TO_END(*w, panel->start_button());
   const std::optional<evolution::RunState> fil = w->evolution().state();
@@ -627,13 +636,34 @@ void EvolutionTest::prune_a_fil_run_from_gui_removes_links() {
   QVERIFY(pruned->elites.back().controller.connection_count() < fil_links);
   QVERIFY2(panel->status().contains(QStringLiteral("links")), qPrintable(panel->status()));
   maybe_save_shot(panel, QStringLiteral("evolution-panel-pruned"));
+  // Its folder holds the pruning run as `walklab prune --from fil --out fil-prune` writes it:
+  // its checkpoint the state at its end, its log the pruning's generations, and that command; the panel's
+  // Run folder is it, for Resume….
+  QCOMPARE(panel->settings().out_dir, prune_dir);
+  const evolution::RunState saved = evolution::RunFolder::open(prune_dir.toStdString()).read();
+  QCOMPARE(saved.generation, pruned->generation);
+  QVERIFY(saved.config.pruning.enabled);
+  QCOMPARE(saved.pruning_stopped_at, pruned->pruning_stopped_at);
+  QCOMPARE(saved.elites.back().controller.connection_count(), pruned->elites.back().controller.connection_count());
+  const std::string command = saved.config.command;
+  QVERIFY2(command.find("walklab prune --from " + s.out_dir.toStdString() + " --out " + prune_dir.toStdString() +
+                        " --after 10 --max-generations 50") != std::string::npos,
+           command.c_str());
+  QCOMPARE(analysis::read_run_log((prune_dir + QStringLiteral("/log.csv")).toStdString()).rows.size(),
+           static_cast<std::size_t>(pruned->generation - fil->generation));  // the pruning's generations
+  // The FIL run's own files are as it left them.
+  QCOMPARE(evolution::RunFolder::open(s.out_dir.toStdString()).read().generation, fil->generation);
 
-  // The tournament now takes the pruning run's elites; adopting takes its winner.
+  // The tournament now takes the pruning run's elites, its winner saved in the pruning folder.
   s.candidate_trials = 2;
   s.final_trials = 2;
   panel->set_settings(s);
   RUN_TO_END(*w, panel->tournament_button());
   QVERIFY(w->evolution().tournament().has_value());
+  QVERIFY(QFileInfo::exists(prune_dir + QStringLiteral("/winner.json")));
+  // A second pruning of the same run takes the next free name.
+  QCOMPARE(gui::EvolutionRunner::pruning_folder_for(s.out_dir.toStdString()),
+           std::filesystem::path((s.out_dir + QStringLiteral("-prune-2")).toStdString()));
 }
 
 void EvolutionTest::tournament_from_gui_then_adopt_winner() {
