@@ -9,6 +9,7 @@
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
@@ -357,9 +358,22 @@ TelemetryPlot::TelemetryPlot(QWidget* parent) : QWidget(parent) {
     const bool shown = item->checkState() == Qt::Checked;
     const bool attached = chart_->series().contains(s);
     if (shown && !attached) {
-      chart_->addSeries(s);
-      s->attachAxis(x_);
-      s->attachAxis(y_);
+      // The legend lists the series in the order they were added: the shown channels after
+      // this one go and come back behind it, so that it reads in the list's order, not the
+      // order of the ticks. (redraw moves each to its unit's axis.)
+      std::vector<QLineSeries*> after;
+      for (int later = c + 1; later < static_cast<int>(series_.size()); ++later)
+        if (QLineSeries* other = series_[static_cast<std::size_t>(later)]; chart_->series().contains(other)) {
+          chart_->removeSeries(other);
+          other->setParent(chart_);
+          after.push_back(other);
+        }
+      after.insert(after.begin(), s);
+      for (QLineSeries* series : after) {
+        chart_->addSeries(series);
+        series->attachAxis(x_);
+        series->attachAxis(y_);
+      }
     } else if (!shown && attached) {
       chart_->removeSeries(s);
       s->setParent(chart_);
@@ -533,6 +547,11 @@ std::vector<int> TelemetryPlot::shown_channels() const {
 }
 
 QString TelemetryPlot::legend_name(int channel) const { return series_[static_cast<std::size_t>(channel)]->name(); }
+QStringList TelemetryPlot::legend_names() const {
+  QStringList names;
+  for (const QLegendMarker* marker : chart_->legend()->markers()) names << marker->label();
+  return names;
+}
 bool TelemetryPlot::legend_shown() const { return chart_->legend()->isVisible(); }
 
 int TelemetryPlot::point_count(int channel) const {

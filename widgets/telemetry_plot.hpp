@@ -5,6 +5,7 @@
 // for the 3D one, each with its own channels); it never steps anything. Redraws at most ten
 // times a second. GUI thread only.
 #include <QPen>
+#include <QStringList>
 #include <QTimer>
 #include <QWidget>
 #include <deque>
@@ -89,6 +90,8 @@ class TelemetryPlot : public QWidget {
   int point_count(int channel) const;
   /// The channel's name in the chart's legend (with its unit only where the shown units mix).
   QString legend_name(int channel) const;
+  /// The legend's names, top to bottom (tests).
+  QStringList legend_names() const;
   /// Redraws now instead of at the next tick (tests).
   void redraw();
   /// The time (bottom) and value (left) axes (tests).

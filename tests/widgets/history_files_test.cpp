@@ -454,6 +454,24 @@ void HistoryFilesTest::save_then_open_round_trip() {
 // another. Narrow, the legend writes R and L; the list keeps every word (a long name loses its
 // middle, the whole of it in its tooltip), a stroke of each line's pen before it; where the
 // shown names do not fit the chart's height, the legend goes and the list is the legend.
+// Ticked in any order, the channels are listed in the legend as in the list (the legend had
+// listed them in the order they were ticked).
+void HistoryFilesTest::the_telemetry_legend_reads_in_the_lists_order() {
+  widgets::TelemetryPlot plot;
+  plot.resize(1200, 600);
+  for (int c = 0; c < plot.channel_list().count(); ++c) plot.set_channel_shown(c, false);
+  const int last = plot.channel_list().count() - 1;
+  for (const int c : {last, 3, 0, 5}) plot.set_channel_shown(c, true);
+  plot.redraw();
+  QStringList expected;
+  for (const int c : {0, 3, 5, last}) expected << plot.legend_name(c);
+  QCOMPARE(plot.legend_names(), expected);
+  plot.set_channel_shown(3, false);
+  plot.set_channel_shown(3, true);
+  QCOMPARE(plot.legend_names(), expected);
+  QCOMPARE(plot.shown_channels(), (std::vector<int>{0, 3, 5, last}));
+}
+
 void HistoryFilesTest::a_narrow_telemetry_shortens_its_legend_not_its_list() {
   widgets::TelemetryPlot plot;
   plot.set_three_d(true);

@@ -10,6 +10,7 @@ class HistoryFilesTest : public QObject {
   void telemetry_exports_the_whole_trial_as_csv();
   void telemetry_channels_are_told_apart();
   void a_narrow_telemetry_shortens_its_legend_not_its_list();
+  void the_telemetry_legend_reads_in_the_lists_order();
   void scrub_then_branch_with_edited_weight();
   void live_and_branch_run_on_a_trial_that_ran();
   void network_diagram_widths_follow_contributions();
