@@ -542,6 +542,7 @@ void MainWindow::build_status_bar() {
   status_speed_ = new QLabel(this);
   status_speed_->setObjectName(QStringLiteral("status_speed"));
   status_controller_ = new QLabel(this);
+  status_controller_->setObjectName(QStringLiteral("status_controller"));
   status_controller_->setContentsMargins(16, 0, 0, 0);  // a gap after a message cut off against it
   status_recording_ = new QLabel(this);
   status_recording_->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold;"));
@@ -553,10 +554,20 @@ void MainWindow::build_status_bar() {
   statusBar()->addPermanentWidget(status_ghost_);
   statusBar()->addPermanentWidget(status_time_);
   statusBar()->addPermanentWidget(status_speed_);
-  // A message longer than the room the fields on the right leave is cut off there: the bar's
-  // tooltip has the whole of it (an opened file's note, where a video went), whatever its length.
-  connect(statusBar(), &QStatusBar::messageChanged, this,
-          [this](const QString& message) { statusBar()->setToolTip(message); });
+  // A message longer than the room left is cut off: the bar's tooltip has the whole of it (an
+  // opened file's note, where a video went), whatever its length.
+  connect(statusBar(), &QStatusBar::messageChanged, this, [this](const QString& message) {
+    statusBar()->setToolTip(message);
+    status_message_ = !message.isEmpty();
+    show_status_fields();
+  });
+}
+
+void MainWindow::show_status_fields() {
+  if (!status_controller_) return;  // before the bar is built
+  status_controller_->setVisible(!status_message_);
+  status_ghost_->setVisible(ghost_walks_ && !status_message_);
+  status_time_->setVisible(width() >= kStatusTimeWidth && !status_message_);
 }
 
 void MainWindow::wire() {
@@ -1053,8 +1064,9 @@ void MainWindow::refresh() {
   scene_->set_drag_line(s->dragging, s->drag_point, s->drag_target);
   scene_->set_scene(s->scene, s->ghost);
   push_panel_->show_pushes_given(s->pending_pushes, s->every_trial_pushes);
-  status_ghost_->setVisible(s->ghost.has_value());
+  ghost_walks_ = s->ghost.has_value();
   if (s->ghost) status_ghost_->setText(ghost_text());
+  show_status_fields();
   playback_->show_state(s->paused, s->terrain_seed, s->roughness,
                         s->waiting && s->viewing < 0);
 
@@ -1656,7 +1668,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
   // Under 1400 px the time, distance and budget go from the status bar (the scene's overlay
   // shows them), so that its messages are not cut off where its fields begin: at 1280 px a
   // fall's message lost the end, where a video it ended went.
-  status_time_->setVisible(e->size().width() >= kStatusTimeWidth);
+  show_status_fields();
   // A page that borrowed height borrows anew for the new size, once the splitter has it.
   if (scene_split_borrowed_) QTimer::singleShot(0, this, [this] { fit_bottom_page(); });
   // The splitter shares a change of width by its stretch factors, 3 : 2, so a window made
@@ -1945,8 +1957,9 @@ void MainWindow::refresh3d() {
   scene3d_->set_drag_line(s->dragging, s->drag_point, s->drag_target);
   scene3d_->set_scene(s->scene, s->ghost);
   push_panel_->show_pushes_given(s->pending_pushes, s->every_trial_pushes);
-  status_ghost_->setVisible(s->ghost.has_value());
+  ghost_walks_ = s->ghost.has_value();
   if (s->ghost) status_ghost_->setText(ghost_text());
+  show_status_fields();
   if (s->trial_revision != shown_trial3d_) diagram_->clear();
   diagram_->append_inputs(s->time, s->inputs);
   playback_->show_state(s->paused, s->terrain_seed, s->roughness / kR3dPerSlider,

@@ -1770,12 +1770,25 @@ void MainWindowTest::the_status_bar_leaves_room_and_says_a_restart_is_coming() {
   QTRY_VERIFY(!time->isVisible());
   QTRY_VERIFY_WITH_TIMEOUT(speed->text().contains(QStringLiteral("the trial has ended: restarting")), 20000);
   QVERIFY2(!speed->text().contains(QStringLiteral("running")), qPrintable(speed->text()));
-  // A message cut off by the fields on the right is whole in the bar's tooltip.
+  // While a message shows, the walker's name gives it its room (a message was cut off where
+  // the name began); a message longer still is whole in the bar's tooltip.
+  auto* name = w.statusBar()->findChild<QLabel*>(QStringLiteral("status_controller"));
+  QVERIFY(name);
+  w.statusBar()->clearMessage();  // the trial's end may have said something
+  QVERIFY(name->isVisible());
   const QString long_message = QStringLiteral("opened x.json: ") + QString(300, QLatin1Char('a'));
   w.statusBar()->showMessage(long_message);
   QCOMPARE(w.statusBar()->toolTip(), long_message);
+  QVERIFY(!name->isVisible());
   w.resize(1580, 960);
+  QTRY_COMPARE(w.width(), 1580);
+  QVERIFY(!time->isVisible());  // and the time, at a width that has it
+  w.statusBar()->clearMessage();
   QTRY_VERIFY(time->isVisible());
+  QVERIFY(name->isVisible());
+  w.statusBar()->showMessage(QStringLiteral("saved x.json"), 50);  // a message that times out
+  QVERIFY(!name->isVisible());
+  QTRY_VERIFY(name->isVisible() && time->isVisible());
 }
 
 // On a 1280 × 720 screen the Evolution panel was 180 px of a taller page, its Start button,
