@@ -343,7 +343,7 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   split_->installEventFilter(this);  // resizeEvent's width before a resize
   connect(split_, &QSplitter::splitterMoved, this, [this] {  // the user's split stays
     side_before_narrowing_ = 0;
-    split_dragged_ = true;
+    split_dragged_[is_3d() ? 1 : 0] = true;
   });
   setCentralWidget(split_);
 
@@ -1677,7 +1677,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
   // width (a side dragged narrower stays so) and down to what the scene keeps when the window
   // is laid out (600 px; 480 for the 3D walker's wider matrix, as set_2d_tools_enabled does).
   if (!split_ || e->oldSize().width() <= 0 || e->size().width() == e->oldSize().width()) return;
-  if (!split_dragged_) return lay_out_split();
+  if (!split_is_dragged()) return lay_out_split();
   // The user's split: the splitter's shares, but no column of the matrix lost while the scene
   // has width to give.
   const QList<int> sizes = split_->sizes();
@@ -1741,7 +1741,7 @@ void MainWindow::showEvent(QShowEvent* e) {
   fit_bottom_page();  // a page chosen before the window had its size
   // A window sized before it showed (a restored geometry) has its split only once laid out.
   QTimer::singleShot(0, this, [this] {
-    if (!split_dragged_) lay_out_split();
+    if (!split_is_dragged()) lay_out_split();
     keep_side_least();
   });
 }
@@ -1905,22 +1905,16 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   roughness_panel_->set_three_d(!enabled);  // clears the curves of the other walker's scale
   roughness_runner_->cancel();               // and a sweep of the walker that went
   push_recovery_->forget();                  // and its push search, whose answer would land in the other's panel
-  // The 3D walker's matrix has 25 inputs to the 2D walker's 15: the side panel widens to show it
-  // whole where the window has room (side_width_for), and the 2D walker gets its layout back; a
-  // split the user dragged included.
-  if (!split_dragged_) {
+  // The 3D walker's matrix has 25 inputs to the 2D walker's 15: each walker has its own split,
+  // laid out for its matrix (side_width_for) until the user drags it, and a dragged one comes
+  // back as its walker left it (the window may have changed size since: the splitter shares it
+  // out as the sizes were). The walker now live is is_3d()'s, the one that went the other.
+  const int coming = is_3d() ? 1 : 0, going = 1 - coming;
+  if (split_dragged_[going]) dragged_split_[going] = split_->sizes();
+  if (split_dragged_[coming] && !dragged_split_[coming].isEmpty())
+    split_->setSizes(dragged_split_[coming]);
+  else
     lay_out_split();
-  } else if (!enabled) {
-    const QList<int> sizes = split_->sizes();
-    const int need = matrix_->readable_size().width() + kSidePanelMargins;
-    if (sizes.size() == 2 && sizes[1] < need && sizes[0] + sizes[1] >= need + kSceneKeeps3D) {
-      if (split_sizes_2d_.isEmpty()) split_sizes_2d_ = sizes;
-      split_->setSizes({sizes[0] + sizes[1] - need, need});
-    }
-  } else if (!split_sizes_2d_.isEmpty()) {
-    split_->setSizes(split_sizes_2d_);
-    split_sizes_2d_.clear();
-  }
   // The other walker's matrix and gains, once their sizes are measured again.
   QTimer::singleShot(0, this, &MainWindow::keep_side_least);
   side_before_narrowing_ = 0;  // the other walker's layout is the one to keep

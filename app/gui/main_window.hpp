@@ -321,7 +321,12 @@ class MainWindow : public QMainWindow {
   /// made wider, the splitter's shares kept a compact matrix; a restored geometry, the split
   /// laid out for the default size.
   void lay_out_split();
-  bool split_dragged_ = false;  ///< the user has moved the handle: the split is theirs from then on
+  /// The user has moved the handle, for the 2D walker [0] or the 3D one [1]: that walker's
+  /// split is theirs from then on, the other's still laid out (a split dragged for the 3D
+  /// walker's wide matrix had squeezed the 2D walker's scene).
+  bool split_dragged_[2] = {false, false};
+  QList<int> dragged_split_[2];  ///< a dragged split as its walker left it, given back when it returns
+  bool split_is_dragged() const { return split_dragged_[is_3d() ? 1 : 0]; }
   int width_before_narrowing_ = 0;
   int split_total_before_narrowing_ = 0;  ///< the splitter's two widths then, summed
   int split_total_before_resize_ = 0;     ///< the same as the splitter's last resize began
@@ -331,7 +336,6 @@ class MainWindow : public QMainWindow {
   bool scene_split_borrowed_ = false;  ///< set by fit_bottom_page(), cleared by a drag of the handle
   ErrorSource error_source_ = ErrorSource::kOther;  ///< of the error the message bar shows
   QString video_dir_;  ///< the folder of the last video recorded (Record video… proposes it), kept between sessions
-  QList<int> split_sizes_2d_;   ///< the split as it was before the 3D walker widened the side
   /// The side tabs' frame, scroll bar and group box around the matrix [px].
   static constexpr int kSidePanelMargins = 64;
   /// [px] The scene's least width where the side takes the matrix's whole readable width: 600,

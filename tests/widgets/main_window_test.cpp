@@ -1631,6 +1631,41 @@ void MainWindowTest::a_wider_window_gives_a_compact_matrix_its_names_back() {
                qPrintable(QStringLiteral("side %1 px, %2 before the 3D walker").arg(w->side_tabs()->width()).arg(dragged_side)));
 }
 
+// Each walker has its own split: one dragged for the 3D walker's wide matrix is not the 2D
+// walker's (it came back with the 2D walker, its scene squeezed), and each dragged one comes
+// back with its walker.
+void MainWindowTest::a_split_dragged_for_one_walker_is_not_the_others() {
+  auto w = make_window();
+  w->resize(1260, 680);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QTest::qWait(50);  // the deferred layout
+  auto* split = qobject_cast<QSplitter*>(w->side_tabs()->parentWidget());
+  QVERIFY(split);
+  const int side_2d = split->sizes().value(1);
+  const int total = split->sizes().value(0) + split->sizes().value(1);
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QCoreApplication::processEvents();
+  split->setSizes({420, total - 420});  // the scene dragged as far left as it goes
+  const int dragged_3d = split->sizes().value(1);
+  QVERIFY(dragged_3d > side_2d + 100);
+  emit split->splitterMoved(total - dragged_3d, 1);
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/default.json"))));
+  QTRY_VERIFY2(std::abs(split->sizes().value(1) - side_2d) <= 2,
+               qPrintable(QStringLiteral("2D side %1 px after a 3D drag, %2 before").arg(split->sizes().value(1)).arg(side_2d)));
+  // The 2D walker's own drag, then each walker's comes back with it.
+  split->setSizes({total - (side_2d - 60), side_2d - 60});
+  const int dragged_2d = split->sizes().value(1);
+  QVERIFY(dragged_2d < side_2d);
+  emit split->splitterMoved(total - dragged_2d, 1);
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QTRY_VERIFY2(std::abs(split->sizes().value(1) - dragged_3d) <= 2,
+               qPrintable(QStringLiteral("3D side %1 px, dragged to %2").arg(split->sizes().value(1)).arg(dragged_3d)));
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/default.json"))));
+  QTRY_VERIFY2(std::abs(split->sizes().value(1) - dragged_2d) <= 2,
+               qPrintable(QStringLiteral("2D side %1 px, dragged to %2").arg(split->sizes().value(1)).arg(dragged_2d)));
+}
+
 // The key under the matrix draws its marks in the colours the cells draw them in: its ◢
 // (edited) and ◥ (kept by one walker only) were grey beside the cells' amber and teal.
 void MainWindowTest::the_matrix_key_draws_its_marks_in_the_cells_colours() {

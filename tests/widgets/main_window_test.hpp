@@ -40,6 +40,7 @@ class MainWindowTest : public QObject {
   void a_small_window_fits_the_side_panel_for_each_walker();
   void a_narrower_window_keeps_the_matrix_whole();
   void a_wider_window_gives_a_compact_matrix_its_names_back();
+  void a_split_dragged_for_one_walker_is_not_the_others();
   void the_matrix_key_draws_its_marks_in_the_cells_colours();
   void a_split_dragged_far_left_leaves_history_and_tabs_whole();
   void a_walker_opened_mid_trial_walks_a_trial_of_its_own();
