@@ -50,7 +50,7 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   // The run's settings, two to a row so that the panel fits a short bottom dock.
   auto* form = new QGridLayout;
   form->setHorizontalSpacing(6);
-  form->setVerticalSpacing(4);
+  form->setVerticalSpacing(3);  // 6 px in all, for a 1280 × 720 screen
   topology_ = new QComboBox(this);
   topology_->addItem(QStringLiteral("LPD"), static_cast<int>(control::Topology::kLPD));
   topology_->addItem(QStringLiteral("FIL"), static_cast<int>(control::Topology::kFIL));
@@ -123,11 +123,11 @@ EvolutionPanel::EvolutionPanel(QWidget* parent) : QWidget(parent) {
   dropped_links_->setWordWrap(true);
   dropped_links_->setStyleSheet(QStringLiteral("color: #a15c00"));
   dropped_links_->hide();
-  auto* from_row = new QVBoxLayout;
-  from_row->setSpacing(0);
-  from_row->addWidget(from_current_);
-  from_row->addWidget(dropped_links_);
-  form->addLayout(from_row, 5, 0, 1, 4);
+  // Beside "Terrains each", which has no second field: a line less for the page to borrow from
+  // the scene (at 1280 × 720 a result of two lines scrolled the buttons under the fold). What
+  // it would drop of the live walker's links, when it would, under both at the form's width.
+  form->addWidget(from_current_, 4, 2, 1, 2);
+  form->addWidget(dropped_links_, 5, 0, 1, 4);
   form->addWidget(new QLabel(tr("Run folder"), this), 6, 0);
   form->addLayout(out_row, 6, 1, 1, 3);
   rules_ = new QLabel(this);
@@ -419,13 +419,17 @@ void EvolutionPanel::show_dropped_links() {
     change = tr("%1 of them switched off").arg(dropped);
   else if (added > 0)
     change = tr("%1 more switched on at weight 0").arg(added);
+  const QString text_before = dropped_links_->text();
   dropped_links_->setText(change.isEmpty() ? QString()
                                            : tr("The live walker is %1 with %2 links: run as %3, it starts with %4.")
                                                  .arg(QString::fromStdString(control::to_string(live_walker_->topology)))
                                                  .arg(live_walker_->connection_count())
                                                  .arg(topology_->currentText())
                                                  .arg(change));
+  const bool was_shown = !dropped_links_->isHidden();
   dropped_links_->setVisible(!change.isEmpty() && !three_d_);
+  if (was_shown != !dropped_links_->isHidden() || (was_shown && dropped_links_->text() != text_before))
+    emit lines_changed();
 }
 
 QString EvolutionPanel::topology_tip() {

@@ -147,6 +147,9 @@ class EvolutionPanel : public QWidget {
   void adopt_requested();
   void prune_requested(const walklab::widgets::EvolutionSettings& settings);
   void tournament_requested(const walklab::widgets::EvolutionSettings& settings);
+  /// A line that comes and goes with the settings (what a run would drop of the live walker's
+  /// links) came or went: the page's height changed.
+  void lines_changed();
 
  private:
   void update_progress();

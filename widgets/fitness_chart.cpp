@@ -18,7 +18,10 @@ const QColor kPhaseMean(27, 158, 119);
 }  // namespace
 
 FitnessChart::FitnessChart(QWidget* parent) : QChartView(parent) {
-  const ChartAxes axes = set_up_chart(*this, tr("Fitness per generation"), tr("generation"), tr("m"));  // short, as the legend's "best" and "mean" (of the distances): the chart may be 80 px tall
+  // No title: its line went to the plot, which had too little height at 1280 × 720 for the
+  // axis labels (they read "..."); the axes and the legend say what it shows. Short names, as
+  // the legend's "best" and "mean" (of the distances): the chart may be 80 px tall.
+  const ChartAxes axes = set_up_chart(*this, QString(), tr("generation"), tr("m"));
   x_ = axes.x;
   y_ = axes.y;
   clear();

@@ -702,6 +702,7 @@ void MainWindow::wire() {
   connect(evolution_, &EvolutionRunner::run_finished, this, refit);
   connect(roughness_panel_, &widgets::RoughnessPanel::charts_tabbed_changed, this, refit);
   connect(motor_costs_, &widgets::MotorCostTable::lines_changed, this, refit);
+  connect(evolution_panel_, &widgets::EvolutionPanel::lines_changed, this, refit);
   // Pruning and the tournament continue the run in memory (§2.7.5, §2.7.3).
   connect(evolution_panel_, &widgets::EvolutionPanel::prune_requested, this,
           &MainWindow::start_pruning);

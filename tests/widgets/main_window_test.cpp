@@ -40,6 +40,7 @@
 #include "app/gui/evolution_runner.hpp"
 #include "gui_fixture.hpp"
 #include "widgets/evolution_panel.hpp"
+#include "widgets/fitness_chart.hpp"
 #include "widgets/history_bar.hpp"
 #include "widgets/connection_matrix.hpp"
 #include "widgets/controller_model.hpp"
@@ -1915,6 +1916,53 @@ void MainWindowTest::the_evolution_page_holds_still_as_its_lines_change() {
   tabs->setCurrentIndex(0);
   tabs->setCurrentIndex(page);
   QTRY_VERIFY(fits());
+}
+
+// On a 1280 × 720 screen (a 1280 × 680 window under its title bar) a result of two lines
+// scrolled the Evolution page, its Prune and Tournament rows under the fold: the page is a line
+// shorter ("from the current controller" beside "Terrains each", the chart without a title),
+// and its chart's plot no smaller.
+void MainWindowTest::a_two_line_result_fits_a_1280x720_screen() {
+  auto w = make_window();
+  w->resize(1280, 680);
+  w->show();
+  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+  QTRY_COMPARE(w->height(), 680);
+  QTabWidget* tabs = w->bottom_tabs();
+  const int page = bottom_page_of(*w, w->evolution_panel());
+  QVERIFY(page >= 0);
+  tabs->setCurrentIndex(page);
+  const auto* area = qobject_cast<QScrollArea*>(tabs->widget(page));
+  QTest::qWait(50);
+  QTRY_VERIFY(area->verticalScrollBar()->maximum() == 0);
+  // The line saying what a run would drop of the live walker's links, when it comes, borrows
+  // its height too (it came without it, and the page scrolled); then a result of two lines.
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/sil.json"))));
+  QTest::qWait(50);
+  widgets::EvolutionSettings fil = w->evolution_panel()->settings();  // SIL, the walker's
+  fil.topology = control::Topology::kFIL;
+  fil.from_current = true;
+  w->evolution_panel()->set_settings(fil);
+  QTRY_VERIFY(!w->evolution_panel()->dropped_links_text().isEmpty());
+  QTest::qWait(50);
+  QTRY_VERIFY2(area->verticalScrollBar()->maximum() == 0,
+               qPrintable(QStringLiteral("scrolls %1 px with the dropped links' line").arg(area->verticalScrollBar()->maximum())));
+  fil.topology = control::Topology::kSIL;  // the line goes (both at once need more than the scene can give)
+  w->evolution_panel()->set_settings(fil);
+  QVERIFY(w->evolution_panel()->dropped_links_text().isEmpty());
+  emit w->evolution().run_finished(false, QStringLiteral(" a long result").repeated(12));
+  QTest::qWait(50);
+  const QLabel* status = nullptr;
+  for (const QLabel* label : w->evolution_panel()->findChildren<QLabel*>())
+    if (label->text().contains(QStringLiteral("a long result"))) status = label;
+  QVERIFY(status);
+  QVERIFY2(status->height() >= 2 * status->fontMetrics().lineSpacing(), "the result is not two lines");
+  QVERIFY2(status->height() < 3 * status->fontMetrics().lineSpacing(), "the result is more than two lines");
+  QTRY_VERIFY2(area->verticalScrollBar()->maximum() == 0,
+               qPrintable(QStringLiteral("scrolls %1 px").arg(area->verticalScrollBar()->maximum())));
+  QVERIFY(w->scene_split()->sizes().value(0) >= 200);
+  const QRectF plot = w->evolution_panel()->chart()->chart()->plotArea();
+  QVERIFY2(plot.height() >= 60, qPrintable(QStringLiteral("the plot is %1 px tall").arg(plot.height())));
 }
 
 // A size saved on a larger screen comes back fitted to the screen there is: a walkthrough's

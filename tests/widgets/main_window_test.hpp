@@ -45,6 +45,7 @@ class MainWindowTest : public QObject {
   void a_split_dragged_far_left_leaves_history_and_tabs_whole();
   void a_walker_opened_mid_trial_walks_a_trial_of_its_own();
   void the_evolution_page_holds_still_as_its_lines_change();
+  void a_two_line_result_fits_a_1280x720_screen();
   void the_evolution_panel_shows_whole_at_1280x720();
   void a_saved_geometry_is_fitted_to_a_smaller_screen();
   void the_status_bar_leaves_room_and_says_a_restart_is_coming();
