@@ -500,9 +500,14 @@ void EvolutionPanel::on_generation(int generation, double best, double mean, dou
     chart_->add_marker(generation, tr("pruning stopped"));
   }
   if (total_generations > 0 && total_generations != total_generations_) {
+    // A pruning run's target moves when its stop rule fires: the chart's axis and, for a run
+    // resumed (whose settings the fields show), the Generations field follow it (they kept the
+    // cap's, the run squeezed into the axis's first quarter).
     total_generations_ = total_generations;
     progress_->setRange(0,
                         std::max(1, (total_generations_ - first_generation_) * population_size_));
+    chart_->set_target(total_generations_);
+    if (!resumed_rules_.isEmpty()) generations_->setValue(total_generations_);
   }
   generations_done_ = generation + 1;
   evaluated_ = 0;

@@ -168,8 +168,12 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
     // its provenance, so that elites say how far and how the run was taken.
     bool changed = false;
     if (o.generations && state.config.pruning.enabled)
-      throw InputError("--generations: a pruning run's length comes from its stop rule and `prune --max-generations` "
-                       "and `--after`; end its pruning with --stop-pruning");
+      throw InputError(state.pruning_active
+                           ? "--generations: a pruning run's length comes from its stop rule and `prune --max-generations` "
+                             "and `--after`; end its pruning with --stop-pruning"
+                           : "--generations: a pruning run's length comes from where its pruning stopped (generation " +
+                                 std::to_string(state.pruning_stopped_at) + ") and `prune --after`; to go on, start a SIL "
+                                 "run from its walker (walklab evolve --topology SIL --from RUN/winner.json)");
     if (o.generations && *o.generations < state.generation)
       throw InputError("--generations " + std::to_string(*o.generations) + ": the run is already at generation " +
                        std::to_string(state.generation) + "; a new target cannot be earlier");

@@ -287,6 +287,11 @@ QString EvolutionRunner::winner_saved() const {
   return tournament_ ? winner_saved_ : QString();
 }
 
+QString EvolutionRunner::winner_file() const {
+  std::lock_guard lock(mutex_);
+  return tournament_ ? winner_file_ : QString();
+}
+
 QString EvolutionRunner::pruning_refusal() const {
   if (running_.load()) return tr("a run is going: wait for it or cancel it");
   std::lock_guard lock(mutex_);
@@ -299,6 +304,11 @@ std::string EvolutionRunner::adoptable_model() const {
   std::lock_guard lock(mutex_);
   if (tournament_) return tournament_->champion.model;
   return best_ ? best_->controller.model : std::string();
+}
+
+std::string EvolutionRunner::run_model() const {
+  std::lock_guard lock(mutex_);
+  return state_ ? state_->config.model : std::string();
 }
 
 QString EvolutionRunner::tournament_refusal() const {
@@ -406,12 +416,13 @@ void EvolutionRunner::work_tournament(evolution::RunState state, evolution::Tour
                     .arg(generation)
                     .arg(state.elites.size());
       // Beside the run's files, as `walklab tournament --run DIR` writes it.
-      QString saved;
+      QString saved, file;
       if (!folder.empty()) {
         const std::string path = (std::filesystem::path(folder) / "winner.json").string();
         try {
           io::save_controller(path, result->champion);
           saved = tr("saved to %1").arg(QString::fromStdString(path));
+          file = QString::fromStdString(path);
         } catch (const std::exception& e) {
           saved = tr("could not save it to %1: %2").arg(QString::fromStdString(path), QString::fromUtf8(e.what()));
         }
@@ -420,6 +431,7 @@ void EvolutionRunner::work_tournament(evolution::RunState state, evolution::Tour
       std::lock_guard lock(mutex_);
       tournament_ = std::move(result);
       winner_saved_ = saved;
+      winner_file_ = file;
     } else {
       message = tr("tournament cancelled");
     }

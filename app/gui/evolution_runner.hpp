@@ -104,12 +104,17 @@ class EvolutionRunner : public QObject {
   /// Where the last tournament's winner was saved ("saved to DIR/winner.json", or why it
   /// could not be), for a run with a folder; empty otherwise.
   QString winner_saved() const;
+  /// The file the last tournament's winner was saved to, or empty (no folder, or not saved).
+  QString winner_file() const;
   /// Why start_pruning / start_tournament would refuse now, as one line ("" if they would not).
   QString pruning_refusal() const;
   /// The model ("2d", "3d") of what Adopt would take, the tournament's winner or the newest
   /// elite, or empty without either; cheap (each edit of the live walker asks).
   std::string adoptable_model() const;
   QString tournament_refusal() const;
+  /// The model ("2d", "3d") of the run kept for pruning and the tournament, or empty without
+  /// one; cheap.
+  std::string run_model() const;
 
   /// Generations a run must have before it can be pruned (§2.7.5's reference window).
   static constexpr int kPruningReference = 50;
@@ -161,6 +166,7 @@ class EvolutionRunner : public QObject {
   /// writes it (it was lost with the window).
   std::string state_folder_;
   QString winner_saved_;  ///< where the last tournament's winner was saved, in words (or why not)
+  QString winner_file_;   ///< the file it was saved to, or empty
 };
 
 }  // namespace walklab::gui

@@ -691,11 +691,12 @@ void MainWindow::wire() {
           [this](const evolution::GenerationStats& g, int total) {
             evolution_panel_->on_generation(g.generation, g.best, g.mean, g.fall_percent,
                                             g.elite_fitness, g.connections, total, g.pruning_stopped);
-            show_adopt_refusal();
+            show_follow_up_refusals();
           });
-  // A run of the other model's walkers is kept (its tournament still works), but not adopted.
-  connect(model_, &widgets::ControllerModel::changed, this, &MainWindow::show_adopt_refusal);
-  connect(evolution_, &EvolutionRunner::tournament_won, this, &MainWindow::show_adopt_refusal);
+  // A run of the other model's walkers is kept (its chart, its folder), but not adopted, pruned
+  // or held to a tournament until a walker of its model is live again.
+  connect(model_, &widgets::ControllerModel::changed, this, &MainWindow::show_follow_up_refusals);
+  connect(evolution_, &EvolutionRunner::tournament_won, this, &MainWindow::show_follow_up_refusals);
   // A result or a refusal of two lines makes the page taller: it borrows again (once laid out).
   const auto refit = [this] { QTimer::singleShot(0, this, [this] { fit_bottom_page(/*may_shrink=*/false); }); };
   connect(evolution_, &EvolutionRunner::tournament_won, this, refit);
@@ -717,9 +718,7 @@ void MainWindow::wire() {
   connect(evolution_, &EvolutionRunner::run_finished, evolution_panel_,
           [this](bool completed, const QString& message) {
             evolution_panel_->on_finished(completed, message);
-            evolution_panel_->set_follow_ups(evolution_->pruning_refusal(),
-                                             evolution_->tournament_refusal());
-            show_adopt_refusal();
+            show_follow_up_refusals();
           });
 
   // Terrain sweep: the same pattern, one controller over several roughness values.
@@ -991,7 +990,7 @@ void MainWindow::resume_evolution(const QString& dir, int threads, int generatio
   run.rules = config.model == "3d" ? tr("the paper's (3D)")
                                    : QString::fromStdString(trial::describe_rules(config.trial, config.topology));
   evolution_panel_->on_resumed(run);
-  show_adopt_refusal();
+  show_follow_up_refusals();
 }
 
 void MainWindow::adopt_best() {
@@ -1003,7 +1002,10 @@ void MainWindow::adopt_best() {
     control::Controller winner = t->champion;
     winner.name += " winner, gen. " + std::to_string(generation);  // saved with it: not translated
     replace_walker(winner, tr("adopt the tournament winner (generation %1)").arg(generation));
-    note_origin(tr("the desktop run's tournament winner (generation %1)").arg(generation));
+    // Saved in its run's folder, it is a walker as in a file, not one with edits to save (the
+    // title said "(edited)" and Open asked to save it).
+    const QString file = evolution_->winner_file();
+    note_origin(tr("the desktop run's tournament winner (generation %1)").arg(generation), file, !file.isEmpty());
     statusBar()->showMessage(tr("adopted the tournament winner, the elite of generation %1 "
                                 "(%2 m mean over %3 terrains)")
                                  .arg(generation)
@@ -2003,7 +2005,7 @@ void MainWindow::post_step() {
     simulation_->post(cmd::Step{kFrameSteps});
 }
 
-void MainWindow::show_adopt_refusal() {
+void MainWindow::show_follow_up_refusals() {
   const std::string run_model = evolution_->adoptable_model();
   const std::string& live = model_->controller().model;
   evolution_panel_->set_adopt_refusal(
@@ -2011,6 +2013,18 @@ void MainWindow::show_adopt_refusal() {
           ? QString()
           : tr("The run's walkers are %1 and the live walker is %2: open a %1 controller to adopt them")
                 .arg(QString::fromStdString(run_model), QString::fromStdString(live)));
+  // Pruning and the tournament of the run in memory, with the walker it walks live: the panel's
+  // fields and rules are the live walker's (a 2D run pruned while the 3D walker was live read
+  // "SIL (3D)" and "the paper's (3D)", and made a folder).
+  QString prune_refusal = evolution_->pruning_refusal();
+  QString tournament_refusal = evolution_->tournament_refusal();
+  if (const std::string kept = evolution_->run_model(); !kept.empty() && kept != live && !evolution_->running()) {
+    const QString other = tr("The run in memory walks the %1 walker and the live walker is %2: open a %1 controller to %3")
+                              .arg(QString::fromStdString(kept).toUpper(), QString::fromStdString(live).toUpper());
+    if (prune_refusal.isEmpty()) prune_refusal = other.arg(tr("prune it"));
+    if (tournament_refusal.isEmpty()) tournament_refusal = other.arg(tr("hold its tournament"));
+  }
+  evolution_panel_->set_follow_ups(prune_refusal, tournament_refusal);
 }
 
 bool MainWindow::same_model(const control::Controller& c) {

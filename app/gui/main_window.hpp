@@ -224,8 +224,9 @@ class MainWindow : public QMainWindow {
   void show_error(const QString& text);
   void show_error(ErrorSource source, const QString& text);
   void clear_error(ErrorSource source);
-  /// Adopt off, with why, while the run in memory is of the other model than the live walker.
-  void show_adopt_refusal();
+  /// Adopt, Prune and Tournament off, with why, where they cannot go now: the runner's reasons,
+  /// and while the run in memory is of the other model than the live walker.
+  void show_follow_up_refusals();
   /// The controller's name, or its file's when it has none.
   QString controller_name() const;
   /// The name and, if it was edited by hand since it came in, what changed ("sil (1 weight

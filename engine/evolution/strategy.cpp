@@ -103,6 +103,12 @@ std::string pruning_refusal(const RunState& s, int reference_generations) {
     return "pruning needs at least " + std::to_string(reference_generations) + " generations of the run it continues";
   if (s.config.topology != control::Topology::kFIL && s.config.topology != control::Topology::kSIL)
     return "pruning continues a FIL run; this one is " + control::to_string(s.config.topology);
+  // Pruned once (§2.7.5): the SIL keeps 90 % of its FIL run's fitness, and a second pruning's
+  // reference would be the pruned walker's, not the FIL's. (A SIL run, `evolve --topology SIL`,
+  // is not a pruning run.)
+  if (s.config.pruning.enabled)
+    return "this is a pruning run already (its pruning began at generation " + std::to_string(s.config.pruning.started_at) +
+           "): a FIL run is pruned once (paper §2.7.5); prune the FIL run it continues again for another SIL";
   return {};
 }
 
@@ -123,6 +129,9 @@ void begin_pruning(RunState& s, const PruningStart& start) {
   s.config.pruning.started_at = s.generation;
   s.config.pruning.max_generations = start.max_generations;
   s.config.topology = control::Topology::kSIL;
+  // Its walkers are named for the run's topology, as start_run names them (a pruning run's
+  // winner read "FIL winner" beside its SIL links).
+  for (Controller& c : s.population) c.name = control::to_string(s.config.topology);
   s.config.generations = s.generation + start.max_generations + start.after_generations;
   if (!start.command.empty()) s.config.command = start.command;
   s.pruning_active = true;

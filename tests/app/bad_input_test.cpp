@@ -232,6 +232,11 @@ TEST_F(BadInput, RunFoldersAndCheckpoints) {
   ASSERT_EQ(run("prune --from " + fil.string() + " --out " + pruned.string() + " --max-generations 1 --after 1 -j 1 -q")
                 .exit_code, 0);
   expect_rejected("evolve --resume " + pruned.string() + " -g 500", "--generations: a pruning run's length");
+  // Its pruning ended: the way on is a SIL run, not --stop-pruning (which says it is not pruning).
+  expect_rejected("evolve --resume " + pruned.string() + " -g 500", "start a SIL run from its walker");
+  // Pruned once: pruning the pruning run again is refused.
+  expect_rejected("prune --from " + pruned.string() + " --out " + (kTmp / "pruned-twice").string(),
+                  "a pruning run already");
   // Table 3's survival counts links pruning kept: an unpruned FIL run's are all there by rule.
   expect_rejected("plot survival --run " + fil.string() + " --out " + (kTmp / "survival.png").string(),
                   "whose links are fixed");

@@ -342,6 +342,8 @@ void EvolutionTest::resumed_pruning_run_shows_its_phases() {
   run.pruning_stopped_at = 8;
   run.elite_generation = 9;
   run.elite_fitness = 3.2;
+  run.settings.generations = 20;
+  run.rules = QStringLiteral("the paper's");
   for (int g = 0; g < 10; ++g) {
     analysis::RunLogRow row;
     row.generation = g;
@@ -363,6 +365,13 @@ void EvolutionTest::resumed_pruning_run_shows_its_phases() {
   panel.on_generation(10, 12.0, 6.0, 25.0, 12.0, 40, 20, true);
   QCOMPARE(panel.chart()->marker_count(), 3);  // the stop is marked once
   QVERIFY2(panel.status().startsWith(QStringLiteral("after pruning, 11 of 20 generations")), qPrintable(panel.status()));
+  QCOMPARE(panel.chart()->x_end(), 20.0);
+  // A target that moves (a resumed pruning run's stop rule fired): the axis and the Generations
+  // field, which show the run's settings, follow it (they kept 20).
+  panel.on_generation(11, 12.0, 6.0, 25.0, 12.0, 40, 15, false);
+  QVERIFY2(panel.status().startsWith(QStringLiteral("after pruning, 12 of 15 generations")), qPrintable(panel.status()));
+  QVERIFY2(panel.chart()->x_end() >= 15.0 && panel.chart()->x_end() < 20.0, qPrintable(QString::number(panel.chart()->x_end())));
+  QCOMPARE(panel.settings().generations, 15);
 }
 
 void EvolutionTest::fil_without_bootstrap_is_refused() {
@@ -651,6 +660,11 @@ void EvolutionTest::prune_a_fil_run_from_gui_removes_links() {
            command.c_str());
   QCOMPARE(analysis::read_run_log((prune_dir + QStringLiteral("/log.csv")).toStdString()).rows.size(),
            static_cast<std::size_t>(pruned->generation - fil->generation));  // the pruning's generations
+  // Pruned once: Prune is off and says why (it pruned the pruning run again, into
+  // fil-prune-prune).
+  QVERIFY(!panel->prune_button()->isEnabled());
+  QVERIFY2(panel->prune_button()->toolTip().contains(QStringLiteral("a pruning run already")),
+           qPrintable(panel->prune_button()->toolTip()));
   // The FIL run's own files are as it left them.
   QCOMPARE(evolution::RunFolder::open(s.out_dir.toStdString()).read().generation, fil->generation);
 
@@ -661,6 +675,12 @@ void EvolutionTest::prune_a_fil_run_from_gui_removes_links() {
   RUN_TO_END(*w, panel->tournament_button());
   QVERIFY(w->evolution().tournament().has_value());
   QVERIFY(QFileInfo::exists(prune_dir + QStringLiteral("/winner.json")));
+  // Adopted, it is the walker in that file, not one with edits to save (the title said
+  // "(edited)" and Open asked to save it).
+  QVERIFY(panel->adopt_button()->isEnabled());
+  QTest::mouseClick(panel->adopt_button(), Qt::LeftButton);
+  QTRY_VERIFY2(w->windowTitle().contains(QStringLiteral("winner")), qPrintable(w->windowTitle()));
+  QVERIFY2(!w->windowTitle().contains(QStringLiteral("edited")), qPrintable(w->windowTitle()));
   // A second pruning of the same run takes the next free name.
   QCOMPARE(gui::EvolutionRunner::pruning_folder_for(s.out_dir.toStdString()),
            std::filesystem::path((s.out_dir + QStringLiteral("-prune-2")).toStdString()));
@@ -796,17 +816,23 @@ void EvolutionTest::three_d_run_from_gui_then_tournament_and_adopt() {
            snapshot->ghost->controller_name.c_str());
   QVERIFY2(w->ghost_text().startsWith(QStringLiteral("ghost run3d: ")), qPrintable(w->ghost_text()));
 
-  // On the 2D walker the 3D run stays (its chart, its tournament), but Adopt is off and says
-  // why (it was on, and refused when pressed); back on a 3D walker it is on again.
+  // On the 2D walker the 3D run stays (its chart), but Adopt and its tournament are off and say
+  // why (Adopt was on, and refused when pressed; the tournament ran under the 2D walker's fields
+  // and rules); back on a 3D walker they are on again.
   QVERIFY(panel->adopt_button()->isEnabled());
+  QVERIFY(panel->tournament_button()->isEnabled());
   QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/lpd.json"))));
   QTRY_VERIFY(!w->is_3d());
   QVERIFY(!panel->adopt_button()->isEnabled());
   QVERIFY2(panel->adopt_button()->toolTip().contains(QStringLiteral("The run's walkers are 3d and the live walker is 2d")),
            qPrintable(panel->adopt_button()->toolTip()));
+  QVERIFY(!panel->tournament_button()->isEnabled());
+  QVERIFY2(panel->tournament_button()->toolTip().contains(QStringLiteral("walks the 3D walker and the live walker is 2D")),
+           qPrintable(panel->tournament_button()->toolTip()));
   QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
   QTRY_VERIFY(w->is_3d());
   QVERIFY(panel->adopt_button()->isEnabled());
+  QVERIFY(panel->tournament_button()->isEnabled());
   QVERIFY2(panel->adopt_button()->toolTip().contains(QStringLiteral("tournament winner")),
            qPrintable(panel->adopt_button()->toolTip()));
 }

@@ -456,7 +456,9 @@ TEST(Strategy, PruningStopsAtItsCapAndTheGenerationsAfterFollow) {
   start.reference_generations = 3;
   start.max_generations = 2;
   start.after_generations = 1;
+  EXPECT_EQ(s.population.front().name, "FIL");
   begin_pruning(s, start);
+  for (const Controller& c : s.population) EXPECT_EQ(c.name, "SIL");  // a pruning run's walkers
   s.config.pruning.interval = 1;
   s.config.pruning.recent_elites = 2;
   s.config.pruning.reference_median = -1e9;  // the rule cannot fire: only the cap ends pruning
@@ -503,6 +505,16 @@ TEST(Strategy, StopPruningEndsThePhaseAfterTheLastGeneration) {
   EXPECT_EQ(s.pruning_stopped_at, 99);
   EXPECT_EQ(s.config.generations, 130);
   EXPECT_THROW(stop_pruning(s), InputError);
+  // Pruned once: a second pruning of the pruning run is refused (its reference median would
+  // come from the first pruning's generations), while a SIL run that is not one may be pruned.
+  s.generation = 130;
+  s.elite_history.assign(130, 5.0);
+  EXPECT_NE(pruning_refusal(s, 50).find("a pruning run already"), std::string::npos);
+  EXPECT_THROW(begin_pruning(s, start), InputError);
+  RunState sil = start_run(RunConfig{});
+  sil.config.topology = control::Topology::kSIL;
+  sil.elite_history.assign(60, 5.0);
+  EXPECT_EQ(pruning_refusal(sil, 50), "");
 }
 
 TEST(Strategy, CmaesRunIsThreadIndependentAndResumesExactly) {

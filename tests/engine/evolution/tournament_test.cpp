@@ -217,8 +217,9 @@ TEST(Pruning, BeginPruningTakesTheMedianOfTheLastFiftyElitesAndSwitchesToSil) {
   EXPECT_EQ(s.config.pruning.started_at, 60);
   EXPECT_EQ(s.config.pruning.max_generations, 400);
   EXPECT_EQ(s.config.command, "prune test");
-  // A pruned (SIL) run may be pruned again.
-  EXPECT_EQ(pruning_refusal(s), "");
+  // Pruned once: the pruning run is not pruned again (its reference would be the pruned
+  // walker's, not the FIL's).
+  EXPECT_NE(pruning_refusal(s).find("a pruning run already"), std::string::npos);
 }
 
 TEST(Pruning, RefusesShortRunsOtherTopologiesAndTheThreeDWalker) {
