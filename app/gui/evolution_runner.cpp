@@ -233,7 +233,7 @@ bool EvolutionRunner::start_pruning(int after_generations, int max_generations, 
   if (folder_made) *folder_made = QString::fromStdString(out.string());
   const biped2d::Params walker = walker_of(state);
   worker_ = std::thread(&EvolutionRunner::work, this, std::move(state), walker, threads, std::move(folder),
-                        tr("pruning finished at generation %1"));
+                        tr("the pruning run finished: %1 generations in all"));
   return true;
 }
 
@@ -333,6 +333,19 @@ std::unique_ptr<trial::BatchRunner> EvolutionRunner::runner_for(const evolution:
   return std::make_unique<trial::Trial3DBatchRunner>(*params3d_, threads);
 }
 
+QString EvolutionRunner::pruning_end_text(const evolution::RunState& state) {
+  // A generation's name counts from 0, as Adopt's "gen. N" does; the cap (WalkLab's, not the
+  // paper's) is not the stop rule (§2.7.5), and is not called it.
+  const evolution::PruningSpec& p = state.config.pruning;
+  if (state.pruning_stopped_at < 0) return tr(", the stop rule did not fire");
+  const bool capped = p.max_generations > 0 && p.started_at >= 0 &&
+                      state.pruning_stopped_at == p.started_at + p.max_generations - 1;
+  return capped ? tr(", the cap of %1 generations ended pruning with generation %2")
+                      .arg(p.max_generations)
+                      .arg(state.pruning_stopped_at)
+                : tr(", the stop rule ended pruning with generation %1").arg(state.pruning_stopped_at);
+}
+
 void EvolutionRunner::work(evolution::RunState state, biped2d::Params params2d, int threads,
                            std::optional<WrittenFolder> folder, QString what) {
   bool completed = true;
@@ -368,9 +381,7 @@ void EvolutionRunner::work(evolution::RunState state, biped2d::Params params2d, 
     if (completed && state.config.pruning.enabled && !state.elites.empty())
       message +=
           tr(": the best has %1 links").arg(state.elites.back().controller.connection_count()) +
-          (state.pruning_stopped_at >= 0
-               ? tr(", pruning stopped at generation %1").arg(state.pruning_stopped_at)
-               : tr(", the stop rule did not fire"));
+          pruning_end_text(state);
     // Keep the run (between generations, so also when cancelled) for pruning and the tournament.
     std::lock_guard lock(mutex_);
     state_ = std::move(state);

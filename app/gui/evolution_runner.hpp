@@ -143,6 +143,8 @@ class EvolutionRunner : public QObject {
   void work(evolution::RunState state, biped2d::Params params2d, int threads,
             std::optional<WrittenFolder> folder, QString what);
   void work_tournament(evolution::RunState state, evolution::TournamentSpec spec, std::string folder);
+  // How a pruning run's pruning ended, for its result line: ", the stop rule ended ...".
+  static QString pruning_end_text(const evolution::RunState& state);
   // Joins the previous worker and marks a new job as running.
   void begin_job();
 

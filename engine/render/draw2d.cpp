@@ -232,7 +232,7 @@ namespace {
 // The ghost walker and its name, centred over its head; out of the frame, its name and how far
 // ahead or behind it is, at that edge of the frame ("fil-cmaes 3.9 m ahead").
 void draw_ghost(const Scene2D& ghost, const Scene2D& scene, const Camera2D& camera, const Style2D& style,
-                int text_top, cv::Mat& image) {
+                bool overlays, cv::Mat& image) {
   draw_walker(ghost, camera, style, image, &style.ghost);
   const double scale = std::clamp(camera.pixels_per_metre / 500.0, 0.35, 0.9);
   const cv::Point2d hip = world_to_pixel(camera, image.size(), ghost.hip);
@@ -255,8 +255,9 @@ void draw_ghost(const Scene2D& ghost, const Scene2D& scene, const Camera2D& came
                          : static_cast<int>(at.x) - extent.width / 2;
   const int y = ahead || behind ? static_cast<int>(world_to_pixel(camera, image.size(), scene.body_top).y)
                                 : static_cast<int>(at.y);
-  // Kept inside the frame (over a head near the top edge, the name sits at the edge) and under
-  // the overlays' text from `text_top` down.
+  // Kept inside the frame (over a head near the top edge, the name sits at the edge) and, where
+  // it would meet the overlays' text, under it.
+  const int text_top = overlays ? overlays_bottom_over(image, x, x + extent.width) : 0;
   const cv::Scalar ink = 0.6 * style.ghost.body;  // the ghost's grey, dark enough to read on the sky
   cv::putText(image, label, {x, std::max({y, extent.height + margin, text_top + extent.height})},
               cv::FONT_HERSHEY_SIMPLEX, scale, ink, 1, cv::LINE_AA);
@@ -269,7 +270,7 @@ void draw_scene(const Scene2D& scene, const Scene2D* ghost, const Camera2D& came
   thread_local std::vector<cv::Point> polygon;  // reused: no allocation per frame once warm
   draw_terrain(scene, camera, style, image, polygon);
   if (options.metre_marks) draw_metre_marks(scene, camera, style, image);
-  if (ghost && options.walker) draw_ghost(*ghost, scene, camera, style, options.overlays ? overlays_bottom(image) : 0, image);
+  if (ghost && options.walker) draw_ghost(*ghost, scene, camera, style, options.overlays, image);
   if (options.walker) draw_walker(scene, camera, style, image);
   if (options.contact_forces) draw_contact_forces(scene, camera, options, style, image);
   if (options.pushes) {

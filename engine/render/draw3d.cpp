@@ -698,7 +698,7 @@ namespace {
 // The ghost's name over its head (the top of its torso and a head's height); out of the frame,
 // its name and how far ahead or behind it is along x, at that edge, as in 2D.
 void draw_ghost_label(const Scene3D& ghost, const Scene3D& scene, const View& view, const Style3D& style,
-                      double line_scale, int text_top, cv::Mat& image) {
+                      double line_scale, bool overlays, cv::Mat& image) {
   Vec3 above = ghost.hip + Vec3(0.0, 0.0, 0.9);
   for (const SceneShape& s : ghost.shapes)
     if (s.leg < 0 && s.kind == ShapeKind::kBox) {
@@ -730,10 +730,11 @@ void draw_ghost_label(const Scene3D& ghost, const Scene3D& scene, const View& vi
                 : right_edge ? image.cols - extent.width - margin
                              : margin;
   const int y = outside ? static_cast<int>(view.cy) : static_cast<int>(at.y);
-  // In the frame, and under the overlays' text from `text_top` down (it was drawn over it).
+  // In the frame, and where it would meet the overlays' text, under it (it was drawn over it).
+  const int left = std::clamp(x, margin, std::max(margin, image.cols - extent.width - margin));
+  const int text_top = overlays ? overlays_bottom_over(image, left, left + extent.width) : 0;
   const int top = std::max(extent.height + margin, text_top + extent.height);
-  cv::putText(image, label, {std::clamp(x, margin, std::max(margin, image.cols - extent.width - margin)),
-                             std::clamp(y, top, std::max(top, image.rows - margin))},
+  cv::putText(image, label, {left, std::clamp(y, top, std::max(top, image.rows - margin))},
               cv::FONT_HERSHEY_SIMPLEX, scale, 0.6 * style.ghost.body, 1, cv::LINE_AA);
 }
 
@@ -756,7 +757,7 @@ void draw_scene(const Scene3D& scene, const Scene3D* ghost, const OrbitCamera& c
       image.copyTo(behind);
       draw_walker(*ghost, view, style, style.ghost, pieces, scratch, line_scale, image);
       cv::addWeighted(image, style.ghost_opacity, behind, 1.0 - style.ghost_opacity, 0.0, image);
-      draw_ghost_label(*ghost, scene, view, style, line_scale, options.overlays ? overlays_bottom(image) : 0, image);
+      draw_ghost_label(*ghost, scene, view, style, line_scale, options.overlays, image);
     }
     draw_walker(scene, view, style, style.walker, pieces, scratch, line_scale, image);
   }

@@ -110,6 +110,17 @@ int overlays_bottom(const cv::Mat& image) {
   return std::max(left, right) + 2;  // the halo
 }
 
+int overlays_bottom_over(const cv::Mat& image, int left, int right) {
+  const OverlayLayout l = overlay_layout(image);
+  // The columns' usual extents, measured on lines of their widest usual kind (a name or a
+  // status longer still is cut short where it meets the left column).
+  int left_end = l.margin + l.bar_width;
+  for (const char* line : {"t = 00.00 s, 00.00 m", "speed 0.00 m/s (mean 0.00)", "budget left 0000/0000 N m s"})
+    left_end = std::max(left_end, l.margin + text_width(line, l.text));
+  const int right_begin = image.cols - l.margin - text_width("walking, a push to come", l.text);
+  return left <= left_end || right >= right_begin ? overlays_bottom(image) : 0;
+}
+
 void draw_overlays(const OverlayText& o, const OverlayColours& colours, cv::Mat& image) {
   const OverlayLayout layout = overlay_layout(image);
   const TextStyle text = layout.text;

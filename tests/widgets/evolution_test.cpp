@@ -644,6 +644,13 @@ void EvolutionTest::prune_a_fil_run_from_gui_removes_links() {
            qPrintable(QStringLiteral("%1 links of %2").arg(fewest).arg(fil_links)));
   QVERIFY(pruned->elites.back().controller.connection_count() < fil_links);
   QVERIFY2(panel->status().contains(QStringLiteral("links")), qPrintable(panel->status()));
+  // What ended pruning, by the generation's name as Adopt's "gen. N" (the count had been read
+  // as one), the cap not called the stop rule.
+  const bool capped = pruned->pruning_stopped_at == fil->generation + s.prune_cap - 1;
+  const QString ended = capped ? QStringLiteral("the cap of %1 generations ended pruning with generation %2").arg(s.prune_cap).arg(pruned->pruning_stopped_at)
+                               : QStringLiteral("the stop rule ended pruning with generation %1").arg(pruned->pruning_stopped_at);
+  QVERIFY2(panel->status().contains(ended), qPrintable(panel->status()));
+  QVERIFY2(panel->status().contains(QStringLiteral("%1 generations in all").arg(pruned->generation)), qPrintable(panel->status()));
   maybe_save_shot(panel, QStringLiteral("evolution-panel-pruned"));
   // Its folder holds the pruning run as `walklab prune --from fil --out fil-prune` writes it:
   // its checkpoint the state at its end, its log the pruning's generations, and that command; the panel's

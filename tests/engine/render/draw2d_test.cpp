@@ -397,7 +397,8 @@ TEST(Draw, AGhostWalksBehindAndIsNamedAtTheEdgeOutOfView) {
 
 // A ghost's name keeps under the overlays' text: ahead out of the frame at the height of the
 // walker's head, or over a head high in the frame, it was drawn over the budget's line and the
-// status ("lpd as it was" across "budget left ...").
+// status ("lpd as it was" across "budget left ..."). Between the text's columns it stays over
+// its head.
 TEST(Draw, AGhostsNameKeepsUnderTheOverlays) {
   const Scene2D s = mid_stride_scene();
   for (const double ahead : {0.6, 10.0}) {  // in the frame, and out of it
@@ -421,9 +422,44 @@ TEST(Draw, AGhostsNameKeepsUnderTheOverlays) {
     const int band = overlays_bottom(named);
     ASSERT_GT(band, 100);
     ASSERT_LT(band, 250);
-    EXPECT_EQ(cv::countNonZero(diff(cv::Rect(0, 0, named.cols, band)) > 0), 0) << "ghost " << ahead << " m ahead";
+    // Clear of the text columns down to the band's bottom, wherever it is drawn.
+    int in_columns = 0, left_end = 0;
+    for (int x = 0; x < named.cols; ++x)
+      if (overlays_bottom_over(named, x, x) > 0) {
+        in_columns += cv::countNonZero(diff(cv::Rect(x, 0, 1, band)) > 0);
+        if (x == left_end) ++left_end;
+      }
+    EXPECT_EQ(in_columns, 0) << "ghost " << ahead << " m ahead";
+    EXPECT_GT(left_end, 200);  // the left column's lines
+    EXPECT_LT(left_end, 500);
     EXPECT_GT(cv::countNonZero(diff > 30), 30) << "ghost " << ahead << " m ahead: its name is drawn";
   }
+  // In the frame between the columns, in a scene as short as the desktop's at 1280 × 720, it
+  // stays over the ghost's head, in the text's band (it had been pushed down across its trunk).
+  const cv::Size scene_size(1280, 400);
+  Scene2D ghost = mid_stride_scene();
+  for (Vec2* p : {&ghost.hip, &ghost.body_top, &ghost.body_com}) *p += Vec2(0.6, 0.0);
+  for (LegScene& leg : ghost.legs)
+    for (Vec2* p : {&leg.hip, &leg.knee, &leg.ankle, &leg.heel, &leg.toe}) *p += Vec2(0.6, 0.0);
+  const Camera2D camera = follow_camera(s, scene_size, 4.0);
+  DrawOptions options;
+  options.contact_forces = options.metre_marks = false;
+  cv::Mat named(scene_size, CV_8UC3), unnamed(scene_size, CV_8UC3);
+  ghost.controller_name = "lpd as it was";
+  draw(s, ghost, camera, options, named);
+  ghost.controller_name.clear();
+  draw(s, ghost, camera, options, unnamed);
+  cv::Mat diff;
+  cv::absdiff(named, unnamed, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  std::vector<cv::Point> drawn;
+  cv::findNonZero(diff > 30, drawn);
+  ASSERT_GT(drawn.size(), 30u);
+  const double head_top = world_to_pixel(camera, scene_size, ghost.body_top).y -
+                          2.0 * options.style.head_radius * camera.pixels_per_metre;
+  ASSERT_GT(head_top, 20.0);
+  ASSERT_LT(head_top, overlays_bottom(named));  // the head is in the text's band
+  for (const cv::Point& p : drawn) ASSERT_LT(p.y, head_top) << "the name reaches down to row " << p.y;
 }
 
 TEST(FollowCamera, KeepsTheHipCentred) {
