@@ -49,13 +49,18 @@ int min_cell_width(const control::Controller& c, bool compact) {
 QString row_name(const control::Controller& c, int n) {
   return QStringLiteral("%1 %2").arg(n + 1).arg(readable_name(c.network_names[n]));
 }
-// Compact: the network by the torque it makes, τ with its joint's subscript ("3 τk,st" for the
-// stance knee, whose own angle φk,st heads a column): a row reads as an output, not an input.
+// Compact: the network by what it sets, so that a row reads as an output, not an input: in 2D
+// the torque, τ with its joint's subscript ("3 τk,st" for the stance knee, whose own angle φk,st
+// heads a column); in 3D, whose networks set desired angles (SPEC §4), the angle starred, the
+// desired value ("7 φad*").
 QString short_row_name(const control::Controller& c, int n) {
   const int own = c.networks[n].local_angle;
   if (own < 0 || own >= c.input_count) return QString::number(n + 1);
   QString symbol = input_symbol(c.input_names[own]);
-  if (!symbol.isEmpty()) symbol[0] = QChar(0x03C4);  // φ (θ, ψ) → τ
+  if (c.model == "3d")
+    symbol += QLatin1Char('*');
+  else if (!symbol.isEmpty())
+    symbol[0] = QChar(0x03C4);  // φ (θ, ψ) → τ
   return QStringLiteral("%1 %2").arg(n + 1).arg(symbol);
 }
 constexpr int kDragThreshold = 4;  // [px] a press that moves less is a click

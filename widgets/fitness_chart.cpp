@@ -126,7 +126,7 @@ bool FitnessChart::roughness_shown() const { return roughness_ && roughness_->is
 
 void FitnessChart::begin_phase(const QString& name, int first_generation) {
   const Phase& last = phases_.back();
-  Phase p = add_phase(tr("best, %1").arg(name), tr("mean, %1").arg(name), kPhaseBest, kPhaseMean);
+  Phase p = add_phase(tr("best"), tr("mean"), kPhaseBest, kPhaseMean);
   // Draw on from the previous phase's last point, so the curves join.
   if (last.best->count() > 0) {
     p.best->append(last.best->at(last.best->count() - 1));
@@ -151,7 +151,7 @@ void FitnessChart::add_marker(double generation, const QString& label) {
   line->attachAxis(x_);
   line->attachAxis(y_);
   for (QLegendMarker* m : chart()->legend()->markers(line)) m->setVisible(false);
-  markers_.push_back({line, generation});
+  markers_.push_back({line, generation, label, {}});
   x_max_ = std::max(x_max_, static_cast<int>(std::ceil(generation)) + 1);
   rescale();
 }
@@ -172,18 +172,51 @@ void FitnessChart::rescale() {
 }
 
 void FitnessChart::place_markers() {
-  // Markers span the plot, their labels under its top, each a label's line lower than the one
-  // before so that close markers' labels do not overlap (a fixed 6 % of the range put "pruning"
-  // and "pruning stopped" over each other in a chart 90 px tall); before the chart is laid out,
-  // 6 %.
-  const double plot_height = chart()->plotArea().height();
-  const double line = markers_.empty() ? 0.0 : QFontMetricsF(markers_.front().line->pointLabelsFont()).height() + 2.0;
-  const double step = plot_height > 0.0 ? std::min(0.25, line / plot_height) : 0.06;
-  for (std::size_t i = 0; i < markers_.size(); ++i) {
-    const double top = y_->min() + (0.96 - step * static_cast<double>(i % 3)) * (y_->max() - y_->min());
-    markers_[i].line->replace(0, QPointF(markers_[i].x, y_->min()));
-    markers_[i].line->replace(1, QPointF(markers_[i].x, top));
+  // Markers span the plot, their labels (drawn centred over a line's top end) in the band over
+  // the data: each on the highest of the band's lines where it clears the labels already on it,
+  // so that close markers' labels do not overlap however many there are (every third shared a
+  // line: a resumed run's third marker sat on its first); the top line's label a line under the
+  // plot's top (it was cut off there); a label near the plot's side drawn inside it (padded
+  // with spaces on the other side: Qt centres it; "pruning stopped" was cut at the right edge).
+  // Before the chart is laid out, 6 % of the range a line.
+  const QRectF plot = chart()->plotArea();
+  const QFontMetricsF metrics(markers_.empty() ? QFont() : markers_.front().line->pointLabelsFont());
+  const double line = metrics.height() + 2.0;
+  const double step = plot.height() > 0.0 ? std::min(0.25, line / plot.height()) : 0.06;
+  // The band over the data (rescale's 1.3 of its top), and in a short chart down over the
+  // curves' top, at least three lines.
+  const int lines = std::max({1, std::min(3, static_cast<int>(0.9 / step)), static_cast<int>(0.22 / step)});
+  std::vector<double> right_ends(static_cast<std::size_t>(lines), -1e9);
+  const double range = y_->max() - y_->min();
+  for (Marker& m : markers_) {
+    const double centre = plot.width() > 0.0 ? chart()->mapToPosition(QPointF(m.x, y_->min()), m.line).x() : 0.0;
+    const double width = metrics.horizontalAdvance(m.label);
+    const double left = std::clamp(centre - width / 2, plot.left(), std::max(plot.left(), plot.right() - width));
+    int level = 0;
+    while (level < lines && right_ends[static_cast<std::size_t>(level)] + 4.0 > left) ++level;
+    if (level == lines)  // no line clear: the one whose last label ends first
+      level = static_cast<int>(std::min_element(right_ends.begin(), right_ends.end()) - right_ends.begin());
+    right_ends[static_cast<std::size_t>(level)] = left + width;
+    const double top = y_->min() + (1.0 - step * (level + 1)) * range;
+    m.line->replace(0, QPointF(m.x, y_->min()));
+    m.line->replace(1, QPointF(m.x, top));
+    // Qt draws the label centred over the point: spaces on one side move its text to `left`.
+    const double shift = left - (centre - width / 2);
+    const double space = std::max(1.0, metrics.horizontalAdvance(QLatin1Char(' ')));
+    const int pad = static_cast<int>(std::ceil(2.0 * std::abs(shift) / space));
+    const QString padding(pad, QLatin1Char(' '));
+    m.line->setPointLabelsFormat(shift > 0 ? padding + m.label : shift < 0 ? m.label + padding : m.label);
+    const double baseline_y = plot.height() > 0.0 ? chart()->mapToPosition(QPointF(m.x, top), m.line).y() : 0.0;
+    m.label_rect = plot.height() > 0.0 ? QRectF(centre - width / 2 + std::copysign(pad * space / 2, shift),
+                                                baseline_y - metrics.height(), width, metrics.height())
+                                       : QRectF();
   }
+}
+
+QList<QRectF> FitnessChart::marker_label_rects() const {
+  QList<QRectF> rects;
+  for (const Marker& m : markers_) rects.push_back(m.label_rect);
+  return rects;
 }
 
 QList<QPointF> FitnessChart::marker_tops() const {

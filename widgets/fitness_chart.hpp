@@ -28,8 +28,10 @@ class FitnessChart : public QChartView {
   /// The generation axis's end and its tick interval (tests).
   double x_end() const;
   double x_tick_interval() const;
-  /// Later generations form a new phase called `name` (legend: "best, <name>"), drawn on from
-  /// the last point in other colours, with a marker line at `first_generation`.
+  /// Later generations form a new phase called `name`, drawn on from the last point in other
+  /// colours (their legend names "best" and "mean" too: four long names did not fit a narrow
+  /// chart's legend, which cut them to nothing), with a marker line labelled `name` at
+  /// `first_generation`.
   void begin_phase(const QString& name, int first_generation);
   /// The terrain roughness generation `generation` walked (a run along a roughness schedule),
   /// on a right axis; the series and its axis appear once the roughness changes.
@@ -44,6 +46,8 @@ class FitnessChart : public QChartView {
   int marker_count() const { return static_cast<int>(markers_.size()); }
   /// [px] The top ends of the marker lines, where their labels sit, in the chart (tests).
   QList<QPointF> marker_tops() const;
+  /// [px] Where the markers' label text is drawn, in the chart, once laid out (tests).
+  QList<QRectF> marker_label_rects() const;
   /// The (generation, best) of point `index`, counted over every phase (tests).
   QPointF best_point(int index) const;
 
@@ -56,6 +60,8 @@ class FitnessChart : public QChartView {
   struct Marker {
     QLineSeries* line;
     double x;
+    QString label;
+    QRectF label_rect;  ///< [px] where place_markers put its text, in the chart (empty before)
   };
   /// The marker lines' tops, their labels a line apart (again when the plot is laid out).
   void place_markers();

@@ -11,6 +11,9 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QUndoStack>
+#include <QtCharts/QChart>
+#include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -869,6 +872,27 @@ void EvolutionTest::fitness_chart_marks_phases() {
     const double line = QFontMetricsF(QFont()).height();
     QVERIFY2(std::abs(tops[1].y() - tops[0].y()) >= line,
              qPrintable(QStringLiteral("labels %1 px apart, a line is %2").arg(std::abs(tops[1].y() - tops[0].y())).arg(line)));
+    // More markers (a resume, one at the plot's right end): every label inside the plot, none
+    // over another (every third shared a line, the top one was cut off at the plot's top, and
+    // one at the right end at its side).
+    small.add_marker(57, QStringLiteral("resumed"));
+    small.set_target(58);
+    QTest::qWait(20);
+    const QRectF plot = small.chart()->plotArea();
+    const QList<QRectF> labels = small.marker_label_rects();
+    QCOMPARE(labels.size(), 3);
+    for (int i = 0; i < labels.size(); ++i) {
+      QVERIFY2(plot.adjusted(-1, -1, 1, 1).contains(labels[i]),
+               qPrintable(QStringLiteral("label %1 at (%2, %3) %4 × %5, the plot (%6, %7) to (%8, %9)").arg(i)
+                              .arg(labels[i].left()).arg(labels[i].top()).arg(labels[i].width()).arg(labels[i].height())
+                              .arg(plot.left()).arg(plot.top()).arg(plot.right()).arg(plot.bottom())));
+      for (int j = 0; j < i; ++j)
+        QVERIFY2(!labels[i].intersects(labels[j]), qPrintable(QStringLiteral("labels %1 and %2 overlap").arg(j).arg(i)));
+    }
+    // The legend names every line (with two phases' four long names, a narrow chart's legend
+    // cut them to nothing).
+    for (const QLegendMarker* m : small.chart()->legend()->markers())
+      if (m->isVisible()) QVERIFY2(m->label() == QStringLiteral("best") || m->label() == QStringLiteral("mean"), qPrintable(m->label()));
   }
   // The pruning curves join the first phase's last point, which is not counted twice.
   QCOMPARE(chart.point_count(), 5);

@@ -834,8 +834,11 @@ void MainWindowTest::a_narrow_matrix_goes_compact_and_shows_every_column() {
     const QFontMetrics fm(bold);
     for (int n = 0; n < c.network_count; ++n) {
       const QString label = matrix.row_label(n);
-      // The network's torque: τ with its own angle's subscript ("3 τk,st" under a "φk,st" column).
-      QCOMPARE(label, QStringLiteral("%1 τ%2").arg(n + 1).arg(widgets::input_symbol(c.input_names[c.networks[n].local_angle]).mid(1)));
+      // What the network sets: in 2D its torque, τ with its own angle's subscript ("3 τk,st"
+      // under a "φk,st" column); in 3D its angle's desired value, starred ("7 φad*"; it read τ).
+      const QString own = widgets::input_symbol(c.input_names[c.networks[n].local_angle]);
+      QCOMPARE(label, c.model == "3d" ? QStringLiteral("%1 %2*").arg(n + 1).arg(own)
+                                      : QStringLiteral("%1 τ%2").arg(n + 1).arg(own.mid(1)));
       QVERIFY2(4 + fm.horizontalAdvance(label) <= matrix.cell_rect(n, 0).left() - 6, qPrintable(label));
       for (int i = 0; i < c.input_count; ++i)
         QVERIFY2(matrix.rect().contains(matrix.cell_rect(n, i)),
