@@ -11,6 +11,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <QThread>
 #include <QToolButton>
@@ -378,11 +379,20 @@ void EvolutionPanel::set_trial_rules(const trial::TrialRules& rules) {
   show_trial_rules();
 }
 
-QString EvolutionPanel::trial_rules_text() const { return rules_->text(); }
+QString EvolutionPanel::trial_rules_text() const { return QString(rules_->text()).replace(QChar(0x00A0), QLatin1Char(' ')); }
+
+namespace {
+// A figure and its unit on one line: "1000 N m s" had wrapped as "1000 N" over "m s".
+QString units_kept_whole(QString text) {
+  static const QRegularExpression figure_unit(QStringLiteral("(\\d) (N m s|J|ms|s)\\b"));
+  text.replace(figure_unit, QStringLiteral("\\1\u00A0\\2"));
+  return text.replace(QStringLiteral("N m s"), QStringLiteral("N\u00A0m\u00A0s"));
+}
+}  // namespace
 
 void EvolutionPanel::show_trial_rules() {
   if (!resumed_rules_.isEmpty()) {
-    rules_->setText(tr("the resumed run's: %1").arg(resumed_rules_));
+    rules_->setText(units_kept_whole(tr("the resumed run's: %1").arg(resumed_rules_)));
     return;
   }
   if (three_d_) {
@@ -390,7 +400,8 @@ void EvolutionPanel::show_trial_rules() {
     return;
   }
   const auto topology = static_cast<control::Topology>(topology_->currentData().toInt());
-  rules_->setText(QString::fromStdString(trial::describe_rules(trial::config_with_rules(trial_rules_, topology), topology)));
+  rules_->setText(units_kept_whole(
+      QString::fromStdString(trial::describe_rules(trial::config_with_rules(trial_rules_, topology), topology))));
 }
 
 void EvolutionPanel::set_live_walker(const control::Controller& c, bool take_topology) {

@@ -580,7 +580,8 @@ void write_samples_csv(std::ostream& out, const std::vector<TelemetryPlot::Chann
     std::snprintf(number, sizeof number, "%.4f", sample_time(s));
     out << number;
     for (int c = 0; c < static_cast<int>(channels.size()); ++c) {
-      std::snprintf(number, sizeof number, "%.9g", value(c, s));
+      // + 0.0 turns a negative zero (a push's force at rest) into "0", not "-0".
+      std::snprintf(number, sizeof number, "%.9g", value(c, s) + 0.0);
       out << ',' << number;
     }
     out << '\n';

@@ -1126,6 +1126,7 @@ bool MainWindow::compare_with(const QString& path) {
     return false;
   }
   model_->set_comparison(other, QFileInfo(path).fileName());
+  compare_path_ = path;
   clear_error(ErrorSource::kCompare);  // an earlier refusal no longer applies
   show_tab(diagram_);  // the matrix and the diagram, where the comparison shows
   return true;
@@ -1140,6 +1141,7 @@ void MainWindow::ask_compare() {
 
 void MainWindow::stop_comparing() {
   model_->clear_comparison();
+  compare_path_.clear();
   clear_error(ErrorSource::kCompare);
 }
 
@@ -1231,6 +1233,13 @@ bool MainWindow::open_controller(const QString& path, bool undoable) {
     return false;
   }
   controller_path_ = path;
+  // The file compared with, opened: the walker would be compared with itself ("0 ... 0 ... 78
+  // in both"), so the comparison ends.
+  if (model_->comparison() && !compare_path_.isEmpty() &&
+      QFileInfo(compare_path_).canonicalFilePath() == QFileInfo(path).canonicalFilePath()) {
+    stop_comparing();
+    statusBar()->showMessage(tr("the comparison ended: %1 is the walker it compared with").arg(QFileInfo(path).fileName()), 5000);
+  }
   if (undoable) {
     replace_walker(loaded, tr("open %1").arg(QFileInfo(path).fileName()));
   } else {

@@ -293,7 +293,14 @@ void EvolutionTest::a_resumed_run_shows_its_64_bit_seed() {
   run.trials_per_generation = 4;
   run.settings.population = 4;
   run.settings.seed = 12345678901234567890ULL;
+  run.rules = QStringLiteral("torque budget 1000 N m s (the paper's)");
   panel.on_resumed(run);
+  // A figure and its unit stay on one line ("1000 N" over "m s" at 1280 px).
+  bool whole = false;
+  for (const QLabel* label : panel.findChildren<QLabel*>())
+    whole = whole || label->text().contains(QStringLiteral("1000\u00A0N\u00A0m\u00A0s"));
+  QVERIFY(whole);
+  QCOMPARE(panel.trial_rules_text(), QStringLiteral("the resumed run's: torque budget 1000 N m s (the paper's)"));
   QCOMPARE(panel.settings().seed, std::uint64_t{12345678901234567890ULL});
   auto* field = panel.findChild<widgets::SeedField*>();
   QVERIFY(field);

@@ -146,6 +146,9 @@ void HistoryFilesTest::telemetry_exports_the_whole_trial_as_csv() {
                qPrintable(QStringLiteral("sample %1, channel %2: %3 against %4").arg(i).arg(c).arg(row[c + 1]).arg(want)));
     }
   }
+  // No "-0" (a zero force read "-0" in a spreadsheet).
+  for (const QStringList& row : rows)
+    for (const QString& cell : row) QVERIFY2(cell != QStringLiteral("-0"), qPrintable(row.join(QLatin1Char(','))));
   QVERIFY(!w->export_telemetry(dir.filePath(QStringLiteral("no-such-folder/t.csv"))));
   QVERIFY2(w->message_bar()->text().contains(QStringLiteral("Could not write")), qPrintable(w->message_bar()->text()));
 }

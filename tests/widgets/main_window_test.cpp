@@ -706,6 +706,14 @@ void MainWindowTest::comparison_marks_the_links_only_one_walker_keeps() {
   QVERIFY(!label->isVisible());
   QVERIFY(!w->matrix()->differs_from_comparison(n, i));
   QVERIFY(!w->network_diagram()->scale_text().contains(QStringLiteral("dashed")));
+  // Opening the file compared with ends the comparison (the walker was compared with itself,
+  // "0 ... 0 ... 78 in both"); opening another keeps it.
+  QVERIFY(w->compare_with(fil));
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/sil.json"))));
+  QVERIFY(w->controller_model().comparison());
+  QVERIFY(w->open_controller(fil));
+  QVERIFY(!w->controller_model().comparison());
+  QVERIFY(w->comparison_text().isEmpty());
 }
 
 // Simulation → Ghost: a file's walker walks beside the live one from a new trial and is drawn
