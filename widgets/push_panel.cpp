@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QDir>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -144,14 +145,14 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   column->addLayout(file_row);
   connect(save, &QPushButton::clicked, this, [this] {
     const QString path =
-        QFileDialog::getSaveFileName(this, tr("Save pushes"), QString(), tr("Pushes (*.json)"));
+        QFileDialog::getSaveFileName(this, tr("Save pushes"), QDir::home().filePath(QStringLiteral("walklab-pushes.json")), tr("Pushes (*.json)"));
     QString error;
     if (!path.isEmpty() && !save_pushes(path, &error))
       QMessageBox::warning(this, tr("Save pushes"), error);
   });
   connect(load, &QPushButton::clicked, this, [this] {
     const QString path =
-        QFileDialog::getOpenFileName(this, tr("Load pushes"), QString(), tr("Pushes (*.json)"));
+        QFileDialog::getOpenFileName(this, tr("Load pushes"), QDir::homePath(), tr("Pushes (*.json)"));
     QString error;
     if (!path.isEmpty() && !load_pushes(path, &error))
       QMessageBox::warning(this, tr("Load pushes"), error);

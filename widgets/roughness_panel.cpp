@@ -1,5 +1,6 @@
 #include "widgets/roughness_panel.hpp"
 
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFileDialog>
@@ -149,7 +150,8 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   connect(clear_, &QPushButton::clicked, this, &RoughnessPanel::clear_curves);
   connect(save_, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getSaveFileName(
-        this, tr("Save the sweeps"), QStringLiteral("roughness.csv"), tr("CSV (*.csv)"));
+        this, tr("Save the sweeps"), QDir::home().filePath(QStringLiteral("walklab-roughness.csv")),
+        tr("CSV (*.csv)"));  // in the home folder, as the telemetry and figures are (not the working folder)
     QString error;
     if (!path.isEmpty() && !save_csv(path, &error))
       QMessageBox::warning(this, tr("Save the sweeps"), error);

@@ -28,6 +28,9 @@ RunBrowser::RunBrowser(QWidget* parent) : QDialog(parent) {
   auto* row = new QHBoxLayout;
   table_ = new QTableWidget(0, 3, this);
   table_->setHorizontalHeaderLabels({tr("controller"), tr("fitness [m]"), tr("links")});
+  table_->horizontalHeaderItem(1)->setToolTip(
+      tr("The distance the elite walked in the generation that made it, on that generation's terrain; "
+         "a tournament winner's mean over the tournament's terrains is in its note (point at its name)"));
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -74,7 +77,11 @@ bool RunBrowser::open(const QString& dir, QString* error) {
   table_->setRowCount(static_cast<int>(entries_.size()));
   for (int r = 0; r < static_cast<int>(entries_.size()); ++r) {
     const control::Controller& c = entries_[r].controller;
-    table_->setItem(r, 0, new QTableWidgetItem(entries_[r].label));
+    auto* name = new QTableWidgetItem(entries_[r].label);
+    // What the file says of it: a winner's tournament result (its mean over the tournament's
+    // terrains, which the fitness column is not).
+    if (!c.provenance.note.empty()) name->setToolTip(QString::fromStdString(c.provenance.note));
+    table_->setItem(r, 0, name);
     table_->setItem(r, 1, new QTableWidgetItem(QString::number(c.provenance.fitness, 'f', 2)));
     table_->setItem(r, 2, new QTableWidgetItem(QString::number(c.connection_count())));
   }
