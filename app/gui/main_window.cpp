@@ -746,12 +746,13 @@ void MainWindow::wire() {
                                  : tr("every walk that reached the push failed its recovery even unpushed"));
               return;
             }
+            // Printed as `walklab perturb` prints them (the C library's rounding: QString::arg
+            // rounded the tie 5.25 N s up to 5.3 where the command line read 5.2).
+            const auto printed = [](const char* format, double v) { return QString::asprintf(format, v); };
             QString text = tr("median %1 N (%2 N s), quartiles %3 to %4 N, over the %5 of %6 terrains that reached "
                               "the push and recovered unpushed")
-                               .arg(r.force_quartiles[1], 0, 'f', 0)
-                               .arg(r.impulse_median, 0, 'f', 1)
-                               .arg(r.force_quartiles[0], 0, 'f', 0)
-                               .arg(r.force_quartiles[2], 0, 'f', 0)
+                               .arg(printed("%.0f", r.force_quartiles[1]), printed("%.1f", r.impulse_median),
+                                    printed("%.0f", r.force_quartiles[0]), printed("%.0f", r.force_quartiles[2]))
                                .arg(r.measured())
                                .arg(r.trials.size());
             if (r.censored > 0)
