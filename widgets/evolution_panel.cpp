@@ -477,9 +477,11 @@ void EvolutionPanel::on_pruning_started(int first_generation, int max_generation
   generations_done_ = first_generation;
   progress_->setRange(0, std::max(1, (total_generations_ - first_generation_) * population_size_));
   if (!folder.isEmpty()) out_dir_->setText(folder);
-  const QString text = folder.isEmpty() ? tr("pruning from generation %1 (at most %2)…")
-                                        : tr("pruning from generation %1 (at most %2) into %3…");
-  status_->setText(text.arg(first_generation + 1).arg(max_generations).arg(folder));
+  status_->setText(folder.isEmpty() ? tr("pruning from generation %1 (at most %2)…").arg(first_generation + 1).arg(max_generations)
+                                    : tr("pruning from generation %1 (at most %2) into %3…")
+                                          .arg(first_generation + 1)
+                                          .arg(max_generations)
+                                          .arg(folder));
 }
 
 void EvolutionPanel::on_tournament_started(int candidates, int candidate_trials, int final_trials) {

@@ -75,21 +75,28 @@ void SeedField::setValue(std::uint64_t seed) {
 
 void SeedField::take_typed() {
   const std::optional<std::uint64_t> typed = parse_seed(lineEdit()->text());
+  // While typing with keyboard tracking, the text stays as typed (the cursor where it is); on
+  // Enter or leaving the field it reads as the value, as a QSpinBox's does ("007" → "7").
+  const bool typing = keyboardTracking() && hasFocus() && lineEdit()->isModified();
+  if (!typed || !typing) {
+    const QString text = QString::number(typed ? *typed : value_);
+    if (lineEdit()->text() != text) lineEdit()->setText(text);
+  }
   if (typed && *typed != value_) {
-    // Keep the cursor where it is while typing: the text is already the value's.
     value_ = *typed;
     update();
     emit valueChanged(value_);
-  } else if (!typed) {
-    lineEdit()->setText(QString::number(value_));
   }
 }
 
 void SeedField::stepBy(int steps) {
-  take_typed();
+  // A seed typed and not entered is where the step starts, taken without a signal of its own:
+  // one valueChanged for the step, as QSpinBox gives (two asked the playback bar for two
+  // terrains).
+  const std::uint64_t from = parse_seed(lineEdit()->text()).value_or(value_);
   constexpr std::uint64_t kMost = std::numeric_limits<std::uint64_t>::max();
   const auto by = static_cast<std::uint64_t>(steps < 0 ? -static_cast<std::int64_t>(steps) : steps);
-  const std::uint64_t next = steps < 0 ? (value_ < by ? 0 : value_ - by) : (kMost - value_ < by ? kMost : value_ + by);
+  const std::uint64_t next = steps < 0 ? (from < by ? 0 : from - by) : (kMost - from < by ? kMost : from + by);
   setValue(next);
   selectAll();
 }

@@ -25,8 +25,10 @@ QDoubleSpinBox* trial_seconds_field(QWidget* parent, const QString& what);
 
 /// A seed: any 64-bit one, as the command line takes. (A QSpinBox holds an int: a run resumed
 /// from a seed above 2³¹ showed another in its Seed field.) Arrows, the wheel and typing as in a
-/// spin box; sized for ten digits, a longer seed scrolling in the field. With keyboard tracking
-/// off, a typed seed counts on Enter or when the field loses the keyboard.
+/// spin box (one valueChanged an arrow, from a seed typed and not entered; the text read back
+/// as the value on Enter or leaving the field); sized for ten digits, a longer seed scrolling in
+/// the field. With keyboard tracking off, a typed seed counts on Enter or when the field loses
+/// the keyboard.
 class SeedField : public QAbstractSpinBox {
   Q_OBJECT
 

@@ -173,7 +173,8 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
                              "and `--after`; end its pruning with --stop-pruning"
                            : "--generations: a pruning run's length comes from where its pruning stopped (generation " +
                                  std::to_string(state.pruning_stopped_at) + ") and `prune --after`; to go on, start a SIL "
-                                 "run from its walker (walklab evolve --topology SIL --from RUN/winner.json)");
+                                 "run from its walker (walklab evolve --topology SIL --from RUN/winner.json, after walklab "
+                                 "tournament --run RUN, or RUN/best.json)");
     if (o.generations && *o.generations < state.generation)
       throw InputError("--generations " + std::to_string(*o.generations) + ": the run is already at generation " +
                        std::to_string(state.generation) + "; a new target cannot be earlier");

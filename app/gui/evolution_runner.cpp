@@ -166,13 +166,18 @@ bool EvolutionRunner::resume(const QString& dir, int threads, QString* error, Re
 }
 
 std::filesystem::path EvolutionRunner::pruning_folder_for(const std::filesystem::path& run_dir) {
-  // A run folder named with a trailing separator has an empty file name.
-  const std::filesystem::path run = run_dir.has_filename() ? run_dir : run_dir.parent_path();
+  // The run's folder by its full name, so that "DIR/", "." and "DIR/." name a sibling of it,
+  // not a folder inside it (a trailing separator or dot leaves no file name to extend).
+  std::error_code ec;
+  std::filesystem::path run = std::filesystem::absolute(run_dir, ec).lexically_normal();
+  if (!run.has_filename()) run = run.parent_path();
   for (int n = 1;; ++n) {
     std::filesystem::path candidate = run;
     candidate += n == 1 ? std::string("-prune") : "-prune-" + std::to_string(n);
-    std::error_code ec;
-    if (!std::filesystem::exists(candidate, ec) || std::filesystem::is_empty(candidate, ec)) return candidate;
+    // Free: nothing there, or an empty folder (not an empty file, which RunFolder refuses).
+    if (!std::filesystem::exists(candidate, ec) ||
+        (std::filesystem::is_directory(candidate, ec) && std::filesystem::is_empty(candidate, ec)))
+      return candidate;
   }
 }
 
@@ -210,15 +215,23 @@ bool EvolutionRunner::start_pruning(int after_generations, int max_generations, 
   try {
     evolution::begin_pruning(state, start);
     if (!out.empty()) {
-      const bool existed = std::filesystem::exists(out);
+      const bool existed = std::filesystem::exists(out);  // then an empty folder (pruning_folder_for)
       try {
         evolution::RunFolderLock lock;
         evolution::RunFolder created = evolution::RunFolder::create(out, &lock);
         created.checkpoint(state);
         folder.emplace(WrittenFolder{std::move(created), std::move(lock)});
       } catch (...) {
+        // Left as it was, so that a half-made run does not hold the name (a folder of files is
+        // "not empty", and the next try would go to -prune-2): removed if made here, emptied
+        // if it was an empty folder.
         std::error_code ignored;
-        if (!existed && !folder) std::filesystem::remove_all(out, ignored);  // refused as "not empty" next
+        if (!existed) {
+          std::filesystem::remove_all(out, ignored);
+        } else {
+          for (const auto& entry : std::filesystem::directory_iterator(out, ignored))
+            std::filesystem::remove_all(entry.path(), ignored);
+        }
         throw;
       }
     }
@@ -338,6 +351,10 @@ QString EvolutionRunner::pruning_end_text(const evolution::RunState& state) {
   // paper's) is not the stop rule (§2.7.5), and is not called it.
   const evolution::PruningSpec& p = state.config.pruning;
   if (state.pruning_stopped_at < 0) return tr(", the stop rule did not fire");
+  // What ended it, from the run's files: `evolve --resume --stop-pruning` names itself in the
+  // command; the cap's last generation is its; else the rule (the checkpoint does not record it).
+  if (state.config.command.find("--stop-pruning") != std::string::npos)
+    return tr(", pruning was ended with generation %1 (--stop-pruning)").arg(state.pruning_stopped_at);
   const bool capped = p.max_generations > 0 && p.started_at >= 0 &&
                       state.pruning_stopped_at == p.started_at + p.max_generations - 1;
   return capped ? tr(", the cap of %1 generations ended pruning with generation %2")

@@ -78,12 +78,13 @@ class EvolutionRunner : public QObject {
   /// `walklab prune --from DIR --out DIR-prune` does and with that command in its files, so
   /// that it resumes and holds its tournament as that one's would; `folder` is set to it. A run
   /// without a folder prunes in memory (`folder` empty). False with a one-line `error` (and
-  /// nothing starts) without a finished FIL run of at least 50 generations, while a run is
-  /// going, or if the new folder cannot be made.
+  /// nothing starts) where evolution::pruning_refusal refuses (under 50 generations, a CMA-ES,
+  /// 3D or pruning run), while a run is going, or if the new folder cannot be made.
   bool start_pruning(int after_generations, int max_generations, int threads, QString* error,
                      QString* folder = nullptr);
   /// Where the pruning of the run in `run_dir` goes: `run_dir`-prune, or -prune-2, -prune-3, …
-  /// the first that does not exist or is empty.
+  /// beside it (the path made absolute and normal first), the first that does not exist or is
+  /// an empty folder.
   static std::filesystem::path pruning_folder_for(const std::filesystem::path& run_dir);
   /// Holds the tournament of the run in memory (evolution::run_tournament, §2.7.3): every kept
   /// elite walks `candidate_trials` new terrains, the winner `final_trials`. tournament_progress

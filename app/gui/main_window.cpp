@@ -312,6 +312,9 @@ MainWindow::MainWindow(const biped2d::Params& params, const control::Controller&
   };
   connect(model_, &widgets::ControllerModel::changed, comparison_label_, show_comparison);
   connect(model_, &widgets::ControllerModel::comparison_changed, comparison_label_, show_comparison);
+  connect(model_, &widgets::ControllerModel::comparison_changed, this, [this] {
+    if (model_->comparison_name().isEmpty()) compare_path_.clear();  // stopped, from any menu
+  });
   matrix_layout->addWidget(comparison_label_);
   matrix_layout->addWidget(matrix_);
   controller_layout->addWidget(titled(tr("Connections: weights W(n, i)"), matrix_column, this));
@@ -714,7 +717,11 @@ void MainWindow::wire() {
   connect(evolution_, &EvolutionRunner::tournament_won, evolution_panel_,
           &widgets::EvolutionPanel::on_tournament_won);
   connect(evolution_, &EvolutionRunner::tournament_won, evolution_panel_,
-          [this] { evolution_panel_->note_winner_saved(evolution_->winner_saved()); });
+          [this] {
+            evolution_panel_->note_winner_saved(evolution_->winner_saved());
+            // A winner adopted from the same file earlier is no longer what it holds.
+            if (const QString file = evolution_->winner_file(); !file.isEmpty()) file_written(file);
+          });
   connect(evolution_, &EvolutionRunner::run_finished, evolution_panel_,
           [this](bool completed, const QString& message) {
             evolution_panel_->on_finished(completed, message);
@@ -1235,12 +1242,10 @@ bool MainWindow::open_controller(const QString& path, bool undoable) {
   }
   controller_path_ = path;
   // The file compared with, opened: the walker would be compared with itself ("0 ... 0 ... 78
-  // in both"), so the comparison ends.
-  if (model_->comparison() && !compare_path_.isEmpty() &&
-      QFileInfo(compare_path_).canonicalFilePath() == QFileInfo(path).canonicalFilePath()) {
-    stop_comparing();
-    statusBar()->showMessage(tr("the comparison ended: %1 is the walker it compared with").arg(QFileInfo(path).fileName()), 5000);
-  }
+  // in both"), so the comparison ends, suspended (a 3D walker in between) or not.
+  const bool ends_comparison = !model_->comparison_name().isEmpty() && !compare_path_.isEmpty() &&
+                               QFileInfo(compare_path_).canonicalFilePath() == QFileInfo(path).canonicalFilePath();
+  if (ends_comparison) stop_comparing();
   if (undoable) {
     replace_walker(loaded, tr("open %1").arg(QFileInfo(path).fileName()));
   } else {
@@ -1258,8 +1263,8 @@ bool MainWindow::open_controller(const QString& path, bool undoable) {
   QString note = QString::fromStdString(loaded.provenance.note);
   if (const int made_by = note.indexOf(QStringLiteral(" (made by")); made_by > 0) note.truncate(made_by);
   if (note.size() > 160) note = note.left(157) + QStringLiteral("...");
-  statusBar()->showMessage(note.isEmpty() ? tr("opened %1").arg(path) : tr("opened %1: %2").arg(path, note),
-                           note.isEmpty() ? 4000 : 10000);
+  const QString opened = ends_comparison ? tr("opened %1 (the comparison with it ended)").arg(path) : tr("opened %1").arg(path);
+  statusBar()->showMessage(note.isEmpty() ? opened : tr("%1: %2").arg(opened, note), note.isEmpty() ? 4000 : 10000);
   update_title();
   return true;
 }
@@ -1268,10 +1273,10 @@ bool MainWindow::open_run_folder(const QString& dir) {
   if (!run_browser_) {
     run_browser_ = new RunBrowser(this);
     connect(run_browser_, &RunBrowser::controller_chosen, this,
-            [this](const control::Controller& c, const QString& label) {
+            [this](const control::Controller& c, const QString& label, const QString& path) {
               if (!may_drop_edits()) return;
               replace_walker(c, tr("load %1").arg(label));
-              note_origin(label);
+              note_origin(label, path, !path.isEmpty());  // a run's file: as in it, nothing to save
               statusBar()->showMessage(tr("loaded %1 from the run folder").arg(label), 5000);
             });
     connect(run_browser_, &RunBrowser::ghost_chosen, this, [this](const control::Controller& c, const QString& label) {
@@ -1416,6 +1421,18 @@ void MainWindow::ask_recording() {
   start_recording(spec);
 }
 
+void MainWindow::file_written(const QString& path) {
+  // The file by its canonical name (a link or another spelling of the path is the same file).
+  const auto same_file = [](const QString& p) {
+    const QFileInfo info(p);
+    return info.exists() ? info.canonicalFilePath() : info.absoluteFilePath();
+  };
+  const QString written = same_file(path);
+  for (Origin& o : origins_)
+    if (!o.path.isEmpty() && same_file(o.path) == written) o.as_in_file = false;
+  update_title();
+}
+
 void MainWindow::note_origin(const QString& source, const QString& path, bool as_in_file) {
   const int index = model_->undo_stack()->index();
   // One origin a point of the history: a save replaces what the same point came in as.
@@ -1457,13 +1474,7 @@ bool MainWindow::save_controller(const QString& path) {
   controller_path_ = path;
   // Earlier walkers of the history that came from this file are no longer what it holds.
   // The file by its canonical name (a link or another spelling of the path is the same file).
-  const auto same_file = [](const QString& p) {
-    const QFileInfo info(p);
-    return info.exists() ? info.canonicalFilePath() : info.absoluteFilePath();
-  };
-  const QString saved = same_file(path);
-  for (Origin& o : origins_)
-    if (!o.path.isEmpty() && same_file(o.path) == saved) o.as_in_file = false;
+  file_written(path);
   note_origin(QFileInfo(path).fileName(), path, true);
   model_->undo_stack()->setClean();
   add_recent(path);
@@ -1688,7 +1699,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
   // narrower would hide the matrix's last columns behind a scroll bar while the scene still had
   // width to give. Give the side what it lost back from the scene, up to the matrix's whole
   // width (a side dragged narrower stays so) and down to what the scene keeps when the window
-  // is laid out (600 px; 480 for the 3D walker's wider matrix, as set_2d_tools_enabled does).
+  // is laid out (600 px; 480 for the 3D walker's wider matrix, as side_width_for keeps).
   if (!split_ || e->oldSize().width() <= 0 || e->size().width() == e->oldSize().width()) return;
   if (!split_is_dragged()) return lay_out_split();
   // The user's split: the splitter's shares, but no column of the matrix lost while the scene
@@ -1920,14 +1931,25 @@ void MainWindow::set_2d_tools_enabled(bool enabled) {
   push_recovery_->forget();                  // and its push search, whose answer would land in the other's panel
   // The 3D walker's matrix has 25 inputs to the 2D walker's 15: each walker has its own split,
   // laid out for its matrix (side_width_for) until the user drags it, and a dragged one comes
-  // back as its walker left it (the window may have changed size since: the splitter shares it
-  // out as the sizes were). The walker now live is is_3d()'s, the one that went the other.
+  // back as its walker left it. The walker now live is is_3d()'s, the one that went the other.
   const int coming = is_3d() ? 1 : 0, going = 1 - coming;
   if (split_dragged_[going]) dragged_split_[going] = split_->sizes();
-  if (split_dragged_[coming] && !dragged_split_[coming].isEmpty())
-    split_->setSizes(dragged_split_[coming]);
-  else
+  if (split_dragged_[coming] && dragged_split_[coming].size() == 2) {
+    // A window resized since: the splitter's shares of the new width, then, as a resize does
+    // (resizeEvent), the side takes back from the scene what keeps the matrix whole, up to the
+    // width it was dragged to (a 3D side dragged to 747 px at 1580 came back at 1280 with 605,
+    // the matrix compact beside a 671 px scene).
+    const QList<int> was = dragged_split_[coming], now = split_->sizes();
+    const int was_total = was[0] + was[1], total = now.value(0) + now.value(1);
+    int side = was_total > 0 ? static_cast<int>(std::lround(double(was[1]) * total / was_total)) : was[1];
+    const int need = matrix_->readable_size().width() + kSidePanelMargins;
+    const int scene_keeps = is_3d() ? kSceneKeeps3D : kSceneKeeps2D;
+    const int give = std::min({was[1] - side, need - side, total - side - scene_keeps});
+    if (give > 0) side += give;
+    split_->setSizes({total - side, side});
+  } else {
     lay_out_split();
+  }
   // The other walker's matrix and gains, once their sizes are measured again.
   QTimer::singleShot(0, this, &MainWindow::keep_side_least);
   side_before_narrowing_ = 0;  // the other walker's layout is the one to keep

@@ -336,6 +336,9 @@ class MainWindow : public QMainWindow {
   QList<int> scene_split_before_fit_;
   bool scene_split_borrowed_ = false;  ///< set by fit_bottom_page(), cleared by a drag of the handle
   ErrorSource error_source_ = ErrorSource::kOther;  ///< of the error the message bar shows
+  /// `path` was written (saved over, a tournament's winner.json): the walkers of the history
+  /// that came from it are no longer what it holds.
+  void file_written(const QString& path);
   QString compare_path_;  ///< the file compared with, while a comparison holds (compare_with)
   QString video_dir_;  ///< the folder of the last video recorded (Record video… proposes it), kept between sessions
   /// The side tabs' frame, scroll bar and group box around the matrix [px].

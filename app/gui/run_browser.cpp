@@ -63,7 +63,7 @@ bool RunBrowser::open(const QString& dir, QString* error) {
     for (const char* name : {"winner.json", "best.json"}) {
       const std::filesystem::path p = std::filesystem::path(dir.toStdString()) / name;
       if (std::filesystem::exists(p))
-        entries.push_back({QString::fromLatin1(name), io::load_controller(p)});
+        entries.push_back({QString::fromLatin1(name), io::load_controller(p), QString::fromStdString(p.string())});
     }
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
@@ -71,7 +71,7 @@ bool RunBrowser::open(const QString& dir, QString* error) {
   }
   // The newest elites first: the last 50 generations' best (what the tournament compares).
   for (auto it = state.elites.rbegin(); it != state.elites.rend(); ++it)
-    entries.push_back({tr("elite of generation %1").arg(it->generation), it->controller});
+    entries.push_back({tr("elite of generation %1").arg(it->generation), it->controller, QString()});
 
   entries_ = std::move(entries);
   table_->setRowCount(static_cast<int>(entries_.size()));
@@ -128,7 +128,7 @@ bool RunBrowser::open(const QString& dir, QString* error) {
 
 void RunBrowser::choose(int row) {
   if (row < 0 || row >= static_cast<int>(entries_.size())) return;
-  emit controller_chosen(entries_[row].controller, entries_[row].label);
+  emit controller_chosen(entries_[row].controller, entries_[row].label, entries_[row].path);
 }
 
 void RunBrowser::choose_as_ghost(int row) {

@@ -37,7 +37,9 @@ class RunBrowser : public QDialog {
   QPushButton* resume_button() const { return resume_; }
 
  signals:
-  void controller_chosen(const walklab::control::Controller& controller, const QString& label);
+  /// `path` is the file the walker is in (winner.json, best.json), empty for an elite of the
+  /// checkpoint.
+  void controller_chosen(const walklab::control::Controller& controller, const QString& label, const QString& path);
   void resume_requested(const QString& dir);
   void ghost_chosen(const walklab::control::Controller& controller, const QString& label);
 
@@ -45,6 +47,7 @@ class RunBrowser : public QDialog {
   struct Entry {
     QString label;
     control::Controller controller;
+    QString path;  ///< its file, or empty (an elite of the checkpoint)
   };
   std::vector<Entry> entries_;
   QLabel* summary_;

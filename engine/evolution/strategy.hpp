@@ -208,11 +208,13 @@ struct PruningStart {
 };
 
 /// Why `state` cannot continue as a pruning run, as one line ("" if it can): a CMA-ES run, a 3D run, fewer
-/// than `reference_generations` generations, or a topology other than FIL (or SIL, a pruned run).
+/// than `reference_generations` generations, a topology other than FIL or SIL (a SIL run, `evolve
+/// --topology SIL`), or a pruning run already (pruned once, §2.7.5).
 std::string pruning_refusal(const RunState& state, int reference_generations = 50);
 
 /// Continues `state` as a pruning run (§2.7.5): the reference is the median elite fitness of the
-/// last `reference_generations` generations; the topology becomes SIL; pruning starts at the
+/// last `reference_generations` generations; the topology becomes SIL (and the population's
+/// names with it); pruning starts at the
 /// next generation and the target becomes generation + max_generations + after_generations (the
 /// stop rule or the cap then sets stop + 1 + after_generations). Throws
 /// InputError(pruning_refusal(...)) if it cannot.

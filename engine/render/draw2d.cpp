@@ -257,7 +257,7 @@ void draw_ghost(const Scene2D& ghost, const Scene2D& scene, const Camera2D& came
                                 : static_cast<int>(at.y);
   // Kept inside the frame (over a head near the top edge, the name sits at the edge) and, where
   // it would meet the overlays' text, under it.
-  const int text_top = overlays ? overlays_bottom_over(image, x, x + extent.width) : 0;
+  const int text_top = overlays ? overlays_bottom_over(image, x, x + extent.width, scene.controller_name, scene.status) : 0;
   const cv::Scalar ink = 0.6 * style.ghost.body;  // the ghost's grey, dark enough to read on the sky
   cv::putText(image, label, {x, std::max({y, extent.height + margin, text_top + extent.height})},
               cv::FONT_HERSHEY_SIMPLEX, scale, ink, 1, cv::LINE_AA);

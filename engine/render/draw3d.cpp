@@ -732,7 +732,7 @@ void draw_ghost_label(const Scene3D& ghost, const Scene3D& scene, const View& vi
   const int y = outside ? static_cast<int>(view.cy) : static_cast<int>(at.y);
   // In the frame, and where it would meet the overlays' text, under it (it was drawn over it).
   const int left = std::clamp(x, margin, std::max(margin, image.cols - extent.width - margin));
-  const int text_top = overlays ? overlays_bottom_over(image, left, left + extent.width) : 0;
+  const int text_top = overlays ? overlays_bottom_over(image, left, left + extent.width, scene.controller_name, scene.status) : 0;
   const int top = std::max(extent.height + margin, text_top + extent.height);
   cv::putText(image, label, {left, std::clamp(y, top, std::max(top, image.rows - margin))},
               cv::FONT_HERSHEY_SIMPLEX, scale, 0.6 * style.ghost.body, 1, cv::LINE_AA);

@@ -110,14 +110,20 @@ int overlays_bottom(const cv::Mat& image) {
   return std::max(left, right) + 2;  // the halo
 }
 
-int overlays_bottom_over(const cv::Mat& image, int left, int right) {
+int overlays_bottom_over(const cv::Mat& image, int left, int right, const std::string& controller_name,
+                         const std::string& status) {
   const OverlayLayout l = overlay_layout(image);
-  // The columns' usual extents, measured on lines of their widest usual kind (a name or a
-  // status longer still is cut short where it meets the left column).
+  // The left column's extent, measured on lines of its widest usual kind; the right column's,
+  // on its own lines as draw_overlays cuts them where they would meet the left one.
   int left_end = l.margin + l.bar_width;
-  for (const char* line : {"t = 00.00 s, 00.00 m", "speed 0.00 m/s (mean 0.00)", "budget left 0000/0000 N m s"})
+  for (const char* line : {"t = 00.00 s, 00.00 m", "speed 0.00 m/s (mean 0.00)", "budget left 0000/0000 N m s",
+                           "stance leg: right"})
     left_end = std::max(left_end, l.margin + text_width(line, l.text));
-  const int right_begin = image.cols - l.margin - text_width("walking, a push to come", l.text);
+  const int right_room = image.cols - 2 * l.margin - left_end;
+  int right_width = text_width("stance: right", l.text);
+  for (const std::string& line : {controller_name.empty() ? std::string("(unnamed controller)") : controller_name, status})
+    right_width = std::max(right_width, text_width(elided(line, right_room, l.text), l.text));
+  const int right_begin = image.cols - l.margin - right_width;
   return left <= left_end || right >= right_begin ? overlays_bottom(image) : 0;
 }
 

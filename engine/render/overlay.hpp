@@ -66,8 +66,10 @@ void draw_overlays(const OverlayText& text, const OverlayColours& colours, cv::M
 int overlays_bottom(const cv::Mat& image);
 
 /// [px] overlays_bottom where columns `left` to `right` meet the overlays' text columns (the
-/// left one to its widest usual line, the right one from its status's), else 0: a ghost's name
-/// over its head mid-frame stays there (it had been pushed down across its trunk).
-int overlays_bottom_over(const cv::Mat& image, int left, int right);
+/// left one to its widest usual line; the right one to the widest of `controller_name` and
+/// `status` as draw_overlays cuts them), else 0: a ghost's name over its head mid-frame stays
+/// there (it had been pushed down across its trunk).
+int overlays_bottom_over(const cv::Mat& image, int left, int right, const std::string& controller_name,
+                         const std::string& status);
 
 }  // namespace walklab::render

@@ -335,6 +335,18 @@ void EvolutionTest::the_seed_field_takes_any_64_bit_seed() {
   field.setValue(0);
   field.stepBy(-1);  // the bottom: no wrap to 2⁶⁴ − 1
   QCOMPARE(field.value(), std::uint64_t{0});
+  // A seed typed, then an arrow: one change, from the typed seed (the typed one was signalled
+  // too: two terrains for one arrow); a typed "007" entered reads "7", as a QSpinBox's does.
+  changes.clear();
+  field.selectAll();
+  QTest::keyClicks(&field, QStringLiteral("12"));
+  field.stepBy(1);
+  QCOMPARE(changes, std::vector<std::uint64_t>{13});
+  field.selectAll();
+  QTest::keyClicks(&field, QStringLiteral("007"));
+  QTest::keyClick(&field, Qt::Key_Return);
+  QCOMPARE(field.value(), std::uint64_t{7});
+  QCOMPARE(field.text(), QStringLiteral("7"));
 }
 
 // A resumed pruning run's chart: its pruning phase from the generation it began (the log marks
@@ -699,8 +711,15 @@ void EvolutionTest::prune_a_fil_run_from_gui_removes_links() {
   QTRY_VERIFY2(w->windowTitle().contains(QStringLiteral("winner")), qPrintable(w->windowTitle()));
   QVERIFY2(!w->windowTitle().contains(QStringLiteral("edited")), qPrintable(w->windowTitle()));
   // A second pruning of the same run takes the next free name.
+  const std::filesystem::path second((s.out_dir + QStringLiteral("-prune-2")).toStdString());
+  QCOMPARE(gui::EvolutionRunner::pruning_folder_for(s.out_dir.toStdString()), second);
+  // However the run's folder is spelt, beside it: "DIR/" and "DIR/." (it went inside the run,
+  // "DIR/.-prune"); an empty file of the name is not free (RunFolder refuses it).
+  QCOMPARE(gui::EvolutionRunner::pruning_folder_for((s.out_dir + QStringLiteral("/")).toStdString()), second);
+  QCOMPARE(gui::EvolutionRunner::pruning_folder_for((s.out_dir + QStringLiteral("/.")).toStdString()), second);
+  std::ofstream{second};
   QCOMPARE(gui::EvolutionRunner::pruning_folder_for(s.out_dir.toStdString()),
-           std::filesystem::path((s.out_dir + QStringLiteral("-prune-2")).toStdString()));
+           std::filesystem::path((s.out_dir + QStringLiteral("-prune-3")).toStdString()));
 }
 
 void EvolutionTest::tournament_from_gui_then_adopt_winner() {

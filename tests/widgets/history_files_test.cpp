@@ -409,6 +409,8 @@ void HistoryFilesTest::run_folder_browser_loads_controller() {
       io::load_controller((run + QStringLiteral("/best.json")).toStdString());
   browser->choose(0);
   QTRY_VERIFY(w->simulation().snapshot()->controller.networks[0].walk == best.networks[0].walk);
+  // Loaded from its file, it is the walker in it: nothing to save (the title said "(edited)").
+  QVERIFY2(!w->windowTitle().contains(QStringLiteral("edited")), qPrintable(w->windowTitle()));
   // Any of its walkers walks beside the live one as a ghost, named with its run.
   browser->choose_as_ghost(1);
   QTRY_VERIFY(w->simulation().snapshot()->ghost.has_value());

@@ -714,6 +714,16 @@ void MainWindowTest::comparison_marks_the_links_only_one_walker_keeps() {
   QVERIFY(w->open_controller(fil));
   QVERIFY(!w->controller_model().comparison());
   QVERIFY(w->comparison_text().isEmpty());
+  QVERIFY2(w->statusBar()->currentMessage().contains(QStringLiteral("(the comparison with it ended)")),
+           qPrintable(w->statusBar()->currentMessage()));
+  // Suspended by a 3D walker in between, it ends all the same.
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/sil.json"))));
+  QVERIFY(w->compare_with(fil));
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QVERIFY(!w->controller_model().comparison());
+  QVERIFY(!w->controller_model().comparison_name().isEmpty());
+  QVERIFY(w->open_controller(fil));
+  QVERIFY(w->controller_model().comparison_name().isEmpty());
 }
 
 // Simulation → Ghost: a file's walker walks beside the live one from a new trial and is drawn
@@ -1676,6 +1686,25 @@ void MainWindowTest::a_split_dragged_for_one_walker_is_not_the_others() {
   QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/default.json"))));
   QTRY_VERIFY2(std::abs(split->sizes().value(1) - dragged_2d) <= 2,
                qPrintable(QStringLiteral("2D side %1 px, dragged to %2").arg(split->sizes().value(1)).arg(dragged_2d)));
+  // A dragged split back after the window was made narrower meanwhile: the side takes from the
+  // scene what keeps the matrix whole, as a resize with its walker live does (the splitter's
+  // shares alone left the 3D matrix compact beside a scene with room to give).
+  w->resize(1580, 900);
+  QTRY_COMPARE(w->width(), 1580);
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QCoreApplication::processEvents();
+  const int need = w->matrix()->readable_size().width() + 64;  // kSidePanelMargins
+  const int wide_total = split->sizes().value(0) + split->sizes().value(1);
+  split->setSizes({wide_total - (need + 40), need + 40});
+  emit split->splitterMoved(wide_total - (need + 40), 1);
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/default.json"))));
+  w->resize(1280, 900);
+  QTRY_COMPARE(w->width(), 1280);
+  QCoreApplication::processEvents();
+  QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/3d-sil.json"))));
+  QTest::qWait(50);
+  QVERIFY2(!w->matrix()->compact() && split->sizes().value(1) <= need + 40,
+           qPrintable(QStringLiteral("3D side %1 px back at 1280, the matrix needs %2").arg(split->sizes().value(1)).arg(need)));
 }
 
 // The key under the matrix draws its marks in the colours the cells draw them in: its ◢

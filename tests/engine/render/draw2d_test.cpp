@@ -395,71 +395,95 @@ TEST(Draw, AGhostWalksBehindAndIsNamedAtTheEdgeOutOfView) {
   EXPECT_EQ(cv::countNonZero(diff(cv::Rect(0, 0, size.width - 350, size.height)) > 30), 0);
 }
 
-// A ghost's name keeps under the overlays' text: ahead out of the frame at the height of the
-// walker's head, or over a head high in the frame, it was drawn over the budget's line and the
-// status ("lpd as it was" across "budget left ..."). Between the text's columns it stays over
-// its head.
-TEST(Draw, AGhostsNameKeepsUnderTheOverlays) {
-  const Scene2D s = mid_stride_scene();
-  for (const double ahead : {0.6, 10.0}) {  // in the frame, and out of it
-    Scene2D ghost = mid_stride_scene();
-    for (Vec2* p : {&ghost.hip, &ghost.body_top, &ghost.body_com}) *p += Vec2(ahead, 0.0);
-    for (LegScene& leg : ghost.legs)
-      for (Vec2* p : {&leg.hip, &leg.knee, &leg.ankle, &leg.heel, &leg.toe}) *p += Vec2(ahead, 0.0);
-    Camera2D camera;  // the head 30 px under the top edge: the overlays' band
-    camera.pixels_per_metre = 300.0;
-    camera.center = {0.0, 0.4};
-    DrawOptions options;
-    options.contact_forces = options.metre_marks = false;
-    cv::Mat named(cv::Size(1280, 720), CV_8UC3), unnamed(named.size(), CV_8UC3);
-    ghost.controller_name = "lpd as it was";
-    draw(s, ghost, camera, options, named);
-    ghost.controller_name.clear();
-    draw(s, ghost, camera, options, unnamed);
-    cv::Mat diff;
-    cv::absdiff(named, unnamed, diff);
-    cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
-    const int band = overlays_bottom(named);
-    ASSERT_GT(band, 100);
-    ASSERT_LT(band, 250);
-    // Clear of the text columns down to the band's bottom, wherever it is drawn.
-    int in_columns = 0, left_end = 0;
-    for (int x = 0; x < named.cols; ++x)
-      if (overlays_bottom_over(named, x, x) > 0) {
-        in_columns += cv::countNonZero(diff(cv::Rect(x, 0, 1, band)) > 0);
-        if (x == left_end) ++left_end;
-      }
-    EXPECT_EQ(in_columns, 0) << "ghost " << ahead << " m ahead";
-    EXPECT_GT(left_end, 200);  // the left column's lines
-    EXPECT_LT(left_end, 500);
-    EXPECT_GT(cv::countNonZero(diff > 30), 30) << "ghost " << ahead << " m ahead: its name is drawn";
-  }
-  // In the frame between the columns, in a scene as short as the desktop's at 1280 × 720, it
-  // stays over the ghost's head, in the text's band (it had been pushed down across its trunk).
-  const cv::Size scene_size(1280, 400);
-  Scene2D ghost = mid_stride_scene();
-  for (Vec2* p : {&ghost.hip, &ghost.body_top, &ghost.body_com}) *p += Vec2(0.6, 0.0);
+namespace {
+// `s` moved `ahead` metres along x (a ghost beside it).
+Scene2D moved_ahead(const Scene2D& s, double ahead) {
+  Scene2D ghost = s;
+  for (Vec2* p : {&ghost.hip, &ghost.body_top, &ghost.body_com}) *p += Vec2(ahead, 0.0);
   for (LegScene& leg : ghost.legs)
-    for (Vec2* p : {&leg.hip, &leg.knee, &leg.ankle, &leg.heel, &leg.toe}) *p += Vec2(0.6, 0.0);
-  const Camera2D camera = follow_camera(s, scene_size, 4.0);
+    for (Vec2* p : {&leg.hip, &leg.knee, &leg.ankle, &leg.heel, &leg.toe}) *p += Vec2(ahead, 0.0);
+  return ghost;
+}
+// Where drawing `what` changed the image: the pixels of one thing drawn, grey > 30.
+cv::Mat drawn_difference(const cv::Mat& with, const cv::Mat& without) {
+  cv::Mat diff;
+  cv::absdiff(with, without, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  return diff > 30;
+}
+// The ghost's name drawn (named against unnamed), and the boxes of the overlays' two text
+// columns as drawn (with overlays against without), for a scene and its ghost in `size`.
+struct GhostName {
+  std::vector<cv::Point> name;
+  cv::Rect left_text, right_text;
+};
+GhostName ghost_name(const Scene2D& s, Scene2D ghost, const Camera2D& camera, cv::Size size) {
   DrawOptions options;
   options.contact_forces = options.metre_marks = false;
-  cv::Mat named(scene_size, CV_8UC3), unnamed(scene_size, CV_8UC3);
-  ghost.controller_name = "lpd as it was";
+  cv::Mat named(size, CV_8UC3), unnamed(size, CV_8UC3), alone(size, CV_8UC3), bare(size, CV_8UC3);
   draw(s, ghost, camera, options, named);
   ghost.controller_name.clear();
   draw(s, ghost, camera, options, unnamed);
-  cv::Mat diff;
-  cv::absdiff(named, unnamed, diff);
-  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
-  std::vector<cv::Point> drawn;
-  cv::findNonZero(diff > 30, drawn);
-  ASSERT_GT(drawn.size(), 30u);
+  draw(s, camera, options, alone);  // the overlays' text: the walker alone, with and without it
+  options.overlays = false;
+  draw(s, camera, options, bare);
+  GhostName g;
+  cv::findNonZero(drawn_difference(named, unnamed), g.name);
+  std::vector<cv::Point> text;
+  cv::findNonZero(drawn_difference(alone, bare), text);
+  std::vector<cv::Point> left, right;
+  for (const cv::Point& p : text) (p.x < size.width / 2 ? left : right).push_back(p);
+  if (!left.empty()) g.left_text = cv::boundingRect(left);
+  if (!right.empty()) g.right_text = cv::boundingRect(right);
+  return g;
+}
+}  // namespace
+
+// A ghost's name keeps clear of the overlays' text: ahead out of the frame at the height of
+// the walker's head, or over a head high in the frame, it was drawn over the budget's line and
+// the status ("lpd as it was" across "budget left ..."); mid-frame it was drawn under a long
+// walker name. Between the text's columns it stays over its head (pushed under the text, it
+// went across its trunk). The columns are measured on the drawn overlays.
+TEST(Draw, AGhostsNameKeepsClearOfTheOverlays) {
+  const Scene2D s = mid_stride_scene();
+  const auto clear_of_text = [](const GhostName& g) {
+    for (const cv::Point& p : g.name)
+      if (g.left_text.contains(p) || g.right_text.contains(p)) return false;
+    return true;
+  };
+  for (const double ahead : {0.6, 10.0}) {  // in the frame, and out of it
+    Scene2D ghost = moved_ahead(s, ahead);
+    ghost.controller_name = "lpd as it was";
+    Camera2D camera;  // the head 30 px under the top edge: the overlays' band
+    camera.pixels_per_metre = 300.0;
+    camera.center = {0.0, 0.4};
+    const GhostName g = ghost_name(s, ghost, camera, {1280, 720});
+    EXPECT_GT(g.name.size(), 30u) << "ghost " << ahead << " m ahead: its name is drawn";
+    EXPECT_GT(g.left_text.area(), 0);
+    EXPECT_GT(g.right_text.area(), 0);
+    EXPECT_TRUE(clear_of_text(g)) << "ghost " << ahead << " m ahead";
+  }
+  // In a scene as short as the desktop's at 1280 × 720: between the columns, over its head in
+  // the text's band; under a long walker name, below the name.
+  const cv::Size scene_size(1280, 400);
+  const Camera2D camera = follow_camera(s, scene_size, 4.0);
+  Scene2D ghost = moved_ahead(s, 0.6);
+  ghost.controller_name = "lpd as it was";
+  const GhostName between = ghost_name(s, ghost, camera, scene_size);
+  ASSERT_GT(between.name.size(), 30u);
+  EXPECT_TRUE(clear_of_text(between));
   const double head_top = world_to_pixel(camera, scene_size, ghost.body_top).y -
-                          2.0 * options.style.head_radius * camera.pixels_per_metre;
+                          2.0 * DrawOptions{}.style.head_radius * camera.pixels_per_metre;
   ASSERT_GT(head_top, 20.0);
-  ASSERT_LT(head_top, overlays_bottom(named));  // the head is in the text's band
-  for (const cv::Point& p : drawn) ASSERT_LT(p.y, head_top) << "the name reaches down to row " << p.y;
+  ASSERT_LT(head_top, std::max(between.left_text.br().y, between.right_text.br().y));  // the head is in the text's band
+  for (const cv::Point& p : between.name) ASSERT_LT(p.y, head_top) << "the name reaches down to row " << p.y;
+  Scene2D long_named = s;
+  long_named.controller_name = "fil-positive-work winner, gen. 1234 (3 weights changed)";
+  Scene2D beside = moved_ahead(s, 1.2);
+  beside.controller_name = "lpd as it was";
+  const GhostName under = ghost_name(long_named, beside, camera, scene_size);
+  ASSERT_GT(under.name.size(), 30u);
+  EXPECT_TRUE(clear_of_text(under)) << "the ghost's name across the walker's";
 }
 
 TEST(FollowCamera, KeepsTheHipCentred) {
