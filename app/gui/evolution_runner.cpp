@@ -351,12 +351,17 @@ QString EvolutionRunner::pruning_end_text(const evolution::RunState& state) {
   // paper's) is not the stop rule (§2.7.5), and is not called it.
   const evolution::PruningSpec& p = state.config.pruning;
   if (state.pruning_stopped_at < 0) return tr(", the stop rule did not fire");
-  // What ended it, from the run's files: `evolve --resume --stop-pruning` names itself in the
-  // command; the cap's last generation is its; else the rule (the checkpoint does not record it).
-  if (state.config.command.find("--stop-pruning") != std::string::npos)
+  // What ended it, as the run recorded it; for a checkpoint from before that, from its files
+  // (`--stop-pruning` names itself in the command; the cap's last generation is its).
+  evolution::PruningStop by = state.pruning_stopped_by;
+  if (by == evolution::PruningStop::kNone)
+    by = state.config.command.find("--stop-pruning") != std::string::npos ? evolution::PruningStop::kByHand
+         : p.max_generations > 0 && p.started_at >= 0 && state.pruning_stopped_at == p.started_at + p.max_generations - 1
+             ? evolution::PruningStop::kCap
+             : evolution::PruningStop::kRule;
+  if (by == evolution::PruningStop::kByHand)
     return tr(", pruning was ended with generation %1 (--stop-pruning)").arg(state.pruning_stopped_at);
-  const bool capped = p.max_generations > 0 && p.started_at >= 0 &&
-                      state.pruning_stopped_at == p.started_at + p.max_generations - 1;
+  const bool capped = by == evolution::PruningStop::kCap;
   return capped ? tr(", the cap of %1 generations ended pruning with generation %2")
                       .arg(p.max_generations)
                       .arg(state.pruning_stopped_at)

@@ -116,6 +116,7 @@ void stop_pruning(RunState& s) {
   if (!s.pruning_active) throw InputError("--stop-pruning: this run is not pruning");
   s.pruning_active = false;
   s.pruning_stopped_at = s.generation - 1;
+  s.pruning_stopped_by = PruningStop::kByHand;
   s.config.generations = s.generation + s.config.pruning.after_generations;
 }
 
@@ -136,6 +137,7 @@ void begin_pruning(RunState& s, const PruningStart& start) {
   if (!start.command.empty()) s.config.command = start.command;
   s.pruning_active = true;
   s.pruning_stopped_at = -1;
+  s.pruning_stopped_by = PruningStop::kNone;
 }
 
 trial::TrialBatch generation_batch(const RunState& s) {
@@ -232,6 +234,7 @@ GenerationStats run_generation(RunState& s, const biped2d::Params& params, trial
       stats.pruning_stopped = true;
       s.pruning_active = false;
       s.pruning_stopped_at = s.generation;
+      s.pruning_stopped_by = rule_fired ? PruningStop::kRule : PruningStop::kCap;  // the paper's rule first
       s.config.generations = s.generation + 1 + cfg.pruning.after_generations;
     }
   }

@@ -147,6 +147,9 @@ struct CmaesRun {
   CmaesState state;
 };
 
+/// What ended a pruning phase (RunState::pruning_stopped_by).
+enum class PruningStop { kNone, kRule, kCap, kByHand };
+
 /// The state of a run between generations: what a checkpoint holds.
 struct RunState {
   RunConfig config;
@@ -162,6 +165,9 @@ struct RunState {
   // Pruning phase bookkeeping.
   bool pruning_active = false;
   int pruning_stopped_at = -1;              ///< generation at which pruning stopped, or -1
+  /// What stopped it: the stop rule (§2.7.5), WalkLab's cap (PruningSpec), or `evolve --resume
+  /// --stop-pruning`; kNone while pruning, and for a checkpoint from before it was recorded.
+  PruningStop pruning_stopped_by = PruningStop::kNone;
   std::optional<CmaesRun> cmaes;            ///< with Optimizer::kCmaes
 };
 

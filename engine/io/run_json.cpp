@@ -205,6 +205,11 @@ Json to_json(const RunState& s) {
           {"elites", elites},
           {"population", population}};
   if (s.cmaes) j["cmaes"] = cmaes_json(*s.cmaes);
+  // Only once pruning has stopped (a checkpoint of any other run is as before it was recorded).
+  if (s.pruning_stopped_by != evolution::PruningStop::kNone)
+    j["pruning_stopped_by"] = s.pruning_stopped_by == evolution::PruningStop::kRule  ? "rule"
+                              : s.pruning_stopped_by == evolution::PruningStop::kCap ? "cap"
+                                                                                      : "hand";
   // Only where an adaptive schedule can hold it: otherwise the step is the generation.
   if (s.roughness_step != s.generation) j["roughness_step"] = s.roughness_step;
   return j;
@@ -221,6 +226,13 @@ RunState run_state_from_json(const Field& f) {
   s.roughness_step = f.has("roughness_step") ? static_cast<int>(f["roughness_step"].integer(0, s.generation)) : s.generation;
   s.pruning_active = f["pruning_active"].boolean();
   s.pruning_stopped_at = static_cast<int>(f["pruning_stopped_at"].integer(-1));
+  if (f.has("pruning_stopped_by")) {
+    const std::string by = f["pruning_stopped_by"].string();
+    if (by == "rule") s.pruning_stopped_by = evolution::PruningStop::kRule;
+    else if (by == "cap") s.pruning_stopped_by = evolution::PruningStop::kCap;
+    else if (by == "hand") s.pruning_stopped_by = evolution::PruningStop::kByHand;
+    else f["pruning_stopped_by"].fail("expected \"rule\", \"cap\" or \"hand\"");
+  }
   const Field history = f["elite_history"];
   for (std::size_t i = 0; i < history.array_size(); ++i) s.elite_history.push_back(history[i].number());
   const Field elites = f["elites"];

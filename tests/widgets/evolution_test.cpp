@@ -668,7 +668,8 @@ void EvolutionTest::prune_a_fil_run_from_gui_removes_links() {
   QVERIFY2(panel->status().contains(QStringLiteral("links")), qPrintable(panel->status()));
   // What ended pruning, by the generation's name as Adopt's "gen. N" (the count had been read
   // as one), the cap not called the stop rule.
-  const bool capped = pruned->pruning_stopped_at == fil->generation + s.prune_cap - 1;
+  const bool capped = pruned->pruning_stopped_by == evolution::PruningStop::kCap;
+  QVERIFY(capped || pruned->pruning_stopped_by == evolution::PruningStop::kRule);
   const QString ended = capped ? QStringLiteral("the cap of %1 generations ended pruning with generation %2").arg(s.prune_cap).arg(pruned->pruning_stopped_at)
                                : QStringLiteral("the stop rule ended pruning with generation %1").arg(pruned->pruning_stopped_at);
   QVERIFY2(panel->status().contains(ended), qPrintable(panel->status()));

@@ -437,6 +437,7 @@ TEST(Strategy, PruningStopsWhenRecentElitesFallBelowNinetyPercent) {
   run_generation(s, params(), 2);
   EXPECT_FALSE(s.pruning_active);
   EXPECT_EQ(s.pruning_stopped_at, 1);
+  EXPECT_TRUE(s.pruning_stopped_by == PruningStop::kRule);
   EXPECT_EQ(s.config.generations, 3);  // stop + 1 + after
 }
 
@@ -484,6 +485,11 @@ TEST(Strategy, PruningStopsAtItsCapAndTheGenerationsAfterFollow) {
   EXPECT_TRUE(second.pruning_stopped);
   EXPECT_FALSE(s.pruning_active);
   EXPECT_EQ(s.pruning_stopped_at, 4);
+  // What stopped it is recorded, and survives a checkpoint (the result line had guessed it
+  // from the generation: a rule and a cap firing together read as the cap).
+  EXPECT_TRUE(s.pruning_stopped_by == PruningStop::kCap);
+  EXPECT_TRUE(io::run_state_from_json(io::Field(io::to_json(s), "checkpoint.json")).pruning_stopped_by == PruningStop::kCap);
+  EXPECT_FALSE(io::to_json(loaded).contains("pruning_stopped_by"));  // while pruning, as before
   EXPECT_EQ(s.config.generations, 6);  // stop + 1 + after
   EXPECT_FALSE(run_generation(s, params(), 1).pruning);
 }
@@ -503,6 +509,8 @@ TEST(Strategy, StopPruningEndsThePhaseAfterTheLastGeneration) {
   stop_pruning(s);
   EXPECT_FALSE(s.pruning_active);
   EXPECT_EQ(s.pruning_stopped_at, 99);
+  EXPECT_TRUE(s.pruning_stopped_by == PruningStop::kByHand);
+  EXPECT_EQ(io::to_json(s)["pruning_stopped_by"], "hand");
   EXPECT_EQ(s.config.generations, 130);
   EXPECT_THROW(stop_pruning(s), InputError);
   // Pruned once: a second pruning of the pruning run is refused (its reference median would
