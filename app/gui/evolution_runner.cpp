@@ -44,6 +44,31 @@ void EvolutionRunner::begin_job() {
   running_.store(true);
 }
 
+EvolutionRunner::WrittenFolder EvolutionRunner::make_folder(const std::filesystem::path& dir,
+                                                             const evolution::RunState& state,
+                                                             const control::Controller* start) {
+  const bool existed = std::filesystem::exists(dir);  // then empty: the callers refuse any other
+  try {
+    evolution::RunFolderLock lock;
+    evolution::RunFolder created = evolution::RunFolder::create(dir, &lock);
+    if (start) io::save_controller(dir / kStartFile, *start);
+    created.checkpoint(state);
+    return WrittenFolder{std::move(created), std::move(lock)};
+  } catch (...) {
+    // Left as it was, so that a half-made run does not hold the name (a folder of files is
+    // "not empty": the next try was refused, or a pruning went on to -prune-2): removed if
+    // made here, emptied if it was an empty folder.
+    std::error_code ignored;
+    if (!existed) {
+      std::filesystem::remove_all(dir, ignored);
+    } else {
+      for (const auto& entry : std::filesystem::directory_iterator(dir, ignored))
+        std::filesystem::remove_all(entry.path(), ignored);
+    }
+    throw;
+  }
+}
+
 bool EvolutionRunner::start(const evolution::RunConfig& config,
                             std::optional<control::Controller> bootstrap, int threads,
                             const QString& out_dir, QString* error) {
@@ -77,18 +102,9 @@ bool EvolutionRunner::start(const evolution::RunConfig& config,
   }
   // The folder is made here, so that a path that cannot be written is said before the run.
   if (!out_dir.isEmpty()) {
-    const std::filesystem::path dir = out_dir.toStdString();
-    const bool existed = std::filesystem::exists(dir);
     try {
-      evolution::RunFolderLock lock;
-      evolution::RunFolder created = evolution::RunFolder::create(dir, &lock);
-      if (bootstrap) io::save_controller(dir / kStartFile, *bootstrap);
-      created.checkpoint(state);
-      folder.emplace(WrittenFolder{std::move(created), std::move(lock)});
+      folder.emplace(make_folder(out_dir.toStdString(), state, bootstrap ? &*bootstrap : nullptr));
     } catch (const std::exception& e) {
-      // A folder half made here would refuse the next try as "not empty".
-      std::error_code ignored;
-      if (!existed && !folder) std::filesystem::remove_all(dir, ignored);
       return fail(QString::fromUtf8(e.what()));
     }
   }
@@ -214,27 +230,7 @@ bool EvolutionRunner::start_pruning(int after_generations, int max_generations, 
   std::optional<WrittenFolder> folder;
   try {
     evolution::begin_pruning(state, start);
-    if (!out.empty()) {
-      const bool existed = std::filesystem::exists(out);  // then an empty folder (pruning_folder_for)
-      try {
-        evolution::RunFolderLock lock;
-        evolution::RunFolder created = evolution::RunFolder::create(out, &lock);
-        created.checkpoint(state);
-        folder.emplace(WrittenFolder{std::move(created), std::move(lock)});
-      } catch (...) {
-        // Left as it was, so that a half-made run does not hold the name (a folder of files is
-        // "not empty", and the next try would go to -prune-2): removed if made here, emptied
-        // if it was an empty folder.
-        std::error_code ignored;
-        if (!existed) {
-          std::filesystem::remove_all(out, ignored);
-        } else {
-          for (const auto& entry : std::filesystem::directory_iterator(out, ignored))
-            std::filesystem::remove_all(entry.path(), ignored);
-        }
-        throw;
-      }
-    }
+    if (!out.empty()) folder.emplace(make_folder(out, state, nullptr));  // an empty folder or none (pruning_folder_for)
   } catch (const std::exception& e) {
     return fail(QString::fromUtf8(e.what()));
   }

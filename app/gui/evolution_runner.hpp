@@ -139,6 +139,11 @@ class EvolutionRunner : public QObject {
     evolution::RunFolder folder;
     evolution::RunFolderLock lock;
   };
+  // Makes run folder `dir` (new, or an empty folder) holding `state` as its checkpoint and
+  // `start`, when given, as kStartFile; taken for writing. On failure the folder is left as it
+  // was, and the error thrown.
+  static WrittenFolder make_folder(const std::filesystem::path& dir, const evolution::RunState& state,
+                                   const control::Controller* start);
   // Runs `state`'s generations up to its target on the worker thread (on the 2D walker
   // `params2d`), recording each in `folder` when given, then keeps the state in state_.
   void work(evolution::RunState state, biped2d::Params params2d, int threads,
