@@ -432,6 +432,10 @@ void RoughnessPanel::rescale() {
     // still ends on a tick), or "0.25" and "0.75" read "0...." there.
     const long intervals = std::lround(x->max() / x->tickInterval());
     if (charts_tabbed_ && intervals >= 4 && intervals % 2 == 0) x->setTickInterval(2.0 * x->tickInterval());
+    // The sweep's first and last points sit on the axis's ends, where the plot cut their
+    // markers in half: a margin past them, the ticks still on the round values.
+    const double margin = 0.03 * (x->max() - x->min());
+    x->setRange(x->min() - margin, x->max() + margin);
   }
   falls_y_->setRange(-3.0, 103.0);  // a curve at 0 % or 100 % clear of the axis line
   set_nice_range(*cmt_y_, 1.05 * cmt_max);

@@ -10,6 +10,7 @@
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QValueAxis>
+#include <QtCharts/QXYSeries>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <algorithm>
@@ -126,17 +127,35 @@ void RoughnessSweepTest::sweep_from_gui_matches_the_engine_under_the_windows_rul
   QVERIFY(panel->cmt_points(1)[1].y() != panel->cmt_points(0)[1].y());
   maybe_save_shot(panel, QStringLiteral("terrain-sweep"));
 
-  // Both charts' axes end on a round tick past the data (0.6 in steps of 0.2, not Qt's
-  // 0, 0.15, 0.3, ...), and the cost axis holds the dearest point.
+  // Both charts' axes tick on round values to one past the data (0.6 in steps of 0.2, not
+  // Qt's 0, 0.15, 0.3, ...), with room past the first and last points for their whole markers
+  // (the plot had cut them in half), and the cost axis holds the dearest point.
   QCOMPARE(panel->findChildren<QChartView*>().size(), 2);
+  w->resize(1600, 1000);
   const QList<QChartView*> views{panel->falls_view(), panel->cmt_view()};
   for (QChartView* view : views) {
     const auto x_axes = view->chart()->axes(Qt::Horizontal), y_axes = view->chart()->axes(Qt::Vertical);
     auto* x = qobject_cast<QValueAxis*>(x_axes.value(0));
     QVERIFY(x);
-    QCOMPARE(x->max(), 0.6);
+    QVERIFY2(x->max() > 0.6 && x->max() < 0.8 && x->min() < 0.0 && x->min() > -0.2,
+             qPrintable(QStringLiteral("%1 to %2").arg(x->min()).arg(x->max())));
+    QCOMPARE(x->tickAnchor(), 0.0);
     QCOMPARE(x->tickInterval(), 0.2);
     QCOMPARE(x->tickType(), QValueAxis::TicksDynamic);
+    for (QAbstractSeries* series : view->chart()->series()) {
+      auto* line = qobject_cast<QXYSeries*>(series);
+      QVERIFY(line && line->pointsVisible());
+      const qreal radius = 1.5 * line->pen().widthF();  // the dots Qt 6.4's LineChartItem draws
+      QTRY_VERIFY(view->chart()->plotArea().width() > 150.0);  // laid out at the window's size
+      const QRectF plot = view->chart()->plotArea();
+      for (const QPointF& p : line->points()) {
+        const QPointF at = view->chart()->mapToPosition(p, line);
+        QVERIFY2(plot.adjusted(radius, radius, -radius, -radius).contains(at),
+                 qPrintable(QStringLiteral("the marker of (%1, %2) at (%3, %4) ± %5 px, the plot %6 to %7 by %8 to %9")
+                                .arg(p.x()).arg(p.y()).arg(at.x()).arg(at.y()).arg(radius)
+                                .arg(plot.left()).arg(plot.right()).arg(plot.top()).arg(plot.bottom())));
+      }
+    }
     auto* y = qobject_cast<QValueAxis*>(y_axes.value(0));
     QVERIFY(y);
     if (view == views[0]) {  // falls: 0 % and 100 % drawn clear of the plot's edges, ticks on round percentages
@@ -265,7 +284,7 @@ void RoughnessSweepTest::both_charts_show_at_1280x720() {
   // Half the ticks on a chart of some 200 px: 0, 0.5, 1 ("0.25" read "0....").
   auto* x = qobject_cast<QValueAxis*>(panel->falls_view()->chart()->axes(Qt::Horizontal).value(0));
   QVERIFY(x);
-  QCOMPARE(x->max(), 1.0);
+  QVERIFY(x->max() > 1.0 && x->max() < 1.5);
   QCOMPARE(x->tickInterval(), 0.5);
   const auto whole = [&](QChartView* chart) {
     const QRect in_viewport(chart->mapTo(area->viewport(), QPoint(0, 0)), chart->size());
