@@ -20,7 +20,9 @@ ImageView::ImageView(QWidget* parent) : QWidget(parent) {
   // Every pixel is drawn: Qt need not clear the background first.
   setAttribute(Qt::WA_OpaquePaintEvent);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
-  setMinimumSize(320, 200);
+  // 180 px still shows a walker whole (the camera fits its height), and lets the Evolution page
+  // of a 1280 x 720 screen borrow what its longest lines need.
+  setMinimumSize(320, 180);
 }
 
 void ImageView::scene_changed() {

@@ -1796,8 +1796,10 @@ void MainWindow::fit_bottom_page(bool may_shrink) {
                (bottom_tabs_->height() - area->height());
   if (hint.width() > area->viewport()->width())  // a horizontal scroll bar takes a line
     wanted += area->horizontalScrollBar()->sizeHint().height();
-  // The scene keeps 30 % of the column and at least 200 px: still a walker to watch.
-  const int bottom = std::min(wanted, total - std::max(200, total * 30 / 100));
+  // The scene keeps 30 % of the column and at least its own minimum (its pane's, with the
+  // history bar): still a walker to watch.
+  const int scene_least = scene_split_->widget(0)->minimumSizeHint().height();
+  const int bottom = std::min(wanted, total - std::max(scene_least, total * 30 / 100));
   if (bottom <= sizes[1]) return;
   if (!scene_split_borrowed_) scene_split_before_fit_ = sizes;  // the user's, given back on leaving
   scene_split_->setSizes({total - bottom, bottom});

@@ -1961,7 +1961,8 @@ void MainWindowTest::the_evolution_page_holds_still_as_its_lines_change() {
 // On a 1280 × 720 screen (a 1280 × 680 window under its title bar) a result of two lines
 // scrolled the Evolution page, its Prune and Tournament rows under the fold: the page is a line
 // shorter ("from the current controller" beside "Terrains each", the chart without a title),
-// and its chart's plot no smaller.
+// and its chart's plot no smaller; with the dropped links' line too, the scene gives down to
+// its 180 px.
 void MainWindowTest::a_two_line_result_fits_a_1280x720_screen() {
   auto w = make_window();
   w->resize(1280, 680);
@@ -1987,9 +1988,8 @@ void MainWindowTest::a_two_line_result_fits_a_1280x720_screen() {
   QTest::qWait(50);
   QTRY_VERIFY2(area->verticalScrollBar()->maximum() == 0,
                qPrintable(QStringLiteral("scrolls %1 px with the dropped links' line").arg(area->verticalScrollBar()->maximum())));
-  fil.topology = control::Topology::kSIL;  // the line goes (both at once need more than the scene can give)
-  w->evolution_panel()->set_settings(fil);
-  QVERIFY(w->evolution_panel()->dropped_links_text().isEmpty());
+  // With it, a result of two lines (both at once had scrolled the page 8 px: the scene kept
+  // 200 px).
   emit w->evolution().run_finished(false, QStringLiteral(" a long result").repeated(12));
   QTest::qWait(50);
   const QLabel* status = nullptr;
@@ -2000,7 +2000,8 @@ void MainWindowTest::a_two_line_result_fits_a_1280x720_screen() {
   QVERIFY2(status->height() < 3 * status->fontMetrics().lineSpacing(), "the result is more than two lines");
   QTRY_VERIFY2(area->verticalScrollBar()->maximum() == 0,
                qPrintable(QStringLiteral("scrolls %1 px").arg(area->verticalScrollBar()->maximum())));
-  QVERIFY(w->scene_split()->sizes().value(0) >= 200);
+  QVERIFY(!w->evolution_panel()->dropped_links_text().isEmpty());
+  QVERIFY2(w->scene_view()->height() >= 180, qPrintable(QString::number(w->scene_view()->height())));
   const QRectF plot = w->evolution_panel()->chart()->chart()->plotArea();
   QVERIFY2(plot.height() >= 60, qPrintable(QStringLiteral("the plot is %1 px tall").arg(plot.height())));
 }
