@@ -549,6 +549,7 @@ void MainWindow::build_status_bar() {
   status_controller_->setContentsMargins(16, 0, 0, 0);  // a gap after a message cut off against it
   status_recording_ = new QLabel(this);
   status_recording_->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold;"));
+  status_recording_->setContentsMargins(16, 0, 0, 0);  // first after a message, when it shows
   status_recording_->hide();
   statusBar()->addPermanentWidget(status_recording_);
   statusBar()->addPermanentWidget(status_controller_);
@@ -571,6 +572,8 @@ void MainWindow::show_status_fields() {
   status_controller_->setVisible(!status_message_);
   status_ghost_->setVisible(ghost_walks_ && !status_message_);
   status_time_->setVisible(width() >= kStatusTimeWidth && !status_message_);
+  // A message cut off against the speed (the fields before it hidden) keeps the name's gap.
+  status_speed_->setContentsMargins(status_message_ ? 16 : 0, 0, 0, 0);
 }
 
 void MainWindow::wire() {

@@ -1856,6 +1856,9 @@ void MainWindowTest::the_status_bar_leaves_room_and_says_a_restart_is_coming() {
   w.statusBar()->showMessage(long_message);
   QCOMPARE(w.statusBar()->toolTip(), long_message);
   QVERIFY(!name->isVisible());
+  // Cut off against the speed, it keeps the name's gap (it ran into "1×": "…aa1×").
+  QVERIFY(speed->contentsMargins().left() >= name->contentsMargins().left());
+  QVERIFY(name->contentsMargins().left() >= 8);
   w.resize(1580, 960);
   QTRY_COMPARE(w.width(), 1580);
   QVERIFY(!time->isVisible());  // and the time, at a width that has it
@@ -1870,7 +1873,7 @@ void MainWindowTest::the_status_bar_leaves_room_and_says_a_restart_is_coming() {
 // On a 1280 × 720 screen the Evolution panel was 180 px of a taller page, its Start button,
 // progress bar and status (where "cannot start: ..." is said) reached only by scrolling, its
 // chart cut off sideways. Chosen, it now takes the height it needs from the scene (which keeps
-// at least 200 px) and nothing scrolls; the user's split comes back with the next page.
+// at least 180 px) and nothing scrolls; the user's split comes back with the next page.
 void MainWindowTest::the_evolution_panel_shows_whole_at_1280x720() {
   auto w = make_window();
   w->resize(1280, 720);
