@@ -130,9 +130,12 @@ void begin_pruning(RunState& s, const PruningStart& start) {
   s.config.pruning.started_at = s.generation;
   s.config.pruning.max_generations = start.max_generations;
   s.config.topology = control::Topology::kSIL;
-  // Its walkers are named for the run's topology, as start_run names them (a pruning run's
-  // winner read "FIL winner" beside its SIL links).
-  for (Controller& c : s.population) c.name = control::to_string(s.config.topology);
+  // Its walkers are of the run's topology and named for it, as start_run names them (a pruning
+  // run's winner read "FIL winner" beside its SIL links).
+  for (Controller& c : s.population) {
+    c.topology = s.config.topology;
+    c.name = control::to_string(s.config.topology);
+  }
   s.config.generations = s.generation + start.max_generations + start.after_generations;
   if (!start.command.empty()) s.config.command = start.command;
   s.pruning_active = true;
@@ -274,7 +277,10 @@ std::vector<Controller> breed(const RunState& s, const std::vector<int>& rank, i
   // (25 %), mutation (25 %), or crossover then mutation (50 %) of random parents.
   std::vector<Controller> next;
   next.reserve(static_cast<std::size_t>(size));
-  if (cfg.elitism) next.push_back(best);
+  if (cfg.elitism) {
+    next.push_back(best);
+    next.back().topology = cfg.topology;  // an unpruned walker of an old pruning run's checkpoint
+  }
   for (int k = static_cast<int>(next.size()); k < size; ++k) {
     Rng rng(derive_seed(cfg.seed, generation, static_cast<std::uint64_t>(k), kBreedStream));
     auto parent = [&]() -> const Controller& {
@@ -297,6 +303,10 @@ std::vector<Controller> breed(const RunState& s, const std::vector<int>& rank, i
       Rng prune_rng(derive_seed(cfg.seed, generation, static_cast<std::uint64_t>(k), kPruneStream));
       prune_random_link(child, prune_rng);
     }
+    // A child is of its run's topology whichever parent it copies: crossover takes the first
+    // parent's label and masks from both, and a FIL-labelled child with a pruned parent's
+    // mask bit would not load again (a pruning run's best.json and checkpoint were refused).
+    child.topology = cfg.topology;
     next.push_back(std::move(child));
   }
   return next;

@@ -67,7 +67,7 @@ Json to_json(const Controller& c) {
   return j;
 }
 
-Controller controller_from_json(const Field& root) {
+Controller controller_from_json(const Field& root, bool pruned_fil_is_sil) {
   root.only_keys({"format", "version", "model", "name", "topology", "output", "t_init", "normalisation",
                   "networks", "provenance", "description"});
   if (root.has("format") && root["format"].string() != "walklab-controller")
@@ -151,6 +151,8 @@ Controller controller_from_json(const Field& root) {
   // LPD and FIL name fixed masks: a file that says so must have them. An RSIL's links come from
   // a survival analysis (§2.7.5; `evolve --mask`, Table 3's by default), so any mask with the
   // local links is an RSIL's: the runs of WalkLab's own mask save and resume such files.
+  if (pruned_fil_is_sil && c.topology == control::Topology::kFIL && !control::links_match_topology(c))
+    c.topology = control::Topology::kSIL;
   if (!control::links_match_topology(c)) {
     for (int n = 0; n < c.network_count; ++n)
       if (c.networks[n].mask != (model == "3d" ? control::biped3d_inputs::topology_mask(topology, n)

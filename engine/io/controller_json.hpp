@@ -16,7 +16,10 @@
 namespace walklab::io {
 
 Json to_json(const control::Controller& controller);
-control::Controller controller_from_json(const Field& root);
+/// `pruned_fil_is_sil`: a walker that says FIL but lacks FIL links is read as the SIL it is.
+/// Only for a pruning run's checkpoint: WalkLab before session 34 bred pruning runs' children
+/// under their first parent's FIL label (evolution/strategy.cpp), and such a run must resume.
+control::Controller controller_from_json(const Field& root, bool pruned_fil_is_sil = false);
 /// Loads and validates a controller file; InputError naming the file and field on any problem.
 control::Controller load_controller(const std::filesystem::path& path);
 /// Writes a controller atomically.

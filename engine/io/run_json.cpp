@@ -235,16 +235,18 @@ RunState run_state_from_json(const Field& f) {
   }
   const Field history = f["elite_history"];
   for (std::size_t i = 0; i < history.array_size(); ++i) s.elite_history.push_back(history[i].number());
+  // A pruning run's checkpoint from before session 34 may hold pruned walkers labelled FIL.
+  const bool pruning_run = s.config.pruning.enabled;
   const Field elites = f["elites"];
   for (std::size_t i = 0; i < elites.array_size(); ++i)
     s.elites.push_back({static_cast<int>(elites[i]["generation"].integer(0)), elites[i]["fitness"].number(),
-                        controller_from_json(elites[i]["controller"])});
+                        controller_from_json(elites[i]["controller"], pruning_run)});
   const Field population = f["population"];
   const std::size_t n = population.array_size();
   if (n != static_cast<std::size_t>(s.config.population))
     population.fail("has " + std::to_string(n) + " individuals, config.population says " +
                     std::to_string(s.config.population));
-  for (std::size_t i = 0; i < n; ++i) s.population.push_back(controller_from_json(population[i]));
+  for (std::size_t i = 0; i < n; ++i) s.population.push_back(controller_from_json(population[i], pruning_run));
   if (s.config.optimizer == evolution::Optimizer::kCmaes) {
     if (!f.has("cmaes")) f.fail("a CMA-ES run's checkpoint needs its \"cmaes\" state");
     s.cmaes = cmaes_run_from_json(f["cmaes"], s.config.cmaes_search);

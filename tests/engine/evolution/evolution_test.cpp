@@ -494,6 +494,64 @@ TEST(Strategy, PruningStopsAtItsCapAndTheGenerationsAfterFollow) {
   EXPECT_FALSE(run_generation(s, params(), 1).pruning);
 }
 
+// A pruning run's walkers are SIL, whichever parent a child copies: crossover had taken the
+// first parent's FIL label with mask bits of a pruned second parent, a walker that would not
+// load again, so the run's best.json was refused and its checkpoint would not resume (session
+// 34's walkthrough, at its third generation). A checkpoint written that way still resumes.
+TEST(Strategy, APruningRunsWalkersAreSilAndItsCheckpointLoads) {
+  RunConfig config = tiny_config(23);
+  config.population = 10;
+  config.trial.max_time = 0.3;
+  config.topology = control::Topology::kFIL;
+  Rng rng(1);
+  const Controller seed = bootstrap_individual(random_lpd_individual(rng), control::Topology::kFIL, 0.0, rng);
+  RunState s = start_run(config, &seed, 0.005);
+  for (int g = 0; g < 3; ++g) run_generation(s, params(), 1);
+  PruningStart start;
+  start.reference_generations = 3;
+  start.max_generations = 5;
+  begin_pruning(s, start);
+  s.config.pruning.interval = 1;
+  s.config.pruning.reference_median = -1e9;  // only the cap ends pruning
+  const auto every_walker_loads = [](const RunState& state) {
+    for (const Controller& c : state.population)
+      if (c.topology != control::Topology::kSIL || !control::links_match_topology(c)) return false;
+    for (const Elite& e : state.elites)
+      if (!control::links_match_topology(e.controller)) return false;
+    return true;
+  };
+  EXPECT_TRUE(every_walker_loads(s));
+  int pruned_walkers = 0;
+  for (int g = 0; g < 4; ++g) {
+    run_generation(s, params(), 1);
+    ASSERT_TRUE(every_walker_loads(s)) << "generation " << s.generation - 1;
+  }
+  for (const Controller& c : s.population) pruned_walkers += c.connection_count() < seed.connection_count();
+  EXPECT_GE(pruned_walkers, 2);  // children of pruned parents: the case that went wrong
+  const io::Json saved = io::to_json(s);
+  EXPECT_NO_THROW(io::run_state_from_json(io::Field(saved, "checkpoint.json")));
+
+  // A checkpoint of the old labels: every walker called FIL, pruned or not (every other one
+  // the unpruned start). It loads (the pruned ones as SIL), and its next generation's children
+  // are all SIL.
+  io::Json old = saved;
+  for (std::size_t i = 0; i < old["population"].size(); i += 2) old["population"][i] = io::to_json(seed);
+  for (io::Json& c : old["population"]) c["topology"] = "FIL";
+  for (io::Json& e : old["elites"]) e["controller"]["topology"] = "FIL";
+  RunState resumed = io::run_state_from_json(io::Field(old, "checkpoint.json"));
+  bool some_still_fil = false;
+  for (const Controller& c : resumed.population) some_still_fil |= c.topology == control::Topology::kFIL;
+  EXPECT_TRUE(some_still_fil);  // the unpruned ones keep their label: the children must not
+  resumed.config.pruning.interval = 1000;  // a generation that prunes nothing relabels nothing
+  resumed.config.parent_fraction = 1.0;    // and every walker a parent: unpruned and pruned mix
+  run_generation(resumed, params(), 1);
+  EXPECT_TRUE(every_walker_loads(resumed));
+  // Outside a pruning run a FIL file must still have its links.
+  io::Json fil = io::to_json(s.population.back());
+  fil["topology"] = "FIL";
+  EXPECT_THROW(io::controller_from_json(io::Field(fil, "fil.json")), InputError);
+}
+
 // `evolve --resume DIR --stop-pruning`: pruning ends after the last generation run, as if the
 // stop rule had fired there.
 TEST(Strategy, StopPruningEndsThePhaseAfterTheLastGeneration) {
