@@ -110,6 +110,32 @@ void SeedField::fixup(QString& input) const {
   if (!parse_seed(input)) input = QString::number(value_);
 }
 
+namespace {
+bool is_space(const QEvent* event) {
+  return (event->type() == QEvent::ShortcutOverride || event->type() == QEvent::KeyPress) &&
+         static_cast<const QKeyEvent*>(event)->key() == Qt::Key_Space &&
+         static_cast<const QKeyEvent*>(event)->modifiers() == Qt::NoModifier;
+}
+}  // namespace
+
+// A seed's arrows keep the focus with the seed selected, and Space then blanked the seed
+// instead of pausing the walker as the window's key does.
+bool SeedField::event(QEvent* event) {
+  if (event->type() == QEvent::ShortcutOverride && is_space(event)) {
+    event->ignore();  // not overridden: the window's Space shortcut takes it
+    return true;
+  }
+  return QAbstractSpinBox::event(event);
+}
+
+void SeedField::keyPressEvent(QKeyEvent* event) {
+  if (is_space(event)) {
+    event->ignore();  // no shortcut took it: nothing to type either
+    return;
+  }
+  QAbstractSpinBox::keyPressEvent(event);
+}
+
 QAbstractSpinBox::StepEnabled SeedField::stepEnabled() const {
   StepEnabled enabled = StepNone;
   if (value_ > 0) enabled |= StepDownEnabled;

@@ -51,6 +51,9 @@ class SeedField : public QAbstractSpinBox {
 
  protected:
   StepEnabled stepEnabled() const override;
+  /// A seed has no spaces: Space goes to the window (run or pause), not over the selected text.
+  bool event(QEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
 
  private:
   std::uint64_t value_ = 0;

@@ -551,6 +551,19 @@ void MainWindowTest::terrain_controls_make_the_terrain_they_show() {
   bar->show_state(false, 23, roughness, false);  // the old terrain's roughness, late
   QCOMPARE(bar->roughness_slider()->value(), tick + 1);
   QTRY_VERIFY(std::abs(w->simulation().snapshot()->roughness - bar->roughness()) < 1e-12);
+  // After the seed's arrows (the field keeps the focus, its seed selected) Space runs or pauses
+  // as everywhere in the window: it had typed over the seed, blanking it, and the walker walked on.
+  w->activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(w.get()));
+  bar->seed_box()->setFocus();
+  bar->seed_box()->stepBy(1);
+  QTRY_COMPARE(w->simulation().snapshot()->terrain_seed, std::uint64_t{24});
+  QVERIFY(bar->seed_box()->hasFocus());
+  const bool paused = w->simulation().snapshot()->paused;
+  QTest::keyClick(bar->seed_box(), Qt::Key_Space);
+  QTRY_COMPARE(w->simulation().snapshot()->paused, !paused);
+  QCOMPARE(bar->seed_box()->text(), QStringLiteral("24"));
+  QCOMPARE(bar->seed(), std::uint64_t{24});
 }
 
 // The matrix shows the walking weights, or, chosen above it, the initiation weights the walker
