@@ -559,9 +559,14 @@ void MainWindowTest::terrain_controls_make_the_terrain_they_show() {
   bar->seed_box()->stepBy(1);
   QTRY_COMPARE(w->simulation().snapshot()->terrain_seed, std::uint64_t{24});
   QVERIFY(bar->seed_box()->hasFocus());
-  const bool paused = w->simulation().snapshot()->paused;
+  // (The bar shown as running above, by the late snapshot, shows the trial as it is again.)
+  QTRY_VERIFY((w->refresh(), bar->run_button()->text() == QStringLiteral("Run")));
+  QVERIFY(w->simulation().snapshot()->paused);
   QTest::keyClick(bar->seed_box(), Qt::Key_Space);
-  QTRY_COMPARE(w->simulation().snapshot()->paused, !paused);
+  QTRY_VERIFY(!w->simulation().snapshot()->paused);
+  QTRY_VERIFY((w->refresh(), bar->run_button()->text() == QStringLiteral("Pause")));
+  QTest::keyClick(bar->seed_box(), Qt::Key_Space);
+  QTRY_VERIFY(w->simulation().snapshot()->paused);
   QCOMPARE(bar->seed_box()->text(), QStringLiteral("24"));
   QCOMPARE(bar->seed(), std::uint64_t{24});
 }
