@@ -562,18 +562,32 @@ void MainWindow::build_status_bar() {
   // opened file's note, where a video went), whatever its length.
   connect(statusBar(), &QStatusBar::messageChanged, this, [this](const QString& message) {
     statusBar()->setToolTip(message);
-    status_message_ = !message.isEmpty();
+    status_message_ = message;
     show_status_fields();
   });
 }
 
 void MainWindow::show_status_fields() {
   if (!status_controller_) return;  // before the bar is built
-  status_controller_->setVisible(!status_message_);
-  status_ghost_->setVisible(ghost_walks_ && !status_message_);
-  status_time_->setVisible(width() >= kStatusTimeWidth && !status_message_);
+  const bool time_fits = width() >= kStatusTimeWidth;
+  // A message too long to sit beside the walker's name, the ghost's and the time takes their
+  // room while it shows; a short one ("restarted after the fall", after every trial of a walker
+  // that falls often) leaves them, the name's provenance tooltip with them.
+  bool crowded = false;
+  if (!status_message_.isEmpty()) {
+    const int gap = statusBar()->layout() ? statusBar()->layout()->spacing() + 4 : 8;
+    int fields = status_controller_->sizeHint().width() + status_speed_->sizeHint().width() + 2 * gap;
+    if (ghost_walks_) fields += status_ghost_->sizeHint().width() + gap;
+    if (time_fits) fields += status_time_->sizeHint().width() + gap;
+    if (status_recording_->isVisible()) fields += status_recording_->sizeHint().width() + gap;
+    const int message = statusBar()->fontMetrics().horizontalAdvance(status_message_) + 24;  // its margin, the grip
+    crowded = message + fields > statusBar()->width();
+  }
+  status_controller_->setVisible(!crowded);
+  status_ghost_->setVisible(ghost_walks_ && !crowded);
+  status_time_->setVisible(time_fits && !crowded);
   // A message cut off against the speed (the fields before it hidden) keeps the name's gap.
-  status_speed_->setContentsMargins(status_message_ ? 16 : 0, 0, 0, 0);
+  status_speed_->setContentsMargins(crowded ? 16 : 0, 0, 0, 0);
 }
 
 void MainWindow::wire() {

@@ -353,7 +353,7 @@ class MainWindow : public QMainWindow {
   QLabel* status_controller_ = nullptr;
   QLabel* status_ghost_ = nullptr;  ///< ghost_text(), while a ghost walks
   bool ghost_walks_ = false;        ///< status_ghost_ has something to say
-  bool status_message_ = false;     ///< the status bar shows a message
+  QString status_message_;          ///< the message the status bar shows, if any
   /// The status bar's fields as the window's width, the ghost and a message allow: while a
   /// message shows, the walker's name, the ghost's and the time give it their room (the bar's
   /// messages were cut off where the fields began, at any width); the speed and a recording's

@@ -1883,9 +1883,21 @@ void MainWindowTest::the_status_bar_leaves_room_and_says_a_restart_is_coming() {
   w.statusBar()->clearMessage();
   QTRY_VERIFY(time->isVisible());
   QVERIFY(name->isVisible());
-  w.statusBar()->showMessage(QStringLiteral("saved x.json"), 50);  // a message that times out
+  w.statusBar()->showMessage(long_message, 50);  // a message that times out
   QVERIFY(!name->isVisible());
   QTRY_VERIFY(name->isVisible() && time->isVisible());
+  // A short message leaves them (a restart's, after every trial of a walker that falls often,
+  // had kept the name and its provenance out of sight), and the name still ends clear of it.
+  w.statusBar()->showMessage(QStringLiteral("restarted after the fall (the hip too low)"));
+  QVERIFY(name->isVisible() && time->isVisible());
+  QCoreApplication::processEvents();
+  const int message_end = w.statusBar()->fontMetrics().horizontalAdvance(w.statusBar()->currentMessage());
+  QVERIFY2(name->mapTo(w.statusBar(), QPoint(0, 0)).x() > message_end,
+           qPrintable(QStringLiteral("the name at %1 px, the message to %2").arg(name->mapTo(w.statusBar(), QPoint(0, 0)).x()).arg(message_end)));
+  w.resize(1280, 720);  // narrower, where that message and the fields no longer fit together
+  QTRY_COMPARE(w.width(), 1280);
+  w.statusBar()->showMessage(QStringLiteral("restarted after the fall (the hip too low); ") + QString(150, QLatin1Char('b')));
+  QVERIFY(!name->isVisible());
 }
 
 // On a 1280 × 720 screen the Evolution panel was 180 px of a taller page, its Start button,
