@@ -1616,9 +1616,14 @@ void MainWindow::update_title() {
     simulation_->post(cmd::SetLabel{label.toStdString()});
     if (simulation3d_) simulation3d_->post(cmd::SetLabel{label.toStdString()});
   }
-  const bool edited = has_unsaved_edits();
+  // Unsaved: edited by hand (or its file saved over since), or as it came in from no file: an
+  // adopted elite read "(edited)" with no edit made, and its matrix had no edited corner.
+  const bool unsaved = has_unsaved_edits();
+  const Origin* origin = current_origin();
+  const bool edited =
+      unsaved && !(origin && origin->path.isEmpty() && control::describe_edits(origin->controller, c).empty());
   // Qt appends the application's display name ("— WalkLab") itself.
-  setWindowTitle(tr("%1%2").arg(name, edited ? tr(" (edited)") : QString()));
+  setWindowTitle(tr("%1%2").arg(name, edited ? tr(" (edited)") : unsaved ? tr(" (not saved)") : QString()));
   if (status_controller_) {
     status_controller_->setText(
         tr("%1 · %2 · %3 links")

@@ -133,6 +133,13 @@ void EvolutionTest::two_generations_from_gui_then_adopt_best() {
   // It is named for where it came from, on the scene too (not just "LPD").
   QCOMPARE(w->controller_model().controller().name, std::string("LPD elite, gen. 1"));
   QTRY_COMPARE(w->simulation().snapshot()->scene.controller_name, std::string("LPD elite, gen. 1"));
+  // Not saved, but not edited either (the title read "(edited)" with no edit made); an edit
+  // makes it so.
+  QVERIFY2(w->windowTitle().contains(QStringLiteral("(not saved)")), qPrintable(w->windowTitle()));
+  w->controller_model().set_weight(0, 0, w->controller_model().controller().networks[0].walk[0] + 0.5);
+  QVERIFY2(w->windowTitle().contains(QStringLiteral("(edited)")), qPrintable(w->windowTitle()));
+  w->controller_model().undo_stack()->undo();
+  QVERIFY2(w->windowTitle().contains(QStringLiteral("(not saved)")), qPrintable(w->windowTitle()));
   // Adopting is one undo step.
   w->controller_model().undo_stack()->undo();
   QTRY_VERIFY(w->simulation().snapshot()->controller.networks[0].walk == tuned.networks[0].walk);
