@@ -339,6 +339,7 @@ void EvolutionPanel::on_resumed(const ResumedRun& run) {
   shown.out_dir = run.dir;
   set_settings(shown);
   resumed_rules_ = run.rules;
+  resumed_three_d_ = run.three_d;
   show_trial_rules();
   show_dropped_links();
   job_ = run.pruning ? Job::kPruning : Job::kRun;
@@ -391,7 +392,10 @@ QString units_kept_whole(QString text) {
 }  // namespace
 
 void EvolutionPanel::show_trial_rules() {
-  if (!resumed_rules_.isEmpty()) {
+  // The resumed run's rules while its walker is live (its pruning and tournament walk them);
+  // with the other walker live, what a run of that one would walk (a 3D walker's line read the
+  // 2D run's torque budget).
+  if (!resumed_rules_.isEmpty() && resumed_three_d_ == three_d_) {
     rules_->setText(units_kept_whole(tr("the resumed run's: %1").arg(resumed_rules_)));
     return;
   }

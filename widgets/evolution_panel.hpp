@@ -171,6 +171,7 @@ class EvolutionPanel : public QWidget {
   static QString topology_tip();
   trial::TrialRules trial_rules_;
   QString resumed_rules_;  ///< a resumed run's rules in words, shown until a new run starts (else empty)
+  bool resumed_three_d_ = false;  ///< the resumed run is of the 3D walker
   bool three_d_ = false;
   void show_trial_rules();
   QLineEdit* out_dir_;

@@ -401,6 +401,24 @@ void EvolutionTest::resumed_pruning_run_shows_its_phases() {
   QVERIFY2(panel.status().startsWith(QStringLiteral("after pruning, 12 of 15 generations")), qPrintable(panel.status()));
   QVERIFY2(panel.chart()->x_end() >= 15.0 && panel.chart()->x_end() < 20.0, qPrintable(QString::number(panel.chart()->x_end())));
   QCOMPARE(panel.settings().generations, 15);
+  // The line of rules says the resumed 2D run's while a 2D walker is live, and a 3D run's with
+  // the 3D walker live (it kept the 2D run's torque budget there).
+  QVERIFY2(panel.trial_rules_text().startsWith(QStringLiteral("the resumed run's")), qPrintable(panel.trial_rules_text()));
+  panel.set_three_d(true);
+  QCOMPARE(panel.trial_rules_text(), QStringLiteral("the paper's (3D)"));
+  panel.set_three_d(false);
+  QVERIFY2(panel.trial_rules_text().startsWith(QStringLiteral("the resumed run's")), qPrintable(panel.trial_rules_text()));
+  // A new run afterwards starts a chart of its own: none of the resumed run's phases or marks
+  // (a fresh 3D run showed its "resumed" and "pruning" labels, clamped into the plot), and its
+  // trial rules line says the window's rules, not the resumed run's.
+  panel.on_finished(true, QStringLiteral("done"));
+  widgets::EvolutionSettings fresh = panel.settings();
+  fresh.generations = 2;
+  panel.on_started(fresh);
+  QCOMPARE(panel.chart()->marker_count(), 0);
+  QCOMPARE(panel.chart()->phase_count(), 1);
+  QCOMPARE(panel.chart()->point_count(), 0);
+  QVERIFY(panel.chart()->marker_label_rects().isEmpty());
 }
 
 void EvolutionTest::fil_without_bootstrap_is_refused() {
