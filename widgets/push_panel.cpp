@@ -72,6 +72,7 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   where_->addItem(tr("upper body (centre of mass)"));
   where_->addItem(tr("hip"));
   when_ = new QComboBox(this);
+  when_->setObjectName(QStringLiteral("push_when"));
   when_->addItem(tr("now"));
   when_->addItem(tr("at the right foot's next touchdown"));
   when_->addItem(tr("at the left foot's next touchdown"));
@@ -101,8 +102,15 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
   column->addLayout(form);
   connect(when_, &QComboBox::currentIndexChanged, this, [this](int index) {
     const bool at_time = index == 3;
+    // One field, two quantities: each mode keeps its own (a trial time of 2 s had become the
+    // delay after a touchdown, and the push search refused it as "a delay of 2 s").
+    if (at_time != at_time_shown_) {
+      (at_time_shown_ ? at_time_ : gait_delay_) = delay_->value();
+      at_time_shown_ = at_time;
+      delay_->setMaximum(at_time ? 600.0 : 5.0);  // a trial time, or a gait phase's delay
+      delay_->setValue(at_time ? at_time_ : gait_delay_);
+    }
     delay_label_->setText(at_time ? tr("At time") : tr("Delay"));
-    delay_->setMaximum(at_time ? 600.0 : 5.0);  // a trial time, or a gait phase's delay
     delay_->setToolTip(at_time ? tr("The trial's time [s] at which the push starts, in every trial")
                                : tr("After now or after the touchdown: a gait phase"));
   });
@@ -183,7 +191,7 @@ PushPanel::PushPanel(QWidget* parent) : QWidget(parent) {
     if (searching_)
       emit largest_cancel_requested();
     else
-      emit largest_requested(spec(), largest_terrains_->value());
+      emit largest_requested(search_spec(), largest_terrains_->value());
   });
 
   auto* hint =
@@ -279,6 +287,14 @@ void PushPanel::relabel_list() {
   for (int i = 0; i < list_->count() && i < static_cast<int>(saved_.size()); ++i)
     list_->item(i)->setText(saved_[static_cast<std::size_t>(i)].describe(three_d_));
 }
+
+PushSpec PushPanel::search_spec() const {
+  PushSpec s = spec();
+  if (at_time_shown_) s.delay = gait_delay_;  // the search's push follows a touchdown
+  return s;
+}
+
+double PushPanel::gait_delay() const { return at_time_shown_ ? gait_delay_ : delay_->value(); }
 
 void PushPanel::set_spec(const PushSpec& s) {
   magnitude_->setValue(std::hypot(s.force_x, s.force_y));

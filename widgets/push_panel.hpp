@@ -42,6 +42,11 @@ class PushPanel : public QWidget {
 
   /// The push the fields describe.
   PushSpec spec() const;
+  /// The push the largest-push search starts from: spec(), its delay the one after a
+  /// touchdown (the field shows a trial time in "at a time of every trial").
+  PushSpec search_spec() const;
+  /// [s] the delay after now or a touchdown, whichever mode the field shows.
+  double gait_delay() const;
   void set_spec(const PushSpec& spec);
   QPushButton* push_button() const { return push_; }
   QPushButton* cancel_button() const { return cancel_; }
@@ -84,7 +89,10 @@ class PushPanel : public QWidget {
   QDoubleSpinBox* magnitude_;
   QDoubleSpinBox* direction_;
   QDoubleSpinBox* duration_;
-  QDoubleSpinBox* delay_;
+  QDoubleSpinBox* delay_;  ///< the delay, or in "at a time of every trial" the trial time
+  bool at_time_shown_ = false;  ///< delay_ shows the trial time
+  double gait_delay_ = 0.0;     ///< [s] the delay, kept while delay_ shows the trial time
+  double at_time_ = 2.0;        ///< [s] the trial time, kept while delay_ shows the delay
   QDoubleSpinBox* sideways_;
   QComboBox* where_;
   QComboBox* when_;

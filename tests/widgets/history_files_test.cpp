@@ -5,6 +5,7 @@
 #include <QListWidget>
 #include <QScrollBar>
 #include <QMouseEvent>
+#include <QComboBox>
 #include <QPushButton>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -680,6 +681,21 @@ void HistoryFilesTest::pushes_save_load_and_replay() {
   panel->set_spec(c);
   QVERIFY(panel->spec().every_trial && panel->spec().delay == 12.0 && panel->spec().trigger_leg == -1);
   QVERIFY2(c.describe().endsWith(QStringLiteral("at 12.00 s of every trial")), qPrintable(c.describe()));
+  // The field is the delay after a touchdown or the trial time, each mode keeping its own: the
+  // trial time had become the delay, and the push search (which pushes after a touchdown)
+  // refused "a delay of 12 s".
+  panel->set_spec(b);
+  QCOMPARE(panel->spec().delay, 0.05);
+  panel->set_spec(c);
+  QCOMPARE(panel->spec().delay, 12.0);
+  QCOMPARE(panel->search_spec().delay, 0.05);
+  QCOMPARE(panel->gait_delay(), 0.05);
+  auto* when = panel->findChild<QComboBox*>(QStringLiteral("push_when"));
+  QVERIFY(when && when->count() == 4 && when->currentIndex() == 3);
+  when->setCurrentIndex(0);  // "now": the delay it had
+  QCOMPARE(panel->spec().delay, 0.05);
+  when->setCurrentIndex(3);  // and the trial time back
+  QCOMPARE(panel->spec().delay, 12.0);
   // Cancel waits for a push given.
   QVERIFY(!panel->cancel_button()->isEnabled());
   panel->show_pushes_given(0, 1);

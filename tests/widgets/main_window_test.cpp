@@ -842,13 +842,27 @@ void MainWindowTest::find_the_largest_push_reports_the_search() {
   QTRY_VERIFY_WITH_TIMEOUT(panel->largest_label()->text().startsWith(QStringLiteral("stopped after")), 120000);
   QVERIFY(w->open_controller(QString::fromStdString(test_walker_path())));
   QVERIFY(panel->largest_label()->text().isEmpty());  // the 3D walker's answer went with it
-  // A trial time of every trial is no gait phase: refused with the reason.
-  spec.every_trial = true;
-  spec.delay = 12.0;
+  // A delay past the step after the touchdown is refused with the reason.
+  spec.every_trial = false;
+  spec.trigger_leg = 0;
+  spec.delay = 1.5;
   panel->set_spec(spec);
   QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
   QVERIFY2(panel->largest_label()->text().contains(QStringLiteral("a delay of at most 1 s")),
            qPrintable(panel->largest_label()->text()));
+  // With the field showing a trial time of every trial, the search takes the delay kept for
+  // after a touchdown, not the 12 s shown (it was refused as "a delay of 12 s").
+  spec.delay = 0.1;
+  panel->set_spec(spec);
+  spec.every_trial = true;
+  spec.trigger_leg = -1;
+  spec.delay = 12.0;
+  panel->set_spec(spec);
+  QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
+  QCOMPARE(panel->find_largest_button()->text(), QStringLiteral("Stop"));
+  QVERIFY2(!panel->largest_label()->text().contains(QStringLiteral("a delay of")), qPrintable(panel->largest_label()->text()));
+  QTest::mouseClick(panel->find_largest_button(), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(panel->largest_label()->text().startsWith(QStringLiteral("stopped after")), 120000);
 }
 
 // Narrower than its names and values need (a 1024 px screen's side panel), the matrix goes
