@@ -319,11 +319,13 @@ int run_evolve(const EvolveOptions& o, const std::string& command_line) {
       std::cerr << "walklab evolve: " << o.from << " lacks " << added << " link" << (added == 1 ? "" : "s")
                 << " of the " << control::to_string(config.topology) << " mask; the run starts with "
                 << (added == 1 ? "it" : "them") << " switched on at weight 0\n";
-  evolution::RunFolderLock writing;
-  const auto folder = evolution::RunFolder::create(o.out, &writing);
   evolution::RunState state = evolution::start_run(config, bootstrap ? &*bootstrap : nullptr,
                                                    o.bootstrap_sigma.value_or(config.mutation.sigma));
-  folder.checkpoint(state);
+  // Ctrl-C from here on waits for the folder to be whole (its first checkpoint can take
+  // seconds for a large population), then stops the run as in a generation.
+  catch_interrupts();
+  evolution::RunFolderLock writing;
+  const auto folder = evolution::RunFolder::begin(o.out, state, &writing);
   return drive(state, folder, params, o.threads, o.quiet, runner3d.get());
 }
 
@@ -341,9 +343,9 @@ int run_prune(const PruneOptions& o, const std::string& command_line) {
   if (const std::string why = evolution::pruning_refusal(state, start.reference_generations); !why.empty())
     throw InputError(o.from + ": " + why);
   evolution::begin_pruning(state, start);
+  catch_interrupts();  // as evolve's: the new folder is made whole first
   evolution::RunFolderLock writing;
-  const auto folder = evolution::RunFolder::create(o.out, &writing);
-  folder.checkpoint(state);
+  const auto folder = evolution::RunFolder::begin(o.out, state, &writing);
   if (!o.quiet)
     std::fprintf(stderr, "pruning from generation %d; reference median elite fitness %.2f m\n", state.generation,
                  state.config.pruning.reference_median);

@@ -47,26 +47,10 @@ void EvolutionRunner::begin_job() {
 EvolutionRunner::WrittenFolder EvolutionRunner::make_folder(const std::filesystem::path& dir,
                                                              const evolution::RunState& state,
                                                              const control::Controller* start) {
-  const bool existed = std::filesystem::exists(dir);  // then empty: the callers refuse any other
-  try {
-    evolution::RunFolderLock lock;
-    evolution::RunFolder created = evolution::RunFolder::create(dir, &lock);
-    if (start) io::save_controller(dir / kStartFile, *start);
-    created.checkpoint(state);
-    return WrittenFolder{std::move(created), std::move(lock)};
-  } catch (...) {
-    // Left as it was, so that a half-made run does not hold the name (a folder of files is
-    // "not empty": the next try was refused, or a pruning went on to -prune-2): removed if
-    // made here, emptied if it was an empty folder.
-    std::error_code ignored;
-    if (!existed) {
-      std::filesystem::remove_all(dir, ignored);
-    } else {
-      for (const auto& entry : std::filesystem::directory_iterator(dir, ignored))
-        std::filesystem::remove_all(entry.path(), ignored);
-    }
-    throw;
-  }
+  // The callers refuse a folder that is not empty, so that a failed start leaves it empty.
+  evolution::RunFolderLock lock;
+  evolution::RunFolder made = evolution::RunFolder::begin(dir, state, &lock, start);
+  return WrittenFolder{std::move(made), std::move(lock)};
 }
 
 bool EvolutionRunner::start(const evolution::RunConfig& config,

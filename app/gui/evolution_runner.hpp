@@ -33,7 +33,7 @@ class EvolutionRunner : public QObject {
 
  public:
   /// The controller a desktop run started from, in its run folder.
-  static constexpr const char* kStartFile = "start.json";
+  static constexpr const char* kStartFile = evolution::RunFolder::kStartFile;
 
   explicit EvolutionRunner(const biped2d::Params& params, QObject* parent = nullptr);
   /// Cancels a run in progress and waits for its worker.

@@ -24,7 +24,16 @@ const char* RunFolder::log_header() {
          "roughness";
 }
 
-RunFolder RunFolder::create(const std::filesystem::path& dir, RunFolderLock* writing) {
+// Whether log.csv holds a generation's row: a log of its header alone is what a start cut short
+// before its first checkpoint left (WalkLab before begin() wrote the log first), no run to keep.
+static bool log_has_rows(const std::filesystem::path& log) {
+  std::ifstream in(log);
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) lines += !line.empty();
+  return lines > 1;
+}
+
+RunFolderLock RunFolder::take_new(const std::filesystem::path& dir) {
   std::error_code ec;
   if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir))
     throw InputError(dir.string() + ": exists and is not a folder");
@@ -35,15 +44,61 @@ RunFolder RunFolder::create(const std::filesystem::path& dir, RunFolderLock* wri
   RunFolderLock lock = RunFolder(dir).lock_for_writing();
   // Any of a run's files, not just a checkpoint to resume: a shipped run keeps its checkpoint
   // compressed, a finished one may keep only its log and winner, and a new log would cut them.
+  // A log without rows beside no checkpoint is a start that never got its checkpoint: taken.
+  const bool checkpointed =
+      std::filesystem::exists(dir / "checkpoint.json") || std::filesystem::exists(dir / "checkpoint.json.gz");
   for (const char* file : {"checkpoint.json", "checkpoint.json.gz", "log.csv", "best.json", "winner.json"})
-    if (std::filesystem::exists(dir / file))
+    if (std::filesystem::exists(dir / file) &&
+        (std::string(file) != "log.csv" || checkpointed || log_has_rows(dir / file)))
       throw InputError(dir.string() + ": already holds a run (its " + file +
                        "); resume it with --resume, or choose another --out");
-  std::ofstream log(dir / "log.csv", std::ios::trunc);
-  if (!log) throw InputError((dir / "log.csv").string() + ": cannot write");
+  return lock;
+}
+
+void RunFolder::write_log_header() const {
+  std::ofstream log(log_path(), std::ios::trunc);
+  if (!log) throw InputError(log_path().string() + ": cannot write");
   log << log_header() << '\n';
+  log.flush();
+  if (!log) throw InputError(log_path().string() + ": write failed (disk full?)");
+}
+
+RunFolder RunFolder::create(const std::filesystem::path& dir, RunFolderLock* writing) {
+  RunFolderLock lock = take_new(dir);
+  RunFolder(dir).write_log_header();
   if (writing) *writing = std::move(lock);
   return RunFolder(dir);
+}
+
+RunFolder RunFolder::begin(const std::filesystem::path& dir, const RunState& state, RunFolderLock* writing,
+                           const control::Controller* start) {
+  const bool made_here = !std::filesystem::exists(dir);
+  const bool had_lock_file = std::filesystem::exists(dir / ".writer");
+  RunFolderLock lock = take_new(dir);
+  const RunFolder folder(dir);
+  try {
+    if (start) io::save_controller(dir / kStartFile, *start);
+    folder.checkpoint(state);
+    folder.write_log_header();
+  } catch (...) {
+    // Left as it was, so that a half-made run does not hold the name: the next start would be
+    // refused, and a resume finds no checkpoint. Only the files written here go from a folder
+    // that was there (the log a cut start left among them).
+    std::error_code ignored;
+    if (made_here) {
+      std::filesystem::remove_all(dir, ignored);
+    } else {
+      for (const char* file : {"checkpoint.json", "checkpoint.json.tmp", "log.csv"})
+        std::filesystem::remove(dir / file, ignored);
+      if (start)
+        for (const std::string file : {std::string(kStartFile), std::string(kStartFile) + ".tmp"})
+          std::filesystem::remove(dir / file, ignored);
+      if (!had_lock_file) std::filesystem::remove(dir / ".writer", ignored);
+    }
+    throw;
+  }
+  if (writing) *writing = std::move(lock);
+  return folder;
 }
 
 RunFolder RunFolder::open(const std::filesystem::path& dir) {
@@ -53,6 +108,11 @@ RunFolder RunFolder::open(const std::filesystem::path& dir) {
     if (std::filesystem::exists(dir / "checkpoint.json.gz"))
       throw InputError(dir.string() + ": its checkpoint is compressed; unpack it first (gunzip -k " +
                        (dir / "checkpoint.json.gz").string() + ")");
+    // What a start cut short before its first checkpoint leaves (before begin() wrote the log
+    // last): nothing to resume, and a new start takes the folder.
+    if (std::filesystem::exists(dir / "log.csv") && !log_has_rows(dir / "log.csv"))
+      throw InputError(dir.string() + ": has no checkpoint.json: its run stopped before its first one, so there is "
+                       "nothing to resume; start it again with --out " + dir.string());
     throw InputError(dir.string() + ": has no checkpoint.json (not a run folder?)");
   }
   return RunFolder(dir);

@@ -4,6 +4,7 @@
 // last 50 elites for the tournament. Every file that matters is written atomically.
 #include <filesystem>
 
+#include "control/controller.hpp"
 #include "evolution/strategy.hpp"
 
 namespace walklab::evolution {
@@ -34,6 +35,13 @@ class RunFolder {
   /// another run is writing it. With `writing`, the folder is taken for writing (RunFolderLock)
   /// before anything is written in it, and stays taken in *writing: what a run does.
   static RunFolder create(const std::filesystem::path& dir, RunFolderLock* writing = nullptr);
+  /// Makes `dir` a new run (create's checks) holding `state` as its checkpoint, and `start`, when
+  /// given, as kStartFile. The checkpoint is written before the log, so that a start killed
+  /// half-way leaves no log.csv to be taken for a run, only files a new start passes over. On
+  /// failure (a full disk) the folder is left as it was, removed if made here, and the error
+  /// thrown: a failed start holds no name. With `writing`, the folder stays taken in *writing.
+  static RunFolder begin(const std::filesystem::path& dir, const RunState& state, RunFolderLock* writing = nullptr,
+                         const control::Controller* start = nullptr);
   /// Opens an existing run folder; InputError if it has no valid checkpoint.
   static RunFolder open(const std::filesystem::path& dir);
 
@@ -61,9 +69,15 @@ class RunFolder {
   std::filesystem::path checkpoint_path() const { return dir_ / "checkpoint.json"; }
 
   static const char* log_header();
+  /// Where a desktop run keeps the walker it started from.
+  static constexpr const char* kStartFile = "start.json";
 
  private:
   explicit RunFolder(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  // Makes `dir` if needed and takes it for writing; InputError if it holds a run.
+  static RunFolderLock take_new(const std::filesystem::path& dir);
+  // Starts the log: its header alone.
+  void write_log_header() const;
   std::filesystem::path dir_;
 };
 

@@ -117,6 +117,34 @@ std::string file_bytes(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// Ctrl-C while a new run makes its folder (the first checkpoint of a large population takes a
+// second or more) waits for the folder to be whole and stops the run as in a generation: the
+// folder resumes. It had killed the process with a log and no checkpoint, a folder that neither
+// --resume nor a new start with its --out would take.
+TEST(CrashSafety, InterruptedStartLeavesAFolderThatResumes) {
+  fs::remove_all(kTmp);
+  fs::create_directories(kTmp);
+  const fs::path run = kTmp / "run";
+  const fs::path said = kTmp / "stderr.txt";
+  const pid_t pid = spawn({kWalklab, "evolve", "--population", "10000", "--generations", "1", "--seed", "3",
+                           "--threads", "1", "--quiet", "--out", run.string()},
+                          said);
+  ASSERT_GT(pid, 0);
+  // The folder is taken (its lock file made) before its checkpoint is written.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(run / ".writer") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_FALSE(fs::exists(run / "checkpoint.json")) << "the start was over before Ctrl-C; make the population larger";
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "Ctrl-C killed the start";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_TRUE(fs::exists(run / "checkpoint.json"));
+  EXPECT_NE(file_bytes(said).find("--resume " + run.string()), std::string::npos) << file_bytes(said);
+  fs::remove_all(kTmp);
+}
+
 // Ctrl-C during `record` finishes the video so far under its partial name (a playable MP4: its
 // index, the moov box, is written at the end) and leaves an earlier take of the name as it was.
 struct Interrupted {

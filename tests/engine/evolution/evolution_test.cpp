@@ -1,5 +1,6 @@
 // The evolution strategy (paper §2.7, SPEC §6): operators, determinism, resume, pruning.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 #include <fstream>
@@ -384,6 +385,65 @@ TEST(RunFolder, OneWriterAtATime) {
   EXPECT_THROW(RunFolder::create(second), InputError);
   std::ifstream log(made.log_path());
   EXPECT_EQ(std::count(std::istreambuf_iterator<char>(log), {}, '\n'), 2) << "the first run's log was touched";
+  std::filesystem::remove_all(root);
+}
+
+// A start whose first checkpoint cannot be written (a full disk) leaves no half-made run: a
+// folder it made is gone, one that was there keeps only what it held, and the name is free for
+// the next start. A folder that a start cut short before its checkpoint left with a log of its
+// header alone (as WalkLab did before the checkpoint came first) is taken by a new start, and a
+// resume says why there is nothing to resume.
+TEST(RunFolder, FailedStartLeavesTheFolderAsItWas) {
+  const auto root = std::filesystem::temp_directory_path() / ("walklab_begin_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  const RunState s = start_run(tiny_config(5));
+
+  // Made here: a start walker that would not load is not written, and the folder goes with it.
+  control::Controller broken = s.population.front();
+  broken.networks[0].walk[0] = std::nan("");
+  broken.networks[0].mask[0] = true;
+  EXPECT_THROW(RunFolder::begin(root / "new", s, nullptr, &broken), InputError);
+  EXPECT_FALSE(std::filesystem::exists(root / "new"));
+
+  // There before, with a file of its own: the checkpoint cannot be written (its temporary
+  // name is a folder), and the folder keeps its file and nothing else.
+  const auto given = root / "given";
+  std::filesystem::create_directories(given / "checkpoint.json.tmp");
+  { std::ofstream(given / "checkpoint.json.tmp" / "keep") << "x"; }
+  { std::ofstream(given / "notes.txt") << "mine"; }
+  EXPECT_THROW(RunFolder::begin(given, s), InputError);
+  std::vector<std::string> left;
+  for (const auto& entry : std::filesystem::directory_iterator(given)) left.push_back(entry.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"checkpoint.json.tmp", "notes.txt"}));
+  std::filesystem::remove_all(given / "checkpoint.json.tmp");
+  RunFolderLock writing;
+  const RunFolder made = RunFolder::begin(given, s, &writing);
+  EXPECT_TRUE(writing.held());
+  EXPECT_EQ(io::to_json(RunFolder::open(given).read()), io::to_json(s));
+  std::ifstream log(made.log_path());
+  std::string header;
+  std::getline(log, header);
+  EXPECT_EQ(header, RunFolder::log_header());
+
+  // Stuck the old way: a header-only log, no checkpoint.
+  const auto stuck = root / "stuck";
+  std::filesystem::create_directories(stuck);
+  { std::ofstream(stuck / "log.csv") << RunFolder::log_header() << '\n'; }
+  try {
+    (void)RunFolder::open(stuck);
+    ADD_FAILURE() << "a folder without a checkpoint was opened";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("stopped before its first one"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(RunFolder::begin(stuck, s));
+  EXPECT_TRUE(std::filesystem::exists(stuck / "checkpoint.json"));
+  // A log with rows is a run's, checkpoint or not.
+  const auto logged = root / "logged";
+  std::filesystem::create_directories(logged);
+  { std::ofstream(logged / "log.csv") << RunFolder::log_header() << "\n0,1,1,1,0,1,0,8,0.1,18,0,0\n"; }
+  EXPECT_THROW(RunFolder::begin(logged, s), InputError);
+  EXPECT_TRUE(std::filesystem::exists(logged / "log.csv"));
   std::filesystem::remove_all(root);
 }
 
