@@ -19,12 +19,15 @@ int run_evaluate(const EvaluateOptions& o) {
   const bool model3d = controller.model == "3d";
   if (o.transitions && model3d) throw InputError("--transitions: the 2D walker's only");
   if (o.ledger && model3d) throw InputError("--ledger: the 2D walker's only");
+  // The 3D walker's --roughness is its terrain's r, checked as every other 3D command does:
+  // before the trials, not after 100 % falls on a 2D-scale value.
+  const double roughness = model3d ? roughness_3d(o) : o.roughness;
   const biped2d::Params params = load_model_params(model3d ? "" : o.model_params);
   const std::unique_ptr<trial::BatchRunner> runner3d = model3d ? make_batch_runner_3d(o.model_params, o.threads) : nullptr;
   trial::EvaluationSpec spec;
   spec.trials = o.trials;
   spec.seed = o.seed;
-  spec.roughness = model3d && !o.roughness_given ? kDefaultRoughness3d : o.roughness;
+  spec.roughness = roughness;
   spec.threads = o.threads;
   spec.config = model3d ? trial_config_3d(o) : trial_config(o, controller);
   spec.config.measure_contact_work = o.ledger;  // the motion is the same either way

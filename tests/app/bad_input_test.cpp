@@ -248,6 +248,8 @@ TEST_F(BadInput, ThreeDimensionalWalker) {
   const std::string walker = (kAssets / "controllers/3d-sil.json").string();
   // --roughness is the 3D terrain's scale r there, not the 2D walker's factor of up to 10.
   expect_rejected("simulate -c " + walker + " --roughness 0.5", "r is at most 0.1");
+  // evaluate too, before its trials (it had walked them all, 100 % falls, on --roughness 5).
+  expect_rejected("evaluate -c " + walker + " --trials 2 --roughness 5", "r is at most 0.1");
   expect_rejected("evolve --model 3d --topology SIL --from " + walker + " --roughness 5 -p 4 -g 1 --out " +
                       (kTmp / "r3d").string(),
                   "r is at most 0.1");
