@@ -537,6 +537,10 @@ int run_plot(const PlotOptions& o) {
   if (o.out.empty()) throw InputError("plot: give --out FILE.png");
   // Before any work: a figure that cannot be written should fail now, not after the trials.
   check_output_file(o.out);
+  // And its type, as record checks its strip: density and roughness had said so only after
+  // their trials.
+  if (!render::can_write_image(o.out))
+    throw InputError("--out: " + o.out + ": not an image type WalkLab writes; give .png");
   if (o.kind == "fitness") return plot_fitness(o);
   if (o.kind == "phases") return plot_phases(o);
   if (o.kind == "optimizers") return plot_optimizers(o);

@@ -241,6 +241,39 @@ TEST(Plot, RoughnessSweepsWalkersOverTheSameTerrains) {
   std::filesystem::remove_all(dir);
 }
 
+// A figure name WalkLab cannot write as an image is refused before the trials, with its type
+// named as the problem (density and roughness had walked all their trials first).
+TEST(Plot, OutThatIsNoImageIsRefusedBeforeTheTrials) {
+  const auto dir = plot_temp_dir();
+  const auto refused = [](const PlotOptions& o) {
+    try {
+      run_plot(o);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  PlotOptions o;
+  o.kind = "roughness";
+  o.walkers = {WALKLAB_TEST_DATA "/lpd-walker.json"};
+  o.roughness_values = {0.0};
+  o.trials = 1;
+  o.trial.duration = 1.0;
+  o.progress = false;
+  for (const char* name : {"figure", "figure.bmpx"}) {
+    o.out = (dir / name).string();
+    EXPECT_EQ(refused(o), "--out: " + o.out + ": not an image type WalkLab writes; give .png");
+  }
+  o.kind = "density";
+  o.controller = WALKLAB_TEST_DATA "/lpd-walker.json";
+  o.strides = 1;
+  o.max_trials = 1;
+  o.out = (dir / "noext").string();
+  EXPECT_EQ(refused(o), "--out: " + o.out + ": not an image type WalkLab writes; give .png");
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  std::filesystem::remove_all(dir);
+}
+
 // plot ledger: each walker's bar is evaluate --ledger's numbers on the same terrains.
 TEST(Plot, LedgerIsTheEvaluationsWorkDestination) {
   const auto dir = plot_temp_dir();
