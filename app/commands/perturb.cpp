@@ -48,6 +48,29 @@ Direction parse_direction(const std::string& text, bool three_d) {
   return {text + "°", degrees * std::numbers::pi / 180.0};
 }
 
+// The largest --max-force: 100 kN, over 140 times the 2D walker's weight (70 kg) and 30 times
+// the default top; no walker recovers from a tenth of it, so a larger one is a slip (1e9).
+constexpr double kMaxPushForce = 1e5;
+
+// The search's forces as given, or InputError: the search would otherwise raise a rise or a
+// tolerance under a millionth of the top to that millionth (its guard against a search without
+// end, push_search::search), and answer with forces coarser than asked (0 N at 1e9).
+void check_push_forces(double max_force, double force_step, double tolerance) {
+  const auto text = [](double n) {
+    std::ostringstream out;
+    out << n;
+    return out.str();
+  };
+  if (max_force > kMaxPushForce)
+    throw InputError("--max-force: at most " + text(kMaxPushForce) + " N (over 140 times the 2D walker's weight), not " +
+                     text(max_force));
+  const double finest = 1e-6 * max_force;
+  if (force_step < finest)
+    throw InputError("--force-step: at least a millionth of --max-force (" + text(finest) + " N), not " + text(force_step));
+  if (tolerance < finest)
+    throw InputError("--tolerance: at least a millionth of --max-force (" + text(finest) + " N), not " + text(tolerance));
+}
+
 }  // namespace
 
 int run_perturb(const PerturbOptions& o) {
@@ -97,6 +120,7 @@ int run_perturb(const PerturbOptions& o) {
   if (o.force_step_given) spec3d.force_step = o.force_step;
   if (o.tolerance_given) spec3d.tolerance = o.tolerance;
   const double max_force = three_d ? spec3d.max_force : spec.max_force;
+  check_push_forces(max_force, three_d ? spec3d.force_step : spec.force_step, three_d ? spec3d.tolerance : spec.tolerance);
 
   const int total = static_cast<int>(controllers.size() * directions.size()) * o.trials;
   ProgressBar bar("perturb", total, o.progress);

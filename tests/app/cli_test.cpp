@@ -157,6 +157,13 @@ TEST(Cli, BadInputExitsTwoWithOneLineNamingTheProblem) {
       {"perturb -c " + kAssets + "/controllers/3d-sil.json --at hip", "pushed on its torso"},
       {"perturb -c " + kAssets + "/controllers/3d-sil.json --roughness 1", "r is at most 0.1"},
       {"perturb -c " + kAssets + "/controllers/lpd-bootstrap.json --max-force 0", "max-force"},
+      // Refused, not searched in coarser steps than asked while the JSON echoed the asked ones.
+      {"perturb -c " + kAssets + "/controllers/lpd-bootstrap.json -n 1 --direction forward --max-force 1e9",
+       "--max-force: at most 100000 N"},
+      {"perturb -c " + kAssets + "/controllers/lpd-bootstrap.json -n 1 --direction forward --max-force 1e5 --force-step 0.01",
+       "--force-step: at least a millionth of --max-force (0.1 N)"},
+      {"perturb -c " + kAssets + "/controllers/3d-sil.json -n 1 --direction forward --max-force 1e5 --tolerance 0.01",
+       "--tolerance: at least a millionth of --max-force (0.1 N)"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --flight-tolerance -1", "flight-tolerance"},
       {"evaluate --controller " + kAssets + "/controllers/lpd-bootstrap.json --flight-tolerance nan", "flight-tolerance"},
       {"calibrate --controller " + kAssets + "/controllers/lpd-bootstrap.json --out " + (kTmp / "c.json").string() +
