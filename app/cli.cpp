@@ -332,6 +332,8 @@ int run_command(int argc, char** argv) {
       ->check(in_range(1, 100000000))->capture_default_str();
   prn->add_option("--threads,-j", prune.threads, "threads (0 = all cores)")->check(in_range(0, 1024))->capture_default_str();
   prn->add_flag("--quiet,-q", prune.quiet, "no progress lines");
+  prn->footer("A pruning run stopped part-way (Ctrl-C, a crash) is resumed as any run: walklab evolve --resume DIR "
+              "(with --stop-pruning to end its pruning there).");
 
   TournamentOptions tournament;
   auto* trn = app.add_subcommand("tournament", "the paper's tournament of a run's last 50 elites (§2.7.3)");

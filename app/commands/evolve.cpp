@@ -9,6 +9,7 @@
 #include "app/commands/common.hpp"
 #include "app/commands/model3d.hpp"
 #include "analysis/survival.hpp"
+#include "core/command_text.hpp"
 #include "core/error.hpp"
 #include "evolution/run_folder.hpp"
 #include "evolution/tournament.hpp"
@@ -60,13 +61,15 @@ int drive(evolution::RunState& state, const evolution::RunFolder& folder, const 
         : cluster_runner() ? evolution::run_generation(state, params, *cluster_runner(), &observer, &interrupted(), &completed)
                          : evolution::run_generation(state, params, threads, &observer, &interrupted(), &completed);
     if (!completed) {
-      // Generation numbers count from 0, as the run's files do: state.generation is the next.
+      // The command that resumes it, to paste: a pruning run's too is evolve's (prune only
+      // starts one), its folder one shell word. Generation numbers count from 0, as the run's
+      // files do: state.generation is the next.
+      const std::string resume = "walklab evolve --resume " + shell_word(folder.dir().string());
       if (state.generation > 0)
-        std::fprintf(stderr, "stopped; generations 0 to %d are in the checkpoint: resume with --resume %s\n",
-                     state.generation - 1, folder.dir().c_str());
+        std::fprintf(stderr, "stopped; generations 0 to %d are in the checkpoint: resume with %s\n",
+                     state.generation - 1, resume.c_str());
       else
-        std::fprintf(stderr, "stopped in the first generation; resume with --resume %s to start it again\n",
-                     folder.dir().c_str());
+        std::fprintf(stderr, "stopped in the first generation; resume with %s to start it again\n", resume.c_str());
       return 130;
     }
     folder.record(stats, state);

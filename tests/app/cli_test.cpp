@@ -137,6 +137,13 @@ TEST(Cli, AControllerFileThatWillNotLoadIsRefusedBeforeTheWindow) {
   EXPECT_EQ(line_count(r.err), 1) << r.err;
 }
 
+// prune only starts a pruning run; its help says which command resumes one.
+TEST(Cli, PruneHelpSaysHowAPruningRunIsResumed) {
+  const CliRun r = run("prune --help");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("walklab evolve --resume DIR"), std::string::npos) << r.out;
+}
+
 TEST(Cli, BadInputExitsTwoWithOneLineNamingTheProblem) {
   std::filesystem::create_directories(kTmp);
   const auto bad = kTmp / "bad.json";

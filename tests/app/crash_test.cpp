@@ -117,6 +117,33 @@ std::string file_bytes(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// Ctrl-C of a pruning run gives the command that resumes it, to paste: evolve's (prune has no
+// --resume), its folder one shell word. It had said "resume with --resume P 3".
+TEST(CrashSafety, InterruptedPruningSaysTheCommandThatResumesIt) {
+  fs::remove_all(kTmp);
+  fs::create_directories(kTmp);
+  const fs::path fil = kTmp / "fil", pruning = kTmp / "P 3", said = kTmp / "stderr.txt";
+  // A FIL run of the 50 generations pruning needs, of short trials.
+  ASSERT_EQ(run_to_end({kWalklab, "evolve", "--topology", "FIL", "--from",
+                        std::string(WALKLAB_ASSET_DIR) + "/controllers/lpd.json", "--population", "4", "--generations",
+                        "50", "--duration", "0.5", "--seed", "1", "--quiet", "--out", fil.string()}),
+            0);
+  const pid_t pid = spawn({kWalklab, "prune", "--from", fil.string(), "--out", pruning.string(), "--threads", "1", "--quiet"},
+                          said);
+  ASSERT_GT(pid, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (log_rows(pruning / "log.csv") < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string text = file_bytes(said);
+  EXPECT_NE(text.find("resume with walklab evolve --resume '" + pruning.string() + "'\n"), std::string::npos) << text;
+  fs::remove_all(kTmp);
+}
+
 // Ctrl-C while a new run makes its folder (the first checkpoint of a large population takes a
 // second or more) waits for the folder to be whole and stops the run as in a generation: the
 // folder resumes. It had killed the process with a log and no checkpoint, a folder that neither
