@@ -91,7 +91,7 @@ RunFolder RunFolder::begin(const std::filesystem::path& dir, const RunState& sta
       for (const char* file : {"checkpoint.json", "checkpoint.json.tmp", "log.csv"})
         std::filesystem::remove(dir / file, ignored);
       if (start)
-        for (const std::string file : {std::string(kStartFile), std::string(kStartFile) + ".tmp"})
+        for (const std::string& file : {std::string(kStartFile), std::string(kStartFile) + ".tmp"})
           std::filesystem::remove(dir / file, ignored);
       if (!had_lock_file) std::filesystem::remove(dir / ".writer", ignored);
     }
