@@ -1814,7 +1814,10 @@ void MainWindow::fit_bottom_page(bool may_shrink) {
   const QWidget* page = area->widget();
   const QSize hint = page->sizeHint();
   const int width = std::max(hint.width(), area->viewport()->width());
-  int wanted = (page->hasHeightForWidth() ? std::max(hint.height(), page->heightForWidth(width)) : hint.height()) +
+  // Its least height too, which a page's hint can undercut (the Terrain sweep's charts side
+  // by side hinted 189 px and needed 268: the page scrolled at 1600x1000).
+  int wanted = std::max({hint.height(), page->minimumSizeHint().height(),
+                         page->hasHeightForWidth() ? page->heightForWidth(width) : 0}) +
                (bottom_tabs_->height() - area->height());
   if (hint.width() > area->viewport()->width())  // a horizontal scroll bar takes a line
     wanted += area->horizontalScrollBar()->sizeHint().height();

@@ -301,6 +301,14 @@ void RoughnessSweepTest::both_charts_show_at_1280x720() {
                                 .arg(area->viewport()->width()).arg(area->viewport()->height())));
   }
   panel->chart_tabs()->setCurrentIndex(1);  // kept through a spell side by side
+  // Side by side the page borrows the height it needs, as the others do (at 1580x960 it
+  // scrolled 5 px, the charts' axis titles under the fold).
+  w->resize(1580, 960);
+  QTRY_COMPARE(w->width(), 1580);
+  QTRY_VERIFY(!panel->charts_tabbed());
+  QTest::qWait(100);
+  QTRY_VERIFY2(area->verticalScrollBar()->maximum() == 0 && whole(panel->falls_view()) && whole(panel->cmt_view()),
+               qPrintable(QStringLiteral("scrolls %1 px").arg(area->verticalScrollBar()->maximum())));
   w->resize(1600, 1000);
   QTRY_VERIFY2(!panel->charts_tabbed(), qPrintable(QStringLiteral("panel %1 px, minimum %2").arg(panel->width()).arg(panel->minimumSizeHint().width())));
   QTRY_VERIFY(whole(panel->falls_view()) && whole(panel->cmt_view()));
