@@ -111,7 +111,8 @@ RoughnessPanel::RoughnessPanel(QWidget* parent) : QWidget(parent) {
   falls_x_ = falls.x;
   falls_y_ = falls.y;
   cmt_view_ = new QChartView(this);
-  const ChartAxes cmt = set_up_chart(*cmt_view_, tr("Cost of transport of the trials that walked"),
+  // A title a chart of 280 px holds whole ("Cost of transport of the trials that w…").
+  const ChartAxes cmt = set_up_chart(*cmt_view_, tr("Cmt of the trials that walked"),
                                      tr("roughness"), tr("Cmt"));
   cmt_x_ = cmt.x;
   cmt_y_ = cmt.y;
