@@ -293,7 +293,6 @@ void RoughnessSweepTest::both_charts_show_at_1280x720() {
   for (int tab = 0; tab < 2; ++tab) {
     panel->chart_tabs()->setCurrentIndex(tab);
     QChartView* chart = tab == 0 ? panel->falls_view() : panel->cmt_view();
-
     QTRY_VERIFY2(whole(chart) && !area->horizontalScrollBar()->isVisible() && !area->verticalScrollBar()->isVisible(),
                  qPrintable(QStringLiteral("chart %1: %2x%3 at %4,%5 of a %6x%7 viewport")
                                 .arg(tab).arg(chart->width()).arg(chart->height())
