@@ -269,7 +269,10 @@ int run_command(int argc, char** argv) {
   auto* evo = app.add_subcommand("evolve", "an evolution run (paper §2.7); --resume DIR continues one");
   evo->add_option("--model", evolve.model, "2d or 3d")->capture_default_str();
   evo->add_option("--topology", evolve.topology, "LPD, FIL, SIL or RSIL")->capture_default_str();
-  evo->add_option("--population,-p", evolve.population, "individuals")->check(in_range(2, 100000))->capture_default_str();
+  // At most 20000 (the paper's 150 a hundred times over and more): a checkpoint holds every
+  // individual, some 12.5 kB for a FIL one, and from about 86000 it passed the 1 GiB a
+  // checkpoint may be read at, so the run could neither resume nor be held to its tournament.
+  evo->add_option("--population,-p", evolve.population, "individuals")->check(in_range(2, 20000))->capture_default_str();
   evo->add_option("--generations,-g", evolve.generations, "generations in total (default 500; with --resume: a new target)")
       ->check(in_range(1, 10000000));
   evo->add_option("--seed", evolve.seed, "run seed")->check(kSeed)->capture_default_str();

@@ -285,6 +285,8 @@ TEST_F(BadInput, Flags) {
   expect_rejected("simulate " + c + " --roughness abc", "--roughness: 'abc' is not a number");
   expect_rejected("simulate " + c + " --max-lean 2", "--max-lean: 2 is not between 0.05 and 1.5707963267948966");
   expect_rejected("prune --from x --out y --after -5", "--after: -5 is not between 0 and");
+  // A population whose checkpoint would pass the size a checkpoint is read at (86000 FIL).
+  expect_rejected("evolve -p 30000 -g 1 --out " + (kTmp / "huge").string(), "--population: 30000 is not between 2 and 20000");
   expect_rejected("prune --from x --out y --max-generations 0", "--max-generations: 0 is not between 1 and");
   expect_rejected("tournament --run x -j -1", "--threads: -1 is not between 0 and 1024");
   expect_rejected("evaluate " + c + " --threads 5000", "threads");
