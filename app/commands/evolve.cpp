@@ -40,6 +40,17 @@ class ProgressObserver : public evolution::RunObserver {
     std::fprintf(stderr, "gen %5d/%d  best %7.2f  mean %7.2f  median %7.2f  falls %5.1f%%  links %3d%s%s%s  %6.0f eval/s  ETA %.0f min\n",
                  g.generation, s.config.generations, g.best, g.mean, g.median, g.fall_percent, g.connections,
                  g.pruning ? " pruned" : "", step, terrain, rate, remaining * per_generation / 60.0);
+    // Why the target just moved (it jumped from 914 to 580 without a word).
+    if (g.pruning_stopped) {
+      const evolution::PruningSpec& p = s.config.pruning;
+      if (s.pruning_stopped_by == evolution::PruningStop::kRule)
+        std::fprintf(stderr, "pruning stopped after generation %d: the median of the last %d elites fell under %.0f %% of "
+                     "the reference (%.2f m)", g.generation, p.recent_elites, 100.0 * p.stop_fraction, p.reference_median);
+      else
+        std::fprintf(stderr, "pruning stopped after generation %d: WalkLab's cap of %d pruning generations", g.generation,
+                     p.max_generations);
+      std::fprintf(stderr, "; %d generations without pruning follow\n", s.config.generations - s.generation);
+    }
     std::fflush(stderr);
   }
 

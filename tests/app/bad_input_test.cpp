@@ -229,8 +229,13 @@ TEST_F(BadInput, RunFoldersAndCheckpoints) {
   const fs::path fil = kTmp / "fil", pruned = kTmp / "pruned-run";
   ASSERT_EQ(run("evolve --topology FIL --from " + (kAssets / "controllers/lpd-bootstrap.json").string() +
                 " -p 4 -g 50 --budget 30 -j 1 -q --out " + fil.string()).exit_code, 0);
-  ASSERT_EQ(run("prune --from " + fil.string() + " --out " + pruned.string() + " --max-generations 1 --after 1 -j 1 -q")
-                .exit_code, 0);
+  const auto pruning = run("prune --from " + fil.string() + " --out " + pruned.string() + " --max-generations 1 --after 1 -j 1");
+  ASSERT_EQ(pruning.exit_code, 0) << pruning.err;
+  // Its progress says when and why pruning stopped (a long run's target had moved from 914 to
+  // 580 without a word).
+  EXPECT_NE(pruning.err.find("pruning stopped after generation 50: WalkLab's cap of 1 pruning generations; "
+                             "1 generations without pruning follow"),
+            std::string::npos) << pruning.err;
   expect_rejected("evolve --resume " + pruned.string() + " -g 500", "--generations: a pruning run's length");
   // Its pruning ended: the way on is a SIL run, not --stop-pruning (which says it is not pruning).
   expect_rejected("evolve --resume " + pruned.string() + " -g 500", "start a SIL run from its walker");
