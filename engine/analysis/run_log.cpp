@@ -57,6 +57,10 @@ RunLog read_run_log(const std::filesystem::path& folder_or_csv) {
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> cells = split_csv_line(line);
     const std::string where = path.string() + ": line " + std::to_string(line_number);
+    // The last row cut short, its line unfinished: what a crash or a full disk leaves while a
+    // row is appended. RunFolder's resume drops it; so does this reader, so that a crashed run
+    // can be plotted before it is resumed.
+    if (cells.size() < header.size() && in.eof()) break;
     if (cells.size() < header.size())
       throw InputError(where + ": " + std::to_string(cells.size()) + " values, the header has " +
                        std::to_string(header.size()));

@@ -123,6 +123,12 @@ TEST(RunLog, BadFilesNameTheProblem) {
     EXPECT_NE(std::string(e.what()).find("line 3: best"), std::string::npos) << e.what();
   }
   EXPECT_THROW(read_run_log(write_file("e.csv", kHeader)), InputError);  // no generations
+  // A last row that a crash cut short (no end of line) is dropped, as a resume drops it; the
+  // same row finished, or cut in the middle of the log, is refused.
+  const std::string whole = std::string(kHeader) + "0,1,1,1,1,1,1,1,1,1,0\n";
+  EXPECT_EQ(read_run_log(write_file("f.csv", whole + "1,2,1,1,1")).rows.size(), 1u);
+  EXPECT_THROW(read_run_log(write_file("g.csv", whole + "1,2,1,1,1\n")), InputError);
+  EXPECT_THROW(read_run_log(write_file("h.csv", whole + "1,2,1,1,1\n2,1,1,1,1,1,1,1,1,1,0\n")), InputError);
 }
 
 TEST(SummariseRuns, MeanAndSdAcrossRunsPerGeneration) {
