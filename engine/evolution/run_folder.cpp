@@ -72,7 +72,12 @@ RunFolder RunFolder::create(const std::filesystem::path& dir, RunFolderLock* wri
 
 RunFolder RunFolder::begin(const std::filesystem::path& dir, const RunState& state, RunFolderLock* writing,
                            const control::Controller* start) {
-  const bool made_here = !std::filesystem::exists(dir);
+  // Made here only if this mkdir made it: `!exists(dir)` is no proof, since "typo/../results"
+  // does not exist while "typo" is missing, yet names "results" once "typo" is made (a failed
+  // start then removed the user's "results").
+  std::error_code made_error;
+  if (dir.has_parent_path()) std::filesystem::create_directories(dir.parent_path(), made_error);
+  const bool made_here = std::filesystem::create_directory(dir, made_error);
   const bool had_lock_file = std::filesystem::exists(dir / ".writer");
   RunFolderLock lock = take_new(dir);
   const RunFolder folder(dir);
@@ -84,17 +89,19 @@ RunFolder RunFolder::begin(const std::filesystem::path& dir, const RunState& sta
     // Left as it was, so that a half-made run does not hold the name: the next start would be
     // refused, and a resume finds no checkpoint. Only the files written here go from a folder
     // that was there (the log a cut start left among them).
+    // Never remove_all: only these files, then the folder if this start made it and it is
+    // empty again.
     std::error_code ignored;
-    if (made_here) {
-      std::filesystem::remove_all(dir, ignored);
-    } else {
-      for (const char* file : {"checkpoint.json", "checkpoint.json.tmp", "log.csv"})
+    for (const char* file : {"checkpoint.json", "checkpoint.json.tmp", "log.csv"})
+      std::filesystem::remove(dir / file, ignored);
+    if (start)
+      for (const std::string& file : {std::string(kStartFile), std::string(kStartFile) + ".tmp"})
         std::filesystem::remove(dir / file, ignored);
-      if (start)
-        for (const std::string& file : {std::string(kStartFile), std::string(kStartFile) + ".tmp"})
-          std::filesystem::remove(dir / file, ignored);
-      if (!had_lock_file) std::filesystem::remove(dir / ".writer", ignored);
+    if (!had_lock_file || made_here) {
+      lock = RunFolderLock();  // released before its file goes
+      std::filesystem::remove(dir / ".writer", ignored);
     }
+    if (made_here) std::filesystem::remove(dir, ignored);  // only if empty
     throw;
   }
   if (writing) *writing = std::move(lock);

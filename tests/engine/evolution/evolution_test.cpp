@@ -416,6 +416,11 @@ TEST(RunFolder, FailedStartLeavesTheFolderAsItWas) {
   for (const auto& entry : std::filesystem::directory_iterator(given)) left.push_back(entry.path().filename().string());
   std::sort(left.begin(), left.end());
   EXPECT_EQ(left, (std::vector<std::string>{"checkpoint.json.tmp", "notes.txt"}));
+  // The same folder named through one that does not exist yet ("typo/../given" does not exist
+  // until "typo" is made): it was taken for a folder made here and removed whole, notes and all.
+  EXPECT_THROW(RunFolder::begin(root / "typo" / ".." / "given", s), InputError);
+  EXPECT_TRUE(std::filesystem::exists(given / "notes.txt"));
+  EXPECT_TRUE(std::filesystem::exists(given / "checkpoint.json.tmp" / "keep"));
   std::filesystem::remove_all(given / "checkpoint.json.tmp");
   RunFolderLock writing;
   const RunFolder made = RunFolder::begin(given, s, &writing);
