@@ -563,26 +563,31 @@ void MainWindow::build_status_bar() {
   connect(statusBar(), &QStatusBar::messageChanged, this, [this](const QString& message) {
     statusBar()->setToolTip(message);
     status_message_ = message;
-    show_status_fields();
+    show_status_fields(/*decide=*/true);
   });
 }
 
-void MainWindow::show_status_fields() {
+void MainWindow::show_status_fields(bool decide) {
   if (!status_controller_) return;  // before the bar is built
   const bool time_fits = width() >= kStatusTimeWidth;
   // A message too long to sit beside the walker's name, the ghost's and the time takes their
   // room while it shows; a short one ("restarted after the fall", after every trial of a walker
-  // that falls often) leaves them, the name's provenance tooltip with them.
-  bool crowded = false;
-  if (!status_message_.isEmpty()) {
+  // that falls often) leaves them, the name's provenance tooltip with them. Decided when the
+  // message comes and on a resize, not as the time's text grows under it (the fields went 131
+  // ms after a message that had fitted).
+  if (decide) {
+    status_crowded_ = false;
     const int gap = statusBar()->layout() ? statusBar()->layout()->spacing() + 4 : 8;
-    int fields = status_controller_->sizeHint().width() + status_speed_->sizeHint().width() + 2 * gap;
+    // The speed's own width, without the gap it takes while crowded.
+    int fields = status_controller_->sizeHint().width() +
+                 status_speed_->sizeHint().width() - status_speed_->contentsMargins().left() + 2 * gap;
     if (ghost_walks_) fields += status_ghost_->sizeHint().width() + gap;
     if (time_fits) fields += status_time_->sizeHint().width() + gap;
     if (status_recording_->isVisible()) fields += status_recording_->sizeHint().width() + gap;
     const int message = statusBar()->fontMetrics().horizontalAdvance(status_message_) + 24;  // its margin, the grip
-    crowded = message + fields > statusBar()->width();
+    status_crowded_ = !status_message_.isEmpty() && message + fields > statusBar()->width();
   }
+  const bool crowded = status_crowded_;
   status_controller_->setVisible(!crowded);
   status_ghost_->setVisible(ghost_walks_ && !crowded);
   status_time_->setVisible(time_fits && !crowded);
@@ -1714,7 +1719,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
   // Under 1400 px the time, distance and budget go from the status bar (the scene's overlay
   // shows them), so that its messages are not cut off where its fields begin: at 1280 px a
   // fall's message lost the end, where a video it ended went.
-  show_status_fields();
+  show_status_fields(/*decide=*/true);
   // A page that borrowed height borrows anew for the new size, once the splitter has it.
   if (scene_split_borrowed_) QTimer::singleShot(0, this, [this] { fit_bottom_page(); });
   // The splitter shares a change of width by its stretch factors, 3 : 2, so a window made

@@ -354,11 +354,13 @@ class MainWindow : public QMainWindow {
   QLabel* status_ghost_ = nullptr;  ///< ghost_text(), while a ghost walks
   bool ghost_walks_ = false;        ///< status_ghost_ has something to say
   QString status_message_;          ///< the message the status bar shows, if any
+  bool status_crowded_ = false;     ///< it takes the fields' room (show_status_fields)
   /// The status bar's fields as the window's width, the ghost and a message allow: while a
   /// message shows, the walker's name, the ghost's and the time give it their room (the bar's
   /// messages were cut off where the fields began, at any width); the speed and a recording's
   /// mark stay.
-  void show_status_fields();
+  /// `decide`: whether the message takes their room is decided anew (a new message, a resize).
+  void show_status_fields(bool decide = false);
   QMenu* ghost_menu_ = nullptr;     ///< Simulation → Ghost
   PushRecoveryRunner* push_recovery_ = nullptr;  ///< Find the largest push
   QString largest_asked_;  ///< what the running search asks, in words, for its result's second line
