@@ -1933,12 +1933,6 @@ void MainWindow::keep_side_least() {
   const int least = page + 2 * style->pixelMetric(QStyle::PM_DefaultFrameWidth, nullptr, side_tabs_) +
                     style->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, side_tabs_) + 2;
   constexpr int kSceneLeast = 400;
-  // The window no narrower than the scene column's least and this side's: at 853 px, the least
-  // the columns' own minimums gave, the compact 2D matrix lost its DS and bias columns and the
-  // 3D one three more (session 34's walkthrough). The 3D walker's wider matrix widens it.
-  const int scene_least = std::max(kSceneLeast, split_->widget(0)->minimumSizeHint().width());
-  if (const int window_least = scene_least + split_->handleWidth() + least; minimumWidth() != window_least)
-    setMinimumWidth(window_least);
   const QList<int> sizes = split_->sizes();
   if (sizes.size() != 2 || sizes[1] >= least) return;
   const int give = std::min(least - sizes[1], sizes[0] - kSceneLeast);

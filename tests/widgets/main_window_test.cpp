@@ -1578,7 +1578,7 @@ void MainWindowTest::window_fits_a_small_screen() {
   const auto side_fits = [&](const char* walker) { expect_side_panel_fits(*w, walker); };
   side_fits("3D");
   whole_bar(screen.width());
-  whole_bar(w->minimumSizeHint().expandedTo(w->minimumSize()).width());  // the narrowest it allows
+  whole_bar(w->minimumSizeHint().width());
   w->resize(screen);
   QVERIFY(w->open_controller(QString::fromStdString(asset("controllers/default.json"))));
   QTRY_VERIFY(w->width() <= screen.width());
@@ -1784,33 +1784,6 @@ void MainWindowTest::a_split_dragged_far_left_leaves_history_and_tabs_whole() {
     for (int i = 0; i < tabs->count(); ++i)
       QVERIFY2(tabs->rect().contains(tabs->tabRect(i)),
                qPrintable(at + QStringLiteral(": tab '%1' outside the bar").arg(tabs->tabText(i))));
-  }
-}
-
-// At its narrowest the window shows every column of the matrix, for the 2D walker and the 3D
-// one: at 853 px, the least the columns' minimums gave, the 2D matrix lost DS and bias and the
-// 3D one three columns more; the window is now no narrower than the compact matrix needs.
-void MainWindowTest::at_its_narrowest_the_window_shows_every_matrix_column() {
-  auto w = make_window();
-  w->show();
-  QVERIFY(QTest::qWaitForWindowExposed(w.get()));
-  for (const std::string walker : {std::string("controllers/default.json"), std::string("controllers/3d-sil.json")}) {
-    QVERIFY(w->open_controller(QString::fromStdString(asset(walker))));
-    w->resize(600, 700);  // narrower than it goes
-    QTest::qWait(100);
-    QTRY_VERIFY(w->width() == w->minimumWidth());
-    QCoreApplication::processEvents();
-    const widgets::ConnectionMatrix* matrix = w->matrix();
-    const control::Controller& c = w->controller_model().controller();
-    auto* area = qobject_cast<QScrollArea*>(w->side_tabs()->currentWidget());
-    QVERIFY(area);
-    const QRect last = matrix->cell_rect(c.network_count - 1, c.input_count - 1);
-    const QPoint right_end = matrix->mapTo(area->viewport(), last.topRight());
-    const QString at = QStringLiteral("%1 at %2 px: the last column ends at %3 of a %4 px viewport")
-                           .arg(QString::fromStdString(walker)).arg(w->width()).arg(right_end.x()).arg(area->viewport()->width());
-    QVERIFY2(right_end.x() < area->viewport()->width(), qPrintable(at));
-    QVERIFY2(area->horizontalScrollBar()->maximum() == 0, qPrintable(at));
-    qInfo() << at;
   }
 }
 

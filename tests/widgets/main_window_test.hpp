@@ -43,7 +43,6 @@ class MainWindowTest : public QObject {
   void a_split_dragged_for_one_walker_is_not_the_others();
   void the_matrix_key_draws_its_marks_in_the_cells_colours();
   void a_split_dragged_far_left_leaves_history_and_tabs_whole();
-  void at_its_narrowest_the_window_shows_every_matrix_column();
   void a_walker_opened_mid_trial_walks_a_trial_of_its_own();
   void the_evolution_page_holds_still_as_its_lines_change();
   void a_two_line_result_fits_a_1280x720_screen();
