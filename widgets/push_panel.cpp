@@ -294,8 +294,6 @@ PushSpec PushPanel::search_spec() const {
   return s;
 }
 
-double PushPanel::gait_delay() const { return at_time_shown_ ? gait_delay_ : delay_->value(); }
-
 void PushPanel::set_spec(const PushSpec& s) {
   magnitude_->setValue(std::hypot(s.force_x, s.force_y));
   direction_->setValue((std::hypot(s.force_x, s.force_y) > 0.0 ? std::atan2(s.force_y, s.force_x) : s.direction) * 180.0 /

@@ -45,8 +45,6 @@ class PushPanel : public QWidget {
   /// The push the largest-push search starts from: spec(), its delay the one after a
   /// touchdown (the field shows a trial time in "at a time of every trial").
   PushSpec search_spec() const;
-  /// [s] the delay after now or a touchdown, whichever mode the field shows.
-  double gait_delay() const;
   void set_spec(const PushSpec& spec);
   QPushButton* push_button() const { return push_; }
   QPushButton* cancel_button() const { return cancel_; }

@@ -792,7 +792,7 @@ void MainWindow::wire() {
 
 void MainWindow::find_largest_push(const widgets::PushSpec& p, int terrains) {
   const control::Controller controller = model_->controller();
-  if (p.delay > 1.0) {  // a trial time of every trial: not a gait phase
+  if (p.delay > 1.0) {  // past the step after the touchdown: not the gait phase the search pushes in
     push_panel_->on_largest_finished(
         tr("the search pushes within the step after the 6th touchdown: a delay of at most 1 s, not %1 s")
             .arg(p.delay, 0, 'f', 2));

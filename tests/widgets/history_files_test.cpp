@@ -689,7 +689,6 @@ void HistoryFilesTest::pushes_save_load_and_replay() {
   panel->set_spec(c);
   QCOMPARE(panel->spec().delay, 12.0);
   QCOMPARE(panel->search_spec().delay, 0.05);
-  QCOMPARE(panel->gait_delay(), 0.05);
   auto* when = panel->findChild<QComboBox*>(QStringLiteral("push_when"));
   QVERIFY(when && when->count() == 4 && when->currentIndex() == 3);
   when->setCurrentIndex(0);  // "now": the delay it had
