@@ -506,18 +506,28 @@ TEST(Strategy, PruningStopsWhenRecentElitesFallBelowNinetyPercent) {
   EXPECT_EQ(s.config.generations, 3);  // stop + 1 + after
 }
 
+// The FIL walker the pruning tests start from, and a FIL run of it three generations long:
+// enough elites for a reference of 3.
+Controller fil_seed() {
+  Rng rng(1);
+  return bootstrap_individual(random_lpd_individual(rng), control::Topology::kFIL, 0.0, rng);
+}
+RunState fil_run_to_prune(std::uint64_t seed, int population, double trial_seconds) {
+  RunConfig config = tiny_config(seed);
+  config.population = population;
+  config.trial.max_time = trial_seconds;
+  config.topology = control::Topology::kFIL;
+  const Controller start = fil_seed();
+  RunState s = start_run(config, &start, 0.005);
+  for (int g = 0; g < 3; ++g) run_generation(s, params(), 1);
+  return s;
+}
+
 // WalkLab's cap (PruningSpec): a rule that never fires still ends the phase after the cap, and
 // the generations without pruning follow; the cap survives a checkpoint, and a run from before it
 // (no cap in its checkpoint) loads without one.
 TEST(Strategy, PruningStopsAtItsCapAndTheGenerationsAfterFollow) {
-  RunConfig config = tiny_config(22);
-  config.population = 6;
-  config.trial.max_time = 0.5;
-  config.topology = control::Topology::kFIL;
-  Rng rng(1);
-  const Controller seed = bootstrap_individual(random_lpd_individual(rng), control::Topology::kFIL, 0.0, rng);
-  RunState s = start_run(config, &seed, 0.005);
-  for (int g = 0; g < 3; ++g) run_generation(s, params(), 1);
+  RunState s = fil_run_to_prune(22, 6, 0.5);
   PruningStart start;
   start.reference_generations = 3;
   start.max_generations = 2;
@@ -564,14 +574,8 @@ TEST(Strategy, PruningStopsAtItsCapAndTheGenerationsAfterFollow) {
 // load again, so the run's best.json was refused and its checkpoint would not resume (session
 // 34's walkthrough, at its third generation). A checkpoint written that way still resumes.
 TEST(Strategy, APruningRunsWalkersAreSilAndItsCheckpointLoads) {
-  RunConfig config = tiny_config(23);
-  config.population = 10;
-  config.trial.max_time = 0.3;
-  config.topology = control::Topology::kFIL;
-  Rng rng(1);
-  const Controller seed = bootstrap_individual(random_lpd_individual(rng), control::Topology::kFIL, 0.0, rng);
-  RunState s = start_run(config, &seed, 0.005);
-  for (int g = 0; g < 3; ++g) run_generation(s, params(), 1);
+  const Controller seed = fil_seed();
+  RunState s = fil_run_to_prune(23, 10, 0.3);
   PruningStart start;
   start.reference_generations = 3;
   start.max_generations = 5;
